@@ -1,0 +1,65 @@
+#pragma once
+// The range of an actuated joint: the interval around the neutral position in which every cylinder of
+// the joint stays within its stroke and on its monotone branch (section 5's ranges).
+
+#include <string>
+#include <vector>
+
+#include "asmkin/cylinder_linkage.hpp"
+#include "asmkin/cylinder_spec.hpp"
+
+namespace asmkin {
+
+// The five cylinders of the mechanism; the two rear pitch cylinders share one length.
+enum class Cylinder {
+    steer_right,  // steer cylinder BC, on the right (y < 0), Fig. 4(b)
+    steer_left,   // steer cylinder AD, on the left (y > 0), Fig. 4(b)
+    rear_pitch,   // the two rear pitch cylinders EF, Fig. 6
+    front_pitch,  // the front pitch cylinder CD, Fig. 7
+};
+
+// What stops a joint at one end of its range.
+enum class LimitKind {
+    min_length,   // the cylinder is fully retracted
+    max_length,   // the cylinder is fully extended
+    dead_centre,  // dl/dθ = 0: the cylinder can no longer drive the joint
+};
+
+// The cylinder and the kind of limit that end a range.
+struct RangeLimit {
+    Cylinder cylinder;
+    LimitKind kind;
+
+    bool operator==(const RangeLimit& other) const { return cylinder == other.cylinder && kind == other.kind; }
+    bool operator!=(const RangeLimit& other) const { return !(*this == other); }
+};
+
+// A joint range [lo, hi] ∋ 0 [rad] and what limits each end.
+struct JointRange {
+    double lo;
+    double hi;
+    RangeLimit lo_limit;
+    RangeLimit hi_limit;
+
+    bool contains(double angle) const { return angle >= lo && angle <= hi; }
+    bool operator==(const JointRange& other) const;
+    bool operator!=(const JointRange& other) const { return !(*this == other); }
+};
+
+// One cylinder acting on a joint.
+struct JointCylinder {
+    Cylinder cylinder;
+    CylinderLinkage linkage;
+};
+
+// The range of a joint driven by `cylinders`, all of type `spec`: walking out from θ = 0 on each side,
+// the first angle at which some cylinder reaches its minimum or maximum length, or a dead centre of
+// its neutral branch, whichever comes first. Throws std::invalid_argument if `cylinders` is empty or a
+// cylinder's neutral length lies outside the stroke.
+JointRange joint_range(const std::vector<JointCylinder>& cylinders, const CylinderSpec& spec);
+
+// "steer_right", "min_length", ... as used in Python.
+std::string to_string(Cylinder cylinder);
+std::string to_string(LimitKind kind);
+
+}  // namespace asmkin

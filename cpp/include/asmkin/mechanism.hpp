@@ -1,0 +1,128 @@
+#pragma once
+// The articulated steering mechanism: the chain of section 3 with the cylinder linkages of section 4.
+
+#include <array>
+#include <string>
+
+#include <Eigen/Core>
+
+#include "asmkin/chain.hpp"
+#include "asmkin/cylinder_linkage.hpp"
+#include "asmkin/cylinder_spec.hpp"
+#include "asmkin/front_pitch_linkage.hpp"
+#include "asmkin/joint_range.hpp"
+#include "asmkin/rear_pitch_linkage.hpp"
+#include "asmkin/steer_linkage.hpp"
+#include "asmkin/transforms.hpp"
+
+namespace asmkin {
+
+// Mechanical stops of the passive roll joint ψ [rad]; lo ≤ 0 ≤ hi. The roll bearing has no cylinder,
+// so these are the only roll limits.
+struct RollLimits {
+    double lo;
+    double hi;
+
+    // Throws std::invalid_argument unless −π ≤ lo ≤ 0 ≤ hi ≤ π, lo < hi, both finite.
+    void validate() const;
+    bool operator==(const RollLimits& other) const { return lo == other.lo && hi == other.hi; }
+    bool operator!=(const RollLimits& other) const { return !(*this == other); }
+};
+
+// Pin-to-pin lengths of the cylinders at one configuration [m].
+struct CylinderLengths {
+    double steer_right;  // BC, eq. (11)
+    double steer_left;   // AD, eq. (12) corrected
+    double rear_pitch;   // EF, eq. (22)
+    double front_pitch;  // CD, eq. (25)
+};
+
+// The ranges of the three actuated joints.
+struct JointRanges {
+    JointRange steer;        // φ
+    JointRange rear_pitch;   // θr
+    JointRange front_pitch;  // θf
+};
+
+// What joint_angle() does with a length outside the stroke, or one that maps outside the joint range.
+enum class OutOfRange {
+    raise,       // throw std::domain_error naming the argument, its value and the allowed interval
+    return_nan,  // return NaN, for masked work on large arrays
+};
+
+// Whether kinematic calls check the joint ranges.
+enum class LimitCheck {
+    enforce,  // throw std::domain_error for a joint outside its range (roll: outside the roll limits)
+    ignore,   // evaluate the geometry anywhere (angles must still be finite)
+};
+
+class Mechanism {
+public:
+    // Validates every part and that the neutral position lies strictly inside every stroke and off
+    // every dead centre; throws std::invalid_argument naming the offending field otherwise.
+    Mechanism(const ChainLengths& chain, const SteerGeometry& steer, const RearPitchGeometry& rear_pitch,
+              const FrontPitchGeometry& front_pitch, const CylinderSpec& cylinder, const RollLimits& roll_limits);
+
+    // The reference design: docs/reference-design.md, synthesised by scripts/synthesize_reference.py.
+    static Mechanism reference();
+
+    const ChainLengths& chain() const { return chain_; }
+    const SteerGeometry& steer() const { return steer_; }
+    const RearPitchGeometry& rear_pitch() const { return rear_pitch_; }
+    const FrontPitchGeometry& front_pitch() const { return front_pitch_; }
+    const CylinderSpec& cylinder() const { return cylinder_; }
+    const RollLimits& roll_limits() const { return roll_limits_; }
+
+    // The linkage of one cylinder (section 4).
+    const CylinderLinkage& linkage(Cylinder cylinder) const;
+
+    // Ranges of φ, θr and θf, computed once at construction (section 5).
+    const JointRanges& joint_ranges() const { return ranges_; }
+
+    // True if every angle lies in its joint range and ψ in the roll limits.
+    bool within_limits(const JointAngles& q) const;
+
+    // Throws std::domain_error naming the first joint outside its range or roll limits, and
+    // std::invalid_argument for a non-finite angle. `suffix` follows each name in the message, as
+    // batch calls give the element: "phi[17] = 0.9: outside the steer range [-0.42, 0.42] rad".
+    void check_limits(const JointAngles& q, const std::string& suffix = {}) const;
+
+    // Eq. (6): ⁰T₁ … ⁰T₅ and ⁰T₅. See LimitCheck.
+    std::array<Eigen::Matrix4d, 5> frames(const JointAngles& q, const RearPose& pose = {},
+                                          LimitCheck check = LimitCheck::enforce) const;
+    Eigen::Matrix4d forward(const JointAngles& q, const RearPose& pose = {},
+                            LimitCheck check = LimitCheck::enforce) const;
+
+    // O5 and any point of the front unit (given in frame 5) in the rear frame 1 or the world [m].
+    Eigen::Vector3d front_center(const JointAngles& q, LimitCheck check = LimitCheck::enforce) const;
+    Eigen::Vector3d point_in_rear(const JointAngles& q, const Eigen::Vector3d& p_5,
+                                  LimitCheck check = LimitCheck::enforce) const;
+    Eigen::Vector3d point_in_world(const JointAngles& q, const Eigen::Vector3d& p_5, const RearPose& pose = {},
+                                   LimitCheck check = LimitCheck::enforce) const;
+
+    // Pin-to-pin lengths at (θr, φ, θf) [m], eqs. (11), (12), (22), (25). The roll has no cylinder.
+    CylinderLengths cylinder_lengths(double theta_r, double phi, double theta_f,
+                                     LimitCheck check = LimitCheck::enforce) const;
+
+    // The joint angle at which `cylinder` has pin-to-pin length `length` [rad]: φ for the steer
+    // cylinders, θr and θf for the pitch cylinders (the closed-form inverse of CylinderLinkage).
+    // The length must lie within the stroke and map into the joint range; see OutOfRange. `name` is the
+    // argument named in error messages (default: the cylinder's name, "steer_right", ...).
+    double joint_angle(Cylinder cylinder, double length, OutOfRange policy = OutOfRange::raise,
+                       const std::string& name = {}) const;
+
+    bool operator==(const Mechanism& other) const;
+    bool operator!=(const Mechanism& other) const { return !(*this == other); }
+
+private:
+    ChainLengths chain_;
+    SteerGeometry steer_;
+    RearPitchGeometry rear_pitch_;
+    FrontPitchGeometry front_pitch_;
+    CylinderSpec cylinder_;
+    RollLimits roll_limits_;
+    std::array<CylinderLinkage, 4> linkages_;  // indexed by Cylinder
+    JointRanges ranges_;
+};
+
+}  // namespace asmkin

@@ -1,0 +1,23 @@
+#include "asmkin/front_pitch_linkage.hpp"
+
+#include "asmkin/detail/check.hpp"
+
+namespace asmkin {
+
+void FrontPitchGeometry::validate() const {
+    detail::require_positive(ab, "FrontPitchGeometry.ab");
+    detail::require_positive(bc, "FrontPitchGeometry.bc");
+    detail::require_positive(ad, "FrontPitchGeometry.ad");
+}
+
+CylinderLinkage FrontPitchGeometry::linkage() const {
+    validate();
+    // Eq. (25), second line.
+    return {ab * ab + ad * ad + bc * bc, -2 * ad * bc, -2 * ab * ad};
+}
+
+bool FrontPitchGeometry::operator==(const FrontPitchGeometry& o) const {
+    return ab == o.ab && bc == o.bc && ad == o.ad;
+}
+
+}  // namespace asmkin

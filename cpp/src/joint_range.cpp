@@ -1,0 +1,76 @@
+#include "asmkin/joint_range.hpp"
+
+#include <stdexcept>
+
+#include "asmkin/detail/check.hpp"
+
+namespace asmkin {
+
+namespace {
+
+struct End {
+    double angle;
+    RangeLimit limit;
+};
+
+// How far the joint can turn from 0 towards `side` (+1 up, −1 down) before this cylinder stops it.
+End cylinder_end(const JointCylinder& jc, const CylinderSpec& spec, int side) {
+    const CylinderLinkage& L = jc.linkage;
+    const AngleInterval branch = L.branch();
+    const double dead_centre = side > 0 ? branch.hi : branch.lo;
+    if (side * L.direction() > 0) {  // the cylinder extends on this side
+        if (spec.max_length() <= L.max_length()) return {L.angle(spec.max_length()), {jc.cylinder, LimitKind::max_length}};
+    } else {  // it retracts on this side
+        if (spec.min_length() >= L.min_length()) return {L.angle(spec.min_length()), {jc.cylinder, LimitKind::min_length}};
+    }
+    return {dead_centre, {jc.cylinder, LimitKind::dead_centre}};
+}
+
+}  // namespace
+
+JointRange joint_range(const std::vector<JointCylinder>& cylinders, const CylinderSpec& spec) {
+    spec.validate();
+    if (cylinders.empty()) throw std::invalid_argument("cylinders: must name at least one cylinder");
+    for (const JointCylinder& jc : cylinders) {
+        const double l0 = jc.linkage.neutral_length();
+        if (!spec.contains(l0)) {
+            throw std::invalid_argument("neutral length of " + to_string(jc.cylinder) + " = " + detail::format(l0) +
+                                        " m: outside the stroke " +
+                                        detail::interval(spec.min_length(), spec.max_length()));
+        }
+    }
+    End hi = cylinder_end(cylinders.front(), spec, +1);
+    End lo = cylinder_end(cylinders.front(), spec, -1);
+    for (std::size_t i = 1; i < cylinders.size(); ++i) {
+        const End up = cylinder_end(cylinders[i], spec, +1);
+        const End down = cylinder_end(cylinders[i], spec, -1);
+        if (up.angle < hi.angle) hi = up;
+        if (down.angle > lo.angle) lo = down;
+    }
+    return {lo.angle, hi.angle, lo.limit, hi.limit};
+}
+
+bool JointRange::operator==(const JointRange& o) const {
+    return lo == o.lo && hi == o.hi && lo_limit == o.lo_limit && hi_limit == o.hi_limit;
+}
+
+std::string to_string(Cylinder cylinder) {
+    switch (cylinder) {
+        case Cylinder::steer_right: return "steer_right";
+        case Cylinder::steer_left: return "steer_left";
+        case Cylinder::rear_pitch: return "rear_pitch";
+        case Cylinder::front_pitch: return "front_pitch";
+    }
+    throw std::invalid_argument("cylinder: unknown value " + std::to_string(static_cast<int>(cylinder)));
+}
+
+std::string to_string(LimitKind kind) {
+    switch (kind) {
+        case LimitKind::min_length: return "min_length";
+        case LimitKind::max_length: return "max_length";
+        case LimitKind::dead_centre: return "dead_centre";
+    }
+    throw std::invalid_argument("kind: unknown value " + std::to_string(static_cast<int>(kind)));
+}
+
+}  // namespace asmkin

@@ -1,0 +1,165 @@
+#include "asmkin/mechanism.hpp"
+
+#include <cmath>
+#include <limits>
+#include <stdexcept>
+#include <string>
+
+#include "asmkin/detail/check.hpp"
+
+namespace asmkin {
+
+namespace {
+
+constexpr double pi = 3.14159265358979323846;
+
+void require_in(double value, double lo, double hi, const std::string& name, const char* what) {
+    detail::require_finite(value, name);
+    if (!(value >= lo && value <= hi)) {
+        throw std::domain_error(name + " = " + detail::format(value) + ": outside the " + what + " " +
+                                detail::interval(lo, hi) + " rad");
+    }
+}
+
+// Builds a linkage, prefixing any geometry error with the Mechanism field it comes from.
+template <class Make>
+CylinderLinkage make_linkage(const char* field, Make make) {
+    try {
+        return make();
+    } catch (const std::invalid_argument& e) {
+        throw std::invalid_argument(std::string(field) + ": " + e.what());
+    }
+}
+
+}  // namespace
+
+void RollLimits::validate() const {
+    detail::require_finite(lo, "RollLimits.lo");
+    detail::require_finite(hi, "RollLimits.hi");
+    if (!(lo >= -pi && lo <= 0.0)) {
+        throw std::invalid_argument("RollLimits.lo = " + detail::format(lo) + ": must lie in [-pi, 0]");
+    }
+    if (!(hi >= 0.0 && hi <= pi)) {
+        throw std::invalid_argument("RollLimits.hi = " + detail::format(hi) + ": must lie in [0, pi]");
+    }
+    if (!(lo < hi)) throw std::invalid_argument("RollLimits: lo = hi = 0 leaves no roll; need lo < hi");
+}
+
+Mechanism::Mechanism(const ChainLengths& chain, const SteerGeometry& steer, const RearPitchGeometry& rear_pitch,
+                     const FrontPitchGeometry& front_pitch, const CylinderSpec& cylinder,
+                     const RollLimits& roll_limits)
+    : chain_(chain),
+      steer_(steer),
+      rear_pitch_(rear_pitch),
+      front_pitch_(front_pitch),
+      cylinder_(cylinder),
+      roll_limits_(roll_limits),
+      linkages_{make_linkage("steer", [&] { return steer.right_linkage(); }),
+                make_linkage("steer", [&] { return steer.left_linkage(); }),
+                make_linkage("rear_pitch", [&] { return rear_pitch.linkage(); }),
+                make_linkage("front_pitch", [&] { return front_pitch.linkage(); })},
+      ranges_{} {
+    chain_.validate();
+    cylinder_.validate();
+    roll_limits_.validate();
+    ranges_.steer = joint_range({{Cylinder::steer_right, linkage(Cylinder::steer_right)},
+                                 {Cylinder::steer_left, linkage(Cylinder::steer_left)}},
+                                cylinder_);
+    ranges_.rear_pitch = joint_range({{Cylinder::rear_pitch, linkage(Cylinder::rear_pitch)}}, cylinder_);
+    ranges_.front_pitch = joint_range({{Cylinder::front_pitch, linkage(Cylinder::front_pitch)}}, cylinder_);
+}
+
+Mechanism Mechanism::reference() {
+    // Whole millimetres; docs/reference-design.md gives the assumptions and scripts/synthesize_reference.py
+    // the search that chose the pins.
+    return {ChainLengths{0.750, 0.200, 0.250, 0.750},
+            SteerGeometry{0.127, 0.197, 0.159, 0.014},
+            RearPitchGeometry{0.192, 0.074, 0.020, 0.108, 0.036},
+            FrontPitchGeometry{0.056, 0.015, 0.184},
+            CylinderSpec::paper(),
+            RollLimits{-0.5, 0.5}};
+}
+
+const CylinderLinkage& Mechanism::linkage(Cylinder cylinder) const {
+    const auto i = static_cast<std::size_t>(cylinder);
+    if (i >= linkages_.size()) throw std::invalid_argument("cylinder: unknown value " + std::to_string(i));
+    return linkages_[i];
+}
+
+bool Mechanism::within_limits(const JointAngles& q) const {
+    return ranges_.rear_pitch.contains(q.theta_r) && ranges_.steer.contains(q.phi) &&
+           q.psi >= roll_limits_.lo && q.psi <= roll_limits_.hi && ranges_.front_pitch.contains(q.theta_f);
+}
+
+void Mechanism::check_limits(const JointAngles& q, const std::string& suffix) const {
+    require_in(q.theta_r, ranges_.rear_pitch.lo, ranges_.rear_pitch.hi, "theta_r" + suffix, "rear pitch range");
+    require_in(q.phi, ranges_.steer.lo, ranges_.steer.hi, "phi" + suffix, "steer range");
+    require_in(q.psi, roll_limits_.lo, roll_limits_.hi, "psi" + suffix, "roll limits");
+    require_in(q.theta_f, ranges_.front_pitch.lo, ranges_.front_pitch.hi, "theta_f" + suffix, "front pitch range");
+}
+
+std::array<Eigen::Matrix4d, 5> Mechanism::frames(const JointAngles& q, const RearPose& pose,
+                                                 LimitCheck check) const {
+    if (check == LimitCheck::enforce) check_limits(q);
+    return asmkin::frames(chain_, q, pose);
+}
+
+Eigen::Matrix4d Mechanism::forward(const JointAngles& q, const RearPose& pose, LimitCheck check) const {
+    return frames(q, pose, check)[4];
+}
+
+Eigen::Vector3d Mechanism::front_center(const JointAngles& q, LimitCheck check) const {
+    if (check == LimitCheck::enforce) check_limits(q);
+    return asmkin::front_center(chain_, q);
+}
+
+Eigen::Vector3d Mechanism::point_in_rear(const JointAngles& q, const Eigen::Vector3d& p_5, LimitCheck check) const {
+    if (check == LimitCheck::enforce) check_limits(q);
+    return asmkin::point_in_rear(chain_, q, p_5);
+}
+
+Eigen::Vector3d Mechanism::point_in_world(const JointAngles& q, const Eigen::Vector3d& p_5, const RearPose& pose,
+                                          LimitCheck check) const {
+    if (check == LimitCheck::enforce) check_limits(q);
+    return asmkin::point_in_world(chain_, q, p_5, pose);
+}
+
+CylinderLengths Mechanism::cylinder_lengths(double theta_r, double phi, double theta_f, LimitCheck check) const {
+    const JointAngles q{theta_r, phi, 0.0, theta_f};  // ψ = 0 always lies within the roll limits
+    q.validate();
+    if (check == LimitCheck::enforce) check_limits(q);
+    return {linkage(Cylinder::steer_right).length(phi), linkage(Cylinder::steer_left).length(phi),
+            linkage(Cylinder::rear_pitch).length(theta_r), linkage(Cylinder::front_pitch).length(theta_f)};
+}
+
+double Mechanism::joint_angle(Cylinder cylinder, double length, OutOfRange policy, const std::string& arg) const {
+    const std::string name = arg.empty() ? to_string(cylinder) : arg;
+    const bool raise = policy == OutOfRange::raise;
+    if (!raise && !cylinder_.contains(length)) return std::numeric_limits<double>::quiet_NaN();
+    detail::require_finite(length, name);
+    if (!cylinder_.contains(length)) {
+        throw std::domain_error(name + " = " + detail::format(length) + ": outside the stroke " +
+                                detail::interval(cylinder_.min_length(), cylinder_.max_length()) + " m");
+    }
+    const CylinderLinkage& L = linkage(cylinder);
+    const JointRange& range = cylinder == Cylinder::rear_pitch    ? ranges_.rear_pitch
+                              : cylinder == Cylinder::front_pitch ? ranges_.front_pitch
+                                                                  : ranges_.steer;
+    // A length within the stroke can still lie past a dead centre, or (steer) put the other cylinder
+    // out of its stroke: in both cases the angle falls outside the joint range.
+    const bool reachable = length >= L.min_length() && length <= L.max_length();
+    const double angle = reachable ? L.angle(length) : std::numeric_limits<double>::quiet_NaN();
+    if (reachable && range.contains(angle)) return angle;
+    if (!raise) return std::numeric_limits<double>::quiet_NaN();
+    throw std::domain_error(name + " = " + detail::format(length) + " m: maps outside the joint range " +
+                            detail::interval(range.lo, range.hi) + " rad, whose ends are set by " +
+                            to_string(range.lo_limit.cylinder) + " (" + to_string(range.lo_limit.kind) + ") and " +
+                            to_string(range.hi_limit.cylinder) + " (" + to_string(range.hi_limit.kind) + ")");
+}
+
+bool Mechanism::operator==(const Mechanism& o) const {
+    return chain_ == o.chain_ && steer_ == o.steer_ && rear_pitch_ == o.rear_pitch_ &&
+           front_pitch_ == o.front_pitch_ && cylinder_ == o.cylinder_ && roll_limits_ == o.roll_limits_;
+}
+
+}  // namespace asmkin

@@ -1,0 +1,12 @@
+find_package(Python 3.9 COMPONENTS Interpreter Development.Module REQUIRED)
+find_package(pybind11 2.12 CONFIG REQUIRED)
+
+pybind11_add_module(_core MODULE
+  src/module.cpp
+  src/bind_geometry.cpp
+  src/bind_mechanism.cpp
+  src/bind_paper.cpp
+  src/arrays.cpp)
+target_link_libraries(_core PRIVATE asmkin::asmkin)
+target_compile_definitions(_core PRIVATE ASMKIN_VERSION_INFO="${PROJECT_VERSION}")
+install(TARGETS _core LIBRARY DESTINATION asmkin)

@@ -1,0 +1,80 @@
+"""asmkin: kinematics of a 4-DOF articulated steering mechanism.
+
+The C++ core (``asmkin._core``) implements the chain of section 3 (eqs. (1)-(6)), the hydraulic cylinder
+linkages of section 4 (eqs. (7)-(27), corrected where the paper is wrong: docs/errata.md) and the joint
+ranges of section 5. SI units throughout: metres and radians.
+
+>>> import asmkin
+>>> m = asmkin.Mechanism.reference()
+>>> m.joint_ranges().rear_pitch[0] < 0 < m.joint_ranges().rear_pitch[1]
+True
+"""
+
+from . import paper
+from ._core import (
+    Axis,
+    ChainLengths,
+    Cylinder,
+    CylinderLinkage,
+    CylinderSpec,
+    FrontPitchGeometry,
+    JointAngles,
+    JointRange,
+    JointRanges,
+    LimitKind,
+    Mechanism,
+    RangeLimit,
+    RearPitchGeometry,
+    RearPose,
+    RollLimits,
+    SteerGeometry,
+    T_0_1,
+    T_1_2,
+    T_2_3,
+    T_3_4,
+    T_4_5,
+    __version__,
+    forward,
+    frames,
+    front_center,
+    point_in_rear,
+    point_in_world,
+    rot,
+    trans,
+)
+from ._results import ActuatedAngles, CylinderLengths
+
+__all__ = [
+    "ActuatedAngles",
+    "Axis",
+    "ChainLengths",
+    "Cylinder",
+    "CylinderLengths",
+    "CylinderLinkage",
+    "CylinderSpec",
+    "FrontPitchGeometry",
+    "JointAngles",
+    "JointRange",
+    "JointRanges",
+    "LimitKind",
+    "Mechanism",
+    "RangeLimit",
+    "RearPitchGeometry",
+    "RearPose",
+    "RollLimits",
+    "SteerGeometry",
+    "T_0_1",
+    "T_1_2",
+    "T_2_3",
+    "T_3_4",
+    "T_4_5",
+    "__version__",
+    "forward",
+    "frames",
+    "front_center",
+    "paper",
+    "point_in_rear",
+    "point_in_world",
+    "rot",
+    "trans",
+]

@@ -1,0 +1,81 @@
+"""Reproduce the paper's results: the joint-range table of sections 5 and the abstract.
+
+The paper reports: "the maximum steer angle is beyond 0.4 rad, the range of the rear pitch angle is
+(-0.22, 0.27) rad, and the range of the front pitch angle is (-0.45, 0.5) rad".
+"""
+
+import csv
+from pathlib import Path
+from typing import Dict, List, NamedTuple, Optional
+
+from ._core import JointRange, Mechanism
+
+
+class PaperRange(NamedTuple):
+    """A range as the paper states it [rad]; None where the paper gives only a bound."""
+
+    joint: str  #: field of JointRanges
+    symbol: str  #: the paper's symbol
+    lo: Optional[float]
+    hi: Optional[float]
+    statement: str  #: the paper's words
+
+
+PAPER_RANGES = (
+    PaperRange("steer", "phi", None, None, "symmetric, maximum steer angle beyond 0.4 rad"),
+    PaperRange("rear_pitch", "theta_r", -0.22, 0.27, "(-0.22, 0.27) rad"),
+    PaperRange("front_pitch", "theta_f", -0.45, 0.50, "(-0.45, 0.5) rad"),
+)
+
+#: The paper's bound on the maximum steer angle [rad].
+PAPER_MIN_STEER = 0.40
+
+
+def _limit(r: JointRange, end: str) -> str:
+    limit = r.lo_limit if end == "lo" else r.hi_limit
+    return f"{limit.cylinder.name} {limit.kind.name}"
+
+
+def range_table(mechanism: Mechanism) -> List[Dict[str, str]]:
+    """One row per actuated joint: the paper's range, the computed one, and what limits each end."""
+    ranges = mechanism.joint_ranges()
+    rows = []
+    for p in PAPER_RANGES:
+        r = getattr(ranges, p.joint)
+        if p.lo is None:
+            paper = f"+/-(> {PAPER_MIN_STEER:.2f})"
+            error = f"phi_max - {PAPER_MIN_STEER:.2f} = {r.hi - PAPER_MIN_STEER:+.4f}"
+        else:
+            paper = f"({p.lo:+.2f}, {p.hi:+.2f})"
+            error = f"{r.lo - p.lo:+.4f}, {r.hi - p.hi:+.4f}"
+        rows.append(
+            {
+                "joint": f"{p.joint} ({p.symbol})",
+                "paper [rad]": paper,
+                "computed [rad]": f"({r.lo:+.4f}, {r.hi:+.4f})",
+                "computed - paper [rad]": error,
+                "lo limited by": _limit(r, "lo"),
+                "hi limited by": _limit(r, "hi"),
+            }
+        )
+    return rows
+
+
+def format_markdown(rows: List[Dict[str, str]]) -> str:
+    """The table as GitHub Markdown."""
+    header = list(rows[0])
+    lines = ["| " + " | ".join(header) + " |", "|" + "---|" * len(header)]
+    lines += ["| " + " | ".join(row[h] for h in header) + " |" for row in rows]
+    return "\n".join(lines) + "\n"
+
+
+def write_tables(rows: List[Dict[str, str]], out: Path) -> List[Path]:
+    """Writes ranges.md and ranges.csv into `out`; returns their paths."""
+    out.mkdir(parents=True, exist_ok=True)
+    md, csv_path = out / "ranges.md", out / "ranges.csv"
+    md.write_text(format_markdown(rows))
+    with csv_path.open("w", newline="") as f:
+        writer = csv.DictWriter(f, fieldnames=list(rows[0]))
+        writer.writeheader()
+        writer.writerows(rows)
+    return [md, csv_path]

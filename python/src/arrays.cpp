@@ -1,0 +1,70 @@
+#include "arrays.hpp"
+
+#include <numeric>
+
+#include <pybind11/stl.h>
+
+namespace asmkin::python {
+
+py::array_t<double> as_real_array(py::handle value, const char* name) {
+    py::module_ np = py::module_::import("numpy");
+    py::array array = np.attr("asarray")(value);
+    const char kind = array.dtype().kind();
+    if (kind != 'f' && kind != 'i' && kind != 'u') {
+        throw py::type_error(std::string(name) + ": expected real numbers (an integer or floating dtype), got dtype " +
+                             py::str(array.dtype()).cast<std::string>());
+    }
+    return np.attr("asarray")(array, "float64");
+}
+
+Broadcast broadcast(const std::vector<ArrayArg>& args) {
+    py::module_ np = py::module_::import("numpy");
+    std::vector<py::array_t<double>> arrays;
+    py::list leading;
+    std::string names;
+    for (const ArrayArg& arg : args) {
+        py::array_t<double> a = as_real_array(arg.value, arg.name);
+        if (arg.core > 0) {
+            if (a.ndim() < arg.core || a.shape(a.ndim() - 1) != arg.core_size) {
+                throw py::value_error(std::string(arg.name) + ": expected shape (..., " + std::to_string(arg.core_size) +
+                                      "), got " + py::str(py::tuple(py::cast(std::vector<py::ssize_t>(
+                                                      a.shape(), a.shape() + a.ndim())))).cast<std::string>());
+            }
+        }
+        py::tuple shape = a.attr("shape");
+        leading.append(shape[py::slice(0, a.ndim() - arg.core, 1)]);
+        names += (names.empty() ? "" : ", ") + std::string(arg.name) + " " + py::str(shape).cast<std::string>();
+        arrays.push_back(a);
+    }
+    py::tuple common;
+    try {
+        common = np.attr("broadcast_shapes")(*leading);
+    } catch (py::error_already_set& e) {
+        if (!e.matches(PyExc_ValueError)) throw;
+        throw py::value_error("shapes do not broadcast: " + names);
+    }
+    Broadcast out;
+    for (py::handle d : common) out.shape.push_back(d.cast<py::ssize_t>());
+    out.count = std::accumulate(out.shape.begin(), out.shape.end(), std::size_t{1},
+                                [](std::size_t a, py::ssize_t b) { return a * static_cast<std::size_t>(b); });
+    for (std::size_t i = 0; i < args.size(); ++i) {
+        py::list target = py::cast(out.shape);
+        if (args[i].core > 0) target.append(args[i].core_size);
+        py::object b = np.attr("broadcast_to")(arrays[i], py::tuple(target));
+        out.arrays.push_back(np.attr("ascontiguousarray")(b, "float64"));
+    }
+    return out;
+}
+
+py::array_t<double> new_array(const std::vector<py::ssize_t>& shape, std::vector<py::ssize_t> core) {
+    std::vector<py::ssize_t> full = shape;
+    full.insert(full.end(), core.begin(), core.end());
+    return py::array_t<double>(full);
+}
+
+py::object squeeze_scalar(py::array_t<double> array) {
+    if (array.ndim() == 0) return array[py::tuple()];
+    return std::move(array);
+}
+
+}  // namespace asmkin::python

@@ -1,0 +1,48 @@
+#pragma once
+// NumPy argument handling shared by the bindings: dtype rules, broadcasting and output allocation.
+
+#include <cstddef>
+#include <string>
+#include <vector>
+
+#include <pybind11/numpy.h>
+#include <pybind11/pybind11.h>
+
+namespace asmkin::python {
+
+namespace py = pybind11;
+
+// One array argument of a broadcasting call. `core` is the number of trailing dimensions that belong to
+// one element (0 for an angle, 1 for a point (…, 3) or a pose (…, 6)) and `core_size` their length.
+struct ArrayArg {
+    const char* name;
+    py::handle value;
+    int core = 0;
+    py::ssize_t core_size = 0;
+};
+
+// The arguments broadcast against each other, as C-contiguous float64 arrays of `count` elements.
+struct Broadcast {
+    std::vector<py::ssize_t> shape;                 // the broadcast shape, without core dimensions
+    std::vector<py::array_t<double>> arrays;        // in the order given
+    std::size_t count = 1;                          // product of `shape`
+
+    const double* data(std::size_t i) const { return arrays[i].data(); }
+};
+
+// np.asarray(value) as float64, accepting integer and floating dtypes (promoted to float64) and raising
+// TypeError naming `name` for bool, complex, object, string and other dtypes.
+py::array_t<double> as_real_array(py::handle value, const char* name);
+
+// Broadcasts `args` (numpy rules on their leading dimensions) and makes each C-contiguous float64.
+// Raises ValueError naming the arguments whose shapes do not broadcast, or a core dimension of the
+// wrong length.
+Broadcast broadcast(const std::vector<ArrayArg>& args);
+
+// A new float64 array of shape `shape` + `core`.
+py::array_t<double> new_array(const std::vector<py::ssize_t>& shape, std::vector<py::ssize_t> core);
+
+// A 0-d array becomes a NumPy scalar ("a scalar call returns the bare shape"); others pass through.
+py::object squeeze_scalar(py::array_t<double> array);
+
+}  // namespace asmkin::python

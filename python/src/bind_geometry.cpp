@@ -1,0 +1,335 @@
+// Transforms (section 3, eq. (1)), the chain (eqs. (2)–(6)), the cylinder type and the three cylinder
+// linkages of section 4.
+
+#include <pybind11/eigen.h>
+#include <pybind11/operators.h>
+#include <pybind11/stl.h>
+
+#include "arrays.hpp"
+#include "asmkin/chain.hpp"
+#include "asmkin/cylinder_linkage.hpp"
+#include "asmkin/cylinder_spec.hpp"
+#include "asmkin/front_pitch_linkage.hpp"
+#include "asmkin/rear_pitch_linkage.hpp"
+#include "asmkin/steer_linkage.hpp"
+#include "asmkin/transforms.hpp"
+#include "bindings.hpp"
+
+namespace asmkin::python {
+
+namespace {
+
+Axis to_axis(const py::object& axis) {
+    if (py::isinstance<Axis>(axis)) return axis.cast<Axis>();
+    if (py::isinstance<py::str>(axis)) {
+        const std::string s = axis.cast<std::string>();
+        if (s == "x") return Axis::x;
+        if (s == "y") return Axis::y;
+        if (s == "z") return Axis::z;
+    }
+    throw py::value_error("axis = " + py::repr(axis).cast<std::string>() + ": must be 'x', 'y', 'z' or an asmkin.Axis");
+}
+
+// A RearPose, or any sequence (x1, y1, z1, psi1, theta1, phi1); None is the zero pose.
+RearPose to_pose(const py::object& pose) {
+    if (pose.is_none()) return {};
+    if (py::isinstance<RearPose>(pose)) return pose.cast<RearPose>();
+    py::array_t<double> a = as_real_array(pose, "rear_pose");
+    if (a.ndim() != 1 || a.shape(0) != 6) {
+        throw py::value_error("rear_pose: expected a RearPose or 6 values (x1, y1, z1, psi1, theta1, phi1)");
+    }
+    return {a.at(0), a.at(1), a.at(2), a.at(3), a.at(4), a.at(5)};
+}
+
+py::array_t<double> stack(const std::array<Eigen::Matrix4d, 5>& T) {
+    py::array_t<double> out({5, 4, 4});
+    auto o = out.mutable_unchecked<3>();
+    for (py::ssize_t k = 0; k < 5; ++k)
+        for (py::ssize_t i = 0; i < 4; ++i)
+            for (py::ssize_t j = 0; j < 4; ++j) o(k, i, j) = T[static_cast<std::size_t>(k)](i, j);
+    return out;
+}
+
+// Applies a scalar member of CylinderLinkage elementwise over any array shape.
+template <class F>
+py::object elementwise(const CylinderLinkage& L, const py::object& x, const char* name, F f) {
+    Broadcast b = broadcast({{name, x}});
+    py::array_t<double> out = new_array(b.shape, {});
+    double* o = out.mutable_data();
+    const double* in = b.data(0);
+    {
+        py::gil_scoped_release release;
+        for (std::size_t i = 0; i < b.count; ++i) o[i] = (L.*f)(in[i]);
+    }
+    return squeeze_scalar(out);
+}
+
+}  // namespace
+
+void bind_geometry(py::module_& m) {
+    // ---- transforms.hpp ------------------------------------------------------------------------------
+    py::enum_<Axis>(m, "Axis", "The axis of an elementary rotation Rot(axis, θ).")
+        .value("x", Axis::x)
+        .value("y", Axis::y)
+        .value("z", Axis::z);
+
+    m.def("rot", [](const py::object& axis, double angle) { return rot(to_axis(axis), angle); },
+          py::arg("axis"), py::arg("angle"),
+          "Rot(axis, θ): 4×4 float64 homogeneous rotation by `angle` [rad] about 'x', 'y' or 'z' (section 3).");
+    m.def("trans", &trans, py::arg("x"), py::arg("y"), py::arg("z"),
+          "Trans(x, y, z): 4×4 float64 homogeneous translation [m] (section 3).");
+
+    py::class_<RearPose> pose(m, "RearPose",
+                              "Pose of the rear unit in the world, (x1, y1, z1, psi1, theta1, phi1) of section 3 "
+                              "[m, rad]: position of O1, roll ψ1, pitch θ1, yaw φ1.");
+    pose.def(py::init([](double x1, double y1, double z1, double psi1, double theta1, double phi1) {
+                 return RearPose{x1, y1, z1, psi1, theta1, phi1};
+             }),
+             py::arg("x1") = 0.0, py::arg("y1") = 0.0, py::arg("z1") = 0.0, py::arg("psi1") = 0.0,
+             py::arg("theta1") = 0.0, py::arg("phi1") = 0.0)
+        .def_readwrite("x1", &RearPose::x1, "Position of O1 along x0 [m].")
+        .def_readwrite("y1", &RearPose::y1, "Position of O1 along y0 [m].")
+        .def_readwrite("z1", &RearPose::z1, "Position of O1 along z0 [m].")
+        .def_readwrite("psi1", &RearPose::psi1, "Roll ψ1 about x [rad].")
+        .def_readwrite("theta1", &RearPose::theta1, "Pitch θ1 about y [rad].")
+        .def_readwrite("phi1", &RearPose::phi1, "Yaw φ1 about z [rad].")
+        .def(py::self == py::self)
+        .def(py::self != py::self)
+        .def("__repr__", [](const RearPose& p) {
+            return "RearPose(x1=" + fmt(p.x1) + ", y1=" + fmt(p.y1) + ", z1=" + fmt(p.z1) + ", psi1=" + fmt(p.psi1) +
+                   ", theta1=" + fmt(p.theta1) + ", phi1=" + fmt(p.phi1) + ")";
+        })
+        .def(py::pickle([](const RearPose& p) { return py::make_tuple(p.x1, p.y1, p.z1, p.psi1, p.theta1, p.phi1); },
+                        [](const py::tuple& t) { return to_pose(t); }));
+
+    m.def("T_0_1", [](const py::object& rear_pose) { return T_0_1(to_pose(rear_pose)); }, py::arg("rear_pose"),
+          "⁰T₁ = Trans(x1, y1, z1) Rot(z, φ1) Rot(y, θ1) Rot(x, ψ1), eq. (1). `rear_pose` is a RearPose or "
+          "(x1, y1, z1, psi1, theta1, phi1). Returns a 4×4 float64 array.");
+
+    // ---- chain.hpp -----------------------------------------------------------------------------------
+    py::class_<ChainLengths> chain(m, "ChainLengths", "Link lengths l1..l4 of the chain, section 3 [m].");
+    chain.def(py::init([](double l1, double l2, double l3, double l4) {
+                  ChainLengths c{l1, l2, l3, l4};
+                  c.validate();
+                  return c;
+              }),
+              py::arg("l1"), py::arg("l2"), py::arg("l3"), py::arg("l4"));
+    positive_field(chain, "ChainLengths", "l1", &ChainLengths::l1, "O1 to the rear pitch axis; 2·l1 is the rear unit's length [m].");
+    positive_field(chain, "ChainLengths", "l2", &ChainLengths::l2, "Rear pitch axis to steer axis [m].");
+    positive_field(chain, "ChainLengths", "l3", &ChainLengths::l3, "Steer axis to front pitch axis [m].");
+    positive_field(chain, "ChainLengths", "l4", &ChainLengths::l4, "Front pitch axis to O5; 2·l4 is the front unit's length [m].");
+    chain.def(py::self == py::self)
+        .def(py::self != py::self)
+        .def("__repr__", [](const ChainLengths& c) {
+            return "ChainLengths(l1=" + fmt(c.l1) + ", l2=" + fmt(c.l2) + ", l3=" + fmt(c.l3) + ", l4=" + fmt(c.l4) + ")";
+        })
+        .def(py::pickle([](const ChainLengths& c) { return py::make_tuple(c.l1, c.l2, c.l3, c.l4); },
+                        [](const py::tuple& t) {
+                            ChainLengths c{t[0].cast<double>(), t[1].cast<double>(), t[2].cast<double>(), t[3].cast<double>()};
+                            c.validate();
+                            return c;
+                        }));
+
+    py::class_<JointAngles> joints(m, "JointAngles", "The four joint angles (theta_r, phi, psi, theta_f) [rad].");
+    joints
+        .def(py::init([](double theta_r, double phi, double psi, double theta_f) {
+                 JointAngles q{theta_r, phi, psi, theta_f};
+                 q.validate();
+                 return q;
+             }),
+             py::arg("theta_r") = 0.0, py::arg("phi") = 0.0, py::arg("psi") = 0.0, py::arg("theta_f") = 0.0)
+        .def_readwrite("theta_r", &JointAngles::theta_r, "θr, rear pitch about y [rad]; > 0 turns the front down.")
+        .def_readwrite("phi", &JointAngles::phi, "φ, steer about z [rad]; > 0 turns the front unit left.")
+        .def_readwrite("psi", &JointAngles::psi, "ψ, passive roll about x [rad].")
+        .def_readwrite("theta_f", &JointAngles::theta_f, "θf, front pitch about y [rad].")
+        .def(py::self == py::self)
+        .def(py::self != py::self)
+        .def("__repr__", [](const JointAngles& q) {
+            return "JointAngles(theta_r=" + fmt(q.theta_r) + ", phi=" + fmt(q.phi) + ", psi=" + fmt(q.psi) +
+                   ", theta_f=" + fmt(q.theta_f) + ")";
+        })
+        .def(py::pickle([](const JointAngles& q) { return py::make_tuple(q.theta_r, q.phi, q.psi, q.theta_f); },
+                        [](const py::tuple& t) {
+                            return JointAngles{t[0].cast<double>(), t[1].cast<double>(), t[2].cast<double>(),
+                                               t[3].cast<double>()};
+                        }));
+
+    m.def("T_1_2", &T_1_2, py::arg("l1"), py::arg("theta_r"), "¹T₂ = Trans(l1, 0, 0) Rot(y, θr), eq. (2); 4×4.");
+    m.def("T_2_3", &T_2_3, py::arg("l2"), py::arg("phi"), "²T₃ = Trans(l2, 0, 0) Rot(z, φ), eq. (3); 4×4.");
+    m.def("T_3_4", &T_3_4, py::arg("l3"), py::arg("psi"), "³T₄ = Trans(l3, 0, 0) Rot(x, ψ), eq. (4); 4×4.");
+    m.def("T_4_5", &T_4_5, py::arg("l4"), py::arg("theta_f"), "⁴T₅ = Rot(y, θf) Trans(l4, 0, 0), eq. (5); 4×4.");
+    m.def("frames",
+          [](const ChainLengths& c, const JointAngles& q, const py::object& pose) { return stack(frames(c, q, to_pose(pose))); },
+          py::arg("chain"), py::arg("joints"), py::arg("rear_pose") = py::none(),
+          "⁰T₁ … ⁰T₅ of one configuration, eq. (6), as a (5, 4, 4) float64 array. No joint limits apply: "
+          "use Mechanism.frames for broadcasting and range checks.");
+    m.def("forward",
+          [](const ChainLengths& c, const JointAngles& q, const py::object& pose) { return forward(c, q, to_pose(pose)); },
+          py::arg("chain"), py::arg("joints"), py::arg("rear_pose") = py::none(), "⁰T₅ of one configuration, eq. (6); 4×4.");
+    m.def("point_in_rear", &point_in_rear, py::arg("chain"), py::arg("joints"), py::arg("point"),
+          "A point of the front unit given in frame 5, in the rear frame 1: ¹T₅ p (3,) [m].");
+    m.def("point_in_world",
+          [](const ChainLengths& c, const JointAngles& q, const Eigen::Vector3d& p, const py::object& pose) {
+              return point_in_world(c, q, p, to_pose(pose));
+          },
+          py::arg("chain"), py::arg("joints"), py::arg("point"), py::arg("rear_pose") = py::none(),
+          "A point of the front unit given in frame 5, in the world frame 0: ⁰T₅ p (3,) [m].");
+    m.def("front_center", &front_center, py::arg("chain"), py::arg("joints"),
+          "O5, the centre of the front unit, in the rear frame 1 (3,) [m].");
+
+    // ---- cylinder_spec.hpp ---------------------------------------------------------------------------
+    py::class_<CylinderSpec> spec(m, "CylinderSpec",
+                                  "A cylinder type: pin-to-pin length from retracted_length to retracted_length + "
+                                  "stroke [m] (section 5: mounting distance 150 mm, stroke 53 mm).");
+    spec.def(py::init([](double retracted_length, double stroke) {
+                 CylinderSpec s{retracted_length, stroke};
+                 s.validate();
+                 return s;
+             }),
+             py::arg("retracted_length"), py::arg("stroke"));
+    positive_field(spec, "CylinderSpec", "retracted_length", &CylinderSpec::retracted_length,
+                   "Pin-to-pin length fully retracted, the mounting distance [m].");
+    positive_field(spec, "CylinderSpec", "stroke", &CylinderSpec::stroke, "Extension from retracted to extended [m].");
+    spec.def_property_readonly("min_length", &CylinderSpec::min_length, "retracted_length [m].")
+        .def_property_readonly("max_length", &CylinderSpec::max_length, "retracted_length + stroke [m].")
+        .def("contains", &CylinderSpec::contains, py::arg("length"), "min_length ≤ length ≤ max_length.")
+        .def_static("paper", &CylinderSpec::paper, "The paper's type: 0.150 m retracted, 0.053 m stroke.")
+        .def(py::self == py::self)
+        .def(py::self != py::self)
+        .def("__repr__", [](const CylinderSpec& s) {
+            return "CylinderSpec(retracted_length=" + fmt(s.retracted_length) + ", stroke=" + fmt(s.stroke) + ")";
+        })
+        .def(py::pickle([](const CylinderSpec& s) { return py::make_tuple(s.retracted_length, s.stroke); },
+                        [](const py::tuple& t) {
+                            CylinderSpec s{t[0].cast<double>(), t[1].cast<double>()};
+                            s.validate();
+                            return s;
+                        }));
+
+    // ---- cylinder_linkage.hpp ------------------------------------------------------------------------
+    py::class_<CylinderLinkage> linkage(
+        m, "CylinderLinkage",
+        "A cylinder pinned across one revolute joint: l(θ)² = k0 + kc·cos θ + ks·sin θ [m², rad], the common form "
+        "of eqs. (11), (12), (22), (25). Methods take scalars or float arrays of any shape, elementwise.");
+    linkage.def(py::init<double, double, double>(), py::arg("k0"), py::arg("kc"), py::arg("ks"))
+        .def_static("from_pins", &CylinderLinkage::from_pins, py::arg("fixed_pin"), py::arg("moving_pin"),
+                    "From planar pin positions (2,) [m] about the joint axis at the origin; `moving_pin` is at θ = 0 "
+                    "and turns counter-clockwise by θ.")
+        .def_property_readonly("k0", &CylinderLinkage::k0, "Constant term [m²].")
+        .def_property_readonly("kc", &CylinderLinkage::kc, "cos θ coefficient [m²].")
+        .def_property_readonly("ks", &CylinderLinkage::ks, "sin θ coefficient [m²].")
+        .def("length", [](const CylinderLinkage& L, const py::object& theta) {
+                 return elementwise(L, theta, "theta", &CylinderLinkage::length);
+             }, py::arg("theta"), "Pin-to-pin length l(θ) [m].")
+        .def("length_squared", [](const CylinderLinkage& L, const py::object& theta) {
+                 return elementwise(L, theta, "theta", &CylinderLinkage::length_squared);
+             }, py::arg("theta"), "l(θ)² [m²].")
+        .def("moment_arm", [](const CylinderLinkage& L, const py::object& theta) {
+                 return elementwise(L, theta, "theta", &CylinderLinkage::moment_arm);
+             }, py::arg("theta"), "dl/dθ = (ks cos θ − kc sin θ) / (2 l) [m/rad].")
+        .def("angle", [](const CylinderLinkage& L, const py::object& length) {
+                 return elementwise(L, length, "length", &CylinderLinkage::angle);
+             }, py::arg("length"),
+             "Closed-form inverse on the neutral branch [rad]; ValueError outside [min_length(), max_length()].")
+        .def("branch", [](const CylinderLinkage& L) { const AngleInterval b = L.branch(); return py::make_tuple(b.lo, b.hi); },
+             "The neutral branch (lo, hi) between the dead centres; lo < 0 < hi, hi − lo = π [rad].")
+        .def("max_length_angle", &CylinderLinkage::max_length_angle, "Dead centre of greatest length [rad].")
+        .def("min_length_angle", &CylinderLinkage::min_length_angle, "Dead centre of least length [rad].")
+        .def("min_length", &CylinderLinkage::min_length, "√(k0 − R), at the min-length dead centre [m].")
+        .def("max_length", &CylinderLinkage::max_length, "√(k0 + R), at the max-length dead centre [m].")
+        .def("neutral_length", &CylinderLinkage::neutral_length, "l(0) [m].")
+        .def("direction", &CylinderLinkage::direction, "+1 if l grows with θ through 0, else −1.")
+        .def(py::self == py::self)
+        .def(py::self != py::self)
+        .def("__repr__", [](const CylinderLinkage& L) {
+            return "CylinderLinkage(k0=" + fmt(L.k0()) + ", kc=" + fmt(L.kc()) + ", ks=" + fmt(L.ks()) + ")";
+        })
+        .def(py::pickle([](const CylinderLinkage& L) { return py::make_tuple(L.k0(), L.kc(), L.ks()); },
+                        [](const py::tuple& t) {
+                            return CylinderLinkage(t[0].cast<double>(), t[1].cast<double>(), t[2].cast<double>());
+                        }));
+
+    // ---- steer / rear pitch / front pitch linkages ---------------------------------------------------
+    py::class_<SteerGeometry> steer(m, "SteerGeometry",
+                                    "Steer trapezoid of Fig. 4(b), eqs. (7)–(13) [m]: A, B on one body, C, D on the "
+                                    "other, which turns by φ about the steer axis G.");
+    steer.def(py::init([](double ab, double cd, double ge, double gf) {
+                  SteerGeometry g{ab, cd, ge, gf};
+                  g.validate();
+                  return g;
+              }),
+              py::arg("ab"), py::arg("cd"), py::arg("ge"), py::arg("gf"));
+    positive_field(steer, "SteerGeometry", "ab", &SteerGeometry::ab, "l_AB, between the pins A and B [m].");
+    positive_field(steer, "SteerGeometry", "cd", &SteerGeometry::cd, "l_CD, between the pins C and D [m].");
+    positive_field(steer, "SteerGeometry", "ge", &SteerGeometry::ge, "l_GE, steer axis G to the line CD [m].");
+    positive_field(steer, "SteerGeometry", "gf", &SteerGeometry::gf, "l_GF, steer axis G to the line AB [m].");
+    steer.def("right_linkage", &SteerGeometry::right_linkage, "Cylinder BC (right, y < 0), eq. (11).")
+        .def("left_linkage", &SteerGeometry::left_linkage, "Cylinder AD (left, y > 0), eq. (12) corrected (errata E1).")
+        .def(py::self == py::self)
+        .def(py::self != py::self)
+        .def("__repr__", [](const SteerGeometry& g) {
+            return "SteerGeometry(ab=" + fmt(g.ab) + ", cd=" + fmt(g.cd) + ", ge=" + fmt(g.ge) + ", gf=" + fmt(g.gf) + ")";
+        })
+        .def(py::pickle([](const SteerGeometry& g) { return py::make_tuple(g.ab, g.cd, g.ge, g.gf); },
+                        [](const py::tuple& t) {
+                            SteerGeometry g{t[0].cast<double>(), t[1].cast<double>(), t[2].cast<double>(), t[3].cast<double>()};
+                            g.validate();
+                            return g;
+                        }));
+
+    py::class_<RearPitchGeometry> rear(m, "RearPitchGeometry",
+                                       "Rear pitch mechanism of Fig. 6, eqs. (18)–(22) [m]; pitch axis at B, moving "
+                                       "pin F, fixed pin E.");
+    rear.def(py::init([](double ab, double af, double bc, double cd, double de) {
+                 RearPitchGeometry g{ab, af, bc, cd, de};
+                 g.validate();
+                 return g;
+             }),
+             py::arg("ab"), py::arg("af"), py::arg("bc"), py::arg("cd"), py::arg("de"));
+    positive_field(rear, "RearPitchGeometry", "ab", &RearPitchGeometry::ab, "l_AB, A to the pitch axis B along AC [m].");
+    positive_field(rear, "RearPitchGeometry", "af", &RearPitchGeometry::af, "l_AF, line AC to the moving pin F [m].");
+    positive_field(rear, "RearPitchGeometry", "bc", &RearPitchGeometry::bc, "l_BC, B to C along AC [m].");
+    positive_field(rear, "RearPitchGeometry", "cd", &RearPitchGeometry::cd, "l_CD, line AC to D [m].");
+    positive_field(rear, "RearPitchGeometry", "de", &RearPitchGeometry::de, "l_DE, D to the fixed pin E [m].");
+    rear.def("linkage", &RearPitchGeometry::linkage, "Cylinder EF, eq. (22).")
+        .def(py::self == py::self)
+        .def(py::self != py::self)
+        .def("__repr__", [](const RearPitchGeometry& g) {
+            return "RearPitchGeometry(ab=" + fmt(g.ab) + ", af=" + fmt(g.af) + ", bc=" + fmt(g.bc) + ", cd=" + fmt(g.cd) +
+                   ", de=" + fmt(g.de) + ")";
+        })
+        .def(py::pickle([](const RearPitchGeometry& g) { return py::make_tuple(g.ab, g.af, g.bc, g.cd, g.de); },
+                        [](const py::tuple& t) {
+                            RearPitchGeometry g{t[0].cast<double>(), t[1].cast<double>(), t[2].cast<double>(),
+                                                t[3].cast<double>(), t[4].cast<double>()};
+                            g.validate();
+                            return g;
+                        }));
+
+    py::class_<FrontPitchGeometry> front(m, "FrontPitchGeometry",
+                                         "Front pitch mechanism of Fig. 7, eqs. (25)–(26) [m]; pitch axis at A, moving "
+                                         "pin D, fixed pin C.");
+    front.def(py::init([](double ab, double bc, double ad) {
+                  FrontPitchGeometry g{ab, bc, ad};
+                  g.validate();
+                  return g;
+              }),
+              py::arg("ab"), py::arg("bc"), py::arg("ad"));
+    positive_field(front, "FrontPitchGeometry", "ab", &FrontPitchGeometry::ab, "l_AB, pitch axis A to B [m].");
+    positive_field(front, "FrontPitchGeometry", "bc", &FrontPitchGeometry::bc, "l_BC, B to the fixed pin C [m].");
+    positive_field(front, "FrontPitchGeometry", "ad", &FrontPitchGeometry::ad, "l_AD, pitch axis A to the moving pin D [m].");
+    front.def("linkage", &FrontPitchGeometry::linkage, "Cylinder CD, eq. (25).")
+        .def(py::self == py::self)
+        .def(py::self != py::self)
+        .def("__repr__", [](const FrontPitchGeometry& g) {
+            return "FrontPitchGeometry(ab=" + fmt(g.ab) + ", bc=" + fmt(g.bc) + ", ad=" + fmt(g.ad) + ")";
+        })
+        .def(py::pickle([](const FrontPitchGeometry& g) { return py::make_tuple(g.ab, g.bc, g.ad); },
+                        [](const py::tuple& t) {
+                            FrontPitchGeometry g{t[0].cast<double>(), t[1].cast<double>(), t[2].cast<double>()};
+                            g.validate();
+                            return g;
+                        }));
+}
+
+}  // namespace asmkin::python

@@ -1,0 +1,350 @@
+// Joint ranges (section 5) and the Mechanism: broadcasting batch calls over NumPy arrays, with the GIL
+// released while the C++ core runs.
+
+#include <pybind11/eigen.h>
+#include <pybind11/operators.h>
+#include <pybind11/stl.h>
+
+#include "arrays.hpp"
+#include "asmkin/batch.hpp"
+#include "asmkin/mechanism.hpp"
+#include "bindings.hpp"
+
+namespace asmkin::python {
+
+namespace {
+
+std::string repr(const RangeLimit& l) {
+    return "RangeLimit(cylinder=" + to_string(l.cylinder) + ", kind=" + to_string(l.kind) + ")";
+}
+
+std::string repr(const JointRange& r) {
+    return "JointRange(lo=" + fmt(r.lo) + ", hi=" + fmt(r.hi) + ", lo_limit=" + repr(r.lo_limit) +
+           ", hi_limit=" + repr(r.hi_limit) + ")";
+}
+
+RollLimits to_roll_limits(const py::object& value) {
+    if (py::isinstance<RollLimits>(value)) return value.cast<RollLimits>();
+    py::array_t<double> a = as_real_array(value, "roll_limits");
+    if (a.ndim() != 1 || a.shape(0) != 2) throw py::value_error("roll_limits: expected (lo, hi) [rad]");
+    RollLimits r{a.at(0), a.at(1)};
+    r.validate();
+    return r;
+}
+
+LimitCheck to_check(bool check_limits) { return check_limits ? LimitCheck::enforce : LimitCheck::ignore; }
+
+OutOfRange to_policy(const std::string& out_of_stroke) {
+    if (out_of_stroke == "raise") return OutOfRange::raise;
+    if (out_of_stroke == "nan") return OutOfRange::return_nan;
+    throw py::value_error("out_of_stroke = '" + out_of_stroke + "': must be 'raise' or 'nan'");
+}
+
+Mechanism rebuild(const Mechanism& m, const py::dict& changes) {
+    auto get = [&](const char* key, auto current) {
+        using T = decltype(current);
+        return changes.contains(key) ? changes[key].cast<T>() : current;
+    };
+    const RollLimits roll = changes.contains("roll_limits") ? to_roll_limits(changes["roll_limits"]) : m.roll_limits();
+    for (auto item : changes) {
+        const std::string key = py::str(item.first);
+        if (key != "chain" && key != "steer" && key != "rear_pitch" && key != "front_pitch" && key != "cylinder" &&
+            key != "roll_limits") {
+            throw py::type_error("replace() got an unexpected keyword argument '" + key + "'");
+        }
+    }
+    return Mechanism(get("chain", m.chain()), get("steer", m.steer()), get("rear_pitch", m.rear_pitch()),
+                     get("front_pitch", m.front_pitch()), get("cylinder", m.cylinder()), roll);
+}
+
+py::object result(const char* type, py::args values) {
+    return py::module_::import("asmkin._results").attr(type)(*values);
+}
+
+constexpr const char* joints_doc =
+    "theta_r, phi, psi, theta_f: joint angles [rad], scalars or arrays that broadcast together (integer and float "
+    "dtypes are promoted to float64). check_limits: if True (default), ValueError for an angle outside its joint "
+    "range or the roll limits; if False, the chain is evaluated at any finite angle.";
+
+}  // namespace
+
+void bind_mechanism(py::module_& m) {
+    py::enum_<Cylinder>(m, "Cylinder", "The cylinders: two steer (BC right, AD left), rear pitch (a pair), front pitch.")
+        .value("steer_right", Cylinder::steer_right, "Steer cylinder BC, right side (y < 0), Fig. 4(b).")
+        .value("steer_left", Cylinder::steer_left, "Steer cylinder AD, left side (y > 0), Fig. 4(b).")
+        .value("rear_pitch", Cylinder::rear_pitch, "The two rear pitch cylinders EF, Fig. 6.")
+        .value("front_pitch", Cylinder::front_pitch, "The front pitch cylinder CD, Fig. 7.");
+
+    py::enum_<LimitKind>(m, "LimitKind", "What stops a joint at one end of its range.")
+        .value("min_length", LimitKind::min_length, "The cylinder is fully retracted.")
+        .value("max_length", LimitKind::max_length, "The cylinder is fully extended.")
+        .value("dead_centre", LimitKind::dead_centre, "dl/dθ = 0: the cylinder cannot drive the joint further.");
+
+    py::class_<RangeLimit>(m, "RangeLimit", "The cylinder and the kind of limit that end a joint range.")
+        .def(py::init<Cylinder, LimitKind>(), py::arg("cylinder"), py::arg("kind"))
+        .def_readonly("cylinder", &RangeLimit::cylinder)
+        .def_readonly("kind", &RangeLimit::kind)
+        .def(py::self == py::self)
+        .def(py::self != py::self)
+        .def("__repr__", [](const RangeLimit& l) { return repr(l); });
+
+    py::class_<JointRange>(m, "JointRange",
+                           "A joint range [lo, hi] ∋ 0 [rad] and what limits each end; indexable as (lo, hi).")
+        .def_readonly("lo", &JointRange::lo, "Lower end [rad].")
+        .def_readonly("hi", &JointRange::hi, "Upper end [rad].")
+        .def_readonly("lo_limit", &JointRange::lo_limit, "What stops the joint at lo.")
+        .def_readonly("hi_limit", &JointRange::hi_limit, "What stops the joint at hi.")
+        .def("contains", &JointRange::contains, py::arg("angle"), "lo ≤ angle ≤ hi.")
+        .def("__len__", [](const JointRange&) { return 2; })
+        .def("__getitem__", [](const JointRange& r, py::ssize_t i) {
+            if (i == 0 || i == -2) return r.lo;
+            if (i == 1 || i == -1) return r.hi;
+            throw py::index_error("JointRange index " + std::to_string(i) + " out of range: use 0 (lo) or 1 (hi)");
+        })
+        .def("__iter__", [](const JointRange& r) { return py::iter(py::make_tuple(r.lo, r.hi)); })
+        .def(py::self == py::self)
+        .def(py::self != py::self)
+        .def("__repr__", [](const JointRange& r) { return repr(r); });
+
+    py::class_<JointRanges>(m, "JointRanges", "Ranges of the steer φ, rear pitch θr and front pitch θf (section 5).")
+        .def_readonly("steer", &JointRanges::steer, "Range of φ [rad].")
+        .def_readonly("rear_pitch", &JointRanges::rear_pitch, "Range of θr [rad].")
+        .def_readonly("front_pitch", &JointRanges::front_pitch, "Range of θf [rad].")
+        .def("__repr__", [](const JointRanges& r) {
+            return "JointRanges(steer=" + repr(r.steer) + ", rear_pitch=" + repr(r.rear_pitch) +
+                   ", front_pitch=" + repr(r.front_pitch) + ")";
+        });
+
+    py::class_<RollLimits>(m, "RollLimits", "Stops of the passive roll ψ [rad], lo ≤ 0 ≤ hi; indexable as (lo, hi).")
+        .def(py::init([](double lo, double hi) {
+                 RollLimits r{lo, hi};
+                 r.validate();
+                 return r;
+             }),
+             py::arg("lo"), py::arg("hi"))
+        .def_readonly("lo", &RollLimits::lo)
+        .def_readonly("hi", &RollLimits::hi)
+        .def("__len__", [](const RollLimits&) { return 2; })
+        .def("__getitem__", [](const RollLimits& r, py::ssize_t i) {
+            if (i == 0 || i == -2) return r.lo;
+            if (i == 1 || i == -1) return r.hi;
+            throw py::index_error("RollLimits index " + std::to_string(i) + " out of range: use 0 (lo) or 1 (hi)");
+        })
+        .def("__iter__", [](const RollLimits& r) { return py::iter(py::make_tuple(r.lo, r.hi)); })
+        .def(py::self == py::self)
+        .def(py::self != py::self)
+        .def("__repr__", [](const RollLimits& r) { return "RollLimits(lo=" + fmt(r.lo) + ", hi=" + fmt(r.hi) + ")"; });
+
+    py::class_<Mechanism> mech(m, "Mechanism",
+                               "The articulated steering mechanism: chain (section 3), steer and pitch cylinder "
+                               "linkages (section 4), one cylinder type for all five cylinders, and roll stops. "
+                               "The neutral position must lie inside every stroke. Fields return copies; assign a "
+                               "whole new value (m.steer = SteerGeometry(...)) or use replace() to change one.");
+    mech.def(py::init([](const ChainLengths& chain, const SteerGeometry& steer, const RearPitchGeometry& rear_pitch,
+                         const FrontPitchGeometry& front_pitch, const CylinderSpec& cylinder, const py::object& roll) {
+                 return Mechanism(chain, steer, rear_pitch, front_pitch, cylinder, to_roll_limits(roll));
+             }),
+             py::arg("chain"), py::arg("steer"), py::arg("rear_pitch"), py::arg("front_pitch"), py::arg("cylinder"),
+             py::arg("roll_limits"))
+        .def_static("reference", &Mechanism::reference,
+                    "The reference design (docs/reference-design.md), which reproduces the paper's ranges.")
+        .def("replace", [](const Mechanism& self, const py::kwargs& changes) { return rebuild(self, changes); },
+             "A copy with the given fields (chain=, steer=, rear_pitch=, front_pitch=, cylinder=, roll_limits=) "
+             "replaced, validated like a new Mechanism.");
+
+    auto field = [&mech](const char* name, const char* doc, auto getter) {
+        mech.def_property(
+            name, [getter](const Mechanism& self) { return (self.*getter)(); },
+            [name](Mechanism& self, const py::object& value) { self = rebuild(self, py::dict(py::arg(name) = value)); },
+            doc);
+    };
+    field("chain", "ChainLengths (copy).", &Mechanism::chain);
+    field("steer", "SteerGeometry (copy).", &Mechanism::steer);
+    field("rear_pitch", "RearPitchGeometry (copy).", &Mechanism::rear_pitch);
+    field("front_pitch", "FrontPitchGeometry (copy).", &Mechanism::front_pitch);
+    field("cylinder", "CylinderSpec shared by all five cylinders (copy).", &Mechanism::cylinder);
+    field("roll_limits", "RollLimits (lo, hi) of the passive roll [rad] (copy).", &Mechanism::roll_limits);
+
+    mech.def("linkage", &Mechanism::linkage, py::arg("cylinder"), "The CylinderLinkage of one cylinder.")
+        .def("joint_ranges", &Mechanism::joint_ranges,
+             "Ranges of φ, θr, θf: the interval around 0 in which every cylinder of the joint is within its stroke "
+             "and its relation monotone, with what limits each end (section 5).")
+        .def(
+            "forward",
+            [](const Mechanism& self, const py::object& theta_r, const py::object& phi, const py::object& psi,
+               const py::object& theta_f, const py::object& rear_pose, bool check_limits) {
+                std::vector<ArrayArg> args{{"theta_r", theta_r}, {"phi", phi}, {"psi", psi}, {"theta_f", theta_f}};
+                if (!rear_pose.is_none()) args.push_back({"rear_pose", rear_pose, 1, 6});
+                Broadcast b = broadcast(args);
+                py::array_t<double> out = new_array(b.shape, {4, 4});
+                double* o = out.mutable_data();
+                const JointArrays q{b.data(0), b.data(1), b.data(2), b.data(3)};
+                const double* pose = rear_pose.is_none() ? nullptr : b.data(4);
+                py::gil_scoped_release release;
+                forward_batch(self, q, pose, b.count, o, to_check(check_limits));
+                return out;
+            },
+            py::arg("theta_r"), py::arg("phi"), py::arg("psi"), py::arg("theta_f"), py::arg("rear_pose") = py::none(),
+            py::arg("check_limits") = true,
+            (std::string("⁰T₅, eq. (6): float64 array (..., 4, 4). ") + joints_doc +
+             " rear_pose: (..., 6) as (x1, y1, z1, psi1, theta1, phi1) [m, rad], zeros if None.")
+                .c_str())
+        .def(
+            "frames",
+            [](const Mechanism& self, const py::object& theta_r, const py::object& phi, const py::object& psi,
+               const py::object& theta_f, const py::object& rear_pose, bool check_limits) {
+                std::vector<ArrayArg> args{{"theta_r", theta_r}, {"phi", phi}, {"psi", psi}, {"theta_f", theta_f}};
+                if (!rear_pose.is_none()) args.push_back({"rear_pose", rear_pose, 1, 6});
+                Broadcast b = broadcast(args);
+                py::array_t<double> out = new_array(b.shape, {5, 4, 4});
+                double* o = out.mutable_data();
+                const JointArrays q{b.data(0), b.data(1), b.data(2), b.data(3)};
+                const double* pose = rear_pose.is_none() ? nullptr : b.data(4);
+                py::gil_scoped_release release;
+                frames_batch(self, q, pose, b.count, o, to_check(check_limits));
+                return out;
+            },
+            py::arg("theta_r"), py::arg("phi"), py::arg("psi"), py::arg("theta_f"), py::arg("rear_pose") = py::none(),
+            py::arg("check_limits") = true,
+            (std::string("⁰T₁ … ⁰T₅, eq. (6): float64 array (..., 5, 4, 4). ") + joints_doc).c_str())
+        .def(
+            "front_center",
+            [](const Mechanism& self, const py::object& theta_r, const py::object& phi, const py::object& psi,
+               const py::object& theta_f, bool check_limits) {
+                Broadcast b = broadcast({{"theta_r", theta_r}, {"phi", phi}, {"psi", psi}, {"theta_f", theta_f}});
+                py::array_t<double> out = new_array(b.shape, {3});
+                double* o = out.mutable_data();
+                const JointArrays q{b.data(0), b.data(1), b.data(2), b.data(3)};
+                py::gil_scoped_release release;
+                points_batch(self, q, nullptr, nullptr, b.count, o, to_check(check_limits));
+                return out;
+            },
+            py::arg("theta_r"), py::arg("phi"), py::arg("psi"), py::arg("theta_f"), py::arg("check_limits") = true,
+            (std::string("O5, the front unit's centre, in the rear frame 1: float64 array (..., 3) [m]. ") + joints_doc)
+                .c_str())
+        .def(
+            "point_in_rear",
+            [](const Mechanism& self, const py::object& point, const py::object& theta_r, const py::object& phi,
+               const py::object& psi, const py::object& theta_f, bool check_limits) {
+                Broadcast b = broadcast(
+                    {{"point", point, 1, 3}, {"theta_r", theta_r}, {"phi", phi}, {"psi", psi}, {"theta_f", theta_f}});
+                py::array_t<double> out = new_array(b.shape, {3});
+                double* o = out.mutable_data();
+                const JointArrays q{b.data(1), b.data(2), b.data(3), b.data(4)};
+                py::gil_scoped_release release;
+                points_batch(self, q, b.data(0), nullptr, b.count, o, to_check(check_limits));
+                return out;
+            },
+            py::arg("point"), py::arg("theta_r"), py::arg("phi"), py::arg("psi"), py::arg("theta_f"),
+            py::arg("check_limits") = true,
+            (std::string("A point of the front unit, point (..., 3) in frame 5 [m] (e.g. its nose), in the rear "
+                         "frame 1: ¹T₅ p, float64 array (..., 3) [m]. ") +
+             joints_doc)
+                .c_str())
+        .def(
+            "point_in_world",
+            [](const Mechanism& self, const py::object& point, const py::object& theta_r, const py::object& phi,
+               const py::object& psi, const py::object& theta_f, const py::object& rear_pose, bool check_limits) {
+                // With no pose, the world is the rear frame.
+                std::vector<ArrayArg> args{
+                    {"point", point, 1, 3}, {"theta_r", theta_r}, {"phi", phi}, {"psi", psi}, {"theta_f", theta_f}};
+                if (!rear_pose.is_none()) args.push_back({"rear_pose", rear_pose, 1, 6});
+                Broadcast b = broadcast(args);
+                py::array_t<double> out = new_array(b.shape, {3});
+                double* o = out.mutable_data();
+                const JointArrays q{b.data(1), b.data(2), b.data(3), b.data(4)};
+                py::gil_scoped_release release;
+                points_batch(self, q, b.data(0), rear_pose.is_none() ? nullptr : b.data(5), b.count, o,
+                             to_check(check_limits));
+                return out;
+            },
+            py::arg("point"), py::arg("theta_r"), py::arg("phi"), py::arg("psi"), py::arg("theta_f"),
+            py::arg("rear_pose") = py::none(), py::arg("check_limits") = true,
+            (std::string("A point of the front unit, point (..., 3) in frame 5 [m], in the world frame 0: ⁰T₅ p, "
+                         "float64 array (..., 3) [m]. rear_pose: (..., 6), zeros if None. ") +
+             joints_doc)
+                .c_str())
+        .def(
+            "cylinder_lengths",
+            [](const Mechanism& self, const py::object& theta_r, const py::object& phi, const py::object& theta_f,
+               bool check_limits) {
+                Broadcast b = broadcast({{"theta_r", theta_r}, {"phi", phi}, {"theta_f", theta_f}});
+                py::array_t<double> right = new_array(b.shape, {}), left = new_array(b.shape, {}),
+                                    rear = new_array(b.shape, {}), front = new_array(b.shape, {});
+                {
+                    double *r = right.mutable_data(), *l = left.mutable_data(), *re = rear.mutable_data(),
+                           *f = front.mutable_data();
+                    py::gil_scoped_release release;
+                    cylinder_lengths_batch(self, b.data(0), b.data(1), b.data(2), b.count, r, l, re, f,
+                                           to_check(check_limits));
+                }
+                return result("CylinderLengths", py::make_tuple(squeeze_scalar(right), squeeze_scalar(left),
+                                                                squeeze_scalar(rear), squeeze_scalar(front)));
+            },
+            py::arg("theta_r"), py::arg("phi"), py::arg("theta_f"), py::arg("check_limits") = true,
+            "Pin-to-pin cylinder lengths [m] at (θr, φ, θf), broadcast together: a CylinderLengths with "
+            "steer_right (BC, eq. (11)), steer_left (AD, eq. (12) corrected), rear_pitch (EF, eq. (22)) and "
+            "front_pitch (CD, eq. (25)), each float64 of the broadcast shape. check_limits as for forward().")
+        .def(
+            "joint_angles",
+            [](const Mechanism& self, const py::object& steer_right, const py::object& steer_left,
+               const py::object& rear_pitch, const py::object& front_pitch, const std::string& out_of_stroke) {
+                const OutOfRange policy = to_policy(out_of_stroke);
+                auto solve = [&](Cylinder c, const char* name, const py::object& lengths) -> py::object {
+                    if (lengths.is_none()) return py::none();
+                    Broadcast b = broadcast({{name, lengths}});
+                    py::array_t<double> out = new_array(b.shape, {});
+                    double* o = out.mutable_data();
+                    {
+                        py::gil_scoped_release release;
+                        joint_angle_batch(self, c, b.data(0), b.count, o, policy, name);
+                    }
+                    return squeeze_scalar(out);
+                };
+                py::object phi;
+                if (!steer_right.is_none() && !steer_left.is_none()) {
+                    Broadcast b = broadcast({{"steer_right", steer_right}, {"steer_left", steer_left}});
+                    py::array_t<double> out = new_array(b.shape, {});
+                    double* o = out.mutable_data();
+                    {
+                        py::gil_scoped_release release;
+                        steer_angle_batch(self, b.data(0), b.data(1), b.count, o, policy);
+                    }
+                    phi = squeeze_scalar(out);
+                } else if (!steer_right.is_none()) {
+                    phi = solve(Cylinder::steer_right, "steer_right", steer_right);
+                } else {
+                    phi = solve(Cylinder::steer_left, "steer_left", steer_left);
+                }
+                return result("ActuatedAngles", py::make_tuple(solve(Cylinder::rear_pitch, "rear_pitch", rear_pitch),
+                                                               phi,
+                                                               solve(Cylinder::front_pitch, "front_pitch", front_pitch)));
+            },
+            py::arg("steer_right") = py::none(), py::arg("steer_left") = py::none(), py::arg("rear_pitch") = py::none(),
+            py::arg("front_pitch") = py::none(), py::arg("out_of_stroke") = "raise",
+            "Joint angles from pin-to-pin cylinder lengths [m] (closed-form inverse on the neutral branch, "
+            "eqs. (11), (12), (22), (25)): an ActuatedAngles(theta_r, phi, theta_f) [rad], None where no length was "
+            "given. Both steer lengths may be given; they must describe one φ. A length outside the stroke, or one "
+            "that maps outside the joint range, raises ValueError, or gives NaN with out_of_stroke='nan'.")
+        .def(py::self == py::self)
+        .def(py::self != py::self)
+        .def("__repr__",
+             [](const Mechanism& self) {
+                 auto r = [](const py::object& o) { return py::repr(o).cast<std::string>(); };
+                 return "Mechanism(chain=" + r(py::cast(self.chain())) + ", steer=" + r(py::cast(self.steer())) +
+                        ", rear_pitch=" + r(py::cast(self.rear_pitch())) + ", front_pitch=" +
+                        r(py::cast(self.front_pitch())) + ", cylinder=" + r(py::cast(self.cylinder())) +
+                        ", roll_limits=" + r(py::cast(self.roll_limits())) + ")";
+             })
+        .def(py::pickle(
+            [](const Mechanism& self) {
+                return py::make_tuple(self.chain(), self.steer(), self.rear_pitch(), self.front_pitch(),
+                                      self.cylinder(), self.roll_limits());
+            },
+            [](const py::tuple& t) {
+                return Mechanism(t[0].cast<ChainLengths>(), t[1].cast<SteerGeometry>(), t[2].cast<RearPitchGeometry>(),
+                                 t[3].cast<FrontPitchGeometry>(), t[4].cast<CylinderSpec>(), to_roll_limits(t[5]));
+            }));
+}
+
+}  // namespace asmkin::python

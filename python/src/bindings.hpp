@@ -1,0 +1,34 @@
+#pragma once
+// The binding topics, each in its own file, registered by module.cpp.
+
+#include <string>
+
+#include <pybind11/pybind11.h>
+
+#include "asmkin/detail/check.hpp"
+
+namespace asmkin::python {
+
+namespace py = pybind11;
+
+void bind_geometry(py::module_& m);   // transforms, chain, cylinder spec and linkages (bind_geometry.cpp)
+void bind_mechanism(py::module_& m);  // ranges and the mechanism (bind_mechanism.cpp)
+void bind_paper(py::module_& m);      // asmkin.paper.printed / corrected (bind_paper.cpp)
+
+// Shortest round-trip text of a double, for __repr__.
+inline std::string fmt(double value) { return detail::format(value); }
+
+// A read/write float field that must stay positive and finite; the setter names "Class.field".
+template <class T>
+void positive_field(py::class_<T>& cls, const char* class_name, const char* name, double T::*member,
+                    const char* doc) {
+    cls.def_property(
+        name, [member](const T& self) { return self.*member; },
+        [member, class_name, name](T& self, double value) {
+            detail::require_positive(value, std::string(class_name) + "." + name);
+            self.*member = value;
+        },
+        doc);
+}
+
+}  // namespace asmkin::python

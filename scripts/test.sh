@@ -1,0 +1,43 @@
+#!/usr/bin/env bash
+# The test command (README): installs what a fresh Debian machine lacks, then runs every test:
+# the Catch2 suite through ctest, a C++ program built against the installed CMake package, pytest, and
+# the notebooks executed. Environment: ASMKIN_VENV (default .venv), ASMKIN_BUILD (default build/test).
+set -euo pipefail
+cd "$(dirname "$0")/.."
+root=$PWD
+venv=${ASMKIN_VENV:-.venv}
+build=${ASMKIN_BUILD:-build/test}
+
+# Debian packages: the compiler, Catch2 v2 and Eigen 3.4 (the pip build can do without a system Eigen;
+# the C++ package and its tests use this one).
+missing=()
+for pkg in g++ catch2 libeigen3-dev; do
+  dpkg -s "$pkg" >/dev/null 2>&1 || missing+=("$pkg")
+done
+if [ ${#missing[@]} -gt 0 ]; then
+  sudo=""
+  [ "$(id -u)" -eq 0 ] || sudo=sudo
+  $sudo apt-get update -qq
+  DEBIAN_FRONTEND=noninteractive $sudo apt-get install -y -qq --no-install-recommends "${missing[@]}"
+fi
+
+# Python: a virtual environment with CMake, Ninja and the package with its test extras.
+python3 -m venv "$venv"
+# shellcheck disable=SC1091
+. "$venv/bin/activate"
+python -m pip install -q --disable-pip-version-check cmake ninja
+python -m pip install -q --disable-pip-version-check ".[test]"
+
+# C++: the Catch2 suite, then install the package and build examples/cpp against the installed copy.
+cmake -S . -B "$build" -G Ninja -DASMKIN_BUILD_TESTS=ON -DASMKIN_WARNINGS_AS_ERRORS=ON
+cmake --build "$build" --parallel 2
+ctest --test-dir "$build" --output-on-failure
+rm -rf "$build/prefix" "$build/example"
+cmake --install "$build" --prefix "$build/prefix"
+cmake -S examples/cpp -B "$build/example" -G Ninja -DCMAKE_PREFIX_PATH="$root/$build/prefix"
+cmake --build "$build/example"
+"$build/example/asmkin_example"
+
+# Python tests, then every notebook executed (nbmake runs each as a test).
+python -m pytest tests/python -q
+python -m pytest --nbmake notebooks -q
