@@ -33,10 +33,11 @@ JointRange joint_range(const std::vector<JointCylinder>& cylinders, const Cylind
     if (cylinders.empty()) throw std::invalid_argument("cylinders: must name at least one cylinder");
     for (const JointCylinder& jc : cylinders) {
         const double l0 = jc.linkage.neutral_length();
-        if (!spec.contains(l0)) {
+        // Strictly inside: at a stroke end the joint could not move to one side of neutral at all.
+        if (!(l0 > spec.min_length() && l0 < spec.max_length())) {
             throw std::invalid_argument("neutral length of " + to_string(jc.cylinder) + " = " + detail::format(l0) +
-                                        " m: outside the stroke " +
-                                        detail::interval(spec.min_length(), spec.max_length()));
+                                        " m: must lie strictly inside the stroke " +
+                                        detail::interval(spec.min_length(), spec.max_length()) + " m");
         }
     }
     End hi = cylinder_end(cylinders.front(), spec, +1);

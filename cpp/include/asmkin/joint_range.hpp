@@ -55,7 +55,7 @@ struct JointCylinder {
 // The range of a joint driven by `cylinders`, all of type `spec`: walking out from θ = 0 on each side,
 // the first angle at which some cylinder reaches its minimum or maximum length, or a dead centre of
 // its neutral branch, whichever comes first. Throws std::invalid_argument if `cylinders` is empty or a
-// cylinder's neutral length lies outside the stroke.
+// cylinder's neutral length does not lie strictly inside the stroke.
 JointRange joint_range(const std::vector<JointCylinder>& cylinders, const CylinderSpec& spec);
 
 // "steer_right", "min_length", ... as used in Python.
