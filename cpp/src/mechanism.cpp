@@ -1,5 +1,6 @@
 #include "asmkin/mechanism.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <stdexcept>
@@ -135,11 +136,18 @@ CylinderLengths Mechanism::cylinder_lengths(double theta_r, double phi, double t
 double Mechanism::joint_angle(Cylinder cylinder, double length, OutOfRange policy, const std::string& arg) const {
     const std::string name = arg.empty() ? to_string(cylinder) : arg;
     const bool raise = policy == OutOfRange::raise;
-    if (!raise && !cylinder_.contains(length)) return std::numeric_limits<double>::quiet_NaN();
-    detail::require_finite(length, name);
-    if (!cylinder_.contains(length)) {
+    constexpr double nan = std::numeric_limits<double>::quiet_NaN();
+    if (raise) detail::require_finite(length, name);
+    // The forward model rounds: at a range end it can give a length an ulp past the stroke end, and
+    // the inverse of an in-range length can land an ulp past the range. Within these tolerances a
+    // value counts as at the limit, so inverse∘forward is the identity up to the range ends.
+    constexpr double length_tolerance = 1e-12;  // [m]
+    constexpr double angle_tolerance = 1e-12;   // [rad]
+    const double lmin = cylinder_.min_length(), lmax = cylinder_.max_length();
+    if (!(length >= lmin - length_tolerance && length <= lmax + length_tolerance)) {
+        if (!raise) return nan;
         throw std::domain_error(name + " = " + detail::format(length) + ": outside the stroke " +
-                                detail::interval(cylinder_.min_length(), cylinder_.max_length()) + " m");
+                                detail::interval(lmin, lmax) + " m");
     }
     const CylinderLinkage& L = linkage(cylinder);
     const JointRange& range = cylinder == Cylinder::rear_pitch    ? ranges_.rear_pitch
@@ -147,10 +155,14 @@ double Mechanism::joint_angle(Cylinder cylinder, double length, OutOfRange polic
                                                                   : ranges_.steer;
     // A length within the stroke can still lie past a dead centre, or (steer) put the other cylinder
     // out of its stroke: in both cases the angle falls outside the joint range.
-    const bool reachable = length >= L.min_length() && length <= L.max_length();
-    const double angle = reachable ? L.angle(length) : std::numeric_limits<double>::quiet_NaN();
-    if (reachable && range.contains(angle)) return angle;
-    if (!raise) return std::numeric_limits<double>::quiet_NaN();
+    const double l = std::clamp(length, lmin, lmax);
+    if (l >= L.min_length() - length_tolerance && l <= L.max_length() + length_tolerance) {
+        const double angle = L.angle(std::clamp(l, L.min_length(), L.max_length()));
+        if (angle >= range.lo - angle_tolerance && angle <= range.hi + angle_tolerance) {
+            return std::clamp(angle, range.lo, range.hi);
+        }
+    }
+    if (!raise) return nan;
     throw std::domain_error(name + " = " + detail::format(length) + " m: maps outside the joint range " +
                             detail::interval(range.lo, range.hi) + " rad, whose ends are set by " +
                             to_string(range.lo_limit.cylinder) + " (" + to_string(range.lo_limit.kind) + ") and " +

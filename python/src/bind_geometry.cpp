@@ -83,16 +83,19 @@ void bind_geometry(py::module_& m) {
                               "Pose of the rear unit in the world, (x1, y1, z1, psi1, theta1, phi1) of section 3 "
                               "[m, rad]: position of O1, roll ψ1, pitch θ1, yaw φ1.");
     pose.def(py::init([](double x1, double y1, double z1, double psi1, double theta1, double phi1) {
-                 return RearPose{x1, y1, z1, psi1, theta1, phi1};
+                 const RearPose p{x1, y1, z1, psi1, theta1, phi1};
+                 T_0_1(p);  // validates every component
+                 return p;
              }),
              py::arg("x1") = 0.0, py::arg("y1") = 0.0, py::arg("z1") = 0.0, py::arg("psi1") = 0.0,
-             py::arg("theta1") = 0.0, py::arg("phi1") = 0.0)
-        .def_readwrite("x1", &RearPose::x1, "Position of O1 along x0 [m].")
-        .def_readwrite("y1", &RearPose::y1, "Position of O1 along y0 [m].")
-        .def_readwrite("z1", &RearPose::z1, "Position of O1 along z0 [m].")
-        .def_readwrite("psi1", &RearPose::psi1, "Roll ψ1 about x [rad].")
-        .def_readwrite("theta1", &RearPose::theta1, "Pitch θ1 about y [rad].")
-        .def_readwrite("phi1", &RearPose::phi1, "Yaw φ1 about z [rad].")
+             py::arg("theta1") = 0.0, py::arg("phi1") = 0.0);
+    finite_field(pose, "RearPose", "x1", &RearPose::x1, "Position of O1 along x0 [m].");
+    finite_field(pose, "RearPose", "y1", &RearPose::y1, "Position of O1 along y0 [m].");
+    finite_field(pose, "RearPose", "z1", &RearPose::z1, "Position of O1 along z0 [m].");
+    finite_field(pose, "RearPose", "psi1", &RearPose::psi1, "Roll ψ1 about x [rad].");
+    finite_field(pose, "RearPose", "theta1", &RearPose::theta1, "Pitch θ1 about y [rad].");
+    finite_field(pose, "RearPose", "phi1", &RearPose::phi1, "Yaw φ1 about z [rad].");
+    pose.def("__iter__", [](const RearPose& p) { return py::iter(py::make_tuple(p.x1, p.y1, p.z1, p.psi1, p.theta1, p.phi1)); })
         .def(py::self == py::self)
         .def(py::self != py::self)
         .def("__repr__", [](const RearPose& p) {
@@ -100,7 +103,11 @@ void bind_geometry(py::module_& m) {
                    ", theta1=" + fmt(p.theta1) + ", phi1=" + fmt(p.phi1) + ")";
         })
         .def(py::pickle([](const RearPose& p) { return py::make_tuple(p.x1, p.y1, p.z1, p.psi1, p.theta1, p.phi1); },
-                        [](const py::tuple& t) { return to_pose(t); }));
+                        [](const py::tuple& t) {
+                            const RearPose p = to_pose(t);
+                            T_0_1(p);  // validates every component
+                            return p;
+                        }));
 
     m.def("T_0_1", [](const py::object& rear_pose) { return T_0_1(to_pose(rear_pose)); }, py::arg("rear_pose"),
           "⁰T₁ = Trans(x1, y1, z1) Rot(z, φ1) Rot(y, θ1) Rot(x, ψ1), eq. (1). `rear_pose` is a RearPose or "
@@ -137,11 +144,12 @@ void bind_geometry(py::module_& m) {
                  q.validate();
                  return q;
              }),
-             py::arg("theta_r") = 0.0, py::arg("phi") = 0.0, py::arg("psi") = 0.0, py::arg("theta_f") = 0.0)
-        .def_readwrite("theta_r", &JointAngles::theta_r, "θr, rear pitch about y [rad]; > 0 turns the front down.")
-        .def_readwrite("phi", &JointAngles::phi, "φ, steer about z [rad]; > 0 turns the front unit left.")
-        .def_readwrite("psi", &JointAngles::psi, "ψ, passive roll about x [rad].")
-        .def_readwrite("theta_f", &JointAngles::theta_f, "θf, front pitch about y [rad].")
+             py::arg("theta_r") = 0.0, py::arg("phi") = 0.0, py::arg("psi") = 0.0, py::arg("theta_f") = 0.0);
+    finite_field(joints, "JointAngles", "theta_r", &JointAngles::theta_r, "θr, rear pitch about y [rad]; > 0 turns the front down.");
+    finite_field(joints, "JointAngles", "phi", &JointAngles::phi, "φ, steer about z [rad]; > 0 turns the front unit left.");
+    finite_field(joints, "JointAngles", "psi", &JointAngles::psi, "ψ, passive roll about x [rad].");
+    finite_field(joints, "JointAngles", "theta_f", &JointAngles::theta_f, "θf, front pitch about y [rad].");
+    joints
         .def(py::self == py::self)
         .def(py::self != py::self)
         .def("__repr__", [](const JointAngles& q) {
@@ -150,8 +158,10 @@ void bind_geometry(py::module_& m) {
         })
         .def(py::pickle([](const JointAngles& q) { return py::make_tuple(q.theta_r, q.phi, q.psi, q.theta_f); },
                         [](const py::tuple& t) {
-                            return JointAngles{t[0].cast<double>(), t[1].cast<double>(), t[2].cast<double>(),
-                                               t[3].cast<double>()};
+                            const JointAngles q{t[0].cast<double>(), t[1].cast<double>(), t[2].cast<double>(),
+                                                t[3].cast<double>()};
+                            q.validate();
+                            return q;
                         }));
 
     m.def("T_1_2", &T_1_2, py::arg("l1"), py::arg("theta_r"), "¹T₂ = Trans(l1, 0, 0) Rot(y, θr), eq. (2); 4×4.");

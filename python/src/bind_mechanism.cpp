@@ -15,7 +15,7 @@ namespace asmkin::python {
 namespace {
 
 std::string repr(const RangeLimit& l) {
-    return "RangeLimit(cylinder=" + to_string(l.cylinder) + ", kind=" + to_string(l.kind) + ")";
+    return "RangeLimit(cylinder=Cylinder." + to_string(l.cylinder) + ", kind=LimitKind." + to_string(l.kind) + ")";
 }
 
 std::string repr(const JointRange& r) {
@@ -32,6 +32,11 @@ RollLimits to_roll_limits(const py::object& value) {
     return r;
 }
 
+// A RearPose becomes its 6 values, so that it can stand wherever a (..., 6) pose array can.
+py::object pose_values(const py::object& rear_pose) {
+    return py::isinstance<RearPose>(rear_pose) ? py::tuple(rear_pose) : rear_pose;
+}
+
 LimitCheck to_check(bool check_limits) { return check_limits ? LimitCheck::enforce : LimitCheck::ignore; }
 
 OutOfRange to_policy(const std::string& out_of_stroke) {
@@ -43,7 +48,14 @@ OutOfRange to_policy(const std::string& out_of_stroke) {
 Mechanism rebuild(const Mechanism& m, const py::dict& changes) {
     auto get = [&](const char* key, auto current) {
         using T = decltype(current);
-        return changes.contains(key) ? changes[key].cast<T>() : current;
+        if (!changes.contains(key)) return current;
+        py::object value = changes[key];
+        if (!py::isinstance<T>(value)) {
+            auto type_name = [](const py::handle& h) { return py::str(h.attr("__class__").attr("__name__")).cast<std::string>(); };
+            throw py::type_error(std::string(key) + ": expected " + type_name(py::cast(current)) + ", got " +
+                                 type_name(value));
+        }
+        return value.cast<T>();
     };
     const RollLimits roll = changes.contains("roll_limits") ? to_roll_limits(changes["roll_limits"]) : m.roll_limits();
     for (auto item : changes) {
@@ -133,7 +145,9 @@ void bind_mechanism(py::module_& m) {
         .def("__iter__", [](const RollLimits& r) { return py::iter(py::make_tuple(r.lo, r.hi)); })
         .def(py::self == py::self)
         .def(py::self != py::self)
-        .def("__repr__", [](const RollLimits& r) { return "RollLimits(lo=" + fmt(r.lo) + ", hi=" + fmt(r.hi) + ")"; });
+        .def("__repr__", [](const RollLimits& r) { return "RollLimits(lo=" + fmt(r.lo) + ", hi=" + fmt(r.hi) + ")"; })
+        .def(py::pickle([](const RollLimits& r) { return py::make_tuple(r.lo, r.hi); },
+                        [](const py::tuple& t) { return to_roll_limits(t); }));
 
     py::class_<Mechanism> mech(m, "Mechanism",
                                "The articulated steering mechanism: chain (section 3), steer and pitch cylinder "
@@ -174,7 +188,7 @@ void bind_mechanism(py::module_& m) {
             [](const Mechanism& self, const py::object& theta_r, const py::object& phi, const py::object& psi,
                const py::object& theta_f, const py::object& rear_pose, bool check_limits) {
                 std::vector<ArrayArg> args{{"theta_r", theta_r}, {"phi", phi}, {"psi", psi}, {"theta_f", theta_f}};
-                if (!rear_pose.is_none()) args.push_back({"rear_pose", rear_pose, 1, 6});
+                if (!rear_pose.is_none()) args.push_back({"rear_pose", pose_values(rear_pose), 1, 6});
                 Broadcast b = broadcast(args);
                 py::array_t<double> out = new_array(b.shape, {4, 4});
                 double* o = out.mutable_data();
@@ -194,7 +208,7 @@ void bind_mechanism(py::module_& m) {
             [](const Mechanism& self, const py::object& theta_r, const py::object& phi, const py::object& psi,
                const py::object& theta_f, const py::object& rear_pose, bool check_limits) {
                 std::vector<ArrayArg> args{{"theta_r", theta_r}, {"phi", phi}, {"psi", psi}, {"theta_f", theta_f}};
-                if (!rear_pose.is_none()) args.push_back({"rear_pose", rear_pose, 1, 6});
+                if (!rear_pose.is_none()) args.push_back({"rear_pose", pose_values(rear_pose), 1, 6});
                 Broadcast b = broadcast(args);
                 py::array_t<double> out = new_array(b.shape, {5, 4, 4});
                 double* o = out.mutable_data();
@@ -248,7 +262,7 @@ void bind_mechanism(py::module_& m) {
                 // With no pose, the world is the rear frame.
                 std::vector<ArrayArg> args{
                     {"point", point, 1, 3}, {"theta_r", theta_r}, {"phi", phi}, {"psi", psi}, {"theta_f", theta_f}};
-                if (!rear_pose.is_none()) args.push_back({"rear_pose", rear_pose, 1, 6});
+                if (!rear_pose.is_none()) args.push_back({"rear_pose", pose_values(rear_pose), 1, 6});
                 Broadcast b = broadcast(args);
                 py::array_t<double> out = new_array(b.shape, {3});
                 double* o = out.mutable_data();

@@ -31,4 +31,16 @@ void positive_field(py::class_<T>& cls, const char* class_name, const char* name
         doc);
 }
 
+// A read/write float field that must stay finite; the setter names "Class.field".
+template <class T>
+void finite_field(py::class_<T>& cls, const char* class_name, const char* name, double T::*member, const char* doc) {
+    cls.def_property(
+        name, [member](const T& self) { return self.*member; },
+        [member, class_name, name](T& self, double value) {
+            detail::require_finite(value, std::string(class_name) + "." + name);
+            self.*member = value;
+        },
+        doc);
+}
+
 }  // namespace asmkin::python

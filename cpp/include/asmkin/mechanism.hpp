@@ -47,7 +47,7 @@ struct JointRanges {
 // What joint_angle() does with a length outside the stroke, or one that maps outside the joint range.
 enum class OutOfRange {
     raise,       // throw std::domain_error naming the argument, its value and the allowed interval
-    return_nan,  // return NaN, for masked work on large arrays
+    return_nan,  // return NaN, for masked work on large arrays (a NaN length gives NaN too)
 };
 
 // Whether kinematic calls check the joint ranges.
@@ -106,7 +106,9 @@ public:
 
     // The joint angle at which `cylinder` has pin-to-pin length `length` [rad]: φ for the steer
     // cylinders, θr and θf for the pitch cylinders (the closed-form inverse of CylinderLinkage).
-    // The length must lie within the stroke and map into the joint range; see OutOfRange. `name` is the
+    // The length must lie within the stroke and map into the joint range; see OutOfRange. Lengths within
+    // 1e-12 m of a stroke end, and angles within 1e-12 rad of a range end, count as at that end, so the
+    // inverse of cylinder_lengths() at a range end is the range end exactly. `name` is the
     // argument named in error messages (default: the cylinder's name, "steer_right", ...).
     double joint_angle(Cylinder cylinder, double length, OutOfRange policy = OutOfRange::raise,
                        const std::string& name = {}) const;

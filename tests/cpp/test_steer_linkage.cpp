@@ -1,0 +1,112 @@
+// The steer trapezoid of Fig. 4(b): the linkages of cylinders BC and AD against the paper's
+// definitional geometry, eqs. (7)–(10) with Pythagoras, and against the pin coordinates.
+
+#include <cmath>
+#include <limits>
+#include <stdexcept>
+
+#include "asmkin/steer_linkage.hpp"
+#include "test_support.hpp"
+
+using namespace asmkin;
+using namespace asmkin_test;
+
+namespace {
+
+// Eqs. (7)–(10), written as printed.
+double eq7_HC(const SteerGeometry& g, double phi) {
+    return (0.5 * g.cd - g.ge * std::tan(phi)) * std::sin(phi) + g.gf + g.ge / std::cos(phi);
+}
+double eq8_BH(const SteerGeometry& g, double phi) {
+    return 0.5 * g.ab - (0.5 * g.cd - g.ge * std::tan(phi)) * std::cos(phi);
+}
+double eq9_DJ(const SteerGeometry& g, double phi) {
+    return g.gf + g.ge / std::cos(phi) - (0.5 * g.cd + g.ge * std::tan(phi)) * std::sin(phi);
+}
+double eq10_AJ(const SteerGeometry& g, double phi) {
+    return 0.5 * g.ab - (0.5 * g.cd + g.ge * std::tan(phi)) * std::cos(phi);
+}
+
+constexpr double nan_ = std::numeric_limits<double>::quiet_NaN();
+
+}  // namespace
+
+TEST_CASE("SteerGeometry: right linkage (BC) against eqs. (7)-(8) over random geometries", "[steer]") {
+    Random rng(21);
+    for (int i = 0; i < 300; ++i) {
+        const SteerGeometry g = rng.steer();
+        const CylinderLinkage R = g.right_linkage();
+        for (int k = 0; k < 8; ++k) {
+            const double phi = rng.angle();
+            CAPTURE(g.ab, g.cd, g.ge, g.gf, phi);
+            const double hc = eq7_HC(g, phi), bh = eq8_BH(g, phi);
+            const double expected = hc * hc + bh * bh;  // l_BC'² = (7)² + (8)²
+            CHECK(close_rel(R.length_squared(phi), expected, 1e-12));
+            CHECK(close_rel(R.length_squared(phi), steer_right_sq(g, phi), 1e-12));
+            CHECK(close_rel(R.length(phi), std::sqrt(expected), 1e-12));
+        }
+    }
+}
+
+TEST_CASE("SteerGeometry: left linkage (AD) against eqs. (9)-(10) over random geometries", "[steer]") {
+    Random rng(22);
+    for (int i = 0; i < 300; ++i) {
+        const SteerGeometry g = rng.steer();
+        const CylinderLinkage L = g.left_linkage();
+        for (int k = 0; k < 8; ++k) {
+            const double phi = rng.angle();
+            CAPTURE(g.ab, g.cd, g.ge, g.gf, phi);
+            const double dj = eq9_DJ(g, phi), aj = eq10_AJ(g, phi);
+            const double expected = dj * dj + aj * aj;  // l_AD'² = (9)² + (10)²
+            CHECK(close_rel(L.length_squared(phi), expected, 1e-12));
+            CHECK(close_rel(L.length_squared(phi), steer_left_sq(g, phi), 1e-12));
+        }
+    }
+}
+
+TEST_CASE("SteerGeometry: the two cylinders mirror each other and move oppositely", "[steer]") {
+    Random rng(23);
+    for (int i = 0; i < 100; ++i) {
+        const SteerGeometry g = rng.steer();
+        const CylinderLinkage R = g.right_linkage(), L = g.left_linkage();
+        CAPTURE(g.ab, g.cd, g.ge, g.gf);
+        // Equal at the neutral position (eq. (13)), and l_AD(φ) = l_BC(−φ).
+        CHECK(close_rel(R.neutral_length(), L.neutral_length(), 1e-15));
+        const double l0sq = (g.ge + g.gf) * (g.ge + g.gf) + (g.ab - g.cd) * (g.ab - g.cd) / 4;
+        CHECK(close_rel(R.neutral_length() * R.neutral_length(), l0sq, 1e-13));
+        for (int k = 0; k < 5; ++k) {
+            const double phi = rng.angle();
+            CHECK(close_rel(L.length(phi), R.length(-phi), 1e-13));
+        }
+        // BC lengthens in a left turn (φ > 0); AD shortens.
+        CHECK(R.direction() == 1);
+        CHECK(L.direction() == -1);
+        CHECK(R.moment_arm(0.0) > 0.0);
+        CHECK(L.moment_arm(0.0) < 0.0);
+    }
+}
+
+TEST_CASE("SteerGeometry: validation names the field", "[steer][errors]") {
+    const SteerGeometry good{0.1, 0.06, 0.08, 0.09};
+    CHECK_NOTHROW(good.validate());
+    const char* names[4] = {"SteerGeometry.ab", "SteerGeometry.cd", "SteerGeometry.ge", "SteerGeometry.gf"};
+    for (int k = 0; k < 4; ++k) {
+        for (double bad : {0.0, -0.05, nan_, std::numeric_limits<double>::infinity()}) {
+            CAPTURE(k, bad);
+            SteerGeometry g = good;
+            double* f[4] = {&g.ab, &g.cd, &g.ge, &g.gf};
+            *f[k] = bad;
+            ASMKIN_CHECK_THROWS_CONTAINING(g.validate(), std::invalid_argument, names[k]);
+            ASMKIN_CHECK_THROWS_CONTAINING(g.right_linkage(), std::invalid_argument, names[k]);
+            ASMKIN_CHECK_THROWS_CONTAINING(g.left_linkage(), std::invalid_argument, names[k]);
+        }
+    }
+}
+
+TEST_CASE("SteerGeometry: equality", "[steer]") {
+    const SteerGeometry a{0.1, 0.06, 0.08, 0.09};
+    SteerGeometry b = a;
+    CHECK(a == b);
+    b.ge = 0.081;
+    CHECK(a != b);
+}

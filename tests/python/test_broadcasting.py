@@ -1,0 +1,338 @@
+"""NumPy broadcasting of the Mechanism calls: output shapes, dtype promotion, strided views, empty
+arrays, dtype and shape errors. Every element is compared with a Python loop over the scalar chain
+functions asmkin.forward(chain, JointAngles(...)) & co."""
+
+import math
+
+import numpy as np
+import pytest
+from hypothesis import given
+from hypothesis import strategies as st
+from hypothesis.extra import numpy as hnp
+
+import asmkin
+import oracles
+
+M = oracles.local_mechanism()
+R = M.joint_ranges()
+CHAIN = M.chain
+LIMITS = [R.rear_pitch, R.steer, M.roll_limits, R.front_pitch]
+NAMES = ["theta_r", "phi", "psi", "theta_f"]
+
+
+def inside(i, shape, seed):
+    """Angles of joint i spread over its range, of the given shape."""
+    lo, hi = LIMITS[i][0], LIMITS[i][1]
+    rng = np.random.default_rng(seed)
+    return lo + (hi - lo) * rng.uniform(0.0, 1.0, size=shape)
+
+
+def loop_forward(tr, phi, psi, tf, pose=None):
+    tr, phi, psi, tf = np.broadcast_arrays(*(np.asarray(x, float) for x in (tr, phi, psi, tf)))
+    out = np.empty(tr.shape + (4, 4))
+    for idx in np.ndindex(tr.shape):
+        p = None if pose is None else asmkin.RearPose(*np.broadcast_to(pose, tr.shape + (6,))[idx])
+        out[idx] = asmkin.forward(CHAIN, asmkin.JointAngles(tr[idx], phi[idx], psi[idx], tf[idx]), p)
+    return out
+
+
+def loop_frames(tr, phi, psi, tf):
+    tr, phi, psi, tf = np.broadcast_arrays(*(np.asarray(x, float) for x in (tr, phi, psi, tf)))
+    out = np.empty(tr.shape + (5, 4, 4))
+    for idx in np.ndindex(tr.shape):
+        out[idx] = asmkin.frames(CHAIN, asmkin.JointAngles(tr[idx], phi[idx], psi[idx], tf[idx]))
+    return out
+
+
+def loop_points(point, tr, phi, psi, tf, pose=None):
+    shape = np.broadcast_shapes(np.shape(point)[:-1], *(np.shape(x) for x in (tr, phi, psi, tf)),
+                                () if pose is None else np.shape(pose)[:-1])
+    point = np.broadcast_to(point, shape + (3,))
+    tr, phi, psi, tf = (np.broadcast_to(x, shape) for x in (tr, phi, psi, tf))
+    out = np.empty(shape + (3,))
+    for idx in np.ndindex(shape):
+        q = asmkin.JointAngles(tr[idx], phi[idx], psi[idx], tf[idx])
+        if pose is None:
+            out[idx] = asmkin.point_in_rear(CHAIN, q, point[idx])
+        else:
+            out[idx] = asmkin.point_in_world(CHAIN, q, point[idx], asmkin.RearPose(*np.broadcast_to(pose, shape + (6,))[idx]))
+    return out
+
+
+# ---- scalars give bare shapes ---------------------------------------------------------------------
+
+
+def test_scalar_shapes():
+    q = (0.1, -0.2, 0.05, 0.1)
+    assert M.forward(*q).shape == (4, 4)
+    assert M.frames(*q).shape == (5, 4, 4)
+    assert M.front_center(*q).shape == (3,)
+    assert M.point_in_rear((0.1, 0.2, 0.3), *q).shape == (3,)
+    assert M.point_in_world((0.1, 0.2, 0.3), *q, rear_pose=np.zeros(6)).shape == (3,)
+    assert M.forward(*q, rear_pose=(1, 2, 3, 0.1, 0.2, 0.3)).shape == (4, 4)
+    for out in (M.forward(*q), M.frames(*q), M.front_center(*q)):
+        assert out.dtype == np.float64
+    lengths = M.cylinder_lengths(0.1, -0.2, 0.1)
+    for x in lengths:
+        assert isinstance(x, np.float64) and not isinstance(x, np.ndarray)
+    a = M.joint_angles(lengths.steer_right, None, lengths.rear_pitch, lengths.front_pitch)
+    for x in a:
+        assert isinstance(x, np.float64) and not isinstance(x, np.ndarray)
+    np.testing.assert_allclose(M.forward(*q), loop_forward(*q), rtol=0, atol=1e-15)
+
+
+def test_zero_d_arrays_give_bare_shapes():
+    q = tuple(np.float64(x) for x in (0.1, -0.2, 0.05, 0.1))
+    assert M.forward(*q).shape == (4, 4)
+    assert M.forward(*(np.array(x) for x in q)).shape == (4, 4)
+    assert isinstance(M.cylinder_lengths(np.array(0.1), np.array(0.0), np.array(0.1)).rear_pitch, np.float64)
+
+
+# ---- arrays broadcast ------------------------------------------------------------------------------
+
+
+def test_column_with_row_broadcasts():
+    tr = inside(0, (3, 1), 1)
+    phi = inside(1, (4,), 2)
+    psi, tf = 0.05, inside(3, (1, 4), 3)
+    T = M.forward(tr, phi, psi, tf)
+    assert T.shape == (3, 4, 4, 4)
+    np.testing.assert_allclose(T, loop_forward(tr, phi, psi, tf), rtol=0, atol=1e-14)
+    F = M.frames(tr, phi, psi, tf)
+    assert F.shape == (3, 4, 5, 4, 4)
+    np.testing.assert_allclose(F, loop_frames(tr, phi, psi, tf), rtol=0, atol=1e-14)
+    C = M.front_center(tr, phi, psi, tf)
+    assert C.shape == (3, 4, 3)
+    np.testing.assert_allclose(C, loop_points(np.zeros(3), tr, phi, psi, tf), rtol=0, atol=1e-14)
+    L = M.cylinder_lengths(tr, phi, tf)
+    for name, x in zip(L._fields, L):
+        assert x.shape == (3, 4), name
+    right, left = M.linkage(asmkin.Cylinder.steer_right), M.linkage(asmkin.Cylinder.steer_left)
+    for idx in np.ndindex(3, 4):
+        s = M.cylinder_lengths(float(tr[idx[0], 0]), float(phi[idx[1]]), float(tf[0, idx[1]]))
+        assert (L.steer_right[idx], L.steer_left[idx], L.rear_pitch[idx], L.front_pitch[idx]) == tuple(s)
+        assert L.steer_right[idx] == pytest.approx(oracles.steer_lengths(oracles.LOCAL_STEER, phi[idx[1]])[0], abs=1e-12)
+        assert L.steer_left[idx] == left.length(float(phi[idx[1]]))
+        assert L.steer_right[idx] == right.length(float(phi[idx[1]]))
+
+
+def test_rear_pose_broadcasts_as_trailing_six():
+    tr = inside(0, (3, 1), 4)
+    phi = inside(1, (4,), 5)
+    pose = np.array([[0.5, -1.0, 0.2, 0.1, -0.2, 0.3], [1.0, 2.0, -0.5, -0.3, 0.25, -1.0], [0, 0, 0, 0, 0, 0]])[:, None, :]
+    T = M.forward(tr, phi, 0.0, 0.1, rear_pose=pose)  # pose (3, 1, 6) against (3, 4)
+    assert T.shape == (3, 4, 4, 4)
+    np.testing.assert_allclose(T, loop_forward(tr, phi, 0.0, 0.1, pose), rtol=0, atol=1e-14)
+    one = pose[1, 0]
+    T1 = M.forward(tr, phi, 0.0, 0.1, rear_pose=one)  # a single (6,) pose for every element
+    np.testing.assert_allclose(T1, loop_forward(tr, phi, 0.0, 0.1, one), rtol=0, atol=1e-14)
+    # pose alone sets the shape
+    T2 = M.forward(0.0, 0.0, 0.0, 0.0, rear_pose=pose[:, 0, :])
+    assert T2.shape == (3, 4, 4)
+    for i in range(3):
+        np.testing.assert_allclose(T2[i], oracles.paper_frames(oracles.LOCAL_CHAIN, (0, 0, 0, 0), pose[i, 0])[4], atol=1e-13)
+    F = M.frames(tr, phi, 0.0, 0.1, rear_pose=pose)
+    assert F.shape == (3, 4, 5, 4, 4)
+    np.testing.assert_allclose(F[..., 4, :, :], T, rtol=0, atol=0)
+
+
+def test_points_broadcast_as_trailing_three():
+    tr = inside(0, (3, 1), 6)
+    phi = inside(1, (4,), 7)
+    points = np.array([[0.3, 0.0, 0.1], [-0.2, 0.1, 0.0]]).reshape(2, 1, 1, 3)
+    P = M.point_in_rear(points, tr, phi, 0.0, 0.0)
+    assert P.shape == (2, 3, 4, 3)
+    np.testing.assert_allclose(P, loop_points(points, tr, phi, 0.0, 0.0), rtol=0, atol=1e-14)
+    pose = np.array([0.5, -1.0, 0.2, 0.1, -0.2, 0.3])
+    W = M.point_in_world(points, tr, phi, 0.0, 0.0, rear_pose=pose)
+    assert W.shape == (2, 3, 4, 3)
+    np.testing.assert_allclose(W, loop_points(points, tr, phi, 0.0, 0.0, pose), rtol=0, atol=1e-14)
+    # many points, one configuration
+    pts = np.arange(15.0).reshape(5, 3) / 10
+    assert M.point_in_rear(pts, 0.1, 0.0, 0.0, 0.0).shape == (5, 3)
+
+
+def test_joint_angles_broadcast():
+    phi = inside(1, (2, 3), 8)
+    L = M.cylinder_lengths(0.0, phi, 0.0)
+    out = M.joint_angles(steer_right=L.steer_right, steer_left=L.steer_left, rear_pitch=np.full((4,), float(L.rear_pitch[0, 0])))
+    assert out.phi.shape == (2, 3) and out.theta_r.shape == (4,) and out.theta_f is None
+    np.testing.assert_allclose(out.phi, phi, atol=1e-9)
+    # steer_right (2, 3) against steer_left (3,): the right of each row with the same left row
+    out = M.joint_angles(steer_right=L.steer_right[:1], steer_left=L.steer_left[0])
+    assert out.phi.shape == (1, 3)
+
+
+shapes4 = hnp.mutually_broadcastable_shapes(num_shapes=4, min_dims=0, max_dims=3, max_side=3)
+
+
+@given(shapes4, st.integers(0, 2**32 - 1))
+def test_any_broadcast_matches_the_scalar_loop(shapes, seed):
+    args = [inside(i, s, seed + i) for i, s in enumerate(shapes.input_shapes)]
+    T = M.forward(*args)
+    assert T.shape == shapes.result_shape + (4, 4)
+    np.testing.assert_allclose(T, loop_forward(*args), rtol=0, atol=1e-14)
+    C = M.front_center(*args)
+    assert C.shape == shapes.result_shape + (3,)
+    np.testing.assert_allclose(C, T[..., :3, 3], rtol=0, atol=1e-14)
+
+
+# ---- layouts and dtypes -------------------------------------------------------------------------
+
+
+def test_strided_and_transposed_views_match_contiguous():
+    base = inside(1, (6, 8), 9)
+    view = base[::2, 1::3]  # non-contiguous
+    assert not view.flags.c_contiguous
+    tr = inside(0, (8, 6), 10).T  # Fortran-ordered view
+    assert not tr.flags.c_contiguous
+    sub_tr = tr[::2, 1::3]
+    expected = M.forward(np.ascontiguousarray(sub_tr), np.ascontiguousarray(view), 0.0, 0.0)
+    np.testing.assert_array_equal(M.forward(sub_tr, view, 0.0, 0.0), expected)
+    np.testing.assert_allclose(expected, loop_forward(sub_tr, view, 0.0, 0.0), rtol=0, atol=1e-14)
+    L = M.cylinder_lengths(sub_tr, view, 0.0)
+    Lc = M.cylinder_lengths(np.ascontiguousarray(sub_tr), np.ascontiguousarray(view), 0.0)
+    for a, b in zip(L, Lc):
+        np.testing.assert_array_equal(a, b)
+    # a negative stride
+    rev = base[0, ::-1]
+    np.testing.assert_array_equal(M.front_center(0.0, rev, 0.0, 0.0), M.front_center(0.0, rev.copy(), 0.0, 0.0))
+    # a strided point array (..., 3) taken from a wider array
+    wide = np.arange(24.0).reshape(4, 6) / 100
+    pts = wide[:, ::2]
+    np.testing.assert_array_equal(M.point_in_rear(pts, 0.1, 0.1, 0.0, 0.0), M.point_in_rear(pts.copy(), 0.1, 0.1, 0.0, 0.0))
+
+
+@pytest.mark.parametrize("dtype", [np.float32, np.float16, np.longdouble])
+def test_float_dtypes_are_promoted(dtype):
+    phi = (0.9 * inside(1, (5,), 11)).astype(dtype)  # away from the range ends, which float16 rounding could cross
+    as64 = phi.astype(np.float64)
+    np.testing.assert_array_equal(M.forward(0.0, phi, 0.0, 0.0), M.forward(0.0, as64, 0.0, 0.0))
+    out = M.cylinder_lengths(0.0, phi, 0.0)
+    assert out.steer_right.dtype == np.float64
+    np.testing.assert_array_equal(out.steer_right, M.cylinder_lengths(0.0, as64, 0.0).steer_right)
+
+
+@pytest.mark.parametrize("dtype", [np.int8, np.int32, np.int64, np.uint16])
+def test_integer_dtypes_are_promoted(dtype):
+    zeros = np.zeros(3, dtype=dtype)
+    np.testing.assert_array_equal(M.forward(zeros, zeros, zeros, zeros), M.forward(*(np.zeros(3),) * 4))
+    np.testing.assert_array_equal(M.forward(0, 0, 0, 0), M.forward(0.0, 0.0, 0.0, 0.0))
+    pts = np.array([[1, 0, 0], [0, 2, 0]], dtype=dtype)
+    np.testing.assert_array_equal(M.point_in_rear(pts, 0.0, 0.1, 0.0, 0.0), M.point_in_rear(pts.astype(float), 0.0, 0.1, 0.0, 0.0))
+    pose = np.array([1, 2, 3, 0, 0, 0], dtype=dtype)
+    np.testing.assert_array_equal(M.forward(0.0, 0.0, 0.0, 0.0, rear_pose=pose), M.forward(0.0, 0.0, 0.0, 0.0, rear_pose=pose.astype(float)))
+    l1, l2, l3, l4 = oracles.LOCAL_CHAIN
+    np.testing.assert_allclose(M.forward(0.0, 0.0, 0.0, 0.0, rear_pose=pose)[:3, 3], [1 + l1 + l2 + l3 + l4, 2, 3], atol=1e-15)
+
+
+def test_lists_and_tuples_are_arrays():
+    phi = [0.0, 0.1, -0.1]
+    np.testing.assert_array_equal(M.forward(0.0, phi, 0.0, 0.0), M.forward(0.0, np.array(phi), 0.0, 0.0))
+    np.testing.assert_array_equal(M.front_center((0.0, 0.1), 0.0, 0.0, 0.0), M.front_center(np.array([0.0, 0.1]), 0.0, 0.0, 0.0))
+
+
+# ---- empty arrays -----------------------------------------------------------------------------
+
+
+def test_empty_arrays_give_empty_outputs():
+    e = np.empty(0)
+    assert M.forward(e, 0.0, 0.0, 0.0).shape == (0, 4, 4)
+    assert M.frames(0.0, e, 0.0, 0.0).shape == (0, 5, 4, 4)
+    assert M.front_center(0.0, 0.0, e, 0.0).shape == (0, 3)
+    assert M.point_in_rear(np.empty((0, 3)), 0.0, 0.0, 0.0, 0.0).shape == (0, 3)
+    assert M.point_in_world((0.1, 0, 0), e, 0.0, 0.0, 0.0, rear_pose=np.empty((0, 6))).shape == (0, 3)
+    assert M.forward(np.zeros((3, 1)), e, 0.0, 0.0).shape == (3, 0, 4, 4)
+    for x in M.cylinder_lengths(e, 0.0, 0.0):
+        assert x.shape == (0,) and x.dtype == np.float64
+    out = M.joint_angles(steer_right=e, steer_left=e, rear_pitch=np.empty((2, 0)), front_pitch=e)
+    assert out.phi.shape == (0,) and out.theta_r.shape == (2, 0) and out.theta_f.shape == (0,)
+    L = M.linkage(asmkin.Cylinder.rear_pitch)
+    assert L.length(e).shape == (0,) and L.angle(e).shape == (0,)
+
+
+# ---- dtype errors ------------------------------------------------------------------------------
+
+BAD_DTYPES = {
+    "bool": np.array([True, False]),
+    "complex": np.array([0.1 + 0j, 0.2]),
+    "object": np.array([0.1, None], dtype=object),
+    "str": np.array(["0.1", "0.2"]),
+    "bytes": np.array([b"a", b"b"]),
+    "datetime": np.array(["2020-01-01", "2020-01-02"], dtype="datetime64[D]"),
+}
+
+
+@pytest.mark.parametrize("bad", list(BAD_DTYPES), ids=list(BAD_DTYPES))
+@pytest.mark.parametrize("position", range(4), ids=NAMES)
+def test_bad_dtypes_raise_type_error_naming_the_argument(bad, position):
+    args = [0.0, 0.0, 0.0, 0.0]
+    args[position] = BAD_DTYPES[bad]
+    name = NAMES[position]
+    for call in (M.forward, M.frames, M.front_center):
+        with pytest.raises(TypeError, match=rf"^{name}\b"):
+            call(*args)
+    with pytest.raises(TypeError, match=rf"^{name}\b"):
+        M.point_in_rear((0.1, 0.0, 0.0), *args)
+
+
+@pytest.mark.parametrize("bad", list(BAD_DTYPES), ids=list(BAD_DTYPES))
+def test_bad_dtypes_for_other_arguments(bad):
+    value = BAD_DTYPES[bad]
+    with pytest.raises(TypeError, match=r"^phi\b"):
+        M.cylinder_lengths(0.0, value, 0.0)
+    with pytest.raises(TypeError, match=r"^theta_f\b"):
+        M.cylinder_lengths(0.0, 0.0, value)
+    for name in ("steer_right", "steer_left", "rear_pitch", "front_pitch"):
+        with pytest.raises(TypeError, match=rf"^{name}\b"):
+            M.joint_angles(**{name: value})
+    pts = np.stack([value, value, value], axis=-1)
+    with pytest.raises(TypeError, match=r"^point\b"):
+        M.point_in_rear(pts, 0.0, 0.0, 0.0, 0.0)
+    pose = np.stack([value] * 3, axis=-1).repeat(2, axis=-1)
+    with pytest.raises(TypeError, match=r"^rear_pose\b"):
+        M.forward(0.0, 0.0, 0.0, 0.0, rear_pose=pose)
+    with pytest.raises(TypeError, match=r"^theta\b"):
+        M.linkage(asmkin.Cylinder.rear_pitch).length(value)
+    with pytest.raises(TypeError, match=r"^length\b"):
+        M.linkage(asmkin.Cylinder.rear_pitch).angle(value)
+
+
+def test_python_bool_and_complex_scalars_raise_type_error():
+    with pytest.raises(TypeError, match=r"^phi\b"):
+        M.forward(0.0, True, 0.0, 0.0)
+    with pytest.raises(TypeError, match=r"^theta_r\b"):
+        M.forward(1j, 0.0, 0.0, 0.0)
+    with pytest.raises(TypeError, match=r"^psi\b"):
+        M.front_center(0.0, 0.0, "0.1", 0.0)
+
+
+# ---- shape errors ------------------------------------------------------------------------------
+
+
+def test_shapes_that_do_not_broadcast_name_the_arguments():
+    with pytest.raises(ValueError) as info:
+        M.forward(np.zeros(3), np.zeros(4), 0.0, 0.0)
+    assert "theta_r" in str(info.value) and "phi" in str(info.value)
+    with pytest.raises(ValueError) as info:
+        M.cylinder_lengths(0.0, np.zeros((2, 3)), np.zeros(2))
+    assert "phi" in str(info.value) and "theta_f" in str(info.value)
+    with pytest.raises(ValueError) as info:
+        M.point_in_rear(np.zeros((2, 3)), 0.0, np.zeros(3), 0.0, 0.0)
+    assert "point" in str(info.value) and "phi" in str(info.value)
+    with pytest.raises(ValueError) as info:
+        M.forward(0.0, np.zeros(3), 0.0, 0.0, rear_pose=np.zeros((2, 6)))
+    assert "phi" in str(info.value) and "rear_pose" in str(info.value)
+    with pytest.raises(ValueError) as info:
+        M.joint_angles(steer_right=np.full(3, 0.17), steer_left=np.full(2, 0.17))
+    assert "steer_right" in str(info.value) and "steer_left" in str(info.value)
+
+
+@pytest.mark.parametrize("shape", [(), (2,), (4,), (3, 2)])
+def test_wrong_core_dimension_names_the_argument(shape):
+    with pytest.raises(ValueError, match=r"^point\b"):
+        M.point_in_rear(np.zeros(shape), 0.0, 0.0, 0.0, 0.0)
+    with pytest.raises(ValueError, match=r"^point\b"):
+        M.point_in_world(np.zeros(shape), 0.0, 0.0, 0.0, 0.0)
+    with pytest.raises(ValueError, match=r"^rear_pose\b"):
+        M.forward(0.0, 0.0, 0.0, 0.0, rear_pose=np.zeros(shape))

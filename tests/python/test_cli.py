@@ -1,0 +1,145 @@
+"""`python -m asmkin reproduce --out DIR`: the printed table, ranges.md and ranges.csv, checked against
+the paper's numbers (section 5) and against the reference design's computed ranges."""
+
+import csv
+import os
+import re
+import shutil
+import subprocess
+import sys
+from pathlib import Path
+
+import pytest
+
+import asmkin
+
+PAPER = {"rear_pitch": (-0.22, 0.27), "front_pitch": (-0.45, 0.50)}
+TOL = 0.005
+NUMBER = r"[-+]?\d+\.\d+"
+
+
+def run(*args, cwd):
+    return subprocess.run(
+        [sys.executable, "-m", "asmkin", *args], cwd=cwd, capture_output=True, text=True, timeout=120,
+        env={**os.environ, "PYTHONDONTWRITEBYTECODE": "1"},
+    )
+
+
+@pytest.fixture(scope="module")
+def reproduced(tmp_path_factory):
+    cwd = tmp_path_factory.mktemp("cwd")
+    out = cwd / "nested" / "out"  # does not exist yet
+    proc = run("reproduce", "--out", str(out), cwd=cwd)
+    return proc, out
+
+
+def table_lines(text):
+    return [line for line in text.splitlines() if line.startswith("|")]
+
+
+def parse_table(lines):
+    cells = [[c.strip() for c in line.strip().strip("|").split("|")] for line in lines]
+    header, sep, rows = cells[0], cells[1], cells[2:]
+    assert all(re.fullmatch(r"-+", s) for s in sep), sep
+    return header, [dict(zip(header, r)) for r in rows]
+
+
+def pair(text):
+    found = re.findall(NUMBER, text)
+    assert len(found) == 2, text
+    return float(found[0]), float(found[1])
+
+
+def test_exit_status_and_output(reproduced):
+    proc, out = reproduced
+    assert proc.returncode == 0, proc.stderr
+    assert "Joint ranges" in proc.stdout
+    wrote = [line for line in proc.stdout.splitlines() if line.startswith("wrote ")]
+    assert sorted(Path(w.split(" ", 1)[1]).name for w in wrote) == ["ranges.csv", "ranges.md"]
+    for w in wrote:
+        assert Path(w.split(" ", 1)[1]).resolve().parent == out.resolve()
+
+
+def test_printed_table_against_the_paper(reproduced):
+    proc, _ = reproduced
+    header, rows = parse_table(table_lines(proc.stdout))
+    assert len(header) == 6 and len(rows) == 3
+    joints = [r["joint"].split()[0] for r in rows]
+    assert joints == ["steer", "rear_pitch", "front_pitch"]
+    by_joint = dict(zip(joints, rows))
+    # steer: symmetric, beyond 0.4 rad
+    lo, hi = pair(by_joint["steer"]["computed [rad]"])
+    assert lo == pytest.approx(-hi, abs=1e-4) and hi >= 0.40
+    assert "0.40" in by_joint["steer"]["paper [rad]"]
+    # pitch: the paper's numbers printed, and computed within TOL of them
+    for joint, (plo, phi) in PAPER.items():
+        row = by_joint[joint]
+        assert pair(row["paper [rad]"]) == pytest.approx((plo, phi), abs=1e-12)
+        clo, chi = pair(row["computed [rad]"])
+        assert abs(clo - plo) <= TOL and abs(chi - phi) <= TOL
+        # the error column is computed - paper
+        assert pair(row["computed - paper [rad]"]) == pytest.approx((clo - plo, chi - phi), abs=1.5e-4)
+    # what limits each end: a cylinder of the joint at a stroke limit
+    cylinders = {"steer": ("steer_right", "steer_left"), "rear_pitch": ("rear_pitch",), "front_pitch": ("front_pitch",)}
+    for joint, row in by_joint.items():
+        for col in ("lo limited by", "hi limited by"):
+            cylinder, kind = row[col].split()
+            assert cylinder in cylinders[joint] and kind in ("min_length", "max_length"), row[col]
+
+
+def test_printed_table_matches_the_reference_ranges(reproduced):
+    proc, _ = reproduced
+    _, rows = parse_table(table_lines(proc.stdout))
+    ranges = asmkin.Mechanism.reference().joint_ranges()
+    for row in rows:
+        joint = row["joint"].split()[0]
+        r = getattr(ranges, joint)
+        assert pair(row["computed [rad]"]) == pytest.approx((r.lo, r.hi), abs=5.1e-5)
+        assert row["lo limited by"] == f"{r.lo_limit.cylinder.name} {r.lo_limit.kind.name}"
+        assert row["hi limited by"] == f"{r.hi_limit.cylinder.name} {r.hi_limit.kind.name}"
+
+
+def test_ranges_md_is_the_printed_table(reproduced):
+    proc, out = reproduced
+    md = (out / "ranges.md").read_text()
+    assert table_lines(md) == table_lines(proc.stdout)
+    assert md.strip().splitlines() == table_lines(proc.stdout)
+
+
+def test_ranges_csv_has_the_table_cells(reproduced):
+    proc, out = reproduced
+    header, rows = parse_table(table_lines(proc.stdout))
+    with (out / "ranges.csv").open(newline="") as f:
+        reader = csv.DictReader(f)
+        assert reader.fieldnames == header
+        csv_rows = list(reader)
+    assert csv_rows == rows
+    for row in csv_rows:
+        if row["joint"].startswith(("rear_pitch", "front_pitch")):
+            joint = row["joint"].split()[0]
+            clo, chi = pair(row["computed [rad]"])
+            assert abs(clo - PAPER[joint][0]) <= TOL and abs(chi - PAPER[joint][1]) <= TOL
+
+
+def test_without_out_writes_nothing(tmp_path):
+    proc = run("reproduce", cwd=tmp_path)
+    assert proc.returncode == 0, proc.stderr
+    assert len(table_lines(proc.stdout)) == 5
+    assert "wrote" not in proc.stdout
+    assert list(tmp_path.iterdir()) == []
+
+
+@pytest.mark.parametrize("args", [(), ("bogus",), ("reproduce", "--bogus")])
+def test_bad_usage_exits_2(tmp_path, args):
+    proc = run(*args, cwd=tmp_path)
+    assert proc.returncode == 2
+    assert "usage" in proc.stderr.lower()
+
+
+def test_console_script(tmp_path):
+    exe = shutil.which("asmkin", path=str(Path(sys.executable).parent))
+    if exe is None:
+        pytest.skip("the asmkin console script is not installed next to this interpreter")
+    proc = subprocess.run([exe, "reproduce"], cwd=tmp_path, capture_output=True, text=True, timeout=120)
+    assert proc.returncode == 0, proc.stderr
+    assert table_lines(proc.stdout) == table_lines(run("reproduce", cwd=tmp_path).stdout)

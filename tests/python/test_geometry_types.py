@@ -1,0 +1,283 @@
+"""The value types: construction (keyword and positional, in the documented order), fields,
+validation of field writes, __repr__ round trips, equality and pickling; Mechanism fields and replace()."""
+
+import math
+import pickle
+
+import pytest
+
+import asmkin
+import oracles
+from asmkin import (
+    ChainLengths,
+    CylinderLinkage,
+    CylinderSpec,
+    FrontPitchGeometry,
+    JointAngles,
+    Mechanism,
+    RearPitchGeometry,
+    RearPose,
+    RollLimits,
+    SteerGeometry,
+)
+
+# (class, documented field order, sample values); 1/3 and 0.1 test the shortest round-trip repr.
+TYPES = [
+    (ChainLengths, ("l1", "l2", "l3", "l4"), (0.55, 1 / 3, 0.17, 0.62)),
+    (JointAngles, ("theta_r", "phi", "psi", "theta_f"), (0.1, -0.2, 1 / 3, -0.4)),
+    (RearPose, ("x1", "y1", "z1", "psi1", "theta1", "phi1"), (1.0, -2.5, 1 / 3, 0.1, -0.2, 3.0)),
+    (CylinderSpec, ("retracted_length", "stroke"), (0.15, 0.053)),
+    (SteerGeometry, ("ab", "cd", "ge", "gf"), (0.1, 0.06, 1 / 30, 0.09)),
+    (RearPitchGeometry, ("ab", "af", "bc", "cd", "de"), (0.08, 0.06, 0.15, 0.04, 1 / 30)),
+    (FrontPitchGeometry, ("ab", "bc", "ad"), (0.16, 0.12, 1 / 30)),
+]
+IDS = [t[0].__name__ for t in TYPES]
+
+# The types whose fields must stay positive and finite.
+POSITIVE = [t for t in TYPES if t[0] not in (JointAngles, RearPose)]
+POSITIVE_FIELDS = [(cls, f, values) for cls, fields, values in POSITIVE for f in fields]
+
+
+def namespace():
+    ns = {}
+    exec("from asmkin import *", ns)
+    return ns
+
+
+@pytest.mark.parametrize("cls, fields, values", TYPES, ids=IDS)
+def test_positional_and_keyword_construction(cls, fields, values):
+    a = cls(*values)
+    b = cls(**dict(zip(fields, values)))
+    for f, v in zip(fields, values):
+        assert getattr(a, f) == v
+        assert getattr(b, f) == v
+    assert a == b and not (a != b)
+
+
+@pytest.mark.parametrize("cls, fields, values", TYPES, ids=IDS)
+def test_fields_are_writable_and_equality_follows(cls, fields, values):
+    a, b = cls(*values), cls(*values)
+    for f, v in zip(fields, values):
+        setattr(a, f, v * 1.5)
+        assert getattr(a, f) == v * 1.5
+        assert a != b and not (a == b)
+        setattr(a, f, v)
+        assert a == b
+
+
+@pytest.mark.parametrize("cls, fields, values", TYPES, ids=IDS)
+def test_repr_round_trips(cls, fields, values):
+    a = cls(*values)
+    text = repr(a)
+    assert text.startswith(cls.__name__ + "(")
+    for f in fields:
+        assert f + "=" in text
+    assert eval(text, namespace()) == a
+
+
+@pytest.mark.parametrize("cls, fields, values", TYPES, ids=IDS)
+def test_pickle_round_trips(cls, fields, values):
+    a = cls(*values)
+    b = pickle.loads(pickle.dumps(a))
+    assert type(b) is cls and b == a
+    assert b is not a
+
+
+@pytest.mark.parametrize("bad", [0.0, -0.01, math.nan, math.inf])
+@pytest.mark.parametrize("cls, field, values", POSITIVE_FIELDS, ids=[f"{c.__name__}.{f}" for c, f, _ in POSITIVE_FIELDS])
+def test_positive_field_write_is_validated(cls, field, values, bad):
+    a = cls(*values)
+    before = getattr(a, field)
+    with pytest.raises(ValueError, match=rf"{cls.__name__}\.{field}\b"):
+        setattr(a, field, bad)
+    assert getattr(a, field) == before
+
+
+@pytest.mark.parametrize("bad", [0.0, -0.01, math.nan])
+@pytest.mark.parametrize("cls, field, values", POSITIVE_FIELDS, ids=[f"{c.__name__}.{f}" for c, f, _ in POSITIVE_FIELDS])
+def test_positive_field_construction_is_validated(cls, field, values, bad):
+    kwargs = dict(zip([f for c, fs, _ in TYPES if c is cls for f in fs], values))
+    kwargs[field] = bad
+    with pytest.raises(ValueError, match=rf"{cls.__name__}\.{field}\b"):
+        cls(**kwargs)
+
+
+@pytest.mark.parametrize("field", ["theta_r", "phi", "psi", "theta_f"])
+def test_joint_angles_zero_and_negative_are_valid(field):
+    q = JointAngles()
+    setattr(q, field, -0.3)
+    assert getattr(q, field) == -0.3
+    setattr(q, field, 0.0)
+    assert q == JointAngles()
+
+
+@pytest.mark.parametrize("field", ["theta_r", "phi", "psi", "theta_f"])
+def test_joint_angles_construction_rejects_non_finite(field):
+    with pytest.raises(ValueError, match=field):
+        JointAngles(**{field: math.nan})
+
+
+@pytest.mark.parametrize("field", ["theta_r", "phi", "psi", "theta_f"])
+def test_joint_angles_field_write_rejects_non_finite(field):
+    # The constructor rejects NaN, so a field write must not be a way round it.
+    q = JointAngles()
+    with pytest.raises(ValueError, match=rf"JointAngles\.{field}"):
+        setattr(q, field, math.nan)
+
+
+def test_defaults():
+    assert JointAngles() == JointAngles(0.0, 0.0, 0.0, 0.0)
+    assert RearPose() == RearPose(0, 0, 0, 0, 0, 0)
+    assert CylinderSpec.paper() == CylinderSpec(0.150, 0.053)  # section 5
+    spec = CylinderSpec.paper()
+    assert spec.min_length == 0.150
+    assert spec.max_length == pytest.approx(0.203, abs=1e-15)
+    assert spec.contains(0.150) and spec.contains(0.18) and spec.contains(0.150 + 0.053)
+    assert not spec.contains(0.1499) and not spec.contains(0.2031)
+
+
+# ---- RollLimits, CylinderLinkage, RangeLimit, JointRange -------------------------------------------
+
+
+def test_roll_limits():
+    r = RollLimits(-0.5, 0.4)
+    assert (r.lo, r.hi) == (-0.5, 0.4) == tuple(r)
+    assert len(r) == 2 and r[0] == -0.5 and r[1] == 0.4 and r[-1] == 0.4
+    assert RollLimits(lo=-0.5, hi=0.4) == r != RollLimits(-0.5, 0.5)
+    assert eval(repr(r), namespace()) == r
+    with pytest.raises(IndexError):
+        r[2]
+    for lo, hi in [(0.1, 0.5), (-0.5, -0.1), (-4.0, 0.5), (-0.5, 4.0), (0.0, 0.0), (math.nan, 0.5)]:
+        with pytest.raises(ValueError, match="RollLimits"):
+            RollLimits(lo, hi)
+
+
+def test_roll_limits_pickle():
+    r = RollLimits(-0.5, 0.4)
+    assert pickle.loads(pickle.dumps(r)) == r
+
+
+def test_cylinder_linkage_value_semantics():
+    L = CylinderLinkage(0.0293, 0.0114, 1 / 75)
+    assert (L.k0, L.kc, L.ks) == (0.0293, 0.0114, 1 / 75)
+    assert CylinderLinkage(k0=0.0293, kc=0.0114, ks=1 / 75) == L != CylinderLinkage(0.0293, 0.0114, 0.013)
+    assert eval(repr(L), namespace()) == L
+    assert pickle.loads(pickle.dumps(L)) == L
+
+
+def test_range_limit_value_semantics():
+    a = asmkin.RangeLimit(asmkin.Cylinder.steer_right, asmkin.LimitKind.min_length)
+    assert a.cylinder == asmkin.Cylinder.steer_right and a.kind == asmkin.LimitKind.min_length
+    assert a == asmkin.RangeLimit(cylinder=asmkin.Cylinder.steer_right, kind=asmkin.LimitKind.min_length)
+    assert a != asmkin.RangeLimit(asmkin.Cylinder.steer_left, asmkin.LimitKind.min_length)
+    assert a != asmkin.RangeLimit(asmkin.Cylinder.steer_right, asmkin.LimitKind.max_length)
+
+
+def test_range_limit_repr_round_trips():
+    a = asmkin.RangeLimit(asmkin.Cylinder.front_pitch, asmkin.LimitKind.dead_centre)
+    assert eval(repr(a), namespace()) == a
+
+
+def test_joint_range_behaves_as_a_pair(mech):
+    r = mech.joint_ranges().steer
+    assert len(r) == 2 and tuple(r) == (r.lo, r.hi) and r[0] == r.lo and r[-1] == r.hi
+    assert r.contains(0.0) and r.contains(r.lo) and r.contains(r.hi)
+    assert not r.contains(r.hi + 1e-9) and not r.contains(r.lo - 1e-9)
+    assert r == mech.joint_ranges().steer
+    assert r != mech.joint_ranges().front_pitch
+    with pytest.raises(IndexError):
+        r[2]
+
+
+# ---- Mechanism ---------------------------------------------------------------------------------
+
+
+def parts():
+    return dict(
+        chain=ChainLengths(*oracles.LOCAL_CHAIN),
+        steer=SteerGeometry(*oracles.LOCAL_STEER),
+        rear_pitch=RearPitchGeometry(*oracles.LOCAL_REAR),
+        front_pitch=FrontPitchGeometry(*oracles.LOCAL_FRONT),
+        cylinder=CylinderSpec(0.150, 0.053),
+        roll_limits=RollLimits(*oracles.LOCAL_ROLL),
+    )
+
+
+def test_mechanism_construction_and_fields():
+    p = parts()
+    a = Mechanism(*p.values())  # documented order
+    b = Mechanism(**p)
+    assert a == b
+    for name, value in p.items():
+        assert getattr(a, name) == value
+    c = Mechanism(**{**p, "roll_limits": (-0.5, 0.4)})  # a pair is accepted for the roll limits
+    assert c == a and c.roll_limits == RollLimits(-0.5, 0.4)
+
+
+def test_mechanism_repr_and_equality():
+    a = Mechanism(**parts())
+    assert eval(repr(a), namespace()) == a
+    assert a == Mechanism(**parts())
+    assert a != a.replace(roll_limits=RollLimits(-0.5, 0.5))
+    assert a != a.replace(cylinder=CylinderSpec(0.150, 0.054))
+
+
+def test_mechanism_pickle():
+    a = Mechanism(**parts())
+    b = pickle.loads(pickle.dumps(a))
+    assert b == a and not (b != a)
+    assert b.joint_ranges().steer == a.joint_ranges().steer
+    assert a != a.replace(chain=ChainLengths(0.5, 0.11, 0.17, 0.62))
+
+
+def test_mechanism_fields_are_copies():
+    m = Mechanism(**parts())
+    s = m.steer
+    s.ab = 0.2
+    assert m.steer.ab == oracles.LOCAL_STEER[0]
+    m.chain.l1 = 9.0
+    assert m.chain.l1 == oracles.LOCAL_CHAIN[0]
+    m.cylinder.stroke = 1.0
+    assert m.cylinder == CylinderSpec(0.150, 0.053)
+
+
+def test_mechanism_field_assignment_revalidates():
+    m = Mechanism(**parts())
+    before = m.joint_ranges().front_pitch
+    new_front = FrontPitchGeometry(0.16, 0.13, 0.07)  # |CD(0)|^2 = 0.16^2 + 0.06^2: still inside the stroke
+    m.front_pitch = new_front
+    assert m.front_pitch == new_front
+    assert m.joint_ranges().front_pitch != before  # ranges recomputed
+    # |CD(0)|^2 = 0.22^2 + (0.1 - 0.1)^2: neutral length 0.22 m, outside the stroke
+    with pytest.raises(ValueError, match="front_pitch"):
+        m.front_pitch = FrontPitchGeometry(0.22, 0.1, 0.1)
+    assert m.front_pitch == new_front  # unchanged by the failed assignment
+    with pytest.raises(ValueError, match="rear_pitch"):
+        m.rear_pitch = RearPitchGeometry(0.08, 0.06, 0.15, 0.04, 0.02)  # |EF(0)| = 0.2110 > 0.203
+    assert m.rear_pitch == RearPitchGeometry(*oracles.LOCAL_REAR)
+    m.roll_limits = (-0.2, 0.3)
+    assert m.roll_limits == RollLimits(-0.2, 0.3)
+
+def test_mechanism_field_assignment_of_the_wrong_type():
+    m = Mechanism(**parts())
+    with pytest.raises(TypeError):
+        m.steer = ChainLengths(0.1, 0.1, 0.1, 0.1)
+    with pytest.raises(TypeError):
+        m.replace(chain=SteerGeometry(*oracles.LOCAL_STEER))
+    assert m == Mechanism(**parts())
+
+
+def test_mechanism_replace():
+    m = Mechanism(**parts())
+    new_chain = ChainLengths(0.5, 0.1, 0.2, 0.6)
+    r = m.replace(chain=new_chain)
+    assert r.chain == new_chain and m.chain == ChainLengths(*oracles.LOCAL_CHAIN)
+    assert r.steer == m.steer and r.rear_pitch == m.rear_pitch and r.front_pitch == m.front_pitch
+    assert m.replace() == m
+    with pytest.raises(ValueError, match="rear_pitch"):
+        m.replace(rear_pitch=RearPitchGeometry(0.08, 0.06, 0.15, 0.04, 0.02))
+    # a stroke that no longer contains the neutral lengths
+    with pytest.raises(ValueError, match="neutral length"):
+        m.replace(cylinder=CylinderSpec(0.180, 0.053))
+    with pytest.raises(TypeError, match="bogus"):
+        m.replace(bogus=1)

@@ -1,0 +1,309 @@
+"""mechanism.hpp through Python, on a locally built valid Mechanism: the kinematic calls against the
+printed chain and scipy, cylinder lengths and joint ranges against pin geometry, limit checks, and the
+inverse joint_angles()."""
+
+import math
+import re
+
+import numpy as np
+import pytest
+from hypothesis import given
+from hypothesis import strategies as st
+
+import asmkin
+import oracles
+from oracles import L_MAX, L_MIN, front_length, paper_frames, rear_length, scipy_forward, steer_lengths, walk_range
+
+M = oracles.local_mechanism()
+RANGES = M.joint_ranges()
+CHAIN = oracles.LOCAL_CHAIN
+GEOM = (oracles.LOCAL_STEER, oracles.LOCAL_REAR, oracles.LOCAL_FRONT)
+
+u = st.floats(0.0, 1.0)
+coord = st.floats(-2, 2, allow_nan=False)
+wide = st.floats(-math.pi, math.pi, allow_nan=False)
+
+
+def within(r, x):
+    return r.lo + x * (r.hi - r.lo)
+
+
+@st.composite
+def joints_in_range(draw):
+    return (
+        within(RANGES.rear_pitch, draw(u)),
+        within(RANGES.steer, draw(u)),
+        M.roll_limits.lo + draw(u) * (M.roll_limits.hi - M.roll_limits.lo),
+        within(RANGES.front_pitch, draw(u)),
+    )
+
+
+pose_st = st.tuples(coord, coord, coord, wide, wide, wide)
+point_st = st.tuples(coord, coord, coord)
+
+
+# ---- kinematics ----------------------------------------------------------------------------------
+
+
+@given(joints_in_range(), pose_st)
+def test_forward_and_frames_match_printed_chain(q, pose):
+    expected = paper_frames(CHAIN, q, pose)
+    np.testing.assert_allclose(M.frames(*q, rear_pose=pose), expected, rtol=0, atol=1e-12)
+    np.testing.assert_allclose(M.forward(*q, rear_pose=pose), expected[4], rtol=0, atol=1e-12)
+    np.testing.assert_allclose(M.forward(*q), paper_frames(CHAIN, q)[4], rtol=0, atol=1e-12)
+
+
+@given(joints_in_range(), pose_st)
+def test_forward_matches_scipy(q, pose):
+    pytest.importorskip("scipy")
+    np.testing.assert_allclose(M.forward(*q, rear_pose=pose), scipy_forward(CHAIN, q, pose), rtol=0, atol=1e-12)
+
+
+@given(joints_in_range(), point_st, pose_st)
+def test_points_match_printed_chain(q, p, pose):
+    F = paper_frames(CHAIN, q, pose)
+    F0 = paper_frames(CHAIN, q)
+    ph = np.array([*p, 1.0])
+    np.testing.assert_allclose(M.front_center(*q), F0[4][:3, 3], rtol=0, atol=1e-12)
+    np.testing.assert_allclose(M.point_in_rear(p, *q), (F0[4] @ ph)[:3], rtol=0, atol=1e-12)
+    np.testing.assert_allclose(M.point_in_world(p, *q, rear_pose=pose), (F[4] @ ph)[:3], rtol=0, atol=1e-11)
+    np.testing.assert_allclose(M.point_in_world(p, *q), (F0[4] @ ph)[:3], rtol=0, atol=1e-12)
+
+
+def test_front_center_by_hand():
+    l1, l2, l3, l4 = CHAIN
+    np.testing.assert_allclose(M.front_center(0, 0, 0, 0), [l1 + l2 + l3 + l4, 0, 0], atol=1e-15)
+    phi = 0.3  # steer only: O5 on a circle of radius l3 + l4 about the steer axis at x = l1 + l2
+    np.testing.assert_allclose(
+        M.front_center(0, phi, 0, 0), [l1 + l2 + (l3 + l4) * math.cos(phi), (l3 + l4) * math.sin(phi), 0], atol=1e-15
+    )
+    tf = -0.2  # front pitch only: O5 at l4 along x rotated about y by tf
+    np.testing.assert_allclose(M.front_center(0, 0, 0, tf), [l1 + l2 + l3 + l4 * math.cos(tf), 0, -l4 * math.sin(tf)], atol=1e-15)
+
+
+# ---- cylinder lengths --------------------------------------------------------------------------------
+
+
+@given(st.floats(0, 1), st.floats(0, 1), st.floats(0, 1))
+def test_cylinder_lengths_are_pin_distances(a, b, c):
+    tr, phi, tf = within(RANGES.rear_pitch, a), within(RANGES.steer, b), within(RANGES.front_pitch, c)
+    out = M.cylinder_lengths(tr, phi, tf)
+    assert isinstance(out, asmkin.CylinderLengths)
+    bc, ad = steer_lengths(oracles.LOCAL_STEER, phi)
+    assert out.steer_right == pytest.approx(bc, abs=1e-12)
+    assert out.steer_left == pytest.approx(ad, abs=1e-12)
+    assert out.rear_pitch == pytest.approx(rear_length(oracles.LOCAL_REAR, tr), abs=1e-12)
+    assert out.front_pitch == pytest.approx(front_length(oracles.LOCAL_FRONT, tf), abs=1e-12)
+
+
+def test_linkages_are_those_of_the_geometry():
+    assert M.linkage(asmkin.Cylinder.steer_right) == M.steer.right_linkage()
+    assert M.linkage(asmkin.Cylinder.steer_left) == M.steer.left_linkage()
+    assert M.linkage(asmkin.Cylinder.rear_pitch) == M.rear_pitch.linkage()
+    assert M.linkage(asmkin.Cylinder.front_pitch) == M.front_pitch.linkage()
+
+
+# ---- joint ranges --------------------------------------------------------------------------------
+
+
+@pytest.mark.parametrize("joint", ["steer", "rear_pitch", "front_pitch"])
+@pytest.mark.parametrize("side", [-1, 1])
+def test_joint_ranges_match_walking_the_pins(joint, side):
+    r = getattr(RANGES, joint)
+    end, limit = (r.hi, r.hi_limit) if side > 0 else (r.lo, r.lo_limit)
+    angle, cylinder, kind = walk_range(GEOM, joint, side)
+    assert limit.cylinder.name == cylinder
+    assert limit.kind.name == kind
+    assert end == pytest.approx(angle, abs=1e-10 if kind != "dead_centre" else 1e-6)
+
+
+def test_local_ranges_cover_every_limit_kind():
+    # steer: both ends at min_length; rear: lo at the max-length dead centre (|BE| + |BF| = 0.1985 < 0.203)
+    kinds = {(r.lo_limit.kind.name, r.hi_limit.kind.name) for r in (RANGES.steer, RANGES.rear_pitch, RANGES.front_pitch)}
+    assert ("min_length", "min_length") in kinds
+    assert ("dead_centre", "min_length") in kinds
+    assert ("max_length", "min_length") in kinds
+    # the rear dead centre by hand: F' opposite E
+    gamma = math.atan(0.06 / 0.08)
+    assert RANGES.rear_pitch.lo == pytest.approx(-gamma - math.atan2(0.04, 0.09), abs=1e-12)
+
+
+# ---- limit checks ------------------------------------------------------------------------------
+
+
+def interval_in(message):
+    """The [lo, hi] interval quoted in an error message."""
+    found = re.search(r"\[\s*([-+0-9.eE]+),\s*([-+0-9.eE]+)\s*\]", message)
+    assert found, message
+    return float(found.group(1)), float(found.group(2))
+
+
+OUTSIDE = [
+    ("theta_r", 0, RANGES.rear_pitch),
+    ("phi", 1, RANGES.steer),
+    ("psi", 2, M.roll_limits),
+    ("theta_f", 3, RANGES.front_pitch),
+]
+
+
+@pytest.mark.parametrize("name, i, r", OUTSIDE, ids=[o[0] for o in OUTSIDE])
+@pytest.mark.parametrize("side", [-1, 1])
+@pytest.mark.parametrize("call", ["forward", "frames", "front_center", "point_in_rear", "point_in_world"])
+def test_check_limits_raises_outside_the_range(name, i, r, side, call):
+    q = [0.0, 0.0, 0.0, 0.0]
+    q[i] = (r.hi if side > 0 else r.lo) + side * 0.01
+    args = ([0.1, 0.0, 0.0],) if call.startswith("point") else ()
+    with pytest.raises(ValueError) as info:
+        getattr(M, call)(*args, *q)
+    message = str(info.value)
+    assert re.match(rf"^{name}\b", message), message
+    assert interval_in(message) == pytest.approx((r[0], r[1]), rel=1e-10)  # quoted to 12 digits
+    # check_limits=False evaluates the chain there
+    out = getattr(M, call)(*args, *q, check_limits=False)
+    T = paper_frames(CHAIN, q)[4]
+    if call == "forward":
+        np.testing.assert_allclose(out, T, atol=1e-12)
+    elif call == "frames":
+        np.testing.assert_allclose(out, paper_frames(CHAIN, q), atol=1e-12)
+    elif call == "front_center":
+        np.testing.assert_allclose(out, T[:3, 3], atol=1e-12)
+    else:
+        np.testing.assert_allclose(out, (T @ [0.1, 0, 0, 1])[:3], atol=1e-12)
+
+
+@pytest.mark.parametrize("name, i, r", [o for o in OUTSIDE if o[0] != "psi"], ids=["theta_r", "phi", "theta_f"])
+def test_cylinder_lengths_check_limits(name, i, r):
+    q = [0.0, 0.0, 0.0, 0.0]
+    q[i] = r.hi + 0.05
+    tr, phi, _, tf = q
+    with pytest.raises(ValueError, match=rf"^{name}\b"):
+        M.cylinder_lengths(tr, phi, tf)
+    out = M.cylinder_lengths(tr, phi, tf, check_limits=False)
+    assert out.steer_right == pytest.approx(steer_lengths(oracles.LOCAL_STEER, phi)[0], abs=1e-12)
+    assert out.rear_pitch == pytest.approx(rear_length(oracles.LOCAL_REAR, tr), abs=1e-12)
+    assert out.front_pitch == pytest.approx(front_length(oracles.LOCAL_FRONT, tf), abs=1e-12)
+
+
+def test_range_ends_are_inside_the_limits():
+    for q in [(RANGES.rear_pitch.lo, RANGES.steer.lo, M.roll_limits.lo, RANGES.front_pitch.lo),
+              (RANGES.rear_pitch.hi, RANGES.steer.hi, M.roll_limits.hi, RANGES.front_pitch.hi)]:
+        np.testing.assert_allclose(M.forward(*q), paper_frames(CHAIN, q)[4], atol=1e-12)
+
+
+def test_check_limits_names_the_array_element():
+    phi = np.array([0.0, 0.1, RANGES.steer.hi + 0.01, 0.0])
+    with pytest.raises(ValueError, match=r"^phi\[2\]"):
+        M.forward(0.0, phi, 0.0, 0.0)
+
+
+# ---- inverse: joint_angles -------------------------------------------------------------------
+
+
+interior = st.floats(1e-6, 1 - 1e-6)
+
+
+@given(interior, interior, interior)
+def test_joint_angles_inverts_the_pin_lengths(a, b, c):
+    tr, phi, tf = within(RANGES.rear_pitch, a), within(RANGES.steer, b), within(RANGES.front_pitch, c)
+    bc, ad = steer_lengths(oracles.LOCAL_STEER, phi)
+    lr, lf = rear_length(oracles.LOCAL_REAR, tr), front_length(oracles.LOCAL_FRONT, tf)
+    out = M.joint_angles(steer_right=bc, rear_pitch=lr, front_pitch=lf)
+    assert isinstance(out, asmkin.ActuatedAngles)
+    assert out.theta_r == pytest.approx(tr, abs=1e-8)
+    assert out.phi == pytest.approx(phi, abs=1e-8)
+    assert out.theta_f == pytest.approx(tf, abs=1e-8)
+    assert M.joint_angles(steer_left=ad).phi == pytest.approx(phi, abs=1e-8)
+    assert M.joint_angles(steer_right=bc, steer_left=ad).phi == pytest.approx(phi, abs=1e-8)
+
+
+@given(interior, interior, interior)
+def test_inverse_after_forward_is_identity(a, b, c):
+    tr, phi, tf = within(RANGES.rear_pitch, a), within(RANGES.steer, b), within(RANGES.front_pitch, c)
+    out = M.joint_angles(*M.cylinder_lengths(tr, phi, tf))
+    assert (out.theta_r, out.phi, out.theta_f) == pytest.approx((tr, phi, tf), abs=1e-8)
+
+
+@pytest.mark.parametrize("end", ["lo", "hi"])
+def test_inverse_after_forward_at_the_range_ends(end):
+    """cylinder_lengths accepts the closed range [lo, hi]; the inverse must accept what it returns.
+    (At the rear dead centre the inverse is ill-conditioned: l = l_max - O(dtheta^2), hence 1e-7.)"""
+    tr, phi, tf = getattr(RANGES.rear_pitch, end), getattr(RANGES.steer, end), getattr(RANGES.front_pitch, end)
+    lengths = M.cylinder_lengths(tr, phi, tf)
+    expected = {"steer_right": phi, "steer_left": phi, "rear_pitch": tr, "front_pitch": tf}
+    failures = []
+    for name in lengths._fields:
+        length = float(getattr(lengths, name))
+        try:
+            a = M.joint_angles(**{name: length})
+        except ValueError as e:
+            failures.append(f"{name}: cylinder_lengths gives {length!r} at {expected[name]!r}; joint_angles raises: {e}")
+            continue
+        value = a.phi if name.startswith("steer") else (a.theta_r if name == "rear_pitch" else a.theta_f)
+        if abs(value - expected[name]) > 1e-7:
+            failures.append(f"{name}: {length!r} maps to {value!r}, expected {expected[name]!r}")
+    assert not failures, "\n".join(failures)
+
+
+def test_joint_angles_none_for_absent_lengths():
+    out = M.joint_angles(rear_pitch=0.17)
+    assert out.phi is None and out.theta_f is None and out.theta_r is not None
+    out = M.joint_angles(front_pitch=0.17)
+    assert out.phi is None and out.theta_r is None and out.theta_f is not None
+    out = M.joint_angles(steer_left=0.17)
+    assert out.phi is not None and out.theta_r is None and out.theta_f is None
+    assert M.joint_angles() == (None, None, None)
+
+
+def test_joint_angles_neutral_lengths_give_zero():
+    # eqs. (13), (21), (26) for the local design: all three neutral lengths by hand
+    l_steer = math.sqrt(0.170**2 + 0.020**2)
+    l_rear = math.sqrt(0.170**2 + 0.020**2)
+    l_front = math.sqrt(0.160**2 + 0.060**2)
+    out = M.joint_angles(l_steer, l_steer, l_rear, l_front)
+    assert (out.theta_r, out.phi, out.theta_f) == pytest.approx((0, 0, 0), abs=1e-12)
+
+
+def test_joint_angles_inconsistent_steer_lengths_raise():
+    bc, _ = steer_lengths(oracles.LOCAL_STEER, 0.1)
+    _, ad = steer_lengths(oracles.LOCAL_STEER, 0.2)
+    with pytest.raises(ValueError) as info:
+        M.joint_angles(steer_right=bc, steer_left=ad)
+    assert "steer_right" in str(info.value) and "steer_left" in str(info.value)
+    # an array with one inconsistent element names it
+    bcs = np.array([steer_lengths(oracles.LOCAL_STEER, p)[0] for p in (0.0, 0.1, 0.2)])
+    ads = np.array([steer_lengths(oracles.LOCAL_STEER, p)[1] for p in (0.0, 0.2, 0.2)])
+    with pytest.raises(ValueError, match=r"steer_right\[1\]"):
+        M.joint_angles(steer_right=bcs, steer_left=ads)
+
+
+def test_joint_angles_out_of_stroke_raise_and_nan():
+    theta = 0.1
+    good = rear_length(oracles.LOCAL_REAR, theta)
+    with pytest.raises(ValueError, match=r"rear_pitch = 0\.149"):
+        M.joint_angles(rear_pitch=0.149)
+    with pytest.raises(ValueError, match=r"rear_pitch\[2\]"):
+        M.joint_angles(rear_pitch=np.array([good, good, 0.204]))
+    out = M.joint_angles(rear_pitch=np.array([0.149, good, 0.204]), out_of_stroke="nan").theta_r
+    assert np.isnan(out[0]) and np.isnan(out[2])
+    assert out[1] == pytest.approx(theta, abs=1e-10)
+    assert np.isnan(M.joint_angles(front_pitch=0.21, out_of_stroke="nan").theta_f)
+
+
+def test_joint_angles_length_in_stroke_but_outside_range():
+    # BC can reach at most |B| + |C| = 0.1884 m (< 0.203); lengths above l_BC(phi_hi) map past the steer range
+    top = steer_lengths(oracles.LOCAL_STEER, RANGES.steer.hi)[0]
+    unreachable = 0.195
+    between = 0.5 * (top + 0.1884)
+    for length in (unreachable, between):
+        with pytest.raises(ValueError, match="steer_right"):
+            M.joint_angles(steer_right=length)
+        assert np.isnan(M.joint_angles(steer_right=length, out_of_stroke="nan").phi)
+    # both steer lengths, one out of stroke: NaN with 'nan'
+    bc, ad = steer_lengths(oracles.LOCAL_STEER, 0.1)
+    phi = M.joint_angles(steer_right=np.array([bc, 0.14]), steer_left=np.array([ad, ad]), out_of_stroke="nan").phi
+    assert phi[0] == pytest.approx(0.1, abs=1e-10) and np.isnan(phi[1])
+
+
+def test_joint_angles_bogus_policy():
+    with pytest.raises(ValueError, match="out_of_stroke"):
+        M.joint_angles(rear_pitch=0.17, out_of_stroke="bogus")
