@@ -73,6 +73,24 @@ py::object result(const char* type, py::args values) {
     return py::module_::import("asmkin._results").attr(type)(*values);
 }
 
+using TransformBatch = void (*)(const Mechanism&, const JointArrays&, const double*, std::size_t, double*, LimitCheck);
+
+// forward() and frames(): broadcast the joints (and pose), run `batch` without the GIL into (..., core).
+py::array_t<double> transforms(const Mechanism& self, const py::object& theta_r, const py::object& phi,
+                               const py::object& psi, const py::object& theta_f, const py::object& rear_pose,
+                               bool check_limits, std::vector<py::ssize_t> core, TransformBatch batch) {
+    std::vector<ArrayArg> args{{"theta_r", theta_r}, {"phi", phi}, {"psi", psi}, {"theta_f", theta_f}};
+    if (!rear_pose.is_none()) args.push_back({"rear_pose", pose_values(rear_pose), 1, 6});
+    Broadcast b = broadcast(args);
+    py::array_t<double> out = new_array(b.shape, std::move(core));
+    double* o = out.mutable_data();
+    const JointArrays q{b.data(0), b.data(1), b.data(2), b.data(3)};
+    const double* pose = rear_pose.is_none() ? nullptr : b.data(4);
+    py::gil_scoped_release release;
+    batch(self, q, pose, b.count, o, to_check(check_limits));
+    return out;
+}
+
 constexpr const char* joints_doc =
     "theta_r, phi, psi, theta_f: joint angles [rad], scalars or arrays that broadcast together (integer and float "
     "dtypes are promoted to float64). check_limits: if True (default), ValueError for an angle outside its joint "
@@ -187,36 +205,18 @@ void bind_mechanism(py::module_& m) {
             "forward",
             [](const Mechanism& self, const py::object& theta_r, const py::object& phi, const py::object& psi,
                const py::object& theta_f, const py::object& rear_pose, bool check_limits) {
-                std::vector<ArrayArg> args{{"theta_r", theta_r}, {"phi", phi}, {"psi", psi}, {"theta_f", theta_f}};
-                if (!rear_pose.is_none()) args.push_back({"rear_pose", pose_values(rear_pose), 1, 6});
-                Broadcast b = broadcast(args);
-                py::array_t<double> out = new_array(b.shape, {4, 4});
-                double* o = out.mutable_data();
-                const JointArrays q{b.data(0), b.data(1), b.data(2), b.data(3)};
-                const double* pose = rear_pose.is_none() ? nullptr : b.data(4);
-                py::gil_scoped_release release;
-                forward_batch(self, q, pose, b.count, o, to_check(check_limits));
-                return out;
+                return transforms(self, theta_r, phi, psi, theta_f, rear_pose, check_limits, {4, 4}, forward_batch);
             },
             py::arg("theta_r"), py::arg("phi"), py::arg("psi"), py::arg("theta_f"), py::arg("rear_pose") = py::none(),
             py::arg("check_limits") = true,
             (std::string("⁰T₅, eq. (6): float64 array (..., 4, 4). ") + joints_doc +
-             " rear_pose: (..., 6) as (x1, y1, z1, psi1, theta1, phi1) [m, rad], zeros if None.")
+             " rear_pose: (..., 6) as (x1, y1, z1, psi1, theta1, phi1) [m, rad] or a RearPose, zeros if None.")
                 .c_str())
         .def(
             "frames",
             [](const Mechanism& self, const py::object& theta_r, const py::object& phi, const py::object& psi,
                const py::object& theta_f, const py::object& rear_pose, bool check_limits) {
-                std::vector<ArrayArg> args{{"theta_r", theta_r}, {"phi", phi}, {"psi", psi}, {"theta_f", theta_f}};
-                if (!rear_pose.is_none()) args.push_back({"rear_pose", pose_values(rear_pose), 1, 6});
-                Broadcast b = broadcast(args);
-                py::array_t<double> out = new_array(b.shape, {5, 4, 4});
-                double* o = out.mutable_data();
-                const JointArrays q{b.data(0), b.data(1), b.data(2), b.data(3)};
-                const double* pose = rear_pose.is_none() ? nullptr : b.data(4);
-                py::gil_scoped_release release;
-                frames_batch(self, q, pose, b.count, o, to_check(check_limits));
-                return out;
+                return transforms(self, theta_r, phi, psi, theta_f, rear_pose, check_limits, {5, 4, 4}, frames_batch);
             },
             py::arg("theta_r"), py::arg("phi"), py::arg("psi"), py::arg("theta_f"), py::arg("rear_pose") = py::none(),
             py::arg("check_limits") = true,
