@@ -44,7 +44,8 @@ add_library(asmkin
   cpp/src/joint_range.cpp
   cpp/src/mechanism.cpp
   cpp/src/batch.cpp
-  cpp/src/paper.cpp)
+  cpp/src/paper.cpp
+  cpp/src/workspace.cpp)
 add_library(asmkin::asmkin ALIAS asmkin)
 target_include_directories(asmkin PUBLIC
   "$<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/cpp/include>"

@@ -33,6 +33,10 @@ from ._core import (
     T_2_3,
     T_3_4,
     T_4_5,
+    WorkspaceBounds,
+    WorkspaceCancelled,
+    WorkspaceTooLargeError,
+    WorkspaceVoxels,
     __version__,
     forward,
     frames,
@@ -43,6 +47,7 @@ from ._core import (
     trans,
 )
 from ._results import ActuatedAngles, CylinderLengths
+from .workspace import Workspace
 
 __all__ = [
     "ActuatedAngles",
@@ -68,6 +73,11 @@ __all__ = [
     "T_2_3",
     "T_3_4",
     "T_4_5",
+    "Workspace",
+    "WorkspaceBounds",
+    "WorkspaceCancelled",
+    "WorkspaceTooLargeError",
+    "WorkspaceVoxels",
     "__version__",
     "forward",
     "frames",

@@ -8,4 +8,5 @@ PYBIND11_MODULE(_core, m) {
     asmkin::python::bind_geometry(m);
     asmkin::python::bind_mechanism(m);
     asmkin::python::bind_paper(m);
+    asmkin::python::bind_workspace(m);
 }

@@ -1,0 +1,246 @@
+// The workspace of section 5 (Fig. 11): materialised grids, streamed bounds and voxels. The GIL is
+// released while the core runs; progress and Ctrl-C are handled from the calling thread.
+
+#include <pybind11/eigen.h>
+#include <pybind11/stl.h>
+
+#include "arrays.hpp"
+#include "asmkin/workspace.hpp"
+#include "bindings.hpp"
+
+namespace asmkin::python {
+
+namespace {
+
+std::size_t to_count(const py::object& value, const char* name) {
+    if (py::isinstance<py::bool_>(value) || !py::hasattr(value, "__index__")) {
+        throw py::type_error(std::string(name) + ": expected an integer, got " +
+                             py::str(value.get_type().attr("__name__")).cast<std::string>());
+    }
+    const py::int_ n = py::module_::import("operator").attr("index")(value);
+    const long long v = n.cast<long long>();
+    if (v < 1 || static_cast<unsigned long long>(v) > max_axis_samples) {
+        throw py::value_error(std::string(name) + " = " + std::to_string(v) + ": must be a positive integer, at most " +
+                              std::to_string(max_axis_samples));
+    }
+    return static_cast<std::size_t>(v);
+}
+
+unsigned to_threads(const py::object& threads) {
+    if (threads.is_none()) return 0;
+    const std::size_t n = to_count(threads, "threads");
+    if (n > 1024) throw py::value_error("threads = " + std::to_string(n) + ": must be 1 to 1024, or None for all");
+    return static_cast<unsigned>(n);
+}
+
+Sampling to_sampling(const std::string& by) {
+    if (by == "cylinder") return Sampling::cylinder;
+    if (by == "angle") return Sampling::angle;
+    throw py::value_error("by = '" + by + "': must be 'cylinder' or 'angle'");
+}
+
+WorkspaceGrid to_grid(const py::object& n_steer, const py::object& n_rear, const py::object& n_front,
+                      const py::object& n_roll, const std::string& by, const py::object& roll) {
+    WorkspaceGrid g;
+    g.n_steer = to_count(n_steer, "n_steer");
+    g.n_rear = to_count(n_rear, "n_rear");
+    g.n_front = to_count(n_front, "n_front");
+    g.n_roll = to_count(n_roll, "n_roll");
+    g.by = to_sampling(by);
+    if (!roll.is_none()) {
+        py::array_t<double> r = as_real_array(roll, "roll");
+        if (r.ndim() != 1 || r.shape(0) != 2) throw py::value_error("roll: expected (lo, hi) [rad]");
+        g.roll = std::array<double, 2>{r.at(0), r.at(1)};
+    }
+    g.size();  // count errors before any allocation
+    return g;
+}
+
+// Runs `call(progress)` without the GIL. The progress callback takes the GIL, turns Ctrl-C into a
+// cancellation and drives `progress`: None shows a bar for large grids on a terminal, True always,
+// False never; a callable gets the fraction done (returning False cancels).
+template <class Call>
+auto run(const py::object& progress, std::size_t samples, const char* label, Call call) {
+    py::object bar = py::module_::import("asmkin._progress").attr("make")(progress, samples, label);
+    bool interrupted = false;
+    const Progress report = [&](double fraction) {
+        py::gil_scoped_acquire acquire;
+        if (PyErr_CheckSignals() != 0) {
+            interrupted = true;
+            return false;
+        }
+        if (bar.is_none()) return true;
+        py::object answer = bar(fraction);
+        return !(py::isinstance<py::bool_>(answer) && !answer.cast<bool>());
+    };
+    try {
+        py::gil_scoped_release release;
+        return call(report);
+    } catch (const WorkspaceCancelled&) {
+        if (interrupted) throw py::error_already_set();
+        throw;
+    }
+}
+
+py::array_t<double> checked_out(const py::object& out, std::size_t n) {
+    if (!py::isinstance<py::array>(out)) throw py::type_error("out: expected a numpy.ndarray of float64, shape (" + std::to_string(n) + ", 3)");
+    py::array a = py::reinterpret_borrow<py::array>(out);
+    const bool ok_shape = a.ndim() == 2 && a.shape(0) == static_cast<py::ssize_t>(n) && a.shape(1) == 3;
+    if (!a.dtype().is(py::dtype::of<double>()) || !ok_shape || !(a.flags() & py::array::c_style) || !a.writeable()) {
+        throw py::value_error("out: got dtype " + py::str(a.dtype()).cast<std::string>() + " shape " +
+                              py::str(a.attr("shape")).cast<std::string>() +
+                              "; need a writeable C-contiguous float64 array of shape (" + std::to_string(n) + ", 3)");
+    }
+    return py::reinterpret_borrow<py::array_t<double>>(out);
+}
+
+py::dict axes_dict(const WorkspaceAxes& x) {
+    py::dict d;
+    d["theta_r"] = py::array_t<double>(x.theta_r.size(), x.theta_r.data());
+    d["phi"] = py::array_t<double>(x.phi.size(), x.phi.data());
+    d["psi"] = py::array_t<double>(x.psi.size(), x.psi.data());
+    d["theta_f"] = py::array_t<double>(x.theta_f.size(), x.theta_f.data());
+    return d;
+}
+
+constexpr const char* grid_doc =
+    "n_steer, n_rear, n_front, n_roll: samples of φ, θr, θf, ψ (positive integers; one sample is the neutral "
+    "angle). by: 'cylinder' spreads each cylinder's length evenly across its usable stroke (the steer by the "
+    "extending cylinder, symmetric in φ); 'angle' spreads each joint angle evenly across its range, ends "
+    "included. roll: (lo, hi) [rad] within the roll limits, default the roll limits. threads: None for every "
+    "hardware thread; results are identical bit for bit whatever the count. progress: None (a bar for large "
+    "grids on a terminal), True, False, or a callable taking the fraction done.";
+
+}  // namespace
+
+void bind_workspace(py::module_& m) {
+    py::register_exception<WorkspaceTooLarge>(m, "WorkspaceTooLargeError", PyExc_MemoryError);
+    py::register_exception<WorkspaceCancelled>(m, "WorkspaceCancelled", PyExc_RuntimeError);
+
+    py::class_<WorkspaceBounds>(m, "WorkspaceBounds", "Axis-aligned bounds of a streamed workspace [m].")
+        .def_readonly("min", &WorkspaceBounds::min, "Smallest x, y, z of O5 (3,) [m].")
+        .def_readonly("max", &WorkspaceBounds::max, "Largest x, y, z of O5 (3,) [m].")
+        .def_property_readonly("extent", &WorkspaceBounds::extent, "max − min (3,) [m].")
+        .def_readonly("count", &WorkspaceBounds::count, "Samples visited.")
+        .def("__repr__", [](const WorkspaceBounds& b) {
+            return "WorkspaceBounds(min=[" + fmt(b.min.x()) + ", " + fmt(b.min.y()) + ", " + fmt(b.min.z()) + "], max=[" +
+                   fmt(b.max.x()) + ", " + fmt(b.max.y()) + ", " + fmt(b.max.z()) + "], count=" + std::to_string(b.count) + ")";
+        });
+
+    py::class_<WorkspaceVoxels>(m, "WorkspaceVoxels",
+                                "A voxel occupancy grid of a streamed workspace. Voxel (i, j, k) covers origin + "
+                                "resolution·[i, i+1) × [j, j+1) × [k, k+1) [m].")
+        .def_readonly("resolution", &WorkspaceVoxels::resolution, "Voxel edge [m].")
+        .def_readonly("origin", &WorkspaceVoxels::origin, "Corner of voxel (0, 0, 0) (3,) [m].")
+        .def_readonly("shape", &WorkspaceVoxels::shape, "Voxels along x, y, z.")
+        .def_readonly("bounds", &WorkspaceVoxels::bounds, "Bounds of the samples.")
+        .def_property_readonly("occupied_count", &WorkspaceVoxels::occupied_count, "Occupied voxels.")
+        .def_property_readonly("occupied_volume", &WorkspaceVoxels::occupied_volume, "occupied_count · resolution³ [m³].")
+        .def("occupancy",
+             [](const WorkspaceVoxels& v) {
+                 py::array_t<bool> out({v.shape[0], v.shape[1], v.shape[2]});
+                 bool* o = out.mutable_data();
+                 const std::size_t n = v.shape[0] * v.shape[1] * v.shape[2];
+                 for (std::size_t i = 0; i < n; ++i) o[i] = (v.bits[i / 64] >> (i % 64)) & 1u;
+                 return out;
+             },
+             "The occupancy as a bool array of `shape` (one byte a voxel: 8× the packed grid).")
+        .def("centers",
+             [](const WorkspaceVoxels& v) {
+                 const std::size_t n = v.occupied_count();
+                 py::array_t<double> out({n, std::size_t{3}});
+                 double* o = out.mutable_data();
+                 std::size_t row = 0;
+                 for (std::size_t i = 0; i < v.shape[0]; ++i)
+                     for (std::size_t j = 0; j < v.shape[1]; ++j)
+                         for (std::size_t k = 0; k < v.shape[2]; ++k)
+                             if (v.occupied(i, j, k)) {
+                                 o[3 * row + 0] = v.origin.x() + (static_cast<double>(i) + 0.5) * v.resolution;
+                                 o[3 * row + 1] = v.origin.y() + (static_cast<double>(j) + 0.5) * v.resolution;
+                                 o[3 * row + 2] = v.origin.z() + (static_cast<double>(k) + 0.5) * v.resolution;
+                                 ++row;
+                             }
+                 return out;
+             },
+             "Centres of the occupied voxels, (occupied_count, 3) float64 [m].")
+        .def("__repr__", [](const WorkspaceVoxels& v) {
+            return "WorkspaceVoxels(resolution=" + fmt(v.resolution) + ", shape=(" + std::to_string(v.shape[0]) + ", " +
+                   std::to_string(v.shape[1]) + ", " + std::to_string(v.shape[2]) + "), occupied_count=" +
+                   std::to_string(v.occupied_count()) + ", occupied_volume=" + fmt(v.occupied_volume()) + ")";
+        });
+
+    py::class_<Mechanism> mech = py::reinterpret_borrow<py::class_<Mechanism>>(m.attr("Mechanism"));
+    mech.def(
+            "workspace",
+            [](const Mechanism& self, const py::object& n_steer, const py::object& n_rear, const py::object& n_front,
+               const py::object& n_roll, const std::string& by, const py::object& roll, const py::object& threads,
+               const py::object& out, bool joints, bool poses, const py::object& progress) {
+                const WorkspaceGrid grid = to_grid(n_steer, n_rear, n_front, n_roll, by, roll);
+                const std::size_t n = grid.size();
+                const std::size_t point_bytes = out.is_none() ? workspace_bytes(n, false, false) : 0;
+                check_workspace_memory(point_bytes + workspace_bytes(n, joints, poses) - workspace_bytes(n, false, false));
+                py::array_t<double> points = out.is_none() ? py::array_t<double>({n, std::size_t{3}}) : checked_out(out, n);
+                py::object q = joints ? py::object(py::array_t<double>({n, std::size_t{4}})) : py::none();
+                py::object T = poses ? py::object(py::array_t<double>({n, std::size_t{4}, std::size_t{4}})) : py::none();
+                double* p = points.mutable_data();
+                double* qd = joints ? q.cast<py::array_t<double>>().mutable_data() : nullptr;
+                double* Td = poses ? T.cast<py::array_t<double>>().mutable_data() : nullptr;
+                const unsigned t = to_threads(threads);
+                run(progress, n, "workspace", [&](const Progress& report) {
+                    workspace(self, grid, p, qd, Td, t, report);
+                    return 0;
+                });
+                return py::module_::import("asmkin.workspace")
+                    .attr("Workspace")(points, q, T, py::make_tuple(grid.n_rear, grid.n_steer, grid.n_roll, grid.n_front),
+                                       axes_dict(workspace_axes(self, grid)));
+            },
+            py::arg("n_steer"), py::arg("n_rear"), py::arg("n_front"), py::arg("n_roll") = 1, py::arg("by") = "cylinder",
+            py::arg("roll") = py::none(), py::arg("threads") = py::none(), py::arg("out") = py::none(),
+            py::arg("joints") = true, py::arg("poses") = false, py::arg("progress") = py::none(),
+            (std::string("The workspace of the front unit relative to the rear unit (section 5, Fig. 11) on a grid: an "
+                         "asmkin.Workspace with points (N, 3) float64 [m] (O5 in the rear frame), joints (N, 4) "
+                         "(theta_r, phi, psi, theta_f) [rad] if joints=True, poses (N, 4, 4) ¹T₅ if poses=True, and "
+                         "shape (n_rear, n_steer, n_roll, n_front), the C-order layout of the N points. out: a "
+                         "writeable C-contiguous float64 (N, 3) array for the points. A grid that would not fit in "
+                         "memory raises WorkspaceTooLargeError (a MemoryError) before anything is allocated: use "
+                         "workspace_voxels or workspace_bounds. ") +
+             grid_doc)
+                .c_str())
+        .def(
+            "workspace_bounds",
+            [](const Mechanism& self, const py::object& n_steer, const py::object& n_rear, const py::object& n_front,
+               const py::object& n_roll, const std::string& by, const py::object& roll, const py::object& threads,
+               const py::object& progress) {
+                const WorkspaceGrid grid = to_grid(n_steer, n_rear, n_front, n_roll, by, roll);
+                const unsigned t = to_threads(threads);
+                return run(progress, grid.size(), "workspace_bounds",
+                           [&](const Progress& report) { return workspace_bounds(self, grid, t, report); });
+            },
+            py::arg("n_steer"), py::arg("n_rear"), py::arg("n_front"), py::arg("n_roll") = 1, py::arg("by") = "cylinder",
+            py::arg("roll") = py::none(), py::arg("threads") = py::none(), py::arg("progress") = py::none(),
+            (std::string("Axis-aligned bounds and per-axis extents of the workspace, streamed in bounded memory: a "
+                         "WorkspaceBounds. ") +
+             grid_doc)
+                .c_str())
+        .def(
+            "workspace_voxels",
+            [](const Mechanism& self, double resolution, const py::object& n_steer, const py::object& n_rear,
+               const py::object& n_front, const py::object& n_roll, const std::string& by, const py::object& roll,
+               const py::object& threads, const py::object& progress) {
+                const WorkspaceGrid grid = to_grid(n_steer, n_rear, n_front, n_roll, by, roll);
+                const unsigned t = to_threads(threads);
+                return run(progress, grid.size(), "workspace_voxels",
+                           [&](const Progress& report) { return workspace_voxels(self, grid, resolution, t, report); });
+            },
+            py::arg("resolution"), py::arg("n_steer"), py::arg("n_rear"), py::arg("n_front"), py::arg("n_roll") = 1,
+            py::arg("by") = "cylinder", py::arg("roll") = py::none(), py::arg("threads") = py::none(),
+            py::arg("progress") = py::none(),
+            (std::string("A voxel occupancy grid of the workspace at `resolution` [m], streamed: no point is stored, "
+                         "so 10⁹ samples and more run in bounded memory (at most 64 MiB of voxels a thread; a finer "
+                         "grid raises WorkspaceTooLargeError). Returns WorkspaceVoxels with occupied_count, "
+                         "occupied_volume [m³], bounds, occupancy() and centers(). ") +
+             grid_doc)
+                .c_str());
+}
+
+}  // namespace asmkin::python
