@@ -2,24 +2,16 @@
 # Added by the top-level CMakeLists.txt when ASMKIN_BUILD_TESTS=ON. Catch2 v2 (Debian's catch2) or v3.
 find_package(Catch2 REQUIRED)
 
-add_executable(asmkin_tests
-  test_transforms.cpp
-  test_chain.cpp
-  test_cylinder_linkage.cpp
-  test_steer_linkage.cpp
-  test_rear_pitch_linkage.cpp
-  test_front_pitch_linkage.cpp
-  test_joint_range.cpp
-  test_mechanism.cpp
-  test_batch.cpp
-  test_paper.cpp)
+# Every test_<concept>.cpp beside this file, one per header of the core.
+file(GLOB ASMKIN_TEST_SOURCES CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/test_*.cpp")
+add_executable(asmkin_tests ${ASMKIN_TEST_SOURCES})
 
 if(Catch2_VERSION VERSION_GREATER_EQUAL 3)
   # v3 is a compiled library with its own main.
   target_link_libraries(asmkin_tests PRIVATE asmkin::asmkin Catch2::Catch2WithMain)
   target_compile_definitions(asmkin_tests PRIVATE ASMKIN_CATCH2_V3=1)
 else()
-  target_sources(asmkin_tests PRIVATE test_main.cpp)
+  target_sources(asmkin_tests PRIVATE main.cpp)
   target_link_libraries(asmkin_tests PRIVATE asmkin::asmkin Catch2::Catch2)
 endif()
 target_compile_features(asmkin_tests PRIVATE cxx_std_17)
