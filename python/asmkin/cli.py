@@ -6,24 +6,40 @@ from pathlib import Path
 from typing import List, Optional
 
 from ._core import Mechanism
-from .reproduce import format_markdown, range_table, write_tables
+from .reproduce import PLOT_INSTALL_HINT, figures_available, format_markdown, range_table, write_figures, write_tables
 
 
 def _reproduce(args: argparse.Namespace) -> int:
-    rows = range_table(Mechanism.reference())
+    m = Mechanism.reference()
+    rows = range_table(m)
     print("Joint ranges of the reference design, paper against computed:\n")
     print(format_markdown(rows))
-    if args.out is not None:
-        for path in write_tables(rows, Path(args.out)):
-            print(f"wrote {path}")
+    if args.out is None:
+        print("Pass --out DIR to write the table (Markdown, CSV) and Figs. 8-11 (PNG, SVG).")
+        return 0
+    out = Path(args.out)
+    for path in write_tables(rows, out):
+        print(f"wrote {path}")
+    if args.no_figures:
+        return 0
+    if not figures_available():
+        print(f"Figs. 8-11 not written: they need matplotlib, which is not installed. To get them: "
+              f"{PLOT_INSTALL_HINT}")
+        return 0
+    for path in write_figures(m, out):
+        print(f"wrote {path}")
     return 0
 
 
 def main(argv: Optional[List[str]] = None) -> int:
     parser = argparse.ArgumentParser(prog="asmkin", description="Kinematics of a 4-DOF articulated steering mechanism.")
     commands = parser.add_subparsers(dest="command", required=True)
-    reproduce = commands.add_parser("reproduce", help="print the paper's range table, computed; write it with --out")
-    reproduce.add_argument("--out", metavar="DIR", help="directory for ranges.md and ranges.csv")
+    reproduce = commands.add_parser(
+        "reproduce", help="print the paper's range table, computed; write it and Figs. 8-11 with --out")
+    reproduce.add_argument(
+        "--out", metavar="DIR",
+        help="directory for ranges.md, ranges.csv and the figures fig08_steer ... fig11_workspace (.png, .svg)")
+    reproduce.add_argument("--no-figures", action="store_true", help="with --out, write the table only")
     reproduce.set_defaults(run=_reproduce)
     args = parser.parse_args(argv)
     return args.run(args)

@@ -1,12 +1,14 @@
-"""Reproduce the paper's results: the joint-range table of sections 5 and the abstract.
+"""Reproduce the paper's results: the joint-range table of section 5 and the abstract, and Figs. 8-11.
 
 The paper reports: "the maximum steer angle is beyond 0.4 rad, the range of the rear pitch angle is
-(-0.22, 0.27) rad, and the range of the front pitch angle is (-0.45, 0.5) rad".
+(-0.22, 0.27) rad, and the range of the front pitch angle is (-0.45, 0.5) rad". The figures are drawn by
+:mod:`asmkin.plotting`, which needs matplotlib (``pip install "asmkin[plot]"``); the table does not.
 """
 
 import csv
+import importlib
 from pathlib import Path
-from typing import Dict, List, NamedTuple, Optional
+from typing import Dict, List, NamedTuple, Optional, Sequence
 
 from ._core import JointRange, Mechanism
 
@@ -79,3 +81,25 @@ def write_tables(rows: List[Dict[str, str]], out: Path) -> List[Path]:
         writer.writeheader()
         writer.writerows(rows)
     return [md, csv_path]
+
+
+#: How to get what the figures need.
+PLOT_INSTALL_HINT = 'pip install "asmkin[plot]"'
+
+
+def figures_available() -> bool:
+    """True if matplotlib can be imported, so that :func:`write_figures` can draw."""
+    try:
+        importlib.import_module("matplotlib.figure")
+    except ImportError:
+        return False
+    return True
+
+
+def write_figures(mechanism: Mechanism, out: Path, formats: Sequence[str] = ("png", "svg")) -> List[Path]:
+    """Writes Figs. 8-11 of the paper into `out` (``fig08_steer.png`` ... ``fig11_workspace.svg``, see
+    ``asmkin.plotting.FIGURES``); returns their paths. Raises ImportError, naming
+    :data:`PLOT_INSTALL_HINT`, if matplotlib is missing."""
+    from .plotting import save_figures  # matplotlib is imported only here
+
+    return save_figures(out, mechanism, formats=formats)

@@ -1,12 +1,16 @@
 """`python -m asmkin reproduce --out DIR`: the printed table, ranges.md and ranges.csv, checked against
-the paper's numbers (section 5) and against the reference design's computed ranges."""
+the paper's numbers (section 5) and against the reference design's computed ranges; Figs. 8-11 written
+as valid PNG and SVG; without matplotlib, the table alone and how to get the figures."""
 
 import csv
 import os
 import re
 import shutil
+import struct
 import subprocess
 import sys
+import time
+import xml.etree.ElementTree as ET
 from pathlib import Path
 
 import pytest
@@ -18,10 +22,22 @@ TOL = 0.005
 NUMBER = r"[-+]?\d+\.\d+"
 
 
+TABLES = ["ranges.csv", "ranges.md"]
+FIGURES = [f"{stem}.{ext}" for stem in ("fig08_steer", "fig09_rear_pitch", "fig10_front_pitch", "fig11_workspace")
+           for ext in ("png", "svg")]
+#: `reproduce` should take under ~20 s on 2 cores; this bound only catches a gross regression on a busy
+#: machine.
+MAX_SECONDS = 60
+ENV = {**os.environ, "PYTHONDONTWRITEBYTECODE": "1", "MPLBACKEND": "Agg"}
+#: Runs the CLI with matplotlib made unimportable, as on an install without the [plot] extra.
+WITHOUT_MATPLOTLIB = (
+    "import sys; sys.modules['matplotlib'] = None; from asmkin.cli import main; sys.exit(main(sys.argv[1:]))"
+)
+
+
 def run(*args, cwd):
     return subprocess.run(
-        [sys.executable, "-m", "asmkin", *args], cwd=cwd, capture_output=True, text=True, timeout=120,
-        env={**os.environ, "PYTHONDONTWRITEBYTECODE": "1"},
+        [sys.executable, "-m", "asmkin", *args], cwd=cwd, capture_output=True, text=True, timeout=120, env=ENV,
     )
 
 
@@ -29,8 +45,14 @@ def run(*args, cwd):
 def reproduced(tmp_path_factory):
     cwd = tmp_path_factory.mktemp("cwd")
     out = cwd / "nested" / "out"  # does not exist yet
+    start = time.perf_counter()
     proc = run("reproduce", "--out", str(out), cwd=cwd)
+    proc.seconds = time.perf_counter() - start
     return proc, out
+
+
+def wrote(stdout):
+    return [Path(line.split(" ", 1)[1]) for line in stdout.splitlines() if line.startswith("wrote ")]
 
 
 def table_lines(text):
@@ -54,10 +76,75 @@ def test_exit_status_and_output(reproduced):
     proc, out = reproduced
     assert proc.returncode == 0, proc.stderr
     assert "Joint ranges" in proc.stdout
-    wrote = [line for line in proc.stdout.splitlines() if line.startswith("wrote ")]
-    assert sorted(Path(w.split(" ", 1)[1]).name for w in wrote) == ["ranges.csv", "ranges.md"]
-    for w in wrote:
-        assert Path(w.split(" ", 1)[1]).resolve().parent == out.resolve()
+    paths = wrote(proc.stdout)
+    assert [p.name for p in paths] == ["ranges.md", "ranges.csv", *FIGURES]
+    for p in paths:
+        assert p.resolve().parent == out.resolve() and p.is_file()
+    assert sorted(p.name for p in out.iterdir()) == sorted(TABLES + FIGURES)
+    assert proc.seconds < MAX_SECONDS
+
+
+def png_size(data):
+    """(width, height) from a PNG's IHDR chunk, after checking the signature and the chunk order."""
+    assert data[:8] == b"\x89PNG\r\n\x1a\n"
+    length, kind = struct.unpack(">I4s", data[8:16])
+    assert kind == b"IHDR" and length == 13
+    width, height = struct.unpack(">II", data[16:24])
+    assert data[-12:] == b"\x00\x00\x00\x00IEND\xaeB`\x82"
+    return width, height
+
+
+@pytest.mark.parametrize("name", [f for f in FIGURES if f.endswith(".png")])
+def test_figures_are_valid_png(reproduced, name):
+    _, out = reproduced
+    width, height = png_size((out / name).read_bytes())
+    assert width >= 1000 and height >= 800  # 200 dpi
+    image = pytest.importorskip("matplotlib.image").imread(out / name)  # decodes the whole image
+    assert image.shape[:2] == (height, width)
+    assert image[..., :3].std() > 0.05  # not blank
+
+
+@pytest.mark.parametrize("name", [f for f in FIGURES if f.endswith(".svg")])
+def test_figures_are_valid_svg(reproduced, name):
+    _, out = reproduced
+    root = ET.parse(out / name).getroot()
+    assert root.tag == "{http://www.w3.org/2000/svg}svg"
+    assert float(root.get("width").rstrip("pt")) > 300 and float(root.get("height").rstrip("pt")) > 300
+    assert len(list(root.iter("{http://www.w3.org/2000/svg}path"))) > 50  # vector lines and text
+    if name.startswith("fig11"):  # the workspace points are embedded as one raster image per panel
+        assert len(list(root.iter("{http://www.w3.org/2000/svg}image"))) >= 4
+
+
+def test_svg_is_the_same_from_run_to_run(reproduced, tmp_path):
+    _, out = reproduced
+    proc = run("reproduce", "--out", str(tmp_path), cwd=tmp_path)
+    assert proc.returncode == 0, proc.stderr
+    for name in FIGURES:
+        if name.endswith(".svg"):
+            assert (tmp_path / name).read_bytes() == (out / name).read_bytes(), name
+
+
+def test_without_matplotlib_writes_the_table_and_says_how(tmp_path):
+    out = tmp_path / "out"
+    proc = subprocess.run([sys.executable, "-c", WITHOUT_MATPLOTLIB, "reproduce", "--out", str(out)], cwd=tmp_path,
+                          capture_output=True, text=True, timeout=120, env=ENV)
+    assert proc.returncode == 0, proc.stderr
+    assert len(table_lines(proc.stdout)) == 5
+    assert [p.name for p in wrote(proc.stdout)] == ["ranges.md", "ranges.csv"]
+    assert sorted(p.name for p in out.iterdir()) == TABLES
+    assert 'pip install "asmkin[plot]"' in proc.stdout and "matplotlib" in proc.stdout
+
+
+def test_plotting_without_matplotlib_names_the_extra(tmp_path):
+    code = "import sys; sys.modules['matplotlib'] = None\nimport asmkin.plotting"
+    proc = subprocess.run([sys.executable, "-c", code], cwd=tmp_path, capture_output=True, text=True, timeout=60)
+    assert proc.returncode != 0 and 'pip install "asmkin[plot]"' in proc.stderr
+
+
+def test_no_figures_writes_the_table_only(tmp_path):
+    proc = run("reproduce", "--out", str(tmp_path / "out"), "--no-figures", cwd=tmp_path)
+    assert proc.returncode == 0, proc.stderr
+    assert sorted(p.name for p in (tmp_path / "out").iterdir()) == TABLES
 
 
 def test_printed_table_against_the_paper(reproduced):

@@ -1,0 +1,563 @@
+"""Figures 8-11 of section 5 of the paper, drawn from the library (needs matplotlib: ``asmkin[plot]``).
+
+Each figure has a pure-data function, which returns a named tuple of NumPy arrays in SI units (metres,
+radians) on which the paper's statements can be checked without looking at an image, and a drawing
+function, which plots that data (lengths in millimetres, angles in radians) and returns the
+``matplotlib.figure.Figure``:
+
+======  ==========================  ============================  ==========================================
+figure  data                        drawing                       the paper says (section 5)
+======  ==========================  ============================  ==========================================
+Fig. 8  :func:`fig08_data`          :func:`fig08_steer`           the "elongation" and "shortening" curves are
+                                                                  nearly equal for small φ, symmetric about
+                                                                  the origin; the maximum steer is > 0.4 rad
+Fig. 9  :func:`fig09_data`          :func:`fig09_rear_pitch`      nonlinear; θr in (−0.22, 0.27) rad
+Fig. 10 :func:`fig10_data`          :func:`fig10_front_pitch`     nonlinear; θf in (−0.45, 0.5) rad
+Fig. 11 :func:`fig11_data`          :func:`fig11_workspace`       symmetric about y = 0; the depression angle
+                                                                  exceeds the elevation angle
+======  ==========================  ============================  ==========================================
+
+The drawing functions create a figure of their own (a bare ``Figure``, not registered with pyplot, so
+no GUI backend is needed and nothing has to be closed), or draw into the ``ax`` (Figs. 8-10) or ``fig``
+(Fig. 11) given. Every figure takes the mechanism to draw (default ``Mechanism.reference()``) and uses
+only the library's public API (``linkage``, ``joint_ranges``, ``cylinder``, ``workspace``).
+:func:`save_figures` writes all four as PNG and SVG; ``asmkin reproduce --out DIR`` calls it.
+
+>>> from asmkin import plotting
+>>> d = plotting.fig09_data(n=101)
+>>> bool(abs(d.theta[0] + 0.22) < 0.005 and abs(d.theta[-1] - 0.27) < 0.005)
+True
+>>> fig = plotting.fig09_rear_pitch()   # matplotlib.figure.Figure; fig.savefig("fig09.png")
+"""
+
+from pathlib import Path
+from typing import Callable, Dict, List, NamedTuple, Optional, Sequence, Tuple
+
+import numpy as np
+
+try:
+    import matplotlib
+    import matplotlib.colors
+    import matplotlib.ticker
+    from matplotlib.figure import Figure
+except ImportError as exc:  # pragma: no cover - exercised by the CLI test without matplotlib
+    raise ImportError('asmkin.plotting needs matplotlib: pip install "asmkin[plot]"') from exc
+
+from ._core import Cylinder, JointRange, Mechanism
+from .reproduce import PAPER_MIN_STEER, PAPER_RANGES
+
+__all__ = [
+    "FIG11_SAMPLES",
+    "FIGURES",
+    "Fig08Data",
+    "Fig11Data",
+    "PitchCurve",
+    "angles_below_horizontal",
+    "chord_deviation",
+    "fig08_data",
+    "fig08_steer",
+    "fig09_data",
+    "fig09_rear_pitch",
+    "fig10_data",
+    "fig10_front_pitch",
+    "fig11_data",
+    "fig11_workspace",
+    "save_figures",
+]
+
+MM = 1e3  #: metres to millimetres, for the axes
+
+#: Sample counts of Fig. 11 (O5 over θr × φ × θf, each cylinder length evenly across its stroke, range
+#: ends included, ψ = 0): 21 · 41 · 41 = 35 301 points. Enough for every view to read as a region; the
+#: depression and elevation are set by range ends, which every grid contains, so they do not depend on
+#: the counts. Computing the grid takes milliseconds; drawing it and saving PNG and SVG about 2 s, and
+#: ``asmkin reproduce --out`` writes all four figures in under 10 s on 2 cores.
+FIG11_SAMPLES = {"n_steer": 41, "n_rear": 21, "n_front": 41}
+
+_PAPER = {p.joint: p for p in PAPER_RANGES}
+_CURVE = {"color": "C0", "lw": 2.0}
+_CURVE2 = {"color": "C3", "lw": 2.0, "ls": (0, (6, 2))}
+_STROKE = {"color": "0.35", "ls": "--", "lw": 1.0}
+_END = {"color": "0.35", "ls": ":", "lw": 1.0}
+_PAPER_LINE = {"color": "C2", "ls": "-.", "lw": 1.0}
+
+
+def _reference(m: Optional[Mechanism]) -> Mechanism:
+    return Mechanism.reference() if m is None else m
+
+
+def _check_n(n: int, minimum: int = 3) -> int:
+    if isinstance(n, bool) or int(n) != n or n < minimum:
+        raise ValueError(f"n must be an integer >= {minimum}, got {n!r}")
+    return int(n)
+
+
+def chord_deviation(x: np.ndarray, y: np.ndarray) -> np.ndarray:
+    """y minus the straight line through the curve's first and last points, at each x.
+
+    The largest absolute value measures how far a relation departs from a linear one over its whole
+    range (for Figs. 9-10: how far θ(Δl) departs from the straight line through the range ends).
+    """
+    x, y = np.asarray(x, dtype=float), np.asarray(y, dtype=float)
+    return y - (y[0] + (x - x[0]) * (y[-1] - y[0]) / (x[-1] - x[0]))
+
+
+# --------------------------------------------------------------------------------------------- Fig. 8
+
+
+class Fig08Data(NamedTuple):
+    """Fig. 8: the steer angle against the length change of both steer cylinders (SI units)."""
+
+    phi: np.ndarray  #: steer angle φ [rad], n samples across the steer range, ends included
+    elongation: np.ndarray  #: Δl_BC = l_BC(φ) − l_BC(0) of BC, the right cylinder [m] (eq. (11))
+    shortening: np.ndarray  #: Δl_AD = l_AD(0) − l_AD(φ) of AD, the left cylinder [m] (eq. (12))
+    steer_range: JointRange  #: the computed steer range and what limits each end
+    elongation_stroke: Tuple[float, float]  #: Δl_BC at BC's (min, max) length [m]
+    shortening_stroke: Tuple[float, float]  #: Δl_AD at AD's (max, min) length [m] (ascending)
+
+    def difference(self) -> np.ndarray:
+        """Δl_BC − Δl_AD at each φ [m]: the paper's point (5), "the elongation length and the shorten
+        length ... are different", due to the trapezoidal linkage of Fig. 4(b). It is even in φ."""
+        return self.elongation - self.shortening
+
+
+def fig08_data(m: Optional[Mechanism] = None, n: int = 201) -> Fig08Data:
+    """The data of Fig. 8: Δl_BC (elongation) and Δl_AD (shortening) at n steer angles over the range.
+
+    The paper, section 5: "(1) when the steer angle φ is small, the elongation and the shortening
+    distance are approximately the same; (2) the 'elongation' curve and the 'shortening' curve are
+    symmetrical about the origin; (3) the part of the 'elongation' curve less than zero means that the
+    piston rod of steer cylinder moves inward, similarily, the part of the 'shortening' curve less than
+    zero means that the piston rod has an outward movement; (4) the maximum steer angle is more than
+    0.4 rad; (5) when the steer angle φ is certain, the elongation length and the shorten length of steer
+    cylinders are different". Symmetry (2) is exact: l_AD(φ) = l_BC(−φ), so Δl_AD(φ) = −Δl_BC(−φ). With an
+    odd n the samples are symmetric about φ = 0 and include it.
+    """
+    m = _reference(m)
+    n = _check_n(n)
+    steer = m.joint_ranges().steer
+    phi = np.linspace(steer.lo, steer.hi, n)
+    bc, ad = m.linkage(Cylinder.steer_right), m.linkage(Cylinder.steer_left)
+    spec = m.cylinder
+    return Fig08Data(
+        phi=phi,
+        elongation=np.asarray(bc.length(phi), dtype=float) - bc.neutral_length(),
+        shortening=ad.neutral_length() - np.asarray(ad.length(phi), dtype=float),
+        steer_range=steer,
+        elongation_stroke=(spec.min_length - bc.neutral_length(), spec.max_length - bc.neutral_length()),
+        shortening_stroke=(ad.neutral_length() - spec.max_length, ad.neutral_length() - spec.min_length),
+    )
+
+
+def _new_axes(ax, figsize):
+    if ax is None:
+        fig = Figure(figsize=figsize, layout="constrained")
+        ax = fig.add_subplot()
+    return ax.figure, ax
+
+
+def _minus(text: str) -> str:
+    """Typographic minus signs, as on matplotlib's tick labels."""
+    return text.replace("-", "\u2212")
+
+
+def _degrees_axis(ax, label: str) -> None:
+    sec = ax.secondary_yaxis("right", functions=(np.degrees, np.radians))
+    sec.set_ylabel(label)
+
+
+def _mark_strokes(ax, xs: Sequence[float], label: str = "stroke limits") -> None:
+    for i, x in enumerate(sorted(set(np.round(np.asarray(xs, dtype=float) * MM, 9)))):
+        ax.axvline(x, **_STROKE, label=label if i == 0 else "_nolegend_", gid="stroke_limit")
+
+
+#: The paper's names of the cylinders (Figs. 4(b), 6, 7).
+_PIN_NAMES = {"steer_right": "BC", "steer_left": "AD", "rear_pitch": "EF", "front_pitch": "CD"}
+_KIND_NAMES = {"min_length": "fully retracted", "max_length": "fully extended"}
+
+
+def _mark_range_ends(ax, r: JointRange, symbol: str, paper: Tuple[Optional[float], Optional[float]],
+                     side: Tuple[str, str]) -> None:
+    """Dotted lines at the computed range ends (lo, hi), annotated on the given side ("left"/"right") with
+    the value, the paper's value and the stroke limit that sets the end."""
+    for i, (value, p, limit, where) in enumerate(zip((r.lo, r.hi), paper, (r.lo_limit, r.hi_limit), side)):
+        ax.axhline(value, **_END, label="range ends (computed)" if i == 0 else "_nolegend_", gid="range_end")
+        text = f"{symbol} = {value:+.4f} rad"
+        if p is not None:
+            text += f" (paper {p:+.2f})"
+        text += f", {_PIN_NAMES[limit.cylinder.name]} {_KIND_NAMES[limit.kind.name]}"
+        x, ha = (0.015, "left") if where == "left" else (0.985, "right")
+        above = value > 0
+        ax.annotate(_minus(text), (x, value), xycoords=("axes fraction", "data"), ha=ha,
+                    va="bottom" if above else "top", fontsize=8, color="0.15",
+                    xytext=(0, 2 if above else -2), textcoords="offset points", gid="range_end_label")
+
+
+def _inset(ax, bounds, x, y, xlabel: str, ylabel: str, color: str, gid: str):
+    inset = ax.inset_axes(bounds)
+    inset.plot(x, y, color=color, lw=1.2, gid=gid)
+    inset.axhline(0, color="0.6", lw=0.6)
+    inset.set_xlabel(xlabel, fontsize=7, labelpad=1)
+    inset.set_ylabel(ylabel, fontsize=7, labelpad=1)
+    inset.tick_params(labelsize=7, pad=1.5)
+    inset.locator_params(nbins=4)
+    inset.grid(True, lw=0.4, alpha=0.6)
+    return inset
+
+
+def fig08_steer(m: Optional[Mechanism] = None, *, n: int = 201, ax=None) -> Figure:
+    """Fig. 8 of the paper, "Relationship between Steer Angle and Length Variation of Steer Cylinder".
+
+    The steer angle φ [rad] against the elongation Δl_BC = l_BC − l_BC(0) of the right cylinder BC and
+    the shortening Δl_AD = l_AD(0) − l_AD of the left cylinder AD [mm], over the computed steer range
+    (data: :func:`fig08_data`). Dashed: the stroke limits (both cylinders are at mid-stroke at φ = 0, so
+    BC's and AD's limits coincide); dotted: the range ends, each reached with a cylinder fully retracted;
+    dash-dotted: the paper's "more than 0.4 rad". The inset shows Δl_BC − Δl_AD [µm], the paper's
+    point (5): the two differ, by a few tens of micrometres in this design, and agree to first order
+    for small φ (point (1)). Draws into ``ax`` if given; returns the figure.
+    """
+    d = fig08_data(m, n)
+    fig, ax = _new_axes(ax, (6.4, 4.8))
+    ax.plot(d.elongation * MM, d.phi, **_CURVE, gid="elongation",
+            label=r"elongation $\Delta l_{BC} = l_{BC} - l_{BC}(0)$ (BC, right)")
+    ax.plot(d.shortening * MM, d.phi, **_CURVE2, gid="shortening",
+            label=r"shortening $\Delta l_{AD} = l_{AD}(0) - l_{AD}$ (AD, left)")
+    _mark_strokes(ax, d.elongation_stroke + d.shortening_stroke)
+    _mark_range_ends(ax, d.steer_range, r"$\varphi$", (None, None), ("right", "left"))
+    paper = rf"paper: $|\varphi|_{{\mathrm{{max}}}} > {PAPER_MIN_STEER:.1f}$ rad"
+    for i, s in enumerate((-1, 1)):
+        ax.axhline(s * PAPER_MIN_STEER, **_PAPER_LINE, gid="paper", label=paper if i == 0 else "_nolegend_")
+    ax.plot([0], [0], "k+", ms=8, label="_nolegend_", gid="origin")
+    ax.axhline(0, color="0.8", lw=0.6, zorder=0)
+    ax.axvline(0, color="0.8", lw=0.6, zorder=0)
+    ax.set_xlabel("length change of the steer cylinders [mm]")
+    ax.set_ylabel(r"steer angle $\varphi$ [rad]")
+    ax.set_title("Fig. 8  Steer angle against length change of the steer cylinders", fontsize=10)
+    half = max(abs(x) for x in d.elongation_stroke + d.shortening_stroke) * MM
+    ax.set_xlim(-1.12 * half, 1.12 * half)
+    ax.set_ylim(-1.25 * d.steer_range.hi, 1.25 * d.steer_range.hi)
+    _degrees_axis(ax, r"steer angle $\varphi$ [°]")
+    ax.legend(loc="lower right", bbox_to_anchor=(0.985, 0.17), fontsize=8, framealpha=0.95)
+    _inset(ax, [0.19, 0.56, 0.27, 0.22], d.phi, d.difference() * 1e6, r"$\varphi$ [rad]",
+           r"$\Delta l_{BC} - \Delta l_{AD}$ [µm]", "k", "difference")
+    ax.grid(True, lw=0.4, alpha=0.5)
+    return fig
+
+
+# ------------------------------------------------------------------------------------------ Figs. 9, 10
+
+
+class PitchCurve(NamedTuple):
+    """Figs. 9 and 10: a pitch angle against its cylinder's length change (SI units)."""
+
+    joint: str  #: "rear_pitch" or "front_pitch" (a field of JointRanges)
+    theta: np.ndarray  #: pitch angle [rad], n samples across the range, ends included
+    elongation: np.ndarray  #: Δl = l(θ) − l(0) [m] (the paper's Δl_EF, Δl_CD)
+    moment_arm: np.ndarray  #: dl/dθ at each θ [m]
+    pitch_range: JointRange  #: the computed range and what limits each end
+    paper_range: Tuple[float, float]  #: the range the paper states [rad]
+    stroke: Tuple[float, float]  #: Δl at the cylinder's (min, max) length [m]
+
+    def slope_variation(self) -> float:
+        """max |dθ/dΔl| / min |dθ/dΔl| − 1 over the range: 0 for a linear relation."""
+        arm = np.abs(self.moment_arm)
+        return float(arm.max() / arm.min() - 1.0)
+
+    def nonlinearity(self) -> float:
+        """The largest |θ − straight line through the range ends| [rad] (:func:`chord_deviation`)."""
+        return float(np.abs(chord_deviation(self.elongation, self.theta)).max())
+
+
+def _pitch_data(m: Optional[Mechanism], joint: str, cylinder: Cylinder, n: int) -> PitchCurve:
+    m = _reference(m)
+    n = _check_n(n)
+    r = getattr(m.joint_ranges(), joint)
+    theta = np.linspace(r.lo, r.hi, n)
+    link = m.linkage(cylinder)
+    l0 = link.neutral_length()
+    p = _PAPER[joint]
+    return PitchCurve(
+        joint=joint,
+        theta=theta,
+        elongation=np.asarray(link.length(theta), dtype=float) - l0,
+        moment_arm=np.asarray(link.moment_arm(theta), dtype=float),
+        pitch_range=r,
+        paper_range=(p.lo, p.hi),
+        stroke=(m.cylinder.min_length - l0, m.cylinder.max_length - l0),
+    )
+
+
+def fig09_data(m: Optional[Mechanism] = None, n: int = 201) -> PitchCurve:
+    """The data of Fig. 9: the rear pitch angle θr against the elongation Δl_EF = l_EF − l_EF(0).
+
+    The paper, section 5: "Fig. 9 and Fig. 10 sugest that: (1) the relationsip between the pitch angle
+    and the lenthen variation of pitch cylinders is nonlinear; (2) the range of the rear pitch angle is
+    (−0.22, 0.27) rad". Lengths from eqs. (18)-(22); θr > 0 turns the front unit down and shortens EF.
+    """
+    return _pitch_data(m, "rear_pitch", Cylinder.rear_pitch, n)
+
+
+def fig10_data(m: Optional[Mechanism] = None, n: int = 201) -> PitchCurve:
+    """The data of Fig. 10: the front pitch angle θf against the elongation Δl_CD = l_CD − l_CD(0).
+
+    The paper, section 5: "(1) the relationsip between the pitch angle and the lenthen variation of pitch
+    cylinders is nonlinear; ... (3) the range of the front pitch angle is (−0.45, 0.5) rad". Lengths from
+    eq. (25); θf > 0 turns the front unit down and shortens CD (docs/errata.md, front pitch convention).
+    """
+    return _pitch_data(m, "front_pitch", Cylinder.front_pitch, n)
+
+
+def _pitch_figure(d: PitchCurve, ax, symbol: str, cylinder: str, title: str) -> Figure:
+    fig, ax = _new_axes(ax, (6.4, 4.8))
+    name = d.joint.replace("_", " ")
+    ax.plot(d.elongation * MM, d.theta, **_CURVE, gid="curve",
+            label=rf"${symbol}$ against $\Delta l_{{{cylinder}}} = l_{{{cylinder}}} - l_{{{cylinder}}}(0)$")
+    ax.plot(d.elongation[[0, -1]] * MM, d.theta[[0, -1]], color="C1", lw=1.0, ls=(0, (4, 2)), gid="chord",
+            label="straight line through the range ends")
+    ax.plot(d.elongation[[0, -1]] * MM, d.theta[[0, -1]], "o", color="C0", ms=5, gid="range_end_points",
+            label="_nolegend_")
+    _mark_strokes(ax, d.stroke)
+    _mark_range_ends(ax, d.pitch_range, f"${symbol}$", d.paper_range, ("left", "right"))
+    ax.axhline(0, color="0.8", lw=0.6, zorder=0)
+    ax.axvline(0, color="0.8", lw=0.6, zorder=0)
+    ax.set_xlabel(rf"length change $\Delta l_{{{cylinder}}}$ of the {name} cylinder [mm]")
+    ax.set_ylabel(rf"{name} angle ${symbol}$ [rad]")
+    ax.set_title(title, fontsize=10)
+    lo, hi = d.pitch_range
+    span = hi - lo
+    ax.set_ylim(lo - 0.22 * span, hi + 0.22 * span)
+    xs = np.array(d.stroke) * MM
+    pad = 0.08 * (xs[1] - xs[0])
+    ax.set_xlim(xs[0] - pad, xs[1] + pad)
+    # each stroke limit labelled on its outer side, in the margin left by the x limits
+    for x, text, ha, dx in zip(xs, (f"{cylinder} fully retracted", f"{cylinder} fully extended"),
+                               ("right", "left"), (-2, 2)):
+        ax.annotate(text, (x, 0.5), xycoords=("data", "axes fraction"), rotation=90, ha=ha, va="center",
+                    fontsize=7, color="0.35", xytext=(dx, 0), textcoords="offset points", gid="stroke_label")
+    _degrees_axis(ax, rf"{name} angle ${symbol}$ [°]")
+    ax.legend(loc="lower left", bbox_to_anchor=(0.11, 0.17), fontsize=8, framealpha=0.95)
+    _inset(ax, [0.56, 0.54, 0.3, 0.22], d.elongation * MM, chord_deviation(d.elongation, d.theta) * 1e3,
+           rf"$\Delta l_{{{cylinder}}}$ [mm]", f"${symbol}$ − line [mrad]", "C1", "deviation")
+    ax.grid(True, lw=0.4, alpha=0.5)
+    return fig
+
+
+def fig09_rear_pitch(m: Optional[Mechanism] = None, *, n: int = 201, ax=None) -> Figure:
+    """Fig. 9 of the paper, "Relationship between Rear Pitch Angle and Length Variation of Rear Pitch
+    Cylinder": θr [rad] against Δl_EF [mm] (data: :func:`fig09_data`).
+
+    Dashed: the stroke limits; dotted: the range ends, annotated with the computed value, the paper's
+    (−0.22, 0.27) rad and the stroke limit that sets each; thin dashed: the straight line through the
+    range ends. The inset shows θr minus that line [mrad], the curvature the paper calls nonlinear.
+    Draws into ``ax`` if given; returns the figure.
+    """
+    return _pitch_figure(fig09_data(m, n), ax, r"\theta_r", "EF",
+                         "Fig. 9  Rear pitch angle against length change of the rear pitch cylinder")
+
+
+def fig10_front_pitch(m: Optional[Mechanism] = None, *, n: int = 201, ax=None) -> Figure:
+    """Fig. 10 of the paper, "Relationship between Front Pitch Angle and Length Variation of Front Pitch
+    Cylinder": θf [rad] against Δl_CD [mm] (data: :func:`fig10_data`).
+
+    Marked as in :func:`fig09_rear_pitch`, with the paper's range (−0.45, 0.5) rad. Draws into ``ax`` if
+    given; returns the figure.
+    """
+    return _pitch_figure(fig10_data(m, n), ax, r"\theta_f", "CD",
+                         "Fig. 10  Front pitch angle against length change of the front pitch cylinder")
+
+
+# -------------------------------------------------------------------------------------------- Fig. 11
+
+
+def angles_below_horizontal(points: np.ndarray, vertex: Sequence[float] = (0.0, 0.0, 0.0)) -> np.ndarray:
+    """The angle of each point below the rear unit's horizontal plane, seen from ``vertex`` [rad].
+
+    For p − vertex = (dx, dy, dz) in the rear frame 1, the angle is atan2(−dz, √(dx² + dy²)): positive
+    below the x1–y1 plane through the vertex, negative above. For a point with y = 0 it is the angle below
+    the x-axis in the left view (Fig. 11(d)); for a steered point it is still the angle below the
+    horizontal, not its projection.
+    """
+    d = np.asarray(points, dtype=float) - np.asarray(vertex, dtype=float)
+    return np.arctan2(-d[..., 2], np.hypot(d[..., 0], d[..., 1]))
+
+
+class Fig11Data(NamedTuple):
+    """Fig. 11: the workspace of O5, the front unit's centre, in the rear frame 1 (SI units).
+
+    ``depression`` and ``elevation`` are seen from O1, the rear unit's centre; :meth:`angles` gives them
+    from any vertex (see :func:`fig11_data`).
+    """
+
+    points: np.ndarray  #: (N, 3) O5 in the rear frame [m]
+    joints: np.ndarray  #: (N, 4) the joint angles of each point [rad]: theta_r, phi, psi, theta_f
+    shape: Tuple[int, int, int, int]  #: (n_rear, n_steer, n_roll, n_front): points.reshape(*shape, 3)
+    axes: Dict[str, np.ndarray]  #: the samples of each joint [rad], keys theta_r, phi, psi, theta_f
+    rear_pitch_axis: np.ndarray  #: (3,) where the rear pitch axis crosses the x1-axis, (l1, 0, 0) [m]
+    depression: float  #: the largest angle of O5 below the rear unit's horizontal plane, from O1 [rad]
+    elevation: float  #: the largest angle of O5 above it, from O1 [rad]
+
+    def angles(self, vertex: Sequence[float] = (0.0, 0.0, 0.0)) -> Tuple[float, float]:
+        """(depression, elevation) [rad] seen from ``vertex`` (default O1): the largest angle of a point
+        below, and above, the horizontal plane through the vertex (:func:`angles_below_horizontal`)."""
+        a = angles_below_horizontal(self.points, vertex)
+        return float(a.max()), float(-a.min())
+
+    def extreme_points(self, vertex: Sequence[float] = (0.0, 0.0, 0.0)) -> Tuple[np.ndarray, np.ndarray]:
+        """The points (3,) that set the depression and the elevation seen from ``vertex``."""
+        a = angles_below_horizontal(self.points, vertex)
+        return self.points[int(np.argmax(a))], self.points[int(np.argmin(a))]
+
+
+def fig11_data(m: Optional[Mechanism] = None, *, n_steer: int = FIG11_SAMPLES["n_steer"],
+               n_rear: int = FIG11_SAMPLES["n_rear"], n_front: int = FIG11_SAMPLES["n_front"], n_roll: int = 1,
+               by: str = "cylinder") -> Fig11Data:
+    """The data of Fig. 11: O5 over a grid of the joints, from ``Mechanism.workspace`` (eq. (6)).
+
+    The paper, section 5: the rear unit is fixed at the world origin with pose (0, 0, 0, 0, 0, 0), so the
+    world frame is the rear frame 1, and "(1) the workspace is a part of the arched surface, but with
+    some varying thinkness; (2) the workspace is symmetrical about the plane y = 0; (3) the depression
+    angle of the vehicle is bigger than elevation angle."
+
+    The grid: the three actuated joints, each cylinder length evenly across its stroke (``by="cylinder"``,
+    as the paper sweeps the cylinders; ``by="angle"`` spaces the angles evenly instead), ends included,
+    and the passive roll at ψ = 0 (``n_roll=1``; the paper derives only the actuated angles and gives no
+    roll stops, the ±0.5 rad of the reference design are an assumption). ``n_roll > 1`` spreads ψ over the
+    mechanism's roll limits; roll turns O5 about the front roll axis, which widens the workspace sideways
+    and never lowers or raises O5 beyond the ψ = 0 extremes.
+
+    Depression and elevation, defined from the points: the largest angle of O5 below (depression) and
+    above (elevation) the rear unit's horizontal x1-y1 plane, seen from O1, the rear unit's centre
+    (:func:`angles_below_horizontal`). O1 is the vertex because the paper's Fig. 11 is drawn in the frame
+    of O1 (at the world origin): the angles are those of the line joining the two units' centres,
+    read in the left view (d) as the slope of the line from the origin to the lowest and highest points,
+    and they need no knowledge of the mechanism beyond the frame. Seen from the rear pitch axis
+    (``rear_pitch_axis``, the hinge about which the whole front assembly pitches) both angles are larger
+    and their order is the same. Either way the order follows from the ranges: θr + θf, the front unit's
+    pitch, reaches 0.27 + 0.50 rad down but 0.22 + 0.45 rad up.
+    """
+    m = _reference(m)
+    ws = m.workspace(n_steer, n_rear, n_front, n_roll=n_roll, by=by, joints=True)
+    points = np.asarray(ws.points, dtype=float)
+    below = angles_below_horizontal(points)
+    return Fig11Data(
+        points=points,
+        joints=np.asarray(ws.joints, dtype=float),
+        shape=tuple(ws.shape),
+        axes={k: np.asarray(v, dtype=float) for k, v in ws.axes.items()},
+        rear_pitch_axis=np.array([m.chain.l1, 0.0, 0.0]),
+        depression=float(below.max()),
+        elevation=float(-below.min()),
+    )
+
+
+def _scatter(ax, x, y, c, norm, *z):
+    kwargs = dict(c=c, s=1.5, linewidths=0, cmap="viridis", norm=norm, rasterized=True, gid="workspace")
+    return ax.scatter(x, y, *z, **kwargs)
+
+
+def fig11_workspace(m: Optional[Mechanism] = None, *, fig=None, n_steer: int = FIG11_SAMPLES["n_steer"],
+                    n_rear: int = FIG11_SAMPLES["n_rear"], n_front: int = FIG11_SAMPLES["n_front"],
+                    n_roll: int = 1, by: str = "cylinder") -> Figure:
+    """Fig. 11 of the paper, "Workspace of Front Unit Relative to Rear Unit": O5 in the rear frame [m]
+    (data: :func:`fig11_data`), as (a) 3-D, (b) the top view (x-y plane), (c) the front view along the
+    x-axis (y-z plane, +y to the right as seen from ahead) and (d) the left view along the y-axis (x-z
+    plane, drawn with x to the right), coloured by height z.
+
+    Views (b)-(d) are to scale. The dash-dotted lines in (b) and (c) mark the symmetry plane y = 0; (d)
+    marks O1, the rear pitch axis and the lines from O1 to the points of largest depression and
+    elevation, with their angles. The points are rasterised in vector output, the axes and text are not.
+    Draws into ``fig`` (which must be empty) if given; returns the figure. The default sample counts
+    (:data:`FIG11_SAMPLES`) draw in about a second.
+    """
+    d = fig11_data(m, n_steer=n_steer, n_rear=n_rear, n_front=n_front, n_roll=n_roll, by=by)
+    if fig is None:
+        fig = Figure(figsize=(11.0, 9.0), layout="constrained")
+        # room for the 3-D axes' labels, which the layout does not see
+        if hasattr(fig, "get_layout_engine"):
+            fig.get_layout_engine().set(hspace=0.08)
+        else:  # pragma: no cover - matplotlib < 3.6
+            fig.set_constrained_layout_pads(hspace=0.08)
+    x, y, z = d.points.T
+    norm = matplotlib.colors.Normalize(vmin=z.min(), vmax=z.max())
+    ax3 = fig.add_subplot(2, 2, 1, projection="3d")
+    top = fig.add_subplot(2, 2, 2)
+    front = fig.add_subplot(2, 2, 3)
+    left = fig.add_subplot(2, 2, 4)
+
+    sc = _scatter(ax3, x, y, z, norm, z)
+    ax3.set_xlabel("x [m]")
+    ax3.set_ylabel("y [m]")
+    ax3.set_zlabel("z [m]")
+    ax3.set_box_aspect(np.ptp(d.points, axis=0))  # to scale
+    ax3.view_init(elev=14, azim=-55)
+    ax3.set_xticks(np.round(np.linspace(x.min(), x.max(), 3)[[0, 2]], 1))  # x spans only ~0.3 m
+    for axis in (ax3.yaxis, ax3.zaxis):
+        axis.set_major_locator(matplotlib.ticker.MaxNLocator(4))
+    ax3.tick_params(labelsize=8, pad=1)
+    ax3.zaxis.labelpad = 9
+    ax3.set_title("(a) workspace of O5", fontsize=10)
+
+    _scatter(top, x, y, z, norm)
+    top.set(xlabel="x [m]", ylabel="y [m]")
+    top.set_title("(b) top view", fontsize=10)
+    _scatter(front, y, z, z, norm)
+    front.set(xlabel="y [m]", ylabel="z [m]")
+    front.set_title("(c) front view (along the x-axis)", fontsize=10)
+    top.axhline(0, color="C3", ls="-.", lw=1.0, gid="symmetry")
+    front.axvline(0, color="C3", ls="-.", lw=1.0, gid="symmetry")
+    for ax in (top, front):
+        ax.set_aspect("equal", adjustable="datalim")
+        ax.grid(True, lw=0.4, alpha=0.5)
+    top.legend(handles=top.lines, labels=["symmetry plane y = 0"], loc="upper left", fontsize=8)
+
+    _scatter(left, x, z, z, norm)
+    low, high = d.extreme_points()
+    left.plot([0.0], [0.0], "ko", ms=5, gid="O1")
+    left.annotate("O$_1$", (0.0, 0.0), xytext=(4, 4), textcoords="offset points", fontsize=9)
+    left.plot([d.rear_pitch_axis[0]], [0.0], "k^", ms=5, gid="rear_pitch_axis", label="rear pitch axis")
+    for p, angle, name, color in ((low, d.depression, "depression", "C3"), (high, d.elevation, "elevation", "C1")):
+        left.plot([0.0, p[0]], [0.0, p[2]], color=color, lw=1.2, gid=name,
+                  label=f"{name} from O$_1$: {angle:.3f} rad")
+    left.axhline(0, color="0.5", lw=0.7, ls="--", gid="horizontal")
+    left.set(xlabel="x [m]", ylabel="z [m]")
+    left.set_title("(d) left view (along the y-axis)", fontsize=10)
+    left.set_aspect("equal", adjustable="datalim")
+    left.grid(True, lw=0.4, alpha=0.5)
+    left.legend(loc="upper left", fontsize=8)
+    fig.colorbar(sc, ax=[top, left], label="height z of O5 [m]", shrink=0.6, aspect=30)
+    fig.suptitle("Fig. 11  Workspace of the front unit relative to the rear unit (O5 in the rear frame)",
+                 fontsize=11)
+    return fig
+
+
+#: The figures :func:`save_figures` writes: file stem (figure number first) and drawing function.
+FIGURES: Tuple[Tuple[str, Callable[..., Figure]], ...] = (
+    ("fig08_steer", fig08_steer),
+    ("fig09_rear_pitch", fig09_rear_pitch),
+    ("fig10_front_pitch", fig10_front_pitch),
+    ("fig11_workspace", fig11_workspace),
+)
+
+
+def save_figures(out, m: Optional[Mechanism] = None, formats: Sequence[str] = ("png", "svg"),
+                 dpi: int = 200, stems: Optional[Sequence[str]] = None) -> List[Path]:
+    """Draws Figs. 8-11 (or only those named in ``stems``) and writes each as ``out/<stem>.<format>``
+    (stems in :data:`FIGURES`, e.g. ``fig08_steer.png``); creates ``out`` if needed. Returns the paths
+    written, in order. The SVGs carry no date and fixed element ids, so reruns write identical files."""
+    known = [stem for stem, _ in FIGURES]
+    if stems is not None and not set(stems) <= set(known):
+        raise ValueError(f"unknown figure(s) {sorted(set(stems) - set(known))}; known: {known}")
+    out = Path(out)
+    out.mkdir(parents=True, exist_ok=True)
+    m = _reference(m)
+    paths = []
+    for stem, draw in FIGURES:
+        if stems is not None and stem not in stems:
+            continue
+        fig = draw(m)
+        for fmt in formats:
+            path = out / f"{stem}.{fmt}"
+            with matplotlib.rc_context({"svg.hashsalt": "asmkin"}):
+                fig.savefig(path, dpi=dpi, metadata={"Date": None} if fmt == "svg" else None)
+            paths.append(path)
+    return paths
