@@ -30,10 +30,10 @@ constexpr double max_streamed_samples = 1e12;
 std::vector<double> linspace(double lo, double hi, std::size_t n) {
     if (n == 1) return {0.0};  // one sample: the neutral angle
     std::vector<double> v(n);
-    for (std::size_t i = 0; i < n; ++i) {
-        // Like numpy.linspace: exact ends, lo + i·step inside.
-        v[i] = i + 1 == n ? hi : lo + (hi - lo) * static_cast<double>(i) / static_cast<double>(n - 1);
-    }
+    // As numpy.linspace computes it, so that the samples match it bit for bit: i·step + lo, exact end.
+    const double step = (hi - lo) / static_cast<double>(n - 1);
+    for (std::size_t i = 0; i < n; ++i) v[i] = static_cast<double>(i) * step + lo;
+    v[n - 1] = hi;
     return v;
 }
 
@@ -54,11 +54,14 @@ std::vector<double> steer_by_length(const Mechanism& m, std::size_t n) {
     const JointRange& r = m.joint_ranges().steer;
     const CylinderLinkage& bc = m.linkage(Cylinder::steer_right);  // extends for φ > 0
     const double l0 = bc.neutral_length(), full = bc.length(r.hi) - l0;
-    std::vector<double> phi(n);
-    for (std::size_t i = 0; i < n; ++i) {
-        const double u = -1.0 + 2.0 * static_cast<double>(i) / static_cast<double>(n - 1);  // [-1, 1]
-        const double a = std::abs(u) == 1.0 ? r.hi : std::clamp(bc.angle(l0 + std::abs(u) * full), 0.0, r.hi);
-        phi[i] = u < 0 ? -a : (u > 0 ? a : 0.0);  // AD's elongation for φ < 0 mirrors BC's: l_AD(φ) = l_BC(−φ)
+    std::vector<double> phi(n, 0.0);
+    // The upper half from BC's elongation; the lower half is its mirror (AD's elongation, as
+    // l_AD(φ) = l_BC(−φ)), copied so that the samples are symmetric exactly.
+    for (std::size_t i = n / 2; i < n; ++i) {
+        const double u = (2.0 * static_cast<double>(i) - static_cast<double>(n - 1)) / static_cast<double>(n - 1);
+        if (u <= 0.0) continue;  // the middle sample of an odd count: φ = 0
+        phi[i] = i + 1 == n ? r.hi : std::clamp(bc.angle(l0 + u * full), 0.0, r.hi);
+        phi[n - 1 - i] = -phi[i];
     }
     return phi;
 }
@@ -145,6 +148,18 @@ void parallel(std::size_t outer, std::size_t inner, std::size_t threads, const P
         std::lock_guard<std::mutex> lock(mutex);
         if (--running == 0) finished.notify_all();
     };
+    // The callback runs on this thread while the workers run: whatever it throws is kept, the workers
+    // are stopped and joined, and it is rethrown, so a failing callback never leaves a thread behind.
+    auto report = [&](double fraction) {
+        try {
+            if (!progress(fraction)) cancel = true;
+        } catch (...) {
+            std::lock_guard<std::mutex> lock(mutex);
+            if (!error) error = std::current_exception();
+            cancel = true;
+        }
+    };
+    if (progress) report(0.0);
     std::vector<std::thread> pool;
     pool.reserve(threads);
     for (std::size_t i = 0; i < threads; ++i) pool.emplace_back(worker, i);
@@ -154,16 +169,15 @@ void parallel(std::size_t outer, std::size_t inner, std::size_t threads, const P
             finished.wait_for(lock, std::chrono::milliseconds(100));
             if (progress && running > 0 && !cancel) {
                 lock.unlock();
-                const bool go_on = progress(static_cast<double>(done.load()) / static_cast<double>(outer));
+                report(static_cast<double>(done.load()) / static_cast<double>(outer));
                 lock.lock();
-                if (!go_on) cancel = true;
             }
         }
     }
     for (std::thread& t : pool) t.join();
+    if (progress && !error && !cancel) report(1.0);
     if (error) std::rethrow_exception(error);
     if (cancel) throw WorkspaceCancelled("workspace: cancelled after " + std::to_string(done.load() * inner) + " samples");
-    if (progress) progress(1.0);
 }
 
 std::size_t checked_count(std::size_t n, const char* name) {
@@ -175,7 +189,9 @@ std::size_t checked_count(std::size_t n, const char* name) {
 }
 
 void check_streamed(const WorkspaceGrid& grid) {
-    const double total = static_cast<double>(grid.size());
+    // In floating point, so that a product past 2⁶⁴ is reported as too many samples, not an overflow.
+    const double total = static_cast<double>(grid.n_rear) * static_cast<double>(grid.n_steer) *
+                         static_cast<double>(grid.n_roll) * static_cast<double>(grid.n_front);
     if (total > max_streamed_samples) {
         throw std::invalid_argument("workspace of " + detail::format(total) + " samples: more than the " +
                                     detail::format(max_streamed_samples) + " one call streams; use fewer samples");

@@ -4,6 +4,8 @@
 #include <pybind11/eigen.h>
 #include <pybind11/stl.h>
 
+#include <limits>
+
 #include "arrays.hpp"
 #include "asmkin/workspace.hpp"
 #include "bindings.hpp"
@@ -12,25 +14,31 @@ namespace asmkin::python {
 
 namespace {
 
-std::size_t to_count(const py::object& value, const char* name) {
+// An integer in [1, limit], or a TypeError/ValueError naming the argument; compared as Python ints so
+// that no value is too large to report.
+std::size_t to_count(const py::object& value, const char* name, std::size_t limit = max_axis_samples) {
     if (py::isinstance<py::bool_>(value) || !py::hasattr(value, "__index__")) {
         throw py::type_error(std::string(name) + ": expected an integer, got " +
                              py::str(value.get_type().attr("__name__")).cast<std::string>());
     }
     const py::int_ n = py::module_::import("operator").attr("index")(value);
-    const long long v = n.cast<long long>();
-    if (v < 1 || static_cast<unsigned long long>(v) > max_axis_samples) {
-        throw py::value_error(std::string(name) + " = " + std::to_string(v) + ": must be a positive integer, at most " +
-                              std::to_string(max_axis_samples));
+    const py::int_ one(1), most(limit);
+    if (PyObject_RichCompareBool(n.ptr(), one.ptr(), Py_LT) == 1 || PyObject_RichCompareBool(n.ptr(), most.ptr(), Py_GT) == 1) {
+        throw py::value_error(std::string(name) + " = " + py::str(n).cast<std::string>() + ": must be an integer from 1 to " +
+                              std::to_string(limit));
     }
-    return static_cast<std::size_t>(v);
+    return n.cast<std::size_t>();
 }
 
 unsigned to_threads(const py::object& threads) {
     if (threads.is_none()) return 0;
-    const std::size_t n = to_count(threads, "threads");
-    if (n > 1024) throw py::value_error("threads = " + std::to_string(n) + ": must be 1 to 1024, or None for all");
-    return static_cast<unsigned>(n);
+    return static_cast<unsigned>(to_count(threads, "threads", 1024));
+}
+
+// n_rear·n_steer·n_roll·n_front in floating point: a grid past 2⁶⁴ samples is too large, not an overflow.
+double samples(const WorkspaceGrid& g) {
+    return static_cast<double>(g.n_rear) * static_cast<double>(g.n_steer) * static_cast<double>(g.n_roll) *
+           static_cast<double>(g.n_front);
 }
 
 Sampling to_sampling(const std::string& by) {
@@ -52,7 +60,6 @@ WorkspaceGrid to_grid(const py::object& n_steer, const py::object& n_rear, const
         if (r.ndim() != 1 || r.shape(0) != 2) throw py::value_error("roll: expected (lo, hi) [rad]");
         g.roll = std::array<double, 2>{r.at(0), r.at(1)};
     }
-    g.size();  // count errors before any allocation
     return g;
 }
 
@@ -60,8 +67,8 @@ WorkspaceGrid to_grid(const py::object& n_steer, const py::object& n_rear, const
 // cancellation and drives `progress`: None shows a bar for large grids on a terminal, True always,
 // False never; a callable gets the fraction done (returning False cancels).
 template <class Call>
-auto run(const py::object& progress, std::size_t samples, const char* label, Call call) {
-    py::object bar = py::module_::import("asmkin._progress").attr("make")(progress, samples, label);
+auto run(const py::object& progress, double total, const char* label, Call call) {
+    py::object bar = py::module_::import("asmkin._progress").attr("make")(progress, total, label);
     bool interrupted = false;
     const Progress report = [&](double fraction) {
         py::gil_scoped_acquire acquire;
@@ -176,9 +183,11 @@ void bind_workspace(py::module_& m) {
                const py::object& n_roll, const std::string& by, const py::object& roll, const py::object& threads,
                const py::object& out, bool joints, bool poses, const py::object& progress) {
                 const WorkspaceGrid grid = to_grid(n_steer, n_rear, n_front, n_roll, by, roll);
+                // Memory first, in floating point: the product of the counts may not even fit in 64 bits.
+                const double per_point = 8.0 * ((out.is_none() ? 3 : 0) + (joints ? 4 : 0) + (poses ? 16 : 0));
+                const double bytes = samples(grid) * per_point;
+                check_workspace_memory(bytes < 1.8e19 ? static_cast<std::size_t>(bytes) : std::numeric_limits<std::size_t>::max());
                 const std::size_t n = grid.size();
-                const std::size_t point_bytes = out.is_none() ? workspace_bytes(n, false, false) : 0;
-                check_workspace_memory(point_bytes + workspace_bytes(n, joints, poses) - workspace_bytes(n, false, false));
                 py::array_t<double> points = out.is_none() ? py::array_t<double>({n, std::size_t{3}}) : checked_out(out, n);
                 py::object q = joints ? py::object(py::array_t<double>({n, std::size_t{4}})) : py::none();
                 py::object T = poses ? py::object(py::array_t<double>({n, std::size_t{4}, std::size_t{4}})) : py::none();
@@ -213,7 +222,7 @@ void bind_workspace(py::module_& m) {
                const py::object& progress) {
                 const WorkspaceGrid grid = to_grid(n_steer, n_rear, n_front, n_roll, by, roll);
                 const unsigned t = to_threads(threads);
-                return run(progress, grid.size(), "workspace_bounds",
+                return run(progress, samples(grid), "workspace_bounds",
                            [&](const Progress& report) { return workspace_bounds(self, grid, t, report); });
             },
             py::arg("n_steer"), py::arg("n_rear"), py::arg("n_front"), py::arg("n_roll") = 1, py::arg("by") = "cylinder",
@@ -229,7 +238,7 @@ void bind_workspace(py::module_& m) {
                const py::object& threads, const py::object& progress) {
                 const WorkspaceGrid grid = to_grid(n_steer, n_rear, n_front, n_roll, by, roll);
                 const unsigned t = to_threads(threads);
-                return run(progress, grid.size(), "workspace_voxels",
+                return run(progress, samples(grid), "workspace_voxels",
                            [&](const Progress& report) { return workspace_voxels(self, grid, resolution, t, report); });
             },
             py::arg("resolution"), py::arg("n_steer"), py::arg("n_rear"), py::arg("n_front"), py::arg("n_roll") = 1,
