@@ -45,7 +45,9 @@ add_library(asmkin
   cpp/src/mechanism.cpp
   cpp/src/batch.cpp
   cpp/src/paper.cpp
-  cpp/src/workspace.cpp)
+  cpp/src/workspace.cpp
+  cpp/src/transmission.cpp
+  cpp/src/articulation.cpp)
 add_library(asmkin::asmkin ALIAS asmkin)
 target_include_directories(asmkin PUBLIC
   "$<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/cpp/include>"

@@ -48,6 +48,8 @@ from ._core import (
 )
 from ._results import ActuatedAngles, CylinderLengths
 from .workspace import Workspace
+from . import modes
+from .modes import *  # noqa: F401,F403  (listed in modes.__all__)
 
 __all__ = [
     "ActuatedAngles",
@@ -88,3 +90,4 @@ __all__ = [
     "rot",
     "trans",
 ]
+__all__ += modes.__all__

@@ -190,31 +190,71 @@ void bind_geometry(py::module_& m) {
     // ---- cylinder_spec.hpp ---------------------------------------------------------------------------
     py::class_<CylinderSpec> spec(m, "CylinderSpec",
                                   "A cylinder type: pin-to-pin length from retracted_length to retracted_length + "
-                                  "stroke [m] (section 5: mounting distance 150 mm, stroke 53 mm).");
-    spec.def(py::init([](double retracted_length, double stroke) {
-                 CylinderSpec s{retracted_length, stroke};
+                                  "stroke [m] (section 5: mounting distance 150 mm, stroke 53 mm), and optionally "
+                                  "the bore and rod diameters [m] (not in the paper; both or neither, rod < bore), "
+                                  "which the oil volumes and pressure torques need.");
+    spec.def(py::init([](double retracted_length, double stroke, std::optional<double> bore_diameter,
+                         std::optional<double> rod_diameter) {
+                 CylinderSpec s{retracted_length, stroke, bore_diameter, rod_diameter};
                  s.validate();
                  return s;
              }),
-             py::arg("retracted_length"), py::arg("stroke"));
+             py::arg("retracted_length"), py::arg("stroke"), py::arg("bore_diameter") = py::none(),
+             py::arg("rod_diameter") = py::none());
     positive_field(spec, "CylinderSpec", "retracted_length", &CylinderSpec::retracted_length,
                    "Pin-to-pin length fully retracted, the mounting distance [m].");
     positive_field(spec, "CylinderSpec", "stroke", &CylinderSpec::stroke, "Extension from retracted to extended [m].");
+    // A diameter write is checked with the other diameter (both or neither, rod < bore); a failed write
+    // leaves the spec unchanged.
+    auto diameter = [&spec](const char* name, std::optional<double> CylinderSpec::*member, const char* doc) {
+        spec.def_property(
+            name, [member](const CylinderSpec& s) { return s.*member; },
+            [member](CylinderSpec& s, std::optional<double> value) {
+                CylinderSpec changed = s;
+                changed.*member = value;
+                changed.validate();
+                s = changed;
+            },
+            doc);
+    };
+    diameter("bore_diameter", &CylinderSpec::bore_diameter,
+             "Piston (bore) diameter D [m], or None; not in the paper. Set it with rod_diameter, or build a new spec.");
+    diameter("rod_diameter", &CylinderSpec::rod_diameter, "Piston rod diameter d < D [m], or None; not in the paper.");
     spec.def_property_readonly("min_length", &CylinderSpec::min_length, "retracted_length [m].")
         .def_property_readonly("max_length", &CylinderSpec::max_length, "retracted_length + stroke [m].")
         .def("contains", &CylinderSpec::contains, py::arg("length"), "min_length ≤ length ≤ max_length.")
-        .def_static("paper", &CylinderSpec::paper, "The paper's type: 0.150 m retracted, 0.053 m stroke.")
+        .def("has_areas", &CylinderSpec::has_areas, "True if bore_diameter and rod_diameter are given.")
+        .def_property_readonly("piston_area", &CylinderSpec::piston_area,
+                               "π/4·D² [m²], where the cap-side pressure acts; ValueError without diameters.")
+        .def_property_readonly("annulus_area", &CylinderSpec::annulus_area,
+                               "π/4·(D² − d²) [m²], where the rod-side pressure acts; ValueError without diameters.")
+        .def_static("paper", &CylinderSpec::paper, "The paper's type: 0.150 m retracted, 0.053 m stroke, no diameters.")
         .def(py::self == py::self)
         .def(py::self != py::self)
         .def("__repr__", [](const CylinderSpec& s) {
-            return "CylinderSpec(retracted_length=" + fmt(s.retracted_length) + ", stroke=" + fmt(s.stroke) + ")";
+            std::string text = "CylinderSpec(retracted_length=" + fmt(s.retracted_length) + ", stroke=" + fmt(s.stroke);
+            if (s.has_areas()) {  // valid specs have both diameters or neither
+                text += ", bore_diameter=" + fmt(*s.bore_diameter) + ", rod_diameter=" + fmt(*s.rod_diameter);
+            }
+            return text + ")";
         })
-        .def(py::pickle([](const CylinderSpec& s) { return py::make_tuple(s.retracted_length, s.stroke); },
-                        [](const py::tuple& t) {
-                            CylinderSpec s{t[0].cast<double>(), t[1].cast<double>()};
-                            s.validate();
-                            return s;
-                        }));
+        .def(py::pickle(
+            [](const CylinderSpec& s) {
+                return py::make_tuple(s.retracted_length, s.stroke, s.bore_diameter, s.rod_diameter);
+            },
+            [](const py::tuple& t) {
+                // (retracted_length, stroke) as pickled before the diameters existed, or all four.
+                if (t.size() != 2 && t.size() != 4) {
+                    throw py::value_error("CylinderSpec pickle: expected 2 or 4 values, got " + std::to_string(t.size()));
+                }
+                CylinderSpec s{t[0].cast<double>(), t[1].cast<double>()};
+                if (t.size() == 4) {
+                    s.bore_diameter = t[2].cast<std::optional<double>>();
+                    s.rod_diameter = t[3].cast<std::optional<double>>();
+                }
+                s.validate();
+                return s;
+            }));
 
     // ---- cylinder_linkage.hpp ------------------------------------------------------------------------
     py::class_<CylinderLinkage> linkage(

@@ -1,6 +1,7 @@
 #pragma once
 // Umbrella header: the whole asmkin core.
 
+#include "asmkin/articulation.hpp"
 #include "asmkin/batch.hpp"
 #include "asmkin/chain.hpp"
 #include "asmkin/cylinder_linkage.hpp"
@@ -12,4 +13,5 @@
 #include "asmkin/rear_pitch_linkage.hpp"
 #include "asmkin/steer_linkage.hpp"
 #include "asmkin/transforms.hpp"
+#include "asmkin/transmission.hpp"
 #include "asmkin/version.hpp"

@@ -1,0 +1,135 @@
+"""Torque and moment arm against the joint angle over each joint range (not in the paper).
+
+:func:`transmission_data` returns the curves as NumPy arrays in SI units, on which statements can be
+checked without an image; :func:`plot_transmission` draws them (moment arm in mm/rad, torque in N·m) and
+returns the ``matplotlib.figure.Figure``. matplotlib is imported only when drawing (``asmkin[plot]``).
+
+The torque is that of the joint driven towards +θ (``torque_positive``) and towards −θ
+(``torque_negative``), either by a supply ``pressure`` [Pa] (:func:`asmkin.pressure_torque`: the cap side
+of each cylinder that lengthens, the rod side of each that shortens) or by a cylinder ``force`` [N] of
+that size (each cylinder that lengthens pushes with it, each that shortens pulls with it). The rear pitch
+pair counts twice; both steer cylinders add up.
+"""
+
+import math
+from typing import NamedTuple, Optional, Tuple
+
+import numpy as np
+
+from ._core import Cylinder, Joint, Mechanism, cylinders_of, joint_limits, joint_torque, pressure_torque
+
+__all__ = ["TransmissionCurve", "TransmissionData", "plot_transmission", "transmission_data"]
+
+
+class TransmissionCurve(NamedTuple):
+    """One joint over its range: n sample angles, the k cylinders that drive it, and the curves."""
+
+    joint: Joint
+    angle: np.ndarray  #: (n,) [rad], from the lower to the upper end of the joint range
+    cylinders: Tuple[Cylinder, ...]  #: the k cylinders of the joint
+    moment_arm: np.ndarray  #: (k, n) dl/dθ of each cylinder [m/rad]
+    torque_positive: np.ndarray  #: (n,) torque driving towards +θ [N·m], ≥ 0
+    torque_negative: np.ndarray  #: (n,) torque driving towards −θ [N·m], ≤ 0
+
+
+class TransmissionData(NamedTuple):
+    """The three actuated joints and what drives them (one of pressure [Pa] and force [N] is set)."""
+
+    rear_pitch: TransmissionCurve
+    steer: TransmissionCurve
+    front_pitch: TransmissionCurve
+    pressure: Optional[float]
+    force: Optional[float]
+
+
+_JOINTS = (("rear_pitch", Joint.theta_r), ("steer", Joint.phi), ("front_pitch", Joint.theta_f))
+_TITLES = {"rear_pitch": "rear pitch θr", "steer": "steer φ", "front_pitch": "front pitch θf"}
+
+
+def _positive(name, value):
+    if isinstance(value, (bool, np.bool_)) or not isinstance(value, (int, float, np.integer, np.floating)):
+        raise TypeError(f"{name}: expected a real number, got {type(value).__name__}")
+    if not (math.isfinite(value) and value > 0):
+        raise ValueError(f"{name} = {value!r}: must be positive and finite")
+    return float(value)
+
+
+def transmission_data(
+    mechanism: Mechanism,
+    *,
+    pressure: Optional[float] = None,
+    force: Optional[float] = None,
+    samples: int = 201,
+) -> TransmissionData:
+    """Moment arms and drive torques of the three actuated joints over their ranges.
+
+    Give exactly one of ``pressure`` (supply gauge pressure [Pa]; the cylinder type needs bore and rod
+    diameters) and ``force`` (each cylinder's push or pull [N]). ``samples`` ≥ 2 angles per joint, evenly
+    spaced over the joint range, ends included.
+    """
+    if (pressure is None) == (force is None):
+        raise ValueError("give exactly one of pressure [Pa] and force [N]")
+    if isinstance(samples, bool) or not isinstance(samples, (int, np.integer)):
+        raise TypeError(f"samples: expected an integer, got {type(samples).__name__}")
+    if samples < 2:
+        raise ValueError(f"samples = {samples}: must be at least 2")
+    if pressure is not None:
+        pressure = _positive("pressure", pressure)
+    else:
+        force = _positive("force", force)
+
+    curves = {}
+    for name, joint in _JOINTS:
+        lo, hi = joint_limits(mechanism, joint)
+        angle = np.linspace(lo, hi, int(samples))  # the ends exactly
+        cylinders = tuple(cylinders_of(joint))
+        arms = np.array([mechanism.linkage(c).moment_arm(angle) for c in cylinders])
+        if pressure is not None:
+            up = pressure_torque(mechanism, joint, angle, pressure, 1)
+            down = pressure_torque(mechanism, joint, angle, pressure, -1)
+        else:
+            # Driving towards +θ, a cylinder whose length grows with θ pushes (+F), one that shrinks pulls (−F).
+            up = sum(joint_torque(mechanism, c, angle, force * mechanism.linkage(c).direction()) for c in cylinders)
+            down = -up
+        curves[name] = TransmissionCurve(joint, angle, cylinders, arms, np.asarray(up), np.asarray(down))
+    return TransmissionData(curves["rear_pitch"], curves["steer"], curves["front_pitch"], pressure, force)
+
+
+def plot_transmission(
+    mechanism: Mechanism,
+    *,
+    pressure: Optional[float] = None,
+    force: Optional[float] = None,
+    samples: int = 201,
+    fig=None,
+):
+    """Draw :func:`transmission_data`: one column per joint, moment arms (mm/rad) above, torques (N·m) below.
+
+    Draws into ``fig`` if given, else into a new bare ``Figure`` (not registered with pyplot, so no GUI
+    backend is needed). Returns the figure.
+    """
+    data = transmission_data(mechanism, pressure=pressure, force=force, samples=samples)
+    try:
+        from matplotlib.figure import Figure
+    except ImportError as exc:  # pragma: no cover - depends on the environment
+        raise ImportError('asmkin.transmission_plot needs matplotlib: pip install "asmkin[plot]"') from exc
+    if fig is None:
+        fig = Figure(figsize=(12, 6), layout="constrained")
+    axes = fig.subplots(2, 3, sharex="col", squeeze=False)
+    drive = f"p = {data.pressure / 1e5:g} bar" if data.pressure is not None else f"F = {data.force:g} N"
+    for column, (name, _) in enumerate(_JOINTS):
+        curve = getattr(data, name)
+        top, bottom = axes[0][column], axes[1][column]
+        for cylinder, arm in zip(curve.cylinders, curve.moment_arm):
+            top.plot(curve.angle, 1e3 * arm, label=cylinder.name)
+        top.axhline(0.0, color="0.6", linewidth=0.8)
+        top.set_title(_TITLES[name])
+        top.set_ylabel("moment arm dl/dθ [mm/rad]")
+        top.legend(fontsize="small")
+        bottom.plot(curve.angle, curve.torque_positive, label="driven towards +θ")
+        bottom.plot(curve.angle, curve.torque_negative, label="driven towards −θ")
+        bottom.axhline(0.0, color="0.6", linewidth=0.8)
+        bottom.set_xlabel("joint angle [rad]")
+        bottom.set_ylabel(f"torque [N·m], {drive}")
+        bottom.legend(fontsize="small")
+    return fig

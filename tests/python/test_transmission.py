@@ -1,0 +1,453 @@
+"""The hydraulic transmission (docs/modes.md): CylinderSpec's optional diameters, oil volumes against
+pi/4 D^2 dl, velocity (joint rate = cylinder speed / moment arm, against a difference quotient of the
+inverse), torque (= F dl/dtheta, against a difference quotient of the virtual work), steer push-pull
+signs, pressure areas, broadcasting, and the data of asmkin.transmission_plot. Lengths and moment arms
+are taken from the pin coordinates of oracles.py, never from CylinderLinkage."""
+
+import math
+import pickle
+
+import numpy as np
+import pytest
+from hypothesis import given
+from hypothesis import strategies as st
+
+import asmkin
+import oracles
+from asmkin import Cylinder, CylinderSpec, Joint
+
+M = oracles.local_mechanism()
+GEOM = oracles.geometry_tuples(M)
+RANGES = M.joint_ranges()
+BORE, ROD = 0.040, 0.022
+SPEC = CylinderSpec(0.150, 0.053, BORE, ROD)
+HYDRAULIC = M.replace(cylinder=SPEC)
+A_CAP = math.pi / 4 * BORE**2  # 1.2566e-3 m^2
+A_ROD = math.pi / 4 * (BORE**2 - ROD**2)  # 8.7650e-4 m^2
+
+CYLINDERS = [Cylinder.steer_right, Cylinder.steer_left, Cylinder.rear_pitch, Cylinder.front_pitch]
+RANGE_OF = {
+    Cylinder.steer_right: RANGES.steer,
+    Cylinder.steer_left: RANGES.steer,
+    Cylinder.rear_pitch: RANGES.rear_pitch,
+    Cylinder.front_pitch: RANGES.front_pitch,
+}
+COUNT = {Cylinder.steer_right: 1, Cylinder.steer_left: 1, Cylinder.rear_pitch: 2, Cylinder.front_pitch: 1}
+
+
+def pin_length(cylinder, t):
+    steer, rear, front = GEOM
+    if cylinder == Cylinder.steer_right:
+        return oracles.steer_lengths(steer, t)[0]
+    if cylinder == Cylinder.steer_left:
+        return oracles.steer_lengths(steer, t)[1]
+    if cylinder == Cylinder.rear_pitch:
+        return oracles.rear_length(rear, t)
+    return oracles.front_length(front, t)
+
+
+def fd_arm(cylinder, t):
+    """dl/dθ by a central difference of the pin distance."""
+    return oracles.central_difference(lambda x: pin_length(cylinder, x), t)
+
+
+def interior(r, n=9, margin=0.05):
+    """n angles inside a range, `margin` of its width away from each end (a range may end at a dead centre)."""
+    return np.linspace(r.lo + margin * (r.hi - r.lo), r.hi - margin * (r.hi - r.lo), n)
+
+
+# ---- CylinderSpec: the optional diameters ------------------------------------------------------------------
+
+
+def test_cylinder_spec_keeps_its_positional_order_and_old_behaviour():
+    s = CylinderSpec(0.150, 0.053)
+    assert s.bore_diameter is None and s.rod_diameter is None and not s.has_areas()
+    assert repr(s) == "CylinderSpec(retracted_length=0.15, stroke=0.053)"
+    assert CylinderSpec.paper() == s
+    d = CylinderSpec(0.150, 0.053, 0.04, 0.022)
+    assert d == CylinderSpec(retracted_length=0.150, stroke=0.053, bore_diameter=0.04, rod_diameter=0.022)
+    assert (d.bore_diameter, d.rod_diameter) == (0.04, 0.022)
+    assert d != s and not (d == s)
+    assert d != CylinderSpec(0.150, 0.053, 0.04, 0.02)
+
+
+def test_cylinder_spec_areas():
+    assert SPEC.has_areas()
+    assert SPEC.piston_area == pytest.approx(math.pi / 4 * 0.04**2, rel=1e-15)
+    assert SPEC.piston_area == pytest.approx(1.2566370614359172e-3, rel=1e-14)
+    assert SPEC.annulus_area == pytest.approx(math.pi / 4 * (0.04**2 - 0.022**2), rel=1e-14)
+    with pytest.raises(ValueError, match="bore_diameter and rod_diameter are not given: piston_area"):
+        CylinderSpec.paper().piston_area
+    with pytest.raises(ValueError, match="annulus_area"):
+        CylinderSpec.paper().annulus_area
+
+
+@pytest.mark.parametrize("spec", [SPEC, CylinderSpec(0.15, 0.053), CylinderSpec(0.15, 1 / 30, 1 / 7, 0.1)])
+def test_cylinder_spec_repr_and_pickle_round_trip(spec):
+    ns = {}
+    exec("from asmkin import *", ns)
+    assert eval(repr(spec), ns) == spec
+    back = pickle.loads(pickle.dumps(spec))
+    assert back == spec and back is not spec
+
+
+def test_cylinder_spec_repr_with_diameters():
+    assert repr(SPEC) == "CylinderSpec(retracted_length=0.15, stroke=0.053, bore_diameter=0.04, rod_diameter=0.022)"
+
+
+def test_cylinder_spec_unpickles_the_old_two_field_state():
+    s = CylinderSpec.__new__(CylinderSpec)
+    s.__setstate__((0.15, 0.053))
+    assert s == CylinderSpec(0.15, 0.053)
+    with pytest.raises(ValueError, match="expected 2 or 4 values"):
+        CylinderSpec.__new__(CylinderSpec).__setstate__((0.15, 0.053, 0.04))
+
+
+@pytest.mark.parametrize(
+    "bore, rod, message",
+    [
+        (0.04, None, r"CylinderSpec\.rod_diameter is not given but bore_diameter = 0\.04: give both"),
+        (None, 0.02, r"CylinderSpec\.bore_diameter is not given but rod_diameter = 0\.02"),
+        (0.04, 0.04, r"CylinderSpec\.rod_diameter = 0\.04: must be less than bore_diameter = 0\.04"),
+        (0.04, 0.05, r"CylinderSpec\.rod_diameter = 0\.05: must be less than"),
+        (0.0, 0.02, r"CylinderSpec\.bore_diameter = 0: must be positive and finite"),
+        (-0.04, 0.02, r"CylinderSpec\.bore_diameter = -0\.04"),
+        (math.nan, 0.02, r"CylinderSpec\.bore_diameter = nan"),
+        (0.04, math.inf, r"CylinderSpec\.rod_diameter = inf"),
+        (0.04, 0.0, r"CylinderSpec\.rod_diameter = 0:"),
+    ],
+)
+def test_cylinder_spec_diameters_are_validated(bore, rod, message):
+    with pytest.raises(ValueError, match=message):
+        CylinderSpec(0.15, 0.053, bore, rod)
+
+
+def test_cylinder_spec_diameter_writes_are_validated_and_keep_the_old_value():
+    s = CylinderSpec(0.15, 0.053, 0.04, 0.022)
+    s.rod_diameter = 0.03
+    assert s.rod_diameter == 0.03 and s != SPEC
+    s.bore_diameter = 0.05
+    assert s == CylinderSpec(0.15, 0.053, 0.05, 0.03)
+    with pytest.raises(ValueError, match=r"rod_diameter = 0\.06: must be less than bore_diameter = 0\.05"):
+        s.rod_diameter = 0.06
+    with pytest.raises(ValueError, match=r"rod_diameter = 0\.03: must be less than bore_diameter = 0\.02"):
+        s.bore_diameter = 0.02  # not above the rod
+    with pytest.raises(ValueError, match=r"bore_diameter is not given"):
+        s.bore_diameter = None
+    assert s == CylinderSpec(0.15, 0.053, 0.05, 0.03)
+    with pytest.raises(TypeError):
+        s.bore_diameter = "wide"
+
+
+def test_a_mechanism_carries_the_diameters_and_keeps_its_kinematics():
+    assert HYDRAULIC.cylinder == SPEC
+    assert HYDRAULIC != M
+    assert repr(HYDRAULIC).count("bore_diameter=0.04") == 1
+    assert pickle.loads(pickle.dumps(HYDRAULIC)) == HYDRAULIC
+    assert HYDRAULIC.joint_ranges().steer == RANGES.steer
+    assert HYDRAULIC.joint_ranges().front_pitch == RANGES.front_pitch
+
+
+# ---- oil volumes ------------------------------------------------------------------------------------------
+
+
+def test_displaced_volume_against_hand_formulas():
+    v = asmkin.displaced_volume(SPEC, 0.010)
+    # By hand: pi/4 * 0.04^2 * 0.01 = 1.2566e-5 m^3 into the cap side; pi/4 * (0.04^2 - 0.022^2) * 0.01
+    # = 8.7650e-6 m^3 out of the rod side.
+    assert v.cap == pytest.approx(1.2566370614359173e-5, rel=1e-12)
+    assert v.rod == pytest.approx(-8.765043503515523e-6, rel=1e-12)
+    assert v.net == pytest.approx(math.pi / 4 * ROD**2 * 0.010, rel=1e-12)
+    assert isinstance(v, asmkin.OilVolume)
+    dl = np.array([[-0.02], [0.0], [0.03]])
+    w = asmkin.displaced_volume(SPEC, dl)
+    assert w.cap.shape == (3, 1) and w.rod.shape == (3, 1)
+    np.testing.assert_allclose(w.cap, A_CAP * dl, rtol=1e-14)
+    np.testing.assert_allclose(w.rod, -A_ROD * dl, rtol=1e-14)
+    assert w.rod[1, 0] == 0.0 and not np.signbit(w.rod[1, 0])
+
+
+def test_displaced_volume_errors():
+    with pytest.raises(ValueError, match="not given"):
+        asmkin.displaced_volume(CylinderSpec.paper(), 0.01)
+    with pytest.raises(ValueError, match=r"^delta_length\[1\] = nan: must be finite"):
+        asmkin.displaced_volume(SPEC, [0.0, math.nan])
+    with pytest.raises(TypeError, match="delta_length"):
+        asmkin.displaced_volume(SPEC, "0.01")
+
+
+# ---- joints and cylinders ---------------------------------------------------------------------------------
+
+
+def test_joint_helpers():
+    assert asmkin.joint_of(Cylinder.steer_left) == Joint.phi
+    assert asmkin.joint_of(Cylinder.rear_pitch) == Joint.theta_r
+    assert asmkin.cylinders_of(Joint.phi) == [Cylinder.steer_right, Cylinder.steer_left]
+    assert asmkin.cylinders_of(Joint.psi) == []
+    assert [asmkin.cylinder_count(c) for c in CYLINDERS] == [1, 1, 2, 1]  # section 2: two rear pitch cylinders
+    assert asmkin.joint_limits(M, Joint.psi) == tuple(M.roll_limits)
+    assert asmkin.joint_limits(M, Joint.theta_f) == tuple(RANGES.front_pitch)
+
+
+# ---- velocity ---------------------------------------------------------------------------------------------
+
+
+@pytest.mark.parametrize("cylinder", CYLINDERS, ids=lambda c: c.name)
+def test_cylinder_speed_is_moment_arm_times_joint_rate(cylinder):
+    t = interior(RANGE_OF[cylinder])
+    speed = asmkin.cylinder_speed(M, cylinder, t, 0.4)
+    expected = np.array([fd_arm(cylinder, x) for x in t]) * 0.4
+    np.testing.assert_allclose(speed, expected, rtol=1e-7)
+
+
+@pytest.mark.parametrize("cylinder", CYLINDERS, ids=lambda c: c.name)
+def test_joint_rate_is_speed_over_moment_arm_and_the_derivative_of_the_inverse(cylinder):
+    # The inverse θ(l) (Mechanism.joint_angles, closed form); its difference quotient is dθ/dl.
+    name = cylinder.name
+    t = interior(RANGE_OF[cylinder])
+    v = 0.012  # [m/s]
+    rate = asmkin.joint_rate(M, cylinder, t, v)
+    for x, r in zip(t, rate):
+        assert r == pytest.approx(v / fd_arm(cylinder, x), rel=1e-7)
+        l, h = pin_length(cylinder, x), 1e-7
+        angle = lambda length: getattr(M.joint_angles(**{name: length}), "phi" if "steer" in name else
+                                       ("theta_r" if name == "rear_pitch" else "theta_f"))
+        dtheta_dl = (angle(l + h) - angle(l - h)) / (2 * h)
+        assert r == pytest.approx(v * dtheta_dl, rel=1e-6)
+
+
+@given(st.floats(0.05, 0.95), st.floats(-1.0, 1.0, allow_nan=False))
+def test_velocity_round_trip(x, rate):
+    for cylinder in CYLINDERS:
+        r = RANGE_OF[cylinder]
+        t = r.lo + x * (r.hi - r.lo)
+        speed = asmkin.cylinder_speed(M, cylinder, t, rate)
+        assert asmkin.joint_rate(M, cylinder, t, speed) == pytest.approx(rate, rel=1e-12, abs=1e-15)
+
+
+def test_steer_cylinders_move_in_opposite_senses():
+    t = interior(RANGES.steer)
+    assert np.all(asmkin.cylinder_speed(M, Cylinder.steer_right, t, 0.1) > 0)  # BC lengthens for a left turn
+    assert np.all(asmkin.cylinder_speed(M, Cylinder.steer_left, t, 0.1) < 0)  # AD shortens
+
+
+def test_velocity_broadcasts_and_names_elements():
+    t = np.array([-0.1, 0.0, 0.2])
+    out = asmkin.cylinder_speed(M, Cylinder.front_pitch, t[:, None], np.array([1.0, -2.0]))
+    assert out.shape == (3, 2)
+    np.testing.assert_allclose(out[:, 1], -2 * out[:, 0])
+    assert np.ndim(asmkin.joint_rate(M, Cylinder.front_pitch, 0.1, 0.01)) == 0
+    with pytest.raises(ValueError, match=r"^angle\[2\] = 5: outside the front pitch \(theta_f\) range"):
+        asmkin.cylinder_speed(M, Cylinder.front_pitch, [0.0, 0.1, 5.0], 1.0)
+    assert np.isfinite(asmkin.cylinder_speed(M, Cylinder.front_pitch, [0.0, 0.1, 5.0], 1.0, check_limits=False)).all()
+    with pytest.raises(ValueError, match=r"^joint_rate\[1\] = nan"):
+        asmkin.cylinder_speed(M, Cylinder.front_pitch, 0.0, [0.0, math.nan])
+    with pytest.raises(ValueError, match=r"^cylinder_speed = inf"):
+        asmkin.joint_rate(M, Cylinder.front_pitch, 0.0, math.inf)
+    with pytest.raises(ValueError, match="do not broadcast"):
+        asmkin.cylinder_speed(M, Cylinder.front_pitch, [0.0, 0.1], [1.0, 2.0, 3.0])
+    with pytest.raises(TypeError, match="angle"):
+        asmkin.cylinder_speed(M, Cylinder.front_pitch, [True], 1.0)
+
+
+def test_joint_rate_at_a_dead_centre_raises():
+    # The local design's rear pitch range ends at a dead centre (lo): there dl/dθ = 0.
+    assert RANGES.rear_pitch.lo_limit.kind == asmkin.LimitKind.dead_centre
+    assert abs(fd_arm(Cylinder.rear_pitch, RANGES.rear_pitch.lo)) < 1e-8
+    with pytest.raises(ValueError, match="dead centre"):
+        asmkin.joint_rate(M, Cylinder.rear_pitch, RANGES.rear_pitch.lo, 0.01)
+    assert asmkin.cylinder_speed(M, Cylinder.rear_pitch, RANGES.rear_pitch.lo, 1.0) == pytest.approx(0.0, abs=1e-12)
+
+
+# ---- force ------------------------------------------------------------------------------------------------
+
+
+@pytest.mark.parametrize("cylinder", CYLINDERS, ids=lambda c: c.name)
+def test_joint_torque_by_virtual_work(cylinder):
+    # A constant force F on n cylinders does the work W(θ) = n·F·l(θ) + const; the torque is dW/dθ.
+    F = 15000.0
+    n = COUNT[cylinder]
+    for t in interior(RANGE_OF[cylinder]):
+        work = lambda x: n * F * pin_length(cylinder, x)
+        expected = oracles.central_difference(work, t)
+        assert asmkin.joint_torque(M, cylinder, t, F) == pytest.approx(expected, rel=1e-7)
+        assert asmkin.joint_torque(M, cylinder, t, -F) == pytest.approx(-expected, rel=1e-7)
+
+
+def test_rear_pitch_pair_gives_twice_the_torque():
+    t = interior(RANGES.rear_pitch)
+    one = np.array([fd_arm(Cylinder.rear_pitch, x) for x in t]) * 1000.0
+    np.testing.assert_allclose(asmkin.joint_torque(M, Cylinder.rear_pitch, t, 1000.0), 2 * one, rtol=1e-7)
+
+
+def test_steer_push_pull_signs():
+    F = 9000.0
+    t = interior(RANGES.steer)
+    right = np.array([fd_arm(Cylinder.steer_right, x) for x in t])
+    left = np.array([fd_arm(Cylinder.steer_left, x) for x in t])
+    assert np.all(right > 0) and np.all(left < 0)  # BC lengthens and AD shortens as φ grows
+    # Left turn: the right cylinder pushes, the left one pulls; both contributions turn the unit left.
+    tau = asmkin.steer_torque(M, t, F, -F)
+    assert np.all(tau > 0)
+    np.testing.assert_allclose(tau, F * right - F * left, rtol=1e-7)
+    np.testing.assert_allclose(asmkin.steer_torque(M, t, -F, F), -tau, rtol=1e-14)
+    # Both pushing: they work against each other; at φ = 0 (symmetric trapezoid) they cancel.
+    assert abs(asmkin.steer_torque(M, 0.0, F, F)) < 1e-9 * F
+    assert asmkin.steer_torque(M, 0.0, F, -F) == pytest.approx(2 * F * fd_arm(Cylinder.steer_right, 0.0), rel=1e-7)
+    # Virtual work of both forces together.
+    for x, tx in zip(t, tau):
+        work = lambda y: F * pin_length(Cylinder.steer_right, y) - F * pin_length(Cylinder.steer_left, y)
+        assert tx == pytest.approx(oracles.central_difference(work, x), rel=1e-7)
+
+
+def test_cylinder_force_from_pressures():
+    p = 16e6  # 160 bar
+    assert asmkin.cylinder_force(SPEC, p, 0.0) == pytest.approx(p * A_CAP, rel=1e-14)  # 20.1 kN push
+    assert asmkin.cylinder_force(SPEC, p, 0.0) == pytest.approx(20106.19, rel=1e-6)
+    assert asmkin.cylinder_force(SPEC, 0.0, p) == pytest.approx(-p * A_ROD, rel=1e-14)  # 14.0 kN pull
+    out = asmkin.cylinder_force(SPEC, [[1e6], [2e6]], [0.0, 1e6])
+    assert out.shape == (2, 2)
+    np.testing.assert_allclose(out, [[1e6 * A_CAP, 1e6 * A_CAP - 1e6 * A_ROD], [2e6 * A_CAP, 2e6 * A_CAP - 1e6 * A_ROD]])
+    with pytest.raises(ValueError, match="not given"):
+        asmkin.cylinder_force(CylinderSpec.paper(), p, 0.0)
+    with pytest.raises(ValueError, match=r"^rod_pressure\[0\] = nan"):
+        asmkin.cylinder_force(SPEC, 1e6, [math.nan, 0.0])
+
+
+@pytest.mark.parametrize("joint", [Joint.theta_r, Joint.phi, Joint.theta_f], ids=lambda j: j.name)
+@pytest.mark.parametrize("direction", [1, -1])
+def test_pressure_torque_uses_piston_area_extending_and_annulus_retracting(joint, direction):
+    p = 10e6
+    r = {Joint.theta_r: RANGES.rear_pitch, Joint.phi: RANGES.steer, Joint.theta_f: RANGES.front_pitch}[joint]
+    t = interior(r)
+    tau = asmkin.pressure_torque(HYDRAULIC, joint, t, p, direction)
+    for x, tx in zip(t, tau):
+        expected = 0.0
+        for c in asmkin.cylinders_of(joint):
+            arm = fd_arm(c, x)
+            force = p * A_CAP if direction * arm > 0 else -p * A_ROD  # lengthening: cap side; shortening: rod side
+            expected += COUNT[c] * force * arm
+        assert tx == pytest.approx(expected, rel=1e-7)
+        assert tx * direction > 0
+
+
+def test_pressure_torque_steer_is_both_cylinders_push_and_pull():
+    p, t = 12e6, 0.1
+    left_turn = asmkin.pressure_torque(HYDRAULIC, Joint.phi, t, p, 1)
+    expected = p * A_CAP * fd_arm(Cylinder.steer_right, t) - p * A_ROD * fd_arm(Cylinder.steer_left, t)
+    assert left_turn == pytest.approx(expected, rel=1e-7)
+    push, pull = asmkin.cylinder_force(SPEC, p, 0.0), asmkin.cylinder_force(SPEC, 0.0, p)
+    assert left_turn == pytest.approx(asmkin.steer_torque(HYDRAULIC, t, push, pull), rel=1e-14)
+    # The asymmetry of the areas: driven right at −t, the left cylinder pushes and the right one pulls, and by
+    # mirror symmetry the torque is the same magnitude.
+    assert asmkin.pressure_torque(HYDRAULIC, Joint.phi, -t, p, -1) == pytest.approx(-left_turn, rel=1e-9)
+
+
+def test_pressure_torque_broadcasts_direction_and_checks_its_arguments():
+    t = np.linspace(-0.2, 0.2, 5)
+    out = asmkin.pressure_torque(HYDRAULIC, Joint.theta_f, t, 1e7, np.array([[1], [-1]]))
+    assert out.shape == (2, 5)
+    assert np.all(out[0] > 0) and np.all(out[1] < 0)
+    with pytest.raises(ValueError, match=r"^joint = psi: the roll is passive"):
+        asmkin.pressure_torque(HYDRAULIC, Joint.psi, 0.0, 1e7, 1)
+    with pytest.raises(ValueError, match=r"^direction\[1\] = 0\.5: must be \+1"):
+        asmkin.pressure_torque(HYDRAULIC, Joint.theta_f, 0.0, 1e7, [1, 0.5])
+    with pytest.raises(ValueError, match=r"^pressure = -1: must be >= 0"):
+        asmkin.pressure_torque(HYDRAULIC, Joint.theta_f, 0.0, -1.0, 1)
+    with pytest.raises(ValueError, match="not given"):
+        asmkin.pressure_torque(M, Joint.theta_f, 0.0, 1e7, 1)
+    with pytest.raises(ValueError, match=r"^angle = 2: outside the front pitch"):
+        asmkin.pressure_torque(HYDRAULIC, Joint.theta_f, 2.0, 1e7, 1)
+
+
+def test_torque_errors_name_the_element():
+    with pytest.raises(ValueError, match=r"^force\[1\] = nan"):
+        asmkin.joint_torque(M, Cylinder.front_pitch, 0.0, [1.0, math.nan])
+    with pytest.raises(ValueError, match=r"^angle\[0\] = -3: outside the steer \(phi\) range"):
+        asmkin.steer_torque(M, [-3.0, 0.0], 1.0, -1.0)
+    assert np.isfinite(asmkin.steer_torque(M, [-0.6, 0.0], 1.0, -1.0, check_limits=False)).all()
+
+
+# ---- the plotting helper (data, not pixels) ----------------------------------------------------------------
+
+
+def test_transmission_data_with_pressure():
+    from asmkin.transmission_plot import transmission_data
+
+    p = 8e6
+    data = transmission_data(HYDRAULIC, pressure=p, samples=41)
+    assert data.pressure == p and data.force is None
+    for name, joint, r in (("rear_pitch", Joint.theta_r, RANGES.rear_pitch), ("steer", Joint.phi, RANGES.steer),
+                           ("front_pitch", Joint.theta_f, RANGES.front_pitch)):
+        curve = getattr(data, name)
+        assert curve.joint == joint
+        assert curve.angle.shape == (41,) and curve.angle[0] == r.lo and curve.angle[-1] == r.hi
+        assert list(curve.cylinders) == asmkin.cylinders_of(joint)
+        assert curve.moment_arm.shape == (len(curve.cylinders), 41)
+        for k, c in enumerate(curve.cylinders):
+            inner = curve.angle[1:-1]  # central differences need both sides inside the geometry
+            np.testing.assert_allclose(curve.moment_arm[k, 1:-1], [fd_arm(c, x) for x in inner], rtol=1e-6, atol=1e-9)
+        for x, up, down in zip(curve.angle[1:-1], curve.torque_positive[1:-1], curve.torque_negative[1:-1]):
+            expected_up = expected_down = 0.0
+            for c in curve.cylinders:
+                arm = fd_arm(c, x)
+                expected_up += COUNT[c] * (p * A_CAP if arm > 0 else -p * A_ROD) * arm
+                expected_down += COUNT[c] * (p * A_CAP if arm < 0 else -p * A_ROD) * arm
+            assert up == pytest.approx(expected_up, rel=1e-6, abs=1e-6)
+            assert down == pytest.approx(expected_down, rel=1e-6, abs=1e-6)
+        assert np.all(curve.torque_positive >= 0) and np.all(curve.torque_negative <= 0)
+
+
+def test_transmission_data_with_force():
+    from asmkin.transmission_plot import transmission_data
+
+    F = 5000.0
+    data = transmission_data(M, force=F, samples=11)  # no diameters needed
+    steer = data.steer
+    for x, up in zip(steer.angle[1:-1], steer.torque_positive[1:-1]):
+        # Right pushes, left pulls: F·(dl_BC/dφ − dl_AD/dφ).
+        assert up == pytest.approx(F * (fd_arm(Cylinder.steer_right, x) - fd_arm(Cylinder.steer_left, x)), rel=1e-6)
+    np.testing.assert_array_equal(steer.torque_negative, -steer.torque_positive)
+    rear = data.rear_pitch
+    np.testing.assert_allclose(rear.torque_positive, 2 * F * np.abs(rear.moment_arm[0]), rtol=1e-14)
+
+
+def test_transmission_data_errors():
+    from asmkin.transmission_plot import transmission_data
+
+    with pytest.raises(ValueError, match="exactly one of pressure"):
+        transmission_data(HYDRAULIC)
+    with pytest.raises(ValueError, match="exactly one of pressure"):
+        transmission_data(HYDRAULIC, pressure=1e6, force=1.0)
+    with pytest.raises(ValueError, match=r"pressure = -1\.0: must be positive"):
+        transmission_data(HYDRAULIC, pressure=-1.0)
+    with pytest.raises(ValueError, match="samples = 1"):
+        transmission_data(HYDRAULIC, force=1.0, samples=1)
+    with pytest.raises(TypeError, match="samples"):
+        transmission_data(HYDRAULIC, force=1.0, samples=2.5)
+    with pytest.raises(TypeError, match="force"):
+        transmission_data(HYDRAULIC, force="1")
+    with pytest.raises(ValueError, match="not given"):
+        transmission_data(M, pressure=1e6)
+
+
+def test_plot_transmission_draws_the_data():
+    pytest.importorskip("matplotlib")
+    from asmkin.transmission_plot import plot_transmission, transmission_data
+
+    fig = plot_transmission(HYDRAULIC, pressure=8e6, samples=21)
+    data = transmission_data(HYDRAULIC, pressure=8e6, samples=21)
+    axes = fig.get_axes()
+    assert len(axes) == 6
+    for column, name in enumerate(("rear_pitch", "steer", "front_pitch")):
+        curve = getattr(data, name)
+        top, bottom = axes[column], axes[3 + column]
+        arms = [line for line in top.get_lines() if line.get_label() in {c.name for c in curve.cylinders}]
+        assert len(arms) == len(curve.cylinders)
+        for line, arm in zip(arms, curve.moment_arm):
+            np.testing.assert_allclose(line.get_xdata(), curve.angle)
+            np.testing.assert_allclose(line.get_ydata(), 1e3 * arm)  # mm/rad
+        up, down = [line for line in bottom.get_lines() if line.get_label().startswith("driven")]
+        np.testing.assert_allclose(up.get_ydata(), curve.torque_positive)
+        np.testing.assert_allclose(down.get_ydata(), curve.torque_negative)
+        assert "bar" in bottom.get_ylabel()
