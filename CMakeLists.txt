@@ -46,6 +46,7 @@ add_library(asmkin
   cpp/src/batch.cpp
   cpp/src/paper.cpp
   cpp/src/workspace.cpp
+  cpp/src/tolerance.cpp
   cpp/src/transmission.cpp
   cpp/src/articulation.cpp)
 add_library(asmkin::asmkin ALIAS asmkin)

@@ -48,6 +48,7 @@ from ._core import (
 )
 from ._results import ActuatedAngles, CylinderLengths
 from .workspace import Workspace
+from . import design
 from . import modes
 from .modes import *  # noqa: F401,F403  (listed in modes.__all__)
 
@@ -91,3 +92,4 @@ __all__ = [
     "trans",
 ]
 __all__ += modes.__all__
+__all__ += ["design"]

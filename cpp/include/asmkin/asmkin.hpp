@@ -12,6 +12,7 @@
 #include "asmkin/paper.hpp"
 #include "asmkin/rear_pitch_linkage.hpp"
 #include "asmkin/steer_linkage.hpp"
+#include "asmkin/tolerance.hpp"
 #include "asmkin/transforms.hpp"
 #include "asmkin/transmission.hpp"
 #include "asmkin/version.hpp"

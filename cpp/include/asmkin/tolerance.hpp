@@ -1,0 +1,154 @@
+#pragma once
+// Tolerance analysis of the pin dimensions (not in the paper, which gives no dimensions): how far each end
+// of the joint ranges of section 5 moves when the twelve pin dimensions of the three linkages deviate from
+// their nominal values.
+//
+//   * range_sensitivity: ∂(range end)/∂(dimension) [rad/m] in closed form, by implicit differentiation of
+//     the limiting cylinder's l(θ_end; d)² = L² (docs/design.md derives it);
+//   * monte_carlo_ranges: the ranges of N randomly perturbed designs in one call, threaded, the same bit
+//     for bit for a given seed whatever the thread count (a counter-based generator: every random number
+//     is a function of the seed, the sample and the dimension alone).
+
+#include <array>
+#include <cstddef>
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "asmkin/joint_range.hpp"
+#include "asmkin/mechanism.hpp"
+
+namespace asmkin {
+
+// The pin dimensions of the three linkages, in the order of their fields (steer_linkage.hpp,
+// rear_pitch_linkage.hpp, front_pitch_linkage.hpp).
+enum class PinDimension {
+    steer_ab,        // SteerGeometry::ab, l_AB of Fig. 4(b)
+    steer_cd,        // SteerGeometry::cd
+    steer_ge,        // SteerGeometry::ge
+    steer_gf,        // SteerGeometry::gf
+    rear_pitch_ab,   // RearPitchGeometry::ab, l_AB of Fig. 6
+    rear_pitch_af,   // RearPitchGeometry::af
+    rear_pitch_bc,   // RearPitchGeometry::bc
+    rear_pitch_cd,   // RearPitchGeometry::cd
+    rear_pitch_de,   // RearPitchGeometry::de
+    front_pitch_ab,  // FrontPitchGeometry::ab, l_AB of Fig. 7
+    front_pitch_bc,  // FrontPitchGeometry::bc
+    front_pitch_ad,  // FrontPitchGeometry::ad
+};
+
+inline constexpr std::size_t pin_dimension_count = 12;
+
+// "steer.ab", "rear_pitch.af", "front_pitch.ad", ...: the Mechanism field and the geometry field.
+std::string to_string(PinDimension dimension);
+
+// The twelve pin dimensions [m], indexed by PinDimension.
+using PinDimensions = std::array<double, pin_dimension_count>;
+
+PinDimensions pin_dimensions(const Mechanism& mechanism);
+
+// `mechanism` with its pins replaced by `dimensions` (chain, cylinder and roll limits kept). Throws
+// std::invalid_argument as the Mechanism constructor does (a dimension not positive, a neutral length
+// outside a stroke).
+Mechanism with_pin_dimensions(const Mechanism& mechanism, const PinDimensions& dimensions);
+
+// ---- sensitivity -------------------------------------------------------------------------------------
+
+// The actuated joints in the order of JointRanges, and the ends of a range.
+inline constexpr std::size_t range_joint_count = 3;  // 0 steer φ, 1 rear pitch θr, 2 front pitch θf
+inline constexpr std::size_t range_end_count = 2;    // 0 lo, 1 hi
+
+// d(range end)/d(pin dimension) [rad/m]: values[joint][end][dimension], joint and end as above, dimension
+// by PinDimension. An end depends only on the dimensions of its own linkage (the others give exactly 0).
+struct RangeSensitivity {
+    std::array<std::array<PinDimensions, range_end_count>, range_joint_count> values;
+
+    double operator()(std::size_t joint, std::size_t end, PinDimension dimension) const {
+        return values.at(joint).at(end)[static_cast<std::size_t>(dimension)];
+    }
+};
+
+// The sensitivity of every range end of `mechanism`. At an end reached by a cylinder at a stroke limit L,
+// F(θ, d) = k0(d) + kc(d) cos θ + ks(d) sin θ − L² = 0 gives
+//     ∂θ/∂d = −(∂k0/∂d + ∂kc/∂d cos θ + ∂ks/∂d sin θ) / (ks cos θ − kc sin θ);
+// at a dead centre θ = δ + const with δ = atan2(ks, kc), ∂θ/∂d = (kc ∂ks/∂d − ks ∂kc/∂d) / (kc² + ks²).
+// The coefficient derivatives are those of eqs. (11), (12) corrected, (22) and (25). Where two cylinders
+// reach their limits at one angle (a kink of the range end), this is the derivative for the cylinder
+// joint_range() reports. Throws std::domain_error if an end is a stroke limit at a dead centre at once,
+// where the end is not differentiable.
+RangeSensitivity range_sensitivity(const Mechanism& mechanism);
+
+// ---- Monte Carlo -------------------------------------------------------------------------------------
+
+enum class Distribution {
+    uniform,  // uniform on [d − tolerance, d + tolerance]: standard deviation tolerance/√3
+    normal,   // normal about d with standard deviation tolerance/3 (±tolerance holds 99.73 % of parts)
+};
+
+// "uniform", "normal".
+std::string to_string(Distribution distribution);
+
+// How one pin dimension d deviates from its nominal value.
+struct DimensionTolerance {
+    double tolerance = 0.0;  // [m], 0 ≤ tolerance < d
+    Distribution distribution = Distribution::uniform;
+
+    // The standard deviation of the dimension [m].
+    double standard_deviation() const;
+};
+
+using PinTolerances = std::array<DimensionTolerance, pin_dimension_count>;
+
+// Why a sampled design has no range for a joint.
+enum class SampleStatus : std::uint8_t {
+    valid,
+    nonpositive_dimension,   // a perturbed dimension of the joint's linkage is ≤ 0 (normal draws only)
+    neutral_outside_stroke,  // a cylinder of the joint has l(0) outside the open stroke: no range around 0
+    neutral_dead_centre,     // a cylinder of the joint has ks = 0: θ = 0 is a dead centre
+};
+
+// "valid", "nonpositive_dimension", "neutral_outside_stroke", "neutral_dead_centre".
+std::string to_string(SampleStatus status);
+
+// The range of one joint over the samples. Where status[i] != valid: lo[i] = hi[i] = NaN and the limits are
+// empty.
+struct RangeSamples {
+    std::vector<double> lo;
+    std::vector<double> hi;
+    std::vector<std::optional<RangeLimit>> lo_limit;
+    std::vector<std::optional<RangeLimit>> hi_limit;
+    std::vector<SampleStatus> status;
+
+    std::size_t valid_count() const;
+};
+
+struct MonteCarloRanges {
+    std::size_t samples = 0;
+    std::vector<double> dimensions;  // samples × pin_dimension_count, row-major: the perturbed pins [m]
+    RangeSamples steer;              // φ
+    RangeSamples rear_pitch;         // θr
+    RangeSamples front_pitch;        // θf
+};
+
+// The most samples one call takes: beyond it a request is a mistake (about 2 GB of results), not a job.
+inline constexpr std::size_t max_monte_carlo_samples = 10'000'000;
+
+// The pin dimensions of sample `sample`: dimension j is nominal[j] + tolerances[j].tolerance·u with u
+// uniform on [−1, 1), or nominal[j] + standard_deviation·z with z standard normal (Box–Muller). The random
+// numbers are SplitMix64 (Steele, Lea & Flood 2014) evaluated at position (sample·12 + j)·2 + k, k ∈ {0, 1},
+// of the stream keyed by `seed`: a function of (seed, sample, j) alone. A zero tolerance gives the nominal
+// value exactly. Throws std::invalid_argument as monte_carlo_ranges for bad tolerances.
+PinDimensions perturbed_pin_dimensions(const PinDimensions& nominal, const PinTolerances& tolerances,
+                                       std::uint64_t seed, std::size_t sample);
+
+// The joint ranges (joint_range(), as Mechanism computes them) of `samples` designs with the pins of
+// perturbed_pin_dimensions(pin_dimensions(mechanism), tolerances, seed, i), i = 0 … samples − 1; the chain,
+// cylinder type and roll limits are those of `mechanism`. Sample i is the same whatever `threads` (0: every
+// hardware thread). Throws std::invalid_argument naming the argument for samples outside
+// [1, max_monte_carlo_samples], threads above 1024, or a tolerance that is negative, not finite or not less
+// than its nominal dimension ("tolerances[steer.ab] = -0.001: ...").
+MonteCarloRanges monte_carlo_ranges(const Mechanism& mechanism, const PinTolerances& tolerances, std::size_t samples,
+                                    std::uint64_t seed, unsigned threads = 0);
+
+}  // namespace asmkin

@@ -1,0 +1,1147 @@
+"""Design tools: pin synthesis from target ranges, range-end sensitivities, Monte Carlo tolerance analysis.
+
+None of this is in the paper, which gives the cylinder equations (section 4) and the ranges they produce
+(section 5) but no dimensions. ``docs/design.md`` describes the methods and derives the formulas.
+
+Synthesis (pure NumPy, deterministic):
+    :func:`synthesize_steer`, :func:`synthesize_rear_pitch`, :func:`synthesize_front_pitch` choose the pin
+    dimensions of one linkage on a dimension grid from a cylinder type and target range ends;
+    :func:`synthesize` does all three and builds the :class:`~asmkin.Mechanism`. With the paper's cylinder
+    (``CylinderSpec.paper()``) and the default settings, ``synthesize`` returns ``Mechanism.reference()``.
+
+Sensitivity (C++ core):
+    :func:`range_sensitivity` gives ∂(range end)/∂(pin dimension) [rad/m] in closed form.
+
+Tolerance analysis (C++ core, threaded, reproducible from a seed):
+    :func:`monte_carlo_ranges` evaluates the joint ranges of N designs with randomly perturbed pins and
+    returns a :class:`ToleranceResult` (per-joint arrays, summary, linear prediction, histograms).
+
+Pin dimensions are named as the Mechanism's fields: ``"steer.ab"`` is ``m.steer.ab``
+(:data:`PIN_DIMENSION_NAMES`). SI units: metres and radians.
+"""
+
+from __future__ import annotations
+
+import math
+import numbers
+from collections.abc import Mapping
+from dataclasses import dataclass
+from typing import Any, Dict, List, NamedTuple, Optional, Sequence, Tuple
+
+import numpy as np
+
+from ._core import (
+    PIN_DIMENSION_NAMES,
+    ChainLengths,
+    Cylinder,
+    CylinderSpec,
+    Distribution,
+    FrontPitchGeometry,
+    JointRange,
+    JointRanges,
+    LimitKind,
+    Mechanism,
+    PinDimension,
+    RearPitchGeometry,
+    SampleStatus,
+    SteerGeometry,
+    joint_range,
+    monte_carlo_ranges,
+    perturbed_pin_dimensions,
+    pin_dimensions,
+    range_sensitivity,
+    with_pin_dimensions,
+)
+from .reproduce import PAPER_MIN_STEER, PAPER_RANGES
+
+__all__ = [
+    "ARM_SLACK",
+    "BOUNDS",
+    "BRACKET_MIN",
+    "DesignInfeasibleError",
+    "Distribution",
+    "ENDS",
+    "EQUAL",
+    "GRID",
+    "JOINTS",
+    "LinkageDesign",
+    "LIMIT_CODES",
+    "MAX_CANDIDATES",
+    "MAX_GRID_VALUES",
+    "MIN_ARM",
+    "NEUTRAL_MARGIN",
+    "PIN_DIMENSION_NAMES",
+    "PinDimension",
+    "REAR_MAX_SLOPE",
+    "RangeSamples",
+    "RangeSensitivity",
+    "STEER_TARGET",
+    "SampleStatus",
+    "Synthesis",
+    "TOLERANCE",
+    "ToleranceResult",
+    "joint_range",
+    "monte_carlo_ranges",
+    "perturbed_pin_dimensions",
+    "pin_dimensions",
+    "range_sensitivity",
+    "synthesize",
+    "synthesize_front_pitch",
+    "synthesize_rear_pitch",
+    "synthesize_steer",
+    "with_pin_dimensions",
+]
+
+#: The actuated joints, in the order of JointRanges and of the sensitivity and Monte Carlo arrays.
+JOINTS = ("steer", "rear_pitch", "front_pitch")
+#: The ends of a range.
+ENDS = ("lo", "hi")
+
+# ------------------------------------------------------------------------------------------------------
+# Default settings of the synthesis: those that produced Mechanism.reference() (docs/reference-design.md).
+
+#: Steer range aimed at, ±STEER_TARGET [rad]. The paper says only "more than 0.4 rad"; each 0.01 rad more
+#: costs about 2.4 % of moment arm, and 0.02 rad of margin is about 1.2 mm of cylinder length.
+STEER_TARGET = 0.42
+#: Smallest |dl/dθ| (moment arm) allowed over a range [m].
+MIN_ARM = 0.030
+#: Smallest distance of each neutral length l(0) from a stroke limit [m].
+NEUTRAL_MARGIN = 0.005
+#: Largest allowed range-end error [rad].
+TOLERANCE = 0.001
+#: Moment arms within this of the best feasible one count as equal in the selection [m].
+ARM_SLACK = 0.0005
+#: Bounds of every pin dimension [m].
+BOUNDS = (0.010, 0.300)
+#: Dimension grid [m]: every dimension is a whole multiple of it.
+GRID = 0.001
+#: The shorter of l_BC and l_DE of the rear linkage, which enter eqs. (18)-(22) only through l_BC - l_DE [m].
+BRACKET_MIN = 0.020
+#: Steepest rear pitch cylinder at θr = 0 against the line AC [rad] (section 2: it runs fore and aft).
+REAR_MAX_SLOPE = math.radians(30)
+#: Most candidate designs one search evaluates exactly (about 20 s); beyond it the call raises.
+MAX_CANDIDATES = 20_000_000
+#: Most grid values of one dimension within the bounds (steer and rear enumerate their square as moving pins).
+MAX_GRID_VALUES = 1000
+
+_PAPER = {p.joint: p for p in PAPER_RANGES}
+_CHUNK = 2_000_000  # candidate designs evaluated at once (memory: about 1 kB each, transiently)
+
+
+class DesignInfeasibleError(ValueError):
+    """No design on the grid meets every constraint of a synthesis.
+
+    Attributes:
+        joint: "steer", "rear_pitch" or "front_pitch".
+        constraint: the argument whose constraint could not be met: "tolerance", "phi_min",
+            "neutral_margin", "max_slope", "min_arm", or "target" (no design reaches both ends at a
+            stroke limit).
+        best: the best value of that constraint's quantity among the designs meeting the constraints
+            before it (rad or m; None if there were none).
+    """
+
+    def __init__(self, message: str, joint: str, constraint: str, best: Optional[float]):
+        super().__init__(message)
+        self.joint, self.constraint, self.best = joint, constraint, best
+
+
+# ------------------------------------------------------------------------------------------------------
+# Argument checks: each names the argument, its value and what is allowed.
+
+
+def _real(name: str, value: Any) -> float:
+    if isinstance(value, bool) or not isinstance(value, numbers.Real):
+        raise TypeError(f"{name}: expected a real number, got {type(value).__name__}")
+    v = float(value)
+    if not math.isfinite(v):
+        raise ValueError(f"{name} = {v!r}: must be finite")
+    return v
+
+
+def _in(name: str, value: Any, lo: float, hi: float, *, lo_open: bool = False, hi_open: bool = False,
+        unit: str = "") -> float:
+    v = _real(name, value)
+    ok = (v > lo if lo_open else v >= lo) and (v < hi if hi_open else v <= hi)
+    if not ok:
+        interval = f"{'(' if lo_open else '['}{lo:.12g}, {hi:.12g}{')' if hi_open else ']'}"
+        raise ValueError(f"{name} = {v!r}: must lie in {interval}{' ' + unit if unit else ''}")
+    return v
+
+
+def _pair(name: str, value: Any) -> Tuple[float, float]:
+    if isinstance(value, (str, bytes)) or not isinstance(value, Sequence) or len(value) != 2:
+        raise TypeError(f"{name}: expected a pair (lo, hi), got {value!r}")
+    return _real(f"{name}[0]", value[0]), _real(f"{name}[1]", value[1])
+
+
+def _target(name: str, value: Any) -> Tuple[float, float]:
+    lo, hi = _pair(name, value)
+    if not lo < 0.0 < hi:
+        raise ValueError(f"{name} = ({lo!r}, {hi!r}): need lo < 0 < hi [rad] (the range holds the neutral angle 0)")
+    if not hi - lo < math.pi:
+        raise ValueError(f"{name} = ({lo!r}, {hi!r}): hi - lo = {hi - lo:.6g} rad must be less than pi, the width "
+                         "of the monotone branch between a cylinder's dead centres")
+    return lo, hi
+
+
+def _flag(name: str, value: Any) -> bool:
+    if not isinstance(value, bool):
+        raise TypeError(f"{name}: expected True or False, got {type(value).__name__}")
+    return value
+
+
+def _spec(cylinder: Any) -> CylinderSpec:
+    if not isinstance(cylinder, CylinderSpec):
+        raise TypeError(f"cylinder: expected an asmkin.CylinderSpec, got {type(cylinder).__name__}")
+    return cylinder
+
+
+class _Lattice:
+    """The dimension grid: dimension i·grid for whole i in [first, last]. Where 1/grid is a whole number n
+    (grid = 0.001: n = 1000) a dimension is i/n, the double nearest the decimal value (0.127, not
+    127·0.001)."""
+
+    def __init__(self, bounds: Any, grid: Any):
+        lo, hi = _pair("bounds", bounds)
+        if not 0.0 < lo < hi:
+            raise ValueError(f"bounds = ({lo!r}, {hi!r}): need 0 < lo < hi [m]")
+        self.grid = _in("grid", grid, 0.0, hi - lo, lo_open=True, unit="m (positive, at most the width of bounds)")
+        self.bounds = (lo, hi)
+        inverse = 1.0 / self.grid
+        self.denominator = round(inverse) if abs(inverse - round(inverse)) <= 1e-9 * inverse else None
+        self.first = math.ceil(lo / self.grid - 1e-9)
+        self.last = math.floor(hi / self.grid + 1e-9)
+        if self.first > self.last:
+            raise ValueError(f"bounds = ({lo!r}, {hi!r}) hold no multiple of grid = {self.grid!r} m")
+        if self.last - self.first + 1 > MAX_GRID_VALUES:
+            raise ValueError(f"grid = {self.grid!r} m with bounds = ({lo!r}, {hi!r}) m gives "
+                             f"{self.last - self.first + 1} values per dimension, more than MAX_GRID_VALUES = "
+                             f"{MAX_GRID_VALUES}: use a coarser grid or narrower bounds")
+        self.values = np.arange(self.first, self.last + 1, dtype=np.int64)
+
+    def metres(self, i):
+        i = np.asarray(i, dtype=np.int64)
+        return i / self.denominator if self.denominator else i * self.grid
+
+    def index(self, name: str, value: float) -> int:
+        """The grid index of `value`, which must be a whole multiple of the grid within the bounds."""
+        i = round(value / self.grid)
+        if abs(value / self.grid - i) > 1e-9 * max(1, abs(i)) or not self.first <= i <= self.last:
+            raise ValueError(f"{name} = {value!r}: must be a whole multiple of grid = {self.grid!r} m within "
+                             f"bounds = {self.bounds} m")
+        return i
+
+
+@dataclass(frozen=True)
+class _Settings:
+    spec: CylinderSpec
+    l_min: float
+    l_max: float
+    min_arm: float
+    neutral_margin: float
+    arm_slack: float
+    lattice: _Lattice
+    best_effort: bool
+
+
+def _settings(cylinder, min_arm, neutral_margin, tolerance, arm_slack, bounds, grid, best_effort):
+    spec = _spec(cylinder)
+    s = _Settings(
+        spec=spec,
+        l_min=spec.min_length,
+        l_max=spec.max_length,
+        min_arm=_in("min_arm", min_arm, 0.0, math.inf, hi_open=True, unit="m"),
+        neutral_margin=_in("neutral_margin", neutral_margin, 0.0, spec.stroke / 2, hi_open=True,
+                           unit="m (less than half the stroke)"),
+        arm_slack=_in("arm_slack", arm_slack, 0.0, math.inf, hi_open=True, unit="m"),
+        lattice=_Lattice(bounds, grid),
+        best_effort=_flag("best_effort", best_effort),
+    )
+    return s, _in("tolerance", tolerance, 0.0, math.pi, lo_open=True, hi_open=True, unit="rad")
+
+
+# ------------------------------------------------------------------------------------------------------
+# The cylinder equations, vectorised. Each returns (k0, kc, ks) with l² = k0 + kc cos θ + ks sin θ (the
+# same coefficient formulas as steer_linkage.cpp, rear_pitch_linkage.cpp and front_pitch_linkage.cpp).
+
+
+def _steer_coeffs(ab, cd, ge, gf):
+    """Right cylinder BC, eq. (11); the left cylinder AD (eq. (12) corrected, errata E1) has -ks."""
+    return ab**2 / 4 + cd**2 / 4 + ge**2 + gf**2, 2 * ge * gf - ab * cd / 2, ab * ge + cd * gf
+
+
+def _rear_coeffs(ab, af, bc, cd, de):
+    """Cylinder EF, eq. (22) expanded with eqs. (18)-(20); u = bc - de."""
+    u = bc - de
+    return u**2 + cd**2 + ab**2 + af**2, 2 * (ab * u - af * cd), -2 * (af * u + ab * cd)
+
+
+def _front_coeffs(ab, bc, ad):
+    """Cylinder CD, eq. (25), second line."""
+    return ab**2 + ad**2 + bc**2, -2 * ad * bc, -2 * ab * ad
+
+
+def _mirrored(k):
+    return k[0], k[1], -k[2]
+
+
+def _length(k, theta):
+    return np.sqrt(k[0] + k[1] * np.cos(theta) + k[2] * np.sin(theta))
+
+
+def _rate(k, theta):
+    """dl/dθ = (ks cos θ - kc sin θ) / (2 l), the moment arm (cylinder_linkage.hpp)."""
+    return (k[2] * np.cos(theta) - k[1] * np.sin(theta)) / (2 * _length(k, theta))
+
+
+def _angle_at(k, target_length):
+    """θ with l(θ) = target_length on the neutral branch, NaN if a dead centre comes first:
+    θ = δ - sign(ks) acos((L² - k0)/R), δ = atan2(ks, kc) (CylinderLinkage::angle)."""
+    with np.errstate(invalid="ignore"):
+        return np.arctan2(k[2], k[1]) - np.sign(k[2]) * np.arccos((target_length**2 - k[0]) / np.hypot(k[1], k[2]))
+
+
+def _min_abs_rate(k, lo, hi):
+    """min |dl/dθ| over [lo, hi] on a monotone branch: at an end, as (dl/dθ)² = R²(1 - x²)/(4(k0 + R x)),
+    x = cos(θ - δ) monotone on the branch, has no interior minimum (docs/design.md)."""
+    return np.minimum(np.abs(_rate(k, lo)), np.abs(_rate(k, hi)))
+
+
+def _rot(p, angle):
+    c, s = np.cos(angle), np.sin(angle)
+    return np.stack([c * p[..., 0] - s * p[..., 1], s * p[..., 0] + c * p[..., 1]], axis=-1)
+
+
+# ------------------------------------------------------------------------------------------------------
+# Two-position synthesis. Each cylinder joins a fixed pin P to a moving pin Q that turns with the joint.
+# A range end within t of its target θa, where the stroke limit is La, puts P within t·|Q| of the circle of
+# radius La about Q(θa), as |dl/dθ| ≤ |Q|; likewise for the other end. For every grid position of Q the
+# intersection of the two annuli is bounded by boxes, and every grid P inside is evaluated exactly.
+
+
+def _fixed_pin_boxes(q_a, q_b, l_a, l_b, width):
+    """Boxes holding every P within `width` of the circle of radius l_a about q_a and of the circle of
+    radius l_b about q_b ((n, 2) positions, (n,) widths); (lo, hi) corners for each side of the chord.
+
+    P = q_a + s e ± h n, e along the chord (length d), n normal to it, with s = (r_a² - r_b² + d²)/(2d)
+    increasing in r_a and decreasing in r_b, and h² = r_a² - s²: interval arithmetic bounds P.
+    """
+    chord = q_b - q_a
+    d = np.hypot(chord[:, 0], chord[:, 1])
+    e = chord / d[:, None]
+    n = np.stack([-e[:, 1], e[:, 0]], axis=-1)
+    w = width
+    s_lo = ((l_a - w) ** 2 - (l_b + w) ** 2 + d**2) / (2 * d)
+    s_hi = ((l_a + w) ** 2 - (l_b - w) ** 2 + d**2) / (2 * d)
+    s2_max = np.maximum(s_lo**2, s_hi**2)
+    s2_min = np.where(s_lo * s_hi <= 0, 0.0, np.minimum(s_lo**2, s_hi**2))
+    h2_max = (l_a + w) ** 2 - s2_min  # < 0: the annuli do not meet
+    h_lo = np.sqrt(np.clip((l_a - w) ** 2 - s2_max, 0.0, None))
+    h_hi = np.sqrt(np.clip(h2_max, 0.0, None))
+    along = np.stack([s_lo[:, None] * e, s_hi[:, None] * e])
+    boxes = []
+    for side in (1, -1):
+        across = np.stack([side * h_lo[:, None] * n, side * h_hi[:, None] * n])
+        lo = q_a + along.min(axis=0) + across.min(axis=0)
+        hi = q_a + along.max(axis=0) + across.max(axis=0)
+        lo[h2_max < 0] = hi[h2_max < 0] = np.nan
+        boxes.append((lo, hi))
+    return boxes
+
+
+class _Box(NamedTuple):
+    """The grid points (i, j) of a box, for each moving pin: i in first[:, 0] + [0, count[:, 0]), etc."""
+
+    first: np.ndarray  # (n, 2) int64
+    count: np.ndarray  # (n, 2) int64
+
+    @property
+    def total(self) -> np.ndarray:
+        return self.count[:, 0] * self.count[:, 1]
+
+
+def _grid_box(lo, hi, step, bounds) -> _Box:
+    """The whole (i, j) with (i, j)·step inside [lo, hi] and within bounds ((i_min, i_max), (j_min, j_max));
+    step is negative where the dimension runs against the axis."""
+    a = np.sort(np.stack([lo / step, hi / step]), axis=0)
+    first = np.maximum(np.ceil(a[0]), [bounds[0][0], bounds[1][0]])
+    last = np.minimum(np.floor(a[1]), [bounds[0][1], bounds[1][1]])
+    count = np.nan_to_num(np.maximum(last - first + 1, 0)).astype(np.int64)  # NaN: no box
+    return _Box(np.nan_to_num(first).astype(np.int64), count)
+
+
+def _box_points(box: _Box, rows: np.ndarray):
+    """(row, i, j) of every grid point of the boxes of `rows`."""
+    total = box.total[rows]
+    row = np.repeat(rows, total)
+    k = np.arange(total.sum()) - np.repeat(np.cumsum(total) - total, total)
+    return row, box.first[row, 0] + k // box.count[row, 1], box.first[row, 1] + k % box.count[row, 1]
+
+
+class _Linkage:
+    """One linkage's search: its moving pins, the boxes of its fixed pins, and the exact evaluation."""
+
+    joint: str
+    function: str
+    names: Tuple[str, ...]
+
+    def __init__(self, s: _Settings, tolerance: float):
+        self.s, self.tolerance = s, tolerance
+
+    # Each subclass gives moving() -> (grid indices of the moving pins, the pins at θ = 0 [m]), boxes(movers)
+    # -> [(_Box, assemble(row, i, j) -> (n, len(names)) int64 designs)], and evaluate(dims) -> _Evaluation.
+
+    def width(self, q):
+        """Half-width of the annuli: t·|Q|."""
+        return self.tolerance * np.hypot(q[:, 0], q[:, 1])
+
+
+def _pairs(lattice: _Lattice):
+    a, b = np.meshgrid(lattice.values, lattice.values, indexing="ij")
+    return a.ravel(), b.ravel()
+
+
+class _Steer(_Linkage):
+    joint, function, names = "steer", "synthesize_steer", ("ab", "cd", "ge", "gf")
+
+    def __init__(self, s, tolerance, phi_max, phi_min):
+        super().__init__(s, tolerance)
+        self.phi_max, self.phi_min = phi_max, phi_min
+        self.target = (-phi_max, phi_max)
+
+    def moving(self):
+        ge, cd = _pairs(self.s.lattice)
+        return (ge, cd), np.stack([self.s.lattice.metres(ge), -self.s.lattice.metres(cd) / 2], axis=-1)
+
+    def boxes(self, movers):
+        """C = (ge, -cd/2) turns by φ; BC at l_min at -phi_max and l_max at +phi_max, which (as
+        l_AD(φ) = l_BC(-φ)) puts both cylinders at their stroke limits at +phi_max. B = (-gf, -ab/2)."""
+        (ge, cd), c = movers
+        L = self.s.lattice
+        step = np.array([-L.grid, -L.grid / 2])
+        bounds = ((L.first, L.last), (L.first, L.last))
+        out = []
+        for lo, hi in _fixed_pin_boxes(_rot(c, -self.phi_max), _rot(c, self.phi_max), self.s.l_min, self.s.l_max,
+                                       self.width(c)):
+            out.append((_grid_box(lo, hi, step, bounds),
+                        lambda row, gf, ab: np.stack([ab, cd[row], ge[row], gf], axis=-1)))
+        return out
+
+    def evaluate(self, dims):
+        s = self.s
+        ab, cd, ge, gf = (s.lattice.metres(dims[:, j]) for j in range(4))
+        k = _steer_coeffs(ab, cd, ge, gf)
+        bc_full = _angle_at(k, s.l_max)
+        ad_retracted = _angle_at(_mirrored(k), s.l_min)
+        phi_max = np.fmin(bc_full, ad_retracted)
+        delta = np.arctan2(k[2], k[1])
+        neutral = _length(k, 0.0)
+        with np.errstate(invalid="ignore"):
+            stroke = (phi_max < delta) & (phi_max < np.pi - delta) & (neutral > s.l_min) & (neutral < s.l_max)
+            # both cylinders reach their stroke limits near the target; NaN (a dead centre first) fails
+            err = np.maximum(np.abs(bc_full - self.phi_max), np.abs(ad_retracted - self.phi_max))
+        stages = {"target": stroke, "tolerance": err}
+        if self.phi_min is not None:
+            stages["phi_min"] = phi_max
+        reach = np.maximum(np.hypot(gf, ab / 2), np.hypot(ge, cd / 2))
+        arm = _min_abs_rate(k, -phi_max, phi_max)  # AD's arms over the range are BC's mirrored
+        return _Evaluation(stages, err, arm, neutral, reach)
+
+
+class _RearPitch(_Linkage):
+    joint, function, names = "rear_pitch", "synthesize_rear_pitch", ("ab", "af", "bc", "cd", "de")
+
+    def __init__(self, s, tolerance, target, max_slope, bracket_min):
+        super().__init__(s, tolerance)
+        self.target, self.max_slope, self.bracket_min = target, max_slope, bracket_min
+
+    def moving(self):
+        ab, af = _pairs(self.s.lattice)
+        return (ab, af), np.stack([-self.s.lattice.metres(ab), self.s.lattice.metres(af)], axis=-1)
+
+    def boxes(self, movers):
+        """F = (-ab, af) turns by -θr; either end may be at either stroke limit. E = (u, cd), u = bc - de,
+        split so that the shorter of bc and de is bracket_min."""
+        (ab, af), f = movers
+        L = self.s.lattice
+        b = self.bracket_min
+        step = np.array([L.grid, L.grid])
+        bounds = ((b - L.last, L.last - b), (L.first, L.last))
+        lo_t, hi_t = self.target
+
+        def assemble(row, u, cd):
+            bc = np.maximum(u, 0) + b
+            return np.stack([ab[row], af[row], bc, cd, bc - u], axis=-1)
+
+        out = []
+        for l_lo, l_hi in ((self.s.l_min, self.s.l_max), (self.s.l_max, self.s.l_min)):
+            for lo, hi in _fixed_pin_boxes(_rot(f, -lo_t), _rot(f, -hi_t), l_lo, l_hi, self.width(f)):
+                out.append((_grid_box(lo, hi, step, bounds), assemble))
+        return out
+
+    def evaluate(self, dims):
+        s = self.s
+        ab, af, bc, cd, de = (s.lattice.metres(dims[:, j]) for j in range(5))
+        k = _rear_coeffs(ab, af, bc, cd, de)
+        lo, hi, stroke = _pitch_range(k, s)
+        err = np.maximum(np.abs(lo - self.target[0]), np.abs(hi - self.target[1]))
+        # E - F at θr = 0 is (l_AC - l_DE, l_CD - l_AF), eq. (21)
+        slope = np.arctan2(np.abs(cd - af), np.abs(ab + bc - de))
+        reach = np.maximum(np.hypot(ab, af), np.hypot(bc - de, cd))
+        stages = {"target": stroke, "tolerance": err, "max_slope": slope}
+        return _Evaluation(stages, err, _min_abs_rate(k, lo, hi), _length(k, 0.0), reach)
+
+
+class _FrontPitch(_Linkage):
+    joint, function, names = "front_pitch", "synthesize_front_pitch", ("ab", "bc", "ad")
+
+    def __init__(self, s, tolerance, target):
+        super().__init__(s, tolerance)
+        self.target = target
+
+    def moving(self):
+        ad = self.s.lattice.values
+        return (ad,), np.stack([np.zeros(len(ad)), self.s.lattice.metres(ad)], axis=-1)
+
+    def boxes(self, movers):
+        """D = (0, ad) turns by -θf; CD is at l_max at the low end and l_min at the high end (ks < 0: it
+        shortens as θf grows). C = (ab, bc)."""
+        (ad,), d = movers
+        L = self.s.lattice
+        step = np.array([L.grid, L.grid])
+        bounds = ((L.first, L.last), (L.first, L.last))
+        lo_t, hi_t = self.target
+        return [(_grid_box(lo, hi, step, bounds), lambda row, ab, bc: np.stack([ab, bc, ad[row]], axis=-1))
+                for lo, hi in _fixed_pin_boxes(_rot(d, -lo_t), _rot(d, -hi_t), self.s.l_max, self.s.l_min,
+                                               self.width(d))]
+
+    def evaluate(self, dims):
+        s = self.s
+        ab, bc, ad = (s.lattice.metres(dims[:, j]) for j in range(3))
+        k = _front_coeffs(ab, bc, ad)
+        lo, hi, stroke = _pitch_range(k, s)
+        err = np.maximum(np.abs(lo - self.target[0]), np.abs(hi - self.target[1]))
+        stages = {"target": stroke, "tolerance": err}
+        return _Evaluation(stages, err, _min_abs_rate(k, lo, hi), _length(k, 0.0), np.maximum(ad, np.hypot(ab, bc)))
+
+
+def _pitch_range(k, s: _Settings):
+    """(lo, hi, ok): the angles at the two stroke limits on the neutral branch; ok is False where a side
+    ends at a dead centre or l(0) is outside the stroke."""
+    at_min, at_max = _angle_at(k, s.l_min), _angle_at(k, s.l_max)
+    neutral = _length(k, 0.0)
+    ok = np.isfinite(at_min) & np.isfinite(at_max) & (neutral > s.l_min) & (neutral < s.l_max)
+    shortens_up = at_min > at_max
+    return np.where(shortens_up, at_max, at_min), np.where(shortens_up, at_min, at_max), ok
+
+
+class _Evaluation(NamedTuple):
+    """Per-candidate arrays. stages: constraint name -> the quantity it bounds (a bool mask for "target");
+    _apply adds neutral_margin and min_arm."""
+
+    stages: dict
+    err: np.ndarray
+    arm: np.ndarray
+    neutral: np.ndarray
+    reach: np.ndarray
+
+
+class _Tally:
+    """Survivors of each constraint, applied in order, and the best value of each quantity among the designs
+    meeting the constraints before it."""
+
+    def __init__(self):
+        self.order: List[str] = []
+        self.count: Dict[str, int] = {}
+        self.best: Dict[str, Optional[float]] = {}
+        self.candidates = 0
+
+    def add(self, name: str, values: Optional[np.ndarray], sense: Optional[str], survivors: int):
+        """Tallies one constraint on one chunk: `values` of the designs meeting the earlier constraints
+        (None for a mask), whether they should be small ("min") or large ("max"), and how many designs meet
+        it and the earlier ones."""
+        if name not in self.count:
+            self.order.append(name)
+            self.count[name], self.best[name] = 0, None
+        self.count[name] += survivors
+        if sense is None or values is None or not np.any(np.isfinite(values)):
+            return
+        v = float(np.nanmin(values) if sense == "min" else np.nanmax(values))
+        old = self.best[name]
+        self.best[name] = v if old is None else (min(old, v) if sense == "min" else max(old, v))
+
+
+# The order in which the constraints are applied and reported: first whether the designs reach the target
+# within the tolerance at all, then what rules out those that do.
+_ORDER = ("target", "tolerance", "phi_min", "max_slope", "neutral_margin", "min_arm")
+# Whether each quantity must be small ("min") or large ("max"); "target" is a mask.
+_SENSE = {"target": None, "phi_min": "max", "max_slope": "min", "neutral_margin": "max", "min_arm": "max",
+          "tolerance": "min"}
+
+
+def _limits(link: _Linkage) -> Dict[str, Optional[float]]:
+    return {"tolerance": link.tolerance, "phi_min": getattr(link, "phi_min", None),
+            "max_slope": getattr(link, "max_slope", None), "neutral_margin": link.s.neutral_margin,
+            "min_arm": link.s.min_arm}
+
+
+def _apply(link: _Linkage, ev: _Evaluation, tally: _Tally) -> np.ndarray:
+    """The mask of designs meeting every constraint, tallying each in turn."""
+    s = link.s
+    limits = _limits(link)
+    quantities = dict(ev.stages, neutral_margin=np.minimum(ev.neutral - s.l_min, s.l_max - ev.neutral),
+                      min_arm=ev.arm)
+    ok = np.ones(len(ev.err), dtype=bool)
+    with np.errstate(invalid="ignore"):
+        for name in _ORDER:
+            if name not in quantities:
+                continue
+            values, sense = quantities[name], _SENSE[name]
+            before = values[ok] if sense else None
+            if sense is None:
+                ok &= values
+            elif sense == "min":
+                ok &= values <= limits[name]
+            else:
+                ok &= values >= limits[name]
+            tally.add(name, before, sense, int(np.count_nonzero(ok)))
+    return ok
+
+
+class _Found(NamedTuple):
+    dims: np.ndarray  # (n, len(names)) int64 grid indices of the designs meeting every constraint
+    err: np.ndarray
+    arm: np.ndarray
+    reach: np.ndarray
+    tally: _Tally
+
+
+class _TooMany(Exception):
+    def __init__(self, count: int):
+        self.count = count
+
+
+def _search(link: _Linkage) -> _Found:
+    movers = link.moving()
+    boxes = link.boxes(movers)
+    total = sum(int(box.total.sum()) for box, _ in boxes)
+    if total > MAX_CANDIDATES:
+        raise _TooMany(total)
+    tally = _Tally()
+    found: List[Tuple[np.ndarray, ...]] = []
+    # Chunks of moving pins with about _CHUNK candidates. Duplicates (overlapping boxes) share a moving pin,
+    # so removing them within a chunk removes them all.
+    cumulative = np.cumsum(sum(box.total for box, _ in boxes))
+    start = 0
+    while start < len(cumulative):
+        base = int(cumulative[start - 1]) if start else 0
+        stop = max(int(np.searchsorted(cumulative, base + _CHUNK, side="right")), start + 1)
+        rows = np.arange(start, stop)
+        start = stop
+        if int(cumulative[stop - 1]) == base:
+            continue  # no candidate in these rows
+        dims = np.unique(np.concatenate([assemble(*_box_points(box, rows)) for box, assemble in boxes]), axis=0)
+        tally.candidates += len(dims)
+        ev = link.evaluate(dims)
+        ok = _apply(link, ev, tally)
+        found.append((dims[ok], ev.err[ok], ev.arm[ok], ev.reach[ok]))
+    if found:
+        dims, err, arm, reach = (np.concatenate(x) for x in zip(*found))
+    else:
+        dims, err, arm, reach = np.empty((0, len(link.names)), np.int64), np.empty(0), np.empty(0), np.empty(0)
+    return _Found(dims, err, arm, reach, tally)
+
+
+#: Errors [rad], reaches and moment arms [m] closer than this count as equal in the selection, so that designs
+#: with the same kinematics (such as the steer's (ab, cd, ge, gf) and (cd, ab, gf, ge)) are told apart by
+#: their dimensions, not by rounding.
+EQUAL = 1e-9
+
+
+def _select(f: _Found, arm_slack: float, closest: bool) -> int:
+    """Index of the chosen design. Normal: (1) the largest smallest moment arm, designs within arm_slack of
+    the best counting as equal; (2) the smallest largest range-end error; (3) the most compact (distance from
+    the joint axis to the farther pin), then the smaller dimensions in table order. closest (best effort):
+    the smallest error first, then the largest arm, then (3). Keys (2), (3) and the arm of best effort are
+    compared in steps of EQUAL."""
+    keys = [f.dims[:, j] for j in reversed(range(f.dims.shape[1]))]
+    err, reach, arm = (np.round(x / EQUAL) for x in (f.err, f.reach, f.arm))
+    if closest:
+        return int(np.lexsort(keys + [reach, -arm, err])[0])
+    idx = np.flatnonzero(f.arm >= f.arm.max() - arm_slack)
+    order = np.lexsort([k[idx] for k in keys] + [reach[idx], err[idx]])
+    return int(idx[order[0]])
+
+
+_WHAT = {
+    "target": "reach both range ends with a cylinder at a stroke limit, before a dead centre, from a neutral "
+              "length inside the stroke",
+    "tolerance": "have every range end within tolerance = {limit} rad of the target {target}, even before "
+                 "the other constraints",
+    "phi_min": "reach phi_min = {limit} rad",
+    "max_slope": "incline the cylinder at most max_slope = {limit} rad to the line AC at θr = 0",
+    "neutral_margin": "keep every neutral length neutral_margin = {limit} m inside the stroke",
+    "min_arm": "keep |dl/dθ| >= min_arm = {limit} m over the whole range",
+}
+_BEST = {"tolerance": "the closest of them comes within {best:.6g} rad", "phi_min": "the largest phi_max is {best:.6g} rad",
+         "max_slope": "the least inclined is at {best:.6g} rad", "neutral_margin": "the best keeps {best:.6g} m",
+         "min_arm": "the best keeps {best:.6g} m"}
+
+
+def _failure(link: _Linkage, tally: _Tally, prefix: str = "") -> DesignInfeasibleError:
+    """The error for a search without a feasible design; `prefix` (non-empty) for one of best effort."""
+    L = link.s.lattice
+    limits = _limits(link)
+    target = tuple(float(f"{t:.12g}") for t in link.target)
+    where = f"on the grid ({L.grid:g} m steps in [{L.bounds[0]:g}, {L.bounds[1]:g}] m)"
+    hint = (". Relax that constraint, or pass best_effort=True for the feasible design closest to the target."
+            if not prefix else ". Use a coarser grid or narrower bounds, relax the other constraints, or choose a "
+            "nearer target.")
+    if tally.candidates == 0:
+        message = (f"{link.function}: {prefix}no design {where} can have both range ends within tolerance = "
+                   f"{link.tolerance:g} rad of the target {target} with a {link.s.l_min:g}-{link.s.l_max:g} m "
+                   "cylinder at its stroke limits")
+        return DesignInfeasibleError(message + hint, link.joint, "tolerance", None)
+    passed = [f"{tally.candidates} candidate designs {where}"]
+    for name in tally.order:
+        if tally.count[name] == 0:
+            what = _WHAT[name].format(limit=f"{limits.get(name)}", target=target)
+            best = tally.best[name]
+            detail = "" if best is None or name not in _BEST else "; " + _BEST[name].format(best=best)
+            if name == "tolerance" and not prefix:
+                detail += " (best_effort=True finds the closest on the grid)"
+            message = (f"{link.function}: {prefix}no design meets every constraint. Of " + ", ".join(passed) +
+                       f", none can {what}{detail}")
+            return DesignInfeasibleError(message + hint, link.joint, name, best)
+        passed.append(f"{tally.count[name]} meet {name}")
+    raise AssertionError("_failure called for a feasible search")
+
+
+# ------------------------------------------------------------------------------------------------------
+# Results
+
+
+@dataclass(frozen=True)
+class LinkageDesign:
+    """The synthesised pins of one linkage and how close they come to the target.
+
+    Attributes:
+        joint: "steer", "rear_pitch" or "front_pitch".
+        geometry: SteerGeometry, RearPitchGeometry or FrontPitchGeometry [m].
+        range: the achieved JointRange (as Mechanism.joint_ranges() computes it), with the cylinder and
+            limit that end each side.
+        target: the target (lo, hi) [rad]; for the steer (-phi_max, phi_max).
+        error: range - target at each end (lo, hi) [rad].
+        min_moment_arm: the smallest |dl/dθ| of the joint's cylinders over the range [m].
+        neutral_length: l(0) of the joint's cylinders [m] (the steer's two are equal by symmetry).
+        feasible: how many designs on the grid meet every constraint at `tolerance`.
+        candidates: how many designs were evaluated exactly.
+        tolerance: the range-end tolerance the design meets [rad]: the one asked for, or with
+            best_effort=True and no design within it, the widened one at which the best design was found.
+        within_tolerance: True if every range end is within the tolerance asked for.
+    """
+
+    joint: str
+    geometry: Any
+    range: JointRange
+    target: Tuple[float, float]
+    error: Tuple[float, float]
+    min_moment_arm: float
+    neutral_length: float
+    feasible: int
+    candidates: int
+    tolerance: float
+    within_tolerance: bool
+
+    @property
+    def max_error(self) -> float:
+        """The largest |range end - target| [rad]."""
+        return max(abs(self.error[0]), abs(self.error[1]))
+
+
+def _cylinders(joint: str, geometry) -> list:
+    if joint == "steer":
+        return [(Cylinder.steer_right, geometry.right_linkage()), (Cylinder.steer_left, geometry.left_linkage())]
+    return [(Cylinder.rear_pitch if joint == "rear_pitch" else Cylinder.front_pitch, geometry.linkage())]
+
+
+def _run(link: _Linkage, requested: float) -> LinkageDesign:
+    """The search at the requested tolerance; with best effort and no feasible design, again at doubled
+    tolerances until one is found (the smallest-error feasible design on the grid) or the search grows past
+    MAX_CANDIDATES."""
+    tolerance, last = requested, None
+    while True:
+        link.tolerance = tolerance
+        try:
+            found = _search(link)
+        except _TooMany as e:
+            if tolerance == requested:
+                L = link.s.lattice
+                raise ValueError(
+                    f"{link.function}: tolerance = {requested!r} rad on grid = {L.grid!r} m within bounds = "
+                    f"{L.bounds} m needs {e.count} candidate designs, more than MAX_CANDIDATES = {MAX_CANDIDATES}: "
+                    "use a smaller tolerance, a coarser grid or narrower bounds") from None
+            link.tolerance = tolerance / 2
+            raise _failure(link, last.tally, f"best_effort gave up at tolerance = {tolerance / 2:g} rad (doubling "
+                           f"it would evaluate {e.count} designs, more than MAX_CANDIDATES = {MAX_CANDIDATES}); at "
+                           "that tolerance ") from None
+        if len(found.dims):
+            break
+        if not link.s.best_effort:
+            raise _failure(link, found.tally)
+        if tolerance >= math.pi:
+            raise _failure(link, found.tally, "best_effort: even with any range-end error, ")
+        last, tolerance = found, min(2 * tolerance, math.pi)
+    i = _select(found, link.s.arm_slack, closest=tolerance != requested)
+    values = link.s.lattice.metres(found.dims[i])
+    geometry = {"steer": SteerGeometry, "rear_pitch": RearPitchGeometry, "front_pitch": FrontPitchGeometry}[link.joint](
+        *(float(v) for v in values))
+    cylinders = _cylinders(link.joint, geometry)
+    r = joint_range(cylinders, link.s.spec)
+    arms = [abs(float(L.moment_arm(t))) for _, L in cylinders for t in (r.lo, r.hi)]
+    error = (r.lo - link.target[0], r.hi - link.target[1])
+    return LinkageDesign(
+        joint=link.joint, geometry=geometry, range=r, target=link.target, error=error, min_moment_arm=min(arms),
+        neutral_length=float(cylinders[0][1].neutral_length()), feasible=len(found.dims),
+        candidates=found.tally.candidates, tolerance=tolerance,
+        within_tolerance=bool(float(found.err[i]) <= requested))
+
+
+def synthesize_steer(cylinder: CylinderSpec, phi_max: float = STEER_TARGET, *, phi_min: Optional[float] = None,
+                     min_arm: float = MIN_ARM, neutral_margin: float = NEUTRAL_MARGIN, tolerance: float = TOLERANCE,
+                     arm_slack: float = ARM_SLACK, bounds: Tuple[float, float] = BOUNDS, grid: float = GRID,
+                     best_effort: bool = False) -> LinkageDesign:
+    """Pin dimensions (ab, cd, ge, gf) of the steer trapezoid (Fig. 4(b), eqs. (11)-(12)) for a symmetric range
+    ±phi_max [rad] with two cylinders of type `cylinder`.
+
+    Hard constraints: both cylinders use their whole stroke, i.e. BC reaches max_length and AD min_length
+    within `tolerance` [rad] of +phi_max (so the range ends, at ±phi_max, are stroke limits, not dead
+    centres); phi_max >= phi_min if given [rad]; every neutral length at least `neutral_margin` [m] inside
+    the stroke; |dl/dθ| >= min_arm [m] over the range; every dimension a whole multiple of `grid` [m] in
+    `bounds` [m]. Selection: the largest smallest moment arm (within arm_slack [m] counting as equal), then
+    the smallest error, then the most compact design. The search is exhaustive on the grid (docs/design.md).
+
+    Raises DesignInfeasibleError (a ValueError) naming the constraint no design meets, unless
+    best_effort=True, which returns the feasible design with the smallest range-end error
+    (``within_tolerance`` False). ValueError / TypeError for a bad argument.
+    """
+    s, tol = _settings(cylinder, min_arm, neutral_margin, tolerance, arm_slack, bounds, grid, best_effort)
+    phi_max = _in("phi_max", phi_max, 0.0, math.pi / 2, lo_open=True, hi_open=True, unit="rad")
+    if phi_min is not None:
+        phi_min = _in("phi_min", phi_min, 0.0, math.pi / 2, lo_open=True, hi_open=True, unit="rad")
+    return _run(_Steer(s, tol, phi_max, phi_min), tol)
+
+
+def synthesize_rear_pitch(cylinder: CylinderSpec, target: Tuple[float, float] = (_PAPER["rear_pitch"].lo,
+                                                                                   _PAPER["rear_pitch"].hi), *,
+                          max_slope: float = REAR_MAX_SLOPE, bracket_min: float = BRACKET_MIN,
+                          min_arm: float = MIN_ARM, neutral_margin: float = NEUTRAL_MARGIN,
+                          tolerance: float = TOLERANCE, arm_slack: float = ARM_SLACK,
+                          bounds: Tuple[float, float] = BOUNDS, grid: float = GRID,
+                          best_effort: bool = False) -> LinkageDesign:
+    """Pin dimensions (ab, af, bc, cd, de) of the rear pitch linkage (Fig. 6, eqs. (18)-(22)) for the range
+    `target` = (lo, hi) [rad], default the paper's (-0.22, 0.27), with a cylinder of type `cylinder`.
+
+    Hard constraints: each end reached with the cylinder at a stroke limit (either way round), within
+    `tolerance` [rad] of its target; the cylinder inclined at most `max_slope` [rad] to the line AC at
+    θr = 0 (section 2: it runs fore and aft); the shorter of bc and de is `bracket_min` [m] (they enter the
+    equations only through bc - de; a multiple of grid within bounds); neutral margin, moment arm, grid and
+    bounds as in synthesize_steer, which also describes the selection, DesignInfeasibleError and best_effort.
+    """
+    s, tol = _settings(cylinder, min_arm, neutral_margin, tolerance, arm_slack, bounds, grid, best_effort)
+    target = _target("target", target)
+    max_slope = _in("max_slope", max_slope, 0.0, math.pi / 2, lo_open=True, unit="rad")
+    b = s.lattice.index("bracket_min", _real("bracket_min", bracket_min))
+    return _run(_RearPitch(s, tol, target, max_slope, b), tol)
+
+
+def synthesize_front_pitch(cylinder: CylinderSpec, target: Tuple[float, float] = (_PAPER["front_pitch"].lo,
+                                                                                    _PAPER["front_pitch"].hi), *,
+                           min_arm: float = MIN_ARM, neutral_margin: float = NEUTRAL_MARGIN,
+                           tolerance: float = TOLERANCE, arm_slack: float = ARM_SLACK,
+                           bounds: Tuple[float, float] = BOUNDS, grid: float = GRID,
+                           best_effort: bool = False) -> LinkageDesign:
+    """Pin dimensions (ab, bc, ad) of the front pitch linkage (Fig. 7, eq. (25)) for the range `target` =
+    (lo, hi) [rad], default the paper's (-0.45, 0.5), with a cylinder of type `cylinder`.
+
+    The cylinder CD always shortens as θf grows (ks = -2 ab ad < 0), so it is fully extended at lo and fully
+    retracted at hi. Constraints, selection, DesignInfeasibleError and best_effort as in synthesize_steer.
+    """
+    s, tol = _settings(cylinder, min_arm, neutral_margin, tolerance, arm_slack, bounds, grid, best_effort)
+    return _run(_FrontPitch(s, tol, _target("target", target)), tol)
+
+
+@dataclass(frozen=True)
+class Synthesis:
+    """A whole synthesised design: the Mechanism and the report of each linkage."""
+
+    mechanism: Mechanism
+    steer: LinkageDesign
+    rear_pitch: LinkageDesign
+    front_pitch: LinkageDesign
+
+    @property
+    def joints(self) -> Tuple[LinkageDesign, LinkageDesign, LinkageDesign]:
+        return self.steer, self.rear_pitch, self.front_pitch
+
+    def table(self) -> str:
+        """A Markdown table: achieved range, error per end, limiting cylinder per end, smallest moment arm,
+        feasible designs."""
+        rows = ["| joint | target [rad] | achieved [rad] | error lo, hi [rad] | lower end | upper end | "
+                "min dl/dθ [mm] | feasible |", "|---|---|---|---|---|---|---|---|"]
+        for d in self.joints:
+            r = d.range
+            rows.append(
+                f"| {d.joint} | ({d.target[0]:+.4f}, {d.target[1]:+.4f}) | ({r.lo:+.4f}, {r.hi:+.4f}) | "
+                f"{d.error[0]:+.5f}, {d.error[1]:+.5f} | {r.lo_limit.cylinder.name} {r.lo_limit.kind.name} | "
+                f"{r.hi_limit.cylinder.name} {r.hi_limit.kind.name} | {d.min_moment_arm * 1e3:.1f} | {d.feasible} |")
+        return "\n".join(rows)
+
+
+_COMMON = ("min_arm", "neutral_margin", "tolerance", "arm_slack", "bounds", "grid")
+
+
+def _joint_kwargs(name: str, value: Any, positional: str, settings: Dict[str, Any]) -> Dict[str, Any]:
+    kwargs = dict(settings)
+    if value is None:
+        return kwargs
+    if isinstance(value, Mapping):
+        kwargs.update(value)
+        return kwargs
+    if positional == "phi_max" and isinstance(value, numbers.Real) and not isinstance(value, bool):
+        kwargs["phi_max"] = value
+        return kwargs
+    if positional == "target" and isinstance(value, Sequence) and not isinstance(value, (str, bytes)):
+        kwargs["target"] = value
+        return kwargs
+    expected = "phi_max [rad]" if positional == "phi_max" else "a target (lo, hi) [rad]"
+    raise TypeError(f"{name}: expected None, {expected} or a mapping of keyword arguments of "
+                    f"synthesize_{name}, got {type(value).__name__}")
+
+
+def synthesize(cylinder: CylinderSpec, *, steer: Any = None, rear_pitch: Any = None, front_pitch: Any = None,
+               chain: Optional[ChainLengths] = None, roll_limits: Any = None, best_effort: bool = False,
+               **settings: Any) -> Synthesis:
+    """All three linkages and the Mechanism. With ``cylinder=CylinderSpec.paper()`` and the defaults this is
+    Mechanism.reference() (the search that chose its pins).
+
+    steer: None (phi_max = STEER_TARGET), phi_max [rad], or a mapping of keyword arguments of
+    synthesize_steer. rear_pitch, front_pitch: None (the paper's ranges), a target (lo, hi) [rad], or a
+    mapping for synthesize_rear_pitch / synthesize_front_pitch. chain, roll_limits: those of
+    Mechanism.reference() by default. best_effort and **settings (min_arm, neutral_margin, tolerance,
+    arm_slack, bounds, grid) apply to every linkage; a joint's mapping overrides them.
+    """
+    unknown = sorted(set(settings) - set(_COMMON))
+    if unknown:
+        raise TypeError(f"synthesize() got unexpected keyword argument(s) {', '.join(unknown)}; the settings shared "
+                        f"by every linkage are {', '.join(_COMMON)}")
+    spec = _spec(cylinder)
+    common = dict(settings, best_effort=_flag("best_effort", best_effort))
+    reference = Mechanism.reference()
+    if chain is None:
+        chain = reference.chain
+    elif not isinstance(chain, ChainLengths):
+        raise TypeError(f"chain: expected an asmkin.ChainLengths, got {type(chain).__name__}")
+    if roll_limits is None:
+        roll_limits = reference.roll_limits
+    s = synthesize_steer(spec, **_joint_kwargs("steer", steer, "phi_max", common))
+    r = synthesize_rear_pitch(spec, **_joint_kwargs("rear_pitch", rear_pitch, "target", common))
+    f = synthesize_front_pitch(spec, **_joint_kwargs("front_pitch", front_pitch, "target", common))
+    mechanism = Mechanism(chain, s.geometry, r.geometry, f.geometry, spec, roll_limits)
+    return Synthesis(mechanism, s, r, f)
+
+
+# ------------------------------------------------------------------------------------------------------
+# Sensitivity
+
+
+class RangeSensitivity:
+    """∂(range end)/∂(pin dimension) [rad/m] of a Mechanism (from :func:`range_sensitivity`).
+
+    Attributes:
+        values: (3, 2, 12) float64, [joint, end, dimension] in the order of JOINTS, ENDS and
+            PIN_DIMENSION_NAMES. An end depends only on its own linkage's dimensions (others exactly 0).
+        ranges: the JointRanges the derivatives are taken at.
+
+    ``s["front_pitch", "hi", "front_pitch.ad"]`` is one value; ``s["steer", "lo"]`` the (12,) row.
+    """
+
+    __slots__ = ("values", "ranges")
+
+    def __init__(self, values: np.ndarray, ranges: JointRanges):
+        values = np.array(values, dtype=np.float64)
+        if values.shape != (len(JOINTS), len(ENDS), len(PIN_DIMENSION_NAMES)):
+            raise ValueError(f"values: expected shape (3, 2, 12), got {values.shape}")
+        values.setflags(write=False)
+        self.values, self.ranges = values, ranges
+
+    def __getitem__(self, key):
+        if not isinstance(key, tuple) or len(key) not in (2, 3):
+            raise KeyError(f"{key!r}: use (joint, end) or (joint, end, dimension), e.g. ('steer', 'lo', 'steer.ab')")
+        j, e = _index(JOINTS, key[0], "joint"), _index(ENDS, key[1], "end")
+        if len(key) == 2:
+            return self.values[j, e]
+        return float(self.values[j, e, _dimension_index(key[2])])
+
+    def linear_std(self, sigma: Any) -> np.ndarray:
+        """(3, 2) standard deviation of each range end [rad] to first order, for independent pin deviations of
+        standard deviation `sigma` [m] (a number or 12 values): sqrt(Σ_d (∂θ/∂d · σ_d)²)."""
+        sigma = np.broadcast_to(np.asarray(sigma, dtype=np.float64), (len(PIN_DIMENSION_NAMES),))
+        if not np.all(np.isfinite(sigma)) or np.any(sigma < 0):
+            raise ValueError(f"sigma = {sigma!r}: must be non-negative and finite [m]")
+        return np.sqrt(np.sum((self.values * sigma) ** 2, axis=-1))
+
+    def table(self) -> str:
+        """A Markdown table of the non-zero sensitivities, one row per joint end [rad/m = mrad/mm]."""
+        rows = []
+        for j, joint in enumerate(JOINTS):
+            own = [k for k, name in enumerate(PIN_DIMENSION_NAMES) if name.startswith(joint + ".")]
+            header = " | ".join(PIN_DIMENSION_NAMES[k].split(".")[1] for k in own)
+            rows += [f"| {joint} end | {header} |", "|---" * (len(own) + 1) + "|"]
+            for e, end in enumerate(ENDS):
+                rows.append(f"| {end} | " + " | ".join(f"{self.values[j, e, k]:+.3f}" for k in own) + " |")
+            rows.append("")
+        return "\n".join(rows).rstrip()
+
+    def __repr__(self) -> str:
+        return f"RangeSensitivity(values=<(3, 2, 12) rad/m>, largest |value| = {np.abs(self.values).max():.4g} rad/m)"
+
+
+def _index(options: Tuple[str, ...], value: Any, what: str) -> int:
+    if value not in options:
+        raise KeyError(f"{what} {value!r}: must be one of {', '.join(options)}")
+    return options.index(value)
+
+
+def _dimension_index(value: Any) -> int:
+    if isinstance(value, PinDimension):
+        return int(value)
+    return _index(PIN_DIMENSION_NAMES, value, "dimension")
+
+
+# ------------------------------------------------------------------------------------------------------
+# Monte Carlo results
+
+#: (Cylinder, LimitKind) of each limit code of RangeSamples.lo_limit / hi_limit (code = 3·cylinder + kind).
+LIMIT_CODES = {3 * int(c) + int(k): (c, k) for c in Cylinder.__members__.values()
+               for k in LimitKind.__members__.values()}
+
+
+class RangeSamples(NamedTuple):
+    """One joint's range over the Monte Carlo samples, each array (N,).
+
+    Where a sample has no range for the joint (status != SampleStatus.valid): lo = hi = NaN, limits -1.
+    """
+
+    lo: np.ndarray  #: lower end [rad]
+    hi: np.ndarray  #: upper end [rad]
+    lo_limit: np.ndarray  #: int8 code of the RangeLimit ending lo (LIMIT_CODES), -1 if none
+    hi_limit: np.ndarray  #: int8 code of the RangeLimit ending hi, -1 if none
+    status: np.ndarray  #: uint8 SampleStatus value
+
+    @property
+    def valid(self) -> np.ndarray:
+        """(N,) bool: the samples with a range."""
+        return self.status == int(SampleStatus.valid)
+
+    def end(self, end: str) -> np.ndarray:
+        return self.lo if _index(ENDS, end, "end") == 0 else self.hi
+
+    def limit_counts(self, end: str) -> Dict[Tuple[Cylinder, LimitKind], int]:
+        """How many valid samples each (cylinder, limit kind) ends at `end` ("lo" or "hi")."""
+        codes = self.lo_limit if _index(ENDS, end, "end") == 0 else self.hi_limit
+        values, counts = np.unique(codes[codes >= 0], return_counts=True)
+        return {LIMIT_CODES[int(v)]: int(n) for v, n in zip(values, counts)}
+
+    def status_counts(self) -> Dict[SampleStatus, int]:
+        """How many samples have each status (valid ones included)."""
+        values, counts = np.unique(self.status, return_counts=True)
+        return {SampleStatus(int(v)): int(n) for v, n in zip(values, counts)}
+
+
+class ToleranceResult:
+    """The joint ranges of Monte Carlo samples of a design with perturbed pins (from monte_carlo_ranges).
+
+    Attributes:
+        mechanism: the nominal Mechanism.
+        tolerances: (12,) tolerance of each pin dimension [m]; distribution: 12 names ("uniform", "normal");
+            sigma: (12,) standard deviation of each dimension [m] (tolerance/√3 uniform, tolerance/3 normal).
+        seed: the seed; ``perturbed_pin_dimensions(pin_dimensions(mechanism), ..., seed, i)`` is row i.
+        dimensions: (N, 12) the sampled pin dimensions [m].
+        steer, rear_pitch, front_pitch: RangeSamples.
+    """
+
+    __slots__ = ("mechanism", "tolerances", "distribution", "sigma", "seed", "dimensions", "steer", "rear_pitch",
+                 "front_pitch")
+
+    def __init__(self, mechanism, tolerances, distribution, sigma, seed, dimensions, steer, rear_pitch, front_pitch):
+        self.mechanism, self.tolerances, self.distribution, self.sigma = mechanism, tolerances, tuple(distribution), sigma
+        self.seed, self.dimensions = int(seed), dimensions
+        self.steer, self.rear_pitch, self.front_pitch = steer, rear_pitch, front_pitch
+
+    @property
+    def samples(self) -> int:
+        return len(self.dimensions)
+
+    def joint(self, name: str) -> RangeSamples:
+        return getattr(self, JOINTS[_index(JOINTS, name, "joint")])
+
+    def linear_std(self) -> np.ndarray:
+        """(3, 2) first-order standard deviation of each range end [rad] from range_sensitivity()."""
+        return range_sensitivity(self.mechanism).linear_std(self.sigma)
+
+    def summary(self) -> str:
+        """A Markdown table per range end: nominal, mean, standard deviation (and its linear prediction),
+        the 0.135 % and 99.865 % quantiles (±3σ for a normal distribution), and the invalid samples."""
+        nominal = self.mechanism.joint_ranges()
+        linear = self.linear_std()
+        rows = ["| joint | end | nominal [rad] | mean [rad] | std [rad] | linear std [rad] | q0.135% | q99.865% | "
+                "invalid |", "|---|---|---|---|---|---|---|---|---|"]
+        for j, name in enumerate(JOINTS):
+            r = self.joint(name)
+            invalid = int(np.count_nonzero(~r.valid))
+            for e, end in enumerate(ENDS):
+                x = r.end(end)[r.valid]
+                stats = (f"{x.mean():+.5f} | {x.std(ddof=1) if len(x) > 1 else 0.0:.5f} | {linear[j, e]:.5f} | "
+                         f"{np.quantile(x, 0.00135):+.5f} | {np.quantile(x, 0.99865):+.5f}") if len(x) else \
+                    "- | - | - | - | -"
+                rows.append(f"| {name} | {end} | {getattr(nominal, name)[e]:+.5f} | {stats} | {invalid} |")
+        return "\n".join(rows)
+
+    def plot(self, fig=None, bins: int = 60):
+        """Histograms of the six range ends (rows steer, rear pitch, front pitch; columns lo, hi) with the
+        nominal end and the paper's value (section 5; the steer's "more than 0.4 rad" as ±0.40). Returns the
+        matplotlib Figure (a new bare Figure unless `fig` is given). Needs matplotlib (``asmkin[plot]``)."""
+        try:
+            from matplotlib.figure import Figure
+        except ImportError as exc:  # pragma: no cover - depends on the environment
+            raise ImportError('ToleranceResult.plot needs matplotlib: pip install "asmkin[plot]"') from exc
+        if isinstance(bins, bool) or not isinstance(bins, numbers.Integral) or not 1 <= bins <= 10_000:
+            raise ValueError(f"bins = {bins!r}: must be an integer in [1, 10000]")
+        fig = Figure(figsize=(10, 9), layout="constrained") if fig is None else fig
+        axes = fig.subplots(len(JOINTS), len(ENDS), squeeze=False)
+        nominal = self.mechanism.joint_ranges()
+        symbols = {"steer": "φ", "rear_pitch": "θr", "front_pitch": "θf"}
+        for j, name in enumerate(JOINTS):
+            r = self.joint(name)
+            paper = _PAPER[name]
+            for e, end in enumerate(ENDS):
+                ax = axes[j][e]
+                x = r.end(end)[r.valid]
+                if len(x):
+                    ax.hist(x, bins=bins, color="C0", alpha=0.8)
+                ax.axvline(getattr(nominal, name)[e], color="k", lw=1.2, label="nominal")
+                value = (paper.lo, paper.hi)[e] if paper.lo is not None else (-PAPER_MIN_STEER, PAPER_MIN_STEER)[e]
+                label = "paper" if paper.lo is not None else "paper: |φ| > 0.40"
+                ax.axvline(value, color="C2", ls="-.", lw=1.2, label=label)
+                invalid = int(np.count_nonzero(~r.valid))
+                ax.set_title(f"{symbols[name]} {end}" + (f" ({invalid} invalid of {self.samples})" if invalid else ""))
+                ax.set_xlabel(f"{symbols[name]} [rad]")
+                ax.set_ylabel("samples")
+                ax.legend(fontsize="small")
+        fig.suptitle(f"Range ends of {self.samples} designs with toleranced pins (seed {self.seed})")
+        return fig
+
+    def __repr__(self) -> str:
+        invalid = {n: int(np.count_nonzero(~self.joint(n).valid)) for n in JOINTS}
+        return f"ToleranceResult(samples={self.samples}, seed={self.seed}, invalid={invalid})"

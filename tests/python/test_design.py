@@ -1,0 +1,529 @@
+"""asmkin.design: the synthesis against the reference design and against brute force over whole coarse grids
+(ranges found from the pin coordinates, not from the library), infeasible targets and best effort, the
+range-end sensitivities against central differences through Mechanism.joint_ranges(), the Monte Carlo
+tolerance analysis against its definition and the linear prediction, the plot, and argument validation."""
+
+import math
+import subprocess
+import sys
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+import asmkin
+import oracles
+from asmkin import CylinderSpec, FrontPitchGeometry, Mechanism, RearPitchGeometry, SteerGeometry, design
+from oracles import L_MAX, L_MIN, central_difference, geometry_tuples, walk_range
+
+SPEC = CylinderSpec.paper()
+FIELDS = {"steer": ("ab", "cd", "ge", "gf"), "rear_pitch": ("ab", "af", "bc", "cd", "de"),
+          "front_pitch": ("ab", "bc", "ad")}
+GEOMETRY = {"steer": SteerGeometry, "rear_pitch": RearPitchGeometry, "front_pitch": FrontPitchGeometry}
+
+
+@pytest.fixture(scope="module")
+def paper_synthesis():
+    return design.synthesize(SPEC)
+
+
+# --------------------------------------------------------------------------------------------------
+# An independent range finder: pins placed as in Figs. 4(b), 6 and 7, the moving pin Q turned by
+# R(sense·θ), the dead centres where R(sense·θ)Q is parallel (shortest) or antiparallel (longest) to the
+# fixed pin P, and each stroke limit found by bisection between 0 and the dead centre on its side.
+
+def _rot(p, t):
+    c, s = np.cos(t), np.sin(t)
+    return np.stack([c * p[..., 0] - s * p[..., 1], s * p[..., 0] + c * p[..., 1]], axis=-1)
+
+
+def _wrap(a):
+    return np.pi - np.mod(np.pi - a, 2 * np.pi)  # into (-pi, pi]
+
+
+def pin_side(P, Q, sense, side, iters=48):
+    """(angle, kind): the end on `side` of the neutral branch of each cylinder (n, 2 pins); kind 0 min
+    length, 1 max length, 2 dead centre."""
+    def length(t):
+        return np.linalg.norm(_rot(Q, sense * t) - P, axis=-1)
+
+    a_min = _wrap(np.arctan2(P[:, 1], P[:, 0]) - np.arctan2(Q[:, 1], Q[:, 0]))  # sense·θ at the shortest length
+    t_min, t_max = sense * a_min, sense * _wrap(a_min + np.pi)
+    dead = np.where(side * t_min > 0, t_min, t_max)
+    towards_min = dead == t_min
+    limit = np.where(towards_min, L_MIN, L_MAX)
+    passes = np.where(towards_min, length(dead) < limit, length(dead) > limit)
+    a, b = np.zeros(len(P)), dead.copy()
+    for _ in range(iters):
+        mid = 0.5 * (a + b)
+        inside = np.where(towards_min, length(mid) > limit, length(mid) < limit)
+        a, b = np.where(inside, mid, a), np.where(inside, b, mid)
+    return np.where(passes, 0.5 * (a + b), dead), np.where(passes, np.where(towards_min, 0, 1), 2)
+
+
+def arm_at(P, Q, sense, t):
+    """|dl/dθ| at θ = t: the component of d/dθ R(sense·θ)Q along the cylinder."""
+    v = _rot(Q, sense * t) - P
+    return np.abs(np.sum(v * sense * _rot(Q, sense * t + np.pi / 2), axis=-1)) / np.linalg.norm(v, axis=-1)
+
+
+def pins_of(joint, d):
+    """[(P, Q, sense)] of each cylinder for designs d (n, k) [m], columns in the order of FIELDS."""
+    n = len(d)
+    if joint == "steer":
+        ab, cd, ge, gf = d.T
+        return [(np.stack([-gf, -ab / 2], -1), np.stack([ge, -cd / 2], -1), 1),
+                (np.stack([-gf, ab / 2], -1), np.stack([ge, cd / 2], -1), 1)]
+    if joint == "rear_pitch":
+        ab, af, bc, cd, de = d.T
+        return [(np.stack([bc - de, cd], -1), np.stack([-ab, af], -1), -1)]
+    ab, bc, ad = d.T
+    return [(np.stack([ab, bc], -1), np.stack([np.zeros(n), ad], -1), -1)]
+
+
+def brute_force(joint, d, target, *, tolerance, min_arm=design.MIN_ARM, margin=design.NEUTRAL_MARGIN,
+                max_slope=design.REAR_MAX_SLOPE):
+    """Per design: feasible (every constraint of the synthesis), error, smallest arm, reach (NaN error and arm
+    where a neutral length is not margin inside the stroke: those are infeasible whatever the rest)."""
+    n = len(d)
+    ok = np.ones(n, bool)
+    for P, Q, _ in pins_of(joint, d):
+        l0 = np.linalg.norm(Q - P, axis=-1)
+        ok &= (l0 >= L_MIN + margin) & (l0 <= L_MAX - margin)
+    reach = np.max([np.maximum(np.linalg.norm(P, axis=-1), np.linalg.norm(Q, axis=-1))
+                    for P, Q, _ in pins_of(joint, d)], axis=0)
+    err, arm = np.full(n, np.nan), np.full(n, np.nan)
+    rows = np.flatnonzero(ok)
+    cyl = pins_of(joint, d[rows])
+    ends = {(i, side): pin_side(P, Q, s, side) for i, (P, Q, s) in enumerate(cyl) for side in (-1, 1)}
+    lo = np.max([ends[i, -1][0] for i in range(len(cyl))], axis=0)  # the joint's range
+    hi = np.min([ends[i, 1][0] for i in range(len(cyl))], axis=0)
+    arm[rows] = np.min([arm_at(P, Q, s, t) for P, Q, s in cyl for t in (lo, hi)], axis=0)
+    if joint == "steer":
+        # BC reaches max_length and AD min_length on the + side, both near +phi_max
+        (bc_hi, bc_kind), (ad_hi, ad_kind) = ends[0, 1], ends[1, 1]
+        good = (bc_kind == 1) & (ad_kind == 0)
+        err[rows] = np.maximum(np.abs(bc_hi - target[1]), np.abs(ad_hi - target[1]))
+    else:
+        good = (ends[0, -1][1] != 2) & (ends[0, 1][1] != 2)
+        err[rows] = np.maximum(np.abs(lo - target[0]), np.abs(hi - target[1]))
+        if joint == "rear_pitch":
+            P, Q, _ = cyl[0]
+            good &= np.arctan2(np.abs(P[:, 1] - Q[:, 1]), np.abs(P[:, 0] - Q[:, 0])) <= max_slope
+    ok[rows] = good & (err[rows] <= tolerance) & (arm[rows] >= min_arm)
+    return ok, err, arm, reach
+
+
+def grid_designs(joint, values, bracket):
+    """Every design on the grid (indices), the rear's bc, de split from u = bc - de as the synthesis does."""
+    if joint == "rear_pitch":
+        top = values.max()
+        u = np.arange(bracket - top, top - bracket + 1)
+        ab, af, uu, cd = (a.ravel() for a in np.meshgrid(values, values, u, values, indexing="ij"))
+        bc = np.maximum(uu, 0) + bracket
+        return np.stack([ab, af, bc, cd, bc - uu], -1)
+    k = len(FIELDS[joint])
+    return np.stack([a.ravel() for a in np.meshgrid(*[values] * k, indexing="ij")], -1)
+
+
+def chosen(idx_designs, ok, err, arm, reach, slack=design.ARM_SLACK, equal=1e-9):
+    """The selection rule of the synthesis, applied to the brute-force feasible set: the largest arm (within
+    slack), then the smallest error, the smallest reach, the smallest dimensions in order; errors and reaches
+    within 1e-9 count as equal (twins with the same kinematics, whose computed errors differ by rounding)."""
+    idx = np.flatnonzero(ok)
+    idx = idx[arm[idx] >= arm[idx].max() - slack]
+    keys = [idx_designs[idx, j] for j in reversed(range(idx_designs.shape[1]))]
+    return idx[np.lexsort(keys + [np.round(reach[idx] / equal), np.round(err[idx] / equal)])[0]]
+
+
+# --------------------------------------------------------------------------------------------------
+# Synthesis
+
+
+def test_default_synthesis_is_the_reference_design(paper_synthesis):
+    ref = Mechanism.reference()
+    assert paper_synthesis.mechanism == ref
+    assert paper_synthesis.steer.geometry == ref.steer
+    assert paper_synthesis.rear_pitch.geometry == ref.rear_pitch
+    assert paper_synthesis.front_pitch.geometry == ref.front_pitch
+    # the counts docs/reference-design.md reports
+    assert [d.feasible for d in paper_synthesis.joints] == [2466, 6093, 2]
+
+
+def test_default_synthesis_report_against_the_pins(paper_synthesis):
+    ref = Mechanism.reference()
+    geom = geometry_tuples(ref)
+    targets = {"steer": (-0.42, 0.42), "rear_pitch": (-0.22, 0.27), "front_pitch": (-0.45, 0.50)}
+    for d in paper_synthesis.joints:
+        assert d.range == getattr(ref.joint_ranges(), d.joint)
+        assert d.target == targets[d.joint]
+        arms = []
+        for end, side in (("lo", -1), ("hi", 1)):
+            angle, cylinder, kind = walk_range(geom, d.joint, side)
+            assert getattr(d.range, end) == pytest.approx(angle, abs=1e-10)
+            limit = getattr(d.range, end + "_limit")
+            assert (limit.cylinder.name, limit.kind.name) == (cylinder, kind)
+            e = angle - d.target[0 if side < 0 else 1]
+            assert d.error[0 if side < 0 else 1] == pytest.approx(e, abs=1e-10)
+            assert abs(e) <= 0.001
+            for name in oracles.JOINT_CYLINDERS[d.joint]:
+                arms.append(abs(central_difference(lambda t: oracles.lengths_of(geom, d.joint, t)[name], angle, 1e-7)))
+        assert d.min_moment_arm == pytest.approx(min(arms), abs=1e-8)
+        assert d.min_moment_arm >= design.MIN_ARM
+        assert d.within_tolerance and d.tolerance == design.TOLERANCE and d.max_error <= 0.001
+        name = oracles.JOINT_CYLINDERS[d.joint][0]
+        assert d.neutral_length == pytest.approx(oracles.lengths_of(geom, d.joint, 0.0)[name], abs=1e-15)
+    table = paper_synthesis.table()
+    assert "| steer |" in table and "steer_left min_length" in table and "| 2 |" in table
+
+
+@pytest.mark.parametrize("joint, grid, tolerance, bounds, target", [
+    ("front_pitch", 0.005, 0.02, (0.010, 0.300), (-0.45, 0.50)),
+    ("front_pitch", 0.005, 0.01, (0.010, 0.300), (-0.30, 0.30)),
+    ("steer", 0.010, 0.02, (0.030, 0.250), (-0.42, 0.42)),
+    ("rear_pitch", 0.010, 0.01, (0.020, 0.250), (-0.22, 0.27)),
+])
+def test_synthesis_finds_every_feasible_design_of_a_coarse_grid(joint, grid, tolerance, bounds, target):
+    """Brute force over the whole grid, ranges from the pins: the same feasible count and the same choice."""
+    kwargs = dict(grid=grid, tolerance=tolerance, bounds=bounds)
+    if joint == "steer":
+        result = design.synthesize_steer(SPEC, target[1], **kwargs)
+    elif joint == "rear_pitch":
+        result = design.synthesize_rear_pitch(SPEC, target, bracket_min=0.020, **kwargs)
+    else:
+        result = design.synthesize_front_pitch(SPEC, target, **kwargs)
+    n = round(1 / grid)
+    values = np.arange(math.ceil(bounds[0] * n - 1e-9), math.floor(bounds[1] * n + 1e-9) + 1)
+    idx = grid_designs(joint, values, round(0.020 * n))
+    ok, err, arm, reach = brute_force(joint, idx / n, target, tolerance=tolerance)
+    assert ok.sum() > 0
+    assert result.feasible == ok.sum()
+    best = chosen(idx, ok, err, arm, reach)
+    assert result.geometry == GEOMETRY[joint](*(idx[best] / n))
+    assert result.max_error <= tolerance
+
+
+def test_front_pitch_1_5_rad_from_a_53_mm_stroke_is_infeasible():
+    with pytest.raises(design.DesignInfeasibleError, match=r"tolerance = 0\.001 rad of the target \(-0\.75, 0\.75\)") as e:
+        design.synthesize_front_pitch(SPEC, target=(-0.75, 0.75))
+    assert e.value.joint == "front_pitch" and e.value.constraint == "tolerance"
+    assert "best_effort=True" in str(e.value)
+    assert isinstance(e.value, ValueError)
+
+
+def test_an_unreachable_target_is_blamed_on_the_tolerance():
+    # 2 rad from 53 mm: of the designs reaching both ends at the stroke limits, none within 0.001 rad
+    with pytest.raises(design.DesignInfeasibleError, match=r"tolerance = 0\.001 rad.*the closest of them comes within") as e:
+        design.synthesize_front_pitch(SPEC, target=(-1.0, 1.0), min_arm=0.0)
+    assert e.value.constraint == "tolerance" and e.value.best > 0.001
+
+
+def _front_arm():
+    m = Mechanism.reference()
+    L, r = m.linkage(asmkin.Cylinder.front_pitch), m.joint_ranges().front_pitch
+    return min(abs(L.moment_arm(r.lo)), abs(L.moment_arm(r.hi)))
+
+
+def _front_margin():
+    L = Mechanism.reference().linkage(asmkin.Cylinder.front_pitch)
+    return min(L.neutral_length() - SPEC.min_length, SPEC.max_length - L.neutral_length())
+
+
+@pytest.mark.parametrize("kwargs, constraint, best", [
+    # of the four front designs within tolerance, the reference's keeps the largest arm and margin
+    (dict(min_arm=0.06), "min_arm", _front_arm),
+    (dict(neutral_margin=0.0264), "neutral_margin", _front_margin),
+])
+def test_the_constraint_that_rules_out_the_designs_is_named(kwargs, constraint, best):
+    with pytest.raises(design.DesignInfeasibleError, match=rf"{constraint} = {list(kwargs.values())[0]} m") as e:
+        design.synthesize_front_pitch(SPEC, **kwargs)
+    assert e.value.constraint == constraint
+    assert e.value.best == pytest.approx(best(), abs=1e-12)
+
+
+def test_phi_min_is_named_and_max_slope_is_met():
+    with pytest.raises(design.DesignInfeasibleError, match=r"reach phi_min = 0\.43 rad; the largest phi_max is 0\.42") as e:
+        design.synthesize_steer(SPEC, 0.42, phi_min=0.43)
+    assert e.value.constraint == "phi_min" and e.value.best < 0.43
+    # the rear cylinder exactly parallel to the line AC at θr = 0: E - F = (bc - de + ab, cd - af), cd = af
+    g = design.synthesize_rear_pitch(SPEC, max_slope=1e-9).geometry
+    assert g.cd == g.af
+
+
+def test_best_effort_returns_the_closest_feasible_design_of_the_grid():
+    target, grid = (-0.75, 0.75), 0.005
+    d = design.synthesize_front_pitch(SPEC, target=target, grid=grid, best_effort=True)
+    assert not d.within_tolerance and d.tolerance > design.TOLERANCE
+    n = round(1 / grid)
+    values = np.arange(2, 61)
+    idx = grid_designs("front_pitch", values, 4)
+    ok, err, arm, reach = brute_force("front_pitch", idx / n, target, tolerance=math.inf)
+    best = np.flatnonzero(ok)[np.argmin(err[ok])]
+    assert d.geometry == FrontPitchGeometry(*(idx[best] / n))
+    assert d.max_error == pytest.approx(err[best], abs=1e-9)
+    assert d.min_moment_arm >= design.MIN_ARM
+    assert d.error == pytest.approx((d.range.lo + 0.75, d.range.hi - 0.75), abs=1e-15)
+    # a feasible target: best_effort changes nothing
+    assert design.synthesize_front_pitch(SPEC, best_effort=True) == design.synthesize_front_pitch(SPEC)
+
+
+def test_synthesize_with_overrides_builds_a_consistent_mechanism():
+    r = design.synthesize(SPEC, steer=0.45, rear_pitch=(-0.20, 0.25),
+                          front_pitch={"target": (-0.40, 0.45), "tolerance": 0.002}, arm_slack=0.001,
+                          roll_limits=(-0.3, 0.3))
+    ranges = r.mechanism.joint_ranges()
+    assert r.mechanism.roll_limits == asmkin.RollLimits(-0.3, 0.3)
+    assert r.mechanism.chain == Mechanism.reference().chain
+    for d in r.joints:
+        assert d.range == getattr(ranges, d.joint)
+        assert d.tolerance == (0.002 if d.joint == "front_pitch" else design.TOLERANCE)
+        assert d.max_error <= d.tolerance and d.within_tolerance
+        assert all(abs(v * 1000 - round(v * 1000)) < 1e-9 for v in (getattr(d.geometry, f) for f in FIELDS[d.joint]))
+    assert r.steer.target == (-0.45, 0.45) and r.rear_pitch.target == (-0.20, 0.25)
+
+
+BAD_SYNTHESIS = [
+    (design.synthesize_steer, dict(cylinder="paper"), TypeError, "cylinder: expected an asmkin.CylinderSpec"),
+    (design.synthesize_steer, dict(phi_max=0.0), ValueError, r"phi_max = 0\.0: must lie in \(0, 1\.57"),
+    (design.synthesize_steer, dict(phi_max=math.nan), ValueError, "phi_max = nan: must be finite"),
+    (design.synthesize_steer, dict(phi_max="0.4"), TypeError, "phi_max: expected a real number"),
+    (design.synthesize_steer, dict(phi_min=-0.1), ValueError, "phi_min = -0.1"),
+    (design.synthesize_steer, dict(tolerance=0.0), ValueError, r"tolerance = 0\.0: must lie in \(0"),
+    (design.synthesize_steer, dict(tolerance=0.5), ValueError, "MAX_CANDIDATES"),
+    (design.synthesize_steer, dict(min_arm=-0.01), ValueError, "min_arm = -0.01"),
+    (design.synthesize_steer, dict(arm_slack=math.inf), ValueError, "arm_slack = inf"),
+    (design.synthesize_steer, dict(neutral_margin=0.03), ValueError, "neutral_margin = 0.03: must lie in"),
+    (design.synthesize_steer, dict(bounds=(0.3, 0.01)), ValueError, r"bounds = \(0\.3, 0\.01\): need 0 < lo < hi"),
+    (design.synthesize_steer, dict(bounds=(0.0, 0.3)), ValueError, r"bounds = \(0\.0, 0\.3\)"),
+    (design.synthesize_steer, dict(bounds=0.3), TypeError, "bounds: expected a pair"),
+    (design.synthesize_steer, dict(grid=0.0), ValueError, "grid = 0.0: must lie in"),
+    (design.synthesize_steer, dict(grid=0.0001), ValueError, "MAX_GRID_VALUES"),
+    (design.synthesize_steer, dict(best_effort=1), TypeError, "best_effort: expected True or False"),
+    (design.synthesize_rear_pitch, dict(target=(0.1, 0.2)), ValueError, r"target = \(0\.1, 0\.2\): need lo < 0 < hi"),
+    (design.synthesize_rear_pitch, dict(target=(-2.0, 2.0)), ValueError, "less than pi"),
+    (design.synthesize_rear_pitch, dict(target=(-0.2,)), TypeError, "target: expected a pair"),
+    (design.synthesize_rear_pitch, dict(bracket_min=0.0205), ValueError, "bracket_min = 0.0205: must be a whole multiple"),
+    (design.synthesize_rear_pitch, dict(bracket_min=0.5), ValueError, "bracket_min = 0.5"),
+    (design.synthesize_rear_pitch, dict(max_slope=0.0), ValueError, "max_slope = 0.0"),
+    (design.synthesize_front_pitch, dict(target=(-0.4, math.inf)), ValueError, r"target\[1\] = inf"),
+    (design.synthesize, dict(cylinder=SPEC, steer="wide"), TypeError, "steer: expected None, phi_max"),
+    (design.synthesize, dict(cylinder=SPEC, rear_pitch=0.3), TypeError, "rear_pitch: expected None, a target"),
+    (design.synthesize, dict(cylinder=SPEC, phi_max=0.4), TypeError, "unexpected keyword argument.*phi_max"),
+    (design.synthesize, dict(cylinder=SPEC, chain=(0.7, 0.2, 0.2, 0.7)), TypeError, "chain: expected"),
+]
+
+
+@pytest.mark.parametrize("function, kwargs, error, message", BAD_SYNTHESIS,
+                         ids=[f"{f.__name__}-{'-'.join(k)}" for f, k, _, _ in BAD_SYNTHESIS])
+def test_synthesis_arguments_are_validated(function, kwargs, error, message):
+    kwargs = dict(kwargs)
+    cylinder = kwargs.pop("cylinder", SPEC)
+    with pytest.raises(error, match=message):
+        function(cylinder, **kwargs)
+
+
+# --------------------------------------------------------------------------------------------------
+# Sensitivity
+
+
+def _replace(m, dims):
+    s, r, f = dims[:4], dims[4:9], dims[9:]
+    return m.replace(steer=SteerGeometry(*s), rear_pitch=RearPitchGeometry(*r), front_pitch=FrontPitchGeometry(*f))
+
+
+@pytest.mark.parametrize("which", ["reference", "local"])
+def test_sensitivity_matches_central_differences_of_joint_ranges(which):
+    m = Mechanism.reference() if which == "reference" else oracles.local_mechanism()
+    s = design.range_sensitivity(m)
+    assert s.values.shape == (3, 2, 12)
+    d0 = np.array(geometry_tuples(m)[0] + geometry_tuples(m)[1] + geometry_tuples(m)[2])
+    h = 1e-7
+    for k, name in enumerate(design.PIN_DIMENSION_NAMES):
+        up, down = d0.copy(), d0.copy()
+        up[k] += h
+        down[k] -= h
+        r_up, r_down = _replace(m, up).joint_ranges(), _replace(m, down).joint_ranges()
+        for j, joint in enumerate(design.JOINTS):
+            for e in range(2):
+                fd = (getattr(r_up, joint)[e] - getattr(r_down, joint)[e]) / (2 * h)
+                got = s[joint, design.ENDS[e], name]
+                if not name.startswith(joint + "."):
+                    assert got == 0.0 and fd == 0.0
+                else:
+                    assert got == pytest.approx(fd, rel=1e-5, abs=1e-5), (joint, e, name)
+
+
+def test_sensitivity_api():
+    m = Mechanism.reference()
+    s = design.range_sensitivity(m)
+    assert [s.ranges.steer, s.ranges.rear_pitch, s.ranges.front_pitch] == [
+        m.joint_ranges().steer, m.joint_ranges().rear_pitch, m.joint_ranges().front_pitch]
+    np.testing.assert_array_equal(s["front_pitch", "hi"], s.values[2, 1])
+    assert s["rear_pitch", "lo", design.PinDimension.rear_pitch_af] == s.values[1, 0, 5]
+    assert design.PIN_DIMENSION_NAMES[5] == "rear_pitch.af"
+    with pytest.raises(KeyError, match="joint 'roll'"):
+        s["roll", "lo"]
+    with pytest.raises(KeyError, match="dimension 'steer.xy'"):
+        s["steer", "lo", "steer.xy"]
+    with pytest.raises(ValueError):
+        s.values[0, 0, 0] = 1.0  # read-only
+    sigma = np.linspace(1e-5, 2e-5, 12)
+    np.testing.assert_allclose(s.linear_std(sigma), np.sqrt(((s.values * sigma) ** 2).sum(-1)), rtol=1e-15)
+    table = s.table()
+    assert "| rear_pitch end | ab | af | bc | cd | de |" in table
+    with pytest.raises(ValueError, match="sigma"):
+        s.linear_std(-1.0)
+
+
+# --------------------------------------------------------------------------------------------------
+# Monte Carlo
+
+
+def test_zero_tolerance_gives_the_nominal_ranges_exactly():
+    m = Mechanism.reference()
+    mc = design.monte_carlo_ranges(m, 0.0, samples=500, seed=3)
+    assert mc.samples == 500
+    np.testing.assert_array_equal(mc.dimensions, np.tile(design.pin_dimensions(m), (500, 1)))
+    for joint in design.JOINTS:
+        nominal, r = getattr(m.joint_ranges(), joint), mc.joint(joint)
+        assert np.all(r.lo == nominal.lo) and np.all(r.hi == nominal.hi)
+        assert r.limit_counts("lo") == {(nominal.lo_limit.cylinder, nominal.lo_limit.kind): 500}
+        assert r.limit_counts("hi") == {(nominal.hi_limit.cylinder, nominal.hi_limit.kind): 500}
+        assert r.status_counts() == {design.SampleStatus.valid: 500}
+
+
+@pytest.mark.parametrize("distribution", ["uniform", "normal"])
+def test_spread_follows_the_linear_sensitivity(distribution):
+    """std(range end) ≈ sqrt(Σ (∂θ/∂d σ_d)²): pitch joints at 0.1 mm; the steer at 1 µm, small enough that its
+    ends keep their limiting cylinder (the reference steer's two stroke-limit angles lie 8e-5 rad apart)."""
+    m = Mechanism.reference()
+    n = 40000
+    margin = 5 / math.sqrt(2 * n) + 0.005  # 5 standard errors of a standard deviation, plus nonlinearity
+    sens = design.range_sensitivity(m)
+    for tolerance, joints in ((1e-4, ("rear_pitch", "front_pitch")), (1e-6, ("steer",))):
+        mc = design.monte_carlo_ranges(m, tolerance, distribution, samples=n, seed=11)
+        sigma = tolerance / math.sqrt(3) if distribution == "uniform" else tolerance / 3
+        np.testing.assert_allclose(mc.sigma, sigma, rtol=1e-15)
+        linear = sens.linear_std(sigma)
+        np.testing.assert_allclose(mc.linear_std(), linear, rtol=1e-15)
+        for joint in joints:
+            j = design.JOINTS.index(joint)
+            r = mc.joint(joint)
+            nominal = getattr(m.joint_ranges(), joint)
+            assert r.limit_counts("lo") == {(nominal.lo_limit.cylinder, nominal.lo_limit.kind): n}
+            assert r.limit_counts("hi") == {(nominal.hi_limit.cylinder, nominal.hi_limit.kind): n}
+            for e, end in enumerate(design.ENDS):
+                x = r.end(end)
+                assert abs(x.std(ddof=1) / linear[j, e] - 1) < margin, (joint, end, x.std(ddof=1), linear[j, e])
+                assert abs(x.mean() - nominal[e]) < 5 * linear[j, e] / math.sqrt(n) + 1e-9
+    assert "linear std" in mc.summary()
+
+
+def test_monte_carlo_is_reproducible_and_thread_independent():
+    m = Mechanism.reference()
+    tol = {"steer.gf": 2e-4, "rear_pitch.de": 3e-4, "front_pitch.bc": 1e-4}
+    runs = [design.monte_carlo_ranges(m, tol, {"rear_pitch.de": "normal"}, samples=6000, seed=99, threads=t)
+            for t in (1, 2, 3, None)]
+    for other in runs[1:]:
+        np.testing.assert_array_equal(other.dimensions, runs[0].dimensions)
+        for joint in design.JOINTS:
+            for a, b in zip(runs[0].joint(joint), other.joint(joint)):
+                np.testing.assert_array_equal(a, b)
+    mc = runs[0]
+    # only the toleranced dimensions vary; row i is perturbed_pin_dimensions(sample=i)
+    d0 = design.pin_dimensions(m)
+    varied = np.any(mc.dimensions != d0, axis=0)
+    assert [design.PIN_DIMENSION_NAMES[k] for k in np.flatnonzero(varied)] == list(tol)
+    assert mc.distribution[8] == "normal" and mc.distribution[3] == "uniform"
+    for i in (0, 17, 5999):
+        np.testing.assert_array_equal(
+            mc.dimensions[i],
+            design.perturbed_pin_dimensions(d0, tol, {"rear_pitch.de": "normal"}, seed=99, sample=i))
+    assert np.all(np.abs(mc.dimensions[:, 3] - d0[3]) <= 2e-4)
+    other_seed = design.monte_carlo_ranges(m, tol, samples=100, seed=100)
+    assert not np.array_equal(other_seed.dimensions, mc.dimensions[:100])
+
+
+def test_designs_without_a_range_are_reported():
+    # reference rear pitch: l(0) = |E - F| with E - F = (bc - de + ab, cd - af) at θr = 0, so ±30 mm on ab
+    # carries it past 0.203 m in some samples
+    m = Mechanism.reference()
+    mc = design.monte_carlo_ranges(m, {"rear_pitch.ab": 0.030}, samples=3000, seed=5)
+    d = mc.dimensions
+    l0 = np.hypot(d[:, 6] - d[:, 8] + d[:, 4], d[:, 7] - d[:, 5])
+    inside = (l0 > L_MIN) & (l0 < L_MAX)
+    r = mc.rear_pitch
+    assert 50 < np.count_nonzero(~inside) < 3000
+    np.testing.assert_array_equal(r.valid, inside)
+    np.testing.assert_array_equal(r.status[~inside], int(design.SampleStatus.neutral_outside_stroke))
+    assert np.all(np.isnan(r.lo[~inside])) and np.all(np.isnan(r.hi[~inside]))
+    assert np.all(r.lo_limit[~inside] == -1) and np.all(r.hi_limit[~inside] == -1)
+    assert not np.any(np.isnan(r.lo[inside]))
+    assert mc.steer.valid.all() and mc.front_pitch.valid.all()
+    assert r.status_counts()[design.SampleStatus.neutral_outside_stroke] == np.count_nonzero(~inside)
+    assert f"invalid={{'steer': 0, 'rear_pitch': {np.count_nonzero(~inside)}" in repr(mc)
+
+
+def test_plot_draws_six_histograms_and_matplotlib_is_imported_lazily():
+    code = "import sys, asmkin.design; print('matplotlib' in sys.modules)"
+    out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True).stdout
+    assert out.strip() == "False"
+    mc = design.monte_carlo_ranges(Mechanism.reference(), 1e-4, samples=2000, seed=1)
+    fig = mc.plot(bins=30)
+    axes = fig.get_axes()
+    assert len(axes) == 6
+    assert axes[0].get_title().startswith("φ lo") and axes[5].get_title().startswith("θf hi")
+    # the paper's front pitch upper end, 0.5 rad, is drawn on the last panel
+    assert any(np.allclose(line.get_xdata(), 0.5) for line in axes[5].get_lines())
+    assert sum(len(ax.patches) for ax in axes) == 6 * 30
+    with pytest.raises(ValueError, match="bins"):
+        mc.plot(bins=0)
+
+
+BAD_MONTE_CARLO = [
+    (dict(tolerances=-0.001), ValueError, r"tolerances\[steer\.ab\] = -0\.001: must be non-negative"),
+    (dict(tolerances={"front_pitch.bc": 0.015}), ValueError, "less than the nominal dimension 0.015 m"),
+    (dict(tolerances={"steer.xy": 0.001}), ValueError, "unknown pin dimension 'steer.xy'"),
+    (dict(tolerances={"steer.ab": "a"}), TypeError, r"tolerances\[steer\.ab\]: expected a number"),
+    (dict(tolerances=[0.001] * 11), ValueError, "12 numbers"),
+    (dict(tolerances=True), TypeError, "tolerances"),
+    (dict(tolerances=math.nan), ValueError, r"tolerances\[steer\.ab\] = nan"),
+    (dict(distribution="gaussian"), ValueError, "distribution = 'gaussian': must be 'uniform' or 'normal'"),
+    (dict(distribution=["uniform"] * 3), ValueError, "distribution: expected 12 values"),
+    (dict(samples=0), ValueError, "samples = 0: must be 1 to 10000000"),
+    (dict(samples=10**8), ValueError, "samples = 100000000: must be 1 to 10000000"),
+    (dict(samples=10**30), ValueError, "samples = 10{30}"),
+    (dict(samples=1.5), TypeError, "samples: expected an integer"),
+    (dict(samples=True), TypeError, "samples: expected an integer"),
+    (dict(seed=-1), ValueError, r"seed = -1: must be 0 to 2\*\*64 - 1"),
+    (dict(seed=2**64), ValueError, "seed = 18446744073709551616"),
+    (dict(threads=0), ValueError, "threads = 0: must be 1 to 1024"),
+]
+
+
+@pytest.mark.parametrize("kwargs, error, message", BAD_MONTE_CARLO, ids=[str(k) for k, _, _ in BAD_MONTE_CARLO])
+def test_monte_carlo_arguments_are_validated(kwargs, error, message):
+    kwargs = dict(dict(tolerances=1e-4, samples=10), **kwargs)
+    with pytest.raises(error, match=message):
+        design.monte_carlo_ranges(Mechanism.reference(), **kwargs)
+
+
+def test_pin_dimensions_round_trip():
+    m = oracles.local_mechanism()
+    d = design.pin_dimensions(m)
+    assert tuple(d) == geometry_tuples(m)[0] + geometry_tuples(m)[1] + geometry_tuples(m)[2]
+    assert design.with_pin_dimensions(m, d) == m
+    d[11] += 0.001
+    assert design.with_pin_dimensions(m, d).front_pitch.ad == pytest.approx(oracles.LOCAL_FRONT[2] + 0.001, abs=1e-15)
+    with pytest.raises(ValueError, match="dimensions: expected 12"):
+        design.with_pin_dimensions(m, d[:5])
+
+
+def test_the_script_is_a_wrapper_that_reproduces_the_reference():
+    script = Path(__file__).resolve().parents[2] / "scripts" / "synthesize_reference.py"
+    run = subprocess.run([sys.executable, str(script), "--check"], capture_output=True, text=True)
+    assert run.returncode == 0, run.stdout + run.stderr
+    assert "dimensions [mm]: l_AB = 127, l_CD = 197, l_GE = 159, l_GF = 14" in run.stdout
+    assert "Front pitch, Fig. 7: 334 candidates, 2 feasible" in run.stdout
+    assert run.stdout.count("check passed on 2001 angles") == 3
+    assert run.stdout.rstrip().endswith("The synthesised design is Mechanism.reference().")
