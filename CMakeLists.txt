@@ -46,6 +46,8 @@ add_library(asmkin
   cpp/src/batch.cpp
   cpp/src/paper.cpp
   cpp/src/workspace.cpp
+  cpp/src/vehicle.cpp
+  cpp/src/inverse_kinematics.cpp
   cpp/src/tolerance.cpp
   cpp/src/transmission.cpp
   cpp/src/articulation.cpp)

@@ -7,6 +7,7 @@ pybind11_add_module(_core MODULE
   src/bind_mechanism.cpp
   src/bind_paper.cpp
   src/bind_workspace.cpp
+  src/bind_kinematics.cpp
   src/bind_design.cpp
   src/bind_modes.cpp
   src/arrays.cpp)

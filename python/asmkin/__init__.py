@@ -48,6 +48,8 @@ from ._core import (
 )
 from ._results import ActuatedAngles, CylinderLengths
 from .workspace import Workspace
+from . import kinematics
+from .kinematics import *  # noqa: F401,F403  (listed in kinematics.__all__)
 from . import design
 from . import modes
 from .modes import *  # noqa: F401,F403  (listed in modes.__all__)
@@ -93,3 +95,4 @@ __all__ = [
 ]
 __all__ += modes.__all__
 __all__ += ["design"]
+__all__ += kinematics.__all__

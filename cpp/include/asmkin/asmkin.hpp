@@ -7,6 +7,7 @@
 #include "asmkin/cylinder_linkage.hpp"
 #include "asmkin/cylinder_spec.hpp"
 #include "asmkin/front_pitch_linkage.hpp"
+#include "asmkin/inverse_kinematics.hpp"
 #include "asmkin/joint_range.hpp"
 #include "asmkin/mechanism.hpp"
 #include "asmkin/paper.hpp"
@@ -15,4 +16,5 @@
 #include "asmkin/tolerance.hpp"
 #include "asmkin/transforms.hpp"
 #include "asmkin/transmission.hpp"
+#include "asmkin/vehicle.hpp"
 #include "asmkin/version.hpp"

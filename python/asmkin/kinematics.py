@@ -1,0 +1,158 @@
+"""Inverse kinematics and the vehicle level (C++ ``inverse_kinematics.hpp``, ``vehicle.hpp``).
+
+The computations are ``Mechanism`` methods implemented in the C++ core; this module holds their result
+types (named tuples of NumPy arrays, field names as in C++) and two drawing functions (matplotlib is
+imported only when they are called). Not in the paper: ``docs/inverse-kinematics.md`` and
+``docs/vehicle.md`` derive every formula.
+
+==================================  ============================================================
+call                                returns
+==================================  ============================================================
+``m.orientation_ik(R, ...)``        :class:`IKSolution`: joints with ¹R₅ = R (eqs. (2)-(5))
+``m.position_ik(target, ...)``      :class:`IKSolution`: joints with O5 = target
+``m.turning_radius(phi)``           :class:`TurningRadius` (rear, front) [m], signed
+``m.min_turning_radius()``          :class:`MinTurningRadius` at the ends of the steer range
+``m.articulated_path(t, phi, ...)`` :class:`VehiclePath`: both units' paths and the offtracking
+``m.nose_rise(samples, ...)``       :class:`NoseRise`: the front unit's nose over the front stroke
+``orientation_from_ypr(y, p, r)``   Rz(yaw) Ry(pitch) Rx(roll), (..., 3, 3)
+==================================  ============================================================
+
+>>> import asmkin
+>>> m = asmkin.Mechanism.reference()
+>>> sol = m.orientation_ik(pitch=0.3)                     # nose 0.3 rad down relative to the rear
+>>> bool(sol.reachable), round(float(sol.joints.theta_r + sol.joints.theta_f), 12)
+(True, 0.3)
+"""
+
+from typing import NamedTuple
+
+import numpy as np
+
+from ._core import PitchPolicy, PlanarPose, UnreachableError, orientation_from_ypr
+from ._results import CylinderLengths
+
+__all__ = [
+    "IKJoints",
+    "IKSolution",
+    "MinTurningRadius",
+    "NoseRise",
+    "PitchPolicy",
+    "PlanarPose",
+    "TurningRadius",
+    "UnreachableError",
+    "VehiclePath",
+    "orientation_from_ypr",
+    "plot_nose_rise",
+    "plot_path",
+]
+
+
+class IKJoints(NamedTuple):
+    """The four joint angles of an IK solution [rad], in the argument order of ``Mechanism.forward``."""
+
+    theta_r: np.ndarray  #: rear pitch
+    phi: np.ndarray  #: steer (yaw)
+    psi: np.ndarray  #: roll
+    theta_f: np.ndarray  #: front pitch
+
+
+class IKSolution(NamedTuple):
+    """An inverse-kinematics result (C++ ``IKSolution``), each field of the broadcast target shape."""
+
+    joints: IKJoints  #: within the joint ranges and roll limits [rad]
+    lengths: CylinderLengths  #: pin-to-pin cylinder lengths at the joints [m]
+    stroke_margin: CylinderLengths  #: per cylinder min(l - l_min, l_max - l) [m]
+    residual: np.ndarray  #: distance from the target: rotation angle [rad] or |O5 - target| [m]
+    reachable: np.ndarray  #: bool, residual <= tolerance
+
+
+class TurningRadius(NamedTuple):
+    """Signed steady turning radii [m]: positive for a left turn (phi > 0), inf for phi = 0."""
+
+    rear: np.ndarray  #: of O1's path, (a cos phi + b) / sin phi
+    front: np.ndarray  #: of O5's path, (a + b cos phi) / sin phi
+
+
+class MinTurningRadius(NamedTuple):
+    """The tightest turns, at the ends of the steer range."""
+
+    phi_left: float  #: steer range hi [rad]
+    left: TurningRadius  #: radii at phi_left [m] (positive)
+    phi_right: float  #: steer range lo [rad]
+    right: TurningRadius  #: radii at phi_right [m] (negative)
+
+
+class VehiclePath(NamedTuple):
+    """Both units' paths for a steering profile (planar kinematic model, no track slip)."""
+
+    t: np.ndarray  #: (n,) sample times [s]
+    phi: np.ndarray  #: (n,) steer angles [rad]
+    rear: np.ndarray  #: (n, 3) rows (x, y, heading) of O1 [m, m, rad]
+    front: np.ndarray  #: (n, 3) rows (x, y, heading) of O5 [m, m, rad]
+    offtracking: np.ndarray  #: (n,) signed distance of O1 from O5's path [m], + to its right; NaN: no foot
+
+
+class NoseRise(NamedTuple):
+    """The front unit's nose as the front pitch cylinder strokes, the other joints held."""
+
+    front_pitch: np.ndarray  #: (n,) cylinder lengths [m], increasing
+    theta_f: np.ndarray  #: (n,) front pitch at those lengths [rad]
+    nose: np.ndarray  #: (n, 3) the nose point in the rear frame [m]; nose[:, 2] is its height
+    dz_dl: np.ndarray  #: (n,) d(height)/d(length) [m/m]; > 0: extending raises the nose
+
+
+def _new_figure(width: float):
+    try:
+        from matplotlib.figure import Figure
+    except ImportError as exc:  # pragma: no cover - exercised only without matplotlib
+        raise ImportError('asmkin.kinematics plotting needs matplotlib: pip install "asmkin[plot]"') from exc
+    return Figure(figsize=(width, 4.2), layout="constrained")
+
+
+def plot_path(path: VehiclePath, fig=None):
+    """Draw a :class:`VehiclePath`: the paths of O1 and O5 in the ground plane (left) and the offtracking
+    against time (right). Draws into ``fig`` (an empty ``matplotlib.figure.Figure``) or a new bare
+    ``Figure`` (not registered with pyplot); returns the figure."""
+    if not isinstance(path, VehiclePath):
+        raise TypeError(f"path: expected a VehiclePath (from Mechanism.articulated_path), got {type(path).__name__}")
+    if fig is None:
+        fig = _new_figure(10.0)
+    elif fig.axes:
+        raise ValueError("fig: must be an empty Figure")
+    ground, off = fig.add_subplot(1, 2, 1), fig.add_subplot(1, 2, 2)
+    ground.plot(path.rear[:, 0], path.rear[:, 1], label="rear centre O1")
+    ground.plot(path.front[:, 0], path.front[:, 1], label="front centre O5", linestyle="--")
+    ground.plot(path.rear[0, 0], path.rear[0, 1], "o", color="C0")
+    ground.plot(path.front[0, 0], path.front[0, 1], "o", color="C1")
+    ground.set_aspect("equal", adjustable="datalim")
+    ground.set_xlabel("x [m]")
+    ground.set_ylabel("y [m]")
+    ground.set_title("paths of the unit centres")
+    ground.legend(loc="best")
+    off.plot(path.t, path.offtracking * 1e3)
+    off.set_xlabel("t [s]")
+    off.set_ylabel("offtracking [mm] (O1 right of O5's path > 0)")
+    off.set_title("offtracking")
+    off.grid(True, alpha=0.3)
+    return fig
+
+
+def plot_nose_rise(rise: NoseRise, ax=None):
+    """Draw a :class:`NoseRise`: the nose height (mm) against the front pitch cylinder length (mm), the
+    sample nearest theta_f = 0 marked. Draws into ``ax`` or a new bare ``Figure``; returns the figure."""
+    if not isinstance(rise, NoseRise):
+        raise TypeError(f"rise: expected a NoseRise (from Mechanism.nose_rise), got {type(rise).__name__}")
+    if ax is None:
+        fig = _new_figure(5.5)
+        ax = fig.add_subplot(1, 1, 1)
+    else:
+        fig = ax.figure
+    ax.plot(rise.front_pitch * 1e3, rise.nose[:, 2] * 1e3)
+    zero = int(np.argmin(np.abs(rise.theta_f)))
+    ax.plot(rise.front_pitch[zero] * 1e3, rise.nose[zero, 2] * 1e3, "o", label="sample nearest theta_f = 0")
+    ax.legend(loc="best")
+    ax.set_xlabel("front pitch cylinder length [mm]")
+    ax.set_ylabel("nose height in the rear frame [mm]")
+    ax.set_title("front unit nose vs front pitch cylinder")
+    ax.grid(True, alpha=0.3)
+    return fig

@@ -1,0 +1,431 @@
+// Inverse kinematics (inverse_kinematics.hpp) and the vehicle level (vehicle.hpp): Mechanism methods that
+// broadcast over NumPy arrays like the methods of bind_mechanism.cpp, the PitchPolicy enum, PlanarPose,
+// orientation_from_ypr and the UnreachableError exception (a ValueError carrying `.nearest`).
+
+#include <cstddef>
+#include <string>
+#include <vector>
+
+#include "arrays.hpp"
+#include "asmkin/detail/check.hpp"
+#include "asmkin/inverse_kinematics.hpp"
+#include "asmkin/vehicle.hpp"
+#include "bindings.hpp"
+
+namespace asmkin::python {
+
+namespace {
+
+py::object results_type(const char* module, const char* type) { return py::module_::import(module).attr(type); }
+
+py::object lengths_object(py::object a, py::object b, py::object c, py::object d) {
+    return results_type("asmkin._results", "CylinderLengths")(a, b, c, d);
+}
+
+// IK solutions of the broadcast `shape` as an asmkin.IKSolution of arrays (NumPy scalars for shape ()).
+py::object solutions_object(const std::vector<IKSolution>& s, const std::vector<py::ssize_t>& shape) {
+    std::vector<py::array_t<double>> f;
+    for (int k = 0; k < 13; ++k) f.push_back(new_array(shape, {}));
+    py::array_t<bool> reachable(shape);
+    std::vector<double*> p;
+    for (auto& a : f) p.push_back(a.mutable_data());
+    bool* r = reachable.mutable_data();
+    for (std::size_t i = 0; i < s.size(); ++i) {
+        const IKSolution& x = s[i];
+        const double values[13] = {x.joints.theta_r,           x.joints.phi,
+                                   x.joints.psi,               x.joints.theta_f,
+                                   x.lengths.steer_right,      x.lengths.steer_left,
+                                   x.lengths.rear_pitch,       x.lengths.front_pitch,
+                                   x.stroke_margin.steer_right, x.stroke_margin.steer_left,
+                                   x.stroke_margin.rear_pitch, x.stroke_margin.front_pitch,
+                                   x.residual};
+        for (int k = 0; k < 13; ++k) p[k][i] = values[k];
+        r[i] = x.reachable;
+    }
+    auto q = [&](int k) { return squeeze_scalar(f[k]); };
+    py::object joints = results_type("asmkin.kinematics", "IKJoints")(q(0), q(1), q(2), q(3));
+    py::object reach = reachable.ndim() == 0 ? py::object(reachable[py::tuple()]) : py::object(reachable);
+    return results_type("asmkin.kinematics", "IKSolution")(joints, lengths_object(q(4), q(5), q(6), q(7)),
+                                                            lengths_object(q(8), q(9), q(10), q(11)), q(12), reach);
+}
+
+Unreachable to_unreachable(const std::string& unreachable) {
+    if (unreachable == "raise") return Unreachable::raise;
+    if (unreachable == "nearest") return Unreachable::nearest;
+    throw py::value_error("unreachable = '" + unreachable + "': must be 'raise' or 'nearest'");
+}
+
+PitchPolicy to_policy(const py::object& policy) {
+    if (py::isinstance<PitchPolicy>(policy)) return policy.cast<PitchPolicy>();
+    if (py::isinstance<py::str>(policy)) {
+        const std::string s = policy.cast<std::string>();
+        for (PitchPolicy p : {PitchPolicy::max_margin, PitchPolicy::rear_only, PitchPolicy::front_only,
+                              PitchPolicy::equal_split, PitchPolicy::fixed_rear}) {
+            if (s == to_string(p)) return p;
+        }
+        throw py::value_error("policy = '" + s +
+                              "': must be 'max_margin', 'rear_only', 'front_only', 'equal_split' or 'fixed_rear'");
+    }
+    throw py::type_error("policy: expected a PitchPolicy or its name (str), got " +
+                         py::str(py::type::of(policy).attr("__name__")).cast<std::string>());
+}
+
+LimitCheck to_check(bool check_limits) { return check_limits ? LimitCheck::enforce : LimitCheck::ignore; }
+
+std::string shape_text(const py::array& a) { return py::str(a.attr("shape")).cast<std::string>(); }
+
+// A 1-D float64 array argument as an Eigen vector.
+Eigen::VectorXd vector_arg(const py::handle& value, const char* name) {
+    py::array_t<double> a = as_real_array(value, name);
+    if (a.ndim() != 1) {
+        throw py::value_error(std::string(name) + ": expected a 1-D array, got shape " + shape_text(a));
+    }
+    Eigen::VectorXd v(a.shape(0));
+    for (py::ssize_t i = 0; i < a.shape(0); ++i) v[i] = a.at(i);
+    return v;
+}
+
+// The rear pose of articulated_path(): a PlanarPose or (x, y, heading).
+PlanarPose to_pose(const py::object& start) {
+    if (py::isinstance<PlanarPose>(start)) return start.cast<PlanarPose>();
+    py::array_t<double> a = as_real_array(start, "start");
+    if (a.ndim() != 1 || a.shape(0) != 3) {
+        throw py::value_error("start: expected a PlanarPose or (x, y, heading), got shape " + shape_text(a));
+    }
+    return {a.at(0), a.at(1), a.at(2)};  // checked by articulated_path() ("start.x", ...)
+}
+
+py::object turning_object(const TurningRadius& r) {
+    return results_type("asmkin.kinematics", "TurningRadius")(r.rear, r.front);
+}
+
+py::array_t<double> matrix_array(const Eigen::MatrixX3d& m) {
+    py::array_t<double> out({static_cast<py::ssize_t>(m.rows()), py::ssize_t{3}});
+    double* o = out.mutable_data();
+    for (Eigen::Index i = 0; i < m.rows(); ++i) {
+        for (int j = 0; j < 3; ++j) o[3 * i + j] = m(i, j);
+    }
+    return out;
+}
+
+py::array_t<double> vector_array(const Eigen::VectorXd& v) {
+    py::array_t<double> out(static_cast<py::ssize_t>(v.size()));
+    double* o = out.mutable_data();
+    for (Eigen::Index i = 0; i < v.size(); ++i) o[i] = v[i];
+    return out;
+}
+
+PlanarPose make_pose(double x, double y, double heading) {
+    detail::require_finite(x, "PlanarPose.x");
+    detail::require_finite(y, "PlanarPose.y");
+    detail::require_finite(heading, "PlanarPose.heading");
+    return {x, y, heading};
+}
+
+std::string repr(const PlanarPose& p) {
+    return "PlanarPose(x=" + fmt(p.x) + ", y=" + fmt(p.y) + ", heading=" + fmt(p.heading) + ")";
+}
+
+// Adds `f` to the class `cls` as the method `name`.
+template <class F, class... Extra>
+void method(py::object& cls, const char* name, F&& f, const Extra&... extra) {
+    cls.attr(name) = py::cpp_function(std::forward<F>(f), py::name(name), py::is_method(cls),
+                                      py::sibling(py::getattr(cls, name, py::none())), extra...);
+}
+
+constexpr const char* solution_doc =
+    "Returns an IKSolution(joints, lengths, stroke_margin, residual, reachable) of arrays of the broadcast "
+    "shape (NumPy scalars for one target): joints an IKJoints(theta_r, phi, psi, theta_f) [rad] within the "
+    "joint ranges and roll limits (so m.forward(*sol.joints) evaluates them), lengths the pin-to-pin "
+    "CylinderLengths [m] (eqs. (11), (12), (22), (25)), stroke_margin per cylinder min(l - l_min, l_max - l) [m], "
+    "residual the distance from the target, reachable (bool) residual <= tolerance. ";
+
+}  // namespace
+
+void bind_kinematics(py::module_& m) {
+    py::enum_<PitchPolicy>(m, "PitchPolicy",
+                           "How orientation_ik() resolves the pitch redundancy (theta_r and theta_f both pitch the "
+                           "front unit); docs/inverse-kinematics.md.")
+        .value("max_margin", PitchPolicy::max_margin,
+               "Default: maximise the smaller stroke margin of the rear and front pitch cylinders.")
+        .value("rear_only", PitchPolicy::rear_only, "theta_f = 0: the rear pitch joint alone pitches.")
+        .value("front_only", PitchPolicy::front_only, "theta_r = 0: the front pitch joint alone pitches.")
+        .value("equal_split", PitchPolicy::equal_split, "theta_r as close to theta_f as the ranges allow.")
+        .value("fixed_rear", PitchPolicy::fixed_rear, "theta_r given by the caller (theta_r=...).");
+
+    {
+        py::exception<UnreachableError> type(m, "UnreachableError", PyExc_ValueError);
+        type.attr("__doc__") =
+            "An IK target outside the reach of the mechanism within its joint ranges. A ValueError; the message "
+            "names the argument (and element), the distance to the nearest reachable target and the ranges, and "
+            "the attribute `nearest` holds the nearest reachable solution (an IKSolution of scalars, reachable "
+            "False). Pass unreachable='nearest' to get that solution instead of the exception.";
+    }
+    py::register_exception_translator([](std::exception_ptr p) {
+        try {
+            if (p) std::rethrow_exception(p);
+        } catch (const UnreachableError& e) {
+            py::object type = py::module_::import("asmkin._core").attr("UnreachableError");
+            py::object error = type(e.what());
+            error.attr("nearest") = solutions_object({e.nearest()}, {});
+            PyErr_SetObject(type.ptr(), error.ptr());
+        }
+    });
+
+    py::class_<PlanarPose>(m, "PlanarPose", "The rear unit's pose in the ground plane: O1 at (x, y) [m], heading [rad].")
+        .def(py::init(&make_pose), py::arg("x") = 0.0, py::arg("y") = 0.0, py::arg("heading") = 0.0)
+        .def_readonly("x", &PlanarPose::x, "O1 along x [m].")
+        .def_readonly("y", &PlanarPose::y, "O1 along y [m].")
+        .def_readonly("heading", &PlanarPose::heading, "The rear unit's heading from the x axis [rad].")
+        .def(
+            "__eq__",
+            [](const PlanarPose& a, const PlanarPose& b) { return a.x == b.x && a.y == b.y && a.heading == b.heading; },
+            py::is_operator())
+        .def("__repr__", [](const PlanarPose& p) { return repr(p); })
+        .def(py::pickle([](const PlanarPose& p) { return py::make_tuple(p.x, p.y, p.heading); },
+                        [](const py::tuple& t) {
+                            return make_pose(t[0].cast<double>(), t[1].cast<double>(), t[2].cast<double>());
+                        }));
+
+    m.def(
+        "orientation_from_ypr",
+        [](const py::object& yaw, const py::object& pitch, const py::object& roll) {
+            Broadcast b = broadcast({{"yaw", yaw}, {"pitch", pitch}, {"roll", roll}});
+            py::array_t<double> out = new_array(b.shape, {3, 3});
+            double* o = out.mutable_data();
+            for (std::size_t i = 0; i < b.count; ++i) {
+                const auto name = [&](const char* n) { return detail::element_name(n, i, b.count); };
+                detail::require_finite(b.data(0)[i], name("yaw"));
+                detail::require_finite(b.data(1)[i], name("pitch"));
+                detail::require_finite(b.data(2)[i], name("roll"));
+                const Eigen::Matrix3d R = orientation_from_ypr(b.data(0)[i], b.data(1)[i], b.data(2)[i]);
+                for (int r = 0; r < 3; ++r) {
+                    for (int c = 0; c < 3; ++c) o[9 * i + 3 * r + c] = R(r, c);
+                }
+            }
+            return out;
+        },
+        py::arg("yaw"), py::arg("pitch"), py::arg("roll"),
+        "Rz(yaw) Ry(pitch) Rx(roll): float64 array (..., 3, 3), the angles [rad] broadcast together. The yaw-pitch-"
+        "roll convention of eq. (1); pitch > 0 turns the nose down, as theta_r and theta_f do.");
+
+    py::object cls = m.attr("Mechanism");
+
+    method(
+        cls, "orientation_ik",
+        [](const Mechanism& self, const py::object& R, const py::object& yaw, const py::object& pitch,
+           const py::object& roll, const py::object& policy, const py::object& theta_r, const std::string& unreachable,
+           double tolerance) {
+            const bool ypr = !yaw.is_none() || !pitch.is_none() || !roll.is_none();
+            if (ypr && !R.is_none()) throw py::value_error("orientation_ik(): give R or yaw/pitch/roll, not both");
+            if (!ypr && R.is_none()) throw py::type_error("orientation_ik(): give R (..., 3, 3) or yaw, pitch, roll");
+            OrientationIKOptions options;
+            options.policy = policy.is_none() ? (theta_r.is_none() ? PitchPolicy::max_margin : PitchPolicy::fixed_rear)
+                                              : to_policy(policy);
+            if (options.policy == PitchPolicy::fixed_rear && theta_r.is_none()) {
+                throw py::value_error("policy = 'fixed_rear' needs theta_r [rad]");
+            }
+            if (options.policy != PitchPolicy::fixed_rear && !theta_r.is_none()) {
+                throw py::value_error("theta_r is given only with policy 'fixed_rear' (got policy '" +
+                                      to_string(options.policy) + "')");
+            }
+            options.on_unreachable = to_unreachable(unreachable);
+            options.tolerance = tolerance;
+            options.validate();
+            std::vector<ArrayArg> args;  // ArrayArg holds handles: the objects below outlive it
+            const py::object zero = py::float_(0.0);
+            const py::object yaw_arg = yaw.is_none() ? zero : yaw, pitch_arg = pitch.is_none() ? zero : pitch,
+                             roll_arg = roll.is_none() ? zero : roll;
+            py::object flat;
+            if (ypr) {
+                args = {{"yaw", yaw_arg}, {"pitch", pitch_arg}, {"roll", roll_arg}};
+            } else {
+                py::array_t<double> a = as_real_array(R, "R");
+                if (a.ndim() < 2 || a.shape(a.ndim() - 1) != 3 || a.shape(a.ndim() - 2) != 3) {
+                    throw py::value_error("R: expected shape (..., 3, 3), got " + shape_text(a));
+                }
+                py::list shape;
+                for (py::ssize_t d = 0; d + 2 < a.ndim(); ++d) shape.append(a.shape(d));
+                shape.append(9);
+                flat = a.attr("reshape")(py::tuple(shape));
+                args = {{"R", flat, 1, 9}};
+            }
+            if (!theta_r.is_none()) args.push_back({"theta_r", theta_r});
+            Broadcast b = broadcast(args);
+            const bool fixed_given = !theta_r.is_none();
+            std::vector<IKSolution> solutions(b.count);
+            {
+                py::gil_scoped_release release;
+                for (std::size_t i = 0; i < b.count; ++i) {
+                    Eigen::Matrix3d target;
+                    if (ypr) {
+                        const auto name = [&](const char* n) { return detail::element_name(n, i, b.count); };
+                        detail::require_finite(b.data(0)[i], name("yaw"));
+                        detail::require_finite(b.data(1)[i], name("pitch"));
+                        detail::require_finite(b.data(2)[i], name("roll"));
+                        target = orientation_from_ypr(b.data(0)[i], b.data(1)[i], b.data(2)[i]);
+                    } else {
+                        for (int r = 0; r < 3; ++r) {
+                            for (int c = 0; c < 3; ++c) target(r, c) = b.data(0)[9 * i + 3 * r + c];
+                        }
+                    }
+                    OrientationIKOptions o = options;
+                    if (fixed_given) {
+                        o.theta_r = b.data(args.size() - 1)[i];
+                        detail::require_finite(o.theta_r, detail::element_name("theta_r", i, b.count));
+                    }
+                    solutions[i] = orientation_ik(self, target, o, detail::element_name(ypr ? "yaw/pitch/roll" : "R", i, b.count));
+                }
+            }
+            return solutions_object(solutions, b.shape);
+        },
+        py::arg("R") = py::none(), py::kw_only(), py::arg("yaw") = py::none(), py::arg("pitch") = py::none(),
+        py::arg("roll") = py::none(), py::arg("policy") = py::none(), py::arg("theta_r") = py::none(),
+        py::arg("unreachable") = "raise", py::arg("tolerance") = 1e-9,
+        (std::string("Orientation IK: joints with 1R5 = Ry(theta_r) Rz(phi) Rx(psi) Ry(theta_f) (eqs. (2)-(5)) equal to "
+                     "the target, within the joint ranges. Not in the paper; docs/inverse-kinematics.md. "
+                     "R: rotation matrices (..., 3, 3) of the front unit relative to the rear (finite, max |R^T R - I| "
+                     "<= 1e-6, det > 0), or yaw, pitch, roll [rad] (Rz Ry Rx as in eq. (1); missing ones are 0), "
+                     "broadcast together. policy: a PitchPolicy or its name; default 'max_margin' (or 'fixed_rear' "
+                     "when theta_r [rad] is given, which broadcasts with the targets). unreachable: 'raise' "
+                     "(UnreachableError, whose .nearest is the nearest reachable solution) or 'nearest' (return it, "
+                     "reachable False). tolerance: the largest residual [rad] that counts as reached. ") +
+         solution_doc + "residual: the rotation angle between 1R5(joints) and the target [rad].")
+            .c_str());
+
+    method(
+        cls, "position_ik",
+        [](const Mechanism& self, const py::object& target, const std::string& unreachable, double tolerance) {
+            PositionIKOptions options;
+            options.on_unreachable = to_unreachable(unreachable);
+            options.tolerance = tolerance;
+            options.validate();
+            Broadcast b = broadcast({{"target", target, 1, 3}});
+            std::vector<IKSolution> solutions(b.count);
+            {
+                py::gil_scoped_release release;
+                for (std::size_t i = 0; i < b.count; ++i) {
+                    const double* p = b.data(0) + 3 * i;
+                    solutions[i] = position_ik(self, Eigen::Vector3d(p[0], p[1], p[2]), options,
+                                               detail::element_name("target", i, b.count));
+                }
+            }
+            return solutions_object(solutions, b.shape);
+        },
+        py::arg("target"), py::kw_only(), py::arg("unreachable") = "raise", py::arg("tolerance") = 1e-9,
+        (std::string("Position IK: joints that put O5 (front_center) at target (..., 3) in the rear frame [m], within "
+                     "the joint ranges; of the one-parameter family of solutions the one nearest the neutral "
+                     "position (smallest theta_r^2 + phi^2 + psi^2 + theta_f^2). Not in the paper; "
+                     "docs/inverse-kinematics.md. unreachable: 'raise' (UnreachableError with .nearest, the "
+                     "least-squares point) or 'nearest'. tolerance: the largest residual [m] that counts as reached. ") +
+         solution_doc + "residual: |O5(joints) - target| [m].")
+            .c_str());
+
+    method(
+        cls, "turning_radius",
+        [](const Mechanism& self, const py::object& phi, bool check_limits) {
+            Broadcast b = broadcast({{"phi", phi}});
+            py::array_t<double> rear = new_array(b.shape, {}), front = new_array(b.shape, {});
+            double *r = rear.mutable_data(), *f = front.mutable_data();
+            for (std::size_t i = 0; i < b.count; ++i) {
+                const double x = b.data(0)[i];
+                TurningRadius t;
+                try {
+                    t = turning_radius(self, x, to_check(check_limits));
+                } catch (const std::exception& e) {
+                    // The message starts "phi = ..."; a batch names the element, as the Mechanism methods do.
+                    if (b.count <= 1) throw;
+                    throw py::value_error("phi[" + std::to_string(i) + "]" + std::string(e.what()).substr(3));
+                }
+                r[i] = t.rear;
+                f[i] = t.front;
+            }
+            return results_type("asmkin.kinematics", "TurningRadius")(squeeze_scalar(rear), squeeze_scalar(front));
+        },
+        py::arg("phi"), py::arg("check_limits") = true,
+        "Steady turning radii [m] at steer angle phi [rad] (broadcast): a TurningRadius(rear, front), the signed radii "
+        "of the paths of O1 and O5, R_rear = (a cos phi + b) / sin phi and R_front = (a + b cos phi) / sin phi with "
+        "a = l1 + l2 and b = l3 + l4 (planar model, no track slip; not in the paper, docs/vehicle.md). Positive for a "
+        "left turn (phi > 0), negative for a right turn, inf for phi = 0. check_limits: ValueError for phi outside the "
+        "steer range (always for |phi| >= pi/2).");
+
+    method(
+        cls, "min_turning_radius",
+        [](const Mechanism& self) {
+            const MinTurningRadius r = min_turning_radius(self);
+            return results_type("asmkin.kinematics", "MinTurningRadius")(r.phi_left, turning_object(r.left),
+                                                                          r.phi_right, turning_object(r.right));
+        },
+        "The tightest turns, at the ends of the steer range: a MinTurningRadius(phi_left, left, phi_right, right), "
+        "phi_left = steer range hi and phi_right = lo [rad], left and right TurningRadius [m] (see turning_radius).");
+
+    method(
+        cls, "articulated_path",
+        [](const Mechanism& self, const py::object& t, const py::object& phi, const py::object& speed,
+           const py::object& start, int substeps, bool check_limits) {
+            const Eigen::VectorXd times = vector_arg(t, "t");
+            py::object phi_values = phi;
+            if (PyCallable_Check(phi.ptr())) {
+                py::array_t<double> ta = vector_array(times);
+                py::array_t<double> values = as_real_array(phi(ta), "phi(t)");
+                if (values.ndim() == 0) {
+                    values = as_real_array(py::module_::import("numpy").attr("full")(times.size(), values), "phi(t)");
+                } else if (values.ndim() != 1 || values.shape(0) != times.size()) {
+                    throw py::value_error("phi(t): the callable returned shape " + shape_text(values) +
+                                          " for t of shape (" + std::to_string(times.size()) + ",)");
+                }
+                phi_values = values;
+            }
+            const Eigen::VectorXd angles = vector_arg(phi_values, "phi");
+            py::array_t<double> sa = as_real_array(speed, "speed");
+            const Eigen::VectorXd speeds =
+                sa.ndim() == 0 ? Eigen::VectorXd::Constant(1, sa.at()) : vector_arg(sa, "speed");
+            const PlanarPose pose = to_pose(start);
+            VehiclePath path;
+            {
+                py::gil_scoped_release release;
+                path = articulated_path(self, times, angles, speeds, pose, substeps, to_check(check_limits));
+            }
+            return results_type("asmkin.kinematics", "VehiclePath")(vector_array(path.t), vector_array(path.phi),
+                                                                     matrix_array(path.rear), matrix_array(path.front),
+                                                                     vector_array(path.offtracking));
+        },
+        py::arg("t"), py::arg("phi"), py::arg("speed") = 1.0, py::kw_only(), py::arg("start") = PlanarPose{},
+        py::arg("substeps") = 10, py::arg("check_limits") = true,
+        "Paths of both units for a steering profile (planar kinematic model, no track slip; not in the paper, "
+        "docs/vehicle.md): O1 moves at `speed` along the rear heading chi, chi' = (v sin phi - b phi') / "
+        "(a cos phi + b), O5 = O1 + a e(chi) + b e(chi + phi), a = l1 + l2, b = l3 + l4. "
+        "t: (n,) strictly increasing times [s], n >= 2. phi: (n,) steer angles [rad], or a callable called once with "
+        "the array t (returning (n,) or a scalar); linear between samples. speed: scalar or (n,) [m/s], linear between "
+        "samples. start: PlanarPose or (x, y, heading) of O1 [m, m, rad]. substeps: RK4 steps per interval, "
+        "1..10000. check_limits: ValueError for phi outside the steer range. Returns a VehiclePath(t, phi, rear "
+        "(n, 3), front (n, 3), offtracking (n,)): rows (x, y, heading) of O1 and O5, and the signed distance of O1 "
+        "from the path O5 has traced [m], positive to the right of it, NaN where O1 has no foot on it yet.");
+
+    method(
+        cls, "nose_rise",
+        [](const Mechanism& self, int samples, const py::object& nose, double theta_r, double phi, double psi) {
+            NoseRise r;
+            if (nose.is_none()) {
+                r = nose_rise(self, samples, Eigen::Vector3d(self.chain().l4, 0.0, 0.0), theta_r, phi, psi);
+            } else {
+                py::array_t<double> a = as_real_array(nose, "nose");
+                if (a.ndim() != 1 || a.shape(0) != 3) {
+                    throw py::value_error("nose: expected a point (3,) in frame 5 [m], got shape " + shape_text(a));
+                }
+                r = nose_rise(self, samples, Eigen::Vector3d(a.at(0), a.at(1), a.at(2)), theta_r, phi, psi);
+            }
+            return results_type("asmkin.kinematics", "NoseRise")(vector_array(r.front_pitch), vector_array(r.theta_f),
+                                                                  matrix_array(r.nose), vector_array(r.dz_dl));
+        },
+        py::arg("samples") = 101, py::kw_only(), py::arg("nose") = py::none(), py::arg("theta_r") = 0.0,
+        py::arg("phi") = 0.0, py::arg("psi") = 0.0,
+        "The front unit's nose as the front pitch cylinder strokes (active control mode, section 2; docs/vehicle.md): "
+        "a NoseRise(front_pitch (samples,) cylinder lengths [m] increasing across the range of theta_f, theta_f "
+        "(samples,) [rad] (inverse of eq. (25)), nose (samples, 3) the point in the rear frame [m] (nose[:, 2] its "
+        "height), dz_dl (samples,) d(height)/d(length) [m/m]). nose: a point (3,) of the front unit in frame 5 [m], "
+        "default (l4, 0, 0), the front end of its centre line. theta_r, phi, psi: the other joints, held [rad]. With "
+        "the library's conventions dz_dl > 0: retracting the cylinder lowers the nose (docs/errata.md).");
+}
+
+}  // namespace asmkin::python
