@@ -44,19 +44,29 @@ add_library(asmkin
   cpp/src/joint_range.cpp
   cpp/src/mechanism.cpp
   cpp/src/batch.cpp
+  cpp/src/vector_trig.cpp
   cpp/src/paper.cpp
   cpp/src/workspace.cpp
-  cpp/src/vehicle.cpp
-  cpp/src/inverse_kinematics.cpp
-  cpp/src/tolerance.cpp
+  cpp/src/articulation.cpp
   cpp/src/transmission.cpp
-  cpp/src/articulation.cpp)
+  cpp/src/inverse_kinematics.cpp
+  cpp/src/vehicle.cpp
+  cpp/src/tolerance.cpp)
 add_library(asmkin::asmkin ALIAS asmkin)
 target_include_directories(asmkin PUBLIC
   "$<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/cpp/include>"
   "$<BUILD_INTERFACE:${CMAKE_CURRENT_BINARY_DIR}/include>"
   "$<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>")
 target_link_libraries(asmkin PUBLIC Eigen3::Eigen)
+# The batch kernels (batch.cpp) run on std::thread. A plain flag, not Threads::Threads, so that the
+# exported static target needs nothing more from its consumers.
+find_package(Threads REQUIRED)
+target_link_libraries(asmkin PRIVATE ${CMAKE_THREAD_LIBS_INIT})
+# The batch kernels are compiled for several instruction sets in one file; without contraction into FMA
+# every build evaluates the same expressions, so results do not depend on the block or the CPU path.
+if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
+  set_source_files_properties(cpp/src/batch.cpp PROPERTIES COMPILE_OPTIONS "-ffp-contract=off")
+endif()
 target_compile_features(asmkin PUBLIC cxx_std_17)
 set_target_properties(asmkin PROPERTIES POSITION_INDEPENDENT_CODE ON CXX_EXTENSIONS OFF)
 if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")

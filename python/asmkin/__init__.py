@@ -48,11 +48,9 @@ from ._core import (
 )
 from ._results import ActuatedAngles, CylinderLengths
 from .workspace import Workspace
-from . import kinematics
-from .kinematics import *  # noqa: F401,F403  (listed in kinematics.__all__)
-from . import design
-from . import modes
-from .modes import *  # noqa: F401,F403  (listed in modes.__all__)
+from . import design, kinematics, modes
+from .kinematics import *  # noqa: F401,F403  (inverse kinematics, vehicle level; listed in kinematics.__all__)
+from .modes import *  # noqa: F401,F403  (operating modes, transmission; listed in modes.__all__)
 
 __all__ = [
     "ActuatedAngles",
@@ -93,6 +91,4 @@ __all__ = [
     "rot",
     "trans",
 ]
-__all__ += modes.__all__
-__all__ += ["design"]
-__all__ += kinematics.__all__
+__all__ += ["design"] + kinematics.__all__ + modes.__all__

@@ -7,6 +7,8 @@
 
 #include "arrays.hpp"
 #include "asmkin/batch.hpp"
+#include "asmkin/detail/batch_kernels.hpp"
+#include "asmkin/detail/vector_trig.hpp"
 #include "asmkin/mechanism.hpp"
 #include "bindings.hpp"
 
@@ -73,9 +75,97 @@ py::object result(const char* type, py::args values) {
     return py::module_::import("asmkin._results").attr(type)(*values);
 }
 
+std::string shape_text(const std::vector<py::ssize_t>& shape) {
+    return py::str(py::tuple(py::cast(shape))).cast<std::string>();
+}
+
+// The result array of a batch call: a new float64 array of shape `shape` + `core`, or the caller's
+// `out`, which must be exactly that: a numpy.ndarray, float64, of that shape, C-contiguous, aligned and
+// writeable. An input that shares memory with `out` is copied first, so that out= may alias an input.
+py::array_t<double> result_array(const py::object& out, const std::vector<py::ssize_t>& shape,
+                                 const std::vector<py::ssize_t>& core, Broadcast& b) {
+    if (out.is_none()) return new_array(shape, core);
+    std::vector<py::ssize_t> want = shape;
+    want.insert(want.end(), core.begin(), core.end());
+    const std::string required = "a C-contiguous, writeable numpy.ndarray of dtype float64 and shape " + shape_text(want);
+    if (!py::isinstance<py::array>(out)) {
+        throw py::type_error("out: expected " + required + ", got " +
+                             py::str(out.attr("__class__").attr("__name__")).cast<std::string>());
+    }
+    py::array a = py::reinterpret_borrow<py::array>(out);
+    const std::vector<py::ssize_t> got(a.shape(), a.shape() + a.ndim());
+    const std::string what = "out (shape " + shape_text(got) + ", dtype " + py::str(a.dtype()).cast<std::string>();
+    if (!a.dtype().equal(py::dtype::of<double>())) throw py::type_error(what + "): expected " + required);
+    if (got != want) throw py::value_error(what + "): wrong shape; expected " + required);
+    if (!(a.flags() & py::array::c_style)) throw py::value_error(what + ") is not C-contiguous; expected " + required);
+    if (!a.writeable()) throw py::value_error(what + ") is read-only; expected " + required);
+    if (!out.attr("flags").attr("aligned").cast<bool>()) {
+        throw py::value_error(what + ") is not aligned; expected " + required);
+    }
+    py::module_ np = py::module_::import("numpy");
+    for (py::array_t<double>& input : b.arrays) {
+        if (np.attr("may_share_memory")(out, input).cast<bool>()) input = np.attr("array")(input, "float64");
+    }
+    return py::reinterpret_borrow<py::array_t<double>>(out);
+}
+
+// threads=: None (every hardware thread for large batches) or a count ≥ 1.
+unsigned to_threads(const py::object& threads) {
+    if (threads.is_none()) return 0;
+    if (!py::isinstance<py::int_>(threads) || py::isinstance<py::bool_>(threads)) {
+        throw py::type_error("threads: expected None or an int >= 1, got " +
+                             py::str(threads.attr("__class__").attr("__name__")).cast<std::string>());
+    }
+    const long long t = threads.cast<long long>();
+    if (t < 1 || t > 1024) throw py::value_error("threads = " + std::to_string(t) + ": must be None or 1 ... 1024");
+    return static_cast<unsigned>(t);
+}
+
+// forward(): broadcast the joints (and pose), run the kernel without the GIL into (..., 4, 4).
+py::object forward_call(const Mechanism& self, const py::object& theta_r, const py::object& phi, const py::object& psi,
+                        const py::object& theta_f, const py::object& rear_pose, bool check_limits, const py::object& out,
+                        const py::object& threads) {
+    const unsigned t = to_threads(threads);
+    std::vector<ArrayArg> args{{"theta_r", theta_r}, {"phi", phi}, {"psi", psi}, {"theta_f", theta_f}};
+    if (!rear_pose.is_none()) args.push_back({"rear_pose", pose_values(rear_pose), 1, 6});
+    Broadcast b = broadcast(args);
+    py::array_t<double> result = result_array(out, b.shape, {4, 4}, b);
+    double* o = result.mutable_data();
+    const JointArrays q{b.data(0), b.data(1), b.data(2), b.data(3)};
+    const double* pose = rear_pose.is_none() ? nullptr : b.data(4);
+    {
+        py::gil_scoped_release release;
+        detail::forward_batch(self, q, pose, b.count, o, to_check(check_limits), t);
+    }
+    return std::move(result);
+}
+
+// front_center(), point_in_rear(), point_in_world(): (..., 3). `point` and `rear_pose` may be None.
+py::object points_call(const Mechanism& self, const py::object& point, const py::object& theta_r, const py::object& phi,
+                       const py::object& psi, const py::object& theta_f, const py::object& rear_pose, bool check_limits,
+                       const py::object& out, const py::object& threads) {
+    const unsigned t = to_threads(threads);
+    std::vector<ArrayArg> args;  // in the order of the signature, which error messages follow
+    if (!point.is_none()) args.push_back({"point", point, 1, 3});
+    const std::size_t j = args.size();  // index of theta_r
+    args.insert(args.end(), {{"theta_r", theta_r}, {"phi", phi}, {"psi", psi}, {"theta_f", theta_f}});
+    if (!rear_pose.is_none()) args.push_back({"rear_pose", pose_values(rear_pose), 1, 6});
+    Broadcast b = broadcast(args);
+    py::array_t<double> result = result_array(out, b.shape, {3}, b);
+    double* o = result.mutable_data();
+    const JointArrays q{b.data(j), b.data(j + 1), b.data(j + 2), b.data(j + 3)};
+    const double* p = point.is_none() ? nullptr : b.data(0);
+    const double* pose = rear_pose.is_none() ? nullptr : b.data(j + 4);
+    {
+        py::gil_scoped_release release;
+        detail::points_batch(self, q, p, pose, b.count, o, to_check(check_limits), t);
+    }
+    return std::move(result);
+}
+
 using TransformBatch = void (*)(const Mechanism&, const JointArrays&, const double*, std::size_t, double*, LimitCheck);
 
-// forward() and frames(): broadcast the joints (and pose), run `batch` without the GIL into (..., core).
+// frames(): broadcast the joints (and pose), run `batch` without the GIL into (..., core).
 py::array_t<double> transforms(const Mechanism& self, const py::object& theta_r, const py::object& phi,
                                const py::object& psi, const py::object& theta_f, const py::object& rear_pose,
                                bool check_limits, std::vector<py::ssize_t> core, TransformBatch batch) {
@@ -91,6 +181,12 @@ py::array_t<double> transforms(const Mechanism& self, const py::object& theta_r,
     return out;
 }
 
+constexpr const char* out_doc =
+    " out: None (a new array) or an existing C-contiguous, writeable float64 numpy.ndarray of exactly the result "
+    "shape, which is filled and returned (it may be one of the inputs); anything else raises TypeError (not an "
+    "ndarray, not float64) or ValueError (shape, layout). threads: None (every hardware thread for batches of 32768 "
+    "configurations or more, one below) or a count; the result is the same bit for bit whatever the count.";
+
 constexpr const char* joints_doc =
     "theta_r, phi, psi, theta_f: joint angles [rad], scalars or arrays that broadcast together (integer and float "
     "dtypes are promoted to float64). check_limits: if True (default), ValueError for an angle outside its joint "
@@ -99,6 +195,13 @@ constexpr const char* joints_doc =
 }  // namespace
 
 void bind_mechanism(py::module_& m) {
+    m.def(
+        "_simd_backend", [] { return std::string(detail::to_string(detail::simd_backend())); },
+        "The sin/cos path of the batch kernels (Mechanism.forward, front_center, point_in_rear, point_in_world): "
+        "'avx512' or 'avx2' (vectorised FDLIBM kernels, chosen at run time from the CPU) or 'scalar' (libm). The "
+        "environment variable "
+        "ASMKIN_SIMD, read once at the first batch call, can choose a narrower one. docs/performance.md.");
+
     py::enum_<Cylinder>(m, "Cylinder", "The cylinders: two steer (BC right, AD left), rear pitch (a pair), front pitch.")
         .value("steer_right", Cylinder::steer_right, "Steer cylinder BC, right side (y < 0), Fig. 4(b).")
         .value("steer_left", Cylinder::steer_left, "Steer cylinder AD, left side (y > 0), Fig. 4(b).")
@@ -204,13 +307,14 @@ void bind_mechanism(py::module_& m) {
         .def(
             "forward",
             [](const Mechanism& self, const py::object& theta_r, const py::object& phi, const py::object& psi,
-               const py::object& theta_f, const py::object& rear_pose, bool check_limits) {
-                return transforms(self, theta_r, phi, psi, theta_f, rear_pose, check_limits, {4, 4}, forward_batch);
+               const py::object& theta_f, const py::object& rear_pose, bool check_limits, const py::object& out,
+               const py::object& threads) {
+                return forward_call(self, theta_r, phi, psi, theta_f, rear_pose, check_limits, out, threads);
             },
             py::arg("theta_r"), py::arg("phi"), py::arg("psi"), py::arg("theta_f"), py::arg("rear_pose") = py::none(),
-            py::arg("check_limits") = true,
+            py::arg("check_limits") = true, py::kw_only(), py::arg("out") = py::none(), py::arg("threads") = py::none(),
             (std::string("⁰T₅, eq. (6): float64 array (..., 4, 4). ") + joints_doc +
-             " rear_pose: (..., 6) as (x1, y1, z1, psi1, theta1, phi1) [m, rad] or a RearPose, zeros if None.")
+             " rear_pose: (..., 6) as (x1, y1, z1, psi1, theta1, phi1) [m, rad] or a RearPose, zeros if None." + out_doc)
                 .c_str())
         .def(
             "frames",
@@ -224,59 +328,41 @@ void bind_mechanism(py::module_& m) {
         .def(
             "front_center",
             [](const Mechanism& self, const py::object& theta_r, const py::object& phi, const py::object& psi,
-               const py::object& theta_f, bool check_limits) {
-                Broadcast b = broadcast({{"theta_r", theta_r}, {"phi", phi}, {"psi", psi}, {"theta_f", theta_f}});
-                py::array_t<double> out = new_array(b.shape, {3});
-                double* o = out.mutable_data();
-                const JointArrays q{b.data(0), b.data(1), b.data(2), b.data(3)};
-                py::gil_scoped_release release;
-                points_batch(self, q, nullptr, nullptr, b.count, o, to_check(check_limits));
-                return out;
+               const py::object& theta_f, bool check_limits, const py::object& out, const py::object& threads) {
+                return points_call(self, py::none(), theta_r, phi, psi, theta_f, py::none(), check_limits, out, threads);
             },
             py::arg("theta_r"), py::arg("phi"), py::arg("psi"), py::arg("theta_f"), py::arg("check_limits") = true,
-            (std::string("O5, the front unit's centre, in the rear frame 1: float64 array (..., 3) [m]. ") + joints_doc)
+            py::kw_only(), py::arg("out") = py::none(), py::arg("threads") = py::none(),
+            (std::string("O5, the front unit's centre, in the rear frame 1: float64 array (..., 3) [m]. ") + joints_doc +
+             out_doc)
                 .c_str())
         .def(
             "point_in_rear",
             [](const Mechanism& self, const py::object& point, const py::object& theta_r, const py::object& phi,
-               const py::object& psi, const py::object& theta_f, bool check_limits) {
-                Broadcast b = broadcast(
-                    {{"point", point, 1, 3}, {"theta_r", theta_r}, {"phi", phi}, {"psi", psi}, {"theta_f", theta_f}});
-                py::array_t<double> out = new_array(b.shape, {3});
-                double* o = out.mutable_data();
-                const JointArrays q{b.data(1), b.data(2), b.data(3), b.data(4)};
-                py::gil_scoped_release release;
-                points_batch(self, q, b.data(0), nullptr, b.count, o, to_check(check_limits));
-                return out;
+               const py::object& psi, const py::object& theta_f, bool check_limits, const py::object& out,
+               const py::object& threads) {
+                return points_call(self, point, theta_r, phi, psi, theta_f, py::none(), check_limits, out, threads);
             },
             py::arg("point"), py::arg("theta_r"), py::arg("phi"), py::arg("psi"), py::arg("theta_f"),
-            py::arg("check_limits") = true,
+            py::arg("check_limits") = true, py::kw_only(), py::arg("out") = py::none(), py::arg("threads") = py::none(),
             (std::string("A point of the front unit, point (..., 3) in frame 5 [m] (e.g. its nose), in the rear "
                          "frame 1: ¹T₅ p, float64 array (..., 3) [m]. ") +
-             joints_doc)
+             joints_doc + out_doc)
                 .c_str())
         .def(
             "point_in_world",
             [](const Mechanism& self, const py::object& point, const py::object& theta_r, const py::object& phi,
-               const py::object& psi, const py::object& theta_f, const py::object& rear_pose, bool check_limits) {
+               const py::object& psi, const py::object& theta_f, const py::object& rear_pose, bool check_limits,
+               const py::object& out, const py::object& threads) {
                 // With no pose, the world is the rear frame.
-                std::vector<ArrayArg> args{
-                    {"point", point, 1, 3}, {"theta_r", theta_r}, {"phi", phi}, {"psi", psi}, {"theta_f", theta_f}};
-                if (!rear_pose.is_none()) args.push_back({"rear_pose", pose_values(rear_pose), 1, 6});
-                Broadcast b = broadcast(args);
-                py::array_t<double> out = new_array(b.shape, {3});
-                double* o = out.mutable_data();
-                const JointArrays q{b.data(1), b.data(2), b.data(3), b.data(4)};
-                py::gil_scoped_release release;
-                points_batch(self, q, b.data(0), rear_pose.is_none() ? nullptr : b.data(5), b.count, o,
-                             to_check(check_limits));
-                return out;
+                return points_call(self, point, theta_r, phi, psi, theta_f, rear_pose, check_limits, out, threads);
             },
             py::arg("point"), py::arg("theta_r"), py::arg("phi"), py::arg("psi"), py::arg("theta_f"),
-            py::arg("rear_pose") = py::none(), py::arg("check_limits") = true,
+            py::arg("rear_pose") = py::none(), py::arg("check_limits") = true, py::kw_only(),
+            py::arg("out") = py::none(), py::arg("threads") = py::none(),
             (std::string("A point of the front unit, point (..., 3) in frame 5 [m], in the world frame 0: ⁰T₅ p, "
                          "float64 array (..., 3) [m]. rear_pose: (..., 6), zeros if None. ") +
-             joints_doc)
+             joints_doc + out_doc)
                 .c_str())
         .def(
             "cylinder_lengths",

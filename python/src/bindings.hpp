@@ -15,9 +15,9 @@ void bind_geometry(py::module_& m);   // transforms, chain, cylinder spec and li
 void bind_mechanism(py::module_& m);  // ranges and the mechanism (bind_mechanism.cpp)
 void bind_paper(py::module_& m);      // asmkin.paper.printed / corrected (bind_paper.cpp)
 void bind_workspace(py::module_& m);  // workspace grids, bounds, voxels (bind_workspace.cpp)
+void bind_modes(py::module_& m);      // operating modes, Articulation, transmission (bind_modes.cpp)
 void bind_kinematics(py::module_& m);  // inverse kinematics, vehicle level (bind_kinematics.cpp)
 void bind_design(py::module_& m);     // tolerance analysis, sensitivity (bind_design.cpp)
-void bind_modes(py::module_& m);      // operating modes, Articulation, transmission (bind_modes.cpp)
 
 // Shortest round-trip text of a double, for __repr__.
 inline std::string fmt(double value) { return detail::format(value); }

@@ -9,7 +9,7 @@ PYBIND11_MODULE(_core, m) {
     asmkin::python::bind_mechanism(m);
     asmkin::python::bind_paper(m);
     asmkin::python::bind_workspace(m);
+    asmkin::python::bind_modes(m);
     asmkin::python::bind_kinematics(m);
     asmkin::python::bind_design(m);
-    asmkin::python::bind_modes(m);
 }

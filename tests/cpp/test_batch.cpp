@@ -76,10 +76,12 @@ TEST_CASE("forward_batch and frames_batch against the scalar calls", "[batch]") 
         forward_batch(m, s.arrays(), nullptr, n, T0.data());
         for (std::size_t i = 0; i < n; ++i) {
             CAPTURE(i);
-            CHECK(max_abs_diff(load(&T[16 * i]), m.forward(s.at(i), s.pose_at(i))) == 0.0);
-            CHECK(max_abs_diff(load(&T0[16 * i]), m.forward(s.at(i))) == 0.0);
+            // The batch kernels use a closed form and vectorised sin/cos (within 1 ulp of libm): they agree
+            // with the scalar 4×4 product chain to rounding, not bit for bit.
+            CHECK(max_abs_diff(load(&T[16 * i]), m.forward(s.at(i), s.pose_at(i))) < 1e-14);
+            CHECK(max_abs_diff(load(&T0[16 * i]), m.forward(s.at(i))) < 1e-14);
             const auto frames = m.frames(s.at(i), s.pose_at(i));
-            for (int k = 0; k < 5; ++k) CHECK(max_abs_diff(load(&F[16 * (5 * i + k)]), frames[k]) == 0.0);
+            for (int k = 0; k < 5; ++k) CHECK(max_abs_diff(load(&F[16 * (5 * i + k)]), frames[k]) < 1e-14);
         }
         // Row-major: element (0, 3) of ⁰T₅ is x of O5.
         CHECK(T0[3] == Approx(m.front_center(s.at(0)).x()).epsilon(1e-14));
@@ -203,7 +205,7 @@ TEST_CASE("batch: errors name the element and leave no partial output", "[batch]
         CHECK(untouched(b));
         // LimitCheck::ignore evaluates it, as the scalar call does.
         CHECK_NOTHROW(forward_batch(m, s.arrays(), nullptr, n, T.data(), LimitCheck::ignore));
-        CHECK(max_abs_diff(load(&T[48]), m.forward(s.at(3), {}, LimitCheck::ignore)) == 0.0);
+        CHECK(max_abs_diff(load(&T[48]), m.forward(s.at(3), {}, LimitCheck::ignore)) < 1e-14);
         CHECK_NOTHROW(cylinder_lengths_batch(m, s.theta_r.data(), s.phi.data(), s.theta_f.data(), n, a.data(),
                                              b.data(), c.data(), d.data(), LimitCheck::ignore));
         CHECK(b[3] == m.cylinder_lengths(s.theta_r[3], s.phi[3], s.theta_f[3], LimitCheck::ignore).steer_left);

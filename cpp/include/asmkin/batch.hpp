@@ -1,8 +1,10 @@
 #pragma once
 // Batch evaluation over arrays of configurations, for the Python bindings and for C++ users with many
 // samples. Inputs are contiguous arrays of n values; outputs are contiguous and row-major. Each call
-// throws on the first bad element, naming it ("theta_r[17] = nan: must be finite"); the kinematic calls
-// check every element before they write, joint_angle_batch and steer_angle_batch as they go.
+// throws on the first bad element, naming it ("theta_r[17] = nan: must be finite"). The kinematic calls
+// check each block of 64 configurations before they write it, so a call of up to 64 leaves its output
+// untouched on error, and a longer one may have written the blocks before the bad element;
+// joint_angle_batch and steer_angle_batch check as they go.
 
 #include <cstddef>
 

@@ -1,0 +1,354 @@
+"""Benchmark of asmkin's batch kernels (Mechanism.front_center, Mechanism.forward) against NumPy baselines
+measured in the same run, and against peer libraries where they install.
+
+Usage:
+    python bench/bench_batch.py                  # 10^6 random configurations, peers included
+    python bench/bench_batch.py --n 200000 --repeat 5 --no-peers
+    python bench/bench_batch.py --peer-n 5000    # configurations per peer (they are called one at a time)
+
+Prints ns per configuration and ratios (baseline time / asmkin time, so > 1 means asmkin is faster):
+  * NumPy closed form of front_center (the same expressions as chain.cpp in vectorised NumPy) against
+    asmkin's front_center into a new array and into out=, on 1 and 2 threads;
+  * a NumPy 4x4 chain (Rot/Trans stacks of eqs. (2)-(5) and np.matmul) against asmkin's forward;
+  * NumPy allocate-and-fill (np.empty + fill of the result's size), the floor for any call that returns a
+    new array: what memory costs here, not arithmetic;
+  * the first call in a fresh process (first touch of freshly mapped pages);
+  * peers, each modelling the same chain (rear pose identity; joints Ry(theta_r) after Trans(l1),
+    Rz(phi) after Trans(l2), Rx(psi) after Trans(l3), Ry(theta_f) then Trans(l4), eqs. (2)-(5)):
+    Pinocchio (pip install pin), Robotics Toolbox for Python (pip install roboticstoolbox-python) and
+    PyKDL (apt-get install python3-pykdl; run with /usr/bin/python3 in a subprocess). A peer that does
+    not import is reported as such.
+Timings are the best of --repeat runs (the median is printed too); the machine, the SIMD path of asmkin
+(asmkin._core._simd_backend(), see docs/performance.md) and the load average are printed first, since
+other processes on a small machine distort the numbers. This script is not a test: nothing here is run
+by the test command.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import os
+import subprocess
+import sys
+import time
+
+import numpy as np
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+
+import asmkin  # noqa: E402
+from _common import (  # noqa: E402
+    best_and_median,
+    load_average,
+    machine_lines,
+    ns,
+    numpy_front_center,
+    random_configurations,
+)
+
+TARGET_FRONT_CENTER = 20.0  # × the NumPy closed form (the issue's requirement)
+TARGET_FORWARD = 30.0  # × the NumPy 4×4 chain
+
+
+# ---- the NumPy 4x4 chain ------------------------------------------------------------------------------
+
+
+def _rot_stack(axis, angle):
+    n = angle.shape[0]
+    c, s = np.cos(angle), np.sin(angle)
+    T = np.zeros((n, 4, 4))
+    T[:, 3, 3] = 1.0
+    i, j = {"x": (1, 2), "y": (2, 0), "z": (0, 1)}[axis]
+    k = 3 - i - j
+    T[:, k, k] = 1.0
+    T[:, i, i] = c
+    T[:, j, j] = c
+    T[:, i, j] = -s
+    T[:, j, i] = s
+    return T
+
+
+def _trans_stack(x, n):
+    T = np.zeros((n, 4, 4))
+    T[:, 0, 0] = T[:, 1, 1] = T[:, 2, 2] = T[:, 3, 3] = 1.0
+    T[:, 0, 3] = x
+    return T
+
+
+def numpy_forward(chain, theta_r, phi, psi, theta_f):
+    """¹T₅ (n, 4, 4) as the product of eqs. (2)-(5), each factor a stack of Rot/Trans, with np.matmul."""
+    n = theta_r.shape[0]
+    T12 = _trans_stack(chain.l1, n) @ _rot_stack("y", theta_r)
+    T23 = _trans_stack(chain.l2, n) @ _rot_stack("z", phi)
+    T34 = _trans_stack(chain.l3, n) @ _rot_stack("x", psi)
+    T45 = _rot_stack("y", theta_f) @ _trans_stack(chain.l4, n)
+    return T12 @ T23 @ T34 @ T45
+
+
+# ---- first touch in a fresh process -------------------------------------------------------------------
+
+FRESH = r"""
+import json, sys, time
+import numpy as np
+import asmkin
+n = int(sys.argv[1])
+m = asmkin.Mechanism.reference()
+rng = np.random.default_rng(0)
+q = [rng.uniform(-0.2, 0.2, n) for _ in range(4)]
+m.front_center(*(x[:100] for x in q)); m.forward(*(x[:100] for x in q))  # warm up, small
+keep = []
+def once(f):
+    t0 = time.perf_counter(); keep.append(f()); return time.perf_counter() - t0
+r = {}
+r["fill_fresh"] = once(lambda: np.full((n, 3), 1.0))
+r["asmkin_fresh"] = once(lambda: m.front_center(*q))
+keep.clear()
+r["asmkin_second"] = min(once(lambda: m.front_center(*q)) for _ in range(3))
+keep.clear()
+r["fill44_fresh"] = once(lambda: np.full((n, 4, 4), 1.0))
+r["forward_fresh"] = once(lambda: m.forward(*q))
+print(json.dumps(r))
+"""
+
+
+def fresh_process(n):
+    out = subprocess.run([sys.executable, "-c", FRESH, str(n)], capture_output=True, text=True)
+    if out.returncode != 0:
+        return None, out.stderr.strip().splitlines()[-1:]
+    return json.loads(out.stdout), None
+
+
+# ---- peers --------------------------------------------------------------------------------------------
+
+
+def peer_pinocchio(chain, Q):
+    import pinocchio as pin
+
+    l1, l2, l3, l4 = chain.l1, chain.l2, chain.l3, chain.l4
+    model = pin.Model()
+    I3 = np.eye(3)
+    j1 = model.addJoint(0, pin.JointModelRY(), pin.SE3(I3, np.array([l1, 0.0, 0.0])), "theta_r")
+    j2 = model.addJoint(j1, pin.JointModelRZ(), pin.SE3(I3, np.array([l2, 0.0, 0.0])), "phi")
+    j3 = model.addJoint(j2, pin.JointModelRX(), pin.SE3(I3, np.array([l3, 0.0, 0.0])), "psi")
+    j4 = model.addJoint(j3, pin.JointModelRY(), pin.SE3.Identity(), "theta_f")
+    o5 = pin.SE3(I3, np.array([l4, 0.0, 0.0]))
+    data = model.createData()
+
+    def front_center():
+        out = np.empty((Q.shape[0], 3))
+        for i, q in enumerate(Q):
+            pin.forwardKinematics(model, data, q)
+            out[i] = data.oMi[j4].act(o5).translation
+        return out
+
+    def forward():
+        out = np.empty((Q.shape[0], 4, 4))
+        for i, q in enumerate(Q):
+            pin.forwardKinematics(model, data, q)
+            out[i] = (data.oMi[j4] * o5).homogeneous
+        return out
+
+    return f"pinocchio {pin.__version__}", front_center, forward
+
+
+def peer_rtb(chain, Q):
+    import roboticstoolbox as rtb
+
+    ET = rtb.ET
+    ets = ET.tx(chain.l1) * ET.Ry() * ET.tx(chain.l2) * ET.Rz() * ET.tx(chain.l3) * ET.Rx() * ET.Ry() * ET.tx(chain.l4)
+
+    def forward():
+        out = np.empty((Q.shape[0], 4, 4))
+        for i, q in enumerate(Q):
+            out[i] = ets.eval(q)
+        return out
+
+    def front_center():
+        out = np.empty((Q.shape[0], 3))
+        for i, q in enumerate(Q):
+            out[i] = ets.eval(q)[:3, 3]
+        return out
+
+    return f"roboticstoolbox-python {rtb.__version__} (ETS.eval)", front_center, forward
+
+
+PYKDL = r"""
+import json, sys, time
+import PyKDL as kdl
+l1, l2, l3, l4, repeat = json.loads(sys.argv[1])
+Q = json.loads(sys.stdin.read())
+J = kdl.Joint
+chain = kdl.Chain()
+chain.addSegment(kdl.Segment(J(J.Fixed) if hasattr(J, "Fixed") else J(getattr(J, "None")), kdl.Frame(kdl.Vector(l1, 0, 0))))
+chain.addSegment(kdl.Segment(J(J.RotY), kdl.Frame(kdl.Vector(l2, 0, 0))))
+chain.addSegment(kdl.Segment(J(J.RotZ), kdl.Frame(kdl.Vector(l3, 0, 0))))
+chain.addSegment(kdl.Segment(J(J.RotX), kdl.Frame()))
+chain.addSegment(kdl.Segment(J(J.RotY), kdl.Frame(kdl.Vector(l4, 0, 0))))
+fk = kdl.ChainFkSolverPos_recursive(chain)
+qs = []
+for q in Q:
+    a = kdl.JntArray(4)
+    for k in range(4):
+        a[k] = q[k]
+    qs.append(a)
+f = kdl.Frame()
+def front_center():
+    out = []
+    for a in qs:
+        fk.JntToCart(a, f)
+        p = f.p
+        out.append((p[0], p[1], p[2]))
+    return out
+def forward():
+    out = []
+    for a in qs:
+        fk.JntToCart(a, f)
+        M, p = f.M, f.p
+        out.append([[M[r, 0], M[r, 1], M[r, 2], p[r]] for r in range(3)] + [[0.0, 0.0, 0.0, 1.0]])
+    return out
+res = {}
+for name, fn in (("front_center", front_center), ("forward", forward)):
+    best = 1e9
+    for _ in range(repeat):
+        t0 = time.perf_counter(); r = fn(); best = min(best, time.perf_counter() - t0)
+    res[name] = best
+    res[name + "_first"] = r[:50]
+print(json.dumps(res))
+"""
+
+
+def peer_pykdl(chain, Q, repeat):
+    python = "/usr/bin/python3"
+    if not os.path.exists(python):
+        raise RuntimeError("no /usr/bin/python3 (PyKDL comes from Debian's python3-pykdl)")
+    args = json.dumps([chain.l1, chain.l2, chain.l3, chain.l4, repeat])
+    out = subprocess.run([python, "-c", PYKDL, args], input=json.dumps(Q.tolist()), capture_output=True, text=True)
+    if out.returncode != 0:
+        raise RuntimeError(out.stderr.strip().splitlines()[-1] if out.stderr.strip() else "failed")
+    return json.loads(out.stdout)
+
+
+def run_peers(m, n, repeat, asmkin_fc_ns, asmkin_fwd_ns):
+    chain = m.chain
+    q = random_configurations(m, n, seed=3)
+    Q = np.stack(q, axis=1)
+    ref_fc = m.front_center(*q)
+    ref_T = m.forward(*q)
+    print(f"\n## Peers ({n} configurations each, called one configuration at a time from Python: their API)")
+    print(f"asmkin batch (threads=None, new array) for comparison: front_center {asmkin_fc_ns:.2f} ns, "
+          f"forward {asmkin_fwd_ns:.2f} ns per configuration")
+    print(f"{'peer':52s} {'front_center ns':>16s} {'x asmkin':>9s} {'forward ns':>11s} {'x asmkin':>9s}  max |diff| vs asmkin")
+    rows = []
+    for label, make in (("Pinocchio", peer_pinocchio), ("Robotics Toolbox", peer_rtb)):
+        try:
+            name, fc, fwd = make(chain, Q)
+            t_fc, _ = best_and_median(fc, repeat)
+            t_fwd, _ = best_and_median(fwd, repeat)
+            diff = max(np.abs(fc() - ref_fc).max(), np.abs(fwd() - ref_T).max())
+            a, b = ns(t_fc, n), ns(t_fwd, n)
+            print(f"{name:52s} {a:16.1f} {a / asmkin_fc_ns:9.0f} {b:11.1f} {b / asmkin_fwd_ns:9.0f}  {diff:.1e}")
+            rows.append((name, a, b))
+        except Exception as e:  # report, never hide, a peer that does not install or import
+            print(f"{label:52s} not available: {type(e).__name__}: {e}")
+    try:
+        r = peer_pykdl(chain, Q, repeat)
+        a, b = ns(r["front_center"], n), ns(r["forward"], n)
+        k = len(r["front_center_first"])
+        diff = max(np.abs(np.array(r["front_center_first"]) - ref_fc[:k]).max(), np.abs(np.array(r["forward_first"]) - ref_T[:k]).max())
+        name = "PyKDL (Debian python3-pykdl, /usr/bin/python3)"
+        print(f"{name:52s} {a:16.1f} {a / asmkin_fc_ns:9.0f} {b:11.1f} {b / asmkin_fwd_ns:9.0f}  {diff:.1e}")
+        rows.append((name, a, b))
+    except Exception as e:
+        print(f"{'PyKDL':52s} not available: {type(e).__name__}: {e}")
+    return rows
+
+
+# ---- main ---------------------------------------------------------------------------------------------
+
+
+def main(argv=None):
+    ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0], formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap.add_argument("--n", type=int, default=10**6, help="configurations per batch (default 10^6)")
+    ap.add_argument("--repeat", type=int, default=7, help="timed runs per measurement; the best is reported")
+    ap.add_argument("--peer-n", type=int, default=20000, help="configurations per peer measurement")
+    ap.add_argument("--no-peers", action="store_true", help="skip the peer libraries")
+    args = ap.parse_args(argv)
+
+    n, repeat = args.n, args.repeat
+    m = asmkin.Mechanism.reference()
+    print("# asmkin batch benchmark")
+    for line in machine_lines():
+        print(line)
+    print(f"n = {n} random configurations inside the joint ranges; best of {repeat} (median in brackets)")
+
+    q = random_configurations(m, n)
+    chain = m.chain
+    threads_avail = os.cpu_count() or 1
+    thread_counts = [1] + ([2] if threads_avail >= 2 else [])
+
+    def show(label, t, base=None, target=None):
+        best, med = t
+        line = f"  {label:58s} {ns(best, n):9.2f} ns/config  [{ns(med, n):8.2f}]"
+        if base is not None:
+            ratio = base / best
+            line += f"   {ratio:7.1f}x"
+            if target is not None:
+                line += f"  (target >= {target:.0f}x: {'met' if ratio >= target else 'MISSED'})"
+        print(line)
+        return best
+
+    # front_center -------------------------------------------------------------------------------------
+    print(f"\n## front_center: O5 of {n:.0e} random configurations, (n, 3) float64")
+    np_fc = show("NumPy closed form (vectorised, chain.cpp's expressions)", best_and_median(lambda: numpy_front_center(chain, *q), repeat))
+    show("NumPy np.empty((n, 3)) + fill (allocate-and-fill floor)", best_and_median(lambda: np.empty((n, 3)).fill(1.0), repeat))
+    out3 = np.empty((n, 3))
+    show("NumPy fill of an existing (n, 3) array (write floor)", best_and_median(lambda: out3.fill(1.0), repeat))
+    fc_default = None
+    for t in thread_counts + [None]:
+        label = f"threads={t}" if t else "threads=None (default)"
+        b = show(f"asmkin front_center, new array, {label}", best_and_median(lambda: m.front_center(*q, threads=t), repeat), np_fc, TARGET_FRONT_CENTER)
+        if t is None:
+            fc_default = b
+        show(f"asmkin front_center, out=, {label}", best_and_median(lambda: m.front_center(*q, out=out3, threads=t), repeat), np_fc, TARGET_FRONT_CENTER)
+    show("asmkin front_center, out=, check_limits=False", best_and_median(lambda: m.front_center(*q, check_limits=False, out=out3), repeat), np_fc)
+    diff = np.abs(m.front_center(*q) - numpy_front_center(chain, *q)).max()
+    print(f"  max |asmkin - NumPy| = {diff:.1e} m")
+
+    # forward ------------------------------------------------------------------------------------------
+    print(f"\n## forward: ⁰T₅ of {n:.0e} random configurations, (n, 4, 4) float64")
+    np_fwd = show("NumPy 4x4 chain (Rot/Trans stacks, np.matmul)", best_and_median(lambda: numpy_forward(chain, *q), max(2, repeat // 3)))
+    show("NumPy np.empty((n, 4, 4)) + fill (allocate-and-fill floor)", best_and_median(lambda: np.empty((n, 4, 4)).fill(1.0), repeat))
+    out44 = np.empty((n, 4, 4))
+    show("NumPy fill of an existing (n, 4, 4) array (write floor)", best_and_median(lambda: out44.fill(1.0), repeat))
+    fwd_default = None
+    for t in thread_counts + [None]:
+        label = f"threads={t}" if t else "threads=None (default)"
+        b = show(f"asmkin forward, new array, {label}", best_and_median(lambda: m.forward(*q, threads=t), repeat), np_fwd, TARGET_FORWARD)
+        if t is None:
+            fwd_default = b
+        show(f"asmkin forward, out=, {label}", best_and_median(lambda: m.forward(*q, out=out44, threads=t), repeat), np_fwd, TARGET_FORWARD)
+    pose = np.random.default_rng(7).uniform(-1.0, 1.0, (n, 6))
+    show("asmkin forward with rear_pose (n, 6), out=", best_and_median(lambda: m.forward(*q, rear_pose=pose, out=out44), repeat), np_fwd)
+    diff = np.abs(m.forward(*q) - numpy_forward(chain, *q)).max()
+    print(f"  max |asmkin - NumPy| = {diff:.1e}")
+
+    # first touch ---------------------------------------------------------------------------------------
+    print("\n## First call in a fresh process (pages mapped for the first time)")
+    r, err = fresh_process(n)
+    if r is None:
+        print(f"  failed: {err}")
+    else:
+        print(f"  np.full((n, 3)) fresh             {ns(r['fill_fresh'], n):8.2f} ns/config")
+        print(f"  asmkin front_center, first call   {ns(r['asmkin_fresh'], n):8.2f} ns/config")
+        print(f"  asmkin front_center, pages reused {ns(r['asmkin_second'], n):8.2f} ns/config")
+        print(f"  np.full((n, 4, 4)) fresh          {ns(r['fill44_fresh'], n):8.2f} ns/config")
+        print(f"  asmkin forward, first call        {ns(r['forward_fresh'], n):8.2f} ns/config")
+
+    if not args.no_peers:
+        run_peers(m, args.peer_n, max(2, repeat // 2), ns(fc_default, n), ns(fwd_default, n))
+    print(f"\nload average at end: {load_average()}")
+
+
+if __name__ == "__main__":
+    main()
