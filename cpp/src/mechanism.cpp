@@ -71,8 +71,8 @@ Mechanism::Mechanism(const ChainLengths& chain, const SteerGeometry& steer, cons
 }
 
 Mechanism Mechanism::reference() {
-    // Whole millimetres; docs/reference-design.md gives the assumptions and scripts/synthesize_reference.py
-    // the search that chose the pins.
+    // Whole millimetres; docs/reference-design.md gives the assumptions, and asmkin.design.synthesize
+    // (scripts/synthesize_reference.py on the command line) the search that chose the pins.
     return {ChainLengths{0.750, 0.200, 0.250, 0.750},
             SteerGeometry{0.127, 0.197, 0.159, 0.014},
             RearPitchGeometry{0.192, 0.074, 0.020, 0.108, 0.036},

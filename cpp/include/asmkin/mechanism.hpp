@@ -63,7 +63,7 @@ public:
     Mechanism(const ChainLengths& chain, const SteerGeometry& steer, const RearPitchGeometry& rear_pitch,
               const FrontPitchGeometry& front_pitch, const CylinderSpec& cylinder, const RollLimits& roll_limits);
 
-    // The reference design: docs/reference-design.md, synthesised by scripts/synthesize_reference.py.
+    // The reference design: docs/reference-design.md, synthesised by asmkin.design.synthesize.
     static Mechanism reference();
 
     const ChainLengths& chain() const { return chain_; }
