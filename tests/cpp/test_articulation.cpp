@@ -32,16 +32,6 @@ Mechanism hydraulic_mechanism() {
     return p.make();
 }
 
-// The pin-to-pin lengths from the pin coordinates.
-double pin_length(const Mechanism& m, Cylinder c, double t) {
-    switch (c) {
-        case Cylinder::steer_right: return std::sqrt(steer_right_sq(m.steer(), t));
-        case Cylinder::steer_left: return std::sqrt(steer_left_sq(m.steer(), t));
-        case Cylinder::rear_pitch: return std::sqrt(rear_sq(m.rear_pitch(), t));
-        case Cylinder::front_pitch: return std::sqrt(front_sq(m.front_pitch(), t));
-    }
-    return nan_;
-}
 
 void check_state(const Articulation& a, const JointAngles& q) {
     CHECK(a.joints() == q);

@@ -179,16 +179,7 @@ namespace {
 // every cylinder of the joint stays within the stroke over the range.
 void check_range_ends(const Mechanism& m) {
     const CylinderSpec& s = m.cylinder();
-    // The pin-to-pin length of `c` at joint angle t, from the pin coordinates.
-    auto length = [&](Cylinder c, double t) {
-        switch (c) {
-            case Cylinder::steer_right: return std::sqrt(steer_right_sq(m.steer(), t));
-            case Cylinder::steer_left: return std::sqrt(steer_left_sq(m.steer(), t));
-            case Cylinder::rear_pitch: return std::sqrt(rear_sq(m.rear_pitch(), t));
-            case Cylinder::front_pitch: return std::sqrt(front_sq(m.front_pitch(), t));
-        }
-        return nan_;
-    };
+    auto length = [&](Cylinder c, double t) { return asmkin_test::pin_length(m, c, t); };
     struct Case {
         const char* joint;
         JointRange range;

@@ -23,19 +23,7 @@ namespace {
 constexpr double nan_ = std::numeric_limits<double>::quiet_NaN();
 constexpr double inf_ = std::numeric_limits<double>::infinity();
 
-const std::vector<Cylinder> all_cylinders = {Cylinder::steer_right, Cylinder::steer_left, Cylinder::rear_pitch,
-                                             Cylinder::front_pitch};
 
-// The pin-to-pin length of `c` at its joint angle t, from the pin coordinates.
-double pin_length(const Mechanism& m, Cylinder c, double t) {
-    switch (c) {
-        case Cylinder::steer_right: return std::sqrt(steer_right_sq(m.steer(), t));
-        case Cylinder::steer_left: return std::sqrt(steer_left_sq(m.steer(), t));
-        case Cylinder::rear_pitch: return std::sqrt(rear_sq(m.rear_pitch(), t));
-        case Cylinder::front_pitch: return std::sqrt(front_sq(m.front_pitch(), t));
-    }
-    return nan_;
-}
 
 const JointRange& range_of(const Mechanism& m, Cylinder c) {
     switch (c) {

@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cmath>
 #include <functional>
+#include <limits>
 #include <random>
 #include <stdexcept>
 #include <string>
@@ -246,6 +247,21 @@ inline double front_sq(const asmkin::FrontPitchGeometry& g, double theta_f) {
     const Eigen::Vector2d C(g.ab, g.bc);
     const Eigen::Vector2d D(g.ad * std::sin(theta_f), g.ad * std::cos(theta_f));
     return (C - D).squaredNorm();
+}
+
+// The four cylinders, in the order of asmkin::Cylinder.
+inline const std::vector<asmkin::Cylinder> all_cylinders = {asmkin::Cylinder::steer_right, asmkin::Cylinder::steer_left,
+                                                            asmkin::Cylinder::rear_pitch, asmkin::Cylinder::front_pitch};
+
+// The pin-to-pin length of cylinder `c` of `m` at its joint angle t, from the pin coordinates above.
+inline double pin_length(const asmkin::Mechanism& m, asmkin::Cylinder c, double t) {
+    switch (c) {
+        case asmkin::Cylinder::steer_right: return std::sqrt(steer_right_sq(m.steer(), t));
+        case asmkin::Cylinder::steer_left: return std::sqrt(steer_left_sq(m.steer(), t));
+        case asmkin::Cylinder::rear_pitch: return std::sqrt(rear_sq(m.rear_pitch(), t));
+        case asmkin::Cylinder::front_pitch: return std::sqrt(front_sq(m.front_pitch(), t));
+    }
+    return std::numeric_limits<double>::quiet_NaN();
 }
 inline double front_scale(const asmkin::FrontPitchGeometry& g) { return g.ab * g.ab + g.bc * g.bc + g.ad * g.ad; }
 
