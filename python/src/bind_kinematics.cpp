@@ -70,8 +70,6 @@ PitchPolicy to_policy(const py::object& policy) {
                          py::str(py::type::of(policy).attr("__name__")).cast<std::string>());
 }
 
-LimitCheck to_check(bool check_limits) { return check_limits ? LimitCheck::enforce : LimitCheck::ignore; }
-
 std::string shape_text(const py::array& a) { return py::str(a.attr("shape")).cast<std::string>(); }
 
 // A 1-D float64 array argument as an Eigen vector.

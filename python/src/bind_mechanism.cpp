@@ -39,8 +39,6 @@ py::object pose_values(const py::object& rear_pose) {
     return py::isinstance<RearPose>(rear_pose) ? py::tuple(rear_pose) : rear_pose;
 }
 
-LimitCheck to_check(bool check_limits) { return check_limits ? LimitCheck::enforce : LimitCheck::ignore; }
-
 OutOfRange to_policy(const std::string& out_of_stroke) {
     if (out_of_stroke == "raise") return OutOfRange::raise;
     if (out_of_stroke == "nan") return OutOfRange::return_nan;

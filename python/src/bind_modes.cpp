@@ -77,8 +77,6 @@ py::object elementwise(const std::vector<ArrayArg>& args, F f) {
     return squeeze_scalar(out);
 }
 
-LimitCheck to_check(bool check_limits) { return check_limits ? LimitCheck::enforce : LimitCheck::ignore; }
-
 int to_direction(double d) {
     if (d == 1.0) return 1;
     if (d == -1.0) return -1;

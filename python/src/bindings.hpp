@@ -6,6 +6,7 @@
 #include <pybind11/pybind11.h>
 
 #include "asmkin/detail/check.hpp"
+#include "asmkin/mechanism.hpp"
 
 namespace asmkin::python {
 
@@ -18,6 +19,9 @@ void bind_workspace(py::module_& m);  // workspace grids, bounds, voxels (bind_w
 void bind_modes(py::module_& m);      // operating modes, Articulation, transmission (bind_modes.cpp)
 void bind_kinematics(py::module_& m);  // inverse kinematics, vehicle level (bind_kinematics.cpp)
 void bind_design(py::module_& m);     // tolerance analysis, sensitivity (bind_design.cpp)
+
+// The `check_limits=` keyword of the kinematic calls.
+inline LimitCheck to_check(bool check_limits) { return check_limits ? LimitCheck::enforce : LimitCheck::ignore; }
 
 // Shortest round-trip text of a double, for __repr__.
 inline std::string fmt(double value) { return detail::format(value); }
