@@ -27,7 +27,9 @@ const char* joint_label(Joint joint) {
 }
 
 // "the front pitch joint theta_f"
-std::string joint_phrase(Joint joint) { return std::string("the ") + joint_label(joint) + " joint " + to_string(joint); }
+std::string joint_phrase(Joint joint) {
+    return std::string("the ") + joint_label(joint) + " joint " + to_string(joint);
+}
 
 // One named optional argument of command() or impose().
 struct Arg {
@@ -80,8 +82,8 @@ double resolve(const Mechanism& m, const JointTargets& t, double current) {
             throw std::invalid_argument(
                 std::string(target_arg->name) + " = " + detail::format(*target_arg->value) + " and " + arg.name +
                 " = " + detail::format(*arg.value) + " describe different " + joint_label(t.joint) + " angles, " +
-                to_string(t.joint) + " = " + detail::format(*target) + " and " + detail::format(angle) +
-                " rad: at " + to_string(t.joint) + " = " + detail::format(*target) + " rad, " + arg.name + " is " +
+                to_string(t.joint) + " = " + detail::format(*target) + " and " + detail::format(angle) + " rad: at " +
+                to_string(t.joint) + " = " + detail::format(*target) + " rad, " + arg.name + " is " +
                 detail::format(expected) + " m");
         }
     }
@@ -110,7 +112,10 @@ std::string to_string(Mode mode) {
     throw std::invalid_argument("mode: unknown value " + std::to_string(static_cast<int>(mode)));
 }
 
-std::string to_string(RangeEnd end) { return end == RangeEnd::lo ? "lo" : "hi"; }
+std::string to_string(RangeEnd end) {
+    detail::require_enum(end, RangeEnd::lo, RangeEnd::hi, "end", "lo (0) or hi (1)");
+    return end == RangeEnd::lo ? "lo" : "hi";
+}
 
 ModeError::ModeError(Mode mode, Joint joint, const std::string& message)
     : std::logic_error(message), mode_(mode), joint_(joint) {}
@@ -119,8 +124,7 @@ bool JointStop::operator==(const JointStop& o) const {
     return joint == o.joint && end == o.end && requested == o.requested && reached == o.reached && limit == o.limit;
 }
 
-Articulation::Articulation(Mechanism mechanism, Mode mode)
-    : mechanism_(std::move(mechanism)), mode_(mode), joints_{} {
+Articulation::Articulation(Mechanism mechanism, Mode mode) : mechanism_(mechanism), mode_(mode), joints_{} {
     to_string(mode);  // rejects a value outside the enum
 }
 
@@ -138,7 +142,8 @@ MotionResult Articulation::command(const Command& c) {
         {Joint::theta_r, {"theta_r", c.theta_r}, {{Cylinder::rear_pitch, {"rear_pitch", c.rear_pitch}}}},
         {Joint::phi,
          {"phi", c.phi},
-         {{Cylinder::steer_right, {"steer_right", c.steer_right}}, {Cylinder::steer_left, {"steer_left", c.steer_left}}}},
+         {{Cylinder::steer_right, {"steer_right", c.steer_right}},
+          {Cylinder::steer_left, {"steer_left", c.steer_left}}}},
         {Joint::theta_f, {"theta_f", c.theta_f}, {{Cylinder::front_pitch, {"front_pitch", c.front_pitch}}}},
     };
     const JointTargets* first = nullptr;
@@ -154,10 +159,10 @@ MotionResult Articulation::command(const Command& c) {
             "steer_left, front_pitch");
     }
     if (mode_ != Mode::active) {
-        const std::string why = mode_ == Mode::lock
-                                    ? "the oil is stopped, so " + joint_phrase(first->joint) + " is held"
-                                    : "the oil flows freely and the cylinders apply no force to " +
-                                          joint_phrase(first->joint);
+        const std::string why =
+            mode_ == Mode::lock
+                ? "the oil is stopped, so " + joint_phrase(first->joint) + " is held"
+                : "the oil flows freely and the cylinders apply no force to " + joint_phrase(first->joint);
         throw ModeError(mode_, first->joint,
                         call_text("command", *first->first_given()) + ": not allowed in " + to_string(mode_) +
                             " mode: " + why + "; set the mode to ACTIVE to drive it");

@@ -43,20 +43,38 @@ void validate_element(const Mechanism& m, const JointArrays& q, const double* re
                       std::size_t i, std::size_t n, LimitCheck check) {
     static const char* const pose_names[6] = {"x1", "y1", "z1", "psi1", "theta1", "phi1"};
     const JointAngles qi = joints_at(q, i);
-    const bool finite = std::isfinite(qi.theta_r) && std::isfinite(qi.phi) && std::isfinite(qi.psi) &&
-                        std::isfinite(qi.theta_f);
+    const bool finite =
+        std::isfinite(qi.theta_r) && std::isfinite(qi.phi) && std::isfinite(qi.psi) && std::isfinite(qi.theta_f);
     if (!finite || (check == LimitCheck::enforce && !m.within_limits(qi))) m.check_limits(qi, suffix(i, n));
     for (int k = 0; rear_pose && k < 6; ++k) {
-        detail::require_finite(rear_pose[6 * i + k], std::string("rear_pose") + suffix(i, n) + "." + pose_names[k]);
+        // x1, y1, z1 are positions (bounded, as T_0_1 asks); psi1, theta1, phi1 angles.
+        const std::string name = std::string("rear_pose") + suffix(i, n) + "." + pose_names[k];
+        if (k < 3) {
+            detail::require_coordinate(rear_pose[6 * i + k], name);
+        } else {
+            detail::require_finite(rear_pose[6 * i + k], name);
+        }
     }
     for (int k = 0; points && k < 3; ++k) {
-        detail::require_finite(points[3 * i + k], "point" + suffix(i, n) + "[" + std::to_string(k) + "]");
+        detail::require_coordinate(points[3 * i + k], "point" + suffix(i, n) + "[" + std::to_string(k) + "]");
     }
 }
 
+// The arrays a call reads and writes, and its enum arguments: a null array of n > 0 values would be
+// dereferenced, and an enum value cast from an int outside the enum would be taken for one of its values.
+// `theta_r`, `phi` and `theta_f` are required; psi, rear_pose and points may be null (ψ = 0, the zero
+// pose, O5).
+void check_call(const JointArrays& q, std::size_t n, const void* out, const char* out_name, LimitCheck check) {
+    detail::require_enum(check, LimitCheck::enforce, LimitCheck::ignore, "check", "enforce (0) or ignore (1)");
+    detail::require_array(q.theta_r, n, "theta_r");
+    detail::require_array(q.phi, n, "phi");
+    detail::require_array(q.theta_f, n, "theta_f");
+    detail::require_array(out, n, out_name);
+}
+
 // Checks every element before any output is written, so a failure leaves no partial result.
-void validate(const Mechanism& m, const JointArrays& q, const double* rear_pose, const double* points,
-              std::size_t n, LimitCheck check) {
+void validate(const Mechanism& m, const JointArrays& q, const double* rear_pose, const double* points, std::size_t n,
+              LimitCheck check) {
     for (std::size_t i = 0; i < n; ++i) validate_element(m, q, rear_pose, points, i, n, check);
 }
 
@@ -117,17 +135,20 @@ struct Job {
 constexpr std::size_t stream_bytes = std::size_t{8} << 20;
 
 // Whether the pages of [p, p + bytes) are mapped already, judged from the first, middle and last page.
-bool resident(const void* p, std::size_t bytes) {
+bool resident(void* p, std::size_t bytes) {
 #if defined(__linux__) || defined(__APPLE__)
-    static const std::size_t page = static_cast<std::size_t>(sysconf(_SC_PAGESIZE));
-    const std::uintptr_t a = reinterpret_cast<std::uintptr_t>(p);
-    for (const std::uintptr_t at : {a, a + bytes / 2, a + bytes - 1}) {
+    static const auto page = static_cast<std::size_t>(sysconf(_SC_PAGESIZE));
+    // Page starts by pointer arithmetic from p, not from an integer (which would lose p's provenance).
+    auto* const base = static_cast<char*>(p);
+    for (const std::size_t offset : {std::size_t{0}, bytes / 2, bytes - 1}) {
+        char* const at = base + offset;
 #if defined(__APPLE__)
         char in_core = 0;
 #else
         unsigned char in_core = 0;
 #endif
-        if (mincore(reinterpret_cast<void*>(at - at % page), page, &in_core) != 0 || !(in_core & 1)) return false;
+        char* const start = at - reinterpret_cast<std::uintptr_t>(at) % page;
+        if (mincore(start, page, &in_core) != 0 || !(in_core & 1)) return false;
     }
     return true;
 #else
@@ -150,6 +171,7 @@ bool use_avx2() {
 using Flag = std::uint64_t;
 inline Flag in(double x, double lo, double hi) { return Flag{x >= lo} & Flag{x <= hi}; }
 inline Flag finite(double x) { return Flag{std::abs(x) <= std::numeric_limits<double>::max()}; }
+inline Flag coordinate(double x) { return Flag{std::abs(x) <= detail::max_coordinate}; }
 
 // Whether every element of [i0, i1) passes (branch-free, so that it vectorises).
 __attribute__((always_inline)) inline bool block_ok_impl(const Job& job, std::size_t i0, std::size_t i1) {
@@ -165,10 +187,14 @@ __attribute__((always_inline)) inline bool block_ok_impl(const Job& job, std::si
         for (std::size_t i = i0; i < i1; ++i) ok &= in(ps[i], b.lo[2], b.hi[2]);
     }
     if (const double* x = job.pose) {
-        for (std::size_t i = 6 * i0; i < 6 * i1; ++i) ok &= finite(x[i]);
+        for (std::size_t i = i0; i < i1; ++i) {
+            const double* xi = x + 6 * i;
+            ok &= coordinate(xi[0]) & coordinate(xi[1]) & coordinate(xi[2]) & finite(xi[3]) & finite(xi[4]) &
+                  finite(xi[5]);
+        }
     }
     if (const double* p = job.points) {
-        for (std::size_t i = 3 * i0; i < 3 * i1; ++i) ok &= finite(p[i]);
+        for (std::size_t i = 3 * i0; i < 3 * i1; ++i) ok &= coordinate(p[i]);
     }
     return ok != 0;
 }
@@ -220,8 +246,9 @@ template <Kind kind, bool has_points, bool has_pose>
 __attribute__((always_inline)) inline void block_closed_form(const Job& job, std::size_t i0, std::size_t nb,
                                                              const BlockTrig& t, BlockOut& o) {
     const double l1 = job.L.l1, l2 = job.L.l2, l3 = job.L.l3, l4 = job.L.l4;
-    const double* P = job.points + 3 * i0;
-    const double* X = job.pose + 6 * i0;
+    // Offsets only into arrays that are there: null + offset is undefined (UBSan, fuzz_mechanism).
+    const double* P = has_points ? job.points + 3 * i0 : nullptr;
+    const double* X = has_pose ? job.pose + 6 * i0 : nullptr;
     for (std::size_t j = 0; j < nb; ++j) {
         const double sr = t.s[0][j], cr = t.c[0][j], sf = t.s[1][j], cf = t.c[1][j];
         const double sp = t.s[2][j], cp = t.c[2][j], st = t.s[3][j], ct = t.c[3][j];
@@ -325,7 +352,7 @@ __attribute__((target("avx2"))) void interleave_forward_avx2(const BlockOut& o, 
     std::size_t j = 0;
     for (; j + 4 <= nb; j += 4) {
         double* T = out + stride * j;
-        for (int r = 0; r < 3; ++r) {
+        for (std::size_t r = 0; r < 3; ++r) {
             const __m256d a = _mm256_load_pd(o.v[4 * r] + j), b = _mm256_load_pd(o.v[4 * r + 1] + j);
             const __m256d c = _mm256_load_pd(o.v[4 * r + 2] + j), d = _mm256_load_pd(o.v[4 * r + 3] + j);
             const __m256d t0 = _mm256_unpacklo_pd(a, b), t1 = _mm256_unpackhi_pd(a, b);
@@ -426,10 +453,10 @@ ASMKIN_TARGET_AVX512 std::size_t run_avx512(const Job& job, std::size_t i0, std:
 // The loops' build for this CPU, chosen once: AVX-512 only when sincos runs on AVX-512 too (so that
 // ASMKIN_SIMD=avx2 keeps the whole kernel on AVX2).
 std::size_t run(const Job& job, std::size_t i0, std::size_t i1) {
-    static const int level = detail::simd_backend() == detail::SimdBackend::avx512 &&
-                                     __builtin_cpu_supports("avx512dq")
+    static const int level = detail::simd_backend() == detail::SimdBackend::avx512 && __builtin_cpu_supports("avx512dq")
                                  ? 2
-                                 : use_avx2() ? 1 : 0;
+                             : use_avx2() ? 1
+                                          : 0;
     return level == 2 ? run_avx512(job, i0, i1) : level == 1 ? run_avx2(job, i0, i1) : run_baseline(job, i0, i1);
 }
 #else
@@ -471,7 +498,8 @@ std::size_t parallel(std::size_t n, unsigned threads, const F& f) {
 void execute(const Mechanism& m, Job job, std::size_t n, LimitCheck check, unsigned threads) {
     if (n == 0) return;
     const std::size_t bytes = n * job.stride * sizeof(double);
-    job.stream = bytes >= stream_bytes && reinterpret_cast<std::uintptr_t>(job.out) % 16 == 0 && resident(job.out, bytes);
+    job.stream =
+        bytes >= stream_bytes && reinterpret_cast<std::uintptr_t>(job.out) % 16 == 0 && resident(job.out, bytes);
     const std::size_t bad = parallel(n, detail::batch_threads(n, threads),
                                      [&job](std::size_t i0, std::size_t i1) { return run(job, i0, i1); });
     if (bad < n) {
@@ -492,11 +520,13 @@ unsigned batch_threads(std::size_t n, unsigned requested) {
 
 void forward_batch(const Mechanism& m, const JointArrays& q, const double* rear_pose, std::size_t n, double* T_0_5,
                    LimitCheck check, unsigned threads) {
+    check_call(q, n, T_0_5, "T_0_5", check);
     execute(m, Job{Kind::forward, q, rear_pose, nullptr, T_0_5, 16, m.chain(), bounds_of(m, check)}, n, check, threads);
 }
 
 void points_batch(const Mechanism& m, const JointArrays& q, const double* points_5, const double* rear_pose,
                   std::size_t n, double* out, LimitCheck check, unsigned threads) {
+    check_call(q, n, out, "out", check);
     const Kind kind = rear_pose ? Kind::world : Kind::rear;
     execute(m, Job{kind, q, rear_pose, points_5, out, 3, m.chain(), bounds_of(m, check)}, n, check, threads);
 }
@@ -513,21 +543,26 @@ void points_batch(const Mechanism& m, const JointArrays& q, const double* points
     detail::points_batch(m, q, points_5, rear_pose, n, out, check, 0);
 }
 
-void frames_batch(const Mechanism& m, const JointArrays& q, const double* rear_pose, std::size_t n, double* out,
+void frames_batch(const Mechanism& m, const JointArrays& q, const double* rear_pose, std::size_t n, double* frames,
                   LimitCheck check) {
+    check_call(q, n, frames, "frames", check);
     validate(m, q, rear_pose, nullptr, n, check);
     for (std::size_t i = 0; i < n; ++i) {
-        const auto T = frames(m.chain(), joints_at(q, i), pose_at(rear_pose, i));
-        for (std::size_t k = 0; k + 1 < T.size(); ++k) store(T[k], out + 16 * (5 * i + k));
+        const auto T = asmkin::frames(m.chain(), joints_at(q, i), pose_at(rear_pose, i));
+        for (std::size_t k = 0; k + 1 < T.size(); ++k) store(T[k], frames + 16 * (5 * i + k));
     }
     // ⁰T₅ from the kernel of forward_batch, so that frames(...)[..., 4] is forward(...) bit for bit.
-    execute(m, Job{Kind::forward, q, rear_pose, nullptr, out + 64, 80, m.chain(), bounds_of(m, check)}, n, check, 0);
+    execute(m, Job{Kind::forward, q, rear_pose, nullptr, frames + 64, 80, m.chain(), bounds_of(m, check)}, n, check, 0);
 }
 
 void cylinder_lengths_batch(const Mechanism& m, const double* theta_r, const double* phi, const double* theta_f,
                             std::size_t n, double* steer_right, double* steer_left, double* rear_pitch,
                             double* front_pitch, LimitCheck check) {
     const JointArrays q{theta_r, phi, nullptr, theta_f};
+    check_call(q, n, steer_right, "steer_right", check);
+    detail::require_array(steer_left, n, "steer_left");
+    detail::require_array(rear_pitch, n, "rear_pitch");
+    detail::require_array(front_pitch, n, "front_pitch");
     validate(m, q, nullptr, nullptr, n, check);
     const CylinderLinkage& right = m.linkage(Cylinder::steer_right);
     const CylinderLinkage& left = m.linkage(Cylinder::steer_left);
@@ -543,15 +578,23 @@ void cylinder_lengths_batch(const Mechanism& m, const double* theta_r, const dou
 
 void joint_angle_batch(const Mechanism& m, Cylinder cylinder, const double* lengths, std::size_t n, double* out,
                        OutOfRange policy, const char* name) {
+    detail::require_enum(cylinder, Cylinder::steer_right, Cylinder::front_pitch, "cylinder",
+                         "steer_right (0), steer_left (1), rear_pitch (2) or front_pitch (3)");
+    detail::require_enum(policy, OutOfRange::raise, OutOfRange::return_nan, "policy", "raise (0) or return_nan (1)");
+    if (name == nullptr) throw std::invalid_argument("name: null pointer; pass the argument name for messages");
+    detail::require_array(lengths, n, name);
+    detail::require_array(out, n, "out");
     for (std::size_t i = 0; i < n; ++i) {
         out[i] = m.joint_angle(cylinder, lengths[i], OutOfRange::return_nan);
         // Only a failure pays for the message, under the caller's argument name and element index.
-        if (std::isnan(out[i]) && policy == OutOfRange::raise) m.joint_angle(cylinder, lengths[i], policy, name + suffix(i, n));
+        if (std::isnan(out[i]) && policy == OutOfRange::raise)
+            m.joint_angle(cylinder, lengths[i], policy, name + suffix(i, n));
     }
 }
 
 void steer_angle_batch(const Mechanism& m, const double* steer_right, const double* steer_left, std::size_t n,
                        double* phi, OutOfRange policy) {
+    detail::require_array(phi, n, "phi");
     joint_angle_batch(m, Cylinder::steer_right, steer_right, n, phi, policy, "steer_right");
     std::vector<double> phi_left(n);
     joint_angle_batch(m, Cylinder::steer_left, steer_left, n, phi_left.data(), policy, "steer_left");

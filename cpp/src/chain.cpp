@@ -7,10 +7,10 @@
 namespace asmkin {
 
 void ChainLengths::validate() const {
-    detail::require_positive(l1, "ChainLengths.l1");
-    detail::require_positive(l2, "ChainLengths.l2");
-    detail::require_positive(l3, "ChainLengths.l3");
-    detail::require_positive(l4, "ChainLengths.l4");
+    detail::require_length(l1, "ChainLengths.l1");
+    detail::require_length(l2, "ChainLengths.l2");
+    detail::require_length(l3, "ChainLengths.l3");
+    detail::require_length(l4, "ChainLengths.l4");
 }
 
 bool ChainLengths::operator==(const ChainLengths& o) const {
@@ -28,10 +28,28 @@ bool JointAngles::operator==(const JointAngles& o) const {
     return theta_r == o.theta_r && phi == o.phi && psi == o.psi && theta_f == o.theta_f;
 }
 
-Eigen::Matrix4d T_1_2(double l1, double theta_r) { return trans(l1, 0, 0) * rot(Axis::y, theta_r); }
-Eigen::Matrix4d T_2_3(double l2, double phi) { return trans(l2, 0, 0) * rot(Axis::z, phi); }
-Eigen::Matrix4d T_3_4(double l3, double psi) { return trans(l3, 0, 0) * rot(Axis::x, psi); }
-Eigen::Matrix4d T_4_5(double l4, double theta_f) { return rot(Axis::y, theta_f) * trans(l4, 0, 0); }
+// Each checks its own arguments, so that a message names l1 and theta_r rather than trans's x and rot's angle.
+// A link length is positive (section 3) and at most 1e300 m, as ChainLengths::validate asks.
+Eigen::Matrix4d T_1_2(double l1, double theta_r) {
+    detail::require_length(l1, "l1");
+    detail::require_finite(theta_r, "theta_r");
+    return trans(l1, 0, 0) * rot(Axis::y, theta_r);
+}
+Eigen::Matrix4d T_2_3(double l2, double phi) {
+    detail::require_length(l2, "l2");
+    detail::require_finite(phi, "phi");
+    return trans(l2, 0, 0) * rot(Axis::z, phi);
+}
+Eigen::Matrix4d T_3_4(double l3, double psi) {
+    detail::require_length(l3, "l3");
+    detail::require_finite(psi, "psi");
+    return trans(l3, 0, 0) * rot(Axis::x, psi);
+}
+Eigen::Matrix4d T_4_5(double l4, double theta_f) {
+    detail::require_length(l4, "l4");
+    detail::require_finite(theta_f, "theta_f");
+    return rot(Axis::y, theta_f) * trans(l4, 0, 0);
+}
 
 std::array<Eigen::Matrix4d, 5> frames(const ChainLengths& L, const JointAngles& q, const RearPose& pose) {
     L.validate();
@@ -52,7 +70,7 @@ Eigen::Matrix4d forward(const ChainLengths& L, const JointAngles& q, const RearP
 Eigen::Vector3d point_in_rear(const ChainLengths& L, const JointAngles& q, const Eigen::Vector3d& p) {
     L.validate();
     q.validate();
-    for (int i = 0; i < 3; ++i) detail::require_finite(p[i], "point[" + std::to_string(i) + "]");
+    for (int i = 0; i < 3; ++i) detail::require_coordinate(p[i], "point[" + std::to_string(i) + "]");
     const double cr = std::cos(q.theta_r), sr = std::sin(q.theta_r);
     const double cf = std::cos(q.phi), sf = std::sin(q.phi);
     const double cp = std::cos(q.psi), sp = std::sin(q.psi);

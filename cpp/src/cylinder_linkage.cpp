@@ -29,13 +29,27 @@ CylinderLinkage::CylinderLinkage(double k0, double kc, double ks) : k0_(k0), kc_
             "ks = 0: the neutral position is a dead centre (dl/dtheta = 0 at theta = 0), so the cylinder "
             "cannot drive the joint from there");
     }
+    // The longest length squared, k0 + R, with room for the rounding of k0 + kc cos θ + ks sin θ.
+    if (!std::isfinite(2.0 * (k0 + r_))) {
+        throw std::invalid_argument("k0 = " + detail::format(k0) + ", sqrt(kc^2 + ks^2) = " + detail::format(r_) +
+                                    ": the squared lengths overflow; k0 + sqrt(kc^2 + ks^2) must stay below 8.9e307");
+    }
+    // A ks so small against kc that δ = atan2(ks, kc) rounds to 0 or ±π: θ = 0 is a dead centre to rounding,
+    // and the neutral branch would not contain it.
+    const AngleInterval b = branch();
+    if (!(b.lo < 0.0 && 0.0 < b.hi)) {
+        throw std::invalid_argument("ks = " + detail::format(ks) + ": negligible against kc = " + detail::format(kc) +
+                                    ", so the neutral position is a dead centre to rounding");
+    }
 }
 
-CylinderLinkage CylinderLinkage::from_pins(const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
+CylinderLinkage CylinderLinkage::from_pins(const Eigen::Vector2d& fixed_pin, const Eigen::Vector2d& moving_pin) {
     for (int i = 0; i < 2; ++i) {
-        detail::require_finite(a[i], "fixed_pin[" + std::to_string(i) + "]");
-        detail::require_finite(b[i], "moving_pin[" + std::to_string(i) + "]");
+        detail::require_finite(fixed_pin[i], "fixed_pin[" + std::to_string(i) + "]");
+        detail::require_finite(moving_pin[i], "moving_pin[" + std::to_string(i) + "]");
     }
+    const Eigen::Vector2d& a = fixed_pin;
+    const Eigen::Vector2d& b = moving_pin;
     return {a.squaredNorm() + b.squaredNorm(), -2.0 * a.dot(b), 2.0 * (a.x() * b.y() - a.y() * b.x())};
 }
 
@@ -49,6 +63,12 @@ double CylinderLinkage::length(double theta) const { return std::sqrt(length_squ
 double CylinderLinkage::moment_arm(double theta) const {
     // d(l²)/dθ = 2 l dl/dθ = ks cos θ − kc sin θ.
     const double l = length(theta);
+    if (l == 0.0) {
+        // Possible only when both pins lie at one distance from the axis (k0 = R): they meet, and l(θ) has
+        // a corner there, with dl/dθ = ±sqrt(k0/2) on either side.
+        throw std::domain_error("theta = " + detail::format(theta) +
+                                ": the pins coincide there (length 0), where dl/dtheta is undefined");
+    }
     return (ks_ * std::cos(theta) - kc_ * std::sin(theta)) / (2.0 * l);
 }
 
@@ -81,7 +101,8 @@ double CylinderLinkage::min_length() const { return std::sqrt(std::max(0.0, k0_ 
 
 double CylinderLinkage::max_length() const { return std::sqrt(k0_ + r_); }
 
-double CylinderLinkage::neutral_length() const { return std::sqrt(k0_ + kc_); }
+// l(0), clamped at 0 as length_squared() is: where the pins meet at θ = 0 (k0 = −kc) the sum can round below 0.
+double CylinderLinkage::neutral_length() const { return std::sqrt(std::max(0.0, k0_ + kc_)); }
 
 bool CylinderLinkage::operator==(const CylinderLinkage& o) const {
     return k0_ == o.k0_ && kc_ == o.kc_ && ks_ == o.ks_;

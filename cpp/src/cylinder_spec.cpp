@@ -16,6 +16,7 @@ void require_areas(const CylinderSpec& s, const char* what) {
         throw std::invalid_argument(std::string("CylinderSpec.bore_diameter and rod_diameter are not given: ") + what +
                                     " needs both");
     }
+    s.validate();  // a NaN or negative diameter would give a silent NaN or negative area
 }
 
 }  // namespace

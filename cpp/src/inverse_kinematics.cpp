@@ -63,7 +63,7 @@ double box_excess(const JointAngles& q, const Box& b) {
     return std::max(0.0, std::max((b.lo - v).maxCoeff(), (v - b.hi).maxCoeff()));
 }
 
-Vec4 clamped(Vec4 v, const Box& b) { return v.cwiseMax(b.lo).cwiseMin(b.hi); }
+Vec4 clamped(const Vec4& v, const Box& b) { return v.cwiseMax(b.lo).cwiseMin(b.hi); }
 
 // The rotation part of Rot(axis, θ) (section 3), for finite θ.
 Eigen::Matrix3d rot3(Axis axis, double angle) {
@@ -120,8 +120,7 @@ Eigen::Matrix3d checked_rotation(const Eigen::Matrix3d& R, const std::string& na
     }
     const double det = R.determinant();
     if (!(det > 0.0)) {
-        throw std::invalid_argument(name + ": det = " + text(det) +
-                                    ": a reflection, not a rotation (need det = +1)");
+        throw std::invalid_argument(name + ": det = " + text(det) + ": a reflection, not a rotation (need det = +1)");
     }
     const Eigen::JacobiSVD<Eigen::Matrix3d> svd(R, Eigen::ComputeFullU | Eigen::ComputeFullV);
     return svd.matrixU() * svd.matrixV().transpose();
@@ -176,8 +175,7 @@ bool decompose_orientation(const Eigen::Matrix3d& R, double theta_r, int branch,
 // radius l4 |sin θf|), so branch 4 takes ψ = 0 directly: then Rz(−φ) p' = (l3 + l4 cθf, 0, −l4 sθf), so
 // φ = atan2(p'_y, p'_x), θf = atan2(−p'_z, |p'_xy| − l3), and the return value is how far O5 misses,
 // | |(|p'_xy| − l3, p'_z)| − l4 | [m], 0 on the ψ = 0 solutions.
-double decompose_position(const ChainLengths& c, const Eigen::Vector3d& p, double theta_r, int branch,
-                          JointAngles& q) {
+double decompose_position(const ChainLengths& c, const Eigen::Vector3d& p, double theta_r, int branch, JointAngles& q) {
     const Eigen::Vector3d pp =
         rot3(Axis::y, -theta_r) * (p - Eigen::Vector3d(c.l1, 0.0, 0.0)) - Eigen::Vector3d(c.l2, 0.0, 0.0);
     if (branch == 4) {
@@ -232,19 +230,15 @@ struct Best {
 // towards `anchor`. Returns the best point probed and its value (−∞ if none was better).
 std::pair<double, double> golden_max(const std::function<double(double)>& f, double a, double b, double anchor) {
     double best_x = anchor, best_f = -inf;
-    for (int iteration = 0; iteration < 200 && b - a > 1e-15 * std::max(1.0, std::abs(a) + std::abs(b));
-         ++iteration) {
+    for (int iteration = 0; iteration < 200 && b - a > 1e-15 * std::max(1.0, std::abs(a) + std::abs(b)); ++iteration) {
         const double c = b - inv_golden * (b - a), d = a + inv_golden * (b - a);
         const double fc = f(c), fd = f(d);
         if (fc > best_f) best_x = c, best_f = fc;
         if (fd > best_f) best_x = d, best_f = fd;
-        if (fc > fd) {
+        const bool tie = !(fc > fd) && !(fd > fc);  // NaN included
+        if (fc > fd || (tie && anchor <= c)) {
             b = d;
-        } else if (fd > fc) {
-            a = c;
-        } else if (anchor <= c) {
-            b = d;
-        } else if (anchor >= d) {
+        } else if (fd > fc || (tie && anchor >= d)) {
             a = c;
         } else {
             a = c;
@@ -274,8 +268,7 @@ std::vector<int> local_minima(const std::vector<double>& v) {
 //     range end, say): around each local minimum of the violation on the grid, a finer grid of
 //     fine_intervals intervals between its neighbours; its valid points, and golden-section
 //     minimisation of the violation around each of its local minima, each refined as in 2.
-Best search(const Candidate& candidate, int branches, const Objective& objective, double lo, double hi,
-            int intervals) {
+Best search(const Candidate& candidate, int branches, const Objective& objective, double lo, double hi, int intervals) {
     std::vector<double> grid;
     for (int k = 0; k <= intervals; ++k) grid.push_back(lo + (hi - lo) * k / intervals);
     if (lo < 0.0 && hi > 0.0 && std::find(grid.begin(), grid.end(), 0.0) == grid.end()) {
@@ -430,7 +423,8 @@ Vec4 nearest_of(const Residual& f, const std::vector<Vec4>& starts, const Box& b
         f(q, r, J);
         const double cost = r.squaredNorm();
         const bool first = best_cost == inf;
-        const bool tie = !first && (std::abs(cost - best_cost) <= 1e-12 * best_cost || (cost < 1e-24 && best_cost < 1e-24));
+        const bool tie =
+            !first && (std::abs(cost - best_cost) <= 1e-12 * best_cost || (cost < 1e-24 && best_cost < 1e-24));
         if (first || (!tie && cost < best_cost) || (tie && q.squaredNorm() < best.squaredNorm())) {
             best = q;
             best_cost = cost;
@@ -639,7 +633,7 @@ IKSolution orientation_ik(const Mechanism& m, const Eigen::Matrix3d& R_given, co
         if (fixed[3]) v(3) = 0.0;
         starts.push_back(v);
     };
-    starts.push_back(Vec4(fixed[0] ? held_theta_r : 0.0, 0.0, 0.0, 0.0));
+    starts.emplace_back(fixed[0] ? held_theta_r : 0.0, 0.0, 0.0, 0.0);
     for (int k = 0; k < start_count; ++k) add_start(box.lo(0) + (box.hi(0) - box.lo(0)) * k / (start_count - 1));
     const JointAngles q_near = as_joints(nearest_of(f, starts, box, fixed));
     const double residual = residual_of(q_near);
@@ -664,12 +658,20 @@ IKSolution orientation_ik(const Mechanism& m, const Eigen::Matrix3d& R_given, co
 IKSolution position_ik(const Mechanism& m, const Eigen::Vector3d& target, const PositionIKOptions& o,
                        const std::string& name) {
     o.validate();
-    for (int i = 0; i < 3; ++i) detail::require_finite(target[i], name + "[" + std::to_string(i) + "]");
+    for (int i = 0; i < 3; ++i) detail::require_coordinate(target[i], name + "[" + std::to_string(i) + "]");
     const Box box = joint_box(m);
     const ChainLengths& chain = m.chain();
-    auto residual_of = [&](const JointAngles& q) { return (front_center(chain, q) - target).norm(); };
+    // A target far beyond the reach ρ = l1 + l2 + l3 + l4 of O5 (|O5| ≤ ρ) is searched for at 1e6 ρ along
+    // its direction: the nearest O5 then depends on the direction alone, to about 1e-6 ρ, while residuals
+    // of 1e20 m and more round to ties between all joints (the search kept its first point) and past
+    // 1e154 m their squares overflow. The residual reported is to the target itself.
+    const double far = 1e6 * (chain.l1 + chain.l2 + chain.l3 + chain.l4);
+    const double distance = target.stableNorm();
+    const Eigen::Vector3d aim = distance > far ? Eigen::Vector3d(target * (far / distance)) : target;
+    auto residual_of = [&](const JointAngles& q) { return (front_center(chain, q) - aim).norm(); };
+    auto reported = [&](const JointAngles& q) { return (front_center(chain, q) - target).stableNorm(); };
     const Candidate candidate = [&](double theta_r, int branch, JointAngles& q) {
-        const double violation = std::max(decompose_position(chain, target, theta_r, branch, q), box_excess(q, box));
+        const double violation = std::max(decompose_position(chain, aim, theta_r, branch, q), box_excess(q, box));
         if (violation > range_tolerance) return violation;
         q = as_joints(clamped(as_vec(q), box));
         const double residual = residual_of(q);
@@ -681,7 +683,7 @@ IKSolution position_ik(const Mechanism& m, const Eigen::Vector3d& target, const 
     const Residual f = [&](const Vec4& v, Eigen::VectorXd& r, Eigen::MatrixXd& J) {
         const std::array<Eigen::Matrix4d, 5> T = frames(chain, as_joints(v));
         const Eigen::Vector3d o5 = T[4].block<3, 1>(0, 3);
-        r = o5 - target;
+        r = o5 - aim;
         const JointAxes axes = joint_axes(T);
         J.resize(3, 4);
         for (int i = 0; i < 4; ++i) J.col(i) = axes.axis[i].cross(o5 - axes.origin[i]);
@@ -701,7 +703,7 @@ IKSolution position_ik(const Mechanism& m, const Eigen::Vector3d& target, const 
         const double theta_r = box.lo(0) + (box.hi(0) - box.lo(0)) * k / (start_count - 1);
         for (int branch = 0; branch < position_branches; ++branch) {
             JointAngles q;
-            if (decompose_position(chain, target, theta_r, branch, q) < inf) {
+            if (decompose_position(chain, aim, theta_r, branch, q) < inf) {
                 starts.push_back(clamped(as_vec(q), box));
             }
         }
@@ -715,12 +717,12 @@ IKSolution position_ik(const Mechanism& m, const Eigen::Vector3d& target, const 
         if (best.found) return solution(best.q);
         return make_solution(m, q_near, residual, true);
     }
-    const IKSolution nearest = make_solution(m, q_near, residual, false);
+    const IKSolution nearest = make_solution(m, q_near, reported(q_near), false);
     if (o.on_unreachable == Unreachable::nearest) return nearest;
     const Eigen::Vector3d o5 = front_center(chain, q_near);
     throw UnreachableError(name + " = (" + text(target.x()) + ", " + text(target.y()) + ", " + text(target.z()) +
                                ") m: outside the reach of O5 within the joint ranges: the nearest reachable O5 is " +
-                               text(residual) + " m away, at (" + text(o5.x()) + ", " + text(o5.y()) + ", " +
+                               text(nearest.residual) + " m away, at (" + text(o5.x()) + ", " + text(o5.y()) + ", " +
                                text(o5.z()) + ") m with " + joints_text(q_near) + "; " + ranges_text(box),
                            nearest);
 }

@@ -19,9 +19,11 @@ End cylinder_end(const JointCylinder& jc, const CylinderSpec& spec, int side) {
     const AngleInterval branch = L.branch();
     const double dead_centre = side > 0 ? branch.hi : branch.lo;
     if (side * L.direction() > 0) {  // the cylinder extends on this side
-        if (spec.max_length() <= L.max_length()) return {L.angle(spec.max_length()), {jc.cylinder, LimitKind::max_length}};
+        if (spec.max_length() <= L.max_length())
+            return {L.angle(spec.max_length()), {jc.cylinder, LimitKind::max_length}};
     } else {  // it retracts on this side
-        if (spec.min_length() >= L.min_length()) return {L.angle(spec.min_length()), {jc.cylinder, LimitKind::min_length}};
+        if (spec.min_length() >= L.min_length())
+            return {L.angle(spec.min_length()), {jc.cylinder, LimitKind::min_length}};
     }
     return {dead_centre, {jc.cylinder, LimitKind::dead_centre}};
 }

@@ -32,6 +32,10 @@ CylinderLinkage make_linkage(const char* field, Make make) {
     }
 }
 
+void require_check(LimitCheck check) {
+    detail::require_enum(check, LimitCheck::enforce, LimitCheck::ignore, "check", "enforce (0) or ignore (1)");
+}
+
 }  // namespace
 
 void RollLimits::validate() const {
@@ -47,8 +51,7 @@ void RollLimits::validate() const {
 }
 
 Mechanism::Mechanism(const ChainLengths& chain, const SteerGeometry& steer, const RearPitchGeometry& rear_pitch,
-                     const FrontPitchGeometry& front_pitch, const CylinderSpec& cylinder,
-                     const RollLimits& roll_limits)
+                     const FrontPitchGeometry& front_pitch, const CylinderSpec& cylinder, const RollLimits& roll_limits)
     : chain_(chain),
       steer_(steer),
       rear_pitch_(rear_pitch),
@@ -88,8 +91,8 @@ const CylinderLinkage& Mechanism::linkage(Cylinder cylinder) const {
 }
 
 bool Mechanism::within_limits(const JointAngles& q) const {
-    return ranges_.rear_pitch.contains(q.theta_r) && ranges_.steer.contains(q.phi) &&
-           q.psi >= roll_limits_.lo && q.psi <= roll_limits_.hi && ranges_.front_pitch.contains(q.theta_f);
+    return ranges_.rear_pitch.contains(q.theta_r) && ranges_.steer.contains(q.phi) && q.psi >= roll_limits_.lo &&
+           q.psi <= roll_limits_.hi && ranges_.front_pitch.contains(q.theta_f);
 }
 
 void Mechanism::check_limits(const JointAngles& q, const std::string& suffix) const {
@@ -99,8 +102,8 @@ void Mechanism::check_limits(const JointAngles& q, const std::string& suffix) co
     require_in(q.theta_f, ranges_.front_pitch.lo, ranges_.front_pitch.hi, "theta_f" + suffix, "front pitch range");
 }
 
-std::array<Eigen::Matrix4d, 5> Mechanism::frames(const JointAngles& q, const RearPose& pose,
-                                                 LimitCheck check) const {
+std::array<Eigen::Matrix4d, 5> Mechanism::frames(const JointAngles& q, const RearPose& pose, LimitCheck check) const {
+    require_check(check);
     if (check == LimitCheck::enforce) check_limits(q);
     return asmkin::frames(chain_, q, pose);
 }
@@ -110,17 +113,20 @@ Eigen::Matrix4d Mechanism::forward(const JointAngles& q, const RearPose& pose, L
 }
 
 Eigen::Vector3d Mechanism::front_center(const JointAngles& q, LimitCheck check) const {
+    require_check(check);
     if (check == LimitCheck::enforce) check_limits(q);
     return asmkin::front_center(chain_, q);
 }
 
 Eigen::Vector3d Mechanism::point_in_rear(const JointAngles& q, const Eigen::Vector3d& p_5, LimitCheck check) const {
+    require_check(check);
     if (check == LimitCheck::enforce) check_limits(q);
     return asmkin::point_in_rear(chain_, q, p_5);
 }
 
 Eigen::Vector3d Mechanism::point_in_world(const JointAngles& q, const Eigen::Vector3d& p_5, const RearPose& pose,
                                           LimitCheck check) const {
+    require_check(check);
     if (check == LimitCheck::enforce) check_limits(q);
     return asmkin::point_in_world(chain_, q, p_5, pose);
 }
@@ -128,16 +134,20 @@ Eigen::Vector3d Mechanism::point_in_world(const JointAngles& q, const Eigen::Vec
 CylinderLengths Mechanism::cylinder_lengths(double theta_r, double phi, double theta_f, LimitCheck check) const {
     const JointAngles q{theta_r, phi, 0.0, theta_f};  // ψ = 0 always lies within the roll limits
     q.validate();
+    require_check(check);
     if (check == LimitCheck::enforce) check_limits(q);
     return {linkage(Cylinder::steer_right).length(phi), linkage(Cylinder::steer_left).length(phi),
             linkage(Cylinder::rear_pitch).length(theta_r), linkage(Cylinder::front_pitch).length(theta_f)};
 }
 
-double Mechanism::joint_angle(Cylinder cylinder, double length, OutOfRange policy, const std::string& arg) const {
-    const std::string name = arg.empty() ? to_string(cylinder) : arg;
+double Mechanism::joint_angle(Cylinder cylinder, double length, OutOfRange policy, const std::string& name) const {
+    detail::require_enum(cylinder, Cylinder::steer_right, Cylinder::front_pitch, "cylinder",
+                         "steer_right (0), steer_left (1), rear_pitch (2) or front_pitch (3)");
+    detail::require_enum(policy, OutOfRange::raise, OutOfRange::return_nan, "policy", "raise (0) or return_nan (1)");
+    const std::string label = name.empty() ? to_string(cylinder) : name;
     const bool raise = policy == OutOfRange::raise;
     constexpr double nan = std::numeric_limits<double>::quiet_NaN();
-    if (raise) detail::require_finite(length, name);
+    if (raise) detail::require_finite(length, label);
     // The forward model rounds: at a range end it can give a length an ulp past the stroke end, and
     // the inverse of an in-range length can land an ulp past the range. Within these tolerances a
     // value counts as at the limit, so inverse∘forward is the identity up to the range ends.
@@ -146,7 +156,7 @@ double Mechanism::joint_angle(Cylinder cylinder, double length, OutOfRange polic
     const double lmin = cylinder_.min_length(), lmax = cylinder_.max_length();
     if (!(length >= lmin - length_tolerance && length <= lmax + length_tolerance)) {
         if (!raise) return nan;
-        throw std::domain_error(name + " = " + detail::format(length) + ": outside the stroke " +
+        throw std::domain_error(label + " = " + detail::format(length) + ": outside the stroke " +
                                 detail::interval(lmin, lmax) + " m");
     }
     const CylinderLinkage& L = linkage(cylinder);
@@ -163,15 +173,15 @@ double Mechanism::joint_angle(Cylinder cylinder, double length, OutOfRange polic
         }
     }
     if (!raise) return nan;
-    throw std::domain_error(name + " = " + detail::format(length) + " m: maps outside the joint range " +
+    throw std::domain_error(label + " = " + detail::format(length) + " m: maps outside the joint range " +
                             detail::interval(range.lo, range.hi) + " rad, whose ends are set by " +
                             to_string(range.lo_limit.cylinder) + " (" + to_string(range.lo_limit.kind) + ") and " +
                             to_string(range.hi_limit.cylinder) + " (" + to_string(range.hi_limit.kind) + ")");
 }
 
 bool Mechanism::operator==(const Mechanism& o) const {
-    return chain_ == o.chain_ && steer_ == o.steer_ && rear_pitch_ == o.rear_pitch_ &&
-           front_pitch_ == o.front_pitch_ && cylinder_ == o.cylinder_ && roll_limits_ == o.roll_limits_;
+    return chain_ == o.chain_ && steer_ == o.steer_ && rear_pitch_ == o.rear_pitch_ && front_pitch_ == o.front_pitch_ &&
+           cylinder_ == o.cylinder_ && roll_limits_ == o.roll_limits_;
 }
 
 }  // namespace asmkin

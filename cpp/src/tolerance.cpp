@@ -98,7 +98,9 @@ std::uint64_t mix64(std::uint64_t z) {
 }
 
 // Output number `position` (0-based) of the SplitMix64 stream whose state starts at `key`.
-std::uint64_t splitmix_at(std::uint64_t key, std::uint64_t position) { return mix64(key + (position + 1) * golden_gamma); }
+std::uint64_t splitmix_at(std::uint64_t key, std::uint64_t position) {
+    return mix64(key + (position + 1) * golden_gamma);
+}
 
 // The top 53 bits as a double in [0, 1).
 double unit(std::uint64_t bits) { return static_cast<double>(bits >> 11) * 0x1.0p-53; }
@@ -108,11 +110,13 @@ void check_tolerances(const PinDimensions& nominal, const PinTolerances& toleran
         const DimensionTolerance& t = tolerances[j];
         const std::string name = "tolerances[" + to_string(static_cast<PinDimension>(j)) + "]";
         if (!(std::isfinite(t.tolerance) && t.tolerance >= 0.0)) {
-            throw std::invalid_argument(name + " = " + detail::format(t.tolerance) + ": must be non-negative and finite [m]");
+            throw std::invalid_argument(name + " = " + detail::format(t.tolerance) +
+                                        ": must be non-negative and finite [m]");
         }
         if (!(t.tolerance < nominal[j])) {
             throw std::invalid_argument(name + " = " + detail::format(t.tolerance) +
-                                        ": must be less than the nominal dimension " + detail::format(nominal[j]) + " m");
+                                        ": must be less than the nominal dimension " + detail::format(nominal[j]) +
+                                        " m");
         }
         if (t.distribution != Distribution::uniform && t.distribution != Distribution::normal) {
             throw std::invalid_argument(name + ".distribution: unknown value " +
@@ -121,7 +125,8 @@ void check_tolerances(const PinDimensions& nominal, const PinTolerances& toleran
     }
 }
 
-PinDimensions draw(const PinDimensions& nominal, const PinTolerances& tolerances, std::uint64_t key, std::size_t sample) {
+PinDimensions draw(const PinDimensions& nominal, const PinTolerances& tolerances, std::uint64_t key,
+                   std::size_t sample) {
     PinDimensions d = nominal;
     for (std::size_t j = 0; j < pin_dimension_count; ++j) {
         const DimensionTolerance& t = tolerances[j];
@@ -247,23 +252,42 @@ RangeSensitivity range_sensitivity(const Mechanism& m) {
             const double rate = L.ks() * c - L.kc() * s;
             const double r2 = L.kc() * L.kc() + L.ks() * L.ks();
             if (limit.kind != LimitKind::dead_centre && !(std::abs(rate) > 1e-12 * L.k0())) {
-                throw std::domain_error("range_sensitivity: the " + std::string(joint_name(joint)) + (end == 0 ? " lo" : " hi") +
-                                        " end (" + detail::format(theta) + " rad) is a stroke limit of " +
-                                        to_string(limit.cylinder) +
+                throw std::domain_error("range_sensitivity: the " + std::string(joint_name(joint)) +
+                                        (end == 0 ? " lo" : " hi") + " end (" + detail::format(theta) +
+                                        " rad) is a stroke limit of " + to_string(limit.cylinder) +
                                         " at its dead centre, where the end is not differentiable");
             }
             for (std::size_t j = 0; j < pin_dimension_count; ++j) {
                 const CoefficientRate& k = g[j];
-                out.values[joint][end][j] = limit.kind == LimitKind::dead_centre
-                                                ? (L.kc() * k.ks - L.ks() * k.kc) / r2
-                                                : -(k.k0 + k.kc * c + k.ks * s) / rate;
+                out.values[joint][end][j] = limit.kind == LimitKind::dead_centre ? (L.kc() * k.ks - L.ks() * k.kc) / r2
+                                                                                 : -(k.k0 + k.kc * c + k.ks * s) / rate;
             }
         }
     }
     return out;
 }
 
+double RangeSensitivity::operator()(std::size_t joint, std::size_t end, PinDimension dimension) const {
+    const auto d = static_cast<std::size_t>(dimension);
+    if (joint >= range_joint_count) {
+        throw std::out_of_range("joint = " + std::to_string(joint) +
+                                ": must be 0 (steer), 1 (rear pitch) or 2 (front pitch)");
+    }
+    if (end >= range_end_count) throw std::out_of_range("end = " + std::to_string(end) + ": must be 0 (lo) or 1 (hi)");
+    if (d >= pin_dimension_count) {
+        throw std::out_of_range("dimension = " + std::to_string(static_cast<long long>(dimension)) +
+                                ": unknown value; allowed 0 to " + std::to_string(pin_dimension_count - 1));
+    }
+    return values[joint][end][d];
+}
+
 double DimensionTolerance::standard_deviation() const {
+    if (!(std::isfinite(tolerance) && tolerance >= 0.0)) {
+        throw std::invalid_argument("tolerance = " + detail::format(tolerance) +
+                                    ": must be non-negative and finite [m]");
+    }
+    detail::require_enum(distribution, Distribution::uniform, Distribution::normal, "distribution",
+                         "uniform (0) or normal (1)");
     return distribution == Distribution::uniform ? tolerance / std::sqrt(3.0) : tolerance / 3.0;
 }
 
@@ -271,8 +295,8 @@ std::size_t RangeSamples::valid_count() const {
     return static_cast<std::size_t>(std::count(status.begin(), status.end(), SampleStatus::valid));
 }
 
-PinDimensions perturbed_pin_dimensions(const PinDimensions& nominal, const PinTolerances& tolerances, std::uint64_t seed,
-                                       std::size_t sample) {
+PinDimensions perturbed_pin_dimensions(const PinDimensions& nominal, const PinTolerances& tolerances,
+                                       std::uint64_t seed, std::size_t sample) {
     check_tolerances(nominal, tolerances);
     return draw(nominal, tolerances, mix64(seed), sample);
 }
@@ -284,7 +308,8 @@ MonteCarloRanges monte_carlo_ranges(const Mechanism& m, const PinTolerances& tol
                                     std::to_string(max_monte_carlo_samples));
     }
     if (threads > 1024) {
-        throw std::invalid_argument("threads = " + std::to_string(threads) + ": must be 0 (every hardware thread) to 1024");
+        throw std::invalid_argument("threads = " + std::to_string(threads) +
+                                    ": must be 0 (every hardware thread) to 1024");
     }
     const PinDimensions nominal = pin_dimensions(m);
     check_tolerances(nominal, tolerances);
@@ -302,7 +327,8 @@ MonteCarloRanges monte_carlo_ranges(const Mechanism& m, const PinTolerances& tol
     auto work = [&](std::size_t begin, std::size_t end) {
         for (std::size_t i = begin; i < end; ++i) {
             const PinDimensions d = draw(nominal, tolerances, key, i);
-            std::copy(d.begin(), d.end(), out.dimensions.begin() + static_cast<std::ptrdiff_t>(i * pin_dimension_count));
+            std::copy(d.begin(), d.end(),
+                      out.dimensions.begin() + static_cast<std::ptrdiff_t>(i * pin_dimension_count));
             for (std::size_t joint = 0; joint < range_joint_count; ++joint) {
                 const Evaluated e = evaluate_joint(joint, d, spec);
                 RangeSamples& r = *joints[joint];
@@ -317,7 +343,8 @@ MonteCarloRanges monte_carlo_ranges(const Mechanism& m, const PinTolerances& tol
     };
     const std::size_t hw = std::max(1u, std::thread::hardware_concurrency());
     // Below ~1000 samples a thread costs more than it saves.
-    const std::size_t count = std::clamp<std::size_t>(threads == 0 ? hw : threads, 1, std::max<std::size_t>(1, samples / 1000));
+    const std::size_t count =
+        std::clamp<std::size_t>(threads == 0 ? hw : threads, 1, std::max<std::size_t>(1, samples / 1000));
     if (count == 1) {
         work(0, samples);
         return out;

@@ -7,22 +7,29 @@
 namespace asmkin {
 
 Eigen::Matrix4d rot(Axis axis, double angle) {
+    detail::require_enum(axis, Axis::x, Axis::z, "axis", "x (0), y (1) or z (2)");
     detail::require_finite(angle, "angle");
     const double c = std::cos(angle);
     const double s = std::sin(angle);
     Eigen::Matrix4d T = Eigen::Matrix4d::Identity();
     switch (axis) {
         case Axis::x:  // Rot(x, θ)
-            T(1, 1) = c; T(1, 2) = -s;
-            T(2, 1) = s; T(2, 2) = c;
+            T(1, 1) = c;
+            T(1, 2) = -s;
+            T(2, 1) = s;
+            T(2, 2) = c;
             break;
         case Axis::y:  // Rot(y, θ)
-            T(0, 0) = c;  T(0, 2) = s;
-            T(2, 0) = -s; T(2, 2) = c;
+            T(0, 0) = c;
+            T(0, 2) = s;
+            T(2, 0) = -s;
+            T(2, 2) = c;
             break;
         case Axis::z:  // Rot(z, θ)
-            T(0, 0) = c; T(0, 1) = -s;
-            T(1, 0) = s; T(1, 1) = c;
+            T(0, 0) = c;
+            T(0, 1) = -s;
+            T(1, 0) = s;
+            T(1, 1) = c;
             break;
     }
     return T;
@@ -42,9 +49,9 @@ bool RearPose::operator==(const RearPose& o) const {
 }
 
 Eigen::Matrix4d T_0_1(const RearPose& p) {
-    detail::require_finite(p.x1, "rear_pose.x1");
-    detail::require_finite(p.y1, "rear_pose.y1");
-    detail::require_finite(p.z1, "rear_pose.z1");
+    detail::require_coordinate(p.x1, "rear_pose.x1");
+    detail::require_coordinate(p.y1, "rear_pose.y1");
+    detail::require_coordinate(p.z1, "rear_pose.z1");
     detail::require_finite(p.psi1, "rear_pose.psi1");
     detail::require_finite(p.theta1, "rear_pose.theta1");
     detail::require_finite(p.phi1, "rear_pose.phi1");
@@ -53,10 +60,8 @@ Eigen::Matrix4d T_0_1(const RearPose& p) {
     const double ct = std::cos(p.theta1), st = std::sin(p.theta1);
     const double cp = std::cos(p.psi1), sp = std::sin(p.psi1);
     Eigen::Matrix4d T;
-    T << cf * ct, cf * st * sp - sf * cp, cf * st * cp + sf * sp, p.x1,
-         sf * ct, sf * st * sp + cf * cp, sf * st * cp - cf * sp, p.y1,
-         -st,     ct * sp,                ct * cp,                p.z1,
-         0.0,     0.0,                    0.0,                    1.0;
+    T << cf * ct, cf * st * sp - sf * cp, cf * st * cp + sf * sp, p.x1, sf * ct, sf * st * sp + cf * cp,
+        sf * st * cp - cf * sp, p.y1, -st, ct * sp, ct * cp, p.z1, 0.0, 0.0, 0.0, 1.0;
     return T;
 }
 

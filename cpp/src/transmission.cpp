@@ -3,6 +3,7 @@
 #include <cmath>
 #include <stdexcept>
 #include <string>
+#include <utility>
 
 #include "asmkin/detail/check.hpp"
 
@@ -24,14 +25,25 @@ const char* joint_label(Joint joint) {
     throw std::invalid_argument("joint: unknown value " + std::to_string(static_cast<int>(joint)));
 }
 
-double checked_arm(const Mechanism& m, Cylinder c, double angle, LimitCheck check) {
+// `name`: the caller's argument, "angle" or "phi".
+double checked_arm(const Mechanism& m, Cylinder c, double angle, LimitCheck check, const char* name = "angle") {
     const Joint j = joint_of(c);
+    detail::require_enum(check, LimitCheck::enforce, LimitCheck::ignore, "check", "enforce (0) or ignore (1)");
     if (check == LimitCheck::enforce) {
-        check_joint_angle(m, j, angle, "angle");
+        check_joint_angle(m, j, angle, name);
     } else {
-        detail::require_finite(angle, "angle");
+        detail::require_finite(angle, name);
     }
     return m.linkage(c).moment_arm(angle);
+}
+
+// Finite arguments whose product or quotient is past the largest double (a speed of 1e307 m/s over a
+// moment arm of centimetres): reported, not returned as ±inf or NaN.
+double finite_result(double value, const char* quantity, const std::string& arguments) {
+    if (!std::isfinite(value)) {
+        throw std::domain_error(std::string(quantity) + " = " + detail::format(value) + ": overflows for " + arguments);
+    }
+    return value;
 }
 
 }  // namespace
@@ -97,7 +109,9 @@ OilVolume displaced_volume(const CylinderSpec& spec, double delta_length) {
     detail::require_finite(delta_length, "delta_length");
     // The cap chamber grows by A_piston·Δl; the rod chamber shrinks by A_annulus·Δl (docs/modes.md).
     // 0.0 − x rather than −x, so that Δl = 0 gives +0, not −0.
-    return {spec.piston_area() * delta_length, 0.0 - spec.annulus_area() * delta_length};
+    const std::string arguments = "delta_length = " + detail::format(delta_length) + " m";
+    return {finite_result(spec.piston_area() * delta_length, "cap volume", arguments),
+            finite_result(0.0 - spec.annulus_area() * delta_length, "rod volume", arguments)};
 }
 
 OilVolume OilVolumes::rear_pitch_total() const { return {2.0 * rear_pitch.cap, 2.0 * rear_pitch.rod}; }
@@ -109,6 +123,22 @@ OilVolume OilVolumes::total() const {
 }
 
 OilVolumes displaced_volumes(const CylinderSpec& spec, const CylinderLengths& from, const CylinderLengths& to) {
+    // Named here: displaced_volume would only say "delta_length".
+    for (const auto& [value, name] :
+         {std::pair{from.steer_right, "from.steer_right"}, std::pair{from.steer_left, "from.steer_left"},
+          std::pair{from.rear_pitch, "from.rear_pitch"}, std::pair{from.front_pitch, "from.front_pitch"},
+          std::pair{to.steer_right, "to.steer_right"}, std::pair{to.steer_left, "to.steer_left"},
+          std::pair{to.rear_pitch, "to.rear_pitch"}, std::pair{to.front_pitch, "to.front_pitch"}}) {
+        detail::require_finite(value, name);
+    }
+    // Differences of finite lengths can overflow too (1e308 − (−1e308)).
+    for (const auto& [value, name] :
+         {std::pair{to.steer_right - from.steer_right, "to.steer_right - from.steer_right"},
+          std::pair{to.steer_left - from.steer_left, "to.steer_left - from.steer_left"},
+          std::pair{to.rear_pitch - from.rear_pitch, "to.rear_pitch - from.rear_pitch"},
+          std::pair{to.front_pitch - from.front_pitch, "to.front_pitch - from.front_pitch"}}) {
+        detail::require_finite(value, name);
+    }
     return {displaced_volume(spec, to.steer_right - from.steer_right),
             displaced_volume(spec, to.steer_left - from.steer_left),
             displaced_volume(spec, to.rear_pitch - from.rear_pitch),
@@ -119,7 +149,8 @@ OilVolumes displaced_volumes(const CylinderSpec& spec, const CylinderLengths& fr
 
 double cylinder_speed(const Mechanism& m, Cylinder cylinder, double angle, double joint_rate, LimitCheck check) {
     detail::require_finite(joint_rate, "joint_rate");
-    return checked_arm(m, cylinder, angle, check) * joint_rate;
+    return finite_result(checked_arm(m, cylinder, angle, check) * joint_rate, "cylinder_speed",
+                         "joint_rate = " + detail::format(joint_rate) + " rad/s");
 }
 
 double joint_rate(const Mechanism& m, Cylinder cylinder, double angle, double cylinder_speed, LimitCheck check) {
@@ -130,7 +161,9 @@ double joint_rate(const Mechanism& m, Cylinder cylinder, double angle, double cy
                                 " is at a dead centre there (dl/dtheta = " + detail::format(arm) +
                                 " m/rad), so its speed does not determine the joint rate");
     }
-    return cylinder_speed / arm;
+    return finite_result(cylinder_speed / arm, "joint_rate",
+                         "cylinder_speed = " + detail::format(cylinder_speed) +
+                             " m/s over dl/dtheta = " + detail::format(arm) + " m/rad");
 }
 
 // ---- force and torque -----------------------------------------------------------------------------------
@@ -138,20 +171,27 @@ double joint_rate(const Mechanism& m, Cylinder cylinder, double angle, double cy
 double cylinder_force(const CylinderSpec& spec, double cap_pressure, double rod_pressure) {
     detail::require_finite(cap_pressure, "cap_pressure");
     detail::require_finite(rod_pressure, "rod_pressure");
-    return cap_pressure * spec.piston_area() - rod_pressure * spec.annulus_area();
+    return finite_result(cap_pressure * spec.piston_area() - rod_pressure * spec.annulus_area(), "force",
+                         "cap_pressure = " + detail::format(cap_pressure) +
+                             " Pa, rod_pressure = " + detail::format(rod_pressure) + " Pa");
 }
 
 double joint_torque(const Mechanism& m, Cylinder cylinder, double angle, double force, LimitCheck check) {
     detail::require_finite(force, "force");
-    // Virtual work: τ·δθ = n·F·δl, so τ = n·F·dl/dθ (docs/modes.md).
-    return cylinder_count(cylinder) * force * checked_arm(m, cylinder, angle, check);
+    // Virtual work: τ·δθ = n·F·δl, so τ = n·F·dl/dθ (docs/modes.md); F·dl/dθ first, which is finite
+    // whenever τ is.
+    return finite_result(force * checked_arm(m, cylinder, angle, check) * cylinder_count(cylinder), "torque",
+                         "force = " + detail::format(force) + " N");
 }
 
 double steer_torque(const Mechanism& m, double phi, double force_right, double force_left, LimitCheck check) {
     detail::require_finite(force_right, "force_right");
     detail::require_finite(force_left, "force_left");
-    return force_right * checked_arm(m, Cylinder::steer_right, phi, check) +
-           force_left * checked_arm(m, Cylinder::steer_left, phi, check);
+    return finite_result(
+        force_right * checked_arm(m, Cylinder::steer_right, phi, check, "phi") +
+            force_left * checked_arm(m, Cylinder::steer_left, phi, check, "phi"),
+        "torque",
+        "force_right = " + detail::format(force_right) + " N, force_left = " + detail::format(force_left) + " N");
 }
 
 double pressure_torque(const Mechanism& m, Joint joint, double angle, double pressure, int direction,
@@ -175,9 +215,9 @@ double pressure_torque(const Mechanism& m, Joint joint, double angle, double pre
         // On the neutral branch l is monotone, so the sign of dl/dθ is direction() over the whole range.
         const bool extends = direction * m.linkage(c).direction() > 0;
         const double force = extends ? pressure * piston : -pressure * annulus;
-        torque += cylinder_count(c) * force * checked_arm(m, c, angle, check);
+        torque += force * checked_arm(m, c, angle, check) * cylinder_count(c);
     }
-    return torque;
+    return finite_result(torque, "torque", "pressure = " + detail::format(pressure) + " Pa");
 }
 
 }  // namespace asmkin

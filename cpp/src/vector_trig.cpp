@@ -29,12 +29,10 @@ void sincos_scalar(const double* x, std::size_t n, double* s, double* c) {
 // copy, modify, and distribute this software is freely granted, provided that this notice is
 // preserved"): on |r| <= pi/4, sin r = r + r^3 (S1 + r^2 (S2 + ...)) and cos r = w + ((1 - w) - hz +
 // r^2 cr) with hz = r^2/2, w = 1 - hz, both within 1 ulp of the exact value.
-constexpr double S1 = -1.66666666666666324348e-01, S2 = 8.33333333332248946124e-03,
-                 S3 = -1.98412698298579493134e-04, S4 = 2.75573137070700676789e-06,
-                 S5 = -2.50507602534068634195e-08, S6 = 1.58969099521155010221e-10;
-constexpr double C1 = 4.16666666666666019037e-02, C2 = -1.38888888888741095749e-03,
-                 C3 = 2.48015872894767294178e-05, C4 = -2.75573143513906633035e-07,
-                 C5 = 2.08757232129817482790e-09, C6 = -1.13596475577881948265e-11;
+constexpr double S1 = -1.66666666666666324348e-01, S2 = 8.33333333332248946124e-03, S3 = -1.98412698298579493134e-04,
+                 S4 = 2.75573137070700676789e-06, S5 = -2.50507602534068634195e-08, S6 = 1.58969099521155010221e-10;
+constexpr double C1 = 4.16666666666666019037e-02, C2 = -1.38888888888741095749e-03, C3 = 2.48015872894767294178e-05,
+                 C4 = -2.75573143513906633035e-07, C5 = 2.08757232129817482790e-09, C6 = -1.13596475577881948265e-11;
 // pi/2 = P1 + P2 + P3 to 159 bits, for the reduction x = n pi/2 + r (Cody and Waite, with FMA).
 constexpr double P1 = 0x1.921fb54442d18p+0, P2 = 0x1.1a62633145c07p-54, P3 = -0x1.f1976b7ed8fbcp-110;
 constexpr double two_over_pi = 0x1.45f306dc9c883p-1;
@@ -86,8 +84,8 @@ __attribute__((target("avx2,fma"), always_inline)) inline void vector4(const dou
         poly4(r, ps, pc);
         // Quadrant q = k mod 4: (sin, cos) = (s, c), (c, -s), (-s, -c), (-c, s).
         const __m256i q = _mm256_cvtepi32_epi64(_mm256_cvtpd_epi32(k));
-        const __m256d odd = _mm256_castsi256_pd(
-            _mm256_cmpeq_epi64(_mm256_and_si256(q, _mm256_set1_epi64x(1)), _mm256_set1_epi64x(1)));
+        const __m256d odd =
+            _mm256_castsi256_pd(_mm256_cmpeq_epi64(_mm256_and_si256(q, _mm256_set1_epi64x(1)), _mm256_set1_epi64x(1)));
         const __m256i two = _mm256_set1_epi64x(2);
         const __m256d sin_sign = _mm256_castsi256_pd(_mm256_slli_epi64(_mm256_and_si256(q, two), 62));
         const __m256d cos_sign = _mm256_castsi256_pd(
@@ -160,7 +158,8 @@ __attribute__((target("avx512f"), always_inline)) inline void vector8(const doub
         const __mmask8 odd = _mm512_test_epi64_mask(q, _mm512_set1_epi64(1));
         const __m512i two = _mm512_set1_epi64(2);
         const __m512i sin_sign = _mm512_slli_epi64(_mm512_and_si512(q, two), 62);
-        const __m512i cos_sign = _mm512_slli_epi64(_mm512_and_si512(_mm512_add_epi64(q, _mm512_set1_epi64(1)), two), 62);
+        const __m512i cos_sign =
+            _mm512_slli_epi64(_mm512_and_si512(_mm512_add_epi64(q, _mm512_set1_epi64(1)), two), 62);
         so = _mm512_castsi512_pd(_mm512_xor_si512(_mm512_castpd_si512(_mm512_mask_blend_pd(odd, ps, pc)), sin_sign));
         co = _mm512_castsi512_pd(_mm512_xor_si512(_mm512_castpd_si512(_mm512_mask_blend_pd(odd, pc, ps)), cos_sign));
     }

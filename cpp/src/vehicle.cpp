@@ -30,6 +30,7 @@ struct Planar {
 Planar planar(const Mechanism& m) { return {m.chain().l1 + m.chain().l2, m.chain().l3 + m.chain().l4}; }
 
 void check_steer(const Mechanism& m, double phi, const std::string& name, LimitCheck check) {
+    detail::require_enum(check, LimitCheck::enforce, LimitCheck::ignore, "check", "enforce (0) or ignore (1)");
     detail::require_finite(phi, name);
     if (check == LimitCheck::enforce) {
         const JointRange& r = m.joint_ranges().steer;
@@ -153,8 +154,7 @@ VehiclePath articulated_path(const Mechanism& m, const Eigen::VectorXd& t, const
                                     std::to_string(n) + ")");
     }
     for (Eigen::Index k = 0; k < speed.size(); ++k) {
-        detail::require_finite(speed[k], speed.size() == 1 ? std::string("speed")
-                                                           : "speed[" + std::to_string(k) + "]");
+        detail::require_finite(speed[k], speed.size() == 1 ? std::string("speed") : "speed[" + std::to_string(k) + "]");
     }
     detail::require_finite(start.x, "start.x");
     detail::require_finite(start.y, "start.y");
@@ -202,6 +202,14 @@ VehiclePath articulated_path(const Mechanism& m, const Eigen::VectorXd& t, const
             const State k4 = f(tau + h, s + h * k3);
             s += h / 6 * (k1 + 2 * k2 + 2 * k3 + k4);
         }
+        // Finite inputs can still overflow: a speed near DBL_MAX, or φ' = Δφ/Δt for a Δt of a few ulps.
+        if (!s.allFinite()) {
+            throw std::domain_error("articulated_path: the path overflows between t[" + std::to_string(k) +
+                                    "] = " + detail::format(t[k]) + " and t[" + std::to_string(k + 1) +
+                                    "] = " + detail::format(t[k + 1]) + " s (speed " + detail::format(v_at(k)) +
+                                    " to " + detail::format(v_at(k + 1)) + " m/s, steer rate " +
+                                    detail::format(phi_rate) + " rad/s); every position and heading must stay finite");
+        }
         record(k + 1, s);
         // The front path over this interval, with this interval's φ' at both ends.
         segments.push_back({front_position(g, s0, phi[k]), dt * front_velocity(g, s0, v_at(k), phi[k], phi_rate),
@@ -214,7 +222,7 @@ VehiclePath articulated_path(const Mechanism& m, const Eigen::VectorXd& t, const
     std::size_t j = 0;
     for (Eigen::Index i = 1; i < n; ++i) {
         const Eigen::Vector2d p(path.rear(i, 0), path.rear(i, 1));
-        const std::size_t last = static_cast<std::size_t>(i - 1);
+        const auto last = static_cast<std::size_t>(i - 1);
         j = std::min(j, last);
         while (j < last && chord_distance(segments[j + 1], p) < chord_distance(segments[j], p)) ++j;
         while (j > 0 && chord_distance(segments[j - 1], p) < chord_distance(segments[j], p)) --j;

@@ -67,7 +67,8 @@ std::vector<double> steer_by_length(const Mechanism& m, std::size_t n) {
 }
 
 std::size_t thread_count(unsigned threads) {
-    if (threads > 1024) throw std::invalid_argument("threads = " + std::to_string(threads) + ": must be 0 (all) to 1024");
+    if (threads > 1024)
+        throw std::invalid_argument("threads = " + std::to_string(threads) + ": must be 0 (all) to 1024");
     const unsigned hw = std::max(1u, std::thread::hardware_concurrency());
     return threads == 0 ? hw : threads;
 }
@@ -165,9 +166,9 @@ void parallel(std::size_t outer, std::size_t inner, std::size_t threads, const P
     for (std::size_t i = 0; i < threads; ++i) pool.emplace_back(worker, i);
     {
         std::unique_lock<std::mutex> lock(mutex);
-        while (running > 0) {
-            finished.wait_for(lock, std::chrono::milliseconds(100));
-            if (progress && running > 0 && !cancel) {
+        // Each timeout with workers still running is a progress report.
+        while (!finished.wait_for(lock, std::chrono::milliseconds(100), [&] { return running == 0; })) {
+            if (progress && !cancel) {
                 lock.unlock();
                 report(static_cast<double>(done.load()) / static_cast<double>(outer));
                 lock.lock();
@@ -177,7 +178,8 @@ void parallel(std::size_t outer, std::size_t inner, std::size_t threads, const P
     for (std::thread& t : pool) t.join();
     if (progress && !error && !cancel) report(1.0);
     if (error) std::rethrow_exception(error);
-    if (cancel) throw WorkspaceCancelled("workspace: cancelled after " + std::to_string(done.load() * inner) + " samples");
+    if (cancel)
+        throw WorkspaceCancelled("workspace: cancelled after " + std::to_string(done.load() * inner) + " samples");
 }
 
 std::size_t checked_count(std::size_t n, const char* name) {
@@ -215,6 +217,7 @@ std::size_t WorkspaceGrid::size() const {
 
 WorkspaceAxes workspace_axes(const Mechanism& m, const WorkspaceGrid& grid) {
     grid.size();  // validates the counts
+    detail::require_enum(grid.by, Sampling::cylinder, Sampling::angle, "by", "cylinder (0) or angle (1)");
     const JointRanges& r = m.joint_ranges();
     const RollLimits& stops = m.roll_limits();
     std::array<double, 2> roll = grid.roll.value_or(std::array<double, 2>{stops.lo, stops.hi});
@@ -277,6 +280,7 @@ void check_workspace_memory(std::size_t bytes) {
 void workspace(const Mechanism& m, const WorkspaceGrid& grid, double* points, double* joints, double* poses,
                unsigned threads, const Progress& progress) {
     const WorkspaceAxes x = workspace_axes(m, grid);
+    if (points == nullptr) throw std::invalid_argument("points: null pointer; pass an array of N x 3 values");
     const Trig t = trig(x, m.chain().l4);
     const std::size_t nr = x.theta_r.size(), ns = x.phi.size(), np = x.psi.size(), nf = x.theta_f.size();
     const double l4 = m.chain().l4;
@@ -432,7 +436,9 @@ WorkspaceVoxels workspace_voxels(const Mechanism& m, const WorkspaceGrid& grid, 
     const std::size_t words = (static_cast<std::size_t>(voxels) + 63) / 64;
     std::vector<std::vector<std::uint64_t>> bits(n_threads);
     const Trig t = trig(x, m.chain().l4);
-    const double inv = 1.0 / resolution;
+    // One voxel: every index is 0. A resolution so small that 1/resolution overflows (below about 5.6e-309 m)
+    // passes the size check above only then, and its offsets 0·inf would be NaN.
+    const double inv = voxels == 1.0 ? 0.0 : 1.0 / resolution;
     const double o0 = v.origin[0], o1 = v.origin[1], o2 = v.origin[2];
     const std::size_t s0 = v.shape[0] - 1, s1 = v.shape[1] - 1, s2 = v.shape[2] - 1;
     const std::size_t stride0 = v.shape[1] * v.shape[2], stride1 = v.shape[2];

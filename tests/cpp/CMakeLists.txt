@@ -15,6 +15,8 @@ else()
   target_link_libraries(asmkin_tests PRIVATE asmkin::asmkin Catch2::Catch2)
 endif()
 target_compile_features(asmkin_tests PRIVATE cxx_std_17)
+# test_errors_table.cpp reads docs/errors.md and the public headers from the source tree.
+target_compile_definitions(asmkin_tests PRIVATE ASMKIN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 set_target_properties(asmkin_tests PROPERTIES CXX_EXTENSIONS OFF)
 if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
   target_compile_options(asmkin_tests PRIVATE -Wall -Wextra -Wpedantic)

@@ -32,7 +32,6 @@ Mechanism hydraulic_mechanism() {
     return p.make();
 }
 
-
 void check_state(const Articulation& a, const JointAngles& q) {
     CHECK(a.joints() == q);
     const CylinderLengths l = a.cylinder_lengths();
@@ -212,9 +211,12 @@ TEST_CASE("Articulation: every forbidden action raises ModeError naming mode and
         double value;
         Joint joint;
     };
-    const std::vector<Target> commands = {{"theta_r", 0.05, Joint::theta_r},          {"phi", 0.05, Joint::phi},
-                                          {"theta_f", 0.05, Joint::theta_f},          {"rear_pitch", l0.rear_pitch, Joint::theta_r},
-                                          {"steer_right", l0.steer_right, Joint::phi}, {"steer_left", l0.steer_left, Joint::phi},
+    const std::vector<Target> commands = {{"theta_r", 0.05, Joint::theta_r},
+                                          {"phi", 0.05, Joint::phi},
+                                          {"theta_f", 0.05, Joint::theta_f},
+                                          {"rear_pitch", l0.rear_pitch, Joint::theta_r},
+                                          {"steer_right", l0.steer_right, Joint::phi},
+                                          {"steer_left", l0.steer_left, Joint::phi},
                                           {"front_pitch", l0.front_pitch, Joint::theta_f}};
     for (Mode mode : {Mode::lock, Mode::float_}) {
         for (const Target& t : commands) {
@@ -309,12 +311,12 @@ TEST_CASE("Articulation: FLOAT lets every joint follow, stopping at the range en
     const MotionResult many = a.impose({r.rear_pitch.lo - 1.0, r.steer.hi + 1.0, -3.0, r.front_pitch.lo - 0.01});
     CHECK(many.joints == (JointAngles{r.rear_pitch.lo, r.steer.hi, -0.5, r.front_pitch.lo}));
     REQUIRE(many.stops.size() == 4);
-    CHECK(many.stops[0] == (JointStop{Joint::theta_r, RangeEnd::lo, r.rear_pitch.lo - 1.0, r.rear_pitch.lo,
-                                      r.rear_pitch.lo_limit}));
+    CHECK(many.stops[0] ==
+          (JointStop{Joint::theta_r, RangeEnd::lo, r.rear_pitch.lo - 1.0, r.rear_pitch.lo, r.rear_pitch.lo_limit}));
     CHECK(many.stops[1] == (JointStop{Joint::phi, RangeEnd::hi, r.steer.hi + 1.0, r.steer.hi, r.steer.hi_limit}));
     CHECK(many.stops[2] == (JointStop{Joint::psi, RangeEnd::lo, -3.0, -0.5, std::nullopt}));
-    CHECK(many.stops[3] == (JointStop{Joint::theta_f, RangeEnd::lo, r.front_pitch.lo - 0.01, r.front_pitch.lo,
-                                      r.front_pitch.lo_limit}));
+    CHECK(many.stops[3] ==
+          (JointStop{Joint::theta_f, RangeEnd::lo, r.front_pitch.lo - 0.01, r.front_pitch.lo, r.front_pitch.lo_limit}));
     // This design's ends (test_support.hpp): rear pitch and front pitch fully extended at lo, steer ended
     // by a steer cylinder fully retracted.
     CHECK(many.stops[0].limit->kind == LimitKind::max_length);

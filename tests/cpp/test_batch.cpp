@@ -1,5 +1,6 @@
 // Batch calls against loops over the scalar calls; error messages naming the element; no partial output.
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <stdexcept>
@@ -57,9 +58,7 @@ Eigen::Matrix4d load(const double* p) {
 }
 
 bool untouched(const std::vector<double>& v) {
-    for (double x : v)
-        if (x != sentinel) return false;
-    return true;
+    return std::all_of(v.begin(), v.end(), [](double x) { return x == sentinel; });
 }
 
 }  // namespace
@@ -107,9 +106,10 @@ TEST_CASE("points_batch: frame 1 or world, O5 or given points", "[batch]") {
             const Eigen::Vector3d zero = Eigen::Vector3d::Zero();
             CHECK(max_abs_diff(Eigen::Vector3d::Map(&rear_o5[3 * i]), m.front_center(q)) < 1e-15);
             CHECK(max_abs_diff(Eigen::Vector3d::Map(&rear_p[3 * i]), m.point_in_rear(q, s.point_at(i))) < 1e-15);
-            CHECK(max_abs_diff(Eigen::Vector3d::Map(&world_o5[3 * i]), m.point_in_world(q, zero, s.pose_at(i))) < 1e-14);
-            CHECK(max_abs_diff(Eigen::Vector3d::Map(&world_p[3 * i]), m.point_in_world(q, s.point_at(i), s.pose_at(i))) <
+            CHECK(max_abs_diff(Eigen::Vector3d::Map(&world_o5[3 * i]), m.point_in_world(q, zero, s.pose_at(i))) <
                   1e-14);
+            CHECK(max_abs_diff(Eigen::Vector3d::Map(&world_p[3 * i]),
+                               m.point_in_world(q, s.point_at(i), s.pose_at(i))) < 1e-14);
             // And against ⁰T₅ p.
             const Eigen::Vector4d h = m.forward(q, s.pose_at(i)) * s.point_at(i).homogeneous();
             CHECK(max_abs_diff(Eigen::Vector3d::Map(&world_p[3 * i]), Eigen::Vector3d(h.head<3>())) < 1e-13);
@@ -135,9 +135,10 @@ TEST_CASE("cylinder_lengths_batch, joint_angle_batch, steer_angle_batch against 
             CHECK(fp[i] == l.front_pitch);
         }
         std::vector<double> out(n);
-        const std::vector<std::pair<Cylinder, const std::vector<double>*>> cases = {
-            {Cylinder::steer_right, &sr}, {Cylinder::steer_left, &sl}, {Cylinder::rear_pitch, &rp},
-            {Cylinder::front_pitch, &fp}};
+        const std::vector<std::pair<Cylinder, const std::vector<double>*>> cases = {{Cylinder::steer_right, &sr},
+                                                                                    {Cylinder::steer_left, &sl},
+                                                                                    {Cylinder::rear_pitch, &rp},
+                                                                                    {Cylinder::front_pitch, &fp}};
         for (const auto& c : cases) {
             joint_angle_batch(m, c.first, c.second->data(), n, out.data());
             for (std::size_t i = 0; i < n; ++i) {
@@ -169,9 +170,8 @@ TEST_CASE("batch: errors name the element and leave no partial output", "[batch]
         std::vector<double> T(16 * n, sentinel);
         ASMKIN_CHECK_THROWS_CONTAINING(forward_batch(m, s.arrays(), nullptr, n, T.data()), std::invalid_argument,
                                        "theta_r[1]");
-        ASMKIN_CHECK_THROWS_CONTAINING(
-            forward_batch(m, s.arrays(), nullptr, n, T.data(), LimitCheck::ignore), std::invalid_argument,
-            "theta_r[1]");
+        ASMKIN_CHECK_THROWS_CONTAINING(forward_batch(m, s.arrays(), nullptr, n, T.data(), LimitCheck::ignore),
+                                       std::invalid_argument, "theta_r[1]");
         CHECK(untouched(T));
         std::vector<double> F(80 * n, sentinel);
         ASMKIN_CHECK_THROWS_CONTAINING(frames_batch(m, s.arrays(), nullptr, n, F.data()), std::invalid_argument,
@@ -182,8 +182,8 @@ TEST_CASE("batch: errors name the element and leave no partial output", "[batch]
                                        std::invalid_argument, "theta_r[1]");
         CHECK(untouched(P));
         std::vector<double> a(n, sentinel), b(n, sentinel), c(n, sentinel), d(n, sentinel);
-        ASMKIN_CHECK_THROWS_CONTAINING(cylinder_lengths_batch(m, s.theta_r.data(), s.phi.data(), s.theta_f.data(),
-                                                              n, a.data(), b.data(), c.data(), d.data()),
+        ASMKIN_CHECK_THROWS_CONTAINING(cylinder_lengths_batch(m, s.theta_r.data(), s.phi.data(), s.theta_f.data(), n,
+                                                              a.data(), b.data(), c.data(), d.data()),
                                        std::invalid_argument, "theta_r[1]");
         CHECK(untouched(a));
         CHECK(untouched(d));
@@ -195,32 +195,31 @@ TEST_CASE("batch: errors name the element and leave no partial output", "[batch]
                                        "phi[3]");
         CHECK(untouched(T));
         std::vector<double> F(80 * n, sentinel);
-        ASMKIN_CHECK_THROWS_CONTAINING(frames_batch(m, s.arrays(), nullptr, n, F.data()), std::domain_error,
-                                       "phi[3]");
+        ASMKIN_CHECK_THROWS_CONTAINING(frames_batch(m, s.arrays(), nullptr, n, F.data()), std::domain_error, "phi[3]");
         CHECK(untouched(F));
         std::vector<double> a(n, sentinel), b(n, sentinel), c(n, sentinel), d(n, sentinel);
-        ASMKIN_CHECK_THROWS_CONTAINING(cylinder_lengths_batch(m, s.theta_r.data(), s.phi.data(), s.theta_f.data(),
-                                                              n, a.data(), b.data(), c.data(), d.data()),
+        ASMKIN_CHECK_THROWS_CONTAINING(cylinder_lengths_batch(m, s.theta_r.data(), s.phi.data(), s.theta_f.data(), n,
+                                                              a.data(), b.data(), c.data(), d.data()),
                                        std::domain_error, "phi[3]");
         CHECK(untouched(b));
         // LimitCheck::ignore evaluates it, as the scalar call does.
         CHECK_NOTHROW(forward_batch(m, s.arrays(), nullptr, n, T.data(), LimitCheck::ignore));
         CHECK(max_abs_diff(load(&T[48]), m.forward(s.at(3), {}, LimitCheck::ignore)) < 1e-14);
-        CHECK_NOTHROW(cylinder_lengths_batch(m, s.theta_r.data(), s.phi.data(), s.theta_f.data(), n, a.data(),
-                                             b.data(), c.data(), d.data(), LimitCheck::ignore));
+        CHECK_NOTHROW(cylinder_lengths_batch(m, s.theta_r.data(), s.phi.data(), s.theta_f.data(), n, a.data(), b.data(),
+                                             c.data(), d.data(), LimitCheck::ignore));
         CHECK(b[3] == m.cylinder_lengths(s.theta_r[3], s.phi[3], s.theta_f[3], LimitCheck::ignore).steer_left);
     }
     SECTION("roll outside its limits: psi[2]") {
         s.psi[2] = m.roll_limits().lo - 0.1;
         std::vector<double> T(16 * n, sentinel);
-        ASMKIN_CHECK_THROWS_CONTAINING(forward_batch(m, s.arrays(), nullptr, n, T.data()), std::domain_error,
-                                       "psi[2]");
+        ASMKIN_CHECK_THROWS_CONTAINING(forward_batch(m, s.arrays(), nullptr, n, T.data()), std::domain_error, "psi[2]");
         CHECK(untouched(T));
     }
     SECTION("a single element is named without an index") {
         s.theta_f[0] = r.front_pitch.hi + 0.1;
         std::vector<double> T(16, sentinel);
-        const std::string what = what_of<std::domain_error>([&] { forward_batch(m, s.arrays(), nullptr, 1, T.data()); });
+        const std::string what =
+            what_of<std::domain_error>([&] { forward_batch(m, s.arrays(), nullptr, 1, T.data()); });
         CAPTURE(what);
         CHECK(contains(what, "theta_f = "));
         CHECK_FALSE(contains(what, "theta_f["));
@@ -228,10 +227,10 @@ TEST_CASE("batch: errors name the element and leave no partial output", "[batch]
     SECTION("a non-finite rear pose component or point is named") {
         s.pose[6 * 2 + 4] = nan_;  // element 2, theta1
         std::vector<double> T(16 * n, sentinel), P(3 * n, sentinel);
-        ASMKIN_CHECK_THROWS_CONTAINING(forward_batch(m, s.arrays(), s.pose.data(), n, T.data()),
-                                       std::invalid_argument, "rear_pose[2]");
-        ASMKIN_CHECK_THROWS_CONTAINING(forward_batch(m, s.arrays(), s.pose.data(), n, T.data()),
-                                       std::invalid_argument, "theta1");
+        ASMKIN_CHECK_THROWS_CONTAINING(forward_batch(m, s.arrays(), s.pose.data(), n, T.data()), std::invalid_argument,
+                                       "rear_pose[2]");
+        ASMKIN_CHECK_THROWS_CONTAINING(forward_batch(m, s.arrays(), s.pose.data(), n, T.data()), std::invalid_argument,
+                                       "theta1");
         CHECK(untouched(T));
         ASMKIN_CHECK_THROWS_CONTAINING(points_batch(m, s.arrays(), nullptr, s.pose.data(), n, P.data()),
                                        std::invalid_argument, "rear_pose[2]");
@@ -274,14 +273,14 @@ TEST_CASE("batch: errors name the element and leave no partial output", "[batch]
         const std::vector<double> right = {a.steer_right, a.steer_right};
         const std::vector<double> left = {a.steer_left, b.steer_left};
         std::vector<double> phi(2, sentinel);
-        const std::string what = what_of<std::invalid_argument>(
-            [&] { steer_angle_batch(m, right.data(), left.data(), 2, phi.data()); });
+        const std::string what =
+            what_of<std::invalid_argument>([&] { steer_angle_batch(m, right.data(), left.data(), 2, phi.data()); });
         CAPTURE(what);
         CHECK(contains(what, "steer_right[1]"));
         CHECK(contains(what, "steer_left[1]"));
         // Consistent pairs give φ; a pair one part in 10⁶ off is caught.
-        CHECK_NOTHROW(steer_angle_batch(m, right.data(), std::vector<double>{a.steer_left, a.steer_left}.data(), 2,
-                                        phi.data()));
+        CHECK_NOTHROW(
+            steer_angle_batch(m, right.data(), std::vector<double>{a.steer_left, a.steer_left}.data(), 2, phi.data()));
         CHECK(close_abs(phi[0], f, 1e-10));
         CHECK(close_abs(phi[1], f, 1e-10));
         const std::vector<double> off = {a.steer_left, a.steer_left * (1 + 1e-6)};
@@ -291,11 +290,32 @@ TEST_CASE("batch: errors name the element and leave no partial output", "[batch]
         ASMKIN_CHECK_THROWS_CONTAINING(steer_angle_batch(m, bad_right.data(), left.data(), 2, phi.data()),
                                        std::domain_error, "steer_right[1]");
         const std::vector<double> bad_left = {0.1, a.steer_left};
-        ASMKIN_CHECK_THROWS_CONTAINING(
-            steer_angle_batch(m, right.data(), bad_left.data(), 2, phi.data()), std::domain_error, "steer_left[0]");
+        ASMKIN_CHECK_THROWS_CONTAINING(steer_angle_batch(m, right.data(), bad_left.data(), 2, phi.data()),
+                                       std::domain_error, "steer_left[0]");
         steer_angle_batch(m, bad_right.data(), std::vector<double>{a.steer_left, a.steer_left}.data(), 2, phi.data(),
                           OutOfRange::return_nan);
         CHECK(close_abs(phi[0], f, 1e-10));
         CHECK(std::isnan(phi[1]));
     }
+}
+
+// The batch form of the chain's 1e300 m bound on positions and points (test_chain.cpp): the block check and
+// the element check agree, and name the element.
+TEST_CASE("batch: positions and points beyond 1e300 m are refused, pose angles are not", "[batch][errors]") {
+    const Mechanism m = paper_like_parts().make();
+    Samples s = inside(m, 4, 75);
+    const std::size_t n = s.n();
+    std::vector<double> T(16 * n, sentinel), P(3 * n, sentinel);
+    s.pose[6 * 2 + 0] = 1e301;  // rear_pose[2].x1
+    ASMKIN_CHECK_THROWS_CONTAINING(forward_batch(m, s.arrays(), s.pose.data(), n, T.data()), std::invalid_argument,
+                                   "rear_pose[2].x1 = 1e+301: must lie within +-1e300 m");
+    CHECK(untouched(T));
+    s.pose[6 * 2 + 0] = 1e300;  // at the bound: kept
+    s.pose[6 * 2 + 5] = 1e301;  // rear_pose[2].phi1, an angle
+    CHECK_NOTHROW(forward_batch(m, s.arrays(), s.pose.data(), n, T.data()));
+    for (double x : T) CHECK(std::isfinite(x));
+    s.points[3 * 1 + 2] = -1e308;
+    ASMKIN_CHECK_THROWS_CONTAINING(points_batch(m, s.arrays(), s.points.data(), nullptr, n, P.data()),
+                                   std::invalid_argument, "point[1][2] = -1e+308: must lie within +-1e300 m");
+    CHECK(untouched(P));
 }

@@ -115,8 +115,8 @@ TEST_CASE("frames: default pose is the world origin", "[chain]") {
 TEST_CASE("point_in_rear, front_center: closed form against the 4x4 product and quaternions", "[chain]") {
     for (const Sample& s : random_samples(9, 80)) {
         const ChainLengths& L = s.lengths;
-        const Eigen::Matrix4d T15 = paper_eq2(L.l1, s.q.theta_r) * paper_eq3(L.l2, s.q.phi) *
-                                    paper_eq4(L.l3, s.q.psi) * paper_eq5(L.l4, s.q.theta_f);
+        const Eigen::Matrix4d T15 = paper_eq2(L.l1, s.q.theta_r) * paper_eq3(L.l2, s.q.phi) * paper_eq4(L.l3, s.q.psi) *
+                                    paper_eq5(L.l4, s.q.theta_f);
         const Eigen::Vector3d expected = T15.block<3, 3>(0, 0) * s.p5 + T15.block<3, 1>(0, 3);
         const Eigen::Vector3d got = point_in_rear(L, s.q, s.p5);
         CHECK(max_abs_diff(got, expected) < 1e-13);
@@ -247,4 +247,32 @@ TEST_CASE("ChainLengths, JointAngles equality", "[chain]") {
     r.psi = 0.0;
     CHECK(q != r);
     CHECK(JointAngles{} == JointAngles{0, 0, 0, 0});
+}
+
+// Found with the fuzz target's geometry (docs/reliability.md): l1 = l2 = 1e308 passed validate(), their sum
+// overflowed to inf in ⁰T₃, and inf·0 in the next 4×4 product gave NaN entries. Lengths, positions and
+// points are now bounded by 1e300 m, where a few sums of them stay finite.
+TEST_CASE("chain: lengths, positions and points beyond 1e300 m are refused (was NaN)", "[chain][errors]") {
+    const JointAngles q{0.1, 0.2, 0.05, -0.1};
+    ChainLengths big = demo;
+    big.l1 = big.l2 = 1e308;
+    ASMKIN_CHECK_THROWS_CONTAINING(big.validate(), std::invalid_argument,
+                                   "ChainLengths.l1 = 1e+308: must be at most 1e300 m");
+    CHECK_THROWS_AS(forward(big, q), std::invalid_argument);
+    ASMKIN_CHECK_THROWS_CONTAINING(T_1_2(1e301, 0.0), std::invalid_argument, "l1 = 1e+301: must be at most 1e300 m");
+    ASMKIN_CHECK_THROWS_CONTAINING(point_in_rear(demo, q, Eigen::Vector3d(0, 1e308, 0)), std::invalid_argument,
+                                   "point[1] = 1e+308: must lie within +-1e300 m");
+    ASMKIN_CHECK_THROWS_CONTAINING(forward(demo, q, RearPose{0, 0, -1e301, 0, 0, 0}), std::invalid_argument,
+                                   "rear_pose.z1 = -1e+301: must lie within +-1e300 m");
+    // The pose's angles are angles: any finite value.
+    CHECK(forward(demo, q, RearPose{0, 0, 0, 1e301, 1e302, -1e303}).allFinite());
+    // At the bound everything is finite. At q = 0 and the zero pose, O5 = (l1 + l2 + l3 + l4, 0, 0) by hand.
+    const ChainLengths edge{1e300, 1e300, 1e300, 1e300};
+    const Eigen::Matrix4d T = forward(edge, JointAngles{});
+    CHECK(close_rel(T(0, 3), 4e300, 1e-15));
+    CHECK(T.allFinite());
+    const RearPose far{1e300, -1e300, 1e300, 0.3, -0.2, 0.1};
+    CHECK(forward(edge, q, far).allFinite());
+    CHECK(point_in_world(edge, q, Eigen::Vector3d(1e300, -1e300, 1e300), far).allFinite());
+    for (const auto& F : frames(edge, q, far)) CHECK(F.allFinite());
 }

@@ -187,8 +187,7 @@ TEST_CASE("CylinderLinkage: dead centres, extreme lengths and the branch", "[cyl
     }
 }
 
-TEST_CASE("CylinderLinkage: a length exactly at a branch extreme returns the dead-centre angle",
-          "[cylinder_linkage]") {
+TEST_CASE("CylinderLinkage: a length exactly at a branch extreme returns the dead-centre angle", "[cylinder_linkage]") {
     for (const Pins& p : random_pins(15, 100)) {
         const CylinderLinkage L = CylinderLinkage::from_pins(p.fixed, p.moving);
         CAPTURE(p.fixed.x(), p.fixed.y(), p.moving.x(), p.moving.y());
@@ -264,4 +263,57 @@ TEST_CASE("CylinderLinkage: equality", "[cylinder_linkage]") {
     CHECK(a != CylinderLinkage(0.05, 0.01, 0.021));
     CHECK(a != CylinderLinkage(0.05, 0.011, 0.02));
     CHECK(a != CylinderLinkage(0.051, 0.01, 0.02));
+}
+
+// Fuzz findings (docs/reliability.md). δ = atan2(ks, kc) rounds to ±π once |ks| < ulp(π)/2 · |kc| with
+// kc < 0, and then the neutral branch (δ, δ + π) or (δ − π, δ) no longer contains θ = 0: joint_range
+// returned ranges with lo = 0 or hi = 0.
+TEST_CASE("CylinderLinkage: a ks negligible against kc is a dead centre to rounding (fuzz)",
+          "[cylinder_linkage][errors]") {
+    // The fuzzer's coefficients, and a hand case: ks = 1e-16 against kc = −1 (π − 1e-16 rounds to π).
+    ASMKIN_CHECK_THROWS_CONTAINING(
+        CylinderLinkage(4.7136937785702206e+285, -8.1547451149984569e+121, -2.3534382795435191e-185),
+        std::invalid_argument, "negligible against kc = -8.154745114998457e+121");
+    ASMKIN_CHECK_THROWS_CONTAINING(CylinderLinkage(2.0, -1.0, 1e-16), std::invalid_argument,
+                                   "ks = 1e-16: negligible against kc = -1, so the neutral position is a dead "
+                                   "centre to rounding");
+    // A moving pin 1e-72 m from the axis, the other 3e96 m away (the fuzzer's from_pins).
+    CHECK_THROWS_AS(CylinderLinkage::from_pins(Eigen::Vector2d(1.999159279692682e+37, 3.1783490361081301e+96),
+                                               Eigen::Vector2d(-1.4586893792465079e-244, 6.4838680192340762e-72)),
+                    std::invalid_argument);
+    // Ten times larger, δ = π − 1e-15 is representable: the branch (δ − π, δ) holds 0.
+    const CylinderLinkage ok(2.0, -1.0, 1e-15);
+    CHECK(ok.branch().lo < 0.0);
+    CHECK(ok.branch().hi > 0.0);
+    // With kc > 0, δ = atan2(ks, kc) ≈ ks/kc stays positive down to the underflow of the ratio.
+    CHECK(CylinderLinkage(2.0, 1.0, 1e-300).branch().hi == 1e-300);
+    CHECK_THROWS_AS(CylinderLinkage(2e300, 1e300, 1e-300), std::invalid_argument);  // δ underflows to 0
+}
+
+TEST_CASE("CylinderLinkage: squared lengths that overflow are refused (was max_length() = inf)",
+          "[cylinder_linkage][errors]") {
+    // R = √2·1e308 is finite, k0 + R is not.
+    ASMKIN_CHECK_THROWS_CONTAINING(CylinderLinkage(1.7e308, 1e308, 1e308), std::invalid_argument,
+                                   "the squared lengths overflow");
+    const CylinderLinkage big(4e307, 1e307, 1e307);  // k0 + R = 5.4e307: kept
+    CHECK(std::isfinite(big.max_length()));
+    CHECK(std::isfinite(big.length(2.0)));
+}
+
+// Fuzz finding (docs/reliability.md): pins that meet at θ = 0 have k0 = −kc, and k0 + kc rounded below 0,
+// so neutral_length() was √(negative) = NaN while length(0) (clamped) was 0.
+TEST_CASE("CylinderLinkage: neutral_length() is l(0) where the pins meet at the neutral position (fuzz)",
+          "[cylinder_linkage]") {
+    // The fuzzer's pins, 1e-127 m from the axis and nearly on top of each other.
+    const CylinderLinkage L =
+        CylinderLinkage::from_pins(Eigen::Vector2d(-2.4983353906948992e-127, -2.4983353906949635e-127),
+                                   Eigen::Vector2d(-2.4983353906949635e-127, -2.4983353906949635e-127));
+    CHECK(L.k0() + L.kc() < 0.0);  // the rounding this guards against
+    CHECK(L.neutral_length() == 0.0);
+    CHECK(L.neutral_length() == L.length(0.0));
+    // Hand case at unit scale: a = (1, 0) and b = a turned by 1e-4 rad: l(0) = |a − b| = 2 sin(0.5e-4).
+    const CylinderLinkage M =
+        CylinderLinkage::from_pins(Eigen::Vector2d(1, 0), Eigen::Vector2d(std::cos(1e-4), std::sin(1e-4)));
+    CHECK(close_rel(M.neutral_length(), 2 * std::sin(0.5e-4), 1e-6));
+    CHECK(M.neutral_length() == M.length(0.0));
 }

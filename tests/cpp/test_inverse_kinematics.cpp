@@ -245,7 +245,8 @@ TEST_CASE("orientation_ik: an unreachable target raises with the nearest solutio
         p.psi = std::clamp(p.psi + rng.uniform(-1e-3, 1e-3), m.roll_limits().lo, m.roll_limits().hi);
         p.theta_f = std::clamp(p.theta_f + rng.uniform(-1e-3, 1e-3), r.front_pitch.lo, r.front_pitch.hi);
         // Compare squared Frobenius distances (monotone in the angle, and precise near the minimum).
-        CHECK((paper_R15(m.chain(), p) - Y).squaredNorm() >= (paper_R15(m.chain(), y.joints) - Y).squaredNorm() - 1e-14);
+        CHECK((paper_R15(m.chain(), p) - Y).squaredNorm() >=
+              (paper_R15(m.chain(), y.joints) - Y).squaredNorm() - 1e-14);
     }
 }
 
@@ -254,8 +255,8 @@ TEST_CASE("orientation_ik: input validation names the argument", "[ik][orientati
     Eigen::Matrix3d R = Eigen::Matrix3d::Identity();
     R(0, 1) = nan_;
     ASMKIN_CHECK_THROWS_CONTAINING(orientation_ik(m, R), std::invalid_argument, "R[0, 1] = nan");
-    ASMKIN_CHECK_THROWS_CONTAINING(orientation_ik(m, 1.1 * Eigen::Matrix3d::Identity(), {}, "Q"),
-                                   std::invalid_argument, "Q: not a rotation matrix");
+    ASMKIN_CHECK_THROWS_CONTAINING(orientation_ik(m, 1.1 * Eigen::Matrix3d::Identity(), {}, "Q"), std::invalid_argument,
+                                   "Q: not a rotation matrix");
     const Eigen::Matrix3d reflection = Eigen::Vector3d(1, 1, -1).asDiagonal();
     ASMKIN_CHECK_THROWS_CONTAINING(orientation_ik(m, reflection), std::invalid_argument, "det = -1");
     // A rotation off by 1e-8 is accepted (and projected onto SO(3)).
@@ -389,4 +390,46 @@ TEST_CASE("position_ik: input validation names the argument", "[ik][position][er
     o.tolerance = -1;
     ASMKIN_CHECK_THROWS_CONTAINING(position_ik(m, Eigen::Vector3d(1, 0, 0), o), std::invalid_argument,
                                    "PositionIKOptions.tolerance = -1");
+}
+
+// Fuzz finding (docs/reliability.md): |O5 − target| squared overflowed past 1e154 m (residual = inf, and
+// every candidate tied, so the search kept its first point); from about 1e12 m residuals already rounded
+// to ties and the "nearest" solution was the neutral position whatever the direction.
+TEST_CASE("position_ik: a target far beyond the reach gets the nearest point for its direction (fuzz)",
+          "[ik][position][unreachable]") {
+    const Mechanism m = paper_like_parts().make();
+    const ChainLengths& L = m.chain();
+    PositionIKOptions o;
+    o.on_unreachable = Unreachable::nearest;
+    // Along +x the nearest point is the neutral O5 = (l1 + l2 + l3 + l4, 0, 0), the only one with that x.
+    for (const double d : {1e160, 1e200, 1e300}) {
+        CAPTURE(d);
+        const IKSolution s = position_ik(m, Eigen::Vector3d(d, 0, 0), o);
+        CHECK_FALSE(s.reachable);
+        CHECK(std::abs(s.joints.theta_r) <= 1e-6);
+        CHECK(std::abs(s.joints.phi) <= 1e-6);
+        CHECK(std::abs(s.joints.theta_f) <= 1e-6);
+        CHECK(close_rel(s.residual, d, 1e-15));
+    }
+    // The nearest point s(D) to D·u maximises 2D s·u − |s|², so s(D)·u cannot decrease with D (add the two
+    // optimality inequalities of D1 < D2). Against a target 1e3 m away, which the search resolves:
+    const Eigen::Vector3d u(0.6, 0.8, 0.0);
+    const double near_projection = paper_O5(L, position_ik(m, 1e3 * u, o).joints).dot(u);
+    for (const double d : {1e12, 1e20, 1e300}) {
+        CAPTURE(d);
+        const IKSolution s = position_ik(m, d * u, o);
+        CHECK(in_box(m, s.joints));
+        CHECK(paper_O5(L, s.joints).dot(u) >= near_projection - 1e-9);
+        CHECK(close_rel(s.residual, d, 1e-9));
+    }
+    // Raised, the nearest solution is as finite.
+    try {
+        position_ik(m, Eigen::Vector3d(-4.1614952638158346e+160, 2.3e-306, 0.0));
+        FAIL("no UnreachableError");
+    } catch (const UnreachableError& e) {
+        CHECK(std::isfinite(e.nearest().residual));
+    }
+    // Beyond ±1e300 m a coordinate is refused, as everywhere in the chain.
+    ASMKIN_CHECK_THROWS_CONTAINING(position_ik(m, Eigen::Vector3d(0, 0, -1e301)), std::invalid_argument,
+                                   "target[2] = -1e+301: must lie within +-1e300 m");
 }

@@ -111,16 +111,16 @@ TEST_CASE("joint_range: single cylinder ending at both stroke limits", "[joint_r
 }
 
 TEST_CASE("joint_range: two cylinders, the tighter end of each side wins", "[joint_range]") {
-    const JointRange r = joint_range(
-        {{Cylinder::steer_right, linkage_of(pins_a)}, {Cylinder::steer_left, linkage_of(pins_b)}}, spec);
+    const JointRange r =
+        joint_range({{Cylinder::steer_right, linkage_of(pins_a)}, {Cylinder::steer_left, linkage_of(pins_b)}}, spec);
     // hi: a at asin(1/6) ≈ 0.167 before b at ≈ 0.551; lo: b at ≈ −0.615 before a's dead centre −π/2.
     CHECK(r.hi == Approx(std::asin(1.0 / 6.0)).epsilon(1e-12));
     CHECK(r.hi_limit == RangeLimit{Cylinder::steer_right, LimitKind::min_length});
     CHECK(r.lo == Approx(std::asin((0.0314 - 0.203 * 0.203) / 0.017)).epsilon(1e-12));
     CHECK(r.lo_limit == RangeLimit{Cylinder::steer_left, LimitKind::max_length});
     // The order of the list does not matter.
-    const JointRange s = joint_range(
-        {{Cylinder::steer_left, linkage_of(pins_b)}, {Cylinder::steer_right, linkage_of(pins_a)}}, spec);
+    const JointRange s =
+        joint_range({{Cylinder::steer_left, linkage_of(pins_b)}, {Cylinder::steer_right, linkage_of(pins_a)}}, spec);
     CHECK(s == r);
 }
 
@@ -128,7 +128,8 @@ TEST_CASE("joint_range: against scan and bisection for random pins", "[joint_ran
     Random rng(51);
     int tested = 0, dead_centres = 0;
     while (tested < 150) {
-        const Pins p{{rng.uniform(-0.3, 0.3), rng.uniform(-0.3, 0.3)}, {rng.uniform(-0.3, 0.3), rng.uniform(-0.3, 0.3)}};
+        const Pins p{{rng.uniform(-0.3, 0.3), rng.uniform(-0.3, 0.3)},
+                     {rng.uniform(-0.3, 0.3), rng.uniform(-0.3, 0.3)}};
         const double l0 = pin_length(p, 0.0);
         if (!(l0 > spec.min_length() + 1e-3 && l0 < spec.max_length() - 1e-3)) continue;
         const double cr = p.fixed.x() * p.moving.y() - p.fixed.y() * p.moving.x();
@@ -160,10 +161,10 @@ TEST_CASE("joint_range: errors", "[joint_range][errors]") {
         ASMKIN_CHECK_THROWS_CONTAINING(joint_range({{Cylinder::front_pitch, linkage_of(too_short)}}, spec),
                                        std::invalid_argument, "front_pitch");
         // One bad cylinder among good ones.
-        ASMKIN_CHECK_THROWS_CONTAINING(joint_range({{Cylinder::steer_right, linkage_of(pins_a)},
-                                                    {Cylinder::steer_left, linkage_of(too_long)}},
-                                                   spec),
-                                       std::invalid_argument, "steer_left");
+        ASMKIN_CHECK_THROWS_CONTAINING(
+            joint_range({{Cylinder::steer_right, linkage_of(pins_a)}, {Cylinder::steer_left, linkage_of(too_long)}},
+                        spec),
+            std::invalid_argument, "steer_left");
     }
     SECTION("an invalid cylinder spec throws std::invalid_argument") {
         CHECK_THROWS_AS(joint_range({{Cylinder::rear_pitch, linkage_of(pins_a)}}, CylinderSpec{0.0, 0.05}),
@@ -225,8 +226,7 @@ TEST_CASE("joint_range: reference mechanism, each range end's limiting cylinder 
     check_range_ends(*m);
 }
 
-TEST_CASE("joint_range: paper-like test design, each range end's limiting cylinder is at its limit",
-          "[joint_range]") {
+TEST_CASE("joint_range: paper-like test design, each range end's limiting cylinder is at its limit", "[joint_range]") {
     check_range_ends(paper_like_parts().make());
 }
 
@@ -241,8 +241,8 @@ TEST_CASE("joint_range: to_string and equality", "[joint_range]") {
     CHECK_THROWS_AS(to_string(static_cast<Cylinder>(17)), std::invalid_argument);
     CHECK_THROWS_AS(to_string(static_cast<LimitKind>(17)), std::invalid_argument);
 
-    const JointRange a{-0.2, 0.3, {Cylinder::rear_pitch, LimitKind::max_length},
-                       {Cylinder::rear_pitch, LimitKind::min_length}};
+    const JointRange a{
+        -0.2, 0.3, {Cylinder::rear_pitch, LimitKind::max_length}, {Cylinder::rear_pitch, LimitKind::min_length}};
     JointRange b = a;
     CHECK(a == b);
     b.hi_limit.kind = LimitKind::dead_centre;
@@ -250,7 +250,8 @@ TEST_CASE("joint_range: to_string and equality", "[joint_range]") {
     b = a;
     b.lo = -0.21;
     CHECK(a != b);
-    CHECK(RangeLimit{Cylinder::steer_left, LimitKind::min_length} != RangeLimit{Cylinder::steer_right, LimitKind::min_length});
+    CHECK(RangeLimit{Cylinder::steer_left, LimitKind::min_length} !=
+          RangeLimit{Cylinder::steer_right, LimitKind::min_length});
 }
 
 TEST_CASE("CylinderSpec: the paper's type, contains, validation", "[joint_range][cylinder_spec]") {

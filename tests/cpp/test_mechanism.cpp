@@ -23,8 +23,6 @@ namespace {
 constexpr double nan_ = std::numeric_limits<double>::quiet_NaN();
 constexpr double inf_ = std::numeric_limits<double>::infinity();
 
-
-
 const JointRange& range_of(const Mechanism& m, Cylinder c) {
     switch (c) {
         case Cylinder::rear_pitch: return m.joint_ranges().rear_pitch;
@@ -91,9 +89,7 @@ void check_paper_targets(const Mechanism& m) {
 
 }  // namespace
 
-TEST_CASE("Mechanism::reference constructs", "[mechanism][reference]") {
-    REQUIRE_NOTHROW(Mechanism::reference());
-}
+TEST_CASE("Mechanism::reference constructs", "[mechanism][reference]") { REQUIRE_NOTHROW(Mechanism::reference()); }
 
 TEST_CASE("Mechanism::reference: joint ranges and moment arms against the paper (section 5)",
           "[mechanism][reference][paper]") {
@@ -394,7 +390,7 @@ TEST_CASE("Mechanism: neutral position exactly at a stroke end is not strictly i
 }
 
 TEST_CASE("Mechanism: bad RollLimits throw std::invalid_argument", "[mechanism][errors]") {
-    const std::vector<RollLimits> bad = {{0.1, 0.5},  {-0.5, -0.1}, {0.0, 0.0},  {-4.0, 0.5},
+    const std::vector<RollLimits> bad = {{0.1, 0.5},  {-0.5, -0.1}, {0.0, 0.0},   {-4.0, 0.5},
                                          {-0.5, 4.0}, {nan_, 0.5},  {-0.5, nan_}, {-inf_, 0.5}};
     for (const RollLimits& r : bad) {
         CAPTURE(r.lo, r.hi);

@@ -9,7 +9,9 @@
 
 #include <cmath>
 #include <functional>
+#include <stdexcept>
 
+#include "asmkin/mechanism.hpp"
 #include "asmkin/paper.hpp"
 #include "test_support.hpp"
 
@@ -64,7 +66,7 @@ TEST_CASE("paper: steer elongation, eq. (14)", "[paper][steer]") {
             const double phi = rng.angle_off_zero();
             CAPTURE(phi);
             const double l = std::sqrt(steer_right_sq(g, phi));
-            const double delta = l - l0;                           // elongation of BC
+            const double delta = l - l0;                            // elongation of BC
             const double truth = steer_right_sq(g, phi) - l0 * l0;  // l_BC'² − l_BC²
             // As printed, Δ(Δ + l_BC) ≠ the right side (E2).
             CHECK(rel_residual(printed::eq14_lhs(g, delta), printed::eq14_rhs(g, phi)) > disagree);
@@ -147,7 +149,7 @@ TEST_CASE("paper: rear pitch, eqs. (23) and (24)", "[paper][rear_pitch]") {
             CAPTURE(t);
             const double l_sq = rear_sq(g, t);
             const double delta = std::sqrt(l_sq) - l0;  // elongation of EF
-            const double truth = l_sq - l0_sq;           // l_EF'² − l_EF²
+            const double truth = l_sq - l0_sq;          // l_EF'² − l_EF²
             // As printed (E5): the two sides disagree.
             CHECK(rel_residual(printed::eq23_lhs(g, delta), printed::eq23_rhs(g, t)) > disagree);
             CHECK(rel_residual(printed::eq23_lhs(g, delta), truth) > disagree);
@@ -179,7 +181,7 @@ TEST_CASE("paper: front pitch, eq. (27)", "[paper][front_pitch]") {
             CAPTURE(t);
             const double l_sq = front_sq(g, t);
             const double delta = std::sqrt(l_sq) - l0;  // elongation of CD
-            const double truth = l_sq - l0_sq;           // l_C'D² − l_CD²
+            const double truth = l_sq - l0_sq;          // l_C'D² − l_CD²
             // As printed: the left side is right, the right side has the wrong sign (E6).
             CHECK(close_rel(printed::eq27_lhs(g, delta), truth, agree, scale));
             CHECK(rel_residual(printed::eq27_lhs(g, delta), printed::eq27_rhs(g, t)) > disagree);
@@ -190,4 +192,24 @@ TEST_CASE("paper: front pitch, eq. (27)", "[paper][front_pitch]") {
             CHECK(close_rel(corrected::eq27_lhs(g, delta), corrected::eq27_rhs(g, t), agree, scale));
         }
     }
+}
+
+// Fuzz finding (docs/reliability.md): finite but huge arguments made the unscaled forms overflow, and
+// tiny dimensions a 0/0, returned as ±inf or NaN; now std::domain_error.
+TEST_CASE("paper: a value that is not finite is reported, not returned (fuzz)", "[paper][errors]") {
+    const SteerGeometry s = Mechanism::reference().steer();
+    // Δ(Δ + 2 l_BC) with Δ = 1.9e185: Δ² = 3.6e370 overflows (the fuzzer's case, eq. (16)).
+    ASMKIN_CHECK_THROWS_CONTAINING(corrected::eq16_lhs(s, 1.9e185), std::domain_error,
+                                   "paper::corrected::eq16_lhs = -inf: not finite");
+    ASMKIN_CHECK_THROWS_CONTAINING(printed::eq14_lhs(s, 1e200), std::domain_error,
+                                   "paper::printed::eq14_lhs = inf: not finite");
+    // Pin dimensions of 4.4e291 m: their products overflow in eq. (11).
+    const SteerGeometry huge{4.4e291, 4.4e291, 4.4e291, 4.4e291};
+    CHECK_THROWS_AS(printed::eq11_bc_squared(huge, 0.25), std::domain_error);
+    // Dimensions of 1e-200 m: both sides of the ratio in eq. (17) underflow to 0.
+    const SteerGeometry tiny{1e-200, 1e-200, 1e-200, 1e-200};
+    CHECK_THROWS_AS(corrected::eq17_beta2(tiny), std::domain_error);
+    // Large but representable: 1e100 m dimensions at φ = 0 give (ab/2 − cd/2)² + (ge + gf)² = 4e200 by hand.
+    const SteerGeometry large{1e100, 1e100, 1e100, 1e100};
+    CHECK(close_rel(printed::eq13_neutral_squared(large), 4e200, 1e-15));
 }

@@ -81,14 +81,13 @@ inline bool contains(const std::string& text, const std::string& part) { return 
 }  // namespace asmkin_test
 
 // CHECK that `expr` throws Ex whose what() contains `text`.
-#define ASMKIN_CHECK_THROWS_CONTAINING(expr, Ex, text)                                                   \
-    do {                                                                                                 \
-        const std::string asmkin_what_ = ::asmkin_test::what_of<Ex>([&] { (void)(expr); });              \
-        INFO("expression: " #expr "\nexpected " #Ex " containing \"" << (text) << "\"\nwhat(): "         \
-                                                                      << asmkin_what_);                  \
-        CHECK(::asmkin_test::contains(asmkin_what_, text));                                              \
-        CHECK_FALSE(::asmkin_test::contains(asmkin_what_, "<no exception>"));                            \
-        CHECK_FALSE(::asmkin_test::contains(asmkin_what_, "<other exception"));                          \
+#define ASMKIN_CHECK_THROWS_CONTAINING(expr, Ex, text)                                                             \
+    do {                                                                                                           \
+        const std::string asmkin_what_ = ::asmkin_test::what_of<Ex>([&] { (void)(expr); });                        \
+        INFO("expression: " #expr "\nexpected " #Ex " containing \"" << (text) << "\"\nwhat(): " << asmkin_what_); \
+        CHECK(::asmkin_test::contains(asmkin_what_, text));                                                        \
+        CHECK_FALSE(::asmkin_test::contains(asmkin_what_, "<no exception>"));                                      \
+        CHECK_FALSE(::asmkin_test::contains(asmkin_what_, "<other exception"));                                    \
     } while (false)
 
 namespace asmkin_test {
@@ -124,37 +123,25 @@ inline Eigen::Matrix4d paper_eq1(double x1, double y1, double z1, double psi1, d
 // Eq. (1), middle line: the four printed factors Trans(x1, y1, z1), Rot(z, φ1), Rot(y, θ1), Rot(x, ψ1).
 inline Eigen::Matrix4d paper_trans(double x, double y, double z) {
     Eigen::Matrix4d T;
-    T << 1, 0, 0, x,
-         0, 1, 0, y,
-         0, 0, 1, z,
-         0, 0, 0, 1;
+    T << 1, 0, 0, x, 0, 1, 0, y, 0, 0, 1, z, 0, 0, 0, 1;
     return T;
 }
 inline Eigen::Matrix4d paper_rot_z(double a) {
     const double c = std::cos(a), s = std::sin(a);
     Eigen::Matrix4d T;
-    T << c, -s, 0, 0,
-         s,  c, 0, 0,
-         0,  0, 1, 0,
-         0,  0, 0, 1;
+    T << c, -s, 0, 0, s, c, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1;
     return T;
 }
 inline Eigen::Matrix4d paper_rot_y(double a) {
     const double c = std::cos(a), s = std::sin(a);
     Eigen::Matrix4d T;
-    T <<  c, 0, s, 0,
-          0, 1, 0, 0,
-         -s, 0, c, 0,
-          0, 0, 0, 1;
+    T << c, 0, s, 0, 0, 1, 0, 0, -s, 0, c, 0, 0, 0, 0, 1;
     return T;
 }
 inline Eigen::Matrix4d paper_rot_x(double a) {
     const double c = std::cos(a), s = std::sin(a);
     Eigen::Matrix4d T;
-    T << 1, 0,  0, 0,
-         0, c, -s, 0,
-         0, s,  c, 0,
-         0, 0,  0, 1;
+    T << 1, 0, 0, 0, 0, c, -s, 0, 0, s, c, 0, 0, 0, 0, 1;
     return T;
 }
 
@@ -162,40 +149,28 @@ inline Eigen::Matrix4d paper_rot_x(double a) {
 inline Eigen::Matrix4d paper_eq2(double l1, double theta_r) {
     const double c = std::cos(theta_r), s = std::sin(theta_r);
     Eigen::Matrix4d T;
-    T <<  c, 0, s, l1,
-          0, 1, 0, 0,
-         -s, 0, c, 0,
-          0, 0, 0, 1;
+    T << c, 0, s, l1, 0, 1, 0, 0, -s, 0, c, 0, 0, 0, 0, 1;
     return T;
 }
 // Eq. (3): ²T₃.
 inline Eigen::Matrix4d paper_eq3(double l2, double phi) {
     const double c = std::cos(phi), s = std::sin(phi);
     Eigen::Matrix4d T;
-    T << c, -s, 0, l2,
-         s,  c, 0, 0,
-         0,  0, 1, 0,
-         0,  0, 0, 1;
+    T << c, -s, 0, l2, s, c, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1;
     return T;
 }
 // Eq. (4): ³T₄.
 inline Eigen::Matrix4d paper_eq4(double l3, double psi) {
     const double c = std::cos(psi), s = std::sin(psi);
     Eigen::Matrix4d T;
-    T << 1, 0,  0, l3,
-         0, c, -s, 0,
-         0, s,  c, 0,
-         0, 0,  0, 1;
+    T << 1, 0, 0, l3, 0, c, -s, 0, 0, s, c, 0, 0, 0, 0, 1;
     return T;
 }
 // Eq. (5): ⁴T₅.
 inline Eigen::Matrix4d paper_eq5(double l4, double theta_f) {
     const double c = std::cos(theta_f), s = std::sin(theta_f);
     Eigen::Matrix4d T;
-    T <<  c, 0, s,  l4 * c,
-          0, 1, 0,  0,
-         -s, 0, c, -l4 * s,
-          0, 0, 0,  1;
+    T << c, 0, s, l4 * c, 0, 1, 0, 0, -s, 0, c, -l4 * s, 0, 0, 0, 1;
     return T;
 }
 
@@ -251,7 +226,8 @@ inline double front_sq(const asmkin::FrontPitchGeometry& g, double theta_f) {
 
 // The four cylinders, in the order of asmkin::Cylinder.
 inline const std::vector<asmkin::Cylinder> all_cylinders = {asmkin::Cylinder::steer_right, asmkin::Cylinder::steer_left,
-                                                            asmkin::Cylinder::rear_pitch, asmkin::Cylinder::front_pitch};
+                                                            asmkin::Cylinder::rear_pitch,
+                                                            asmkin::Cylinder::front_pitch};
 
 // The pin-to-pin length of cylinder `c` of `m` at its joint angle t, from the pin coordinates above.
 inline double pin_length(const asmkin::Mechanism& m, asmkin::Cylinder c, double t) {
@@ -322,12 +298,8 @@ struct Parts {
 // |dl/dθ| ≥ 0.035, 0.097, 0.041 m over the ranges. The kinematic tests run on it whether or not the
 // reference design currently constructs.
 inline Parts paper_like_parts() {
-    return {{0.600, 0.100, 0.150, 0.600},
-            {0.204, 0.079, 0.023, 0.142},
-            {0.086, 0.101, 0.175, 0.115, 0.081},
-            {0.052, 0.031, 0.199},
-            asmkin::CylinderSpec::paper(),
-            {-0.5, 0.5}};
+    return {{0.600, 0.100, 0.150, 0.600}, {0.204, 0.079, 0.023, 0.142},  {0.086, 0.101, 0.175, 0.115, 0.081},
+            {0.052, 0.031, 0.199},        asmkin::CylinderSpec::paper(), {-0.5, 0.5}};
 }
 
 // The designs the generic Mechanism tests run on: the paper-like test design, and the reference

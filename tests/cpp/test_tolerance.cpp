@@ -330,7 +330,8 @@ TEST_CASE("monte carlo: bad input names the argument", "[tolerance]") {
     ASMKIN_CHECK_THROWS_CONTAINING(monte_carlo_ranges(m, all(0.001), 0, 1), std::invalid_argument, "samples = 0");
     ASMKIN_CHECK_THROWS_CONTAINING(monte_carlo_ranges(m, all(0.001), max_monte_carlo_samples + 1, 1),
                                    std::invalid_argument, "samples = 10000001: must be 1 to 10000000");
-    ASMKIN_CHECK_THROWS_CONTAINING(monte_carlo_ranges(m, all(0.001), 10, 1, 5000), std::invalid_argument, "threads = 5000");
+    ASMKIN_CHECK_THROWS_CONTAINING(monte_carlo_ranges(m, all(0.001), 10, 1, 5000), std::invalid_argument,
+                                   "threads = 5000");
     PinTolerances bad = all(0.001);
     bad[6].tolerance = -0.001;
     ASMKIN_CHECK_THROWS_CONTAINING(monte_carlo_ranges(m, bad, 10, 1), std::invalid_argument,

@@ -46,8 +46,7 @@ TEST_CASE("rot: hand values of quarter turns", "[transforms]") {
         const Eigen::Matrix4d R = rot(a, 0.8);
         CHECK(max_abs_diff(R * point(0, 0, 0), point(0, 0, 0)) == 0.0);
         CHECK(max_abs_diff(R.row(3), Eigen::RowVector4d(0, 0, 0, 1)) == 0.0);
-        CHECK(max_abs_diff(R.block<3, 3>(0, 0).transpose() * R.block<3, 3>(0, 0), Eigen::Matrix3d::Identity()) <
-              1e-15);
+        CHECK(max_abs_diff(R.block<3, 3>(0, 0).transpose() * R.block<3, 3>(0, 0), Eigen::Matrix3d::Identity()) < 1e-15);
         CHECK(std::abs(R.block<3, 3>(0, 0).determinant() - 1.0) < 1e-15);
         CHECK(max_abs_diff(rot(a, 0.0), Eigen::Matrix4d::Identity()) == 0.0);
     }
@@ -95,8 +94,8 @@ TEST_CASE("rot, trans: non-finite arguments throw std::invalid_argument", "[tran
 
 TEST_CASE("T_0_1: eq. (1) expanded matrix, element by element", "[transforms][eq1]") {
     Random rng(101);
-    std::vector<RearPose> poses = {{}, {1, 2, 3, 0, 0, 0}, {0, 0, 0, 0.4, 0, 0}, {0, 0, 0, 0, -0.6, 0},
-                                   {0, 0, 0, 0, 0, 1.1}};
+    std::vector<RearPose> poses = {
+        {}, {1, 2, 3, 0, 0, 0}, {0, 0, 0, 0.4, 0, 0}, {0, 0, 0, 0, -0.6, 0}, {0, 0, 0, 0, 0, 1.1}};
     for (int i = 0; i < 40; ++i) {
         poses.push_back({rng.uniform(-5, 5), rng.uniform(-5, 5), rng.uniform(-5, 5), rng.uniform(-pi, pi),
                          rng.uniform(-pi, pi), rng.uniform(-pi, pi)});
@@ -108,8 +107,8 @@ TEST_CASE("T_0_1: eq. (1) expanded matrix, element by element", "[transforms][eq
         CHECK(max_abs_diff(T, expanded) < 1e-14);
         // The printed factors of the first line multiply out to the printed expansion (checks the
         // transcription of the paper, and eq. (1)'s algebra).
-        const Eigen::Matrix4d product = paper_trans(p.x1, p.y1, p.z1) * paper_rot_z(p.phi1) *
-                                        paper_rot_y(p.theta1) * paper_rot_x(p.psi1);
+        const Eigen::Matrix4d product =
+            paper_trans(p.x1, p.y1, p.z1) * paper_rot_z(p.phi1) * paper_rot_y(p.theta1) * paper_rot_x(p.psi1);
         CHECK(max_abs_diff(product, expanded) < 1e-14);
     }
 }
@@ -148,7 +147,7 @@ TEST_CASE("RearPose equality", "[transforms]") {
 }
 
 TEST_CASE("T_1_2 .. T_4_5: eqs. (2)-(5) printed matrices, element by element", "[transforms][chain]") {
-    const std::vector<double> lengths = {0.0, 0.1, 0.6, 1.7};
+    const std::vector<double> lengths = {0.1, 0.6, 1.7};  // link lengths are positive (T_1_2 .. T_4_5 check)
     for (double l : lengths) {
         for (double a : sample_angles) {
             CAPTURE(l, a);

@@ -34,8 +34,6 @@ Mechanism hydraulic_mechanism() {
     return p.make();
 }
 
-
-
 // dl/dθ by a central difference of the pin distance.
 double fd_arm(const Mechanism& m, Cylinder c, double t, double h = 1e-6) {
     return (pin_length(m, c, t + h) - pin_length(m, c, t - h)) / (2 * h);
@@ -104,8 +102,7 @@ TEST_CASE("CylinderSpec: optional bore and rod diameters", "[transmission][cylin
         CHECK(hydraulic_mechanism() != paper_like_parts().make());
         // The diameters do not change the kinematics.
         CHECK(hydraulic_mechanism().joint_ranges().steer == paper_like_parts().make().joint_ranges().steer);
-        CHECK(hydraulic_mechanism().joint_ranges().front_pitch ==
-              paper_like_parts().make().joint_ranges().front_pitch);
+        CHECK(hydraulic_mechanism().joint_ranges().front_pitch == paper_like_parts().make().joint_ranges().front_pitch);
     }
 }
 
@@ -161,8 +158,7 @@ TEST_CASE("Oil volumes: pi/4 D^2 dl on the cap side, pi/4 (D^2 - d^2) dl out of 
     CHECK(none.cap == 0.0);
     CHECK(none.rod == 0.0);
 
-    ASMKIN_CHECK_THROWS_CONTAINING(displaced_volume(CylinderSpec::paper(), dl), std::invalid_argument,
-                                   "bore_diameter");
+    ASMKIN_CHECK_THROWS_CONTAINING(displaced_volume(CylinderSpec::paper(), dl), std::invalid_argument, "bore_diameter");
     ASMKIN_CHECK_THROWS_CONTAINING(displaced_volume(s, nan_), std::invalid_argument, "delta_length = nan");
 
     SECTION("per cylinder, the rear pitch pair and the total") {
@@ -260,7 +256,8 @@ TEST_CASE("Force: torque = n F dl/dtheta, by virtual work against the pins", "[t
     const double t = 0.1;
     CHECK(joint_torque(m, Cylinder::rear_pitch, t, F) ==
           Approx(2 * F * m.linkage(Cylinder::rear_pitch).moment_arm(t)).epsilon(1e-15));
-    ASMKIN_CHECK_THROWS_CONTAINING(joint_torque(m, Cylinder::rear_pitch, t, nan_), std::invalid_argument, "force = nan");
+    ASMKIN_CHECK_THROWS_CONTAINING(joint_torque(m, Cylinder::rear_pitch, t, nan_), std::invalid_argument,
+                                   "force = nan");
 }
 
 TEST_CASE("Force: steer push-pull signs and sum", "[transmission]") {
@@ -295,7 +292,7 @@ TEST_CASE("Force: cylinder force from the chamber pressures", "[transmission]") 
     const double Ap = pi / 4 * bore * bore, Aa = pi / 4 * (bore * bore - rod * rod);
     CHECK(cylinder_force(s, 16e6, 0.0) == Approx(16e6 * Ap).epsilon(1e-14));  // 20.1 kN pushing
     CHECK(cylinder_force(s, 16e6, 0.0) == Approx(20106.19).epsilon(1e-6));
-    CHECK(cylinder_force(s, 0.0, 16e6) == Approx(-16e6 * Aa).epsilon(1e-14));  // 14.0 kN pulling
+    CHECK(cylinder_force(s, 0.0, 16e6) == Approx(-16e6 * Aa).epsilon(1e-14));               // 14.0 kN pulling
     CHECK(cylinder_force(s, 1e6, 1e6) == Approx(1e6 * pi / 4 * rod * rod).epsilon(1e-12));  // regenerative
     ASMKIN_CHECK_THROWS_CONTAINING(cylinder_force(CylinderSpec::paper(), 1e6, 0.0), std::invalid_argument,
                                    "bore_diameter");
@@ -303,8 +300,7 @@ TEST_CASE("Force: cylinder force from the chamber pressures", "[transmission]") 
     ASMKIN_CHECK_THROWS_CONTAINING(cylinder_force(s, 0.0, inf_), std::invalid_argument, "rod_pressure = inf");
 }
 
-TEST_CASE("Force: pressure torque uses the piston area when extending, the annulus when retracting",
-          "[transmission]") {
+TEST_CASE("Force: pressure torque uses the piston area when extending, the annulus when retracting", "[transmission]") {
     const Mechanism m = hydraulic_mechanism();
     const double p = 10e6;  // 100 bar
     const double Ap = pi / 4 * bore * bore, Aa = pi / 4 * (bore * bore - rod * rod);
@@ -313,9 +309,10 @@ TEST_CASE("Force: pressure torque uses the piston area when extending, the annul
         std::vector<Cylinder> cylinders;
         JointRange range;
     };
-    const std::vector<Case> cases = {{Joint::theta_r, {Cylinder::rear_pitch}, m.joint_ranges().rear_pitch},
-                                     {Joint::phi, {Cylinder::steer_right, Cylinder::steer_left}, m.joint_ranges().steer},
-                                     {Joint::theta_f, {Cylinder::front_pitch}, m.joint_ranges().front_pitch}};
+    const std::vector<Case> cases = {
+        {Joint::theta_r, {Cylinder::rear_pitch}, m.joint_ranges().rear_pitch},
+        {Joint::phi, {Cylinder::steer_right, Cylinder::steer_left}, m.joint_ranges().steer},
+        {Joint::theta_f, {Cylinder::front_pitch}, m.joint_ranges().front_pitch}};
     for (const Case& k : cases) {
         for (int direction : {+1, -1}) {
             for (double t : interior(k.range, 8)) {
@@ -343,10 +340,8 @@ TEST_CASE("Force: pressure torque uses the piston area when extending, the annul
               .epsilon(1e-14));
     CHECK(pressure_torque(m, Joint::theta_f, t, 0.0, +1) == 0.0);
 
-    ASMKIN_CHECK_THROWS_CONTAINING(pressure_torque(m, Joint::psi, 0.0, p, 1), std::invalid_argument,
-                                   "joint = psi");
-    ASMKIN_CHECK_THROWS_CONTAINING(pressure_torque(m, Joint::phi, 0.0, p, 0), std::invalid_argument,
-                                   "direction = 0");
+    ASMKIN_CHECK_THROWS_CONTAINING(pressure_torque(m, Joint::psi, 0.0, p, 1), std::invalid_argument, "joint = psi");
+    ASMKIN_CHECK_THROWS_CONTAINING(pressure_torque(m, Joint::phi, 0.0, p, 0), std::invalid_argument, "direction = 0");
     ASMKIN_CHECK_THROWS_CONTAINING(pressure_torque(m, Joint::phi, 0.0, -1.0, 1), std::invalid_argument,
                                    "pressure = -1");
     ASMKIN_CHECK_THROWS_CONTAINING(pressure_torque(m, Joint::phi, 0.0, nan_, 1), std::invalid_argument,
@@ -355,4 +350,35 @@ TEST_CASE("Force: pressure torque uses the piston area when extending, the annul
                                    std::invalid_argument, "bore_diameter");
     ASMKIN_CHECK_THROWS_CONTAINING(pressure_torque(m, Joint::theta_r, 1.0, p, 1), std::domain_error,
                                    "rear pitch (theta_r) range");
+}
+
+// Fuzz finding (docs/reliability.md): joint_rate(front_pitch, θ = −2.7e-40, cylinder_speed = −1.67e307 m/s)
+// returned −inf, the speed over a moment arm of centimetres. Every transmission value that overflows for
+// finite arguments is now a std::domain_error naming them.
+TEST_CASE("Transmission: values past the largest double are reported, not returned as inf (fuzz)",
+          "[transmission][errors]") {
+    const Mechanism m = paper_like_parts().make();
+    const double big = std::numeric_limits<double>::max();
+    // The paper-like pins are within 0.3 m of their axes, so |dl/dθ| < 1 m/rad: DBL_MAX / arm overflows.
+    const double arm = m.linkage(Cylinder::front_pitch).moment_arm(-2.7226523566839745e-40);
+    REQUIRE(std::abs(arm) < 1.0);
+    ASMKIN_CHECK_THROWS_CONTAINING(
+        joint_rate(m, Cylinder::front_pitch, -2.7226523566839745e-40, -1.6655098161224396e+307), std::domain_error,
+        "joint_rate = inf: overflows for cylinder_speed = -1.6655098161224396e+307 m/s over dl/dtheta = -0.0");
+    // Representable results are still returned: 1e300 m/s over the same arm.
+    CHECK(close_rel(joint_rate(m, Cylinder::front_pitch, -2.7226523566839745e-40, 1e300), 1e300 / arm, 1e-15));
+    // The rear pitch torque 2·F·dl/dθ is finite for F = DBL_MAX (|2 dl/dθ| < 1), so it must not overflow
+    // on the way (2·F first would).
+    const double rear_arm = m.linkage(Cylinder::rear_pitch).moment_arm(0.0);
+    REQUIRE(std::abs(2 * rear_arm) < 1.0);
+    CHECK(close_rel(joint_torque(m, Cylinder::rear_pitch, 0.0, big), big * rear_arm * 2, 1e-15));
+    // A difference of finite lengths can overflow too.
+    const CylinderSpec spec = spec_with_areas();
+    ASMKIN_CHECK_THROWS_CONTAINING(
+        displaced_volumes(spec, CylinderLengths{0.16, 0.16, 0.16, -1e308}, CylinderLengths{0.17, 0.17, 0.17, 1e308}),
+        std::invalid_argument, "to.front_pitch - from.front_pitch = inf: must be finite");
+    // A 2 m bore: π m² of piston, so 1e308 m of stroke is π·1e308 m³.
+    const CylinderSpec huge{0.150, 0.053, 2.0, 1.0};
+    ASMKIN_CHECK_THROWS_CONTAINING(displaced_volume(huge, 1e308), std::domain_error,
+                                   "cap volume = inf: overflows for delta_length = 1e+308 m");
 }

@@ -71,14 +71,33 @@ TEST_CASE("vector_trig: every backend within 1 ulp of libm sin and cos; AVX2 and
     // Joint-range angles, a full turn, larger arguments (the range reduction), arguments beyond the
     // vector path's limit (std::sin/std::cos there), tiny ones and exact values; and the doubles nearest
     // k pi/2 and their neighbours, where the reduction cancels most.
-    std::vector<std::vector<double>> sets = {uniform(40009, -0.6, 0.6, 1), uniform(40009, -3.2, 3.2, 2),
+    std::vector<std::vector<double>> sets = {uniform(40009, -0.6, 0.6, 1),       uniform(40009, -3.2, 3.2, 2),
                                              uniform(20001, -1000.0, 1000.0, 3), uniform(20001, -1e5, 1e5, 4),
-                                             uniform(501, -1e8, 1e8, 5), uniform(257, -1e300, 1e300, 6),
+                                             uniform(501, -1e8, 1e8, 5),         uniform(257, -1e300, 1e300, 6),
                                              uniform(257, -1e-9, 1e-9, 7)};
-    sets.push_back({0.0, -0.0, 5e-324, -5e-324, 1e-310, 0x1p-27, -0x1p-27, 0x1.fffffffffffffp-28, 0.78,
-                    -0.78, std::nextafter(0.78, 1.0), 1.0, -1.0, 3.141592653589793, 1.5707963267948966,
-                    -1.5707963267948966, 6.283185307179586, 1e5, -1e5, std::nextafter(1e5, 2e5), 1e22,
-                    std::numeric_limits<double>::max(), -std::numeric_limits<double>::max()});
+    sets.push_back({0.0,
+                    -0.0,
+                    5e-324,
+                    -5e-324,
+                    1e-310,
+                    0x1p-27,
+                    -0x1p-27,
+                    0x1.fffffffffffffp-28,
+                    0.78,
+                    -0.78,
+                    std::nextafter(0.78, 1.0),
+                    1.0,
+                    -1.0,
+                    3.141592653589793,
+                    1.5707963267948966,
+                    -1.5707963267948966,
+                    6.283185307179586,
+                    1e5,
+                    -1e5,
+                    std::nextafter(1e5, 2e5),
+                    1e22,
+                    std::numeric_limits<double>::max(),
+                    -std::numeric_limits<double>::max()});
     std::vector<double> near_zeros;
     for (int k = -64000; k <= 64000; k += (k > -100 && k < 100) ? 1 : 37) {
         const double x = k * 1.5707963267948966192313216916397514;
@@ -136,8 +155,7 @@ TEST_CASE("vector_trig: signed zero, NaN and infinities", "[vector_trig]") {
     }
 }
 
-TEST_CASE("vector_trig: a value gives the same bits wherever it sits and however the array is split",
-          "[vector_trig]") {
+TEST_CASE("vector_trig: a value gives the same bits wherever it sits and however the array is split", "[vector_trig]") {
     const std::vector<double> x = uniform(1000, -3.2, 3.2, 7);
     for (SimdBackend b : available_backends()) {
         CAPTURE(detail::to_string(b));
@@ -254,8 +272,8 @@ TEST_CASE("batch kernels: closed forms against the scalar chain; errors name the
         double worst_T = 0.0, worst_W = 0.0;
         for (std::size_t i = 0; i < n; i += 97) {
             const JointAngles qi{tr[i], ph[i], ps[i], tf[i]};
-            const RearPose pi{pose[6 * i], pose[6 * i + 1], pose[6 * i + 2], pose[6 * i + 3], pose[6 * i + 4],
-                              pose[6 * i + 5]};
+            const RearPose pi{pose[6 * i],     pose[6 * i + 1], pose[6 * i + 2],
+                              pose[6 * i + 3], pose[6 * i + 4], pose[6 * i + 5]};
             const Eigen::Matrix4d F = m.forward(qi, pi);
             for (int k = 0; k < 16; ++k) worst_T = std::max(worst_T, std::abs(T[16 * i + k] - F(k / 4, k % 4)));
             const Eigen::Vector3d w = m.point_in_world(qi, {pts[3 * i], pts[3 * i + 1], pts[3 * i + 2]}, pi);
@@ -284,8 +302,9 @@ TEST_CASE("batch kernels: closed forms against the scalar chain; errors name the
             const std::size_t b = detail::batch_block;
             std::vector<double> few(3 * b, -1.0);
             const JointArrays tail{tr.data() + n - b, ph.data() + n - b, ps.data() + n - b, tf.data() + n - b};
-            CHECK_THROWS_AS(detail::points_batch(m, tail, nullptr, nullptr, b, few.data(), LimitCheck::enforce, threads),
-                            std::domain_error);
+            CHECK_THROWS_AS(
+                detail::points_batch(m, tail, nullptr, nullptr, b, few.data(), LimitCheck::enforce, threads),
+                std::domain_error);
             for (double v : few) CHECK(v == -1.0);
         }
         ph[n - 10] = ph[n - 3] = 0.0;

@@ -81,8 +81,7 @@ TEST_CASE("turning_radius: limits and validation", "[vehicle][turning][errors]")
     ASMKIN_CHECK_THROWS_CONTAINING(turning_radius(m, 1.6, LimitCheck::ignore), std::domain_error, "|phi| < pi/2");
 }
 
-TEST_CASE("min_turning_radius: the radii at the ends of the steer range, the smallest in it",
-          "[vehicle][turning]") {
+TEST_CASE("min_turning_radius: the radii at the ends of the steer range, the smallest in it", "[vehicle][turning]") {
     for (const auto& [label, m] : test_mechanisms()) {
         INFO(label);
         const JointRange& r = m.joint_ranges().steer;
@@ -118,10 +117,10 @@ TEST_CASE("articulated_path: a constant steer angle gives circles of the turning
             double worst_rear = 0, worst_front = 0, worst_off = 0;
             int defined = 0;
             for (int k = 0; k < n; ++k) {
-                worst_rear = std::max(worst_rear, std::abs((path.rear.row(k).head<2>().transpose() - c).norm() -
-                                                           std::abs(t.rear)));
-                worst_front = std::max(worst_front, std::abs((path.front.row(k).head<2>().transpose() - c).norm() -
-                                                             std::abs(t.front)));
+                worst_rear = std::max(worst_rear,
+                                      std::abs((path.rear.row(k).head<2>().transpose() - c).norm() - std::abs(t.rear)));
+                worst_front = std::max(
+                    worst_front, std::abs((path.front.row(k).head<2>().transpose() - c).norm() - std::abs(t.front)));
                 CHECK(close_abs(path.front(k, 2), path.rear(k, 2) + phi, 1e-12));
                 if (!std::isnan(path.offtracking[k])) {
                     ++defined;
@@ -160,8 +159,7 @@ TEST_CASE("articulated_path: the output satisfies the no-slip conditions of both
     for (int k = 1; k + 1 < n; ++k) {
         const double h = t[k + 1] - t[k - 1];
         const Eigen::Vector2d vr = (path.rear.row(k + 1).head<2>() - path.rear.row(k - 1).head<2>()).transpose() / h;
-        const Eigen::Vector2d vf =
-            (path.front.row(k + 1).head<2>() - path.front.row(k - 1).head<2>()).transpose() / h;
+        const Eigen::Vector2d vf = (path.front.row(k + 1).head<2>() - path.front.row(k - 1).head<2>()).transpose() / h;
         const double chr = path.rear(k, 2), chf = path.front(k, 2);
         // Lateral velocity of each centre ≈ 0; O1 moves at v.
         worst_rear = std::max(worst_rear, std::abs(-std::sin(chr) * vr.x() + std::cos(chr) * vr.y()));
@@ -191,7 +189,8 @@ TEST_CASE("articulated_path: straight ahead, and RK4 converges at fourth order",
     const double phi = 0.3;
     const TurningRadius t = turning_radius(m, phi);
     auto error = [&](int substeps) {
-        const VehiclePath p = articulated_path(m, linspace(0, 40, 21), constant(21, phi), constant(1, 2.0), {}, substeps);
+        const VehiclePath p =
+            articulated_path(m, linspace(0, 40, 21), constant(21, phi), constant(1, 2.0), {}, substeps);
         const Eigen::Vector2d c(0.0, t.rear);
         return std::abs((p.rear.row(20).head<2>().transpose() - c).norm() - t.rear);
     };
@@ -222,8 +221,7 @@ TEST_CASE("articulated_path: validation names the argument", "[vehicle][path][er
                                    "speed = nan");
     ASMKIN_CHECK_THROWS_CONTAINING(articulated_path(m, t, phi, constant(3, 1.0)), std::invalid_argument,
                                    "speed: 3 values");
-    ASMKIN_CHECK_THROWS_CONTAINING(articulated_path(m, t, phi, v, {0, 0, 0}, 0), std::invalid_argument,
-                                   "substeps = 0");
+    ASMKIN_CHECK_THROWS_CONTAINING(articulated_path(m, t, phi, v, {0, 0, 0}, 0), std::invalid_argument, "substeps = 0");
     ASMKIN_CHECK_THROWS_CONTAINING(articulated_path(m, t, phi, v, {nan_, 0, 0}), std::invalid_argument,
                                    "start.x = nan");
     ASMKIN_CHECK_THROWS_CONTAINING(articulated_path(m, linspace(0, 1, 100001), constant(100001, 0.0), v, {}, 10000),
@@ -250,9 +248,8 @@ TEST_CASE("nose_rise: the nose height against the front pitch cylinder, from the
                 (std::sqrt(front_sq(g, mid)) > l ? lo : hi) = mid;
             }
             CHECK(close_abs(r.theta_f[k], 0.5 * (lo + hi), 1e-10));
-            const Eigen::Vector4d nose =
-                paper_eq2(L.l1, 0) * paper_eq3(L.l2, 0) * paper_eq4(L.l3, 0) * paper_eq5(L.l4, r.theta_f[k]) *
-                Eigen::Vector4d(L.l4, 0, 0, 1);
+            const Eigen::Vector4d nose = paper_eq2(L.l1, 0) * paper_eq3(L.l2, 0) * paper_eq4(L.l3, 0) *
+                                         paper_eq5(L.l4, r.theta_f[k]) * Eigen::Vector4d(L.l4, 0, 0, 1);
             CHECK(max_abs_diff(r.nose.row(k).transpose(), nose.head<3>()) <= 1e-12);
             // Hand: with θr = φ = ψ = 0 the nose (l4, 0, 0) sits at height −2 l4 sin θf.
             CHECK(close_abs(r.nose(k, 2), -2 * L.l4 * std::sin(r.theta_f[k]), 1e-12));
@@ -291,4 +288,23 @@ TEST_CASE("nose_rise: other nose points and held joints, and validation", "[vehi
     ASMKIN_CHECK_THROWS_CONTAINING(nose_rise(m, 5, Eigen::Vector3d(nan_, 0, 0)), std::invalid_argument,
                                    "nose[0] = nan");
     ASMKIN_CHECK_THROWS_CONTAINING(nose_rise(m, 5, nose, 1.0), std::domain_error, "theta_r = 1");
+}
+
+// Fuzz finding (docs/reliability.md): for 0 < |φ| < (a + b)/DBL_MAX the radius (a cos φ + b)/sin φ exceeds
+// the largest double; IEEE division gives ±inf with the sign of φ, which the header now documents.
+TEST_CASE("turning_radius: a subnormal steer angle gives +-inf with its sign (fuzz)", "[vehicle][turning]") {
+    const Mechanism m = paper_like_parts().make();
+    const double a = m.chain().l1 + m.chain().l2, b = m.chain().l3 + m.chain().l4;
+    for (const double phi : {5e-324, 1e-310, -1e-310}) {
+        CAPTURE(phi);
+        const TurningRadius r = turning_radius(m, phi);
+        const double expected = phi > 0 ? inf_ : -inf_;
+        CHECK(r.rear == expected);
+        CHECK(r.front == expected);
+    }
+    // Just above the threshold, (a + b)/φ by hand, finite.
+    const double phi = 4 * (a + b) / std::numeric_limits<double>::max();
+    const TurningRadius r = turning_radius(m, phi);
+    CHECK(close_rel(r.rear, (a + b) / phi, 1e-12));
+    CHECK(close_rel(r.front, (a + b) / phi, 1e-12));
 }

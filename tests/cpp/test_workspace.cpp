@@ -5,6 +5,7 @@
 // the pin geometry of test_support.hpp.
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdint>
 #include <limits>
@@ -240,7 +241,7 @@ TEST_CASE("workspace: points, joints and poses against the scalar closed form", 
             const WorkspaceGrid g = make_grid(5, 4, 6, 3, by);
             const Materialised w = materialise(m, g, true, true);
             const WorkspaceAxes x = workspace_axes(m, g);
-            REQUIRE(w.n == 4 * 5 * 3 * 6);
+            REQUIRE(w.n == std::size_t{4} * 5 * 3 * 6);
             double worst_point = 0.0, worst_pose = 0.0;
             std::size_t i = 0;
             for (std::size_t ir = 0; ir < 4; ++ir)
@@ -256,9 +257,8 @@ TEST_CASE("workspace: points, joints and poses against the scalar closed form", 
                             CHECK(m.within_limits(q));
                             worst_point = std::max(worst_point, max_abs_diff(w.point(i), front_center(m.chain(), q)));
                             worst_point = std::max(worst_point, max_abs_diff(w.point(i), m.front_center(q)));
-                            Eigen::Matrix4d T;
-                            for (int a = 0; a < 4; ++a)
-                                for (int b = 0; b < 4; ++b) T(a, b) = w.poses[16 * i + 4 * a + b];
+                            const Eigen::Matrix4d T =
+                                Eigen::Map<const Eigen::Matrix<double, 4, 4, Eigen::RowMajor>>(&w.poses[16 * i]);
                             worst_pose = std::max(worst_pose, max_abs_diff(T, m.forward(q)));  // rear pose identity
                             worst_pose = std::max(worst_pose, max_abs_diff(T, printed_1T5(m.chain(), q)));
                             for (int a = 0; a < 3; ++a) CHECK(T(a, 3) == w.points[3 * i + a]);
@@ -303,8 +303,9 @@ TEST_CASE("workspace: identical bit for bit whatever the thread count", "[worksp
 }
 
 TEST_CASE("workspace_bounds equal the extremes of the materialised points", "[workspace][bounds]") {
-    const std::vector<std::array<std::size_t, 4>> grids = {  // n_steer, n_rear, n_front, n_roll
-        {1, 1, 1, 1}, {2, 2, 2, 2}, {3, 3, 3, 3}, {1, 1, 2, 1},  {1, 1, 3, 1},     {5, 4, 1, 3},
+    const std::vector<std::array<std::size_t, 4>> grids = {
+        // n_steer, n_rear, n_front, n_roll
+        {1, 1, 1, 1}, {2, 2, 2, 2}, {3, 3, 3, 3},   {1, 1, 2, 1},  {1, 1, 3, 1},    {5, 4, 1, 3},
         {7, 3, 2, 5}, {4, 6, 3, 4}, {11, 5, 17, 3}, {9, 9, 64, 1}, {3, 2, 1000, 2}, {1, 2, 200001, 1}};
     const std::vector<std::optional<std::array<double, 2>>> rolls = {std::nullopt, std::array<double, 2>{-0.3, 0.2},
                                                                      std::array<double, 2>{0.1, 0.35},
@@ -332,7 +333,7 @@ TEST_CASE("workspace_bounds equal the extremes of the materialised points", "[wo
 
 TEST_CASE("workspace_voxels: exactly the voxels of the materialised points", "[workspace][voxels]") {
     const std::vector<std::pair<std::array<std::size_t, 4>, double>> cases = {
-        {{9, 7, 11, 5}, 0.02}, {{9, 7, 11, 5}, 0.003}, {{21, 21, 21, 1}, 0.01}, {{3, 3, 3, 3}, 1.0},
+        {{9, 7, 11, 5}, 0.02}, {{9, 7, 11, 5}, 0.003},   {{21, 21, 21, 1}, 0.01}, {{3, 3, 3, 3}, 1.0},
         {{1, 1, 1, 1}, 0.01},  {{2, 1, 3000, 2}, 0.001}, {{6, 5, 4, 3}, 0.1}};
     for (const auto& [label, m] : test_mechanisms()) {
         for (Sampling by : {Sampling::angle, Sampling::cylinder}) {
@@ -405,10 +406,10 @@ TEST_CASE("workspace: bad resolution, too fine a voxel grid, too many streamed s
 }
 
 TEST_CASE("workspace: workspace_bytes and check_workspace_memory", "[workspace][memory]") {
-    CHECK(workspace_bytes(10, false, false) == 10 * 3 * 8);
-    CHECK(workspace_bytes(10, true, false) == 10 * 7 * 8);
-    CHECK(workspace_bytes(10, false, true) == 10 * 19 * 8);
-    CHECK(workspace_bytes(10, true, true) == 10 * 23 * 8);
+    CHECK(workspace_bytes(10, false, false) == std::size_t{10} * 3 * 8);
+    CHECK(workspace_bytes(10, true, false) == std::size_t{10} * 7 * 8);
+    CHECK(workspace_bytes(10, false, true) == std::size_t{10} * 19 * 8);
+    CHECK(workspace_bytes(10, true, true) == std::size_t{10} * 23 * 8);
     CHECK(workspace_bytes(0, true, true) == 0);
     constexpr std::size_t huge = std::numeric_limits<std::size_t>::max();
     CHECK(workspace_bytes(huge / 8, false, false) == huge);  // saturates rather than wraps
@@ -488,8 +489,8 @@ TEST_CASE("workspace: Fig. 11 — symmetric about y = 0", "[workspace][paper]") 
                             const std::size_t i = ((ir * ns + is) * np + ip) * nf + f;
                             const std::size_t j = ((ir * ns + (ns - 1 - is)) * np + (np - 1 - ip)) * nf + f;
                             const Eigen::Vector3d a = w.point(i), b = w.point(j);
-                            worst = std::max({worst, std::abs(a.x() - b.x()), std::abs(a.y() + b.y()),
-                                              std::abs(a.z() - b.z())});
+                            worst = std::max(
+                                {worst, std::abs(a.x() - b.x()), std::abs(a.y() + b.y()), std::abs(a.z() - b.z())});
                         }
             CHECK(worst <= 1e-12);
             const WorkspaceBounds bounds = workspace_bounds(m, make_grid(ns, nr, nf, np, by));
@@ -514,4 +515,30 @@ TEST_CASE("workspace: Fig. 11 — the depression angle exceeds the elevation ang
             CHECK(elevation > 0.0);
         }
     }
+}
+
+// Fuzz finding (docs/reliability.md): with one sample, a subnormal resolution passes the size check (every
+// extent is 0, one voxel), but 1/resolution = inf made the offset 0·inf = NaN, cast to an integer
+// (undefined behaviour, reported by UBSan).
+TEST_CASE("workspace_voxels: one voxel at a subnormal resolution (fuzz)", "[workspace][voxels]") {
+    const Mechanism m = paper_like_parts().make();
+    for (const double r : {1.005039290205632e-314, 5e-324, 1e-300}) {
+        CAPTURE(r);
+        const WorkspaceVoxels v = workspace_voxels(m, make_grid(1, 1, 1), r);
+        CHECK(v.shape == std::array<std::size_t, 3>{1, 1, 1});
+        CHECK(v.occupied(0, 0, 0));
+        CHECK(v.occupied_count() == 1);
+        CHECK(v.occupied_volume() == 0.0);  // r³ underflows
+    }
+}
+
+// Fuzz finding: occupied_count · resolution³ past the largest double is +inf, as the header now says.
+TEST_CASE("workspace_voxels: occupied_volume is +inf once resolution^3 overflows (fuzz)", "[workspace][voxels]") {
+    const Mechanism m = paper_like_parts().make();
+    const WorkspaceGrid g = make_grid(3, 3, 3);
+    CHECK(workspace_voxels(m, g, 7.2079568682572e+280).occupied_volume() == inf_);
+    CHECK(workspace_voxels(m, g, 1e300).occupied_volume() == inf_);
+    const WorkspaceVoxels v = workspace_voxels(m, g, 1e100);  // one voxel of (1e100 m)³
+    CHECK(v.occupied_count() == 1);
+    CHECK(close_rel(v.occupied_volume(), 1e300, 1e-15));
 }

@@ -39,7 +39,9 @@ std::string to_string(Mode mode);
 // state, not for its values (Python: asmkin.ModeError, a RuntimeError).
 class ModeError : public std::logic_error {
 public:
+    // `message` is the text of what(), which names `mode` and `joint`.
     ModeError(Mode mode, Joint joint, const std::string& message);
+    // The mode that forbade the action, and the joint it was aimed at.
     Mode mode() const { return mode_; }
     Joint joint() const { return joint_; }
 
@@ -56,8 +58,8 @@ std::string to_string(RangeEnd end);
 
 // A joint that an imposed motion drove past an end of its interval, and where it stopped.
 struct JointStop {
-    Joint joint;
-    RangeEnd end;
+    Joint joint;                      // the joint stopped
+    RangeEnd end;                     // at which end of its interval
     double requested;                 // the angle imposed [rad]
     double reached;                   // the end of the range (or roll limit) where it stopped [rad]
     std::optional<RangeLimit> limit;  // what ends the range there; empty for the roll stop (no cylinder)
@@ -68,19 +70,19 @@ struct JointStop {
 
 // The outcome of one motion.
 struct MotionResult {
-    JointAngles joints;                      // after the motion [rad]
-    CylinderLengths cylinder_lengths;        // after the motion [m]
-    std::vector<JointStop> stops;            // joints stopped at an end (impose() in FLOAT, and the roll)
-    std::optional<OilVolumes> oil_volumes;   // displaced by the motion; only if the cylinder type has diameters
+    JointAngles joints;                     // after the motion [rad]
+    CylinderLengths cylinder_lengths;       // after the motion [m]
+    std::vector<JointStop> stops;           // joints stopped at an end (impose() in FLOAT, and the roll)
+    std::optional<OilVolumes> oil_volumes;  // displaced by the motion; only if the cylinder type has diameters
 };
 
 // A command to the valves (ACTIVE mode): each actuated joint by its angle [rad] or by the length of a
 // cylinder that drives it [m]. Several targets for one joint must agree: the lengths given must be those
 // of the angle given (or of each other) within 1e-9 m. Joints not named keep their angle.
 struct Command {
-    std::optional<double> theta_r;
-    std::optional<double> phi;
-    std::optional<double> theta_f;
+    std::optional<double> theta_r;      // rear pitch θr [rad]
+    std::optional<double> phi;          // steer φ [rad]
+    std::optional<double> theta_f;      // front pitch θf [rad]
     std::optional<double> rear_pitch;   // length of the rear pitch cylinders (both) [m]
     std::optional<double> steer_right;  // length of BC [m]
     std::optional<double> steer_left;   // length of AD [m]
@@ -89,22 +91,28 @@ struct Command {
 
 // A motion imposed from outside (terrain, load) [rad]; joints not named keep their angle.
 struct ImposedMotion {
-    std::optional<double> theta_r;
-    std::optional<double> phi;
-    std::optional<double> psi;
-    std::optional<double> theta_f;
+    std::optional<double> theta_r;  // rear pitch θr [rad]
+    std::optional<double> phi;      // steer φ [rad]
+    std::optional<double> psi;      // passive roll ψ [rad]
+    std::optional<double> theta_f;  // front pitch θf [rad]
 };
 
+// The mechanism in an operating mode (docs/modes.md): its current joint angles, the mode, and the motions
+// the mode allows (command() in ACTIVE, impose() in FLOAT and for the passive roll). Not thread-safe:
+// command(), impose() and set_mode() change the state, so give each thread its own Articulation (or guard
+// a shared one with a lock); its Mechanism is a copy, so many Articulations may come from one Mechanism.
 class Articulation {
 public:
     // Starts at the neutral position (all joint angles 0) in `mode`.
     explicit Articulation(Mechanism mechanism, Mode mode = Mode::lock);
 
+    // The mechanism and the current mode.
     const Mechanism& mechanism() const { return mechanism_; }
     Mode mode() const { return mode_; }
     // Any mode can follow any other; the state is kept.
     void set_mode(Mode mode);
 
+    // The current joint angles [rad].
     const JointAngles& joints() const { return joints_; }
     // The lengths at the current joints [m].
     CylinderLengths cylinder_lengths() const;

@@ -1,7 +1,8 @@
 #pragma once
 // Batch evaluation over arrays of configurations, for the Python bindings and for C++ users with many
 // samples. Inputs are contiguous arrays of n values; outputs are contiguous and row-major. Each call
-// throws on the first bad element, naming it ("theta_r[17] = nan: must be finite"). The kinematic calls
+// throws on the first bad element, naming it ("theta_r[17] = nan: must be finite"; positions and points
+// beyond ±1e300 m count as bad, as in chain.hpp). The kinematic calls
 // check each block of 64 configurations before they write it, so a call of up to 64 leaves its output
 // untouched on error, and a longer one may have written the blocks before the bad element;
 // joint_angle_batch and steer_angle_batch check as they go.
@@ -14,19 +15,19 @@ namespace asmkin {
 
 // n values each of θr, φ, ψ, θf [rad].
 struct JointArrays {
-    const double* theta_r;
-    const double* phi;
-    const double* psi;
-    const double* theta_f;
+    const double* theta_r;  // rear pitch θr, n values [rad]
+    const double* phi;      // steer φ
+    const double* psi;      // passive roll ψ
+    const double* theta_f;  // front pitch θf
 };
 
 // `rear_pose` is n×6 (x1, y1, z1, ψ1, θ1, φ1) or nullptr for the zero pose; `T_0_5` is n×4×4.
-void forward_batch(const Mechanism& m, const JointArrays& q, const double* rear_pose, std::size_t n,
-                   double* T_0_5, LimitCheck check = LimitCheck::enforce);
+void forward_batch(const Mechanism& m, const JointArrays& q, const double* rear_pose, std::size_t n, double* T_0_5,
+                   LimitCheck check = LimitCheck::enforce);
 
 // `frames` is n×5×4×4: ⁰T₁ … ⁰T₅.
-void frames_batch(const Mechanism& m, const JointArrays& q, const double* rear_pose, std::size_t n,
-                  double* frames, LimitCheck check = LimitCheck::enforce);
+void frames_batch(const Mechanism& m, const JointArrays& q, const double* rear_pose, std::size_t n, double* frames,
+                  LimitCheck check = LimitCheck::enforce);
 
 // `points_5` is n×3 in frame 5, or nullptr for O5; `out` is n×3 in frame 1 (rear_pose == nullptr)
 // or in the world (rear_pose n×6).

@@ -16,7 +16,8 @@ struct ChainLengths {
     double l3;  // steer axis to front pitch axis, along their common perpendicular
     double l4;  // front pitch axis to O5; 2·l4 is the length of the front unit
 
-    // Throws std::invalid_argument naming the first length that is not positive and finite.
+    // Throws std::invalid_argument naming the first length that is not positive and finite, or above
+    // 1e300 m (so that the chain's sums of lengths, positions and points cannot overflow).
     void validate() const;
     bool operator==(const ChainLengths& other) const;
     bool operator!=(const ChainLengths& other) const { return !(*this == other); }
@@ -45,13 +46,13 @@ Eigen::Matrix4d T_3_4(double l3, double psi);
 Eigen::Matrix4d T_4_5(double l4, double theta_f);
 
 // ⁰T₁ … ⁰T₅ (element i is ⁰T_{i+1}), composed as in eq. (6).
-std::array<Eigen::Matrix4d, 5> frames(const ChainLengths& lengths, const JointAngles& q,
-                                      const RearPose& pose = {});
+std::array<Eigen::Matrix4d, 5> frames(const ChainLengths& lengths, const JointAngles& q, const RearPose& pose = {});
 
 // ⁰T₅, eq. (6).
 Eigen::Matrix4d forward(const ChainLengths& lengths, const JointAngles& q, const RearPose& pose = {});
 
-// A point given in frame 5 (the front unit), expressed in frame 1 (the rear unit) [m]: ¹T₅ p.
+// A point given in frame 5 (the front unit), expressed in frame 1 (the rear unit) [m]: ¹T₅ p. Each
+// coordinate of the point must be finite and within ±1e300 m (std::invalid_argument otherwise).
 // The product of eqs. (2)–(5) is expanded in closed form, with no 4×4 products.
 Eigen::Vector3d point_in_rear(const ChainLengths& lengths, const JointAngles& q, const Eigen::Vector3d& p_5);
 

@@ -15,16 +15,19 @@ namespace asmkin {
 
 // An open interval of joint angle (lo, hi) [rad].
 struct AngleInterval {
-    double lo;
-    double hi;
+    double lo;  // lower end [rad]
+    double hi;  // upper end [rad]
 };
 
+// One cylinder between two bodies joined by a revolute joint: its pin-to-pin length l(θ) over the joint
+// angle θ, l² = k0 + kc·cos θ + ks·sin θ (the form of eqs. (11), (12), (22) and (25)), and its inverse.
 class CylinderLinkage {
 public:
     // From the coefficients of l² = k0 + kc·cos θ + ks·sin θ [m²].
     // Throws std::invalid_argument if a coefficient is not finite, if k0 < √(kc² + ks²) (l² would turn
-    // negative: no pair of pins gives that), or if ks = 0 (the neutral position θ = 0 is a dead centre,
-    // so the cylinder cannot drive the joint from there).
+    // negative: no pair of pins gives that), if ks = 0 (the neutral position θ = 0 is a dead centre,
+    // so the cylinder cannot drive the joint from there) or so small against kc that θ = 0 is a dead
+    // centre to rounding, or if k0 + R overflows (above 8.9e307 m²).
     CylinderLinkage(double k0, double kc, double ks);
 
     // From pin positions in the plane of the joint, with the joint axis at the origin:
@@ -33,6 +36,7 @@ public:
     // ks = 2 a×b.
     static CylinderLinkage from_pins(const Eigen::Vector2d& fixed_pin, const Eigen::Vector2d& moving_pin);
 
+    // The coefficients of l² [m²].
     double k0() const { return k0_; }
     double kc() const { return kc_; }
     double ks() const { return ks_; }

@@ -12,14 +12,15 @@ namespace asmkin {
 // type has a piston area (cap side) and an annulus area (rod side), which the oil volumes and the
 // pressure-to-torque relations of transmission.hpp need (docs/modes.md).
 struct CylinderSpec {
-    double retracted_length;                 // pin-to-pin length fully retracted, the "mounting distance" [m]
-    double stroke;                           // extension from fully retracted to fully extended [m]
-    std::optional<double> bore_diameter{};   // piston (bore) diameter D [m]; not in the paper
-    std::optional<double> rod_diameter{};    // piston rod diameter d < D [m]; not in the paper
+    double retracted_length;                // pin-to-pin length fully retracted, the "mounting distance" [m]
+    double stroke;                          // extension from fully retracted to fully extended [m]
+    std::optional<double> bore_diameter{};  // piston (bore) diameter D [m]; not in the paper
+    std::optional<double> rod_diameter{};   // piston rod diameter d < D [m]; not in the paper
 
     // The paper's type: 0.150 m retracted, 0.053 m stroke (section 5), no diameters.
     static CylinderSpec paper() { return {0.150, 0.053}; }
 
+    // The stroke ends: fully retracted and fully extended pin-to-pin lengths [m].
     double min_length() const { return retracted_length; }
     double max_length() const { return retracted_length + stroke; }
 

@@ -51,27 +51,31 @@ struct IKSolution {
 // to the nearest reachable target and the joint ranges; nearest() is that solution.
 class UnreachableError : public std::domain_error {
 public:
+    // `what` is the message; `nearest` the solution nearest to the target.
     UnreachableError(const std::string& what, const IKSolution& nearest);
+    // The solution nearest to the unreachable target.
     const IKSolution& nearest() const noexcept { return nearest_; }
 
 private:
     IKSolution nearest_;
 };
 
+// Options of orientation_ik.
 struct OrientationIKOptions {
-    PitchPolicy policy = PitchPolicy::max_margin;
+    PitchPolicy policy = PitchPolicy::max_margin;  // how the pitch is shared between θr and θf
     double theta_r = 0.0;  // θr for PitchPolicy::fixed_rear [rad]; must lie in the rear pitch range
-    Unreachable on_unreachable = Unreachable::raise;
-    double tolerance = 1e-9;  // largest residual [rad] that counts as reached
+    Unreachable on_unreachable = Unreachable::raise;  // throw, or return the nearest solution
+    double tolerance = 1e-9;                          // largest residual [rad] that counts as reached
 
     // Throws std::invalid_argument for a non-finite theta_r, a tolerance outside (0, 0.1], or an
     // unknown enum value.
     void validate() const;
 };
 
+// Options of position_ik.
 struct PositionIKOptions {
-    Unreachable on_unreachable = Unreachable::raise;
-    double tolerance = 1e-9;  // largest residual [m] that counts as reached
+    Unreachable on_unreachable = Unreachable::raise;  // throw, or return the nearest solution
+    double tolerance = 1e-9;                          // largest residual [m] that counts as reached
 
     // Throws std::invalid_argument for a tolerance outside (0, 0.1] or an unknown enum value.
     void validate() const;
@@ -93,9 +97,12 @@ IKSolution orientation_ik(const Mechanism& m, const Eigen::Matrix3d& R, const Or
 
 // The joints that put O5 (the front-unit centre, front_center()) at `target` in the rear frame [m],
 // within the ranges. Of the one-parameter family of solutions, the one nearest the neutral position
-// (smallest θr² + φ² + ψ² + θf²) is returned. A non-finite target throws std::invalid_argument naming
-// `name`; an unreachable one throws UnreachableError or returns the nearest reachable solution (the
-// least-squares point of the workspace), per options.on_unreachable.
+// (smallest θr² + φ² + ψ² + θf²) is returned. A target coordinate that is not finite or beyond ±1e300 m
+// throws std::invalid_argument naming `name`; an unreachable target throws UnreachableError or returns
+// the nearest reachable solution (the least-squares point of the workspace), per options.on_unreachable.
+// For a target farther than 1e6 (l1 + l2 + l3 + l4) from O1 that point is sought along the target's
+// direction at that distance (it differs from the exact one by about 1e-6 of the reach); the residual is
+// to the target itself.
 IKSolution position_ik(const Mechanism& m, const Eigen::Vector3d& target, const PositionIKOptions& options = {},
                        const std::string& name = "target");
 

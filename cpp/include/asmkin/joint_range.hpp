@@ -27,8 +27,8 @@ enum class LimitKind {
 
 // The cylinder and the kind of limit that end a range.
 struct RangeLimit {
-    Cylinder cylinder;
-    LimitKind kind;
+    Cylinder cylinder;  // the cylinder that ends the range
+    LimitKind kind;     // its stroke end, or a dead centre
 
     bool operator==(const RangeLimit& other) const { return cylinder == other.cylinder && kind == other.kind; }
     bool operator!=(const RangeLimit& other) const { return !(*this == other); }
@@ -36,11 +36,12 @@ struct RangeLimit {
 
 // A joint range [lo, hi] ∋ 0 [rad] and what limits each end.
 struct JointRange {
-    double lo;
-    double hi;
-    RangeLimit lo_limit;
-    RangeLimit hi_limit;
+    double lo;            // lower end [rad], ≤ 0
+    double hi;            // upper end [rad], ≥ 0
+    RangeLimit lo_limit;  // what stops the joint at lo
+    RangeLimit hi_limit;  // what stops the joint at hi
 
+    // lo ≤ angle ≤ hi.
     bool contains(double angle) const { return angle >= lo && angle <= hi; }
     bool operator==(const JointRange& other) const;
     bool operator!=(const JointRange& other) const { return !(*this == other); }
@@ -48,8 +49,8 @@ struct JointRange {
 
 // One cylinder acting on a joint.
 struct JointCylinder {
-    Cylinder cylinder;
-    CylinderLinkage linkage;
+    Cylinder cylinder;        // which cylinder, for the RangeLimit
+    CylinderLinkage linkage;  // its l(θ)
 };
 
 // The range of a joint driven by `cylinders`, all of type `spec`: walking out from θ = 0 on each side,

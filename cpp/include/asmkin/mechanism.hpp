@@ -20,8 +20,8 @@ namespace asmkin {
 // Mechanical stops of the passive roll joint ψ [rad]; lo ≤ 0 ≤ hi. The roll bearing has no cylinder,
 // so these are the only roll limits.
 struct RollLimits {
-    double lo;
-    double hi;
+    double lo;  // lower stop [rad], ≤ 0
+    double hi;  // upper stop [rad], ≥ 0
 
     // Throws std::invalid_argument unless −π ≤ lo ≤ 0 ≤ hi ≤ π, lo < hi, both finite.
     void validate() const;
@@ -56,6 +56,11 @@ enum class LimitCheck {
     ignore,   // evaluate the geometry anywhere (angles must still be finite)
 };
 
+// The articulated steering mechanism: the chain (section 3), the three cylinder linkages (section 4), one
+// cylinder type for all five cylinders, the roll stops, and the joint ranges they give (section 5).
+// Every member function is const: a Mechanism is a value, changed only by assigning a new one. Any number
+// of threads may call one Mechanism at once (it has no caches or other hidden state; tests/cpp/
+// test_threads.cpp); assigning to a Mechanism while another thread reads it is a data race.
 class Mechanism {
 public:
     // Validates every part and that the neutral position lies strictly inside every stroke and off
@@ -66,6 +71,7 @@ public:
     // The reference design: docs/reference-design.md, synthesised by asmkin.design.synthesize.
     static Mechanism reference();
 
+    // The parts, as validated by the constructor.
     const ChainLengths& chain() const { return chain_; }
     const SteerGeometry& steer() const { return steer_; }
     const RearPitchGeometry& rear_pitch() const { return rear_pitch_; }

@@ -38,7 +38,7 @@ enum class PinDimension {
     front_pitch_ad,  // FrontPitchGeometry::ad
 };
 
-inline constexpr std::size_t pin_dimension_count = 12;
+inline constexpr std::size_t pin_dimension_count = 12;  // the number of PinDimension values
 
 // "steer.ab", "rear_pitch.af", "front_pitch.ad", ...: the Mechanism field and the geometry field.
 std::string to_string(PinDimension dimension);
@@ -46,6 +46,7 @@ std::string to_string(PinDimension dimension);
 // The twelve pin dimensions [m], indexed by PinDimension.
 using PinDimensions = std::array<double, pin_dimension_count>;
 
+// The pin dimensions of `mechanism` [m].
 PinDimensions pin_dimensions(const Mechanism& mechanism);
 
 // `mechanism` with its pins replaced by `dimensions` (chain, cylinder and roll limits kept). Throws
@@ -62,11 +63,10 @@ inline constexpr std::size_t range_end_count = 2;    // 0 lo, 1 hi
 // d(range end)/d(pin dimension) [rad/m]: values[joint][end][dimension], joint and end as above, dimension
 // by PinDimension. An end depends only on the dimensions of its own linkage (the others give exactly 0).
 struct RangeSensitivity {
-    std::array<std::array<PinDimensions, range_end_count>, range_joint_count> values;
+    std::array<std::array<PinDimensions, range_end_count>, range_joint_count> values;  // [rad/m]
 
-    double operator()(std::size_t joint, std::size_t end, PinDimension dimension) const {
-        return values.at(joint).at(end)[static_cast<std::size_t>(dimension)];
-    }
+    // values[joint][end][dimension]. Throws std::out_of_range naming a joint, end or dimension out of range.
+    double operator()(std::size_t joint, std::size_t end, PinDimension dimension) const;
 };
 
 // The sensitivity of every range end of `mechanism`. At an end reached by a cylinder at a stroke limit L,
@@ -81,6 +81,7 @@ RangeSensitivity range_sensitivity(const Mechanism& mechanism);
 
 // ---- Monte Carlo -------------------------------------------------------------------------------------
 
+// The distribution of a pin dimension about its nominal value.
 enum class Distribution {
     uniform,  // uniform on [d − tolerance, d + tolerance]: standard deviation tolerance/√3
     normal,   // normal about d with standard deviation tolerance/3 (±tolerance holds 99.73 % of parts)
@@ -98,11 +99,12 @@ struct DimensionTolerance {
     double standard_deviation() const;
 };
 
+// The tolerances of the twelve pin dimensions, indexed by PinDimension.
 using PinTolerances = std::array<DimensionTolerance, pin_dimension_count>;
 
 // Why a sampled design has no range for a joint.
 enum class SampleStatus : std::uint8_t {
-    valid,
+    valid,                   // the joint has a range
     nonpositive_dimension,   // a perturbed dimension of the joint's linkage is ≤ 0 (normal draws only)
     neutral_outside_stroke,  // a cylinder of the joint has l(0) outside the open stroke: no range around 0
     neutral_dead_centre,     // a cylinder of the joint has ks = 0: θ = 0 is a dead centre
@@ -114,17 +116,19 @@ std::string to_string(SampleStatus status);
 // The range of one joint over the samples. Where status[i] != valid: lo[i] = hi[i] = NaN and the limits are
 // empty.
 struct RangeSamples {
-    std::vector<double> lo;
-    std::vector<double> hi;
-    std::vector<std::optional<RangeLimit>> lo_limit;
-    std::vector<std::optional<RangeLimit>> hi_limit;
-    std::vector<SampleStatus> status;
+    std::vector<double> lo;                           // lower ends [rad], one per sample
+    std::vector<double> hi;                           // upper ends [rad]
+    std::vector<std::optional<RangeLimit>> lo_limit;  // what ends each range at lo
+    std::vector<std::optional<RangeLimit>> hi_limit;  // what ends each range at hi
+    std::vector<SampleStatus> status;                 // valid, or why there is no range
 
+    // The number of samples with status valid.
     std::size_t valid_count() const;
 };
 
+// The result of monte_carlo_ranges: the perturbed pins and the three joints' ranges of every sample.
 struct MonteCarloRanges {
-    std::size_t samples = 0;
+    std::size_t samples = 0;         // the number of samples
     std::vector<double> dimensions;  // samples × pin_dimension_count, row-major: the perturbed pins [m]
     RangeSamples steer;              // φ
     RangeSamples rear_pitch;         // θr

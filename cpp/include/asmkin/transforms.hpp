@@ -30,7 +30,8 @@ struct RearPose {
 };
 
 // ⁰T₁ = Trans(x1, y1, z1) Rot(z, φ1) Rot(y, θ1) Rot(x, ψ1), eq. (1).
-// Throws std::invalid_argument if a pose component is not finite.
+// Throws std::invalid_argument if a pose component is not finite, or a position x1, y1, z1 lies beyond
+// ±1e300 m (the chain adds lengths to it).
 Eigen::Matrix4d T_0_1(const RearPose& pose);
 
 }  // namespace asmkin

@@ -5,6 +5,9 @@
 // None of this is in the paper, which stops at the cylinder lengths of section 4. Every relation follows
 // from the length l(θ) of a CylinderLinkage and its derivative, the moment arm dl/dθ; docs/modes.md
 // derives them. SI units: m, rad, s, N, Pa, N·m, m³.
+//
+// Every volume, speed, rate, force and torque below throws std::domain_error, naming the arguments, where
+// finite arguments give a value past the largest double (1e307 m/s over a moment arm of 1 cm, say).
 
 #include <string>
 #include <vector>
@@ -64,9 +67,9 @@ OilVolume displaced_volume(const CylinderSpec& spec, double delta_length);
 
 // The oil displaced by a motion of the mechanism, per cylinder.
 struct OilVolumes {
-    OilVolume steer_right;
-    OilVolume steer_left;
-    OilVolume rear_pitch;  // ONE of the two identical rear pitch cylinders
+    OilVolume steer_right;  // BC
+    OilVolume steer_left;   // AD
+    OilVolume rear_pitch;   // ONE of the two identical rear pitch cylinders
     OilVolume front_pitch;
 
     // Both rear pitch cylinders: 2 × rear_pitch.

@@ -16,7 +16,9 @@ namespace asmkin {
 
 // Signed radii [m] of the paths of O1 and O5 about the instantaneous centre of rotation in steady
 // articulated steering: positive for a left turn (φ > 0, centre on the left, y > 0), negative for a right
-// turn, +∞ for φ = 0 (straight ahead).
+// turn, +∞ for φ = 0 (straight ahead). A φ ≠ 0 below (l1 + l2 + l3 + l4)/DBL_MAX in magnitude (about
+// 1e-308 rad: subnormal angles) gives a radius beyond the largest double: ±∞ with the sign of φ, the
+// straight-ahead limit, as IEEE division rounds it.
 struct TurningRadius {
     double rear;   // R_rear = (a cos φ + b) / sin φ
     double front;  // R_front = (a + b cos φ) / sin φ
@@ -35,6 +37,7 @@ struct MinTurningRadius {
     TurningRadius right;  // radii at phi_right (negative)
 };
 
+// turning_radius() at both ends of the steer range of `m`.
 MinTurningRadius min_turning_radius(const Mechanism& m);
 
 // The rear unit's pose in the ground plane.
@@ -46,10 +49,10 @@ struct PlanarPose {
 
 // Both units' paths for a steering profile, at the sample times.
 struct VehiclePath {
-    Eigen::VectorXd t;                // sample times [s]
-    Eigen::VectorXd phi;              // steer angle at t [rad]
-    Eigen::MatrixX3d rear;            // rows (x, y, heading) of O1 [m, m, rad]
-    Eigen::MatrixX3d front;           // rows (x, y, heading) of O5 [m, m, rad]; heading = rear heading + φ
+    Eigen::VectorXd t;       // sample times [s]
+    Eigen::VectorXd phi;     // steer angle at t [rad]
+    Eigen::MatrixX3d rear;   // rows (x, y, heading) of O1 [m, m, rad]
+    Eigen::MatrixX3d front;  // rows (x, y, heading) of O5 [m, m, rad]; heading = rear heading + φ
     // Signed distance of O1 from the path O5 has traced so far [m], positive to the right of that
     // path's direction of travel; NaN where O1 has no foot on it (before O1 reaches the start of the
     // front path, or when the vehicle reverses). In a steady turn it equals R_rear − R_front.
@@ -85,8 +88,8 @@ struct NoseRise {
 // unit in frame 5 [m] (the front end of its centre line is (l4, 0, 0), the overload without it); θr, φ, ψ
 // are held [rad] and must lie within their ranges. Throws std::invalid_argument / std::domain_error naming
 // the argument otherwise.
-NoseRise nose_rise(const Mechanism& m, int samples, const Eigen::Vector3d& nose, double theta_r = 0.0,
-                   double phi = 0.0, double psi = 0.0);
+NoseRise nose_rise(const Mechanism& m, int samples, const Eigen::Vector3d& nose, double theta_r = 0.0, double phi = 0.0,
+                   double psi = 0.0);
 NoseRise nose_rise(const Mechanism& m, int samples = 101);
 
 }  // namespace asmkin

@@ -52,10 +52,10 @@ inline constexpr std::size_t max_axis_samples = std::size_t{1} << 24;
 
 // The sample values of each joint [rad], in grid order.
 struct WorkspaceAxes {
-    std::vector<double> theta_r;
-    std::vector<double> phi;
-    std::vector<double> psi;
-    std::vector<double> theta_f;
+    std::vector<double> theta_r;  // rear pitch θr samples [rad]
+    std::vector<double> phi;      // steer φ
+    std::vector<double> psi;      // passive roll ψ
+    std::vector<double> theta_f;  // front pitch θf
 };
 
 // Validates `grid` against `m` and returns its axes.
@@ -65,7 +65,7 @@ WorkspaceAxes workspace_axes(const Mechanism& m, const WorkspaceGrid& grid);
 // the bytes available and the streaming form (workspace_voxels / workspace_bounds).
 class WorkspaceTooLarge : public std::length_error {
 public:
-    using std::length_error::length_error;
+    using std::length_error::length_error;  // from the message
 };
 
 // Bytes a materialised grid of `points` samples needs with the requested outputs.
@@ -79,9 +79,10 @@ void check_workspace_memory(std::size_t bytes);
 // false to cancel (the call then throws WorkspaceCancelled).
 using Progress = std::function<bool(double)>;
 
+// Thrown when a Progress callback returns false; the message names the call and the samples done.
 class WorkspaceCancelled : public std::runtime_error {
 public:
-    using std::runtime_error::runtime_error;
+    using std::runtime_error::runtime_error;  // from the message
 };
 
 // Fills the grid: `points` is N×3 (O5 in the rear frame [m]); `joints` (N×4: θr, φ, ψ, θf) and
@@ -92,28 +93,32 @@ void workspace(const Mechanism& m, const WorkspaceGrid& grid, double* points, do
 
 // The axis-aligned bounds of the workspace, streamed: no point is stored.
 struct WorkspaceBounds {
-    Eigen::Vector3d min;
-    Eigen::Vector3d max;
-    std::size_t count;  // samples visited
+    Eigen::Vector3d min;  // smallest x, y, z of O5 in the rear frame [m]
+    Eigen::Vector3d max;  // largest x, y, z [m]
+    std::size_t count;    // samples visited
 
     Eigen::Vector3d extent() const { return max - min; }  // per-axis extents [m]
 };
 
+// The bounds of the grid's points O5, without storing them; `threads` and `progress` as for workspace().
 WorkspaceBounds workspace_bounds(const Mechanism& m, const WorkspaceGrid& grid, unsigned threads = 0,
                                  const Progress& progress = {});
 
 // A voxel occupancy grid of the workspace, streamed. Voxel (i, j, k) covers
 // origin + resolution·[i, i+1) × [j, j+1) × [k, k+1); the grid spans the workspace bounds.
 struct WorkspaceVoxels {
-    double resolution;                   // voxel edge [m]
-    Eigen::Vector3d origin;              // corner of voxel (0, 0, 0) [m]
-    std::array<std::size_t, 3> shape;    // voxels along x, y, z
-    std::vector<std::uint64_t> bits;     // occupancy, one bit a voxel, index (i·shape[1] + j)·shape[2] + k
-    WorkspaceBounds bounds;              // of the samples themselves
+    double resolution;                 // voxel edge [m]
+    Eigen::Vector3d origin;            // corner of voxel (0, 0, 0) [m]
+    std::array<std::size_t, 3> shape;  // voxels along x, y, z
+    std::vector<std::uint64_t> bits;   // occupancy, one bit a voxel, index (i·shape[1] + j)·shape[2] + k
+    WorkspaceBounds bounds;            // of the samples themselves
 
+    // Whether voxel (i, j, k) holds a sample (false outside the grid), and how many voxels do.
     bool occupied(std::size_t i, std::size_t j, std::size_t k) const;
     std::size_t occupied_count() const;
-    double occupied_volume() const;  // occupied_count · resolution³ [m³]
+    // occupied_count · resolution³ [m³]; +∞ where that exceeds the largest double (a resolution above
+    // about 5.6e102 m, which makes one voxel of the whole workspace).
+    double occupied_volume() const;
 };
 
 // The largest voxel grid workspace_voxels allocates (one bit a voxel, one copy a thread) [bytes].
@@ -122,7 +127,7 @@ inline constexpr std::size_t max_voxel_bytes = std::size_t{64} << 20;
 // Two streaming passes: the bounds, then occupancy. Throws std::invalid_argument for a resolution that
 // is not positive and finite, and WorkspaceTooLarge if the grid would need more than max_voxel_bytes
 // per thread (choose a coarser resolution).
-WorkspaceVoxels workspace_voxels(const Mechanism& m, const WorkspaceGrid& grid, double resolution,
-                                 unsigned threads = 0, const Progress& progress = {});
+WorkspaceVoxels workspace_voxels(const Mechanism& m, const WorkspaceGrid& grid, double resolution, unsigned threads = 0,
+                                 const Progress& progress = {});
 
 }  // namespace asmkin

@@ -2,10 +2,11 @@
 // Argument checks shared by the core. Every failure names the argument, its value and what is allowed,
 // so that Python users see the same message through pybind11's exception translation.
 
+#include <array>
 #include <charconv>
 #include <cmath>
-#include <cstdio>
 #include <cstddef>
+#include <cstdio>
 #include <stdexcept>
 #include <string>
 
@@ -15,9 +16,9 @@ namespace asmkin::detail {
 inline std::string format(double value) {
     if (std::isnan(value)) return "nan";
     if (std::isinf(value)) return value > 0 ? "inf" : "-inf";
-    char buffer[32];
-    const auto result = std::to_chars(buffer, buffer + sizeof(buffer), value);
-    return std::string(buffer, result.ptr);
+    std::array<char, 32> buffer{};
+    const auto result = std::to_chars(buffer.data(), buffer.data() + buffer.size(), value);
+    return std::string(buffer.data(), result.ptr);
 }
 
 // "name" for a scalar, "name[i]" for element i of a batch of n > 1.
@@ -38,12 +39,52 @@ inline void require_positive(double value, const std::string& name) {
     }
 }
 
+// The largest link length, position or point coordinate [m] the chain takes. Its transforms (eqs. (1)–(6))
+// add a few such terms; near DBL_MAX the sum would overflow to ±inf, and inf·0 in a 4×4 product to NaN.
+inline constexpr double max_coordinate = 1e300;
+
+// A finite position coordinate [m] within ±max_coordinate.
+inline void require_coordinate(double value, const std::string& name) {
+    require_finite(value, name);
+    if (!(std::abs(value) <= max_coordinate)) {
+        throw std::invalid_argument(name + " = " + format(value) + ": must lie within +-1e300 m");
+    }
+}
+
+// A positive, finite length [m] of at most max_coordinate.
+inline void require_length(double value, const std::string& name) {
+    require_positive(value, name);
+    if (!(value <= max_coordinate)) {
+        throw std::invalid_argument(name + " = " + format(value) + ": must be at most 1e300 m");
+    }
+}
+
+// An enum argument cast from an int outside its enumerators [first, last] (C++ does not stop
+// static_cast<Mode>(7)): the value would otherwise fall through a switch or an ==, and be taken silently
+// for one of the enumerators. `allowed` lists them, "enforce (0) or ignore (1)".
+template <class Enum>
+void require_enum(Enum value, Enum first, Enum last, const char* name, const char* allowed) {
+    const auto v = static_cast<long long>(value);
+    if (v < static_cast<long long>(first) || v > static_cast<long long>(last)) {
+        throw std::invalid_argument(std::string(name) + " = " + std::to_string(v) + ": unknown value; allowed " +
+                                    allowed);
+    }
+}
+
+// A pointer to n > 0 values that is null: the caller forgot an array.
+inline void require_array(const void* pointer, std::size_t n, const char* name) {
+    if (pointer == nullptr && n > 0) {
+        throw std::invalid_argument(std::string(name) + ": null pointer for " + std::to_string(n) +
+                                    " values; pass an array of n values");
+    }
+}
+
 // An allowed interval, to 12 significant digits: the bounds are derived (0.150 + 0.053 is
 // 0.20299999999999999 in binary), and the reader wants "0.203".
 inline std::string interval(double lo, double hi) {
-    char buffer[64];
-    std::snprintf(buffer, sizeof(buffer), "[%.12g, %.12g]", lo, hi);
-    return buffer;
+    std::array<char, 64> buffer{};
+    std::snprintf(buffer.data(), buffer.size(), "[%.12g, %.12g]", lo, hi);
+    return buffer.data();
 }
 
 }  // namespace asmkin::detail
