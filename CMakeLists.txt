@@ -17,6 +17,8 @@ endif()
 option(ASMKIN_BUILD_PYTHON "Build the Python module asmkin._core" ${ASMKIN_PYTHON_DEFAULT})
 option(ASMKIN_BUILD_TESTS "Build the Catch2 test suite (Catch2 v2 or v3)" OFF)
 option(ASMKIN_WARNINGS_AS_ERRORS "Treat compiler warnings as errors" OFF)
+option(ASMKIN_SANITIZE "Build the library and the Catch2 suite with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(ASMKIN_BUILD_FUZZERS "Build the libFuzzer targets of fuzz/ (Clang only; sanitizers included)" OFF)
 
 # Eigen 3.4: a system installation first; a pip build without one gets it from the cmeel-eigen build
 # requirement, whose CMake package sits under <site-packages>/cmeel.prefix.
@@ -72,6 +74,18 @@ set_target_properties(asmkin PROPERTIES POSITION_INDEPENDENT_CODE ON CXX_EXTENSI
 if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
   target_compile_options(asmkin PRIVATE -Wall -Wextra -Wpedantic $<$<BOOL:${ASMKIN_WARNINGS_AS_ERRORS}>:-Werror>)
 endif()
+# ASan + UBSan (scripts/sanitize.sh, docs/reliability.md): every report aborts, none is recovered from.
+# PUBLIC so that the tests and fuzzers linking asmkin get the same runtime; BUILD_INTERFACE keeps the flags
+# out of the installed package. The fuzzers also instrument the library for libFuzzer's coverage.
+if(ASMKIN_SANITIZE OR ASMKIN_BUILD_FUZZERS)
+  # float-cast-overflow (a NaN or out-of-range double converted to an integer) is in Clang's "undefined"
+  # group but not in GCC's.
+  set(ASMKIN_SANITIZER_FLAGS -fsanitize=address,undefined,float-cast-overflow -fno-omit-frame-pointer
+    -fno-sanitize-recover=all)
+  target_compile_options(asmkin PUBLIC "$<BUILD_INTERFACE:${ASMKIN_SANITIZER_FLAGS}>"
+    PRIVATE $<$<BOOL:${ASMKIN_BUILD_FUZZERS}>:-fsanitize=fuzzer-no-link>)
+  target_link_options(asmkin PUBLIC "$<BUILD_INTERFACE:${ASMKIN_SANITIZER_FLAGS}>")
+endif()
 
 if(ASMKIN_BUILD_PYTHON)
   add_subdirectory(python)
@@ -80,6 +94,10 @@ endif()
 if(ASMKIN_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests/cpp)
+endif()
+
+if(ASMKIN_BUILD_FUZZERS)
+  add_subdirectory(fuzz)
 endif()
 
 # The C++ package: headers, library and asmkinConfig.cmake for find_package(asmkin CONFIG).
