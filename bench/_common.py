@@ -49,7 +49,7 @@ def cpu_flags():
 
 def load_average():
     try:
-        return "%.2f %.2f %.2f" % os.getloadavg()
+        return "{:.2f} {:.2f} {:.2f}".format(*os.getloadavg())
     except OSError:
         return "n/a"
 
@@ -100,7 +100,7 @@ def numpy_front_center(chain, theta_r, phi, psi, theta_f):
     z3 = cp * z4
     x2 = l2 + cf * x3 - sf * y3
     y2 = sf * x3 + cf * y3
-    out = np.empty(np.shape(theta_r) + (3,))
+    out = np.empty((*np.shape(theta_r), 3))
     out[..., 0] = l1 + cr * x2 + sr * z3
     out[..., 1] = y2
     out[..., 2] = -sr * x2 + cr * z3

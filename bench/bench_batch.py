@@ -31,14 +31,13 @@ import json
 import os
 import subprocess
 import sys
-import time
 
 import numpy as np
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 
-import asmkin  # noqa: E402
-from _common import (  # noqa: E402
+import asmkin
+from _common import (
     best_and_median,
     load_average,
     machine_lines,
@@ -236,9 +235,13 @@ def run_peers(m, n, repeat, asmkin_fc_ns, asmkin_fwd_ns):
     ref_fc = m.front_center(*q)
     ref_T = m.forward(*q)
     print(f"\n## Peers ({n} configurations each, called one configuration at a time from Python: their API)")
-    print(f"asmkin batch (threads=None, new array) for comparison: front_center {asmkin_fc_ns:.2f} ns, "
-          f"forward {asmkin_fwd_ns:.2f} ns per configuration")
-    print(f"{'peer':52s} {'front_center ns':>16s} {'x asmkin':>9s} {'forward ns':>11s} {'x asmkin':>9s}  max |diff| vs asmkin")
+    print(
+        f"asmkin batch (threads=None, new array) for comparison: front_center {asmkin_fc_ns:.2f} ns, "
+        f"forward {asmkin_fwd_ns:.2f} ns per configuration"
+    )
+    print(
+        f"{'peer':52s} {'front_center ns':>16s} {'x asmkin':>9s} {'forward ns':>11s} {'x asmkin':>9s}  max |diff| vs asmkin"
+    )
     rows = []
     for label, make in (("Pinocchio", peer_pinocchio), ("Robotics Toolbox", peer_rtb)):
         try:
@@ -255,7 +258,10 @@ def run_peers(m, n, repeat, asmkin_fc_ns, asmkin_fwd_ns):
         r = peer_pykdl(chain, Q, repeat)
         a, b = ns(r["front_center"], n), ns(r["forward"], n)
         k = len(r["front_center_first"])
-        diff = max(np.abs(np.array(r["front_center_first"]) - ref_fc[:k]).max(), np.abs(np.array(r["forward_first"]) - ref_T[:k]).max())
+        diff = max(
+            np.abs(np.array(r["front_center_first"]) - ref_fc[:k]).max(),
+            np.abs(np.array(r["forward_first"]) - ref_T[:k]).max(),
+        )
         name = "PyKDL (Debian python3-pykdl, /usr/bin/python3)"
         print(f"{name:52s} {a:16.1f} {a / asmkin_fc_ns:9.0f} {b:11.1f} {b / asmkin_fwd_ns:9.0f}  {diff:.1e}")
         rows.append((name, a, b))
@@ -268,7 +274,9 @@ def run_peers(m, n, repeat, asmkin_fc_ns, asmkin_fwd_ns):
 
 
 def main(argv=None):
-    ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0], formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap = argparse.ArgumentParser(
+        description=__doc__.split("\n\n")[0], formatter_class=argparse.RawDescriptionHelpFormatter
+    )
     ap.add_argument("--n", type=int, default=10**6, help="configurations per batch (default 10^6)")
     ap.add_argument("--repeat", type=int, default=7, help="timed runs per measurement; the best is reported")
     ap.add_argument("--peer-n", type=int, default=20000, help="configurations per peer measurement")
@@ -300,36 +308,76 @@ def main(argv=None):
 
     # front_center -------------------------------------------------------------------------------------
     print(f"\n## front_center: O5 of {n:.0e} random configurations, (n, 3) float64")
-    np_fc = show("NumPy closed form (vectorised, chain.cpp's expressions)", best_and_median(lambda: numpy_front_center(chain, *q), repeat))
-    show("NumPy np.empty((n, 3)) + fill (allocate-and-fill floor)", best_and_median(lambda: np.empty((n, 3)).fill(1.0), repeat))
+    np_fc = show(
+        "NumPy closed form (vectorised, chain.cpp's expressions)",
+        best_and_median(lambda: numpy_front_center(chain, *q), repeat),
+    )
+    show(
+        "NumPy np.empty((n, 3)) + fill (allocate-and-fill floor)",
+        best_and_median(lambda: np.empty((n, 3)).fill(1.0), repeat),
+    )
     out3 = np.empty((n, 3))
     show("NumPy fill of an existing (n, 3) array (write floor)", best_and_median(lambda: out3.fill(1.0), repeat))
     fc_default = None
-    for t in thread_counts + [None]:
+    for t in [*thread_counts, None]:
         label = f"threads={t}" if t else "threads=None (default)"
-        b = show(f"asmkin front_center, new array, {label}", best_and_median(lambda: m.front_center(*q, threads=t), repeat), np_fc, TARGET_FRONT_CENTER)
+        b = show(
+            f"asmkin front_center, new array, {label}",
+            best_and_median(lambda: m.front_center(*q, threads=t), repeat),
+            np_fc,
+            TARGET_FRONT_CENTER,
+        )
         if t is None:
             fc_default = b
-        show(f"asmkin front_center, out=, {label}", best_and_median(lambda: m.front_center(*q, out=out3, threads=t), repeat), np_fc, TARGET_FRONT_CENTER)
-    show("asmkin front_center, out=, check_limits=False", best_and_median(lambda: m.front_center(*q, check_limits=False, out=out3), repeat), np_fc)
+        show(
+            f"asmkin front_center, out=, {label}",
+            best_and_median(lambda: m.front_center(*q, out=out3, threads=t), repeat),
+            np_fc,
+            TARGET_FRONT_CENTER,
+        )
+    show(
+        "asmkin front_center, out=, check_limits=False",
+        best_and_median(lambda: m.front_center(*q, check_limits=False, out=out3), repeat),
+        np_fc,
+    )
     diff = np.abs(m.front_center(*q) - numpy_front_center(chain, *q)).max()
     print(f"  max |asmkin - NumPy| = {diff:.1e} m")
 
     # forward ------------------------------------------------------------------------------------------
     print(f"\n## forward: ⁰T₅ of {n:.0e} random configurations, (n, 4, 4) float64")
-    np_fwd = show("NumPy 4x4 chain (Rot/Trans stacks, np.matmul)", best_and_median(lambda: numpy_forward(chain, *q), max(2, repeat // 3)))
-    show("NumPy np.empty((n, 4, 4)) + fill (allocate-and-fill floor)", best_and_median(lambda: np.empty((n, 4, 4)).fill(1.0), repeat))
+    np_fwd = show(
+        "NumPy 4x4 chain (Rot/Trans stacks, np.matmul)",
+        best_and_median(lambda: numpy_forward(chain, *q), max(2, repeat // 3)),
+    )
+    show(
+        "NumPy np.empty((n, 4, 4)) + fill (allocate-and-fill floor)",
+        best_and_median(lambda: np.empty((n, 4, 4)).fill(1.0), repeat),
+    )
     out44 = np.empty((n, 4, 4))
     show("NumPy fill of an existing (n, 4, 4) array (write floor)", best_and_median(lambda: out44.fill(1.0), repeat))
     fwd_default = None
-    for t in thread_counts + [None]:
+    for t in [*thread_counts, None]:
         label = f"threads={t}" if t else "threads=None (default)"
-        b = show(f"asmkin forward, new array, {label}", best_and_median(lambda: m.forward(*q, threads=t), repeat), np_fwd, TARGET_FORWARD)
+        b = show(
+            f"asmkin forward, new array, {label}",
+            best_and_median(lambda: m.forward(*q, threads=t), repeat),
+            np_fwd,
+            TARGET_FORWARD,
+        )
         if t is None:
             fwd_default = b
-        show(f"asmkin forward, out=, {label}", best_and_median(lambda: m.forward(*q, out=out44, threads=t), repeat), np_fwd, TARGET_FORWARD)
+        show(
+            f"asmkin forward, out=, {label}",
+            best_and_median(lambda: m.forward(*q, out=out44, threads=t), repeat),
+            np_fwd,
+            TARGET_FORWARD,
+        )
     pose = np.random.default_rng(7).uniform(-1.0, 1.0, (n, 6))
-    show("asmkin forward with rear_pose (n, 6), out=", best_and_median(lambda: m.forward(*q, rear_pose=pose, out=out44), repeat), np_fwd)
+    show(
+        "asmkin forward with rear_pose (n, 6), out=",
+        best_and_median(lambda: m.forward(*q, rear_pose=pose, out=out44), repeat),
+        np_fwd,
+    )
     diff = np.abs(m.forward(*q) - numpy_forward(chain, *q)).max()
     print(f"  max |asmkin - NumPy| = {diff:.1e}")
 

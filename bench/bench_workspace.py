@@ -30,8 +30,8 @@ import numpy as np
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 
-import asmkin  # noqa: E402
-from _common import best_and_median, load_average, machine_lines, ns, numpy_front_center  # noqa: E402
+import asmkin
+from _common import best_and_median, load_average, machine_lines, ns, numpy_front_center
 
 
 def numpy_grid(chain, axes):
@@ -77,11 +77,25 @@ def voxels_subprocess(resolution, n, threads):
 
 
 def main(argv=None):
-    ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0], formatter_class=argparse.RawDescriptionHelpFormatter)
-    ap.add_argument("--grid", type=int, nargs=3, default=(250, 200, 200), metavar=("N_STEER", "N_REAR", "N_FRONT"),
-                    help="grid samples (default 250 200 200: 10^7 points, n_roll=1)")
-    ap.add_argument("--voxel-n", type=int, nargs=4, default=(178, 178, 178, 178),
-                    metavar=("N_STEER", "N_REAR", "N_FRONT", "N_ROLL"), help="voxel samples (default 178^4 = 1.0e9)")
+    ap = argparse.ArgumentParser(
+        description=__doc__.split("\n\n")[0], formatter_class=argparse.RawDescriptionHelpFormatter
+    )
+    ap.add_argument(
+        "--grid",
+        type=int,
+        nargs=3,
+        default=(250, 200, 200),
+        metavar=("N_STEER", "N_REAR", "N_FRONT"),
+        help="grid samples (default 250 200 200: 10^7 points, n_roll=1)",
+    )
+    ap.add_argument(
+        "--voxel-n",
+        type=int,
+        nargs=4,
+        default=(178, 178, 178, 178),
+        metavar=("N_STEER", "N_REAR", "N_FRONT", "N_ROLL"),
+        help="voxel samples (default 178^4 = 1.0e9)",
+    )
     ap.add_argument("--resolution", type=float, default=0.01, help="voxel edge [m] (default 0.01)")
     ap.add_argument("--repeat", type=int, default=5, help="timed runs per grid measurement; the best is reported")
     ap.add_argument("--no-voxels", action="store_true", help="skip the voxel streaming part")
@@ -106,35 +120,53 @@ def main(argv=None):
         print(line)
         return best
 
-    print(f"\n## Grid: n_steer={n_steer}, n_rear={n_rear}, n_front={n_front}, n_roll=1, by='angle': N = {N:.3g} points,"
-          f" best of {repeat} [median]")
+    print(
+        f"\n## Grid: n_steer={n_steer}, n_rear={n_rear}, n_front={n_front}, n_roll=1, by='angle': N = {N:.3g} points,"
+        f" best of {repeat} [median]"
+    )
     w = m.workspace(n_steer, n_rear, n_front, by="angle", joints=False, progress=False)
     ref = numpy_grid(m.chain, w.axes)
     print(f"  max |asmkin - NumPy| = {np.abs(w.points - ref).max():.1e} m")
     del ref, w
     axes = m.workspace(n_steer, n_rear, n_front, by="angle", joints=False, progress=False).axes
-    base = show("NumPy closed form over np.meshgrid of the axes", best_and_median(lambda: numpy_grid(m.chain, axes), max(2, repeat // 2)))
-    show("NumPy np.empty((N, 3)) + fill (allocate-and-fill floor)", best_and_median(lambda: np.empty((N, 3)).fill(1.0), repeat))
+    base = show(
+        "NumPy closed form over np.meshgrid of the axes",
+        best_and_median(lambda: numpy_grid(m.chain, axes), max(2, repeat // 2)),
+    )
+    show(
+        "NumPy np.empty((N, 3)) + fill (allocate-and-fill floor)",
+        best_and_median(lambda: np.empty((N, 3)).fill(1.0), repeat),
+    )
     out = np.empty((N, 3))
     show("NumPy fill of an existing (N, 3) array (write floor)", best_and_median(lambda: out.fill(1.0), repeat))
     for t in (1, 2, None):
         label = f"threads={t}" if t else "threads=None"
         kw = dict(by="angle", threads=t, progress=False)
-        show(f"asmkin workspace, new arrays (points + joints), {label}",
-             best_and_median(lambda: m.workspace(n_steer, n_rear, n_front, **kw), repeat), base)
-        show(f"asmkin workspace, new array (points, joints=False), {label}",
-             best_and_median(lambda: m.workspace(n_steer, n_rear, n_front, joints=False, **kw), repeat), base)
-        show(f"asmkin workspace, out= (points, joints=False), {label}",
-             best_and_median(lambda: m.workspace(n_steer, n_rear, n_front, joints=False, out=out, **kw), repeat), base)
-    del out
+        show(
+            f"asmkin workspace, new arrays (points + joints), {label}",
+            best_and_median(lambda: m.workspace(n_steer, n_rear, n_front, **kw), repeat),
+            base,
+        )
+        show(
+            f"asmkin workspace, new array (points, joints=False), {label}",
+            best_and_median(lambda: m.workspace(n_steer, n_rear, n_front, joints=False, **kw), repeat),
+            base,
+        )
+        show(
+            f"asmkin workspace, out= (points, joints=False), {label}",
+            best_and_median(lambda: m.workspace(n_steer, n_rear, n_front, joints=False, out=out, **kw), repeat),
+            base,
+        )
 
     if args.no_voxels:
         print(f"\nload average at end: {load_average()}")
         return
     nv = args.voxel_n
     total = int(np.prod(nv))
-    print(f"\n## Voxels: resolution {args.resolution} m over n_steer, n_rear, n_front, n_roll = {tuple(nv)}: "
-          f"{total:.3g} samples, streamed; each run in a fresh process")
+    print(
+        f"\n## Voxels: resolution {args.resolution} m over n_steer, n_rear, n_front, n_roll = {tuple(nv)}: "
+        f"{total:.3g} samples, streamed; each run in a fresh process"
+    )
     idle = voxels_subprocess(0, nv, 1)
     print(f"  {'import asmkin + numpy only':40s} peak RSS {idle['maxrss_kib'] / 1024:8.1f} MiB ({idle['rss_source']})")
     for t in (1, 2):
@@ -143,9 +175,11 @@ def main(argv=None):
         except RuntimeError as e:
             print(f"  threads={t}: failed: {e}")
             continue
-        print(f"  {f'workspace_voxels, threads={t}':40s} peak RSS {r['maxrss_kib'] / 1024:8.1f} MiB   wall "
-              f"{r['seconds']:7.2f} s   {ns(r['seconds'], r['samples']):6.2f} ns/sample   voxels {r['shape']}, "
-              f"{r['occupied']} occupied, {r['volume']:.4f} m^3")
+        print(
+            f"  {f'workspace_voxels, threads={t}':40s} peak RSS {r['maxrss_kib'] / 1024:8.1f} MiB   wall "
+            f"{r['seconds']:7.2f} s   {ns(r['seconds'], r['samples']):6.2f} ns/sample   voxels {r['shape']}, "
+            f"{r['occupied']} occupied, {r['volume']:.4f} m^3"
+        )
     print(f"\nload average at end: {load_average()}")
 
 

@@ -25,9 +25,8 @@ Usage: synthesize_reference.py [--check]
 import argparse
 import sys
 
-import numpy as np
-
 import asmkin
+import numpy as np
 from asmkin import design
 from asmkin.reproduce import PAPER_MIN_STEER
 
@@ -36,8 +35,11 @@ L_MIN, L_MAX = SPEC.min_length, SPEC.max_length
 GRID_POINTS = 2001  # angles on which --check samples each range
 NAMES = {"steer_right": "BC", "steer_left": "AD", "rear_pitch": "EF", "front_pitch": "CD"}
 TITLES = {"steer": "Steer, Fig. 4(b)", "rear_pitch": "Rear pitch, Fig. 6", "front_pitch": "Front pitch, Fig. 7"}
-FIELDS = {"steer": ("ab", "cd", "ge", "gf"), "rear_pitch": ("ab", "af", "bc", "cd", "de"),
-          "front_pitch": ("ab", "bc", "ad")}
+FIELDS = {
+    "steer": ("ab", "cd", "ge", "gf"),
+    "rear_pitch": ("ab", "af", "bc", "cd", "de"),
+    "front_pitch": ("ab", "bc", "ad"),
+}
 
 
 def rot(p, angle):
@@ -49,8 +51,10 @@ def pins(joint, g):
     """Pin coordinates in the plane of each figure, joint axis at the origin [m] (the frames of the geometry
     types): (cylinder, fixed pin P, moving pin Q at θ = 0, sense s) with Q(θ) = rot(Q, s θ)."""
     if joint == "steer":  # Fig. 4(b), x forward, y left: A, B at x = -gf; C, D at x = ge turn by φ
-        return [("steer_right", np.array([-g.gf, -g.ab / 2]), np.array([g.ge, -g.cd / 2]), 1),
-                ("steer_left", np.array([-g.gf, g.ab / 2]), np.array([g.ge, g.cd / 2]), 1)]
+        return [
+            ("steer_right", np.array([-g.gf, -g.ab / 2]), np.array([g.ge, -g.cd / 2]), 1),
+            ("steer_left", np.array([-g.gf, g.ab / 2]), np.array([g.ge, g.cd / 2]), 1),
+        ]
     if joint == "rear_pitch":  # Fig. 6, B at the origin: E = (bc - de, cd) fixed; F = (-ab, af) turns by -θr
         return [("rear_pitch", np.array([g.bc - g.de, g.cd]), np.array([-g.ab, g.af]), -1)]
     # Fig. 7, A at the origin: C = (ab, bc) fixed; D = (0, ad) turns by -θf
@@ -129,33 +133,42 @@ def report(d, run_check):
     if d.joint == "steer":
         target = design.STEER_TARGET
         bc_full, ad_retracted = float(links["steer_right"].angle(L_MAX)), float(links["steer_left"].angle(L_MIN))
-        print(f"  BC reaches {L_MAX:.3f} m at φ = {bc_full:.6f} rad (error {bc_full - target:+.6f}), "
-              f"AD reaches {L_MIN:.3f} m at φ = {ad_retracted:.6f} rad (error {ad_retracted - target:+.6f}); "
-              f"target {target}")
-    print(f"  range [{lo:.6f}, {hi:.6f}] rad; errors to ({d.target[0]:g}, {d.target[1]:g}): "
-          f"{d.error[0]:+.6f}, {d.error[1]:+.6f}")
+        print(
+            f"  BC reaches {L_MAX:.3f} m at φ = {bc_full:.6f} rad (error {bc_full - target:+.6f}), "
+            f"AD reaches {L_MIN:.3f} m at φ = {ad_retracted:.6f} rad (error {ad_retracted - target:+.6f}); "
+            f"target {target}"
+        )
+    print(
+        f"  range [{lo:.6f}, {hi:.6f}] rad; errors to ({d.target[0]:g}, {d.target[1]:g}): "
+        f"{d.error[0]:+.6f}, {d.error[1]:+.6f}"
+    )
     print(f"  low end: {end_text(d, d.range.lo_limit, lo)}; high end: {end_text(d, d.range.hi_limit, hi)}")
     grid = np.linspace(lo, hi, GRID_POINTS)
     for cyl, L in links.items():
         arm_lo, arm_hi = float(L.moment_arm(lo)), float(L.moment_arm(hi))
-        print(f"  {NAMES[cyl]}: l(0) = {L.neutral_length():.6f} m, dl/dθ(0) = {float(L.moment_arm(0.0)):+.6f} m, "
-              f"dl/dθ at ends {arm_lo:+.6f} / {arm_hi:+.6f} m, min |dl/dθ| = {min(abs(arm_lo), abs(arm_hi)):.6f} m "
-              f"(grid {np.abs(L.moment_arm(grid)).min():.6f} m)")
+        print(
+            f"  {NAMES[cyl]}: l(0) = {L.neutral_length():.6f} m, dl/dθ(0) = {float(L.moment_arm(0.0)):+.6f} m, "
+            f"dl/dθ at ends {arm_lo:+.6f} / {arm_hi:+.6f} m, min |dl/dθ| = {min(abs(arm_lo), abs(arm_hi)):.6f} m "
+            f"(grid {np.abs(L.moment_arm(grid)).min():.6f} m)"
+        )
     if not run_check:
         return []
     problems = check(d)
     for msg in problems:
         print(f"  CHECK FAILED: {msg}")
     if not problems:
-        print(f"  check passed on {GRID_POINTS} angles: stroke limits at both ends, "
-              f"|dl/dθ| >= {design.MIN_ARM * 1e3:.0f} mm, no dead centre, neutral inside the stroke")
+        print(
+            f"  check passed on {GRID_POINTS} angles: stroke limits at both ends, "
+            f"|dl/dθ| >= {design.MIN_ARM * 1e3:.0f} mm, no dead centre, neutral inside the stroke"
+        )
     return problems
 
 
 def main():
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    parser.add_argument("--check", action="store_true",
-                        help="re-verify the chosen designs on a fine grid; exit 1 on a violation")
+    parser.add_argument(
+        "--check", action="store_true", help="re-verify the chosen designs on a fine grid; exit 1 on a violation"
+    )
     args = parser.parse_args()
     result = design.synthesize(SPEC, steer={"phi_max": design.STEER_TARGET, "phi_min": PAPER_MIN_STEER})
     problems = []

@@ -1,13 +1,13 @@
 """The README's Python example: ranges, forward kinematics, cylinder lengths and their inverse."""
-import numpy as np
 
 import asmkin
+import numpy as np
 
-m = asmkin.Mechanism.reference()                      # reproduces the paper's ranges
-print(m.joint_ranges().front_pitch)                   # (lo, hi) [rad] and what stops each end
-phi = np.linspace(-0.4, 0.4, 9)                       # steer angles [rad], broadcast below
-o5 = m.front_center(theta_r=0.1, phi=phi, psi=0.0, theta_f=-0.2)   # (9, 3) front-unit centre [m]
-lengths = m.cylinder_lengths(theta_r=0.1, phi=phi, theta_f=-0.2)   # pin-to-pin lengths [m]
-back = m.joint_angles(steer_right=lengths.steer_right)             # closed-form inverse
-assert np.allclose(back.phi, phi)
+m = asmkin.Mechanism.reference()  # reproduces the paper's ranges
+print(m.joint_ranges().front_pitch)  # (lo, hi) [rad] and what stops each end
+phi = np.linspace(-0.4, 0.4, 9)  # steer angles [rad], broadcast below
+o5 = m.front_center(theta_r=0.1, phi=phi, psi=0.0, theta_f=-0.2)  # (9, 3) front-unit centre [m]
+lengths = m.cylinder_lengths(theta_r=0.1, phi=phi, theta_f=-0.2)  # pin-to-pin lengths [m]
+back = m.joint_angles(steer_right=lengths.steer_right)  # closed-form inverse
+assert back.phi is not None and np.allclose(back.phi, phi)  # None only for a length not given
 print(np.round(o5, 3))

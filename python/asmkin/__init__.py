@@ -10,8 +10,13 @@ ranges of section 5. SI units throughout: metres and radians.
 True
 """
 
-from . import paper
+from . import design, kinematics, modes, paper
 from ._core import (
+    T_0_1,
+    T_1_2,
+    T_2_3,
+    T_3_4,
+    T_4_5,
     Axis,
     ChainLengths,
     Cylinder,
@@ -28,11 +33,6 @@ from ._core import (
     RearPose,
     RollLimits,
     SteerGeometry,
-    T_0_1,
-    T_1_2,
-    T_2_3,
-    T_3_4,
-    T_4_5,
     WorkspaceBounds,
     WorkspaceCancelled,
     WorkspaceTooLargeError,
@@ -47,12 +47,16 @@ from ._core import (
     trans,
 )
 from ._results import ActuatedAngles, CylinderLengths
+from .kinematics import *  # noqa: F403  (inverse kinematics, vehicle level; listed in kinematics.__all__)
+from .modes import *  # noqa: F403  (operating modes, transmission; listed in modes.__all__)
 from .workspace import Workspace
-from . import design, kinematics, modes
-from .kinematics import *  # noqa: F401,F403  (inverse kinematics, vehicle level; listed in kinematics.__all__)
-from .modes import *  # noqa: F401,F403  (operating modes, transmission; listed in modes.__all__)
 
 __all__ = [
+    "T_0_1",
+    "T_1_2",
+    "T_2_3",
+    "T_3_4",
+    "T_4_5",
     "ActuatedAngles",
     "Axis",
     "ChainLengths",
@@ -71,11 +75,6 @@ __all__ = [
     "RearPose",
     "RollLimits",
     "SteerGeometry",
-    "T_0_1",
-    "T_1_2",
-    "T_2_3",
-    "T_3_4",
-    "T_4_5",
     "Workspace",
     "WorkspaceBounds",
     "WorkspaceCancelled",
@@ -91,4 +90,6 @@ __all__ = [
     "rot",
     "trans",
 ]
-__all__ += ["design"] + kinematics.__all__ + modes.__all__
+__all__ += ["design"]
+__all__ += kinematics.__all__
+__all__ += modes.__all__

@@ -3,7 +3,7 @@
 import argparse
 import sys
 from pathlib import Path
-from typing import List, Optional
+from typing import Optional
 
 from ._core import Mechanism
 from .reproduce import PLOT_INSTALL_HINT, figures_available, format_markdown, range_table, write_figures, write_tables
@@ -17,28 +17,42 @@ def _reproduce(args: argparse.Namespace) -> int:
     if args.out is None:
         print("Pass --out DIR to write the table (Markdown, CSV) and Figs. 8-11 (PNG, SVG).")
         return 0
+    if not args.out:
+        print("asmkin reproduce: --out '': give a directory", file=sys.stderr)
+        return 2
     out = Path(args.out)
-    for path in write_tables(rows, out):
-        print(f"wrote {path}")
-    if args.no_figures:
-        return 0
-    if not figures_available():
-        print(f"Figs. 8-11 not written: they need matplotlib, which is not installed. To get them: "
-              f"{PLOT_INSTALL_HINT}")
-        return 0
-    for path in write_figures(m, out):
-        print(f"wrote {path}")
+    try:
+        for path in write_tables(rows, out):
+            print(f"wrote {path}")
+        if args.no_figures:
+            return 0
+        if not figures_available():
+            print(
+                f"Figs. 8-11 not written: they need matplotlib, which is not installed. To get them: "
+                f"{PLOT_INSTALL_HINT}"
+            )
+            return 0
+        for path in write_figures(m, out):
+            print(f"wrote {path}")
+    except OSError as exc:  # a file where the directory should be, no permission, a full disk: one line, no traceback
+        print(f"asmkin reproduce: --out {args.out}: cannot write there: {exc.strerror or exc}", file=sys.stderr)
+        return 1
     return 0
 
 
-def main(argv: Optional[List[str]] = None) -> int:
+def main(argv: Optional[list[str]] = None) -> int:
+    """The ``asmkin`` command (``asmkin reproduce [--out DIR] [--no-figures]``); `argv` defaults to
+    sys.argv[1:]. Returns the exit status."""
     parser = argparse.ArgumentParser(prog="asmkin", description="Kinematics of a 4-DOF articulated steering mechanism.")
     commands = parser.add_subparsers(dest="command", required=True)
     reproduce = commands.add_parser(
-        "reproduce", help="print the paper's range table, computed; write it and Figs. 8-11 with --out")
+        "reproduce", help="print the paper's range table, computed; write it and Figs. 8-11 with --out"
+    )
     reproduce.add_argument(
-        "--out", metavar="DIR",
-        help="directory for ranges.md, ranges.csv and the figures fig08_steer ... fig11_workspace (.png, .svg)")
+        "--out",
+        metavar="DIR",
+        help="directory for ranges.md, ranges.csv and the figures fig08_steer ... fig11_workspace (.png, .svg)",
+    )
     reproduce.add_argument("--no-figures", action="store_true", help="with --out, write the table only")
     reproduce.set_defaults(run=_reproduce)
     args = parser.parse_args(argv)

@@ -22,11 +22,12 @@ Pin dimensions are named as the Mechanism's fields: ``"steer.ab"`` is ``m.steer.
 
 from __future__ import annotations
 
+import abc
 import math
 import numbers
-from collections.abc import Mapping
+from collections.abc import Mapping, Sequence
 from dataclasses import dataclass
-from typing import Any, Dict, List, NamedTuple, Optional, Sequence, Tuple
+from typing import TYPE_CHECKING, Any, Callable, NamedTuple
 
 import numpy as np
 
@@ -54,31 +55,39 @@ from ._core import (
 )
 from .reproduce import PAPER_MIN_STEER, PAPER_RANGES
 
+if TYPE_CHECKING:  # matplotlib is optional: imported only to draw
+    from matplotlib.figure import Figure
+
+#: (k0, kc, ks) of l² = k0 + kc cos θ + ks sin θ [m²], each a float64 array over the candidate designs.
+_Coeffs = tuple[np.ndarray, np.ndarray, np.ndarray]
+#: (grid indices of the moving pins, one array per dimension; the pins at θ = 0, (n, 2) [m]).
+_Movers = tuple[tuple[np.ndarray, ...], np.ndarray]
+
 __all__ = [
     "ARM_SLACK",
     "BOUNDS",
     "BRACKET_MIN",
-    "DesignInfeasibleError",
-    "Distribution",
     "ENDS",
     "EQUAL",
     "GRID",
     "JOINTS",
-    "LinkageDesign",
     "LIMIT_CODES",
     "MAX_CANDIDATES",
     "MAX_GRID_VALUES",
     "MIN_ARM",
     "NEUTRAL_MARGIN",
     "PIN_DIMENSION_NAMES",
-    "PinDimension",
     "REAR_MAX_SLOPE",
+    "STEER_TARGET",
+    "TOLERANCE",
+    "DesignInfeasibleError",
+    "Distribution",
+    "LinkageDesign",
+    "PinDimension",
     "RangeSamples",
     "RangeSensitivity",
-    "STEER_TARGET",
     "SampleStatus",
     "Synthesis",
-    "TOLERANCE",
     "ToleranceResult",
     "joint_range",
     "monte_carlo_ranges",
@@ -125,6 +134,10 @@ MAX_CANDIDATES = 20_000_000
 MAX_GRID_VALUES = 1000
 
 _PAPER = {p.joint: p for p in PAPER_RANGES}
+#: The pitch ranges (lo, hi) [rad] the paper states, both ends: the default targets of the pitch synthesis.
+_PAPER_PITCH: dict[str, tuple[float, float]] = {
+    p.joint: (p.lo, p.hi) for p in PAPER_RANGES if p.lo is not None and p.hi is not None
+}
 _CHUNK = 2_000_000  # candidate designs evaluated at once (memory: about 1 kB each, transiently)
 
 
@@ -140,7 +153,7 @@ class DesignInfeasibleError(ValueError):
             before it (rad or m; None if there were none).
     """
 
-    def __init__(self, message: str, joint: str, constraint: str, best: Optional[float]):
+    def __init__(self, message: str, joint: str, constraint: str, best: float | None):
         super().__init__(message)
         self.joint, self.constraint, self.best = joint, constraint, best
 
@@ -158,8 +171,9 @@ def _real(name: str, value: Any) -> float:
     return v
 
 
-def _in(name: str, value: Any, lo: float, hi: float, *, lo_open: bool = False, hi_open: bool = False,
-        unit: str = "") -> float:
+def _in(
+    name: str, value: Any, lo: float, hi: float, *, lo_open: bool = False, hi_open: bool = False, unit: str = ""
+) -> float:
     v = _real(name, value)
     ok = (v > lo if lo_open else v >= lo) and (v < hi if hi_open else v <= hi)
     if not ok:
@@ -168,19 +182,21 @@ def _in(name: str, value: Any, lo: float, hi: float, *, lo_open: bool = False, h
     return v
 
 
-def _pair(name: str, value: Any) -> Tuple[float, float]:
+def _pair(name: str, value: Any) -> tuple[float, float]:
     if isinstance(value, (str, bytes)) or not isinstance(value, Sequence) or len(value) != 2:
         raise TypeError(f"{name}: expected a pair (lo, hi), got {value!r}")
     return _real(f"{name}[0]", value[0]), _real(f"{name}[1]", value[1])
 
 
-def _target(name: str, value: Any) -> Tuple[float, float]:
+def _target(name: str, value: Any) -> tuple[float, float]:
     lo, hi = _pair(name, value)
     if not lo < 0.0 < hi:
         raise ValueError(f"{name} = ({lo!r}, {hi!r}): need lo < 0 < hi [rad] (the range holds the neutral angle 0)")
     if not hi - lo < math.pi:
-        raise ValueError(f"{name} = ({lo!r}, {hi!r}): hi - lo = {hi - lo:.6g} rad must be less than pi, the width "
-                         "of the monotone branch between a cylinder's dead centres")
+        raise ValueError(
+            f"{name} = ({lo!r}, {hi!r}): hi - lo = {hi - lo:.6g} rad must be less than pi, the width "
+            "of the monotone branch between a cylinder's dead centres"
+        )
     return lo, hi
 
 
@@ -214,12 +230,14 @@ class _Lattice:
         if self.first > self.last:
             raise ValueError(f"bounds = ({lo!r}, {hi!r}) hold no multiple of grid = {self.grid!r} m")
         if self.last - self.first + 1 > MAX_GRID_VALUES:
-            raise ValueError(f"grid = {self.grid!r} m with bounds = ({lo!r}, {hi!r}) m gives "
-                             f"{self.last - self.first + 1} values per dimension, more than MAX_GRID_VALUES = "
-                             f"{MAX_GRID_VALUES}: use a coarser grid or narrower bounds")
+            raise ValueError(
+                f"grid = {self.grid!r} m with bounds = ({lo!r}, {hi!r}) m gives "
+                f"{self.last - self.first + 1} values per dimension, more than MAX_GRID_VALUES = "
+                f"{MAX_GRID_VALUES}: use a coarser grid or narrower bounds"
+            )
         self.values = np.arange(self.first, self.last + 1, dtype=np.int64)
 
-    def metres(self, i):
+    def metres(self, i: Any) -> np.ndarray:
         i = np.asarray(i, dtype=np.int64)
         return i / self.denominator if self.denominator else i * self.grid
 
@@ -227,8 +245,10 @@ class _Lattice:
         """The grid index of `value`, which must be a whole multiple of the grid within the bounds."""
         i = round(value / self.grid)
         if abs(value / self.grid - i) > 1e-9 * max(1, abs(i)) or not self.first <= i <= self.last:
-            raise ValueError(f"{name} = {value!r}: must be a whole multiple of grid = {self.grid!r} m within "
-                             f"bounds = {self.bounds} m")
+            raise ValueError(
+                f"{name} = {value!r}: must be a whole multiple of grid = {self.grid!r} m within "
+                f"bounds = {self.bounds} m"
+            )
         return i
 
 
@@ -244,15 +264,25 @@ class _Settings:
     best_effort: bool
 
 
-def _settings(cylinder, min_arm, neutral_margin, tolerance, arm_slack, bounds, grid, best_effort):
+def _settings(
+    cylinder: Any,
+    min_arm: Any,
+    neutral_margin: Any,
+    tolerance: Any,
+    arm_slack: Any,
+    bounds: Any,
+    grid: Any,
+    best_effort: Any,
+) -> tuple[_Settings, float]:
     spec = _spec(cylinder)
     s = _Settings(
         spec=spec,
         l_min=spec.min_length,
         l_max=spec.max_length,
         min_arm=_in("min_arm", min_arm, 0.0, math.inf, hi_open=True, unit="m"),
-        neutral_margin=_in("neutral_margin", neutral_margin, 0.0, spec.stroke / 2, hi_open=True,
-                           unit="m (less than half the stroke)"),
+        neutral_margin=_in(
+            "neutral_margin", neutral_margin, 0.0, spec.stroke / 2, hi_open=True, unit="m (less than half the stroke)"
+        ),
         arm_slack=_in("arm_slack", arm_slack, 0.0, math.inf, hi_open=True, unit="m"),
         lattice=_Lattice(bounds, grid),
         best_effort=_flag("best_effort", best_effort),
@@ -265,49 +295,49 @@ def _settings(cylinder, min_arm, neutral_margin, tolerance, arm_slack, bounds, g
 # same coefficient formulas as steer_linkage.cpp, rear_pitch_linkage.cpp and front_pitch_linkage.cpp).
 
 
-def _steer_coeffs(ab, cd, ge, gf):
+def _steer_coeffs(ab: np.ndarray, cd: np.ndarray, ge: np.ndarray, gf: np.ndarray) -> _Coeffs:
     """Right cylinder BC, eq. (11); the left cylinder AD (eq. (12) corrected, errata E1) has -ks."""
     return ab**2 / 4 + cd**2 / 4 + ge**2 + gf**2, 2 * ge * gf - ab * cd / 2, ab * ge + cd * gf
 
 
-def _rear_coeffs(ab, af, bc, cd, de):
+def _rear_coeffs(ab: np.ndarray, af: np.ndarray, bc: np.ndarray, cd: np.ndarray, de: np.ndarray) -> _Coeffs:
     """Cylinder EF, eq. (22) expanded with eqs. (18)-(20); u = bc - de."""
     u = bc - de
     return u**2 + cd**2 + ab**2 + af**2, 2 * (ab * u - af * cd), -2 * (af * u + ab * cd)
 
 
-def _front_coeffs(ab, bc, ad):
+def _front_coeffs(ab: np.ndarray, bc: np.ndarray, ad: np.ndarray) -> _Coeffs:
     """Cylinder CD, eq. (25), second line."""
     return ab**2 + ad**2 + bc**2, -2 * ad * bc, -2 * ab * ad
 
 
-def _mirrored(k):
+def _mirrored(k: _Coeffs) -> _Coeffs:
     return k[0], k[1], -k[2]
 
 
-def _length(k, theta):
+def _length(k: _Coeffs, theta: Any) -> np.ndarray:
     return np.sqrt(k[0] + k[1] * np.cos(theta) + k[2] * np.sin(theta))
 
 
-def _rate(k, theta):
+def _rate(k: _Coeffs, theta: Any) -> np.ndarray:
     """dl/dθ = (ks cos θ - kc sin θ) / (2 l), the moment arm (cylinder_linkage.hpp)."""
     return (k[2] * np.cos(theta) - k[1] * np.sin(theta)) / (2 * _length(k, theta))
 
 
-def _angle_at(k, target_length):
+def _angle_at(k: _Coeffs, target_length: float) -> np.ndarray:
     """θ with l(θ) = target_length on the neutral branch, NaN if a dead centre comes first:
     θ = δ - sign(ks) acos((L² - k0)/R), δ = atan2(ks, kc) (CylinderLinkage::angle)."""
     with np.errstate(invalid="ignore"):
         return np.arctan2(k[2], k[1]) - np.sign(k[2]) * np.arccos((target_length**2 - k[0]) / np.hypot(k[1], k[2]))
 
 
-def _min_abs_rate(k, lo, hi):
+def _min_abs_rate(k: _Coeffs, lo: Any, hi: Any) -> np.ndarray:
     """min |dl/dθ| over [lo, hi] on a monotone branch: at an end, as (dl/dθ)² = R²(1 - x²)/(4(k0 + R x)),
     x = cos(θ - δ) monotone on the branch, has no interior minimum (docs/design.md)."""
     return np.minimum(np.abs(_rate(k, lo)), np.abs(_rate(k, hi)))
 
 
-def _rot(p, angle):
+def _rot(p: np.ndarray, angle: float) -> np.ndarray:
     c, s = np.cos(angle), np.sin(angle)
     return np.stack([c * p[..., 0] - s * p[..., 1], s * p[..., 0] + c * p[..., 1]], axis=-1)
 
@@ -319,7 +349,9 @@ def _rot(p, angle):
 # intersection of the two annuli is bounded by boxes, and every grid P inside is evaluated exactly.
 
 
-def _fixed_pin_boxes(q_a, q_b, l_a, l_b, width):
+def _fixed_pin_boxes(
+    q_a: np.ndarray, q_b: np.ndarray, l_a: float, l_b: float, width: np.ndarray
+) -> list[tuple[np.ndarray, np.ndarray]]:
     """Boxes holding every P within `width` of the circle of radius l_a about q_a and of the circle of
     radius l_b about q_b ((n, 2) positions, (n,) widths); (lo, hi) corners for each side of the chord.
 
@@ -353,14 +385,16 @@ class _Box(NamedTuple):
     """The grid points (i, j) of a box, for each moving pin: i in first[:, 0] + [0, count[:, 0]), etc."""
 
     first: np.ndarray  # (n, 2) int64
-    count: np.ndarray  # (n, 2) int64
+    count: np.ndarray  # type: ignore[assignment]  # (n, 2) int64; shadows tuple.count, unused here
 
     @property
     def total(self) -> np.ndarray:
         return self.count[:, 0] * self.count[:, 1]
 
 
-def _grid_box(lo, hi, step, bounds) -> _Box:
+def _grid_box(
+    lo: np.ndarray, hi: np.ndarray, step: np.ndarray, bounds: tuple[tuple[int, int], tuple[int, int]]
+) -> _Box:
     """The whole (i, j) with (i, j)·step inside [lo, hi] and within bounds ((i_min, i_max), (j_min, j_max));
     step is negative where the dimension runs against the axis."""
     a = np.sort(np.stack([lo / step, hi / step]), axis=0)
@@ -370,7 +404,7 @@ def _grid_box(lo, hi, step, bounds) -> _Box:
     return _Box(np.nan_to_num(first).astype(np.int64), count)
 
 
-def _box_points(box: _Box, rows: np.ndarray):
+def _box_points(box: _Box, rows: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     """(row, i, j) of every grid point of the boxes of `rows`."""
     total = box.total[rows]
     row = np.repeat(rows, total)
@@ -378,25 +412,35 @@ def _box_points(box: _Box, rows: np.ndarray):
     return row, box.first[row, 0] + k // box.count[row, 1], box.first[row, 1] + k % box.count[row, 1]
 
 
-class _Linkage:
+class _Linkage(abc.ABC):
     """One linkage's search: its moving pins, the boxes of its fixed pins, and the exact evaluation."""
 
     joint: str
     function: str
-    names: Tuple[str, ...]
+    names: tuple[str, ...]
+    target: tuple[float, float]  #: the target range ends (lo, hi) [rad]
 
     def __init__(self, s: _Settings, tolerance: float):
         self.s, self.tolerance = s, tolerance
 
-    # Each subclass gives moving() -> (grid indices of the moving pins, the pins at θ = 0 [m]), boxes(movers)
-    # -> [(_Box, assemble(row, i, j) -> (n, len(names)) int64 designs)], and evaluate(dims) -> _Evaluation.
+    @abc.abstractmethod
+    def moving(self) -> _Movers:
+        """The grid indices of the moving pins and the pins at θ = 0 [m]."""
 
-    def width(self, q):
+    @abc.abstractmethod
+    def boxes(self, movers: _Movers) -> list[tuple[_Box, Callable[..., np.ndarray]]]:
+        """The boxes of the fixed pins, each with assemble(row, i, j) -> (n, len(names)) int64 designs."""
+
+    @abc.abstractmethod
+    def evaluate(self, dims: np.ndarray) -> _Evaluation:
+        """The constraint quantities of the designs `dims` ((n, len(names)) grid indices)."""
+
+    def width(self, q: np.ndarray) -> np.ndarray:
         """Half-width of the annuli: t·|Q|."""
         return self.tolerance * np.hypot(q[:, 0], q[:, 1])
 
 
-def _pairs(lattice: _Lattice):
+def _pairs(lattice: _Lattice) -> tuple[np.ndarray, np.ndarray]:
     a, b = np.meshgrid(lattice.values, lattice.values, indexing="ij")
     return a.ravel(), b.ravel()
 
@@ -404,16 +448,16 @@ def _pairs(lattice: _Lattice):
 class _Steer(_Linkage):
     joint, function, names = "steer", "synthesize_steer", ("ab", "cd", "ge", "gf")
 
-    def __init__(self, s, tolerance, phi_max, phi_min):
+    def __init__(self, s: _Settings, tolerance: float, phi_max: float, phi_min: float | None):
         super().__init__(s, tolerance)
         self.phi_max, self.phi_min = phi_max, phi_min
         self.target = (-phi_max, phi_max)
 
-    def moving(self):
+    def moving(self) -> _Movers:
         ge, cd = _pairs(self.s.lattice)
         return (ge, cd), np.stack([self.s.lattice.metres(ge), -self.s.lattice.metres(cd) / 2], axis=-1)
 
-    def boxes(self, movers):
+    def boxes(self, movers: _Movers) -> list[tuple[_Box, Callable[..., np.ndarray]]]:
         """C = (ge, -cd/2) turns by φ; BC at l_min at -phi_max and l_max at +phi_max, which (as
         l_AD(φ) = l_BC(-φ)) puts both cylinders at their stroke limits at +phi_max. B = (-gf, -ab/2)."""
         (ge, cd), c = movers
@@ -421,13 +465,15 @@ class _Steer(_Linkage):
         step = np.array([-L.grid, -L.grid / 2])
         bounds = ((L.first, L.last), (L.first, L.last))
         out = []
-        for lo, hi in _fixed_pin_boxes(_rot(c, -self.phi_max), _rot(c, self.phi_max), self.s.l_min, self.s.l_max,
-                                       self.width(c)):
-            out.append((_grid_box(lo, hi, step, bounds),
-                        lambda row, gf, ab: np.stack([ab, cd[row], ge[row], gf], axis=-1)))
+        for lo, hi in _fixed_pin_boxes(
+            _rot(c, -self.phi_max), _rot(c, self.phi_max), self.s.l_min, self.s.l_max, self.width(c)
+        ):
+            out.append(
+                (_grid_box(lo, hi, step, bounds), lambda row, gf, ab: np.stack([ab, cd[row], ge[row], gf], axis=-1))
+            )
         return out
 
-    def evaluate(self, dims):
+    def evaluate(self, dims: np.ndarray) -> _Evaluation:
         s = self.s
         ab, cd, ge, gf = (s.lattice.metres(dims[:, j]) for j in range(4))
         k = _steer_coeffs(ab, cd, ge, gf)
@@ -451,15 +497,15 @@ class _Steer(_Linkage):
 class _RearPitch(_Linkage):
     joint, function, names = "rear_pitch", "synthesize_rear_pitch", ("ab", "af", "bc", "cd", "de")
 
-    def __init__(self, s, tolerance, target, max_slope, bracket_min):
+    def __init__(self, s: _Settings, tolerance: float, target: tuple[float, float], max_slope: float, bracket_min: int):
         super().__init__(s, tolerance)
         self.target, self.max_slope, self.bracket_min = target, max_slope, bracket_min
 
-    def moving(self):
+    def moving(self) -> _Movers:
         ab, af = _pairs(self.s.lattice)
         return (ab, af), np.stack([-self.s.lattice.metres(ab), self.s.lattice.metres(af)], axis=-1)
 
-    def boxes(self, movers):
+    def boxes(self, movers: _Movers) -> list[tuple[_Box, Callable[..., np.ndarray]]]:
         """F = (-ab, af) turns by -θr; either end may be at either stroke limit. E = (u, cd), u = bc - de,
         split so that the shorter of bc and de is bracket_min."""
         (ab, af), f = movers
@@ -469,7 +515,7 @@ class _RearPitch(_Linkage):
         bounds = ((b - L.last, L.last - b), (L.first, L.last))
         lo_t, hi_t = self.target
 
-        def assemble(row, u, cd):
+        def assemble(row: np.ndarray, u: np.ndarray, cd: np.ndarray) -> np.ndarray:
             bc = np.maximum(u, 0) + b
             return np.stack([ab[row], af[row], bc, cd, bc - u], axis=-1)
 
@@ -479,7 +525,7 @@ class _RearPitch(_Linkage):
                 out.append((_grid_box(lo, hi, step, bounds), assemble))
         return out
 
-    def evaluate(self, dims):
+    def evaluate(self, dims: np.ndarray) -> _Evaluation:
         s = self.s
         ab, af, bc, cd, de = (s.lattice.metres(dims[:, j]) for j in range(5))
         k = _rear_coeffs(ab, af, bc, cd, de)
@@ -495,15 +541,15 @@ class _RearPitch(_Linkage):
 class _FrontPitch(_Linkage):
     joint, function, names = "front_pitch", "synthesize_front_pitch", ("ab", "bc", "ad")
 
-    def __init__(self, s, tolerance, target):
+    def __init__(self, s: _Settings, tolerance: float, target: tuple[float, float]):
         super().__init__(s, tolerance)
         self.target = target
 
-    def moving(self):
+    def moving(self) -> _Movers:
         ad = self.s.lattice.values
         return (ad,), np.stack([np.zeros(len(ad)), self.s.lattice.metres(ad)], axis=-1)
 
-    def boxes(self, movers):
+    def boxes(self, movers: _Movers) -> list[tuple[_Box, Callable[..., np.ndarray]]]:
         """D = (0, ad) turns by -θf; CD is at l_max at the low end and l_min at the high end (ks < 0: it
         shortens as θf grows). C = (ab, bc)."""
         (ad,), d = movers
@@ -511,11 +557,12 @@ class _FrontPitch(_Linkage):
         step = np.array([L.grid, L.grid])
         bounds = ((L.first, L.last), (L.first, L.last))
         lo_t, hi_t = self.target
-        return [(_grid_box(lo, hi, step, bounds), lambda row, ab, bc: np.stack([ab, bc, ad[row]], axis=-1))
-                for lo, hi in _fixed_pin_boxes(_rot(d, -lo_t), _rot(d, -hi_t), self.s.l_max, self.s.l_min,
-                                               self.width(d))]
+        return [
+            (_grid_box(lo, hi, step, bounds), lambda row, ab, bc: np.stack([ab, bc, ad[row]], axis=-1))
+            for lo, hi in _fixed_pin_boxes(_rot(d, -lo_t), _rot(d, -hi_t), self.s.l_max, self.s.l_min, self.width(d))
+        ]
 
-    def evaluate(self, dims):
+    def evaluate(self, dims: np.ndarray) -> _Evaluation:
         s = self.s
         ab, bc, ad = (s.lattice.metres(dims[:, j]) for j in range(3))
         k = _front_coeffs(ab, bc, ad)
@@ -525,7 +572,7 @@ class _FrontPitch(_Linkage):
         return _Evaluation(stages, err, _min_abs_rate(k, lo, hi), _length(k, 0.0), np.maximum(ad, np.hypot(ab, bc)))
 
 
-def _pitch_range(k, s: _Settings):
+def _pitch_range(k: _Coeffs, s: _Settings) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     """(lo, hi, ok): the angles at the two stroke limits on the neutral branch; ok is False where a side
     ends at a dead centre or l(0) is outside the stroke."""
     at_min, at_max = _angle_at(k, s.l_min), _angle_at(k, s.l_max)
@@ -550,13 +597,13 @@ class _Tally:
     """Survivors of each constraint, applied in order, and the best value of each quantity among the designs
     meeting the constraints before it."""
 
-    def __init__(self):
-        self.order: List[str] = []
-        self.count: Dict[str, int] = {}
-        self.best: Dict[str, Optional[float]] = {}
+    def __init__(self) -> None:
+        self.order: list[str] = []
+        self.count: dict[str, int] = {}
+        self.best: dict[str, float | None] = {}
         self.candidates = 0
 
-    def add(self, name: str, values: Optional[np.ndarray], sense: Optional[str], survivors: int):
+    def add(self, name: str, values: np.ndarray | None, sense: str | None, survivors: int) -> None:
         """Tallies one constraint on one chunk: `values` of the designs meeting the earlier constraints
         (None for a mask), whether they should be small ("min") or large ("max"), and how many designs meet
         it and the earlier ones."""
@@ -575,22 +622,31 @@ class _Tally:
 # within the tolerance at all, then what rules out those that do.
 _ORDER = ("target", "tolerance", "phi_min", "max_slope", "neutral_margin", "min_arm")
 # Whether each quantity must be small ("min") or large ("max"); "target" is a mask.
-_SENSE = {"target": None, "phi_min": "max", "max_slope": "min", "neutral_margin": "max", "min_arm": "max",
-          "tolerance": "min"}
+_SENSE = {
+    "target": None,
+    "phi_min": "max",
+    "max_slope": "min",
+    "neutral_margin": "max",
+    "min_arm": "max",
+    "tolerance": "min",
+}
 
 
-def _limits(link: _Linkage) -> Dict[str, Optional[float]]:
-    return {"tolerance": link.tolerance, "phi_min": getattr(link, "phi_min", None),
-            "max_slope": getattr(link, "max_slope", None), "neutral_margin": link.s.neutral_margin,
-            "min_arm": link.s.min_arm}
+def _limits(link: _Linkage) -> dict[str, float | None]:
+    return {
+        "tolerance": link.tolerance,
+        "phi_min": getattr(link, "phi_min", None),
+        "max_slope": getattr(link, "max_slope", None),
+        "neutral_margin": link.s.neutral_margin,
+        "min_arm": link.s.min_arm,
+    }
 
 
 def _apply(link: _Linkage, ev: _Evaluation, tally: _Tally) -> np.ndarray:
     """The mask of designs meeting every constraint, tallying each in turn."""
     s = link.s
     limits = _limits(link)
-    quantities = dict(ev.stages, neutral_margin=np.minimum(ev.neutral - s.l_min, s.l_max - ev.neutral),
-                      min_arm=ev.arm)
+    quantities = dict(ev.stages, neutral_margin=np.minimum(ev.neutral - s.l_min, s.l_max - ev.neutral), min_arm=ev.arm)
     ok = np.ones(len(ev.err), dtype=bool)
     with np.errstate(invalid="ignore"):
         for name in _ORDER:
@@ -628,7 +684,7 @@ def _search(link: _Linkage) -> _Found:
     if total > MAX_CANDIDATES:
         raise _TooMany(total)
     tally = _Tally()
-    found: List[Tuple[np.ndarray, ...]] = []
+    found: list[tuple[np.ndarray, ...]] = []
     # Chunks of moving pins with about _CHUNK candidates. Duplicates (overlapping boxes) share a moving pin,
     # so removing them within a chunk removes them all.
     cumulative = np.cumsum(sum(box.total for box, _ in boxes))
@@ -667,7 +723,7 @@ def _select(f: _Found, arm_slack: float, closest: bool) -> int:
     keys = [f.dims[:, j] for j in reversed(range(f.dims.shape[1]))]
     err, reach, arm = (np.round(x / EQUAL) for x in (f.err, f.reach, f.arm))
     if closest:
-        return int(np.lexsort(keys + [reach, -arm, err])[0])
+        return int(np.lexsort([*keys, reach, -arm, err])[0])
     idx = np.flatnonzero(f.arm >= f.arm.max() - arm_slack)
     order = np.lexsort([k[idx] for k in keys] + [reach[idx], err[idx]])
     return int(idx[order[0]])
@@ -675,17 +731,21 @@ def _select(f: _Found, arm_slack: float, closest: bool) -> int:
 
 _WHAT = {
     "target": "reach both range ends with a cylinder at a stroke limit, before a dead centre, from a neutral "
-              "length inside the stroke",
+    "length inside the stroke",
     "tolerance": "have every range end within tolerance = {limit} rad of the target {target}, even before "
-                 "the other constraints",
+    "the other constraints",
     "phi_min": "reach phi_min = {limit} rad",
     "max_slope": "incline the cylinder at most max_slope = {limit} rad to the line AC at θr = 0",
     "neutral_margin": "keep every neutral length neutral_margin = {limit} m inside the stroke",
     "min_arm": "keep |dl/dθ| >= min_arm = {limit} m over the whole range",
 }
-_BEST = {"tolerance": "the closest of them comes within {best:.6g} rad", "phi_min": "the largest phi_max is {best:.6g} rad",
-         "max_slope": "the least inclined is at {best:.6g} rad", "neutral_margin": "the best keeps {best:.6g} m",
-         "min_arm": "the best keeps {best:.6g} m"}
+_BEST = {
+    "tolerance": "the closest of them comes within {best:.6g} rad",
+    "phi_min": "the largest phi_max is {best:.6g} rad",
+    "max_slope": "the least inclined is at {best:.6g} rad",
+    "neutral_margin": "the best keeps {best:.6g} m",
+    "min_arm": "the best keeps {best:.6g} m",
+}
 
 
 def _failure(link: _Linkage, tally: _Tally, prefix: str = "") -> DesignInfeasibleError:
@@ -694,13 +754,17 @@ def _failure(link: _Linkage, tally: _Tally, prefix: str = "") -> DesignInfeasibl
     limits = _limits(link)
     target = tuple(float(f"{t:.12g}") for t in link.target)
     where = f"on the grid ({L.grid:g} m steps in [{L.bounds[0]:g}, {L.bounds[1]:g}] m)"
-    hint = (". Relax that constraint, or pass best_effort=True for the feasible design closest to the target."
-            if not prefix else ". Use a coarser grid or narrower bounds, relax the other constraints, or choose a "
-            "nearer target.")
+    hint = (
+        ". Relax that constraint, or pass best_effort=True for the feasible design closest to the target."
+        if not prefix
+        else ". Use a coarser grid or narrower bounds, relax the other constraints, or choose a nearer target."
+    )
     if tally.candidates == 0:
-        message = (f"{link.function}: {prefix}no design {where} can have both range ends within tolerance = "
-                   f"{link.tolerance:g} rad of the target {target} with a {link.s.l_min:g}-{link.s.l_max:g} m "
-                   "cylinder at its stroke limits")
+        message = (
+            f"{link.function}: {prefix}no design {where} can have both range ends within tolerance = "
+            f"{link.tolerance:g} rad of the target {target} with a {link.s.l_min:g}-{link.s.l_max:g} m "
+            "cylinder at its stroke limits"
+        )
         return DesignInfeasibleError(message + hint, link.joint, "tolerance", None)
     passed = [f"{tally.candidates} candidate designs {where}"]
     for name in tally.order:
@@ -710,8 +774,11 @@ def _failure(link: _Linkage, tally: _Tally, prefix: str = "") -> DesignInfeasibl
             detail = "" if best is None or name not in _BEST else "; " + _BEST[name].format(best=best)
             if name == "tolerance" and not prefix:
                 detail += " (best_effort=True finds the closest on the grid)"
-            message = (f"{link.function}: {prefix}no design meets every constraint. Of " + ", ".join(passed) +
-                       f", none can {what}{detail}")
+            message = (
+                f"{link.function}: {prefix}no design meets every constraint. Of "
+                + ", ".join(passed)
+                + f", none can {what}{detail}"
+            )
             return DesignInfeasibleError(message + hint, link.joint, name, best)
         passed.append(f"{tally.count[name]} meet {name}")
     raise AssertionError("_failure called for a feasible search")
@@ -744,8 +811,8 @@ class LinkageDesign:
     joint: str
     geometry: Any
     range: JointRange
-    target: Tuple[float, float]
-    error: Tuple[float, float]
+    target: tuple[float, float]
+    error: tuple[float, float]
     min_moment_arm: float
     neutral_length: float
     feasible: int
@@ -759,7 +826,7 @@ class LinkageDesign:
         return max(abs(self.error[0]), abs(self.error[1]))
 
 
-def _cylinders(joint: str, geometry) -> list:
+def _cylinders(joint: str, geometry: Any) -> list[tuple[Cylinder, Any]]:
     if joint == "steer":
         return [(Cylinder.steer_right, geometry.right_linkage()), (Cylinder.steer_left, geometry.left_linkage())]
     return [(Cylinder.rear_pitch if joint == "rear_pitch" else Cylinder.front_pitch, geometry.linkage())]
@@ -769,7 +836,8 @@ def _run(link: _Linkage, requested: float) -> LinkageDesign:
     """The search at the requested tolerance; with best effort and no feasible design, again at doubled
     tolerances until one is found (the smallest-error feasible design on the grid) or the search grows past
     MAX_CANDIDATES."""
-    tolerance, last = requested, None
+    tolerance = requested
+    last: _Found | None = None  # the previous search, once best effort has doubled the tolerance
     while True:
         link.tolerance = tolerance
         try:
@@ -780,11 +848,17 @@ def _run(link: _Linkage, requested: float) -> LinkageDesign:
                 raise ValueError(
                     f"{link.function}: tolerance = {requested!r} rad on grid = {L.grid!r} m within bounds = "
                     f"{L.bounds} m needs {e.count} candidate designs, more than MAX_CANDIDATES = {MAX_CANDIDATES}: "
-                    "use a smaller tolerance, a coarser grid or narrower bounds") from None
+                    "use a smaller tolerance, a coarser grid or narrower bounds"
+                ) from None
             link.tolerance = tolerance / 2
-            raise _failure(link, last.tally, f"best_effort gave up at tolerance = {tolerance / 2:g} rad (doubling "
-                           f"it would evaluate {e.count} designs, more than MAX_CANDIDATES = {MAX_CANDIDATES}); at "
-                           "that tolerance ") from None
+            assert last is not None  # tolerance > requested: an earlier search found nothing
+            raise _failure(
+                link,
+                last.tally,
+                f"best_effort gave up at tolerance = {tolerance / 2:g} rad (doubling "
+                f"it would evaluate {e.count} designs, more than MAX_CANDIDATES = {MAX_CANDIDATES}); at "
+                "that tolerance ",
+            ) from None
         if len(found.dims):
             break
         if not link.s.best_effort:
@@ -795,22 +869,40 @@ def _run(link: _Linkage, requested: float) -> LinkageDesign:
     i = _select(found, link.s.arm_slack, closest=tolerance != requested)
     values = link.s.lattice.metres(found.dims[i])
     geometry = {"steer": SteerGeometry, "rear_pitch": RearPitchGeometry, "front_pitch": FrontPitchGeometry}[link.joint](
-        *(float(v) for v in values))
+        *(float(v) for v in values)
+    )
     cylinders = _cylinders(link.joint, geometry)
     r = joint_range(cylinders, link.s.spec)
     arms = [abs(float(L.moment_arm(t))) for _, L in cylinders for t in (r.lo, r.hi)]
     error = (r.lo - link.target[0], r.hi - link.target[1])
     return LinkageDesign(
-        joint=link.joint, geometry=geometry, range=r, target=link.target, error=error, min_moment_arm=min(arms),
-        neutral_length=float(cylinders[0][1].neutral_length()), feasible=len(found.dims),
-        candidates=found.tally.candidates, tolerance=tolerance,
-        within_tolerance=bool(float(found.err[i]) <= requested))
+        joint=link.joint,
+        geometry=geometry,
+        range=r,
+        target=link.target,
+        error=error,
+        min_moment_arm=min(arms),
+        neutral_length=float(cylinders[0][1].neutral_length()),
+        feasible=len(found.dims),
+        candidates=found.tally.candidates,
+        tolerance=tolerance,
+        within_tolerance=bool(float(found.err[i]) <= requested),
+    )
 
 
-def synthesize_steer(cylinder: CylinderSpec, phi_max: float = STEER_TARGET, *, phi_min: Optional[float] = None,
-                     min_arm: float = MIN_ARM, neutral_margin: float = NEUTRAL_MARGIN, tolerance: float = TOLERANCE,
-                     arm_slack: float = ARM_SLACK, bounds: Tuple[float, float] = BOUNDS, grid: float = GRID,
-                     best_effort: bool = False) -> LinkageDesign:
+def synthesize_steer(
+    cylinder: CylinderSpec,
+    phi_max: float = STEER_TARGET,
+    *,
+    phi_min: float | None = None,
+    min_arm: float = MIN_ARM,
+    neutral_margin: float = NEUTRAL_MARGIN,
+    tolerance: float = TOLERANCE,
+    arm_slack: float = ARM_SLACK,
+    bounds: tuple[float, float] = BOUNDS,
+    grid: float = GRID,
+    best_effort: bool = False,
+) -> LinkageDesign:
     """Pin dimensions (ab, cd, ge, gf) of the steer trapezoid (Fig. 4(b), eqs. (11)-(12)) for a symmetric range
     ±phi_max [rad] with two cylinders of type `cylinder`.
 
@@ -832,13 +924,20 @@ def synthesize_steer(cylinder: CylinderSpec, phi_max: float = STEER_TARGET, *, p
     return _run(_Steer(s, tol, phi_max, phi_min), tol)
 
 
-def synthesize_rear_pitch(cylinder: CylinderSpec, target: Tuple[float, float] = (_PAPER["rear_pitch"].lo,
-                                                                                   _PAPER["rear_pitch"].hi), *,
-                          max_slope: float = REAR_MAX_SLOPE, bracket_min: float = BRACKET_MIN,
-                          min_arm: float = MIN_ARM, neutral_margin: float = NEUTRAL_MARGIN,
-                          tolerance: float = TOLERANCE, arm_slack: float = ARM_SLACK,
-                          bounds: Tuple[float, float] = BOUNDS, grid: float = GRID,
-                          best_effort: bool = False) -> LinkageDesign:
+def synthesize_rear_pitch(
+    cylinder: CylinderSpec,
+    target: tuple[float, float] = _PAPER_PITCH["rear_pitch"],
+    *,
+    max_slope: float = REAR_MAX_SLOPE,
+    bracket_min: float = BRACKET_MIN,
+    min_arm: float = MIN_ARM,
+    neutral_margin: float = NEUTRAL_MARGIN,
+    tolerance: float = TOLERANCE,
+    arm_slack: float = ARM_SLACK,
+    bounds: tuple[float, float] = BOUNDS,
+    grid: float = GRID,
+    best_effort: bool = False,
+) -> LinkageDesign:
     """Pin dimensions (ab, af, bc, cd, de) of the rear pitch linkage (Fig. 6, eqs. (18)-(22)) for the range
     `target` = (lo, hi) [rad], default the paper's (-0.22, 0.27), with a cylinder of type `cylinder`.
 
@@ -855,12 +954,18 @@ def synthesize_rear_pitch(cylinder: CylinderSpec, target: Tuple[float, float] = 
     return _run(_RearPitch(s, tol, target, max_slope, b), tol)
 
 
-def synthesize_front_pitch(cylinder: CylinderSpec, target: Tuple[float, float] = (_PAPER["front_pitch"].lo,
-                                                                                    _PAPER["front_pitch"].hi), *,
-                           min_arm: float = MIN_ARM, neutral_margin: float = NEUTRAL_MARGIN,
-                           tolerance: float = TOLERANCE, arm_slack: float = ARM_SLACK,
-                           bounds: Tuple[float, float] = BOUNDS, grid: float = GRID,
-                           best_effort: bool = False) -> LinkageDesign:
+def synthesize_front_pitch(
+    cylinder: CylinderSpec,
+    target: tuple[float, float] = _PAPER_PITCH["front_pitch"],
+    *,
+    min_arm: float = MIN_ARM,
+    neutral_margin: float = NEUTRAL_MARGIN,
+    tolerance: float = TOLERANCE,
+    arm_slack: float = ARM_SLACK,
+    bounds: tuple[float, float] = BOUNDS,
+    grid: float = GRID,
+    best_effort: bool = False,
+) -> LinkageDesign:
     """Pin dimensions (ab, bc, ad) of the front pitch linkage (Fig. 7, eq. (25)) for the range `target` =
     (lo, hi) [rad], default the paper's (-0.45, 0.5), with a cylinder of type `cylinder`.
 
@@ -881,27 +986,32 @@ class Synthesis:
     front_pitch: LinkageDesign
 
     @property
-    def joints(self) -> Tuple[LinkageDesign, LinkageDesign, LinkageDesign]:
+    def joints(self) -> tuple[LinkageDesign, LinkageDesign, LinkageDesign]:
+        """(steer, rear_pitch, front_pitch), the three linkage designs."""
         return self.steer, self.rear_pitch, self.front_pitch
 
     def table(self) -> str:
         """A Markdown table: achieved range, error per end, limiting cylinder per end, smallest moment arm,
         feasible designs."""
-        rows = ["| joint | target [rad] | achieved [rad] | error lo, hi [rad] | lower end | upper end | "
-                "min dl/dθ [mm] | feasible |", "|---|---|---|---|---|---|---|---|"]
+        rows = [
+            "| joint | target [rad] | achieved [rad] | error lo, hi [rad] | lower end | upper end | "
+            "min dl/dθ [mm] | feasible |",
+            "|---|---|---|---|---|---|---|---|",
+        ]
         for d in self.joints:
             r = d.range
             rows.append(
                 f"| {d.joint} | ({d.target[0]:+.4f}, {d.target[1]:+.4f}) | ({r.lo:+.4f}, {r.hi:+.4f}) | "
                 f"{d.error[0]:+.5f}, {d.error[1]:+.5f} | {r.lo_limit.cylinder.name} {r.lo_limit.kind.name} | "
-                f"{r.hi_limit.cylinder.name} {r.hi_limit.kind.name} | {d.min_moment_arm * 1e3:.1f} | {d.feasible} |")
+                f"{r.hi_limit.cylinder.name} {r.hi_limit.kind.name} | {d.min_moment_arm * 1e3:.1f} | {d.feasible} |"
+            )
         return "\n".join(rows)
 
 
 _COMMON = ("min_arm", "neutral_margin", "tolerance", "arm_slack", "bounds", "grid")
 
 
-def _joint_kwargs(name: str, value: Any, positional: str, settings: Dict[str, Any]) -> Dict[str, Any]:
+def _joint_kwargs(name: str, value: Any, positional: str, settings: dict[str, Any]) -> dict[str, Any]:
     kwargs = dict(settings)
     if value is None:
         return kwargs
@@ -915,13 +1025,23 @@ def _joint_kwargs(name: str, value: Any, positional: str, settings: Dict[str, An
         kwargs["target"] = value
         return kwargs
     expected = "phi_max [rad]" if positional == "phi_max" else "a target (lo, hi) [rad]"
-    raise TypeError(f"{name}: expected None, {expected} or a mapping of keyword arguments of "
-                    f"synthesize_{name}, got {type(value).__name__}")
+    raise TypeError(
+        f"{name}: expected None, {expected} or a mapping of keyword arguments of "
+        f"synthesize_{name}, got {type(value).__name__}"
+    )
 
 
-def synthesize(cylinder: CylinderSpec, *, steer: Any = None, rear_pitch: Any = None, front_pitch: Any = None,
-               chain: Optional[ChainLengths] = None, roll_limits: Any = None, best_effort: bool = False,
-               **settings: Any) -> Synthesis:
+def synthesize(
+    cylinder: CylinderSpec,
+    *,
+    steer: Any = None,
+    rear_pitch: Any = None,
+    front_pitch: Any = None,
+    chain: ChainLengths | None = None,
+    roll_limits: Any = None,
+    best_effort: bool = False,
+    **settings: Any,
+) -> Synthesis:
     """All three linkages and the Mechanism. With ``cylinder=CylinderSpec.paper()`` and the defaults this is
     Mechanism.reference() (the search that chose its pins).
 
@@ -933,8 +1053,10 @@ def synthesize(cylinder: CylinderSpec, *, steer: Any = None, rear_pitch: Any = N
     """
     unknown = sorted(set(settings) - set(_COMMON))
     if unknown:
-        raise TypeError(f"synthesize() got unexpected keyword argument(s) {', '.join(unknown)}; the settings shared "
-                        f"by every linkage are {', '.join(_COMMON)}")
+        raise TypeError(
+            f"synthesize() got unexpected keyword argument(s) {', '.join(unknown)}; the settings shared "
+            f"by every linkage are {', '.join(_COMMON)}"
+        )
     spec = _spec(cylinder)
     common = dict(settings, best_effort=_flag("best_effort", best_effort))
     reference = Mechanism.reference()
@@ -966,7 +1088,7 @@ class RangeSensitivity:
     ``s["front_pitch", "hi", "front_pitch.ad"]`` is one value; ``s["steer", "lo"]`` the (12,) row.
     """
 
-    __slots__ = ("values", "ranges")
+    __slots__ = ("ranges", "values")
 
     def __init__(self, values: np.ndarray, ranges: JointRanges):
         values = np.array(values, dtype=np.float64)
@@ -975,7 +1097,7 @@ class RangeSensitivity:
         values.setflags(write=False)
         self.values, self.ranges = values, ranges
 
-    def __getitem__(self, key):
+    def __getitem__(self, key: Any) -> Any:
         if not isinstance(key, tuple) or len(key) not in (2, 3):
             raise KeyError(f"{key!r}: use (joint, end) or (joint, end, dimension), e.g. ('steer', 'lo', 'steer.ab')")
         j, e = _index(JOINTS, key[0], "joint"), _index(ENDS, key[1], "end")
@@ -986,7 +1108,15 @@ class RangeSensitivity:
     def linear_std(self, sigma: Any) -> np.ndarray:
         """(3, 2) standard deviation of each range end [rad] to first order, for independent pin deviations of
         standard deviation `sigma` [m] (a number or 12 values): sqrt(Σ_d (∂θ/∂d · σ_d)²)."""
-        sigma = np.broadcast_to(np.asarray(sigma, dtype=np.float64), (len(PIN_DIMENSION_NAMES),))
+        given = np.asarray(sigma)
+        if given.dtype.kind not in "iuf":
+            raise TypeError(f"sigma: expected real numbers [m], got dtype {given.dtype}")
+        if given.shape not in ((), (len(PIN_DIMENSION_NAMES),)):
+            raise ValueError(
+                f"sigma: expected a number or 12 values [m] in the order of PIN_DIMENSION_NAMES, got "
+                f"shape {given.shape}"
+            )
+        sigma = np.broadcast_to(given.astype(np.float64), (len(PIN_DIMENSION_NAMES),))
         if not np.all(np.isfinite(sigma)) or np.any(sigma < 0):
             raise ValueError(f"sigma = {sigma!r}: must be non-negative and finite [m]")
         return np.sqrt(np.sum((self.values * sigma) ** 2, axis=-1))
@@ -1007,7 +1137,7 @@ class RangeSensitivity:
         return f"RangeSensitivity(values=<(3, 2, 12) rad/m>, largest |value| = {np.abs(self.values).max():.4g} rad/m)"
 
 
-def _index(options: Tuple[str, ...], value: Any, what: str) -> int:
+def _index(options: tuple[str, ...], value: Any, what: str) -> int:
     if value not in options:
         raise KeyError(f"{what} {value!r}: must be one of {', '.join(options)}")
     return options.index(value)
@@ -1023,8 +1153,9 @@ def _dimension_index(value: Any) -> int:
 # Monte Carlo results
 
 #: (Cylinder, LimitKind) of each limit code of RangeSamples.lo_limit / hi_limit (code = 3·cylinder + kind).
-LIMIT_CODES = {3 * int(c) + int(k): (c, k) for c in Cylinder.__members__.values()
-               for k in LimitKind.__members__.values()}
+LIMIT_CODES = {
+    3 * int(c) + int(k): (c, k) for c in Cylinder.__members__.values() for k in LimitKind.__members__.values()
+}
 
 
 class RangeSamples(NamedTuple):
@@ -1045,15 +1176,16 @@ class RangeSamples(NamedTuple):
         return self.status == int(SampleStatus.valid)
 
     def end(self, end: str) -> np.ndarray:
+        """The (N,) range ends [rad] at `end` ("lo" or "hi"), NaN for invalid samples."""
         return self.lo if _index(ENDS, end, "end") == 0 else self.hi
 
-    def limit_counts(self, end: str) -> Dict[Tuple[Cylinder, LimitKind], int]:
+    def limit_counts(self, end: str) -> dict[tuple[Cylinder, LimitKind], int]:
         """How many valid samples each (cylinder, limit kind) ends at `end` ("lo" or "hi")."""
         codes = self.lo_limit if _index(ENDS, end, "end") == 0 else self.hi_limit
         values, counts = np.unique(codes[codes >= 0], return_counts=True)
         return {LIMIT_CODES[int(v)]: int(n) for v, n in zip(values, counts)}
 
-    def status_counts(self) -> Dict[SampleStatus, int]:
+    def status_counts(self) -> dict[SampleStatus, int]:
         """How many samples have each status (valid ones included)."""
         values, counts = np.unique(self.status, return_counts=True)
         return {SampleStatus(int(v)): int(n) for v, n in zip(values, counts)}
@@ -1071,19 +1203,46 @@ class ToleranceResult:
         steer, rear_pitch, front_pitch: RangeSamples.
     """
 
-    __slots__ = ("mechanism", "tolerances", "distribution", "sigma", "seed", "dimensions", "steer", "rear_pitch",
-                 "front_pitch")
+    __slots__ = (
+        "dimensions",
+        "distribution",
+        "front_pitch",
+        "mechanism",
+        "rear_pitch",
+        "seed",
+        "sigma",
+        "steer",
+        "tolerances",
+    )
 
-    def __init__(self, mechanism, tolerances, distribution, sigma, seed, dimensions, steer, rear_pitch, front_pitch):
-        self.mechanism, self.tolerances, self.distribution, self.sigma = mechanism, tolerances, tuple(distribution), sigma
+    def __init__(
+        self,
+        mechanism: Mechanism,
+        tolerances: np.ndarray,
+        distribution: Sequence[str],
+        sigma: np.ndarray,
+        seed: int,
+        dimensions: np.ndarray,
+        steer: RangeSamples,
+        rear_pitch: RangeSamples,
+        front_pitch: RangeSamples,
+    ):
+        self.mechanism, self.tolerances, self.distribution, self.sigma = (
+            mechanism,
+            tolerances,
+            tuple(distribution),
+            sigma,
+        )
         self.seed, self.dimensions = int(seed), dimensions
         self.steer, self.rear_pitch, self.front_pitch = steer, rear_pitch, front_pitch
 
     @property
     def samples(self) -> int:
+        """N, the number of sampled designs."""
         return len(self.dimensions)
 
     def joint(self, name: str) -> RangeSamples:
+        """The RangeSamples of joint `name` ("steer", "rear_pitch" or "front_pitch")."""
         return getattr(self, JOINTS[_index(JOINTS, name, "joint")])
 
     def linear_std(self) -> np.ndarray:
@@ -1095,20 +1254,28 @@ class ToleranceResult:
         the 0.135 % and 99.865 % quantiles (±3σ for a normal distribution), and the invalid samples."""
         nominal = self.mechanism.joint_ranges()
         linear = self.linear_std()
-        rows = ["| joint | end | nominal [rad] | mean [rad] | std [rad] | linear std [rad] | q0.135% | q99.865% | "
-                "invalid |", "|---|---|---|---|---|---|---|---|---|"]
+        rows = [
+            "| joint | end | nominal [rad] | mean [rad] | std [rad] | linear std [rad] | q0.135% | q99.865% | "
+            "invalid |",
+            "|---|---|---|---|---|---|---|---|---|",
+        ]
         for j, name in enumerate(JOINTS):
             r = self.joint(name)
             invalid = int(np.count_nonzero(~r.valid))
             for e, end in enumerate(ENDS):
                 x = r.end(end)[r.valid]
-                stats = (f"{x.mean():+.5f} | {x.std(ddof=1) if len(x) > 1 else 0.0:.5f} | {linear[j, e]:.5f} | "
-                         f"{np.quantile(x, 0.00135):+.5f} | {np.quantile(x, 0.99865):+.5f}") if len(x) else \
-                    "- | - | - | - | -"
+                stats = (
+                    (
+                        f"{x.mean():+.5f} | {x.std(ddof=1) if len(x) > 1 else 0.0:.5f} | {linear[j, e]:.5f} | "
+                        f"{np.quantile(x, 0.00135):+.5f} | {np.quantile(x, 0.99865):+.5f}"
+                    )
+                    if len(x)
+                    else "- | - | - | - | -"
+                )
                 rows.append(f"| {name} | {end} | {getattr(nominal, name)[e]:+.5f} | {stats} | {invalid} |")
         return "\n".join(rows)
 
-    def plot(self, fig=None, bins: int = 60):
+    def plot(self, fig: Figure | None = None, bins: int = 60) -> Figure:
         """Histograms of the six range ends (rows steer, rear pitch, front pitch; columns lo, hi) with the
         nominal end and the paper's value (section 5; the steer's "more than 0.4 rad" as ±0.40). Returns the
         matplotlib Figure (a new bare Figure unless `fig` is given). Needs matplotlib (``asmkin[plot]``)."""

@@ -24,12 +24,16 @@ call                                returns
 (True, 0.3)
 """
 
-from typing import NamedTuple
+from typing import TYPE_CHECKING, Any, NamedTuple, Optional
 
 import numpy as np
 
 from ._core import PitchPolicy, PlanarPose, UnreachableError, orientation_from_ypr
 from ._results import CylinderLengths
+
+if TYPE_CHECKING:  # matplotlib is optional: imported only to draw
+    from matplotlib.axes import Axes
+    from matplotlib.figure import Figure
 
 __all__ = [
     "IKJoints",
@@ -101,7 +105,7 @@ class NoseRise(NamedTuple):
     dz_dl: np.ndarray  #: (n,) d(height)/d(length) [m/m]; > 0: extending raises the nose
 
 
-def _new_figure(width: float):
+def _new_figure(width: float) -> "Figure":
     try:
         from matplotlib.figure import Figure
     except ImportError as exc:  # pragma: no cover - exercised only without matplotlib
@@ -109,7 +113,7 @@ def _new_figure(width: float):
     return Figure(figsize=(width, 4.2), layout="constrained")
 
 
-def plot_path(path: VehiclePath, fig=None):
+def plot_path(path: VehiclePath, fig: Optional["Figure"] = None) -> "Figure":
     """Draw a :class:`VehiclePath`: the paths of O1 and O5 in the ground plane (left) and the offtracking
     against time (right). Draws into ``fig`` (an empty ``matplotlib.figure.Figure``) or a new bare
     ``Figure`` (not registered with pyplot); returns the figure."""
@@ -137,11 +141,12 @@ def plot_path(path: VehiclePath, fig=None):
     return fig
 
 
-def plot_nose_rise(rise: NoseRise, ax=None):
+def plot_nose_rise(rise: NoseRise, ax: Optional["Axes"] = None) -> Any:
     """Draw a :class:`NoseRise`: the nose height (mm) against the front pitch cylinder length (mm), the
     sample nearest theta_f = 0 marked. Draws into ``ax`` or a new bare ``Figure``; returns the figure."""
     if not isinstance(rise, NoseRise):
         raise TypeError(f"rise: expected a NoseRise (from Mechanism.nose_rise), got {type(rise).__name__}")
+    fig: Any  # a Figure, or the (Sub)Figure of the given axes
     if ax is None:
         fig = _new_figure(5.5)
         ax = fig.add_subplot(1, 1, 1)

@@ -30,8 +30,10 @@ True
 >>> fig = plotting.fig09_rear_pitch()   # matplotlib.figure.Figure; fig.savefig("fig09.png")
 """
 
+import numbers
+from collections.abc import Sequence
 from pathlib import Path
-from typing import Callable, Dict, List, NamedTuple, Optional, Sequence, Tuple
+from typing import Any, Callable, NamedTuple, Optional, Union
 
 import numpy as np
 
@@ -39,6 +41,7 @@ try:
     import matplotlib
     import matplotlib.colors
     import matplotlib.ticker
+    from matplotlib.axes import Axes
     from matplotlib.figure import Figure
 except ImportError as exc:  # pragma: no cover - exercised by the CLI test without matplotlib
     raise ImportError('asmkin.plotting needs matplotlib: pip install "asmkin[plot]"') from exc
@@ -75,21 +78,42 @@ MM = 1e3  #: metres to millimetres, for the axes
 FIG11_SAMPLES = {"n_steer": 41, "n_rear": 21, "n_front": 41}
 
 _PAPER = {p.joint: p for p in PAPER_RANGES}
-_CURVE = {"color": "C0", "lw": 2.0}
-_CURVE2 = {"color": "C3", "lw": 2.0, "ls": (0, (6, 2))}
-_STROKE = {"color": "0.35", "ls": "--", "lw": 1.0}
-_END = {"color": "0.35", "ls": ":", "lw": 1.0}
-_PAPER_LINE = {"color": "C2", "ls": "-.", "lw": 1.0}
+_CURVE: dict[str, Any] = {"color": "C0", "lw": 2.0}
+_CURVE2: dict[str, Any] = {"color": "C3", "lw": 2.0, "ls": (0, (6, 2))}
+_STROKE: dict[str, Any] = {"color": "0.35", "ls": "--", "lw": 1.0}
+_END: dict[str, Any] = {"color": "0.35", "ls": ":", "lw": 1.0}
+_PAPER_LINE: dict[str, Any] = {"color": "C2", "ls": "-.", "lw": 1.0}
 
 
 def _reference(m: Optional[Mechanism]) -> Mechanism:
+    if m is not None and not isinstance(m, Mechanism):
+        raise TypeError(f"m: expected an asmkin.Mechanism or None, got {type(m).__name__}")
     return Mechanism.reference() if m is None else m
 
 
+#: Most samples of one curve (Figs. 8-10): 8 MB an array, far more than a figure can show.
+MAX_CURVE_SAMPLES = 1_000_000
+
+
 def _check_n(n: int, minimum: int = 3) -> int:
-    if isinstance(n, bool) or int(n) != n or n < minimum:
-        raise ValueError(f"n must be an integer >= {minimum}, got {n!r}")
+    # A whole number (5.0 too), never a bool, NaN (every comparison False) or a size that cannot be allocated.
+    if isinstance(n, bool) or not isinstance(n, numbers.Real) or not minimum <= n <= MAX_CURVE_SAMPLES or int(n) != n:
+        raise ValueError(f"n must be an integer from {minimum} to {MAX_CURVE_SAMPLES}, got {n!r}")
     return int(n)
+
+
+def _real_array(name: str, value: Any, shape_text: str, ok: Callable[[tuple[int, ...]], bool]) -> np.ndarray:
+    """`value` as float64 (integer and float dtypes promoted), TypeError for another dtype, ValueError
+    naming the shape when ok(shape) fails or a value is not finite."""
+    a = np.asarray(value)
+    if a.dtype.kind not in "iuf":
+        raise TypeError(f"{name}: expected real numbers, got dtype {a.dtype}")
+    if not ok(a.shape):
+        raise ValueError(f"{name}: expected shape {shape_text}, got {a.shape}")
+    a = a.astype(np.float64)
+    if not np.all(np.isfinite(a)):
+        raise ValueError(f"{name} = {a!r}: must be finite")
+    return a
 
 
 def chord_deviation(x: np.ndarray, y: np.ndarray) -> np.ndarray:
@@ -97,8 +121,12 @@ def chord_deviation(x: np.ndarray, y: np.ndarray) -> np.ndarray:
 
     The largest absolute value measures how far a relation departs from a linear one over its whole
     range (for Figs. 9-10: how far θ(Δl) departs from the straight line through the range ends).
+    x and y: (n,) with n >= 2 and x[-1] != x[0].
     """
-    x, y = np.asarray(x, dtype=float), np.asarray(y, dtype=float)
+    x = _real_array("x", x, "(n,), n >= 2", lambda s: len(s) == 1 and s[0] >= 2)
+    y = _real_array("y", y, f"{x.shape} like x", lambda s: s == x.shape)
+    if x[-1] == x[0]:
+        raise ValueError(f"x: the first and last values are equal ({x[0]!r}), so no line passes through both ends")
     return y - (y[0] + (x - x[0]) * (y[-1] - y[0]) / (x[-1] - x[0]))
 
 
@@ -112,8 +140,8 @@ class Fig08Data(NamedTuple):
     elongation: np.ndarray  #: Δl_BC = l_BC(φ) − l_BC(0) of BC, the right cylinder [m] (eq. (11))
     shortening: np.ndarray  #: Δl_AD = l_AD(0) − l_AD(φ) of AD, the left cylinder [m] (eq. (12))
     steer_range: JointRange  #: the computed steer range and what limits each end
-    elongation_stroke: Tuple[float, float]  #: Δl_BC at BC's (min, max) length [m]
-    shortening_stroke: Tuple[float, float]  #: Δl_AD at AD's (max, min) length [m] (ascending)
+    elongation_stroke: tuple[float, float]  #: Δl_BC at BC's (min, max) length [m]
+    shortening_stroke: tuple[float, float]  #: Δl_AD at AD's (max, min) length [m] (ascending)
 
     def difference(self) -> np.ndarray:
         """Δl_BC − Δl_AD at each φ [m]: the paper's point (5), "the elongation length and the shorten
@@ -149,7 +177,7 @@ def fig08_data(m: Optional[Mechanism] = None, n: int = 201) -> Fig08Data:
     )
 
 
-def _new_axes(ax, figsize):
+def _new_axes(ax: Optional[Axes], figsize: tuple[float, float]) -> tuple[Any, Axes]:
     if ax is None:
         fig = Figure(figsize=figsize, layout="constrained")
         ax = fig.add_subplot()
@@ -161,12 +189,12 @@ def _minus(text: str) -> str:
     return text.replace("-", "\u2212")
 
 
-def _degrees_axis(ax, label: str) -> None:
+def _degrees_axis(ax: Axes, label: str) -> None:
     sec = ax.secondary_yaxis("right", functions=(np.degrees, np.radians))
     sec.set_ylabel(label)
 
 
-def _mark_strokes(ax, xs: Sequence[float], label: str = "stroke limits") -> None:
+def _mark_strokes(ax: Axes, xs: Sequence[float], label: str = "stroke limits") -> None:
     for i, x in enumerate(sorted(set(np.round(np.asarray(xs, dtype=float) * MM, 9)))):
         ax.axvline(x, **_STROKE, label=label if i == 0 else "_nolegend_", gid="stroke_limit")
 
@@ -176,8 +204,9 @@ _PIN_NAMES = {"steer_right": "BC", "steer_left": "AD", "rear_pitch": "EF", "fron
 _KIND_NAMES = {"min_length": "fully retracted", "max_length": "fully extended"}
 
 
-def _mark_range_ends(ax, r: JointRange, symbol: str, paper: Tuple[Optional[float], Optional[float]],
-                     side: Tuple[str, str]) -> None:
+def _mark_range_ends(
+    ax: Axes, r: JointRange, symbol: str, paper: tuple[Optional[float], Optional[float]], side: tuple[str, str]
+) -> None:
     """Dotted lines at the computed range ends (lo, hi), annotated on the given side ("left"/"right") with
     the value, the paper's value and the stroke limit that sets the end."""
     for i, (value, p, limit, where) in enumerate(zip((r.lo, r.hi), paper, (r.lo_limit, r.hi_limit), side)):
@@ -188,12 +217,30 @@ def _mark_range_ends(ax, r: JointRange, symbol: str, paper: Tuple[Optional[float
         text += f", {_PIN_NAMES[limit.cylinder.name]} {_KIND_NAMES[limit.kind.name]}"
         x, ha = (0.015, "left") if where == "left" else (0.985, "right")
         above = value > 0
-        ax.annotate(_minus(text), (x, value), xycoords=("axes fraction", "data"), ha=ha,
-                    va="bottom" if above else "top", fontsize=8, color="0.15",
-                    xytext=(0, 2 if above else -2), textcoords="offset points", gid="range_end_label")
+        ax.annotate(
+            _minus(text),
+            (x, value),
+            xycoords=("axes fraction", "data"),
+            ha=ha,
+            va="bottom" if above else "top",
+            fontsize=8,
+            color="0.15",
+            xytext=(0, 2 if above else -2),
+            textcoords="offset points",
+            gid="range_end_label",
+        )
 
 
-def _inset(ax, bounds, x, y, xlabel: str, ylabel: str, color: str, gid: str):
+def _inset(
+    ax: Axes,
+    bounds: tuple[float, float, float, float],
+    x: np.ndarray,
+    y: np.ndarray,
+    xlabel: str,
+    ylabel: str,
+    color: str,
+    gid: str,
+) -> Axes:
     inset = ax.inset_axes(bounds)
     inset.plot(x, y, color=color, lw=1.2, gid=gid)
     inset.axhline(0, color="0.6", lw=0.6)
@@ -205,7 +252,7 @@ def _inset(ax, bounds, x, y, xlabel: str, ylabel: str, color: str, gid: str):
     return inset
 
 
-def fig08_steer(m: Optional[Mechanism] = None, *, n: int = 201, ax=None) -> Figure:
+def fig08_steer(m: Optional[Mechanism] = None, *, n: int = 201, ax: Optional[Axes] = None) -> Figure:
     """Fig. 8 of the paper, "Relationship between Steer Angle and Length Variation of Steer Cylinder".
 
     The steer angle φ [rad] against the elongation Δl_BC = l_BC − l_BC(0) of the right cylinder BC and
@@ -218,10 +265,20 @@ def fig08_steer(m: Optional[Mechanism] = None, *, n: int = 201, ax=None) -> Figu
     """
     d = fig08_data(m, n)
     fig, ax = _new_axes(ax, (6.4, 4.8))
-    ax.plot(d.elongation * MM, d.phi, **_CURVE, gid="elongation",
-            label=r"elongation $\Delta l_{BC} = l_{BC} - l_{BC}(0)$ (BC, right)")
-    ax.plot(d.shortening * MM, d.phi, **_CURVE2, gid="shortening",
-            label=r"shortening $\Delta l_{AD} = l_{AD}(0) - l_{AD}$ (AD, left)")
+    ax.plot(
+        d.elongation * MM,
+        d.phi,
+        **_CURVE,
+        gid="elongation",
+        label=r"elongation $\Delta l_{BC} = l_{BC} - l_{BC}(0)$ (BC, right)",
+    )
+    ax.plot(
+        d.shortening * MM,
+        d.phi,
+        **_CURVE2,
+        gid="shortening",
+        label=r"shortening $\Delta l_{AD} = l_{AD}(0) - l_{AD}$ (AD, left)",
+    )
     _mark_strokes(ax, d.elongation_stroke + d.shortening_stroke)
     _mark_range_ends(ax, d.steer_range, r"$\varphi$", (None, None), ("right", "left"))
     paper = rf"paper: $|\varphi|_{{\mathrm{{max}}}} > {PAPER_MIN_STEER:.1f}$ rad"
@@ -238,8 +295,16 @@ def fig08_steer(m: Optional[Mechanism] = None, *, n: int = 201, ax=None) -> Figu
     ax.set_ylim(-1.25 * d.steer_range.hi, 1.25 * d.steer_range.hi)
     _degrees_axis(ax, r"steer angle $\varphi$ [°]")
     ax.legend(loc="lower right", bbox_to_anchor=(0.985, 0.17), fontsize=8, framealpha=0.95)
-    _inset(ax, [0.19, 0.56, 0.27, 0.22], d.phi, d.difference() * 1e6, r"$\varphi$ [rad]",
-           r"$\Delta l_{BC} - \Delta l_{AD}$ [µm]", "k", "difference")
+    _inset(
+        ax,
+        (0.19, 0.56, 0.27, 0.22),
+        d.phi,
+        d.difference() * 1e6,
+        r"$\varphi$ [rad]",
+        r"$\Delta l_{BC} - \Delta l_{AD}$ [µm]",
+        "k",
+        "difference",
+    )
     ax.grid(True, lw=0.4, alpha=0.5)
     return fig
 
@@ -255,8 +320,8 @@ class PitchCurve(NamedTuple):
     elongation: np.ndarray  #: Δl = l(θ) − l(0) [m] (the paper's Δl_EF, Δl_CD)
     moment_arm: np.ndarray  #: dl/dθ at each θ [m]
     pitch_range: JointRange  #: the computed range and what limits each end
-    paper_range: Tuple[float, float]  #: the range the paper states [rad]
-    stroke: Tuple[float, float]  #: Δl at the cylinder's (min, max) length [m]
+    paper_range: tuple[Optional[float], Optional[float]]  #: the range the paper states [rad] (None: not stated)
+    stroke: tuple[float, float]  #: Δl at the cylinder's (min, max) length [m]
 
     def slope_variation(self) -> float:
         """max |dθ/dΔl| / min |dθ/dΔl| − 1 over the range: 0 for a linear relation."""
@@ -307,15 +372,28 @@ def fig10_data(m: Optional[Mechanism] = None, n: int = 201) -> PitchCurve:
     return _pitch_data(m, "front_pitch", Cylinder.front_pitch, n)
 
 
-def _pitch_figure(d: PitchCurve, ax, symbol: str, cylinder: str, title: str) -> Figure:
+def _pitch_figure(d: PitchCurve, ax: Optional[Axes], symbol: str, cylinder: str, title: str) -> Figure:
     fig, ax = _new_axes(ax, (6.4, 4.8))
     name = d.joint.replace("_", " ")
-    ax.plot(d.elongation * MM, d.theta, **_CURVE, gid="curve",
-            label=rf"${symbol}$ against $\Delta l_{{{cylinder}}} = l_{{{cylinder}}} - l_{{{cylinder}}}(0)$")
-    ax.plot(d.elongation[[0, -1]] * MM, d.theta[[0, -1]], color="C1", lw=1.0, ls=(0, (4, 2)), gid="chord",
-            label="straight line through the range ends")
-    ax.plot(d.elongation[[0, -1]] * MM, d.theta[[0, -1]], "o", color="C0", ms=5, gid="range_end_points",
-            label="_nolegend_")
+    ax.plot(
+        d.elongation * MM,
+        d.theta,
+        **_CURVE,
+        gid="curve",
+        label=rf"${symbol}$ against $\Delta l_{{{cylinder}}} = l_{{{cylinder}}} - l_{{{cylinder}}}(0)$",
+    )
+    ax.plot(
+        d.elongation[[0, -1]] * MM,
+        d.theta[[0, -1]],
+        color="C1",
+        lw=1.0,
+        ls=(0, (4, 2)),
+        gid="chord",
+        label="straight line through the range ends",
+    )
+    ax.plot(
+        d.elongation[[0, -1]] * MM, d.theta[[0, -1]], "o", color="C0", ms=5, gid="range_end_points", label="_nolegend_"
+    )
     _mark_strokes(ax, d.stroke)
     _mark_range_ends(ax, d.pitch_range, f"${symbol}$", d.paper_range, ("left", "right"))
     ax.axhline(0, color="0.8", lw=0.6, zorder=0)
@@ -330,19 +408,39 @@ def _pitch_figure(d: PitchCurve, ax, symbol: str, cylinder: str, title: str) -> 
     pad = 0.08 * (xs[1] - xs[0])
     ax.set_xlim(xs[0] - pad, xs[1] + pad)
     # each stroke limit labelled on its outer side, in the margin left by the x limits
-    for x, text, ha, dx in zip(xs, (f"{cylinder} fully retracted", f"{cylinder} fully extended"),
-                               ("right", "left"), (-2, 2)):
-        ax.annotate(text, (x, 0.5), xycoords=("data", "axes fraction"), rotation=90, ha=ha, va="center",
-                    fontsize=7, color="0.35", xytext=(dx, 0), textcoords="offset points", gid="stroke_label")
+    for x, text, ha, dx in zip(
+        xs, (f"{cylinder} fully retracted", f"{cylinder} fully extended"), ("right", "left"), (-2, 2)
+    ):
+        ax.annotate(
+            text,
+            (x, 0.5),
+            xycoords=("data", "axes fraction"),
+            rotation=90,
+            ha=ha,
+            va="center",
+            fontsize=7,
+            color="0.35",
+            xytext=(dx, 0),
+            textcoords="offset points",
+            gid="stroke_label",
+        )
     _degrees_axis(ax, rf"{name} angle ${symbol}$ [°]")
     ax.legend(loc="lower left", bbox_to_anchor=(0.11, 0.17), fontsize=8, framealpha=0.95)
-    _inset(ax, [0.56, 0.54, 0.3, 0.22], d.elongation * MM, chord_deviation(d.elongation, d.theta) * 1e3,
-           rf"$\Delta l_{{{cylinder}}}$ [mm]", f"${symbol}$ − line [mrad]", "C1", "deviation")
+    _inset(
+        ax,
+        (0.56, 0.54, 0.3, 0.22),
+        d.elongation * MM,
+        chord_deviation(d.elongation, d.theta) * 1e3,
+        rf"$\Delta l_{{{cylinder}}}$ [mm]",
+        f"${symbol}$ − line [mrad]",
+        "C1",
+        "deviation",
+    )
     ax.grid(True, lw=0.4, alpha=0.5)
     return fig
 
 
-def fig09_rear_pitch(m: Optional[Mechanism] = None, *, n: int = 201, ax=None) -> Figure:
+def fig09_rear_pitch(m: Optional[Mechanism] = None, *, n: int = 201, ax: Optional[Axes] = None) -> Figure:
     """Fig. 9 of the paper, "Relationship between Rear Pitch Angle and Length Variation of Rear Pitch
     Cylinder": θr [rad] against Δl_EF [mm] (data: :func:`fig09_data`).
 
@@ -351,19 +449,29 @@ def fig09_rear_pitch(m: Optional[Mechanism] = None, *, n: int = 201, ax=None) ->
     range ends. The inset shows θr minus that line [mrad], the curvature the paper calls nonlinear.
     Draws into ``ax`` if given; returns the figure.
     """
-    return _pitch_figure(fig09_data(m, n), ax, r"\theta_r", "EF",
-                         "Fig. 9  Rear pitch angle against length change of the rear pitch cylinder")
+    return _pitch_figure(
+        fig09_data(m, n),
+        ax,
+        r"\theta_r",
+        "EF",
+        "Fig. 9  Rear pitch angle against length change of the rear pitch cylinder",
+    )
 
 
-def fig10_front_pitch(m: Optional[Mechanism] = None, *, n: int = 201, ax=None) -> Figure:
+def fig10_front_pitch(m: Optional[Mechanism] = None, *, n: int = 201, ax: Optional[Axes] = None) -> Figure:
     """Fig. 10 of the paper, "Relationship between Front Pitch Angle and Length Variation of Front Pitch
     Cylinder": θf [rad] against Δl_CD [mm] (data: :func:`fig10_data`).
 
     Marked as in :func:`fig09_rear_pitch`, with the paper's range (−0.45, 0.5) rad. Draws into ``ax`` if
     given; returns the figure.
     """
-    return _pitch_figure(fig10_data(m, n), ax, r"\theta_f", "CD",
-                         "Fig. 10  Front pitch angle against length change of the front pitch cylinder")
+    return _pitch_figure(
+        fig10_data(m, n),
+        ax,
+        r"\theta_f",
+        "CD",
+        "Fig. 10  Front pitch angle against length change of the front pitch cylinder",
+    )
 
 
 # -------------------------------------------------------------------------------------------- Fig. 11
@@ -377,7 +485,8 @@ def angles_below_horizontal(points: np.ndarray, vertex: Sequence[float] = (0.0, 
     the x-axis in the left view (Fig. 11(d)); for a steered point it is still the angle below the
     horizontal, not its projection.
     """
-    d = np.asarray(points, dtype=float) - np.asarray(vertex, dtype=float)
+    p = _real_array("points", points, "(..., 3)", lambda s: len(s) >= 1 and s[-1] == 3)
+    d = p - _real_array("vertex", vertex, "(3,)", lambda s: s == (3,))
     return np.arctan2(-d[..., 2], np.hypot(d[..., 0], d[..., 1]))
 
 
@@ -390,27 +499,33 @@ class Fig11Data(NamedTuple):
 
     points: np.ndarray  #: (N, 3) O5 in the rear frame [m]
     joints: np.ndarray  #: (N, 4) the joint angles of each point [rad]: theta_r, phi, psi, theta_f
-    shape: Tuple[int, int, int, int]  #: (n_rear, n_steer, n_roll, n_front): points.reshape(*shape, 3)
-    axes: Dict[str, np.ndarray]  #: the samples of each joint [rad], keys theta_r, phi, psi, theta_f
+    shape: tuple[int, int, int, int]  #: (n_rear, n_steer, n_roll, n_front): points.reshape(*shape, 3)
+    axes: dict[str, np.ndarray]  #: the samples of each joint [rad], keys theta_r, phi, psi, theta_f
     rear_pitch_axis: np.ndarray  #: (3,) where the rear pitch axis crosses the x1-axis, (l1, 0, 0) [m]
     depression: float  #: the largest angle of O5 below the rear unit's horizontal plane, from O1 [rad]
     elevation: float  #: the largest angle of O5 above it, from O1 [rad]
 
-    def angles(self, vertex: Sequence[float] = (0.0, 0.0, 0.0)) -> Tuple[float, float]:
+    def angles(self, vertex: Sequence[float] = (0.0, 0.0, 0.0)) -> tuple[float, float]:
         """(depression, elevation) [rad] seen from ``vertex`` (default O1): the largest angle of a point
         below, and above, the horizontal plane through the vertex (:func:`angles_below_horizontal`)."""
         a = angles_below_horizontal(self.points, vertex)
         return float(a.max()), float(-a.min())
 
-    def extreme_points(self, vertex: Sequence[float] = (0.0, 0.0, 0.0)) -> Tuple[np.ndarray, np.ndarray]:
+    def extreme_points(self, vertex: Sequence[float] = (0.0, 0.0, 0.0)) -> tuple[np.ndarray, np.ndarray]:
         """The points (3,) that set the depression and the elevation seen from ``vertex``."""
         a = angles_below_horizontal(self.points, vertex)
         return self.points[int(np.argmax(a))], self.points[int(np.argmin(a))]
 
 
-def fig11_data(m: Optional[Mechanism] = None, *, n_steer: int = FIG11_SAMPLES["n_steer"],
-               n_rear: int = FIG11_SAMPLES["n_rear"], n_front: int = FIG11_SAMPLES["n_front"], n_roll: int = 1,
-               by: str = "cylinder") -> Fig11Data:
+def fig11_data(
+    m: Optional[Mechanism] = None,
+    *,
+    n_steer: int = FIG11_SAMPLES["n_steer"],
+    n_rear: int = FIG11_SAMPLES["n_rear"],
+    n_front: int = FIG11_SAMPLES["n_front"],
+    n_roll: int = 1,
+    by: str = "cylinder",
+) -> Fig11Data:
     """The data of Fig. 11: O5 over a grid of the joints, from ``Mechanism.workspace`` (eq. (6)).
 
     The paper, section 5: the rear unit is fixed at the world origin with pose (0, 0, 0, 0, 0, 0), so the
@@ -442,7 +557,7 @@ def fig11_data(m: Optional[Mechanism] = None, *, n_steer: int = FIG11_SAMPLES["n
     return Fig11Data(
         points=points,
         joints=np.asarray(ws.joints, dtype=float),
-        shape=tuple(ws.shape),
+        shape=ws.shape,
         axes={k: np.asarray(v, dtype=float) for k, v in ws.axes.items()},
         rear_pitch_axis=np.array([m.chain.l1, 0.0, 0.0]),
         depression=float(below.max()),
@@ -450,14 +565,23 @@ def fig11_data(m: Optional[Mechanism] = None, *, n_steer: int = FIG11_SAMPLES["n
     )
 
 
-def _scatter(ax, x, y, c, norm, *z):
-    kwargs = dict(c=c, s=1.5, linewidths=0, cmap="viridis", norm=norm, rasterized=True, gid="workspace")
+def _scatter(
+    ax: Axes, x: np.ndarray, y: np.ndarray, c: np.ndarray, norm: matplotlib.colors.Normalize, *z: np.ndarray
+) -> Any:
+    kwargs: dict[str, Any] = dict(c=c, s=1.5, linewidths=0, cmap="viridis", norm=norm, rasterized=True, gid="workspace")
     return ax.scatter(x, y, *z, **kwargs)
 
 
-def fig11_workspace(m: Optional[Mechanism] = None, *, fig=None, n_steer: int = FIG11_SAMPLES["n_steer"],
-                    n_rear: int = FIG11_SAMPLES["n_rear"], n_front: int = FIG11_SAMPLES["n_front"],
-                    n_roll: int = 1, by: str = "cylinder") -> Figure:
+def fig11_workspace(
+    m: Optional[Mechanism] = None,
+    *,
+    fig: Optional[Figure] = None,
+    n_steer: int = FIG11_SAMPLES["n_steer"],
+    n_rear: int = FIG11_SAMPLES["n_rear"],
+    n_front: int = FIG11_SAMPLES["n_front"],
+    n_roll: int = 1,
+    by: str = "cylinder",
+) -> Figure:
     """Fig. 11 of the paper, "Workspace of Front Unit Relative to Rear Unit": O5 in the rear frame [m]
     (data: :func:`fig11_data`), as (a) 3-D, (b) the top view (x-y plane), (c) the front view along the
     x-axis (y-z plane, +y to the right as seen from ahead) and (d) the left view along the y-axis (x-z
@@ -473,10 +597,11 @@ def fig11_workspace(m: Optional[Mechanism] = None, *, fig=None, n_steer: int = F
     if fig is None:
         fig = Figure(figsize=(11.0, 9.0), layout="constrained")
         # room for the 3-D axes' labels, which the layout does not see
-        if hasattr(fig, "get_layout_engine"):
-            fig.get_layout_engine().set(hspace=0.08)
+        new: Any = fig  # the branches are for different matplotlib versions: typed for neither
+        if hasattr(new, "get_layout_engine"):
+            new.get_layout_engine().set(hspace=0.08)
         else:  # pragma: no cover - matplotlib < 3.6
-            fig.set_constrained_layout_pads(hspace=0.08)
+            new.set_constrained_layout_pads(hspace=0.08)
     x, y, z = d.points.T
     norm = matplotlib.colors.Normalize(vmin=z.min(), vmax=z.max())
     ax3 = fig.add_subplot(2, 2, 1, projection="3d")
@@ -516,8 +641,7 @@ def fig11_workspace(m: Optional[Mechanism] = None, *, fig=None, n_steer: int = F
     left.annotate("O$_1$", (0.0, 0.0), xytext=(4, 4), textcoords="offset points", fontsize=9)
     left.plot([d.rear_pitch_axis[0]], [0.0], "k^", ms=5, gid="rear_pitch_axis", label="rear pitch axis")
     for p, angle, name, color in ((low, d.depression, "depression", "C3"), (high, d.elevation, "elevation", "C1")):
-        left.plot([0.0, p[0]], [0.0, p[2]], color=color, lw=1.2, gid=name,
-                  label=f"{name} from O$_1$: {angle:.3f} rad")
+        left.plot([0.0, p[0]], [0.0, p[2]], color=color, lw=1.2, gid=name, label=f"{name} from O$_1$: {angle:.3f} rad")
     left.axhline(0, color="0.5", lw=0.7, ls="--", gid="horizontal")
     left.set(xlabel="x [m]", ylabel="z [m]")
     left.set_title("(d) left view (along the y-axis)", fontsize=10)
@@ -525,13 +649,12 @@ def fig11_workspace(m: Optional[Mechanism] = None, *, fig=None, n_steer: int = F
     left.grid(True, lw=0.4, alpha=0.5)
     left.legend(loc="upper left", fontsize=8)
     fig.colorbar(sc, ax=[top, left], label="height z of O5 [m]", shrink=0.6, aspect=30)
-    fig.suptitle("Fig. 11  Workspace of the front unit relative to the rear unit (O5 in the rear frame)",
-                 fontsize=11)
+    fig.suptitle("Fig. 11  Workspace of the front unit relative to the rear unit (O5 in the rear frame)", fontsize=11)
     return fig
 
 
 #: The figures :func:`save_figures` writes: file stem (figure number first) and drawing function.
-FIGURES: Tuple[Tuple[str, Callable[..., Figure]], ...] = (
+FIGURES: tuple[tuple[str, Callable[..., Figure]], ...] = (
     ("fig08_steer", fig08_steer),
     ("fig09_rear_pitch", fig09_rear_pitch),
     ("fig10_front_pitch", fig10_front_pitch),
@@ -539,8 +662,13 @@ FIGURES: Tuple[Tuple[str, Callable[..., Figure]], ...] = (
 )
 
 
-def save_figures(out, m: Optional[Mechanism] = None, formats: Sequence[str] = ("png", "svg"),
-                 dpi: int = 200, stems: Optional[Sequence[str]] = None) -> List[Path]:
+def save_figures(
+    out: Union[str, Path],
+    m: Optional[Mechanism] = None,
+    formats: Sequence[str] = ("png", "svg"),
+    dpi: int = 200,
+    stems: Optional[Sequence[str]] = None,
+) -> list[Path]:
     """Draws Figs. 8-11 (or only those named in ``stems``) and writes each as ``out/<stem>.<format>``
     (stems in :data:`FIGURES`, e.g. ``fig08_steer.png``); creates ``out`` if needed. Returns the paths
     written, in order. The SVGs carry no date and fixed element ids, so reruns write identical files."""

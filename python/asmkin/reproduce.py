@@ -7,8 +7,9 @@ The paper reports: "the maximum steer angle is beyond 0.4 rad, the range of the 
 
 import csv
 import importlib
+from collections.abc import Sequence
 from pathlib import Path
-from typing import Dict, List, NamedTuple, Optional, Sequence
+from typing import NamedTuple, Optional, Union
 
 from ._core import JointRange, Mechanism
 
@@ -18,11 +19,12 @@ class PaperRange(NamedTuple):
 
     joint: str  #: field of JointRanges
     symbol: str  #: the paper's symbol
-    lo: Optional[float]
-    hi: Optional[float]
+    lo: Optional[float]  #: lower end [rad], None if not stated
+    hi: Optional[float]  #: upper end [rad], None if not stated
     statement: str  #: the paper's words
 
 
+#: The ranges of section 5 as the paper states them, one PaperRange per joint.
 PAPER_RANGES = (
     PaperRange("steer", "phi", None, None, "symmetric, maximum steer angle beyond 0.4 rad"),
     PaperRange("rear_pitch", "theta_r", -0.22, 0.27, "(-0.22, 0.27) rad"),
@@ -38,8 +40,10 @@ def _limit(r: JointRange, end: str) -> str:
     return f"{limit.cylinder.name} {limit.kind.name}"
 
 
-def range_table(mechanism: Mechanism) -> List[Dict[str, str]]:
+def range_table(mechanism: Mechanism) -> list[dict[str, str]]:
     """One row per actuated joint: the paper's range, the computed one, and what limits each end."""
+    if not isinstance(mechanism, Mechanism):
+        raise TypeError(f"mechanism: expected an asmkin.Mechanism, got {type(mechanism).__name__}")
     ranges = mechanism.joint_ranges()
     rows = []
     for p in PAPER_RANGES:
@@ -63,16 +67,19 @@ def range_table(mechanism: Mechanism) -> List[Dict[str, str]]:
     return rows
 
 
-def format_markdown(rows: List[Dict[str, str]]) -> str:
+def format_markdown(rows: list[dict[str, str]]) -> str:
     """The table as GitHub Markdown."""
+    if not rows:
+        raise ValueError("rows: no rows to format (range_table gives one per actuated joint)")
     header = list(rows[0])
     lines = ["| " + " | ".join(header) + " |", "|" + "---|" * len(header)]
     lines += ["| " + " | ".join(row[h] for h in header) + " |" for row in rows]
     return "\n".join(lines) + "\n"
 
 
-def write_tables(rows: List[Dict[str, str]], out: Path) -> List[Path]:
-    """Writes ranges.md and ranges.csv into `out`; returns their paths."""
+def write_tables(rows: list[dict[str, str]], out: Union[str, Path]) -> list[Path]:
+    """Writes ranges.md and ranges.csv into the directory `out` (created if missing); returns their paths."""
+    out = Path(out)
     out.mkdir(parents=True, exist_ok=True)
     md, csv_path = out / "ranges.md", out / "ranges.csv"
     md.write_text(format_markdown(rows))
@@ -96,7 +103,7 @@ def figures_available() -> bool:
     return True
 
 
-def write_figures(mechanism: Mechanism, out: Path, formats: Sequence[str] = ("png", "svg")) -> List[Path]:
+def write_figures(mechanism: Mechanism, out: Path, formats: Sequence[str] = ("png", "svg")) -> list[Path]:
     """Writes Figs. 8-11 of the paper into `out` (``fig08_steer.png`` ... ``fig11_workspace.svg``, see
     ``asmkin.plotting.FIGURES``); returns their paths. Raises ImportError, naming
     :data:`PLOT_INSTALL_HINT`, if matplotlib is missing."""

@@ -12,11 +12,14 @@ pair counts twice; both steer cylinders add up.
 """
 
 import math
-from typing import NamedTuple, Optional, Tuple
+from typing import TYPE_CHECKING, Any, NamedTuple, Optional, cast
 
 import numpy as np
 
 from ._core import Cylinder, Joint, Mechanism, cylinders_of, joint_limits, joint_torque, pressure_torque
+
+if TYPE_CHECKING:  # matplotlib is optional: imported only to draw
+    from matplotlib.figure import Figure
 
 __all__ = ["TransmissionCurve", "TransmissionData", "plot_transmission", "transmission_data"]
 
@@ -24,9 +27,9 @@ __all__ = ["TransmissionCurve", "TransmissionData", "plot_transmission", "transm
 class TransmissionCurve(NamedTuple):
     """One joint over its range: n sample angles, the k cylinders that drive it, and the curves."""
 
-    joint: Joint
+    joint: Joint  #: the joint
     angle: np.ndarray  #: (n,) [rad], from the lower to the upper end of the joint range
-    cylinders: Tuple[Cylinder, ...]  #: the k cylinders of the joint
+    cylinders: tuple[Cylinder, ...]  #: the k cylinders of the joint
     moment_arm: np.ndarray  #: (k, n) dl/dθ of each cylinder [m/rad]
     torque_positive: np.ndarray  #: (n,) torque driving towards +θ [N·m], ≥ 0
     torque_negative: np.ndarray  #: (n,) torque driving towards −θ [N·m], ≤ 0
@@ -35,18 +38,21 @@ class TransmissionCurve(NamedTuple):
 class TransmissionData(NamedTuple):
     """The three actuated joints and what drives them (one of pressure [Pa] and force [N] is set)."""
 
-    rear_pitch: TransmissionCurve
-    steer: TransmissionCurve
-    front_pitch: TransmissionCurve
-    pressure: Optional[float]
-    force: Optional[float]
+    rear_pitch: TransmissionCurve  #: θr
+    steer: TransmissionCurve  #: φ
+    front_pitch: TransmissionCurve  #: θf
+    pressure: Optional[float]  #: supply pressure [Pa], or None
+    force: Optional[float]  #: cylinder force [N], or None
 
+
+#: Most sample angles per joint: the curves of all three joints then take about 100 MB.
+MAX_SAMPLES = 1_000_000
 
 _JOINTS = (("rear_pitch", Joint.theta_r), ("steer", Joint.phi), ("front_pitch", Joint.theta_f))
 _TITLES = {"rear_pitch": "rear pitch θr", "steer": "steer φ", "front_pitch": "front pitch θf"}
 
 
-def _positive(name, value):
+def _positive(name: str, value: Any) -> float:
     if isinstance(value, (bool, np.bool_)) or not isinstance(value, (int, float, np.integer, np.floating)):
         raise TypeError(f"{name}: expected a real number, got {type(value).__name__}")
     if not (math.isfinite(value) and value > 0):
@@ -67,12 +73,14 @@ def transmission_data(
     diameters) and ``force`` (each cylinder's push or pull [N]). ``samples`` ≥ 2 angles per joint, evenly
     spaced over the joint range, ends included.
     """
+    if not isinstance(mechanism, Mechanism):
+        raise TypeError(f"mechanism: expected an asmkin.Mechanism, got {type(mechanism).__name__}")
     if (pressure is None) == (force is None):
         raise ValueError("give exactly one of pressure [Pa] and force [N]")
     if isinstance(samples, bool) or not isinstance(samples, (int, np.integer)):
         raise TypeError(f"samples: expected an integer, got {type(samples).__name__}")
-    if samples < 2:
-        raise ValueError(f"samples = {samples}: must be at least 2")
+    if not 2 <= samples <= MAX_SAMPLES:
+        raise ValueError(f"samples = {samples}: must be an integer from 2 to {MAX_SAMPLES}")
     if pressure is not None:
         pressure = _positive("pressure", pressure)
     else:
@@ -84,12 +92,14 @@ def transmission_data(
         angle = np.linspace(lo, hi, int(samples))  # the ends exactly
         cylinders = tuple(cylinders_of(joint))
         arms = np.array([mechanism.linkage(c).moment_arm(angle) for c in cylinders])
+        up: Any  # float64 array (n,) [N·m]
         if pressure is not None:
             up = pressure_torque(mechanism, joint, angle, pressure, 1)
             down = pressure_torque(mechanism, joint, angle, pressure, -1)
         else:
             # Driving towards +θ, a cylinder whose length grows with θ pushes (+F), one that shrinks pulls (−F).
-            up = sum(joint_torque(mechanism, c, angle, force * mechanism.linkage(c).direction()) for c in cylinders)
+            push = cast(float, force)  # set: pressure is None
+            up = sum(joint_torque(mechanism, c, angle, push * mechanism.linkage(c).direction()) for c in cylinders)
             down = -up
         curves[name] = TransmissionCurve(joint, angle, cylinders, arms, np.asarray(up), np.asarray(down))
     return TransmissionData(curves["rear_pitch"], curves["steer"], curves["front_pitch"], pressure, force)
@@ -101,8 +111,8 @@ def plot_transmission(
     pressure: Optional[float] = None,
     force: Optional[float] = None,
     samples: int = 201,
-    fig=None,
-):
+    fig: Optional["Figure"] = None,
+) -> "Figure":
     """Draw :func:`transmission_data`: one column per joint, moment arms (mm/rad) above, torques (N·m) below.
 
     Draws into ``fig`` if given, else into a new bare ``Figure`` (not registered with pyplot, so no GUI

@@ -1,7 +1,7 @@
 """The materialised workspace (section 5, Fig. 11) and its export to CSV, NPZ and PLY."""
 
 from pathlib import Path
-from typing import Dict, Optional, Tuple, Union
+from typing import Any, Optional, Union
 
 import numpy as np
 
@@ -22,11 +22,18 @@ class Workspace:
         axes: the sample values of each joint [rad], keys theta_r, phi, psi, theta_f.
     """
 
-    __slots__ = ("points", "joints", "poses", "shape", "axes")
+    __slots__ = ("axes", "joints", "points", "poses", "shape")
 
-    def __init__(self, points: np.ndarray, joints: Optional[np.ndarray], poses: Optional[np.ndarray],
-                 shape: Tuple[int, int, int, int], axes: Dict[str, np.ndarray]):
-        self.points, self.joints, self.poses, self.shape, self.axes = points, joints, poses, tuple(shape), axes
+    def __init__(
+        self,
+        points: np.ndarray,
+        joints: Optional[np.ndarray],
+        poses: Optional[np.ndarray],
+        shape: tuple[int, int, int, int],
+        axes: dict[str, np.ndarray],
+    ):
+        self.points, self.joints, self.poses, self.axes = points, joints, poses, axes
+        self.shape: tuple[int, int, int, int] = (shape[0], shape[1], shape[2], shape[3])
 
     def __len__(self) -> int:
         return len(self.points)
@@ -47,7 +54,7 @@ class Workspace:
     def to_npz(self, path: PathLike) -> Path:
         """Writes points, joints and poses (where present), shape and the axes to a compressed .npz."""
         path = Path(path)
-        arrays = {"points": self.points, "shape": np.asarray(self.shape)}
+        arrays: dict[str, Any] = {"points": self.points, "shape": np.asarray(self.shape)}
         arrays.update({f"axis_{k}": v for k, v in self.axes.items()})
         if self.joints is not None:
             arrays["joints"] = self.joints
@@ -70,8 +77,12 @@ class Workspace:
         if self.joints is not None:
             for i, name in enumerate(JOINT_NAMES):
                 vertices[name] = self.joints[:, i]
-        header = ["ply", "format binary_little_endian 1.0", "comment asmkin workspace: O5 in the rear frame [m]",
-                  f"element vertex {len(self)}"]
+        header = [
+            "ply",
+            "format binary_little_endian 1.0",
+            "comment asmkin workspace: O5 in the rear frame [m]",
+            f"element vertex {len(self)}",
+        ]
         header += [f"property float {name}" for name, _ in fields]
         header.append("end_header")
         with path.open("wb") as f:

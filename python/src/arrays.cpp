@@ -1,5 +1,7 @@
 #include "arrays.hpp"
 
+#include <cctype>
+#include <limits>
 #include <numeric>
 
 #include <pybind11/stl.h>
@@ -8,7 +10,15 @@ namespace asmkin::python {
 
 py::array_t<double> as_real_array(py::handle value, const char* name) {
     py::module_ np = py::module_::import("numpy");
-    py::array array = np.attr("asarray")(value);
+    py::array array;
+    try {
+        array = np.attr("asarray")(value);
+    } catch (py::error_already_set& e) {
+        // A ragged nesting or an object NumPy cannot read: say which argument it was.
+        if (!e.matches(PyExc_ValueError) && !e.matches(PyExc_TypeError)) throw;
+        throw py::value_error(std::string(name) + ": cannot be read as an array of real numbers (" +
+                              py::str(e.value()).cast<std::string>() + ")");
+    }
     const char kind = array.dtype().kind();
     if (kind != 'f' && kind != 'i' && kind != 'u') {
         throw py::type_error(std::string(name) + ": expected real numbers (an integer or floating dtype), got dtype " +
@@ -26,9 +36,10 @@ Broadcast broadcast(const std::vector<ArrayArg>& args) {
         py::array_t<double> a = as_real_array(arg.value, arg.name);
         if (arg.core > 0) {
             if (a.ndim() < arg.core || a.shape(a.ndim() - 1) != arg.core_size) {
-                throw py::value_error(std::string(arg.name) + ": expected shape (..., " + std::to_string(arg.core_size) +
-                                      "), got " + py::str(py::tuple(py::cast(std::vector<py::ssize_t>(
-                                                      a.shape(), a.shape() + a.ndim())))).cast<std::string>());
+                throw py::value_error(
+                    std::string(arg.name) + ": expected shape (..., " + std::to_string(arg.core_size) + "), got " +
+                    py::str(py::tuple(py::cast(std::vector<py::ssize_t>(a.shape(), a.shape() + a.ndim()))))
+                        .cast<std::string>());
             }
         }
         py::tuple shape = a.attr("shape");
@@ -51,7 +62,7 @@ Broadcast broadcast(const std::vector<ArrayArg>& args) {
         py::list target = py::cast(out.shape);
         if (args[i].core > 0) target.append(args[i].core_size);
         py::object b = np.attr("broadcast_to")(arrays[i], py::tuple(target));
-        out.arrays.push_back(np.attr("ascontiguousarray")(b, "float64"));
+        out.arrays.emplace_back(np.attr("ascontiguousarray")(b, "float64"));
     }
     return out;
 }
@@ -60,6 +71,28 @@ py::array_t<double> new_array(const std::vector<py::ssize_t>& shape, std::vector
     std::vector<py::ssize_t> full = shape;
     full.insert(full.end(), core.begin(), core.end());
     return py::array_t<double>(full);
+}
+
+int to_int(const py::object& value, const char* name, const char* allowed) {
+    if (py::isinstance<py::bool_>(value) || !py::hasattr(value, "__index__")) {
+        throw py::type_error(std::string(name) + ": expected an integer, got " +
+                             py::str(value.attr("__class__").attr("__name__")).cast<std::string>());
+    }
+    const py::int_ n = py::module_::import("operator").attr("index")(value);
+    const py::int_ lo(std::numeric_limits<int>::min()), hi(std::numeric_limits<int>::max());
+    if (PyObject_RichCompareBool(n.ptr(), lo.ptr(), Py_LT) == 1 ||
+        PyObject_RichCompareBool(n.ptr(), hi.ptr(), Py_GT) == 1) {
+        throw py::value_error(std::string(name) + " = " + py::str(n).cast<std::string>() + ": " + allowed);
+    }
+    return n.cast<int>();
+}
+
+std::string indexed(const std::string& message, std::size_t i, std::size_t n) {
+    if (n <= 1) return message;
+    std::size_t k = 0;
+    while (k < message.size() && (std::isalnum(static_cast<unsigned char>(message[k])) || message[k] == '_')) ++k;
+    if (k == 0 || message.compare(k, 3, " = ") != 0) return message;
+    return message.substr(0, k) + "[" + std::to_string(i) + "]" + message.substr(k);
 }
 
 py::object squeeze_scalar(py::array_t<double> array) {

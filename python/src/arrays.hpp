@@ -23,15 +23,16 @@ struct ArrayArg {
 
 // The arguments broadcast against each other, as C-contiguous float64 arrays of `count` elements.
 struct Broadcast {
-    std::vector<py::ssize_t> shape;                 // the broadcast shape, without core dimensions
-    std::vector<py::array_t<double>> arrays;        // in the order given
-    std::size_t count = 1;                          // product of `shape`
+    std::vector<py::ssize_t> shape;           // the broadcast shape, without core dimensions
+    std::vector<py::array_t<double>> arrays;  // in the order given
+    std::size_t count = 1;                    // product of `shape`
 
     const double* data(std::size_t i) const { return arrays[i].data(); }
 };
 
 // np.asarray(value) as float64, accepting integer and floating dtypes (promoted to float64) and raising
-// TypeError naming `name` for bool, complex, object, string and other dtypes.
+// TypeError naming `name` for bool, complex, object, string and other dtypes, ValueError naming it for
+// what NumPy cannot read as an array (ragged nesting).
 py::array_t<double> as_real_array(py::handle value, const char* name);
 
 // Broadcasts `args` (numpy rules on their leading dimensions) and makes each C-contiguous float64.
@@ -42,7 +43,22 @@ Broadcast broadcast(const std::vector<ArrayArg>& args);
 // A new float64 array of shape `shape` + `core`.
 py::array_t<double> new_array(const std::vector<py::ssize_t>& shape, std::vector<py::ssize_t> core);
 
+// An integer argument (int, numpy integer; not bool, not float) as a C++ int: TypeError naming `name`
+// otherwise, and ValueError "name = value: `allowed`" for one beyond the range of int, which the
+// core's own check (that gives `allowed`) cannot see.
+int to_int(const py::object& value, const char* name, const char* allowed);
+
+// "angle = 0.9: …" of element i of n becomes "angle[i] = 0.9: …", as the batch calls name elements; a
+// message that does not start with "<name> = " is left as it is.
+std::string indexed(const std::string& message, std::size_t i, std::size_t n);
+
 // A 0-d array becomes a NumPy scalar ("a scalar call returns the bare shape"); others pass through.
 py::object squeeze_scalar(py::array_t<double> array);
+
+// A new 1-d array holding a copy of `values` (a std::vector or std::array).
+template <class Container>
+py::array_t<typename Container::value_type> copy_array(const Container& values) {
+    return py::array_t<typename Container::value_type>(static_cast<py::ssize_t>(values.size()), values.data());
+}
 
 }  // namespace asmkin::python

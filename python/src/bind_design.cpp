@@ -35,7 +35,8 @@ unsigned long long to_integer(const py::object& value, const char* name, unsigne
 
 std::string names_list() {
     std::string out;
-    for (std::size_t j = 0; j < pin_dimension_count; ++j) out += (j ? ", " : "") + to_string(static_cast<PinDimension>(j));
+    for (std::size_t j = 0; j < pin_dimension_count; ++j)
+        out += (j ? ", " : "") + to_string(static_cast<PinDimension>(j));
     return out;
 }
 
@@ -43,11 +44,12 @@ std::string names_list() {
 std::size_t dimension_index(const py::handle& key, const char* arg) {
     if (py::isinstance<PinDimension>(key)) return static_cast<std::size_t>(key.cast<PinDimension>());
     if (py::isinstance<py::str>(key)) {
-        const std::string k = key.cast<std::string>();
+        const auto k = key.cast<std::string>();
         for (std::size_t j = 0; j < pin_dimension_count; ++j) {
             if (to_string(static_cast<PinDimension>(j)) == k) return j;
         }
-        throw py::value_error(std::string(arg) + ": unknown pin dimension '" + k + "'; the dimensions are " + names_list());
+        throw py::value_error(std::string(arg) + ": unknown pin dimension '" + k + "'; the dimensions are " +
+                              names_list());
     }
     throw py::type_error(std::string(arg) + ": keys must be PinDimension values or names such as 'steer.ab', got " +
                          type_name(key));
@@ -58,8 +60,8 @@ bool is_mapping(const py::handle& value) {
 }
 
 double to_real(const py::handle& value, const std::string& name) {
-    if (py::isinstance<py::bool_>(value) || !(py::isinstance<py::float_>(value) || py::isinstance<py::int_>(value) ||
-                                               py::hasattr(value, "__float__"))) {
+    if (py::isinstance<py::bool_>(value) ||
+        !(py::isinstance<py::float_>(value) || py::isinstance<py::int_>(value) || py::hasattr(value, "__float__"))) {
         throw py::type_error(name + ": expected a number [m], got " + type_name(value));
     }
     return value.cast<double>();
@@ -68,7 +70,7 @@ double to_real(const py::handle& value, const std::string& name) {
 Distribution to_distribution(const py::handle& value, const std::string& name) {
     if (py::isinstance<Distribution>(value)) return value.cast<Distribution>();
     if (py::isinstance<py::str>(value)) {
-        const std::string s = value.cast<std::string>();
+        const auto s = value.cast<std::string>();
         if (s == "uniform") return Distribution::uniform;
         if (s == "normal") return Distribution::normal;
         throw py::value_error(name + " = '" + s + "': must be 'uniform' or 'normal'");
@@ -92,14 +94,17 @@ PinTolerances to_tolerances(const py::object& tolerances, const py::object& dist
         } else if (a.ndim() == 1 && a.shape(0) == static_cast<py::ssize_t>(pin_dimension_count)) {
             for (std::size_t j = 0; j < pin_dimension_count; ++j) out[j].tolerance = a.at(static_cast<py::ssize_t>(j));
         } else {
-            throw py::value_error("tolerances: expected a number, a mapping {dimension: tolerance} or 12 numbers in the "
-                                  "order " + names_list() + "; got shape " + py::str(a.attr("shape")).cast<std::string>());
+            throw py::value_error(
+                "tolerances: expected a number, a mapping {dimension: tolerance} or 12 numbers in the "
+                "order " +
+                names_list() + "; got shape " + py::str(a.attr("shape")).cast<std::string>());
         }
     }
     if (is_mapping(distribution)) {
         for (auto item : distribution.cast<py::dict>()) {
             const std::size_t j = dimension_index(item.first, "distribution");
-            out[j].distribution = to_distribution(item.second, "distribution[" + to_string(static_cast<PinDimension>(j)) + "]");
+            out[j].distribution =
+                to_distribution(item.second, "distribution[" + to_string(static_cast<PinDimension>(j)) + "]");
         }
     } else if (py::isinstance<py::str>(distribution) || py::isinstance<Distribution>(distribution)) {
         const Distribution d = to_distribution(distribution, "distribution");
@@ -109,7 +114,7 @@ PinTolerances to_tolerances(const py::object& tolerances, const py::object& dist
             throw py::type_error("distribution: expected 'uniform', 'normal', a mapping or 12 values, got " +
                                  type_name(distribution));
         }
-        const py::sequence s = distribution.cast<py::sequence>();
+        const auto s = distribution.cast<py::sequence>();
         if (s.size() != pin_dimension_count) {
             throw py::value_error("distribution: expected 12 values in the order " + names_list() + ", got " +
                                   std::to_string(s.size()));
@@ -123,10 +128,11 @@ PinTolerances to_tolerances(const py::object& tolerances, const py::object& dist
 
 unsigned to_threads(const py::object& threads) {
     if (threads.is_none()) return 0;
-    return static_cast<unsigned>(to_integer(threads, "threads", 1, 1024, "1 to 1024, or None for every hardware thread"));
+    return static_cast<unsigned>(
+        to_integer(threads, "threads", 1, 1024, "1 to 1024, or None for every hardware thread"));
 }
 
-py::array_t<double> dimensions_array(const PinDimensions& d) { return py::array_t<double>(d.size(), d.data()); }
+py::array_t<double> dimensions_array(const PinDimensions& d) { return copy_array(d); }
 
 PinDimensions to_dimensions(const py::object& value, const char* name) {
     py::array_t<double> a = as_real_array(value, name);
@@ -140,30 +146,32 @@ PinDimensions to_dimensions(const py::object& value, const char* name) {
 
 // Limit codes: 3·cylinder + kind, −1 where the sample has no range.
 py::array_t<std::int8_t> limit_codes(const std::vector<std::optional<RangeLimit>>& limits) {
-    py::array_t<std::int8_t> out(limits.size());
+    py::array_t<std::int8_t> out(static_cast<py::ssize_t>(limits.size()));
     std::int8_t* o = out.mutable_data();
     for (std::size_t i = 0; i < limits.size(); ++i) {
-        o[i] = limits[i] ? static_cast<std::int8_t>(3 * static_cast<int>(limits[i]->cylinder) + static_cast<int>(limits[i]->kind))
+        o[i] = limits[i] ? static_cast<std::int8_t>(3 * static_cast<int>(limits[i]->cylinder) +
+                                                    static_cast<int>(limits[i]->kind))
                          : std::int8_t{-1};
     }
     return out;
 }
 
 py::object range_samples(const RangeSamples& r) {
-    py::array_t<std::uint8_t> status(r.status.size());
+    py::array_t<std::uint8_t> status(static_cast<py::ssize_t>(r.status.size()));
     std::uint8_t* s = status.mutable_data();
     for (std::size_t i = 0; i < r.status.size(); ++i) s[i] = static_cast<std::uint8_t>(r.status[i]);
     return py::module_::import("asmkin.design")
-        .attr("RangeSamples")(py::array_t<double>(r.lo.size(), r.lo.data()), py::array_t<double>(r.hi.size(), r.hi.data()),
-                              limit_codes(r.lo_limit), limit_codes(r.hi_limit), status);
+        .attr("RangeSamples")(copy_array(r.lo), copy_array(r.hi), limit_codes(r.lo_limit), limit_codes(r.hi_limit),
+                              status);
 }
 
 std::vector<JointCylinder> to_joint_cylinders(const py::object& cylinders) {
     if (!py::isinstance<py::sequence>(cylinders) || py::isinstance<py::str>(cylinders)) {
-        throw py::type_error("cylinders: expected a sequence of (Cylinder, CylinderLinkage) pairs, got " + type_name(cylinders));
+        throw py::type_error("cylinders: expected a sequence of (Cylinder, CylinderLinkage) pairs, got " +
+                             type_name(cylinders));
     }
     std::vector<JointCylinder> out;
-    const py::sequence s = cylinders.cast<py::sequence>();
+    const auto s = cylinders.cast<py::sequence>();
     for (std::size_t i = 0; i < s.size(); ++i) {
         const py::object item = s[i];
         const std::string name = "cylinders[" + std::to_string(i) + "]";
@@ -171,7 +179,10 @@ std::vector<JointCylinder> to_joint_cylinders(const py::object& cylinders) {
             !py::isinstance<CylinderLinkage>(item[py::int_(1)])) {
             throw py::type_error(name + ": expected a (Cylinder, CylinderLinkage) pair, got " + type_name(item));
         }
-        out.push_back({item[py::int_(0)].cast<Cylinder>(), item[py::int_(1)].cast<CylinderLinkage>()});
+        const auto c = item[py::int_(0)].cast<Cylinder>();
+        detail::require_enum(c, Cylinder::steer_right, Cylinder::front_pitch, (name + "[0]").c_str(),
+                             "steer_right (0), steer_left (1), rear_pitch (2) or front_pitch (3)");
+        out.push_back({c, item[py::int_(1)].cast<CylinderLinkage>()});
     }
     return out;
 }
@@ -179,8 +190,8 @@ std::vector<JointCylinder> to_joint_cylinders(const py::object& cylinders) {
 }  // namespace
 
 void bind_design(py::module_& m) {
-    py::enum_<PinDimension> dim(m, "PinDimension",
-                                "The twelve pin dimensions of the three linkages, in the order of their geometry fields.");
+    py::enum_<PinDimension> dim(
+        m, "PinDimension", "The twelve pin dimensions of the three linkages, in the order of their geometry fields.");
     for (std::size_t j = 0; j < pin_dimension_count; ++j) {
         const auto d = static_cast<PinDimension>(j);
         std::string name = to_string(d);
@@ -203,22 +214,26 @@ void bind_design(py::module_& m) {
                "A cylinder of the joint has its neutral length l(0) outside the open stroke.")
         .value("neutral_dead_centre", SampleStatus::neutral_dead_centre, "A cylinder of the joint has ks = 0.");
 
-    m.def("pin_dimensions", [](const Mechanism& mech) { return dimensions_array(pin_dimensions(mech)); },
-          py::arg("mechanism"),
-          "The twelve pin dimensions (12,) float64 [m] in the order of PIN_DIMENSION_NAMES: steer ab, cd, ge, gf; "
-          "rear_pitch ab, af, bc, cd, de; front_pitch ab, bc, ad.");
-    m.def("with_pin_dimensions",
-          [](const Mechanism& mech, const py::object& dimensions) {
-              return with_pin_dimensions(mech, to_dimensions(dimensions, "dimensions"));
-          },
-          py::arg("mechanism"), py::arg("dimensions"),
-          "A copy of `mechanism` with the twelve pin dimensions (12,) [m] replaced; chain, cylinder and roll limits "
-          "kept. ValueError as the Mechanism constructor (a dimension not positive, a neutral length outside a "
-          "stroke).");
+    m.def(
+        "pin_dimensions", [](const Mechanism& mech) { return dimensions_array(pin_dimensions(mech)); },
+        py::arg("mechanism"),
+        "The twelve pin dimensions (12,) float64 [m] in the order of PIN_DIMENSION_NAMES: steer ab, cd, ge, gf; "
+        "rear_pitch ab, af, bc, cd, de; front_pitch ab, bc, ad.");
+    m.def(
+        "with_pin_dimensions",
+        [](const Mechanism& mech, const py::object& dimensions) {
+            return with_pin_dimensions(mech, to_dimensions(dimensions, "dimensions"));
+        },
+        py::arg("mechanism"), py::arg("dimensions"),
+        "A copy of `mechanism` with the twelve pin dimensions (12,) [m] replaced; chain, cylinder and roll limits "
+        "kept. ValueError as the Mechanism constructor (a dimension not positive, a neutral length outside a "
+        "stroke).");
 
     m.def(
         "joint_range",
-        [](const py::object& cylinders, const CylinderSpec& spec) { return joint_range(to_joint_cylinders(cylinders), spec); },
+        [](const py::object& cylinders, const CylinderSpec& spec) {
+            return joint_range(to_joint_cylinders(cylinders), spec);
+        },
         py::arg("cylinders"), py::arg("spec"),
         "The range of a joint driven by `cylinders`, a sequence of (Cylinder, CylinderLinkage) pairs of type `spec` "
         "(section 5): walking out from θ = 0 on each side, the first angle at which a cylinder reaches a stroke limit "
@@ -245,9 +260,12 @@ void bind_design(py::module_& m) {
 
     m.def(
         "perturbed_pin_dimensions",
-        [](const py::object& nominal, const py::object& tolerances, const py::object& distribution, const py::object& seed,
-           const py::object& sample) {
+        [](const py::object& nominal, const py::object& tolerances, const py::object& distribution,
+           const py::object& seed, const py::object& sample) {
             const PinDimensions d = to_dimensions(nominal, "nominal");
+            for (std::size_t j = 0; j < pin_dimension_count; ++j) {  // else a tolerance check would blame the tolerance
+                detail::require_positive(d[j], "nominal[" + to_string(static_cast<PinDimension>(j)) + "]");
+            }
             const PinTolerances t = to_tolerances(tolerances, distribution);
             const auto s = to_integer(seed, "seed", 0, std::numeric_limits<std::uint64_t>::max(), "0 to 2**64 - 1");
             const auto i = to_integer(sample, "sample", 0, std::numeric_limits<std::uint64_t>::max(), "0 to 2**64 - 1");
@@ -261,8 +279,8 @@ void bind_design(py::module_& m) {
 
     m.def(
         "monte_carlo_ranges",
-        [](const Mechanism& mech, const py::object& tolerances, const py::object& distribution, const py::object& samples,
-           const py::object& seed, const py::object& threads) {
+        [](const Mechanism& mech, const py::object& tolerances, const py::object& distribution,
+           const py::object& samples, const py::object& seed, const py::object& threads) {
             const PinTolerances t = to_tolerances(tolerances, distribution);
             const auto n = to_integer(samples, "samples", 1, max_monte_carlo_samples,
                                       "1 to " + std::to_string(max_monte_carlo_samples));

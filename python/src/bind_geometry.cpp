@@ -2,7 +2,6 @@
 // linkages of section 4.
 
 #include <pybind11/eigen.h>
-#include <pybind11/operators.h>
 #include <pybind11/stl.h>
 
 #include "arrays.hpp"
@@ -22,7 +21,7 @@ namespace {
 Axis to_axis(const py::object& axis) {
     if (py::isinstance<Axis>(axis)) return axis.cast<Axis>();
     if (py::isinstance<py::str>(axis)) {
-        const std::string s = axis.cast<std::string>();
+        const auto s = axis.cast<std::string>();
         if (s == "x") return Axis::x;
         if (s == "y") return Axis::y;
         if (s == "z") return Axis::z;
@@ -50,7 +49,7 @@ py::array_t<double> stack(const std::array<Eigen::Matrix4d, 5>& T) {
     return out;
 }
 
-// Applies a scalar member of CylinderLinkage elementwise over any array shape.
+// Applies a scalar member of CylinderLinkage elementwise over any array shape; an error names the element.
 template <class F>
 py::object elementwise(const CylinderLinkage& L, const py::object& x, const char* name, F f) {
     Broadcast b = broadcast({{name, x}});
@@ -59,7 +58,15 @@ py::object elementwise(const CylinderLinkage& L, const py::object& x, const char
     const double* in = b.data(0);
     {
         py::gil_scoped_release release;
-        for (std::size_t i = 0; i < b.count; ++i) o[i] = (L.*f)(in[i]);
+        for (std::size_t i = 0; i < b.count; ++i) {
+            try {
+                o[i] = (L.*f)(in[i]);
+            } catch (const std::domain_error& e) {
+                throw std::domain_error(indexed(e.what(), i, b.count));
+            } catch (const std::invalid_argument& e) {
+                throw std::invalid_argument(indexed(e.what(), i, b.count));
+            }
+        }
     }
     return squeeze_scalar(out);
 }
@@ -73,9 +80,10 @@ void bind_geometry(py::module_& m) {
         .value("y", Axis::y)
         .value("z", Axis::z);
 
-    m.def("rot", [](const py::object& axis, double angle) { return rot(to_axis(axis), angle); },
-          py::arg("axis"), py::arg("angle"),
-          "Rot(axis, θ): 4×4 float64 homogeneous rotation by `angle` [rad] about 'x', 'y' or 'z' (section 3).");
+    m.def(
+        "rot", [](const py::object& axis, double angle) { return rot(to_axis(axis), angle); }, py::arg("axis"),
+        py::arg("angle"),
+        "Rot(axis, θ): 4×4 float64 homogeneous rotation by `angle` [rad] about 'x', 'y' or 'z' (section 3).");
     m.def("trans", &trans, py::arg("x"), py::arg("y"), py::arg("z"),
           "Trans(x, y, z): 4×4 float64 homogeneous translation [m] (section 3).");
 
@@ -95,13 +103,15 @@ void bind_geometry(py::module_& m) {
     finite_field(pose, "RearPose", "psi1", &RearPose::psi1, "Roll ψ1 about x [rad].");
     finite_field(pose, "RearPose", "theta1", &RearPose::theta1, "Pitch θ1 about y [rad].");
     finite_field(pose, "RearPose", "phi1", &RearPose::phi1, "Yaw φ1 about z [rad].");
-    pose.def("__iter__", [](const RearPose& p) { return py::iter(py::make_tuple(p.x1, p.y1, p.z1, p.psi1, p.theta1, p.phi1)); })
-        .def(py::self == py::self)
-        .def(py::self != py::self)
-        .def("__repr__", [](const RearPose& p) {
-            return "RearPose(x1=" + fmt(p.x1) + ", y1=" + fmt(p.y1) + ", z1=" + fmt(p.z1) + ", psi1=" + fmt(p.psi1) +
-                   ", theta1=" + fmt(p.theta1) + ", phi1=" + fmt(p.phi1) + ")";
-        })
+    pose.def("__iter__",
+             [](const RearPose& p) { return py::iter(py::make_tuple(p.x1, p.y1, p.z1, p.psi1, p.theta1, p.phi1)); })
+        .def(self_eq)
+        .def(self_ne)
+        .def("__repr__",
+             [](const RearPose& p) {
+                 return "RearPose(x1=" + fmt(p.x1) + ", y1=" + fmt(p.y1) + ", z1=" + fmt(p.z1) +
+                        ", psi1=" + fmt(p.psi1) + ", theta1=" + fmt(p.theta1) + ", phi1=" + fmt(p.phi1) + ")";
+             })
         .def(py::pickle([](const RearPose& p) { return py::make_tuple(p.x1, p.y1, p.z1, p.psi1, p.theta1, p.phi1); },
                         [](const py::tuple& t) {
                             const RearPose p = to_pose(t);
@@ -109,9 +119,10 @@ void bind_geometry(py::module_& m) {
                             return p;
                         }));
 
-    m.def("T_0_1", [](const py::object& rear_pose) { return T_0_1(to_pose(rear_pose)); }, py::arg("rear_pose"),
-          "⁰T₁ = Trans(x1, y1, z1) Rot(z, φ1) Rot(y, θ1) Rot(x, ψ1), eq. (1). `rear_pose` is a RearPose or "
-          "(x1, y1, z1, psi1, theta1, phi1). Returns a 4×4 float64 array.");
+    m.def(
+        "T_0_1", [](const py::object& rear_pose) { return T_0_1(to_pose(rear_pose)); }, py::arg("rear_pose"),
+        "⁰T₁ = Trans(x1, y1, z1) Rot(z, φ1) Rot(y, θ1) Rot(x, ψ1), eq. (1). `rear_pose` is a RearPose or "
+        "(x1, y1, z1, psi1, theta1, phi1). Returns a 4×4 float64 array.");
 
     // ---- chain.hpp -----------------------------------------------------------------------------------
     py::class_<ChainLengths> chain(m, "ChainLengths", "Link lengths l1..l4 of the chain, section 3 [m].");
@@ -121,69 +132,83 @@ void bind_geometry(py::module_& m) {
                   return c;
               }),
               py::arg("l1"), py::arg("l2"), py::arg("l3"), py::arg("l4"));
-    positive_field(chain, "ChainLengths", "l1", &ChainLengths::l1, "O1 to the rear pitch axis; 2·l1 is the rear unit's length [m].");
+    positive_field(chain, "ChainLengths", "l1", &ChainLengths::l1,
+                   "O1 to the rear pitch axis; 2·l1 is the rear unit's length [m].");
     positive_field(chain, "ChainLengths", "l2", &ChainLengths::l2, "Rear pitch axis to steer axis [m].");
     positive_field(chain, "ChainLengths", "l3", &ChainLengths::l3, "Steer axis to front pitch axis [m].");
-    positive_field(chain, "ChainLengths", "l4", &ChainLengths::l4, "Front pitch axis to O5; 2·l4 is the front unit's length [m].");
-    chain.def(py::self == py::self)
-        .def(py::self != py::self)
-        .def("__repr__", [](const ChainLengths& c) {
-            return "ChainLengths(l1=" + fmt(c.l1) + ", l2=" + fmt(c.l2) + ", l3=" + fmt(c.l3) + ", l4=" + fmt(c.l4) + ")";
-        })
-        .def(py::pickle([](const ChainLengths& c) { return py::make_tuple(c.l1, c.l2, c.l3, c.l4); },
-                        [](const py::tuple& t) {
-                            ChainLengths c{t[0].cast<double>(), t[1].cast<double>(), t[2].cast<double>(), t[3].cast<double>()};
-                            c.validate();
-                            return c;
-                        }));
+    positive_field(chain, "ChainLengths", "l4", &ChainLengths::l4,
+                   "Front pitch axis to O5; 2·l4 is the front unit's length [m].");
+    chain.def(self_eq)
+        .def(self_ne)
+        .def("__repr__",
+             [](const ChainLengths& c) {
+                 return "ChainLengths(l1=" + fmt(c.l1) + ", l2=" + fmt(c.l2) + ", l3=" + fmt(c.l3) +
+                        ", l4=" + fmt(c.l4) + ")";
+             })
+        .def(py::pickle(
+            [](const ChainLengths& c) { return py::make_tuple(c.l1, c.l2, c.l3, c.l4); },
+            [](const py::tuple& t) {
+                ChainLengths c{t[0].cast<double>(), t[1].cast<double>(), t[2].cast<double>(), t[3].cast<double>()};
+                c.validate();
+                return c;
+            }));
 
     py::class_<JointAngles> joints(m, "JointAngles", "The four joint angles (theta_r, phi, psi, theta_f) [rad].");
-    joints
-        .def(py::init([](double theta_r, double phi, double psi, double theta_f) {
-                 JointAngles q{theta_r, phi, psi, theta_f};
-                 q.validate();
-                 return q;
-             }),
-             py::arg("theta_r") = 0.0, py::arg("phi") = 0.0, py::arg("psi") = 0.0, py::arg("theta_f") = 0.0);
-    finite_field(joints, "JointAngles", "theta_r", &JointAngles::theta_r, "θr, rear pitch about y [rad]; > 0 turns the front down.");
-    finite_field(joints, "JointAngles", "phi", &JointAngles::phi, "φ, steer about z [rad]; > 0 turns the front unit left.");
+    joints.def(py::init([](double theta_r, double phi, double psi, double theta_f) {
+                   JointAngles q{theta_r, phi, psi, theta_f};
+                   q.validate();
+                   return q;
+               }),
+               py::arg("theta_r") = 0.0, py::arg("phi") = 0.0, py::arg("psi") = 0.0, py::arg("theta_f") = 0.0);
+    finite_field(joints, "JointAngles", "theta_r", &JointAngles::theta_r,
+                 "θr, rear pitch about y [rad]; > 0 turns the front down.");
+    finite_field(joints, "JointAngles", "phi", &JointAngles::phi,
+                 "φ, steer about z [rad]; > 0 turns the front unit left.");
     finite_field(joints, "JointAngles", "psi", &JointAngles::psi, "ψ, passive roll about x [rad].");
     finite_field(joints, "JointAngles", "theta_f", &JointAngles::theta_f, "θf, front pitch about y [rad].");
-    joints
-        .def(py::self == py::self)
-        .def(py::self != py::self)
-        .def("__repr__", [](const JointAngles& q) {
-            return "JointAngles(theta_r=" + fmt(q.theta_r) + ", phi=" + fmt(q.phi) + ", psi=" + fmt(q.psi) +
-                   ", theta_f=" + fmt(q.theta_f) + ")";
-        })
-        .def(py::pickle([](const JointAngles& q) { return py::make_tuple(q.theta_r, q.phi, q.psi, q.theta_f); },
-                        [](const py::tuple& t) {
-                            const JointAngles q{t[0].cast<double>(), t[1].cast<double>(), t[2].cast<double>(),
-                                                t[3].cast<double>()};
-                            q.validate();
-                            return q;
-                        }));
+    joints.def(self_eq)
+        .def(self_ne)
+        .def("__repr__",
+             [](const JointAngles& q) {
+                 return "JointAngles(theta_r=" + fmt(q.theta_r) + ", phi=" + fmt(q.phi) + ", psi=" + fmt(q.psi) +
+                        ", theta_f=" + fmt(q.theta_f) + ")";
+             })
+        .def(py::pickle(
+            [](const JointAngles& q) { return py::make_tuple(q.theta_r, q.phi, q.psi, q.theta_f); },
+            [](const py::tuple& t) {
+                const JointAngles q{t[0].cast<double>(), t[1].cast<double>(), t[2].cast<double>(), t[3].cast<double>()};
+                q.validate();
+                return q;
+            }));
 
     m.def("T_1_2", &T_1_2, py::arg("l1"), py::arg("theta_r"), "¹T₂ = Trans(l1, 0, 0) Rot(y, θr), eq. (2); 4×4.");
     m.def("T_2_3", &T_2_3, py::arg("l2"), py::arg("phi"), "²T₃ = Trans(l2, 0, 0) Rot(z, φ), eq. (3); 4×4.");
     m.def("T_3_4", &T_3_4, py::arg("l3"), py::arg("psi"), "³T₄ = Trans(l3, 0, 0) Rot(x, ψ), eq. (4); 4×4.");
     m.def("T_4_5", &T_4_5, py::arg("l4"), py::arg("theta_f"), "⁴T₅ = Rot(y, θf) Trans(l4, 0, 0), eq. (5); 4×4.");
-    m.def("frames",
-          [](const ChainLengths& c, const JointAngles& q, const py::object& pose) { return stack(frames(c, q, to_pose(pose))); },
-          py::arg("chain"), py::arg("joints"), py::arg("rear_pose") = py::none(),
-          "⁰T₁ … ⁰T₅ of one configuration, eq. (6), as a (5, 4, 4) float64 array. No joint limits apply: "
-          "use Mechanism.frames for broadcasting and range checks.");
-    m.def("forward",
-          [](const ChainLengths& c, const JointAngles& q, const py::object& pose) { return forward(c, q, to_pose(pose)); },
-          py::arg("chain"), py::arg("joints"), py::arg("rear_pose") = py::none(), "⁰T₅ of one configuration, eq. (6); 4×4.");
+    m.def(
+        "frames",
+        [](const ChainLengths& c, const JointAngles& q, const py::object& pose) {
+            return stack(frames(c, q, to_pose(pose)));
+        },
+        py::arg("chain"), py::arg("joints"), py::arg("rear_pose") = py::none(),
+        "⁰T₁ … ⁰T₅ of one configuration, eq. (6), as a (5, 4, 4) float64 array. No joint limits apply: "
+        "use Mechanism.frames for broadcasting and range checks.");
+    m.def(
+        "forward",
+        [](const ChainLengths& c, const JointAngles& q, const py::object& pose) {
+            return forward(c, q, to_pose(pose));
+        },
+        py::arg("chain"), py::arg("joints"), py::arg("rear_pose") = py::none(),
+        "⁰T₅ of one configuration, eq. (6); 4×4.");
     m.def("point_in_rear", &point_in_rear, py::arg("chain"), py::arg("joints"), py::arg("point"),
           "A point of the front unit given in frame 5, in the rear frame 1: ¹T₅ p (3,) [m].");
-    m.def("point_in_world",
-          [](const ChainLengths& c, const JointAngles& q, const Eigen::Vector3d& p, const py::object& pose) {
-              return point_in_world(c, q, p, to_pose(pose));
-          },
-          py::arg("chain"), py::arg("joints"), py::arg("point"), py::arg("rear_pose") = py::none(),
-          "A point of the front unit given in frame 5, in the world frame 0: ⁰T₅ p (3,) [m].");
+    m.def(
+        "point_in_world",
+        [](const ChainLengths& c, const JointAngles& q, const Eigen::Vector3d& p, const py::object& pose) {
+            return point_in_world(c, q, p, to_pose(pose));
+        },
+        py::arg("chain"), py::arg("joints"), py::arg("point"), py::arg("rear_pose") = py::none(),
+        "A point of the front unit given in frame 5, in the world frame 0: ⁰T₅ p (3,) [m].");
     m.def("front_center", &front_center, py::arg("chain"), py::arg("joints"),
           "O5, the centre of the front unit, in the rear frame 1 (3,) [m].");
 
@@ -229,15 +254,17 @@ void bind_geometry(py::module_& m) {
         .def_property_readonly("annulus_area", &CylinderSpec::annulus_area,
                                "π/4·(D² − d²) [m²], where the rod-side pressure acts; ValueError without diameters.")
         .def_static("paper", &CylinderSpec::paper, "The paper's type: 0.150 m retracted, 0.053 m stroke, no diameters.")
-        .def(py::self == py::self)
-        .def(py::self != py::self)
-        .def("__repr__", [](const CylinderSpec& s) {
-            std::string text = "CylinderSpec(retracted_length=" + fmt(s.retracted_length) + ", stroke=" + fmt(s.stroke);
-            if (s.has_areas()) {  // valid specs have both diameters or neither
-                text += ", bore_diameter=" + fmt(*s.bore_diameter) + ", rod_diameter=" + fmt(*s.rod_diameter);
-            }
-            return text + ")";
-        })
+        .def(self_eq)
+        .def(self_ne)
+        .def("__repr__",
+             [](const CylinderSpec& s) {
+                 std::string text =
+                     "CylinderSpec(retracted_length=" + fmt(s.retracted_length) + ", stroke=" + fmt(s.stroke);
+                 if (s.has_areas()) {  // valid specs have both diameters or neither
+                     text += ", bore_diameter=" + fmt(*s.bore_diameter) + ", rod_diameter=" + fmt(*s.rod_diameter);
+                 }
+                 return text + ")";
+             })
         .def(py::pickle(
             [](const CylinderSpec& s) {
                 return py::make_tuple(s.retracted_length, s.stroke, s.bore_diameter, s.rod_diameter);
@@ -245,7 +272,8 @@ void bind_geometry(py::module_& m) {
             [](const py::tuple& t) {
                 // (retracted_length, stroke) as pickled before the diameters existed, or all four.
                 if (t.size() != 2 && t.size() != 4) {
-                    throw py::value_error("CylinderSpec pickle: expected 2 or 4 values, got " + std::to_string(t.size()));
+                    throw py::value_error("CylinderSpec pickle: expected 2 or 4 values, got " +
+                                          std::to_string(t.size()));
                 }
                 CylinderSpec s{t[0].cast<double>(), t[1].cast<double>()};
                 if (t.size() == 4) {
@@ -268,32 +296,52 @@ void bind_geometry(py::module_& m) {
         .def_property_readonly("k0", &CylinderLinkage::k0, "Constant term [m²].")
         .def_property_readonly("kc", &CylinderLinkage::kc, "cos θ coefficient [m²].")
         .def_property_readonly("ks", &CylinderLinkage::ks, "sin θ coefficient [m²].")
-        .def("length", [](const CylinderLinkage& L, const py::object& theta) {
-                 return elementwise(L, theta, "theta", &CylinderLinkage::length);
-             }, py::arg("theta"), "Pin-to-pin length l(θ) [m].")
-        .def("length_squared", [](const CylinderLinkage& L, const py::object& theta) {
-                 return elementwise(L, theta, "theta", &CylinderLinkage::length_squared);
-             }, py::arg("theta"), "l(θ)² [m²].")
-        .def("moment_arm", [](const CylinderLinkage& L, const py::object& theta) {
-                 return elementwise(L, theta, "theta", &CylinderLinkage::moment_arm);
-             }, py::arg("theta"), "dl/dθ = (ks cos θ − kc sin θ) / (2 l) [m/rad].")
-        .def("angle", [](const CylinderLinkage& L, const py::object& length) {
-                 return elementwise(L, length, "length", &CylinderLinkage::angle);
-             }, py::arg("length"),
-             "Closed-form inverse on the neutral branch [rad]; ValueError outside [min_length(), max_length()].")
-        .def("branch", [](const CylinderLinkage& L) { const AngleInterval b = L.branch(); return py::make_tuple(b.lo, b.hi); },
-             "The neutral branch (lo, hi) between the dead centres; lo < 0 < hi, hi − lo = π [rad].")
+        .def(
+            "length",
+            [](const CylinderLinkage& L, const py::object& theta) {
+                return elementwise(L, theta, "theta", &CylinderLinkage::length);
+            },
+            py::arg("theta"), "Pin-to-pin length l(θ) [m], elementwise over theta [rad] of any shape.")
+        .def(
+            "length_squared",
+            [](const CylinderLinkage& L, const py::object& theta) {
+                return elementwise(L, theta, "theta", &CylinderLinkage::length_squared);
+            },
+            py::arg("theta"), "l(θ)² = k0 + kc cos θ + ks sin θ [m²], elementwise over theta [rad] of any shape.")
+        .def(
+            "moment_arm",
+            [](const CylinderLinkage& L, const py::object& theta) {
+                return elementwise(L, theta, "theta", &CylinderLinkage::moment_arm);
+            },
+            py::arg("theta"),
+            "dl/dθ = (ks cos θ − kc sin θ) / (2 l) [m/rad], elementwise over theta [rad] of any shape.")
+        .def(
+            "angle",
+            [](const CylinderLinkage& L, const py::object& length) {
+                return elementwise(L, length, "length", &CylinderLinkage::angle);
+            },
+            py::arg("length"),
+            "Closed-form inverse on the neutral branch [rad], elementwise over length [m] of any shape; ValueError "
+            "outside [min_length(), max_length()].")
+        .def(
+            "branch",
+            [](const CylinderLinkage& L) {
+                const AngleInterval b = L.branch();
+                return py::make_tuple(b.lo, b.hi);
+            },
+            "The neutral branch (lo, hi) between the dead centres; lo < 0 < hi, hi − lo = π [rad].")
         .def("max_length_angle", &CylinderLinkage::max_length_angle, "Dead centre of greatest length [rad].")
         .def("min_length_angle", &CylinderLinkage::min_length_angle, "Dead centre of least length [rad].")
         .def("min_length", &CylinderLinkage::min_length, "√(k0 − R), at the min-length dead centre [m].")
         .def("max_length", &CylinderLinkage::max_length, "√(k0 + R), at the max-length dead centre [m].")
         .def("neutral_length", &CylinderLinkage::neutral_length, "l(0) [m].")
         .def("direction", &CylinderLinkage::direction, "+1 if l grows with θ through 0, else −1.")
-        .def(py::self == py::self)
-        .def(py::self != py::self)
-        .def("__repr__", [](const CylinderLinkage& L) {
-            return "CylinderLinkage(k0=" + fmt(L.k0()) + ", kc=" + fmt(L.kc()) + ", ks=" + fmt(L.ks()) + ")";
-        })
+        .def(self_eq)
+        .def(self_ne)
+        .def("__repr__",
+             [](const CylinderLinkage& L) {
+                 return "CylinderLinkage(k0=" + fmt(L.k0()) + ", kc=" + fmt(L.kc()) + ", ks=" + fmt(L.ks()) + ")";
+             })
         .def(py::pickle([](const CylinderLinkage& L) { return py::make_tuple(L.k0(), L.kc(), L.ks()); },
                         [](const py::tuple& t) {
                             return CylinderLinkage(t[0].cast<double>(), t[1].cast<double>(), t[2].cast<double>());
@@ -315,17 +363,20 @@ void bind_geometry(py::module_& m) {
     positive_field(steer, "SteerGeometry", "gf", &SteerGeometry::gf, "l_GF, steer axis G to the line AB [m].");
     steer.def("right_linkage", &SteerGeometry::right_linkage, "Cylinder BC (right, y < 0), eq. (11).")
         .def("left_linkage", &SteerGeometry::left_linkage, "Cylinder AD (left, y > 0), eq. (12) corrected (errata E1).")
-        .def(py::self == py::self)
-        .def(py::self != py::self)
-        .def("__repr__", [](const SteerGeometry& g) {
-            return "SteerGeometry(ab=" + fmt(g.ab) + ", cd=" + fmt(g.cd) + ", ge=" + fmt(g.ge) + ", gf=" + fmt(g.gf) + ")";
-        })
-        .def(py::pickle([](const SteerGeometry& g) { return py::make_tuple(g.ab, g.cd, g.ge, g.gf); },
-                        [](const py::tuple& t) {
-                            SteerGeometry g{t[0].cast<double>(), t[1].cast<double>(), t[2].cast<double>(), t[3].cast<double>()};
-                            g.validate();
-                            return g;
-                        }));
+        .def(self_eq)
+        .def(self_ne)
+        .def("__repr__",
+             [](const SteerGeometry& g) {
+                 return "SteerGeometry(ab=" + fmt(g.ab) + ", cd=" + fmt(g.cd) + ", ge=" + fmt(g.ge) +
+                        ", gf=" + fmt(g.gf) + ")";
+             })
+        .def(py::pickle(
+            [](const SteerGeometry& g) { return py::make_tuple(g.ab, g.cd, g.ge, g.gf); },
+            [](const py::tuple& t) {
+                SteerGeometry g{t[0].cast<double>(), t[1].cast<double>(), t[2].cast<double>(), t[3].cast<double>()};
+                g.validate();
+                return g;
+            }));
 
     py::class_<RearPitchGeometry> rear(m, "RearPitchGeometry",
                                        "Rear pitch mechanism of Fig. 6, eqs. (18)–(22) [m]; pitch axis at B, moving "
@@ -336,18 +387,20 @@ void bind_geometry(py::module_& m) {
                  return g;
              }),
              py::arg("ab"), py::arg("af"), py::arg("bc"), py::arg("cd"), py::arg("de"));
-    positive_field(rear, "RearPitchGeometry", "ab", &RearPitchGeometry::ab, "l_AB, A to the pitch axis B along AC [m].");
+    positive_field(rear, "RearPitchGeometry", "ab", &RearPitchGeometry::ab,
+                   "l_AB, A to the pitch axis B along AC [m].");
     positive_field(rear, "RearPitchGeometry", "af", &RearPitchGeometry::af, "l_AF, line AC to the moving pin F [m].");
     positive_field(rear, "RearPitchGeometry", "bc", &RearPitchGeometry::bc, "l_BC, B to C along AC [m].");
     positive_field(rear, "RearPitchGeometry", "cd", &RearPitchGeometry::cd, "l_CD, line AC to D [m].");
     positive_field(rear, "RearPitchGeometry", "de", &RearPitchGeometry::de, "l_DE, D to the fixed pin E [m].");
     rear.def("linkage", &RearPitchGeometry::linkage, "Cylinder EF, eq. (22).")
-        .def(py::self == py::self)
-        .def(py::self != py::self)
-        .def("__repr__", [](const RearPitchGeometry& g) {
-            return "RearPitchGeometry(ab=" + fmt(g.ab) + ", af=" + fmt(g.af) + ", bc=" + fmt(g.bc) + ", cd=" + fmt(g.cd) +
-                   ", de=" + fmt(g.de) + ")";
-        })
+        .def(self_eq)
+        .def(self_ne)
+        .def("__repr__",
+             [](const RearPitchGeometry& g) {
+                 return "RearPitchGeometry(ab=" + fmt(g.ab) + ", af=" + fmt(g.af) + ", bc=" + fmt(g.bc) +
+                        ", cd=" + fmt(g.cd) + ", de=" + fmt(g.de) + ")";
+             })
         .def(py::pickle([](const RearPitchGeometry& g) { return py::make_tuple(g.ab, g.af, g.bc, g.cd, g.de); },
                         [](const py::tuple& t) {
                             RearPitchGeometry g{t[0].cast<double>(), t[1].cast<double>(), t[2].cast<double>(),
@@ -367,13 +420,15 @@ void bind_geometry(py::module_& m) {
               py::arg("ab"), py::arg("bc"), py::arg("ad"));
     positive_field(front, "FrontPitchGeometry", "ab", &FrontPitchGeometry::ab, "l_AB, pitch axis A to B [m].");
     positive_field(front, "FrontPitchGeometry", "bc", &FrontPitchGeometry::bc, "l_BC, B to the fixed pin C [m].");
-    positive_field(front, "FrontPitchGeometry", "ad", &FrontPitchGeometry::ad, "l_AD, pitch axis A to the moving pin D [m].");
+    positive_field(front, "FrontPitchGeometry", "ad", &FrontPitchGeometry::ad,
+                   "l_AD, pitch axis A to the moving pin D [m].");
     front.def("linkage", &FrontPitchGeometry::linkage, "Cylinder CD, eq. (25).")
-        .def(py::self == py::self)
-        .def(py::self != py::self)
-        .def("__repr__", [](const FrontPitchGeometry& g) {
-            return "FrontPitchGeometry(ab=" + fmt(g.ab) + ", bc=" + fmt(g.bc) + ", ad=" + fmt(g.ad) + ")";
-        })
+        .def(self_eq)
+        .def(self_ne)
+        .def("__repr__",
+             [](const FrontPitchGeometry& g) {
+                 return "FrontPitchGeometry(ab=" + fmt(g.ab) + ", bc=" + fmt(g.bc) + ", ad=" + fmt(g.ad) + ")";
+             })
         .def(py::pickle([](const FrontPitchGeometry& g) { return py::make_tuple(g.ab, g.bc, g.ad); },
                         [](const py::tuple& t) {
                             FrontPitchGeometry g{t[0].cast<double>(), t[1].cast<double>(), t[2].cast<double>()};

@@ -16,28 +16,40 @@ namespace asmkin::python {
 
 namespace {
 
+// A 3×3 matrix stored row-major in a C-contiguous (..., 3, 3) array.
+using RowMajor3dMap = Eigen::Map<Eigen::Matrix<double, 3, 3, Eigen::RowMajor>>;
+using ConstRowMajor3dMap = Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>>;
+
 py::object results_type(const char* module, const char* type) { return py::module_::import(module).attr(type); }
 
-py::object lengths_object(py::object a, py::object b, py::object c, py::object d) {
+py::object lengths_object(const py::object& a, const py::object& b, const py::object& c, const py::object& d) {
     return results_type("asmkin._results", "CylinderLengths")(a, b, c, d);
 }
 
 // IK solutions of the broadcast `shape` as an asmkin.IKSolution of arrays (NumPy scalars for shape ()).
 py::object solutions_object(const std::vector<IKSolution>& s, const std::vector<py::ssize_t>& shape) {
     std::vector<py::array_t<double>> f;
+    f.reserve(13);
     for (int k = 0; k < 13; ++k) f.push_back(new_array(shape, {}));
     py::array_t<bool> reachable(shape);
     std::vector<double*> p;
+    p.reserve(f.size());
     for (auto& a : f) p.push_back(a.mutable_data());
     bool* r = reachable.mutable_data();
     for (std::size_t i = 0; i < s.size(); ++i) {
         const IKSolution& x = s[i];
-        const double values[13] = {x.joints.theta_r,           x.joints.phi,
-                                   x.joints.psi,               x.joints.theta_f,
-                                   x.lengths.steer_right,      x.lengths.steer_left,
-                                   x.lengths.rear_pitch,       x.lengths.front_pitch,
-                                   x.stroke_margin.steer_right, x.stroke_margin.steer_left,
-                                   x.stroke_margin.rear_pitch, x.stroke_margin.front_pitch,
+        const double values[13] = {x.joints.theta_r,
+                                   x.joints.phi,
+                                   x.joints.psi,
+                                   x.joints.theta_f,
+                                   x.lengths.steer_right,
+                                   x.lengths.steer_left,
+                                   x.lengths.rear_pitch,
+                                   x.lengths.front_pitch,
+                                   x.stroke_margin.steer_right,
+                                   x.stroke_margin.steer_left,
+                                   x.stroke_margin.rear_pitch,
+                                   x.stroke_margin.front_pitch,
                                    x.residual};
         for (int k = 0; k < 13; ++k) p[k][i] = values[k];
         r[i] = x.reachable;
@@ -46,7 +58,7 @@ py::object solutions_object(const std::vector<IKSolution>& s, const std::vector<
     py::object joints = results_type("asmkin.kinematics", "IKJoints")(q(0), q(1), q(2), q(3));
     py::object reach = reachable.ndim() == 0 ? py::object(reachable[py::tuple()]) : py::object(reachable);
     return results_type("asmkin.kinematics", "IKSolution")(joints, lengths_object(q(4), q(5), q(6), q(7)),
-                                                            lengths_object(q(8), q(9), q(10), q(11)), q(12), reach);
+                                                           lengths_object(q(8), q(9), q(10), q(11)), q(12), reach);
 }
 
 Unreachable to_unreachable(const std::string& unreachable) {
@@ -58,7 +70,7 @@ Unreachable to_unreachable(const std::string& unreachable) {
 PitchPolicy to_policy(const py::object& policy) {
     if (py::isinstance<PitchPolicy>(policy)) return policy.cast<PitchPolicy>();
     if (py::isinstance<py::str>(policy)) {
-        const std::string s = policy.cast<std::string>();
+        const auto s = policy.cast<std::string>();
         for (PitchPolicy p : {PitchPolicy::max_margin, PitchPolicy::rear_only, PitchPolicy::front_only,
                               PitchPolicy::equal_split, PitchPolicy::fixed_rear}) {
             if (s == to_string(p)) return p;
@@ -159,7 +171,8 @@ void bind_kinematics(py::module_& m) {
             "the attribute `nearest` holds the nearest reachable solution (an IKSolution of scalars, reachable "
             "False). Pass unreachable='nearest' to get that solution instead of the exception.";
     }
-    py::register_exception_translator([](std::exception_ptr p) {
+    // By value: pybind11's translator type is void (*)(std::exception_ptr).
+    py::register_exception_translator([](std::exception_ptr p) {  // NOLINT(performance-unnecessary-value-param)
         try {
             if (p) std::rethrow_exception(p);
         } catch (const UnreachableError& e) {
@@ -170,7 +183,8 @@ void bind_kinematics(py::module_& m) {
         }
     });
 
-    py::class_<PlanarPose>(m, "PlanarPose", "The rear unit's pose in the ground plane: O1 at (x, y) [m], heading [rad].")
+    py::class_<PlanarPose>(m, "PlanarPose",
+                           "The rear unit's pose in the ground plane: O1 at (x, y) [m], heading [rad].")
         .def(py::init(&make_pose), py::arg("x") = 0.0, py::arg("y") = 0.0, py::arg("heading") = 0.0)
         .def_readonly("x", &PlanarPose::x, "O1 along x [m].")
         .def_readonly("y", &PlanarPose::y, "O1 along y [m].")
@@ -191,14 +205,14 @@ void bind_kinematics(py::module_& m) {
             Broadcast b = broadcast({{"yaw", yaw}, {"pitch", pitch}, {"roll", roll}});
             py::array_t<double> out = new_array(b.shape, {3, 3});
             double* o = out.mutable_data();
-            for (std::size_t i = 0; i < b.count; ++i) {
-                const auto name = [&](const char* n) { return detail::element_name(n, i, b.count); };
-                detail::require_finite(b.data(0)[i], name("yaw"));
-                detail::require_finite(b.data(1)[i], name("pitch"));
-                detail::require_finite(b.data(2)[i], name("roll"));
-                const Eigen::Matrix3d R = orientation_from_ypr(b.data(0)[i], b.data(1)[i], b.data(2)[i]);
-                for (int r = 0; r < 3; ++r) {
-                    for (int c = 0; c < 3; ++c) o[9 * i + 3 * r + c] = R(r, c);
+            {
+                py::gil_scoped_release release;
+                for (std::size_t i = 0; i < b.count; ++i) {
+                    const auto name = [&](const char* n) { return detail::element_name(n, i, b.count); };
+                    detail::require_finite(b.data(0)[i], name("yaw"));
+                    detail::require_finite(b.data(1)[i], name("pitch"));
+                    detail::require_finite(b.data(2)[i], name("roll"));
+                    RowMajor3dMap(o + 9 * i) = orientation_from_ypr(b.data(0)[i], b.data(1)[i], b.data(2)[i]);
                 }
             }
             return out;
@@ -263,16 +277,15 @@ void bind_kinematics(py::module_& m) {
                         detail::require_finite(b.data(2)[i], name("roll"));
                         target = orientation_from_ypr(b.data(0)[i], b.data(1)[i], b.data(2)[i]);
                     } else {
-                        for (int r = 0; r < 3; ++r) {
-                            for (int c = 0; c < 3; ++c) target(r, c) = b.data(0)[9 * i + 3 * r + c];
-                        }
+                        target = ConstRowMajor3dMap(b.data(0) + 9 * i);
                     }
                     OrientationIKOptions o = options;
                     if (fixed_given) {
                         o.theta_r = b.data(args.size() - 1)[i];
                         detail::require_finite(o.theta_r, detail::element_name("theta_r", i, b.count));
                     }
-                    solutions[i] = orientation_ik(self, target, o, detail::element_name(ypr ? "yaw/pitch/roll" : "R", i, b.count));
+                    solutions[i] =
+                        orientation_ik(self, target, o, detail::element_name(ypr ? "yaw/pitch/roll" : "R", i, b.count));
                 }
             }
             return solutions_object(solutions, b.shape);
@@ -280,14 +293,15 @@ void bind_kinematics(py::module_& m) {
         py::arg("R") = py::none(), py::kw_only(), py::arg("yaw") = py::none(), py::arg("pitch") = py::none(),
         py::arg("roll") = py::none(), py::arg("policy") = py::none(), py::arg("theta_r") = py::none(),
         py::arg("unreachable") = "raise", py::arg("tolerance") = 1e-9,
-        (std::string("Orientation IK: joints with 1R5 = Ry(theta_r) Rz(phi) Rx(psi) Ry(theta_f) (eqs. (2)-(5)) equal to "
-                     "the target, within the joint ranges. Not in the paper; docs/inverse-kinematics.md. "
-                     "R: rotation matrices (..., 3, 3) of the front unit relative to the rear (finite, max |R^T R - I| "
-                     "<= 1e-6, det > 0), or yaw, pitch, roll [rad] (Rz Ry Rx as in eq. (1); missing ones are 0), "
-                     "broadcast together. policy: a PitchPolicy or its name; default 'max_margin' (or 'fixed_rear' "
-                     "when theta_r [rad] is given, which broadcasts with the targets). unreachable: 'raise' "
-                     "(UnreachableError, whose .nearest is the nearest reachable solution) or 'nearest' (return it, "
-                     "reachable False). tolerance: the largest residual [rad] that counts as reached. ") +
+        (std::string(
+             "Orientation IK: joints with 1R5 = Ry(theta_r) Rz(phi) Rx(psi) Ry(theta_f) (eqs. (2)-(5)) equal to "
+             "the target, within the joint ranges. Not in the paper; docs/inverse-kinematics.md. "
+             "R: rotation matrices (..., 3, 3) of the front unit relative to the rear (finite, max |R^T R - I| "
+             "<= 1e-6, det > 0), or yaw, pitch, roll [rad] (Rz Ry Rx as in eq. (1); missing ones are 0), "
+             "broadcast together. policy: a PitchPolicy or its name; default 'max_margin' (or 'fixed_rear' "
+             "when theta_r [rad] is given, which broadcasts with the targets). unreachable: 'raise' "
+             "(UnreachableError, whose .nearest is the nearest reachable solution) or 'nearest' (return it, "
+             "reachable False). tolerance: the largest residual [rad] that counts as reached. ") +
          solution_doc + "residual: the rotation angle between 1R5(joints) and the target [rad].")
             .c_str());
 
@@ -311,11 +325,12 @@ void bind_kinematics(py::module_& m) {
             return solutions_object(solutions, b.shape);
         },
         py::arg("target"), py::kw_only(), py::arg("unreachable") = "raise", py::arg("tolerance") = 1e-9,
-        (std::string("Position IK: joints that put O5 (front_center) at target (..., 3) in the rear frame [m], within "
-                     "the joint ranges; of the one-parameter family of solutions the one nearest the neutral "
-                     "position (smallest theta_r^2 + phi^2 + psi^2 + theta_f^2). Not in the paper; "
-                     "docs/inverse-kinematics.md. unreachable: 'raise' (UnreachableError with .nearest, the "
-                     "least-squares point) or 'nearest'. tolerance: the largest residual [m] that counts as reached. ") +
+        (std::string(
+             "Position IK: joints that put O5 (front_center) at target (..., 3) in the rear frame [m], within "
+             "the joint ranges; of the one-parameter family of solutions the one nearest the neutral "
+             "position (smallest theta_r^2 + phi^2 + psi^2 + theta_f^2). Not in the paper; "
+             "docs/inverse-kinematics.md. unreachable: 'raise' (UnreachableError with .nearest, the "
+             "least-squares point) or 'nearest'. tolerance: the largest residual [m] that counts as reached. ") +
          solution_doc + "residual: |O5(joints) - target| [m].")
             .c_str());
 
@@ -325,22 +340,26 @@ void bind_kinematics(py::module_& m) {
             Broadcast b = broadcast({{"phi", phi}});
             py::array_t<double> rear = new_array(b.shape, {}), front = new_array(b.shape, {});
             double *r = rear.mutable_data(), *f = front.mutable_data();
-            for (std::size_t i = 0; i < b.count; ++i) {
-                const double x = b.data(0)[i];
-                TurningRadius t;
-                try {
-                    t = turning_radius(self, x, to_check(check_limits));
-                } catch (const std::exception& e) {
-                    // The message starts "phi = ..."; a batch names the element, as the Mechanism methods do.
-                    if (b.count <= 1) throw;
-                    throw py::value_error("phi[" + std::to_string(i) + "]" + std::string(e.what()).substr(3));
+            const double* phis = b.data(0);
+            {
+                // Without the GIL: py::value_error is a C++ exception, translated once the GIL is back.
+                py::gil_scoped_release release;
+                for (std::size_t i = 0; i < b.count; ++i) {
+                    TurningRadius t;
+                    try {
+                        t = turning_radius(self, phis[i], to_check(check_limits));
+                    } catch (const std::exception& e) {
+                        // The message starts "phi = ..."; a batch names the element, as the Mechanism methods do.
+                        if (b.count <= 1) throw;
+                        throw py::value_error("phi[" + std::to_string(i) + "]" + std::string(e.what()).substr(3));
+                    }
+                    r[i] = t.rear;
+                    f[i] = t.front;
                 }
-                r[i] = t.rear;
-                f[i] = t.front;
             }
             return results_type("asmkin.kinematics", "TurningRadius")(squeeze_scalar(rear), squeeze_scalar(front));
         },
-        py::arg("phi"), py::arg("check_limits") = true,
+        py::arg("phi"), py::arg("check_limits").noconvert() = true,
         "Steady turning radii [m] at steer angle phi [rad] (broadcast): a TurningRadius(rear, front), the signed radii "
         "of the paths of O1 and O5, R_rear = (a cos phi + b) / sin phi and R_front = (a + b cos phi) / sin phi with "
         "a = l1 + l2 and b = l3 + l4 (planar model, no track slip; not in the paper, docs/vehicle.md). Positive for a "
@@ -352,7 +371,7 @@ void bind_kinematics(py::module_& m) {
         [](const Mechanism& self) {
             const MinTurningRadius r = min_turning_radius(self);
             return results_type("asmkin.kinematics", "MinTurningRadius")(r.phi_left, turning_object(r.left),
-                                                                          r.phi_right, turning_object(r.right));
+                                                                         r.phi_right, turning_object(r.right));
         },
         "The tightest turns, at the ends of the steer range: a MinTurningRadius(phi_left, left, phi_right, right), "
         "phi_left = steer range hi and phi_right = lo [rad], left and right TurningRadius [m] (see turning_radius).");
@@ -360,7 +379,8 @@ void bind_kinematics(py::module_& m) {
     method(
         cls, "articulated_path",
         [](const Mechanism& self, const py::object& t, const py::object& phi, const py::object& speed,
-           const py::object& start, int substeps, bool check_limits) {
+           const py::object& start, const py::object& substeps_arg, bool check_limits) {
+            const int substeps = to_int(substeps_arg, "substeps", "must lie in [1, 10000]");
             const Eigen::VectorXd times = vector_arg(t, "t");
             py::object phi_values = phi;
             if (PyCallable_Check(phi.ptr())) {
@@ -385,11 +405,11 @@ void bind_kinematics(py::module_& m) {
                 path = articulated_path(self, times, angles, speeds, pose, substeps, to_check(check_limits));
             }
             return results_type("asmkin.kinematics", "VehiclePath")(vector_array(path.t), vector_array(path.phi),
-                                                                     matrix_array(path.rear), matrix_array(path.front),
-                                                                     vector_array(path.offtracking));
+                                                                    matrix_array(path.rear), matrix_array(path.front),
+                                                                    vector_array(path.offtracking));
         },
         py::arg("t"), py::arg("phi"), py::arg("speed") = 1.0, py::kw_only(), py::arg("start") = PlanarPose{},
-        py::arg("substeps") = 10, py::arg("check_limits") = true,
+        py::arg("substeps") = 10, py::arg("check_limits").noconvert() = true,
         "Paths of both units for a steering profile (planar kinematic model, no track slip; not in the paper, "
         "docs/vehicle.md): O1 moves at `speed` along the rear heading chi, chi' = (v sin phi - b phi') / "
         "(a cos phi + b), O5 = O1 + a e(chi) + b e(chi + phi), a = l1 + l2, b = l3 + l4. "
@@ -402,19 +422,24 @@ void bind_kinematics(py::module_& m) {
 
     method(
         cls, "nose_rise",
-        [](const Mechanism& self, int samples, const py::object& nose, double theta_r, double phi, double psi) {
-            NoseRise r;
-            if (nose.is_none()) {
-                r = nose_rise(self, samples, Eigen::Vector3d(self.chain().l4, 0.0, 0.0), theta_r, phi, psi);
-            } else {
+        [](const Mechanism& self, const py::object& samples_arg, const py::object& nose, double theta_r, double phi,
+           double psi) {
+            const int samples = to_int(samples_arg, "samples", "must lie in [2, 1000000]");
+            Eigen::Vector3d point(self.chain().l4, 0.0, 0.0);
+            if (!nose.is_none()) {
                 py::array_t<double> a = as_real_array(nose, "nose");
                 if (a.ndim() != 1 || a.shape(0) != 3) {
                     throw py::value_error("nose: expected a point (3,) in frame 5 [m], got shape " + shape_text(a));
                 }
-                r = nose_rise(self, samples, Eigen::Vector3d(a.at(0), a.at(1), a.at(2)), theta_r, phi, psi);
+                point = Eigen::Vector3d(a.at(0), a.at(1), a.at(2));
+            }
+            NoseRise r;
+            {
+                py::gil_scoped_release release;
+                r = nose_rise(self, samples, point, theta_r, phi, psi);
             }
             return results_type("asmkin.kinematics", "NoseRise")(vector_array(r.front_pitch), vector_array(r.theta_f),
-                                                                  matrix_array(r.nose), vector_array(r.dz_dl));
+                                                                 matrix_array(r.nose), vector_array(r.dz_dl));
         },
         py::arg("samples") = 101, py::kw_only(), py::arg("nose") = py::none(), py::arg("theta_r") = 0.0,
         py::arg("phi") = 0.0, py::arg("psi") = 0.0,

@@ -2,7 +2,6 @@
 // released while the C++ core runs.
 
 #include <pybind11/eigen.h>
-#include <pybind11/operators.h>
 #include <pybind11/stl.h>
 
 #include "arrays.hpp"
@@ -51,7 +50,9 @@ Mechanism rebuild(const Mechanism& m, const py::dict& changes) {
         if (!changes.contains(key)) return current;
         py::object value = changes[key];
         if (!py::isinstance<T>(value)) {
-            auto type_name = [](const py::handle& h) { return py::str(h.attr("__class__").attr("__name__")).cast<std::string>(); };
+            auto type_name = [](const py::handle& h) {
+                return py::str(h.attr("__class__").attr("__name__")).cast<std::string>();
+            };
             throw py::type_error(std::string(key) + ": expected " + type_name(py::cast(current)) + ", got " +
                                  type_name(value));
         }
@@ -69,7 +70,7 @@ Mechanism rebuild(const Mechanism& m, const py::dict& changes) {
                      get("front_pitch", m.front_pitch()), get("cylinder", m.cylinder()), roll);
 }
 
-py::object result(const char* type, py::args values) {
+py::object result(const char* type, const py::args& values) {
     return py::module_::import("asmkin._results").attr(type)(*values);
 }
 
@@ -85,12 +86,13 @@ py::array_t<double> result_array(const py::object& out, const std::vector<py::ss
     if (out.is_none()) return new_array(shape, core);
     std::vector<py::ssize_t> want = shape;
     want.insert(want.end(), core.begin(), core.end());
-    const std::string required = "a C-contiguous, writeable numpy.ndarray of dtype float64 and shape " + shape_text(want);
+    const std::string required =
+        "a C-contiguous, writeable numpy.ndarray of dtype float64 and shape " + shape_text(want);
     if (!py::isinstance<py::array>(out)) {
         throw py::type_error("out: expected " + required + ", got " +
                              py::str(out.attr("__class__").attr("__name__")).cast<std::string>());
     }
-    py::array a = py::reinterpret_borrow<py::array>(out);
+    auto a = py::reinterpret_borrow<py::array>(out);
     const std::vector<py::ssize_t> got(a.shape(), a.shape() + a.ndim());
     const std::string what = "out (shape " + shape_text(got) + ", dtype " + py::str(a.dtype()).cast<std::string>();
     if (!a.dtype().equal(py::dtype::of<double>())) throw py::type_error(what + "): expected " + required);
@@ -107,22 +109,27 @@ py::array_t<double> result_array(const py::object& out, const std::vector<py::ss
     return py::reinterpret_borrow<py::array_t<double>>(out);
 }
 
-// threads=: None (every hardware thread for large batches) or a count ≥ 1.
+// threads=: None (every hardware thread for large batches) or a count ≥ 1: any integer (int, numpy
+// integer; not bool), compared as a Python int so that no value is too large to report.
 unsigned to_threads(const py::object& threads) {
     if (threads.is_none()) return 0;
-    if (!py::isinstance<py::int_>(threads) || py::isinstance<py::bool_>(threads)) {
+    if (py::isinstance<py::bool_>(threads) || !py::hasattr(threads, "__index__")) {
         throw py::type_error("threads: expected None or an int >= 1, got " +
                              py::str(threads.attr("__class__").attr("__name__")).cast<std::string>());
     }
-    const long long t = threads.cast<long long>();
-    if (t < 1 || t > 1024) throw py::value_error("threads = " + std::to_string(t) + ": must be None or 1 ... 1024");
-    return static_cast<unsigned>(t);
+    const py::int_ t = py::module_::import("operator").attr("index")(threads);
+    const py::int_ one(1), most(1024);
+    if (PyObject_RichCompareBool(t.ptr(), one.ptr(), Py_LT) == 1 ||
+        PyObject_RichCompareBool(t.ptr(), most.ptr(), Py_GT) == 1) {
+        throw py::value_error("threads = " + py::str(t).cast<std::string>() + ": must be None or 1 ... 1024");
+    }
+    return t.cast<unsigned>();
 }
 
 // forward(): broadcast the joints (and pose), run the kernel without the GIL into (..., 4, 4).
 py::object forward_call(const Mechanism& self, const py::object& theta_r, const py::object& phi, const py::object& psi,
-                        const py::object& theta_f, const py::object& rear_pose, bool check_limits, const py::object& out,
-                        const py::object& threads) {
+                        const py::object& theta_f, const py::object& rear_pose, bool check_limits,
+                        const py::object& out, const py::object& threads) {
     const unsigned t = to_threads(threads);
     std::vector<ArrayArg> args{{"theta_r", theta_r}, {"phi", phi}, {"psi", psi}, {"theta_f", theta_f}};
     if (!rear_pose.is_none()) args.push_back({"rear_pose", pose_values(rear_pose), 1, 6});
@@ -200,7 +207,8 @@ void bind_mechanism(py::module_& m) {
         "environment variable "
         "ASMKIN_SIMD, read once at the first batch call, can choose a narrower one. docs/performance.md.");
 
-    py::enum_<Cylinder>(m, "Cylinder", "The cylinders: two steer (BC right, AD left), rear pitch (a pair), front pitch.")
+    py::enum_<Cylinder>(m, "Cylinder",
+                        "The cylinders: two steer (BC right, AD left), rear pitch (a pair), front pitch.")
         .value("steer_right", Cylinder::steer_right, "Steer cylinder BC, right side (y < 0), Fig. 4(b).")
         .value("steer_left", Cylinder::steer_left, "Steer cylinder AD, left side (y > 0), Fig. 4(b).")
         .value("rear_pitch", Cylinder::rear_pitch, "The two rear pitch cylinders EF, Fig. 6.")
@@ -212,11 +220,19 @@ void bind_mechanism(py::module_& m) {
         .value("dead_centre", LimitKind::dead_centre, "dl/dθ = 0: the cylinder cannot drive the joint further.");
 
     py::class_<RangeLimit>(m, "RangeLimit", "The cylinder and the kind of limit that end a joint range.")
-        .def(py::init<Cylinder, LimitKind>(), py::arg("cylinder"), py::arg("kind"))
-        .def_readonly("cylinder", &RangeLimit::cylinder)
-        .def_readonly("kind", &RangeLimit::kind)
-        .def(py::self == py::self)
-        .def(py::self != py::self)
+        .def(py::init([](Cylinder cylinder, LimitKind kind) {
+                 // pybind11 enums take any int: a value outside the enumerators would print and compare as garbage.
+                 detail::require_enum(cylinder, Cylinder::steer_right, Cylinder::front_pitch, "cylinder",
+                                      "steer_right (0), steer_left (1), rear_pitch (2) or front_pitch (3)");
+                 detail::require_enum(kind, LimitKind::min_length, LimitKind::dead_centre, "kind",
+                                      "min_length (0), max_length (1) or dead_centre (2)");
+                 return RangeLimit{cylinder, kind};
+             }),
+             py::arg("cylinder"), py::arg("kind"))
+        .def_readonly("cylinder", &RangeLimit::cylinder, "The Cylinder that ends the range.")
+        .def_readonly("kind", &RangeLimit::kind, "The LimitKind: a stroke end or a dead centre.")
+        .def(self_eq)
+        .def(self_ne)
         .def("__repr__", [](const RangeLimit& l) { return repr(l); });
 
     py::class_<JointRange>(m, "JointRange",
@@ -227,14 +243,15 @@ void bind_mechanism(py::module_& m) {
         .def_readonly("hi_limit", &JointRange::hi_limit, "What stops the joint at hi.")
         .def("contains", &JointRange::contains, py::arg("angle"), "lo ≤ angle ≤ hi.")
         .def("__len__", [](const JointRange&) { return 2; })
-        .def("__getitem__", [](const JointRange& r, py::ssize_t i) {
-            if (i == 0 || i == -2) return r.lo;
-            if (i == 1 || i == -1) return r.hi;
-            throw py::index_error("JointRange index " + std::to_string(i) + " out of range: use 0 (lo) or 1 (hi)");
-        })
+        .def("__getitem__",
+             [](const JointRange& r, py::ssize_t i) {
+                 if (i == 0 || i == -2) return r.lo;
+                 if (i == 1 || i == -1) return r.hi;
+                 throw py::index_error("JointRange index " + std::to_string(i) + " out of range: use 0 (lo) or 1 (hi)");
+             })
         .def("__iter__", [](const JointRange& r) { return py::iter(py::make_tuple(r.lo, r.hi)); })
-        .def(py::self == py::self)
-        .def(py::self != py::self)
+        .def(self_eq)
+        .def(self_ne)
         .def("__repr__", [](const JointRange& r) { return repr(r); });
 
     py::class_<JointRanges>(m, "JointRanges", "Ranges of the steer φ, rear pitch θr and front pitch θf (section 5).")
@@ -253,17 +270,18 @@ void bind_mechanism(py::module_& m) {
                  return r;
              }),
              py::arg("lo"), py::arg("hi"))
-        .def_readonly("lo", &RollLimits::lo)
-        .def_readonly("hi", &RollLimits::hi)
+        .def_readonly("lo", &RollLimits::lo, "Lower roll stop [rad], ≤ 0.")
+        .def_readonly("hi", &RollLimits::hi, "Upper roll stop [rad], ≥ 0.")
         .def("__len__", [](const RollLimits&) { return 2; })
-        .def("__getitem__", [](const RollLimits& r, py::ssize_t i) {
-            if (i == 0 || i == -2) return r.lo;
-            if (i == 1 || i == -1) return r.hi;
-            throw py::index_error("RollLimits index " + std::to_string(i) + " out of range: use 0 (lo) or 1 (hi)");
-        })
+        .def("__getitem__",
+             [](const RollLimits& r, py::ssize_t i) {
+                 if (i == 0 || i == -2) return r.lo;
+                 if (i == 1 || i == -1) return r.hi;
+                 throw py::index_error("RollLimits index " + std::to_string(i) + " out of range: use 0 (lo) or 1 (hi)");
+             })
         .def("__iter__", [](const RollLimits& r) { return py::iter(py::make_tuple(r.lo, r.hi)); })
-        .def(py::self == py::self)
-        .def(py::self != py::self)
+        .def(self_eq)
+        .def(self_ne)
         .def("__repr__", [](const RollLimits& r) { return "RollLimits(lo=" + fmt(r.lo) + ", hi=" + fmt(r.hi) + ")"; })
         .def(py::pickle([](const RollLimits& r) { return py::make_tuple(r.lo, r.hi); },
                         [](const py::tuple& t) { return to_roll_limits(t); }));
@@ -272,7 +290,11 @@ void bind_mechanism(py::module_& m) {
                                "The articulated steering mechanism: chain (section 3), steer and pitch cylinder "
                                "linkages (section 4), one cylinder type for all five cylinders, and roll stops. "
                                "The neutral position must lie inside every stroke. Fields return copies; assign a "
-                               "whole new value (m.steer = SteerGeometry(...)) or use replace() to change one.");
+                               "whole new value (m.steer = SteerGeometry(...)) or use replace() to change one. "
+                               "Threads: one Mechanism may serve calls from any number of threads at once (the batch "
+                               "calls release the GIL; results are those of serial calls, bit for bit), but do not "
+                               "assign a field while another thread is calling it: share a replace()d copy instead "
+                               "(docs/threads.md).");
     mech.def(py::init([](const ChainLengths& chain, const SteerGeometry& steer, const RearPitchGeometry& rear_pitch,
                          const FrontPitchGeometry& front_pitch, const CylinderSpec& cylinder, const py::object& roll) {
                  return Mechanism(chain, steer, rear_pitch, front_pitch, cylinder, to_roll_limits(roll));
@@ -281,9 +303,10 @@ void bind_mechanism(py::module_& m) {
              py::arg("roll_limits"))
         .def_static("reference", &Mechanism::reference,
                     "The reference design (docs/reference-design.md), which reproduces the paper's ranges.")
-        .def("replace", [](const Mechanism& self, const py::kwargs& changes) { return rebuild(self, changes); },
-             "A copy with the given fields (chain=, steer=, rear_pitch=, front_pitch=, cylinder=, roll_limits=) "
-             "replaced, validated like a new Mechanism.");
+        .def(
+            "replace", [](const Mechanism& self, const py::kwargs& changes) { return rebuild(self, changes); },
+            "A copy with the given fields (chain=, steer=, rear_pitch=, front_pitch=, cylinder=, roll_limits=) "
+            "replaced, validated like a new Mechanism.");
 
     auto field = [&mech](const char* name, const char* doc, auto getter) {
         mech.def_property(
@@ -310,9 +333,11 @@ void bind_mechanism(py::module_& m) {
                 return forward_call(self, theta_r, phi, psi, theta_f, rear_pose, check_limits, out, threads);
             },
             py::arg("theta_r"), py::arg("phi"), py::arg("psi"), py::arg("theta_f"), py::arg("rear_pose") = py::none(),
-            py::arg("check_limits") = true, py::kw_only(), py::arg("out") = py::none(), py::arg("threads") = py::none(),
+            py::arg("check_limits").noconvert() = true, py::kw_only(), py::arg("out") = py::none(),
+            py::arg("threads") = py::none(),
             (std::string("⁰T₅, eq. (6): float64 array (..., 4, 4). ") + joints_doc +
-             " rear_pose: (..., 6) as (x1, y1, z1, psi1, theta1, phi1) [m, rad] or a RearPose, zeros if None." + out_doc)
+             " rear_pose: (..., 6) as (x1, y1, z1, psi1, theta1, phi1) [m, rad] or a RearPose, zeros if None." +
+             out_doc)
                 .c_str())
         .def(
             "frames",
@@ -321,18 +346,20 @@ void bind_mechanism(py::module_& m) {
                 return transforms(self, theta_r, phi, psi, theta_f, rear_pose, check_limits, {5, 4, 4}, frames_batch);
             },
             py::arg("theta_r"), py::arg("phi"), py::arg("psi"), py::arg("theta_f"), py::arg("rear_pose") = py::none(),
-            py::arg("check_limits") = true,
+            py::arg("check_limits").noconvert() = true,
             (std::string("⁰T₁ … ⁰T₅, eq. (6): float64 array (..., 5, 4, 4). ") + joints_doc).c_str())
         .def(
             "front_center",
             [](const Mechanism& self, const py::object& theta_r, const py::object& phi, const py::object& psi,
                const py::object& theta_f, bool check_limits, const py::object& out, const py::object& threads) {
-                return points_call(self, py::none(), theta_r, phi, psi, theta_f, py::none(), check_limits, out, threads);
+                return points_call(self, py::none(), theta_r, phi, psi, theta_f, py::none(), check_limits, out,
+                                   threads);
             },
-            py::arg("theta_r"), py::arg("phi"), py::arg("psi"), py::arg("theta_f"), py::arg("check_limits") = true,
-            py::kw_only(), py::arg("out") = py::none(), py::arg("threads") = py::none(),
-            (std::string("O5, the front unit's centre, in the rear frame 1: float64 array (..., 3) [m]. ") + joints_doc +
-             out_doc)
+            py::arg("theta_r"), py::arg("phi"), py::arg("psi"), py::arg("theta_f"),
+            py::arg("check_limits").noconvert() = true, py::kw_only(), py::arg("out") = py::none(),
+            py::arg("threads") = py::none(),
+            (std::string("O5, the front unit's centre, in the rear frame 1: float64 array (..., 3) [m]. ") +
+             joints_doc + out_doc)
                 .c_str())
         .def(
             "point_in_rear",
@@ -342,7 +369,8 @@ void bind_mechanism(py::module_& m) {
                 return points_call(self, point, theta_r, phi, psi, theta_f, py::none(), check_limits, out, threads);
             },
             py::arg("point"), py::arg("theta_r"), py::arg("phi"), py::arg("psi"), py::arg("theta_f"),
-            py::arg("check_limits") = true, py::kw_only(), py::arg("out") = py::none(), py::arg("threads") = py::none(),
+            py::arg("check_limits").noconvert() = true, py::kw_only(), py::arg("out") = py::none(),
+            py::arg("threads") = py::none(),
             (std::string("A point of the front unit, point (..., 3) in frame 5 [m] (e.g. its nose), in the rear "
                          "frame 1: ¹T₅ p, float64 array (..., 3) [m]. ") +
              joints_doc + out_doc)
@@ -356,7 +384,7 @@ void bind_mechanism(py::module_& m) {
                 return points_call(self, point, theta_r, phi, psi, theta_f, rear_pose, check_limits, out, threads);
             },
             py::arg("point"), py::arg("theta_r"), py::arg("phi"), py::arg("psi"), py::arg("theta_f"),
-            py::arg("rear_pose") = py::none(), py::arg("check_limits") = true, py::kw_only(),
+            py::arg("rear_pose") = py::none(), py::arg("check_limits").noconvert() = true, py::kw_only(),
             py::arg("out") = py::none(), py::arg("threads") = py::none(),
             (std::string("A point of the front unit, point (..., 3) in frame 5 [m], in the world frame 0: ⁰T₅ p, "
                          "float64 array (..., 3) [m]. rear_pose: (..., 6), zeros if None. ") +
@@ -379,7 +407,7 @@ void bind_mechanism(py::module_& m) {
                 return result("CylinderLengths", py::make_tuple(squeeze_scalar(right), squeeze_scalar(left),
                                                                 squeeze_scalar(rear), squeeze_scalar(front)));
             },
-            py::arg("theta_r"), py::arg("phi"), py::arg("theta_f"), py::arg("check_limits") = true,
+            py::arg("theta_r"), py::arg("phi"), py::arg("theta_f"), py::arg("check_limits").noconvert() = true,
             "Pin-to-pin cylinder lengths [m] at (θr, φ, θf), broadcast together: a CylinderLengths with "
             "steer_right (BC, eq. (11)), steer_left (AD, eq. (12) corrected), rear_pitch (EF, eq. (22)) and "
             "front_pitch (CD, eq. (25)), each float64 of the broadcast shape. check_limits as for forward().")
@@ -414,24 +442,27 @@ void bind_mechanism(py::module_& m) {
                 } else {
                     phi = solve(Cylinder::steer_left, "steer_left", steer_left);
                 }
-                return result("ActuatedAngles", py::make_tuple(solve(Cylinder::rear_pitch, "rear_pitch", rear_pitch),
-                                                               phi,
-                                                               solve(Cylinder::front_pitch, "front_pitch", front_pitch)));
+                return result("ActuatedAngles",
+                              py::make_tuple(solve(Cylinder::rear_pitch, "rear_pitch", rear_pitch), phi,
+                                             solve(Cylinder::front_pitch, "front_pitch", front_pitch)));
             },
             py::arg("steer_right") = py::none(), py::arg("steer_left") = py::none(), py::arg("rear_pitch") = py::none(),
             py::arg("front_pitch") = py::none(), py::arg("out_of_stroke") = "raise",
             "Joint angles from pin-to-pin cylinder lengths [m] (closed-form inverse on the neutral branch, "
-            "eqs. (11), (12), (22), (25)): an ActuatedAngles(theta_r, phi, theta_f) [rad], None where no length was "
-            "given. Both steer lengths may be given; they must describe one φ. A length outside the stroke, or one "
+            "eqs. (11), (12), (22), (25)): an ActuatedAngles(theta_r, phi, theta_f) [rad], each float64 of the shape "
+            "of "
+            "its length (the two steer lengths broadcast together), None where no length was given. Both steer lengths "
+            "may be given; they must describe one φ. A length outside the stroke, or one "
             "that maps outside the joint range, raises ValueError, or gives NaN with out_of_stroke='nan'.")
-        .def(py::self == py::self)
-        .def(py::self != py::self)
+        .def(self_eq)
+        .def(self_ne)
         .def("__repr__",
              [](const Mechanism& self) {
                  auto r = [](const py::object& o) { return py::repr(o).cast<std::string>(); };
                  return "Mechanism(chain=" + r(py::cast(self.chain())) + ", steer=" + r(py::cast(self.steer())) +
-                        ", rear_pitch=" + r(py::cast(self.rear_pitch())) + ", front_pitch=" +
-                        r(py::cast(self.front_pitch())) + ", cylinder=" + r(py::cast(self.cylinder())) +
+                        ", rear_pitch=" + r(py::cast(self.rear_pitch())) +
+                        ", front_pitch=" + r(py::cast(self.front_pitch())) +
+                        ", cylinder=" + r(py::cast(self.cylinder())) +
                         ", roll_limits=" + r(py::cast(self.roll_limits())) + ")";
              })
         .def(py::pickle(

@@ -4,8 +4,6 @@
 #include <pybind11/eigen.h>
 #include <pybind11/stl.h>
 
-#include <limits>
-
 #include "arrays.hpp"
 #include "asmkin/workspace.hpp"
 #include "bindings.hpp"
@@ -23,9 +21,10 @@ std::size_t to_count(const py::object& value, const char* name, std::size_t limi
     }
     const py::int_ n = py::module_::import("operator").attr("index")(value);
     const py::int_ one(1), most(limit);
-    if (PyObject_RichCompareBool(n.ptr(), one.ptr(), Py_LT) == 1 || PyObject_RichCompareBool(n.ptr(), most.ptr(), Py_GT) == 1) {
-        throw py::value_error(std::string(name) + " = " + py::str(n).cast<std::string>() + ": must be an integer from 1 to " +
-                              std::to_string(limit));
+    if (PyObject_RichCompareBool(n.ptr(), one.ptr(), Py_LT) == 1 ||
+        PyObject_RichCompareBool(n.ptr(), most.ptr(), Py_GT) == 1) {
+        throw py::value_error(std::string(name) + " = " + py::str(n).cast<std::string>() +
+                              ": must be an integer from 1 to " + std::to_string(limit));
     }
     return n.cast<std::size_t>();
 }
@@ -89,24 +88,33 @@ auto run(const py::object& progress, double total, const char* label, Call call)
     }
 }
 
+// out= of workspace(): exactly a writeable C-contiguous float64 (n, 3) ndarray; TypeError for another
+// type or dtype, ValueError naming the shape or layout that is wrong, as the Mechanism batch calls do.
 py::array_t<double> checked_out(const py::object& out, std::size_t n) {
-    if (!py::isinstance<py::array>(out)) throw py::type_error("out: expected a numpy.ndarray of float64, shape (" + std::to_string(n) + ", 3)");
-    py::array a = py::reinterpret_borrow<py::array>(out);
-    const bool ok_shape = a.ndim() == 2 && a.shape(0) == static_cast<py::ssize_t>(n) && a.shape(1) == 3;
-    if (!a.dtype().is(py::dtype::of<double>()) || !ok_shape || !(a.flags() & py::array::c_style) || !a.writeable()) {
-        throw py::value_error("out: got dtype " + py::str(a.dtype()).cast<std::string>() + " shape " +
-                              py::str(a.attr("shape")).cast<std::string>() +
-                              "; need a writeable C-contiguous float64 array of shape (" + std::to_string(n) + ", 3)");
+    const std::string required =
+        "a writeable C-contiguous numpy.ndarray of dtype float64 and shape (" + std::to_string(n) + ", 3)";
+    if (!py::isinstance<py::array>(out)) {
+        throw py::type_error("out: expected " + required + ", got " +
+                             py::str(out.get_type().attr("__name__")).cast<std::string>());
     }
+    auto a = py::reinterpret_borrow<py::array>(out);
+    const std::string what = "out (shape " + py::str(a.attr("shape")).cast<std::string>() + ", dtype " +
+                             py::str(a.dtype()).cast<std::string>() + ")";
+    if (!a.dtype().equal(py::dtype::of<double>())) throw py::type_error(what + ": expected " + required);
+    if (a.ndim() != 2 || a.shape(0) != static_cast<py::ssize_t>(n) || a.shape(1) != 3) {
+        throw py::value_error(what + ": wrong shape; expected " + required);
+    }
+    if (!(a.flags() & py::array::c_style)) throw py::value_error(what + " is not C-contiguous; expected " + required);
+    if (!a.writeable()) throw py::value_error(what + " is read-only; expected " + required);
     return py::reinterpret_borrow<py::array_t<double>>(out);
 }
 
 py::dict axes_dict(const WorkspaceAxes& x) {
     py::dict d;
-    d["theta_r"] = py::array_t<double>(x.theta_r.size(), x.theta_r.data());
-    d["phi"] = py::array_t<double>(x.phi.size(), x.phi.data());
-    d["psi"] = py::array_t<double>(x.psi.size(), x.psi.data());
-    d["theta_f"] = py::array_t<double>(x.theta_f.size(), x.theta_f.data());
+    d["theta_r"] = copy_array(x.theta_r);
+    d["phi"] = copy_array(x.phi);
+    d["psi"] = copy_array(x.psi);
+    d["theta_f"] = copy_array(x.theta_f);
     return d;
 }
 
@@ -130,8 +138,9 @@ void bind_workspace(py::module_& m) {
         .def_property_readonly("extent", &WorkspaceBounds::extent, "max − min (3,) [m].")
         .def_readonly("count", &WorkspaceBounds::count, "Samples visited.")
         .def("__repr__", [](const WorkspaceBounds& b) {
-            return "WorkspaceBounds(min=[" + fmt(b.min.x()) + ", " + fmt(b.min.y()) + ", " + fmt(b.min.z()) + "], max=[" +
-                   fmt(b.max.x()) + ", " + fmt(b.max.y()) + ", " + fmt(b.max.z()) + "], count=" + std::to_string(b.count) + ")";
+            return "WorkspaceBounds(min=[" + fmt(b.min.x()) + ", " + fmt(b.min.y()) + ", " + fmt(b.min.z()) +
+                   "], max=[" + fmt(b.max.x()) + ", " + fmt(b.max.y()) + ", " + fmt(b.max.z()) +
+                   "], count=" + std::to_string(b.count) + ")";
         });
 
     py::class_<WorkspaceVoxels>(m, "WorkspaceVoxels",
@@ -142,41 +151,45 @@ void bind_workspace(py::module_& m) {
         .def_readonly("shape", &WorkspaceVoxels::shape, "Voxels along x, y, z.")
         .def_readonly("bounds", &WorkspaceVoxels::bounds, "Bounds of the samples.")
         .def_property_readonly("occupied_count", &WorkspaceVoxels::occupied_count, "Occupied voxels.")
-        .def_property_readonly("occupied_volume", &WorkspaceVoxels::occupied_volume, "occupied_count · resolution³ [m³].")
-        .def("occupancy",
-             [](const WorkspaceVoxels& v) {
-                 py::array_t<bool> out({v.shape[0], v.shape[1], v.shape[2]});
-                 bool* o = out.mutable_data();
-                 const std::size_t n = v.shape[0] * v.shape[1] * v.shape[2];
-                 for (std::size_t i = 0; i < n; ++i) o[i] = (v.bits[i / 64] >> (i % 64)) & 1u;
-                 return out;
-             },
-             "The occupancy as a bool array of `shape` (one byte a voxel: 8× the packed grid).")
-        .def("centers",
-             [](const WorkspaceVoxels& v) {
-                 const std::size_t n = v.occupied_count();
-                 py::array_t<double> out({n, std::size_t{3}});
-                 double* o = out.mutable_data();
-                 std::size_t row = 0;
-                 for (std::size_t i = 0; i < v.shape[0]; ++i)
-                     for (std::size_t j = 0; j < v.shape[1]; ++j)
-                         for (std::size_t k = 0; k < v.shape[2]; ++k)
-                             if (v.occupied(i, j, k)) {
-                                 o[3 * row + 0] = v.origin.x() + (static_cast<double>(i) + 0.5) * v.resolution;
-                                 o[3 * row + 1] = v.origin.y() + (static_cast<double>(j) + 0.5) * v.resolution;
-                                 o[3 * row + 2] = v.origin.z() + (static_cast<double>(k) + 0.5) * v.resolution;
-                                 ++row;
-                             }
-                 return out;
-             },
-             "Centres of the occupied voxels, (occupied_count, 3) float64 [m].")
+        .def_property_readonly("occupied_volume", &WorkspaceVoxels::occupied_volume,
+                               "occupied_count · resolution³ [m³].")
+        .def(
+            "occupancy",
+            [](const WorkspaceVoxels& v) {
+                py::array_t<bool> out({v.shape[0], v.shape[1], v.shape[2]});
+                bool* o = out.mutable_data();
+                const std::size_t n = v.shape[0] * v.shape[1] * v.shape[2];
+                for (std::size_t i = 0; i < n; ++i) o[i] = (v.bits[i / 64] >> (i % 64)) & 1u;
+                return out;
+            },
+            "The occupancy as a bool array of `shape` (one byte a voxel: 8× the packed grid).")
+        .def(
+            "centers",
+            [](const WorkspaceVoxels& v) {
+                const std::size_t n = v.occupied_count();
+                py::array_t<double> out({n, std::size_t{3}});
+                double* o = out.mutable_data();
+                std::size_t row = 0;
+                for (std::size_t i = 0; i < v.shape[0]; ++i)
+                    for (std::size_t j = 0; j < v.shape[1]; ++j)
+                        for (std::size_t k = 0; k < v.shape[2]; ++k)
+                            if (v.occupied(i, j, k)) {
+                                o[3 * row + 0] = v.origin.x() + (static_cast<double>(i) + 0.5) * v.resolution;
+                                o[3 * row + 1] = v.origin.y() + (static_cast<double>(j) + 0.5) * v.resolution;
+                                o[3 * row + 2] = v.origin.z() + (static_cast<double>(k) + 0.5) * v.resolution;
+                                ++row;
+                            }
+                return out;
+            },
+            "Centres of the occupied voxels, (occupied_count, 3) float64 [m].")
         .def("__repr__", [](const WorkspaceVoxels& v) {
             return "WorkspaceVoxels(resolution=" + fmt(v.resolution) + ", shape=(" + std::to_string(v.shape[0]) + ", " +
-                   std::to_string(v.shape[1]) + ", " + std::to_string(v.shape[2]) + "), occupied_count=" +
-                   std::to_string(v.occupied_count()) + ", occupied_volume=" + fmt(v.occupied_volume()) + ")";
+                   std::to_string(v.shape[1]) + ", " + std::to_string(v.shape[2]) +
+                   "), occupied_count=" + std::to_string(v.occupied_count()) +
+                   ", occupied_volume=" + fmt(v.occupied_volume()) + ")";
         });
 
-    py::class_<Mechanism> mech = py::reinterpret_borrow<py::class_<Mechanism>>(m.attr("Mechanism"));
+    auto mech = py::reinterpret_borrow<py::class_<Mechanism>>(m.attr("Mechanism"));
     mech.def(
             "workspace",
             [](const Mechanism& self, const py::object& n_steer, const py::object& n_rear, const py::object& n_front,
@@ -186,26 +199,35 @@ void bind_workspace(py::module_& m) {
                 // Memory first, in floating point: the product of the counts may not even fit in 64 bits.
                 const double per_point = 8.0 * ((out.is_none() ? 3 : 0) + (joints ? 4 : 0) + (poses ? 16 : 0));
                 const double bytes = samples(grid) * per_point;
-                check_workspace_memory(bytes < 1.8e19 ? static_cast<std::size_t>(bytes) : std::numeric_limits<std::size_t>::max());
+                if (!(bytes < 1.8e19)) {  // beyond size_t: no machine has it, and the core's byte count would wrap
+                    throw WorkspaceTooLarge("workspace: the points would need " + fmt(bytes / 1e9) +
+                                            " GB, more than any machine has; use the streaming form (workspace_voxels "
+                                            "or workspace_bounds), fewer samples, or an out= array");
+                }
+                check_workspace_memory(static_cast<std::size_t>(bytes));
                 const std::size_t n = grid.size();
-                py::array_t<double> points = out.is_none() ? py::array_t<double>({n, std::size_t{3}}) : checked_out(out, n);
+                py::array_t<double> points =
+                    out.is_none() ? py::array_t<double>({n, std::size_t{3}}) : checked_out(out, n);
                 py::object q = joints ? py::object(py::array_t<double>({n, std::size_t{4}})) : py::none();
-                py::object T = poses ? py::object(py::array_t<double>({n, std::size_t{4}, std::size_t{4}})) : py::none();
+                py::object T =
+                    poses ? py::object(py::array_t<double>({n, std::size_t{4}, std::size_t{4}})) : py::none();
                 double* p = points.mutable_data();
                 double* qd = joints ? q.cast<py::array_t<double>>().mutable_data() : nullptr;
                 double* Td = poses ? T.cast<py::array_t<double>>().mutable_data() : nullptr;
                 const unsigned t = to_threads(threads);
-                run(progress, n, "workspace", [&](const Progress& report) {
+                run(progress, static_cast<double>(n), "workspace", [&](const Progress& report) {
                     workspace(self, grid, p, qd, Td, t, report);
                     return 0;
                 });
                 return py::module_::import("asmkin.workspace")
-                    .attr("Workspace")(points, q, T, py::make_tuple(grid.n_rear, grid.n_steer, grid.n_roll, grid.n_front),
+                    .attr("Workspace")(points, q, T,
+                                       py::make_tuple(grid.n_rear, grid.n_steer, grid.n_roll, grid.n_front),
                                        axes_dict(workspace_axes(self, grid)));
             },
-            py::arg("n_steer"), py::arg("n_rear"), py::arg("n_front"), py::arg("n_roll") = 1, py::arg("by") = "cylinder",
-            py::arg("roll") = py::none(), py::arg("threads") = py::none(), py::arg("out") = py::none(),
-            py::arg("joints") = true, py::arg("poses") = false, py::arg("progress") = py::none(),
+            py::arg("n_steer"), py::arg("n_rear"), py::arg("n_front"), py::arg("n_roll") = 1,
+            py::arg("by") = "cylinder", py::arg("roll") = py::none(), py::arg("threads") = py::none(),
+            py::arg("out") = py::none(), py::arg("joints").noconvert() = true, py::arg("poses").noconvert() = false,
+            py::arg("progress") = py::none(),
             (std::string("The workspace of the front unit relative to the rear unit (section 5, Fig. 11) on a grid: an "
                          "asmkin.Workspace with points (N, 3) float64 [m] (O5 in the rear frame), joints (N, 4) "
                          "(theta_r, phi, psi, theta_f) [rad] if joints=True, poses (N, 4, 4) ¹T₅ if poses=True, and "
@@ -225,8 +247,9 @@ void bind_workspace(py::module_& m) {
                 return run(progress, samples(grid), "workspace_bounds",
                            [&](const Progress& report) { return workspace_bounds(self, grid, t, report); });
             },
-            py::arg("n_steer"), py::arg("n_rear"), py::arg("n_front"), py::arg("n_roll") = 1, py::arg("by") = "cylinder",
-            py::arg("roll") = py::none(), py::arg("threads") = py::none(), py::arg("progress") = py::none(),
+            py::arg("n_steer"), py::arg("n_rear"), py::arg("n_front"), py::arg("n_roll") = 1,
+            py::arg("by") = "cylinder", py::arg("roll") = py::none(), py::arg("threads") = py::none(),
+            py::arg("progress") = py::none(),
             (std::string("Axis-aligned bounds and per-axis extents of the workspace, streamed in bounded memory: a "
                          "WorkspaceBounds. ") +
              grid_doc)

@@ -3,6 +3,7 @@
 
 #include <string>
 
+#include <pybind11/operators.h>
 #include <pybind11/pybind11.h>
 
 #include "asmkin/detail/check.hpp"
@@ -12,13 +13,18 @@ namespace asmkin::python {
 
 namespace py = pybind11;
 
-void bind_geometry(py::module_& m);   // transforms, chain, cylinder spec and linkages (bind_geometry.cpp)
-void bind_mechanism(py::module_& m);  // ranges and the mechanism (bind_mechanism.cpp)
-void bind_paper(py::module_& m);      // asmkin.paper.printed / corrected (bind_paper.cpp)
-void bind_workspace(py::module_& m);  // workspace grids, bounds, voxels (bind_workspace.cpp)
-void bind_modes(py::module_& m);      // operating modes, Articulation, transmission (bind_modes.cpp)
+void bind_geometry(py::module_& m);    // transforms, chain, cylinder spec and linkages (bind_geometry.cpp)
+void bind_mechanism(py::module_& m);   // ranges and the mechanism (bind_mechanism.cpp)
+void bind_paper(py::module_& m);       // asmkin.paper.printed / corrected (bind_paper.cpp)
+void bind_workspace(py::module_& m);   // workspace grids, bounds, voxels (bind_workspace.cpp)
+void bind_modes(py::module_& m);       // operating modes, Articulation, transmission (bind_modes.cpp)
 void bind_kinematics(py::module_& m);  // inverse kinematics, vehicle level (bind_kinematics.cpp)
-void bind_design(py::module_& m);     // tolerance analysis, sensitivity (bind_design.cpp)
+void bind_design(py::module_& m);      // tolerance analysis, sensitivity (bind_design.cpp)
+
+// pybind11's `py::self == py::self` (__eq__ from operator==) and `py::self != py::self`, spelled once:
+// clang-tidy's misc-redundant-expression reads the idiom as an expression compared with itself.
+inline const auto self_eq = py::self == py::self;  // NOLINT(misc-redundant-expression)
+inline const auto self_ne = py::self != py::self;  // NOLINT(misc-redundant-expression)
 
 // The `check_limits=` keyword of the kinematic calls.
 inline LimitCheck to_check(bool check_limits) { return check_limits ? LimitCheck::enforce : LimitCheck::ignore; }

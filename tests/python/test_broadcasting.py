@@ -2,16 +2,13 @@
 arrays, dtype and shape errors. Every element is compared with a Python loop over the scalar chain
 functions asmkin.forward(chain, JointAngles(...)) & co."""
 
-import math
-
+import asmkin
 import numpy as np
+import oracles
 import pytest
 from hypothesis import given
 from hypothesis import strategies as st
 from hypothesis.extra import numpy as hnp
-
-import asmkin
-import oracles
 
 M = oracles.local_mechanism()
 R = M.joint_ranges()
@@ -29,33 +26,36 @@ def inside(i, shape, seed):
 
 def loop_forward(tr, phi, psi, tf, pose=None):
     tr, phi, psi, tf = np.broadcast_arrays(*(np.asarray(x, float) for x in (tr, phi, psi, tf)))
-    out = np.empty(tr.shape + (4, 4))
+    out = np.empty((*tr.shape, 4, 4))
     for idx in np.ndindex(tr.shape):
-        p = None if pose is None else asmkin.RearPose(*np.broadcast_to(pose, tr.shape + (6,))[idx])
+        p = None if pose is None else asmkin.RearPose(*np.broadcast_to(pose, (*tr.shape, 6))[idx])
         out[idx] = asmkin.forward(CHAIN, asmkin.JointAngles(tr[idx], phi[idx], psi[idx], tf[idx]), p)
     return out
 
 
 def loop_frames(tr, phi, psi, tf):
     tr, phi, psi, tf = np.broadcast_arrays(*(np.asarray(x, float) for x in (tr, phi, psi, tf)))
-    out = np.empty(tr.shape + (5, 4, 4))
+    out = np.empty((*tr.shape, 5, 4, 4))
     for idx in np.ndindex(tr.shape):
         out[idx] = asmkin.frames(CHAIN, asmkin.JointAngles(tr[idx], phi[idx], psi[idx], tf[idx]))
     return out
 
 
 def loop_points(point, tr, phi, psi, tf, pose=None):
-    shape = np.broadcast_shapes(np.shape(point)[:-1], *(np.shape(x) for x in (tr, phi, psi, tf)),
-                                () if pose is None else np.shape(pose)[:-1])
-    point = np.broadcast_to(point, shape + (3,))
+    shape = np.broadcast_shapes(
+        np.shape(point)[:-1], *(np.shape(x) for x in (tr, phi, psi, tf)), () if pose is None else np.shape(pose)[:-1]
+    )
+    point = np.broadcast_to(point, (*shape, 3))
     tr, phi, psi, tf = (np.broadcast_to(x, shape) for x in (tr, phi, psi, tf))
-    out = np.empty(shape + (3,))
+    out = np.empty((*shape, 3))
     for idx in np.ndindex(shape):
         q = asmkin.JointAngles(tr[idx], phi[idx], psi[idx], tf[idx])
         if pose is None:
             out[idx] = asmkin.point_in_rear(CHAIN, q, point[idx])
         else:
-            out[idx] = asmkin.point_in_world(CHAIN, q, point[idx], asmkin.RearPose(*np.broadcast_to(pose, shape + (6,))[idx]))
+            out[idx] = asmkin.point_in_world(
+                CHAIN, q, point[idx], asmkin.RearPose(*np.broadcast_to(pose, (*shape, 6))[idx])
+            )
     return out
 
 
@@ -111,7 +111,9 @@ def test_column_with_row_broadcasts():
     for idx in np.ndindex(3, 4):
         s = M.cylinder_lengths(float(tr[idx[0], 0]), float(phi[idx[1]]), float(tf[0, idx[1]]))
         assert (L.steer_right[idx], L.steer_left[idx], L.rear_pitch[idx], L.front_pitch[idx]) == tuple(s)
-        assert L.steer_right[idx] == pytest.approx(oracles.steer_lengths(oracles.LOCAL_STEER, phi[idx[1]])[0], abs=1e-12)
+        assert L.steer_right[idx] == pytest.approx(
+            oracles.steer_lengths(oracles.LOCAL_STEER, phi[idx[1]])[0], abs=1e-12
+        )
         assert L.steer_left[idx] == left.length(float(phi[idx[1]]))
         assert L.steer_right[idx] == right.length(float(phi[idx[1]]))
 
@@ -119,7 +121,9 @@ def test_column_with_row_broadcasts():
 def test_rear_pose_broadcasts_as_trailing_six():
     tr = inside(0, (3, 1), 4)
     phi = inside(1, (4,), 5)
-    pose = np.array([[0.5, -1.0, 0.2, 0.1, -0.2, 0.3], [1.0, 2.0, -0.5, -0.3, 0.25, -1.0], [0, 0, 0, 0, 0, 0]])[:, None, :]
+    pose = np.array([[0.5, -1.0, 0.2, 0.1, -0.2, 0.3], [1.0, 2.0, -0.5, -0.3, 0.25, -1.0], [0, 0, 0, 0, 0, 0]])[
+        :, None, :
+    ]
     T = M.forward(tr, phi, 0.0, 0.1, rear_pose=pose)  # pose (3, 1, 6) against (3, 4)
     assert T.shape == (3, 4, 4, 4)
     np.testing.assert_allclose(T, loop_forward(tr, phi, 0.0, 0.1, pose), rtol=0, atol=1e-14)
@@ -130,7 +134,9 @@ def test_rear_pose_broadcasts_as_trailing_six():
     T2 = M.forward(0.0, 0.0, 0.0, 0.0, rear_pose=pose[:, 0, :])
     assert T2.shape == (3, 4, 4)
     for i in range(3):
-        np.testing.assert_allclose(T2[i], oracles.paper_frames(oracles.LOCAL_CHAIN, (0, 0, 0, 0), pose[i, 0])[4], atol=1e-13)
+        np.testing.assert_allclose(
+            T2[i], oracles.paper_frames(oracles.LOCAL_CHAIN, (0, 0, 0, 0), pose[i, 0])[4], atol=1e-13
+        )
     F = M.frames(tr, phi, 0.0, 0.1, rear_pose=pose)
     assert F.shape == (3, 4, 5, 4, 4)
     np.testing.assert_allclose(F[..., 4, :, :], T, rtol=0, atol=0)
@@ -155,7 +161,9 @@ def test_points_broadcast_as_trailing_three():
 def test_joint_angles_broadcast():
     phi = inside(1, (2, 3), 8)
     L = M.cylinder_lengths(0.0, phi, 0.0)
-    out = M.joint_angles(steer_right=L.steer_right, steer_left=L.steer_left, rear_pitch=np.full((4,), float(L.rear_pitch[0, 0])))
+    out = M.joint_angles(
+        steer_right=L.steer_right, steer_left=L.steer_left, rear_pitch=np.full((4,), float(L.rear_pitch[0, 0]))
+    )
     assert out.phi.shape == (2, 3) and out.theta_r.shape == (4,) and out.theta_f is None
     np.testing.assert_allclose(out.phi, phi, atol=1e-9)
     # steer_right (2, 3) against steer_left (3,): the right of each row with the same left row
@@ -170,10 +178,10 @@ shapes4 = hnp.mutually_broadcastable_shapes(num_shapes=4, min_dims=0, max_dims=3
 def test_any_broadcast_matches_the_scalar_loop(shapes, seed):
     args = [inside(i, s, seed + i) for i, s in enumerate(shapes.input_shapes)]
     T = M.forward(*args)
-    assert T.shape == shapes.result_shape + (4, 4)
+    assert T.shape == (*shapes.result_shape, 4, 4)
     np.testing.assert_allclose(T, loop_forward(*args), rtol=0, atol=1e-14)
     C = M.front_center(*args)
-    assert C.shape == shapes.result_shape + (3,)
+    assert C.shape == (*shapes.result_shape, 3)
     np.testing.assert_allclose(C, T[..., :3, 3], rtol=0, atol=1e-14)
 
 
@@ -200,7 +208,9 @@ def test_strided_and_transposed_views_match_contiguous():
     # a strided point array (..., 3) taken from a wider array
     wide = np.arange(24.0).reshape(4, 6) / 100
     pts = wide[:, ::2]
-    np.testing.assert_array_equal(M.point_in_rear(pts, 0.1, 0.1, 0.0, 0.0), M.point_in_rear(pts.copy(), 0.1, 0.1, 0.0, 0.0))
+    np.testing.assert_array_equal(
+        M.point_in_rear(pts, 0.1, 0.1, 0.0, 0.0), M.point_in_rear(pts.copy(), 0.1, 0.1, 0.0, 0.0)
+    )
 
 
 @pytest.mark.parametrize("dtype", [np.float32, np.float16, np.longdouble])
@@ -219,17 +229,25 @@ def test_integer_dtypes_are_promoted(dtype):
     np.testing.assert_array_equal(M.forward(zeros, zeros, zeros, zeros), M.forward(*(np.zeros(3),) * 4))
     np.testing.assert_array_equal(M.forward(0, 0, 0, 0), M.forward(0.0, 0.0, 0.0, 0.0))
     pts = np.array([[1, 0, 0], [0, 2, 0]], dtype=dtype)
-    np.testing.assert_array_equal(M.point_in_rear(pts, 0.0, 0.1, 0.0, 0.0), M.point_in_rear(pts.astype(float), 0.0, 0.1, 0.0, 0.0))
+    np.testing.assert_array_equal(
+        M.point_in_rear(pts, 0.0, 0.1, 0.0, 0.0), M.point_in_rear(pts.astype(float), 0.0, 0.1, 0.0, 0.0)
+    )
     pose = np.array([1, 2, 3, 0, 0, 0], dtype=dtype)
-    np.testing.assert_array_equal(M.forward(0.0, 0.0, 0.0, 0.0, rear_pose=pose), M.forward(0.0, 0.0, 0.0, 0.0, rear_pose=pose.astype(float)))
+    np.testing.assert_array_equal(
+        M.forward(0.0, 0.0, 0.0, 0.0, rear_pose=pose), M.forward(0.0, 0.0, 0.0, 0.0, rear_pose=pose.astype(float))
+    )
     l1, l2, l3, l4 = oracles.LOCAL_CHAIN
-    np.testing.assert_allclose(M.forward(0.0, 0.0, 0.0, 0.0, rear_pose=pose)[:3, 3], [1 + l1 + l2 + l3 + l4, 2, 3], atol=1e-15)
+    np.testing.assert_allclose(
+        M.forward(0.0, 0.0, 0.0, 0.0, rear_pose=pose)[:3, 3], [1 + l1 + l2 + l3 + l4, 2, 3], atol=1e-15
+    )
 
 
 def test_lists_and_tuples_are_arrays():
     phi = [0.0, 0.1, -0.1]
     np.testing.assert_array_equal(M.forward(0.0, phi, 0.0, 0.0), M.forward(0.0, np.array(phi), 0.0, 0.0))
-    np.testing.assert_array_equal(M.front_center((0.0, 0.1), 0.0, 0.0, 0.0), M.front_center(np.array([0.0, 0.1]), 0.0, 0.0, 0.0))
+    np.testing.assert_array_equal(
+        M.front_center((0.0, 0.1), 0.0, 0.0, 0.0), M.front_center(np.array([0.0, 0.1]), 0.0, 0.0, 0.0)
+    )
 
 
 # ---- empty arrays -----------------------------------------------------------------------------

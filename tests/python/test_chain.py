@@ -3,12 +3,11 @@ scipy rotations and hand-computed configurations."""
 
 import math
 
+import asmkin
 import numpy as np
 import pytest
 from hypothesis import given
 from hypothesis import strategies as st
-
-import asmkin
 from oracles import eq2, eq3, eq4, eq5, paper_frames, scipy_forward
 
 angle = st.floats(-math.pi, math.pi, allow_nan=False)
@@ -101,7 +100,9 @@ def test_point_maps_match_printed_product(ls, q, p, pose):
     T15 = np.linalg.inv(F[0]) @ F[4]
     ph = np.array([*p, 1.0])
     np.testing.assert_allclose(asmkin.point_in_rear(chain(ls), joints(q), p), (T15 @ ph)[:3], rtol=0, atol=1e-12)
-    np.testing.assert_allclose(asmkin.point_in_world(chain(ls), joints(q), p, pose), (F[4] @ ph)[:3], rtol=0, atol=1e-11)
+    np.testing.assert_allclose(
+        asmkin.point_in_world(chain(ls), joints(q), p, pose), (F[4] @ ph)[:3], rtol=0, atol=1e-11
+    )
     np.testing.assert_allclose(asmkin.front_center(chain(ls), joints(q)), T15[:3, 3], rtol=0, atol=1e-12)
 
 

@@ -13,9 +13,8 @@ import time
 import xml.etree.ElementTree as ET
 from pathlib import Path
 
-import pytest
-
 import asmkin
+import pytest
 
 PAPER = {"rear_pitch": (-0.22, 0.27), "front_pitch": (-0.45, 0.50)}
 TOL = 0.005
@@ -23,8 +22,11 @@ NUMBER = r"[-+]?\d+\.\d+"
 
 
 TABLES = ["ranges.csv", "ranges.md"]
-FIGURES = [f"{stem}.{ext}" for stem in ("fig08_steer", "fig09_rear_pitch", "fig10_front_pitch", "fig11_workspace")
-           for ext in ("png", "svg")]
+FIGURES = [
+    f"{stem}.{ext}"
+    for stem in ("fig08_steer", "fig09_rear_pitch", "fig10_front_pitch", "fig11_workspace")
+    for ext in ("png", "svg")
+]
 #: `reproduce` should take under ~20 s on 2 cores; this bound only catches a gross regression on a busy
 #: machine.
 MAX_SECONDS = 60
@@ -37,7 +39,12 @@ WITHOUT_MATPLOTLIB = (
 
 def run(*args, cwd):
     return subprocess.run(
-        [sys.executable, "-m", "asmkin", *args], cwd=cwd, capture_output=True, text=True, timeout=120, env=ENV,
+        [sys.executable, "-m", "asmkin", *args],
+        cwd=cwd,
+        capture_output=True,
+        text=True,
+        timeout=120,
+        env=ENV,
     )
 
 
@@ -126,8 +133,14 @@ def test_svg_is_the_same_from_run_to_run(reproduced, tmp_path):
 
 def test_without_matplotlib_writes_the_table_and_says_how(tmp_path):
     out = tmp_path / "out"
-    proc = subprocess.run([sys.executable, "-c", WITHOUT_MATPLOTLIB, "reproduce", "--out", str(out)], cwd=tmp_path,
-                          capture_output=True, text=True, timeout=120, env=ENV)
+    proc = subprocess.run(
+        [sys.executable, "-c", WITHOUT_MATPLOTLIB, "reproduce", "--out", str(out)],
+        cwd=tmp_path,
+        capture_output=True,
+        text=True,
+        timeout=120,
+        env=ENV,
+    )
     assert proc.returncode == 0, proc.stderr
     assert len(table_lines(proc.stdout)) == 5
     assert [p.name for p in wrote(proc.stdout)] == ["ranges.md", "ranges.csv"]

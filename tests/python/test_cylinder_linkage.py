@@ -3,12 +3,11 @@ plain pin geometry and the paper's neutral-length equations (13), (21), (26)."""
 
 import math
 
+import asmkin
 import numpy as np
 import pytest
 from hypothesis import assume, given
 from hypothesis import strategies as st
-
-import asmkin
 from oracles import central_difference, front_length, pin_length, rear_length, steer_lengths
 
 dim = st.floats(0.01, 0.3, allow_nan=False)
@@ -176,7 +175,9 @@ def test_neutral_lengths_are_eqs_13_21_26():
 
     ab, af, bc, cd, de = 0.08, 0.06, 0.15, 0.04, 0.06
     eq21 = (ab + bc - de) ** 2 + (af - cd) ** 2  # l_AC = l_AB + l_BC
-    assert asmkin.RearPitchGeometry(ab, af, bc, cd, de).linkage().neutral_length() ** 2 == pytest.approx(eq21, abs=1e-16)
+    assert asmkin.RearPitchGeometry(ab, af, bc, cd, de).linkage().neutral_length() ** 2 == pytest.approx(
+        eq21, abs=1e-16
+    )
 
     ab, bc, ad = 0.16, 0.12, 0.06
     eq26 = ab**2 + (bc - ad) ** 2

@@ -8,17 +8,21 @@ import subprocess
 import sys
 from pathlib import Path
 
-import numpy as np
-import pytest
-
 import asmkin
+import numpy as np
 import oracles
+import pytest
 from asmkin import CylinderSpec, FrontPitchGeometry, Mechanism, RearPitchGeometry, SteerGeometry, design
+from hypothesis import given
+from hypothesis import strategies as st
 from oracles import L_MAX, L_MIN, central_difference, geometry_tuples, walk_range
 
 SPEC = CylinderSpec.paper()
-FIELDS = {"steer": ("ab", "cd", "ge", "gf"), "rear_pitch": ("ab", "af", "bc", "cd", "de"),
-          "front_pitch": ("ab", "bc", "ad")}
+FIELDS = {
+    "steer": ("ab", "cd", "ge", "gf"),
+    "rear_pitch": ("ab", "af", "bc", "cd", "de"),
+    "front_pitch": ("ab", "bc", "ad"),
+}
 GEOMETRY = {"steer": SteerGeometry, "rear_pitch": RearPitchGeometry, "front_pitch": FrontPitchGeometry}
 
 
@@ -32,6 +36,7 @@ def paper_synthesis():
 # R(sense·θ), the dead centres where R(sense·θ)Q is parallel (shortest) or antiparallel (longest) to the
 # fixed pin P, and each stroke limit found by bisection between 0 and the dead centre on its side.
 
+
 def _rot(p, t):
     c, s = np.cos(t), np.sin(t)
     return np.stack([c * p[..., 0] - s * p[..., 1], s * p[..., 0] + c * p[..., 1]], axis=-1)
@@ -44,6 +49,7 @@ def _wrap(a):
 def pin_side(P, Q, sense, side, iters=48):
     """(angle, kind): the end on `side` of the neutral branch of each cylinder (n, 2 pins); kind 0 min
     length, 1 max length, 2 dead centre."""
+
     def length(t):
         return np.linalg.norm(_rot(Q, sense * t) - P, axis=-1)
 
@@ -72,8 +78,10 @@ def pins_of(joint, d):
     n = len(d)
     if joint == "steer":
         ab, cd, ge, gf = d.T
-        return [(np.stack([-gf, -ab / 2], -1), np.stack([ge, -cd / 2], -1), 1),
-                (np.stack([-gf, ab / 2], -1), np.stack([ge, cd / 2], -1), 1)]
+        return [
+            (np.stack([-gf, -ab / 2], -1), np.stack([ge, -cd / 2], -1), 1),
+            (np.stack([-gf, ab / 2], -1), np.stack([ge, cd / 2], -1), 1),
+        ]
     if joint == "rear_pitch":
         ab, af, bc, cd, de = d.T
         return [(np.stack([bc - de, cd], -1), np.stack([-ab, af], -1), -1)]
@@ -81,8 +89,16 @@ def pins_of(joint, d):
     return [(np.stack([ab, bc], -1), np.stack([np.zeros(n), ad], -1), -1)]
 
 
-def brute_force(joint, d, target, *, tolerance, min_arm=design.MIN_ARM, margin=design.NEUTRAL_MARGIN,
-                max_slope=design.REAR_MAX_SLOPE):
+def brute_force(
+    joint,
+    d,
+    target,
+    *,
+    tolerance,
+    min_arm=design.MIN_ARM,
+    margin=design.NEUTRAL_MARGIN,
+    max_slope=design.REAR_MAX_SLOPE,
+):
     """Per design: feasible (every constraint of the synthesis), error, smallest arm, reach (NaN error and arm
     where a neutral length is not margin inside the stroke: those are infeasible whatever the rest)."""
     n = len(d)
@@ -90,8 +106,9 @@ def brute_force(joint, d, target, *, tolerance, min_arm=design.MIN_ARM, margin=d
     for P, Q, _ in pins_of(joint, d):
         l0 = np.linalg.norm(Q - P, axis=-1)
         ok &= (l0 >= L_MIN + margin) & (l0 <= L_MAX - margin)
-    reach = np.max([np.maximum(np.linalg.norm(P, axis=-1), np.linalg.norm(Q, axis=-1))
-                    for P, Q, _ in pins_of(joint, d)], axis=0)
+    reach = np.max(
+        [np.maximum(np.linalg.norm(P, axis=-1), np.linalg.norm(Q, axis=-1)) for P, Q, _ in pins_of(joint, d)], axis=0
+    )
     err, arm = np.full(n, np.nan), np.full(n, np.nan)
     rows = np.flatnonzero(ok)
     cyl = pins_of(joint, d[rows])
@@ -133,7 +150,7 @@ def chosen(idx_designs, ok, err, arm, reach, slack=design.ARM_SLACK, equal=1e-9)
     idx = np.flatnonzero(ok)
     idx = idx[arm[idx] >= arm[idx].max() - slack]
     keys = [idx_designs[idx, j] for j in reversed(range(idx_designs.shape[1]))]
-    return idx[np.lexsort(keys + [np.round(reach[idx] / equal), np.round(err[idx] / equal)])[0]]
+    return idx[np.lexsort([*keys, np.round(reach[idx] / equal), np.round(err[idx] / equal)])[0]]
 
 
 # --------------------------------------------------------------------------------------------------
@@ -177,12 +194,15 @@ def test_default_synthesis_report_against_the_pins(paper_synthesis):
     assert "| steer |" in table and "steer_left min_length" in table and "| 2 |" in table
 
 
-@pytest.mark.parametrize("joint, grid, tolerance, bounds, target", [
-    ("front_pitch", 0.005, 0.02, (0.010, 0.300), (-0.45, 0.50)),
-    ("front_pitch", 0.005, 0.01, (0.010, 0.300), (-0.30, 0.30)),
-    ("steer", 0.010, 0.02, (0.030, 0.250), (-0.42, 0.42)),
-    ("rear_pitch", 0.010, 0.01, (0.020, 0.250), (-0.22, 0.27)),
-])
+@pytest.mark.parametrize(
+    "joint, grid, tolerance, bounds, target",
+    [
+        ("front_pitch", 0.005, 0.02, (0.010, 0.300), (-0.45, 0.50)),
+        ("front_pitch", 0.005, 0.01, (0.010, 0.300), (-0.30, 0.30)),
+        ("steer", 0.010, 0.02, (0.030, 0.250), (-0.42, 0.42)),
+        ("rear_pitch", 0.010, 0.01, (0.020, 0.250), (-0.22, 0.27)),
+    ],
+)
 def test_synthesis_finds_every_feasible_design_of_a_coarse_grid(joint, grid, tolerance, bounds, target):
     """Brute force over the whole grid, ranges from the pins: the same feasible count and the same choice."""
     kwargs = dict(grid=grid, tolerance=tolerance, bounds=bounds)
@@ -204,7 +224,9 @@ def test_synthesis_finds_every_feasible_design_of_a_coarse_grid(joint, grid, tol
 
 
 def test_front_pitch_1_5_rad_from_a_53_mm_stroke_is_infeasible():
-    with pytest.raises(design.DesignInfeasibleError, match=r"tolerance = 0\.001 rad of the target \(-0\.75, 0\.75\)") as e:
+    with pytest.raises(
+        design.DesignInfeasibleError, match=r"tolerance = 0\.001 rad of the target \(-0\.75, 0\.75\)"
+    ) as e:
         design.synthesize_front_pitch(SPEC, target=(-0.75, 0.75))
     assert e.value.joint == "front_pitch" and e.value.constraint == "tolerance"
     assert "best_effort=True" in str(e.value)
@@ -213,7 +235,9 @@ def test_front_pitch_1_5_rad_from_a_53_mm_stroke_is_infeasible():
 
 def test_an_unreachable_target_is_blamed_on_the_tolerance():
     # 2 rad from 53 mm: of the designs reaching both ends at the stroke limits, none within 0.001 rad
-    with pytest.raises(design.DesignInfeasibleError, match=r"tolerance = 0\.001 rad.*the closest of them comes within") as e:
+    with pytest.raises(
+        design.DesignInfeasibleError, match=r"tolerance = 0\.001 rad.*the closest of them comes within"
+    ) as e:
         design.synthesize_front_pitch(SPEC, target=(-1.0, 1.0), min_arm=0.0)
     assert e.value.constraint == "tolerance" and e.value.best > 0.001
 
@@ -229,20 +253,25 @@ def _front_margin():
     return min(L.neutral_length() - SPEC.min_length, SPEC.max_length - L.neutral_length())
 
 
-@pytest.mark.parametrize("kwargs, constraint, best", [
-    # of the four front designs within tolerance, the reference's keeps the largest arm and margin
-    (dict(min_arm=0.06), "min_arm", _front_arm),
-    (dict(neutral_margin=0.0264), "neutral_margin", _front_margin),
-])
+@pytest.mark.parametrize(
+    "kwargs, constraint, best",
+    [
+        # of the four front designs within tolerance, the reference's keeps the largest arm and margin
+        (dict(min_arm=0.06), "min_arm", _front_arm),
+        (dict(neutral_margin=0.0264), "neutral_margin", _front_margin),
+    ],
+)
 def test_the_constraint_that_rules_out_the_designs_is_named(kwargs, constraint, best):
-    with pytest.raises(design.DesignInfeasibleError, match=rf"{constraint} = {list(kwargs.values())[0]} m") as e:
+    with pytest.raises(design.DesignInfeasibleError, match=rf"{constraint} = {next(iter(kwargs.values()))} m") as e:
         design.synthesize_front_pitch(SPEC, **kwargs)
     assert e.value.constraint == constraint
     assert e.value.best == pytest.approx(best(), abs=1e-12)
 
 
 def test_phi_min_is_named_and_max_slope_is_met():
-    with pytest.raises(design.DesignInfeasibleError, match=r"reach phi_min = 0\.43 rad; the largest phi_max is 0\.42") as e:
+    with pytest.raises(
+        design.DesignInfeasibleError, match=r"reach phi_min = 0\.43 rad; the largest phi_max is 0\.42"
+    ) as e:
         design.synthesize_steer(SPEC, 0.42, phi_min=0.43)
     assert e.value.constraint == "phi_min" and e.value.best < 0.43
     # the rear cylinder exactly parallel to the line AC at θr = 0: E - F = (bc - de + ab, cd - af), cd = af
@@ -257,7 +286,7 @@ def test_best_effort_returns_the_closest_feasible_design_of_the_grid():
     n = round(1 / grid)
     values = np.arange(2, 61)
     idx = grid_designs("front_pitch", values, 4)
-    ok, err, arm, reach = brute_force("front_pitch", idx / n, target, tolerance=math.inf)
+    ok, err, _arm, _reach = brute_force("front_pitch", idx / n, target, tolerance=math.inf)
     best = np.flatnonzero(ok)[np.argmin(err[ok])]
     assert d.geometry == FrontPitchGeometry(*(idx[best] / n))
     assert d.max_error == pytest.approx(err[best], abs=1e-9)
@@ -268,9 +297,14 @@ def test_best_effort_returns_the_closest_feasible_design_of_the_grid():
 
 
 def test_synthesize_with_overrides_builds_a_consistent_mechanism():
-    r = design.synthesize(SPEC, steer=0.45, rear_pitch=(-0.20, 0.25),
-                          front_pitch={"target": (-0.40, 0.45), "tolerance": 0.002}, arm_slack=0.001,
-                          roll_limits=(-0.3, 0.3))
+    r = design.synthesize(
+        SPEC,
+        steer=0.45,
+        rear_pitch=(-0.20, 0.25),
+        front_pitch={"target": (-0.40, 0.45), "tolerance": 0.002},
+        arm_slack=0.001,
+        roll_limits=(-0.3, 0.3),
+    )
     ranges = r.mechanism.joint_ranges()
     assert r.mechanism.roll_limits == asmkin.RollLimits(-0.3, 0.3)
     assert r.mechanism.chain == Mechanism.reference().chain
@@ -302,7 +336,12 @@ BAD_SYNTHESIS = [
     (design.synthesize_rear_pitch, dict(target=(0.1, 0.2)), ValueError, r"target = \(0\.1, 0\.2\): need lo < 0 < hi"),
     (design.synthesize_rear_pitch, dict(target=(-2.0, 2.0)), ValueError, "less than pi"),
     (design.synthesize_rear_pitch, dict(target=(-0.2,)), TypeError, "target: expected a pair"),
-    (design.synthesize_rear_pitch, dict(bracket_min=0.0205), ValueError, "bracket_min = 0.0205: must be a whole multiple"),
+    (
+        design.synthesize_rear_pitch,
+        dict(bracket_min=0.0205),
+        ValueError,
+        "bracket_min = 0.0205: must be a whole multiple",
+    ),
     (design.synthesize_rear_pitch, dict(bracket_min=0.5), ValueError, "bracket_min = 0.5"),
     (design.synthesize_rear_pitch, dict(max_slope=0.0), ValueError, "max_slope = 0.0"),
     (design.synthesize_front_pitch, dict(target=(-0.4, math.inf)), ValueError, r"target\[1\] = inf"),
@@ -313,8 +352,11 @@ BAD_SYNTHESIS = [
 ]
 
 
-@pytest.mark.parametrize("function, kwargs, error, message", BAD_SYNTHESIS,
-                         ids=[f"{f.__name__}-{'-'.join(k)}" for f, k, _, _ in BAD_SYNTHESIS])
+@pytest.mark.parametrize(
+    "function, kwargs, error, message",
+    BAD_SYNTHESIS,
+    ids=[f"{f.__name__}-{'-'.join(k)}" for f, k, _, _ in BAD_SYNTHESIS],
+)
 def test_synthesis_arguments_are_validated(function, kwargs, error, message):
     kwargs = dict(kwargs)
     cylinder = kwargs.pop("cylinder", SPEC)
@@ -343,7 +385,7 @@ def test_sensitivity_matches_central_differences_of_joint_ranges(which):
         up[k] += h
         down[k] -= h
         r_up, r_down = _replace(m, up).joint_ranges(), _replace(m, down).joint_ranges()
-        for j, joint in enumerate(design.JOINTS):
+        for _j, joint in enumerate(design.JOINTS):
             for e in range(2):
                 fd = (getattr(r_up, joint)[e] - getattr(r_down, joint)[e]) / (2 * h)
                 got = s[joint, design.ENDS[e], name]
@@ -357,13 +399,16 @@ def test_sensitivity_api():
     m = Mechanism.reference()
     s = design.range_sensitivity(m)
     assert [s.ranges.steer, s.ranges.rear_pitch, s.ranges.front_pitch] == [
-        m.joint_ranges().steer, m.joint_ranges().rear_pitch, m.joint_ranges().front_pitch]
+        m.joint_ranges().steer,
+        m.joint_ranges().rear_pitch,
+        m.joint_ranges().front_pitch,
+    ]
     np.testing.assert_array_equal(s["front_pitch", "hi"], s.values[2, 1])
     assert s["rear_pitch", "lo", design.PinDimension.rear_pitch_af] == s.values[1, 0, 5]
     assert design.PIN_DIMENSION_NAMES[5] == "rear_pitch.af"
     with pytest.raises(KeyError, match="joint 'roll'"):
         s["roll", "lo"]
-    with pytest.raises(KeyError, match="dimension 'steer.xy'"):
+    with pytest.raises(KeyError, match=r"dimension 'steer\.xy'"):
         s["steer", "lo", "steer.xy"]
     with pytest.raises(ValueError):
         s.values[0, 0, 0] = 1.0  # read-only
@@ -422,8 +467,10 @@ def test_spread_follows_the_linear_sensitivity(distribution):
 def test_monte_carlo_is_reproducible_and_thread_independent():
     m = Mechanism.reference()
     tol = {"steer.gf": 2e-4, "rear_pitch.de": 3e-4, "front_pitch.bc": 1e-4}
-    runs = [design.monte_carlo_ranges(m, tol, {"rear_pitch.de": "normal"}, samples=6000, seed=99, threads=t)
-            for t in (1, 2, 3, None)]
+    runs = [
+        design.monte_carlo_ranges(m, tol, {"rear_pitch.de": "normal"}, samples=6000, seed=99, threads=t)
+        for t in (1, 2, 3, None)
+    ]
     for other in runs[1:]:
         np.testing.assert_array_equal(other.dimensions, runs[0].dimensions)
         for joint in design.JOINTS:
@@ -437,11 +484,36 @@ def test_monte_carlo_is_reproducible_and_thread_independent():
     assert mc.distribution[8] == "normal" and mc.distribution[3] == "uniform"
     for i in (0, 17, 5999):
         np.testing.assert_array_equal(
-            mc.dimensions[i],
-            design.perturbed_pin_dimensions(d0, tol, {"rear_pitch.de": "normal"}, seed=99, sample=i))
+            mc.dimensions[i], design.perturbed_pin_dimensions(d0, tol, {"rear_pitch.de": "normal"}, seed=99, sample=i)
+        )
     assert np.all(np.abs(mc.dimensions[:, 3] - d0[3]) <= 2e-4)
     other_seed = design.monte_carlo_ranges(m, tol, samples=100, seed=100)
     assert not np.array_equal(other_seed.dimensions, mc.dimensions[:100])
+
+
+@given(st.integers(0, 2**64 - 1), st.floats(0.0, 3e-3), st.sampled_from(["uniform", "normal"]))
+def test_monte_carlo_samples_are_the_perturbed_designs(seed, tolerance, distribution):
+    """Row i of a Monte Carlo run is perturbed_pin_dimensions(sample=i), uniform draws lie within
+    ±tolerance, and each sample's ranges are those Mechanism.joint_ranges() gives the perturbed design."""
+    m = oracles.local_mechanism()
+    d0 = design.pin_dimensions(m)
+    mc = design.monte_carlo_ranges(m, tolerance, distribution, samples=4, seed=seed, threads=1)
+    for i, row in enumerate(mc.dimensions):
+        np.testing.assert_array_equal(
+            row, design.perturbed_pin_dimensions(d0, tolerance, distribution, seed=seed, sample=i)
+        )
+        if distribution == "uniform":
+            assert np.all(np.abs(row - d0) <= tolerance)
+        try:
+            ranges = design.with_pin_dimensions(m, row).joint_ranges()
+        except ValueError:  # a neutral length outside the stroke: no design, and no range for that joint
+            assert not all(mc.joint(j).valid[i] for j in design.JOINTS)
+            continue
+        for joint in design.JOINTS:
+            r, samples = getattr(ranges, joint), mc.joint(joint)
+            assert (samples.lo[i], samples.hi[i]) == (r.lo, r.hi)
+            for code, limit in ((samples.lo_limit[i], r.lo_limit), (samples.hi_limit[i], r.hi_limit)):
+                assert code == 3 * int(limit.cylinder) + int(limit.kind)
 
 
 def test_designs_without_a_range_are_reported():

@@ -4,10 +4,9 @@ validation of field writes, __repr__ round trips, equality and pickling; Mechani
 import math
 import pickle
 
-import pytest
-
 import asmkin
 import oracles
+import pytest
 from asmkin import (
     ChainLengths,
     CylinderLinkage,
@@ -51,7 +50,7 @@ def test_positional_and_keyword_construction(cls, fields, values):
     for f, v in zip(fields, values):
         assert getattr(a, f) == v
         assert getattr(b, f) == v
-    assert a == b and not (a != b)
+    assert a == b and a == b
 
 
 @pytest.mark.parametrize("cls, fields, values", TYPES, ids=IDS)
@@ -60,7 +59,7 @@ def test_fields_are_writable_and_equality_follows(cls, fields, values):
     for f, v in zip(fields, values):
         setattr(a, f, v * 1.5)
         assert getattr(a, f) == v * 1.5
-        assert a != b and not (a == b)
+        assert a != b and a != b
         setattr(a, f, v)
         assert a == b
 
@@ -84,7 +83,9 @@ def test_pickle_round_trips(cls, fields, values):
 
 
 @pytest.mark.parametrize("bad", [0.0, -0.01, math.nan, math.inf])
-@pytest.mark.parametrize("cls, field, values", POSITIVE_FIELDS, ids=[f"{c.__name__}.{f}" for c, f, _ in POSITIVE_FIELDS])
+@pytest.mark.parametrize(
+    "cls, field, values", POSITIVE_FIELDS, ids=[f"{c.__name__}.{f}" for c, f, _ in POSITIVE_FIELDS]
+)
 def test_positive_field_write_is_validated(cls, field, values, bad):
     a = cls(*values)
     before = getattr(a, field)
@@ -94,7 +95,9 @@ def test_positive_field_write_is_validated(cls, field, values, bad):
 
 
 @pytest.mark.parametrize("bad", [0.0, -0.01, math.nan])
-@pytest.mark.parametrize("cls, field, values", POSITIVE_FIELDS, ids=[f"{c.__name__}.{f}" for c, f, _ in POSITIVE_FIELDS])
+@pytest.mark.parametrize(
+    "cls, field, values", POSITIVE_FIELDS, ids=[f"{c.__name__}.{f}" for c, f, _ in POSITIVE_FIELDS]
+)
 def test_positive_field_construction_is_validated(cls, field, values, bad):
     kwargs = dict(zip([f for c, fs, _ in TYPES if c is cls for f in fs], values))
     kwargs[field] = bad
@@ -225,7 +228,7 @@ def test_mechanism_repr_and_equality():
 def test_mechanism_pickle():
     a = Mechanism(**parts())
     b = pickle.loads(pickle.dumps(a))
-    assert b == a and not (b != a)
+    assert b == a and b == a
     assert b.joint_ranges().steer == a.joint_ranges().steer
     assert a != a.replace(chain=ChainLengths(0.5, 0.11, 0.17, 0.62))
 
@@ -257,6 +260,7 @@ def test_mechanism_field_assignment_revalidates():
     assert m.rear_pitch == RearPitchGeometry(*oracles.LOCAL_REAR)
     m.roll_limits = (-0.2, 0.3)
     assert m.roll_limits == RollLimits(-0.2, 0.3)
+
 
 def test_mechanism_field_assignment_of_the_wrong_type():
     m = Mechanism(**parts())

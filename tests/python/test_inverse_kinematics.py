@@ -5,13 +5,12 @@ policies against hand results and brute-force searches over the pin geometry; ba
 import math
 import pickle
 
+import asmkin
 import numpy as np
+import oracles
 import pytest
 from hypothesis import given
 from hypothesis import strategies as st
-
-import asmkin
-import oracles
 from oracles import L_MAX, L_MIN, front_length, paper_frames, rear_length
 
 M = oracles.local_mechanism()
@@ -36,9 +35,7 @@ def joints_in_range(draw):
 @st.composite
 def joints_with_ends(draw):
     """Joints in range, each at its lower end, its upper end, 0 or inside."""
-    return tuple(
-        draw(st.sampled_from([lo, hi, 0.0, lo + draw(u) * (hi - lo)])) for lo, hi in BOX
-    )
+    return tuple(draw(st.sampled_from([lo, hi, 0.0, lo + draw(u) * (hi - lo)])) for lo, hi in BOX)
 
 
 def R15(q):
@@ -399,8 +396,13 @@ def _scipy_nearest_position(target, starts=40, seed=0):
     best = math.inf
     for _ in range(starts):
         x0 = [rng.uniform(lo, hi) for lo, hi in BOX]
-        r = minimize(lambda q: np.sum((O5(q) - target) ** 2), x0, bounds=BOX, method="L-BFGS-B",
-                     options={"ftol": 1e-15, "gtol": 1e-12})
+        r = minimize(
+            lambda q: np.sum((O5(q) - target) ** 2),
+            x0,
+            bounds=BOX,
+            method="L-BFGS-B",
+            options={"ftol": 1e-15, "gtol": 1e-12},
+        )
         best = min(best, math.sqrt(r.fun))
     return best
 

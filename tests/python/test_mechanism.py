@@ -5,14 +5,13 @@ inverse joint_angles()."""
 import math
 import re
 
-import numpy as np
-import pytest
-from hypothesis import given
-from hypothesis import strategies as st
-
 import asmkin
+import numpy as np
 import oracles
-from oracles import L_MAX, L_MIN, front_length, paper_frames, rear_length, scipy_forward, steer_lengths, walk_range
+import pytest
+from hypothesis import assume, given
+from hypothesis import strategies as st
+from oracles import front_length, paper_frames, rear_length, scipy_forward, steer_lengths, walk_range
 
 M = oracles.local_mechanism()
 RANGES = M.joint_ranges()
@@ -78,7 +77,9 @@ def test_front_center_by_hand():
         M.front_center(0, phi, 0, 0), [l1 + l2 + (l3 + l4) * math.cos(phi), (l3 + l4) * math.sin(phi), 0], atol=1e-15
     )
     tf = -0.2  # front pitch only: O5 at l4 along x rotated about y by tf
-    np.testing.assert_allclose(M.front_center(0, 0, 0, tf), [l1 + l2 + l3 + l4 * math.cos(tf), 0, -l4 * math.sin(tf)], atol=1e-15)
+    np.testing.assert_allclose(
+        M.front_center(0, 0, 0, tf), [l1 + l2 + l3 + l4 * math.cos(tf), 0, -l4 * math.sin(tf)], atol=1e-15
+    )
 
 
 # ---- cylinder lengths --------------------------------------------------------------------------------
@@ -117,9 +118,66 @@ def test_joint_ranges_match_walking_the_pins(joint, side):
     assert end == pytest.approx(angle, abs=1e-10 if kind != "dead_centre" else 1e-6)
 
 
+@st.composite
+def perturbed_designs(draw):
+    """The local design with every pin dimension scaled by 0.95 ... 1.05 and the stroke moved, so that the
+    limit that ends a range changes (the rear lo end is a dead centre or a max_length stop depending on
+    |BE| + |BF| against l_max). The rare draw with a neutral length outside the stroke is rejected."""
+    scale = st.floats(0.95, 1.05)
+    geometry = tuple(tuple(d * draw(scale) for d in g) for g in GEOM)
+    l_min, stroke = draw(st.floats(0.147, 0.153)), draw(st.floats(0.045, 0.058))
+    try:
+        m = M.replace(
+            steer=asmkin.SteerGeometry(*geometry[0]),
+            rear_pitch=asmkin.RearPitchGeometry(*geometry[1]),
+            front_pitch=asmkin.FrontPitchGeometry(*geometry[2]),
+            cylinder=asmkin.CylinderSpec(l_min, stroke),
+        )
+    except ValueError as e:
+        assert "must lie strictly inside the stroke" in str(e)
+        assume(False)
+    return m, geometry, l_min, l_min + stroke
+
+
+@given(perturbed_designs())
+def test_every_range_end_is_a_stroke_limit_or_a_dead_centre(design):
+    """Section 5, from the pin geometry: at each end the named cylinder is at l_min or l_max, or at a dead
+    centre (dl/dθ = 0); every cylinder of the joint is inside the stroke at and between the ends; and just
+    past the end the named cylinder leaves the stroke or turns back."""
+    m, geometry, l_min, l_max = design
+    ranges = m.joint_ranges()
+    for joint, cylinders in oracles.JOINT_CYLINDERS.items():
+        r = getattr(ranges, joint)
+        assert r.lo < 0 < r.hi
+        for t in np.linspace(r.lo, r.hi, 41):
+            for name, length in oracles.lengths_of(geometry, joint, t).items():
+                assert l_min - 1e-12 <= length <= l_max + 1e-12, (joint, name, t)
+        for end, limit, side in ((r.lo, r.lo_limit, -1), (r.hi, r.hi_limit, 1)):
+            name = limit.cylinder.name
+            assert name in cylinders
+            length = oracles.lengths_of(geometry, joint, end)[name]
+
+            def slope(t):
+                return oracles.central_difference(lambda x: oracles.lengths_of(geometry, joint, x)[name], t, 1e-6)
+
+            beyond = end + side * 1e-5
+            if limit.kind == asmkin.LimitKind.min_length:
+                assert length == pytest.approx(l_min, abs=1e-10)
+                assert oracles.lengths_of(geometry, joint, beyond)[name] < l_min
+            elif limit.kind == asmkin.LimitKind.max_length:
+                assert length == pytest.approx(l_max, abs=1e-10)
+                assert oracles.lengths_of(geometry, joint, beyond)[name] > l_max
+            else:
+                assert limit.kind == asmkin.LimitKind.dead_centre
+                assert slope(end) == pytest.approx(0.0, abs=1e-8)
+                assert math.copysign(1.0, slope(beyond)) != math.copysign(1.0, slope(0.0))
+
+
 def test_local_ranges_cover_every_limit_kind():
     # steer: both ends at min_length; rear: lo at the max-length dead centre (|BE| + |BF| = 0.1985 < 0.203)
-    kinds = {(r.lo_limit.kind.name, r.hi_limit.kind.name) for r in (RANGES.steer, RANGES.rear_pitch, RANGES.front_pitch)}
+    kinds = {
+        (r.lo_limit.kind.name, r.hi_limit.kind.name) for r in (RANGES.steer, RANGES.rear_pitch, RANGES.front_pitch)
+    }
     assert ("min_length", "min_length") in kinds
     assert ("dead_centre", "min_length") in kinds
     assert ("max_length", "min_length") in kinds
@@ -185,8 +243,10 @@ def test_cylinder_lengths_check_limits(name, i, r):
 
 
 def test_range_ends_are_inside_the_limits():
-    for q in [(RANGES.rear_pitch.lo, RANGES.steer.lo, M.roll_limits.lo, RANGES.front_pitch.lo),
-              (RANGES.rear_pitch.hi, RANGES.steer.hi, M.roll_limits.hi, RANGES.front_pitch.hi)]:
+    for q in [
+        (RANGES.rear_pitch.lo, RANGES.steer.lo, M.roll_limits.lo, RANGES.front_pitch.lo),
+        (RANGES.rear_pitch.hi, RANGES.steer.hi, M.roll_limits.hi, RANGES.front_pitch.hi),
+    ]:
         np.testing.assert_allclose(M.forward(*q), paper_frames(CHAIN, q)[4], atol=1e-12)
 
 
@@ -236,7 +296,9 @@ def test_inverse_after_forward_at_the_range_ends(end):
         try:
             a = M.joint_angles(**{name: length})
         except ValueError as e:
-            failures.append(f"{name}: cylinder_lengths gives {length!r} at {expected[name]!r}; joint_angles raises: {e}")
+            failures.append(
+                f"{name}: cylinder_lengths gives {length!r} at {expected[name]!r}; joint_angles raises: {e}"
+            )
             continue
         value = a.phi if name.startswith("steer") else (a.theta_r if name == "rear_pitch" else a.theta_f)
         if abs(value - expected[name]) > 1e-7:

@@ -6,14 +6,13 @@ pi/4 D^2 dl. Expected lengths come from the pin coordinates of oracles.py."""
 import math
 import pickle
 
+import asmkin
 import numpy as np
+import oracles
 import pytest
+from asmkin import Articulation, Cylinder, Joint, JointAngles, LimitKind, Mode, ModeError, RangeEnd, RangeLimit
 from hypothesis import given
 from hypothesis import strategies as st
-
-import asmkin
-import oracles
-from asmkin import Articulation, Cylinder, Joint, JointAngles, LimitKind, Mode, ModeError, RangeEnd, RangeLimit
 
 M = oracles.local_mechanism()
 GEOM = oracles.geometry_tuples(M)
@@ -280,8 +279,11 @@ def test_command_by_angle_and_by_length_agree(x, y, z):
     assert ra.stops == [] and ra.oil_volumes is None
     lengths = M.cylinder_lengths(theta_r, phi, theta_f)
     np.testing.assert_allclose(tuple(lengths), pin_lengths(theta_r, phi, theta_f), atol=1e-12)
-    for steer in ({"steer_right": lengths.steer_right}, {"steer_left": lengths.steer_left},
-                  {"steer_right": lengths.steer_right, "steer_left": lengths.steer_left}):
+    for steer in (
+        {"steer_right": lengths.steer_right},
+        {"steer_left": lengths.steer_left},
+        {"steer_right": lengths.steer_right, "steer_left": lengths.steer_left},
+    ):
         by_length = Articulation(M, Mode.ACTIVE)
         rl = by_length.command(rear_pitch=lengths.rear_pitch, front_pitch=lengths.front_pitch, **steer)
         q = rl.joints
@@ -366,8 +368,12 @@ def test_oil_volumes_of_a_command_against_hand_formulas():
     after = np.array(pin_lengths(*q))
     d_right, d_left, d_rear, d_front = after - before
     o = r.oil_volumes
-    for volume, dl in ((o.steer_right, d_right), (o.steer_left, d_left), (o.rear_pitch, d_rear),
-                       (o.front_pitch, d_front)):
+    for volume, dl in (
+        (o.steer_right, d_right),
+        (o.steer_left, d_left),
+        (o.rear_pitch, d_rear),
+        (o.front_pitch, d_front),
+    ):
         assert volume.cap == pytest.approx(A_CAP * dl, rel=1e-9)  # pi/4 D^2 dl into the cap side
         assert volume.rod == pytest.approx(-A_ROD * dl, rel=1e-9)  # pi/4 (D^2 - d^2) dl out of the rod side
         assert volume.net == pytest.approx(math.pi / 4 * ROD**2 * dl, rel=1e-9)

@@ -8,10 +8,9 @@ import os
 import subprocess
 import sys
 
+import asmkin
 import numpy as np
 import pytest
-
-import asmkin
 
 M = asmkin.Mechanism.reference()
 R = M.joint_ranges()
@@ -49,7 +48,7 @@ def test_out_is_filled_and_returned(name):
     n = 1000
     q = joints(n)
     expected = call(q, n)
-    out = np.full((n,) + core, np.nan)
+    out = np.full((n, *core), np.nan)
     got = call(q, n, out=out)
     assert got is out
     np.testing.assert_array_equal(out, expected)
@@ -170,7 +169,7 @@ def test_threads_give_the_same_bits(name):
     one = call(q, n, threads=1)
     for threads in (2, 3, None):
         np.testing.assert_array_equal(call(q, n, threads=threads), one)
-    out = np.empty((n,) + core)
+    out = np.empty((n, *core))
     assert call(q, n, out=out, threads=2) is out
     np.testing.assert_array_equal(out, one)
     # Splitting the batch anywhere gives the same bits too.

@@ -21,11 +21,9 @@ from __future__ import annotations
 import importlib
 import math
 
+import asmkin
 import numpy as np
 import pytest
-
-import asmkin
-
 
 try:
     _paper = importlib.import_module("asmkin.paper")
@@ -158,8 +156,12 @@ def _assert_wrong_mostly(values, truths, scales, what, fraction=0.9):
 
 def check_eq11():
     for label, mod in (("printed", printed), ("corrected", corrected)):
-        _assert_agree([mod.eq11_bc_squared(m.g, p) for m, p in STEER], [m.bc2(p) for m, p in STEER],
-                      [m.scale for m, _ in STEER], f"{label} eq11")
+        _assert_agree(
+            [mod.eq11_bc_squared(m.g, p) for m, p in STEER],
+            [m.bc2(p) for m, p in STEER],
+            [m.scale for m, _ in STEER],
+            f"{label} eq11",
+        )
 
 
 def check_eq12():
@@ -171,16 +173,28 @@ def check_eq12():
     # the whole error is + l_AB l_CD cos(phi)
     _assert_agree(np.subtract(vals, truth), [m.d[0] * m.d[1] * math.cos(p) for m, p in STEER], sc, "eq12 error")
     # printed (12) at phi = 0 contradicts (13)
-    _assert_wrong_everywhere([printed.eq12_ad_squared(m.g, 0.0) for m, _ in STEER],
-                             [printed.eq13_neutral_squared(m.g) for m, _ in STEER], sc, "printed eq12 vs eq13")
+    _assert_wrong_everywhere(
+        [printed.eq12_ad_squared(m.g, 0.0) for m, _ in STEER],
+        [printed.eq13_neutral_squared(m.g) for m, _ in STEER],
+        sc,
+        "printed eq12 vs eq13",
+    )
 
 
 def check_eq13():
     for label, mod in (("printed", printed), ("corrected", corrected)):
-        _assert_agree([mod.eq13_neutral_squared(m.g) for m, _ in STEER], [m.neutral2 for m, _ in STEER],
-                      [m.scale for m, _ in STEER], f"{label} eq13")
-    _assert_agree([m.ad2(0.0) for m, _ in STEER], [m.neutral2 for m, _ in STEER], [m.scale for m, _ in STEER],
-                  "l_AD = l_BC at phi = 0")
+        _assert_agree(
+            [mod.eq13_neutral_squared(m.g) for m, _ in STEER],
+            [m.neutral2 for m, _ in STEER],
+            [m.scale for m, _ in STEER],
+            f"{label} eq13",
+        )
+    _assert_agree(
+        [m.ad2(0.0) for m, _ in STEER],
+        [m.neutral2 for m, _ in STEER],
+        [m.scale for m, _ in STEER],
+        "l_AD = l_BC at phi = 0",
+    )
 
 
 def check_eq14():
@@ -227,8 +241,12 @@ def check_eq17():
         truth.append(math.atan2(b, a))
     ones = [1.0] * len(STEER)
     _assert_agree([corrected.eq17_beta2(m.g) for m, _ in STEER], truth, ones, "corrected eq17")
-    _assert_agree([corrected.eq17_beta2(m.g) for m, _ in STEER], [-corrected.eq15_beta1(m.g) for m, _ in STEER],
-                  ones, "beta2 = -beta1")
+    _assert_agree(
+        [corrected.eq17_beta2(m.g) for m, _ in STEER],
+        [-corrected.eq15_beta1(m.g) for m, _ in STEER],
+        ones,
+        "beta2 = -beta1",
+    )
     beta2 = [printed.eq17_beta2(m.g) for m, _ in STEER]
     _assert_wrong_mostly(beta2, truth, ones, "printed eq17")
     # printed tan(beta2) is the reciprocal of the right one
@@ -249,7 +267,9 @@ def check_eq23():
     _assert_agree([corrected.eq23_lhs(m.g, d) for (m, _), d in zip(REAR, d_elong)], elong, sc, "corrected eq23 lhs")
     _assert_agree([corrected.eq23_rhs(m.g, t) for m, t in REAR], elong, sc, "corrected eq23 rhs")
     # printed LHS Δ(2 l_EF - Δ) is right for a shortening Δ ...
-    _assert_agree([printed.eq23_lhs(m.g, d) for (m, _), d in zip(REAR, d_short)], short, sc, "printed eq23 lhs (shortening)")
+    _assert_agree(
+        [printed.eq23_lhs(m.g, d) for (m, _), d in zip(REAR, d_short)], short, sc, "printed eq23 lhs (shortening)"
+    )
     # ... but not for the elongation the text defines (error -2Δ^2, relative Δ / l_EF)
     lhs = [printed.eq23_lhs(m.g, d) for (m, _), d in zip(REAR, d_elong)]
     _assert_wrong_mostly(lhs, elong, np.abs(elong), "printed eq23 lhs (elongation)", fraction=0.5)
@@ -298,7 +318,7 @@ def check_eq27():
         assert abs(line2 - (m.cd2(t) - m.neutral2)) < TOL * m.scale
 
 
-CHECKS = {name[len("check_"):]: fn for name, fn in sorted(globals().items()) if name.startswith("check_eq")}
+CHECKS = {name[len("check_") :]: fn for name, fn in sorted(globals().items()) if name.startswith("check_eq")}
 
 
 @pytest.mark.parametrize("name", sorted(CHECKS, key=lambda s: int(s[2:])))

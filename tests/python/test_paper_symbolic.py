@@ -142,7 +142,13 @@ S_AD2 = sq(SD - SA)  # l_AD'^2
 S_N2 = sp.expand(S_BC2.subs(phi, 0))  # l_BC^2 = l_AD^2 at phi = 0
 S_P = sAB * sGE + sCD * sGF  # coefficient of sin(phi) in l_BC'^2
 S_Q = 2 * sGF * sGE - sAB * sCD / 2  # coefficient of cos(phi) in l_BC'^2
-S_PT = {phi: sp.Rational(3, 10), sAB: sp.Rational(1, 5), sCD: sp.Rational(3, 20), sGE: sp.Rational(1, 10), sGF: sp.Rational(1, 8)}
+S_PT = {
+    phi: sp.Rational(3, 10),
+    sAB: sp.Rational(1, 5),
+    sCD: sp.Rational(3, 20),
+    sGE: sp.Rational(1, 10),
+    sGF: sp.Rational(1, 8),
+}
 
 # rear pitch, Fig. 6
 th = sp.Symbol("theta_r", real=True)
@@ -158,7 +164,14 @@ RF1 = rot2(-Ang.of(th), RF)  # F', turned by theta_r about B
 RG = sp.Matrix([RF1[0], 0])  # foot of F' on the line AC
 R_EF2 = sq(RE - RF)
 R_EF12 = sq(RE - RF1)
-R_PT = {th: sp.Rational(1, 5), rAB: sp.Rational(1, 10), rAF: sp.Rational(3, 25), rBC: sp.Rational(1, 5), rCD: sp.Rational(1, 20), rDE: sp.Rational(3, 50)}
+R_PT = {
+    th: sp.Rational(1, 5),
+    rAB: sp.Rational(1, 10),
+    rAF: sp.Rational(3, 25),
+    rBC: sp.Rational(1, 5),
+    rCD: sp.Rational(1, 20),
+    rDE: sp.Rational(3, 50),
+}
 GAMMA = Ang.atan(rAF, rAB)  # arctan(l_AF / l_AB), l_AB > 0
 
 # front pitch, Fig. 7
@@ -208,8 +221,18 @@ P1_RY = sp.Matrix([[C(th1), 0, S(th1), 0], [0, 1, 0, 0], [-S(th1), 0, C(th1), 0]
 P1_RX = sp.Matrix([[1, 0, 0, 0], [0, C(psi1), -S(psi1), 0], [0, S(psi1), C(psi1), 0], [0, 0, 0, 1]])
 P1 = sp.Matrix(
     [
-        [C(phi1) * C(th1), C(phi1) * S(th1) * S(psi1) - S(phi1) * C(psi1), C(phi1) * S(th1) * C(psi1) + S(phi1) * S(psi1), x1],
-        [S(phi1) * C(th1), S(phi1) * S(th1) * S(psi1) + C(phi1) * C(psi1), S(phi1) * S(th1) * C(psi1) - C(phi1) * S(psi1), y1],
+        [
+            C(phi1) * C(th1),
+            C(phi1) * S(th1) * S(psi1) - S(phi1) * C(psi1),
+            C(phi1) * S(th1) * C(psi1) + S(phi1) * S(psi1),
+            x1,
+        ],
+        [
+            S(phi1) * C(th1),
+            S(phi1) * S(th1) * S(psi1) + C(phi1) * C(psi1),
+            S(phi1) * S(th1) * C(psi1) - C(phi1) * S(psi1),
+            y1,
+        ],
         [-S(th1), C(th1) * S(psi1), C(th1) * C(psi1), z1],
         [0, 0, 0, 1],
     ]

@@ -8,12 +8,11 @@ from pathlib import Path
 
 os.environ.setdefault("MPLBACKEND", "Agg")
 
-import numpy as np  # noqa: E402
-import pytest  # noqa: E402
-from matplotlib.figure import Figure  # noqa: E402
-
-import asmkin  # noqa: E402
-from asmkin import plotting  # noqa: E402
+import asmkin
+import numpy as np
+import pytest
+from asmkin import plotting
+from matplotlib.figure import Figure
 
 PAPER = {"rear_pitch": (-0.22, 0.27), "front_pitch": (-0.45, 0.50)}
 TOL = 0.005  # rad, the agreement asked of every range end
@@ -111,8 +110,10 @@ def test_data_rejects_bad_sample_counts(n):
 
 # --------------------------------------------------------------------------------------- Figs. 9-10 data
 
-PITCH = [("rear_pitch", plotting.fig09_data, asmkin.Cylinder.rear_pitch),
-         ("front_pitch", plotting.fig10_data, asmkin.Cylinder.front_pitch)]
+PITCH = [
+    ("rear_pitch", plotting.fig09_data, asmkin.Cylinder.rear_pitch),
+    ("front_pitch", plotting.fig10_data, asmkin.Cylinder.front_pitch),
+]
 
 
 @pytest.mark.parametrize("joint, data, cylinder", PITCH)
@@ -186,8 +187,15 @@ def test_fig08_artists(fig08):
     assert "elongation" in texts[0] and "BC" in texts[0] and "shortening" in texts[1] and "AD" in texts[1]
     assert texts[2:] == ["stroke limits", "range ends (computed)", texts[4]] and "0.4" in texts[4]
     strokes = sorted(line.get_xdata()[0] for line in ax.lines if line.get_gid() == "stroke_limit")
-    np.testing.assert_allclose(strokes, sorted({*np.round(np.array(fig08.elongation_stroke) * 1e3, 9),
-                                                *np.round(np.array(fig08.shortening_stroke) * 1e3, 9)}))
+    np.testing.assert_allclose(
+        strokes,
+        sorted(
+            {
+                *np.round(np.array(fig08.elongation_stroke) * 1e3, 9),
+                *np.round(np.array(fig08.shortening_stroke) * 1e3, 9),
+            }
+        ),
+    )
     ends = sorted(line.get_ydata()[0] for line in ax.lines if line.get_gid() == "range_end")
     assert ends == pytest.approx([fig08.steer_range.lo, fig08.steer_range.hi])
     paper = sorted(line.get_ydata()[0] for line in ax.lines if line.get_gid() == "paper")
@@ -202,10 +210,13 @@ def test_fig08_artists(fig08):
     np.testing.assert_allclose(inset[0].lines[0].get_ydata(), fig08.difference() * 1e6)
 
 
-@pytest.mark.parametrize("draw, data, joint, symbol", [
-    (plotting.fig09_rear_pitch, plotting.fig09_data, "rear_pitch", "theta_r"),
-    (plotting.fig10_front_pitch, plotting.fig10_data, "front_pitch", "theta_f"),
-])
+@pytest.mark.parametrize(
+    "draw, data, joint, symbol",
+    [
+        (plotting.fig09_rear_pitch, plotting.fig09_data, "rear_pitch", "theta_r"),
+        (plotting.fig10_front_pitch, plotting.fig10_data, "front_pitch", "theta_f"),
+    ],
+)
 def test_pitch_artists(draw, data, joint, symbol):
     d = data(n=151)
     fig = draw(n=151)

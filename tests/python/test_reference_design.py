@@ -2,13 +2,10 @@
 them, the cylinders' strokes and moment arms, and the properties of Fig. 8. Every cylinder length here
 is recomputed from the pins (oracles.py) rather than taken from the library."""
 
-import math
-
+import asmkin
 import numpy as np
 import pytest
-
-import asmkin
-from oracles import L_MAX, L_MIN, JOINT_CYLINDERS, central_difference, geometry_tuples, lengths_of, walk_range
+from oracles import JOINT_CYLINDERS, L_MAX, L_MIN, central_difference, geometry_tuples, lengths_of, walk_range
 
 JOINTS = ["steer", "rear_pitch", "front_pitch"]
 TOL = 0.005  # the brief's tolerance on a range end [rad]
@@ -102,17 +99,20 @@ def test_reference_range_ends_are_accepted_and_beyond_rejected(reference, ranges
     q_hi = (ranges.rear_pitch.hi, ranges.steer.hi, reference.roll_limits.hi, ranges.front_pitch.hi)
     assert reference.forward(*q_lo).shape == (4, 4)
     assert reference.forward(*q_hi).shape == (4, 4)
-    with pytest.raises(ValueError, match="^phi"):
+    with pytest.raises(ValueError, match=r"^phi"):
         reference.forward(0.0, ranges.steer.hi + 1e-6, 0.0, 0.0)
-    with pytest.raises(ValueError, match="^theta_r"):
+    with pytest.raises(ValueError, match=r"^theta_r"):
         reference.forward(ranges.rear_pitch.lo - 1e-6, 0.0, 0.0, 0.0)
 
 
 @pytest.mark.parametrize("end", ["lo", "hi"])
 def test_inverse_accepts_the_lengths_at_the_range_ends(reference, ranges, end):
     """forward accepts the closed range; joint_angles must accept the lengths cylinder_lengths gives there."""
-    q = {"rear_pitch": getattr(ranges.rear_pitch, end), "steer": getattr(ranges.steer, end),
-         "front_pitch": getattr(ranges.front_pitch, end)}
+    q = {
+        "rear_pitch": getattr(ranges.rear_pitch, end),
+        "steer": getattr(ranges.steer, end),
+        "front_pitch": getattr(ranges.front_pitch, end),
+    }
     lengths = reference.cylinder_lengths(q["rear_pitch"], q["steer"], q["front_pitch"])
     failures = []
     for name in lengths._fields:

@@ -2,12 +2,11 @@
 
 import math
 
+import asmkin
 import numpy as np
 import pytest
 from hypothesis import given
 from hypothesis import strategies as st
-
-import asmkin
 from oracles import Rot, Trans, eq1_expanded
 
 angle = st.floats(-2 * math.pi, 2 * math.pi, allow_nan=False)

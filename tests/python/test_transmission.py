@@ -7,14 +7,13 @@ are taken from the pin coordinates of oracles.py, never from CylinderLinkage."""
 import math
 import pickle
 
+import asmkin
 import numpy as np
+import oracles
 import pytest
+from asmkin import Cylinder, CylinderSpec, Joint
 from hypothesis import given
 from hypothesis import strategies as st
-
-import asmkin
-import oracles
-from asmkin import Cylinder, CylinderSpec, Joint
 
 M = oracles.local_mechanism()
 GEOM = oracles.geometry_tuples(M)
@@ -67,7 +66,7 @@ def test_cylinder_spec_keeps_its_positional_order_and_old_behaviour():
     d = CylinderSpec(0.150, 0.053, 0.04, 0.022)
     assert d == CylinderSpec(retracted_length=0.150, stroke=0.053, bore_diameter=0.04, rod_diameter=0.022)
     assert (d.bore_diameter, d.rod_diameter) == (0.04, 0.022)
-    assert d != s and not (d == s)
+    assert d != s and d != s
     assert d != CylinderSpec(0.150, 0.053, 0.04, 0.02)
 
 
@@ -77,9 +76,9 @@ def test_cylinder_spec_areas():
     assert SPEC.piston_area == pytest.approx(1.2566370614359172e-3, rel=1e-14)
     assert SPEC.annulus_area == pytest.approx(math.pi / 4 * (0.04**2 - 0.022**2), rel=1e-14)
     with pytest.raises(ValueError, match="bore_diameter and rod_diameter are not given: piston_area"):
-        CylinderSpec.paper().piston_area
+        _ = CylinderSpec.paper().piston_area
     with pytest.raises(ValueError, match="annulus_area"):
-        CylinderSpec.paper().annulus_area
+        _ = CylinderSpec.paper().annulus_area
 
 
 @pytest.mark.parametrize("spec", [SPEC, CylinderSpec(0.15, 0.053), CylinderSpec(0.15, 1 / 30, 1 / 7, 0.1)])
@@ -210,8 +209,13 @@ def test_joint_rate_is_speed_over_moment_arm_and_the_derivative_of_the_inverse(c
     for x, r in zip(t, rate):
         assert r == pytest.approx(v / fd_arm(cylinder, x), rel=1e-7)
         l, h = pin_length(cylinder, x), 1e-7
-        angle = lambda length: getattr(M.joint_angles(**{name: length}), "phi" if "steer" in name else
-                                       ("theta_r" if name == "rear_pitch" else "theta_f"))
+
+        def angle(length):
+            return getattr(
+                M.joint_angles(**{name: length}),
+                "phi" if "steer" in name else ("theta_r" if name == "rear_pitch" else "theta_f"),
+            )
+
         dtheta_dl = (angle(l + h) - angle(l - h)) / (2 * h)
         assert r == pytest.approx(v * dtheta_dl, rel=1e-6)
 
@@ -268,10 +272,36 @@ def test_joint_torque_by_virtual_work(cylinder):
     F = 15000.0
     n = COUNT[cylinder]
     for t in interior(RANGE_OF[cylinder]):
-        work = lambda x: n * F * pin_length(cylinder, x)
+
+        def work(x):
+            return n * F * pin_length(cylinder, x)
+
         expected = oracles.central_difference(work, t)
         assert asmkin.joint_torque(M, cylinder, t, F) == pytest.approx(expected, rel=1e-7)
         assert asmkin.joint_torque(M, cylinder, t, -F) == pytest.approx(-expected, rel=1e-7)
+
+
+@given(st.floats(0.02, 0.98), st.floats(-1.0, 1.0), st.floats(-5e4, 5e4), st.floats(-5e4, 5e4))
+def test_torque_is_virtual_work_and_balances_the_power(x, rate, force, other):
+    """For every cylinder: τ = n·F·dl/dθ (dl/dθ a difference quotient of the pin distance), and the power
+    at the joint equals the power of the n cylinders, τ·θ' = n·F·l'. For the steer pair the same with
+    both forces: τ·φ' = F_right·l'_BC + F_left·l'_AD."""
+    for cylinder in CYLINDERS:
+        r = RANGE_OF[cylinder]
+        t = r.lo + x * (r.hi - r.lo)
+        n = COUNT[cylinder]
+        tau = asmkin.joint_torque(M, cylinder, t, force)
+        assert tau == pytest.approx(n * force * fd_arm(cylinder, t), rel=1e-6, abs=1e-6 * abs(force))
+        speed = asmkin.cylinder_speed(M, cylinder, t, rate)
+        # (1e-290: products of subnormal inputs carry no relative precision)
+        assert tau * rate == pytest.approx(n * force * speed, rel=1e-12, abs=1e-290)
+    phi = RANGES.steer.lo + x * (RANGES.steer.hi - RANGES.steer.lo)
+    tau = asmkin.steer_torque(M, phi, force, other)
+    v_right = asmkin.cylinder_speed(M, Cylinder.steer_right, phi, rate)
+    v_left = asmkin.cylinder_speed(M, Cylinder.steer_left, phi, rate)
+    assert tau * rate == pytest.approx(
+        force * v_right + other * v_left, rel=1e-9, abs=1e-12 * (abs(force) + abs(other)) * abs(rate) + 1e-290
+    )
 
 
 def test_rear_pitch_pair_gives_twice_the_torque():
@@ -296,7 +326,10 @@ def test_steer_push_pull_signs():
     assert asmkin.steer_torque(M, 0.0, F, -F) == pytest.approx(2 * F * fd_arm(Cylinder.steer_right, 0.0), rel=1e-7)
     # Virtual work of both forces together.
     for x, tx in zip(t, tau):
-        work = lambda y: F * pin_length(Cylinder.steer_right, y) - F * pin_length(Cylinder.steer_left, y)
+
+        def work(y):
+            return F * pin_length(Cylinder.steer_right, y) - F * pin_length(Cylinder.steer_left, y)
+
         assert tx == pytest.approx(oracles.central_difference(work, x), rel=1e-7)
 
 
@@ -307,7 +340,9 @@ def test_cylinder_force_from_pressures():
     assert asmkin.cylinder_force(SPEC, 0.0, p) == pytest.approx(-p * A_ROD, rel=1e-14)  # 14.0 kN pull
     out = asmkin.cylinder_force(SPEC, [[1e6], [2e6]], [0.0, 1e6])
     assert out.shape == (2, 2)
-    np.testing.assert_allclose(out, [[1e6 * A_CAP, 1e6 * A_CAP - 1e6 * A_ROD], [2e6 * A_CAP, 2e6 * A_CAP - 1e6 * A_ROD]])
+    np.testing.assert_allclose(
+        out, [[1e6 * A_CAP, 1e6 * A_CAP - 1e6 * A_ROD], [2e6 * A_CAP, 2e6 * A_CAP - 1e6 * A_ROD]]
+    )
     with pytest.raises(ValueError, match="not given"):
         asmkin.cylinder_force(CylinderSpec.paper(), p, 0.0)
     with pytest.raises(ValueError, match=r"^rod_pressure\[0\] = nan"):
@@ -363,7 +398,7 @@ def test_pressure_torque_broadcasts_direction_and_checks_its_arguments():
 def test_torque_errors_name_the_element():
     with pytest.raises(ValueError, match=r"^force\[1\] = nan"):
         asmkin.joint_torque(M, Cylinder.front_pitch, 0.0, [1.0, math.nan])
-    with pytest.raises(ValueError, match=r"^angle\[0\] = -3: outside the steer \(phi\) range"):
+    with pytest.raises(ValueError, match=r"^phi\[0\] = -3: outside the steer \(phi\) range"):
         asmkin.steer_torque(M, [-3.0, 0.0], 1.0, -1.0)
     assert np.isfinite(asmkin.steer_torque(M, [-0.6, 0.0], 1.0, -1.0, check_limits=False)).all()
 
@@ -377,8 +412,11 @@ def test_transmission_data_with_pressure():
     p = 8e6
     data = transmission_data(HYDRAULIC, pressure=p, samples=41)
     assert data.pressure == p and data.force is None
-    for name, joint, r in (("rear_pitch", Joint.theta_r, RANGES.rear_pitch), ("steer", Joint.phi, RANGES.steer),
-                           ("front_pitch", Joint.theta_f, RANGES.front_pitch)):
+    for name, joint, r in (
+        ("rear_pitch", Joint.theta_r, RANGES.rear_pitch),
+        ("steer", Joint.phi, RANGES.steer),
+        ("front_pitch", Joint.theta_f, RANGES.front_pitch),
+    ):
         curve = getattr(data, name)
         assert curve.joint == joint
         assert curve.angle.shape == (41,) and curve.angle[0] == r.lo and curve.angle[-1] == r.hi

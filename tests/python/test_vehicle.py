@@ -6,11 +6,12 @@ the nose rise against the printed chain and the front pitch pin geometry; plotti
 import math
 import pickle
 
-import numpy as np
-import pytest
-
 import asmkin
+import numpy as np
 import oracles
+import pytest
+from hypothesis import assume, given
+from hypothesis import strategies as st
 from oracles import front_length, paper_frames
 
 M = oracles.local_mechanism()
@@ -23,7 +24,7 @@ def centre_of_rotation(phi):
     """Rear frame: O1's lateral line x = 0 meets the front's lateral line through O5."""
     o5 = np.array([A + B * math.cos(phi), B * math.sin(phi)])
     n = np.array([-math.sin(phi), math.cos(phi)])
-    y, s = np.linalg.solve(np.array([[0.0, -n[0]], [1.0, -n[1]]]), o5)
+    y, _s = np.linalg.solve(np.array([[0.0, -n[0]], [1.0, -n[1]]]), o5)
     return np.array([0.0, y]), o5
 
 
@@ -42,6 +43,21 @@ def test_turning_radius_is_the_distance_from_the_instantaneous_centre():
         assert r.front[k] == pytest.approx(sign * np.linalg.norm(c - o5), rel=1e-12)
         assert (c[1] > 0) == (phi > 0)  # phi > 0: a left turn, the centre on the left
     np.testing.assert_allclose(r.rear - r.front, (B - A) * np.tan(phis / 2), atol=1e-12)
+
+
+@given(st.floats(0.0, 1.0))
+def test_turning_radius_property_instantaneous_centre(u):
+    """At any steer angle of the range: |R_rear| is the distance from O1 to the instantaneous centre and
+    |R_front| from O5, both signed like phi; the hinge is equidistant from both: R_rear² + a² = R_front² + b²
+    (the centre sees O1 and O5 at right angles to the units, the hinge a from O1 and b from O5)."""
+    phi = STEER.lo + u * (STEER.hi - STEER.lo)
+    assume(abs(phi) > 1e-6)  # straight ahead: infinite radii (test_turning_radius_straight_scalar_and_shapes)
+    r = M.turning_radius(phi)
+    c, o5 = centre_of_rotation(phi)
+    sign = math.copysign(1.0, phi)
+    assert float(r.rear) == pytest.approx(sign * np.linalg.norm(c), rel=1e-11)
+    assert float(r.front) == pytest.approx(sign * np.linalg.norm(c - o5), rel=1e-11)
+    assert float(r.rear) ** 2 + A**2 == pytest.approx(float(r.front) ** 2 + B**2, rel=1e-11)
 
 
 def test_turning_radius_straight_scalar_and_shapes():
@@ -129,8 +145,10 @@ def _hinge_model(t_end, phi, dphi, speed):
 
     def rhs(t, s):
         chr_, chf = s[2], s[3]
-        er, nr, nf = np.array([math.cos(chr_), math.sin(chr_)]), np.array([-math.sin(chr_), math.cos(chr_)]), np.array(
-            [-math.sin(chf), math.cos(chf)]
+        er, nr, nf = (
+            np.array([math.cos(chr_), math.sin(chr_)]),
+            np.array([-math.sin(chr_), math.cos(chr_)]),
+            np.array([-math.sin(chf), math.cos(chf)]),
         )
         # unknowns x = (Hx', Hy', chi_r', chi_f')
         Amat = np.zeros((4, 4))
@@ -209,11 +227,11 @@ def test_path_errors():
         M.articulated_path(t, np.zeros(5), substeps=0)
     with pytest.raises(ValueError, match=r"start: expected a PlanarPose or \(x, y, heading\)"):
         M.articulated_path(t, np.zeros(5), start=(0, 0))
-    with pytest.raises(ValueError, match="start.y = inf"):
+    with pytest.raises(ValueError, match=r"start\.y = inf"):
         M.articulated_path(t, np.zeros(5), start=(0, np.inf, 0))
     with pytest.raises(TypeError, match="phi: expected real numbers"):
         M.articulated_path(t, np.zeros(5, dtype=bool))
-    with pytest.raises(ValueError, match="PlanarPose.heading = nan"):
+    with pytest.raises(ValueError, match=r"PlanarPose\.heading = nan"):
         asmkin.PlanarPose(heading=np.nan)
 
 
@@ -256,8 +274,10 @@ def test_nose_rise_against_the_printed_chain():
     h = 1e-6
     for k in (1, 15, 29):
         length = r.front_pitch[k]
-        z = [(paper_frames(oracles.LOCAL_CHAIN, (0, 0, 0, _theta_f_of_length(x)))[4] @ [L4, 0, 0, 1])[2]
-             for x in (length - h, length + h)]
+        z = [
+            (paper_frames(oracles.LOCAL_CHAIN, (0, 0, 0, _theta_f_of_length(x)))[4] @ [L4, 0, 0, 1])[2]
+            for x in (length - h, length + h)
+        ]
         assert r.dz_dl[k] == pytest.approx((z[1] - z[0]) / (2 * h), rel=1e-5)
 
 

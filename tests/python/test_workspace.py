@@ -14,13 +14,12 @@ import sys
 import textwrap
 from pathlib import Path
 
+import asmkin
 import numpy as np
+import oracles
 import pytest
 from hypothesis import given
 from hypothesis import strategies as st
-
-import asmkin
-import oracles
 from oracles import front_length, paper_frames, rear_length, steer_lengths
 
 M = oracles.local_mechanism()
@@ -63,8 +62,12 @@ def voxel_indices(points, origin, resolution, shape):
 @pytest.mark.parametrize("n", [1, 2, 3, 7, 50])
 def test_angle_axes_are_linspace_with_exact_ends(n):
     w = M.workspace(n, n, n, n_roll=n, by="angle", joints=False)
-    for name, (lo, hi) in (("theta_r", RANGES.rear_pitch), ("phi", RANGES.steer), ("theta_f", RANGES.front_pitch),
-                           ("psi", (ROLL.lo, ROLL.hi))):
+    for name, (lo, hi) in (
+        ("theta_r", RANGES.rear_pitch),
+        ("phi", RANGES.steer),
+        ("theta_f", RANGES.front_pitch),
+        ("psi", (ROLL.lo, ROLL.hi)),
+    ):
         axis = w.axes[name]
         assert axis.dtype == np.float64 and axis.shape == (n,), name
         if n == 1:
@@ -87,15 +90,18 @@ def test_one_sample_everywhere_is_the_neutral_position(by):
 @pytest.mark.parametrize("n", [2, 3, 8, 33])
 def test_cylinder_pitch_axes_spread_lengths_evenly(n):
     w = M.workspace(1, n, n, by="cylinder", joints=False)
-    for name, rng, length in (("theta_r", RANGES.rear_pitch, lambda t: rear_length(REAR_G, t)),
-                              ("theta_f", RANGES.front_pitch, lambda t: front_length(FRONT_G, t))):
+    for name, rng, length in (
+        ("theta_r", RANGES.rear_pitch, lambda t: rear_length(REAR_G, t)),
+        ("theta_f", RANGES.front_pitch, lambda t: front_length(FRONT_G, t)),
+    ):
         axis = w.axes[name]
         assert axis.shape == (n,)
         assert axis[0] == rng.lo and axis[-1] == rng.hi, name
         assert np.all(np.diff(axis) > 0), name
         lengths = np.array([length(t) for t in axis])
-        np.testing.assert_allclose(lengths, np.linspace(length(rng.lo), length(rng.hi), n), rtol=0, atol=1e-12,
-                                   err_msg=name)
+        np.testing.assert_allclose(
+            lengths, np.linspace(length(rng.lo), length(rng.hi), n), rtol=0, atol=1e-12, err_msg=name
+        )
 
 
 @pytest.mark.parametrize("n", [2, 3, 4, 9, 13, 22, 32, 33])
@@ -123,8 +129,11 @@ def test_cylinder_steer_axis_by_the_extending_cylinder(n):
 def test_cylinder_steer_samples_exactly_symmetric(reference):
     # workspace.hpp: "the samples are symmetric in φ" -- phi == -phi[::-1] exactly, for every count.
     for m in (M, reference):
-        asymmetric = [n for n in range(2, 65)
-                      if not np.array_equal(*(lambda p: (p, -p[::-1]))(m.workspace(n, 1, 1, joints=False).axes["phi"]))]
+        asymmetric = [
+            n
+            for n in range(2, 65)
+            if not np.array_equal(*(lambda p: (p, -p[::-1]))(m.workspace(n, 1, 1, joints=False).axes["phi"]))
+        ]
         assert asymmetric == [], f"phi != -phi[::-1] for n_steer in {asymmetric}"
 
 
@@ -269,9 +278,19 @@ def test_bad_out_names_out(kind):
 
 @pytest.mark.parametrize("call", CALLS)
 @pytest.mark.parametrize("name", ["n_steer", "n_rear", "n_front", "n_roll"])
-@pytest.mark.parametrize("value, error", [(0, ValueError), (-1, ValueError), (1.5, TypeError), (True, TypeError),
-                                          ("3", TypeError), (None, TypeError), (2**24 + 1, ValueError)],
-                         ids=["0", "-1", "1.5", "True", "str", "None", "2**24+1"])
+@pytest.mark.parametrize(
+    "value, error",
+    [
+        (0, ValueError),
+        (-1, ValueError),
+        (1.5, TypeError),
+        (True, TypeError),
+        ("3", TypeError),
+        (None, TypeError),
+        (2**24 + 1, ValueError),
+    ],
+    ids=["0", "-1", "1.5", "True", "str", "None", "2**24+1"],
+)
 def test_bad_counts_name_the_argument(call, name, value, error):
     kw = grid_kw(2, 2, 2, 2)
     kw[name] = value
@@ -304,8 +323,10 @@ def test_bad_sampling_names_by(call):
 
 
 @pytest.mark.parametrize("call", CALLS)
-@pytest.mark.parametrize("threads, error", [(0, ValueError), (-1, ValueError), (2000, ValueError), (1025, ValueError),
-                                            (1.5, TypeError), (True, TypeError)])
+@pytest.mark.parametrize(
+    "threads, error",
+    [(0, ValueError), (-1, ValueError), (2000, ValueError), (1025, ValueError), (1.5, TypeError), (True, TypeError)],
+)
 def test_bad_threads_name_threads(call, threads, error):
     with pytest.raises(error, match=r"\bthreads\b"):
         CALLS[call](M, **grid_kw(2, 2, 2, threads=threads))
@@ -367,8 +388,20 @@ def test_too_fine_resolution_raises_too_large(resolution):
 # Bounds: exactly the extremes of the materialised points
 
 BOUND_GRIDS = [
-    (1, 1, 1, 1), (2, 2, 2, 2), (3, 3, 3, 3), (1, 1, 2, 1), (1, 1, 3, 1), (5, 4, 1, 3), (7, 3, 2, 5), (4, 6, 3, 4),
-    (11, 5, 17, 3), (9, 9, 64, 1), (3, 2, 1000, 2), (2, 3, 4097, 3), (1, 2, 200_001, 1), (21, 13, 2, 7),
+    (1, 1, 1, 1),
+    (2, 2, 2, 2),
+    (3, 3, 3, 3),
+    (1, 1, 2, 1),
+    (1, 1, 3, 1),
+    (5, 4, 1, 3),
+    (7, 3, 2, 5),
+    (4, 6, 3, 4),
+    (11, 5, 17, 3),
+    (9, 9, 64, 1),
+    (3, 2, 1000, 2),
+    (2, 3, 4097, 3),
+    (1, 2, 200_001, 1),
+    (21, 13, 2, 7),
 ]
 
 
@@ -379,8 +412,8 @@ def test_bounds_equal_materialised_extremes(by, grid, roll):
     kw = grid_kw(*grid, by=by, roll=roll)
     p = M.workspace(**kw, joints=False).points
     b = M.workspace_bounds(**kw)
-    assert np.array_equal(b.min, p.min(axis=0)), (b.min - p.min(axis=0))
-    assert np.array_equal(b.max, p.max(axis=0)), (b.max - p.max(axis=0))
+    assert np.array_equal(b.min, p.min(axis=0)), b.min - p.min(axis=0)
+    assert np.array_equal(b.max, p.max(axis=0)), b.max - p.max(axis=0)
     assert np.array_equal(b.extent, p.max(axis=0) - p.min(axis=0))
     assert b.count == len(p) == math.prod(grid)
 
@@ -440,9 +473,19 @@ def check_voxels(m, kw, resolution, threads=None):
 
 
 @pytest.mark.parametrize("by", BYS)
-@pytest.mark.parametrize("grid, resolution", [((9, 7, 11, 5), 0.02), ((9, 7, 11, 5), 0.003), ((21, 21, 21, 1), 0.01),
-                                              ((3, 3, 3, 3), 1.0), ((1, 1, 1, 1), 0.01), ((2, 1, 3000, 2), 0.001),
-                                              ((6, 5, 4, 3), 0.1), ((4, 4, 4, 4), 0.05)])
+@pytest.mark.parametrize(
+    "grid, resolution",
+    [
+        ((9, 7, 11, 5), 0.02),
+        ((9, 7, 11, 5), 0.003),
+        ((21, 21, 21, 1), 0.01),
+        ((3, 3, 3, 3), 1.0),
+        ((1, 1, 1, 1), 0.01),
+        ((2, 1, 3000, 2), 0.001),
+        ((6, 5, 4, 3), 0.1),
+        ((4, 4, 4, 4), 0.05),
+    ],
+)
 def test_voxels_match_materialised_points(by, grid, resolution):
     check_voxels(M, grid_kw(*grid, by=by), resolution)
 
@@ -474,7 +517,7 @@ def _fractions_ok(seen):
 @pytest.mark.parametrize("call", CALLS)
 def test_progress_callable_gets_non_decreasing_fractions_ending_at_one(call):
     seen = []
-    CALLS[call](M, **grid_kw(30, 20, 40, 6), progress=lambda f: seen.append(f))
+    CALLS[call](M, **grid_kw(30, 20, 40, 6), progress=seen.append)
     _fractions_ok(seen)
 
 

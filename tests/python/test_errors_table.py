@@ -1,0 +1,2210 @@
+"""The `## Python` table of docs/errors.md, row by row.
+
+Every row `| P-n | entry points | bad input | outcome |` has a case registered under its id here, and every
+case has a row. The outcome column is `raises <Type>: "<fragment>"` or `converted: <what happens>`:
+
+- a `raises` case returns the calls to make (zero-argument callables, one per entry point and bad value
+  the row names); each must raise <Type> with <fragment> in its message. `named(pattern, ...)` adds a
+  check of the message for that call alone (the element, the argument);
+- a `converted` case asserts the conversion itself, against an independent computation.
+
+A completeness test introspects the public API and requires every entry point in the entry-point column
+of some row.
+"""
+
+import contextlib
+import inspect
+import io
+import math
+import re
+import tempfile
+from pathlib import Path
+
+import asmkin
+import numpy as np
+import oracles
+import pytest
+from asmkin import (
+    Articulation,
+    Axis,
+    ChainLengths,
+    Cylinder,
+    CylinderLinkage,
+    CylinderSpec,
+    FrontPitchGeometry,
+    Joint,
+    JointAngles,
+    LimitKind,
+    Mechanism,
+    Mode,
+    PlanarPose,
+    RangeLimit,
+    RearPitchGeometry,
+    RearPose,
+    RollLimits,
+    SteerGeometry,
+    cli,
+    design,
+    paper,
+    plotting,
+    reproduce,
+    transmission_plot,
+)
+
+TABLE = Path(__file__).resolve().parents[2] / "docs" / "errors.md"
+ROW = re.compile(r"^\|\s*(P-\d+)\s*\|(.*)\|(.*)\|(.*)\|\s*$")
+RAISES = re.compile(r'^raises (\w+): "(.+)"$')
+
+M = oracles.local_mechanism()
+SPEC_D = CylinderSpec(0.150, 0.053, 0.040, 0.020)  # with bore and rod diameters
+MD = M.replace(cylinder=SPEC_D)
+# A position target inside the reach: where O5 sits at joint angles well inside the ranges.
+REACHABLE = tuple(M.front_center(0.1, 0.1, 0.1, 0.1))
+NON_FINITE = (math.nan, math.inf, -math.inf)
+ANGLES = ("theta_r", "phi", "psi", "theta_f")
+Z = 0.0
+
+
+def _cells(line):
+    # A cell may hold `\|`; split on the other bars.
+    return [c.replace("\\|", "|").strip() for c in re.split(r"(?<!\\)\|", line.strip())[1:-1]]
+
+
+def table_rows():
+    """{id: (entry points, bad input, outcome)} of the Python section."""
+    text = TABLE.read_text(encoding="utf-8")
+    section = text.split("## Python", 1)[1].split("\n## ", 1)[0]
+    rows = {}
+    for line in section.splitlines():
+        if line.startswith("| P-"):
+            cells = _cells(line)
+            assert len(cells) == 4, f"docs/errors.md: a Python row needs 4 cells: {line}"
+            assert cells[0] not in rows, f"docs/errors.md: {cells[0]} appears twice"
+            rows[cells[0]] = tuple(cells[1:])
+    return rows
+
+
+CASES = {}
+
+
+def case(row_id):
+    def register(f):
+        assert row_id not in CASES, f"{row_id} registered twice"
+        CASES[row_id] = f
+        return f
+
+    return register
+
+
+def named(pattern, f, *args, **kwargs):
+    """A call that must fail with a message matching `pattern` (besides the row's type and fragment)."""
+
+    def call():
+        try:
+            f(*args, **kwargs)
+        except Exception as e:
+            assert re.search(pattern, str(e)), f"{pattern!r} not in {str(e)!r}"
+            raise
+
+    call.label = f"{getattr(f, '__qualname__', f)}{args}{kwargs}"
+    return call
+
+
+def call(f, *args, **kwargs):
+    return named("", f, *args, **kwargs)
+
+
+# The batch methods of Mechanism that take the four joint angles, with their leading arguments.
+BATCH = (
+    (M.forward, ()),
+    (M.frames, ()),
+    (M.front_center, ()),
+    (M.point_in_rear, ((0.1, 0.0, 0.0),)),
+    (M.point_in_world, ((0.1, 0.0, 0.0),)),
+)
+# The batch methods with out= and threads=, and the shape of the result of one configuration.
+OUT_BATCH = (
+    (M.forward, (), (4, 4)),
+    (M.front_center, (), (3,)),
+    (M.point_in_rear, ((0.1, 0.0, 0.0),), (3,)),
+    (M.point_in_world, ((0.1, 0.0, 0.0),), (3,)),
+)
+
+
+def every_batch(value, position=0, **kwargs):
+    """Each batch method with `value` as the joint angle at `position` (others 0)."""
+    q = [Z] * 4
+    q[position] = value
+    return [call(f, *pre, *q, **kwargs) for f, pre in BATCH]
+
+
+# ---- transforms and chain --------------------------------------------------------------------------
+
+
+@case("P-1")
+def _():
+    return [named(rf"^angle = {v}: must be finite", asmkin.rot, "x", v) for v in NON_FINITE]
+
+
+@case("P-2")
+def _():
+    return [named(r"^axis = 'w'", asmkin.rot, "w", 0.1), named(r"^axis = 5", asmkin.rot, Axis(5), 0.1)]
+
+
+@case("P-3")
+def _():
+    out = []
+    for i, name in enumerate("xyz"):
+        for v in NON_FINITE:
+            args = [0.0, 0.0, 0.0]
+            args[i] = v
+            out.append(named(rf"^{name} = ", asmkin.trans, *args))
+    return out
+
+
+@case("P-4")
+def _():
+    fs = ((asmkin.T_1_2, "theta_r"), (asmkin.T_2_3, "phi"), (asmkin.T_3_4, "psi"), (asmkin.T_4_5, "theta_f"))
+    return [named(rf"^{n} = {v}:", f, 0.5, v) for f, n in fs for v in NON_FINITE]
+
+
+@case("P-5")
+def _():
+    fs = ((asmkin.T_1_2, "l1"), (asmkin.T_2_3, "l2"), (asmkin.T_3_4, "l3"), (asmkin.T_4_5, "l4"))
+    return [named(rf"^{n} = ", f, v, 0.1) for f, n in fs for v in (0.0, -0.5, math.nan, math.inf)]
+
+
+@case("P-6")
+def _():
+    c, q = M.chain, JointAngles()
+    bad = ((1.0, 2.0), np.zeros(7), np.zeros((2, 6)))
+    return [
+        call(f, *a, pose)
+        for pose in bad
+        for f, a in (
+            (asmkin.T_0_1, ()),
+            (asmkin.forward, (c, q)),
+            (asmkin.frames, (c, q)),
+            (asmkin.point_in_world, (c, q, (0.1, 0, 0))),
+        )
+    ]
+
+
+@case("P-7")
+def _():
+    out = []
+    for k, field in enumerate(("x1", "y1", "z1", "psi1", "theta1", "phi1")):
+        pose = [0.0] * 6
+        pose[k] = math.nan
+        out += [
+            named(rf"rear_pose\.{field} = nan", asmkin.T_0_1, pose),
+            named(rf"rear_pose\.{field}", asmkin.frames, M.chain, JointAngles(), pose),
+        ]
+    return out
+
+
+@case("P-8")
+def _():
+    return [call(asmkin.T_0_1, np.zeros(6, dtype=d)) for d in (bool, complex, object)] + [call(asmkin.T_0_1, "abcdef")]
+
+
+@case("P-9")
+def _():
+    out = [
+        named(rf"{f} = ", RearPose, **{f: v}) for f in ("x1", "y1", "z1", "psi1", "theta1", "phi1") for v in NON_FINITE
+    ]
+    out += [
+        named(rf"^RearPose\.{f} = ", setattr, RearPose(), f, math.nan)
+        for f in ("x1", "y1", "z1", "psi1", "theta1", "phi1")
+    ]
+    return out
+
+
+@case("P-10")
+def _():
+    out = []
+    for k in range(4):
+        for v in (0.0, -0.1, math.nan, math.inf):
+            args = [0.5] * 4
+            args[k] = v
+            out.append(named(rf"ChainLengths\.l{k + 1} = ", ChainLengths, *args))
+            out.append(named(rf"^ChainLengths\.l{k + 1} = ", setattr, ChainLengths(0.5, 0.5, 0.5, 0.5), f"l{k + 1}", v))
+    return out
+
+
+@case("P-11")
+def _():
+    out = []
+    for name in ANGLES:
+        for v in NON_FINITE:
+            out.append(named(rf"{name} = ", JointAngles, **{name: v}))
+            out.append(named(rf"^JointAngles\.{name} = ", setattr, JointAngles(), name, v))
+    return out
+
+
+@case("P-12")
+def _():
+    # pybind11 checks the declared types before the call: a str, None, an array or another class where a
+    # float, int, bool, enum or asmkin class is declared.
+    a = Articulation(MD, Mode.ACTIVE)
+    return [
+        call(JointAngles, "0.1"),
+        call(RearPose, x1="a"),
+        call(PlanarPose, "a"),
+        call(ChainLengths, 0.1, 0.2, 0.3),
+        call(CylinderSpec, "0.15", 0.05),
+        call(CylinderLinkage, "1", 0, 1),
+        call(SteerGeometry, 0.1, 0.1, 0.1, None),
+        call(RearPitchGeometry, *"abcde"),
+        call(FrontPitchGeometry, 0.1, [0.1], 0.1),
+        call(RollLimits, "a", 0.1),
+        call(RangeLimit, "steer_right", "min_length"),
+        call(asmkin.rot, "x", "a"),
+        call(asmkin.trans, "a", 0, 0),
+        call(asmkin.T_1_2, None, 0.0),
+        call(asmkin.forward, M.chain, "q"),
+        call(asmkin.frames, "c", JointAngles()),
+        call(asmkin.point_in_rear, M.chain, JointAngles(), (0.0, 0.0)),
+        call(asmkin.point_in_world, M.chain, 1, (0, 0, 0)),
+        call(asmkin.front_center, M.chain, "q"),
+        call(CylinderLinkage.from_pins, (1.0, 0.0, 0.0), (1.0, 0.0)),
+        call(Mechanism, M.chain, M.rear_pitch, M.rear_pitch, M.front_pitch, M.cylinder, M.roll_limits),
+        call(M.linkage, "steer_right"),
+        call(M.linkage, 0),
+        call(M.cylinder.contains, "x"),
+        call(M.joint_ranges().steer.contains, None),
+        call(asmkin.joint_of, 3),
+        call(asmkin.cylinders_of, "x"),
+        call(asmkin.cylinder_count, None),
+        call(asmkin.joint_limits, M, "phi"),
+        call(Articulation, "m"),
+        call(Articulation, M, "ACTIVE"),
+        call(setattr, a, "mode", 5),
+        call(a.command, phi="0.1"),
+        call(a.command, phi=np.array([0.1, 0.2])),
+        call(a.impose, psi="x"),
+        call(asmkin.cylinder_speed, M, "steer_right", 0.1, 1.0),
+        call(asmkin.pressure_torque, MD, "phi", 0.0, 1e5),
+        call(M.workspace_voxels, "a", 3, 3, 3),
+        call(M.orientation_ik, pitch=0.1, tolerance="a"),
+        call(M.position_ik, (1.4, 0, 0), tolerance=None),
+        call(M.nose_rise, 5, theta_r="a"),
+        call(design.pin_dimensions, "m"),
+        call(design.range_sensitivity, 3),
+        call(design.with_pin_dimensions, "m", np.ones(12)),
+        call(paper.printed.eq11_bc_squared, M.chain, 0.1),
+        call(paper.corrected.eq27_alpha2, M.steer),
+        call(asmkin.displaced_volume, "spec", 0.01),
+        call(asmkin.cylinder_force, None, 1.0, 1.0),
+    ]
+
+
+@case("P-13")
+def _():
+    c, q = M.chain, JointAngles()
+    out = [named(r"point", asmkin.point_in_rear, c, q, (v, 0.0, 0.0)) for v in NON_FINITE]
+    out += [named(r"point", asmkin.point_in_world, c, q, (0.0, 0.0, v)) for v in NON_FINITE]
+    return out
+
+
+# ---- cylinder type and linkages --------------------------------------------------------------------
+
+
+@case("P-14")
+def _():
+    out = []
+    for v in (0.0, -0.1, math.nan, math.inf):
+        out += [
+            named(r"CylinderSpec\.retracted_length = ", CylinderSpec, v, 0.05),
+            named(r"CylinderSpec\.stroke = ", CylinderSpec, 0.15, v),
+            named(r"^CylinderSpec\.retracted_length = ", setattr, CylinderSpec(0.15, 0.05), "retracted_length", v),
+            named(r"^CylinderSpec\.stroke = ", setattr, CylinderSpec(0.15, 0.05), "stroke", v),
+            named(r"CylinderSpec\.bore_diameter = ", CylinderSpec, 0.15, 0.05, v, 0.01),
+        ]
+    return out
+
+
+@case("P-15")
+def _():
+    spec = CylinderSpec(0.15, 0.05, 0.04, 0.02)
+    return [
+        call(CylinderSpec, 0.15, 0.05, 0.04),
+        call(CylinderSpec, 0.15, 0.05, None, 0.02),
+        call(setattr, spec, "rod_diameter", None),
+        call(setattr, CylinderSpec(0.15, 0.05), "bore_diameter", 0.04),
+    ]
+
+
+@case("P-16")
+def _():
+    return [
+        call(CylinderSpec, 0.15, 0.05, 0.02, 0.03),
+        call(CylinderSpec, 0.15, 0.05, 0.02, 0.02),
+        call(setattr, CylinderSpec(0.15, 0.05, 0.04, 0.02), "bore_diameter", 0.01),
+    ]
+
+
+@case("P-17")
+def _():
+    plain = CylinderSpec(0.15, 0.05)
+    return [
+        call(getattr, plain, "piston_area"),
+        call(getattr, plain, "annulus_area"),
+        call(asmkin.displaced_volume, plain, 0.01),
+        call(asmkin.cylinder_force, plain, 1e5, 0.0),
+        call(asmkin.pressure_torque, M, Joint.phi, 0.0, 1e5),
+        call(transmission_plot.transmission_data, M, pressure=1e5),
+    ]
+
+
+@case("P-18")
+def _():
+    # NaN lies in no interval: contains() is False, like `lo <= nan <= hi` in Python.
+    spec, r = M.cylinder, M.joint_ranges().steer
+    assert spec.contains(math.nan) is False and r.contains(math.nan) is False
+    assert spec.contains(spec.min_length) and r.contains(r.hi)  # the ends are inside, so False above is the NaN
+
+
+@case("P-19")
+def _():
+    out = []
+    for k in range(3):
+        for v in NON_FINITE:
+            args = [1.0, 0.1, 0.1]
+            args[k] = v
+            out.append(named(rf"^{('k0', 'kc', 'ks')[k]} = ", CylinderLinkage, *args))
+    out += [
+        named(r"fixed_pin", CylinderLinkage.from_pins, (math.nan, 0.0), (0.0, 0.1)),
+        named(r"moving_pin", CylinderLinkage.from_pins, (0.1, 0.0), (0.0, math.inf)),
+    ]
+    return out
+
+
+@case("P-20")
+def _():
+    return [
+        named(r"^k0 = -1: must be at least sqrt\(kc\^2 \+ ks\^2\) = 1", CylinderLinkage, -1.0, 0.0, 1.0),
+        call(CylinderLinkage, 1.0, 2.0, 0.5),
+    ]
+
+
+@case("P-21")
+def _():
+    return [
+        call(CylinderLinkage, 1.0, 0.5, 0.0),
+        call(CylinderLinkage.from_pins, (0.1, 0.0), (0.1, 0.0)),
+        call(CylinderLinkage.from_pins, (0.1, 0.0), (0.2, 0.0)),
+    ]
+
+
+LINKAGE_METHODS = (
+    ("length", "theta", 0.1),
+    ("length_squared", "theta", 0.1),
+    ("moment_arm", "theta", 0.1),
+    ("angle", "length", 0.17),
+)
+
+
+@case("P-22")
+def _():
+    L = M.linkage(Cylinder.steer_right)
+    out = []
+    for method, arg, ok in LINKAGE_METHODS:
+        for v in NON_FINITE:
+            out.append(named(rf"^{arg} = {v}: must be finite", getattr(L, method), v))
+            out.append(named(rf"^{arg}\[1\] = {v}: must be finite", getattr(L, method), np.array([ok, v])))
+    return out
+
+
+@case("P-23")
+def _():
+    L = M.linkage(Cylinder.front_pitch)
+    bad = (np.array([True]), np.array([1j]), np.array([0.1], dtype=object), "0.1", None)
+    return [
+        named(rf"^{arg}: expected real numbers", getattr(L, method), b)
+        for method, arg, _ in LINKAGE_METHODS
+        for b in bad
+    ]
+
+
+@case("P-24")
+def _():
+    L = M.linkage(Cylinder.steer_right)
+    return [
+        named(r"^length = 10:", L.angle, 10.0),
+        named(r"^length\[1\] = ", L.angle, np.array([0.17, L.min_length() / 2])),
+        call(L.angle, L.max_length() * (1 + 1e-9)),
+        call(L.angle, 1e300),
+    ]
+
+
+@case("P-25")
+def _():
+    L = M.linkage(Cylinder.steer_right)
+    return [named(r"^length = -0\.1", L.angle, -0.1), named(r"^length\[0\] = -1", L.angle, np.array([-1.0, 0.17]))]
+
+
+@case("P-26")
+def _():
+    makers = (
+        (SteerGeometry, 4, ("ab", "cd", "ge", "gf")),
+        (RearPitchGeometry, 5, ("ab", "af", "bc", "cd", "de")),
+        (FrontPitchGeometry, 3, ("ab", "bc", "ad")),
+    )
+    out = []
+    for cls, n, fields in makers:
+        for k, field in enumerate(fields):
+            for v in (0.0, -0.1, math.nan, math.inf):
+                args = [0.1] * n
+                args[k] = v
+                out.append(named(rf"{cls.__name__}\.{field} = ", cls, *args))
+                out.append(named(rf"^{cls.__name__}\.{field} = ", setattr, cls(*[0.1] * n), field, v))
+    return out
+
+
+@case("P-27")
+def _():
+    bad = ((0.1, 0.5), (-0.5, -0.1), (-4.0, 0.5), (-0.5, 4.0), (math.nan, 0.5), (-0.5, math.inf))
+    return [call(RollLimits, *b) for b in bad]
+
+
+@case("P-28")
+def _():
+    r = M.joint_ranges().steer
+    return [call(r.__getitem__, i) for i in (2, -3, 10**6)] + [call(M.roll_limits.__getitem__, i) for i in (2, -3)]
+
+
+@case("P-29")
+def _():
+    # pybind11 enums take any int; each entry point checks the value before using it.
+    sd = CylinderSpec(0.15, 0.053, 0.04, 0.02)
+    return [
+        call(M.linkage, Cylinder(7)),
+        call(asmkin.joint_of, Cylinder(9)),
+        call(asmkin.cylinders_of, Joint(9)),
+        call(asmkin.cylinder_count, Cylinder(7)),
+        call(asmkin.joint_limits, M, Joint(9)),
+        call(Articulation, M, Mode(9)),
+        call(setattr, Articulation(M), "mode", Mode(9)),
+        call(RangeLimit, Cylinder(7), LimitKind.min_length),
+        call(RangeLimit, Cylinder.steer_right, LimitKind(9)),
+        call(asmkin.cylinder_speed, M, Cylinder(7), 0.1, 1.0),
+        call(asmkin.joint_rate, M, Cylinder(7), 0.1, 1.0),
+        call(asmkin.joint_torque, M, Cylinder(7), 0.1, 1.0),
+        call(asmkin.pressure_torque, M.replace(cylinder=sd), Joint(9), 0.1, 1e5),
+        call(M.orientation_ik, pitch=0.1, policy=asmkin.PitchPolicy(9)),
+        call(design.joint_range, [(Cylinder(7), M.linkage(Cylinder.steer_right))], M.cylinder),
+    ]
+
+
+# ---- Mechanism -------------------------------------------------------------------------------------
+
+
+def parts(**changes):
+    p = dict(
+        chain=ChainLengths(*oracles.LOCAL_CHAIN),
+        steer=SteerGeometry(*oracles.LOCAL_STEER),
+        rear_pitch=RearPitchGeometry(*oracles.LOCAL_REAR),
+        front_pitch=FrontPitchGeometry(*oracles.LOCAL_FRONT),
+        cylinder=CylinderSpec(0.150, 0.053),
+        roll_limits=RollLimits(*oracles.LOCAL_ROLL),
+    )
+    p.update(changes)
+    return p
+
+
+@case("P-30")
+def _():
+    # rear: E = (0.13, 0.04), F = (-0.08, 0.06): |EF(0)| = sqrt(0.21^2 + 0.02^2) = 0.2110 > 0.203
+    bad_rear = RearPitchGeometry(0.08, 0.06, 0.15, 0.04, 0.02)
+    # front: |CD(0)| = sqrt(0.1^2 + 0.05^2) = 0.1118 < 0.150; steer: |BC(0)| = sqrt(0.12^2 + 0.02^2) < 0.150
+    bad_front, bad_steer = FrontPitchGeometry(0.1, 0.1, 0.05), SteerGeometry(0.1, 0.06, 0.06, 0.06)
+    m = Mechanism(**parts())
+    return [
+        named("of rear_pitch", Mechanism, **parts(rear_pitch=bad_rear)),
+        named("of front_pitch", Mechanism, **parts(front_pitch=bad_front)),
+        named("of steer_", Mechanism, **parts(steer=bad_steer)),
+        named("of steer_", Mechanism, **parts(cylinder=CylinderSpec(1.0, 0.01))),
+        named("of rear_pitch", m.replace, rear_pitch=bad_rear),
+        named("of steer_", setattr, m, "steer", bad_steer),
+        named("of front_pitch", setattr, m, "front_pitch", bad_front),
+        named("of steer_", setattr, m, "cylinder", CylinderSpec(1e300, 1e300)),
+        named("of steer_", m.replace, cylinder=CylinderSpec(0.01, 0.01)),
+    ]
+
+
+@case("P-31")
+def _():
+    m = Mechanism(**parts())
+    return [
+        named(r"RollLimits\.lo", Mechanism, **parts(roll_limits=(0.1, 0.5))),
+        named(r"RollLimits\.hi", Mechanism, **parts(roll_limits=(-0.1, 5.0))),
+        named(r"RollLimits\.lo", m.replace, roll_limits=(math.nan, 0.1)),
+        named(r"RollLimits\.lo", setattr, m, "roll_limits", (1.0, 2.0)),
+    ]
+
+
+@case("P-32")
+def _():
+    return [
+        call(Mechanism, **parts(roll_limits=(0.1, 0.2, 0.3))),
+        call(M.replace, roll_limits=[0.1]),
+        call(setattr, Mechanism(**parts()), "roll_limits", np.zeros((2, 2))),
+    ]
+
+
+@case("P-33")
+def _():
+    m = Mechanism(**parts())
+    return [
+        named(r"^chain: expected ChainLengths, got int", m.replace, chain=1),
+        named(r"^steer: expected SteerGeometry, got RearPitchGeometry", m.replace, steer=m.rear_pitch),
+        call(setattr, m, "chain", "x"),
+        call(setattr, m, "cylinder", 0.15),
+        call(setattr, m, "rear_pitch", None),
+    ]
+
+
+@case("P-34")
+def _():
+    return [call(M.replace, foo=1), call(M.replace, chain=M.chain, Steer=M.steer)]
+
+
+@case("P-35")
+def _():
+    out = []
+    for position, name in enumerate(ANGLES):
+        for v in NON_FINITE:
+            for check in (True, False):
+                q = [Z] * 4
+                q[position] = v
+                qa = [Z] * 4
+                qa[position] = np.array([0.0, v, 0.0])
+                for f, pre in BATCH:
+                    out.append(named(rf"^{name} = {v}", f, *pre, *q, check_limits=check))
+                    out.append(named(rf"^{name}\[1\] = {v}", f, *pre, *qa, check_limits=check))
+    for position, name in enumerate(("theta_r", "phi", "theta_f")):
+        for check in (True, False):
+            args = [Z] * 3
+            args[position] = math.nan
+            out.append(named(rf"^{name} = nan", M.cylinder_lengths, *args, check_limits=check))
+            args[position] = np.array([0.0, 0.0, math.inf])
+            out.append(named(rf"^{name}\[2\] = inf", M.cylinder_lengths, *args, check_limits=check))
+    return out
+
+
+@case("P-36")
+def _():
+    r = M.joint_ranges()
+    out = (
+        every_batch(r.rear_pitch.hi + 1e-9)
+        + every_batch(5.0, 1)
+        + every_batch(0.45, 2)
+        + every_batch(r.front_pitch.lo - 0.2, 3)
+    )
+    out += [
+        named(r"^theta_f\[3\] = .*front pitch range", M.forward, Z, Z, Z, np.array([0, 0, 0, r.front_pitch.lo - 0.2])),
+        named(r"^psi = 0\.45: outside the roll limits \[-0\.5, 0\.4\]", M.forward, Z, Z, 0.45, Z),
+        named(r"^phi = 5: outside the steer range", M.cylinder_lengths, Z, 5.0, Z),
+        named(r"^theta_r = -2:", M.cylinder_lengths, -2.0, Z, Z),
+    ]
+    return out
+
+
+@case("P-37")
+def _():
+    # check_limits=False: any finite angle, evaluated as the chain of eqs. (2)-(6) evaluates it.
+    q = (1e300, -3.5, 7.0, 1e10)
+    T = M.forward(*q, check_limits=False)
+    np.testing.assert_allclose(T, oracles.paper_frames(oracles.LOCAL_CHAIN, q)[-1], atol=1e-12)
+    np.testing.assert_allclose(M.front_center(*q, check_limits=False), T[:3, 3], atol=1e-12)
+    L = M.cylinder_lengths(3.0, 1.0, -2.0, check_limits=False)
+    np.testing.assert_allclose(L.front_pitch, oracles.front_length(oracles.LOCAL_FRONT, -2.0), rtol=1e-12)
+
+
+@case("P-38")
+def _():
+    out = [named(r"theta_r \(3,\), phi \(4,\)", f, *pre, np.zeros(3), np.zeros(4), Z, Z) for f, pre in BATCH]
+    out += [
+        named(r"point \(2, 3\)", M.point_in_rear, np.zeros((2, 3)), np.zeros(3), Z, Z, Z),
+        named(r"rear_pose \(2, 6\)", M.forward, np.zeros(3), Z, Z, Z, rear_pose=np.zeros((2, 6))),
+        call(M.cylinder_lengths, np.zeros(2), np.zeros(3), Z),
+        call(M.joint_angles, steer_right=np.full(2, 0.17), steer_left=np.full(3, 0.17)),
+        call(asmkin.orientation_from_ypr, np.zeros(2), np.zeros(3), 0.0),
+        call(M.orientation_ik, pitch=np.zeros(2), yaw=np.zeros(3)),
+        call(M.orientation_ik, pitch=np.zeros(2), theta_r=np.zeros(3)),
+        call(asmkin.cylinder_speed, M, Cylinder.steer_right, np.zeros(2), np.zeros(3)),
+        call(asmkin.joint_rate, M, Cylinder.front_pitch, np.zeros(2), np.zeros(3)),
+        call(asmkin.joint_torque, M, Cylinder.rear_pitch, np.zeros(2), np.zeros(3)),
+        call(asmkin.steer_torque, M, np.zeros(2), np.zeros(3), 0.0),
+        call(asmkin.cylinder_force, SPEC_D, np.zeros(2), np.zeros(3)),
+        call(asmkin.pressure_torque, MD, Joint.phi, np.zeros(2), np.zeros(3)),
+    ]
+    return out
+
+
+@case("P-39")
+def _():
+    e = np.array([])
+    cases = [
+        (M.forward(e, Z, Z, Z), (0, 4, 4)),
+        (M.frames(np.zeros((0, 3)), Z, Z, Z), (0, 3, 5, 4, 4)),
+        (M.front_center(e, Z, Z, Z), (0, 3)),
+        (M.point_in_rear(np.zeros((0, 3)), Z, Z, Z, Z), (0, 3)),
+        (M.point_in_world((0.1, 0, 0), e, Z, Z, Z), (0, 3)),
+        (M.cylinder_lengths(e, Z, Z).rear_pitch, (0,)),
+        (M.joint_angles(rear_pitch=e).theta_r, (0,)),
+        (asmkin.orientation_from_ypr(e, 0, 0), (0, 3, 3)),
+        (M.orientation_ik(np.zeros((0, 3, 3))).residual, (0,)),
+        (M.position_ik(np.zeros((0, 3))).residual, (0,)),
+        (M.turning_radius(e).rear, (0,)),
+        (M.linkage(Cylinder.steer_left).length(e), (0,)),
+        (asmkin.displaced_volume(SPEC_D, e).cap, (0,)),
+        (asmkin.cylinder_speed(M, Cylinder.steer_right, e, 1.0), (0,)),
+        (asmkin.pressure_torque(MD, Joint.theta_f, e, 1e5), (0,)),
+        (paper.corrected.eq11_bc_squared(M.steer, e), (0,)),
+    ]
+    for result, shape in cases:
+        assert isinstance(result, np.ndarray) and result.dtype == np.float64 and result.shape == shape
+
+
+@case("P-40")
+def _():
+    # Integer, unsigned, float16, float32 and big-endian inputs give exactly the result of their float64 values.
+    for dtype in (np.int8, np.int64, np.uint16, np.float16, np.float32, ">f8", np.longdouble):
+        raw = (
+            np.array([0, 1, 0], dtype=dtype)
+            if np.dtype(dtype).kind in "iu"
+            else np.array([0.0, 0.1, -0.1], dtype=dtype)
+        )
+        as64 = raw.astype(np.float64)
+        for f, pre in BATCH:
+            np.testing.assert_array_equal(
+                f(*pre, Z, Z, Z, raw, check_limits=False), f(*pre, Z, Z, Z, as64, check_limits=False)
+            )
+        np.testing.assert_array_equal(
+            M.cylinder_lengths(Z, Z, raw, check_limits=False), M.cylinder_lengths(Z, Z, as64, check_limits=False)
+        )
+        np.testing.assert_array_equal(
+            M.linkage(Cylinder.steer_right).length(raw), M.linkage(Cylinder.steer_right).length(as64)
+        )
+    big = np.array([2**64 - 1], dtype=np.uint64)  # the nearest double, 2^64
+    np.testing.assert_array_equal(
+        M.forward(big, Z, Z, Z, check_limits=False), M.forward(np.array([2.0**64]), Z, Z, Z, check_limits=False)
+    )
+    np.testing.assert_array_equal(M.forward(np.float32(0.1), Z, Z, Z), M.forward(float(np.float32(0.1)), Z, Z, Z))
+
+
+@case("P-41")
+def _():
+    bad = (
+        True,
+        np.array([True]),
+        1j,
+        np.array([0.0], dtype=object),
+        "0.1",
+        None,
+        np.array(["2020-01-01"], "datetime64[D]"),
+        np.array([1], "timedelta64[s]"),
+    )
+    out = []
+    for b in bad:
+        for position, name in enumerate(ANGLES):
+            q = [Z] * 4
+            q[position] = b
+            out += [named(rf"^{name}: expected real numbers", f, *pre, *q) for f, pre in BATCH]
+    out += [
+        named(r"^point:", M.point_in_rear, np.zeros(3, complex), Z, Z, Z, Z),
+        named(r"^rear_pose:", M.forward, Z, Z, Z, Z, rear_pose=np.zeros(6, bool)),
+        named(r"^theta_f:", M.cylinder_lengths, Z, Z, 1j),
+        named(r"^front_pitch:", M.joint_angles, front_pitch=True),
+        named(r"^yaw:", asmkin.orientation_from_ypr, 1j, 0, 0),
+        named(r"^target:", M.position_ik, np.ones(3, bool)),
+        named(r"^R:", M.orientation_ik, np.eye(3, dtype=complex)),
+        named(r"^phi:", M.turning_radius, 1j),
+        named(r"^delta_length:", asmkin.displaced_volume, SPEC_D, 1j),
+        named(r"^angle:", asmkin.joint_torque, M, Cylinder.front_pitch, "0", 1.0),
+        named(r"^dimensions:", design.with_pin_dimensions, M, np.ones(12, bool)),
+        named(r"^nominal:", design.perturbed_pin_dimensions, np.ones(12, complex), 0.0),
+        named(r"^phi:", paper.printed.eq14_rhs, M.steer, 1j),
+        named(r"^delta_cd:", paper.corrected.eq27_lhs, M.front_pitch, "x"),
+        named(r"^roll:", M.workspace, 3, 3, 3, roll=(0.1j, 0.2)),
+        named(r"^nose:", M.nose_rise, 5, nose=np.ones(3, bool)),
+        named(r"^t:", M.articulated_path, np.ones(3, complex), np.zeros(3)),
+        named(r"^rear_pose:", asmkin.T_0_1, np.zeros(6, complex)),
+    ]
+    return out
+
+
+@case("P-42")
+def _():
+    ragged = [[0.0], [0.0, 0.1]]
+    out = [
+        named(rf"^{name}: cannot be read", f, *pre, *[ragged if k == p else Z for k in range(4)])
+        for p, name in enumerate(ANGLES)
+        for f, pre in BATCH
+    ]
+    out += [
+        named(r"^theta:", M.linkage(Cylinder.rear_pitch).length, ragged),
+        named(r"^delta_length:", asmkin.displaced_volume, SPEC_D, ragged),
+        named(r"^target:", M.position_ik, [[1.4, 0, 0], [1.4, 0]]),
+    ]
+    return out
+
+
+@case("P-43")
+def _():
+    # Strided, reversed, Fortran-ordered and broadcast views read as their contiguous copies.
+    base = np.linspace(-0.2, 0.2, 24).reshape(4, 6)
+    views = (base[:, ::2], base[::-1, 1::2], np.asfortranarray(base[:, :3]), np.broadcast_to(base[0, :3], (4, 3)))
+    for v in views:
+        c = np.ascontiguousarray(v)
+        for f, pre in BATCH:
+            np.testing.assert_array_equal(f(*pre, v, v, v * 0.5, v), f(*pre, c, c, c * 0.5, c))
+        np.testing.assert_array_equal(M.point_in_rear(v, Z, Z, Z, Z), M.point_in_rear(c, Z, Z, Z, Z))
+        np.testing.assert_array_equal(M.cylinder_lengths(v, v, v), M.cylinder_lengths(c, c, c))
+        np.testing.assert_array_equal(
+            M.linkage(Cylinder.front_pitch).moment_arm(v), M.linkage(Cylinder.front_pitch).moment_arm(c)
+        )
+    R = asmkin.orientation_from_ypr(0.1, 0.2, 0.05)
+    big = np.zeros((6, 6))
+    big[::2, ::2] = R
+    np.testing.assert_array_equal(M.orientation_ik(big[::2, ::2]).residual, M.orientation_ik(R).residual)
+    np.testing.assert_array_equal(M.orientation_ik(np.asfortranarray(R)).joints, M.orientation_ik(R).joints)
+
+
+@case("P-44")
+def _():
+    out = [
+        named(r"^point: expected shape \(\.\.\., 3\)", f, p, Z, Z, Z, Z)
+        for f in (M.point_in_rear, M.point_in_world)
+        for p in ((0.0, 0.0), 0.0, np.zeros((2, 4)))
+    ]
+    out += [
+        named(r"^rear_pose: expected shape \(\.\.\., 6\)", f, *pre, Z, Z, Z, Z, rear_pose=(0.0, 0.0, 0.0))
+        for f, pre in (BATCH[0], BATCH[1], BATCH[4])
+    ]
+    out += [named(r"^target: expected shape", M.position_ik, (0.0, 0.0))]
+    return out
+
+
+@case("P-45")
+def _():
+    return [
+        named(r"^point\[1\]\[1\] = nan", M.point_in_rear, np.array([[0.0, 0, 0], [0, math.nan, 0]]), Z, Z, Z, Z),
+        named(r"^point\[2\] = inf", M.point_in_rear, (0.0, 0.0, math.inf), Z, Z, Z, Z),
+        named(r"^point\[0\] = -inf", M.point_in_world, (-math.inf, 0.0, 0.0), Z, Z, Z, Z),
+        named(
+            r"^rear_pose\[1\]\.z1 = inf",
+            M.forward,
+            Z,
+            Z,
+            Z,
+            Z,
+            rear_pose=np.array([[0.0] * 6, [0, 0, math.inf, 0, 0, 0]]),
+        ),
+        named(r"^rear_pose\.phi1 = nan", M.forward, Z, Z, Z, Z, rear_pose=np.array([0, 0, 0, 0, 0, math.nan])),
+        named(r"^rear_pose\.x1 = nan", M.point_in_world, (0.1, 0, 0), Z, Z, Z, Z, rear_pose=(math.nan, 0, 0, 0, 0, 0)),
+        named(r"^rear_pose\.psi1 = inf", M.frames, Z, Z, Z, Z, rear_pose=(0, 0, 0, math.inf, 0, 0)),
+    ]
+
+
+@case("P-46")
+def _():
+    return [
+        named(r"wrong shape; expected .* shape " + re.escape(str((2, *core))), f, *pre, np.zeros(2), Z, Z, Z, out=o)
+        for f, pre, core in OUT_BATCH
+        for o in (np.zeros(5), np.zeros((3, *core)), np.zeros(core))
+    ]
+
+
+@case("P-47")
+def _():
+    return [
+        named(r"dtype " + str(np.dtype(d)), f, *pre, Z, Z, Z, Z, out=np.zeros(core, dtype=d))
+        for f, pre, core in OUT_BATCH
+        for d in (np.float32, np.int64, np.complex128)
+    ]
+
+
+@case("P-48")
+def _():
+    def strided(core):
+        return np.zeros((*core[:-1], 2 * core[-1]))[..., ::2]
+
+    return [call(f, *pre, Z, Z, Z, Z, out=strided(core)) for f, pre, core in OUT_BATCH] + [
+        call(f, *pre, Z, Z, Z, Z, out=np.zeros(core, order="F") if len(core) > 1 else strided(core)[::-1])
+        for f, pre, core in OUT_BATCH
+    ]
+
+
+@case("P-49")
+def _():
+    def readonly(core):
+        a = np.zeros(core)
+        a.setflags(write=False)
+        return a
+
+    return [call(f, *pre, Z, Z, Z, Z, out=readonly(core)) for f, pre, core in OUT_BATCH]
+
+
+@case("P-50")
+def _():
+    return [
+        named(r"got " + type(o).__name__, f, *pre, Z, Z, Z, Z, out=o)
+        for f, pre, core in OUT_BATCH
+        for o in ([[0.0] * 4] * 4, 0.0, "out")
+    ]
+
+
+@case("P-51")
+def _():
+    return [
+        named(rf"^threads = {t}:", f, *pre, Z, Z, Z, Z, threads=t)
+        for f, pre, _ in OUT_BATCH
+        for t in (0, -1, 1025, 10**30)
+    ]
+
+
+@case("P-52")
+def _():
+    return [
+        named(r"got " + type(t).__name__, f, *pre, Z, Z, Z, Z, threads=t)
+        for f, pre, _ in OUT_BATCH
+        for t in (2.0, True, "2", np.float64(2))
+    ]
+
+
+@case("P-53")
+def _():
+    q = np.linspace(-0.1, 0.1, 7)
+    for f, pre, _ in OUT_BATCH:
+        np.testing.assert_array_equal(f(*pre, q, q, q, q, threads=np.int64(2)), f(*pre, q, q, q, q, threads=2))
+        np.testing.assert_array_equal(f(*pre, q, q, q, q, threads=np.uint8(1)), f(*pre, q, q, q, q, threads=1))
+
+
+@case("P-54")
+def _():
+    out = []
+    for bad in (None, "no", 0, 1.0):
+        out += [call(f, *pre, Z, Z, Z, Z, check_limits=bad) for f, pre in BATCH]
+        out += [
+            call(M.cylinder_lengths, Z, Z, Z, check_limits=bad),
+            call(M.turning_radius, 0.1, check_limits=bad),
+            call(M.articulated_path, [0.0, 1.0], [0.0, 0.0], check_limits=bad),
+            call(asmkin.cylinder_speed, M, Cylinder.steer_right, 0.0, 1.0, check_limits=bad),
+            call(asmkin.joint_rate, M, Cylinder.steer_right, 0.0, 1.0, bad),
+            call(asmkin.joint_torque, M, Cylinder.steer_right, 0.0, 1.0, bad),
+            call(asmkin.steer_torque, M, 0.0, 1.0, 1.0, bad),
+            call(asmkin.pressure_torque, MD, Joint.phi, 0.0, 1e5, 1, bad),
+            call(M.workspace, 2, 2, 2, joints=bad),
+            call(M.workspace, 2, 2, 2, poses=bad),
+        ]
+    return out
+
+
+@case("P-55")
+def _():
+    # numpy.bool_ is a bool: check_limits=np.False_ is check_limits=False.
+    np.testing.assert_array_equal(
+        M.forward(3.0, Z, Z, Z, check_limits=np.False_), M.forward(3.0, Z, Z, Z, check_limits=False)
+    )
+
+
+@case("P-56")
+def _():
+    s = M.cylinder
+    out = [
+        named(rf"^{n} = 1: outside the stroke \[0\.15, 0\.203\] m", M.joint_angles, **{n: 1.0})
+        for n in ("steer_right", "steer_left", "rear_pitch", "front_pitch")
+    ]
+    out += [
+        named(r"^rear_pitch\[1\] = 0\.1:", M.joint_angles, rear_pitch=np.array([0.17, 0.1])),
+        call(M.joint_angles, front_pitch=s.max_length + 1e-9),
+    ]
+    return out
+
+
+@case("P-57")
+def _():
+    # out_of_stroke='nan': NaN exactly where the length is outside the stroke, the inverse elsewhere.
+    s = M.cylinder
+    lengths = np.array([s.min_length - 1e-6, 0.17, s.max_length + 1.0, math.inf])
+    r = M.joint_angles(rear_pitch=lengths, out_of_stroke="nan").theta_r
+    assert np.isnan(r[[0, 2, 3]]).all()
+    assert r[1] == M.linkage(Cylinder.rear_pitch).angle(0.17)
+
+
+@case("P-58")
+def _():
+    return [call(M.joint_angles, rear_pitch=0.17, out_of_stroke=p) for p in ("clip", "NaN", "")]
+
+
+@case("P-59")
+def _():
+    out = []
+    for n in ("steer_right", "steer_left", "rear_pitch", "front_pitch"):
+        for v in NON_FINITE:
+            out.append(named(rf"^{n} = ", M.joint_angles, **{n: v}))
+            out.append(named(rf"^{n}\[1\] = ", M.joint_angles, **{n: np.array([0.17, v])}))
+    out.append(
+        named(
+            r"^steer_left\[1\] = nan",
+            M.joint_angles,
+            steer_right=np.full(2, 0.1711724276862369),
+            steer_left=np.array([0.1711724276862369, math.nan]),
+        )
+    )
+    return out
+
+
+@case("P-60")
+def _():
+    # Both lengths inside the stroke and the steer range, but of phi = 0.1 and phi = -0.1.
+    right, left = M.cylinder_lengths(Z, 0.1, Z).steer_right, M.cylinder_lengths(Z, -0.1, Z).steer_left
+    same = M.cylinder_lengths(Z, 0.05, Z)
+    return [
+        call(M.joint_angles, steer_right=right, steer_left=left),
+        named(
+            r"\[1\]",
+            M.joint_angles,
+            steer_right=np.array([same.steer_right, right]),
+            steer_left=np.array([same.steer_left, left]),
+        ),
+    ]
+
+
+# ---- inverse kinematics and vehicle level ----------------------------------------------------------
+
+
+@case("P-61")
+def _():
+    return [
+        named(
+            rf"^{n}\[1\] = nan",
+            asmkin.orientation_from_ypr,
+            *[np.array([0.0, math.nan]) if k == i else 0.0 for k in range(3)],
+        )
+        for i, n in enumerate(("yaw", "pitch", "roll"))
+    ] + [
+        named(r"^yaw = inf", asmkin.orientation_from_ypr, math.inf, 0, 0),
+        named(r"^pitch = nan", M.orientation_ik, pitch=math.nan),
+        named(r"^roll\[1\] = -inf", M.orientation_ik, roll=np.array([0.0, -math.inf])),
+        named(r"^R\[0, 0\] = nan", M.orientation_ik, np.full((3, 3), math.nan)),
+        named(r"^R\[0, 0\] = inf", M.orientation_ik, np.diag([math.inf, 1.0, 1.0])),
+    ]
+
+
+@case("P-62")
+def _():
+    return [call(M.orientation_ik, np.eye(4)), call(M.orientation_ik, np.eye(3)[:2]), call(M.orientation_ik, 1.0)]
+
+
+@case("P-63")
+def _():
+    return [
+        call(M.orientation_ik, 2 * np.eye(3)),
+        call(M.orientation_ik, np.zeros((3, 3))),
+        call(M.orientation_ik, np.ones((2, 3, 3))),
+    ]
+
+
+@case("P-64")
+def _():
+    return [call(M.orientation_ik, np.diag([1.0, 1.0, -1.0])), call(M.orientation_ik, -np.eye(3))]
+
+
+@case("P-65")
+def _():
+    return [call(M.orientation_ik), call(M.orientation_ik, policy="rear_only")]
+
+
+@case("P-66")
+def _():
+    return [call(M.orientation_ik, np.eye(3), yaw=0.1), call(M.orientation_ik, np.eye(3), roll=0.0)]
+
+
+@case("P-67")
+def _():
+    return [call(M.orientation_ik, pitch=0.1, policy=p) for p in ("foo", "MAX_MARGIN", "")]
+
+
+@case("P-68")
+def _():
+    return [call(M.orientation_ik, pitch=0.1, policy=p) for p in (3, 1.5, Mode.FLOAT)]
+
+
+@case("P-69")
+def _():
+    return [
+        named(r"needs theta_r", M.orientation_ik, pitch=0.1, policy="fixed_rear"),
+        named(r"only with policy 'fixed_rear'", M.orientation_ik, pitch=0.1, policy="rear_only", theta_r=0.0),
+        named(r"^theta_r = nan", M.orientation_ik, pitch=0.1, theta_r=math.nan),
+        named(r"^theta_r = 3: outside the rear pitch range", M.orientation_ik, pitch=0.1, theta_r=3.0),
+    ]
+
+
+@case("P-70")
+def _():
+    return [
+        call(f, tolerance=t)
+        for f in (lambda **k: M.orientation_ik(pitch=0.1, **k), lambda **k: M.position_ik((1.4, 0.0, 0.0), **k))
+        for t in (0.0, -1.0, 0.2, math.nan, math.inf)
+    ]
+
+
+@case("P-71")
+def _():
+    return [call(M.orientation_ik, pitch=0.1, unreachable=u) for u in ("x", "ignore")] + [
+        call(M.position_ik, (1.4, 0, 0), unreachable="x")
+    ]
+
+
+@case("P-72")
+def _():
+    out = [
+        named(r"^yaw/pitch/roll", M.orientation_ik, pitch=3.0),
+        named(r"^yaw/pitch/roll\[1\]", M.orientation_ik, yaw=np.array([0.0, 1.5])),
+    ]
+    out += [
+        named(r"^target = \(10, 0, 0\) m", M.position_ik, (10.0, 0.0, 0.0)),
+        named(r"^target\[1\]", M.position_ik, [list(REACHABLE), [0.0, 0.0, 5.0]]),
+    ]
+    return out
+
+
+@case("P-73")
+def _():
+    # unreachable='nearest': the nearest reachable solution, marked reachable False; it lies within the ranges.
+    sol = M.position_ik((10.0, 0.0, 0.0), unreachable="nearest")
+    assert not sol.reachable
+    reach = sum(oracles.LOCAL_CHAIN)  # fully stretched along x: l1 + l2 + l3 + l4
+    np.testing.assert_allclose(M.front_center(*sol.joints), [reach, 0.0, 0.0], atol=1e-9)
+    assert sol.residual == pytest.approx(10.0 - reach, abs=1e-9)
+    sol = M.orientation_ik(pitch=3.0, unreachable="nearest")
+    assert not sol.reachable and sol.residual > 1.0
+
+
+@case("P-74")
+def _():
+    return [
+        named(r"^target\[0\] = nan", M.position_ik, (math.nan, 0.0, 0.0)),
+        named(r"^target\[1\]", M.position_ik, np.array([list(REACHABLE), [0.0, math.inf, 0]])),
+        call(M.position_ik, (math.inf, 0.0, 0.0), unreachable="nearest"),
+    ]
+
+
+@case("P-75")
+def _():
+    return [
+        named(r"^phi = nan", M.turning_radius, math.nan),
+        named(r"^phi\[1\] = nan", M.turning_radius, [0.1, math.nan]),
+        named(r"^phi = inf", M.turning_radius, math.inf, check_limits=False),
+    ]
+
+
+@case("P-76")
+def _():
+    return [
+        named(r"^phi = 1: outside the steer range", M.turning_radius, 1.0),
+        named(r"^phi\[1\] = 1:", M.turning_radius, np.array([0.1, 1.0])),
+    ]
+
+
+@case("P-77")
+def _():
+    return [
+        named(r"^phi = 2:", M.turning_radius, 2.0, check_limits=False),
+        named(r"^phi\[1\] = -1\.6", M.turning_radius, np.array([0.1, -1.6]), check_limits=False),
+        named(r"^phi\[0\] = 1\.6", M.articulated_path, np.linspace(0, 1, 5), np.full(5, 1.6), check_limits=False),
+    ]
+
+
+T5, PHI5 = np.linspace(0.0, 1.0, 5), np.full(5, 0.1)
+
+
+@case("P-78")
+def _():
+    return [
+        named(r"^t\[2\] = 1: must be greater than t\[1\] = 2", M.articulated_path, [0.0, 2.0, 1.0], PHI5[:3]),
+        named(r"^t\[2\] = 1: must be greater", M.articulated_path, [0.0, 1.0, 1.0], PHI5[:3]),
+        named(r"^t\[1\] = nan", M.articulated_path, [0.0, math.nan, 1.0], PHI5[:3]),
+        named(r"^t\[1\] = inf", M.articulated_path, [0.0, math.inf], PHI5[:2]),
+    ]
+
+
+@case("P-79")
+def _():
+    return [
+        named(r"^t: expected a 1-D array, got shape \(2, 2\)", M.articulated_path, np.zeros((2, 2)), PHI5),
+        named(r"^t: expected a 1-D array, got shape \(\)", M.articulated_path, 1.0, PHI5),
+        named(r"^phi: expected a 1-D array", M.articulated_path, T5, 0.1),
+        named(r"^speed: expected a 1-D array", M.articulated_path, T5, PHI5, np.ones((5, 1))),
+        named(r"^start: expected a PlanarPose or \(x, y, heading\)", M.articulated_path, T5, PHI5, start=(0.0, 0.0)),
+    ]
+
+
+@case("P-154")
+def _():
+    return [
+        named(r"^t: 1 samples given, need at least 2", M.articulated_path, [0.0], PHI5[:1]),
+        named(r"^t: 0 samples", M.articulated_path, [], []),
+        named(r"^phi: 3 samples, need one per time \(5\)", M.articulated_path, T5, np.zeros(3)),
+        named(r"^speed: 3 values, need 1 or one per time \(5\)", M.articulated_path, T5, PHI5, np.ones(3)),
+    ]
+
+
+@case("P-155")
+def _():
+    return [
+        call(M.articulated_path, T5, lambda t: np.zeros(3)),
+        call(M.articulated_path, T5, lambda t: np.zeros((5, 2))),
+    ]
+
+
+@case("P-80")
+def _():
+    return [
+        named(r"^phi\[0\] = nan", M.articulated_path, T5, np.full(5, math.nan)),
+        named(r"^phi\[0\] = nan", M.articulated_path, T5, lambda t: np.full(5, math.nan)),
+        named(r"^phi\[0\] = 1: outside the steer range", M.articulated_path, T5, np.full(5, 1.0)),
+        named(r"^speed = nan", M.articulated_path, T5, PHI5, math.nan),
+        named(r"^start\.x = nan", M.articulated_path, T5, PHI5, start=(math.nan, 0.0, 0.0)),
+        named(r"^PlanarPose\.y = inf", PlanarPose, 0.0, math.inf),
+        named(r"^PlanarPose\.heading = nan", PlanarPose, heading=math.nan),
+    ]
+
+
+@case("P-81")
+def _():
+    return [
+        named(r"^substeps = 0: must lie in \[1, 10000\]", M.articulated_path, T5, PHI5, substeps=0),
+        named(r"^substeps = -3:", M.articulated_path, T5, PHI5, substeps=-3),
+        named(r"^substeps = 1000000:", M.articulated_path, T5, PHI5, substeps=10**6),
+        named(r"^substeps = 100000000000000000000:", M.articulated_path, T5, PHI5, substeps=10**20),
+        named(
+            r"^substeps = 20 with 10000000 samples",
+            M.articulated_path,
+            np.linspace(0, 1, 10**7),
+            np.zeros(10**7),
+            substeps=20,
+        ),
+    ]
+
+
+@case("P-82")
+def _():
+    return [
+        call(M.articulated_path, T5, PHI5, substeps=2.5),
+        call(M.articulated_path, T5, PHI5, substeps="10"),
+        call(M.articulated_path, T5, PHI5, substeps=True),
+        call(M.nose_rise, 5.0),
+        call(M.nose_rise, None),
+    ]
+
+
+@case("P-83")
+def _():
+    # numpy integers count as integers, and give what the same int gives.
+    a = M.articulated_path(T5, PHI5, substeps=np.int32(4))
+    np.testing.assert_array_equal(a.rear, M.articulated_path(T5, PHI5, substeps=4).rear)
+    np.testing.assert_array_equal(M.nose_rise(np.int64(7)).nose, M.nose_rise(7).nose)
+
+
+@case("P-84")
+def _():
+    # A phi callable that raises: its own exception, unchanged.
+    def boom(t):
+        raise ZeroDivisionError("division by zero in the steering profile")
+
+    return [call(M.articulated_path, T5, boom)]
+
+
+@case("P-85")
+def _():
+    return [
+        named(rf"^samples = {n}: must lie in \[2, 1000000\]", M.nose_rise, n)
+        for n in (0, 1, -1, 10**6 + 1, 10**12, 10**30)
+    ]
+
+
+@case("P-86")
+def _():
+    return [
+        named(r"^nose: expected a point \(3,\)", M.nose_rise, 5, nose=(0.0, 0.0)),
+        named(r"^nose: expected a point \(3,\)", M.nose_rise, 5, nose=np.zeros((2, 3))),
+    ]
+
+
+@case("P-156")
+def _():
+    return [
+        named(r"^nose\[0\] = nan", M.nose_rise, 5, nose=(math.nan, 0.0, 0.0)),
+        named(r"^theta_r = nan", M.nose_rise, 5, theta_r=math.nan),
+        named(r"^psi = -inf", M.nose_rise, 5, psi=-math.inf),
+    ]
+
+
+@case("P-157")
+def _():
+    return [
+        named(r"^theta_r = 3: outside the rear pitch range", M.nose_rise, 5, theta_r=3.0),
+        named(r"^phi = 1:", M.nose_rise, 5, phi=1.0),
+        named(r"^psi = 3: outside the roll limits", M.nose_rise, 5, psi=3.0),
+    ]
+
+
+# ---- workspace -------------------------------------------------------------------------------------
+
+WS = (M.workspace, M.workspace_bounds, lambda *a, **k: M.workspace_voxels(0.05, *a, **k))
+
+
+@case("P-87")
+def _():
+    out = []
+    for f in WS:
+        for k, name in enumerate(("n_steer", "n_rear", "n_front")):
+            for n in (0, -1, 2**24 + 1, 10**30):
+                args = [2, 2, 2]
+                args[k] = n
+                out.append(named(rf"^{name} = {n}: must be an integer from 1 to 16777216", f, *args))
+        out.append(named(r"^n_roll = 0:", f, 2, 2, 2, n_roll=0))
+    return out
+
+
+@case("P-88")
+def _():
+    return [
+        named(rf"^n_steer: expected an integer, got {type(n).__name__}", f, n, 2, 2)
+        for f in WS
+        for n in (2.0, True, "3", None, np.float64(3))
+    ] + [named(r"^threads: expected an integer, got float", f, 2, 2, 2, threads=2.0) for f in WS]
+
+
+@case("P-89")
+def _():
+    w = M.workspace(np.int64(3), np.uint8(2), np.int16(2))
+    assert w.shape == (2, 3, 1, 2)
+    np.testing.assert_array_equal(w.points, M.workspace(3, 2, 2).points)
+
+
+@case("P-90")
+def _():
+    # Checked before anything is allocated; the message gives the true size, even past 2^64 bytes.
+    return [
+        named(r"would need 56 GB", M.workspace, 1000, 1000, 1000),
+        named(r"would need 5\.6e\+10 GB", M.workspace, 10**6, 10**6, 10**6),
+        named(r"would need", M.workspace, 2**24, 2**24, 2**24, n_roll=2**24),
+        named(r"would need", plotting.fig11_data, n_steer=10**6, n_rear=10**6, n_front=10),
+        named(r"resolution = 1e-09 m needs", M.workspace_voxels, 1e-9, 3, 3, 3),
+        named(r"resolution = 5e-324 m needs inf voxels", M.workspace_voxels, 5e-324, 3, 3, 3),
+    ]
+
+
+@case("P-91")
+def _():
+    return [call(M.workspace_bounds, 10**7, 10**7, 10**7), call(M.workspace_voxels, 0.01, 2**24, 2**24, 2**24)]
+
+
+@case("P-92")
+def _():
+    return [named(r"^resolution = ", M.workspace_voxels, r, 3, 3, 3) for r in (0.0, -0.1, math.nan, math.inf)]
+
+
+@case("P-93")
+def _():
+    return [call(f, 2, 2, 2, by=b) for f in WS for b in ("x", "Cylinder", "")] + [
+        named(r"^by = 'x'", plotting.fig11_data, by="x")
+    ]
+
+
+@case("P-94")
+def _():
+    return [call(f, 2, 2, 2, n_roll=2, roll=r) for f in WS for r in ((-3.0, 0.1), (0.1, -0.1), (-0.1, 3.0))]
+
+
+@case("P-158")
+def _():
+    return [named(r"^roll\[0\] = nan", f, 2, 2, 2, n_roll=2, roll=(math.nan, 0.1)) for f in WS] + [
+        named(r"^roll\[1\] = inf", f, 2, 2, 2, n_roll=2, roll=(-0.1, math.inf)) for f in WS
+    ]
+
+
+@case("P-95")
+def _():
+    return [call(f, 2, 2, 2, roll=r) for f in WS for r in ((0.1,), (0.1, 0.2, 0.3), 0.1)]
+
+
+@case("P-96")
+def _():
+    return [
+        named(rf"^threads = {t}: must be an integer from 1 to 1024", f, 2, 2, 2, threads=t)
+        for f in WS
+        for t in (0, -2, 1025, 10**30)
+    ]
+
+
+@case("P-97")
+def _():
+    return [
+        named(r"wrong shape; expected .* shape \(8, 3\)", M.workspace, 2, 2, 2, out=np.zeros(s))
+        for s in ((5, 3), (8,), (8, 4))
+    ] + [
+        named(r"is not C-contiguous", M.workspace, 2, 2, 2, out=np.zeros((8, 6))[:, ::2]),
+        named(r"is not C-contiguous", M.workspace, 2, 2, 2, out=np.zeros((3, 8)).T),
+    ]
+
+
+@case("P-98")
+def _():
+    ro = np.zeros((8, 3))
+    ro.setflags(write=False)
+    return [named(r"is read-only", M.workspace, 2, 2, 2, out=ro)]
+
+
+@case("P-99")
+def _():
+    return [
+        named(r"dtype float32", M.workspace, 2, 2, 2, out=np.zeros((8, 3), np.float32)),
+        named(r"got list", M.workspace, 2, 2, 2, out=[[0.0] * 3] * 8),
+    ]
+
+
+@case("P-100")
+def _():
+    return [named(rf"got {type(p).__name__}", f, 2, 2, 2, progress=p) for f in WS for p in ("x", 1, 0.5)]
+
+
+@case("P-101")
+def _():
+    return [call(f, 2, 2, 2, progress=lambda fraction: False) for f in WS]
+
+
+@case("P-102")
+def _():
+    def boom(fraction):
+        raise ZeroDivisionError("division by zero in the progress callback")
+
+    return [call(f, 2, 2, 2, progress=boom) for f in WS]
+
+
+@case("P-103")
+def _():
+    w = M.workspace(2, 2, 2)
+    missing = Path(tempfile.gettempdir()) / "asmkin-no-such-dir" / "sub"
+    return [call(w.to_csv, missing / "w.csv"), call(w.to_npz, missing / "w.npz"), call(w.to_ply, missing / "w.ply")]
+
+
+@case("P-104")
+def _():
+    w = M.workspace(2, 2, 2)
+    return [call(w.to_csv, 5), call(w.to_npz, None), call(w.to_ply, 1.5)]
+
+
+# ---- modes and transmission ------------------------------------------------------------------------
+
+
+@case("P-105")
+def _():
+    return [
+        named(r"^command\(phi=0\.1\): not allowed in LOCK mode", Articulation(M).command, phi=0.1),
+        named(r"not allowed in FLOAT mode", Articulation(M, Mode.FLOAT).command, theta_f=0.1),
+        named(r"^impose\(phi=0\.1\): not allowed in LOCK mode", Articulation(M).impose, phi=0.1),
+        named(r"not allowed in ACTIVE mode", Articulation(M, Mode.ACTIVE).impose, theta_r=0.1),
+    ]
+
+
+@case("P-106")
+def _():
+    a = Articulation(M, Mode.ACTIVE)
+    return [
+        named(r"no target given", a.command),
+        named(r"no motion given", a.impose),
+        named(r"no motion given", Articulation(M, Mode.FLOAT).impose),
+    ]
+
+
+@case("P-107")
+def _():
+    a, f = Articulation(M, Mode.ACTIVE), Articulation(M, Mode.FLOAT)
+    return (
+        [
+            named(rf"^{n} = {v}", a.command, **{n: v})
+            for n in ("theta_r", "phi", "theta_f", "rear_pitch", "steer_right", "steer_left", "front_pitch")
+            for v in NON_FINITE
+        ]
+        + [named(rf"^{n} = {v}", f.impose, **{n: v}) for n in ANGLES for v in NON_FINITE]
+        + [named(r"^psi = nan", a.impose, psi=math.nan)]
+    )
+
+
+@case("P-108")
+def _():
+    a = Articulation(M, Mode.ACTIVE)
+    return [
+        named(r"^phi = 3: outside the steer \(phi\) range", a.command, phi=3.0),
+        named(r"^theta_f = -1:", a.command, theta_f=-1.0),
+        named(r"^rear_pitch = 1: outside the stroke \[0\.15, 0\.203\] m", a.command, rear_pitch=1.0),
+        named(r"^steer_left = 0\.1:", a.command, steer_left=0.1),
+    ]
+
+
+@case("P-109")
+def _():
+    a = Articulation(M, Mode.ACTIVE)
+    right, left = M.cylinder_lengths(Z, 0.1, Z).steer_right, M.cylinder_lengths(Z, -0.1, Z).steer_left
+    return [
+        call(a.command, steer_right=right, steer_left=left),
+        call(a.command, phi=-0.1, steer_right=right),
+        call(a.command, theta_f=0.1, front_pitch=float(M.cylinder_lengths(Z, Z, -0.1).front_pitch)),
+    ]
+
+
+@case("P-110")
+def _():
+    # FLOAT: an angle past a range end stops there and is reported; finite but huge angles too.
+    r = M.joint_ranges()
+    for value, end in ((1e300, r.steer.hi), (-1e300, r.steer.lo)):
+        a = Articulation(M, Mode.FLOAT)
+        res = a.impose(phi=value)
+        assert a.joints.phi == end and res.joints.phi == end
+        (stop,) = res.stops
+        assert stop.joint == Joint.phi and stop.requested == value and stop.reached == end
+    a = Articulation(M, Mode.LOCK)
+    assert a.impose(psi=5.0).joints.psi == M.roll_limits.hi
+
+
+@case("P-111")
+def _():
+    fs = (
+        (asmkin.cylinder_speed, (M, Cylinder.steer_right), ("angle", "joint_rate")),
+        (asmkin.joint_rate, (M, Cylinder.front_pitch), ("angle", "cylinder_speed")),
+        (asmkin.joint_torque, (M, Cylinder.rear_pitch), ("angle", "force")),
+        (asmkin.steer_torque, (M,), ("phi", "force_right", "force_left")),
+        (asmkin.cylinder_force, (SPEC_D,), ("cap_pressure", "rod_pressure")),
+        (asmkin.displaced_volume, (SPEC_D,), ("delta_length",)),
+        (asmkin.pressure_torque, (MD, Joint.theta_f), ("angle", "pressure")),
+    )
+    out = []
+    for f, pre, names in fs:
+        for k, name in enumerate(names):
+            for v in NON_FINITE:
+                args = [0.1] * len(names)
+                args[k] = np.array([0.1, v])
+                out.append(named(rf"^{name}\[1\] = {v}", f, *pre, *args))
+    return out
+
+
+@case("P-112")
+def _():
+    return [
+        named(r"^angle = 3: outside the steer \(phi\) range", asmkin.cylinder_speed, M, Cylinder.steer_right, 3.0, 1.0),
+        named(r"^angle\[1\] = 3:", asmkin.joint_rate, M, Cylinder.steer_left, np.array([0.1, 3.0]), 1.0),
+        named(r"^angle = -1:", asmkin.joint_torque, M, Cylinder.front_pitch, -1.0, 1.0),
+        named(r"^phi = 3:", asmkin.steer_torque, M, 3.0, 1.0, 1.0),
+        named(r"^angle = 1:", asmkin.pressure_torque, MD, Joint.theta_r, 1.0, 1e5),
+    ]
+
+
+@case("P-113")
+def _():
+    L = M.linkage(Cylinder.steer_right)
+    return [
+        named(r"dead centre", asmkin.joint_rate, M, Cylinder.steer_right, L.max_length_angle(), 1.0, check_limits=False)
+    ]
+
+
+@case("P-114")
+def _():
+    return [
+        named(r"^joint = psi: the roll is passive", asmkin.pressure_torque, MD, Joint.psi, 0.0, 1e5),
+        named(r"^joint = psi", asmkin.pressure_torque, MD, Joint.psi, np.zeros(3), 1e5),
+    ]
+
+
+@case("P-159")
+def _():
+    return [
+        named(r"^pressure = -1e\+05: must be >= 0", asmkin.pressure_torque, MD, Joint.phi, 0.0, -1e5),
+        named(r"^pressure\[1\] = -1:", asmkin.pressure_torque, MD, Joint.phi, 0.0, np.array([0.0, -1.0])),
+    ]
+
+
+@case("P-115")
+def _():
+    return [
+        named(rf"^direction = {d}: must be \+1", asmkin.pressure_torque, MD, Joint.phi, 0.0, 1e5, v)
+        for v, d in ((0, "0"), (0.5, "0.5"), (2, "2"), (-1.5, "-1.5"))
+    ]
+
+
+@case("P-116")
+def _():
+    return [
+        call(transmission_plot.transmission_data, MD),
+        call(transmission_plot.transmission_data, MD, pressure=1.0, force=1.0),
+    ]
+
+
+@case("P-117")
+def _():
+    td = transmission_plot.transmission_data
+    return [
+        named(r"^pressure = nan", td, MD, pressure=math.nan),
+        named(r"^pressure = -1", td, MD, pressure=-1.0),
+        named(r"^force = 0", td, MD, force=0.0),
+        named(r"^force = inf", td, MD, force=math.inf),
+        named(r"^samples = 1: must be an integer from 2 to 1000000", td, MD, force=1.0, samples=1),
+        named(r"^samples = 1000000000000:", td, MD, force=1.0, samples=10**12),
+    ]
+
+
+@case("P-118")
+def _():
+    td = transmission_plot.transmission_data
+    return [
+        named(r"^pressure: expected a real number, got str", td, MD, pressure="1"),
+        named(r"^samples: expected an integer, got float", td, MD, force=1.0, samples=2.0),
+        named(r"^mechanism: expected an asmkin\.Mechanism, got str", td, "m", force=1.0),
+        named(
+            r"^mechanism: expected an asmkin\.Mechanism, got str", transmission_plot.plot_transmission, "m", force=1.0
+        ),
+    ]
+
+
+# ---- design ----------------------------------------------------------------------------------------
+
+NOMINAL = design.pin_dimensions(M)
+
+
+@case("P-119")
+def _():
+    return [call(design.with_pin_dimensions, M, np.ones(n)) for n in (5, 13)] + [
+        call(design.with_pin_dimensions, M, np.ones((2, 12))),
+        call(design.perturbed_pin_dimensions, np.ones(11), 0.0),
+    ]
+
+
+@case("P-120")
+def _():
+    bad = NOMINAL.copy()
+    bad[9] = math.nan
+    neg = NOMINAL.copy()
+    neg[0] = -0.1
+    return [
+        named(r"SteerGeometry\.ab = -0\.1", design.with_pin_dimensions, M, neg),
+        named(r"FrontPitchGeometry\.ab = nan", design.with_pin_dimensions, M, bad),
+        named(r"^nominal\[front_pitch\.ab\] = nan", design.perturbed_pin_dimensions, bad, 1e-4),
+        named(r"^nominal\[steer\.ab\] = -0\.1", design.perturbed_pin_dimensions, neg, 0.0),
+    ]
+
+
+@case("P-121")
+def _():
+    L = M.linkage(Cylinder.steer_right)
+    return [
+        named(r"^cylinders: expected a sequence", design.joint_range, "x", M.cylinder),
+        named(r"^cylinders: expected a sequence", design.joint_range, 5, M.cylinder),
+        named(
+            r"^cylinders\[0\]: expected a \(Cylinder, CylinderLinkage\) pair", design.joint_range, [(1, 2)], M.cylinder
+        ),
+        named(
+            r"^cylinders\[1\]", design.joint_range, [(Cylinder.steer_right, L), (L, Cylinder.steer_left)], M.cylinder
+        ),
+    ]
+
+
+@case("P-166")
+def _():
+    return [call(design.joint_range, [], M.cylinder), call(design.joint_range, (), M.cylinder)]
+
+
+@case("P-122")
+def _():
+    return [call(design.joint_range, [(Cylinder.steer_right, CylinderLinkage(1.0, 0.0, 0.1))], M.cylinder)]
+
+
+@case("P-123")
+def _():
+    f, g = design.perturbed_pin_dimensions, design.monte_carlo_ranges
+    out = []
+    for t in (math.nan, -1e-4, math.inf):
+        out += [call(f, NOMINAL, t), call(g, M, t, samples=2), call(f, NOMINAL, {"rear_pitch.de": t})]
+    return out
+
+
+@case("P-124")
+def _():
+    return [
+        named(
+            r"^tolerances\[steer\.ab\] = 1: must be less than the nominal dimension 0\.1 m",
+            design.perturbed_pin_dimensions,
+            NOMINAL,
+            1.0,
+        ),
+        call(design.monte_carlo_ranges, M, {"front_pitch.ad": 10.0}, samples=2),
+    ]
+
+
+@case("P-125")
+def _():
+    f = design.perturbed_pin_dimensions
+    return [
+        named(r"^tolerances: expected a number, a mapping", f, NOMINAL, np.ones(3) * 1e-4),
+        named(r"^tolerances: unknown pin dimension 'foo'", f, NOMINAL, {"foo": 1e-4}),
+        named(r"^tolerances: expected a number, a mapping", f, NOMINAL, np.ones((12, 1))),
+    ]
+
+
+@case("P-164")
+def _():
+    f = design.perturbed_pin_dimensions
+    return [
+        named(r"^tolerances\[steer\.ab\]: expected a number", f, NOMINAL, {"steer.ab": "x"}),
+        named(r"^tolerances: keys must be", f, NOMINAL, {3.5: 1e-4}),
+    ]
+
+
+@case("P-126")
+def _():
+    f = design.perturbed_pin_dimensions
+    return [
+        named(r"^distribution = 'gauss': must be 'uniform' or 'normal'", f, NOMINAL, 1e-4, "gauss"),
+        named(r"^distribution: expected 12 values", f, NOMINAL, 1e-4, ["uniform"] * 3),
+        named(r"^distribution\[steer\.cd\] = 'x'", f, NOMINAL, 1e-4, {"steer.cd": "x"}),
+    ]
+
+
+@case("P-165")
+def _():
+    f = design.perturbed_pin_dimensions
+    return [call(f, NOMINAL, 1e-4, 3), call(f, NOMINAL, 1e-4, None)]
+
+
+@case("P-127")
+def _():
+    f, g = design.perturbed_pin_dimensions, design.monte_carlo_ranges
+    return [
+        named(r"^seed = -1: must be 0 to 2\*\*64 - 1", f, NOMINAL, 1e-4, seed=-1),
+        named(r"^seed = 18446744073709551616:", f, NOMINAL, 1e-4, seed=2**64),
+        named(r"^sample = -1:", f, NOMINAL, 1e-4, sample=-1),
+        named(r"^samples = 0: must be 1 to 10000000", g, M, 1e-4, samples=0),
+        named(r"^samples = 100000000:", g, M, 1e-4, samples=10**8),
+        named(r"^samples = 1000000000000000000000000000000:", g, M, 1e-4, samples=10**30),
+        named(r"^threads = 0: must be 1 to 1024", g, M, 1e-4, samples=2, threads=0),
+        named(r"^threads = 1000000000000000000000000000000:", g, M, 1e-4, samples=2, threads=10**30),
+        named(r"^seed = -1:", g, M, 1e-4, samples=2, seed=-1),
+    ]
+
+
+@case("P-128")
+def _():
+    f, g = design.perturbed_pin_dimensions, design.monte_carlo_ranges
+    return [
+        named(r"^seed: expected an integer, got float", f, NOMINAL, 1e-4, seed=1.5),
+        named(r"^samples: expected an integer, got float", g, M, 1e-4, samples=10.0),
+        named(r"^samples: expected an integer, got bool", g, M, 1e-4, samples=True),
+        named(r"^threads: expected an integer, got str", g, M, 1e-4, samples=2, threads="2"),
+    ]
+
+
+@case("P-129")
+def _():
+    sp = CylinderSpec.paper()
+    fs = (design.synthesize_steer, design.synthesize_rear_pitch, design.synthesize_front_pitch, design.synthesize)
+    return [named(r"^cylinder: expected an asmkin\.CylinderSpec, got str", f, "x") for f in fs] + [
+        named(r"^chain: expected an asmkin\.ChainLengths", design.synthesize, sp, chain=1),
+        named(r"^tolerance: expected a real number, got str", design.synthesize_front_pitch, sp, tolerance="a"),
+        named(r"^best_effort: expected True or False, got int", design.synthesize_front_pitch, sp, best_effort=1),
+        named(r"^target: expected a pair", design.synthesize_rear_pitch, sp, target="ab"),
+        named(r"^steer: expected None, phi_max", design.synthesize, sp, steer="x"),
+    ]
+
+
+@case("P-130")
+def _():
+    sp = CylinderSpec.paper()
+    s, r, fp = design.synthesize_steer, design.synthesize_rear_pitch, design.synthesize_front_pitch
+    return [
+        named(r"^phi_max = nan: must be finite", s, sp, phi_max=math.nan),
+        named(r"^phi_max = -0\.1: must lie in \(0, 1\.57079632679\) rad", s, sp, phi_max=-0.1),
+        named(r"^phi_max = 2\.0:", s, sp, phi_max=2.0),
+        named(r"^target = \(0\.1, 0\.2\): need lo < 0 < hi", r, sp, target=(0.1, 0.2)),
+        named(r"^target = \(-2\.0, 2\.0\): hi - lo = 4 rad must be less than pi", fp, sp, target=(-2.0, 2.0)),
+        named(r"^target\[0\] = nan", fp, sp, target=(math.nan, 0.5)),
+        named(r"^grid = 0\.0: must lie in \(0, 0\.29\] m", fp, sp, grid=0),
+        named(r"^grid = nan", fp, sp, grid=math.nan),
+        named(r"^grid = 1e-09 m with bounds = \(0\.01, 0\.3\) m gives 290000001 values", fp, sp, grid=1e-9),
+        named(r"^bounds = \(0\.3, 0\.1\): need 0 < lo < hi", fp, sp, bounds=(0.3, 0.1)),
+        named(r"^min_arm = -1\.0: must lie in \[0, inf\) m", fp, sp, min_arm=-1),
+        named(r"^tolerance = 0\.0: must lie in \(0, 3\.14159265359\) rad", fp, sp, tolerance=0),
+        named(r"^neutral_margin = 1\.0:", fp, sp, neutral_margin=1.0),
+    ]
+
+
+@case("P-131")
+def _():
+    sp = CylinderSpec.paper()
+    return [
+        named(
+            r"^synthesize_front_pitch: no design meets every constraint", design.synthesize_front_pitch, sp, min_arm=1.0
+        ),
+        named(r"^synthesize_steer: no design", design.synthesize_steer, sp, phi_max=1.5),
+    ]
+
+
+@case("P-132")
+def _():
+    sp = CylinderSpec.paper()
+    return [
+        named(r"synthesize\(\) got unexpected keyword argument\(s\) foo", design.synthesize, sp, foo=1),
+        call(design.synthesize_steer, sp, foo=1),
+    ]
+
+
+RS = design.range_sensitivity(M)
+
+
+@case("P-133")
+def _():
+    return [
+        named(r"^\"joint 'x': must be one of steer, rear_pitch, front_pitch", RS.__getitem__, ("x", "lo")),
+        named(r"^\"end 'mid'", RS.__getitem__, ("steer", "mid")),
+        named(r"^\"dimension 'foo'", RS.__getitem__, ("steer", "lo", "foo")),
+    ]
+
+
+@case("P-160")
+def _():
+    return [call(RS.__getitem__, k) for k in (1, "steer", ("steer",), ("steer", "lo", "steer.ab", 0))]
+
+
+@case("P-134")
+def _():
+    return [
+        named(r"^sigma = .*: must be non-negative and finite", RS.linear_std, v) for v in (-1.0, math.nan, math.inf)
+    ] + [named(r"^sigma: expected a number or 12 values", RS.linear_std, np.ones(n)) for n in (3, 13)]
+
+
+@case("P-161")
+def _():
+    return [
+        call(design.RangeSensitivity, np.ones(3), M.joint_ranges()),
+        call(design.RangeSensitivity, np.ones((3, 2, 11)), None),
+    ]
+
+
+@case("P-135")
+def _():
+    return [named(r"^sigma: expected real numbers", RS.linear_std, v) for v in ("a", 1j, np.ones(12, bool), None)]
+
+
+@case("P-136")
+def _():
+    mc = design.monte_carlo_ranges(M, 1e-4, samples=4)
+    return [
+        named(r"^\"joint 'x'", mc.joint, "x"),
+        named(r"^\"end 'mid'", mc.steer.end, "mid"),
+        named(r"^\"end 'x'", mc.rear_pitch.limit_counts, "x"),
+    ]
+
+
+@case("P-137")
+def _():
+    mc = design.monte_carlo_ranges(M, 1e-4, samples=4)
+    return [
+        named(rf"^bins = {b!r}: must be an integer in \[1, 10000\]", mc.plot, bins=b) for b in (0, 10**5, 2.5, True)
+    ]
+
+
+# ---- paper -----------------------------------------------------------------------------------------
+
+
+def paper_functions():
+    """(function, geometry, argument name or None) of asmkin.paper.printed and .corrected."""
+    geometry = {
+        "eq11": M.steer,
+        "eq12": M.steer,
+        "eq13": M.steer,
+        "eq14": M.steer,
+        "eq15": M.steer,
+        "eq16": M.steer,
+        "eq17": M.steer,
+        "eq23": M.rear_pitch,
+        "eq24": M.rear_pitch,
+        "eq27": M.front_pitch,
+    }
+    out = []
+    for ns in (paper.printed, paper.corrected):
+        for name in sorted(n for n in dir(ns) if n.startswith("eq")):
+            f = getattr(ns, name)
+            params = re.match(r"\w+\(([^)]*)\)", f.__doc__.splitlines()[0]).group(1).split(", ")
+            out.append((f, geometry[name[:4]], params[1].split(":")[0] if len(params) > 1 else None))
+    return out
+
+
+@case("P-138")
+def _():
+    out = []
+    for f, g, arg in paper_functions():
+        if arg is not None:
+            out += [named(rf"^{arg} = {v}: must be finite", f, g, v) for v in NON_FINITE]
+            out.append(named(rf"^{arg}\[1\] = nan", f, g, np.array([0.0, math.nan])))
+    return out
+
+
+@case("P-139")
+def _():
+    return [
+        named(rf"^{arg}: expected real numbers", f, g, b)
+        for f, g, arg in paper_functions()
+        if arg
+        for b in (1j, np.array([True]), "0.1")
+    ]
+
+
+# ---- plotting, reproduce, command line -------------------------------------------------------------
+
+DATA = (plotting.fig08_data, plotting.fig09_data, plotting.fig10_data)
+
+
+@case("P-140")
+def _():
+    return [
+        named(r"n must be an integer from 3 to 1000000, got", f, n=n)
+        for f in DATA
+        for n in (2, 0, -1, 5.5, math.nan, math.inf, 10**12, "5", True, None)
+    ]
+
+
+@case("P-141")
+def _():
+    for f in DATA:
+        np.testing.assert_array_equal(f(M, n=np.int64(7)).elongation, f(M, n=7).elongation)
+        np.testing.assert_array_equal(f(M, n=7.0).elongation, f(M, n=7).elongation)
+
+
+@case("P-142")
+def _():
+    return [
+        named(r"^m: expected an asmkin\.Mechanism or None, got str", f, "m") for f in (*DATA, plotting.fig11_data)
+    ] + [named(r"^m: expected", plotting.save_figures, tempfile.mkdtemp(), "m", stems=["fig08_steer"])]
+
+
+@case("P-143")
+def _():
+    d = plotting.fig11_data(n_steer=3, n_rear=3, n_front=3)
+    f = plotting.angles_below_horizontal
+    return [
+        named(r"^points: expected shape \(\.\.\., 3\), got \(3, 2\)", f, np.zeros((3, 2))),
+        named(r"^points: expected shape", f, 0.0),
+        named(r"^vertex: expected shape \(3,\), got \(2,\)", f, np.zeros((3, 3)), (0.0, 0.0)),
+        named(r"^vertex: expected shape", d.angles, (0.0, 0.0)),
+        named(r"^vertex: expected shape", d.extreme_points, (0.0,)),
+        named(r"^x: expected shape \(n,\), n >= 2", plotting.chord_deviation, np.array([1.0]), np.array([1.0])),
+        named(r"^x: expected shape", plotting.chord_deviation, np.array([]), np.array([])),
+        named(
+            r"^y: expected shape \(3,\) like x, got \(4,\)", plotting.chord_deviation, np.arange(3.0), np.arange(4.0)
+        ),
+    ]
+
+
+@case("P-144")
+def _():
+    d = plotting.fig11_data(n_steer=3, n_rear=3, n_front=3)
+    f = plotting.angles_below_horizontal
+    return [
+        named(r"^points = .*: must be finite", f, np.array([[math.nan, 0.0, 0.0]])),
+        named(r"^vertex = .*: must be finite", d.angles, (math.nan, 0.0, 0.0)),
+        named(r"^vertex = .*: must be finite", d.extreme_points, (0.0, math.inf, 0.0)),
+        named(r"^y = .*: must be finite", plotting.chord_deviation, np.arange(3.0), np.array([0.0, math.nan, 1.0])),
+    ]
+
+
+@case("P-162")
+def _():
+    return [
+        call(plotting.chord_deviation, np.zeros(3), np.arange(3.0)),
+        call(plotting.chord_deviation, [1.0, 2.0, 1.0], [0.0, 1.0, 2.0]),
+    ]
+
+
+@case("P-145")
+def _():
+    d = plotting.fig11_data(n_steer=3, n_rear=3, n_front=3)
+    return [
+        named(
+            r"^points: expected real numbers, got dtype complex128",
+            plotting.angles_below_horizontal,
+            np.zeros((2, 3), complex),
+        ),
+        named(r"^points: expected real numbers, got dtype <U3", plotting.angles_below_horizontal, "abc"),
+        named(r"^vertex: expected real numbers", d.extreme_points, "x"),
+        named(r"^x: expected real numbers", plotting.chord_deviation, ["a", "b"], [1.0, 2.0]),
+    ]
+
+
+@case("P-146")
+def _():
+    return [named(r"^unknown figure\(s\) \['fig99'\]", plotting.save_figures, tempfile.mkdtemp(), stems=["fig99"])]
+
+
+@case("P-147")
+def _():
+    with tempfile.NamedTemporaryFile(delete=False) as f:
+        pass
+    return [
+        call(plotting.save_figures, f.name, stems=["fig08_steer"]),
+        call(reproduce.write_tables, reproduce.range_table(M), Path(f.name)),
+    ]
+
+
+@case("P-148")
+def _():
+    return [
+        named(r"^path: expected a VehiclePath", asmkin.plot_path, "x"),
+        named(r"^rise: expected a NoseRise", asmkin.plot_nose_rise, 1),
+        named(r"^path: expected a VehiclePath", asmkin.plot_path, tuple(M.articulated_path(T5, PHI5))),
+    ]
+
+
+@case("P-149")
+def _():
+    return [call(reproduce.range_table, "m"), call(reproduce.range_table, None)]
+
+
+@case("P-163")
+def _():
+    return [call(reproduce.format_markdown, [])]
+
+
+@case("P-150")
+def _():
+    # A str path is a directory like a Path.
+    out = Path(tempfile.mkdtemp()) / "tables"
+    paths = reproduce.write_tables(reproduce.range_table(M), str(out))
+    assert paths == [out / "ranges.md", out / "ranges.csv"] and all(p.is_file() for p in paths)
+
+
+def run_cli(*argv):
+    out, err = io.StringIO(), io.StringIO()
+    with contextlib.redirect_stdout(out), contextlib.redirect_stderr(err):
+        status = cli.main(list(argv))
+    return status, out.getvalue(), err.getvalue()
+
+
+@case("P-151")
+def _():
+    # A file where the directory should be, or a directory below one: exit status 1 and one line on standard
+    # error that names --out and the reason; no traceback, nothing written.
+    with tempfile.NamedTemporaryFile(delete=False) as f:
+        pass
+    for out in (f.name, str(Path(f.name) / "sub")):
+        status, _, err = run_cli("reproduce", "--out", out, "--no-figures")
+        assert status == 1
+        assert err.startswith(f"asmkin reproduce: --out {out}: cannot write there: ") and err.count("\n") == 1
+        assert "Traceback" not in err
+    assert Path(f.name).read_bytes() == b""
+
+
+@case("P-152")
+def _():
+    status, out, err = run_cli("reproduce", "--out", "")
+    assert status == 2 and err == "asmkin reproduce: --out '': give a directory\n" and "wrote" not in out
+
+
+@case("P-153")
+def _():
+    return [call(run_cli, "nope"), call(run_cli), call(run_cli, "reproduce", "--figures")]
+
+
+# ---- the tests -------------------------------------------------------------------------------------
+
+EXCEPTIONS = {
+    "UnreachableError": asmkin.UnreachableError,
+    "ModeError": asmkin.ModeError,
+    "WorkspaceTooLargeError": asmkin.WorkspaceTooLargeError,
+    "WorkspaceCancelled": asmkin.WorkspaceCancelled,
+    "DesignInfeasibleError": design.DesignInfeasibleError,
+}
+
+
+def exception_type(name):
+    import builtins
+
+    t = EXCEPTIONS.get(name, getattr(builtins, name, None))
+    assert isinstance(t, type) and issubclass(t, BaseException), f"unknown exception type {name}"
+    return t
+
+
+ROWS = table_rows()
+
+
+def test_every_row_has_a_case_and_every_case_a_row():
+    assert ROWS, "docs/errors.md: no Python rows"
+    assert sorted(set(ROWS) - set(CASES)) == [], "rows without a case"
+    assert sorted(set(CASES) - set(ROWS)) == [], "cases without a row"
+
+
+@pytest.mark.parametrize("row_id", sorted(ROWS, key=lambda r: int(r[2:])))
+def test_row(row_id):
+    _entry, _bad, outcome = ROWS[row_id]
+    assert row_id in CASES, f"{row_id} has no case in {Path(__file__).name}"
+    raises = RAISES.match(outcome)
+    if raises:
+        kind, fragment = exception_type(raises.group(1)), raises.group(2)
+        calls = CASES[row_id]()
+        assert calls, f"{row_id}: the case makes no call"
+        for c in calls:
+            with pytest.raises(kind) as info:
+                c()
+            assert fragment in str(info.value), (
+                f"{row_id} {getattr(c, 'label', c)}: {fragment!r} not in {str(info.value)!r}"
+            )
+    else:
+        assert outcome.startswith("converted: "), (
+            f"{row_id}: outcome must be 'raises <Type>: \"...\"' or 'converted: ...'"
+        )
+        assert CASES[row_id]() is None, f"{row_id}: a converted case asserts, it returns nothing"
+
+
+# ---- completeness ----------------------------------------------------------------------------------
+
+# Public names that take no input a caller could get wrong, so no row is needed: the no-argument
+# factories and queries, the read-only fields of results, operators and representations.
+NO_INPUT = {
+    "Mechanism.reference",
+    "Mechanism.joint_ranges",
+    "Mechanism.min_turning_radius",
+    "CylinderSpec.paper",
+    "CylinderSpec.has_areas",
+    "CylinderLinkage.branch",
+    "CylinderLinkage.max_length_angle",
+    "CylinderLinkage.min_length_angle",
+    "CylinderLinkage.min_length",
+    "CylinderLinkage.max_length",
+    "CylinderLinkage.neutral_length",
+    "CylinderLinkage.direction",
+    "SteerGeometry.right_linkage",
+    "SteerGeometry.left_linkage",
+    "RearPitchGeometry.linkage",
+    "FrontPitchGeometry.linkage",
+    "WorkspaceVoxels.occupancy",
+    "WorkspaceVoxels.centers",
+    "Workspace.__len__",
+    "design.Synthesis.table",
+    "design.RangeSensitivity.table",
+    "design.RangeSamples.status_counts",
+    "design.ToleranceResult.linear_std",
+    "design.ToleranceResult.summary",
+    "plotting.Fig08Data.difference",
+    "plotting.PitchCurve.slope_variation",
+    "plotting.PitchCurve.nonlinearity",
+    "reproduce.figures_available",
+}
+# Read-only properties that raise for some values of their object (rows P-17), named in the table.
+RAISING_PROPERTIES = {"CylinderSpec.piston_area", "CylinderSpec.annulus_area"}
+# Result containers: built by the library from validated values (named tuples, result classes and
+# exceptions); their constructors are not entry points for user input.
+RESULTS = {
+    "ActuatedAngles",
+    "CylinderLengths",
+    "IKJoints",
+    "IKSolution",
+    "MinTurningRadius",
+    "NoseRise",
+    "TurningRadius",
+    "VehiclePath",
+    "OilVolume",
+    "OilVolumes",
+    "JointRanges",
+    "JointRange",
+    "JointStop",
+    "MotionResult",
+    "WorkspaceBounds",
+    "WorkspaceVoxels",
+    "Workspace",
+    "UnreachableError",
+    "ModeError",
+    "WorkspaceTooLargeError",
+    "WorkspaceCancelled",
+    "design.LinkageDesign",
+    "design.Synthesis",
+    "design.RangeSamples",
+    "design.ToleranceResult",
+    "design.DesignInfeasibleError",
+    "plotting.Fig08Data",
+    "plotting.Fig11Data",
+    "plotting.PitchCurve",
+    "reproduce.PaperRange",
+    "transmission_plot.TransmissionCurve",
+    "transmission_plot.TransmissionData",
+}
+
+
+def _public_members(cls):
+    """The methods (and an own __getitem__) and settable properties a class defines."""
+    names = []
+    for name, value in vars(cls).items():
+        if name.startswith("_") and name != "__getitem__":
+            continue
+        if isinstance(value, property):
+            if value.fset is not None:
+                names.append(name)
+        elif callable(value) or isinstance(value, (staticmethod, classmethod)):
+            names.append(name)
+    return names
+
+
+def _api(module, prefix, names):
+    out = set()
+    for name in names:
+        value = getattr(module, name)
+        qual = prefix + name
+        if inspect.ismodule(value):
+            continue
+        if isinstance(value, type):
+            enum = hasattr(value, "__members__") and not issubclass(value, BaseException)
+            if enum:
+                continue  # enums: their values are checked where an entry point takes one (P-29)
+            if qual not in RESULTS:
+                out.add(qual)
+            out |= {f"{qual}.{member}" for member in _public_members(value)}
+        elif callable(value):
+            out.add(qual)
+    return out
+
+
+def public_api():
+    api = _api(asmkin, "", [n for n in asmkin.__all__ if n not in ("design", "paper", "__version__")])
+    api |= _api(design, "design.", [n for n in design.__all__ if callable(getattr(design, n))])
+    api |= _api(asmkin.workspace, "", ["Workspace"])
+    data = (
+        "fig08_data",
+        "fig09_data",
+        "fig10_data",
+        "fig11_data",
+        "angles_below_horizontal",
+        "chord_deviation",
+        "save_figures",
+        "Fig08Data",
+        "Fig11Data",
+        "PitchCurve",
+    )
+    api |= _api(plotting, "plotting.", data)
+    api |= _api(transmission_plot, "transmission_plot.", transmission_plot.__all__)
+    api |= _api(reproduce, "reproduce.", ["range_table", "format_markdown", "write_tables", "figures_available"])
+    for ns in ("printed", "corrected"):
+        api |= {f"paper.{ns}.{n}" for n in dir(getattr(paper, ns)) if n.startswith("eq")}
+    api.add("asmkin reproduce")
+    return api - NO_INPUT
+
+
+def test_every_public_entry_point_has_a_row():
+    covered = set()
+    for entry, _, _ in ROWS.values():
+        covered |= set(re.findall(r"`([^`]+)`", entry))
+    missing = sorted(public_api() - covered)
+    assert missing == [], f"public entry points without a row in docs/errors.md: {missing}"
+    unknown = sorted(covered - public_api() - NO_INPUT - RAISING_PROPERTIES)
+    assert unknown == [], f"entry points in docs/errors.md that are not public API names: {unknown}"
