@@ -1,7 +1,10 @@
 #!/usr/bin/env bash
-# The test command (README): installs what a fresh Debian machine lacks, then runs every test:
-# the Catch2 suite through ctest, a C++ program built against the installed CMake package, pytest, and
-# the notebooks executed. Environment: ASMKIN_VENV (default .venv), ASMKIN_BUILD (default build/test).
+# The test command (README): installs what a fresh Debian machine lacks, then runs every test: the
+# format and lint checks (clang-format, ruff, mypy, clang-tidy), the Catch2 suite through ctest, a C++
+# program built against the installed CMake package, the Catch2 suite again under ASan + UBSan, the
+# libFuzzer targets for 60 s, pytest (hypothesis's "ci" profile) and the notebooks executed.
+# Environment: ASMKIN_VENV (default .venv), ASMKIN_BUILD (default build/test; the sanitizer, fuzz and
+# tidy builds go next to it: build/sanitize, build/fuzz, build/tidy).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 root=$PWD
@@ -9,9 +12,10 @@ venv=${ASMKIN_VENV:-.venv}
 build=${ASMKIN_BUILD:-build/test}
 
 # Debian packages: the compiler, Catch2 v2 and Eigen 3.4 (the pip build can do without a system Eigen;
-# the C++ package and its tests use this one).
+# the C++ package and its tests use this one); Clang 14 for libFuzzer (libclang-rt-14-dev), clang-format
+# and clang-tidy.
 missing=()
-for pkg in g++ catch2 libeigen3-dev; do
+for pkg in g++ catch2 libeigen3-dev clang-14 libclang-rt-14-dev clang-format-14 clang-tidy-14; do
   dpkg -s "$pkg" >/dev/null 2>&1 || missing+=("$pkg")
 done
 if [ ${#missing[@]} -gt 0 ]; then
@@ -28,6 +32,9 @@ python3 -m venv "$venv"
 python -m pip install -q --disable-pip-version-check cmake ninja
 python -m pip install -q --disable-pip-version-check ".[test]"
 
+# Formatting and lint first: they need no build and fail fast.
+scripts/lint.sh
+
 # C++: the Catch2 suite, then install the package and build examples/cpp against the installed copy.
 cmake -S . -B "$build" -G Ninja -DASMKIN_BUILD_TESTS=ON -DASMKIN_WARNINGS_AS_ERRORS=ON
 cmake --build "$build" --parallel 2
@@ -38,6 +45,13 @@ cmake -S examples/cpp -B "$build/example" -G Ninja -DCMAKE_PREFIX_PATH="$root/$b
 cmake --build "$build/example"
 "$build/example/asmkin_example"
 
-# Python tests, then every notebook executed (nbmake runs each as a test).
-python -m pytest tests/python -q
+# The Catch2 suite under ASan + UBSan, the fuzz targets for 60 s, clang-tidy (docs/reliability.md).
+parent=$(dirname "$build")
+scripts/sanitize.sh "$parent/sanitize"
+ASMKIN_FUZZ_BUILD="$parent/fuzz" scripts/fuzz.sh 60
+scripts/tidy.sh "$parent/tidy"
+
+# Python tests with hypothesis's "ci" profile (1000 examples a property; fails below 10^4 in all), then every
+# notebook executed (nbmake runs each as a test).
+ASMKIN_HYPOTHESIS_PROFILE=ci ASMKIN_HYPOTHESIS_MIN_EXAMPLES=10000 python -m pytest tests/python -q
 python -m pytest --nbmake notebooks -q

@@ -1,14 +1,20 @@
 """Shared fixtures and the hypothesis profiles of the asmkin Python tests.
 
-Profiles: "ci" (loaded when the environment variable CI is set) runs 1000 examples per property test;
-with the property tests of this suite that is well over 10^4 examples in total. "default" runs 60
-examples per property test, for a quick local run. ASMKIN_HYPOTHESIS_PROFILE overrides the choice.
+Profiles: "ci" runs 1000 examples per property test; with the property tests of this suite that is well
+over 10^4 examples in total (test_property_examples_in_the_ci_profile counts them). The test command
+(scripts/test.sh) selects it with ASMKIN_HYPOTHESIS_PROFILE=ci; the environment variable CI selects it
+too. "default" runs 60 examples per property test, for a quick local run.
+
+The examples each property test ran are counted and reported at the end of the run; with
+ASMKIN_HYPOTHESIS_MIN_EXAMPLES=<n> (the test command sets 10000) the run fails if it ran fewer in total.
 """
 
 from __future__ import annotations
 
+import functools
 import os
 import sys
+from collections import Counter
 from pathlib import Path
 
 import pytest
@@ -16,7 +22,7 @@ from hypothesis import HealthCheck, settings
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))
 
-import oracles  # noqa: E402
+import oracles
 
 settings.register_profile(
     "ci",
@@ -26,7 +32,46 @@ settings.register_profile(
     suppress_health_check=[HealthCheck.too_slow],
 )
 settings.register_profile("default", max_examples=60, deadline=None)
-settings.load_profile(os.environ.get("ASMKIN_HYPOTHESIS_PROFILE") or ("ci" if os.environ.get("CI") else "default"))
+PROFILE = os.environ.get("ASMKIN_HYPOTHESIS_PROFILE") or ("ci" if os.environ.get("CI") else "default")
+settings.load_profile(PROFILE)
+
+
+# Examples run by each property test, counted by wrapping the function hypothesis calls once per example
+# (`test.hypothesis.inner_test`, which hypothesis exposes for wrapping); shrinking runs count too.
+_examples: Counter = Counter()
+
+
+def pytest_collection_modifyitems(items):
+    for item in items:
+        handle = getattr(getattr(item, "obj", None), "hypothesis", None)
+        if handle is None or hasattr(handle.inner_test, "_asmkin_name"):
+            continue  # not a property test, or one of its parametrisations already wrapped
+        inner, name = handle.inner_test, item.nodeid.split("[")[0]
+
+        @functools.wraps(inner)
+        def counted(*args, _inner=inner, _name=name, **kwargs):
+            _examples[_name] += 1
+            return _inner(*args, **kwargs)
+
+        counted._asmkin_name = name  # type: ignore[attr-defined]
+        handle.inner_test = counted
+
+
+def pytest_terminal_summary(terminalreporter):
+    if _examples:
+        total = sum(_examples.values())
+        terminalreporter.write_line(
+            f"hypothesis: {total} examples in {len(_examples)} property tests "
+            f"(profile {PROFILE}, fewest {min(_examples.values())})"
+        )
+
+
+def pytest_sessionfinish(session):
+    minimum = int(os.environ.get("ASMKIN_HYPOTHESIS_MIN_EXAMPLES", "0"))
+    total = sum(_examples.values())
+    if total < minimum and session.exitstatus == 0:
+        session.exitstatus = pytest.ExitCode.TESTS_FAILED
+        print(f"\nhypothesis: {total} examples in total, fewer than ASMKIN_HYPOTHESIS_MIN_EXAMPLES = {minimum}")
 
 
 @pytest.fixture(scope="session")
