@@ -29,7 +29,8 @@ fi
 python3 -m venv "$venv"
 # shellcheck disable=SC1091
 . "$venv/bin/activate"
-python -m pip install -q --disable-pip-version-check cmake ninja
+# pybind11 too: scripts/tidy.sh configures the bindings outside pip's isolated build.
+python -m pip install -q --disable-pip-version-check cmake ninja "pybind11>=2.12"
 python -m pip install -q --disable-pip-version-check ".[test]"
 
 # Formatting and lint first: they need no build and fail fast.
