@@ -37,17 +37,26 @@ LOCAL_FRONT = (0.160, 0.120, 0.060)
 LOCAL_ROLL = (-0.5, 0.4)
 
 
+def local_parts(**changes):
+    """The keyword arguments of Mechanism for the local design, with `changes` replacing some of them."""
+    import asmkin
+
+    parts = dict(
+        chain=asmkin.ChainLengths(*LOCAL_CHAIN),
+        steer=asmkin.SteerGeometry(*LOCAL_STEER),
+        rear_pitch=asmkin.RearPitchGeometry(*LOCAL_REAR),
+        front_pitch=asmkin.FrontPitchGeometry(*LOCAL_FRONT),
+        cylinder=asmkin.CylinderSpec(0.150, 0.053),
+        roll_limits=asmkin.RollLimits(*LOCAL_ROLL),
+    )
+    parts.update(changes)
+    return parts
+
+
 def local_mechanism():
     import asmkin
 
-    return asmkin.Mechanism(
-        asmkin.ChainLengths(*LOCAL_CHAIN),
-        asmkin.SteerGeometry(*LOCAL_STEER),
-        asmkin.RearPitchGeometry(*LOCAL_REAR),
-        asmkin.FrontPitchGeometry(*LOCAL_FRONT),
-        asmkin.CylinderSpec(0.150, 0.053),
-        asmkin.RollLimits(*LOCAL_ROLL),
-    )
+    return asmkin.Mechanism(**local_parts())
 
 
 # --------------------------------------------------------------------------------------------------

@@ -500,17 +500,7 @@ def _():
 # ---- Mechanism -------------------------------------------------------------------------------------
 
 
-def parts(**changes):
-    p = dict(
-        chain=ChainLengths(*oracles.LOCAL_CHAIN),
-        steer=SteerGeometry(*oracles.LOCAL_STEER),
-        rear_pitch=RearPitchGeometry(*oracles.LOCAL_REAR),
-        front_pitch=FrontPitchGeometry(*oracles.LOCAL_FRONT),
-        cylinder=CylinderSpec(0.150, 0.053),
-        roll_limits=RollLimits(*oracles.LOCAL_ROLL),
-    )
-    p.update(changes)
-    return p
+parts = oracles.local_parts
 
 
 @case("P-30")

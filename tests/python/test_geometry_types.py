@@ -195,15 +195,7 @@ def test_joint_range_behaves_as_a_pair(mech):
 # ---- Mechanism ---------------------------------------------------------------------------------
 
 
-def parts():
-    return dict(
-        chain=ChainLengths(*oracles.LOCAL_CHAIN),
-        steer=SteerGeometry(*oracles.LOCAL_STEER),
-        rear_pitch=RearPitchGeometry(*oracles.LOCAL_REAR),
-        front_pitch=FrontPitchGeometry(*oracles.LOCAL_FRONT),
-        cylinder=CylinderSpec(0.150, 0.053),
-        roll_limits=RollLimits(*oracles.LOCAL_ROLL),
-    )
+parts = oracles.local_parts
 
 
 def test_mechanism_construction_and_fields():
