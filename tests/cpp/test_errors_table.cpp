@@ -75,6 +75,18 @@ WorkspaceGrid grid(std::size_t n_steer, std::size_t n_rear, std::size_t n_front,
     return g;
 }
 
+// Each paper function of geometry g refuses NaN and inf in its angle or Δ, naming the argument `arg`.
+template <class Geometry, std::size_t N>
+void check_non_finite_refused(const Geometry& g,
+                              const std::pair<double (*)(const Geometry&, double), const char*> (&functions)[N]) {
+    for (const auto& [function, arg] : functions) {
+        const auto f = function;  // a lambda captures no structured binding before C++20
+        const std::string name = arg;
+        ASMKIN_CHECK_THROWS_CONTAINING(f(g, nan), std::invalid_argument, name + " = nan: must be finite");
+        ASMKIN_CHECK_THROWS_CONTAINING(f(g, inf), std::invalid_argument, name + " = inf: must be finite");
+    }
+}
+
 // n neutral configurations for the batch calls, and room for n 4×4 outputs.
 struct Batch {
     explicit Batch(std::size_t n) : theta_r(n, 0.0), phi(n, 0.0), psi(n, 0.0), theta_f(n, 0.0), out(16 * n) {}
@@ -762,13 +774,7 @@ const std::map<std::string, std::function<void()>>& cases() {
                  {paper::corrected::eq11_bc_squared, "phi"}, {paper::corrected::eq12_ad_squared, "phi"},
                  {paper::corrected::eq14_lhs, "delta_bc"},   {paper::corrected::eq14_rhs, "phi"},
                  {paper::corrected::eq16_lhs, "delta_ad"},   {paper::corrected::eq16_rhs, "phi"}};
-             for (const auto& [function, arg] : functions) {
-                 const F f = function;  // a lambda captures no structured binding before C++20
-                 ASMKIN_CHECK_THROWS_CONTAINING(f(g, nan), std::invalid_argument,
-                                                std::string(arg) + " = nan: must be finite");
-                 ASMKIN_CHECK_THROWS_CONTAINING(f(g, inf), std::invalid_argument,
-                                                std::string(arg) + " = inf: must be finite");
-             }
+             check_non_finite_refused(g, functions);
              paper::printed::eq11_bc_squared(g, nan);
          }},
         {"C-163",
@@ -779,13 +785,7 @@ const std::map<std::string, std::function<void()>>& cases() {
                                                             {paper::corrected::eq23_lhs, "delta_ef"},
                                                             {paper::printed::eq23_rhs, "theta_r"},
                                                             {paper::corrected::eq23_rhs, "theta_r"}};
-             for (const auto& [function, arg] : functions) {
-                 const F f = function;  // a lambda captures no structured binding before C++20
-                 ASMKIN_CHECK_THROWS_CONTAINING(f(g, nan), std::invalid_argument,
-                                                std::string(arg) + " = nan: must be finite");
-                 ASMKIN_CHECK_THROWS_CONTAINING(f(g, inf), std::invalid_argument,
-                                                std::string(arg) + " = inf: must be finite");
-             }
+             check_non_finite_refused(g, functions);
              paper::printed::eq23_lhs(g, nan);
          }},
         {"C-164",
@@ -796,13 +796,7 @@ const std::map<std::string, std::function<void()>>& cases() {
                                                             {paper::corrected::eq27_lhs, "delta_cd"},
                                                             {paper::printed::eq27_rhs, "theta_f"},
                                                             {paper::corrected::eq27_rhs, "theta_f"}};
-             for (const auto& [function, arg] : functions) {
-                 const F f = function;  // a lambda captures no structured binding before C++20
-                 ASMKIN_CHECK_THROWS_CONTAINING(f(g, nan), std::invalid_argument,
-                                                std::string(arg) + " = nan: must be finite");
-                 ASMKIN_CHECK_THROWS_CONTAINING(f(g, inf), std::invalid_argument,
-                                                std::string(arg) + " = inf: must be finite");
-             }
+             check_non_finite_refused(g, functions);
              paper::printed::eq27_lhs(g, nan);
          }},
         {"C-165",
