@@ -545,8 +545,13 @@ void op_tolerance(const Mechanism& m, Input& in) {
     t[j].tolerance = in.real();
     const std::uint64_t seed = in.byte();
     if (flags & 8) {
-        const PinDimensions d = perturbed_pin_dimensions(pin_dimensions(m), t, seed, in.byte());
-        for (double v : d) REQUIRE(finite(v));
+        const PinDimensions d0 = pin_dimensions(m);
+        const PinDimensions d = perturbed_pin_dimensions(d0, t, seed, in.byte());
+        for (std::size_t k = 0; k < pin_dimension_count; ++k) {
+            REQUIRE(finite(d[k]));
+            // docs/errors.md N-6: a uniform draw never leaves ±tolerance, not even by rounding
+            if (t[k].distribution == Distribution::uniform) REQUIRE(std::abs(d[k] - d0[k]) <= t[k].tolerance);
+        }
         return;
     }
     const std::size_t samples = 1 + in.byte() % 4;

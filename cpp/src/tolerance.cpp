@@ -134,7 +134,13 @@ PinDimensions draw(const PinDimensions& nominal, const PinTolerances& tolerances
         const std::uint64_t position = (static_cast<std::uint64_t>(sample) * pin_dimension_count + j) * 2;
         const double u0 = unit(splitmix_at(key, position));
         if (t.distribution == Distribution::uniform) {
+            // nominal + t·(2u − 1) rounds to the nearest double, which can lie up to half an ulp of the
+            // dimension beyond ±t when t is below that ulp (t = 1.2e-17 on 0.1 m, found by hypothesis). The
+            // double next to it towards the nominal lies between the nominal and the exact sum, so inside;
+            // a loop rather than one step keeps |d − nominal| ≤ t true as computed even where d − nominal
+            // rounds (t > nominal/2). Draws that round inside are untouched.
             d[j] = nominal[j] + t.tolerance * (2.0 * u0 - 1.0);
+            while (std::abs(d[j] - nominal[j]) > t.tolerance) d[j] = std::nextafter(d[j], nominal[j]);
         } else {
             // Box–Muller with u0 moved into (0, 1] so that the logarithm is finite.
             const double u1 = unit(splitmix_at(key, position + 1));

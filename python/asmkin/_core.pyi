@@ -1634,7 +1634,7 @@ def perturbed_pin_dimensions(
     sample: int = 0,
 ) -> numpy.typing.NDArray[numpy.float64]:
     """
-    The pin dimensions (12,) [m] of Monte Carlo sample `sample` drawn about `nominal` (12,): uniform on ±tolerance, or normal with σ = tolerance/3. A function of (seed, sample) alone (SplitMix64 at a position given by the sample and the dimension), so monte_carlo_ranges row i equals this for sample=i.
+    The pin dimensions (12,) [m] of Monte Carlo sample `sample` drawn about `nominal` (12,): uniform on ±tolerance (abs(d - nominal) <= tolerance holds as computed), or normal with σ = tolerance/3. A function of (seed, sample) alone (SplitMix64 at a position given by the sample and the dimension), so monte_carlo_ranges row i equals this for sample=i.
     """
 
 def pin_dimensions(mechanism: Mechanism) -> numpy.typing.NDArray[numpy.float64]:

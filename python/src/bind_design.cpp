@@ -274,8 +274,9 @@ void bind_design(py::module_& m) {
         py::arg("nominal"), py::arg("tolerances"), py::arg("distribution") = "uniform", py::arg("seed") = 0,
         py::arg("sample") = 0,
         "The pin dimensions (12,) [m] of Monte Carlo sample `sample` drawn about `nominal` (12,): uniform on "
-        "±tolerance, or normal with σ = tolerance/3. A function of (seed, sample) alone (SplitMix64 at a position "
-        "given by the sample and the dimension), so monte_carlo_ranges row i equals this for sample=i.");
+        "±tolerance (abs(d - nominal) <= tolerance holds as computed), or normal with σ = tolerance/3. A function "
+        "of (seed, sample) alone (SplitMix64 at a position given by the sample and the dimension), so "
+        "monte_carlo_ranges row i equals this for sample=i.");
 
     m.def(
         "monte_carlo_ranges",

@@ -4,6 +4,7 @@
 // spread against the linear prediction, and argument validation.
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <functional>
 #include <limits>
@@ -191,7 +192,7 @@ TEST_CASE("perturbed pin dimensions: zero tolerance, bounds, moments, reproducib
             for (std::size_t j = 0; j < pin_dimension_count; ++j) {
                 x[j].push_back(d[j] - d0[j]);
                 if (dist == Distribution::uniform) {
-                    CHECK(std::abs(d[j] - d0[j]) <= t * (1 + 1e-12));
+                    CHECK(std::abs(d[j] - d0[j]) <= t);
                 }
             }
         }
@@ -210,6 +211,46 @@ TEST_CASE("perturbed pin dimensions: zero tolerance, bounds, moments, reproducib
     CHECK(perturbed_pin_dimensions(d0, all(t), 1, 99) == perturbed_pin_dimensions(d0, all(t), 1, 99));
     CHECK(perturbed_pin_dimensions(d0, all(t), 1, 99) != perturbed_pin_dimensions(d0, all(t), 2, 99));
     CHECK(perturbed_pin_dimensions(d0, all(t), 1, 99) != perturbed_pin_dimensions(d0, all(t), 1, 100));
+}
+
+TEST_CASE("perturbed pin dimensions: uniform tolerances below an ulp stay within the tolerance (N-6)", "[tolerance]") {
+    // d + t·(2u − 1) rounds to the nearest double, up to half an ulp past ±t when t is below an ulp. With t
+    // under the gap to both neighbours, d is the only double in [d − t, d + t]: every sample is d itself.
+    for (const auto& [name, m] : test_mechanisms()) {
+        INFO(name);
+        const PinDimensions d0 = pin_dimensions(m);
+        for (double f : {0.3, 0.51, 0.85, 0.999999}) {
+            INFO("tolerance " << f << " of the gap");
+            PinTolerances tol{};
+            for (std::size_t j = 0; j < pin_dimension_count; ++j) {
+                const double gap = std::min(std::nextafter(d0[j], 1.0) - d0[j], d0[j] - std::nextafter(d0[j], 0.0));
+                tol[j] = {f * gap, Distribution::uniform};
+            }
+            for (std::size_t i = 0; i < 500; ++i) {
+                if (perturbed_pin_dimensions(d0, tol, 0, i) != d0) FAIL("sample " << i << " left the nominal");
+            }
+            const MonteCarloRanges mc = monte_carlo_ranges(m, tol, 50, 0, 1);
+            for (std::size_t k = 0; k < mc.dimensions.size(); ++k) {
+                if (mc.dimensions[k] != d0[k % pin_dimension_count]) FAIL("monte carlo value " << k << " moved");
+            }
+        }
+        // From 1.5 gaps on, both neighbours appear, and still nothing lies outside.
+        PinTolerances tol{};
+        for (std::size_t j = 0; j < pin_dimension_count; ++j) {
+            const double gap = std::max(std::nextafter(d0[j], 1.0) - d0[j], d0[j] - std::nextafter(d0[j], 0.0));
+            tol[j] = {1.5 * gap, Distribution::uniform};
+        }
+        std::array<int, pin_dimension_count> above{}, below{};
+        for (std::size_t i = 0; i < 500; ++i) {
+            const PinDimensions d = perturbed_pin_dimensions(d0, tol, 3, i);
+            for (std::size_t j = 0; j < pin_dimension_count; ++j) {
+                if (std::abs(d[j] - d0[j]) > tol[j].tolerance) FAIL("sample " << i << " dimension " << j);
+                above[j] += d[j] > d0[j];
+                below[j] += d[j] < d0[j];
+            }
+        }
+        for (std::size_t j = 0; j < pin_dimension_count; ++j) CHECK((above[j] > 0 && below[j] > 0));
+    }
 }
 
 TEST_CASE("monte carlo: zero tolerance gives the nominal ranges exactly", "[tolerance]") {

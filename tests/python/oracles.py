@@ -274,3 +274,40 @@ def walk_range(geometry, joint, side, l_min=L_MIN, l_max=L_MAX, step=1e-3, limit
             return min(events, key=lambda e: abs(e[0]))
         t_prev = t
     raise AssertionError(f"{joint}: no limit within {limit} rad on side {side}")
+
+
+# --------------------------------------------------------------------------------------------------
+# The Monte Carlo sampler as docs/design.md specifies it, in Python integers and floats: SplitMix64
+# (Steele, Lea & Flood 2014) keyed by mix64(seed), output (12·sample + j)·2 + k, its top 53 bits as u,
+# a uniform deviation t·(2u − 1) with a sum rounded past ±t moved to the next double inward, and a normal
+# one by Box–Muller.
+
+_MASK64 = (1 << 64) - 1
+_GOLDEN_GAMMA = 0x9E3779B97F4A7C15
+
+
+def mix64(z):
+    """The SplitMix64 output function of a 64-bit state."""
+    z = ((z ^ (z >> 30)) * 0xBF58476D1CE4E5B9) & _MASK64
+    z = ((z ^ (z >> 27)) * 0x94D049BB133111EB) & _MASK64
+    return z ^ (z >> 31)
+
+
+def splitmix_unit(key, position):
+    """u ∈ [0, 1) from output number `position` (0-based) of the SplitMix64 stream starting at `key`."""
+    return (mix64((key + (position + 1) * _GOLDEN_GAMMA) & _MASK64) >> 11) * 2.0**-53
+
+
+def perturbed_dimension(nominal, tolerance, distribution, seed, sample, j):
+    """Dimension j of Monte Carlo sample `sample` about `nominal` [m]."""
+    if tolerance == 0.0:
+        return nominal
+    key, position = mix64(seed), (sample * 12 + j) * 2
+    u0 = splitmix_unit(key, position)
+    if distribution == "uniform":
+        d = nominal + tolerance * (2.0 * u0 - 1.0)
+        while abs(d - nominal) > tolerance:
+            d = math.nextafter(d, nominal)
+        return d
+    u1 = splitmix_unit(key, position + 1)
+    return nominal + tolerance / 3.0 * math.sqrt(-2.0 * math.log(1.0 - u0)) * math.cos(2.0 * math.pi * u1)

@@ -516,6 +516,61 @@ def test_monte_carlo_samples_are_the_perturbed_designs(seed, tolerance, distribu
                 assert code == 3 * int(limit.cylinder) + int(limit.kind)
 
 
+def test_the_splitmix_oracle_is_splitmix64():
+    # the first outputs of SplitMix64 from state 0 (Steele, Lea & Flood 2014; Vigna's splitmix64.c)
+    gamma = 0x9E3779B97F4A7C15
+    outputs = [oracles.mix64((k * gamma) % 2**64) for k in (1, 2, 3)]
+    assert outputs == [0xE220A8397B1DCDAF, 0x6E789E6AA1B965F4, 0x06C45D188009454F]
+
+
+@pytest.mark.parametrize("seed", [0, 1, 12345, 2**64 - 1])
+@pytest.mark.parametrize("sample", [0, 1, 999, 2**40 + 3])
+def test_perturbed_pins_follow_the_documented_generator(seed, sample):
+    """docs/design.md's generator, re-implemented in tests/python/oracles.py: uniform draws bit for bit
+    (two roundings, the same in Python), normal ones to the rounding of libm's log and cos."""
+    d0 = design.pin_dimensions(oracles.local_mechanism())
+    tol = np.linspace(1e-5, 1.2e-3, 12)
+    for distribution in ("uniform", "normal"):
+        got = design.perturbed_pin_dimensions(d0, tol, distribution, seed=seed, sample=sample)
+        expected = [
+            oracles.perturbed_dimension(float(d0[j]), float(tol[j]), distribution, seed, sample, j) for j in range(12)
+        ]
+        if distribution == "uniform":
+            np.testing.assert_array_equal(got, expected)
+        else:
+            np.testing.assert_allclose(got - d0, np.subtract(expected, d0), rtol=1e-12, atol=1e-18)
+
+
+def _gap(d0):
+    """The distance from each dimension to its nearer neighbouring double [m]."""
+    return np.minimum(np.nextafter(d0, np.inf) - d0, d0 - np.nextafter(d0, 0.0))
+
+
+@pytest.mark.parametrize("name", ["local", "reference"])
+def test_uniform_draws_below_an_ulp_stay_within_the_tolerance(name):
+    """docs/errors.md N-6: d + t(2u - 1) rounds to a double up to half an ulp beyond ±t when t is below an
+    ulp; the sampler moves it inward. With t under the gap to both neighbours, d itself is the only double
+    in [d - t, d + t], so every sample is the nominal; from 1.5 gaps up, the neighbours appear."""
+    m = oracles.local_mechanism() if name == "local" else Mechanism.reference()
+    d0 = design.pin_dimensions(m)
+    gap = _gap(d0)
+    # the case hypothesis found, seed 0: 0.1 m (local steer.ab) has neighbours 1.39e-17 m away
+    tolerances = [np.full(12, 1.1842193021309374e-17)] + [f * gap for f in (0.3, 0.51, 0.85, 0.999999)]
+    for tol in tolerances:
+        mc = design.monte_carlo_ranges(m, tol, "uniform", samples=400, seed=0, threads=1)
+        assert np.all(np.abs(mc.dimensions - d0) <= tol)
+        lone = tol < gap  # d0 the only double within ±tol
+        assert np.count_nonzero(lone) >= 6
+        np.testing.assert_array_equal(mc.dimensions[:, lone], np.broadcast_to(d0[lone], (400, np.count_nonzero(lone))))
+        np.testing.assert_array_equal(design.perturbed_pin_dimensions(d0, tol, seed=0, sample=7)[lone], d0[lone])
+    wide = np.maximum(np.nextafter(d0, np.inf) - d0, d0 - np.nextafter(d0, 0.0))
+    for f in (1.5, 2.7, 40.0):
+        mc = design.monte_carlo_ranges(m, f * wide, "uniform", samples=400, seed=3, threads=1)
+        dev = mc.dimensions - d0
+        assert np.all(np.abs(dev) <= f * wide)
+        assert np.all(np.any(dev > 0, axis=0)) and np.all(np.any(dev < 0, axis=0))
+
+
 def test_designs_without_a_range_are_reported():
     # reference rear pitch: l(0) = |E - F| with E - F = (bc - de + ab, cd - af) at θr = 0, so ±30 mm on ab
     # carries it past 0.203 m in some samples
