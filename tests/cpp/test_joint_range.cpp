@@ -110,6 +110,37 @@ TEST_CASE("joint_range: single cylinder ending at both stroke limits", "[joint_r
     CHECK(pin_length(pins_b, r.hi) == Approx(0.150).epsilon(1e-12));
 }
 
+TEST_CASE("joint_range: a stroke end at the branch's extreme length is a stroke limit at the dead centre (N-7)",
+          "[joint_range]") {
+    // pins_a is longest, √(0.025 + 0.015) = 0.2 m, at its dead centre θ = −π/2. A stroke ending exactly at
+    // the computed longest length reaches it there: the range ends at the dead centre, labelled by the
+    // stroke limit; the crossing of l = l_max moves off the dead centre as √Δc, so within
+    // √(2·2ε) ≈ 3e-8 rad (docs/errors.md N-3). An ulp longer stroke never reaches l_max: a dead centre.
+    const CylinderLinkage L = linkage_of(pins_a);
+    const double l_top = L.max_length();
+    CHECK(std::abs(l_top - 0.2) <= 2 * std::numeric_limits<double>::epsilon() * 0.2);
+    const double retracted = 0.15;
+    const CylinderSpec tie{retracted, l_top - retracted};  // l_top − 0.15 is exact (Sterbenz), so is the sum
+    REQUIRE(tie.max_length() == l_top);
+    const JointRange r = joint_range({{Cylinder::rear_pitch, L}}, tie);
+    CHECK(r.lo_limit == RangeLimit{Cylinder::rear_pitch, LimitKind::max_length});
+    CHECK(std::abs(r.lo + pi / 2) <= 3e-8);
+
+    const CylinderSpec longer{retracted, std::nextafter(l_top, 1.0) - retracted};
+    REQUIRE(longer.max_length() > l_top);
+    const JointRange d = joint_range({{Cylinder::rear_pitch, L}}, longer);
+    CHECK(d.lo_limit == RangeLimit{Cylinder::rear_pitch, LimitKind::dead_centre});
+    CHECK(d.lo == L.branch().lo);
+    CHECK(std::abs(d.lo + pi / 2) <= 1e-15);
+
+    const CylinderSpec shorter{retracted, std::nextafter(l_top, 0.0) - retracted};
+    const JointRange s = joint_range({{Cylinder::rear_pitch, L}}, shorter);
+    CHECK(s.lo_limit == RangeLimit{Cylinder::rear_pitch, LimitKind::max_length});
+    CHECK(s.lo >= d.lo);
+    CHECK(std::abs(s.lo + pi / 2) <= 3e-8);
+    CHECK(pin_length(pins_a, s.lo) == Approx(shorter.max_length()).epsilon(1e-14));
+}
+
 TEST_CASE("joint_range: two cylinders, the tighter end of each side wins", "[joint_range]") {
     const JointRange r =
         joint_range({{Cylinder::steer_right, linkage_of(pins_a)}, {Cylinder::steer_left, linkage_of(pins_b)}}, spec);

@@ -160,17 +160,42 @@ def test_every_range_end_is_a_stroke_limit_or_a_dead_centre(design):
             def slope(t):
                 return oracles.central_difference(lambda x: oracles.lengths_of(geometry, joint, x)[name], t, 1e-6)
 
+            def is_dead_centre(t):
+                return slope(t) == pytest.approx(0.0, abs=1e-8) and math.copysign(
+                    1.0, slope(t + side * 1e-5)
+                ) != math.copysign(1.0, slope(0.0))
+
             beyond = end + side * 1e-5
             if limit.kind == asmkin.LimitKind.min_length:
                 assert length == pytest.approx(l_min, abs=1e-10)
-                assert oracles.lengths_of(geometry, joint, beyond)[name] < l_min
+                # past the end the cylinder leaves the stroke, or, where l_min is its shortest length to
+                # rounding, the end is the dead centre too and the length turns back (docs/errors.md N-7)
+                assert oracles.lengths_of(geometry, joint, beyond)[name] < l_min or is_dead_centre(end)
             elif limit.kind == asmkin.LimitKind.max_length:
                 assert length == pytest.approx(l_max, abs=1e-10)
-                assert oracles.lengths_of(geometry, joint, beyond)[name] > l_max
+                assert oracles.lengths_of(geometry, joint, beyond)[name] > l_max or is_dead_centre(end)
             else:
                 assert limit.kind == asmkin.LimitKind.dead_centre
-                assert slope(end) == pytest.approx(0.0, abs=1e-8)
-                assert math.copysign(1.0, slope(beyond)) != math.copysign(1.0, slope(0.0))
+                assert is_dead_centre(end)
+
+
+def test_a_stroke_end_at_the_shortest_length_ends_at_the_dead_centre():
+    """docs/errors.md N-7, the design hypothesis found: the front pitch linkage scaled by 1.05 is shortest,
+    0.147 - 8.3e-18 m, at its dead centre; in doubles that is l_min = 0.147. The range ends there as a
+    min_length stop, within sqrt(2 dl^2 / R) = 1.5e-8 rad of the dead centre, and past it the length grows."""
+    front = (0.16799999999999998, 0.12599999999999997, 0.06299999999999999)
+    m = M.replace(front_pitch=asmkin.FrontPitchGeometry(*front), cylinder=asmkin.CylinderSpec(0.147, 0.046875))
+    ab, bc, ad = front
+    # the dead centre by hand: l^2 = k0 + kc cos + ks sin, shortest at theta = atan2(ks, kc) + pi
+    k0, kc, ks = ab**2 + ad**2 + bc**2, -2 * ad * bc, -2 * ab * ad
+    theta_dc = math.atan2(ks, kc) + math.pi
+    r = m.joint_ranges().front_pitch
+    assert r.hi_limit.kind == asmkin.LimitKind.min_length
+    assert r.hi == pytest.approx(theta_dc, abs=3e-8)
+    lengths = [oracles.front_length(front, r.hi + k * 1e-4) for k in (-1, 0, 1)]
+    assert lengths[0] > lengths[1] < lengths[2]
+    assert lengths[1] == pytest.approx(0.147, abs=1e-15)
+    assert math.sqrt(k0 - math.hypot(kc, ks)) == pytest.approx(0.147, abs=1e-16)
 
 
 def test_local_ranges_cover_every_limit_kind():
