@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "asmkin/detail/check.hpp"
+#include "asmkin/detail/joint_label.hpp"
 
 namespace asmkin {
 
@@ -16,19 +17,9 @@ namespace {
 // two steer lengths of Mechanism's joint_angles (batch.hpp).
 constexpr double agreement_tolerance = 1e-9;
 
-const char* joint_label(Joint joint) {
-    switch (joint) {
-        case Joint::theta_r: return "rear pitch";
-        case Joint::phi: return "steer";
-        case Joint::psi: return "roll";
-        case Joint::theta_f: return "front pitch";
-    }
-    throw std::invalid_argument("joint: unknown value " + std::to_string(static_cast<int>(joint)));
-}
-
 // "the front pitch joint theta_f"
 std::string joint_phrase(Joint joint) {
-    return std::string("the ") + joint_label(joint) + " joint " + to_string(joint);
+    return std::string("the ") + detail::joint_label(joint) + " joint " + to_string(joint);
 }
 
 // One named optional argument of command() or impose().
@@ -81,9 +72,9 @@ double resolve(const Mechanism& m, const JointTargets& t, double current) {
         if (std::abs(expected - *arg.value) > agreement_tolerance) {
             throw std::invalid_argument(
                 std::string(target_arg->name) + " = " + detail::format(*target_arg->value) + " and " + arg.name +
-                " = " + detail::format(*arg.value) + " describe different " + joint_label(t.joint) + " angles, " +
-                to_string(t.joint) + " = " + detail::format(*target) + " and " + detail::format(angle) + " rad: at " +
-                to_string(t.joint) + " = " + detail::format(*target) + " rad, " + arg.name + " is " +
+                " = " + detail::format(*arg.value) + " describe different " + detail::joint_label(t.joint) +
+                " angles, " + to_string(t.joint) + " = " + detail::format(*target) + " and " + detail::format(angle) +
+                " rad: at " + to_string(t.joint) + " = " + detail::format(*target) + " rad, " + arg.name + " is " +
                 detail::format(expected) + " m");
         }
     }

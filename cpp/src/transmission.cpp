@@ -6,6 +6,7 @@
 #include <utility>
 
 #include "asmkin/detail/check.hpp"
+#include "asmkin/detail/joint_label.hpp"
 
 namespace asmkin {
 
@@ -15,14 +16,10 @@ namespace {
 // arms are centimetres, and a range that ends at a dead centre reaches it only to rounding.
 constexpr double dead_centre_arm = 1e-12;
 
-const char* joint_label(Joint joint) {
-    switch (joint) {
-        case Joint::theta_r: return "rear pitch (theta_r) range";
-        case Joint::phi: return "steer (phi) range";
-        case Joint::psi: return "roll (psi) limits";
-        case Joint::theta_f: return "front pitch (theta_f) range";
-    }
-    throw std::invalid_argument("joint: unknown value " + std::to_string(static_cast<int>(joint)));
+// "rear pitch (theta_r) range", "roll (psi) limits": what an angle of `joint` must lie in.
+std::string joint_interval(Joint joint) {
+    return std::string(detail::joint_label(joint)) + " (" + to_string(joint) + ") " +
+           (joint == Joint::psi ? "limits" : "range");
 }
 
 // `name`: the caller's argument, "angle" or "phi".
@@ -98,7 +95,7 @@ void check_joint_angle(const Mechanism& m, Joint joint, double angle, const std:
     detail::require_finite(angle, name);
     const AngleInterval lim = joint_limits(m, joint);
     if (!(angle >= lim.lo && angle <= lim.hi)) {
-        throw std::domain_error(name + " = " + detail::format(angle) + ": outside the " + joint_label(joint) + " " +
+        throw std::domain_error(name + " = " + detail::format(angle) + ": outside the " + joint_interval(joint) + " " +
                                 detail::interval(lim.lo, lim.hi) + " rad");
     }
 }
