@@ -1,9 +1,13 @@
 """Shared fixtures and the hypothesis profiles of the asmkin Python tests.
 
-Profiles: "ci" runs 1000 examples per property test; with the property tests of this suite that is well
-over 10^4 examples in total (test_property_examples_in_the_ci_profile counts them). The test command
-(scripts/test.sh) selects it with ASMKIN_HYPOTHESIS_PROFILE=ci; the environment variable CI selects it
-too. "default" runs 60 examples per property test, for a quick local run.
+Profiles:
+  "ci"       1000 examples per property test, well over 10^4 in total, derandomized: the examples are a
+             function of the test and the hypothesis version (pinned in pyproject.toml), so a CI run
+             passes or fails on the code alone. The test command (scripts/test.sh) selects it with
+             ASMKIN_HYPOTHESIS_PROFILE=ci; the environment variable CI selects it too.
+  "explore"  the same count with fresh random examples each run (pytest --hypothesis-seed=N repeats one),
+             for looking for new counterexamples: docs/reliability.md records the runs and what they found.
+  "default"  60 random examples per property test, for a quick local run.
 
 The examples each property test ran are counted and reported at the end of the run; with
 ASMKIN_HYPOTHESIS_MIN_EXAMPLES=<n> (the test command sets 10000) the run fails if it ran fewer in total.
@@ -24,13 +28,9 @@ sys.path.insert(0, str(Path(__file__).resolve().parent))
 
 import oracles
 
-settings.register_profile(
-    "ci",
-    max_examples=1000,
-    deadline=None,
-    print_blob=True,
-    suppress_health_check=[HealthCheck.too_slow],
-)
+_THOROUGH = dict(max_examples=1000, deadline=None, print_blob=True, suppress_health_check=[HealthCheck.too_slow])
+settings.register_profile("ci", derandomize=True, database=None, **_THOROUGH)
+settings.register_profile("explore", **_THOROUGH)
 settings.register_profile("default", max_examples=60, deadline=None)
 PROFILE = os.environ.get("ASMKIN_HYPOTHESIS_PROFILE") or ("ci" if os.environ.get("CI") else "default")
 settings.load_profile(PROFILE)
