@@ -182,7 +182,12 @@ Evaluated evaluate_joint(std::size_t joint, const PinDimensions& d, const Cylind
         const double l0 = c.linkage.neutral_length();
         if (!(l0 > spec.min_length() && l0 < spec.max_length())) return {SampleStatus::neutral_outside_stroke, {}};
     }
-    return {SampleStatus::valid, joint_range(cylinders, spec)};
+    try {
+        return {SampleStatus::valid, joint_range(cylinders, spec)};
+    } catch (const std::invalid_argument&) {
+        // Inside the stroke by rounding only: a range end computes as 0 (joint_range.cpp, fuzz F10).
+        return {SampleStatus::neutral_outside_stroke, {}};
+    }
 }
 
 void resize(RangeSamples& r, std::size_t n) {

@@ -141,6 +141,44 @@ TEST_CASE("joint_range: a stroke end at the branch's extreme length is a stroke 
     CHECK(pin_length(pins_a, s.lo) == Approx(shorter.max_length()).epsilon(1e-14));
 }
 
+TEST_CASE("joint_range: a neutral length inside the stroke by rounding only is refused (N-8, fuzz F10)",
+          "[joint_range]") {
+    // l(0) = |(−0.15, 0.02) − (0.05, 0.07)| = √0.0425 m. A stroke ending one ulp above it leaves the joint
+    // |Δl / (dl/dθ)| ≈ 1e-16 rad on that side, below rounding: its end computed as 0 rad, which broke
+    // lo < 0 < hi. Such a neutral length is refused like one at the stroke end.
+    const Pins p{{-0.15, 0.02}, {0.05, 0.07}};
+    const CylinderLinkage L = linkage_of(p);
+    const double l0 = std::sqrt(0.0425);
+    CHECK(std::abs(L.neutral_length() - l0) <= 1e-16);
+    const double top = std::nextafter(L.neutral_length(), 1.0);
+    const CylinderSpec tight{0.1, top - 0.1};
+    REQUIRE(tight.max_length() == top);
+    const double dl = pin_dlsq(p, 0.0) / (2 * l0);  // dl/dθ at neutral [m/rad]
+    CHECK(std::abs((top - L.neutral_length()) / dl) < 1e-15);
+    ASMKIN_CHECK_THROWS_CONTAINING(joint_range({{Cylinder::front_pitch, L}}, tight), std::invalid_argument,
+                                   "neutral length of front_pitch = 0.206155281280883 m: must lie strictly inside "
+                                   "the stroke");
+    ASMKIN_CHECK_THROWS_CONTAINING(joint_range({{Cylinder::front_pitch, L}}, tight), std::invalid_argument,
+                                   "by more than rounding (it is at l_max = 0.20615528128088303 m to rounding: the");
+
+    // 2^20 ulps (3e-11 m) of stroke give a proper end, at Δl / (dl/dθ) to first order.
+    double far = L.neutral_length();
+    for (int i = 0; i < (1 << 20); ++i) far = std::nextafter(far, 1.0);
+    const CylinderSpec roomy{0.1, far - 0.1};
+    const JointRange r = joint_range({{Cylinder::front_pitch, L}}, roomy);
+    const double side_end = dl > 0 ? r.hi : r.lo;
+    CHECK(side_end == Approx((roomy.max_length() - L.neutral_length()) / dl).epsilon(1e-4));
+    CHECK((r.lo < 0.0 && 0.0 < r.hi));
+
+    // The input the fuzzer found: pins of 1e-100 m, l_min 8 ulps below the neutral length, lower end 0 rad.
+    const CylinderLinkage tiny = CylinderLinkage::from_pins({9.7041870671612756e-101, 7.2871169606426951e-307},
+                                                            {9.704187067161221e-101, 9.7041870671612756e-101});
+    ASMKIN_CHECK_THROWS_CONTAINING(
+        joint_range({{Cylinder::front_pitch, tiny}}, CylinderSpec{9.7041870671612756e-101, 9.7041870671612756e-101}),
+        std::invalid_argument,
+        "it is at l_min = 9.704187067161276e-101 m to rounding: the lower range end computes as 0 rad");
+}
+
 TEST_CASE("joint_range: two cylinders, the tighter end of each side wins", "[joint_range]") {
     const JointRange r =
         joint_range({{Cylinder::steer_right, linkage_of(pins_a)}, {Cylinder::steer_left, linkage_of(pins_b)}}, spec);

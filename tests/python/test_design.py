@@ -571,6 +571,33 @@ def test_uniform_draws_below_an_ulp_stay_within_the_tolerance(name):
         assert np.all(np.any(dev > 0, axis=0)) and np.all(np.any(dev < 0, axis=0))
 
 
+def test_samples_inside_the_stroke_by_rounding_only_have_no_range():
+    """docs/errors.md N-8 in a Monte Carlo run: the local design's front pitch (l_AB = 0.164 m) with its stroke
+    ending 64 ulps above the neutral length, l_AB varied by about twice that. Samples whose neutral length
+    ends up past l_max or within rounding of it have no range, exactly those whose design Mechanism refuses,
+    and the rounding rule of joint_range is among the reasons."""
+    front = FrontPitchGeometry(0.164, 0.12, 0.06)
+    l0 = front.linkage().neutral_length()
+    top = l0 + 64 * math.ulp(l0)
+    m = oracles.local_mechanism().replace(front_pitch=front, cylinder=CylinderSpec(0.1, top - 0.1))
+    # dl0/d(ab) = ab / l0: ±128 ulps of l0
+    mc = design.monte_carlo_ranges(m, {"front_pitch.ab": 128 * math.ulp(l0) * l0 / 0.164}, samples=20000, seed=1)
+    status = mc.front_pitch.status
+    refused = np.flatnonzero(status != int(design.SampleStatus.valid))
+    assert np.all(status[refused] == int(design.SampleStatus.neutral_outside_stroke))
+    assert 3000 < len(refused) < 7000
+    rounding = 0
+    for i in refused:
+        with pytest.raises(ValueError, match="must lie strictly inside the stroke") as e:
+            design.with_pin_dimensions(m, mc.dimensions[i])
+        rounding += "by more than rounding" in str(e.value)
+    assert rounding >= 20
+    for i in np.flatnonzero(status == int(design.SampleStatus.valid))[::500]:
+        r = design.with_pin_dimensions(m, mc.dimensions[i]).joint_ranges().front_pitch
+        assert (mc.front_pitch.lo[i], mc.front_pitch.hi[i]) == (r.lo, r.hi)
+        assert r.lo < 0 < r.hi
+
+
 def test_designs_without_a_range_are_reported():
     # reference rear pitch: l(0) = |E - F| with E - F = (bc - de + ab, cd - af) at θr = 0, so ±30 mm on ab
     # carries it past 0.203 m in some samples

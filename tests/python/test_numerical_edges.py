@@ -289,6 +289,33 @@ def test_large_rear_poses_keep_the_relative_position(X, yaw):
 # ---- the docs section names tests that exist ------------------------------------------------------
 
 
+@pytest.mark.parametrize("ab", [0.164, 0.191])
+def test_a_neutral_length_inside_the_stroke_by_rounding_only_is_refused(ab):
+    """N-8: the local design's front pitch with l_AB = ab and a stroke ending one ulp above the neutral length
+    |CD| = sqrt(ab^2 + (bc - ad)^2) (Fig. 7). The joint could turn |dl / (dl/dtheta)| < 1e-15 rad on that
+    side, below rounding, and the end computed as 0 rad; Mechanism and design.joint_range refuse it, and
+    2**20 ulps of stroke give a proper end at dl / (dl/dtheta)."""
+    bc, ad = 0.12, 0.06
+    front = asmkin.FrontPitchGeometry(ab, bc, ad)
+    l0 = math.hypot(ab, bc - ad)
+    linkage = front.linkage()
+    assert linkage.neutral_length() == pytest.approx(l0, abs=1e-16)
+    rate = -ab * ad / l0  # dl/dtheta at 0 from eq. (25): ks / (2 l) with ks = -2 ab ad
+    assert oracles.central_difference(lambda t: oracles.front_length((ab, bc, ad), t), 0.0) == pytest.approx(rate)
+    top = math.nextafter(linkage.neutral_length(), 1.0)
+    spec = asmkin.CylinderSpec(0.1, top - 0.1)
+    assert spec.max_length == top and abs((top - l0) / rate) < 1e-15
+    message = r"neutral length of front_pitch = .* m: must lie strictly inside the stroke .* by more than rounding"
+    with pytest.raises(ValueError, match=message):
+        M.replace(front_pitch=front, cylinder=spec)
+    with pytest.raises(ValueError, match=message + r" \(it is at l_max = .* the lower range end computes as 0 rad"):
+        asmkin.design.joint_range([(asmkin.Cylinder.front_pitch, linkage)], spec)
+    spec = asmkin.CylinderSpec(0.1, top + 2**20 * math.ulp(top) - 0.1)
+    r = M.replace(front_pitch=front, cylinder=spec).joint_ranges().front_pitch
+    assert r.lo < 0 < r.hi
+    assert r.lo == pytest.approx((spec.max_length - linkage.neutral_length()) / rate, rel=1e-4)
+
+
 def test_numerical_edges_section_names_existing_tests():
     """docs/errors.md "## Numerical edges": every backticked C++ test name is a TEST_CASE of tests/cpp and
     every Python one (file.py::test_name) a function of that file; every row names both."""

@@ -56,9 +56,10 @@ struct JointCylinder {
 // The range of a joint driven by `cylinders`, all of type `spec`: walking out from θ = 0 on each side,
 // the first angle at which some cylinder reaches its minimum or maximum length, or a dead centre of
 // its neutral branch, whichever comes first. A stroke end equal to the branch's extreme length as computed
-// (the cylinder reaches l_min or l_max just at its dead centre) is reported as that stroke limit, at the dead
-// centre to within √(2Δc) (docs/errors.md N-7); past such an end the length turns back. Throws std::invalid_argument if `cylinders` is empty or a
-// cylinder's neutral length does not lie strictly inside the stroke.
+// (the cylinder reaches l_min or l_max just at its dead centre) is reported as that stroke limit, at the
+// dead centre to within √(2Δc) (docs/errors.md N-7); past such an end the length turns back. Throws
+// std::invalid_argument if `cylinders` is empty or a cylinder's neutral length does not lie strictly inside
+// the stroke, or lies inside it by rounding only, so that a range end computes as 0 rad or past it (N-8).
 JointRange joint_range(const std::vector<JointCylinder>& cylinders, const CylinderSpec& spec);
 
 // "steer_right", "min_length", ... as used in Python.

@@ -106,7 +106,8 @@ using PinTolerances = std::array<DimensionTolerance, pin_dimension_count>;
 enum class SampleStatus : std::uint8_t {
     valid,                   // the joint has a range
     nonpositive_dimension,   // a perturbed dimension of the joint's linkage is ≤ 0 (normal draws only)
-    neutral_outside_stroke,  // a cylinder of the joint has l(0) outside the open stroke: no range around 0
+    neutral_outside_stroke,  // a cylinder of the joint has l(0) outside the open stroke, or at its end to
+                             // rounding (joint_range refuses it): no range around 0
     neutral_dead_centre,     // a cylinder of the joint has ks = 0: θ = 0 is a dead centre
 };
 
