@@ -55,21 +55,21 @@ JointRange joint_range(const std::vector<JointCylinder>& cylinders, const Cylind
     // to 0 or past it (fuzz F10: about one linkage in ten with its stroke end 1 to 3 ulps from the neutral
     // length): the joint cannot leave neutral on that side by more than rounding, so such a design is
     // refused as one whose neutral length is at the stroke end.
-    for (const End* e : {&lo, &hi}) {
-        if (e == &lo ? lo.angle < 0.0 : hi.angle > 0.0) continue;
-        const bool shortest = e->limit.kind == LimitKind::min_length;
+    auto refuse = [&](const End& e, const char* side) {
         double l0 = 0.0;
         for (const JointCylinder& jc : cylinders) {
-            if (jc.cylinder == e->limit.cylinder) l0 = jc.linkage.neutral_length();
+            if (jc.cylinder == e.limit.cylinder) l0 = jc.linkage.neutral_length();
         }
-        const std::string end =
-            shortest ? "l_min = " + detail::format(spec.min_length()) : "l_max = " + detail::format(spec.max_length());
-        throw std::invalid_argument(
-            "neutral length of " + to_string(e->limit.cylinder) + " = " + detail::format(l0) +
-            " m: must lie strictly inside the stroke " + detail::interval(spec.min_length(), spec.max_length()) +
-            " m by more than rounding (it is at " + end + " m to rounding: the " + (e == &lo ? "lower" : "upper") +
-            " range end computes as " + detail::format(e->angle) + " rad)");
-    }
+        const std::string end = e.limit.kind == LimitKind::min_length ? "l_min = " + detail::format(spec.min_length())
+                                                                      : "l_max = " + detail::format(spec.max_length());
+        throw std::invalid_argument("neutral length of " + to_string(e.limit.cylinder) + " = " + detail::format(l0) +
+                                    " m: must lie strictly inside the stroke " +
+                                    detail::interval(spec.min_length(), spec.max_length()) +
+                                    " m by more than rounding (it is at " + end + " m to rounding: the " + side +
+                                    " range end computes as " + detail::format(e.angle) + " rad)");
+    };
+    if (!(lo.angle < 0.0)) refuse(lo, "lower");
+    if (!(hi.angle > 0.0)) refuse(hi, "upper");
     return {lo.angle, hi.angle, lo.limit, hi.limit};
 }
 

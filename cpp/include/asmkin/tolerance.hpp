@@ -144,7 +144,8 @@ inline constexpr std::size_t max_monte_carlo_samples = 10'000'000;
 // numbers are SplitMix64 (Steele, Lea & Flood 2014) evaluated at position (sample·12 + j)·2 + k, k ∈ {0, 1},
 // of the stream keyed by `seed`: a function of (seed, sample, j) alone. A zero tolerance gives the nominal
 // value exactly, and a uniform draw always satisfies |d[j] − nominal[j]| ≤ tolerance as computed in doubles
-// (a sum rounded past the bound moves to the next double inward; docs/design.md). Throws std::invalid_argument as monte_carlo_ranges for bad tolerances.
+// (a sum rounded past the bound moves to the next double inward; docs/design.md). Throws
+// std::invalid_argument as monte_carlo_ranges for bad tolerances.
 PinDimensions perturbed_pin_dimensions(const PinDimensions& nominal, const PinTolerances& tolerances,
                                        std::uint64_t seed, std::size_t sample);
 
