@@ -10,7 +10,9 @@ pybind11_add_module(_core MODULE
   src/bind_modes.cpp
   src/bind_kinematics.cpp
   src/bind_design.cpp
-  src/arrays.cpp)
+  src/arrays.cpp
+  src/progress.cpp
+  src/results.cpp)
 target_link_libraries(_core PRIVATE asmkin::asmkin)
 target_compile_definitions(_core PRIVATE ASMKIN_VERSION_INFO="${PROJECT_VERSION}")
 install(TARGETS _core LIBRARY DESTINATION asmkin)

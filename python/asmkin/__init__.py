@@ -8,7 +8,13 @@ ranges of section 5. SI units throughout: metres and radians.
 >>> m = asmkin.Mechanism.reference()
 >>> m.joint_ranges().rear_pitch[0] < 0 < m.joint_ranges().rear_pitch[1]
 True
+
+``asmkin.cli``, ``asmkin.plotting``, ``asmkin.reproduce`` and ``asmkin.transmission_plot`` are loaded on first
+use, so that ``import asmkin`` stays fast and never imports matplotlib.
 """
+
+import importlib
+from types import ModuleType
 
 from . import design, kinematics, modes, paper
 from ._core import (
@@ -37,6 +43,9 @@ from ._core import (
     WorkspaceCancelled,
     WorkspaceTooLargeError,
     WorkspaceVoxels,
+    ActuatedAngles,
+    CylinderLengths,
+    Workspace,
     __version__,
     forward,
     frames,
@@ -46,10 +55,8 @@ from ._core import (
     rot,
     trans,
 )
-from ._results import ActuatedAngles, CylinderLengths
 from .kinematics import *  # noqa: F403  (inverse kinematics, vehicle level; listed in kinematics.__all__)
 from .modes import *  # noqa: F403  (operating modes, transmission; listed in modes.__all__)
-from .workspace import Workspace
 
 __all__ = [
     "T_0_1",
@@ -93,3 +100,12 @@ __all__ = [
 __all__ += ["design"]
 __all__ += kinematics.__all__
 __all__ += modes.__all__
+
+# Submodules loaded on first attribute access (``asmkin.plotting``), not by ``import asmkin``.
+_LAZY = ("cli", "plotting", "reproduce", "transmission_plot", "workspace")
+
+
+def __getattr__(name: str) -> ModuleType:
+    if name in _LAZY:
+        return importlib.import_module(f".{name}", __name__)
+    raise AttributeError(f"module {__name__!r} has no attribute {name!r}")

@@ -53,7 +53,7 @@ from ._core import (
     range_sensitivity,
     with_pin_dimensions,
 )
-from .reproduce import PAPER_MIN_STEER, PAPER_RANGES
+from .paper import PAPER_MIN_STEER, PAPER_RANGES
 
 if TYPE_CHECKING:  # matplotlib is optional: imported only to draw
     from matplotlib.figure import Figure

@@ -1,8 +1,8 @@
 """Inverse kinematics and the vehicle level (C++ ``inverse_kinematics.hpp``, ``vehicle.hpp``).
 
-The computations are ``Mechanism`` methods implemented in the C++ core; this module holds their result
-types (named tuples of NumPy arrays, field names as in C++) and two drawing functions (matplotlib is
-imported only when they are called). Not in the paper: ``docs/inverse-kinematics.md`` and
+The computations are ``Mechanism`` methods implemented in the C++ core, which also defines their result
+types (named tuples of NumPy arrays, field names as in C++); this module re-exports them and adds two
+drawing functions (matplotlib is imported only when they are called). Not in the paper: ``docs/inverse-kinematics.md`` and
 ``docs/vehicle.md`` derive every formula.
 
 ==================================  ============================================================
@@ -24,12 +24,22 @@ call                                returns
 (True, 0.3)
 """
 
-from typing import TYPE_CHECKING, Any, NamedTuple, Optional
+from typing import TYPE_CHECKING, Any, Optional
 
 import numpy as np
 
-from ._core import PitchPolicy, PlanarPose, UnreachableError, orientation_from_ypr
-from ._results import CylinderLengths
+from ._core import (
+    IKJoints,
+    IKSolution,
+    MinTurningRadius,
+    NoseRise,
+    PitchPolicy,
+    PlanarPose,
+    TurningRadius,
+    UnreachableError,
+    VehiclePath,
+    orientation_from_ypr,
+)
 
 if TYPE_CHECKING:  # matplotlib is optional: imported only to draw
     from matplotlib.axes import Axes
@@ -49,60 +59,6 @@ __all__ = [
     "plot_nose_rise",
     "plot_path",
 ]
-
-
-class IKJoints(NamedTuple):
-    """The four joint angles of an IK solution [rad], in the argument order of ``Mechanism.forward``."""
-
-    theta_r: np.ndarray  #: rear pitch
-    phi: np.ndarray  #: steer (yaw)
-    psi: np.ndarray  #: roll
-    theta_f: np.ndarray  #: front pitch
-
-
-class IKSolution(NamedTuple):
-    """An inverse-kinematics result (C++ ``IKSolution``), each field of the broadcast target shape."""
-
-    joints: IKJoints  #: within the joint ranges and roll limits [rad]
-    lengths: CylinderLengths  #: pin-to-pin cylinder lengths at the joints [m]
-    stroke_margin: CylinderLengths  #: per cylinder min(l - l_min, l_max - l) [m]
-    residual: np.ndarray  #: distance from the target: rotation angle [rad] or |O5 - target| [m]
-    reachable: np.ndarray  #: bool, residual <= tolerance
-
-
-class TurningRadius(NamedTuple):
-    """Signed steady turning radii [m]: positive for a left turn (phi > 0), inf for phi = 0."""
-
-    rear: np.ndarray  #: of O1's path, (a cos phi + b) / sin phi
-    front: np.ndarray  #: of O5's path, (a + b cos phi) / sin phi
-
-
-class MinTurningRadius(NamedTuple):
-    """The tightest turns, at the ends of the steer range."""
-
-    phi_left: float  #: steer range hi [rad]
-    left: TurningRadius  #: radii at phi_left [m] (positive)
-    phi_right: float  #: steer range lo [rad]
-    right: TurningRadius  #: radii at phi_right [m] (negative)
-
-
-class VehiclePath(NamedTuple):
-    """Both units' paths for a steering profile (planar kinematic model, no track slip)."""
-
-    t: np.ndarray  #: (n,) sample times [s]
-    phi: np.ndarray  #: (n,) steer angles [rad]
-    rear: np.ndarray  #: (n, 3) rows (x, y, heading) of O1 [m, m, rad]
-    front: np.ndarray  #: (n, 3) rows (x, y, heading) of O5 [m, m, rad]
-    offtracking: np.ndarray  #: (n,) signed distance of O1 from O5's path [m], + to its right; NaN: no foot
-
-
-class NoseRise(NamedTuple):
-    """The front unit's nose as the front pitch cylinder strokes, the other joints held."""
-
-    front_pitch: np.ndarray  #: (n,) cylinder lengths [m], increasing
-    theta_f: np.ndarray  #: (n,) front pitch at those lengths [rad]
-    nose: np.ndarray  #: (n, 3) the nose point in the rear frame [m]; nose[:, 2] is its height
-    dz_dl: np.ndarray  #: (n,) d(height)/d(length) [m/m]; > 0: extending raises the nose
 
 
 def _new_figure(width: float) -> "Figure":

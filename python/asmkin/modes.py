@@ -30,10 +30,6 @@ torque and moment arm against each joint angle.
 0.2
 """
 
-from typing import NamedTuple
-
-import numpy as np
-
 from ._core import (
     Articulation,
     Joint,
@@ -41,6 +37,8 @@ from ._core import (
     Mode,
     ModeError,
     MotionResult,
+    OilVolume,
+    OilVolumes,
     RangeEnd,
     cylinder_count,
     cylinder_force,
@@ -54,33 +52,6 @@ from ._core import (
     pressure_torque,
     steer_torque,
 )
-
-
-class OilVolume(NamedTuple):
-    """Oil into the two chambers of one cylinder [m³], signed: > 0 flows in, < 0 flows out.
-
-    For an elongation Δl: ``cap = π/4·D²·Δl`` and ``rod = −π/4·(D² − d²)·Δl``. Each field is float64 of the
-    call's broadcast shape (a NumPy scalar for a scalar call).
-    """
-
-    cap: np.ndarray  #: cap side (full bore)
-    rod: np.ndarray  #: rod side (annulus)
-
-    @property
-    def net(self) -> np.ndarray:
-        """cap + rod: what the circuit supplies to the cylinder (> 0) or takes back (< 0), π/4·d²·Δl."""
-        return self.cap + self.rod
-
-
-class OilVolumes(NamedTuple):
-    """The oil a motion displaces, per cylinder, for the pair of rear pitch cylinders, and in total."""
-
-    steer_right: OilVolume  #: BC
-    steer_left: OilVolume  #: AD
-    rear_pitch: OilVolume  #: ONE of the two identical rear pitch cylinders
-    rear_pitch_total: OilVolume  #: both rear pitch cylinders
-    front_pitch: OilVolume  #: CD
-    total: OilVolume  #: all five cylinders
 
 
 __all__ = [

@@ -30,7 +30,6 @@ True
 >>> fig = plotting.fig09_rear_pitch()   # matplotlib.figure.Figure; fig.savefig("fig09.png")
 """
 
-import numbers
 from collections.abc import Sequence
 from pathlib import Path
 from typing import Any, Callable, NamedTuple, Optional, Union
@@ -46,8 +45,8 @@ try:
 except ImportError as exc:  # pragma: no cover - exercised by the CLI test without matplotlib
     raise ImportError('asmkin.plotting needs matplotlib: pip install "asmkin[plot]"') from exc
 
-from ._core import Cylinder, JointRange, Mechanism
-from .reproduce import PAPER_MIN_STEER, PAPER_RANGES
+from ._core import Cylinder, JointRange, Mechanism, _integer
+from .paper import PAPER_MIN_STEER, PAPER_RANGES
 
 __all__ = [
     "FIG11_SAMPLES",
@@ -96,10 +95,7 @@ MAX_CURVE_SAMPLES = 1_000_000
 
 
 def _check_n(n: int, minimum: int = 3) -> int:
-    # A whole number (5.0 too), never a bool, NaN (every comparison False) or a size that cannot be allocated.
-    if isinstance(n, bool) or not isinstance(n, numbers.Real) or not minimum <= n <= MAX_CURVE_SAMPLES or int(n) != n:
-        raise ValueError(f"n must be an integer from {minimum} to {MAX_CURVE_SAMPLES}, got {n!r}")
-    return int(n)
+    return _integer(n, "n", minimum, MAX_CURVE_SAMPLES)
 
 
 def _real_array(name: str, value: Any, shape_text: str, ok: Callable[[tuple[int, ...]], bool]) -> np.ndarray:

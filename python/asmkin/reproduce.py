@@ -9,30 +9,10 @@ import csv
 import importlib
 from collections.abc import Sequence
 from pathlib import Path
-from typing import NamedTuple, Optional, Union
+from typing import Optional, Union
 
 from ._core import JointRange, Mechanism
-
-
-class PaperRange(NamedTuple):
-    """A range as the paper states it [rad]; None where the paper gives only a bound."""
-
-    joint: str  #: field of JointRanges
-    symbol: str  #: the paper's symbol
-    lo: Optional[float]  #: lower end [rad], None if not stated
-    hi: Optional[float]  #: upper end [rad], None if not stated
-    statement: str  #: the paper's words
-
-
-#: The ranges of section 5 as the paper states them, one PaperRange per joint.
-PAPER_RANGES = (
-    PaperRange("steer", "phi", None, None, "symmetric, maximum steer angle beyond 0.4 rad"),
-    PaperRange("rear_pitch", "theta_r", -0.22, 0.27, "(-0.22, 0.27) rad"),
-    PaperRange("front_pitch", "theta_f", -0.45, 0.50, "(-0.45, 0.5) rad"),
-)
-
-#: The paper's bound on the maximum steer angle [rad].
-PAPER_MIN_STEER = 0.40
+from .paper import PAPER_MIN_STEER, PAPER_RANGES
 
 
 def _limit(r: JointRange, end: str) -> str:

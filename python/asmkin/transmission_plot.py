@@ -16,7 +16,7 @@ from typing import TYPE_CHECKING, Any, NamedTuple, Optional, cast
 
 import numpy as np
 
-from ._core import Cylinder, Joint, Mechanism, cylinders_of, joint_limits, joint_torque, pressure_torque
+from ._core import Cylinder, Joint, Mechanism, _integer, cylinders_of, joint_limits, joint_torque, pressure_torque
 
 if TYPE_CHECKING:  # matplotlib is optional: imported only to draw
     from matplotlib.figure import Figure
@@ -77,10 +77,7 @@ def transmission_data(
         raise TypeError(f"mechanism: expected an asmkin.Mechanism, got {type(mechanism).__name__}")
     if (pressure is None) == (force is None):
         raise ValueError("give exactly one of pressure [Pa] and force [N]")
-    if isinstance(samples, bool) or not isinstance(samples, (int, np.integer)):
-        raise TypeError(f"samples: expected an integer, got {type(samples).__name__}")
-    if not 2 <= samples <= MAX_SAMPLES:
-        raise ValueError(f"samples = {samples}: must be an integer from 2 to {MAX_SAMPLES}")
+    samples = _integer(samples, "samples", 2, MAX_SAMPLES)
     if pressure is not None:
         pressure = _positive("pressure", pressure)
     else:

@@ -1,10 +1,11 @@
 #include "arrays.hpp"
 
 #include <cctype>
-#include <limits>
 #include <numeric>
 
 #include <pybind11/stl.h>
+
+#include "asmkin/detail/check.hpp"
 
 namespace asmkin::python {
 
@@ -73,18 +74,25 @@ py::array_t<double> new_array(const std::vector<py::ssize_t>& shape, std::vector
     return py::array_t<double>(full);
 }
 
-int to_int(const py::object& value, const char* name, const char* allowed) {
+py::int_ checked_integer(const py::object& value, const char* name, const py::int_& lo, const py::int_& hi) {
     if (py::isinstance<py::bool_>(value) || !py::hasattr(value, "__index__")) {
         throw py::type_error(std::string(name) + ": expected an integer, got " +
-                             py::str(value.attr("__class__").attr("__name__")).cast<std::string>());
+                             py::str(py::type::handle_of(value).attr("__name__")).cast<std::string>());
     }
-    const py::int_ n = py::module_::import("operator").attr("index")(value);
-    const py::int_ lo(std::numeric_limits<int>::min()), hi(std::numeric_limits<int>::max());
+    const auto n = py::reinterpret_steal<py::int_>(PyNumber_Index(value.ptr()));
+    if (!n) throw py::error_already_set();
     if (PyObject_RichCompareBool(n.ptr(), lo.ptr(), Py_LT) == 1 ||
         PyObject_RichCompareBool(n.ptr(), hi.ptr(), Py_GT) == 1) {
-        throw py::value_error(std::string(name) + " = " + py::str(n).cast<std::string>() + ": " + allowed);
+        throw py::value_error(std::string(name) + " = " + py::str(n).cast<std::string>() +
+                              ": must be an integer from " + py::str(lo).cast<std::string>() + " to " +
+                              py::str(hi).cast<std::string>());
     }
-    return n.cast<int>();
+    return n;
+}
+
+unsigned to_thread_count(const py::object& threads) {
+    if (threads.is_none()) return 0;
+    return to_integer<unsigned>(threads, "threads", 1, 1024);
 }
 
 std::string indexed(const std::string& message, std::size_t i, std::size_t n) {
@@ -92,7 +100,7 @@ std::string indexed(const std::string& message, std::size_t i, std::size_t n) {
     std::size_t k = 0;
     while (k < message.size() && (std::isalnum(static_cast<unsigned char>(message[k])) || message[k] == '_')) ++k;
     if (k == 0 || message.compare(k, 3, " = ") != 0) return message;
-    return message.substr(0, k) + "[" + std::to_string(i) + "]" + message.substr(k);
+    return detail::element_name(message.substr(0, k).c_str(), i, n) + message.substr(k);
 }
 
 py::object squeeze_scalar(py::array_t<double> array) {

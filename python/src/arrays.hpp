@@ -2,6 +2,7 @@
 // NumPy argument handling shared by the bindings: dtype rules, broadcasting and output allocation.
 
 #include <cstddef>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -43,14 +44,34 @@ Broadcast broadcast(const std::vector<ArrayArg>& args);
 // A new float64 array of shape `shape` + `core`.
 py::array_t<double> new_array(const std::vector<py::ssize_t>& shape, std::vector<py::ssize_t> core);
 
-// An integer argument (int, numpy integer; not bool, not float) as a C++ int: TypeError naming `name`
-// otherwise, and ValueError "name = value: `allowed`" for one beyond the range of int, which the
-// core's own check (that gives `allowed`) cannot see.
-int to_int(const py::object& value, const char* name, const char* allowed);
+// An integer argument (int, numpy integer; not bool, not float) in [lo, hi]: TypeError
+// "name: expected an integer, got float", ValueError "name = 0: must be an integer from 1 to 1024". Compared
+// as Python ints, so that no value is too large to report.
+py::int_ checked_integer(const py::object& value, const char* name, const py::int_& lo, const py::int_& hi);
 
-// "angle = 0.9: …" of element i of n becomes "angle[i] = 0.9: …", as the batch calls name elements; a
-// message that does not start with "<name> = " is left as it is.
+template <class T>
+T to_integer(const py::object& value, const char* name, T lo, T hi) {
+    return checked_integer(value, name, py::int_(lo), py::int_(hi)).template cast<T>();
+}
+
+// threads=: None (0, the core's default count) or an integer from 1 to 1024.
+unsigned to_thread_count(const py::object& threads);
+
+// "angle = 0.9: …" of element i of n becomes "angle[i] = 0.9: …" (detail::element_name), as the batch calls
+// name elements; a message that does not start with "<name> = " is left as it is.
 std::string indexed(const std::string& message, std::size_t i, std::size_t n);
+
+// f() for element i of n: a std::invalid_argument or std::domain_error it throws names the element (indexed).
+template <class F>
+auto naming_element(std::size_t i, std::size_t n, F&& f) -> decltype(f()) {
+    try {
+        return f();
+    } catch (const std::domain_error& e) {
+        throw std::domain_error(indexed(e.what(), i, n));
+    } catch (const std::invalid_argument& e) {
+        throw std::invalid_argument(indexed(e.what(), i, n));
+    }
+}
 
 // A 0-d array becomes a NumPy scalar ("a scalar call returns the bare shape"); others pass through.
 py::object squeeze_scalar(py::array_t<double> array);

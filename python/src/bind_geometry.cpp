@@ -59,13 +59,7 @@ py::object elementwise(const CylinderLinkage& L, const py::object& x, const char
     {
         py::gil_scoped_release release;
         for (std::size_t i = 0; i < b.count; ++i) {
-            try {
-                o[i] = (L.*f)(in[i]);
-            } catch (const std::domain_error& e) {
-                throw std::domain_error(indexed(e.what(), i, b.count));
-            } catch (const std::invalid_argument& e) {
-                throw std::invalid_argument(indexed(e.what(), i, b.count));
-            }
+            o[i] = naming_element(i, b.count, [&] { return (L.*f)(in[i]); });
         }
     }
     return squeeze_scalar(out);

@@ -11,6 +11,7 @@
 #include "asmkin/inverse_kinematics.hpp"
 #include "asmkin/vehicle.hpp"
 #include "bindings.hpp"
+#include "results.hpp"
 
 namespace asmkin::python {
 
@@ -20,10 +21,11 @@ namespace {
 using RowMajor3dMap = Eigen::Map<Eigen::Matrix<double, 3, 3, Eigen::RowMajor>>;
 using ConstRowMajor3dMap = Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>>;
 
-py::object results_type(const char* module, const char* type) { return py::module_::import(module).attr(type); }
+// The UnreachableError type, set by bind_kinematics (the translator is a plain function and cannot capture it).
+py::handle unreachable_error;
 
 py::object lengths_object(const py::object& a, const py::object& b, const py::object& c, const py::object& d) {
-    return results_type("asmkin._results", "CylinderLengths")(a, b, c, d);
+    return make_result("CylinderLengths", a, b, c, d);
 }
 
 // IK solutions of the broadcast `shape` as an asmkin.IKSolution of arrays (NumPy scalars for shape ()).
@@ -55,10 +57,10 @@ py::object solutions_object(const std::vector<IKSolution>& s, const std::vector<
         r[i] = x.reachable;
     }
     auto q = [&](int k) { return squeeze_scalar(f[k]); };
-    py::object joints = results_type("asmkin.kinematics", "IKJoints")(q(0), q(1), q(2), q(3));
+    py::object joints = make_result("IKJoints", q(0), q(1), q(2), q(3));
     py::object reach = reachable.ndim() == 0 ? py::object(reachable[py::tuple()]) : py::object(reachable);
-    return results_type("asmkin.kinematics", "IKSolution")(joints, lengths_object(q(4), q(5), q(6), q(7)),
-                                                           lengths_object(q(8), q(9), q(10), q(11)), q(12), reach);
+    return make_result("IKSolution", joints, lengths_object(q(4), q(5), q(6), q(7)),
+                       lengths_object(q(8), q(9), q(10), q(11)), q(12), reach);
 }
 
 Unreachable to_unreachable(const std::string& unreachable) {
@@ -106,7 +108,7 @@ PlanarPose to_pose(const py::object& start) {
 }
 
 py::object turning_object(const TurningRadius& r) {
-    return results_type("asmkin.kinematics", "TurningRadius")(r.rear, r.front);
+    return make_result("TurningRadius", r.rear, r.front);
 }
 
 py::array_t<double> matrix_array(const Eigen::MatrixX3d& m) {
@@ -165,6 +167,7 @@ void bind_kinematics(py::module_& m) {
 
     {
         py::exception<UnreachableError> type(m, "UnreachableError", PyExc_ValueError);
+        unreachable_error = type.inc_ref();  // kept for the translator below: the type lives as long as the process
         type.attr("__doc__") =
             "An IK target outside the reach of the mechanism within its joint ranges. A ValueError; the message "
             "names the argument (and element), the distance to the nearest reachable target and the ranges, and "
@@ -176,10 +179,9 @@ void bind_kinematics(py::module_& m) {
         try {
             if (p) std::rethrow_exception(p);
         } catch (const UnreachableError& e) {
-            py::object type = py::module_::import("asmkin._core").attr("UnreachableError");
-            py::object error = type(e.what());
+            py::object error = unreachable_error(e.what());
             error.attr("nearest") = solutions_object({e.nearest()}, {});
-            PyErr_SetObject(type.ptr(), error.ptr());
+            PyErr_SetObject(unreachable_error.ptr(), error.ptr());
         }
     });
 
@@ -345,19 +347,13 @@ void bind_kinematics(py::module_& m) {
                 // Without the GIL: py::value_error is a C++ exception, translated once the GIL is back.
                 py::gil_scoped_release release;
                 for (std::size_t i = 0; i < b.count; ++i) {
-                    TurningRadius t;
-                    try {
-                        t = turning_radius(self, phis[i], to_check(check_limits));
-                    } catch (const std::exception& e) {
-                        // The message starts "phi = ..."; a batch names the element, as the Mechanism methods do.
-                        if (b.count <= 1) throw;
-                        throw py::value_error("phi[" + std::to_string(i) + "]" + std::string(e.what()).substr(3));
-                    }
+                    const TurningRadius t = naming_element(
+                        i, b.count, [&] { return turning_radius(self, phis[i], to_check(check_limits)); });
                     r[i] = t.rear;
                     f[i] = t.front;
                 }
             }
-            return results_type("asmkin.kinematics", "TurningRadius")(squeeze_scalar(rear), squeeze_scalar(front));
+            return make_result("TurningRadius", squeeze_scalar(rear), squeeze_scalar(front));
         },
         py::arg("phi"), py::arg("check_limits").noconvert() = true,
         "Steady turning radii [m] at steer angle phi [rad] (broadcast): a TurningRadius(rear, front), the signed radii "
@@ -370,8 +366,8 @@ void bind_kinematics(py::module_& m) {
         cls, "min_turning_radius",
         [](const Mechanism& self) {
             const MinTurningRadius r = min_turning_radius(self);
-            return results_type("asmkin.kinematics", "MinTurningRadius")(r.phi_left, turning_object(r.left),
-                                                                         r.phi_right, turning_object(r.right));
+            return make_result("MinTurningRadius", r.phi_left, turning_object(r.left), r.phi_right,
+                               turning_object(r.right));
         },
         "The tightest turns, at the ends of the steer range: a MinTurningRadius(phi_left, left, phi_right, right), "
         "phi_left = steer range hi and phi_right = lo [rad], left and right TurningRadius [m] (see turning_radius).");
@@ -380,7 +376,7 @@ void bind_kinematics(py::module_& m) {
         cls, "articulated_path",
         [](const Mechanism& self, const py::object& t, const py::object& phi, const py::object& speed,
            const py::object& start, const py::object& substeps_arg, bool check_limits) {
-            const int substeps = to_int(substeps_arg, "substeps", "must lie in [1, 10000]");
+            const int substeps = to_integer(substeps_arg, "substeps", 1, 10000);
             const Eigen::VectorXd times = vector_arg(t, "t");
             py::object phi_values = phi;
             if (PyCallable_Check(phi.ptr())) {
@@ -404,9 +400,8 @@ void bind_kinematics(py::module_& m) {
                 py::gil_scoped_release release;
                 path = articulated_path(self, times, angles, speeds, pose, substeps, to_check(check_limits));
             }
-            return results_type("asmkin.kinematics", "VehiclePath")(vector_array(path.t), vector_array(path.phi),
-                                                                    matrix_array(path.rear), matrix_array(path.front),
-                                                                    vector_array(path.offtracking));
+            return make_result("VehiclePath", vector_array(path.t), vector_array(path.phi), matrix_array(path.rear),
+                               matrix_array(path.front), vector_array(path.offtracking));
         },
         py::arg("t"), py::arg("phi"), py::arg("speed") = 1.0, py::kw_only(), py::arg("start") = PlanarPose{},
         py::arg("substeps") = 10, py::arg("check_limits").noconvert() = true,
@@ -424,7 +419,7 @@ void bind_kinematics(py::module_& m) {
         cls, "nose_rise",
         [](const Mechanism& self, const py::object& samples_arg, const py::object& nose, double theta_r, double phi,
            double psi) {
-            const int samples = to_int(samples_arg, "samples", "must lie in [2, 1000000]");
+            const int samples = to_integer(samples_arg, "samples", 2, 1000000);
             Eigen::Vector3d point(self.chain().l4, 0.0, 0.0);
             if (!nose.is_none()) {
                 py::array_t<double> a = as_real_array(nose, "nose");
@@ -438,8 +433,8 @@ void bind_kinematics(py::module_& m) {
                 py::gil_scoped_release release;
                 r = nose_rise(self, samples, point, theta_r, phi, psi);
             }
-            return results_type("asmkin.kinematics", "NoseRise")(vector_array(r.front_pitch), vector_array(r.theta_f),
-                                                                 matrix_array(r.nose), vector_array(r.dz_dl));
+            return make_result("NoseRise", vector_array(r.front_pitch), vector_array(r.theta_f), matrix_array(r.nose),
+                               vector_array(r.dz_dl));
         },
         py::arg("samples") = 101, py::kw_only(), py::arg("nose") = py::none(), py::arg("theta_r") = 0.0,
         py::arg("phi") = 0.0, py::arg("psi") = 0.0,

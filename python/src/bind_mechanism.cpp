@@ -10,6 +10,7 @@
 #include "asmkin/detail/vector_trig.hpp"
 #include "asmkin/mechanism.hpp"
 #include "bindings.hpp"
+#include "results.hpp"
 
 namespace asmkin::python {
 
@@ -70,10 +71,6 @@ Mechanism rebuild(const Mechanism& m, const py::dict& changes) {
                      get("front_pitch", m.front_pitch()), get("cylinder", m.cylinder()), roll);
 }
 
-py::object result(const char* type, const py::args& values) {
-    return py::module_::import("asmkin._results").attr(type)(*values);
-}
-
 std::string shape_text(const std::vector<py::ssize_t>& shape) {
     return py::str(py::tuple(py::cast(shape))).cast<std::string>();
 }
@@ -109,28 +106,11 @@ py::array_t<double> result_array(const py::object& out, const std::vector<py::ss
     return py::reinterpret_borrow<py::array_t<double>>(out);
 }
 
-// threads=: None (every hardware thread for large batches) or a count ≥ 1: any integer (int, numpy
-// integer; not bool), compared as a Python int so that no value is too large to report.
-unsigned to_threads(const py::object& threads) {
-    if (threads.is_none()) return 0;
-    if (py::isinstance<py::bool_>(threads) || !py::hasattr(threads, "__index__")) {
-        throw py::type_error("threads: expected None or an int >= 1, got " +
-                             py::str(threads.attr("__class__").attr("__name__")).cast<std::string>());
-    }
-    const py::int_ t = py::module_::import("operator").attr("index")(threads);
-    const py::int_ one(1), most(1024);
-    if (PyObject_RichCompareBool(t.ptr(), one.ptr(), Py_LT) == 1 ||
-        PyObject_RichCompareBool(t.ptr(), most.ptr(), Py_GT) == 1) {
-        throw py::value_error("threads = " + py::str(t).cast<std::string>() + ": must be None or 1 ... 1024");
-    }
-    return t.cast<unsigned>();
-}
-
 // forward(): broadcast the joints (and pose), run the kernel without the GIL into (..., 4, 4).
 py::object forward_call(const Mechanism& self, const py::object& theta_r, const py::object& phi, const py::object& psi,
                         const py::object& theta_f, const py::object& rear_pose, bool check_limits,
                         const py::object& out, const py::object& threads) {
-    const unsigned t = to_threads(threads);
+    const unsigned t = to_thread_count(threads);
     std::vector<ArrayArg> args{{"theta_r", theta_r}, {"phi", phi}, {"psi", psi}, {"theta_f", theta_f}};
     if (!rear_pose.is_none()) args.push_back({"rear_pose", pose_values(rear_pose), 1, 6});
     Broadcast b = broadcast(args);
@@ -149,7 +129,7 @@ py::object forward_call(const Mechanism& self, const py::object& theta_r, const 
 py::object points_call(const Mechanism& self, const py::object& point, const py::object& theta_r, const py::object& phi,
                        const py::object& psi, const py::object& theta_f, const py::object& rear_pose, bool check_limits,
                        const py::object& out, const py::object& threads) {
-    const unsigned t = to_threads(threads);
+    const unsigned t = to_thread_count(threads);
     std::vector<ArrayArg> args;  // in the order of the signature, which error messages follow
     if (!point.is_none()) args.push_back({"point", point, 1, 3});
     const std::size_t j = args.size();  // index of theta_r
@@ -404,8 +384,8 @@ void bind_mechanism(py::module_& m) {
                     cylinder_lengths_batch(self, b.data(0), b.data(1), b.data(2), b.count, r, l, re, f,
                                            to_check(check_limits));
                 }
-                return result("CylinderLengths", py::make_tuple(squeeze_scalar(right), squeeze_scalar(left),
-                                                                squeeze_scalar(rear), squeeze_scalar(front)));
+                return make_result("CylinderLengths", squeeze_scalar(right), squeeze_scalar(left), squeeze_scalar(rear),
+                                   squeeze_scalar(front));
             },
             py::arg("theta_r"), py::arg("phi"), py::arg("theta_f"), py::arg("check_limits").noconvert() = true,
             "Pin-to-pin cylinder lengths [m] at (θr, φ, θf), broadcast together: a CylinderLengths with "
@@ -442,9 +422,8 @@ void bind_mechanism(py::module_& m) {
                 } else {
                     phi = solve(Cylinder::steer_left, "steer_left", steer_left);
                 }
-                return result("ActuatedAngles",
-                              py::make_tuple(solve(Cylinder::rear_pitch, "rear_pitch", rear_pitch), phi,
-                                             solve(Cylinder::front_pitch, "front_pitch", front_pitch)));
+                return make_result("ActuatedAngles", solve(Cylinder::rear_pitch, "rear_pitch", rear_pitch), phi,
+                                   solve(Cylinder::front_pitch, "front_pitch", front_pitch));
             },
             py::arg("steer_right") = py::none(), py::arg("steer_left") = py::none(), py::arg("rear_pitch") = py::none(),
             py::arg("front_pitch") = py::none(), py::arg("out_of_stroke") = "raise",

@@ -14,24 +14,25 @@
 #include "asmkin/articulation.hpp"
 #include "asmkin/transmission.hpp"
 #include "bindings.hpp"
+#include "results.hpp"
 
 namespace asmkin::python {
 
 namespace {
 
-py::object results_type(const char* module, const char* type) { return py::module_::import(module).attr(type); }
-
 py::object to_python(const CylinderLengths& l) {
-    return results_type("asmkin._results", "CylinderLengths")(l.steer_right, l.steer_left, l.rear_pitch, l.front_pitch);
+    return make_result("CylinderLengths", l.steer_right, l.steer_left, l.rear_pitch, l.front_pitch);
 }
 
-py::object to_python(const OilVolume& v) { return results_type("asmkin.modes", "OilVolume")(v.cap, v.rod); }
+py::object to_python(const OilVolume& v) { return make_result("OilVolume", v.cap, v.rod); }
 
 py::object to_python(const OilVolumes& o) {
-    return results_type("asmkin.modes", "OilVolumes")(to_python(o.steer_right), to_python(o.steer_left),
-                                                      to_python(o.rear_pitch), to_python(o.rear_pitch_total()),
-                                                      to_python(o.front_pitch), to_python(o.total()));
+    return make_result("OilVolumes", to_python(o.steer_right), to_python(o.steer_left), to_python(o.rear_pitch),
+                       to_python(o.rear_pitch_total()), to_python(o.front_pitch), to_python(o.total()));
 }
+
+// The ModeError type, set by bind_modes (the translator is a plain function and cannot capture it).
+py::handle mode_error;
 
 std::string repr_of(const py::object& o) { return py::repr(o).cast<std::string>(); }
 
@@ -53,13 +54,7 @@ py::object elementwise(const std::vector<ArrayArg>& args, F f) {
     {
         py::gil_scoped_release release;
         for (std::size_t i = 0; i < b.count; ++i) {
-            try {
-                o[i] = f(in, i);
-            } catch (const std::domain_error& e) {
-                throw std::domain_error(indexed(e.what(), i, b.count));
-            } catch (const std::invalid_argument& e) {
-                throw std::invalid_argument(indexed(e.what(), i, b.count));
-            }
+            o[i] = naming_element(i, b.count, [&] { return f(in, i); });
         }
     }
     return squeeze_scalar(out);
@@ -123,6 +118,7 @@ void bind_modes(py::module_& m) {
     // `joint` (Joint) attributes say which.
     {
         py::exception<ModeError> type(m, "ModeError", PyExc_RuntimeError);
+        mode_error = type.inc_ref();  // kept for the translator below: the type lives as long as the process
         type.attr("__doc__") =
             "An action the current operating mode forbids: command() outside ACTIVE, or a motion imposed on a "
             "hydraulic joint (theta_r, phi, theta_f) outside FLOAT. A RuntimeError; the message names the mode and "
@@ -133,11 +129,10 @@ void bind_modes(py::module_& m) {
         try {
             if (p) std::rethrow_exception(p);
         } catch (const ModeError& e) {
-            py::object type = py::module_::import("asmkin._core").attr("ModeError");
-            py::object error = type(e.what());
+            py::object error = mode_error(e.what());
             error.attr("mode") = py::cast(e.mode());
             error.attr("joint") = py::cast(e.joint());
-            PyErr_SetObject(type.ptr(), error.ptr());
+            PyErr_SetObject(mode_error.ptr(), error.ptr());
         }
     });
 
@@ -245,16 +240,12 @@ void bind_modes(py::module_& m) {
                 const double* dl = b.data(0);
                 py::gil_scoped_release release;
                 for (std::size_t i = 0; i < b.count; ++i) {
-                    try {
-                        const OilVolume v = displaced_volume(spec, dl[i]);
-                        c[i] = v.cap;
-                        r[i] = v.rod;
-                    } catch (const std::invalid_argument& e) {
-                        throw std::invalid_argument(indexed(e.what(), i, b.count));
-                    }
+                    const OilVolume v = naming_element(i, b.count, [&] { return displaced_volume(spec, dl[i]); });
+                    c[i] = v.cap;
+                    r[i] = v.rod;
                 }
             }
-            return results_type("asmkin.modes", "OilVolume")(squeeze_scalar(cap), squeeze_scalar(rod));
+            return make_result("OilVolume", squeeze_scalar(cap), squeeze_scalar(rod));
         },
         py::arg("spec"), py::arg("delta_length"),
         "The oil one cylinder of type `spec` displaces when its length changes by delta_length [m] (any shape, "

@@ -20,13 +20,7 @@ void def_elementwise(py::module_& m, const char* name, double (*f)(const G&, dou
             py::array_t<double> out = new_array(b.shape, {});
             double* o = out.mutable_data();
             const double* in = b.data(0);
-            for (std::size_t i = 0; i < b.count; ++i) {
-                try {
-                    o[i] = f(g, in[i]);
-                } catch (const std::invalid_argument& e) {
-                    throw std::invalid_argument(indexed(e.what(), i, b.count));  // names the element
-                }
-            }
+            for (std::size_t i = 0; i < b.count; ++i) o[i] = naming_element(i, b.count, [&] { return f(g, in[i]); });
             return squeeze_scalar(out);
         },
         py::arg("g"), py::arg(arg),

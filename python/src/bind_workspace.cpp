@@ -7,31 +7,15 @@
 #include "arrays.hpp"
 #include "asmkin/workspace.hpp"
 #include "bindings.hpp"
+#include "progress.hpp"
 
 namespace asmkin::python {
 
 namespace {
 
-// An integer in [1, limit], or a TypeError/ValueError naming the argument; compared as Python ints so
-// that no value is too large to report.
-std::size_t to_count(const py::object& value, const char* name, std::size_t limit = max_axis_samples) {
-    if (py::isinstance<py::bool_>(value) || !py::hasattr(value, "__index__")) {
-        throw py::type_error(std::string(name) + ": expected an integer, got " +
-                             py::str(value.get_type().attr("__name__")).cast<std::string>());
-    }
-    const py::int_ n = py::module_::import("operator").attr("index")(value);
-    const py::int_ one(1), most(limit);
-    if (PyObject_RichCompareBool(n.ptr(), one.ptr(), Py_LT) == 1 ||
-        PyObject_RichCompareBool(n.ptr(), most.ptr(), Py_GT) == 1) {
-        throw py::value_error(std::string(name) + " = " + py::str(n).cast<std::string>() +
-                              ": must be an integer from 1 to " + std::to_string(limit));
-    }
-    return n.cast<std::size_t>();
-}
-
-unsigned to_threads(const py::object& threads) {
-    if (threads.is_none()) return 0;
-    return static_cast<unsigned>(to_count(threads, "threads", 1024));
+// A sample count of one joint: an integer from 1 to max_axis_samples.
+std::size_t to_count(const py::object& value, const char* name) {
+    return to_integer<std::size_t>(value, name, 1, max_axis_samples);
 }
 
 // n_rear·n_steer·n_roll·n_front in floating point: a grid past 2⁶⁴ samples is too large, not an overflow.
@@ -67,7 +51,7 @@ WorkspaceGrid to_grid(const py::object& n_steer, const py::object& n_rear, const
 // False never; a callable gets the fraction done (returning False cancels).
 template <class Call>
 auto run(const py::object& progress, double total, const char* label, Call call) {
-    py::object bar = py::module_::import("asmkin._progress").attr("make")(progress, total, label);
+    py::object bar = progress_callback(progress, total, label);
     bool interrupted = false;
     const Progress report = [&](double fraction) {
         py::gil_scoped_acquire acquire;
@@ -118,6 +102,70 @@ py::dict axes_dict(const WorkspaceAxes& x) {
     return d;
 }
 
+// The materialised workspace returned by Mechanism.workspace, as NumPy arrays.
+struct Workspace {
+    py::object points, joints, poses, shape, axes;
+
+    py::ssize_t size() const { return static_cast<py::ssize_t>(py::len(points)); }
+};
+
+// The names of the joint columns, in order.
+constexpr const char* joint_names[] = {"theta_r", "phi", "psi", "theta_f"};
+
+py::object to_csv(const Workspace& w, const py::object& path_arg) {
+    py::module_ np = py::module_::import("numpy");
+    py::object path = py::module_::import("pathlib").attr("Path")(path_arg);
+    py::list columns, header;
+    columns.append(w.points);
+    for (const char* axis : {"x", "y", "z"}) header.append(axis);
+    if (!w.joints.is_none()) {
+        columns.append(w.joints);
+        for (const char* name : joint_names) header.append(name);
+    }
+    np.attr("savetxt")(path, np.attr("hstack")(columns), py::arg("delimiter") = ",",
+                       py::arg("header") = py::str(",").attr("join")(header), py::arg("comments") = "",
+                       py::arg("fmt") = "%.17g");
+    return path;
+}
+
+py::object to_npz(const Workspace& w, const py::object& path_arg) {
+    py::module_ np = py::module_::import("numpy");
+    py::object path = py::module_::import("pathlib").attr("Path")(path_arg);
+    py::dict arrays;
+    arrays["points"] = w.points;
+    arrays["shape"] = np.attr("asarray")(w.shape);
+    for (auto item : py::reinterpret_borrow<py::dict>(w.axes)) {
+        arrays[py::str("axis_" + py::str(item.first).cast<std::string>())] = item.second;
+    }
+    if (!w.joints.is_none()) arrays["joints"] = w.joints;
+    if (!w.poses.is_none()) arrays["poses"] = w.poses;
+    np.attr("savez_compressed")(path, **arrays);
+    return path;
+}
+
+py::object to_ply(const Workspace& w, const py::object& path_arg) {
+    py::module_ np = py::module_::import("numpy");
+    py::object path = py::module_::import("pathlib").attr("Path")(path_arg);
+    std::vector<std::string> names{"x", "y", "z"};
+    if (!w.joints.is_none()) names.insert(names.end(), std::begin(joint_names), std::end(joint_names));
+    py::list fields;
+    for (const std::string& name : names) fields.append(py::make_tuple(name, "<f4"));
+    const py::ssize_t n = w.size();
+    py::object vertices = np.attr("empty")(n, py::arg("dtype") = fields);
+    const py::slice all{py::none(), py::none(), py::none()};
+    for (std::size_t i = 0; i < names.size(); ++i) {
+        const py::object& source = i < 3 ? w.points : w.joints;
+        vertices[py::str(names[i])] = source[py::make_tuple(all, i < 3 ? i : i - 3)];
+    }
+    std::string header = "ply\nformat binary_little_endian 1.0\ncomment asmkin workspace: O5 in the rear frame [m]\n"
+                         "element vertex " + std::to_string(n) + "\n";
+    for (const std::string& name : names) header += "property float " + name + "\n";
+    header += "end_header\n";
+    const std::string body = vertices.attr("tobytes")().cast<std::string>();
+    path.attr("write_bytes")(py::bytes(header + body));
+    return path;
+}
+
 constexpr const char* grid_doc =
     "n_steer, n_rear, n_front, n_roll: samples of φ, θr, θf, ψ (positive integers; one sample is the neutral "
     "angle). by: 'cylinder' spreads each cylinder's length evenly across its usable stroke (the steer by the "
@@ -131,6 +179,42 @@ constexpr const char* grid_doc =
 void bind_workspace(py::module_& m) {
     py::register_exception<WorkspaceTooLarge>(m, "WorkspaceTooLargeError", PyExc_MemoryError);
     py::register_exception<WorkspaceCancelled>(m, "WorkspaceCancelled", PyExc_RuntimeError);
+
+    py::class_<Workspace>(m, "Workspace",
+                          "Front-unit centres O5 in the rear frame over a joint grid, from ``Mechanism.workspace``.\n\n"
+                          "Attributes:\n"
+                          "    points: (N, 3) float64 [m], O5 in the rear frame 1.\n"
+                          "    joints: (N, 4) float64 [rad], columns theta_r, phi, psi, theta_f; None if not requested.\n"
+                          "    poses: (N, 4, 4) float64, the poses ¹T₅; None if not requested.\n"
+                          "    shape: (n_rear, n_steer, n_roll, n_front): ``points.reshape(*shape, 3)`` is the grid.\n"
+                          "    axes: the sample values of each joint [rad], keys theta_r, phi, psi, theta_f.")
+        .def(py::init([](py::object points, py::object joints, py::object poses, const py::object& shape,
+                         py::object axes) {
+                 return Workspace{std::move(points), std::move(joints), std::move(poses),
+                                  py::make_tuple(shape[py::int_(0)], shape[py::int_(1)], shape[py::int_(2)],
+                                                 shape[py::int_(3)]),
+                                  std::move(axes)};
+             }),
+             py::arg("points"), py::arg("joints"), py::arg("poses"), py::arg("shape"), py::arg("axes"))
+        .def_readwrite("points", &Workspace::points)
+        .def_readwrite("joints", &Workspace::joints)
+        .def_readwrite("poses", &Workspace::poses)
+        .def_readwrite("shape", &Workspace::shape)
+        .def_readwrite("axes", &Workspace::axes)
+        .def("__len__", &Workspace::size)
+        .def("__repr__",
+             [](const Workspace& w) {
+                 return "Workspace(" + std::to_string(w.size()) + " points, shape=" +
+                        py::repr(w.shape).cast<std::string>() + ")";
+             })
+        .def("to_csv", &to_csv, py::arg("path"),
+             "Writes x, y, z [m] and, if present, the joints [rad], one row per point, with a header.")
+        .def("to_npz", &to_npz, py::arg("path"),
+             "Writes points, joints and poses (where present), shape and the axes to a compressed .npz.")
+        .def("to_ply", &to_ply, py::arg("path"),
+             "Writes a binary little-endian PLY point cloud (ParaView, MeshLab): float x, y, z [m] and, if\n"
+             "present, the joints [rad] as float vertex properties. float32 keeps it readable everywhere; it\n"
+             "rounds positions to about 0.1 µm at these sizes.");
 
     py::class_<WorkspaceBounds>(m, "WorkspaceBounds", "Axis-aligned bounds of a streamed workspace [m].")
         .def_readonly("min", &WorkspaceBounds::min, "Smallest x, y, z of O5 (3,) [m].")
@@ -214,15 +298,13 @@ void bind_workspace(py::module_& m) {
                 double* p = points.mutable_data();
                 double* qd = joints ? q.cast<py::array_t<double>>().mutable_data() : nullptr;
                 double* Td = poses ? T.cast<py::array_t<double>>().mutable_data() : nullptr;
-                const unsigned t = to_threads(threads);
+                const unsigned t = to_thread_count(threads);
                 run(progress, static_cast<double>(n), "workspace", [&](const Progress& report) {
                     workspace(self, grid, p, qd, Td, t, report);
                     return 0;
                 });
-                return py::module_::import("asmkin.workspace")
-                    .attr("Workspace")(points, q, T,
-                                       py::make_tuple(grid.n_rear, grid.n_steer, grid.n_roll, grid.n_front),
-                                       axes_dict(workspace_axes(self, grid)));
+                return Workspace{points, q, T, py::make_tuple(grid.n_rear, grid.n_steer, grid.n_roll, grid.n_front),
+                                 axes_dict(workspace_axes(self, grid))};
             },
             py::arg("n_steer"), py::arg("n_rear"), py::arg("n_front"), py::arg("n_roll") = 1,
             py::arg("by") = "cylinder", py::arg("roll") = py::none(), py::arg("threads") = py::none(),
@@ -243,7 +325,7 @@ void bind_workspace(py::module_& m) {
                const py::object& n_roll, const std::string& by, const py::object& roll, const py::object& threads,
                const py::object& progress) {
                 const WorkspaceGrid grid = to_grid(n_steer, n_rear, n_front, n_roll, by, roll);
-                const unsigned t = to_threads(threads);
+                const unsigned t = to_thread_count(threads);
                 return run(progress, samples(grid), "workspace_bounds",
                            [&](const Progress& report) { return workspace_bounds(self, grid, t, report); });
             },
@@ -260,7 +342,7 @@ void bind_workspace(py::module_& m) {
                const py::object& n_front, const py::object& n_roll, const std::string& by, const py::object& roll,
                const py::object& threads, const py::object& progress) {
                 const WorkspaceGrid grid = to_grid(n_steer, n_rear, n_front, n_roll, by, roll);
-                const unsigned t = to_threads(threads);
+                const unsigned t = to_thread_count(threads);
                 return run(progress, samples(grid), "workspace_voxels",
                            [&](const Progress& report) { return workspace_voxels(self, grid, resolution, t, report); });
             },

@@ -182,7 +182,7 @@ def test_threads_argument_is_checked():
     q = joints(10)
     with pytest.raises(ValueError, match=r"threads = 0"):
         M.front_center(*q, threads=0)
-    with pytest.raises(TypeError, match=r"threads: expected None or an int"):
+    with pytest.raises(TypeError, match=r"threads: expected an integer"):
         M.forward(*q, threads="2")
     with pytest.raises(TypeError, match=r"threads"):
         M.forward(*q, threads=True)
