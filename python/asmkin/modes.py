@@ -53,7 +53,6 @@ from ._core import (
     steer_torque,
 )
 
-
 __all__ = [
     "Articulation",
     "Joint",

@@ -9,7 +9,7 @@ import csv
 import importlib
 from collections.abc import Sequence
 from pathlib import Path
-from typing import Optional, Union
+from typing import Union
 
 from ._core import JointRange, Mechanism
 from .paper import PAPER_MIN_STEER, PAPER_RANGES

@@ -107,9 +107,7 @@ PlanarPose to_pose(const py::object& start) {
     return {a.at(0), a.at(1), a.at(2)};  // checked by articulated_path() ("start.x", ...)
 }
 
-py::object turning_object(const TurningRadius& r) {
-    return make_result("TurningRadius", r.rear, r.front);
-}
+py::object turning_object(const TurningRadius& r) { return make_result("TurningRadius", r.rear, r.front); }
 
 py::array_t<double> matrix_array(const Eigen::MatrixX3d& m) {
     py::array_t<double> out({static_cast<py::ssize_t>(m.rows()), py::ssize_t{3}});

@@ -157,8 +157,10 @@ py::object to_ply(const Workspace& w, const py::object& path_arg) {
         const py::object& source = i < 3 ? w.points : w.joints;
         vertices[py::str(names[i])] = source[py::make_tuple(all, i < 3 ? i : i - 3)];
     }
-    std::string header = "ply\nformat binary_little_endian 1.0\ncomment asmkin workspace: O5 in the rear frame [m]\n"
-                         "element vertex " + std::to_string(n) + "\n";
+    std::string header =
+        "ply\nformat binary_little_endian 1.0\ncomment asmkin workspace: O5 in the rear frame [m]\n"
+        "element vertex " +
+        std::to_string(n) + "\n";
     for (const std::string& name : names) header += "property float " + name + "\n";
     header += "end_header\n";
     const std::string body = vertices.attr("tobytes")().cast<std::string>();
@@ -180,32 +182,36 @@ void bind_workspace(py::module_& m) {
     py::register_exception<WorkspaceTooLarge>(m, "WorkspaceTooLargeError", PyExc_MemoryError);
     py::register_exception<WorkspaceCancelled>(m, "WorkspaceCancelled", PyExc_RuntimeError);
 
-    py::class_<Workspace>(m, "Workspace",
-                          "Front-unit centres O5 in the rear frame over a joint grid, from ``Mechanism.workspace``.\n\n"
-                          "Attributes:\n"
-                          "    points: (N, 3) float64 [m], O5 in the rear frame 1.\n"
-                          "    joints: (N, 4) float64 [rad], columns theta_r, phi, psi, theta_f; None if not requested.\n"
-                          "    poses: (N, 4, 4) float64, the poses ¹T₅; None if not requested.\n"
-                          "    shape: (n_rear, n_steer, n_roll, n_front): ``points.reshape(*shape, 3)`` is the grid.\n"
-                          "    axes: the sample values of each joint [rad], keys theta_r, phi, psi, theta_f.")
-        .def(py::init([](py::object points, py::object joints, py::object poses, const py::object& shape,
-                         py::object axes) {
-                 return Workspace{std::move(points), std::move(joints), std::move(poses),
-                                  py::make_tuple(shape[py::int_(0)], shape[py::int_(1)], shape[py::int_(2)],
-                                                 shape[py::int_(3)]),
-                                  std::move(axes)};
-             }),
+    py::class_<Workspace>(
+        m, "Workspace",
+        "Front-unit centres O5 in the rear frame over a joint grid, from ``Mechanism.workspace``.\n\n"
+        "Attributes:\n"
+        "    points: (N, 3) float64 [m], O5 in the rear frame 1.\n"
+        "    joints: (N, 4) float64 [rad], columns theta_r, phi, psi, theta_f; None if not requested.\n"
+        "    poses: (N, 4, 4) float64, the poses ¹T₅; None if not requested.\n"
+        "    shape: (n_rear, n_steer, n_roll, n_front): ``points.reshape(*shape, 3)`` is the grid.\n"
+        "    axes: the sample values of each joint [rad], keys theta_r, phi, psi, theta_f.")
+        .def(py::init(
+                 [](py::object points, py::object joints, py::object poses, const py::object& shape, py::object axes) {
+                     return Workspace{
+                         std::move(points), std::move(joints), std::move(poses),
+                         py::make_tuple(shape[py::int_(0)], shape[py::int_(1)], shape[py::int_(2)], shape[py::int_(3)]),
+                         std::move(axes)};
+                 }),
              py::arg("points"), py::arg("joints"), py::arg("poses"), py::arg("shape"), py::arg("axes"))
-        .def_readwrite("points", &Workspace::points)
-        .def_readwrite("joints", &Workspace::joints)
-        .def_readwrite("poses", &Workspace::poses)
-        .def_readwrite("shape", &Workspace::shape)
-        .def_readwrite("axes", &Workspace::axes)
+        .def_readonly("points", &Workspace::points, "(N, 3) float64 [m], O5 in the rear frame 1.")
+        .def_readonly("joints", &Workspace::joints,
+                      "(N, 4) float64 [rad], columns theta_r, phi, psi, theta_f; None if not requested.")
+        .def_readonly("poses", &Workspace::poses, "(N, 4, 4) float64, the poses ¹T₅; None if not requested.")
+        .def_readonly("shape", &Workspace::shape,
+                      "(n_rear, n_steer, n_roll, n_front): ``points.reshape(*shape, 3)`` is the grid.")
+        .def_readonly("axes", &Workspace::axes,
+                      "The sample values of each joint [rad], keys theta_r, phi, psi, theta_f.")
         .def("__len__", &Workspace::size)
         .def("__repr__",
              [](const Workspace& w) {
-                 return "Workspace(" + std::to_string(w.size()) + " points, shape=" +
-                        py::repr(w.shape).cast<std::string>() + ")";
+                 return "Workspace(" + std::to_string(w.size()) +
+                        " points, shape=" + py::repr(w.shape).cast<std::string>() + ")";
              })
         .def("to_csv", &to_csv, py::arg("path"),
              "Writes x, y, z [m] and, if present, the joints [rad], one row per point, with a header.")

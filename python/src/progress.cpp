@@ -39,10 +39,9 @@ py::object progress_callback(const py::object& progress, double samples, const c
         throw py::type_error("progress: expected None, True, False or a callable taking the fraction done, got " +
                              py::str(progress.get_type().attr("__name__")).cast<std::string>());
     }
-    const bool show = progress.is_none()
-                          ? samples >= auto_progress_samples &&
-                                py::module_::import("sys").attr("stderr").attr("isatty")().cast<bool>()
-                          : progress.cast<bool>();
+    const bool show = progress.is_none() ? samples >= auto_progress_samples &&
+                                               py::module_::import("sys").attr("stderr").attr("isatty")().cast<bool>()
+                                         : progress.cast<bool>();
     return show ? bar(samples, label) : py::none();
 }
 

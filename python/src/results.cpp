@@ -26,8 +26,8 @@ struct Field {
 py::object def_result(py::module_& m, const char* name, const char* doc, std::initializer_list<Field> fields) {
     py::list names;
     for (const Field& f : fields) names.append(f.name);
-    py::object type = py::module_::import("collections")
-                          .attr("namedtuple")(name, names, py::arg("module") = m.attr("__name__"));
+    py::object type =
+        py::module_::import("collections").attr("namedtuple")(name, names, py::arg("module") = m.attr("__name__"));
     type.attr("__doc__") = doc;
     for (const Field& f : fields) type.attr(f.name).attr("__doc__") = f.doc;
     m.attr(name) = type;
@@ -45,8 +45,7 @@ py::handle result_type(const char* name) {
 
 void bind_results(py::module_& m) {
     // ---- the Mechanism batch calls (bind_mechanism.cpp) ------------------------------------------------
-    def_result(m, "CylinderLengths",
-               "Pin-to-pin cylinder lengths [m], each float64 of the broadcast input shape.",
+    def_result(m, "CylinderLengths", "Pin-to-pin cylinder lengths [m], each float64 of the broadcast input shape.",
                {{"steer_right", "BC, right steer cylinder (y < 0), eq. (11)"},
                 {"steer_left", "AD, left steer cylinder (y > 0), eq. (12) corrected"},
                 {"rear_pitch", "EF, the rear pitch pair, eq. (22)"},
@@ -66,10 +65,9 @@ void bind_results(py::module_& m) {
                 {"stroke_margin", "per cylinder min(l - l_min, l_max - l) [m]"},
                 {"residual", "distance from the target: rotation angle [rad] or |O5 - target| [m]"},
                 {"reachable", "bool, residual <= tolerance"}});
-    def_result(m, "TurningRadius",
-               "Signed steady turning radii [m]: positive for a left turn (phi > 0), inf for phi = 0.",
-               {{"rear", "of O1's path, (a cos phi + b) / sin phi"},
-                {"front", "of O5's path, (a + b cos phi) / sin phi"}});
+    def_result(
+        m, "TurningRadius", "Signed steady turning radii [m]: positive for a left turn (phi > 0), inf for phi = 0.",
+        {{"rear", "of O1's path, (a cos phi + b) / sin phi"}, {"front", "of O5's path, (a + b cos phi) / sin phi"}});
     def_result(m, "MinTurningRadius", "The tightest turns, at the ends of the steer range.",
                {{"phi_left", "steer range hi [rad]"},
                 {"left", "radii at phi_left [m] (positive)"},
@@ -94,11 +92,11 @@ void bind_results(py::module_& m) {
         "For an elongation Δl: ``cap = π/4·D²·Δl`` and ``rod = −π/4·(D² − d²)·Δl``. Each field is float64 of the\n"
         "call's broadcast shape (a NumPy scalar for a scalar call).",
         {{"cap", "cap side (full bore)"}, {"rod", "rod side (annulus)"}});
-    oil.attr("net") = py::module_::import("builtins")
-                          .attr("property")(py::cpp_function([](const py::tuple& v) { return v[0] + v[1]; }),
-                                            py::none(), py::none(),
-                                            "cap + rod: what the circuit supplies to the cylinder (> 0) or takes "
-                                            "back (< 0), π/4·d²·Δl.");
+    oil.attr("net") =
+        py::module_::import("builtins")
+            .attr("property")(py::cpp_function([](const py::tuple& v) { return v[0] + v[1]; }), py::none(), py::none(),
+                              "cap + rod: what the circuit supplies to the cylinder (> 0) or takes "
+                              "back (< 0), π/4·d²·Δl.");
     def_result(m, "OilVolumes",
                "The oil a motion displaces, per cylinder, for the pair of rear pitch cylinders, and in total.",
                {{"steer_right", "BC"},

@@ -26,8 +26,12 @@ def run_python(code):
 def test_the_bindings_import_nothing_from_the_package():
     sources = sorted(SRC.glob("*.[ch]pp"))
     assert sources
-    hits = [f"{p.name}:{i}" for p in sources for i, line in enumerate(p.read_text().splitlines(), 1)
-            if 'import("asmkin' in line]
+    hits = [
+        f"{p.name}:{i}"
+        for p in sources
+        for i, line in enumerate(p.read_text().splitlines(), 1)
+        if 'import("asmkin' in line
+    ]
     assert hits == []
 
 
@@ -152,7 +156,8 @@ def test_results_unpack_compare_and_pickle():
     m = asmkin.Mechanism.reference()
     lengths = m.cylinder_lengths([0.0, 0.1], 0.1, -0.1)
     right, left, rear, front = lengths
-    np.testing.assert_array_equal(right, lengths.steer_right)
+    for value, field in zip((right, left, rear, front), lengths._fields):
+        np.testing.assert_array_equal(value, getattr(lengths, field))
     assert list(lengths._asdict()) == list(RESULT_TYPES["CylinderLengths"])
     sol = m.orientation_ik(pitch=0.3)
     again = pickle.loads(pickle.dumps(sol))

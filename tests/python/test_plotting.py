@@ -100,12 +100,18 @@ def test_fig08_maximum_steer_beyond_04_within_the_stroke(m, fig08):
     assert fig08.shortening[-1] == pytest.approx(shi, abs=1e-12)
 
 
-@pytest.mark.parametrize("n", [0, 2, 2.5, True])
+@pytest.mark.parametrize("n", [0, 2, 10**6 + 1])
 def test_data_rejects_bad_sample_counts(n):
-    with pytest.raises(ValueError, match="n must be"):
-        plotting.fig08_data(n=n)
-    with pytest.raises(ValueError, match="n must be"):
-        plotting.fig09_data(n=n)
+    for data in (plotting.fig08_data, plotting.fig09_data):
+        with pytest.raises(ValueError, match=rf"^n = {n}: must be an integer from 3 to 1000000$"):
+            data(n=n)
+
+
+@pytest.mark.parametrize("n", [2.5, 5.0, True])
+def test_data_rejects_a_sample_count_that_is_not_an_integer(n):
+    for data in (plotting.fig08_data, plotting.fig09_data):
+        with pytest.raises(TypeError, match=rf"^n: expected an integer, got {type(n).__name__}$"):
+            data(n=n)
 
 
 # --------------------------------------------------------------------------------------- Figs. 9-10 data
