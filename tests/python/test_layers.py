@@ -147,6 +147,7 @@ def test_result_types_are_documented_named_tuples_of_core(name):
     assert issubclass(cls, tuple) and cls._fields == RESULT_TYPES[name]
     assert cls.__module__ == "asmkin._core" and cls.__qualname__ == name
     assert cls.__doc__ and all(getattr(cls, f).__doc__ for f in cls._fields)
+    assert list(cls.__annotations__) == list(cls._fields)  # the types a stub can write as a typing.NamedTuple
     for module in (asmkin, asmkin.kinematics, asmkin.modes):
         if hasattr(module, name):
             assert getattr(module, name) is cls
@@ -165,6 +166,13 @@ def test_results_unpack_compare_and_pickle():
     assert again == sol
     r = m.min_turning_radius()
     assert pickle.loads(pickle.dumps(r)) == r and r.left == m.turning_radius(r.phi_left)
+
+
+def test_nested_result_fields_name_their_types():
+    assert asmkin.IKSolution.__annotations__["lengths"] == "CylinderLengths"
+    assert asmkin.MinTurningRadius.__annotations__["left"] == "TurningRadius"
+    assert asmkin.OilVolumes.__annotations__["total"] == "OilVolume"
+    assert asmkin.ActuatedAngles.__annotations__["phi"] == "typing.Optional[numpy.ndarray]"
 
 
 def test_oil_volume_net_is_cap_plus_rod():
