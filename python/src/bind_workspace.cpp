@@ -134,8 +134,9 @@ py::object to_npz(const Workspace& w, const py::object& path_arg) {
     py::dict arrays;
     arrays["points"] = w.points;
     arrays["shape"] = np.attr("asarray")(w.shape);
-    for (auto item : py::reinterpret_borrow<py::dict>(w.axes)) {
-        arrays[py::str("axis_" + py::str(item.first).cast<std::string>())] = item.second;
+    for (py::handle item : w.axes.attr("items")()) {
+        const auto key_value = py::reinterpret_borrow<py::tuple>(item);
+        arrays[py::str("axis_" + py::str(key_value[0]).cast<std::string>())] = key_value[1];
     }
     if (!w.joints.is_none()) arrays["joints"] = w.joints;
     if (!w.poses.is_none()) arrays["poses"] = w.poses;
