@@ -46,11 +46,16 @@ from ._core import (
     RearPitchGeometry,
     SampleStatus,
     SteerGeometry,
+    _linkage_angles,
+    _linkage_branches,
+    _linkage_coefficients,
+    _linkage_lengths,
+    _linkage_moment_arms,
+    _monte_carlo_ranges,
+    _range_sensitivity,
     joint_range,
-    monte_carlo_ranges,
     perturbed_pin_dimensions,
     pin_dimensions,
-    range_sensitivity,
     with_pin_dimensions,
 )
 from .reproduce import PAPER_MIN_STEER, PAPER_RANGES
@@ -58,8 +63,6 @@ from .reproduce import PAPER_MIN_STEER, PAPER_RANGES
 if TYPE_CHECKING:  # matplotlib is optional: imported only to draw
     from matplotlib.figure import Figure
 
-#: (k0, kc, ks) of l² = k0 + kc cos θ + ks sin θ [m²], each a float64 array over the candidate designs.
-_Coeffs = tuple[np.ndarray, np.ndarray, np.ndarray]
 #: (grid indices of the moving pins, one array per dimension; the pins at θ = 0, (n, 2) [m]).
 _Movers = tuple[tuple[np.ndarray, ...], np.ndarray]
 
@@ -291,50 +294,33 @@ def _settings(
 
 
 # ------------------------------------------------------------------------------------------------------
-# The cylinder equations, vectorised. Each returns (k0, kc, ks) with l² = k0 + kc cos θ + ks sin θ (the
-# same coefficient formulas as steer_linkage.cpp, rear_pitch_linkage.cpp and front_pitch_linkage.cpp).
+# The cylinder equations come from the C++ linkages, N candidate designs per call (_core's private kernels):
+# a linkage is its (n, 3) coefficients (k0, kc, ks) of l² = k0 + kc cos θ + ks sin θ [m²], NaN where the
+# candidate has none (the neutral position a dead centre); lengths, angles and moment arms are NaN where the
+# linkage refuses the value (a length it does not reach).
 
 
-def _steer_coeffs(ab: np.ndarray, cd: np.ndarray, ge: np.ndarray, gf: np.ndarray) -> _Coeffs:
-    """Right cylinder BC, eq. (11); the left cylinder AD (eq. (12) corrected, errata E1) has -ks."""
-    return ab**2 / 4 + cd**2 / 4 + ge**2 + gf**2, 2 * ge * gf - ab * cd / 2, ab * ge + cd * gf
+def _coefficients(cylinder: Cylinder, dims: Sequence[np.ndarray]) -> np.ndarray:
+    """(n, 3) coefficients of `cylinder` of the candidates whose dimensions [m] are the columns `dims`, in the
+    order of the geometry's fields: eqs. (11), (12) corrected (errata E1), (22) and (25)."""
+    return _linkage_coefficients(cylinder, np.stack(dims, axis=-1))
 
 
-def _rear_coeffs(ab: np.ndarray, af: np.ndarray, bc: np.ndarray, cd: np.ndarray, de: np.ndarray) -> _Coeffs:
-    """Cylinder EF, eq. (22) expanded with eqs. (18)-(20); u = bc - de."""
-    u = bc - de
-    return u**2 + cd**2 + ab**2 + af**2, 2 * (ab * u - af * cd), -2 * (af * u + ab * cd)
+def _angles(k: np.ndarray, lengths: Sequence[float]) -> np.ndarray:
+    """(n, len(lengths)) angles [rad] on the neutral branch at the lengths [m], NaN if a dead centre comes
+    first (CylinderLinkage.angle)."""
+    return _linkage_angles(k[:, None, :], np.asarray(lengths, dtype=np.float64))
 
 
-def _front_coeffs(ab: np.ndarray, bc: np.ndarray, ad: np.ndarray) -> _Coeffs:
-    """Cylinder CD, eq. (25), second line."""
-    return ab**2 + ad**2 + bc**2, -2 * ad * bc, -2 * ab * ad
+def _neutral(k: np.ndarray) -> np.ndarray:
+    """l(0) [m] of each linkage."""
+    return _linkage_lengths(k, 0.0)
 
 
-def _mirrored(k: _Coeffs) -> _Coeffs:
-    return k[0], k[1], -k[2]
-
-
-def _length(k: _Coeffs, theta: Any) -> np.ndarray:
-    return np.sqrt(k[0] + k[1] * np.cos(theta) + k[2] * np.sin(theta))
-
-
-def _rate(k: _Coeffs, theta: Any) -> np.ndarray:
-    """dl/dθ = (ks cos θ - kc sin θ) / (2 l), the moment arm (cylinder_linkage.hpp)."""
-    return (k[2] * np.cos(theta) - k[1] * np.sin(theta)) / (2 * _length(k, theta))
-
-
-def _angle_at(k: _Coeffs, target_length: float) -> np.ndarray:
-    """θ with l(θ) = target_length on the neutral branch, NaN if a dead centre comes first:
-    θ = δ - sign(ks) acos((L² - k0)/R), δ = atan2(ks, kc) (CylinderLinkage::angle)."""
-    with np.errstate(invalid="ignore"):
-        return np.arctan2(k[2], k[1]) - np.sign(k[2]) * np.arccos((target_length**2 - k[0]) / np.hypot(k[1], k[2]))
-
-
-def _min_abs_rate(k: _Coeffs, lo: Any, hi: Any) -> np.ndarray:
+def _min_abs_rate(k: np.ndarray, lo: np.ndarray, hi: np.ndarray) -> np.ndarray:
     """min |dl/dθ| over [lo, hi] on a monotone branch: at an end, as (dl/dθ)² = R²(1 - x²)/(4(k0 + R x)),
     x = cos(θ - δ) monotone on the branch, has no interior minimum (docs/design.md)."""
-    return np.minimum(np.abs(_rate(k, lo)), np.abs(_rate(k, hi)))
+    return np.abs(_linkage_moment_arms(k[:, None, :], np.stack([lo, hi], axis=-1))).min(axis=-1)
 
 
 def _rot(p: np.ndarray, angle: float) -> np.ndarray:
@@ -476,14 +462,16 @@ class _Steer(_Linkage):
     def evaluate(self, dims: np.ndarray) -> _Evaluation:
         s = self.s
         ab, cd, ge, gf = (s.lattice.metres(dims[:, j]) for j in range(4))
-        k = _steer_coeffs(ab, cd, ge, gf)
-        bc_full = _angle_at(k, s.l_max)
-        ad_retracted = _angle_at(_mirrored(k), s.l_min)
+        k = _coefficients(Cylinder.steer_right, (ab, cd, ge, gf))
+        bc_full = _angles(k, (s.l_max,))[:, 0]
+        ad_retracted = _angles(_coefficients(Cylinder.steer_left, (ab, cd, ge, gf)), (s.l_min,))[:, 0]
         phi_max = np.fmin(bc_full, ad_retracted)
-        delta = np.arctan2(k[2], k[1])
-        neutral = _length(k, 0.0)
+        branch = _linkage_branches(k)  # BC's; AD's is its mirror
+        neutral = _neutral(k)
         with np.errstate(invalid="ignore"):
-            stroke = (phi_max < delta) & (phi_max < np.pi - delta) & (neutral > s.l_min) & (neutral < s.l_max)
+            stroke = (
+                (-phi_max > branch[:, 0]) & (phi_max < branch[:, 1]) & (neutral > s.l_min) & (neutral < s.l_max)
+            )
             # both cylinders reach their stroke limits near the target; NaN (a dead centre first) fails
             err = np.maximum(np.abs(bc_full - self.phi_max), np.abs(ad_retracted - self.phi_max))
         stages = {"target": stroke, "tolerance": err}
@@ -528,14 +516,14 @@ class _RearPitch(_Linkage):
     def evaluate(self, dims: np.ndarray) -> _Evaluation:
         s = self.s
         ab, af, bc, cd, de = (s.lattice.metres(dims[:, j]) for j in range(5))
-        k = _rear_coeffs(ab, af, bc, cd, de)
+        k = _coefficients(Cylinder.rear_pitch, (ab, af, bc, cd, de))
         lo, hi, stroke = _pitch_range(k, s)
         err = np.maximum(np.abs(lo - self.target[0]), np.abs(hi - self.target[1]))
         # E - F at θr = 0 is (l_AC - l_DE, l_CD - l_AF), eq. (21)
         slope = np.arctan2(np.abs(cd - af), np.abs(ab + bc - de))
         reach = np.maximum(np.hypot(ab, af), np.hypot(bc - de, cd))
         stages = {"target": stroke, "tolerance": err, "max_slope": slope}
-        return _Evaluation(stages, err, _min_abs_rate(k, lo, hi), _length(k, 0.0), reach)
+        return _Evaluation(stages, err, _min_abs_rate(k, lo, hi), _neutral(k), reach)
 
 
 class _FrontPitch(_Linkage):
@@ -565,18 +553,18 @@ class _FrontPitch(_Linkage):
     def evaluate(self, dims: np.ndarray) -> _Evaluation:
         s = self.s
         ab, bc, ad = (s.lattice.metres(dims[:, j]) for j in range(3))
-        k = _front_coeffs(ab, bc, ad)
+        k = _coefficients(Cylinder.front_pitch, (ab, bc, ad))
         lo, hi, stroke = _pitch_range(k, s)
         err = np.maximum(np.abs(lo - self.target[0]), np.abs(hi - self.target[1]))
         stages = {"target": stroke, "tolerance": err}
-        return _Evaluation(stages, err, _min_abs_rate(k, lo, hi), _length(k, 0.0), np.maximum(ad, np.hypot(ab, bc)))
+        return _Evaluation(stages, err, _min_abs_rate(k, lo, hi), _neutral(k), np.maximum(ad, np.hypot(ab, bc)))
 
 
-def _pitch_range(k: _Coeffs, s: _Settings) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+def _pitch_range(k: np.ndarray, s: _Settings) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     """(lo, hi, ok): the angles at the two stroke limits on the neutral branch; ok is False where a side
     ends at a dead centre or l(0) is outside the stroke."""
-    at_min, at_max = _angle_at(k, s.l_min), _angle_at(k, s.l_max)
-    neutral = _length(k, 0.0)
+    at_min, at_max = _angles(k, (s.l_min, s.l_max)).T
+    neutral = _neutral(k)
     ok = np.isfinite(at_min) & np.isfinite(at_max) & (neutral > s.l_min) & (neutral < s.l_max)
     shortens_up = at_min > at_max
     return np.where(shortens_up, at_max, at_min), np.where(shortens_up, at_min, at_max), ok
@@ -1137,6 +1125,34 @@ class RangeSensitivity:
         return f"RangeSensitivity(values=<(3, 2, 12) rad/m>, largest |value| = {np.abs(self.values).max():.4g} rad/m)"
 
 
+def range_sensitivity(mechanism: Mechanism) -> RangeSensitivity:
+    """∂(range end)/∂(pin dimension) of every range end of `mechanism`, in closed form.
+
+    Implicit differentiation of the limiting cylinder's l(θ_end)² = L², with the coefficients of eqs. (11),
+    (12) corrected (errata E1), (22) and (25); at a dead centre, of θ = atan2(ks, kc) + const
+    (``docs/design.md``).
+
+    Parameters
+    ----------
+    mechanism : Mechanism
+        The design whose range ends (section 5) are differentiated.
+
+    Returns
+    -------
+    RangeSensitivity
+        ``values`` (3, 2, 12) float64 [rad/m]: joints steer, rear_pitch, front_pitch × ends lo, hi ×
+        :data:`PIN_DIMENSION_NAMES`, with the ``mechanism.joint_ranges()`` they are taken at.
+
+    Raises
+    ------
+    TypeError
+        `mechanism` is not an :class:`~asmkin.Mechanism` ("incompatible function arguments").
+    ValueError
+        An end is not differentiable (a stroke limit at a dead centre).
+    """
+    return RangeSensitivity(_range_sensitivity(mechanism), mechanism.joint_ranges())
+
+
 def _index(options: tuple[str, ...], value: Any, what: str) -> int:
     if value not in options:
         raise KeyError(f"{what} {value!r}: must be one of {', '.join(options)}")
@@ -1312,3 +1328,54 @@ class ToleranceResult:
     def __repr__(self) -> str:
         invalid = {n: int(np.count_nonzero(~self.joint(n).valid)) for n in JOINTS}
         return f"ToleranceResult(samples={self.samples}, seed={self.seed}, invalid={invalid})"
+
+
+def monte_carlo_ranges(
+    mechanism: Mechanism,
+    tolerances: Any,
+    distribution: Any = "uniform",
+    samples: int = 10000,
+    seed: int = 0,
+    threads: int | None = None,
+) -> ToleranceResult:
+    """Monte Carlo tolerance analysis: the joint ranges (section 5) of designs with perturbed pins.
+
+    Each sample is `mechanism` (chain, cylinder type and roll limits kept) with its twelve pin dimensions
+    drawn about the nominal ones, row i being ``perturbed_pin_dimensions(pin_dimensions(mechanism),
+    tolerances, distribution, seed, i)``. Designs without a range for a joint (a neutral length outside the
+    stroke, a dimension ≤ 0) are kept, with NaN ends and their status.
+
+    Parameters
+    ----------
+    mechanism : Mechanism
+        The nominal design.
+    tolerances : float, mapping or array_like (12,)
+        Tolerance of each pin dimension [m]: one number for every dimension, a mapping
+        ``{"steer.ab": 1e-4, ...}`` (others exact), or 12 numbers in the order of
+        :data:`PIN_DIMENSION_NAMES`; each 0 ≤ tolerance < its dimension.
+    distribution : {"uniform", "normal"}, Distribution, mapping or sequence of 12, default "uniform"
+        Uniform on ±tolerance, or normal with σ = tolerance/3; for every dimension, as a mapping (others
+        uniform) or as 12 values.
+    samples : int, default 10000
+        Number of sampled designs N, 1 to 10**7.
+    seed : int, default 0
+        0 to 2**64 - 1. The result is the same bit for bit for a seed whatever `threads`.
+    threads : int or None, default None
+        1 to 1024 worker threads; None for every hardware thread.
+
+    Returns
+    -------
+    ToleranceResult
+        The sampled dimensions (N, 12) float64 [m] and, per joint, :class:`RangeSamples` of (N,) arrays.
+
+    Raises
+    ------
+    TypeError
+        `mechanism` not a Mechanism; `samples`, `seed` or `threads` not an integer (a float, bool, str); a
+        tolerance not a number or a key not a dimension; a distribution of the wrong type.
+    ValueError
+        A tolerance NaN, negative, infinite or not less than its dimension; tolerances or distribution of the
+        wrong shape, an unknown name; `samples`, `seed` or `threads` out of range.
+    """
+    tol, dist, sigma, s, dims, *joints = _monte_carlo_ranges(mechanism, tolerances, distribution, samples, seed, threads)
+    return ToleranceResult(mechanism, tol, dist, sigma, s, dims, *(RangeSamples(*j) for j in joints))

@@ -1,13 +1,21 @@
 // Design tools: the pin dimensions as one vector, range-end sensitivities, the Monte Carlo tolerance
-// analysis (tolerance.hpp), and joint_range() for the synthesis reports (joint_range.hpp). The rich result
-// types (RangeSensitivity, ToleranceResult) are Python classes of asmkin.design, built here from arrays.
+// analysis (tolerance.hpp), joint_range() for the synthesis reports (joint_range.hpp), and the private
+// batched linkage kernels of the synthesis. The kernels return plain arrays: the result types
+// (RangeSensitivity, ToleranceResult) are Python classes of asmkin.design, built there.
 
 #include <pybind11/numpy.h>
 #include <pybind11/stl.h>
 
+#include <algorithm>
+#include <cmath>
 #include <limits>
+#include <optional>
+#include <stdexcept>
 
 #include "arrays.hpp"
+#include "asmkin/front_pitch_linkage.hpp"
+#include "asmkin/rear_pitch_linkage.hpp"
+#include "asmkin/steer_linkage.hpp"
 #include "asmkin/tolerance.hpp"
 #include "bindings.hpp"
 
@@ -156,13 +164,13 @@ py::array_t<std::int8_t> limit_codes(const std::vector<std::optional<RangeLimit>
     return out;
 }
 
-py::object range_samples(const RangeSamples& r) {
+// (lo, hi, lo_limit, hi_limit, status): the fields of asmkin.design.RangeSamples, in its order.
+py::tuple range_samples(const RangeSamples& r) {
     py::array_t<std::uint8_t> status(static_cast<py::ssize_t>(r.status.size()));
     std::uint8_t* s = status.mutable_data();
     for (std::size_t i = 0; i < r.status.size(); ++i) s[i] = static_cast<std::uint8_t>(r.status[i]);
-    return py::module_::import("asmkin.design")
-        .attr("RangeSamples")(copy_array(r.lo), copy_array(r.hi), limit_codes(r.lo_limit), limit_codes(r.hi_limit),
-                              status);
+    return py::make_tuple(copy_array(r.lo), copy_array(r.hi), limit_codes(r.lo_limit), limit_codes(r.hi_limit),
+                          status);
 }
 
 std::vector<JointCylinder> to_joint_cylinders(const py::object& cylinders) {
@@ -183,6 +191,100 @@ std::vector<JointCylinder> to_joint_cylinders(const py::object& cylinders) {
         detail::require_enum(c, Cylinder::steer_right, Cylinder::front_pitch, (name + "[0]").c_str(),
                              "steer_right (0), steer_left (1), rear_pitch (2) or front_pitch (3)");
         out.push_back({c, item[py::int_(1)].cast<CylinderLinkage>()});
+    }
+    return out;
+}
+
+
+constexpr double nan = std::numeric_limits<double>::quiet_NaN();
+
+// The linkage of cylinder `c` of one candidate geometry, its pin dimensions `d` in the order of the
+// geometry's fields; throws std::invalid_argument as the geometry and CylinderLinkage do.
+CylinderLinkage candidate_linkage(Cylinder c, const double* d) {
+    switch (c) {
+        case Cylinder::steer_right: return SteerGeometry{d[0], d[1], d[2], d[3]}.right_linkage();
+        case Cylinder::steer_left: return SteerGeometry{d[0], d[1], d[2], d[3]}.left_linkage();
+        case Cylinder::rear_pitch: return RearPitchGeometry{d[0], d[1], d[2], d[3], d[4]}.linkage();
+        case Cylinder::front_pitch: return FrontPitchGeometry{d[0], d[1], d[2]}.linkage();
+    }
+    throw std::invalid_argument("cylinder: unknown");
+}
+
+py::ssize_t field_count(Cylinder c) {
+    switch (c) {
+        case Cylinder::steer_right:
+        case Cylinder::steer_left: return 4;
+        case Cylinder::rear_pitch: return 5;
+        case Cylinder::front_pitch: return 3;
+    }
+    return 0;
+}
+
+// (…, 3) coefficients (k0, kc, ks) [m²] of cylinder `c` of every candidate geometry in `dims` (…, fields)
+// [m]; NaN where the geometry has no linkage (a dimension not positive, the neutral position a dead centre).
+py::array_t<double> linkage_coefficients(Cylinder c, const py::object& dims) {
+    detail::require_enum(c, Cylinder::steer_right, Cylinder::front_pitch, "cylinder",
+                         "steer_right (0), steer_left (1), rear_pitch (2) or front_pitch (3)");
+    const py::ssize_t fields = field_count(c);
+    const Broadcast b = broadcast({{"dims", dims, 1, fields}});
+    py::array_t<double> out = new_array(b.shape, {3});
+    const double* d = b.data(0);
+    double* o = out.mutable_data();
+    {
+        py::gil_scoped_release release;
+        for (std::size_t i = 0; i < b.count; ++i) {
+            try {
+                const CylinderLinkage L = candidate_linkage(c, d + i * static_cast<std::size_t>(fields));
+                o[3 * i] = L.k0(), o[3 * i + 1] = L.kc(), o[3 * i + 2] = L.ks();
+            } catch (const std::invalid_argument&) {
+                o[3 * i] = o[3 * i + 1] = o[3 * i + 2] = nan;
+            }
+        }
+    }
+    return out;
+}
+
+// f(linkage, x, out) over the broadcast of the coefficients k (…, 3) [m²] and x (…), `width` values each;
+// NaN where k is not a linkage or f refuses x (std::domain_error, std::invalid_argument). A linkage is built
+// once for a run of equal coefficients, as broadcasting k (n, 1, 3) against x (m,) gives.
+template <class F>
+py::array_t<double> linkage_map(const py::object& k, const py::object& x, const char* x_name, py::ssize_t width, F f) {
+    const Broadcast b = broadcast({{"k", k, 1, 3}, {x_name, x}});
+    py::array_t<double> out = width == 1 ? new_array(b.shape, {}) : new_array(b.shape, {width});
+    const double* kp = b.data(0);
+    const double* xp = b.data(1);
+    double* o = out.mutable_data();
+    {
+        py::gil_scoped_release release;
+        std::optional<CylinderLinkage> L;
+        const double* last = nullptr;
+        for (std::size_t i = 0; i < b.count; ++i) {
+            const double* ki = kp + 3 * i;
+            if (last == nullptr || !std::equal(ki, ki + 3, last)) {
+                L.reset();
+                if (std::isfinite(ki[0]) && std::isfinite(ki[1]) && std::isfinite(ki[2])) {  // NaN: no linkage
+                    try {
+                        L.emplace(ki[0], ki[1], ki[2]);
+                    } catch (const std::invalid_argument&) {
+                    }
+                }
+                last = ki;
+            }
+            double* oi = o + static_cast<std::size_t>(width) * i;
+            // A value f would refuse is marked before the call where that is cheap (f returns false, or
+            // non-finite x): a throw for each of many candidates costs more than the rest of the loop.
+            if (!L || !std::isfinite(xp[i])) {
+                std::fill(oi, oi + width, nan);
+                continue;
+            }
+            try {
+                if (!f(*L, xp[i], oi)) std::fill(oi, oi + width, nan);
+            } catch (const std::domain_error&) {
+                std::fill(oi, oi + width, nan);
+            } catch (const std::invalid_argument&) {
+                std::fill(oi, oi + width, nan);
+            }
+        }
     }
     return out;
 }
@@ -240,7 +342,7 @@ void bind_design(py::module_& m) {
         "or a dead centre. ValueError if a neutral length is not strictly inside the stroke.");
 
     m.def(
-        "range_sensitivity",
+        "_range_sensitivity",
         [](const Mechanism& mech) {
             const RangeSensitivity s = range_sensitivity(mech);
             py::array_t<double> values({range_joint_count, range_end_count, pin_dimension_count});
@@ -249,14 +351,9 @@ void bind_design(py::module_& m) {
                 for (std::size_t e = 0; e < range_end_count; ++e)
                     for (std::size_t k = 0; k < pin_dimension_count; ++k)
                         v[(j * range_end_count + e) * pin_dimension_count + k] = s.values[j][e][k];
-            return py::module_::import("asmkin.design").attr("RangeSensitivity")(values, mech.joint_ranges());
+            return values;
         },
-        py::arg("mechanism"),
-        "∂(range end)/∂(pin dimension) [rad/m] of every range end, in closed form (implicit differentiation of the "
-        "limiting cylinder's l(θ_end)² = L², with the coefficients of eqs. (11), (12) corrected, (22), (25); "
-        "docs/design.md). Returns an asmkin.design.RangeSensitivity: values (3, 2, 12), joints steer, rear_pitch, "
-        "front_pitch × ends lo, hi × PIN_DIMENSION_NAMES. ValueError where an end is not differentiable (a stroke "
-        "limit at a dead centre).");
+        py::arg("mechanism"), "Private kernel of asmkin.design.range_sensitivity: the (3, 2, 12) values [rad/m].");
 
     m.def(
         "perturbed_pin_dimensions",
@@ -279,7 +376,7 @@ void bind_design(py::module_& m) {
         "monte_carlo_ranges row i equals this for sample=i.");
 
     m.def(
-        "monte_carlo_ranges",
+        "_monte_carlo_ranges",
         [](const Mechanism& mech, const py::object& tolerances, const py::object& distribution,
            const py::object& samples, const py::object& seed, const py::object& threads) {
             const PinTolerances t = to_tolerances(tolerances, distribution);
@@ -301,20 +398,70 @@ void bind_design(py::module_& m) {
                 sigma.mutable_at(j) = t[j].standard_deviation();
                 dist[j] = to_string(t[j].distribution);
             }
-            return py::module_::import("asmkin.design")
-                .attr("ToleranceResult")(mech, tol, dist, sigma, s, dims, range_samples(mc.steer),
-                                         range_samples(mc.rear_pitch), range_samples(mc.front_pitch));
+            return py::make_tuple(tol, dist, sigma, py::int_(s), dims, range_samples(mc.steer),
+                                  range_samples(mc.rear_pitch), range_samples(mc.front_pitch));
         },
-        py::arg("mechanism"), py::arg("tolerances"), py::arg("distribution") = "uniform", py::arg("samples") = 10000,
-        py::arg("seed") = 0, py::arg("threads") = py::none(),
-        "Monte Carlo tolerance analysis: the joint ranges (section 5) of `samples` designs whose pin dimensions "
-        "deviate from those of `mechanism` (chain, cylinder type and roll limits kept). tolerances [m]: one number "
-        "for every dimension, a mapping {'steer.ab': 1e-4, ...} (others exact), or 12 numbers in the order of "
-        "PIN_DIMENSION_NAMES; each 0 ≤ tolerance < its dimension. distribution: 'uniform' (on ±tolerance) or "
-        "'normal' (σ = tolerance/3), for all or as a mapping / 12 values. samples: 1 to 10**7. seed: 0 to 2**64 - 1; "
-        "the result is the same bit for bit for a seed whatever `threads` (None: every hardware thread). Returns an "
-        "asmkin.design.ToleranceResult; designs without a range for a joint (neutral outside the stroke, a "
-        "dimension ≤ 0) are kept, with NaN ends and their status.");
+        py::arg("mechanism"), py::arg("tolerances"), py::arg("distribution"), py::arg("samples"), py::arg("seed"),
+        py::arg("threads"),
+        "Private kernel of asmkin.design.monte_carlo_ranges: (tolerances (12,), distribution (12 names), sigma "
+        "(12,), seed, dimensions (N, 12), then (lo, hi, lo_limit, hi_limit, status) of steer, rear_pitch and "
+        "front_pitch).");
+
+    // The synthesis's linkage kernels: N candidate designs at once, the loop in C++ without the GIL.
+    m.def("_linkage_coefficients", &linkage_coefficients, py::arg("cylinder"), py::arg("dims"),
+          "Private: (..., 3) coefficients (k0, kc, ks) [m^2] of `cylinder` of the geometries `dims` (..., fields) [m] "
+          "(eqs. (11), (12) corrected, (22), (25)); NaN rows where a geometry has no linkage.");
+    m.def(
+        "_linkage_lengths",
+        [](const py::object& k, const py::object& theta) {
+            return linkage_map(k, theta, "theta", 1,
+                               [](const CylinderLinkage& L, double t, double* o) {
+                                   *o = L.length(t);
+                                   return true;
+                               });
+        },
+        py::arg("k"), py::arg("theta"),
+        "Private: l(theta) [m] of the linkages k (..., 3) broadcast against theta (...) [rad]; NaN where refused.");
+    m.def(
+        "_linkage_moment_arms",
+        [](const py::object& k, const py::object& theta) {
+            return linkage_map(k, theta, "theta", 1,
+                               [](const CylinderLinkage& L, double t, double* o) {
+                                   *o = L.moment_arm(t);
+                                   return true;
+                               });
+        },
+        py::arg("k"), py::arg("theta"),
+        "Private: dl/dtheta [m/rad] of the linkages k (..., 3) broadcast against theta (...) [rad]; NaN where "
+        "refused.");
+    m.def(
+        "_linkage_angles",
+        [](const py::object& k, const py::object& length) {
+            return linkage_map(k, length, "length", 1,
+                               [](const CylinderLinkage& L, double l, double* o) {
+                                   // Past the reach by more than 1e-6 of the longest length: refused without a
+                                   // throw; nearer, angle() decides (it allows for rounding at the dead centres).
+                                   const double margin = 1e-6 * L.max_length();
+                                   if (l < L.min_length() - margin || l > L.max_length() + margin) return false;
+                                   *o = L.angle(l);
+                                   return true;
+                               });
+        },
+        py::arg("k"), py::arg("length"),
+        "Private: the angle [rad] on the neutral branch at which each linkage k (..., 3) has `length` (...) [m]; "
+        "NaN where it does not reach it.");
+    m.def(
+        "_linkage_branches",
+        [](const py::object& k) {
+            return linkage_map(k, py::float_(0.0), "k", 2, [](const CylinderLinkage& L, double, double* o) {
+                const AngleInterval b = L.branch();
+                o[0] = b.lo, o[1] = b.hi;
+                return true;
+            });
+        },
+        py::arg("k"),
+        "Private: (..., 2) neutral branch (lo, hi) [rad] between the dead centres of each linkage k (..., 3); NaN "
+        "where k is not a linkage.");
 }
 
 }  // namespace asmkin::python
