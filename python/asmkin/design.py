@@ -26,7 +26,7 @@ import abc
 import math
 import numbers
 from collections.abc import Mapping, Sequence
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 from typing import TYPE_CHECKING, Any, Callable, NamedTuple
 
 import numpy as np
@@ -58,7 +58,7 @@ from ._core import (
     pin_dimensions,
     with_pin_dimensions,
 )
-from .reproduce import PAPER_MIN_STEER, PAPER_RANGES
+from .paper import PAPER_MIN_STEER, PAPER_RANGES
 
 if TYPE_CHECKING:  # matplotlib is optional: imported only to draw
     from matplotlib.figure import Figure
@@ -91,6 +91,7 @@ __all__ = [
     "RangeSensitivity",
     "SampleStatus",
     "Synthesis",
+    "SynthesisSettings",
     "ToleranceResult",
     "joint_range",
     "monte_carlo_ranges",
@@ -110,22 +111,23 @@ JOINTS = ("steer", "rear_pitch", "front_pitch")
 ENDS = ("lo", "hi")
 
 # ------------------------------------------------------------------------------------------------------
-# Default settings of the synthesis: those that produced Mechanism.reference() (docs/reference-design.md).
+# Defaults of the synthesis: those that produced Mechanism.reference() (docs/reference-design.md). The
+# settings shared by every linkage are described once, in SynthesisSettings.
 
 #: Steer range aimed at, ±STEER_TARGET [rad]. The paper says only "more than 0.4 rad"; each 0.01 rad more
 #: costs about 2.4 % of moment arm, and 0.02 rad of margin is about 1.2 mm of cylinder length.
 STEER_TARGET = 0.42
-#: Smallest |dl/dθ| (moment arm) allowed over a range [m].
+#: Default of SynthesisSettings.min_arm [m].
 MIN_ARM = 0.030
-#: Smallest distance of each neutral length l(0) from a stroke limit [m].
+#: Default of SynthesisSettings.neutral_margin [m].
 NEUTRAL_MARGIN = 0.005
-#: Largest allowed range-end error [rad].
+#: Default of SynthesisSettings.tolerance [rad].
 TOLERANCE = 0.001
-#: Moment arms within this of the best feasible one count as equal in the selection [m].
+#: Default of SynthesisSettings.arm_slack [m].
 ARM_SLACK = 0.0005
-#: Bounds of every pin dimension [m].
+#: Default of SynthesisSettings.bounds [m].
 BOUNDS = (0.010, 0.300)
-#: Dimension grid [m]: every dimension is a whole multiple of it.
+#: Default of SynthesisSettings.grid [m].
 GRID = 0.001
 #: The shorter of l_BC and l_DE of the rear linkage, which enter eqs. (18)-(22) only through l_BC - l_DE [m].
 BRACKET_MIN = 0.020
@@ -256,41 +258,92 @@ class _Lattice:
 
 
 @dataclass(frozen=True)
+class SynthesisSettings:
+    """The settings every synthesis shares: constraints besides the target, the dimension grid, the selection.
+
+    Pass one to ``synthesize_steer``, ``synthesize_rear_pitch``, ``synthesize_front_pitch`` or ``synthesize``
+    as ``settings=``. The defaults are those that produced ``Mechanism.reference()``
+    (``docs/reference-design.md``); ``dataclasses.replace(settings, grid=0.005)`` gives a checked copy.
+
+    Parameters
+    ----------
+    min_arm : float, default MIN_ARM = 0.030
+        Smallest |dl/dθ| (moment arm, from eqs. (11), (12), (22), (25)) allowed over a range [m], in [0, inf).
+    neutral_margin : float, default NEUTRAL_MARGIN = 0.005
+        Smallest distance of each neutral length l(0) from a stroke limit [m], in [0, inf); the synthesis
+        also requires it less than half the cylinder's stroke.
+    tolerance : float, default TOLERANCE = 0.001
+        Largest range-end error |achieved - target| [rad], in (0, π).
+    arm_slack : float, default ARM_SLACK = 0.0005
+        Moment arms within this of the best feasible one count as equal in the selection [m], in [0, inf).
+    bounds : (float, float), default BOUNDS = (0.010, 0.300)
+        Bounds (lo, hi) of every pin dimension [m], 0 < lo < hi.
+    grid : float, default GRID = 0.001
+        Dimension grid [m]: every dimension is a whole multiple of it; in (0, hi - lo], with at most
+        MAX_GRID_VALUES multiples within the bounds.
+    best_effort : bool, default False
+        With no design within `tolerance`, return the feasible design with the smallest range-end error
+        (``LinkageDesign.within_tolerance`` False) instead of raising DesignInfeasibleError.
+
+    Raises
+    ------
+    TypeError
+        A field of the wrong type (a number not real, `bounds` not a pair, `best_effort` not a bool).
+    ValueError
+        A field NaN or out of its range, or a grid too fine for the bounds (more than MAX_GRID_VALUES).
+    """
+
+    min_arm: float = MIN_ARM
+    neutral_margin: float = NEUTRAL_MARGIN
+    tolerance: float = TOLERANCE
+    arm_slack: float = ARM_SLACK
+    bounds: tuple[float, float] = BOUNDS
+    grid: float = GRID
+    best_effort: bool = False
+    _lattice: _Lattice = field(init=False, repr=False, compare=False)
+
+    def __post_init__(self) -> None:
+        checked = {
+            "min_arm": _in("min_arm", self.min_arm, 0.0, math.inf, hi_open=True, unit="m"),
+            "neutral_margin": _in("neutral_margin", self.neutral_margin, 0.0, math.inf, hi_open=True, unit="m"),
+            "tolerance": _in("tolerance", self.tolerance, 0.0, math.pi, lo_open=True, hi_open=True, unit="rad"),
+            "arm_slack": _in("arm_slack", self.arm_slack, 0.0, math.inf, hi_open=True, unit="m"),
+            "bounds": (lattice := _Lattice(self.bounds, self.grid)).bounds,
+            "grid": lattice.grid,
+            "best_effort": _flag("best_effort", self.best_effort),
+            "_lattice": lattice,
+        }
+        for name, value in checked.items():
+            object.__setattr__(self, name, value)
+
+
+@dataclass(frozen=True)
 class _Settings:
+    """One synthesis's settings with its cylinder's stroke limits [m]."""
+
     spec: CylinderSpec
     l_min: float
     l_max: float
-    min_arm: float
-    neutral_margin: float
-    arm_slack: float
-    lattice: _Lattice
-    best_effort: bool
+    settings: SynthesisSettings
+
+    @property
+    def lattice(self) -> _Lattice:
+        return self.settings._lattice
 
 
-def _settings(
-    cylinder: Any,
-    min_arm: Any,
-    neutral_margin: Any,
-    tolerance: Any,
-    arm_slack: Any,
-    bounds: Any,
-    grid: Any,
-    best_effort: Any,
-) -> tuple[_Settings, float]:
+def _settings(cylinder: Any, settings: Any) -> _Settings:
     spec = _spec(cylinder)
-    s = _Settings(
-        spec=spec,
-        l_min=spec.min_length,
-        l_max=spec.max_length,
-        min_arm=_in("min_arm", min_arm, 0.0, math.inf, hi_open=True, unit="m"),
-        neutral_margin=_in(
-            "neutral_margin", neutral_margin, 0.0, spec.stroke / 2, hi_open=True, unit="m (less than half the stroke)"
-        ),
-        arm_slack=_in("arm_slack", arm_slack, 0.0, math.inf, hi_open=True, unit="m"),
-        lattice=_Lattice(bounds, grid),
-        best_effort=_flag("best_effort", best_effort),
+    if not isinstance(settings, SynthesisSettings):
+        raise TypeError(f"settings: expected an asmkin.design.SynthesisSettings, got {type(settings).__name__}")
+    _in(
+        "neutral_margin",
+        settings.neutral_margin,
+        0.0,
+        spec.stroke / 2,
+        hi_open=True,
+        unit="m (less than half the stroke)",
     )
-    return s, _in("tolerance", tolerance, 0.0, math.pi, lo_open=True, hi_open=True, unit="rad")
+    return _Settings(spec, spec.min_length, spec.max_length, settings)
 
 
 # ------------------------------------------------------------------------------------------------------
@@ -406,8 +459,9 @@ class _Linkage(abc.ABC):
     names: tuple[str, ...]
     target: tuple[float, float]  #: the target range ends (lo, hi) [rad]
 
-    def __init__(self, s: _Settings, tolerance: float):
-        self.s, self.tolerance = s, tolerance
+    def __init__(self, s: _Settings):
+        self.s = s
+        self.tolerance = s.settings.tolerance  # widened by best effort (_run)
 
     @abc.abstractmethod
     def moving(self) -> _Movers:
@@ -434,8 +488,8 @@ def _pairs(lattice: _Lattice) -> tuple[np.ndarray, np.ndarray]:
 class _Steer(_Linkage):
     joint, function, names = "steer", "synthesize_steer", ("ab", "cd", "ge", "gf")
 
-    def __init__(self, s: _Settings, tolerance: float, phi_max: float, phi_min: float | None):
-        super().__init__(s, tolerance)
+    def __init__(self, s: _Settings, phi_max: float, phi_min: float | None):
+        super().__init__(s)
         self.phi_max, self.phi_min = phi_max, phi_min
         self.target = (-phi_max, phi_max)
 
@@ -485,8 +539,8 @@ class _Steer(_Linkage):
 class _RearPitch(_Linkage):
     joint, function, names = "rear_pitch", "synthesize_rear_pitch", ("ab", "af", "bc", "cd", "de")
 
-    def __init__(self, s: _Settings, tolerance: float, target: tuple[float, float], max_slope: float, bracket_min: int):
-        super().__init__(s, tolerance)
+    def __init__(self, s: _Settings, target: tuple[float, float], max_slope: float, bracket_min: int):
+        super().__init__(s)
         self.target, self.max_slope, self.bracket_min = target, max_slope, bracket_min
 
     def moving(self) -> _Movers:
@@ -529,8 +583,8 @@ class _RearPitch(_Linkage):
 class _FrontPitch(_Linkage):
     joint, function, names = "front_pitch", "synthesize_front_pitch", ("ab", "bc", "ad")
 
-    def __init__(self, s: _Settings, tolerance: float, target: tuple[float, float]):
-        super().__init__(s, tolerance)
+    def __init__(self, s: _Settings, target: tuple[float, float]):
+        super().__init__(s)
         self.target = target
 
     def moving(self) -> _Movers:
@@ -625,8 +679,8 @@ def _limits(link: _Linkage) -> dict[str, float | None]:
         "tolerance": link.tolerance,
         "phi_min": getattr(link, "phi_min", None),
         "max_slope": getattr(link, "max_slope", None),
-        "neutral_margin": link.s.neutral_margin,
-        "min_arm": link.s.min_arm,
+        "neutral_margin": link.s.settings.neutral_margin,
+        "min_arm": link.s.settings.min_arm,
     }
 
 
@@ -820,11 +874,11 @@ def _cylinders(joint: str, geometry: Any) -> list[tuple[Cylinder, Any]]:
     return [(Cylinder.rear_pitch if joint == "rear_pitch" else Cylinder.front_pitch, geometry.linkage())]
 
 
-def _run(link: _Linkage, requested: float) -> LinkageDesign:
+def _run(link: _Linkage) -> LinkageDesign:
     """The search at the requested tolerance; with best effort and no feasible design, again at doubled
     tolerances until one is found (the smallest-error feasible design on the grid) or the search grows past
     MAX_CANDIDATES."""
-    tolerance = requested
+    requested = tolerance = link.s.settings.tolerance
     last: _Found | None = None  # the previous search, once best effort has doubled the tolerance
     while True:
         link.tolerance = tolerance
@@ -849,12 +903,12 @@ def _run(link: _Linkage, requested: float) -> LinkageDesign:
             ) from None
         if len(found.dims):
             break
-        if not link.s.best_effort:
+        if not link.s.settings.best_effort:
             raise _failure(link, found.tally)
         if tolerance >= math.pi:
             raise _failure(link, found.tally, "best_effort: even with any range-end error, ")
         last, tolerance = found, min(2 * tolerance, math.pi)
-    i = _select(found, link.s.arm_slack, closest=tolerance != requested)
+    i = _select(found, link.s.settings.arm_slack, closest=tolerance != requested)
     values = link.s.lattice.metres(found.dims[i])
     geometry = {"steer": SteerGeometry, "rear_pitch": RearPitchGeometry, "front_pitch": FrontPitchGeometry}[link.joint](
         *(float(v) for v in values)
@@ -883,33 +937,49 @@ def synthesize_steer(
     phi_max: float = STEER_TARGET,
     *,
     phi_min: float | None = None,
-    min_arm: float = MIN_ARM,
-    neutral_margin: float = NEUTRAL_MARGIN,
-    tolerance: float = TOLERANCE,
-    arm_slack: float = ARM_SLACK,
-    bounds: tuple[float, float] = BOUNDS,
-    grid: float = GRID,
-    best_effort: bool = False,
+    settings: SynthesisSettings = SynthesisSettings(),
 ) -> LinkageDesign:
-    """Pin dimensions (ab, cd, ge, gf) of the steer trapezoid (Fig. 4(b), eqs. (11)-(12)) for a symmetric range
-    ±phi_max [rad] with two cylinders of type `cylinder`.
+    """Pin dimensions (ab, cd, ge, gf) of the steer trapezoid (Fig. 4(b), eqs. (11)-(12)) for a range ±phi_max.
 
     Hard constraints: both cylinders use their whole stroke, i.e. BC reaches max_length and AD min_length
-    within `tolerance` [rad] of +phi_max (so the range ends, at ±phi_max, are stroke limits, not dead
-    centres); phi_max >= phi_min if given [rad]; every neutral length at least `neutral_margin` [m] inside
-    the stroke; |dl/dθ| >= min_arm [m] over the range; every dimension a whole multiple of `grid` [m] in
-    `bounds` [m]. Selection: the largest smallest moment arm (within arm_slack [m] counting as equal), then
-    the smallest error, then the most compact design. The search is exhaustive on the grid (docs/design.md).
+    within ``settings.tolerance`` of +phi_max (so the range ends, at ±phi_max, are stroke limits, not dead
+    centres); phi_max >= phi_min if given; and those of `settings` (neutral margin, moment arm, grid,
+    bounds). Selection: the largest smallest moment arm (within ``settings.arm_slack`` counting as equal),
+    then the smallest error, then the most compact design. The search is exhaustive on the grid
+    (``docs/design.md``).
 
-    Raises DesignInfeasibleError (a ValueError) naming the constraint no design meets, unless
-    best_effort=True, which returns the feasible design with the smallest range-end error
-    (``within_tolerance`` False). ValueError / TypeError for a bad argument.
+    Parameters
+    ----------
+    cylinder : CylinderSpec
+        The type of both steer cylinders (stroke limits [m]).
+    phi_max : float, default STEER_TARGET = 0.42
+        The range end aimed at [rad], in (0, π/2); the target is (-phi_max, phi_max).
+    phi_min : float or None, default None
+        If given, the smallest acceptable phi_max [rad], in (0, π/2).
+    settings : SynthesisSettings, default SynthesisSettings()
+        The constraints, grid and selection shared by every linkage.
+
+    Returns
+    -------
+    LinkageDesign
+        The chosen SteerGeometry [m], its achieved range and how close it comes to the target.
+
+    Raises
+    ------
+    DesignInfeasibleError
+        (A ValueError.) No design on the grid meets every constraint; it names the constraint. Not with
+        ``settings.best_effort``, which returns the feasible design with the smallest range-end error.
+    TypeError
+        `cylinder` not a CylinderSpec, `settings` not a SynthesisSettings, `phi_max` or `phi_min` not real.
+    ValueError
+        `phi_max` or `phi_min` NaN or out of range; ``settings.neutral_margin`` not less than half the stroke;
+        the search would evaluate more than MAX_CANDIDATES designs.
     """
-    s, tol = _settings(cylinder, min_arm, neutral_margin, tolerance, arm_slack, bounds, grid, best_effort)
+    s = _settings(cylinder, settings)
     phi_max = _in("phi_max", phi_max, 0.0, math.pi / 2, lo_open=True, hi_open=True, unit="rad")
     if phi_min is not None:
         phi_min = _in("phi_min", phi_min, 0.0, math.pi / 2, lo_open=True, hi_open=True, unit="rad")
-    return _run(_Steer(s, tol, phi_max, phi_min), tol)
+    return _run(_Steer(s, phi_max, phi_min))
 
 
 def synthesize_rear_pitch(
@@ -918,50 +988,86 @@ def synthesize_rear_pitch(
     *,
     max_slope: float = REAR_MAX_SLOPE,
     bracket_min: float = BRACKET_MIN,
-    min_arm: float = MIN_ARM,
-    neutral_margin: float = NEUTRAL_MARGIN,
-    tolerance: float = TOLERANCE,
-    arm_slack: float = ARM_SLACK,
-    bounds: tuple[float, float] = BOUNDS,
-    grid: float = GRID,
-    best_effort: bool = False,
+    settings: SynthesisSettings = SynthesisSettings(),
 ) -> LinkageDesign:
-    """Pin dimensions (ab, af, bc, cd, de) of the rear pitch linkage (Fig. 6, eqs. (18)-(22)) for the range
-    `target` = (lo, hi) [rad], default the paper's (-0.22, 0.27), with a cylinder of type `cylinder`.
+    """Pin dimensions (ab, af, bc, cd, de) of the rear pitch linkage (Fig. 6, eqs. (18)-(22)) for a range.
 
     Hard constraints: each end reached with the cylinder at a stroke limit (either way round), within
-    `tolerance` [rad] of its target; the cylinder inclined at most `max_slope` [rad] to the line AC at
-    θr = 0 (section 2: it runs fore and aft); the shorter of bc and de is `bracket_min` [m] (they enter the
-    equations only through bc - de; a multiple of grid within bounds); neutral margin, moment arm, grid and
-    bounds as in synthesize_steer, which also describes the selection, DesignInfeasibleError and best_effort.
+    ``settings.tolerance`` of its target; the cylinder inclined at most `max_slope` to the line AC at θr = 0
+    (section 2: it runs fore and aft); and those of `settings`. Selection, DesignInfeasibleError and best
+    effort as in :func:`synthesize_steer`.
+
+    Parameters
+    ----------
+    cylinder : CylinderSpec
+        The type of the rear pitch cylinders (stroke limits [m]).
+    target : (float, float), default the paper's (-0.22, 0.27)
+        The range (lo, hi) aimed at [rad], lo < 0 < hi, hi - lo < π.
+    max_slope : float, default REAR_MAX_SLOPE = π/6
+        Steepest cylinder at θr = 0 against the line AC [rad], in (0, π/2].
+    bracket_min : float, default BRACKET_MIN = 0.020
+        The shorter of bc and de [m] (they enter eqs. (18)-(22) only through bc - de): a whole multiple of
+        ``settings.grid`` within ``settings.bounds``.
+    settings : SynthesisSettings, default SynthesisSettings()
+        The constraints, grid and selection shared by every linkage.
+
+    Returns
+    -------
+    LinkageDesign
+        The chosen RearPitchGeometry [m], its achieved range and how close it comes to the target.
+
+    Raises
+    ------
+    DesignInfeasibleError
+        As in :func:`synthesize_steer`.
+    TypeError
+        `cylinder`, `settings` of the wrong class; `target` not a pair; a number not real.
+    ValueError
+        `target`, `max_slope` or `bracket_min` NaN or out of range; as in :func:`synthesize_steer`.
     """
-    s, tol = _settings(cylinder, min_arm, neutral_margin, tolerance, arm_slack, bounds, grid, best_effort)
+    s = _settings(cylinder, settings)
     target = _target("target", target)
     max_slope = _in("max_slope", max_slope, 0.0, math.pi / 2, lo_open=True, unit="rad")
     b = s.lattice.index("bracket_min", _real("bracket_min", bracket_min))
-    return _run(_RearPitch(s, tol, target, max_slope, b), tol)
+    return _run(_RearPitch(s, target, max_slope, b))
 
 
 def synthesize_front_pitch(
     cylinder: CylinderSpec,
     target: tuple[float, float] = _PAPER_PITCH["front_pitch"],
     *,
-    min_arm: float = MIN_ARM,
-    neutral_margin: float = NEUTRAL_MARGIN,
-    tolerance: float = TOLERANCE,
-    arm_slack: float = ARM_SLACK,
-    bounds: tuple[float, float] = BOUNDS,
-    grid: float = GRID,
-    best_effort: bool = False,
+    settings: SynthesisSettings = SynthesisSettings(),
 ) -> LinkageDesign:
-    """Pin dimensions (ab, bc, ad) of the front pitch linkage (Fig. 7, eq. (25)) for the range `target` =
-    (lo, hi) [rad], default the paper's (-0.45, 0.5), with a cylinder of type `cylinder`.
+    """Pin dimensions (ab, bc, ad) of the front pitch linkage (Fig. 7, eq. (25)) for a range.
 
     The cylinder CD always shortens as θf grows (ks = -2 ab ad < 0), so it is fully extended at lo and fully
-    retracted at hi. Constraints, selection, DesignInfeasibleError and best_effort as in synthesize_steer.
+    retracted at hi. Constraints, selection, DesignInfeasibleError and best effort as in
+    :func:`synthesize_steer`.
+
+    Parameters
+    ----------
+    cylinder : CylinderSpec
+        The type of the front pitch cylinder (stroke limits [m]).
+    target : (float, float), default the paper's (-0.45, 0.5)
+        The range (lo, hi) aimed at [rad], lo < 0 < hi, hi - lo < π.
+    settings : SynthesisSettings, default SynthesisSettings()
+        The constraints, grid and selection shared by every linkage.
+
+    Returns
+    -------
+    LinkageDesign
+        The chosen FrontPitchGeometry [m], its achieved range and how close it comes to the target.
+
+    Raises
+    ------
+    DesignInfeasibleError
+        As in :func:`synthesize_steer`.
+    TypeError
+        `cylinder`, `settings` of the wrong class; `target` not a pair of real numbers.
+    ValueError
+        `target` NaN or out of range; as in :func:`synthesize_steer`.
     """
-    s, tol = _settings(cylinder, min_arm, neutral_margin, tolerance, arm_slack, bounds, grid, best_effort)
-    return _run(_FrontPitch(s, tol, _target("target", target)), tol)
+    return _run(_FrontPitch(_settings(cylinder, settings), _target("target", target)))
 
 
 @dataclass(frozen=True)
@@ -996,11 +1102,8 @@ class Synthesis:
         return "\n".join(rows)
 
 
-_COMMON = ("min_arm", "neutral_margin", "tolerance", "arm_slack", "bounds", "grid")
-
-
-def _joint_kwargs(name: str, value: Any, positional: str, settings: dict[str, Any]) -> dict[str, Any]:
-    kwargs = dict(settings)
+def _joint_kwargs(name: str, value: Any, positional: str, settings: SynthesisSettings) -> dict[str, Any]:
+    kwargs: dict[str, Any] = {"settings": settings}
     if value is None:
         return kwargs
     if isinstance(value, Mapping):
@@ -1027,26 +1130,47 @@ def synthesize(
     front_pitch: Any = None,
     chain: ChainLengths | None = None,
     roll_limits: Any = None,
-    best_effort: bool = False,
-    **settings: Any,
+    settings: SynthesisSettings = SynthesisSettings(),
 ) -> Synthesis:
-    """All three linkages and the Mechanism. With ``cylinder=CylinderSpec.paper()`` and the defaults this is
-    Mechanism.reference() (the search that chose its pins).
+    """All three linkages and the Mechanism: :func:`synthesize_steer`, :func:`synthesize_rear_pitch`,
+    :func:`synthesize_front_pitch`.
 
-    steer: None (phi_max = STEER_TARGET), phi_max [rad], or a mapping of keyword arguments of
-    synthesize_steer. rear_pitch, front_pitch: None (the paper's ranges), a target (lo, hi) [rad], or a
-    mapping for synthesize_rear_pitch / synthesize_front_pitch. chain, roll_limits: those of
-    Mechanism.reference() by default. best_effort and **settings (min_arm, neutral_margin, tolerance,
-    arm_slack, bounds, grid) apply to every linkage; a joint's mapping overrides them.
+    With ``cylinder=CylinderSpec.paper()`` and the defaults this is ``Mechanism.reference()`` (the search
+    that chose its pins).
+
+    Parameters
+    ----------
+    cylinder : CylinderSpec
+        The type of every cylinder (stroke limits [m]).
+    steer : None, float or mapping, default None
+        None (phi_max = STEER_TARGET), phi_max [rad], or a mapping of keyword arguments of
+        :func:`synthesize_steer`.
+    rear_pitch, front_pitch : None, (float, float) or mapping, default None
+        None (the paper's ranges, section 5), a target (lo, hi) [rad], or a mapping of keyword arguments of
+        :func:`synthesize_rear_pitch` / :func:`synthesize_front_pitch`.
+    chain : ChainLengths or None, default None
+        The chain lengths [m]; None for those of ``Mechanism.reference()``.
+    roll_limits : RollLimits, (float, float) or None, default None
+        The roll stops [rad]; None for those of ``Mechanism.reference()``.
+    settings : SynthesisSettings, default SynthesisSettings()
+        The settings of every linkage; a ``"settings"`` entry of a joint's mapping overrides them for it.
+
+    Returns
+    -------
+    Synthesis
+        The Mechanism and the LinkageDesign of each linkage.
+
+    Raises
+    ------
+    DesignInfeasibleError
+        As in :func:`synthesize_steer`, for the first linkage without a design.
+    TypeError
+        `cylinder` or `chain` of the wrong class; `steer`, `rear_pitch` or `front_pitch` of the wrong type;
+        as the three functions for their arguments.
+    ValueError
+        As the three functions and the Mechanism constructor.
     """
-    unknown = sorted(set(settings) - set(_COMMON))
-    if unknown:
-        raise TypeError(
-            f"synthesize() got unexpected keyword argument(s) {', '.join(unknown)}; the settings shared "
-            f"by every linkage are {', '.join(_COMMON)}"
-        )
     spec = _spec(cylinder)
-    common = dict(settings, best_effort=_flag("best_effort", best_effort))
     reference = Mechanism.reference()
     if chain is None:
         chain = reference.chain
@@ -1054,9 +1178,9 @@ def synthesize(
         raise TypeError(f"chain: expected an asmkin.ChainLengths, got {type(chain).__name__}")
     if roll_limits is None:
         roll_limits = reference.roll_limits
-    s = synthesize_steer(spec, **_joint_kwargs("steer", steer, "phi_max", common))
-    r = synthesize_rear_pitch(spec, **_joint_kwargs("rear_pitch", rear_pitch, "target", common))
-    f = synthesize_front_pitch(spec, **_joint_kwargs("front_pitch", front_pitch, "target", common))
+    s = synthesize_steer(spec, **_joint_kwargs("steer", steer, "phi_max", settings))
+    r = synthesize_rear_pitch(spec, **_joint_kwargs("rear_pitch", rear_pitch, "target", settings))
+    f = synthesize_front_pitch(spec, **_joint_kwargs("front_pitch", front_pitch, "target", settings))
     mechanism = Mechanism(chain, s.geometry, r.geometry, f.geometry, spec, roll_limits)
     return Synthesis(mechanism, s, r, f)
 

@@ -3,6 +3,7 @@
 range-end sensitivities against central differences through Mechanism.joint_ranges(), the Monte Carlo
 tolerance analysis against its definition and the linear prediction, the plot, and argument validation."""
 
+import dataclasses
 import math
 import subprocess
 import sys
@@ -205,7 +206,7 @@ def test_default_synthesis_report_against_the_pins(paper_synthesis):
 )
 def test_synthesis_finds_every_feasible_design_of_a_coarse_grid(joint, grid, tolerance, bounds, target):
     """Brute force over the whole grid, ranges from the pins: the same feasible count and the same choice."""
-    kwargs = dict(grid=grid, tolerance=tolerance, bounds=bounds)
+    kwargs = dict(settings=design.SynthesisSettings(grid=grid, tolerance=tolerance, bounds=bounds))
     if joint == "steer":
         result = design.synthesize_steer(SPEC, target[1], **kwargs)
     elif joint == "rear_pitch":
@@ -238,7 +239,7 @@ def test_an_unreachable_target_is_blamed_on_the_tolerance():
     with pytest.raises(
         design.DesignInfeasibleError, match=r"tolerance = 0\.001 rad.*the closest of them comes within"
     ) as e:
-        design.synthesize_front_pitch(SPEC, target=(-1.0, 1.0), min_arm=0.0)
+        design.synthesize_front_pitch(SPEC, target=(-1.0, 1.0), settings=design.SynthesisSettings(min_arm=0.0))
     assert e.value.constraint == "tolerance" and e.value.best > 0.001
 
 
@@ -263,7 +264,7 @@ def _front_margin():
 )
 def test_the_constraint_that_rules_out_the_designs_is_named(kwargs, constraint, best):
     with pytest.raises(design.DesignInfeasibleError, match=rf"{constraint} = {next(iter(kwargs.values()))} m") as e:
-        design.synthesize_front_pitch(SPEC, **kwargs)
+        design.synthesize_front_pitch(SPEC, settings=design.SynthesisSettings(**kwargs))
     assert e.value.constraint == constraint
     assert e.value.best == pytest.approx(best(), abs=1e-12)
 
@@ -281,7 +282,7 @@ def test_phi_min_is_named_and_max_slope_is_met():
 
 def test_best_effort_returns_the_closest_feasible_design_of_the_grid():
     target, grid = (-0.75, 0.75), 0.005
-    d = design.synthesize_front_pitch(SPEC, target=target, grid=grid, best_effort=True)
+    d = design.synthesize_front_pitch(SPEC, target=target, settings=design.SynthesisSettings(grid=grid, best_effort=True))
     assert not d.within_tolerance and d.tolerance > design.TOLERANCE
     n = round(1 / grid)
     values = np.arange(2, 61)
@@ -293,7 +294,8 @@ def test_best_effort_returns_the_closest_feasible_design_of_the_grid():
     assert d.min_moment_arm >= design.MIN_ARM
     assert d.error == pytest.approx((d.range.lo + 0.75, d.range.hi - 0.75), abs=1e-15)
     # a feasible target: best_effort changes nothing
-    assert design.synthesize_front_pitch(SPEC, best_effort=True) == design.synthesize_front_pitch(SPEC)
+    best_effort = design.SynthesisSettings(best_effort=True)
+    assert design.synthesize_front_pitch(SPEC, settings=best_effort) == design.synthesize_front_pitch(SPEC)
 
 
 def test_synthesize_with_overrides_builds_a_consistent_mechanism():
@@ -301,8 +303,8 @@ def test_synthesize_with_overrides_builds_a_consistent_mechanism():
         SPEC,
         steer=0.45,
         rear_pitch=(-0.20, 0.25),
-        front_pitch={"target": (-0.40, 0.45), "tolerance": 0.002},
-        arm_slack=0.001,
+        front_pitch={"target": (-0.40, 0.45), "settings": design.SynthesisSettings(tolerance=0.002, arm_slack=0.001)},
+        settings=design.SynthesisSettings(arm_slack=0.001),
         roll_limits=(-0.3, 0.3),
     )
     ranges = r.mechanism.joint_ranges()
@@ -322,17 +324,14 @@ BAD_SYNTHESIS = [
     (design.synthesize_steer, dict(phi_max=math.nan), ValueError, "phi_max = nan: must be finite"),
     (design.synthesize_steer, dict(phi_max="0.4"), TypeError, "phi_max: expected a real number"),
     (design.synthesize_steer, dict(phi_min=-0.1), ValueError, "phi_min = -0.1"),
-    (design.synthesize_steer, dict(tolerance=0.0), ValueError, r"tolerance = 0\.0: must lie in \(0"),
-    (design.synthesize_steer, dict(tolerance=0.5), ValueError, "MAX_CANDIDATES"),
-    (design.synthesize_steer, dict(min_arm=-0.01), ValueError, "min_arm = -0.01"),
-    (design.synthesize_steer, dict(arm_slack=math.inf), ValueError, "arm_slack = inf"),
-    (design.synthesize_steer, dict(neutral_margin=0.03), ValueError, "neutral_margin = 0.03: must lie in"),
-    (design.synthesize_steer, dict(bounds=(0.3, 0.01)), ValueError, r"bounds = \(0\.3, 0\.01\): need 0 < lo < hi"),
-    (design.synthesize_steer, dict(bounds=(0.0, 0.3)), ValueError, r"bounds = \(0\.0, 0\.3\)"),
-    (design.synthesize_steer, dict(bounds=0.3), TypeError, "bounds: expected a pair"),
-    (design.synthesize_steer, dict(grid=0.0), ValueError, "grid = 0.0: must lie in"),
-    (design.synthesize_steer, dict(grid=0.0001), ValueError, "MAX_GRID_VALUES"),
-    (design.synthesize_steer, dict(best_effort=1), TypeError, "best_effort: expected True or False"),
+    (design.synthesize_steer, dict(settings=design.SynthesisSettings(tolerance=0.5)), ValueError, "MAX_CANDIDATES"),
+    (
+        design.synthesize_steer,
+        dict(settings=design.SynthesisSettings(neutral_margin=0.03)),
+        ValueError,
+        r"neutral_margin = 0\.03: must lie in \[0, 0\.0265\) m \(less than half the stroke\)",
+    ),
+    (design.synthesize_front_pitch, dict(settings=dict(grid=0.01)), TypeError, "settings: expected an asmkin.design"),
     (design.synthesize_rear_pitch, dict(target=(0.1, 0.2)), ValueError, r"target = \(0\.1, 0\.2\): need lo < 0 < hi"),
     (design.synthesize_rear_pitch, dict(target=(-2.0, 2.0)), ValueError, "less than pi"),
     (design.synthesize_rear_pitch, dict(target=(-0.2,)), TypeError, "target: expected a pair"),
@@ -362,6 +361,50 @@ def test_synthesis_arguments_are_validated(function, kwargs, error, message):
     cylinder = kwargs.pop("cylinder", SPEC)
     with pytest.raises(error, match=message):
         function(cylinder, **kwargs)
+
+
+BAD_SETTINGS = [
+    (dict(tolerance=0.0), ValueError, r"tolerance = 0\.0: must lie in \(0"),
+    (dict(tolerance=math.pi), ValueError, r"tolerance = 3\.14.*: must lie in \(0, 3\.14159265359\) rad"),
+    (dict(min_arm=-0.01), ValueError, "min_arm = -0.01"),
+    (dict(arm_slack=math.inf), ValueError, "arm_slack = inf"),
+    (dict(neutral_margin=-0.001), ValueError, r"neutral_margin = -0\.001: must lie in \[0, inf\) m"),
+    (dict(bounds=(0.3, 0.01)), ValueError, r"bounds = \(0\.3, 0\.01\): need 0 < lo < hi"),
+    (dict(bounds=(0.0, 0.3)), ValueError, r"bounds = \(0\.0, 0\.3\)"),
+    (dict(bounds=0.3), TypeError, "bounds: expected a pair"),
+    (dict(grid=0.0), ValueError, "grid = 0.0: must lie in"),
+    (dict(grid=0.0001), ValueError, "MAX_GRID_VALUES"),
+    (dict(best_effort=1), TypeError, "best_effort: expected True or False"),
+    (dict(min_arm="0.03"), TypeError, "min_arm: expected a real number, got str"),
+]
+
+
+@pytest.mark.parametrize("kwargs, error, message", BAD_SETTINGS, ids=[str(k) for k, _, _ in BAD_SETTINGS])
+def test_settings_are_validated_on_construction_and_replace(kwargs, error, message):
+    with pytest.raises(error, match=message):
+        design.SynthesisSettings(**kwargs)
+    with pytest.raises(error, match=message):
+        dataclasses.replace(design.SynthesisSettings(), **kwargs)
+
+
+def test_settings_are_frozen_values_with_the_reference_defaults():
+    s = design.SynthesisSettings(grid=1 / 200, bounds=[0.02, 0.2], min_arm=0)
+    assert s.bounds == (0.02, 0.2) and type(s.min_arm) is float and s.grid == 0.005
+    assert s == design.SynthesisSettings(grid=0.005, bounds=(0.02, 0.2), min_arm=0.0) and hash(s) == hash(
+        design.SynthesisSettings(grid=0.005, bounds=(0.02, 0.2), min_arm=0.0)
+    )
+    with pytest.raises(dataclasses.FrozenInstanceError):
+        s.grid = 0.01
+    d = design.SynthesisSettings()
+    assert (d.min_arm, d.neutral_margin, d.tolerance, d.arm_slack, d.bounds, d.grid, d.best_effort) == (
+        0.030,
+        0.005,
+        0.001,
+        0.0005,
+        (0.010, 0.300),
+        0.001,
+        False,
+    )
 
 
 # --------------------------------------------------------------------------------------------------

@@ -1704,8 +1704,9 @@ def _():
     fs = (design.synthesize_steer, design.synthesize_rear_pitch, design.synthesize_front_pitch, design.synthesize)
     return [named(r"^cylinder: expected an asmkin\.CylinderSpec, got str", f, "x") for f in fs] + [
         named(r"^chain: expected an asmkin\.ChainLengths", design.synthesize, sp, chain=1),
-        named(r"^tolerance: expected a real number, got str", design.synthesize_front_pitch, sp, tolerance="a"),
-        named(r"^best_effort: expected True or False, got int", design.synthesize_front_pitch, sp, best_effort=1),
+        named(r"^tolerance: expected a real number, got str", design.SynthesisSettings, tolerance="a"),
+        named(r"^best_effort: expected True or False, got int", design.SynthesisSettings, best_effort=1),
+        named(r"^settings: expected an asmkin\.design\.SynthesisSettings", design.synthesize_front_pitch, sp, settings=1),
         named(r"^target: expected a pair", design.synthesize_rear_pitch, sp, target="ab"),
         named(r"^steer: expected None, phi_max", design.synthesize, sp, steer="x"),
     ]
@@ -1715,6 +1716,7 @@ def _():
 def _():
     sp = CylinderSpec.paper()
     s, r, fp = design.synthesize_steer, design.synthesize_rear_pitch, design.synthesize_front_pitch
+    st = design.SynthesisSettings
     return [
         named(r"^phi_max = nan: must be finite", s, sp, phi_max=math.nan),
         named(r"^phi_max = -0\.1: must lie in \(0, 1\.57079632679\) rad", s, sp, phi_max=-0.1),
@@ -1722,13 +1724,14 @@ def _():
         named(r"^target = \(0\.1, 0\.2\): need lo < 0 < hi", r, sp, target=(0.1, 0.2)),
         named(r"^target = \(-2\.0, 2\.0\): hi - lo = 4 rad must be less than pi", fp, sp, target=(-2.0, 2.0)),
         named(r"^target\[0\] = nan", fp, sp, target=(math.nan, 0.5)),
-        named(r"^grid = 0\.0: must lie in \(0, 0\.29\] m", fp, sp, grid=0),
-        named(r"^grid = nan", fp, sp, grid=math.nan),
-        named(r"^grid = 1e-09 m with bounds = \(0\.01, 0\.3\) m gives 290000001 values", fp, sp, grid=1e-9),
-        named(r"^bounds = \(0\.3, 0\.1\): need 0 < lo < hi", fp, sp, bounds=(0.3, 0.1)),
-        named(r"^min_arm = -1\.0: must lie in \[0, inf\) m", fp, sp, min_arm=-1),
-        named(r"^tolerance = 0\.0: must lie in \(0, 3\.14159265359\) rad", fp, sp, tolerance=0),
-        named(r"^neutral_margin = 1\.0:", fp, sp, neutral_margin=1.0),
+        named(r"^grid = 0\.0: must lie in \(0, 0\.29\] m", st, grid=0),
+        named(r"^grid = nan", st, grid=math.nan),
+        named(r"^grid = 1e-09 m with bounds = \(0\.01, 0\.3\) m gives 290000001 values", st, grid=1e-9),
+        named(r"^bounds = \(0\.3, 0\.1\): need 0 < lo < hi", st, bounds=(0.3, 0.1)),
+        named(r"^min_arm = -1\.0: must lie in \[0, inf\) m", st, min_arm=-1),
+        named(r"^tolerance = 0\.0: must lie in \(0, 3\.14159265359\) rad", st, tolerance=0),
+        named(r"^neutral_margin = -1\.0: must lie in \[0, inf\) m", st, neutral_margin=-1.0),
+        named(r"^neutral_margin = 1\.0: .*less than half the stroke", fp, sp, settings=st(neutral_margin=1.0)),
     ]
 
 
@@ -1737,7 +1740,10 @@ def _():
     sp = CylinderSpec.paper()
     return [
         named(
-            r"^synthesize_front_pitch: no design meets every constraint", design.synthesize_front_pitch, sp, min_arm=1.0
+            r"^synthesize_front_pitch: no design meets every constraint",
+            design.synthesize_front_pitch,
+            sp,
+            settings=design.SynthesisSettings(min_arm=1.0),
         ),
         named(r"^synthesize_steer: no design", design.synthesize_steer, sp, phi_max=1.5),
     ]
@@ -1747,8 +1753,10 @@ def _():
 def _():
     sp = CylinderSpec.paper()
     return [
-        named(r"synthesize\(\) got unexpected keyword argument\(s\) foo", design.synthesize, sp, foo=1),
+        named(r"synthesize\(\) got an unexpected keyword argument 'foo'", design.synthesize, sp, foo=1),
         call(design.synthesize_steer, sp, foo=1),
+        named(r"got an unexpected keyword argument 'grid'", design.synthesize_front_pitch, sp, grid=0.01),
+        named(r"got an unexpected keyword argument 'foo'", design.SynthesisSettings, foo=1),
     ]
 
 
