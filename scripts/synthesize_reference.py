@@ -11,8 +11,8 @@ length, 53 mm stroke, so every length stays in [0.150, 0.203] m), the targets
     rear pitch   (-0.22, 0.27) rad (section 5)
     front pitch  (-0.45, 0.50) rad (section 5)
 
-and the default settings (asmkin.design.MIN_ARM = 30 mm, NEUTRAL_MARGIN = 5 mm, TOLERANCE = 0.001 rad,
-whole millimetres in [10, 300] mm, ...), and prints each chosen design.
+and the default asmkin.design.SynthesisSettings (min_arm = 30 mm, neutral_margin = 5 mm, tolerance =
+0.001 rad, whole millimetres in [10, 300] mm, ...), and prints each chosen design.
 
 --check re-verifies every chosen design from its pin coordinates, independently of the search, on
 2001 angles: each range end at a stroke limit, |dl/dθ| >= 30 mm, no dead centre inside the range, the
@@ -28,9 +28,10 @@ import sys
 import asmkin
 import numpy as np
 from asmkin import design
-from asmkin.reproduce import PAPER_MIN_STEER
+from asmkin.paper import PAPER_MIN_STEER
 
 SPEC = asmkin.CylinderSpec.paper()
+SETTINGS = design.SynthesisSettings()  # the defaults, which chose Mechanism.reference()
 L_MIN, L_MAX = SPEC.min_length, SPEC.max_length
 GRID_POINTS = 2001  # angles on which --check samples each range
 NAMES = {"steer_right": "BC", "steer_left": "AD", "rear_pitch": "EF", "front_pitch": "CD"}
@@ -83,12 +84,12 @@ def check(d):
             problems.append(f"{name}: pin geometry disagrees with the paper's equation")
         if l.min() < L_MIN - 1e-12 or l.max() > L_MAX + 1e-12:
             problems.append(f"{name}: leaves the stroke inside the range")
-        if np.abs(dl).min() < design.MIN_ARM:
-            problems.append(f"{name}: |dl/dθ| = {np.abs(dl).min():.4f} m < {design.MIN_ARM} m")
+        if np.abs(dl).min() < SETTINGS.min_arm:
+            problems.append(f"{name}: |dl/dθ| = {np.abs(dl).min():.4f} m < {SETTINGS.min_arm} m")
         if not (np.all(dl > 0) or np.all(dl < 0)):
             problems.append(f"{name}: passes a dead centre inside the range")
         l0 = np.linalg.norm(q0 - p)
-        if not L_MIN + design.NEUTRAL_MARGIN <= l0 <= L_MAX - design.NEUTRAL_MARGIN:
+        if not L_MIN + SETTINGS.neutral_margin <= l0 <= L_MAX - SETTINGS.neutral_margin:
             problems.append(f"{name}: neutral length {l0:.4f} m too close to a stroke limit")
         for end, i, outward in (("low", 0, -dl[0]), ("high", -1, dl[-1])):
             # at a stroke limit, and going past the end would leave the stroke
@@ -98,18 +99,18 @@ def check(d):
         if not cyls:
             problems.append(f"{end} end is not reached at a stroke limit")
     for end, angle, goal in (("low", lo, d.target[0]), ("high", hi, d.target[1])):
-        if abs(angle - goal) > design.TOLERANCE:
+        if abs(angle - goal) > SETTINGS.tolerance:
             problems.append(f"{end} end {angle:.6f} rad is {abs(angle - goal):.6f} rad off {goal}")
     dims = np.array([getattr(d.geometry, f) for f in FIELDS[d.joint]])
-    if np.any(dims < design.BOUNDS[0]) or np.any(dims > design.BOUNDS[1]):
-        problems.append(f"a dimension is outside [{design.BOUNDS[0] * 1e3:.0f}, {design.BOUNDS[1] * 1e3:.0f}] mm")
+    if np.any(dims < SETTINGS.bounds[0]) or np.any(dims > SETTINGS.bounds[1]):
+        problems.append(f"a dimension is outside [{SETTINGS.bounds[0] * 1e3:.0f}, {SETTINGS.bounds[1] * 1e3:.0f}] mm")
     if np.any(np.abs(dims * 1e3 - np.round(dims * 1e3)) > 1e-9):
         problems.append("a dimension is not a whole millimetre")
     if d.joint == "steer":
         if hi < PAPER_MIN_STEER:
             problems.append(f"phi_max {hi:.6f} rad < {PAPER_MIN_STEER} rad")
         bc_full, ad_retracted = links["steer_right"].angle(L_MAX), links["steer_left"].angle(L_MIN)
-        if max(abs(bc_full - hi), abs(ad_retracted - hi)) > design.TOLERANCE:
+        if max(abs(bc_full - hi), abs(ad_retracted - hi)) > SETTINGS.tolerance:
             problems.append("BC and AD do not both reach their stroke limits near the target")
     return problems
 
@@ -159,7 +160,7 @@ def report(d, run_check):
     if not problems:
         print(
             f"  check passed on {GRID_POINTS} angles: stroke limits at both ends, "
-            f"|dl/dθ| >= {design.MIN_ARM * 1e3:.0f} mm, no dead centre, neutral inside the stroke"
+            f"|dl/dθ| >= {SETTINGS.min_arm * 1e3:.0f} mm, no dead centre, neutral inside the stroke"
         )
     return problems
 
@@ -170,7 +171,9 @@ def main():
         "--check", action="store_true", help="re-verify the chosen designs on a fine grid; exit 1 on a violation"
     )
     args = parser.parse_args()
-    result = design.synthesize(SPEC, steer={"phi_max": design.STEER_TARGET, "phi_min": PAPER_MIN_STEER})
+    result = design.synthesize(
+        SPEC, steer={"phi_max": design.STEER_TARGET, "phi_min": PAPER_MIN_STEER}, settings=SETTINGS
+    )
     problems = []
     for d in result.joints:
         problems += report(d, args.check)

@@ -523,9 +523,7 @@ class _Steer(_Linkage):
         branch = _linkage_branches(k)  # BC's; AD's is its mirror
         neutral = _neutral(k)
         with np.errstate(invalid="ignore"):
-            stroke = (
-                (-phi_max > branch[:, 0]) & (phi_max < branch[:, 1]) & (neutral > s.l_min) & (neutral < s.l_max)
-            )
+            stroke = (-phi_max > branch[:, 0]) & (phi_max < branch[:, 1]) & (neutral > s.l_min) & (neutral < s.l_max)
             # both cylinders reach their stroke limits near the target; NaN (a dead centre first) fails
             err = np.maximum(np.abs(bc_full - self.phi_max), np.abs(ad_retracted - self.phi_max))
         stages = {"target": stroke, "tolerance": err}
@@ -1501,5 +1499,7 @@ def monte_carlo_ranges(
         A tolerance NaN, negative, infinite or not less than its dimension; tolerances or distribution of the
         wrong shape, an unknown name; `samples`, `seed` or `threads` out of range.
     """
-    tol, dist, sigma, s, dims, *joints = _monte_carlo_ranges(mechanism, tolerances, distribution, samples, seed, threads)
+    tol, dist, sigma, s, dims, *joints = _monte_carlo_ranges(
+        mechanism, tolerances, distribution, samples, seed, threads
+    )
     return ToleranceResult(mechanism, tol, dist, sigma, s, dims, *(RangeSamples(*j) for j in joints))

@@ -282,7 +282,9 @@ def test_phi_min_is_named_and_max_slope_is_met():
 
 def test_best_effort_returns_the_closest_feasible_design_of_the_grid():
     target, grid = (-0.75, 0.75), 0.005
-    d = design.synthesize_front_pitch(SPEC, target=target, settings=design.SynthesisSettings(grid=grid, best_effort=True))
+    d = design.synthesize_front_pitch(
+        SPEC, target=target, settings=design.SynthesisSettings(grid=grid, best_effort=True)
+    )
     assert not d.within_tolerance and d.tolerance > design.TOLERANCE
     n = round(1 / grid)
     values = np.arange(2, 61)

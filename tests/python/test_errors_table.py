@@ -1706,7 +1706,9 @@ def _():
         named(r"^chain: expected an asmkin\.ChainLengths", design.synthesize, sp, chain=1),
         named(r"^tolerance: expected a real number, got str", design.SynthesisSettings, tolerance="a"),
         named(r"^best_effort: expected True or False, got int", design.SynthesisSettings, best_effort=1),
-        named(r"^settings: expected an asmkin\.design\.SynthesisSettings", design.synthesize_front_pitch, sp, settings=1),
+        named(
+            r"^settings: expected an asmkin\.design\.SynthesisSettings", design.synthesize_front_pitch, sp, settings=1
+        ),
         named(r"^target: expected a pair", design.synthesize_rear_pitch, sp, target="ab"),
         named(r"^steer: expected None, phi_max", design.synthesize, sp, steer="x"),
     ]
