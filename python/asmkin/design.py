@@ -3,16 +3,17 @@
 None of this is in the paper, which gives the cylinder equations (section 4) and the ranges they produce
 (section 5) but no dimensions. ``docs/design.md`` describes the methods and derives the formulas.
 
-Synthesis (pure NumPy, deterministic):
+Synthesis (deterministic; a NumPy search over the C++ linkages, batched):
     :func:`synthesize_steer`, :func:`synthesize_rear_pitch`, :func:`synthesize_front_pitch` choose the pin
     dimensions of one linkage on a dimension grid from a cylinder type and target range ends;
-    :func:`synthesize` does all three and builds the :class:`~asmkin.Mechanism`. With the paper's cylinder
-    (``CylinderSpec.paper()``) and the default settings, ``synthesize`` returns ``Mechanism.reference()``.
+    :func:`synthesize` does all three and builds the :class:`~asmkin.Mechanism`. The settings they share
+    are one :class:`SynthesisSettings`. With the paper's cylinder (``CylinderSpec.paper()``) and the default
+    settings, ``synthesize`` returns ``Mechanism.reference()``.
 
-Sensitivity (C++ core):
+Sensitivity (C++ kernel):
     :func:`range_sensitivity` gives ∂(range end)/∂(pin dimension) [rad/m] in closed form.
 
-Tolerance analysis (C++ core, threaded, reproducible from a seed):
+Tolerance analysis (C++ kernel, threaded, reproducible from a seed):
     :func:`monte_carlo_ranges` evaluates the joint ranges of N designs with randomly perturbed pins and
     returns a :class:`ToleranceResult` (per-joint arrays, summary, linear prediction, histograms).
 
@@ -147,15 +148,18 @@ _CHUNK = 2_000_000  # candidate designs evaluated at once (memory: about 1 kB ea
 
 
 class DesignInfeasibleError(ValueError):
-    """No design on the grid meets every constraint of a synthesis.
+    """No design on the grid meets every constraint of a synthesis (a ValueError).
 
-    Attributes:
-        joint: "steer", "rear_pitch" or "front_pitch".
-        constraint: the argument whose constraint could not be met: "tolerance", "phi_min",
-            "neutral_margin", "max_slope", "min_arm", or "target" (no design reaches both ends at a
-            stroke limit).
-        best: the best value of that constraint's quantity among the designs meeting the constraints
-            before it (rad or m; None if there were none).
+    Attributes
+    ----------
+    joint : str
+        "steer", "rear_pitch" or "front_pitch".
+    constraint : str
+        The argument whose constraint could not be met: "tolerance", "phi_min", "neutral_margin",
+        "max_slope", "min_arm", or "target" (no design reaches both ends at a stroke limit).
+    best : float or None
+        The best value of that constraint's quantity among the designs meeting the constraints before it
+        [rad or m]; None if there were none.
     """
 
     def __init__(self, message: str, joint: str, constraint: str, best: float | None):
@@ -832,20 +836,32 @@ def _failure(link: _Linkage, tally: _Tally, prefix: str = "") -> DesignInfeasibl
 class LinkageDesign:
     """The synthesised pins of one linkage and how close they come to the target.
 
-    Attributes:
-        joint: "steer", "rear_pitch" or "front_pitch".
-        geometry: SteerGeometry, RearPitchGeometry or FrontPitchGeometry [m].
-        range: the achieved JointRange (as Mechanism.joint_ranges() computes it), with the cylinder and
-            limit that end each side.
-        target: the target (lo, hi) [rad]; for the steer (-phi_max, phi_max).
-        error: range - target at each end (lo, hi) [rad].
-        min_moment_arm: the smallest |dl/dθ| of the joint's cylinders over the range [m].
-        neutral_length: l(0) of the joint's cylinders [m] (the steer's two are equal by symmetry).
-        feasible: how many designs on the grid meet every constraint at `tolerance`.
-        candidates: how many designs were evaluated exactly.
-        tolerance: the range-end tolerance the design meets [rad]: the one asked for, or with
-            best_effort=True and no design within it, the widened one at which the best design was found.
-        within_tolerance: True if every range end is within the tolerance asked for.
+    Attributes
+    ----------
+    joint : str
+        "steer", "rear_pitch" or "front_pitch".
+    geometry : SteerGeometry, RearPitchGeometry or FrontPitchGeometry
+        The pin dimensions [m].
+    range : JointRange
+        The achieved range [rad] (as Mechanism.joint_ranges() computes it), with the cylinder and limit that
+        end each side.
+    target : (float, float)
+        The target (lo, hi) [rad]; for the steer (-phi_max, phi_max).
+    error : (float, float)
+        range - target at each end (lo, hi) [rad].
+    min_moment_arm : float
+        The smallest |dl/dθ| of the joint's cylinders over the range [m].
+    neutral_length : float
+        l(0) of the joint's cylinders [m] (the steer's two are equal by symmetry).
+    feasible : int
+        How many designs on the grid meet every constraint at `tolerance`.
+    candidates : int
+        How many designs were evaluated exactly.
+    tolerance : float
+        The range-end tolerance the design meets [rad]: the one asked for, or with best effort and no design
+        within it, the widened one at which the best design was found.
+    within_tolerance : bool
+        True if every range end is within the tolerance asked for.
     """
 
     joint: str
@@ -1070,7 +1086,15 @@ def synthesize_front_pitch(
 
 @dataclass(frozen=True)
 class Synthesis:
-    """A whole synthesised design: the Mechanism and the report of each linkage."""
+    """A whole synthesised design (from :func:`synthesize`).
+
+    Attributes
+    ----------
+    mechanism : Mechanism
+        The design.
+    steer, rear_pitch, front_pitch : LinkageDesign
+        The report of each linkage.
+    """
 
     mechanism: Mechanism
     steer: LinkageDesign
@@ -1190,12 +1214,27 @@ def synthesize(
 class RangeSensitivity:
     """∂(range end)/∂(pin dimension) [rad/m] of a Mechanism (from :func:`range_sensitivity`).
 
-    Attributes:
-        values: (3, 2, 12) float64, [joint, end, dimension] in the order of JOINTS, ENDS and
-            PIN_DIMENSION_NAMES. An end depends only on its own linkage's dimensions (others exactly 0).
-        ranges: the JointRanges the derivatives are taken at.
-
     ``s["front_pitch", "hi", "front_pitch.ad"]`` is one value; ``s["steer", "lo"]`` the (12,) row.
+
+    Parameters
+    ----------
+    values : array_like
+        (3, 2, 12) [rad/m], [joint, end, dimension] in the order of JOINTS, ENDS and PIN_DIMENSION_NAMES.
+    ranges : JointRanges
+        The ranges the derivatives are taken at.
+
+    Attributes
+    ----------
+    values : numpy.ndarray
+        (3, 2, 12) float64 [rad/m], read-only. An end depends only on its own linkage's dimensions (others
+        exactly 0).
+    ranges : JointRanges
+        The ranges the derivatives are taken at.
+
+    Raises
+    ------
+    ValueError
+        `values` not of shape (3, 2, 12).
     """
 
     __slots__ = ("ranges", "values")
@@ -1216,8 +1255,26 @@ class RangeSensitivity:
         return float(self.values[j, e, _dimension_index(key[2])])
 
     def linear_std(self, sigma: Any) -> np.ndarray:
-        """(3, 2) standard deviation of each range end [rad] to first order, for independent pin deviations of
-        standard deviation `sigma` [m] (a number or 12 values): sqrt(Σ_d (∂θ/∂d · σ_d)²)."""
+        """The first-order standard deviation of each range end: sqrt(Σ_d (∂θ/∂d · σ_d)²).
+
+        Parameters
+        ----------
+        sigma : float or array_like (12,)
+            Standard deviation of each independent pin deviation [m], non-negative and finite; one number for
+            all, or 12 in the order of PIN_DIMENSION_NAMES.
+
+        Returns
+        -------
+        numpy.ndarray
+            (3, 2) float64 [rad], [joint, end].
+
+        Raises
+        ------
+        TypeError
+            `sigma` not of a real dtype.
+        ValueError
+            `sigma` not one or 12 values, negative, NaN or infinite.
+        """
         given = np.asarray(sigma)
         if given.dtype.kind not in "iuf":
             raise TypeError(f"sigma: expected real numbers [m], got dtype {given.dtype}")
@@ -1297,7 +1354,7 @@ LIMIT_CODES = {
 
 
 class RangeSamples(NamedTuple):
-    """One joint's range over the Monte Carlo samples, each array (N,).
+    """One joint's range over the Monte Carlo samples, each field an (N,) array.
 
     Where a sample has no range for the joint (status != SampleStatus.valid): lo = hi = NaN, limits -1.
     """
@@ -1314,11 +1371,40 @@ class RangeSamples(NamedTuple):
         return self.status == int(SampleStatus.valid)
 
     def end(self, end: str) -> np.ndarray:
-        """The (N,) range ends [rad] at `end` ("lo" or "hi"), NaN for invalid samples."""
+        """The range ends at one end.
+
+        Parameters
+        ----------
+        end : {"lo", "hi"}
+
+        Returns
+        -------
+        numpy.ndarray
+            (N,) float64 [rad], NaN for invalid samples.
+
+        Raises
+        ------
+        KeyError
+            `end` not "lo" or "hi".
+        """
         return self.lo if _index(ENDS, end, "end") == 0 else self.hi
 
     def limit_counts(self, end: str) -> dict[tuple[Cylinder, LimitKind], int]:
-        """How many valid samples each (cylinder, limit kind) ends at `end` ("lo" or "hi")."""
+        """How many valid samples each (cylinder, limit kind) ends at one end.
+
+        Parameters
+        ----------
+        end : {"lo", "hi"}
+
+        Returns
+        -------
+        dict of (Cylinder, LimitKind) to int
+
+        Raises
+        ------
+        KeyError
+            `end` not "lo" or "hi".
+        """
         codes = self.lo_limit if _index(ENDS, end, "end") == 0 else self.hi_limit
         values, counts = np.unique(codes[codes >= 0], return_counts=True)
         return {LIMIT_CODES[int(v)]: int(n) for v, n in zip(values, counts)}
@@ -1330,15 +1416,24 @@ class RangeSamples(NamedTuple):
 
 
 class ToleranceResult:
-    """The joint ranges of Monte Carlo samples of a design with perturbed pins (from monte_carlo_ranges).
+    """The joint ranges of Monte Carlo samples of a design with perturbed pins (from :func:`monte_carlo_ranges`).
 
-    Attributes:
-        mechanism: the nominal Mechanism.
-        tolerances: (12,) tolerance of each pin dimension [m]; distribution: 12 names ("uniform", "normal");
-            sigma: (12,) standard deviation of each dimension [m] (tolerance/√3 uniform, tolerance/3 normal).
-        seed: the seed; ``perturbed_pin_dimensions(pin_dimensions(mechanism), ..., seed, i)`` is row i.
-        dimensions: (N, 12) the sampled pin dimensions [m].
-        steer, rear_pitch, front_pitch: RangeSamples.
+    Attributes
+    ----------
+    mechanism : Mechanism
+        The nominal design.
+    tolerances : numpy.ndarray
+        (12,) float64 tolerance of each pin dimension [m].
+    distribution : tuple of str
+        12 names, "uniform" or "normal".
+    sigma : numpy.ndarray
+        (12,) float64 standard deviation of each dimension [m] (tolerance/√3 uniform, tolerance/3 normal).
+    seed : int
+        The seed; ``perturbed_pin_dimensions(pin_dimensions(mechanism), ..., seed, i)`` is row i.
+    dimensions : numpy.ndarray
+        (N, 12) float64 sampled pin dimensions [m].
+    steer, rear_pitch, front_pitch : RangeSamples
+        Each joint's range over the samples.
     """
 
     __slots__ = (
@@ -1380,7 +1475,21 @@ class ToleranceResult:
         return len(self.dimensions)
 
     def joint(self, name: str) -> RangeSamples:
-        """The RangeSamples of joint `name` ("steer", "rear_pitch" or "front_pitch")."""
+        """The RangeSamples of one joint.
+
+        Parameters
+        ----------
+        name : {"steer", "rear_pitch", "front_pitch"}
+
+        Returns
+        -------
+        RangeSamples
+
+        Raises
+        ------
+        KeyError
+            An unknown joint.
+        """
         return getattr(self, JOINTS[_index(JOINTS, name, "joint")])
 
     def linear_std(self) -> np.ndarray:
@@ -1414,9 +1523,29 @@ class ToleranceResult:
         return "\n".join(rows)
 
     def plot(self, fig: Figure | None = None, bins: int = 60) -> Figure:
-        """Histograms of the six range ends (rows steer, rear pitch, front pitch; columns lo, hi) with the
-        nominal end and the paper's value (section 5; the steer's "more than 0.4 rad" as ±0.40). Returns the
-        matplotlib Figure (a new bare Figure unless `fig` is given). Needs matplotlib (``asmkin[plot]``)."""
+        """Histograms of the six range ends with the nominal end and the paper's value.
+
+        Rows steer, rear pitch, front pitch; columns lo, hi. The paper's values are those of section 5 (the
+        steer's "more than 0.4 rad" as ±0.40). Needs matplotlib (``asmkin[plot]``).
+
+        Parameters
+        ----------
+        fig : matplotlib.figure.Figure or None, default None
+            The figure to draw in; None for a new bare Figure.
+        bins : int, default 60
+            Histogram bins, 1 to 10000.
+
+        Returns
+        -------
+        matplotlib.figure.Figure
+
+        Raises
+        ------
+        ValueError
+            `bins` not an integer in [1, 10000].
+        ImportError
+            matplotlib is not installed.
+        """
         try:
             from matplotlib.figure import Figure
         except ImportError as exc:  # pragma: no cover - depends on the environment

@@ -169,8 +169,7 @@ py::tuple range_samples(const RangeSamples& r) {
     py::array_t<std::uint8_t> status(static_cast<py::ssize_t>(r.status.size()));
     std::uint8_t* s = status.mutable_data();
     for (std::size_t i = 0; i < r.status.size(); ++i) s[i] = static_cast<std::uint8_t>(r.status[i]);
-    return py::make_tuple(copy_array(r.lo), copy_array(r.hi), limit_codes(r.lo_limit), limit_codes(r.hi_limit),
-                          status);
+    return py::make_tuple(copy_array(r.lo), copy_array(r.hi), limit_codes(r.lo_limit), limit_codes(r.hi_limit), status);
 }
 
 std::vector<JointCylinder> to_joint_cylinders(const py::object& cylinders) {
@@ -194,7 +193,6 @@ std::vector<JointCylinder> to_joint_cylinders(const py::object& cylinders) {
     }
     return out;
 }
-
 
 constexpr double nan = std::numeric_limits<double>::quiet_NaN();
 
@@ -318,28 +316,81 @@ void bind_design(py::module_& m) {
 
     m.def(
         "pin_dimensions", [](const Mechanism& mech) { return dimensions_array(pin_dimensions(mech)); },
-        py::arg("mechanism"),
-        "The twelve pin dimensions (12,) float64 [m] in the order of PIN_DIMENSION_NAMES: steer ab, cd, ge, gf; "
-        "rear_pitch ab, af, bc, cd, de; front_pitch ab, bc, ad.");
+        py::arg("mechanism"), R"pbdoc(The twelve pin dimensions of a design as one vector.
+
+Parameters
+----------
+mechanism : Mechanism
+    The design.
+
+Returns
+-------
+numpy.ndarray
+    (12,) float64 [m] in the order of PIN_DIMENSION_NAMES: steer ab, cd, ge, gf (Fig. 4(b)); rear_pitch
+    ab, af, bc, cd, de (Fig. 6); front_pitch ab, bc, ad (Fig. 7).
+
+Raises
+------
+TypeError
+    `mechanism` is not a Mechanism ("incompatible function arguments").
+)pbdoc");
     m.def(
         "with_pin_dimensions",
         [](const Mechanism& mech, const py::object& dimensions) {
             return with_pin_dimensions(mech, to_dimensions(dimensions, "dimensions"));
         },
-        py::arg("mechanism"), py::arg("dimensions"),
-        "A copy of `mechanism` with the twelve pin dimensions (12,) [m] replaced; chain, cylinder and roll limits "
-        "kept. ValueError as the Mechanism constructor (a dimension not positive, a neutral length outside a "
-        "stroke).");
+        py::arg("mechanism"), py::arg("dimensions"), R"pbdoc(A copy of a design with its twelve pin dimensions replaced.
+
+Parameters
+----------
+mechanism : Mechanism
+    The design; its chain, cylinder type and roll limits are kept.
+dimensions : array_like
+    (12,) pin dimensions [m] in the order of PIN_DIMENSION_NAMES (integer or floating dtype).
+
+Returns
+-------
+Mechanism
+    The new design.
+
+Raises
+------
+TypeError
+    `mechanism` not a Mechanism; `dimensions` of a bool, complex, object or string dtype.
+ValueError
+    `dimensions` not of shape (12,); as the Mechanism constructor: a dimension not positive and finite, a
+    neutral length outside a stroke.
+)pbdoc");
 
     m.def(
         "joint_range",
         [](const py::object& cylinders, const CylinderSpec& spec) {
             return joint_range(to_joint_cylinders(cylinders), spec);
         },
-        py::arg("cylinders"), py::arg("spec"),
-        "The range of a joint driven by `cylinders`, a sequence of (Cylinder, CylinderLinkage) pairs of type `spec` "
-        "(section 5): walking out from θ = 0 on each side, the first angle at which a cylinder reaches a stroke limit "
-        "or a dead centre. ValueError if a neutral length is not strictly inside the stroke.");
+        py::arg("cylinders"), py::arg("spec"), R"pbdoc(The range of a joint driven by some cylinders (section 5).
+
+Walking out from θ = 0 on each side, the first angle at which a cylinder reaches a stroke limit or a dead
+centre of its l(θ)² = k0 + kc cos θ + ks sin θ (eqs. (11), (12), (22), (25)).
+
+Parameters
+----------
+cylinders : sequence of (Cylinder, CylinderLinkage)
+    The joint's cylinders, each with its linkage; at least one.
+spec : CylinderSpec
+    The type of every cylinder (stroke limits [m]).
+
+Returns
+-------
+JointRange
+    The range (lo, hi) [rad] and the RangeLimit (cylinder, kind) ending each side.
+
+Raises
+------
+TypeError
+    `cylinders` not a sequence of (Cylinder, CylinderLinkage) pairs; `spec` not a CylinderSpec.
+ValueError
+    No cylinders; a neutral length not strictly inside the stroke.
+)pbdoc");
 
     m.def(
         "_range_sensitivity",
@@ -369,11 +420,41 @@ void bind_design(py::module_& m) {
             return dimensions_array(perturbed_pin_dimensions(d, t, s, static_cast<std::size_t>(i)));
         },
         py::arg("nominal"), py::arg("tolerances"), py::arg("distribution") = "uniform", py::arg("seed") = 0,
-        py::arg("sample") = 0,
-        "The pin dimensions (12,) [m] of Monte Carlo sample `sample` drawn about `nominal` (12,): uniform on "
-        "±tolerance (abs(d - nominal) <= tolerance holds as computed), or normal with σ = tolerance/3. A function "
-        "of (seed, sample) alone (SplitMix64 at a position given by the sample and the dimension), so "
-        "monte_carlo_ranges row i equals this for sample=i.");
+        py::arg("sample") = 0, R"pbdoc(The pin dimensions of one Monte Carlo sample.
+
+A function of (seed, sample) alone (SplitMix64 at a position given by the sample and the dimension), so
+row i of ``monte_carlo_ranges(...).dimensions`` equals this for ``sample=i``.
+
+Parameters
+----------
+nominal : array_like
+    (12,) nominal pin dimensions [m] in the order of PIN_DIMENSION_NAMES, each positive and finite.
+tolerances : float, mapping or array_like (12,)
+    Tolerance of each dimension [m]: one number for all, a mapping ``{"steer.ab": 1e-4, ...}`` (others
+    exact), or 12 numbers; each 0 <= tolerance < its dimension.
+distribution : {"uniform", "normal"}, Distribution, mapping or sequence of 12, default "uniform"
+    Uniform on ±tolerance (``abs(d - nominal) <= tolerance`` holds as computed), or normal with
+    σ = tolerance/3; for all dimensions, as a mapping (others uniform) or as 12 values.
+seed : int, default 0
+    0 to 2**64 - 1.
+sample : int, default 0
+    The sample's index, 0 to 2**64 - 1.
+
+Returns
+-------
+numpy.ndarray
+    (12,) float64 perturbed dimensions [m].
+
+Raises
+------
+TypeError
+    `seed` or `sample` not an integer; a tolerance not a number, a key not a dimension; a distribution of
+    the wrong type.
+ValueError
+    `nominal` not (12,) or a dimension not positive; a tolerance NaN, negative, infinite or not less than
+    its dimension; tolerances or distribution of the wrong shape or an unknown name; `seed` or `sample` out
+    of range.
+)pbdoc");
 
     m.def(
         "_monte_carlo_ranges",
@@ -414,22 +495,20 @@ void bind_design(py::module_& m) {
     m.def(
         "_linkage_lengths",
         [](const py::object& k, const py::object& theta) {
-            return linkage_map(k, theta, "theta", 1,
-                               [](const CylinderLinkage& L, double t, double* o) {
-                                   *o = L.length(t);
-                                   return true;
-                               });
+            return linkage_map(k, theta, "theta", 1, [](const CylinderLinkage& L, double t, double* o) {
+                *o = L.length(t);
+                return true;
+            });
         },
         py::arg("k"), py::arg("theta"),
         "Private: l(theta) [m] of the linkages k (..., 3) broadcast against theta (...) [rad]; NaN where refused.");
     m.def(
         "_linkage_moment_arms",
         [](const py::object& k, const py::object& theta) {
-            return linkage_map(k, theta, "theta", 1,
-                               [](const CylinderLinkage& L, double t, double* o) {
-                                   *o = L.moment_arm(t);
-                                   return true;
-                               });
+            return linkage_map(k, theta, "theta", 1, [](const CylinderLinkage& L, double t, double* o) {
+                *o = L.moment_arm(t);
+                return true;
+            });
         },
         py::arg("k"), py::arg("theta"),
         "Private: dl/dtheta [m/rad] of the linkages k (..., 3) broadcast against theta (...) [rad]; NaN where "
@@ -437,15 +516,14 @@ void bind_design(py::module_& m) {
     m.def(
         "_linkage_angles",
         [](const py::object& k, const py::object& length) {
-            return linkage_map(k, length, "length", 1,
-                               [](const CylinderLinkage& L, double l, double* o) {
-                                   // Past the reach by more than 1e-6 of the longest length: refused without a
-                                   // throw; nearer, angle() decides (it allows for rounding at the dead centres).
-                                   const double margin = 1e-6 * L.max_length();
-                                   if (l < L.min_length() - margin || l > L.max_length() + margin) return false;
-                                   *o = L.angle(l);
-                                   return true;
-                               });
+            return linkage_map(k, length, "length", 1, [](const CylinderLinkage& L, double l, double* o) {
+                // Past the reach by more than 1e-6 of the longest length: refused without a
+                // throw; nearer, angle() decides (it allows for rounding at the dead centres).
+                const double margin = 1e-6 * L.max_length();
+                if (l < L.min_length() - margin || l > L.max_length() + margin) return false;
+                *o = L.angle(l);
+                return true;
+            });
         },
         py::arg("k"), py::arg("length"),
         "Private: the angle [rad] on the neutral branch at which each linkage k (..., 3) has `length` (...) [m]; "
