@@ -1601,12 +1601,9 @@ def monte_carlo_ranges(
     mechanism : Mechanism
         The nominal design.
     tolerances : float, mapping or array_like (12,)
-        Tolerance of each pin dimension [m]: one number for every dimension, a mapping
-        ``{"steer.ab": 1e-4, ...}`` (others exact), or 12 numbers in the order of
-        :data:`PIN_DIMENSION_NAMES`; each 0 ≤ tolerance < its dimension.
+        Tolerance of each pin dimension [m], as in :func:`perturbed_pin_dimensions`.
     distribution : {"uniform", "normal"}, Distribution, mapping or sequence of 12, default "uniform"
-        Uniform on ±tolerance, or normal with σ = tolerance/3; for every dimension, as a mapping (others
-        uniform) or as 12 values.
+        As in :func:`perturbed_pin_dimensions`.
     samples : int, default 10000
         Number of sampled designs N, 1 to 10**7.
     seed : int, default 0
@@ -1622,11 +1619,11 @@ def monte_carlo_ranges(
     Raises
     ------
     TypeError
-        `mechanism` not a Mechanism; `samples`, `seed` or `threads` not an integer (a float, bool, str); a
-        tolerance not a number or a key not a dimension; a distribution of the wrong type.
+        `mechanism` not a Mechanism; `samples` or `threads` not an integer (a float, bool, str); as
+        :func:`perturbed_pin_dimensions` for `tolerances`, `distribution` and `seed`.
     ValueError
-        A tolerance NaN, negative, infinite or not less than its dimension; tolerances or distribution of the
-        wrong shape, an unknown name; `samples`, `seed` or `threads` out of range.
+        `samples` or `threads` out of range; as :func:`perturbed_pin_dimensions` for `tolerances`,
+        `distribution` and `seed`.
     """
     tol, dist, sigma, s, dims, *joints = _monte_carlo_ranges(
         mechanism, tolerances, distribution, samples, seed, threads

@@ -707,6 +707,56 @@ def test_monte_carlo_arguments_are_validated(kwargs, error, message):
         design.monte_carlo_ranges(Mechanism.reference(), **kwargs)
 
 
+def _or_nan(f, *args):
+    try:
+        return f(*args)
+    except (ValueError, TypeError):
+        return math.nan
+
+
+def test_the_batched_linkage_kernels_are_the_linkages_element_by_element():
+    """The private _core kernels of the synthesis against the public geometry and CylinderLinkage methods,
+    called one element at a time: the same numbers, and NaN exactly where a method refuses its argument."""
+    core = asmkin._core
+    rng = np.random.default_rng(5)
+    cases = {
+        asmkin.Cylinder.steer_right: (SteerGeometry, "right_linkage", 4),
+        asmkin.Cylinder.steer_left: (SteerGeometry, "left_linkage", 4),
+        asmkin.Cylinder.rear_pitch: (RearPitchGeometry, "linkage", 5),
+        asmkin.Cylinder.front_pitch: (FrontPitchGeometry, "linkage", 3),
+    }
+    for cylinder, (geometry, method, fields) in cases.items():
+        dims = rng.uniform(0.01, 0.3, (200, fields))
+        dims[0, 0] = -0.1  # no geometry: a NaN row
+        k = core._linkage_coefficients(cylinder, dims)
+        linkages = [_or_nan(lambda d: getattr(geometry(*d), method)(), d) for d in dims]
+        assert np.isnan(k[0]).all()
+        for row, L in zip(k[1:], linkages[1:]):
+            assert tuple(row) == (L.k0, L.kc, L.ks)
+        k, linkages = k[1:], linkages[1:]
+        theta = rng.uniform(-1.5, 1.5, len(k))
+        theta[0] = math.nan
+        # lengths from 0.9x the shortest to 1.1x the longest, the extremes themselves, and a hair past them
+        lengths = np.array([L.min_length() for L in linkages]) * rng.uniform(0.9, 1.0, len(k))
+        lengths[1::2] = [L.max_length() * rng.uniform(1.0, 1.1) for L in linkages[1::2]]
+        lengths[2:10:4] = [L.min_length() for L in linkages[2:10:4]]
+        lengths[3:10:4] = [L.max_length() for L in linkages[3:10:4]]
+        lengths[10:14] = [L.max_length() * (1 + d) for L, d in zip(linkages[10:14], (1e-16, 1e-15, 1e-7, -1e-7))]
+        lengths[14::3] = [L.neutral_length() for L in linkages[14::3]]
+        for got, want in (
+            (core._linkage_lengths(k, theta), [_or_nan(L.length, t) for L, t in zip(linkages, theta)]),
+            (core._linkage_moment_arms(k, theta), [_or_nan(L.moment_arm, t) for L, t in zip(linkages, theta)]),
+            (core._linkage_angles(k, lengths), [_or_nan(L.angle, x) for L, x in zip(linkages, lengths)]),
+        ):
+            np.testing.assert_array_equal(got, want)
+        assert np.isnan(core._linkage_angles(k, lengths)).sum() > 50  # the refusals were exercised
+        branches = core._linkage_branches(k)
+        np.testing.assert_array_equal(branches, [L.branch() for L in linkages])
+        # broadcasting: (n, 1, 3) against (2,) evaluates each linkage at both values
+        both = core._linkage_lengths(k[:, None, :], np.array([0.0, 0.3]))
+        np.testing.assert_array_equal(both, [[L.length(0.0), L.length(0.3)] for L in linkages])
+
+
 def test_pin_dimensions_round_trip():
     m = oracles.local_mechanism()
     d = design.pin_dimensions(m)
