@@ -380,6 +380,11 @@ def _min_abs_rate(k: np.ndarray, lo: np.ndarray, hi: np.ndarray) -> np.ndarray:
     return np.abs(_linkage_moment_arms(k[:, None, :], np.stack([lo, hi], axis=-1))).min(axis=-1)
 
 
+def _arm_of(k: np.ndarray, lo: np.ndarray, hi: np.ndarray) -> Callable[[np.ndarray], np.ndarray]:
+    """rows -> min |dl/dθ| over [lo, hi] of the designs of the mask `rows` (_Evaluation.arm)."""
+    return lambda rows: _min_abs_rate(k[rows], lo[rows], hi[rows])
+
+
 def _rot(p: np.ndarray, angle: float) -> np.ndarray:
     c, s = np.cos(angle), np.sin(angle)
     return np.stack([c * p[..., 0] - s * p[..., 1], s * p[..., 0] + c * p[..., 1]], axis=-1)
@@ -534,8 +539,8 @@ class _Steer(_Linkage):
         if self.phi_min is not None:
             stages["phi_min"] = phi_max
         reach = np.maximum(np.hypot(gf, ab / 2), np.hypot(ge, cd / 2))
-        arm = _min_abs_rate(k, -phi_max, phi_max)  # AD's arms over the range are BC's mirrored
-        return _Evaluation(stages, err, arm, neutral, reach)
+        # AD's arms over the range are BC's mirrored
+        return _Evaluation(stages, err, _arm_of(k, -phi_max, phi_max), neutral, reach)
 
 
 class _RearPitch(_Linkage):
@@ -579,7 +584,7 @@ class _RearPitch(_Linkage):
         slope = np.arctan2(np.abs(cd - af), np.abs(ab + bc - de))
         reach = np.maximum(np.hypot(ab, af), np.hypot(bc - de, cd))
         stages = {"target": stroke, "tolerance": err, "max_slope": slope}
-        return _Evaluation(stages, err, _min_abs_rate(k, lo, hi), _neutral(k), reach)
+        return _Evaluation(stages, err, _arm_of(k, lo, hi), _neutral(k), reach)
 
 
 class _FrontPitch(_Linkage):
@@ -613,7 +618,7 @@ class _FrontPitch(_Linkage):
         lo, hi, stroke = _pitch_range(k, s)
         err = np.maximum(np.abs(lo - self.target[0]), np.abs(hi - self.target[1]))
         stages = {"target": stroke, "tolerance": err}
-        return _Evaluation(stages, err, _min_abs_rate(k, lo, hi), _neutral(k), np.maximum(ad, np.hypot(ab, bc)))
+        return _Evaluation(stages, err, _arm_of(k, lo, hi), _neutral(k), np.maximum(ad, np.hypot(ab, bc)))
 
 
 def _pitch_range(k: np.ndarray, s: _Settings) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
@@ -628,11 +633,12 @@ def _pitch_range(k: np.ndarray, s: _Settings) -> tuple[np.ndarray, np.ndarray, n
 
 class _Evaluation(NamedTuple):
     """Per-candidate arrays. stages: constraint name -> the quantity it bounds (a bool mask for "target");
-    _apply adds neutral_margin and min_arm."""
+    _apply adds neutral_margin and min_arm. arm(rows) gives the smallest moment arm of the designs of a mask:
+    the costliest quantity, evaluated only for those meeting every constraint before min_arm."""
 
     stages: dict
     err: np.ndarray
-    arm: np.ndarray
+    arm: Callable[[np.ndarray], np.ndarray]
     neutral: np.ndarray
     reach: np.ndarray
 
@@ -686,16 +692,20 @@ def _limits(link: _Linkage) -> dict[str, float | None]:
     }
 
 
-def _apply(link: _Linkage, ev: _Evaluation, tally: _Tally) -> np.ndarray:
-    """The mask of designs meeting every constraint, tallying each in turn."""
+def _apply(link: _Linkage, ev: _Evaluation, tally: _Tally) -> tuple[np.ndarray, np.ndarray]:
+    """The mask of designs meeting every constraint, tallying each in turn, and the smallest moment arms
+    (NaN where an earlier constraint fails)."""
     s = link.s
     limits = _limits(link)
-    quantities = dict(ev.stages, neutral_margin=np.minimum(ev.neutral - s.l_min, s.l_max - ev.neutral), min_arm=ev.arm)
+    arm = np.full(len(ev.err), np.nan)
+    quantities = dict(ev.stages, neutral_margin=np.minimum(ev.neutral - s.l_min, s.l_max - ev.neutral), min_arm=arm)
     ok = np.ones(len(ev.err), dtype=bool)
     with np.errstate(invalid="ignore"):
         for name in _ORDER:
             if name not in quantities:
                 continue
+            if name == "min_arm":  # the last constraint: where the others are met
+                arm[ok] = ev.arm(ok)
             values, sense = quantities[name], _SENSE[name]
             before = values[ok] if sense else None
             if sense is None:
@@ -705,7 +715,7 @@ def _apply(link: _Linkage, ev: _Evaluation, tally: _Tally) -> np.ndarray:
             else:
                 ok &= values >= limits[name]
             tally.add(name, before, sense, int(np.count_nonzero(ok)))
-    return ok
+    return ok, arm
 
 
 class _Found(NamedTuple):
@@ -743,8 +753,8 @@ def _search(link: _Linkage) -> _Found:
         dims = np.unique(np.concatenate([assemble(*_box_points(box, rows)) for box, assemble in boxes]), axis=0)
         tally.candidates += len(dims)
         ev = link.evaluate(dims)
-        ok = _apply(link, ev, tally)
-        found.append((dims[ok], ev.err[ok], ev.arm[ok], ev.reach[ok]))
+        ok, arm = _apply(link, ev, tally)
+        found.append((dims[ok], ev.err[ok], arm[ok], ev.reach[ok]))
     if found:
         dims, err, arm, reach = (np.concatenate(x) for x in zip(*found))
     else:
