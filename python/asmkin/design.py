@@ -3,16 +3,17 @@
 None of this is in the paper, which gives the cylinder equations (section 4) and the ranges they produce
 (section 5) but no dimensions. ``docs/design.md`` describes the methods and derives the formulas.
 
-Synthesis (pure NumPy, deterministic):
+Synthesis (deterministic; a NumPy search over the C++ linkages, batched):
     :func:`synthesize_steer`, :func:`synthesize_rear_pitch`, :func:`synthesize_front_pitch` choose the pin
     dimensions of one linkage on a dimension grid from a cylinder type and target range ends;
-    :func:`synthesize` does all three and builds the :class:`~asmkin.Mechanism`. With the paper's cylinder
-    (``CylinderSpec.paper()``) and the default settings, ``synthesize`` returns ``Mechanism.reference()``.
+    :func:`synthesize` does all three and builds the :class:`~asmkin.Mechanism`. The settings they share
+    are one :class:`SynthesisSettings`. With the paper's cylinder (``CylinderSpec.paper()``) and the default
+    settings, ``synthesize`` returns ``Mechanism.reference()``.
 
-Sensitivity (C++ core):
+Sensitivity (C++ kernel):
     :func:`range_sensitivity` gives ∂(range end)/∂(pin dimension) [rad/m] in closed form.
 
-Tolerance analysis (C++ core, threaded, reproducible from a seed):
+Tolerance analysis (C++ kernel, threaded, reproducible from a seed):
     :func:`monte_carlo_ranges` evaluates the joint ranges of N designs with randomly perturbed pins and
     returns a :class:`ToleranceResult` (per-joint arrays, summary, linear prediction, histograms).
 
@@ -26,7 +27,7 @@ import abc
 import math
 import numbers
 from collections.abc import Mapping, Sequence
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 from typing import TYPE_CHECKING, Any, Callable, NamedTuple
 
 import numpy as np
@@ -46,11 +47,16 @@ from ._core import (
     RearPitchGeometry,
     SampleStatus,
     SteerGeometry,
+    _linkage_angles,
+    _linkage_branches,
+    _linkage_coefficients,
+    _linkage_lengths,
+    _linkage_moment_arms,
+    _monte_carlo_ranges,
+    _range_sensitivity,
     joint_range,
-    monte_carlo_ranges,
     perturbed_pin_dimensions,
     pin_dimensions,
-    range_sensitivity,
     with_pin_dimensions,
 )
 from .paper import PAPER_MIN_STEER, PAPER_RANGES
@@ -58,8 +64,6 @@ from .paper import PAPER_MIN_STEER, PAPER_RANGES
 if TYPE_CHECKING:  # matplotlib is optional: imported only to draw
     from matplotlib.figure import Figure
 
-#: (k0, kc, ks) of l² = k0 + kc cos θ + ks sin θ [m²], each a float64 array over the candidate designs.
-_Coeffs = tuple[np.ndarray, np.ndarray, np.ndarray]
 #: (grid indices of the moving pins, one array per dimension; the pins at θ = 0, (n, 2) [m]).
 _Movers = tuple[tuple[np.ndarray, ...], np.ndarray]
 
@@ -88,6 +92,7 @@ __all__ = [
     "RangeSensitivity",
     "SampleStatus",
     "Synthesis",
+    "SynthesisSettings",
     "ToleranceResult",
     "joint_range",
     "monte_carlo_ranges",
@@ -107,22 +112,23 @@ JOINTS = ("steer", "rear_pitch", "front_pitch")
 ENDS = ("lo", "hi")
 
 # ------------------------------------------------------------------------------------------------------
-# Default settings of the synthesis: those that produced Mechanism.reference() (docs/reference-design.md).
+# Defaults of the synthesis: those that produced Mechanism.reference() (docs/reference-design.md). The
+# settings shared by every linkage are described once, in SynthesisSettings.
 
 #: Steer range aimed at, ±STEER_TARGET [rad]. The paper says only "more than 0.4 rad"; each 0.01 rad more
 #: costs about 2.4 % of moment arm, and 0.02 rad of margin is about 1.2 mm of cylinder length.
 STEER_TARGET = 0.42
-#: Smallest |dl/dθ| (moment arm) allowed over a range [m].
+#: Default of SynthesisSettings.min_arm [m].
 MIN_ARM = 0.030
-#: Smallest distance of each neutral length l(0) from a stroke limit [m].
+#: Default of SynthesisSettings.neutral_margin [m].
 NEUTRAL_MARGIN = 0.005
-#: Largest allowed range-end error [rad].
+#: Default of SynthesisSettings.tolerance [rad].
 TOLERANCE = 0.001
-#: Moment arms within this of the best feasible one count as equal in the selection [m].
+#: Default of SynthesisSettings.arm_slack [m].
 ARM_SLACK = 0.0005
-#: Bounds of every pin dimension [m].
+#: Default of SynthesisSettings.bounds [m].
 BOUNDS = (0.010, 0.300)
-#: Dimension grid [m]: every dimension is a whole multiple of it.
+#: Default of SynthesisSettings.grid [m].
 GRID = 0.001
 #: The shorter of l_BC and l_DE of the rear linkage, which enter eqs. (18)-(22) only through l_BC - l_DE [m].
 BRACKET_MIN = 0.020
@@ -142,15 +148,18 @@ _CHUNK = 2_000_000  # candidate designs evaluated at once (memory: about 1 kB ea
 
 
 class DesignInfeasibleError(ValueError):
-    """No design on the grid meets every constraint of a synthesis.
+    """No design on the grid meets every constraint of a synthesis (a ValueError).
 
-    Attributes:
-        joint: "steer", "rear_pitch" or "front_pitch".
-        constraint: the argument whose constraint could not be met: "tolerance", "phi_min",
-            "neutral_margin", "max_slope", "min_arm", or "target" (no design reaches both ends at a
-            stroke limit).
-        best: the best value of that constraint's quantity among the designs meeting the constraints
-            before it (rad or m; None if there were none).
+    Attributes
+    ----------
+    joint : str
+        "steer", "rear_pitch" or "front_pitch".
+    constraint : str
+        The argument whose constraint could not be met: "tolerance", "phi_min", "neutral_margin",
+        "max_slope", "min_arm", or "target" (no design reaches both ends at a stroke limit).
+    best : float or None
+        The best value of that constraint's quantity among the designs meeting the constraints before it
+        [rad or m]; None if there were none.
     """
 
     def __init__(self, message: str, joint: str, constraint: str, best: float | None):
@@ -253,88 +262,127 @@ class _Lattice:
 
 
 @dataclass(frozen=True)
+class SynthesisSettings:
+    """The settings every synthesis shares: constraints besides the target, the dimension grid, the selection.
+
+    Pass one to ``synthesize_steer``, ``synthesize_rear_pitch``, ``synthesize_front_pitch`` or ``synthesize``
+    as ``settings=``. The defaults are those that produced ``Mechanism.reference()``
+    (``docs/reference-design.md``); ``dataclasses.replace(settings, grid=0.005)`` gives a checked copy.
+
+    Parameters
+    ----------
+    min_arm : float, default MIN_ARM = 0.030
+        Smallest |dl/dθ| (moment arm, from eqs. (11), (12), (22), (25)) allowed over a range [m], in [0, inf).
+    neutral_margin : float, default NEUTRAL_MARGIN = 0.005
+        Smallest distance of each neutral length l(0) from a stroke limit [m], in [0, inf); the synthesis
+        also requires it less than half the cylinder's stroke.
+    tolerance : float, default TOLERANCE = 0.001
+        Largest range-end error |achieved - target| [rad], in (0, π).
+    arm_slack : float, default ARM_SLACK = 0.0005
+        Moment arms within this of the best feasible one count as equal in the selection [m], in [0, inf).
+    bounds : (float, float), default BOUNDS = (0.010, 0.300)
+        Bounds (lo, hi) of every pin dimension [m], 0 < lo < hi.
+    grid : float, default GRID = 0.001
+        Dimension grid [m]: every dimension is a whole multiple of it; in (0, hi - lo], with at most
+        MAX_GRID_VALUES multiples within the bounds.
+    best_effort : bool, default False
+        With no design within `tolerance`, return the feasible design with the smallest range-end error
+        (``LinkageDesign.within_tolerance`` False) instead of raising DesignInfeasibleError.
+
+    Raises
+    ------
+    TypeError
+        A field of the wrong type (a number not real, `bounds` not a pair, `best_effort` not a bool).
+    ValueError
+        A field NaN or out of its range, or a grid too fine for the bounds (more than MAX_GRID_VALUES).
+    """
+
+    min_arm: float = MIN_ARM
+    neutral_margin: float = NEUTRAL_MARGIN
+    tolerance: float = TOLERANCE
+    arm_slack: float = ARM_SLACK
+    bounds: tuple[float, float] = BOUNDS
+    grid: float = GRID
+    best_effort: bool = False
+    _lattice: _Lattice = field(init=False, repr=False, compare=False)
+
+    def __post_init__(self) -> None:
+        checked = {
+            "min_arm": _in("min_arm", self.min_arm, 0.0, math.inf, hi_open=True, unit="m"),
+            "neutral_margin": _in("neutral_margin", self.neutral_margin, 0.0, math.inf, hi_open=True, unit="m"),
+            "tolerance": _in("tolerance", self.tolerance, 0.0, math.pi, lo_open=True, hi_open=True, unit="rad"),
+            "arm_slack": _in("arm_slack", self.arm_slack, 0.0, math.inf, hi_open=True, unit="m"),
+            "bounds": (lattice := _Lattice(self.bounds, self.grid)).bounds,
+            "grid": lattice.grid,
+            "best_effort": _flag("best_effort", self.best_effort),
+            "_lattice": lattice,
+        }
+        for name, value in checked.items():
+            object.__setattr__(self, name, value)
+
+
+@dataclass(frozen=True)
 class _Settings:
+    """One synthesis's settings with its cylinder's stroke limits [m]."""
+
     spec: CylinderSpec
     l_min: float
     l_max: float
-    min_arm: float
-    neutral_margin: float
-    arm_slack: float
-    lattice: _Lattice
-    best_effort: bool
+    settings: SynthesisSettings
+
+    @property
+    def lattice(self) -> _Lattice:
+        return self.settings._lattice
 
 
-def _settings(
-    cylinder: Any,
-    min_arm: Any,
-    neutral_margin: Any,
-    tolerance: Any,
-    arm_slack: Any,
-    bounds: Any,
-    grid: Any,
-    best_effort: Any,
-) -> tuple[_Settings, float]:
+def _settings(cylinder: Any, settings: Any) -> _Settings:
     spec = _spec(cylinder)
-    s = _Settings(
-        spec=spec,
-        l_min=spec.min_length,
-        l_max=spec.max_length,
-        min_arm=_in("min_arm", min_arm, 0.0, math.inf, hi_open=True, unit="m"),
-        neutral_margin=_in(
-            "neutral_margin", neutral_margin, 0.0, spec.stroke / 2, hi_open=True, unit="m (less than half the stroke)"
-        ),
-        arm_slack=_in("arm_slack", arm_slack, 0.0, math.inf, hi_open=True, unit="m"),
-        lattice=_Lattice(bounds, grid),
-        best_effort=_flag("best_effort", best_effort),
+    if not isinstance(settings, SynthesisSettings):
+        raise TypeError(f"settings: expected an asmkin.design.SynthesisSettings, got {type(settings).__name__}")
+    _in(
+        "neutral_margin",
+        settings.neutral_margin,
+        0.0,
+        spec.stroke / 2,
+        hi_open=True,
+        unit="m (less than half the stroke)",
     )
-    return s, _in("tolerance", tolerance, 0.0, math.pi, lo_open=True, hi_open=True, unit="rad")
+    return _Settings(spec, spec.min_length, spec.max_length, settings)
 
 
 # ------------------------------------------------------------------------------------------------------
-# The cylinder equations, vectorised. Each returns (k0, kc, ks) with l² = k0 + kc cos θ + ks sin θ (the
-# same coefficient formulas as steer_linkage.cpp, rear_pitch_linkage.cpp and front_pitch_linkage.cpp).
+# The cylinder equations come from the C++ linkages, N candidate designs per call (_core's private kernels):
+# a linkage is its (n, 3) coefficients (k0, kc, ks) of l² = k0 + kc cos θ + ks sin θ [m²], NaN where the
+# candidate has none (the neutral position a dead centre); lengths, angles and moment arms are NaN where the
+# linkage refuses the value (a length it does not reach).
 
 
-def _steer_coeffs(ab: np.ndarray, cd: np.ndarray, ge: np.ndarray, gf: np.ndarray) -> _Coeffs:
-    """Right cylinder BC, eq. (11); the left cylinder AD (eq. (12) corrected, errata E1) has -ks."""
-    return ab**2 / 4 + cd**2 / 4 + ge**2 + gf**2, 2 * ge * gf - ab * cd / 2, ab * ge + cd * gf
+def _coefficients(cylinder: Cylinder, dims: Sequence[np.ndarray]) -> np.ndarray:
+    """(n, 3) coefficients of `cylinder` of the candidates whose dimensions [m] are the columns `dims`, in the
+    order of the geometry's fields: eqs. (11), (12) corrected (errata E1), (22) and (25)."""
+    return _linkage_coefficients(cylinder, np.stack(dims, axis=-1))
 
 
-def _rear_coeffs(ab: np.ndarray, af: np.ndarray, bc: np.ndarray, cd: np.ndarray, de: np.ndarray) -> _Coeffs:
-    """Cylinder EF, eq. (22) expanded with eqs. (18)-(20); u = bc - de."""
-    u = bc - de
-    return u**2 + cd**2 + ab**2 + af**2, 2 * (ab * u - af * cd), -2 * (af * u + ab * cd)
+def _angles(k: np.ndarray, lengths: Sequence[float]) -> np.ndarray:
+    """(n, len(lengths)) angles [rad] on the neutral branch at the lengths [m], NaN if a dead centre comes
+    first (CylinderLinkage.angle)."""
+    return _linkage_angles(k[:, None, :], np.asarray(lengths, dtype=np.float64))
 
 
-def _front_coeffs(ab: np.ndarray, bc: np.ndarray, ad: np.ndarray) -> _Coeffs:
-    """Cylinder CD, eq. (25), second line."""
-    return ab**2 + ad**2 + bc**2, -2 * ad * bc, -2 * ab * ad
+def _neutral(k: np.ndarray) -> np.ndarray:
+    """l(0) [m] of each linkage."""
+    return _linkage_lengths(k, 0.0)
 
 
-def _mirrored(k: _Coeffs) -> _Coeffs:
-    return k[0], k[1], -k[2]
-
-
-def _length(k: _Coeffs, theta: Any) -> np.ndarray:
-    return np.sqrt(k[0] + k[1] * np.cos(theta) + k[2] * np.sin(theta))
-
-
-def _rate(k: _Coeffs, theta: Any) -> np.ndarray:
-    """dl/dθ = (ks cos θ - kc sin θ) / (2 l), the moment arm (cylinder_linkage.hpp)."""
-    return (k[2] * np.cos(theta) - k[1] * np.sin(theta)) / (2 * _length(k, theta))
-
-
-def _angle_at(k: _Coeffs, target_length: float) -> np.ndarray:
-    """θ with l(θ) = target_length on the neutral branch, NaN if a dead centre comes first:
-    θ = δ - sign(ks) acos((L² - k0)/R), δ = atan2(ks, kc) (CylinderLinkage::angle)."""
-    with np.errstate(invalid="ignore"):
-        return np.arctan2(k[2], k[1]) - np.sign(k[2]) * np.arccos((target_length**2 - k[0]) / np.hypot(k[1], k[2]))
-
-
-def _min_abs_rate(k: _Coeffs, lo: Any, hi: Any) -> np.ndarray:
+def _min_abs_rate(k: np.ndarray, lo: np.ndarray, hi: np.ndarray) -> np.ndarray:
     """min |dl/dθ| over [lo, hi] on a monotone branch: at an end, as (dl/dθ)² = R²(1 - x²)/(4(k0 + R x)),
     x = cos(θ - δ) monotone on the branch, has no interior minimum (docs/design.md)."""
-    return np.minimum(np.abs(_rate(k, lo)), np.abs(_rate(k, hi)))
+    return np.abs(_linkage_moment_arms(k[:, None, :], np.stack([lo, hi], axis=-1))).min(axis=-1)
+
+
+def _arm_of(k: np.ndarray, lo: np.ndarray, hi: np.ndarray) -> Callable[[np.ndarray], np.ndarray]:
+    """rows -> min |dl/dθ| over [lo, hi] of the designs of the mask `rows` (_Evaluation.arm)."""
+    return lambda rows: _min_abs_rate(k[rows], lo[rows], hi[rows])
 
 
 def _rot(p: np.ndarray, angle: float) -> np.ndarray:
@@ -420,8 +468,9 @@ class _Linkage(abc.ABC):
     names: tuple[str, ...]
     target: tuple[float, float]  #: the target range ends (lo, hi) [rad]
 
-    def __init__(self, s: _Settings, tolerance: float):
-        self.s, self.tolerance = s, tolerance
+    def __init__(self, s: _Settings):
+        self.s = s
+        self.tolerance = s.settings.tolerance  # widened by best effort (_run)
 
     @abc.abstractmethod
     def moving(self) -> _Movers:
@@ -448,8 +497,8 @@ def _pairs(lattice: _Lattice) -> tuple[np.ndarray, np.ndarray]:
 class _Steer(_Linkage):
     joint, function, names = "steer", "synthesize_steer", ("ab", "cd", "ge", "gf")
 
-    def __init__(self, s: _Settings, tolerance: float, phi_max: float, phi_min: float | None):
-        super().__init__(s, tolerance)
+    def __init__(self, s: _Settings, phi_max: float, phi_min: float | None):
+        super().__init__(s)
         self.phi_max, self.phi_min = phi_max, phi_min
         self.target = (-phi_max, phi_max)
 
@@ -476,29 +525,29 @@ class _Steer(_Linkage):
     def evaluate(self, dims: np.ndarray) -> _Evaluation:
         s = self.s
         ab, cd, ge, gf = (s.lattice.metres(dims[:, j]) for j in range(4))
-        k = _steer_coeffs(ab, cd, ge, gf)
-        bc_full = _angle_at(k, s.l_max)
-        ad_retracted = _angle_at(_mirrored(k), s.l_min)
+        k = _coefficients(Cylinder.steer_right, (ab, cd, ge, gf))
+        bc_full = _angles(k, (s.l_max,))[:, 0]
+        ad_retracted = _angles(_coefficients(Cylinder.steer_left, (ab, cd, ge, gf)), (s.l_min,))[:, 0]
         phi_max = np.fmin(bc_full, ad_retracted)
-        delta = np.arctan2(k[2], k[1])
-        neutral = _length(k, 0.0)
+        branch = _linkage_branches(k)  # BC's; AD's is its mirror
+        neutral = _neutral(k)
         with np.errstate(invalid="ignore"):
-            stroke = (phi_max < delta) & (phi_max < np.pi - delta) & (neutral > s.l_min) & (neutral < s.l_max)
+            stroke = (-phi_max > branch[:, 0]) & (phi_max < branch[:, 1]) & (neutral > s.l_min) & (neutral < s.l_max)
             # both cylinders reach their stroke limits near the target; NaN (a dead centre first) fails
             err = np.maximum(np.abs(bc_full - self.phi_max), np.abs(ad_retracted - self.phi_max))
         stages = {"target": stroke, "tolerance": err}
         if self.phi_min is not None:
             stages["phi_min"] = phi_max
         reach = np.maximum(np.hypot(gf, ab / 2), np.hypot(ge, cd / 2))
-        arm = _min_abs_rate(k, -phi_max, phi_max)  # AD's arms over the range are BC's mirrored
-        return _Evaluation(stages, err, arm, neutral, reach)
+        # AD's arms over the range are BC's mirrored
+        return _Evaluation(stages, err, _arm_of(k, -phi_max, phi_max), neutral, reach)
 
 
 class _RearPitch(_Linkage):
     joint, function, names = "rear_pitch", "synthesize_rear_pitch", ("ab", "af", "bc", "cd", "de")
 
-    def __init__(self, s: _Settings, tolerance: float, target: tuple[float, float], max_slope: float, bracket_min: int):
-        super().__init__(s, tolerance)
+    def __init__(self, s: _Settings, target: tuple[float, float], max_slope: float, bracket_min: int):
+        super().__init__(s)
         self.target, self.max_slope, self.bracket_min = target, max_slope, bracket_min
 
     def moving(self) -> _Movers:
@@ -528,21 +577,21 @@ class _RearPitch(_Linkage):
     def evaluate(self, dims: np.ndarray) -> _Evaluation:
         s = self.s
         ab, af, bc, cd, de = (s.lattice.metres(dims[:, j]) for j in range(5))
-        k = _rear_coeffs(ab, af, bc, cd, de)
+        k = _coefficients(Cylinder.rear_pitch, (ab, af, bc, cd, de))
         lo, hi, stroke = _pitch_range(k, s)
         err = np.maximum(np.abs(lo - self.target[0]), np.abs(hi - self.target[1]))
         # E - F at θr = 0 is (l_AC - l_DE, l_CD - l_AF), eq. (21)
         slope = np.arctan2(np.abs(cd - af), np.abs(ab + bc - de))
         reach = np.maximum(np.hypot(ab, af), np.hypot(bc - de, cd))
         stages = {"target": stroke, "tolerance": err, "max_slope": slope}
-        return _Evaluation(stages, err, _min_abs_rate(k, lo, hi), _length(k, 0.0), reach)
+        return _Evaluation(stages, err, _arm_of(k, lo, hi), _neutral(k), reach)
 
 
 class _FrontPitch(_Linkage):
     joint, function, names = "front_pitch", "synthesize_front_pitch", ("ab", "bc", "ad")
 
-    def __init__(self, s: _Settings, tolerance: float, target: tuple[float, float]):
-        super().__init__(s, tolerance)
+    def __init__(self, s: _Settings, target: tuple[float, float]):
+        super().__init__(s)
         self.target = target
 
     def moving(self) -> _Movers:
@@ -565,18 +614,18 @@ class _FrontPitch(_Linkage):
     def evaluate(self, dims: np.ndarray) -> _Evaluation:
         s = self.s
         ab, bc, ad = (s.lattice.metres(dims[:, j]) for j in range(3))
-        k = _front_coeffs(ab, bc, ad)
+        k = _coefficients(Cylinder.front_pitch, (ab, bc, ad))
         lo, hi, stroke = _pitch_range(k, s)
         err = np.maximum(np.abs(lo - self.target[0]), np.abs(hi - self.target[1]))
         stages = {"target": stroke, "tolerance": err}
-        return _Evaluation(stages, err, _min_abs_rate(k, lo, hi), _length(k, 0.0), np.maximum(ad, np.hypot(ab, bc)))
+        return _Evaluation(stages, err, _arm_of(k, lo, hi), _neutral(k), np.maximum(ad, np.hypot(ab, bc)))
 
 
-def _pitch_range(k: _Coeffs, s: _Settings) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+def _pitch_range(k: np.ndarray, s: _Settings) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     """(lo, hi, ok): the angles at the two stroke limits on the neutral branch; ok is False where a side
     ends at a dead centre or l(0) is outside the stroke."""
-    at_min, at_max = _angle_at(k, s.l_min), _angle_at(k, s.l_max)
-    neutral = _length(k, 0.0)
+    at_min, at_max = _angles(k, (s.l_min, s.l_max)).T
+    neutral = _neutral(k)
     ok = np.isfinite(at_min) & np.isfinite(at_max) & (neutral > s.l_min) & (neutral < s.l_max)
     shortens_up = at_min > at_max
     return np.where(shortens_up, at_max, at_min), np.where(shortens_up, at_min, at_max), ok
@@ -584,11 +633,12 @@ def _pitch_range(k: _Coeffs, s: _Settings) -> tuple[np.ndarray, np.ndarray, np.n
 
 class _Evaluation(NamedTuple):
     """Per-candidate arrays. stages: constraint name -> the quantity it bounds (a bool mask for "target");
-    _apply adds neutral_margin and min_arm."""
+    _apply adds neutral_margin and min_arm. arm(rows) gives the smallest moment arm of the designs of a mask:
+    the costliest quantity, evaluated only for those meeting every constraint before min_arm."""
 
     stages: dict
     err: np.ndarray
-    arm: np.ndarray
+    arm: Callable[[np.ndarray], np.ndarray]
     neutral: np.ndarray
     reach: np.ndarray
 
@@ -637,21 +687,25 @@ def _limits(link: _Linkage) -> dict[str, float | None]:
         "tolerance": link.tolerance,
         "phi_min": getattr(link, "phi_min", None),
         "max_slope": getattr(link, "max_slope", None),
-        "neutral_margin": link.s.neutral_margin,
-        "min_arm": link.s.min_arm,
+        "neutral_margin": link.s.settings.neutral_margin,
+        "min_arm": link.s.settings.min_arm,
     }
 
 
-def _apply(link: _Linkage, ev: _Evaluation, tally: _Tally) -> np.ndarray:
-    """The mask of designs meeting every constraint, tallying each in turn."""
+def _apply(link: _Linkage, ev: _Evaluation, tally: _Tally) -> tuple[np.ndarray, np.ndarray]:
+    """The mask of designs meeting every constraint, tallying each in turn, and the smallest moment arms
+    (NaN where an earlier constraint fails)."""
     s = link.s
     limits = _limits(link)
-    quantities = dict(ev.stages, neutral_margin=np.minimum(ev.neutral - s.l_min, s.l_max - ev.neutral), min_arm=ev.arm)
+    arm = np.full(len(ev.err), np.nan)
+    quantities = dict(ev.stages, neutral_margin=np.minimum(ev.neutral - s.l_min, s.l_max - ev.neutral), min_arm=arm)
     ok = np.ones(len(ev.err), dtype=bool)
     with np.errstate(invalid="ignore"):
         for name in _ORDER:
             if name not in quantities:
                 continue
+            if name == "min_arm":  # the last constraint: where the others are met
+                arm[ok] = ev.arm(ok)
             values, sense = quantities[name], _SENSE[name]
             before = values[ok] if sense else None
             if sense is None:
@@ -661,7 +715,7 @@ def _apply(link: _Linkage, ev: _Evaluation, tally: _Tally) -> np.ndarray:
             else:
                 ok &= values >= limits[name]
             tally.add(name, before, sense, int(np.count_nonzero(ok)))
-    return ok
+    return ok, arm
 
 
 class _Found(NamedTuple):
@@ -699,8 +753,8 @@ def _search(link: _Linkage) -> _Found:
         dims = np.unique(np.concatenate([assemble(*_box_points(box, rows)) for box, assemble in boxes]), axis=0)
         tally.candidates += len(dims)
         ev = link.evaluate(dims)
-        ok = _apply(link, ev, tally)
-        found.append((dims[ok], ev.err[ok], ev.arm[ok], ev.reach[ok]))
+        ok, arm = _apply(link, ev, tally)
+        found.append((dims[ok], ev.err[ok], arm[ok], ev.reach[ok]))
     if found:
         dims, err, arm, reach = (np.concatenate(x) for x in zip(*found))
     else:
@@ -792,20 +846,32 @@ def _failure(link: _Linkage, tally: _Tally, prefix: str = "") -> DesignInfeasibl
 class LinkageDesign:
     """The synthesised pins of one linkage and how close they come to the target.
 
-    Attributes:
-        joint: "steer", "rear_pitch" or "front_pitch".
-        geometry: SteerGeometry, RearPitchGeometry or FrontPitchGeometry [m].
-        range: the achieved JointRange (as Mechanism.joint_ranges() computes it), with the cylinder and
-            limit that end each side.
-        target: the target (lo, hi) [rad]; for the steer (-phi_max, phi_max).
-        error: range - target at each end (lo, hi) [rad].
-        min_moment_arm: the smallest |dl/dθ| of the joint's cylinders over the range [m].
-        neutral_length: l(0) of the joint's cylinders [m] (the steer's two are equal by symmetry).
-        feasible: how many designs on the grid meet every constraint at `tolerance`.
-        candidates: how many designs were evaluated exactly.
-        tolerance: the range-end tolerance the design meets [rad]: the one asked for, or with
-            best_effort=True and no design within it, the widened one at which the best design was found.
-        within_tolerance: True if every range end is within the tolerance asked for.
+    Attributes
+    ----------
+    joint : str
+        "steer", "rear_pitch" or "front_pitch".
+    geometry : SteerGeometry, RearPitchGeometry or FrontPitchGeometry
+        The pin dimensions [m].
+    range : JointRange
+        The achieved range [rad] (as Mechanism.joint_ranges() computes it), with the cylinder and limit that
+        end each side.
+    target : (float, float)
+        The target (lo, hi) [rad]; for the steer (-phi_max, phi_max).
+    error : (float, float)
+        range - target at each end (lo, hi) [rad].
+    min_moment_arm : float
+        The smallest |dl/dθ| of the joint's cylinders over the range [m].
+    neutral_length : float
+        l(0) of the joint's cylinders [m] (the steer's two are equal by symmetry).
+    feasible : int
+        How many designs on the grid meet every constraint at `tolerance`.
+    candidates : int
+        How many designs were evaluated exactly.
+    tolerance : float
+        The range-end tolerance the design meets [rad]: the one asked for, or with best effort and no design
+        within it, the widened one at which the best design was found.
+    within_tolerance : bool
+        True if every range end is within the tolerance asked for.
     """
 
     joint: str
@@ -832,11 +898,11 @@ def _cylinders(joint: str, geometry: Any) -> list[tuple[Cylinder, Any]]:
     return [(Cylinder.rear_pitch if joint == "rear_pitch" else Cylinder.front_pitch, geometry.linkage())]
 
 
-def _run(link: _Linkage, requested: float) -> LinkageDesign:
+def _run(link: _Linkage) -> LinkageDesign:
     """The search at the requested tolerance; with best effort and no feasible design, again at doubled
     tolerances until one is found (the smallest-error feasible design on the grid) or the search grows past
     MAX_CANDIDATES."""
-    tolerance = requested
+    requested = tolerance = link.s.settings.tolerance
     last: _Found | None = None  # the previous search, once best effort has doubled the tolerance
     while True:
         link.tolerance = tolerance
@@ -861,12 +927,12 @@ def _run(link: _Linkage, requested: float) -> LinkageDesign:
             ) from None
         if len(found.dims):
             break
-        if not link.s.best_effort:
+        if not link.s.settings.best_effort:
             raise _failure(link, found.tally)
         if tolerance >= math.pi:
             raise _failure(link, found.tally, "best_effort: even with any range-end error, ")
         last, tolerance = found, min(2 * tolerance, math.pi)
-    i = _select(found, link.s.arm_slack, closest=tolerance != requested)
+    i = _select(found, link.s.settings.arm_slack, closest=tolerance != requested)
     values = link.s.lattice.metres(found.dims[i])
     geometry = {"steer": SteerGeometry, "rear_pitch": RearPitchGeometry, "front_pitch": FrontPitchGeometry}[link.joint](
         *(float(v) for v in values)
@@ -895,33 +961,49 @@ def synthesize_steer(
     phi_max: float = STEER_TARGET,
     *,
     phi_min: float | None = None,
-    min_arm: float = MIN_ARM,
-    neutral_margin: float = NEUTRAL_MARGIN,
-    tolerance: float = TOLERANCE,
-    arm_slack: float = ARM_SLACK,
-    bounds: tuple[float, float] = BOUNDS,
-    grid: float = GRID,
-    best_effort: bool = False,
+    settings: SynthesisSettings = SynthesisSettings(),
 ) -> LinkageDesign:
-    """Pin dimensions (ab, cd, ge, gf) of the steer trapezoid (Fig. 4(b), eqs. (11)-(12)) for a symmetric range
-    ±phi_max [rad] with two cylinders of type `cylinder`.
+    """Pin dimensions (ab, cd, ge, gf) of the steer trapezoid (Fig. 4(b), eqs. (11)-(12)) for a range ±phi_max.
 
     Hard constraints: both cylinders use their whole stroke, i.e. BC reaches max_length and AD min_length
-    within `tolerance` [rad] of +phi_max (so the range ends, at ±phi_max, are stroke limits, not dead
-    centres); phi_max >= phi_min if given [rad]; every neutral length at least `neutral_margin` [m] inside
-    the stroke; |dl/dθ| >= min_arm [m] over the range; every dimension a whole multiple of `grid` [m] in
-    `bounds` [m]. Selection: the largest smallest moment arm (within arm_slack [m] counting as equal), then
-    the smallest error, then the most compact design. The search is exhaustive on the grid (docs/design.md).
+    within ``settings.tolerance`` of +phi_max (so the range ends, at ±phi_max, are stroke limits, not dead
+    centres); phi_max >= phi_min if given; and those of `settings` (neutral margin, moment arm, grid,
+    bounds). Selection: the largest smallest moment arm (within ``settings.arm_slack`` counting as equal),
+    then the smallest error, then the most compact design. The search is exhaustive on the grid
+    (``docs/design.md``).
 
-    Raises DesignInfeasibleError (a ValueError) naming the constraint no design meets, unless
-    best_effort=True, which returns the feasible design with the smallest range-end error
-    (``within_tolerance`` False). ValueError / TypeError for a bad argument.
+    Parameters
+    ----------
+    cylinder : CylinderSpec
+        The type of both steer cylinders (stroke limits [m]).
+    phi_max : float, default STEER_TARGET = 0.42
+        The range end aimed at [rad], in (0, π/2); the target is (-phi_max, phi_max).
+    phi_min : float or None, default None
+        If given, the smallest acceptable phi_max [rad], in (0, π/2).
+    settings : SynthesisSettings, default SynthesisSettings()
+        The constraints, grid and selection shared by every linkage.
+
+    Returns
+    -------
+    LinkageDesign
+        The chosen SteerGeometry [m], its achieved range and how close it comes to the target.
+
+    Raises
+    ------
+    DesignInfeasibleError
+        (A ValueError.) No design on the grid meets every constraint; it names the constraint. Not with
+        ``settings.best_effort``, which returns the feasible design with the smallest range-end error.
+    TypeError
+        `cylinder` not a CylinderSpec, `settings` not a SynthesisSettings, `phi_max` or `phi_min` not real.
+    ValueError
+        `phi_max` or `phi_min` NaN or out of range; ``settings.neutral_margin`` not less than half the stroke;
+        the search would evaluate more than MAX_CANDIDATES designs.
     """
-    s, tol = _settings(cylinder, min_arm, neutral_margin, tolerance, arm_slack, bounds, grid, best_effort)
+    s = _settings(cylinder, settings)
     phi_max = _in("phi_max", phi_max, 0.0, math.pi / 2, lo_open=True, hi_open=True, unit="rad")
     if phi_min is not None:
         phi_min = _in("phi_min", phi_min, 0.0, math.pi / 2, lo_open=True, hi_open=True, unit="rad")
-    return _run(_Steer(s, tol, phi_max, phi_min), tol)
+    return _run(_Steer(s, phi_max, phi_min))
 
 
 def synthesize_rear_pitch(
@@ -930,55 +1012,99 @@ def synthesize_rear_pitch(
     *,
     max_slope: float = REAR_MAX_SLOPE,
     bracket_min: float = BRACKET_MIN,
-    min_arm: float = MIN_ARM,
-    neutral_margin: float = NEUTRAL_MARGIN,
-    tolerance: float = TOLERANCE,
-    arm_slack: float = ARM_SLACK,
-    bounds: tuple[float, float] = BOUNDS,
-    grid: float = GRID,
-    best_effort: bool = False,
+    settings: SynthesisSettings = SynthesisSettings(),
 ) -> LinkageDesign:
-    """Pin dimensions (ab, af, bc, cd, de) of the rear pitch linkage (Fig. 6, eqs. (18)-(22)) for the range
-    `target` = (lo, hi) [rad], default the paper's (-0.22, 0.27), with a cylinder of type `cylinder`.
+    """Pin dimensions (ab, af, bc, cd, de) of the rear pitch linkage (Fig. 6, eqs. (18)-(22)) for a range.
 
     Hard constraints: each end reached with the cylinder at a stroke limit (either way round), within
-    `tolerance` [rad] of its target; the cylinder inclined at most `max_slope` [rad] to the line AC at
-    θr = 0 (section 2: it runs fore and aft); the shorter of bc and de is `bracket_min` [m] (they enter the
-    equations only through bc - de; a multiple of grid within bounds); neutral margin, moment arm, grid and
-    bounds as in synthesize_steer, which also describes the selection, DesignInfeasibleError and best_effort.
+    ``settings.tolerance`` of its target; the cylinder inclined at most `max_slope` to the line AC at θr = 0
+    (section 2: it runs fore and aft); and those of `settings`. Selection, DesignInfeasibleError and best
+    effort as in :func:`synthesize_steer`.
+
+    Parameters
+    ----------
+    cylinder : CylinderSpec
+        The type of the rear pitch cylinders (stroke limits [m]).
+    target : (float, float), default the paper's (-0.22, 0.27)
+        The range (lo, hi) aimed at [rad], lo < 0 < hi, hi - lo < π.
+    max_slope : float, default REAR_MAX_SLOPE = π/6
+        Steepest cylinder at θr = 0 against the line AC [rad], in (0, π/2].
+    bracket_min : float, default BRACKET_MIN = 0.020
+        The shorter of bc and de [m] (they enter eqs. (18)-(22) only through bc - de): a whole multiple of
+        ``settings.grid`` within ``settings.bounds``.
+    settings : SynthesisSettings, default SynthesisSettings()
+        The constraints, grid and selection shared by every linkage.
+
+    Returns
+    -------
+    LinkageDesign
+        The chosen RearPitchGeometry [m], its achieved range and how close it comes to the target.
+
+    Raises
+    ------
+    DesignInfeasibleError
+        As in :func:`synthesize_steer`.
+    TypeError
+        `cylinder`, `settings` of the wrong class; `target` not a pair; a number not real.
+    ValueError
+        `target`, `max_slope` or `bracket_min` NaN or out of range; as in :func:`synthesize_steer`.
     """
-    s, tol = _settings(cylinder, min_arm, neutral_margin, tolerance, arm_slack, bounds, grid, best_effort)
+    s = _settings(cylinder, settings)
     target = _target("target", target)
     max_slope = _in("max_slope", max_slope, 0.0, math.pi / 2, lo_open=True, unit="rad")
     b = s.lattice.index("bracket_min", _real("bracket_min", bracket_min))
-    return _run(_RearPitch(s, tol, target, max_slope, b), tol)
+    return _run(_RearPitch(s, target, max_slope, b))
 
 
 def synthesize_front_pitch(
     cylinder: CylinderSpec,
     target: tuple[float, float] = _PAPER_PITCH["front_pitch"],
     *,
-    min_arm: float = MIN_ARM,
-    neutral_margin: float = NEUTRAL_MARGIN,
-    tolerance: float = TOLERANCE,
-    arm_slack: float = ARM_SLACK,
-    bounds: tuple[float, float] = BOUNDS,
-    grid: float = GRID,
-    best_effort: bool = False,
+    settings: SynthesisSettings = SynthesisSettings(),
 ) -> LinkageDesign:
-    """Pin dimensions (ab, bc, ad) of the front pitch linkage (Fig. 7, eq. (25)) for the range `target` =
-    (lo, hi) [rad], default the paper's (-0.45, 0.5), with a cylinder of type `cylinder`.
+    """Pin dimensions (ab, bc, ad) of the front pitch linkage (Fig. 7, eq. (25)) for a range.
 
     The cylinder CD always shortens as θf grows (ks = -2 ab ad < 0), so it is fully extended at lo and fully
-    retracted at hi. Constraints, selection, DesignInfeasibleError and best_effort as in synthesize_steer.
+    retracted at hi. Constraints, selection, DesignInfeasibleError and best effort as in
+    :func:`synthesize_steer`.
+
+    Parameters
+    ----------
+    cylinder : CylinderSpec
+        The type of the front pitch cylinder (stroke limits [m]).
+    target : (float, float), default the paper's (-0.45, 0.5)
+        The range (lo, hi) aimed at [rad], lo < 0 < hi, hi - lo < π.
+    settings : SynthesisSettings, default SynthesisSettings()
+        The constraints, grid and selection shared by every linkage.
+
+    Returns
+    -------
+    LinkageDesign
+        The chosen FrontPitchGeometry [m], its achieved range and how close it comes to the target.
+
+    Raises
+    ------
+    DesignInfeasibleError
+        As in :func:`synthesize_steer`.
+    TypeError
+        `cylinder`, `settings` of the wrong class; `target` not a pair of real numbers.
+    ValueError
+        `target` NaN or out of range; as in :func:`synthesize_steer`.
     """
-    s, tol = _settings(cylinder, min_arm, neutral_margin, tolerance, arm_slack, bounds, grid, best_effort)
-    return _run(_FrontPitch(s, tol, _target("target", target)), tol)
+    return _run(_FrontPitch(_settings(cylinder, settings), _target("target", target)))
 
 
 @dataclass(frozen=True)
 class Synthesis:
-    """A whole synthesised design: the Mechanism and the report of each linkage."""
+    """A whole synthesised design (from :func:`synthesize`).
+
+    Attributes
+    ----------
+    mechanism : Mechanism
+        The design.
+    steer, rear_pitch, front_pitch : LinkageDesign
+        The report of each linkage.
+    """
 
     mechanism: Mechanism
     steer: LinkageDesign
@@ -1008,11 +1134,8 @@ class Synthesis:
         return "\n".join(rows)
 
 
-_COMMON = ("min_arm", "neutral_margin", "tolerance", "arm_slack", "bounds", "grid")
-
-
-def _joint_kwargs(name: str, value: Any, positional: str, settings: dict[str, Any]) -> dict[str, Any]:
-    kwargs = dict(settings)
+def _joint_kwargs(name: str, value: Any, positional: str, settings: SynthesisSettings) -> dict[str, Any]:
+    kwargs: dict[str, Any] = {"settings": settings}
     if value is None:
         return kwargs
     if isinstance(value, Mapping):
@@ -1039,26 +1162,47 @@ def synthesize(
     front_pitch: Any = None,
     chain: ChainLengths | None = None,
     roll_limits: Any = None,
-    best_effort: bool = False,
-    **settings: Any,
+    settings: SynthesisSettings = SynthesisSettings(),
 ) -> Synthesis:
-    """All three linkages and the Mechanism. With ``cylinder=CylinderSpec.paper()`` and the defaults this is
-    Mechanism.reference() (the search that chose its pins).
+    """All three linkages and the Mechanism: :func:`synthesize_steer`, :func:`synthesize_rear_pitch`,
+    :func:`synthesize_front_pitch`.
 
-    steer: None (phi_max = STEER_TARGET), phi_max [rad], or a mapping of keyword arguments of
-    synthesize_steer. rear_pitch, front_pitch: None (the paper's ranges), a target (lo, hi) [rad], or a
-    mapping for synthesize_rear_pitch / synthesize_front_pitch. chain, roll_limits: those of
-    Mechanism.reference() by default. best_effort and **settings (min_arm, neutral_margin, tolerance,
-    arm_slack, bounds, grid) apply to every linkage; a joint's mapping overrides them.
+    With ``cylinder=CylinderSpec.paper()`` and the defaults this is ``Mechanism.reference()`` (the search
+    that chose its pins).
+
+    Parameters
+    ----------
+    cylinder : CylinderSpec
+        The type of every cylinder (stroke limits [m]).
+    steer : None, float or mapping, default None
+        None (phi_max = STEER_TARGET), phi_max [rad], or a mapping of keyword arguments of
+        :func:`synthesize_steer`.
+    rear_pitch, front_pitch : None, (float, float) or mapping, default None
+        None (the paper's ranges, section 5), a target (lo, hi) [rad], or a mapping of keyword arguments of
+        :func:`synthesize_rear_pitch` / :func:`synthesize_front_pitch`.
+    chain : ChainLengths or None, default None
+        The chain lengths [m]; None for those of ``Mechanism.reference()``.
+    roll_limits : RollLimits, (float, float) or None, default None
+        The roll stops [rad]; None for those of ``Mechanism.reference()``.
+    settings : SynthesisSettings, default SynthesisSettings()
+        The settings of every linkage; a ``"settings"`` entry of a joint's mapping overrides them for it.
+
+    Returns
+    -------
+    Synthesis
+        The Mechanism and the LinkageDesign of each linkage.
+
+    Raises
+    ------
+    DesignInfeasibleError
+        As in :func:`synthesize_steer`, for the first linkage without a design.
+    TypeError
+        `cylinder` or `chain` of the wrong class; `steer`, `rear_pitch` or `front_pitch` of the wrong type;
+        as the three functions for their arguments.
+    ValueError
+        As the three functions and the Mechanism constructor.
     """
-    unknown = sorted(set(settings) - set(_COMMON))
-    if unknown:
-        raise TypeError(
-            f"synthesize() got unexpected keyword argument(s) {', '.join(unknown)}; the settings shared "
-            f"by every linkage are {', '.join(_COMMON)}"
-        )
     spec = _spec(cylinder)
-    common = dict(settings, best_effort=_flag("best_effort", best_effort))
     reference = Mechanism.reference()
     if chain is None:
         chain = reference.chain
@@ -1066,9 +1210,9 @@ def synthesize(
         raise TypeError(f"chain: expected an asmkin.ChainLengths, got {type(chain).__name__}")
     if roll_limits is None:
         roll_limits = reference.roll_limits
-    s = synthesize_steer(spec, **_joint_kwargs("steer", steer, "phi_max", common))
-    r = synthesize_rear_pitch(spec, **_joint_kwargs("rear_pitch", rear_pitch, "target", common))
-    f = synthesize_front_pitch(spec, **_joint_kwargs("front_pitch", front_pitch, "target", common))
+    s = synthesize_steer(spec, **_joint_kwargs("steer", steer, "phi_max", settings))
+    r = synthesize_rear_pitch(spec, **_joint_kwargs("rear_pitch", rear_pitch, "target", settings))
+    f = synthesize_front_pitch(spec, **_joint_kwargs("front_pitch", front_pitch, "target", settings))
     mechanism = Mechanism(chain, s.geometry, r.geometry, f.geometry, spec, roll_limits)
     return Synthesis(mechanism, s, r, f)
 
@@ -1080,12 +1224,27 @@ def synthesize(
 class RangeSensitivity:
     """∂(range end)/∂(pin dimension) [rad/m] of a Mechanism (from :func:`range_sensitivity`).
 
-    Attributes:
-        values: (3, 2, 12) float64, [joint, end, dimension] in the order of JOINTS, ENDS and
-            PIN_DIMENSION_NAMES. An end depends only on its own linkage's dimensions (others exactly 0).
-        ranges: the JointRanges the derivatives are taken at.
-
     ``s["front_pitch", "hi", "front_pitch.ad"]`` is one value; ``s["steer", "lo"]`` the (12,) row.
+
+    Parameters
+    ----------
+    values : array_like
+        (3, 2, 12) [rad/m], [joint, end, dimension] in the order of JOINTS, ENDS and PIN_DIMENSION_NAMES.
+    ranges : JointRanges
+        The ranges the derivatives are taken at.
+
+    Attributes
+    ----------
+    values : numpy.ndarray
+        (3, 2, 12) float64 [rad/m], read-only. An end depends only on its own linkage's dimensions (others
+        exactly 0).
+    ranges : JointRanges
+        The ranges the derivatives are taken at.
+
+    Raises
+    ------
+    ValueError
+        `values` not of shape (3, 2, 12).
     """
 
     __slots__ = ("ranges", "values")
@@ -1106,8 +1265,26 @@ class RangeSensitivity:
         return float(self.values[j, e, _dimension_index(key[2])])
 
     def linear_std(self, sigma: Any) -> np.ndarray:
-        """(3, 2) standard deviation of each range end [rad] to first order, for independent pin deviations of
-        standard deviation `sigma` [m] (a number or 12 values): sqrt(Σ_d (∂θ/∂d · σ_d)²)."""
+        """The first-order standard deviation of each range end: sqrt(Σ_d (∂θ/∂d · σ_d)²).
+
+        Parameters
+        ----------
+        sigma : float or array_like (12,)
+            Standard deviation of each independent pin deviation [m], non-negative and finite; one number for
+            all, or 12 in the order of PIN_DIMENSION_NAMES.
+
+        Returns
+        -------
+        numpy.ndarray
+            (3, 2) float64 [rad], [joint, end].
+
+        Raises
+        ------
+        TypeError
+            `sigma` not of a real dtype.
+        ValueError
+            `sigma` not one or 12 values, negative, NaN or infinite.
+        """
         given = np.asarray(sigma)
         if given.dtype.kind not in "iuf":
             raise TypeError(f"sigma: expected real numbers [m], got dtype {given.dtype}")
@@ -1137,6 +1314,34 @@ class RangeSensitivity:
         return f"RangeSensitivity(values=<(3, 2, 12) rad/m>, largest |value| = {np.abs(self.values).max():.4g} rad/m)"
 
 
+def range_sensitivity(mechanism: Mechanism) -> RangeSensitivity:
+    """∂(range end)/∂(pin dimension) of every range end of `mechanism`, in closed form.
+
+    Implicit differentiation of the limiting cylinder's l(θ_end)² = L², with the coefficients of eqs. (11),
+    (12) corrected (errata E1), (22) and (25); at a dead centre, of θ = atan2(ks, kc) + const
+    (``docs/design.md``).
+
+    Parameters
+    ----------
+    mechanism : Mechanism
+        The design whose range ends (section 5) are differentiated.
+
+    Returns
+    -------
+    RangeSensitivity
+        ``values`` (3, 2, 12) float64 [rad/m]: joints steer, rear_pitch, front_pitch × ends lo, hi ×
+        :data:`PIN_DIMENSION_NAMES`, with the ``mechanism.joint_ranges()`` they are taken at.
+
+    Raises
+    ------
+    TypeError
+        `mechanism` is not an :class:`~asmkin.Mechanism` ("incompatible function arguments").
+    ValueError
+        An end is not differentiable (a stroke limit at a dead centre).
+    """
+    return RangeSensitivity(_range_sensitivity(mechanism), mechanism.joint_ranges())
+
+
 def _index(options: tuple[str, ...], value: Any, what: str) -> int:
     if value not in options:
         raise KeyError(f"{what} {value!r}: must be one of {', '.join(options)}")
@@ -1159,7 +1364,7 @@ LIMIT_CODES = {
 
 
 class RangeSamples(NamedTuple):
-    """One joint's range over the Monte Carlo samples, each array (N,).
+    """One joint's range over the Monte Carlo samples, each field an (N,) array.
 
     Where a sample has no range for the joint (status != SampleStatus.valid): lo = hi = NaN, limits -1.
     """
@@ -1176,11 +1381,40 @@ class RangeSamples(NamedTuple):
         return self.status == int(SampleStatus.valid)
 
     def end(self, end: str) -> np.ndarray:
-        """The (N,) range ends [rad] at `end` ("lo" or "hi"), NaN for invalid samples."""
+        """The range ends at one end.
+
+        Parameters
+        ----------
+        end : {"lo", "hi"}
+
+        Returns
+        -------
+        numpy.ndarray
+            (N,) float64 [rad], NaN for invalid samples.
+
+        Raises
+        ------
+        KeyError
+            `end` not "lo" or "hi".
+        """
         return self.lo if _index(ENDS, end, "end") == 0 else self.hi
 
     def limit_counts(self, end: str) -> dict[tuple[Cylinder, LimitKind], int]:
-        """How many valid samples each (cylinder, limit kind) ends at `end` ("lo" or "hi")."""
+        """How many valid samples each (cylinder, limit kind) ends at one end.
+
+        Parameters
+        ----------
+        end : {"lo", "hi"}
+
+        Returns
+        -------
+        dict of (Cylinder, LimitKind) to int
+
+        Raises
+        ------
+        KeyError
+            `end` not "lo" or "hi".
+        """
         codes = self.lo_limit if _index(ENDS, end, "end") == 0 else self.hi_limit
         values, counts = np.unique(codes[codes >= 0], return_counts=True)
         return {LIMIT_CODES[int(v)]: int(n) for v, n in zip(values, counts)}
@@ -1192,15 +1426,24 @@ class RangeSamples(NamedTuple):
 
 
 class ToleranceResult:
-    """The joint ranges of Monte Carlo samples of a design with perturbed pins (from monte_carlo_ranges).
+    """The joint ranges of Monte Carlo samples of a design with perturbed pins (from :func:`monte_carlo_ranges`).
 
-    Attributes:
-        mechanism: the nominal Mechanism.
-        tolerances: (12,) tolerance of each pin dimension [m]; distribution: 12 names ("uniform", "normal");
-            sigma: (12,) standard deviation of each dimension [m] (tolerance/√3 uniform, tolerance/3 normal).
-        seed: the seed; ``perturbed_pin_dimensions(pin_dimensions(mechanism), ..., seed, i)`` is row i.
-        dimensions: (N, 12) the sampled pin dimensions [m].
-        steer, rear_pitch, front_pitch: RangeSamples.
+    Attributes
+    ----------
+    mechanism : Mechanism
+        The nominal design.
+    tolerances : numpy.ndarray
+        (12,) float64 tolerance of each pin dimension [m].
+    distribution : tuple of str
+        12 names, "uniform" or "normal".
+    sigma : numpy.ndarray
+        (12,) float64 standard deviation of each dimension [m] (tolerance/√3 uniform, tolerance/3 normal).
+    seed : int
+        The seed; ``perturbed_pin_dimensions(pin_dimensions(mechanism), ..., seed, i)`` is row i.
+    dimensions : numpy.ndarray
+        (N, 12) float64 sampled pin dimensions [m].
+    steer, rear_pitch, front_pitch : RangeSamples
+        Each joint's range over the samples.
     """
 
     __slots__ = (
@@ -1242,7 +1485,21 @@ class ToleranceResult:
         return len(self.dimensions)
 
     def joint(self, name: str) -> RangeSamples:
-        """The RangeSamples of joint `name` ("steer", "rear_pitch" or "front_pitch")."""
+        """The RangeSamples of one joint.
+
+        Parameters
+        ----------
+        name : {"steer", "rear_pitch", "front_pitch"}
+
+        Returns
+        -------
+        RangeSamples
+
+        Raises
+        ------
+        KeyError
+            An unknown joint.
+        """
         return getattr(self, JOINTS[_index(JOINTS, name, "joint")])
 
     def linear_std(self) -> np.ndarray:
@@ -1276,9 +1533,29 @@ class ToleranceResult:
         return "\n".join(rows)
 
     def plot(self, fig: Figure | None = None, bins: int = 60) -> Figure:
-        """Histograms of the six range ends (rows steer, rear pitch, front pitch; columns lo, hi) with the
-        nominal end and the paper's value (section 5; the steer's "more than 0.4 rad" as ±0.40). Returns the
-        matplotlib Figure (a new bare Figure unless `fig` is given). Needs matplotlib (``asmkin[plot]``)."""
+        """Histograms of the six range ends with the nominal end and the paper's value.
+
+        Rows steer, rear pitch, front pitch; columns lo, hi. The paper's values are those of section 5 (the
+        steer's "more than 0.4 rad" as ±0.40). Needs matplotlib (``asmkin[plot]``).
+
+        Parameters
+        ----------
+        fig : matplotlib.figure.Figure or None, default None
+            The figure to draw in; None for a new bare Figure.
+        bins : int, default 60
+            Histogram bins, 1 to 10000.
+
+        Returns
+        -------
+        matplotlib.figure.Figure
+
+        Raises
+        ------
+        ValueError
+            `bins` not an integer in [1, 10000].
+        ImportError
+            matplotlib is not installed.
+        """
         try:
             from matplotlib.figure import Figure
         except ImportError as exc:  # pragma: no cover - depends on the environment
@@ -1312,3 +1589,53 @@ class ToleranceResult:
     def __repr__(self) -> str:
         invalid = {n: int(np.count_nonzero(~self.joint(n).valid)) for n in JOINTS}
         return f"ToleranceResult(samples={self.samples}, seed={self.seed}, invalid={invalid})"
+
+
+def monte_carlo_ranges(
+    mechanism: Mechanism,
+    tolerances: Any,
+    distribution: Any = "uniform",
+    samples: int = 10000,
+    seed: int = 0,
+    threads: int | None = None,
+) -> ToleranceResult:
+    """Monte Carlo tolerance analysis: the joint ranges (section 5) of designs with perturbed pins.
+
+    Each sample is `mechanism` (chain, cylinder type and roll limits kept) with its twelve pin dimensions
+    drawn about the nominal ones, row i being ``perturbed_pin_dimensions(pin_dimensions(mechanism),
+    tolerances, distribution, seed, i)``. Designs without a range for a joint (a neutral length outside the
+    stroke, a dimension ≤ 0) are kept, with NaN ends and their status.
+
+    Parameters
+    ----------
+    mechanism : Mechanism
+        The nominal design.
+    tolerances : float, mapping or array_like (12,)
+        Tolerance of each pin dimension [m], as in :func:`perturbed_pin_dimensions`.
+    distribution : {"uniform", "normal"}, Distribution, mapping or sequence of 12, default "uniform"
+        As in :func:`perturbed_pin_dimensions`.
+    samples : int, default 10000
+        Number of sampled designs N, 1 to 10**7.
+    seed : int, default 0
+        0 to 2**64 - 1. The result is the same bit for bit for a seed whatever `threads`.
+    threads : int or None, default None
+        1 to 1024 worker threads; None for every hardware thread.
+
+    Returns
+    -------
+    ToleranceResult
+        The sampled dimensions (N, 12) float64 [m] and, per joint, :class:`RangeSamples` of (N,) arrays.
+
+    Raises
+    ------
+    TypeError
+        `mechanism` not a Mechanism; `samples` or `threads` not an integer (a float, bool, str); as
+        :func:`perturbed_pin_dimensions` for `tolerances`, `distribution` and `seed`.
+    ValueError
+        `samples` or `threads` out of range; as :func:`perturbed_pin_dimensions` for `tolerances`,
+        `distribution` and `seed`.
+    """
+    tol, dist, sigma, s, dims, *joints = _monte_carlo_ranges(
+        mechanism, tolerances, distribution, samples, seed, threads
+    )
+    return ToleranceResult(mechanism, tol, dist, sigma, s, dims, *(RangeSamples(*j) for j in joints))

@@ -3,6 +3,7 @@
 range-end sensitivities against central differences through Mechanism.joint_ranges(), the Monte Carlo
 tolerance analysis against its definition and the linear prediction, the plot, and argument validation."""
 
+import dataclasses
 import math
 import subprocess
 import sys
@@ -205,7 +206,7 @@ def test_default_synthesis_report_against_the_pins(paper_synthesis):
 )
 def test_synthesis_finds_every_feasible_design_of_a_coarse_grid(joint, grid, tolerance, bounds, target):
     """Brute force over the whole grid, ranges from the pins: the same feasible count and the same choice."""
-    kwargs = dict(grid=grid, tolerance=tolerance, bounds=bounds)
+    kwargs = dict(settings=design.SynthesisSettings(grid=grid, tolerance=tolerance, bounds=bounds))
     if joint == "steer":
         result = design.synthesize_steer(SPEC, target[1], **kwargs)
     elif joint == "rear_pitch":
@@ -238,7 +239,7 @@ def test_an_unreachable_target_is_blamed_on_the_tolerance():
     with pytest.raises(
         design.DesignInfeasibleError, match=r"tolerance = 0\.001 rad.*the closest of them comes within"
     ) as e:
-        design.synthesize_front_pitch(SPEC, target=(-1.0, 1.0), min_arm=0.0)
+        design.synthesize_front_pitch(SPEC, target=(-1.0, 1.0), settings=design.SynthesisSettings(min_arm=0.0))
     assert e.value.constraint == "tolerance" and e.value.best > 0.001
 
 
@@ -263,7 +264,7 @@ def _front_margin():
 )
 def test_the_constraint_that_rules_out_the_designs_is_named(kwargs, constraint, best):
     with pytest.raises(design.DesignInfeasibleError, match=rf"{constraint} = {next(iter(kwargs.values()))} m") as e:
-        design.synthesize_front_pitch(SPEC, **kwargs)
+        design.synthesize_front_pitch(SPEC, settings=design.SynthesisSettings(**kwargs))
     assert e.value.constraint == constraint
     assert e.value.best == pytest.approx(best(), abs=1e-12)
 
@@ -281,7 +282,9 @@ def test_phi_min_is_named_and_max_slope_is_met():
 
 def test_best_effort_returns_the_closest_feasible_design_of_the_grid():
     target, grid = (-0.75, 0.75), 0.005
-    d = design.synthesize_front_pitch(SPEC, target=target, grid=grid, best_effort=True)
+    d = design.synthesize_front_pitch(
+        SPEC, target=target, settings=design.SynthesisSettings(grid=grid, best_effort=True)
+    )
     assert not d.within_tolerance and d.tolerance > design.TOLERANCE
     n = round(1 / grid)
     values = np.arange(2, 61)
@@ -293,7 +296,8 @@ def test_best_effort_returns_the_closest_feasible_design_of_the_grid():
     assert d.min_moment_arm >= design.MIN_ARM
     assert d.error == pytest.approx((d.range.lo + 0.75, d.range.hi - 0.75), abs=1e-15)
     # a feasible target: best_effort changes nothing
-    assert design.synthesize_front_pitch(SPEC, best_effort=True) == design.synthesize_front_pitch(SPEC)
+    best_effort = design.SynthesisSettings(best_effort=True)
+    assert design.synthesize_front_pitch(SPEC, settings=best_effort) == design.synthesize_front_pitch(SPEC)
 
 
 def test_synthesize_with_overrides_builds_a_consistent_mechanism():
@@ -301,8 +305,8 @@ def test_synthesize_with_overrides_builds_a_consistent_mechanism():
         SPEC,
         steer=0.45,
         rear_pitch=(-0.20, 0.25),
-        front_pitch={"target": (-0.40, 0.45), "tolerance": 0.002},
-        arm_slack=0.001,
+        front_pitch={"target": (-0.40, 0.45), "settings": design.SynthesisSettings(tolerance=0.002, arm_slack=0.001)},
+        settings=design.SynthesisSettings(arm_slack=0.001),
         roll_limits=(-0.3, 0.3),
     )
     ranges = r.mechanism.joint_ranges()
@@ -322,17 +326,14 @@ BAD_SYNTHESIS = [
     (design.synthesize_steer, dict(phi_max=math.nan), ValueError, "phi_max = nan: must be finite"),
     (design.synthesize_steer, dict(phi_max="0.4"), TypeError, "phi_max: expected a real number"),
     (design.synthesize_steer, dict(phi_min=-0.1), ValueError, "phi_min = -0.1"),
-    (design.synthesize_steer, dict(tolerance=0.0), ValueError, r"tolerance = 0\.0: must lie in \(0"),
-    (design.synthesize_steer, dict(tolerance=0.5), ValueError, "MAX_CANDIDATES"),
-    (design.synthesize_steer, dict(min_arm=-0.01), ValueError, "min_arm = -0.01"),
-    (design.synthesize_steer, dict(arm_slack=math.inf), ValueError, "arm_slack = inf"),
-    (design.synthesize_steer, dict(neutral_margin=0.03), ValueError, "neutral_margin = 0.03: must lie in"),
-    (design.synthesize_steer, dict(bounds=(0.3, 0.01)), ValueError, r"bounds = \(0\.3, 0\.01\): need 0 < lo < hi"),
-    (design.synthesize_steer, dict(bounds=(0.0, 0.3)), ValueError, r"bounds = \(0\.0, 0\.3\)"),
-    (design.synthesize_steer, dict(bounds=0.3), TypeError, "bounds: expected a pair"),
-    (design.synthesize_steer, dict(grid=0.0), ValueError, "grid = 0.0: must lie in"),
-    (design.synthesize_steer, dict(grid=0.0001), ValueError, "MAX_GRID_VALUES"),
-    (design.synthesize_steer, dict(best_effort=1), TypeError, "best_effort: expected True or False"),
+    (design.synthesize_steer, dict(settings=design.SynthesisSettings(tolerance=0.5)), ValueError, "MAX_CANDIDATES"),
+    (
+        design.synthesize_steer,
+        dict(settings=design.SynthesisSettings(neutral_margin=0.03)),
+        ValueError,
+        r"neutral_margin = 0\.03: must lie in \[0, 0\.0265\) m \(less than half the stroke\)",
+    ),
+    (design.synthesize_front_pitch, dict(settings=dict(grid=0.01)), TypeError, "settings: expected an asmkin.design"),
     (design.synthesize_rear_pitch, dict(target=(0.1, 0.2)), ValueError, r"target = \(0\.1, 0\.2\): need lo < 0 < hi"),
     (design.synthesize_rear_pitch, dict(target=(-2.0, 2.0)), ValueError, "less than pi"),
     (design.synthesize_rear_pitch, dict(target=(-0.2,)), TypeError, "target: expected a pair"),
@@ -362,6 +363,50 @@ def test_synthesis_arguments_are_validated(function, kwargs, error, message):
     cylinder = kwargs.pop("cylinder", SPEC)
     with pytest.raises(error, match=message):
         function(cylinder, **kwargs)
+
+
+BAD_SETTINGS = [
+    (dict(tolerance=0.0), ValueError, r"tolerance = 0\.0: must lie in \(0"),
+    (dict(tolerance=math.pi), ValueError, r"tolerance = 3\.14.*: must lie in \(0, 3\.14159265359\) rad"),
+    (dict(min_arm=-0.01), ValueError, "min_arm = -0.01"),
+    (dict(arm_slack=math.inf), ValueError, "arm_slack = inf"),
+    (dict(neutral_margin=-0.001), ValueError, r"neutral_margin = -0\.001: must lie in \[0, inf\) m"),
+    (dict(bounds=(0.3, 0.01)), ValueError, r"bounds = \(0\.3, 0\.01\): need 0 < lo < hi"),
+    (dict(bounds=(0.0, 0.3)), ValueError, r"bounds = \(0\.0, 0\.3\)"),
+    (dict(bounds=0.3), TypeError, "bounds: expected a pair"),
+    (dict(grid=0.0), ValueError, "grid = 0.0: must lie in"),
+    (dict(grid=0.0001), ValueError, "MAX_GRID_VALUES"),
+    (dict(best_effort=1), TypeError, "best_effort: expected True or False"),
+    (dict(min_arm="0.03"), TypeError, "min_arm: expected a real number, got str"),
+]
+
+
+@pytest.mark.parametrize("kwargs, error, message", BAD_SETTINGS, ids=[str(k) for k, _, _ in BAD_SETTINGS])
+def test_settings_are_validated_on_construction_and_replace(kwargs, error, message):
+    with pytest.raises(error, match=message):
+        design.SynthesisSettings(**kwargs)
+    with pytest.raises(error, match=message):
+        dataclasses.replace(design.SynthesisSettings(), **kwargs)
+
+
+def test_settings_are_frozen_values_with_the_reference_defaults():
+    s = design.SynthesisSettings(grid=1 / 200, bounds=[0.02, 0.2], min_arm=0)
+    assert s.bounds == (0.02, 0.2) and type(s.min_arm) is float and s.grid == 0.005
+    assert s == design.SynthesisSettings(grid=0.005, bounds=(0.02, 0.2), min_arm=0.0) and hash(s) == hash(
+        design.SynthesisSettings(grid=0.005, bounds=(0.02, 0.2), min_arm=0.0)
+    )
+    with pytest.raises(dataclasses.FrozenInstanceError):
+        s.grid = 0.01
+    d = design.SynthesisSettings()
+    assert (d.min_arm, d.neutral_margin, d.tolerance, d.arm_slack, d.bounds, d.grid, d.best_effort) == (
+        0.030,
+        0.005,
+        0.001,
+        0.0005,
+        (0.010, 0.300),
+        0.001,
+        False,
+    )
 
 
 # --------------------------------------------------------------------------------------------------
@@ -660,6 +705,56 @@ def test_monte_carlo_arguments_are_validated(kwargs, error, message):
     kwargs = dict(dict(tolerances=1e-4, samples=10), **kwargs)
     with pytest.raises(error, match=message):
         design.monte_carlo_ranges(Mechanism.reference(), **kwargs)
+
+
+def _or_nan(f, *args):
+    try:
+        return f(*args)
+    except (ValueError, TypeError):
+        return math.nan
+
+
+def test_the_batched_linkage_kernels_are_the_linkages_element_by_element():
+    """The private _core kernels of the synthesis against the public geometry and CylinderLinkage methods,
+    called one element at a time: the same numbers, and NaN exactly where a method refuses its argument."""
+    core = asmkin._core
+    rng = np.random.default_rng(5)
+    cases = {
+        asmkin.Cylinder.steer_right: (SteerGeometry, "right_linkage", 4),
+        asmkin.Cylinder.steer_left: (SteerGeometry, "left_linkage", 4),
+        asmkin.Cylinder.rear_pitch: (RearPitchGeometry, "linkage", 5),
+        asmkin.Cylinder.front_pitch: (FrontPitchGeometry, "linkage", 3),
+    }
+    for cylinder, (geometry, method, fields) in cases.items():
+        dims = rng.uniform(0.01, 0.3, (200, fields))
+        dims[0, 0] = -0.1  # no geometry: a NaN row
+        k = core._linkage_coefficients(cylinder, dims)
+        linkages = [_or_nan(lambda d: getattr(geometry(*d), method)(), d) for d in dims]
+        assert np.isnan(k[0]).all()
+        for row, L in zip(k[1:], linkages[1:]):
+            assert tuple(row) == (L.k0, L.kc, L.ks)
+        k, linkages = k[1:], linkages[1:]
+        theta = rng.uniform(-1.5, 1.5, len(k))
+        theta[0] = math.nan
+        # lengths from 0.9x the shortest to 1.1x the longest, the extremes themselves, and a hair past them
+        lengths = np.array([L.min_length() for L in linkages]) * rng.uniform(0.9, 1.0, len(k))
+        lengths[1::2] = [L.max_length() * rng.uniform(1.0, 1.1) for L in linkages[1::2]]
+        lengths[2:10:4] = [L.min_length() for L in linkages[2:10:4]]
+        lengths[3:10:4] = [L.max_length() for L in linkages[3:10:4]]
+        lengths[10:14] = [L.max_length() * (1 + d) for L, d in zip(linkages[10:14], (1e-16, 1e-15, 1e-7, -1e-7))]
+        lengths[14::3] = [L.neutral_length() for L in linkages[14::3]]
+        for got, want in (
+            (core._linkage_lengths(k, theta), [_or_nan(L.length, t) for L, t in zip(linkages, theta)]),
+            (core._linkage_moment_arms(k, theta), [_or_nan(L.moment_arm, t) for L, t in zip(linkages, theta)]),
+            (core._linkage_angles(k, lengths), [_or_nan(L.angle, x) for L, x in zip(linkages, lengths)]),
+        ):
+            np.testing.assert_array_equal(got, want)
+        assert np.isnan(core._linkage_angles(k, lengths)).sum() > 50  # the refusals were exercised
+        branches = core._linkage_branches(k)
+        np.testing.assert_array_equal(branches, [L.branch() for L in linkages])
+        # broadcasting: (n, 1, 3) against (2,) evaluates each linkage at both values
+        both = core._linkage_lengths(k[:, None, :], np.array([0.0, 0.3]))
+        np.testing.assert_array_equal(both, [[L.length(0.0), L.length(0.3)] for L in linkages])
 
 
 def test_pin_dimensions_round_trip():
