@@ -3,10 +3,14 @@
 //   raises <Type>: "<fragment>"  the call throws exactly <Type> (its dynamic type) and what() contains the
 //                                fragment;
 //   converted: <what happens>    the call returns, and the case CHECKs what it returned.
-// Both directions fail: a row without a case, and a case without a row. A third test lists the public entry
-// points of cpp/include/asmkin/*.hpp (not detail/) and requires each to appear in some row's entry-point column.
-// Expected values are written from the headers' contracts and by hand (no call to the code under test
-// computes an expected value).
+// A case is one call, written from a family's generator where rows share a shape: `on` (a validator or
+// accessor of one bad value), `build` (a Mechanism with one bad part), `with` (a valid struct with one bad
+// field), `cast<E>` (an enum value outside E, the value taken from the row's `static_cast<E>(n)`) and
+// `to_string_of_cast` (to_string of that value, the enum too taken from the row). The fragment always
+// comes from the row. Both directions fail: a row without a case, and a case without a row. A third test
+// lists the public entry points of cpp/include/asmkin/*.hpp (not detail/) and requires each to appear in
+// some row's entry-point column. Expected values are written from the headers' contracts and by hand (no
+// call to the code under test computes an expected value).
 
 #include <array>
 #include <cmath>
@@ -14,6 +18,8 @@
 #include <filesystem>
 #include <fstream>
 #include <functional>
+#include <initializer_list>
+#include <iostream>
 #include <limits>
 #include <map>
 #include <optional>
@@ -22,6 +28,7 @@
 #include <sstream>
 #include <stdexcept>
 #include <string>
+#include <type_traits>
 #include <typeindex>
 #include <typeinfo>
 #include <utility>
@@ -44,13 +51,149 @@ namespace {
 constexpr double nan = std::numeric_limits<double>::quiet_NaN();
 constexpr double inf = std::numeric_limits<double>::infinity();
 
-// An enum value cast from an int outside the enum, as a caller (or a binding) can produce.
-template <class Enum>
-Enum bad_enum(int value) {
-    return static_cast<Enum>(value);
+// ---- docs/errors.md ----------------------------------------------------------------------------------
+
+std::string read_text(const std::filesystem::path& path) {
+    std::ifstream in(path);
+    if (!in) throw std::runtime_error("cannot read " + path.string());
+    std::ostringstream text;
+    text << in.rdbuf();
+    return text.str();
 }
 
-// The suite's paper-like design (test_support.hpp), and the same with bore and rod diameters.
+struct Row {
+    std::string id, entry, input, outcome;
+};
+
+std::string trim(const std::string& s) {
+    const auto b = s.find_first_not_of(" \t");
+    const auto e = s.find_last_not_of(" \t\r");
+    return b == std::string::npos ? std::string() : s.substr(b, e - b + 1);
+}
+
+// The rows of the "## C++" section: lines "| C-<n> | entry | input | outcome |" up to the next "## ".
+std::vector<Row> cpp_rows() {
+    std::istringstream text(read_text(std::filesystem::path(ASMKIN_SOURCE_DIR) / "docs" / "errors.md"));
+    std::vector<Row> rows;
+    bool in_section = false;
+    for (std::string line; std::getline(text, line);) {
+        if (line.rfind("## ", 0) == 0) in_section = line.rfind("## C++", 0) == 0;
+        if (!in_section || line.rfind("| C-", 0) != 0) continue;
+        std::vector<std::string> cells;
+        std::istringstream row(line.substr(1));
+        for (std::string cell; std::getline(row, cell, '|');) cells.push_back(trim(cell));
+        if (!cells.empty() && cells.back().empty()) cells.pop_back();
+        if (cells.size() != 4) throw std::runtime_error("docs/errors.md: not 4 cells: " + line);
+        rows.push_back({cells[0], cells[1], cells[2], cells[3]});
+    }
+    return rows;
+}
+
+const std::vector<Row>& rows() {
+    static const std::vector<Row> r = cpp_rows();
+    return r;
+}
+
+// ---- case generators -----------------------------------------------------------------------------------
+
+// A case: a call that ignores its row, or one that takes its input from the row's cells.
+struct Case {
+    template <class F>
+    Case(F f) {  // NOLINT(google-explicit-constructor): the registry below lists lambdas and generators alike
+        if constexpr (std::is_invocable_v<F>) {
+            run = [f](const Row&) { f(); };
+        } else {
+            run = f;
+        }
+    }
+    std::function<void(const Row&)> run;
+};
+
+// The enums a row's bad input can cast to, by their name in `static_cast<Name>(n)`.
+const std::map<std::type_index, std::string> enum_names = {
+    {typeid(Axis), "Axis"},
+    {typeid(Cylinder), "Cylinder"},
+    {typeid(LimitKind), "LimitKind"},
+    {typeid(LimitCheck), "LimitCheck"},
+    {typeid(OutOfRange), "OutOfRange"},
+    {typeid(Mode), "Mode"},
+    {typeid(RangeEnd), "RangeEnd"},
+    {typeid(PitchPolicy), "PitchPolicy"},
+    {typeid(Unreachable), "Unreachable"},
+    {typeid(PinDimension), "PinDimension"},
+    {typeid(Distribution), "Distribution"},
+    {typeid(SampleStatus), "SampleStatus"},
+    {typeid(Joint), "Joint"},
+    {typeid(Sampling), "Sampling"},
+};
+
+// The enums with a to_string, and it.
+template <class E>
+std::pair<const std::type_index, std::function<std::string(int)>> to_string_entry() {
+    return {typeid(E), [](int v) { return to_string(static_cast<E>(v)); }};
+}
+const std::map<std::type_index, std::function<std::string(int)>> to_strings = {
+    to_string_entry<Cylinder>(),     to_string_entry<LimitKind>(),    to_string_entry<Mode>(),
+    to_string_entry<RangeEnd>(),     to_string_entry<PitchPolicy>(),  to_string_entry<Unreachable>(),
+    to_string_entry<PinDimension>(), to_string_entry<Distribution>(), to_string_entry<SampleStatus>(),
+    to_string_entry<Joint>(),
+};
+
+// The (enum name, value) of a row's bad input `static_cast<Name>(n)`.
+std::pair<std::string, int> row_cast(const Row& row) {
+    static const std::regex cast(R"(static_cast<(\w+)>\((-?\d+)\))");
+    std::smatch m;
+    if (!std::regex_search(row.input, m, cast))
+        throw std::logic_error(row.id + ": no `static_cast<E>(n)` in " + row.input);
+    return {m[1], std::stoi(m[2])};
+}
+
+// A call of `f` with the value outside E that the row's bad input names, as a caller (or a binding) can
+// cast from an int.
+template <class E, class F>
+Case cast(F f) {
+    return [f](const Row& row) {
+        const auto [name, value] = row_cast(row);
+        if (name != enum_names.at(typeid(E))) throw std::logic_error(row.id + ": the row casts to " + name);
+        f(static_cast<E>(value));
+    };
+}
+
+// to_string of the enum value the row's bad input names; a converted row quotes the string it gives.
+void to_string_of_cast(const Row& row) {
+    const auto [name, value] = row_cast(row);
+    for (const auto& [type, type_name] : enum_names) {
+        if (type_name != name) continue;
+        const std::string s = to_strings.at(type)(value);
+        if (row.outcome.rfind("converted: ", 0) == 0) CHECK(asmkin_test::contains(row.outcome, '"' + s + '"'));
+        return;
+    }
+    throw std::logic_error(row.id + ": no enum " + name);
+}
+
+// A copy of `value` with one field set: a valid object made bad in one place.
+template <class T, class Field, class V>
+T with(T value, Field T::*field, V v) {
+    value.*field = v;
+    return value;
+}
+
+// A validator or accessor called on one value.
+template <class T, class R>
+Case on(T value, R (T::*method)() const) {
+    return [value, method] { (value.*method)(); };
+}
+
+// A Mechanism of the suite's paper-like design (test_support.hpp) with one change to its parts.
+Case build(void (*change)(asmkin_test::Parts&)) {
+    return [change] {
+        asmkin_test::Parts p = asmkin_test::paper_like_parts();
+        change(p);
+        p.make();
+    };
+}
+
+// The suite's design, and the same with bore and rod diameters.
 Mechanism design() { return asmkin_test::paper_like_parts().make(); }
 Mechanism with_diameters() {
     asmkin_test::Parts p = asmkin_test::paper_like_parts();
@@ -58,6 +201,9 @@ Mechanism with_diameters() {
     p.cylinder.rod_diameter = 0.02;
     return p.make();
 }
+const CylinderSpec spec_d{0.15, 0.053, 0.04, 0.02};
+
+JointAngles q(double theta_r, double phi, double psi, double theta_f) { return {theta_r, phi, psi, theta_f}; }
 
 Eigen::VectorXd vec(std::initializer_list<double> values) {
     Eigen::VectorXd v(static_cast<Eigen::Index>(values.size()));
@@ -74,6 +220,20 @@ WorkspaceGrid grid(std::size_t n_steer, std::size_t n_rear, std::size_t n_front,
     g.n_roll = n_roll;
     return g;
 }
+WorkspaceGrid rolled(double lo, double hi) {
+    return with(grid(3, 3, 3), &WorkspaceGrid::roll, std::array<double, 2>{lo, hi});
+}
+
+// articulated_path of the test design with these time, steer and speed samples.
+std::function<void()> path(std::vector<double> t, std::vector<double> phi, std::vector<double> speed,
+                           PlanarPose start = {}, int substeps = 10, LimitCheck check = LimitCheck::enforce) {
+    return [=] {
+        const auto v = [](const std::vector<double>& x) {
+            return Eigen::VectorXd::Map(x.data(), static_cast<Eigen::Index>(x.size()));
+        };
+        articulated_path(design(), v(t), v(phi), v(speed), start, substeps, check);
+    };
+}
 
 // Each paper function of geometry g refuses NaN and inf in its angle or Δ, naming the argument `arg`.
 template <class Geometry, std::size_t N>
@@ -87,22 +247,61 @@ void check_non_finite_refused(const Geometry& g,
     }
 }
 
-// n neutral configurations for the batch calls, and room for n 4×4 outputs.
-struct Batch {
-    explicit Batch(std::size_t n) : theta_r(n, 0.0), phi(n, 0.0), psi(n, 0.0), theta_f(n, 0.0), out(16 * n) {}
-    JointArrays q() const { return {theta_r.data(), phi.data(), psi.data(), theta_f.data()}; }
-    std::vector<double> theta_r, phi, psi, theta_f, out;
+// The arguments of the batch entry points for n neutral configurations, with room for every output. A
+// row changes one of them (a value, a null pointer, the check) and calls one entry point with them.
+struct BatchArgs {
+    explicit BatchArgs(std::size_t n_) : n(n_) {}
+    BatchArgs(const BatchArgs&) = delete;  // the pointers below point into this object
+    BatchArgs& operator=(const BatchArgs&) = delete;
+    std::size_t n;
+    std::vector<double> theta_r = std::vector<double>(n), phi = theta_r, psi = theta_r, theta_f = theta_r;
+    std::vector<double> pose = std::vector<double>(6 * n), point = std::vector<double>(3 * n);
+    // The rear poses (6 values a configuration) or the points (3), all 0 but `value` at `index`.
+    const double* pose_with(std::size_t index, double value) {
+        pose[index] = value;
+        return pose.data();
+    }
+    const double* point_with(std::size_t index, double value) {
+        point[index] = value;
+        return point.data();
+    }
+    std::vector<double> out = std::vector<double>(80 * n);  // n frames of 5 4×4 matrices, the largest output
+    std::array<std::vector<double>, 4> lengths{theta_r, theta_r, theta_r, theta_r};
+    JointArrays q{theta_r.data(), phi.data(), psi.data(), theta_f.data()};
+    const double* rear_pose = nullptr;
+    const double* points = nullptr;
+    double* output = out.data();
+    std::array<double*, 4> length_out{lengths[0].data(), lengths[1].data(), lengths[2].data(), lengths[3].data()};
+    LimitCheck check = LimitCheck::enforce;
 };
+
+void forward_of(const BatchArgs& a) { forward_batch(design(), a.q, a.rear_pose, a.n, a.output, a.check); }
+void frames_of(const BatchArgs& a) { frames_batch(design(), a.q, a.rear_pose, a.n, a.output, a.check); }
+void points_of(const BatchArgs& a) { points_batch(design(), a.q, a.points, a.rear_pose, a.n, a.output, a.check); }
+void lengths_of(const BatchArgs& a) {
+    const auto& o = a.length_out;
+    cylinder_lengths_batch(design(), a.q.theta_r, a.q.phi, a.q.theta_f, a.n, o[0], o[1], o[2], o[3], a.check);
+}
+
+// A batch entry point called on n neutral configurations with one change.
+std::function<void()> batch(void (*entry)(const BatchArgs&), std::size_t n, std::function<void(BatchArgs&)> change) {
+    return [entry, n, change] {
+        BatchArgs a(n);
+        change(a);
+        entry(a);
+    };
+}
 
 // ---- the cases, by row id ----------------------------------------------------------------------------
 
 // One entry per row of docs/errors.md: a table, however long, not a function to split.
 // NOLINTNEXTLINE(readability-function-size)
-const std::map<std::string, std::function<void()>>& cases() {
-    static const std::map<std::string, std::function<void()>> registry = {
+const std::map<std::string, Case>& cases() {
+    using asmkin_test::Parts;
+    static const std::map<std::string, Case> registry = {
         {"C-1", [] { rot(Axis::x, nan); }},
         {"C-2", [] { rot(Axis::y, inf); }},
-        {"C-3", [] { rot(bad_enum<Axis>(3), 0.1); }},
+        {"C-3", cast<Axis>([](Axis a) { rot(a, 0.1); })},
         {"C-4",
          [] {
              const Eigen::Matrix4d T = rot(Axis::z, 1e300);
@@ -111,77 +310,37 @@ const std::map<std::string, std::function<void()>>& cases() {
              CHECK((R.transpose() * R - Eigen::Matrix3d::Identity()).cwiseAbs().maxCoeff() < 1e-15);
          }},
         {"C-5", [] { trans(0.0, -inf, 0.0); }},
-        {"C-6",
-         [] {
-             RearPose p;
-             p.theta1 = nan;
-             T_0_1(p);
-         }},
-        {"C-7",
-         [] {
-             RearPose p;
-             p.x1 = inf;
-             T_0_1(p);
-         }},
-        {"C-8",
-         [] {
-             ChainLengths{0.6, 0.1, 0.0, 0.6}.validate();
-         }},
-        {"C-9",
-         [] {
-             ChainLengths{-0.6, 0.1, 0.15, 0.6}.validate();
-         }},
-        {"C-10",
-         [] {
-             ChainLengths{0.6, 0.1, 0.15, inf}.validate();
-         }},
-        {"C-11",
-         [] {
-             JointAngles{0.0, 0.0, nan, 0.0}.validate();
-         }},
+        {"C-6", [] { T_0_1(with(RearPose(), &RearPose::theta1, nan)); }},
+        {"C-7", [] { T_0_1(with(RearPose(), &RearPose::x1, inf)); }},
+        {"C-8", on(ChainLengths{0.6, 0.1, 0.0, 0.6}, &ChainLengths::validate)},
+        {"C-9", on(ChainLengths{-0.6, 0.1, 0.15, 0.6}, &ChainLengths::validate)},
+        {"C-10", on(ChainLengths{0.6, 0.1, 0.15, inf}, &ChainLengths::validate)},
+        {"C-11", on(q(0.0, 0.0, nan, 0.0), &JointAngles::validate)},
         {"C-12", [] { T_1_2(nan, 0.1); }},
         {"C-13", [] { T_1_2(-0.5, 0.0); }},
         {"C-14", [] { T_3_4(0.0, 0.1); }},
         {"C-15", [] { T_2_3(0.1, nan); }},
         {"C-16", [] { T_3_4(0.15, -inf); }},
         {"C-17", [] { T_4_5(inf, 0.0); }},
-        {"C-18",
-         [] {
-             frames(design().chain(), JointAngles{0.0, 0.0, 0.0, nan});
-         }},
-        {"C-19",
-         [] {
-             frames(ChainLengths{0.6, 0.0, 0.15, 0.6}, JointAngles{});
-         }},
-        {"C-20",
-         [] {
-             RearPose p;
-             p.phi1 = inf;
-             forward(design().chain(), JointAngles{}, p);
-         }},
+        {"C-18", [] { frames(design().chain(), q(0.0, 0.0, 0.0, nan)); }},
+        {"C-19", [] { frames(with(design().chain(), &ChainLengths::l2, 0.0), JointAngles()); }},
+        {"C-20", [] { forward(design().chain(), JointAngles(), with(RearPose(), &RearPose::phi1, inf)); }},
         {"C-21",
          [] {
              const ChainLengths L = design().chain();
-             const Eigen::Matrix4d T = forward(L, JointAngles{0.0, 3.0, 0.0, 0.0});
+             const Eigen::Matrix4d T = forward(L, q(0.0, 3.0, 0.0, 0.0));
              // O5 at φ = 3 with the other joints 0: eqs. (2)-(5) by hand.
              CHECK(std::abs(T(0, 3) - (L.l1 + L.l2 + (L.l3 + L.l4) * std::cos(3.0))) < 1e-15);
              CHECK(std::abs(T(1, 3) - (L.l3 + L.l4) * std::sin(3.0)) < 1e-15);
          }},
-        {"C-22", [] { point_in_rear(design().chain(), JointAngles{}, Eigen::Vector3d(0.0, 0.0, nan)); }},
+        {"C-22", [] { point_in_rear(design().chain(), JointAngles(), Eigen::Vector3d(0.0, 0.0, nan)); }},
         {"C-23",
-         [] {
-             point_in_rear(ChainLengths{0.6, 0.1, 0.15, -0.6}, JointAngles{}, Eigen::Vector3d::Zero());
-         }},
+         [] { point_in_rear(with(design().chain(), &ChainLengths::l4, -0.6), JointAngles(), Eigen::Vector3d::Zero()); }},
         {"C-24",
          [] {
-             RearPose p;
-             p.z1 = nan;
-             point_in_world(design().chain(), JointAngles{}, Eigen::Vector3d::Zero(), p);
+             point_in_world(design().chain(), JointAngles(), Eigen::Vector3d::Zero(), with(RearPose(), &RearPose::z1, nan));
          }},
-        {"C-25",
-         [] {
-             front_center(design().chain(), JointAngles{0.0, -inf, 0.0, 0.0});
-         }},
+        {"C-25", [] { front_center(design().chain(), q(0.0, -inf, 0.0, 0.0)); }},
         {"C-26", [] { CylinderLinkage(nan, 1.0, 1.0); }},
         {"C-27", [] { CylinderLinkage(1.0, 0.1, inf); }},
         {"C-28", [] { CylinderLinkage(1.0, 3.0, 4.0); }},
@@ -205,68 +364,23 @@ const std::map<std::string, std::function<void()>>& cases() {
         {"C-35", [] { design().linkage(Cylinder::steer_right).angle(nan); }},
         {"C-36", [] { design().linkage(Cylinder::steer_right).angle(-0.1); }},
         {"C-37", [] { design().linkage(Cylinder::steer_right).angle(10.0); }},
-        {"C-38",
-         [] {
-             CylinderSpec{0.0, 0.053}.validate();
-         }},
-        {"C-39",
-         [] {
-             CylinderSpec{0.15, nan}.validate();
-         }},
-        {"C-40",
-         [] {
-             CylinderSpec{0.15, 0.053, -0.04, 0.02}.validate();
-         }},
-        {"C-41",
-         [] {
-             CylinderSpec{0.15, 0.053, 0.04, std::nullopt}.validate();
-         }},
-        {"C-42",
-         [] {
-             CylinderSpec{0.15, 0.053, 0.04, 0.04}.validate();
-         }},
-        {"C-43", [] { CylinderSpec::paper().piston_area(); }},
-        {"C-44",
-         [] {
-             CylinderSpec{0.15, 0.053, nan, 0.02}.annulus_area();
-         }},
-        {"C-45",
-         [] {
-             CylinderSpec{0.15, 0.053, 0.04, 0.05}.piston_area();
-         }},
+        {"C-38", on(CylinderSpec{0.0, 0.053}, &CylinderSpec::validate)},
+        {"C-39", on(CylinderSpec{0.15, nan}, &CylinderSpec::validate)},
+        {"C-40", on(CylinderSpec{0.15, 0.053, -0.04, 0.02}, &CylinderSpec::validate)},
+        {"C-41", on(CylinderSpec{0.15, 0.053, 0.04, std::nullopt}, &CylinderSpec::validate)},
+        {"C-42", on(CylinderSpec{0.15, 0.053, 0.04, 0.04}, &CylinderSpec::validate)},
+        {"C-43", on(CylinderSpec::paper(), &CylinderSpec::piston_area)},
+        {"C-44", on(CylinderSpec{0.15, 0.053, nan, 0.02}, &CylinderSpec::annulus_area)},
+        {"C-45", on(CylinderSpec{0.15, 0.053, 0.04, 0.05}, &CylinderSpec::piston_area)},
         {"C-46", [] { CHECK_FALSE(CylinderSpec::paper().contains(nan)); }},
-        {"C-47",
-         [] {
-             SteerGeometry{0.2, 0.08, 0.0, 0.14}.validate();
-         }},
-        {"C-48",
-         [] {
-             SteerGeometry{nan, 0.08, 0.02, 0.14}.right_linkage();
-         }},
-        {"C-49",
-         [] {
-             SteerGeometry{0.2, 0.08, 0.02, -0.14}.left_linkage();
-         }},
-        {"C-50",
-         [] {
-             RearPitchGeometry{0.086, 0.101, 0.175, 0.115, inf}.validate();
-         }},
-        {"C-51",
-         [] {
-             RearPitchGeometry{0.086, 0.0, 0.175, 0.115, 0.081}.linkage();
-         }},
-        {"C-52",
-         [] {
-             RearPitchGeometry{0.1, 0.1, 0.1, 0.1, 0.2}.linkage();
-         }},
-        {"C-53",
-         [] {
-             FrontPitchGeometry{0.052, 0.031, nan}.validate();
-         }},
-        {"C-54",
-         [] {
-             FrontPitchGeometry{0.052, -0.031, 0.199}.linkage();
-         }},
+        {"C-47", on(SteerGeometry{0.2, 0.08, 0.0, 0.14}, &SteerGeometry::validate)},
+        {"C-48", on(SteerGeometry{nan, 0.08, 0.02, 0.14}, &SteerGeometry::right_linkage)},
+        {"C-49", on(SteerGeometry{0.2, 0.08, 0.02, -0.14}, &SteerGeometry::left_linkage)},
+        {"C-50", on(RearPitchGeometry{0.086, 0.101, 0.175, 0.115, inf}, &RearPitchGeometry::validate)},
+        {"C-51", on(RearPitchGeometry{0.086, 0.0, 0.175, 0.115, 0.081}, &RearPitchGeometry::linkage)},
+        {"C-52", on(RearPitchGeometry{0.1, 0.1, 0.1, 0.1, 0.2}, &RearPitchGeometry::linkage)},
+        {"C-53", on(FrontPitchGeometry{0.052, 0.031, nan}, &FrontPitchGeometry::validate)},
+        {"C-54", on(FrontPitchGeometry{0.052, -0.031, 0.199}, &FrontPitchGeometry::linkage)},
         {"C-55", [] { CHECK_FALSE(design().joint_ranges().steer.contains(nan)); }},
         {"C-56", [] { joint_range({}, CylinderSpec::paper()); }},
         {"C-57",
@@ -277,117 +391,47 @@ const std::map<std::string, std::function<void()>>& cases() {
         {"C-58",
          [] {
              joint_range({{Cylinder::front_pitch, design().linkage(Cylinder::front_pitch)}},
-                         CylinderSpec{0.15, -0.053});
+                         with(CylinderSpec::paper(), &CylinderSpec::stroke, -0.053));
          }},
-        {"C-59", [] { to_string(bad_enum<Cylinder>(4)); }},
-        {"C-60", [] { to_string(bad_enum<LimitKind>(3)); }},
-        {"C-61",
-         [] {
-             RollLimits{0.1, 0.5}.validate();
-         }},
-        {"C-62",
-         [] {
-             RollLimits{-0.5, 4.0}.validate();
-         }},
-        {"C-63",
-         [] {
-             RollLimits{0.0, 0.0}.validate();
-         }},
-        {"C-64",
-         [] {
-             RollLimits{nan, 0.5}.validate();
-         }},
-        {"C-65",
-         [] {
-             asmkin_test::Parts p = asmkin_test::paper_like_parts();
-             p.steer.ab = -0.204;
-             p.make();
-         }},
-        {"C-66",
-         [] {
-             asmkin_test::Parts p = asmkin_test::paper_like_parts();
-             p.chain.l2 = nan;
-             p.make();
-         }},
-        {"C-67",
-         [] {
-             asmkin_test::Parts p = asmkin_test::paper_like_parts();
-             p.cylinder.stroke = 0.0;
-             p.make();
-         }},
-        {"C-68",
-         [] {
-             asmkin_test::Parts p = asmkin_test::paper_like_parts();
-             p.cylinder.retracted_length = 0.3;
-             p.make();
-         }},
-        {"C-69",
-         [] {
-             asmkin_test::Parts p = asmkin_test::paper_like_parts();
-             p.steer = {1e200, 1e200, 1e200, 1e200};
-             p.make();
-         }},
-        {"C-70",
-         [] {
-             asmkin_test::Parts p = asmkin_test::paper_like_parts();
-             p.roll = {-0.5, -0.1};
-             p.make();
-         }},
-        {"C-71", [] { design().linkage(bad_enum<Cylinder>(4)); }},
-        {"C-72",
-         [] {
-             CHECK_FALSE(design().within_limits(JointAngles{nan, 0.0, 0.0, 0.0}));
-         }},
-        {"C-73",
-         [] {
-             design().check_limits(JointAngles{0.0, 0.9, 0.0, 0.0});
-         }},
-        {"C-74",
-         [] {
-             design().check_limits(JointAngles{0.0, 0.0, nan, 0.0});
-         }},
-        {"C-75",
-         [] {
-             design().check_limits(JointAngles{0.0, 0.0, 0.0, 1.0}, "[17]");
-         }},
-        {"C-76",
-         [] {
-             design().frames(JointAngles{1.0, 0.0, 0.0, 0.0});
-         }},
-        {"C-77",
-         [] {
-             design().frames(JointAngles{1.0, 0.0, 0.0, 0.0}, RearPose{}, bad_enum<LimitCheck>(2));
-         }},
-        {"C-78",
-         [] {
-             design().forward(JointAngles{0.0, inf, 0.0, 0.0}, RearPose{}, LimitCheck::ignore);
-         }},
+        {"C-59", to_string_of_cast},
+        {"C-60", to_string_of_cast},
+        {"C-61", on(RollLimits{0.1, 0.5}, &RollLimits::validate)},
+        {"C-62", on(RollLimits{-0.5, 4.0}, &RollLimits::validate)},
+        {"C-63", on(RollLimits{0.0, 0.0}, &RollLimits::validate)},
+        {"C-64", on(RollLimits{nan, 0.5}, &RollLimits::validate)},
+        {"C-65", build([](Parts& p) { p.steer.ab = -0.204; })},
+        {"C-66", build([](Parts& p) { p.chain.l2 = nan; })},
+        {"C-67", build([](Parts& p) { p.cylinder.stroke = 0.0; })},
+        {"C-68", build([](Parts& p) { p.cylinder.retracted_length = 0.3; })},
+        {"C-69", build([](Parts& p) { p.steer = {1e200, 1e200, 1e200, 1e200}; })},
+        {"C-70", build([](Parts& p) { p.roll = {-0.5, -0.1}; })},
+        {"C-71", cast<Cylinder>([](Cylinder c) { design().linkage(c); })},
+        {"C-72", [] { CHECK_FALSE(design().within_limits(q(nan, 0.0, 0.0, 0.0))); }},
+        {"C-73", [] { design().check_limits(q(0.0, 0.9, 0.0, 0.0)); }},
+        {"C-74", [] { design().check_limits(q(0.0, 0.0, nan, 0.0)); }},
+        {"C-75", [] { design().check_limits(q(0.0, 0.0, 0.0, 1.0), "[17]"); }},
+        {"C-76", [] { design().frames(q(1.0, 0.0, 0.0, 0.0)); }},
+        {"C-77", cast<LimitCheck>([](LimitCheck c) { design().frames(q(1.0, 0.0, 0.0, 0.0), RearPose(), c); })},
+        {"C-78", [] { design().forward(q(0.0, inf, 0.0, 0.0), RearPose(), LimitCheck::ignore); }},
         {"C-79",
          [] {
              const Mechanism m = design();
              const ChainLengths& L = m.chain();
-             const Eigen::Matrix4d T = m.forward(JointAngles{0.0, 3.0, 0.0, 0.0}, RearPose{}, LimitCheck::ignore);
+             const Eigen::Matrix4d T = m.forward(q(0.0, 3.0, 0.0, 0.0), RearPose(), LimitCheck::ignore);
              CHECK(std::abs(T(0, 3) - (L.l1 + L.l2 + (L.l3 + L.l4) * std::cos(3.0))) < 1e-15);
          }},
-        {"C-80", [] { design().forward(JointAngles{}, RearPose{}, bad_enum<LimitCheck>(7)); }},
-        {"C-81", [] { design().front_center(JointAngles{}, bad_enum<LimitCheck>(-1)); }},
-        {"C-82",
-         [] {
-             design().front_center(JointAngles{0.0, 0.0, 0.7, 0.0});
-         }},
-        {"C-83", [] { design().point_in_rear(JointAngles{}, Eigen::Vector3d(nan, 0.0, 0.0)); }},
-        {"C-84", [] { design().point_in_rear(JointAngles{}, Eigen::Vector3d::Zero(), bad_enum<LimitCheck>(2)); }},
+        {"C-80", cast<LimitCheck>([](LimitCheck c) { design().forward(JointAngles(), RearPose(), c); })},
+        {"C-81", cast<LimitCheck>([](LimitCheck c) { design().front_center(JointAngles(), c); })},
+        {"C-82", [] { design().front_center(q(0.0, 0.0, 0.7, 0.0)); }},
+        {"C-83", [] { design().point_in_rear(JointAngles(), Eigen::Vector3d(nan, 0.0, 0.0)); }},
+        {"C-84", cast<LimitCheck>([](LimitCheck c) { design().point_in_rear(JointAngles(), Eigen::Vector3d::Zero(), c); })},
         {"C-85",
-         [] {
-             RearPose p;
-             p.psi1 = nan;
-             design().point_in_world(JointAngles{}, Eigen::Vector3d::Zero(), p);
-         }},
+         [] { design().point_in_world(JointAngles(), Eigen::Vector3d::Zero(), with(RearPose(), &RearPose::psi1, nan)); }},
         {"C-86",
-         [] { design().point_in_world(JointAngles{}, Eigen::Vector3d::Zero(), RearPose{}, bad_enum<LimitCheck>(2)); }},
+         cast<LimitCheck>([](LimitCheck c) { design().point_in_world(JointAngles(), Eigen::Vector3d::Zero(), RearPose(), c); })},
         {"C-87", [] { design().cylinder_lengths(0.0, 0.0, -1.0); }},
         {"C-88", [] { design().cylinder_lengths(0.0, nan, 0.0, LimitCheck::ignore); }},
-        {"C-89", [] { design().cylinder_lengths(0.0, 0.0, 0.0, bad_enum<LimitCheck>(3)); }},
+        {"C-89", cast<LimitCheck>([](LimitCheck c) { design().cylinder_lengths(0.0, 0.0, 0.0, c); })},
         {"C-90", [] { design().joint_angle(Cylinder::front_pitch, nan); }},
         {"C-91", [] { CHECK(std::isnan(design().joint_angle(Cylinder::front_pitch, nan, OutOfRange::return_nan))); }},
         {"C-92", [] { design().joint_angle(Cylinder::rear_pitch, 0.1); }},
@@ -398,133 +442,36 @@ const std::map<std::string, std::function<void()>>& cases() {
              // reaches full extension.
              design().joint_angle(Cylinder::steer_right, 0.203);
          }},
-        {"C-95", [] { design().joint_angle(Cylinder::rear_pitch, 0.5, bad_enum<OutOfRange>(2)); }},
-        {"C-96", [] { design().joint_angle(bad_enum<Cylinder>(9), 0.5, OutOfRange::return_nan, "length"); }},
-        {"C-97",
-         [] {
-             Batch b(3);
-             b.theta_r[1] = nan;
-             forward_batch(design(), b.q(), nullptr, 3, b.out.data());
+        {"C-95", cast<OutOfRange>([](OutOfRange p) { design().joint_angle(Cylinder::rear_pitch, 0.5, p); })},
+        {"C-96", cast<Cylinder>([](Cylinder c) { design().joint_angle(c, 0.5, OutOfRange::return_nan, "length"); })},
+        {"C-97", batch(forward_of, 3, [](BatchArgs& a) { a.theta_r[1] = nan; })},
+        {"C-98", batch(forward_of, 1, [](BatchArgs& a) { a.phi[0] = 0.9; })},
+        {"C-99", batch(forward_of, 200, [](BatchArgs& a) { a.theta_f[150] = nan; })},
+        {"C-100", batch(forward_of, 2, [](BatchArgs& a) { a.rear_pose = a.pose_with(4, inf); })},
+        {"C-101", batch(forward_of, 2, [](BatchArgs& a) { a.q.theta_r = nullptr; })},
+        {"C-102", batch(forward_of, 2, [](BatchArgs& a) { a.output = nullptr; })},
+        {"C-103", [] { CHECK_NOTHROW(forward_batch(design(), JointArrays(), nullptr, 0, nullptr)); }},
+        {"C-104", [] {
+             // psi = nullptr gives what psi all 0 gives.
+             BatchArgs null_psi(2), zero_psi(2);
+             null_psi.phi[0] = zero_psi.phi[0] = 0.3;
+             null_psi.phi[1] = zero_psi.phi[1] = -0.2;
+             null_psi.q.psi = nullptr;
+             forward_of(null_psi);
+             forward_of(zero_psi);
+             CHECK(null_psi.out == zero_psi.out);
          }},
-        {"C-98",
-         [] {
-             Batch b(1);
-             b.phi[0] = 0.9;
-             forward_batch(design(), b.q(), nullptr, 1, b.out.data());
-         }},
-        {"C-99",
-         [] {
-             Batch b(200);
-             b.theta_f[150] = nan;
-             forward_batch(design(), b.q(), nullptr, 200, b.out.data());
-         }},
-        {"C-100",
-         [] {
-             Batch b(2);
-             std::vector<double> pose(12, 0.0);
-             pose[4] = inf;
-             forward_batch(design(), b.q(), pose.data(), 2, b.out.data());
-         }},
-        {"C-101",
-         [] {
-             Batch b(2);
-             JointArrays q = b.q();
-             q.theta_r = nullptr;
-             forward_batch(design(), q, nullptr, 2, b.out.data());
-         }},
-        {"C-102",
-         [] {
-             Batch b(2);
-             forward_batch(design(), b.q(), nullptr, 2, nullptr);
-         }},
-        {"C-103",
-         [] {
-             CHECK_NOTHROW(
-                 forward_batch(design(), JointArrays{nullptr, nullptr, nullptr, nullptr}, nullptr, 0, nullptr));
-         }},
-        {"C-104",
-         [] {
-             Batch b(2);
-             b.phi = {0.3, -0.2};
-             JointArrays q = b.q();
-             q.psi = nullptr;
-             std::vector<double> out(32);
-             forward_batch(design(), q, nullptr, 2, out.data());
-             forward_batch(design(), b.q(), nullptr, 2, b.out.data());  // psi all 0
-             CHECK(out == b.out);
-         }},
-        {"C-105",
-         [] {
-             Batch b(1);
-             forward_batch(design(), b.q(), nullptr, 1, b.out.data(), bad_enum<LimitCheck>(5));
-         }},
-        {"C-106",
-         [] {
-             Batch b(2);
-             b.psi[1] = 0.7;
-             std::vector<double> frames(std::size_t{2} * 80);
-             frames_batch(design(), b.q(), nullptr, 2, frames.data());
-         }},
-        {"C-107",
-         [] {
-             Batch b(2);
-             frames_batch(design(), b.q(), nullptr, 2, nullptr);
-         }},
-        {"C-108",
-         [] {
-             Batch b(1);
-             std::vector<double> frames(80);
-             frames_batch(design(), b.q(), nullptr, 1, frames.data(), bad_enum<LimitCheck>(2));
-         }},
-        {"C-109",
-         [] {
-             Batch b(2);
-             std::vector<double> p(6, 0.0), out(6);
-             p[5] = nan;
-             points_batch(design(), b.q(), p.data(), nullptr, 2, out.data());
-         }},
-        {"C-110",
-         [] {
-             Batch b(2);
-             points_batch(design(), b.q(), nullptr, nullptr, 2, nullptr);
-         }},
-        {"C-111",
-         [] {
-             Batch b(2);
-             JointArrays q = b.q();
-             q.phi = nullptr;
-             std::vector<double> out(6);
-             points_batch(design(), q, nullptr, nullptr, 2, out.data());
-         }},
-        {"C-112",
-         [] {
-             Batch b(3);
-             b.phi[2] = -0.9;
-             std::vector<double> o1(3), o2(3), o3(3), o4(3);
-             cylinder_lengths_batch(design(), b.theta_r.data(), b.phi.data(), b.theta_f.data(), 3, o1.data(), o2.data(),
-                                    o3.data(), o4.data());
-         }},
-        {"C-113",
-         [] {
-             Batch b(3);
-             std::vector<double> o1(3), o2(3), o3(3), o4(3);
-             cylinder_lengths_batch(design(), b.theta_r.data(), b.phi.data(), nullptr, 3, o1.data(), o2.data(),
-                                    o3.data(), o4.data());
-         }},
-        {"C-114",
-         [] {
-             Batch b(3);
-             std::vector<double> o1(3), o2(3), o3(3);
-             cylinder_lengths_batch(design(), b.theta_r.data(), b.phi.data(), b.theta_f.data(), 3, o1.data(), o2.data(),
-                                    o3.data(), nullptr);
-         }},
-        {"C-115",
-         [] {
-             Batch b(1);
-             std::vector<double> o1(1), o2(1), o3(1), o4(1);
-             cylinder_lengths_batch(design(), b.theta_r.data(), b.phi.data(), b.theta_f.data(), 1, o1.data(), o2.data(),
-                                    o3.data(), o4.data(), bad_enum<LimitCheck>(2));
-         }},
+        {"C-105", cast<LimitCheck>([](LimitCheck c) { batch(forward_of, 1, [c](BatchArgs& a) { a.check = c; })(); })},
+        {"C-106", batch(frames_of, 2, [](BatchArgs& a) { a.psi[1] = 0.7; })},
+        {"C-107", batch(frames_of, 2, [](BatchArgs& a) { a.output = nullptr; })},
+        {"C-108", cast<LimitCheck>([](LimitCheck c) { batch(frames_of, 1, [c](BatchArgs& a) { a.check = c; })(); })},
+        {"C-109", batch(points_of, 2, [](BatchArgs& a) { a.points = a.point_with(5, nan); })},
+        {"C-110", batch(points_of, 2, [](BatchArgs& a) { a.output = nullptr; })},
+        {"C-111", batch(points_of, 2, [](BatchArgs& a) { a.q.phi = nullptr; })},
+        {"C-112", batch(lengths_of, 3, [](BatchArgs& a) { a.phi[2] = -0.9; })},
+        {"C-113", batch(lengths_of, 3, [](BatchArgs& a) { a.q.theta_f = nullptr; })},
+        {"C-114", batch(lengths_of, 3, [](BatchArgs& a) { a.length_out[3] = nullptr; })},
+        {"C-115", cast<LimitCheck>([](LimitCheck c) { batch(lengths_of, 1, [c](BatchArgs& a) { a.check = c; })(); })},
         {"C-116",
          [] {
              const std::vector<double> l = {0.17, 0.3};
@@ -543,17 +490,17 @@ const std::map<std::string, std::function<void()>>& cases() {
              CHECK(std::abs(out[2]) < 1e-12);  // the neutral length is at θr = 0
          }},
         {"C-118",
-         [] {
+         cast<OutOfRange>([](OutOfRange p) {
              const std::vector<double> l = {0.3};
              std::vector<double> out(1);
-             joint_angle_batch(design(), Cylinder::rear_pitch, l.data(), 1, out.data(), bad_enum<OutOfRange>(3));
-         }},
+             joint_angle_batch(design(), Cylinder::rear_pitch, l.data(), 1, out.data(), p);
+         })},
         {"C-119",
-         [] {
+         cast<Cylinder>([](Cylinder c) {
              const std::vector<double> l = {0.17};
              std::vector<double> out(1);
-             joint_angle_batch(design(), bad_enum<Cylinder>(7), l.data(), 1, out.data());
-         }},
+             joint_angle_batch(design(), c, l.data(), 1, out.data());
+         })},
         {"C-120",
          [] {
              std::vector<double> out(1);
@@ -586,45 +533,16 @@ const std::map<std::string, std::function<void()>>& cases() {
              const std::vector<double> l = {0.17};
              steer_angle_batch(design(), l.data(), l.data(), 1, nullptr);
          }},
-        {"C-125", [] { to_string(bad_enum<Mode>(3)); }},
-        {"C-126", [] { to_string(bad_enum<RangeEnd>(2)); }},
-        {"C-127", [] { Articulation(design(), bad_enum<Mode>(5)); }},
-        {"C-128",
-         [] {
-             Articulation a(design());
-             a.set_mode(bad_enum<Mode>(-1));
-         }},
-        {"C-129", [] { Articulation(design(), Mode::active).command(Command{}); }},
-        {"C-130",
-         [] {
-             Command c;
-             c.phi = 0.1;
-             Articulation(design()).command(c);
-         }},
-        {"C-131",
-         [] {
-             Command c;
-             c.phi = nan;
-             Articulation(design(), Mode::active).command(c);
-         }},
-        {"C-132",
-         [] {
-             Command c;
-             c.theta_f = inf;
-             Articulation(design(), Mode::active).command(c);
-         }},
-        {"C-133",
-         [] {
-             Command c;
-             c.phi = 1.0;
-             Articulation(design(), Mode::active).command(c);
-         }},
-        {"C-134",
-         [] {
-             Command c;
-             c.rear_pitch = 0.3;
-             Articulation(design(), Mode::active).command(c);
-         }},
+        {"C-125", to_string_of_cast},
+        {"C-126", to_string_of_cast},
+        {"C-127", cast<Mode>([](Mode mode) { Articulation(design(), mode); })},
+        {"C-128", cast<Mode>([](Mode mode) { Articulation(design()).set_mode(mode); })},
+        {"C-129", [] { Articulation(design(), Mode::active).command(Command()); }},
+        {"C-130", [] { Articulation(design()).command(with(Command(), &Command::phi, 0.1)); }},
+        {"C-131", [] { Articulation(design(), Mode::active).command(with(Command(), &Command::phi, nan)); }},
+        {"C-132", [] { Articulation(design(), Mode::active).command(with(Command(), &Command::theta_f, inf)); }},
+        {"C-133", [] { Articulation(design(), Mode::active).command(with(Command(), &Command::phi, 1.0)); }},
+        {"C-134", [] { Articulation(design(), Mode::active).command(with(Command(), &Command::rear_pitch, 0.3)); }},
         {"C-135",
          [] {
              const Mechanism m = design();
@@ -633,26 +551,14 @@ const std::map<std::string, std::function<void()>>& cases() {
              c.steer_right = m.linkage(Cylinder::steer_right).length(0.2);
              Articulation(m, Mode::active).command(c);
          }},
-        {"C-136", [] { Articulation(design(), Mode::float_).impose(ImposedMotion{}); }},
-        {"C-137",
-         [] {
-             ImposedMotion i;
-             i.phi = 0.1;
-             Articulation(design()).impose(i);
-         }},
-        {"C-138",
-         [] {
-             ImposedMotion i;
-             i.psi = nan;
-             Articulation(design()).impose(i);
-         }},
+        {"C-136", [] { Articulation(design(), Mode::float_).impose(ImposedMotion()); }},
+        {"C-137", [] { Articulation(design()).impose(with(ImposedMotion(), &ImposedMotion::phi, 0.1)); }},
+        {"C-138", [] { Articulation(design()).impose(with(ImposedMotion(), &ImposedMotion::psi, nan)); }},
         {"C-139",
          [] {
              const Mechanism m = design();
              Articulation a(m, Mode::float_);
-             ImposedMotion i;
-             i.theta_r = 2.0;
-             const MotionResult r = a.impose(i);
+             const MotionResult r = a.impose(with(ImposedMotion(), &ImposedMotion::theta_r, 2.0));
              REQUIRE(r.stops.size() == 1);
              CHECK(r.stops[0].joint == Joint::theta_r);
              CHECK(r.stops[0].end == RangeEnd::hi);
@@ -662,55 +568,24 @@ const std::map<std::string, std::function<void()>>& cases() {
         {"C-140",
          [] {
              Articulation a(design());
-             ImposedMotion i;
-             i.psi = -10.0;
-             const MotionResult r = a.impose(i);
+             const MotionResult r = a.impose(with(ImposedMotion(), &ImposedMotion::psi, -10.0));
              REQUIRE(r.stops.size() == 1);
              CHECK(r.joints.psi == -0.5);
              CHECK_FALSE(r.stops[0].limit.has_value());
          }},
         {"C-141",
-         [] {
-             OrientationIKOptions o;
-             o.policy = bad_enum<PitchPolicy>(9);
-             o.validate();
-         }},
-        {"C-142",
-         [] {
-             OrientationIKOptions o;
-             o.tolerance = 0.0;
-             o.validate();
-         }},
-        {"C-143",
-         [] {
-             OrientationIKOptions o;
-             o.tolerance = nan;
-             o.validate();
-         }},
-        {"C-144",
-         [] {
-             OrientationIKOptions o;
-             o.theta_r = inf;
-             o.validate();
-         }},
+         cast<PitchPolicy>(
+             [](PitchPolicy p) { with(OrientationIKOptions(), &OrientationIKOptions::policy, p).validate(); })},
+        {"C-142", on(with(OrientationIKOptions(), &OrientationIKOptions::tolerance, 0.0), &OrientationIKOptions::validate)},
+        {"C-143", on(with(OrientationIKOptions(), &OrientationIKOptions::tolerance, nan), &OrientationIKOptions::validate)},
+        {"C-144", on(with(OrientationIKOptions(), &OrientationIKOptions::theta_r, inf), &OrientationIKOptions::validate)},
         {"C-145",
-         [] {
-             OrientationIKOptions o;
-             o.on_unreachable = bad_enum<Unreachable>(2);
-             o.validate();
-         }},
-        {"C-146",
-         [] {
-             PositionIKOptions o;
-             o.tolerance = 0.5;
-             o.validate();
-         }},
+         cast<Unreachable>(
+             [](Unreachable u) { with(OrientationIKOptions(), &OrientationIKOptions::on_unreachable, u).validate(); })},
+        {"C-146", on(with(PositionIKOptions(), &PositionIKOptions::tolerance, 0.5), &PositionIKOptions::validate)},
         {"C-147",
-         [] {
-             PositionIKOptions o;
-             o.on_unreachable = bad_enum<Unreachable>(-1);
-             o.validate();
-         }},
+         cast<Unreachable>(
+             [](Unreachable u) { with(PositionIKOptions(), &PositionIKOptions::on_unreachable, u).validate(); })},
         {"C-148", [] { orientation_from_ypr(0.0, nan, 0.0); }},
         {"C-149",
          [] {
@@ -728,17 +603,14 @@ const std::map<std::string, std::function<void()>>& cases() {
              orientation_ik(design(), Eigen::Matrix3d::Identity(), o);
          }},
         {"C-153",
-         [] {
-             OrientationIKOptions o;
-             o.policy = bad_enum<PitchPolicy>(5);
-             orientation_ik(design(), Eigen::Matrix3d::Identity(), o);
-         }},
+         cast<PitchPolicy>([](PitchPolicy p) {
+             orientation_ik(design(), Eigen::Matrix3d::Identity(), with(OrientationIKOptions(), &OrientationIKOptions::policy, p));
+         })},
         {"C-154", [] { orientation_ik(design(), orientation_from_ypr(asmkin_test::pi / 2, 0.0, 0.0)); }},
         {"C-155",
          [] {
              const Mechanism m = design();
-             OrientationIKOptions o;
-             o.on_unreachable = Unreachable::nearest;
+             const OrientationIKOptions o = with(OrientationIKOptions(), &OrientationIKOptions::on_unreachable, Unreachable::nearest);
              const IKSolution s = orientation_ik(m, orientation_from_ypr(asmkin_test::pi / 2, 0.0, 0.0), o);
              CHECK_FALSE(s.reachable);
              CHECK(s.residual > 0.1);
@@ -749,20 +621,17 @@ const std::map<std::string, std::function<void()>>& cases() {
         {"C-158",
          [] {
              const Mechanism m = design();
-             PositionIKOptions o;
-             o.on_unreachable = Unreachable::nearest;
+             const PositionIKOptions o = with(PositionIKOptions(), &PositionIKOptions::on_unreachable, Unreachable::nearest);
              const IKSolution s = position_ik(m, Eigen::Vector3d(1e300, 0.0, 0.0), o);
              CHECK_FALSE(s.reachable);
              CHECK(m.within_limits(s.joints));
          }},
         {"C-159",
          [] {
-             PositionIKOptions o;
-             o.tolerance = -1.0;
-             position_ik(design(), Eigen::Vector3d(1.0, 0.0, 0.0), o);
+             position_ik(design(), Eigen::Vector3d(1.0, 0.0, 0.0), with(PositionIKOptions(), &PositionIKOptions::tolerance, -1.0));
          }},
-        {"C-160", [] { CHECK(to_string(bad_enum<PitchPolicy>(7)) == "PitchPolicy(7)"); }},
-        {"C-161", [] { CHECK(to_string(bad_enum<Unreachable>(5)) == "Unreachable(5)"); }},
+        {"C-160", to_string_of_cast},
+        {"C-161", to_string_of_cast},
         {"C-162",
          [] {
              const SteerGeometry g = design().steer();
@@ -852,7 +721,7 @@ const std::map<std::string, std::function<void()>>& cases() {
                                                 "FrontPitchGeometry.ab = -0.052: must be positive and finite");
              calls[0]();
          }},
-        {"C-168", [] { to_string(bad_enum<PinDimension>(12)); }},
+        {"C-168", to_string_of_cast},
         {"C-169",
          [] {
              const Mechanism m = design();
@@ -869,17 +738,14 @@ const std::map<std::string, std::function<void()>>& cases() {
          }},
         {"C-171", [] { range_sensitivity(design())(3, 0, PinDimension::steer_ab); }},
         {"C-172", [] { range_sensitivity(design())(0, 2, PinDimension::steer_ab); }},
-        {"C-173", [] { range_sensitivity(design())(0, 0, bad_enum<PinDimension>(12)); }},
-        {"C-174", [] { to_string(bad_enum<Distribution>(2)); }},
-        {"C-175", [] { to_string(bad_enum<SampleStatus>(9)); }},
+        {"C-173", cast<PinDimension>([](PinDimension d) { range_sensitivity(design())(0, 0, d); })},
+        {"C-174", to_string_of_cast},
+        {"C-175", to_string_of_cast},
         {"C-176",
-         [] {
-             DimensionTolerance{0.001, bad_enum<Distribution>(2)}.standard_deviation();
-         }},
-        {"C-177",
-         [] {
-             DimensionTolerance{nan, Distribution::uniform}.standard_deviation();
-         }},
+         cast<Distribution>([](Distribution d) {
+             DimensionTolerance{0.001, d}.standard_deviation();
+         })},
+        {"C-177", on(with(DimensionTolerance(), &DimensionTolerance::tolerance, nan), &DimensionTolerance::standard_deviation)},
         {"C-178",
          [] {
              PinTolerances t{};
@@ -893,11 +759,11 @@ const std::map<std::string, std::function<void()>>& cases() {
              perturbed_pin_dimensions(pin_dimensions(design()), t, 1, 0);
          }},
         {"C-180",
-         [] {
+         cast<Distribution>([](Distribution d) {
              PinTolerances t{};
-             t[static_cast<std::size_t>(PinDimension::front_pitch_ad)].distribution = bad_enum<Distribution>(5);
+             t[static_cast<std::size_t>(PinDimension::front_pitch_ad)].distribution = d;
              perturbed_pin_dimensions(pin_dimensions(design()), t, 1, 0);
-         }},
+         })},
         {"C-181",
          [] {
              PinDimensions d = pin_dimensions(design());
@@ -922,30 +788,25 @@ const std::map<std::string, std::function<void()>>& cases() {
              t[static_cast<std::size_t>(PinDimension::rear_pitch_de)].tolerance = inf;
              monte_carlo_ranges(design(), t, 10, 1);
          }},
-        {"C-187", [] { to_string(bad_enum<Joint>(4)); }},
-        {"C-188", [] { joint_of(bad_enum<Cylinder>(4)); }},
-        {"C-189", [] { cylinders_of(bad_enum<Joint>(4)); }},
-        {"C-190", [] { cylinder_count(bad_enum<Cylinder>(-1)); }},
-        {"C-191", [] { joint_limits(design(), bad_enum<Joint>(4)); }},
+        {"C-187", to_string_of_cast},
+        {"C-188", cast<Cylinder>([](Cylinder c) { joint_of(c); })},
+        {"C-189", cast<Joint>([](Joint j) { cylinders_of(j); })},
+        {"C-190", cast<Cylinder>([](Cylinder c) { cylinder_count(c); })},
+        {"C-191", cast<Joint>([](Joint j) { joint_limits(design(), j); })},
         {"C-192", [] { check_joint_angle(design(), Joint::phi, 1.0, "angle"); }},
         {"C-193", [] { check_joint_angle(design(), Joint::psi, nan, "psi"); }},
-        {"C-194", [] { check_joint_angle(design(), bad_enum<Joint>(7), 0.0, "angle"); }},
-        {"C-195",
-         [] {
-             displaced_volume(CylinderSpec{0.15, 0.053, 0.04, 0.02}, nan);
-         }},
+        {"C-194", cast<Joint>([](Joint j) { check_joint_angle(design(), j, 0.0, "angle"); })},
+        {"C-195", [] { displaced_volume(spec_d, nan); }},
         {"C-196", [] { displaced_volume(CylinderSpec::paper(), 0.01); }},
         {"C-197",
          [] {
              const CylinderLengths from{0.17, 0.17, 0.17, 0.17};
-             CylinderLengths to = from;
-             to.front_pitch = inf;
-             displaced_volumes(CylinderSpec{0.15, 0.053, 0.04, 0.02}, from, to);
+             displaced_volumes(spec_d, from, with(from, &CylinderLengths::front_pitch, inf));
          }},
         {"C-198", [] { cylinder_speed(design(), Cylinder::rear_pitch, 1.0, 0.1); }},
         {"C-199", [] { cylinder_speed(design(), Cylinder::rear_pitch, 0.0, nan); }},
-        {"C-200", [] { cylinder_speed(design(), Cylinder::rear_pitch, 1.0, 0.1, bad_enum<LimitCheck>(2)); }},
-        {"C-201", [] { cylinder_speed(design(), bad_enum<Cylinder>(4), 0.0, 0.1); }},
+        {"C-200", cast<LimitCheck>([](LimitCheck c) { cylinder_speed(design(), Cylinder::rear_pitch, 1.0, 0.1, c); })},
+        {"C-201", cast<Cylinder>([](Cylinder c) { cylinder_speed(design(), c, 0.0, 0.1); })},
         {"C-202",
          [] {
              const Mechanism m = design();
@@ -953,10 +814,7 @@ const std::map<std::string, std::function<void()>>& cases() {
                         LimitCheck::ignore);
          }},
         {"C-203", [] { joint_rate(design(), Cylinder::front_pitch, 0.0, inf); }},
-        {"C-204",
-         [] {
-             cylinder_force(CylinderSpec{0.15, 0.053, 0.04, 0.02}, nan, 0.0);
-         }},
+        {"C-204", [] { cylinder_force(spec_d, nan, 0.0); }},
         {"C-205", [] { cylinder_force(CylinderSpec::paper(), 1e6, 0.0); }},
         {"C-206", [] { joint_torque(design(), Cylinder::rear_pitch, 0.0, -inf); }},
         {"C-207", [] { joint_torque(design(), Cylinder::rear_pitch, nan, 1000.0, LimitCheck::ignore); }},
@@ -966,105 +824,50 @@ const std::map<std::string, std::function<void()>>& cases() {
         {"C-211", [] { pressure_torque(with_diameters(), Joint::phi, 0.0, 1e6, 0); }},
         {"C-212", [] { pressure_torque(with_diameters(), Joint::phi, 0.0, -1.0, 1); }},
         {"C-213", [] { pressure_torque(with_diameters(), Joint::phi, 0.0, nan, 1); }},
-        {"C-214", [] { pressure_torque(with_diameters(), bad_enum<Joint>(9), 0.0, 1e6, 1); }},
+        {"C-214", cast<Joint>([](Joint j) { pressure_torque(with_diameters(), j, 0.0, 1e6, 1); })},
         {"C-215", [] { pressure_torque(design(), Joint::theta_f, 0.0, 1e6, -1); }},
         {"C-216", [] { turning_radius(design(), nan); }},
         {"C-217", [] { turning_radius(design(), 1.0); }},
         {"C-218", [] { turning_radius(design(), 2.0, LimitCheck::ignore); }},
-        {"C-219", [] { turning_radius(design(), 1.0, bad_enum<LimitCheck>(3)); }},
+        {"C-219", cast<LimitCheck>([](LimitCheck c) { turning_radius(design(), 1.0, c); })},
         {"C-220",
          [] {
              const TurningRadius r = turning_radius(design(), 0.0);
              CHECK(r.rear == inf);
              CHECK(r.front == inf);
          }},
-        {"C-221", [] { articulated_path(design(), vec({0.0}), vec({0.0}), vec({1.0})); }},
-        {"C-222", [] { articulated_path(design(), Eigen::VectorXd(), Eigen::VectorXd(), vec({1.0})); }},
-        {"C-223",
-         [] {
-             articulated_path(design(), vec({0.0, 1.0, 1.0}), vec({0.0, 0.0, 0.0}), vec({1.0}));
-         }},
-        {"C-224",
-         [] {
-             articulated_path(design(), vec({0.0, nan}), vec({0.0, 0.0}), vec({1.0}));
-         }},
-        {"C-225",
-         [] {
-             articulated_path(design(), vec({0.0, 1.0, 2.0}), vec({0.0, 0.0}), vec({1.0}));
-         }},
-        {"C-226",
-         [] {
-             articulated_path(design(), vec({0.0, 1.0}), vec({0.0, 0.9}), vec({1.0}));
-         }},
-        {"C-227",
-         [] {
-             articulated_path(design(), vec({0.0, 1.0, 2.0}), vec({0.0, 0.0, 0.0}), vec({1.0, 1.0}));
-         }},
-        {"C-228",
-         [] {
-             articulated_path(design(), vec({0.0, 1.0}), vec({0.0, 0.0}), vec({nan}));
-         }},
-        {"C-229",
-         [] {
-             PlanarPose s;
-             s.heading = inf;
-             articulated_path(design(), vec({0.0, 1.0}), vec({0.0, 0.0}), vec({1.0}), s);
-         }},
-        {"C-230",
-         [] {
-             articulated_path(design(), vec({0.0, 1.0}), vec({0.0, 0.0}), vec({1.0}), PlanarPose{}, 0);
-         }},
-        {"C-231",
-         [] {
-             articulated_path(design(), vec({0.0, 1.0}), vec({0.0, 0.0}), vec({1.0}), PlanarPose{}, -3);
-         }},
+        {"C-221", path({0.0}, {0.0}, {1.0})},
+        {"C-222", path({}, {}, {1.0})},
+        {"C-223", path({0.0, 1.0, 1.0}, {0.0, 0.0, 0.0}, {1.0})},
+        {"C-224", path({0.0, nan}, {0.0, 0.0}, {1.0})},
+        {"C-225", path({0.0, 1.0, 2.0}, {0.0, 0.0}, {1.0})},
+        {"C-226", path({0.0, 1.0}, {0.0, 0.9}, {1.0})},
+        {"C-227", path({0.0, 1.0, 2.0}, {0.0, 0.0, 0.0}, {1.0, 1.0})},
+        {"C-228", path({0.0, 1.0}, {0.0, 0.0}, {nan})},
+        {"C-229", path({0.0, 1.0}, {0.0, 0.0}, {1.0}, with(PlanarPose(), &PlanarPose::heading, inf))},
+        {"C-230", path({0.0, 1.0}, {0.0, 0.0}, {1.0}, PlanarPose(), 0)},
+        {"C-231", path({0.0, 1.0}, {0.0, 0.0}, {1.0}, PlanarPose(), -3)},
         {"C-232",
          [] {
              const Eigen::VectorXd t = Eigen::VectorXd::LinSpaced(20001, 0.0, 1.0);
              articulated_path(design(), t, Eigen::VectorXd::Zero(20001), vec({1.0}), PlanarPose{}, 10000);
          }},
-        {"C-233",
-         [] {
-             articulated_path(design(), vec({0.0, 10.0}), vec({0.0, 0.0}), vec({1e308}));
-         }},
+        {"C-233", path({0.0, 10.0}, {0.0, 0.0}, {1e308})},
         {"C-234",
-         [] {
-             articulated_path(design(), vec({0.0, 1.0}), vec({0.0, 0.0}), vec({1.0}), PlanarPose{}, 10,
-                              bad_enum<LimitCheck>(4));
-         }},
+         cast<LimitCheck>([](LimitCheck c) { path({0.0, 1.0}, {0.0, 0.0}, {1.0}, PlanarPose(), 10, c)(); })},
         {"C-235", [] { nose_rise(design(), 1); }},
         {"C-236", [] { nose_rise(design(), -5); }},
         {"C-237", [] { nose_rise(design(), 2000000); }},
         {"C-238", [] { nose_rise(design(), 11, Eigen::Vector3d(0.6, nan, 0.0)); }},
         {"C-239", [] { nose_rise(design(), 11, Eigen::Vector3d(0.6, 0.0, 0.0), 1.0); }},
         {"C-240", [] { nose_rise(design(), 11, Eigen::Vector3d(0.6, 0.0, 0.0), 0.0, 0.0, nan); }},
-        {"C-241", [] { grid(0, 3, 3).size(); }},
-        {"C-242", [] { grid(3, 3, 16777217).size(); }},
-        {"C-243", [] { grid(16777216, 16777216, 16777216, 16777216).size(); }},
-        {"C-244",
-         [] {
-             WorkspaceGrid g = grid(3, 3, 3);
-             g.by = bad_enum<Sampling>(2);
-             workspace_axes(design(), g);
-         }},
-        {"C-245",
-         [] {
-             WorkspaceGrid g = grid(3, 3, 3);
-             g.roll = std::array<double, 2>{0.2, 0.1};
-             workspace_axes(design(), g);
-         }},
-        {"C-246",
-         [] {
-             WorkspaceGrid g = grid(3, 3, 3);
-             g.roll = std::array<double, 2>{nan, 0.1};
-             workspace_axes(design(), g);
-         }},
-        {"C-247",
-         [] {
-             WorkspaceGrid g = grid(3, 3, 3);
-             g.roll = std::array<double, 2>{-1.0, 0.0};
-             workspace_axes(design(), g);
-         }},
+        {"C-241", on(grid(0, 3, 3), &WorkspaceGrid::size)},
+        {"C-242", on(grid(3, 3, 16777217), &WorkspaceGrid::size)},
+        {"C-243", on(grid(16777216, 16777216, 16777216, 16777216), &WorkspaceGrid::size)},
+        {"C-244", cast<Sampling>([](Sampling s) { workspace_axes(design(), with(grid(3, 3, 3), &WorkspaceGrid::by, s)); })},
+        {"C-245", [] { workspace_axes(design(), rolled(0.2, 0.1)); }},
+        {"C-246", [] { workspace_axes(design(), rolled(nan, 0.1)); }},
+        {"C-247", [] { workspace_axes(design(), rolled(-1.0, 0.0)); }},
         {"C-248",
          [] {
              CHECK(workspace_bytes(std::numeric_limits<std::size_t>::max(), true, true) ==
@@ -1112,32 +915,15 @@ const std::map<std::string, std::function<void()>>& cases() {
          }},
         {"C-262", [] { CylinderLinkage(2.0, -1.0, 1e-16); }},
         {"C-263", [] { CylinderLinkage(1.7e308, 1e308, 1e308); }},
-        {"C-264",
-         [] {
-             ChainLengths{0.6, 1e308, 0.15, 0.6}.validate();
-         }},
-        {"C-265", [] { point_in_rear(design().chain(), JointAngles{}, Eigen::Vector3d(1e301, 0.0, 0.0)); }},
-        {"C-266",
-         [] {
-             T_0_1(RearPose{0.0, -1e301, 0.0, 0.0, 0.0, 0.0});
-         }},
-        {"C-267",
-         [] {
-             Batch b(2);
-             const std::vector<double> pose{0, 0, 0, 0, 0, 0, 1e301, 0, 0, 0, 0, 0};
-             forward_batch(design(), b.q(), pose.data(), 2, b.out.data());
-         }},
-        {"C-268",
-         [] {
-             Batch b(2);
-             const std::vector<double> points{0.0, 1e308, 0.0, 0.0, 0.0, 0.0};
-             points_batch(design(), b.q(), points.data(), nullptr, 2, b.out.data());
-         }},
+        {"C-264", on(ChainLengths{0.6, 1e308, 0.15, 0.6}, &ChainLengths::validate)},
+        {"C-265", [] { point_in_rear(design().chain(), JointAngles(), Eigen::Vector3d(1e301, 0.0, 0.0)); }},
+        {"C-266", [] { T_0_1(with(RearPose(), &RearPose::y1, -1e301)); }},
+        {"C-267", batch(forward_of, 2, [](BatchArgs& a) { a.rear_pose = a.pose_with(6, 1e301); })},
+        {"C-268", batch(points_of, 2, [](BatchArgs& a) { a.points = a.point_with(1, 1e308); })},
         {"C-269", [] { position_ik(design(), Eigen::Vector3d(0.0, 0.0, 1e301)); }},
         {"C-270",
          [] {
-             PositionIKOptions o;
-             o.on_unreachable = Unreachable::nearest;
+             const PositionIKOptions o = with(PositionIKOptions(), &PositionIKOptions::on_unreachable, Unreachable::nearest);
              const IKSolution s = position_ik(design(), Eigen::Vector3d(1e200, 0.0, 0.0), o);
              // Along +x the neutral O5 = (l1 + l2 + l3 + l4, 0, 0) is the nearest point.
              CHECK(std::abs(s.joints.theta_r) <= 1e-6);
@@ -1191,55 +977,9 @@ const std::map<std::string, std::function<void()>>& cases() {
              displaced_volumes(with_diameters().cylinder(), CylinderLengths{0.16, 0.16, 0.16, -1e308},
                                CylinderLengths{0.16, 0.16, 0.16, 1e308});
          }},
-        {"C-277",
-         [] {
-             displaced_volume(CylinderSpec{0.150, 0.053, 2.0, 1.0}, 1e308);
-         }},
+        {"C-277", [] { displaced_volume(CylinderSpec{0.150, 0.053, 2.0, 1.0}, 1e308); }},
     };
     return registry;
-}
-
-// ---- docs/errors.md ----------------------------------------------------------------------------------
-
-std::string read_text(const std::filesystem::path& path) {
-    std::ifstream in(path);
-    if (!in) throw std::runtime_error("cannot read " + path.string());
-    std::ostringstream text;
-    text << in.rdbuf();
-    return text.str();
-}
-
-struct Row {
-    std::string id, entry, input, outcome;
-};
-
-std::string trim(const std::string& s) {
-    const auto b = s.find_first_not_of(" \t");
-    const auto e = s.find_last_not_of(" \t\r");
-    return b == std::string::npos ? std::string() : s.substr(b, e - b + 1);
-}
-
-// The rows of the "## C++" section: lines "| C-<n> | entry | input | outcome |" up to the next "## ".
-std::vector<Row> cpp_rows() {
-    std::istringstream text(read_text(std::filesystem::path(ASMKIN_SOURCE_DIR) / "docs" / "errors.md"));
-    std::vector<Row> rows;
-    bool in_section = false;
-    for (std::string line; std::getline(text, line);) {
-        if (line.rfind("## ", 0) == 0) in_section = line.rfind("## C++", 0) == 0;
-        if (!in_section || line.rfind("| C-", 0) != 0) continue;
-        std::vector<std::string> cells;
-        std::istringstream row(line.substr(1));
-        for (std::string cell; std::getline(row, cell, '|');) cells.push_back(trim(cell));
-        if (!cells.empty() && cells.back().empty()) cells.pop_back();
-        if (cells.size() != 4) throw std::runtime_error("docs/errors.md: not 4 cells: " + line);
-        rows.push_back({cells[0], cells[1], cells[2], cells[3]});
-    }
-    return rows;
-}
-
-const std::vector<Row>& rows() {
-    static const std::vector<Row> r = cpp_rows();
-    return r;
 }
 
 // The names an outcome column may give, by the exception's dynamic type.
@@ -1261,7 +1001,8 @@ std::string type_name(const std::exception& e) {
     return it == names.end() ? std::string("unlisted type ") + typeid(e).name() : it->second;
 }
 
-void check_row(const Row& row, const std::function<void()>& run) {
+void check_row(const Row& row, const Case& c) {
+    const auto run = [&] { c.run(row); };
     static const std::regex raises(R"re(^raises ([A-Za-z_:]+): "(.+)"$)re");
     std::smatch m;
     if (std::regex_match(row.outcome, m, raises)) {
@@ -1439,6 +1180,7 @@ TEST_CASE("errors.md: every case has a row, and the ids are unique", "[errors]")
         INFO("case " << id << " has no row in docs/errors.md");
         CHECK(ids.count(id) == 1);
     }
+    std::cout << "docs/errors.md: " << rows().size() << " C++ rows run, " << cases().size() << " cases\n";
 }
 
 TEST_CASE("errors.md: every public entry point of the headers has a row", "[errors]") {
