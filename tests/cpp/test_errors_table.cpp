@@ -12,6 +12,7 @@
 // some row's entry-point column. Expected values are written from the headers' contracts and by hand (no
 // call to the code under test computes an expected value).
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <cstddef>
@@ -96,18 +97,37 @@ const std::vector<Row>& rows() {
 
 // ---- case generators -----------------------------------------------------------------------------------
 
-// A case: a call that ignores its row, or one that takes its input from the row's cells.
+// One call of a case. Its message must hold the row's fragment, or `fragment` where the row names one
+// argument of several (every case makes at least one call held to the row's own fragment).
+struct Call {
+    std::function<void()> run;
+    std::optional<std::string> fragment;
+};
+
+// A case: one call that ignores its row, one that takes its input from the row's cells, or several calls
+// (an entry point each, a bad value each) built from the row.
 struct Case {
     template <class F>
     Case(F f) {  // NOLINT(google-explicit-constructor): the registry below lists lambdas and generators alike
         if constexpr (std::is_invocable_v<F>) {
-            run = [f](const Row&) { f(); };
+            calls = [f](const Row&) { return std::vector<Call>{{f, std::nullopt}}; };
+        } else if constexpr (std::is_void_v<std::invoke_result_t<F, const Row&>>) {
+            calls = [f](const Row& row) { return std::vector<Call>{{[f, &row] { f(row); }, std::nullopt}}; };
         } else {
-            run = f;
+            calls = f;
         }
     }
-    std::function<void(const Row&)> run;
+    std::function<std::vector<Call>(const Row&)> calls;
 };
+
+// The names in the row's entry-point column.
+std::vector<std::string> row_entry_points(const Row& row) {
+    static const std::regex quoted("`([^`]+)`");
+    std::vector<std::string> out;
+    for (std::sregex_iterator it(row.entry.begin(), row.entry.end(), quoted), end; it != end; ++it)
+        out.push_back((*it)[1]);
+    return out;
+}
 
 // The enums a row's bad input can cast to, by their name in `static_cast<Name>(n)`.
 const std::map<std::type_index, std::string> enum_names = {
@@ -201,6 +221,99 @@ Mechanism with_diameters() {
     p.cylinder.rod_diameter = 0.02;
     return p.make();
 }
+// The paper's functions by name: each takes its geometry from the parts of a design and, but for the
+// functions of the geometry alone, one angle or Δ, named `arg` in its messages.
+struct PaperFunction {
+    const char* arg;
+    std::function<double(const asmkin_test::Parts&, double)> call;
+};
+PaperFunction paper_function(double (*f)(const SteerGeometry&, double), const char* arg) {
+    return {arg, [f](const asmkin_test::Parts& p, double x) { return f(p.steer, x); }};
+}
+PaperFunction paper_function(double (*f)(const RearPitchGeometry&, double), const char* arg) {
+    return {arg, [f](const asmkin_test::Parts& p, double x) { return f(p.rear, x); }};
+}
+PaperFunction paper_function(double (*f)(const FrontPitchGeometry&, double), const char* arg) {
+    return {arg, [f](const asmkin_test::Parts& p, double x) { return f(p.front, x); }};
+}
+PaperFunction paper_function(double (*f)(const SteerGeometry&)) {
+    return {nullptr, [f](const asmkin_test::Parts& p, double) { return f(p.steer); }};
+}
+PaperFunction paper_function(double (*f)(const RearPitchGeometry&)) {
+    return {nullptr, [f](const asmkin_test::Parts& p, double) { return f(p.rear); }};
+}
+PaperFunction paper_function(double (*f)(const FrontPitchGeometry&)) {
+    return {nullptr, [f](const asmkin_test::Parts& p, double) { return f(p.front); }};
+}
+// NOLINTNEXTLINE(readability-function-size)
+const std::map<std::string, PaperFunction>& paper_functions() {
+    namespace pp = paper::printed;
+    namespace pc = paper::corrected;
+    static const std::map<std::string, PaperFunction> f = {
+        {"paper::printed::eq11_bc_squared", paper_function(pp::eq11_bc_squared, "phi")},
+        {"paper::printed::eq12_ad_squared", paper_function(pp::eq12_ad_squared, "phi")},
+        {"paper::printed::eq13_neutral_squared", paper_function(pp::eq13_neutral_squared)},
+        {"paper::printed::eq14_lhs", paper_function(pp::eq14_lhs, "delta_bc")},
+        {"paper::printed::eq14_rhs", paper_function(pp::eq14_rhs, "phi")},
+        {"paper::printed::eq15_beta1", paper_function(pp::eq15_beta1)},
+        {"paper::printed::eq16_lhs", paper_function(pp::eq16_lhs, "delta_ad")},
+        {"paper::printed::eq16_rhs", paper_function(pp::eq16_rhs, "phi")},
+        {"paper::printed::eq17_beta2", paper_function(pp::eq17_beta2)},
+        {"paper::printed::eq23_lhs", paper_function(pp::eq23_lhs, "delta_ef")},
+        {"paper::printed::eq23_rhs", paper_function(pp::eq23_rhs, "theta_r")},
+        {"paper::printed::eq24_alpha1", paper_function(pp::eq24_alpha1)},
+        {"paper::printed::eq27_lhs", paper_function(pp::eq27_lhs, "delta_cd")},
+        {"paper::printed::eq27_rhs", paper_function(pp::eq27_rhs, "theta_f")},
+        {"paper::corrected::eq11_bc_squared", paper_function(pc::eq11_bc_squared, "phi")},
+        {"paper::corrected::eq12_ad_squared", paper_function(pc::eq12_ad_squared, "phi")},
+        {"paper::corrected::eq13_neutral_squared", paper_function(pc::eq13_neutral_squared)},
+        {"paper::corrected::eq14_lhs", paper_function(pc::eq14_lhs, "delta_bc")},
+        {"paper::corrected::eq14_rhs", paper_function(pc::eq14_rhs, "phi")},
+        {"paper::corrected::eq15_beta1", paper_function(pc::eq15_beta1)},
+        {"paper::corrected::eq16_lhs", paper_function(pc::eq16_lhs, "delta_ad")},
+        {"paper::corrected::eq16_rhs", paper_function(pc::eq16_rhs, "phi")},
+        {"paper::corrected::eq17_beta2", paper_function(pc::eq17_beta2)},
+        {"paper::corrected::eq23_lhs", paper_function(pc::eq23_lhs, "delta_ef")},
+        {"paper::corrected::eq23_rhs", paper_function(pc::eq23_rhs, "theta_r")},
+        {"paper::corrected::eq24_alpha1", paper_function(pc::eq24_alpha1)},
+        {"paper::corrected::eq27_lhs", paper_function(pc::eq27_lhs, "delta_cd")},
+        {"paper::corrected::eq27_rhs", paper_function(pc::eq27_rhs, "theta_f")},
+        {"paper::corrected::eq27_alpha2", paper_function(pc::eq27_alpha2)},
+    };
+    return f;
+}
+
+// Each paper function of the row's entry-point column, on the test design's parts with one change and
+// `x` as its argument.
+Case each_paper_function(void (*change)(asmkin_test::Parts&), double x) {
+    return [change, x](const Row& row) {
+        asmkin_test::Parts p = asmkin_test::paper_like_parts();
+        change(p);
+        std::vector<Call> calls;
+        for (const std::string& name : row_entry_points(row)) {
+            const PaperFunction f = paper_functions().at(name);
+            calls.push_back({[f, p, x] { f.call(p, x); }, std::nullopt});
+        }
+        return calls;
+    };
+}
+
+// Each paper function of the row's entry-point column refuses NaN and inf in its argument, naming it; the
+// first one's NaN is the row's fragment.
+std::vector<Call> each_paper_function_non_finite(const Row& row) {
+    const asmkin_test::Parts p = asmkin_test::paper_like_parts();
+    std::vector<Call> calls;
+    for (const std::string& name : row_entry_points(row)) {
+        const PaperFunction f = paper_functions().at(name);
+        for (const double x : {nan, inf}) {
+            const std::string fragment =
+                std::string(f.arg) + (std::isnan(x) ? " = nan" : " = inf") + ": must be finite";
+            calls.push_back({[f, p, x] { f.call(p, x); }, calls.empty() ? std::nullopt : std::optional(fragment)});
+        }
+    }
+    return calls;
+}
+
 const CylinderSpec spec_d{0.15, 0.053, 0.04, 0.02};
 
 JointAngles q(double theta_r, double phi, double psi, double theta_f) { return {theta_r, phi, psi, theta_f}; }
@@ -233,18 +346,6 @@ std::function<void()> path(std::vector<double> t, std::vector<double> phi, std::
         };
         articulated_path(design(), v(t), v(phi), v(speed), start, substeps, check);
     };
-}
-
-// Each paper function of geometry g refuses NaN and inf in its angle or Δ, naming the argument `arg`.
-template <class Geometry, std::size_t N>
-void check_non_finite_refused(const Geometry& g,
-                              const std::pair<double (*)(const Geometry&, double), const char*> (&functions)[N]) {
-    for (const auto& [function, arg] : functions) {
-        const auto f = function;  // a lambda captures no structured binding before C++20
-        const std::string name = arg;
-        ASMKIN_CHECK_THROWS_CONTAINING(f(g, nan), std::invalid_argument, name + " = nan: must be finite");
-        ASMKIN_CHECK_THROWS_CONTAINING(f(g, inf), std::invalid_argument, name + " = inf: must be finite");
-    }
 }
 
 // The arguments of the batch entry points for n neutral configurations, with room for every output. A
@@ -632,95 +733,12 @@ const std::map<std::string, Case>& cases() {
          }},
         {"C-160", to_string_of_cast},
         {"C-161", to_string_of_cast},
-        {"C-162",
-         [] {
-             const SteerGeometry g = design().steer();
-             using F = double (*)(const SteerGeometry&, double);
-             const std::pair<F, const char*> functions[] = {
-                 {paper::printed::eq11_bc_squared, "phi"},   {paper::printed::eq12_ad_squared, "phi"},
-                 {paper::printed::eq14_lhs, "delta_bc"},     {paper::printed::eq14_rhs, "phi"},
-                 {paper::printed::eq16_lhs, "delta_ad"},     {paper::printed::eq16_rhs, "phi"},
-                 {paper::corrected::eq11_bc_squared, "phi"}, {paper::corrected::eq12_ad_squared, "phi"},
-                 {paper::corrected::eq14_lhs, "delta_bc"},   {paper::corrected::eq14_rhs, "phi"},
-                 {paper::corrected::eq16_lhs, "delta_ad"},   {paper::corrected::eq16_rhs, "phi"}};
-             check_non_finite_refused(g, functions);
-             paper::printed::eq11_bc_squared(g, nan);
-         }},
-        {"C-163",
-         [] {
-             const RearPitchGeometry g = design().rear_pitch();
-             using F = double (*)(const RearPitchGeometry&, double);
-             const std::pair<F, const char*> functions[] = {{paper::printed::eq23_lhs, "delta_ef"},
-                                                            {paper::corrected::eq23_lhs, "delta_ef"},
-                                                            {paper::printed::eq23_rhs, "theta_r"},
-                                                            {paper::corrected::eq23_rhs, "theta_r"}};
-             check_non_finite_refused(g, functions);
-             paper::printed::eq23_lhs(g, nan);
-         }},
-        {"C-164",
-         [] {
-             const FrontPitchGeometry g = design().front_pitch();
-             using F = double (*)(const FrontPitchGeometry&, double);
-             const std::pair<F, const char*> functions[] = {{paper::printed::eq27_lhs, "delta_cd"},
-                                                            {paper::corrected::eq27_lhs, "delta_cd"},
-                                                            {paper::printed::eq27_rhs, "theta_f"},
-                                                            {paper::corrected::eq27_rhs, "theta_f"}};
-             check_non_finite_refused(g, functions);
-             paper::printed::eq27_lhs(g, nan);
-         }},
-        {"C-165",
-         [] {
-             SteerGeometry g = design().steer();
-             g.ab = 0.0;
-             const std::function<void()> calls[] = {[&] { paper::printed::eq11_bc_squared(g, 0.0); },
-                                                    [&] { paper::printed::eq12_ad_squared(g, 0.0); },
-                                                    [&] { paper::printed::eq14_lhs(g, 0.0); },
-                                                    [&] { paper::printed::eq14_rhs(g, 0.0); },
-                                                    [&] { paper::printed::eq16_lhs(g, 0.0); },
-                                                    [&] { paper::printed::eq16_rhs(g, 0.0); },
-                                                    [&] { paper::corrected::eq11_bc_squared(g, 0.0); },
-                                                    [&] { paper::corrected::eq12_ad_squared(g, 0.0); },
-                                                    [&] { paper::corrected::eq14_lhs(g, 0.0); },
-                                                    [&] { paper::corrected::eq14_rhs(g, 0.0); },
-                                                    [&] { paper::corrected::eq16_lhs(g, 0.0); },
-                                                    [&] { paper::corrected::eq16_rhs(g, 0.0); },
-                                                    [&] { paper::printed::eq13_neutral_squared(g); },
-                                                    [&] { paper::printed::eq15_beta1(g); },
-                                                    [&] { paper::printed::eq17_beta2(g); },
-                                                    [&] { paper::corrected::eq13_neutral_squared(g); },
-                                                    [&] { paper::corrected::eq15_beta1(g); },
-                                                    [&] { paper::corrected::eq17_beta2(g); }};
-             for (const auto& call : calls)
-                 ASMKIN_CHECK_THROWS_CONTAINING(call(), std::invalid_argument,
-                                                "SteerGeometry.ab = 0: must be positive and finite");
-             calls[0]();
-         }},
-        {"C-166",
-         [] {
-             RearPitchGeometry g = design().rear_pitch();
-             g.cd = nan;
-             const std::function<void()> calls[] = {
-                 [&] { paper::printed::eq23_lhs(g, 0.0); }, [&] { paper::corrected::eq23_lhs(g, 0.0); },
-                 [&] { paper::printed::eq23_rhs(g, 0.0); }, [&] { paper::corrected::eq23_rhs(g, 0.0); },
-                 [&] { paper::printed::eq24_alpha1(g); },   [&] { paper::corrected::eq24_alpha1(g); }};
-             for (const auto& call : calls)
-                 ASMKIN_CHECK_THROWS_CONTAINING(call(), std::invalid_argument,
-                                                "RearPitchGeometry.cd = nan: must be positive and finite");
-             calls[0]();
-         }},
-        {"C-167",
-         [] {
-             FrontPitchGeometry g = design().front_pitch();
-             g.ab = -0.052;
-             const std::function<void()> calls[] = {
-                 [&] { paper::printed::eq27_lhs(g, 0.0); }, [&] { paper::corrected::eq27_lhs(g, 0.0); },
-                 [&] { paper::printed::eq27_rhs(g, 0.0); }, [&] { paper::corrected::eq27_rhs(g, 0.0); },
-                 [&] { paper::corrected::eq27_alpha2(g); }};
-             for (const auto& call : calls)
-                 ASMKIN_CHECK_THROWS_CONTAINING(call(), std::invalid_argument,
-                                                "FrontPitchGeometry.ab = -0.052: must be positive and finite");
-             calls[0]();
-         }},
+        {"C-162", each_paper_function_non_finite},
+        {"C-163", each_paper_function_non_finite},
+        {"C-164", each_paper_function_non_finite},
+        {"C-165", each_paper_function([](Parts& p) { p.steer.ab = 0.0; }, 0.0)},
+        {"C-166", each_paper_function([](Parts& p) { p.rear.cd = nan; }, 0.0)},
+        {"C-167", each_paper_function([](Parts& p) { p.front.ab = -0.052; }, 0.0)},
         {"C-168", to_string_of_cast},
         {"C-169",
          [] {
@@ -941,23 +959,7 @@ const std::map<std::string, Case>& cases() {
              CHECK(right.rear == -inf);
              CHECK(right.front == -inf);
          }},
-        {"C-272",
-         [] {
-             const Mechanism m = design();
-             const std::function<double()> calls[] = {
-                 [&] { return paper::printed::eq14_lhs(m.steer(), 1e200); },
-                 [&] { return paper::corrected::eq14_lhs(m.steer(), 1e200); },
-                 [&] { return paper::printed::eq16_lhs(m.steer(), 1e200); },
-                 [&] { return paper::corrected::eq16_lhs(m.steer(), 1e200); },
-                 [&] { return paper::printed::eq23_lhs(m.rear_pitch(), 1e200); },
-                 [&] { return paper::corrected::eq23_lhs(m.rear_pitch(), 1e200); },
-                 [&] { return paper::printed::eq27_lhs(m.front_pitch(), 1e200); },
-                 [&] { return paper::corrected::eq27_lhs(m.front_pitch(), 1e200); }};
-             for (const auto& call : calls) {
-                 ASMKIN_CHECK_THROWS_CONTAINING(call(), std::domain_error, "not finite for these dimensions");
-             }
-             paper::corrected::eq16_lhs(m.steer(), 1e200);
-         }},
+        {"C-272", each_paper_function([](Parts&) {}, 1e200)},
         {"C-273",
          [] {
              const WorkspaceVoxels v = workspace_voxels(design(), grid(3, 3, 3), 7.2e280);
@@ -1002,22 +1004,27 @@ std::string type_name(const std::exception& e) {
 }
 
 void check_row(const Row& row, const Case& c) {
-    const auto run = [&] { c.run(row); };
     static const std::regex raises(R"re(^raises ([A-Za-z_:]+): "(.+)"$)re");
+    const std::vector<Call> calls = c.calls(row);
+    REQUIRE_FALSE(calls.empty());
     std::smatch m;
     if (std::regex_match(row.outcome, m, raises)) {
-        const std::string type = m[1], fragment = m[2];
-        try {
-            run();
-        } catch (const std::exception& e) {
-            INFO("what(): " << e.what());
-            CHECK(type_name(e) == type);
-            CHECK(asmkin_test::contains(e.what(), fragment));
-            return;
+        const std::string type = m[1];
+        CHECK(std::any_of(calls.begin(), calls.end(), [](const Call& call) { return !call.fragment; }));
+        for (const Call& call : calls) {
+            const std::string fragment = call.fragment.value_or(m[2]);
+            try {
+                call.run();
+            } catch (const std::exception& e) {
+                INFO("what(): " << e.what());
+                CHECK(type_name(e) == type);
+                CHECK(asmkin_test::contains(e.what(), fragment));
+                continue;
+            }
+            FAIL_CHECK("no exception; the row expects " << type << " containing \"" << fragment << "\"");
         }
-        FAIL("no exception; the row expects " << type << " containing \"" << fragment << "\"");
     } else if (row.outcome.rfind("converted: ", 0) == 0) {
-        run();  // the case CHECKs the conversion; any exception fails the row
+        for (const Call& call : calls) call.run();  // the case CHECKs the conversion; any exception fails the row
     } else {
         FAIL("outcome column neither `raises <Type>: \"<fragment>\"` nor `converted: ...`: " << row.outcome);
     }
