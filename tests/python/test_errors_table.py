@@ -61,7 +61,9 @@ MD = M.replace(cylinder=SPEC_D)
 # A position target inside the reach: where O5 sits at joint angles well inside the ranges.
 REACHABLE = tuple(M.front_center(0.1, 0.1, 0.1, 0.1))
 NON_FINITE = (math.nan, math.inf, -math.inf)
+POSITIVE_BAD = (0.0, -0.1, math.nan, math.inf)  # refused where a value must be positive and finite
 ANGLES = ("theta_r", "phi", "psi", "theta_f")
+POSE = ("x1", "y1", "z1", "psi1", "theta1", "phi1")
 Z = 0.0
 
 
@@ -88,12 +90,20 @@ CASES = {}
 
 
 def case(row_id):
+    """Register the function decorated as the case of a row. A raises case returns its calls."""
+
     def register(f):
         assert row_id not in CASES, f"{row_id} registered twice"
         CASES[row_id] = f
         return f
 
     return register
+
+
+def register(cases):
+    """Register the cases of a section: {row id: a function returning the calls}."""
+    for row_id, calls in cases.items():
+        case(row_id)(calls)
 
 
 def named(pattern, f, *args, **kwargs):
@@ -112,6 +122,52 @@ def named(pattern, f, *args, **kwargs):
 
 def call(f, *args, **kwargs):
     return named("", f, *args, **kwargs)
+
+
+def replaced(values, k, v):
+    """A list of `values` with the one at `k` replaced by `v`."""
+    out = list(values)
+    out[k] = v
+    return out
+
+
+def each(f, good, bad, names, message=r"^{name} = ", **kwargs):
+    """A call of `f` per argument in `names` and value in `bad`: the `good` arguments with that one replaced.
+
+    `names` maps a position in `good`, or a keyword, to the argument's name in messages (a sequence names the
+    positions in order); the message must match `message`, given the name and the value.
+    """
+    out = []
+    for key, name in names.items() if isinstance(names, dict) else enumerate(names):
+        for v in bad:
+            args, kw = (replaced(good, key, v), kwargs) if isinstance(key, int) else (good, {**kwargs, key: v})
+            out.append(named(message.format(name=re.escape(name), value=v), f, *args, **kw))
+    return out
+
+
+def assigned(make, fields, bad):
+    """Each field of the value `make()` gives, assigned each bad value: refused, naming Class.field."""
+    cls = type(make()).__name__
+    return [named(rf"^{cls}\.{f} = ", setattr, make(), f, v) for f in fields for v in bad]
+
+
+def params(f):
+    """The parameter names of a bound function, from the signature line pybind11 writes into its docstring."""
+    return [n for n in re.findall(r"[(,]\s*(\w+):", f.__doc__.splitlines()[0]) if n != "self"]
+
+
+def entry_points(row_id, instance=M):
+    """What the row's entry-point column names: functions of asmkin and its modules, methods bound to `instance`."""
+    out = []
+    for name in re.findall(r"`([^`]+)`", ROWS[row_id][0]):
+        obj = asmkin
+        for part in name.split("."):
+            obj = getattr(obj, part)
+        cls = getattr(asmkin, name.split(".")[0])
+        if isinstance(cls, type) and isinstance(instance, cls):
+            obj = getattr(instance, name.split(".")[-1])
+        out.append(obj)
+    return out
 
 
 # The batch methods of Mechanism that take the four joint angles, with their leading arguments.
@@ -141,39 +197,6 @@ def every_batch(value, position=0, **kwargs):
 # ---- transforms and chain --------------------------------------------------------------------------
 
 
-@case("P-1")
-def _():
-    return [named(rf"^angle = {v}: must be finite", asmkin.rot, "x", v) for v in NON_FINITE]
-
-
-@case("P-2")
-def _():
-    return [named(r"^axis = 'w'", asmkin.rot, "w", 0.1), named(r"^axis = 5", asmkin.rot, Axis(5), 0.1)]
-
-
-@case("P-3")
-def _():
-    out = []
-    for i, name in enumerate("xyz"):
-        for v in NON_FINITE:
-            args = [0.0, 0.0, 0.0]
-            args[i] = v
-            out.append(named(rf"^{name} = ", asmkin.trans, *args))
-    return out
-
-
-@case("P-4")
-def _():
-    fs = ((asmkin.T_1_2, "theta_r"), (asmkin.T_2_3, "phi"), (asmkin.T_3_4, "psi"), (asmkin.T_4_5, "theta_f"))
-    return [named(rf"^{n} = {v}:", f, 0.5, v) for f, n in fs for v in NON_FINITE]
-
-
-@case("P-5")
-def _():
-    fs = ((asmkin.T_1_2, "l1"), (asmkin.T_2_3, "l2"), (asmkin.T_3_4, "l3"), (asmkin.T_4_5, "l4"))
-    return [named(rf"^{n} = ", f, v, 0.1) for f, n in fs for v in (0.0, -0.5, math.nan, math.inf)]
-
-
 @case("P-6")
 def _():
     c, q = M.chain, JointAngles()
@@ -188,58 +211,6 @@ def _():
             (asmkin.point_in_world, (c, q, (0.1, 0, 0))),
         )
     ]
-
-
-@case("P-7")
-def _():
-    out = []
-    for k, field in enumerate(("x1", "y1", "z1", "psi1", "theta1", "phi1")):
-        pose = [0.0] * 6
-        pose[k] = math.nan
-        out += [
-            named(rf"rear_pose\.{field} = nan", asmkin.T_0_1, pose),
-            named(rf"rear_pose\.{field}", asmkin.frames, M.chain, JointAngles(), pose),
-        ]
-    return out
-
-
-@case("P-8")
-def _():
-    return [call(asmkin.T_0_1, np.zeros(6, dtype=d)) for d in (bool, complex, object)] + [call(asmkin.T_0_1, "abcdef")]
-
-
-@case("P-9")
-def _():
-    out = [
-        named(rf"{f} = ", RearPose, **{f: v}) for f in ("x1", "y1", "z1", "psi1", "theta1", "phi1") for v in NON_FINITE
-    ]
-    out += [
-        named(rf"^RearPose\.{f} = ", setattr, RearPose(), f, math.nan)
-        for f in ("x1", "y1", "z1", "psi1", "theta1", "phi1")
-    ]
-    return out
-
-
-@case("P-10")
-def _():
-    out = []
-    for k in range(4):
-        for v in (0.0, -0.1, math.nan, math.inf):
-            args = [0.5] * 4
-            args[k] = v
-            out.append(named(rf"ChainLengths\.l{k + 1} = ", ChainLengths, *args))
-            out.append(named(rf"^ChainLengths\.l{k + 1} = ", setattr, ChainLengths(0.5, 0.5, 0.5, 0.5), f"l{k + 1}", v))
-    return out
-
-
-@case("P-11")
-def _():
-    out = []
-    for name in ANGLES:
-        for v in NON_FINITE:
-            out.append(named(rf"{name} = ", JointAngles, **{name: v}))
-            out.append(named(rf"^JointAngles\.{name} = ", setattr, JointAngles(), name, v))
-    return out
 
 
 @case("P-12")
@@ -307,6 +278,46 @@ def _():
     return out
 
 
+register(
+    {
+        "P-1": lambda: [named(rf"^angle = {v}: must be finite", asmkin.rot, "x", v) for v in NON_FINITE],
+        "P-2": lambda: [named(r"^axis = 'w'", asmkin.rot, "w", 0.1), named(r"^axis = 5", asmkin.rot, Axis(5), 0.1)],
+        "P-3": lambda: each(asmkin.trans, (0.0, 0.0, 0.0), NON_FINITE, "xyz"),
+        # The joint angle of each transform, named as its signature names it.
+        "P-4": lambda: [
+            c
+            for f in entry_points("P-4")
+            for c in each(f, (0.5, 0.0), NON_FINITE, {1: params(f)[1]}, r"^{name} = {value}:")
+        ],
+        "P-5": lambda: [
+            c
+            for f in entry_points("P-5")
+            for c in each(f, (0.5, 0.1), (0.0, -0.5, math.nan, math.inf), {0: params(f)[0]})
+        ],
+        "P-7": lambda: [
+            named(rf"rear_pose\.{field} = nan", f, *pre, replaced([0.0] * 6, k, math.nan))
+            for f, pre in ((asmkin.T_0_1, ()), (asmkin.frames, (M.chain, JointAngles())))
+            for k, field in enumerate(POSE)
+        ],
+        "P-8": lambda: (
+            [call(asmkin.T_0_1, np.zeros(6, dtype=d)) for d in (bool, complex, object)] + [call(asmkin.T_0_1, "abcdef")]
+        ),
+        "P-9": lambda: (
+            [c for field in POSE for c in each(RearPose, (), NON_FINITE, {field: field}, r"{name} = ")]
+            + assigned(RearPose, POSE, (math.nan,))
+        ),
+        "P-10": lambda: (
+            each(ChainLengths, [0.5] * 4, POSITIVE_BAD, [f"ChainLengths.l{k}" for k in range(1, 5)], r"{name} = ")
+            + assigned(lambda: ChainLengths(0.5, 0.5, 0.5, 0.5), ("l1", "l2", "l3", "l4"), POSITIVE_BAD)
+        ),
+        "P-11": lambda: (
+            each(JointAngles, (), NON_FINITE, {a: a for a in ANGLES}, r"{name} = ")
+            + assigned(JointAngles, ANGLES, NON_FINITE)
+        ),
+    }
+)
+
+
 # ---- cylinder type and linkages --------------------------------------------------------------------
 
 
@@ -332,15 +343,6 @@ def _():
         call(CylinderSpec, 0.15, 0.05, None, 0.02),
         call(setattr, spec, "rod_diameter", None),
         call(setattr, CylinderSpec(0.15, 0.05), "bore_diameter", 0.04),
-    ]
-
-
-@case("P-16")
-def _():
-    return [
-        call(CylinderSpec, 0.15, 0.05, 0.02, 0.03),
-        call(CylinderSpec, 0.15, 0.05, 0.02, 0.02),
-        call(setattr, CylinderSpec(0.15, 0.05, 0.04, 0.02), "bore_diameter", 0.01),
     ]
 
 
@@ -378,23 +380,6 @@ def _():
         named(r"moving_pin", CylinderLinkage.from_pins, (0.1, 0.0), (0.0, math.inf)),
     ]
     return out
-
-
-@case("P-20")
-def _():
-    return [
-        named(r"^k0 = -1: must be at least sqrt\(kc\^2 \+ ks\^2\) = 1", CylinderLinkage, -1.0, 0.0, 1.0),
-        call(CylinderLinkage, 1.0, 2.0, 0.5),
-    ]
-
-
-@case("P-21")
-def _():
-    return [
-        call(CylinderLinkage, 1.0, 0.5, 0.0),
-        call(CylinderLinkage.from_pins, (0.1, 0.0), (0.1, 0.0)),
-        call(CylinderLinkage.from_pins, (0.1, 0.0), (0.2, 0.0)),
-    ]
 
 
 LINKAGE_METHODS = (
@@ -497,6 +482,26 @@ def _():
     ]
 
 
+register(
+    {
+        "P-16": lambda: [
+            call(CylinderSpec, 0.15, 0.05, 0.02, 0.03),
+            call(CylinderSpec, 0.15, 0.05, 0.02, 0.02),
+            call(setattr, CylinderSpec(0.15, 0.05, 0.04, 0.02), "bore_diameter", 0.01),
+        ],
+        "P-20": lambda: [
+            named(r"^k0 = -1: must be at least sqrt\(kc\^2 \+ ks\^2\) = 1", CylinderLinkage, -1.0, 0.0, 1.0),
+            call(CylinderLinkage, 1.0, 2.0, 0.5),
+        ],
+        "P-21": lambda: [
+            call(CylinderLinkage, 1.0, 0.5, 0.0),
+            call(CylinderLinkage.from_pins, (0.1, 0.0), (0.1, 0.0)),
+            call(CylinderLinkage.from_pins, (0.1, 0.0), (0.2, 0.0)),
+        ],
+    }
+)
+
+
 # ---- Mechanism -------------------------------------------------------------------------------------
 
 
@@ -534,15 +539,6 @@ def _():
     ]
 
 
-@case("P-32")
-def _():
-    return [
-        call(Mechanism, **parts(roll_limits=(0.1, 0.2, 0.3))),
-        call(M.replace, roll_limits=[0.1]),
-        call(setattr, Mechanism(**parts()), "roll_limits", np.zeros((2, 2))),
-    ]
-
-
 @case("P-33")
 def _():
     m = Mechanism(**parts())
@@ -553,11 +549,6 @@ def _():
         call(setattr, m, "cylinder", 0.15),
         call(setattr, m, "rear_pitch", None),
     ]
-
-
-@case("P-34")
-def _():
-    return [call(M.replace, foo=1), call(M.replace, chain=M.chain, Steer=M.steer)]
 
 
 @case("P-35")
@@ -778,45 +769,6 @@ def _():
     return out
 
 
-@case("P-45")
-def _():
-    return [
-        named(r"^point\[1\]\[1\] = nan", M.point_in_rear, np.array([[0.0, 0, 0], [0, math.nan, 0]]), Z, Z, Z, Z),
-        named(r"^point\[2\] = inf", M.point_in_rear, (0.0, 0.0, math.inf), Z, Z, Z, Z),
-        named(r"^point\[0\] = -inf", M.point_in_world, (-math.inf, 0.0, 0.0), Z, Z, Z, Z),
-        named(
-            r"^rear_pose\[1\]\.z1 = inf",
-            M.forward,
-            Z,
-            Z,
-            Z,
-            Z,
-            rear_pose=np.array([[0.0] * 6, [0, 0, math.inf, 0, 0, 0]]),
-        ),
-        named(r"^rear_pose\.phi1 = nan", M.forward, Z, Z, Z, Z, rear_pose=np.array([0, 0, 0, 0, 0, math.nan])),
-        named(r"^rear_pose\.x1 = nan", M.point_in_world, (0.1, 0, 0), Z, Z, Z, Z, rear_pose=(math.nan, 0, 0, 0, 0, 0)),
-        named(r"^rear_pose\.psi1 = inf", M.frames, Z, Z, Z, Z, rear_pose=(0, 0, 0, math.inf, 0, 0)),
-    ]
-
-
-@case("P-46")
-def _():
-    return [
-        named(r"wrong shape; expected .* shape " + re.escape(str((2, *core))), f, *pre, np.zeros(2), Z, Z, Z, out=o)
-        for f, pre, core in OUT_BATCH
-        for o in (np.zeros(5), np.zeros((3, *core)), np.zeros(core))
-    ]
-
-
-@case("P-47")
-def _():
-    return [
-        named(r"dtype " + str(np.dtype(d)), f, *pre, Z, Z, Z, Z, out=np.zeros(core, dtype=d))
-        for f, pre, core in OUT_BATCH
-        for d in (np.float32, np.int64, np.complex128)
-    ]
-
-
 @case("P-48")
 def _():
     def strided(core):
@@ -836,33 +788,6 @@ def _():
         return a
 
     return [call(f, *pre, Z, Z, Z, Z, out=readonly(core)) for f, pre, core in OUT_BATCH]
-
-
-@case("P-50")
-def _():
-    return [
-        named(r"got " + type(o).__name__, f, *pre, Z, Z, Z, Z, out=o)
-        for f, pre, core in OUT_BATCH
-        for o in ([[0.0] * 4] * 4, 0.0, "out")
-    ]
-
-
-@case("P-51")
-def _():
-    return [
-        named(rf"^threads = {t}:", f, *pre, Z, Z, Z, Z, threads=t)
-        for f, pre, _ in OUT_BATCH
-        for t in (0, -1, 1025, 10**30)
-    ]
-
-
-@case("P-52")
-def _():
-    return [
-        named(r"got " + type(t).__name__, f, *pre, Z, Z, Z, Z, threads=t)
-        for f, pre, _ in OUT_BATCH
-        for t in (2.0, True, "2", np.float64(2))
-    ]
 
 
 @case("P-53")
@@ -925,11 +850,6 @@ def _():
     assert r[1] == M.linkage(Cylinder.rear_pitch).angle(0.17)
 
 
-@case("P-58")
-def _():
-    return [call(M.joint_angles, rear_pitch=0.17, out_of_stroke=p) for p in ("clip", "NaN", "")]
-
-
 @case("P-59")
 def _():
     out = []
@@ -964,90 +884,64 @@ def _():
     ]
 
 
+register(
+    {
+        "P-32": lambda: [
+            call(Mechanism, **parts(roll_limits=(0.1, 0.2, 0.3))),
+            call(M.replace, roll_limits=[0.1]),
+            call(setattr, Mechanism(**parts()), "roll_limits", np.zeros((2, 2))),
+        ],
+        "P-34": lambda: [call(M.replace, foo=1), call(M.replace, chain=M.chain, Steer=M.steer)],
+        "P-45": lambda: [
+            named(r"^point\[1\]\[1\] = nan", M.point_in_rear, np.array([[0.0, 0, 0], [0, math.nan, 0]]), Z, Z, Z, Z),
+            named(r"^point\[2\] = inf", M.point_in_rear, (0.0, 0.0, math.inf), Z, Z, Z, Z),
+            named(r"^point\[0\] = -inf", M.point_in_world, (-math.inf, 0.0, 0.0), Z, Z, Z, Z),
+            named(
+                r"^rear_pose\[1\]\.z1 = inf",
+                M.forward,
+                Z,
+                Z,
+                Z,
+                Z,
+                rear_pose=np.array([[0.0] * 6, [0, 0, math.inf, 0, 0, 0]]),
+            ),
+            named(r"^rear_pose\.phi1 = nan", M.forward, Z, Z, Z, Z, rear_pose=np.array([0, 0, 0, 0, 0, math.nan])),
+            named(
+                r"^rear_pose\.x1 = nan", M.point_in_world, (0.1, 0, 0), Z, Z, Z, Z, rear_pose=(math.nan, 0, 0, 0, 0, 0)
+            ),
+            named(r"^rear_pose\.psi1 = inf", M.frames, Z, Z, Z, Z, rear_pose=(0, 0, 0, math.inf, 0, 0)),
+        ],
+        "P-46": lambda: [
+            named(r"wrong shape; expected .* shape " + re.escape(str((2, *core))), f, *pre, np.zeros(2), Z, Z, Z, out=o)
+            for f, pre, core in OUT_BATCH
+            for o in (np.zeros(5), np.zeros((3, *core)), np.zeros(core))
+        ],
+        "P-47": lambda: [
+            named(r"dtype " + str(np.dtype(d)), f, *pre, Z, Z, Z, Z, out=np.zeros(core, dtype=d))
+            for f, pre, core in OUT_BATCH
+            for d in (np.float32, np.int64, np.complex128)
+        ],
+        "P-50": lambda: [
+            named(r"got " + type(o).__name__, f, *pre, Z, Z, Z, Z, out=o)
+            for f, pre, core in OUT_BATCH
+            for o in ([[0.0] * 4] * 4, 0.0, "out")
+        ],
+        "P-51": lambda: [
+            named(rf"^threads = {t}:", f, *pre, Z, Z, Z, Z, threads=t)
+            for f, pre, _ in OUT_BATCH
+            for t in (0, -1, 1025, 10**30)
+        ],
+        "P-52": lambda: [
+            named(r"got " + type(t).__name__, f, *pre, Z, Z, Z, Z, threads=t)
+            for f, pre, _ in OUT_BATCH
+            for t in (2.0, True, "2", np.float64(2))
+        ],
+        "P-58": lambda: [call(M.joint_angles, rear_pitch=0.17, out_of_stroke=p) for p in ("clip", "NaN", "")],
+    }
+)
+
+
 # ---- inverse kinematics and vehicle level ----------------------------------------------------------
-
-
-@case("P-61")
-def _():
-    return [
-        named(
-            rf"^{n}\[1\] = nan",
-            asmkin.orientation_from_ypr,
-            *[np.array([0.0, math.nan]) if k == i else 0.0 for k in range(3)],
-        )
-        for i, n in enumerate(("yaw", "pitch", "roll"))
-    ] + [
-        named(r"^yaw = inf", asmkin.orientation_from_ypr, math.inf, 0, 0),
-        named(r"^pitch = nan", M.orientation_ik, pitch=math.nan),
-        named(r"^roll\[1\] = -inf", M.orientation_ik, roll=np.array([0.0, -math.inf])),
-        named(r"^R\[0, 0\] = nan", M.orientation_ik, np.full((3, 3), math.nan)),
-        named(r"^R\[0, 0\] = inf", M.orientation_ik, np.diag([math.inf, 1.0, 1.0])),
-    ]
-
-
-@case("P-62")
-def _():
-    return [call(M.orientation_ik, np.eye(4)), call(M.orientation_ik, np.eye(3)[:2]), call(M.orientation_ik, 1.0)]
-
-
-@case("P-63")
-def _():
-    return [
-        call(M.orientation_ik, 2 * np.eye(3)),
-        call(M.orientation_ik, np.zeros((3, 3))),
-        call(M.orientation_ik, np.ones((2, 3, 3))),
-    ]
-
-
-@case("P-64")
-def _():
-    return [call(M.orientation_ik, np.diag([1.0, 1.0, -1.0])), call(M.orientation_ik, -np.eye(3))]
-
-
-@case("P-65")
-def _():
-    return [call(M.orientation_ik), call(M.orientation_ik, policy="rear_only")]
-
-
-@case("P-66")
-def _():
-    return [call(M.orientation_ik, np.eye(3), yaw=0.1), call(M.orientation_ik, np.eye(3), roll=0.0)]
-
-
-@case("P-67")
-def _():
-    return [call(M.orientation_ik, pitch=0.1, policy=p) for p in ("foo", "MAX_MARGIN", "")]
-
-
-@case("P-68")
-def _():
-    return [call(M.orientation_ik, pitch=0.1, policy=p) for p in (3, 1.5, Mode.FLOAT)]
-
-
-@case("P-69")
-def _():
-    return [
-        named(r"needs theta_r", M.orientation_ik, pitch=0.1, policy="fixed_rear"),
-        named(r"only with policy 'fixed_rear'", M.orientation_ik, pitch=0.1, policy="rear_only", theta_r=0.0),
-        named(r"^theta_r = nan", M.orientation_ik, pitch=0.1, theta_r=math.nan),
-        named(r"^theta_r = 3: outside the rear pitch range", M.orientation_ik, pitch=0.1, theta_r=3.0),
-    ]
-
-
-@case("P-70")
-def _():
-    return [
-        call(f, tolerance=t)
-        for f in (lambda **k: M.orientation_ik(pitch=0.1, **k), lambda **k: M.position_ik((1.4, 0.0, 0.0), **k))
-        for t in (0.0, -1.0, 0.2, math.nan, math.inf)
-    ]
-
-
-@case("P-71")
-def _():
-    return [call(M.orientation_ik, pitch=0.1, unreachable=u) for u in ("x", "ignore")] + [
-        call(M.position_ik, (1.4, 0, 0), unreachable="x")
-    ]
 
 
 @case("P-72")
@@ -1075,122 +969,7 @@ def _():
     assert not sol.reachable and sol.residual > 1.0
 
 
-@case("P-74")
-def _():
-    return [
-        named(r"^target\[0\] = nan", M.position_ik, (math.nan, 0.0, 0.0)),
-        named(r"^target\[1\]", M.position_ik, np.array([list(REACHABLE), [0.0, math.inf, 0]])),
-        call(M.position_ik, (math.inf, 0.0, 0.0), unreachable="nearest"),
-    ]
-
-
-@case("P-75")
-def _():
-    return [
-        named(r"^phi = nan", M.turning_radius, math.nan),
-        named(r"^phi\[1\] = nan", M.turning_radius, [0.1, math.nan]),
-        named(r"^phi = inf", M.turning_radius, math.inf, check_limits=False),
-    ]
-
-
-@case("P-76")
-def _():
-    return [
-        named(r"^phi = 1: outside the steer range", M.turning_radius, 1.0),
-        named(r"^phi\[1\] = 1:", M.turning_radius, np.array([0.1, 1.0])),
-    ]
-
-
-@case("P-77")
-def _():
-    return [
-        named(r"^phi = 2:", M.turning_radius, 2.0, check_limits=False),
-        named(r"^phi\[1\] = -1\.6", M.turning_radius, np.array([0.1, -1.6]), check_limits=False),
-        named(r"^phi\[0\] = 1\.6", M.articulated_path, np.linspace(0, 1, 5), np.full(5, 1.6), check_limits=False),
-    ]
-
-
 T5, PHI5 = np.linspace(0.0, 1.0, 5), np.full(5, 0.1)
-
-
-@case("P-78")
-def _():
-    return [
-        named(r"^t\[2\] = 1: must be greater than t\[1\] = 2", M.articulated_path, [0.0, 2.0, 1.0], PHI5[:3]),
-        named(r"^t\[2\] = 1: must be greater", M.articulated_path, [0.0, 1.0, 1.0], PHI5[:3]),
-        named(r"^t\[1\] = nan", M.articulated_path, [0.0, math.nan, 1.0], PHI5[:3]),
-        named(r"^t\[1\] = inf", M.articulated_path, [0.0, math.inf], PHI5[:2]),
-    ]
-
-
-@case("P-79")
-def _():
-    return [
-        named(r"^t: expected a 1-D array, got shape \(2, 2\)", M.articulated_path, np.zeros((2, 2)), PHI5),
-        named(r"^t: expected a 1-D array, got shape \(\)", M.articulated_path, 1.0, PHI5),
-        named(r"^phi: expected a 1-D array", M.articulated_path, T5, 0.1),
-        named(r"^speed: expected a 1-D array", M.articulated_path, T5, PHI5, np.ones((5, 1))),
-        named(r"^start: expected a PlanarPose or \(x, y, heading\)", M.articulated_path, T5, PHI5, start=(0.0, 0.0)),
-    ]
-
-
-@case("P-154")
-def _():
-    return [
-        named(r"^t: 1 samples given, need at least 2", M.articulated_path, [0.0], PHI5[:1]),
-        named(r"^t: 0 samples", M.articulated_path, [], []),
-        named(r"^phi: 3 samples, need one per time \(5\)", M.articulated_path, T5, np.zeros(3)),
-        named(r"^speed: 3 values, need 1 or one per time \(5\)", M.articulated_path, T5, PHI5, np.ones(3)),
-    ]
-
-
-@case("P-155")
-def _():
-    return [
-        call(M.articulated_path, T5, lambda t: np.zeros(3)),
-        call(M.articulated_path, T5, lambda t: np.zeros((5, 2))),
-    ]
-
-
-@case("P-80")
-def _():
-    return [
-        named(r"^phi\[0\] = nan", M.articulated_path, T5, np.full(5, math.nan)),
-        named(r"^phi\[0\] = nan", M.articulated_path, T5, lambda t: np.full(5, math.nan)),
-        named(r"^phi\[0\] = 1: outside the steer range", M.articulated_path, T5, np.full(5, 1.0)),
-        named(r"^speed = nan", M.articulated_path, T5, PHI5, math.nan),
-        named(r"^start\.x = nan", M.articulated_path, T5, PHI5, start=(math.nan, 0.0, 0.0)),
-        named(r"^PlanarPose\.y = inf", PlanarPose, 0.0, math.inf),
-        named(r"^PlanarPose\.heading = nan", PlanarPose, heading=math.nan),
-    ]
-
-
-@case("P-81")
-def _():
-    return [
-        named(r"^substeps = 0: must lie in \[1, 10000\]", M.articulated_path, T5, PHI5, substeps=0),
-        named(r"^substeps = -3:", M.articulated_path, T5, PHI5, substeps=-3),
-        named(r"^substeps = 1000000:", M.articulated_path, T5, PHI5, substeps=10**6),
-        named(r"^substeps = 100000000000000000000:", M.articulated_path, T5, PHI5, substeps=10**20),
-        named(
-            r"^substeps = 20 with 10000000 samples",
-            M.articulated_path,
-            np.linspace(0, 1, 10**7),
-            np.zeros(10**7),
-            substeps=20,
-        ),
-    ]
-
-
-@case("P-82")
-def _():
-    return [
-        call(M.articulated_path, T5, PHI5, substeps=2.5),
-        call(M.articulated_path, T5, PHI5, substeps="10"),
-        call(M.articulated_path, T5, PHI5, substeps=True),
-        call(M.nose_rise, 5.0),
-        call(M.nose_rise, None),
-    ]
 
 
 @case("P-83")
@@ -1210,38 +989,148 @@ def _():
     return [call(M.articulated_path, T5, boom)]
 
 
-@case("P-85")
-def _():
-    return [
-        named(rf"^samples = {n}: must lie in \[2, 1000000\]", M.nose_rise, n)
-        for n in (0, 1, -1, 10**6 + 1, 10**12, 10**30)
-    ]
-
-
-@case("P-86")
-def _():
-    return [
-        named(r"^nose: expected a point \(3,\)", M.nose_rise, 5, nose=(0.0, 0.0)),
-        named(r"^nose: expected a point \(3,\)", M.nose_rise, 5, nose=np.zeros((2, 3))),
-    ]
-
-
-@case("P-156")
-def _():
-    return [
-        named(r"^nose\[0\] = nan", M.nose_rise, 5, nose=(math.nan, 0.0, 0.0)),
-        named(r"^theta_r = nan", M.nose_rise, 5, theta_r=math.nan),
-        named(r"^psi = -inf", M.nose_rise, 5, psi=-math.inf),
-    ]
-
-
-@case("P-157")
-def _():
-    return [
-        named(r"^theta_r = 3: outside the rear pitch range", M.nose_rise, 5, theta_r=3.0),
-        named(r"^phi = 1:", M.nose_rise, 5, phi=1.0),
-        named(r"^psi = 3: outside the roll limits", M.nose_rise, 5, psi=3.0),
-    ]
+register(
+    {
+        "P-61": lambda: (
+            [
+                named(
+                    rf"^{n}\[1\] = nan",
+                    asmkin.orientation_from_ypr,
+                    *[np.array([0.0, math.nan]) if k == i else 0.0 for k in range(3)],
+                )
+                for i, n in enumerate(("yaw", "pitch", "roll"))
+            ]
+            + [
+                named(r"^yaw = inf", asmkin.orientation_from_ypr, math.inf, 0, 0),
+                named(r"^pitch = nan", M.orientation_ik, pitch=math.nan),
+                named(r"^roll\[1\] = -inf", M.orientation_ik, roll=np.array([0.0, -math.inf])),
+                named(r"^R\[0, 0\] = nan", M.orientation_ik, np.full((3, 3), math.nan)),
+                named(r"^R\[0, 0\] = inf", M.orientation_ik, np.diag([math.inf, 1.0, 1.0])),
+            ]
+        ),
+        "P-62": lambda: [
+            call(M.orientation_ik, np.eye(4)),
+            call(M.orientation_ik, np.eye(3)[:2]),
+            call(M.orientation_ik, 1.0),
+        ],
+        "P-63": lambda: [
+            call(M.orientation_ik, 2 * np.eye(3)),
+            call(M.orientation_ik, np.zeros((3, 3))),
+            call(M.orientation_ik, np.ones((2, 3, 3))),
+        ],
+        "P-64": lambda: [call(M.orientation_ik, np.diag([1.0, 1.0, -1.0])), call(M.orientation_ik, -np.eye(3))],
+        "P-65": lambda: [call(M.orientation_ik), call(M.orientation_ik, policy="rear_only")],
+        "P-66": lambda: [call(M.orientation_ik, np.eye(3), yaw=0.1), call(M.orientation_ik, np.eye(3), roll=0.0)],
+        "P-67": lambda: [call(M.orientation_ik, pitch=0.1, policy=p) for p in ("foo", "MAX_MARGIN", "")],
+        "P-68": lambda: [call(M.orientation_ik, pitch=0.1, policy=p) for p in (3, 1.5, Mode.FLOAT)],
+        "P-69": lambda: [
+            named(r"needs theta_r", M.orientation_ik, pitch=0.1, policy="fixed_rear"),
+            named(r"only with policy 'fixed_rear'", M.orientation_ik, pitch=0.1, policy="rear_only", theta_r=0.0),
+            named(r"^theta_r = nan", M.orientation_ik, pitch=0.1, theta_r=math.nan),
+            named(r"^theta_r = 3: outside the rear pitch range", M.orientation_ik, pitch=0.1, theta_r=3.0),
+        ],
+        "P-70": lambda: [
+            call(f, tolerance=t)
+            for f in (lambda **k: M.orientation_ik(pitch=0.1, **k), lambda **k: M.position_ik((1.4, 0.0, 0.0), **k))
+            for t in (0.0, -1.0, 0.2, math.nan, math.inf)
+        ],
+        "P-71": lambda: (
+            [call(M.orientation_ik, pitch=0.1, unreachable=u) for u in ("x", "ignore")]
+            + [call(M.position_ik, (1.4, 0, 0), unreachable="x")]
+        ),
+        "P-74": lambda: [
+            named(r"^target\[0\] = nan", M.position_ik, (math.nan, 0.0, 0.0)),
+            named(r"^target\[1\]", M.position_ik, np.array([list(REACHABLE), [0.0, math.inf, 0]])),
+            call(M.position_ik, (math.inf, 0.0, 0.0), unreachable="nearest"),
+        ],
+        "P-75": lambda: [
+            named(r"^phi = nan", M.turning_radius, math.nan),
+            named(r"^phi\[1\] = nan", M.turning_radius, [0.1, math.nan]),
+            named(r"^phi = inf", M.turning_radius, math.inf, check_limits=False),
+        ],
+        "P-76": lambda: [
+            named(r"^phi = 1: outside the steer range", M.turning_radius, 1.0),
+            named(r"^phi\[1\] = 1:", M.turning_radius, np.array([0.1, 1.0])),
+        ],
+        "P-77": lambda: [
+            named(r"^phi = 2:", M.turning_radius, 2.0, check_limits=False),
+            named(r"^phi\[1\] = -1\.6", M.turning_radius, np.array([0.1, -1.6]), check_limits=False),
+            named(r"^phi\[0\] = 1\.6", M.articulated_path, np.linspace(0, 1, 5), np.full(5, 1.6), check_limits=False),
+        ],
+        "P-78": lambda: [
+            named(r"^t\[2\] = 1: must be greater than t\[1\] = 2", M.articulated_path, [0.0, 2.0, 1.0], PHI5[:3]),
+            named(r"^t\[2\] = 1: must be greater", M.articulated_path, [0.0, 1.0, 1.0], PHI5[:3]),
+            named(r"^t\[1\] = nan", M.articulated_path, [0.0, math.nan, 1.0], PHI5[:3]),
+            named(r"^t\[1\] = inf", M.articulated_path, [0.0, math.inf], PHI5[:2]),
+        ],
+        "P-79": lambda: [
+            named(r"^t: expected a 1-D array, got shape \(2, 2\)", M.articulated_path, np.zeros((2, 2)), PHI5),
+            named(r"^t: expected a 1-D array, got shape \(\)", M.articulated_path, 1.0, PHI5),
+            named(r"^phi: expected a 1-D array", M.articulated_path, T5, 0.1),
+            named(r"^speed: expected a 1-D array", M.articulated_path, T5, PHI5, np.ones((5, 1))),
+            named(
+                r"^start: expected a PlanarPose or \(x, y, heading\)", M.articulated_path, T5, PHI5, start=(0.0, 0.0)
+            ),
+        ],
+        "P-154": lambda: [
+            named(r"^t: 1 samples given, need at least 2", M.articulated_path, [0.0], PHI5[:1]),
+            named(r"^t: 0 samples", M.articulated_path, [], []),
+            named(r"^phi: 3 samples, need one per time \(5\)", M.articulated_path, T5, np.zeros(3)),
+            named(r"^speed: 3 values, need 1 or one per time \(5\)", M.articulated_path, T5, PHI5, np.ones(3)),
+        ],
+        "P-155": lambda: [
+            call(M.articulated_path, T5, lambda t: np.zeros(3)),
+            call(M.articulated_path, T5, lambda t: np.zeros((5, 2))),
+        ],
+        "P-80": lambda: [
+            named(r"^phi\[0\] = nan", M.articulated_path, T5, np.full(5, math.nan)),
+            named(r"^phi\[0\] = nan", M.articulated_path, T5, lambda t: np.full(5, math.nan)),
+            named(r"^phi\[0\] = 1: outside the steer range", M.articulated_path, T5, np.full(5, 1.0)),
+            named(r"^speed = nan", M.articulated_path, T5, PHI5, math.nan),
+            named(r"^start\.x = nan", M.articulated_path, T5, PHI5, start=(math.nan, 0.0, 0.0)),
+            named(r"^PlanarPose\.y = inf", PlanarPose, 0.0, math.inf),
+            named(r"^PlanarPose\.heading = nan", PlanarPose, heading=math.nan),
+        ],
+        "P-81": lambda: [
+            named(r"^substeps = 0: must lie in \[1, 10000\]", M.articulated_path, T5, PHI5, substeps=0),
+            named(r"^substeps = -3:", M.articulated_path, T5, PHI5, substeps=-3),
+            named(r"^substeps = 1000000:", M.articulated_path, T5, PHI5, substeps=10**6),
+            named(r"^substeps = 100000000000000000000:", M.articulated_path, T5, PHI5, substeps=10**20),
+            named(
+                r"^substeps = 20 with 10000000 samples",
+                M.articulated_path,
+                np.linspace(0, 1, 10**7),
+                np.zeros(10**7),
+                substeps=20,
+            ),
+        ],
+        "P-82": lambda: [
+            call(M.articulated_path, T5, PHI5, substeps=2.5),
+            call(M.articulated_path, T5, PHI5, substeps="10"),
+            call(M.articulated_path, T5, PHI5, substeps=True),
+            call(M.nose_rise, 5.0),
+            call(M.nose_rise, None),
+        ],
+        "P-85": lambda: [
+            named(rf"^samples = {n}: must lie in \[2, 1000000\]", M.nose_rise, n)
+            for n in (0, 1, -1, 10**6 + 1, 10**12, 10**30)
+        ],
+        "P-86": lambda: [
+            named(r"^nose: expected a point \(3,\)", M.nose_rise, 5, nose=(0.0, 0.0)),
+            named(r"^nose: expected a point \(3,\)", M.nose_rise, 5, nose=np.zeros((2, 3))),
+        ],
+        "P-156": lambda: [
+            named(r"^nose\[0\] = nan", M.nose_rise, 5, nose=(math.nan, 0.0, 0.0)),
+            named(r"^theta_r = nan", M.nose_rise, 5, theta_r=math.nan),
+            named(r"^psi = -inf", M.nose_rise, 5, psi=-math.inf),
+        ],
+        "P-157": lambda: [
+            named(r"^theta_r = 3: outside the rear pitch range", M.nose_rise, 5, theta_r=3.0),
+            named(r"^phi = 1:", M.nose_rise, 5, phi=1.0),
+            named(r"^psi = 3: outside the roll limits", M.nose_rise, 5, psi=3.0),
+        ],
+    }
+)
 
 
 # ---- workspace -------------------------------------------------------------------------------------
@@ -1262,15 +1151,6 @@ def _():
     return out
 
 
-@case("P-88")
-def _():
-    return [
-        named(rf"^n_steer: expected an integer, got {type(n).__name__}", f, n, 2, 2)
-        for f in WS
-        for n in (2.0, True, "3", None, np.float64(3))
-    ] + [named(r"^threads: expected an integer, got float", f, 2, 2, 2, threads=2.0) for f in WS]
-
-
 @case("P-89")
 def _():
     w = M.workspace(np.int64(3), np.uint8(2), np.int16(2))
@@ -1278,96 +1158,11 @@ def _():
     np.testing.assert_array_equal(w.points, M.workspace(3, 2, 2).points)
 
 
-@case("P-90")
-def _():
-    # Checked before anything is allocated; the message gives the true size, even past 2^64 bytes.
-    return [
-        named(r"would need 56 GB", M.workspace, 1000, 1000, 1000),
-        named(r"would need 5\.6e\+10 GB", M.workspace, 10**6, 10**6, 10**6),
-        named(r"would need", M.workspace, 2**24, 2**24, 2**24, n_roll=2**24),
-        named(r"would need", plotting.fig11_data, n_steer=10**6, n_rear=10**6, n_front=10),
-        named(r"resolution = 1e-09 m needs", M.workspace_voxels, 1e-9, 3, 3, 3),
-        named(r"resolution = 5e-324 m needs inf voxels", M.workspace_voxels, 5e-324, 3, 3, 3),
-    ]
-
-
-@case("P-91")
-def _():
-    return [call(M.workspace_bounds, 10**7, 10**7, 10**7), call(M.workspace_voxels, 0.01, 2**24, 2**24, 2**24)]
-
-
-@case("P-92")
-def _():
-    return [named(r"^resolution = ", M.workspace_voxels, r, 3, 3, 3) for r in (0.0, -0.1, math.nan, math.inf)]
-
-
-@case("P-93")
-def _():
-    return [call(f, 2, 2, 2, by=b) for f in WS for b in ("x", "Cylinder", "")] + [
-        named(r"^by = 'x'", plotting.fig11_data, by="x")
-    ]
-
-
-@case("P-94")
-def _():
-    return [call(f, 2, 2, 2, n_roll=2, roll=r) for f in WS for r in ((-3.0, 0.1), (0.1, -0.1), (-0.1, 3.0))]
-
-
-@case("P-158")
-def _():
-    return [named(r"^roll\[0\] = nan", f, 2, 2, 2, n_roll=2, roll=(math.nan, 0.1)) for f in WS] + [
-        named(r"^roll\[1\] = inf", f, 2, 2, 2, n_roll=2, roll=(-0.1, math.inf)) for f in WS
-    ]
-
-
-@case("P-95")
-def _():
-    return [call(f, 2, 2, 2, roll=r) for f in WS for r in ((0.1,), (0.1, 0.2, 0.3), 0.1)]
-
-
-@case("P-96")
-def _():
-    return [
-        named(rf"^threads = {t}: must be an integer from 1 to 1024", f, 2, 2, 2, threads=t)
-        for f in WS
-        for t in (0, -2, 1025, 10**30)
-    ]
-
-
-@case("P-97")
-def _():
-    return [
-        named(r"wrong shape; expected .* shape \(8, 3\)", M.workspace, 2, 2, 2, out=np.zeros(s))
-        for s in ((5, 3), (8,), (8, 4))
-    ] + [
-        named(r"is not C-contiguous", M.workspace, 2, 2, 2, out=np.zeros((8, 6))[:, ::2]),
-        named(r"is not C-contiguous", M.workspace, 2, 2, 2, out=np.zeros((3, 8)).T),
-    ]
-
-
 @case("P-98")
 def _():
     ro = np.zeros((8, 3))
     ro.setflags(write=False)
     return [named(r"is read-only", M.workspace, 2, 2, 2, out=ro)]
-
-
-@case("P-99")
-def _():
-    return [
-        named(r"dtype float32", M.workspace, 2, 2, 2, out=np.zeros((8, 3), np.float32)),
-        named(r"got list", M.workspace, 2, 2, 2, out=[[0.0] * 3] * 8),
-    ]
-
-
-@case("P-100")
-def _():
-    return [named(rf"got {type(p).__name__}", f, 2, 2, 2, progress=p) for f in WS for p in ("x", 1, 0.5)]
-
-
-@case("P-101")
-def _():
-    return [call(f, 2, 2, 2, progress=lambda fraction: False) for f in WS]
 
 
 @case("P-102")
@@ -1391,17 +1186,70 @@ def _():
     return [call(w.to_csv, 5), call(w.to_npz, None), call(w.to_ply, 1.5)]
 
 
+register(
+    {
+        "P-88": lambda: (
+            [
+                named(rf"^n_steer: expected an integer, got {type(n).__name__}", f, n, 2, 2)
+                for f in WS
+                for n in (2.0, True, "3", None, np.float64(3))
+            ]
+            + [named(r"^threads: expected an integer, got float", f, 2, 2, 2, threads=2.0) for f in WS]
+        ),
+        # Checked before anything is allocated; the message gives the true size, even past 2^64 bytes.
+        "P-90": lambda: [
+            named(r"would need 56 GB", M.workspace, 1000, 1000, 1000),
+            named(r"would need 5\.6e\+10 GB", M.workspace, 10**6, 10**6, 10**6),
+            named(r"would need", M.workspace, 2**24, 2**24, 2**24, n_roll=2**24),
+            named(r"would need", plotting.fig11_data, n_steer=10**6, n_rear=10**6, n_front=10),
+            named(r"resolution = 1e-09 m needs", M.workspace_voxels, 1e-9, 3, 3, 3),
+            named(r"resolution = 5e-324 m needs inf voxels", M.workspace_voxels, 5e-324, 3, 3, 3),
+        ],
+        "P-91": lambda: [
+            call(M.workspace_bounds, 10**7, 10**7, 10**7),
+            call(M.workspace_voxels, 0.01, 2**24, 2**24, 2**24),
+        ],
+        "P-92": lambda: [
+            named(r"^resolution = ", M.workspace_voxels, r, 3, 3, 3) for r in (0.0, -0.1, math.nan, math.inf)
+        ],
+        "P-93": lambda: (
+            [call(f, 2, 2, 2, by=b) for f in WS for b in ("x", "Cylinder", "")]
+            + [named(r"^by = 'x'", plotting.fig11_data, by="x")]
+        ),
+        "P-94": lambda: [
+            call(f, 2, 2, 2, n_roll=2, roll=r) for f in WS for r in ((-3.0, 0.1), (0.1, -0.1), (-0.1, 3.0))
+        ],
+        "P-158": lambda: (
+            [named(r"^roll\[0\] = nan", f, 2, 2, 2, n_roll=2, roll=(math.nan, 0.1)) for f in WS]
+            + [named(r"^roll\[1\] = inf", f, 2, 2, 2, n_roll=2, roll=(-0.1, math.inf)) for f in WS]
+        ),
+        "P-95": lambda: [call(f, 2, 2, 2, roll=r) for f in WS for r in ((0.1,), (0.1, 0.2, 0.3), 0.1)],
+        "P-96": lambda: [
+            named(rf"^threads = {t}: must be an integer from 1 to 1024", f, 2, 2, 2, threads=t)
+            for f in WS
+            for t in (0, -2, 1025, 10**30)
+        ],
+        "P-97": lambda: (
+            [
+                named(r"wrong shape; expected .* shape \(8, 3\)", M.workspace, 2, 2, 2, out=np.zeros(s))
+                for s in ((5, 3), (8,), (8, 4))
+            ]
+            + [
+                named(r"is not C-contiguous", M.workspace, 2, 2, 2, out=np.zeros((8, 6))[:, ::2]),
+                named(r"is not C-contiguous", M.workspace, 2, 2, 2, out=np.zeros((3, 8)).T),
+            ]
+        ),
+        "P-99": lambda: [
+            named(r"dtype float32", M.workspace, 2, 2, 2, out=np.zeros((8, 3), np.float32)),
+            named(r"got list", M.workspace, 2, 2, 2, out=[[0.0] * 3] * 8),
+        ],
+        "P-100": lambda: [named(rf"got {type(p).__name__}", f, 2, 2, 2, progress=p) for f in WS for p in ("x", 1, 0.5)],
+        "P-101": lambda: [call(f, 2, 2, 2, progress=lambda fraction: False) for f in WS],
+    }
+)
+
+
 # ---- modes and transmission ------------------------------------------------------------------------
-
-
-@case("P-105")
-def _():
-    return [
-        named(r"^command\(phi=0\.1\): not allowed in LOCK mode", Articulation(M).command, phi=0.1),
-        named(r"not allowed in FLOAT mode", Articulation(M, Mode.FLOAT).command, theta_f=0.1),
-        named(r"^impose\(phi=0\.1\): not allowed in LOCK mode", Articulation(M).impose, phi=0.1),
-        named(r"not allowed in ACTIVE mode", Articulation(M, Mode.ACTIVE).impose, theta_r=0.1),
-    ]
 
 
 @case("P-106")
@@ -1485,54 +1333,11 @@ def _():
     return out
 
 
-@case("P-112")
-def _():
-    return [
-        named(r"^angle = 3: outside the steer \(phi\) range", asmkin.cylinder_speed, M, Cylinder.steer_right, 3.0, 1.0),
-        named(r"^angle\[1\] = 3:", asmkin.joint_rate, M, Cylinder.steer_left, np.array([0.1, 3.0]), 1.0),
-        named(r"^angle = -1:", asmkin.joint_torque, M, Cylinder.front_pitch, -1.0, 1.0),
-        named(r"^phi = 3:", asmkin.steer_torque, M, 3.0, 1.0, 1.0),
-        named(r"^angle = 1:", asmkin.pressure_torque, MD, Joint.theta_r, 1.0, 1e5),
-    ]
-
-
 @case("P-113")
 def _():
     L = M.linkage(Cylinder.steer_right)
     return [
         named(r"dead centre", asmkin.joint_rate, M, Cylinder.steer_right, L.max_length_angle(), 1.0, check_limits=False)
-    ]
-
-
-@case("P-114")
-def _():
-    return [
-        named(r"^joint = psi: the roll is passive", asmkin.pressure_torque, MD, Joint.psi, 0.0, 1e5),
-        named(r"^joint = psi", asmkin.pressure_torque, MD, Joint.psi, np.zeros(3), 1e5),
-    ]
-
-
-@case("P-159")
-def _():
-    return [
-        named(r"^pressure = -1e\+05: must be >= 0", asmkin.pressure_torque, MD, Joint.phi, 0.0, -1e5),
-        named(r"^pressure\[1\] = -1:", asmkin.pressure_torque, MD, Joint.phi, 0.0, np.array([0.0, -1.0])),
-    ]
-
-
-@case("P-115")
-def _():
-    return [
-        named(rf"^direction = {d}: must be \+1", asmkin.pressure_torque, MD, Joint.phi, 0.0, 1e5, v)
-        for v, d in ((0, "0"), (0.5, "0.5"), (2, "2"), (-1.5, "-1.5"))
-    ]
-
-
-@case("P-116")
-def _():
-    return [
-        call(transmission_plot.transmission_data, MD),
-        call(transmission_plot.transmission_data, MD, pressure=1.0, force=1.0),
     ]
 
 
@@ -1562,17 +1367,46 @@ def _():
     ]
 
 
+register(
+    {
+        "P-105": lambda: [
+            named(r"^command\(phi=0\.1\): not allowed in LOCK mode", Articulation(M).command, phi=0.1),
+            named(r"not allowed in FLOAT mode", Articulation(M, Mode.FLOAT).command, theta_f=0.1),
+            named(r"^impose\(phi=0\.1\): not allowed in LOCK mode", Articulation(M).impose, phi=0.1),
+            named(r"not allowed in ACTIVE mode", Articulation(M, Mode.ACTIVE).impose, theta_r=0.1),
+        ],
+        "P-112": lambda: [
+            named(
+                r"^angle = 3: outside the steer \(phi\) range", asmkin.cylinder_speed, M, Cylinder.steer_right, 3.0, 1.0
+            ),
+            named(r"^angle\[1\] = 3:", asmkin.joint_rate, M, Cylinder.steer_left, np.array([0.1, 3.0]), 1.0),
+            named(r"^angle = -1:", asmkin.joint_torque, M, Cylinder.front_pitch, -1.0, 1.0),
+            named(r"^phi = 3:", asmkin.steer_torque, M, 3.0, 1.0, 1.0),
+            named(r"^angle = 1:", asmkin.pressure_torque, MD, Joint.theta_r, 1.0, 1e5),
+        ],
+        "P-114": lambda: [
+            named(r"^joint = psi: the roll is passive", asmkin.pressure_torque, MD, Joint.psi, 0.0, 1e5),
+            named(r"^joint = psi", asmkin.pressure_torque, MD, Joint.psi, np.zeros(3), 1e5),
+        ],
+        "P-159": lambda: [
+            named(r"^pressure = -1e\+05: must be >= 0", asmkin.pressure_torque, MD, Joint.phi, 0.0, -1e5),
+            named(r"^pressure\[1\] = -1:", asmkin.pressure_torque, MD, Joint.phi, 0.0, np.array([0.0, -1.0])),
+        ],
+        "P-115": lambda: [
+            named(rf"^direction = {d}: must be \+1", asmkin.pressure_torque, MD, Joint.phi, 0.0, 1e5, v)
+            for v, d in ((0, "0"), (0.5, "0.5"), (2, "2"), (-1.5, "-1.5"))
+        ],
+        "P-116": lambda: [
+            call(transmission_plot.transmission_data, MD),
+            call(transmission_plot.transmission_data, MD, pressure=1.0, force=1.0),
+        ],
+    }
+)
+
+
 # ---- design ----------------------------------------------------------------------------------------
 
 NOMINAL = design.pin_dimensions(M)
-
-
-@case("P-119")
-def _():
-    return [call(design.with_pin_dimensions, M, np.ones(n)) for n in (5, 13)] + [
-        call(design.with_pin_dimensions, M, np.ones((2, 12))),
-        call(design.perturbed_pin_dimensions, np.ones(11), 0.0),
-    ]
 
 
 @case("P-120")
@@ -1604,16 +1438,6 @@ def _():
     ]
 
 
-@case("P-166")
-def _():
-    return [call(design.joint_range, [], M.cylinder), call(design.joint_range, (), M.cylinder)]
-
-
-@case("P-122")
-def _():
-    return [call(design.joint_range, [(Cylinder.steer_right, CylinderLinkage(1.0, 0.0, 0.1))], M.cylinder)]
-
-
 @case("P-123")
 def _():
     f, g = design.perturbed_pin_dimensions, design.monte_carlo_ranges
@@ -1621,19 +1445,6 @@ def _():
     for t in (math.nan, -1e-4, math.inf):
         out += [call(f, NOMINAL, t), call(g, M, t, samples=2), call(f, NOMINAL, {"rear_pitch.de": t})]
     return out
-
-
-@case("P-124")
-def _():
-    return [
-        named(
-            r"^tolerances\[steer\.ab\] = 1: must be less than the nominal dimension 0\.1 m",
-            design.perturbed_pin_dimensions,
-            NOMINAL,
-            1.0,
-        ),
-        call(design.monte_carlo_ranges, M, {"front_pitch.ad": 10.0}, samples=2),
-    ]
 
 
 @case("P-125")
@@ -1755,40 +1566,6 @@ def _():
 RS = design.range_sensitivity(M)
 
 
-@case("P-133")
-def _():
-    return [
-        named(r"^\"joint 'x': must be one of steer, rear_pitch, front_pitch", RS.__getitem__, ("x", "lo")),
-        named(r"^\"end 'mid'", RS.__getitem__, ("steer", "mid")),
-        named(r"^\"dimension 'foo'", RS.__getitem__, ("steer", "lo", "foo")),
-    ]
-
-
-@case("P-160")
-def _():
-    return [call(RS.__getitem__, k) for k in (1, "steer", ("steer",), ("steer", "lo", "steer.ab", 0))]
-
-
-@case("P-134")
-def _():
-    return [
-        named(r"^sigma = .*: must be non-negative and finite", RS.linear_std, v) for v in (-1.0, math.nan, math.inf)
-    ] + [named(r"^sigma: expected a number or 12 values", RS.linear_std, np.ones(n)) for n in (3, 13)]
-
-
-@case("P-161")
-def _():
-    return [
-        call(design.RangeSensitivity, np.ones(3), M.joint_ranges()),
-        call(design.RangeSensitivity, np.ones((3, 2, 11)), None),
-    ]
-
-
-@case("P-135")
-def _():
-    return [named(r"^sigma: expected real numbers", RS.linear_std, v) for v in ("a", 1j, np.ones(12, bool), None)]
-
-
 @case("P-136")
 def _():
     mc = design.monte_carlo_ranges(M, 1e-4, samples=4)
@@ -1805,6 +1582,52 @@ def _():
     return [
         named(rf"^bins = {b!r}: must be an integer in \[1, 10000\]", mc.plot, bins=b) for b in (0, 10**5, 2.5, True)
     ]
+
+
+register(
+    {
+        "P-119": lambda: (
+            [call(design.with_pin_dimensions, M, np.ones(n)) for n in (5, 13)]
+            + [
+                call(design.with_pin_dimensions, M, np.ones((2, 12))),
+                call(design.perturbed_pin_dimensions, np.ones(11), 0.0),
+            ]
+        ),
+        "P-166": lambda: [call(design.joint_range, [], M.cylinder), call(design.joint_range, (), M.cylinder)],
+        "P-122": lambda: [
+            call(design.joint_range, [(Cylinder.steer_right, CylinderLinkage(1.0, 0.0, 0.1))], M.cylinder)
+        ],
+        "P-124": lambda: [
+            named(
+                r"^tolerances\[steer\.ab\] = 1: must be less than the nominal dimension 0\.1 m",
+                design.perturbed_pin_dimensions,
+                NOMINAL,
+                1.0,
+            ),
+            call(design.monte_carlo_ranges, M, {"front_pitch.ad": 10.0}, samples=2),
+        ],
+        "P-133": lambda: [
+            named(r"^\"joint 'x': must be one of steer, rear_pitch, front_pitch", RS.__getitem__, ("x", "lo")),
+            named(r"^\"end 'mid'", RS.__getitem__, ("steer", "mid")),
+            named(r"^\"dimension 'foo'", RS.__getitem__, ("steer", "lo", "foo")),
+        ],
+        "P-160": lambda: [call(RS.__getitem__, k) for k in (1, "steer", ("steer",), ("steer", "lo", "steer.ab", 0))],
+        "P-134": lambda: (
+            [
+                named(r"^sigma = .*: must be non-negative and finite", RS.linear_std, v)
+                for v in (-1.0, math.nan, math.inf)
+            ]
+            + [named(r"^sigma: expected a number or 12 values", RS.linear_std, np.ones(n)) for n in (3, 13)]
+        ),
+        "P-161": lambda: [
+            call(design.RangeSensitivity, np.ones(3), M.joint_ranges()),
+            call(design.RangeSensitivity, np.ones((3, 2, 11)), None),
+        ],
+        "P-135": lambda: [
+            named(r"^sigma: expected real numbers", RS.linear_std, v) for v in ("a", 1j, np.ones(12, bool), None)
+        ],
+    }
+)
 
 
 # ---- paper -----------------------------------------------------------------------------------------
@@ -1843,14 +1666,16 @@ def _():
     return out
 
 
-@case("P-139")
-def _():
-    return [
-        named(rf"^{arg}: expected real numbers", f, g, b)
-        for f, g, arg in paper_functions()
-        if arg
-        for b in (1j, np.array([True]), "0.1")
-    ]
+register(
+    {
+        "P-139": lambda: [
+            named(rf"^{arg}: expected real numbers", f, g, b)
+            for f, g, arg in paper_functions()
+            if arg
+            for b in (1j, np.array([True]), "0.1")
+        ],
+    }
+)
 
 
 # ---- plotting, reproduce, command line -------------------------------------------------------------
@@ -1858,27 +1683,11 @@ def _():
 DATA = (plotting.fig08_data, plotting.fig09_data, plotting.fig10_data)
 
 
-@case("P-140")
-def _():
-    return [
-        named(r"n must be an integer from 3 to 1000000, got", f, n=n)
-        for f in DATA
-        for n in (2, 0, -1, 5.5, math.nan, math.inf, 10**12, "5", True, None)
-    ]
-
-
 @case("P-141")
 def _():
     for f in DATA:
         np.testing.assert_array_equal(f(M, n=np.int64(7)).elongation, f(M, n=7).elongation)
         np.testing.assert_array_equal(f(M, n=7.0).elongation, f(M, n=7).elongation)
-
-
-@case("P-142")
-def _():
-    return [
-        named(r"^m: expected an asmkin\.Mechanism or None, got str", f, "m") for f in (*DATA, plotting.fig11_data)
-    ] + [named(r"^m: expected", plotting.save_figures, tempfile.mkdtemp(), "m", stems=["fig08_steer"])]
 
 
 @case("P-143")
@@ -1911,14 +1720,6 @@ def _():
     ]
 
 
-@case("P-162")
-def _():
-    return [
-        call(plotting.chord_deviation, np.zeros(3), np.arange(3.0)),
-        call(plotting.chord_deviation, [1.0, 2.0, 1.0], [0.0, 1.0, 2.0]),
-    ]
-
-
 @case("P-145")
 def _():
     d = plotting.fig11_data(n_steer=3, n_rear=3, n_front=3)
@@ -1934,11 +1735,6 @@ def _():
     ]
 
 
-@case("P-146")
-def _():
-    return [named(r"^unknown figure\(s\) \['fig99'\]", plotting.save_figures, tempfile.mkdtemp(), stems=["fig99"])]
-
-
 @case("P-147")
 def _():
     with tempfile.NamedTemporaryFile(delete=False) as f:
@@ -1947,25 +1743,6 @@ def _():
         call(plotting.save_figures, f.name, stems=["fig08_steer"]),
         call(reproduce.write_tables, reproduce.range_table(M), Path(f.name)),
     ]
-
-
-@case("P-148")
-def _():
-    return [
-        named(r"^path: expected a VehiclePath", asmkin.plot_path, "x"),
-        named(r"^rise: expected a NoseRise", asmkin.plot_nose_rise, 1),
-        named(r"^path: expected a VehiclePath", asmkin.plot_path, tuple(M.articulated_path(T5, PHI5))),
-    ]
-
-
-@case("P-149")
-def _():
-    return [call(reproduce.range_table, "m"), call(reproduce.range_table, None)]
-
-
-@case("P-163")
-def _():
-    return [call(reproduce.format_markdown, [])]
 
 
 @case("P-150")
@@ -2003,9 +1780,34 @@ def _():
     assert status == 2 and err == "asmkin reproduce: --out '': give a directory\n" and "wrote" not in out
 
 
-@case("P-153")
-def _():
-    return [call(run_cli, "nope"), call(run_cli), call(run_cli, "reproduce", "--figures")]
+register(
+    {
+        "P-140": lambda: [
+            named(r"n must be an integer from 3 to 1000000, got", f, n=n)
+            for f in DATA
+            for n in (2, 0, -1, 5.5, math.nan, math.inf, 10**12, "5", True, None)
+        ],
+        "P-142": lambda: (
+            [named(r"^m: expected an asmkin\.Mechanism or None, got str", f, "m") for f in (*DATA, plotting.fig11_data)]
+            + [named(r"^m: expected", plotting.save_figures, tempfile.mkdtemp(), "m", stems=["fig08_steer"])]
+        ),
+        "P-162": lambda: [
+            call(plotting.chord_deviation, np.zeros(3), np.arange(3.0)),
+            call(plotting.chord_deviation, [1.0, 2.0, 1.0], [0.0, 1.0, 2.0]),
+        ],
+        "P-146": lambda: [
+            named(r"^unknown figure\(s\) \['fig99'\]", plotting.save_figures, tempfile.mkdtemp(), stems=["fig99"])
+        ],
+        "P-148": lambda: [
+            named(r"^path: expected a VehiclePath", asmkin.plot_path, "x"),
+            named(r"^rise: expected a NoseRise", asmkin.plot_nose_rise, 1),
+            named(r"^path: expected a VehiclePath", asmkin.plot_path, tuple(M.articulated_path(T5, PHI5))),
+        ],
+        "P-149": lambda: [call(reproduce.range_table, "m"), call(reproduce.range_table, None)],
+        "P-163": lambda: [call(reproduce.format_markdown, [])],
+        "P-153": lambda: [call(run_cli, "nope"), call(run_cli), call(run_cli, "reproduce", "--figures")],
+    }
+)
 
 
 # ---- the tests -------------------------------------------------------------------------------------
