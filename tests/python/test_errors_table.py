@@ -151,6 +151,25 @@ def assigned(make, fields, bad):
     return [named(rf"^{cls}\.{f} = ", setattr, make(), f, v) for f in fields for v in bad]
 
 
+def value_types(row_id, good, bad, prefixed=True):
+    """For each class the row names, its fields the row names (`Class.field`) set to each bad value, at
+    construction (the others `good`: one value for all, or a sequence) and by assignment. Assignment names
+    Class.field; construction too, or (prefixed False) the field after a prefix of its own.
+    """
+    fields = {}
+    for name in re.findall(r"`([^`]+)`", ROWS[row_id][0]):
+        cls, _, field = name.partition(".")
+        fields.setdefault(getattr(asmkin, cls), []).extend([field] if field else [])
+    out = []
+    for cls, names in fields.items():
+        declared = params(cls.__init__)
+        args = [good] * len(declared) if isinstance(good, float) else list(good)
+        prefix = f"{cls.__name__}." if prefixed else ""
+        out += each(cls, args, bad, {declared.index(f): prefix + f for f in names}, "{name} = ")
+        out += assigned(lambda cls=cls: cls(*args), names, bad)
+    return out
+
+
 def params(f):
     """The parameter names of a bound function, from the signature line pybind11 writes into its docstring."""
     return [n for n in re.findall(r"[(,]\s*(\w+):", f.__doc__.splitlines()[0]) if n != "self"]
@@ -195,22 +214,6 @@ def every_batch(value, position=0, **kwargs):
 
 
 # ---- transforms and chain --------------------------------------------------------------------------
-
-
-@case("P-6")
-def _():
-    c, q = M.chain, JointAngles()
-    bad = ((1.0, 2.0), np.zeros(7), np.zeros((2, 6)))
-    return [
-        call(f, *a, pose)
-        for pose in bad
-        for f, a in (
-            (asmkin.T_0_1, ()),
-            (asmkin.forward, (c, q)),
-            (asmkin.frames, (c, q)),
-            (asmkin.point_in_world, (c, q, (0.1, 0, 0))),
-        )
-    ]
 
 
 @case("P-12")
@@ -270,14 +273,6 @@ def _():
     ]
 
 
-@case("P-13")
-def _():
-    c, q = M.chain, JointAngles()
-    out = [named(r"point", asmkin.point_in_rear, c, q, (v, 0.0, 0.0)) for v in NON_FINITE]
-    out += [named(r"point", asmkin.point_in_world, c, q, (0.0, 0.0, v)) for v in NON_FINITE]
-    return out
-
-
 register(
     {
         "P-1": lambda: [named(rf"^angle = {v}: must be finite", asmkin.rot, "x", v) for v in NON_FINITE],
@@ -302,61 +297,34 @@ register(
         "P-8": lambda: (
             [call(asmkin.T_0_1, np.zeros(6, dtype=d)) for d in (bool, complex, object)] + [call(asmkin.T_0_1, "abcdef")]
         ),
-        "P-9": lambda: (
-            [c for field in POSE for c in each(RearPose, (), NON_FINITE, {field: field}, r"{name} = ")]
-            + assigned(RearPose, POSE, (math.nan,))
-        ),
-        "P-10": lambda: (
-            each(ChainLengths, [0.5] * 4, POSITIVE_BAD, [f"ChainLengths.l{k}" for k in range(1, 5)], r"{name} = ")
-            + assigned(lambda: ChainLengths(0.5, 0.5, 0.5, 0.5), ("l1", "l2", "l3", "l4"), POSITIVE_BAD)
-        ),
-        "P-11": lambda: (
-            each(JointAngles, (), NON_FINITE, {a: a for a in ANGLES}, r"{name} = ")
-            + assigned(JointAngles, ANGLES, NON_FINITE)
+        "P-9": lambda: value_types("P-9", 0.0, NON_FINITE, prefixed=False),
+        "P-10": lambda: value_types("P-10", 0.5, POSITIVE_BAD),
+        "P-11": lambda: value_types("P-11", 0.0, NON_FINITE, prefixed=False),
+    }
+)
+
+
+register(
+    {
+        "P-6": lambda: [
+            call(f, *a, pose)
+            for pose in ((1.0, 2.0), np.zeros(7), np.zeros((2, 6)))
+            for f, a in (
+                (asmkin.T_0_1, ()),
+                (asmkin.forward, (M.chain, JointAngles())),
+                (asmkin.frames, (M.chain, JointAngles())),
+                (asmkin.point_in_world, (M.chain, JointAngles(), (0.1, 0, 0))),
+            )
+        ],
+        "P-13": lambda: (
+            [named(r"point", asmkin.point_in_rear, M.chain, JointAngles(), (v, 0.0, 0.0)) for v in NON_FINITE]
+            + [named(r"point", asmkin.point_in_world, M.chain, JointAngles(), (0.0, 0.0, v)) for v in NON_FINITE]
         ),
     }
 )
 
 
 # ---- cylinder type and linkages --------------------------------------------------------------------
-
-
-@case("P-14")
-def _():
-    out = []
-    for v in (0.0, -0.1, math.nan, math.inf):
-        out += [
-            named(r"CylinderSpec\.retracted_length = ", CylinderSpec, v, 0.05),
-            named(r"CylinderSpec\.stroke = ", CylinderSpec, 0.15, v),
-            named(r"^CylinderSpec\.retracted_length = ", setattr, CylinderSpec(0.15, 0.05), "retracted_length", v),
-            named(r"^CylinderSpec\.stroke = ", setattr, CylinderSpec(0.15, 0.05), "stroke", v),
-            named(r"CylinderSpec\.bore_diameter = ", CylinderSpec, 0.15, 0.05, v, 0.01),
-        ]
-    return out
-
-
-@case("P-15")
-def _():
-    spec = CylinderSpec(0.15, 0.05, 0.04, 0.02)
-    return [
-        call(CylinderSpec, 0.15, 0.05, 0.04),
-        call(CylinderSpec, 0.15, 0.05, None, 0.02),
-        call(setattr, spec, "rod_diameter", None),
-        call(setattr, CylinderSpec(0.15, 0.05), "bore_diameter", 0.04),
-    ]
-
-
-@case("P-17")
-def _():
-    plain = CylinderSpec(0.15, 0.05)
-    return [
-        call(getattr, plain, "piston_area"),
-        call(getattr, plain, "annulus_area"),
-        call(asmkin.displaced_volume, plain, 0.01),
-        call(asmkin.cylinder_force, plain, 1e5, 0.0),
-        call(asmkin.pressure_torque, M, Joint.phi, 0.0, 1e5),
-        call(transmission_plot.transmission_data, M, pressure=1e5),
-    ]
 
 
 @case("P-18")
@@ -367,96 +335,7 @@ def _():
     assert spec.contains(spec.min_length) and r.contains(r.hi)  # the ends are inside, so False above is the NaN
 
 
-@case("P-19")
-def _():
-    out = []
-    for k in range(3):
-        for v in NON_FINITE:
-            args = [1.0, 0.1, 0.1]
-            args[k] = v
-            out.append(named(rf"^{('k0', 'kc', 'ks')[k]} = ", CylinderLinkage, *args))
-    out += [
-        named(r"fixed_pin", CylinderLinkage.from_pins, (math.nan, 0.0), (0.0, 0.1)),
-        named(r"moving_pin", CylinderLinkage.from_pins, (0.1, 0.0), (0.0, math.inf)),
-    ]
-    return out
-
-
-LINKAGE_METHODS = (
-    ("length", "theta", 0.1),
-    ("length_squared", "theta", 0.1),
-    ("moment_arm", "theta", 0.1),
-    ("angle", "length", 0.17),
-)
-
-
-@case("P-22")
-def _():
-    L = M.linkage(Cylinder.steer_right)
-    out = []
-    for method, arg, ok in LINKAGE_METHODS:
-        for v in NON_FINITE:
-            out.append(named(rf"^{arg} = {v}: must be finite", getattr(L, method), v))
-            out.append(named(rf"^{arg}\[1\] = {v}: must be finite", getattr(L, method), np.array([ok, v])))
-    return out
-
-
-@case("P-23")
-def _():
-    L = M.linkage(Cylinder.front_pitch)
-    bad = (np.array([True]), np.array([1j]), np.array([0.1], dtype=object), "0.1", None)
-    return [
-        named(rf"^{arg}: expected real numbers", getattr(L, method), b)
-        for method, arg, _ in LINKAGE_METHODS
-        for b in bad
-    ]
-
-
-@case("P-24")
-def _():
-    L = M.linkage(Cylinder.steer_right)
-    return [
-        named(r"^length = 10:", L.angle, 10.0),
-        named(r"^length\[1\] = ", L.angle, np.array([0.17, L.min_length() / 2])),
-        call(L.angle, L.max_length() * (1 + 1e-9)),
-        call(L.angle, 1e300),
-    ]
-
-
-@case("P-25")
-def _():
-    L = M.linkage(Cylinder.steer_right)
-    return [named(r"^length = -0\.1", L.angle, -0.1), named(r"^length\[0\] = -1", L.angle, np.array([-1.0, 0.17]))]
-
-
-@case("P-26")
-def _():
-    makers = (
-        (SteerGeometry, 4, ("ab", "cd", "ge", "gf")),
-        (RearPitchGeometry, 5, ("ab", "af", "bc", "cd", "de")),
-        (FrontPitchGeometry, 3, ("ab", "bc", "ad")),
-    )
-    out = []
-    for cls, n, fields in makers:
-        for k, field in enumerate(fields):
-            for v in (0.0, -0.1, math.nan, math.inf):
-                args = [0.1] * n
-                args[k] = v
-                out.append(named(rf"{cls.__name__}\.{field} = ", cls, *args))
-                out.append(named(rf"^{cls.__name__}\.{field} = ", setattr, cls(*[0.1] * n), field, v))
-    return out
-
-
-@case("P-27")
-def _():
-    bad = ((0.1, 0.5), (-0.5, -0.1), (-4.0, 0.5), (-0.5, 4.0), (math.nan, 0.5), (-0.5, math.inf))
-    return [call(RollLimits, *b) for b in bad]
-
-
-@case("P-28")
-def _():
-    r = M.joint_ranges().steer
-    return [call(r.__getitem__, i) for i in (2, -3, 10**6)] + [call(M.roll_limits.__getitem__, i) for i in (2, -3)]
+STEER_RIGHT, FRONT_PITCH = M.linkage(Cylinder.steer_right), M.linkage(Cylinder.front_pitch)
 
 
 @case("P-29")
@@ -498,6 +377,69 @@ register(
             call(CylinderLinkage.from_pins, (0.1, 0.0), (0.1, 0.0)),
             call(CylinderLinkage.from_pins, (0.1, 0.0), (0.2, 0.0)),
         ],
+    }
+)
+
+
+register(
+    {
+        "P-14": lambda: (
+            value_types("P-14", (0.15, 0.05), POSITIVE_BAD)
+            + [named(r"CylinderSpec\.bore_diameter = ", CylinderSpec, 0.15, 0.05, v, 0.01) for v in POSITIVE_BAD]
+        ),
+        "P-15": lambda: [
+            call(CylinderSpec, 0.15, 0.05, 0.04),
+            call(CylinderSpec, 0.15, 0.05, None, 0.02),
+            call(setattr, CylinderSpec(0.15, 0.05, 0.04, 0.02), "rod_diameter", None),
+            call(setattr, CylinderSpec(0.15, 0.05), "bore_diameter", 0.04),
+        ],
+        "P-17": lambda: [
+            call(getattr, CylinderSpec(0.15, 0.05), "piston_area"),
+            call(getattr, CylinderSpec(0.15, 0.05), "annulus_area"),
+            call(asmkin.displaced_volume, CylinderSpec(0.15, 0.05), 0.01),
+            call(asmkin.cylinder_force, CylinderSpec(0.15, 0.05), 1e5, 0.0),
+            call(asmkin.pressure_torque, M, Joint.phi, 0.0, 1e5),
+            call(transmission_plot.transmission_data, M, pressure=1e5),
+        ],
+        "P-19": lambda: (
+            each(CylinderLinkage, (1.0, 0.1, 0.1), NON_FINITE, params(CylinderLinkage.__init__))
+            + [
+                named(r"fixed_pin", CylinderLinkage.from_pins, (math.nan, 0.0), (0.0, 0.1)),
+                named(r"moving_pin", CylinderLinkage.from_pins, (0.1, 0.0), (0.0, math.inf)),
+            ]
+        ),
+        # Each method's argument, named as its signature names it, as a scalar and as element [1] (0.17: an angle
+        # and a length inside the stroke).
+        "P-22": lambda: [
+            named(rf"^{params(f)[0]}{index} = {v}: must be finite", f, x)
+            for f in entry_points("P-22", STEER_RIGHT)
+            for v in NON_FINITE
+            for index, x in (("", v), (r"\[1\]", np.array([0.17, v])))
+        ],
+        "P-23": lambda: [
+            named(rf"^{params(f)[0]}: expected real numbers", f, b)
+            for f in entry_points("P-23", FRONT_PITCH)
+            for b in (np.array([True]), np.array([1j]), np.array([0.1], dtype=object), "0.1", None)
+        ],
+        "P-24": lambda: [
+            named(r"^length = 10:", STEER_RIGHT.angle, 10.0),
+            named(r"^length\[1\] = ", STEER_RIGHT.angle, np.array([0.17, STEER_RIGHT.min_length() / 2])),
+            call(STEER_RIGHT.angle, STEER_RIGHT.max_length() * (1 + 1e-9)),
+            call(STEER_RIGHT.angle, 1e300),
+        ],
+        "P-25": lambda: [
+            named(r"^length = -0\.1", STEER_RIGHT.angle, -0.1),
+            named(r"^length\[0\] = -1", STEER_RIGHT.angle, np.array([-1.0, 0.17])),
+        ],
+        "P-26": lambda: value_types("P-26", 0.1, POSITIVE_BAD),
+        "P-27": lambda: [
+            call(RollLimits, *b)
+            for b in ((0.1, 0.5), (-0.5, -0.1), (-4.0, 0.5), (-0.5, 4.0), (math.nan, 0.5), (-0.5, math.inf))
+        ],
+        "P-28": lambda: (
+            [call(M.joint_ranges().steer.__getitem__, i) for i in (2, -3, 10**6)]
+            + [call(M.roll_limits.__getitem__, i) for i in (2, -3)]
+        ),
     }
 )
 
