@@ -792,24 +792,6 @@ def _():
     assert r[1] == M.linkage(Cylinder.rear_pitch).angle(0.17)
 
 
-@case("P-59")
-def _():
-    out = []
-    for n in ("steer_right", "steer_left", "rear_pitch", "front_pitch"):
-        for v in NON_FINITE:
-            out.append(named(rf"^{n} = ", M.joint_angles, **{n: v}))
-            out.append(named(rf"^{n}\[1\] = ", M.joint_angles, **{n: np.array([0.17, v])}))
-    out.append(
-        named(
-            r"^steer_left\[1\] = nan",
-            M.joint_angles,
-            steer_right=np.full(2, 0.1711724276862369),
-            steer_left=np.array([0.1711724276862369, math.nan]),
-        )
-    )
-    return out
-
-
 @case("P-60")
 def _():
     # Both lengths inside the stroke and the steer range, but of phi = 0.1 and phi = -0.1.
@@ -879,6 +861,28 @@ register(
             for t in (2.0, True, "2", np.float64(2))
         ],
         "P-58": lambda: [call(M.joint_angles, rear_pitch=0.17, out_of_stroke=p) for p in ("clip", "NaN", "")],
+    }
+)
+
+
+register(
+    {
+        "P-59": lambda: (
+            [
+                c
+                for n in params(M.joint_angles)[:4]
+                for c in each(M.joint_angles, (), NON_FINITE, {n: n})
+                + each(M.joint_angles, (), [np.array([0.17, v]) for v in NON_FINITE], {n: n}, r"^{name}\[1\] = ")
+            ]
+            + [
+                named(
+                    r"^steer_left\[1\] = nan",
+                    M.joint_angles,
+                    steer_right=np.full(2, 0.1711724276862369),
+                    steer_left=np.array([0.1711724276862369, math.nan]),
+                )
+            ]
+        ),
     }
 )
 
@@ -1080,19 +1084,6 @@ register(
 WS = (M.workspace, M.workspace_bounds, lambda *a, **k: M.workspace_voxels(0.05, *a, **k))
 
 
-@case("P-87")
-def _():
-    out = []
-    for f in WS:
-        for k, name in enumerate(("n_steer", "n_rear", "n_front")):
-            for n in (0, -1, 2**24 + 1, 10**30):
-                args = [2, 2, 2]
-                args[k] = n
-                out.append(named(rf"^{name} = {n}: must be an integer from 1 to 16777216", f, *args))
-        out.append(named(r"^n_roll = 0:", f, 2, 2, 2, n_roll=0))
-    return out
-
-
 @case("P-89")
 def _():
     w = M.workspace(np.int64(3), np.uint8(2), np.int16(2))
@@ -1191,6 +1182,24 @@ register(
 )
 
 
+register(
+    {
+        "P-87": lambda: [
+            c
+            for f in WS
+            for c in each(
+                f,
+                (2, 2, 2),
+                (0, -1, 2**24 + 1, 10**30),
+                ("n_steer", "n_rear", "n_front"),
+                r"^{name} = {value}: must be an integer from 1 to 16777216",
+            )
+            + [named(r"^n_roll = 0:", f, 2, 2, 2, n_roll=0)]
+        ],
+    }
+)
+
+
 # ---- modes and transmission ------------------------------------------------------------------------
 
 
@@ -1202,20 +1211,6 @@ def _():
         named(r"no motion given", a.impose),
         named(r"no motion given", Articulation(M, Mode.FLOAT).impose),
     ]
-
-
-@case("P-107")
-def _():
-    a, f = Articulation(M, Mode.ACTIVE), Articulation(M, Mode.FLOAT)
-    return (
-        [
-            named(rf"^{n} = {v}", a.command, **{n: v})
-            for n in ("theta_r", "phi", "theta_f", "rear_pitch", "steer_right", "steer_left", "front_pitch")
-            for v in NON_FINITE
-        ]
-        + [named(rf"^{n} = {v}", f.impose, **{n: v}) for n in ANGLES for v in NON_FINITE]
-        + [named(r"^psi = nan", a.impose, psi=math.nan)]
-    )
 
 
 @case("P-108")
@@ -1252,27 +1247,6 @@ def _():
         assert stop.joint == Joint.phi and stop.requested == value and stop.reached == end
     a = Articulation(M, Mode.LOCK)
     assert a.impose(psi=5.0).joints.psi == M.roll_limits.hi
-
-
-@case("P-111")
-def _():
-    fs = (
-        (asmkin.cylinder_speed, (M, Cylinder.steer_right), ("angle", "joint_rate")),
-        (asmkin.joint_rate, (M, Cylinder.front_pitch), ("angle", "cylinder_speed")),
-        (asmkin.joint_torque, (M, Cylinder.rear_pitch), ("angle", "force")),
-        (asmkin.steer_torque, (M,), ("phi", "force_right", "force_left")),
-        (asmkin.cylinder_force, (SPEC_D,), ("cap_pressure", "rod_pressure")),
-        (asmkin.displaced_volume, (SPEC_D,), ("delta_length",)),
-        (asmkin.pressure_torque, (MD, Joint.theta_f), ("angle", "pressure")),
-    )
-    out = []
-    for f, pre, names in fs:
-        for k, name in enumerate(names):
-            for v in NON_FINITE:
-                args = [0.1] * len(names)
-                args[k] = np.array([0.1, v])
-                out.append(named(rf"^{name}\[1\] = {v}", f, *pre, *args))
-    return out
 
 
 @case("P-113")
@@ -1341,6 +1315,38 @@ register(
         "P-116": lambda: [
             call(transmission_plot.transmission_data, MD),
             call(transmission_plot.transmission_data, MD, pressure=1.0, force=1.0),
+        ],
+    }
+)
+
+
+register(
+    {
+        # Every keyword of command and impose, named as their signatures name them.
+        "P-107": lambda: (
+            [
+                c
+                for f in (Articulation(M, Mode.ACTIVE).command, Articulation(M, Mode.FLOAT).impose)
+                for c in each(f, (), NON_FINITE, {n: n for n in params(f)}, r"^{name} = {value}")
+            ]
+            + [named(r"^psi = nan", Articulation(M, Mode.ACTIVE).impose, psi=math.nan)]
+        ),
+        # Each numeric argument after these leading ones, named as the signature names it, as element [1].
+        "P-111": lambda: [
+            c
+            for f, pre in (
+                (asmkin.cylinder_speed, (M, Cylinder.steer_right)),
+                (asmkin.joint_rate, (M, Cylinder.front_pitch)),
+                (asmkin.joint_torque, (M, Cylinder.rear_pitch)),
+                (asmkin.steer_torque, (M,)),
+                (asmkin.cylinder_force, (SPEC_D,)),
+                (asmkin.displaced_volume, (SPEC_D,)),
+                (asmkin.pressure_torque, (MD, Joint.theta_f)),
+            )
+            for names in [[n for n in params(f)[len(pre) :] if n not in ("direction", "check_limits")]]
+            for k, name in enumerate(names)
+            for v in NON_FINITE
+            for c in [named(rf"^{name}\[1\] = {v}", f, *pre, *replaced([0.1] * len(names), k, np.array([0.1, v])))]
         ],
     }
 )
@@ -1575,46 +1581,33 @@ register(
 # ---- paper -----------------------------------------------------------------------------------------
 
 
-def paper_functions():
-    """(function, geometry, argument name or None) of asmkin.paper.printed and .corrected."""
-    geometry = {
-        "eq11": M.steer,
-        "eq12": M.steer,
-        "eq13": M.steer,
-        "eq14": M.steer,
-        "eq15": M.steer,
-        "eq16": M.steer,
-        "eq17": M.steer,
-        "eq23": M.rear_pitch,
-        "eq24": M.rear_pitch,
-        "eq27": M.front_pitch,
-    }
-    out = []
-    for ns in (paper.printed, paper.corrected):
-        for name in sorted(n for n in dir(ns) if n.startswith("eq")):
-            f = getattr(ns, name)
-            params = re.match(r"\w+\(([^)]*)\)", f.__doc__.splitlines()[0]).group(1).split(", ")
-            out.append((f, geometry[name[:4]], params[1].split(":")[0] if len(params) > 1 else None))
-    return out
+GEOMETRY = {"SteerGeometry": M.steer, "RearPitchGeometry": M.rear_pitch, "FrontPitchGeometry": M.front_pitch}
 
 
-@case("P-138")
-def _():
-    out = []
-    for f, g, arg in paper_functions():
-        if arg is not None:
-            out += [named(rf"^{arg} = {v}: must be finite", f, g, v) for v in NON_FINITE]
-            out.append(named(rf"^{arg}\[1\] = nan", f, g, np.array([0.0, math.nan])))
-    return out
+def geometry_of(f):
+    """The test design's geometry of the class a paper function takes first (from its signature)."""
+    return GEOMETRY[re.search(r"\(\w+: asmkin\._core\.(\w+)", f.__doc__).group(1)]
 
 
 register(
     {
+        # The functions of P-138, whose argument this row names (the others take a geometry alone: P-12).
         "P-139": lambda: [
-            named(rf"^{arg}: expected real numbers", f, g, b)
-            for f, g, arg in paper_functions()
-            if arg
+            named(rf"^{params(f)[1]}: expected real numbers", f, geometry_of(f), b)
+            for f in entry_points("P-138")
             for b in (1j, np.array([True]), "0.1")
+        ],
+    }
+)
+
+
+register(
+    {
+        # Each function's angle or Δ, named as its signature names it: NaN, inf as a scalar, NaN as element [1].
+        "P-138": lambda: [
+            named(rf"^{params(f)[1]}{index} = {v}: must be finite", f, geometry_of(f), x)
+            for f in entry_points("P-138")
+            for index, v, x in (*(("", v, v) for v in NON_FINITE), (r"\[1\]", "nan", np.array([0.0, math.nan])))
         ],
     }
 )
@@ -1622,12 +1615,10 @@ register(
 
 # ---- plotting, reproduce, command line -------------------------------------------------------------
 
-DATA = (plotting.fig08_data, plotting.fig09_data, plotting.fig10_data)
-
 
 @case("P-141")
 def _():
-    for f in DATA:
+    for f in entry_points("P-141"):
         np.testing.assert_array_equal(f(M, n=np.int64(7)).elongation, f(M, n=7).elongation)
         np.testing.assert_array_equal(f(M, n=7.0).elongation, f(M, n=7).elongation)
 
@@ -1726,11 +1717,11 @@ register(
     {
         "P-140": lambda: [
             named(r"n must be an integer from 3 to 1000000, got", f, n=n)
-            for f in DATA
+            for f in entry_points("P-140")
             for n in (2, 0, -1, 5.5, math.nan, math.inf, 10**12, "5", True, None)
         ],
         "P-142": lambda: (
-            [named(r"^m: expected an asmkin\.Mechanism or None, got str", f, "m") for f in (*DATA, plotting.fig11_data)]
+            [named(r"^m: expected an asmkin\.Mechanism or None, got str", f, "m") for f in entry_points("P-142")[:4]]
             + [named(r"^m: expected", plotting.save_figures, tempfile.mkdtemp(), "m", stems=["fig08_steer"])]
         ),
         "P-162": lambda: [
