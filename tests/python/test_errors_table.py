@@ -402,8 +402,8 @@ register(
             call(transmission_plot.transmission_data, M, pressure=1e5),
         ],
         "P-19": lambda: (
-            each(CylinderLinkage, (1.0, 0.1, 0.1), NON_FINITE, params(CylinderLinkage.__init__))
-            + [
+            [
+                *each(CylinderLinkage, (1.0, 0.1, 0.1), NON_FINITE, params(CylinderLinkage.__init__)),
                 named(r"fixed_pin", CylinderLinkage.from_pins, (math.nan, 0.0), (0.0, 0.1)),
                 named(r"moving_pin", CylinderLinkage.from_pins, (0.1, 0.0), (0.0, math.inf)),
             ]
@@ -1187,14 +1187,16 @@ register(
         "P-87": lambda: [
             c
             for f in WS
-            for c in each(
-                f,
-                (2, 2, 2),
-                (0, -1, 2**24 + 1, 10**30),
-                ("n_steer", "n_rear", "n_front"),
-                r"^{name} = {value}: must be an integer from 1 to 16777216",
-            )
-            + [named(r"^n_roll = 0:", f, 2, 2, 2, n_roll=0)]
+            for c in [
+                *each(
+                    f,
+                    (2, 2, 2),
+                    (0, -1, 2**24 + 1, 10**30),
+                    ("n_steer", "n_rear", "n_front"),
+                    r"^{name} = {value}: must be an integer from 1 to 16777216",
+                ),
+                named(r"^n_roll = 0:", f, 2, 2, 2, n_roll=0),
+            ]
         ],
     }
 )
