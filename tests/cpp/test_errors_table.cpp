@@ -348,6 +348,40 @@ std::function<void()> path(std::vector<double> t, std::vector<double> phi, std::
     };
 }
 
+// joint_angle_batch of the test design on these lengths.
+std::function<void()> angles(Cylinder cylinder, std::vector<double> lengths, OutOfRange policy = OutOfRange::raise,
+                             const char* name = "length") {
+    return [=] {
+        std::vector<double> out(lengths.size());
+        joint_angle_batch(design(), cylinder, lengths.data(), lengths.size(), out.data(), policy, name);
+    };
+}
+
+// steer_angle_batch of the test design on one pair of lengths: BC's at φ = 0.2 and `left`.
+std::function<void()> steer_angle(double left) {
+    return [left] {
+        const Mechanism m = design();
+        const double right = m.linkage(Cylinder::steer_right).length(0.2);
+        double phi = 0.0;
+        steer_angle_batch(m, &right, &left, 1, &phi);
+    };
+}
+
+// The test design's pin dimensions with the one of `dimension` set.
+PinDimensions pins_with(PinDimension dimension, double value) {
+    PinDimensions d = pin_dimensions(design());
+    d[static_cast<std::size_t>(dimension)] = value;
+    return d;
+}
+
+// No tolerances, but this one on `dimension`.
+PinTolerances tolerance_of(PinDimension dimension, double tolerance,
+                           Distribution distribution = Distribution::uniform) {
+    PinTolerances t{};
+    t[static_cast<std::size_t>(dimension)] = {tolerance, distribution};
+    return t;
+}
+
 // The arguments of the batch entry points for n neutral configurations, with room for every output. A
 // row changes one of them (a value, a null pointer, the check) and calls one entry point with them.
 struct BatchArgs {
@@ -573,12 +607,7 @@ const std::map<std::string, Case>& cases() {
         {"C-113", batch(lengths_of, 3, [](BatchArgs& a) { a.q.theta_f = nullptr; })},
         {"C-114", batch(lengths_of, 3, [](BatchArgs& a) { a.length_out[3] = nullptr; })},
         {"C-115", cast<LimitCheck>([](LimitCheck c) { batch(lengths_of, 1, [c](BatchArgs& a) { a.check = c; })(); })},
-        {"C-116",
-         [] {
-             const std::vector<double> l = {0.17, 0.3};
-             std::vector<double> out(2);
-             joint_angle_batch(design(), Cylinder::rear_pitch, l.data(), 2, out.data());
-         }},
+        {"C-116", angles(Cylinder::rear_pitch, {0.17, 0.3})},
         {"C-117",
          [] {
              const Mechanism m = design();
@@ -590,45 +619,16 @@ const std::map<std::string, Case>& cases() {
              CHECK(std::isnan(out[1]));
              CHECK(std::abs(out[2]) < 1e-12);  // the neutral length is at θr = 0
          }},
-        {"C-118",
-         cast<OutOfRange>([](OutOfRange p) {
-             const std::vector<double> l = {0.3};
-             std::vector<double> out(1);
-             joint_angle_batch(design(), Cylinder::rear_pitch, l.data(), 1, out.data(), p);
-         })},
-        {"C-119",
-         cast<Cylinder>([](Cylinder c) {
-             const std::vector<double> l = {0.17};
-             std::vector<double> out(1);
-             joint_angle_batch(design(), c, l.data(), 1, out.data());
-         })},
+        {"C-118", cast<OutOfRange>([](OutOfRange p) { angles(Cylinder::rear_pitch, {0.3}, p)(); })},
+        {"C-119", cast<Cylinder>([](Cylinder c) { angles(c, {0.17})(); })},
         {"C-120",
          [] {
              std::vector<double> out(1);
              joint_angle_batch(design(), Cylinder::rear_pitch, nullptr, 1, out.data());
          }},
-        {"C-121",
-         [] {
-             const std::vector<double> l = {0.3};
-             std::vector<double> out(1);
-             joint_angle_batch(design(), Cylinder::rear_pitch, l.data(), 1, out.data(), OutOfRange::raise, nullptr);
-         }},
-        {"C-122",
-         [] {
-             const Mechanism m = design();
-             const std::vector<double> right = {m.linkage(Cylinder::steer_right).length(0.2)};
-             const std::vector<double> left = {m.linkage(Cylinder::steer_left).length(0.1)};
-             std::vector<double> phi(1);
-             steer_angle_batch(m, right.data(), left.data(), 1, phi.data());
-         }},
-        {"C-123",
-         [] {
-             const Mechanism m = design();
-             const std::vector<double> right = {m.linkage(Cylinder::steer_right).length(0.2)};
-             const std::vector<double> left = {nan};
-             std::vector<double> phi(1);
-             steer_angle_batch(m, right.data(), left.data(), 1, phi.data());
-         }},
+        {"C-121", angles(Cylinder::rear_pitch, {0.3}, OutOfRange::raise, nullptr)},
+        {"C-122", [] { steer_angle(design().linkage(Cylinder::steer_left).length(0.1))(); }},
+        {"C-123", steer_angle(nan)},
         {"C-124",
          [] {
              const std::vector<double> l = {0.17};
@@ -740,20 +740,8 @@ const std::map<std::string, Case>& cases() {
         {"C-166", each_paper_function([](Parts& p) { p.rear.cd = nan; }, 0.0)},
         {"C-167", each_paper_function([](Parts& p) { p.front.ab = -0.052; }, 0.0)},
         {"C-168", to_string_of_cast},
-        {"C-169",
-         [] {
-             const Mechanism m = design();
-             PinDimensions d = pin_dimensions(m);
-             d[0] = 0.0;
-             with_pin_dimensions(m, d);
-         }},
-        {"C-170",
-         [] {
-             const Mechanism m = design();
-             PinDimensions d = pin_dimensions(m);
-             d[static_cast<std::size_t>(PinDimension::rear_pitch_af)] = nan;
-             with_pin_dimensions(m, d);
-         }},
+        {"C-169", [] { with_pin_dimensions(design(), pins_with(PinDimension::steer_ab, 0.0)); }},
+        {"C-170", [] { with_pin_dimensions(design(), pins_with(PinDimension::rear_pitch_af, nan)); }},
         {"C-171", [] { range_sensitivity(design())(3, 0, PinDimension::steer_ab); }},
         {"C-172", [] { range_sensitivity(design())(0, 2, PinDimension::steer_ab); }},
         {"C-173", cast<PinDimension>([](PinDimension d) { range_sensitivity(design())(0, 0, d); })},
@@ -764,35 +752,15 @@ const std::map<std::string, Case>& cases() {
              DimensionTolerance{0.001, d}.standard_deviation();
          })},
         {"C-177", on(with(DimensionTolerance(), &DimensionTolerance::tolerance, nan), &DimensionTolerance::standard_deviation)},
-        {"C-178",
-         [] {
-             PinTolerances t{};
-             t[0].tolerance = -0.001;
-             perturbed_pin_dimensions(pin_dimensions(design()), t, 1, 0);
-         }},
-        {"C-179",
-         [] {
-             PinTolerances t{};
-             t[static_cast<std::size_t>(PinDimension::front_pitch_bc)].tolerance = 0.031;
-             perturbed_pin_dimensions(pin_dimensions(design()), t, 1, 0);
-         }},
-        {"C-180",
-         cast<Distribution>([](Distribution d) {
-             PinTolerances t{};
-             t[static_cast<std::size_t>(PinDimension::front_pitch_ad)].distribution = d;
-             perturbed_pin_dimensions(pin_dimensions(design()), t, 1, 0);
+        {"C-178", [] { perturbed_pin_dimensions(pin_dimensions(design()), tolerance_of(PinDimension::steer_ab, -0.001), 1, 0); }},
+        {"C-179", [] { perturbed_pin_dimensions(pin_dimensions(design()), tolerance_of(PinDimension::front_pitch_bc, 0.031), 1, 0); }},
+        {"C-180", cast<Distribution>([](Distribution d) {
+             perturbed_pin_dimensions(pin_dimensions(design()), tolerance_of(PinDimension::front_pitch_ad, 0.0, d), 1, 0);
          })},
-        {"C-181",
-         [] {
-             PinDimensions d = pin_dimensions(design());
-             d[0] = nan;
-             perturbed_pin_dimensions(d, PinTolerances{}, 1, 0);
-         }},
-        {"C-182",
-         [] {
+        {"C-181", [] { perturbed_pin_dimensions(pins_with(PinDimension::steer_ab, nan), PinTolerances(), 1, 0); }},
+        {"C-182", [] {
              const PinDimensions nominal = pin_dimensions(design());
-             PinTolerances t{};
-             t[0].tolerance = 0.001;
+             const PinTolerances t = tolerance_of(PinDimension::steer_ab, 0.001);
              const PinDimensions d = perturbed_pin_dimensions(nominal, t, 7, std::numeric_limits<std::size_t>::max());
              CHECK(std::abs(d[0] - nominal[0]) <= 0.001);
              CHECK(d[1] == nominal[1]);
@@ -800,12 +768,7 @@ const std::map<std::string, Case>& cases() {
         {"C-183", [] { monte_carlo_ranges(design(), PinTolerances{}, 0, 1); }},
         {"C-184", [] { monte_carlo_ranges(design(), PinTolerances{}, 10000001, 1); }},
         {"C-185", [] { monte_carlo_ranges(design(), PinTolerances{}, 10, 1, 1025); }},
-        {"C-186",
-         [] {
-             PinTolerances t{};
-             t[static_cast<std::size_t>(PinDimension::rear_pitch_de)].tolerance = inf;
-             monte_carlo_ranges(design(), t, 10, 1);
-         }},
+        {"C-186", [] { monte_carlo_ranges(design(), tolerance_of(PinDimension::rear_pitch_de, inf), 10, 1); }},
         {"C-187", to_string_of_cast},
         {"C-188", cast<Cylinder>([](Cylinder c) { joint_of(c); })},
         {"C-189", cast<Joint>([](Joint j) { cylinders_of(j); })},

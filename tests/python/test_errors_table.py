@@ -1771,6 +1771,8 @@ def test_every_row_has_a_case_and_every_case_a_row():
     assert ROWS, "docs/errors.md: no Python rows"
     assert sorted(set(ROWS) - set(CASES)) == [], "rows without a case"
     assert sorted(set(CASES) - set(ROWS)) == [], "cases without a row"
+    edges = re.findall(r"^\| N-\d+ \|", TABLE.read_text(encoding="utf-8"), re.MULTILINE)
+    print(f"docs/errors.md: {len(ROWS)} Python rows run, {len(CASES)} cases; {len(edges)} numerical-edge rows")
 
 
 @pytest.mark.parametrize("row_id", sorted(ROWS, key=lambda r: int(r[2:])))
