@@ -1,16 +1,17 @@
 // docs/errors.md, the C++ table, run row by row. Every row's id names a case below; the case makes the
-// call the row describes, and the row's outcome is checked against what happened:
-//   raises <Type>: "<fragment>"  the call throws exactly <Type> (its dynamic type) and what() contains the
+// calls the row describes, and the row's outcome is checked against what happened:
+//   raises <Type>: "<fragment>"  each call throws exactly <Type> (its dynamic type) and what() contains the
 //                                fragment;
-//   converted: <what happens>    the call returns, and the case CHECKs what it returned.
-// A case is one call, written from a family's generator where rows share a shape: `on` (a validator or
-// accessor of one bad value), `build` (a Mechanism with one bad part), `with` (a valid struct with one bad
-// field), `cast<E>` (an enum value outside E, the value taken from the row's `static_cast<E>(n)`) and
-// `to_string_of_cast` (to_string of that value, the enum too taken from the row). The fragment always
-// comes from the row. Both directions fail: a row without a case, and a case without a row. A third test
-// lists the public entry points of cpp/include/asmkin/*.hpp (not detail/) and requires each to appear in
-// some row's entry-point column. Expected values are written from the headers' contracts and by hand (no
-// call to the code under test computes an expected value).
+//   converted: <what happens>    the calls return, and the case CHECKs what they returned.
+// Rows of one shape share a generator, parameterised by entry point and bad input: `on` (a validator or
+// accessor of one value), `with` (a valid struct with one bad field), `build` (a Mechanism with one bad
+// part), `batch` (a batch entry point with one bad argument), `angles`, `path`, `pins_with` and
+// `tolerance_of`. Some read the row: `cast<E>` takes the enum value from the row's `static_cast<E>(n)`,
+// `to_string_of_cast` the enum and the value, `each_paper_function` calls every entry point the row names.
+// The fragment always comes from the row. Both directions fail: a row without a case, and a case without a
+// row. A third test lists the public entry points of cpp/include/asmkin/*.hpp (not detail/) and requires
+// each to appear in some row's entry-point column. Expected values are written from the headers' contracts
+// and by hand (no call to the code under test computes an expected value).
 
 #include <algorithm>
 #include <array>

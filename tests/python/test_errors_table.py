@@ -8,6 +8,12 @@ case has a row. The outcome column is `raises <Type>: "<fragment>"` or `converte
   check of the message for that call alone (the element, the argument);
 - a `converted` case asserts the conversion itself, against an independent computation.
 
+The cases of a section are one `register({...})` table. Rows of one shape share a generator,
+parameterised by entry point and bad value: `each` (one validator met on each argument), `value_types`
+(each field of the classes the row names, at construction and by assignment). `entry_points` takes a
+row's entry points from its entry-point column and `params` the argument names from their signatures, so
+the case exercises what the row names.
+
 A completeness test introspects the public API and requires every entry point in the entry-point column
 of some row.
 """
