@@ -8,6 +8,12 @@ case has a row. The outcome column is `raises <Type>: "<fragment>"` or `converte
   check of the message for that call alone (the element, the argument);
 - a `converted` case asserts the conversion itself, against an independent computation.
 
+The cases of a section are one `register({...})` table. Rows of one shape share a generator,
+parameterised by entry point and bad value: `each` (one validator met on each argument), `value_types`
+(each field of the classes the row names, at construction and by assignment). `entry_points` takes a
+row's entry points from its entry-point column and `params` the argument names from their signatures, so
+the case exercises what the row names.
+
 A completeness test introspects the public API and requires every entry point in the entry-point column
 of some row.
 """
@@ -61,7 +67,9 @@ MD = M.replace(cylinder=SPEC_D)
 # A position target inside the reach: where O5 sits at joint angles well inside the ranges.
 REACHABLE = tuple(M.front_center(0.1, 0.1, 0.1, 0.1))
 NON_FINITE = (math.nan, math.inf, -math.inf)
+POSITIVE_BAD = (0.0, -0.1, math.nan, math.inf)  # refused where a value must be positive and finite
 ANGLES = ("theta_r", "phi", "psi", "theta_f")
+POSE = ("x1", "y1", "z1", "psi1", "theta1", "phi1")
 Z = 0.0
 
 
@@ -88,12 +96,20 @@ CASES = {}
 
 
 def case(row_id):
+    """Register the function decorated as the case of a row. A raises case returns its calls."""
+
     def register(f):
         assert row_id not in CASES, f"{row_id} registered twice"
         CASES[row_id] = f
         return f
 
     return register
+
+
+def register(cases):
+    """Register the cases of a section: {row id: a function returning the calls}."""
+    for row_id, calls in cases.items():
+        case(row_id)(calls)
 
 
 def named(pattern, f, *args, **kwargs):
@@ -112,6 +128,71 @@ def named(pattern, f, *args, **kwargs):
 
 def call(f, *args, **kwargs):
     return named("", f, *args, **kwargs)
+
+
+def replaced(values, k, v):
+    """A list of `values` with the one at `k` replaced by `v`."""
+    out = list(values)
+    out[k] = v
+    return out
+
+
+def each(f, good, bad, names, message=r"^{name} = ", **kwargs):
+    """A call of `f` per argument in `names` and value in `bad`: the `good` arguments with that one replaced.
+
+    `names` maps a position in `good`, or a keyword, to the argument's name in messages (a sequence names the
+    positions in order); the message must match `message`, given the name and the value.
+    """
+    out = []
+    for key, name in names.items() if isinstance(names, dict) else enumerate(names):
+        for v in bad:
+            args, kw = (replaced(good, key, v), kwargs) if isinstance(key, int) else (good, {**kwargs, key: v})
+            out.append(named(message.format(name=re.escape(name), value=v), f, *args, **kw))
+    return out
+
+
+def assigned(make, fields, bad):
+    """Each field of the value `make()` gives, assigned each bad value: refused, naming Class.field."""
+    cls = type(make()).__name__
+    return [named(rf"^{cls}\.{f} = ", setattr, make(), f, v) for f in fields for v in bad]
+
+
+def value_types(row_id, good, bad, prefixed=True):
+    """For each class the row names, its fields the row names (`Class.field`) set to each bad value, at
+    construction (the others `good`: one value for all, or a sequence) and by assignment. Assignment names
+    Class.field; construction too, or (prefixed False) the field after a prefix of its own.
+    """
+    fields = {}
+    for name in re.findall(r"`([^`]+)`", ROWS[row_id][0]):
+        cls, _, field = name.partition(".")
+        fields.setdefault(getattr(asmkin, cls), []).extend([field] if field else [])
+    out = []
+    for cls, names in fields.items():
+        declared = params(cls.__init__)
+        args = [good] * len(declared) if isinstance(good, float) else list(good)
+        prefix = f"{cls.__name__}." if prefixed else ""
+        out += each(cls, args, bad, {declared.index(f): prefix + f for f in names}, "{name} = ")
+        out += assigned(lambda cls=cls: cls(*args), names, bad)
+    return out
+
+
+def params(f):
+    """The parameter names of a bound function, from the signature line pybind11 writes into its docstring."""
+    return [n for n in re.findall(r"[(,]\s*(\w+):", f.__doc__.splitlines()[0]) if n != "self"]
+
+
+def entry_points(row_id, instance=M):
+    """What the row's entry-point column names: functions of asmkin and its modules, methods bound to `instance`."""
+    out = []
+    for name in re.findall(r"`([^`]+)`", ROWS[row_id][0]):
+        obj = asmkin
+        for part in name.split("."):
+            obj = getattr(obj, part)
+        cls = getattr(asmkin, name.split(".")[0])
+        if isinstance(cls, type) and isinstance(instance, cls):
+            obj = getattr(instance, name.split(".")[-1])
+        out.append(obj)
+    return out
 
 
 # The batch methods of Mechanism that take the four joint angles, with their leading arguments.
@@ -139,107 +220,6 @@ def every_batch(value, position=0, **kwargs):
 
 
 # ---- transforms and chain --------------------------------------------------------------------------
-
-
-@case("P-1")
-def _():
-    return [named(rf"^angle = {v}: must be finite", asmkin.rot, "x", v) for v in NON_FINITE]
-
-
-@case("P-2")
-def _():
-    return [named(r"^axis = 'w'", asmkin.rot, "w", 0.1), named(r"^axis = 5", asmkin.rot, Axis(5), 0.1)]
-
-
-@case("P-3")
-def _():
-    out = []
-    for i, name in enumerate("xyz"):
-        for v in NON_FINITE:
-            args = [0.0, 0.0, 0.0]
-            args[i] = v
-            out.append(named(rf"^{name} = ", asmkin.trans, *args))
-    return out
-
-
-@case("P-4")
-def _():
-    fs = ((asmkin.T_1_2, "theta_r"), (asmkin.T_2_3, "phi"), (asmkin.T_3_4, "psi"), (asmkin.T_4_5, "theta_f"))
-    return [named(rf"^{n} = {v}:", f, 0.5, v) for f, n in fs for v in NON_FINITE]
-
-
-@case("P-5")
-def _():
-    fs = ((asmkin.T_1_2, "l1"), (asmkin.T_2_3, "l2"), (asmkin.T_3_4, "l3"), (asmkin.T_4_5, "l4"))
-    return [named(rf"^{n} = ", f, v, 0.1) for f, n in fs for v in (0.0, -0.5, math.nan, math.inf)]
-
-
-@case("P-6")
-def _():
-    c, q = M.chain, JointAngles()
-    bad = ((1.0, 2.0), np.zeros(7), np.zeros((2, 6)))
-    return [
-        call(f, *a, pose)
-        for pose in bad
-        for f, a in (
-            (asmkin.T_0_1, ()),
-            (asmkin.forward, (c, q)),
-            (asmkin.frames, (c, q)),
-            (asmkin.point_in_world, (c, q, (0.1, 0, 0))),
-        )
-    ]
-
-
-@case("P-7")
-def _():
-    out = []
-    for k, field in enumerate(("x1", "y1", "z1", "psi1", "theta1", "phi1")):
-        pose = [0.0] * 6
-        pose[k] = math.nan
-        out += [
-            named(rf"rear_pose\.{field} = nan", asmkin.T_0_1, pose),
-            named(rf"rear_pose\.{field}", asmkin.frames, M.chain, JointAngles(), pose),
-        ]
-    return out
-
-
-@case("P-8")
-def _():
-    return [call(asmkin.T_0_1, np.zeros(6, dtype=d)) for d in (bool, complex, object)] + [call(asmkin.T_0_1, "abcdef")]
-
-
-@case("P-9")
-def _():
-    out = [
-        named(rf"{f} = ", RearPose, **{f: v}) for f in ("x1", "y1", "z1", "psi1", "theta1", "phi1") for v in NON_FINITE
-    ]
-    out += [
-        named(rf"^RearPose\.{f} = ", setattr, RearPose(), f, math.nan)
-        for f in ("x1", "y1", "z1", "psi1", "theta1", "phi1")
-    ]
-    return out
-
-
-@case("P-10")
-def _():
-    out = []
-    for k in range(4):
-        for v in (0.0, -0.1, math.nan, math.inf):
-            args = [0.5] * 4
-            args[k] = v
-            out.append(named(rf"ChainLengths\.l{k + 1} = ", ChainLengths, *args))
-            out.append(named(rf"^ChainLengths\.l{k + 1} = ", setattr, ChainLengths(0.5, 0.5, 0.5, 0.5), f"l{k + 1}", v))
-    return out
-
-
-@case("P-11")
-def _():
-    out = []
-    for name in ANGLES:
-        for v in NON_FINITE:
-            out.append(named(rf"{name} = ", JointAngles, **{name: v}))
-            out.append(named(rf"^JointAngles\.{name} = ", setattr, JointAngles(), name, v))
-    return out
 
 
 @case("P-12")
@@ -299,62 +279,58 @@ def _():
     ]
 
 
-@case("P-13")
-def _():
-    c, q = M.chain, JointAngles()
-    out = [named(r"point", asmkin.point_in_rear, c, q, (v, 0.0, 0.0)) for v in NON_FINITE]
-    out += [named(r"point", asmkin.point_in_world, c, q, (0.0, 0.0, v)) for v in NON_FINITE]
-    return out
+register(
+    {
+        "P-1": lambda: [named(rf"^angle = {v}: must be finite", asmkin.rot, "x", v) for v in NON_FINITE],
+        "P-2": lambda: [named(r"^axis = 'w'", asmkin.rot, "w", 0.1), named(r"^axis = 5", asmkin.rot, Axis(5), 0.1)],
+        "P-3": lambda: each(asmkin.trans, (0.0, 0.0, 0.0), NON_FINITE, "xyz"),
+        # The joint angle of each transform, named as its signature names it.
+        "P-4": lambda: [
+            c
+            for f in entry_points("P-4")
+            for c in each(f, (0.5, 0.0), NON_FINITE, {1: params(f)[1]}, r"^{name} = {value}:")
+        ],
+        "P-5": lambda: [
+            c
+            for f in entry_points("P-5")
+            for c in each(f, (0.5, 0.1), (0.0, -0.5, math.nan, math.inf), {0: params(f)[0]})
+        ],
+        "P-7": lambda: [
+            named(rf"rear_pose\.{field} = nan", f, *pre, replaced([0.0] * 6, k, math.nan))
+            for f, pre in ((asmkin.T_0_1, ()), (asmkin.frames, (M.chain, JointAngles())))
+            for k, field in enumerate(POSE)
+        ],
+        "P-8": lambda: (
+            [call(asmkin.T_0_1, np.zeros(6, dtype=d)) for d in (bool, complex, object)] + [call(asmkin.T_0_1, "abcdef")]
+        ),
+        "P-9": lambda: value_types("P-9", 0.0, NON_FINITE, prefixed=False),
+        "P-10": lambda: value_types("P-10", 0.5, POSITIVE_BAD),
+        "P-11": lambda: value_types("P-11", 0.0, NON_FINITE, prefixed=False),
+    }
+)
+
+
+register(
+    {
+        "P-6": lambda: [
+            call(f, *a, pose)
+            for pose in ((1.0, 2.0), np.zeros(7), np.zeros((2, 6)))
+            for f, a in (
+                (asmkin.T_0_1, ()),
+                (asmkin.forward, (M.chain, JointAngles())),
+                (asmkin.frames, (M.chain, JointAngles())),
+                (asmkin.point_in_world, (M.chain, JointAngles(), (0.1, 0, 0))),
+            )
+        ],
+        "P-13": lambda: (
+            [named(r"point", asmkin.point_in_rear, M.chain, JointAngles(), (v, 0.0, 0.0)) for v in NON_FINITE]
+            + [named(r"point", asmkin.point_in_world, M.chain, JointAngles(), (0.0, 0.0, v)) for v in NON_FINITE]
+        ),
+    }
+)
 
 
 # ---- cylinder type and linkages --------------------------------------------------------------------
-
-
-@case("P-14")
-def _():
-    out = []
-    for v in (0.0, -0.1, math.nan, math.inf):
-        out += [
-            named(r"CylinderSpec\.retracted_length = ", CylinderSpec, v, 0.05),
-            named(r"CylinderSpec\.stroke = ", CylinderSpec, 0.15, v),
-            named(r"^CylinderSpec\.retracted_length = ", setattr, CylinderSpec(0.15, 0.05), "retracted_length", v),
-            named(r"^CylinderSpec\.stroke = ", setattr, CylinderSpec(0.15, 0.05), "stroke", v),
-            named(r"CylinderSpec\.bore_diameter = ", CylinderSpec, 0.15, 0.05, v, 0.01),
-        ]
-    return out
-
-
-@case("P-15")
-def _():
-    spec = CylinderSpec(0.15, 0.05, 0.04, 0.02)
-    return [
-        call(CylinderSpec, 0.15, 0.05, 0.04),
-        call(CylinderSpec, 0.15, 0.05, None, 0.02),
-        call(setattr, spec, "rod_diameter", None),
-        call(setattr, CylinderSpec(0.15, 0.05), "bore_diameter", 0.04),
-    ]
-
-
-@case("P-16")
-def _():
-    return [
-        call(CylinderSpec, 0.15, 0.05, 0.02, 0.03),
-        call(CylinderSpec, 0.15, 0.05, 0.02, 0.02),
-        call(setattr, CylinderSpec(0.15, 0.05, 0.04, 0.02), "bore_diameter", 0.01),
-    ]
-
-
-@case("P-17")
-def _():
-    plain = CylinderSpec(0.15, 0.05)
-    return [
-        call(getattr, plain, "piston_area"),
-        call(getattr, plain, "annulus_area"),
-        call(asmkin.displaced_volume, plain, 0.01),
-        call(asmkin.cylinder_force, plain, 1e5, 0.0),
-        call(asmkin.pressure_torque, M, Joint.phi, 0.0, 1e5),
-        call(transmission_plot.transmission_data, M, pressure=1e5),
-    ]
 
 
 @case("P-18")
@@ -365,113 +341,7 @@ def _():
     assert spec.contains(spec.min_length) and r.contains(r.hi)  # the ends are inside, so False above is the NaN
 
 
-@case("P-19")
-def _():
-    out = []
-    for k in range(3):
-        for v in NON_FINITE:
-            args = [1.0, 0.1, 0.1]
-            args[k] = v
-            out.append(named(rf"^{('k0', 'kc', 'ks')[k]} = ", CylinderLinkage, *args))
-    out += [
-        named(r"fixed_pin", CylinderLinkage.from_pins, (math.nan, 0.0), (0.0, 0.1)),
-        named(r"moving_pin", CylinderLinkage.from_pins, (0.1, 0.0), (0.0, math.inf)),
-    ]
-    return out
-
-
-@case("P-20")
-def _():
-    return [
-        named(r"^k0 = -1: must be at least sqrt\(kc\^2 \+ ks\^2\) = 1", CylinderLinkage, -1.0, 0.0, 1.0),
-        call(CylinderLinkage, 1.0, 2.0, 0.5),
-    ]
-
-
-@case("P-21")
-def _():
-    return [
-        call(CylinderLinkage, 1.0, 0.5, 0.0),
-        call(CylinderLinkage.from_pins, (0.1, 0.0), (0.1, 0.0)),
-        call(CylinderLinkage.from_pins, (0.1, 0.0), (0.2, 0.0)),
-    ]
-
-
-LINKAGE_METHODS = (
-    ("length", "theta", 0.1),
-    ("length_squared", "theta", 0.1),
-    ("moment_arm", "theta", 0.1),
-    ("angle", "length", 0.17),
-)
-
-
-@case("P-22")
-def _():
-    L = M.linkage(Cylinder.steer_right)
-    out = []
-    for method, arg, ok in LINKAGE_METHODS:
-        for v in NON_FINITE:
-            out.append(named(rf"^{arg} = {v}: must be finite", getattr(L, method), v))
-            out.append(named(rf"^{arg}\[1\] = {v}: must be finite", getattr(L, method), np.array([ok, v])))
-    return out
-
-
-@case("P-23")
-def _():
-    L = M.linkage(Cylinder.front_pitch)
-    bad = (np.array([True]), np.array([1j]), np.array([0.1], dtype=object), "0.1", None)
-    return [
-        named(rf"^{arg}: expected real numbers", getattr(L, method), b)
-        for method, arg, _ in LINKAGE_METHODS
-        for b in bad
-    ]
-
-
-@case("P-24")
-def _():
-    L = M.linkage(Cylinder.steer_right)
-    return [
-        named(r"^length = 10:", L.angle, 10.0),
-        named(r"^length\[1\] = ", L.angle, np.array([0.17, L.min_length() / 2])),
-        call(L.angle, L.max_length() * (1 + 1e-9)),
-        call(L.angle, 1e300),
-    ]
-
-
-@case("P-25")
-def _():
-    L = M.linkage(Cylinder.steer_right)
-    return [named(r"^length = -0\.1", L.angle, -0.1), named(r"^length\[0\] = -1", L.angle, np.array([-1.0, 0.17]))]
-
-
-@case("P-26")
-def _():
-    makers = (
-        (SteerGeometry, 4, ("ab", "cd", "ge", "gf")),
-        (RearPitchGeometry, 5, ("ab", "af", "bc", "cd", "de")),
-        (FrontPitchGeometry, 3, ("ab", "bc", "ad")),
-    )
-    out = []
-    for cls, n, fields in makers:
-        for k, field in enumerate(fields):
-            for v in (0.0, -0.1, math.nan, math.inf):
-                args = [0.1] * n
-                args[k] = v
-                out.append(named(rf"{cls.__name__}\.{field} = ", cls, *args))
-                out.append(named(rf"^{cls.__name__}\.{field} = ", setattr, cls(*[0.1] * n), field, v))
-    return out
-
-
-@case("P-27")
-def _():
-    bad = ((0.1, 0.5), (-0.5, -0.1), (-4.0, 0.5), (-0.5, 4.0), (math.nan, 0.5), (-0.5, math.inf))
-    return [call(RollLimits, *b) for b in bad]
-
-
-@case("P-28")
-def _():
-    r = M.joint_ranges().steer
-    return [call(r.__getitem__, i) for i in (2, -3, 10**6)] + [call(M.roll_limits.__getitem__, i) for i in (2, -3)]
+STEER_RIGHT, FRONT_PITCH = M.linkage(Cylinder.steer_right), M.linkage(Cylinder.front_pitch)
 
 
 @case("P-29")
@@ -495,6 +365,89 @@ def _():
         call(M.orientation_ik, pitch=0.1, policy=asmkin.PitchPolicy(9)),
         call(design.joint_range, [(Cylinder(7), M.linkage(Cylinder.steer_right))], M.cylinder),
     ]
+
+
+register(
+    {
+        "P-16": lambda: [
+            call(CylinderSpec, 0.15, 0.05, 0.02, 0.03),
+            call(CylinderSpec, 0.15, 0.05, 0.02, 0.02),
+            call(setattr, CylinderSpec(0.15, 0.05, 0.04, 0.02), "bore_diameter", 0.01),
+        ],
+        "P-20": lambda: [
+            named(r"^k0 = -1: must be at least sqrt\(kc\^2 \+ ks\^2\) = 1", CylinderLinkage, -1.0, 0.0, 1.0),
+            call(CylinderLinkage, 1.0, 2.0, 0.5),
+        ],
+        "P-21": lambda: [
+            call(CylinderLinkage, 1.0, 0.5, 0.0),
+            call(CylinderLinkage.from_pins, (0.1, 0.0), (0.1, 0.0)),
+            call(CylinderLinkage.from_pins, (0.1, 0.0), (0.2, 0.0)),
+        ],
+    }
+)
+
+
+register(
+    {
+        "P-14": lambda: (
+            value_types("P-14", (0.15, 0.05), POSITIVE_BAD)
+            + [named(r"CylinderSpec\.bore_diameter = ", CylinderSpec, 0.15, 0.05, v, 0.01) for v in POSITIVE_BAD]
+        ),
+        "P-15": lambda: [
+            call(CylinderSpec, 0.15, 0.05, 0.04),
+            call(CylinderSpec, 0.15, 0.05, None, 0.02),
+            call(setattr, CylinderSpec(0.15, 0.05, 0.04, 0.02), "rod_diameter", None),
+            call(setattr, CylinderSpec(0.15, 0.05), "bore_diameter", 0.04),
+        ],
+        "P-17": lambda: [
+            call(getattr, CylinderSpec(0.15, 0.05), "piston_area"),
+            call(getattr, CylinderSpec(0.15, 0.05), "annulus_area"),
+            call(asmkin.displaced_volume, CylinderSpec(0.15, 0.05), 0.01),
+            call(asmkin.cylinder_force, CylinderSpec(0.15, 0.05), 1e5, 0.0),
+            call(asmkin.pressure_torque, M, Joint.phi, 0.0, 1e5),
+            call(transmission_plot.transmission_data, M, pressure=1e5),
+        ],
+        "P-19": lambda: (
+            [
+                *each(CylinderLinkage, (1.0, 0.1, 0.1), NON_FINITE, params(CylinderLinkage.__init__)),
+                named(r"fixed_pin", CylinderLinkage.from_pins, (math.nan, 0.0), (0.0, 0.1)),
+                named(r"moving_pin", CylinderLinkage.from_pins, (0.1, 0.0), (0.0, math.inf)),
+            ]
+        ),
+        # Each method's argument, named as its signature names it, as a scalar and as element [1] (0.17: an angle
+        # and a length inside the stroke).
+        "P-22": lambda: [
+            named(rf"^{params(f)[0]}{index} = {v}: must be finite", f, x)
+            for f in entry_points("P-22", STEER_RIGHT)
+            for v in NON_FINITE
+            for index, x in (("", v), (r"\[1\]", np.array([0.17, v])))
+        ],
+        "P-23": lambda: [
+            named(rf"^{params(f)[0]}: expected real numbers", f, b)
+            for f in entry_points("P-23", FRONT_PITCH)
+            for b in (np.array([True]), np.array([1j]), np.array([0.1], dtype=object), "0.1", None)
+        ],
+        "P-24": lambda: [
+            named(r"^length = 10:", STEER_RIGHT.angle, 10.0),
+            named(r"^length\[1\] = ", STEER_RIGHT.angle, np.array([0.17, STEER_RIGHT.min_length() / 2])),
+            call(STEER_RIGHT.angle, STEER_RIGHT.max_length() * (1 + 1e-9)),
+            call(STEER_RIGHT.angle, 1e300),
+        ],
+        "P-25": lambda: [
+            named(r"^length = -0\.1", STEER_RIGHT.angle, -0.1),
+            named(r"^length\[0\] = -1", STEER_RIGHT.angle, np.array([-1.0, 0.17])),
+        ],
+        "P-26": lambda: value_types("P-26", 0.1, POSITIVE_BAD),
+        "P-27": lambda: [
+            call(RollLimits, *b)
+            for b in ((0.1, 0.5), (-0.5, -0.1), (-4.0, 0.5), (-0.5, 4.0), (math.nan, 0.5), (-0.5, math.inf))
+        ],
+        "P-28": lambda: (
+            [call(M.joint_ranges().steer.__getitem__, i) for i in (2, -3, 10**6)]
+            + [call(M.roll_limits.__getitem__, i) for i in (2, -3)]
+        ),
+    }
+)
 
 
 # ---- Mechanism -------------------------------------------------------------------------------------
@@ -534,15 +487,6 @@ def _():
     ]
 
 
-@case("P-32")
-def _():
-    return [
-        call(Mechanism, **parts(roll_limits=(0.1, 0.2, 0.3))),
-        call(M.replace, roll_limits=[0.1]),
-        call(setattr, Mechanism(**parts()), "roll_limits", np.zeros((2, 2))),
-    ]
-
-
 @case("P-33")
 def _():
     m = Mechanism(**parts())
@@ -553,11 +497,6 @@ def _():
         call(setattr, m, "cylinder", 0.15),
         call(setattr, m, "rear_pitch", None),
     ]
-
-
-@case("P-34")
-def _():
-    return [call(M.replace, foo=1), call(M.replace, chain=M.chain, Steer=M.steer)]
 
 
 @case("P-35")
@@ -778,45 +717,6 @@ def _():
     return out
 
 
-@case("P-45")
-def _():
-    return [
-        named(r"^point\[1\]\[1\] = nan", M.point_in_rear, np.array([[0.0, 0, 0], [0, math.nan, 0]]), Z, Z, Z, Z),
-        named(r"^point\[2\] = inf", M.point_in_rear, (0.0, 0.0, math.inf), Z, Z, Z, Z),
-        named(r"^point\[0\] = -inf", M.point_in_world, (-math.inf, 0.0, 0.0), Z, Z, Z, Z),
-        named(
-            r"^rear_pose\[1\]\.z1 = inf",
-            M.forward,
-            Z,
-            Z,
-            Z,
-            Z,
-            rear_pose=np.array([[0.0] * 6, [0, 0, math.inf, 0, 0, 0]]),
-        ),
-        named(r"^rear_pose\.phi1 = nan", M.forward, Z, Z, Z, Z, rear_pose=np.array([0, 0, 0, 0, 0, math.nan])),
-        named(r"^rear_pose\.x1 = nan", M.point_in_world, (0.1, 0, 0), Z, Z, Z, Z, rear_pose=(math.nan, 0, 0, 0, 0, 0)),
-        named(r"^rear_pose\.psi1 = inf", M.frames, Z, Z, Z, Z, rear_pose=(0, 0, 0, math.inf, 0, 0)),
-    ]
-
-
-@case("P-46")
-def _():
-    return [
-        named(r"wrong shape; expected .* shape " + re.escape(str((2, *core))), f, *pre, np.zeros(2), Z, Z, Z, out=o)
-        for f, pre, core in OUT_BATCH
-        for o in (np.zeros(5), np.zeros((3, *core)), np.zeros(core))
-    ]
-
-
-@case("P-47")
-def _():
-    return [
-        named(r"dtype " + str(np.dtype(d)), f, *pre, Z, Z, Z, Z, out=np.zeros(core, dtype=d))
-        for f, pre, core in OUT_BATCH
-        for d in (np.float32, np.int64, np.complex128)
-    ]
-
-
 @case("P-48")
 def _():
     def strided(core):
@@ -836,33 +736,6 @@ def _():
         return a
 
     return [call(f, *pre, Z, Z, Z, Z, out=readonly(core)) for f, pre, core in OUT_BATCH]
-
-
-@case("P-50")
-def _():
-    return [
-        named(r"got " + type(o).__name__, f, *pre, Z, Z, Z, Z, out=o)
-        for f, pre, core in OUT_BATCH
-        for o in ([[0.0] * 4] * 4, 0.0, "out")
-    ]
-
-
-@case("P-51")
-def _():
-    return [
-        named(rf"^threads = {t}:", f, *pre, Z, Z, Z, Z, threads=t)
-        for f, pre, _ in OUT_BATCH
-        for t in (0, -1, 1025, 10**30)
-    ]
-
-
-@case("P-52")
-def _():
-    return [
-        named(r"got " + type(t).__name__, f, *pre, Z, Z, Z, Z, threads=t)
-        for f, pre, _ in OUT_BATCH
-        for t in (2.0, True, "2", np.float64(2))
-    ]
 
 
 @case("P-53")
@@ -925,29 +798,6 @@ def _():
     assert r[1] == M.linkage(Cylinder.rear_pitch).angle(0.17)
 
 
-@case("P-58")
-def _():
-    return [call(M.joint_angles, rear_pitch=0.17, out_of_stroke=p) for p in ("clip", "NaN", "")]
-
-
-@case("P-59")
-def _():
-    out = []
-    for n in ("steer_right", "steer_left", "rear_pitch", "front_pitch"):
-        for v in NON_FINITE:
-            out.append(named(rf"^{n} = ", M.joint_angles, **{n: v}))
-            out.append(named(rf"^{n}\[1\] = ", M.joint_angles, **{n: np.array([0.17, v])}))
-    out.append(
-        named(
-            r"^steer_left\[1\] = nan",
-            M.joint_angles,
-            steer_right=np.full(2, 0.1711724276862369),
-            steer_left=np.array([0.1711724276862369, math.nan]),
-        )
-    )
-    return out
-
-
 @case("P-60")
 def _():
     # Both lengths inside the stroke and the steer range, but of phi = 0.1 and phi = -0.1.
@@ -964,90 +814,86 @@ def _():
     ]
 
 
+register(
+    {
+        "P-32": lambda: [
+            call(Mechanism, **parts(roll_limits=(0.1, 0.2, 0.3))),
+            call(M.replace, roll_limits=[0.1]),
+            call(setattr, Mechanism(**parts()), "roll_limits", np.zeros((2, 2))),
+        ],
+        "P-34": lambda: [call(M.replace, foo=1), call(M.replace, chain=M.chain, Steer=M.steer)],
+        "P-45": lambda: [
+            named(r"^point\[1\]\[1\] = nan", M.point_in_rear, np.array([[0.0, 0, 0], [0, math.nan, 0]]), Z, Z, Z, Z),
+            named(r"^point\[2\] = inf", M.point_in_rear, (0.0, 0.0, math.inf), Z, Z, Z, Z),
+            named(r"^point\[0\] = -inf", M.point_in_world, (-math.inf, 0.0, 0.0), Z, Z, Z, Z),
+            named(
+                r"^rear_pose\[1\]\.z1 = inf",
+                M.forward,
+                Z,
+                Z,
+                Z,
+                Z,
+                rear_pose=np.array([[0.0] * 6, [0, 0, math.inf, 0, 0, 0]]),
+            ),
+            named(r"^rear_pose\.phi1 = nan", M.forward, Z, Z, Z, Z, rear_pose=np.array([0, 0, 0, 0, 0, math.nan])),
+            named(
+                r"^rear_pose\.x1 = nan", M.point_in_world, (0.1, 0, 0), Z, Z, Z, Z, rear_pose=(math.nan, 0, 0, 0, 0, 0)
+            ),
+            named(r"^rear_pose\.psi1 = inf", M.frames, Z, Z, Z, Z, rear_pose=(0, 0, 0, math.inf, 0, 0)),
+        ],
+        "P-46": lambda: [
+            named(r"wrong shape; expected .* shape " + re.escape(str((2, *core))), f, *pre, np.zeros(2), Z, Z, Z, out=o)
+            for f, pre, core in OUT_BATCH
+            for o in (np.zeros(5), np.zeros((3, *core)), np.zeros(core))
+        ],
+        "P-47": lambda: [
+            named(r"dtype " + str(np.dtype(d)), f, *pre, Z, Z, Z, Z, out=np.zeros(core, dtype=d))
+            for f, pre, core in OUT_BATCH
+            for d in (np.float32, np.int64, np.complex128)
+        ],
+        "P-50": lambda: [
+            named(r"got " + type(o).__name__, f, *pre, Z, Z, Z, Z, out=o)
+            for f, pre, core in OUT_BATCH
+            for o in ([[0.0] * 4] * 4, 0.0, "out")
+        ],
+        "P-51": lambda: [
+            named(rf"^threads = {t}:", f, *pre, Z, Z, Z, Z, threads=t)
+            for f, pre, _ in OUT_BATCH
+            for t in (0, -1, 1025, 10**30)
+        ],
+        "P-52": lambda: [
+            named(r"got " + type(t).__name__, f, *pre, Z, Z, Z, Z, threads=t)
+            for f, pre, _ in OUT_BATCH
+            for t in (2.0, True, "2", np.float64(2))
+        ],
+        "P-58": lambda: [call(M.joint_angles, rear_pitch=0.17, out_of_stroke=p) for p in ("clip", "NaN", "")],
+    }
+)
+
+
+register(
+    {
+        "P-59": lambda: (
+            [
+                c
+                for n in params(M.joint_angles)[:4]
+                for c in each(M.joint_angles, (), NON_FINITE, {n: n})
+                + each(M.joint_angles, (), [np.array([0.17, v]) for v in NON_FINITE], {n: n}, r"^{name}\[1\] = ")
+            ]
+            + [
+                named(
+                    r"^steer_left\[1\] = nan",
+                    M.joint_angles,
+                    steer_right=np.full(2, 0.1711724276862369),
+                    steer_left=np.array([0.1711724276862369, math.nan]),
+                )
+            ]
+        ),
+    }
+)
+
+
 # ---- inverse kinematics and vehicle level ----------------------------------------------------------
-
-
-@case("P-61")
-def _():
-    return [
-        named(
-            rf"^{n}\[1\] = nan",
-            asmkin.orientation_from_ypr,
-            *[np.array([0.0, math.nan]) if k == i else 0.0 for k in range(3)],
-        )
-        for i, n in enumerate(("yaw", "pitch", "roll"))
-    ] + [
-        named(r"^yaw = inf", asmkin.orientation_from_ypr, math.inf, 0, 0),
-        named(r"^pitch = nan", M.orientation_ik, pitch=math.nan),
-        named(r"^roll\[1\] = -inf", M.orientation_ik, roll=np.array([0.0, -math.inf])),
-        named(r"^R\[0, 0\] = nan", M.orientation_ik, np.full((3, 3), math.nan)),
-        named(r"^R\[0, 0\] = inf", M.orientation_ik, np.diag([math.inf, 1.0, 1.0])),
-    ]
-
-
-@case("P-62")
-def _():
-    return [call(M.orientation_ik, np.eye(4)), call(M.orientation_ik, np.eye(3)[:2]), call(M.orientation_ik, 1.0)]
-
-
-@case("P-63")
-def _():
-    return [
-        call(M.orientation_ik, 2 * np.eye(3)),
-        call(M.orientation_ik, np.zeros((3, 3))),
-        call(M.orientation_ik, np.ones((2, 3, 3))),
-    ]
-
-
-@case("P-64")
-def _():
-    return [call(M.orientation_ik, np.diag([1.0, 1.0, -1.0])), call(M.orientation_ik, -np.eye(3))]
-
-
-@case("P-65")
-def _():
-    return [call(M.orientation_ik), call(M.orientation_ik, policy="rear_only")]
-
-
-@case("P-66")
-def _():
-    return [call(M.orientation_ik, np.eye(3), yaw=0.1), call(M.orientation_ik, np.eye(3), roll=0.0)]
-
-
-@case("P-67")
-def _():
-    return [call(M.orientation_ik, pitch=0.1, policy=p) for p in ("foo", "MAX_MARGIN", "")]
-
-
-@case("P-68")
-def _():
-    return [call(M.orientation_ik, pitch=0.1, policy=p) for p in (3, 1.5, Mode.FLOAT)]
-
-
-@case("P-69")
-def _():
-    return [
-        named(r"needs theta_r", M.orientation_ik, pitch=0.1, policy="fixed_rear"),
-        named(r"only with policy 'fixed_rear'", M.orientation_ik, pitch=0.1, policy="rear_only", theta_r=0.0),
-        named(r"^theta_r = nan", M.orientation_ik, pitch=0.1, theta_r=math.nan),
-        named(r"^theta_r = 3: outside the rear pitch range", M.orientation_ik, pitch=0.1, theta_r=3.0),
-    ]
-
-
-@case("P-70")
-def _():
-    return [
-        call(f, tolerance=t)
-        for f in (lambda **k: M.orientation_ik(pitch=0.1, **k), lambda **k: M.position_ik((1.4, 0.0, 0.0), **k))
-        for t in (0.0, -1.0, 0.2, math.nan, math.inf)
-    ]
-
-
-@case("P-71")
-def _():
-    return [call(M.orientation_ik, pitch=0.1, unreachable=u) for u in ("x", "ignore")] + [
-        call(M.position_ik, (1.4, 0, 0), unreachable="x")
-    ]
 
 
 @case("P-72")
@@ -1075,122 +921,7 @@ def _():
     assert not sol.reachable and sol.residual > 1.0
 
 
-@case("P-74")
-def _():
-    return [
-        named(r"^target\[0\] = nan", M.position_ik, (math.nan, 0.0, 0.0)),
-        named(r"^target\[1\]", M.position_ik, np.array([list(REACHABLE), [0.0, math.inf, 0]])),
-        call(M.position_ik, (math.inf, 0.0, 0.0), unreachable="nearest"),
-    ]
-
-
-@case("P-75")
-def _():
-    return [
-        named(r"^phi = nan", M.turning_radius, math.nan),
-        named(r"^phi\[1\] = nan", M.turning_radius, [0.1, math.nan]),
-        named(r"^phi = inf", M.turning_radius, math.inf, check_limits=False),
-    ]
-
-
-@case("P-76")
-def _():
-    return [
-        named(r"^phi = 1: outside the steer range", M.turning_radius, 1.0),
-        named(r"^phi\[1\] = 1:", M.turning_radius, np.array([0.1, 1.0])),
-    ]
-
-
-@case("P-77")
-def _():
-    return [
-        named(r"^phi = 2:", M.turning_radius, 2.0, check_limits=False),
-        named(r"^phi\[1\] = -1\.6", M.turning_radius, np.array([0.1, -1.6]), check_limits=False),
-        named(r"^phi\[0\] = 1\.6", M.articulated_path, np.linspace(0, 1, 5), np.full(5, 1.6), check_limits=False),
-    ]
-
-
 T5, PHI5 = np.linspace(0.0, 1.0, 5), np.full(5, 0.1)
-
-
-@case("P-78")
-def _():
-    return [
-        named(r"^t\[2\] = 1: must be greater than t\[1\] = 2", M.articulated_path, [0.0, 2.0, 1.0], PHI5[:3]),
-        named(r"^t\[2\] = 1: must be greater", M.articulated_path, [0.0, 1.0, 1.0], PHI5[:3]),
-        named(r"^t\[1\] = nan", M.articulated_path, [0.0, math.nan, 1.0], PHI5[:3]),
-        named(r"^t\[1\] = inf", M.articulated_path, [0.0, math.inf], PHI5[:2]),
-    ]
-
-
-@case("P-79")
-def _():
-    return [
-        named(r"^t: expected a 1-D array, got shape \(2, 2\)", M.articulated_path, np.zeros((2, 2)), PHI5),
-        named(r"^t: expected a 1-D array, got shape \(\)", M.articulated_path, 1.0, PHI5),
-        named(r"^phi: expected a 1-D array", M.articulated_path, T5, 0.1),
-        named(r"^speed: expected a 1-D array", M.articulated_path, T5, PHI5, np.ones((5, 1))),
-        named(r"^start: expected a PlanarPose or \(x, y, heading\)", M.articulated_path, T5, PHI5, start=(0.0, 0.0)),
-    ]
-
-
-@case("P-154")
-def _():
-    return [
-        named(r"^t: 1 samples given, need at least 2", M.articulated_path, [0.0], PHI5[:1]),
-        named(r"^t: 0 samples", M.articulated_path, [], []),
-        named(r"^phi: 3 samples, need one per time \(5\)", M.articulated_path, T5, np.zeros(3)),
-        named(r"^speed: 3 values, need 1 or one per time \(5\)", M.articulated_path, T5, PHI5, np.ones(3)),
-    ]
-
-
-@case("P-155")
-def _():
-    return [
-        call(M.articulated_path, T5, lambda t: np.zeros(3)),
-        call(M.articulated_path, T5, lambda t: np.zeros((5, 2))),
-    ]
-
-
-@case("P-80")
-def _():
-    return [
-        named(r"^phi\[0\] = nan", M.articulated_path, T5, np.full(5, math.nan)),
-        named(r"^phi\[0\] = nan", M.articulated_path, T5, lambda t: np.full(5, math.nan)),
-        named(r"^phi\[0\] = 1: outside the steer range", M.articulated_path, T5, np.full(5, 1.0)),
-        named(r"^speed = nan", M.articulated_path, T5, PHI5, math.nan),
-        named(r"^start\.x = nan", M.articulated_path, T5, PHI5, start=(math.nan, 0.0, 0.0)),
-        named(r"^PlanarPose\.y = inf", PlanarPose, 0.0, math.inf),
-        named(r"^PlanarPose\.heading = nan", PlanarPose, heading=math.nan),
-    ]
-
-
-@case("P-81")
-def _():
-    return [
-        named(r"^substeps = 0: must lie in \[1, 10000\]", M.articulated_path, T5, PHI5, substeps=0),
-        named(r"^substeps = -3:", M.articulated_path, T5, PHI5, substeps=-3),
-        named(r"^substeps = 1000000:", M.articulated_path, T5, PHI5, substeps=10**6),
-        named(r"^substeps = 100000000000000000000:", M.articulated_path, T5, PHI5, substeps=10**20),
-        named(
-            r"^substeps = 20 with 10000000 samples",
-            M.articulated_path,
-            np.linspace(0, 1, 10**7),
-            np.zeros(10**7),
-            substeps=20,
-        ),
-    ]
-
-
-@case("P-82")
-def _():
-    return [
-        call(M.articulated_path, T5, PHI5, substeps=2.5),
-        call(M.articulated_path, T5, PHI5, substeps="10"),
-        call(M.articulated_path, T5, PHI5, substeps=True),
-        call(M.nose_rise, 5.0),
-        call(M.nose_rise, None),
-    ]
 
 
 @case("P-83")
@@ -1210,65 +941,153 @@ def _():
     return [call(M.articulated_path, T5, boom)]
 
 
-@case("P-85")
-def _():
-    return [
-        named(rf"^samples = {n}: must lie in \[2, 1000000\]", M.nose_rise, n)
-        for n in (0, 1, -1, 10**6 + 1, 10**12, 10**30)
-    ]
-
-
-@case("P-86")
-def _():
-    return [
-        named(r"^nose: expected a point \(3,\)", M.nose_rise, 5, nose=(0.0, 0.0)),
-        named(r"^nose: expected a point \(3,\)", M.nose_rise, 5, nose=np.zeros((2, 3))),
-    ]
-
-
-@case("P-156")
-def _():
-    return [
-        named(r"^nose\[0\] = nan", M.nose_rise, 5, nose=(math.nan, 0.0, 0.0)),
-        named(r"^theta_r = nan", M.nose_rise, 5, theta_r=math.nan),
-        named(r"^psi = -inf", M.nose_rise, 5, psi=-math.inf),
-    ]
-
-
-@case("P-157")
-def _():
-    return [
-        named(r"^theta_r = 3: outside the rear pitch range", M.nose_rise, 5, theta_r=3.0),
-        named(r"^phi = 1:", M.nose_rise, 5, phi=1.0),
-        named(r"^psi = 3: outside the roll limits", M.nose_rise, 5, psi=3.0),
-    ]
+register(
+    {
+        "P-61": lambda: (
+            [
+                named(
+                    rf"^{n}\[1\] = nan",
+                    asmkin.orientation_from_ypr,
+                    *[np.array([0.0, math.nan]) if k == i else 0.0 for k in range(3)],
+                )
+                for i, n in enumerate(("yaw", "pitch", "roll"))
+            ]
+            + [
+                named(r"^yaw = inf", asmkin.orientation_from_ypr, math.inf, 0, 0),
+                named(r"^pitch = nan", M.orientation_ik, pitch=math.nan),
+                named(r"^roll\[1\] = -inf", M.orientation_ik, roll=np.array([0.0, -math.inf])),
+                named(r"^R\[0, 0\] = nan", M.orientation_ik, np.full((3, 3), math.nan)),
+                named(r"^R\[0, 0\] = inf", M.orientation_ik, np.diag([math.inf, 1.0, 1.0])),
+            ]
+        ),
+        "P-62": lambda: [
+            call(M.orientation_ik, np.eye(4)),
+            call(M.orientation_ik, np.eye(3)[:2]),
+            call(M.orientation_ik, 1.0),
+        ],
+        "P-63": lambda: [
+            call(M.orientation_ik, 2 * np.eye(3)),
+            call(M.orientation_ik, np.zeros((3, 3))),
+            call(M.orientation_ik, np.ones((2, 3, 3))),
+        ],
+        "P-64": lambda: [call(M.orientation_ik, np.diag([1.0, 1.0, -1.0])), call(M.orientation_ik, -np.eye(3))],
+        "P-65": lambda: [call(M.orientation_ik), call(M.orientation_ik, policy="rear_only")],
+        "P-66": lambda: [call(M.orientation_ik, np.eye(3), yaw=0.1), call(M.orientation_ik, np.eye(3), roll=0.0)],
+        "P-67": lambda: [call(M.orientation_ik, pitch=0.1, policy=p) for p in ("foo", "MAX_MARGIN", "")],
+        "P-68": lambda: [call(M.orientation_ik, pitch=0.1, policy=p) for p in (3, 1.5, Mode.FLOAT)],
+        "P-69": lambda: [
+            named(r"needs theta_r", M.orientation_ik, pitch=0.1, policy="fixed_rear"),
+            named(r"only with policy 'fixed_rear'", M.orientation_ik, pitch=0.1, policy="rear_only", theta_r=0.0),
+            named(r"^theta_r = nan", M.orientation_ik, pitch=0.1, theta_r=math.nan),
+            named(r"^theta_r = 3: outside the rear pitch range", M.orientation_ik, pitch=0.1, theta_r=3.0),
+        ],
+        "P-70": lambda: [
+            call(f, tolerance=t)
+            for f in (lambda **k: M.orientation_ik(pitch=0.1, **k), lambda **k: M.position_ik((1.4, 0.0, 0.0), **k))
+            for t in (0.0, -1.0, 0.2, math.nan, math.inf)
+        ],
+        "P-71": lambda: (
+            [call(M.orientation_ik, pitch=0.1, unreachable=u) for u in ("x", "ignore")]
+            + [call(M.position_ik, (1.4, 0, 0), unreachable="x")]
+        ),
+        "P-74": lambda: [
+            named(r"^target\[0\] = nan", M.position_ik, (math.nan, 0.0, 0.0)),
+            named(r"^target\[1\]", M.position_ik, np.array([list(REACHABLE), [0.0, math.inf, 0]])),
+            call(M.position_ik, (math.inf, 0.0, 0.0), unreachable="nearest"),
+        ],
+        "P-75": lambda: [
+            named(r"^phi = nan", M.turning_radius, math.nan),
+            named(r"^phi\[1\] = nan", M.turning_radius, [0.1, math.nan]),
+            named(r"^phi = inf", M.turning_radius, math.inf, check_limits=False),
+        ],
+        "P-76": lambda: [
+            named(r"^phi = 1: outside the steer range", M.turning_radius, 1.0),
+            named(r"^phi\[1\] = 1:", M.turning_radius, np.array([0.1, 1.0])),
+        ],
+        "P-77": lambda: [
+            named(r"^phi = 2:", M.turning_radius, 2.0, check_limits=False),
+            named(r"^phi\[1\] = -1\.6", M.turning_radius, np.array([0.1, -1.6]), check_limits=False),
+            named(r"^phi\[0\] = 1\.6", M.articulated_path, np.linspace(0, 1, 5), np.full(5, 1.6), check_limits=False),
+        ],
+        "P-78": lambda: [
+            named(r"^t\[2\] = 1: must be greater than t\[1\] = 2", M.articulated_path, [0.0, 2.0, 1.0], PHI5[:3]),
+            named(r"^t\[2\] = 1: must be greater", M.articulated_path, [0.0, 1.0, 1.0], PHI5[:3]),
+            named(r"^t\[1\] = nan", M.articulated_path, [0.0, math.nan, 1.0], PHI5[:3]),
+            named(r"^t\[1\] = inf", M.articulated_path, [0.0, math.inf], PHI5[:2]),
+        ],
+        "P-79": lambda: [
+            named(r"^t: expected a 1-D array, got shape \(2, 2\)", M.articulated_path, np.zeros((2, 2)), PHI5),
+            named(r"^t: expected a 1-D array, got shape \(\)", M.articulated_path, 1.0, PHI5),
+            named(r"^phi: expected a 1-D array", M.articulated_path, T5, 0.1),
+            named(r"^speed: expected a 1-D array", M.articulated_path, T5, PHI5, np.ones((5, 1))),
+            named(
+                r"^start: expected a PlanarPose or \(x, y, heading\)", M.articulated_path, T5, PHI5, start=(0.0, 0.0)
+            ),
+        ],
+        "P-154": lambda: [
+            named(r"^t: 1 samples given, need at least 2", M.articulated_path, [0.0], PHI5[:1]),
+            named(r"^t: 0 samples", M.articulated_path, [], []),
+            named(r"^phi: 3 samples, need one per time \(5\)", M.articulated_path, T5, np.zeros(3)),
+            named(r"^speed: 3 values, need 1 or one per time \(5\)", M.articulated_path, T5, PHI5, np.ones(3)),
+        ],
+        "P-155": lambda: [
+            call(M.articulated_path, T5, lambda t: np.zeros(3)),
+            call(M.articulated_path, T5, lambda t: np.zeros((5, 2))),
+        ],
+        "P-80": lambda: [
+            named(r"^phi\[0\] = nan", M.articulated_path, T5, np.full(5, math.nan)),
+            named(r"^phi\[0\] = nan", M.articulated_path, T5, lambda t: np.full(5, math.nan)),
+            named(r"^phi\[0\] = 1: outside the steer range", M.articulated_path, T5, np.full(5, 1.0)),
+            named(r"^speed = nan", M.articulated_path, T5, PHI5, math.nan),
+            named(r"^start\.x = nan", M.articulated_path, T5, PHI5, start=(math.nan, 0.0, 0.0)),
+            named(r"^PlanarPose\.y = inf", PlanarPose, 0.0, math.inf),
+            named(r"^PlanarPose\.heading = nan", PlanarPose, heading=math.nan),
+        ],
+        "P-81": lambda: [
+            named(r"^substeps = 0: must lie in \[1, 10000\]", M.articulated_path, T5, PHI5, substeps=0),
+            named(r"^substeps = -3:", M.articulated_path, T5, PHI5, substeps=-3),
+            named(r"^substeps = 1000000:", M.articulated_path, T5, PHI5, substeps=10**6),
+            named(r"^substeps = 100000000000000000000:", M.articulated_path, T5, PHI5, substeps=10**20),
+            named(
+                r"^substeps = 20 with 10000000 samples",
+                M.articulated_path,
+                np.linspace(0, 1, 10**7),
+                np.zeros(10**7),
+                substeps=20,
+            ),
+        ],
+        "P-82": lambda: [
+            call(M.articulated_path, T5, PHI5, substeps=2.5),
+            call(M.articulated_path, T5, PHI5, substeps="10"),
+            call(M.articulated_path, T5, PHI5, substeps=True),
+            call(M.nose_rise, 5.0),
+            call(M.nose_rise, None),
+        ],
+        "P-85": lambda: [
+            named(rf"^samples = {n}: must lie in \[2, 1000000\]", M.nose_rise, n)
+            for n in (0, 1, -1, 10**6 + 1, 10**12, 10**30)
+        ],
+        "P-86": lambda: [
+            named(r"^nose: expected a point \(3,\)", M.nose_rise, 5, nose=(0.0, 0.0)),
+            named(r"^nose: expected a point \(3,\)", M.nose_rise, 5, nose=np.zeros((2, 3))),
+        ],
+        "P-156": lambda: [
+            named(r"^nose\[0\] = nan", M.nose_rise, 5, nose=(math.nan, 0.0, 0.0)),
+            named(r"^theta_r = nan", M.nose_rise, 5, theta_r=math.nan),
+            named(r"^psi = -inf", M.nose_rise, 5, psi=-math.inf),
+        ],
+        "P-157": lambda: [
+            named(r"^theta_r = 3: outside the rear pitch range", M.nose_rise, 5, theta_r=3.0),
+            named(r"^phi = 1:", M.nose_rise, 5, phi=1.0),
+            named(r"^psi = 3: outside the roll limits", M.nose_rise, 5, psi=3.0),
+        ],
+    }
+)
 
 
 # ---- workspace -------------------------------------------------------------------------------------
 
 WS = (M.workspace, M.workspace_bounds, lambda *a, **k: M.workspace_voxels(0.05, *a, **k))
-
-
-@case("P-87")
-def _():
-    out = []
-    for f in WS:
-        for k, name in enumerate(("n_steer", "n_rear", "n_front")):
-            for n in (0, -1, 2**24 + 1, 10**30):
-                args = [2, 2, 2]
-                args[k] = n
-                out.append(named(rf"^{name} = {n}: must be an integer from 1 to 16777216", f, *args))
-        out.append(named(r"^n_roll = 0:", f, 2, 2, 2, n_roll=0))
-    return out
-
-
-@case("P-88")
-def _():
-    return [
-        named(rf"^n_steer: expected an integer, got {type(n).__name__}", f, n, 2, 2)
-        for f in WS
-        for n in (2.0, True, "3", None, np.float64(3))
-    ] + [named(r"^threads: expected an integer, got float", f, 2, 2, 2, threads=2.0) for f in WS]
 
 
 @case("P-89")
@@ -1278,96 +1097,11 @@ def _():
     np.testing.assert_array_equal(w.points, M.workspace(3, 2, 2).points)
 
 
-@case("P-90")
-def _():
-    # Checked before anything is allocated; the message gives the true size, even past 2^64 bytes.
-    return [
-        named(r"would need 56 GB", M.workspace, 1000, 1000, 1000),
-        named(r"would need 5\.6e\+10 GB", M.workspace, 10**6, 10**6, 10**6),
-        named(r"would need", M.workspace, 2**24, 2**24, 2**24, n_roll=2**24),
-        named(r"would need", plotting.fig11_data, n_steer=10**6, n_rear=10**6, n_front=10),
-        named(r"resolution = 1e-09 m needs", M.workspace_voxels, 1e-9, 3, 3, 3),
-        named(r"resolution = 5e-324 m needs inf voxels", M.workspace_voxels, 5e-324, 3, 3, 3),
-    ]
-
-
-@case("P-91")
-def _():
-    return [call(M.workspace_bounds, 10**7, 10**7, 10**7), call(M.workspace_voxels, 0.01, 2**24, 2**24, 2**24)]
-
-
-@case("P-92")
-def _():
-    return [named(r"^resolution = ", M.workspace_voxels, r, 3, 3, 3) for r in (0.0, -0.1, math.nan, math.inf)]
-
-
-@case("P-93")
-def _():
-    return [call(f, 2, 2, 2, by=b) for f in WS for b in ("x", "Cylinder", "")] + [
-        named(r"^by = 'x'", plotting.fig11_data, by="x")
-    ]
-
-
-@case("P-94")
-def _():
-    return [call(f, 2, 2, 2, n_roll=2, roll=r) for f in WS for r in ((-3.0, 0.1), (0.1, -0.1), (-0.1, 3.0))]
-
-
-@case("P-158")
-def _():
-    return [named(r"^roll\[0\] = nan", f, 2, 2, 2, n_roll=2, roll=(math.nan, 0.1)) for f in WS] + [
-        named(r"^roll\[1\] = inf", f, 2, 2, 2, n_roll=2, roll=(-0.1, math.inf)) for f in WS
-    ]
-
-
-@case("P-95")
-def _():
-    return [call(f, 2, 2, 2, roll=r) for f in WS for r in ((0.1,), (0.1, 0.2, 0.3), 0.1)]
-
-
-@case("P-96")
-def _():
-    return [
-        named(rf"^threads = {t}: must be an integer from 1 to 1024", f, 2, 2, 2, threads=t)
-        for f in WS
-        for t in (0, -2, 1025, 10**30)
-    ]
-
-
-@case("P-97")
-def _():
-    return [
-        named(r"wrong shape; expected .* shape \(8, 3\)", M.workspace, 2, 2, 2, out=np.zeros(s))
-        for s in ((5, 3), (8,), (8, 4))
-    ] + [
-        named(r"is not C-contiguous", M.workspace, 2, 2, 2, out=np.zeros((8, 6))[:, ::2]),
-        named(r"is not C-contiguous", M.workspace, 2, 2, 2, out=np.zeros((3, 8)).T),
-    ]
-
-
 @case("P-98")
 def _():
     ro = np.zeros((8, 3))
     ro.setflags(write=False)
     return [named(r"is read-only", M.workspace, 2, 2, 2, out=ro)]
-
-
-@case("P-99")
-def _():
-    return [
-        named(r"dtype float32", M.workspace, 2, 2, 2, out=np.zeros((8, 3), np.float32)),
-        named(r"got list", M.workspace, 2, 2, 2, out=[[0.0] * 3] * 8),
-    ]
-
-
-@case("P-100")
-def _():
-    return [named(rf"got {type(p).__name__}", f, 2, 2, 2, progress=p) for f in WS for p in ("x", 1, 0.5)]
-
-
-@case("P-101")
-def _():
-    return [call(f, 2, 2, 2, progress=lambda fraction: False) for f in WS]
 
 
 @case("P-102")
@@ -1391,17 +1125,90 @@ def _():
     return [call(w.to_csv, 5), call(w.to_npz, None), call(w.to_ply, 1.5)]
 
 
+register(
+    {
+        "P-88": lambda: (
+            [
+                named(rf"^n_steer: expected an integer, got {type(n).__name__}", f, n, 2, 2)
+                for f in WS
+                for n in (2.0, True, "3", None, np.float64(3))
+            ]
+            + [named(r"^threads: expected an integer, got float", f, 2, 2, 2, threads=2.0) for f in WS]
+        ),
+        # Checked before anything is allocated; the message gives the true size, even past 2^64 bytes.
+        "P-90": lambda: [
+            named(r"would need 56 GB", M.workspace, 1000, 1000, 1000),
+            named(r"would need 5\.6e\+10 GB", M.workspace, 10**6, 10**6, 10**6),
+            named(r"would need", M.workspace, 2**24, 2**24, 2**24, n_roll=2**24),
+            named(r"would need", plotting.fig11_data, n_steer=10**6, n_rear=10**6, n_front=10),
+            named(r"resolution = 1e-09 m needs", M.workspace_voxels, 1e-9, 3, 3, 3),
+            named(r"resolution = 5e-324 m needs inf voxels", M.workspace_voxels, 5e-324, 3, 3, 3),
+        ],
+        "P-91": lambda: [
+            call(M.workspace_bounds, 10**7, 10**7, 10**7),
+            call(M.workspace_voxels, 0.01, 2**24, 2**24, 2**24),
+        ],
+        "P-92": lambda: [
+            named(r"^resolution = ", M.workspace_voxels, r, 3, 3, 3) for r in (0.0, -0.1, math.nan, math.inf)
+        ],
+        "P-93": lambda: (
+            [call(f, 2, 2, 2, by=b) for f in WS for b in ("x", "Cylinder", "")]
+            + [named(r"^by = 'x'", plotting.fig11_data, by="x")]
+        ),
+        "P-94": lambda: [
+            call(f, 2, 2, 2, n_roll=2, roll=r) for f in WS for r in ((-3.0, 0.1), (0.1, -0.1), (-0.1, 3.0))
+        ],
+        "P-158": lambda: (
+            [named(r"^roll\[0\] = nan", f, 2, 2, 2, n_roll=2, roll=(math.nan, 0.1)) for f in WS]
+            + [named(r"^roll\[1\] = inf", f, 2, 2, 2, n_roll=2, roll=(-0.1, math.inf)) for f in WS]
+        ),
+        "P-95": lambda: [call(f, 2, 2, 2, roll=r) for f in WS for r in ((0.1,), (0.1, 0.2, 0.3), 0.1)],
+        "P-96": lambda: [
+            named(rf"^threads = {t}: must be an integer from 1 to 1024", f, 2, 2, 2, threads=t)
+            for f in WS
+            for t in (0, -2, 1025, 10**30)
+        ],
+        "P-97": lambda: (
+            [
+                named(r"wrong shape; expected .* shape \(8, 3\)", M.workspace, 2, 2, 2, out=np.zeros(s))
+                for s in ((5, 3), (8,), (8, 4))
+            ]
+            + [
+                named(r"is not C-contiguous", M.workspace, 2, 2, 2, out=np.zeros((8, 6))[:, ::2]),
+                named(r"is not C-contiguous", M.workspace, 2, 2, 2, out=np.zeros((3, 8)).T),
+            ]
+        ),
+        "P-99": lambda: [
+            named(r"dtype float32", M.workspace, 2, 2, 2, out=np.zeros((8, 3), np.float32)),
+            named(r"got list", M.workspace, 2, 2, 2, out=[[0.0] * 3] * 8),
+        ],
+        "P-100": lambda: [named(rf"got {type(p).__name__}", f, 2, 2, 2, progress=p) for f in WS for p in ("x", 1, 0.5)],
+        "P-101": lambda: [call(f, 2, 2, 2, progress=lambda fraction: False) for f in WS],
+    }
+)
+
+
+register(
+    {
+        "P-87": lambda: [
+            c
+            for f in WS
+            for c in [
+                *each(
+                    f,
+                    (2, 2, 2),
+                    (0, -1, 2**24 + 1, 10**30),
+                    ("n_steer", "n_rear", "n_front"),
+                    r"^{name} = {value}: must be an integer from 1 to 16777216",
+                ),
+                named(r"^n_roll = 0:", f, 2, 2, 2, n_roll=0),
+            ]
+        ],
+    }
+)
+
+
 # ---- modes and transmission ------------------------------------------------------------------------
-
-
-@case("P-105")
-def _():
-    return [
-        named(r"^command\(phi=0\.1\): not allowed in LOCK mode", Articulation(M).command, phi=0.1),
-        named(r"not allowed in FLOAT mode", Articulation(M, Mode.FLOAT).command, theta_f=0.1),
-        named(r"^impose\(phi=0\.1\): not allowed in LOCK mode", Articulation(M).impose, phi=0.1),
-        named(r"not allowed in ACTIVE mode", Articulation(M, Mode.ACTIVE).impose, theta_r=0.1),
-    ]
 
 
 @case("P-106")
@@ -1412,20 +1219,6 @@ def _():
         named(r"no motion given", a.impose),
         named(r"no motion given", Articulation(M, Mode.FLOAT).impose),
     ]
-
-
-@case("P-107")
-def _():
-    a, f = Articulation(M, Mode.ACTIVE), Articulation(M, Mode.FLOAT)
-    return (
-        [
-            named(rf"^{n} = {v}", a.command, **{n: v})
-            for n in ("theta_r", "phi", "theta_f", "rear_pitch", "steer_right", "steer_left", "front_pitch")
-            for v in NON_FINITE
-        ]
-        + [named(rf"^{n} = {v}", f.impose, **{n: v}) for n in ANGLES for v in NON_FINITE]
-        + [named(r"^psi = nan", a.impose, psi=math.nan)]
-    )
 
 
 @case("P-108")
@@ -1464,75 +1257,11 @@ def _():
     assert a.impose(psi=5.0).joints.psi == M.roll_limits.hi
 
 
-@case("P-111")
-def _():
-    fs = (
-        (asmkin.cylinder_speed, (M, Cylinder.steer_right), ("angle", "joint_rate")),
-        (asmkin.joint_rate, (M, Cylinder.front_pitch), ("angle", "cylinder_speed")),
-        (asmkin.joint_torque, (M, Cylinder.rear_pitch), ("angle", "force")),
-        (asmkin.steer_torque, (M,), ("phi", "force_right", "force_left")),
-        (asmkin.cylinder_force, (SPEC_D,), ("cap_pressure", "rod_pressure")),
-        (asmkin.displaced_volume, (SPEC_D,), ("delta_length",)),
-        (asmkin.pressure_torque, (MD, Joint.theta_f), ("angle", "pressure")),
-    )
-    out = []
-    for f, pre, names in fs:
-        for k, name in enumerate(names):
-            for v in NON_FINITE:
-                args = [0.1] * len(names)
-                args[k] = np.array([0.1, v])
-                out.append(named(rf"^{name}\[1\] = {v}", f, *pre, *args))
-    return out
-
-
-@case("P-112")
-def _():
-    return [
-        named(r"^angle = 3: outside the steer \(phi\) range", asmkin.cylinder_speed, M, Cylinder.steer_right, 3.0, 1.0),
-        named(r"^angle\[1\] = 3:", asmkin.joint_rate, M, Cylinder.steer_left, np.array([0.1, 3.0]), 1.0),
-        named(r"^angle = -1:", asmkin.joint_torque, M, Cylinder.front_pitch, -1.0, 1.0),
-        named(r"^phi = 3:", asmkin.steer_torque, M, 3.0, 1.0, 1.0),
-        named(r"^angle = 1:", asmkin.pressure_torque, MD, Joint.theta_r, 1.0, 1e5),
-    ]
-
-
 @case("P-113")
 def _():
     L = M.linkage(Cylinder.steer_right)
     return [
         named(r"dead centre", asmkin.joint_rate, M, Cylinder.steer_right, L.max_length_angle(), 1.0, check_limits=False)
-    ]
-
-
-@case("P-114")
-def _():
-    return [
-        named(r"^joint = psi: the roll is passive", asmkin.pressure_torque, MD, Joint.psi, 0.0, 1e5),
-        named(r"^joint = psi", asmkin.pressure_torque, MD, Joint.psi, np.zeros(3), 1e5),
-    ]
-
-
-@case("P-159")
-def _():
-    return [
-        named(r"^pressure = -1e\+05: must be >= 0", asmkin.pressure_torque, MD, Joint.phi, 0.0, -1e5),
-        named(r"^pressure\[1\] = -1:", asmkin.pressure_torque, MD, Joint.phi, 0.0, np.array([0.0, -1.0])),
-    ]
-
-
-@case("P-115")
-def _():
-    return [
-        named(rf"^direction = {d}: must be \+1", asmkin.pressure_torque, MD, Joint.phi, 0.0, 1e5, v)
-        for v, d in ((0, "0"), (0.5, "0.5"), (2, "2"), (-1.5, "-1.5"))
-    ]
-
-
-@case("P-116")
-def _():
-    return [
-        call(transmission_plot.transmission_data, MD),
-        call(transmission_plot.transmission_data, MD, pressure=1.0, force=1.0),
     ]
 
 
@@ -1562,17 +1291,78 @@ def _():
     ]
 
 
+register(
+    {
+        "P-105": lambda: [
+            named(r"^command\(phi=0\.1\): not allowed in LOCK mode", Articulation(M).command, phi=0.1),
+            named(r"not allowed in FLOAT mode", Articulation(M, Mode.FLOAT).command, theta_f=0.1),
+            named(r"^impose\(phi=0\.1\): not allowed in LOCK mode", Articulation(M).impose, phi=0.1),
+            named(r"not allowed in ACTIVE mode", Articulation(M, Mode.ACTIVE).impose, theta_r=0.1),
+        ],
+        "P-112": lambda: [
+            named(
+                r"^angle = 3: outside the steer \(phi\) range", asmkin.cylinder_speed, M, Cylinder.steer_right, 3.0, 1.0
+            ),
+            named(r"^angle\[1\] = 3:", asmkin.joint_rate, M, Cylinder.steer_left, np.array([0.1, 3.0]), 1.0),
+            named(r"^angle = -1:", asmkin.joint_torque, M, Cylinder.front_pitch, -1.0, 1.0),
+            named(r"^phi = 3:", asmkin.steer_torque, M, 3.0, 1.0, 1.0),
+            named(r"^angle = 1:", asmkin.pressure_torque, MD, Joint.theta_r, 1.0, 1e5),
+        ],
+        "P-114": lambda: [
+            named(r"^joint = psi: the roll is passive", asmkin.pressure_torque, MD, Joint.psi, 0.0, 1e5),
+            named(r"^joint = psi", asmkin.pressure_torque, MD, Joint.psi, np.zeros(3), 1e5),
+        ],
+        "P-159": lambda: [
+            named(r"^pressure = -1e\+05: must be >= 0", asmkin.pressure_torque, MD, Joint.phi, 0.0, -1e5),
+            named(r"^pressure\[1\] = -1:", asmkin.pressure_torque, MD, Joint.phi, 0.0, np.array([0.0, -1.0])),
+        ],
+        "P-115": lambda: [
+            named(rf"^direction = {d}: must be \+1", asmkin.pressure_torque, MD, Joint.phi, 0.0, 1e5, v)
+            for v, d in ((0, "0"), (0.5, "0.5"), (2, "2"), (-1.5, "-1.5"))
+        ],
+        "P-116": lambda: [
+            call(transmission_plot.transmission_data, MD),
+            call(transmission_plot.transmission_data, MD, pressure=1.0, force=1.0),
+        ],
+    }
+)
+
+
+register(
+    {
+        # Every keyword of command and impose, named as their signatures name them.
+        "P-107": lambda: (
+            [
+                c
+                for f in (Articulation(M, Mode.ACTIVE).command, Articulation(M, Mode.FLOAT).impose)
+                for c in each(f, (), NON_FINITE, {n: n for n in params(f)}, r"^{name} = {value}")
+            ]
+            + [named(r"^psi = nan", Articulation(M, Mode.ACTIVE).impose, psi=math.nan)]
+        ),
+        # Each numeric argument after these leading ones, named as the signature names it, as element [1].
+        "P-111": lambda: [
+            c
+            for f, pre in (
+                (asmkin.cylinder_speed, (M, Cylinder.steer_right)),
+                (asmkin.joint_rate, (M, Cylinder.front_pitch)),
+                (asmkin.joint_torque, (M, Cylinder.rear_pitch)),
+                (asmkin.steer_torque, (M,)),
+                (asmkin.cylinder_force, (SPEC_D,)),
+                (asmkin.displaced_volume, (SPEC_D,)),
+                (asmkin.pressure_torque, (MD, Joint.theta_f)),
+            )
+            for names in [[n for n in params(f)[len(pre) :] if n not in ("direction", "check_limits")]]
+            for k, name in enumerate(names)
+            for v in NON_FINITE
+            for c in [named(rf"^{name}\[1\] = {v}", f, *pre, *replaced([0.1] * len(names), k, np.array([0.1, v])))]
+        ],
+    }
+)
+
+
 # ---- design ----------------------------------------------------------------------------------------
 
 NOMINAL = design.pin_dimensions(M)
-
-
-@case("P-119")
-def _():
-    return [call(design.with_pin_dimensions, M, np.ones(n)) for n in (5, 13)] + [
-        call(design.with_pin_dimensions, M, np.ones((2, 12))),
-        call(design.perturbed_pin_dimensions, np.ones(11), 0.0),
-    ]
 
 
 @case("P-120")
@@ -1604,16 +1394,6 @@ def _():
     ]
 
 
-@case("P-166")
-def _():
-    return [call(design.joint_range, [], M.cylinder), call(design.joint_range, (), M.cylinder)]
-
-
-@case("P-122")
-def _():
-    return [call(design.joint_range, [(Cylinder.steer_right, CylinderLinkage(1.0, 0.0, 0.1))], M.cylinder)]
-
-
 @case("P-123")
 def _():
     f, g = design.perturbed_pin_dimensions, design.monte_carlo_ranges
@@ -1621,19 +1401,6 @@ def _():
     for t in (math.nan, -1e-4, math.inf):
         out += [call(f, NOMINAL, t), call(g, M, t, samples=2), call(f, NOMINAL, {"rear_pitch.de": t})]
     return out
-
-
-@case("P-124")
-def _():
-    return [
-        named(
-            r"^tolerances\[steer\.ab\] = 1: must be less than the nominal dimension 0\.1 m",
-            design.perturbed_pin_dimensions,
-            NOMINAL,
-            1.0,
-        ),
-        call(design.monte_carlo_ranges, M, {"front_pitch.ad": 10.0}, samples=2),
-    ]
 
 
 @case("P-125")
@@ -1765,40 +1532,6 @@ def _():
 RS = design.range_sensitivity(M)
 
 
-@case("P-133")
-def _():
-    return [
-        named(r"^\"joint 'x': must be one of steer, rear_pitch, front_pitch", RS.__getitem__, ("x", "lo")),
-        named(r"^\"end 'mid'", RS.__getitem__, ("steer", "mid")),
-        named(r"^\"dimension 'foo'", RS.__getitem__, ("steer", "lo", "foo")),
-    ]
-
-
-@case("P-160")
-def _():
-    return [call(RS.__getitem__, k) for k in (1, "steer", ("steer",), ("steer", "lo", "steer.ab", 0))]
-
-
-@case("P-134")
-def _():
-    return [
-        named(r"^sigma = .*: must be non-negative and finite", RS.linear_std, v) for v in (-1.0, math.nan, math.inf)
-    ] + [named(r"^sigma: expected a number or 12 values", RS.linear_std, np.ones(n)) for n in (3, 13)]
-
-
-@case("P-161")
-def _():
-    return [
-        call(design.RangeSensitivity, np.ones(3), M.joint_ranges()),
-        call(design.RangeSensitivity, np.ones((3, 2, 11)), None),
-    ]
-
-
-@case("P-135")
-def _():
-    return [named(r"^sigma: expected real numbers", RS.linear_std, v) for v in ("a", 1j, np.ones(12, bool), None)]
-
-
 @case("P-136")
 def _():
     mc = design.monte_carlo_ranges(M, 1e-4, samples=4)
@@ -1817,78 +1550,95 @@ def _():
     ]
 
 
+register(
+    {
+        "P-119": lambda: (
+            [call(design.with_pin_dimensions, M, np.ones(n)) for n in (5, 13)]
+            + [
+                call(design.with_pin_dimensions, M, np.ones((2, 12))),
+                call(design.perturbed_pin_dimensions, np.ones(11), 0.0),
+            ]
+        ),
+        "P-166": lambda: [call(design.joint_range, [], M.cylinder), call(design.joint_range, (), M.cylinder)],
+        "P-122": lambda: [
+            call(design.joint_range, [(Cylinder.steer_right, CylinderLinkage(1.0, 0.0, 0.1))], M.cylinder)
+        ],
+        "P-124": lambda: [
+            named(
+                r"^tolerances\[steer\.ab\] = 1: must be less than the nominal dimension 0\.1 m",
+                design.perturbed_pin_dimensions,
+                NOMINAL,
+                1.0,
+            ),
+            call(design.monte_carlo_ranges, M, {"front_pitch.ad": 10.0}, samples=2),
+        ],
+        "P-133": lambda: [
+            named(r"^\"joint 'x': must be one of steer, rear_pitch, front_pitch", RS.__getitem__, ("x", "lo")),
+            named(r"^\"end 'mid'", RS.__getitem__, ("steer", "mid")),
+            named(r"^\"dimension 'foo'", RS.__getitem__, ("steer", "lo", "foo")),
+        ],
+        "P-160": lambda: [call(RS.__getitem__, k) for k in (1, "steer", ("steer",), ("steer", "lo", "steer.ab", 0))],
+        "P-134": lambda: (
+            [
+                named(r"^sigma = .*: must be non-negative and finite", RS.linear_std, v)
+                for v in (-1.0, math.nan, math.inf)
+            ]
+            + [named(r"^sigma: expected a number or 12 values", RS.linear_std, np.ones(n)) for n in (3, 13)]
+        ),
+        "P-161": lambda: [
+            call(design.RangeSensitivity, np.ones(3), M.joint_ranges()),
+            call(design.RangeSensitivity, np.ones((3, 2, 11)), None),
+        ],
+        "P-135": lambda: [
+            named(r"^sigma: expected real numbers", RS.linear_std, v) for v in ("a", 1j, np.ones(12, bool), None)
+        ],
+    }
+)
+
+
 # ---- paper -----------------------------------------------------------------------------------------
 
 
-def paper_functions():
-    """(function, geometry, argument name or None) of asmkin.paper.printed and .corrected."""
-    geometry = {
-        "eq11": M.steer,
-        "eq12": M.steer,
-        "eq13": M.steer,
-        "eq14": M.steer,
-        "eq15": M.steer,
-        "eq16": M.steer,
-        "eq17": M.steer,
-        "eq23": M.rear_pitch,
-        "eq24": M.rear_pitch,
-        "eq27": M.front_pitch,
+GEOMETRY = {"SteerGeometry": M.steer, "RearPitchGeometry": M.rear_pitch, "FrontPitchGeometry": M.front_pitch}
+
+
+def geometry_of(f):
+    """The test design's geometry of the class a paper function takes first (from its signature)."""
+    return GEOMETRY[re.search(r"\(\w+: asmkin\._core\.(\w+)", f.__doc__).group(1)]
+
+
+register(
+    {
+        # The functions of P-138, whose argument this row names (the others take a geometry alone: P-12).
+        "P-139": lambda: [
+            named(rf"^{params(f)[1]}: expected real numbers", f, geometry_of(f), b)
+            for f in entry_points("P-138")
+            for b in (1j, np.array([True]), "0.1")
+        ],
     }
-    out = []
-    for ns in (paper.printed, paper.corrected):
-        for name in sorted(n for n in dir(ns) if n.startswith("eq")):
-            f = getattr(ns, name)
-            params = re.match(r"\w+\(([^)]*)\)", f.__doc__.splitlines()[0]).group(1).split(", ")
-            out.append((f, geometry[name[:4]], params[1].split(":")[0] if len(params) > 1 else None))
-    return out
+)
 
 
-@case("P-138")
-def _():
-    out = []
-    for f, g, arg in paper_functions():
-        if arg is not None:
-            out += [named(rf"^{arg} = {v}: must be finite", f, g, v) for v in NON_FINITE]
-            out.append(named(rf"^{arg}\[1\] = nan", f, g, np.array([0.0, math.nan])))
-    return out
-
-
-@case("P-139")
-def _():
-    return [
-        named(rf"^{arg}: expected real numbers", f, g, b)
-        for f, g, arg in paper_functions()
-        if arg
-        for b in (1j, np.array([True]), "0.1")
-    ]
+register(
+    {
+        # Each function's angle or Δ, named as its signature names it: NaN, inf as a scalar, NaN as element [1].
+        "P-138": lambda: [
+            named(rf"^{params(f)[1]}{index} = {v}: must be finite", f, geometry_of(f), x)
+            for f in entry_points("P-138")
+            for index, v, x in (*(("", v, v) for v in NON_FINITE), (r"\[1\]", "nan", np.array([0.0, math.nan])))
+        ],
+    }
+)
 
 
 # ---- plotting, reproduce, command line -------------------------------------------------------------
 
-DATA = (plotting.fig08_data, plotting.fig09_data, plotting.fig10_data)
-
-
-@case("P-140")
-def _():
-    return [
-        named(r"n must be an integer from 3 to 1000000, got", f, n=n)
-        for f in DATA
-        for n in (2, 0, -1, 5.5, math.nan, math.inf, 10**12, "5", True, None)
-    ]
-
 
 @case("P-141")
 def _():
-    for f in DATA:
+    for f in entry_points("P-141"):
         np.testing.assert_array_equal(f(M, n=np.int64(7)).elongation, f(M, n=7).elongation)
         np.testing.assert_array_equal(f(M, n=7.0).elongation, f(M, n=7).elongation)
-
-
-@case("P-142")
-def _():
-    return [
-        named(r"^m: expected an asmkin\.Mechanism or None, got str", f, "m") for f in (*DATA, plotting.fig11_data)
-    ] + [named(r"^m: expected", plotting.save_figures, tempfile.mkdtemp(), "m", stems=["fig08_steer"])]
 
 
 @case("P-143")
@@ -1921,14 +1671,6 @@ def _():
     ]
 
 
-@case("P-162")
-def _():
-    return [
-        call(plotting.chord_deviation, np.zeros(3), np.arange(3.0)),
-        call(plotting.chord_deviation, [1.0, 2.0, 1.0], [0.0, 1.0, 2.0]),
-    ]
-
-
 @case("P-145")
 def _():
     d = plotting.fig11_data(n_steer=3, n_rear=3, n_front=3)
@@ -1944,11 +1686,6 @@ def _():
     ]
 
 
-@case("P-146")
-def _():
-    return [named(r"^unknown figure\(s\) \['fig99'\]", plotting.save_figures, tempfile.mkdtemp(), stems=["fig99"])]
-
-
 @case("P-147")
 def _():
     with tempfile.NamedTemporaryFile(delete=False) as f:
@@ -1957,25 +1694,6 @@ def _():
         call(plotting.save_figures, f.name, stems=["fig08_steer"]),
         call(reproduce.write_tables, reproduce.range_table(M), Path(f.name)),
     ]
-
-
-@case("P-148")
-def _():
-    return [
-        named(r"^path: expected a VehiclePath", asmkin.plot_path, "x"),
-        named(r"^rise: expected a NoseRise", asmkin.plot_nose_rise, 1),
-        named(r"^path: expected a VehiclePath", asmkin.plot_path, tuple(M.articulated_path(T5, PHI5))),
-    ]
-
-
-@case("P-149")
-def _():
-    return [call(reproduce.range_table, "m"), call(reproduce.range_table, None)]
-
-
-@case("P-163")
-def _():
-    return [call(reproduce.format_markdown, [])]
 
 
 @case("P-150")
@@ -2013,9 +1731,34 @@ def _():
     assert status == 2 and err == "asmkin reproduce: --out '': give a directory\n" and "wrote" not in out
 
 
-@case("P-153")
-def _():
-    return [call(run_cli, "nope"), call(run_cli), call(run_cli, "reproduce", "--figures")]
+register(
+    {
+        "P-140": lambda: [
+            named(r"n must be an integer from 3 to 1000000, got", f, n=n)
+            for f in entry_points("P-140")
+            for n in (2, 0, -1, 5.5, math.nan, math.inf, 10**12, "5", True, None)
+        ],
+        "P-142": lambda: (
+            [named(r"^m: expected an asmkin\.Mechanism or None, got str", f, "m") for f in entry_points("P-142")[:4]]
+            + [named(r"^m: expected", plotting.save_figures, tempfile.mkdtemp(), "m", stems=["fig08_steer"])]
+        ),
+        "P-162": lambda: [
+            call(plotting.chord_deviation, np.zeros(3), np.arange(3.0)),
+            call(plotting.chord_deviation, [1.0, 2.0, 1.0], [0.0, 1.0, 2.0]),
+        ],
+        "P-146": lambda: [
+            named(r"^unknown figure\(s\) \['fig99'\]", plotting.save_figures, tempfile.mkdtemp(), stems=["fig99"])
+        ],
+        "P-148": lambda: [
+            named(r"^path: expected a VehiclePath", asmkin.plot_path, "x"),
+            named(r"^rise: expected a NoseRise", asmkin.plot_nose_rise, 1),
+            named(r"^path: expected a VehiclePath", asmkin.plot_path, tuple(M.articulated_path(T5, PHI5))),
+        ],
+        "P-149": lambda: [call(reproduce.range_table, "m"), call(reproduce.range_table, None)],
+        "P-163": lambda: [call(reproduce.format_markdown, [])],
+        "P-153": lambda: [call(run_cli, "nope"), call(run_cli), call(run_cli, "reproduce", "--figures")],
+    }
+)
 
 
 # ---- the tests -------------------------------------------------------------------------------------
@@ -2044,6 +1787,8 @@ def test_every_row_has_a_case_and_every_case_a_row():
     assert ROWS, "docs/errors.md: no Python rows"
     assert sorted(set(ROWS) - set(CASES)) == [], "rows without a case"
     assert sorted(set(CASES) - set(ROWS)) == [], "cases without a row"
+    edges = re.findall(r"^\| N-\d+ \|", TABLE.read_text(encoding="utf-8"), re.MULTILINE)
+    print(f"docs/errors.md: {len(ROWS)} Python rows run, {len(CASES)} cases; {len(edges)} numerical-edge rows")
 
 
 @pytest.mark.parametrize("row_id", sorted(ROWS, key=lambda r: int(r[2:])))
