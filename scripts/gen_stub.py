@@ -101,22 +101,10 @@ def generate(out_dir: Path) -> Path:
     classes = {n for n, v in vars(core).items() if isinstance(v, type) and not n.startswith("_")}
     enums = rf"({'|'.join(sorted(classes))}):{MODULE}"  # a default such as <Mode.LOCK: 1> is Mode.LOCK
     with tempfile.TemporaryDirectory() as tmp:
-        subprocess.run(
-            [
-                sys.executable,
-                "-m",
-                "pybind11_stubgen",
-                MODULE,
-                "-o",
-                tmp,
-                "--exit-code",
-                "--enum-class-locations",
-                enums,
-            ],
-            check=True,
-            capture_output=True,
-            text=True,
-        )
+        stubgen = [sys.executable, "-m", "pybind11_stubgen", MODULE, "-o", tmp, "--exit-code"]
+        run = subprocess.run([*stubgen, "--enum-class-locations", enums], capture_output=True, text=True)
+        if run.returncode:
+            sys.exit(f"pybind11-stubgen failed:\n{run.stdout}{run.stderr}")
         package = Path(tmp, *MODULE.split("."))
         single = package.with_suffix(".pyi")
         lines = (single if single.exists() else package / "__init__.pyi").read_text(encoding="utf-8").splitlines()
