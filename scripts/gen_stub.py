@@ -18,9 +18,8 @@ import re
 import subprocess
 import sys
 import tempfile
+import textwrap
 from pathlib import Path
-
-from numpydoc.docscrape import NumpyDocString
 
 ROOT = Path(__file__).resolve().parent.parent
 MODULE = "asmkin._core"
@@ -29,12 +28,23 @@ _DEF = re.compile(r"^(?P<indent> *)def (?P<name>\w+)\((?P<params>.*)\)(?P<ret> -
 _IMPORT = re.compile(r"^(import \S+|from \S+ import .+)$")
 
 
-def _docstring_after(lines: list[str], i: int) -> str:
-    """The docstring of the def on line i (stubgen writes it on the lines below, between triple quotes)."""
+def _parameter_types(lines: list[str], i: int) -> dict[str, str]:
+    """{name: numpydoc type} from the Parameters section of the docstring of the def on line i (stubgen
+    writes the docstring on the lines below it); `a, b : float` gives both names."""
     if i + 1 >= len(lines) or lines[i + 1].strip() != '"""':
-        return ""
+        return {}
     end = next(j for j in range(i + 2, len(lines)) if lines[j].strip() == '"""')
-    return "\n".join(line.strip() for line in lines[i + 2 : end])
+    doc = textwrap.dedent("\n".join(lines[i + 2 : end])).splitlines()
+    types: dict[str, str] = {}
+    for k in range(len(doc) - 1):
+        if doc[k] == "Parameters" and set(doc[k + 1]) == {"-"}:
+            for entry in doc[k + 2 :]:
+                if entry and set(entry) == {"-"}:  # the underline of the next section
+                    break
+                names, colon, annotation = entry.partition(" : ")
+                if colon and not entry.startswith(" "):
+                    types |= dict.fromkeys((n.strip() for n in names.split(",")), annotation.strip())
+    return types
 
 
 def _numpydoc_type(text: str, classes: set) -> str:
@@ -54,9 +64,8 @@ def _typed_parameters(text: str, classes: set) -> str:
         m = _DEF.match(line)
         if not m or "typing.Any" not in m["params"]:
             continue
-        doc = _docstring_after(lines, i)
-        types = {p.name: _numpydoc_type(p.type, classes) for p in NumpyDocString(doc)["Parameters"]} if doc else {}
-        for name, annotation in types.items():
+        for name, documented in _parameter_types(lines, i).items():
+            annotation = _numpydoc_type(documented, classes)
             if annotation:
                 # `optional` with a None default: None is allowed too
                 none = " | None" if "None" not in annotation else ""
