@@ -1,14 +1,12 @@
 """Every public Python name is documented; the batch calls say what shapes they take and in which units.
 
-The public names are those of scripts/gen_api_docs.py's `public_api` (the same list docs/api-python.md is
-generated from): asmkin and its public submodules, what each exports, and the public members of each
-class. A NamedTuple field is documented by its `#:` comment, a module constant by the `#:` comment above
+The public names are those of public_api.py's `public_api` (the names the site's Python API documents):
+asmkin and its public submodules, what each exports, and the public members of each class. A NamedTuple field is documented by its `#:` comment, a module constant by the `#:` comment above
 it; enum members are listed in their enum's docstring by pybind11.
 """
 
 import ast
 import re
-import sys
 from pathlib import Path
 
 import asmkin
@@ -16,8 +14,7 @@ import pytest
 
 ROOT = Path(__file__).resolve().parents[2]
 
-sys.path.insert(0, str(ROOT / "scripts"))
-import gen_api_docs as gen  # noqa: E402
+import public_api as gen  # noqa: E402
 
 API = gen.public_api()
 
