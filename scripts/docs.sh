@@ -10,7 +10,8 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 out=$(realpath -m "${1:-build/docs}")
-python -m sphinx -W --keep-going -j 2 -q docs "$out"
+# (ipykernel's notice that its kernels talk over local TCP is not a warning of the build; left out)
+python -m sphinx -W --keep-going -j 2 -q docs "$out" 2>&1 | { grep -v "Kernel is running over TCP" || true; }
 
 # page:the number of images it must show at least
 pages=(index:0 api/python:0 api/cpp:0 notebooks/08_steer:1)
