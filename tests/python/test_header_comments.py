@@ -1,69 +1,67 @@
-"""Every public declaration of cpp/include/asmkin/*.hpp has a comment (detail/ is internal).
-
-The parser is scripts/gen_api_docs.py's `parse_header`; its module docstring gives the rules (what a
-declaration is, and when a comment documents it). docs/api-cpp.md is generated from the same parse.
+"""The rule that every public C++ declaration has a comment is Doxygen's (docs/Doxyfile: WARN_IF_UNDOCUMENTED,
+WARN_AS_ERROR), run on the real headers by the docs build (scripts/docs.sh). Here: that the filter which
+reads the headers' `//` comments for Doxygen (docs/doxygen_filter.py) keeps their rules, and that Doxygen
+with that configuration does report a gap.
 """
 
+import shutil
+import subprocess
 import sys
 from pathlib import Path
 
 import pytest
 
-ROOT = Path(__file__).resolve().parents[2]
-sys.path.insert(0, str(ROOT / "scripts"))
-import gen_api_docs as gen  # noqa: E402
+DOCS = Path(__file__).resolve().parents[2] / "docs"
+sys.path.insert(0, str(DOCS))
+from doxygen_filter import filtered  # noqa: E402
 
-HEADERS = sorted((ROOT / "cpp" / "include" / "asmkin").glob("*.hpp"))
+EXAMPLE = """#pragma once
+// An example.
+namespace asmkin {
+// Documented.
+struct A {
+    double x;  // trailing, continued
+               // on the line below
+    double y;
+
+    double z;
+    bool operator==(const A& o) const { return x == o.x; }
+};
+// f and g.
+double f(double a,
+         double b);
+double g();
+
+double h();
+namespace detail {
+double internal();
+}  // namespace detail
+}  // namespace asmkin
+"""
 
 
-@pytest.mark.parametrize("path", HEADERS, ids=lambda p: p.name)
-def test_every_public_declaration_is_commented(path):
-    header = gen.parse_header(path)
-    assert header.summary, f"{path.name}: no file comment after #pragma once"
-    gaps = [f"{path.name}:{d.line}: {d.text}" for d in header.declarations if not d.documented]
-    assert gaps == []
+def test_the_filter_keeps_the_lines_and_reads_the_comments():
+    out = filtered(EXAMPLE.splitlines())
+    assert len(out) == len(EXAMPLE.splitlines())  # Doxygen's warnings point at the header's own lines
+    assert out[0] == "/// \\file" and out[1] == "/// An example."
+    assert out[5] == "    double x;  ///< trailing, continued"
+    assert out[6] == "               ///< on the line below"
+    assert out[7] == "    double y;  ///< trailing, continued on the line below"  # follows x in its block
+    assert out[9] == "    double z;"
+    assert out[14] == "         double b);" and out[15] == "double g();  ///< f and g."
+    assert out[17] == "double h();"
+    assert out[20] == "}  // namespace detail"
 
 
-def test_the_headers_are_found():
-    names = {p.name for p in HEADERS}
-    assert {"mechanism.hpp", "transforms.hpp", "workspace.hpp"} <= names
-    counts = {p.name: len(gen.parse_header(p).declarations) for p in HEADERS}
-    assert counts["mechanism.hpp"] > 30 and sum(counts.values()) > 400
-
-
-def test_the_parser_finds_a_gap(tmp_path):
-    header = tmp_path / "example.hpp"
-    header.write_text(
-        "#pragma once\n"
-        "// An example.\n"
-        "namespace asmkin {\n"
-        "// Documented.\n"
-        "struct A {\n"
-        "    double x;  // trailing\n"
-        "    double y;\n"
-        "\n"
-        "    double z;\n"
-        "    bool operator==(const A& o) const { return x == o.x; }\n"
-        "\n"
-        "private:\n"
-        "    double hidden;\n"
-        "};\n"
-        "\n"
-        "double f(double a,\n"
-        "         double b);\n"
-        "namespace detail {\n"
-        "double internal();\n"
-        "}  // namespace detail\n"
-        "}  // namespace asmkin\n",
-        encoding="utf-8",
-    )
-    parsed = gen.parse_header(header)
-    by_text = {d.text: d.documented for d in parsed.declarations}
-    assert by_text == {
-        "struct A": True,
-        "double x;": True,  # trailing comment
-        "double y;": True,  # follows x in the same block
-        "double z;": False,  # after a blank line
-        "bool operator==(const A& o) const;": True,  # comparison operators are exempt
-        "double f(double a, double b);": False,
-    }
+@pytest.mark.skipif(shutil.which("doxygen") is None, reason="Doxygen (Debian's doxygen) is not installed")
+def test_doxygen_reports_each_undocumented_declaration(tmp_path):
+    (tmp_path / "example.hpp").write_text(EXAMPLE, encoding="utf-8")
+    config = (DOCS / "Doxyfile").read_text(encoding="utf-8")
+    config += f"INPUT = {tmp_path}\nEXCLUDE =\nOUTPUT_DIRECTORY = {tmp_path / 'out'}\n"
+    run = subprocess.run(["doxygen", "-"], input=config, cwd=DOCS, capture_output=True, text=True)
+    assert run.returncode != 0
+    gaps = sorted(line.split(": error: ")[1] for line in run.stderr.splitlines() if ": error: " in line)
+    assert gaps == [
+        "Member h() (function) of namespace asmkin is not documented.",
+        "Member z (variable) of struct asmkin::A is not documented.",
+    ]
