@@ -74,10 +74,13 @@ py::array_t<double> new_array(const std::vector<py::ssize_t>& shape, std::vector
     return py::array_t<double>(full);
 }
 
+std::string type_name(const py::handle& value) {
+    return py::str(py::type::handle_of(value).attr("__name__")).cast<std::string>();
+}
+
 py::int_ checked_integer(const py::object& value, const char* name, const py::int_& lo, const py::int_& hi) {
     if (py::isinstance<py::bool_>(value) || !py::hasattr(value, "__index__")) {
-        throw py::type_error(std::string(name) + ": expected an integer, got " +
-                             py::str(py::type::handle_of(value).attr("__name__")).cast<std::string>());
+        throw py::type_error(std::string(name) + ": expected an integer, got " + type_name(value));
     }
     const auto n = py::reinterpret_steal<py::int_>(PyNumber_Index(value.ptr()));
     if (!n) throw py::error_already_set();

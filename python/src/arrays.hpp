@@ -44,6 +44,9 @@ Broadcast broadcast(const std::vector<ArrayArg>& args);
 // A new float64 array of shape `shape` + `core`.
 py::array_t<double> new_array(const std::vector<py::ssize_t>& shape, std::vector<py::ssize_t> core);
 
+// The name of value's type ("float", "ndarray"), as the TypeError messages print it.
+std::string type_name(const py::handle& value);
+
 // An integer argument (int, numpy integer; not bool, not float) in [lo, hi]: TypeError
 // "name: expected an integer, got float", ValueError "name = 0: must be an integer from 1 to 1024". Compared
 // as Python ints, so that no value is too large to report.

@@ -23,24 +23,6 @@ namespace asmkin::python {
 
 namespace {
 
-std::string type_name(const py::handle& value) {
-    return py::str(value.get_type().attr("__name__")).cast<std::string>();
-}
-
-// A Python integer in [lo, hi]; TypeError for a non-integer (bool included), ValueError outside.
-unsigned long long to_integer(const py::object& value, const char* name, unsigned long long lo, unsigned long long hi,
-                              const std::string& allowed) {
-    if (py::isinstance<py::bool_>(value) || !py::hasattr(value, "__index__")) {
-        throw py::type_error(std::string(name) + ": expected an integer, got " + type_name(value));
-    }
-    const py::int_ n = py::module_::import("operator").attr("index")(value);
-    const py::int_ py_lo(lo), py_hi(hi);
-    if (n < py_lo || n > py_hi) {
-        throw py::value_error(std::string(name) + " = " + py::str(n).cast<std::string>() + ": must be " + allowed);
-    }
-    return n.cast<unsigned long long>();
-}
-
 std::string names_list() {
     std::string out;
     for (std::size_t j = 0; j < pin_dimension_count; ++j)
@@ -132,12 +114,6 @@ PinTolerances to_tolerances(const py::object& tolerances, const py::object& dist
         }
     }
     return out;
-}
-
-unsigned to_threads(const py::object& threads) {
-    if (threads.is_none()) return 0;
-    return static_cast<unsigned>(
-        to_integer(threads, "threads", 1, 1024, "1 to 1024, or None for every hardware thread"));
 }
 
 py::array_t<double> dimensions_array(const PinDimensions& d) { return copy_array(d); }
@@ -415,8 +391,8 @@ ValueError
                 detail::require_positive(d[j], "nominal[" + to_string(static_cast<PinDimension>(j)) + "]");
             }
             const PinTolerances t = to_tolerances(tolerances, distribution);
-            const auto s = to_integer(seed, "seed", 0, std::numeric_limits<std::uint64_t>::max(), "0 to 2**64 - 1");
-            const auto i = to_integer(sample, "sample", 0, std::numeric_limits<std::uint64_t>::max(), "0 to 2**64 - 1");
+            const auto s = to_integer<std::uint64_t>(seed, "seed", 0, std::numeric_limits<std::uint64_t>::max());
+            const auto i = to_integer<std::uint64_t>(sample, "sample", 0, std::numeric_limits<std::uint64_t>::max());
             return dimensions_array(perturbed_pin_dimensions(d, t, s, static_cast<std::size_t>(i)));
         },
         py::arg("nominal"), py::arg("tolerances"), py::arg("distribution") = "uniform", py::arg("seed") = 0,
@@ -461,10 +437,9 @@ ValueError
         [](const Mechanism& mech, const py::object& tolerances, const py::object& distribution,
            const py::object& samples, const py::object& seed, const py::object& threads) {
             const PinTolerances t = to_tolerances(tolerances, distribution);
-            const auto n = to_integer(samples, "samples", 1, max_monte_carlo_samples,
-                                      "1 to " + std::to_string(max_monte_carlo_samples));
-            const auto s = to_integer(seed, "seed", 0, std::numeric_limits<std::uint64_t>::max(), "0 to 2**64 - 1");
-            const unsigned th = to_threads(threads);
+            const auto n = to_integer<std::size_t>(samples, "samples", 1, max_monte_carlo_samples);
+            const auto s = to_integer<std::uint64_t>(seed, "seed", 0, std::numeric_limits<std::uint64_t>::max());
+            const unsigned th = to_thread_count(threads);
             MonteCarloRanges mc;
             {
                 py::gil_scoped_release release;

@@ -80,8 +80,7 @@ PitchPolicy to_policy(const py::object& policy) {
         throw py::value_error("policy = '" + s +
                               "': must be 'max_margin', 'rear_only', 'front_only', 'equal_split' or 'fixed_rear'");
     }
-    throw py::type_error("policy: expected a PitchPolicy or its name (str), got " +
-                         py::str(py::type::of(policy).attr("__name__")).cast<std::string>());
+    throw py::type_error("policy: expected a PitchPolicy or its name (str), got " + type_name(policy));
 }
 
 std::string shape_text(const py::array& a) { return py::str(a.attr("shape")).cast<std::string>(); }

@@ -51,9 +51,6 @@ Mechanism rebuild(const Mechanism& m, const py::dict& changes) {
         if (!changes.contains(key)) return current;
         py::object value = changes[key];
         if (!py::isinstance<T>(value)) {
-            auto type_name = [](const py::handle& h) {
-                return py::str(h.attr("__class__").attr("__name__")).cast<std::string>();
-            };
             throw py::type_error(std::string(key) + ": expected " + type_name(py::cast(current)) + ", got " +
                                  type_name(value));
         }
@@ -86,8 +83,7 @@ py::array_t<double> result_array(const py::object& out, const std::vector<py::ss
     const std::string required =
         "a C-contiguous, writeable numpy.ndarray of dtype float64 and shape " + shape_text(want);
     if (!py::isinstance<py::array>(out)) {
-        throw py::type_error("out: expected " + required + ", got " +
-                             py::str(out.attr("__class__").attr("__name__")).cast<std::string>());
+        throw py::type_error("out: expected " + required + ", got " + type_name(out));
     }
     auto a = py::reinterpret_borrow<py::array>(out);
     const std::vector<py::ssize_t> got(a.shape(), a.shape() + a.ndim());

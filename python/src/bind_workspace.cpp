@@ -78,8 +78,7 @@ py::array_t<double> checked_out(const py::object& out, std::size_t n) {
     const std::string required =
         "a writeable C-contiguous numpy.ndarray of dtype float64 and shape (" + std::to_string(n) + ", 3)";
     if (!py::isinstance<py::array>(out)) {
-        throw py::type_error("out: expected " + required + ", got " +
-                             py::str(out.get_type().attr("__name__")).cast<std::string>());
+        throw py::type_error("out: expected " + required + ", got " + type_name(out));
     }
     auto a = py::reinterpret_borrow<py::array>(out);
     const std::string what = "out (shape " + py::str(a.attr("shape")).cast<std::string>() + ", dtype " +

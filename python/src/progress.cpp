@@ -1,5 +1,7 @@
 #include "progress.hpp"
 
+#include "arrays.hpp"
+
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -37,7 +39,7 @@ py::object progress_callback(const py::object& progress, double samples, const c
     if (!flag && PyCallable_Check(progress.ptr())) return progress;
     if (!flag && !progress.is_none()) {
         throw py::type_error("progress: expected None, True, False or a callable taking the fraction done, got " +
-                             py::str(progress.get_type().attr("__name__")).cast<std::string>());
+                             type_name(progress));
     }
     const bool show = progress.is_none() ? samples >= auto_progress_samples &&
                                                py::module_::import("sys").attr("stderr").attr("isatty")().cast<bool>()
