@@ -53,7 +53,8 @@ add_library(asmkin
   cpp/src/transmission.cpp
   cpp/src/inverse_kinematics.cpp
   cpp/src/vehicle.cpp
-  cpp/src/tolerance.cpp)
+  cpp/src/tolerance.cpp
+  cpp/src/parallel.cpp)
 add_library(asmkin::asmkin ALIAS asmkin)
 target_include_directories(asmkin PUBLIC
   "$<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/cpp/include>"

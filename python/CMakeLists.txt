@@ -10,6 +10,7 @@ pybind11_add_module(_core MODULE
   src/bind_modes.cpp
   src/bind_kinematics.cpp
   src/bind_design.cpp
+  src/bind_threads.cpp
   src/arrays.cpp)
 target_link_libraries(_core PRIVATE asmkin::asmkin)
 target_compile_definitions(_core PRIVATE ASMKIN_VERSION_INFO="${PROJECT_VERSION}")

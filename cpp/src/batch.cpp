@@ -1,17 +1,17 @@
 #include "asmkin/batch.hpp"
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <cstdint>
 #include <limits>
 #include <stdexcept>
 #include <string>
-#include <system_error>
-#include <thread>
 #include <vector>
 
 #include "asmkin/detail/batch_kernels.hpp"
 #include "asmkin/detail/check.hpp"
+#include "asmkin/detail/parallel.hpp"
 #include "asmkin/detail/vector_trig.hpp"
 
 #if defined(__x86_64__) && (defined(__GNUC__) || defined(__clang__))
@@ -463,35 +463,6 @@ std::size_t run(const Job& job, std::size_t i0, std::size_t i1) {
 std::size_t run(const Job& job, std::size_t i0, std::size_t i1) { return run_baseline(job, i0, i1); }
 #endif
 
-// Runs f(i0, i1) over [0, n) split into `threads` contiguous chunks of whole blocks, the first on the
-// calling thread. f returns the first bad index of its chunk or the chunk's end; parallel returns the
-// smallest bad index over all chunks, or n.
-template <class F>
-std::size_t parallel(std::size_t n, unsigned threads, const F& f) {
-    if (threads <= 1 || n <= block) return f(0, n);
-    const std::size_t per = ((n + threads - 1) / threads + block - 1) / block * block;
-    std::vector<std::size_t> first(threads, n);
-    std::vector<std::thread> pool;
-    pool.reserve(threads - 1);
-    for (unsigned k = 1; k < threads && k * per < n; ++k) {
-        const std::size_t i0 = k * per, i1 = std::min(n, i0 + per);
-        auto work = [&f, &first, k, i0, i1] {
-            const std::size_t r = f(i0, i1);
-            first[k] = r < i1 ? r : std::numeric_limits<std::size_t>::max();
-        };
-        try {
-            pool.emplace_back(work);
-        } catch (const std::system_error&) {
-            work();  // no thread to be had: do it here
-        }
-    }
-    const std::size_t r0 = f(0, std::min(n, per));
-    first[0] = r0 < std::min(n, per) ? r0 : std::numeric_limits<std::size_t>::max();
-    for (std::thread& t : pool) t.join();
-    const std::size_t bad = *std::min_element(first.begin(), first.end());
-    return bad == std::numeric_limits<std::size_t>::max() ? n : bad;
-}
-
 // Runs the kernel on the threads and throws for the first bad element. The check is fused into the
 // kernel (each block is checked just before it is computed, so the inputs are read from memory once):
 // on an error the blocks before the bad element may have been written.
@@ -500,11 +471,20 @@ void execute(const Mechanism& m, Job job, std::size_t n, LimitCheck check, unsig
     const std::size_t bytes = n * job.stride * sizeof(double);
     job.stream =
         bytes >= stream_bytes && reinterpret_cast<std::uintptr_t>(job.out) % 16 == 0 && resident(job.out, bytes);
-    const std::size_t bad = parallel(n, detail::batch_threads(n, threads),
-                                     [&job](std::size_t i0, std::size_t i1) { return run(job, i0, i1); });
-    if (bad < n) {
-        validate_element(m, job.q, job.pose, job.points, bad, n, check);  // throws, naming element `bad`
-        throw std::logic_error("batch: element " + std::to_string(bad) + " failed a check but passes validate()");
+    // `threads` contiguous chunks of whole blocks; each reports the first bad element of its chunk, and a
+    // chunk past a bad element already found is skipped.
+    const unsigned count = detail::batch_threads(n, threads);
+    const std::size_t per = count <= 1 ? n : ((n + count - 1) / count + block - 1) / block * block;
+    std::atomic<std::size_t> bad{n};
+    detail::parallel_for(n, count, per, [&](std::size_t, std::size_t i0, std::size_t i1) {
+        if (i0 > bad.load()) return;
+        const std::size_t r = run(job, i0, i1);  // the chunk's first bad element, or i1
+        for (std::size_t b = bad.load(); r < i1 && r < b && !bad.compare_exchange_weak(b, r);) {
+        }
+    });
+    if (const std::size_t first = bad.load(); first < n) {
+        validate_element(m, job.q, job.pose, job.points, first, n, check);  // throws, naming element `first`
+        throw std::logic_error("batch: element " + std::to_string(first) + " failed a check but passes validate()");
     }
 }
 
@@ -513,7 +493,7 @@ void execute(const Mechanism& m, Job job, std::size_t n, LimitCheck check, unsig
 namespace detail {
 
 unsigned batch_threads(std::size_t n, unsigned requested) {
-    const unsigned t = requested > 0 ? requested : std::max(1u, std::thread::hardware_concurrency());
+    const unsigned t = resolve_threads(requested);
     const std::size_t most = std::max<std::size_t>(1, n / batch_min_per_thread);
     return static_cast<unsigned>(std::min<std::size_t>(t, most));
 }

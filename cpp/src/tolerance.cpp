@@ -2,13 +2,11 @@
 
 #include <algorithm>
 #include <cmath>
-#include <exception>
 #include <limits>
-#include <mutex>
 #include <stdexcept>
-#include <thread>
 
 #include "asmkin/detail/check.hpp"
+#include "asmkin/detail/parallel.hpp"
 
 namespace asmkin {
 
@@ -318,10 +316,7 @@ MonteCarloRanges monte_carlo_ranges(const Mechanism& m, const PinTolerances& tol
         throw std::invalid_argument("samples = " + std::to_string(samples) + ": must be 1 to " +
                                     std::to_string(max_monte_carlo_samples));
     }
-    if (threads > 1024) {
-        throw std::invalid_argument("threads = " + std::to_string(threads) +
-                                    ": must be 0 (every hardware thread) to 1024");
-    }
+    const unsigned wanted = detail::resolve_threads(threads);
     const PinDimensions nominal = pin_dimensions(m);
     check_tolerances(nominal, tolerances);
     const std::uint64_t key = mix64(seed);
@@ -352,31 +347,10 @@ MonteCarloRanges monte_carlo_ranges(const Mechanism& m, const PinTolerances& tol
             }
         }
     };
-    const std::size_t hw = std::max(1u, std::thread::hardware_concurrency());
     // Below ~1000 samples a thread costs more than it saves.
-    const std::size_t count =
-        std::clamp<std::size_t>(threads == 0 ? hw : threads, 1, std::max<std::size_t>(1, samples / 1000));
-    if (count == 1) {
-        work(0, samples);
-        return out;
-    }
-    std::exception_ptr error;
-    std::mutex mutex;
-    std::vector<std::thread> pool;
-    pool.reserve(count);
-    for (std::size_t t = 0; t < count; ++t) {
-        const std::size_t begin = samples * t / count, end = samples * (t + 1) / count;
-        pool.emplace_back([&, begin, end] {
-            try {
-                work(begin, end);
-            } catch (...) {
-                std::lock_guard<std::mutex> lock(mutex);
-                if (!error) error = std::current_exception();
-            }
-        });
-    }
-    for (std::thread& t : pool) t.join();
-    if (error) std::rethrow_exception(error);
+    const std::size_t count = std::clamp<std::size_t>(wanted, 1, std::max<std::size_t>(1, samples / 1000));
+    detail::parallel_for(samples, count, (samples + count - 1) / count,
+                         [&](std::size_t, std::size_t begin, std::size_t end) { work(begin, end); });
     return out;
 }
 

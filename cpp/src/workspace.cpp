@@ -1,18 +1,13 @@
 #include "asmkin/workspace.hpp"
 
 #include <algorithm>
-#include <atomic>
-#include <chrono>
 #include <cmath>
-#include <condition_variable>
-#include <exception>
 #include <fstream>
 #include <limits>
-#include <mutex>
 #include <string>
-#include <thread>
 
 #include "asmkin/detail/check.hpp"
+#include "asmkin/detail/parallel.hpp"
 
 #if defined(__unix__) || defined(__APPLE__)
 #include <unistd.h>
@@ -66,13 +61,6 @@ std::vector<double> steer_by_length(const Mechanism& m, std::size_t n) {
     return phi;
 }
 
-std::size_t thread_count(unsigned threads) {
-    if (threads > 1024)
-        throw std::invalid_argument("threads = " + std::to_string(threads) + ": must be 0 (all) to 1024");
-    const unsigned hw = std::max(1u, std::thread::hardware_concurrency());
-    return threads == 0 ? hw : threads;
-}
-
 // The affine form of O5 in the rear frame for fixed (θr, φ, ψ): the closed form of eqs. (2)–(5)
 // (chain.hpp, point_in_rear) is p = k0 + ka·(l4 cos θf) + kb·(l4 sin θf).
 struct Affine {
@@ -115,71 +103,27 @@ Trig trig(const WorkspaceAxes& x, double l4) {
     return t;
 }
 
-// Runs body(begin, end) over the outer index range [0, outer) on `threads` threads, in contiguous
-// chunks, calling `progress` from this thread. Any exception of a worker is rethrown here.
-template <class Body>
-void parallel(std::size_t outer, std::size_t inner, std::size_t threads, const Progress& progress, Body body) {
-    threads = std::max<std::size_t>(1, std::min(threads, outer));
-    std::atomic<std::size_t> done{0};
-    std::atomic<bool> cancel{false};
-    std::exception_ptr error;
-    std::mutex mutex;
-    std::condition_variable finished;
-    std::size_t running = threads;
+// Runs body(worker, begin, end) over the outer index range [0, outer) on `threads` workers (parallel_for),
+// calling `progress` from this thread: 0 first, then about every 100 ms, and 1 at the end.
+void parallel(std::size_t outer, std::size_t inner, std::size_t threads, const Progress& progress,
+              const detail::ChunkBody& body) {
     // Chunks of at most ~4M samples keep progress smooth and cancellation quick, and 16 a thread balance
     // the load; the split never changes a result.
     const std::size_t by_size = std::max<std::size_t>(1, (std::size_t{1} << 22) / std::max<std::size_t>(inner, 1));
-    const std::size_t chunk = std::clamp<std::size_t>(outer / (threads * 16), 1, by_size);
-    std::atomic<std::size_t> next{0};
-    auto worker = [&](std::size_t id) {
-        try {
-            for (;;) {
-                if (cancel.load(std::memory_order_relaxed)) break;
-                const std::size_t begin = next.fetch_add(chunk);
-                if (begin >= outer) break;
-                const std::size_t end = std::min(outer, begin + chunk);
-                body(id, begin, end);
-                done.fetch_add(end - begin, std::memory_order_relaxed);
-            }
-        } catch (...) {
-            std::lock_guard<std::mutex> lock(mutex);
-            if (!error) error = std::current_exception();
-            cancel = true;
-        }
-        std::lock_guard<std::mutex> lock(mutex);
-        if (--running == 0) finished.notify_all();
+    const std::size_t chunk = std::clamp<std::size_t>(outer / (std::max<std::size_t>(threads, 1) * 16), 1, by_size);
+    bool cancelled = false;
+    const auto report = [&](double fraction) {
+        if (!progress(fraction)) cancelled = true;
+        return !cancelled;
     };
-    // The callback runs on this thread while the workers run: whatever it throws is kept, the workers
-    // are stopped and joined, and it is rethrown, so a failing callback never leaves a thread behind.
-    auto report = [&](double fraction) {
-        try {
-            if (!progress(fraction)) cancel = true;
-        } catch (...) {
-            std::lock_guard<std::mutex> lock(mutex);
-            if (!error) error = std::current_exception();
-            cancel = true;
-        }
-    };
-    if (progress) report(0.0);
-    std::vector<std::thread> pool;
-    pool.reserve(threads);
-    for (std::size_t i = 0; i < threads; ++i) pool.emplace_back(worker, i);
-    {
-        std::unique_lock<std::mutex> lock(mutex);
-        // Each timeout with workers still running is a progress report.
-        while (!finished.wait_for(lock, std::chrono::milliseconds(100), [&] { return running == 0; })) {
-            if (progress && !cancel) {
-                lock.unlock();
-                report(static_cast<double>(done.load()) / static_cast<double>(outer));
-                lock.lock();
-            }
-        }
+    if (progress && !report(0.0)) throw WorkspaceCancelled("workspace: cancelled after 0 samples");
+    detail::Poll poll;
+    if (progress) {
+        poll = [&](std::size_t done) { return report(static_cast<double>(done) / static_cast<double>(outer)); };
     }
-    for (std::thread& t : pool) t.join();
-    if (progress && !error && !cancel) report(1.0);
-    if (error) std::rethrow_exception(error);
-    if (cancel)
-        throw WorkspaceCancelled("workspace: cancelled after " + std::to_string(done.load() * inner) + " samples");
+    const std::size_t done = detail::parallel_for(outer, threads, chunk, body, poll);
+    if (progress && !cancelled) report(1.0);
+    if (cancelled) throw WorkspaceCancelled("workspace: cancelled after " + std::to_string(done * inner) + " samples");
 }
 
 std::size_t checked_count(std::size_t n, const char* name) {
@@ -284,47 +228,49 @@ void workspace(const Mechanism& m, const WorkspaceGrid& grid, double* points, do
     const Trig t = trig(x, m.chain().l4);
     const std::size_t nr = x.theta_r.size(), ns = x.phi.size(), np = x.psi.size(), nf = x.theta_f.size();
     const double l4 = m.chain().l4;
-    parallel(nr * ns * np, nf, thread_count(threads), progress, [&](std::size_t, std::size_t begin, std::size_t end) {
-        for (std::size_t o = begin; o < end; ++o) {
-            const std::size_t ir = o / (ns * np), is = (o / np) % ns, ip = o % np;
-            const Affine k = affine(m.chain(), t.cr[ir], t.sr[ir], t.cs[is], t.ss[is], t.cp[ip], t.sp[ip]);
-            double* out = points + 3 * o * nf;
-            for (std::size_t f = 0; f < nf; ++f) {
-                out[3 * f + 0] = k.k0[0] + k.ka[0] * t.a[f] + k.kb[0] * t.b[f];
-                out[3 * f + 1] = k.k0[1] + k.ka[1] * t.a[f] + k.kb[1] * t.b[f];
-                out[3 * f + 2] = k.k0[2] + k.ka[2] * t.a[f] + k.kb[2] * t.b[f];
-            }
-            if (joints) {
-                double* q = joints + 4 * o * nf;
-                for (std::size_t f = 0; f < nf; ++f) {
-                    q[4 * f + 0] = x.theta_r[ir];
-                    q[4 * f + 1] = x.phi[is];
-                    q[4 * f + 2] = x.psi[ip];
-                    q[4 * f + 3] = x.theta_f[f];
-                }
-            }
-            if (poses) {
-                // ¹T₅ = Ry(θr) Rz(φ) Rx(ψ) Ry(θf) with O5 as translation: M = Ry Rz Rx per (θr, φ, ψ), then
-                // the columns of M Ry(θf): (c0 cos θf − c2 sin θf, c1, c0 sin θf + c2 cos θf).
-                const double cr = t.cr[ir], sr = t.sr[ir], cs = t.cs[is], ss = t.ss[is], cp = t.cp[ip], sp = t.sp[ip];
-                const double M[3][3] = {{cr * cs, -cr * ss * cp + sr * sp, cr * ss * sp + sr * cp},
-                                        {ss, cs * cp, -cs * sp},
-                                        {-sr * cs, sr * ss * cp + cr * sp, -sr * ss * sp + cr * cp}};
-                for (std::size_t f = 0; f < nf; ++f) {
-                    const double c = t.a[f] / l4, s = t.b[f] / l4;
-                    double* T = poses + 16 * (o * nf + f);
-                    for (int i = 0; i < 3; ++i) {
-                        T[4 * i + 0] = M[i][0] * c - M[i][2] * s;
-                        T[4 * i + 1] = M[i][1];
-                        T[4 * i + 2] = M[i][0] * s + M[i][2] * c;
-                        T[4 * i + 3] = points[3 * (o * nf + f) + i];
-                    }
-                    T[12] = T[13] = T[14] = 0.0;
-                    T[15] = 1.0;
-                }
-            }
-        }
-    });
+    parallel(nr * ns * np, nf, detail::resolve_threads(threads), progress,
+             [&](std::size_t, std::size_t begin, std::size_t end) {
+                 for (std::size_t o = begin; o < end; ++o) {
+                     const std::size_t ir = o / (ns * np), is = (o / np) % ns, ip = o % np;
+                     const Affine k = affine(m.chain(), t.cr[ir], t.sr[ir], t.cs[is], t.ss[is], t.cp[ip], t.sp[ip]);
+                     double* out = points + 3 * o * nf;
+                     for (std::size_t f = 0; f < nf; ++f) {
+                         out[3 * f + 0] = k.k0[0] + k.ka[0] * t.a[f] + k.kb[0] * t.b[f];
+                         out[3 * f + 1] = k.k0[1] + k.ka[1] * t.a[f] + k.kb[1] * t.b[f];
+                         out[3 * f + 2] = k.k0[2] + k.ka[2] * t.a[f] + k.kb[2] * t.b[f];
+                     }
+                     if (joints) {
+                         double* q = joints + 4 * o * nf;
+                         for (std::size_t f = 0; f < nf; ++f) {
+                             q[4 * f + 0] = x.theta_r[ir];
+                             q[4 * f + 1] = x.phi[is];
+                             q[4 * f + 2] = x.psi[ip];
+                             q[4 * f + 3] = x.theta_f[f];
+                         }
+                     }
+                     if (poses) {
+                         // ¹T₅ = Ry(θr) Rz(φ) Rx(ψ) Ry(θf) with O5 as translation: M = Ry Rz Rx per (θr, φ, ψ), then
+                         // the columns of M Ry(θf): (c0 cos θf − c2 sin θf, c1, c0 sin θf + c2 cos θf).
+                         const double cr = t.cr[ir], sr = t.sr[ir], cs = t.cs[is], ss = t.ss[is], cp = t.cp[ip],
+                                      sp = t.sp[ip];
+                         const double M[3][3] = {{cr * cs, -cr * ss * cp + sr * sp, cr * ss * sp + sr * cp},
+                                                 {ss, cs * cp, -cs * sp},
+                                                 {-sr * cs, sr * ss * cp + cr * sp, -sr * ss * sp + cr * cp}};
+                         for (std::size_t f = 0; f < nf; ++f) {
+                             const double c = t.a[f] / l4, s = t.b[f] / l4;
+                             double* T = poses + 16 * (o * nf + f);
+                             for (int i = 0; i < 3; ++i) {
+                                 T[4 * i + 0] = M[i][0] * c - M[i][2] * s;
+                                 T[4 * i + 1] = M[i][1];
+                                 T[4 * i + 2] = M[i][0] * s + M[i][2] * c;
+                                 T[4 * i + 3] = points[3 * (o * nf + f) + i];
+                             }
+                             T[12] = T[13] = T[14] = 0.0;
+                             T[15] = 1.0;
+                         }
+                     }
+                 }
+             });
 }
 
 namespace {
@@ -345,7 +291,7 @@ WorkspaceBounds workspace_bounds(const Mechanism& m, const WorkspaceGrid& grid, 
     const WorkspaceAxes x = workspace_axes(m, grid);
     const Trig t = trig(x, m.chain().l4);
     const std::size_t nr = x.theta_r.size(), ns = x.phi.size(), np = x.psi.size(), nf = x.theta_f.size();
-    const std::size_t n_threads = std::min(thread_count(threads), nr * ns * np);
+    const std::size_t n_threads = std::min<std::size_t>(detail::resolve_threads(threads), nr * ns * np);
     std::vector<Box> boxes(n_threads);
     // For fixed (θr, φ, ψ) each coordinate is k0 + ka·l4 cos θf + kb·l4 sin θf = k0 + ρ cos(θf − α): over
     // the ascending θf samples (an arc shorter than π) its extremes lie at the samples nearest α (max)
@@ -426,7 +372,7 @@ WorkspaceVoxels workspace_voxels(const Mechanism& m, const WorkspaceGrid& grid, 
     }
     const WorkspaceAxes x = workspace_axes(m, grid);
     const std::size_t nr = x.theta_r.size(), ns = x.phi.size(), np = x.psi.size(), nf = x.theta_f.size();
-    const std::size_t n_threads = std::min(thread_count(threads), nr * ns * np);
+    const std::size_t n_threads = std::min<std::size_t>(detail::resolve_threads(threads), nr * ns * np);
     if (voxels / 8.0 > static_cast<double>(max_voxel_bytes)) {
         throw WorkspaceTooLarge("workspace_voxels: resolution = " + detail::format(resolution) + " m needs " +
                                 detail::format(voxels) + " voxels (" + detail::format(std::ceil(voxels / 8e6)) +

@@ -20,6 +20,7 @@ void bind_workspace(py::module_& m);   // workspace grids, bounds, voxels (bind_
 void bind_modes(py::module_& m);       // operating modes, Articulation, transmission (bind_modes.cpp)
 void bind_kinematics(py::module_& m);  // inverse kinematics, vehicle level (bind_kinematics.cpp)
 void bind_design(py::module_& m);      // tolerance analysis, sensitivity (bind_design.cpp)
+void bind_threads(py::module_& m);     // set_num_threads, get_num_threads (bind_threads.cpp)
 
 // pybind11's `py::self == py::self` (__eq__ from operator==) and `py::self != py::self`, spelled once:
 // clang-tidy's misc-redundant-expression reads the idiom as an expression compared with itself.

@@ -12,4 +12,5 @@ PYBIND11_MODULE(_core, m) {
     asmkin::python::bind_modes(m);
     asmkin::python::bind_kinematics(m);
     asmkin::python::bind_design(m);
+    asmkin::python::bind_threads(m);
 }

@@ -24,3 +24,9 @@ endif()
 
 include(Catch)
 catch_discover_tests(asmkin_tests)
+
+# ASMKIN_NUM_THREADS is read once a process: its cases run in processes of their own.
+add_test(NAME threads_env_good COMMAND asmkin_tests "[threads_env_good]")
+set_tests_properties(threads_env_good PROPERTIES ENVIRONMENT ASMKIN_NUM_THREADS=3)
+add_test(NAME threads_env_bad COMMAND asmkin_tests "[threads_env_bad]")
+set_tests_properties(threads_env_bad PROPERTIES ENVIRONMENT ASMKIN_NUM_THREADS=three)

@@ -1195,6 +1195,7 @@ const std::map<std::string, std::function<void()>>& cases() {
          [] {
              displaced_volume(CylinderSpec{0.150, 0.053, 2.0, 1.0}, 1e308);
          }},
+        {"C-278", [] { set_num_threads(1025); }},
     };
     return registry;
 }
@@ -1413,6 +1414,9 @@ const std::set<std::string> no_input = {
     // A stroke limit exactly at a dead centre is its only error (std::domain_error, tested in
     // test_tolerance.cpp); no bad argument can be passed.
     "range_sensitivity",
+    // No argument; its one error, a malformed ASMKIN_NUM_THREADS, is read once a process: tested in
+    // test_parallel.cpp in processes of its own (ctest threads_env_bad).
+    "num_threads",
 };
 
 }  // namespace

@@ -18,6 +18,7 @@
 
 #include "asmkin/joint_range.hpp"
 #include "asmkin/mechanism.hpp"
+#include "asmkin/threads.hpp"
 
 namespace asmkin {
 
@@ -151,9 +152,9 @@ PinDimensions perturbed_pin_dimensions(const PinDimensions& nominal, const PinTo
 
 // The joint ranges (joint_range(), as Mechanism computes them) of `samples` designs with the pins of
 // perturbed_pin_dimensions(pin_dimensions(mechanism), tolerances, seed, i), i = 0 … samples − 1; the chain,
-// cylinder type and roll limits are those of `mechanism`. Sample i is the same whatever `threads` (0: every
-// hardware thread). Throws std::invalid_argument naming the argument for samples outside
-// [1, max_monte_carlo_samples], threads above 1024, or a tolerance that is negative, not finite or not less
+// cylinder type and roll limits are those of `mechanism`. Sample i is the same whatever `threads` (0:
+// num_threads(), threads.hpp). Throws std::invalid_argument naming the argument for samples outside
+// [1, max_monte_carlo_samples], threads above max_threads, or a tolerance that is negative, not finite or not less
 // than its nominal dimension ("tolerances[steer.ab] = -0.001: ...").
 MonteCarloRanges monte_carlo_ranges(const Mechanism& mechanism, const PinTolerances& tolerances, std::size_t samples,
                                     std::uint64_t seed, unsigned threads = 0);

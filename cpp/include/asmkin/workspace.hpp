@@ -18,6 +18,7 @@
 #include <Eigen/Core>
 
 #include "asmkin/mechanism.hpp"
+#include "asmkin/threads.hpp"
 
 namespace asmkin {
 
@@ -86,8 +87,8 @@ public:
 };
 
 // Fills the grid: `points` is N×3 (O5 in the rear frame [m]); `joints` (N×4: θr, φ, ψ, θf) and
-// `poses` (N×4×4 row-major ¹T₅) may be nullptr. `threads` = 0 uses every hardware thread. The results
-// are the same bit for bit whatever the thread count.
+// `poses` (N×4×4 row-major ¹T₅) may be nullptr. `threads` = 0 runs on num_threads() (threads.hpp), at
+// most max_threads. The results are the same bit for bit whatever the thread count.
 void workspace(const Mechanism& m, const WorkspaceGrid& grid, double* points, double* joints, double* poses,
                unsigned threads = 0, const Progress& progress = {});
 

@@ -15,7 +15,7 @@ inline constexpr std::size_t batch_block = 64;
 // Configurations per thread below which a batch is not split (spawning a thread costs ~20–50 µs).
 inline constexpr std::size_t batch_min_per_thread = std::size_t{1} << 15;
 
-// The threads a batch of n configurations runs on: `requested` if > 0, else every hardware thread;
+// The threads a batch of n configurations runs on: resolve_threads(requested) (parallel.hpp);
 // never more than one per batch_min_per_thread configurations, never fewer than one.
 unsigned batch_threads(std::size_t n, unsigned requested);
 
