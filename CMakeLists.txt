@@ -54,7 +54,8 @@ add_library(asmkin
   cpp/src/inverse_kinematics.cpp
   cpp/src/vehicle.cpp
   cpp/src/tolerance.cpp
-  cpp/src/parallel.cpp)
+  cpp/src/parallel.cpp
+  cpp/src/vocabulary.cpp)
 add_library(asmkin::asmkin ALIAS asmkin)
 target_include_directories(asmkin PUBLIC
   "$<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/cpp/include>"

@@ -7,7 +7,6 @@
 #include <vector>
 
 #include "asmkin/detail/check.hpp"
-#include "asmkin/detail/joint_label.hpp"
 
 namespace asmkin {
 
@@ -19,7 +18,7 @@ constexpr double agreement_tolerance = 1e-9;
 
 // "the front pitch joint theta_f"
 std::string joint_phrase(Joint joint) {
-    return std::string("the ") + detail::joint_label(joint) + " joint " + to_string(joint);
+    return std::string("the ") + joint_label(joint) + " joint " + to_string(joint);
 }
 
 // One named optional argument of command() or impose().
@@ -72,9 +71,9 @@ double resolve(const Mechanism& m, const JointTargets& t, double current) {
         if (std::abs(expected - *arg.value) > agreement_tolerance) {
             throw std::invalid_argument(
                 std::string(target_arg->name) + " = " + detail::format(*target_arg->value) + " and " + arg.name +
-                " = " + detail::format(*arg.value) + " describe different " + detail::joint_label(t.joint) +
-                " angles, " + to_string(t.joint) + " = " + detail::format(*target) + " and " + detail::format(angle) +
-                " rad: at " + to_string(t.joint) + " = " + detail::format(*target) + " rad, " + arg.name + " is " +
+                " = " + detail::format(*arg.value) + " describe different " + joint_label(t.joint) + " angles, " +
+                to_string(t.joint) + " = " + detail::format(*target) + " and " + detail::format(angle) + " rad: at " +
+                to_string(t.joint) + " = " + detail::format(*target) + " rad, " + arg.name + " is " +
                 detail::format(expected) + " m");
         }
     }

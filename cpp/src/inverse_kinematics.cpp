@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
-#include <cstdio>
 #include <functional>
 #include <limits>
 #include <utility>
@@ -12,7 +11,7 @@
 #include <Eigen/Dense>
 
 #include "asmkin/detail/check.hpp"
-#include "asmkin/transforms.hpp"  // Axis
+#include "asmkin/transforms.hpp"  // Axis, rot
 
 namespace asmkin {
 
@@ -65,21 +64,10 @@ double box_excess(const JointAngles& q, const Box& b) {
 
 Vec4 clamped(const Vec4& v, const Box& b) { return v.cwiseMax(b.lo).cwiseMin(b.hi); }
 
-// The rotation part of Rot(axis, θ) (section 3), for finite θ.
-Eigen::Matrix3d rot3(Axis axis, double angle) {
-    const double c = std::cos(angle), s = std::sin(angle);
-    Eigen::Matrix3d R;
-    switch (axis) {
-        case Axis::x: R << 1, 0, 0, 0, c, -s, 0, s, c; break;
-        case Axis::y: R << c, 0, s, 0, 1, 0, -s, 0, c; break;
-        case Axis::z: R << c, -s, 0, s, c, 0, 0, 0, 1; break;
-    }
-    return R;
-}
-
 // ¹R₅ = Ry(θr) Rz(φ) Rx(ψ) Ry(θf), the rotation part of eqs. (2)–(6).
 Eigen::Matrix3d relative_rotation(const JointAngles& q) {
-    return rot3(Axis::y, q.theta_r) * rot3(Axis::z, q.phi) * rot3(Axis::x, q.psi) * rot3(Axis::y, q.theta_f);
+    return rot(Axis::y, q.theta_r).topLeftCorner<3, 3>() * rot(Axis::z, q.phi).topLeftCorner<3, 3>() *
+           rot(Axis::x, q.psi).topLeftCorner<3, 3>() * rot(Axis::y, q.theta_f).topLeftCorner<3, 3>();
 }
 
 // The angle of the rotation AᵀB [rad], from atan2(2 sin θ, 2 cos θ): accurate near 0 and π alike.
@@ -89,11 +77,8 @@ double rotation_angle(const Eigen::Matrix3d& A, const Eigen::Matrix3d& B) {
     return std::atan2(v.norm(), D.trace() - 1.0);
 }
 
-std::string text(double value) {
-    char buffer[32];
-    std::snprintf(buffer, sizeof(buffer), "%.6g", value);
-    return buffer;
-}
+// Numbers in the messages, to 6 significant digits: residuals and angles the reader compares by eye.
+std::string text(double value) { return detail::format(value, 6); }
 
 std::string joints_text(const JointAngles& q) {
     return "theta_r = " + text(q.theta_r) + ", phi = " + text(q.phi) + ", psi = " + text(q.psi) +
@@ -144,7 +129,7 @@ std::string ypr_text(const Eigen::Matrix3d& R) {
 // Branch 0 takes cos ψ ≥ 0, branch 1 cos ψ < 0. At cos ψ = 0 only φ ± θf is determined (gimbal lock,
 // possible only if the roll limits reach ±π/2): φ is taken as close to that sum as the steer range allows.
 bool decompose_orientation(const Eigen::Matrix3d& R, double theta_r, int branch, const Box& box, JointAngles& q) {
-    const Eigen::Matrix3d M = rot3(Axis::y, -theta_r) * R;
+    const Eigen::Matrix3d M = rot(Axis::y, -theta_r).topLeftCorner<3, 3>() * R;
     const double c = std::hypot(M(2, 0), M(2, 2));  // |cos ψ|
     double phi, psi, theta_f;
     if (c > 1e-9) {
@@ -176,8 +161,8 @@ bool decompose_orientation(const Eigen::Matrix3d& R, double theta_r, int branch,
 // φ = atan2(p'_y, p'_x), θf = atan2(−p'_z, |p'_xy| − l3), and the return value is how far O5 misses,
 // | |(|p'_xy| − l3, p'_z)| − l4 | [m], 0 on the ψ = 0 solutions.
 double decompose_position(const ChainLengths& c, const Eigen::Vector3d& p, double theta_r, int branch, JointAngles& q) {
-    const Eigen::Vector3d pp =
-        rot3(Axis::y, -theta_r) * (p - Eigen::Vector3d(c.l1, 0.0, 0.0)) - Eigen::Vector3d(c.l2, 0.0, 0.0);
+    const Eigen::Vector3d pp = rot(Axis::y, -theta_r).topLeftCorner<3, 3>() * (p - Eigen::Vector3d(c.l1, 0.0, 0.0)) -
+                               Eigen::Vector3d(c.l2, 0.0, 0.0);
     if (branch == 4) {
         const double rxy = std::hypot(pp.x(), pp.y());
         q = {theta_r, std::atan2(pp.y(), pp.x()), 0.0, std::atan2(-pp.z(), rxy - c.l3)};
@@ -533,7 +518,8 @@ Eigen::Matrix3d orientation_from_ypr(double yaw, double pitch, double roll) {
     detail::require_finite(pitch, "pitch");
     detail::require_finite(roll, "roll");
     // The rotation part of eq. (1): Rot(z, φ1) Rot(y, θ1) Rot(x, ψ1).
-    return rot3(Axis::z, yaw) * rot3(Axis::y, pitch) * rot3(Axis::x, roll);
+    return rot(Axis::z, yaw).topLeftCorner<3, 3>() * rot(Axis::y, pitch).topLeftCorner<3, 3>() *
+           rot(Axis::x, roll).topLeftCorner<3, 3>();
 }
 
 IKSolution orientation_ik(const Mechanism& m, const Eigen::Matrix3d& R_given, const OrientationIKOptions& o,

@@ -77,16 +77,6 @@ bool JointRange::operator==(const JointRange& o) const {
     return lo == o.lo && hi == o.hi && lo_limit == o.lo_limit && hi_limit == o.hi_limit;
 }
 
-std::string to_string(Cylinder cylinder) {
-    switch (cylinder) {
-        case Cylinder::steer_right: return "steer_right";
-        case Cylinder::steer_left: return "steer_left";
-        case Cylinder::rear_pitch: return "rear_pitch";
-        case Cylinder::front_pitch: return "front_pitch";
-    }
-    throw std::invalid_argument("cylinder: unknown value " + std::to_string(static_cast<int>(cylinder)));
-}
-
 std::string to_string(LimitKind kind) {
     switch (kind) {
         case LimitKind::min_length: return "min_length";

@@ -6,7 +6,6 @@
 #include <utility>
 
 #include "asmkin/detail/check.hpp"
-#include "asmkin/detail/joint_label.hpp"
 
 namespace asmkin {
 
@@ -18,8 +17,7 @@ constexpr double dead_centre_arm = 1e-12;
 
 // "rear pitch (theta_r) range", "roll (psi) limits": what an angle of `joint` must lie in.
 std::string joint_interval(Joint joint) {
-    return std::string(detail::joint_label(joint)) + " (" + to_string(joint) + ") " +
-           (joint == Joint::psi ? "limits" : "range");
+    return joint_label(joint) + " (" + to_string(joint) + ") " + (joint == Joint::psi ? "limits" : "range");
 }
 
 // `name`: the caller's argument, "angle" or "phi".
@@ -44,16 +42,6 @@ double finite_result(double value, const char* quantity, const std::string& argu
 }
 
 }  // namespace
-
-std::string to_string(Joint joint) {
-    switch (joint) {
-        case Joint::theta_r: return "theta_r";
-        case Joint::phi: return "phi";
-        case Joint::psi: return "psi";
-        case Joint::theta_f: return "theta_f";
-    }
-    throw std::invalid_argument("joint: unknown value " + std::to_string(static_cast<int>(joint)));
-}
 
 Joint joint_of(Cylinder cylinder) {
     switch (cylinder) {

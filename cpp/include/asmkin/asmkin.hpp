@@ -1,5 +1,5 @@
 #pragma once
-// Umbrella header: the whole asmkin core.
+// Umbrella header: the whole asmkin core, every public header (test_umbrella.cpp checks it).
 
 #include "asmkin/articulation.hpp"
 #include "asmkin/batch.hpp"
@@ -13,8 +13,11 @@
 #include "asmkin/paper.hpp"
 #include "asmkin/rear_pitch_linkage.hpp"
 #include "asmkin/steer_linkage.hpp"
+#include "asmkin/threads.hpp"
 #include "asmkin/tolerance.hpp"
 #include "asmkin/transforms.hpp"
 #include "asmkin/transmission.hpp"
 #include "asmkin/vehicle.hpp"
 #include "asmkin/version.hpp"
+#include "asmkin/vocabulary.hpp"
+#include "asmkin/workspace.hpp"

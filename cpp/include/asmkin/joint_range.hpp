@@ -7,16 +7,9 @@
 
 #include "asmkin/cylinder_linkage.hpp"
 #include "asmkin/cylinder_spec.hpp"
+#include "asmkin/vocabulary.hpp"
 
 namespace asmkin {
-
-// The five cylinders of the mechanism; the two rear pitch cylinders share one length.
-enum class Cylinder {
-    steer_right,  // steer cylinder BC, on the right (y < 0), Fig. 4(b)
-    steer_left,   // steer cylinder AD, on the left (y > 0), Fig. 4(b)
-    rear_pitch,   // the two rear pitch cylinders EF, Fig. 6
-    front_pitch,  // the front pitch cylinder CD, Fig. 7
-};
 
 // What stops a joint at one end of its range.
 enum class LimitKind {
@@ -62,8 +55,7 @@ struct JointCylinder {
 // the stroke, or lies inside it by rounding only, so that a range end computes as 0 rad or past it (N-8).
 JointRange joint_range(const std::vector<JointCylinder>& cylinders, const CylinderSpec& spec);
 
-// "steer_right", "min_length", ... as used in Python.
-std::string to_string(Cylinder cylinder);
+// "min_length", "max_length", "dead_centre", as used in Python (to_string(Cylinder): vocabulary.hpp).
 std::string to_string(LimitKind kind);
 
 }  // namespace asmkin

@@ -16,19 +16,9 @@
 #include "asmkin/cylinder_spec.hpp"
 #include "asmkin/joint_range.hpp"
 #include "asmkin/mechanism.hpp"
+#include "asmkin/vocabulary.hpp"
 
 namespace asmkin {
-
-// The four joints of the chain (section 3), named after their angles in JointAngles.
-enum class Joint {
-    theta_r,  // rear pitch θr, driven by the two rear pitch cylinders
-    phi,      // steer φ, driven by the two steer cylinders
-    psi,      // roll ψ, passive: no cylinder (section 2)
-    theta_f,  // front pitch θf, driven by the front pitch cylinder
-};
-
-// "theta_r", "phi", "psi", "theta_f".
-std::string to_string(Joint joint);
 
 // The joint a cylinder drives: θr for rear_pitch, φ for both steer cylinders, θf for front_pitch.
 Joint joint_of(Cylinder cylinder);

@@ -6,18 +6,20 @@
 #include <charconv>
 #include <cmath>
 #include <cstddef>
-#include <cstdio>
 #include <stdexcept>
 #include <string>
 
 namespace asmkin::detail {
 
-// Shortest round-trip text for a double ("0.15", "nan", "-inf").
-inline std::string format(double value) {
+// The one text of a number in messages ("0.15", "1e+301", "nan", "-inf"): the shortest that reads back
+// as `value`, or with `digits` > 0, rounded to that many significant digits (as printf's %.<digits>g).
+inline std::string format(double value, int digits = 0) {
     if (std::isnan(value)) return "nan";
     if (std::isinf(value)) return value > 0 ? "inf" : "-inf";
     std::array<char, 32> buffer{};
-    const auto result = std::to_chars(buffer.data(), buffer.data() + buffer.size(), value);
+    char* const end = buffer.data() + buffer.size();
+    const auto result = digits > 0 ? std::to_chars(buffer.data(), end, value, std::chars_format::general, digits)
+                                   : std::to_chars(buffer.data(), end, value);
     return std::string(buffer.data(), result.ptr);
 }
 
@@ -81,10 +83,6 @@ inline void require_array(const void* pointer, std::size_t n, const char* name) 
 
 // An allowed interval, to 12 significant digits: the bounds are derived (0.150 + 0.053 is
 // 0.20299999999999999 in binary), and the reader wants "0.203".
-inline std::string interval(double lo, double hi) {
-    std::array<char, 64> buffer{};
-    std::snprintf(buffer.data(), buffer.size(), "[%.12g, %.12g]", lo, hi);
-    return buffer.data();
-}
+inline std::string interval(double lo, double hi) { return "[" + format(lo, 12) + ", " + format(hi, 12) + "]"; }
 
 }  // namespace asmkin::detail

@@ -1,0 +1,37 @@
+#include "asmkin/vocabulary.hpp"
+
+#include <stdexcept>
+
+namespace asmkin {
+
+std::string to_string(Joint joint) {
+    switch (joint) {
+        case Joint::theta_r: return "theta_r";
+        case Joint::phi: return "phi";
+        case Joint::psi: return "psi";
+        case Joint::theta_f: return "theta_f";
+    }
+    throw std::invalid_argument("joint: unknown value " + std::to_string(static_cast<int>(joint)));
+}
+
+std::string joint_label(Joint joint) {
+    switch (joint) {
+        case Joint::theta_r: return "rear pitch";
+        case Joint::phi: return "steer";
+        case Joint::psi: return "roll";
+        case Joint::theta_f: return "front pitch";
+    }
+    throw std::invalid_argument("joint: unknown value " + std::to_string(static_cast<int>(joint)));
+}
+
+std::string to_string(Cylinder cylinder) {
+    switch (cylinder) {
+        case Cylinder::steer_right: return "steer_right";
+        case Cylinder::steer_left: return "steer_left";
+        case Cylinder::rear_pitch: return "rear_pitch";
+        case Cylinder::front_pitch: return "front_pitch";
+    }
+    throw std::invalid_argument("cylinder: unknown value " + std::to_string(static_cast<int>(cylinder)));
+}
+
+}  // namespace asmkin
