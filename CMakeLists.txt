@@ -4,7 +4,14 @@ project(asmkin VERSION 0.1.0 DESCRIPTION "Kinematics of a 4-DOF articulated stee
 
 include(GNUInstallDirs)
 
-if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+# Built on its own, asmkin defaults to Release; added to another project (add_subdirectory, FetchContent) it
+# leaves the build type to that project. PROJECT_IS_TOP_LEVEL comes with CMake 3.21; this is its test.
+if(CMAKE_SOURCE_DIR STREQUAL PROJECT_SOURCE_DIR)
+  set(ASMKIN_IS_TOP_LEVEL ON)
+else()
+  set(ASMKIN_IS_TOP_LEVEL OFF)
+endif()
+if(ASMKIN_IS_TOP_LEVEL AND NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
 endif()
 
@@ -24,12 +31,23 @@ option(ASMKIN_BUILD_FUZZERS "Build the libFuzzer targets of fuzz/ (Clang only; s
 # requirement, whose CMake package sits under <site-packages>/cmeel.prefix.
 find_package(Eigen3 3.4 CONFIG QUIET)
 if(NOT Eigen3_FOUND)
-  find_package(Python COMPONENTS Interpreter REQUIRED)
-  execute_process(
-    COMMAND "${Python_EXECUTABLE}" -c
-            "import os, sys; print(';'.join(os.path.join(p, 'cmeel.prefix') for p in sys.path if os.path.isdir(os.path.join(p, 'cmeel.prefix'))))"
-    OUTPUT_VARIABLE ASMKIN_CMEEL_PREFIXES OUTPUT_STRIP_TRAILING_WHITESPACE)
-  find_package(Eigen3 3.4 CONFIG REQUIRED HINTS ${ASMKIN_CMEEL_PREFIXES})
+  find_package(Python COMPONENTS Interpreter QUIET)
+  if(Python_Interpreter_FOUND)
+    execute_process(
+      COMMAND "${Python_EXECUTABLE}" -c
+              "import os, sys; print(';'.join(os.path.join(p, 'cmeel.prefix') for p in sys.path if os.path.isdir(os.path.join(p, 'cmeel.prefix'))))"
+      OUTPUT_VARIABLE ASMKIN_CMEEL_PREFIXES OUTPUT_STRIP_TRAILING_WHITESPACE)
+  endif()
+  find_package(Eigen3 3.4 CONFIG QUIET HINTS ${ASMKIN_CMEEL_PREFIXES})
+endif()
+if(NOT Eigen3_FOUND)
+  message(FATAL_ERROR "asmkin needs Eigen 3.4 or newer (its CMake package, Eigen3Config.cmake) and found none.\n"
+    "Install one (README.md, section C++):\n"
+    "  Debian, Ubuntu: sudo apt-get install libeigen3-dev\n"
+    "  macOS: brew install eigen\n"
+    "  pip: python -m pip install cmeel-eigen, in the Python that CMake finds (asmkin then looks in its "
+    "<site-packages>/cmeel.prefix itself), or pass -DCMAKE_PREFIX_PATH=<site-packages>/cmeel.prefix\n"
+    "or pass -DCMAKE_PREFIX_PATH=<prefix> (or -DEigen3_DIR=<dir of Eigen3Config.cmake>) for another installation.")
 endif()
 message(STATUS "asmkin: Eigen ${Eigen3_VERSION} from ${Eigen3_DIR}")
 

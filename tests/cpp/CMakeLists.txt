@@ -30,3 +30,17 @@ add_test(NAME threads_env_good COMMAND asmkin_tests "[threads_env_good]")
 set_tests_properties(threads_env_good PROPERTIES ENVIRONMENT ASMKIN_NUM_THREADS=3)
 add_test(NAME threads_env_bad COMMAND asmkin_tests "[threads_env_bad]")
 set_tests_properties(threads_env_bad PROPERTIES ENVIRONMENT ASMKIN_NUM_THREADS=three)
+
+# A consumer that adds asmkin with add_subdirectory configures (without its build type forced), builds and runs.
+add_test(NAME cpp_subdirectory_example
+  COMMAND "${CMAKE_COMMAND}" "-DSOURCE=${PROJECT_SOURCE_DIR}/examples/cpp_subdirectory"
+          "-DBINARY=${CMAKE_CURRENT_BINARY_DIR}/cpp_subdirectory" "-DGENERATOR=${CMAKE_GENERATOR}"
+          "-DCXX=${CMAKE_CXX_COMPILER}" "-DLAUNCHER=${CMAKE_CXX_COMPILER_LAUNCHER}" "-DEIGEN_DIR=${Eigen3_DIR}"
+          -P "${CMAKE_CURRENT_SOURCE_DIR}/subdirectory_example.cmake")
+
+# Without Eigen, configuring stops with the advice of README.md (what to install, or CMAKE_PREFIX_PATH).
+add_test(NAME cmake_without_eigen_says_what_to_install
+  COMMAND "${CMAKE_COMMAND}" -S "${PROJECT_SOURCE_DIR}" -B "${CMAKE_CURRENT_BINARY_DIR}/without_eigen"
+          -DCMAKE_DISABLE_FIND_PACKAGE_Eigen3=ON)
+set_tests_properties(cmake_without_eigen_says_what_to_install PROPERTIES
+  PASS_REGULAR_EXPRESSION "found none.*libeigen3-dev.*cmeel-eigen.*CMAKE_PREFIX_PATH")

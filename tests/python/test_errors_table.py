@@ -1968,6 +1968,16 @@ def _():
     return [call(reproduce.format_markdown, [])]
 
 
+@case("P-167")
+def _():
+    return [call(asmkin.set_num_threads, n) for n in (-1, 1025, 10**30)]
+
+
+@case("P-168")
+def _():
+    return [call(asmkin.set_num_threads, n) for n in (2.0, True, "2", None, np.float64(2))]
+
+
 @case("P-150")
 def _():
     # A str path is a directory like a Path.
@@ -2091,6 +2101,8 @@ NO_INPUT = {
     "plotting.PitchCurve.slope_variation",
     "plotting.PitchCurve.nonlinearity",
     "reproduce.figures_available",
+    # No argument; its one error, a malformed ASMKIN_NUM_THREADS, is read once a process: test_num_threads.py.
+    "get_num_threads",
 }
 # Read-only properties that raise for some values of their object (rows P-17), named in the table.
 RAISING_PROPERTIES = {"CylinderSpec.piston_area", "CylinderSpec.annulus_area"}
