@@ -80,7 +80,7 @@ target_include_directories(asmkin PUBLIC
   "$<BUILD_INTERFACE:${CMAKE_CURRENT_BINARY_DIR}/include>"
   "$<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>")
 target_link_libraries(asmkin PUBLIC Eigen3::Eigen)
-# The batch kernels (batch.cpp) run on std::thread. A plain flag, not Threads::Threads, so that the
+# The thread pool (parallel.cpp) runs on std::thread. A plain flag, not Threads::Threads, so that the
 # exported static target needs nothing more from its consumers.
 find_package(Threads REQUIRED)
 target_link_libraries(asmkin PRIVATE ${CMAKE_THREAD_LIBS_INIT})

@@ -41,12 +41,13 @@ from ._core import (
     forward,
     frames,
     front_center,
+    get_num_threads,
     point_in_rear,
     point_in_world,
     rot,
+    set_num_threads,
     trans,
 )
-from ._core import get_num_threads, set_num_threads  # the thread count of threads=None (docs/threads.md)
 from ._results import ActuatedAngles, CylinderLengths
 from .kinematics import *  # noqa: F403  (inverse kinematics, vehicle level; listed in kinematics.__all__)
 from .modes import *  # noqa: F403  (operating modes, transmission; listed in modes.__all__)
@@ -92,6 +93,6 @@ __all__ = [
     "trans",
 ]
 __all__ += ["design"]
-__all__ += ["get_num_threads", "set_num_threads"]
+__all__ += ["get_num_threads", "set_num_threads"]  # the thread count of threads=None (docs/threads.md)
 __all__ += kinematics.__all__
 __all__ += modes.__all__
