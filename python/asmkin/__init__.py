@@ -50,9 +50,11 @@ from ._core import (
     forward,
     frames,
     front_center,
+    get_num_threads,
     point_in_rear,
     point_in_world,
     rot,
+    set_num_threads,
     trans,
 )
 from .kinematics import *  # noqa: F403  (inverse kinematics, vehicle level; listed in kinematics.__all__)
@@ -98,6 +100,7 @@ __all__ = [
     "trans",
 ]
 __all__ += ["design"]
+__all__ += ["get_num_threads", "set_num_threads"]  # the thread count of threads=None (docs/threads.md)
 __all__ += kinematics.__all__
 __all__ += modes.__all__
 

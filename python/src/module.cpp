@@ -19,6 +19,7 @@ PYBIND11_MODULE(_core, m) {
     asmkin::python::bind_modes(m);
     asmkin::python::bind_kinematics(m);
     asmkin::python::bind_design(m);
+    asmkin::python::bind_threads(m);
     // The bindings' integer parser, for the Python layers above (plotting, transmission_plot): one parser,
     // one message for both.
     m.def(
