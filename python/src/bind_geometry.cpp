@@ -83,13 +83,64 @@ void bind_geometry(py::module_& m) {
     m.def(
         "rot", [](const py::object& axis, double angle) { return rot(to_axis(axis), angle); }, py::arg("axis"),
         py::arg("angle"),
-        "Rot(axis, θ): 4×4 float64 homogeneous rotation by `angle` [rad] about 'x', 'y' or 'z' (section 3).");
+        R"pbdoc(
+Rot(axis, θ): the homogeneous rotation by `angle` about one axis (section 3).
+
+Parameters
+----------
+axis : {'x', 'y', 'z'} or Axis
+    The axis of rotation.
+angle : float
+    The angle θ [rad].
+
+Returns
+-------
+numpy.ndarray of float64, shape (4, 4)
+    The homogeneous transform Rot(axis, θ).
+
+Raises
+------
+ValueError
+    If `axis` is not 'x', 'y', 'z' or an asmkin.Axis.
+)pbdoc");
     m.def("trans", &trans, py::arg("x"), py::arg("y"), py::arg("z"),
-          "Trans(x, y, z): 4×4 float64 homogeneous translation [m] (section 3).");
+          R"pbdoc(
+Trans(x, y, z): the homogeneous translation by (x, y, z) (section 3).
+
+Parameters
+----------
+x, y, z : float
+    The translation along each axis [m].
+
+Returns
+-------
+numpy.ndarray of float64, shape (4, 4)
+    The homogeneous transform Trans(x, y, z).
+)pbdoc");
 
     py::class_<RearPose> pose(m, "RearPose",
-                              "Pose of the rear unit in the world, (x1, y1, z1, psi1, theta1, phi1) of section 3 "
-                              "[m, rad]: position of O1, roll ψ1, pitch θ1, yaw φ1.");
+                              R"pbdoc(
+Pose of the rear unit in the world, (x1, y1, z1, psi1, theta1, phi1) of section 3.
+
+The position of O1 and the roll ψ1, pitch θ1 and yaw φ1 of the rear unit, the inputs of eq. (1).
+Iterable as the six values, in that order.
+
+Parameters
+----------
+x1, y1, z1 : float, default 0.0
+    Position of O1 along x0, y0, z0 [m].
+psi1 : float, default 0.0
+    Roll ψ1 about x [rad].
+theta1 : float, default 0.0
+    Pitch θ1 about y [rad].
+phi1 : float, default 0.0
+    Yaw φ1 about z [rad].
+
+Raises
+------
+ValueError
+    If a component is not finite.
+)pbdoc");
     pose.def(py::init([](double x1, double y1, double z1, double psi1, double theta1, double phi1) {
                  const RearPose p{x1, y1, z1, psi1, theta1, phi1};
                  T_0_1(p);  // validates every component
@@ -121,11 +172,45 @@ void bind_geometry(py::module_& m) {
 
     m.def(
         "T_0_1", [](const py::object& rear_pose) { return T_0_1(to_pose(rear_pose)); }, py::arg("rear_pose"),
-        "⁰T₁ = Trans(x1, y1, z1) Rot(z, φ1) Rot(y, θ1) Rot(x, ψ1), eq. (1). `rear_pose` is a RearPose or "
-        "(x1, y1, z1, psi1, theta1, phi1). Returns a 4×4 float64 array.");
+        R"pbdoc(
+⁰T₁ = Trans(x1, y1, z1) Rot(z, φ1) Rot(y, θ1) Rot(x, ψ1), eq. (1): the rear unit in the world.
+
+Parameters
+----------
+rear_pose : RearPose or sequence of 6 float or None
+    The pose (x1, y1, z1, psi1, theta1, phi1) [m, m, m, rad, rad, rad]; None is the zero pose.
+
+Returns
+-------
+numpy.ndarray of float64, shape (4, 4)
+    The homogeneous transform ⁰T₁.
+
+Raises
+------
+ValueError
+    If `rear_pose` is neither a RearPose nor 6 values, or a component is not finite.
+)pbdoc");
 
     // ---- chain.hpp -----------------------------------------------------------------------------------
-    py::class_<ChainLengths> chain(m, "ChainLengths", "Link lengths l1..l4 of the chain, section 3 [m].");
+    py::class_<ChainLengths> chain(m, "ChainLengths", R"pbdoc(
+Link lengths l1 … l4 of the chain (section 3, eqs. (2)–(5)).
+
+Parameters
+----------
+l1 : float
+    O1 to the rear pitch axis; 2·l1 is the rear unit's length [m].
+l2 : float
+    Rear pitch axis to steer axis [m].
+l3 : float
+    Steer axis to front pitch axis [m].
+l4 : float
+    Front pitch axis to O5; 2·l4 is the front unit's length [m].
+
+Raises
+------
+ValueError
+    If a length is not finite and positive.
+)pbdoc");
     chain.def(py::init([](double l1, double l2, double l3, double l4) {
                   ChainLengths c{l1, l2, l3, l4};
                   c.validate();
@@ -153,7 +238,27 @@ void bind_geometry(py::module_& m) {
                 return c;
             }));
 
-    py::class_<JointAngles> joints(m, "JointAngles", "The four joint angles (theta_r, phi, psi, theta_f) [rad].");
+    py::class_<JointAngles> joints(m, "JointAngles", R"pbdoc(
+The four joint angles (theta_r, phi, psi, theta_f) of the chain (section 3).
+
+No joint range applies here: a Mechanism checks the ranges.
+
+Parameters
+----------
+theta_r : float, default 0.0
+    θr, rear pitch about y [rad]; > 0 turns the front down.
+phi : float, default 0.0
+    φ, steer about z [rad]; > 0 turns the front unit left.
+psi : float, default 0.0
+    ψ, passive roll about x [rad].
+theta_f : float, default 0.0
+    θf, front pitch about y [rad].
+
+Raises
+------
+ValueError
+    If an angle is not finite.
+)pbdoc");
     joints.def(py::init([](double theta_r, double phi, double psi, double theta_f) {
                    JointAngles q{theta_r, phi, psi, theta_f};
                    q.validate();
@@ -181,43 +286,201 @@ void bind_geometry(py::module_& m) {
                 return q;
             }));
 
-    m.def("T_1_2", &T_1_2, py::arg("l1"), py::arg("theta_r"), "¹T₂ = Trans(l1, 0, 0) Rot(y, θr), eq. (2); 4×4.");
-    m.def("T_2_3", &T_2_3, py::arg("l2"), py::arg("phi"), "²T₃ = Trans(l2, 0, 0) Rot(z, φ), eq. (3); 4×4.");
-    m.def("T_3_4", &T_3_4, py::arg("l3"), py::arg("psi"), "³T₄ = Trans(l3, 0, 0) Rot(x, ψ), eq. (4); 4×4.");
-    m.def("T_4_5", &T_4_5, py::arg("l4"), py::arg("theta_f"), "⁴T₅ = Rot(y, θf) Trans(l4, 0, 0), eq. (5); 4×4.");
+    m.def("T_1_2", &T_1_2, py::arg("l1"), py::arg("theta_r"), R"pbdoc(
+¹T₂ = Trans(l1, 0, 0) Rot(y, θr), eq. (2).
+
+Parameters
+----------
+l1 : float
+    The link length l1 [m].
+theta_r : float
+    Rear pitch θr [rad].
+
+Returns
+-------
+numpy.ndarray of float64, shape (4, 4)
+    The homogeneous transform ¹T₂.
+)pbdoc");
+    m.def("T_2_3", &T_2_3, py::arg("l2"), py::arg("phi"), R"pbdoc(
+²T₃ = Trans(l2, 0, 0) Rot(z, φ), eq. (3).
+
+Parameters
+----------
+l2 : float
+    The link length l2 [m].
+phi : float
+    Steer φ [rad].
+
+Returns
+-------
+numpy.ndarray of float64, shape (4, 4)
+    The homogeneous transform ²T₃.
+)pbdoc");
+    m.def("T_3_4", &T_3_4, py::arg("l3"), py::arg("psi"), R"pbdoc(
+³T₄ = Trans(l3, 0, 0) Rot(x, ψ), eq. (4).
+
+Parameters
+----------
+l3 : float
+    The link length l3 [m].
+psi : float
+    Roll ψ [rad].
+
+Returns
+-------
+numpy.ndarray of float64, shape (4, 4)
+    The homogeneous transform ³T₄.
+)pbdoc");
+    m.def("T_4_5", &T_4_5, py::arg("l4"), py::arg("theta_f"), R"pbdoc(
+⁴T₅ = Rot(y, θf) Trans(l4, 0, 0), eq. (5).
+
+Parameters
+----------
+l4 : float
+    The link length l4 [m].
+theta_f : float
+    Front pitch θf [rad].
+
+Returns
+-------
+numpy.ndarray of float64, shape (4, 4)
+    The homogeneous transform ⁴T₅.
+)pbdoc");
     m.def(
         "frames",
         [](const ChainLengths& c, const JointAngles& q, const py::object& pose) {
             return stack(frames(c, q, to_pose(pose)));
         },
         py::arg("chain"), py::arg("joints"), py::arg("rear_pose") = py::none(),
-        "⁰T₁ … ⁰T₅ of one configuration, eq. (6), as a (5, 4, 4) float64 array. No joint limits apply: "
-        "use Mechanism.frames for broadcasting and range checks.");
+        R"pbdoc(
+⁰T₁ … ⁰T₅ of one configuration, eq. (6).
+
+No joint limits apply: use Mechanism.frames for broadcasting and range checks.
+
+Parameters
+----------
+chain : ChainLengths
+    The link lengths l1 … l4.
+joints : JointAngles
+    The joint angles θr, φ, ψ, θf.
+rear_pose : RearPose or sequence of 6 float or None, optional
+    The rear unit's pose (x1, y1, z1, psi1, theta1, phi1) [m, rad] of eq. (1); None is the zero pose.
+
+Returns
+-------
+numpy.ndarray of float64, shape (5, 4, 4)
+    The frames ⁰T₁, ⁰T₂, ⁰T₃, ⁰T₄, ⁰T₅, in that order.
+)pbdoc");
     m.def(
         "forward",
         [](const ChainLengths& c, const JointAngles& q, const py::object& pose) {
             return forward(c, q, to_pose(pose));
         },
         py::arg("chain"), py::arg("joints"), py::arg("rear_pose") = py::none(),
-        "⁰T₅ of one configuration, eq. (6); 4×4.");
+        R"pbdoc(
+⁰T₅ of one configuration, eq. (6): the front unit in the world.
+
+No joint limits apply: use Mechanism.forward for broadcasting and range checks.
+
+Parameters
+----------
+chain : ChainLengths
+    The link lengths l1 … l4.
+joints : JointAngles
+    The joint angles θr, φ, ψ, θf.
+rear_pose : RearPose or sequence of 6 float or None, optional
+    The rear unit's pose (x1, y1, z1, psi1, theta1, phi1) [m, rad] of eq. (1); None is the zero pose.
+
+Returns
+-------
+numpy.ndarray of float64, shape (4, 4)
+    The homogeneous transform ⁰T₅ = ⁰T₁ ¹T₂ ²T₃ ³T₄ ⁴T₅.
+)pbdoc");
     m.def("point_in_rear", &point_in_rear, py::arg("chain"), py::arg("joints"), py::arg("point"),
-          "A point of the front unit given in frame 5, in the rear frame 1: ¹T₅ p (3,) [m].");
+          R"pbdoc(
+A point of the front unit given in frame 5, in the rear frame 1: ¹T₅ p (eqs. (2)–(6)).
+
+Parameters
+----------
+chain : ChainLengths
+    The link lengths l1 … l4.
+joints : JointAngles
+    The joint angles θr, φ, ψ, θf.
+point : array_like of float, shape (3,)
+    The point p in frame 5 [m].
+
+Returns
+-------
+numpy.ndarray of float64, shape (3,)
+    ¹T₅ p in frame 1 [m].
+)pbdoc");
     m.def(
         "point_in_world",
         [](const ChainLengths& c, const JointAngles& q, const Eigen::Vector3d& p, const py::object& pose) {
             return point_in_world(c, q, p, to_pose(pose));
         },
         py::arg("chain"), py::arg("joints"), py::arg("point"), py::arg("rear_pose") = py::none(),
-        "A point of the front unit given in frame 5, in the world frame 0: ⁰T₅ p (3,) [m].");
+        R"pbdoc(
+A point of the front unit given in frame 5, in the world frame 0: ⁰T₅ p (eq. (6)).
+
+Parameters
+----------
+chain : ChainLengths
+    The link lengths l1 … l4.
+joints : JointAngles
+    The joint angles θr, φ, ψ, θf.
+point : array_like of float, shape (3,)
+    The point p in frame 5 [m].
+rear_pose : RearPose or sequence of 6 float or None, optional
+    The rear unit's pose (x1, y1, z1, psi1, theta1, phi1) [m, rad] of eq. (1); None is the zero pose.
+
+Returns
+-------
+numpy.ndarray of float64, shape (3,)
+    ⁰T₅ p in frame 0 [m].
+)pbdoc");
     m.def("front_center", &front_center, py::arg("chain"), py::arg("joints"),
-          "O5, the centre of the front unit, in the rear frame 1 (3,) [m].");
+          R"pbdoc(
+O5, the centre of the front unit, in the rear frame 1 (eqs. (2)–(5)).
+
+Parameters
+----------
+chain : ChainLengths
+    The link lengths l1 … l4.
+joints : JointAngles
+    The joint angles θr, φ, ψ, θf.
+
+Returns
+-------
+numpy.ndarray of float64, shape (3,)
+    O5 in frame 1 [m].
+)pbdoc");
 
     // ---- cylinder_spec.hpp ---------------------------------------------------------------------------
     py::class_<CylinderSpec> spec(m, "CylinderSpec",
-                                  "A cylinder type: pin-to-pin length from retracted_length to retracted_length + "
-                                  "stroke [m] (section 5: mounting distance 150 mm, stroke 53 mm), and optionally "
-                                  "the bore and rod diameters [m] (not in the paper; both or neither, rod < bore), "
-                                  "which the oil volumes and pressure torques need.");
+                                  R"pbdoc(
+A cylinder type: its pin-to-pin length range and, optionally, its diameters.
+
+The pin-to-pin length runs from retracted_length to retracted_length + stroke (section 5: mounting distance
+150 mm, stroke 53 mm; CylinderSpec.paper()). The bore and rod diameters are not in the paper; the oil volumes
+and pressure torques need them (docs/modes.md).
+
+Parameters
+----------
+retracted_length : float
+    Pin-to-pin length fully retracted, the mounting distance [m]; positive.
+stroke : float
+    Extension from retracted to extended [m]; positive.
+bore_diameter : float or None, optional
+    Piston (bore) diameter D [m], or None.
+rod_diameter : float or None, optional
+    Piston rod diameter d < D [m], or None.
+
+Raises
+------
+ValueError
+    If a length or diameter is not finite and positive, only one diameter is given, or rod ≥ bore.
+)pbdoc");
     spec.def(py::init([](double retracted_length, double stroke, std::optional<double> bore_diameter,
                          std::optional<double> rod_diameter) {
                  CylinderSpec s{retracted_length, stroke, bore_diameter, rod_diameter};
@@ -247,13 +510,39 @@ void bind_geometry(py::module_& m) {
     diameter("rod_diameter", &CylinderSpec::rod_diameter, "Piston rod diameter d < D [m], or None; not in the paper.");
     spec.def_property_readonly("min_length", &CylinderSpec::min_length, "retracted_length [m].")
         .def_property_readonly("max_length", &CylinderSpec::max_length, "retracted_length + stroke [m].")
-        .def("contains", &CylinderSpec::contains, py::arg("length"), "min_length ≤ length ≤ max_length.")
-        .def("has_areas", &CylinderSpec::has_areas, "True if bore_diameter and rod_diameter are given.")
+        .def("contains", &CylinderSpec::contains, py::arg("length"), R"pbdoc(
+Whether a pin-to-pin length lies within the stroke: min_length ≤ length ≤ max_length.
+
+Parameters
+----------
+length : float
+    A pin-to-pin length [m].
+
+Returns
+-------
+bool
+    True if min_length ≤ length ≤ max_length.
+)pbdoc")
+        .def("has_areas", &CylinderSpec::has_areas, R"pbdoc(
+Whether the type has its diameters, which piston_area and annulus_area need.
+
+Returns
+-------
+bool
+    True if bore_diameter and rod_diameter are given.
+)pbdoc")
         .def_property_readonly("piston_area", &CylinderSpec::piston_area,
                                "π/4·D² [m²], where the cap-side pressure acts; ValueError without diameters.")
         .def_property_readonly("annulus_area", &CylinderSpec::annulus_area,
                                "π/4·(D² − d²) [m²], where the rod-side pressure acts; ValueError without diameters.")
-        .def_static("paper", &CylinderSpec::paper, "The paper's type: 0.150 m retracted, 0.053 m stroke, no diameters.")
+        .def_static("paper", &CylinderSpec::paper, R"pbdoc(
+The paper's cylinder type (section 5).
+
+Returns
+-------
+CylinderSpec
+    0.150 m retracted, 0.053 m stroke, no diameters.
+)pbdoc")
         .def(self_eq)
         .def(self_ne)
         .def("__repr__",
@@ -285,14 +574,39 @@ void bind_geometry(py::module_& m) {
             }));
 
     // ---- cylinder_linkage.hpp ------------------------------------------------------------------------
-    py::class_<CylinderLinkage> linkage(
-        m, "CylinderLinkage",
-        "A cylinder pinned across one revolute joint: l(θ)² = k0 + kc·cos θ + ks·sin θ [m², rad], the common form "
-        "of eqs. (11), (12), (22), (25). Methods take scalars or float arrays of any shape, elementwise.");
+    py::class_<CylinderLinkage> linkage(m, "CylinderLinkage",
+                                        R"pbdoc(
+A cylinder pinned across one revolute joint: l(θ)² = k0 + kc·cos θ + ks·sin θ.
+
+The common form of eqs. (11), (12), (22) and (25). The methods taking θ or a length take scalars or
+float arrays of any shape and work elementwise; an error names the element (theta[3]).
+
+Parameters
+----------
+k0 : float
+    Constant term [m²].
+kc : float
+    cos θ coefficient [m²].
+ks : float
+    sin θ coefficient [m²].
+)pbdoc");
     linkage.def(py::init<double, double, double>(), py::arg("k0"), py::arg("kc"), py::arg("ks"))
         .def_static("from_pins", &CylinderLinkage::from_pins, py::arg("fixed_pin"), py::arg("moving_pin"),
-                    "From planar pin positions (2,) [m] about the joint axis at the origin; `moving_pin` is at θ = 0 "
-                    "and turns counter-clockwise by θ.")
+                    R"pbdoc(
+The linkage of two pins in the plane of the joint, the joint axis at the origin.
+
+Parameters
+----------
+fixed_pin : array_like of float, shape (2,)
+    The pin on the body that does not turn [m].
+moving_pin : array_like of float, shape (2,)
+    The pin on the turning body at θ = 0 [m]; it turns counter-clockwise by θ.
+
+Returns
+-------
+CylinderLinkage
+    The linkage with l(θ) the distance between the pins.
+)pbdoc")
         .def_property_readonly("k0", &CylinderLinkage::k0, "Constant term [m²].")
         .def_property_readonly("kc", &CylinderLinkage::kc, "cos θ coefficient [m²].")
         .def_property_readonly("ks", &CylinderLinkage::ks, "sin θ coefficient [m²].")
@@ -301,41 +615,142 @@ void bind_geometry(py::module_& m) {
             [](const CylinderLinkage& L, const py::object& theta) {
                 return elementwise(L, theta, "theta", &CylinderLinkage::length);
             },
-            py::arg("theta"), "Pin-to-pin length l(θ) [m], elementwise over theta [rad] of any shape.")
+            py::arg("theta"), R"pbdoc(
+Pin-to-pin length l(θ), elementwise.
+
+Parameters
+----------
+theta : array_like of float, any shape
+    Joint angle θ [rad].
+
+Returns
+-------
+numpy.ndarray of float64, shape of `theta`, or numpy.float64 for a scalar
+    l(θ) [m].
+)pbdoc")
         .def(
             "length_squared",
             [](const CylinderLinkage& L, const py::object& theta) {
                 return elementwise(L, theta, "theta", &CylinderLinkage::length_squared);
             },
-            py::arg("theta"), "l(θ)² = k0 + kc cos θ + ks sin θ [m²], elementwise over theta [rad] of any shape.")
+            py::arg("theta"), R"pbdoc(
+Squared length l(θ)² = k0 + kc cos θ + ks sin θ, elementwise.
+
+Parameters
+----------
+theta : array_like of float, any shape
+    Joint angle θ [rad].
+
+Returns
+-------
+numpy.ndarray of float64, shape of `theta`, or numpy.float64 for a scalar
+    l(θ)² [m²].
+)pbdoc")
         .def(
             "moment_arm",
             [](const CylinderLinkage& L, const py::object& theta) {
                 return elementwise(L, theta, "theta", &CylinderLinkage::moment_arm);
             },
             py::arg("theta"),
-            "dl/dθ = (ks cos θ − kc sin θ) / (2 l) [m/rad], elementwise over theta [rad] of any shape.")
+            R"pbdoc(
+Moment arm dl/dθ = (ks cos θ − kc sin θ) / (2 l), elementwise.
+
+Parameters
+----------
+theta : array_like of float, any shape
+    Joint angle θ [rad].
+
+Returns
+-------
+numpy.ndarray of float64, shape of `theta`, or numpy.float64 for a scalar
+    dl/dθ [m/rad].
+)pbdoc")
         .def(
             "angle",
             [](const CylinderLinkage& L, const py::object& length) {
                 return elementwise(L, length, "length", &CylinderLinkage::angle);
             },
             py::arg("length"),
-            "Closed-form inverse on the neutral branch [rad], elementwise over length [m] of any shape; ValueError "
-            "outside [min_length(), max_length()].")
+            R"pbdoc(
+The joint angle of a length: the closed-form inverse of l(θ) on the neutral branch, elementwise.
+
+Parameters
+----------
+length : array_like of float, any shape
+    Pin-to-pin length l [m].
+
+Returns
+-------
+numpy.ndarray of float64, shape of `length`, or numpy.float64 for a scalar
+    θ on the neutral branch() [rad].
+
+Raises
+------
+ValueError
+    If a length lies outside [min_length(), max_length()]; the message names the element.
+)pbdoc")
         .def(
             "branch",
             [](const CylinderLinkage& L) {
                 const AngleInterval b = L.branch();
                 return py::make_tuple(b.lo, b.hi);
             },
-            "The neutral branch (lo, hi) between the dead centres; lo < 0 < hi, hi − lo = π [rad].")
-        .def("max_length_angle", &CylinderLinkage::max_length_angle, "Dead centre of greatest length [rad].")
-        .def("min_length_angle", &CylinderLinkage::min_length_angle, "Dead centre of least length [rad].")
-        .def("min_length", &CylinderLinkage::min_length, "√(k0 − R), at the min-length dead centre [m].")
-        .def("max_length", &CylinderLinkage::max_length, "√(k0 + R), at the max-length dead centre [m].")
-        .def("neutral_length", &CylinderLinkage::neutral_length, "l(0) [m].")
-        .def("direction", &CylinderLinkage::direction, "+1 if l grows with θ through 0, else −1.")
+            R"pbdoc(
+The neutral branch: the interval between the dead centres that holds θ = 0, on which l(θ) is monotone.
+
+Returns
+-------
+tuple of (float, float)
+    (lo, hi) [rad], lo < 0 < hi, hi − lo = π.
+)pbdoc")
+        .def("max_length_angle", &CylinderLinkage::max_length_angle, R"pbdoc(
+The dead centre of greatest length (dl/dθ = 0).
+
+Returns
+-------
+float
+    Its angle [rad].
+)pbdoc")
+        .def("min_length_angle", &CylinderLinkage::min_length_angle, R"pbdoc(
+The dead centre of least length (dl/dθ = 0).
+
+Returns
+-------
+float
+    Its angle [rad].
+)pbdoc")
+        .def("min_length", &CylinderLinkage::min_length, R"pbdoc(
+The least length √(k0 − R), R = √(kc² + ks²), at the min-length dead centre.
+
+Returns
+-------
+float
+    √(k0 − R) [m].
+)pbdoc")
+        .def("max_length", &CylinderLinkage::max_length, R"pbdoc(
+The greatest length √(k0 + R), R = √(kc² + ks²), at the max-length dead centre.
+
+Returns
+-------
+float
+    √(k0 + R) [m].
+)pbdoc")
+        .def("neutral_length", &CylinderLinkage::neutral_length, R"pbdoc(
+The length at the neutral position, l(0).
+
+Returns
+-------
+float
+    l(0) [m].
+)pbdoc")
+        .def("direction", &CylinderLinkage::direction, R"pbdoc(
+Whether l grows or shrinks with θ through 0.
+
+Returns
+-------
+int
+    +1 if l grows with θ through 0, else −1.
+)pbdoc")
         .def(self_eq)
         .def(self_ne)
         .def("__repr__",
@@ -349,8 +764,28 @@ void bind_geometry(py::module_& m) {
 
     // ---- steer / rear pitch / front pitch linkages ---------------------------------------------------
     py::class_<SteerGeometry> steer(m, "SteerGeometry",
-                                    "Steer trapezoid of Fig. 4(b), eqs. (7)–(13) [m]: A, B on one body, C, D on the "
-                                    "other, which turns by φ about the steer axis G.");
+                                    R"pbdoc(
+Steer trapezoid of Fig. 4(b), eqs. (7)–(13).
+
+The pins A, B are on one body, C, D on the other, which turns by φ about the steer axis G. Cylinder BC is
+the right one (y < 0), AD the left one (y > 0).
+
+Parameters
+----------
+ab : float
+    l_AB, between the pins A and B [m].
+cd : float
+    l_CD, between the pins C and D [m].
+ge : float
+    l_GE, steer axis G to the line CD [m].
+gf : float
+    l_GF, steer axis G to the line AB [m].
+
+Raises
+------
+ValueError
+    If a length is not finite and positive.
+)pbdoc");
     steer.def(py::init([](double ab, double cd, double ge, double gf) {
                   SteerGeometry g{ab, cd, ge, gf};
                   g.validate();
@@ -361,8 +796,23 @@ void bind_geometry(py::module_& m) {
     positive_field(steer, "SteerGeometry", "cd", &SteerGeometry::cd, "l_CD, between the pins C and D [m].");
     positive_field(steer, "SteerGeometry", "ge", &SteerGeometry::ge, "l_GE, steer axis G to the line CD [m].");
     positive_field(steer, "SteerGeometry", "gf", &SteerGeometry::gf, "l_GF, steer axis G to the line AB [m].");
-    steer.def("right_linkage", &SteerGeometry::right_linkage, "Cylinder BC (right, y < 0), eq. (11).")
-        .def("left_linkage", &SteerGeometry::left_linkage, "Cylinder AD (left, y > 0), eq. (12) corrected (errata E1).")
+    steer
+        .def("right_linkage", &SteerGeometry::right_linkage, R"pbdoc(
+The linkage of cylinder BC (right, y < 0), eq. (11).
+
+Returns
+-------
+CylinderLinkage
+    l_BC'(φ).
+)pbdoc")
+        .def("left_linkage", &SteerGeometry::left_linkage, R"pbdoc(
+The linkage of cylinder AD (left, y > 0), eq. (12) corrected (docs/errata.md, E1).
+
+Returns
+-------
+CylinderLinkage
+    l_AD'(φ).
+)pbdoc")
         .def(self_eq)
         .def(self_ne)
         .def("__repr__",
@@ -379,8 +829,27 @@ void bind_geometry(py::module_& m) {
             }));
 
     py::class_<RearPitchGeometry> rear(m, "RearPitchGeometry",
-                                       "Rear pitch mechanism of Fig. 6, eqs. (18)–(22) [m]; pitch axis at B, moving "
-                                       "pin F, fixed pin E.");
+                                       R"pbdoc(
+Rear pitch mechanism of Fig. 6, eqs. (18)–(22): pitch axis at B, moving pin F, fixed pin E.
+
+Parameters
+----------
+ab : float
+    l_AB, A to the pitch axis B along AC [m].
+af : float
+    l_AF, line AC to the moving pin F [m].
+bc : float
+    l_BC, B to C along AC [m].
+cd : float
+    l_CD, line AC to D [m].
+de : float
+    l_DE, D to the fixed pin E [m].
+
+Raises
+------
+ValueError
+    If a length is not finite and positive.
+)pbdoc");
     rear.def(py::init([](double ab, double af, double bc, double cd, double de) {
                  RearPitchGeometry g{ab, af, bc, cd, de};
                  g.validate();
@@ -393,7 +862,14 @@ void bind_geometry(py::module_& m) {
     positive_field(rear, "RearPitchGeometry", "bc", &RearPitchGeometry::bc, "l_BC, B to C along AC [m].");
     positive_field(rear, "RearPitchGeometry", "cd", &RearPitchGeometry::cd, "l_CD, line AC to D [m].");
     positive_field(rear, "RearPitchGeometry", "de", &RearPitchGeometry::de, "l_DE, D to the fixed pin E [m].");
-    rear.def("linkage", &RearPitchGeometry::linkage, "Cylinder EF, eq. (22).")
+    rear.def("linkage", &RearPitchGeometry::linkage, R"pbdoc(
+The linkage of the rear pitch cylinder EF, eq. (22).
+
+Returns
+-------
+CylinderLinkage
+    l_EF'(θr).
+)pbdoc")
         .def(self_eq)
         .def(self_ne)
         .def("__repr__",
@@ -410,8 +886,23 @@ void bind_geometry(py::module_& m) {
                         }));
 
     py::class_<FrontPitchGeometry> front(m, "FrontPitchGeometry",
-                                         "Front pitch mechanism of Fig. 7, eqs. (25)–(26) [m]; pitch axis at A, moving "
-                                         "pin D, fixed pin C.");
+                                         R"pbdoc(
+Front pitch mechanism of Fig. 7, eqs. (25)–(26): pitch axis at A, moving pin D, fixed pin C.
+
+Parameters
+----------
+ab : float
+    l_AB, pitch axis A to B [m].
+bc : float
+    l_BC, B to the fixed pin C [m].
+ad : float
+    l_AD, pitch axis A to the moving pin D [m].
+
+Raises
+------
+ValueError
+    If a length is not finite and positive.
+)pbdoc");
     front.def(py::init([](double ab, double bc, double ad) {
                   FrontPitchGeometry g{ab, bc, ad};
                   g.validate();
@@ -422,7 +913,15 @@ void bind_geometry(py::module_& m) {
     positive_field(front, "FrontPitchGeometry", "bc", &FrontPitchGeometry::bc, "l_BC, B to the fixed pin C [m].");
     positive_field(front, "FrontPitchGeometry", "ad", &FrontPitchGeometry::ad,
                    "l_AD, pitch axis A to the moving pin D [m].");
-    front.def("linkage", &FrontPitchGeometry::linkage, "Cylinder CD, eq. (25).")
+    front
+        .def("linkage", &FrontPitchGeometry::linkage, R"pbdoc(
+The linkage of the front pitch cylinder CD, eq. (25).
+
+Returns
+-------
+CylinderLinkage
+    l_C'D(θf).
+)pbdoc")
         .def(self_eq)
         .def(self_ne)
         .def("__repr__",

@@ -143,19 +143,27 @@ void method(py::object& cls, const char* name, F&& f, const Extra&... extra) {
                                       py::sibling(py::getattr(cls, name, py::none())), extra...);
 }
 
-constexpr const char* solution_doc =
-    "Returns an IKSolution(joints, lengths, stroke_margin, residual, reachable) of arrays of the broadcast "
-    "shape (NumPy scalars for one target): joints an IKJoints(theta_r, phi, psi, theta_f) [rad] within the "
-    "joint ranges and roll limits (so m.forward(*sol.joints) evaluates them), lengths the pin-to-pin "
-    "CylinderLengths [m] (eqs. (11), (12), (22), (25)), stroke_margin per cylinder min(l - l_min, l_max - l) [m], "
-    "residual the distance from the target, reachable (bool) residual <= tolerance. ";
+// The Returns section of both IK calls; each appends what its residual measures.
+constexpr const char* solution_doc = R"pbdoc(
+Returns
+-------
+IKSolution
+    (joints, lengths, stroke_margin, residual, reachable), arrays of the broadcast shape (NumPy scalars for
+    one target): joints an IKJoints(theta_r, phi, psi, theta_f) [rad] within the joint ranges and roll
+    limits (so m.forward(\*sol.joints) evaluates them), lengths the pin-to-pin CylinderLengths [m]
+    (eqs. (11), (12), (22), (25)), stroke_margin per cylinder min(l - l_min, l_max - l) [m], residual the
+    distance from the target, reachable (bool) residual <= tolerance.
+)pbdoc";
 
 }  // namespace
 
 void bind_kinematics(py::module_& m) {
     py::enum_<PitchPolicy>(m, "PitchPolicy",
-                           "How orientation_ik() resolves the pitch redundancy (theta_r and theta_f both pitch the "
-                           "front unit); docs/inverse-kinematics.md.")
+                           R"pbdoc(
+How orientation_ik() resolves the pitch redundancy (theta_r and theta_f both pitch the front unit).
+
+docs/inverse-kinematics.md.
+)pbdoc")
         .value("max_margin", PitchPolicy::max_margin,
                "Default: maximise the smaller stroke margin of the rear and front pitch cylinders.")
         .value("rear_only", PitchPolicy::rear_only, "theta_f = 0: the rear pitch joint alone pitches.")
@@ -166,10 +174,17 @@ void bind_kinematics(py::module_& m) {
     {
         py::exception<UnreachableError> type(m, "UnreachableError", PyExc_ValueError);
         type.attr("__doc__") =
-            "An IK target outside the reach of the mechanism within its joint ranges. A ValueError; the message "
-            "names the argument (and element), the distance to the nearest reachable target and the ranges, and "
-            "the attribute `nearest` holds the nearest reachable solution (an IKSolution of scalars, reachable "
-            "False). Pass unreachable='nearest' to get that solution instead of the exception.";
+            R"pbdoc(
+An IK target outside the reach of the mechanism within its joint ranges (docs/inverse-kinematics.md).
+
+A ValueError; the message names the argument (and element), the distance to the nearest reachable target and
+the ranges. Pass unreachable='nearest' to get that solution instead of the exception.
+
+Attributes
+----------
+nearest : IKSolution
+    The nearest reachable solution, an IKSolution of scalars, reachable False.
+)pbdoc";
     }
     // By value: pybind11's translator type is void (*)(std::exception_ptr).
     py::register_exception_translator([](std::exception_ptr p) {  // NOLINT(performance-unnecessary-value-param)
@@ -184,7 +199,21 @@ void bind_kinematics(py::module_& m) {
     });
 
     py::class_<PlanarPose>(m, "PlanarPose",
-                           "The rear unit's pose in the ground plane: O1 at (x, y) [m], heading [rad].")
+                           R"pbdoc(
+The rear unit's pose in the ground plane (docs/vehicle.md).
+
+Parameters
+----------
+x, y : float, default 0.0
+    O1 along x and y [m].
+heading : float, default 0.0
+    The rear unit's heading from the x axis [rad].
+
+Raises
+------
+ValueError
+    If a component is not finite.
+)pbdoc")
         .def(py::init(&make_pose), py::arg("x") = 0.0, py::arg("y") = 0.0, py::arg("heading") = 0.0)
         .def_readonly("x", &PlanarPose::x, "O1 along x [m].")
         .def_readonly("y", &PlanarPose::y, "O1 along y [m].")
@@ -218,8 +247,26 @@ void bind_kinematics(py::module_& m) {
             return out;
         },
         py::arg("yaw"), py::arg("pitch"), py::arg("roll"),
-        "Rz(yaw) Ry(pitch) Rx(roll): float64 array (..., 3, 3), the angles [rad] broadcast together. The yaw-pitch-"
-        "roll convention of eq. (1); pitch > 0 turns the nose down, as theta_r and theta_f do.");
+        R"pbdoc(
+Rz(yaw) Ry(pitch) Rx(roll): rotation matrices from yaw, pitch and roll.
+
+The yaw-pitch-roll convention of eq. (1); pitch > 0 turns the nose down, as theta_r and theta_f do.
+
+Parameters
+----------
+yaw, pitch, roll : array_like of float, broadcast together
+    The angles [rad], scalars or arrays that broadcast together.
+
+Returns
+-------
+numpy.ndarray of float64, shape (..., 3, 3)
+    One rotation matrix for each element of the broadcast shape ....
+
+Raises
+------
+ValueError
+    For a non-finite angle (the message names the element) or shapes that do not broadcast.
+)pbdoc");
 
     py::object cls = m.attr("Mechanism");
 
@@ -293,16 +340,41 @@ void bind_kinematics(py::module_& m) {
         py::arg("R") = py::none(), py::kw_only(), py::arg("yaw") = py::none(), py::arg("pitch") = py::none(),
         py::arg("roll") = py::none(), py::arg("policy") = py::none(), py::arg("theta_r") = py::none(),
         py::arg("unreachable") = "raise", py::arg("tolerance") = 1e-9,
-        (std::string(
-             "Orientation IK: joints with 1R5 = Ry(theta_r) Rz(phi) Rx(psi) Ry(theta_f) (eqs. (2)-(5)) equal to "
-             "the target, within the joint ranges. Not in the paper; docs/inverse-kinematics.md. "
-             "R: rotation matrices (..., 3, 3) of the front unit relative to the rear (finite, max |R^T R - I| "
-             "<= 1e-6, det > 0), or yaw, pitch, roll [rad] (Rz Ry Rx as in eq. (1); missing ones are 0), "
-             "broadcast together. policy: a PitchPolicy or its name; default 'max_margin' (or 'fixed_rear' "
-             "when theta_r [rad] is given, which broadcasts with the targets). unreachable: 'raise' "
-             "(UnreachableError, whose .nearest is the nearest reachable solution) or 'nearest' (return it, "
-             "reachable False). tolerance: the largest residual [rad] that counts as reached. ") +
-         solution_doc + "residual: the rotation angle between 1R5(joints) and the target [rad].")
+        (std::string(R"pbdoc(
+Orientation IK: joints with ¹R₅ = Ry(theta_r) Rz(phi) Rx(psi) Ry(theta_f) equal to the target.
+
+The rotation of eqs. (2)–(5), within the joint ranges. Give either R or yaw/pitch/roll. Not in the paper;
+docs/inverse-kinematics.md.
+
+Parameters
+----------
+R : array_like of float, shape (..., 3, 3), optional
+    Rotation matrices of the front unit relative to the rear: finite, max abs(RᵀR − I) ≤ 1e-6, det > 0.
+yaw, pitch, roll : array_like of float, optional
+    The target as angles [rad] (Rz Ry Rx as in eq. (1); missing ones are 0), broadcast together.
+policy : PitchPolicy or str, optional
+    A PitchPolicy or its name; default 'max_margin' (or 'fixed_rear' when theta_r is given).
+theta_r : array_like of float, optional
+    The rear pitch [rad] of policy 'fixed_rear', which broadcasts with the targets.
+unreachable : {'raise', 'nearest'}, default 'raise'
+    'raise' (UnreachableError, whose .nearest is the nearest reachable solution) or 'nearest' (return it,
+    reachable False).
+tolerance : float, default 1e-9
+    The largest residual [rad] that counts as reached.
+)pbdoc") +
+         solution_doc + R"pbdoc(    Here residual is the rotation angle between ¹R₅(joints) and the target [rad].
+
+Raises
+------
+UnreachableError
+    A ValueError, for a target out of reach with unreachable='raise'.
+ValueError
+    For R and yaw/pitch/roll both given, R not a rotation or of the wrong shape, a non-finite angle,
+    theta_r without policy 'fixed_rear' (or 'fixed_rear' without theta_r), or an unknown policy or
+    `unreachable`.
+TypeError
+    For neither R nor yaw/pitch/roll given, or a policy that is neither a PitchPolicy nor a str.
+)pbdoc")
             .c_str());
 
     method(
@@ -325,13 +397,32 @@ void bind_kinematics(py::module_& m) {
             return solutions_object(solutions, b.shape);
         },
         py::arg("target"), py::kw_only(), py::arg("unreachable") = "raise", py::arg("tolerance") = 1e-9,
-        (std::string(
-             "Position IK: joints that put O5 (front_center) at target (..., 3) in the rear frame [m], within "
-             "the joint ranges; of the one-parameter family of solutions the one nearest the neutral "
-             "position (smallest theta_r^2 + phi^2 + psi^2 + theta_f^2). Not in the paper; "
-             "docs/inverse-kinematics.md. unreachable: 'raise' (UnreachableError with .nearest, the "
-             "least-squares point) or 'nearest'. tolerance: the largest residual [m] that counts as reached. ") +
-         solution_doc + "residual: |O5(joints) - target| [m].")
+        (std::string(R"pbdoc(
+Position IK: joints that put O5 (front_center) at a target in the rear frame, within the joint ranges.
+
+Of the one-parameter family of solutions, the one nearest the neutral position (smallest
+theta_r² + phi² + psi² + theta_f²). Not in the paper; docs/inverse-kinematics.md.
+
+Parameters
+----------
+target : array_like of float, shape (..., 3)
+    Targets for O5 in the rear frame 1 [m].
+unreachable : {'raise', 'nearest'}, default 'raise'
+    'raise' (UnreachableError with .nearest, the least-squares point) or 'nearest' (return it, reachable
+    False).
+tolerance : float, default 1e-9
+    The largest residual [m] that counts as reached.
+)pbdoc") +
+         solution_doc + R"pbdoc(    Here residual is the distance between O5(joints) and the target [m].
+
+Raises
+------
+UnreachableError
+    A ValueError, for a target out of reach with unreachable='raise'.
+ValueError
+    For a target not of shape (..., 3) or not finite (the message names the element), or an unknown
+    `unreachable` or a bad tolerance.
+)pbdoc")
             .c_str());
 
     method(
@@ -360,11 +451,31 @@ void bind_kinematics(py::module_& m) {
             return results_type("asmkin.kinematics", "TurningRadius")(squeeze_scalar(rear), squeeze_scalar(front));
         },
         py::arg("phi"), py::arg("check_limits").noconvert() = true,
-        "Steady turning radii [m] at steer angle phi [rad] (broadcast): a TurningRadius(rear, front), the signed radii "
-        "of the paths of O1 and O5, R_rear = (a cos phi + b) / sin phi and R_front = (a + b cos phi) / sin phi with "
-        "a = l1 + l2 and b = l3 + l4 (planar model, no track slip; not in the paper, docs/vehicle.md). Positive for a "
-        "left turn (phi > 0), negative for a right turn, inf for phi = 0. check_limits: ValueError for phi outside the "
-        "steer range (always for |phi| >= pi/2).");
+        R"pbdoc(
+Steady turning radii at a steer angle: R_rear = (a cos φ + b) / sin φ, R_front = (a + b cos φ) / sin φ.
+
+The signed radii of the paths of O1 and O5, with a = l1 + l2 and b = l3 + l4 (planar model, no track slip;
+not in the paper, docs/vehicle.md).
+
+Parameters
+----------
+phi : array_like of float, any shape
+    The steer angle φ [rad].
+check_limits : bool, default True
+    If True, phi outside the steer range raises ValueError.
+
+Returns
+-------
+TurningRadius
+    (rear, front) [m], each float64 of the shape of `phi` (NumPy scalars for a scalar): positive for a left
+    turn (phi > 0), negative for a right turn, inf for phi = 0.
+
+Raises
+------
+ValueError
+    With check_limits, for phi outside the steer range; always for abs(phi) ≥ π/2. A batch names the
+    element (phi[3]).
+)pbdoc");
 
     method(
         cls, "min_turning_radius",
@@ -373,8 +484,15 @@ void bind_kinematics(py::module_& m) {
             return results_type("asmkin.kinematics", "MinTurningRadius")(r.phi_left, turning_object(r.left),
                                                                          r.phi_right, turning_object(r.right));
         },
-        "The tightest turns, at the ends of the steer range: a MinTurningRadius(phi_left, left, phi_right, right), "
-        "phi_left = steer range hi and phi_right = lo [rad], left and right TurningRadius [m] (see turning_radius).");
+        R"pbdoc(
+The tightest turns, at the ends of the steer range (docs/vehicle.md).
+
+Returns
+-------
+MinTurningRadius
+    (phi_left, left, phi_right, right): phi_left = steer range hi and phi_right = lo [rad], left and right
+    their TurningRadius [m] (see turning_radius).
+)pbdoc");
 
     method(
         cls, "articulated_path",
@@ -410,15 +528,43 @@ void bind_kinematics(py::module_& m) {
         },
         py::arg("t"), py::arg("phi"), py::arg("speed") = 1.0, py::kw_only(), py::arg("start") = PlanarPose{},
         py::arg("substeps") = 10, py::arg("check_limits").noconvert() = true,
-        "Paths of both units for a steering profile (planar kinematic model, no track slip; not in the paper, "
-        "docs/vehicle.md): O1 moves at `speed` along the rear heading chi, chi' = (v sin phi - b phi') / "
-        "(a cos phi + b), O5 = O1 + a e(chi) + b e(chi + phi), a = l1 + l2, b = l3 + l4. "
-        "t: (n,) strictly increasing times [s], n >= 2. phi: (n,) steer angles [rad], or a callable called once with "
-        "the array t (returning (n,) or a scalar); linear between samples. speed: scalar or (n,) [m/s], linear between "
-        "samples. start: PlanarPose or (x, y, heading) of O1 [m, m, rad]. substeps: RK4 steps per interval, "
-        "1..10000. check_limits: ValueError for phi outside the steer range. Returns a VehiclePath(t, phi, rear "
-        "(n, 3), front (n, 3), offtracking (n,)): rows (x, y, heading) of O1 and O5, and the signed distance of O1 "
-        "from the path O5 has traced [m], positive to the right of it, NaN where O1 has no foot on it yet.");
+        R"pbdoc(
+Paths of both units for a steering profile (planar kinematic model, no track slip).
+
+O1 moves at `speed` along the rear heading χ, χ' = (v sin φ − b φ') / (a cos φ + b),
+O5 = O1 + a e(χ) + b e(χ + φ), a = l1 + l2, b = l3 + l4. Not in the paper; docs/vehicle.md.
+
+Parameters
+----------
+t : array_like of float, shape (n,)
+    Strictly increasing times [s], n ≥ 2.
+phi : array_like of float, shape (n,), or callable
+    Steer angles [rad], or a callable called once with the array t (returning (n,) or a scalar); linear
+    between samples.
+speed : float or array_like of float, shape (n,), default 1.0
+    The speed of O1 [m/s], linear between samples.
+start : PlanarPose or sequence of 3 float, default PlanarPose()
+    (x, y, heading) of O1 at t[0] [m, m, rad].
+substeps : int, default 10
+    RK4 steps per interval, 1 … 10000.
+check_limits : bool, default True
+    If True, phi outside the steer range raises ValueError.
+
+Returns
+-------
+VehiclePath
+    (t, phi, rear (n, 3), front (n, 3), offtracking (n,)): rows (x, y, heading) of O1 and O5 [m, m, rad],
+    and the signed distance of O1 from the path O5 has traced [m], positive to the right of it, NaN where O1
+    has no foot on it yet.
+
+Raises
+------
+ValueError
+    With check_limits, for phi outside the steer range; for arrays of the wrong shape, times not strictly
+    increasing, non-finite values, or substeps outside 1 … 10000.
+TypeError
+    For substeps not an integer.
+)pbdoc");
 
     method(
         cls, "nose_rise",
@@ -443,12 +589,34 @@ void bind_kinematics(py::module_& m) {
         },
         py::arg("samples") = 101, py::kw_only(), py::arg("nose") = py::none(), py::arg("theta_r") = 0.0,
         py::arg("phi") = 0.0, py::arg("psi") = 0.0,
-        "The front unit's nose as the front pitch cylinder strokes (active control mode, section 2; docs/vehicle.md): "
-        "a NoseRise(front_pitch (samples,) cylinder lengths [m] increasing across the range of theta_f, theta_f "
-        "(samples,) [rad] (inverse of eq. (25)), nose (samples, 3) the point in the rear frame [m] (nose[:, 2] its "
-        "height), dz_dl (samples,) d(height)/d(length) [m/m]). nose: a point (3,) of the front unit in frame 5 [m], "
-        "default (l4, 0, 0), the front end of its centre line. theta_r, phi, psi: the other joints, held [rad]. With "
-        "the library's conventions dz_dl > 0: retracting the cylinder lowers the nose (docs/errata.md).");
+        R"pbdoc(
+The front unit's nose as the front pitch cylinder strokes (active control mode, section 2; docs/vehicle.md).
+
+With the library's conventions dz_dl > 0: retracting the cylinder lowers the nose (docs/errata.md).
+
+Parameters
+----------
+samples : int, default 101
+    Cylinder lengths sampled across the range of theta_f, 2 … 1000000.
+nose : array_like of float, shape (3,), optional
+    A point of the front unit in frame 5 [m]; default (l4, 0, 0), the front end of its centre line.
+theta_r, phi, psi : float, default 0.0
+    The other joints, held [rad].
+
+Returns
+-------
+NoseRise
+    (front_pitch, theta_f, nose, dz_dl): front_pitch (samples,) cylinder lengths [m] increasing across the
+    range of theta_f, theta_f (samples,) [rad] (inverse of eq. (25)), nose (samples, 3) the point in the rear
+    frame [m] (nose[:, 2] its height), dz_dl (samples,) d(height)/d(length) [m/m].
+
+Raises
+------
+ValueError
+    For samples outside 2 … 1000000, `nose` not of shape (3,), or held joints outside their ranges.
+TypeError
+    For samples not an integer.
+)pbdoc");
 }
 
 }  // namespace asmkin::python

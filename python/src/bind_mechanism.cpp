@@ -186,26 +186,71 @@ py::array_t<double> transforms(const Mechanism& self, const py::object& theta_r,
     return out;
 }
 
-constexpr const char* out_doc =
-    " out: None (a new array) or an existing C-contiguous, writeable float64 numpy.ndarray of exactly the result "
-    "shape, which is filled and returned (it may be one of the inputs); anything else raises TypeError (not an "
-    "ndarray, not float64) or ValueError (shape, layout). threads: None (every hardware thread for batches of 32768 "
-    "configurations or more, one below) or a count; the result is the same bit for bit whatever the count.";
+// The numpydoc pieces the batch methods share, in the order of their signatures.
+constexpr const char* joints_doc = R"pbdoc(theta_r, phi, psi, theta_f : array_like of float, broadcast together
+    Joint angles θr, φ, ψ, θf [rad]: scalars or arrays that broadcast together by NumPy's rules (integer and
+    float dtypes are promoted to float64).
+)pbdoc";
 
-constexpr const char* joints_doc =
-    "theta_r, phi, psi, theta_f: joint angles [rad], scalars or arrays that broadcast together (integer and float "
-    "dtypes are promoted to float64). check_limits: if True (default), ValueError for an angle outside its joint "
-    "range or the roll limits; if False, the chain is evaluated at any finite angle.";
+constexpr const char* rear_pose_doc = R"pbdoc(rear_pose : array_like of float, shape (..., 6), or RearPose, optional
+    The rear unit's pose (x1, y1, z1, psi1, theta1, phi1) [m, m, m, rad, rad, rad] of eq. (1), broadcast with
+    the angles; zeros if None.
+)pbdoc";
+
+constexpr const char* check_limits_doc = R"pbdoc(check_limits : bool, default True
+    If True, an angle outside its joint range or the roll limits raises ValueError; if False, the chain is
+    evaluated at any finite angle.
+)pbdoc";
+
+constexpr const char* out_doc = R"pbdoc(out : numpy.ndarray of float64, optional
+    None (a new array), or an existing C-contiguous, writeable float64 numpy.ndarray of exactly the result
+    shape, which is filled and returned (it may be one of the inputs).
+threads : int, optional
+    None (every hardware thread for batches of 32768 configurations or more, one below) or a count from 1 to
+    1024; the result is the same bit for bit whatever the count (docs/threads.md).
+)pbdoc";
+
+constexpr const char* raises_doc = R"pbdoc(
+Raises
+------
+ValueError
+    With check_limits, for an angle outside its joint range or the roll limits; for a non-finite value or
+    shapes that do not broadcast. A batch names the element (phi[17]).
+TypeError
+    For an input of bool, complex, object or string dtype.
+)pbdoc";
+
+constexpr const char* out_raises_doc =
+    R"pbdoc(    Also for `out` of the wrong shape or layout (not C-contiguous, read-only, not aligned).
+TypeError
+    For an input of bool, complex, object or string dtype; for `out` not an ndarray or not float64; for
+    `threads` not None or an integer.
+)pbdoc";
+
+constexpr const char* out_value_doc = R"pbdoc(
+Raises
+------
+ValueError
+    With check_limits, for an angle outside its joint range or the roll limits; for a non-finite value or
+    shapes that do not broadcast. A batch names the element (phi[17]). For `threads` outside 1 … 1024.
+)pbdoc";
 
 }  // namespace
 
 void bind_mechanism(py::module_& m) {
     m.def(
         "_simd_backend", [] { return std::string(detail::to_string(detail::simd_backend())); },
-        "The sin/cos path of the batch kernels (Mechanism.forward, front_center, point_in_rear, point_in_world): "
-        "'avx512' or 'avx2' (vectorised FDLIBM kernels, chosen at run time from the CPU) or 'scalar' (libm). The "
-        "environment variable "
-        "ASMKIN_SIMD, read once at the first batch call, can choose a narrower one. docs/performance.md.");
+        R"pbdoc(
+The sin/cos path of the batch kernels (Mechanism.forward, front_center, point_in_rear, point_in_world).
+
+The environment variable ASMKIN_SIMD, read once at the first batch call, can choose a narrower one
+(docs/performance.md).
+
+Returns
+-------
+str
+    'avx512' or 'avx2' (vectorised FDLIBM kernels, chosen at run time from the CPU) or 'scalar' (libm).
+)pbdoc");
 
     py::enum_<Cylinder>(m, "Cylinder",
                         "The cylinders: two steer (BC right, AD left), rear pitch (a pair), front pitch.")
@@ -219,7 +264,21 @@ void bind_mechanism(py::module_& m) {
         .value("max_length", LimitKind::max_length, "The cylinder is fully extended.")
         .value("dead_centre", LimitKind::dead_centre, "dl/dθ = 0: the cylinder cannot drive the joint further.");
 
-    py::class_<RangeLimit>(m, "RangeLimit", "The cylinder and the kind of limit that end a joint range.")
+    py::class_<RangeLimit>(m, "RangeLimit", R"pbdoc(
+The cylinder and the kind of limit that end a joint range (section 5).
+
+Parameters
+----------
+cylinder : Cylinder
+    The Cylinder that ends the range.
+kind : LimitKind
+    A stroke end or a dead centre.
+
+Raises
+------
+ValueError
+    If `cylinder` or `kind` is an integer outside the enumerators.
+)pbdoc")
         .def(py::init([](Cylinder cylinder, LimitKind kind) {
                  // pybind11 enums take any int: a value outside the enumerators would print and compare as garbage.
                  detail::require_enum(cylinder, Cylinder::steer_right, Cylinder::front_pitch, "cylinder",
@@ -236,12 +295,28 @@ void bind_mechanism(py::module_& m) {
         .def("__repr__", [](const RangeLimit& l) { return repr(l); });
 
     py::class_<JointRange>(m, "JointRange",
-                           "A joint range [lo, hi] ∋ 0 [rad] and what limits each end; indexable as (lo, hi).")
+                           R"pbdoc(
+A joint range [lo, hi] ∋ 0 [rad] and what limits each end (section 5).
+
+Indexable and iterable as (lo, hi). Mechanism.joint_ranges() makes them.
+)pbdoc")
         .def_readonly("lo", &JointRange::lo, "Lower end [rad].")
         .def_readonly("hi", &JointRange::hi, "Upper end [rad].")
         .def_readonly("lo_limit", &JointRange::lo_limit, "What stops the joint at lo.")
         .def_readonly("hi_limit", &JointRange::hi_limit, "What stops the joint at hi.")
-        .def("contains", &JointRange::contains, py::arg("angle"), "lo ≤ angle ≤ hi.")
+        .def("contains", &JointRange::contains, py::arg("angle"), R"pbdoc(
+Whether an angle lies in the range.
+
+Parameters
+----------
+angle : float
+    A joint angle [rad].
+
+Returns
+-------
+bool
+    True if lo ≤ angle ≤ hi.
+)pbdoc")
         .def("__len__", [](const JointRange&) { return 2; })
         .def("__getitem__",
              [](const JointRange& r, py::ssize_t i) {
@@ -254,7 +329,11 @@ void bind_mechanism(py::module_& m) {
         .def(self_ne)
         .def("__repr__", [](const JointRange& r) { return repr(r); });
 
-    py::class_<JointRanges>(m, "JointRanges", "Ranges of the steer φ, rear pitch θr and front pitch θf (section 5).")
+    py::class_<JointRanges>(m, "JointRanges", R"pbdoc(
+Ranges of the steer φ, rear pitch θr and front pitch θf (section 5).
+
+Mechanism.joint_ranges() makes them; the roll ψ has RollLimits instead.
+)pbdoc")
         .def_readonly("steer", &JointRanges::steer, "Range of φ [rad].")
         .def_readonly("rear_pitch", &JointRanges::rear_pitch, "Range of θr [rad].")
         .def_readonly("front_pitch", &JointRanges::front_pitch, "Range of θf [rad].")
@@ -263,7 +342,21 @@ void bind_mechanism(py::module_& m) {
                    ", front_pitch=" + repr(r.front_pitch) + ")";
         });
 
-    py::class_<RollLimits>(m, "RollLimits", "Stops of the passive roll ψ [rad], lo ≤ 0 ≤ hi; indexable as (lo, hi).")
+    py::class_<RollLimits>(m, "RollLimits", R"pbdoc(
+Stops of the passive roll ψ, lo ≤ 0 ≤ hi; indexable and iterable as (lo, hi).
+
+Parameters
+----------
+lo : float
+    Lower roll stop [rad], ≤ 0.
+hi : float
+    Upper roll stop [rad], ≥ 0.
+
+Raises
+------
+ValueError
+    If a stop is not finite, lo > 0 or hi < 0.
+)pbdoc")
         .def(py::init([](double lo, double hi) {
                  RollLimits r{lo, hi};
                  r.validate();
@@ -287,14 +380,38 @@ void bind_mechanism(py::module_& m) {
                         [](const py::tuple& t) { return to_roll_limits(t); }));
 
     py::class_<Mechanism> mech(m, "Mechanism",
-                               "The articulated steering mechanism: chain (section 3), steer and pitch cylinder "
-                               "linkages (section 4), one cylinder type for all five cylinders, and roll stops. "
-                               "The neutral position must lie inside every stroke. Fields return copies; assign a "
-                               "whole new value (m.steer = SteerGeometry(...)) or use replace() to change one. "
-                               "Threads: one Mechanism may serve calls from any number of threads at once (the batch "
-                               "calls release the GIL; results are those of serial calls, bit for bit), but do not "
-                               "assign a field while another thread is calling it: share a replace()d copy instead "
-                               "(docs/threads.md).");
+                               R"pbdoc(
+The articulated steering mechanism: chain, cylinder linkages, cylinder type and roll stops.
+
+The chain is that of section 3, the steer and pitch cylinder linkages those of section 4; one cylinder type
+serves all five cylinders. The neutral position must lie inside every stroke. Fields return copies; assign a
+whole new value (m.steer = SteerGeometry(...)) or use replace() to change one. Mechanism.reference() is the
+reference design (docs/reference-design.md).
+
+Threads: one Mechanism may serve calls from any number of threads at once (the batch calls release the GIL;
+results are those of serial calls, bit for bit), but do not assign a field while another thread is calling
+it: share a replace()d copy instead (docs/threads.md).
+
+Parameters
+----------
+chain : ChainLengths
+    The link lengths l1 … l4 (section 3).
+steer : SteerGeometry
+    The steer trapezoid (Fig. 4(b)).
+rear_pitch : RearPitchGeometry
+    The rear pitch mechanism (Fig. 6).
+front_pitch : FrontPitchGeometry
+    The front pitch mechanism (Fig. 7).
+cylinder : CylinderSpec
+    The cylinder type of all five cylinders.
+roll_limits : RollLimits or sequence of 2 float
+    The roll stops (lo, hi) [rad].
+
+Raises
+------
+ValueError
+    If the neutral position lies outside a stroke, or `roll_limits` is not (lo, hi) with lo ≤ 0 ≤ hi.
+)pbdoc");
     mech.def(py::init([](const ChainLengths& chain, const SteerGeometry& steer, const RearPitchGeometry& rear_pitch,
                          const FrontPitchGeometry& front_pitch, const CylinderSpec& cylinder, const py::object& roll) {
                  return Mechanism(chain, steer, rear_pitch, front_pitch, cylinder, to_roll_limits(roll));
@@ -302,11 +419,37 @@ void bind_mechanism(py::module_& m) {
              py::arg("chain"), py::arg("steer"), py::arg("rear_pitch"), py::arg("front_pitch"), py::arg("cylinder"),
              py::arg("roll_limits"))
         .def_static("reference", &Mechanism::reference,
-                    "The reference design (docs/reference-design.md), which reproduces the paper's ranges.")
+                    R"pbdoc(
+The reference design (docs/reference-design.md), which reproduces the paper's ranges (section 5).
+
+Returns
+-------
+Mechanism
+    A new Mechanism of the reference design.
+)pbdoc")
         .def(
             "replace", [](const Mechanism& self, const py::kwargs& changes) { return rebuild(self, changes); },
-            "A copy with the given fields (chain=, steer=, rear_pitch=, front_pitch=, cylinder=, roll_limits=) "
-            "replaced, validated like a new Mechanism.");
+            R"pbdoc(
+A copy with the given fields replaced, validated like a new Mechanism.
+
+Parameters
+----------
+\*\*kwargs
+    The fields to replace, by name: chain=, steer=, rear_pitch=, front_pitch=, cylinder=, roll_limits=, each
+    of the type of that field (roll_limits also as (lo, hi)).
+
+Returns
+-------
+Mechanism
+    The new Mechanism; this one is unchanged.
+
+Raises
+------
+TypeError
+    For another keyword, or a value of the wrong type.
+ValueError
+    If the new design is invalid, as for Mechanism().
+)pbdoc");
 
     auto field = [&mech](const char* name, const char* doc, auto getter) {
         mech.def_property(
@@ -321,10 +464,31 @@ void bind_mechanism(py::module_& m) {
     field("cylinder", "CylinderSpec shared by all five cylinders (copy).", &Mechanism::cylinder);
     field("roll_limits", "RollLimits (lo, hi) of the passive roll [rad] (copy).", &Mechanism::roll_limits);
 
-    mech.def("linkage", &Mechanism::linkage, py::arg("cylinder"), "The CylinderLinkage of one cylinder.")
+    mech.def("linkage", &Mechanism::linkage, py::arg("cylinder"), R"pbdoc(
+The CylinderLinkage of one cylinder (eqs. (11), (12), (22), (25)).
+
+Parameters
+----------
+cylinder : Cylinder
+    The cylinder.
+
+Returns
+-------
+CylinderLinkage
+    Its length l(θ) as a function of its joint's angle.
+)pbdoc")
         .def("joint_ranges", &Mechanism::joint_ranges,
-             "Ranges of φ, θr, θf: the interval around 0 in which every cylinder of the joint is within its stroke "
-             "and its relation monotone, with what limits each end (section 5).")
+             R"pbdoc(
+Ranges of φ, θr, θf (section 5).
+
+Each is the interval around 0 in which every cylinder of the joint is within its stroke and its relation
+monotone, with what limits each end.
+
+Returns
+-------
+JointRanges
+    The steer, rear_pitch and front_pitch JointRange.
+)pbdoc")
         .def(
             "forward",
             [](const Mechanism& self, const py::object& theta_r, const py::object& phi, const py::object& psi,
@@ -335,9 +499,19 @@ void bind_mechanism(py::module_& m) {
             py::arg("theta_r"), py::arg("phi"), py::arg("psi"), py::arg("theta_f"), py::arg("rear_pose") = py::none(),
             py::arg("check_limits").noconvert() = true, py::kw_only(), py::arg("out") = py::none(),
             py::arg("threads") = py::none(),
-            (std::string("⁰T₅, eq. (6): float64 array (..., 4, 4). ") + joints_doc +
-             " rear_pose: (..., 6) as (x1, y1, z1, psi1, theta1, phi1) [m, rad] or a RearPose, zeros if None." +
-             out_doc)
+            (std::string(R"pbdoc(
+⁰T₅, eq. (6): the front unit in the world, for every broadcast configuration.
+
+Parameters
+----------
+)pbdoc") + joints_doc +
+             rear_pose_doc + check_limits_doc + out_doc + R"pbdoc(
+Returns
+-------
+numpy.ndarray of float64, shape (..., 4, 4)
+    ⁰T₅ for each configuration (... is the broadcast shape); `out` if given.
+)pbdoc" + out_value_doc +
+             out_raises_doc)
                 .c_str())
         .def(
             "frames",
@@ -347,7 +521,19 @@ void bind_mechanism(py::module_& m) {
             },
             py::arg("theta_r"), py::arg("phi"), py::arg("psi"), py::arg("theta_f"), py::arg("rear_pose") = py::none(),
             py::arg("check_limits").noconvert() = true,
-            (std::string("⁰T₁ … ⁰T₅, eq. (6): float64 array (..., 5, 4, 4). ") + joints_doc).c_str())
+            (std::string(R"pbdoc(
+⁰T₁ … ⁰T₅, eq. (6): every frame of the chain, for every broadcast configuration.
+
+Parameters
+----------
+)pbdoc") + joints_doc +
+             rear_pose_doc + check_limits_doc + R"pbdoc(
+Returns
+-------
+numpy.ndarray of float64, shape (..., 5, 4, 4)
+    ⁰T₁, ⁰T₂, ⁰T₃, ⁰T₄, ⁰T₅ for each configuration (... is the broadcast shape).
+)pbdoc" + raises_doc)
+                .c_str())
         .def(
             "front_center",
             [](const Mechanism& self, const py::object& theta_r, const py::object& phi, const py::object& psi,
@@ -358,8 +544,19 @@ void bind_mechanism(py::module_& m) {
             py::arg("theta_r"), py::arg("phi"), py::arg("psi"), py::arg("theta_f"),
             py::arg("check_limits").noconvert() = true, py::kw_only(), py::arg("out") = py::none(),
             py::arg("threads") = py::none(),
-            (std::string("O5, the front unit's centre, in the rear frame 1: float64 array (..., 3) [m]. ") +
-             joints_doc + out_doc)
+            (std::string(R"pbdoc(
+O5, the front unit's centre, in the rear frame 1 (eqs. (2)–(5)).
+
+Parameters
+----------
+)pbdoc") + joints_doc +
+             check_limits_doc + out_doc + R"pbdoc(
+Returns
+-------
+numpy.ndarray of float64, shape (..., 3)
+    O5 [m] for each configuration (... is the broadcast shape); `out` if given.
+)pbdoc" + out_value_doc +
+             out_raises_doc)
                 .c_str())
         .def(
             "point_in_rear",
@@ -371,9 +568,21 @@ void bind_mechanism(py::module_& m) {
             py::arg("point"), py::arg("theta_r"), py::arg("phi"), py::arg("psi"), py::arg("theta_f"),
             py::arg("check_limits").noconvert() = true, py::kw_only(), py::arg("out") = py::none(),
             py::arg("threads") = py::none(),
-            (std::string("A point of the front unit, point (..., 3) in frame 5 [m] (e.g. its nose), in the rear "
-                         "frame 1: ¹T₅ p, float64 array (..., 3) [m]. ") +
-             joints_doc + out_doc)
+            (std::string(R"pbdoc(
+A point of the front unit given in frame 5 (e.g. its nose), in the rear frame 1: ¹T₅ p (eqs. (2)–(5)).
+
+Parameters
+----------
+point : array_like of float, shape (..., 3)
+    The point p in frame 5 [m], broadcast with the angles.
+)pbdoc") + joints_doc +
+             check_limits_doc + out_doc + R"pbdoc(
+Returns
+-------
+numpy.ndarray of float64, shape (..., 3)
+    ¹T₅ p [m] for each configuration (... is the broadcast shape); `out` if given.
+)pbdoc" + out_value_doc +
+             out_raises_doc)
                 .c_str())
         .def(
             "point_in_world",
@@ -386,9 +595,23 @@ void bind_mechanism(py::module_& m) {
             py::arg("point"), py::arg("theta_r"), py::arg("phi"), py::arg("psi"), py::arg("theta_f"),
             py::arg("rear_pose") = py::none(), py::arg("check_limits").noconvert() = true, py::kw_only(),
             py::arg("out") = py::none(), py::arg("threads") = py::none(),
-            (std::string("A point of the front unit, point (..., 3) in frame 5 [m], in the world frame 0: ⁰T₅ p, "
-                         "float64 array (..., 3) [m]. rear_pose: (..., 6), zeros if None. ") +
-             joints_doc + out_doc)
+            (std::string(R"pbdoc(
+A point of the front unit given in frame 5, in the world frame 0: ⁰T₅ p (eq. (6)).
+
+With no rear pose, the world is the rear frame.
+
+Parameters
+----------
+point : array_like of float, shape (..., 3)
+    The point p in frame 5 [m], broadcast with the angles.
+)pbdoc") + joints_doc +
+             rear_pose_doc + check_limits_doc + out_doc + R"pbdoc(
+Returns
+-------
+numpy.ndarray of float64, shape (..., 3)
+    ⁰T₅ p [m] for each configuration (... is the broadcast shape); `out` if given.
+)pbdoc" + out_value_doc +
+             out_raises_doc)
                 .c_str())
         .def(
             "cylinder_lengths",
@@ -408,9 +631,30 @@ void bind_mechanism(py::module_& m) {
                                                                 squeeze_scalar(rear), squeeze_scalar(front)));
             },
             py::arg("theta_r"), py::arg("phi"), py::arg("theta_f"), py::arg("check_limits").noconvert() = true,
-            "Pin-to-pin cylinder lengths [m] at (θr, φ, θf), broadcast together: a CylinderLengths with "
-            "steer_right (BC, eq. (11)), steer_left (AD, eq. (12) corrected), rear_pitch (EF, eq. (22)) and "
-            "front_pitch (CD, eq. (25)), each float64 of the broadcast shape. check_limits as for forward().")
+            R"pbdoc(
+Pin-to-pin cylinder lengths at (θr, φ, θf).
+
+Parameters
+----------
+theta_r, phi, theta_f : array_like of float, broadcast together
+    Rear pitch θr, steer φ and front pitch θf [rad], scalars or arrays that broadcast together (integer and
+    float dtypes are promoted to float64).
+check_limits : bool, default True
+    As for forward(): if True, an angle outside its joint range raises ValueError.
+
+Returns
+-------
+CylinderLengths
+    steer_right (BC, eq. (11)), steer_left (AD, eq. (12) corrected, docs/errata.md), rear_pitch (EF,
+    eq. (22)) and front_pitch (CD, eq. (25)) [m], each float64 of the broadcast shape (a NumPy scalar for
+    scalar angles).
+
+Raises
+------
+ValueError
+    With check_limits, for an angle outside its joint range; for a non-finite value or shapes that do not
+    broadcast. A batch names the element (phi[17]).
+)pbdoc")
         .def(
             "joint_angles",
             [](const Mechanism& self, const py::object& steer_right, const py::object& steer_left,
@@ -448,12 +692,34 @@ void bind_mechanism(py::module_& m) {
             },
             py::arg("steer_right") = py::none(), py::arg("steer_left") = py::none(), py::arg("rear_pitch") = py::none(),
             py::arg("front_pitch") = py::none(), py::arg("out_of_stroke") = "raise",
-            "Joint angles from pin-to-pin cylinder lengths [m] (closed-form inverse on the neutral branch, "
-            "eqs. (11), (12), (22), (25)): an ActuatedAngles(theta_r, phi, theta_f) [rad], each float64 of the shape "
-            "of "
-            "its length (the two steer lengths broadcast together), None where no length was given. Both steer lengths "
-            "may be given; they must describe one φ. A length outside the stroke, or one "
-            "that maps outside the joint range, raises ValueError, or gives NaN with out_of_stroke='nan'.")
+            R"pbdoc(
+Joint angles from pin-to-pin cylinder lengths: the closed-form inverse on the neutral branch.
+
+The inverse of eqs. (11), (12), (22), (25). Both steer lengths may be given; they must describe one φ.
+
+Parameters
+----------
+steer_right, steer_left : array_like of float, optional
+    Lengths of the steer cylinders BC and AD [m]; broadcast together when both are given.
+rear_pitch : array_like of float, optional
+    Length of the rear pitch cylinders EF [m], any shape.
+front_pitch : array_like of float, optional
+    Length of the front pitch cylinder CD [m], any shape.
+out_of_stroke : {'raise', 'nan'}, default 'raise'
+    What a length outside the stroke, or one that maps outside the joint range, gets: ValueError, or NaN.
+
+Returns
+-------
+ActuatedAngles
+    (theta_r, phi, theta_f) [rad], each float64 of the shape of its length (the two steer lengths broadcast
+    together), None where no length was given.
+
+Raises
+------
+ValueError
+    With out_of_stroke='raise', for a length outside the stroke or one that maps outside the joint range;
+    for steer lengths that describe two φ; for `out_of_stroke` not 'raise' or 'nan'.
+)pbdoc")
         .def(self_eq)
         .def(self_ne)
         .def("__repr__",

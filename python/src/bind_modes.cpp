@@ -77,10 +77,29 @@ int to_direction(double d) {
                                 ": must be +1 (towards +theta) or -1 (towards -theta)");
 }
 
-constexpr const char* arrays_doc =
-    " Numeric arguments are scalars or arrays that broadcast together (integer and float dtypes are promoted to "
-    "float64); the result is float64 of the broadcast shape (a NumPy scalar for scalar arguments). check_limits: "
-    "if True (default), ValueError for an angle outside the joint range; an error names the element (angle[3]).";
+// The numpydoc pieces the broadcasting functions share.
+constexpr const char* arrays_doc = R"pbdoc(
+Numeric arguments are scalars or arrays that broadcast together by NumPy's rules (integer and float dtypes
+are promoted to float64); the result is float64 of the broadcast shape (a NumPy scalar for scalar arguments).
+Not in the paper; docs/modes.md.
+
+Parameters
+----------
+mechanism : Mechanism
+    The mechanism.
+)pbdoc";
+
+constexpr const char* check_limits_doc = R"pbdoc(check_limits : bool, default True
+    If True, an angle outside the joint range raises ValueError.
+)pbdoc";
+
+constexpr const char* result_doc = R"pbdoc(numpy.ndarray of float64, broadcast shape, or numpy.float64 for scalars
+)pbdoc";
+
+constexpr const char* raises_doc = R"pbdoc(ValueError
+    With check_limits, for an angle outside the joint range; for a non-finite value or shapes that do not
+    broadcast. An error names the element (angle[3]).
+)pbdoc";
 
 }  // namespace
 
@@ -92,11 +111,45 @@ void bind_modes(py::module_& m) {
         .value("psi", Joint::psi, "Roll ψ, passive: no cylinder.")
         .value("theta_f", Joint::theta_f, "Front pitch θf, driven by the front pitch cylinder.");
 
-    m.def("joint_of", &joint_of, py::arg("cylinder"), "The Joint a Cylinder drives.");
-    m.def("cylinders_of", &cylinders_of, py::arg("joint"),
-          "The Cylinders that drive a Joint (a list; empty for the passive roll psi).");
-    m.def("cylinder_count", &cylinder_count, py::arg("cylinder"),
-          "How many identical cylinders of this kind act side by side: 2 for rear_pitch (section 2), else 1.");
+    m.def("joint_of", &joint_of, py::arg("cylinder"), R"pbdoc(
+The Joint a Cylinder drives.
+
+Parameters
+----------
+cylinder : Cylinder
+    The cylinder.
+
+Returns
+-------
+Joint
+    theta_r for rear_pitch, phi for the steer cylinders, theta_f for front_pitch.
+)pbdoc");
+    m.def("cylinders_of", &cylinders_of, py::arg("joint"), R"pbdoc(
+The Cylinders that drive a Joint.
+
+Parameters
+----------
+joint : Joint
+    The joint.
+
+Returns
+-------
+list of Cylinder
+    Empty for the passive roll psi.
+)pbdoc");
+    m.def("cylinder_count", &cylinder_count, py::arg("cylinder"), R"pbdoc(
+How many identical cylinders of this kind act side by side (section 2).
+
+Parameters
+----------
+cylinder : Cylinder
+    The cylinder kind.
+
+Returns
+-------
+int
+    2 for rear_pitch, else 1.
+)pbdoc");
     m.def(
         "joint_limits",
         [](const Mechanism& mech, Joint joint) {
@@ -104,13 +157,30 @@ void bind_modes(py::module_& m) {
             return py::make_tuple(a.lo, a.hi);
         },
         py::arg("mechanism"), py::arg("joint"),
-        "(lo, hi) [rad] of a joint: its joint range (theta_r, phi, theta_f) or the roll limits (psi).");
+        R"pbdoc(
+The interval of a joint: its joint range (theta_r, phi, theta_f) or the roll limits (psi).
+
+Parameters
+----------
+mechanism : Mechanism
+    The mechanism.
+joint : Joint
+    The joint.
+
+Returns
+-------
+tuple of (float, float)
+    (lo, hi) [rad].
+)pbdoc");
 
     // ---- operating modes -------------------------------------------------------------------------------
     py::enum_<Mode>(m, "Mode",
-                    "The operating modes of section 2 (docs/modes.md): FLOAT (oil flows freely, every joint follows "
-                    "an imposed motion), LOCK (oil stopped: steer and pitches held), ACTIVE (the valves drive the "
-                    "cylinders). The roll is passive in all three.")
+                    R"pbdoc(
+The operating modes of section 2 (docs/modes.md).
+
+FLOAT (oil flows freely, every joint follows an imposed motion), LOCK (oil stopped: steer and pitches held),
+ACTIVE (the valves drive the cylinders). The roll is passive in all three.
+)pbdoc")
         .value("FLOAT", Mode::float_, "\"Float\": the oil flows into and out of the cylinders freely.")
         .value("LOCK", Mode::lock, "\"Lock\": the oil movement is completely stopped.")
         .value("ACTIVE", Mode::active, "\"Active control\": the valves extend and retract the cylinders.");
@@ -124,9 +194,19 @@ void bind_modes(py::module_& m) {
     {
         py::exception<ModeError> type(m, "ModeError", PyExc_RuntimeError);
         type.attr("__doc__") =
-            "An action the current operating mode forbids: command() outside ACTIVE, or a motion imposed on a "
-            "hydraulic joint (theta_r, phi, theta_f) outside FLOAT. A RuntimeError; the message names the mode and "
-            "the joint, and the attributes `mode` (Mode) and `joint` (Joint) hold them.";
+            R"pbdoc(
+An action the current operating mode forbids (section 2, docs/modes.md).
+
+command() outside ACTIVE, or a motion imposed on a hydraulic joint (theta_r, phi, theta_f) outside FLOAT.
+A RuntimeError; the message names the mode and the joint.
+
+Attributes
+----------
+mode : Mode
+    The operating mode that forbids the action.
+joint : Joint
+    The joint concerned.
+)pbdoc";
     }
     // By value: pybind11's translator type is void (*)(std::exception_ptr).
     py::register_exception_translator([](std::exception_ptr p) {  // NOLINT(performance-unnecessary-value-param)
@@ -142,9 +222,12 @@ void bind_modes(py::module_& m) {
     });
 
     py::class_<JointStop>(m, "JointStop",
-                          "A joint an imposed motion drove past an end of its interval, and where it stopped: joint "
-                          "(Joint), end (RangeEnd), requested and reached angles [rad], and limit, the RangeLimit "
-                          "(cylinder and stroke end or dead centre) of that end, None for the roll stop.")
+                          R"pbdoc(
+A joint an imposed motion drove past an end of its interval, and where it stopped.
+
+joint (Joint), end (RangeEnd), requested and reached angles [rad], and limit, the RangeLimit (cylinder and
+stroke end or dead centre) of that end, None for the roll stop. MotionResult.stops holds them.
+)pbdoc")
         .def_readonly("joint", &JointStop::joint, "The Joint that was stopped.")
         .def_readonly("end", &JointStop::end, "The RangeEnd (lo or hi) where it stopped.")
         .def_readonly("requested", &JointStop::requested, "The angle imposed [rad].")
@@ -155,10 +238,12 @@ void bind_modes(py::module_& m) {
         .def("__repr__", [](const JointStop& s) { return repr(s); });
 
     py::class_<MotionResult>(m, "MotionResult",
-                             "The outcome of Articulation.command() or impose(): joints (JointAngles) and "
-                             "cylinder_lengths (CylinderLengths [m]) after the motion, stops (list of JointStop) and "
-                             "oil_volumes (OilVolumes [m³] of the motion, None unless the cylinder type has bore and "
-                             "rod diameters).")
+                             R"pbdoc(
+The outcome of Articulation.command() or impose().
+
+joints (JointAngles) and cylinder_lengths (CylinderLengths [m]) after the motion, stops (list of JointStop)
+and oil_volumes (OilVolumes [m³] of the motion, None unless the cylinder type has bore and rod diameters).
+)pbdoc")
         .def_property_readonly(
             "joints", [](const MotionResult& r) { return r.joints; }, "JointAngles after the motion (copy).")
         .def_property_readonly(
@@ -181,13 +266,23 @@ void bind_modes(py::module_& m) {
                    ", oil_volumes=" + (r.oil_volumes ? repr_of(to_python(*r.oil_volumes)) : std::string("None")) + ")";
         });
 
-    py::class_<Articulation>(
-        m, "Articulation",
-        "The mechanism in operation: its joint state and operating mode (section 2, docs/modes.md). Starts at the "
-        "neutral position (all joint angles 0). `mode` can be read and set at any time; setting it keeps the state. "
-        "The default mode is LOCK, the safe one (oil stopped). Stateful: each call holds the GIL, so a shared "
-        "Articulation is never corrupted, but the motions of several threads interleave in no set order; give each "
-        "thread its own Articulation (docs/threads.md).")
+    py::class_<Articulation>(m, "Articulation",
+                             R"pbdoc(
+The mechanism in operation: its joint state and operating mode (section 2, docs/modes.md).
+
+Starts at the neutral position (all joint angles 0). `mode` can be read and set at any time; setting it
+keeps the state.
+
+Stateful: each call holds the GIL, so a shared Articulation is never corrupted, but the motions of several
+threads interleave in no set order; give each thread its own Articulation (docs/threads.md).
+
+Parameters
+----------
+mechanism : Mechanism
+    The mechanism (copied).
+mode : Mode, default Mode.LOCK
+    The operating mode; LOCK is the safe one (oil stopped).
+)pbdoc")
         .def(py::init<Mechanism, Mode>(), py::arg("mechanism"), py::arg("mode") = Mode::lock)
         .def_property_readonly(
             "mechanism", [](const Articulation& a) { return a.mechanism(); }, "The Mechanism (copy).")
@@ -209,12 +304,36 @@ void bind_modes(py::module_& m) {
             py::kw_only(), py::arg("theta_r") = py::none(), py::arg("phi") = py::none(),
             py::arg("theta_f") = py::none(), py::arg("rear_pitch") = py::none(), py::arg("steer_right") = py::none(),
             py::arg("steer_left") = py::none(), py::arg("front_pitch") = py::none(),
-            "Drive the cylinders with the valves (ACTIVE mode only): each actuated joint by its angle [rad] "
-            "(theta_r, phi, theta_f) or by a cylinder length [m] (rear_pitch, both cylinders of the pair; "
-            "steer_right, steer_left; front_pitch). Targets of one joint must agree within 1e-9 m (steer_right and "
-            "steer_left together must describe one phi). Joints not named keep their angle; all targets apply or "
-            "none. Returns a MotionResult. ModeError outside ACTIVE; ValueError for a target outside its joint "
-            "range or stroke, a non-finite value, disagreeing targets, or no target.")
+            R"pbdoc(
+Drive the cylinders with the valves (ACTIVE mode only).
+
+Each actuated joint is driven by its angle or by a cylinder length. Targets of one joint must agree within
+1e-9 m (steer_right and steer_left together must describe one phi). Joints not named keep their angle; all
+targets apply or none. docs/modes.md.
+
+Parameters
+----------
+theta_r, phi, theta_f : float, optional
+    Target joint angles [rad].
+rear_pitch : float, optional
+    Target length of the rear pitch cylinders, both cylinders of the pair [m].
+steer_right, steer_left : float, optional
+    Target lengths of the steer cylinders BC and AD [m].
+front_pitch : float, optional
+    Target length of the front pitch cylinder CD [m].
+
+Returns
+-------
+MotionResult
+    The joints and cylinder lengths after the motion, and its oil volumes.
+
+Raises
+------
+ModeError
+    Outside ACTIVE.
+ValueError
+    For a target outside its joint range or stroke, a non-finite value, disagreeing targets, or no target.
+)pbdoc")
         .def(
             "impose",
             [](Articulation& a, std::optional<double> theta_r, std::optional<double> phi, std::optional<double> psi,
@@ -223,11 +342,30 @@ void bind_modes(py::module_& m) {
             },
             py::kw_only(), py::arg("theta_r") = py::none(), py::arg("phi") = py::none(), py::arg("psi") = py::none(),
             py::arg("theta_f") = py::none(),
-            "Apply a motion from outside (terrain, load) [rad]. FLOAT: every joint follows; an angle past an end of "
-            "its range stops there (a stroke end, or a dead centre) and the roll at the roll limits, each reported "
-            "in MotionResult.stops. LOCK and ACTIVE: only the passive roll psi follows (stopping at the roll "
-            "limits likewise); a motion on theta_r, phi or theta_f raises ModeError. All or nothing; ValueError for "
-            "a non-finite angle or no motion.")
+            R"pbdoc(
+Apply a motion from outside (terrain, load).
+
+FLOAT: every joint follows; an angle past an end of its range stops there (a stroke end, or a dead centre)
+and the roll at the roll limits, each reported in MotionResult.stops. LOCK and ACTIVE: only the passive roll
+psi follows (stopping at the roll limits likewise). All or nothing. docs/modes.md.
+
+Parameters
+----------
+theta_r, phi, psi, theta_f : float, optional
+    Imposed joint angles [rad]; joints not named keep their angle.
+
+Returns
+-------
+MotionResult
+    The joints and cylinder lengths after the motion, the stops, and its oil volumes.
+
+Raises
+------
+ModeError
+    For a motion on theta_r, phi or theta_f in LOCK or ACTIVE.
+ValueError
+    For a non-finite angle or no motion.
+)pbdoc")
         .def("__repr__", [](const Articulation& a) {
             return "<asmkin.Articulation mode=Mode." + to_string(a.mode()) +
                    " joints=" + repr_of(py::cast(a.joints())) + ">";
@@ -257,10 +395,29 @@ void bind_modes(py::module_& m) {
             return results_type("asmkin.modes", "OilVolume")(squeeze_scalar(cap), squeeze_scalar(rod));
         },
         py::arg("spec"), py::arg("delta_length"),
-        "The oil one cylinder of type `spec` displaces when its length changes by delta_length [m] (any shape, "
-        "elementwise): an OilVolume(cap, rod) [m³], each float64 of that shape, signed > 0 into the chamber: cap = "
-        "π/4·D²·Δl, rod = −π/4·(D² − d²)·Δl. Linear, "
-        "so a speed [m/s] gives the flows [m³/s]. Not in the paper. ValueError if `spec` has no diameters.");
+        R"pbdoc(
+The oil one cylinder displaces when its length changes: cap = π/4·D²·Δl, rod = −π/4·(D² − d²)·Δl.
+
+Linear, so a speed [m/s] gives the flows [m³/s]. Not in the paper; docs/modes.md.
+
+Parameters
+----------
+spec : CylinderSpec
+    The cylinder type, with its bore and rod diameters D, d.
+delta_length : array_like of float, any shape
+    The change of length Δl [m], elementwise.
+
+Returns
+-------
+OilVolume
+    (cap, rod) [m³], each float64 of the shape of `delta_length` (a NumPy scalar for a scalar), signed > 0
+    into the chamber.
+
+Raises
+------
+ValueError
+    If `spec` has no diameters, or for a non-finite value (the message names the element).
+)pbdoc");
 
     // ---- velocity --------------------------------------------------------------------------------------
     m.def(
@@ -274,10 +431,25 @@ void bind_modes(py::module_& m) {
         },
         py::arg("mechanism"), py::arg("cylinder"), py::arg("angle"), py::arg("joint_rate"),
         py::arg("check_limits").noconvert() = true,
-        (std::string("The speed [m/s] (> 0 extending) of `cylinder` when its joint, at `angle` [rad], turns at "
-                     "joint_rate [rad/s]: dl/dt = (dl/dθ)·dθ/dt, dl/dθ the CylinderLinkage moment arm. Not in the "
-                     "paper.") +
-         arrays_doc)
+        (std::string(R"pbdoc(
+The speed of a cylinder when its joint turns: dl/dt = (dl/dθ)·dθ/dt, dl/dθ the CylinderLinkage moment arm.
+)pbdoc") +
+         arrays_doc + R"pbdoc(cylinder : Cylinder
+    The cylinder.
+angle : array_like of float
+    Its joint's angle θ [rad].
+joint_rate : array_like of float
+    The joint rate dθ/dt [rad/s].
+)pbdoc" + check_limits_doc +
+         R"pbdoc(
+Returns
+-------
+)pbdoc" + result_doc +
+         R"pbdoc(    The cylinder speed dl/dt [m/s], > 0 extending.
+
+Raises
+------
+)pbdoc" + raises_doc)
             .c_str());
     m.def(
         "joint_rate",
@@ -290,10 +462,27 @@ void bind_modes(py::module_& m) {
         },
         py::arg("mechanism"), py::arg("cylinder"), py::arg("angle"), py::arg("cylinder_speed"),
         py::arg("check_limits").noconvert() = true,
-        (std::string("The joint rate [rad/s] that a speed cylinder_speed [m/s] of `cylinder` gives at `angle` [rad]: "
-                     "dθ/dt = (dl/dt)/(dl/dθ). ValueError at a dead centre (|dl/dθ| ≤ 1e-12 m/rad). Not in the "
-                     "paper.") +
-         arrays_doc)
+        (std::string(R"pbdoc(
+The joint rate that a cylinder speed gives: dθ/dt = (dl/dt)/(dl/dθ).
+)pbdoc") +
+         arrays_doc + R"pbdoc(cylinder : Cylinder
+    The cylinder.
+angle : array_like of float
+    Its joint's angle θ [rad].
+cylinder_speed : array_like of float
+    The cylinder speed dl/dt [m/s], > 0 extending.
+)pbdoc" + check_limits_doc +
+         R"pbdoc(
+Returns
+-------
+)pbdoc" + result_doc +
+         R"pbdoc(    The joint rate dθ/dt [rad/s].
+
+Raises
+------
+)pbdoc" + raises_doc +
+         R"pbdoc(    Also at a dead centre (abs(dl/dθ) ≤ 1e-12 m/rad).
+)pbdoc")
             .c_str());
 
     // ---- force -----------------------------------------------------------------------------------------
@@ -307,8 +496,28 @@ void bind_modes(py::module_& m) {
                                });
         },
         py::arg("spec"), py::arg("cap_pressure"), py::arg("rod_pressure"),
-        "The axial force of one cylinder [N], > 0 pushing: cap_pressure·π/4·D² − rod_pressure·π/4·(D² − d²), gauge "
-        "pressures [Pa] (arrays, broadcast). Not in the paper. ValueError if `spec` has no diameters.");
+        R"pbdoc(
+The axial force of one cylinder: cap_pressure·π/4·D² − rod_pressure·π/4·(D² − d²).
+
+The pressures are scalars or arrays that broadcast together. Not in the paper; docs/modes.md.
+
+Parameters
+----------
+spec : CylinderSpec
+    The cylinder type, with its bore and rod diameters D, d.
+cap_pressure, rod_pressure : array_like of float, broadcast together
+    Gauge pressures in the cap and rod chambers [Pa].
+
+Returns
+-------
+numpy.ndarray of float64, broadcast shape, or numpy.float64 for scalars
+    The force [N], > 0 pushing.
+
+Raises
+------
+ValueError
+    If `spec` has no diameters, or for a non-finite value or shapes that do not broadcast.
+)pbdoc");
     m.def(
         "joint_torque",
         [](const Mechanism& mech, Cylinder c, const py::object& angle, const py::object& force, bool check_limits) {
@@ -320,10 +529,27 @@ void bind_modes(py::module_& m) {
         },
         py::arg("mechanism"), py::arg("cylinder"), py::arg("angle"), py::arg("force"),
         py::arg("check_limits").noconvert() = true,
-        (std::string("The torque about the joint [N·m] (> 0 towards +θ) when each cylinder of kind `cylinder` pushes "
-                     "with `force` [N] (< 0 pulls): by virtual work τ = n·F·dl/dθ, n = cylinder_count(cylinder) "
-                     "(2 for the rear pitch pair). Not in the paper.") +
-         arrays_doc)
+        (std::string(R"pbdoc(
+The torque about the joint when each cylinder of a kind pushes with a force, by virtual work: τ = n·F·dl/dθ.
+
+n = cylinder_count(cylinder) (2 for the rear pitch pair).
+)pbdoc") +
+         arrays_doc + R"pbdoc(cylinder : Cylinder
+    The cylinder kind.
+angle : array_like of float
+    Its joint's angle θ [rad].
+force : array_like of float
+    The force F of each cylinder [N], > 0 pushing, < 0 pulling.
+)pbdoc" + check_limits_doc +
+         R"pbdoc(
+Returns
+-------
+)pbdoc" + result_doc +
+         R"pbdoc(    The torque τ [N·m], > 0 towards +θ.
+
+Raises
+------
+)pbdoc" + raises_doc)
             .c_str());
     m.def(
         "steer_torque",
@@ -343,10 +569,25 @@ void bind_modes(py::module_& m) {
         },
         py::arg("mechanism"), py::arg("phi"), py::arg("force_right"), py::arg("force_left"),
         py::arg("check_limits").noconvert() = true,
-        (std::string("The steer torque [N·m] of both steer cylinders at phi [rad]: F_right·dl_BC/dφ + "
-                     "F_left·dl_AD/dφ, forces [N] > 0 pushing. BC lengthens as AD shortens, so a left turn (> 0) "
-                     "has the right cylinder pushing and the left one pulling. Not in the paper.") +
-         arrays_doc)
+        (std::string(R"pbdoc(
+The steer torque of both steer cylinders: F_right·dl_BC/dφ + F_left·dl_AD/dφ.
+
+BC lengthens as AD shortens, so a left turn (> 0) has the right cylinder pushing and the left one pulling.
+)pbdoc") +
+         arrays_doc + R"pbdoc(phi : array_like of float
+    The steer angle φ [rad].
+force_right, force_left : array_like of float
+    The forces of the cylinders BC and AD [N], > 0 pushing.
+)pbdoc" + check_limits_doc +
+         R"pbdoc(
+Returns
+-------
+)pbdoc" + result_doc +
+         R"pbdoc(    The steer torque [N·m], > 0 towards +φ.
+
+Raises
+------
+)pbdoc" + raises_doc)
             .c_str());
     m.def(
         "pressure_torque",
@@ -362,13 +603,33 @@ void bind_modes(py::module_& m) {
         },
         py::arg("mechanism"), py::arg("joint"), py::arg("angle"), py::arg("pressure"), py::arg("direction") = 1,
         py::arg("check_limits").noconvert() = true,
-        (std::string("The torque [N·m] when the valves drive `joint` towards +θ (direction = +1) or −θ (−1) with "
-                     "gauge supply pressure `pressure` ≥ 0 [Pa], the return at 0: a cylinder that lengthens in that "
-                     "direction has the pressure on its cap side (F = p·π/4·D²), one that shortens on its rod side "
-                     "(F = −p·π/4·(D² − d²)); τ = Σ n·F·dl/dθ has the sign of `direction`. For phi both steer "
-                     "cylinders add up; for theta_r the pair counts twice. Not in the paper. ValueError for psi, a "
-                     "cylinder type without diameters, a negative pressure or a direction other than ±1.") +
-         arrays_doc)
+        (std::string(R"pbdoc(
+The torque when the valves drive a joint with a supply pressure, the return at 0: τ = Σ n·F·dl/dθ.
+
+A cylinder that lengthens in that direction has the pressure on its cap side (F = p·π/4·D²), one that
+shortens on its rod side (F = −p·π/4·(D² − d²)); τ has the sign of `direction`. For phi both steer cylinders
+add up; for theta_r the pair counts twice.
+)pbdoc") +
+         arrays_doc + R"pbdoc(joint : Joint
+    theta_r, phi or theta_f.
+angle : array_like of float
+    The joint's angle θ [rad].
+pressure : array_like of float
+    The gauge supply pressure p ≥ 0 [Pa].
+direction : array_like of float, default 1
+    +1 to drive towards +θ, −1 towards −θ.
+)pbdoc" + check_limits_doc +
+         R"pbdoc(
+Returns
+-------
+)pbdoc" + result_doc +
+         R"pbdoc(    The torque τ [N·m].
+
+Raises
+------
+)pbdoc" + raises_doc +
+         R"pbdoc(    Also for psi, a cylinder type without diameters, a negative pressure or a direction other than ±1.
+)pbdoc")
             .c_str());
 }
 

@@ -118,21 +118,57 @@ py::dict axes_dict(const WorkspaceAxes& x) {
     return d;
 }
 
-constexpr const char* grid_doc =
-    "n_steer, n_rear, n_front, n_roll: samples of φ, θr, θf, ψ (positive integers; one sample is the neutral "
-    "angle). by: 'cylinder' spreads each cylinder's length evenly across its usable stroke (the steer by the "
-    "extending cylinder, symmetric in φ); 'angle' spreads each joint angle evenly across its range, ends "
-    "included. roll: (lo, hi) [rad] within the roll limits, default the roll limits. threads: None for every "
-    "hardware thread; results are identical bit for bit whatever the count. progress: None (a bar for large "
-    "grids on a terminal), True, False, or a callable taking the fraction done.";
+// The numpydoc pieces the three workspace calls share, in the order of their signatures.
+constexpr const char* grid_doc = R"pbdoc(n_steer, n_rear, n_front : int
+    Samples of φ, θr, θf: integers from 1 to 2²⁴ = 16777216 (one sample is the neutral angle).
+n_roll : int, default 1
+    Samples of ψ, likewise.
+by : {'cylinder', 'angle'}, default 'cylinder'
+    'cylinder' spreads each cylinder's length evenly across its usable stroke (the steer by the extending
+    cylinder, symmetric in φ); 'angle' spreads each joint angle evenly across its range, ends included.
+roll : sequence of 2 float, optional
+    (lo, hi) [rad] within the roll limits; default the roll limits.
+threads : int, optional
+    None for every hardware thread, or a count from 1 to 1024; results are identical bit for bit whatever
+    the count (docs/threads.md).
+)pbdoc";
+
+constexpr const char* progress_doc = R"pbdoc(progress : bool or callable, optional
+    None (a bar for large grids on a terminal), True, False, or a callable taking the fraction done (returning
+    False cancels). Ctrl-C cancels too.
+)pbdoc";
+
+constexpr const char* grid_raises_doc = R"pbdoc(TypeError
+    For a count or `threads` that is not an integer (bool included).
+ValueError
+    For a count or `threads` out of range, `by` not 'cylinder' or 'angle', or `roll` not (lo, hi) within the
+    roll limits.
+WorkspaceCancelled
+    If `progress` returned False (a RuntimeError); Ctrl-C raises KeyboardInterrupt.
+)pbdoc";
 
 }  // namespace
 
 void bind_workspace(py::module_& m) {
-    py::register_exception<WorkspaceTooLarge>(m, "WorkspaceTooLargeError", PyExc_MemoryError);
-    py::register_exception<WorkspaceCancelled>(m, "WorkspaceCancelled", PyExc_RuntimeError);
+    py::register_exception<WorkspaceTooLarge>(m, "WorkspaceTooLargeError", PyExc_MemoryError).attr("__doc__") =
+        R"pbdoc(
+A workspace that would not fit in memory, refused before anything is allocated (docs/workspace.md).
 
-    py::class_<WorkspaceBounds>(m, "WorkspaceBounds", "Axis-aligned bounds of a streamed workspace [m].")
+A MemoryError. Mechanism.workspace raises it for points beyond the machine's memory (use workspace_voxels or
+workspace_bounds, fewer samples, or an out= array), workspace_voxels for more than 64 MiB of voxels a thread.
+)pbdoc";
+    py::register_exception<WorkspaceCancelled>(m, "WorkspaceCancelled", PyExc_RuntimeError).attr("__doc__") =
+        R"pbdoc(
+A workspace call cancelled by its `progress` callable returning False (docs/workspace.md).
+
+A RuntimeError. Ctrl-C raises KeyboardInterrupt instead.
+)pbdoc";
+
+    py::class_<WorkspaceBounds>(m, "WorkspaceBounds", R"pbdoc(
+Axis-aligned bounds of a streamed workspace [m] (section 5, Fig. 11).
+
+Mechanism.workspace_bounds() makes them; docs/workspace.md.
+)pbdoc")
         .def_readonly("min", &WorkspaceBounds::min, "Smallest x, y, z of O5 (3,) [m].")
         .def_readonly("max", &WorkspaceBounds::max, "Largest x, y, z of O5 (3,) [m].")
         .def_property_readonly("extent", &WorkspaceBounds::extent, "max − min (3,) [m].")
@@ -144,8 +180,12 @@ void bind_workspace(py::module_& m) {
         });
 
     py::class_<WorkspaceVoxels>(m, "WorkspaceVoxels",
-                                "A voxel occupancy grid of a streamed workspace. Voxel (i, j, k) covers origin + "
-                                "resolution·[i, i+1) × [j, j+1) × [k, k+1) [m].")
+                                R"pbdoc(
+A voxel occupancy grid of a streamed workspace (section 5, Fig. 11).
+
+Voxel (i, j, k) covers origin + resolution·[i, i+1) × [j, j+1) × [k, k+1) [m]. Mechanism.workspace_voxels()
+makes them; docs/workspace.md.
+)pbdoc")
         .def_readonly("resolution", &WorkspaceVoxels::resolution, "Voxel edge [m].")
         .def_readonly("origin", &WorkspaceVoxels::origin, "Corner of voxel (0, 0, 0) (3,) [m].")
         .def_readonly("shape", &WorkspaceVoxels::shape, "Voxels along x, y, z.")
@@ -162,7 +202,14 @@ void bind_workspace(py::module_& m) {
                 for (std::size_t i = 0; i < n; ++i) o[i] = (v.bits[i / 64] >> (i % 64)) & 1u;
                 return out;
             },
-            "The occupancy as a bool array of `shape` (one byte a voxel: 8× the packed grid).")
+            R"pbdoc(
+The occupancy as a bool array, one byte a voxel (8× the packed grid).
+
+Returns
+-------
+numpy.ndarray of bool, shape `shape`
+    True where a voxel holds a sample.
+)pbdoc")
         .def(
             "centers",
             [](const WorkspaceVoxels& v) {
@@ -181,7 +228,14 @@ void bind_workspace(py::module_& m) {
                             }
                 return out;
             },
-            "Centres of the occupied voxels, (occupied_count, 3) float64 [m].")
+            R"pbdoc(
+Centres of the occupied voxels.
+
+Returns
+-------
+numpy.ndarray of float64, shape (occupied_count, 3)
+    The centre of each occupied voxel [m], in C order of (i, j, k).
+)pbdoc")
         .def("__repr__", [](const WorkspaceVoxels& v) {
             return "WorkspaceVoxels(resolution=" + fmt(v.resolution) + ", shape=(" + std::to_string(v.shape[0]) + ", " +
                    std::to_string(v.shape[1]) + ", " + std::to_string(v.shape[2]) +
@@ -228,14 +282,38 @@ void bind_workspace(py::module_& m) {
             py::arg("by") = "cylinder", py::arg("roll") = py::none(), py::arg("threads") = py::none(),
             py::arg("out") = py::none(), py::arg("joints").noconvert() = true, py::arg("poses").noconvert() = false,
             py::arg("progress") = py::none(),
-            (std::string("The workspace of the front unit relative to the rear unit (section 5, Fig. 11) on a grid: an "
-                         "asmkin.Workspace with points (N, 3) float64 [m] (O5 in the rear frame), joints (N, 4) "
-                         "(theta_r, phi, psi, theta_f) [rad] if joints=True, poses (N, 4, 4) ¹T₅ if poses=True, and "
-                         "shape (n_rear, n_steer, n_roll, n_front), the C-order layout of the N points. out: a "
-                         "writeable C-contiguous float64 (N, 3) array for the points. A grid that would not fit in "
-                         "memory raises WorkspaceTooLargeError (a MemoryError) before anything is allocated: use "
-                         "workspace_voxels or workspace_bounds. ") +
-             grid_doc)
+            (std::string(R"pbdoc(
+The workspace of the front unit relative to the rear unit on a grid (section 5, Fig. 11).
+
+Every point is stored: a grid that would not fit in memory raises WorkspaceTooLargeError before anything is
+allocated; use workspace_voxels or workspace_bounds for large grids (docs/workspace.md).
+
+Parameters
+----------
+)pbdoc") + grid_doc +
+             R"pbdoc(out : numpy.ndarray of float64, shape (N, 3), optional
+    A writeable C-contiguous float64 (N, 3) array for the points, N = n_rear·n_steer·n_roll·n_front.
+joints : bool, default True
+    Whether to return the joint angles of each point.
+poses : bool, default False
+    Whether to return ¹T₅ of each point.
+)pbdoc" + progress_doc +
+             R"pbdoc(
+Returns
+-------
+asmkin.Workspace
+    points (N, 3) float64 [m] (O5 in the rear frame), joints (N, 4) (theta_r, phi, psi, theta_f) [rad] if
+    joints=True, poses (N, 4, 4) ¹T₅ if poses=True, and shape (n_rear, n_steer, n_roll, n_front), the C-order
+    layout of the N points.
+
+Raises
+------
+WorkspaceTooLargeError
+    A MemoryError, if the grid would not fit in memory.
+)pbdoc" + grid_raises_doc +
+             R"pbdoc(TypeError, ValueError
+    For `out` not an ndarray or not float64 (TypeError), or of the wrong shape or layout (ValueError).
+)pbdoc")
                 .c_str())
         .def(
             "workspace_bounds",
@@ -250,9 +328,23 @@ void bind_workspace(py::module_& m) {
             py::arg("n_steer"), py::arg("n_rear"), py::arg("n_front"), py::arg("n_roll") = 1,
             py::arg("by") = "cylinder", py::arg("roll") = py::none(), py::arg("threads") = py::none(),
             py::arg("progress") = py::none(),
-            (std::string("Axis-aligned bounds and per-axis extents of the workspace, streamed in bounded memory: a "
-                         "WorkspaceBounds. ") +
-             grid_doc)
+            (std::string(R"pbdoc(
+Axis-aligned bounds and per-axis extents of the workspace, streamed in bounded memory (section 5, Fig. 11).
+
+No point is stored (docs/workspace.md).
+
+Parameters
+----------
+)pbdoc") + grid_doc +
+             progress_doc + R"pbdoc(
+Returns
+-------
+WorkspaceBounds
+    min, max and extent of O5 in the rear frame (3,) [m], and the count of samples.
+
+Raises
+------
+)pbdoc" + grid_raises_doc)
                 .c_str())
         .def(
             "workspace_voxels",
@@ -267,11 +359,28 @@ void bind_workspace(py::module_& m) {
             py::arg("resolution"), py::arg("n_steer"), py::arg("n_rear"), py::arg("n_front"), py::arg("n_roll") = 1,
             py::arg("by") = "cylinder", py::arg("roll") = py::none(), py::arg("threads") = py::none(),
             py::arg("progress") = py::none(),
-            (std::string("A voxel occupancy grid of the workspace at `resolution` [m], streamed: no point is stored, "
-                         "so 10⁹ samples and more run in bounded memory (at most 64 MiB of voxels a thread; a finer "
-                         "grid raises WorkspaceTooLargeError). Returns WorkspaceVoxels with occupied_count, "
-                         "occupied_volume [m³], bounds, occupancy() and centers(). ") +
-             grid_doc)
+            (std::string(R"pbdoc(
+A voxel occupancy grid of the workspace, streamed (section 5, Fig. 11).
+
+No point is stored, so 10⁹ samples and more run in bounded memory, at most 64 MiB of voxels a thread
+(docs/workspace.md).
+
+Parameters
+----------
+resolution : float
+    The voxel edge [m].
+)pbdoc") + grid_doc +
+             progress_doc + R"pbdoc(
+Returns
+-------
+WorkspaceVoxels
+    With occupied_count, occupied_volume [m³], bounds, occupancy() and centers().
+
+Raises
+------
+WorkspaceTooLargeError
+    A MemoryError, if the voxel grid at this resolution would take more than 64 MiB a thread.
+)pbdoc" + grid_raises_doc)
                 .c_str());
 }
 

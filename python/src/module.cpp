@@ -3,7 +3,11 @@
 #include "bindings.hpp"
 
 PYBIND11_MODULE(_core, m) {
-    m.doc() = "Kinematics of a 4-DOF articulated steering mechanism (C++ core). Import it as `asmkin`.";
+    m.doc() = R"pbdoc(
+Kinematics of a 4-DOF articulated steering mechanism (C++ core).
+
+Import it as `asmkin`, which re-exports it; docs/architecture.md shows the layers.
+)pbdoc";
     m.attr("__version__") = ASMKIN_VERSION_INFO;
     asmkin::python::bind_geometry(m);
     asmkin::python::bind_mechanism(m);

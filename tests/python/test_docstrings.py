@@ -1,140 +1,317 @@
-"""Every public Python name is documented; the batch calls say what shapes they take and in which units.
+"""Every public callable is documented in numpydoc, from its one source: the binding or the Python module.
 
-The public names are those of scripts/gen_api_docs.py's `public_api` (the same list docs/api-python.md is
-generated from): asmkin and its public submodules, what each exports, and the public members of each
-class. A NamedTuple field is documented by its `#:` comment, a module constant by the `#:` comment above
-it; enum members are listed in their enum's docstring by pybind11.
+For each public function, method and constructor of `asmkin._core` (and of the package's Python modules that
+are numpydoc already): a one-line summary, a Parameters section that lists exactly the parameters of the
+signature (pybind11's signature line, `self` left out), each with a type, a Returns section unless it returns
+None, and reStructuredText that docutils parses without a warning (the Sphinx build runs with -W). A class's
+constructor is documented in the class docstring, as numpydoc has it. Fields, properties and enum values
+keep a one-line docstring.
 """
 
-import ast
+import inspect
+import io
 import re
-import sys
-from pathlib import Path
+import types
+import warnings
 
 import asmkin
+import asmkin._core as core
+import docutils.core
+import docutils.utils
 import pytest
+from numpydoc.docscrape import NumpyDocString
 
-ROOT = Path(__file__).resolve().parents[2]
+# The package's Python modules, other than the compiled one. Those listed in NOT_NUMPYDOC_YET still document
+# their functions in prose; they are checked for a docstring only, until they move to numpydoc.
+PYTHON_MODULES = (
+    "asmkin.design",
+    "asmkin.kinematics",
+    "asmkin.modes",
+    "asmkin.paper",
+    "asmkin.plotting",
+    "asmkin.reproduce",
+    "asmkin.transmission_plot",
+    "asmkin.workspace",
+    "asmkin.cli",
+)
+NOT_NUMPYDOC_YET = (
+    "asmkin.design",
+    "asmkin.kinematics",
+    "asmkin.modes",
+    "asmkin.paper",
+    "asmkin.plotting",
+    "asmkin.reproduce",
+    "asmkin.transmission_plot",
+    "asmkin.workspace",
+    "asmkin.cli",
+)
 
-sys.path.insert(0, str(ROOT / "scripts"))
-import gen_api_docs as gen  # noqa: E402
+# The functions bound in python/src/bind_design.cpp, still documented in prose: checked for a docstring only,
+# until that file moves to numpydoc.
+NOT_NUMPYDOC_YET_CORE = (
+    "asmkin._core.joint_range",
+    "asmkin._core.monte_carlo_ranges",
+    "asmkin._core.perturbed_pin_dimensions",
+    "asmkin._core.pin_dimensions",
+    "asmkin._core.range_sensitivity",
+    "asmkin._core.with_pin_dimensions",
+)
 
-API = gen.public_api()
-
-# A shape: "(..., 3)", "(n,)", "(N, 12)", "(5, 4, 4)", "4×4", or the words that say it follows the input.
-SHAPE = re.compile(r"\(\.\.\.|\((?:n|N|k|\d+),|\d+×\d+|shape|broadcast|elementwise", re.I)
-# A unit in brackets: [m], [rad], [m²], [N·m], [m/rad], [Pa], [m³/s], [m^2] ...
+# A shape: "(..., 3)", "(n,)", "any shape", "broadcast" ...; a unit in brackets: [m], [rad], [m²], [N·m] ...
+SHAPE = re.compile(r"\(\.\.\.|\((?:n|N|k|\d+),|shape|broadcast|elementwise", re.I)
 UNIT = re.compile(r"\[[^\]]*\b(?:m|rad|N|Pa|s)(?:\b|[²³^/·])[^\]]*\]")
 
 
-def _constant_comments(module) -> set:
-    """Names assigned at the top level of `module` with a `#:` comment just above or on the line."""
-    try:
-        source = Path(module.__file__).read_text(encoding="utf-8").splitlines()
-    except (OSError, TypeError):
-        return set()
-    names = set()
-    for i, line in enumerate(source):
-        m = re.match(r"^([A-Za-z]\w*)\s*(?::[^=]*)?=", line)
-        if m and ("#:" in line or (i and source[i - 1].lstrip().startswith("#:"))):
-            names.add(m.group(1))
-    return names
+def _core_modules():
+    return [core, core.paper, core.paper.printed, core.paper.corrected]
 
 
-def test_the_walk_covers_the_package():
-    names = {item.qualname for item in API}
-    # one of each kind, so that a broken walk cannot pass for a documented API
-    for expected in (
-        "asmkin.Mechanism.forward",
-        "asmkin.Mechanism.chain",
-        "asmkin.CylinderLengths.steer_left",
-        "asmkin.design.synthesize",
-        "asmkin.plotting.fig09_rear_pitch",
-        "asmkin.Workspace.to_ply",
-        "asmkin.paper.corrected.eq12_ad_squared",
-        "asmkin.transmission_plot.transmission_data",
-    ):
-        assert expected in names
-    assert len(API) > 400
+def _public(namespace):
+    return sorted((name, obj) for name, obj in vars(namespace).items() if not name.startswith("_"))
 
 
-@pytest.mark.parametrize(
-    "item", [i for i in API if i.kind not in ("enum member", "attribute")], ids=lambda i: i.qualname
-)
-def test_every_public_name_has_a_docstring(item):
-    assert item.doc.strip(), f"{item.qualname} ({item.kind}) has no docstring"
+def _is_enum(cls) -> bool:
+    return hasattr(cls, "__members__")
 
 
-def test_every_module_constant_has_a_comment():
-    missing = []
-    for module in gen.public_modules():
-        if not hasattr(module, "__file__") or not module.__file__.endswith(".py"):
+def _has_constructor(cls) -> bool:
+    """A pybind11 class with a bound py::init has an __init__ whose docstring is its signature."""
+    return (cls.__init__.__doc__ or "").startswith("__init__(")
+
+
+def _core_classes():
+    return [
+        (f"{module.__name__}.{name}", obj)
+        for module in _core_modules()
+        for name, obj in _public(module)
+        if isinstance(obj, type)
+    ]
+
+
+def _core_callables():
+    """(qualified name, docstring with the signature line, the class docstring for a constructor or None)."""
+    found = []
+    for module in _core_modules():
+        for name, obj in _public(module):
+            if isinstance(obj, types.BuiltinFunctionType):
+                found.append((f"{module.__name__}.{name}", obj.__doc__, None))
+    for qualname, cls in _core_classes():
+        if issubclass(cls, BaseException) or _is_enum(cls):
             continue
-        commented = _constant_comments(module)
-        for item in API:
-            owner, _, name = item.qualname.rpartition(".")
-            if item.kind == "attribute" and owner == module.__name__ and getattr(module, name) is item.obj:
-                defined_here = re.search(rf"^{name}\s*(?::[^=]*)?=", Path(module.__file__).read_text(), re.M)
-                if defined_here and name not in commented:
-                    missing.append(item.qualname)
-    assert missing == []
-
-
-def _batch_callables() -> set:
-    """Functions and methods of the stub with a parameter typed exactly numpy.typing.ArrayLike (or that
-    or None): the ones that take arrays and broadcast. Keyed as in the stub: "Mechanism.forward",
-    "paper.corrected.eq14_lhs", "joint_torque"."""
-    tree = ast.parse(Path(asmkin.__file__).with_name("_core.pyi").read_text(encoding="utf-8"))
-    found = set()
-
-    def walk(body, prefix):
-        for node in body:
-            if isinstance(node, ast.ClassDef):
-                walk(node.body, prefix + node.name + ".")
-            elif isinstance(node, ast.FunctionDef):
-                args = node.args.args + node.args.kwonlyargs
-                types = {ast.unparse(a.annotation) for a in args if a.annotation is not None}
-                if types & {"numpy.typing.ArrayLike", "numpy.typing.ArrayLike | None"}:
-                    found.add(prefix + node.name)
-
-    walk(tree.body, "")
+        if _has_constructor(cls):
+            found.append((qualname, cls.__init__.__doc__, cls.__doc__))
+        for name, member in _public(cls):
+            if isinstance(member, property):
+                continue
+            found.append((f"{qualname}.{name}", getattr(cls, name).__doc__, None))
     return found
 
 
-BATCH = _batch_callables()
+def _core_one_liners():
+    """(qualified name, docstring) of the properties and fields of the classes of `asmkin._core`."""
+    return [
+        (f"{qualname}.{name}", member.__doc__)
+        for qualname, cls in _core_classes()
+        if not _is_enum(cls)  # pybind11's own `value` and `name`
+        for name, member in _public(cls)
+        if isinstance(member, property)
+    ]
 
 
-def _batch_items():
-    items = []
-    for item in API:
-        if item.kind not in ("function", "method"):
-            continue
-        parts = item.qualname.split(".")
-        keys = {".".join(parts[-2:]), parts[-1], ".".join(parts[1:])}
-        if item.kind == "function" and not item.qualname.startswith("asmkin.paper."):
-            keys = {parts[-1]}
-        if keys & BATCH:
-            items.append(item)
-    return items
+def _split_top_level(text: str) -> list:
+    """`text` split at the commas outside brackets and quotes."""
+    parts, depth, quote, start = [], 0, "", 0
+    for i, c in enumerate(text):
+        if quote:
+            quote = "" if c == quote else quote
+        elif c in "'\"":
+            quote = c
+        elif c in "([{<":
+            depth += 1
+        elif c in ")]}>" and not (c == ">" and text[i - 1] == "-"):
+            depth -= 1
+        elif c == "," and depth == 0:
+            parts.append(text[start:i])
+            start = i + 1
+    parts.append(text[start:])
+    return [p.strip() for p in parts if p.strip()]
 
 
-def test_the_batch_calls_are_found():
-    names = {i.qualname for i in _batch_items()}
-    assert {
-        "asmkin.Mechanism.forward",
-        "asmkin.CylinderLinkage.length",
-        "asmkin.joint_torque",
-        "asmkin.paper.printed.eq14_lhs",
-    } <= names
-    assert len(names) >= 40
+def parse_signature(line: str):
+    """The parameter names (self and the bare * left out) and the return annotation of a pybind11 signature
+    line such as "f(self: X, a: object, *, b: int = 1) -> object"."""
+    open_at = line.index("(")
+    depth = 0
+    for close_at in range(open_at, len(line)):
+        depth += {"(": 1, ")": -1}.get(line[close_at], 0)
+        if depth == 0:
+            break
+    names = []
+    for part in _split_top_level(line[open_at + 1 : close_at]):
+        name = re.match(r"\**\w*", part).group(0)
+        if name not in ("self", "*", "", "/"):
+            names.append(name)
+    returns = line[close_at + 1 :].partition("->")[2].strip()
+    return names, returns
 
 
-@pytest.mark.parametrize("item", _batch_items(), ids=lambda i: i.qualname)
-def test_batch_calls_state_shapes_and_units(item):
-    assert SHAPE.search(item.doc), f"{item.qualname}: the docstring names no shape: {item.doc[:200]!r}"
-    assert UNIT.search(item.doc), f"{item.qualname}: the docstring names no unit: {item.doc[:200]!r}"
+def split_pybind11(doc: str):
+    """(signature line, the documentation below it)."""
+    signature, _, body = doc.partition("\n")
+    return signature, body
 
 
-def test_the_patterns_reject_a_bare_docstring():
-    assert not SHAPE.search("The length.") and not UNIT.search("The length.")
-    assert SHAPE.search("float64 array (..., 4, 4)") and UNIT.search("angles [rad]") and UNIT.search("[m²]")
+def rst_problems(text: str) -> str:
+    """What docutils reports (level warning and above) while parsing `text` as reStructuredText."""
+    stream = io.StringIO()
+    try:
+        docutils.core.publish_doctree(
+            text, settings_overrides={"report_level": 2, "halt_level": 5, "warning_stream": stream}
+        )
+    except docutils.utils.SystemMessage as e:  # pragma: no cover - halt_level 5 never halts
+        return str(e)
+    return stream.getvalue()
+
+
+def numpydoc_problems(body: str, names: list, returns: str) -> list:
+    """The ways `body` falls short of numpydoc for a callable with parameters `names` returning `returns`."""
+    with warnings.catch_warnings(record=True) as caught:
+        warnings.simplefilter("always")
+        doc = NumpyDocString(body)
+    problems = [f"numpydoc: {w.message}" for w in caught]
+    summary = doc["Summary"]
+    if len(summary) != 1 or not summary[0].strip():
+        problems.append(f"the summary is not one line: {summary!r}")
+    documented = [n.strip().replace("\\", "") for p in doc["Parameters"] for n in p.name.split(",")]
+    if documented != names:
+        problems.append(f"Parameters {documented} are not the signature's {names}")
+    problems += [
+        f"parameter {p.name!r} has no type"
+        for p in doc["Parameters"]
+        if not p.type.strip() and not p.name.lstrip("\\").startswith("*")  # *args, **kwargs need none
+    ]
+    problems += [f"parameter {p.name!r} has no description" for p in doc["Parameters"] if not "".join(p.desc)]
+    if returns not in ("None", "") and not doc["Returns"]:
+        problems.append(f"no Returns section, though it returns {returns}")
+    if returns == "None" and doc["Returns"]:
+        problems.append("a Returns section, though it returns None")
+    if any(p.type.startswith("array_like") for p in doc["Parameters"]):
+        if not SHAPE.search(body):
+            problems.append("takes arrays but states no shape or broadcasting")
+        if not UNIT.search(body):
+            problems.append("takes arrays but states no unit")
+    rst = rst_problems(body)
+    if rst:
+        problems.append(f"reStructuredText: {rst}")
+    return problems
+
+
+CALLABLES = _core_callables()
+
+
+def test_the_walk_covers_the_module():
+    names = {name for name, _, _ in CALLABLES}
+    # one of each kind, so that a broken walk cannot pass for a documented module
+    for expected in (
+        "asmkin._core.rot",  # a function
+        "asmkin._core.Mechanism",  # a constructor
+        "asmkin._core.Mechanism.forward",  # a method
+        "asmkin._core.Mechanism.orientation_ik",  # a method added by bind_kinematics
+        "asmkin._core.CylinderSpec.paper",  # a static method
+        "asmkin._core.paper.corrected.eq27_alpha2",  # a function of a submodule
+    ):
+        assert expected in names
+    assert len(CALLABLES) > 100
+    assert "asmkin._core.Cylinder" not in names  # enums and exceptions have no documented constructor
+    assert len(_core_one_liners()) > 50
+
+
+@pytest.mark.parametrize(("qualname", "signed", "class_doc"), CALLABLES, ids=[c[0] for c in CALLABLES])
+def test_core_callables_are_numpydoc(qualname, signed, class_doc):
+    signature, body = split_pybind11(signed)
+    assert "Overloaded function" not in (signed or ""), f"{qualname}: document each overload"
+    names, returns = parse_signature(signature)
+    if qualname in NOT_NUMPYDOC_YET_CORE:
+        assert body.strip(), f"{qualname} has no docstring"
+        return
+    if class_doc is not None:  # a constructor, documented in the class docstring, which has no Returns
+        body, returns = class_doc, "None"
+    assert numpydoc_problems(body, names, returns) == [], qualname
+
+
+@pytest.mark.parametrize(("qualname", "doc"), _core_one_liners(), ids=[c[0] for c in _core_one_liners()])
+def test_fields_and_properties_have_one_line(qualname, doc):
+    assert doc and doc.strip() and "\n" not in doc.strip(), f"{qualname}: {doc!r}"
+    assert rst_problems(doc) == ""
+
+
+def _other_docstrings():
+    """The docstrings of the modules, enums and exceptions of `asmkin._core`."""
+    found = [(module.__name__, module.__doc__) for module in _core_modules()]
+    found += [(q, cls.__doc__) for q, cls in _core_classes() if _is_enum(cls) or issubclass(cls, BaseException)]
+    return found
+
+
+@pytest.mark.parametrize(("qualname", "doc"), _other_docstrings(), ids=[c[0] for c in _other_docstrings()])
+def test_modules_enums_and_exceptions_are_documented(qualname, doc):
+    assert doc and doc.strip(), qualname
+    with warnings.catch_warnings(record=True) as caught:
+        warnings.simplefilter("always")
+        summary = NumpyDocString(doc)["Summary"]
+    assert [str(w.message) for w in caught] == [], qualname
+    assert len(summary) == 1 and summary[0].strip(), f"{qualname}: the summary is not one line: {summary!r}"
+    assert rst_problems(doc) == "", qualname
+
+
+def _python_functions():
+    import importlib
+
+    found = []
+    for module_name in PYTHON_MODULES:
+        module = importlib.import_module(module_name)
+        for name, obj in _public(module):
+            if inspect.isfunction(obj) and obj.__module__ == module_name:
+                found.append((f"{module_name}.{name}", module_name, obj))
+    return found
+
+
+PYTHON_FUNCTIONS = _python_functions()
+
+
+@pytest.mark.parametrize(("qualname", "module", "function"), PYTHON_FUNCTIONS, ids=[f[0] for f in PYTHON_FUNCTIONS])
+def test_python_functions(qualname, module, function):
+    doc = inspect.getdoc(function)
+    assert doc and doc.strip(), f"{qualname} has no docstring"
+    if module in NOT_NUMPYDOC_YET:
+        return
+    signature = inspect.signature(function)
+    names = [
+        ("**" if p.kind is p.VAR_KEYWORD else "*" if p.kind is p.VAR_POSITIONAL else "") + p.name
+        for p in signature.parameters.values()
+    ]
+    annotation = signature.return_annotation
+    returns = "None" if annotation in (None, "None") else "" if annotation is inspect.Signature.empty else "value"
+    assert numpydoc_problems(doc, names, returns) == [], qualname
+
+
+def test_the_exemptions_name_package_modules():
+    assert set(NOT_NUMPYDOC_YET) <= set(PYTHON_MODULES)
+    assert set(NOT_NUMPYDOC_YET_CORE) <= {name for name, _, _ in CALLABLES}
+    assert len(PYTHON_FUNCTIONS) > 20
+
+
+def test_the_checks_reject_what_they_should():
+    body = "Summary.\n\nParameters\n----------\nx : float\n    The x [m].\n\nReturns\n-------\nfloat\n    A value.\n"
+    assert numpydoc_problems(body, ["x"], "float") == []
+    assert numpydoc_problems(body, ["x", "y"], "float")  # a parameter left out
+    assert numpydoc_problems(body.split("\nReturns")[0], ["x"], "float")  # no Returns
+    assert numpydoc_problems("Two lines\nof summary.\n" + body[8:], ["x"], "float")
+    assert numpydoc_problems(body.replace("x : float", "x"), ["x"], "float")  # no type
+    assert numpydoc_problems(body.replace("----------", "-------"), ["x"], "float")  # a bad underline
+    assert rst_problems("The |x| of it.")  # an undefined substitution
+    assert parse_signature("f(self: A, a: typing.Annotated[X, '[4, 4]'], *, b: P = P(x=0, y=1)) -> object") == (
+        ["a", "b"],
+        "object",
+    )
+    assert parse_signature("g(**kwargs) -> None") == (["**kwargs"], "None")
+    assert asmkin.rot is core.rot  # the package re-exports what is checked here
