@@ -611,7 +611,7 @@ shortens on its rod side (F = −p·π/4·(D² − d²)); τ has the sign of `di
 add up; for theta_r the pair counts twice.
 )pbdoc") +
          arrays_doc + R"pbdoc(joint : Joint
-    theta_r, phi or theta_f.
+    The joint: theta_r, phi or theta_f.
 angle : array_like of float
     The joint's angle θ [rad].
 pressure : array_like of float

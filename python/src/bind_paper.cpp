@@ -35,7 +35,8 @@ Raises
 ------
 ValueError
     If `g` fails its validation, or for a non-finite )pbdoc" +
-         arg + R"pbdoc( (the message names the element) or a value whose result overflows.
+         arg + R"pbdoc( (the message names the element) or a
+    value whose result overflows.
 )pbdoc")
             .c_str());
 }
@@ -233,7 +234,8 @@ Parameters
 g : RearPitchGeometry
     The rear pitch mechanism (Fig. 6).
 delta_ef : array_like of float, any shape
-    Δ of l_EF [m]: a shortening as the printed left side uses it, the elongation l_EF' − l_EF in ``corrected``, elementwise.
+    Δ of l_EF [m], elementwise: a shortening as the printed left side uses it, the elongation
+    l_EF' − l_EF in ``corrected``.
 
 Returns
 -------

@@ -224,6 +224,9 @@ def test_the_walk_covers_the_module():
     assert len(CALLABLES) > 100
     assert "asmkin._core.Cylinder" not in names  # enums and exceptions have no documented constructor
     assert len(_core_one_liners()) > 50
+    assert {"asmkin._core.JointRange", "asmkin._core.ModeError", "asmkin._core.paper"} <= {
+        name for name, _ in _other_docstrings()
+    }
 
 
 @pytest.mark.parametrize(("qualname", "signed", "class_doc"), CALLABLES, ids=[c[0] for c in CALLABLES])
@@ -246,14 +249,19 @@ def test_fields_and_properties_have_one_line(qualname, doc):
 
 
 def _other_docstrings():
-    """The docstrings of the modules, enums and exceptions of `asmkin._core`."""
+    """The docstrings of the modules of `asmkin._core`, and of its classes that have no constructor to document
+    (enums, exceptions, result types)."""
     found = [(module.__name__, module.__doc__) for module in _core_modules()]
-    found += [(q, cls.__doc__) for q, cls in _core_classes() if _is_enum(cls) or issubclass(cls, BaseException)]
+    found += [
+        (q, cls.__doc__)
+        for q, cls in _core_classes()
+        if _is_enum(cls) or issubclass(cls, BaseException) or not _has_constructor(cls)
+    ]
     return found
 
 
 @pytest.mark.parametrize(("qualname", "doc"), _other_docstrings(), ids=[c[0] for c in _other_docstrings()])
-def test_modules_enums_and_exceptions_are_documented(qualname, doc):
+def test_modules_and_classes_without_constructor_are_documented(qualname, doc):
     assert doc and doc.strip(), qualname
     with warnings.catch_warnings(record=True) as caught:
         warnings.simplefilter("always")
@@ -292,6 +300,54 @@ def test_python_functions(qualname, module, function):
     annotation = signature.return_annotation
     returns = "None" if annotation in (None, "None") else "" if annotation is inspect.Signature.empty else "value"
     assert numpydoc_problems(doc, names, returns) == [], qualname
+
+
+def _python_classes():
+    """(qualified name, docstring) of the public classes of the Python modules and their public methods."""
+    import importlib
+
+    found = []
+    for module_name in PYTHON_MODULES:
+        for name, cls in _public(importlib.import_module(module_name)):
+            if not (isinstance(cls, type) and cls.__module__ == module_name):
+                continue
+            found.append((f"{module_name}.{name}", cls.__doc__))
+            for member_name, member in _public(cls):
+                if inspect.isfunction(member) or isinstance(member, property):
+                    found.append((f"{module_name}.{name}.{member_name}", member.__doc__))
+    return found
+
+
+@pytest.mark.parametrize(("qualname", "doc"), _python_classes(), ids=[c[0] for c in _python_classes()])
+def test_python_classes_and_methods_have_a_docstring(qualname, doc):
+    assert doc and doc.strip(), f"{qualname} has no docstring"
+
+
+def _constant_comments(source: list) -> set:
+    """Names assigned at the top level of a module's source lines with a `#:` comment just above or on the line."""
+    names = set()
+    for i, line in enumerate(source):
+        m = re.match(r"^([A-Za-z]\w*)\s*(?::[^=]*)?=", line)
+        if m and ("#:" in line or (i and source[i - 1].lstrip().startswith("#:"))):
+            names.add(m.group(1))
+    return names
+
+
+def test_every_module_constant_has_a_comment():
+    import importlib
+    from pathlib import Path
+
+    missing = []
+    for module_name in PYTHON_MODULES:
+        module = importlib.import_module(module_name)
+        source = Path(module.__file__).read_text(encoding="utf-8")
+        commented = _constant_comments(source.splitlines())
+        for name, value in _public(module):
+            if inspect.ismodule(value) or callable(value) or name in commented:
+                continue
+            if re.search(rf"^{name}\s*(?::[^=]*)?=", source, re.M):  # defined here, not imported
+                missing.append(f"{module_name}.{name}")
+    assert missing == []
 
 
 def test_the_exemptions_name_package_modules():
