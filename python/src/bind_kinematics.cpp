@@ -150,7 +150,7 @@ Returns
 IKSolution
     (joints, lengths, stroke_margin, residual, reachable), arrays of the broadcast shape (NumPy scalars for
     one target): joints an IKJoints(theta_r, phi, psi, theta_f) [rad] within the joint ranges and roll
-    limits (so m.forward(\*sol.joints) evaluates them), lengths the pin-to-pin CylinderLengths [m]
+    limits (so ``m.forward(*sol.joints)`` evaluates them), lengths the pin-to-pin CylinderLengths [m]
     (eqs. (11), (12), (22), (25)), stroke_margin per cylinder min(l - l_min, l_max - l) [m], residual the
     distance from the target, reachable (bool) residual <= tolerance.
 )pbdoc";
