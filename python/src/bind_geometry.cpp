@@ -71,6 +71,30 @@ py::object elementwise(const CylinderLinkage& L, const py::object& x, const char
     return squeeze_scalar(out);
 }
 
+// The numpydoc sections of the CylinderLinkage methods that take θ, up to the meaning of their result.
+constexpr const char* theta_doc = R"pbdoc(Parameters
+----------
+theta : array_like of float, any shape
+    Joint angle θ [rad].
+
+Returns
+-------
+numpy.ndarray of float64, shape of `theta`, or numpy.float64 for a scalar
+)pbdoc";
+
+// The numpydoc entries of the parameters the chain functions share.
+constexpr const char* chain_doc = R"pbdoc(chain : ChainLengths
+    The link lengths l1 … l4.
+joints : JointAngles
+    The joint angles θr, φ, ψ, θf.
+)pbdoc";
+constexpr const char* point_doc = R"pbdoc(point : array_like of float, shape (3,)
+    The point p in frame 5 [m].
+)pbdoc";
+constexpr const char* rear_pose_doc = R"pbdoc(rear_pose : RearPose or sequence of 6 float or None, optional
+    The rear unit's pose (x1, y1, z1, psi1, theta1, phi1) [m, rad] of eq. (1); None is the zero pose.
+)pbdoc";
+
 }  // namespace
 
 void bind_geometry(py::module_& m) {
@@ -352,109 +376,89 @@ numpy.ndarray of float64, shape (4, 4)
             return stack(frames(c, q, to_pose(pose)));
         },
         py::arg("chain"), py::arg("joints"), py::arg("rear_pose") = py::none(),
-        R"pbdoc(
+        (std::string(R"pbdoc(
 ⁰T₁ … ⁰T₅ of one configuration, eq. (6).
 
 No joint limits apply: use Mechanism.frames for broadcasting and range checks.
 
 Parameters
 ----------
-chain : ChainLengths
-    The link lengths l1 … l4.
-joints : JointAngles
-    The joint angles θr, φ, ψ, θf.
-rear_pose : RearPose or sequence of 6 float or None, optional
-    The rear unit's pose (x1, y1, z1, psi1, theta1, phi1) [m, rad] of eq. (1); None is the zero pose.
-
+)pbdoc") +
+         chain_doc + rear_pose_doc + R"pbdoc(
 Returns
 -------
 numpy.ndarray of float64, shape (5, 4, 4)
     The frames ⁰T₁, ⁰T₂, ⁰T₃, ⁰T₄, ⁰T₅, in that order.
-)pbdoc");
+)pbdoc")
+            .c_str());
     m.def(
         "forward",
         [](const ChainLengths& c, const JointAngles& q, const py::object& pose) {
             return forward(c, q, to_pose(pose));
         },
         py::arg("chain"), py::arg("joints"), py::arg("rear_pose") = py::none(),
-        R"pbdoc(
+        (std::string(R"pbdoc(
 ⁰T₅ of one configuration, eq. (6): the front unit in the world.
 
 No joint limits apply: use Mechanism.forward for broadcasting and range checks.
 
 Parameters
 ----------
-chain : ChainLengths
-    The link lengths l1 … l4.
-joints : JointAngles
-    The joint angles θr, φ, ψ, θf.
-rear_pose : RearPose or sequence of 6 float or None, optional
-    The rear unit's pose (x1, y1, z1, psi1, theta1, phi1) [m, rad] of eq. (1); None is the zero pose.
-
+)pbdoc") +
+         chain_doc + rear_pose_doc + R"pbdoc(
 Returns
 -------
 numpy.ndarray of float64, shape (4, 4)
     The homogeneous transform ⁰T₅ = ⁰T₁ ¹T₂ ²T₃ ³T₄ ⁴T₅.
-)pbdoc");
+)pbdoc")
+            .c_str());
     m.def("point_in_rear", &point_in_rear, py::arg("chain"), py::arg("joints"), py::arg("point"),
-          R"pbdoc(
+          (std::string(R"pbdoc(
 A point of the front unit given in frame 5, in the rear frame 1: ¹T₅ p (eqs. (2)–(6)).
 
 Parameters
 ----------
-chain : ChainLengths
-    The link lengths l1 … l4.
-joints : JointAngles
-    The joint angles θr, φ, ψ, θf.
-point : array_like of float, shape (3,)
-    The point p in frame 5 [m].
-
+)pbdoc") + chain_doc +
+           point_doc + R"pbdoc(
 Returns
 -------
 numpy.ndarray of float64, shape (3,)
     ¹T₅ p in frame 1 [m].
-)pbdoc");
+)pbdoc")
+              .c_str());
     m.def(
         "point_in_world",
         [](const ChainLengths& c, const JointAngles& q, const Eigen::Vector3d& p, const py::object& pose) {
             return point_in_world(c, q, p, to_pose(pose));
         },
         py::arg("chain"), py::arg("joints"), py::arg("point"), py::arg("rear_pose") = py::none(),
-        R"pbdoc(
+        (std::string(R"pbdoc(
 A point of the front unit given in frame 5, in the world frame 0: ⁰T₅ p (eq. (6)).
 
 Parameters
 ----------
-chain : ChainLengths
-    The link lengths l1 … l4.
-joints : JointAngles
-    The joint angles θr, φ, ψ, θf.
-point : array_like of float, shape (3,)
-    The point p in frame 5 [m].
-rear_pose : RearPose or sequence of 6 float or None, optional
-    The rear unit's pose (x1, y1, z1, psi1, theta1, phi1) [m, rad] of eq. (1); None is the zero pose.
-
+)pbdoc") +
+         chain_doc + point_doc + rear_pose_doc + R"pbdoc(
 Returns
 -------
 numpy.ndarray of float64, shape (3,)
     ⁰T₅ p in frame 0 [m].
-)pbdoc");
+)pbdoc")
+            .c_str());
     m.def("front_center", &front_center, py::arg("chain"), py::arg("joints"),
-          R"pbdoc(
+          (std::string(R"pbdoc(
 O5, the centre of the front unit, in the rear frame 1 (eqs. (2)–(5)).
 
 Parameters
 ----------
-chain : ChainLengths
-    The link lengths l1 … l4.
-joints : JointAngles
-    The joint angles θr, φ, ψ, θf.
-
+)pbdoc") + chain_doc +
+           R"pbdoc(
 Returns
 -------
 numpy.ndarray of float64, shape (3,)
     O5 in frame 1 [m].
-)pbdoc");
+)pbdoc")
+              .c_str());
 
     // ---- cylinder_spec.hpp ---------------------------------------------------------------------------
     py::class_<CylinderSpec> spec(m, "CylinderSpec",
@@ -615,56 +619,40 @@ CylinderLinkage
             [](const CylinderLinkage& L, const py::object& theta) {
                 return elementwise(L, theta, "theta", &CylinderLinkage::length);
             },
-            py::arg("theta"), R"pbdoc(
+            py::arg("theta"),
+            (std::string(R"pbdoc(
 Pin-to-pin length l(θ), elementwise.
 
-Parameters
-----------
-theta : array_like of float, any shape
-    Joint angle θ [rad].
-
-Returns
--------
-numpy.ndarray of float64, shape of `theta`, or numpy.float64 for a scalar
-    l(θ) [m].
+)pbdoc") + theta_doc +
+             R"pbdoc(    l(θ) [m].
 )pbdoc")
+                .c_str())
         .def(
             "length_squared",
             [](const CylinderLinkage& L, const py::object& theta) {
                 return elementwise(L, theta, "theta", &CylinderLinkage::length_squared);
             },
-            py::arg("theta"), R"pbdoc(
+            py::arg("theta"),
+            (std::string(R"pbdoc(
 Squared length l(θ)² = k0 + kc cos θ + ks sin θ, elementwise.
 
-Parameters
-----------
-theta : array_like of float, any shape
-    Joint angle θ [rad].
-
-Returns
--------
-numpy.ndarray of float64, shape of `theta`, or numpy.float64 for a scalar
-    l(θ)² [m²].
+)pbdoc") + theta_doc +
+             R"pbdoc(    l(θ)² [m²].
 )pbdoc")
+                .c_str())
         .def(
             "moment_arm",
             [](const CylinderLinkage& L, const py::object& theta) {
                 return elementwise(L, theta, "theta", &CylinderLinkage::moment_arm);
             },
             py::arg("theta"),
-            R"pbdoc(
+            (std::string(R"pbdoc(
 Moment arm dl/dθ = (ks cos θ − kc sin θ) / (2 l), elementwise.
 
-Parameters
-----------
-theta : array_like of float, any shape
-    Joint angle θ [rad].
-
-Returns
--------
-numpy.ndarray of float64, shape of `theta`, or numpy.float64 for a scalar
-    dl/dθ [m/rad].
+)pbdoc") + theta_doc +
+             R"pbdoc(    dl/dθ [m/rad].
 )pbdoc")
+                .c_str())
         .def(
             "angle",
             [](const CylinderLinkage& L, const py::object& length) {

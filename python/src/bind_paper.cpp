@@ -9,9 +9,35 @@ namespace asmkin::python {
 
 namespace {
 
+// The numpydoc parts of every docstring below: the geometry each equation takes, and the note on the two
+// namespaces.
+template <class G>
+const char* geometry_doc();
+template <>
+const char* geometry_doc<SteerGeometry>() {
+    return "g : SteerGeometry\n    The steer trapezoid (Fig. 4(b)).\n";
+}
+template <>
+const char* geometry_doc<RearPitchGeometry>() {
+    return "g : RearPitchGeometry\n    The rear pitch mechanism (Fig. 6).\n";
+}
+template <>
+const char* geometry_doc<FrontPitchGeometry>() {
+    return "g : FrontPitchGeometry\n    The front pitch mechanism (Fig. 7).\n";
+}
+
+constexpr const char* namespaces_doc = R"pbdoc(
+
+``printed``: as the paper prints it; ``corrected``: derived again from its geometry (docs/errata.md).
+
+Parameters
+----------
+)pbdoc";
+
+// `summary` of the equation, `arg_doc` the meaning and unit of `arg`, `result_doc` those of the value.
 template <class G>
 void def_elementwise(py::module_& m, const char* name, double (*f)(const G&, double), const char* arg,
-                     const char* doc) {
+                     const char* summary, const char* arg_doc, const char* result_doc) {
     m.def(
         name,
         [f, arg](const G& g, const py::object& x) {
@@ -30,7 +56,16 @@ void def_elementwise(py::module_& m, const char* name, double (*f)(const G&, dou
             return squeeze_scalar(out);
         },
         py::arg("g"), py::arg(arg),
-        (std::string(doc) + R"pbdoc(
+        (std::string("\n") + summary + namespaces_doc + geometry_doc<G>() + arg +
+         " : array_like of float, any shape\n    " + arg_doc + R"pbdoc(, elementwise.
+
+Returns
+-------
+numpy.ndarray of float64, shape of `)pbdoc" +
+         arg + R"pbdoc(`, or numpy.float64 for a scalar
+    )pbdoc" +
+         result_doc + R"pbdoc(
+
 Raises
 ------
 ValueError
@@ -42,317 +77,69 @@ ValueError
 }
 
 template <class G>
-void def_constant(py::module_& m, const char* name, double (*f)(const G&), const char* doc) {
+void def_constant(py::module_& m, const char* name, double (*f)(const G&), const char* summary,
+                  const char* result_doc) {
     m.def(
         name,
         [f](const G& g) {
             g.validate();
             return f(g);
         },
-        py::arg("g"), doc);
+        py::arg("g"),
+        (std::string("\n") + summary + namespaces_doc + geometry_doc<G>() + R"pbdoc(
+Returns
+-------
+float
+    )pbdoc" +
+         result_doc + R"pbdoc(
+
+Raises
+------
+ValueError
+    If `g` fails its validation.
+)pbdoc")
+            .c_str());
 }
 
-// The docstrings of both namespaces; def_elementwise appends the Raises section.
-constexpr const char* eq11_doc = R"pbdoc(
-Eq. (11): l_BC'² at steer angle φ.
-
-``printed``: as the paper prints it; ``corrected``: derived again from its geometry (docs/errata.md).
-
-Parameters
-----------
-g : SteerGeometry
-    The steer trapezoid (Fig. 4(b)).
-phi : array_like of float, any shape
-    Steer angle φ [rad], elementwise.
-
-Returns
--------
-numpy.ndarray of float64, shape of `phi`, or numpy.float64 for a scalar
-    l_BC'² [m²].
-)pbdoc";
-
-constexpr const char* eq12_doc = R"pbdoc(
-Eq. (12): l_AD'² at steer angle φ (errata E1).
-
-``printed``: as the paper prints it; ``corrected``: derived again from its geometry (docs/errata.md).
-
-Parameters
-----------
-g : SteerGeometry
-    The steer trapezoid (Fig. 4(b)).
-phi : array_like of float, any shape
-    Steer angle φ [rad], elementwise.
-
-Returns
--------
-numpy.ndarray of float64, shape of `phi`, or numpy.float64 for a scalar
-    l_AD'² [m²].
-)pbdoc";
-
-constexpr const char* eq13_doc = R"pbdoc(
-Eq. (13): the neutral length squared, l_AD² = l_BC² at φ = 0.
-
-``printed``: as the paper prints it; ``corrected``: derived again from its geometry (docs/errata.md).
-
-Parameters
-----------
-g : SteerGeometry
-    The steer trapezoid (Fig. 4(b)).
-
-Returns
--------
-float
-    l_AD² = l_BC² [m²].
-
-Raises
-------
-ValueError
-    If `g` fails its validation.
-)pbdoc";
-
-constexpr const char* eq14_lhs_doc = R"pbdoc(
-Eq. (14), left side, for the elongation delta_bc = l_BC' − l_BC (errata E2).
-
-``printed``: as the paper prints it; ``corrected``: derived again from its geometry (docs/errata.md).
-
-Parameters
-----------
-g : SteerGeometry
-    The steer trapezoid (Fig. 4(b)).
-delta_bc : array_like of float, any shape
-    The elongation Δ = l_BC' − l_BC [m], elementwise.
-
-Returns
--------
-numpy.ndarray of float64, shape of `delta_bc`, or numpy.float64 for a scalar
-    The left side [m²].
-)pbdoc";
-
-constexpr const char* eq14_rhs_doc = R"pbdoc(
-Eq. (14), right side.
-
-``printed``: as the paper prints it; ``corrected``: derived again from its geometry (docs/errata.md).
-
-Parameters
-----------
-g : SteerGeometry
-    The steer trapezoid (Fig. 4(b)).
-phi : array_like of float, any shape
-    Steer angle φ [rad], elementwise.
-
-Returns
--------
-numpy.ndarray of float64, shape of `phi`, or numpy.float64 for a scalar
-    The right side [m²].
-)pbdoc";
-
-constexpr const char* eq15_doc = R"pbdoc(
-Eq. (15): the angle β1.
-
-``printed``: as the paper prints it; ``corrected``: derived again from its geometry (docs/errata.md).
-
-Parameters
-----------
-g : SteerGeometry
-    The steer trapezoid (Fig. 4(b)).
-
-Returns
--------
-float
-    β1 [rad].
-
-Raises
-------
-ValueError
-    If `g` fails its validation.
-)pbdoc";
-
-constexpr const char* eq16_lhs_doc = R"pbdoc(
-Eq. (16), left side, for the shortening delta_ad = l_AD − l_AD' (errata E3).
-
-``printed``: as the paper prints it; ``corrected``: derived again from its geometry (docs/errata.md).
-
-Parameters
-----------
-g : SteerGeometry
-    The steer trapezoid (Fig. 4(b)).
-delta_ad : array_like of float, any shape
-    The shortening Δ = l_AD − l_AD' [m], elementwise.
-
-Returns
--------
-numpy.ndarray of float64, shape of `delta_ad`, or numpy.float64 for a scalar
-    The left side [m²].
-)pbdoc";
-
-constexpr const char* eq16_rhs_doc = R"pbdoc(
-Eq. (16), right side.
-
-``printed``: as the paper prints it; ``corrected``: derived again from its geometry (docs/errata.md).
-
-Parameters
-----------
-g : SteerGeometry
-    The steer trapezoid (Fig. 4(b)).
-phi : array_like of float, any shape
-    Steer angle φ [rad], elementwise.
-
-Returns
--------
-numpy.ndarray of float64, shape of `phi`, or numpy.float64 for a scalar
-    The right side [m²].
-)pbdoc";
-
-constexpr const char* eq17_doc = R"pbdoc(
-Eq. (17): the angle β2 (errata E4).
-
-``printed``: as the paper prints it; ``corrected``: derived again from its geometry (docs/errata.md).
-
-Parameters
-----------
-g : SteerGeometry
-    The steer trapezoid (Fig. 4(b)).
-
-Returns
--------
-float
-    β2 [rad].
-
-Raises
-------
-ValueError
-    If `g` fails its validation.
-)pbdoc";
-
-constexpr const char* eq23_lhs_doc = R"pbdoc(
-Eq. (23), left side (errata E5).
-
-``printed``: as the paper prints it; ``corrected``: derived again from its geometry (docs/errata.md).
-
-Parameters
-----------
-g : RearPitchGeometry
-    The rear pitch mechanism (Fig. 6).
-delta_ef : array_like of float, any shape
-    Δ of l_EF [m], elementwise: a shortening as the printed left side uses it, the elongation
-    l_EF' − l_EF in ``corrected``.
-
-Returns
--------
-numpy.ndarray of float64, shape of `delta_ef`, or numpy.float64 for a scalar
-    The left side [m²].
-)pbdoc";
-
-constexpr const char* eq23_rhs_doc = R"pbdoc(
-Eq. (23), right side (errata E5).
-
-``printed``: as the paper prints it; ``corrected``: derived again from its geometry (docs/errata.md).
-
-Parameters
-----------
-g : RearPitchGeometry
-    The rear pitch mechanism (Fig. 6).
-theta_r : array_like of float, any shape
-    Rear pitch θr [rad], elementwise.
-
-Returns
--------
-numpy.ndarray of float64, shape of `theta_r`, or numpy.float64 for a scalar
-    The right side [m²].
-)pbdoc";
-
-constexpr const char* eq24_doc = R"pbdoc(
-Eq. (24): the angle α1.
-
-``printed``: as the paper prints it; ``corrected``: derived again from its geometry (docs/errata.md).
-
-Parameters
-----------
-g : RearPitchGeometry
-    The rear pitch mechanism (Fig. 6).
-
-Returns
--------
-float
-    α1 [rad].
-
-Raises
-------
-ValueError
-    If `g` fails its validation.
-)pbdoc";
-
-constexpr const char* eq27_lhs_doc = R"pbdoc(
-Eq. (27), left side, for the elongation delta_cd = l_C'D − l_CD.
-
-``printed``: as the paper prints it; ``corrected``: derived again from its geometry (docs/errata.md).
-
-Parameters
-----------
-g : FrontPitchGeometry
-    The front pitch mechanism (Fig. 7).
-delta_cd : array_like of float, any shape
-    The elongation Δ = l_C'D − l_CD [m], elementwise.
-
-Returns
--------
-numpy.ndarray of float64, shape of `delta_cd`, or numpy.float64 for a scalar
-    The left side [m²].
-)pbdoc";
-
-constexpr const char* eq27_rhs_doc = R"pbdoc(
-Eq. (27), right side (errata E6, E7).
-
-``printed``: as the paper prints it; ``corrected``: derived again from its geometry (docs/errata.md).
-
-Parameters
-----------
-g : FrontPitchGeometry
-    The front pitch mechanism (Fig. 7).
-theta_f : array_like of float, any shape
-    Front pitch θf [rad], elementwise.
-
-Returns
--------
-numpy.ndarray of float64, shape of `theta_f`, or numpy.float64 for a scalar
-    The right side [m²].
-)pbdoc";
-
-constexpr const char* eq27_alpha2_doc = R"pbdoc(
-α2 of eq. (27), left undefined by the paper: atan(l_BC / l_AB) (docs/errata.md, E7).
-
-Parameters
-----------
-g : FrontPitchGeometry
-    The front pitch mechanism (Fig. 7).
-
-Returns
--------
-float
-    α2 [rad].
-
-Raises
-------
-ValueError
-    If `g` fails its validation.
-)pbdoc";
-
 // The functions both namespaces share; `ns` selects printed or corrected.
-#define ASMKIN_BIND_PAPER(ns)                                                                             \
-    def_elementwise<SteerGeometry>(sub, "eq11_bc_squared", &paper::ns::eq11_bc_squared, "phi", eq11_doc); \
-    def_elementwise<SteerGeometry>(sub, "eq12_ad_squared", &paper::ns::eq12_ad_squared, "phi", eq12_doc); \
-    def_constant<SteerGeometry>(sub, "eq13_neutral_squared", &paper::ns::eq13_neutral_squared, eq13_doc); \
-    def_elementwise<SteerGeometry>(sub, "eq14_lhs", &paper::ns::eq14_lhs, "delta_bc", eq14_lhs_doc);      \
-    def_elementwise<SteerGeometry>(sub, "eq14_rhs", &paper::ns::eq14_rhs, "phi", eq14_rhs_doc);           \
-    def_constant<SteerGeometry>(sub, "eq15_beta1", &paper::ns::eq15_beta1, eq15_doc);                     \
-    def_elementwise<SteerGeometry>(sub, "eq16_lhs", &paper::ns::eq16_lhs, "delta_ad", eq16_lhs_doc);      \
-    def_elementwise<SteerGeometry>(sub, "eq16_rhs", &paper::ns::eq16_rhs, "phi", eq16_rhs_doc);           \
-    def_constant<SteerGeometry>(sub, "eq17_beta2", &paper::ns::eq17_beta2, eq17_doc);                     \
-    def_elementwise<RearPitchGeometry>(sub, "eq23_lhs", &paper::ns::eq23_lhs, "delta_ef", eq23_lhs_doc);  \
-    def_elementwise<RearPitchGeometry>(sub, "eq23_rhs", &paper::ns::eq23_rhs, "theta_r", eq23_rhs_doc);   \
-    def_constant<RearPitchGeometry>(sub, "eq24_alpha1", &paper::ns::eq24_alpha1, eq24_doc);               \
-    def_elementwise<FrontPitchGeometry>(sub, "eq27_lhs", &paper::ns::eq27_lhs, "delta_cd", eq27_lhs_doc); \
-    def_elementwise<FrontPitchGeometry>(sub, "eq27_rhs", &paper::ns::eq27_rhs, "theta_f", eq27_rhs_doc);
+#define ASMKIN_BIND_PAPER(ns)                                                                                       \
+    def_elementwise<SteerGeometry>(sub, "eq11_bc_squared", &paper::ns::eq11_bc_squared, "phi",                      \
+                                   "Eq. (11): l_BC'² at steer angle φ.", "Steer angle φ [rad]", "l_BC'² [m²].");    \
+    def_elementwise<SteerGeometry>(sub, "eq12_ad_squared", &paper::ns::eq12_ad_squared, "phi",                      \
+                                   "Eq. (12): l_AD'² at steer angle φ (errata E1).", "Steer angle φ [rad]",         \
+                                   "l_AD'² [m²].");                                                                 \
+    def_constant<SteerGeometry>(sub, "eq13_neutral_squared", &paper::ns::eq13_neutral_squared,                      \
+                                "Eq. (13): the neutral length squared, l_AD² = l_BC² at φ = 0.",                    \
+                                "l_AD² = l_BC² [m²].");                                                             \
+    def_elementwise<SteerGeometry>(sub, "eq14_lhs", &paper::ns::eq14_lhs, "delta_bc",                               \
+                                   "Eq. (14), left side, for the elongation delta_bc = l_BC' − l_BC (errata E2).",  \
+                                   "The elongation Δ = l_BC' − l_BC [m]", "The left side [m²].");                   \
+    def_elementwise<SteerGeometry>(sub, "eq14_rhs", &paper::ns::eq14_rhs, "phi", "Eq. (14), right side.",           \
+                                   "Steer angle φ [rad]", "The right side [m²].");                                  \
+    def_constant<SteerGeometry>(sub, "eq15_beta1", &paper::ns::eq15_beta1, "Eq. (15): the angle β1.", "β1 [rad]."); \
+    def_elementwise<SteerGeometry>(sub, "eq16_lhs", &paper::ns::eq16_lhs, "delta_ad",                               \
+                                   "Eq. (16), left side, for the shortening delta_ad = l_AD − l_AD' (errata E3).",  \
+                                   "The shortening Δ = l_AD − l_AD' [m]", "The left side [m²].");                   \
+    def_elementwise<SteerGeometry>(sub, "eq16_rhs", &paper::ns::eq16_rhs, "phi", "Eq. (16), right side.",           \
+                                   "Steer angle φ [rad]", "The right side [m²].");                                  \
+    def_constant<SteerGeometry>(sub, "eq17_beta2", &paper::ns::eq17_beta2, "Eq. (17): the angle β2 (errata E4).",   \
+                                "β2 [rad].");                                                                       \
+    def_elementwise<RearPitchGeometry>(sub, "eq23_lhs", &paper::ns::eq23_lhs, "delta_ef",                           \
+                                       "Eq. (23), left side (errata E5).",                                          \
+                                       "Δ of l_EF [m]: a shortening as the printed left side uses it, the "        \
+                                       "elongation\n    l_EF' − l_EF in ``corrected``",                             \
+                                       "The left side [m²].");                                                      \
+    def_elementwise<RearPitchGeometry>(sub, "eq23_rhs", &paper::ns::eq23_rhs, "theta_r",                            \
+                                       "Eq. (23), right side (errata E5).", "Rear pitch θr [rad]",                  \
+                                       "The right side [m²].");                                                     \
+    def_constant<RearPitchGeometry>(sub, "eq24_alpha1", &paper::ns::eq24_alpha1, "Eq. (24): the angle α1.",         \
+                                    "α1 [rad].");                                                                   \
+    def_elementwise<FrontPitchGeometry>(sub, "eq27_lhs", &paper::ns::eq27_lhs, "delta_cd",                          \
+                                        "Eq. (27), left side, for the elongation delta_cd = l_C'D − l_CD.",         \
+                                        "The elongation Δ = l_C'D − l_CD [m]", "The left side [m²].");              \
+    def_elementwise<FrontPitchGeometry>(sub, "eq27_rhs", &paper::ns::eq27_rhs, "theta_f",                           \
+                                        "Eq. (27), right side (errata E6, E7).", "Front pitch θf [rad]",            \
+                                        "The right side [m²].");
 
 }  // namespace
 
@@ -383,7 +170,10 @@ The closed forms corrected against the paper's geometric equations (docs/errata.
 delta_ef is the elongation l_EF' − l_EF.
 )pbdoc");
         ASMKIN_BIND_PAPER(corrected)
-        def_constant<FrontPitchGeometry>(sub, "eq27_alpha2", &paper::corrected::eq27_alpha2, eq27_alpha2_doc);
+        def_constant<FrontPitchGeometry>(sub, "eq27_alpha2", &paper::corrected::eq27_alpha2,
+                                         "α2 of eq. (27), left undefined by the paper: atan(l_BC / l_AB) "
+                                         "(docs/errata.md, E7).",
+                                         "α2 [rad].");
     }
 }
 
