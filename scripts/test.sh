@@ -1,58 +1,126 @@
 #!/usr/bin/env bash
-# The test command (README): installs what a fresh Debian machine lacks, then runs every test: the
-# format and lint checks (clang-format, ruff, mypy, clang-tidy), the Catch2 suite through ctest, a C++
-# program built against the installed CMake package, the Catch2 suite again under ASan + UBSan, the
-# libFuzzer targets for 60 s, pytest (hypothesis's "ci" profile) and the notebooks executed.
-# Environment: ASMKIN_VENV (default .venv), ASMKIN_BUILD (default build/test; the sanitizer, fuzz and
-# tidy builds go next to it: build/sanitize, build/fuzz, build/tidy).
+# The test command (README). Installs what a fresh Debian machine lacks for the steps it runs, then:
+#   scripts/test.sh          quick, the everyday loop: builds the library, the Catch2 suite and the Python
+#                            module once, in one CMake build dir; runs ctest, a C++ program built against
+#                            the installed CMake package (examples/cpp), pytest with hypothesis's "quick"
+#                            profile, and the notebooks executed.
+#   scripts/test.sh --full   CI (.ci/run): lint (clang-format, ruff, mypy) first, the same steps on a
+#                            --coverage build with hypothesis's "ci" profile (at least 10^4 examples) under
+#                            coverage.py, the line coverage of cpp/src and python/asmkin held at its floor
+#                            (scripts/coverage.sh), the Catch2 suite under ASan + UBSan, the libFuzzer
+#                            targets for 60 s, clang-tidy, and the docs site with its browser check.
+# Prints the wall time of each step at the end. Environment: ASMKIN_VENV (default .venv), ASMKIN_BUILD
+# (default build/test; --full builds into build/coverage, build/sanitize, build/fuzz and build/tidy beside it).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 root=$PWD
+case ${1:-} in
+  "") full=0 ;;
+  --full) full=1 ;;
+  *) echo "usage: scripts/test.sh [--full]" >&2; exit 2 ;;
+esac
 venv=${ASMKIN_VENV:-.venv}
 build=${ASMKIN_BUILD:-build/test}
+parent=$(dirname "$build")
+# Two cores on the machines this runs on; ninja would start one job more than there are cores.
+export CMAKE_BUILD_PARALLEL_LEVEL=${CMAKE_BUILD_PARALLEL_LEVEL:-2}
 
-# Debian packages: the compiler, Catch2 v2 and Eigen 3.4 (the pip build can do without a system Eigen;
-# the C++ package and its tests use this one); Clang 14 for libFuzzer (libclang-rt-14-dev), clang-format
-# and clang-tidy.
-missing=()
-for pkg in g++ catch2 libeigen3-dev clang-14 libclang-rt-14-dev clang-format-14 clang-tidy-14; do
-  dpkg -s "$pkg" >/dev/null 2>&1 || missing+=("$pkg")
-done
-if [ ${#missing[@]} -gt 0 ]; then
-  sudo=""
+times=()
+trap 'printf "%s\n" "== step times" "${times[@]}"' EXIT
+step() {  # step <name> <command...>: runs the command (any failure ends the script) and records its time
+  local name=$1 start=$SECONDS
+  shift
+  echo "== $name"
+  "$@"
+  times+=("$(printf '%5d s  %s' $((SECONDS - start)) "$name")")
+}
+
+# Debian packages: the compiler, Catch2 v2 and Eigen 3.4 (the C++ package and its tests use the system
+# Eigen); --full adds Clang 14 for libFuzzer (libclang-rt-14-dev), clang-format and clang-tidy, and Doxygen
+# and Chromium for the docs site.
+apt_install() {
+  local pkg missing=()
+  for pkg in "$@"; do dpkg -s "$pkg" >/dev/null 2>&1 || missing+=("$pkg"); done
+  [ ${#missing[@]} -gt 0 ] || return 0
+  local sudo=""
   [ "$(id -u)" -eq 0 ] || sudo=sudo
   $sudo apt-get update -qq
   DEBIAN_FRONTEND=noninteractive $sudo apt-get install -y -qq --no-install-recommends "${missing[@]}"
-fi
+}
+debs=(g++ catch2 libeigen3-dev)
+[ $full = 0 ] || debs+=(clang-14 libclang-rt-14-dev clang-format-14 clang-tidy-14 doxygen chromium)
+step "apt packages" apt_install "${debs[@]}"
 
-# Python: a virtual environment with CMake, Ninja and the package with its test extras.
-python3 -m venv "$venv"
+# Python: a virtual environment with the build requirements of pyproject.toml and CMake and Ninja, so that
+# pip builds in our build dir (--no-build-isolation) instead of a throwaway one; --full adds the dev group
+# (pip >= 25.1 reads dependency groups) and the docs extra.
+python_env() {
+  python3 -m venv "$venv"
+  # shellcheck disable=SC1091
+  . "$venv/bin/activate"
+  local pip=(python -m pip install -q --disable-pip-version-check) reqs
+  mapfile -t reqs < <(python -c 'import tomllib; print("\n".join(tomllib.load(open("pyproject.toml", "rb"))["build-system"]["requires"]))')
+  if [ $full = 1 ]; then
+    "${pip[@]}" "pip>=25.1"
+    "${pip[@]}" --group dev "${reqs[@]}" cmake ninja
+  else
+    "${pip[@]}" "${reqs[@]}" cmake ninja
+  fi
+}
+step "python env" python_env
+# The activation of the step's function does not outlive it for the steps below.
 # shellcheck disable=SC1091
 . "$venv/bin/activate"
-# pybind11 too: scripts/tidy.sh configures the bindings outside pip's isolated build.
-python -m pip install -q --disable-pip-version-check cmake ninja "pybind11>=2.12"
-python -m pip install -q --disable-pip-version-check ".[test]"
 
-# Formatting and lint first: they need no build and fail fast.
-scripts/lint.sh
+[ $full = 0 ] || step "lint" scripts/lint.sh
 
-# C++: the Catch2 suite, then install the package and build examples/cpp against the installed copy.
-cmake -S . -B "$build" -G Ninja -DASMKIN_BUILD_TESTS=ON -DASMKIN_WARNINGS_AS_ERRORS=ON
-cmake --build "$build" --parallel 2
-ctest --test-dir "$build" --output-on-failure
-rm -rf "$build/prefix" "$build/example"
-cmake --install "$build" --prefix "$build/prefix"
-cmake -S examples/cpp -B "$build/example" -G Ninja -DCMAKE_PREFIX_PATH="$root/$build/prefix"
-cmake --build "$build/example"
-"$build/example/asmkin_example"
+# One CMake build of the library, the Catch2 suite and the Python module: scikit-build-core configures and
+# builds $build (its default target includes asmkin_tests) and installs the module into the venv with the
+# extras. --full instruments that build for gcov instead of building twice; it goes to its own dir so that
+# the quick build's objects stay valid.
+extras=test
+skbuild=(-Ccmake.define.ASMKIN_BUILD_TESTS=ON -Ccmake.define.ASMKIN_WARNINGS_AS_ERRORS=ON)
+cxxflags=()
+if [ $full = 1 ]; then
+  build=$parent/coverage
+  extras=test,docs
+  # atomic: the batch kernels count lines from several threads.
+  cxxflags=("-DCMAKE_CXX_FLAGS=--coverage -fprofile-update=atomic")
+  skbuild+=("-Ccmake.define.CMAKE_CXX_FLAGS=--coverage -fprofile-update=atomic")
+  # Counts from an earlier run would add to this one's.
+  [ ! -d "$build" ] || find "$build" -name '*.gcda' -delete
+fi
+step "build" python -m pip install -q --disable-pip-version-check --no-build-isolation -Cbuild-dir="$build" \
+  "${skbuild[@]}" ".[$extras]"
+step "ctest" ctest --test-dir "$build" --output-on-failure --parallel 2 --no-tests=error
 
+# The C++ package as a consumer gets it. scikit-build-core's configure leaves out the package's install
+# rules (SKBUILD); configuring the same dir without SKBUILD adds them back and compiles nothing.
+example() {
+  cmake -S . -B "$build" -USKBUILD >/dev/null
+  rm -rf "$build/prefix" "$build/example"
+  cmake --install "$build" --prefix "$build/prefix" >/dev/null
+  cmake -S examples/cpp -B "$build/example" -G Ninja -DCMAKE_PREFIX_PATH="$root/$build/prefix" "${cxxflags[@]}" >/dev/null
+  cmake --build "$build/example"
+  "$build/example/asmkin_example"
+}
+step "examples/cpp" example
+
+if [ $full = 0 ]; then
+  step "pytest (quick profile)" env ASMKIN_HYPOTHESIS_PROFILE=quick python -m pytest tests/python -q
+else
+  # coverage.py's data beside the build; its settings (subprocesses measured too) are in pyproject.toml.
+  export COVERAGE_FILE=$root/$build/.coverage
+  rm -f "$COVERAGE_FILE"*
+  step "pytest (ci profile, coverage)" env ASMKIN_HYPOTHESIS_PROFILE=ci ASMKIN_HYPOTHESIS_MIN_EXAMPLES=10000 \
+    python -m coverage run -m pytest tests/python -q
+fi
+step "notebooks" python -m pytest --nbmake notebooks -q
+[ $full = 1 ] || exit 0
+
+step "coverage" scripts/coverage.sh "$build"
 # The Catch2 suite under ASan + UBSan, the fuzz targets for 60 s, clang-tidy (docs/reliability.md).
-parent=$(dirname "$build")
-scripts/sanitize.sh "$parent/sanitize"
-ASMKIN_FUZZ_BUILD="$parent/fuzz" scripts/fuzz.sh 60
-scripts/tidy.sh "$parent/tidy"
-
-# Python tests with hypothesis's "ci" profile (1000 examples a property; fails below 10^4 in all), then every
-# notebook executed (nbmake runs each as a test).
-ASMKIN_HYPOTHESIS_PROFILE=ci ASMKIN_HYPOTHESIS_MIN_EXAMPLES=10000 python -m pytest tests/python -q
-python -m pytest --nbmake notebooks -q
+step "sanitizers" scripts/sanitize.sh "$parent/sanitize"
+step "fuzz 60 s" env ASMKIN_FUZZ_BUILD="$parent/fuzz" scripts/fuzz.sh 60
+step "clang-tidy" scripts/tidy.sh "$parent/tidy"
+step "docs" scripts/docs.sh

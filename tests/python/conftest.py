@@ -3,14 +3,16 @@
 Profiles:
   "ci"       1000 examples per property test, well over 10^4 in total, derandomized: the examples are a
              function of the test and the hypothesis version (pinned in pyproject.toml), so a CI run
-             passes or fails on the code alone. The test command (scripts/test.sh) selects it with
+             passes or fails on the code alone. CI (scripts/test.sh --full) selects it with
              ASMKIN_HYPOTHESIS_PROFILE=ci; the environment variable CI selects it too.
   "explore"  the same count with fresh random examples each run (pytest --hypothesis-seed=N repeats one),
              for looking for new counterexamples: docs/reliability.md records the runs and what they found.
+  "quick"    20 examples per property test, derandomized like "ci": the everyday scripts/test.sh (without
+             --full) selects it.
   "default"  60 random examples per property test, for a quick local run.
 
 The examples each property test ran are counted and reported at the end of the run; with
-ASMKIN_HYPOTHESIS_MIN_EXAMPLES=<n> (the test command sets 10000) the run fails if it ran fewer in total.
+ASMKIN_HYPOTHESIS_MIN_EXAMPLES=<n> (scripts/test.sh --full sets 10000) the run fails if it ran fewer in total.
 """
 
 from __future__ import annotations
@@ -31,6 +33,7 @@ import oracles
 _THOROUGH = dict(max_examples=1000, deadline=None, print_blob=True, suppress_health_check=[HealthCheck.too_slow])
 settings.register_profile("ci", derandomize=True, database=None, **_THOROUGH)
 settings.register_profile("explore", **_THOROUGH)
+settings.register_profile("quick", max_examples=20, derandomize=True, database=None, deadline=None, print_blob=True)
 settings.register_profile("default", max_examples=60, deadline=None)
 PROFILE = os.environ.get("ASMKIN_HYPOTHESIS_PROFILE") or ("ci" if os.environ.get("CI") else "default")
 settings.load_profile(PROFILE)
