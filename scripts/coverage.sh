@@ -12,7 +12,8 @@ cpp_floor=90
 python_floor=90
 
 echo "cpp/src, gcovr (floor ${cpp_floor} %)"
-python -m gcovr --root . --filter 'cpp/src/' -j 2 --print-summary --fail-under-line "$cpp_floor" "$build"
+# cpp/src is compiled into the library's objects alone: their gcov data is all there is to read.
+python -m gcovr --root . --filter 'cpp/src/' -j 2 --print-summary --fail-under-line "$cpp_floor" "$build/CMakeFiles/asmkin.dir"
 
 echo "python/asmkin, coverage.py (floor ${python_floor} %)"
 export COVERAGE_FILE=${COVERAGE_FILE:-$PWD/$build/.coverage}
