@@ -25,14 +25,23 @@ parent=$(dirname "$build")
 # Two cores on the machines this runs on; ninja would start one job more than there are cores.
 export CMAKE_BUILD_PARALLEL_LEVEL=${CMAKE_BUILD_PARALLEL_LEVEL:-2}
 
-times=()
-trap 'printf "%s\n" "== step times" "${times[@]}"' EXIT
-step() {  # step <name> <command...>: runs the command (any failure ends the script) and records its time
-  local name=$1 start=$SECONDS
+# Each step's wall time and CPU time (user + system of its processes): on a shared machine the first
+# depends on the load, the second hardly.
+report=("== step times: wall, CPU")
+cpu_file=$(mktemp)
+trap 'printf "%s\n" "${report[@]}"; rm -f "$cpu_file"' EXIT
+cpu_seconds() {  # the CPU seconds of the finished child processes, from `times` written to $cpu_file
+  awk 'NR == 2 { for (i = 1; i <= 2; i++) { split($i, t, /[ms]/); n += t[1] * 60 + t[2] } printf "%d", n }' "$cpu_file"
+}
+step() {  # step <name> <command...>: runs the command (any failure ends the script) and records its times
+  local name=$1 start=$SECONDS cpu0
   shift
   echo "== $name"
+  times >"$cpu_file"  # in this shell: a subshell's `times` would not count this shell's children
+  cpu0=$(cpu_seconds)
   "$@"
-  times+=("$(printf '%5d s  %s' $((SECONDS - start)) "$name")")
+  times >"$cpu_file"
+  report+=("$(printf '%5d s %5d s  %s' $((SECONDS - start)) $(($(cpu_seconds) - cpu0)) "$name")")
 }
 
 # Debian packages: the compiler, Catch2 v2 and Eigen 3.4 (the C++ package and its tests use the system
