@@ -10,6 +10,9 @@ pybind11-stubgen writes the stub; this script only post-processes it, so that no
 * a parameter the binding takes as a plain ``object`` (``typing.Any``) gets the type its numpydoc
   docstring gives: ``array_like`` is ``numpy.typing.ArrayLike``, ``None`` and the module's own classes
   are themselves (``RearPose or array_like, optional``); a type with any other word stays ``typing.Any``;
+* the result named tuples (``collections.namedtuple`` types defined in C++, python/src/results.cpp), which
+  stubgen writes as plain ``tuple`` subclasses, become ``typing.NamedTuple`` classes with their fields typed
+  from the ``__annotations__`` the binding gives them, and keep their docstring and properties;
 * ruff formats it and sorts its imports, as ``scripts/lint.sh`` wants every Python file.
 """
 
@@ -20,6 +23,7 @@ import sys
 import tempfile
 import textwrap
 from pathlib import Path
+from typing import Any
 
 ROOT = Path(__file__).resolve().parent.parent
 MODULE = "asmkin._core"
@@ -73,6 +77,38 @@ def _typed_parameters(text: str, classes: set) -> str:
                 line = re.sub(rf"\b{name}: typing\.Any\b", f"{name}: {annotation}", line)
         lines[i] = line
     return "\n".join(lines) + "\n"
+
+
+def _named_tuples(text: str, core: Any) -> str:
+    """Each `class X(tuple):` block of a named tuple of `core` rewritten as a typing.NamedTuple."""
+    lines = text.splitlines()
+    out: list[str] = []
+    i = 0
+    while i < len(lines):
+        m = re.match(r"^class (\w+)\(tuple\):$", lines[i])
+        cls = getattr(core, m[1], None) if m else None
+        if cls is None or not hasattr(cls, "_fields"):
+            out.append(lines[i])
+            i += 1
+            continue
+        end = next((j for j in range(i + 1, len(lines)) if lines[j] and not lines[j].startswith(" ")), len(lines))
+        block = lines[i + 1 : end]
+        doc_end = block.index('    """', 1) if block and block[0] == '    """' else -1
+        out += [f"class {cls.__name__}(typing.NamedTuple):", *block[: doc_end + 1], ""]
+        for field in cls._fields:
+            out += [f"    {field}: {cls.__annotations__[field]}", f'    """{getattr(cls, field).__doc__}"""']
+        # the properties the binding adds (OilVolume.net), as stubgen wrote them
+        k = 0
+        while k < len(block):
+            if block[k] == "    @property":
+                stop = next((j for j in range(k + 2, len(block)) if not block[j].startswith("        ")), len(block))
+                out += block[k:stop]
+                k = stop
+            else:
+                k += 1
+        out.append("")
+        i = end
+    return "\n".join(out) + "\n"
 
 
 def _as_class(name: str, package: Path, depth: int) -> tuple[list[str], list[str]]:
@@ -130,7 +166,7 @@ def generate(out_dir: Path) -> Path:
     extra = [line for line in dict.fromkeys(imports) if line not in main and not line.startswith("__all__")]
     text = "\n".join(main[: first_import + 1] + extra + main[first_import + 1 :] + nested)
     stub = out_dir / "_core.pyi"
-    stub.write_text(_typed_parameters(text, classes), encoding="utf-8")
+    stub.write_text(_named_tuples(_typed_parameters(text, classes), core), encoding="utf-8")
     for ruff in (["check", "--fix-only", "--select", "I,F401,RUF022", "--quiet"], ["format", "--quiet"]):
         subprocess.run([sys.executable, "-m", "ruff", *ruff, str(stub)], check=True, cwd=ROOT)
     return stub

@@ -1,5 +1,7 @@
 """
-Kinematics of a 4-DOF articulated steering mechanism (C++ core). Import it as `asmkin`.
+Kinematics of a 4-DOF articulated steering mechanism (C++ core).
+
+Import it as `asmkin`, which re-exports it; docs/architecture.md shows the layers.
 """
 
 from __future__ import annotations
@@ -17,14 +19,18 @@ __all__: list[str] = [
     "T_2_3",
     "T_3_4",
     "T_4_5",
+    "ActuatedAngles",
     "Articulation",
     "Axis",
     "ChainLengths",
     "Cylinder",
+    "CylinderLengths",
     "CylinderLinkage",
     "CylinderSpec",
     "Distribution",
     "FrontPitchGeometry",
+    "IKJoints",
+    "IKSolution",
     "Joint",
     "JointAngles",
     "JointRange",
@@ -32,9 +38,13 @@ __all__: list[str] = [
     "JointStop",
     "LimitKind",
     "Mechanism",
+    "MinTurningRadius",
     "Mode",
     "ModeError",
     "MotionResult",
+    "NoseRise",
+    "OilVolume",
+    "OilVolumes",
     "PinDimension",
     "PitchPolicy",
     "PlanarPose",
@@ -45,7 +55,10 @@ __all__: list[str] = [
     "RollLimits",
     "SampleStatus",
     "SteerGeometry",
+    "TurningRadius",
     "UnreachableError",
+    "VehiclePath",
+    "Workspace",
     "WorkspaceBounds",
     "WorkspaceCancelled",
     "WorkspaceTooLargeError",
@@ -58,12 +71,12 @@ __all__: list[str] = [
     "forward",
     "frames",
     "front_center",
+    "get_num_threads",
     "joint_limits",
     "joint_of",
     "joint_range",
     "joint_rate",
     "joint_torque",
-    "monte_carlo_ranges",
     "orientation_from_ypr",
     "paper",
     "perturbed_pin_dimensions",
@@ -71,12 +84,158 @@ __all__: list[str] = [
     "point_in_rear",
     "point_in_world",
     "pressure_torque",
-    "range_sensitivity",
     "rot",
+    "set_num_threads",
     "steer_torque",
     "trans",
     "with_pin_dimensions",
 ]
+
+class CylinderLengths(typing.NamedTuple):
+    """
+    Pin-to-pin cylinder lengths [m], each float64 of the broadcast input shape.
+    """
+
+    steer_right: numpy.ndarray
+    """BC, right steer cylinder (y < 0), eq. (11)"""
+    steer_left: numpy.ndarray
+    """AD, left steer cylinder (y > 0), eq. (12) corrected"""
+    rear_pitch: numpy.ndarray
+    """EF, the rear pitch pair, eq. (22)"""
+    front_pitch: numpy.ndarray
+    """CD, front pitch cylinder, eq. (25)"""
+
+class ActuatedAngles(typing.NamedTuple):
+    """
+    Actuated joint angles [rad] from cylinder lengths; None where no length was given.
+    """
+
+    theta_r: typing.Optional[numpy.ndarray]
+    """rear pitch"""
+    phi: typing.Optional[numpy.ndarray]
+    """steer"""
+    theta_f: typing.Optional[numpy.ndarray]
+    """front pitch"""
+
+class IKJoints(typing.NamedTuple):
+    """
+    The four joint angles of an IK solution [rad], in the argument order of ``Mechanism.forward``.
+    """
+
+    theta_r: numpy.ndarray
+    """rear pitch"""
+    phi: numpy.ndarray
+    """steer (yaw)"""
+    psi: numpy.ndarray
+    """roll"""
+    theta_f: numpy.ndarray
+    """front pitch"""
+
+class IKSolution(typing.NamedTuple):
+    """
+    An inverse-kinematics result (C++ ``IKSolution``), each field of the broadcast target shape.
+    """
+
+    joints: IKJoints
+    """within the joint ranges and roll limits [rad]"""
+    lengths: CylinderLengths
+    """pin-to-pin cylinder lengths at the joints [m]"""
+    stroke_margin: CylinderLengths
+    """per cylinder min(l - l_min, l_max - l) [m]"""
+    residual: numpy.ndarray
+    """distance from the target: rotation angle [rad] or |O5 - target| [m]"""
+    reachable: numpy.ndarray
+    """bool, residual <= tolerance"""
+
+class TurningRadius(typing.NamedTuple):
+    """
+    Signed steady turning radii [m]: positive for a left turn (phi > 0), inf for phi = 0.
+    """
+
+    rear: numpy.ndarray
+    """of O1's path, (a cos phi + b) / sin phi"""
+    front: numpy.ndarray
+    """of O5's path, (a + b cos phi) / sin phi"""
+
+class MinTurningRadius(typing.NamedTuple):
+    """
+    The tightest turns, at the ends of the steer range.
+    """
+
+    phi_left: float
+    """steer range hi [rad]"""
+    left: TurningRadius
+    """radii at phi_left [m] (positive)"""
+    phi_right: float
+    """steer range lo [rad]"""
+    right: TurningRadius
+    """radii at phi_right [m] (negative)"""
+
+class VehiclePath(typing.NamedTuple):
+    """
+    Both units' paths for a steering profile (planar kinematic model, no track slip).
+    """
+
+    t: numpy.ndarray
+    """(n,) sample times [s]"""
+    phi: numpy.ndarray
+    """(n,) steer angles [rad]"""
+    rear: numpy.ndarray
+    """(n, 3) rows (x, y, heading) of O1 [m, m, rad]"""
+    front: numpy.ndarray
+    """(n, 3) rows (x, y, heading) of O5 [m, m, rad]"""
+    offtracking: numpy.ndarray
+    """(n,) signed distance of O1 from O5's path [m], + to its right; NaN: no foot"""
+
+class NoseRise(typing.NamedTuple):
+    """
+    The front unit's nose as the front pitch cylinder strokes, the other joints held.
+    """
+
+    front_pitch: numpy.ndarray
+    """(n,) cylinder lengths [m], increasing"""
+    theta_f: numpy.ndarray
+    """(n,) front pitch at those lengths [rad]"""
+    nose: numpy.ndarray
+    """(n, 3) the nose point in the rear frame [m]; nose[:, 2] is its height"""
+    dz_dl: numpy.ndarray
+    """(n,) d(height)/d(length) [m/m]; > 0: extending raises the nose"""
+
+class OilVolume(typing.NamedTuple):
+    """
+    Oil into the two chambers of one cylinder [m³], signed: > 0 flows in, < 0 flows out.
+
+    For an elongation Δl: ``cap = π/4·D²·Δl`` and ``rod = −π/4·(D² − d²)·Δl``. Each field is float64 of the
+    call's broadcast shape (a NumPy scalar for a scalar call).
+    """
+
+    cap: numpy.ndarray
+    """cap side (full bore)"""
+    rod: numpy.ndarray
+    """rod side (annulus)"""
+    @property
+    def net(self) -> typing.Any:
+        """
+        cap + rod: what the circuit supplies to the cylinder (> 0) or takes back (< 0), π/4·d²·Δl.
+        """
+
+class OilVolumes(typing.NamedTuple):
+    """
+    The oil a motion displaces, per cylinder, for the pair of rear pitch cylinders, and in total.
+    """
+
+    steer_right: OilVolume
+    """BC"""
+    steer_left: OilVolume
+    """AD"""
+    rear_pitch: OilVolume
+    """ONE of the two identical rear pitch cylinders"""
+    rear_pitch_total: OilVolume
+    """both rear pitch cylinders"""
+    front_pitch: OilVolume
+    """CD"""
+    total: OilVolume
+    """all five cylinders"""
 
 class Axis:
     """
@@ -118,7 +277,26 @@ class Axis:
 
 class RearPose:
     """
-    Pose of the rear unit in the world, (x1, y1, z1, psi1, theta1, phi1) of section 3 [m, rad]: position of O1, roll ψ1, pitch θ1, yaw φ1.
+    Pose of the rear unit in the world, (x1, y1, z1, psi1, theta1, phi1) of section 3.
+
+    The position of O1 and the roll ψ1, pitch θ1 and yaw φ1 of the rear unit, the inputs of eq. (1).
+    Iterable as the six values, in that order.
+
+    Parameters
+    ----------
+    x1, y1, z1 : float, default 0.0
+        Position of O1 along x0, y0, z0 [m].
+    psi1 : float, default 0.0
+        Roll ψ1 about x [rad].
+    theta1 : float, default 0.0
+        Pitch θ1 about y [rad].
+    phi1 : float, default 0.0
+        Yaw φ1 about z [rad].
+
+    Raises
+    ------
+    ValueError
+        If a component is not finite.
     """
 
     __hash__: typing.ClassVar[None] = None
@@ -182,7 +360,23 @@ class RearPose:
 
 class ChainLengths:
     """
-    Link lengths l1..l4 of the chain, section 3 [m].
+    Link lengths l1 … l4 of the chain (section 3, eqs. (2)–(5)).
+
+    Parameters
+    ----------
+    l1 : float
+        O1 to the rear pitch axis; 2·l1 is the rear unit's length [m].
+    l2 : float
+        Rear pitch axis to steer axis [m].
+    l3 : float
+        Steer axis to front pitch axis [m].
+    l4 : float
+        Front pitch axis to O5; 2·l4 is the front unit's length [m].
+
+    Raises
+    ------
+    ValueError
+        If a length is not finite and positive.
     """
 
     __hash__: typing.ClassVar[None] = None
@@ -229,7 +423,25 @@ class ChainLengths:
 
 class JointAngles:
     """
-    The four joint angles (theta_r, phi, psi, theta_f) [rad].
+    The four joint angles (theta_r, phi, psi, theta_f) of the chain (section 3).
+
+    No joint range applies here: a Mechanism checks the ranges.
+
+    Parameters
+    ----------
+    theta_r : float, default 0.0
+        θr, rear pitch about y [rad]; > 0 turns the front down.
+    phi : float, default 0.0
+        φ, steer about z [rad]; > 0 turns the front unit left.
+    psi : float, default 0.0
+        ψ, passive roll about x [rad].
+    theta_f : float, default 0.0
+        θf, front pitch about y [rad].
+
+    Raises
+    ------
+    ValueError
+        If an angle is not finite.
     """
 
     __hash__: typing.ClassVar[None] = None
@@ -276,14 +488,39 @@ class JointAngles:
 
 class CylinderSpec:
     """
-    A cylinder type: pin-to-pin length from retracted_length to retracted_length + stroke [m] (section 5: mounting distance 150 mm, stroke 53 mm), and optionally the bore and rod diameters [m] (not in the paper; both or neither, rod < bore), which the oil volumes and pressure torques need.
+    A cylinder type: its pin-to-pin length range and, optionally, its diameters.
+
+    The pin-to-pin length runs from retracted_length to retracted_length + stroke (section 5: mounting distance
+    150 mm, stroke 53 mm; CylinderSpec.paper()). The bore and rod diameters are not in the paper; the oil volumes
+    and pressure torques need them (docs/modes.md).
+
+    Parameters
+    ----------
+    retracted_length : float
+        Pin-to-pin length fully retracted, the mounting distance [m]; positive.
+    stroke : float
+        Extension from retracted to extended [m]; positive.
+    bore_diameter : float or None, optional
+        Piston (bore) diameter D [m], or None.
+    rod_diameter : float or None, optional
+        Piston rod diameter d < D [m], or None.
+
+    Raises
+    ------
+    ValueError
+        If a length or diameter is not finite and positive, only one diameter is given, or rod ≥ bore.
     """
 
     __hash__: typing.ClassVar[None] = None
     @staticmethod
     def paper() -> CylinderSpec:
         """
-        The paper's type: 0.150 m retracted, 0.053 m stroke, no diameters.
+        The paper's cylinder type (section 5).
+
+        Returns
+        -------
+        CylinderSpec
+            0.150 m retracted, 0.053 m stroke, no diameters.
         """
     def __eq__(self, arg0: CylinderSpec) -> bool: ...
     def __getstate__(self) -> tuple[float, float, float | None, float | None]: ...
@@ -299,11 +536,26 @@ class CylinderSpec:
     def __setstate__(self, arg0: tuple) -> None: ...
     def contains(self, length: typing.SupportsFloat | typing.SupportsIndex) -> bool:
         """
-        min_length ≤ length ≤ max_length.
+        Whether a pin-to-pin length lies within the stroke: min_length ≤ length ≤ max_length.
+
+        Parameters
+        ----------
+        length : float
+            A pin-to-pin length [m].
+
+        Returns
+        -------
+        bool
+            True if min_length ≤ length ≤ max_length.
         """
     def has_areas(self) -> bool:
         """
-        True if bore_diameter and rod_diameter are given.
+        Whether the type has its diameters, which piston_area and annulus_area need.
+
+        Returns
+        -------
+        bool
+            True if bore_diameter and rod_diameter are given.
         """
     @property
     def annulus_area(self) -> float:
@@ -356,7 +608,19 @@ class CylinderSpec:
 
 class CylinderLinkage:
     """
-    A cylinder pinned across one revolute joint: l(θ)² = k0 + kc·cos θ + ks·sin θ [m², rad], the common form of eqs. (11), (12), (22), (25). Methods take scalars or float arrays of any shape, elementwise.
+    A cylinder pinned across one revolute joint: l(θ)² = k0 + kc·cos θ + ks·sin θ.
+
+    The common form of eqs. (11), (12), (22) and (25). The methods taking θ or a length take scalars or
+    float arrays of any shape and work elementwise; an error names the element (theta[3]).
+
+    Parameters
+    ----------
+    k0 : float
+        Constant term [m²].
+    kc : float
+        cos θ coefficient [m²].
+    ks : float
+        sin θ coefficient [m²].
     """
 
     __hash__: typing.ClassVar[None] = None
@@ -366,7 +630,19 @@ class CylinderLinkage:
         moving_pin: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"],
     ) -> CylinderLinkage:
         """
-        From planar pin positions (2,) [m] about the joint axis at the origin; `moving_pin` is at θ = 0 and turns counter-clockwise by θ.
+        The linkage of two pins in the plane of the joint, the joint axis at the origin.
+
+        Parameters
+        ----------
+        fixed_pin : array_like of float, shape (2,)
+            The pin on the body that does not turn [m].
+        moving_pin : array_like of float, shape (2,)
+            The pin on the turning body at θ = 0 [m]; it turns counter-clockwise by θ.
+
+        Returns
+        -------
+        CylinderLinkage
+            The linkage with l(θ) the distance between the pins.
         """
     def __eq__(self, arg0: CylinderLinkage) -> bool: ...
     def __getstate__(self) -> tuple[float, float, float]: ...
@@ -381,47 +657,127 @@ class CylinderLinkage:
     def __setstate__(self, arg0: tuple) -> None: ...
     def angle(self, length: typing.Any) -> typing.Any:
         """
-        Closed-form inverse on the neutral branch [rad], elementwise over length [m] of any shape; ValueError outside [min_length(), max_length()].
+        The joint angle of a length: the closed-form inverse of l(θ) on the neutral branch, elementwise.
+
+        Parameters
+        ----------
+        length : array_like of float, any shape
+            Pin-to-pin length l [m].
+
+        Returns
+        -------
+        numpy.ndarray of float64, shape of `length`, or numpy.float64 for a scalar
+            θ on the neutral branch() [rad].
+
+        Raises
+        ------
+        ValueError
+            If a length lies outside [min_length(), max_length()]; the message names the element.
         """
     def branch(self) -> tuple[float, float]:
         """
-        The neutral branch (lo, hi) between the dead centres; lo < 0 < hi, hi − lo = π [rad].
+        The neutral branch: the interval between the dead centres that holds θ = 0, on which l(θ) is monotone.
+
+        Returns
+        -------
+        tuple of (float, float)
+            (lo, hi) [rad], lo < 0 < hi, hi − lo = π.
         """
     def direction(self) -> int:
         """
-        +1 if l grows with θ through 0, else −1.
+        Whether l grows or shrinks with θ through 0.
+
+        Returns
+        -------
+        int
+            +1 if l grows with θ through 0, else −1.
         """
     def length(self, theta: typing.Any) -> typing.Any:
         """
-        Pin-to-pin length l(θ) [m], elementwise over theta [rad] of any shape.
+        Pin-to-pin length l(θ), elementwise.
+
+        Parameters
+        ----------
+        theta : array_like of float, any shape
+            Joint angle θ [rad].
+
+        Returns
+        -------
+        numpy.ndarray of float64, shape of `theta`, or numpy.float64 for a scalar
+            l(θ) [m].
         """
     def length_squared(self, theta: typing.Any) -> typing.Any:
         """
-        l(θ)² = k0 + kc cos θ + ks sin θ [m²], elementwise over theta [rad] of any shape.
+        Squared length l(θ)² = k0 + kc cos θ + ks sin θ, elementwise.
+
+        Parameters
+        ----------
+        theta : array_like of float, any shape
+            Joint angle θ [rad].
+
+        Returns
+        -------
+        numpy.ndarray of float64, shape of `theta`, or numpy.float64 for a scalar
+            l(θ)² [m²].
         """
     def max_length(self) -> float:
         """
-        √(k0 + R), at the max-length dead centre [m].
+        The greatest length √(k0 + R), R = √(kc² + ks²), at the max-length dead centre.
+
+        Returns
+        -------
+        float
+            √(k0 + R) [m].
         """
     def max_length_angle(self) -> float:
         """
-        Dead centre of greatest length [rad].
+        The dead centre of greatest length (dl/dθ = 0).
+
+        Returns
+        -------
+        float
+            Its angle [rad].
         """
     def min_length(self) -> float:
         """
-        √(k0 − R), at the min-length dead centre [m].
+        The least length √(k0 − R), R = √(kc² + ks²), at the min-length dead centre.
+
+        Returns
+        -------
+        float
+            √(k0 − R) [m].
         """
     def min_length_angle(self) -> float:
         """
-        Dead centre of least length [rad].
+        The dead centre of least length (dl/dθ = 0).
+
+        Returns
+        -------
+        float
+            Its angle [rad].
         """
     def moment_arm(self, theta: typing.Any) -> typing.Any:
         """
-        dl/dθ = (ks cos θ − kc sin θ) / (2 l) [m/rad], elementwise over theta [rad] of any shape.
+        Moment arm dl/dθ = (ks cos θ − kc sin θ) / (2 l), elementwise.
+
+        Parameters
+        ----------
+        theta : array_like of float, any shape
+            Joint angle θ [rad].
+
+        Returns
+        -------
+        numpy.ndarray of float64, shape of `theta`, or numpy.float64 for a scalar
+            dl/dθ [m/rad].
         """
     def neutral_length(self) -> float:
         """
-        l(0) [m].
+        The length at the neutral position, l(0).
+
+        Returns
+        -------
+        float
+            l(0) [m].
         """
     @property
     def k0(self) -> float:
@@ -441,7 +797,26 @@ class CylinderLinkage:
 
 class SteerGeometry:
     """
-    Steer trapezoid of Fig. 4(b), eqs. (7)–(13) [m]: A, B on one body, C, D on the other, which turns by φ about the steer axis G.
+    Steer trapezoid of Fig. 4(b), eqs. (7)–(13).
+
+    The pins A, B are on one body, C, D on the other, which turns by φ about the steer axis G. Cylinder BC is
+    the right one (y < 0), AD the left one (y > 0).
+
+    Parameters
+    ----------
+    ab : float
+        l_AB, between the pins A and B [m].
+    cd : float
+        l_CD, between the pins C and D [m].
+    ge : float
+        l_GE, steer axis G to the line CD [m].
+    gf : float
+        l_GF, steer axis G to the line AB [m].
+
+    Raises
+    ------
+    ValueError
+        If a length is not finite and positive.
     """
 
     __hash__: typing.ClassVar[None] = None
@@ -459,11 +834,21 @@ class SteerGeometry:
     def __setstate__(self, arg0: tuple) -> None: ...
     def left_linkage(self) -> CylinderLinkage:
         """
-        Cylinder AD (left, y > 0), eq. (12) corrected (errata E1).
+        The linkage of cylinder AD (left, y > 0), eq. (12) corrected (docs/errata.md, E1).
+
+        Returns
+        -------
+        CylinderLinkage
+            l_AD'(φ).
         """
     def right_linkage(self) -> CylinderLinkage:
         """
-        Cylinder BC (right, y < 0), eq. (11).
+        The linkage of cylinder BC (right, y < 0), eq. (11).
+
+        Returns
+        -------
+        CylinderLinkage
+            l_BC'(φ).
         """
     @property
     def ab(self) -> float:
@@ -496,7 +881,25 @@ class SteerGeometry:
 
 class RearPitchGeometry:
     """
-    Rear pitch mechanism of Fig. 6, eqs. (18)–(22) [m]; pitch axis at B, moving pin F, fixed pin E.
+    Rear pitch mechanism of Fig. 6, eqs. (18)–(22): pitch axis at B, moving pin F, fixed pin E.
+
+    Parameters
+    ----------
+    ab : float
+        l_AB, A to the pitch axis B along AC [m].
+    af : float
+        l_AF, line AC to the moving pin F [m].
+    bc : float
+        l_BC, B to C along AC [m].
+    cd : float
+        l_CD, line AC to D [m].
+    de : float
+        l_DE, D to the fixed pin E [m].
+
+    Raises
+    ------
+    ValueError
+        If a length is not finite and positive.
     """
 
     __hash__: typing.ClassVar[None] = None
@@ -515,7 +918,12 @@ class RearPitchGeometry:
     def __setstate__(self, arg0: tuple) -> None: ...
     def linkage(self) -> CylinderLinkage:
         """
-        Cylinder EF, eq. (22).
+        The linkage of the rear pitch cylinder EF, eq. (22).
+
+        Returns
+        -------
+        CylinderLinkage
+            l_EF'(θr).
         """
     @property
     def ab(self) -> float:
@@ -555,7 +963,21 @@ class RearPitchGeometry:
 
 class FrontPitchGeometry:
     """
-    Front pitch mechanism of Fig. 7, eqs. (25)–(26) [m]; pitch axis at A, moving pin D, fixed pin C.
+    Front pitch mechanism of Fig. 7, eqs. (25)–(26): pitch axis at A, moving pin D, fixed pin C.
+
+    Parameters
+    ----------
+    ab : float
+        l_AB, pitch axis A to B [m].
+    bc : float
+        l_BC, B to the fixed pin C [m].
+    ad : float
+        l_AD, pitch axis A to the moving pin D [m].
+
+    Raises
+    ------
+    ValueError
+        If a length is not finite and positive.
     """
 
     __hash__: typing.ClassVar[None] = None
@@ -572,7 +994,12 @@ class FrontPitchGeometry:
     def __setstate__(self, arg0: tuple) -> None: ...
     def linkage(self) -> CylinderLinkage:
         """
-        Cylinder CD, eq. (25).
+        The linkage of the front pitch cylinder CD, eq. (25).
+
+        Returns
+        -------
+        CylinderLinkage
+            l_C'D(θf).
         """
     @property
     def ab(self) -> float:
@@ -677,7 +1104,19 @@ class LimitKind:
 
 class RangeLimit:
     """
-    The cylinder and the kind of limit that end a joint range.
+    The cylinder and the kind of limit that end a joint range (section 5).
+
+    Parameters
+    ----------
+    cylinder : Cylinder
+        The Cylinder that ends the range.
+    kind : LimitKind
+        A stroke end or a dead centre.
+
+    Raises
+    ------
+    ValueError
+        If `cylinder` or `kind` is an integer outside the enumerators.
     """
 
     __hash__: typing.ClassVar[None] = None
@@ -698,7 +1137,9 @@ class RangeLimit:
 
 class JointRange:
     """
-    A joint range [lo, hi] ∋ 0 [rad] and what limits each end; indexable as (lo, hi).
+    A joint range [lo, hi] ∋ 0 [rad] and what limits each end (section 5).
+
+    Indexable and iterable as (lo, hi). Mechanism.joint_ranges() makes them.
     """
 
     __hash__: typing.ClassVar[None] = None
@@ -710,7 +1151,17 @@ class JointRange:
     def __repr__(self) -> str: ...
     def contains(self, angle: typing.SupportsFloat | typing.SupportsIndex) -> bool:
         """
-        lo ≤ angle ≤ hi.
+        Whether an angle lies in the range.
+
+        Parameters
+        ----------
+        angle : float
+            A joint angle [rad].
+
+        Returns
+        -------
+        bool
+            True if lo ≤ angle ≤ hi.
         """
     @property
     def hi(self) -> float:
@@ -736,6 +1187,8 @@ class JointRange:
 class JointRanges:
     """
     Ranges of the steer φ, rear pitch θr and front pitch θf (section 5).
+
+    Mechanism.joint_ranges() makes them; the roll ψ has RollLimits instead.
     """
     def __repr__(self) -> str: ...
     @property
@@ -756,7 +1209,19 @@ class JointRanges:
 
 class RollLimits:
     """
-    Stops of the passive roll ψ [rad], lo ≤ 0 ≤ hi; indexable as (lo, hi).
+    Stops of the passive roll ψ, lo ≤ 0 ≤ hi; indexable and iterable as (lo, hi).
+
+    Parameters
+    ----------
+    lo : float
+        Lower roll stop [rad], ≤ 0.
+    hi : float
+        Upper roll stop [rad], ≥ 0.
+
+    Raises
+    ------
+    ValueError
+        If a stop is not finite, lo > 0 or hi < 0.
     """
 
     __hash__: typing.ClassVar[None] = None
@@ -784,14 +1249,48 @@ class RollLimits:
 
 class Mechanism:
     """
-    The articulated steering mechanism: chain (section 3), steer and pitch cylinder linkages (section 4), one cylinder type for all five cylinders, and roll stops. The neutral position must lie inside every stroke. Fields return copies; assign a whole new value (m.steer = SteerGeometry(...)) or use replace() to change one. Threads: one Mechanism may serve calls from any number of threads at once (the batch calls release the GIL; results are those of serial calls, bit for bit), but do not assign a field while another thread is calling it: share a replace()d copy instead (docs/threads.md).
+    The articulated steering mechanism: chain, cylinder linkages, cylinder type and roll stops.
+
+    The chain is that of section 3, the steer and pitch cylinder linkages those of section 4; one cylinder type
+    serves all five cylinders. The neutral position must lie inside every stroke. Fields return copies; assign a
+    whole new value (m.steer = SteerGeometry(...)) or use replace() to change one. Mechanism.reference() is the
+    reference design (docs/reference-design.md).
+
+    Threads: one Mechanism may serve calls from any number of threads at once (the batch calls release the GIL;
+    results are those of serial calls, bit for bit), but do not assign a field while another thread is calling
+    it: share a replace()d copy instead (docs/threads.md).
+
+    Parameters
+    ----------
+    chain : ChainLengths
+        The link lengths l1 … l4 (section 3).
+    steer : SteerGeometry
+        The steer trapezoid (Fig. 4(b)).
+    rear_pitch : RearPitchGeometry
+        The rear pitch mechanism (Fig. 6).
+    front_pitch : FrontPitchGeometry
+        The front pitch mechanism (Fig. 7).
+    cylinder : CylinderSpec
+        The cylinder type of all five cylinders.
+    roll_limits : RollLimits or sequence of 2 float
+        The roll stops (lo, hi) [rad].
+
+    Raises
+    ------
+    ValueError
+        If the neutral position lies outside a stroke, or `roll_limits` is not (lo, hi) with lo ≤ 0 ≤ hi.
     """
 
     __hash__: typing.ClassVar[None] = None
     @staticmethod
     def reference() -> Mechanism:
         """
-        The reference design (docs/reference-design.md), which reproduces the paper's ranges.
+        The reference design (docs/reference-design.md), which reproduces the paper's ranges (section 5).
+
+        Returns
+        -------
+        Mechanism
+            A new Mechanism of the reference design.
         """
     def __eq__(self, arg0: Mechanism) -> bool: ...
     def __getstate__(
@@ -820,13 +1319,68 @@ class Mechanism:
         check_limits: bool = True,
     ) -> typing.Any:
         """
-        Paths of both units for a steering profile (planar kinematic model, no track slip; not in the paper, docs/vehicle.md): O1 moves at `speed` along the rear heading chi, chi' = (v sin phi - b phi') / (a cos phi + b), O5 = O1 + a e(chi) + b e(chi + phi), a = l1 + l2, b = l3 + l4. t: (n,) strictly increasing times [s], n >= 2. phi: (n,) steer angles [rad], or a callable called once with the array t (returning (n,) or a scalar); linear between samples. speed: scalar or (n,) [m/s], linear between samples. start: PlanarPose or (x, y, heading) of O1 [m, m, rad]. substeps: RK4 steps per interval, 1..10000. check_limits: ValueError for phi outside the steer range. Returns a VehiclePath(t, phi, rear (n, 3), front (n, 3), offtracking (n,)): rows (x, y, heading) of O1 and O5, and the signed distance of O1 from the path O5 has traced [m], positive to the right of it, NaN where O1 has no foot on it yet.
+        Paths of both units for a steering profile (planar kinematic model, no track slip).
+
+        O1 moves at `speed` along the rear heading χ, χ' = (v sin φ − b φ') / (a cos φ + b),
+        O5 = O1 + a e(χ) + b e(χ + φ), a = l1 + l2, b = l3 + l4. Not in the paper; docs/vehicle.md.
+
+        Parameters
+        ----------
+        t : array_like of float, shape (n,)
+            Strictly increasing times [s], n ≥ 2.
+        phi : array_like of float, shape (n,), or callable
+            Steer angles [rad], or a callable called once with the array t (returning (n,) or a scalar); linear
+            between samples.
+        speed : float or array_like of float, shape (n,), default 1.0
+            The speed of O1 [m/s], linear between samples.
+        start : PlanarPose or sequence of 3 float, default PlanarPose()
+            (x, y, heading) of O1 at t[0] [m, m, rad].
+        substeps : int, default 10
+            RK4 steps per interval, 1 … 10000.
+        check_limits : bool, default True
+            If True, phi outside the steer range raises ValueError.
+
+        Returns
+        -------
+        VehiclePath
+            (t, phi, rear (n, 3), front (n, 3), offtracking (n,)): rows (x, y, heading) of O1 and O5 [m, m, rad],
+            and the signed distance of O1 from the path O5 has traced [m], positive to the right of it, NaN where O1
+            has no foot on it yet.
+
+        Raises
+        ------
+        ValueError
+            With check_limits, for phi outside the steer range; for arrays of the wrong shape, times not strictly
+            increasing, non-finite values, or substeps outside 1 … 10000.
+        TypeError
+            For substeps not an integer.
         """
     def cylinder_lengths(
         self, theta_r: typing.Any, phi: typing.Any, theta_f: typing.Any, check_limits: bool = True
     ) -> typing.Any:
         """
-        Pin-to-pin cylinder lengths [m] at (θr, φ, θf), broadcast together: a CylinderLengths with steer_right (BC, eq. (11)), steer_left (AD, eq. (12) corrected), rear_pitch (EF, eq. (22)) and front_pitch (CD, eq. (25)), each float64 of the broadcast shape. check_limits as for forward().
+        Pin-to-pin cylinder lengths at (θr, φ, θf).
+
+        Parameters
+        ----------
+        theta_r, phi, theta_f : array_like of float, broadcast together
+            Rear pitch θr, steer φ and front pitch θf [rad], scalars or arrays that broadcast together (integer and
+            float dtypes are promoted to float64).
+        check_limits : bool, default True
+            As for forward(): if True, an angle outside its joint range raises ValueError.
+
+        Returns
+        -------
+        CylinderLengths
+            steer_right (BC, eq. (11)), steer_left (AD, eq. (12) corrected, docs/errata.md), rear_pitch (EF,
+            eq. (22)) and front_pitch (CD, eq. (25)) [m], each float64 of the broadcast shape (a NumPy scalar for
+            scalar angles).
+
+        Raises
+        ------
+        ValueError
+            With check_limits, for an angle outside its joint range; for a non-finite value or shapes that do not
+            broadcast. A batch names the element (phi[17]).
         """
     def forward(
         self,
@@ -841,7 +1395,40 @@ class Mechanism:
         threads: typing.Any = None,
     ) -> typing.Any:
         """
-        ⁰T₅, eq. (6): float64 array (..., 4, 4). theta_r, phi, psi, theta_f: joint angles [rad], scalars or arrays that broadcast together (integer and float dtypes are promoted to float64). check_limits: if True (default), ValueError for an angle outside its joint range or the roll limits; if False, the chain is evaluated at any finite angle. rear_pose: (..., 6) as (x1, y1, z1, psi1, theta1, phi1) [m, rad] or a RearPose, zeros if None. out: None (a new array) or an existing C-contiguous, writeable float64 numpy.ndarray of exactly the result shape, which is filled and returned (it may be one of the inputs); anything else raises TypeError (not an ndarray, not float64) or ValueError (shape, layout). threads: None (every hardware thread for batches of 32768 configurations or more, one below) or a count; the result is the same bit for bit whatever the count.
+        ⁰T₅, eq. (6): the front unit in the world, for every broadcast configuration.
+
+        Parameters
+        ----------
+        theta_r, phi, psi, theta_f : array_like of float, broadcast together
+            Joint angles θr, φ, ψ, θf [rad]: scalars or arrays that broadcast together by NumPy's rules (integer and
+            float dtypes are promoted to float64).
+        rear_pose : array_like of float, shape (..., 6), or RearPose, optional
+            The rear unit's pose (x1, y1, z1, psi1, theta1, phi1) [m, m, m, rad, rad, rad] of eq. (1), broadcast with
+            the angles; zeros if None.
+        check_limits : bool, default True
+            If True, an angle outside its joint range or the roll limits raises ValueError; if False, the chain is
+            evaluated at any finite angle.
+        out : numpy.ndarray of float64, optional
+            None (a new array), or an existing C-contiguous, writeable float64 numpy.ndarray of exactly the result
+            shape, which is filled and returned (it may be one of the inputs).
+        threads : int, optional
+            None (every hardware thread for batches of 32768 configurations or more, one below) or a count from 1 to
+            1024; the result is the same bit for bit whatever the count (docs/threads.md).
+
+        Returns
+        -------
+        numpy.ndarray of float64, shape (..., 4, 4)
+            ⁰T₅ for each configuration (... is the broadcast shape); `out` if given.
+
+        Raises
+        ------
+        ValueError
+            With check_limits, for an angle outside its joint range or the roll limits; for a non-finite value or
+            shapes that do not broadcast. A batch names the element (phi[17]). For `threads` outside 1 … 1024.
+            Also for `out` of the wrong shape or layout (not C-contiguous, read-only, not aligned).
+        TypeError
+            For an input of bool, complex, object or string dtype; for `out` not an ndarray or not float64; for
+            `threads` not None or an integer.
         """
     def frames(
         self,
@@ -853,7 +1440,32 @@ class Mechanism:
         check_limits: bool = True,
     ) -> numpy.typing.NDArray[numpy.float64]:
         """
-        ⁰T₁ … ⁰T₅, eq. (6): float64 array (..., 5, 4, 4). theta_r, phi, psi, theta_f: joint angles [rad], scalars or arrays that broadcast together (integer and float dtypes are promoted to float64). check_limits: if True (default), ValueError for an angle outside its joint range or the roll limits; if False, the chain is evaluated at any finite angle.
+        ⁰T₁ … ⁰T₅, eq. (6): every frame of the chain, for every broadcast configuration.
+
+        Parameters
+        ----------
+        theta_r, phi, psi, theta_f : array_like of float, broadcast together
+            Joint angles θr, φ, ψ, θf [rad]: scalars or arrays that broadcast together by NumPy's rules (integer and
+            float dtypes are promoted to float64).
+        rear_pose : array_like of float, shape (..., 6), or RearPose, optional
+            The rear unit's pose (x1, y1, z1, psi1, theta1, phi1) [m, m, m, rad, rad, rad] of eq. (1), broadcast with
+            the angles; zeros if None.
+        check_limits : bool, default True
+            If True, an angle outside its joint range or the roll limits raises ValueError; if False, the chain is
+            evaluated at any finite angle.
+
+        Returns
+        -------
+        numpy.ndarray of float64, shape (..., 5, 4, 4)
+            ⁰T₁, ⁰T₂, ⁰T₃, ⁰T₄, ⁰T₅ for each configuration (... is the broadcast shape).
+
+        Raises
+        ------
+        ValueError
+            With check_limits, for an angle outside its joint range or the roll limits; for a non-finite value or
+            shapes that do not broadcast. A batch names the element (phi[17]).
+        TypeError
+            For an input of bool, complex, object or string dtype.
         """
     def front_center(
         self,
@@ -867,7 +1479,37 @@ class Mechanism:
         threads: typing.Any = None,
     ) -> typing.Any:
         """
-        O5, the front unit's centre, in the rear frame 1: float64 array (..., 3) [m]. theta_r, phi, psi, theta_f: joint angles [rad], scalars or arrays that broadcast together (integer and float dtypes are promoted to float64). check_limits: if True (default), ValueError for an angle outside its joint range or the roll limits; if False, the chain is evaluated at any finite angle. out: None (a new array) or an existing C-contiguous, writeable float64 numpy.ndarray of exactly the result shape, which is filled and returned (it may be one of the inputs); anything else raises TypeError (not an ndarray, not float64) or ValueError (shape, layout). threads: None (every hardware thread for batches of 32768 configurations or more, one below) or a count; the result is the same bit for bit whatever the count.
+        O5, the front unit's centre, in the rear frame 1 (eqs. (2)–(5)).
+
+        Parameters
+        ----------
+        theta_r, phi, psi, theta_f : array_like of float, broadcast together
+            Joint angles θr, φ, ψ, θf [rad]: scalars or arrays that broadcast together by NumPy's rules (integer and
+            float dtypes are promoted to float64).
+        check_limits : bool, default True
+            If True, an angle outside its joint range or the roll limits raises ValueError; if False, the chain is
+            evaluated at any finite angle.
+        out : numpy.ndarray of float64, optional
+            None (a new array), or an existing C-contiguous, writeable float64 numpy.ndarray of exactly the result
+            shape, which is filled and returned (it may be one of the inputs).
+        threads : int, optional
+            None (every hardware thread for batches of 32768 configurations or more, one below) or a count from 1 to
+            1024; the result is the same bit for bit whatever the count (docs/threads.md).
+
+        Returns
+        -------
+        numpy.ndarray of float64, shape (..., 3)
+            O5 [m] for each configuration (... is the broadcast shape); `out` if given.
+
+        Raises
+        ------
+        ValueError
+            With check_limits, for an angle outside its joint range or the roll limits; for a non-finite value or
+            shapes that do not broadcast. A batch names the element (phi[17]). For `threads` outside 1 … 1024.
+            Also for `out` of the wrong shape or layout (not C-contiguous, read-only, not aligned).
+        TypeError
+            For an input of bool, complex, object or string dtype; for `out` not an ndarray or not float64; for
+            `threads` not None or an integer.
         """
     def joint_angles(
         self,
@@ -878,19 +1520,68 @@ class Mechanism:
         out_of_stroke: str = "raise",
     ) -> typing.Any:
         """
-        Joint angles from pin-to-pin cylinder lengths [m] (closed-form inverse on the neutral branch, eqs. (11), (12), (22), (25)): an ActuatedAngles(theta_r, phi, theta_f) [rad], each float64 of the shape of its length (the two steer lengths broadcast together), None where no length was given. Both steer lengths may be given; they must describe one φ. A length outside the stroke, or one that maps outside the joint range, raises ValueError, or gives NaN with out_of_stroke='nan'.
+        Joint angles from pin-to-pin cylinder lengths: the closed-form inverse on the neutral branch.
+
+        The inverse of eqs. (11), (12), (22), (25). Both steer lengths may be given; they must describe one φ.
+
+        Parameters
+        ----------
+        steer_right, steer_left : array_like of float, optional
+            Lengths of the steer cylinders BC and AD [m]; broadcast together when both are given.
+        rear_pitch : array_like of float, optional
+            Length of the rear pitch cylinders EF [m], any shape.
+        front_pitch : array_like of float, optional
+            Length of the front pitch cylinder CD [m], any shape.
+        out_of_stroke : {'raise', 'nan'}, default 'raise'
+            What a length outside the stroke, or one that maps outside the joint range, gets: ValueError, or NaN.
+
+        Returns
+        -------
+        ActuatedAngles
+            (theta_r, phi, theta_f) [rad], each float64 of the shape of its length (the two steer lengths broadcast
+            together), None where no length was given.
+
+        Raises
+        ------
+        ValueError
+            With out_of_stroke='raise', for a length outside the stroke or one that maps outside the joint range;
+            for steer lengths that describe two φ; for `out_of_stroke` not 'raise' or 'nan'.
         """
     def joint_ranges(self) -> JointRanges:
         """
-        Ranges of φ, θr, θf: the interval around 0 in which every cylinder of the joint is within its stroke and its relation monotone, with what limits each end (section 5).
+        Ranges of φ, θr, θf (section 5).
+
+        Each is the interval around 0 in which every cylinder of the joint is within its stroke and its relation
+        monotone, with what limits each end.
+
+        Returns
+        -------
+        JointRanges
+            The steer, rear_pitch and front_pitch JointRange.
         """
     def linkage(self, cylinder: Cylinder) -> CylinderLinkage:
         """
-        The CylinderLinkage of one cylinder.
+        The CylinderLinkage of one cylinder (eqs. (11), (12), (22), (25)).
+
+        Parameters
+        ----------
+        cylinder : Cylinder
+            The cylinder.
+
+        Returns
+        -------
+        CylinderLinkage
+            Its length l(θ) as a function of its joint's angle.
         """
     def min_turning_radius(self) -> typing.Any:
         """
-        The tightest turns, at the ends of the steer range: a MinTurningRadius(phi_left, left, phi_right, right), phi_left = steer range hi and phi_right = lo [rad], left and right TurningRadius [m] (see turning_radius).
+        The tightest turns, at the ends of the steer range (docs/vehicle.md).
+
+        Returns
+        -------
+        MinTurningRadius
+            (phi_left, left, phi_right, right): phi_left = steer range hi and phi_right = lo [rad], left and right
+            their TurningRadius [m] (see turning_radius).
         """
     def nose_rise(
         self,
@@ -902,7 +1593,32 @@ class Mechanism:
         psi: typing.SupportsFloat | typing.SupportsIndex = 0.0,
     ) -> typing.Any:
         """
-        The front unit's nose as the front pitch cylinder strokes (active control mode, section 2; docs/vehicle.md): a NoseRise(front_pitch (samples,) cylinder lengths [m] increasing across the range of theta_f, theta_f (samples,) [rad] (inverse of eq. (25)), nose (samples, 3) the point in the rear frame [m] (nose[:, 2] its height), dz_dl (samples,) d(height)/d(length) [m/m]). nose: a point (3,) of the front unit in frame 5 [m], default (l4, 0, 0), the front end of its centre line. theta_r, phi, psi: the other joints, held [rad]. With the library's conventions dz_dl > 0: retracting the cylinder lowers the nose (docs/errata.md).
+        The front unit's nose as the front pitch cylinder strokes (active control mode, section 2; docs/vehicle.md).
+
+        With the library's conventions dz_dl > 0: retracting the cylinder lowers the nose (docs/errata.md).
+
+        Parameters
+        ----------
+        samples : int, default 101
+            Cylinder lengths sampled across the range of theta_f, 2 … 1000000.
+        nose : array_like of float, shape (3,), optional
+            A point of the front unit in frame 5 [m]; default (l4, 0, 0), the front end of its centre line.
+        theta_r, phi, psi : float, default 0.0
+            The other joints, held [rad].
+
+        Returns
+        -------
+        NoseRise
+            (front_pitch, theta_f, nose, dz_dl): front_pitch (samples,) cylinder lengths [m] increasing across the
+            range of theta_f, theta_f (samples,) [rad] (inverse of eq. (25)), nose (samples, 3) the point in the rear
+            frame [m] (nose[:, 2] its height), dz_dl (samples,) d(height)/d(length) [m/m].
+
+        Raises
+        ------
+        ValueError
+            For samples outside 2 … 1000000, `nose` not of shape (3,), or held joints outside their ranges.
+        TypeError
+            For samples not an integer.
         """
     def orientation_ik(
         self,
@@ -917,7 +1633,47 @@ class Mechanism:
         tolerance: typing.SupportsFloat | typing.SupportsIndex = 1e-09,
     ) -> typing.Any:
         """
-        Orientation IK: joints with 1R5 = Ry(theta_r) Rz(phi) Rx(psi) Ry(theta_f) (eqs. (2)-(5)) equal to the target, within the joint ranges. Not in the paper; docs/inverse-kinematics.md. R: rotation matrices (..., 3, 3) of the front unit relative to the rear (finite, max |R^T R - I| <= 1e-6, det > 0), or yaw, pitch, roll [rad] (Rz Ry Rx as in eq. (1); missing ones are 0), broadcast together. policy: a PitchPolicy or its name; default 'max_margin' (or 'fixed_rear' when theta_r [rad] is given, which broadcasts with the targets). unreachable: 'raise' (UnreachableError, whose .nearest is the nearest reachable solution) or 'nearest' (return it, reachable False). tolerance: the largest residual [rad] that counts as reached. Returns an IKSolution(joints, lengths, stroke_margin, residual, reachable) of arrays of the broadcast shape (NumPy scalars for one target): joints an IKJoints(theta_r, phi, psi, theta_f) [rad] within the joint ranges and roll limits (so m.forward(*sol.joints) evaluates them), lengths the pin-to-pin CylinderLengths [m] (eqs. (11), (12), (22), (25)), stroke_margin per cylinder min(l - l_min, l_max - l) [m], residual the distance from the target, reachable (bool) residual <= tolerance. residual: the rotation angle between 1R5(joints) and the target [rad].
+        Orientation IK: joints with ¹R₅ = Ry(theta_r) Rz(phi) Rx(psi) Ry(theta_f) equal to the target.
+
+        The rotation of eqs. (2)–(5), within the joint ranges. Give either R or yaw/pitch/roll. Not in the paper;
+        docs/inverse-kinematics.md.
+
+        Parameters
+        ----------
+        R : array_like of float, shape (..., 3, 3), optional
+            Rotation matrices of the front unit relative to the rear: finite, max abs(RᵀR − I) ≤ 1e-6, det > 0.
+        yaw, pitch, roll : array_like of float, optional
+            The target as angles [rad] (Rz Ry Rx as in eq. (1); missing ones are 0), broadcast together.
+        policy : PitchPolicy or str, optional
+            A PitchPolicy or its name; default 'max_margin' (or 'fixed_rear' when theta_r is given).
+        theta_r : array_like of float, optional
+            The rear pitch [rad] of policy 'fixed_rear', which broadcasts with the targets.
+        unreachable : {'raise', 'nearest'}, default 'raise'
+            'raise' (UnreachableError, whose .nearest is the nearest reachable solution) or 'nearest' (return it,
+            reachable False).
+        tolerance : float, default 1e-9
+            The largest residual [rad] that counts as reached.
+
+        Returns
+        -------
+        IKSolution
+            (joints, lengths, stroke_margin, residual, reachable), arrays of the broadcast shape (NumPy scalars for
+            one target): joints an IKJoints(theta_r, phi, psi, theta_f) [rad] within the joint ranges and roll
+            limits (so ``m.forward(*sol.joints)`` evaluates them), lengths the pin-to-pin CylinderLengths [m]
+            (eqs. (11), (12), (22), (25)), stroke_margin per cylinder min(l - l_min, l_max - l) [m], residual the
+            distance from the target, reachable (bool) residual <= tolerance.
+            Here residual is the rotation angle between ¹R₅(joints) and the target [rad].
+
+        Raises
+        ------
+        UnreachableError
+            A ValueError, for a target out of reach with unreachable='raise'.
+        ValueError
+            For R and yaw/pitch/roll both given, R not a rotation or of the wrong shape, a non-finite angle,
+            theta_r without policy 'fixed_rear' (or 'fixed_rear' without theta_r), or an unknown policy or
+            `unreachable`.
+        TypeError
+            For neither R nor yaw/pitch/roll given, or a policy that is neither a PitchPolicy nor a str.
         """
     def point_in_rear(
         self,
@@ -932,7 +1688,39 @@ class Mechanism:
         threads: typing.Any = None,
     ) -> typing.Any:
         """
-        A point of the front unit, point (..., 3) in frame 5 [m] (e.g. its nose), in the rear frame 1: ¹T₅ p, float64 array (..., 3) [m]. theta_r, phi, psi, theta_f: joint angles [rad], scalars or arrays that broadcast together (integer and float dtypes are promoted to float64). check_limits: if True (default), ValueError for an angle outside its joint range or the roll limits; if False, the chain is evaluated at any finite angle. out: None (a new array) or an existing C-contiguous, writeable float64 numpy.ndarray of exactly the result shape, which is filled and returned (it may be one of the inputs); anything else raises TypeError (not an ndarray, not float64) or ValueError (shape, layout). threads: None (every hardware thread for batches of 32768 configurations or more, one below) or a count; the result is the same bit for bit whatever the count.
+        A point of the front unit given in frame 5 (e.g. its nose), in the rear frame 1: ¹T₅ p (eqs. (2)–(5)).
+
+        Parameters
+        ----------
+        point : array_like of float, shape (..., 3)
+            The point p in frame 5 [m], broadcast with the angles.
+        theta_r, phi, psi, theta_f : array_like of float, broadcast together
+            Joint angles θr, φ, ψ, θf [rad]: scalars or arrays that broadcast together by NumPy's rules (integer and
+            float dtypes are promoted to float64).
+        check_limits : bool, default True
+            If True, an angle outside its joint range or the roll limits raises ValueError; if False, the chain is
+            evaluated at any finite angle.
+        out : numpy.ndarray of float64, optional
+            None (a new array), or an existing C-contiguous, writeable float64 numpy.ndarray of exactly the result
+            shape, which is filled and returned (it may be one of the inputs).
+        threads : int, optional
+            None (every hardware thread for batches of 32768 configurations or more, one below) or a count from 1 to
+            1024; the result is the same bit for bit whatever the count (docs/threads.md).
+
+        Returns
+        -------
+        numpy.ndarray of float64, shape (..., 3)
+            ¹T₅ p [m] for each configuration (... is the broadcast shape); `out` if given.
+
+        Raises
+        ------
+        ValueError
+            With check_limits, for an angle outside its joint range or the roll limits; for a non-finite value or
+            shapes that do not broadcast. A batch names the element (phi[17]). For `threads` outside 1 … 1024.
+            Also for `out` of the wrong shape or layout (not C-contiguous, read-only, not aligned).
+        TypeError
+            For an input of bool, complex, object or string dtype; for `out` not an ndarray or not float64; for
+            `threads` not None or an integer.
         """
     def point_in_world(
         self,
@@ -948,7 +1736,44 @@ class Mechanism:
         threads: typing.Any = None,
     ) -> typing.Any:
         """
-        A point of the front unit, point (..., 3) in frame 5 [m], in the world frame 0: ⁰T₅ p, float64 array (..., 3) [m]. rear_pose: (..., 6), zeros if None. theta_r, phi, psi, theta_f: joint angles [rad], scalars or arrays that broadcast together (integer and float dtypes are promoted to float64). check_limits: if True (default), ValueError for an angle outside its joint range or the roll limits; if False, the chain is evaluated at any finite angle. out: None (a new array) or an existing C-contiguous, writeable float64 numpy.ndarray of exactly the result shape, which is filled and returned (it may be one of the inputs); anything else raises TypeError (not an ndarray, not float64) or ValueError (shape, layout). threads: None (every hardware thread for batches of 32768 configurations or more, one below) or a count; the result is the same bit for bit whatever the count.
+        A point of the front unit given in frame 5, in the world frame 0: ⁰T₅ p (eq. (6)).
+
+        With no rear pose, the world is the rear frame.
+
+        Parameters
+        ----------
+        point : array_like of float, shape (..., 3)
+            The point p in frame 5 [m], broadcast with the angles.
+        theta_r, phi, psi, theta_f : array_like of float, broadcast together
+            Joint angles θr, φ, ψ, θf [rad]: scalars or arrays that broadcast together by NumPy's rules (integer and
+            float dtypes are promoted to float64).
+        rear_pose : array_like of float, shape (..., 6), or RearPose, optional
+            The rear unit's pose (x1, y1, z1, psi1, theta1, phi1) [m, m, m, rad, rad, rad] of eq. (1), broadcast with
+            the angles; zeros if None.
+        check_limits : bool, default True
+            If True, an angle outside its joint range or the roll limits raises ValueError; if False, the chain is
+            evaluated at any finite angle.
+        out : numpy.ndarray of float64, optional
+            None (a new array), or an existing C-contiguous, writeable float64 numpy.ndarray of exactly the result
+            shape, which is filled and returned (it may be one of the inputs).
+        threads : int, optional
+            None (every hardware thread for batches of 32768 configurations or more, one below) or a count from 1 to
+            1024; the result is the same bit for bit whatever the count (docs/threads.md).
+
+        Returns
+        -------
+        numpy.ndarray of float64, shape (..., 3)
+            ⁰T₅ p [m] for each configuration (... is the broadcast shape); `out` if given.
+
+        Raises
+        ------
+        ValueError
+            With check_limits, for an angle outside its joint range or the roll limits; for a non-finite value or
+            shapes that do not broadcast. A batch names the element (phi[17]). For `threads` outside 1 … 1024.
+            Also for `out` of the wrong shape or layout (not C-contiguous, read-only, not aligned).
+        TypeError
+            For an input of bool, complex, object or string dtype; for `out` not an ndarray or not float64; for
+            `threads` not None or an integer.
         """
     def position_ik(
         self,
@@ -958,15 +1783,86 @@ class Mechanism:
         tolerance: typing.SupportsFloat | typing.SupportsIndex = 1e-09,
     ) -> typing.Any:
         """
-        Position IK: joints that put O5 (front_center) at target (..., 3) in the rear frame [m], within the joint ranges; of the one-parameter family of solutions the one nearest the neutral position (smallest theta_r^2 + phi^2 + psi^2 + theta_f^2). Not in the paper; docs/inverse-kinematics.md. unreachable: 'raise' (UnreachableError with .nearest, the least-squares point) or 'nearest'. tolerance: the largest residual [m] that counts as reached. Returns an IKSolution(joints, lengths, stroke_margin, residual, reachable) of arrays of the broadcast shape (NumPy scalars for one target): joints an IKJoints(theta_r, phi, psi, theta_f) [rad] within the joint ranges and roll limits (so m.forward(*sol.joints) evaluates them), lengths the pin-to-pin CylinderLengths [m] (eqs. (11), (12), (22), (25)), stroke_margin per cylinder min(l - l_min, l_max - l) [m], residual the distance from the target, reachable (bool) residual <= tolerance. residual: |O5(joints) - target| [m].
+        Position IK: joints that put O5 (front_center) at a target in the rear frame, within the joint ranges.
+
+        Of the one-parameter family of solutions, the one nearest the neutral position (smallest
+        theta_r² + phi² + psi² + theta_f²). Not in the paper; docs/inverse-kinematics.md.
+
+        Parameters
+        ----------
+        target : array_like of float, shape (..., 3)
+            Targets for O5 in the rear frame 1 [m].
+        unreachable : {'raise', 'nearest'}, default 'raise'
+            'raise' (UnreachableError with .nearest, the least-squares point) or 'nearest' (return it, reachable
+            False).
+        tolerance : float, default 1e-9
+            The largest residual [m] that counts as reached.
+
+        Returns
+        -------
+        IKSolution
+            (joints, lengths, stroke_margin, residual, reachable), arrays of the broadcast shape (NumPy scalars for
+            one target): joints an IKJoints(theta_r, phi, psi, theta_f) [rad] within the joint ranges and roll
+            limits (so ``m.forward(*sol.joints)`` evaluates them), lengths the pin-to-pin CylinderLengths [m]
+            (eqs. (11), (12), (22), (25)), stroke_margin per cylinder min(l - l_min, l_max - l) [m], residual the
+            distance from the target, reachable (bool) residual <= tolerance.
+            Here residual is the distance between O5(joints) and the target [m].
+
+        Raises
+        ------
+        UnreachableError
+            A ValueError, for a target out of reach with unreachable='raise'.
+        ValueError
+            For a target not of shape (..., 3) or not finite (the message names the element), or an unknown
+            `unreachable` or a bad tolerance.
         """
     def replace(self, **kwargs) -> Mechanism:
         """
-        A copy with the given fields (chain=, steer=, rear_pitch=, front_pitch=, cylinder=, roll_limits=) replaced, validated like a new Mechanism.
+        A copy with the given fields replaced, validated like a new Mechanism.
+
+        Parameters
+        ----------
+        \\*\\*kwargs
+            The fields to replace, by name: chain=, steer=, rear_pitch=, front_pitch=, cylinder=, roll_limits=, each
+            of the type of that field (roll_limits also as (lo, hi)).
+
+        Returns
+        -------
+        Mechanism
+            The new Mechanism; this one is unchanged.
+
+        Raises
+        ------
+        TypeError
+            For another keyword, or a value of the wrong type.
+        ValueError
+            If the new design is invalid, as for Mechanism().
         """
     def turning_radius(self, phi: typing.Any, check_limits: bool = True) -> typing.Any:
         """
-        Steady turning radii [m] at steer angle phi [rad] (broadcast): a TurningRadius(rear, front), the signed radii of the paths of O1 and O5, R_rear = (a cos phi + b) / sin phi and R_front = (a + b cos phi) / sin phi with a = l1 + l2 and b = l3 + l4 (planar model, no track slip; not in the paper, docs/vehicle.md). Positive for a left turn (phi > 0), negative for a right turn, inf for phi = 0. check_limits: ValueError for phi outside the steer range (always for |phi| >= pi/2).
+        Steady turning radii at a steer angle: R_rear = (a cos φ + b) / sin φ, R_front = (a + b cos φ) / sin φ.
+
+        The signed radii of the paths of O1 and O5, with a = l1 + l2 and b = l3 + l4 (planar model, no track slip;
+        not in the paper, docs/vehicle.md).
+
+        Parameters
+        ----------
+        phi : array_like of float, any shape
+            The steer angle φ [rad].
+        check_limits : bool, default True
+            If True, phi outside the steer range raises ValueError.
+
+        Returns
+        -------
+        TurningRadius
+            (rear, front) [m], each float64 of the shape of `phi` (NumPy scalars for a scalar): positive for a left
+            turn (phi > 0), negative for a right turn, inf for phi = 0.
+
+        Raises
+        ------
+        ValueError
+            With check_limits, for phi outside the steer range; always for abs(phi) ≥ π/2. A batch names the
+            element (phi[3]).
         """
     def workspace(
         self,
@@ -981,9 +1877,57 @@ class Mechanism:
         joints: bool = True,
         poses: bool = False,
         progress: typing.Any = None,
-    ) -> typing.Any:
+    ) -> Workspace:
         """
-        The workspace of the front unit relative to the rear unit (section 5, Fig. 11) on a grid: an asmkin.Workspace with points (N, 3) float64 [m] (O5 in the rear frame), joints (N, 4) (theta_r, phi, psi, theta_f) [rad] if joints=True, poses (N, 4, 4) ¹T₅ if poses=True, and shape (n_rear, n_steer, n_roll, n_front), the C-order layout of the N points. out: a writeable C-contiguous float64 (N, 3) array for the points. A grid that would not fit in memory raises WorkspaceTooLargeError (a MemoryError) before anything is allocated: use workspace_voxels or workspace_bounds. n_steer, n_rear, n_front, n_roll: samples of φ, θr, θf, ψ (positive integers; one sample is the neutral angle). by: 'cylinder' spreads each cylinder's length evenly across its usable stroke (the steer by the extending cylinder, symmetric in φ); 'angle' spreads each joint angle evenly across its range, ends included. roll: (lo, hi) [rad] within the roll limits, default the roll limits. threads: None for every hardware thread; results are identical bit for bit whatever the count. progress: None (a bar for large grids on a terminal), True, False, or a callable taking the fraction done.
+        The workspace of the front unit relative to the rear unit on a grid (section 5, Fig. 11).
+
+        Every point is stored: a grid that would not fit in memory raises WorkspaceTooLargeError before anything is
+        allocated; use workspace_voxels or workspace_bounds for large grids (docs/workspace.md).
+
+        Parameters
+        ----------
+        n_steer, n_rear, n_front : int
+            Samples of φ, θr, θf: integers from 1 to 2²⁴ = 16777216 (one sample is the neutral angle).
+        n_roll : int, default 1
+            Samples of ψ, likewise.
+        by : {'cylinder', 'angle'}, default 'cylinder'
+            'cylinder' spreads each cylinder's length evenly across its usable stroke (the steer by the extending
+            cylinder, symmetric in φ); 'angle' spreads each joint angle evenly across its range, ends included.
+        roll : sequence of 2 float, optional
+            (lo, hi) [rad] within the roll limits; default the roll limits.
+        threads : int, optional
+            None for every hardware thread, or a count from 1 to 1024; results are identical bit for bit whatever
+            the count (docs/threads.md).
+        out : numpy.ndarray of float64, shape (N, 3), optional
+            A writeable C-contiguous float64 (N, 3) array for the points, N = n_rear·n_steer·n_roll·n_front.
+        joints : bool, default True
+            Whether to return the joint angles of each point.
+        poses : bool, default False
+            Whether to return ¹T₅ of each point.
+        progress : bool or callable, optional
+            None (a bar for large grids on a terminal), True, False, or a callable taking the fraction done (returning
+            False cancels). Ctrl-C cancels too.
+
+        Returns
+        -------
+        asmkin.Workspace
+            points (N, 3) float64 [m] (O5 in the rear frame), joints (N, 4) (theta_r, phi, psi, theta_f) [rad] if
+            joints=True, poses (N, 4, 4) ¹T₅ if poses=True, and shape (n_rear, n_steer, n_roll, n_front), the C-order
+            layout of the N points.
+
+        Raises
+        ------
+        WorkspaceTooLargeError
+            A MemoryError, if the grid would not fit in memory.
+        TypeError
+            For a count or `threads` that is not an integer (bool included).
+        ValueError
+            For a count or `threads` out of range, `by` not 'cylinder' or 'angle', or `roll` not (lo, hi) within the
+            roll limits.
+        WorkspaceCancelled
+            If `progress` returned False (a RuntimeError); Ctrl-C raises KeyboardInterrupt.
+        TypeError, ValueError
+            For `out` not an ndarray or not float64 (TypeError), or of the wrong shape or layout (ValueError).
         """
     def workspace_bounds(
         self,
@@ -997,7 +1941,42 @@ class Mechanism:
         progress: typing.Any = None,
     ) -> WorkspaceBounds:
         """
-        Axis-aligned bounds and per-axis extents of the workspace, streamed in bounded memory: a WorkspaceBounds. n_steer, n_rear, n_front, n_roll: samples of φ, θr, θf, ψ (positive integers; one sample is the neutral angle). by: 'cylinder' spreads each cylinder's length evenly across its usable stroke (the steer by the extending cylinder, symmetric in φ); 'angle' spreads each joint angle evenly across its range, ends included. roll: (lo, hi) [rad] within the roll limits, default the roll limits. threads: None for every hardware thread; results are identical bit for bit whatever the count. progress: None (a bar for large grids on a terminal), True, False, or a callable taking the fraction done.
+        Axis-aligned bounds and per-axis extents of the workspace, streamed in bounded memory (section 5, Fig. 11).
+
+        No point is stored (docs/workspace.md).
+
+        Parameters
+        ----------
+        n_steer, n_rear, n_front : int
+            Samples of φ, θr, θf: integers from 1 to 2²⁴ = 16777216 (one sample is the neutral angle).
+        n_roll : int, default 1
+            Samples of ψ, likewise.
+        by : {'cylinder', 'angle'}, default 'cylinder'
+            'cylinder' spreads each cylinder's length evenly across its usable stroke (the steer by the extending
+            cylinder, symmetric in φ); 'angle' spreads each joint angle evenly across its range, ends included.
+        roll : sequence of 2 float, optional
+            (lo, hi) [rad] within the roll limits; default the roll limits.
+        threads : int, optional
+            None for every hardware thread, or a count from 1 to 1024; results are identical bit for bit whatever
+            the count (docs/threads.md).
+        progress : bool or callable, optional
+            None (a bar for large grids on a terminal), True, False, or a callable taking the fraction done (returning
+            False cancels). Ctrl-C cancels too.
+
+        Returns
+        -------
+        WorkspaceBounds
+            min, max and extent of O5 in the rear frame (3,) [m], and the count of samples.
+
+        Raises
+        ------
+        TypeError
+            For a count or `threads` that is not an integer (bool included).
+        ValueError
+            For a count or `threads` out of range, `by` not 'cylinder' or 'angle', or `roll` not (lo, hi) within the
+            roll limits.
+        WorkspaceCancelled
+            If `progress` returned False (a RuntimeError); Ctrl-C raises KeyboardInterrupt.
         """
     def workspace_voxels(
         self,
@@ -1012,7 +1991,47 @@ class Mechanism:
         progress: typing.Any = None,
     ) -> WorkspaceVoxels:
         """
-        A voxel occupancy grid of the workspace at `resolution` [m], streamed: no point is stored, so 10⁹ samples and more run in bounded memory (at most 64 MiB of voxels a thread; a finer grid raises WorkspaceTooLargeError). Returns WorkspaceVoxels with occupied_count, occupied_volume [m³], bounds, occupancy() and centers(). n_steer, n_rear, n_front, n_roll: samples of φ, θr, θf, ψ (positive integers; one sample is the neutral angle). by: 'cylinder' spreads each cylinder's length evenly across its usable stroke (the steer by the extending cylinder, symmetric in φ); 'angle' spreads each joint angle evenly across its range, ends included. roll: (lo, hi) [rad] within the roll limits, default the roll limits. threads: None for every hardware thread; results are identical bit for bit whatever the count. progress: None (a bar for large grids on a terminal), True, False, or a callable taking the fraction done.
+        A voxel occupancy grid of the workspace, streamed (section 5, Fig. 11).
+
+        No point is stored, so 10⁹ samples and more run in bounded memory, at most 64 MiB of voxels a thread
+        (docs/workspace.md).
+
+        Parameters
+        ----------
+        resolution : float
+            The voxel edge [m].
+        n_steer, n_rear, n_front : int
+            Samples of φ, θr, θf: integers from 1 to 2²⁴ = 16777216 (one sample is the neutral angle).
+        n_roll : int, default 1
+            Samples of ψ, likewise.
+        by : {'cylinder', 'angle'}, default 'cylinder'
+            'cylinder' spreads each cylinder's length evenly across its usable stroke (the steer by the extending
+            cylinder, symmetric in φ); 'angle' spreads each joint angle evenly across its range, ends included.
+        roll : sequence of 2 float, optional
+            (lo, hi) [rad] within the roll limits; default the roll limits.
+        threads : int, optional
+            None for every hardware thread, or a count from 1 to 1024; results are identical bit for bit whatever
+            the count (docs/threads.md).
+        progress : bool or callable, optional
+            None (a bar for large grids on a terminal), True, False, or a callable taking the fraction done (returning
+            False cancels). Ctrl-C cancels too.
+
+        Returns
+        -------
+        WorkspaceVoxels
+            With occupied_count, occupied_volume [m³], bounds, occupancy() and centers().
+
+        Raises
+        ------
+        WorkspaceTooLargeError
+            A MemoryError, if the voxel grid at this resolution would take more than 64 MiB a thread.
+        TypeError
+            For a count or `threads` that is not an integer (bool included).
+        ValueError
+            For a count or `threads` out of range, `by` not 'cylinder' or 'angle', or `roll` not (lo, hi) within the
+            roll limits.
+        WorkspaceCancelled
+            If `progress` returned False (a RuntimeError); Ctrl-C raises KeyboardInterrupt.
         """
     @property
     def chain(self) -> ChainLengths:
@@ -1058,14 +2077,81 @@ class Mechanism:
     def steer(self, arg1: typing.Any) -> None: ...
 
 class WorkspaceTooLargeError(MemoryError):
-    pass
+    """
+    A workspace that would not fit in memory, refused before anything is allocated (docs/workspace.md).
+
+    A MemoryError. Mechanism.workspace raises it for points beyond the machine's memory (use workspace_voxels or
+    workspace_bounds, fewer samples, or an out= array), workspace_voxels for more than 64 MiB of voxels a thread.
+    """
 
 class WorkspaceCancelled(RuntimeError):
-    pass
+    """
+    A workspace call cancelled by its `progress` callable returning False (docs/workspace.md).
+
+    A RuntimeError. Ctrl-C raises KeyboardInterrupt instead.
+    """
+
+class Workspace:
+    """
+    Front-unit centres O5 in the rear frame over a joint grid, from ``Mechanism.workspace``.
+
+    Attributes:
+        points: (N, 3) float64 [m], O5 in the rear frame 1.
+        joints: (N, 4) float64 [rad], columns theta_r, phi, psi, theta_f; None if not requested.
+        poses: (N, 4, 4) float64, the poses ¹T₅; None if not requested.
+        shape: (n_rear, n_steer, n_roll, n_front): ``points.reshape(*shape, 3)`` is the grid.
+        axes: the sample values of each joint [rad], keys theta_r, phi, psi, theta_f.
+    """
+    def __init__(
+        self, points: typing.Any, joints: typing.Any, poses: typing.Any, shape: typing.Any, axes: typing.Any
+    ) -> None: ...
+    def __len__(self) -> int: ...
+    def __repr__(self) -> str: ...
+    def to_csv(self, path: typing.Any) -> typing.Any:
+        """
+        Writes x, y, z [m] and, if present, the joints [rad], one row per point, with a header.
+        """
+    def to_npz(self, path: typing.Any) -> typing.Any:
+        """
+        Writes points, joints and poses (where present), shape and the axes to a compressed .npz.
+        """
+    def to_ply(self, path: typing.Any) -> typing.Any:
+        """
+        Writes a binary little-endian PLY point cloud (ParaView, MeshLab): float x, y, z [m] and, if
+        present, the joints [rad] as float vertex properties. float32 keeps it readable everywhere; it
+        rounds positions to about 0.1 µm at these sizes.
+        """
+    @property
+    def axes(self) -> typing.Any:
+        """
+        The sample values of each joint [rad], keys theta_r, phi, psi, theta_f.
+        """
+    @property
+    def joints(self) -> typing.Any:
+        """
+        (N, 4) float64 [rad], columns theta_r, phi, psi, theta_f; None if not requested.
+        """
+    @property
+    def points(self) -> typing.Any:
+        """
+        (N, 3) float64 [m], O5 in the rear frame 1.
+        """
+    @property
+    def poses(self) -> typing.Any:
+        """
+        (N, 4, 4) float64, the poses ¹T₅; None if not requested.
+        """
+    @property
+    def shape(self) -> typing.Any:
+        """
+        (n_rear, n_steer, n_roll, n_front): ``points.reshape(*shape, 3)`` is the grid.
+        """
 
 class WorkspaceBounds:
     """
-    Axis-aligned bounds of a streamed workspace [m].
+    Axis-aligned bounds of a streamed workspace [m] (section 5, Fig. 11).
+
+    Mechanism.workspace_bounds() makes them; docs/workspace.md.
     """
     def __repr__(self) -> str: ...
     @property
@@ -1091,16 +2177,29 @@ class WorkspaceBounds:
 
 class WorkspaceVoxels:
     """
-    A voxel occupancy grid of a streamed workspace. Voxel (i, j, k) covers origin + resolution·[i, i+1) × [j, j+1) × [k, k+1) [m].
+    A voxel occupancy grid of a streamed workspace (section 5, Fig. 11).
+
+    Voxel (i, j, k) covers origin + resolution·[i, i+1) × [j, j+1) × [k, k+1) [m]. Mechanism.workspace_voxels()
+    makes them; docs/workspace.md.
     """
     def __repr__(self) -> str: ...
     def centers(self) -> numpy.typing.NDArray[numpy.float64]:
         """
-        Centres of the occupied voxels, (occupied_count, 3) float64 [m].
+        Centres of the occupied voxels.
+
+        Returns
+        -------
+        numpy.ndarray of float64, shape (occupied_count, 3)
+            The centre of each occupied voxel [m], in C order of (i, j, k).
         """
     def occupancy(self) -> numpy.typing.NDArray[numpy.bool]:
         """
-        The occupancy as a bool array of `shape` (one byte a voxel: 8× the packed grid).
+        The occupancy as a bool array, one byte a voxel (8× the packed grid).
+
+        Returns
+        -------
+        numpy.ndarray of bool, shape `shape`
+            True where a voxel holds a sample.
         """
     @property
     def bounds(self) -> WorkspaceBounds:
@@ -1176,7 +2275,11 @@ class Joint:
 
 class Mode:
     """
-    The operating modes of section 2 (docs/modes.md): FLOAT (oil flows freely, every joint follows an imposed motion), LOCK (oil stopped: steer and pitches held), ACTIVE (the valves drive the cylinders). The roll is passive in all three.
+    The operating modes of section 2 (docs/modes.md).
+
+    FLOAT (oil flows freely, every joint follows an imposed motion), LOCK (oil stopped: steer and pitches held),
+    ACTIVE (the valves drive the cylinders). The roll is passive in all three.
+
 
     Members:
 
@@ -1249,12 +2352,25 @@ class RangeEnd:
 
 class ModeError(RuntimeError):
     """
-    An action the current operating mode forbids: command() outside ACTIVE, or a motion imposed on a hydraulic joint (theta_r, phi, theta_f) outside FLOAT. A RuntimeError; the message names the mode and the joint, and the attributes `mode` (Mode) and `joint` (Joint) hold them.
+    An action the current operating mode forbids (section 2, docs/modes.md).
+
+    command() outside ACTIVE, or a motion imposed on a hydraulic joint (theta_r, phi, theta_f) outside FLOAT.
+    A RuntimeError; the message names the mode and the joint.
+
+    Attributes
+    ----------
+    mode : Mode
+        The operating mode that forbids the action.
+    joint : Joint
+        The joint concerned.
     """
 
 class JointStop:
     """
-    A joint an imposed motion drove past an end of its interval, and where it stopped: joint (Joint), end (RangeEnd), requested and reached angles [rad], and limit, the RangeLimit (cylinder and stroke end or dead centre) of that end, None for the roll stop.
+    A joint an imposed motion drove past an end of its interval, and where it stopped.
+
+    joint (Joint), end (RangeEnd), requested and reached angles [rad], and limit, the RangeLimit (cylinder and
+    stroke end or dead centre) of that end, None for the roll stop. MotionResult.stops holds them.
     """
 
     __hash__: typing.ClassVar[None] = None
@@ -1289,7 +2405,10 @@ class JointStop:
 
 class MotionResult:
     """
-    The outcome of Articulation.command() or impose(): joints (JointAngles) and cylinder_lengths (CylinderLengths [m]) after the motion, stops (list of JointStop) and oil_volumes (OilVolumes [m³] of the motion, None unless the cylinder type has bore and rod diameters).
+    The outcome of Articulation.command() or impose().
+
+    joints (JointAngles) and cylinder_lengths (CylinderLengths [m]) after the motion, stops (list of JointStop)
+    and oil_volumes (OilVolumes [m³] of the motion, None unless the cylinder type has bore and rod diameters).
     """
     def __repr__(self) -> str: ...
     @property
@@ -1315,7 +2434,20 @@ class MotionResult:
 
 class Articulation:
     """
-    The mechanism in operation: its joint state and operating mode (section 2, docs/modes.md). Starts at the neutral position (all joint angles 0). `mode` can be read and set at any time; setting it keeps the state. The default mode is LOCK, the safe one (oil stopped). Stateful: each call holds the GIL, so a shared Articulation is never corrupted, but the motions of several threads interleave in no set order; give each thread its own Articulation (docs/threads.md).
+    The mechanism in operation: its joint state and operating mode (section 2, docs/modes.md).
+
+    Starts at the neutral position (all joint angles 0). `mode` can be read and set at any time; setting it
+    keeps the state.
+
+    Stateful: each call holds the GIL, so a shared Articulation is never corrupted, but the motions of several
+    threads interleave in no set order; give each thread its own Articulation (docs/threads.md).
+
+    Parameters
+    ----------
+    mechanism : Mechanism
+        The mechanism (copied).
+    mode : Mode, default Mode.LOCK
+        The operating mode; LOCK is the safe one (oil stopped).
     """
     def __init__(self, mechanism: Mechanism, mode: Mode = Mode.LOCK) -> None: ...
     def __repr__(self) -> str: ...
@@ -1331,7 +2463,34 @@ class Articulation:
         front_pitch: typing.SupportsFloat | typing.SupportsIndex | None = None,
     ) -> MotionResult:
         """
-        Drive the cylinders with the valves (ACTIVE mode only): each actuated joint by its angle [rad] (theta_r, phi, theta_f) or by a cylinder length [m] (rear_pitch, both cylinders of the pair; steer_right, steer_left; front_pitch). Targets of one joint must agree within 1e-9 m (steer_right and steer_left together must describe one phi). Joints not named keep their angle; all targets apply or none. Returns a MotionResult. ModeError outside ACTIVE; ValueError for a target outside its joint range or stroke, a non-finite value, disagreeing targets, or no target.
+        Drive the cylinders with the valves (ACTIVE mode only).
+
+        Each actuated joint is driven by its angle or by a cylinder length. Targets of one joint must agree within
+        1e-9 m (steer_right and steer_left together must describe one phi). Joints not named keep their angle; all
+        targets apply or none. docs/modes.md.
+
+        Parameters
+        ----------
+        theta_r, phi, theta_f : float, optional
+            Target joint angles [rad].
+        rear_pitch : float, optional
+            Target length of the rear pitch cylinders, both cylinders of the pair [m].
+        steer_right, steer_left : float, optional
+            Target lengths of the steer cylinders BC and AD [m].
+        front_pitch : float, optional
+            Target length of the front pitch cylinder CD [m].
+
+        Returns
+        -------
+        MotionResult
+            The joints and cylinder lengths after the motion, and its oil volumes.
+
+        Raises
+        ------
+        ModeError
+            Outside ACTIVE.
+        ValueError
+            For a target outside its joint range or stroke, a non-finite value, disagreeing targets, or no target.
         """
     def impose(
         self,
@@ -1342,7 +2501,28 @@ class Articulation:
         theta_f: typing.SupportsFloat | typing.SupportsIndex | None = None,
     ) -> MotionResult:
         """
-        Apply a motion from outside (terrain, load) [rad]. FLOAT: every joint follows; an angle past an end of its range stops there (a stroke end, or a dead centre) and the roll at the roll limits, each reported in MotionResult.stops. LOCK and ACTIVE: only the passive roll psi follows (stopping at the roll limits likewise); a motion on theta_r, phi or theta_f raises ModeError. All or nothing; ValueError for a non-finite angle or no motion.
+        Apply a motion from outside (terrain, load).
+
+        FLOAT: every joint follows; an angle past an end of its range stops there (a stroke end, or a dead centre)
+        and the roll at the roll limits, each reported in MotionResult.stops. LOCK and ACTIVE: only the passive roll
+        psi follows (stopping at the roll limits likewise). All or nothing. docs/modes.md.
+
+        Parameters
+        ----------
+        theta_r, phi, psi, theta_f : float, optional
+            Imposed joint angles [rad]; joints not named keep their angle.
+
+        Returns
+        -------
+        MotionResult
+            The joints and cylinder lengths after the motion, the stops, and its oil volumes.
+
+        Raises
+        ------
+        ModeError
+            For a motion on theta_r, phi or theta_f in LOCK or ACTIVE.
+        ValueError
+            For a non-finite angle or no motion.
         """
     @property
     def cylinder_lengths(self) -> typing.Any:
@@ -1369,7 +2549,10 @@ class Articulation:
 
 class PitchPolicy:
     """
-    How orientation_ik() resolves the pitch redundancy (theta_r and theta_f both pitch the front unit); docs/inverse-kinematics.md.
+    How orientation_ik() resolves the pitch redundancy (theta_r and theta_f both pitch the front unit).
+
+    docs/inverse-kinematics.md.
+
 
     Members:
 
@@ -1413,12 +2596,32 @@ class PitchPolicy:
 
 class UnreachableError(ValueError):
     """
-    An IK target outside the reach of the mechanism within its joint ranges. A ValueError; the message names the argument (and element), the distance to the nearest reachable target and the ranges, and the attribute `nearest` holds the nearest reachable solution (an IKSolution of scalars, reachable False). Pass unreachable='nearest' to get that solution instead of the exception.
+    An IK target outside the reach of the mechanism within its joint ranges (docs/inverse-kinematics.md).
+
+    A ValueError; the message names the argument (and element), the distance to the nearest reachable target and
+    the ranges. Pass unreachable='nearest' to get that solution instead of the exception.
+
+    Attributes
+    ----------
+    nearest : IKSolution
+        The nearest reachable solution, an IKSolution of scalars, reachable False.
     """
 
 class PlanarPose:
     """
-    The rear unit's pose in the ground plane: O1 at (x, y) [m], heading [rad].
+    The rear unit's pose in the ground plane (docs/vehicle.md).
+
+    Parameters
+    ----------
+    x, y : float, default 0.0
+        O1 along x and y [m].
+    heading : float, default 0.0
+        The rear unit's heading from the x axis [rad].
+
+    Raises
+    ------
+    ValueError
+        If a component is not finite.
     """
 
     __hash__: typing.ClassVar[None] = None
@@ -1591,157 +2794,601 @@ class SampleStatus:
 
 def T_0_1(rear_pose: typing.Any) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[4, 4]"]:
     """
-    ⁰T₁ = Trans(x1, y1, z1) Rot(z, φ1) Rot(y, θ1) Rot(x, ψ1), eq. (1). `rear_pose` is a RearPose or (x1, y1, z1, psi1, theta1, phi1). Returns a 4×4 float64 array.
+    ⁰T₁ = Trans(x1, y1, z1) Rot(z, φ1) Rot(y, θ1) Rot(x, ψ1), eq. (1): the rear unit in the world.
+
+    Parameters
+    ----------
+    rear_pose : RearPose or sequence of 6 float or None
+        The pose (x1, y1, z1, psi1, theta1, phi1) [m, m, m, rad, rad, rad]; None is the zero pose.
+
+    Returns
+    -------
+    numpy.ndarray of float64, shape (4, 4)
+        The homogeneous transform ⁰T₁.
+
+    Raises
+    ------
+    ValueError
+        If `rear_pose` is neither a RearPose nor 6 values, or a component is not finite.
     """
 
 def T_1_2(
     l1: typing.SupportsFloat | typing.SupportsIndex, theta_r: typing.SupportsFloat | typing.SupportsIndex
 ) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[4, 4]"]:
     """
-    ¹T₂ = Trans(l1, 0, 0) Rot(y, θr), eq. (2); 4×4.
+    ¹T₂ = Trans(l1, 0, 0) Rot(y, θr), eq. (2).
+
+    Parameters
+    ----------
+    l1 : float
+        The link length l1 [m].
+    theta_r : float
+        Rear pitch θr [rad].
+
+    Returns
+    -------
+    numpy.ndarray of float64, shape (4, 4)
+        The homogeneous transform ¹T₂.
     """
 
 def T_2_3(
     l2: typing.SupportsFloat | typing.SupportsIndex, phi: typing.SupportsFloat | typing.SupportsIndex
 ) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[4, 4]"]:
     """
-    ²T₃ = Trans(l2, 0, 0) Rot(z, φ), eq. (3); 4×4.
+    ²T₃ = Trans(l2, 0, 0) Rot(z, φ), eq. (3).
+
+    Parameters
+    ----------
+    l2 : float
+        The link length l2 [m].
+    phi : float
+        Steer φ [rad].
+
+    Returns
+    -------
+    numpy.ndarray of float64, shape (4, 4)
+        The homogeneous transform ²T₃.
     """
 
 def T_3_4(
     l3: typing.SupportsFloat | typing.SupportsIndex, psi: typing.SupportsFloat | typing.SupportsIndex
 ) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[4, 4]"]:
     """
-    ³T₄ = Trans(l3, 0, 0) Rot(x, ψ), eq. (4); 4×4.
+    ³T₄ = Trans(l3, 0, 0) Rot(x, ψ), eq. (4).
+
+    Parameters
+    ----------
+    l3 : float
+        The link length l3 [m].
+    psi : float
+        Roll ψ [rad].
+
+    Returns
+    -------
+    numpy.ndarray of float64, shape (4, 4)
+        The homogeneous transform ³T₄.
     """
 
 def T_4_5(
     l4: typing.SupportsFloat | typing.SupportsIndex, theta_f: typing.SupportsFloat | typing.SupportsIndex
 ) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[4, 4]"]:
     """
-    ⁴T₅ = Rot(y, θf) Trans(l4, 0, 0), eq. (5); 4×4.
+    ⁴T₅ = Rot(y, θf) Trans(l4, 0, 0), eq. (5).
+
+    Parameters
+    ----------
+    l4 : float
+        The link length l4 [m].
+    theta_f : float
+        Front pitch θf [rad].
+
+    Returns
+    -------
+    numpy.ndarray of float64, shape (4, 4)
+        The homogeneous transform ⁴T₅.
+    """
+
+def _integer(value: typing.Any, name: str, lo: int, hi: int) -> int:
+    """
+    value (an int or NumPy integer; not bool, not float) as an int in [lo, hi]; TypeError or ValueError naming `name` otherwise.
+    """
+
+def _linkage_angles(k: typing.Any, length: typing.Any) -> numpy.typing.NDArray[numpy.float64]:
+    """
+    Private: the angle [rad] on the neutral branch at which each linkage k (..., 3) has `length` (...) [m]; NaN where it does not reach it.
+    """
+
+def _linkage_branches(k: typing.Any) -> numpy.typing.NDArray[numpy.float64]:
+    """
+    Private: (..., 2) neutral branch (lo, hi) [rad] between the dead centres of each linkage k (..., 3); NaN where k is not a linkage.
+    """
+
+def _linkage_coefficients(cylinder: Cylinder, dims: typing.Any) -> numpy.typing.NDArray[numpy.float64]:
+    """
+    Private: (..., 3) coefficients (k0, kc, ks) [m^2] of `cylinder` of the geometries `dims` (..., fields) [m] (eqs. (11), (12) corrected, (22), (25)); NaN rows where a geometry has no linkage.
+    """
+
+def _linkage_lengths(k: typing.Any, theta: typing.Any) -> numpy.typing.NDArray[numpy.float64]:
+    """
+    Private: l(theta) [m] of the linkages k (..., 3) broadcast against theta (...) [rad]; NaN where refused.
+    """
+
+def _linkage_moment_arms(k: typing.Any, theta: typing.Any) -> numpy.typing.NDArray[numpy.float64]:
+    """
+    Private: dl/dtheta [m/rad] of the linkages k (..., 3) broadcast against theta (...) [rad]; NaN where refused.
+    """
+
+def _monte_carlo_ranges(
+    mechanism: Mechanism,
+    tolerances: typing.Any,
+    distribution: typing.Any,
+    samples: typing.Any,
+    seed: typing.Any,
+    threads: typing.Any,
+) -> tuple[
+    numpy.typing.NDArray[numpy.float64],
+    tuple,
+    numpy.typing.NDArray[numpy.float64],
+    int,
+    numpy.typing.NDArray[numpy.float64],
+    tuple,
+    tuple,
+    tuple,
+]:
+    """
+    Private kernel of asmkin.design.monte_carlo_ranges: (tolerances (12,), distribution (12 names), sigma (12,), seed, dimensions (N, 12), then (lo, hi, lo_limit, hi_limit, status) of steer, rear_pitch and front_pitch).
+    """
+
+def _range_sensitivity(mechanism: Mechanism) -> numpy.typing.NDArray[numpy.float64]:
+    """
+    Private kernel of asmkin.design.range_sensitivity: the (3, 2, 12) values [rad/m].
     """
 
 def _simd_backend() -> str:
     """
-    The sin/cos path of the batch kernels (Mechanism.forward, front_center, point_in_rear, point_in_world): 'avx512' or 'avx2' (vectorised FDLIBM kernels, chosen at run time from the CPU) or 'scalar' (libm). The environment variable ASMKIN_SIMD, read once at the first batch call, can choose a narrower one. docs/performance.md.
+    The sin/cos path of the batch kernels (Mechanism.forward, front_center, point_in_rear, point_in_world).
+
+    The environment variable ASMKIN_SIMD, read once at the first batch call, can choose a narrower one
+    (docs/performance.md).
+
+    Returns
+    -------
+    str
+        'avx512' or 'avx2' (vectorised FDLIBM kernels, chosen at run time from the CPU) or 'scalar' (libm).
     """
 
 def cylinder_count(cylinder: Cylinder) -> int:
     """
-    How many identical cylinders of this kind act side by side: 2 for rear_pitch (section 2), else 1.
+    How many identical cylinders of this kind act side by side (section 2).
+
+    Parameters
+    ----------
+    cylinder : Cylinder
+        The cylinder kind.
+
+    Returns
+    -------
+    int
+        2 for rear_pitch, else 1.
     """
 
 def cylinder_force(spec: CylinderSpec, cap_pressure: typing.Any, rod_pressure: typing.Any) -> typing.Any:
     """
-    The axial force of one cylinder [N], > 0 pushing: cap_pressure·π/4·D² − rod_pressure·π/4·(D² − d²), gauge pressures [Pa] (arrays, broadcast). Not in the paper. ValueError if `spec` has no diameters.
+    The axial force of one cylinder: cap_pressure·π/4·D² − rod_pressure·π/4·(D² − d²).
+
+    The pressures are scalars or arrays that broadcast together. Not in the paper; docs/modes.md.
+
+    Parameters
+    ----------
+    spec : CylinderSpec
+        The cylinder type, with its bore and rod diameters D, d.
+    cap_pressure, rod_pressure : array_like of float, broadcast together
+        Gauge pressures in the cap and rod chambers [Pa].
+
+    Returns
+    -------
+    numpy.ndarray of float64, broadcast shape, or numpy.float64 for scalars
+        The force [N], > 0 pushing.
+
+    Raises
+    ------
+    ValueError
+        If `spec` has no diameters, or for a non-finite value or shapes that do not broadcast.
     """
 
 def cylinder_speed(
     mechanism: Mechanism, cylinder: Cylinder, angle: typing.Any, joint_rate: typing.Any, check_limits: bool = True
 ) -> typing.Any:
     """
-    The speed [m/s] (> 0 extending) of `cylinder` when its joint, at `angle` [rad], turns at joint_rate [rad/s]: dl/dt = (dl/dθ)·dθ/dt, dl/dθ the CylinderLinkage moment arm. Not in the paper. Numeric arguments are scalars or arrays that broadcast together (integer and float dtypes are promoted to float64); the result is float64 of the broadcast shape (a NumPy scalar for scalar arguments). check_limits: if True (default), ValueError for an angle outside the joint range; an error names the element (angle[3]).
+    The speed of a cylinder when its joint turns: dl/dt = (dl/dθ)·dθ/dt, dl/dθ the CylinderLinkage moment arm.
+
+    Numeric arguments are scalars or arrays that broadcast together by NumPy's rules (integer and float dtypes
+    are promoted to float64); the result is float64 of the broadcast shape (a NumPy scalar for scalar arguments).
+    Not in the paper; docs/modes.md.
+
+    Parameters
+    ----------
+    mechanism : Mechanism
+        The mechanism.
+    cylinder : Cylinder
+        The cylinder.
+    angle : array_like of float
+        Its joint's angle θ [rad].
+    joint_rate : array_like of float
+        The joint rate dθ/dt [rad/s].
+    check_limits : bool, default True
+        If True, an angle outside the joint range raises ValueError.
+
+    Returns
+    -------
+    numpy.ndarray of float64, broadcast shape, or numpy.float64 for scalars
+        The cylinder speed dl/dt [m/s], > 0 extending.
+
+    Raises
+    ------
+    ValueError
+        With check_limits, for an angle outside the joint range; for a non-finite value or shapes that do not
+        broadcast. An error names the element (angle[3]).
     """
 
 def cylinders_of(joint: Joint) -> list[Cylinder]:
     """
-    The Cylinders that drive a Joint (a list; empty for the passive roll psi).
+    The Cylinders that drive a Joint.
+
+    Parameters
+    ----------
+    joint : Joint
+        The joint.
+
+    Returns
+    -------
+    list of Cylinder
+        Empty for the passive roll psi.
     """
 
 def displaced_volume(spec: CylinderSpec, delta_length: typing.Any) -> typing.Any:
     """
-    The oil one cylinder of type `spec` displaces when its length changes by delta_length [m] (any shape, elementwise): an OilVolume(cap, rod) [m³], each float64 of that shape, signed > 0 into the chamber: cap = π/4·D²·Δl, rod = −π/4·(D² − d²)·Δl. Linear, so a speed [m/s] gives the flows [m³/s]. Not in the paper. ValueError if `spec` has no diameters.
+    The oil one cylinder displaces when its length changes: cap = π/4·D²·Δl, rod = −π/4·(D² − d²)·Δl.
+
+    Linear, so a speed [m/s] gives the flows [m³/s]. Not in the paper; docs/modes.md.
+
+    Parameters
+    ----------
+    spec : CylinderSpec
+        The cylinder type, with its bore and rod diameters D, d.
+    delta_length : array_like of float, any shape
+        The change of length Δl [m], elementwise.
+
+    Returns
+    -------
+    OilVolume
+        (cap, rod) [m³], each float64 of the shape of `delta_length` (a NumPy scalar for a scalar), signed > 0
+        into the chamber.
+
+    Raises
+    ------
+    ValueError
+        If `spec` has no diameters, or for a non-finite value (the message names the element).
     """
 
 def forward(
     chain: ChainLengths, joints: JointAngles, rear_pose: typing.Any = None
 ) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[4, 4]"]:
     """
-    ⁰T₅ of one configuration, eq. (6); 4×4.
+    ⁰T₅ of one configuration, eq. (6): the front unit in the world.
+
+    No joint limits apply: use Mechanism.forward for broadcasting and range checks.
+
+    Parameters
+    ----------
+    chain : ChainLengths
+        The link lengths l1 … l4.
+    joints : JointAngles
+        The joint angles θr, φ, ψ, θf.
+    rear_pose : RearPose or sequence of 6 float or None, optional
+        The rear unit's pose (x1, y1, z1, psi1, theta1, phi1) [m, rad] of eq. (1); None is the zero pose.
+
+    Returns
+    -------
+    numpy.ndarray of float64, shape (4, 4)
+        The homogeneous transform ⁰T₅ = ⁰T₁ ¹T₂ ²T₃ ³T₄ ⁴T₅.
     """
 
 def frames(
     chain: ChainLengths, joints: JointAngles, rear_pose: typing.Any = None
 ) -> numpy.typing.NDArray[numpy.float64]:
     """
-    ⁰T₁ … ⁰T₅ of one configuration, eq. (6), as a (5, 4, 4) float64 array. No joint limits apply: use Mechanism.frames for broadcasting and range checks.
+    ⁰T₁ … ⁰T₅ of one configuration, eq. (6).
+
+    No joint limits apply: use Mechanism.frames for broadcasting and range checks.
+
+    Parameters
+    ----------
+    chain : ChainLengths
+        The link lengths l1 … l4.
+    joints : JointAngles
+        The joint angles θr, φ, ψ, θf.
+    rear_pose : RearPose or sequence of 6 float or None, optional
+        The rear unit's pose (x1, y1, z1, psi1, theta1, phi1) [m, rad] of eq. (1); None is the zero pose.
+
+    Returns
+    -------
+    numpy.ndarray of float64, shape (5, 4, 4)
+        The frames ⁰T₁, ⁰T₂, ⁰T₃, ⁰T₄, ⁰T₅, in that order.
     """
 
 def front_center(
     chain: ChainLengths, joints: JointAngles
 ) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[3, 1]"]:
     """
-    O5, the centre of the front unit, in the rear frame 1 (3,) [m].
+    O5, the centre of the front unit, in the rear frame 1 (eqs. (2)–(5)).
+
+    Parameters
+    ----------
+    chain : ChainLengths
+        The link lengths l1 … l4.
+    joints : JointAngles
+        The joint angles θr, φ, ψ, θf.
+
+    Returns
+    -------
+    numpy.ndarray of float64, shape (3,)
+        O5 in frame 1 [m].
+    """
+
+def get_num_threads() -> int:
+    """
+    The thread count a call given threads=None runs on now: the count of set_num_threads if set, else ASMKIN_NUM_THREADS (read once) if set, else the CPUs of the affinity mask capped by the cgroup CPU quota.
+
+    Returns
+    -------
+    int
+        At least 1.
+
+    Raises
+    ------
+    ValueError
+        ASMKIN_NUM_THREADS is not an integer 0 to 1024 (and set_num_threads is not set).
     """
 
 def joint_limits(mechanism: Mechanism, joint: Joint) -> tuple[float, float]:
     """
-    (lo, hi) [rad] of a joint: its joint range (theta_r, phi, theta_f) or the roll limits (psi).
+    The interval of a joint: its joint range (theta_r, phi, theta_f) or the roll limits (psi).
+
+    Parameters
+    ----------
+    mechanism : Mechanism
+        The mechanism.
+    joint : Joint
+        The joint.
+
+    Returns
+    -------
+    tuple of (float, float)
+        (lo, hi) [rad].
     """
 
 def joint_of(cylinder: Cylinder) -> Joint:
     """
     The Joint a Cylinder drives.
+
+    Parameters
+    ----------
+    cylinder : Cylinder
+        The cylinder.
+
+    Returns
+    -------
+    Joint
+        theta_r for rear_pitch, phi for the steer cylinders, theta_f for front_pitch.
     """
 
 def joint_range(cylinders: typing.Any, spec: CylinderSpec) -> JointRange:
     """
-    The range of a joint driven by `cylinders`, a sequence of (Cylinder, CylinderLinkage) pairs of type `spec` (section 5): walking out from θ = 0 on each side, the first angle at which a cylinder reaches a stroke limit or a dead centre. ValueError if a neutral length is not strictly inside the stroke.
+    The range of a joint driven by some cylinders (section 5).
+
+    Walking out from θ = 0 on each side, the first angle at which a cylinder reaches a stroke limit or a dead
+    centre of its l(θ)² = k0 + kc cos θ + ks sin θ (eqs. (11), (12), (22), (25)).
+
+    Parameters
+    ----------
+    cylinders : sequence of (Cylinder, CylinderLinkage)
+        The joint's cylinders, each with its linkage; at least one.
+    spec : CylinderSpec
+        The type of every cylinder (stroke limits [m]).
+
+    Returns
+    -------
+    JointRange
+        The range (lo, hi) [rad] and the RangeLimit (cylinder, kind) ending each side.
+
+    Raises
+    ------
+    TypeError
+        `cylinders` not a sequence of (Cylinder, CylinderLinkage) pairs; `spec` not a CylinderSpec.
+    ValueError
+        No cylinders; a neutral length not strictly inside the stroke.
     """
 
 def joint_rate(
     mechanism: Mechanism, cylinder: Cylinder, angle: typing.Any, cylinder_speed: typing.Any, check_limits: bool = True
 ) -> typing.Any:
     """
-    The joint rate [rad/s] that a speed cylinder_speed [m/s] of `cylinder` gives at `angle` [rad]: dθ/dt = (dl/dt)/(dl/dθ). ValueError at a dead centre (|dl/dθ| ≤ 1e-12 m/rad). Not in the paper. Numeric arguments are scalars or arrays that broadcast together (integer and float dtypes are promoted to float64); the result is float64 of the broadcast shape (a NumPy scalar for scalar arguments). check_limits: if True (default), ValueError for an angle outside the joint range; an error names the element (angle[3]).
+    The joint rate that a cylinder speed gives: dθ/dt = (dl/dt)/(dl/dθ).
+
+    Numeric arguments are scalars or arrays that broadcast together by NumPy's rules (integer and float dtypes
+    are promoted to float64); the result is float64 of the broadcast shape (a NumPy scalar for scalar arguments).
+    Not in the paper; docs/modes.md.
+
+    Parameters
+    ----------
+    mechanism : Mechanism
+        The mechanism.
+    cylinder : Cylinder
+        The cylinder.
+    angle : array_like of float
+        Its joint's angle θ [rad].
+    cylinder_speed : array_like of float
+        The cylinder speed dl/dt [m/s], > 0 extending.
+    check_limits : bool, default True
+        If True, an angle outside the joint range raises ValueError.
+
+    Returns
+    -------
+    numpy.ndarray of float64, broadcast shape, or numpy.float64 for scalars
+        The joint rate dθ/dt [rad/s].
+
+    Raises
+    ------
+    ValueError
+        With check_limits, for an angle outside the joint range; for a non-finite value or shapes that do not
+        broadcast. An error names the element (angle[3]).
+        Also at a dead centre (abs(dl/dθ) ≤ 1e-12 m/rad).
     """
 
 def joint_torque(
     mechanism: Mechanism, cylinder: Cylinder, angle: typing.Any, force: typing.Any, check_limits: bool = True
 ) -> typing.Any:
     """
-    The torque about the joint [N·m] (> 0 towards +θ) when each cylinder of kind `cylinder` pushes with `force` [N] (< 0 pulls): by virtual work τ = n·F·dl/dθ, n = cylinder_count(cylinder) (2 for the rear pitch pair). Not in the paper. Numeric arguments are scalars or arrays that broadcast together (integer and float dtypes are promoted to float64); the result is float64 of the broadcast shape (a NumPy scalar for scalar arguments). check_limits: if True (default), ValueError for an angle outside the joint range; an error names the element (angle[3]).
-    """
+    The torque about the joint when each cylinder of a kind pushes with a force, by virtual work: τ = n·F·dl/dθ.
 
-def monte_carlo_ranges(
-    mechanism: Mechanism,
-    tolerances: typing.Any,
-    distribution: typing.Any = "uniform",
-    samples: typing.Any = 10000,
-    seed: typing.Any = 0,
-    threads: typing.Any = None,
-) -> typing.Any:
-    """
-    Monte Carlo tolerance analysis: the joint ranges (section 5) of `samples` designs whose pin dimensions deviate from those of `mechanism` (chain, cylinder type and roll limits kept). tolerances [m]: one number for every dimension, a mapping {'steer.ab': 1e-4, ...} (others exact), or 12 numbers in the order of PIN_DIMENSION_NAMES; each 0 ≤ tolerance < its dimension. distribution: 'uniform' (on ±tolerance) or 'normal' (σ = tolerance/3), for all or as a mapping / 12 values. samples: 1 to 10**7. seed: 0 to 2**64 - 1; the result is the same bit for bit for a seed whatever `threads` (None: every hardware thread). Returns an asmkin.design.ToleranceResult; designs without a range for a joint (neutral outside the stroke, a dimension ≤ 0) are kept, with NaN ends and their status.
+    n = cylinder_count(cylinder) (2 for the rear pitch pair).
+
+    Numeric arguments are scalars or arrays that broadcast together by NumPy's rules (integer and float dtypes
+    are promoted to float64); the result is float64 of the broadcast shape (a NumPy scalar for scalar arguments).
+    Not in the paper; docs/modes.md.
+
+    Parameters
+    ----------
+    mechanism : Mechanism
+        The mechanism.
+    cylinder : Cylinder
+        The cylinder kind.
+    angle : array_like of float
+        Its joint's angle θ [rad].
+    force : array_like of float
+        The force F of each cylinder [N], > 0 pushing, < 0 pulling.
+    check_limits : bool, default True
+        If True, an angle outside the joint range raises ValueError.
+
+    Returns
+    -------
+    numpy.ndarray of float64, broadcast shape, or numpy.float64 for scalars
+        The torque τ [N·m], > 0 towards +θ.
+
+    Raises
+    ------
+    ValueError
+        With check_limits, for an angle outside the joint range; for a non-finite value or shapes that do not
+        broadcast. An error names the element (angle[3]).
     """
 
 def orientation_from_ypr(yaw: typing.Any, pitch: typing.Any, roll: typing.Any) -> numpy.typing.NDArray[numpy.float64]:
     """
-    Rz(yaw) Ry(pitch) Rx(roll): float64 array (..., 3, 3), the angles [rad] broadcast together. The yaw-pitch-roll convention of eq. (1); pitch > 0 turns the nose down, as theta_r and theta_f do.
+    Rz(yaw) Ry(pitch) Rx(roll): rotation matrices from yaw, pitch and roll.
+
+    The yaw-pitch-roll convention of eq. (1); pitch > 0 turns the nose down, as theta_r and theta_f do.
+
+    Parameters
+    ----------
+    yaw, pitch, roll : array_like of float, broadcast together
+        The angles [rad], scalars or arrays that broadcast together.
+
+    Returns
+    -------
+    numpy.ndarray of float64, shape (..., 3, 3)
+        One rotation matrix for each element of the broadcast shape ....
+
+    Raises
+    ------
+    ValueError
+        For a non-finite angle (the message names the element) or shapes that do not broadcast.
     """
 
 def perturbed_pin_dimensions(
-    nominal: typing.Any,
+    nominal: numpy.typing.ArrayLike,
     tolerances: typing.Any,
     distribution: typing.Any = "uniform",
     seed: typing.Any = 0,
     sample: typing.Any = 0,
 ) -> numpy.typing.NDArray[numpy.float64]:
     """
-    The pin dimensions (12,) [m] of Monte Carlo sample `sample` drawn about `nominal` (12,): uniform on ±tolerance (abs(d - nominal) <= tolerance holds as computed), or normal with σ = tolerance/3. A function of (seed, sample) alone (SplitMix64 at a position given by the sample and the dimension), so monte_carlo_ranges row i equals this for sample=i.
+    The pin dimensions of one Monte Carlo sample.
+
+    A function of (seed, sample) alone (SplitMix64 at a position given by the sample and the dimension), so
+    row i of ``monte_carlo_ranges(...).dimensions`` equals this for ``sample=i``.
+
+    Parameters
+    ----------
+    nominal : array_like
+        (12,) nominal pin dimensions [m] in the order of PIN_DIMENSION_NAMES, each positive and finite.
+    tolerances : float, mapping or array_like (12,)
+        Tolerance of each dimension [m]: one number for all, a mapping ``{"steer.ab": 1e-4, ...}`` (others
+        exact), or 12 numbers; each 0 <= tolerance < its dimension.
+    distribution : {"uniform", "normal"}, Distribution, mapping or sequence of 12, default "uniform"
+        Uniform on ±tolerance (``abs(d - nominal) <= tolerance`` holds as computed), or normal with
+        σ = tolerance/3; for all dimensions, as a mapping (others uniform) or as 12 values.
+    seed : int, default 0
+        0 to 2**64 - 1.
+    sample : int, default 0
+        The sample's index, 0 to 2**64 - 1.
+
+    Returns
+    -------
+    numpy.ndarray
+        (12,) float64 perturbed dimensions [m].
+
+    Raises
+    ------
+    TypeError
+        `seed` or `sample` not an integer; a tolerance not a number, a key not a dimension; a distribution of
+        the wrong type.
+    ValueError
+        `nominal` not (12,) or a dimension not positive; a tolerance NaN, negative, infinite or not less than
+        its dimension; tolerances or distribution of the wrong shape or an unknown name; `seed` or `sample` out
+        of range.
     """
 
 def pin_dimensions(mechanism: Mechanism) -> numpy.typing.NDArray[numpy.float64]:
     """
-    The twelve pin dimensions (12,) float64 [m] in the order of PIN_DIMENSION_NAMES: steer ab, cd, ge, gf; rear_pitch ab, af, bc, cd, de; front_pitch ab, bc, ad.
+    The twelve pin dimensions of a design as one vector.
+
+    Parameters
+    ----------
+    mechanism : Mechanism
+        The design.
+
+    Returns
+    -------
+    numpy.ndarray
+        (12,) float64 [m] in the order of PIN_DIMENSION_NAMES: steer ab, cd, ge, gf (Fig. 4(b)); rear_pitch
+        ab, af, bc, cd, de (Fig. 6); front_pitch ab, bc, ad (Fig. 7).
+
+    Raises
+    ------
+    TypeError
+        `mechanism` is not a Mechanism ("incompatible function arguments").
     """
 
 def point_in_rear(
     chain: ChainLengths, joints: JointAngles, point: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[3, 1]"]
 ) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[3, 1]"]:
     """
-    A point of the front unit given in frame 5, in the rear frame 1: ¹T₅ p (3,) [m].
+    A point of the front unit given in frame 5, in the rear frame 1: ¹T₅ p (eqs. (2)–(6)).
+
+    Parameters
+    ----------
+    chain : ChainLengths
+        The link lengths l1 … l4.
+    joints : JointAngles
+        The joint angles θr, φ, ψ, θf.
+    point : array_like of float, shape (3,)
+        The point p in frame 5 [m].
+
+    Returns
+    -------
+    numpy.ndarray of float64, shape (3,)
+        ¹T₅ p in frame 1 [m].
     """
 
 def point_in_world(
@@ -1751,7 +3398,23 @@ def point_in_world(
     rear_pose: typing.Any = None,
 ) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[3, 1]"]:
     """
-    A point of the front unit given in frame 5, in the world frame 0: ⁰T₅ p (3,) [m].
+    A point of the front unit given in frame 5, in the world frame 0: ⁰T₅ p (eq. (6)).
+
+    Parameters
+    ----------
+    chain : ChainLengths
+        The link lengths l1 … l4.
+    joints : JointAngles
+        The joint angles θr, φ, ψ, θf.
+    point : array_like of float, shape (3,)
+        The point p in frame 5 [m].
+    rear_pose : RearPose or sequence of 6 float or None, optional
+        The rear unit's pose (x1, y1, z1, psi1, theta1, phi1) [m, rad] of eq. (1); None is the zero pose.
+
+    Returns
+    -------
+    numpy.ndarray of float64, shape (3,)
+        ⁰T₅ p in frame 0 [m].
     """
 
 def pressure_torque(
@@ -1763,26 +3426,120 @@ def pressure_torque(
     check_limits: bool = True,
 ) -> typing.Any:
     """
-    The torque [N·m] when the valves drive `joint` towards +θ (direction = +1) or −θ (−1) with gauge supply pressure `pressure` ≥ 0 [Pa], the return at 0: a cylinder that lengthens in that direction has the pressure on its cap side (F = p·π/4·D²), one that shortens on its rod side (F = −p·π/4·(D² − d²)); τ = Σ n·F·dl/dθ has the sign of `direction`. For phi both steer cylinders add up; for theta_r the pair counts twice. Not in the paper. ValueError for psi, a cylinder type without diameters, a negative pressure or a direction other than ±1. Numeric arguments are scalars or arrays that broadcast together (integer and float dtypes are promoted to float64); the result is float64 of the broadcast shape (a NumPy scalar for scalar arguments). check_limits: if True (default), ValueError for an angle outside the joint range; an error names the element (angle[3]).
-    """
+    The torque when the valves drive a joint with a supply pressure, the return at 0: τ = Σ n·F·dl/dθ.
 
-def range_sensitivity(mechanism: Mechanism) -> typing.Any:
-    """
-    ∂(range end)/∂(pin dimension) [rad/m] of every range end, in closed form (implicit differentiation of the limiting cylinder's l(θ_end)² = L², with the coefficients of eqs. (11), (12) corrected, (22), (25); docs/design.md). Returns an asmkin.design.RangeSensitivity: values (3, 2, 12), joints steer, rear_pitch, front_pitch × ends lo, hi × PIN_DIMENSION_NAMES. ValueError where an end is not differentiable (a stroke limit at a dead centre).
+    A cylinder that lengthens in that direction has the pressure on its cap side (F = p·π/4·D²), one that
+    shortens on its rod side (F = −p·π/4·(D² − d²)); τ has the sign of `direction`. For phi both steer cylinders
+    add up; for theta_r the pair counts twice.
+
+    Numeric arguments are scalars or arrays that broadcast together by NumPy's rules (integer and float dtypes
+    are promoted to float64); the result is float64 of the broadcast shape (a NumPy scalar for scalar arguments).
+    Not in the paper; docs/modes.md.
+
+    Parameters
+    ----------
+    mechanism : Mechanism
+        The mechanism.
+    joint : Joint
+        The joint: theta_r, phi or theta_f.
+    angle : array_like of float
+        The joint's angle θ [rad].
+    pressure : array_like of float
+        The gauge supply pressure p ≥ 0 [Pa].
+    direction : array_like of float, default 1
+        +1 to drive towards +θ, −1 towards −θ.
+    check_limits : bool, default True
+        If True, an angle outside the joint range raises ValueError.
+
+    Returns
+    -------
+    numpy.ndarray of float64, broadcast shape, or numpy.float64 for scalars
+        The torque τ [N·m].
+
+    Raises
+    ------
+    ValueError
+        With check_limits, for an angle outside the joint range; for a non-finite value or shapes that do not
+        broadcast. An error names the element (angle[3]).
+        Also for psi, a cylinder type without diameters, a negative pressure or a direction other than ±1.
     """
 
 def rot(
     axis: typing.Any, angle: typing.SupportsFloat | typing.SupportsIndex
 ) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[4, 4]"]:
     """
-    Rot(axis, θ): 4×4 float64 homogeneous rotation by `angle` [rad] about 'x', 'y' or 'z' (section 3).
+    Rot(axis, θ): the homogeneous rotation by `angle` about one axis (section 3).
+
+    Parameters
+    ----------
+    axis : {'x', 'y', 'z'} or Axis
+        The axis of rotation.
+    angle : float
+        The angle θ [rad].
+
+    Returns
+    -------
+    numpy.ndarray of float64, shape (4, 4)
+        The homogeneous transform Rot(axis, θ).
+
+    Raises
+    ------
+    ValueError
+        If `axis` is not 'x', 'y', 'z' or an asmkin.Axis.
+    """
+
+def set_num_threads(n: typing.Any) -> None:
+    """
+    Set the thread count of the calls given threads=None (the batch kernels, the workspace calls, design.monte_carlo_ranges), for the whole process.
+
+    Parameters
+    ----------
+    n : int
+        0 to 1024; 0 returns to ASMKIN_NUM_THREADS or the automatic count (the CPUs of the affinity mask, capped by the cgroup CPU quota).
+
+    Raises
+    ------
+    TypeError
+        n is not an int.
+    ValueError
+        n is outside 0 to 1024.
+
+    See docs/threads.md; results do not depend on the thread count.
     """
 
 def steer_torque(
     mechanism: Mechanism, phi: typing.Any, force_right: typing.Any, force_left: typing.Any, check_limits: bool = True
 ) -> typing.Any:
     """
-    The steer torque [N·m] of both steer cylinders at phi [rad]: F_right·dl_BC/dφ + F_left·dl_AD/dφ, forces [N] > 0 pushing. BC lengthens as AD shortens, so a left turn (> 0) has the right cylinder pushing and the left one pulling. Not in the paper. Numeric arguments are scalars or arrays that broadcast together (integer and float dtypes are promoted to float64); the result is float64 of the broadcast shape (a NumPy scalar for scalar arguments). check_limits: if True (default), ValueError for an angle outside the joint range; an error names the element (angle[3]).
+    The steer torque of both steer cylinders: F_right·dl_BC/dφ + F_left·dl_AD/dφ.
+
+    BC lengthens as AD shortens, so a left turn (> 0) has the right cylinder pushing and the left one pulling.
+
+    Numeric arguments are scalars or arrays that broadcast together by NumPy's rules (integer and float dtypes
+    are promoted to float64); the result is float64 of the broadcast shape (a NumPy scalar for scalar arguments).
+    Not in the paper; docs/modes.md.
+
+    Parameters
+    ----------
+    mechanism : Mechanism
+        The mechanism.
+    phi : array_like of float
+        The steer angle φ [rad].
+    force_right, force_left : array_like of float
+        The forces of the cylinders BC and AD [N], > 0 pushing.
+    check_limits : bool, default True
+        If True, an angle outside the joint range raises ValueError.
+
+    Returns
+    -------
+    numpy.ndarray of float64, broadcast shape, or numpy.float64 for scalars
+        The steer torque [N·m], > 0 towards +φ.
+
+    Raises
+    ------
+    ValueError
+        With check_limits, for an angle outside the joint range; for a non-finite value or shapes that do not
+        broadcast. An error names the element (angle[3]).
     """
 
 def trans(
@@ -1791,12 +3548,42 @@ def trans(
     z: typing.SupportsFloat | typing.SupportsIndex,
 ) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[4, 4]"]:
     """
-    Trans(x, y, z): 4×4 float64 homogeneous translation [m] (section 3).
+    Trans(x, y, z): the homogeneous translation by (x, y, z) (section 3).
+
+    Parameters
+    ----------
+    x, y, z : float
+        The translation along each axis [m].
+
+    Returns
+    -------
+    numpy.ndarray of float64, shape (4, 4)
+        The homogeneous transform Trans(x, y, z).
     """
 
-def with_pin_dimensions(mechanism: Mechanism, dimensions: typing.Any) -> Mechanism:
+def with_pin_dimensions(mechanism: Mechanism, dimensions: numpy.typing.ArrayLike) -> Mechanism:
     """
-    A copy of `mechanism` with the twelve pin dimensions (12,) [m] replaced; chain, cylinder and roll limits kept. ValueError as the Mechanism constructor (a dimension not positive, a neutral length outside a stroke).
+    A copy of a design with its twelve pin dimensions replaced.
+
+    Parameters
+    ----------
+    mechanism : Mechanism
+        The design; its chain, cylinder type and roll limits are kept.
+    dimensions : array_like
+        (12,) pin dimensions [m] in the order of PIN_DIMENSION_NAMES (integer or floating dtype).
+
+    Returns
+    -------
+    Mechanism
+        The new design.
+
+    Raises
+    ------
+    TypeError
+        `mechanism` not a Mechanism; `dimensions` of a bool, complex, object or string dtype.
+    ValueError
+        `dimensions` not of shape (12,); as the Mechanism constructor: a dimension not positive and finite, a
+        neutral length outside a stroke.
     """
 
 PIN_DIMENSION_NAMES: tuple = (
@@ -1817,159 +3604,723 @@ __version__: str = "0.1.0"
 
 class paper:
     """
-    The paper's closed forms (14)-(17), (23)-(24), (27) and (11)-(13): `printed` exactly as printed, THE PAPER'S TEXT, and `corrected` as derived from the paper's own geometry (docs/errata.md). The library's model does not use them.
+    The paper's closed forms (11)–(13), (14)–(17), (23)–(24) and (27), printed and corrected.
+
+    `printed` holds them exactly as printed, THE PAPER'S TEXT, and `corrected` as derived from the paper's own
+    geometry (docs/errata.md). The library's model does not use them: it computes every length from the
+    geometric equations (7)–(10), (18)–(22), (25). Each function takes the geometry and a scalar or array angle
+    or Δ, elementwise.
     """
     class printed:
         """
-        The closed forms exactly as printed in the paper, errors included (docs/errata.md). For the printed eq. (23) delta_ef is read as the printed left side uses it (a shortening).
+        The closed forms exactly as printed in the paper, errors included (docs/errata.md).
+
+        For the printed eq. (23) delta_ef is read as the printed left side uses it (a shortening).
         """
         @staticmethod
         def eq11_bc_squared(g: SteerGeometry, phi: typing.Any) -> typing.Any:
             """
-            Eq. (11): l_BC'^2 [m^2] at steer angle phi [rad]. Elementwise over phi (any shape): float64 of its shape, a NumPy scalar for a scalar.
+            Eq. (11): l_BC'² at steer angle φ.
+
+            ``printed``: as the paper prints it; ``corrected``: derived again from its geometry (docs/errata.md).
+
+            Parameters
+            ----------
+            g : SteerGeometry
+                The steer trapezoid (Fig. 4(b)).
+            phi : array_like of float, any shape
+                Steer angle φ [rad], elementwise.
+
+            Returns
+            -------
+            numpy.ndarray of float64, shape of `phi`, or numpy.float64 for a scalar
+                l_BC'² [m²].
+
+            Raises
+            ------
+            ValueError
+                If `g` fails its validation, or for a non-finite phi (the message names the element) or a
+                value whose result overflows.
             """
         @staticmethod
         def eq12_ad_squared(g: SteerGeometry, phi: typing.Any) -> typing.Any:
             """
-            Eq. (12): l_AD'^2 [m^2] at steer angle phi [rad]. Elementwise over phi (any shape): float64 of its shape, a NumPy scalar for a scalar.
+            Eq. (12): l_AD'² at steer angle φ (errata E1).
+
+            ``printed``: as the paper prints it; ``corrected``: derived again from its geometry (docs/errata.md).
+
+            Parameters
+            ----------
+            g : SteerGeometry
+                The steer trapezoid (Fig. 4(b)).
+            phi : array_like of float, any shape
+                Steer angle φ [rad], elementwise.
+
+            Returns
+            -------
+            numpy.ndarray of float64, shape of `phi`, or numpy.float64 for a scalar
+                l_AD'² [m²].
+
+            Raises
+            ------
+            ValueError
+                If `g` fails its validation, or for a non-finite phi (the message names the element) or a
+                value whose result overflows.
             """
         @staticmethod
         def eq13_neutral_squared(g: SteerGeometry) -> float:
             """
-            Eq. (13): l_AD^2 = l_BC^2 at phi = 0 [m^2].
+            Eq. (13): the neutral length squared, l_AD² = l_BC² at φ = 0.
+
+            ``printed``: as the paper prints it; ``corrected``: derived again from its geometry (docs/errata.md).
+
+            Parameters
+            ----------
+            g : SteerGeometry
+                The steer trapezoid (Fig. 4(b)).
+
+            Returns
+            -------
+            float
+                l_AD² = l_BC² [m²].
+
+            Raises
+            ------
+            ValueError
+                If `g` fails its validation.
             """
         @staticmethod
         def eq14_lhs(g: SteerGeometry, delta_bc: typing.Any) -> typing.Any:
             """
-            Eq. (14), left side, for the elongation delta_bc = l_BC' - l_BC [m]. Elementwise over delta_bc (any shape): float64 of its shape, a NumPy scalar for a scalar.
+            Eq. (14), left side, for the elongation delta_bc = l_BC' − l_BC (errata E2).
+
+            ``printed``: as the paper prints it; ``corrected``: derived again from its geometry (docs/errata.md).
+
+            Parameters
+            ----------
+            g : SteerGeometry
+                The steer trapezoid (Fig. 4(b)).
+            delta_bc : array_like of float, any shape
+                The elongation Δ = l_BC' − l_BC [m], elementwise.
+
+            Returns
+            -------
+            numpy.ndarray of float64, shape of `delta_bc`, or numpy.float64 for a scalar
+                The left side [m²].
+
+            Raises
+            ------
+            ValueError
+                If `g` fails its validation, or for a non-finite delta_bc (the message names the element) or a
+                value whose result overflows.
             """
         @staticmethod
         def eq14_rhs(g: SteerGeometry, phi: typing.Any) -> typing.Any:
             """
-            Eq. (14), right side [m^2]. Elementwise over phi (any shape): float64 of its shape, a NumPy scalar for a scalar.
+            Eq. (14), right side.
+
+            ``printed``: as the paper prints it; ``corrected``: derived again from its geometry (docs/errata.md).
+
+            Parameters
+            ----------
+            g : SteerGeometry
+                The steer trapezoid (Fig. 4(b)).
+            phi : array_like of float, any shape
+                Steer angle φ [rad], elementwise.
+
+            Returns
+            -------
+            numpy.ndarray of float64, shape of `phi`, or numpy.float64 for a scalar
+                The right side [m²].
+
+            Raises
+            ------
+            ValueError
+                If `g` fails its validation, or for a non-finite phi (the message names the element) or a
+                value whose result overflows.
             """
         @staticmethod
         def eq15_beta1(g: SteerGeometry) -> float:
             """
-            Eq. (15): beta_1 [rad].
+            Eq. (15): the angle β1.
+
+            ``printed``: as the paper prints it; ``corrected``: derived again from its geometry (docs/errata.md).
+
+            Parameters
+            ----------
+            g : SteerGeometry
+                The steer trapezoid (Fig. 4(b)).
+
+            Returns
+            -------
+            float
+                β1 [rad].
+
+            Raises
+            ------
+            ValueError
+                If `g` fails its validation.
             """
         @staticmethod
         def eq16_lhs(g: SteerGeometry, delta_ad: typing.Any) -> typing.Any:
             """
-            Eq. (16), left side, for the shortening delta_ad = l_AD - l_AD' [m]. Elementwise over delta_ad (any shape): float64 of its shape, a NumPy scalar for a scalar.
+            Eq. (16), left side, for the shortening delta_ad = l_AD − l_AD' (errata E3).
+
+            ``printed``: as the paper prints it; ``corrected``: derived again from its geometry (docs/errata.md).
+
+            Parameters
+            ----------
+            g : SteerGeometry
+                The steer trapezoid (Fig. 4(b)).
+            delta_ad : array_like of float, any shape
+                The shortening Δ = l_AD − l_AD' [m], elementwise.
+
+            Returns
+            -------
+            numpy.ndarray of float64, shape of `delta_ad`, or numpy.float64 for a scalar
+                The left side [m²].
+
+            Raises
+            ------
+            ValueError
+                If `g` fails its validation, or for a non-finite delta_ad (the message names the element) or a
+                value whose result overflows.
             """
         @staticmethod
         def eq16_rhs(g: SteerGeometry, phi: typing.Any) -> typing.Any:
             """
-            Eq. (16), right side [m^2]. Elementwise over phi (any shape): float64 of its shape, a NumPy scalar for a scalar.
+            Eq. (16), right side.
+
+            ``printed``: as the paper prints it; ``corrected``: derived again from its geometry (docs/errata.md).
+
+            Parameters
+            ----------
+            g : SteerGeometry
+                The steer trapezoid (Fig. 4(b)).
+            phi : array_like of float, any shape
+                Steer angle φ [rad], elementwise.
+
+            Returns
+            -------
+            numpy.ndarray of float64, shape of `phi`, or numpy.float64 for a scalar
+                The right side [m²].
+
+            Raises
+            ------
+            ValueError
+                If `g` fails its validation, or for a non-finite phi (the message names the element) or a
+                value whose result overflows.
             """
         @staticmethod
         def eq17_beta2(g: SteerGeometry) -> float:
             """
-            Eq. (17): beta_2 [rad].
+            Eq. (17): the angle β2 (errata E4).
+
+            ``printed``: as the paper prints it; ``corrected``: derived again from its geometry (docs/errata.md).
+
+            Parameters
+            ----------
+            g : SteerGeometry
+                The steer trapezoid (Fig. 4(b)).
+
+            Returns
+            -------
+            float
+                β2 [rad].
+
+            Raises
+            ------
+            ValueError
+                If `g` fails its validation.
             """
         @staticmethod
         def eq23_lhs(g: RearPitchGeometry, delta_ef: typing.Any) -> typing.Any:
             """
-            Eq. (23), left side [m^2]. Elementwise over delta_ef (any shape): float64 of its shape, a NumPy scalar for a scalar.
+            Eq. (23), left side (errata E5).
+
+            ``printed``: as the paper prints it; ``corrected``: derived again from its geometry (docs/errata.md).
+
+            Parameters
+            ----------
+            g : RearPitchGeometry
+                The rear pitch mechanism (Fig. 6).
+            delta_ef : array_like of float, any shape
+                Δ of l_EF [m]: a shortening as the printed left side uses it, the elongation
+                l_EF' − l_EF in ``corrected``, elementwise.
+
+            Returns
+            -------
+            numpy.ndarray of float64, shape of `delta_ef`, or numpy.float64 for a scalar
+                The left side [m²].
+
+            Raises
+            ------
+            ValueError
+                If `g` fails its validation, or for a non-finite delta_ef (the message names the element) or a
+                value whose result overflows.
             """
         @staticmethod
         def eq23_rhs(g: RearPitchGeometry, theta_r: typing.Any) -> typing.Any:
             """
-            Eq. (23), right side [m^2]. Elementwise over theta_r (any shape): float64 of its shape, a NumPy scalar for a scalar.
+            Eq. (23), right side (errata E5).
+
+            ``printed``: as the paper prints it; ``corrected``: derived again from its geometry (docs/errata.md).
+
+            Parameters
+            ----------
+            g : RearPitchGeometry
+                The rear pitch mechanism (Fig. 6).
+            theta_r : array_like of float, any shape
+                Rear pitch θr [rad], elementwise.
+
+            Returns
+            -------
+            numpy.ndarray of float64, shape of `theta_r`, or numpy.float64 for a scalar
+                The right side [m²].
+
+            Raises
+            ------
+            ValueError
+                If `g` fails its validation, or for a non-finite theta_r (the message names the element) or a
+                value whose result overflows.
             """
         @staticmethod
         def eq24_alpha1(g: RearPitchGeometry) -> float:
             """
-            Eq. (24): alpha_1 [rad].
+            Eq. (24): the angle α1.
+
+            ``printed``: as the paper prints it; ``corrected``: derived again from its geometry (docs/errata.md).
+
+            Parameters
+            ----------
+            g : RearPitchGeometry
+                The rear pitch mechanism (Fig. 6).
+
+            Returns
+            -------
+            float
+                α1 [rad].
+
+            Raises
+            ------
+            ValueError
+                If `g` fails its validation.
             """
         @staticmethod
         def eq27_lhs(g: FrontPitchGeometry, delta_cd: typing.Any) -> typing.Any:
             """
-            Eq. (27), left side, for the elongation delta_cd = l_C'D - l_CD [m]. Elementwise over delta_cd (any shape): float64 of its shape, a NumPy scalar for a scalar.
+            Eq. (27), left side, for the elongation delta_cd = l_C'D − l_CD.
+
+            ``printed``: as the paper prints it; ``corrected``: derived again from its geometry (docs/errata.md).
+
+            Parameters
+            ----------
+            g : FrontPitchGeometry
+                The front pitch mechanism (Fig. 7).
+            delta_cd : array_like of float, any shape
+                The elongation Δ = l_C'D − l_CD [m], elementwise.
+
+            Returns
+            -------
+            numpy.ndarray of float64, shape of `delta_cd`, or numpy.float64 for a scalar
+                The left side [m²].
+
+            Raises
+            ------
+            ValueError
+                If `g` fails its validation, or for a non-finite delta_cd (the message names the element) or a
+                value whose result overflows.
             """
         @staticmethod
         def eq27_rhs(g: FrontPitchGeometry, theta_f: typing.Any) -> typing.Any:
             """
-            Eq. (27), right side [m^2]. Elementwise over theta_f (any shape): float64 of its shape, a NumPy scalar for a scalar.
+            Eq. (27), right side (errata E6, E7).
+
+            ``printed``: as the paper prints it; ``corrected``: derived again from its geometry (docs/errata.md).
+
+            Parameters
+            ----------
+            g : FrontPitchGeometry
+                The front pitch mechanism (Fig. 7).
+            theta_f : array_like of float, any shape
+                Front pitch θf [rad], elementwise.
+
+            Returns
+            -------
+            numpy.ndarray of float64, shape of `theta_f`, or numpy.float64 for a scalar
+                The right side [m²].
+
+            Raises
+            ------
+            ValueError
+                If `g` fails its validation, or for a non-finite theta_f (the message names the element) or a
+                value whose result overflows.
             """
 
     class corrected:
         """
-        The closed forms corrected against the paper's geometric equations (docs/errata.md, E1-E7). delta_ef is the elongation l_EF' - l_EF.
+        The closed forms corrected against the paper's geometric equations (docs/errata.md, E1–E7).
+
+        delta_ef is the elongation l_EF' − l_EF.
         """
         @staticmethod
         def eq11_bc_squared(g: SteerGeometry, phi: typing.Any) -> typing.Any:
             """
-            Eq. (11): l_BC'^2 [m^2] at steer angle phi [rad]. Elementwise over phi (any shape): float64 of its shape, a NumPy scalar for a scalar.
+            Eq. (11): l_BC'² at steer angle φ.
+
+            ``printed``: as the paper prints it; ``corrected``: derived again from its geometry (docs/errata.md).
+
+            Parameters
+            ----------
+            g : SteerGeometry
+                The steer trapezoid (Fig. 4(b)).
+            phi : array_like of float, any shape
+                Steer angle φ [rad], elementwise.
+
+            Returns
+            -------
+            numpy.ndarray of float64, shape of `phi`, or numpy.float64 for a scalar
+                l_BC'² [m²].
+
+            Raises
+            ------
+            ValueError
+                If `g` fails its validation, or for a non-finite phi (the message names the element) or a
+                value whose result overflows.
             """
         @staticmethod
         def eq12_ad_squared(g: SteerGeometry, phi: typing.Any) -> typing.Any:
             """
-            Eq. (12): l_AD'^2 [m^2] at steer angle phi [rad]. Elementwise over phi (any shape): float64 of its shape, a NumPy scalar for a scalar.
+            Eq. (12): l_AD'² at steer angle φ (errata E1).
+
+            ``printed``: as the paper prints it; ``corrected``: derived again from its geometry (docs/errata.md).
+
+            Parameters
+            ----------
+            g : SteerGeometry
+                The steer trapezoid (Fig. 4(b)).
+            phi : array_like of float, any shape
+                Steer angle φ [rad], elementwise.
+
+            Returns
+            -------
+            numpy.ndarray of float64, shape of `phi`, or numpy.float64 for a scalar
+                l_AD'² [m²].
+
+            Raises
+            ------
+            ValueError
+                If `g` fails its validation, or for a non-finite phi (the message names the element) or a
+                value whose result overflows.
             """
         @staticmethod
         def eq13_neutral_squared(g: SteerGeometry) -> float:
             """
-            Eq. (13): l_AD^2 = l_BC^2 at phi = 0 [m^2].
+            Eq. (13): the neutral length squared, l_AD² = l_BC² at φ = 0.
+
+            ``printed``: as the paper prints it; ``corrected``: derived again from its geometry (docs/errata.md).
+
+            Parameters
+            ----------
+            g : SteerGeometry
+                The steer trapezoid (Fig. 4(b)).
+
+            Returns
+            -------
+            float
+                l_AD² = l_BC² [m²].
+
+            Raises
+            ------
+            ValueError
+                If `g` fails its validation.
             """
         @staticmethod
         def eq14_lhs(g: SteerGeometry, delta_bc: typing.Any) -> typing.Any:
             """
-            Eq. (14), left side, for the elongation delta_bc = l_BC' - l_BC [m]. Elementwise over delta_bc (any shape): float64 of its shape, a NumPy scalar for a scalar.
+            Eq. (14), left side, for the elongation delta_bc = l_BC' − l_BC (errata E2).
+
+            ``printed``: as the paper prints it; ``corrected``: derived again from its geometry (docs/errata.md).
+
+            Parameters
+            ----------
+            g : SteerGeometry
+                The steer trapezoid (Fig. 4(b)).
+            delta_bc : array_like of float, any shape
+                The elongation Δ = l_BC' − l_BC [m], elementwise.
+
+            Returns
+            -------
+            numpy.ndarray of float64, shape of `delta_bc`, or numpy.float64 for a scalar
+                The left side [m²].
+
+            Raises
+            ------
+            ValueError
+                If `g` fails its validation, or for a non-finite delta_bc (the message names the element) or a
+                value whose result overflows.
             """
         @staticmethod
         def eq14_rhs(g: SteerGeometry, phi: typing.Any) -> typing.Any:
             """
-            Eq. (14), right side [m^2]. Elementwise over phi (any shape): float64 of its shape, a NumPy scalar for a scalar.
+            Eq. (14), right side.
+
+            ``printed``: as the paper prints it; ``corrected``: derived again from its geometry (docs/errata.md).
+
+            Parameters
+            ----------
+            g : SteerGeometry
+                The steer trapezoid (Fig. 4(b)).
+            phi : array_like of float, any shape
+                Steer angle φ [rad], elementwise.
+
+            Returns
+            -------
+            numpy.ndarray of float64, shape of `phi`, or numpy.float64 for a scalar
+                The right side [m²].
+
+            Raises
+            ------
+            ValueError
+                If `g` fails its validation, or for a non-finite phi (the message names the element) or a
+                value whose result overflows.
             """
         @staticmethod
         def eq15_beta1(g: SteerGeometry) -> float:
             """
-            Eq. (15): beta_1 [rad].
+            Eq. (15): the angle β1.
+
+            ``printed``: as the paper prints it; ``corrected``: derived again from its geometry (docs/errata.md).
+
+            Parameters
+            ----------
+            g : SteerGeometry
+                The steer trapezoid (Fig. 4(b)).
+
+            Returns
+            -------
+            float
+                β1 [rad].
+
+            Raises
+            ------
+            ValueError
+                If `g` fails its validation.
             """
         @staticmethod
         def eq16_lhs(g: SteerGeometry, delta_ad: typing.Any) -> typing.Any:
             """
-            Eq. (16), left side, for the shortening delta_ad = l_AD - l_AD' [m]. Elementwise over delta_ad (any shape): float64 of its shape, a NumPy scalar for a scalar.
+            Eq. (16), left side, for the shortening delta_ad = l_AD − l_AD' (errata E3).
+
+            ``printed``: as the paper prints it; ``corrected``: derived again from its geometry (docs/errata.md).
+
+            Parameters
+            ----------
+            g : SteerGeometry
+                The steer trapezoid (Fig. 4(b)).
+            delta_ad : array_like of float, any shape
+                The shortening Δ = l_AD − l_AD' [m], elementwise.
+
+            Returns
+            -------
+            numpy.ndarray of float64, shape of `delta_ad`, or numpy.float64 for a scalar
+                The left side [m²].
+
+            Raises
+            ------
+            ValueError
+                If `g` fails its validation, or for a non-finite delta_ad (the message names the element) or a
+                value whose result overflows.
             """
         @staticmethod
         def eq16_rhs(g: SteerGeometry, phi: typing.Any) -> typing.Any:
             """
-            Eq. (16), right side [m^2]. Elementwise over phi (any shape): float64 of its shape, a NumPy scalar for a scalar.
+            Eq. (16), right side.
+
+            ``printed``: as the paper prints it; ``corrected``: derived again from its geometry (docs/errata.md).
+
+            Parameters
+            ----------
+            g : SteerGeometry
+                The steer trapezoid (Fig. 4(b)).
+            phi : array_like of float, any shape
+                Steer angle φ [rad], elementwise.
+
+            Returns
+            -------
+            numpy.ndarray of float64, shape of `phi`, or numpy.float64 for a scalar
+                The right side [m²].
+
+            Raises
+            ------
+            ValueError
+                If `g` fails its validation, or for a non-finite phi (the message names the element) or a
+                value whose result overflows.
             """
         @staticmethod
         def eq17_beta2(g: SteerGeometry) -> float:
             """
-            Eq. (17): beta_2 [rad].
+            Eq. (17): the angle β2 (errata E4).
+
+            ``printed``: as the paper prints it; ``corrected``: derived again from its geometry (docs/errata.md).
+
+            Parameters
+            ----------
+            g : SteerGeometry
+                The steer trapezoid (Fig. 4(b)).
+
+            Returns
+            -------
+            float
+                β2 [rad].
+
+            Raises
+            ------
+            ValueError
+                If `g` fails its validation.
             """
         @staticmethod
         def eq23_lhs(g: RearPitchGeometry, delta_ef: typing.Any) -> typing.Any:
             """
-            Eq. (23), left side [m^2]. Elementwise over delta_ef (any shape): float64 of its shape, a NumPy scalar for a scalar.
+            Eq. (23), left side (errata E5).
+
+            ``printed``: as the paper prints it; ``corrected``: derived again from its geometry (docs/errata.md).
+
+            Parameters
+            ----------
+            g : RearPitchGeometry
+                The rear pitch mechanism (Fig. 6).
+            delta_ef : array_like of float, any shape
+                Δ of l_EF [m]: a shortening as the printed left side uses it, the elongation
+                l_EF' − l_EF in ``corrected``, elementwise.
+
+            Returns
+            -------
+            numpy.ndarray of float64, shape of `delta_ef`, or numpy.float64 for a scalar
+                The left side [m²].
+
+            Raises
+            ------
+            ValueError
+                If `g` fails its validation, or for a non-finite delta_ef (the message names the element) or a
+                value whose result overflows.
             """
         @staticmethod
         def eq23_rhs(g: RearPitchGeometry, theta_r: typing.Any) -> typing.Any:
             """
-            Eq. (23), right side [m^2]. Elementwise over theta_r (any shape): float64 of its shape, a NumPy scalar for a scalar.
+            Eq. (23), right side (errata E5).
+
+            ``printed``: as the paper prints it; ``corrected``: derived again from its geometry (docs/errata.md).
+
+            Parameters
+            ----------
+            g : RearPitchGeometry
+                The rear pitch mechanism (Fig. 6).
+            theta_r : array_like of float, any shape
+                Rear pitch θr [rad], elementwise.
+
+            Returns
+            -------
+            numpy.ndarray of float64, shape of `theta_r`, or numpy.float64 for a scalar
+                The right side [m²].
+
+            Raises
+            ------
+            ValueError
+                If `g` fails its validation, or for a non-finite theta_r (the message names the element) or a
+                value whose result overflows.
             """
         @staticmethod
         def eq24_alpha1(g: RearPitchGeometry) -> float:
             """
-            Eq. (24): alpha_1 [rad].
+            Eq. (24): the angle α1.
+
+            ``printed``: as the paper prints it; ``corrected``: derived again from its geometry (docs/errata.md).
+
+            Parameters
+            ----------
+            g : RearPitchGeometry
+                The rear pitch mechanism (Fig. 6).
+
+            Returns
+            -------
+            float
+                α1 [rad].
+
+            Raises
+            ------
+            ValueError
+                If `g` fails its validation.
             """
         @staticmethod
         def eq27_alpha2(g: FrontPitchGeometry) -> float:
             """
-            alpha_2 of eq. (27), left undefined by the paper: atan(l_BC / l_AB) [rad].
+            α2 of eq. (27), left undefined by the paper: atan(l_BC / l_AB) (docs/errata.md, E7).
+
+            ``printed``: as the paper prints it; ``corrected``: derived again from its geometry (docs/errata.md).
+
+            Parameters
+            ----------
+            g : FrontPitchGeometry
+                The front pitch mechanism (Fig. 7).
+
+            Returns
+            -------
+            float
+                α2 [rad].
+
+            Raises
+            ------
+            ValueError
+                If `g` fails its validation.
             """
         @staticmethod
         def eq27_lhs(g: FrontPitchGeometry, delta_cd: typing.Any) -> typing.Any:
             """
-            Eq. (27), left side, for the elongation delta_cd = l_C'D - l_CD [m]. Elementwise over delta_cd (any shape): float64 of its shape, a NumPy scalar for a scalar.
+            Eq. (27), left side, for the elongation delta_cd = l_C'D − l_CD.
+
+            ``printed``: as the paper prints it; ``corrected``: derived again from its geometry (docs/errata.md).
+
+            Parameters
+            ----------
+            g : FrontPitchGeometry
+                The front pitch mechanism (Fig. 7).
+            delta_cd : array_like of float, any shape
+                The elongation Δ = l_C'D − l_CD [m], elementwise.
+
+            Returns
+            -------
+            numpy.ndarray of float64, shape of `delta_cd`, or numpy.float64 for a scalar
+                The left side [m²].
+
+            Raises
+            ------
+            ValueError
+                If `g` fails its validation, or for a non-finite delta_cd (the message names the element) or a
+                value whose result overflows.
             """
         @staticmethod
         def eq27_rhs(g: FrontPitchGeometry, theta_f: typing.Any) -> typing.Any:
             """
-            Eq. (27), right side [m^2]. Elementwise over theta_f (any shape): float64 of its shape, a NumPy scalar for a scalar.
+            Eq. (27), right side (errata E6, E7).
+
+            ``printed``: as the paper prints it; ``corrected``: derived again from its geometry (docs/errata.md).
+
+            Parameters
+            ----------
+            g : FrontPitchGeometry
+                The front pitch mechanism (Fig. 7).
+            theta_f : array_like of float, any shape
+                Front pitch θf [rad], elementwise.
+
+            Returns
+            -------
+            numpy.ndarray of float64, shape of `theta_f`, or numpy.float64 for a scalar
+                The right side [m²].
+
+            Raises
+            ------
+            ValueError
+                If `g` fails its validation, or for a non-finite theta_f (the message names the element) or a
+                value whose result overflows.
             """

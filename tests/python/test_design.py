@@ -689,14 +689,14 @@ BAD_MONTE_CARLO = [
     (dict(tolerances=math.nan), ValueError, r"tolerances\[steer\.ab\] = nan"),
     (dict(distribution="gaussian"), ValueError, "distribution = 'gaussian': must be 'uniform' or 'normal'"),
     (dict(distribution=["uniform"] * 3), ValueError, "distribution: expected 12 values"),
-    (dict(samples=0), ValueError, "samples = 0: must be 1 to 10000000"),
-    (dict(samples=10**8), ValueError, "samples = 100000000: must be 1 to 10000000"),
+    (dict(samples=0), ValueError, "samples = 0: must be an integer from 1 to 10000000"),
+    (dict(samples=10**8), ValueError, "samples = 100000000: must be an integer from 1 to 10000000"),
     (dict(samples=10**30), ValueError, "samples = 10{30}"),
     (dict(samples=1.5), TypeError, "samples: expected an integer"),
     (dict(samples=True), TypeError, "samples: expected an integer"),
     (dict(seed=-1), ValueError, r"seed = -1: must be 0 to 2\*\*64 - 1"),
     (dict(seed=2**64), ValueError, "seed = 18446744073709551616"),
-    (dict(threads=0), ValueError, "threads = 0: must be 1 to 1024"),
+    (dict(threads=0), ValueError, "threads = 0: must be an integer from 1 to 1024"),
 ]
 
 

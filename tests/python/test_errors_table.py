@@ -1044,7 +1044,7 @@ register(
             named(r"^PlanarPose\.heading = nan", PlanarPose, heading=math.nan),
         ],
         "P-81": lambda: [
-            named(r"^substeps = 0: must lie in \[1, 10000\]", M.articulated_path, T5, PHI5, substeps=0),
+            named(r"^substeps = 0: must be an integer from 1 to 10000", M.articulated_path, T5, PHI5, substeps=0),
             named(r"^substeps = -3:", M.articulated_path, T5, PHI5, substeps=-3),
             named(r"^substeps = 1000000:", M.articulated_path, T5, PHI5, substeps=10**6),
             named(r"^substeps = 100000000000000000000:", M.articulated_path, T5, PHI5, substeps=10**20),
@@ -1064,7 +1064,7 @@ register(
             call(M.nose_rise, None),
         ],
         "P-85": lambda: [
-            named(rf"^samples = {n}: must lie in \[2, 1000000\]", M.nose_rise, n)
+            named(rf"^samples = {n}: must be an integer from 2 to 1000000", M.nose_rise, n)
             for n in (0, 1, -1, 10**6 + 1, 10**12, 10**30)
         ],
         "P-86": lambda: [
@@ -1445,10 +1445,10 @@ def _():
         named(r"^seed = -1: must be 0 to 2\*\*64 - 1", f, NOMINAL, 1e-4, seed=-1),
         named(r"^seed = 18446744073709551616:", f, NOMINAL, 1e-4, seed=2**64),
         named(r"^sample = -1:", f, NOMINAL, 1e-4, sample=-1),
-        named(r"^samples = 0: must be 1 to 10000000", g, M, 1e-4, samples=0),
+        named(r"^samples = 0: must be an integer from 1 to 10000000", g, M, 1e-4, samples=0),
         named(r"^samples = 100000000:", g, M, 1e-4, samples=10**8),
         named(r"^samples = 1000000000000000000000000000000:", g, M, 1e-4, samples=10**30),
-        named(r"^threads = 0: must be 1 to 1024", g, M, 1e-4, samples=2, threads=0),
+        named(r"^threads = 0: must be an integer from 1 to 1024", g, M, 1e-4, samples=2, threads=0),
         named(r"^threads = 1000000000000000000000000000000:", g, M, 1e-4, samples=2, threads=10**30),
         named(r"^seed = -1:", g, M, 1e-4, samples=2, seed=-1),
     ]
@@ -1638,7 +1638,6 @@ register(
 def _():
     for f in entry_points("P-141"):
         np.testing.assert_array_equal(f(M, n=np.int64(7)).elongation, f(M, n=7).elongation)
-        np.testing.assert_array_equal(f(M, n=7.0).elongation, f(M, n=7).elongation)
 
 
 @case("P-143")
@@ -1744,9 +1743,14 @@ def _():
 register(
     {
         "P-140": lambda: [
-            named(r"n must be an integer from 3 to 1000000, got", f, n=n)
+            named(rf"^n = {n}: must be an integer from 3 to 1000000", f, n=n)
             for f in entry_points("P-140")
-            for n in (2, 0, -1, 5.5, math.nan, math.inf, 10**12, "5", True, None)
+            for n in (2, 0, -1, 10**12)
+        ],
+        "P-167": lambda: [
+            named(r"^n: expected an integer, got", f, n=n)
+            for f in entry_points("P-167")
+            for n in (5.0, 5.5, math.nan, math.inf, "5", True, None)
         ],
         "P-142": lambda: (
             [named(r"^m: expected an asmkin\.Mechanism or None, got str", f, "m") for f in entry_points("P-142")[:4]]
