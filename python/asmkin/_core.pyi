@@ -143,7 +143,7 @@ class IKSolution(typing.NamedTuple):
     stroke_margin: CylinderLengths
     """per cylinder min(l - l_min, l_max - l) [m]"""
     residual: numpy.ndarray
-    """distance from the target: rotation angle [rad] or |O5 - target| [m]"""
+    """distance from the target: rotation angle [rad] or ‖O5 − target‖ [m]"""
     reachable: numpy.ndarray
     """bool, residual <= tolerance"""
 
@@ -2093,14 +2093,20 @@ class WorkspaceCancelled(RuntimeError):
 
 class Workspace:
     """
-    Front-unit centres O5 in the rear frame over a joint grid, from ``Mechanism.workspace``.
+    Front-unit centres O5 in the rear frame over a joint grid (section 5, Fig. 11), from ``Mechanism.workspace``.
 
-    Attributes:
-        points: (N, 3) float64 [m], O5 in the rear frame 1.
-        joints: (N, 4) float64 [rad], columns theta_r, phi, psi, theta_f; None if not requested.
-        poses: (N, 4, 4) float64, the poses ¹T₅; None if not requested.
-        shape: (n_rear, n_steer, n_roll, n_front): ``points.reshape(*shape, 3)`` is the grid.
-        axes: the sample values of each joint [rad], keys theta_r, phi, psi, theta_f.
+    Parameters
+    ----------
+    points : numpy.ndarray, shape (N, 3)
+        float64 [m], O5 in the rear frame 1 (eq. (6) with the rear unit at the origin).
+    joints : numpy.ndarray or None, shape (N, 4)
+        float64 [rad], columns theta_r, phi, psi, theta_f; None if not requested.
+    poses : numpy.ndarray or None, shape (N, 4, 4)
+        float64, the poses ¹T₅; None if not requested.
+    shape : sequence of 4 int
+        (n_rear, n_steer, n_roll, n_front): ``points.reshape(*shape, 3)`` is the grid.
+    axes : dict
+        The sample values of each joint [rad], keys theta_r, phi, psi, theta_f.
     """
     def __init__(
         self, points: typing.Any, joints: typing.Any, poses: typing.Any, shape: typing.Any, axes: typing.Any
@@ -2109,17 +2115,52 @@ class Workspace:
     def __repr__(self) -> str: ...
     def to_csv(self, path: typing.Any) -> typing.Any:
         """
-        Writes x, y, z [m] and, if present, the joints [rad], one row per point, with a header.
+        Write the points as CSV.
+
+        Columns x, y, z [m] and, if present, the joints [rad], one row per point, with a header line.
+
+        Parameters
+        ----------
+        path : str or os.PathLike
+            The file to write (replaced if it exists).
+
+        Returns
+        -------
+        pathlib.Path
+            The path written.
         """
     def to_npz(self, path: typing.Any) -> typing.Any:
         """
-        Writes points, joints and poses (where present), shape and the axes to a compressed .npz.
+        Write the workspace as a compressed NumPy archive.
+
+        Members points, joints and poses (where present), shape and one ``axis_<name>`` per joint.
+
+        Parameters
+        ----------
+        path : str or os.PathLike
+            The file to write (replaced if it exists).
+
+        Returns
+        -------
+        pathlib.Path
+            The path written.
         """
     def to_ply(self, path: typing.Any) -> typing.Any:
         """
-        Writes a binary little-endian PLY point cloud (ParaView, MeshLab): float x, y, z [m] and, if
-        present, the joints [rad] as float vertex properties. float32 keeps it readable everywhere; it
-        rounds positions to about 0.1 µm at these sizes.
+        Write a binary little-endian PLY point cloud (ParaView, MeshLab).
+
+        float x, y, z [m] and, if present, the joints [rad] as float vertex properties. float32 keeps it readable
+        everywhere; it rounds positions to about 0.1 µm at these sizes.
+
+        Parameters
+        ----------
+        path : str or os.PathLike
+            The file to write (replaced if it exists).
+
+        Returns
+        -------
+        pathlib.Path
+            The path written.
         """
     @property
     def axes(self) -> typing.Any:

@@ -1164,7 +1164,9 @@ def synthesize(
     roll_limits: Any = None,
     settings: SynthesisSettings = SynthesisSettings(),
 ) -> Synthesis:
-    """All three linkages and the Mechanism: :func:`synthesize_steer`, :func:`synthesize_rear_pitch`,
+    """Synthesize all three linkages and build the Mechanism.
+
+    The linkages come from :func:`synthesize_steer`, :func:`synthesize_rear_pitch` and
     :func:`synthesize_front_pitch`.
 
     With ``cylinder=CylinderSpec.paper()`` and the defaults this is ``Mechanism.reference()`` (the search

@@ -214,15 +214,22 @@ A workspace call cancelled by its `progress` callable returning False (docs/work
 A RuntimeError. Ctrl-C raises KeyboardInterrupt instead.
 )pbdoc";
 
-    py::class_<Workspace>(
-        m, "Workspace",
-        "Front-unit centres O5 in the rear frame over a joint grid, from ``Mechanism.workspace``.\n\n"
-        "Attributes:\n"
-        "    points: (N, 3) float64 [m], O5 in the rear frame 1.\n"
-        "    joints: (N, 4) float64 [rad], columns theta_r, phi, psi, theta_f; None if not requested.\n"
-        "    poses: (N, 4, 4) float64, the poses ¹T₅; None if not requested.\n"
-        "    shape: (n_rear, n_steer, n_roll, n_front): ``points.reshape(*shape, 3)`` is the grid.\n"
-        "    axes: the sample values of each joint [rad], keys theta_r, phi, psi, theta_f.")
+    py::class_<Workspace>(m, "Workspace", R"pbdoc(
+Front-unit centres O5 in the rear frame over a joint grid (section 5, Fig. 11), from ``Mechanism.workspace``.
+
+Parameters
+----------
+points : numpy.ndarray, shape (N, 3)
+    float64 [m], O5 in the rear frame 1 (eq. (6) with the rear unit at the origin).
+joints : numpy.ndarray or None, shape (N, 4)
+    float64 [rad], columns theta_r, phi, psi, theta_f; None if not requested.
+poses : numpy.ndarray or None, shape (N, 4, 4)
+    float64, the poses ¹T₅; None if not requested.
+shape : sequence of 4 int
+    (n_rear, n_steer, n_roll, n_front): ``points.reshape(*shape, 3)`` is the grid.
+axes : dict
+    The sample values of each joint [rad], keys theta_r, phi, psi, theta_f.
+)pbdoc")
         .def(py::init(
                  [](py::object points, py::object joints, py::object poses, const py::object& shape, py::object axes) {
                      return Workspace{
@@ -245,14 +252,52 @@ A RuntimeError. Ctrl-C raises KeyboardInterrupt instead.
                  return "Workspace(" + std::to_string(w.size()) +
                         " points, shape=" + py::repr(w.shape).cast<std::string>() + ")";
              })
-        .def("to_csv", &to_csv, py::arg("path"),
-             "Writes x, y, z [m] and, if present, the joints [rad], one row per point, with a header.")
-        .def("to_npz", &to_npz, py::arg("path"),
-             "Writes points, joints and poses (where present), shape and the axes to a compressed .npz.")
-        .def("to_ply", &to_ply, py::arg("path"),
-             "Writes a binary little-endian PLY point cloud (ParaView, MeshLab): float x, y, z [m] and, if\n"
-             "present, the joints [rad] as float vertex properties. float32 keeps it readable everywhere; it\n"
-             "rounds positions to about 0.1 µm at these sizes.");
+        .def("to_csv", &to_csv, py::arg("path"), R"pbdoc(
+Write the points as CSV.
+
+Columns x, y, z [m] and, if present, the joints [rad], one row per point, with a header line.
+
+Parameters
+----------
+path : str or os.PathLike
+    The file to write (replaced if it exists).
+
+Returns
+-------
+pathlib.Path
+    The path written.
+)pbdoc")
+        .def("to_npz", &to_npz, py::arg("path"), R"pbdoc(
+Write the workspace as a compressed NumPy archive.
+
+Members points, joints and poses (where present), shape and one ``axis_<name>`` per joint.
+
+Parameters
+----------
+path : str or os.PathLike
+    The file to write (replaced if it exists).
+
+Returns
+-------
+pathlib.Path
+    The path written.
+)pbdoc")
+        .def("to_ply", &to_ply, py::arg("path"), R"pbdoc(
+Write a binary little-endian PLY point cloud (ParaView, MeshLab).
+
+float x, y, z [m] and, if present, the joints [rad] as float vertex properties. float32 keeps it readable
+everywhere; it rounds positions to about 0.1 µm at these sizes.
+
+Parameters
+----------
+path : str or os.PathLike
+    The file to write (replaced if it exists).
+
+Returns
+-------
+pathlib.Path
+    The path written.
+)pbdoc");
 
     py::class_<WorkspaceBounds>(m, "WorkspaceBounds", R"pbdoc(
 Axis-aligned bounds of a streamed workspace [m] (section 5, Fig. 11).

@@ -78,7 +78,7 @@ void bind_results(py::module_& m) {
                {{"joints", "IKJoints", "within the joint ranges and roll limits [rad]"},
                 {"lengths", "CylinderLengths", "pin-to-pin cylinder lengths at the joints [m]"},
                 {"stroke_margin", "CylinderLengths", "per cylinder min(l - l_min, l_max - l) [m]"},
-                {"residual", array, "distance from the target: rotation angle [rad] or |O5 - target| [m]"},
+                {"residual", array, "distance from the target: rotation angle [rad] or ‖O5 − target‖ [m]"},
                 {"reachable", array, "bool, residual <= tolerance"}});
     def_result(m, "TurningRadius",
                "Signed steady turning radii [m]: positive for a left turn (phi > 0), inf for phi = 0.",

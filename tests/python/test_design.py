@@ -694,7 +694,7 @@ BAD_MONTE_CARLO = [
     (dict(samples=10**30), ValueError, "samples = 10{30}"),
     (dict(samples=1.5), TypeError, "samples: expected an integer"),
     (dict(samples=True), TypeError, "samples: expected an integer"),
-    (dict(seed=-1), ValueError, r"seed = -1: must be 0 to 2\*\*64 - 1"),
+    (dict(seed=-1), ValueError, r"seed = -1: must be an integer from 0 to 18446744073709551615"),
     (dict(seed=2**64), ValueError, "seed = 18446744073709551616"),
     (dict(threads=0), ValueError, "threads = 0: must be an integer from 1 to 1024"),
 ]

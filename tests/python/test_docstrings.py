@@ -17,6 +17,8 @@ import warnings
 import asmkin
 import asmkin._core as core
 import docutils.core
+import docutils.nodes
+import docutils.parsers.rst.roles
 import docutils.utils
 import pytest
 from numpydoc.docscrape import NumpyDocString
@@ -35,7 +37,6 @@ PYTHON_MODULES = (
     "asmkin.cli",
 )
 NOT_NUMPYDOC_YET = (
-    "asmkin.design",
     "asmkin.kinematics",
     "asmkin.modes",
     "asmkin.paper",
@@ -46,17 +47,7 @@ NOT_NUMPYDOC_YET = (
     "asmkin.cli",
 )
 
-# The functions bound in python/src/bind_design.cpp, still documented in prose: checked for a docstring only,
 # until that file moves to numpydoc.
-NOT_NUMPYDOC_YET_CORE = (
-    "asmkin._core.joint_range",
-    "asmkin._core.monte_carlo_ranges",
-    "asmkin._core.perturbed_pin_dimensions",
-    "asmkin._core.pin_dimensions",
-    "asmkin._core.range_sensitivity",
-    "asmkin._core.with_pin_dimensions",
-)
-
 # A shape: "(..., 3)", "(n,)", "any shape", "broadcast" ...; a unit in brackets: [m], [rad], [m²], [N·m] ...
 SHAPE = re.compile(r"\(\.\.\.|\((?:n|N|k|\d+),|shape|broadcast|elementwise", re.I)
 UNIT = re.compile(r"\[[^\]]*\b(?:m|rad|N|Pa|s)(?:\b|[²³^/·])[^\]]*\]")
@@ -96,7 +87,7 @@ def _core_callables():
             if isinstance(obj, types.BuiltinFunctionType):
                 found.append((f"{module.__name__}.{name}", obj.__doc__, None))
     for qualname, cls in _core_classes():
-        if issubclass(cls, BaseException) or _is_enum(cls):
+        if issubclass(cls, BaseException) or _is_enum(cls) or _is_result(cls):
             continue
         if _has_constructor(cls):
             found.append((qualname, cls.__init__.__doc__, cls.__doc__))
@@ -107,14 +98,20 @@ def _core_callables():
     return found
 
 
+def _is_result(cls) -> bool:
+    """A result named tuple (python/src/results.cpp): its methods are collections.namedtuple's own."""
+    return issubclass(cls, tuple) and hasattr(cls, "_fields")
+
+
 def _core_one_liners():
-    """(qualified name, docstring) of the properties and fields of the classes of `asmkin._core`."""
+    """(qualified name, docstring) of the properties and fields of the classes of `asmkin._core`, the fields
+    of the result named tuples included."""
     return [
         (f"{qualname}.{name}", member.__doc__)
         for qualname, cls in _core_classes()
         if not _is_enum(cls)  # pybind11's own `value` and `name`
         for name, member in _public(cls)
-        if isinstance(member, property)
+        if isinstance(member, property) or (_is_result(cls) and name in cls._fields)
     ]
 
 
@@ -159,6 +156,11 @@ def split_pybind11(doc: str):
     """(signature line, the documentation below it)."""
     signature, _, body = doc.partition("\n")
     return signature, body
+
+
+# The Python-domain roles Sphinx adds (``:func:`synthesize` ``); plain docutils knows none of them.
+for _role in ("attr", "class", "data", "exc", "func", "meth", "mod", "obj"):
+    docutils.parsers.rst.roles.register_generic_role(_role, docutils.nodes.literal)
 
 
 def rst_problems(text: str) -> str:
@@ -234,9 +236,6 @@ def test_core_callables_are_numpydoc(qualname, signed, class_doc):
     signature, body = split_pybind11(signed)
     assert "Overloaded function" not in (signed or ""), f"{qualname}: document each overload"
     names, returns = parse_signature(signature)
-    if qualname in NOT_NUMPYDOC_YET_CORE:
-        assert body.strip(), f"{qualname} has no docstring"
-        return
     if class_doc is not None:  # a constructor, documented in the class docstring, which has no Returns
         body, returns = class_doc, "None"
     assert numpydoc_problems(body, names, returns) == [], qualname
@@ -352,7 +351,6 @@ def test_every_module_constant_has_a_comment():
 
 def test_the_exemptions_name_package_modules():
     assert set(NOT_NUMPYDOC_YET) <= set(PYTHON_MODULES)
-    assert set(NOT_NUMPYDOC_YET_CORE) <= {name for name, _, _ in CALLABLES}
     assert len(PYTHON_FUNCTIONS) > 20
 
 

@@ -1442,7 +1442,7 @@ def _():
 def _():
     f, g = design.perturbed_pin_dimensions, design.monte_carlo_ranges
     return [
-        named(r"^seed = -1: must be 0 to 2\*\*64 - 1", f, NOMINAL, 1e-4, seed=-1),
+        named(r"^seed = -1: must be an integer from 0 to 18446744073709551615", f, NOMINAL, 1e-4, seed=-1),
         named(r"^seed = 18446744073709551616:", f, NOMINAL, 1e-4, seed=2**64),
         named(r"^sample = -1:", f, NOMINAL, 1e-4, sample=-1),
         named(r"^samples = 0: must be an integer from 1 to 10000000", g, M, 1e-4, samples=0),
