@@ -110,11 +110,11 @@ class ActuatedAngles(typing.NamedTuple):
     Actuated joint angles [rad] from cylinder lengths; None where no length was given.
     """
 
-    theta_r: typing.Optional[numpy.ndarray]
+    theta_r: numpy.ndarray | None
     """rear pitch"""
-    phi: typing.Optional[numpy.ndarray]
+    phi: numpy.ndarray | None
     """steer"""
-    theta_f: typing.Optional[numpy.ndarray]
+    theta_f: numpy.ndarray | None
     """front pitch"""
 
 class IKJoints(typing.NamedTuple):

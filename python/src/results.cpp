@@ -43,7 +43,7 @@ py::object def_result(py::module_& m, const char* name, const char* doc, std::in
 }
 
 constexpr const char* array = "numpy.ndarray";
-constexpr const char* optional_array = "typing.Optional[numpy.ndarray]";
+constexpr const char* optional_array = "numpy.ndarray | None";
 
 }  // namespace
 
