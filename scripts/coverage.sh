@@ -8,8 +8,8 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 build=${1:-build/coverage}
-cpp_floor=90
-python_floor=90
+cpp_floor=94
+python_floor=97
 
 echo "cpp/src, gcovr (floor ${cpp_floor} %)"
 # cpp/src is compiled into the library's objects alone: their gcov data is all there is to read.
