@@ -8,7 +8,7 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 build=${1:-build/coverage}
-cpp_floor=94
+cpp_floor=95
 python_floor=97
 
 echo "cpp/src, gcovr (floor ${cpp_floor} %)"
