@@ -22,7 +22,7 @@ esac
 venv=${ASMKIN_VENV:-.venv}
 build=${ASMKIN_BUILD:-build/test}
 parent=$(dirname "$build")
-# Two cores on the machines this runs on; ninja would start one job more than there are cores.
+# Two compile jobs, as the 2-core machines this runs on allow (ninja would start three); the environment's wins.
 export CMAKE_BUILD_PARALLEL_LEVEL=${CMAKE_BUILD_PARALLEL_LEVEL:-2}
 
 # Each step's wall time and CPU time (user + system of its processes): on a shared machine the first
