@@ -172,7 +172,7 @@ def test_nested_result_fields_name_their_types():
     assert asmkin.IKSolution.__annotations__["lengths"] == "CylinderLengths"
     assert asmkin.MinTurningRadius.__annotations__["left"] == "TurningRadius"
     assert asmkin.OilVolumes.__annotations__["total"] == "OilVolume"
-    assert asmkin.ActuatedAngles.__annotations__["phi"] == "typing.Optional[numpy.ndarray]"
+    assert asmkin.ActuatedAngles.__annotations__["phi"] == "numpy.ndarray | None"
 
 
 def test_oil_volume_net_is_cap_plus_rod():
