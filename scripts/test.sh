@@ -61,20 +61,18 @@ debs=(g++ catch2 libeigen3-dev)
 step "apt packages" apt_install "${debs[@]}"
 
 # Python: a virtual environment with the build requirements of pyproject.toml and CMake and Ninja, so that
-# pip builds in our build dir (--no-build-isolation) instead of a throwaway one; --full adds the dev group
-# (pip >= 25.1 reads dependency groups) and the docs extra.
+# pip builds in our build dir (--no-build-isolation) instead of a throwaway one; the stub group for
+# test_stubs.py, --full the dev group (lint, coverage; pip >= 25.1 reads dependency groups) and the docs extra.
 python_env() {
   python3 -m venv "$venv"
   # shellcheck disable=SC1091
   . "$venv/bin/activate"
   local pip=(python -m pip install -q --disable-pip-version-check) reqs
   mapfile -t reqs < <(python -c 'import tomllib; print("\n".join(tomllib.load(open("pyproject.toml", "rb"))["build-system"]["requires"]))')
-  if [ $full = 1 ]; then
-    "${pip[@]}" "pip>=25.1"
-    "${pip[@]}" --group dev "${reqs[@]}" cmake ninja
-  else
-    "${pip[@]}" "${reqs[@]}" cmake ninja
-  fi
+  local group=stub
+  [ $full = 0 ] || group=dev
+  "${pip[@]}" "pip>=25.1"
+  "${pip[@]}" --group $group "${reqs[@]}" cmake ninja
 }
 step "python env" python_env
 # The activation of the step's function does not outlive it for the steps below.
