@@ -144,7 +144,7 @@ def generate(out_dir: Path) -> Path:
     import asmkin._core as core
 
     classes = {n for n, v in vars(core).items() if isinstance(v, type) and not n.startswith("_")}
-    enums = rf"({'|'.join(sorted(classes))}):{MODULE}"  # a default such as <Mode.LOCK: 1> is Mode.LOCK
+    enums = rf"({'|'.join(sorted(classes))}):{MODULE}"  # a default such as <Mode.lock: 1> is Mode.lock
     with tempfile.TemporaryDirectory() as tmp:
         stubgen = [sys.executable, "-m", "pybind11_stubgen", MODULE, "-o", tmp, "--exit-code"]
         run = subprocess.run([*stubgen, "--enum-class-locations", enums], capture_output=True, text=True)

@@ -18,7 +18,7 @@ constexpr double agreement_tolerance = 1e-9;
 
 // "the front pitch joint theta_f"
 std::string joint_phrase(Joint joint) {
-    return std::string("the ") + joint_label(joint) + " joint " + to_string(joint);
+    return std::string("the ") + joint_label(joint) + " joint " + angle_symbol(joint);
 }
 
 // One named optional argument of command() or impose().
@@ -72,8 +72,8 @@ double resolve(const Mechanism& m, const JointTargets& t, double current) {
             throw std::invalid_argument(
                 std::string(target_arg->name) + " = " + detail::format(*target_arg->value) + " and " + arg.name +
                 " = " + detail::format(*arg.value) + " describe different " + joint_label(t.joint) + " angles, " +
-                to_string(t.joint) + " = " + detail::format(*target) + " and " + detail::format(angle) + " rad: at " +
-                to_string(t.joint) + " = " + detail::format(*target) + " rad, " + arg.name + " is " +
+                angle_symbol(t.joint) + " = " + detail::format(*target) + " and " + detail::format(angle) +
+                " rad: at " + angle_symbol(t.joint) + " = " + detail::format(*target) + " rad, " + arg.name + " is " +
                 detail::format(expected) + " m");
         }
     }
@@ -83,10 +83,10 @@ double resolve(const Mechanism& m, const JointTargets& t, double current) {
 // What ends the interval of `joint` at `end`: the RangeLimit of an actuated joint, nothing for the roll.
 std::optional<RangeLimit> limit_at(const Mechanism& m, Joint joint, RangeEnd end) {
     const JointRanges& r = m.joint_ranges();
-    const JointRange* range = joint == Joint::theta_r   ? &r.rear_pitch
-                              : joint == Joint::phi     ? &r.steer
-                              : joint == Joint::theta_f ? &r.front_pitch
-                                                        : nullptr;
+    const JointRange* range = joint == Joint::rear_pitch    ? &r.rear_pitch
+                              : joint == Joint::steer       ? &r.steer
+                              : joint == Joint::front_pitch ? &r.front_pitch
+                                                            : nullptr;
     if (!range) return std::nullopt;
     return end == RangeEnd::lo ? range->lo_limit : range->hi_limit;
 }
@@ -95,9 +95,9 @@ std::optional<RangeLimit> limit_at(const Mechanism& m, Joint joint, RangeEnd end
 
 std::string to_string(Mode mode) {
     switch (mode) {
-        case Mode::float_: return "FLOAT";
-        case Mode::lock: return "LOCK";
-        case Mode::active: return "ACTIVE";
+        case Mode::float_: return "float";
+        case Mode::lock: return "lock";
+        case Mode::active: return "active";
     }
     throw std::invalid_argument("mode: unknown value " + std::to_string(static_cast<int>(mode)));
 }
@@ -129,12 +129,12 @@ CylinderLengths Articulation::cylinder_lengths() const {
 
 MotionResult Articulation::command(const Command& c) {
     const JointTargets targets[] = {
-        {Joint::theta_r, {"theta_r", c.theta_r}, {{Cylinder::rear_pitch, {"rear_pitch", c.rear_pitch}}}},
-        {Joint::phi,
+        {Joint::rear_pitch, {"theta_r", c.theta_r}, {{Cylinder::rear_pitch, {"rear_pitch", c.rear_pitch}}}},
+        {Joint::steer,
          {"phi", c.phi},
          {{Cylinder::steer_right, {"steer_right", c.steer_right}},
           {Cylinder::steer_left, {"steer_left", c.steer_left}}}},
-        {Joint::theta_f, {"theta_f", c.theta_f}, {{Cylinder::front_pitch, {"front_pitch", c.front_pitch}}}},
+        {Joint::front_pitch, {"theta_f", c.theta_f}, {{Cylinder::front_pitch, {"front_pitch", c.front_pitch}}}},
     };
     const JointTargets* first = nullptr;
     for (const JointTargets& t : targets) {
@@ -155,7 +155,7 @@ MotionResult Articulation::command(const Command& c) {
                 : "the oil flows freely and the cylinders apply no force to " + joint_phrase(first->joint);
         throw ModeError(mode_, first->joint,
                         call_text("command", *first->first_given()) + ": not allowed in " + to_string(mode_) +
-                            " mode: " + why + "; set the mode to ACTIVE to drive it");
+                            " mode: " + why + "; set the mode to active to drive it");
     }
     JointAngles target = joints_;
     target.theta_r = resolve(mechanism_, targets[0], joints_.theta_r);
@@ -165,20 +165,20 @@ MotionResult Articulation::command(const Command& c) {
 }
 
 MotionResult Articulation::impose(const ImposedMotion& motion) {
-    const std::pair<Joint, Arg> args[] = {{Joint::theta_r, {"theta_r", motion.theta_r}},
-                                          {Joint::phi, {"phi", motion.phi}},
-                                          {Joint::psi, {"psi", motion.psi}},
-                                          {Joint::theta_f, {"theta_f", motion.theta_f}}};
+    const std::pair<Joint, Arg> args[] = {{Joint::rear_pitch, {"theta_r", motion.theta_r}},
+                                          {Joint::steer, {"phi", motion.phi}},
+                                          {Joint::roll, {"psi", motion.psi}},
+                                          {Joint::front_pitch, {"theta_f", motion.theta_f}}};
     bool any = false;
     for (const auto& [joint, arg] : args) {
         if (!arg.value) continue;
         any = true;
-        if (joint != Joint::psi && mode_ != Mode::float_) {
+        if (joint != Joint::roll && mode_ != Mode::float_) {
             const std::string why = mode_ == Mode::lock ? "the oil is stopped, so " + joint_phrase(joint) + " is held"
                                                         : "the valves hold " + joint_phrase(joint);
             throw ModeError(mode_, joint,
                             call_text("impose", arg) + ": not allowed in " + to_string(mode_) + " mode: " + why +
-                                "; only the passive roll psi follows an imposed motion outside FLOAT mode");
+                                "; only the passive roll psi follows an imposed motion outside float mode");
         }
     }
     if (!any) throw std::invalid_argument("impose: no motion given; name at least one of theta_r, phi, psi, theta_f");
@@ -197,10 +197,10 @@ MotionResult Articulation::impose(const ImposedMotion& motion) {
             stops.push_back({joint, end, *arg.value, reached, limit_at(mechanism_, joint, end)});
         }
         switch (joint) {
-            case Joint::theta_r: target.theta_r = reached; break;
-            case Joint::phi: target.phi = reached; break;
-            case Joint::psi: target.psi = reached; break;
-            case Joint::theta_f: target.theta_f = reached; break;
+            case Joint::rear_pitch: target.theta_r = reached; break;
+            case Joint::steer: target.phi = reached; break;
+            case Joint::roll: target.psi = reached; break;
+            case Joint::front_pitch: target.theta_f = reached; break;
         }
     }
     return move_to(target, std::move(stops));

@@ -17,7 +17,7 @@ constexpr double dead_centre_arm = 1e-12;
 
 // "rear pitch (theta_r) range", "roll (psi) limits": what an angle of `joint` must lie in.
 std::string joint_interval(Joint joint) {
-    return joint_label(joint) + " (" + to_string(joint) + ") " + (joint == Joint::psi ? "limits" : "range");
+    return joint_label(joint) + " (" + angle_symbol(joint) + ") " + (joint == Joint::roll ? "limits" : "range");
 }
 
 // `name`: the caller's argument, "angle" or "phi".
@@ -46,19 +46,19 @@ double finite_result(double value, const char* quantity, const std::string& argu
 Joint joint_of(Cylinder cylinder) {
     switch (cylinder) {
         case Cylinder::steer_right:
-        case Cylinder::steer_left: return Joint::phi;
-        case Cylinder::rear_pitch: return Joint::theta_r;
-        case Cylinder::front_pitch: return Joint::theta_f;
+        case Cylinder::steer_left: return Joint::steer;
+        case Cylinder::rear_pitch: return Joint::rear_pitch;
+        case Cylinder::front_pitch: return Joint::front_pitch;
     }
     throw std::invalid_argument("cylinder: unknown value " + std::to_string(static_cast<int>(cylinder)));
 }
 
 std::vector<Cylinder> cylinders_of(Joint joint) {
     switch (joint) {
-        case Joint::theta_r: return {Cylinder::rear_pitch};
-        case Joint::phi: return {Cylinder::steer_right, Cylinder::steer_left};
-        case Joint::psi: return {};
-        case Joint::theta_f: return {Cylinder::front_pitch};
+        case Joint::rear_pitch: return {Cylinder::rear_pitch};
+        case Joint::steer: return {Cylinder::steer_right, Cylinder::steer_left};
+        case Joint::roll: return {};
+        case Joint::front_pitch: return {Cylinder::front_pitch};
     }
     throw std::invalid_argument("joint: unknown value " + std::to_string(static_cast<int>(joint)));
 }
@@ -71,10 +71,10 @@ int cylinder_count(Cylinder cylinder) {
 AngleInterval joint_limits(const Mechanism& m, Joint joint) {
     const JointRanges& r = m.joint_ranges();
     switch (joint) {
-        case Joint::theta_r: return {r.rear_pitch.lo, r.rear_pitch.hi};
-        case Joint::phi: return {r.steer.lo, r.steer.hi};
-        case Joint::psi: return {m.roll_limits().lo, m.roll_limits().hi};
-        case Joint::theta_f: return {r.front_pitch.lo, r.front_pitch.hi};
+        case Joint::rear_pitch: return {r.rear_pitch.lo, r.rear_pitch.hi};
+        case Joint::steer: return {r.steer.lo, r.steer.hi};
+        case Joint::roll: return {m.roll_limits().lo, m.roll_limits().hi};
+        case Joint::front_pitch: return {r.front_pitch.lo, r.front_pitch.hi};
     }
     throw std::invalid_argument("joint: unknown value " + std::to_string(static_cast<int>(joint)));
 }
@@ -181,8 +181,8 @@ double steer_torque(const Mechanism& m, double phi, double force_right, double f
 
 double pressure_torque(const Mechanism& m, Joint joint, double angle, double pressure, int direction,
                        LimitCheck check) {
-    if (joint == Joint::psi) {
-        throw std::invalid_argument("joint = psi: the roll is passive, no cylinder drives it");
+    if (joint == Joint::roll) {
+        throw std::invalid_argument("joint = roll: the roll is passive, no cylinder drives it");
     }
     if (direction != 1 && direction != -1) {
         throw std::invalid_argument("direction = " + std::to_string(direction) +

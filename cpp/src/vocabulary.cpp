@@ -6,20 +6,30 @@ namespace asmkin {
 
 std::string to_string(Joint joint) {
     switch (joint) {
-        case Joint::theta_r: return "theta_r";
-        case Joint::phi: return "phi";
-        case Joint::psi: return "psi";
-        case Joint::theta_f: return "theta_f";
+        case Joint::rear_pitch: return "rear_pitch";
+        case Joint::steer: return "steer";
+        case Joint::roll: return "roll";
+        case Joint::front_pitch: return "front_pitch";
+    }
+    throw std::invalid_argument("joint: unknown value " + std::to_string(static_cast<int>(joint)));
+}
+
+std::string angle_symbol(Joint joint) {
+    switch (joint) {
+        case Joint::rear_pitch: return "theta_r";
+        case Joint::steer: return "phi";
+        case Joint::roll: return "psi";
+        case Joint::front_pitch: return "theta_f";
     }
     throw std::invalid_argument("joint: unknown value " + std::to_string(static_cast<int>(joint)));
 }
 
 std::string joint_label(Joint joint) {
     switch (joint) {
-        case Joint::theta_r: return "rear pitch";
-        case Joint::phi: return "steer";
-        case Joint::psi: return "roll";
-        case Joint::theta_f: return "front pitch";
+        case Joint::rear_pitch: return "rear pitch";
+        case Joint::steer: return "steer";
+        case Joint::roll: return "roll";
+        case Joint::front_pitch: return "front pitch";
     }
     throw std::invalid_argument("joint: unknown value " + std::to_string(static_cast<int>(joint)));
 }

@@ -2275,24 +2275,24 @@ class WorkspaceVoxels:
 
 class Joint:
     """
-    The four joints of the chain (section 3), named after their angles.
+    The four joints of the chain (section 3), named as JointRanges and Cylinder name them.
 
     Members:
 
-      theta_r : Rear pitch θr, driven by the two rear pitch cylinders.
+      rear_pitch : Rear pitch θr, driven by the two rear pitch cylinders.
 
-      phi : Steer φ, driven by the two steer cylinders.
+      steer : Steer φ, driven by the two steer cylinders.
 
-      psi : Roll ψ, passive: no cylinder.
+      roll : Roll ψ, passive: no cylinder.
 
-      theta_f : Front pitch θf, driven by the front pitch cylinder.
+      front_pitch : Front pitch θf, driven by the front pitch cylinder.
     """
 
     __members__: typing.ClassVar[dict[str, Joint]]
-    phi: typing.ClassVar[Joint]
-    psi: typing.ClassVar[Joint]
-    theta_f: typing.ClassVar[Joint]
-    theta_r: typing.ClassVar[Joint]
+    front_pitch: typing.ClassVar[Joint]
+    rear_pitch: typing.ClassVar[Joint]
+    roll: typing.ClassVar[Joint]
+    steer: typing.ClassVar[Joint]
     @typing.overload
     def __eq__(self, other: Joint) -> bool: ...
     @typing.overload
@@ -2318,23 +2318,23 @@ class Mode:
     """
     The operating modes of section 2 (docs/modes.md).
 
-    FLOAT (oil flows freely, every joint follows an imposed motion), LOCK (oil stopped: steer and pitches held),
-    ACTIVE (the valves drive the cylinders). The roll is passive in all three.
+    float (oil flows freely, every joint follows an imposed motion), lock (oil stopped: steer and pitches held),
+    active (the valves drive the cylinders). The roll is passive in all three.
 
 
     Members:
 
-      FLOAT : "Float": the oil flows into and out of the cylinders freely.
+      float : "Float": the oil flows into and out of the cylinders freely.
 
-      LOCK : "Lock": the oil movement is completely stopped.
+      lock : "Lock": the oil movement is completely stopped.
 
-      ACTIVE : "Active control": the valves extend and retract the cylinders.
+      active : "Active control": the valves extend and retract the cylinders.
     """
 
-    ACTIVE: typing.ClassVar[Mode]
-    FLOAT: typing.ClassVar[Mode]
-    LOCK: typing.ClassVar[Mode]
     __members__: typing.ClassVar[dict[str, Mode]]
+    active: typing.ClassVar[Mode]
+    float: typing.ClassVar[Mode]
+    lock: typing.ClassVar[Mode]
     @typing.overload
     def __eq__(self, other: Mode) -> bool: ...
     @typing.overload
@@ -2395,7 +2395,7 @@ class ModeError(RuntimeError):
     """
     An action the current operating mode forbids (section 2, docs/modes.md).
 
-    command() outside ACTIVE, or a motion imposed on a hydraulic joint (theta_r, phi, theta_f) outside FLOAT.
+    command() outside active, or a motion imposed on a hydraulic joint (theta_r, phi, theta_f) outside float.
     A RuntimeError; the message names the mode and the joint.
 
     Attributes
@@ -2487,10 +2487,10 @@ class Articulation:
     ----------
     mechanism : Mechanism
         The mechanism (copied).
-    mode : Mode, default Mode.LOCK
-        The operating mode; LOCK is the safe one (oil stopped).
+    mode : Mode, default Mode.lock
+        The operating mode; lock is the safe one (oil stopped).
     """
-    def __init__(self, mechanism: Mechanism, mode: Mode = Mode.LOCK) -> None: ...
+    def __init__(self, mechanism: Mechanism, mode: Mode = Mode.lock) -> None: ...
     def __repr__(self) -> str: ...
     def command(
         self,
@@ -2504,7 +2504,7 @@ class Articulation:
         front_pitch: typing.SupportsFloat | typing.SupportsIndex | None = None,
     ) -> MotionResult:
         """
-        Drive the cylinders with the valves (ACTIVE mode only).
+        Drive the cylinders with the valves (active mode only).
 
         Each actuated joint is driven by its angle or by a cylinder length. Targets of one joint must agree within
         1e-9 m (steer_right and steer_left together must describe one phi). Joints not named keep their angle; all
@@ -2529,7 +2529,7 @@ class Articulation:
         Raises
         ------
         ModeError
-            Outside ACTIVE.
+            Outside active.
         ValueError
             For a target outside its joint range or stroke, a non-finite value, disagreeing targets, or no target.
         """
@@ -2544,8 +2544,8 @@ class Articulation:
         """
         Apply a motion from outside (terrain, load).
 
-        FLOAT: every joint follows; an angle past an end of its range stops there (a stroke end, or a dead centre)
-        and the roll at the roll limits, each reported in MotionResult.stops. LOCK and ACTIVE: only the passive roll
+        float: every joint follows; an angle past an end of its range stops there (a stroke end, or a dead centre)
+        and the roll at the roll limits, each reported in MotionResult.stops. lock and active: only the passive roll
         psi follows (stopping at the roll limits likewise). All or nothing. docs/modes.md.
 
         Parameters
@@ -2561,7 +2561,7 @@ class Articulation:
         Raises
         ------
         ModeError
-            For a motion on theta_r, phi or theta_f in LOCK or ACTIVE.
+            For a motion on theta_r, phi or theta_f in lock or active.
         ValueError
             For a non-finite angle or no motion.
         """

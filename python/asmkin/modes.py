@@ -6,14 +6,14 @@ The paper names three modes, "float", "lock" and "active control", and describes
 ========  =====================================  ==============================  ===========================
 mode      the oil                                ``command()`` (valves)          ``impose()`` (terrain, load)
 ========  =====================================  ==============================  ===========================
-FLOAT     flows freely, cylinders apply no force ModeError                       every joint follows, up to
+float     flows freely, cylinders apply no force ModeError                       every joint follows, up to
                                                                                  its range ends / roll stops
-LOCK      stopped                                ModeError                       only the roll ψ follows
-ACTIVE    driven by the valves                   moves θr, φ, θf                 only the roll ψ follows
+lock      stopped                                ModeError                       only the roll ψ follows
+active    driven by the valves                   moves θr, φ, θf                 only the roll ψ follows
 ========  =====================================  ==============================  ===========================
 
 The roll bearing has no hydraulics, so the roll is passive in every mode. ``Articulation`` starts at the
-neutral position in LOCK, the safe mode. ``ModeError`` is a ``RuntimeError``.
+neutral position in lock, the safe mode. ``ModeError`` is a ``RuntimeError``.
 
 The transmission functions (not in the paper) broadcast their numeric arguments like the ``Mechanism``
 methods: ``cylinder_speed`` and ``joint_rate`` (velocity through the moment arm dl/dθ), ``joint_torque``,
@@ -24,8 +24,8 @@ torque and moment arm against each joint angle.
 >>> import asmkin
 >>> a = asmkin.Articulation(asmkin.Mechanism.reference())
 >>> a.mode
-<Mode.LOCK: 1>
->>> a.mode = asmkin.Mode.ACTIVE
+<Mode.lock: 1>
+>>> a.mode = asmkin.Mode.active
 >>> round(float(a.command(theta_f=0.2).joints.theta_f), 3)
 0.2
 """

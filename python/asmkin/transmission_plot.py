@@ -48,7 +48,7 @@ class TransmissionData(NamedTuple):
 #: Most sample angles per joint: the curves of all three joints then take about 100 MB.
 MAX_SAMPLES = 1_000_000
 
-_JOINTS = (("rear_pitch", Joint.theta_r), ("steer", Joint.phi), ("front_pitch", Joint.theta_f))
+_JOINTS = (("rear_pitch", Joint.rear_pitch), ("steer", Joint.steer), ("front_pitch", Joint.front_pitch))
 _TITLES = {"rear_pitch": "rear pitch θr", "steer": "steer φ", "front_pitch": "front pitch θf"}
 
 

@@ -100,11 +100,12 @@ constexpr const char* raises_doc = R"pbdoc(ValueError
 
 void bind_modes(py::module_& m) {
     // ---- joints ----------------------------------------------------------------------------------------
-    py::enum_<Joint>(m, "Joint", "The four joints of the chain (section 3), named after their angles.")
-        .value("theta_r", Joint::theta_r, "Rear pitch θr, driven by the two rear pitch cylinders.")
-        .value("phi", Joint::phi, "Steer φ, driven by the two steer cylinders.")
-        .value("psi", Joint::psi, "Roll ψ, passive: no cylinder.")
-        .value("theta_f", Joint::theta_f, "Front pitch θf, driven by the front pitch cylinder.");
+    py::enum_<Joint>(m, "Joint",
+                     "The four joints of the chain (section 3), named as JointRanges and Cylinder name them.")
+        .value("rear_pitch", Joint::rear_pitch, "Rear pitch θr, driven by the two rear pitch cylinders.")
+        .value("steer", Joint::steer, "Steer φ, driven by the two steer cylinders.")
+        .value("roll", Joint::roll, "Roll ψ, passive: no cylinder.")
+        .value("front_pitch", Joint::front_pitch, "Front pitch θf, driven by the front pitch cylinder.");
 
     m.def("joint_of", &joint_of, py::arg("cylinder"), R"pbdoc(
 The Joint a Cylinder drives.
@@ -173,12 +174,12 @@ tuple of (float, float)
                     R"pbdoc(
 The operating modes of section 2 (docs/modes.md).
 
-FLOAT (oil flows freely, every joint follows an imposed motion), LOCK (oil stopped: steer and pitches held),
-ACTIVE (the valves drive the cylinders). The roll is passive in all three.
+float (oil flows freely, every joint follows an imposed motion), lock (oil stopped: steer and pitches held),
+active (the valves drive the cylinders). The roll is passive in all three.
 )pbdoc")
-        .value("FLOAT", Mode::float_, "\"Float\": the oil flows into and out of the cylinders freely.")
-        .value("LOCK", Mode::lock, "\"Lock\": the oil movement is completely stopped.")
-        .value("ACTIVE", Mode::active, "\"Active control\": the valves extend and retract the cylinders.");
+        .value("float", Mode::float_, "\"Float\": the oil flows into and out of the cylinders freely.")
+        .value("lock", Mode::lock, "\"Lock\": the oil movement is completely stopped.")
+        .value("active", Mode::active, "\"Active control\": the valves extend and retract the cylinders.");
 
     py::enum_<RangeEnd>(m, "RangeEnd", "Which end of a joint's interval.")
         .value("lo", RangeEnd::lo)
@@ -193,7 +194,7 @@ ACTIVE (the valves drive the cylinders). The roll is passive in all three.
             R"pbdoc(
 An action the current operating mode forbids (section 2, docs/modes.md).
 
-command() outside ACTIVE, or a motion imposed on a hydraulic joint (theta_r, phi, theta_f) outside FLOAT.
+command() outside active, or a motion imposed on a hydraulic joint (theta_r, phi, theta_f) outside float.
 A RuntimeError; the message names the mode and the joint.
 
 Attributes
@@ -275,8 +276,8 @@ Parameters
 ----------
 mechanism : Mechanism
     The mechanism (copied).
-mode : Mode, default Mode.LOCK
-    The operating mode; LOCK is the safe one (oil stopped).
+mode : Mode, default Mode.lock
+    The operating mode; lock is the safe one (oil stopped).
 )pbdoc")
         .def(py::init<Mechanism, Mode>(), py::arg("mechanism"), py::arg("mode") = Mode::lock)
         .def_property_readonly(
@@ -300,7 +301,7 @@ mode : Mode, default Mode.LOCK
             py::arg("theta_f") = py::none(), py::arg("rear_pitch") = py::none(), py::arg("steer_right") = py::none(),
             py::arg("steer_left") = py::none(), py::arg("front_pitch") = py::none(),
             R"pbdoc(
-Drive the cylinders with the valves (ACTIVE mode only).
+Drive the cylinders with the valves (active mode only).
 
 Each actuated joint is driven by its angle or by a cylinder length. Targets of one joint must agree within
 1e-9 m (steer_right and steer_left together must describe one phi). Joints not named keep their angle; all
@@ -325,7 +326,7 @@ MotionResult
 Raises
 ------
 ModeError
-    Outside ACTIVE.
+    Outside active.
 ValueError
     For a target outside its joint range or stroke, a non-finite value, disagreeing targets, or no target.
 )pbdoc")
@@ -340,8 +341,8 @@ ValueError
             R"pbdoc(
 Apply a motion from outside (terrain, load).
 
-FLOAT: every joint follows; an angle past an end of its range stops there (a stroke end, or a dead centre)
-and the roll at the roll limits, each reported in MotionResult.stops. LOCK and ACTIVE: only the passive roll
+float: every joint follows; an angle past an end of its range stops there (a stroke end, or a dead centre)
+and the roll at the roll limits, each reported in MotionResult.stops. lock and active: only the passive roll
 psi follows (stopping at the roll limits likewise). All or nothing. docs/modes.md.
 
 Parameters
@@ -357,7 +358,7 @@ MotionResult
 Raises
 ------
 ModeError
-    For a motion on theta_r, phi or theta_f in LOCK or ACTIVE.
+    For a motion on theta_r, phi or theta_f in lock or active.
 ValueError
     For a non-finite angle or no motion.
 )pbdoc")
@@ -584,7 +585,7 @@ Raises
         "pressure_torque",
         [](const Mechanism& mech, Joint joint, const py::object& angle, const py::object& pressure,
            const py::object& direction, bool check_limits) {
-            if (joint == Joint::psi) throw py::value_error("joint = psi: the roll is passive, no cylinder drives it");
+            if (joint == Joint::roll) throw py::value_error("joint = roll: the roll is passive, no cylinder drives it");
             mech.cylinder().piston_area();  // ValueError now if the type has no diameters
             const LimitCheck check = to_check(check_limits);
             return elementwise({{"angle", angle}, {"pressure", pressure}, {"direction", direction}},

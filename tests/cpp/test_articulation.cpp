@@ -1,5 +1,5 @@
 // articulation.hpp: the operating modes of section 2 on an Articulation's state. What each mode allows
-// (docs/modes.md), that mode changes keep the state, command by angle and by length, FLOAT clamping at
+// (docs/modes.md), that mode changes keep the state, command by angle and by length, float clamping at
 // the range ends and the roll stops, and the oil volumes of a motion against π/4·D²·Δl.
 
 #include <cmath>
@@ -76,15 +76,15 @@ std::optional<ModeError> mode_error_of(const std::function<void()>& f) {
 
 }  // namespace
 
-TEST_CASE("Articulation: starts at the neutral position, in LOCK by default", "[articulation]") {
+TEST_CASE("Articulation: starts at the neutral position, in lock by default", "[articulation]") {
     const Articulation a(plain_mechanism());
     CHECK(a.mode() == Mode::lock);
     check_state(a, JointAngles{});
     CHECK(a.mechanism() == plain_mechanism());
     CHECK(Articulation(plain_mechanism(), Mode::float_).mode() == Mode::float_);
-    CHECK(to_string(Mode::float_) == "FLOAT");
-    CHECK(to_string(Mode::lock) == "LOCK");
-    CHECK(to_string(Mode::active) == "ACTIVE");
+    CHECK(to_string(Mode::float_) == "float");
+    CHECK(to_string(Mode::lock) == "lock");
+    CHECK(to_string(Mode::active) == "active");
     CHECK(to_string(RangeEnd::lo) == "lo");
     CHECK(to_string(RangeEnd::hi) == "hi");
 }
@@ -211,13 +211,13 @@ TEST_CASE("Articulation: every forbidden action raises ModeError naming mode and
         double value;
         Joint joint;
     };
-    const std::vector<Target> commands = {{"theta_r", 0.05, Joint::theta_r},
-                                          {"phi", 0.05, Joint::phi},
-                                          {"theta_f", 0.05, Joint::theta_f},
-                                          {"rear_pitch", l0.rear_pitch, Joint::theta_r},
-                                          {"steer_right", l0.steer_right, Joint::phi},
-                                          {"steer_left", l0.steer_left, Joint::phi},
-                                          {"front_pitch", l0.front_pitch, Joint::theta_f}};
+    const std::vector<Target> commands = {{"theta_r", 0.05, Joint::rear_pitch},
+                                          {"phi", 0.05, Joint::steer},
+                                          {"theta_f", 0.05, Joint::front_pitch},
+                                          {"rear_pitch", l0.rear_pitch, Joint::rear_pitch},
+                                          {"steer_right", l0.steer_right, Joint::steer},
+                                          {"steer_left", l0.steer_left, Joint::steer},
+                                          {"front_pitch", l0.front_pitch, Joint::front_pitch}};
     for (Mode mode : {Mode::lock, Mode::float_}) {
         for (const Target& t : commands) {
             Articulation a(m, mode);
@@ -269,7 +269,7 @@ TEST_CASE("Articulation: the roll is passive in every mode", "[articulation][mod
         const MotionResult s = a.impose(imposed("psi", 0.8));
         CHECK(s.joints.psi == 0.5);
         REQUIRE(s.stops.size() == 1);
-        CHECK(s.stops[0] == (JointStop{Joint::psi, RangeEnd::hi, 0.8, 0.5, std::nullopt}));
+        CHECK(s.stops[0] == (JointStop{Joint::roll, RangeEnd::hi, 0.8, 0.5, std::nullopt}));
         const MotionResult t = a.impose(imposed("psi", -2.0));
         CHECK(t.joints.psi == -0.5);
         REQUIRE(t.stops.size() == 1);
@@ -278,7 +278,7 @@ TEST_CASE("Articulation: the roll is passive in every mode", "[articulation][mod
     }
 }
 
-TEST_CASE("Articulation: FLOAT lets every joint follow, stopping at the range ends", "[articulation][modes]") {
+TEST_CASE("Articulation: float lets every joint follow, stopping at the range ends", "[articulation][modes]") {
     const Mechanism m = plain_mechanism();
     const JointRanges& r = m.joint_ranges();
     Articulation a(m, Mode::float_);
@@ -294,7 +294,7 @@ TEST_CASE("Articulation: FLOAT lets every joint follow, stopping at the range en
     const MotionResult s = a.impose(up);
     CHECK(s.joints.theta_f == r.front_pitch.hi);
     REQUIRE(s.stops.size() == 1);
-    CHECK(s.stops[0].joint == Joint::theta_f);
+    CHECK(s.stops[0].joint == Joint::front_pitch);
     CHECK(s.stops[0].end == RangeEnd::hi);
     CHECK(s.stops[0].requested == r.front_pitch.hi + 0.3);
     CHECK(s.stops[0].reached == r.front_pitch.hi);
@@ -312,11 +312,11 @@ TEST_CASE("Articulation: FLOAT lets every joint follow, stopping at the range en
     CHECK(many.joints == (JointAngles{r.rear_pitch.lo, r.steer.hi, -0.5, r.front_pitch.lo}));
     REQUIRE(many.stops.size() == 4);
     CHECK(many.stops[0] ==
-          (JointStop{Joint::theta_r, RangeEnd::lo, r.rear_pitch.lo - 1.0, r.rear_pitch.lo, r.rear_pitch.lo_limit}));
-    CHECK(many.stops[1] == (JointStop{Joint::phi, RangeEnd::hi, r.steer.hi + 1.0, r.steer.hi, r.steer.hi_limit}));
-    CHECK(many.stops[2] == (JointStop{Joint::psi, RangeEnd::lo, -3.0, -0.5, std::nullopt}));
-    CHECK(many.stops[3] ==
-          (JointStop{Joint::theta_f, RangeEnd::lo, r.front_pitch.lo - 0.01, r.front_pitch.lo, r.front_pitch.lo_limit}));
+          (JointStop{Joint::rear_pitch, RangeEnd::lo, r.rear_pitch.lo - 1.0, r.rear_pitch.lo, r.rear_pitch.lo_limit}));
+    CHECK(many.stops[1] == (JointStop{Joint::steer, RangeEnd::hi, r.steer.hi + 1.0, r.steer.hi, r.steer.hi_limit}));
+    CHECK(many.stops[2] == (JointStop{Joint::roll, RangeEnd::lo, -3.0, -0.5, std::nullopt}));
+    CHECK(many.stops[3] == (JointStop{Joint::front_pitch, RangeEnd::lo, r.front_pitch.lo - 0.01, r.front_pitch.lo,
+                                      r.front_pitch.lo_limit}));
     // This design's ends (test_support.hpp): rear pitch and front pitch fully extended at lo, steer ended
     // by a steer cylinder fully retracted.
     CHECK(many.stops[0].limit->kind == LimitKind::max_length);
@@ -361,7 +361,7 @@ TEST_CASE("Articulation: oil volumes of a motion, per cylinder and in total", "[
     CHECK(o.steer_right.cap > 0.0);
     CHECK(o.steer_left.rod > 0.0);
 
-    // Back to neutral in FLOAT (imposed): the same volumes with the opposite sign.
+    // Back to neutral in float (imposed): the same volumes with the opposite sign.
     a.set_mode(Mode::float_);
     const MotionResult back = a.impose({0.0, 0.0, 0.0, 0.0});
     REQUIRE(back.oil_volumes.has_value());

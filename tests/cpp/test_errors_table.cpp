@@ -662,7 +662,7 @@ const std::map<std::string, Case>& cases() {
              Articulation a(m, Mode::float_);
              const MotionResult r = a.impose(with(ImposedMotion(), &ImposedMotion::theta_r, 2.0));
              REQUIRE(r.stops.size() == 1);
-             CHECK(r.stops[0].joint == Joint::theta_r);
+             CHECK(r.stops[0].joint == Joint::rear_pitch);
              CHECK(r.stops[0].end == RangeEnd::hi);
              CHECK(r.stops[0].requested == 2.0);
              CHECK(r.joints.theta_r == m.joint_ranges().rear_pitch.hi);
@@ -775,8 +775,8 @@ const std::map<std::string, Case>& cases() {
         {"C-189", cast<Joint>([](Joint j) { cylinders_of(j); })},
         {"C-190", cast<Cylinder>([](Cylinder c) { cylinder_count(c); })},
         {"C-191", cast<Joint>([](Joint j) { joint_limits(design(), j); })},
-        {"C-192", [] { check_joint_angle(design(), Joint::phi, 1.0, "angle"); }},
-        {"C-193", [] { check_joint_angle(design(), Joint::psi, nan, "psi"); }},
+        {"C-192", [] { check_joint_angle(design(), Joint::steer, 1.0, "angle"); }},
+        {"C-193", [] { check_joint_angle(design(), Joint::roll, nan, "psi"); }},
         {"C-194", cast<Joint>([](Joint j) { check_joint_angle(design(), j, 0.0, "angle"); })},
         {"C-195", [] { displaced_volume(spec_d, nan); }},
         {"C-196", [] { displaced_volume(CylinderSpec::paper(), 0.01); }},
@@ -802,12 +802,12 @@ const std::map<std::string, Case>& cases() {
         {"C-207", [] { joint_torque(design(), Cylinder::rear_pitch, nan, 1000.0, LimitCheck::ignore); }},
         {"C-208", [] { steer_torque(design(), 0.0, 1000.0, nan); }},
         {"C-209", [] { steer_torque(design(), 0.9, 1000.0, 1000.0); }},
-        {"C-210", [] { pressure_torque(with_diameters(), Joint::psi, 0.0, 1e6, 1); }},
-        {"C-211", [] { pressure_torque(with_diameters(), Joint::phi, 0.0, 1e6, 0); }},
-        {"C-212", [] { pressure_torque(with_diameters(), Joint::phi, 0.0, -1.0, 1); }},
-        {"C-213", [] { pressure_torque(with_diameters(), Joint::phi, 0.0, nan, 1); }},
+        {"C-210", [] { pressure_torque(with_diameters(), Joint::roll, 0.0, 1e6, 1); }},
+        {"C-211", [] { pressure_torque(with_diameters(), Joint::steer, 0.0, 1e6, 0); }},
+        {"C-212", [] { pressure_torque(with_diameters(), Joint::steer, 0.0, -1.0, 1); }},
+        {"C-213", [] { pressure_torque(with_diameters(), Joint::steer, 0.0, nan, 1); }},
         {"C-214", cast<Joint>([](Joint j) { pressure_torque(with_diameters(), j, 0.0, 1e6, 1); })},
-        {"C-215", [] { pressure_torque(design(), Joint::theta_f, 0.0, 1e6, -1); }},
+        {"C-215", [] { pressure_torque(design(), Joint::front_pitch, 0.0, 1e6, -1); }},
         {"C-216", [] { turning_radius(design(), nan); }},
         {"C-217", [] { turning_radius(design(), 1.0); }},
         {"C-218", [] { turning_radius(design(), 2.0, LimitCheck::ignore); }},

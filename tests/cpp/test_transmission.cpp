@@ -107,18 +107,18 @@ TEST_CASE("CylinderSpec: optional bore and rod diameters", "[transmission][cylin
 }
 
 TEST_CASE("Joint helpers: names, cylinders, limits", "[transmission]") {
-    CHECK(to_string(Joint::theta_r) == "theta_r");
-    CHECK(to_string(Joint::phi) == "phi");
-    CHECK(to_string(Joint::psi) == "psi");
-    CHECK(to_string(Joint::theta_f) == "theta_f");
-    CHECK(joint_of(Cylinder::steer_right) == Joint::phi);
-    CHECK(joint_of(Cylinder::steer_left) == Joint::phi);
-    CHECK(joint_of(Cylinder::rear_pitch) == Joint::theta_r);
-    CHECK(joint_of(Cylinder::front_pitch) == Joint::theta_f);
-    CHECK(cylinders_of(Joint::phi) == std::vector<Cylinder>{Cylinder::steer_right, Cylinder::steer_left});
-    CHECK(cylinders_of(Joint::theta_r) == std::vector<Cylinder>{Cylinder::rear_pitch});
-    CHECK(cylinders_of(Joint::theta_f) == std::vector<Cylinder>{Cylinder::front_pitch});
-    CHECK(cylinders_of(Joint::psi).empty());
+    CHECK(to_string(Joint::rear_pitch) == "theta_r");
+    CHECK(to_string(Joint::steer) == "phi");
+    CHECK(to_string(Joint::roll) == "psi");
+    CHECK(to_string(Joint::front_pitch) == "theta_f");
+    CHECK(joint_of(Cylinder::steer_right) == Joint::steer);
+    CHECK(joint_of(Cylinder::steer_left) == Joint::steer);
+    CHECK(joint_of(Cylinder::rear_pitch) == Joint::rear_pitch);
+    CHECK(joint_of(Cylinder::front_pitch) == Joint::front_pitch);
+    CHECK(cylinders_of(Joint::steer) == std::vector<Cylinder>{Cylinder::steer_right, Cylinder::steer_left});
+    CHECK(cylinders_of(Joint::rear_pitch) == std::vector<Cylinder>{Cylinder::rear_pitch});
+    CHECK(cylinders_of(Joint::front_pitch) == std::vector<Cylinder>{Cylinder::front_pitch});
+    CHECK(cylinders_of(Joint::roll).empty());
     // Section 2: two rear pitch cylinders 9, two steer cylinders 10 (one per side), one front pitch cylinder 11.
     CHECK(cylinder_count(Cylinder::rear_pitch) == 2);
     CHECK(cylinder_count(Cylinder::steer_right) == 1);
@@ -127,15 +127,15 @@ TEST_CASE("Joint helpers: names, cylinders, limits", "[transmission]") {
 
     const Mechanism m = paper_like_parts().make();
     const JointRanges& r = m.joint_ranges();
-    CHECK(joint_limits(m, Joint::phi).lo == r.steer.lo);
-    CHECK(joint_limits(m, Joint::theta_r).hi == r.rear_pitch.hi);
-    CHECK(joint_limits(m, Joint::theta_f).lo == r.front_pitch.lo);
-    CHECK(joint_limits(m, Joint::psi).lo == -0.5);
-    CHECK(joint_limits(m, Joint::psi).hi == 0.5);
-    check_joint_angle(m, Joint::psi, 0.5, "psi");
-    ASMKIN_CHECK_THROWS_CONTAINING(check_joint_angle(m, Joint::psi, 0.6, "psi"), std::domain_error,
+    CHECK(joint_limits(m, Joint::steer).lo == r.steer.lo);
+    CHECK(joint_limits(m, Joint::rear_pitch).hi == r.rear_pitch.hi);
+    CHECK(joint_limits(m, Joint::front_pitch).lo == r.front_pitch.lo);
+    CHECK(joint_limits(m, Joint::roll).lo == -0.5);
+    CHECK(joint_limits(m, Joint::roll).hi == 0.5);
+    check_joint_angle(m, Joint::roll, 0.5, "psi");
+    ASMKIN_CHECK_THROWS_CONTAINING(check_joint_angle(m, Joint::roll, 0.6, "psi"), std::domain_error,
                                    "psi = 0.6: outside the roll (psi) limits [-0.5, 0.5] rad");
-    ASMKIN_CHECK_THROWS_CONTAINING(check_joint_angle(m, Joint::theta_f, nan_, "angle"), std::invalid_argument,
+    ASMKIN_CHECK_THROWS_CONTAINING(check_joint_angle(m, Joint::front_pitch, nan_, "angle"), std::invalid_argument,
                                    "angle = nan: must be finite");
 }
 
@@ -310,9 +310,9 @@ TEST_CASE("Force: pressure torque uses the piston area when extending, the annul
         JointRange range;
     };
     const std::vector<Case> cases = {
-        {Joint::theta_r, {Cylinder::rear_pitch}, m.joint_ranges().rear_pitch},
-        {Joint::phi, {Cylinder::steer_right, Cylinder::steer_left}, m.joint_ranges().steer},
-        {Joint::theta_f, {Cylinder::front_pitch}, m.joint_ranges().front_pitch}};
+        {Joint::rear_pitch, {Cylinder::rear_pitch}, m.joint_ranges().rear_pitch},
+        {Joint::steer, {Cylinder::steer_right, Cylinder::steer_left}, m.joint_ranges().steer},
+        {Joint::front_pitch, {Cylinder::front_pitch}, m.joint_ranges().front_pitch}};
     for (const Case& k : cases) {
         for (int direction : {+1, -1}) {
             for (double t : interior(k.range, 8)) {
@@ -333,22 +333,22 @@ TEST_CASE("Force: pressure torque uses the piston area when extending, the annul
     }
     // Steer, left turn: BC extends on its cap side and AD retracts on its rod side.
     const double t = 0.1;
-    CHECK(close_rel(pressure_torque(m, Joint::phi, t, p, +1),
+    CHECK(close_rel(pressure_torque(m, Joint::steer, t, p, +1),
                     p * Ap * fd_arm(m, Cylinder::steer_right, t) - p * Aa * fd_arm(m, Cylinder::steer_left, t), 1e-7));
-    CHECK(pressure_torque(m, Joint::phi, t, p, +1) ==
+    CHECK(pressure_torque(m, Joint::steer, t, p, +1) ==
           Approx(steer_torque(m, t, cylinder_force(m.cylinder(), p, 0.0), cylinder_force(m.cylinder(), 0.0, p)))
               .epsilon(1e-14));
-    CHECK(pressure_torque(m, Joint::theta_f, t, 0.0, +1) == 0.0);
+    CHECK(pressure_torque(m, Joint::front_pitch, t, 0.0, +1) == 0.0);
 
-    ASMKIN_CHECK_THROWS_CONTAINING(pressure_torque(m, Joint::psi, 0.0, p, 1), std::invalid_argument, "joint = psi");
-    ASMKIN_CHECK_THROWS_CONTAINING(pressure_torque(m, Joint::phi, 0.0, p, 0), std::invalid_argument, "direction = 0");
-    ASMKIN_CHECK_THROWS_CONTAINING(pressure_torque(m, Joint::phi, 0.0, -1.0, 1), std::invalid_argument,
+    ASMKIN_CHECK_THROWS_CONTAINING(pressure_torque(m, Joint::roll, 0.0, p, 1), std::invalid_argument, "joint = roll");
+    ASMKIN_CHECK_THROWS_CONTAINING(pressure_torque(m, Joint::steer, 0.0, p, 0), std::invalid_argument, "direction = 0");
+    ASMKIN_CHECK_THROWS_CONTAINING(pressure_torque(m, Joint::steer, 0.0, -1.0, 1), std::invalid_argument,
                                    "pressure = -1");
-    ASMKIN_CHECK_THROWS_CONTAINING(pressure_torque(m, Joint::phi, 0.0, nan_, 1), std::invalid_argument,
+    ASMKIN_CHECK_THROWS_CONTAINING(pressure_torque(m, Joint::steer, 0.0, nan_, 1), std::invalid_argument,
                                    "pressure = nan");
-    ASMKIN_CHECK_THROWS_CONTAINING(pressure_torque(paper_like_parts().make(), Joint::phi, 0.0, p, 1),
+    ASMKIN_CHECK_THROWS_CONTAINING(pressure_torque(paper_like_parts().make(), Joint::steer, 0.0, p, 1),
                                    std::invalid_argument, "bore_diameter");
-    ASMKIN_CHECK_THROWS_CONTAINING(pressure_torque(m, Joint::theta_r, 1.0, p, 1), std::domain_error,
+    ASMKIN_CHECK_THROWS_CONTAINING(pressure_torque(m, Joint::rear_pitch, 1.0, p, 1), std::domain_error,
                                    "rear pitch (theta_r) range");
 }
 

@@ -34,7 +34,7 @@ TEST_CASE("asmkin.hpp alone declares the workspace, the thread count and the voc
     grid.n_steer = grid.n_rear = grid.n_front = grid.n_roll = 1;
     CHECK(asmkin::workspace_bounds(m, grid, 1).count == 1);
     CHECK(asmkin::num_threads() >= 1);
-    CHECK(asmkin::joint_label(asmkin::Joint::theta_r) == "rear pitch");
+    CHECK(asmkin::joint_label(asmkin::Joint::rear_pitch) == "rear pitch");
     CHECK(asmkin::to_string(asmkin::Cylinder::front_pitch) == "front_pitch");
     CHECK(std::string(ASMKIN_VERSION_STRING).size() > 0);
 }

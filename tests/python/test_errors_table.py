@@ -226,7 +226,7 @@ def every_batch(value, position=0, **kwargs):
 def _():
     # pybind11 checks the declared types before the call: a str, None, an array or another class where a
     # float, int, bool, enum or asmkin class is declared.
-    a = Articulation(MD, Mode.ACTIVE)
+    a = Articulation(MD, Mode.active)
     return [
         call(JointAngles, "0.1"),
         call(RearPose, x1="a"),
@@ -258,7 +258,7 @@ def _():
         call(asmkin.cylinder_count, None),
         call(asmkin.joint_limits, M, "phi"),
         call(Articulation, "m"),
-        call(Articulation, M, "ACTIVE"),
+        call(Articulation, M, "active"),
         call(setattr, a, "mode", 5),
         call(a.command, phi="0.1"),
         call(a.command, phi=np.array([0.1, 0.2])),
@@ -404,7 +404,7 @@ register(
             call(getattr, CylinderSpec(0.15, 0.05), "annulus_area"),
             call(asmkin.displaced_volume, CylinderSpec(0.15, 0.05), 0.01),
             call(asmkin.cylinder_force, CylinderSpec(0.15, 0.05), 1e5, 0.0),
-            call(asmkin.pressure_torque, M, Joint.phi, 0.0, 1e5),
+            call(asmkin.pressure_torque, M, Joint.steer, 0.0, 1e5),
             call(transmission_plot.transmission_data, M, pressure=1e5),
         ],
         "P-19": lambda: (
@@ -567,7 +567,7 @@ def _():
         call(asmkin.joint_torque, M, Cylinder.rear_pitch, np.zeros(2), np.zeros(3)),
         call(asmkin.steer_torque, M, np.zeros(2), np.zeros(3), 0.0),
         call(asmkin.cylinder_force, SPEC_D, np.zeros(2), np.zeros(3)),
-        call(asmkin.pressure_torque, MD, Joint.phi, np.zeros(2), np.zeros(3)),
+        call(asmkin.pressure_torque, MD, Joint.steer, np.zeros(2), np.zeros(3)),
     ]
     return out
 
@@ -590,7 +590,7 @@ def _():
         (M.linkage(Cylinder.steer_left).length(e), (0,)),
         (asmkin.displaced_volume(SPEC_D, e).cap, (0,)),
         (asmkin.cylinder_speed(M, Cylinder.steer_right, e, 1.0), (0,)),
-        (asmkin.pressure_torque(MD, Joint.theta_f, e, 1e5), (0,)),
+        (asmkin.pressure_torque(MD, Joint.front_pitch, e, 1e5), (0,)),
         (paper.corrected.eq11_bc_squared(M.steer, e), (0,)),
     ]
     for result, shape in cases:
@@ -759,7 +759,7 @@ def _():
             call(asmkin.joint_rate, M, Cylinder.steer_right, 0.0, 1.0, bad),
             call(asmkin.joint_torque, M, Cylinder.steer_right, 0.0, 1.0, bad),
             call(asmkin.steer_torque, M, 0.0, 1.0, 1.0, bad),
-            call(asmkin.pressure_torque, MD, Joint.phi, 0.0, 1e5, 1, bad),
+            call(asmkin.pressure_torque, MD, Joint.steer, 0.0, 1e5, 1, bad),
             call(M.workspace, 2, 2, 2, joints=bad),
             call(M.workspace, 2, 2, 2, poses=bad),
         ]
@@ -974,7 +974,7 @@ register(
         "P-65": lambda: [call(M.orientation_ik), call(M.orientation_ik, policy="rear_only")],
         "P-66": lambda: [call(M.orientation_ik, np.eye(3), yaw=0.1), call(M.orientation_ik, np.eye(3), roll=0.0)],
         "P-67": lambda: [call(M.orientation_ik, pitch=0.1, policy=p) for p in ("foo", "MAX_MARGIN", "")],
-        "P-68": lambda: [call(M.orientation_ik, pitch=0.1, policy=p) for p in (3, 1.5, Mode.FLOAT)],
+        "P-68": lambda: [call(M.orientation_ik, pitch=0.1, policy=p) for p in (3, 1.5, Mode.float)],
         "P-69": lambda: [
             named(r"needs theta_r", M.orientation_ik, pitch=0.1, policy="fixed_rear"),
             named(r"only with policy 'fixed_rear'", M.orientation_ik, pitch=0.1, policy="rear_only", theta_r=0.0),
@@ -1213,17 +1213,17 @@ register(
 
 @case("P-106")
 def _():
-    a = Articulation(M, Mode.ACTIVE)
+    a = Articulation(M, Mode.active)
     return [
         named(r"no target given", a.command),
         named(r"no motion given", a.impose),
-        named(r"no motion given", Articulation(M, Mode.FLOAT).impose),
+        named(r"no motion given", Articulation(M, Mode.float).impose),
     ]
 
 
 @case("P-108")
 def _():
-    a = Articulation(M, Mode.ACTIVE)
+    a = Articulation(M, Mode.active)
     return [
         named(r"^phi = 3: outside the steer \(phi\) range", a.command, phi=3.0),
         named(r"^theta_f = -1:", a.command, theta_f=-1.0),
@@ -1234,7 +1234,7 @@ def _():
 
 @case("P-109")
 def _():
-    a = Articulation(M, Mode.ACTIVE)
+    a = Articulation(M, Mode.active)
     right, left = M.cylinder_lengths(Z, 0.1, Z).steer_right, M.cylinder_lengths(Z, -0.1, Z).steer_left
     return [
         call(a.command, steer_right=right, steer_left=left),
@@ -1245,15 +1245,15 @@ def _():
 
 @case("P-110")
 def _():
-    # FLOAT: an angle past a range end stops there and is reported; finite but huge angles too.
+    # float: an angle past a range end stops there and is reported; finite but huge angles too.
     r = M.joint_ranges()
     for value, end in ((1e300, r.steer.hi), (-1e300, r.steer.lo)):
-        a = Articulation(M, Mode.FLOAT)
+        a = Articulation(M, Mode.float)
         res = a.impose(phi=value)
         assert a.joints.phi == end and res.joints.phi == end
         (stop,) = res.stops
-        assert stop.joint == Joint.phi and stop.requested == value and stop.reached == end
-    a = Articulation(M, Mode.LOCK)
+        assert stop.joint == Joint.steer and stop.requested == value and stop.reached == end
+    a = Articulation(M, Mode.lock)
     assert a.impose(psi=5.0).joints.psi == M.roll_limits.hi
 
 
@@ -1294,10 +1294,10 @@ def _():
 register(
     {
         "P-105": lambda: [
-            named(r"^command\(phi=0\.1\): not allowed in LOCK mode", Articulation(M).command, phi=0.1),
-            named(r"not allowed in FLOAT mode", Articulation(M, Mode.FLOAT).command, theta_f=0.1),
-            named(r"^impose\(phi=0\.1\): not allowed in LOCK mode", Articulation(M).impose, phi=0.1),
-            named(r"not allowed in ACTIVE mode", Articulation(M, Mode.ACTIVE).impose, theta_r=0.1),
+            named(r"^command\(phi=0\.1\): not allowed in lock mode", Articulation(M).command, phi=0.1),
+            named(r"not allowed in float mode", Articulation(M, Mode.float).command, theta_f=0.1),
+            named(r"^impose\(phi=0\.1\): not allowed in lock mode", Articulation(M).impose, phi=0.1),
+            named(r"not allowed in active mode", Articulation(M, Mode.active).impose, theta_r=0.1),
         ],
         "P-112": lambda: [
             named(
@@ -1306,18 +1306,18 @@ register(
             named(r"^angle\[1\] = 3:", asmkin.joint_rate, M, Cylinder.steer_left, np.array([0.1, 3.0]), 1.0),
             named(r"^angle = -1:", asmkin.joint_torque, M, Cylinder.front_pitch, -1.0, 1.0),
             named(r"^phi = 3:", asmkin.steer_torque, M, 3.0, 1.0, 1.0),
-            named(r"^angle = 1:", asmkin.pressure_torque, MD, Joint.theta_r, 1.0, 1e5),
+            named(r"^angle = 1:", asmkin.pressure_torque, MD, Joint.rear_pitch, 1.0, 1e5),
         ],
         "P-114": lambda: [
-            named(r"^joint = psi: the roll is passive", asmkin.pressure_torque, MD, Joint.psi, 0.0, 1e5),
-            named(r"^joint = psi", asmkin.pressure_torque, MD, Joint.psi, np.zeros(3), 1e5),
+            named(r"^joint = roll: the roll is passive", asmkin.pressure_torque, MD, Joint.roll, 0.0, 1e5),
+            named(r"^joint = roll", asmkin.pressure_torque, MD, Joint.roll, np.zeros(3), 1e5),
         ],
         "P-159": lambda: [
-            named(r"^pressure = -1e\+05: must be >= 0", asmkin.pressure_torque, MD, Joint.phi, 0.0, -1e5),
-            named(r"^pressure\[1\] = -1:", asmkin.pressure_torque, MD, Joint.phi, 0.0, np.array([0.0, -1.0])),
+            named(r"^pressure = -1e\+05: must be >= 0", asmkin.pressure_torque, MD, Joint.steer, 0.0, -1e5),
+            named(r"^pressure\[1\] = -1:", asmkin.pressure_torque, MD, Joint.steer, 0.0, np.array([0.0, -1.0])),
         ],
         "P-115": lambda: [
-            named(rf"^direction = {d}: must be \+1", asmkin.pressure_torque, MD, Joint.phi, 0.0, 1e5, v)
+            named(rf"^direction = {d}: must be \+1", asmkin.pressure_torque, MD, Joint.steer, 0.0, 1e5, v)
             for v, d in ((0, "0"), (0.5, "0.5"), (2, "2"), (-1.5, "-1.5"))
         ],
         "P-116": lambda: [
@@ -1334,10 +1334,10 @@ register(
         "P-107": lambda: (
             [
                 c
-                for f in (Articulation(M, Mode.ACTIVE).command, Articulation(M, Mode.FLOAT).impose)
+                for f in (Articulation(M, Mode.active).command, Articulation(M, Mode.float).impose)
                 for c in each(f, (), NON_FINITE, {n: n for n in params(f)}, r"^{name} = {value}")
             ]
-            + [named(r"^psi = nan", Articulation(M, Mode.ACTIVE).impose, psi=math.nan)]
+            + [named(r"^psi = nan", Articulation(M, Mode.active).impose, psi=math.nan)]
         ),
         # Each numeric argument after these leading ones, named as the signature names it, as element [1].
         "P-111": lambda: [
@@ -1349,7 +1349,7 @@ register(
                 (asmkin.steer_torque, (M,)),
                 (asmkin.cylinder_force, (SPEC_D,)),
                 (asmkin.displaced_volume, (SPEC_D,)),
-                (asmkin.pressure_torque, (MD, Joint.theta_f)),
+                (asmkin.pressure_torque, (MD, Joint.front_pitch)),
             )
             for names in [[n for n in params(f)[len(pre) :] if n not in ("direction", "check_limits")]]
             for k, name in enumerate(names)

@@ -70,7 +70,7 @@ def test_core_alone_serves_every_result_returning_call():
             m.nose_rise(5),
             core.displaced_volume(md.cylinder, 0.01),
         ]
-        a = core.Articulation(md, core.Mode.ACTIVE)
+        a = core.Articulation(md, core.Mode.active)
         motion = a.command(theta_f=0.1)
         results += [motion.cylinder_lengths, motion.oil_volumes, a.cylinder_lengths]
         w = m.workspace(3, 2, 2, progress=True)
@@ -86,7 +86,7 @@ def test_core_alone_serves_every_result_returning_call():
             core.Articulation(m).command(phi=0.1)
         except core.ModeError as e:
             results.append(e.mode)
-        assert results[-1] == core.Mode.LOCK
+        assert results[-1] == core.Mode.lock
         for r in results:
             assert type(r).__module__ == "asmkin._core", type(r)
             assert getattr(core, type(r).__qualname__) is type(r)

@@ -1,5 +1,5 @@
 """Operating modes and the Articulation (docs/modes.md): what each mode allows, that mode changes keep the
-state, ModeError for every forbidden action, command by angle and by length, FLOAT clamping at the range
+state, ModeError for every forbidden action, command by angle and by length, float clamping at the range
 ends (the stops found independently by walking the pin geometry) and the oil volumes of a motion against
 pi/4 D^2 dl. Expected lengths come from the pin coordinates of oracles.py."""
 
@@ -23,14 +23,17 @@ HYDRAULIC = M.replace(cylinder=asmkin.CylinderSpec(0.150, 0.053, BORE, ROD))
 A_CAP = math.pi / 4 * BORE**2
 A_ROD = math.pi / 4 * (BORE**2 - ROD**2)
 
+# Each joint angle's symbol (the keyword arguments, as in JointAngles) -> its Joint.
+JOINT_OF_ANGLE = {"theta_r": Joint.rear_pitch, "phi": Joint.steer, "psi": Joint.roll, "theta_f": Joint.front_pitch}
+ANGLE_OF_JOINT = {joint: angle for angle, joint in JOINT_OF_ANGLE.items()}
 COMMAND_ARGS = {  # argument -> the joint it drives
-    "theta_r": Joint.theta_r,
-    "phi": Joint.phi,
-    "theta_f": Joint.theta_f,
-    "rear_pitch": Joint.theta_r,
-    "steer_right": Joint.phi,
-    "steer_left": Joint.phi,
-    "front_pitch": Joint.theta_f,
+    "theta_r": Joint.rear_pitch,
+    "phi": Joint.steer,
+    "theta_f": Joint.front_pitch,
+    "rear_pitch": Joint.rear_pitch,
+    "steer_right": Joint.steer,
+    "steer_left": Joint.steer,
+    "front_pitch": Joint.front_pitch,
 }
 HYDRAULIC_JOINTS = ["theta_r", "phi", "theta_f"]
 JOINT_RANGE = {"theta_r": RANGES.rear_pitch, "phi": RANGES.steer, "theta_f": RANGES.front_pitch}
@@ -66,35 +69,35 @@ def assert_state(a, q):
 
 
 def test_modes_and_the_default():
-    assert {m.name for m in Mode.__members__.values()} == {"FLOAT", "LOCK", "ACTIVE"}
+    assert {m.name for m in Mode.__members__.values()} == {"float", "lock", "active"}
     a = Articulation(M)
-    assert a.mode == Mode.LOCK  # the safe default: oil stopped
+    assert a.mode == Mode.lock  # the safe default: oil stopped
     assert_state(a, (0.0, 0.0, 0.0, 0.0))  # the neutral position
     assert a.mechanism == M
-    assert Articulation(M, mode=Mode.FLOAT).mode == Mode.FLOAT
-    assert Articulation(mechanism=M, mode=Mode.ACTIVE).mode == Mode.ACTIVE
-    assert "Mode.LOCK" in repr(a)
+    assert Articulation(M, mode=Mode.float).mode == Mode.float
+    assert Articulation(mechanism=M, mode=Mode.active).mode == Mode.active
+    assert "Mode.lock" in repr(a)
 
 
 def test_mode_must_be_a_mode():
     a = Articulation(M)
     with pytest.raises(TypeError):
-        a.mode = "LOCK"
+        a.mode = "lock"
     with pytest.raises(TypeError):
         Articulation(M, 2)
-    assert a.mode == Mode.LOCK
+    assert a.mode == Mode.lock
 
 
 @pytest.mark.parametrize(
     "sequence",
     [
-        [Mode.LOCK, Mode.FLOAT, Mode.ACTIVE],
-        [Mode.FLOAT, Mode.LOCK, Mode.LOCK, Mode.ACTIVE, Mode.FLOAT],
-        [Mode.ACTIVE, Mode.ACTIVE, Mode.LOCK],
+        [Mode.lock, Mode.float, Mode.active],
+        [Mode.float, Mode.lock, Mode.lock, Mode.active, Mode.float],
+        [Mode.active, Mode.active, Mode.lock],
     ],
 )
 def test_mode_changes_keep_the_state(sequence):
-    a = Articulation(M, Mode.ACTIVE)
+    a = Articulation(M, Mode.active)
     a.command(theta_r=0.1, phi=-0.2, theta_f=0.15)
     a.impose(psi=0.3)
     q = (0.1, -0.2, 0.3, 0.15)
@@ -106,7 +109,7 @@ def test_mode_changes_keep_the_state(sequence):
 
 
 def test_joints_and_lengths_are_copies():
-    a = Articulation(M, Mode.ACTIVE)
+    a = Articulation(M, Mode.active)
     q = a.joints
     q.phi = 0.3
     assert a.joints.phi == 0.0
@@ -115,7 +118,7 @@ def test_joints_and_lengths_are_copies():
 # ---- forbidden actions ---------------------------------------------------------------------------------
 
 
-@pytest.mark.parametrize("mode", [Mode.LOCK, Mode.FLOAT], ids=["LOCK", "FLOAT"])
+@pytest.mark.parametrize("mode", [Mode.lock, Mode.float], ids=["lock", "float"])
 @pytest.mark.parametrize("arg", list(COMMAND_ARGS))
 def test_command_outside_active_raises_mode_error(mode, arg):
     a = Articulation(M, mode)
@@ -127,19 +130,19 @@ def test_command_outside_active_raises_mode_error(mode, arg):
     assert e.joint == COMMAND_ARGS[arg]
     text = str(e)
     assert f"{mode.name} mode" in text
-    assert f"joint {COMMAND_ARGS[arg].name}" in text
+    assert f"joint {ANGLE_OF_JOINT[COMMAND_ARGS[arg]]}" in text
     assert text.startswith(f"command({arg}=")
     assert_state(a, (0.0, 0.0, 0.0, 0.0))
 
 
-@pytest.mark.parametrize("mode", [Mode.LOCK, Mode.ACTIVE], ids=["LOCK", "ACTIVE"])
+@pytest.mark.parametrize("mode", [Mode.lock, Mode.active], ids=["lock", "active"])
 @pytest.mark.parametrize("joint", HYDRAULIC_JOINTS)
 def test_impose_on_a_hydraulic_joint_outside_float_raises_mode_error(mode, joint):
     a = Articulation(M, mode)
     with pytest.raises(ModeError, match=rf"^impose\({joint}=0\.05\): not allowed in {mode.name} mode") as info:
         a.impose(**{joint: 0.05})
     assert info.value.mode == mode
-    assert info.value.joint == getattr(Joint, joint)
+    assert info.value.joint == JOINT_OF_ANGLE[joint]
     assert f"joint {joint}" in str(info.value)
     # Together with the roll, nothing moves either.
     with pytest.raises(ModeError):
@@ -157,7 +160,7 @@ def test_mode_error_is_a_runtime_error_not_a_value_error():
 # ---- the roll ----------------------------------------------------------------------------------------------
 
 
-@pytest.mark.parametrize("mode", [Mode.FLOAT, Mode.LOCK, Mode.ACTIVE], ids=["FLOAT", "LOCK", "ACTIVE"])
+@pytest.mark.parametrize("mode", [Mode.float, Mode.lock, Mode.active], ids=["float", "lock", "active"])
 def test_roll_is_passive_in_every_mode(mode):
     a = Articulation(M, mode)
     r = a.impose(psi=-0.2)
@@ -168,7 +171,7 @@ def test_roll_is_passive_in_every_mode(mode):
     assert a.joints.psi == ROLL.hi
     (stop,) = r.stops
     assert (stop.joint, stop.end, stop.requested, stop.reached, stop.limit) == (
-        Joint.psi,
+        Joint.roll,
         RangeEnd.hi,
         ROLL.hi + 1.0,
         ROLL.hi,
@@ -176,12 +179,12 @@ def test_roll_is_passive_in_every_mode(mode):
     )
     r = a.impose(psi=-10.0)
     assert a.joints.psi == ROLL.lo
-    assert [(s.joint, s.end, s.limit) for s in r.stops] == [(Joint.psi, RangeEnd.lo, None)]
+    assert [(s.joint, s.end, s.limit) for s in r.stops] == [(Joint.roll, RangeEnd.lo, None)]
     # The roll changes no cylinder length.
     assert tuple(r.cylinder_lengths) == tuple(neutral_lengths())
 
 
-# ---- FLOAT ---------------------------------------------------------------------------------------------------
+# ---- float ---------------------------------------------------------------------------------------------------
 
 
 def expected_limit(joint, side):
@@ -193,14 +196,14 @@ def expected_limit(joint, side):
 @pytest.mark.parametrize("joint", HYDRAULIC_JOINTS)
 @pytest.mark.parametrize("side", [-1, 1], ids=["lo", "hi"])
 def test_float_stops_at_the_range_end_and_reports_it(joint, side):
-    a = Articulation(M, Mode.FLOAT)
+    a = Articulation(M, Mode.float)
     r_ = JOINT_RANGE[joint]
     end = r_.hi if side > 0 else r_.lo
     requested = end + side * 0.25
     result = a.impose(**{joint: requested})
     assert getattr(a.joints, joint) == end
     (stop,) = result.stops
-    assert stop.joint == getattr(Joint, joint)
+    assert stop.joint == JOINT_OF_ANGLE[joint]
     assert stop.end == (RangeEnd.hi if side > 0 else RangeEnd.lo)
     assert stop.requested == requested
     assert stop.reached == end
@@ -211,7 +214,7 @@ def test_float_stops_at_the_range_end_and_reports_it(joint, side):
         length = getattr(result.cylinder_lengths, stop.limit.cylinder.name)
         stroke_end = oracles.L_MIN if stop.limit.kind == LimitKind.min_length else oracles.L_MAX
         assert length == pytest.approx(stroke_end, abs=1e-9)
-    assert f"joint=Joint.{joint}" in repr(stop)
+    assert f"joint=Joint.{JOINT_OF_ANGLE[joint].name}" in repr(stop)
 
 
 wide = st.floats(-2.0, 2.0, allow_nan=False)
@@ -219,7 +222,7 @@ wide = st.floats(-2.0, 2.0, allow_nan=False)
 
 @given(wide, wide, wide, wide)
 def test_float_follows_every_joint_clamped_to_its_interval(theta_r, phi, psi, theta_f):
-    a = Articulation(M, Mode.FLOAT)
+    a = Articulation(M, Mode.float)
     requested = {"theta_r": theta_r, "phi": phi, "psi": psi, "theta_f": theta_f}
     limits = {
         "theta_r": (RANGES.rear_pitch.lo, RANGES.rear_pitch.hi),
@@ -234,7 +237,7 @@ def test_float_follows_every_joint_clamped_to_its_interval(theta_r, phi, psi, th
         v = requested[name]
         assert getattr(result.joints, name) == min(max(v, lo), hi)
         if v < lo or v > hi:
-            expected_stops.append((getattr(Joint, name), RangeEnd.lo if v < lo else RangeEnd.hi, v))
+            expected_stops.append((JOINT_OF_ANGLE[name], RangeEnd.lo if v < lo else RangeEnd.hi, v))
     assert [(s.joint, s.end, s.requested) for s in result.stops] == expected_stops
     assert a.joints == result.joints
     q = result.joints
@@ -242,13 +245,13 @@ def test_float_follows_every_joint_clamped_to_its_interval(theta_r, phi, psi, th
 
 
 def test_float_exactly_at_an_end_is_not_a_stop():
-    a = Articulation(M, Mode.FLOAT)
+    a = Articulation(M, Mode.float)
     r = a.impose(theta_f=RANGES.front_pitch.lo, psi=ROLL.hi)
     assert r.stops == []
     assert r.joints == JointAngles(theta_f=RANGES.front_pitch.lo, psi=ROLL.hi)
 
 
-# ---- ACTIVE: command -------------------------------------------------------------------------------------------
+# ---- active: command -------------------------------------------------------------------------------------------
 
 u = st.floats(0.0, 1.0)
 
@@ -273,7 +276,7 @@ def angle_tolerance(cylinder, angle):
 @given(u, u, u)
 def test_command_by_angle_and_by_length_agree(x, y, z):
     theta_r, phi, theta_f = inside(RANGES.rear_pitch, x), inside(RANGES.steer, y), inside(RANGES.front_pitch, z)
-    by_angle = Articulation(M, Mode.ACTIVE)
+    by_angle = Articulation(M, Mode.active)
     ra = by_angle.command(theta_r=theta_r, phi=phi, theta_f=theta_f)
     assert ra.joints == JointAngles(theta_r, phi, 0.0, theta_f)
     assert ra.stops == [] and ra.oil_volumes is None
@@ -284,7 +287,7 @@ def test_command_by_angle_and_by_length_agree(x, y, z):
         {"steer_left": lengths.steer_left},
         {"steer_right": lengths.steer_right, "steer_left": lengths.steer_left},
     ):
-        by_length = Articulation(M, Mode.ACTIVE)
+        by_length = Articulation(M, Mode.active)
         rl = by_length.command(rear_pitch=lengths.rear_pitch, front_pitch=lengths.front_pitch, **steer)
         q = rl.joints
         assert q.theta_r == pytest.approx(theta_r, abs=angle_tolerance("rear_pitch", theta_r))
@@ -294,7 +297,7 @@ def test_command_by_angle_and_by_length_agree(x, y, z):
 
 
 def test_command_moves_only_the_joints_named():
-    a = Articulation(M, Mode.ACTIVE)
+    a = Articulation(M, Mode.active)
     a.command(theta_f=0.1)
     a.command(phi=-0.1)
     assert_state(a, (0.0, -0.1, 0.0, 0.1))
@@ -305,7 +308,7 @@ def test_command_moves_only_the_joints_named():
 
 
 def test_command_angle_and_lengths_together_must_agree():
-    a = Articulation(M, Mode.ACTIVE)
+    a = Articulation(M, Mode.active)
     l1 = M.cylinder_lengths(0.0, 0.1, 0.0)
     l2 = M.cylinder_lengths(0.0, 0.2, 0.0)
     assert a.command(phi=0.1, steer_right=l1.steer_right, steer_left=l1.steer_left).joints.phi == 0.1
@@ -334,7 +337,7 @@ def test_command_angle_and_lengths_together_must_agree():
     ],
 )
 def test_command_errors_are_value_errors_and_move_nothing(kwargs, message):
-    a = Articulation(M, Mode.ACTIVE)
+    a = Articulation(M, Mode.active)
     a.command(phi=0.05)
     with pytest.raises(ValueError, match=message):
         a.command(**kwargs)
@@ -342,7 +345,7 @@ def test_command_errors_are_value_errors_and_move_nothing(kwargs, message):
 
 
 def test_command_and_impose_take_keywords_only():
-    a = Articulation(M, Mode.ACTIVE)
+    a = Articulation(M, Mode.active)
     with pytest.raises(TypeError):
         a.command(0.1)
     with pytest.raises(TypeError):
@@ -361,7 +364,7 @@ def test_command_and_impose_take_keywords_only():
 
 
 def test_oil_volumes_of_a_command_against_hand_formulas():
-    a = Articulation(HYDRAULIC, Mode.ACTIVE)
+    a = Articulation(HYDRAULIC, Mode.active)
     q = (0.12, 0.2, -0.25)
     r = a.command(theta_r=q[0], phi=q[1], theta_f=q[2])
     before = np.array(pin_lengths(0.0, 0.0, 0.0))
@@ -389,7 +392,7 @@ def test_oil_volumes_of_a_command_against_hand_formulas():
 
 
 def test_oil_volumes_of_an_imposed_motion_and_the_way_back():
-    a = Articulation(HYDRAULIC, Mode.FLOAT)
+    a = Articulation(HYDRAULIC, Mode.float)
     out = a.impose(theta_f=0.3)
     back = a.impose(theta_f=0.0)
     assert out.oil_volumes.front_pitch.cap == pytest.approx(-back.oil_volumes.front_pitch.cap, rel=1e-12)
@@ -399,13 +402,13 @@ def test_oil_volumes_of_an_imposed_motion_and_the_way_back():
 
 
 def test_no_oil_volumes_without_diameters():
-    a = Articulation(M, Mode.ACTIVE)
+    a = Articulation(M, Mode.active)
     assert a.command(theta_f=0.2).oil_volumes is None
     assert "oil_volumes=None" in repr(a.command(theta_f=0.1))
 
 
 def test_motion_result_fields():
-    a = Articulation(HYDRAULIC, Mode.FLOAT)
+    a = Articulation(HYDRAULIC, Mode.float)
     r = a.impose(theta_f=5.0)
     assert isinstance(r.joints, JointAngles)
     assert isinstance(r.cylinder_lengths, asmkin.CylinderLengths)

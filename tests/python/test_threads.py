@@ -133,7 +133,7 @@ def transmission(seed):
         out += [speed, asmkin.joint_rate(HYDRAULIC, c, t, speed), asmkin.joint_torque(HYDRAULIC, c, t, force)]
     phi = inside(RANGES.steer, rng, 50)
     out.append(asmkin.steer_torque(HYDRAULIC, phi, 1e4, -1e4))
-    out.append(asmkin.pressure_torque(HYDRAULIC, Joint.theta_f, inside(RANGES.front_pitch, rng, 50), 1e7, -1))
+    out.append(asmkin.pressure_torque(HYDRAULIC, Joint.front_pitch, inside(RANGES.front_pitch, rng, 50), 1e7, -1))
     out.append(asmkin.displaced_volume(HYDRAULIC.cylinder, rng.uniform(-0.05, 0.05, 50)))
     out.append(asmkin.cylinder_force(HYDRAULIC.cylinder, 1e7, rng.uniform(0, 1e7, 50)))
     return tuple(out)
@@ -142,16 +142,16 @@ def transmission(seed):
 def articulation(seed):
     """A stateful Articulation, one a job (a shared one would interleave the jobs' motions)."""
     rng = random.Random(seed)
-    a = Articulation(M, Mode.FLOAT)
+    a = Articulation(M, Mode.float)
     results = []
     for _ in range(20):
-        a.mode = Mode.FLOAT
+        a.mode = Mode.float
         results.append(
             a.impose(
                 theta_r=rng.uniform(-1, 1), phi=rng.uniform(-1, 1), psi=rng.uniform(-1, 1), theta_f=rng.uniform(-1, 1)
             )
         )
-        a.mode = Mode.ACTIVE
+        a.mode = Mode.active
         results.append(a.command(phi=RANGES.steer.lo + rng.random() * (RANGES.steer.hi - RANGES.steer.lo)))
     return results, a.joints
 

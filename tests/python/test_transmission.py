@@ -179,13 +179,13 @@ def test_displaced_volume_errors():
 
 
 def test_joint_helpers():
-    assert asmkin.joint_of(Cylinder.steer_left) == Joint.phi
-    assert asmkin.joint_of(Cylinder.rear_pitch) == Joint.theta_r
-    assert asmkin.cylinders_of(Joint.phi) == [Cylinder.steer_right, Cylinder.steer_left]
-    assert asmkin.cylinders_of(Joint.psi) == []
+    assert asmkin.joint_of(Cylinder.steer_left) == Joint.steer
+    assert asmkin.joint_of(Cylinder.rear_pitch) == Joint.rear_pitch
+    assert asmkin.cylinders_of(Joint.steer) == [Cylinder.steer_right, Cylinder.steer_left]
+    assert asmkin.cylinders_of(Joint.roll) == []
     assert [asmkin.cylinder_count(c) for c in CYLINDERS] == [1, 1, 2, 1]  # section 2: two rear pitch cylinders
-    assert asmkin.joint_limits(M, Joint.psi) == tuple(M.roll_limits)
-    assert asmkin.joint_limits(M, Joint.theta_f) == tuple(RANGES.front_pitch)
+    assert asmkin.joint_limits(M, Joint.roll) == tuple(M.roll_limits)
+    assert asmkin.joint_limits(M, Joint.front_pitch) == tuple(RANGES.front_pitch)
 
 
 # ---- velocity ---------------------------------------------------------------------------------------------
@@ -349,11 +349,11 @@ def test_cylinder_force_from_pressures():
         asmkin.cylinder_force(SPEC, 1e6, [math.nan, 0.0])
 
 
-@pytest.mark.parametrize("joint", [Joint.theta_r, Joint.phi, Joint.theta_f], ids=lambda j: j.name)
+@pytest.mark.parametrize("joint", [Joint.rear_pitch, Joint.steer, Joint.front_pitch], ids=lambda j: j.name)
 @pytest.mark.parametrize("direction", [1, -1])
 def test_pressure_torque_uses_piston_area_extending_and_annulus_retracting(joint, direction):
     p = 10e6
-    r = {Joint.theta_r: RANGES.rear_pitch, Joint.phi: RANGES.steer, Joint.theta_f: RANGES.front_pitch}[joint]
+    r = {Joint.rear_pitch: RANGES.rear_pitch, Joint.steer: RANGES.steer, Joint.front_pitch: RANGES.front_pitch}[joint]
     t = interior(r)
     tau = asmkin.pressure_torque(HYDRAULIC, joint, t, p, direction)
     for x, tx in zip(t, tau):
@@ -368,31 +368,31 @@ def test_pressure_torque_uses_piston_area_extending_and_annulus_retracting(joint
 
 def test_pressure_torque_steer_is_both_cylinders_push_and_pull():
     p, t = 12e6, 0.1
-    left_turn = asmkin.pressure_torque(HYDRAULIC, Joint.phi, t, p, 1)
+    left_turn = asmkin.pressure_torque(HYDRAULIC, Joint.steer, t, p, 1)
     expected = p * A_CAP * fd_arm(Cylinder.steer_right, t) - p * A_ROD * fd_arm(Cylinder.steer_left, t)
     assert left_turn == pytest.approx(expected, rel=1e-7)
     push, pull = asmkin.cylinder_force(SPEC, p, 0.0), asmkin.cylinder_force(SPEC, 0.0, p)
     assert left_turn == pytest.approx(asmkin.steer_torque(HYDRAULIC, t, push, pull), rel=1e-14)
     # The asymmetry of the areas: driven right at −t, the left cylinder pushes and the right one pulls, and by
     # mirror symmetry the torque is the same magnitude.
-    assert asmkin.pressure_torque(HYDRAULIC, Joint.phi, -t, p, -1) == pytest.approx(-left_turn, rel=1e-9)
+    assert asmkin.pressure_torque(HYDRAULIC, Joint.steer, -t, p, -1) == pytest.approx(-left_turn, rel=1e-9)
 
 
 def test_pressure_torque_broadcasts_direction_and_checks_its_arguments():
     t = np.linspace(-0.2, 0.2, 5)
-    out = asmkin.pressure_torque(HYDRAULIC, Joint.theta_f, t, 1e7, np.array([[1], [-1]]))
+    out = asmkin.pressure_torque(HYDRAULIC, Joint.front_pitch, t, 1e7, np.array([[1], [-1]]))
     assert out.shape == (2, 5)
     assert np.all(out[0] > 0) and np.all(out[1] < 0)
-    with pytest.raises(ValueError, match=r"^joint = psi: the roll is passive"):
-        asmkin.pressure_torque(HYDRAULIC, Joint.psi, 0.0, 1e7, 1)
+    with pytest.raises(ValueError, match=r"^joint = roll: the roll is passive"):
+        asmkin.pressure_torque(HYDRAULIC, Joint.roll, 0.0, 1e7, 1)
     with pytest.raises(ValueError, match=r"^direction\[1\] = 0\.5: must be \+1"):
-        asmkin.pressure_torque(HYDRAULIC, Joint.theta_f, 0.0, 1e7, [1, 0.5])
+        asmkin.pressure_torque(HYDRAULIC, Joint.front_pitch, 0.0, 1e7, [1, 0.5])
     with pytest.raises(ValueError, match=r"^pressure = -1: must be >= 0"):
-        asmkin.pressure_torque(HYDRAULIC, Joint.theta_f, 0.0, -1.0, 1)
+        asmkin.pressure_torque(HYDRAULIC, Joint.front_pitch, 0.0, -1.0, 1)
     with pytest.raises(ValueError, match="not given"):
-        asmkin.pressure_torque(M, Joint.theta_f, 0.0, 1e7, 1)
+        asmkin.pressure_torque(M, Joint.front_pitch, 0.0, 1e7, 1)
     with pytest.raises(ValueError, match=r"^angle = 2: outside the front pitch"):
-        asmkin.pressure_torque(HYDRAULIC, Joint.theta_f, 2.0, 1e7, 1)
+        asmkin.pressure_torque(HYDRAULIC, Joint.front_pitch, 2.0, 1e7, 1)
 
 
 def test_torque_errors_name_the_element():
@@ -413,9 +413,9 @@ def test_transmission_data_with_pressure():
     data = transmission_data(HYDRAULIC, pressure=p, samples=41)
     assert data.pressure == p and data.force is None
     for name, joint, r in (
-        ("rear_pitch", Joint.theta_r, RANGES.rear_pitch),
-        ("steer", Joint.phi, RANGES.steer),
-        ("front_pitch", Joint.theta_f, RANGES.front_pitch),
+        ("rear_pitch", Joint.rear_pitch, RANGES.rear_pitch),
+        ("steer", Joint.steer, RANGES.steer),
+        ("front_pitch", Joint.front_pitch, RANGES.front_pitch),
     ):
         curve = getattr(data, name)
         assert curve.joint == joint

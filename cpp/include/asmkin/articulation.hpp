@@ -3,13 +3,13 @@
 // section 2 ("float", "lock", "active control") that decide which motions the mechanism allows.
 //
 // The paper describes the modes in words only; docs/modes.md gives the reading implemented here:
-// - FLOAT: the oil flows freely, the cylinders apply no force, every joint follows an imposed motion up
+// - float: the oil flows freely, the cylinders apply no force, every joint follows an imposed motion up
 //   to the end of its range (a stroke end or a dead centre) or the roll stop.
-// - LOCK: the oil is stopped, steer and both pitches are held; the roll bearing has no hydraulics, so the
+// - lock: the oil is stopped, steer and both pitches are held; the roll bearing has no hydraulics, so the
 //   roll still follows an imposed motion.
-// - ACTIVE: the valves drive the cylinders (command()); steer and pitches are held against imposed
+// - active: the valves drive the cylinders (command()); steer and pitches are held against imposed
 //   motion, the roll follows it.
-// The default mode is LOCK, the safe one: nothing moves unless asked to.
+// The default mode is lock, the safe one: nothing moves unless asked to.
 
 #include <optional>
 #include <stdexcept>
@@ -23,19 +23,19 @@
 
 namespace asmkin {
 
-// The operating modes of section 2. C++ spells "float" float_ (a keyword); Python has Mode.FLOAT,
-// Mode.LOCK, Mode.ACTIVE.
+// The operating modes of section 2. C++ spells "float" float_ (a keyword); Python has Mode.float,
+// Mode.lock, Mode.active.
 enum class Mode {
     float_,  // "float": oil flows into and out of the cylinders freely
     lock,    // "lock": oil movement completely stopped
     active,  // "active control": the valves extend and retract the cylinders
 };
 
-// "FLOAT", "LOCK", "ACTIVE".
+// "float", "lock", "active".
 std::string to_string(Mode mode);
 
-// An action the current mode forbids: command() outside ACTIVE, or a motion imposed on a hydraulic joint
-// outside FLOAT. what() names the mode and the joint. A std::logic_error: the call is wrong for the
+// An action the current mode forbids: command() outside active, or a motion imposed on a hydraulic joint
+// outside float. what() names the mode and the joint. A std::logic_error: the call is wrong for the
 // state, not for its values (Python: asmkin.ModeError, a RuntimeError).
 class ModeError : public std::logic_error {
 public:
@@ -72,11 +72,11 @@ struct JointStop {
 struct MotionResult {
     JointAngles joints;                     // after the motion [rad]
     CylinderLengths cylinder_lengths;       // after the motion [m]
-    std::vector<JointStop> stops;           // joints stopped at an end (impose() in FLOAT, and the roll)
+    std::vector<JointStop> stops;           // joints stopped at an end (impose() in float, and the roll)
     std::optional<OilVolumes> oil_volumes;  // displaced by the motion; only if the cylinder type has diameters
 };
 
-// A command to the valves (ACTIVE mode): each actuated joint by its angle [rad] or by the length of a
+// A command to the valves (active mode): each actuated joint by its angle [rad] or by the length of a
 // cylinder that drives it [m]. Several targets for one joint must agree: the lengths given must be those
 // of the angle given (or of each other) within 1e-9 m. Joints not named keep their angle.
 struct Command {
@@ -98,7 +98,7 @@ struct ImposedMotion {
 };
 
 // The mechanism in an operating mode (docs/modes.md): its current joint angles, the mode, and the motions
-// the mode allows (command() in ACTIVE, impose() in FLOAT and for the passive roll). Not thread-safe:
+// the mode allows (command() in active, impose() in float and for the passive roll). Not thread-safe:
 // command(), impose() and set_mode() change the state, so give each thread its own Articulation (or guard
 // a shared one with a lock); its Mechanism is a copy, so many Articulations may come from one Mechanism.
 class Articulation {
@@ -118,14 +118,14 @@ public:
     CylinderLengths cylinder_lengths() const;
 
     // Drives the cylinders to the targets of `command`, all at once or not at all. Throws ModeError outside
-    // ACTIVE (naming the first joint commanded), std::invalid_argument if nothing is commanded, a value is
+    // active (naming the first joint commanded), std::invalid_argument if nothing is commanded, a value is
     // not finite or two targets of one joint disagree, and std::domain_error if an angle lies outside its
     // joint range or a length outside the stroke or the lengths of the joint range.
     MotionResult command(const Command& command);
 
-    // Applies a motion from outside, all at once or not at all. FLOAT: every joint follows; an angle past
-    // an end of its range (or the roll limits) stops there and is reported in MotionResult::stops. LOCK and
-    // ACTIVE: only the roll follows (clamped at the roll stops likewise); a motion imposed on θr, φ or θf
+    // Applies a motion from outside, all at once or not at all. float: every joint follows; an angle past
+    // an end of its range (or the roll limits) stops there and is reported in MotionResult::stops. lock and
+    // active: only the roll follows (clamped at the roll stops likewise); a motion imposed on θr, φ or θf
     // throws ModeError naming the mode and that joint. std::invalid_argument if nothing is imposed or an
     // angle is not finite.
     MotionResult impose(const ImposedMotion& motion);

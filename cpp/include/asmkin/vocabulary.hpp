@@ -6,12 +6,13 @@
 
 namespace asmkin {
 
-// The four joints of the chain (section 3), named after their angles in JointAngles.
+// The four joints of the chain (section 3), named as JointRanges and Cylinder name them; their angles keep
+// the paper's symbols in JointAngles (angle_symbol).
 enum class Joint {
-    theta_r,  // rear pitch θr, driven by the two rear pitch cylinders
-    phi,      // steer φ, driven by the two steer cylinders
-    psi,      // roll ψ, passive: no cylinder (section 2)
-    theta_f,  // front pitch θf, driven by the front pitch cylinder
+    rear_pitch,   // θr, driven by the two rear pitch cylinders
+    steer,        // φ, driven by the two steer cylinders
+    roll,         // ψ, passive: no cylinder (section 2)
+    front_pitch,  // θf, driven by the front pitch cylinder
 };
 
 // The five cylinders of the mechanism; the two rear pitch cylinders share one length.
@@ -22,8 +23,12 @@ enum class Cylinder {
     front_pitch,  // the front pitch cylinder CD, Fig. 7
 };
 
-// The symbol of the joint's angle: "theta_r", "phi", "psi", "theta_f".
+// "rear_pitch", "steer", "roll", "front_pitch", as used in Python.
 std::string to_string(Joint joint);
+
+// The symbol of the joint's angle, as JointAngles and the messages name it: "theta_r", "phi", "psi",
+// "theta_f".
+std::string angle_symbol(Joint joint);
 
 // The joint in words, for messages: "rear pitch", "steer", "roll", "front pitch".
 std::string joint_label(Joint joint);
