@@ -304,66 +304,30 @@ ValueError
                 return q;
             }));
 
-    m.def("T_1_2", &T_1_2, py::arg("l1"), py::arg("theta_r"), R"pbdoc(
-¹T₂ = Trans(l1, 0, 0) Rot(y, θr), eq. (2).
-
-Parameters
-----------
-l1 : float
-    The link length l1 [m].
-theta_r : float
-    Rear pitch θr [rad].
-
-Returns
--------
-numpy.ndarray of float64, shape (4, 4)
-    The homogeneous transform ¹T₂.
-)pbdoc");
-    m.def("T_2_3", &T_2_3, py::arg("l2"), py::arg("phi"), R"pbdoc(
-²T₃ = Trans(l2, 0, 0) Rot(z, φ), eq. (3).
-
-Parameters
-----------
-l2 : float
-    The link length l2 [m].
-phi : float
-    Steer φ [rad].
-
-Returns
--------
-numpy.ndarray of float64, shape (4, 4)
-    The homogeneous transform ²T₃.
-)pbdoc");
-    m.def("T_3_4", &T_3_4, py::arg("l3"), py::arg("psi"), R"pbdoc(
-³T₄ = Trans(l3, 0, 0) Rot(x, ψ), eq. (4).
-
-Parameters
-----------
-l3 : float
-    The link length l3 [m].
-psi : float
-    Roll ψ [rad].
-
-Returns
--------
-numpy.ndarray of float64, shape (4, 4)
-    The homogeneous transform ³T₄.
-)pbdoc");
-    m.def("T_4_5", &T_4_5, py::arg("l4"), py::arg("theta_f"), R"pbdoc(
-⁴T₅ = Rot(y, θf) Trans(l4, 0, 0), eq. (5).
-
-Parameters
-----------
-l4 : float
-    The link length l4 [m].
-theta_f : float
-    Front pitch θf [rad].
-
-Returns
--------
-numpy.ndarray of float64, shape (4, 4)
-    The homogeneous transform ⁴T₅.
-)pbdoc");
+    // The four joint transforms, eqs. (2)-(5): one binding and one docstring shape for each.
+    struct JointTransform {
+        const char* name;
+        Eigen::Matrix4d (*function)(double, double);
+        const char* link;
+        const char* angle;
+        const char* formula;  // the product, with its equation
+        const char* angle_doc;
+        const char* symbol;  // the transform, as in ¹T₂
+    };
+    const JointTransform joint_transforms[] = {
+        {"T_1_2", &T_1_2, "l1", "theta_r", "¹T₂ = Trans(l1, 0, 0) Rot(y, θr), eq. (2).", "Rear pitch θr [rad].", "¹T₂"},
+        {"T_2_3", &T_2_3, "l2", "phi", "²T₃ = Trans(l2, 0, 0) Rot(z, φ), eq. (3).", "Steer φ [rad].", "²T₃"},
+        {"T_3_4", &T_3_4, "l3", "psi", "³T₄ = Trans(l3, 0, 0) Rot(x, ψ), eq. (4).", "Roll ψ [rad].", "³T₄"},
+        {"T_4_5", &T_4_5, "l4", "theta_f", "⁴T₅ = Rot(y, θf) Trans(l4, 0, 0), eq. (5).", "Front pitch θf [rad].",
+         "⁴T₅"},
+    };
+    for (const JointTransform& t : joint_transforms) {
+        const std::string doc = std::string("\n") + t.formula + "\n\nParameters\n----------\n" + t.link +
+                                " : float\n    The link length " + t.link + " [m].\n" + t.angle + " : float\n    " +
+                                t.angle_doc + "\n\nReturns\n-------\nnumpy.ndarray of float64, shape (4, 4)\n" +
+                                "    The homogeneous transform " + t.symbol + ".\n";
+        m.def(t.name, t.function, py::arg(t.link), py::arg(t.angle), doc.c_str());
+    }
     m.def(
         "frames",
         [](const ChainLengths& c, const JointAngles& q, const py::object& pose) {
