@@ -34,17 +34,7 @@ PYTHON_MODULES = (
     "asmkin.workspace",
     "asmkin.cli",
 )
-NOT_NUMPYDOC_YET = (
-    "asmkin.design",
-    "asmkin.kinematics",
-    "asmkin.modes",
-    "asmkin.paper",
-    "asmkin.plotting",
-    "asmkin.reproduce",
-    "asmkin.transmission_plot",
-    "asmkin.workspace",
-    "asmkin.cli",
-)
+NOT_NUMPYDOC_YET = PYTHON_MODULES  # every one, for now; once one moves to numpydoc, list the others here
 
 # The functions bound in python/src/bind_design.cpp, still documented in prose: checked for a docstring only,
 # until that file moves to numpydoc.
