@@ -31,35 +31,33 @@ constexpr double nan_ = std::numeric_limits<double>::quiet_NaN();
 
 }  // namespace
 
-TEST_CASE("SteerGeometry: right linkage (BC) against eqs. (7)-(8) over random geometries", "[steer]") {
-    Random rng(21);
-    for (int i = 0; i < 300; ++i) {
-        const SteerGeometry g = rng.steer();
-        const CylinderLinkage R = g.right_linkage();
-        for (int k = 0; k < 8; ++k) {
-            const double phi = rng.angle();
-            CAPTURE(g.ab, g.cd, g.ge, g.gf, phi);
-            const double hc = eq7_HC(g, phi), bh = eq8_BH(g, phi);
-            const double expected = hc * hc + bh * bh;  // l_BC'² = (7)² + (8)²
-            CHECK(close_rel(R.length_squared(phi), expected, 1e-12));
-            CHECK(close_rel(R.length_squared(phi), steer_right_sq(g, phi), 1e-12));
-            CHECK(close_rel(R.length(phi), std::sqrt(expected), 1e-12));
-        }
-    }
-}
+// Each cylinder of the trapezoid and the two legs of its right triangle, eqs. (7)-(8) for BC and (9)-(10)
+// for AD: l'² = leg² + leg² (Pythagoras).
+struct SteerSide {
+    const char* cylinder;
+    unsigned seed;
+    CylinderLinkage (SteerGeometry::*linkage)() const;
+    double (*leg1)(const SteerGeometry&, double);
+    double (*leg2)(const SteerGeometry&, double);
+    double (*pins_squared)(const SteerGeometry&, double);  // from the pin coordinates
+};
 
-TEST_CASE("SteerGeometry: left linkage (AD) against eqs. (9)-(10) over random geometries", "[steer]") {
-    Random rng(22);
+TEST_CASE("SteerGeometry: right (BC) and left (AD) linkages against eqs. (7)-(10) over random geometries", "[steer]") {
+    const SteerSide side = GENERATE(SteerSide{"BC", 21, &SteerGeometry::right_linkage, eq7_HC, eq8_BH, steer_right_sq},
+                                    SteerSide{"AD", 22, &SteerGeometry::left_linkage, eq9_DJ, eq10_AJ, steer_left_sq});
+    CAPTURE(side.cylinder);
+    Random rng(side.seed);
     for (int i = 0; i < 300; ++i) {
         const SteerGeometry g = rng.steer();
-        const CylinderLinkage L = g.left_linkage();
+        const CylinderLinkage linkage = (g.*side.linkage)();
         for (int k = 0; k < 8; ++k) {
             const double phi = rng.angle();
             CAPTURE(g.ab, g.cd, g.ge, g.gf, phi);
-            const double dj = eq9_DJ(g, phi), aj = eq10_AJ(g, phi);
-            const double expected = dj * dj + aj * aj;  // l_AD'² = (9)² + (10)²
-            CHECK(close_rel(L.length_squared(phi), expected, 1e-12));
-            CHECK(close_rel(L.length_squared(phi), steer_left_sq(g, phi), 1e-12));
+            const double leg1 = side.leg1(g, phi), leg2 = side.leg2(g, phi);
+            const double expected = leg1 * leg1 + leg2 * leg2;
+            CHECK(close_rel(linkage.length_squared(phi), expected, 1e-12));
+            CHECK(close_rel(linkage.length_squared(phi), side.pins_squared(g, phi), 1e-12));
+            CHECK(close_rel(linkage.length(phi), std::sqrt(expected), 1e-12));
         }
     }
 }
