@@ -27,6 +27,19 @@ constexpr int angles_per_geometry = 5;
 constexpr double agree = 1e-12;
 constexpr double disagree = 1e-6;
 
+// An equation as printed that does not hold: its two sides disagree, and its left side is not the truth.
+void check_printed_sides_disagree(double lhs, double rhs, double truth) {
+    CHECK(rel_residual(lhs, rhs) > disagree);
+    CHECK(rel_residual(lhs, truth) > disagree);
+}
+
+// A corrected equation: each side is the truth from the pins, so the two sides agree.
+void check_corrected_sides(double lhs, double rhs, double truth, double scale) {
+    CHECK(close_rel(lhs, truth, agree, scale));
+    CHECK(close_rel(rhs, truth, agree, scale));
+    CHECK(close_rel(lhs, rhs, agree, scale));
+}
+
 }  // namespace
 
 TEST_CASE("paper: steer lengths, eqs. (11)-(13)", "[paper][steer]") {
@@ -69,14 +82,11 @@ TEST_CASE("paper: steer elongation, eq. (14)", "[paper][steer]") {
             const double delta = l - l0;                            // elongation of BC
             const double truth = steer_right_sq(g, phi) - l0 * l0;  // l_BC'² − l_BC²
             // As printed, Δ(Δ + l_BC) ≠ the right side (E2).
-            CHECK(rel_residual(printed::eq14_lhs(g, delta), printed::eq14_rhs(g, phi)) > disagree);
-            CHECK(rel_residual(printed::eq14_lhs(g, delta), truth) > disagree);
+            check_printed_sides_disagree(printed::eq14_lhs(g, delta), printed::eq14_rhs(g, phi), truth);
             // The printed right side itself is l_BC'² − l_BC².
             CHECK(close_rel(printed::eq14_rhs(g, phi), truth, agree, scale));
             // Corrected: Δ(Δ + 2 l_BC) = right side = l_BC'² − l_BC².
-            CHECK(close_rel(corrected::eq14_lhs(g, delta), truth, agree, scale));
-            CHECK(close_rel(corrected::eq14_rhs(g, phi), truth, agree, scale));
-            CHECK(close_rel(corrected::eq14_lhs(g, delta), corrected::eq14_rhs(g, phi), agree, scale));
+            check_corrected_sides(corrected::eq14_lhs(g, delta), corrected::eq14_rhs(g, phi), truth, scale);
         }
     }
 }
@@ -116,13 +126,10 @@ TEST_CASE("paper: steer shortening, eq. (16) with eq. (17)", "[paper][steer]") {
             const double delta = l0 - l;                           // shortening of AD
             const double truth = l0 * l0 - steer_left_sq(g, phi);  // l_AD² − l_AD'²
             // As printed (with the printed β2 of eq. (17)), the two sides disagree, and neither is the truth.
-            CHECK(rel_residual(printed::eq16_lhs(g, delta), printed::eq16_rhs(g, phi)) > disagree);
-            CHECK(rel_residual(printed::eq16_lhs(g, delta), truth) > disagree);
+            check_printed_sides_disagree(printed::eq16_lhs(g, delta), printed::eq16_rhs(g, phi), truth);
             CHECK(rel_residual(printed::eq16_rhs(g, phi), truth) > disagree);
             // Corrected: Δ(2 l_AD − Δ) = right side = l_AD² − l_AD'².
-            CHECK(close_rel(corrected::eq16_lhs(g, delta), truth, agree, scale));
-            CHECK(close_rel(corrected::eq16_rhs(g, phi), truth, agree, scale));
-            CHECK(close_rel(corrected::eq16_lhs(g, delta), corrected::eq16_rhs(g, phi), agree, scale));
+            check_corrected_sides(corrected::eq16_lhs(g, delta), corrected::eq16_rhs(g, phi), truth, scale);
         }
     }
 }
@@ -151,14 +158,11 @@ TEST_CASE("paper: rear pitch, eqs. (23) and (24)", "[paper][rear_pitch]") {
             const double delta = std::sqrt(l_sq) - l0;  // elongation of EF
             const double truth = l_sq - l0_sq;          // l_EF'² − l_EF²
             // As printed (E5): the two sides disagree.
-            CHECK(rel_residual(printed::eq23_lhs(g, delta), printed::eq23_rhs(g, t)) > disagree);
-            CHECK(rel_residual(printed::eq23_lhs(g, delta), truth) > disagree);
+            check_printed_sides_disagree(printed::eq23_lhs(g, delta), printed::eq23_rhs(g, t), truth);
             // The printed right side is l_EF² − l_EF'² less 2 l_BC l_DE.
             CHECK(close_rel(printed::eq23_rhs(g, t) + 2 * g.bc * g.de, -truth, agree, scale));
             // Corrected: Δ(2 l_EF + Δ) = right side = l_EF'² − l_EF².
-            CHECK(close_rel(corrected::eq23_lhs(g, delta), truth, agree, scale));
-            CHECK(close_rel(corrected::eq23_rhs(g, t), truth, agree, scale));
-            CHECK(close_rel(corrected::eq23_lhs(g, delta), corrected::eq23_rhs(g, t), agree, scale));
+            check_corrected_sides(corrected::eq23_lhs(g, delta), corrected::eq23_rhs(g, t), truth, scale);
         }
     }
 }
@@ -187,9 +191,7 @@ TEST_CASE("paper: front pitch, eq. (27)", "[paper][front_pitch]") {
             CHECK(rel_residual(printed::eq27_lhs(g, delta), printed::eq27_rhs(g, t)) > disagree);
             CHECK(close_rel(printed::eq27_rhs(g, t), -truth, agree, scale));
             // Corrected.
-            CHECK(close_rel(corrected::eq27_lhs(g, delta), truth, agree, scale));
-            CHECK(close_rel(corrected::eq27_rhs(g, t), truth, agree, scale));
-            CHECK(close_rel(corrected::eq27_lhs(g, delta), corrected::eq27_rhs(g, t), agree, scale));
+            check_corrected_sides(corrected::eq27_lhs(g, delta), corrected::eq27_rhs(g, t), truth, scale);
         }
     }
 }
