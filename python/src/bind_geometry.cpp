@@ -1,6 +1,13 @@
 // Transforms (section 3, eq. (1)), the chain (eqs. (2)–(6)), the cylinder type and the three cylinder
 // linkages of section 4.
 
+#include <algorithm>
+#include <array>
+#include <cstddef>
+#include <iterator>
+#include <string>
+#include <utility>
+
 #include <pybind11/eigen.h>
 #include <pybind11/stl.h>
 
@@ -88,6 +95,39 @@ constexpr const char* point_doc = R"pbdoc(point : array_like of float, shape (3,
 constexpr const char* rear_pose_doc = R"pbdoc(rear_pose : RearPose or sequence of 6 float or None, optional
     The rear unit's pose (x1, y1, z1, psi1, theta1, phi1) [m, rad] of eq. (1); None is the zero pose.
 )pbdoc";
+
+template <class T, std::size_t N>
+using Fields = std::array<std::pair<const char*, double T::*>, N>;
+
+template <class T, std::size_t N, std::size_t... I>
+auto field_tuple(const T& v, const Fields<T, N>& fields, std::index_sequence<I...>) {
+    return py::make_tuple(v.*fields[I].second...);  // typed as tuple[float, ...] in the signature
+}
+
+// ==, !=, a repr "Name(field=value, ...)" and pickling by the field values, for a struct of doubles; an
+// unpickled value is validated as a constructed one is.
+template <class T, std::size_t N>
+void value_methods(py::class_<T>& cls, const char* class_name, const std::pair<const char*, double T::*> (&list)[N]) {
+    Fields<T, N> fields;
+    std::copy(std::begin(list), std::end(list), fields.begin());
+    cls.def(self_eq)
+        .def(self_ne)
+        .def("__repr__",
+             [class_name, fields](const T& v) {
+                 std::string out = std::string(class_name) + "(";
+                 for (std::size_t i = 0; i < N; ++i) {
+                     out += (i == 0 ? "" : ", ") + std::string(fields[i].first) + "=" + fmt(v.*fields[i].second);
+                 }
+                 return out + ")";
+             })
+        .def(py::pickle([fields](const T& v) { return field_tuple(v, fields, std::make_index_sequence<N>{}); },
+                        [fields](const py::tuple& state) {
+                            T v{};
+                            for (std::size_t i = 0; i < N; ++i) v.*fields[i].second = state[i].cast<double>();
+                            v.validate();
+                            return v;
+                        }));
+}
 
 }  // namespace
 
@@ -241,20 +281,9 @@ ValueError
     positive_field(chain, "ChainLengths", "l3", &ChainLengths::l3, "Steer axis to front pitch axis [m].");
     positive_field(chain, "ChainLengths", "l4", &ChainLengths::l4,
                    "Front pitch axis to O5; 2·l4 is the front unit's length [m].");
-    chain.def(self_eq)
-        .def(self_ne)
-        .def("__repr__",
-             [](const ChainLengths& c) {
-                 return "ChainLengths(l1=" + fmt(c.l1) + ", l2=" + fmt(c.l2) + ", l3=" + fmt(c.l3) +
-                        ", l4=" + fmt(c.l4) + ")";
-             })
-        .def(py::pickle(
-            [](const ChainLengths& c) { return py::make_tuple(c.l1, c.l2, c.l3, c.l4); },
-            [](const py::tuple& t) {
-                ChainLengths c{t[0].cast<double>(), t[1].cast<double>(), t[2].cast<double>(), t[3].cast<double>()};
-                c.validate();
-                return c;
-            }));
+    value_methods(
+        chain, "ChainLengths",
+        {{"l1", &ChainLengths::l1}, {"l2", &ChainLengths::l2}, {"l3", &ChainLengths::l3}, {"l4", &ChainLengths::l4}});
 
     py::class_<JointAngles> joints(m, "JointAngles", R"pbdoc(
 The four joint angles (theta_r, phi, psi, theta_f) of the chain (section 3).
@@ -289,20 +318,11 @@ ValueError
                  "φ, steer about z [rad]; > 0 turns the front unit left.");
     finite_field(joints, "JointAngles", "psi", &JointAngles::psi, "ψ, passive roll about x [rad].");
     finite_field(joints, "JointAngles", "theta_f", &JointAngles::theta_f, "θf, front pitch about y [rad].");
-    joints.def(self_eq)
-        .def(self_ne)
-        .def("__repr__",
-             [](const JointAngles& q) {
-                 return "JointAngles(theta_r=" + fmt(q.theta_r) + ", phi=" + fmt(q.phi) + ", psi=" + fmt(q.psi) +
-                        ", theta_f=" + fmt(q.theta_f) + ")";
-             })
-        .def(py::pickle(
-            [](const JointAngles& q) { return py::make_tuple(q.theta_r, q.phi, q.psi, q.theta_f); },
-            [](const py::tuple& t) {
-                const JointAngles q{t[0].cast<double>(), t[1].cast<double>(), t[2].cast<double>(), t[3].cast<double>()};
-                q.validate();
-                return q;
-            }));
+    value_methods(joints, "JointAngles",
+                  {{"theta_r", &JointAngles::theta_r},
+                   {"phi", &JointAngles::phi},
+                   {"psi", &JointAngles::psi},
+                   {"theta_f", &JointAngles::theta_f}});
 
     // The four joint transforms, eqs. (2)-(5): one binding and one docstring shape for each.
     struct JointTransform {
@@ -758,21 +778,12 @@ Returns
 -------
 CylinderLinkage
     l_AD'(φ).
-)pbdoc")
-        .def(self_eq)
-        .def(self_ne)
-        .def("__repr__",
-             [](const SteerGeometry& g) {
-                 return "SteerGeometry(ab=" + fmt(g.ab) + ", cd=" + fmt(g.cd) + ", ge=" + fmt(g.ge) +
-                        ", gf=" + fmt(g.gf) + ")";
-             })
-        .def(py::pickle(
-            [](const SteerGeometry& g) { return py::make_tuple(g.ab, g.cd, g.ge, g.gf); },
-            [](const py::tuple& t) {
-                SteerGeometry g{t[0].cast<double>(), t[1].cast<double>(), t[2].cast<double>(), t[3].cast<double>()};
-                g.validate();
-                return g;
-            }));
+)pbdoc");
+    value_methods(steer, "SteerGeometry",
+                  {{"ab", &SteerGeometry::ab},
+                   {"cd", &SteerGeometry::cd},
+                   {"ge", &SteerGeometry::ge},
+                   {"gf", &SteerGeometry::gf}});
 
     py::class_<RearPitchGeometry> rear(m, "RearPitchGeometry",
                                        R"pbdoc(
@@ -815,21 +826,13 @@ Returns
 -------
 CylinderLinkage
     l_EF'(θr).
-)pbdoc")
-        .def(self_eq)
-        .def(self_ne)
-        .def("__repr__",
-             [](const RearPitchGeometry& g) {
-                 return "RearPitchGeometry(ab=" + fmt(g.ab) + ", af=" + fmt(g.af) + ", bc=" + fmt(g.bc) +
-                        ", cd=" + fmt(g.cd) + ", de=" + fmt(g.de) + ")";
-             })
-        .def(py::pickle([](const RearPitchGeometry& g) { return py::make_tuple(g.ab, g.af, g.bc, g.cd, g.de); },
-                        [](const py::tuple& t) {
-                            RearPitchGeometry g{t[0].cast<double>(), t[1].cast<double>(), t[2].cast<double>(),
-                                                t[3].cast<double>(), t[4].cast<double>()};
-                            g.validate();
-                            return g;
-                        }));
+)pbdoc");
+    value_methods(rear, "RearPitchGeometry",
+                  {{"ab", &RearPitchGeometry::ab},
+                   {"af", &RearPitchGeometry::af},
+                   {"bc", &RearPitchGeometry::bc},
+                   {"cd", &RearPitchGeometry::cd},
+                   {"de", &RearPitchGeometry::de}});
 
     py::class_<FrontPitchGeometry> front(m, "FrontPitchGeometry",
                                          R"pbdoc(
@@ -859,27 +862,16 @@ ValueError
     positive_field(front, "FrontPitchGeometry", "bc", &FrontPitchGeometry::bc, "l_BC, B to the fixed pin C [m].");
     positive_field(front, "FrontPitchGeometry", "ad", &FrontPitchGeometry::ad,
                    "l_AD, pitch axis A to the moving pin D [m].");
-    front
-        .def("linkage", &FrontPitchGeometry::linkage, R"pbdoc(
+    front.def("linkage", &FrontPitchGeometry::linkage, R"pbdoc(
 The linkage of the front pitch cylinder CD, eq. (25).
 
 Returns
 -------
 CylinderLinkage
     l_C'D(θf).
-)pbdoc")
-        .def(self_eq)
-        .def(self_ne)
-        .def("__repr__",
-             [](const FrontPitchGeometry& g) {
-                 return "FrontPitchGeometry(ab=" + fmt(g.ab) + ", bc=" + fmt(g.bc) + ", ad=" + fmt(g.ad) + ")";
-             })
-        .def(py::pickle([](const FrontPitchGeometry& g) { return py::make_tuple(g.ab, g.bc, g.ad); },
-                        [](const py::tuple& t) {
-                            FrontPitchGeometry g{t[0].cast<double>(), t[1].cast<double>(), t[2].cast<double>()};
-                            g.validate();
-                            return g;
-                        }));
+)pbdoc");
+    value_methods(front, "FrontPitchGeometry",
+                  {{"ab", &FrontPitchGeometry::ab}, {"bc", &FrontPitchGeometry::bc}, {"ad", &FrontPitchGeometry::ad}});
 }
 
 }  // namespace asmkin::python
