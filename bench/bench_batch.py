@@ -306,35 +306,42 @@ def main(argv=None):
         print(line)
         return best
 
+    def batch_rows(name, method, out, reference, target):
+        """The floors for a result of out's shape, then asmkin's method into a new array and into out at
+        each thread count; returns the best time at the default thread count."""
+        shape = "(n, " + ", ".join(str(k) for k in out.shape[1:]) + ")"
+        show(
+            f"NumPy np.empty({shape}) + fill (allocate-and-fill floor)",
+            best_and_median(lambda: np.empty(out.shape).fill(1.0), repeat),
+        )
+        show(f"NumPy fill of an existing {shape} array (write floor)", best_and_median(lambda: out.fill(1.0), repeat))
+        default = None
+        for t in [*thread_counts, None]:
+            label = f"threads={t}" if t else "threads=None (default)"
+            b = show(
+                f"asmkin {name}, new array, {label}",
+                best_and_median(lambda: method(*q, threads=t), repeat),
+                reference,
+                target,
+            )
+            if t is None:
+                default = b
+            show(
+                f"asmkin {name}, out=, {label}",
+                best_and_median(lambda: method(*q, out=out, threads=t), repeat),
+                reference,
+                target,
+            )
+        return default
+
     # front_center -------------------------------------------------------------------------------------
     print(f"\n## front_center: O5 of {n:.0e} random configurations, (n, 3) float64")
     np_fc = show(
         "NumPy closed form (vectorised, chain.cpp's expressions)",
         best_and_median(lambda: numpy_front_center(chain, *q), repeat),
     )
-    show(
-        "NumPy np.empty((n, 3)) + fill (allocate-and-fill floor)",
-        best_and_median(lambda: np.empty((n, 3)).fill(1.0), repeat),
-    )
     out3 = np.empty((n, 3))
-    show("NumPy fill of an existing (n, 3) array (write floor)", best_and_median(lambda: out3.fill(1.0), repeat))
-    fc_default = None
-    for t in [*thread_counts, None]:
-        label = f"threads={t}" if t else "threads=None (default)"
-        b = show(
-            f"asmkin front_center, new array, {label}",
-            best_and_median(lambda: m.front_center(*q, threads=t), repeat),
-            np_fc,
-            TARGET_FRONT_CENTER,
-        )
-        if t is None:
-            fc_default = b
-        show(
-            f"asmkin front_center, out=, {label}",
-            best_and_median(lambda: m.front_center(*q, out=out3, threads=t), repeat),
-            np_fc,
-            TARGET_FRONT_CENTER,
-        )
+    fc_default = batch_rows("front_center", m.front_center, out3, np_fc, TARGET_FRONT_CENTER)
     show(
         "asmkin front_center, out=, check_limits=False",
         best_and_median(lambda: m.front_center(*q, check_limits=False, out=out3), repeat),
@@ -349,29 +356,8 @@ def main(argv=None):
         "NumPy 4x4 chain (Rot/Trans stacks, np.matmul)",
         best_and_median(lambda: numpy_forward(chain, *q), max(2, repeat // 3)),
     )
-    show(
-        "NumPy np.empty((n, 4, 4)) + fill (allocate-and-fill floor)",
-        best_and_median(lambda: np.empty((n, 4, 4)).fill(1.0), repeat),
-    )
     out44 = np.empty((n, 4, 4))
-    show("NumPy fill of an existing (n, 4, 4) array (write floor)", best_and_median(lambda: out44.fill(1.0), repeat))
-    fwd_default = None
-    for t in [*thread_counts, None]:
-        label = f"threads={t}" if t else "threads=None (default)"
-        b = show(
-            f"asmkin forward, new array, {label}",
-            best_and_median(lambda: m.forward(*q, threads=t), repeat),
-            np_fwd,
-            TARGET_FORWARD,
-        )
-        if t is None:
-            fwd_default = b
-        show(
-            f"asmkin forward, out=, {label}",
-            best_and_median(lambda: m.forward(*q, out=out44, threads=t), repeat),
-            np_fwd,
-            TARGET_FORWARD,
-        )
+    fwd_default = batch_rows("forward", m.forward, out44, np_fwd, TARGET_FORWARD)
     pose = np.random.default_rng(7).uniform(-1.0, 1.0, (n, 6))
     show(
         "asmkin forward with rear_pose (n, 6), out=",
