@@ -96,18 +96,26 @@ constexpr const char* rear_pose_doc = R"pbdoc(rear_pose : RearPose or sequence o
     The rear unit's pose (x1, y1, z1, psi1, theta1, phi1) [m, rad] of eq. (1); None is the zero pose.
 )pbdoc";
 
+// A double member of a bound struct: its Python name and the docstring of its property.
+template <class T>
+struct Field {
+    const char* name;
+    double T::*member;
+    const char* doc;
+};
+
 template <class T, std::size_t N>
-using Fields = std::array<std::pair<const char*, double T::*>, N>;
+using Fields = std::array<Field<T>, N>;
 
 template <class T, std::size_t N, std::size_t... I>
 auto field_tuple(const T& v, const Fields<T, N>& fields, std::index_sequence<I...>) {
-    return py::make_tuple(v.*fields[I].second...);  // typed as tuple[float, ...] in the signature
+    return py::make_tuple(v.*fields[I].member...);  // typed as tuple[float, ...] in the signature
 }
 
 // ==, !=, a repr "Name(field=value, ...)" and pickling by the field values, for a struct of doubles; an
 // unpickled value is validated as a constructed one is.
 template <class T, std::size_t N>
-void value_methods(py::class_<T>& cls, const char* class_name, const std::pair<const char*, double T::*> (&list)[N]) {
+void value_methods(py::class_<T>& cls, const char* class_name, const Field<T> (&list)[N]) {
     Fields<T, N> fields;
     std::copy(std::begin(list), std::end(list), fields.begin());
     cls.def(self_eq)
@@ -116,17 +124,26 @@ void value_methods(py::class_<T>& cls, const char* class_name, const std::pair<c
              [class_name, fields](const T& v) {
                  std::string out = std::string(class_name) + "(";
                  for (std::size_t i = 0; i < N; ++i) {
-                     out += (i == 0 ? "" : ", ") + std::string(fields[i].first) + "=" + fmt(v.*fields[i].second);
+                     out += (i == 0 ? "" : ", ") + std::string(fields[i].name) + "=" + fmt(v.*fields[i].member);
                  }
                  return out + ")";
              })
         .def(py::pickle([fields](const T& v) { return field_tuple(v, fields, std::make_index_sequence<N>{}); },
                         [fields](const py::tuple& state) {
                             T v{};
-                            for (std::size_t i = 0; i < N; ++i) v.*fields[i].second = state[i].cast<double>();
+                            for (std::size_t i = 0; i < N; ++i) v.*fields[i].member = state[i].cast<double>();
                             v.validate();
                             return v;
                         }));
+}
+
+// The docstring of a struct of positive lengths: the summary, then Parameters from the fields' docs (the
+// same text as their properties'), then what validate() raises.
+template <class T, std::size_t N>
+std::string lengths_doc(const char* summary, const Field<T> (&fields)[N]) {
+    std::string doc = std::string(summary) + "\nParameters\n----------\n";
+    for (const Field<T>& f : fields) doc += std::string(f.name) + " : float\n    " + f.doc + "\n";
+    return doc + "\nRaises\n------\nValueError\n    If a length is not finite and positive.\n";
 }
 
 }  // namespace
@@ -250,40 +267,26 @@ ValueError
 )pbdoc");
 
     // ---- chain.hpp -----------------------------------------------------------------------------------
-    py::class_<ChainLengths> chain(m, "ChainLengths", R"pbdoc(
+    const Field<ChainLengths> chain_fields[] = {
+        {"l1", &ChainLengths::l1, "O1 to the rear pitch axis; 2·l1 is the rear unit's length [m]."},
+        {"l2", &ChainLengths::l2, "Rear pitch axis to steer axis [m]."},
+        {"l3", &ChainLengths::l3, "Steer axis to front pitch axis [m]."},
+        {"l4", &ChainLengths::l4, "Front pitch axis to O5; 2·l4 is the front unit's length [m]."},
+    };
+    py::class_<ChainLengths> chain(m, "ChainLengths",
+                                   lengths_doc(R"pbdoc(
 Link lengths l1 … l4 of the chain (section 3, eqs. (2)–(5)).
-
-Parameters
-----------
-l1 : float
-    O1 to the rear pitch axis; 2·l1 is the rear unit's length [m].
-l2 : float
-    Rear pitch axis to steer axis [m].
-l3 : float
-    Steer axis to front pitch axis [m].
-l4 : float
-    Front pitch axis to O5; 2·l4 is the front unit's length [m].
-
-Raises
-------
-ValueError
-    If a length is not finite and positive.
-)pbdoc");
+)pbdoc",
+                                               chain_fields)
+                                       .c_str());
     chain.def(py::init([](double l1, double l2, double l3, double l4) {
                   ChainLengths c{l1, l2, l3, l4};
                   c.validate();
                   return c;
               }),
               py::arg("l1"), py::arg("l2"), py::arg("l3"), py::arg("l4"));
-    positive_field(chain, "ChainLengths", "l1", &ChainLengths::l1,
-                   "O1 to the rear pitch axis; 2·l1 is the rear unit's length [m].");
-    positive_field(chain, "ChainLengths", "l2", &ChainLengths::l2, "Rear pitch axis to steer axis [m].");
-    positive_field(chain, "ChainLengths", "l3", &ChainLengths::l3, "Steer axis to front pitch axis [m].");
-    positive_field(chain, "ChainLengths", "l4", &ChainLengths::l4,
-                   "Front pitch axis to O5; 2·l4 is the front unit's length [m].");
-    value_methods(
-        chain, "ChainLengths",
-        {{"l1", &ChainLengths::l1}, {"l2", &ChainLengths::l2}, {"l3", &ChainLengths::l3}, {"l4", &ChainLengths::l4}});
+    for (const Field<ChainLengths>& f : chain_fields) positive_field(chain, "ChainLengths", f.name, f.member, f.doc);
+    value_methods(chain, "ChainLengths", chain_fields);
 
     py::class_<JointAngles> joints(m, "JointAngles", R"pbdoc(
 The four joint angles (theta_r, phi, psi, theta_f) of the chain (section 3).
@@ -312,17 +315,14 @@ ValueError
                    return q;
                }),
                py::arg("theta_r") = 0.0, py::arg("phi") = 0.0, py::arg("psi") = 0.0, py::arg("theta_f") = 0.0);
-    finite_field(joints, "JointAngles", "theta_r", &JointAngles::theta_r,
-                 "θr, rear pitch about y [rad]; > 0 turns the front down.");
-    finite_field(joints, "JointAngles", "phi", &JointAngles::phi,
-                 "φ, steer about z [rad]; > 0 turns the front unit left.");
-    finite_field(joints, "JointAngles", "psi", &JointAngles::psi, "ψ, passive roll about x [rad].");
-    finite_field(joints, "JointAngles", "theta_f", &JointAngles::theta_f, "θf, front pitch about y [rad].");
-    value_methods(joints, "JointAngles",
-                  {{"theta_r", &JointAngles::theta_r},
-                   {"phi", &JointAngles::phi},
-                   {"psi", &JointAngles::psi},
-                   {"theta_f", &JointAngles::theta_f}});
+    const Field<JointAngles> joint_fields[] = {
+        {"theta_r", &JointAngles::theta_r, "θr, rear pitch about y [rad]; > 0 turns the front down."},
+        {"phi", &JointAngles::phi, "φ, steer about z [rad]; > 0 turns the front unit left."},
+        {"psi", &JointAngles::psi, "ψ, passive roll about x [rad]."},
+        {"theta_f", &JointAngles::theta_f, "θf, front pitch about y [rad]."},
+    };
+    for (const Field<JointAngles>& f : joint_fields) finite_field(joints, "JointAngles", f.name, f.member, f.doc);
+    value_methods(joints, "JointAngles", joint_fields);
 
     // The four joint transforms, eqs. (2)-(5): one binding and one docstring shape for each.
     struct JointTransform {
@@ -729,39 +729,28 @@ int
                         }));
 
     // ---- steer / rear pitch / front pitch linkages ---------------------------------------------------
+    const Field<SteerGeometry> steer_fields[] = {
+        {"ab", &SteerGeometry::ab, "l_AB, between the pins A and B [m]."},
+        {"cd", &SteerGeometry::cd, "l_CD, between the pins C and D [m]."},
+        {"ge", &SteerGeometry::ge, "l_GE, steer axis G to the line CD [m]."},
+        {"gf", &SteerGeometry::gf, "l_GF, steer axis G to the line AB [m]."},
+    };
     py::class_<SteerGeometry> steer(m, "SteerGeometry",
-                                    R"pbdoc(
+                                    lengths_doc(R"pbdoc(
 Steer trapezoid of Fig. 4(b), eqs. (7)–(13).
 
 The pins A, B are on one body, C, D on the other, which turns by φ about the steer axis G. Cylinder BC is
 the right one (y < 0), AD the left one (y > 0).
-
-Parameters
-----------
-ab : float
-    l_AB, between the pins A and B [m].
-cd : float
-    l_CD, between the pins C and D [m].
-ge : float
-    l_GE, steer axis G to the line CD [m].
-gf : float
-    l_GF, steer axis G to the line AB [m].
-
-Raises
-------
-ValueError
-    If a length is not finite and positive.
-)pbdoc");
+)pbdoc",
+                                                steer_fields)
+                                        .c_str());
     steer.def(py::init([](double ab, double cd, double ge, double gf) {
                   SteerGeometry g{ab, cd, ge, gf};
                   g.validate();
                   return g;
               }),
               py::arg("ab"), py::arg("cd"), py::arg("ge"), py::arg("gf"));
-    positive_field(steer, "SteerGeometry", "ab", &SteerGeometry::ab, "l_AB, between the pins A and B [m].");
-    positive_field(steer, "SteerGeometry", "cd", &SteerGeometry::cd, "l_CD, between the pins C and D [m].");
-    positive_field(steer, "SteerGeometry", "ge", &SteerGeometry::ge, "l_GE, steer axis G to the line CD [m].");
-    positive_field(steer, "SteerGeometry", "gf", &SteerGeometry::gf, "l_GF, steer axis G to the line AB [m].");
+    for (const Field<SteerGeometry>& f : steer_fields) positive_field(steer, "SteerGeometry", f.name, f.member, f.doc);
     steer
         .def("right_linkage", &SteerGeometry::right_linkage, R"pbdoc(
 The linkage of cylinder BC (right, y < 0), eq. (11).
@@ -779,46 +768,29 @@ Returns
 CylinderLinkage
     l_AD'(φ).
 )pbdoc");
-    value_methods(steer, "SteerGeometry",
-                  {{"ab", &SteerGeometry::ab},
-                   {"cd", &SteerGeometry::cd},
-                   {"ge", &SteerGeometry::ge},
-                   {"gf", &SteerGeometry::gf}});
+    value_methods(steer, "SteerGeometry", steer_fields);
 
+    const Field<RearPitchGeometry> rear_fields[] = {
+        {"ab", &RearPitchGeometry::ab, "l_AB, A to the pitch axis B along AC [m]."},
+        {"af", &RearPitchGeometry::af, "l_AF, line AC to the moving pin F [m]."},
+        {"bc", &RearPitchGeometry::bc, "l_BC, B to C along AC [m]."},
+        {"cd", &RearPitchGeometry::cd, "l_CD, line AC to D [m]."},
+        {"de", &RearPitchGeometry::de, "l_DE, D to the fixed pin E [m]."},
+    };
     py::class_<RearPitchGeometry> rear(m, "RearPitchGeometry",
-                                       R"pbdoc(
+                                       lengths_doc(R"pbdoc(
 Rear pitch mechanism of Fig. 6, eqs. (18)–(22): pitch axis at B, moving pin F, fixed pin E.
-
-Parameters
-----------
-ab : float
-    l_AB, A to the pitch axis B along AC [m].
-af : float
-    l_AF, line AC to the moving pin F [m].
-bc : float
-    l_BC, B to C along AC [m].
-cd : float
-    l_CD, line AC to D [m].
-de : float
-    l_DE, D to the fixed pin E [m].
-
-Raises
-------
-ValueError
-    If a length is not finite and positive.
-)pbdoc");
+)pbdoc",
+                                                   rear_fields)
+                                           .c_str());
     rear.def(py::init([](double ab, double af, double bc, double cd, double de) {
                  RearPitchGeometry g{ab, af, bc, cd, de};
                  g.validate();
                  return g;
              }),
              py::arg("ab"), py::arg("af"), py::arg("bc"), py::arg("cd"), py::arg("de"));
-    positive_field(rear, "RearPitchGeometry", "ab", &RearPitchGeometry::ab,
-                   "l_AB, A to the pitch axis B along AC [m].");
-    positive_field(rear, "RearPitchGeometry", "af", &RearPitchGeometry::af, "l_AF, line AC to the moving pin F [m].");
-    positive_field(rear, "RearPitchGeometry", "bc", &RearPitchGeometry::bc, "l_BC, B to C along AC [m].");
-    positive_field(rear, "RearPitchGeometry", "cd", &RearPitchGeometry::cd, "l_CD, line AC to D [m].");
-    positive_field(rear, "RearPitchGeometry", "de", &RearPitchGeometry::de, "l_DE, D to the fixed pin E [m].");
+    for (const Field<RearPitchGeometry>& f : rear_fields)
+        positive_field(rear, "RearPitchGeometry", f.name, f.member, f.doc);
     rear.def("linkage", &RearPitchGeometry::linkage, R"pbdoc(
 The linkage of the rear pitch cylinder EF, eq. (22).
 
@@ -827,41 +799,27 @@ Returns
 CylinderLinkage
     l_EF'(θr).
 )pbdoc");
-    value_methods(rear, "RearPitchGeometry",
-                  {{"ab", &RearPitchGeometry::ab},
-                   {"af", &RearPitchGeometry::af},
-                   {"bc", &RearPitchGeometry::bc},
-                   {"cd", &RearPitchGeometry::cd},
-                   {"de", &RearPitchGeometry::de}});
+    value_methods(rear, "RearPitchGeometry", rear_fields);
 
+    const Field<FrontPitchGeometry> front_fields[] = {
+        {"ab", &FrontPitchGeometry::ab, "l_AB, pitch axis A to B [m]."},
+        {"bc", &FrontPitchGeometry::bc, "l_BC, B to the fixed pin C [m]."},
+        {"ad", &FrontPitchGeometry::ad, "l_AD, pitch axis A to the moving pin D [m]."},
+    };
     py::class_<FrontPitchGeometry> front(m, "FrontPitchGeometry",
-                                         R"pbdoc(
+                                         lengths_doc(R"pbdoc(
 Front pitch mechanism of Fig. 7, eqs. (25)–(26): pitch axis at A, moving pin D, fixed pin C.
-
-Parameters
-----------
-ab : float
-    l_AB, pitch axis A to B [m].
-bc : float
-    l_BC, B to the fixed pin C [m].
-ad : float
-    l_AD, pitch axis A to the moving pin D [m].
-
-Raises
-------
-ValueError
-    If a length is not finite and positive.
-)pbdoc");
+)pbdoc",
+                                                     front_fields)
+                                             .c_str());
     front.def(py::init([](double ab, double bc, double ad) {
                   FrontPitchGeometry g{ab, bc, ad};
                   g.validate();
                   return g;
               }),
               py::arg("ab"), py::arg("bc"), py::arg("ad"));
-    positive_field(front, "FrontPitchGeometry", "ab", &FrontPitchGeometry::ab, "l_AB, pitch axis A to B [m].");
-    positive_field(front, "FrontPitchGeometry", "bc", &FrontPitchGeometry::bc, "l_BC, B to the fixed pin C [m].");
-    positive_field(front, "FrontPitchGeometry", "ad", &FrontPitchGeometry::ad,
-                   "l_AD, pitch axis A to the moving pin D [m].");
+    for (const Field<FrontPitchGeometry>& f : front_fields)
+        positive_field(front, "FrontPitchGeometry", f.name, f.member, f.doc);
     front.def("linkage", &FrontPitchGeometry::linkage, R"pbdoc(
 The linkage of the front pitch cylinder CD, eq. (25).
 
@@ -870,8 +828,7 @@ Returns
 CylinderLinkage
     l_C'D(θf).
 )pbdoc");
-    value_methods(front, "FrontPitchGeometry",
-                  {{"ab", &FrontPitchGeometry::ab}, {"bc", &FrontPitchGeometry::bc}, {"ad", &FrontPitchGeometry::ad}});
+    value_methods(front, "FrontPitchGeometry", front_fields);
 }
 
 }  // namespace asmkin::python
