@@ -146,6 +146,26 @@ std::string lengths_doc(const char* summary, const Field<T> (&fields)[N]) {
     return doc + "\nRaises\n------\nValueError\n    If a length is not finite and positive.\n";
 }
 
+template <class T, std::size_t N, std::size_t... I>
+void bind_length_init(py::class_<T>& cls, const Field<T> (&fields)[N], std::index_sequence<I...>) {
+    cls.def(py::init([](decltype(I, 0.0)... lengths) {
+                T v{lengths...};
+                v.validate();
+                return v;
+            }),
+            py::arg(fields[I].name)...);
+}
+
+// A struct of positive lengths, bound with its docstring, its constructor taking the fields in order and
+// a checked property for each field.
+template <class T, std::size_t N>
+py::class_<T> bind_lengths(py::module_& m, const char* class_name, const char* summary, const Field<T> (&fields)[N]) {
+    py::class_<T> cls(m, class_name, lengths_doc(summary, fields).c_str());
+    bind_length_init(cls, fields, std::make_index_sequence<N>{});
+    for (const Field<T>& f : fields) positive_field(cls, class_name, f.name, f.member, f.doc);
+    return cls;
+}
+
 }  // namespace
 
 void bind_geometry(py::module_& m) {
@@ -273,19 +293,10 @@ ValueError
         {"l3", &ChainLengths::l3, "Steer axis to front pitch axis [m]."},
         {"l4", &ChainLengths::l4, "Front pitch axis to O5; 2·l4 is the front unit's length [m]."},
     };
-    py::class_<ChainLengths> chain(m, "ChainLengths",
-                                   lengths_doc(R"pbdoc(
+    py::class_<ChainLengths> chain = bind_lengths(m, "ChainLengths", R"pbdoc(
 Link lengths l1 … l4 of the chain (section 3, eqs. (2)–(5)).
 )pbdoc",
-                                               chain_fields)
-                                       .c_str());
-    chain.def(py::init([](double l1, double l2, double l3, double l4) {
-                  ChainLengths c{l1, l2, l3, l4};
-                  c.validate();
-                  return c;
-              }),
-              py::arg("l1"), py::arg("l2"), py::arg("l3"), py::arg("l4"));
-    for (const Field<ChainLengths>& f : chain_fields) positive_field(chain, "ChainLengths", f.name, f.member, f.doc);
+                                                  chain_fields);
     value_methods(chain, "ChainLengths", chain_fields);
 
     py::class_<JointAngles> joints(m, "JointAngles", R"pbdoc(
@@ -735,22 +746,13 @@ int
         {"ge", &SteerGeometry::ge, "l_GE, steer axis G to the line CD [m]."},
         {"gf", &SteerGeometry::gf, "l_GF, steer axis G to the line AB [m]."},
     };
-    py::class_<SteerGeometry> steer(m, "SteerGeometry",
-                                    lengths_doc(R"pbdoc(
+    py::class_<SteerGeometry> steer = bind_lengths(m, "SteerGeometry", R"pbdoc(
 Steer trapezoid of Fig. 4(b), eqs. (7)–(13).
 
 The pins A, B are on one body, C, D on the other, which turns by φ about the steer axis G. Cylinder BC is
 the right one (y < 0), AD the left one (y > 0).
 )pbdoc",
-                                                steer_fields)
-                                        .c_str());
-    steer.def(py::init([](double ab, double cd, double ge, double gf) {
-                  SteerGeometry g{ab, cd, ge, gf};
-                  g.validate();
-                  return g;
-              }),
-              py::arg("ab"), py::arg("cd"), py::arg("ge"), py::arg("gf"));
-    for (const Field<SteerGeometry>& f : steer_fields) positive_field(steer, "SteerGeometry", f.name, f.member, f.doc);
+                                                   steer_fields);
     steer
         .def("right_linkage", &SteerGeometry::right_linkage, R"pbdoc(
 The linkage of cylinder BC (right, y < 0), eq. (11).
@@ -777,20 +779,10 @@ CylinderLinkage
         {"cd", &RearPitchGeometry::cd, "l_CD, line AC to D [m]."},
         {"de", &RearPitchGeometry::de, "l_DE, D to the fixed pin E [m]."},
     };
-    py::class_<RearPitchGeometry> rear(m, "RearPitchGeometry",
-                                       lengths_doc(R"pbdoc(
+    py::class_<RearPitchGeometry> rear = bind_lengths(m, "RearPitchGeometry", R"pbdoc(
 Rear pitch mechanism of Fig. 6, eqs. (18)–(22): pitch axis at B, moving pin F, fixed pin E.
 )pbdoc",
-                                                   rear_fields)
-                                           .c_str());
-    rear.def(py::init([](double ab, double af, double bc, double cd, double de) {
-                 RearPitchGeometry g{ab, af, bc, cd, de};
-                 g.validate();
-                 return g;
-             }),
-             py::arg("ab"), py::arg("af"), py::arg("bc"), py::arg("cd"), py::arg("de"));
-    for (const Field<RearPitchGeometry>& f : rear_fields)
-        positive_field(rear, "RearPitchGeometry", f.name, f.member, f.doc);
+                                                      rear_fields);
     rear.def("linkage", &RearPitchGeometry::linkage, R"pbdoc(
 The linkage of the rear pitch cylinder EF, eq. (22).
 
@@ -806,20 +798,10 @@ CylinderLinkage
         {"bc", &FrontPitchGeometry::bc, "l_BC, B to the fixed pin C [m]."},
         {"ad", &FrontPitchGeometry::ad, "l_AD, pitch axis A to the moving pin D [m]."},
     };
-    py::class_<FrontPitchGeometry> front(m, "FrontPitchGeometry",
-                                         lengths_doc(R"pbdoc(
+    py::class_<FrontPitchGeometry> front = bind_lengths(m, "FrontPitchGeometry", R"pbdoc(
 Front pitch mechanism of Fig. 7, eqs. (25)–(26): pitch axis at A, moving pin D, fixed pin C.
 )pbdoc",
-                                                     front_fields)
-                                             .c_str());
-    front.def(py::init([](double ab, double bc, double ad) {
-                  FrontPitchGeometry g{ab, bc, ad};
-                  g.validate();
-                  return g;
-              }),
-              py::arg("ab"), py::arg("bc"), py::arg("ad"));
-    for (const Field<FrontPitchGeometry>& f : front_fields)
-        positive_field(front, "FrontPitchGeometry", f.name, f.member, f.doc);
+                                                        front_fields);
     front.def("linkage", &FrontPitchGeometry::linkage, R"pbdoc(
 The linkage of the front pitch cylinder CD, eq. (25).
 
