@@ -58,15 +58,29 @@ def _harmonic(f):
 # geometry (independent of the library)
 
 
-class Steer:
+class _Pins:
+    """Pin dimensions d, the library's geometry built from them, and the size of the terms of l^2 (scale).
+
+    A subclass names as ``length2`` the squared cylinder length whose value at angle 0 is ``neutral2``.
+    """
+
+    def __init__(self, geometry, *d):
+        self.d = d
+        self.g = geometry(*d)
+        self.scale = sum(x * x for x in d)  # magnitude of the terms of l^2
+
+    @property
+    def neutral2(self):
+        return self.length2(0.0)
+
+
+class Steer(_Pins):
     def __init__(self, ab, cd, ge, gf):
-        self.d = (ab, cd, ge, gf)
-        self.g = asmkin.SteerGeometry(ab, cd, ge, gf)
+        super().__init__(asmkin.SteerGeometry, ab, cd, ge, gf)
         self.A = np.array([-gf, ab / 2])
         self.B = np.array([-gf, -ab / 2])
         self.C = np.array([ge, -cd / 2])
         self.D = np.array([ge, cd / 2])
-        self.scale = sum(x * x for x in self.d)  # magnitude of the terms of l^2
 
     def bc2(self, phi):
         return _sq(_rot(phi, self.C) - self.B)
@@ -74,42 +88,32 @@ class Steer:
     def ad2(self, phi):
         return _sq(_rot(phi, self.D) - self.A)
 
-    @property
-    def neutral2(self):
-        return self.bc2(0.0)
+    length2 = bc2  # l_BC = l_AD at phi = 0
 
 
-class Rear:
+class Rear(_Pins):
     def __init__(self, ab, af, bc, cd, de):
-        self.d = (ab, af, bc, cd, de)
-        self.g = asmkin.RearPitchGeometry(ab, af, bc, cd, de)
+        super().__init__(asmkin.RearPitchGeometry, ab, af, bc, cd, de)
         self.E = np.array([bc - de, cd])
         self.F = np.array([-ab, af])
         self.gamma = math.atan2(af, ab)  # angle of F from the -u axis
-        self.scale = sum(x * x for x in self.d)
 
     def ef2(self, theta):
         return _sq(self.E - _rot(-theta, self.F))
 
-    @property
-    def neutral2(self):
-        return self.ef2(0.0)
+    length2 = ef2
 
 
-class Front:
+class Front(_Pins):
     def __init__(self, ab, bc, ad):
-        self.d = (ab, bc, ad)
-        self.g = asmkin.FrontPitchGeometry(ab, bc, ad)
+        super().__init__(asmkin.FrontPitchGeometry, ab, bc, ad)
         self.C = np.array([ab, bc])
         self.D = np.array([0.0, ad])
-        self.scale = sum(x * x for x in self.d)
 
     def cd2(self, theta):
         return _sq(self.C - _rot(-theta, self.D))
 
-    @property
-    def neutral2(self):
-        return self.cd2(0.0)
+    length2 = cd2
 
 
 def _samples(kind, n=N):
