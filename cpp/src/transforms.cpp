@@ -11,27 +11,14 @@ Eigen::Matrix4d rot(Axis axis, double angle) {
     detail::require_finite(angle, "angle");
     const double c = std::cos(angle);
     const double s = std::sin(angle);
+    // Rot(x, θ), Rot(y, θ), Rot(z, θ) alike: the plane of the two axes after `axis`, in cyclic order (y, z
+    // for x; z, x for y; x, y for z), turns by θ.
+    const int i = (static_cast<int>(axis) + 1) % 3, j = (static_cast<int>(axis) + 2) % 3;
     Eigen::Matrix4d T = Eigen::Matrix4d::Identity();
-    switch (axis) {
-        case Axis::x:  // Rot(x, θ)
-            T(1, 1) = c;
-            T(1, 2) = -s;
-            T(2, 1) = s;
-            T(2, 2) = c;
-            break;
-        case Axis::y:  // Rot(y, θ)
-            T(0, 0) = c;
-            T(0, 2) = s;
-            T(2, 0) = -s;
-            T(2, 2) = c;
-            break;
-        case Axis::z:  // Rot(z, θ)
-            T(0, 0) = c;
-            T(0, 1) = -s;
-            T(1, 0) = s;
-            T(1, 1) = c;
-            break;
-    }
+    T(i, i) = c;
+    T(i, j) = -s;
+    T(j, i) = s;
+    T(j, j) = c;
     return T;
 }
 
