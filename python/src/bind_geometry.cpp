@@ -1,6 +1,13 @@
 // Transforms (section 3, eq. (1)), the chain (eqs. (2)–(6)), the cylinder type and the three cylinder
 // linkages of section 4.
 
+#include <algorithm>
+#include <array>
+#include <cstddef>
+#include <iterator>
+#include <string>
+#include <utility>
+
 #include <pybind11/eigen.h>
 #include <pybind11/stl.h>
 
@@ -88,6 +95,76 @@ constexpr const char* point_doc = R"pbdoc(point : array_like of float, shape (3,
 constexpr const char* rear_pose_doc = R"pbdoc(rear_pose : RearPose or sequence of 6 float or None, optional
     The rear unit's pose (x1, y1, z1, psi1, theta1, phi1) [m, rad] of eq. (1); None is the zero pose.
 )pbdoc";
+
+// A double member of a bound struct: its Python name and the docstring of its property.
+template <class T>
+struct Field {
+    const char* name;
+    double T::*member;
+    const char* doc;
+};
+
+template <class T, std::size_t N>
+using Fields = std::array<Field<T>, N>;
+
+template <class T, std::size_t N, std::size_t... I>
+auto field_tuple(const T& v, const Fields<T, N>& fields, std::index_sequence<I...>) {
+    return py::make_tuple(v.*fields[I].member...);  // typed as tuple[float, ...] in the signature
+}
+
+// ==, !=, a repr "Name(field=value, ...)" and pickling by the field values, for a struct of doubles; an
+// unpickled value is validated as a constructed one is.
+template <class T, std::size_t N>
+void value_methods(py::class_<T>& cls, const char* class_name, const Field<T> (&list)[N]) {
+    Fields<T, N> fields;
+    std::copy(std::begin(list), std::end(list), fields.begin());
+    cls.def(self_eq)
+        .def(self_ne)
+        .def("__repr__",
+             [class_name, fields](const T& v) {
+                 std::string out = std::string(class_name) + "(";
+                 for (std::size_t i = 0; i < N; ++i) {
+                     out += (i == 0 ? "" : ", ") + std::string(fields[i].name) + "=" + fmt(v.*fields[i].member);
+                 }
+                 return out + ")";
+             })
+        .def(py::pickle([fields](const T& v) { return field_tuple(v, fields, std::make_index_sequence<N>{}); },
+                        [fields](const py::tuple& state) {
+                            T v{};
+                            for (std::size_t i = 0; i < N; ++i) v.*fields[i].member = state[i].cast<double>();
+                            v.validate();
+                            return v;
+                        }));
+}
+
+// The docstring of a struct of positive lengths: the summary, then Parameters from the fields' docs (the
+// same text as their properties'), then what validate() raises.
+template <class T, std::size_t N>
+std::string lengths_doc(const char* summary, const Field<T> (&fields)[N]) {
+    std::string doc = std::string(summary) + "\nParameters\n----------\n";
+    for (const Field<T>& f : fields) doc += std::string(f.name) + " : float\n    " + f.doc + "\n";
+    return doc + "\nRaises\n------\nValueError\n    If a length is not finite and positive.\n";
+}
+
+template <class T, std::size_t N, std::size_t... I>
+void bind_length_init(py::class_<T>& cls, const Field<T> (&fields)[N], std::index_sequence<I...>) {
+    cls.def(py::init([](decltype(I, 0.0)... lengths) {
+                T v{lengths...};
+                v.validate();
+                return v;
+            }),
+            py::arg(fields[I].name)...);
+}
+
+// A struct of positive lengths, bound with its docstring, its constructor taking the fields in order and
+// a checked property for each field.
+template <class T, std::size_t N>
+py::class_<T> bind_lengths(py::module_& m, const char* class_name, const char* summary, const Field<T> (&fields)[N]) {
+    py::class_<T> cls(m, class_name, lengths_doc(summary, fields).c_str());
+    bind_length_init(cls, fields, std::make_index_sequence<N>{});
+    for (const Field<T>& f : fields) positive_field(cls, class_name, f.name, f.member, f.doc);
+    return cls;
+}
 
 }  // namespace
 
@@ -210,51 +287,17 @@ ValueError
 )pbdoc");
 
     // ---- chain.hpp -----------------------------------------------------------------------------------
-    py::class_<ChainLengths> chain(m, "ChainLengths", R"pbdoc(
+    const Field<ChainLengths> chain_fields[] = {
+        {"l1", &ChainLengths::l1, "O1 to the rear pitch axis; 2·l1 is the rear unit's length [m]."},
+        {"l2", &ChainLengths::l2, "Rear pitch axis to steer axis [m]."},
+        {"l3", &ChainLengths::l3, "Steer axis to front pitch axis [m]."},
+        {"l4", &ChainLengths::l4, "Front pitch axis to O5; 2·l4 is the front unit's length [m]."},
+    };
+    py::class_<ChainLengths> chain = bind_lengths(m, "ChainLengths", R"pbdoc(
 Link lengths l1 … l4 of the chain (section 3, eqs. (2)–(5)).
-
-Parameters
-----------
-l1 : float
-    O1 to the rear pitch axis; 2·l1 is the rear unit's length [m].
-l2 : float
-    Rear pitch axis to steer axis [m].
-l3 : float
-    Steer axis to front pitch axis [m].
-l4 : float
-    Front pitch axis to O5; 2·l4 is the front unit's length [m].
-
-Raises
-------
-ValueError
-    If a length is not finite and positive.
-)pbdoc");
-    chain.def(py::init([](double l1, double l2, double l3, double l4) {
-                  ChainLengths c{l1, l2, l3, l4};
-                  c.validate();
-                  return c;
-              }),
-              py::arg("l1"), py::arg("l2"), py::arg("l3"), py::arg("l4"));
-    positive_field(chain, "ChainLengths", "l1", &ChainLengths::l1,
-                   "O1 to the rear pitch axis; 2·l1 is the rear unit's length [m].");
-    positive_field(chain, "ChainLengths", "l2", &ChainLengths::l2, "Rear pitch axis to steer axis [m].");
-    positive_field(chain, "ChainLengths", "l3", &ChainLengths::l3, "Steer axis to front pitch axis [m].");
-    positive_field(chain, "ChainLengths", "l4", &ChainLengths::l4,
-                   "Front pitch axis to O5; 2·l4 is the front unit's length [m].");
-    chain.def(self_eq)
-        .def(self_ne)
-        .def("__repr__",
-             [](const ChainLengths& c) {
-                 return "ChainLengths(l1=" + fmt(c.l1) + ", l2=" + fmt(c.l2) + ", l3=" + fmt(c.l3) +
-                        ", l4=" + fmt(c.l4) + ")";
-             })
-        .def(py::pickle(
-            [](const ChainLengths& c) { return py::make_tuple(c.l1, c.l2, c.l3, c.l4); },
-            [](const py::tuple& t) {
-                ChainLengths c{t[0].cast<double>(), t[1].cast<double>(), t[2].cast<double>(), t[3].cast<double>()};
-                c.validate();
-                return c;
-            }));
+)pbdoc",
+                                                  chain_fields);
+    value_methods(chain, "ChainLengths", chain_fields);
 
     py::class_<JointAngles> joints(m, "JointAngles", R"pbdoc(
 The four joint angles (theta_r, phi, psi, theta_f) of the chain (section 3).
@@ -283,87 +326,39 @@ ValueError
                    return q;
                }),
                py::arg("theta_r") = 0.0, py::arg("phi") = 0.0, py::arg("psi") = 0.0, py::arg("theta_f") = 0.0);
-    finite_field(joints, "JointAngles", "theta_r", &JointAngles::theta_r,
-                 "θr, rear pitch about y [rad]; > 0 turns the front down.");
-    finite_field(joints, "JointAngles", "phi", &JointAngles::phi,
-                 "φ, steer about z [rad]; > 0 turns the front unit left.");
-    finite_field(joints, "JointAngles", "psi", &JointAngles::psi, "ψ, passive roll about x [rad].");
-    finite_field(joints, "JointAngles", "theta_f", &JointAngles::theta_f, "θf, front pitch about y [rad].");
-    joints.def(self_eq)
-        .def(self_ne)
-        .def("__repr__",
-             [](const JointAngles& q) {
-                 return "JointAngles(theta_r=" + fmt(q.theta_r) + ", phi=" + fmt(q.phi) + ", psi=" + fmt(q.psi) +
-                        ", theta_f=" + fmt(q.theta_f) + ")";
-             })
-        .def(py::pickle(
-            [](const JointAngles& q) { return py::make_tuple(q.theta_r, q.phi, q.psi, q.theta_f); },
-            [](const py::tuple& t) {
-                const JointAngles q{t[0].cast<double>(), t[1].cast<double>(), t[2].cast<double>(), t[3].cast<double>()};
-                q.validate();
-                return q;
-            }));
+    const Field<JointAngles> joint_fields[] = {
+        {"theta_r", &JointAngles::theta_r, "θr, rear pitch about y [rad]; > 0 turns the front down."},
+        {"phi", &JointAngles::phi, "φ, steer about z [rad]; > 0 turns the front unit left."},
+        {"psi", &JointAngles::psi, "ψ, passive roll about x [rad]."},
+        {"theta_f", &JointAngles::theta_f, "θf, front pitch about y [rad]."},
+    };
+    for (const Field<JointAngles>& f : joint_fields) finite_field(joints, "JointAngles", f.name, f.member, f.doc);
+    value_methods(joints, "JointAngles", joint_fields);
 
-    m.def("T_1_2", &T_1_2, py::arg("l1"), py::arg("theta_r"), R"pbdoc(
-¹T₂ = Trans(l1, 0, 0) Rot(y, θr), eq. (2).
-
-Parameters
-----------
-l1 : float
-    The link length l1 [m].
-theta_r : float
-    Rear pitch θr [rad].
-
-Returns
--------
-numpy.ndarray of float64, shape (4, 4)
-    The homogeneous transform ¹T₂.
-)pbdoc");
-    m.def("T_2_3", &T_2_3, py::arg("l2"), py::arg("phi"), R"pbdoc(
-²T₃ = Trans(l2, 0, 0) Rot(z, φ), eq. (3).
-
-Parameters
-----------
-l2 : float
-    The link length l2 [m].
-phi : float
-    Steer φ [rad].
-
-Returns
--------
-numpy.ndarray of float64, shape (4, 4)
-    The homogeneous transform ²T₃.
-)pbdoc");
-    m.def("T_3_4", &T_3_4, py::arg("l3"), py::arg("psi"), R"pbdoc(
-³T₄ = Trans(l3, 0, 0) Rot(x, ψ), eq. (4).
-
-Parameters
-----------
-l3 : float
-    The link length l3 [m].
-psi : float
-    Roll ψ [rad].
-
-Returns
--------
-numpy.ndarray of float64, shape (4, 4)
-    The homogeneous transform ³T₄.
-)pbdoc");
-    m.def("T_4_5", &T_4_5, py::arg("l4"), py::arg("theta_f"), R"pbdoc(
-⁴T₅ = Rot(y, θf) Trans(l4, 0, 0), eq. (5).
-
-Parameters
-----------
-l4 : float
-    The link length l4 [m].
-theta_f : float
-    Front pitch θf [rad].
-
-Returns
--------
-numpy.ndarray of float64, shape (4, 4)
-    The homogeneous transform ⁴T₅.
-)pbdoc");
+    // The four joint transforms, eqs. (2)-(5): one binding and one docstring shape for each.
+    struct JointTransform {
+        const char* name;
+        Eigen::Matrix4d (*function)(double, double);
+        const char* link;
+        const char* angle;
+        const char* formula;  // the product, with its equation
+        const char* angle_doc;
+        const char* symbol;  // the transform, as in ¹T₂
+    };
+    const JointTransform joint_transforms[] = {
+        {"T_1_2", &T_1_2, "l1", "theta_r", "¹T₂ = Trans(l1, 0, 0) Rot(y, θr), eq. (2).", "Rear pitch θr [rad].", "¹T₂"},
+        {"T_2_3", &T_2_3, "l2", "phi", "²T₃ = Trans(l2, 0, 0) Rot(z, φ), eq. (3).", "Steer φ [rad].", "²T₃"},
+        {"T_3_4", &T_3_4, "l3", "psi", "³T₄ = Trans(l3, 0, 0) Rot(x, ψ), eq. (4).", "Roll ψ [rad].", "³T₄"},
+        {"T_4_5", &T_4_5, "l4", "theta_f", "⁴T₅ = Rot(y, θf) Trans(l4, 0, 0), eq. (5).", "Front pitch θf [rad].",
+         "⁴T₅"},
+    };
+    for (const JointTransform& t : joint_transforms) {
+        const std::string doc = std::string("\n") + t.formula + "\n\nParameters\n----------\n" + t.link +
+                                " : float\n    The link length " + t.link + " [m].\n" + t.angle + " : float\n    " +
+                                t.angle_doc + "\n\nReturns\n-------\nnumpy.ndarray of float64, shape (4, 4)\n" +
+                                "    The homogeneous transform " + t.symbol + ".\n";
+        m.def(t.name, t.function, py::arg(t.link), py::arg(t.angle), doc.c_str());
+    }
     m.def(
         "frames",
         [](const ChainLengths& c, const JointAngles& q, const py::object& pose) {
@@ -745,39 +740,19 @@ int
                         }));
 
     // ---- steer / rear pitch / front pitch linkages ---------------------------------------------------
-    py::class_<SteerGeometry> steer(m, "SteerGeometry",
-                                    R"pbdoc(
+    const Field<SteerGeometry> steer_fields[] = {
+        {"ab", &SteerGeometry::ab, "l_AB, between the pins A and B [m]."},
+        {"cd", &SteerGeometry::cd, "l_CD, between the pins C and D [m]."},
+        {"ge", &SteerGeometry::ge, "l_GE, steer axis G to the line CD [m]."},
+        {"gf", &SteerGeometry::gf, "l_GF, steer axis G to the line AB [m]."},
+    };
+    py::class_<SteerGeometry> steer = bind_lengths(m, "SteerGeometry", R"pbdoc(
 Steer trapezoid of Fig. 4(b), eqs. (7)–(13).
 
 The pins A, B are on one body, C, D on the other, which turns by φ about the steer axis G. Cylinder BC is
 the right one (y < 0), AD the left one (y > 0).
-
-Parameters
-----------
-ab : float
-    l_AB, between the pins A and B [m].
-cd : float
-    l_CD, between the pins C and D [m].
-ge : float
-    l_GE, steer axis G to the line CD [m].
-gf : float
-    l_GF, steer axis G to the line AB [m].
-
-Raises
-------
-ValueError
-    If a length is not finite and positive.
-)pbdoc");
-    steer.def(py::init([](double ab, double cd, double ge, double gf) {
-                  SteerGeometry g{ab, cd, ge, gf};
-                  g.validate();
-                  return g;
-              }),
-              py::arg("ab"), py::arg("cd"), py::arg("ge"), py::arg("gf"));
-    positive_field(steer, "SteerGeometry", "ab", &SteerGeometry::ab, "l_AB, between the pins A and B [m].");
-    positive_field(steer, "SteerGeometry", "cd", &SteerGeometry::cd, "l_CD, between the pins C and D [m].");
-    positive_field(steer, "SteerGeometry", "ge", &SteerGeometry::ge, "l_GE, steer axis G to the line CD [m].");
-    positive_field(steer, "SteerGeometry", "gf", &SteerGeometry::gf, "l_GF, steer axis G to the line AB [m].");
+)pbdoc",
+                                                   steer_fields);
     steer
         .def("right_linkage", &SteerGeometry::right_linkage, R"pbdoc(
 The linkage of cylinder BC (right, y < 0), eq. (11).
@@ -794,56 +769,20 @@ Returns
 -------
 CylinderLinkage
     l_AD'(φ).
-)pbdoc")
-        .def(self_eq)
-        .def(self_ne)
-        .def("__repr__",
-             [](const SteerGeometry& g) {
-                 return "SteerGeometry(ab=" + fmt(g.ab) + ", cd=" + fmt(g.cd) + ", ge=" + fmt(g.ge) +
-                        ", gf=" + fmt(g.gf) + ")";
-             })
-        .def(py::pickle(
-            [](const SteerGeometry& g) { return py::make_tuple(g.ab, g.cd, g.ge, g.gf); },
-            [](const py::tuple& t) {
-                SteerGeometry g{t[0].cast<double>(), t[1].cast<double>(), t[2].cast<double>(), t[3].cast<double>()};
-                g.validate();
-                return g;
-            }));
-
-    py::class_<RearPitchGeometry> rear(m, "RearPitchGeometry",
-                                       R"pbdoc(
-Rear pitch mechanism of Fig. 6, eqs. (18)–(22): pitch axis at B, moving pin F, fixed pin E.
-
-Parameters
-----------
-ab : float
-    l_AB, A to the pitch axis B along AC [m].
-af : float
-    l_AF, line AC to the moving pin F [m].
-bc : float
-    l_BC, B to C along AC [m].
-cd : float
-    l_CD, line AC to D [m].
-de : float
-    l_DE, D to the fixed pin E [m].
-
-Raises
-------
-ValueError
-    If a length is not finite and positive.
 )pbdoc");
-    rear.def(py::init([](double ab, double af, double bc, double cd, double de) {
-                 RearPitchGeometry g{ab, af, bc, cd, de};
-                 g.validate();
-                 return g;
-             }),
-             py::arg("ab"), py::arg("af"), py::arg("bc"), py::arg("cd"), py::arg("de"));
-    positive_field(rear, "RearPitchGeometry", "ab", &RearPitchGeometry::ab,
-                   "l_AB, A to the pitch axis B along AC [m].");
-    positive_field(rear, "RearPitchGeometry", "af", &RearPitchGeometry::af, "l_AF, line AC to the moving pin F [m].");
-    positive_field(rear, "RearPitchGeometry", "bc", &RearPitchGeometry::bc, "l_BC, B to C along AC [m].");
-    positive_field(rear, "RearPitchGeometry", "cd", &RearPitchGeometry::cd, "l_CD, line AC to D [m].");
-    positive_field(rear, "RearPitchGeometry", "de", &RearPitchGeometry::de, "l_DE, D to the fixed pin E [m].");
+    value_methods(steer, "SteerGeometry", steer_fields);
+
+    const Field<RearPitchGeometry> rear_fields[] = {
+        {"ab", &RearPitchGeometry::ab, "l_AB, A to the pitch axis B along AC [m]."},
+        {"af", &RearPitchGeometry::af, "l_AF, line AC to the moving pin F [m]."},
+        {"bc", &RearPitchGeometry::bc, "l_BC, B to C along AC [m]."},
+        {"cd", &RearPitchGeometry::cd, "l_CD, line AC to D [m]."},
+        {"de", &RearPitchGeometry::de, "l_DE, D to the fixed pin E [m]."},
+    };
+    py::class_<RearPitchGeometry> rear = bind_lengths(m, "RearPitchGeometry", R"pbdoc(
+Rear pitch mechanism of Fig. 6, eqs. (18)–(22): pitch axis at B, moving pin F, fixed pin E.
+)pbdoc",
+                                                      rear_fields);
     rear.def("linkage", &RearPitchGeometry::linkage, R"pbdoc(
 The linkage of the rear pitch cylinder EF, eq. (22).
 
@@ -851,71 +790,27 @@ Returns
 -------
 CylinderLinkage
     l_EF'(θr).
-)pbdoc")
-        .def(self_eq)
-        .def(self_ne)
-        .def("__repr__",
-             [](const RearPitchGeometry& g) {
-                 return "RearPitchGeometry(ab=" + fmt(g.ab) + ", af=" + fmt(g.af) + ", bc=" + fmt(g.bc) +
-                        ", cd=" + fmt(g.cd) + ", de=" + fmt(g.de) + ")";
-             })
-        .def(py::pickle([](const RearPitchGeometry& g) { return py::make_tuple(g.ab, g.af, g.bc, g.cd, g.de); },
-                        [](const py::tuple& t) {
-                            RearPitchGeometry g{t[0].cast<double>(), t[1].cast<double>(), t[2].cast<double>(),
-                                                t[3].cast<double>(), t[4].cast<double>()};
-                            g.validate();
-                            return g;
-                        }));
-
-    py::class_<FrontPitchGeometry> front(m, "FrontPitchGeometry",
-                                         R"pbdoc(
-Front pitch mechanism of Fig. 7, eqs. (25)–(26): pitch axis at A, moving pin D, fixed pin C.
-
-Parameters
-----------
-ab : float
-    l_AB, pitch axis A to B [m].
-bc : float
-    l_BC, B to the fixed pin C [m].
-ad : float
-    l_AD, pitch axis A to the moving pin D [m].
-
-Raises
-------
-ValueError
-    If a length is not finite and positive.
 )pbdoc");
-    front.def(py::init([](double ab, double bc, double ad) {
-                  FrontPitchGeometry g{ab, bc, ad};
-                  g.validate();
-                  return g;
-              }),
-              py::arg("ab"), py::arg("bc"), py::arg("ad"));
-    positive_field(front, "FrontPitchGeometry", "ab", &FrontPitchGeometry::ab, "l_AB, pitch axis A to B [m].");
-    positive_field(front, "FrontPitchGeometry", "bc", &FrontPitchGeometry::bc, "l_BC, B to the fixed pin C [m].");
-    positive_field(front, "FrontPitchGeometry", "ad", &FrontPitchGeometry::ad,
-                   "l_AD, pitch axis A to the moving pin D [m].");
-    front
-        .def("linkage", &FrontPitchGeometry::linkage, R"pbdoc(
+    value_methods(rear, "RearPitchGeometry", rear_fields);
+
+    const Field<FrontPitchGeometry> front_fields[] = {
+        {"ab", &FrontPitchGeometry::ab, "l_AB, pitch axis A to B [m]."},
+        {"bc", &FrontPitchGeometry::bc, "l_BC, B to the fixed pin C [m]."},
+        {"ad", &FrontPitchGeometry::ad, "l_AD, pitch axis A to the moving pin D [m]."},
+    };
+    py::class_<FrontPitchGeometry> front = bind_lengths(m, "FrontPitchGeometry", R"pbdoc(
+Front pitch mechanism of Fig. 7, eqs. (25)–(26): pitch axis at A, moving pin D, fixed pin C.
+)pbdoc",
+                                                        front_fields);
+    front.def("linkage", &FrontPitchGeometry::linkage, R"pbdoc(
 The linkage of the front pitch cylinder CD, eq. (25).
 
 Returns
 -------
 CylinderLinkage
     l_C'D(θf).
-)pbdoc")
-        .def(self_eq)
-        .def(self_ne)
-        .def("__repr__",
-             [](const FrontPitchGeometry& g) {
-                 return "FrontPitchGeometry(ab=" + fmt(g.ab) + ", bc=" + fmt(g.bc) + ", ad=" + fmt(g.ad) + ")";
-             })
-        .def(py::pickle([](const FrontPitchGeometry& g) { return py::make_tuple(g.ab, g.bc, g.ad); },
-                        [](const py::tuple& t) {
-                            FrontPitchGeometry g{t[0].cast<double>(), t[1].cast<double>(), t[2].cast<double>()};
-                            g.validate();
-                            return g;
-                        }));
+)pbdoc");
+    value_methods(front, "FrontPitchGeometry", front_fields);
 }
 
 }  // namespace asmkin::python

@@ -36,18 +36,8 @@ PYTHON_MODULES = (
     "asmkin.workspace",
     "asmkin.cli",
 )
-NOT_NUMPYDOC_YET = (
-    "asmkin.kinematics",
-    "asmkin.modes",
-    "asmkin.paper",
-    "asmkin.plotting",
-    "asmkin.reproduce",
-    "asmkin.transmission_plot",
-    "asmkin.workspace",
-    "asmkin.cli",
-)
+NOT_NUMPYDOC_YET = tuple(m for m in PYTHON_MODULES if m != "asmkin.design")  # design.py is numpydoc
 
-# until that file moves to numpydoc.
 # A shape: "(..., 3)", "(n,)", "any shape", "broadcast" ...; a unit in brackets: [m], [rad], [m²], [N·m] ...
 SHAPE = re.compile(r"\(\.\.\.|\((?:n|N|k|\d+),|shape|broadcast|elementwise", re.I)
 UNIT = re.compile(r"\[[^\]]*\b(?:m|rad|N|Pa|s)(?:\b|[²³^/·])[^\]]*\]")
