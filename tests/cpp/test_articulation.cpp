@@ -228,7 +228,7 @@ TEST_CASE("Articulation: every forbidden action raises ModeError naming mode and
             CHECK(e->joint() == t.joint);
             const std::string what = e->what();
             CHECK(contains(what, to_string(mode) + " mode"));
-            CHECK(contains(what, "joint " + to_string(t.joint)));
+            CHECK(contains(what, "joint " + angle_symbol(t.joint)));
             CHECK(contains(what, std::string("command(") + t.arg + "="));
             check_state(a, JointAngles{});
         }
@@ -240,7 +240,7 @@ TEST_CASE("Articulation: every forbidden action raises ModeError naming mode and
             INFO(to_string(mode) << " impose " << arg);
             REQUIRE(e.has_value());
             CHECK(e->mode() == mode);
-            CHECK(to_string(e->joint()) == arg);
+            CHECK(angle_symbol(e->joint()) == arg);
             const std::string what = e->what();
             CHECK(contains(what, to_string(mode) + " mode"));
             CHECK(contains(what, std::string("joint ") + arg));

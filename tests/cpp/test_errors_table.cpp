@@ -946,6 +946,7 @@ const std::map<std::string, Case>& cases() {
         {"C-277", [] { displaced_volume(CylinderSpec{0.150, 0.053, 2.0, 1.0}, 1e308); }},
         {"C-278", [] { set_num_threads(1025); }},
         {"C-279", [] { joint_label(static_cast<Joint>(4)); }},
+        {"C-280", [] { angle_symbol(static_cast<Joint>(4)); }},
     };
     return registry;
 }

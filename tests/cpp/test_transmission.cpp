@@ -107,10 +107,14 @@ TEST_CASE("CylinderSpec: optional bore and rod diameters", "[transmission][cylin
 }
 
 TEST_CASE("Joint helpers: names, cylinders, limits", "[transmission]") {
-    CHECK(to_string(Joint::rear_pitch) == "theta_r");
-    CHECK(to_string(Joint::steer) == "phi");
-    CHECK(to_string(Joint::roll) == "psi");
-    CHECK(to_string(Joint::front_pitch) == "theta_f");
+    CHECK(to_string(Joint::rear_pitch) == "rear_pitch");
+    CHECK(to_string(Joint::steer) == "steer");
+    CHECK(to_string(Joint::roll) == "roll");
+    CHECK(to_string(Joint::front_pitch) == "front_pitch");
+    CHECK(angle_symbol(Joint::rear_pitch) == "theta_r");
+    CHECK(angle_symbol(Joint::steer) == "phi");
+    CHECK(angle_symbol(Joint::roll) == "psi");
+    CHECK(angle_symbol(Joint::front_pitch) == "theta_f");
     CHECK(joint_of(Cylinder::steer_right) == Joint::steer);
     CHECK(joint_of(Cylinder::steer_left) == Joint::steer);
     CHECK(joint_of(Cylinder::rear_pitch) == Joint::rear_pitch);
