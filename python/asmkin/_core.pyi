@@ -1412,7 +1412,7 @@ class Mechanism:
             None (a new array), or an existing C-contiguous, writeable float64 numpy.ndarray of exactly the result
             shape, which is filled and returned (it may be one of the inputs).
         threads : int, optional
-            None (every hardware thread for batches of 32768 configurations or more, one below) or a count from 1 to
+            None (the default thread count, docs/threads.md, for batches of 32768 configurations or more, one below) or a count from 1 to
             1024; the result is the same bit for bit whatever the count (docs/threads.md).
 
         Returns
@@ -1493,7 +1493,7 @@ class Mechanism:
             None (a new array), or an existing C-contiguous, writeable float64 numpy.ndarray of exactly the result
             shape, which is filled and returned (it may be one of the inputs).
         threads : int, optional
-            None (every hardware thread for batches of 32768 configurations or more, one below) or a count from 1 to
+            None (the default thread count, docs/threads.md, for batches of 32768 configurations or more, one below) or a count from 1 to
             1024; the result is the same bit for bit whatever the count (docs/threads.md).
 
         Returns
@@ -1704,7 +1704,7 @@ class Mechanism:
             None (a new array), or an existing C-contiguous, writeable float64 numpy.ndarray of exactly the result
             shape, which is filled and returned (it may be one of the inputs).
         threads : int, optional
-            None (every hardware thread for batches of 32768 configurations or more, one below) or a count from 1 to
+            None (the default thread count, docs/threads.md, for batches of 32768 configurations or more, one below) or a count from 1 to
             1024; the result is the same bit for bit whatever the count (docs/threads.md).
 
         Returns
@@ -1757,7 +1757,7 @@ class Mechanism:
             None (a new array), or an existing C-contiguous, writeable float64 numpy.ndarray of exactly the result
             shape, which is filled and returned (it may be one of the inputs).
         threads : int, optional
-            None (every hardware thread for batches of 32768 configurations or more, one below) or a count from 1 to
+            None (the default thread count, docs/threads.md, for batches of 32768 configurations or more, one below) or a count from 1 to
             1024; the result is the same bit for bit whatever the count (docs/threads.md).
 
         Returns
@@ -1896,7 +1896,7 @@ class Mechanism:
         roll : sequence of 2 float, optional
             (lo, hi) [rad] within the roll limits; default the roll limits.
         threads : int, optional
-            None for every hardware thread, or a count from 1 to 1024; results are identical bit for bit whatever
+            None for the default thread count (docs/threads.md), or a count from 1 to 1024; results are identical bit for bit whatever
             the count (docs/threads.md).
         out : numpy.ndarray of float64, shape (N, 3), optional
             A writeable C-contiguous float64 (N, 3) array for the points, N = n_rear·n_steer·n_roll·n_front.
@@ -1957,7 +1957,7 @@ class Mechanism:
         roll : sequence of 2 float, optional
             (lo, hi) [rad] within the roll limits; default the roll limits.
         threads : int, optional
-            None for every hardware thread, or a count from 1 to 1024; results are identical bit for bit whatever
+            None for the default thread count (docs/threads.md), or a count from 1 to 1024; results are identical bit for bit whatever
             the count (docs/threads.md).
         progress : bool or callable, optional
             None (a bar for large grids on a terminal), True, False, or a callable taking the fraction done (returning
@@ -2010,7 +2010,7 @@ class Mechanism:
         roll : sequence of 2 float, optional
             (lo, hi) [rad] within the roll limits; default the roll limits.
         threads : int, optional
-            None for every hardware thread, or a count from 1 to 1024; results are identical bit for bit whatever
+            None for the default thread count (docs/threads.md), or a count from 1 to 1024; results are identical bit for bit whatever
             the count (docs/threads.md).
         progress : bool or callable, optional
             None (a bar for large grids on a terminal), True, False, or a callable taking the fraction done (returning

@@ -1621,7 +1621,7 @@ def monte_carlo_ranges(
     seed : int, default 0
         0 to 2**64 - 1. The result is the same bit for bit for a seed whatever `threads`.
     threads : int or None, default None
-        1 to 1024 worker threads; None for every hardware thread.
+        1 to 1024 worker threads; None for the default count (docs/threads.md).
 
     Returns
     -------

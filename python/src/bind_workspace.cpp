@@ -179,7 +179,7 @@ by : {'cylinder', 'angle'}, default 'cylinder'
 roll : sequence of 2 float, optional
     (lo, hi) [rad] within the roll limits; default the roll limits.
 threads : int, optional
-    None for every hardware thread, or a count from 1 to 1024; results are identical bit for bit whatever
+    None for the default thread count (docs/threads.md), or a count from 1 to 1024; results are identical bit for bit whatever
     the count (docs/threads.md).
 )pbdoc";
 
