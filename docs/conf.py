@@ -33,6 +33,13 @@ autodoc_default_options = {"members": True, "undoc-members": True}
 autodoc_member_order = "bysource"
 napoleon_google_docstring = False
 napoleon_numpy_docstring = True
+# numpydoc types are prose ("numpy.ndarray, shape (N, 3)"), not cross-references: rendered as they are, the
+# word "shape" is not looked up among the attributes of that name.
+napoleon_use_param = False
+napoleon_use_rtype = False
+# An Attributes section lists the fields autodoc documents as members too: as :ivar: they are not
+# described twice.
+napoleon_use_ivar = True
 
 nb_execution_mode = "force"  # the notebooks are committed without outputs
 nb_execution_timeout = 300

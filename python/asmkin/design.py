@@ -272,12 +272,12 @@ class SynthesisSettings:
     Parameters
     ----------
     min_arm : float, default MIN_ARM = 0.030
-        Smallest |dl/dθ| (moment arm, from eqs. (11), (12), (22), (25)) allowed over a range [m], in [0, inf).
+        Smallest ``|dl/dθ|`` (moment arm, from eqs. (11), (12), (22), (25)) allowed over a range [m], in [0, inf).
     neutral_margin : float, default NEUTRAL_MARGIN = 0.005
         Smallest distance of each neutral length l(0) from a stroke limit [m], in [0, inf); the synthesis
         also requires it less than half the cylinder's stroke.
     tolerance : float, default TOLERANCE = 0.001
-        Largest range-end error |achieved - target| [rad], in (0, π).
+        Largest range-end error ``|achieved - target|`` [rad], in (0, π).
     arm_slack : float, default ARM_SLACK = 0.0005
         Moment arms within this of the best feasible one count as equal in the selection [m], in [0, inf).
     bounds : (float, float), default BOUNDS = (0.010, 0.300)
@@ -860,7 +860,7 @@ class LinkageDesign:
     error : (float, float)
         range - target at each end (lo, hi) [rad].
     min_moment_arm : float
-        The smallest |dl/dθ| of the joint's cylinders over the range [m].
+        The smallest ``|dl/dθ|`` of the joint's cylinders over the range [m].
     neutral_length : float
         l(0) of the joint's cylinders [m] (the steer's two are equal by symmetry).
     feasible : int
@@ -888,7 +888,7 @@ class LinkageDesign:
 
     @property
     def max_error(self) -> float:
-        """The largest |range end - target| [rad]."""
+        """The largest ``|range end - target|`` [rad]."""
         return max(abs(self.error[0]), abs(self.error[1]))
 
 

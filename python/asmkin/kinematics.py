@@ -5,17 +5,17 @@ types (named tuples of NumPy arrays, field names as in C++); this module re-expo
 drawing functions (matplotlib is imported only when they are called). Not in the paper: ``docs/inverse-kinematics.md`` and
 ``docs/vehicle.md`` derive every formula.
 
-==================================  ============================================================
-call                                returns
-==================================  ============================================================
-``m.orientation_ik(R, ...)``        :class:`IKSolution`: joints with ¹R₅ = R (eqs. (2)-(5))
-``m.position_ik(target, ...)``      :class:`IKSolution`: joints with O5 = target
-``m.turning_radius(phi)``           :class:`TurningRadius` (rear, front) [m], signed
-``m.min_turning_radius()``          :class:`MinTurningRadius` at the ends of the steer range
-``m.articulated_path(t, phi, ...)`` :class:`VehiclePath`: both units' paths and the offtracking
-``m.nose_rise(samples, ...)``       :class:`NoseRise`: the front unit's nose over the front stroke
-``orientation_from_ypr(y, p, r)``   Rz(yaw) Ry(pitch) Rx(roll), (..., 3, 3)
-==================================  ============================================================
+====================================  ============================================================
+call                                  returns
+====================================  ============================================================
+``m.orientation_ik(R, ...)``          :class:`IKSolution`: joints with ¹R₅ = R (eqs. (2)-(5))
+``m.position_ik(target, ...)``        :class:`IKSolution`: joints with O5 = target
+``m.turning_radius(phi)``             :class:`TurningRadius` (rear, front) [m], signed
+``m.min_turning_radius()``            :class:`MinTurningRadius` at the ends of the steer range
+``m.articulated_path(t, phi, ...)``   :class:`VehiclePath`: both units' paths and the offtracking
+``m.nose_rise(samples, ...)``         :class:`NoseRise`: the front unit's nose over the front stroke
+``orientation_from_ypr(y, p, r)``     Rz(yaw) Ry(pitch) Rx(roll), (..., 3, 3)
+====================================  ============================================================
 
 >>> import asmkin
 >>> m = asmkin.Mechanism.reference()

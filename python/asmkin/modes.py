@@ -3,14 +3,14 @@
 The paper names three modes, "float", "lock" and "active control", and describes them in words only;
 ``docs/modes.md`` gives the reading implemented here:
 
-========  =====================================  ==============================  ===========================
-mode      the oil                                ``command()`` (valves)          ``impose()`` (terrain, load)
-========  =====================================  ==============================  ===========================
-float     flows freely, cylinders apply no force ModeError                       every joint follows, up to
-                                                                                 its range ends / roll stops
-lock      stopped                                ModeError                       only the roll ψ follows
-active    driven by the valves                   moves θr, φ, θf                 only the roll ψ follows
-========  =====================================  ==============================  ===========================
+========  =======================================  ==============================  ===========================
+mode      the oil                                  ``command()`` (valves)          ``impose()`` (terrain, load)
+========  =======================================  ==============================  ===========================
+float     flows freely, cylinders apply no force   ModeError                       every joint follows, up to
+                                                                                   its range ends / roll stops
+lock      stopped                                  ModeError                       only the roll ψ follows
+active    driven by the valves                     moves θr, φ, θf                 only the roll ψ follows
+========  =======================================  ==============================  ===========================
 
 The roll bearing has no hydraulics, so the roll is passive in every mode. ``Articulation`` starts at the
 neutral position in lock, the safe mode. ``ModeError`` is a ``RuntimeError``.

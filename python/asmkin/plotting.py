@@ -5,17 +5,17 @@ radians) on which the paper's statements can be checked without looking at an im
 function, which plots that data (lengths in millimetres, angles in radians) and returns the
 ``matplotlib.figure.Figure``:
 
-======  ==========================  ============================  ==========================================
-figure  data                        drawing                       the paper says (section 5)
-======  ==========================  ============================  ==========================================
-Fig. 8  :func:`fig08_data`          :func:`fig08_steer`           the "elongation" and "shortening" curves are
-                                                                  nearly equal for small φ, symmetric about
-                                                                  the origin; the maximum steer is > 0.4 rad
-Fig. 9  :func:`fig09_data`          :func:`fig09_rear_pitch`      nonlinear; θr in (−0.22, 0.27) rad
-Fig. 10 :func:`fig10_data`          :func:`fig10_front_pitch`     nonlinear; θf in (−0.45, 0.5) rad
-Fig. 11 :func:`fig11_data`          :func:`fig11_workspace`       symmetric about y = 0; the depression angle
-                                                                  exceeds the elevation angle
-======  ==========================  ============================  ==========================================
+========  ==========================  ============================  ==========================================
+figure    data                        drawing                       the paper says (section 5)
+========  ==========================  ============================  ==========================================
+Fig. 8    :func:`fig08_data`          :func:`fig08_steer`           the "elongation" and "shortening" curves are
+                                                                    nearly equal for small φ, symmetric about
+                                                                    the origin; the maximum steer is > 0.4 rad
+Fig. 9    :func:`fig09_data`          :func:`fig09_rear_pitch`      nonlinear; θr in (−0.22, 0.27) rad
+Fig. 10   :func:`fig10_data`          :func:`fig10_front_pitch`     nonlinear; θf in (−0.45, 0.5) rad
+Fig. 11   :func:`fig11_data`          :func:`fig11_workspace`       symmetric about y = 0; the depression angle
+                                                                    exceeds the elevation angle
+========  ==========================  ============================  ==========================================
 
 The drawing functions create a figure of their own (a bare ``Figure``, not registered with pyplot, so
 no GUI backend is needed and nothing has to be closed), or draw into the ``ax`` (Figs. 8-10) or ``fig``
@@ -320,12 +320,12 @@ class PitchCurve(NamedTuple):
     stroke: tuple[float, float]  #: Δl at the cylinder's (min, max) length [m]
 
     def slope_variation(self) -> float:
-        """max |dθ/dΔl| / min |dθ/dΔl| − 1 over the range: 0 for a linear relation."""
+        """max ``|dθ/dΔl|`` / min ``|dθ/dΔl|`` − 1 over the range: 0 for a linear relation."""
         arm = np.abs(self.moment_arm)
         return float(arm.max() / arm.min() - 1.0)
 
     def nonlinearity(self) -> float:
-        """The largest |θ − straight line through the range ends| [rad] (:func:`chord_deviation`)."""
+        """The largest ``|θ − straight line through the range ends|`` [rad] (:func:`chord_deviation`)."""
         return float(np.abs(chord_deviation(self.elongation, self.theta)).max())
 
 
@@ -495,7 +495,7 @@ class Fig11Data(NamedTuple):
 
     points: np.ndarray  #: (N, 3) O5 in the rear frame [m]
     joints: np.ndarray  #: (N, 4) the joint angles of each point [rad]: theta_r, phi, psi, theta_f
-    shape: tuple[int, int, int, int]  #: (n_rear, n_steer, n_roll, n_front): points.reshape(*shape, 3)
+    shape: tuple[int, int, int, int]  #: (n_rear, n_steer, n_roll, n_front): ``points.reshape(*shape, 3)``
     axes: dict[str, np.ndarray]  #: the samples of each joint [rad], keys theta_r, phi, psi, theta_f
     rear_pitch_axis: np.ndarray  #: (3,) where the rear pitch axis crosses the x1-axis, (l1, 0, 0) [m]
     depression: float  #: the largest angle of O5 below the rear unit's horizontal plane, from O1 [rad]
