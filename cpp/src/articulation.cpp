@@ -1,5 +1,6 @@
 #include "asmkin/articulation.hpp"
 
+#include <array>
 #include <cmath>
 #include <stdexcept>
 #include <string>
@@ -94,12 +95,8 @@ std::optional<RangeLimit> limit_at(const Mechanism& m, Joint joint, RangeEnd end
 }  // namespace
 
 std::string to_string(Mode mode) {
-    switch (mode) {
-        case Mode::float_: return "float";
-        case Mode::lock: return "lock";
-        case Mode::active: return "active";
-    }
-    throw std::invalid_argument("mode: unknown value " + std::to_string(static_cast<int>(mode)));
+    static constexpr std::array<const char*, 3> names{"float", "lock", "active"};  // Mode's order
+    return detail::enum_lookup(names, mode, "mode");
 }
 
 std::string to_string(RangeEnd end) {

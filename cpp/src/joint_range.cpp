@@ -1,5 +1,6 @@
 #include "asmkin/joint_range.hpp"
 
+#include <array>
 #include <stdexcept>
 #include <string>
 
@@ -78,12 +79,8 @@ bool JointRange::operator==(const JointRange& o) const {
 }
 
 std::string to_string(LimitKind kind) {
-    switch (kind) {
-        case LimitKind::min_length: return "min_length";
-        case LimitKind::max_length: return "max_length";
-        case LimitKind::dead_centre: return "dead_centre";
-    }
-    throw std::invalid_argument("kind: unknown value " + std::to_string(static_cast<int>(kind)));
+    static constexpr std::array<const char*, 3> names{"min_length", "max_length", "dead_centre"};  // LimitKind's order
+    return detail::enum_lookup(names, kind, "kind");
 }
 
 }  // namespace asmkin

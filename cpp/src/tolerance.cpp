@@ -1,6 +1,7 @@
 #include "asmkin/tolerance.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
 #include <stdexcept>
@@ -200,40 +201,24 @@ void resize(RangeSamples& r, std::size_t n) {
 
 // ---- public ------------------------------------------------------------------------------------------
 
+// Each table follows its enum's order in tolerance.hpp.
+
 std::string to_string(PinDimension dimension) {
-    switch (dimension) {
-        case PinDimension::steer_ab: return "steer.ab";
-        case PinDimension::steer_cd: return "steer.cd";
-        case PinDimension::steer_ge: return "steer.ge";
-        case PinDimension::steer_gf: return "steer.gf";
-        case PinDimension::rear_pitch_ab: return "rear_pitch.ab";
-        case PinDimension::rear_pitch_af: return "rear_pitch.af";
-        case PinDimension::rear_pitch_bc: return "rear_pitch.bc";
-        case PinDimension::rear_pitch_cd: return "rear_pitch.cd";
-        case PinDimension::rear_pitch_de: return "rear_pitch.de";
-        case PinDimension::front_pitch_ab: return "front_pitch.ab";
-        case PinDimension::front_pitch_bc: return "front_pitch.bc";
-        case PinDimension::front_pitch_ad: return "front_pitch.ad";
-    }
-    throw std::invalid_argument("dimension: unknown value " + std::to_string(static_cast<int>(dimension)));
+    static constexpr std::array<const char*, pin_dimension_count> names{
+        "steer.ab",      "steer.cd",      "steer.ge",      "steer.gf",       "rear_pitch.ab",  "rear_pitch.af",
+        "rear_pitch.bc", "rear_pitch.cd", "rear_pitch.de", "front_pitch.ab", "front_pitch.bc", "front_pitch.ad"};
+    return detail::enum_lookup(names, dimension, "dimension");
 }
 
 std::string to_string(Distribution distribution) {
-    switch (distribution) {
-        case Distribution::uniform: return "uniform";
-        case Distribution::normal: return "normal";
-    }
-    throw std::invalid_argument("distribution: unknown value " + std::to_string(static_cast<int>(distribution)));
+    static constexpr std::array<const char*, 2> names{"uniform", "normal"};
+    return detail::enum_lookup(names, distribution, "distribution");
 }
 
 std::string to_string(SampleStatus status) {
-    switch (status) {
-        case SampleStatus::valid: return "valid";
-        case SampleStatus::nonpositive_dimension: return "nonpositive_dimension";
-        case SampleStatus::neutral_outside_stroke: return "neutral_outside_stroke";
-        case SampleStatus::neutral_dead_centre: return "neutral_dead_centre";
-    }
-    throw std::invalid_argument("status: unknown value " + std::to_string(static_cast<int>(status)));
+    static constexpr std::array<const char*, 4> names{"valid", "nonpositive_dimension", "neutral_outside_stroke",
+                                                      "neutral_dead_centre"};
+    return detail::enum_lookup(names, status, "status");
 }
 
 PinDimensions pin_dimensions(const Mechanism& m) {

@@ -1,5 +1,6 @@
 #include "asmkin/transmission.hpp"
 
+#include <array>
 #include <cmath>
 #include <stdexcept>
 #include <string>
@@ -44,13 +45,9 @@ double finite_result(double value, const char* quantity, const std::string& argu
 }  // namespace
 
 Joint joint_of(Cylinder cylinder) {
-    switch (cylinder) {
-        case Cylinder::steer_right:
-        case Cylinder::steer_left: return Joint::steer;
-        case Cylinder::rear_pitch: return Joint::rear_pitch;
-        case Cylinder::front_pitch: return Joint::front_pitch;
-    }
-    throw std::invalid_argument("cylinder: unknown value " + std::to_string(static_cast<int>(cylinder)));
+    // In Cylinder's order: steer_right, steer_left, rear_pitch, front_pitch.
+    static constexpr std::array<Joint, 4> joints{Joint::steer, Joint::steer, Joint::rear_pitch, Joint::front_pitch};
+    return detail::enum_lookup(joints, cylinder, "cylinder");
 }
 
 std::vector<Cylinder> cylinders_of(Joint joint) {

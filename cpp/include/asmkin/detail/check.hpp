@@ -29,6 +29,17 @@ inline std::string element_name(const char* name, std::size_t index, std::size_t
     return std::string(name) + "[" + std::to_string(index) + "]";
 }
 
+// The entry of an enum value in a table written in the enum's order (its name, or what it maps to); a value
+// outside the enum (a cast integer) throws "<argument>: unknown value <int>".
+template <typename Value, typename Enum, std::size_t N>
+Value enum_lookup(const std::array<Value, N>& table, Enum value, const char* argument) {
+    const int index = static_cast<int>(value);
+    if (index < 0 || static_cast<std::size_t>(index) >= N) {
+        throw std::invalid_argument(std::string(argument) + ": unknown value " + std::to_string(index));
+    }
+    return table[static_cast<std::size_t>(index)];
+}
+
 inline void require_finite(double value, const std::string& name) {
     if (!std::isfinite(value)) {
         throw std::invalid_argument(name + " = " + format(value) + ": must be finite");
