@@ -111,6 +111,18 @@ struct Workspace {
 // The names of the joint columns, in order.
 constexpr const char* joint_names[] = {"theta_r", "phi", "psi", "theta_f"};
 
+// The Parameters and Returns of the three writers (to_csv, to_npz, to_ply), after each one's summary.
+constexpr const char* export_doc = R"pbdoc(Parameters
+----------
+path : str or os.PathLike
+    The file to write (replaced if it exists).
+
+Returns
+-------
+pathlib.Path
+    The path written.
+)pbdoc";
+
 py::object to_csv(const Workspace& w, const py::object& path_arg) {
     py::module_ np = py::module_::import("numpy");
     py::object path = py::module_::import("pathlib").attr("Path")(path_arg);
@@ -252,52 +264,31 @@ axes : dict
                  return "Workspace(" + std::to_string(w.size()) +
                         " points, shape=" + py::repr(w.shape).cast<std::string>() + ")";
              })
-        .def("to_csv", &to_csv, py::arg("path"), R"pbdoc(
+        .def("to_csv", &to_csv, py::arg("path"),
+             (std::string(R"pbdoc(
 Write the points as CSV.
 
 Columns x, y, z [m] and, if present, the joints [rad], one row per point, with a header line.
 
-Parameters
-----------
-path : str or os.PathLike
-    The file to write (replaced if it exists).
-
-Returns
--------
-pathlib.Path
-    The path written.
-)pbdoc")
-        .def("to_npz", &to_npz, py::arg("path"), R"pbdoc(
+)pbdoc") + export_doc)
+                 .c_str())
+        .def("to_npz", &to_npz, py::arg("path"),
+             (std::string(R"pbdoc(
 Write the workspace as a compressed NumPy archive.
 
 Members points, joints and poses (where present), shape and one ``axis_<name>`` per joint.
 
-Parameters
-----------
-path : str or os.PathLike
-    The file to write (replaced if it exists).
-
-Returns
--------
-pathlib.Path
-    The path written.
-)pbdoc")
-        .def("to_ply", &to_ply, py::arg("path"), R"pbdoc(
+)pbdoc") + export_doc)
+                 .c_str())
+        .def("to_ply", &to_ply, py::arg("path"),
+             (std::string(R"pbdoc(
 Write a binary little-endian PLY point cloud (ParaView, MeshLab).
 
 float x, y, z [m] and, if present, the joints [rad] as float vertex properties. float32 keeps it readable
 everywhere; it rounds positions to about 0.1 µm at these sizes.
 
-Parameters
-----------
-path : str or os.PathLike
-    The file to write (replaced if it exists).
-
-Returns
--------
-pathlib.Path
-    The path written.
-)pbdoc");
+)pbdoc") + export_doc)
+                 .c_str());
 
     py::class_<WorkspaceBounds>(m, "WorkspaceBounds", R"pbdoc(
 Axis-aligned bounds of a streamed workspace [m] (section 5, Fig. 11).
