@@ -175,7 +175,7 @@ py::object to_ply(const Workspace& w, const py::object& path_arg) {
         std::to_string(n) + "\n";
     for (const std::string& name : names) header += "property float " + name + "\n";
     header += "end_header\n";
-    const std::string body = vertices.attr("tobytes")().cast<std::string>();
+    const auto body = vertices.attr("tobytes")().cast<std::string>();
     path.attr("write_bytes")(py::bytes(header + body));
     return path;
 }
