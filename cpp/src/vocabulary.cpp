@@ -1,47 +1,40 @@
 #include "asmkin/vocabulary.hpp"
 
-#include <stdexcept>
+#include <array>
+
+#include "asmkin/detail/check.hpp"
 
 namespace asmkin {
 
-std::string to_string(Joint joint) {
-    switch (joint) {
-        case Joint::rear_pitch: return "rear_pitch";
-        case Joint::steer: return "steer";
-        case Joint::roll: return "roll";
-        case Joint::front_pitch: return "front_pitch";
-    }
-    throw std::invalid_argument("joint: unknown value " + std::to_string(static_cast<int>(joint)));
-}
+namespace {
 
-std::string angle_symbol(Joint joint) {
-    switch (joint) {
-        case Joint::rear_pitch: return "theta_r";
-        case Joint::steer: return "phi";
-        case Joint::roll: return "psi";
-        case Joint::front_pitch: return "theta_f";
-    }
-    throw std::invalid_argument("joint: unknown value " + std::to_string(static_cast<int>(joint)));
-}
+// The words for one joint: its Python name, its angle's symbol and its name in messages.
+struct JointWords {
+    const char* name;
+    const char* symbol;
+    const char* label;
+};
 
-std::string joint_label(Joint joint) {
-    switch (joint) {
-        case Joint::rear_pitch: return "rear pitch";
-        case Joint::steer: return "steer";
-        case Joint::roll: return "roll";
-        case Joint::front_pitch: return "front pitch";
-    }
-    throw std::invalid_argument("joint: unknown value " + std::to_string(static_cast<int>(joint)));
-}
+// In Joint's order (vocabulary.hpp).
+constexpr std::array<JointWords, 4> joint_words{{
+    {"rear_pitch", "theta_r", "rear pitch"},
+    {"steer", "phi", "steer"},
+    {"roll", "psi", "roll"},
+    {"front_pitch", "theta_f", "front pitch"},
+}};
+
+}  // namespace
+
+std::string to_string(Joint joint) { return detail::enum_lookup(joint_words, joint, "joint").name; }
+
+std::string angle_symbol(Joint joint) { return detail::enum_lookup(joint_words, joint, "joint").symbol; }
+
+std::string joint_label(Joint joint) { return detail::enum_lookup(joint_words, joint, "joint").label; }
 
 std::string to_string(Cylinder cylinder) {
-    switch (cylinder) {
-        case Cylinder::steer_right: return "steer_right";
-        case Cylinder::steer_left: return "steer_left";
-        case Cylinder::rear_pitch: return "rear_pitch";
-        case Cylinder::front_pitch: return "front_pitch";
-    }
-    throw std::invalid_argument("cylinder: unknown value " + std::to_string(static_cast<int>(cylinder)));
+    // In Cylinder's order (vocabulary.hpp).
+    static constexpr std::array<const char*, 4> names{"steer_right", "steer_left", "rear_pitch", "front_pitch"};
+    return detail::enum_lookup(names, cylinder, "cylinder");
 }
 
 }  // namespace asmkin
