@@ -82,7 +82,7 @@ py::int_ checked_integer(const py::object& value, const char* name, const py::in
     if (py::isinstance<py::bool_>(value) || !py::hasattr(value, "__index__")) {
         throw py::type_error(std::string(name) + ": expected an integer, got " + type_name(value));
     }
-    const auto n = py::reinterpret_steal<py::int_>(PyNumber_Index(value.ptr()));
+    auto n = py::reinterpret_steal<py::int_>(PyNumber_Index(value.ptr()));
     if (!n) throw py::error_already_set();
     if (PyObject_RichCompareBool(n.ptr(), lo.ptr(), Py_LT) == 1 ||
         PyObject_RichCompareBool(n.ptr(), hi.ptr(), Py_GT) == 1) {

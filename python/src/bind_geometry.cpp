@@ -108,7 +108,7 @@ template <class T, std::size_t N>
 using Fields = std::array<Field<T>, N>;
 
 template <class T, std::size_t N, std::size_t... I>
-auto field_tuple(const T& v, const Fields<T, N>& fields, std::index_sequence<I...>) {
+auto field_tuple(const T& v, const Fields<T, N>& fields, std::index_sequence<I...> /*unused*/) {
     return py::make_tuple(v.*fields[I].member...);  // typed as tuple[float, ...] in the signature
 }
 
@@ -147,7 +147,7 @@ std::string lengths_doc(const char* summary, const Field<T> (&fields)[N]) {
 }
 
 template <class T, std::size_t N, std::size_t... I>
-void bind_length_init(py::class_<T>& cls, const Field<T> (&fields)[N], std::index_sequence<I...>) {
+void bind_length_init(py::class_<T>& cls, const Field<T> (&fields)[N], std::index_sequence<I...> /*unused*/) {
     cls.def(py::init([](decltype(I, 0.0)... lengths) {
                 T v{lengths...};
                 v.validate();
