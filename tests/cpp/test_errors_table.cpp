@@ -339,8 +339,9 @@ WorkspaceGrid rolled(double lo, double hi) {
 }
 
 // articulated_path of the test design with these time, steer and speed samples.
-std::function<void()> path(std::vector<double> t, std::vector<double> phi, std::vector<double> speed,
-                           PlanarPose start = {}, int substeps = 10, LimitCheck check = LimitCheck::enforce) {
+std::function<void()> path(const std::vector<double>& t, const std::vector<double>& phi,
+                           const std::vector<double>& speed, PlanarPose start = {}, int substeps = 10,
+                           LimitCheck check = LimitCheck::enforce) {
     return [=] {
         const auto v = [](const std::vector<double>& x) {
             return Eigen::VectorXd::Map(x.data(), static_cast<Eigen::Index>(x.size()));
@@ -350,8 +351,8 @@ std::function<void()> path(std::vector<double> t, std::vector<double> phi, std::
 }
 
 // joint_angle_batch of the test design on these lengths.
-std::function<void()> angles(Cylinder cylinder, std::vector<double> lengths, OutOfRange policy = OutOfRange::raise,
-                             const char* name = "length") {
+std::function<void()> angles(Cylinder cylinder, const std::vector<double>& lengths,
+                             OutOfRange policy = OutOfRange::raise, const char* name = "length") {
     return [=] {
         std::vector<double> out(lengths.size());
         joint_angle_batch(design(), cylinder, lengths.data(), lengths.size(), out.data(), policy, name);
@@ -420,7 +421,8 @@ void lengths_of(const BatchArgs& a) {
 }
 
 // A batch entry point called on n neutral configurations with one change.
-std::function<void()> batch(void (*entry)(const BatchArgs&), std::size_t n, std::function<void(BatchArgs&)> change) {
+std::function<void()> batch(void (*entry)(const BatchArgs&), std::size_t n,
+                            const std::function<void(BatchArgs&)>& change) {
     return [entry, n, change] {
         BatchArgs a(n);
         change(a);

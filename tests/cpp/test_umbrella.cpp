@@ -36,5 +36,5 @@ TEST_CASE("asmkin.hpp alone declares the workspace, the thread count and the voc
     CHECK(asmkin::num_threads() >= 1);
     CHECK(asmkin::joint_label(asmkin::Joint::rear_pitch) == "rear pitch");
     CHECK(asmkin::to_string(asmkin::Cylinder::front_pitch) == "front_pitch");
-    CHECK(std::string(ASMKIN_VERSION_STRING).size() > 0);
+    CHECK(!std::string(ASMKIN_VERSION_STRING).empty());
 }
