@@ -1412,8 +1412,8 @@ class Mechanism:
             None (a new array), or an existing C-contiguous, writeable float64 numpy.ndarray of exactly the result
             shape, which is filled and returned (it may be one of the inputs).
         threads : int, optional
-            None (the default thread count, docs/threads.md, for batches of 32768 configurations or more, one below) or a count from 1 to
-            1024; the result is the same bit for bit whatever the count (docs/threads.md).
+            None (the default thread count for batches of 32768 configurations or more, one below) or a count
+            from 1 to 1024; the result is the same bit for bit whatever the count (docs/threads.md).
 
         Returns
         -------
@@ -1493,8 +1493,8 @@ class Mechanism:
             None (a new array), or an existing C-contiguous, writeable float64 numpy.ndarray of exactly the result
             shape, which is filled and returned (it may be one of the inputs).
         threads : int, optional
-            None (the default thread count, docs/threads.md, for batches of 32768 configurations or more, one below) or a count from 1 to
-            1024; the result is the same bit for bit whatever the count (docs/threads.md).
+            None (the default thread count for batches of 32768 configurations or more, one below) or a count
+            from 1 to 1024; the result is the same bit for bit whatever the count (docs/threads.md).
 
         Returns
         -------
@@ -1704,8 +1704,8 @@ class Mechanism:
             None (a new array), or an existing C-contiguous, writeable float64 numpy.ndarray of exactly the result
             shape, which is filled and returned (it may be one of the inputs).
         threads : int, optional
-            None (the default thread count, docs/threads.md, for batches of 32768 configurations or more, one below) or a count from 1 to
-            1024; the result is the same bit for bit whatever the count (docs/threads.md).
+            None (the default thread count for batches of 32768 configurations or more, one below) or a count
+            from 1 to 1024; the result is the same bit for bit whatever the count (docs/threads.md).
 
         Returns
         -------
@@ -1757,8 +1757,8 @@ class Mechanism:
             None (a new array), or an existing C-contiguous, writeable float64 numpy.ndarray of exactly the result
             shape, which is filled and returned (it may be one of the inputs).
         threads : int, optional
-            None (the default thread count, docs/threads.md, for batches of 32768 configurations or more, one below) or a count from 1 to
-            1024; the result is the same bit for bit whatever the count (docs/threads.md).
+            None (the default thread count for batches of 32768 configurations or more, one below) or a count
+            from 1 to 1024; the result is the same bit for bit whatever the count (docs/threads.md).
 
         Returns
         -------

@@ -182,8 +182,8 @@ constexpr const char* out_doc = R"pbdoc(out : numpy.ndarray of float64, optional
     None (a new array), or an existing C-contiguous, writeable float64 numpy.ndarray of exactly the result
     shape, which is filled and returned (it may be one of the inputs).
 threads : int, optional
-    None (the default thread count, docs/threads.md, for batches of 32768 configurations or more, one below) or a count from 1 to
-    1024; the result is the same bit for bit whatever the count (docs/threads.md).
+    None (the default thread count for batches of 32768 configurations or more, one below) or a count
+    from 1 to 1024; the result is the same bit for bit whatever the count (docs/threads.md).
 )pbdoc";
 
 constexpr const char* raises_doc = R"pbdoc(
