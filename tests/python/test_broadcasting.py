@@ -1,6 +1,7 @@
-"""NumPy broadcasting of the Mechanism calls: output shapes, dtype promotion, strided views, empty
-arrays, dtype and shape errors. Every element is compared with a Python loop over the scalar chain
-functions asmkin.forward(chain, JointAngles(...)) & co."""
+"""NumPy broadcasting of the Mechanism calls: output shapes, the bare shape of a scalar call, integer
+dtypes, lists, and shapes that do not broadcast. Every element is compared with a Python loop over the
+scalar chain functions asmkin.forward(chain, JointAngles(...)) & co. The float dtypes, strided views,
+empty arrays and the dtype and core-dimension errors are test_errors_table.py's rows P-39 to P-44."""
 
 import asmkin
 import numpy as np
@@ -185,42 +186,7 @@ def test_any_broadcast_matches_the_scalar_loop(shapes, seed):
     np.testing.assert_allclose(C, T[..., :3, 3], rtol=0, atol=1e-14)
 
 
-# ---- layouts and dtypes -------------------------------------------------------------------------
-
-
-def test_strided_and_transposed_views_match_contiguous():
-    base = inside(1, (6, 8), 9)
-    view = base[::2, 1::3]  # non-contiguous
-    assert not view.flags.c_contiguous
-    tr = inside(0, (8, 6), 10).T  # Fortran-ordered view
-    assert not tr.flags.c_contiguous
-    sub_tr = tr[::2, 1::3]
-    expected = M.forward(np.ascontiguousarray(sub_tr), np.ascontiguousarray(view), 0.0, 0.0)
-    np.testing.assert_array_equal(M.forward(sub_tr, view, 0.0, 0.0), expected)
-    np.testing.assert_allclose(expected, loop_forward(sub_tr, view, 0.0, 0.0), rtol=0, atol=1e-14)
-    L = M.cylinder_lengths(sub_tr, view, 0.0)
-    Lc = M.cylinder_lengths(np.ascontiguousarray(sub_tr), np.ascontiguousarray(view), 0.0)
-    for a, b in zip(L, Lc):
-        np.testing.assert_array_equal(a, b)
-    # a negative stride
-    rev = base[0, ::-1]
-    np.testing.assert_array_equal(M.front_center(0.0, rev, 0.0, 0.0), M.front_center(0.0, rev.copy(), 0.0, 0.0))
-    # a strided point array (..., 3) taken from a wider array
-    wide = np.arange(24.0).reshape(4, 6) / 100
-    pts = wide[:, ::2]
-    np.testing.assert_array_equal(
-        M.point_in_rear(pts, 0.1, 0.1, 0.0, 0.0), M.point_in_rear(pts.copy(), 0.1, 0.1, 0.0, 0.0)
-    )
-
-
-@pytest.mark.parametrize("dtype", [np.float32, np.float16, np.longdouble])
-def test_float_dtypes_are_promoted(dtype):
-    phi = (0.9 * inside(1, (5,), 11)).astype(dtype)  # away from the range ends, which float16 rounding could cross
-    as64 = phi.astype(np.float64)
-    np.testing.assert_array_equal(M.forward(0.0, phi, 0.0, 0.0), M.forward(0.0, as64, 0.0, 0.0))
-    out = M.cylinder_lengths(0.0, phi, 0.0)
-    assert out.steer_right.dtype == np.float64
-    np.testing.assert_array_equal(out.steer_right, M.cylinder_lengths(0.0, as64, 0.0).steer_right)
+# ---- dtypes -----------------------------------------------------------------------------------------
 
 
 @pytest.mark.parametrize("dtype", [np.int8, np.int32, np.int64, np.uint16])
@@ -250,107 +216,14 @@ def test_lists_and_tuples_are_arrays():
     )
 
 
-# ---- empty arrays -----------------------------------------------------------------------------
-
-
-def test_empty_arrays_give_empty_outputs():
-    e = np.empty(0)
-    assert M.forward(e, 0.0, 0.0, 0.0).shape == (0, 4, 4)
-    assert M.frames(0.0, e, 0.0, 0.0).shape == (0, 5, 4, 4)
-    assert M.front_center(0.0, 0.0, e, 0.0).shape == (0, 3)
-    assert M.point_in_rear(np.empty((0, 3)), 0.0, 0.0, 0.0, 0.0).shape == (0, 3)
-    assert M.point_in_world((0.1, 0, 0), e, 0.0, 0.0, 0.0, rear_pose=np.empty((0, 6))).shape == (0, 3)
-    assert M.forward(np.zeros((3, 1)), e, 0.0, 0.0).shape == (3, 0, 4, 4)
-    for x in M.cylinder_lengths(e, 0.0, 0.0):
-        assert x.shape == (0,) and x.dtype == np.float64
-    out = M.joint_angles(steer_right=e, steer_left=e, rear_pitch=np.empty((2, 0)), front_pitch=e)
-    assert out.phi.shape == (0,) and out.theta_r.shape == (2, 0) and out.theta_f.shape == (0,)
-    L = M.linkage(asmkin.Cylinder.rear_pitch)
-    assert L.length(e).shape == (0,) and L.angle(e).shape == (0,)
-
-
-# ---- dtype errors ------------------------------------------------------------------------------
-
-BAD_DTYPES = {
-    "bool": np.array([True, False]),
-    "complex": np.array([0.1 + 0j, 0.2]),
-    "object": np.array([0.1, None], dtype=object),
-    "str": np.array(["0.1", "0.2"]),
-    "bytes": np.array([b"a", b"b"]),
-    "datetime": np.array(["2020-01-01", "2020-01-02"], dtype="datetime64[D]"),
-}
-
-
-@pytest.mark.parametrize("bad", list(BAD_DTYPES), ids=list(BAD_DTYPES))
-@pytest.mark.parametrize("position", range(4), ids=NAMES)
-def test_bad_dtypes_raise_type_error_naming_the_argument(bad, position):
-    args = [0.0, 0.0, 0.0, 0.0]
-    args[position] = BAD_DTYPES[bad]
-    name = NAMES[position]
-    for call in (M.forward, M.frames, M.front_center):
-        with pytest.raises(TypeError, match=rf"^{name}\b"):
-            call(*args)
-    with pytest.raises(TypeError, match=rf"^{name}\b"):
-        M.point_in_rear((0.1, 0.0, 0.0), *args)
-
-
-@pytest.mark.parametrize("bad", list(BAD_DTYPES), ids=list(BAD_DTYPES))
-def test_bad_dtypes_for_other_arguments(bad):
-    value = BAD_DTYPES[bad]
-    with pytest.raises(TypeError, match=r"^phi\b"):
-        M.cylinder_lengths(0.0, value, 0.0)
-    with pytest.raises(TypeError, match=r"^theta_f\b"):
-        M.cylinder_lengths(0.0, 0.0, value)
-    for name in ("steer_right", "steer_left", "rear_pitch", "front_pitch"):
-        with pytest.raises(TypeError, match=rf"^{name}\b"):
-            M.joint_angles(**{name: value})
-    pts = np.stack([value, value, value], axis=-1)
-    with pytest.raises(TypeError, match=r"^point\b"):
-        M.point_in_rear(pts, 0.0, 0.0, 0.0, 0.0)
-    pose = np.stack([value] * 3, axis=-1).repeat(2, axis=-1)
-    with pytest.raises(TypeError, match=r"^rear_pose\b"):
-        M.forward(0.0, 0.0, 0.0, 0.0, rear_pose=pose)
-    with pytest.raises(TypeError, match=r"^theta\b"):
-        M.linkage(asmkin.Cylinder.rear_pitch).length(value)
-    with pytest.raises(TypeError, match=r"^length\b"):
-        M.linkage(asmkin.Cylinder.rear_pitch).angle(value)
-
-
-def test_python_bool_and_complex_scalars_raise_type_error():
-    with pytest.raises(TypeError, match=r"^phi\b"):
-        M.forward(0.0, True, 0.0, 0.0)
-    with pytest.raises(TypeError, match=r"^theta_r\b"):
-        M.forward(1j, 0.0, 0.0, 0.0)
-    with pytest.raises(TypeError, match=r"^psi\b"):
-        M.front_center(0.0, 0.0, "0.1", 0.0)
-
-
 # ---- shape errors ------------------------------------------------------------------------------
 
 
 def test_shapes_that_do_not_broadcast_name_the_arguments():
-    with pytest.raises(ValueError) as info:
-        M.forward(np.zeros(3), np.zeros(4), 0.0, 0.0)
-    assert "theta_r" in str(info.value) and "phi" in str(info.value)
+    # The batch methods' messages are matched in test_errors_table.py (P-38).
     with pytest.raises(ValueError) as info:
         M.cylinder_lengths(0.0, np.zeros((2, 3)), np.zeros(2))
     assert "phi" in str(info.value) and "theta_f" in str(info.value)
     with pytest.raises(ValueError) as info:
-        M.point_in_rear(np.zeros((2, 3)), 0.0, np.zeros(3), 0.0, 0.0)
-    assert "point" in str(info.value) and "phi" in str(info.value)
-    with pytest.raises(ValueError) as info:
-        M.forward(0.0, np.zeros(3), 0.0, 0.0, rear_pose=np.zeros((2, 6)))
-    assert "phi" in str(info.value) and "rear_pose" in str(info.value)
-    with pytest.raises(ValueError) as info:
         M.joint_angles(steer_right=np.full(3, 0.17), steer_left=np.full(2, 0.17))
     assert "steer_right" in str(info.value) and "steer_left" in str(info.value)
-
-
-@pytest.mark.parametrize("shape", [(), (2,), (4,), (3, 2)])
-def test_wrong_core_dimension_names_the_argument(shape):
-    with pytest.raises(ValueError, match=r"^point\b"):
-        M.point_in_rear(np.zeros(shape), 0.0, 0.0, 0.0, 0.0)
-    with pytest.raises(ValueError, match=r"^point\b"):
-        M.point_in_world(np.zeros(shape), 0.0, 0.0, 0.0, 0.0)
-    with pytest.raises(ValueError, match=r"^rear_pose\b"):
-        M.forward(0.0, 0.0, 0.0, 0.0, rear_pose=np.zeros(shape))
