@@ -1,6 +1,6 @@
 """The thread count of threads=None (docs/threads.md): set_num_threads / get_num_threads in the process,
 ASMKIN_NUM_THREADS through a subprocess (the variable is read once a process), and that the count changes
-no result."""
+no result. The refused non-integers are row P-170 of the errors table."""
 
 import os
 import subprocess
@@ -45,12 +45,6 @@ def test_set_num_threads_refuses_counts_out_of_range(automatic, bad):
     with pytest.raises(ValueError, match=f"n = {bad}: must be 0 \\(automatic\\) to 1024"):
         asmkin.set_num_threads(bad)
     assert asmkin.get_num_threads() == automatic
-
-
-@pytest.mark.parametrize("bad", [True, 2.0, np.float64(2.0), "2", None])
-def test_set_num_threads_refuses_non_integers(automatic, bad):
-    with pytest.raises(TypeError, match="n: expected an int"):
-        asmkin.set_num_threads(bad)
 
 
 def test_the_count_changes_no_result(automatic):

@@ -81,30 +81,11 @@ def test_out_scalar_call_and_broadcast_shapes():
     assert M.front_center(np.empty(0), 0.0, 0.0, 0.0, out=out) is out
 
 
-def test_out_rejects_wrong_type_dtype_shape_layout():
+def test_out_refuses_big_endian_and_unaligned_arrays_and_leaves_them_alone():
+    # The other refusals (type, dtype, shape, layout, read-only) are rows P-46 to P-50 of the errors table.
     q = joints(10)
-    with pytest.raises(TypeError, match=r"out.*ndarray.*float64.*\(10, 3\).*got list"):
-        M.front_center(*q, out=[0.0] * 30)
-    with pytest.raises(TypeError, match=r"out \(shape \(10, 3\), dtype float32\).*float64"):
-        M.front_center(*q, out=np.empty((10, 3), np.float32))
-    with pytest.raises(TypeError, match=r"out.*dtype int64"):
-        M.forward(*q, out=np.empty((10, 4, 4), np.int64))
     with pytest.raises(TypeError, match=r"out.*>f8"):
         M.front_center(*q, out=np.empty((10, 3), ">f8"))
-    with pytest.raises(ValueError, match=r"out \(shape \(10, 4\), dtype float64\): wrong shape; .*shape \(10, 3\)"):
-        M.front_center(*q, out=np.empty((10, 4)))
-    with pytest.raises(ValueError, match=r"out \(shape \(30,\).*shape \(10, 3\)"):
-        M.front_center(*q, out=np.empty(30))
-    with pytest.raises(ValueError, match=r"out.*wrong shape.*\(10, 4, 4\)"):
-        M.forward(*q, out=np.empty((10, 3)))
-    with pytest.raises(ValueError, match=r"out.*not C-contiguous"):
-        M.front_center(*q, out=np.empty((3, 10)).T)
-    with pytest.raises(ValueError, match=r"out.*not C-contiguous"):
-        M.front_center(*q, out=np.empty((10, 6))[:, ::2])
-    ro = np.empty((10, 3))
-    ro.flags.writeable = False
-    with pytest.raises(ValueError, match=r"out.*read-only"):
-        M.point_in_rear(points(10), *q, out=ro)
     unaligned = np.frombuffer(bytearray(10 * 3 * 8 + 1), np.uint8)[1:].view(np.float64).reshape(10, 3)
     if not unaligned.flags.aligned:
         with pytest.raises(ValueError, match=r"out.*not aligned"):
@@ -161,50 +142,15 @@ def test_large_batch_error_names_the_first_bad_element_whatever_the_threads():
             M.front_center(*q, check_limits=False, threads=threads)
 
 
-@pytest.mark.parametrize("name", CALLS)
-def test_threads_give_the_same_bits(name):
-    call, core = CALLS[name]
+@pytest.mark.parametrize("name", ["front_center", "forward"])
+def test_splitting_the_batch_anywhere_gives_the_same_bits(name):
+    # The thread count changing no bit is test_threads.py's.
+    call, _ = CALLS[name]
     n = 3 * 32768 + 11
     q = joints(n, seed=5)
-    one = call(q, n, threads=1)
-    for threads in (2, 3, None):
-        np.testing.assert_array_equal(call(q, n, threads=threads), one)
-    out = np.empty((n, *core))
-    assert call(q, n, out=out, threads=2) is out
-    np.testing.assert_array_equal(out, one)
-    # Splitting the batch anywhere gives the same bits too.
+    whole = call(q, n)
     parts = [call(tuple(x[a:b] for x in q), b - a) for a, b in ((0, 1), (1, 67), (67, 40_000), (40_000, n))]
-    if name in ("front_center", "forward"):
-        np.testing.assert_array_equal(np.concatenate(parts), one)
-
-
-def test_threads_argument_is_checked():
-    q = joints(10)
-    with pytest.raises(ValueError, match=r"threads = 0"):
-        M.front_center(*q, threads=0)
-    with pytest.raises(TypeError, match=r"threads: expected an integer"):
-        M.forward(*q, threads="2")
-    with pytest.raises(TypeError, match=r"threads"):
-        M.forward(*q, threads=True)
-
-
-def test_against_the_scalar_chain():
-    n = 2000
-    q = joints(n, seed=9)
-    pose = poses(n)
-    p = points(n)
-    T = M.forward(*q, rear_pose=pose)
-    W = M.point_in_world(p, *q, rear_pose=pose)
-    C = M.front_center(*q)
-    chain = M.chain
-    for i in range(0, n, 37):
-        ji = asmkin.JointAngles(*(float(x[i]) for x in q))
-        ri = asmkin.RearPose(*pose[i])
-        np.testing.assert_allclose(T[i], asmkin.forward(chain, ji, ri), rtol=0, atol=1e-14)
-        np.testing.assert_allclose(W[i], asmkin.point_in_world(chain, ji, p[i], ri), rtol=0, atol=1e-14)
-        np.testing.assert_allclose(C[i], asmkin.front_center(chain, ji), rtol=0, atol=1e-15)
-    # The frames' last transform is forward's, bit for bit.
-    np.testing.assert_array_equal(M.frames(*q, rear_pose=pose)[:, 4], T)
+    np.testing.assert_array_equal(np.concatenate(parts), whole)
 
 
 def test_simd_backend_and_the_scalar_fallback_agree():

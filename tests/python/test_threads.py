@@ -237,6 +237,7 @@ def batch_calls(n, threads):
         M.front_center(*q, threads=threads),
         M.point_in_rear(p, *q, threads=threads),
         M.point_in_world(p, *q, rear_pose=pose, threads=threads),
+        M.point_in_world(p, *q, threads=threads),
         M.point_in_world(p[0], *q, rear_pose=pose[0], threads=threads),  # a broadcast point and pose
     )
 
