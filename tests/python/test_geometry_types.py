@@ -87,22 +87,13 @@ def test_pickle_round_trips(cls, fields, values):
     "cls, field, values", POSITIVE_FIELDS, ids=[f"{c.__name__}.{f}" for c, f, _ in POSITIVE_FIELDS]
 )
 def test_positive_field_write_is_validated(cls, field, values, bad):
+    # The refusals at construction and assignment are rows P-10, P-14 and P-26 of the errors table (P-9 and
+    # P-11 those of RearPose and JointAngles); here a refused write also keeps the old value.
     a = cls(*values)
     before = getattr(a, field)
     with pytest.raises(ValueError, match=rf"{cls.__name__}\.{field}\b"):
         setattr(a, field, bad)
     assert getattr(a, field) == before
-
-
-@pytest.mark.parametrize("bad", [0.0, -0.01, math.nan])
-@pytest.mark.parametrize(
-    "cls, field, values", POSITIVE_FIELDS, ids=[f"{c.__name__}.{f}" for c, f, _ in POSITIVE_FIELDS]
-)
-def test_positive_field_construction_is_validated(cls, field, values, bad):
-    kwargs = dict(zip([f for c, fs, _ in TYPES if c is cls for f in fs], values))
-    kwargs[field] = bad
-    with pytest.raises(ValueError, match=rf"{cls.__name__}\.{field}\b"):
-        cls(**kwargs)
 
 
 @pytest.mark.parametrize("field", ["theta_r", "phi", "psi", "theta_f"])
@@ -112,20 +103,6 @@ def test_joint_angles_zero_and_negative_are_valid(field):
     assert getattr(q, field) == -0.3
     setattr(q, field, 0.0)
     assert q == JointAngles()
-
-
-@pytest.mark.parametrize("field", ["theta_r", "phi", "psi", "theta_f"])
-def test_joint_angles_construction_rejects_non_finite(field):
-    with pytest.raises(ValueError, match=field):
-        JointAngles(**{field: math.nan})
-
-
-@pytest.mark.parametrize("field", ["theta_r", "phi", "psi", "theta_f"])
-def test_joint_angles_field_write_rejects_non_finite(field):
-    # The constructor rejects NaN, so a field write must not be a way round it.
-    q = JointAngles()
-    with pytest.raises(ValueError, match=rf"JointAngles\.{field}"):
-        setattr(q, field, math.nan)
 
 
 def test_defaults():
