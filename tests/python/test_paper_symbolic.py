@@ -337,8 +337,6 @@ def check_eq12():
     # printed (12) at phi = 0 contradicts (13) (l_AD = l_BC at phi = 0), the corrected one does not
     assert sp.expand(P12.subs(phi, 0) - P13) == sAB * sCD
     assert sp.expand(C12.subs(phi, 0) - P13) == 0
-    # the geometric l_AD'(phi) is l_BC'(-phi) (mirror symmetry of the trapezoid)
-    assert sp.expand(S_AD2 - S_BC2.subs(phi, -phi)) == 0
 
 
 def check_eq13():
@@ -525,7 +523,8 @@ def test_equation(name):
 
 
 def test_fig8_point_symmetry():
-    """Section 5 (Fig. 8): the shortening of AD at phi is minus the elongation of BC at -phi."""
+    """Section 5 (Fig. 8): the shortening of AD at phi is minus the elongation of BC at -phi (the geometric
+    l_AD'(phi) is l_BC'(-phi), the mirror symmetry of the trapezoid)."""
     assert sp.expand(S_AD2 - S_BC2.subs(phi, -phi)) == 0
 
 
