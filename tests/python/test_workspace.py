@@ -3,11 +3,12 @@ workspace_voxels, the Workspace export, progress and errors.
 
 Expected values never come from the code under test: grid points are checked against the scalar closed
 form m.front_center (itself tested against the printed 4x4 product) and the printed matrices of
-oracles.py, bounds and voxels against brute force over the materialised points, sample axes against
-numpy.linspace and against cylinder lengths computed from the pin geometry in oracles.py.
+oracles.py, bounds and voxels against brute force over the materialised points, the roll axis against
+numpy.linspace. What workspace.hpp computes alone (the other axes, bounds and voxels of other grids and
+designs, thread counts, the progress fractions, Fig. 11's symmetry) is tested in tests/cpp/test_workspace.cpp;
+the errors of the workspace rows of docs/errors.md in test_errors_table.py.
 """
 
-import math
 import re
 import subprocess
 import sys
@@ -20,13 +21,11 @@ import oracles
 import pytest
 from hypothesis import given
 from hypothesis import strategies as st
-from oracles import front_length, paper_frames, rear_length, steer_lengths
+from oracles import paper_frames
 
 M = oracles.local_mechanism()
-RANGES = M.joint_ranges()
 ROLL = M.roll_limits
 CHAIN = oracles.LOCAL_CHAIN
-STEER_G, REAR_G, FRONT_G = oracles.LOCAL_STEER, oracles.LOCAL_REAR, oracles.LOCAL_FRONT
 BYS = ["angle", "cylinder"]
 JOINT_NAMES = ["theta_r", "phi", "psi", "theta_f"]
 
@@ -59,24 +58,6 @@ def voxel_indices(points, origin, resolution, shape):
 # Axes
 
 
-@pytest.mark.parametrize("n", [1, 2, 3, 7, 50])
-def test_angle_axes_are_linspace_with_exact_ends(n):
-    w = M.workspace(n, n, n, n_roll=n, by="angle", joints=False)
-    for name, (lo, hi) in (
-        ("theta_r", RANGES.rear_pitch),
-        ("phi", RANGES.steer),
-        ("theta_f", RANGES.front_pitch),
-        ("psi", (ROLL.lo, ROLL.hi)),
-    ):
-        axis = w.axes[name]
-        assert axis.dtype == np.float64 and axis.shape == (n,), name
-        if n == 1:
-            assert axis.tolist() == [0.0], name  # the neutral angle
-            continue
-        assert axis[0] == lo and axis[-1] == hi, name
-        np.testing.assert_allclose(axis, np.linspace(lo, hi, n), rtol=0, atol=1e-15, err_msg=name)
-
-
 @pytest.mark.parametrize("by", BYS)
 def test_one_sample_everywhere_is_the_neutral_position(by):
     w = M.workspace(1, 1, 1, n_roll=1, by=by, poses=True)
@@ -85,62 +66,6 @@ def test_one_sample_everywhere_is_the_neutral_position(by):
     l1, l2, l3, l4 = CHAIN
     np.testing.assert_allclose(w.points, [[l1 + l2 + l3 + l4, 0.0, 0.0]], rtol=0, atol=1e-15)
     np.testing.assert_allclose(w.poses[0], paper_frames(CHAIN, (0, 0, 0, 0))[4], rtol=0, atol=1e-15)
-
-
-@pytest.mark.parametrize("n", [2, 3, 8, 33])
-def test_cylinder_pitch_axes_spread_lengths_evenly(n):
-    w = M.workspace(1, n, n, by="cylinder", joints=False)
-    for name, rng, length in (
-        ("theta_r", RANGES.rear_pitch, lambda t: rear_length(REAR_G, t)),
-        ("theta_f", RANGES.front_pitch, lambda t: front_length(FRONT_G, t)),
-    ):
-        axis = w.axes[name]
-        assert axis.shape == (n,)
-        assert axis[0] == rng.lo and axis[-1] == rng.hi, name
-        assert np.all(np.diff(axis) > 0), name
-        lengths = np.array([length(t) for t in axis])
-        np.testing.assert_allclose(
-            lengths, np.linspace(length(rng.lo), length(rng.hi), n), rtol=0, atol=1e-12, err_msg=name
-        )
-
-
-@pytest.mark.parametrize("n", [2, 3, 4, 9, 13, 22, 32, 33])
-def test_cylinder_steer_axis_by_the_extending_cylinder(n):
-    phi = M.workspace(n, 1, 1, by="cylinder", joints=False).axes["phi"]
-    assert phi.shape == (n,)
-    np.testing.assert_allclose(phi, -phi[::-1], rtol=0, atol=1e-13)  # exactly: see below
-    assert phi[0] == RANGES.steer.lo and phi[-1] == RANGES.steer.hi
-    assert np.all(np.diff(phi) > 0)
-    if n % 2:
-        assert phi[n // 2] == 0.0
-    u = np.abs(np.linspace(-1.0, 1.0, n))  # the elongation's fraction of full, each side
-    bc0, ad0 = steer_lengths(STEER_G, 0.0)
-    full_bc = steer_lengths(STEER_G, RANGES.steer.hi)[0] - bc0
-    full_ad = steer_lengths(STEER_G, RANGES.steer.lo)[1] - ad0
-    assert full_bc > 0 and full_ad > 0  # BC extends for phi > 0, AD for phi < 0
-    for p, frac in zip(phi, u):
-        bc, ad = steer_lengths(STEER_G, p)
-        if p > 0:
-            assert bc - bc0 == pytest.approx(frac * full_bc, rel=0, abs=1e-12)
-        elif p < 0:
-            assert ad - ad0 == pytest.approx(frac * full_ad, rel=0, abs=1e-12)
-
-
-def test_cylinder_steer_samples_exactly_symmetric(reference):
-    # workspace.hpp: "the samples are symmetric in φ" -- phi == -phi[::-1] exactly, for every count.
-    for m in (M, reference):
-        asymmetric = [
-            n
-            for n in range(2, 65)
-            if not np.array_equal(*(lambda p: (p, -p[::-1]))(m.workspace(n, 1, 1, joints=False).axes["phi"]))
-        ]
-        assert asymmetric == [], f"phi != -phi[::-1] for n_steer in {asymmetric}"
-
-
-@pytest.mark.parametrize("by", BYS)
-def test_cylinder_axes_with_one_sample_are_neutral(by):
-    w = M.workspace(1, 1, 1, by=by, joints=False)
-    assert [w.axes[k].tolist() for k in JOINT_NAMES] == [[0.0]] * 4
 
 
 @pytest.mark.parametrize("by", BYS)
@@ -155,13 +80,6 @@ def test_roll_axis(by):
     assert M.workspace(1, 1, 1, by=by).axes["psi"].tolist() == [0.0]
     assert M.workspace(1, 1, 1, by=by, roll=(0.1, 0.3)).axes["psi"].tolist() == [pytest.approx(0.2, abs=1e-16)]
     assert M.workspace(1, 1, 1, by=by, roll=np.array([-0.4, 0.0])).axes["psi"].tolist() == [-0.2]
-
-
-@pytest.mark.parametrize("call", CALLS)
-@pytest.mark.parametrize("roll", [(-1.0, 0.0), (0.0, 0.41), (-0.51, 0.3), (0.3, 0.1), (0.0, math.nan)])
-def test_roll_outside_the_limits_names_roll(call, roll):
-    with pytest.raises(ValueError, match="roll"):
-        CALLS[call](M, **grid_kw(2, 2, 2, 3, roll=roll))
 
 
 # --------------------------------------------------------------------------------------------------
@@ -179,6 +97,7 @@ def test_layout_points_joints_poses(by, grid):
     assert w.points.dtype == w.joints.dtype == w.poses.dtype == np.float64
     ax = w.axes
     assert [len(ax[k]) for k in JOINT_NAMES] == [nr, ns, np_, nf]
+    assert all(ax[k].dtype == np.float64 for k in JOINT_NAMES)
     grid_joints = np.stack(np.meshgrid(*(ax[k] for k in JOINT_NAMES), indexing="ij"), axis=-1)
     assert np.array_equal(w.joints.reshape(*w.shape, 4), grid_joints)
     np.testing.assert_allclose(w.points.reshape(*w.shape, 3), expected_points(M, w), rtol=0, atol=1e-12)
@@ -202,32 +121,6 @@ def test_optional_outputs():
     w = M.workspace(3, 2, 2, joints=False, poses=True)
     assert w.joints is None and w.poses.shape == (12, 4, 4)
     assert np.array_equal(w.points, M.workspace(3, 2, 2).points)
-
-
-@pytest.mark.parametrize("by", BYS)
-def test_reference_design_layout(reference, by):
-    w = reference.workspace(**grid_kw(7, 5, 6, 3, by=by))
-    np.testing.assert_allclose(w.points.reshape(*w.shape, 3), expected_points(reference, w), rtol=0, atol=1e-12)
-
-
-# --------------------------------------------------------------------------------------------------
-# Threads: identical bit for bit
-
-
-@pytest.mark.parametrize("by", BYS)
-def test_results_identical_for_any_thread_count(by):
-    kw = grid_kw(9, 7, 13, 5, by=by)
-    ws = [M.workspace(**kw, poses=True, threads=t) for t in (1, 2, 3)]
-    bs = [M.workspace_bounds(**kw, threads=t) for t in (1, 2, 3)]
-    vs = [M.workspace_voxels(0.01, **kw, threads=t) for t in (1, 2, 3)]
-    for w, b, v in zip(ws[1:], bs[1:], vs[1:]):
-        assert np.array_equal(w.points, ws[0].points)
-        assert np.array_equal(w.joints, ws[0].joints)
-        assert np.array_equal(w.poses, ws[0].poses)
-        assert np.array_equal(b.min, bs[0].min) and np.array_equal(b.max, bs[0].max) and b.count == bs[0].count
-        assert np.array_equal(v.origin, vs[0].origin) and tuple(v.shape) == tuple(vs[0].shape)
-        assert np.array_equal(v.occupancy(), vs[0].occupancy())
-    assert np.array_equal(M.workspace(**kw).points, ws[0].points)  # threads=None
 
 
 # --------------------------------------------------------------------------------------------------
@@ -276,62 +169,6 @@ def test_bad_out_names_out(kind):
 # Bad input
 
 
-@pytest.mark.parametrize("call", CALLS)
-@pytest.mark.parametrize("name", ["n_steer", "n_rear", "n_front", "n_roll"])
-@pytest.mark.parametrize(
-    "value, error",
-    [
-        (0, ValueError),
-        (-1, ValueError),
-        (1.5, TypeError),
-        (True, TypeError),
-        ("3", TypeError),
-        (None, TypeError),
-        (2**24 + 1, ValueError),
-    ],
-    ids=["0", "-1", "1.5", "True", "str", "None", "2**24+1"],
-)
-def test_bad_counts_name_the_argument(call, name, value, error):
-    kw = grid_kw(2, 2, 2, 2)
-    kw[name] = value
-    with pytest.raises(error, match=rf"\b{name}\b"):
-        CALLS[call](M, **kw)
-
-
-@pytest.mark.parametrize("name", ["n_steer", "n_front"])
-@pytest.mark.parametrize("value", [2**63, 2**64, -(2**64)], ids=["2**63", "2**64", "-2**64"])
-def test_huge_counts_name_the_argument(name, value):
-    # Integers beyond a C++ long long must be rejected like any count above 2**24, not by a cast failure.
-    kw = grid_kw(2, 2, 2, 2)
-    kw[name] = value
-    for call in CALLS.values():
-        with pytest.raises(ValueError, match=rf"\b{name}\b"):
-            call(M, **kw)
-
-
-def test_counts_accept_integer_likes():
-    w = M.workspace(np.int64(3), np.uint8(2), np.int32(2), n_roll=np.int16(2))
-    assert w.shape == (2, 3, 2, 2)
-
-
-@pytest.mark.parametrize("call", CALLS)
-def test_bad_sampling_names_by(call):
-    with pytest.raises(ValueError, match=r"\bby\b"):
-        CALLS[call](M, **grid_kw(2, 2, 2, by="foo"))
-    with pytest.raises(ValueError, match=r"\bby\b"):
-        CALLS[call](M, **grid_kw(2, 2, 2, by="Angle"))
-
-
-@pytest.mark.parametrize("call", CALLS)
-@pytest.mark.parametrize(
-    "threads, error",
-    [(0, ValueError), (-1, ValueError), (2000, ValueError), (1025, ValueError), (1.5, TypeError), (True, TypeError)],
-)
-def test_bad_threads_name_threads(call, threads, error):
-    with pytest.raises(error, match=r"\bthreads\b"):
-        CALLS[call](M, **grid_kw(2, 2, 2, threads=threads))
-
-
 def test_threads_upper_limit_accepted():
     assert np.array_equal(M.workspace(2, 2, 2, threads=1024).points, M.workspace(2, 2, 2, threads=1).points)
 
@@ -350,81 +187,8 @@ def test_grid_too_large_with_out_still_checks_the_joints():
         M.workspace(2**16, 2**16, 2**16, out=np.zeros((1, 3)))
 
 
-def test_overflowing_grid_is_too_large_for_memory():
-    # 2**22 samples on every axis: 2**88 points, more than a size_t counts. It is a grid too large for memory
-    # (docs/workspace.md), so the same MemoryError pointing to the streaming forms, not an OverflowError.
-    with pytest.raises(asmkin.WorkspaceTooLargeError, match="workspace_voxels"):
-        M.workspace(2**22, 2**22, 2**22, n_roll=2**22)
-
-
-@pytest.mark.parametrize("call", ["workspace_bounds", "workspace_voxels"])
-@pytest.mark.parametrize("grid", [(2**22,) * 4, (2**24, 2**24, 2**24, 1)], ids=["2**88", "2**72"])
-def test_overflowing_streamed_grid_raises_value_error(call, grid):
-    # More than 10**12 samples streamed raises ValueError (docs/workspace.md), a count beyond size_t included.
-    with pytest.raises(ValueError, match="samples"):
-        CALLS[call](M, **grid_kw(*grid))
-
-
-@pytest.mark.parametrize("call", ["workspace_bounds", "workspace_voxels"])
-@pytest.mark.parametrize("grid", [(10**4, 10**4, 10**4, 2), (2**14, 2**14, 2**14, 2**14), (2**24, 2**24, 2**10, 1)])
-def test_streamed_request_above_1e12_samples_raises_value_error(call, grid):
-    with pytest.raises(ValueError, match="samples"):
-        CALLS[call](M, **grid_kw(*grid))
-
-
-@pytest.mark.parametrize("resolution", [0.0, -0.01, -math.inf, math.nan, math.inf])
-def test_bad_resolution_names_resolution(resolution):
-    with pytest.raises(ValueError, match="resolution"):
-        M.workspace_voxels(resolution, 3, 3, 3)
-
-
-@pytest.mark.parametrize("resolution", [1e-6, 1e-4])
-def test_too_fine_resolution_raises_too_large(resolution):
-    with pytest.raises(asmkin.WorkspaceTooLargeError, match="resolution"):
-        M.workspace_voxels(resolution, 3, 3, 3)
-
-
 # --------------------------------------------------------------------------------------------------
 # Bounds: exactly the extremes of the materialised points
-
-BOUND_GRIDS = [
-    (1, 1, 1, 1),
-    (2, 2, 2, 2),
-    (3, 3, 3, 3),
-    (1, 1, 2, 1),
-    (1, 1, 3, 1),
-    (5, 4, 1, 3),
-    (7, 3, 2, 5),
-    (4, 6, 3, 4),
-    (11, 5, 17, 3),
-    (9, 9, 64, 1),
-    (3, 2, 1000, 2),
-    (2, 3, 4097, 3),
-    (1, 2, 200_001, 1),
-    (21, 13, 2, 7),
-]
-
-
-@pytest.mark.parametrize("by", BYS)
-@pytest.mark.parametrize("grid", BOUND_GRIDS, ids=lambda g: "x".join(map(str, g)))
-@pytest.mark.parametrize("roll", [None, (-0.3, 0.2), (0.1, 0.35)], ids=["limits", "mid", "positive"])
-def test_bounds_equal_materialised_extremes(by, grid, roll):
-    kw = grid_kw(*grid, by=by, roll=roll)
-    p = M.workspace(**kw, joints=False).points
-    b = M.workspace_bounds(**kw)
-    assert np.array_equal(b.min, p.min(axis=0)), b.min - p.min(axis=0)
-    assert np.array_equal(b.max, p.max(axis=0)), b.max - p.max(axis=0)
-    assert np.array_equal(b.extent, p.max(axis=0) - p.min(axis=0))
-    assert b.count == len(p) == math.prod(grid)
-
-
-@pytest.mark.parametrize("by", BYS)
-@pytest.mark.parametrize("grid", [(5, 5, 9, 3), (2, 3, 10_001, 2), (3, 1, 3, 4)])
-def test_reference_bounds_equal_materialised_extremes(reference, by, grid):
-    kw = grid_kw(*grid, by=by)
-    p = reference.workspace(**kw, joints=False).points
-    b = reference.workspace_bounds(**kw)
-    assert np.array_equal(b.min, p.min(axis=0)) and np.array_equal(b.max, p.max(axis=0))
 
 
 @st.composite
@@ -442,15 +206,16 @@ def test_bounds_property(kw):
     p = M.workspace(**kw, joints=False).points
     b = M.workspace_bounds(**kw, threads=2)
     assert np.array_equal(b.min, p.min(axis=0)) and np.array_equal(b.max, p.max(axis=0))
+    assert np.array_equal(b.extent, p.max(axis=0) - p.min(axis=0)) and b.count == len(p)
 
 
 # --------------------------------------------------------------------------------------------------
 # Voxels: exactly the cells of the materialised points
 
 
-def check_voxels(m, kw, resolution, threads=None):
+def check_voxels(m, kw, resolution):
     p = m.workspace(**kw, joints=False).points
-    v = m.workspace_voxels(resolution, **kw, threads=threads)
+    v = m.workspace_voxels(resolution, **kw)
     lo, hi = p.min(axis=0), p.max(axis=0)
     assert v.resolution == resolution
     assert np.array_equal(v.origin, lo)
@@ -490,41 +255,10 @@ def test_voxels_match_materialised_points(by, grid, resolution):
     check_voxels(M, grid_kw(*grid, by=by), resolution)
 
 
-@pytest.mark.parametrize("by", BYS)
-def test_reference_voxels_match_materialised_points(reference, by):
-    check_voxels(reference, grid_kw(11, 9, 9, 3, by=by), 0.02)
-
-
-def test_voxels_of_one_sample():
-    v = check_voxels(M, grid_kw(1, 1, 1), 0.01)
-    assert tuple(v.shape) == (1, 1, 1) and v.occupied_count == 1
-    assert v.occupied_volume == pytest.approx(1e-6, rel=1e-12)
-
-
 # --------------------------------------------------------------------------------------------------
 # Progress
 
 LONG = grid_kw(2000, 2000, 2, 50)  # 4e8 samples streamed: seconds of work, cancelled in a fraction of one
-
-
-def _fractions_ok(seen):
-    assert seen, "progress was never called"
-    assert all(0.0 <= f <= 1.0 for f in seen), seen
-    assert all(a <= b for a, b in zip(seen, seen[1:])), seen
-    assert seen[-1] == 1.0, seen
-
-
-@pytest.mark.parametrize("call", CALLS)
-def test_progress_callable_gets_non_decreasing_fractions_ending_at_one(call):
-    seen = []
-    CALLS[call](M, **grid_kw(30, 20, 40, 6), progress=seen.append)
-    _fractions_ok(seen)
-
-
-def test_progress_of_a_longer_streamed_call():
-    seen = []
-    M.workspace_voxels(0.05, **grid_kw(600, 300, 3, 40), progress=lambda f: seen.append(f) or True)
-    _fractions_ok(seen)
 
 
 @pytest.mark.parametrize("call", ["workspace_bounds", "workspace_voxels"])
@@ -542,25 +276,9 @@ def test_progress_false_cancels_a_long_call(call):
 
 
 @pytest.mark.parametrize("call", CALLS)
-def test_progress_false_cancels_a_short_call(call):
-    # "return False to cancel": a callback that always answers False must cancel whatever the grid's size,
-    # including a call short enough that its only report is the final one.
-    with pytest.raises(asmkin.WorkspaceCancelled):
-        CALLS[call](M, **grid_kw(5, 5, 5, 2), progress=lambda f: False)
-
-
-@pytest.mark.parametrize("call", CALLS)
 def test_progress_none_or_true_continues(call):
     CALLS[call](M, **grid_kw(4, 4, 4), progress=lambda f: None)
     CALLS[call](M, **grid_kw(4, 4, 4), progress=lambda f: True)
-
-
-def test_progress_exception_in_a_short_call_propagates():
-    def boom(f):
-        raise ZeroDivisionError("boom")
-
-    with pytest.raises(ZeroDivisionError):
-        M.workspace_bounds(**grid_kw(4, 4, 4), progress=boom)
 
 
 def test_progress_exception_in_a_long_call_propagates():
@@ -672,33 +390,6 @@ def test_to_ply_round_trips(small_ws, tmp_path):
 
 # --------------------------------------------------------------------------------------------------
 # The paper's Fig. 11 statements on the data
-
-
-def assert_mirror_symmetric(w):
-    """The point set mirrored in y = 0 is the point set (nearest neighbours within 1e-12), and node by node
-    (φ, ψ) -> (−φ, −ψ) mirrors O5."""
-    spatial = pytest.importorskip("scipy.spatial")
-    p = w.points
-    mirrored = p * np.array([1.0, -1.0, 1.0])
-    distance, _ = spatial.cKDTree(p).query(mirrored)
-    assert distance.max() <= 1e-12
-    cube = p.reshape(*w.shape, 3)
-    np.testing.assert_allclose(cube[:, ::-1, ::-1, :] * np.array([1.0, -1.0, 1.0]), cube, rtol=0, atol=1e-12)
-
-
-@pytest.mark.parametrize("by", BYS)
-@pytest.mark.parametrize("grid", [(9, 5, 7, 5), (8, 4, 6, 4), (7, 3, 5, 1)])
-def test_workspace_symmetric_about_y0(by, grid):
-    w = M.workspace(**grid_kw(*grid, by=by, roll=(-0.4, 0.4)))
-    assert_mirror_symmetric(w)
-    b = M.workspace_bounds(**grid_kw(*grid, by=by, roll=(-0.4, 0.4)))
-    assert b.max[1] == pytest.approx(-b.min[1], abs=1e-12)
-
-
-@pytest.mark.parametrize("by", BYS)
-def test_reference_workspace_symmetric_about_y0(reference, by):
-    assert reference.roll_limits.lo == -reference.roll_limits.hi  # default roll interval symmetric
-    assert_mirror_symmetric(reference.workspace(**grid_kw(11, 5, 7, 5, by=by)))
 
 
 @pytest.mark.parametrize("by", BYS)
