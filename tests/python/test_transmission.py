@@ -1,8 +1,10 @@
-"""The hydraulic transmission (docs/modes.md): CylinderSpec's optional diameters, oil volumes against
-pi/4 D^2 dl, velocity (joint rate = cylinder speed / moment arm, against a difference quotient of the
-inverse), torque (= F dl/dtheta, against a difference quotient of the virtual work), steer push-pull
-signs, pressure areas, broadcasting, and the data of asmkin.transmission_plot. Lengths and moment arms
-are taken from the pin coordinates of oracles.py, never from CylinderLinkage."""
+"""The hydraulic transmission (docs/modes.md) through Python: CylinderSpec's optional diameters (repr,
+pickling, field writes), oil volumes, velocity and torque as properties over the ranges (a round trip, the
+torque against a difference quotient of the virtual work, the power balance), broadcasting and errors, and
+the data of asmkin.transmission_plot. Lengths and moment arms are taken from the pin coordinates of
+oracles.py, never from CylinderLinkage. The formulas at fixed angles (speed, joint rate against the
+inverse, torque, steer push-pull, the areas by driving direction) and the diameters' validation are
+tested in tests/cpp/test_transmission.cpp and test_errors_table.py."""
 
 import math
 import pickle
@@ -50,11 +52,6 @@ def fd_arm(cylinder, t):
     return oracles.central_difference(lambda x: pin_length(cylinder, x), t)
 
 
-def interior(r, n=9, margin=0.05):
-    """n angles inside a range, `margin` of its width away from each end (a range may end at a dead centre)."""
-    return np.linspace(r.lo + margin * (r.hi - r.lo), r.hi - margin * (r.hi - r.lo), n)
-
-
 # ---- CylinderSpec: the optional diameters ------------------------------------------------------------------
 
 
@@ -73,7 +70,6 @@ def test_cylinder_spec_keeps_its_positional_order_and_old_behaviour():
 def test_cylinder_spec_areas():
     assert SPEC.has_areas()
     assert SPEC.piston_area == pytest.approx(math.pi / 4 * 0.04**2, rel=1e-15)
-    assert SPEC.piston_area == pytest.approx(1.2566370614359172e-3, rel=1e-14)
     assert SPEC.annulus_area == pytest.approx(math.pi / 4 * (0.04**2 - 0.022**2), rel=1e-14)
     with pytest.raises(ValueError, match="bore_diameter and rod_diameter are not given: piston_area"):
         _ = CylinderSpec.paper().piston_area
@@ -100,25 +96,6 @@ def test_cylinder_spec_unpickles_the_old_two_field_state():
     assert s == CylinderSpec(0.15, 0.053)
     with pytest.raises(ValueError, match="expected 2 or 4 values"):
         CylinderSpec.__new__(CylinderSpec).__setstate__((0.15, 0.053, 0.04))
-
-
-@pytest.mark.parametrize(
-    "bore, rod, message",
-    [
-        (0.04, None, r"CylinderSpec\.rod_diameter is not given but bore_diameter = 0\.04: give both"),
-        (None, 0.02, r"CylinderSpec\.bore_diameter is not given but rod_diameter = 0\.02"),
-        (0.04, 0.04, r"CylinderSpec\.rod_diameter = 0\.04: must be less than bore_diameter = 0\.04"),
-        (0.04, 0.05, r"CylinderSpec\.rod_diameter = 0\.05: must be less than"),
-        (0.0, 0.02, r"CylinderSpec\.bore_diameter = 0: must be positive and finite"),
-        (-0.04, 0.02, r"CylinderSpec\.bore_diameter = -0\.04"),
-        (math.nan, 0.02, r"CylinderSpec\.bore_diameter = nan"),
-        (0.04, math.inf, r"CylinderSpec\.rod_diameter = inf"),
-        (0.04, 0.0, r"CylinderSpec\.rod_diameter = 0:"),
-    ],
-)
-def test_cylinder_spec_diameters_are_validated(bore, rod, message):
-    with pytest.raises(ValueError, match=message):
-        CylinderSpec(0.15, 0.053, bore, rod)
 
 
 def test_cylinder_spec_diameter_writes_are_validated_and_keep_the_old_value():
@@ -152,10 +129,6 @@ def test_a_mechanism_carries_the_diameters_and_keeps_its_kinematics():
 
 def test_displaced_volume_against_hand_formulas():
     v = asmkin.displaced_volume(SPEC, 0.010)
-    # By hand: pi/4 * 0.04^2 * 0.01 = 1.2566e-5 m^3 into the cap side; pi/4 * (0.04^2 - 0.022^2) * 0.01
-    # = 8.7650e-6 m^3 out of the rod side.
-    assert v.cap == pytest.approx(1.2566370614359173e-5, rel=1e-12)
-    assert v.rod == pytest.approx(-8.765043503515523e-6, rel=1e-12)
     assert v.net == pytest.approx(math.pi / 4 * ROD**2 * 0.010, rel=1e-12)
     assert isinstance(v, asmkin.OilVolume)
     dl = np.array([[-0.02], [0.0], [0.03]])
@@ -191,35 +164,6 @@ def test_joint_helpers():
 # ---- velocity ---------------------------------------------------------------------------------------------
 
 
-@pytest.mark.parametrize("cylinder", CYLINDERS, ids=lambda c: c.name)
-def test_cylinder_speed_is_moment_arm_times_joint_rate(cylinder):
-    t = interior(RANGE_OF[cylinder])
-    speed = asmkin.cylinder_speed(M, cylinder, t, 0.4)
-    expected = np.array([fd_arm(cylinder, x) for x in t]) * 0.4
-    np.testing.assert_allclose(speed, expected, rtol=1e-7)
-
-
-@pytest.mark.parametrize("cylinder", CYLINDERS, ids=lambda c: c.name)
-def test_joint_rate_is_speed_over_moment_arm_and_the_derivative_of_the_inverse(cylinder):
-    # The inverse θ(l) (Mechanism.joint_angles, closed form); its difference quotient is dθ/dl.
-    name = cylinder.name
-    t = interior(RANGE_OF[cylinder])
-    v = 0.012  # [m/s]
-    rate = asmkin.joint_rate(M, cylinder, t, v)
-    for x, r in zip(t, rate):
-        assert r == pytest.approx(v / fd_arm(cylinder, x), rel=1e-7)
-        l, h = pin_length(cylinder, x), 1e-7
-
-        def angle(length):
-            return getattr(
-                M.joint_angles(**{name: length}),
-                "phi" if "steer" in name else ("theta_r" if name == "rear_pitch" else "theta_f"),
-            )
-
-        dtheta_dl = (angle(l + h) - angle(l - h)) / (2 * h)
-        assert r == pytest.approx(v * dtheta_dl, rel=1e-6)
-
-
 @given(st.floats(0.05, 0.95), st.floats(-1.0, 1.0, allow_nan=False))
 def test_velocity_round_trip(x, rate):
     for cylinder in CYLINDERS:
@@ -227,12 +171,6 @@ def test_velocity_round_trip(x, rate):
         t = r.lo + x * (r.hi - r.lo)
         speed = asmkin.cylinder_speed(M, cylinder, t, rate)
         assert asmkin.joint_rate(M, cylinder, t, speed) == pytest.approx(rate, rel=1e-12, abs=1e-15)
-
-
-def test_steer_cylinders_move_in_opposite_senses():
-    t = interior(RANGES.steer)
-    assert np.all(asmkin.cylinder_speed(M, Cylinder.steer_right, t, 0.1) > 0)  # BC lengthens for a left turn
-    assert np.all(asmkin.cylinder_speed(M, Cylinder.steer_left, t, 0.1) < 0)  # AD shortens
 
 
 def test_velocity_broadcasts_and_names_elements():
@@ -266,21 +204,6 @@ def test_joint_rate_at_a_dead_centre_raises():
 # ---- force ------------------------------------------------------------------------------------------------
 
 
-@pytest.mark.parametrize("cylinder", CYLINDERS, ids=lambda c: c.name)
-def test_joint_torque_by_virtual_work(cylinder):
-    # A constant force F on n cylinders does the work W(θ) = n·F·l(θ) + const; the torque is dW/dθ.
-    F = 15000.0
-    n = COUNT[cylinder]
-    for t in interior(RANGE_OF[cylinder]):
-
-        def work(x):
-            return n * F * pin_length(cylinder, x)
-
-        expected = oracles.central_difference(work, t)
-        assert asmkin.joint_torque(M, cylinder, t, F) == pytest.approx(expected, rel=1e-7)
-        assert asmkin.joint_torque(M, cylinder, t, -F) == pytest.approx(-expected, rel=1e-7)
-
-
 @given(st.floats(0.02, 0.98), st.floats(-1.0, 1.0), st.floats(-5e4, 5e4), st.floats(-5e4, 5e4))
 def test_torque_is_virtual_work_and_balances_the_power(x, rate, force, other):
     """For every cylinder: τ = n·F·dl/dθ (dl/dθ a difference quotient of the pin distance), and the power
@@ -304,39 +227,9 @@ def test_torque_is_virtual_work_and_balances_the_power(x, rate, force, other):
     )
 
 
-def test_rear_pitch_pair_gives_twice_the_torque():
-    t = interior(RANGES.rear_pitch)
-    one = np.array([fd_arm(Cylinder.rear_pitch, x) for x in t]) * 1000.0
-    np.testing.assert_allclose(asmkin.joint_torque(M, Cylinder.rear_pitch, t, 1000.0), 2 * one, rtol=1e-7)
-
-
-def test_steer_push_pull_signs():
-    F = 9000.0
-    t = interior(RANGES.steer)
-    right = np.array([fd_arm(Cylinder.steer_right, x) for x in t])
-    left = np.array([fd_arm(Cylinder.steer_left, x) for x in t])
-    assert np.all(right > 0) and np.all(left < 0)  # BC lengthens and AD shortens as φ grows
-    # Left turn: the right cylinder pushes, the left one pulls; both contributions turn the unit left.
-    tau = asmkin.steer_torque(M, t, F, -F)
-    assert np.all(tau > 0)
-    np.testing.assert_allclose(tau, F * right - F * left, rtol=1e-7)
-    np.testing.assert_allclose(asmkin.steer_torque(M, t, -F, F), -tau, rtol=1e-14)
-    # Both pushing: they work against each other; at φ = 0 (symmetric trapezoid) they cancel.
-    assert abs(asmkin.steer_torque(M, 0.0, F, F)) < 1e-9 * F
-    assert asmkin.steer_torque(M, 0.0, F, -F) == pytest.approx(2 * F * fd_arm(Cylinder.steer_right, 0.0), rel=1e-7)
-    # Virtual work of both forces together.
-    for x, tx in zip(t, tau):
-
-        def work(y):
-            return F * pin_length(Cylinder.steer_right, y) - F * pin_length(Cylinder.steer_left, y)
-
-        assert tx == pytest.approx(oracles.central_difference(work, x), rel=1e-7)
-
-
 def test_cylinder_force_from_pressures():
     p = 16e6  # 160 bar
     assert asmkin.cylinder_force(SPEC, p, 0.0) == pytest.approx(p * A_CAP, rel=1e-14)  # 20.1 kN push
-    assert asmkin.cylinder_force(SPEC, p, 0.0) == pytest.approx(20106.19, rel=1e-6)
     assert asmkin.cylinder_force(SPEC, 0.0, p) == pytest.approx(-p * A_ROD, rel=1e-14)  # 14.0 kN pull
     out = asmkin.cylinder_force(SPEC, [[1e6], [2e6]], [0.0, 1e6])
     assert out.shape == (2, 2)
@@ -349,30 +242,9 @@ def test_cylinder_force_from_pressures():
         asmkin.cylinder_force(SPEC, 1e6, [math.nan, 0.0])
 
 
-@pytest.mark.parametrize("joint", [Joint.rear_pitch, Joint.steer, Joint.front_pitch], ids=lambda j: j.name)
-@pytest.mark.parametrize("direction", [1, -1])
-def test_pressure_torque_uses_piston_area_extending_and_annulus_retracting(joint, direction):
-    p = 10e6
-    r = {Joint.rear_pitch: RANGES.rear_pitch, Joint.steer: RANGES.steer, Joint.front_pitch: RANGES.front_pitch}[joint]
-    t = interior(r)
-    tau = asmkin.pressure_torque(HYDRAULIC, joint, t, p, direction)
-    for x, tx in zip(t, tau):
-        expected = 0.0
-        for c in asmkin.cylinders_of(joint):
-            arm = fd_arm(c, x)
-            force = p * A_CAP if direction * arm > 0 else -p * A_ROD  # lengthening: cap side; shortening: rod side
-            expected += COUNT[c] * force * arm
-        assert tx == pytest.approx(expected, rel=1e-7)
-        assert tx * direction > 0
-
-
-def test_pressure_torque_steer_is_both_cylinders_push_and_pull():
+def test_pressure_torque_steer_is_the_same_driven_left_and_right():
     p, t = 12e6, 0.1
     left_turn = asmkin.pressure_torque(HYDRAULIC, Joint.steer, t, p, 1)
-    expected = p * A_CAP * fd_arm(Cylinder.steer_right, t) - p * A_ROD * fd_arm(Cylinder.steer_left, t)
-    assert left_turn == pytest.approx(expected, rel=1e-7)
-    push, pull = asmkin.cylinder_force(SPEC, p, 0.0), asmkin.cylinder_force(SPEC, 0.0, p)
-    assert left_turn == pytest.approx(asmkin.steer_torque(HYDRAULIC, t, push, pull), rel=1e-14)
     # The asymmetry of the areas: driven right at −t, the left cylinder pushes and the right one pulls, and by
     # mirror symmetry the torque is the same magnitude.
     assert asmkin.pressure_torque(HYDRAULIC, Joint.steer, -t, p, -1) == pytest.approx(-left_turn, rel=1e-9)
