@@ -1,6 +1,7 @@
 """mechanism.hpp through Python, on a locally built valid Mechanism: the kinematic calls against the
-printed chain and scipy, cylinder lengths and joint ranges against pin geometry, limit checks, and the
-inverse joint_angles()."""
+printed chain, the joint ranges of perturbed designs against the pin geometry, limit checks, and the
+inverse joint_angles() by keyword. The cylinder lengths, linkages and ranges of fixed designs are tested
+in tests/cpp/test_mechanism.cpp and test_joint_range.cpp, the chain against scipy in test_chain.py."""
 
 import math
 import re
@@ -11,7 +12,7 @@ import oracles
 import pytest
 from hypothesis import assume, given
 from hypothesis import strategies as st
-from oracles import front_length, paper_frames, rear_length, scipy_forward, steer_lengths, walk_range
+from oracles import front_length, paper_frames, rear_length, steer_lengths
 
 M = oracles.local_mechanism()
 RANGES = M.joint_ranges()
@@ -52,12 +53,6 @@ def test_forward_and_frames_match_printed_chain(q, pose):
     np.testing.assert_allclose(M.forward(*q), paper_frames(CHAIN, q)[4], rtol=0, atol=1e-12)
 
 
-@given(joints_in_range(), pose_st)
-def test_forward_matches_scipy(q, pose):
-    pytest.importorskip("scipy")
-    np.testing.assert_allclose(M.forward(*q, rear_pose=pose), scipy_forward(CHAIN, q, pose), rtol=0, atol=1e-12)
-
-
 @given(joints_in_range(), point_st, pose_st)
 def test_points_match_printed_chain(q, p, pose):
     F = paper_frames(CHAIN, q, pose)
@@ -69,53 +64,7 @@ def test_points_match_printed_chain(q, p, pose):
     np.testing.assert_allclose(M.point_in_world(p, *q), (F0[4] @ ph)[:3], rtol=0, atol=1e-12)
 
 
-def test_front_center_by_hand():
-    l1, l2, l3, l4 = CHAIN
-    np.testing.assert_allclose(M.front_center(0, 0, 0, 0), [l1 + l2 + l3 + l4, 0, 0], atol=1e-15)
-    phi = 0.3  # steer only: O5 on a circle of radius l3 + l4 about the steer axis at x = l1 + l2
-    np.testing.assert_allclose(
-        M.front_center(0, phi, 0, 0), [l1 + l2 + (l3 + l4) * math.cos(phi), (l3 + l4) * math.sin(phi), 0], atol=1e-15
-    )
-    tf = -0.2  # front pitch only: O5 at l4 along x rotated about y by tf
-    np.testing.assert_allclose(
-        M.front_center(0, 0, 0, tf), [l1 + l2 + l3 + l4 * math.cos(tf), 0, -l4 * math.sin(tf)], atol=1e-15
-    )
-
-
-# ---- cylinder lengths --------------------------------------------------------------------------------
-
-
-@given(st.floats(0, 1), st.floats(0, 1), st.floats(0, 1))
-def test_cylinder_lengths_are_pin_distances(a, b, c):
-    tr, phi, tf = within(RANGES.rear_pitch, a), within(RANGES.steer, b), within(RANGES.front_pitch, c)
-    out = M.cylinder_lengths(tr, phi, tf)
-    assert isinstance(out, asmkin.CylinderLengths)
-    bc, ad = steer_lengths(oracles.LOCAL_STEER, phi)
-    assert out.steer_right == pytest.approx(bc, abs=1e-12)
-    assert out.steer_left == pytest.approx(ad, abs=1e-12)
-    assert out.rear_pitch == pytest.approx(rear_length(oracles.LOCAL_REAR, tr), abs=1e-12)
-    assert out.front_pitch == pytest.approx(front_length(oracles.LOCAL_FRONT, tf), abs=1e-12)
-
-
-def test_linkages_are_those_of_the_geometry():
-    assert M.linkage(asmkin.Cylinder.steer_right) == M.steer.right_linkage()
-    assert M.linkage(asmkin.Cylinder.steer_left) == M.steer.left_linkage()
-    assert M.linkage(asmkin.Cylinder.rear_pitch) == M.rear_pitch.linkage()
-    assert M.linkage(asmkin.Cylinder.front_pitch) == M.front_pitch.linkage()
-
-
 # ---- joint ranges --------------------------------------------------------------------------------
-
-
-@pytest.mark.parametrize("joint", ["steer", "rear_pitch", "front_pitch"])
-@pytest.mark.parametrize("side", [-1, 1])
-def test_joint_ranges_match_walking_the_pins(joint, side):
-    r = getattr(RANGES, joint)
-    end, limit = (r.hi, r.hi_limit) if side > 0 else (r.lo, r.lo_limit)
-    angle, cylinder, kind = walk_range(GEOM, joint, side)
-    assert limit.cylinder.name == cylinder
-    assert limit.kind.name == kind
-    assert end == pytest.approx(angle, abs=1e-10 if kind != "dead_centre" else 1e-6)
 
 
 @st.composite
@@ -262,17 +211,10 @@ def test_cylinder_lengths_check_limits(name, i, r):
     with pytest.raises(ValueError, match=rf"^{name}\b"):
         M.cylinder_lengths(tr, phi, tf)
     out = M.cylinder_lengths(tr, phi, tf, check_limits=False)
+    assert isinstance(out, asmkin.CylinderLengths)
     assert out.steer_right == pytest.approx(steer_lengths(oracles.LOCAL_STEER, phi)[0], abs=1e-12)
     assert out.rear_pitch == pytest.approx(rear_length(oracles.LOCAL_REAR, tr), abs=1e-12)
     assert out.front_pitch == pytest.approx(front_length(oracles.LOCAL_FRONT, tf), abs=1e-12)
-
-
-def test_range_ends_are_inside_the_limits():
-    for q in [
-        (RANGES.rear_pitch.lo, RANGES.steer.lo, M.roll_limits.lo, RANGES.front_pitch.lo),
-        (RANGES.rear_pitch.hi, RANGES.steer.hi, M.roll_limits.hi, RANGES.front_pitch.hi),
-    ]:
-        np.testing.assert_allclose(M.forward(*q), paper_frames(CHAIN, q)[4], atol=1e-12)
 
 
 def test_check_limits_names_the_array_element():
@@ -299,13 +241,6 @@ def test_joint_angles_inverts_the_pin_lengths(a, b, c):
     assert out.theta_f == pytest.approx(tf, abs=1e-8)
     assert M.joint_angles(steer_left=ad).phi == pytest.approx(phi, abs=1e-8)
     assert M.joint_angles(steer_right=bc, steer_left=ad).phi == pytest.approx(phi, abs=1e-8)
-
-
-@given(interior, interior, interior)
-def test_inverse_after_forward_is_identity(a, b, c):
-    tr, phi, tf = within(RANGES.rear_pitch, a), within(RANGES.steer, b), within(RANGES.front_pitch, c)
-    out = M.joint_angles(*M.cylinder_lengths(tr, phi, tf))
-    assert (out.theta_r, out.phi, out.theta_f) == pytest.approx((tr, phi, tf), abs=1e-8)
 
 
 @pytest.mark.parametrize("end", ["lo", "hi"])
