@@ -1,6 +1,8 @@
 """inverse_kinematics.hpp through Python: orientation and position IK checked against the printed chain
-(oracles.paper_frames), scipy rotations and scipy optimisers as independent formulations; the redundancy
-policies against hand results and brute-force searches over the pin geometry; batches, errors."""
+(oracles.paper_frames), scipy rotations and scipy optimisers as independent formulations; the policies by
+name and by enum, fixed_rear by keyword; result types, batches, errors. Reaching in-range targets, the
+pure-pitch splits against a brute-force search over the pin geometry and the position hand cases are
+tested in tests/cpp/test_inverse_kinematics.cpp."""
 
 import math
 import pickle
@@ -11,12 +13,11 @@ import oracles
 import pytest
 from hypothesis import given
 from hypothesis import strategies as st
-from oracles import L_MAX, L_MIN, front_length, paper_frames, rear_length
+from oracles import paper_frames
 
 M = oracles.local_mechanism()
 RANGES = M.joint_ranges()
 CHAIN = oracles.LOCAL_CHAIN
-_, REAR, FRONT = oracles.LOCAL_STEER, oracles.LOCAL_REAR, oracles.LOCAL_FRONT
 BOX = [
     (RANGES.rear_pitch.lo, RANGES.rear_pitch.hi),
     (RANGES.steer.lo, RANGES.steer.hi),
@@ -30,12 +31,6 @@ u = st.floats(0.0, 1.0)
 @st.composite
 def joints_in_range(draw):
     return tuple(lo + draw(u) * (hi - lo) for lo, hi in BOX)
-
-
-@st.composite
-def joints_with_ends(draw):
-    """Joints in range, each at its lower end, its upper end, 0 or inside."""
-    return tuple(draw(st.sampled_from([lo, hi, 0.0, lo + draw(u) * (hi - lo)])) for lo, hi in BOX)
 
 
 def R15(q):
@@ -54,12 +49,6 @@ def angle_between(A, B):
     from scipy.spatial.transform import Rotation
 
     return Rotation.from_matrix(A.T @ B).magnitude()
-
-
-def pitch_margin(tr, tf):
-    """Smaller stroke margin of the two pitch cylinders, from the pin coordinates."""
-    lr, lf = rear_length(REAR, tr), front_length(FRONT, tf)
-    return min(lr - L_MIN, L_MAX - lr, lf - L_MIN, L_MAX - lf)
 
 
 def joints_of(sol):
@@ -83,25 +72,6 @@ def test_orientation_from_ypr_matches_scipy_and_broadcasts():
 
 
 # ---- orientation IK: reaching, verified by the printed chain ---------------------------------------
-
-
-@given(st.one_of(joints_in_range(), joints_with_ends()), st.sampled_from(["max_margin", "equal_split"]))
-def test_orientation_ik_reaches_any_in_range_orientation(q, policy):
-    R = R15(q)
-    sol = M.orientation_ik(R, policy=policy)
-    assert bool(sol.reachable)
-    qs = joints_of(sol)
-    assert in_box(qs)
-    np.testing.assert_allclose(R15(qs), R, atol=1e-10)
-    assert float(sol.residual) <= 1e-9
-    # Lengths from the pin geometry; margins from the lengths.
-    assert float(sol.lengths.rear_pitch) == pytest.approx(rear_length(REAR, qs[0]), abs=1e-12)
-    assert float(sol.lengths.front_pitch) == pytest.approx(front_length(FRONT, qs[3]), abs=1e-12)
-    bc, ad = oracles.steer_lengths(oracles.LOCAL_STEER, qs[1])
-    assert float(sol.lengths.steer_right) == pytest.approx(bc, abs=1e-12)
-    assert float(sol.lengths.steer_left) == pytest.approx(ad, abs=1e-12)
-    for length, margin in zip(sol.lengths, sol.stroke_margin):
-        assert float(margin) == pytest.approx(min(length - L_MIN, L_MAX - length), abs=1e-15)
 
 
 def test_orientation_ik_result_types_and_forward_round_trip(reference):
@@ -138,35 +108,6 @@ def test_orientation_ik_batches_broadcast():
 
 
 # ---- orientation IK: the policies ------------------------------------------------------------------
-
-
-@pytest.mark.parametrize("alpha", [-0.45, -0.2, 0.0, 0.15, 0.4, 0.55])
-def test_pure_pitch_is_split_as_each_policy_says(alpha):
-    R = oracles.Rot("y", alpha)[:3, :3]
-    t_lo = max(BOX[0][0], alpha - BOX[3][1])
-    t_hi = min(BOX[0][1], alpha - BOX[3][0])
-    assert t_lo < t_hi
-    # max_margin against a brute-force search over the pin geometry.
-    grid = np.linspace(t_lo, t_hi, 20001)
-    values = np.array([pitch_margin(t, alpha - t) for t in grid])
-    best = values.max()
-    sol = M.orientation_ik(R)
-    tr, phi, psi, tf = joints_of(sol)
-    assert abs(phi) < 1e-12 and abs(psi) < 1e-12
-    assert tr + tf == pytest.approx(alpha, abs=1e-12)
-    assert pitch_margin(tr, tf) >= best - 1e-12
-    assert pitch_margin(tr, tf) <= best + (t_hi - t_lo) / 20000 * 0.2  # grid spacing x slope bound
-    # equal_split: alpha / 2 each, or as near as the ranges allow.
-    half = min(max(alpha / 2, t_lo), t_hi)
-    e = joints_of(M.orientation_ik(R, policy="equal_split"))
-    assert e[0] == pytest.approx(half, abs=1e-9) and e[3] == pytest.approx(alpha - half, abs=1e-9)
-    # rear_only / front_only (strings or the enum).
-    if BOX[0][0] <= alpha <= BOX[0][1]:
-        ro = joints_of(M.orientation_ik(R, policy=asmkin.PitchPolicy.rear_only))
-        assert ro[0] == pytest.approx(alpha, abs=1e-12) and ro[3] == 0.0
-    if BOX[3][0] <= alpha <= BOX[3][1]:
-        fo = joints_of(M.orientation_ik(R, policy="front_only"))
-        assert fo[3] == pytest.approx(alpha, abs=1e-12) and fo[0] == 0.0
 
 
 @given(joints_in_range())
@@ -312,31 +253,14 @@ def test_pitch_policy_enum():
         "equal_split",
         "fixed_rear",
     ]
+    # The enum and its name are the same policy.
+    for p in asmkin.PitchPolicy.__members__.values():
+        theta_r = {"theta_r": 0.1} if p == asmkin.PitchPolicy.fixed_rear else {}
+        by_name = M.orientation_ik(pitch=0.2, policy=p.name, **theta_r)
+        assert joints_of(M.orientation_ik(pitch=0.2, policy=p, **theta_r)) == joints_of(by_name)
 
 
 # ---- position IK -------------------------------------------------------------------------------------
-
-
-@given(st.one_of(joints_in_range(), joints_with_ends()))
-def test_position_ik_reaches_any_in_range_position(q):
-    target = O5(q)
-    sol = M.position_ik(target)
-    assert bool(sol.reachable)
-    qs = joints_of(sol)
-    assert in_box(qs)
-    assert np.linalg.norm(O5(qs) - target) <= 1e-9
-    assert float(sol.residual) == pytest.approx(np.linalg.norm(O5(qs) - target), abs=1e-12)
-
-
-@given(joints_in_range())
-def test_position_ik_is_no_farther_from_neutral_than_the_generating_joints(q):
-    # q reaches its own O5, so the minimum-norm solution is no farther from neutral. The search resolves
-    # isolated solutions only to its grid (docs/inverse-kinematics.md): generic q here, joints off their
-    # range ends and theta_f off 0.
-    if any(min(x - lo, hi - x) < 0.01 * (hi - lo) for x, (lo, hi) in zip(q, BOX)) or abs(q[3]) < 0.01:
-        return
-    qs = joints_of(M.position_ik(O5(q)))
-    assert np.dot(qs, qs) <= np.dot(q, q) + 1e-9
 
 
 def _scipy_min_norm(target, n_theta=41):
@@ -361,15 +285,6 @@ def test_position_ik_is_nearest_the_neutral_position(q):
     sol = M.position_ik(target)
     qs = joints_of(sol)
     assert np.dot(qs, qs) <= _scipy_min_norm(target) + 1e-9
-
-
-def test_position_ik_hand_cases():
-    l1, l2, l3, l4 = CHAIN
-    sol = M.position_ik([l1 + l2 + l3 + l4, 0.0, 0.0])
-    np.testing.assert_allclose(joints_of(sol), 0.0, atol=1e-6)
-    # Targets in the plane y = 0 need neither steer nor roll.
-    sol = M.position_ik(O5((0.1, 0.0, 0.0, 0.2)))
-    assert abs(float(sol.joints.phi)) < 1e-9 and abs(float(sol.joints.psi)) < 1e-9
 
 
 def test_position_ik_batches():
@@ -419,17 +334,6 @@ def test_unreachable_position_gives_the_least_squares_point(target):
     d = np.linalg.norm(O5(q) - target)
     assert float(near.residual) == pytest.approx(d, abs=1e-12)
     assert d <= _scipy_nearest_position(target) + 1e-7
-
-
-def test_position_ik_validation():
-    with pytest.raises(ValueError, match=r"target\[2\] = nan"):
-        M.position_ik([1.0, 0.0, np.nan])
-    with pytest.raises(ValueError, match=r"target: expected shape \(\.\.\., 3\)"):
-        M.position_ik([1.0, 0.0])
-    with pytest.raises(ValueError, match=r"PositionIKOptions.tolerance = 1: must lie in"):
-        M.position_ik([1.0, 0.0, 0.0], tolerance=1.0)
-    with pytest.raises(ValueError, match="unreachable = 'x'"):
-        M.position_ik([1.0, 0.0, 0.0], unreachable="x")
 
 
 def test_module_doctest():
