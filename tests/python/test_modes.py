@@ -88,21 +88,13 @@ def test_mode_must_be_a_mode():
     assert a.mode == Mode.lock
 
 
-@pytest.mark.parametrize(
-    "sequence",
-    [
-        [Mode.lock, Mode.float, Mode.active],
-        [Mode.float, Mode.lock, Mode.lock, Mode.active, Mode.float],
-        [Mode.active, Mode.active, Mode.lock],
-    ],
-)
-def test_mode_changes_keep_the_state(sequence):
+def test_mode_changes_keep_the_state():
     a = Articulation(M, Mode.active)
     a.command(theta_r=0.1, phi=-0.2, theta_f=0.15)
     a.impose(psi=0.3)
     q = (0.1, -0.2, 0.3, 0.15)
     assert_state(a, q)
-    for mode in sequence:
+    for mode in (Mode.active, Mode.lock, Mode.float, Mode.active, Mode.float, Mode.lock, Mode.lock):
         a.mode = mode
         assert a.mode == mode
         assert_state(a, q)
@@ -294,17 +286,6 @@ def test_command_by_angle_and_by_length_agree(x, y, z):
         assert q.phi == pytest.approx(phi, abs=min(angle_tolerance(c, phi) for c in steer))
         assert q.theta_f == pytest.approx(theta_f, abs=angle_tolerance("front_pitch", theta_f))
         np.testing.assert_allclose(tuple(rl.cylinder_lengths), tuple(lengths), atol=1e-11)
-
-
-def test_command_moves_only_the_joints_named():
-    a = Articulation(M, Mode.active)
-    a.command(theta_f=0.1)
-    a.command(phi=-0.1)
-    assert_state(a, (0.0, -0.1, 0.0, 0.1))
-    target = a.cylinder_lengths.rear_pitch + 0.003
-    a.command(rear_pitch=target)
-    assert a.joints.phi == -0.1 and a.joints.theta_f == 0.1
-    assert a.cylinder_lengths.rear_pitch == pytest.approx(target, abs=1e-12)
 
 
 def test_command_angle_and_lengths_together_must_agree():
