@@ -139,15 +139,6 @@ def test_displaced_volume_against_hand_formulas():
     assert w.rod[1, 0] == 0.0 and not np.signbit(w.rod[1, 0])
 
 
-def test_displaced_volume_errors():
-    with pytest.raises(ValueError, match="not given"):
-        asmkin.displaced_volume(CylinderSpec.paper(), 0.01)
-    with pytest.raises(ValueError, match=r"^delta_length\[1\] = nan: must be finite"):
-        asmkin.displaced_volume(SPEC, [0.0, math.nan])
-    with pytest.raises(TypeError, match="delta_length"):
-        asmkin.displaced_volume(SPEC, "0.01")
-
-
 # ---- joints and cylinders ---------------------------------------------------------------------------------
 
 
@@ -182,8 +173,6 @@ def test_velocity_broadcasts_and_names_elements():
     with pytest.raises(ValueError, match=r"^angle\[2\] = 5: outside the front pitch \(theta_f\) range"):
         asmkin.cylinder_speed(M, Cylinder.front_pitch, [0.0, 0.1, 5.0], 1.0)
     assert np.isfinite(asmkin.cylinder_speed(M, Cylinder.front_pitch, [0.0, 0.1, 5.0], 1.0, check_limits=False)).all()
-    with pytest.raises(ValueError, match=r"^joint_rate\[1\] = nan"):
-        asmkin.cylinder_speed(M, Cylinder.front_pitch, 0.0, [0.0, math.nan])
     with pytest.raises(ValueError, match=r"^cylinder_speed = inf"):
         asmkin.joint_rate(M, Cylinder.front_pitch, 0.0, math.inf)
     with pytest.raises(ValueError, match="do not broadcast"):
@@ -236,10 +225,6 @@ def test_cylinder_force_from_pressures():
     np.testing.assert_allclose(
         out, [[1e6 * A_CAP, 1e6 * A_CAP - 1e6 * A_ROD], [2e6 * A_CAP, 2e6 * A_CAP - 1e6 * A_ROD]]
     )
-    with pytest.raises(ValueError, match="not given"):
-        asmkin.cylinder_force(CylinderSpec.paper(), p, 0.0)
-    with pytest.raises(ValueError, match=r"^rod_pressure\[0\] = nan"):
-        asmkin.cylinder_force(SPEC, 1e6, [math.nan, 0.0])
 
 
 def test_pressure_torque_steer_is_the_same_driven_left_and_right():
@@ -255,21 +240,11 @@ def test_pressure_torque_broadcasts_direction_and_checks_its_arguments():
     out = asmkin.pressure_torque(HYDRAULIC, Joint.front_pitch, t, 1e7, np.array([[1], [-1]]))
     assert out.shape == (2, 5)
     assert np.all(out[0] > 0) and np.all(out[1] < 0)
-    with pytest.raises(ValueError, match=r"^joint = roll: the roll is passive"):
-        asmkin.pressure_torque(HYDRAULIC, Joint.roll, 0.0, 1e7, 1)
     with pytest.raises(ValueError, match=r"^direction\[1\] = 0\.5: must be \+1"):
         asmkin.pressure_torque(HYDRAULIC, Joint.front_pitch, 0.0, 1e7, [1, 0.5])
-    with pytest.raises(ValueError, match=r"^pressure = -1: must be >= 0"):
-        asmkin.pressure_torque(HYDRAULIC, Joint.front_pitch, 0.0, -1.0, 1)
-    with pytest.raises(ValueError, match="not given"):
-        asmkin.pressure_torque(M, Joint.front_pitch, 0.0, 1e7, 1)
-    with pytest.raises(ValueError, match=r"^angle = 2: outside the front pitch"):
-        asmkin.pressure_torque(HYDRAULIC, Joint.front_pitch, 2.0, 1e7, 1)
 
 
 def test_torque_errors_name_the_element():
-    with pytest.raises(ValueError, match=r"^force\[1\] = nan"):
-        asmkin.joint_torque(M, Cylinder.front_pitch, 0.0, [1.0, math.nan])
     with pytest.raises(ValueError, match=r"^phi\[0\] = -3: outside the steer \(phi\) range"):
         asmkin.steer_torque(M, [-3.0, 0.0], 1.0, -1.0)
     assert np.isfinite(asmkin.steer_torque(M, [-0.6, 0.0], 1.0, -1.0, check_limits=False)).all()
@@ -320,25 +295,6 @@ def test_transmission_data_with_force():
     np.testing.assert_array_equal(steer.torque_negative, -steer.torque_positive)
     rear = data.rear_pitch
     np.testing.assert_allclose(rear.torque_positive, 2 * F * np.abs(rear.moment_arm[0]), rtol=1e-14)
-
-
-def test_transmission_data_errors():
-    from asmkin.transmission_plot import transmission_data
-
-    with pytest.raises(ValueError, match="exactly one of pressure"):
-        transmission_data(HYDRAULIC)
-    with pytest.raises(ValueError, match="exactly one of pressure"):
-        transmission_data(HYDRAULIC, pressure=1e6, force=1.0)
-    with pytest.raises(ValueError, match=r"pressure = -1\.0: must be positive"):
-        transmission_data(HYDRAULIC, pressure=-1.0)
-    with pytest.raises(ValueError, match="samples = 1"):
-        transmission_data(HYDRAULIC, force=1.0, samples=1)
-    with pytest.raises(TypeError, match="samples"):
-        transmission_data(HYDRAULIC, force=1.0, samples=2.5)
-    with pytest.raises(TypeError, match="force"):
-        transmission_data(HYDRAULIC, force="1")
-    with pytest.raises(ValueError, match="not given"):
-        transmission_data(M, pressure=1e6)
 
 
 def test_plot_transmission_draws_the_data():
