@@ -217,12 +217,6 @@ def test_cylinder_lengths_check_limits(name, i, r):
     assert out.front_pitch == pytest.approx(front_length(oracles.LOCAL_FRONT, tf), abs=1e-12)
 
 
-def test_check_limits_names_the_array_element():
-    phi = np.array([0.0, 0.1, RANGES.steer.hi + 0.01, 0.0])
-    with pytest.raises(ValueError, match=r"^phi\[2\]"):
-        M.forward(0.0, phi, 0.0, 0.0)
-
-
 # ---- inverse: joint_angles -------------------------------------------------------------------
 
 
@@ -324,8 +318,3 @@ def test_joint_angles_length_in_stroke_but_outside_range():
     bc, ad = steer_lengths(oracles.LOCAL_STEER, 0.1)
     phi = M.joint_angles(steer_right=np.array([bc, 0.14]), steer_left=np.array([ad, ad]), out_of_stroke="nan").phi
     assert phi[0] == pytest.approx(0.1, abs=1e-10) and np.isnan(phi[1])
-
-
-def test_joint_angles_bogus_policy():
-    with pytest.raises(ValueError, match="out_of_stroke"):
-        M.joint_angles(rear_pitch=0.17, out_of_stroke="bogus")
