@@ -202,47 +202,15 @@ def test_batch_unreachable_names_the_element_and_nearest_masks():
 
 
 def test_orientation_ik_validation():
+    # The orientation_ik rows of docs/errors.md (P-61 to P-71) are run by test_errors_table.py; these give
+    # the distance from a rotation and name the element of a batch.
     with pytest.raises(ValueError, match=r"R: not a rotation matrix: max \|R\^T R - I\| = 0\.21"):
         M.orientation_ik(1.1 * np.eye(3))
-    with pytest.raises(ValueError, match=r"R: det = -1: a reflection"):
-        M.orientation_ik(np.diag([1.0, 1.0, -1.0]))
-    bad = np.eye(3)
-    bad[2, 1] = np.inf
-    with pytest.raises(ValueError, match=r"R\[2, 1\] = inf: must be finite"):
-        M.orientation_ik(bad)
     batch = np.stack([np.eye(3), 2 * np.eye(3)])
     with pytest.raises(ValueError, match=r"R\[1\]: not a rotation matrix"):
         M.orientation_ik(batch)
-    with pytest.raises(ValueError, match=r"R: expected shape \(\.\.\., 3, 3\), got \(3, 4\)"):
-        M.orientation_ik(np.zeros((3, 4)))
-    with pytest.raises(TypeError, match="R: expected real numbers"):
-        M.orientation_ik(np.eye(3, dtype=bool))
-    with pytest.raises(ValueError, match="give R or yaw/pitch/roll, not both"):
-        M.orientation_ik(np.eye(3), yaw=0.1)
-    with pytest.raises(TypeError, match="give R"):
-        M.orientation_ik()
-    with pytest.raises(ValueError, match="policy = 'sideways'"):
-        M.orientation_ik(np.eye(3), policy="sideways")
-    with pytest.raises(TypeError, match="policy: expected a PitchPolicy"):
-        M.orientation_ik(np.eye(3), policy=3)
-    with pytest.raises(ValueError, match="theta_r is given only with policy 'fixed_rear'"):
-        M.orientation_ik(np.eye(3), policy="rear_only", theta_r=0.1)
-    with pytest.raises(ValueError, match="'fixed_rear' needs theta_r"):
-        M.orientation_ik(np.eye(3), policy="fixed_rear")
-    with pytest.raises(ValueError, match=r"theta_r = 1: outside the rear pitch range"):
-        M.orientation_ik(np.eye(3), theta_r=1.0)
     with pytest.raises(ValueError, match=r"theta_r\[1\] = nan"):
         M.orientation_ik(np.stack([np.eye(3)] * 2), theta_r=[0.0, np.nan])
-    with pytest.raises(ValueError, match="unreachable = 'skip'"):
-        M.orientation_ik(np.eye(3), unreachable="skip")
-    with pytest.raises(ValueError, match=r"OrientationIKOptions.tolerance = 0: must lie in \(0, 0.1\]"):
-        M.orientation_ik(np.eye(3), tolerance=0.0)
-    with pytest.raises(ValueError, match=r"roll = nan"):
-        M.orientation_ik(roll=np.nan)
-    # Off by 1e-8 is a rotation (projected onto SO(3)).
-    near = np.eye(3)
-    near[0, 1] = 1e-8
-    assert bool(M.orientation_ik(near).reachable)
 
 
 def test_pitch_policy_enum():
