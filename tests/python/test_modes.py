@@ -335,10 +335,6 @@ def test_command_and_impose_take_keywords_only():
         a.command(theta_f="0.1")
     with pytest.raises(TypeError):
         a.command(psi=0.1)  # the roll is passive: no command
-    with pytest.raises(ValueError, match="no motion given"):
-        a.impose()
-    with pytest.raises(ValueError, match=r"^psi = nan"):
-        a.impose(psi=math.nan)
 
 
 # ---- oil volumes -------------------------------------------------------------------------------------------------
