@@ -36,9 +36,11 @@ from ._core import (
     PIN_DIMENSION_NAMES,
     ChainLengths,
     Cylinder,
+    CylinderLinkage,
     CylinderSpec,
     Distribution,
     FrontPitchGeometry,
+    Joint,
     JointRange,
     JointRanges,
     LimitKind,
@@ -54,6 +56,7 @@ from ._core import (
     _linkage_moment_arms,
     _monte_carlo_ranges,
     _range_sensitivity,
+    cylinders_of,
     joint_range,
     perturbed_pin_dimensions,
     pin_dimensions,
@@ -63,9 +66,6 @@ from .paper import PAPER_MIN_STEER, PAPER_RANGES
 
 if TYPE_CHECKING:  # matplotlib is optional: imported only to draw
     from matplotlib.figure import Figure
-
-#: (grid indices of the moving pins, one array per dimension; the pins at θ = 0, (n, 2) [m]).
-_Movers = tuple[tuple[np.ndarray, ...], np.ndarray]
 
 __all__ = [
     "ARM_SLACK",
@@ -110,6 +110,12 @@ __all__ = [
 JOINTS = ("steer", "rear_pitch", "front_pitch")
 #: The ends of a range.
 ENDS = ("lo", "hi")
+
+
+def _own(joint: str) -> list[int]:
+    """The indices in PIN_DIMENSION_NAMES of one joint's dimensions, in the order of its geometry's fields."""
+    return [k for k, name in enumerate(PIN_DIMENSION_NAMES) if name.startswith(joint + ".")]
+
 
 # ------------------------------------------------------------------------------------------------------
 # Defaults of the synthesis: those that produced Mechanism.reference() (docs/reference-design.md). The
@@ -246,6 +252,11 @@ class _Lattice:
             )
         self.values = np.arange(self.first, self.last + 1, dtype=np.int64)
 
+    @property
+    def span(self) -> tuple[int, int]:
+        """(first, last): the whole range of grid indices of one dimension."""
+        return self.first, self.last
+
     def metres(self, i: Any) -> np.ndarray:
         i = np.asarray(i, dtype=np.int64)
         return i / self.denominator if self.denominator else i * self.grid
@@ -352,15 +363,10 @@ def _settings(cylinder: Any, settings: Any) -> _Settings:
 
 # ------------------------------------------------------------------------------------------------------
 # The cylinder equations come from the C++ linkages, N candidate designs per call (_core's private kernels):
-# a linkage is its (n, 3) coefficients (k0, kc, ks) of l² = k0 + kc cos θ + ks sin θ [m²], NaN where the
-# candidate has none (the neutral position a dead centre); lengths, angles and moment arms are NaN where the
-# linkage refuses the value (a length it does not reach).
-
-
-def _coefficients(cylinder: Cylinder, dims: Sequence[np.ndarray]) -> np.ndarray:
-    """(n, 3) coefficients of `cylinder` of the candidates whose dimensions [m] are the columns `dims`, in the
-    order of the geometry's fields: eqs. (11), (12) corrected (errata E1), (22) and (25)."""
-    return _linkage_coefficients(cylinder, np.stack(dims, axis=-1))
+# a linkage is its (n, 3) coefficients (k0, kc, ks) of l² = k0 + kc cos θ + ks sin θ [m²] (eqs. (11), (12)
+# corrected (errata E1), (22) and (25), from the (n, fields) dimensions in the order of the geometry's
+# fields), NaN where the candidate has none (the neutral position a dead centre); lengths, angles and moment
+# arms are NaN where the linkage refuses the value (a length it does not reach).
 
 
 def _angles(k: np.ndarray, lengths: Sequence[float]) -> np.ndarray:
@@ -452,6 +458,10 @@ def _grid_box(
     return _Box(np.nan_to_num(first).astype(np.int64), count)
 
 
+#: The boxes of a search's fixed pins, each with assemble(row, i, j) -> (n, fields) int64 designs.
+_Boxes = list[tuple[_Box, Callable[..., np.ndarray]]]
+
+
 def _box_points(box: _Box, rows: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     """(row, i, j) of every grid point of the boxes of `rows`."""
     total = box.total[rows]
@@ -461,32 +471,42 @@ def _box_points(box: _Box, rows: np.ndarray) -> tuple[np.ndarray, np.ndarray, np
 
 
 class _Linkage(abc.ABC):
-    """One linkage's search: its moving pins, the boxes of its fixed pins, and the exact evaluation."""
+    """One linkage's search: the boxes of its fixed pins about its moving pins, and the exact evaluation."""
 
     joint: str
-    function: str
-    names: tuple[str, ...]
+    geometry: type  #: the geometry type whose fields are the design's dimensions, in order
+    sense: int  #: the moving pin Q at θ = 0 turns to rot(Q, sense·θ)
     target: tuple[float, float]  #: the target range ends (lo, hi) [rad]
 
     def __init__(self, s: _Settings):
         self.s = s
         self.tolerance = s.settings.tolerance  # widened by best effort (_run)
 
-    @abc.abstractmethod
-    def moving(self) -> _Movers:
-        """The grid indices of the moving pins and the pins at θ = 0 [m]."""
+    @property
+    def function(self) -> str:
+        """The public function of this search, which its messages name."""
+        return f"synthesize_{self.joint}"
 
     @abc.abstractmethod
-    def boxes(self, movers: _Movers) -> list[tuple[_Box, Callable[..., np.ndarray]]]:
-        """The boxes of the fixed pins, each with assemble(row, i, j) -> (n, len(names)) int64 designs."""
+    def boxes(self) -> _Boxes:
+        """The boxes of the fixed pins about every grid position of the moving pin."""
 
     @abc.abstractmethod
     def evaluate(self, dims: np.ndarray) -> _Evaluation:
-        """The constraint quantities of the designs `dims` ((n, len(names)) grid indices)."""
+        """The constraint quantities of the designs `dims` ((n, fields) grid indices)."""
 
-    def width(self, q: np.ndarray) -> np.ndarray:
-        """Half-width of the annuli: t·|Q|."""
-        return self.tolerance * np.hypot(q[:, 0], q[:, 1])
+    def _boxes(self, q: np.ndarray, strokes: list, step: np.ndarray, bounds: tuple, assemble: Callable) -> _Boxes:
+        """The grid boxes (step and index bounds as in _grid_box) of the fixed pins of the moving pins `q` at
+        θ = 0 ((n, 2) [m]), for each (length at the low end, length at the high end) of `strokes`, each with
+        `assemble`; the annuli are t·|Q| wide (_fixed_pin_boxes)."""
+        lo_t, hi_t = self.target
+        width = self.tolerance * np.hypot(q[:, 0], q[:, 1])
+        q_lo, q_hi = _rot(q, self.sense * lo_t), _rot(q, self.sense * hi_t)
+        return [
+            (_grid_box(lo, hi, step, bounds), assemble)
+            for l_lo, l_hi in strokes
+            for lo, hi in _fixed_pin_boxes(q_lo, q_hi, l_lo, l_hi, width)
+        ]
 
 
 def _pairs(lattice: _Lattice) -> tuple[np.ndarray, np.ndarray]:
@@ -495,39 +515,33 @@ def _pairs(lattice: _Lattice) -> tuple[np.ndarray, np.ndarray]:
 
 
 class _Steer(_Linkage):
-    joint, function, names = "steer", "synthesize_steer", ("ab", "cd", "ge", "gf")
+    joint, geometry, sense = "steer", SteerGeometry, 1
 
     def __init__(self, s: _Settings, phi_max: float, phi_min: float | None):
         super().__init__(s)
         self.phi_max, self.phi_min = phi_max, phi_min
         self.target = (-phi_max, phi_max)
 
-    def moving(self) -> _Movers:
-        ge, cd = _pairs(self.s.lattice)
-        return (ge, cd), np.stack([self.s.lattice.metres(ge), -self.s.lattice.metres(cd) / 2], axis=-1)
-
-    def boxes(self, movers: _Movers) -> list[tuple[_Box, Callable[..., np.ndarray]]]:
+    def boxes(self) -> _Boxes:
         """C = (ge, -cd/2) turns by φ; BC at l_min at -phi_max and l_max at +phi_max, which (as
         l_AD(φ) = l_BC(-φ)) puts both cylinders at their stroke limits at +phi_max. B = (-gf, -ab/2)."""
-        (ge, cd), c = movers
         L = self.s.lattice
-        step = np.array([-L.grid, -L.grid / 2])
-        bounds = ((L.first, L.last), (L.first, L.last))
-        out = []
-        for lo, hi in _fixed_pin_boxes(
-            _rot(c, -self.phi_max), _rot(c, self.phi_max), self.s.l_min, self.s.l_max, self.width(c)
-        ):
-            out.append(
-                (_grid_box(lo, hi, step, bounds), lambda row, gf, ab: np.stack([ab, cd[row], ge[row], gf], axis=-1))
-            )
-        return out
+        ge, cd = _pairs(L)
+        c = np.stack([L.metres(ge), -L.metres(cd) / 2], axis=-1)
+        return self._boxes(
+            c,
+            [(self.s.l_min, self.s.l_max)],
+            np.array([-L.grid, -L.grid / 2]),
+            (L.span, L.span),
+            lambda row, gf, ab: np.stack([ab, cd[row], ge[row], gf], axis=-1),
+        )
 
     def evaluate(self, dims: np.ndarray) -> _Evaluation:
         s = self.s
-        ab, cd, ge, gf = (s.lattice.metres(dims[:, j]) for j in range(4))
-        k = _coefficients(Cylinder.steer_right, (ab, cd, ge, gf))
+        metres = s.lattice.metres(dims)
+        k = _linkage_coefficients(Cylinder.steer_right, metres)
         bc_full = _angles(k, (s.l_max,))[:, 0]
-        ad_retracted = _angles(_coefficients(Cylinder.steer_left, (ab, cd, ge, gf)), (s.l_min,))[:, 0]
+        ad_retracted = _angles(_linkage_coefficients(Cylinder.steer_left, metres), (s.l_min,))[:, 0]
         phi_max = np.fmin(bc_full, ad_retracted)
         branch = _linkage_branches(k)  # BC's; AD's is its mirror
         neutral = _neutral(k)
@@ -538,97 +552,93 @@ class _Steer(_Linkage):
         stages = {"target": stroke, "tolerance": err}
         if self.phi_min is not None:
             stages["phi_min"] = phi_max
+        ab, cd, ge, gf = metres.T
         reach = np.maximum(np.hypot(gf, ab / 2), np.hypot(ge, cd / 2))
         # AD's arms over the range are BC's mirrored
         return _Evaluation(stages, err, _arm_of(k, -phi_max, phi_max), neutral, reach)
 
 
-class _RearPitch(_Linkage):
-    joint, function, names = "rear_pitch", "synthesize_rear_pitch", ("ab", "af", "bc", "cd", "de")
+class _Pitch(_Linkage):
+    """A pitch linkage: one cylinder, each range end where it reaches a stroke limit on the neutral branch."""
 
-    def __init__(self, s: _Settings, target: tuple[float, float], max_slope: float, bracket_min: int):
-        super().__init__(s)
-        self.target, self.max_slope, self.bracket_min = target, max_slope, bracket_min
-
-    def moving(self) -> _Movers:
-        ab, af = _pairs(self.s.lattice)
-        return (ab, af), np.stack([-self.s.lattice.metres(ab), self.s.lattice.metres(af)], axis=-1)
-
-    def boxes(self, movers: _Movers) -> list[tuple[_Box, Callable[..., np.ndarray]]]:
-        """F = (-ab, af) turns by -θr; either end may be at either stroke limit. E = (u, cd), u = bc - de,
-        split so that the shorter of bc and de is bracket_min."""
-        (ab, af), f = movers
-        L = self.s.lattice
-        b = self.bracket_min
-        step = np.array([L.grid, L.grid])
-        bounds = ((b - L.last, L.last - b), (L.first, L.last))
-        lo_t, hi_t = self.target
-
-        def assemble(row: np.ndarray, u: np.ndarray, cd: np.ndarray) -> np.ndarray:
-            bc = np.maximum(u, 0) + b
-            return np.stack([ab[row], af[row], bc, cd, bc - u], axis=-1)
-
-        out = []
-        for l_lo, l_hi in ((self.s.l_min, self.s.l_max), (self.s.l_max, self.s.l_min)):
-            for lo, hi in _fixed_pin_boxes(_rot(f, -lo_t), _rot(f, -hi_t), l_lo, l_hi, self.width(f)):
-                out.append((_grid_box(lo, hi, step, bounds), assemble))
-        return out
-
-    def evaluate(self, dims: np.ndarray) -> _Evaluation:
-        s = self.s
-        ab, af, bc, cd, de = (s.lattice.metres(dims[:, j]) for j in range(5))
-        k = _coefficients(Cylinder.rear_pitch, (ab, af, bc, cd, de))
-        lo, hi, stroke = _pitch_range(k, s)
-        err = np.maximum(np.abs(lo - self.target[0]), np.abs(hi - self.target[1]))
-        # E - F at θr = 0 is (l_AC - l_DE, l_CD - l_AF), eq. (21)
-        slope = np.arctan2(np.abs(cd - af), np.abs(ab + bc - de))
-        reach = np.maximum(np.hypot(ab, af), np.hypot(bc - de, cd))
-        stages = {"target": stroke, "tolerance": err, "max_slope": slope}
-        return _Evaluation(stages, err, _arm_of(k, lo, hi), _neutral(k), reach)
-
-
-class _FrontPitch(_Linkage):
-    joint, function, names = "front_pitch", "synthesize_front_pitch", ("ab", "bc", "ad")
+    cylinder: Cylinder
+    sense = -1
 
     def __init__(self, s: _Settings, target: tuple[float, float]):
         super().__init__(s)
         self.target = target
 
-    def moving(self) -> _Movers:
-        ad = self.s.lattice.values
-        return (ad,), np.stack([np.zeros(len(ad)), self.s.lattice.metres(ad)], axis=-1)
-
-    def boxes(self, movers: _Movers) -> list[tuple[_Box, Callable[..., np.ndarray]]]:
-        """D = (0, ad) turns by -θf; CD is at l_max at the low end and l_min at the high end (ks < 0: it
-        shortens as θf grows). C = (ab, bc)."""
-        (ad,), d = movers
-        L = self.s.lattice
-        step = np.array([L.grid, L.grid])
-        bounds = ((L.first, L.last), (L.first, L.last))
-        lo_t, hi_t = self.target
-        return [
-            (_grid_box(lo, hi, step, bounds), lambda row, ab, bc: np.stack([ab, bc, ad[row]], axis=-1))
-            for lo, hi in _fixed_pin_boxes(_rot(d, -lo_t), _rot(d, -hi_t), self.s.l_max, self.s.l_min, self.width(d))
-        ]
+    @abc.abstractmethod
+    def own_quantities(self, *dims: np.ndarray) -> tuple[dict[str, np.ndarray], np.ndarray]:
+        """The linkage's own constraint quantities and the reach of the designs of the dimension columns [m]."""
 
     def evaluate(self, dims: np.ndarray) -> _Evaluation:
         s = self.s
-        ab, bc, ad = (s.lattice.metres(dims[:, j]) for j in range(3))
-        k = _coefficients(Cylinder.front_pitch, (ab, bc, ad))
-        lo, hi, stroke = _pitch_range(k, s)
+        metres = s.lattice.metres(dims)
+        k = _linkage_coefficients(self.cylinder, metres)
+        # the angles at the two stroke limits; a side ending at a dead centre is NaN
+        at_min, at_max = _angles(k, (s.l_min, s.l_max)).T
+        neutral = _neutral(k)
+        stroke = np.isfinite(at_min) & np.isfinite(at_max) & (neutral > s.l_min) & (neutral < s.l_max)
+        shortens_up = at_min > at_max
+        lo, hi = np.where(shortens_up, at_max, at_min), np.where(shortens_up, at_min, at_max)
         err = np.maximum(np.abs(lo - self.target[0]), np.abs(hi - self.target[1]))
-        stages = {"target": stroke, "tolerance": err}
-        return _Evaluation(stages, err, _arm_of(k, lo, hi), _neutral(k), np.maximum(ad, np.hypot(ab, bc)))
+        own, reach = self.own_quantities(*metres.T)
+        return _Evaluation({"target": stroke, "tolerance": err, **own}, err, _arm_of(k, lo, hi), neutral, reach)
 
 
-def _pitch_range(k: np.ndarray, s: _Settings) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
-    """(lo, hi, ok): the angles at the two stroke limits on the neutral branch; ok is False where a side
-    ends at a dead centre or l(0) is outside the stroke."""
-    at_min, at_max = _angles(k, (s.l_min, s.l_max)).T
-    neutral = _neutral(k)
-    ok = np.isfinite(at_min) & np.isfinite(at_max) & (neutral > s.l_min) & (neutral < s.l_max)
-    shortens_up = at_min > at_max
-    return np.where(shortens_up, at_max, at_min), np.where(shortens_up, at_min, at_max), ok
+class _RearPitch(_Pitch):
+    joint, geometry, cylinder = "rear_pitch", RearPitchGeometry, Cylinder.rear_pitch
+
+    def __init__(self, s: _Settings, target: tuple[float, float], max_slope: float, bracket_min: int):
+        super().__init__(s, target)
+        self.max_slope, self.bracket_min = max_slope, bracket_min
+
+    def boxes(self) -> _Boxes:
+        """F = (-ab, af) turns by -θr; either end may be at either stroke limit. E = (u, cd), u = bc - de,
+        split so that the shorter of bc and de is bracket_min."""
+        L = self.s.lattice
+        ab, af = _pairs(L)
+        b = self.bracket_min
+
+        def assemble(row: np.ndarray, u: np.ndarray, cd: np.ndarray) -> np.ndarray:
+            bc = np.maximum(u, 0) + b
+            return np.stack([ab[row], af[row], bc, cd, bc - u], axis=-1)
+
+        return self._boxes(
+            np.stack([-L.metres(ab), L.metres(af)], axis=-1),
+            [(self.s.l_min, self.s.l_max), (self.s.l_max, self.s.l_min)],
+            np.array([L.grid, L.grid]),
+            ((b - L.last, L.last - b), L.span),
+            assemble,
+        )
+
+    def own_quantities(self, *dims: np.ndarray) -> tuple[dict[str, np.ndarray], np.ndarray]:
+        ab, af, bc, cd, de = dims
+        # E - F at θr = 0 is (l_AC - l_DE, l_CD - l_AF), eq. (21)
+        slope = np.arctan2(np.abs(cd - af), np.abs(ab + bc - de))
+        return {"max_slope": slope}, np.maximum(np.hypot(ab, af), np.hypot(bc - de, cd))
+
+
+class _FrontPitch(_Pitch):
+    joint, geometry, cylinder = "front_pitch", FrontPitchGeometry, Cylinder.front_pitch
+
+    def boxes(self) -> _Boxes:
+        """D = (0, ad) turns by -θf; CD is at l_max at the low end and l_min at the high end (ks < 0: it
+        shortens as θf grows). C = (ab, bc)."""
+        L = self.s.lattice
+        ad = L.values
+        return self._boxes(
+            np.stack([np.zeros(len(ad)), L.metres(ad)], axis=-1),
+            [(self.s.l_max, self.s.l_min)],
+            np.array([L.grid, L.grid]),
+            (L.span, L.span),
+            lambda row, ab, bc: np.stack([ab, bc, ad[row]], axis=-1),
+        )
+
+    def own_quantities(self, *dims: np.ndarray) -> tuple[dict[str, np.ndarray], np.ndarray]:
+        ab, bc, ad = dims
+        return {}, np.maximum(ad, np.hypot(ab, bc))
 
 
 class _Evaluation(NamedTuple):
@@ -732,8 +742,7 @@ class _TooMany(Exception):
 
 
 def _search(link: _Linkage) -> _Found:
-    movers = link.moving()
-    boxes = link.boxes(movers)
+    boxes = link.boxes()
     total = sum(int(box.total.sum()) for box, _ in boxes)
     if total > MAX_CANDIDATES:
         raise _TooMany(total)
@@ -758,7 +767,7 @@ def _search(link: _Linkage) -> _Found:
     if found:
         dims, err, arm, reach = (np.concatenate(x) for x in zip(*found))
     else:
-        dims, err, arm, reach = np.empty((0, len(link.names)), np.int64), np.empty(0), np.empty(0), np.empty(0)
+        dims, err, arm, reach = np.empty((0, len(_own(link.joint))), np.int64), np.empty(0), np.empty(0), np.empty(0)
     return _Found(dims, err, arm, reach, tally)
 
 
@@ -892,12 +901,6 @@ class LinkageDesign:
         return max(abs(self.error[0]), abs(self.error[1]))
 
 
-def _cylinders(joint: str, geometry: Any) -> list[tuple[Cylinder, Any]]:
-    if joint == "steer":
-        return [(Cylinder.steer_right, geometry.right_linkage()), (Cylinder.steer_left, geometry.left_linkage())]
-    return [(Cylinder.rear_pitch if joint == "rear_pitch" else Cylinder.front_pitch, geometry.linkage())]
-
-
 def _run(link: _Linkage) -> LinkageDesign:
     """The search at the requested tolerance; with best effort and no feasible design, again at doubled
     tolerances until one is found (the smallest-error feasible design on the grid) or the search grows past
@@ -934,10 +937,11 @@ def _run(link: _Linkage) -> LinkageDesign:
         last, tolerance = found, min(2 * tolerance, math.pi)
     i = _select(found, link.s.settings.arm_slack, closest=tolerance != requested)
     values = link.s.lattice.metres(found.dims[i])
-    geometry = {"steer": SteerGeometry, "rear_pitch": RearPitchGeometry, "front_pitch": FrontPitchGeometry}[link.joint](
-        *(float(v) for v in values)
-    )
-    cylinders = _cylinders(link.joint, geometry)
+    geometry = link.geometry(*(float(v) for v in values))
+    # the linkages from the kernel that evaluated the search
+    cylinders = [
+        (c, CylinderLinkage(*_linkage_coefficients(c, values))) for c in cylinders_of(Joint.__members__[link.joint])
+    ]
     r = joint_range(cylinders, link.s.spec)
     arms = [abs(float(L.moment_arm(t))) for _, L in cylinders for t in (r.lo, r.hi)]
     error = (r.lo - link.target[0], r.hi - link.target[1])
@@ -1304,7 +1308,7 @@ class RangeSensitivity:
         """A Markdown table of the non-zero sensitivities, one row per joint end [rad/m = mrad/mm]."""
         rows = []
         for j, joint in enumerate(JOINTS):
-            own = [k for k, name in enumerate(PIN_DIMENSION_NAMES) if name.startswith(joint + ".")]
+            own = _own(joint)
             header = " | ".join(PIN_DIMENSION_NAMES[k].split(".")[1] for k in own)
             rows += [f"| {joint} end | {header} |", "|---" * (len(own) + 1) + "|"]
             for e, end in enumerate(ENDS):
