@@ -28,7 +28,7 @@ import math
 import numbers
 from collections.abc import Mapping, Sequence
 from dataclasses import dataclass, field
-from typing import TYPE_CHECKING, Any, Callable, NamedTuple
+from typing import TYPE_CHECKING, Any, Callable, NamedTuple, TypeVar
 
 import numpy as np
 
@@ -960,6 +960,36 @@ def _run(link: _Linkage) -> LinkageDesign:
     )
 
 
+_F = TypeVar("_F", bound=Callable[..., Any])
+
+# The docstring pieces the three synthesis functions share, written once: _synthesis_doc fills a docstring's
+# {target} (the pitch functions') and {tail}, which ends at the name of DesignInfeasibleError.
+_TARGET_DOC = """target : (float, float), default the paper's {default}
+        The range (lo, hi) aimed at [rad], lo < 0 < hi, hi - lo < π."""
+_TAIL_DOC = """settings : SynthesisSettings, default SynthesisSettings()
+        The constraints, grid and selection shared by every linkage.
+
+    Returns
+    -------
+    LinkageDesign
+        The chosen {geometry} [m], its achieved range and how close it comes to the target.
+
+    Raises
+    ------
+    DesignInfeasibleError"""
+
+
+def _synthesis_doc(link: type[_Linkage]) -> Callable[[_F], _F]:
+    def fill(function: _F) -> _F:
+        target = _TARGET_DOC.format(default=_PAPER_PITCH.get(link.joint))
+        tail = _TAIL_DOC.format(geometry=link.geometry.__name__)
+        function.__doc__ = (function.__doc__ or "").format(target=target, tail=tail)
+        return function
+
+    return fill
+
+
+@_synthesis_doc(_Steer)
 def synthesize_steer(
     cylinder: CylinderSpec,
     phi_max: float = STEER_TARGET,
@@ -984,17 +1014,7 @@ def synthesize_steer(
         The range end aimed at [rad], in (0, π/2); the target is (-phi_max, phi_max).
     phi_min : float or None, default None
         If given, the smallest acceptable phi_max [rad], in (0, π/2).
-    settings : SynthesisSettings, default SynthesisSettings()
-        The constraints, grid and selection shared by every linkage.
-
-    Returns
-    -------
-    LinkageDesign
-        The chosen SteerGeometry [m], its achieved range and how close it comes to the target.
-
-    Raises
-    ------
-    DesignInfeasibleError
+    {tail}
         (A ValueError.) No design on the grid meets every constraint; it names the constraint. Not with
         ``settings.best_effort``, which returns the feasible design with the smallest range-end error.
     TypeError
@@ -1010,6 +1030,7 @@ def synthesize_steer(
     return _run(_Steer(s, phi_max, phi_min))
 
 
+@_synthesis_doc(_RearPitch)
 def synthesize_rear_pitch(
     cylinder: CylinderSpec,
     target: tuple[float, float] = _PAPER_PITCH["rear_pitch"],
@@ -1029,24 +1050,13 @@ def synthesize_rear_pitch(
     ----------
     cylinder : CylinderSpec
         The type of the rear pitch cylinders (stroke limits [m]).
-    target : (float, float), default the paper's (-0.22, 0.27)
-        The range (lo, hi) aimed at [rad], lo < 0 < hi, hi - lo < π.
+    {target}
     max_slope : float, default REAR_MAX_SLOPE = π/6
         Steepest cylinder at θr = 0 against the line AC [rad], in (0, π/2].
     bracket_min : float, default BRACKET_MIN = 0.020
         The shorter of bc and de [m] (they enter eqs. (18)-(22) only through bc - de): a whole multiple of
         ``settings.grid`` within ``settings.bounds``.
-    settings : SynthesisSettings, default SynthesisSettings()
-        The constraints, grid and selection shared by every linkage.
-
-    Returns
-    -------
-    LinkageDesign
-        The chosen RearPitchGeometry [m], its achieved range and how close it comes to the target.
-
-    Raises
-    ------
-    DesignInfeasibleError
+    {tail}
         As in :func:`synthesize_steer`.
     TypeError
         `cylinder`, `settings` of the wrong class; `target` not a pair; a number not real.
@@ -1060,6 +1070,7 @@ def synthesize_rear_pitch(
     return _run(_RearPitch(s, target, max_slope, b))
 
 
+@_synthesis_doc(_FrontPitch)
 def synthesize_front_pitch(
     cylinder: CylinderSpec,
     target: tuple[float, float] = _PAPER_PITCH["front_pitch"],
@@ -1076,19 +1087,8 @@ def synthesize_front_pitch(
     ----------
     cylinder : CylinderSpec
         The type of the front pitch cylinder (stroke limits [m]).
-    target : (float, float), default the paper's (-0.45, 0.5)
-        The range (lo, hi) aimed at [rad], lo < 0 < hi, hi - lo < π.
-    settings : SynthesisSettings, default SynthesisSettings()
-        The constraints, grid and selection shared by every linkage.
-
-    Returns
-    -------
-    LinkageDesign
-        The chosen FrontPitchGeometry [m], its achieved range and how close it comes to the target.
-
-    Raises
-    ------
-    DesignInfeasibleError
+    {target}
+    {tail}
         As in :func:`synthesize_steer`.
     TypeError
         `cylinder`, `settings` of the wrong class; `target` not a pair of real numbers.
