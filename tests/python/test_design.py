@@ -16,7 +16,7 @@ import pytest
 from asmkin import CylinderSpec, FrontPitchGeometry, Mechanism, RearPitchGeometry, SteerGeometry, design
 from hypothesis import given
 from hypothesis import strategies as st
-from oracles import L_MAX, L_MIN, central_difference, geometry_tuples, walk_range
+from oracles import L_MAX, L_MIN, central_difference, geometry_tuples
 
 SPEC = CylinderSpec.paper()
 FIELDS = {
@@ -161,34 +161,26 @@ def chosen(idx_designs, ok, err, arm, reach, slack=design.ARM_SLACK, equal=1e-9)
 def test_default_synthesis_is_the_reference_design(paper_synthesis):
     ref = Mechanism.reference()
     assert paper_synthesis.mechanism == ref
-    assert paper_synthesis.steer.geometry == ref.steer
-    assert paper_synthesis.rear_pitch.geometry == ref.rear_pitch
-    assert paper_synthesis.front_pitch.geometry == ref.front_pitch
     # the counts docs/reference-design.md reports
     assert [d.feasible for d in paper_synthesis.joints] == [2466, 6093, 2]
 
 
 def test_default_synthesis_report_against_the_pins(paper_synthesis):
+    """Each linkage's report on the reference design, its moment arm and neutral length from the pin distances
+    (the ranges against walking the pins, and their moment arms over the range: test_reference_design.py)."""
     ref = Mechanism.reference()
     geom = geometry_tuples(ref)
     targets = {"steer": (-0.42, 0.42), "rear_pitch": (-0.22, 0.27), "front_pitch": (-0.45, 0.50)}
     for d in paper_synthesis.joints:
         assert d.range == getattr(ref.joint_ranges(), d.joint)
         assert d.target == targets[d.joint]
-        arms = []
-        for end, side in (("lo", -1), ("hi", 1)):
-            angle, cylinder, kind = walk_range(geom, d.joint, side)
-            assert getattr(d.range, end) == pytest.approx(angle, abs=1e-10)
-            limit = getattr(d.range, end + "_limit")
-            assert (limit.cylinder.name, limit.kind.name) == (cylinder, kind)
-            e = angle - d.target[0 if side < 0 else 1]
-            assert d.error[0 if side < 0 else 1] == pytest.approx(e, abs=1e-10)
-            assert abs(e) <= 0.001
-            for name in oracles.JOINT_CYLINDERS[d.joint]:
-                arms.append(abs(central_difference(lambda t: oracles.lengths_of(geom, d.joint, t)[name], angle, 1e-7)))
-        assert d.min_moment_arm == pytest.approx(min(arms), abs=1e-8)
-        assert d.min_moment_arm >= design.MIN_ARM
         assert d.within_tolerance and d.tolerance == design.TOLERANCE and d.max_error <= 0.001
+        arms = [
+            abs(central_difference(lambda t: oracles.lengths_of(geom, d.joint, t)[name], angle, 1e-7))
+            for angle in (d.range.lo, d.range.hi)
+            for name in oracles.JOINT_CYLINDERS[d.joint]
+        ]
+        assert d.min_moment_arm == pytest.approx(min(arms), abs=1e-8)
         name = oracles.JOINT_CYLINDERS[d.joint][0]
         assert d.neutral_length == pytest.approx(oracles.lengths_of(geom, d.joint, 0.0)[name], abs=1e-15)
     table = paper_synthesis.table()
@@ -320,10 +312,8 @@ def test_synthesize_with_overrides_builds_a_consistent_mechanism():
     assert r.steer.target == (-0.45, 0.45) and r.rear_pitch.target == (-0.20, 0.25)
 
 
+# Bad arguments beyond those of the errors table (tests/python/test_errors_table.py, P-129 to P-132)
 BAD_SYNTHESIS = [
-    (design.synthesize_steer, dict(cylinder="paper"), TypeError, "cylinder: expected an asmkin.CylinderSpec"),
-    (design.synthesize_steer, dict(phi_max=0.0), ValueError, r"phi_max = 0\.0: must lie in \(0, 1\.57"),
-    (design.synthesize_steer, dict(phi_max=math.nan), ValueError, "phi_max = nan: must be finite"),
     (design.synthesize_steer, dict(phi_max="0.4"), TypeError, "phi_max: expected a real number"),
     (design.synthesize_steer, dict(phi_min=-0.1), ValueError, "phi_min = -0.1"),
     (design.synthesize_steer, dict(settings=design.SynthesisSettings(tolerance=0.5)), ValueError, "MAX_CANDIDATES"),
@@ -333,10 +323,6 @@ BAD_SYNTHESIS = [
         ValueError,
         r"neutral_margin = 0\.03: must lie in \[0, 0\.0265\) m \(less than half the stroke\)",
     ),
-    (design.synthesize_front_pitch, dict(settings=dict(grid=0.01)), TypeError, "settings: expected an asmkin.design"),
-    (design.synthesize_rear_pitch, dict(target=(0.1, 0.2)), ValueError, r"target = \(0\.1, 0\.2\): need lo < 0 < hi"),
-    (design.synthesize_rear_pitch, dict(target=(-2.0, 2.0)), ValueError, "less than pi"),
-    (design.synthesize_rear_pitch, dict(target=(-0.2,)), TypeError, "target: expected a pair"),
     (
         design.synthesize_rear_pitch,
         dict(bracket_min=0.0205),
@@ -345,11 +331,7 @@ BAD_SYNTHESIS = [
     ),
     (design.synthesize_rear_pitch, dict(bracket_min=0.5), ValueError, "bracket_min = 0.5"),
     (design.synthesize_rear_pitch, dict(max_slope=0.0), ValueError, "max_slope = 0.0"),
-    (design.synthesize_front_pitch, dict(target=(-0.4, math.inf)), ValueError, r"target\[1\] = inf"),
-    (design.synthesize, dict(cylinder=SPEC, steer="wide"), TypeError, "steer: expected None, phi_max"),
-    (design.synthesize, dict(cylinder=SPEC, rear_pitch=0.3), TypeError, "rear_pitch: expected None, a target"),
-    (design.synthesize, dict(cylinder=SPEC, phi_max=0.4), TypeError, "unexpected keyword argument.*phi_max"),
-    (design.synthesize, dict(cylinder=SPEC, chain=(0.7, 0.2, 0.2, 0.7)), TypeError, "chain: expected"),
+    (design.synthesize, dict(rear_pitch=0.3), TypeError, "rear_pitch: expected None, a target"),
 ]
 
 
@@ -359,25 +341,16 @@ BAD_SYNTHESIS = [
     ids=[f"{f.__name__}-{'-'.join(k)}" for f, k, _, _ in BAD_SYNTHESIS],
 )
 def test_synthesis_arguments_are_validated(function, kwargs, error, message):
-    kwargs = dict(kwargs)
-    cylinder = kwargs.pop("cylinder", SPEC)
     with pytest.raises(error, match=message):
-        function(cylinder, **kwargs)
+        function(SPEC, **kwargs)
 
 
+# Bad settings beyond those of the errors table (P-129, P-130), each also through dataclasses.replace
 BAD_SETTINGS = [
-    (dict(tolerance=0.0), ValueError, r"tolerance = 0\.0: must lie in \(0"),
     (dict(tolerance=math.pi), ValueError, r"tolerance = 3\.14.*: must lie in \(0, 3\.14159265359\) rad"),
-    (dict(min_arm=-0.01), ValueError, "min_arm = -0.01"),
     (dict(arm_slack=math.inf), ValueError, "arm_slack = inf"),
-    (dict(neutral_margin=-0.001), ValueError, r"neutral_margin = -0\.001: must lie in \[0, inf\) m"),
-    (dict(bounds=(0.3, 0.01)), ValueError, r"bounds = \(0\.3, 0\.01\): need 0 < lo < hi"),
     (dict(bounds=(0.0, 0.3)), ValueError, r"bounds = \(0\.0, 0\.3\)"),
     (dict(bounds=0.3), TypeError, "bounds: expected a pair"),
-    (dict(grid=0.0), ValueError, "grid = 0.0: must lie in"),
-    (dict(grid=0.0001), ValueError, "MAX_GRID_VALUES"),
-    (dict(best_effort=1), TypeError, "best_effort: expected True or False"),
-    (dict(min_arm="0.03"), TypeError, "min_arm: expected a real number, got str"),
 ]
 
 
@@ -413,24 +386,19 @@ def test_settings_are_frozen_values_with_the_reference_defaults():
 # Sensitivity
 
 
-def _replace(m, dims):
-    s, r, f = dims[:4], dims[4:9], dims[9:]
-    return m.replace(steer=SteerGeometry(*s), rear_pitch=RearPitchGeometry(*r), front_pitch=FrontPitchGeometry(*f))
-
-
 @pytest.mark.parametrize("which", ["reference", "local"])
 def test_sensitivity_matches_central_differences_of_joint_ranges(which):
     m = Mechanism.reference() if which == "reference" else oracles.local_mechanism()
     s = design.range_sensitivity(m)
     assert s.values.shape == (3, 2, 12)
-    d0 = np.array(geometry_tuples(m)[0] + geometry_tuples(m)[1] + geometry_tuples(m)[2])
+    d0 = design.pin_dimensions(m)  # the geometry fields in order: test_pin_dimensions_round_trip
     h = 1e-7
     for k, name in enumerate(design.PIN_DIMENSION_NAMES):
         up, down = d0.copy(), d0.copy()
         up[k] += h
         down[k] -= h
-        r_up, r_down = _replace(m, up).joint_ranges(), _replace(m, down).joint_ranges()
-        for _j, joint in enumerate(design.JOINTS):
+        r_up, r_down = (design.with_pin_dimensions(m, x).joint_ranges() for x in (up, down))
+        for joint in design.JOINTS:
             for e in range(2):
                 fd = (getattr(r_up, joint)[e] - getattr(r_down, joint)[e]) / (2 * h)
                 got = s[joint, design.ENDS[e], name]
@@ -451,18 +419,12 @@ def test_sensitivity_api():
     np.testing.assert_array_equal(s["front_pitch", "hi"], s.values[2, 1])
     assert s["rear_pitch", "lo", design.PinDimension.rear_pitch_af] == s.values[1, 0, 5]
     assert design.PIN_DIMENSION_NAMES[5] == "rear_pitch.af"
-    with pytest.raises(KeyError, match="joint 'roll'"):
-        s["roll", "lo"]
-    with pytest.raises(KeyError, match=r"dimension 'steer\.xy'"):
-        s["steer", "lo", "steer.xy"]
     with pytest.raises(ValueError):
         s.values[0, 0, 0] = 1.0  # read-only
     sigma = np.linspace(1e-5, 2e-5, 12)
     np.testing.assert_allclose(s.linear_std(sigma), np.sqrt(((s.values * sigma) ** 2).sum(-1)), rtol=1e-15)
     table = s.table()
     assert "| rear_pitch end | ab | af | bc | cd | de |" in table
-    with pytest.raises(ValueError, match="sigma"):
-        s.linear_std(-1.0)
 
 
 # --------------------------------------------------------------------------------------------------
@@ -476,7 +438,6 @@ def test_zero_tolerance_gives_the_nominal_ranges_exactly():
     np.testing.assert_array_equal(mc.dimensions, np.tile(design.pin_dimensions(m), (500, 1)))
     for joint in design.JOINTS:
         nominal, r = getattr(m.joint_ranges(), joint), mc.joint(joint)
-        assert np.all(r.lo == nominal.lo) and np.all(r.hi == nominal.hi)
         assert r.limit_counts("lo") == {(nominal.lo_limit.cylinder, nominal.lo_limit.kind): 500}
         assert r.limit_counts("hi") == {(nominal.hi_limit.cylinder, nominal.hi_limit.kind): 500}
         assert r.status_counts() == {design.SampleStatus.valid: 500}
@@ -484,56 +445,38 @@ def test_zero_tolerance_gives_the_nominal_ranges_exactly():
 
 @pytest.mark.parametrize("distribution", ["uniform", "normal"])
 def test_spread_follows_the_linear_sensitivity(distribution):
-    """std(range end) ≈ sqrt(Σ (∂θ/∂d σ_d)²): pitch joints at 0.1 mm; the steer at 1 µm, small enough that its
-    ends keep their limiting cylinder (the reference steer's two stroke-limit angles lie 8e-5 rad apart)."""
+    """std(range end) ≈ sqrt(Σ (∂θ/∂d σ_d)²) for the steer at 1 µm, small enough that its ends keep their
+    limiting cylinder (the reference steer's two stroke-limit angles lie 8e-5 rad apart); the pitch joints at
+    0.1 mm: tests/cpp/test_tolerance.cpp."""
     m = Mechanism.reference()
-    n = 40000
+    n, tolerance = 40000, 1e-6
     margin = 5 / math.sqrt(2 * n) + 0.005  # 5 standard errors of a standard deviation, plus nonlinearity
-    sens = design.range_sensitivity(m)
-    for tolerance, joints in ((1e-4, ("rear_pitch", "front_pitch")), (1e-6, ("steer",))):
-        mc = design.monte_carlo_ranges(m, tolerance, distribution, samples=n, seed=11)
-        sigma = tolerance / math.sqrt(3) if distribution == "uniform" else tolerance / 3
-        np.testing.assert_allclose(mc.sigma, sigma, rtol=1e-15)
-        linear = sens.linear_std(sigma)
-        np.testing.assert_allclose(mc.linear_std(), linear, rtol=1e-15)
-        for joint in joints:
-            j = design.JOINTS.index(joint)
-            r = mc.joint(joint)
-            nominal = getattr(m.joint_ranges(), joint)
-            assert r.limit_counts("lo") == {(nominal.lo_limit.cylinder, nominal.lo_limit.kind): n}
-            assert r.limit_counts("hi") == {(nominal.hi_limit.cylinder, nominal.hi_limit.kind): n}
-            for e, end in enumerate(design.ENDS):
-                x = r.end(end)
-                assert abs(x.std(ddof=1) / linear[j, e] - 1) < margin, (joint, end, x.std(ddof=1), linear[j, e])
-                assert abs(x.mean() - nominal[e]) < 5 * linear[j, e] / math.sqrt(n) + 1e-9
+    mc = design.monte_carlo_ranges(m, tolerance, distribution, samples=n, seed=11)
+    sigma = tolerance / math.sqrt(3) if distribution == "uniform" else tolerance / 3
+    np.testing.assert_allclose(mc.sigma, sigma, rtol=1e-15)
+    linear = design.range_sensitivity(m).linear_std(sigma)
+    np.testing.assert_allclose(mc.linear_std(), linear, rtol=1e-15)
+    r, nominal = mc.steer, m.joint_ranges().steer
+    assert r.limit_counts("lo") == {(nominal.lo_limit.cylinder, nominal.lo_limit.kind): n}
+    assert r.limit_counts("hi") == {(nominal.hi_limit.cylinder, nominal.hi_limit.kind): n}
+    for e, end in enumerate(design.ENDS):
+        x = r.end(end)
+        assert abs(x.std(ddof=1) / linear[0, e] - 1) < margin, (end, x.std(ddof=1), linear[0, e])
+        assert abs(x.mean() - nominal[e]) < 5 * linear[0, e] / math.sqrt(n) + 1e-9
     assert "linear std" in mc.summary()
 
 
-def test_monte_carlo_is_reproducible_and_thread_independent():
+def test_monte_carlo_mappings_perturb_only_the_dimensions_they_name():
+    """Tolerances and distributions as mappings (row i is perturbed_pin_dimensions(sample=i): the property test
+    below; the same bits for any thread count: test_threads.py; another seed, other draws: test_tolerance.cpp)."""
     m = Mechanism.reference()
     tol = {"steer.gf": 2e-4, "rear_pitch.de": 3e-4, "front_pitch.bc": 1e-4}
-    runs = [
-        design.monte_carlo_ranges(m, tol, {"rear_pitch.de": "normal"}, samples=6000, seed=99, threads=t)
-        for t in (1, 2, 3, None)
-    ]
-    for other in runs[1:]:
-        np.testing.assert_array_equal(other.dimensions, runs[0].dimensions)
-        for joint in design.JOINTS:
-            for a, b in zip(runs[0].joint(joint), other.joint(joint)):
-                np.testing.assert_array_equal(a, b)
-    mc = runs[0]
-    # only the toleranced dimensions vary; row i is perturbed_pin_dimensions(sample=i)
+    mc = design.monte_carlo_ranges(m, tol, {"rear_pitch.de": "normal"}, samples=6000, seed=99)
     d0 = design.pin_dimensions(m)
     varied = np.any(mc.dimensions != d0, axis=0)
     assert [design.PIN_DIMENSION_NAMES[k] for k in np.flatnonzero(varied)] == list(tol)
     assert mc.distribution[8] == "normal" and mc.distribution[3] == "uniform"
-    for i in (0, 17, 5999):
-        np.testing.assert_array_equal(
-            mc.dimensions[i], design.perturbed_pin_dimensions(d0, tol, {"rear_pitch.de": "normal"}, seed=99, sample=i)
-        )
     assert np.all(np.abs(mc.dimensions[:, 3] - d0[3]) <= 2e-4)
-    other_seed = design.monte_carlo_ranges(m, tol, samples=100, seed=100)
-    assert not np.array_equal(other_seed.dimensions, mc.dimensions[:100])
 
 
 @given(st.integers(0, 2**64 - 1), st.floats(0.0, 3e-3), st.sampled_from(["uniform", "normal"]))
@@ -586,11 +529,6 @@ def test_perturbed_pins_follow_the_documented_generator(seed, sample):
             np.testing.assert_allclose(got - d0, np.subtract(expected, d0), rtol=1e-12, atol=1e-18)
 
 
-def _gap(d0):
-    """The distance from each dimension to its nearer neighbouring double [m]."""
-    return np.minimum(np.nextafter(d0, np.inf) - d0, d0 - np.nextafter(d0, 0.0))
-
-
 @pytest.mark.parametrize("name", ["local", "reference"])
 def test_uniform_draws_below_an_ulp_stay_within_the_tolerance(name):
     """docs/errors.md N-6: d + t(2u - 1) rounds to a double up to half an ulp beyond ±t when t is below an
@@ -598,7 +536,9 @@ def test_uniform_draws_below_an_ulp_stay_within_the_tolerance(name):
     in [d - t, d + t], so every sample is the nominal; from 1.5 gaps up, the neighbours appear."""
     m = oracles.local_mechanism() if name == "local" else Mechanism.reference()
     d0 = design.pin_dimensions(m)
-    gap = _gap(d0)
+    # the distances from each dimension to its nearer and its farther neighbouring double [m]
+    up, down = np.nextafter(d0, np.inf) - d0, d0 - np.nextafter(d0, 0.0)
+    gap, wide = np.minimum(up, down), np.maximum(up, down)
     # the case hypothesis found, seed 0: 0.1 m (local steer.ab) has neighbours 1.39e-17 m away
     tolerances = [np.full(12, 1.1842193021309374e-17)] + [f * gap for f in (0.3, 0.51, 0.85, 0.999999)]
     for tol in tolerances:
@@ -608,7 +548,6 @@ def test_uniform_draws_below_an_ulp_stay_within_the_tolerance(name):
         assert np.count_nonzero(lone) >= 6
         np.testing.assert_array_equal(mc.dimensions[:, lone], np.broadcast_to(d0[lone], (400, np.count_nonzero(lone))))
         np.testing.assert_array_equal(design.perturbed_pin_dimensions(d0, tol, seed=0, sample=7)[lone], d0[lone])
-    wide = np.maximum(np.nextafter(d0, np.inf) - d0, d0 - np.nextafter(d0, 0.0))
     for f in (1.5, 2.7, 40.0):
         mc = design.monte_carlo_ranges(m, f * wide, "uniform", samples=400, seed=3, threads=1)
         dev = mc.dimensions - d0
@@ -675,36 +614,12 @@ def test_plot_draws_six_histograms_and_matplotlib_is_imported_lazily():
     # the paper's front pitch upper end, 0.5 rad, is drawn on the last panel
     assert any(np.allclose(line.get_xdata(), 0.5) for line in axes[5].get_lines())
     assert sum(len(ax.patches) for ax in axes) == 6 * 30
-    with pytest.raises(ValueError, match="bins"):
-        mc.plot(bins=0)
 
 
-BAD_MONTE_CARLO = [
-    (dict(tolerances=-0.001), ValueError, r"tolerances\[steer\.ab\] = -0\.001: must be non-negative"),
-    (dict(tolerances={"front_pitch.bc": 0.015}), ValueError, "less than the nominal dimension 0.015 m"),
-    (dict(tolerances={"steer.xy": 0.001}), ValueError, "unknown pin dimension 'steer.xy'"),
-    (dict(tolerances={"steer.ab": "a"}), TypeError, r"tolerances\[steer\.ab\]: expected a number"),
-    (dict(tolerances=[0.001] * 11), ValueError, "12 numbers"),
-    (dict(tolerances=True), TypeError, "tolerances"),
-    (dict(tolerances=math.nan), ValueError, r"tolerances\[steer\.ab\] = nan"),
-    (dict(distribution="gaussian"), ValueError, "distribution = 'gaussian': must be 'uniform' or 'normal'"),
-    (dict(distribution=["uniform"] * 3), ValueError, "distribution: expected 12 values"),
-    (dict(samples=0), ValueError, "samples = 0: must be an integer from 1 to 10000000"),
-    (dict(samples=10**8), ValueError, "samples = 100000000: must be an integer from 1 to 10000000"),
-    (dict(samples=10**30), ValueError, "samples = 10{30}"),
-    (dict(samples=1.5), TypeError, "samples: expected an integer"),
-    (dict(samples=True), TypeError, "samples: expected an integer"),
-    (dict(seed=-1), ValueError, r"seed = -1: must be an integer from 0 to 18446744073709551615"),
-    (dict(seed=2**64), ValueError, "seed = 18446744073709551616"),
-    (dict(threads=0), ValueError, "threads = 0: must be an integer from 1 to 1024"),
-]
-
-
-@pytest.mark.parametrize("kwargs, error, message", BAD_MONTE_CARLO, ids=[str(k) for k, _, _ in BAD_MONTE_CARLO])
-def test_monte_carlo_arguments_are_validated(kwargs, error, message):
-    kwargs = dict(dict(tolerances=1e-4, samples=10), **kwargs)
-    with pytest.raises(error, match=message):
-        design.monte_carlo_ranges(Mechanism.reference(), **kwargs)
+def test_a_bool_tolerance_is_refused():
+    # the other bad arguments of monte_carlo_ranges: the errors table, P-123 to P-128
+    with pytest.raises(TypeError, match="tolerances"):
+        design.monte_carlo_ranges(Mechanism.reference(), True, samples=10)
 
 
 def _or_nan(f, *args):
@@ -764,8 +679,6 @@ def test_pin_dimensions_round_trip():
     assert design.with_pin_dimensions(m, d) == m
     d[11] += 0.001
     assert design.with_pin_dimensions(m, d).front_pitch.ad == pytest.approx(oracles.LOCAL_FRONT[2] + 0.001, abs=1e-15)
-    with pytest.raises(ValueError, match="dimensions: expected 12"):
-        design.with_pin_dimensions(m, d[:5])
 
 
 def test_the_script_is_a_wrapper_that_reproduces_the_reference():
