@@ -36,11 +36,8 @@ L_MIN, L_MAX = SPEC.min_length, SPEC.max_length
 GRID_POINTS = 2001  # angles on which --check samples each range
 NAMES = {"steer_right": "BC", "steer_left": "AD", "rear_pitch": "EF", "front_pitch": "CD"}
 TITLES = {"steer": "Steer, Fig. 4(b)", "rear_pitch": "Rear pitch, Fig. 6", "front_pitch": "Front pitch, Fig. 7"}
-FIELDS = {
-    "steer": ("ab", "cd", "ge", "gf"),
-    "rear_pitch": ("ab", "af", "bc", "cd", "de"),
-    "front_pitch": ("ab", "bc", "ad"),
-}
+# each linkage's geometry fields in order, from the library's names of the pin dimensions ("steer.ab", ...)
+FIELDS = {j: [n.split(".")[1] for n in design.PIN_DIMENSION_NAMES if n.startswith(j + ".")] for j in design.JOINTS}
 
 
 def rot(p, angle):

@@ -19,11 +19,6 @@ from hypothesis import strategies as st
 from oracles import L_MAX, L_MIN, central_difference, geometry_tuples
 
 SPEC = CylinderSpec.paper()
-FIELDS = {
-    "steer": ("ab", "cd", "ge", "gf"),
-    "rear_pitch": ("ab", "af", "bc", "cd", "de"),
-    "front_pitch": ("ab", "bc", "ad"),
-}
 GEOMETRY = {"steer": SteerGeometry, "rear_pitch": RearPitchGeometry, "front_pitch": FrontPitchGeometry}
 
 
@@ -75,7 +70,7 @@ def arm_at(P, Q, sense, t):
 
 
 def pins_of(joint, d):
-    """[(P, Q, sense)] of each cylinder for designs d (n, k) [m], columns in the order of FIELDS."""
+    """[(P, Q, sense)] of each cylinder for designs d (n, k) [m], columns in the order of the geometry's fields."""
     n = len(d)
     if joint == "steer":
         ab, cd, ge, gf = d.T
@@ -140,7 +135,7 @@ def grid_designs(joint, values, bracket):
         ab, af, uu, cd = (a.ravel() for a in np.meshgrid(values, values, u, values, indexing="ij"))
         bc = np.maximum(uu, 0) + bracket
         return np.stack([ab, af, bc, cd, bc - uu], -1)
-    k = len(FIELDS[joint])
+    k = sum(name.startswith(joint + ".") for name in design.PIN_DIMENSION_NAMES)
     return np.stack([a.ravel() for a in np.meshgrid(*[values] * k, indexing="ij")], -1)
 
 
@@ -308,8 +303,9 @@ def test_synthesize_with_overrides_builds_a_consistent_mechanism():
         assert d.range == getattr(ranges, d.joint)
         assert d.tolerance == (0.002 if d.joint == "front_pitch" else design.TOLERANCE)
         assert d.max_error <= d.tolerance and d.within_tolerance
-        assert all(abs(v * 1000 - round(v * 1000)) < 1e-9 for v in (getattr(d.geometry, f) for f in FIELDS[d.joint]))
     assert r.steer.target == (-0.45, 0.45) and r.rear_pitch.target == (-0.20, 0.25)
+    mm = design.pin_dimensions(r.mechanism) * 1000
+    assert np.all(np.abs(mm - np.round(mm)) < 1e-9)
 
 
 # Bad arguments beyond those of the errors table (tests/python/test_errors_table.py, P-129 to P-132)
