@@ -478,8 +478,8 @@ class _Linkage(abc.ABC):
     sense: int  #: the moving pin Q at θ = 0 turns to rot(Q, sense·θ)
     target: tuple[float, float]  #: the target range ends (lo, hi) [rad]
 
-    def __init__(self, s: _Settings):
-        self.s = s
+    def __init__(self, s: _Settings, target: tuple[float, float]):
+        self.s, self.target = s, target
         self.tolerance = s.settings.tolerance  # widened by best effort (_run)
 
     @property
@@ -518,18 +518,16 @@ class _Steer(_Linkage):
     joint, geometry, sense = "steer", SteerGeometry, 1
 
     def __init__(self, s: _Settings, phi_max: float, phi_min: float | None):
-        super().__init__(s)
+        super().__init__(s, (-phi_max, phi_max))
         self.phi_max, self.phi_min = phi_max, phi_min
-        self.target = (-phi_max, phi_max)
 
     def boxes(self) -> _Boxes:
         """C = (ge, -cd/2) turns by φ; BC at l_min at -phi_max and l_max at +phi_max, which (as
         l_AD(φ) = l_BC(-φ)) puts both cylinders at their stroke limits at +phi_max. B = (-gf, -ab/2)."""
         L = self.s.lattice
         ge, cd = _pairs(L)
-        c = np.stack([L.metres(ge), -L.metres(cd) / 2], axis=-1)
         return self._boxes(
-            c,
+            np.stack([L.metres(ge), -L.metres(cd) / 2], axis=-1),
             [(self.s.l_min, self.s.l_max)],
             np.array([-L.grid, -L.grid / 2]),
             (L.span, L.span),
@@ -563,10 +561,6 @@ class _Pitch(_Linkage):
 
     cylinder: Cylinder
     sense = -1
-
-    def __init__(self, s: _Settings, target: tuple[float, float]):
-        super().__init__(s)
-        self.target = target
 
     @abc.abstractmethod
     def own_quantities(self, *dims: np.ndarray) -> tuple[dict[str, np.ndarray], np.ndarray]:
@@ -678,17 +672,39 @@ class _Tally:
         self.best[name] = v if old is None else (min(old, v) if sense == "min" else max(old, v))
 
 
-# The order in which the constraints are applied and reported: first whether the designs reach the target
-# within the tolerance at all, then what rules out those that do.
-_ORDER = ("target", "tolerance", "phi_min", "max_slope", "neutral_margin", "min_arm")
-# Whether each quantity must be small ("min") or large ("max"); "target" is a mask.
-_SENSE = {
-    "target": None,
-    "phi_min": "max",
-    "max_slope": "min",
-    "neutral_margin": "max",
-    "min_arm": "max",
-    "tolerance": "min",
+class _Constraint(NamedTuple):
+    """One constraint of the synthesis and the words DesignInfeasibleError says of it."""
+
+    sense: str | None  #: whether the quantity must be small ("min") or large ("max"); None: it is a mask
+    what: str  #: what none of the designs can do, with its {limit} (and for the tolerance the {target})
+    best: str = ""  #: the best {best} among the designs meeting the constraints before it
+
+
+# The constraints in the order in which they are applied and reported: first whether the designs reach the
+# target within the tolerance at all, then what rules out those that do.
+_CONSTRAINTS = {
+    "target": _Constraint(
+        None,
+        "reach both range ends with a cylinder at a stroke limit, before a dead centre, from a neutral length "
+        "inside the stroke",
+    ),
+    "tolerance": _Constraint(
+        "min",
+        "have every range end within tolerance = {limit} rad of the target {target}, even before the other constraints",
+        "the closest of them comes within {best:.6g} rad",
+    ),
+    "phi_min": _Constraint("max", "reach phi_min = {limit} rad", "the largest phi_max is {best:.6g} rad"),
+    "max_slope": _Constraint(
+        "min",
+        "incline the cylinder at most max_slope = {limit} rad to the line AC at θr = 0",
+        "the least inclined is at {best:.6g} rad",
+    ),
+    "neutral_margin": _Constraint(
+        "max", "keep every neutral length neutral_margin = {limit} m inside the stroke", "the best keeps {best:.6g} m"
+    ),
+    "min_arm": _Constraint(
+        "max", "keep |dl/dθ| >= min_arm = {limit} m over the whole range", "the best keeps {best:.6g} m"
+    ),
 }
 
 
@@ -711,12 +727,12 @@ def _apply(link: _Linkage, ev: _Evaluation, tally: _Tally) -> tuple[np.ndarray, 
     quantities = dict(ev.stages, neutral_margin=np.minimum(ev.neutral - s.l_min, s.l_max - ev.neutral), min_arm=arm)
     ok = np.ones(len(ev.err), dtype=bool)
     with np.errstate(invalid="ignore"):
-        for name in _ORDER:
+        for name, constraint in _CONSTRAINTS.items():
             if name not in quantities:
                 continue
             if name == "min_arm":  # the last constraint: where the others are met
                 arm[ok] = ev.arm(ok)
-            values, sense = quantities[name], _SENSE[name]
+            values, sense = quantities[name], constraint.sense
             before = values[ok] if sense else None
             if sense is None:
                 ok &= values
@@ -792,25 +808,6 @@ def _select(f: _Found, arm_slack: float, closest: bool) -> int:
     return int(idx[order[0]])
 
 
-_WHAT = {
-    "target": "reach both range ends with a cylinder at a stroke limit, before a dead centre, from a neutral "
-    "length inside the stroke",
-    "tolerance": "have every range end within tolerance = {limit} rad of the target {target}, even before "
-    "the other constraints",
-    "phi_min": "reach phi_min = {limit} rad",
-    "max_slope": "incline the cylinder at most max_slope = {limit} rad to the line AC at θr = 0",
-    "neutral_margin": "keep every neutral length neutral_margin = {limit} m inside the stroke",
-    "min_arm": "keep |dl/dθ| >= min_arm = {limit} m over the whole range",
-}
-_BEST = {
-    "tolerance": "the closest of them comes within {best:.6g} rad",
-    "phi_min": "the largest phi_max is {best:.6g} rad",
-    "max_slope": "the least inclined is at {best:.6g} rad",
-    "neutral_margin": "the best keeps {best:.6g} m",
-    "min_arm": "the best keeps {best:.6g} m",
-}
-
-
 def _failure(link: _Linkage, tally: _Tally, prefix: str = "") -> DesignInfeasibleError:
     """The error for a search without a feasible design; `prefix` (non-empty) for one of best effort."""
     L = link.s.lattice
@@ -832,9 +829,10 @@ def _failure(link: _Linkage, tally: _Tally, prefix: str = "") -> DesignInfeasibl
     passed = [f"{tally.candidates} candidate designs {where}"]
     for name in tally.order:
         if tally.count[name] == 0:
-            what = _WHAT[name].format(limit=f"{limits.get(name)}", target=target)
+            constraint = _CONSTRAINTS[name]
+            what = constraint.what.format(limit=f"{limits.get(name)}", target=target)
             best = tally.best[name]
-            detail = "" if best is None or name not in _BEST else "; " + _BEST[name].format(best=best)
+            detail = "" if best is None or not constraint.best else "; " + constraint.best.format(best=best)
             if name == "tolerance" and not prefix:
                 detail += " (best_effort=True finds the closest on the grid)"
             message = (
