@@ -212,22 +212,15 @@ def test_synthesis_finds_every_feasible_design_of_a_coarse_grid(joint, grid, tol
 
 
 def test_front_pitch_1_5_rad_from_a_53_mm_stroke_is_infeasible():
+    # of the designs reaching both ends at the stroke limits, none within 0.001 rad: the tolerance is blamed
     with pytest.raises(
-        design.DesignInfeasibleError, match=r"tolerance = 0\.001 rad of the target \(-0\.75, 0\.75\)"
+        design.DesignInfeasibleError,
+        match=r"tolerance = 0\.001 rad of the target \(-0\.75, 0\.75\).*the closest of them comes within",
     ) as e:
         design.synthesize_front_pitch(SPEC, target=(-0.75, 0.75))
-    assert e.value.joint == "front_pitch" and e.value.constraint == "tolerance"
+    assert e.value.joint == "front_pitch" and e.value.constraint == "tolerance" and e.value.best > 0.001
     assert "best_effort=True" in str(e.value)
     assert isinstance(e.value, ValueError)
-
-
-def test_an_unreachable_target_is_blamed_on_the_tolerance():
-    # 2 rad from 53 mm: of the designs reaching both ends at the stroke limits, none within 0.001 rad
-    with pytest.raises(
-        design.DesignInfeasibleError, match=r"tolerance = 0\.001 rad.*the closest of them comes within"
-    ) as e:
-        design.synthesize_front_pitch(SPEC, target=(-1.0, 1.0), settings=design.SynthesisSettings(min_arm=0.0))
-    assert e.value.constraint == "tolerance" and e.value.best > 0.001
 
 
 def _front_arm():
@@ -579,23 +572,19 @@ def test_samples_inside_the_stroke_by_rounding_only_have_no_range():
 
 
 def test_designs_without_a_range_are_reported():
-    # reference rear pitch: l(0) = |E - F| with E - F = (bc - de + ab, cd - af) at θr = 0, so ±30 mm on ab
-    # carries it past 0.203 m in some samples
-    m = Mechanism.reference()
-    mc = design.monte_carlo_ranges(m, {"rear_pitch.ab": 0.030}, samples=3000, seed=5)
-    d = mc.dimensions
-    l0 = np.hypot(d[:, 6] - d[:, 8] + d[:, 4], d[:, 7] - d[:, 5])
-    inside = (l0 > L_MIN) & (l0 < L_MAX)
+    """Reference rear pitch, ±30 mm on ab: l(0) passes 0.203 m in some samples (which ones, from the pins:
+    tests/cpp/test_tolerance.cpp); they are kept, with NaN ends, no limits and their status."""
+    mc = design.monte_carlo_ranges(Mechanism.reference(), {"rear_pitch.ab": 0.030}, samples=3000, seed=5)
     r = mc.rear_pitch
-    assert 50 < np.count_nonzero(~inside) < 3000
-    np.testing.assert_array_equal(r.valid, inside)
-    np.testing.assert_array_equal(r.status[~inside], int(design.SampleStatus.neutral_outside_stroke))
-    assert np.all(np.isnan(r.lo[~inside])) and np.all(np.isnan(r.hi[~inside]))
-    assert np.all(r.lo_limit[~inside] == -1) and np.all(r.hi_limit[~inside] == -1)
-    assert not np.any(np.isnan(r.lo[inside]))
+    outside = ~r.valid
+    assert 50 < np.count_nonzero(outside) < 3000
+    np.testing.assert_array_equal(r.status[outside], int(design.SampleStatus.neutral_outside_stroke))
+    assert np.all(np.isnan(r.lo[outside])) and np.all(np.isnan(r.hi[outside]))
+    assert np.all(r.lo_limit[outside] == -1) and np.all(r.hi_limit[outside] == -1)
+    assert not np.any(np.isnan(r.lo[~outside])) and np.all(r.lo_limit[~outside] >= 0)
     assert mc.steer.valid.all() and mc.front_pitch.valid.all()
-    assert r.status_counts()[design.SampleStatus.neutral_outside_stroke] == np.count_nonzero(~inside)
-    assert f"invalid={{'steer': 0, 'rear_pitch': {np.count_nonzero(~inside)}" in repr(mc)
+    assert r.status_counts()[design.SampleStatus.neutral_outside_stroke] == np.count_nonzero(outside)
+    assert f"invalid={{'steer': 0, 'rear_pitch': {np.count_nonzero(outside)}" in repr(mc)
 
 
 def test_plot_draws_six_histograms_and_matplotlib_is_imported_lazily():
