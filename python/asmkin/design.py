@@ -709,12 +709,10 @@ _CONSTRAINTS = {
 
 
 def _limits(link: _Linkage) -> dict[str, float | None]:
+    """Each constraint's limit, by the argument it is named after: the search's own (the tolerance as best
+    effort widens it, phi_min, max_slope), else the setting; None where the linkage has no such constraint."""
     return {
-        "tolerance": link.tolerance,
-        "phi_min": getattr(link, "phi_min", None),
-        "max_slope": getattr(link, "max_slope", None),
-        "neutral_margin": link.s.settings.neutral_margin,
-        "min_arm": link.s.settings.min_arm,
+        name: getattr(link, name, getattr(link.s.settings, name, None)) for name in _CONSTRAINTS if name != "target"
     }
 
 
