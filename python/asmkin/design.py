@@ -28,7 +28,7 @@ import math
 import numbers
 from collections.abc import Mapping, Sequence
 from dataclasses import dataclass, field
-from typing import TYPE_CHECKING, Any, Callable, NamedTuple
+from typing import TYPE_CHECKING, Any, Callable, NamedTuple, TypeVar
 
 import numpy as np
 
@@ -36,9 +36,11 @@ from ._core import (
     PIN_DIMENSION_NAMES,
     ChainLengths,
     Cylinder,
+    CylinderLinkage,
     CylinderSpec,
     Distribution,
     FrontPitchGeometry,
+    Joint,
     JointRange,
     JointRanges,
     LimitKind,
@@ -54,6 +56,7 @@ from ._core import (
     _linkage_moment_arms,
     _monte_carlo_ranges,
     _range_sensitivity,
+    cylinders_of,
     joint_range,
     perturbed_pin_dimensions,
     pin_dimensions,
@@ -63,9 +66,6 @@ from .paper import PAPER_MIN_STEER, PAPER_RANGES
 
 if TYPE_CHECKING:  # matplotlib is optional: imported only to draw
     from matplotlib.figure import Figure
-
-#: (grid indices of the moving pins, one array per dimension; the pins at θ = 0, (n, 2) [m]).
-_Movers = tuple[tuple[np.ndarray, ...], np.ndarray]
 
 __all__ = [
     "ARM_SLACK",
@@ -110,6 +110,12 @@ __all__ = [
 JOINTS = ("steer", "rear_pitch", "front_pitch")
 #: The ends of a range.
 ENDS = ("lo", "hi")
+
+
+def _own(joint: str) -> list[int]:
+    """The indices in PIN_DIMENSION_NAMES of one joint's dimensions, in the order of its geometry's fields."""
+    return [k for k, name in enumerate(PIN_DIMENSION_NAMES) if name.startswith(joint + ".")]
+
 
 # ------------------------------------------------------------------------------------------------------
 # Defaults of the synthesis: those that produced Mechanism.reference() (docs/reference-design.md). The
@@ -246,6 +252,11 @@ class _Lattice:
             )
         self.values = np.arange(self.first, self.last + 1, dtype=np.int64)
 
+    @property
+    def span(self) -> tuple[int, int]:
+        """(first, last): the whole range of grid indices of one dimension."""
+        return self.first, self.last
+
     def metres(self, i: Any) -> np.ndarray:
         i = np.asarray(i, dtype=np.int64)
         return i / self.denominator if self.denominator else i * self.grid
@@ -352,15 +363,10 @@ def _settings(cylinder: Any, settings: Any) -> _Settings:
 
 # ------------------------------------------------------------------------------------------------------
 # The cylinder equations come from the C++ linkages, N candidate designs per call (_core's private kernels):
-# a linkage is its (n, 3) coefficients (k0, kc, ks) of l² = k0 + kc cos θ + ks sin θ [m²], NaN where the
-# candidate has none (the neutral position a dead centre); lengths, angles and moment arms are NaN where the
-# linkage refuses the value (a length it does not reach).
-
-
-def _coefficients(cylinder: Cylinder, dims: Sequence[np.ndarray]) -> np.ndarray:
-    """(n, 3) coefficients of `cylinder` of the candidates whose dimensions [m] are the columns `dims`, in the
-    order of the geometry's fields: eqs. (11), (12) corrected (errata E1), (22) and (25)."""
-    return _linkage_coefficients(cylinder, np.stack(dims, axis=-1))
+# a linkage is its (n, 3) coefficients (k0, kc, ks) of l² = k0 + kc cos θ + ks sin θ [m²] (eqs. (11), (12)
+# corrected (errata E1), (22) and (25), from the (n, fields) dimensions in the order of the geometry's
+# fields), NaN where the candidate has none (the neutral position a dead centre); lengths, angles and moment
+# arms are NaN where the linkage refuses the value (a length it does not reach).
 
 
 def _angles(k: np.ndarray, lengths: Sequence[float]) -> np.ndarray:
@@ -452,6 +458,10 @@ def _grid_box(
     return _Box(np.nan_to_num(first).astype(np.int64), count)
 
 
+#: The boxes of a search's fixed pins, each with assemble(row, i, j) -> (n, fields) int64 designs.
+_Boxes = list[tuple[_Box, Callable[..., np.ndarray]]]
+
+
 def _box_points(box: _Box, rows: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     """(row, i, j) of every grid point of the boxes of `rows`."""
     total = box.total[rows]
@@ -461,32 +471,42 @@ def _box_points(box: _Box, rows: np.ndarray) -> tuple[np.ndarray, np.ndarray, np
 
 
 class _Linkage(abc.ABC):
-    """One linkage's search: its moving pins, the boxes of its fixed pins, and the exact evaluation."""
+    """One linkage's search: the boxes of its fixed pins about its moving pins, and the exact evaluation."""
 
     joint: str
-    function: str
-    names: tuple[str, ...]
+    geometry: type  #: the geometry type whose fields are the design's dimensions, in order
+    sense: int  #: the moving pin Q at θ = 0 turns to rot(Q, sense·θ)
     target: tuple[float, float]  #: the target range ends (lo, hi) [rad]
 
-    def __init__(self, s: _Settings):
-        self.s = s
+    def __init__(self, s: _Settings, target: tuple[float, float]):
+        self.s, self.target = s, target
         self.tolerance = s.settings.tolerance  # widened by best effort (_run)
 
-    @abc.abstractmethod
-    def moving(self) -> _Movers:
-        """The grid indices of the moving pins and the pins at θ = 0 [m]."""
+    @property
+    def function(self) -> str:
+        """The public function of this search, which its messages name."""
+        return f"synthesize_{self.joint}"
 
     @abc.abstractmethod
-    def boxes(self, movers: _Movers) -> list[tuple[_Box, Callable[..., np.ndarray]]]:
-        """The boxes of the fixed pins, each with assemble(row, i, j) -> (n, len(names)) int64 designs."""
+    def boxes(self) -> _Boxes:
+        """The boxes of the fixed pins about every grid position of the moving pin."""
 
     @abc.abstractmethod
     def evaluate(self, dims: np.ndarray) -> _Evaluation:
-        """The constraint quantities of the designs `dims` ((n, len(names)) grid indices)."""
+        """The constraint quantities of the designs `dims` ((n, fields) grid indices)."""
 
-    def width(self, q: np.ndarray) -> np.ndarray:
-        """Half-width of the annuli: t·|Q|."""
-        return self.tolerance * np.hypot(q[:, 0], q[:, 1])
+    def _boxes(self, q: np.ndarray, strokes: list, step: np.ndarray, bounds: tuple, assemble: Callable) -> _Boxes:
+        """The grid boxes (step and index bounds as in _grid_box) of the fixed pins of the moving pins `q` at
+        θ = 0 ((n, 2) [m]), for each (length at the low end, length at the high end) of `strokes`, each with
+        `assemble`; the annuli are t·|Q| wide (_fixed_pin_boxes)."""
+        lo_t, hi_t = self.target
+        width = self.tolerance * np.hypot(q[:, 0], q[:, 1])
+        q_lo, q_hi = _rot(q, self.sense * lo_t), _rot(q, self.sense * hi_t)
+        return [
+            (_grid_box(lo, hi, step, bounds), assemble)
+            for l_lo, l_hi in strokes
+            for lo, hi in _fixed_pin_boxes(q_lo, q_hi, l_lo, l_hi, width)
+        ]
 
 
 def _pairs(lattice: _Lattice) -> tuple[np.ndarray, np.ndarray]:
@@ -495,39 +515,31 @@ def _pairs(lattice: _Lattice) -> tuple[np.ndarray, np.ndarray]:
 
 
 class _Steer(_Linkage):
-    joint, function, names = "steer", "synthesize_steer", ("ab", "cd", "ge", "gf")
+    joint, geometry, sense = "steer", SteerGeometry, 1
 
     def __init__(self, s: _Settings, phi_max: float, phi_min: float | None):
-        super().__init__(s)
+        super().__init__(s, (-phi_max, phi_max))
         self.phi_max, self.phi_min = phi_max, phi_min
-        self.target = (-phi_max, phi_max)
 
-    def moving(self) -> _Movers:
-        ge, cd = _pairs(self.s.lattice)
-        return (ge, cd), np.stack([self.s.lattice.metres(ge), -self.s.lattice.metres(cd) / 2], axis=-1)
-
-    def boxes(self, movers: _Movers) -> list[tuple[_Box, Callable[..., np.ndarray]]]:
+    def boxes(self) -> _Boxes:
         """C = (ge, -cd/2) turns by φ; BC at l_min at -phi_max and l_max at +phi_max, which (as
         l_AD(φ) = l_BC(-φ)) puts both cylinders at their stroke limits at +phi_max. B = (-gf, -ab/2)."""
-        (ge, cd), c = movers
         L = self.s.lattice
-        step = np.array([-L.grid, -L.grid / 2])
-        bounds = ((L.first, L.last), (L.first, L.last))
-        out = []
-        for lo, hi in _fixed_pin_boxes(
-            _rot(c, -self.phi_max), _rot(c, self.phi_max), self.s.l_min, self.s.l_max, self.width(c)
-        ):
-            out.append(
-                (_grid_box(lo, hi, step, bounds), lambda row, gf, ab: np.stack([ab, cd[row], ge[row], gf], axis=-1))
-            )
-        return out
+        ge, cd = _pairs(L)
+        return self._boxes(
+            np.stack([L.metres(ge), -L.metres(cd) / 2], axis=-1),
+            [(self.s.l_min, self.s.l_max)],
+            np.array([-L.grid, -L.grid / 2]),
+            (L.span, L.span),
+            lambda row, gf, ab: np.stack([ab, cd[row], ge[row], gf], axis=-1),
+        )
 
     def evaluate(self, dims: np.ndarray) -> _Evaluation:
         s = self.s
-        ab, cd, ge, gf = (s.lattice.metres(dims[:, j]) for j in range(4))
-        k = _coefficients(Cylinder.steer_right, (ab, cd, ge, gf))
+        metres = s.lattice.metres(dims)
+        k = _linkage_coefficients(Cylinder.steer_right, metres)
         bc_full = _angles(k, (s.l_max,))[:, 0]
-        ad_retracted = _angles(_coefficients(Cylinder.steer_left, (ab, cd, ge, gf)), (s.l_min,))[:, 0]
+        ad_retracted = _angles(_linkage_coefficients(Cylinder.steer_left, metres), (s.l_min,))[:, 0]
         phi_max = np.fmin(bc_full, ad_retracted)
         branch = _linkage_branches(k)  # BC's; AD's is its mirror
         neutral = _neutral(k)
@@ -538,97 +550,89 @@ class _Steer(_Linkage):
         stages = {"target": stroke, "tolerance": err}
         if self.phi_min is not None:
             stages["phi_min"] = phi_max
+        ab, cd, ge, gf = metres.T
         reach = np.maximum(np.hypot(gf, ab / 2), np.hypot(ge, cd / 2))
         # AD's arms over the range are BC's mirrored
         return _Evaluation(stages, err, _arm_of(k, -phi_max, phi_max), neutral, reach)
 
 
-class _RearPitch(_Linkage):
-    joint, function, names = "rear_pitch", "synthesize_rear_pitch", ("ab", "af", "bc", "cd", "de")
+class _Pitch(_Linkage):
+    """A pitch linkage: one cylinder, each range end where it reaches a stroke limit on the neutral branch."""
+
+    cylinder: Cylinder
+    sense = -1
+
+    @abc.abstractmethod
+    def own_quantities(self, *dims: np.ndarray) -> tuple[dict[str, np.ndarray], np.ndarray]:
+        """The linkage's own constraint quantities and the reach of the designs of the dimension columns [m]."""
+
+    def evaluate(self, dims: np.ndarray) -> _Evaluation:
+        s = self.s
+        metres = s.lattice.metres(dims)
+        k = _linkage_coefficients(self.cylinder, metres)
+        # the angles at the two stroke limits; a side ending at a dead centre is NaN
+        at_min, at_max = _angles(k, (s.l_min, s.l_max)).T
+        neutral = _neutral(k)
+        stroke = np.isfinite(at_min) & np.isfinite(at_max) & (neutral > s.l_min) & (neutral < s.l_max)
+        shortens_up = at_min > at_max
+        lo, hi = np.where(shortens_up, at_max, at_min), np.where(shortens_up, at_min, at_max)
+        err = np.maximum(np.abs(lo - self.target[0]), np.abs(hi - self.target[1]))
+        own, reach = self.own_quantities(*metres.T)
+        return _Evaluation({"target": stroke, "tolerance": err, **own}, err, _arm_of(k, lo, hi), neutral, reach)
+
+
+class _RearPitch(_Pitch):
+    joint, geometry, cylinder = "rear_pitch", RearPitchGeometry, Cylinder.rear_pitch
 
     def __init__(self, s: _Settings, target: tuple[float, float], max_slope: float, bracket_min: int):
-        super().__init__(s)
-        self.target, self.max_slope, self.bracket_min = target, max_slope, bracket_min
+        super().__init__(s, target)
+        self.max_slope, self.bracket_min = max_slope, bracket_min
 
-    def moving(self) -> _Movers:
-        ab, af = _pairs(self.s.lattice)
-        return (ab, af), np.stack([-self.s.lattice.metres(ab), self.s.lattice.metres(af)], axis=-1)
-
-    def boxes(self, movers: _Movers) -> list[tuple[_Box, Callable[..., np.ndarray]]]:
+    def boxes(self) -> _Boxes:
         """F = (-ab, af) turns by -θr; either end may be at either stroke limit. E = (u, cd), u = bc - de,
         split so that the shorter of bc and de is bracket_min."""
-        (ab, af), f = movers
         L = self.s.lattice
+        ab, af = _pairs(L)
         b = self.bracket_min
-        step = np.array([L.grid, L.grid])
-        bounds = ((b - L.last, L.last - b), (L.first, L.last))
-        lo_t, hi_t = self.target
 
         def assemble(row: np.ndarray, u: np.ndarray, cd: np.ndarray) -> np.ndarray:
             bc = np.maximum(u, 0) + b
             return np.stack([ab[row], af[row], bc, cd, bc - u], axis=-1)
 
-        out = []
-        for l_lo, l_hi in ((self.s.l_min, self.s.l_max), (self.s.l_max, self.s.l_min)):
-            for lo, hi in _fixed_pin_boxes(_rot(f, -lo_t), _rot(f, -hi_t), l_lo, l_hi, self.width(f)):
-                out.append((_grid_box(lo, hi, step, bounds), assemble))
-        return out
+        return self._boxes(
+            np.stack([-L.metres(ab), L.metres(af)], axis=-1),
+            [(self.s.l_min, self.s.l_max), (self.s.l_max, self.s.l_min)],
+            np.array([L.grid, L.grid]),
+            ((b - L.last, L.last - b), L.span),
+            assemble,
+        )
 
-    def evaluate(self, dims: np.ndarray) -> _Evaluation:
-        s = self.s
-        ab, af, bc, cd, de = (s.lattice.metres(dims[:, j]) for j in range(5))
-        k = _coefficients(Cylinder.rear_pitch, (ab, af, bc, cd, de))
-        lo, hi, stroke = _pitch_range(k, s)
-        err = np.maximum(np.abs(lo - self.target[0]), np.abs(hi - self.target[1]))
+    def own_quantities(self, *dims: np.ndarray) -> tuple[dict[str, np.ndarray], np.ndarray]:
+        ab, af, bc, cd, de = dims
         # E - F at θr = 0 is (l_AC - l_DE, l_CD - l_AF), eq. (21)
         slope = np.arctan2(np.abs(cd - af), np.abs(ab + bc - de))
-        reach = np.maximum(np.hypot(ab, af), np.hypot(bc - de, cd))
-        stages = {"target": stroke, "tolerance": err, "max_slope": slope}
-        return _Evaluation(stages, err, _arm_of(k, lo, hi), _neutral(k), reach)
+        return {"max_slope": slope}, np.maximum(np.hypot(ab, af), np.hypot(bc - de, cd))
 
 
-class _FrontPitch(_Linkage):
-    joint, function, names = "front_pitch", "synthesize_front_pitch", ("ab", "bc", "ad")
+class _FrontPitch(_Pitch):
+    joint, geometry, cylinder = "front_pitch", FrontPitchGeometry, Cylinder.front_pitch
 
-    def __init__(self, s: _Settings, target: tuple[float, float]):
-        super().__init__(s)
-        self.target = target
-
-    def moving(self) -> _Movers:
-        ad = self.s.lattice.values
-        return (ad,), np.stack([np.zeros(len(ad)), self.s.lattice.metres(ad)], axis=-1)
-
-    def boxes(self, movers: _Movers) -> list[tuple[_Box, Callable[..., np.ndarray]]]:
+    def boxes(self) -> _Boxes:
         """D = (0, ad) turns by -θf; CD is at l_max at the low end and l_min at the high end (ks < 0: it
         shortens as θf grows). C = (ab, bc)."""
-        (ad,), d = movers
         L = self.s.lattice
-        step = np.array([L.grid, L.grid])
-        bounds = ((L.first, L.last), (L.first, L.last))
-        lo_t, hi_t = self.target
-        return [
-            (_grid_box(lo, hi, step, bounds), lambda row, ab, bc: np.stack([ab, bc, ad[row]], axis=-1))
-            for lo, hi in _fixed_pin_boxes(_rot(d, -lo_t), _rot(d, -hi_t), self.s.l_max, self.s.l_min, self.width(d))
-        ]
+        ad = L.values
+        return self._boxes(
+            np.stack([np.zeros(len(ad)), L.metres(ad)], axis=-1),
+            [(self.s.l_max, self.s.l_min)],
+            np.array([L.grid, L.grid]),
+            (L.span, L.span),
+            lambda row, ab, bc: np.stack([ab, bc, ad[row]], axis=-1),
+        )
 
-    def evaluate(self, dims: np.ndarray) -> _Evaluation:
-        s = self.s
-        ab, bc, ad = (s.lattice.metres(dims[:, j]) for j in range(3))
-        k = _coefficients(Cylinder.front_pitch, (ab, bc, ad))
-        lo, hi, stroke = _pitch_range(k, s)
-        err = np.maximum(np.abs(lo - self.target[0]), np.abs(hi - self.target[1]))
-        stages = {"target": stroke, "tolerance": err}
-        return _Evaluation(stages, err, _arm_of(k, lo, hi), _neutral(k), np.maximum(ad, np.hypot(ab, bc)))
-
-
-def _pitch_range(k: np.ndarray, s: _Settings) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
-    """(lo, hi, ok): the angles at the two stroke limits on the neutral branch; ok is False where a side
-    ends at a dead centre or l(0) is outside the stroke."""
-    at_min, at_max = _angles(k, (s.l_min, s.l_max)).T
-    neutral = _neutral(k)
-    ok = np.isfinite(at_min) & np.isfinite(at_max) & (neutral > s.l_min) & (neutral < s.l_max)
-    shortens_up = at_min > at_max
-    return np.where(shortens_up, at_max, at_min), np.where(shortens_up, at_min, at_max), ok
+    def own_quantities(self, *dims: np.ndarray) -> tuple[dict[str, np.ndarray], np.ndarray]:
+        ab, bc, ad = dims
+        return {}, np.maximum(ad, np.hypot(ab, bc))
 
 
 class _Evaluation(NamedTuple):
@@ -668,27 +672,47 @@ class _Tally:
         self.best[name] = v if old is None else (min(old, v) if sense == "min" else max(old, v))
 
 
-# The order in which the constraints are applied and reported: first whether the designs reach the target
-# within the tolerance at all, then what rules out those that do.
-_ORDER = ("target", "tolerance", "phi_min", "max_slope", "neutral_margin", "min_arm")
-# Whether each quantity must be small ("min") or large ("max"); "target" is a mask.
-_SENSE = {
-    "target": None,
-    "phi_min": "max",
-    "max_slope": "min",
-    "neutral_margin": "max",
-    "min_arm": "max",
-    "tolerance": "min",
+class _Constraint(NamedTuple):
+    """One constraint of the synthesis and the words DesignInfeasibleError says of it."""
+
+    sense: str | None  #: whether the quantity must be small ("min") or large ("max"); None: it is a mask
+    what: str  #: what none of the designs can do, with its {limit} (and for the tolerance the {target})
+    best: str = ""  #: the best {best} among the designs meeting the constraints before it
+
+
+# The constraints in the order in which they are applied and reported: first whether the designs reach the
+# target within the tolerance at all, then what rules out those that do.
+_CONSTRAINTS = {
+    "target": _Constraint(
+        None,
+        "reach both range ends with a cylinder at a stroke limit, before a dead centre, from a neutral length "
+        "inside the stroke",
+    ),
+    "tolerance": _Constraint(
+        "min",
+        "have every range end within tolerance = {limit} rad of the target {target}, even before the other constraints",
+        "the closest of them comes within {best:.6g} rad",
+    ),
+    "phi_min": _Constraint("max", "reach phi_min = {limit} rad", "the largest phi_max is {best:.6g} rad"),
+    "max_slope": _Constraint(
+        "min",
+        "incline the cylinder at most max_slope = {limit} rad to the line AC at θr = 0",
+        "the least inclined is at {best:.6g} rad",
+    ),
+    "neutral_margin": _Constraint(
+        "max", "keep every neutral length neutral_margin = {limit} m inside the stroke", "the best keeps {best:.6g} m"
+    ),
+    "min_arm": _Constraint(
+        "max", "keep |dl/dθ| >= min_arm = {limit} m over the whole range", "the best keeps {best:.6g} m"
+    ),
 }
 
 
 def _limits(link: _Linkage) -> dict[str, float | None]:
+    """Each constraint's limit, by the argument it is named after: the search's own (the tolerance as best
+    effort widens it, phi_min, max_slope), else the setting; None where the linkage has no such constraint."""
     return {
-        "tolerance": link.tolerance,
-        "phi_min": getattr(link, "phi_min", None),
-        "max_slope": getattr(link, "max_slope", None),
-        "neutral_margin": link.s.settings.neutral_margin,
-        "min_arm": link.s.settings.min_arm,
+        name: getattr(link, name, getattr(link.s.settings, name, None)) for name in _CONSTRAINTS if name != "target"
     }
 
 
@@ -701,12 +725,12 @@ def _apply(link: _Linkage, ev: _Evaluation, tally: _Tally) -> tuple[np.ndarray, 
     quantities = dict(ev.stages, neutral_margin=np.minimum(ev.neutral - s.l_min, s.l_max - ev.neutral), min_arm=arm)
     ok = np.ones(len(ev.err), dtype=bool)
     with np.errstate(invalid="ignore"):
-        for name in _ORDER:
+        for name, constraint in _CONSTRAINTS.items():
             if name not in quantities:
                 continue
             if name == "min_arm":  # the last constraint: where the others are met
                 arm[ok] = ev.arm(ok)
-            values, sense = quantities[name], _SENSE[name]
+            values, sense = quantities[name], constraint.sense
             before = values[ok] if sense else None
             if sense is None:
                 ok &= values
@@ -732,8 +756,7 @@ class _TooMany(Exception):
 
 
 def _search(link: _Linkage) -> _Found:
-    movers = link.moving()
-    boxes = link.boxes(movers)
+    boxes = link.boxes()
     total = sum(int(box.total.sum()) for box, _ in boxes)
     if total > MAX_CANDIDATES:
         raise _TooMany(total)
@@ -758,7 +781,7 @@ def _search(link: _Linkage) -> _Found:
     if found:
         dims, err, arm, reach = (np.concatenate(x) for x in zip(*found))
     else:
-        dims, err, arm, reach = np.empty((0, len(link.names)), np.int64), np.empty(0), np.empty(0), np.empty(0)
+        dims, err, arm, reach = np.empty((0, len(_own(link.joint))), np.int64), np.empty(0), np.empty(0), np.empty(0)
     return _Found(dims, err, arm, reach, tally)
 
 
@@ -783,25 +806,6 @@ def _select(f: _Found, arm_slack: float, closest: bool) -> int:
     return int(idx[order[0]])
 
 
-_WHAT = {
-    "target": "reach both range ends with a cylinder at a stroke limit, before a dead centre, from a neutral "
-    "length inside the stroke",
-    "tolerance": "have every range end within tolerance = {limit} rad of the target {target}, even before "
-    "the other constraints",
-    "phi_min": "reach phi_min = {limit} rad",
-    "max_slope": "incline the cylinder at most max_slope = {limit} rad to the line AC at θr = 0",
-    "neutral_margin": "keep every neutral length neutral_margin = {limit} m inside the stroke",
-    "min_arm": "keep |dl/dθ| >= min_arm = {limit} m over the whole range",
-}
-_BEST = {
-    "tolerance": "the closest of them comes within {best:.6g} rad",
-    "phi_min": "the largest phi_max is {best:.6g} rad",
-    "max_slope": "the least inclined is at {best:.6g} rad",
-    "neutral_margin": "the best keeps {best:.6g} m",
-    "min_arm": "the best keeps {best:.6g} m",
-}
-
-
 def _failure(link: _Linkage, tally: _Tally, prefix: str = "") -> DesignInfeasibleError:
     """The error for a search without a feasible design; `prefix` (non-empty) for one of best effort."""
     L = link.s.lattice
@@ -823,9 +827,10 @@ def _failure(link: _Linkage, tally: _Tally, prefix: str = "") -> DesignInfeasibl
     passed = [f"{tally.candidates} candidate designs {where}"]
     for name in tally.order:
         if tally.count[name] == 0:
-            what = _WHAT[name].format(limit=f"{limits.get(name)}", target=target)
+            constraint = _CONSTRAINTS[name]
+            what = constraint.what.format(limit=f"{limits.get(name)}", target=target)
             best = tally.best[name]
-            detail = "" if best is None or name not in _BEST else "; " + _BEST[name].format(best=best)
+            detail = "" if best is None or not constraint.best else "; " + constraint.best.format(best=best)
             if name == "tolerance" and not prefix:
                 detail += " (best_effort=True finds the closest on the grid)"
             message = (
@@ -892,12 +897,6 @@ class LinkageDesign:
         return max(abs(self.error[0]), abs(self.error[1]))
 
 
-def _cylinders(joint: str, geometry: Any) -> list[tuple[Cylinder, Any]]:
-    if joint == "steer":
-        return [(Cylinder.steer_right, geometry.right_linkage()), (Cylinder.steer_left, geometry.left_linkage())]
-    return [(Cylinder.rear_pitch if joint == "rear_pitch" else Cylinder.front_pitch, geometry.linkage())]
-
-
 def _run(link: _Linkage) -> LinkageDesign:
     """The search at the requested tolerance; with best effort and no feasible design, again at doubled
     tolerances until one is found (the smallest-error feasible design on the grid) or the search grows past
@@ -934,10 +933,11 @@ def _run(link: _Linkage) -> LinkageDesign:
         last, tolerance = found, min(2 * tolerance, math.pi)
     i = _select(found, link.s.settings.arm_slack, closest=tolerance != requested)
     values = link.s.lattice.metres(found.dims[i])
-    geometry = {"steer": SteerGeometry, "rear_pitch": RearPitchGeometry, "front_pitch": FrontPitchGeometry}[link.joint](
-        *(float(v) for v in values)
-    )
-    cylinders = _cylinders(link.joint, geometry)
+    geometry = link.geometry(*(float(v) for v in values))
+    # the linkages from the kernel that evaluated the search
+    cylinders = [
+        (c, CylinderLinkage(*_linkage_coefficients(c, values))) for c in cylinders_of(Joint.__members__[link.joint])
+    ]
     r = joint_range(cylinders, link.s.spec)
     arms = [abs(float(L.moment_arm(t))) for _, L in cylinders for t in (r.lo, r.hi)]
     error = (r.lo - link.target[0], r.hi - link.target[1])
@@ -956,6 +956,36 @@ def _run(link: _Linkage) -> LinkageDesign:
     )
 
 
+_F = TypeVar("_F", bound=Callable[..., Any])
+
+# The docstring pieces the three synthesis functions share, written once: _synthesis_doc fills a docstring's
+# {target} (the pitch functions') and {tail}, which ends at the name of DesignInfeasibleError.
+_TARGET_DOC = """target : (float, float), default the paper's {default}
+        The range (lo, hi) aimed at [rad], lo < 0 < hi, hi - lo < π."""
+_TAIL_DOC = """settings : SynthesisSettings, default SynthesisSettings()
+        The constraints, grid and selection shared by every linkage.
+
+    Returns
+    -------
+    LinkageDesign
+        The chosen {geometry} [m], its achieved range and how close it comes to the target.
+
+    Raises
+    ------
+    DesignInfeasibleError"""
+
+
+def _synthesis_doc(link: type[_Linkage]) -> Callable[[_F], _F]:
+    def fill(function: _F) -> _F:
+        target = _TARGET_DOC.format(default=_PAPER_PITCH.get(link.joint))
+        tail = _TAIL_DOC.format(geometry=link.geometry.__name__)
+        function.__doc__ = (function.__doc__ or "").format(target=target, tail=tail)
+        return function
+
+    return fill
+
+
+@_synthesis_doc(_Steer)
 def synthesize_steer(
     cylinder: CylinderSpec,
     phi_max: float = STEER_TARGET,
@@ -980,17 +1010,7 @@ def synthesize_steer(
         The range end aimed at [rad], in (0, π/2); the target is (-phi_max, phi_max).
     phi_min : float or None, default None
         If given, the smallest acceptable phi_max [rad], in (0, π/2).
-    settings : SynthesisSettings, default SynthesisSettings()
-        The constraints, grid and selection shared by every linkage.
-
-    Returns
-    -------
-    LinkageDesign
-        The chosen SteerGeometry [m], its achieved range and how close it comes to the target.
-
-    Raises
-    ------
-    DesignInfeasibleError
+    {tail}
         (A ValueError.) No design on the grid meets every constraint; it names the constraint. Not with
         ``settings.best_effort``, which returns the feasible design with the smallest range-end error.
     TypeError
@@ -1006,6 +1026,7 @@ def synthesize_steer(
     return _run(_Steer(s, phi_max, phi_min))
 
 
+@_synthesis_doc(_RearPitch)
 def synthesize_rear_pitch(
     cylinder: CylinderSpec,
     target: tuple[float, float] = _PAPER_PITCH["rear_pitch"],
@@ -1025,24 +1046,13 @@ def synthesize_rear_pitch(
     ----------
     cylinder : CylinderSpec
         The type of the rear pitch cylinders (stroke limits [m]).
-    target : (float, float), default the paper's (-0.22, 0.27)
-        The range (lo, hi) aimed at [rad], lo < 0 < hi, hi - lo < π.
+    {target}
     max_slope : float, default REAR_MAX_SLOPE = π/6
         Steepest cylinder at θr = 0 against the line AC [rad], in (0, π/2].
     bracket_min : float, default BRACKET_MIN = 0.020
         The shorter of bc and de [m] (they enter eqs. (18)-(22) only through bc - de): a whole multiple of
         ``settings.grid`` within ``settings.bounds``.
-    settings : SynthesisSettings, default SynthesisSettings()
-        The constraints, grid and selection shared by every linkage.
-
-    Returns
-    -------
-    LinkageDesign
-        The chosen RearPitchGeometry [m], its achieved range and how close it comes to the target.
-
-    Raises
-    ------
-    DesignInfeasibleError
+    {tail}
         As in :func:`synthesize_steer`.
     TypeError
         `cylinder`, `settings` of the wrong class; `target` not a pair; a number not real.
@@ -1056,6 +1066,7 @@ def synthesize_rear_pitch(
     return _run(_RearPitch(s, target, max_slope, b))
 
 
+@_synthesis_doc(_FrontPitch)
 def synthesize_front_pitch(
     cylinder: CylinderSpec,
     target: tuple[float, float] = _PAPER_PITCH["front_pitch"],
@@ -1072,19 +1083,8 @@ def synthesize_front_pitch(
     ----------
     cylinder : CylinderSpec
         The type of the front pitch cylinder (stroke limits [m]).
-    target : (float, float), default the paper's (-0.45, 0.5)
-        The range (lo, hi) aimed at [rad], lo < 0 < hi, hi - lo < π.
-    settings : SynthesisSettings, default SynthesisSettings()
-        The constraints, grid and selection shared by every linkage.
-
-    Returns
-    -------
-    LinkageDesign
-        The chosen FrontPitchGeometry [m], its achieved range and how close it comes to the target.
-
-    Raises
-    ------
-    DesignInfeasibleError
+    {target}
+    {tail}
         As in :func:`synthesize_steer`.
     TypeError
         `cylinder`, `settings` of the wrong class; `target` not a pair of real numbers.
@@ -1304,7 +1304,7 @@ class RangeSensitivity:
         """A Markdown table of the non-zero sensitivities, one row per joint end [rad/m = mrad/mm]."""
         rows = []
         for j, joint in enumerate(JOINTS):
-            own = [k for k, name in enumerate(PIN_DIMENSION_NAMES) if name.startswith(joint + ".")]
+            own = _own(joint)
             header = " | ".join(PIN_DIMENSION_NAMES[k].split(".")[1] for k in own)
             rows += [f"| {joint} end | {header} |", "|---" * (len(own) + 1) + "|"]
             for e, end in enumerate(ENDS):
