@@ -41,8 +41,23 @@ def _reproduce(args: argparse.Namespace) -> int:
 
 
 def main(argv: Optional[list[str]] = None) -> int:
-    """The ``asmkin`` command (``asmkin reproduce [--out DIR] [--no-figures]``); `argv` defaults to
-    sys.argv[1:]. Returns the exit status."""
+    """The ``asmkin`` command: ``asmkin reproduce [--out DIR] [--no-figures]``.
+
+    Parameters
+    ----------
+    argv : list of str or None, default None
+        The arguments; None for ``sys.argv[1:]``.
+
+    Returns
+    -------
+    int
+        The exit status: 0, 1 if a file cannot be written, 2 for ``--out ''``.
+
+    Raises
+    ------
+    SystemExit
+        For ``--help`` and for arguments argparse refuses (status 2).
+    """
     parser = argparse.ArgumentParser(prog="asmkin", description="Kinematics of a 4-DOF articulated steering mechanism.")
     commands = parser.add_subparsers(dest="command", required=True)
     reproduce = commands.add_parser(

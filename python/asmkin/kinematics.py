@@ -40,6 +40,7 @@ from ._core import (
     VehiclePath,
     orientation_from_ypr,
 )
+from ._doc import with_pieces
 
 if TYPE_CHECKING:  # matplotlib is optional: imported only to draw
     from matplotlib.axes import Axes
@@ -69,10 +70,29 @@ def _new_figure(width: float) -> "Figure":
     return Figure(figsize=(width, 4.2), layout="constrained")
 
 
+@with_pieces()
 def plot_path(path: VehiclePath, fig: Optional["Figure"] = None) -> "Figure":
-    """Draw a :class:`VehiclePath`: the paths of O1 and O5 in the ground plane (left) and the offtracking
-    against time (right). Draws into ``fig`` (an empty ``matplotlib.figure.Figure``) or a new bare
-    ``Figure`` (not registered with pyplot); returns the figure."""
+    """Draw a :class:`VehiclePath`: the paths of O1 and O5 in the ground plane, and the offtracking.
+
+    The paths [m] on the left, the offtracking [mm] against time [s] on the right.
+
+    Parameters
+    ----------
+    path : VehiclePath
+        The vehicle's motion, from ``Mechanism.articulated_path``.
+    {fig}
+
+    {figure}
+
+    Raises
+    ------
+    TypeError
+        `path` not a VehiclePath.
+    ValueError
+        `fig` not empty.
+    ImportError
+        matplotlib is not installed (``asmkin[plot]``).
+    """
     if not isinstance(path, VehiclePath):
         raise TypeError(f"path: expected a VehiclePath (from Mechanism.articulated_path), got {type(path).__name__}")
     if fig is None:
@@ -97,9 +117,27 @@ def plot_path(path: VehiclePath, fig: Optional["Figure"] = None) -> "Figure":
     return fig
 
 
+@with_pieces()
 def plot_nose_rise(rise: NoseRise, ax: Optional["Axes"] = None) -> Any:
-    """Draw a :class:`NoseRise`: the nose height (mm) against the front pitch cylinder length (mm), the
-    sample nearest theta_f = 0 marked. Draws into ``ax`` or a new bare ``Figure``; returns the figure."""
+    """Draw a :class:`NoseRise`: the nose height against the front pitch cylinder length, both [mm].
+
+    The sample nearest theta_f = 0 is marked.
+
+    Parameters
+    ----------
+    rise : NoseRise
+        From ``Mechanism.nose_rise``.
+    {ax}
+
+    {figure}
+
+    Raises
+    ------
+    TypeError
+        `rise` of another type.
+    ImportError
+        matplotlib is not installed, and ``ax`` is None.
+    """
     if not isinstance(rise, NoseRise):
         raise TypeError(f"rise: expected a NoseRise (from Mechanism.nose_rise), got {type(rise).__name__}")
     fig: Any  # a Figure, or the (Sub)Figure of the given axes

@@ -32,7 +32,7 @@ True
 
 from collections.abc import Sequence
 from pathlib import Path
-from typing import Any, Callable, NamedTuple, Optional, Union
+from typing import Any, Callable, Literal, NamedTuple, Optional, Union
 
 import numpy as np
 
@@ -46,6 +46,7 @@ except ImportError as exc:  # pragma: no cover - exercised by the CLI test witho
     raise ImportError('asmkin.plotting needs matplotlib: pip install "asmkin[plot]"') from exc
 
 from ._core import Cylinder, JointRange, Mechanism, _integer
+from ._doc import PIECES, with_pieces
 from .paper import PAPER_MIN_STEER, PAPER_RANGES
 
 __all__ = [
@@ -98,6 +99,47 @@ def _check_n(n: int, minimum: int = 3) -> int:
     return _integer(n, "n", minimum, MAX_CURVE_SAMPLES)
 
 
+# The docstring pieces that several functions here share, written once: _shared_doc fills a docstring's {name}
+# with them and with those of asmkin._doc.
+_DOC = {
+    "m": """m : Mechanism or None, default None
+        The mechanism; None for ``Mechanism.reference()``.""",
+    "n_raises": """Raises
+    ------
+    TypeError
+        `m` not a Mechanism or None; `n` not an integer.
+    ValueError
+        `n` out of range.""",
+    "array_raises": """Raises
+    ------
+    TypeError
+        An array of a dtype other than integer or float.
+    ValueError
+        An array of another shape, or a value not finite""",  # the caller ends the sentence
+}
+# The parameters of the curves of Figs. 8-10, and the tails of their drawing and of the data of Figs. 9-10.
+_DOC["curve"] = """Parameters
+    ----------
+    {m}
+    n : int, default 201
+        Samples across the joint range, ends included: an integer from 3 to MAX_CURVE_SAMPLES.""".format(**_DOC)
+_DOC["drawing"] = """{curve}
+    {ax}
+
+    {figure}
+
+    {n_raises}""".format(**PIECES, **_DOC)
+_DOC["pitch_data"] = """{curve}
+
+    Returns
+    -------
+    PitchCurve
+        The pitch angle [rad] against the length change [m] of its cylinder.
+
+    {n_raises}""".format(**_DOC)
+_shared_doc = with_pieces(**_DOC)
+
+
 def _real_array(name: str, value: Any, shape_text: str, ok: Callable[[tuple[int, ...]], bool]) -> np.ndarray:
     """`value` as float64 (integer and float dtypes promoted), TypeError for another dtype, ValueError
     naming the shape when ok(shape) fails or a value is not finite."""
@@ -112,12 +154,26 @@ def _real_array(name: str, value: Any, shape_text: str, ok: Callable[[tuple[int,
     return a
 
 
+@_shared_doc
 def chord_deviation(x: np.ndarray, y: np.ndarray) -> np.ndarray:
     """y minus the straight line through the curve's first and last points, at each x.
 
     The largest absolute value measures how far a relation departs from a linear one over its whole
     range (for Figs. 9-10: how far θ(Δl) departs from the straight line through the range ends).
-    x and y: (n,) with n >= 2 and x[-1] != x[0].
+
+    Parameters
+    ----------
+    x : array_like of float, shape (n,)
+        The abscissae, n >= 2, x[-1] != x[0] (Figs. 9-10: Δl [m]).
+    y : array_like of float, shape (n,)
+        The ordinates (Figs. 9-10: θ [rad]).
+
+    Returns
+    -------
+    numpy.ndarray of float64, shape (n,)
+        y minus the line, in the unit of y.
+
+    {array_raises}; or x[-1] == x[0].
     """
     x = _real_array("x", x, "(n,), n >= 2", lambda s: len(s) == 1 and s[0] >= 2)
     y = _real_array("y", y, f"{x.shape} like x", lambda s: s == x.shape)
@@ -140,11 +196,11 @@ class Fig08Data(NamedTuple):
     shortening_stroke: tuple[float, float]  #: Δl_AD at AD's (max, min) length [m] (ascending)
 
     def difference(self) -> np.ndarray:
-        """Δl_BC − Δl_AD at each φ [m]: the paper's point (5), "the elongation length and the shorten
-        length ... are different", due to the trapezoidal linkage of Fig. 4(b). It is even in φ."""
+        """Δl_BC − Δl_AD at each φ [m], even in φ: the paper's point (5), that the two differ (Fig. 4(b))."""
         return self.elongation - self.shortening
 
 
+@_shared_doc
 def fig08_data(m: Optional[Mechanism] = None, n: int = 201) -> Fig08Data:
     """The data of Fig. 8: Δl_BC (elongation) and Δl_AD (shortening) at n steer angles over the range.
 
@@ -156,6 +212,15 @@ def fig08_data(m: Optional[Mechanism] = None, n: int = 201) -> Fig08Data:
     0.4 rad; (5) when the steer angle φ is certain, the elongation length and the shorten length of steer
     cylinders are different". Symmetry (2) is exact: l_AD(φ) = l_BC(−φ), so Δl_AD(φ) = −Δl_BC(−φ). With an
     odd n the samples are symmetric about φ = 0 and include it.
+
+    {curve}
+
+    Returns
+    -------
+    Fig08Data
+        The curves [m] over φ [rad] (eqs. (11)-(12)), the steer range and the strokes.
+
+    {n_raises}
     """
     m = _reference(m)
     n = _check_n(n)
@@ -173,10 +238,36 @@ def fig08_data(m: Optional[Mechanism] = None, n: int = 201) -> Fig08Data:
     )
 
 
-def _new_axes(ax: Optional[Axes], figsize: tuple[float, float]) -> tuple[Any, Axes]:
+def _finish_axes(
+    ax: Axes,
+    labels: tuple[str, str],
+    title: str,
+    limits: tuple[tuple[float, float], tuple[float, float]],
+    legend_at: tuple[Literal["lower left", "lower right"], tuple[float, float]],
+    inset: tuple[Any, ...],
+) -> None:
+    """What Figs. 8-10 share after their curves: the lines through the origin, the labels (x; the angle,
+    in [rad] on the left and [°] on the right), the title, the (x, y) limits, the legend at (loc, anchor),
+    the inset (the arguments of _inset after `ax`) and the grid."""
+    ax.axhline(0, color="0.8", lw=0.6, zorder=0)
+    ax.axvline(0, color="0.8", lw=0.6, zorder=0)
+    ax.set_xlabel(labels[0])
+    ax.set_ylabel(f"{labels[1]} [rad]")
+    ax.set_title(title, fontsize=10)
+    ax.set_xlim(*limits[0])
+    ax.set_ylim(*limits[1])
+    _degrees_axis(ax, f"{labels[1]} [°]")
+    ax.legend(loc=legend_at[0], bbox_to_anchor=legend_at[1], fontsize=8, framealpha=0.95)
+    _inset(ax, *inset)
+    ax.grid(True, lw=0.4, alpha=0.5)
+
+
+def _curve_axes(ax: Optional[Axes], x: np.ndarray, y: np.ndarray, gid: str, label: str) -> tuple[Any, Axes]:
+    """The figure and axes of Figs. 8-10 (`ax`, or new ones), with their main curve: y against x [m] in mm."""
     if ax is None:
-        fig = Figure(figsize=figsize, layout="constrained")
+        fig = Figure(figsize=(6.4, 4.8), layout="constrained")
         ax = fig.add_subplot()
+    ax.plot(x * MM, y, **_CURVE, gid=gid, label=label)
     return ax.figure, ax
 
 
@@ -248,6 +339,7 @@ def _inset(
     return inset
 
 
+@_shared_doc
 def fig08_steer(m: Optional[Mechanism] = None, *, n: int = 201, ax: Optional[Axes] = None) -> Figure:
     """Fig. 8 of the paper, "Relationship between Steer Angle and Length Variation of Steer Cylinder".
 
@@ -257,16 +349,13 @@ def fig08_steer(m: Optional[Mechanism] = None, *, n: int = 201, ax: Optional[Axe
     BC's and AD's limits coincide); dotted: the range ends, each reached with a cylinder fully retracted;
     dash-dotted: the paper's "more than 0.4 rad". The inset shows Δl_BC − Δl_AD [µm], the paper's
     point (5): the two differ, by a few tens of micrometres in this design, and agree to first order
-    for small φ (point (1)). Draws into ``ax`` if given; returns the figure.
+    for small φ (point (1)).
+
+    {drawing}
     """
     d = fig08_data(m, n)
-    fig, ax = _new_axes(ax, (6.4, 4.8))
-    ax.plot(
-        d.elongation * MM,
-        d.phi,
-        **_CURVE,
-        gid="elongation",
-        label=r"elongation $\Delta l_{BC} = l_{BC} - l_{BC}(0)$ (BC, right)",
+    fig, ax = _curve_axes(
+        ax, d.elongation, d.phi, "elongation", r"elongation $\Delta l_{BC} = l_{BC} - l_{BC}(0)$ (BC, right)"
     )
     ax.plot(
         d.shortening * MM,
@@ -281,27 +370,23 @@ def fig08_steer(m: Optional[Mechanism] = None, *, n: int = 201, ax: Optional[Axe
     for i, s in enumerate((-1, 1)):
         ax.axhline(s * PAPER_MIN_STEER, **_PAPER_LINE, gid="paper", label=paper if i == 0 else "_nolegend_")
     ax.plot([0], [0], "k+", ms=8, label="_nolegend_", gid="origin")
-    ax.axhline(0, color="0.8", lw=0.6, zorder=0)
-    ax.axvline(0, color="0.8", lw=0.6, zorder=0)
-    ax.set_xlabel("length change of the steer cylinders [mm]")
-    ax.set_ylabel(r"steer angle $\varphi$ [rad]")
-    ax.set_title("Fig. 8  Steer angle against length change of the steer cylinders", fontsize=10)
     half = max(abs(x) for x in d.elongation_stroke + d.shortening_stroke) * MM
-    ax.set_xlim(-1.12 * half, 1.12 * half)
-    ax.set_ylim(-1.25 * d.steer_range.hi, 1.25 * d.steer_range.hi)
-    _degrees_axis(ax, r"steer angle $\varphi$ [°]")
-    ax.legend(loc="lower right", bbox_to_anchor=(0.985, 0.17), fontsize=8, framealpha=0.95)
-    _inset(
+    _finish_axes(
         ax,
-        (0.19, 0.56, 0.27, 0.22),
-        d.phi,
-        d.difference() * 1e6,
-        r"$\varphi$ [rad]",
-        r"$\Delta l_{BC} - \Delta l_{AD}$ [µm]",
-        "k",
-        "difference",
+        ("length change of the steer cylinders [mm]", r"steer angle $\varphi$"),
+        "Fig. 8  Steer angle against length change of the steer cylinders",
+        ((-1.12 * half, 1.12 * half), (-1.25 * d.steer_range.hi, 1.25 * d.steer_range.hi)),
+        ("lower right", (0.985, 0.17)),
+        (
+            (0.19, 0.56, 0.27, 0.22),
+            d.phi,
+            d.difference() * 1e6,
+            r"$\varphi$ [rad]",
+            r"$\Delta l_{BC} - \Delta l_{AD}$ [µm]",
+            "k",
+            "difference",
+        ),
     )
-    ax.grid(True, lw=0.4, alpha=0.5)
     return fig
 
 
@@ -348,36 +433,41 @@ def _pitch_data(m: Optional[Mechanism], joint: str, cylinder: Cylinder, n: int) 
     )
 
 
+@_shared_doc
 def fig09_data(m: Optional[Mechanism] = None, n: int = 201) -> PitchCurve:
     """The data of Fig. 9: the rear pitch angle θr against the elongation Δl_EF = l_EF − l_EF(0).
 
     The paper, section 5: "Fig. 9 and Fig. 10 sugest that: (1) the relationsip between the pitch angle
     and the lenthen variation of pitch cylinders is nonlinear; (2) the range of the rear pitch angle is
     (−0.22, 0.27) rad". Lengths from eqs. (18)-(22); θr > 0 turns the front unit down and shortens EF.
+
+    {pitch_data}
     """
     return _pitch_data(m, "rear_pitch", Cylinder.rear_pitch, n)
 
 
+@_shared_doc
 def fig10_data(m: Optional[Mechanism] = None, n: int = 201) -> PitchCurve:
     """The data of Fig. 10: the front pitch angle θf against the elongation Δl_CD = l_CD − l_CD(0).
 
     The paper, section 5: "(1) the relationsip between the pitch angle and the lenthen variation of pitch
     cylinders is nonlinear; ... (3) the range of the front pitch angle is (−0.45, 0.5) rad". Lengths from
     eq. (25); θf > 0 turns the front unit down and shortens CD (docs/errata.md, front pitch convention).
+
+    {pitch_data}
     """
     return _pitch_data(m, "front_pitch", Cylinder.front_pitch, n)
 
 
 def _pitch_figure(d: PitchCurve, ax: Optional[Axes], symbol: str, cylinder: str, title: str) -> Figure:
-    fig, ax = _new_axes(ax, (6.4, 4.8))
-    name = d.joint.replace("_", " ")
-    ax.plot(
-        d.elongation * MM,
+    fig, ax = _curve_axes(
+        ax,
+        d.elongation,
         d.theta,
-        **_CURVE,
-        gid="curve",
-        label=rf"${symbol}$ against $\Delta l_{{{cylinder}}} = l_{{{cylinder}}} - l_{{{cylinder}}}(0)$",
+        "curve",
+        rf"${symbol}$ against $\Delta l_{{{cylinder}}} = l_{{{cylinder}}} - l_{{{cylinder}}}(0)$",
     )
+    name = d.joint.replace("_", " ")
     ax.plot(
         d.elongation[[0, -1]] * MM,
         d.theta[[0, -1]],
@@ -392,17 +482,7 @@ def _pitch_figure(d: PitchCurve, ax: Optional[Axes], symbol: str, cylinder: str,
     )
     _mark_strokes(ax, d.stroke)
     _mark_range_ends(ax, d.pitch_range, f"${symbol}$", d.paper_range, ("left", "right"))
-    ax.axhline(0, color="0.8", lw=0.6, zorder=0)
-    ax.axvline(0, color="0.8", lw=0.6, zorder=0)
-    ax.set_xlabel(rf"length change $\Delta l_{{{cylinder}}}$ of the {name} cylinder [mm]")
-    ax.set_ylabel(rf"{name} angle ${symbol}$ [rad]")
-    ax.set_title(title, fontsize=10)
-    lo, hi = d.pitch_range
-    span = hi - lo
-    ax.set_ylim(lo - 0.22 * span, hi + 0.22 * span)
     xs = np.array(d.stroke) * MM
-    pad = 0.08 * (xs[1] - xs[0])
-    ax.set_xlim(xs[0] - pad, xs[1] + pad)
     # each stroke limit labelled on its outer side, in the margin left by the x limits
     for x, text, ha, dx in zip(
         xs, (f"{cylinder} fully retracted", f"{cylinder} fully extended"), ("right", "left"), (-2, 2)
@@ -420,30 +500,38 @@ def _pitch_figure(d: PitchCurve, ax: Optional[Axes], symbol: str, cylinder: str,
             textcoords="offset points",
             gid="stroke_label",
         )
-    _degrees_axis(ax, rf"{name} angle ${symbol}$ [°]")
-    ax.legend(loc="lower left", bbox_to_anchor=(0.11, 0.17), fontsize=8, framealpha=0.95)
-    _inset(
+    lo, hi = d.pitch_range
+    span = hi - lo
+    pad = 0.08 * (xs[1] - xs[0])
+    _finish_axes(
         ax,
-        (0.56, 0.54, 0.3, 0.22),
-        d.elongation * MM,
-        chord_deviation(d.elongation, d.theta) * 1e3,
-        rf"$\Delta l_{{{cylinder}}}$ [mm]",
-        f"${symbol}$ − line [mrad]",
-        "C1",
-        "deviation",
+        (rf"length change $\Delta l_{{{cylinder}}}$ of the {name} cylinder [mm]", rf"{name} angle ${symbol}$"),
+        title,
+        ((xs[0] - pad, xs[1] + pad), (lo - 0.22 * span, hi + 0.22 * span)),
+        ("lower left", (0.11, 0.17)),
+        (
+            (0.56, 0.54, 0.3, 0.22),
+            d.elongation * MM,
+            chord_deviation(d.elongation, d.theta) * 1e3,
+            rf"$\Delta l_{{{cylinder}}}$ [mm]",
+            f"${symbol}$ − line [mrad]",
+            "C1",
+            "deviation",
+        ),
     )
-    ax.grid(True, lw=0.4, alpha=0.5)
     return fig
 
 
+@_shared_doc
 def fig09_rear_pitch(m: Optional[Mechanism] = None, *, n: int = 201, ax: Optional[Axes] = None) -> Figure:
-    """Fig. 9 of the paper, "Relationship between Rear Pitch Angle and Length Variation of Rear Pitch
-    Cylinder": θr [rad] against Δl_EF [mm] (data: :func:`fig09_data`).
+    """Fig. 9 of the paper, "Relationship between Rear Pitch Angle and Length Variation of Rear Pitch Cylinder".
 
-    Dashed: the stroke limits; dotted: the range ends, annotated with the computed value, the paper's
-    (−0.22, 0.27) rad and the stroke limit that sets each; thin dashed: the straight line through the
-    range ends. The inset shows θr minus that line [mrad], the curvature the paper calls nonlinear.
-    Draws into ``ax`` if given; returns the figure.
+    θr [rad] against Δl_EF [mm] (data: :func:`fig09_data`). Dashed: the stroke limits; dotted: the range
+    ends, annotated with the computed value, the paper's (−0.22, 0.27) rad and the stroke limit that sets
+    each; thin dashed: the straight line through the range ends. The inset shows θr minus that line
+    [mrad], the curvature the paper calls nonlinear.
+
+    {drawing}
     """
     return _pitch_figure(
         fig09_data(m, n),
@@ -454,12 +542,14 @@ def fig09_rear_pitch(m: Optional[Mechanism] = None, *, n: int = 201, ax: Optiona
     )
 
 
+@_shared_doc
 def fig10_front_pitch(m: Optional[Mechanism] = None, *, n: int = 201, ax: Optional[Axes] = None) -> Figure:
-    """Fig. 10 of the paper, "Relationship between Front Pitch Angle and Length Variation of Front Pitch
-    Cylinder": θf [rad] against Δl_CD [mm] (data: :func:`fig10_data`).
+    """Fig. 10 of the paper, "Relationship between Front Pitch Angle and Length Variation of Front Pitch Cylinder".
 
-    Marked as in :func:`fig09_rear_pitch`, with the paper's range (−0.45, 0.5) rad. Draws into ``ax`` if
-    given; returns the figure.
+    θf [rad] against Δl_CD [mm] (data: :func:`fig10_data`), marked as in :func:`fig09_rear_pitch`, with the
+    paper's range (−0.45, 0.5) rad.
+
+    {drawing}
     """
     return _pitch_figure(
         fig10_data(m, n),
@@ -473,6 +563,7 @@ def fig10_front_pitch(m: Optional[Mechanism] = None, *, n: int = 201, ax: Option
 # -------------------------------------------------------------------------------------------- Fig. 11
 
 
+@_shared_doc
 def angles_below_horizontal(points: np.ndarray, vertex: Sequence[float] = (0.0, 0.0, 0.0)) -> np.ndarray:
     """The angle of each point below the rear unit's horizontal plane, seen from ``vertex`` [rad].
 
@@ -480,6 +571,20 @@ def angles_below_horizontal(points: np.ndarray, vertex: Sequence[float] = (0.0, 
     below the x1–y1 plane through the vertex, negative above. For a point with y = 0 it is the angle below
     the x-axis in the left view (Fig. 11(d)); for a steered point it is still the angle below the
     horizontal, not its projection.
+
+    Parameters
+    ----------
+    points : array_like of float, shape (..., 3)
+        Points in the rear frame 1 [m].
+    vertex : array_like of float, shape (3,), default (0, 0, 0)
+        The point they are seen from [m]; the default is O1, the rear unit's centre.
+
+    Returns
+    -------
+    numpy.ndarray of float64, shape (...)
+        The angle of each point [rad].
+
+    {array_raises}.
     """
     p = _real_array("points", points, "(..., 3)", lambda s: len(s) >= 1 and s[-1] == 3)
     d = p - _real_array("vertex", vertex, "(3,)", lambda s: s == (3,))
@@ -502,17 +607,39 @@ class Fig11Data(NamedTuple):
     elevation: float  #: the largest angle of O5 above it, from O1 [rad]
 
     def angles(self, vertex: Sequence[float] = (0.0, 0.0, 0.0)) -> tuple[float, float]:
-        """(depression, elevation) [rad] seen from ``vertex`` (default O1): the largest angle of a point
-        below, and above, the horizontal plane through the vertex (:func:`angles_below_horizontal`)."""
+        """The largest angles of a point below, and above, the horizontal plane through ``vertex``.
+
+        Parameters
+        ----------
+        vertex : array_like of float, shape (3,), default (0, 0, 0)
+            The point they are seen from [m], O1 by default (:func:`angles_below_horizontal`).
+
+        Returns
+        -------
+        (float, float)
+            (depression, elevation) [rad].
+        """
         a = angles_below_horizontal(self.points, vertex)
         return float(a.max()), float(-a.min())
 
     def extreme_points(self, vertex: Sequence[float] = (0.0, 0.0, 0.0)) -> tuple[np.ndarray, np.ndarray]:
-        """The points (3,) that set the depression and the elevation seen from ``vertex``."""
+        """The points that set the depression and the elevation seen from ``vertex``.
+
+        Parameters
+        ----------
+        vertex : array_like of float, shape (3,), default (0, 0, 0)
+            As in :meth:`angles`.
+
+        Returns
+        -------
+        (numpy.ndarray, numpy.ndarray)
+            The lowest and the highest point, each (3,) [m].
+        """
         a = angles_below_horizontal(self.points, vertex)
         return self.points[int(np.argmax(a))], self.points[int(np.argmin(a))]
 
 
+@_shared_doc
 def fig11_data(
     m: Optional[Mechanism] = None,
     *,
@@ -529,13 +656,6 @@ def fig11_data(
     some varying thinkness; (2) the workspace is symmetrical about the plane y = 0; (3) the depression
     angle of the vehicle is bigger than elevation angle."
 
-    The grid: the three actuated joints, each cylinder length evenly across its stroke (``by="cylinder"``,
-    as the paper sweeps the cylinders; ``by="angle"`` spaces the angles evenly instead), ends included,
-    and the passive roll at ψ = 0 (``n_roll=1``; the paper derives only the actuated angles and gives no
-    roll stops, the ±0.5 rad of the reference design are an assumption). ``n_roll > 1`` spreads ψ over the
-    mechanism's roll limits; roll turns O5 about the front roll axis, which widens the workspace sideways
-    and never lowers or raises O5 beyond the ψ = 0 extremes.
-
     Depression and elevation, defined from the points: the largest angle of O5 below (depression) and
     above (elevation) the rear unit's horizontal x1-y1 plane, seen from O1, the rear unit's centre
     (:func:`angles_below_horizontal`). O1 is the vertex because the paper's Fig. 11 is drawn in the frame
@@ -545,6 +665,30 @@ def fig11_data(
     (``rear_pitch_axis``, the hinge about which the whole front assembly pitches) both angles are larger
     and their order is the same. Either way the order follows from the ranges: θr + θf, the front unit's
     pitch, reaches 0.27 + 0.50 rad down but 0.22 + 0.45 rad up.
+
+    Parameters
+    ----------
+    {m}
+    n_steer, n_rear, n_front : int, default FIG11_SAMPLES
+        Samples of the actuated φ, θr, θf across their ranges, ends included (``Mechanism.workspace``).
+    n_roll : int, default 1
+        Samples of the passive roll ψ across the roll limits; 1 for ψ = 0 alone, as the paper derives only
+        the actuated angles and gives no roll stops (the ±0.5 rad of the reference design are an
+        assumption). Roll turns O5 about the front roll axis: it widens the workspace sideways and never
+        lowers or raises O5 beyond the ψ = 0 extremes.
+    by : str, default 'cylinder'
+        'cylinder' spreads each cylinder's length evenly across its stroke, as the paper sweeps the
+        cylinders; 'angle' spreads the angles evenly.
+
+    Returns
+    -------
+    Fig11Data
+        The points [m], their joint angles [rad], the grid, the depression and the elevation [rad].
+
+    Raises
+    ------
+    TypeError, ValueError, WorkspaceTooLargeError
+        As ``Mechanism.workspace``; TypeError also for `m` not a Mechanism or None.
     """
     m = _reference(m)
     ws = m.workspace(n_steer, n_rear, n_front, n_roll=n_roll, by=by, joints=True)
@@ -568,28 +712,33 @@ def _scatter(
     return ax.scatter(x, y, *z, **kwargs)
 
 
-def fig11_workspace(
-    m: Optional[Mechanism] = None,
-    *,
-    fig: Optional[Figure] = None,
-    n_steer: int = FIG11_SAMPLES["n_steer"],
-    n_rear: int = FIG11_SAMPLES["n_rear"],
-    n_front: int = FIG11_SAMPLES["n_front"],
-    n_roll: int = 1,
-    by: str = "cylinder",
-) -> Figure:
-    """Fig. 11 of the paper, "Workspace of Front Unit Relative to Rear Unit": O5 in the rear frame [m]
-    (data: :func:`fig11_data`), as (a) 3-D, (b) the top view (x-y plane), (c) the front view along the
-    x-axis (y-z plane, +y to the right as seen from ahead) and (d) the left view along the y-axis (x-z
-    plane, drawn with x to the right), coloured by height z.
+@_shared_doc
+def fig11_workspace(m: Optional[Mechanism] = None, *, fig: Optional[Figure] = None, **grid: Any) -> Figure:
+    """Fig. 11 of the paper, "Workspace of Front Unit Relative to Rear Unit": O5 in the rear frame [m].
 
-    Views (b)-(d) are to scale. The dash-dotted lines in (b) and (c) mark the symmetry plane y = 0; (d)
-    marks O1, the rear pitch axis and the lines from O1 to the points of largest depression and
-    elevation, with their angles. The points are rasterised in vector output, the axes and text are not.
-    Draws into ``fig`` (which must be empty) if given; returns the figure. The default sample counts
-    (:data:`FIG11_SAMPLES`) draw in about a second.
+    From :func:`fig11_data`, as (a) 3-D, (b) the top view (x-y plane), (c) the front view along the x-axis
+    (y-z plane, +y to the right as seen from ahead) and (d) the left view along the y-axis (x-z plane,
+    drawn with x to the right), coloured by height z. Views (b)-(d) are to scale. The dash-dotted lines in
+    (b) and (c) mark the symmetry plane y = 0; (d) marks O1, the rear pitch axis and the lines from O1 to
+    the points of largest depression and elevation, with their angles. The points are rasterised in vector
+    output, the axes and text are not. The default sample counts (:data:`FIG11_SAMPLES`) draw in about a
+    second.
+
+    Parameters
+    ----------
+    {m}
+    {fig}
+    \\*\\*grid
+        The keyword arguments of :func:`fig11_data` after `m`: the grid.
+
+    {figure}
+
+    Raises
+    ------
+    TypeError, ValueError, WorkspaceTooLargeError
+        As :func:`fig11_data`.
     """
-    d = fig11_data(m, n_steer=n_steer, n_rear=n_rear, n_front=n_front, n_roll=n_roll, by=by)
+    d = fig11_data(m, **grid)
     if fig is None:
         fig = Figure(figsize=(11.0, 9.0), layout="constrained")
         # room for the 3-D axes' labels, which the layout does not see
@@ -658,6 +807,7 @@ FIGURES: tuple[tuple[str, Callable[..., Figure]], ...] = (
 )
 
 
+@_shared_doc
 def save_figures(
     out: Union[str, Path],
     m: Optional[Mechanism] = None,
@@ -665,9 +815,34 @@ def save_figures(
     dpi: int = 200,
     stems: Optional[Sequence[str]] = None,
 ) -> list[Path]:
-    """Draws Figs. 8-11 (or only those named in ``stems``) and writes each as ``out/<stem>.<format>``
-    (stems in :data:`FIGURES`, e.g. ``fig08_steer.png``); creates ``out`` if needed. Returns the paths
-    written, in order. The SVGs carry no date and fixed element ids, so reruns write identical files."""
+    """Draw Figs. 8-11 and write each as ``out/<stem>.<format>`` (e.g. ``fig08_steer.png``).
+
+    The SVGs carry no date and fixed element ids, so reruns write identical files.
+
+    Parameters
+    ----------
+    out : str or pathlib.Path
+        The directory, created if needed.
+    {m}
+    formats : sequence of str, default ('png', 'svg')
+        The file formats, as matplotlib's ``savefig`` names them.
+    dpi : int, default 200
+        The resolution of raster formats [dots per inch].
+    stems : sequence of str or None, default None
+        The figures to draw, by their stems in :data:`FIGURES`; None for all four.
+
+    Returns
+    -------
+    list of pathlib.Path
+        The paths written, in order.
+
+    Raises
+    ------
+    ValueError
+        A stem not in :data:`FIGURES`.
+    OSError
+        `out` cannot be created or written.
+    """
     known = [stem for stem, _ in FIGURES]
     if stems is not None and not set(stems) <= set(known):
         raise ValueError(f"unknown figure(s) {sorted(set(stems) - set(known))}; known: {known}")

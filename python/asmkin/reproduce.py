@@ -21,7 +21,24 @@ def _limit(r: JointRange, end: str) -> str:
 
 
 def range_table(mechanism: Mechanism) -> list[dict[str, str]]:
-    """One row per actuated joint: the paper's range, the computed one, and what limits each end."""
+    """One row per actuated joint: the paper's range, the computed one, and what limits each end.
+
+    Parameters
+    ----------
+    mechanism : Mechanism
+        The design whose ``joint_ranges()`` are compared with the paper's (:data:`asmkin.paper.PAPER_RANGES`).
+
+    Returns
+    -------
+    list of dict of str to str
+        Steer, rear pitch, front pitch: each a mapping from column heading (the unit in it, [rad]) to the
+        formatted cell.
+
+    Raises
+    ------
+    TypeError
+        `mechanism` not a Mechanism.
+    """
     if not isinstance(mechanism, Mechanism):
         raise TypeError(f"mechanism: expected an asmkin.Mechanism, got {type(mechanism).__name__}")
     ranges = mechanism.joint_ranges()
@@ -48,7 +65,23 @@ def range_table(mechanism: Mechanism) -> list[dict[str, str]]:
 
 
 def format_markdown(rows: list[dict[str, str]]) -> str:
-    """The table as GitHub Markdown."""
+    """The table as GitHub Markdown.
+
+    Parameters
+    ----------
+    rows : list of dict of str to str
+        From :func:`range_table`; the first row's keys are the headings.
+
+    Returns
+    -------
+    str
+        The table, one line a row, a newline at the end.
+
+    Raises
+    ------
+    ValueError
+        `rows` is empty.
+    """
     if not rows:
         raise ValueError("rows: no rows to format (range_table gives one per actuated joint)")
     header = list(rows[0])
@@ -58,7 +91,27 @@ def format_markdown(rows: list[dict[str, str]]) -> str:
 
 
 def write_tables(rows: list[dict[str, str]], out: Union[str, Path]) -> list[Path]:
-    """Writes ranges.md and ranges.csv into the directory `out` (created if missing); returns their paths."""
+    """Write the table as ``ranges.md`` (:func:`format_markdown`) and ``ranges.csv`` into `out`.
+
+    Parameters
+    ----------
+    rows : list of dict of str to str
+        As in :func:`format_markdown`.
+    out : str or pathlib.Path
+        The directory, created if needed.
+
+    Returns
+    -------
+    list of pathlib.Path
+        The Markdown file and the CSV file.
+
+    Raises
+    ------
+    ValueError
+        `rows` is empty.
+    OSError
+        `out` cannot be created or written.
+    """
     out = Path(out)
     out.mkdir(parents=True, exist_ok=True)
     md, csv_path = out / "ranges.md", out / "ranges.csv"
@@ -75,7 +128,13 @@ PLOT_INSTALL_HINT = 'pip install "asmkin[plot]"'
 
 
 def figures_available() -> bool:
-    """True if matplotlib can be imported, so that :func:`write_figures` can draw."""
+    """Whether matplotlib can be imported, so that :func:`write_figures` can draw.
+
+    Returns
+    -------
+    bool
+        True if ``matplotlib.figure`` imports.
+    """
     try:
         importlib.import_module("matplotlib.figure")
     except ImportError:
@@ -84,9 +143,29 @@ def figures_available() -> bool:
 
 
 def write_figures(mechanism: Mechanism, out: Path, formats: Sequence[str] = ("png", "svg")) -> list[Path]:
-    """Writes Figs. 8-11 of the paper into `out` (``fig08_steer.png`` ... ``fig11_workspace.svg``, see
-    ``asmkin.plotting.FIGURES``); returns their paths. Raises ImportError, naming
-    :data:`PLOT_INSTALL_HINT`, if matplotlib is missing."""
+    """Write Figs. 8-11 of the paper into `out` with :func:`asmkin.plotting.save_figures`.
+
+    Parameters
+    ----------
+    mechanism : Mechanism
+        The design drawn.
+    out : pathlib.Path
+        The directory, created if needed.
+    formats : sequence of str, default ('png', 'svg')
+        The file formats.
+
+    Returns
+    -------
+    list of pathlib.Path
+        The files written, ``fig08_steer.png`` ... ``fig11_workspace.svg``.
+
+    Raises
+    ------
+    ImportError
+        matplotlib is missing; the message names :data:`PLOT_INSTALL_HINT`.
+    TypeError, ValueError, OSError
+        As :func:`asmkin.plotting.save_figures`.
+    """
     from .plotting import save_figures  # matplotlib is imported only here
 
     return save_figures(out, mechanism, formats=formats)

@@ -17,6 +17,7 @@ from typing import TYPE_CHECKING, Any, NamedTuple, Optional, cast
 import numpy as np
 
 from ._core import Cylinder, Joint, Mechanism, _integer, cylinders_of, joint_limits, joint_torque, pressure_torque
+from ._doc import with_pieces
 
 if TYPE_CHECKING:  # matplotlib is optional: imported only to draw
     from matplotlib.figure import Figure
@@ -69,9 +70,29 @@ def transmission_data(
 ) -> TransmissionData:
     """Moment arms and drive torques of the three actuated joints over their ranges.
 
-    Give exactly one of ``pressure`` (supply gauge pressure [Pa]; the cylinder type needs bore and rod
-    diameters) and ``force`` (each cylinder's push or pull [N]). ``samples`` ≥ 2 angles per joint, evenly
-    spaced over the joint range, ends included.
+    Parameters
+    ----------
+    mechanism : Mechanism
+        The design.
+    pressure : float or None, default None
+        The supply gauge pressure [Pa]; the cylinder type needs bore and rod diameters.
+    force : float or None, default None
+        Each cylinder's push or pull [N]. Give exactly one of `pressure` and `force`.
+    samples : int, default 201
+        Angles per joint, evenly spaced over the joint range, ends included: from 2 to MAX_SAMPLES.
+
+    Returns
+    -------
+    TransmissionData
+        A TransmissionCurve per joint, and the drive.
+
+    Raises
+    ------
+    TypeError
+        `mechanism` not a Mechanism; `pressure` or `force` not a real number; `samples` not an integer.
+    ValueError
+        Both or neither of `pressure` and `force`, one not positive and finite; `samples` out of range; a
+        pressure for a cylinder type without diameters.
     """
     if not isinstance(mechanism, Mechanism):
         raise TypeError(f"mechanism: expected an asmkin.Mechanism, got {type(mechanism).__name__}")
@@ -102,6 +123,7 @@ def transmission_data(
     return TransmissionData(curves["rear_pitch"], curves["steer"], curves["front_pitch"], pressure, force)
 
 
+@with_pieces()
 def plot_transmission(
     mechanism: Mechanism,
     *,
@@ -112,8 +134,24 @@ def plot_transmission(
 ) -> "Figure":
     """Draw :func:`transmission_data`: one column per joint, moment arms (mm/rad) above, torques (N·m) below.
 
-    Draws into ``fig`` if given, else into a new bare ``Figure`` (not registered with pyplot, so no GUI
-    backend is needed). Returns the figure.
+    Parameters
+    ----------
+    mechanism : Mechanism
+        As in :func:`transmission_data`.
+    pressure, force : float or None, default None
+        As in :func:`transmission_data`.
+    samples : int, default 201
+        As in :func:`transmission_data`.
+    {fig}
+
+    {figure}
+
+    Raises
+    ------
+    TypeError, ValueError
+        As :func:`transmission_data`.
+    ImportError
+        matplotlib is not installed (``asmkin[plot]``).
     """
     data = transmission_data(mechanism, pressure=pressure, force=force, samples=samples)
     try:

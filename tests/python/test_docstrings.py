@@ -23,8 +23,7 @@ import docutils.utils
 import pytest
 from numpydoc.docscrape import NumpyDocString
 
-# The package's Python modules, other than the compiled one. Those listed in NOT_NUMPYDOC_YET still document
-# their functions in prose; they are checked for a docstring only, until they move to numpydoc.
+# The package's Python modules, other than the compiled one.
 PYTHON_MODULES = (
     "asmkin.design",
     "asmkin.kinematics",
@@ -36,7 +35,6 @@ PYTHON_MODULES = (
     "asmkin.workspace",
     "asmkin.cli",
 )
-NOT_NUMPYDOC_YET = tuple(m for m in PYTHON_MODULES if m != "asmkin.design")  # design.py is numpydoc
 
 # A shape: "(..., 3)", "(n,)", "any shape", "broadcast" ...; a unit in brackets: [m], [rad], [m²], [N·m] ...
 SHAPE = re.compile(r"\(\.\.\.|\((?:n|N|k|\d+),|shape|broadcast|elementwise", re.I)
@@ -268,19 +266,17 @@ def _python_functions():
         module = importlib.import_module(module_name)
         for name, obj in _public(module):
             if inspect.isfunction(obj) and obj.__module__ == module_name:
-                found.append((f"{module_name}.{name}", module_name, obj))
+                found.append((f"{module_name}.{name}", obj))
     return found
 
 
 PYTHON_FUNCTIONS = _python_functions()
 
 
-@pytest.mark.parametrize(("qualname", "module", "function"), PYTHON_FUNCTIONS, ids=[f[0] for f in PYTHON_FUNCTIONS])
-def test_python_functions(qualname, module, function):
+@pytest.mark.parametrize(("qualname", "function"), PYTHON_FUNCTIONS, ids=[f[0] for f in PYTHON_FUNCTIONS])
+def test_python_functions(qualname, function):
     doc = inspect.getdoc(function)
     assert doc and doc.strip(), f"{qualname} has no docstring"
-    if module in NOT_NUMPYDOC_YET:
-        return
     signature = inspect.signature(function)
     names = [
         ("**" if p.kind is p.VAR_KEYWORD else "*" if p.kind is p.VAR_POSITIONAL else "") + p.name
@@ -339,8 +335,11 @@ def test_every_module_constant_has_a_comment():
     assert missing == []
 
 
-def test_the_exemptions_name_package_modules():
-    assert set(NOT_NUMPYDOC_YET) <= set(PYTHON_MODULES)
+def test_every_python_module_is_checked():
+    import pkgutil
+
+    public = {f"asmkin.{m.name}" for m in pkgutil.iter_modules(asmkin.__path__) if not m.name.startswith("_")}
+    assert public == set(PYTHON_MODULES)
     assert len(PYTHON_FUNCTIONS) > 20
 
 
