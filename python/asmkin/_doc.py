@@ -4,8 +4,8 @@ from typing import Any, Callable, TypeVar
 
 _F = TypeVar("_F", bound=Callable[..., Any])
 
-#: The pieces of the drawing functions, written for a module-level function's docstring (later lines
-#: indented by 4 spaces).
+#: The pieces of the drawing and writing functions, written for a module-level function's docstring (later
+#: lines indented by 4 spaces).
 PIECES = {
     "ax": """ax : matplotlib.axes.Axes or None, default None
         The axes to draw into; None for a new bare ``Figure`` (not registered with pyplot).""",
@@ -15,6 +15,10 @@ PIECES = {
     -------
     matplotlib.figure.Figure
         The figure drawn into.""",
+    "out": """out : str or pathlib.Path
+        The directory, created if needed.""",
+    "formats": """formats : sequence of str, default ('png', 'svg')
+        The file formats, as matplotlib's ``savefig`` names them.""",
 }
 
 

@@ -5,22 +5,17 @@ radians) on which the paper's statements can be checked without looking at an im
 function, which plots that data (lengths in millimetres, angles in radians) and returns the
 ``matplotlib.figure.Figure``:
 
-========  ==========================  ============================  ==========================================
-figure    data                        drawing                       the paper says (section 5)
-========  ==========================  ============================  ==========================================
-Fig. 8    :func:`fig08_data`          :func:`fig08_steer`           the "elongation" and "shortening" curves are
-                                                                    nearly equal for small φ, symmetric about
-                                                                    the origin; the maximum steer is > 0.4 rad
-Fig. 9    :func:`fig09_data`          :func:`fig09_rear_pitch`      nonlinear; θr in (−0.22, 0.27) rad
-Fig. 10   :func:`fig10_data`          :func:`fig10_front_pitch`     nonlinear; θf in (−0.45, 0.5) rad
-Fig. 11   :func:`fig11_data`          :func:`fig11_workspace`       symmetric about y = 0; the depression angle
-                                                                    exceeds the elevation angle
-========  ==========================  ============================  ==========================================
+========  ==========================  ============================
+figure    data                        drawing
+========  ==========================  ============================
+Fig. 8    :func:`fig08_data`          :func:`fig08_steer`
+Fig. 9    :func:`fig09_data`          :func:`fig09_rear_pitch`
+Fig. 10   :func:`fig10_data`          :func:`fig10_front_pitch`
+Fig. 11   :func:`fig11_data`          :func:`fig11_workspace`
+========  ==========================  ============================
 
-The drawing functions create a figure of their own (a bare ``Figure``, not registered with pyplot, so
-no GUI backend is needed and nothing has to be closed), or draw into the ``ax`` (Figs. 8-10) or ``fig``
-(Fig. 11) given. Every figure takes the mechanism to draw (default ``Mechanism.reference()``) and uses
-only the library's public API (``linkage``, ``joint_ranges``, ``cylinder``, ``workspace``).
+The data functions quote what the paper says of each figure (section 5). Every figure uses only the
+library's public API (``linkage``, ``joint_ranges``, ``cylinder``, ``workspace``).
 :func:`save_figures` writes all four as PNG and SVG; ``asmkin reproduce --out DIR`` calls it.
 
 >>> from asmkin import plotting
@@ -821,11 +816,9 @@ def save_figures(
 
     Parameters
     ----------
-    out : str or pathlib.Path
-        The directory, created if needed.
+    {out}
     {m}
-    formats : sequence of str, default ('png', 'svg')
-        The file formats, as matplotlib's ``savefig`` names them.
+    {formats}
     dpi : int, default 200
         The resolution of raster formats [dots per inch].
     stems : sequence of str or None, default None

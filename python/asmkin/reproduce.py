@@ -12,6 +12,7 @@ from pathlib import Path
 from typing import Union
 
 from ._core import JointRange, Mechanism
+from ._doc import with_pieces
 from .paper import PAPER_MIN_STEER, PAPER_RANGES
 
 
@@ -90,6 +91,7 @@ def format_markdown(rows: list[dict[str, str]]) -> str:
     return "\n".join(lines) + "\n"
 
 
+@with_pieces()
 def write_tables(rows: list[dict[str, str]], out: Union[str, Path]) -> list[Path]:
     """Write the table as ``ranges.md`` (:func:`format_markdown`) and ``ranges.csv`` into `out`.
 
@@ -97,8 +99,7 @@ def write_tables(rows: list[dict[str, str]], out: Union[str, Path]) -> list[Path
     ----------
     rows : list of dict of str to str
         As in :func:`format_markdown`.
-    out : str or pathlib.Path
-        The directory, created if needed.
+    {out}
 
     Returns
     -------
@@ -142,6 +143,7 @@ def figures_available() -> bool:
     return True
 
 
+@with_pieces()
 def write_figures(mechanism: Mechanism, out: Path, formats: Sequence[str] = ("png", "svg")) -> list[Path]:
     """Write Figs. 8-11 of the paper into `out` with :func:`asmkin.plotting.save_figures`.
 
@@ -149,10 +151,8 @@ def write_figures(mechanism: Mechanism, out: Path, formats: Sequence[str] = ("pn
     ----------
     mechanism : Mechanism
         The design drawn.
-    out : pathlib.Path
-        The directory, created if needed.
-    formats : sequence of str, default ('png', 'svg')
-        The file formats.
+    {out}
+    {formats}
 
     Returns
     -------

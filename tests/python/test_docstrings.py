@@ -1,7 +1,7 @@
 """Every public callable is documented in numpydoc, from its one source: the binding or the Python module.
 
-For each public function, method and constructor of `asmkin._core` (and of the package's Python modules that
-are numpydoc already): a one-line summary, a Parameters section that lists exactly the parameters of the
+For each public function, method and constructor of `asmkin._core`, and each public function of the package's
+Python modules: a one-line summary, a Parameters section that lists exactly the parameters of the
 signature (pybind11's signature line, `self` left out), each with a type, a Returns section unless it returns
 None, and reStructuredText that docutils parses without a warning (the Sphinx build runs with -W). A class's
 constructor is documented in the class docstring, as numpydoc has it. Fields, properties and enum values
