@@ -69,6 +69,7 @@ REACHABLE = tuple(M.front_center(0.1, 0.1, 0.1, 0.1))
 NON_FINITE = (math.nan, math.inf, -math.inf)
 POSITIVE_BAD = (0.0, -0.1, math.nan, math.inf)  # refused where a value must be positive and finite
 ANGLES = ("theta_r", "phi", "psi", "theta_f")
+ANGLE_KEYWORDS = {n: n for n in ANGLES}
 POSE = ("x1", "y1", "z1", "psi1", "theta1", "phi1")
 Z = 0.0
 
@@ -92,6 +93,7 @@ def table_rows():
     return rows
 
 
+ROWS = table_rows()
 CASES = {}
 
 
@@ -110,6 +112,11 @@ def register(cases):
     """Register the cases of a section: {row id: a function returning the calls}."""
     for row_id, calls in cases.items():
         case(row_id)(calls)
+
+
+def fragment(row_id):
+    """The message fragment of a raises row."""
+    return RAISES.match(ROWS[row_id][2]).group(2)
 
 
 def named(pattern, f, *args, **kwargs):
@@ -141,13 +148,14 @@ def each(f, good, bad, names, message=r"^{name} = ", **kwargs):
     """A call of `f` per argument in `names` and value in `bad`: the `good` arguments with that one replaced.
 
     `names` maps a position in `good`, or a keyword, to the argument's name in messages (a sequence names the
-    positions in order); the message must match `message`, given the name and the value.
+    positions in order); the message must match `message`, given the name, the value and its type's name.
     """
     out = []
     for key, name in names.items() if isinstance(names, dict) else enumerate(names):
         for v in bad:
             args, kw = (replaced(good, key, v), kwargs) if isinstance(key, int) else (good, {**kwargs, key: v})
-            out.append(named(message.format(name=re.escape(name), value=v), f, *args, **kw))
+            pattern = message.format(name=re.escape(name), value=v, type=type(v).__name__)
+            out.append(named(pattern, f, *args, **kw))
     return out
 
 
@@ -176,9 +184,25 @@ def value_types(row_id, good, bad, prefixed=True):
     return out
 
 
+def signature(f):
+    """{parameter: (declared type, whether it has a default)} of a function; of a bound one from the signature
+    line pybind11 writes into its docstring."""
+    with contextlib.suppress(ValueError, TypeError):
+        return {n: (str(p.annotation), p.default is not p.empty) for n, p in inspect.signature(f).parameters.items()}
+    line = f.__doc__.splitlines()[0]
+    out = {}
+    # A parameter starts with `name: ` (annotations and defaults hold commas too).
+    for part in re.split(r",(?: \*,)? (?=\w+: )", line[line.index("(") + 1 : line.rindex(") ->")]):
+        name, _, rest = part.partition(": ")
+        declared, _, default = rest.partition(" = ")
+        out[name] = (declared, bool(default))
+    out.pop("self", None)
+    return out
+
+
 def params(f):
-    """The parameter names of a bound function, from the signature line pybind11 writes into its docstring."""
-    return [n for n in re.findall(r"[(,]\s*(\w+):", f.__doc__.splitlines()[0]) if n != "self"]
+    """The parameter names of a function."""
+    return list(signature(f))
 
 
 def entry_points(row_id, instance=M):
@@ -195,28 +219,87 @@ def entry_points(row_id, instance=M):
     return out
 
 
-# The batch methods of Mechanism that take the four joint angles, with their leading arguments.
-BATCH = (
-    (M.forward, ()),
-    (M.frames, ()),
-    (M.front_center, ()),
-    (M.point_in_rear, ((0.1, 0.0, 0.0),)),
-    (M.point_in_world, ((0.1, 0.0, 0.0),)),
-)
-# The batch methods with out= and threads=, and the shape of the result of one configuration.
-OUT_BATCH = (
-    (M.forward, (), (4, 4)),
-    (M.front_center, (), (3,)),
-    (M.point_in_rear, ((0.1, 0.0, 0.0),), (3,)),
-    (M.point_in_world, ((0.1, 0.0, 0.0),), (3,)),
-)
+T5, PHI5 = np.linspace(0.0, 1.0, 5), np.full(5, 0.1)
+NOMINAL = design.pin_dimensions(M)
+# A valid value of each required argument, by function and name, by name, or by declared type (else Z).
+GOOD = {
+    "point": (0.1, 0.0, 0.0),
+    "target": REACHABLE,
+    "resolution": 0.05,
+    "n_steer": 2,
+    "n_rear": 2,
+    "n_front": 2,
+    "articulated_path.t": T5,
+    "articulated_path.phi": PHI5,
+    "nominal": NOMINAL,
+    "tolerances": 1e-4,
+    "mechanism": MD,
+    "asmkin._core.Mechanism": MD,
+    "asmkin._core.CylinderSpec": SPEC_D,
+    "asmkin._core.Cylinder": Cylinder.steer_right,
+    "asmkin._core.Joint": Joint.front_pitch,
+}
 
 
-def every_batch(value, position=0, **kwargs):
+def good(f):
+    """Valid keyword arguments for the required parameters of `f`."""
+    name = getattr(f, "__name__", "")
+    return {
+        p: GOOD.get(f"{name}.{p}", GOOD.get(p, GOOD.get(declared, Z)))
+        for p, (declared, default) in signature(f).items()
+        if not default
+    }
+
+
+def each_entry_point(row_id, keys, bad, message, instance=M, **fixed):
+    """`each` on every entry point of the row: each of its parameters among `keys`, set to each bad value, the
+    others valid (`good`, then `fixed`)."""
+    out = []
+    for f in entry_points(row_id, instance):
+        names = {k: k for k in keys if k in signature(f)}
+        out += each(f, (), bad, names, message, **{**good(f), **fixed})
+    return out
+
+
+def integer_range(lo, hi):
+    """Integers outside [lo, hi]: either neighbour, -1 and 0 where outside, 10**12 and 10**30 beyond hi."""
+    return sorted({v for v in (lo - 1, -1, 0, hi + 1, 10**12, 10**30) if not lo <= v <= hi})
+
+
+def integers(row_id, *keys, ranges=(), **fixed):
+    """Each integer argument `keys` of the row's entry points (in the range its fragment gives), and each of
+    `ranges` ((key, lo, hi), named with its range), just outside and far outside its range."""
+    out = []
+    if keys:
+        lo, hi = map(int, re.search(r"(\d+)\D*? to (\d+)", fragment(row_id)).groups())
+        out += each_entry_point(row_id, keys, integer_range(lo, hi), "^{name} = {value}: ", **fixed)
+    for key, lo, hi in ranges:
+        message = rf"^{{name}} = {{value}}: must be an integer from {lo} to {hi}$"
+        out += each_entry_point(row_id, [key], integer_range(lo, hi), message, **fixed)
+    return out
+
+
+NOT_INTEGER = (2.0, True, "2", np.float64(2))  # refused where an integer is expected: a float, a bool, a str
+
+
+def not_integers(row_id, *keys, bad=NOT_INTEGER, **fixed):
+    """Each argument `keys` of the row's entry points a float, a bool, a str (or `bad`): named with the type."""
+    return each_entry_point(row_id, keys, bad, "^{name}: expected an int(eger)?, got {type}", **fixed)
+
+
+# The batch methods of Mechanism that take the four joint angles, and those of them with out= and threads=.
+BATCH = entry_points("P-35")[:5]
+OUT_BATCH = [(f, f(**good(f)).shape) for f in entry_points("P-46")]
+
+
+def with_angles(f, *q):
+    """Valid arguments of a batch method `f`, with the joint angles `q`."""
+    return {**good(f), **dict(zip(ANGLES, q))}
+
+
+def every_batch(value, position=0):
     """Each batch method with `value` as the joint angle at `position` (others 0)."""
-    q = [Z] * 4
-    q[position] = value
-    return [call(f, *pre, *q, **kwargs) for f, pre in BATCH]
+    return [call(f, **with_angles(f, *replaced([Z] * 4, position, value))) for f in BATCH]
 
 
 # ---- transforms and chain --------------------------------------------------------------------------
@@ -501,25 +584,14 @@ def _():
 
 @case("P-35")
 def _():
-    out = []
-    for position, name in enumerate(ANGLES):
-        for v in NON_FINITE:
-            for check in (True, False):
-                q = [Z] * 4
-                q[position] = v
-                qa = [Z] * 4
-                qa[position] = np.array([0.0, v, 0.0])
-                for f, pre in BATCH:
-                    out.append(named(rf"^{name} = {v}", f, *pre, *q, check_limits=check))
-                    out.append(named(rf"^{name}\[1\] = {v}", f, *pre, *qa, check_limits=check))
-    for position, name in enumerate(("theta_r", "phi", "theta_f")):
-        for check in (True, False):
-            args = [Z] * 3
-            args[position] = math.nan
-            out.append(named(rf"^{name} = nan", M.cylinder_lengths, *args, check_limits=check))
-            args[position] = np.array([0.0, 0.0, math.inf])
-            out.append(named(rf"^{name}\[2\] = inf", M.cylinder_lengths, *args, check_limits=check))
-    return out
+    # Each joint angle of each method (those its signature names), as a scalar and as element [1].
+    return [
+        c
+        for check in (True, False)
+        for v in NON_FINITE
+        for index, x in (("", v), (r"\[1\]", np.array([0.0, v, 0.0])))
+        for c in each_entry_point("P-35", ANGLES, [x], rf"^{{name}}{index} = {v}", check_limits=check)
+    ]
 
 
 @case("P-36")
@@ -553,7 +625,7 @@ def _():
 
 @case("P-38")
 def _():
-    out = [named(r"theta_r \(3,\), phi \(4,\)", f, *pre, np.zeros(3), np.zeros(4), Z, Z) for f, pre in BATCH]
+    out = [named(r"theta_r \(3,\), phi \(4,\)", f, **with_angles(f, np.zeros(3), np.zeros(4), Z, Z)) for f in BATCH]
     out += [
         named(r"point \(2, 3\)", M.point_in_rear, np.zeros((2, 3)), np.zeros(3), Z, Z, Z),
         named(r"rear_pose \(2, 6\)", M.forward, np.zeros(3), Z, Z, Z, rear_pose=np.zeros((2, 6))),
@@ -607,9 +679,10 @@ def _():
             else np.array([0.0, 0.1, -0.1], dtype=dtype)
         )
         as64 = raw.astype(np.float64)
-        for f, pre in BATCH:
+        for f in BATCH:
             np.testing.assert_array_equal(
-                f(*pre, Z, Z, Z, raw, check_limits=False), f(*pre, Z, Z, Z, as64, check_limits=False)
+                f(**with_angles(f, Z, Z, Z, raw), check_limits=False),
+                f(**with_angles(f, Z, Z, Z, as64), check_limits=False),
             )
         np.testing.assert_array_equal(
             M.cylinder_lengths(Z, Z, raw, check_limits=False), M.cylinder_lengths(Z, Z, as64, check_limits=False)
@@ -636,12 +709,7 @@ def _():
         np.array(["2020-01-01"], "datetime64[D]"),
         np.array([1], "timedelta64[s]"),
     )
-    out = []
-    for b in bad:
-        for position, name in enumerate(ANGLES):
-            q = [Z] * 4
-            q[position] = b
-            out += [named(rf"^{name}: expected real numbers", f, *pre, *q) for f, pre in BATCH]
+    out = [c for f in BATCH for c in each(f, (), bad, ANGLE_KEYWORDS, "^{name}: expected real numbers", **good(f))]
     out += [
         named(r"^point:", M.point_in_rear, np.zeros(3, complex), Z, Z, Z, Z),
         named(r"^rear_pose:", M.forward, Z, Z, Z, Z, rear_pose=np.zeros(6, bool)),
@@ -668,11 +736,7 @@ def _():
 @case("P-42")
 def _():
     ragged = [[0.0], [0.0, 0.1]]
-    out = [
-        named(rf"^{name}: cannot be read", f, *pre, *[ragged if k == p else Z for k in range(4)])
-        for p, name in enumerate(ANGLES)
-        for f, pre in BATCH
-    ]
+    out = [c for f in BATCH for c in each(f, (), [ragged], ANGLE_KEYWORDS, "^{name}: cannot be read", **good(f))]
     out += [
         named(r"^theta:", M.linkage(Cylinder.rear_pitch).length, ragged),
         named(r"^delta_length:", asmkin.displaced_volume, SPEC_D, ragged),
@@ -688,8 +752,8 @@ def _():
     views = (base[:, ::2], base[::-1, 1::2], np.asfortranarray(base[:, :3]), np.broadcast_to(base[0, :3], (4, 3)))
     for v in views:
         c = np.ascontiguousarray(v)
-        for f, pre in BATCH:
-            np.testing.assert_array_equal(f(*pre, v, v, v * 0.5, v), f(*pre, c, c, c * 0.5, c))
+        for f in BATCH:
+            np.testing.assert_array_equal(f(**with_angles(f, v, v, v * 0.5, v)), f(**with_angles(f, c, c, c * 0.5, c)))
         np.testing.assert_array_equal(M.point_in_rear(v, Z, Z, Z, Z), M.point_in_rear(c, Z, Z, Z, Z))
         np.testing.assert_array_equal(M.cylinder_lengths(v, v, v), M.cylinder_lengths(c, c, c))
         np.testing.assert_array_equal(
@@ -710,8 +774,9 @@ def _():
         for p in ((0.0, 0.0), 0.0, np.zeros((2, 4)))
     ]
     out += [
-        named(r"^rear_pose: expected shape \(\.\.\., 6\)", f, *pre, Z, Z, Z, Z, rear_pose=(0.0, 0.0, 0.0))
-        for f, pre in (BATCH[0], BATCH[1], BATCH[4])
+        named(r"^rear_pose: expected shape \(\.\.\., 6\)", f, **good(f), rear_pose=(0.0, 0.0, 0.0))
+        for f in BATCH
+        if "rear_pose" in signature(f)
     ]
     out += [named(r"^target: expected shape", M.position_ik, (0.0, 0.0))]
     return out
@@ -722,9 +787,9 @@ def _():
     def strided(core):
         return np.zeros((*core[:-1], 2 * core[-1]))[..., ::2]
 
-    return [call(f, *pre, Z, Z, Z, Z, out=strided(core)) for f, pre, core in OUT_BATCH] + [
-        call(f, *pre, Z, Z, Z, Z, out=np.zeros(core, order="F") if len(core) > 1 else strided(core)[::-1])
-        for f, pre, core in OUT_BATCH
+    return [call(f, **good(f), out=strided(core)) for f, core in OUT_BATCH] + [
+        call(f, **good(f), out=np.zeros(core, order="F") if len(core) > 1 else strided(core)[::-1])
+        for f, core in OUT_BATCH
     ]
 
 
@@ -735,35 +800,23 @@ def _():
         a.setflags(write=False)
         return a
 
-    return [call(f, *pre, Z, Z, Z, Z, out=readonly(core)) for f, pre, core in OUT_BATCH]
+    return [call(f, **good(f), out=readonly(core)) for f, core in OUT_BATCH]
 
 
 @case("P-53")
 def _():
     q = np.linspace(-0.1, 0.1, 7)
-    for f, pre, _ in OUT_BATCH:
-        np.testing.assert_array_equal(f(*pre, q, q, q, q, threads=np.int64(2)), f(*pre, q, q, q, q, threads=2))
-        np.testing.assert_array_equal(f(*pre, q, q, q, q, threads=np.uint8(1)), f(*pre, q, q, q, q, threads=1))
+    for f, _ in OUT_BATCH:
+        kwargs = with_angles(f, q, q, q, q)
+        np.testing.assert_array_equal(f(**kwargs, threads=np.int64(2)), f(**kwargs, threads=2))
+        np.testing.assert_array_equal(f(**kwargs, threads=np.uint8(1)), f(**kwargs, threads=1))
 
 
 @case("P-54")
 def _():
-    out = []
-    for bad in (None, "no", 0, 1.0):
-        out += [call(f, *pre, Z, Z, Z, Z, check_limits=bad) for f, pre in BATCH]
-        out += [
-            call(M.cylinder_lengths, Z, Z, Z, check_limits=bad),
-            call(M.turning_radius, 0.1, check_limits=bad),
-            call(M.articulated_path, [0.0, 1.0], [0.0, 0.0], check_limits=bad),
-            call(asmkin.cylinder_speed, M, Cylinder.steer_right, 0.0, 1.0, check_limits=bad),
-            call(asmkin.joint_rate, M, Cylinder.steer_right, 0.0, 1.0, bad),
-            call(asmkin.joint_torque, M, Cylinder.steer_right, 0.0, 1.0, bad),
-            call(asmkin.steer_torque, M, 0.0, 1.0, 1.0, bad),
-            call(asmkin.pressure_torque, MD, Joint.steer, 0.0, 1e5, 1, bad),
-            call(M.workspace, 2, 2, 2, joints=bad),
-            call(M.workspace, 2, 2, 2, poses=bad),
-        ]
-    return out
+    bad = (None, "no", 0, 1.0)
+    out = [call(f, **good(f), check_limits=b) for f in BATCH for b in bad]
+    return out + each_entry_point("P-54", ("check_limits", "joints", "poses"), bad, "")
 
 
 @case("P-55")
@@ -842,30 +895,23 @@ register(
             named(r"^rear_pose\.psi1 = inf", M.frames, Z, Z, Z, Z, rear_pose=(0, 0, 0, math.inf, 0, 0)),
         ],
         "P-46": lambda: [
-            named(r"wrong shape; expected .* shape " + re.escape(str((2, *core))), f, *pre, np.zeros(2), Z, Z, Z, out=o)
-            for f, pre, core in OUT_BATCH
+            named(r"wrong shape; expected .* shape " + re.escape(str((2, *core))), f, **arrays, out=o)
+            for f, core in OUT_BATCH
+            for arrays in [with_angles(f, np.zeros(2), Z, Z, Z)]
             for o in (np.zeros(5), np.zeros((3, *core)), np.zeros(core))
         ],
         "P-47": lambda: [
-            named(r"dtype " + str(np.dtype(d)), f, *pre, Z, Z, Z, Z, out=np.zeros(core, dtype=d))
-            for f, pre, core in OUT_BATCH
+            named(r"dtype " + str(np.dtype(d)), f, **good(f), out=np.zeros(core, dtype=d))
+            for f, core in OUT_BATCH
             for d in (np.float32, np.int64, np.complex128)
         ],
         "P-50": lambda: [
-            named(r"got " + type(o).__name__, f, *pre, Z, Z, Z, Z, out=o)
-            for f, pre, core in OUT_BATCH
+            named(r"got " + type(o).__name__, f, **good(f), out=o)
+            for f, core in OUT_BATCH
             for o in ([[0.0] * 4] * 4, 0.0, "out")
         ],
-        "P-51": lambda: [
-            named(rf"^threads = {t}:", f, *pre, Z, Z, Z, Z, threads=t)
-            for f, pre, _ in OUT_BATCH
-            for t in (0, -1, 1025, 10**30)
-        ],
-        "P-52": lambda: [
-            named(r"got " + type(t).__name__, f, *pre, Z, Z, Z, Z, threads=t)
-            for f, pre, _ in OUT_BATCH
-            for t in (2.0, True, "2", np.float64(2))
-        ],
+        "P-51": lambda: integers("P-51", "threads"),
+        "P-52": lambda: not_integers("P-52", "threads"),
         "P-58": lambda: [call(M.joint_angles, rear_pitch=0.17, out_of_stroke=p) for p in ("clip", "NaN", "")],
     }
 )
@@ -919,9 +965,6 @@ def _():
     assert sol.residual == pytest.approx(10.0 - reach, abs=1e-9)
     sol = M.orientation_ik(pitch=3.0, unreachable="nearest")
     assert not sol.reachable and sol.residual > 1.0
-
-
-T5, PHI5 = np.linspace(0.0, 1.0, 5), np.full(5, 0.1)
 
 
 @case("P-83")
@@ -1362,8 +1405,6 @@ register(
 
 # ---- design ----------------------------------------------------------------------------------------
 
-NOMINAL = design.pin_dimensions(M)
-
 
 @case("P-120")
 def _():
@@ -1792,9 +1833,6 @@ def exception_type(name):
     t = EXCEPTIONS.get(name, getattr(builtins, name, None))
     assert isinstance(t, type) and issubclass(t, BaseException), f"unknown exception type {name}"
     return t
-
-
-ROWS = table_rows()
 
 
 def test_every_row_has_a_case_and_every_case_a_row():
