@@ -261,6 +261,15 @@ def each_entry_point(row_id, keys, bad, message, instance=M, **fixed):
     return out
 
 
+def boom(message):
+    """A callback that raises ZeroDivisionError(message), whatever it is given."""
+
+    def f(*args):
+        raise ZeroDivisionError(message)
+
+    return f
+
+
 def integer_range(lo, hi):
     """Integers outside [lo, hi]: either neighbour, -1 and 0 where outside, 10**12 and 10**30 beyond hi."""
     return sorted({v for v in (lo - 1, -1, 0, hi + 1, 10**12, 10**30) if not lo <= v <= hi})
@@ -975,17 +984,10 @@ def _():
     np.testing.assert_array_equal(M.nose_rise(np.int64(7)).nose, M.nose_rise(7).nose)
 
 
-@case("P-84")
-def _():
-    # A phi callable that raises: its own exception, unchanged.
-    def boom(t):
-        raise ZeroDivisionError("division by zero in the steering profile")
-
-    return [call(M.articulated_path, T5, boom)]
-
-
 register(
     {
+        # A callable that raises: its own exception, unchanged.
+        "P-84": lambda: [call(M.articulated_path, T5, boom("division by zero in the steering profile"))],
         "P-61": lambda: (
             [
                 named(
@@ -1087,10 +1089,7 @@ register(
             named(r"^PlanarPose\.heading = nan", PlanarPose, heading=math.nan),
         ],
         "P-81": lambda: [
-            named(r"^substeps = 0: must be an integer from 1 to 10000", M.articulated_path, T5, PHI5, substeps=0),
-            named(r"^substeps = -3:", M.articulated_path, T5, PHI5, substeps=-3),
-            named(r"^substeps = 1000000:", M.articulated_path, T5, PHI5, substeps=10**6),
-            named(r"^substeps = 100000000000000000000:", M.articulated_path, T5, PHI5, substeps=10**20),
+            *integers("P-81", ranges=[("substeps", 1, 10000)]),
             named(
                 r"^substeps = 20 with 10000000 samples",
                 M.articulated_path,
@@ -1099,17 +1098,8 @@ register(
                 substeps=20,
             ),
         ],
-        "P-82": lambda: [
-            call(M.articulated_path, T5, PHI5, substeps=2.5),
-            call(M.articulated_path, T5, PHI5, substeps="10"),
-            call(M.articulated_path, T5, PHI5, substeps=True),
-            call(M.nose_rise, 5.0),
-            call(M.nose_rise, None),
-        ],
-        "P-85": lambda: [
-            named(rf"^samples = {n}: must be an integer from 2 to 1000000", M.nose_rise, n)
-            for n in (0, 1, -1, 10**6 + 1, 10**12, 10**30)
-        ],
+        "P-82": lambda: not_integers("P-82", "substeps", "samples", bad=(*NOT_INTEGER, None)),
+        "P-85": lambda: integers("P-85", "samples"),
         "P-86": lambda: [
             named(r"^nose: expected a point \(3,\)", M.nose_rise, 5, nose=(0.0, 0.0)),
             named(r"^nose: expected a point \(3,\)", M.nose_rise, 5, nose=np.zeros((2, 3))),
@@ -1130,8 +1120,6 @@ register(
 
 # ---- workspace -------------------------------------------------------------------------------------
 
-WS = (M.workspace, M.workspace_bounds, lambda *a, **k: M.workspace_voxels(0.05, *a, **k))
-
 
 @case("P-89")
 def _():
@@ -1145,14 +1133,6 @@ def _():
     ro = np.zeros((8, 3))
     ro.setflags(write=False)
     return [named(r"is read-only", M.workspace, 2, 2, 2, out=ro)]
-
-
-@case("P-102")
-def _():
-    def boom(fraction):
-        raise ZeroDivisionError("division by zero in the progress callback")
-
-    return [call(f, 2, 2, 2, progress=boom) for f in WS]
 
 
 @case("P-103")
@@ -1170,14 +1150,10 @@ def _():
 
 register(
     {
-        "P-88": lambda: (
-            [
-                named(rf"^n_steer: expected an integer, got {type(n).__name__}", f, n, 2, 2)
-                for f in WS
-                for n in (2.0, True, "3", None, np.float64(3))
-            ]
-            + [named(r"^threads: expected an integer, got float", f, 2, 2, 2, threads=2.0) for f in WS]
-        ),
+        "P-88": lambda: [
+            *not_integers("P-88", "n_steer", "n_rear", "n_front", "n_roll", bad=(*NOT_INTEGER, None)),
+            *not_integers("P-88", "threads"),
+        ],
         # Checked before anything is allocated; the message gives the true size, even past 2^64 bytes.
         "P-90": lambda: [
             named(r"would need 56 GB", M.workspace, 1000, 1000, 1000),
@@ -1194,23 +1170,15 @@ register(
         "P-92": lambda: [
             named(r"^resolution = ", M.workspace_voxels, r, 3, 3, 3) for r in (0.0, -0.1, math.nan, math.inf)
         ],
-        "P-93": lambda: (
-            [call(f, 2, 2, 2, by=b) for f in WS for b in ("x", "Cylinder", "")]
-            + [named(r"^by = 'x'", plotting.fig11_data, by="x")]
-        ),
-        "P-94": lambda: [
-            call(f, 2, 2, 2, n_roll=2, roll=r) for f in WS for r in ((-3.0, 0.1), (0.1, -0.1), (-0.1, 3.0))
+        "P-93": lambda: each_entry_point("P-93", ["by"], ("x", "Cylinder", ""), "^by = '{value}'"),
+        "P-94": lambda: each_entry_point("P-94", ["roll"], ((-3.0, 0.1), (0.1, -0.1), (-0.1, 3.0)), "", n_roll=2),
+        "P-158": lambda: [
+            *each_entry_point("P-158", ["roll"], [(math.nan, 0.1)], r"^roll\[0\] = nan", n_roll=2),
+            *each_entry_point("P-158", ["roll"], [(-0.1, math.inf)], r"^roll\[1\] = inf", n_roll=2),
         ],
-        "P-158": lambda: (
-            [named(r"^roll\[0\] = nan", f, 2, 2, 2, n_roll=2, roll=(math.nan, 0.1)) for f in WS]
-            + [named(r"^roll\[1\] = inf", f, 2, 2, 2, n_roll=2, roll=(-0.1, math.inf)) for f in WS]
-        ),
-        "P-95": lambda: [call(f, 2, 2, 2, roll=r) for f in WS for r in ((0.1,), (0.1, 0.2, 0.3), 0.1)],
-        "P-96": lambda: [
-            named(rf"^threads = {t}: must be an integer from 1 to 1024", f, 2, 2, 2, threads=t)
-            for f in WS
-            for t in (0, -2, 1025, 10**30)
-        ],
+        "P-95": lambda: each_entry_point("P-95", ["roll"], ((0.1,), (0.1, 0.2, 0.3), 0.1), ""),
+        "P-87": lambda: integers("P-87", "n_steer", "n_rear", "n_front", "n_roll"),
+        "P-96": lambda: integers("P-96", "threads"),
         "P-97": lambda: (
             [
                 named(r"wrong shape; expected .* shape \(8, 3\)", M.workspace, 2, 2, 2, out=np.zeros(s))
@@ -1225,28 +1193,11 @@ register(
             named(r"dtype float32", M.workspace, 2, 2, 2, out=np.zeros((8, 3), np.float32)),
             named(r"got list", M.workspace, 2, 2, 2, out=[[0.0] * 3] * 8),
         ],
-        "P-100": lambda: [named(rf"got {type(p).__name__}", f, 2, 2, 2, progress=p) for f in WS for p in ("x", 1, 0.5)],
-        "P-101": lambda: [call(f, 2, 2, 2, progress=lambda fraction: False) for f in WS],
-    }
-)
-
-
-register(
-    {
-        "P-87": lambda: [
-            c
-            for f in WS
-            for c in [
-                *each(
-                    f,
-                    (2, 2, 2),
-                    (0, -1, 2**24 + 1, 10**30),
-                    ("n_steer", "n_rear", "n_front"),
-                    r"^{name} = {value}: must be an integer from 1 to 16777216",
-                ),
-                named(r"^n_roll = 0:", f, 2, 2, 2, n_roll=0),
-            ]
-        ],
+        "P-100": lambda: each_entry_point("P-100", ["progress"], ("x", 1, 0.5), "got {type}"),
+        "P-101": lambda: each_entry_point("P-101", ["progress"], [lambda fraction: False], ""),
+        "P-102": lambda: each_entry_point(
+            "P-102", ["progress"], [boom("division by zero in the progress callback")], ""
+        ),
     }
 )
 
@@ -1479,33 +1430,6 @@ def _():
     return [call(f, NOMINAL, 1e-4, 3), call(f, NOMINAL, 1e-4, None)]
 
 
-@case("P-127")
-def _():
-    f, g = design.perturbed_pin_dimensions, design.monte_carlo_ranges
-    return [
-        named(r"^seed = -1: must be an integer from 0 to 18446744073709551615", f, NOMINAL, 1e-4, seed=-1),
-        named(r"^seed = 18446744073709551616:", f, NOMINAL, 1e-4, seed=2**64),
-        named(r"^sample = -1:", f, NOMINAL, 1e-4, sample=-1),
-        named(r"^samples = 0: must be an integer from 1 to 10000000", g, M, 1e-4, samples=0),
-        named(r"^samples = 100000000:", g, M, 1e-4, samples=10**8),
-        named(r"^samples = 1000000000000000000000000000000:", g, M, 1e-4, samples=10**30),
-        named(r"^threads = 0: must be an integer from 1 to 1024", g, M, 1e-4, samples=2, threads=0),
-        named(r"^threads = 1000000000000000000000000000000:", g, M, 1e-4, samples=2, threads=10**30),
-        named(r"^seed = -1:", g, M, 1e-4, samples=2, seed=-1),
-    ]
-
-
-@case("P-128")
-def _():
-    f, g = design.perturbed_pin_dimensions, design.monte_carlo_ranges
-    return [
-        named(r"^seed: expected an integer, got float", f, NOMINAL, 1e-4, seed=1.5),
-        named(r"^samples: expected an integer, got float", g, M, 1e-4, samples=10.0),
-        named(r"^samples: expected an integer, got bool", g, M, 1e-4, samples=True),
-        named(r"^threads: expected an integer, got str", g, M, 1e-4, samples=2, threads="2"),
-    ]
-
-
 @case("P-129")
 def _():
     sp = CylinderSpec.paper()
@@ -1593,6 +1517,11 @@ def _():
 
 register(
     {
+        "P-127": lambda: integers(
+            "P-127",
+            ranges=[("seed", 0, 2**64 - 1), ("sample", 0, 2**64 - 1), ("samples", 1, 10**7), ("threads", 1, 1024)],
+        ),
+        "P-128": lambda: not_integers("P-128", "seed", "samples", "threads"),
         "P-119": lambda: (
             [call(design.with_pin_dimensions, M, np.ones(n)) for n in (5, 13)]
             + [
@@ -1736,16 +1665,6 @@ def _():
     ]
 
 
-@case("P-169")
-def _():
-    return [call(asmkin.set_num_threads, n) for n in (-1, 1025, 10**30)]
-
-
-@case("P-170")
-def _():
-    return [call(asmkin.set_num_threads, n) for n in (2.0, True, "2", None, np.float64(2))]
-
-
 @case("P-150")
 def _():
     # A str path is a directory like a Path.
@@ -1783,16 +1702,10 @@ def _():
 
 register(
     {
-        "P-140": lambda: [
-            named(rf"^n = {n}: must be an integer from 3 to 1000000", f, n=n)
-            for f in entry_points("P-140")
-            for n in (2, 0, -1, 10**12)
-        ],
-        "P-167": lambda: [
-            named(r"^n: expected an integer, got", f, n=n)
-            for f in entry_points("P-167")
-            for n in (5.0, 5.5, math.nan, math.inf, "5", True, None)
-        ],
+        "P-140": lambda: integers("P-140", "n"),
+        "P-167": lambda: not_integers("P-167", "n", bad=(*NOT_INTEGER, 5.5, math.nan, math.inf, None)),
+        "P-169": lambda: integers("P-169", "n"),
+        "P-170": lambda: not_integers("P-170", "n", bad=(*NOT_INTEGER, None)),
         "P-142": lambda: (
             [named(r"^m: expected an asmkin\.Mechanism or None, got str", f, "m") for f in entry_points("P-142")[:4]]
             + [named(r"^m: expected", plotting.save_figures, tempfile.mkdtemp(), "m", stems=["fig08_steer"])]
