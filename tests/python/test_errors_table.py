@@ -187,6 +187,7 @@ def value_types(row_id, good, bad, prefixed=True):
 def signature(f):
     """{parameter: (declared type, whether it has a default)} of a function; of a bound one from the signature
     line pybind11 writes into its docstring."""
+    f = f.__init__ if isinstance(f, type) else f
     with contextlib.suppress(ValueError, TypeError):
         return {n: (str(p.annotation), p.default is not p.empty) for n, p in inspect.signature(f).parameters.items()}
     line = f.__doc__.splitlines()[0]
@@ -233,11 +234,16 @@ GOOD = {
     "articulated_path.phi": PHI5,
     "nominal": NOMINAL,
     "tolerances": 1e-4,
+    "axis": "x",
+    **dict.fromkeys(("l1", "l2", "l3", "l4"), 0.5),
     "mechanism": MD,
     "asmkin._core.Mechanism": MD,
     "asmkin._core.CylinderSpec": SPEC_D,
     "asmkin._core.Cylinder": Cylinder.steer_right,
     "asmkin._core.Joint": Joint.front_pitch,
+    "asmkin._core.SteerGeometry": M.steer,
+    "asmkin._core.RearPitchGeometry": M.rear_pitch,
+    "asmkin._core.FrontPitchGeometry": M.front_pitch,
 }
 
 
@@ -252,13 +258,36 @@ def good(f):
 
 
 def each_entry_point(row_id, keys, bad, message, instance=M, **fixed):
-    """`each` on every entry point of the row: each of its parameters among `keys`, set to each bad value, the
-    others valid (`good`, then `fixed`)."""
+    """`each` on every entry point of the row: each of its parameters among `keys` (None: every required one not
+    of an asmkin type), set to each bad value, the others valid (`good`, then `fixed`)."""
     out = []
     for f in entry_points(row_id, instance):
-        names = {k: k for k in keys if k in signature(f)}
-        out += each(f, (), bad, names, message, **{**good(f), **fixed})
+        declared = signature(f)
+        if keys is None:
+            names = [n for n, (t, default) in declared.items() if not default and not t.startswith("asmkin")]
+        else:
+            names = [n for n in keys if n in declared]
+        out += each(f, (), bad, {n: n for n in names}, message, **{**good(f), **fixed})
     return out
+
+
+def non_finite(row_id, keys=None, elements=False, fill=0.1, instance=M, **fixed):
+    """`each_entry_point` with NaN, ±inf, and (`elements`) each as element [1] after `fill`: refused, naming the
+    argument, the element and the value."""
+    forms = [("", lambda v: v)] + [(r"\[1\]", lambda v: np.array([fill, v]))] * elements
+    return [
+        c
+        for v in NON_FINITE
+        for index, form in forms
+        for c in each_entry_point(
+            row_id, keys, [form(v)], rf"^{{name}}{index} = {v}: must be finite", instance, **fixed
+        )
+    ]
+
+
+def not_real(row_id, bad, keys=None, instance=M):
+    """`each_entry_point` with values that are not real numbers, refused as such."""
+    return each_entry_point(row_id, keys, bad, "^{name}: expected real numbers", instance)
 
 
 def boom(message):
@@ -373,20 +402,11 @@ def _():
 
 register(
     {
-        "P-1": lambda: [named(rf"^angle = {v}: must be finite", asmkin.rot, "x", v) for v in NON_FINITE],
+        "P-1": lambda: non_finite("P-1", ["angle"]),
         "P-2": lambda: [named(r"^axis = 'w'", asmkin.rot, "w", 0.1), named(r"^axis = 5", asmkin.rot, Axis(5), 0.1)],
-        "P-3": lambda: each(asmkin.trans, (0.0, 0.0, 0.0), NON_FINITE, "xyz"),
-        # The joint angle of each transform, named as its signature names it.
-        "P-4": lambda: [
-            c
-            for f in entry_points("P-4")
-            for c in each(f, (0.5, 0.0), NON_FINITE, {1: params(f)[1]}, r"^{name} = {value}:")
-        ],
-        "P-5": lambda: [
-            c
-            for f in entry_points("P-5")
-            for c in each(f, (0.5, 0.1), (0.0, -0.5, math.nan, math.inf), {0: params(f)[0]})
-        ],
+        "P-3": lambda: non_finite("P-3"),
+        "P-4": lambda: non_finite("P-4", ANGLES),
+        "P-5": lambda: each_entry_point("P-5", ("l1", "l2", "l3", "l4"), POSITIVE_BAD, "^{name} = {value:g}: "),
         "P-7": lambda: [
             named(rf"rear_pose\.{field} = nan", f, *pre, replaced([0.0] * 6, k, math.nan))
             for f, pre in ((asmkin.T_0_1, ()), (asmkin.frames, (M.chain, JointAngles())))
@@ -499,26 +519,16 @@ register(
             call(asmkin.pressure_torque, M, Joint.steer, 0.0, 1e5),
             call(transmission_plot.transmission_data, M, pressure=1e5),
         ],
-        "P-19": lambda: (
-            [
-                *each(CylinderLinkage, (1.0, 0.1, 0.1), NON_FINITE, params(CylinderLinkage.__init__)),
-                named(r"fixed_pin", CylinderLinkage.from_pins, (math.nan, 0.0), (0.0, 0.1)),
-                named(r"moving_pin", CylinderLinkage.from_pins, (0.1, 0.0), (0.0, math.inf)),
-            ]
+        "P-19": lambda: [
+            *non_finite("P-19", ("k0", "kc", "ks")),
+            named(r"fixed_pin", CylinderLinkage.from_pins, (math.nan, 0.0), (0.0, 0.1)),
+            named(r"moving_pin", CylinderLinkage.from_pins, (0.1, 0.0), (0.0, math.inf)),
+        ],
+        # Each method's argument, as a scalar and as element [1] (0.17: an angle and a length inside the stroke).
+        "P-22": lambda: non_finite("P-22", elements=True, fill=0.17, instance=STEER_RIGHT),
+        "P-23": lambda: not_real(
+            "P-23", (np.array([True]), np.array([1j]), np.array([0.1], dtype=object), "0.1", None), instance=FRONT_PITCH
         ),
-        # Each method's argument, named as its signature names it, as a scalar and as element [1] (0.17: an angle
-        # and a length inside the stroke).
-        "P-22": lambda: [
-            named(rf"^{params(f)[0]}{index} = {v}: must be finite", f, x)
-            for f in entry_points("P-22", STEER_RIGHT)
-            for v in NON_FINITE
-            for index, x in (("", v), (r"\[1\]", np.array([0.17, v])))
-        ],
-        "P-23": lambda: [
-            named(rf"^{params(f)[0]}: expected real numbers", f, b)
-            for f in entry_points("P-23", FRONT_PITCH)
-            for b in (np.array([True]), np.array([1j]), np.array([0.1], dtype=object), "0.1", None)
-        ],
         "P-24": lambda: [
             named(r"^length = 10:", STEER_RIGHT.angle, 10.0),
             named(r"^length\[1\] = ", STEER_RIGHT.angle, np.array([0.17, STEER_RIGHT.min_length() / 2])),
@@ -594,13 +604,7 @@ def _():
 @case("P-35")
 def _():
     # Each joint angle of each method (those its signature names), as a scalar and as element [1].
-    return [
-        c
-        for check in (True, False)
-        for v in NON_FINITE
-        for index, x in (("", v), (r"\[1\]", np.array([0.0, v, 0.0])))
-        for c in each_entry_point("P-35", ANGLES, [x], rf"^{{name}}{index} = {v}", check_limits=check)
-    ]
+    return [c for check in (True, False) for c in non_finite("P-35", ANGLES, True, 0.0, check_limits=check)]
 
 
 @case("P-36")
@@ -922,28 +926,15 @@ register(
         "P-51": lambda: integers("P-51", "threads"),
         "P-52": lambda: not_integers("P-52", "threads"),
         "P-58": lambda: [call(M.joint_angles, rear_pitch=0.17, out_of_stroke=p) for p in ("clip", "NaN", "")],
-    }
-)
-
-
-register(
-    {
-        "P-59": lambda: (
-            [
-                c
-                for n in params(M.joint_angles)[:4]
-                for c in each(M.joint_angles, (), NON_FINITE, {n: n})
-                + each(M.joint_angles, (), [np.array([0.17, v]) for v in NON_FINITE], {n: n}, r"^{name}\[1\] = ")
-            ]
-            + [
-                named(
-                    r"^steer_left\[1\] = nan",
-                    M.joint_angles,
-                    steer_right=np.full(2, 0.1711724276862369),
-                    steer_left=np.array([0.1711724276862369, math.nan]),
-                )
-            ]
-        ),
+        "P-59": lambda: [
+            *non_finite("P-59", ("steer_right", "steer_left", "rear_pitch", "front_pitch"), elements=True, fill=0.17),
+            named(
+                r"^steer_left\[1\] = nan",
+                M.joint_angles,
+                steer_right=np.full(2, 0.1711724276862369),
+                steer_left=np.array([0.1711724276862369, math.nan]),
+            ),
+        ],
     }
 )
 
@@ -988,23 +979,11 @@ register(
     {
         # A callable that raises: its own exception, unchanged.
         "P-84": lambda: [call(M.articulated_path, T5, boom("division by zero in the steering profile"))],
-        "P-61": lambda: (
-            [
-                named(
-                    rf"^{n}\[1\] = nan",
-                    asmkin.orientation_from_ypr,
-                    *[np.array([0.0, math.nan]) if k == i else 0.0 for k in range(3)],
-                )
-                for i, n in enumerate(("yaw", "pitch", "roll"))
-            ]
-            + [
-                named(r"^yaw = inf", asmkin.orientation_from_ypr, math.inf, 0, 0),
-                named(r"^pitch = nan", M.orientation_ik, pitch=math.nan),
-                named(r"^roll\[1\] = -inf", M.orientation_ik, roll=np.array([0.0, -math.inf])),
-                named(r"^R\[0, 0\] = nan", M.orientation_ik, np.full((3, 3), math.nan)),
-                named(r"^R\[0, 0\] = inf", M.orientation_ik, np.diag([math.inf, 1.0, 1.0])),
-            ]
-        ),
+        "P-61": lambda: [
+            *non_finite("P-61", ("yaw", "pitch", "roll"), elements=True),
+            named(r"^R\[0, 0\] = nan", M.orientation_ik, np.full((3, 3), math.nan)),
+            named(r"^R\[0, 0\] = inf", M.orientation_ik, np.diag([math.inf, 1.0, 1.0])),
+        ],
         "P-62": lambda: [
             call(M.orientation_ik, np.eye(4)),
             call(M.orientation_ik, np.eye(3)[:2]),
@@ -1041,8 +1020,7 @@ register(
             call(M.position_ik, (math.inf, 0.0, 0.0), unreachable="nearest"),
         ],
         "P-75": lambda: [
-            named(r"^phi = nan", M.turning_radius, math.nan),
-            named(r"^phi\[1\] = nan", M.turning_radius, [0.1, math.nan]),
+            *non_finite("P-75", elements=True),
             named(r"^phi = inf", M.turning_radius, math.inf, check_limits=False),
         ],
         "P-76": lambda: [
@@ -1105,9 +1083,8 @@ register(
             named(r"^nose: expected a point \(3,\)", M.nose_rise, 5, nose=np.zeros((2, 3))),
         ],
         "P-156": lambda: [
+            *non_finite("P-156", ("theta_r", "phi", "psi"), samples=5),
             named(r"^nose\[0\] = nan", M.nose_rise, 5, nose=(math.nan, 0.0, 0.0)),
-            named(r"^theta_r = nan", M.nose_rise, 5, theta_r=math.nan),
-            named(r"^psi = -inf", M.nose_rise, 5, psi=-math.inf),
         ],
         "P-157": lambda: [
             named(r"^theta_r = 3: outside the rear pitch range", M.nose_rise, 5, theta_r=3.0),
@@ -1333,23 +1310,8 @@ register(
             ]
             + [named(r"^psi = nan", Articulation(M, Mode.active).impose, psi=math.nan)]
         ),
-        # Each numeric argument after these leading ones, named as the signature names it, as element [1].
-        "P-111": lambda: [
-            c
-            for f, pre in (
-                (asmkin.cylinder_speed, (M, Cylinder.steer_right)),
-                (asmkin.joint_rate, (M, Cylinder.front_pitch)),
-                (asmkin.joint_torque, (M, Cylinder.rear_pitch)),
-                (asmkin.steer_torque, (M,)),
-                (asmkin.cylinder_force, (SPEC_D,)),
-                (asmkin.displaced_volume, (SPEC_D,)),
-                (asmkin.pressure_torque, (MD, Joint.front_pitch)),
-            )
-            for names in [[n for n in params(f)[len(pre) :] if n not in ("direction", "check_limits")]]
-            for k, name in enumerate(names)
-            for v in NON_FINITE
-            for c in [named(rf"^{name}\[1\] = {v}", f, *pre, *replaced([0.1] * len(names), k, np.array([0.1, v])))]
-        ],
+        # Each numeric argument, after the mechanism, cylinder, joint or cylinder type.
+        "P-111": lambda: non_finite("P-111", elements=True),
     }
 )
 
@@ -1569,34 +1531,12 @@ register(
 # ---- paper -----------------------------------------------------------------------------------------
 
 
-GEOMETRY = {"SteerGeometry": M.steer, "RearPitchGeometry": M.rear_pitch, "FrontPitchGeometry": M.front_pitch}
-
-
-def geometry_of(f):
-    """The test design's geometry of the class a paper function takes first (from its signature)."""
-    return GEOMETRY[re.search(r"\(\w+: asmkin\._core\.(\w+)", f.__doc__).group(1)]
-
-
 register(
     {
+        # Each function's angle or Δ, as a scalar and as element [1].
+        "P-138": lambda: non_finite("P-138", elements=True, fill=0.0),
         # The functions of P-138, whose argument this row names (the others take a geometry alone: P-12).
-        "P-139": lambda: [
-            named(rf"^{params(f)[1]}: expected real numbers", f, geometry_of(f), b)
-            for f in entry_points("P-138")
-            for b in (1j, np.array([True]), "0.1")
-        ],
-    }
-)
-
-
-register(
-    {
-        # Each function's angle or Δ, named as its signature names it: NaN, inf as a scalar, NaN as element [1].
-        "P-138": lambda: [
-            named(rf"^{params(f)[1]}{index} = {v}: must be finite", f, geometry_of(f), x)
-            for f in entry_points("P-138")
-            for index, v, x in (*(("", v, v) for v in NON_FINITE), (r"\[1\]", "nan", np.array([0.0, math.nan])))
-        ],
+        "P-139": lambda: not_real("P-138", (1j, np.array([True]), "0.1")),
     }
 )
 
