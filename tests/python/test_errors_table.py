@@ -206,18 +206,21 @@ def params(f):
     return list(signature(f))
 
 
-def entry_points(row_id, instance=M):
-    """What the row's entry-point column names: functions of asmkin and its modules, methods bound to `instance`."""
-    out = []
-    for name in re.findall(r"`([^`]+)`", ROWS[row_id][0]):
-        obj = asmkin
-        for part in name.split("."):
-            obj = getattr(obj, part)
-        cls = getattr(asmkin, name.split(".")[0])
-        if isinstance(cls, type) and isinstance(instance, cls):
-            obj = getattr(instance, name.split(".")[-1])
-        out.append(obj)
-    return out
+def resolve(name, instance=None):
+    """The entry point a dotted name names in asmkin and its modules; a method bound to `instance` if it is of the
+    method's class, else to the INSTANCES of that class."""
+    owner = obj = asmkin
+    for part in name.split("."):
+        owner, obj = obj, getattr(obj, part)
+    if isinstance(owner, type) and callable(obj) and not isinstance(obj, type):
+        bound = instance if isinstance(instance, owner) else INSTANCES.get(owner)
+        obj = obj if bound is None else getattr(bound, part)
+    return obj
+
+
+def entry_points(row_id, instance=None):
+    """What the row's entry-point column names (`resolve`)."""
+    return [resolve(name, instance) for name in re.findall(r"`([^`]+)`", ROWS[row_id][0])]
 
 
 T5, PHI5 = np.linspace(0.0, 1.0, 5), np.full(5, 0.1)
@@ -239,22 +242,46 @@ GOOD = {
     "mechanism": MD,
     "asmkin._core.Mechanism": MD,
     "asmkin._core.CylinderSpec": SPEC_D,
-    "asmkin._core.Cylinder": Cylinder.steer_right,
     "asmkin._core.Joint": Joint.front_pitch,
-    "asmkin._core.SteerGeometry": M.steer,
-    "asmkin._core.RearPitchGeometry": M.rear_pitch,
-    "asmkin._core.FrontPitchGeometry": M.front_pitch,
+    "typing.SupportsInt | typing.SupportsIndex": 0,
+}
+STEER_RIGHT, FRONT_PITCH = M.linkage(Cylinder.steer_right), M.linkage(Cylinder.front_pitch)
+# A value of each class, what its methods are bound to and its constructor's arguments are taken from.
+INSTANCES = {
+    Mechanism: M,
+    ChainLengths: M.chain,
+    SteerGeometry: M.steer,
+    RearPitchGeometry: M.rear_pitch,
+    FrontPitchGeometry: M.front_pitch,
+    CylinderSpec: SPEC_D,
+    CylinderLinkage: STEER_RIGHT,
+    RollLimits: M.roll_limits,
+    asmkin.JointRange: M.joint_ranges().steer,
+    JointAngles: JointAngles(),
+    RearPose: RearPose(),
+    PlanarPose: PlanarPose(),
+    RangeLimit: RangeLimit(Cylinder.steer_right, LimitKind.min_length),
+    Articulation: Articulation(MD, Mode.active),
+    asmkin.Workspace: M.workspace(2, 2, 2),
 }
 
 
+def typed_value(declared):
+    """A value of a declared asmkin class (its INSTANCES) or enum (its first value); else Z."""
+    cls = getattr(asmkin, declared.removeprefix("asmkin._core."), None) if declared.startswith("asmkin.") else None
+    if hasattr(cls, "__members__"):
+        return next(iter(cls.__members__.values()))
+    return INSTANCES.get(cls, Z)
+
+
 def good(f):
-    """Valid keyword arguments for the required parameters of `f`."""
+    """Valid keyword arguments for the required parameters of `f`: a constructor's from its class's INSTANCES,
+    else by function and name, by name or by declared type (GOOD, then `typed_value`)."""
+    declared = {p: t for p, (t, default) in signature(f).items() if not default}
+    if f in INSTANCES:
+        return {p: getattr(INSTANCES[f], p) for p in declared}
     name = getattr(f, "__name__", "")
-    return {
-        p: GOOD.get(f"{name}.{p}", GOOD.get(p, GOOD.get(declared, Z)))
-        for p, (declared, default) in signature(f).items()
-        if not default
-    }
+    return {p: GOOD.get(f"{name}.{p}", GOOD.get(p, GOOD.get(t, typed_value(t)))) for p, t in declared.items()}
 
 
 def each_entry_point(row_id, keys, bad, message, instance=M, **fixed):
@@ -343,60 +370,50 @@ def every_batch(value, position=0):
 # ---- transforms and chain --------------------------------------------------------------------------
 
 
+# Where a float, int, bool, enum or asmkin class is declared: a str, None, a list, an array, an object of another
+# class (and an int where an enum or class is declared).
+DECLARED = re.compile(r"typing\.Supports(Float|Int) \| typing\.SupportsIndex|bool|asmkin\._core\.\w+")
+NOT_DECLARED = ("x", None, [0.1], np.zeros(2), object())
+
+
+def accepts(f, *args):
+    """Whether pybind11 converts these arguments of `f` (the call may still refuse their values)."""
+    try:
+        f(*args)
+    except TypeError as e:
+        return "incompatible" not in str(e)
+    except Exception:
+        return True
+    return True
+
+
 @case("P-12")
 def _():
-    # pybind11 checks the declared types before the call: a str, None, an array or another class where a
-    # float, int, bool, enum or asmkin class is declared.
-    a = Articulation(MD, Mode.active)
-    return [
-        call(JointAngles, "0.1"),
-        call(RearPose, x1="a"),
-        call(PlanarPose, "a"),
+    # pybind11 checks the declared types before the call: each declared parameter of each entry point bound from
+    # C++, given a value of another type, the others valid (required ones by position, as some have no name).
+    out = []
+    for name in sorted(public_api() - {"asmkin reproduce"}):
+        f = resolve(name)
+        if type(getattr(f, "__func__", f)).__name__ not in ("builtin_function_or_method", "pybind11_type"):
+            continue  # a property (P-9 to P-33) or a Python function, which checks its own arguments
+        args = list(good(f).values())
+        for k, (p, (declared, default)) in enumerate(signature(f).items()):
+            if DECLARED.fullmatch(declared):
+                assert accepts(f, *args), f"{name}: the valid arguments {args} do not convert"
+                bad = NOT_DECLARED + (1,) * declared.startswith("asmkin")
+                out += each(f, args, bad, {p if default else k: p}, "")
+    a = INSTANCES[Articulation]
+    return out + [
         call(ChainLengths, 0.1, 0.2, 0.3),
-        call(CylinderSpec, "0.15", 0.05),
-        call(CylinderLinkage, "1", 0, 1),
-        call(SteerGeometry, 0.1, 0.1, 0.1, None),
-        call(RearPitchGeometry, *"abcde"),
-        call(FrontPitchGeometry, 0.1, [0.1], 0.1),
-        call(RollLimits, "a", 0.1),
-        call(RangeLimit, "steer_right", "min_length"),
-        call(asmkin.rot, "x", "a"),
-        call(asmkin.trans, "a", 0, 0),
-        call(asmkin.T_1_2, None, 0.0),
-        call(asmkin.forward, M.chain, "q"),
-        call(asmkin.frames, "c", JointAngles()),
         call(asmkin.point_in_rear, M.chain, JointAngles(), (0.0, 0.0)),
-        call(asmkin.point_in_world, M.chain, 1, (0, 0, 0)),
-        call(asmkin.front_center, M.chain, "q"),
         call(CylinderLinkage.from_pins, (1.0, 0.0, 0.0), (1.0, 0.0)),
-        call(Mechanism, M.chain, M.rear_pitch, M.rear_pitch, M.front_pitch, M.cylinder, M.roll_limits),
-        call(M.linkage, "steer_right"),
-        call(M.linkage, 0),
-        call(M.cylinder.contains, "x"),
-        call(M.joint_ranges().steer.contains, None),
-        call(asmkin.joint_of, 3),
-        call(asmkin.cylinders_of, "x"),
-        call(asmkin.cylinder_count, None),
-        call(asmkin.joint_limits, M, "phi"),
-        call(Articulation, "m"),
-        call(Articulation, M, "active"),
         call(setattr, a, "mode", 5),
         call(a.command, phi="0.1"),
         call(a.command, phi=np.array([0.1, 0.2])),
         call(a.impose, psi="x"),
-        call(asmkin.cylinder_speed, M, "steer_right", 0.1, 1.0),
-        call(asmkin.pressure_torque, MD, "phi", 0.0, 1e5),
-        call(M.workspace_voxels, "a", 3, 3, 3),
-        call(M.orientation_ik, pitch=0.1, tolerance="a"),
-        call(M.position_ik, (1.4, 0, 0), tolerance=None),
-        call(M.nose_rise, 5, theta_r="a"),
         call(design.pin_dimensions, "m"),
         call(design.range_sensitivity, 3),
         call(design.with_pin_dimensions, "m", np.ones(12)),
-        call(paper.printed.eq11_bc_squared, M.chain, 0.1),
-        call(paper.corrected.eq27_alpha2, M.steer),
-        call(asmkin.displaced_volume, "spec", 0.01),
-        call(asmkin.cylinder_force, None, 1.0, 1.0),
     ]
 
 
@@ -451,9 +468,6 @@ def _():
     spec, r = M.cylinder, M.joint_ranges().steer
     assert spec.contains(math.nan) is False and r.contains(math.nan) is False
     assert spec.contains(spec.min_length) and r.contains(r.hi)  # the ends are inside, so False above is the NaN
-
-
-STEER_RIGHT, FRONT_PITCH = M.linkage(Cylinder.steer_right), M.linkage(Cylinder.front_pitch)
 
 
 @case("P-29")
