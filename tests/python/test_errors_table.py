@@ -266,12 +266,18 @@ INSTANCES = {
 }
 
 
+def enum_of(declared):
+    """The asmkin enum a declared type names, or None."""
+    cls = getattr(asmkin, declared.removeprefix("asmkin._core."), None) if declared.startswith("asmkin.") else None
+    return cls if hasattr(cls, "__members__") else None
+
+
 def typed_value(declared):
     """A value of a declared asmkin class (its INSTANCES) or enum (its first value); else Z."""
-    cls = getattr(asmkin, declared.removeprefix("asmkin._core."), None) if declared.startswith("asmkin.") else None
-    if hasattr(cls, "__members__"):
-        return next(iter(cls.__members__.values()))
-    return INSTANCES.get(cls, Z)
+    enum = enum_of(declared)
+    if enum:
+        return next(iter(enum.__members__.values()))
+    return INSTANCES.get(getattr(asmkin, declared.removeprefix("asmkin._core."), None), Z)
 
 
 def good(f):
@@ -472,22 +478,18 @@ def _():
 
 @case("P-29")
 def _():
-    # pybind11 enums take any int; each entry point checks the value before using it.
-    sd = CylinderSpec(0.15, 0.053, 0.04, 0.02)
-    return [
-        call(M.linkage, Cylinder(7)),
-        call(asmkin.joint_of, Cylinder(9)),
-        call(asmkin.cylinders_of, Joint(9)),
-        call(asmkin.cylinder_count, Cylinder(7)),
-        call(asmkin.joint_limits, M, Joint(9)),
-        call(Articulation, M, Mode(9)),
+    # pybind11 enums take any int; each entry point checks the value before using it: each enum parameter of
+    # the row's entry points given an enum made from 9.
+    out = [
+        named(rf"^{p}\b", f, **{**good(f), p: enum(9)})
+        for f in entry_points("P-29")
+        if not isinstance(f, property)
+        for p, (declared, _) in signature(f).items()
+        for enum in [enum_of(declared)]
+        if enum
+    ]
+    return out + [
         call(setattr, Articulation(M), "mode", Mode(9)),
-        call(RangeLimit, Cylinder(7), LimitKind.min_length),
-        call(RangeLimit, Cylinder.steer_right, LimitKind(9)),
-        call(asmkin.cylinder_speed, M, Cylinder(7), 0.1, 1.0),
-        call(asmkin.joint_rate, M, Cylinder(7), 0.1, 1.0),
-        call(asmkin.joint_torque, M, Cylinder(7), 0.1, 1.0),
-        call(asmkin.pressure_torque, M.replace(cylinder=sd), Joint(9), 0.1, 1e5),
         call(M.orientation_ik, pitch=0.1, policy=asmkin.PitchPolicy(9)),
         call(design.joint_range, [(Cylinder(7), M.linkage(Cylinder.steer_right))], M.cylinder),
     ]
