@@ -572,6 +572,34 @@ register(
 
 
 parts = oracles.local_parts
+RANGES = M.joint_ranges()
+RAGGED = [[0.0], [0.0, 0.1]]  # a nested list NumPy cannot read as an array
+NOT_BOOL = (None, "no", 0, 1.0)
+# Refused where real numbers are expected: a bool, bool, complex, object, str, datetime and timedelta dtypes, None.
+NOT_REAL = (
+    True,
+    np.array([True]),
+    1j,
+    np.array([0.0], dtype=object),
+    "0.1",
+    None,
+    np.array(["2020-01-01"], "datetime64[D]"),
+    np.array([1], "timedelta64[s]"),
+)
+# Steer lengths inside the stroke and the steer range: of phi = 0.1 (right) and -0.1 (left), both of 0.05.
+RIGHT_01, LEFT_01 = M.cylinder_lengths(Z, 0.1, Z).steer_right, M.cylinder_lengths(Z, -0.1, Z).steer_left
+SAME_005 = M.cylinder_lengths(Z, 0.05, Z)
+
+
+def strided(shape):
+    """A view of `shape` whose last axis has stride 2."""
+    return np.zeros((*shape[:-1], 2 * shape[-1]))[..., ::2]
+
+
+def readonly(shape):
+    a = np.zeros(shape)
+    a.setflags(write=False)
+    return a
 
 
 @case("P-30")
@@ -594,51 +622,10 @@ def _():
     ]
 
 
-@case("P-31")
-def _():
-    m = Mechanism(**parts())
-    return [
-        named(r"RollLimits\.lo", Mechanism, **parts(roll_limits=(0.1, 0.5))),
-        named(r"RollLimits\.hi", Mechanism, **parts(roll_limits=(-0.1, 5.0))),
-        named(r"RollLimits\.lo", m.replace, roll_limits=(math.nan, 0.1)),
-        named(r"RollLimits\.lo", setattr, m, "roll_limits", (1.0, 2.0)),
-    ]
-
-
-@case("P-33")
-def _():
-    m = Mechanism(**parts())
-    return [
-        named(r"^chain: expected ChainLengths, got int", m.replace, chain=1),
-        named(r"^steer: expected SteerGeometry, got RearPitchGeometry", m.replace, steer=m.rear_pitch),
-        call(setattr, m, "chain", "x"),
-        call(setattr, m, "cylinder", 0.15),
-        call(setattr, m, "rear_pitch", None),
-    ]
-
-
 @case("P-35")
 def _():
     # Each joint angle of each method (those its signature names), as a scalar and as element [1].
     return [c for check in (True, False) for c in non_finite("P-35", ANGLES, True, 0.0, check_limits=check)]
-
-
-@case("P-36")
-def _():
-    r = M.joint_ranges()
-    out = (
-        every_batch(r.rear_pitch.hi + 1e-9)
-        + every_batch(5.0, 1)
-        + every_batch(0.45, 2)
-        + every_batch(r.front_pitch.lo - 0.2, 3)
-    )
-    out += [
-        named(r"^theta_f\[3\] = .*front pitch range", M.forward, Z, Z, Z, np.array([0, 0, 0, r.front_pitch.lo - 0.2])),
-        named(r"^psi = 0\.45: outside the roll limits \[-0\.5, 0\.4\]", M.forward, Z, Z, 0.45, Z),
-        named(r"^phi = 5: outside the steer range", M.cylinder_lengths, Z, 5.0, Z),
-        named(r"^theta_r = -2:", M.cylinder_lengths, -2.0, Z, Z),
-    ]
-    return out
 
 
 @case("P-37")
@@ -654,23 +641,19 @@ def _():
 
 @case("P-38")
 def _():
-    out = [named(r"theta_r \(3,\), phi \(4,\)", f, **with_angles(f, np.zeros(3), np.zeros(4), Z, Z)) for f in BATCH]
-    out += [
-        named(r"point \(2, 3\)", M.point_in_rear, np.zeros((2, 3)), np.zeros(3), Z, Z, Z),
+    # Each two neighbouring array arguments of each entry point of (2,) and (3,) (points (2, 3) and (3, 3)).
+    out = []
+    for f in entry_points("P-38"):
+        names = [p for p, (t, default) in signature(f).items() if not default and not t.startswith("asmkin")]
+        for a, b in zip(names, names[1:]):
+            x, y = ((np.zeros((n, 3)) if p == "point" else np.zeros(n)) for p, n in ((a, 2), (b, 3)))
+            out.append(named(re.escape(f"{a} {x.shape}, {b} {y.shape}"), f, **{**good(f), a: x, b: y}))
+    return out + [
         named(r"rear_pose \(2, 6\)", M.forward, np.zeros(3), Z, Z, Z, rear_pose=np.zeros((2, 6))),
-        call(M.cylinder_lengths, np.zeros(2), np.zeros(3), Z),
         call(M.joint_angles, steer_right=np.full(2, 0.17), steer_left=np.full(3, 0.17)),
-        call(asmkin.orientation_from_ypr, np.zeros(2), np.zeros(3), 0.0),
         call(M.orientation_ik, pitch=np.zeros(2), yaw=np.zeros(3)),
         call(M.orientation_ik, pitch=np.zeros(2), theta_r=np.zeros(3)),
-        call(asmkin.cylinder_speed, M, Cylinder.steer_right, np.zeros(2), np.zeros(3)),
-        call(asmkin.joint_rate, M, Cylinder.front_pitch, np.zeros(2), np.zeros(3)),
-        call(asmkin.joint_torque, M, Cylinder.rear_pitch, np.zeros(2), np.zeros(3)),
-        call(asmkin.steer_torque, M, np.zeros(2), np.zeros(3), 0.0),
-        call(asmkin.cylinder_force, SPEC_D, np.zeros(2), np.zeros(3)),
-        call(asmkin.pressure_torque, MD, Joint.steer, np.zeros(2), np.zeros(3)),
     ]
-    return out
 
 
 @case("P-39")
@@ -726,54 +709,6 @@ def _():
     np.testing.assert_array_equal(M.forward(np.float32(0.1), Z, Z, Z), M.forward(float(np.float32(0.1)), Z, Z, Z))
 
 
-@case("P-41")
-def _():
-    bad = (
-        True,
-        np.array([True]),
-        1j,
-        np.array([0.0], dtype=object),
-        "0.1",
-        None,
-        np.array(["2020-01-01"], "datetime64[D]"),
-        np.array([1], "timedelta64[s]"),
-    )
-    out = [c for f in BATCH for c in each(f, (), bad, ANGLE_KEYWORDS, "^{name}: expected real numbers", **good(f))]
-    out += [
-        named(r"^point:", M.point_in_rear, np.zeros(3, complex), Z, Z, Z, Z),
-        named(r"^rear_pose:", M.forward, Z, Z, Z, Z, rear_pose=np.zeros(6, bool)),
-        named(r"^theta_f:", M.cylinder_lengths, Z, Z, 1j),
-        named(r"^front_pitch:", M.joint_angles, front_pitch=True),
-        named(r"^yaw:", asmkin.orientation_from_ypr, 1j, 0, 0),
-        named(r"^target:", M.position_ik, np.ones(3, bool)),
-        named(r"^R:", M.orientation_ik, np.eye(3, dtype=complex)),
-        named(r"^phi:", M.turning_radius, 1j),
-        named(r"^delta_length:", asmkin.displaced_volume, SPEC_D, 1j),
-        named(r"^angle:", asmkin.joint_torque, M, Cylinder.front_pitch, "0", 1.0),
-        named(r"^dimensions:", design.with_pin_dimensions, M, np.ones(12, bool)),
-        named(r"^nominal:", design.perturbed_pin_dimensions, np.ones(12, complex), 0.0),
-        named(r"^phi:", paper.printed.eq14_rhs, M.steer, 1j),
-        named(r"^delta_cd:", paper.corrected.eq27_lhs, M.front_pitch, "x"),
-        named(r"^roll:", M.workspace, 3, 3, 3, roll=(0.1j, 0.2)),
-        named(r"^nose:", M.nose_rise, 5, nose=np.ones(3, bool)),
-        named(r"^t:", M.articulated_path, np.ones(3, complex), np.zeros(3)),
-        named(r"^rear_pose:", asmkin.T_0_1, np.zeros(6, complex)),
-    ]
-    return out
-
-
-@case("P-42")
-def _():
-    ragged = [[0.0], [0.0, 0.1]]
-    out = [c for f in BATCH for c in each(f, (), [ragged], ANGLE_KEYWORDS, "^{name}: cannot be read", **good(f))]
-    out += [
-        named(r"^theta:", M.linkage(Cylinder.rear_pitch).length, ragged),
-        named(r"^delta_length:", asmkin.displaced_volume, SPEC_D, ragged),
-        named(r"^target:", M.position_ik, [[1.4, 0, 0], [1.4, 0]]),
-    ]
-    return out
-
-
 @case("P-43")
 def _():
     # Strided, reversed, Fortran-ordered and broadcast views read as their contiguous copies.
@@ -795,43 +730,6 @@ def _():
     np.testing.assert_array_equal(M.orientation_ik(np.asfortranarray(R)).joints, M.orientation_ik(R).joints)
 
 
-@case("P-44")
-def _():
-    out = [
-        named(r"^point: expected shape \(\.\.\., 3\)", f, p, Z, Z, Z, Z)
-        for f in (M.point_in_rear, M.point_in_world)
-        for p in ((0.0, 0.0), 0.0, np.zeros((2, 4)))
-    ]
-    out += [
-        named(r"^rear_pose: expected shape \(\.\.\., 6\)", f, **good(f), rear_pose=(0.0, 0.0, 0.0))
-        for f in BATCH
-        if "rear_pose" in signature(f)
-    ]
-    out += [named(r"^target: expected shape", M.position_ik, (0.0, 0.0))]
-    return out
-
-
-@case("P-48")
-def _():
-    def strided(core):
-        return np.zeros((*core[:-1], 2 * core[-1]))[..., ::2]
-
-    return [call(f, **good(f), out=strided(core)) for f, core in OUT_BATCH] + [
-        call(f, **good(f), out=np.zeros(core, order="F") if len(core) > 1 else strided(core)[::-1])
-        for f, core in OUT_BATCH
-    ]
-
-
-@case("P-49")
-def _():
-    def readonly(core):
-        a = np.zeros(core)
-        a.setflags(write=False)
-        return a
-
-    return [call(f, **good(f), out=readonly(core)) for f, core in OUT_BATCH]
-
-
 @case("P-53")
 def _():
     q = np.linspace(-0.1, 0.1, 7)
@@ -841,33 +739,12 @@ def _():
         np.testing.assert_array_equal(f(**kwargs, threads=np.uint8(1)), f(**kwargs, threads=1))
 
 
-@case("P-54")
-def _():
-    bad = (None, "no", 0, 1.0)
-    out = [call(f, **good(f), check_limits=b) for f in BATCH for b in bad]
-    return out + each_entry_point("P-54", ("check_limits", "joints", "poses"), bad, "")
-
-
 @case("P-55")
 def _():
     # numpy.bool_ is a bool: check_limits=np.False_ is check_limits=False.
     np.testing.assert_array_equal(
         M.forward(3.0, Z, Z, Z, check_limits=np.False_), M.forward(3.0, Z, Z, Z, check_limits=False)
     )
-
-
-@case("P-56")
-def _():
-    s = M.cylinder
-    out = [
-        named(rf"^{n} = 1: outside the stroke \[0\.15, 0\.203\] m", M.joint_angles, **{n: 1.0})
-        for n in ("steer_right", "steer_left", "rear_pitch", "front_pitch")
-    ]
-    out += [
-        named(r"^rear_pitch\[1\] = 0\.1:", M.joint_angles, rear_pitch=np.array([0.17, 0.1])),
-        call(M.joint_angles, front_pitch=s.max_length + 1e-9),
-    ]
-    return out
 
 
 @case("P-57")
@@ -880,24 +757,113 @@ def _():
     assert r[1] == M.linkage(Cylinder.rear_pitch).angle(0.17)
 
 
-@case("P-60")
-def _():
-    # Both lengths inside the stroke and the steer range, but of phi = 0.1 and phi = -0.1.
-    right, left = M.cylinder_lengths(Z, 0.1, Z).steer_right, M.cylinder_lengths(Z, -0.1, Z).steer_left
-    same = M.cylinder_lengths(Z, 0.05, Z)
-    return [
-        call(M.joint_angles, steer_right=right, steer_left=left),
-        named(
-            r"\[1\]",
-            M.joint_angles,
-            steer_right=np.array([same.steer_right, right]),
-            steer_left=np.array([same.steer_left, left]),
-        ),
-    ]
-
-
 register(
     {
+        "P-31": lambda: [
+            named(r"RollLimits\.lo", Mechanism, **parts(roll_limits=(0.1, 0.5))),
+            named(r"RollLimits\.hi", Mechanism, **parts(roll_limits=(-0.1, 5.0))),
+            named(r"RollLimits\.lo", M.replace, roll_limits=(math.nan, 0.1)),
+            named(r"RollLimits\.lo", setattr, Mechanism(**parts()), "roll_limits", (1.0, 2.0)),
+        ],
+        "P-33": lambda: [
+            named(r"^chain: expected ChainLengths, got int", M.replace, chain=1),
+            named(r"^steer: expected SteerGeometry, got RearPitchGeometry", M.replace, steer=M.rear_pitch),
+            *(
+                call(setattr, Mechanism(**parts()), k, v)
+                for k, v in (("chain", "x"), ("cylinder", 0.15), ("rear_pitch", None))
+            ),
+        ],
+        "P-36": lambda: [
+            *every_batch(RANGES.rear_pitch.hi + 1e-9),
+            *every_batch(5.0, 1),
+            *every_batch(0.45, 2),
+            *every_batch(RANGES.front_pitch.lo - 0.2, 3),
+            named(
+                r"^theta_f\[3\] = .*front pitch range",
+                M.forward,
+                Z,
+                Z,
+                Z,
+                np.array([0, 0, 0, RANGES.front_pitch.lo - 0.2]),
+            ),
+            named(r"^psi = 0\.45: outside the roll limits \[-0\.5, 0\.4\]", M.forward, Z, Z, 0.45, Z),
+            named(r"^phi = 5: outside the steer range", M.cylinder_lengths, Z, 5.0, Z),
+            named(r"^theta_r = -2:", M.cylinder_lengths, -2.0, Z, Z),
+        ],
+        "P-41": lambda: [
+            *(
+                c
+                for f in BATCH
+                for c in each(f, (), NOT_REAL, ANGLE_KEYWORDS, "^{name}: expected real numbers", **good(f))
+            ),
+            named(r"^point:", M.point_in_rear, np.zeros(3, complex), Z, Z, Z, Z),
+            named(r"^rear_pose:", M.forward, Z, Z, Z, Z, rear_pose=np.zeros(6, bool)),
+            named(r"^theta_f:", M.cylinder_lengths, Z, Z, 1j),
+            named(r"^front_pitch:", M.joint_angles, front_pitch=True),
+            named(r"^yaw:", asmkin.orientation_from_ypr, 1j, 0, 0),
+            named(r"^target:", M.position_ik, np.ones(3, bool)),
+            named(r"^R:", M.orientation_ik, np.eye(3, dtype=complex)),
+            named(r"^phi:", M.turning_radius, 1j),
+            named(r"^delta_length:", asmkin.displaced_volume, SPEC_D, 1j),
+            named(r"^angle:", asmkin.joint_torque, M, Cylinder.front_pitch, "0", 1.0),
+            named(r"^dimensions:", design.with_pin_dimensions, M, np.ones(12, bool)),
+            named(r"^nominal:", design.perturbed_pin_dimensions, np.ones(12, complex), 0.0),
+            named(r"^phi:", paper.printed.eq14_rhs, M.steer, 1j),
+            named(r"^delta_cd:", paper.corrected.eq27_lhs, M.front_pitch, "x"),
+            named(r"^roll:", M.workspace, 3, 3, 3, roll=(0.1j, 0.2)),
+            named(r"^nose:", M.nose_rise, 5, nose=np.ones(3, bool)),
+            named(r"^t:", M.articulated_path, np.ones(3, complex), np.zeros(3)),
+            named(r"^rear_pose:", asmkin.T_0_1, np.zeros(6, complex)),
+        ],
+        "P-42": lambda: [
+            *(c for f in BATCH for c in each(f, (), [RAGGED], ANGLE_KEYWORDS, "^{name}: cannot be read", **good(f))),
+            named(r"^theta:", M.linkage(Cylinder.rear_pitch).length, RAGGED),
+            named(r"^delta_length:", asmkin.displaced_volume, SPEC_D, RAGGED),
+            named(r"^target:", M.position_ik, [[1.4, 0, 0], [1.4, 0]]),
+        ],
+        "P-44": lambda: [
+            *(
+                named(r"^point: expected shape \(\.\.\., 3\)", f, p, Z, Z, Z, Z)
+                for f in (M.point_in_rear, M.point_in_world)
+                for p in ((0.0, 0.0), 0.0, np.zeros((2, 4)))
+            ),
+            *(
+                named(r"^rear_pose: expected shape \(\.\.\., 6\)", f, **good(f), rear_pose=(0.0, 0.0, 0.0))
+                for f in BATCH
+                if "rear_pose" in signature(f)
+            ),
+            named(r"^target: expected shape", M.position_ik, (0.0, 0.0)),
+        ],
+        "P-48": lambda: [
+            *(call(f, **good(f), out=strided(core)) for f, core in OUT_BATCH),
+            *(
+                call(f, **good(f), out=np.zeros(core, order="F") if len(core) > 1 else strided(core)[::-1])
+                for f, core in OUT_BATCH
+            ),
+        ],
+        "P-49": lambda: [call(f, **good(f), out=readonly(core)) for f, core in OUT_BATCH],
+        "P-54": lambda: [
+            *(call(f, **good(f), check_limits=b) for f in BATCH for b in NOT_BOOL),
+            *each_entry_point("P-54", ("check_limits", "joints", "poses"), NOT_BOOL, ""),
+        ],
+        "P-56": lambda: [
+            *(
+                named(rf"^{n} = 1: outside the stroke \[0\.15, 0\.203\] m", M.joint_angles, **{n: 1.0})
+                for n in ("steer_right", "steer_left", "rear_pitch", "front_pitch")
+            ),
+            named(r"^rear_pitch\[1\] = 0\.1:", M.joint_angles, rear_pitch=np.array([0.17, 0.1])),
+            call(M.joint_angles, front_pitch=M.cylinder.max_length + 1e-9),
+        ],
+        # Both lengths inside the stroke and the steer range, but of phi = 0.1 and phi = -0.1.
+        "P-60": lambda: [
+            call(M.joint_angles, steer_right=RIGHT_01, steer_left=LEFT_01),
+            named(
+                r"\[1\]",
+                M.joint_angles,
+                steer_right=np.array([SAME_005.steer_right, RIGHT_01]),
+                steer_left=np.array([SAME_005.steer_left, LEFT_01]),
+            ),
+        ],
         "P-32": lambda: [
             call(Mechanism, **parts(roll_limits=(0.1, 0.2, 0.3))),
             call(M.replace, roll_limits=[0.1]),
