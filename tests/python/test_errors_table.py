@@ -430,37 +430,27 @@ register(
         "P-3": lambda: non_finite("P-3"),
         "P-4": lambda: non_finite("P-4", ANGLES),
         "P-5": lambda: each_entry_point("P-5", ("l1", "l2", "l3", "l4"), POSITIVE_BAD, "^{name} = {value:g}: "),
+        "P-6": lambda: each_entry_point("P-6", ["rear_pose"], ((1.0, 2.0), np.zeros(7), np.zeros((2, 6))), ""),
         "P-7": lambda: [
-            named(rf"rear_pose\.{field} = nan", f, *pre, replaced([0.0] * 6, k, math.nan))
-            for f, pre in ((asmkin.T_0_1, ()), (asmkin.frames, (M.chain, JointAngles())))
+            c
             for k, field in enumerate(POSE)
+            for c in each_entry_point(
+                "P-7", ["rear_pose"], [replaced([0.0] * 6, k, math.nan)], rf"rear_pose\.{field} = nan"
+            )
         ],
-        "P-8": lambda: (
-            [call(asmkin.T_0_1, np.zeros(6, dtype=d)) for d in (bool, complex, object)] + [call(asmkin.T_0_1, "abcdef")]
+        "P-8": lambda: each_entry_point(
+            "P-8", ["rear_pose"], [*(np.zeros(6, d) for d in (bool, complex, object)), "abcdef"], ""
         ),
         "P-9": lambda: value_types("P-9", 0.0, NON_FINITE, prefixed=False),
         "P-10": lambda: value_types("P-10", 0.5, POSITIVE_BAD),
         "P-11": lambda: value_types("P-11", 0.0, NON_FINITE, prefixed=False),
-    }
-)
-
-
-register(
-    {
-        "P-6": lambda: [
-            call(f, *a, pose)
-            for pose in ((1.0, 2.0), np.zeros(7), np.zeros((2, 6)))
-            for f, a in (
-                (asmkin.T_0_1, ()),
-                (asmkin.forward, (M.chain, JointAngles())),
-                (asmkin.frames, (M.chain, JointAngles())),
-                (asmkin.point_in_world, (M.chain, JointAngles(), (0.1, 0, 0))),
-            )
+        # Each coordinate of the point.
+        "P-13": lambda: [
+            c
+            for k in range(3)
+            for v in NON_FINITE
+            for c in each_entry_point("P-13", ["point"], [replaced([0.0] * 3, k, v)], rf"^point\[{k}\] = {v}")
         ],
-        "P-13": lambda: (
-            [named(r"point", asmkin.point_in_rear, M.chain, JointAngles(), (v, 0.0, 0.0)) for v in NON_FINITE]
-            + [named(r"point", asmkin.point_in_world, M.chain, JointAngles(), (0.0, 0.0, v)) for v in NON_FINITE]
-        ),
     }
 )
 
