@@ -264,6 +264,7 @@ INSTANCES = {
     Articulation: Articulation(MD, Mode.active),
     asmkin.Workspace: M.workspace(2, 2, 2),
 }
+ACTIVE = INSTANCES[Articulation]
 
 
 def enum_of(declared):
@@ -408,15 +409,14 @@ def _():
                 assert accepts(f, *args), f"{name}: the valid arguments {args} do not convert"
                 bad = NOT_DECLARED + (1,) * declared.startswith("asmkin")
                 out += each(f, args, bad, {p if default else k: p}, "")
-    a = INSTANCES[Articulation]
     return out + [
         call(ChainLengths, 0.1, 0.2, 0.3),
         call(asmkin.point_in_rear, M.chain, JointAngles(), (0.0, 0.0)),
         call(CylinderLinkage.from_pins, (1.0, 0.0, 0.0), (1.0, 0.0)),
-        call(setattr, a, "mode", 5),
-        call(a.command, phi="0.1"),
-        call(a.command, phi=np.array([0.1, 0.2])),
-        call(a.impose, psi="x"),
+        call(setattr, ACTIVE, "mode", 5),
+        call(ACTIVE.command, phi="0.1"),
+        call(ACTIVE.command, phi=np.array([0.1, 0.2])),
+        call(ACTIVE.impose, psi="x"),
         call(design.pin_dimensions, "m"),
         call(design.range_sensitivity, 3),
         call(design.with_pin_dimensions, "m", np.ones(12)),
@@ -501,12 +501,6 @@ register(
             call(CylinderLinkage.from_pins, (0.1, 0.0), (0.1, 0.0)),
             call(CylinderLinkage.from_pins, (0.1, 0.0), (0.2, 0.0)),
         ],
-    }
-)
-
-
-register(
-    {
         "P-14": lambda: (
             value_types("P-14", (0.15, 0.05), POSITIVE_BAD)
             + [named(r"CylinderSpec\.bore_diameter = ", CylinderSpec, 0.15, 0.05, v, 0.01) for v in POSITIVE_BAD]
@@ -914,19 +908,6 @@ register(
 # ---- inverse kinematics and vehicle level ----------------------------------------------------------
 
 
-@case("P-72")
-def _():
-    out = [
-        named(r"^yaw/pitch/roll", M.orientation_ik, pitch=3.0),
-        named(r"^yaw/pitch/roll\[1\]", M.orientation_ik, yaw=np.array([0.0, 1.5])),
-    ]
-    out += [
-        named(r"^target = \(10, 0, 0\) m", M.position_ik, (10.0, 0.0, 0.0)),
-        named(r"^target\[1\]", M.position_ik, [list(REACHABLE), [0.0, 0.0, 5.0]]),
-    ]
-    return out
-
-
 @case("P-73")
 def _():
     # unreachable='nearest': the nearest reachable solution, marked reachable False; it lies within the ranges.
@@ -986,6 +967,12 @@ register(
             [call(M.orientation_ik, pitch=0.1, unreachable=u) for u in ("x", "ignore")]
             + [call(M.position_ik, (1.4, 0, 0), unreachable="x")]
         ),
+        "P-72": lambda: [
+            named(r"^yaw/pitch/roll", M.orientation_ik, pitch=3.0),
+            named(r"^yaw/pitch/roll\[1\]", M.orientation_ik, yaw=np.array([0.0, 1.5])),
+            named(r"^target = \(10, 0, 0\) m", M.position_ik, (10.0, 0.0, 0.0)),
+            named(r"^target\[1\]", M.position_ik, [list(REACHABLE), [0.0, 0.0, 5.0]]),
+        ],
         "P-74": lambda: [
             named(r"^target\[0\] = nan", M.position_ik, (math.nan, 0.0, 0.0)),
             named(r"^target\[1\]", M.position_ik, np.array([list(REACHABLE), [0.0, math.inf, 0]])),
@@ -1077,28 +1064,13 @@ def _():
     np.testing.assert_array_equal(w.points, M.workspace(3, 2, 2).points)
 
 
-@case("P-98")
-def _():
-    ro = np.zeros((8, 3))
-    ro.setflags(write=False)
-    return [named(r"is read-only", M.workspace, 2, 2, 2, out=ro)]
-
-
-@case("P-103")
-def _():
-    w = M.workspace(2, 2, 2)
-    missing = Path(tempfile.gettempdir()) / "asmkin-no-such-dir" / "sub"
-    return [call(w.to_csv, missing / "w.csv"), call(w.to_npz, missing / "w.npz"), call(w.to_ply, missing / "w.ply")]
-
-
-@case("P-104")
-def _():
-    w = M.workspace(2, 2, 2)
-    return [call(w.to_csv, 5), call(w.to_npz, None), call(w.to_ply, 1.5)]
-
-
 register(
     {
+        "P-98": lambda: [named(r"is read-only", M.workspace, 2, 2, 2, out=readonly((8, 3)))],
+        "P-103": lambda: each_entry_point(
+            "P-103", None, [Path(tempfile.gettempdir()) / "asmkin-no-such-dir" / "w"], ""
+        ),
+        "P-104": lambda: each_entry_point("P-104", None, (5, None, 1.5), ""),
         "P-88": lambda: [
             *not_integers("P-88", "n_steer", "n_rear", "n_front", "n_roll", bad=(*NOT_INTEGER, None)),
             *not_integers("P-88", "threads"),
@@ -1116,9 +1088,7 @@ register(
             call(M.workspace_bounds, 10**7, 10**7, 10**7),
             call(M.workspace_voxels, 0.01, 2**24, 2**24, 2**24),
         ],
-        "P-92": lambda: [
-            named(r"^resolution = ", M.workspace_voxels, r, 3, 3, 3) for r in (0.0, -0.1, math.nan, math.inf)
-        ],
+        "P-92": lambda: each_entry_point("P-92", ["resolution"], POSITIVE_BAD, "^{name} = {value:g}: "),
         "P-93": lambda: each_entry_point("P-93", ["by"], ("x", "Cylinder", ""), "^by = '{value}'"),
         "P-94": lambda: each_entry_point("P-94", ["roll"], ((-3.0, 0.1), (0.1, -0.1), (-0.1, 3.0)), "", n_roll=2),
         "P-158": lambda: [
@@ -1154,38 +1124,6 @@ register(
 # ---- modes and transmission ------------------------------------------------------------------------
 
 
-@case("P-106")
-def _():
-    a = Articulation(M, Mode.active)
-    return [
-        named(r"no target given", a.command),
-        named(r"no motion given", a.impose),
-        named(r"no motion given", Articulation(M, Mode.float).impose),
-    ]
-
-
-@case("P-108")
-def _():
-    a = Articulation(M, Mode.active)
-    return [
-        named(r"^phi = 3: outside the steer \(phi\) range", a.command, phi=3.0),
-        named(r"^theta_f = -1:", a.command, theta_f=-1.0),
-        named(r"^rear_pitch = 1: outside the stroke \[0\.15, 0\.203\] m", a.command, rear_pitch=1.0),
-        named(r"^steer_left = 0\.1:", a.command, steer_left=0.1),
-    ]
-
-
-@case("P-109")
-def _():
-    a = Articulation(M, Mode.active)
-    right, left = M.cylinder_lengths(Z, 0.1, Z).steer_right, M.cylinder_lengths(Z, -0.1, Z).steer_left
-    return [
-        call(a.command, steer_right=right, steer_left=left),
-        call(a.command, phi=-0.1, steer_right=right),
-        call(a.command, theta_f=0.1, front_pitch=float(M.cylinder_lengths(Z, Z, -0.1).front_pitch)),
-    ]
-
-
 @case("P-110")
 def _():
     # float: an angle past a range end stops there and is reported; finite but huge angles too.
@@ -1200,42 +1138,53 @@ def _():
     assert a.impose(psi=5.0).joints.psi == M.roll_limits.hi
 
 
-@case("P-113")
-def _():
-    L = M.linkage(Cylinder.steer_right)
-    return [
-        named(r"dead centre", asmkin.joint_rate, M, Cylinder.steer_right, L.max_length_angle(), 1.0, check_limits=False)
-    ]
-
-
-@case("P-117")
-def _():
-    td = transmission_plot.transmission_data
-    return [
-        named(r"^pressure = nan", td, MD, pressure=math.nan),
-        named(r"^pressure = -1", td, MD, pressure=-1.0),
-        named(r"^force = 0", td, MD, force=0.0),
-        named(r"^force = inf", td, MD, force=math.inf),
-        named(r"^samples = 1: must be an integer from 2 to 1000000", td, MD, force=1.0, samples=1),
-        named(r"^samples = 1000000000000:", td, MD, force=1.0, samples=10**12),
-    ]
-
-
-@case("P-118")
-def _():
-    td = transmission_plot.transmission_data
-    return [
-        named(r"^pressure: expected a real number, got str", td, MD, pressure="1"),
-        named(r"^samples: expected an integer, got float", td, MD, force=1.0, samples=2.0),
-        named(r"^mechanism: expected an asmkin\.Mechanism, got str", td, "m", force=1.0),
-        named(
-            r"^mechanism: expected an asmkin\.Mechanism, got str", transmission_plot.plot_transmission, "m", force=1.0
-        ),
-    ]
-
-
 register(
     {
+        "P-106": lambda: [
+            named(r"no target given", ACTIVE.command),
+            named(r"no motion given", ACTIVE.impose),
+            named(r"no motion given", Articulation(M, Mode.float).impose),
+        ],
+        "P-108": lambda: [
+            named(r"^phi = 3: outside the steer \(phi\) range", ACTIVE.command, phi=3.0),
+            named(r"^theta_f = -1:", ACTIVE.command, theta_f=-1.0),
+            named(r"^rear_pitch = 1: outside the stroke \[0\.15, 0\.203\] m", ACTIVE.command, rear_pitch=1.0),
+            named(r"^steer_left = 0\.1:", ACTIVE.command, steer_left=0.1),
+        ],
+        "P-109": lambda: [
+            call(ACTIVE.command, steer_right=RIGHT_01, steer_left=LEFT_01),
+            call(ACTIVE.command, phi=-0.1, steer_right=RIGHT_01),
+            call(ACTIVE.command, theta_f=0.1, front_pitch=float(M.cylinder_lengths(Z, Z, -0.1).front_pitch)),
+        ],
+        "P-113": lambda: [
+            named(
+                r"dead centre",
+                asmkin.joint_rate,
+                M,
+                Cylinder.steer_right,
+                STEER_RIGHT.max_length_angle(),
+                1.0,
+                check_limits=False,
+            )
+        ],
+        "P-117": lambda: [
+            *each_entry_point("P-117", ("pressure", "force"), POSITIVE_BAD, "^{name} = {value}: "),
+            *integers("P-117", ranges=[("samples", 2, 10**6)], force=1.0),
+        ],
+        "P-118": lambda: [
+            named(r"^pressure: expected a real number, got str", transmission_plot.transmission_data, MD, pressure="1"),
+            named(
+                r"^samples: expected an integer, got float",
+                transmission_plot.transmission_data,
+                MD,
+                force=1.0,
+                samples=2.0,
+            ),
+            *(
+                named(r"^mechanism: expected an asmkin\.Mechanism, got str", f, "m", force=1.0)
+                for f in (transmission_plot.transmission_data, transmission_plot.plot_transmission)
+            ),
+        ],
         "P-105": lambda: [
             named(r"^command\(phi=0\.1\): not allowed in lock mode", Articulation(M).command, phi=0.1),
             named(r"not allowed in float mode", Articulation(M, Mode.float).command, theta_f=0.1),
@@ -1267,20 +1216,14 @@ register(
             call(transmission_plot.transmission_data, MD),
             call(transmission_plot.transmission_data, MD, pressure=1.0, force=1.0),
         ],
-    }
-)
-
-
-register(
-    {
         # Every keyword of command and impose, named as their signatures name them.
         "P-107": lambda: (
             [
                 c
-                for f in (Articulation(M, Mode.active).command, Articulation(M, Mode.float).impose)
+                for f in (ACTIVE.command, Articulation(M, Mode.float).impose)
                 for c in each(f, (), NON_FINITE, {n: n for n in params(f)}, r"^{name} = {value}")
             ]
-            + [named(r"^psi = nan", Articulation(M, Mode.active).impose, psi=math.nan)]
+            + [named(r"^psi = nan", ACTIVE.impose, psi=math.nan)]
         ),
         # Each numeric argument, after the mechanism, cylinder, joint or cylinder type.
         "P-111": lambda: non_finite("P-111", elements=True),
