@@ -1234,82 +1234,9 @@ register(
 # ---- design ----------------------------------------------------------------------------------------
 
 
-@case("P-120")
-def _():
-    bad = NOMINAL.copy()
-    bad[9] = math.nan
-    neg = NOMINAL.copy()
-    neg[0] = -0.1
-    return [
-        named(r"SteerGeometry\.ab = -0\.1", design.with_pin_dimensions, M, neg),
-        named(r"FrontPitchGeometry\.ab = nan", design.with_pin_dimensions, M, bad),
-        named(r"^nominal\[front_pitch\.ab\] = nan", design.perturbed_pin_dimensions, bad, 1e-4),
-        named(r"^nominal\[steer\.ab\] = -0\.1", design.perturbed_pin_dimensions, neg, 0.0),
-    ]
-
-
-@case("P-121")
-def _():
-    L = M.linkage(Cylinder.steer_right)
-    return [
-        named(r"^cylinders: expected a sequence", design.joint_range, "x", M.cylinder),
-        named(r"^cylinders: expected a sequence", design.joint_range, 5, M.cylinder),
-        named(
-            r"^cylinders\[0\]: expected a \(Cylinder, CylinderLinkage\) pair", design.joint_range, [(1, 2)], M.cylinder
-        ),
-        named(
-            r"^cylinders\[1\]", design.joint_range, [(Cylinder.steer_right, L), (L, Cylinder.steer_left)], M.cylinder
-        ),
-    ]
-
-
-@case("P-123")
-def _():
-    f, g = design.perturbed_pin_dimensions, design.monte_carlo_ranges
-    out = []
-    for t in (math.nan, -1e-4, math.inf):
-        out += [call(f, NOMINAL, t), call(g, M, t, samples=2), call(f, NOMINAL, {"rear_pitch.de": t})]
-    return out
-
-
-@case("P-125")
-def _():
-    f = design.perturbed_pin_dimensions
-    return [
-        named(r"^tolerances: expected a number, a mapping", f, NOMINAL, np.ones(3) * 1e-4),
-        named(r"^tolerances: unknown pin dimension 'foo'", f, NOMINAL, {"foo": 1e-4}),
-        named(r"^tolerances: expected a number, a mapping", f, NOMINAL, np.ones((12, 1))),
-    ]
-
-
-@case("P-164")
-def _():
-    f = design.perturbed_pin_dimensions
-    return [
-        named(r"^tolerances\[steer\.ab\]: expected a number", f, NOMINAL, {"steer.ab": "x"}),
-        named(r"^tolerances: keys must be", f, NOMINAL, {3.5: 1e-4}),
-    ]
-
-
-@case("P-126")
-def _():
-    f = design.perturbed_pin_dimensions
-    return [
-        named(r"^distribution = 'gauss': must be 'uniform' or 'normal'", f, NOMINAL, 1e-4, "gauss"),
-        named(r"^distribution: expected 12 values", f, NOMINAL, 1e-4, ["uniform"] * 3),
-        named(r"^distribution\[steer\.cd\] = 'x'", f, NOMINAL, 1e-4, {"steer.cd": "x"}),
-    ]
-
-
-@case("P-165")
-def _():
-    f = design.perturbed_pin_dimensions
-    return [call(f, NOMINAL, 1e-4, 3), call(f, NOMINAL, 1e-4, None)]
-
-
 @case("P-129")
 def _():
-    sp = CylinderSpec.paper()
+    sp = PAPER_SPEC
     fs = (design.synthesize_steer, design.synthesize_rear_pitch, design.synthesize_front_pitch, design.synthesize)
     return [named(r"^cylinder: expected an asmkin\.CylinderSpec, got str", f, "x") for f in fs] + [
         named(r"^chain: expected an asmkin\.ChainLengths", design.synthesize, sp, chain=1),
@@ -1325,7 +1252,7 @@ def _():
 
 @case("P-130")
 def _():
-    sp = CylinderSpec.paper()
+    sp = PAPER_SPEC
     s, r, fp = design.synthesize_steer, design.synthesize_rear_pitch, design.synthesize_front_pitch
     st = design.SynthesisSettings
     return [
@@ -1346,54 +1273,83 @@ def _():
     ]
 
 
-@case("P-131")
-def _():
-    sp = CylinderSpec.paper()
-    return [
-        named(
-            r"^synthesize_front_pitch: no design meets every constraint",
-            design.synthesize_front_pitch,
-            sp,
-            settings=design.SynthesisSettings(min_arm=1.0),
-        ),
-        named(r"^synthesize_steer: no design", design.synthesize_steer, sp, phi_max=1.5),
-    ]
-
-
-@case("P-132")
-def _():
-    sp = CylinderSpec.paper()
-    return [
-        named(r"synthesize\(\) got an unexpected keyword argument 'foo'", design.synthesize, sp, foo=1),
-        call(design.synthesize_steer, sp, foo=1),
-        named(r"got an unexpected keyword argument 'grid'", design.synthesize_front_pitch, sp, grid=0.01),
-        named(r"got an unexpected keyword argument 'foo'", design.SynthesisSettings, foo=1),
-    ]
-
-
+PERTURBED, MONTE_CARLO = design.perturbed_pin_dimensions, design.monte_carlo_ranges
+PAPER_SPEC = CylinderSpec.paper()
 RS = design.range_sensitivity(M)
-
-
-@case("P-136")
-def _():
-    mc = design.monte_carlo_ranges(M, 1e-4, samples=4)
-    return [
-        named(r"^\"joint 'x'", mc.joint, "x"),
-        named(r"^\"end 'mid'", mc.steer.end, "mid"),
-        named(r"^\"end 'x'", mc.rear_pitch.limit_counts, "x"),
-    ]
-
-
-@case("P-137")
-def _():
-    mc = design.monte_carlo_ranges(M, 1e-4, samples=4)
-    return [
-        named(rf"^bins = {b!r}: must be an integer in \[1, 10000\]", mc.plot, bins=b) for b in (0, 10**5, 2.5, True)
-    ]
+MC = MONTE_CARLO(M, 1e-4, samples=4)
 
 
 register(
     {
+        "P-120": lambda: [
+            named(r"SteerGeometry\.ab = -0\.1", design.with_pin_dimensions, M, replaced(NOMINAL, 0, -0.1)),
+            named(r"FrontPitchGeometry\.ab = nan", design.with_pin_dimensions, M, replaced(NOMINAL, 9, math.nan)),
+            named(r"^nominal\[front_pitch\.ab\] = nan", PERTURBED, replaced(NOMINAL, 9, math.nan), 1e-4),
+            named(r"^nominal\[steer\.ab\] = -0\.1", PERTURBED, replaced(NOMINAL, 0, -0.1), 0.0),
+        ],
+        "P-121": lambda: [
+            named(r"^cylinders: expected a sequence", design.joint_range, "x", M.cylinder),
+            named(r"^cylinders: expected a sequence", design.joint_range, 5, M.cylinder),
+            named(
+                r"^cylinders\[0\]: expected a \(Cylinder, CylinderLinkage\) pair",
+                design.joint_range,
+                [(1, 2)],
+                M.cylinder,
+            ),
+            named(
+                r"^cylinders\[1\]",
+                design.joint_range,
+                [(Cylinder.steer_right, STEER_RIGHT), (STEER_RIGHT, Cylinder.steer_left)],
+                M.cylinder,
+            ),
+        ],
+        "P-123": lambda: [
+            c
+            for t in (math.nan, -1e-4, math.inf)
+            for c in (
+                call(PERTURBED, NOMINAL, t),
+                call(MONTE_CARLO, M, t, samples=2),
+                call(PERTURBED, NOMINAL, {"rear_pitch.de": t}),
+            )
+        ],
+        "P-125": lambda: [
+            named(r"^tolerances: expected a number, a mapping", PERTURBED, NOMINAL, np.ones(3) * 1e-4),
+            named(r"^tolerances: unknown pin dimension 'foo'", PERTURBED, NOMINAL, {"foo": 1e-4}),
+            named(r"^tolerances: expected a number, a mapping", PERTURBED, NOMINAL, np.ones((12, 1))),
+        ],
+        "P-164": lambda: [
+            named(r"^tolerances\[steer\.ab\]: expected a number", PERTURBED, NOMINAL, {"steer.ab": "x"}),
+            named(r"^tolerances: keys must be", PERTURBED, NOMINAL, {3.5: 1e-4}),
+        ],
+        "P-126": lambda: [
+            named(r"^distribution = 'gauss': must be 'uniform' or 'normal'", PERTURBED, NOMINAL, 1e-4, "gauss"),
+            named(r"^distribution: expected 12 values", PERTURBED, NOMINAL, 1e-4, ["uniform"] * 3),
+            named(r"^distribution\[steer\.cd\] = 'x'", PERTURBED, NOMINAL, 1e-4, {"steer.cd": "x"}),
+        ],
+        "P-165": lambda: [call(PERTURBED, NOMINAL, 1e-4, 3), call(PERTURBED, NOMINAL, 1e-4, None)],
+        "P-131": lambda: [
+            named(
+                r"^synthesize_front_pitch: no design meets every constraint",
+                design.synthesize_front_pitch,
+                PAPER_SPEC,
+                settings=design.SynthesisSettings(min_arm=1.0),
+            ),
+            named(r"^synthesize_steer: no design", design.synthesize_steer, PAPER_SPEC, phi_max=1.5),
+        ],
+        "P-132": lambda: [
+            named(r"synthesize\(\) got an unexpected keyword argument 'foo'", design.synthesize, PAPER_SPEC, foo=1),
+            call(design.synthesize_steer, PAPER_SPEC, foo=1),
+            named(r"got an unexpected keyword argument 'grid'", design.synthesize_front_pitch, PAPER_SPEC, grid=0.01),
+            named(r"got an unexpected keyword argument 'foo'", design.SynthesisSettings, foo=1),
+        ],
+        "P-136": lambda: [
+            named(r"^\"joint 'x'", MC.joint, "x"),
+            named(r"^\"end 'mid'", MC.steer.end, "mid"),
+            named(r"^\"end 'x'", MC.rear_pitch.limit_counts, "x"),
+        ],
+        "P-137": lambda: [
+            named(rf"^bins = {b!r}: must be an integer in \[1, 10000\]", MC.plot, bins=b) for b in (0, 10**5, 2.5, True)
+        ],
         "P-127": lambda: integers(
             "P-127",
             ranges=[("seed", 0, 2**64 - 1), ("sample", 0, 2**64 - 1), ("samples", 1, 10**7), ("threads", 1, 1024)],
@@ -1403,7 +1359,7 @@ register(
             [call(design.with_pin_dimensions, M, np.ones(n)) for n in (5, 13)]
             + [
                 call(design.with_pin_dimensions, M, np.ones((2, 12))),
-                call(design.perturbed_pin_dimensions, np.ones(11), 0.0),
+                call(PERTURBED, np.ones(11), 0.0),
             ]
         ),
         "P-166": lambda: [call(design.joint_range, [], M.cylinder), call(design.joint_range, (), M.cylinder)],
@@ -1413,11 +1369,11 @@ register(
         "P-124": lambda: [
             named(
                 r"^tolerances\[steer\.ab\] = 1: must be less than the nominal dimension 0\.1 m",
-                design.perturbed_pin_dimensions,
+                PERTURBED,
                 NOMINAL,
                 1.0,
             ),
-            call(design.monte_carlo_ranges, M, {"front_pitch.ad": 10.0}, samples=2),
+            call(MONTE_CARLO, M, {"front_pitch.ad": 10.0}, samples=2),
         ],
         "P-133": lambda: [
             named(r"^\"joint 'x': must be one of steer, rear_pitch, front_pitch", RS.__getitem__, ("x", "lo")),
@@ -1465,59 +1421,8 @@ def _():
         np.testing.assert_array_equal(f(M, n=np.int64(7)).elongation, f(M, n=7).elongation)
 
 
-@case("P-143")
-def _():
-    d = plotting.fig11_data(n_steer=3, n_rear=3, n_front=3)
-    f = plotting.angles_below_horizontal
-    return [
-        named(r"^points: expected shape \(\.\.\., 3\), got \(3, 2\)", f, np.zeros((3, 2))),
-        named(r"^points: expected shape", f, 0.0),
-        named(r"^vertex: expected shape \(3,\), got \(2,\)", f, np.zeros((3, 3)), (0.0, 0.0)),
-        named(r"^vertex: expected shape", d.angles, (0.0, 0.0)),
-        named(r"^vertex: expected shape", d.extreme_points, (0.0,)),
-        named(r"^x: expected shape \(n,\), n >= 2", plotting.chord_deviation, np.array([1.0]), np.array([1.0])),
-        named(r"^x: expected shape", plotting.chord_deviation, np.array([]), np.array([])),
-        named(
-            r"^y: expected shape \(3,\) like x, got \(4,\)", plotting.chord_deviation, np.arange(3.0), np.arange(4.0)
-        ),
-    ]
-
-
-@case("P-144")
-def _():
-    d = plotting.fig11_data(n_steer=3, n_rear=3, n_front=3)
-    f = plotting.angles_below_horizontal
-    return [
-        named(r"^points = .*: must be finite", f, np.array([[math.nan, 0.0, 0.0]])),
-        named(r"^vertex = .*: must be finite", d.angles, (math.nan, 0.0, 0.0)),
-        named(r"^vertex = .*: must be finite", d.extreme_points, (0.0, math.inf, 0.0)),
-        named(r"^y = .*: must be finite", plotting.chord_deviation, np.arange(3.0), np.array([0.0, math.nan, 1.0])),
-    ]
-
-
-@case("P-145")
-def _():
-    d = plotting.fig11_data(n_steer=3, n_rear=3, n_front=3)
-    return [
-        named(
-            r"^points: expected real numbers, got dtype complex128",
-            plotting.angles_below_horizontal,
-            np.zeros((2, 3), complex),
-        ),
-        named(r"^points: expected real numbers, got dtype <U3", plotting.angles_below_horizontal, "abc"),
-        named(r"^vertex: expected real numbers", d.extreme_points, "x"),
-        named(r"^x: expected real numbers", plotting.chord_deviation, ["a", "b"], [1.0, 2.0]),
-    ]
-
-
-@case("P-147")
-def _():
-    with tempfile.NamedTemporaryFile(delete=False) as f:
-        pass
-    return [
-        call(plotting.save_figures, f.name, stems=["fig08_steer"]),
-        call(reproduce.write_tables, reproduce.range_table(M), Path(f.name)),
-    ]
+FIG11 = plotting.fig11_data(n_steer=3, n_rear=3, n_front=3)
+ANGLES_BELOW = plotting.angles_below_horizontal
 
 
 @case("P-150")
@@ -1526,6 +1431,10 @@ def _():
     out = Path(tempfile.mkdtemp()) / "tables"
     paths = reproduce.write_tables(reproduce.range_table(M), str(out))
     assert paths == [out / "ranges.md", out / "ranges.csv"] and all(p.is_file() for p in paths)
+
+
+with tempfile.NamedTemporaryFile(delete=False) as _f:
+    A_FILE = _f.name  # an empty file, where a directory is expected
 
 
 def run_cli(*argv):
@@ -1539,14 +1448,12 @@ def run_cli(*argv):
 def _():
     # A file where the directory should be, or a directory below one: exit status 1 and one line on standard
     # error that names --out and the reason; no traceback, nothing written.
-    with tempfile.NamedTemporaryFile(delete=False) as f:
-        pass
-    for out in (f.name, str(Path(f.name) / "sub")):
+    for out in (A_FILE, str(Path(A_FILE) / "sub")):
         status, _, err = run_cli("reproduce", "--out", out, "--no-figures")
         assert status == 1
         assert err.startswith(f"asmkin reproduce: --out {out}: cannot write there: ") and err.count("\n") == 1
         assert "Traceback" not in err
-    assert Path(f.name).read_bytes() == b""
+    assert Path(A_FILE).read_bytes() == b""
 
 
 @case("P-152")
@@ -1558,6 +1465,37 @@ def _():
 register(
     {
         "P-140": lambda: integers("P-140", "n"),
+        "P-143": lambda: [
+            named(r"^points: expected shape \(\.\.\., 3\), got \(3, 2\)", ANGLES_BELOW, np.zeros((3, 2))),
+            named(r"^points: expected shape", ANGLES_BELOW, 0.0),
+            named(r"^vertex: expected shape \(3,\), got \(2,\)", ANGLES_BELOW, np.zeros((3, 3)), (0.0, 0.0)),
+            named(r"^vertex: expected shape", FIG11.angles, (0.0, 0.0)),
+            named(r"^vertex: expected shape", FIG11.extreme_points, (0.0,)),
+            named(r"^x: expected shape \(n,\), n >= 2", plotting.chord_deviation, np.array([1.0]), np.array([1.0])),
+            named(r"^x: expected shape", plotting.chord_deviation, np.array([]), np.array([])),
+            named(
+                r"^y: expected shape \(3,\) like x, got \(4,\)",
+                plotting.chord_deviation,
+                np.arange(3.0),
+                np.arange(4.0),
+            ),
+        ],
+        "P-144": lambda: [
+            named(r"^points = .*: must be finite", ANGLES_BELOW, np.array([[math.nan, 0.0, 0.0]])),
+            named(r"^vertex = .*: must be finite", FIG11.angles, (math.nan, 0.0, 0.0)),
+            named(r"^vertex = .*: must be finite", FIG11.extreme_points, (0.0, math.inf, 0.0)),
+            named(r"^y = .*: must be finite", plotting.chord_deviation, np.arange(3.0), np.array([0.0, math.nan, 1.0])),
+        ],
+        "P-145": lambda: [
+            named(r"^points: expected real numbers, got dtype complex128", ANGLES_BELOW, np.zeros((2, 3), complex)),
+            named(r"^points: expected real numbers, got dtype <U3", ANGLES_BELOW, "abc"),
+            named(r"^vertex: expected real numbers", FIG11.extreme_points, "x"),
+            named(r"^x: expected real numbers", plotting.chord_deviation, ["a", "b"], [1.0, 2.0]),
+        ],
+        "P-147": lambda: [
+            call(plotting.save_figures, A_FILE, stems=["fig08_steer"]),
+            call(reproduce.write_tables, reproduce.range_table(M), Path(A_FILE)),
+        ],
         "P-167": lambda: not_integers("P-167", "n", bad=(*NOT_INTEGER, 5.5, math.nan, math.inf, None)),
         "P-169": lambda: integers("P-169", "n"),
         "P-170": lambda: not_integers("P-170", "n", bad=(*NOT_INTEGER, None)),
