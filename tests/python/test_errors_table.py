@@ -409,7 +409,8 @@ def _():
                 assert accepts(f, *args), f"{name}: the valid arguments {args} do not convert"
                 bad = NOT_DECLARED + (1,) * declared.startswith("asmkin")
                 out += each(f, args, bad, {p if default else k: p}, "")
-    return out + [
+    return [
+        *out,
         call(ChainLengths, 0.1, 0.2, 0.3),
         call(asmkin.point_in_rear, M.chain, JointAngles(), (0.0, 0.0)),
         call(CylinderLinkage.from_pins, (1.0, 0.0, 0.0), (1.0, 0.0)),
@@ -478,7 +479,8 @@ def _():
         for enum in [enum_of(declared)]
         if enum
     ]
-    return out + [
+    return [
+        *out,
         call(setattr, Articulation(M), "mode", Mode(9)),
         call(M.orientation_ik, pitch=0.1, policy=asmkin.PitchPolicy(9)),
         call(design.joint_range, [(Cylinder(7), M.linkage(Cylinder.steer_right))], M.cylinder),
@@ -632,7 +634,8 @@ def _():
         for a, b in zip(names, names[1:]):
             x, y = ((np.zeros((n, 3)) if p == "point" else np.zeros(n)) for p, n in ((a, 2), (b, 3)))
             out.append(named(re.escape(f"{a} {x.shape}, {b} {y.shape}"), f, **{**good(f), a: x, b: y}))
-    return out + [
+    return [
+        *out,
         named(r"rear_pose \(2, 6\)", M.forward, np.zeros(3), Z, Z, Z, rear_pose=np.zeros((2, 6))),
         call(M.joint_angles, steer_right=np.full(2, 0.17), steer_left=np.full(3, 0.17)),
         call(M.orientation_ik, pitch=np.zeros(2), yaw=np.zeros(3)),
