@@ -8,11 +8,16 @@ case has a row. The outcome column is `raises <Type>: "<fragment>"` or `converte
   check of the message for that call alone (the element, the argument);
 - a `converted` case asserts the conversion itself, against an independent computation.
 
-The cases of a section are one `register({...})` table. Rows of one shape share a generator,
-parameterised by entry point and bad value: `each` (one validator met on each argument), `value_types`
-(each field of the classes the row names, at construction and by assignment). `entry_points` takes a
-row's entry points from its entry-point column and `params` the argument names from their signatures, so
-the case exercises what the row names.
+The cases of a section are one `register({...})` table. A family of rows (one validator met through
+several entry points) is one generator, parameterised by entry point and bad value, that reads what it can
+from its row: the entry points of its entry-point column (`entry_points`, methods bound to `INSTANCES`),
+the arguments and their declared types from their signatures (`signature`), the valid value of every other
+argument (`good`), the range of an integer from its fragment. `each_entry_point` sets each named argument
+of each entry point to each bad value; on it are built `non_finite` (NaN, ±inf, as a scalar and as an
+element), `not_real` (dtypes that are not real numbers), `integers` (just and far outside the range) and
+`not_integers` (a float, a bool, a str); `value_types` sets each field of the classes the row names, at
+construction and by assignment. P-12 and P-29 run over the declared types: every parameter an entry point
+bound from C++ declares, every enum parameter of the row's entry points.
 
 A completeness test introspects the public API and requires every entry point in the entry-point column
 of some row.
@@ -165,10 +170,10 @@ def assigned(make, fields, bad):
     return [named(rf"^{cls}\.{f} = ", setattr, make(), f, v) for f in fields for v in bad]
 
 
-def value_types(row_id, good, bad, prefixed=True):
+def value_types(row_id, bad, prefixed=True):
     """For each class the row names, its fields the row names (`Class.field`) set to each bad value, at
-    construction (the others `good`: one value for all, or a sequence) and by assignment. Assignment names
-    Class.field; construction too, or (prefixed False) the field after a prefix of its own.
+    construction (the other arguments `good`) and by assignment. Assignment names Class.field; construction
+    too, or (prefixed False) the field after a prefix of its own.
     """
     fields = {}
     for name in re.findall(r"`([^`]+)`", ROWS[row_id][0]):
@@ -176,11 +181,9 @@ def value_types(row_id, good, bad, prefixed=True):
         fields.setdefault(getattr(asmkin, cls), []).extend([field] if field else [])
     out = []
     for cls, names in fields.items():
-        declared = params(cls.__init__)
-        args = [good] * len(declared) if isinstance(good, float) else list(good)
         prefix = f"{cls.__name__}." if prefixed else ""
-        out += each(cls, args, bad, {declared.index(f): prefix + f for f in names}, "{name} = ")
-        out += assigned(lambda cls=cls: cls(*args), names, bad)
+        out += each(cls, (), bad, {f: prefix + f for f in names}, "{name} = ", **good(cls))
+        out += assigned(lambda cls=cls: cls(**good(cls)), names, bad)
     return out
 
 
@@ -442,9 +445,9 @@ register(
         "P-8": lambda: each_entry_point(
             "P-8", ["rear_pose"], [*(np.zeros(6, d) for d in (bool, complex, object)), "abcdef"], ""
         ),
-        "P-9": lambda: value_types("P-9", 0.0, NON_FINITE, prefixed=False),
-        "P-10": lambda: value_types("P-10", 0.5, POSITIVE_BAD),
-        "P-11": lambda: value_types("P-11", 0.0, NON_FINITE, prefixed=False),
+        "P-9": lambda: value_types("P-9", NON_FINITE, prefixed=False),
+        "P-10": lambda: value_types("P-10", POSITIVE_BAD),
+        "P-11": lambda: value_types("P-11", NON_FINITE, prefixed=False),
         # Each coordinate of the point.
         "P-13": lambda: [
             c
@@ -504,7 +507,7 @@ register(
             call(CylinderLinkage.from_pins, (0.1, 0.0), (0.2, 0.0)),
         ],
         "P-14": lambda: (
-            value_types("P-14", (0.15, 0.05), POSITIVE_BAD)
+            value_types("P-14", POSITIVE_BAD)
             + [named(r"CylinderSpec\.bore_diameter = ", CylinderSpec, 0.15, 0.05, v, 0.01) for v in POSITIVE_BAD]
         ),
         "P-15": lambda: [
@@ -541,7 +544,7 @@ register(
             named(r"^length = -0\.1", STEER_RIGHT.angle, -0.1),
             named(r"^length\[0\] = -1", STEER_RIGHT.angle, np.array([-1.0, 0.17])),
         ],
-        "P-26": lambda: value_types("P-26", 0.1, POSITIVE_BAD),
+        "P-26": lambda: value_types("P-26", POSITIVE_BAD),
         "P-27": lambda: [
             call(RollLimits, *b)
             for b in ((0.1, 0.5), (-0.5, -0.1), (-4.0, 0.5), (-0.5, 4.0), (math.nan, 0.5), (-0.5, math.inf))
@@ -606,12 +609,6 @@ def _():
         named("of steer_", setattr, m, "cylinder", CylinderSpec(1e300, 1e300)),
         named("of steer_", m.replace, cylinder=CylinderSpec(0.01, 0.01)),
     ]
-
-
-@case("P-35")
-def _():
-    # Each joint angle of each method (those its signature names), as a scalar and as element [1].
-    return [c for check in (True, False) for c in non_finite("P-35", ANGLES, True, 0.0, check_limits=check)]
 
 
 @case("P-37")
@@ -759,6 +756,10 @@ register(
                 call(setattr, Mechanism(**parts()), k, v)
                 for k, v in (("chain", "x"), ("cylinder", 0.15), ("rear_pitch", None))
             ),
+        ],
+        # Each joint angle of each method (those its signature names), as a scalar and as element [1].
+        "P-35": lambda: [
+            c for check in (True, False) for c in non_finite("P-35", ANGLES, True, 0.0, check_limits=check)
         ],
         "P-36": lambda: [
             *every_batch(RANGES.rear_pitch.hi + 1e-9),
