@@ -23,6 +23,7 @@ A completeness test introspects the public API and requires every entry point in
 of some row.
 """
 
+import builtins
 import contextlib
 import inspect
 import io
@@ -248,6 +249,8 @@ GOOD = {
     "asmkin._core.Joint": Joint.front_pitch,
     "typing.SupportsInt | typing.SupportsIndex": 0,
 }
+# The arguments a valid call needs, of a function that requires none.
+VALID = {"orientation_ik": {"pitch": 0.1}}
 STEER_RIGHT, FRONT_PITCH = M.linkage(Cylinder.steer_right), M.linkage(Cylinder.front_pitch)
 # A value of each class, what its methods are bound to and its constructor's arguments are taken from.
 INSTANCES = {
@@ -299,12 +302,13 @@ def each_entry_point(row_id, keys, bad, message, instance=M, **fixed):
     of an asmkin type), set to each bad value, the others valid (`good`, then `fixed`)."""
     out = []
     for f in entry_points(row_id, instance):
+        valid = {**good(f), **VALID.get(getattr(f, "__name__", ""), {}), **fixed}
         declared = signature(f)
         if keys is None:
             names = [n for n, (t, default) in declared.items() if not default and not t.startswith("asmkin")]
         else:
             names = [n for n in keys if n in declared]
-        out += each(f, (), bad, {n: n for n in names}, message, **{**good(f), **fixed})
+        out += each(f, (), bad, {n: n for n in names}, message, **valid)
     return out
 
 
@@ -895,7 +899,9 @@ register(
         ],
         "P-51": lambda: integers("P-51", "threads"),
         "P-52": lambda: not_integers("P-52", "threads"),
-        "P-58": lambda: [call(M.joint_angles, rear_pitch=0.17, out_of_stroke=p) for p in ("clip", "NaN", "")],
+        "P-58": lambda: each_entry_point(
+            "P-58", ["out_of_stroke"], ("clip", "NaN", ""), "^{name} = '{value}'", rear_pitch=0.17
+        ),
         "P-59": lambda: [
             *non_finite("P-59", ("steer_right", "steer_left", "rear_pitch", "front_pitch"), elements=True, fill=0.17),
             named(
@@ -954,23 +960,16 @@ register(
         "P-64": lambda: [call(M.orientation_ik, np.diag([1.0, 1.0, -1.0])), call(M.orientation_ik, -np.eye(3))],
         "P-65": lambda: [call(M.orientation_ik), call(M.orientation_ik, policy="rear_only")],
         "P-66": lambda: [call(M.orientation_ik, np.eye(3), yaw=0.1), call(M.orientation_ik, np.eye(3), roll=0.0)],
-        "P-67": lambda: [call(M.orientation_ik, pitch=0.1, policy=p) for p in ("foo", "MAX_MARGIN", "")],
-        "P-68": lambda: [call(M.orientation_ik, pitch=0.1, policy=p) for p in (3, 1.5, Mode.float)],
+        "P-67": lambda: each_entry_point("P-67", ["policy"], ("foo", "MAX_MARGIN", ""), "^{name} = '{value}'"),
+        "P-68": lambda: each_entry_point("P-68", ["policy"], (3, 1.5, Mode.float), "^{name}: expected"),
         "P-69": lambda: [
             named(r"needs theta_r", M.orientation_ik, pitch=0.1, policy="fixed_rear"),
             named(r"only with policy 'fixed_rear'", M.orientation_ik, pitch=0.1, policy="rear_only", theta_r=0.0),
             named(r"^theta_r = nan", M.orientation_ik, pitch=0.1, theta_r=math.nan),
             named(r"^theta_r = 3: outside the rear pitch range", M.orientation_ik, pitch=0.1, theta_r=3.0),
         ],
-        "P-70": lambda: [
-            call(f, tolerance=t)
-            for f in (lambda **k: M.orientation_ik(pitch=0.1, **k), lambda **k: M.position_ik((1.4, 0.0, 0.0), **k))
-            for t in (0.0, -1.0, 0.2, math.nan, math.inf)
-        ],
-        "P-71": lambda: (
-            [call(M.orientation_ik, pitch=0.1, unreachable=u) for u in ("x", "ignore")]
-            + [call(M.position_ik, (1.4, 0, 0), unreachable="x")]
-        ),
+        "P-70": lambda: each_entry_point("P-70", ["tolerance"], (0.0, -1.0, 0.2, math.nan, math.inf), "{name} = "),
+        "P-71": lambda: each_entry_point("P-71", ["unreachable"], ("x", "ignore"), "^{name} = '{value}'"),
         "P-72": lambda: [
             named(r"^yaw/pitch/roll", M.orientation_ik, pitch=3.0),
             named(r"^yaw/pitch/roll\[1\]", M.orientation_ik, yaw=np.array([0.0, 1.5])),
@@ -1528,19 +1527,10 @@ register(
 
 # ---- the tests -------------------------------------------------------------------------------------
 
-EXCEPTIONS = {
-    "UnreachableError": asmkin.UnreachableError,
-    "ModeError": asmkin.ModeError,
-    "WorkspaceTooLargeError": asmkin.WorkspaceTooLargeError,
-    "WorkspaceCancelled": asmkin.WorkspaceCancelled,
-    "DesignInfeasibleError": design.DesignInfeasibleError,
-}
-
 
 def exception_type(name):
-    import builtins
-
-    t = EXCEPTIONS.get(name, getattr(builtins, name, None))
+    """The exception a row names: of asmkin, asmkin.design or the builtins."""
+    t = next((getattr(m, name) for m in (asmkin, design, builtins) if hasattr(m, name)), None)
     assert isinstance(t, type) and issubclass(t, BaseException), f"unknown exception type {name}"
     return t
 
