@@ -297,6 +297,11 @@ def good(f):
     return {p: GOOD.get(f"{name}.{p}", GOOD.get(p, GOOD.get(t, typed_value(t)))) for p, t in declared.items()}
 
 
+def array_arguments(f):
+    """The required parameters of `f` not of an asmkin type: its numbers and arrays."""
+    return [p for p, (declared, default) in signature(f).items() if not default and not declared.startswith("asmkin")]
+
+
 def each_entry_point(row_id, keys, bad, message, instance=M, **fixed):
     """`each` on every entry point of the row: each of its parameters among `keys` (None: every required one not
     of an asmkin type), set to each bad value, the others valid (`good`, then `fixed`)."""
@@ -304,10 +309,7 @@ def each_entry_point(row_id, keys, bad, message, instance=M, **fixed):
     for f in entry_points(row_id, instance):
         valid = {**good(f), **VALID.get(getattr(f, "__name__", ""), {}), **fixed}
         declared = signature(f)
-        if keys is None:
-            names = [n for n, (t, default) in declared.items() if not default and not t.startswith("asmkin")]
-        else:
-            names = [n for n in keys if n in declared]
+        names = array_arguments(f) if keys is None else [n for n in keys if n in declared]
         out += each(f, (), bad, {n: n for n in names}, message, **valid)
     return out
 
@@ -631,7 +633,7 @@ def _():
     # Each two neighbouring array arguments of each entry point of (2,) and (3,) (points (2, 3) and (3, 3)).
     out = []
     for f in entry_points("P-38"):
-        names = [p for p, (t, default) in signature(f).items() if not default and not t.startswith("asmkin")]
+        names = array_arguments(f)
         for a, b in zip(names, names[1:]):
             x, y = ((np.zeros((n, 3)) if p == "point" else np.zeros(n)) for p, n in ((a, 2), (b, 3)))
             out.append(named(re.escape(f"{a} {x.shape}, {b} {y.shape}"), f, **{**good(f), a: x, b: y}))
@@ -644,29 +646,27 @@ def _():
     ]
 
 
+def leaves(result):
+    """The arrays of a result, through its (named) tuples."""
+    if isinstance(result, tuple):
+        return [x for r in result for x in leaves(r)]
+    return [] if result is None else [result]
+
+
 @case("P-39")
 def _():
-    e = np.array([])
-    cases = [
-        (M.forward(e, Z, Z, Z), (0, 4, 4)),
-        (M.frames(np.zeros((0, 3)), Z, Z, Z), (0, 3, 5, 4, 4)),
-        (M.front_center(e, Z, Z, Z), (0, 3)),
-        (M.point_in_rear(np.zeros((0, 3)), Z, Z, Z, Z), (0, 3)),
-        (M.point_in_world((0.1, 0, 0), e, Z, Z, Z), (0, 3)),
-        (M.cylinder_lengths(e, Z, Z).rear_pitch, (0,)),
-        (M.joint_angles(rear_pitch=e).theta_r, (0,)),
-        (asmkin.orientation_from_ypr(e, 0, 0), (0, 3, 3)),
-        (M.orientation_ik(np.zeros((0, 3, 3))).residual, (0,)),
-        (M.position_ik(np.zeros((0, 3))).residual, (0,)),
-        (M.turning_radius(e).rear, (0,)),
-        (M.linkage(Cylinder.steer_left).length(e), (0,)),
-        (asmkin.displaced_volume(SPEC_D, e).cap, (0,)),
-        (asmkin.cylinder_speed(M, Cylinder.steer_right, e, 1.0), (0,)),
-        (asmkin.pressure_torque(MD, Joint.front_pitch, e, 1e5), (0,)),
-        (paper.corrected.eq11_bc_squared(M.steer, e), (0,)),
-    ]
-    for result, shape in cases:
-        assert isinstance(result, np.ndarray) and result.dtype == np.float64 and result.shape == shape
+    # Each entry point with its first array argument empty: each array of the result empty, of the broadcast
+    # shape (0, then the shape for one value), float64 (a flag bool).
+    for f in entry_points("P-38") + entry_points("P-39"):
+        for name in array_arguments(f)[:1]:
+            empty = np.zeros((0, 3)) if name in ("point", "target") else np.array([])
+            one, none = leaves(f(**good(f))), leaves(f(**{**good(f), name: empty}))
+            assert len(none) == len(one) > 0, f
+            for a, b in zip(one, none):
+                assert isinstance(b, np.ndarray) and b.shape == (0, *np.shape(a)), (f, name, b)
+                assert b.dtype == (bool if np.asarray(a).dtype == bool else np.float64), (f, name, b.dtype)
+    for result in (M.joint_angles(rear_pitch=np.array([])).theta_r, M.orientation_ik(np.zeros((0, 3, 3))).residual):
+        assert isinstance(result, np.ndarray) and result.dtype == np.float64 and result.shape == (0,)
 
 
 @case("P-40")
