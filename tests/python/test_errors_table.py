@@ -64,7 +64,6 @@ from asmkin import (
 )
 
 TABLE = Path(__file__).resolve().parents[2] / "docs" / "errors.md"
-ROW = re.compile(r"^\|\s*(P-\d+)\s*\|(.*)\|(.*)\|(.*)\|\s*$")
 RAISES = re.compile(r'^raises (\w+): "(.+)"$')
 
 M = oracles.local_mechanism()
@@ -75,7 +74,6 @@ REACHABLE = tuple(M.front_center(0.1, 0.1, 0.1, 0.1))
 NON_FINITE = (math.nan, math.inf, -math.inf)
 POSITIVE_BAD = (0.0, -0.1, math.nan, math.inf)  # refused where a value must be positive and finite
 ANGLES = ("theta_r", "phi", "psi", "theta_f")
-ANGLE_KEYWORDS = {n: n for n in ANGLES}
 POSE = ("x1", "y1", "z1", "psi1", "theta1", "phi1")
 Z = 0.0
 
@@ -223,8 +221,12 @@ def resolve(name, instance=None):
 
 
 def entry_points(row_id, instance=None):
-    """What the row's entry-point column names (`resolve`)."""
-    return [resolve(name, instance) for name in re.findall(r"`([^`]+)`", ROWS[row_id][0])]
+    """What the row's entry-point column names (`resolve`); "the batch methods" are BATCH, "the broadcasting
+    calls" those of P-38."""
+    cell = ROWS[row_id][0]
+    out = [*BATCH] if "the batch methods" in cell else []
+    out += entry_points("P-38") if "the broadcasting calls" in cell else []
+    return out + [resolve(name, instance) for name in re.findall(r"`([^`]+)`", cell)]
 
 
 T5, PHI5 = np.linspace(0.0, 1.0, 5), np.full(5, 0.1)
@@ -657,7 +659,7 @@ def leaves(result):
 def _():
     # Each entry point with its first array argument empty: each array of the result empty, of the broadcast
     # shape (0, then the shape for one value), float64 (a flag bool).
-    for f in entry_points("P-38") + entry_points("P-39"):
+    for f in entry_points("P-39"):
         for name in array_arguments(f)[:1]:
             empty = np.zeros((0, 3)) if name in ("point", "target") else np.array([])
             one, none = leaves(f(**good(f))), leaves(f(**{**good(f), name: empty}))
@@ -783,14 +785,10 @@ register(
             named(r"^theta_r = -2:", M.cylinder_lengths, -2.0, Z, Z),
         ],
         "P-41": lambda: [
-            *(
-                c
-                for f in BATCH
-                for c in each(f, (), NOT_REAL, ANGLE_KEYWORDS, "^{name}: expected real numbers", **good(f))
-            ),
+            *not_real("P-41", NOT_REAL, ANGLES),
             named(r"^point:", M.point_in_rear, np.zeros(3, complex), Z, Z, Z, Z),
-            named(r"^rear_pose:", M.forward, Z, Z, Z, Z, rear_pose=np.zeros(6, bool)),
             named(r"^theta_f:", M.cylinder_lengths, Z, Z, 1j),
+            named(r"^rear_pose:", M.forward, Z, Z, Z, Z, rear_pose=np.zeros(6, bool)),
             named(r"^front_pitch:", M.joint_angles, front_pitch=True),
             named(r"^yaw:", asmkin.orientation_from_ypr, 1j, 0, 0),
             named(r"^target:", M.position_ik, np.ones(3, bool)),
@@ -807,12 +805,7 @@ register(
             named(r"^t:", M.articulated_path, np.ones(3, complex), np.zeros(3)),
             named(r"^rear_pose:", asmkin.T_0_1, np.zeros(6, complex)),
         ],
-        "P-42": lambda: [
-            *(c for f in BATCH for c in each(f, (), [RAGGED], ANGLE_KEYWORDS, "^{name}: cannot be read", **good(f))),
-            named(r"^theta:", M.linkage(Cylinder.rear_pitch).length, RAGGED),
-            named(r"^delta_length:", asmkin.displaced_volume, SPEC_D, RAGGED),
-            named(r"^target:", M.position_ik, [[1.4, 0, 0], [1.4, 0]]),
-        ],
+        "P-42": lambda: each_entry_point("P-42", None, [RAGGED], "^{name}: cannot be read"),
         "P-44": lambda: [
             *(
                 named(r"^point: expected shape \(\.\.\., 3\)", f, p, Z, Z, Z, Z)
@@ -834,10 +827,7 @@ register(
             ),
         ],
         "P-49": lambda: [call(f, **good(f), out=readonly(core)) for f, core in OUT_BATCH],
-        "P-54": lambda: [
-            *(call(f, **good(f), check_limits=b) for f in BATCH for b in NOT_BOOL),
-            *each_entry_point("P-54", ("check_limits", "joints", "poses"), NOT_BOOL, ""),
-        ],
+        "P-54": lambda: each_entry_point("P-54", ("check_limits", "joints", "poses"), NOT_BOOL, ""),
         "P-56": lambda: [
             *(
                 named(rf"^{n} = 1: outside the stroke \[0\.15, 0\.203\] m", M.joint_angles, **{n: 1.0})
