@@ -681,17 +681,12 @@ def _():
             else np.array([0.0, 0.1, -0.1], dtype=dtype)
         )
         as64 = raw.astype(np.float64)
-        for f in BATCH:
+        for f in entry_points("P-40"):
+            last = array_arguments(f)[-1]  # the last joint angle, or the linkage's angle
+            unchecked = {"check_limits": False} if "check_limits" in signature(f) else {}
             np.testing.assert_array_equal(
-                f(**with_angles(f, Z, Z, Z, raw), check_limits=False),
-                f(**with_angles(f, Z, Z, Z, as64), check_limits=False),
+                f(**{**good(f), last: raw}, **unchecked), f(**{**good(f), last: as64}, **unchecked)
             )
-        np.testing.assert_array_equal(
-            M.cylinder_lengths(Z, Z, raw, check_limits=False), M.cylinder_lengths(Z, Z, as64, check_limits=False)
-        )
-        np.testing.assert_array_equal(
-            M.linkage(Cylinder.steer_right).length(raw), M.linkage(Cylinder.steer_right).length(as64)
-        )
     big = np.array([2**64 - 1], dtype=np.uint64)  # the nearest double, 2^64
     np.testing.assert_array_equal(
         M.forward(big, Z, Z, Z, check_limits=False), M.forward(np.array([2.0**64]), Z, Z, Z, check_limits=False)
