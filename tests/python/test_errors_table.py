@@ -304,7 +304,7 @@ def array_arguments(f):
     return [p for p, (declared, default) in signature(f).items() if not default and not declared.startswith("asmkin")]
 
 
-def each_entry_point(row_id, keys, bad, message, instance=M, **fixed):
+def each_entry_point(row_id, keys, bad, message, instance=None, **fixed):
     """`each` on every entry point of the row: each of its parameters among `keys` (None: every required one not
     of an asmkin type), set to each bad value, the others valid (`good`, then `fixed`)."""
     out = []
@@ -316,7 +316,7 @@ def each_entry_point(row_id, keys, bad, message, instance=M, **fixed):
     return out
 
 
-def non_finite(row_id, keys=None, elements=False, fill=0.1, instance=M, **fixed):
+def non_finite(row_id, keys=None, elements=False, fill=0.1, instance=None, **fixed):
     """`each_entry_point` with NaN, ±inf, and (`elements`) each as element [1] after `fill`: refused, naming the
     argument, the element and the value."""
     forms = [("", lambda v: v)] + [(r"\[1\]", lambda v: np.array([fill, v]))] * elements
@@ -330,7 +330,7 @@ def non_finite(row_id, keys=None, elements=False, fill=0.1, instance=M, **fixed)
     ]
 
 
-def not_real(row_id, bad, keys=None, instance=M):
+def not_real(row_id, bad, keys=None, instance=None):
     """`each_entry_point` with values that are not real numbers, refused as such."""
     return each_entry_point(row_id, keys, bad, "^{name}: expected real numbers", instance)
 
@@ -378,11 +378,6 @@ OUT_BATCH = [(f, f(**good(f)).shape) for f in entry_points("P-46")]
 def with_angles(f, *q):
     """Valid arguments of a batch method `f`, with the joint angles `q`."""
     return {**good(f), **dict(zip(ANGLES, q))}
-
-
-def every_batch(value, position=0):
-    """Each batch method with `value` as the joint angle at `position` (others 0)."""
-    return [call(f, **with_angles(f, *replaced([Z] * 4, position, value))) for f in BATCH]
 
 
 # ---- transforms and chain --------------------------------------------------------------------------
@@ -762,11 +757,13 @@ register(
         "P-35": lambda: [
             c for check in (True, False) for c in non_finite("P-35", ANGLES, True, 0.0, check_limits=check)
         ],
+        # Each joint angle just or far outside its range, on each method that takes it.
         "P-36": lambda: [
-            *every_batch(RANGES.rear_pitch.hi + 1e-9),
-            *every_batch(5.0, 1),
-            *every_batch(0.45, 2),
-            *every_batch(RANGES.front_pitch.lo - 0.2, 3),
+            *(
+                c
+                for name, v in zip(ANGLES, (RANGES.rear_pitch.hi + 1e-9, 5.0, 0.45, RANGES.front_pitch.lo - 0.2))
+                for c in each_entry_point("P-36", [name], [v], "^{name} = ")
+            ),
             named(
                 r"^theta_f\[3\] = .*front pitch range",
                 M.forward,
