@@ -330,6 +330,21 @@ def non_finite(row_id, keys=None, elements=False, fill=0.1, instance=None, **fix
     ]
 
 
+def elements(row_id, key, names, bad=NON_FINITE):
+    """Each element of the vector argument `key` of the row's entry points set to each bad value (the others 0),
+    refused, named as `names` (one per element) name it."""
+    return [
+        c
+        for k, name in enumerate(names)
+        for v in bad
+        for c in each_entry_point(row_id, [key], [replaced([0.0] * len(names), k, v)], rf"^{re.escape(name)} = {v}")
+    ]
+
+
+POINT = [f"point[{k}]" for k in range(3)]
+REAR_POSE = [f"rear_pose.{field}" for field in POSE]
+
+
 def not_real(row_id, bad, keys=None, instance=None):
     """`each_entry_point` with values that are not real numbers, refused as such."""
     return each_entry_point(row_id, keys, bad, "^{name}: expected real numbers", instance)
@@ -438,26 +453,14 @@ register(
         "P-4": lambda: non_finite("P-4", ANGLES),
         "P-5": lambda: each_entry_point("P-5", ("l1", "l2", "l3", "l4"), POSITIVE_BAD, "^{name} = {value:g}: "),
         "P-6": lambda: each_entry_point("P-6", ["rear_pose"], ((1.0, 2.0), np.zeros(7), np.zeros((2, 6))), ""),
-        "P-7": lambda: [
-            c
-            for k, field in enumerate(POSE)
-            for c in each_entry_point(
-                "P-7", ["rear_pose"], [replaced([0.0] * 6, k, math.nan)], rf"rear_pose\.{field} = nan"
-            )
-        ],
+        "P-7": lambda: elements("P-7", "rear_pose", REAR_POSE, [math.nan]),
         "P-8": lambda: each_entry_point(
             "P-8", ["rear_pose"], [*(np.zeros(6, d) for d in (bool, complex, object)), "abcdef"], ""
         ),
         "P-9": lambda: value_types("P-9", NON_FINITE, prefixed=False),
         "P-10": lambda: value_types("P-10", POSITIVE_BAD),
         "P-11": lambda: value_types("P-11", NON_FINITE, prefixed=False),
-        # Each coordinate of the point.
-        "P-13": lambda: [
-            c
-            for k in range(3)
-            for v in NON_FINITE
-            for c in each_entry_point("P-13", ["point"], [replaced([0.0] * 3, k, v)], rf"^point\[{k}\] = {v}")
-        ],
+        "P-13": lambda: elements("P-13", "point", POINT),
     }
 )
 
@@ -845,23 +848,12 @@ register(
         ],
         "P-34": lambda: [call(M.replace, foo=1), call(M.replace, chain=M.chain, Steer=M.steer)],
         "P-45": lambda: [
+            *elements("P-45", "point", POINT),
+            *elements("P-45", "rear_pose", REAR_POSE),
             named(r"^point\[1\]\[1\] = nan", M.point_in_rear, np.array([[0.0, 0, 0], [0, math.nan, 0]]), Z, Z, Z, Z),
-            named(r"^point\[2\] = inf", M.point_in_rear, (0.0, 0.0, math.inf), Z, Z, Z, Z),
-            named(r"^point\[0\] = -inf", M.point_in_world, (-math.inf, 0.0, 0.0), Z, Z, Z, Z),
             named(
-                r"^rear_pose\[1\]\.z1 = inf",
-                M.forward,
-                Z,
-                Z,
-                Z,
-                Z,
-                rear_pose=np.array([[0.0] * 6, [0, 0, math.inf, 0, 0, 0]]),
+                r"^rear_pose\[1\]\.z1 = inf", M.forward, Z, Z, Z, Z, rear_pose=[[0.0] * 6, [0, 0, math.inf, 0, 0, 0]]
             ),
-            named(r"^rear_pose\.phi1 = nan", M.forward, Z, Z, Z, Z, rear_pose=np.array([0, 0, 0, 0, 0, math.nan])),
-            named(
-                r"^rear_pose\.x1 = nan", M.point_in_world, (0.1, 0, 0), Z, Z, Z, Z, rear_pose=(math.nan, 0, 0, 0, 0, 0)
-            ),
-            named(r"^rear_pose\.psi1 = inf", M.frames, Z, Z, Z, Z, rear_pose=(0, 0, 0, math.inf, 0, 0)),
         ],
         "P-46": lambda: [
             named(r"wrong shape; expected .* shape " + re.escape(str((2, *core))), f, **arrays, out=o)
