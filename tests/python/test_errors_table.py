@@ -307,12 +307,13 @@ def array_arguments(f):
 def each_entry_point(row_id, keys, bad, message, instance=None, **fixed):
     """`each` on every entry point of the row: each of its parameters among `keys` (None: every required one not
     of an asmkin type), set to each bad value, the others valid (`good`, then `fixed`)."""
-    out = []
+    out, taken = [], set()
     for f in entry_points(row_id, instance):
         valid = {**good(f), **VALID.get(getattr(f, "__name__", ""), {}), **fixed}
-        declared = signature(f)
-        names = array_arguments(f) if keys is None else [n for n in keys if n in declared]
+        names = array_arguments(f) if keys is None else [n for n in keys if n in signature(f)]
         out += each(f, (), bad, {n: n for n in names}, message, **valid)
+        taken |= set(names)
+    assert taken >= set(keys or ()), f"{row_id}: no entry point takes {set(keys) - taken}"
     return out
 
 
