@@ -598,24 +598,25 @@ def readonly(shape):
     return a
 
 
-@case("P-30")
-def _():
-    # rear: E = (0.13, 0.04), F = (-0.08, 0.06): |EF(0)| = sqrt(0.21^2 + 0.02^2) = 0.2110 > 0.203
-    bad_rear = RearPitchGeometry(0.08, 0.06, 0.15, 0.04, 0.02)
-    # front: |CD(0)| = sqrt(0.1^2 + 0.05^2) = 0.1118 < 0.150; steer: |BC(0)| = sqrt(0.12^2 + 0.02^2) < 0.150
-    bad_front, bad_steer = FrontPitchGeometry(0.1, 0.1, 0.05), SteerGeometry(0.1, 0.06, 0.06, 0.06)
-    m = Mechanism(**parts())
+def mechanism_field(field, bad, pattern=""):
+    """The Mechanism field `field` set to each bad value: at construction, by replace and by assignment."""
     return [
-        named("of rear_pitch", Mechanism, **parts(rear_pitch=bad_rear)),
-        named("of front_pitch", Mechanism, **parts(front_pitch=bad_front)),
-        named("of steer_", Mechanism, **parts(steer=bad_steer)),
-        named("of steer_", Mechanism, **parts(cylinder=CylinderSpec(1.0, 0.01))),
-        named("of rear_pitch", m.replace, rear_pitch=bad_rear),
-        named("of steer_", setattr, m, "steer", bad_steer),
-        named("of front_pitch", setattr, m, "front_pitch", bad_front),
-        named("of steer_", setattr, m, "cylinder", CylinderSpec(1e300, 1e300)),
-        named("of steer_", m.replace, cylinder=CylinderSpec(0.01, 0.01)),
+        c
+        for v in bad
+        for c in (
+            named(pattern, Mechanism, **parts(**{field: v})),
+            named(pattern, M.replace, **{field: v}),
+            named(pattern, setattr, Mechanism(**parts()), field, v),
+        )
     ]
+
+
+# rear: E = (0.13, 0.04), F = (-0.08, 0.06): |EF(0)| = sqrt(0.21^2 + 0.02^2) = 0.2110 > 0.203
+BAD_REAR = RearPitchGeometry(0.08, 0.06, 0.15, 0.04, 0.02)
+# front: |CD(0)| = sqrt(0.1^2 + 0.05^2) = 0.1118 < 0.150; steer: |BC(0)| = sqrt(0.12^2 + 0.02^2) < 0.150
+BAD_FRONT, BAD_STEER = FrontPitchGeometry(0.1, 0.1, 0.05), SteerGeometry(0.1, 0.06, 0.06, 0.06)
+# Cylinders whose neutral steer lengths lie outside their strokes.
+BAD_CYLINDERS = (CylinderSpec(1.0, 0.01), CylinderSpec(1e300, 1e300), CylinderSpec(0.01, 0.01))
 
 
 @case("P-37")
@@ -743,11 +744,15 @@ def _():
 
 register(
     {
+        "P-30": lambda: [
+            *mechanism_field("rear_pitch", [BAD_REAR], "of rear_pitch"),
+            *mechanism_field("front_pitch", [BAD_FRONT], "of front_pitch"),
+            *mechanism_field("steer", [BAD_STEER], "of steer_"),
+            *mechanism_field("cylinder", BAD_CYLINDERS, "of steer_"),
+        ],
         "P-31": lambda: [
-            named(r"RollLimits\.lo", Mechanism, **parts(roll_limits=(0.1, 0.5))),
-            named(r"RollLimits\.hi", Mechanism, **parts(roll_limits=(-0.1, 5.0))),
-            named(r"RollLimits\.lo", M.replace, roll_limits=(math.nan, 0.1)),
-            named(r"RollLimits\.lo", setattr, Mechanism(**parts()), "roll_limits", (1.0, 2.0)),
+            *mechanism_field("roll_limits", [(0.1, 0.5), (math.nan, 0.1), (1.0, 2.0)], r"RollLimits\.lo"),
+            *mechanism_field("roll_limits", [(-0.1, 5.0)], r"RollLimits\.hi"),
         ],
         "P-33": lambda: [
             named(r"^chain: expected ChainLengths, got int", M.replace, chain=1),
@@ -842,11 +847,7 @@ register(
                 steer_left=np.array([SAME_005.steer_left, LEFT_01]),
             ),
         ],
-        "P-32": lambda: [
-            call(Mechanism, **parts(roll_limits=(0.1, 0.2, 0.3))),
-            call(M.replace, roll_limits=[0.1]),
-            call(setattr, Mechanism(**parts()), "roll_limits", np.zeros((2, 2))),
-        ],
+        "P-32": lambda: mechanism_field("roll_limits", [(0.1, 0.2, 0.3), [0.1], np.zeros((2, 2))]),
         "P-34": lambda: [call(M.replace, foo=1), call(M.replace, chain=M.chain, Steer=M.steer)],
         "P-45": lambda: [
             *elements("P-45", "point", POINT),
