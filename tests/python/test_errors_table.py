@@ -8,16 +8,22 @@ case has a row. The outcome column is `raises <Type>: "<fragment>"` or `converte
   check of the message for that call alone (the element, the argument);
 - a `converted` case asserts the conversion itself, against an independent computation.
 
-The cases of a section are one `register({...})` table. Rows of one shape share a generator,
-parameterised by entry point and bad value: `each` (one validator met on each argument), `value_types`
-(each field of the classes the row names, at construction and by assignment). `entry_points` takes a
-row's entry points from its entry-point column and `params` the argument names from their signatures, so
-the case exercises what the row names.
+The cases of a section are one `register({...})` table. A family of rows (one validator met through
+several entry points) is one generator, parameterised by entry point and bad value, that reads what it can
+from its row: the entry points of its entry-point column (`entry_points`, methods bound to `INSTANCES`),
+the arguments and their declared types from their signatures (`signature`), the valid value of every other
+argument (`good`), the range of an integer from its fragment. `each_entry_point` sets each named argument
+of each entry point to each bad value; on it are built `non_finite` (NaN, ±inf, as a scalar and as an
+element), `not_real` (dtypes that are not real numbers), `integers` (just and far outside the range) and
+`not_integers` (a float, a bool, a str); `value_types` sets each field of the classes the row names, at
+construction and by assignment. P-12 and P-29 run over the declared types: every parameter an entry point
+bound from C++ declares, every enum parameter of the row's entry points.
 
 A completeness test introspects the public API and requires every entry point in the entry-point column
 of some row.
 """
 
+import builtins
 import contextlib
 import inspect
 import io
@@ -58,7 +64,6 @@ from asmkin import (
 )
 
 TABLE = Path(__file__).resolve().parents[2] / "docs" / "errors.md"
-ROW = re.compile(r"^\|\s*(P-\d+)\s*\|(.*)\|(.*)\|(.*)\|\s*$")
 RAISES = re.compile(r'^raises (\w+): "(.+)"$')
 
 M = oracles.local_mechanism()
@@ -92,6 +97,7 @@ def table_rows():
     return rows
 
 
+ROWS = table_rows()
 CASES = {}
 
 
@@ -110,6 +116,11 @@ def register(cases):
     """Register the cases of a section: {row id: a function returning the calls}."""
     for row_id, calls in cases.items():
         case(row_id)(calls)
+
+
+def fragment(row_id):
+    """The message fragment of a raises row."""
+    return RAISES.match(ROWS[row_id][2]).group(2)
 
 
 def named(pattern, f, *args, **kwargs):
@@ -141,13 +152,14 @@ def each(f, good, bad, names, message=r"^{name} = ", **kwargs):
     """A call of `f` per argument in `names` and value in `bad`: the `good` arguments with that one replaced.
 
     `names` maps a position in `good`, or a keyword, to the argument's name in messages (a sequence names the
-    positions in order); the message must match `message`, given the name and the value.
+    positions in order); the message must match `message`, given the name, the value and its type's name.
     """
     out = []
     for key, name in names.items() if isinstance(names, dict) else enumerate(names):
         for v in bad:
             args, kw = (replaced(good, key, v), kwargs) if isinstance(key, int) else (good, {**kwargs, key: v})
-            out.append(named(message.format(name=re.escape(name), value=v), f, *args, **kw))
+            pattern = message.format(name=re.escape(name), value=v, type=type(v).__name__)
+            out.append(named(pattern, f, *args, **kw))
     return out
 
 
@@ -157,10 +169,10 @@ def assigned(make, fields, bad):
     return [named(rf"^{cls}\.{f} = ", setattr, make(), f, v) for f in fields for v in bad]
 
 
-def value_types(row_id, good, bad, prefixed=True):
+def value_types(row_id, bad, prefixed=True):
     """For each class the row names, its fields the row names (`Class.field`) set to each bad value, at
-    construction (the others `good`: one value for all, or a sequence) and by assignment. Assignment names
-    Class.field; construction too, or (prefixed False) the field after a prefix of its own.
+    construction (the other arguments `good`) and by assignment. Assignment names Class.field; construction
+    too, or (prefixed False) the field after a prefix of its own.
     """
     fields = {}
     for name in re.findall(r"`([^`]+)`", ROWS[row_id][0]):
@@ -168,164 +180,288 @@ def value_types(row_id, good, bad, prefixed=True):
         fields.setdefault(getattr(asmkin, cls), []).extend([field] if field else [])
     out = []
     for cls, names in fields.items():
-        declared = params(cls.__init__)
-        args = [good] * len(declared) if isinstance(good, float) else list(good)
         prefix = f"{cls.__name__}." if prefixed else ""
-        out += each(cls, args, bad, {declared.index(f): prefix + f for f in names}, "{name} = ")
-        out += assigned(lambda cls=cls: cls(*args), names, bad)
+        out += each(cls, (), bad, {f: prefix + f for f in names}, "{name} = ", **good(cls))
+        out += assigned(lambda cls=cls: cls(**good(cls)), names, bad)
+    return out
+
+
+def signature(f):
+    """{parameter: (declared type, whether it has a default)} of a function; of a bound one from the signature
+    line pybind11 writes into its docstring."""
+    f = f.__init__ if isinstance(f, type) else f
+    with contextlib.suppress(ValueError, TypeError):
+        return {n: (str(p.annotation), p.default is not p.empty) for n, p in inspect.signature(f).parameters.items()}
+    line = f.__doc__.splitlines()[0]
+    out = {}
+    # A parameter starts with `name: ` (annotations and defaults hold commas too).
+    for part in re.split(r",(?: \*,)? (?=\w+: )", line[line.index("(") + 1 : line.rindex(") ->")]):
+        name, _, rest = part.partition(": ")
+        declared, _, default = rest.partition(" = ")
+        out[name] = (declared, bool(default))
+    out.pop("self", None)
     return out
 
 
 def params(f):
-    """The parameter names of a bound function, from the signature line pybind11 writes into its docstring."""
-    return [n for n in re.findall(r"[(,]\s*(\w+):", f.__doc__.splitlines()[0]) if n != "self"]
+    """The parameter names of a function."""
+    return list(signature(f))
 
 
-def entry_points(row_id, instance=M):
-    """What the row's entry-point column names: functions of asmkin and its modules, methods bound to `instance`."""
-    out = []
-    for name in re.findall(r"`([^`]+)`", ROWS[row_id][0]):
-        obj = asmkin
-        for part in name.split("."):
-            obj = getattr(obj, part)
-        cls = getattr(asmkin, name.split(".")[0])
-        if isinstance(cls, type) and isinstance(instance, cls):
-            obj = getattr(instance, name.split(".")[-1])
-        out.append(obj)
+def resolve(name, instance=None):
+    """The entry point a dotted name names in asmkin and its modules; a method bound to `instance` if it is of the
+    method's class, else to the INSTANCES of that class."""
+    owner = obj = asmkin
+    for part in name.split("."):
+        owner, obj = obj, getattr(obj, part)
+    if isinstance(owner, type) and callable(obj) and not isinstance(obj, type):
+        bound = instance if isinstance(instance, owner) else INSTANCES.get(owner)
+        obj = obj if bound is None else getattr(bound, part)
+    return obj
+
+
+def entry_points(row_id, instance=None):
+    """What the row's entry-point column names (`resolve`); "the batch methods" are BATCH, "the broadcasting
+    calls" those of P-38."""
+    cell = ROWS[row_id][0]
+    out = [*BATCH] if "the batch methods" in cell else []
+    out += entry_points("P-38") if "the broadcasting calls" in cell else []
+    return out + [resolve(name, instance) for name in re.findall(r"`([^`]+)`", cell)]
+
+
+T5, PHI5 = np.linspace(0.0, 1.0, 5), np.full(5, 0.1)
+NOMINAL = design.pin_dimensions(M)
+# A valid value of each required argument, by function and name, by name, or by declared type (else Z).
+GOOD = {
+    "point": (0.1, 0.0, 0.0),
+    "target": REACHABLE,
+    "resolution": 0.05,
+    "n_steer": 2,
+    "n_rear": 2,
+    "n_front": 2,
+    "articulated_path.t": T5,
+    "articulated_path.phi": PHI5,
+    "nominal": NOMINAL,
+    "tolerances": 1e-4,
+    "axis": "x",
+    **dict.fromkeys(("l1", "l2", "l3", "l4"), 0.5),
+    "mechanism": MD,
+    "asmkin._core.Mechanism": MD,
+    "asmkin._core.CylinderSpec": SPEC_D,
+    "asmkin._core.Joint": Joint.front_pitch,
+    "typing.SupportsInt | typing.SupportsIndex": 0,
+}
+# The arguments a valid call needs, of a function that requires none.
+VALID = {"orientation_ik": {"pitch": 0.1}}
+STEER_RIGHT, FRONT_PITCH = M.linkage(Cylinder.steer_right), M.linkage(Cylinder.front_pitch)
+# A value of each class, what its methods are bound to and its constructor's arguments are taken from.
+INSTANCES = {
+    Mechanism: M,
+    ChainLengths: M.chain,
+    SteerGeometry: M.steer,
+    RearPitchGeometry: M.rear_pitch,
+    FrontPitchGeometry: M.front_pitch,
+    CylinderSpec: SPEC_D,
+    CylinderLinkage: STEER_RIGHT,
+    RollLimits: M.roll_limits,
+    asmkin.JointRange: M.joint_ranges().steer,
+    JointAngles: JointAngles(),
+    RearPose: RearPose(),
+    PlanarPose: PlanarPose(),
+    RangeLimit: RangeLimit(Cylinder.steer_right, LimitKind.min_length),
+    Articulation: Articulation(MD, Mode.active),
+    asmkin.Workspace: M.workspace(2, 2, 2),
+}
+ACTIVE = INSTANCES[Articulation]
+
+
+def enum_of(declared):
+    """The asmkin enum a declared type names, or None."""
+    cls = getattr(asmkin, declared.removeprefix("asmkin._core."), None) if declared.startswith("asmkin.") else None
+    return cls if hasattr(cls, "__members__") else None
+
+
+def typed_value(declared):
+    """A value of a declared asmkin class (its INSTANCES) or enum (its first value); else Z."""
+    enum = enum_of(declared)
+    if enum:
+        return next(iter(enum.__members__.values()))
+    return INSTANCES.get(getattr(asmkin, declared.removeprefix("asmkin._core."), None), Z)
+
+
+def good(f):
+    """Valid keyword arguments for the required parameters of `f`: a constructor's from its class's INSTANCES,
+    else by function and name, by name or by declared type (GOOD, then `typed_value`)."""
+    declared = {p: t for p, (t, default) in signature(f).items() if not default}
+    if f in INSTANCES:
+        return {p: getattr(INSTANCES[f], p) for p in declared}
+    name = getattr(f, "__name__", "")
+    return {p: GOOD.get(f"{name}.{p}", GOOD.get(p, GOOD.get(t, typed_value(t)))) for p, t in declared.items()}
+
+
+def array_arguments(f):
+    """The required parameters of `f` not of an asmkin type: its numbers and arrays."""
+    return [p for p, (declared, default) in signature(f).items() if not default and not declared.startswith("asmkin")]
+
+
+def each_entry_point(row_id, keys, bad, message, instance=None, **fixed):
+    """`each` on every entry point of the row: each of its parameters among `keys` (None: every required one not
+    of an asmkin type), set to each bad value, the others valid (`good`, then `fixed`)."""
+    out, taken = [], set()
+    for f in entry_points(row_id, instance):
+        valid = {**good(f), **VALID.get(getattr(f, "__name__", ""), {}), **fixed}
+        names = array_arguments(f) if keys is None else [n for n in keys if n in signature(f)]
+        out += each(f, (), bad, {n: n for n in names}, message, **valid)
+        taken |= set(names)
+    assert taken >= set(keys or ()), f"{row_id}: no entry point takes {set(keys) - taken}"
     return out
 
 
-# The batch methods of Mechanism that take the four joint angles, with their leading arguments.
-BATCH = (
-    (M.forward, ()),
-    (M.frames, ()),
-    (M.front_center, ()),
-    (M.point_in_rear, ((0.1, 0.0, 0.0),)),
-    (M.point_in_world, ((0.1, 0.0, 0.0),)),
-)
-# The batch methods with out= and threads=, and the shape of the result of one configuration.
-OUT_BATCH = (
-    (M.forward, (), (4, 4)),
-    (M.front_center, (), (3,)),
-    (M.point_in_rear, ((0.1, 0.0, 0.0),), (3,)),
-    (M.point_in_world, ((0.1, 0.0, 0.0),), (3,)),
-)
+def non_finite(row_id, keys=None, elements=False, fill=0.1, instance=None, **fixed):
+    """`each_entry_point` with NaN, ±inf, and (`elements`) each as element [1] after `fill`: refused, naming the
+    argument, the element and the value."""
+    forms = [("", lambda v: v)] + [(r"\[1\]", lambda v: np.array([fill, v]))] * elements
+    return [
+        c
+        for v in NON_FINITE
+        for index, form in forms
+        for c in each_entry_point(
+            row_id, keys, [form(v)], rf"^{{name}}{index} = {v}: must be finite", instance, **fixed
+        )
+    ]
 
 
-def every_batch(value, position=0, **kwargs):
-    """Each batch method with `value` as the joint angle at `position` (others 0)."""
-    q = [Z] * 4
-    q[position] = value
-    return [call(f, *pre, *q, **kwargs) for f, pre in BATCH]
+def elements(row_id, key, names, bad=NON_FINITE):
+    """Each element of the vector argument `key` of the row's entry points set to each bad value (the others 0),
+    refused, named as `names` (one per element) name it."""
+    return [
+        c
+        for k, name in enumerate(names)
+        for v in bad
+        for c in each_entry_point(row_id, [key], [replaced([0.0] * len(names), k, v)], rf"^{re.escape(name)} = {v}")
+    ]
+
+
+POINT = [f"point[{k}]" for k in range(3)]
+REAR_POSE = [f"rear_pose.{field}" for field in POSE]
+
+
+def not_real(row_id, bad, keys=None, instance=None):
+    """`each_entry_point` with values that are not real numbers, refused as such."""
+    return each_entry_point(row_id, keys, bad, "^{name}: expected real numbers", instance)
+
+
+def boom(message):
+    """A callback that raises ZeroDivisionError(message), whatever it is given."""
+
+    def f(*args):
+        raise ZeroDivisionError(message)
+
+    return f
+
+
+def integer_range(lo, hi):
+    """Integers outside [lo, hi]: either neighbour, -1 and 0 where outside, 10**12 and 10**30 beyond hi."""
+    return sorted({v for v in (lo - 1, -1, 0, hi + 1, 10**12, 10**30) if not lo <= v <= hi})
+
+
+def integers(row_id, *keys, ranges=(), **fixed):
+    """Each integer argument `keys` of the row's entry points (in the range its fragment gives), and each of
+    `ranges` ((key, lo, hi), named with its range), just outside and far outside its range."""
+    out = []
+    if keys:
+        lo, hi = map(int, re.search(r"(\d+)\D*? to (\d+)", fragment(row_id)).groups())
+        out += each_entry_point(row_id, keys, integer_range(lo, hi), "^{name} = {value}: ", **fixed)
+    for key, lo, hi in ranges:
+        message = rf"^{{name}} = {{value}}: must be an integer from {lo} to {hi}$"
+        out += each_entry_point(row_id, [key], integer_range(lo, hi), message, **fixed)
+    return out
+
+
+NOT_INTEGER = (2.0, True, "2", np.float64(2))  # refused where an integer is expected: a float, a bool, a str
+
+
+def not_integers(row_id, *keys, bad=NOT_INTEGER, **fixed):
+    """Each argument `keys` of the row's entry points a float, a bool, a str (or `bad`): named with the type."""
+    return each_entry_point(row_id, keys, bad, "^{name}: expected an int(eger)?, got {type}", **fixed)
+
+
+# The batch methods of Mechanism that take the four joint angles, and those of them with out= and threads=.
+BATCH = entry_points("P-35")[:5]
+OUT_BATCH = [(f, f(**good(f)).shape) for f in entry_points("P-46")]
+
+
+def with_angles(f, *q):
+    """Valid arguments of a batch method `f`, with the joint angles `q`."""
+    return {**good(f), **dict(zip(ANGLES, q))}
 
 
 # ---- transforms and chain --------------------------------------------------------------------------
 
 
+# Where a float, int, bool, enum or asmkin class is declared: a str, None, a list, an array, an object of another
+# class (and an int where an enum or class is declared).
+DECLARED = re.compile(r"typing\.Supports(Float|Int) \| typing\.SupportsIndex|bool|asmkin\._core\.\w+")
+NOT_DECLARED = ("x", None, [0.1], np.zeros(2), object())
+
+
+def accepts(f, *args):
+    """Whether pybind11 converts these arguments of `f` (the call may still refuse their values)."""
+    try:
+        f(*args)
+    except TypeError as e:
+        return "incompatible" not in str(e)
+    except Exception:
+        return True
+    return True
+
+
 @case("P-12")
 def _():
-    # pybind11 checks the declared types before the call: a str, None, an array or another class where a
-    # float, int, bool, enum or asmkin class is declared.
-    a = Articulation(MD, Mode.active)
+    # pybind11 checks the declared types before the call: each declared parameter of each entry point bound from
+    # C++, given a value of another type, the others valid (required ones by position, as some have no name).
+    out = []
+    for name in sorted(public_api() - {"asmkin reproduce"}):
+        f = resolve(name)
+        if type(getattr(f, "__func__", f)).__name__ not in ("builtin_function_or_method", "pybind11_type"):
+            continue  # a property (P-9 to P-33) or a Python function, which checks its own arguments
+        args = list(good(f).values())
+        for k, (p, (declared, default)) in enumerate(signature(f).items()):
+            if DECLARED.fullmatch(declared):
+                assert accepts(f, *args), f"{name}: the valid arguments {args} do not convert"
+                bad = NOT_DECLARED + (1,) * declared.startswith("asmkin")
+                out += each(f, args, bad, {p if default else k: p}, "")
     return [
-        call(JointAngles, "0.1"),
-        call(RearPose, x1="a"),
-        call(PlanarPose, "a"),
+        *out,
         call(ChainLengths, 0.1, 0.2, 0.3),
-        call(CylinderSpec, "0.15", 0.05),
-        call(CylinderLinkage, "1", 0, 1),
-        call(SteerGeometry, 0.1, 0.1, 0.1, None),
-        call(RearPitchGeometry, *"abcde"),
-        call(FrontPitchGeometry, 0.1, [0.1], 0.1),
-        call(RollLimits, "a", 0.1),
-        call(RangeLimit, "steer_right", "min_length"),
-        call(asmkin.rot, "x", "a"),
-        call(asmkin.trans, "a", 0, 0),
-        call(asmkin.T_1_2, None, 0.0),
-        call(asmkin.forward, M.chain, "q"),
-        call(asmkin.frames, "c", JointAngles()),
         call(asmkin.point_in_rear, M.chain, JointAngles(), (0.0, 0.0)),
-        call(asmkin.point_in_world, M.chain, 1, (0, 0, 0)),
-        call(asmkin.front_center, M.chain, "q"),
         call(CylinderLinkage.from_pins, (1.0, 0.0, 0.0), (1.0, 0.0)),
-        call(Mechanism, M.chain, M.rear_pitch, M.rear_pitch, M.front_pitch, M.cylinder, M.roll_limits),
-        call(M.linkage, "steer_right"),
-        call(M.linkage, 0),
-        call(M.cylinder.contains, "x"),
-        call(M.joint_ranges().steer.contains, None),
-        call(asmkin.joint_of, 3),
-        call(asmkin.cylinders_of, "x"),
-        call(asmkin.cylinder_count, None),
-        call(asmkin.joint_limits, M, "phi"),
-        call(Articulation, "m"),
-        call(Articulation, M, "active"),
-        call(setattr, a, "mode", 5),
-        call(a.command, phi="0.1"),
-        call(a.command, phi=np.array([0.1, 0.2])),
-        call(a.impose, psi="x"),
-        call(asmkin.cylinder_speed, M, "steer_right", 0.1, 1.0),
-        call(asmkin.pressure_torque, MD, "phi", 0.0, 1e5),
-        call(M.workspace_voxels, "a", 3, 3, 3),
-        call(M.orientation_ik, pitch=0.1, tolerance="a"),
-        call(M.position_ik, (1.4, 0, 0), tolerance=None),
-        call(M.nose_rise, 5, theta_r="a"),
+        call(setattr, ACTIVE, "mode", 5),
+        call(ACTIVE.command, phi="0.1"),
+        call(ACTIVE.command, phi=np.array([0.1, 0.2])),
+        call(ACTIVE.impose, psi="x"),
         call(design.pin_dimensions, "m"),
         call(design.range_sensitivity, 3),
         call(design.with_pin_dimensions, "m", np.ones(12)),
-        call(paper.printed.eq11_bc_squared, M.chain, 0.1),
-        call(paper.corrected.eq27_alpha2, M.steer),
-        call(asmkin.displaced_volume, "spec", 0.01),
-        call(asmkin.cylinder_force, None, 1.0, 1.0),
     ]
 
 
 register(
     {
-        "P-1": lambda: [named(rf"^angle = {v}: must be finite", asmkin.rot, "x", v) for v in NON_FINITE],
+        "P-1": lambda: non_finite("P-1", ["angle"]),
         "P-2": lambda: [named(r"^axis = 'w'", asmkin.rot, "w", 0.1), named(r"^axis = 5", asmkin.rot, Axis(5), 0.1)],
-        "P-3": lambda: each(asmkin.trans, (0.0, 0.0, 0.0), NON_FINITE, "xyz"),
-        # The joint angle of each transform, named as its signature names it.
-        "P-4": lambda: [
-            c
-            for f in entry_points("P-4")
-            for c in each(f, (0.5, 0.0), NON_FINITE, {1: params(f)[1]}, r"^{name} = {value}:")
-        ],
-        "P-5": lambda: [
-            c
-            for f in entry_points("P-5")
-            for c in each(f, (0.5, 0.1), (0.0, -0.5, math.nan, math.inf), {0: params(f)[0]})
-        ],
-        "P-7": lambda: [
-            named(rf"rear_pose\.{field} = nan", f, *pre, replaced([0.0] * 6, k, math.nan))
-            for f, pre in ((asmkin.T_0_1, ()), (asmkin.frames, (M.chain, JointAngles())))
-            for k, field in enumerate(POSE)
-        ],
-        "P-8": lambda: (
-            [call(asmkin.T_0_1, np.zeros(6, dtype=d)) for d in (bool, complex, object)] + [call(asmkin.T_0_1, "abcdef")]
+        "P-3": lambda: non_finite("P-3"),
+        "P-4": lambda: non_finite("P-4", ANGLES),
+        "P-5": lambda: each_entry_point("P-5", ("l1", "l2", "l3", "l4"), POSITIVE_BAD, "^{name} = {value:g}: "),
+        "P-6": lambda: each_entry_point("P-6", ["rear_pose"], ((1.0, 2.0), np.zeros(7), np.zeros((2, 6))), ""),
+        "P-7": lambda: elements("P-7", "rear_pose", REAR_POSE, [math.nan]),
+        "P-8": lambda: each_entry_point(
+            "P-8", ["rear_pose"], [*(np.zeros(6, d) for d in (bool, complex, object)), "abcdef"], ""
         ),
-        "P-9": lambda: value_types("P-9", 0.0, NON_FINITE, prefixed=False),
-        "P-10": lambda: value_types("P-10", 0.5, POSITIVE_BAD),
-        "P-11": lambda: value_types("P-11", 0.0, NON_FINITE, prefixed=False),
-    }
-)
-
-
-register(
-    {
-        "P-6": lambda: [
-            call(f, *a, pose)
-            for pose in ((1.0, 2.0), np.zeros(7), np.zeros((2, 6)))
-            for f, a in (
-                (asmkin.T_0_1, ()),
-                (asmkin.forward, (M.chain, JointAngles())),
-                (asmkin.frames, (M.chain, JointAngles())),
-                (asmkin.point_in_world, (M.chain, JointAngles(), (0.1, 0, 0))),
-            )
-        ],
-        "P-13": lambda: (
-            [named(r"point", asmkin.point_in_rear, M.chain, JointAngles(), (v, 0.0, 0.0)) for v in NON_FINITE]
-            + [named(r"point", asmkin.point_in_world, M.chain, JointAngles(), (0.0, 0.0, v)) for v in NON_FINITE]
-        ),
+        "P-9": lambda: value_types("P-9", NON_FINITE, prefixed=False),
+        "P-10": lambda: value_types("P-10", POSITIVE_BAD),
+        "P-11": lambda: value_types("P-11", NON_FINITE, prefixed=False),
+        "P-13": lambda: elements("P-13", "point", POINT),
     }
 )
 
@@ -341,27 +477,21 @@ def _():
     assert spec.contains(spec.min_length) and r.contains(r.hi)  # the ends are inside, so False above is the NaN
 
 
-STEER_RIGHT, FRONT_PITCH = M.linkage(Cylinder.steer_right), M.linkage(Cylinder.front_pitch)
-
-
 @case("P-29")
 def _():
-    # pybind11 enums take any int; each entry point checks the value before using it.
-    sd = CylinderSpec(0.15, 0.053, 0.04, 0.02)
+    # pybind11 enums take any int; each entry point checks the value before using it: each enum parameter of
+    # the row's entry points given an enum made from 9.
+    out = [
+        named(rf"^{p}\b", f, **{**good(f), p: enum(9)})
+        for f in entry_points("P-29")
+        if not isinstance(f, property)
+        for p, (declared, _) in signature(f).items()
+        for enum in [enum_of(declared)]
+        if enum
+    ]
     return [
-        call(M.linkage, Cylinder(7)),
-        call(asmkin.joint_of, Cylinder(9)),
-        call(asmkin.cylinders_of, Joint(9)),
-        call(asmkin.cylinder_count, Cylinder(7)),
-        call(asmkin.joint_limits, M, Joint(9)),
-        call(Articulation, M, Mode(9)),
+        *out,
         call(setattr, Articulation(M), "mode", Mode(9)),
-        call(RangeLimit, Cylinder(7), LimitKind.min_length),
-        call(RangeLimit, Cylinder.steer_right, LimitKind(9)),
-        call(asmkin.cylinder_speed, M, Cylinder(7), 0.1, 1.0),
-        call(asmkin.joint_rate, M, Cylinder(7), 0.1, 1.0),
-        call(asmkin.joint_torque, M, Cylinder(7), 0.1, 1.0),
-        call(asmkin.pressure_torque, M.replace(cylinder=sd), Joint(9), 0.1, 1e5),
         call(M.orientation_ik, pitch=0.1, policy=asmkin.PitchPolicy(9)),
         call(design.joint_range, [(Cylinder(7), M.linkage(Cylinder.steer_right))], M.cylinder),
     ]
@@ -383,14 +513,8 @@ register(
             call(CylinderLinkage.from_pins, (0.1, 0.0), (0.1, 0.0)),
             call(CylinderLinkage.from_pins, (0.1, 0.0), (0.2, 0.0)),
         ],
-    }
-)
-
-
-register(
-    {
         "P-14": lambda: (
-            value_types("P-14", (0.15, 0.05), POSITIVE_BAD)
+            value_types("P-14", POSITIVE_BAD)
             + [named(r"CylinderSpec\.bore_diameter = ", CylinderSpec, 0.15, 0.05, v, 0.01) for v in POSITIVE_BAD]
         ),
         "P-15": lambda: [
@@ -407,26 +531,16 @@ register(
             call(asmkin.pressure_torque, M, Joint.steer, 0.0, 1e5),
             call(transmission_plot.transmission_data, M, pressure=1e5),
         ],
-        "P-19": lambda: (
-            [
-                *each(CylinderLinkage, (1.0, 0.1, 0.1), NON_FINITE, params(CylinderLinkage.__init__)),
-                named(r"fixed_pin", CylinderLinkage.from_pins, (math.nan, 0.0), (0.0, 0.1)),
-                named(r"moving_pin", CylinderLinkage.from_pins, (0.1, 0.0), (0.0, math.inf)),
-            ]
+        "P-19": lambda: [
+            *non_finite("P-19", ("k0", "kc", "ks")),
+            named(r"fixed_pin", CylinderLinkage.from_pins, (math.nan, 0.0), (0.0, 0.1)),
+            named(r"moving_pin", CylinderLinkage.from_pins, (0.1, 0.0), (0.0, math.inf)),
+        ],
+        # Each method's argument, as a scalar and as element [1] (0.17: an angle and a length inside the stroke).
+        "P-22": lambda: non_finite("P-22", elements=True, fill=0.17, instance=STEER_RIGHT),
+        "P-23": lambda: not_real(
+            "P-23", (np.array([True]), np.array([1j]), np.array([0.1], dtype=object), "0.1", None), instance=FRONT_PITCH
         ),
-        # Each method's argument, named as its signature names it, as a scalar and as element [1] (0.17: an angle
-        # and a length inside the stroke).
-        "P-22": lambda: [
-            named(rf"^{params(f)[0]}{index} = {v}: must be finite", f, x)
-            for f in entry_points("P-22", STEER_RIGHT)
-            for v in NON_FINITE
-            for index, x in (("", v), (r"\[1\]", np.array([0.17, v])))
-        ],
-        "P-23": lambda: [
-            named(rf"^{params(f)[0]}: expected real numbers", f, b)
-            for f in entry_points("P-23", FRONT_PITCH)
-            for b in (np.array([True]), np.array([1j]), np.array([0.1], dtype=object), "0.1", None)
-        ],
         "P-24": lambda: [
             named(r"^length = 10:", STEER_RIGHT.angle, 10.0),
             named(r"^length\[1\] = ", STEER_RIGHT.angle, np.array([0.17, STEER_RIGHT.min_length() / 2])),
@@ -437,7 +551,7 @@ register(
             named(r"^length = -0\.1", STEER_RIGHT.angle, -0.1),
             named(r"^length\[0\] = -1", STEER_RIGHT.angle, np.array([-1.0, 0.17])),
         ],
-        "P-26": lambda: value_types("P-26", 0.1, POSITIVE_BAD),
+        "P-26": lambda: value_types("P-26", POSITIVE_BAD),
         "P-27": lambda: [
             call(RollLimits, *b)
             for b in ((0.1, 0.5), (-0.5, -0.1), (-4.0, 0.5), (-0.5, 4.0), (math.nan, 0.5), (-0.5, math.inf))
@@ -454,90 +568,55 @@ register(
 
 
 parts = oracles.local_parts
+RANGES = M.joint_ranges()
+RAGGED = [[0.0], [0.0, 0.1]]  # a nested list NumPy cannot read as an array
+NOT_BOOL = (None, "no", 0, 1.0)
+# Refused where real numbers are expected: a bool, bool, complex, object, str, datetime and timedelta dtypes, None.
+NOT_REAL = (
+    True,
+    np.array([True]),
+    1j,
+    np.array([0.0], dtype=object),
+    "0.1",
+    None,
+    np.array(["2020-01-01"], "datetime64[D]"),
+    np.array([1], "timedelta64[s]"),
+)
+# Steer lengths inside the stroke and the steer range: of phi = 0.1 (right) and -0.1 (left), both of 0.05.
+RIGHT_01, LEFT_01 = M.cylinder_lengths(Z, 0.1, Z).steer_right, M.cylinder_lengths(Z, -0.1, Z).steer_left
+SAME_005 = M.cylinder_lengths(Z, 0.05, Z)
 
 
-@case("P-30")
-def _():
-    # rear: E = (0.13, 0.04), F = (-0.08, 0.06): |EF(0)| = sqrt(0.21^2 + 0.02^2) = 0.2110 > 0.203
-    bad_rear = RearPitchGeometry(0.08, 0.06, 0.15, 0.04, 0.02)
-    # front: |CD(0)| = sqrt(0.1^2 + 0.05^2) = 0.1118 < 0.150; steer: |BC(0)| = sqrt(0.12^2 + 0.02^2) < 0.150
-    bad_front, bad_steer = FrontPitchGeometry(0.1, 0.1, 0.05), SteerGeometry(0.1, 0.06, 0.06, 0.06)
-    m = Mechanism(**parts())
+def strided(shape):
+    """A view of `shape` whose last axis has stride 2."""
+    return np.zeros((*shape[:-1], 2 * shape[-1]))[..., ::2]
+
+
+def readonly(shape):
+    a = np.zeros(shape)
+    a.setflags(write=False)
+    return a
+
+
+def mechanism_field(field, bad, pattern=""):
+    """The Mechanism field `field` set to each bad value: at construction, by replace and by assignment."""
     return [
-        named("of rear_pitch", Mechanism, **parts(rear_pitch=bad_rear)),
-        named("of front_pitch", Mechanism, **parts(front_pitch=bad_front)),
-        named("of steer_", Mechanism, **parts(steer=bad_steer)),
-        named("of steer_", Mechanism, **parts(cylinder=CylinderSpec(1.0, 0.01))),
-        named("of rear_pitch", m.replace, rear_pitch=bad_rear),
-        named("of steer_", setattr, m, "steer", bad_steer),
-        named("of front_pitch", setattr, m, "front_pitch", bad_front),
-        named("of steer_", setattr, m, "cylinder", CylinderSpec(1e300, 1e300)),
-        named("of steer_", m.replace, cylinder=CylinderSpec(0.01, 0.01)),
+        c
+        for v in bad
+        for c in (
+            named(pattern, Mechanism, **parts(**{field: v})),
+            named(pattern, M.replace, **{field: v}),
+            named(pattern, setattr, Mechanism(**parts()), field, v),
+        )
     ]
 
 
-@case("P-31")
-def _():
-    m = Mechanism(**parts())
-    return [
-        named(r"RollLimits\.lo", Mechanism, **parts(roll_limits=(0.1, 0.5))),
-        named(r"RollLimits\.hi", Mechanism, **parts(roll_limits=(-0.1, 5.0))),
-        named(r"RollLimits\.lo", m.replace, roll_limits=(math.nan, 0.1)),
-        named(r"RollLimits\.lo", setattr, m, "roll_limits", (1.0, 2.0)),
-    ]
-
-
-@case("P-33")
-def _():
-    m = Mechanism(**parts())
-    return [
-        named(r"^chain: expected ChainLengths, got int", m.replace, chain=1),
-        named(r"^steer: expected SteerGeometry, got RearPitchGeometry", m.replace, steer=m.rear_pitch),
-        call(setattr, m, "chain", "x"),
-        call(setattr, m, "cylinder", 0.15),
-        call(setattr, m, "rear_pitch", None),
-    ]
-
-
-@case("P-35")
-def _():
-    out = []
-    for position, name in enumerate(ANGLES):
-        for v in NON_FINITE:
-            for check in (True, False):
-                q = [Z] * 4
-                q[position] = v
-                qa = [Z] * 4
-                qa[position] = np.array([0.0, v, 0.0])
-                for f, pre in BATCH:
-                    out.append(named(rf"^{name} = {v}", f, *pre, *q, check_limits=check))
-                    out.append(named(rf"^{name}\[1\] = {v}", f, *pre, *qa, check_limits=check))
-    for position, name in enumerate(("theta_r", "phi", "theta_f")):
-        for check in (True, False):
-            args = [Z] * 3
-            args[position] = math.nan
-            out.append(named(rf"^{name} = nan", M.cylinder_lengths, *args, check_limits=check))
-            args[position] = np.array([0.0, 0.0, math.inf])
-            out.append(named(rf"^{name}\[2\] = inf", M.cylinder_lengths, *args, check_limits=check))
-    return out
-
-
-@case("P-36")
-def _():
-    r = M.joint_ranges()
-    out = (
-        every_batch(r.rear_pitch.hi + 1e-9)
-        + every_batch(5.0, 1)
-        + every_batch(0.45, 2)
-        + every_batch(r.front_pitch.lo - 0.2, 3)
-    )
-    out += [
-        named(r"^theta_f\[3\] = .*front pitch range", M.forward, Z, Z, Z, np.array([0, 0, 0, r.front_pitch.lo - 0.2])),
-        named(r"^psi = 0\.45: outside the roll limits \[-0\.5, 0\.4\]", M.forward, Z, Z, 0.45, Z),
-        named(r"^phi = 5: outside the steer range", M.cylinder_lengths, Z, 5.0, Z),
-        named(r"^theta_r = -2:", M.cylinder_lengths, -2.0, Z, Z),
-    ]
-    return out
+# rear: E = (0.13, 0.04), F = (-0.08, 0.06): |EF(0)| = sqrt(0.21^2 + 0.02^2) = 0.2110 > 0.203
+BAD_REAR = RearPitchGeometry(0.08, 0.06, 0.15, 0.04, 0.02)
+# front: |CD(0)| = sqrt(0.1^2 + 0.05^2) = 0.1118 < 0.150; steer: |BC(0)| = sqrt(0.12^2 + 0.02^2) < 0.150
+BAD_FRONT, BAD_STEER = FrontPitchGeometry(0.1, 0.1, 0.05), SteerGeometry(0.1, 0.06, 0.06, 0.06)
+# Cylinders whose neutral steer lengths lie outside their strokes.
+BAD_CYLINDERS = (CylinderSpec(1.0, 0.01), CylinderSpec(1e300, 1e300), CylinderSpec(0.01, 0.01))
 
 
 @case("P-37")
@@ -553,48 +632,43 @@ def _():
 
 @case("P-38")
 def _():
-    out = [named(r"theta_r \(3,\), phi \(4,\)", f, *pre, np.zeros(3), np.zeros(4), Z, Z) for f, pre in BATCH]
-    out += [
-        named(r"point \(2, 3\)", M.point_in_rear, np.zeros((2, 3)), np.zeros(3), Z, Z, Z),
+    # Each two neighbouring array arguments of each entry point of (2,) and (3,) (points (2, 3) and (3, 3)).
+    out = []
+    for f in entry_points("P-38"):
+        names = array_arguments(f)
+        for a, b in zip(names, names[1:]):
+            x, y = ((np.zeros((n, 3)) if p == "point" else np.zeros(n)) for p, n in ((a, 2), (b, 3)))
+            out.append(named(re.escape(f"{a} {x.shape}, {b} {y.shape}"), f, **{**good(f), a: x, b: y}))
+    return [
+        *out,
         named(r"rear_pose \(2, 6\)", M.forward, np.zeros(3), Z, Z, Z, rear_pose=np.zeros((2, 6))),
-        call(M.cylinder_lengths, np.zeros(2), np.zeros(3), Z),
         call(M.joint_angles, steer_right=np.full(2, 0.17), steer_left=np.full(3, 0.17)),
-        call(asmkin.orientation_from_ypr, np.zeros(2), np.zeros(3), 0.0),
         call(M.orientation_ik, pitch=np.zeros(2), yaw=np.zeros(3)),
         call(M.orientation_ik, pitch=np.zeros(2), theta_r=np.zeros(3)),
-        call(asmkin.cylinder_speed, M, Cylinder.steer_right, np.zeros(2), np.zeros(3)),
-        call(asmkin.joint_rate, M, Cylinder.front_pitch, np.zeros(2), np.zeros(3)),
-        call(asmkin.joint_torque, M, Cylinder.rear_pitch, np.zeros(2), np.zeros(3)),
-        call(asmkin.steer_torque, M, np.zeros(2), np.zeros(3), 0.0),
-        call(asmkin.cylinder_force, SPEC_D, np.zeros(2), np.zeros(3)),
-        call(asmkin.pressure_torque, MD, Joint.steer, np.zeros(2), np.zeros(3)),
     ]
-    return out
+
+
+def leaves(result):
+    """The arrays of a result, through its (named) tuples."""
+    if isinstance(result, tuple):
+        return [x for r in result for x in leaves(r)]
+    return [] if result is None else [result]
 
 
 @case("P-39")
 def _():
-    e = np.array([])
-    cases = [
-        (M.forward(e, Z, Z, Z), (0, 4, 4)),
-        (M.frames(np.zeros((0, 3)), Z, Z, Z), (0, 3, 5, 4, 4)),
-        (M.front_center(e, Z, Z, Z), (0, 3)),
-        (M.point_in_rear(np.zeros((0, 3)), Z, Z, Z, Z), (0, 3)),
-        (M.point_in_world((0.1, 0, 0), e, Z, Z, Z), (0, 3)),
-        (M.cylinder_lengths(e, Z, Z).rear_pitch, (0,)),
-        (M.joint_angles(rear_pitch=e).theta_r, (0,)),
-        (asmkin.orientation_from_ypr(e, 0, 0), (0, 3, 3)),
-        (M.orientation_ik(np.zeros((0, 3, 3))).residual, (0,)),
-        (M.position_ik(np.zeros((0, 3))).residual, (0,)),
-        (M.turning_radius(e).rear, (0,)),
-        (M.linkage(Cylinder.steer_left).length(e), (0,)),
-        (asmkin.displaced_volume(SPEC_D, e).cap, (0,)),
-        (asmkin.cylinder_speed(M, Cylinder.steer_right, e, 1.0), (0,)),
-        (asmkin.pressure_torque(MD, Joint.front_pitch, e, 1e5), (0,)),
-        (paper.corrected.eq11_bc_squared(M.steer, e), (0,)),
-    ]
-    for result, shape in cases:
-        assert isinstance(result, np.ndarray) and result.dtype == np.float64 and result.shape == shape
+    # Each entry point with its first array argument empty: each array of the result empty, of the broadcast
+    # shape (0, then the shape for one value), float64 (a flag bool).
+    for f in entry_points("P-39"):
+        for name in array_arguments(f)[:1]:
+            empty = np.zeros((0, 3)) if name in ("point", "target") else np.array([])
+            one, none = leaves(f(**good(f))), leaves(f(**{**good(f), name: empty}))
+            assert len(none) == len(one) > 0, f
+            for a, b in zip(one, none):
+                assert isinstance(b, np.ndarray) and b.shape == (0, *np.shape(a)), (f, name, b)
+                assert b.dtype == (bool if np.asarray(a).dtype == bool else np.float64), (f, name, b.dtype)
+    for result in (M.joint_angles(rear_pitch=np.array([])).theta_r, M.orientation_ik(np.zeros((0, 3, 3))).residual):
+        assert isinstance(result, np.ndarray) and result.dtype == np.float64 and result.shape == (0,)
 
 
 @case("P-40")
@@ -607,78 +681,17 @@ def _():
             else np.array([0.0, 0.1, -0.1], dtype=dtype)
         )
         as64 = raw.astype(np.float64)
-        for f, pre in BATCH:
+        for f in entry_points("P-40"):
+            last = array_arguments(f)[-1]  # the last joint angle, or the linkage's angle
+            unchecked = {"check_limits": False} if "check_limits" in signature(f) else {}
             np.testing.assert_array_equal(
-                f(*pre, Z, Z, Z, raw, check_limits=False), f(*pre, Z, Z, Z, as64, check_limits=False)
+                f(**{**good(f), last: raw}, **unchecked), f(**{**good(f), last: as64}, **unchecked)
             )
-        np.testing.assert_array_equal(
-            M.cylinder_lengths(Z, Z, raw, check_limits=False), M.cylinder_lengths(Z, Z, as64, check_limits=False)
-        )
-        np.testing.assert_array_equal(
-            M.linkage(Cylinder.steer_right).length(raw), M.linkage(Cylinder.steer_right).length(as64)
-        )
     big = np.array([2**64 - 1], dtype=np.uint64)  # the nearest double, 2^64
     np.testing.assert_array_equal(
         M.forward(big, Z, Z, Z, check_limits=False), M.forward(np.array([2.0**64]), Z, Z, Z, check_limits=False)
     )
     np.testing.assert_array_equal(M.forward(np.float32(0.1), Z, Z, Z), M.forward(float(np.float32(0.1)), Z, Z, Z))
-
-
-@case("P-41")
-def _():
-    bad = (
-        True,
-        np.array([True]),
-        1j,
-        np.array([0.0], dtype=object),
-        "0.1",
-        None,
-        np.array(["2020-01-01"], "datetime64[D]"),
-        np.array([1], "timedelta64[s]"),
-    )
-    out = []
-    for b in bad:
-        for position, name in enumerate(ANGLES):
-            q = [Z] * 4
-            q[position] = b
-            out += [named(rf"^{name}: expected real numbers", f, *pre, *q) for f, pre in BATCH]
-    out += [
-        named(r"^point:", M.point_in_rear, np.zeros(3, complex), Z, Z, Z, Z),
-        named(r"^rear_pose:", M.forward, Z, Z, Z, Z, rear_pose=np.zeros(6, bool)),
-        named(r"^theta_f:", M.cylinder_lengths, Z, Z, 1j),
-        named(r"^front_pitch:", M.joint_angles, front_pitch=True),
-        named(r"^yaw:", asmkin.orientation_from_ypr, 1j, 0, 0),
-        named(r"^target:", M.position_ik, np.ones(3, bool)),
-        named(r"^R:", M.orientation_ik, np.eye(3, dtype=complex)),
-        named(r"^phi:", M.turning_radius, 1j),
-        named(r"^delta_length:", asmkin.displaced_volume, SPEC_D, 1j),
-        named(r"^angle:", asmkin.joint_torque, M, Cylinder.front_pitch, "0", 1.0),
-        named(r"^dimensions:", design.with_pin_dimensions, M, np.ones(12, bool)),
-        named(r"^nominal:", design.perturbed_pin_dimensions, np.ones(12, complex), 0.0),
-        named(r"^phi:", paper.printed.eq14_rhs, M.steer, 1j),
-        named(r"^delta_cd:", paper.corrected.eq27_lhs, M.front_pitch, "x"),
-        named(r"^roll:", M.workspace, 3, 3, 3, roll=(0.1j, 0.2)),
-        named(r"^nose:", M.nose_rise, 5, nose=np.ones(3, bool)),
-        named(r"^t:", M.articulated_path, np.ones(3, complex), np.zeros(3)),
-        named(r"^rear_pose:", asmkin.T_0_1, np.zeros(6, complex)),
-    ]
-    return out
-
-
-@case("P-42")
-def _():
-    ragged = [[0.0], [0.0, 0.1]]
-    out = [
-        named(rf"^{name}: cannot be read", f, *pre, *[ragged if k == p else Z for k in range(4)])
-        for p, name in enumerate(ANGLES)
-        for f, pre in BATCH
-    ]
-    out += [
-        named(r"^theta:", M.linkage(Cylinder.rear_pitch).length, ragged),
-        named(r"^delta_length:", asmkin.displaced_volume, SPEC_D, ragged),
-        named(r"^target:", M.position_ik, [[1.4, 0, 0], [1.4, 0]]),
-    ]
-    return out
 
 
 @case("P-43")
@@ -688,8 +701,8 @@ def _():
     views = (base[:, ::2], base[::-1, 1::2], np.asfortranarray(base[:, :3]), np.broadcast_to(base[0, :3], (4, 3)))
     for v in views:
         c = np.ascontiguousarray(v)
-        for f, pre in BATCH:
-            np.testing.assert_array_equal(f(*pre, v, v, v * 0.5, v), f(*pre, c, c, c * 0.5, c))
+        for f in BATCH:
+            np.testing.assert_array_equal(f(**with_angles(f, v, v, v * 0.5, v)), f(**with_angles(f, c, c, c * 0.5, c)))
         np.testing.assert_array_equal(M.point_in_rear(v, Z, Z, Z, Z), M.point_in_rear(c, Z, Z, Z, Z))
         np.testing.assert_array_equal(M.cylinder_lengths(v, v, v), M.cylinder_lengths(c, c, c))
         np.testing.assert_array_equal(
@@ -702,68 +715,13 @@ def _():
     np.testing.assert_array_equal(M.orientation_ik(np.asfortranarray(R)).joints, M.orientation_ik(R).joints)
 
 
-@case("P-44")
-def _():
-    out = [
-        named(r"^point: expected shape \(\.\.\., 3\)", f, p, Z, Z, Z, Z)
-        for f in (M.point_in_rear, M.point_in_world)
-        for p in ((0.0, 0.0), 0.0, np.zeros((2, 4)))
-    ]
-    out += [
-        named(r"^rear_pose: expected shape \(\.\.\., 6\)", f, *pre, Z, Z, Z, Z, rear_pose=(0.0, 0.0, 0.0))
-        for f, pre in (BATCH[0], BATCH[1], BATCH[4])
-    ]
-    out += [named(r"^target: expected shape", M.position_ik, (0.0, 0.0))]
-    return out
-
-
-@case("P-48")
-def _():
-    def strided(core):
-        return np.zeros((*core[:-1], 2 * core[-1]))[..., ::2]
-
-    return [call(f, *pre, Z, Z, Z, Z, out=strided(core)) for f, pre, core in OUT_BATCH] + [
-        call(f, *pre, Z, Z, Z, Z, out=np.zeros(core, order="F") if len(core) > 1 else strided(core)[::-1])
-        for f, pre, core in OUT_BATCH
-    ]
-
-
-@case("P-49")
-def _():
-    def readonly(core):
-        a = np.zeros(core)
-        a.setflags(write=False)
-        return a
-
-    return [call(f, *pre, Z, Z, Z, Z, out=readonly(core)) for f, pre, core in OUT_BATCH]
-
-
 @case("P-53")
 def _():
     q = np.linspace(-0.1, 0.1, 7)
-    for f, pre, _ in OUT_BATCH:
-        np.testing.assert_array_equal(f(*pre, q, q, q, q, threads=np.int64(2)), f(*pre, q, q, q, q, threads=2))
-        np.testing.assert_array_equal(f(*pre, q, q, q, q, threads=np.uint8(1)), f(*pre, q, q, q, q, threads=1))
-
-
-@case("P-54")
-def _():
-    out = []
-    for bad in (None, "no", 0, 1.0):
-        out += [call(f, *pre, Z, Z, Z, Z, check_limits=bad) for f, pre in BATCH]
-        out += [
-            call(M.cylinder_lengths, Z, Z, Z, check_limits=bad),
-            call(M.turning_radius, 0.1, check_limits=bad),
-            call(M.articulated_path, [0.0, 1.0], [0.0, 0.0], check_limits=bad),
-            call(asmkin.cylinder_speed, M, Cylinder.steer_right, 0.0, 1.0, check_limits=bad),
-            call(asmkin.joint_rate, M, Cylinder.steer_right, 0.0, 1.0, bad),
-            call(asmkin.joint_torque, M, Cylinder.steer_right, 0.0, 1.0, bad),
-            call(asmkin.steer_torque, M, 0.0, 1.0, 1.0, bad),
-            call(asmkin.pressure_torque, MD, Joint.steer, 0.0, 1e5, 1, bad),
-            call(M.workspace, 2, 2, 2, joints=bad),
-            call(M.workspace, 2, 2, 2, poses=bad),
-        ]
-    return out
+    for f, _ in OUT_BATCH:
+        kwargs = with_angles(f, q, q, q, q)
+        np.testing.assert_array_equal(f(**kwargs, threads=np.int64(2)), f(**kwargs, threads=2))
+        np.testing.assert_array_equal(f(**kwargs, threads=np.uint8(1)), f(**kwargs, threads=1))
 
 
 @case("P-55")
@@ -772,20 +730,6 @@ def _():
     np.testing.assert_array_equal(
         M.forward(3.0, Z, Z, Z, check_limits=np.False_), M.forward(3.0, Z, Z, Z, check_limits=False)
     )
-
-
-@case("P-56")
-def _():
-    s = M.cylinder
-    out = [
-        named(rf"^{n} = 1: outside the stroke \[0\.15, 0\.203\] m", M.joint_angles, **{n: 1.0})
-        for n in ("steer_right", "steer_left", "rear_pitch", "front_pitch")
-    ]
-    out += [
-        named(r"^rear_pitch\[1\] = 0\.1:", M.joint_angles, rear_pitch=np.array([0.17, 0.1])),
-        call(M.joint_angles, front_pitch=s.max_length + 1e-9),
-    ]
-    return out
 
 
 @case("P-57")
@@ -798,115 +742,156 @@ def _():
     assert r[1] == M.linkage(Cylinder.rear_pitch).angle(0.17)
 
 
-@case("P-60")
-def _():
-    # Both lengths inside the stroke and the steer range, but of phi = 0.1 and phi = -0.1.
-    right, left = M.cylinder_lengths(Z, 0.1, Z).steer_right, M.cylinder_lengths(Z, -0.1, Z).steer_left
-    same = M.cylinder_lengths(Z, 0.05, Z)
-    return [
-        call(M.joint_angles, steer_right=right, steer_left=left),
-        named(
-            r"\[1\]",
-            M.joint_angles,
-            steer_right=np.array([same.steer_right, right]),
-            steer_left=np.array([same.steer_left, left]),
-        ),
-    ]
-
-
 register(
     {
-        "P-32": lambda: [
-            call(Mechanism, **parts(roll_limits=(0.1, 0.2, 0.3))),
-            call(M.replace, roll_limits=[0.1]),
-            call(setattr, Mechanism(**parts()), "roll_limits", np.zeros((2, 2))),
+        "P-30": lambda: [
+            *mechanism_field("rear_pitch", [BAD_REAR], "of rear_pitch"),
+            *mechanism_field("front_pitch", [BAD_FRONT], "of front_pitch"),
+            *mechanism_field("steer", [BAD_STEER], "of steer_"),
+            *mechanism_field("cylinder", BAD_CYLINDERS, "of steer_"),
         ],
-        "P-34": lambda: [call(M.replace, foo=1), call(M.replace, chain=M.chain, Steer=M.steer)],
-        "P-45": lambda: [
-            named(r"^point\[1\]\[1\] = nan", M.point_in_rear, np.array([[0.0, 0, 0], [0, math.nan, 0]]), Z, Z, Z, Z),
-            named(r"^point\[2\] = inf", M.point_in_rear, (0.0, 0.0, math.inf), Z, Z, Z, Z),
-            named(r"^point\[0\] = -inf", M.point_in_world, (-math.inf, 0.0, 0.0), Z, Z, Z, Z),
+        "P-31": lambda: [
+            *mechanism_field("roll_limits", [(0.1, 0.5), (math.nan, 0.1), (1.0, 2.0)], r"RollLimits\.lo"),
+            *mechanism_field("roll_limits", [(-0.1, 5.0)], r"RollLimits\.hi"),
+        ],
+        "P-33": lambda: [
+            named(r"^chain: expected ChainLengths, got int", M.replace, chain=1),
+            named(r"^steer: expected SteerGeometry, got RearPitchGeometry", M.replace, steer=M.rear_pitch),
+            *(
+                call(setattr, Mechanism(**parts()), k, v)
+                for k, v in (("chain", "x"), ("cylinder", 0.15), ("rear_pitch", None))
+            ),
+        ],
+        # Each joint angle of each method (those its signature names), as a scalar and as element [1].
+        "P-35": lambda: [
+            c for check in (True, False) for c in non_finite("P-35", ANGLES, True, 0.0, check_limits=check)
+        ],
+        # Each joint angle just or far outside its range, on each method that takes it.
+        "P-36": lambda: [
+            *(
+                c
+                for name, v in zip(ANGLES, (RANGES.rear_pitch.hi + 1e-9, 5.0, 0.45, RANGES.front_pitch.lo - 0.2))
+                for c in each_entry_point("P-36", [name], [v], "^{name} = ")
+            ),
             named(
-                r"^rear_pose\[1\]\.z1 = inf",
+                r"^theta_f\[3\] = .*front pitch range",
                 M.forward,
                 Z,
                 Z,
                 Z,
-                Z,
-                rear_pose=np.array([[0.0] * 6, [0, 0, math.inf, 0, 0, 0]]),
+                np.array([0, 0, 0, RANGES.front_pitch.lo - 0.2]),
             ),
-            named(r"^rear_pose\.phi1 = nan", M.forward, Z, Z, Z, Z, rear_pose=np.array([0, 0, 0, 0, 0, math.nan])),
+            named(r"^psi = 0\.45: outside the roll limits \[-0\.5, 0\.4\]", M.forward, Z, Z, 0.45, Z),
+            named(r"^phi = 5: outside the steer range", M.cylinder_lengths, Z, 5.0, Z),
+            named(r"^theta_r = -2:", M.cylinder_lengths, -2.0, Z, Z),
+        ],
+        "P-41": lambda: [
+            *not_real("P-41", NOT_REAL, ANGLES),
+            named(r"^point:", M.point_in_rear, np.zeros(3, complex), Z, Z, Z, Z),
+            named(r"^theta_f:", M.cylinder_lengths, Z, Z, 1j),
+            named(r"^rear_pose:", M.forward, Z, Z, Z, Z, rear_pose=np.zeros(6, bool)),
+            named(r"^front_pitch:", M.joint_angles, front_pitch=True),
+            named(r"^yaw:", asmkin.orientation_from_ypr, 1j, 0, 0),
+            named(r"^target:", M.position_ik, np.ones(3, bool)),
+            named(r"^R:", M.orientation_ik, np.eye(3, dtype=complex)),
+            named(r"^phi:", M.turning_radius, 1j),
+            named(r"^delta_length:", asmkin.displaced_volume, SPEC_D, 1j),
+            named(r"^angle:", asmkin.joint_torque, M, Cylinder.front_pitch, "0", 1.0),
+            named(r"^dimensions:", design.with_pin_dimensions, M, np.ones(12, bool)),
+            named(r"^nominal:", design.perturbed_pin_dimensions, np.ones(12, complex), 0.0),
+            named(r"^phi:", paper.printed.eq14_rhs, M.steer, 1j),
+            named(r"^delta_cd:", paper.corrected.eq27_lhs, M.front_pitch, "x"),
+            named(r"^roll:", M.workspace, 3, 3, 3, roll=(0.1j, 0.2)),
+            named(r"^nose:", M.nose_rise, 5, nose=np.ones(3, bool)),
+            named(r"^t:", M.articulated_path, np.ones(3, complex), np.zeros(3)),
+            named(r"^rear_pose:", asmkin.T_0_1, np.zeros(6, complex)),
+        ],
+        "P-42": lambda: each_entry_point("P-42", None, [RAGGED], "^{name}: cannot be read"),
+        "P-44": lambda: [
+            *(
+                named(r"^point: expected shape \(\.\.\., 3\)", f, p, Z, Z, Z, Z)
+                for f in (M.point_in_rear, M.point_in_world)
+                for p in ((0.0, 0.0), 0.0, np.zeros((2, 4)))
+            ),
+            *(
+                named(r"^rear_pose: expected shape \(\.\.\., 6\)", f, **good(f), rear_pose=(0.0, 0.0, 0.0))
+                for f in BATCH
+                if "rear_pose" in signature(f)
+            ),
+            named(r"^target: expected shape", M.position_ik, (0.0, 0.0)),
+        ],
+        "P-48": lambda: [
+            *(call(f, **good(f), out=strided(core)) for f, core in OUT_BATCH),
+            *(
+                call(f, **good(f), out=np.zeros(core, order="F") if len(core) > 1 else strided(core)[::-1])
+                for f, core in OUT_BATCH
+            ),
+        ],
+        "P-49": lambda: [call(f, **good(f), out=readonly(core)) for f, core in OUT_BATCH],
+        "P-54": lambda: each_entry_point("P-54", ("check_limits", "joints", "poses"), NOT_BOOL, ""),
+        "P-56": lambda: [
+            *(
+                named(rf"^{n} = 1: outside the stroke \[0\.15, 0\.203\] m", M.joint_angles, **{n: 1.0})
+                for n in ("steer_right", "steer_left", "rear_pitch", "front_pitch")
+            ),
+            named(r"^rear_pitch\[1\] = 0\.1:", M.joint_angles, rear_pitch=np.array([0.17, 0.1])),
+            call(M.joint_angles, front_pitch=M.cylinder.max_length + 1e-9),
+        ],
+        # Both lengths inside the stroke and the steer range, but of phi = 0.1 and phi = -0.1.
+        "P-60": lambda: [
+            call(M.joint_angles, steer_right=RIGHT_01, steer_left=LEFT_01),
             named(
-                r"^rear_pose\.x1 = nan", M.point_in_world, (0.1, 0, 0), Z, Z, Z, Z, rear_pose=(math.nan, 0, 0, 0, 0, 0)
+                r"\[1\]",
+                M.joint_angles,
+                steer_right=np.array([SAME_005.steer_right, RIGHT_01]),
+                steer_left=np.array([SAME_005.steer_left, LEFT_01]),
             ),
-            named(r"^rear_pose\.psi1 = inf", M.frames, Z, Z, Z, Z, rear_pose=(0, 0, 0, math.inf, 0, 0)),
+        ],
+        "P-32": lambda: mechanism_field("roll_limits", [(0.1, 0.2, 0.3), [0.1], np.zeros((2, 2))]),
+        "P-34": lambda: [call(M.replace, foo=1), call(M.replace, chain=M.chain, Steer=M.steer)],
+        "P-45": lambda: [
+            *elements("P-45", "point", POINT),
+            *elements("P-45", "rear_pose", REAR_POSE),
+            named(r"^point\[1\]\[1\] = nan", M.point_in_rear, np.array([[0.0, 0, 0], [0, math.nan, 0]]), Z, Z, Z, Z),
+            named(
+                r"^rear_pose\[1\]\.z1 = inf", M.forward, Z, Z, Z, Z, rear_pose=[[0.0] * 6, [0, 0, math.inf, 0, 0, 0]]
+            ),
         ],
         "P-46": lambda: [
-            named(r"wrong shape; expected .* shape " + re.escape(str((2, *core))), f, *pre, np.zeros(2), Z, Z, Z, out=o)
-            for f, pre, core in OUT_BATCH
+            named(r"wrong shape; expected .* shape " + re.escape(str((2, *core))), f, **arrays, out=o)
+            for f, core in OUT_BATCH
+            for arrays in [with_angles(f, np.zeros(2), Z, Z, Z)]
             for o in (np.zeros(5), np.zeros((3, *core)), np.zeros(core))
         ],
         "P-47": lambda: [
-            named(r"dtype " + str(np.dtype(d)), f, *pre, Z, Z, Z, Z, out=np.zeros(core, dtype=d))
-            for f, pre, core in OUT_BATCH
+            named(r"dtype " + str(np.dtype(d)), f, **good(f), out=np.zeros(core, dtype=d))
+            for f, core in OUT_BATCH
             for d in (np.float32, np.int64, np.complex128)
         ],
         "P-50": lambda: [
-            named(r"got " + type(o).__name__, f, *pre, Z, Z, Z, Z, out=o)
-            for f, pre, core in OUT_BATCH
+            named(r"got " + type(o).__name__, f, **good(f), out=o)
+            for f, core in OUT_BATCH
             for o in ([[0.0] * 4] * 4, 0.0, "out")
         ],
-        "P-51": lambda: [
-            named(rf"^threads = {t}:", f, *pre, Z, Z, Z, Z, threads=t)
-            for f, pre, _ in OUT_BATCH
-            for t in (0, -1, 1025, 10**30)
-        ],
-        "P-52": lambda: [
-            named(r"got " + type(t).__name__, f, *pre, Z, Z, Z, Z, threads=t)
-            for f, pre, _ in OUT_BATCH
-            for t in (2.0, True, "2", np.float64(2))
-        ],
-        "P-58": lambda: [call(M.joint_angles, rear_pitch=0.17, out_of_stroke=p) for p in ("clip", "NaN", "")],
-    }
-)
-
-
-register(
-    {
-        "P-59": lambda: (
-            [
-                c
-                for n in params(M.joint_angles)[:4]
-                for c in each(M.joint_angles, (), NON_FINITE, {n: n})
-                + each(M.joint_angles, (), [np.array([0.17, v]) for v in NON_FINITE], {n: n}, r"^{name}\[1\] = ")
-            ]
-            + [
-                named(
-                    r"^steer_left\[1\] = nan",
-                    M.joint_angles,
-                    steer_right=np.full(2, 0.1711724276862369),
-                    steer_left=np.array([0.1711724276862369, math.nan]),
-                )
-            ]
+        "P-51": lambda: integers("P-51", "threads"),
+        "P-52": lambda: not_integers("P-52", "threads"),
+        "P-58": lambda: each_entry_point(
+            "P-58", ["out_of_stroke"], ("clip", "NaN", ""), "^{name} = '{value}'", rear_pitch=0.17
         ),
+        "P-59": lambda: [
+            *non_finite("P-59", ("steer_right", "steer_left", "rear_pitch", "front_pitch"), elements=True, fill=0.17),
+            named(
+                r"^steer_left\[1\] = nan",
+                M.joint_angles,
+                steer_right=np.full(2, 0.1711724276862369),
+                steer_left=np.array([0.1711724276862369, math.nan]),
+            ),
+        ],
     }
 )
 
 
 # ---- inverse kinematics and vehicle level ----------------------------------------------------------
-
-
-@case("P-72")
-def _():
-    out = [
-        named(r"^yaw/pitch/roll", M.orientation_ik, pitch=3.0),
-        named(r"^yaw/pitch/roll\[1\]", M.orientation_ik, yaw=np.array([0.0, 1.5])),
-    ]
-    out += [
-        named(r"^target = \(10, 0, 0\) m", M.position_ik, (10.0, 0.0, 0.0)),
-        named(r"^target\[1\]", M.position_ik, [list(REACHABLE), [0.0, 0.0, 5.0]]),
-    ]
-    return out
 
 
 @case("P-73")
@@ -921,9 +906,6 @@ def _():
     assert not sol.reachable and sol.residual > 1.0
 
 
-T5, PHI5 = np.linspace(0.0, 1.0, 5), np.full(5, 0.1)
-
-
 @case("P-83")
 def _():
     # numpy integers count as integers, and give what the same int gives.
@@ -932,34 +914,15 @@ def _():
     np.testing.assert_array_equal(M.nose_rise(np.int64(7)).nose, M.nose_rise(7).nose)
 
 
-@case("P-84")
-def _():
-    # A phi callable that raises: its own exception, unchanged.
-    def boom(t):
-        raise ZeroDivisionError("division by zero in the steering profile")
-
-    return [call(M.articulated_path, T5, boom)]
-
-
 register(
     {
-        "P-61": lambda: (
-            [
-                named(
-                    rf"^{n}\[1\] = nan",
-                    asmkin.orientation_from_ypr,
-                    *[np.array([0.0, math.nan]) if k == i else 0.0 for k in range(3)],
-                )
-                for i, n in enumerate(("yaw", "pitch", "roll"))
-            ]
-            + [
-                named(r"^yaw = inf", asmkin.orientation_from_ypr, math.inf, 0, 0),
-                named(r"^pitch = nan", M.orientation_ik, pitch=math.nan),
-                named(r"^roll\[1\] = -inf", M.orientation_ik, roll=np.array([0.0, -math.inf])),
-                named(r"^R\[0, 0\] = nan", M.orientation_ik, np.full((3, 3), math.nan)),
-                named(r"^R\[0, 0\] = inf", M.orientation_ik, np.diag([math.inf, 1.0, 1.0])),
-            ]
-        ),
+        # A callable that raises: its own exception, unchanged.
+        "P-84": lambda: [call(M.articulated_path, T5, boom("division by zero in the steering profile"))],
+        "P-61": lambda: [
+            *non_finite("P-61", ("yaw", "pitch", "roll"), elements=True),
+            named(r"^R\[0, 0\] = nan", M.orientation_ik, np.full((3, 3), math.nan)),
+            named(r"^R\[0, 0\] = inf", M.orientation_ik, np.diag([math.inf, 1.0, 1.0])),
+        ],
         "P-62": lambda: [
             call(M.orientation_ik, np.eye(4)),
             call(M.orientation_ik, np.eye(3)[:2]),
@@ -973,31 +936,29 @@ register(
         "P-64": lambda: [call(M.orientation_ik, np.diag([1.0, 1.0, -1.0])), call(M.orientation_ik, -np.eye(3))],
         "P-65": lambda: [call(M.orientation_ik), call(M.orientation_ik, policy="rear_only")],
         "P-66": lambda: [call(M.orientation_ik, np.eye(3), yaw=0.1), call(M.orientation_ik, np.eye(3), roll=0.0)],
-        "P-67": lambda: [call(M.orientation_ik, pitch=0.1, policy=p) for p in ("foo", "MAX_MARGIN", "")],
-        "P-68": lambda: [call(M.orientation_ik, pitch=0.1, policy=p) for p in (3, 1.5, Mode.float)],
+        "P-67": lambda: each_entry_point("P-67", ["policy"], ("foo", "MAX_MARGIN", ""), "^{name} = '{value}'"),
+        "P-68": lambda: each_entry_point("P-68", ["policy"], (3, 1.5, Mode.float), "^{name}: expected"),
         "P-69": lambda: [
             named(r"needs theta_r", M.orientation_ik, pitch=0.1, policy="fixed_rear"),
             named(r"only with policy 'fixed_rear'", M.orientation_ik, pitch=0.1, policy="rear_only", theta_r=0.0),
             named(r"^theta_r = nan", M.orientation_ik, pitch=0.1, theta_r=math.nan),
             named(r"^theta_r = 3: outside the rear pitch range", M.orientation_ik, pitch=0.1, theta_r=3.0),
         ],
-        "P-70": lambda: [
-            call(f, tolerance=t)
-            for f in (lambda **k: M.orientation_ik(pitch=0.1, **k), lambda **k: M.position_ik((1.4, 0.0, 0.0), **k))
-            for t in (0.0, -1.0, 0.2, math.nan, math.inf)
+        "P-70": lambda: each_entry_point("P-70", ["tolerance"], (0.0, -1.0, 0.2, math.nan, math.inf), "{name} = "),
+        "P-71": lambda: each_entry_point("P-71", ["unreachable"], ("x", "ignore"), "^{name} = '{value}'"),
+        "P-72": lambda: [
+            named(r"^yaw/pitch/roll", M.orientation_ik, pitch=3.0),
+            named(r"^yaw/pitch/roll\[1\]", M.orientation_ik, yaw=np.array([0.0, 1.5])),
+            named(r"^target = \(10, 0, 0\) m", M.position_ik, (10.0, 0.0, 0.0)),
+            named(r"^target\[1\]", M.position_ik, [list(REACHABLE), [0.0, 0.0, 5.0]]),
         ],
-        "P-71": lambda: (
-            [call(M.orientation_ik, pitch=0.1, unreachable=u) for u in ("x", "ignore")]
-            + [call(M.position_ik, (1.4, 0, 0), unreachable="x")]
-        ),
         "P-74": lambda: [
             named(r"^target\[0\] = nan", M.position_ik, (math.nan, 0.0, 0.0)),
             named(r"^target\[1\]", M.position_ik, np.array([list(REACHABLE), [0.0, math.inf, 0]])),
             call(M.position_ik, (math.inf, 0.0, 0.0), unreachable="nearest"),
         ],
         "P-75": lambda: [
-            named(r"^phi = nan", M.turning_radius, math.nan),
-            named(r"^phi\[1\] = nan", M.turning_radius, [0.1, math.nan]),
+            *non_finite("P-75", elements=True),
             named(r"^phi = inf", M.turning_radius, math.inf, check_limits=False),
         ],
         "P-76": lambda: [
@@ -1044,10 +1005,7 @@ register(
             named(r"^PlanarPose\.heading = nan", PlanarPose, heading=math.nan),
         ],
         "P-81": lambda: [
-            named(r"^substeps = 0: must be an integer from 1 to 10000", M.articulated_path, T5, PHI5, substeps=0),
-            named(r"^substeps = -3:", M.articulated_path, T5, PHI5, substeps=-3),
-            named(r"^substeps = 1000000:", M.articulated_path, T5, PHI5, substeps=10**6),
-            named(r"^substeps = 100000000000000000000:", M.articulated_path, T5, PHI5, substeps=10**20),
+            *integers("P-81", ranges=[("substeps", 1, 10000)]),
             named(
                 r"^substeps = 20 with 10000000 samples",
                 M.articulated_path,
@@ -1056,25 +1014,15 @@ register(
                 substeps=20,
             ),
         ],
-        "P-82": lambda: [
-            call(M.articulated_path, T5, PHI5, substeps=2.5),
-            call(M.articulated_path, T5, PHI5, substeps="10"),
-            call(M.articulated_path, T5, PHI5, substeps=True),
-            call(M.nose_rise, 5.0),
-            call(M.nose_rise, None),
-        ],
-        "P-85": lambda: [
-            named(rf"^samples = {n}: must be an integer from 2 to 1000000", M.nose_rise, n)
-            for n in (0, 1, -1, 10**6 + 1, 10**12, 10**30)
-        ],
+        "P-82": lambda: not_integers("P-82", "substeps", "samples", bad=(*NOT_INTEGER, None)),
+        "P-85": lambda: integers("P-85", "samples"),
         "P-86": lambda: [
             named(r"^nose: expected a point \(3,\)", M.nose_rise, 5, nose=(0.0, 0.0)),
             named(r"^nose: expected a point \(3,\)", M.nose_rise, 5, nose=np.zeros((2, 3))),
         ],
         "P-156": lambda: [
+            *non_finite("P-156", ("theta_r", "phi", "psi"), samples=5),
             named(r"^nose\[0\] = nan", M.nose_rise, 5, nose=(math.nan, 0.0, 0.0)),
-            named(r"^theta_r = nan", M.nose_rise, 5, theta_r=math.nan),
-            named(r"^psi = -inf", M.nose_rise, 5, psi=-math.inf),
         ],
         "P-157": lambda: [
             named(r"^theta_r = 3: outside the rear pitch range", M.nose_rise, 5, theta_r=3.0),
@@ -1087,8 +1035,6 @@ register(
 
 # ---- workspace -------------------------------------------------------------------------------------
 
-WS = (M.workspace, M.workspace_bounds, lambda *a, **k: M.workspace_voxels(0.05, *a, **k))
-
 
 @case("P-89")
 def _():
@@ -1097,44 +1043,17 @@ def _():
     np.testing.assert_array_equal(w.points, M.workspace(3, 2, 2).points)
 
 
-@case("P-98")
-def _():
-    ro = np.zeros((8, 3))
-    ro.setflags(write=False)
-    return [named(r"is read-only", M.workspace, 2, 2, 2, out=ro)]
-
-
-@case("P-102")
-def _():
-    def boom(fraction):
-        raise ZeroDivisionError("division by zero in the progress callback")
-
-    return [call(f, 2, 2, 2, progress=boom) for f in WS]
-
-
-@case("P-103")
-def _():
-    w = M.workspace(2, 2, 2)
-    missing = Path(tempfile.gettempdir()) / "asmkin-no-such-dir" / "sub"
-    return [call(w.to_csv, missing / "w.csv"), call(w.to_npz, missing / "w.npz"), call(w.to_ply, missing / "w.ply")]
-
-
-@case("P-104")
-def _():
-    w = M.workspace(2, 2, 2)
-    return [call(w.to_csv, 5), call(w.to_npz, None), call(w.to_ply, 1.5)]
-
-
 register(
     {
-        "P-88": lambda: (
-            [
-                named(rf"^n_steer: expected an integer, got {type(n).__name__}", f, n, 2, 2)
-                for f in WS
-                for n in (2.0, True, "3", None, np.float64(3))
-            ]
-            + [named(r"^threads: expected an integer, got float", f, 2, 2, 2, threads=2.0) for f in WS]
+        "P-98": lambda: [named(r"is read-only", M.workspace, 2, 2, 2, out=readonly((8, 3)))],
+        "P-103": lambda: each_entry_point(
+            "P-103", None, [Path(tempfile.gettempdir()) / "asmkin-no-such-dir" / "w"], ""
         ),
+        "P-104": lambda: each_entry_point("P-104", None, (5, None, 1.5), ""),
+        "P-88": lambda: [
+            *not_integers("P-88", "n_steer", "n_rear", "n_front", "n_roll", bad=(*NOT_INTEGER, None)),
+            *not_integers("P-88", "threads"),
+        ],
         # Checked before anything is allocated; the message gives the true size, even past 2^64 bytes.
         "P-90": lambda: [
             named(r"would need 56 GB", M.workspace, 1000, 1000, 1000),
@@ -1148,26 +1067,16 @@ register(
             call(M.workspace_bounds, 10**7, 10**7, 10**7),
             call(M.workspace_voxels, 0.01, 2**24, 2**24, 2**24),
         ],
-        "P-92": lambda: [
-            named(r"^resolution = ", M.workspace_voxels, r, 3, 3, 3) for r in (0.0, -0.1, math.nan, math.inf)
+        "P-92": lambda: each_entry_point("P-92", ["resolution"], POSITIVE_BAD, "^{name} = {value:g}: "),
+        "P-93": lambda: each_entry_point("P-93", ["by"], ("x", "Cylinder", ""), "^by = '{value}'"),
+        "P-94": lambda: each_entry_point("P-94", ["roll"], ((-3.0, 0.1), (0.1, -0.1), (-0.1, 3.0)), "", n_roll=2),
+        "P-158": lambda: [
+            *each_entry_point("P-158", ["roll"], [(math.nan, 0.1)], r"^roll\[0\] = nan", n_roll=2),
+            *each_entry_point("P-158", ["roll"], [(-0.1, math.inf)], r"^roll\[1\] = inf", n_roll=2),
         ],
-        "P-93": lambda: (
-            [call(f, 2, 2, 2, by=b) for f in WS for b in ("x", "Cylinder", "")]
-            + [named(r"^by = 'x'", plotting.fig11_data, by="x")]
-        ),
-        "P-94": lambda: [
-            call(f, 2, 2, 2, n_roll=2, roll=r) for f in WS for r in ((-3.0, 0.1), (0.1, -0.1), (-0.1, 3.0))
-        ],
-        "P-158": lambda: (
-            [named(r"^roll\[0\] = nan", f, 2, 2, 2, n_roll=2, roll=(math.nan, 0.1)) for f in WS]
-            + [named(r"^roll\[1\] = inf", f, 2, 2, 2, n_roll=2, roll=(-0.1, math.inf)) for f in WS]
-        ),
-        "P-95": lambda: [call(f, 2, 2, 2, roll=r) for f in WS for r in ((0.1,), (0.1, 0.2, 0.3), 0.1)],
-        "P-96": lambda: [
-            named(rf"^threads = {t}: must be an integer from 1 to 1024", f, 2, 2, 2, threads=t)
-            for f in WS
-            for t in (0, -2, 1025, 10**30)
-        ],
+        "P-95": lambda: each_entry_point("P-95", ["roll"], ((0.1,), (0.1, 0.2, 0.3), 0.1), ""),
+        "P-87": lambda: integers("P-87", "n_steer", "n_rear", "n_front", "n_roll"),
+        "P-96": lambda: integers("P-96", "threads"),
         "P-97": lambda: (
             [
                 named(r"wrong shape; expected .* shape \(8, 3\)", M.workspace, 2, 2, 2, out=np.zeros(s))
@@ -1182,65 +1091,16 @@ register(
             named(r"dtype float32", M.workspace, 2, 2, 2, out=np.zeros((8, 3), np.float32)),
             named(r"got list", M.workspace, 2, 2, 2, out=[[0.0] * 3] * 8),
         ],
-        "P-100": lambda: [named(rf"got {type(p).__name__}", f, 2, 2, 2, progress=p) for f in WS for p in ("x", 1, 0.5)],
-        "P-101": lambda: [call(f, 2, 2, 2, progress=lambda fraction: False) for f in WS],
-    }
-)
-
-
-register(
-    {
-        "P-87": lambda: [
-            c
-            for f in WS
-            for c in [
-                *each(
-                    f,
-                    (2, 2, 2),
-                    (0, -1, 2**24 + 1, 10**30),
-                    ("n_steer", "n_rear", "n_front"),
-                    r"^{name} = {value}: must be an integer from 1 to 16777216",
-                ),
-                named(r"^n_roll = 0:", f, 2, 2, 2, n_roll=0),
-            ]
-        ],
+        "P-100": lambda: each_entry_point("P-100", ["progress"], ("x", 1, 0.5), "got {type}"),
+        "P-101": lambda: each_entry_point("P-101", ["progress"], [lambda fraction: False], ""),
+        "P-102": lambda: each_entry_point(
+            "P-102", ["progress"], [boom("division by zero in the progress callback")], ""
+        ),
     }
 )
 
 
 # ---- modes and transmission ------------------------------------------------------------------------
-
-
-@case("P-106")
-def _():
-    a = Articulation(M, Mode.active)
-    return [
-        named(r"no target given", a.command),
-        named(r"no motion given", a.impose),
-        named(r"no motion given", Articulation(M, Mode.float).impose),
-    ]
-
-
-@case("P-108")
-def _():
-    a = Articulation(M, Mode.active)
-    return [
-        named(r"^phi = 3: outside the steer \(phi\) range", a.command, phi=3.0),
-        named(r"^theta_f = -1:", a.command, theta_f=-1.0),
-        named(r"^rear_pitch = 1: outside the stroke \[0\.15, 0\.203\] m", a.command, rear_pitch=1.0),
-        named(r"^steer_left = 0\.1:", a.command, steer_left=0.1),
-    ]
-
-
-@case("P-109")
-def _():
-    a = Articulation(M, Mode.active)
-    right, left = M.cylinder_lengths(Z, 0.1, Z).steer_right, M.cylinder_lengths(Z, -0.1, Z).steer_left
-    return [
-        call(a.command, steer_right=right, steer_left=left),
-        call(a.command, phi=-0.1, steer_right=right),
-        call(a.command, theta_f=0.1, front_pitch=float(M.cylinder_lengths(Z, Z, -0.1).front_pitch)),
-    ]
 
 
 @case("P-110")
@@ -1257,42 +1117,53 @@ def _():
     assert a.impose(psi=5.0).joints.psi == M.roll_limits.hi
 
 
-@case("P-113")
-def _():
-    L = M.linkage(Cylinder.steer_right)
-    return [
-        named(r"dead centre", asmkin.joint_rate, M, Cylinder.steer_right, L.max_length_angle(), 1.0, check_limits=False)
-    ]
-
-
-@case("P-117")
-def _():
-    td = transmission_plot.transmission_data
-    return [
-        named(r"^pressure = nan", td, MD, pressure=math.nan),
-        named(r"^pressure = -1", td, MD, pressure=-1.0),
-        named(r"^force = 0", td, MD, force=0.0),
-        named(r"^force = inf", td, MD, force=math.inf),
-        named(r"^samples = 1: must be an integer from 2 to 1000000", td, MD, force=1.0, samples=1),
-        named(r"^samples = 1000000000000:", td, MD, force=1.0, samples=10**12),
-    ]
-
-
-@case("P-118")
-def _():
-    td = transmission_plot.transmission_data
-    return [
-        named(r"^pressure: expected a real number, got str", td, MD, pressure="1"),
-        named(r"^samples: expected an integer, got float", td, MD, force=1.0, samples=2.0),
-        named(r"^mechanism: expected an asmkin\.Mechanism, got str", td, "m", force=1.0),
-        named(
-            r"^mechanism: expected an asmkin\.Mechanism, got str", transmission_plot.plot_transmission, "m", force=1.0
-        ),
-    ]
-
-
 register(
     {
+        "P-106": lambda: [
+            named(r"no target given", ACTIVE.command),
+            named(r"no motion given", ACTIVE.impose),
+            named(r"no motion given", Articulation(M, Mode.float).impose),
+        ],
+        "P-108": lambda: [
+            named(r"^phi = 3: outside the steer \(phi\) range", ACTIVE.command, phi=3.0),
+            named(r"^theta_f = -1:", ACTIVE.command, theta_f=-1.0),
+            named(r"^rear_pitch = 1: outside the stroke \[0\.15, 0\.203\] m", ACTIVE.command, rear_pitch=1.0),
+            named(r"^steer_left = 0\.1:", ACTIVE.command, steer_left=0.1),
+        ],
+        "P-109": lambda: [
+            call(ACTIVE.command, steer_right=RIGHT_01, steer_left=LEFT_01),
+            call(ACTIVE.command, phi=-0.1, steer_right=RIGHT_01),
+            call(ACTIVE.command, theta_f=0.1, front_pitch=float(M.cylinder_lengths(Z, Z, -0.1).front_pitch)),
+        ],
+        "P-113": lambda: [
+            named(
+                r"dead centre",
+                asmkin.joint_rate,
+                M,
+                Cylinder.steer_right,
+                STEER_RIGHT.max_length_angle(),
+                1.0,
+                check_limits=False,
+            )
+        ],
+        "P-117": lambda: [
+            *each_entry_point("P-117", ("pressure", "force"), POSITIVE_BAD, "^{name} = {value}: "),
+            *integers("P-117", ranges=[("samples", 2, 10**6)], force=1.0),
+        ],
+        "P-118": lambda: [
+            named(r"^pressure: expected a real number, got str", transmission_plot.transmission_data, MD, pressure="1"),
+            named(
+                r"^samples: expected an integer, got float",
+                transmission_plot.transmission_data,
+                MD,
+                force=1.0,
+                samples=2.0,
+            ),
+            *(
+                named(r"^mechanism: expected an asmkin\.Mechanism, got str", f, "m", force=1.0)
+                for f in (transmission_plot.transmission_data, transmission_plot.plot_transmission)
+            ),
+        ],
         "P-105": lambda: [
             named(r"^command\(phi=0\.1\): not allowed in lock mode", Articulation(M).command, phi=0.1),
             named(r"not allowed in float mode", Articulation(M, Mode.float).command, theta_f=0.1),
@@ -1324,150 +1195,27 @@ register(
             call(transmission_plot.transmission_data, MD),
             call(transmission_plot.transmission_data, MD, pressure=1.0, force=1.0),
         ],
-    }
-)
-
-
-register(
-    {
         # Every keyword of command and impose, named as their signatures name them.
         "P-107": lambda: (
             [
                 c
-                for f in (Articulation(M, Mode.active).command, Articulation(M, Mode.float).impose)
+                for f in (ACTIVE.command, Articulation(M, Mode.float).impose)
                 for c in each(f, (), NON_FINITE, {n: n for n in params(f)}, r"^{name} = {value}")
             ]
-            + [named(r"^psi = nan", Articulation(M, Mode.active).impose, psi=math.nan)]
+            + [named(r"^psi = nan", ACTIVE.impose, psi=math.nan)]
         ),
-        # Each numeric argument after these leading ones, named as the signature names it, as element [1].
-        "P-111": lambda: [
-            c
-            for f, pre in (
-                (asmkin.cylinder_speed, (M, Cylinder.steer_right)),
-                (asmkin.joint_rate, (M, Cylinder.front_pitch)),
-                (asmkin.joint_torque, (M, Cylinder.rear_pitch)),
-                (asmkin.steer_torque, (M,)),
-                (asmkin.cylinder_force, (SPEC_D,)),
-                (asmkin.displaced_volume, (SPEC_D,)),
-                (asmkin.pressure_torque, (MD, Joint.front_pitch)),
-            )
-            for names in [[n for n in params(f)[len(pre) :] if n not in ("direction", "check_limits")]]
-            for k, name in enumerate(names)
-            for v in NON_FINITE
-            for c in [named(rf"^{name}\[1\] = {v}", f, *pre, *replaced([0.1] * len(names), k, np.array([0.1, v])))]
-        ],
+        # Each numeric argument, after the mechanism, cylinder, joint or cylinder type.
+        "P-111": lambda: non_finite("P-111", elements=True),
     }
 )
 
 
 # ---- design ----------------------------------------------------------------------------------------
 
-NOMINAL = design.pin_dimensions(M)
-
-
-@case("P-120")
-def _():
-    bad = NOMINAL.copy()
-    bad[9] = math.nan
-    neg = NOMINAL.copy()
-    neg[0] = -0.1
-    return [
-        named(r"SteerGeometry\.ab = -0\.1", design.with_pin_dimensions, M, neg),
-        named(r"FrontPitchGeometry\.ab = nan", design.with_pin_dimensions, M, bad),
-        named(r"^nominal\[front_pitch\.ab\] = nan", design.perturbed_pin_dimensions, bad, 1e-4),
-        named(r"^nominal\[steer\.ab\] = -0\.1", design.perturbed_pin_dimensions, neg, 0.0),
-    ]
-
-
-@case("P-121")
-def _():
-    L = M.linkage(Cylinder.steer_right)
-    return [
-        named(r"^cylinders: expected a sequence", design.joint_range, "x", M.cylinder),
-        named(r"^cylinders: expected a sequence", design.joint_range, 5, M.cylinder),
-        named(
-            r"^cylinders\[0\]: expected a \(Cylinder, CylinderLinkage\) pair", design.joint_range, [(1, 2)], M.cylinder
-        ),
-        named(
-            r"^cylinders\[1\]", design.joint_range, [(Cylinder.steer_right, L), (L, Cylinder.steer_left)], M.cylinder
-        ),
-    ]
-
-
-@case("P-123")
-def _():
-    f, g = design.perturbed_pin_dimensions, design.monte_carlo_ranges
-    out = []
-    for t in (math.nan, -1e-4, math.inf):
-        out += [call(f, NOMINAL, t), call(g, M, t, samples=2), call(f, NOMINAL, {"rear_pitch.de": t})]
-    return out
-
-
-@case("P-125")
-def _():
-    f = design.perturbed_pin_dimensions
-    return [
-        named(r"^tolerances: expected a number, a mapping", f, NOMINAL, np.ones(3) * 1e-4),
-        named(r"^tolerances: unknown pin dimension 'foo'", f, NOMINAL, {"foo": 1e-4}),
-        named(r"^tolerances: expected a number, a mapping", f, NOMINAL, np.ones((12, 1))),
-    ]
-
-
-@case("P-164")
-def _():
-    f = design.perturbed_pin_dimensions
-    return [
-        named(r"^tolerances\[steer\.ab\]: expected a number", f, NOMINAL, {"steer.ab": "x"}),
-        named(r"^tolerances: keys must be", f, NOMINAL, {3.5: 1e-4}),
-    ]
-
-
-@case("P-126")
-def _():
-    f = design.perturbed_pin_dimensions
-    return [
-        named(r"^distribution = 'gauss': must be 'uniform' or 'normal'", f, NOMINAL, 1e-4, "gauss"),
-        named(r"^distribution: expected 12 values", f, NOMINAL, 1e-4, ["uniform"] * 3),
-        named(r"^distribution\[steer\.cd\] = 'x'", f, NOMINAL, 1e-4, {"steer.cd": "x"}),
-    ]
-
-
-@case("P-165")
-def _():
-    f = design.perturbed_pin_dimensions
-    return [call(f, NOMINAL, 1e-4, 3), call(f, NOMINAL, 1e-4, None)]
-
-
-@case("P-127")
-def _():
-    f, g = design.perturbed_pin_dimensions, design.monte_carlo_ranges
-    return [
-        named(r"^seed = -1: must be an integer from 0 to 18446744073709551615", f, NOMINAL, 1e-4, seed=-1),
-        named(r"^seed = 18446744073709551616:", f, NOMINAL, 1e-4, seed=2**64),
-        named(r"^sample = -1:", f, NOMINAL, 1e-4, sample=-1),
-        named(r"^samples = 0: must be an integer from 1 to 10000000", g, M, 1e-4, samples=0),
-        named(r"^samples = 100000000:", g, M, 1e-4, samples=10**8),
-        named(r"^samples = 1000000000000000000000000000000:", g, M, 1e-4, samples=10**30),
-        named(r"^threads = 0: must be an integer from 1 to 1024", g, M, 1e-4, samples=2, threads=0),
-        named(r"^threads = 1000000000000000000000000000000:", g, M, 1e-4, samples=2, threads=10**30),
-        named(r"^seed = -1:", g, M, 1e-4, samples=2, seed=-1),
-    ]
-
-
-@case("P-128")
-def _():
-    f, g = design.perturbed_pin_dimensions, design.monte_carlo_ranges
-    return [
-        named(r"^seed: expected an integer, got float", f, NOMINAL, 1e-4, seed=1.5),
-        named(r"^samples: expected an integer, got float", g, M, 1e-4, samples=10.0),
-        named(r"^samples: expected an integer, got bool", g, M, 1e-4, samples=True),
-        named(r"^threads: expected an integer, got str", g, M, 1e-4, samples=2, threads="2"),
-    ]
-
 
 @case("P-129")
 def _():
-    sp = CylinderSpec.paper()
+    sp = PAPER_SPEC
     fs = (design.synthesize_steer, design.synthesize_rear_pitch, design.synthesize_front_pitch, design.synthesize)
     return [named(r"^cylinder: expected an asmkin\.CylinderSpec, got str", f, "x") for f in fs] + [
         named(r"^chain: expected an asmkin\.ChainLengths", design.synthesize, sp, chain=1),
@@ -1483,7 +1231,7 @@ def _():
 
 @case("P-130")
 def _():
-    sp = CylinderSpec.paper()
+    sp = PAPER_SPEC
     s, r, fp = design.synthesize_steer, design.synthesize_rear_pitch, design.synthesize_front_pitch
     st = design.SynthesisSettings
     return [
@@ -1504,59 +1252,93 @@ def _():
     ]
 
 
-@case("P-131")
-def _():
-    sp = CylinderSpec.paper()
-    return [
-        named(
-            r"^synthesize_front_pitch: no design meets every constraint",
-            design.synthesize_front_pitch,
-            sp,
-            settings=design.SynthesisSettings(min_arm=1.0),
-        ),
-        named(r"^synthesize_steer: no design", design.synthesize_steer, sp, phi_max=1.5),
-    ]
-
-
-@case("P-132")
-def _():
-    sp = CylinderSpec.paper()
-    return [
-        named(r"synthesize\(\) got an unexpected keyword argument 'foo'", design.synthesize, sp, foo=1),
-        call(design.synthesize_steer, sp, foo=1),
-        named(r"got an unexpected keyword argument 'grid'", design.synthesize_front_pitch, sp, grid=0.01),
-        named(r"got an unexpected keyword argument 'foo'", design.SynthesisSettings, foo=1),
-    ]
-
-
+PERTURBED, MONTE_CARLO = design.perturbed_pin_dimensions, design.monte_carlo_ranges
+PAPER_SPEC = CylinderSpec.paper()
 RS = design.range_sensitivity(M)
-
-
-@case("P-136")
-def _():
-    mc = design.monte_carlo_ranges(M, 1e-4, samples=4)
-    return [
-        named(r"^\"joint 'x'", mc.joint, "x"),
-        named(r"^\"end 'mid'", mc.steer.end, "mid"),
-        named(r"^\"end 'x'", mc.rear_pitch.limit_counts, "x"),
-    ]
-
-
-@case("P-137")
-def _():
-    mc = design.monte_carlo_ranges(M, 1e-4, samples=4)
-    return [
-        named(rf"^bins = {b!r}: must be an integer in \[1, 10000\]", mc.plot, bins=b) for b in (0, 10**5, 2.5, True)
-    ]
+MC = MONTE_CARLO(M, 1e-4, samples=4)
 
 
 register(
     {
+        "P-120": lambda: [
+            named(r"SteerGeometry\.ab = -0\.1", design.with_pin_dimensions, M, replaced(NOMINAL, 0, -0.1)),
+            named(r"FrontPitchGeometry\.ab = nan", design.with_pin_dimensions, M, replaced(NOMINAL, 9, math.nan)),
+            named(r"^nominal\[front_pitch\.ab\] = nan", PERTURBED, replaced(NOMINAL, 9, math.nan), 1e-4),
+            named(r"^nominal\[steer\.ab\] = -0\.1", PERTURBED, replaced(NOMINAL, 0, -0.1), 0.0),
+        ],
+        "P-121": lambda: [
+            named(r"^cylinders: expected a sequence", design.joint_range, "x", M.cylinder),
+            named(r"^cylinders: expected a sequence", design.joint_range, 5, M.cylinder),
+            named(
+                r"^cylinders\[0\]: expected a \(Cylinder, CylinderLinkage\) pair",
+                design.joint_range,
+                [(1, 2)],
+                M.cylinder,
+            ),
+            named(
+                r"^cylinders\[1\]",
+                design.joint_range,
+                [(Cylinder.steer_right, STEER_RIGHT), (STEER_RIGHT, Cylinder.steer_left)],
+                M.cylinder,
+            ),
+        ],
+        "P-123": lambda: [
+            c
+            for t in (math.nan, -1e-4, math.inf)
+            for c in (
+                call(PERTURBED, NOMINAL, t),
+                call(MONTE_CARLO, M, t, samples=2),
+                call(PERTURBED, NOMINAL, {"rear_pitch.de": t}),
+            )
+        ],
+        "P-125": lambda: [
+            named(r"^tolerances: expected a number, a mapping", PERTURBED, NOMINAL, np.ones(3) * 1e-4),
+            named(r"^tolerances: unknown pin dimension 'foo'", PERTURBED, NOMINAL, {"foo": 1e-4}),
+            named(r"^tolerances: expected a number, a mapping", PERTURBED, NOMINAL, np.ones((12, 1))),
+        ],
+        "P-164": lambda: [
+            named(r"^tolerances\[steer\.ab\]: expected a number", PERTURBED, NOMINAL, {"steer.ab": "x"}),
+            named(r"^tolerances: keys must be", PERTURBED, NOMINAL, {3.5: 1e-4}),
+        ],
+        "P-126": lambda: [
+            named(r"^distribution = 'gauss': must be 'uniform' or 'normal'", PERTURBED, NOMINAL, 1e-4, "gauss"),
+            named(r"^distribution: expected 12 values", PERTURBED, NOMINAL, 1e-4, ["uniform"] * 3),
+            named(r"^distribution\[steer\.cd\] = 'x'", PERTURBED, NOMINAL, 1e-4, {"steer.cd": "x"}),
+        ],
+        "P-165": lambda: [call(PERTURBED, NOMINAL, 1e-4, 3), call(PERTURBED, NOMINAL, 1e-4, None)],
+        "P-131": lambda: [
+            named(
+                r"^synthesize_front_pitch: no design meets every constraint",
+                design.synthesize_front_pitch,
+                PAPER_SPEC,
+                settings=design.SynthesisSettings(min_arm=1.0),
+            ),
+            named(r"^synthesize_steer: no design", design.synthesize_steer, PAPER_SPEC, phi_max=1.5),
+        ],
+        "P-132": lambda: [
+            named(r"synthesize\(\) got an unexpected keyword argument 'foo'", design.synthesize, PAPER_SPEC, foo=1),
+            call(design.synthesize_steer, PAPER_SPEC, foo=1),
+            named(r"got an unexpected keyword argument 'grid'", design.synthesize_front_pitch, PAPER_SPEC, grid=0.01),
+            named(r"got an unexpected keyword argument 'foo'", design.SynthesisSettings, foo=1),
+        ],
+        "P-136": lambda: [
+            named(r"^\"joint 'x'", MC.joint, "x"),
+            named(r"^\"end 'mid'", MC.steer.end, "mid"),
+            named(r"^\"end 'x'", MC.rear_pitch.limit_counts, "x"),
+        ],
+        "P-137": lambda: [
+            named(rf"^bins = {b!r}: must be an integer in \[1, 10000\]", MC.plot, bins=b) for b in (0, 10**5, 2.5, True)
+        ],
+        "P-127": lambda: integers(
+            "P-127",
+            ranges=[("seed", 0, 2**64 - 1), ("sample", 0, 2**64 - 1), ("samples", 1, 10**7), ("threads", 1, 1024)],
+        ),
+        "P-128": lambda: not_integers("P-128", "seed", "samples", "threads"),
         "P-119": lambda: (
             [call(design.with_pin_dimensions, M, np.ones(n)) for n in (5, 13)]
             + [
                 call(design.with_pin_dimensions, M, np.ones((2, 12))),
-                call(design.perturbed_pin_dimensions, np.ones(11), 0.0),
+                call(PERTURBED, np.ones(11), 0.0),
             ]
         ),
         "P-166": lambda: [call(design.joint_range, [], M.cylinder), call(design.joint_range, (), M.cylinder)],
@@ -1566,11 +1348,11 @@ register(
         "P-124": lambda: [
             named(
                 r"^tolerances\[steer\.ab\] = 1: must be less than the nominal dimension 0\.1 m",
-                design.perturbed_pin_dimensions,
+                PERTURBED,
                 NOMINAL,
                 1.0,
             ),
-            call(design.monte_carlo_ranges, M, {"front_pitch.ad": 10.0}, samples=2),
+            call(MONTE_CARLO, M, {"front_pitch.ad": 10.0}, samples=2),
         ],
         "P-133": lambda: [
             named(r"^\"joint 'x': must be one of steer, rear_pitch, front_pitch", RS.__getitem__, ("x", "lo")),
@@ -1599,34 +1381,12 @@ register(
 # ---- paper -----------------------------------------------------------------------------------------
 
 
-GEOMETRY = {"SteerGeometry": M.steer, "RearPitchGeometry": M.rear_pitch, "FrontPitchGeometry": M.front_pitch}
-
-
-def geometry_of(f):
-    """The test design's geometry of the class a paper function takes first (from its signature)."""
-    return GEOMETRY[re.search(r"\(\w+: asmkin\._core\.(\w+)", f.__doc__).group(1)]
-
-
 register(
     {
+        # Each function's angle or Δ, as a scalar and as element [1].
+        "P-138": lambda: non_finite("P-138", elements=True, fill=0.0),
         # The functions of P-138, whose argument this row names (the others take a geometry alone: P-12).
-        "P-139": lambda: [
-            named(rf"^{params(f)[1]}: expected real numbers", f, geometry_of(f), b)
-            for f in entry_points("P-138")
-            for b in (1j, np.array([True]), "0.1")
-        ],
-    }
-)
-
-
-register(
-    {
-        # Each function's angle or Δ, named as its signature names it: NaN, inf as a scalar, NaN as element [1].
-        "P-138": lambda: [
-            named(rf"^{params(f)[1]}{index} = {v}: must be finite", f, geometry_of(f), x)
-            for f in entry_points("P-138")
-            for index, v, x in (*(("", v, v) for v in NON_FINITE), (r"\[1\]", "nan", np.array([0.0, math.nan])))
-        ],
+        "P-139": lambda: not_real("P-138", (1j, np.array([True]), "0.1")),
     }
 )
 
@@ -1640,69 +1400,8 @@ def _():
         np.testing.assert_array_equal(f(M, n=np.int64(7)).elongation, f(M, n=7).elongation)
 
 
-@case("P-143")
-def _():
-    d = plotting.fig11_data(n_steer=3, n_rear=3, n_front=3)
-    f = plotting.angles_below_horizontal
-    return [
-        named(r"^points: expected shape \(\.\.\., 3\), got \(3, 2\)", f, np.zeros((3, 2))),
-        named(r"^points: expected shape", f, 0.0),
-        named(r"^vertex: expected shape \(3,\), got \(2,\)", f, np.zeros((3, 3)), (0.0, 0.0)),
-        named(r"^vertex: expected shape", d.angles, (0.0, 0.0)),
-        named(r"^vertex: expected shape", d.extreme_points, (0.0,)),
-        named(r"^x: expected shape \(n,\), n >= 2", plotting.chord_deviation, np.array([1.0]), np.array([1.0])),
-        named(r"^x: expected shape", plotting.chord_deviation, np.array([]), np.array([])),
-        named(
-            r"^y: expected shape \(3,\) like x, got \(4,\)", plotting.chord_deviation, np.arange(3.0), np.arange(4.0)
-        ),
-    ]
-
-
-@case("P-144")
-def _():
-    d = plotting.fig11_data(n_steer=3, n_rear=3, n_front=3)
-    f = plotting.angles_below_horizontal
-    return [
-        named(r"^points = .*: must be finite", f, np.array([[math.nan, 0.0, 0.0]])),
-        named(r"^vertex = .*: must be finite", d.angles, (math.nan, 0.0, 0.0)),
-        named(r"^vertex = .*: must be finite", d.extreme_points, (0.0, math.inf, 0.0)),
-        named(r"^y = .*: must be finite", plotting.chord_deviation, np.arange(3.0), np.array([0.0, math.nan, 1.0])),
-    ]
-
-
-@case("P-145")
-def _():
-    d = plotting.fig11_data(n_steer=3, n_rear=3, n_front=3)
-    return [
-        named(
-            r"^points: expected real numbers, got dtype complex128",
-            plotting.angles_below_horizontal,
-            np.zeros((2, 3), complex),
-        ),
-        named(r"^points: expected real numbers, got dtype <U3", plotting.angles_below_horizontal, "abc"),
-        named(r"^vertex: expected real numbers", d.extreme_points, "x"),
-        named(r"^x: expected real numbers", plotting.chord_deviation, ["a", "b"], [1.0, 2.0]),
-    ]
-
-
-@case("P-147")
-def _():
-    with tempfile.NamedTemporaryFile(delete=False) as f:
-        pass
-    return [
-        call(plotting.save_figures, f.name, stems=["fig08_steer"]),
-        call(reproduce.write_tables, reproduce.range_table(M), Path(f.name)),
-    ]
-
-
-@case("P-169")
-def _():
-    return [call(asmkin.set_num_threads, n) for n in (-1, 1025, 10**30)]
-
-
-@case("P-170")
-def _():
-    return [call(asmkin.set_num_threads, n) for n in (2.0, True, "2", None, np.float64(2))]
+FIG11 = plotting.fig11_data(n_steer=3, n_rear=3, n_front=3)
+ANGLES_BELOW = plotting.angles_below_horizontal
 
 
 @case("P-150")
@@ -1711,6 +1410,10 @@ def _():
     out = Path(tempfile.mkdtemp()) / "tables"
     paths = reproduce.write_tables(reproduce.range_table(M), str(out))
     assert paths == [out / "ranges.md", out / "ranges.csv"] and all(p.is_file() for p in paths)
+
+
+with tempfile.NamedTemporaryFile(delete=False) as _f:
+    A_FILE = _f.name  # an empty file, where a directory is expected
 
 
 def run_cli(*argv):
@@ -1724,14 +1427,12 @@ def run_cli(*argv):
 def _():
     # A file where the directory should be, or a directory below one: exit status 1 and one line on standard
     # error that names --out and the reason; no traceback, nothing written.
-    with tempfile.NamedTemporaryFile(delete=False) as f:
-        pass
-    for out in (f.name, str(Path(f.name) / "sub")):
+    for out in (A_FILE, str(Path(A_FILE) / "sub")):
         status, _, err = run_cli("reproduce", "--out", out, "--no-figures")
         assert status == 1
         assert err.startswith(f"asmkin reproduce: --out {out}: cannot write there: ") and err.count("\n") == 1
         assert "Traceback" not in err
-    assert Path(f.name).read_bytes() == b""
+    assert Path(A_FILE).read_bytes() == b""
 
 
 @case("P-152")
@@ -1742,16 +1443,41 @@ def _():
 
 register(
     {
-        "P-140": lambda: [
-            named(rf"^n = {n}: must be an integer from 3 to 1000000", f, n=n)
-            for f in entry_points("P-140")
-            for n in (2, 0, -1, 10**12)
+        "P-140": lambda: integers("P-140", "n"),
+        "P-143": lambda: [
+            named(r"^points: expected shape \(\.\.\., 3\), got \(3, 2\)", ANGLES_BELOW, np.zeros((3, 2))),
+            named(r"^points: expected shape", ANGLES_BELOW, 0.0),
+            named(r"^vertex: expected shape \(3,\), got \(2,\)", ANGLES_BELOW, np.zeros((3, 3)), (0.0, 0.0)),
+            named(r"^vertex: expected shape", FIG11.angles, (0.0, 0.0)),
+            named(r"^vertex: expected shape", FIG11.extreme_points, (0.0,)),
+            named(r"^x: expected shape \(n,\), n >= 2", plotting.chord_deviation, np.array([1.0]), np.array([1.0])),
+            named(r"^x: expected shape", plotting.chord_deviation, np.array([]), np.array([])),
+            named(
+                r"^y: expected shape \(3,\) like x, got \(4,\)",
+                plotting.chord_deviation,
+                np.arange(3.0),
+                np.arange(4.0),
+            ),
         ],
-        "P-167": lambda: [
-            named(r"^n: expected an integer, got", f, n=n)
-            for f in entry_points("P-167")
-            for n in (5.0, 5.5, math.nan, math.inf, "5", True, None)
+        "P-144": lambda: [
+            named(r"^points = .*: must be finite", ANGLES_BELOW, np.array([[math.nan, 0.0, 0.0]])),
+            named(r"^vertex = .*: must be finite", FIG11.angles, (math.nan, 0.0, 0.0)),
+            named(r"^vertex = .*: must be finite", FIG11.extreme_points, (0.0, math.inf, 0.0)),
+            named(r"^y = .*: must be finite", plotting.chord_deviation, np.arange(3.0), np.array([0.0, math.nan, 1.0])),
         ],
+        "P-145": lambda: [
+            named(r"^points: expected real numbers, got dtype complex128", ANGLES_BELOW, np.zeros((2, 3), complex)),
+            named(r"^points: expected real numbers, got dtype <U3", ANGLES_BELOW, "abc"),
+            named(r"^vertex: expected real numbers", FIG11.extreme_points, "x"),
+            named(r"^x: expected real numbers", plotting.chord_deviation, ["a", "b"], [1.0, 2.0]),
+        ],
+        "P-147": lambda: [
+            call(plotting.save_figures, A_FILE, stems=["fig08_steer"]),
+            call(reproduce.write_tables, reproduce.range_table(M), Path(A_FILE)),
+        ],
+        "P-167": lambda: not_integers("P-167", "n", bad=(*NOT_INTEGER, 5.5, math.nan, math.inf, None)),
+        "P-169": lambda: integers("P-169", "n"),
+        "P-170": lambda: not_integers("P-170", "n", bad=(*NOT_INTEGER, None)),
         "P-142": lambda: (
             [named(r"^m: expected an asmkin\.Mechanism or None, got str", f, "m") for f in entry_points("P-142")[:4]]
             + [named(r"^m: expected", plotting.save_figures, tempfile.mkdtemp(), "m", stems=["fig08_steer"])]
@@ -1777,24 +1503,12 @@ register(
 
 # ---- the tests -------------------------------------------------------------------------------------
 
-EXCEPTIONS = {
-    "UnreachableError": asmkin.UnreachableError,
-    "ModeError": asmkin.ModeError,
-    "WorkspaceTooLargeError": asmkin.WorkspaceTooLargeError,
-    "WorkspaceCancelled": asmkin.WorkspaceCancelled,
-    "DesignInfeasibleError": design.DesignInfeasibleError,
-}
-
 
 def exception_type(name):
-    import builtins
-
-    t = EXCEPTIONS.get(name, getattr(builtins, name, None))
+    """The exception a row names: of asmkin, asmkin.design or the builtins."""
+    t = next((getattr(m, name) for m in (asmkin, design, builtins) if hasattr(m, name)), None)
     assert isinstance(t, type) and issubclass(t, BaseException), f"unknown exception type {name}"
     return t
-
-
-ROWS = table_rows()
 
 
 def test_every_row_has_a_case_and_every_case_a_row():
