@@ -130,35 +130,29 @@ std::vector<std::string> row_entry_points(const Row& row) {
     return out;
 }
 
-// The enums a row's bad input can cast to, by their name in `static_cast<Name>(n)`.
-const std::map<std::type_index, std::string> enum_names = {
-    {typeid(Axis), "Axis"},
-    {typeid(Cylinder), "Cylinder"},
-    {typeid(LimitKind), "LimitKind"},
-    {typeid(LimitCheck), "LimitCheck"},
-    {typeid(OutOfRange), "OutOfRange"},
-    {typeid(Mode), "Mode"},
-    {typeid(RangeEnd), "RangeEnd"},
-    {typeid(PitchPolicy), "PitchPolicy"},
-    {typeid(Unreachable), "Unreachable"},
-    {typeid(PinDimension), "PinDimension"},
-    {typeid(Distribution), "Distribution"},
-    {typeid(SampleStatus), "SampleStatus"},
-    {typeid(Joint), "Joint"},
-    {typeid(Sampling), "Sampling"},
-};
-
-// The enums with a to_string, and it.
+// The enums a row's bad input can cast to, by their name in `static_cast<Name>(n)`, each with its
+// to_string where it has one.
+template <class E, class = void>
+struct has_to_string : std::false_type {};
 template <class E>
-std::pair<const std::type_index, std::function<std::string(int)>> to_string_entry() {
-    return {typeid(E), [](int v) { return to_string(static_cast<E>(v)); }};
-}
-const std::map<std::type_index, std::function<std::string(int)>> to_strings = {
-    to_string_entry<Cylinder>(),     to_string_entry<LimitKind>(),    to_string_entry<Mode>(),
-    to_string_entry<RangeEnd>(),     to_string_entry<PitchPolicy>(),  to_string_entry<Unreachable>(),
-    to_string_entry<PinDimension>(), to_string_entry<Distribution>(), to_string_entry<SampleStatus>(),
-    to_string_entry<Joint>(),
+struct has_to_string<E, std::void_t<decltype(to_string(E()))>> : std::true_type {};
+struct EnumInfo {
+    std::string name;
+    std::function<std::string(int)> to_string;
 };
+template <class E>
+std::pair<const std::type_index, EnumInfo> enum_info(const char* name) {
+    if constexpr (has_to_string<E>::value)
+        return {typeid(E), {name, [](int v) { return to_string(static_cast<E>(v)); }}};
+    return {typeid(E), {name, nullptr}};
+}
+#define ASMKIN_ENUM(E) enum_info<E>(#E)
+const std::map<std::type_index, EnumInfo> enums = {
+    ASMKIN_ENUM(Axis),        ASMKIN_ENUM(Cylinder),     ASMKIN_ENUM(LimitKind),    ASMKIN_ENUM(LimitCheck),
+    ASMKIN_ENUM(OutOfRange),  ASMKIN_ENUM(Mode),         ASMKIN_ENUM(RangeEnd),     ASMKIN_ENUM(PitchPolicy),
+    ASMKIN_ENUM(Unreachable), ASMKIN_ENUM(PinDimension), ASMKIN_ENUM(Distribution), ASMKIN_ENUM(SampleStatus),
+    ASMKIN_ENUM(Joint),       ASMKIN_ENUM(Sampling)};
+#undef ASMKIN_ENUM
 
 // The (enum name, value) of a row's bad input `static_cast<Name>(n)`.
 std::pair<std::string, int> row_cast(const Row& row) {
@@ -175,7 +169,7 @@ template <class E, class F>
 Case cast(F f) {
     return [f](const Row& row) {
         const auto [name, value] = row_cast(row);
-        if (name != enum_names.at(typeid(E))) throw std::logic_error(row.id + ": the row casts to " + name);
+        if (name != enums.at(typeid(E)).name) throw std::logic_error(row.id + ": the row casts to " + name);
         f(static_cast<E>(value));
     };
 }
@@ -183,13 +177,13 @@ Case cast(F f) {
 // to_string of the enum value the row's bad input names; a converted row quotes the string it gives.
 void to_string_of_cast(const Row& row) {
     const auto [name, value] = row_cast(row);
-    for (const auto& [type, type_name] : enum_names) {
-        if (type_name != name) continue;
-        const std::string s = to_strings.at(type)(value);
+    for (const auto& [type, info] : enums) {
+        if (info.name != name || !info.to_string) continue;
+        const std::string s = info.to_string(value);
         if (row.outcome.rfind("converted: ", 0) == 0) CHECK(asmkin_test::contains(row.outcome, '"' + s + '"'));
         return;
     }
-    throw std::logic_error(row.id + ": no enum " + name);
+    throw std::logic_error(row.id + ": no enum with a to_string named " + name);
 }
 
 // A copy of `value` with one field set: a valid object made bad in one place.
@@ -228,61 +222,47 @@ struct PaperFunction {
     const char* arg;
     std::function<double(const asmkin_test::Parts&, double)> call;
 };
-PaperFunction paper_function(double (*f)(const SteerGeometry&, double), const char* arg) {
-    return {arg, [f](const asmkin_test::Parts& p, double x) { return f(p.steer, x); }};
+template <class G>
+const G& geometry(const asmkin_test::Parts& p) {
+    if constexpr (std::is_same_v<G, SteerGeometry>) return p.steer;
+    if constexpr (std::is_same_v<G, RearPitchGeometry>) return p.rear;
+    if constexpr (std::is_same_v<G, FrontPitchGeometry>) return p.front;
 }
-PaperFunction paper_function(double (*f)(const RearPitchGeometry&, double), const char* arg) {
-    return {arg, [f](const asmkin_test::Parts& p, double x) { return f(p.rear, x); }};
+template <class G>
+PaperFunction paper_function(double (*f)(const G&, double), const char* arg) {
+    return {arg, [f](const asmkin_test::Parts& p, double x) { return f(geometry<G>(p), x); }};
 }
-PaperFunction paper_function(double (*f)(const FrontPitchGeometry&, double), const char* arg) {
-    return {arg, [f](const asmkin_test::Parts& p, double x) { return f(p.front, x); }};
+template <class G>
+PaperFunction paper_function(double (*f)(const G&), const char* arg) {
+    return {arg, [f](const asmkin_test::Parts& p, double) { return f(geometry<G>(p)); }};
 }
-PaperFunction paper_function(double (*f)(const SteerGeometry&)) {
-    return {nullptr, [f](const asmkin_test::Parts& p, double) { return f(p.steer); }};
-}
-PaperFunction paper_function(double (*f)(const RearPitchGeometry&)) {
-    return {nullptr, [f](const asmkin_test::Parts& p, double) { return f(p.rear); }};
-}
-PaperFunction paper_function(double (*f)(const FrontPitchGeometry&)) {
-    return {nullptr, [f](const asmkin_test::Parts& p, double) { return f(p.front); }};
-}
-// NOLINTNEXTLINE(readability-function-size)
+// The functions of both namespaces, each name written once.
+// clang-format off
+#define ASMKIN_PRINTED_AND_CORRECTED(name, arg)                            \
+    {"paper::printed::" #name, paper_function(paper::printed::name, arg)}, \
+    {"paper::corrected::" #name, paper_function(paper::corrected::name, arg)}
+// clang-format on
 const std::map<std::string, PaperFunction>& paper_functions() {
-    namespace pp = paper::printed;
-    namespace pc = paper::corrected;
     static const std::map<std::string, PaperFunction> f = {
-        {"paper::printed::eq11_bc_squared", paper_function(pp::eq11_bc_squared, "phi")},
-        {"paper::printed::eq12_ad_squared", paper_function(pp::eq12_ad_squared, "phi")},
-        {"paper::printed::eq13_neutral_squared", paper_function(pp::eq13_neutral_squared)},
-        {"paper::printed::eq14_lhs", paper_function(pp::eq14_lhs, "delta_bc")},
-        {"paper::printed::eq14_rhs", paper_function(pp::eq14_rhs, "phi")},
-        {"paper::printed::eq15_beta1", paper_function(pp::eq15_beta1)},
-        {"paper::printed::eq16_lhs", paper_function(pp::eq16_lhs, "delta_ad")},
-        {"paper::printed::eq16_rhs", paper_function(pp::eq16_rhs, "phi")},
-        {"paper::printed::eq17_beta2", paper_function(pp::eq17_beta2)},
-        {"paper::printed::eq23_lhs", paper_function(pp::eq23_lhs, "delta_ef")},
-        {"paper::printed::eq23_rhs", paper_function(pp::eq23_rhs, "theta_r")},
-        {"paper::printed::eq24_alpha1", paper_function(pp::eq24_alpha1)},
-        {"paper::printed::eq27_lhs", paper_function(pp::eq27_lhs, "delta_cd")},
-        {"paper::printed::eq27_rhs", paper_function(pp::eq27_rhs, "theta_f")},
-        {"paper::corrected::eq11_bc_squared", paper_function(pc::eq11_bc_squared, "phi")},
-        {"paper::corrected::eq12_ad_squared", paper_function(pc::eq12_ad_squared, "phi")},
-        {"paper::corrected::eq13_neutral_squared", paper_function(pc::eq13_neutral_squared)},
-        {"paper::corrected::eq14_lhs", paper_function(pc::eq14_lhs, "delta_bc")},
-        {"paper::corrected::eq14_rhs", paper_function(pc::eq14_rhs, "phi")},
-        {"paper::corrected::eq15_beta1", paper_function(pc::eq15_beta1)},
-        {"paper::corrected::eq16_lhs", paper_function(pc::eq16_lhs, "delta_ad")},
-        {"paper::corrected::eq16_rhs", paper_function(pc::eq16_rhs, "phi")},
-        {"paper::corrected::eq17_beta2", paper_function(pc::eq17_beta2)},
-        {"paper::corrected::eq23_lhs", paper_function(pc::eq23_lhs, "delta_ef")},
-        {"paper::corrected::eq23_rhs", paper_function(pc::eq23_rhs, "theta_r")},
-        {"paper::corrected::eq24_alpha1", paper_function(pc::eq24_alpha1)},
-        {"paper::corrected::eq27_lhs", paper_function(pc::eq27_lhs, "delta_cd")},
-        {"paper::corrected::eq27_rhs", paper_function(pc::eq27_rhs, "theta_f")},
-        {"paper::corrected::eq27_alpha2", paper_function(pc::eq27_alpha2)},
+        ASMKIN_PRINTED_AND_CORRECTED(eq11_bc_squared, "phi"),
+        ASMKIN_PRINTED_AND_CORRECTED(eq12_ad_squared, "phi"),
+        ASMKIN_PRINTED_AND_CORRECTED(eq13_neutral_squared, nullptr),
+        ASMKIN_PRINTED_AND_CORRECTED(eq14_lhs, "delta_bc"),
+        ASMKIN_PRINTED_AND_CORRECTED(eq14_rhs, "phi"),
+        ASMKIN_PRINTED_AND_CORRECTED(eq15_beta1, nullptr),
+        ASMKIN_PRINTED_AND_CORRECTED(eq16_lhs, "delta_ad"),
+        ASMKIN_PRINTED_AND_CORRECTED(eq16_rhs, "phi"),
+        ASMKIN_PRINTED_AND_CORRECTED(eq17_beta2, nullptr),
+        ASMKIN_PRINTED_AND_CORRECTED(eq23_lhs, "delta_ef"),
+        ASMKIN_PRINTED_AND_CORRECTED(eq23_rhs, "theta_r"),
+        ASMKIN_PRINTED_AND_CORRECTED(eq24_alpha1, nullptr),
+        ASMKIN_PRINTED_AND_CORRECTED(eq27_lhs, "delta_cd"),
+        ASMKIN_PRINTED_AND_CORRECTED(eq27_rhs, "theta_f"),
+        {"paper::corrected::eq27_alpha2", paper_function(paper::corrected::eq27_alpha2, nullptr)},
     };
     return f;
 }
+#undef ASMKIN_PRINTED_AND_CORRECTED
 
 // Each paper function of the row's entry-point column, on the test design's parts with one change and
 // `x` as its argument.
@@ -1086,54 +1066,37 @@ std::set<std::string> covered_entry_points() {
 
 // Public names that take no input that could be bad: accessors of validated objects, the constructors of
 // the exception types (built by the library), and calls on a Mechanism alone (valid by construction).
-const std::set<std::string> no_input = {
-    "CylinderLinkage::k0",
-    "CylinderLinkage::kc",
-    "CylinderLinkage::ks",
-    "CylinderLinkage::branch",
-    "CylinderLinkage::max_length_angle",
-    "CylinderLinkage::min_length_angle",
-    "CylinderLinkage::min_length",
-    "CylinderLinkage::max_length",
-    "CylinderLinkage::neutral_length",
-    "CylinderLinkage::direction",
-    "CylinderSpec::paper",
-    "CylinderSpec::min_length",
-    "CylinderSpec::max_length",
-    "CylinderSpec::has_areas",
-    "Mechanism::reference",
-    "Mechanism::chain",
-    "Mechanism::steer",
-    "Mechanism::rear_pitch",
-    "Mechanism::front_pitch",
-    "Mechanism::cylinder",
-    "Mechanism::roll_limits",
-    "Mechanism::joint_ranges",
-    "ModeError::ModeError",
-    "ModeError::mode",
-    "ModeError::joint",
-    "Articulation::mechanism",
-    "Articulation::mode",
-    "Articulation::joints",
-    "Articulation::cylinder_lengths",
-    "UnreachableError::UnreachableError",
-    "UnreachableError::nearest",
-    "OilVolume::net",
-    "OilVolumes::rear_pitch_total",
-    "OilVolumes::total",
-    "RangeSamples::valid_count",
-    "WorkspaceBounds::extent",
-    "WorkspaceVoxels::occupied_count",
-    "WorkspaceVoxels::occupied_volume",
-    "pin_dimensions",      // any Mechanism's pins
-    "min_turning_radius",  // at the ends of a Mechanism's steer range
-    // A stroke limit exactly at a dead centre is its only error (std::domain_error, tested in
-    // test_tolerance.cpp); no bad argument can be passed.
-    "range_sensitivity",
-    // No argument; its one error, a malformed ASMKIN_NUM_THREADS, is read once a process: tested in
-    // test_parallel.cpp in processes of its own (ctest threads_env_bad).
-    "num_threads",
-};
+const std::set<std::string> no_input = [] {
+    const std::map<std::string, std::vector<std::string>> by_scope = {
+        {"CylinderLinkage",
+         {"k0", "kc", "ks", "branch", "max_length_angle", "min_length_angle", "min_length", "max_length",
+          "neutral_length", "direction"}},
+        {"CylinderSpec", {"paper", "min_length", "max_length", "has_areas"}},
+        {"Mechanism",
+         {"reference", "chain", "steer", "rear_pitch", "front_pitch", "cylinder", "roll_limits", "joint_ranges"}},
+        {"ModeError", {"ModeError", "mode", "joint"}},
+        {"Articulation", {"mechanism", "mode", "joints", "cylinder_lengths"}},
+        {"UnreachableError", {"UnreachableError", "nearest"}},
+        {"OilVolume", {"net"}},
+        {"OilVolumes", {"rear_pitch_total", "total"}},
+        {"RangeSamples", {"valid_count"}},
+        {"WorkspaceBounds", {"extent"}},
+        {"WorkspaceVoxels", {"occupied_count", "occupied_volume"}},
+    };
+    std::set<std::string> names = {
+        "pin_dimensions",      // any Mechanism's pins
+        "min_turning_radius",  // at the ends of a Mechanism's steer range
+        // A stroke limit exactly at a dead centre is its only error (std::domain_error, tested in
+        // test_tolerance.cpp); no bad argument can be passed.
+        "range_sensitivity",
+        // No argument; its one error, a malformed ASMKIN_NUM_THREADS, is read once a process: tested in
+        // test_parallel.cpp in processes of its own (ctest threads_env_bad).
+        "num_threads",
+    };
+    for (const auto& [scope, members] : by_scope)
+        for (const std::string& m : members) names.insert(scope + "::" + m);
+    return names;
+}();
 
 }  // namespace
 
