@@ -186,6 +186,15 @@ void to_string_of_cast(const Row& row) {
     throw std::logic_error(row.id + ": no enum with a to_string named " + name);
 }
 
+// Several calls, each held to the row's fragment.
+Case each(const std::vector<std::function<void()>>& runs) {
+    return [runs](const Row&) {
+        std::vector<Call> calls;
+        for (const auto& run : runs) calls.push_back({run, std::nullopt});
+        return calls;
+    };
+}
+
 // A copy of `value` with one field set: a valid object made bad in one place.
 template <class T, class Field, class V>
 T with(T value, Field T::*field, V v) {
@@ -206,6 +215,12 @@ Case build(void (*change)(asmkin_test::Parts&)) {
         change(p);
         p.make();
     };
+}
+
+// CHECKs O5 of ⁰T₅ at φ = 3 with the other joints 0 (eqs. (2)-(5) by hand), for the chain L.
+void check_o5_at_phi_3(const Eigen::Matrix4d& T, const ChainLengths& L) {
+    CHECK(std::abs(T(0, 3) - (L.l1 + L.l2 + (L.l3 + L.l4) * std::cos(3.0))) < 1e-15);
+    CHECK(std::abs(T(1, 3) - (L.l3 + L.l4) * std::sin(3.0)) < 1e-15);
 }
 
 // The suite's design, and the same with bore and rod diameters.
@@ -296,6 +311,10 @@ std::vector<Call> each_paper_function_non_finite(const Row& row) {
 }
 
 const CylinderSpec spec_d{0.15, 0.053, 0.04, 0.02};
+const OrientationIKOptions nearest_orientation =
+    with(OrientationIKOptions(), &OrientationIKOptions::on_unreachable, Unreachable::nearest);
+const PositionIKOptions nearest_position =
+    with(PositionIKOptions(), &PositionIKOptions::on_unreachable, Unreachable::nearest);
 
 JointAngles q(double theta_r, double phi, double psi, double theta_f) { return {theta_r, phi, psi, theta_f}; }
 
@@ -313,6 +332,11 @@ WorkspaceGrid grid(std::size_t n_steer, std::size_t n_rear, std::size_t n_front,
     g.n_front = n_front;
     g.n_roll = n_roll;
     return g;
+}
+// workspace of the test design on `g`, into room for the points of a 3 × 3 × 3 grid.
+void workspace_3x3x3(const WorkspaceGrid& g, unsigned threads = 0, const Progress& progress = {}) {
+    std::vector<double> points(std::size_t{27} * 3);
+    workspace(design(), g, points.data(), nullptr, nullptr, threads, progress);
 }
 WorkspaceGrid rolled(double lo, double hi) {
     return with(grid(3, 3, 3), &WorkspaceGrid::roll, std::array<double, 2>{lo, hi});
@@ -443,14 +467,7 @@ const std::map<std::string, Case>& cases() {
         {"C-18", [] { frames(design().chain(), q(0.0, 0.0, 0.0, nan)); }},
         {"C-19", [] { frames(with(design().chain(), &ChainLengths::l2, 0.0), JointAngles()); }},
         {"C-20", [] { forward(design().chain(), JointAngles(), with(RearPose(), &RearPose::phi1, inf)); }},
-        {"C-21",
-         [] {
-             const ChainLengths L = design().chain();
-             const Eigen::Matrix4d T = forward(L, q(0.0, 3.0, 0.0, 0.0));
-             // O5 at φ = 3 with the other joints 0: eqs. (2)-(5) by hand.
-             CHECK(std::abs(T(0, 3) - (L.l1 + L.l2 + (L.l3 + L.l4) * std::cos(3.0))) < 1e-15);
-             CHECK(std::abs(T(1, 3) - (L.l3 + L.l4) * std::sin(3.0)) < 1e-15);
-         }},
+        {"C-21", [] { check_o5_at_phi_3(forward(design().chain(), q(0.0, 3.0, 0.0, 0.0)), design().chain()); }},
         {"C-22", [] { point_in_rear(design().chain(), JointAngles(), Eigen::Vector3d(0.0, 0.0, nan)); }},
         {"C-23",
          [] { point_in_rear(with(design().chain(), &ChainLengths::l4, -0.6), JointAngles(), Eigen::Vector3d::Zero()); }},
@@ -465,13 +482,8 @@ const std::map<std::string, Case>& cases() {
         {"C-29", [] { CylinderLinkage(2.0, 1.0, 0.0); }},
         {"C-30", [] { CylinderLinkage::from_pins(Eigen::Vector2d(0.1, 0.0), Eigen::Vector2d(0.0, inf)); }},
         {"C-31", [] { CylinderLinkage::from_pins(Eigen::Vector2d(0.1, 0.0), Eigen::Vector2d(0.2, 0.0)); }},
-        {"C-32",
-         [] {
-             const CylinderLinkage L = design().linkage(Cylinder::rear_pitch);
-             ASMKIN_CHECK_THROWS_CONTAINING(L.length_squared(nan), std::invalid_argument,
-                                            "theta = nan: must be finite");
-             L.length(nan);
-         }},
+        {"C-32", each({[] { design().linkage(Cylinder::rear_pitch).length(nan); },
+                       [] { design().linkage(Cylinder::rear_pitch).length_squared(nan); }})},
         {"C-33", [] { design().linkage(Cylinder::front_pitch).moment_arm(inf); }},
         {"C-34",
          [] {
@@ -511,8 +523,6 @@ const std::map<std::string, Case>& cases() {
              joint_range({{Cylinder::front_pitch, design().linkage(Cylinder::front_pitch)}},
                          with(CylinderSpec::paper(), &CylinderSpec::stroke, -0.053));
          }},
-        {"C-59", to_string_of_cast},
-        {"C-60", to_string_of_cast},
         {"C-61", on(RollLimits{0.1, 0.5}, &RollLimits::validate)},
         {"C-62", on(RollLimits{-0.5, 4.0}, &RollLimits::validate)},
         {"C-63", on(RollLimits{0.0, 0.0}, &RollLimits::validate)},
@@ -532,12 +542,7 @@ const std::map<std::string, Case>& cases() {
         {"C-77", cast<LimitCheck>([](LimitCheck c) { design().frames(q(1.0, 0.0, 0.0, 0.0), RearPose(), c); })},
         {"C-78", [] { design().forward(q(0.0, inf, 0.0, 0.0), RearPose(), LimitCheck::ignore); }},
         {"C-79",
-         [] {
-             const Mechanism m = design();
-             const ChainLengths& L = m.chain();
-             const Eigen::Matrix4d T = m.forward(q(0.0, 3.0, 0.0, 0.0), RearPose(), LimitCheck::ignore);
-             CHECK(std::abs(T(0, 3) - (L.l1 + L.l2 + (L.l3 + L.l4) * std::cos(3.0))) < 1e-15);
-         }},
+         [] { check_o5_at_phi_3(design().forward(q(0.0, 3.0, 0.0, 0.0), RearPose(), LimitCheck::ignore), design().chain()); }},
         {"C-80", cast<LimitCheck>([](LimitCheck c) { design().forward(JointAngles(), RearPose(), c); })},
         {"C-81", cast<LimitCheck>([](LimitCheck c) { design().front_center(JointAngles(), c); })},
         {"C-82", [] { design().front_center(q(0.0, 0.0, 0.7, 0.0)); }},
@@ -617,8 +622,6 @@ const std::map<std::string, Case>& cases() {
              const std::vector<double> l = {0.17};
              steer_angle_batch(design(), l.data(), l.data(), 1, nullptr);
          }},
-        {"C-125", to_string_of_cast},
-        {"C-126", to_string_of_cast},
         {"C-127", cast<Mode>([](Mode mode) { Articulation(design(), mode); })},
         {"C-128", cast<Mode>([](Mode mode) { Articulation(design()).set_mode(mode); })},
         {"C-129", [] { Articulation(design(), Mode::active).command(Command()); }},
@@ -694,8 +697,7 @@ const std::map<std::string, Case>& cases() {
         {"C-155",
          [] {
              const Mechanism m = design();
-             const OrientationIKOptions o = with(OrientationIKOptions(), &OrientationIKOptions::on_unreachable, Unreachable::nearest);
-             const IKSolution s = orientation_ik(m, orientation_from_ypr(asmkin_test::pi / 2, 0.0, 0.0), o);
+             const IKSolution s = orientation_ik(m, orientation_from_ypr(asmkin_test::pi / 2, 0.0, 0.0), nearest_orientation);
              CHECK_FALSE(s.reachable);
              CHECK(s.residual > 0.1);
              CHECK(m.within_limits(s.joints));
@@ -705,8 +707,7 @@ const std::map<std::string, Case>& cases() {
         {"C-158",
          [] {
              const Mechanism m = design();
-             const PositionIKOptions o = with(PositionIKOptions(), &PositionIKOptions::on_unreachable, Unreachable::nearest);
-             const IKSolution s = position_ik(m, Eigen::Vector3d(1e300, 0.0, 0.0), o);
+             const IKSolution s = position_ik(m, Eigen::Vector3d(1e300, 0.0, 0.0), nearest_position);
              CHECK_FALSE(s.reachable);
              CHECK(m.within_limits(s.joints));
          }},
@@ -714,22 +715,14 @@ const std::map<std::string, Case>& cases() {
          [] {
              position_ik(design(), Eigen::Vector3d(1.0, 0.0, 0.0), with(PositionIKOptions(), &PositionIKOptions::tolerance, -1.0));
          }},
-        {"C-160", to_string_of_cast},
-        {"C-161", to_string_of_cast},
-        {"C-162", each_paper_function_non_finite},
-        {"C-163", each_paper_function_non_finite},
-        {"C-164", each_paper_function_non_finite},
         {"C-165", each_paper_function([](Parts& p) { p.steer.ab = 0.0; }, 0.0)},
         {"C-166", each_paper_function([](Parts& p) { p.rear.cd = nan; }, 0.0)},
         {"C-167", each_paper_function([](Parts& p) { p.front.ab = -0.052; }, 0.0)},
-        {"C-168", to_string_of_cast},
         {"C-169", [] { with_pin_dimensions(design(), pins_with(PinDimension::steer_ab, 0.0)); }},
         {"C-170", [] { with_pin_dimensions(design(), pins_with(PinDimension::rear_pitch_af, nan)); }},
         {"C-171", [] { range_sensitivity(design())(3, 0, PinDimension::steer_ab); }},
         {"C-172", [] { range_sensitivity(design())(0, 2, PinDimension::steer_ab); }},
         {"C-173", cast<PinDimension>([](PinDimension d) { range_sensitivity(design())(0, 0, d); })},
-        {"C-174", to_string_of_cast},
-        {"C-175", to_string_of_cast},
         {"C-176",
          cast<Distribution>([](Distribution d) {
              DimensionTolerance{0.001, d}.standard_deviation();
@@ -752,7 +745,6 @@ const std::map<std::string, Case>& cases() {
         {"C-184", [] { monte_carlo_ranges(design(), PinTolerances{}, 10000001, 1); }},
         {"C-185", [] { monte_carlo_ranges(design(), PinTolerances{}, 10, 1, 1025); }},
         {"C-186", [] { monte_carlo_ranges(design(), tolerance_of(PinDimension::rear_pitch_de, inf), 10, 1); }},
-        {"C-187", to_string_of_cast},
         {"C-188", cast<Cylinder>([](Cylinder c) { joint_of(c); })},
         {"C-189", cast<Joint>([](Joint j) { cylinders_of(j); })},
         {"C-190", cast<Cylinder>([](Cylinder c) { cylinder_count(c); })},
@@ -839,27 +831,11 @@ const std::map<std::string, Case>& cases() {
          }},
         {"C-249", [] { check_workspace_memory(std::size_t{1000000000} * 1000000000); }},
         {"C-250", [] { workspace(design(), grid(3, 3, 3), nullptr, nullptr, nullptr); }},
-        {"C-251",
-         [] {
-             std::vector<double> p(std::size_t{27} * 3);
-             workspace(design(), grid(3, 3, 3), p.data(), nullptr, nullptr, 2000);
-         }},
-        {"C-252",
-         [] {
-             std::vector<double> p(std::size_t{27} * 3);
-             workspace(design(), grid(3, 3, 3, 0), p.data(), nullptr, nullptr);
-         }},
-        {"C-253",
-         [] {
-             std::vector<double> p(std::size_t{27} * 3);
-             workspace(design(), grid(3, 3, 3), p.data(), nullptr, nullptr, 1, [](double) { return false; });
-         }},
+        {"C-251", [] { workspace_3x3x3(grid(3, 3, 3), 2000); }},
+        {"C-252", [] { workspace_3x3x3(grid(3, 3, 3, 0)); }},
+        {"C-253", [] { workspace_3x3x3(grid(3, 3, 3), 1, [](double) { return false; }); }},
         {"C-254",
-         [] {
-             std::vector<double> p(std::size_t{27} * 3);
-             workspace(design(), grid(3, 3, 3), p.data(), nullptr, nullptr, 1,
-                       [](double) -> bool { throw std::runtime_error("from the callback"); });
-         }},
+         [] { workspace_3x3x3(grid(3, 3, 3), 1, [](double) -> bool { throw std::runtime_error("from the callback"); }); }},
         {"C-255", [] { workspace_bounds(design(), grid(16777216, 16777216, 16777216)); }},
         {"C-256", [] { workspace_bounds(design(), grid(3, 3, 3), 1025); }},
         {"C-257", [] { workspace_voxels(design(), grid(3, 3, 3), 0.0); }},
@@ -887,8 +863,7 @@ const std::map<std::string, Case>& cases() {
         {"C-269", [] { position_ik(design(), Eigen::Vector3d(0.0, 0.0, 1e301)); }},
         {"C-270",
          [] {
-             const PositionIKOptions o = with(PositionIKOptions(), &PositionIKOptions::on_unreachable, Unreachable::nearest);
-             const IKSolution s = position_ik(design(), Eigen::Vector3d(1e200, 0.0, 0.0), o);
+             const IKSolution s = position_ik(design(), Eigen::Vector3d(1e200, 0.0, 0.0), nearest_position);
              // Along +x the neutral O5 = (l1 + l2 + l3 + l4, 0, 0) is the nearest point.
              CHECK(std::abs(s.joints.theta_r) <= 1e-6);
              CHECK(std::abs(s.joints.phi) <= 1e-6);
@@ -931,6 +906,25 @@ const std::map<std::string, Case>& cases() {
         {"C-280", [] { angle_symbol(static_cast<Joint>(4)); }},
     };
     return registry;
+}
+
+// The families whose case reads all it needs from the row, so that their rows need no case of their own:
+// to_string of an enum value, and the paper's functions on a non-finite argument.
+const std::vector<std::pair<std::function<bool(const Row&)>, Case>> families = {
+    {[](const Row& row) { return row.entry == "`to_string`"; }, to_string_of_cast},
+    {[](const Row& row) {
+         return row.entry.rfind("`paper::", 0) == 0 && asmkin_test::contains(row.input, "NaN or ±inf");
+     },
+     each_paper_function_non_finite},
+};
+
+// The cases that take the row: its own, by id, and the families'. Exactly one must.
+std::vector<const Case*> cases_of(const Row& row) {
+    std::vector<const Case*> out;
+    if (const auto it = cases().find(row.id); it != cases().end()) out.push_back(&it->second);
+    for (const auto& [takes, family] : families)
+        if (takes(row)) out.push_back(&family);
+    return out;
 }
 
 // The names an outcome column may give, by the exception's dynamic type.
@@ -1051,12 +1045,10 @@ std::set<std::string> public_entry_points() {
 
 // The entry points named in the rows' entry-point column: every `name` or `Class::name(...)` in backticks.
 std::set<std::string> covered_entry_points() {
-    static const std::regex quoted("`([^`]+)`");
     static const std::regex name(R"(^((?:\w+::)*(?:operator\(\)|~?\w+)))");
     std::set<std::string> out;
     for (const Row& row : rows()) {
-        for (std::sregex_iterator it(row.entry.begin(), row.entry.end(), quoted), end; it != end; ++it) {
-            const std::string text = (*it)[1];
+        for (const std::string& text : row_entry_points(row)) {
             std::smatch m;
             if (std::regex_search(text, m, name)) out.insert(m[1]);
         }
@@ -1105,9 +1097,9 @@ TEST_CASE("errors.md: every C++ row gets its outcome", "[errors]") {
     for (const Row& row : rows()) {
         DYNAMIC_SECTION(row.id << ": " << row.entry << ", " << row.input) {
             INFO("outcome column: " << row.outcome);
-            const auto it = cases().find(row.id);
-            if (it == cases().end()) FAIL("no case registered for " << row.id);
-            check_row(row, it->second);
+            const std::vector<const Case*> c = cases_of(row);
+            if (c.size() != 1) FAIL(c.size() << " cases take " << row.id << " (its own, by id, and the families')");
+            check_row(row, *c.front());
         }
     }
 }
@@ -1122,6 +1114,8 @@ TEST_CASE("errors.md: every case has a row, and the ids are unique", "[errors]")
         INFO("case " << id << " has no row in docs/errors.md");
         CHECK(ids.count(id) == 1);
     }
+    for (const auto& [takes, family] : families)
+        CHECK(std::any_of(rows().begin(), rows().end(), takes));  // a family of no row
     std::cout << "docs/errors.md: " << rows().size() << " C++ rows run, " << cases().size() << " cases\n";
 }
 
