@@ -47,6 +47,7 @@
 #endif
 
 using namespace asmkin;
+using asmkin_test::Parts;
 
 namespace {
 
@@ -209,9 +210,9 @@ Case on(T value, R (T::*method)() const) {
 }
 
 // A Mechanism of the suite's paper-like design (test_support.hpp) with one change to its parts.
-Case build(void (*change)(asmkin_test::Parts&)) {
+Case build(void (*change)(Parts&)) {
     return [change] {
-        asmkin_test::Parts p = asmkin_test::paper_like_parts();
+        Parts p = asmkin_test::paper_like_parts();
         change(p);
         p.make();
     };
@@ -226,7 +227,7 @@ void check_o5_at_phi_3(const Eigen::Matrix4d& T, const ChainLengths& L) {
 // The suite's design, and the same with bore and rod diameters.
 Mechanism design() { return asmkin_test::paper_like_parts().make(); }
 Mechanism with_diameters() {
-    asmkin_test::Parts p = asmkin_test::paper_like_parts();
+    Parts p = asmkin_test::paper_like_parts();
     p.cylinder.bore_diameter = 0.04;
     p.cylinder.rod_diameter = 0.02;
     return p.make();
@@ -235,21 +236,21 @@ Mechanism with_diameters() {
 // functions of the geometry alone, one angle or Δ, named `arg` in its messages.
 struct PaperFunction {
     const char* arg;
-    std::function<double(const asmkin_test::Parts&, double)> call;
+    std::function<double(const Parts&, double)> call;
 };
 template <class G>
-const G& geometry(const asmkin_test::Parts& p) {
+const G& geometry(const Parts& p) {
     if constexpr (std::is_same_v<G, SteerGeometry>) return p.steer;
     if constexpr (std::is_same_v<G, RearPitchGeometry>) return p.rear;
     if constexpr (std::is_same_v<G, FrontPitchGeometry>) return p.front;
 }
 template <class G>
 PaperFunction paper_function(double (*f)(const G&, double), const char* arg) {
-    return {arg, [f](const asmkin_test::Parts& p, double x) { return f(geometry<G>(p), x); }};
+    return {arg, [f](const Parts& p, double x) { return f(geometry<G>(p), x); }};
 }
 template <class G>
 PaperFunction paper_function(double (*f)(const G&), const char* arg) {
-    return {arg, [f](const asmkin_test::Parts& p, double) { return f(geometry<G>(p)); }};
+    return {arg, [f](const Parts& p, double) { return f(geometry<G>(p)); }};
 }
 // The functions of both namespaces, each name written once.
 // clang-format off
@@ -281,9 +282,9 @@ const std::map<std::string, PaperFunction>& paper_functions() {
 
 // Each paper function of the row's entry-point column, on the test design's parts with one change and
 // `x` as its argument.
-Case each_paper_function(void (*change)(asmkin_test::Parts&), double x) {
+Case each_paper_function(void (*change)(Parts&), double x) {
     return [change, x](const Row& row) {
-        asmkin_test::Parts p = asmkin_test::paper_like_parts();
+        Parts p = asmkin_test::paper_like_parts();
         change(p);
         std::vector<Call> calls;
         for (const std::string& name : row_entry_points(row)) {
@@ -297,7 +298,7 @@ Case each_paper_function(void (*change)(asmkin_test::Parts&), double x) {
 // Each paper function of the row's entry-point column refuses NaN and inf in its argument, naming it; the
 // first one's NaN is the row's fragment.
 std::vector<Call> each_paper_function_non_finite(const Row& row) {
-    const asmkin_test::Parts p = asmkin_test::paper_like_parts();
+    const Parts p = asmkin_test::paper_like_parts();
     std::vector<Call> calls;
     for (const std::string& name : row_entry_points(row)) {
         const PaperFunction f = paper_functions().at(name);
@@ -318,11 +319,8 @@ const PositionIKOptions nearest_position =
 
 JointAngles q(double theta_r, double phi, double psi, double theta_f) { return {theta_r, phi, psi, theta_f}; }
 
-Eigen::VectorXd vec(std::initializer_list<double> values) {
-    Eigen::VectorXd v(static_cast<Eigen::Index>(values.size()));
-    Eigen::Index i = 0;
-    for (double x : values) v[i++] = x;
-    return v;
+Eigen::VectorXd vec(const std::vector<double>& x) {
+    return Eigen::VectorXd::Map(x.data(), static_cast<Eigen::Index>(x.size()));
 }
 
 WorkspaceGrid grid(std::size_t n_steer, std::size_t n_rear, std::size_t n_front, std::size_t n_roll = 1) {
@@ -346,12 +344,7 @@ WorkspaceGrid rolled(double lo, double hi) {
 std::function<void()> path(const std::vector<double>& t, const std::vector<double>& phi,
                            const std::vector<double>& speed, PlanarPose start = {}, int substeps = 10,
                            LimitCheck check = LimitCheck::enforce) {
-    return [=] {
-        const auto v = [](const std::vector<double>& x) {
-            return Eigen::VectorXd::Map(x.data(), static_cast<Eigen::Index>(x.size()));
-        };
-        articulated_path(design(), v(t), v(phi), v(speed), start, substeps, check);
-    };
+    return [=] { articulated_path(design(), vec(t), vec(phi), vec(speed), start, substeps, check); };
 }
 
 // joint_angle_batch of the test design on these lengths.
@@ -439,7 +432,6 @@ std::function<void()> batch(void (*entry)(const BatchArgs&), std::size_t n,
 // One entry per row of docs/errors.md: a table, however long, not a function to split.
 // NOLINTNEXTLINE(readability-function-size)
 const std::map<std::string, Case>& cases() {
-    using asmkin_test::Parts;
     static const std::map<std::string, Case> registry = {
         {"C-1", [] { rot(Axis::x, nan); }},
         {"C-2", [] { rot(Axis::y, inf); }},
