@@ -191,6 +191,7 @@ void to_string_of_cast(const Row& row) {
 Case each(const std::vector<std::function<void()>>& runs) {
     return [runs](const Row&) {
         std::vector<Call> calls;
+        calls.reserve(runs.size());
         for (const auto& run : runs) calls.push_back({run, std::nullopt});
         return calls;
     };
@@ -1078,7 +1079,7 @@ const std::set<std::string> no_input = [] {
         "num_threads",
     };
     for (const auto& [scope, members] : by_scope)
-        for (const std::string& m : members) names.insert(scope + "::" + m);
+        for (const std::string& m : members) names.insert(std::string(scope).append("::").append(m));
     return names;
 }();
 
