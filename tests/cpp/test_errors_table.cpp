@@ -1,5 +1,6 @@
-// docs/errors.md, the C++ table, run row by row. Every row's id names a case below; the case makes the
-// calls the row describes, and the row's outcome is checked against what happened:
+// docs/errors.md, the C++ table, run row by row. A row's case is its own (its id names it below) or that
+// of the family that reads all it needs from the row (`families`); the case makes the calls the row
+// describes, and the row's outcome is checked against what happened:
 //   raises <Type>: "<fragment>"  each call throws exactly <Type> (its dynamic type) and what() contains the
 //                                fragment;
 //   converted: <what happens>    the calls return, and the case CHECKs what they returned.
@@ -7,11 +8,12 @@
 // accessor of one value), `with` (a valid struct with one bad field), `build` (a Mechanism with one bad
 // part), `batch` (a batch entry point with one bad argument), `angles`, `path`, `pins_with` and
 // `tolerance_of`. Some read the row: `cast<E>` takes the enum value from the row's `static_cast<E>(n)`,
-// `to_string_of_cast` the enum and the value, `each_paper_function` calls every entry point the row names.
-// The fragment always comes from the row. Both directions fail: a row without a case, and a case without a
-// row. A third test lists the public entry points of cpp/include/asmkin/*.hpp (not detail/) and requires
-// each to appear in some row's entry-point column. Expected values are written from the headers' contracts
-// and by hand (no call to the code under test computes an expected value).
+// `to_string_of_cast` the enum and the value, `each_paper_function` and `each_paper_function_non_finite`
+// call every entry point the row names, `each` holds several calls to the row's fragment. The fragment
+// always comes from the row. Both directions fail: a row without a case (or with two), and a case or a
+// family without a row. A third test lists the public entry points of cpp/include/asmkin/*.hpp (not
+// detail/) and requires each to appear in some row's entry-point column. Expected values are written from
+// the headers' contracts and by hand (no call to the code under test computes an expected value).
 
 #include <algorithm>
 #include <array>
@@ -535,7 +537,10 @@ const std::map<std::string, Case>& cases() {
         {"C-77", cast<LimitCheck>([](LimitCheck c) { design().frames(q(1.0, 0.0, 0.0, 0.0), RearPose(), c); })},
         {"C-78", [] { design().forward(q(0.0, inf, 0.0, 0.0), RearPose(), LimitCheck::ignore); }},
         {"C-79",
-         [] { check_o5_at_phi_3(design().forward(q(0.0, 3.0, 0.0, 0.0), RearPose(), LimitCheck::ignore), design().chain()); }},
+         [] {
+             const Mechanism m = design();
+             check_o5_at_phi_3(m.forward(q(0.0, 3.0, 0.0, 0.0), RearPose(), LimitCheck::ignore), m.chain());
+         }},
         {"C-80", cast<LimitCheck>([](LimitCheck c) { design().forward(JointAngles(), RearPose(), c); })},
         {"C-81", cast<LimitCheck>([](LimitCheck c) { design().front_center(JointAngles(), c); })},
         {"C-82", [] { design().front_center(q(0.0, 0.0, 0.7, 0.0)); }},
@@ -690,7 +695,8 @@ const std::map<std::string, Case>& cases() {
         {"C-155",
          [] {
              const Mechanism m = design();
-             const IKSolution s = orientation_ik(m, orientation_from_ypr(asmkin_test::pi / 2, 0.0, 0.0), nearest_orientation);
+             const Eigen::Matrix3d past_the_steer_range = orientation_from_ypr(asmkin_test::pi / 2, 0.0, 0.0);
+             const IKSolution s = orientation_ik(m, past_the_steer_range, nearest_orientation);
              CHECK_FALSE(s.reachable);
              CHECK(s.residual > 0.1);
              CHECK(m.within_limits(s.joints));
@@ -716,10 +722,7 @@ const std::map<std::string, Case>& cases() {
         {"C-171", [] { range_sensitivity(design())(3, 0, PinDimension::steer_ab); }},
         {"C-172", [] { range_sensitivity(design())(0, 2, PinDimension::steer_ab); }},
         {"C-173", cast<PinDimension>([](PinDimension d) { range_sensitivity(design())(0, 0, d); })},
-        {"C-176",
-         cast<Distribution>([](Distribution d) {
-             DimensionTolerance{0.001, d}.standard_deviation();
-         })},
+        {"C-176", cast<Distribution>([](Distribution d) { DimensionTolerance{0.001, d}.standard_deviation(); })},
         {"C-177", on(with(DimensionTolerance(), &DimensionTolerance::tolerance, nan), &DimensionTolerance::standard_deviation)},
         {"C-178", [] { perturbed_pin_dimensions(pin_dimensions(design()), tolerance_of(PinDimension::steer_ab, -0.001), 1, 0); }},
         {"C-179", [] { perturbed_pin_dimensions(pin_dimensions(design()), tolerance_of(PinDimension::front_pitch_bc, 0.031), 1, 0); }},
@@ -828,7 +831,10 @@ const std::map<std::string, Case>& cases() {
         {"C-252", [] { workspace_3x3x3(grid(3, 3, 3, 0)); }},
         {"C-253", [] { workspace_3x3x3(grid(3, 3, 3), 1, [](double) { return false; }); }},
         {"C-254",
-         [] { workspace_3x3x3(grid(3, 3, 3), 1, [](double) -> bool { throw std::runtime_error("from the callback"); }); }},
+         [] {
+             const Progress throws = [](double) -> bool { throw std::runtime_error("from the callback"); };
+             workspace_3x3x3(grid(3, 3, 3), 1, throws);
+         }},
         {"C-255", [] { workspace_bounds(design(), grid(16777216, 16777216, 16777216)); }},
         {"C-256", [] { workspace_bounds(design(), grid(3, 3, 3), 1025); }},
         {"C-257", [] { workspace_voxels(design(), grid(3, 3, 3), 0.0); }},
