@@ -1,5 +1,6 @@
-// docs/errors.md, the C++ table, run row by row. Every row's id names a case below; the case makes the
-// calls the row describes, and the row's outcome is checked against what happened:
+// docs/errors.md, the C++ table, run row by row. A row's case is its own (its id names it below) or that
+// of the family that reads all it needs from the row (`families`); the case makes the calls the row
+// describes, and the row's outcome is checked against what happened:
 //   raises <Type>: "<fragment>"  each call throws exactly <Type> (its dynamic type) and what() contains the
 //                                fragment;
 //   converted: <what happens>    the calls return, and the case CHECKs what they returned.
@@ -7,11 +8,12 @@
 // accessor of one value), `with` (a valid struct with one bad field), `build` (a Mechanism with one bad
 // part), `batch` (a batch entry point with one bad argument), `angles`, `path`, `pins_with` and
 // `tolerance_of`. Some read the row: `cast<E>` takes the enum value from the row's `static_cast<E>(n)`,
-// `to_string_of_cast` the enum and the value, `each_paper_function` calls every entry point the row names.
-// The fragment always comes from the row. Both directions fail: a row without a case, and a case without a
-// row. A third test lists the public entry points of cpp/include/asmkin/*.hpp (not detail/) and requires
-// each to appear in some row's entry-point column. Expected values are written from the headers' contracts
-// and by hand (no call to the code under test computes an expected value).
+// `to_string_of_cast` the enum and the value, `each_paper_function` and `each_paper_function_non_finite`
+// call every entry point the row names, `each` holds several calls to the row's fragment. The fragment
+// always comes from the row. Both directions fail: a row without a case (or with two), and a case or a
+// family without a row. A third test lists the public entry points of cpp/include/asmkin/*.hpp (not
+// detail/) and requires each to appear in some row's entry-point column. Expected values are written from
+// the headers' contracts and by hand (no call to the code under test computes an expected value).
 
 #include <algorithm>
 #include <array>
@@ -47,6 +49,7 @@
 #endif
 
 using namespace asmkin;
+using asmkin_test::Parts;
 
 namespace {
 
@@ -130,35 +133,29 @@ std::vector<std::string> row_entry_points(const Row& row) {
     return out;
 }
 
-// The enums a row's bad input can cast to, by their name in `static_cast<Name>(n)`.
-const std::map<std::type_index, std::string> enum_names = {
-    {typeid(Axis), "Axis"},
-    {typeid(Cylinder), "Cylinder"},
-    {typeid(LimitKind), "LimitKind"},
-    {typeid(LimitCheck), "LimitCheck"},
-    {typeid(OutOfRange), "OutOfRange"},
-    {typeid(Mode), "Mode"},
-    {typeid(RangeEnd), "RangeEnd"},
-    {typeid(PitchPolicy), "PitchPolicy"},
-    {typeid(Unreachable), "Unreachable"},
-    {typeid(PinDimension), "PinDimension"},
-    {typeid(Distribution), "Distribution"},
-    {typeid(SampleStatus), "SampleStatus"},
-    {typeid(Joint), "Joint"},
-    {typeid(Sampling), "Sampling"},
-};
-
-// The enums with a to_string, and it.
+// The enums a row's bad input can cast to, by their name in `static_cast<Name>(n)`, each with its
+// to_string where it has one.
+template <class E, class = void>
+struct has_to_string : std::false_type {};
 template <class E>
-std::pair<const std::type_index, std::function<std::string(int)>> to_string_entry() {
-    return {typeid(E), [](int v) { return to_string(static_cast<E>(v)); }};
-}
-const std::map<std::type_index, std::function<std::string(int)>> to_strings = {
-    to_string_entry<Cylinder>(),     to_string_entry<LimitKind>(),    to_string_entry<Mode>(),
-    to_string_entry<RangeEnd>(),     to_string_entry<PitchPolicy>(),  to_string_entry<Unreachable>(),
-    to_string_entry<PinDimension>(), to_string_entry<Distribution>(), to_string_entry<SampleStatus>(),
-    to_string_entry<Joint>(),
+struct has_to_string<E, std::void_t<decltype(to_string(E()))>> : std::true_type {};
+struct EnumInfo {
+    std::string name;
+    std::function<std::string(int)> to_string;
 };
+template <class E>
+std::pair<const std::type_index, EnumInfo> enum_info(const char* name) {
+    if constexpr (has_to_string<E>::value)
+        return {typeid(E), {name, [](int v) { return to_string(static_cast<E>(v)); }}};
+    return {typeid(E), {name, nullptr}};
+}
+#define ASMKIN_ENUM(E) enum_info<E>(#E)
+const std::map<std::type_index, EnumInfo> enums = {
+    ASMKIN_ENUM(Axis),        ASMKIN_ENUM(Cylinder),     ASMKIN_ENUM(LimitKind),    ASMKIN_ENUM(LimitCheck),
+    ASMKIN_ENUM(OutOfRange),  ASMKIN_ENUM(Mode),         ASMKIN_ENUM(RangeEnd),     ASMKIN_ENUM(PitchPolicy),
+    ASMKIN_ENUM(Unreachable), ASMKIN_ENUM(PinDimension), ASMKIN_ENUM(Distribution), ASMKIN_ENUM(SampleStatus),
+    ASMKIN_ENUM(Joint),       ASMKIN_ENUM(Sampling)};
+#undef ASMKIN_ENUM
 
 // The (enum name, value) of a row's bad input `static_cast<Name>(n)`.
 std::pair<std::string, int> row_cast(const Row& row) {
@@ -175,7 +172,7 @@ template <class E, class F>
 Case cast(F f) {
     return [f](const Row& row) {
         const auto [name, value] = row_cast(row);
-        if (name != enum_names.at(typeid(E))) throw std::logic_error(row.id + ": the row casts to " + name);
+        if (name != enums.at(typeid(E)).name) throw std::logic_error(row.id + ": the row casts to " + name);
         f(static_cast<E>(value));
     };
 }
@@ -183,13 +180,23 @@ Case cast(F f) {
 // to_string of the enum value the row's bad input names; a converted row quotes the string it gives.
 void to_string_of_cast(const Row& row) {
     const auto [name, value] = row_cast(row);
-    for (const auto& [type, type_name] : enum_names) {
-        if (type_name != name) continue;
-        const std::string s = to_strings.at(type)(value);
+    for (const auto& [type, info] : enums) {
+        if (info.name != name || !info.to_string) continue;
+        const std::string s = info.to_string(value);
         if (row.outcome.rfind("converted: ", 0) == 0) CHECK(asmkin_test::contains(row.outcome, '"' + s + '"'));
         return;
     }
-    throw std::logic_error(row.id + ": no enum " + name);
+    throw std::logic_error(row.id + ": no enum with a to_string named " + name);
+}
+
+// Several calls, each held to the row's fragment.
+Case each(const std::vector<std::function<void()>>& runs) {
+    return [runs](const Row&) {
+        std::vector<Call> calls;
+        calls.reserve(runs.size());
+        for (const auto& run : runs) calls.push_back({run, std::nullopt});
+        return calls;
+    };
 }
 
 // A copy of `value` with one field set: a valid object made bad in one place.
@@ -206,18 +213,24 @@ Case on(T value, R (T::*method)() const) {
 }
 
 // A Mechanism of the suite's paper-like design (test_support.hpp) with one change to its parts.
-Case build(void (*change)(asmkin_test::Parts&)) {
+Case build(void (*change)(Parts&)) {
     return [change] {
-        asmkin_test::Parts p = asmkin_test::paper_like_parts();
+        Parts p = asmkin_test::paper_like_parts();
         change(p);
         p.make();
     };
 }
 
+// CHECKs O5 of ⁰T₅ at φ = 3 with the other joints 0 (eqs. (2)-(5) by hand), for the chain L.
+void check_o5_at_phi_3(const Eigen::Matrix4d& T, const ChainLengths& L) {
+    CHECK(std::abs(T(0, 3) - (L.l1 + L.l2 + (L.l3 + L.l4) * std::cos(3.0))) < 1e-15);
+    CHECK(std::abs(T(1, 3) - (L.l3 + L.l4) * std::sin(3.0)) < 1e-15);
+}
+
 // The suite's design, and the same with bore and rod diameters.
 Mechanism design() { return asmkin_test::paper_like_parts().make(); }
 Mechanism with_diameters() {
-    asmkin_test::Parts p = asmkin_test::paper_like_parts();
+    Parts p = asmkin_test::paper_like_parts();
     p.cylinder.bore_diameter = 0.04;
     p.cylinder.rod_diameter = 0.02;
     return p.make();
@@ -226,69 +239,55 @@ Mechanism with_diameters() {
 // functions of the geometry alone, one angle or Δ, named `arg` in its messages.
 struct PaperFunction {
     const char* arg;
-    std::function<double(const asmkin_test::Parts&, double)> call;
+    std::function<double(const Parts&, double)> call;
 };
-PaperFunction paper_function(double (*f)(const SteerGeometry&, double), const char* arg) {
-    return {arg, [f](const asmkin_test::Parts& p, double x) { return f(p.steer, x); }};
+template <class G>
+const G& geometry(const Parts& p) {
+    if constexpr (std::is_same_v<G, SteerGeometry>) return p.steer;
+    if constexpr (std::is_same_v<G, RearPitchGeometry>) return p.rear;
+    if constexpr (std::is_same_v<G, FrontPitchGeometry>) return p.front;
 }
-PaperFunction paper_function(double (*f)(const RearPitchGeometry&, double), const char* arg) {
-    return {arg, [f](const asmkin_test::Parts& p, double x) { return f(p.rear, x); }};
+template <class G>
+PaperFunction paper_function(double (*f)(const G&, double), const char* arg) {
+    return {arg, [f](const Parts& p, double x) { return f(geometry<G>(p), x); }};
 }
-PaperFunction paper_function(double (*f)(const FrontPitchGeometry&, double), const char* arg) {
-    return {arg, [f](const asmkin_test::Parts& p, double x) { return f(p.front, x); }};
+template <class G>
+PaperFunction paper_function(double (*f)(const G&), const char* arg) {
+    return {arg, [f](const Parts& p, double) { return f(geometry<G>(p)); }};
 }
-PaperFunction paper_function(double (*f)(const SteerGeometry&)) {
-    return {nullptr, [f](const asmkin_test::Parts& p, double) { return f(p.steer); }};
-}
-PaperFunction paper_function(double (*f)(const RearPitchGeometry&)) {
-    return {nullptr, [f](const asmkin_test::Parts& p, double) { return f(p.rear); }};
-}
-PaperFunction paper_function(double (*f)(const FrontPitchGeometry&)) {
-    return {nullptr, [f](const asmkin_test::Parts& p, double) { return f(p.front); }};
-}
-// NOLINTNEXTLINE(readability-function-size)
+// The functions of both namespaces, each name written once.
+// clang-format off
+#define ASMKIN_PRINTED_AND_CORRECTED(name, arg)                            \
+    {"paper::printed::" #name, paper_function(paper::printed::name, arg)}, \
+    {"paper::corrected::" #name, paper_function(paper::corrected::name, arg)}
+// clang-format on
 const std::map<std::string, PaperFunction>& paper_functions() {
-    namespace pp = paper::printed;
-    namespace pc = paper::corrected;
     static const std::map<std::string, PaperFunction> f = {
-        {"paper::printed::eq11_bc_squared", paper_function(pp::eq11_bc_squared, "phi")},
-        {"paper::printed::eq12_ad_squared", paper_function(pp::eq12_ad_squared, "phi")},
-        {"paper::printed::eq13_neutral_squared", paper_function(pp::eq13_neutral_squared)},
-        {"paper::printed::eq14_lhs", paper_function(pp::eq14_lhs, "delta_bc")},
-        {"paper::printed::eq14_rhs", paper_function(pp::eq14_rhs, "phi")},
-        {"paper::printed::eq15_beta1", paper_function(pp::eq15_beta1)},
-        {"paper::printed::eq16_lhs", paper_function(pp::eq16_lhs, "delta_ad")},
-        {"paper::printed::eq16_rhs", paper_function(pp::eq16_rhs, "phi")},
-        {"paper::printed::eq17_beta2", paper_function(pp::eq17_beta2)},
-        {"paper::printed::eq23_lhs", paper_function(pp::eq23_lhs, "delta_ef")},
-        {"paper::printed::eq23_rhs", paper_function(pp::eq23_rhs, "theta_r")},
-        {"paper::printed::eq24_alpha1", paper_function(pp::eq24_alpha1)},
-        {"paper::printed::eq27_lhs", paper_function(pp::eq27_lhs, "delta_cd")},
-        {"paper::printed::eq27_rhs", paper_function(pp::eq27_rhs, "theta_f")},
-        {"paper::corrected::eq11_bc_squared", paper_function(pc::eq11_bc_squared, "phi")},
-        {"paper::corrected::eq12_ad_squared", paper_function(pc::eq12_ad_squared, "phi")},
-        {"paper::corrected::eq13_neutral_squared", paper_function(pc::eq13_neutral_squared)},
-        {"paper::corrected::eq14_lhs", paper_function(pc::eq14_lhs, "delta_bc")},
-        {"paper::corrected::eq14_rhs", paper_function(pc::eq14_rhs, "phi")},
-        {"paper::corrected::eq15_beta1", paper_function(pc::eq15_beta1)},
-        {"paper::corrected::eq16_lhs", paper_function(pc::eq16_lhs, "delta_ad")},
-        {"paper::corrected::eq16_rhs", paper_function(pc::eq16_rhs, "phi")},
-        {"paper::corrected::eq17_beta2", paper_function(pc::eq17_beta2)},
-        {"paper::corrected::eq23_lhs", paper_function(pc::eq23_lhs, "delta_ef")},
-        {"paper::corrected::eq23_rhs", paper_function(pc::eq23_rhs, "theta_r")},
-        {"paper::corrected::eq24_alpha1", paper_function(pc::eq24_alpha1)},
-        {"paper::corrected::eq27_lhs", paper_function(pc::eq27_lhs, "delta_cd")},
-        {"paper::corrected::eq27_rhs", paper_function(pc::eq27_rhs, "theta_f")},
-        {"paper::corrected::eq27_alpha2", paper_function(pc::eq27_alpha2)},
+        ASMKIN_PRINTED_AND_CORRECTED(eq11_bc_squared, "phi"),
+        ASMKIN_PRINTED_AND_CORRECTED(eq12_ad_squared, "phi"),
+        ASMKIN_PRINTED_AND_CORRECTED(eq13_neutral_squared, nullptr),
+        ASMKIN_PRINTED_AND_CORRECTED(eq14_lhs, "delta_bc"),
+        ASMKIN_PRINTED_AND_CORRECTED(eq14_rhs, "phi"),
+        ASMKIN_PRINTED_AND_CORRECTED(eq15_beta1, nullptr),
+        ASMKIN_PRINTED_AND_CORRECTED(eq16_lhs, "delta_ad"),
+        ASMKIN_PRINTED_AND_CORRECTED(eq16_rhs, "phi"),
+        ASMKIN_PRINTED_AND_CORRECTED(eq17_beta2, nullptr),
+        ASMKIN_PRINTED_AND_CORRECTED(eq23_lhs, "delta_ef"),
+        ASMKIN_PRINTED_AND_CORRECTED(eq23_rhs, "theta_r"),
+        ASMKIN_PRINTED_AND_CORRECTED(eq24_alpha1, nullptr),
+        ASMKIN_PRINTED_AND_CORRECTED(eq27_lhs, "delta_cd"),
+        ASMKIN_PRINTED_AND_CORRECTED(eq27_rhs, "theta_f"),
+        {"paper::corrected::eq27_alpha2", paper_function(paper::corrected::eq27_alpha2, nullptr)},
     };
     return f;
 }
+#undef ASMKIN_PRINTED_AND_CORRECTED
 
 // Each paper function of the row's entry-point column, on the test design's parts with one change and
 // `x` as its argument.
-Case each_paper_function(void (*change)(asmkin_test::Parts&), double x) {
+Case each_paper_function(void (*change)(Parts&), double x) {
     return [change, x](const Row& row) {
-        asmkin_test::Parts p = asmkin_test::paper_like_parts();
+        Parts p = asmkin_test::paper_like_parts();
         change(p);
         std::vector<Call> calls;
         for (const std::string& name : row_entry_points(row)) {
@@ -302,7 +301,7 @@ Case each_paper_function(void (*change)(asmkin_test::Parts&), double x) {
 // Each paper function of the row's entry-point column refuses NaN and inf in its argument, naming it; the
 // first one's NaN is the row's fragment.
 std::vector<Call> each_paper_function_non_finite(const Row& row) {
-    const asmkin_test::Parts p = asmkin_test::paper_like_parts();
+    const Parts p = asmkin_test::paper_like_parts();
     std::vector<Call> calls;
     for (const std::string& name : row_entry_points(row)) {
         const PaperFunction f = paper_functions().at(name);
@@ -316,14 +315,15 @@ std::vector<Call> each_paper_function_non_finite(const Row& row) {
 }
 
 const CylinderSpec spec_d{0.15, 0.053, 0.04, 0.02};
+const OrientationIKOptions nearest_orientation =
+    with(OrientationIKOptions(), &OrientationIKOptions::on_unreachable, Unreachable::nearest);
+const PositionIKOptions nearest_position =
+    with(PositionIKOptions(), &PositionIKOptions::on_unreachable, Unreachable::nearest);
 
 JointAngles q(double theta_r, double phi, double psi, double theta_f) { return {theta_r, phi, psi, theta_f}; }
 
-Eigen::VectorXd vec(std::initializer_list<double> values) {
-    Eigen::VectorXd v(static_cast<Eigen::Index>(values.size()));
-    Eigen::Index i = 0;
-    for (double x : values) v[i++] = x;
-    return v;
+Eigen::VectorXd vec(const std::vector<double>& x) {
+    return Eigen::VectorXd::Map(x.data(), static_cast<Eigen::Index>(x.size()));
 }
 
 WorkspaceGrid grid(std::size_t n_steer, std::size_t n_rear, std::size_t n_front, std::size_t n_roll = 1) {
@@ -334,6 +334,11 @@ WorkspaceGrid grid(std::size_t n_steer, std::size_t n_rear, std::size_t n_front,
     g.n_roll = n_roll;
     return g;
 }
+// workspace of the test design on `g`, into room for the points of a 3 × 3 × 3 grid.
+void workspace_3x3x3(const WorkspaceGrid& g, unsigned threads = 0, const Progress& progress = {}) {
+    std::vector<double> points(std::size_t{27} * 3);
+    workspace(design(), g, points.data(), nullptr, nullptr, threads, progress);
+}
 WorkspaceGrid rolled(double lo, double hi) {
     return with(grid(3, 3, 3), &WorkspaceGrid::roll, std::array<double, 2>{lo, hi});
 }
@@ -342,12 +347,7 @@ WorkspaceGrid rolled(double lo, double hi) {
 std::function<void()> path(const std::vector<double>& t, const std::vector<double>& phi,
                            const std::vector<double>& speed, PlanarPose start = {}, int substeps = 10,
                            LimitCheck check = LimitCheck::enforce) {
-    return [=] {
-        const auto v = [](const std::vector<double>& x) {
-            return Eigen::VectorXd::Map(x.data(), static_cast<Eigen::Index>(x.size()));
-        };
-        articulated_path(design(), v(t), v(phi), v(speed), start, substeps, check);
-    };
+    return [=] { articulated_path(design(), vec(t), vec(phi), vec(speed), start, substeps, check); };
 }
 
 // joint_angle_batch of the test design on these lengths.
@@ -435,7 +435,6 @@ std::function<void()> batch(void (*entry)(const BatchArgs&), std::size_t n,
 // One entry per row of docs/errors.md: a table, however long, not a function to split.
 // NOLINTNEXTLINE(readability-function-size)
 const std::map<std::string, Case>& cases() {
-    using asmkin_test::Parts;
     static const std::map<std::string, Case> registry = {
         {"C-1", [] { rot(Axis::x, nan); }},
         {"C-2", [] { rot(Axis::y, inf); }},
@@ -463,14 +462,7 @@ const std::map<std::string, Case>& cases() {
         {"C-18", [] { frames(design().chain(), q(0.0, 0.0, 0.0, nan)); }},
         {"C-19", [] { frames(with(design().chain(), &ChainLengths::l2, 0.0), JointAngles()); }},
         {"C-20", [] { forward(design().chain(), JointAngles(), with(RearPose(), &RearPose::phi1, inf)); }},
-        {"C-21",
-         [] {
-             const ChainLengths L = design().chain();
-             const Eigen::Matrix4d T = forward(L, q(0.0, 3.0, 0.0, 0.0));
-             // O5 at φ = 3 with the other joints 0: eqs. (2)-(5) by hand.
-             CHECK(std::abs(T(0, 3) - (L.l1 + L.l2 + (L.l3 + L.l4) * std::cos(3.0))) < 1e-15);
-             CHECK(std::abs(T(1, 3) - (L.l3 + L.l4) * std::sin(3.0)) < 1e-15);
-         }},
+        {"C-21", [] { check_o5_at_phi_3(forward(design().chain(), q(0.0, 3.0, 0.0, 0.0)), design().chain()); }},
         {"C-22", [] { point_in_rear(design().chain(), JointAngles(), Eigen::Vector3d(0.0, 0.0, nan)); }},
         {"C-23",
          [] { point_in_rear(with(design().chain(), &ChainLengths::l4, -0.6), JointAngles(), Eigen::Vector3d::Zero()); }},
@@ -485,13 +477,8 @@ const std::map<std::string, Case>& cases() {
         {"C-29", [] { CylinderLinkage(2.0, 1.0, 0.0); }},
         {"C-30", [] { CylinderLinkage::from_pins(Eigen::Vector2d(0.1, 0.0), Eigen::Vector2d(0.0, inf)); }},
         {"C-31", [] { CylinderLinkage::from_pins(Eigen::Vector2d(0.1, 0.0), Eigen::Vector2d(0.2, 0.0)); }},
-        {"C-32",
-         [] {
-             const CylinderLinkage L = design().linkage(Cylinder::rear_pitch);
-             ASMKIN_CHECK_THROWS_CONTAINING(L.length_squared(nan), std::invalid_argument,
-                                            "theta = nan: must be finite");
-             L.length(nan);
-         }},
+        {"C-32", each({[] { design().linkage(Cylinder::rear_pitch).length(nan); },
+                       [] { design().linkage(Cylinder::rear_pitch).length_squared(nan); }})},
         {"C-33", [] { design().linkage(Cylinder::front_pitch).moment_arm(inf); }},
         {"C-34",
          [] {
@@ -531,8 +518,6 @@ const std::map<std::string, Case>& cases() {
              joint_range({{Cylinder::front_pitch, design().linkage(Cylinder::front_pitch)}},
                          with(CylinderSpec::paper(), &CylinderSpec::stroke, -0.053));
          }},
-        {"C-59", to_string_of_cast},
-        {"C-60", to_string_of_cast},
         {"C-61", on(RollLimits{0.1, 0.5}, &RollLimits::validate)},
         {"C-62", on(RollLimits{-0.5, 4.0}, &RollLimits::validate)},
         {"C-63", on(RollLimits{0.0, 0.0}, &RollLimits::validate)},
@@ -554,9 +539,7 @@ const std::map<std::string, Case>& cases() {
         {"C-79",
          [] {
              const Mechanism m = design();
-             const ChainLengths& L = m.chain();
-             const Eigen::Matrix4d T = m.forward(q(0.0, 3.0, 0.0, 0.0), RearPose(), LimitCheck::ignore);
-             CHECK(std::abs(T(0, 3) - (L.l1 + L.l2 + (L.l3 + L.l4) * std::cos(3.0))) < 1e-15);
+             check_o5_at_phi_3(m.forward(q(0.0, 3.0, 0.0, 0.0), RearPose(), LimitCheck::ignore), m.chain());
          }},
         {"C-80", cast<LimitCheck>([](LimitCheck c) { design().forward(JointAngles(), RearPose(), c); })},
         {"C-81", cast<LimitCheck>([](LimitCheck c) { design().front_center(JointAngles(), c); })},
@@ -637,8 +620,6 @@ const std::map<std::string, Case>& cases() {
              const std::vector<double> l = {0.17};
              steer_angle_batch(design(), l.data(), l.data(), 1, nullptr);
          }},
-        {"C-125", to_string_of_cast},
-        {"C-126", to_string_of_cast},
         {"C-127", cast<Mode>([](Mode mode) { Articulation(design(), mode); })},
         {"C-128", cast<Mode>([](Mode mode) { Articulation(design()).set_mode(mode); })},
         {"C-129", [] { Articulation(design(), Mode::active).command(Command()); }},
@@ -714,8 +695,8 @@ const std::map<std::string, Case>& cases() {
         {"C-155",
          [] {
              const Mechanism m = design();
-             const OrientationIKOptions o = with(OrientationIKOptions(), &OrientationIKOptions::on_unreachable, Unreachable::nearest);
-             const IKSolution s = orientation_ik(m, orientation_from_ypr(asmkin_test::pi / 2, 0.0, 0.0), o);
+             const Eigen::Matrix3d past_the_steer_range = orientation_from_ypr(asmkin_test::pi / 2, 0.0, 0.0);
+             const IKSolution s = orientation_ik(m, past_the_steer_range, nearest_orientation);
              CHECK_FALSE(s.reachable);
              CHECK(s.residual > 0.1);
              CHECK(m.within_limits(s.joints));
@@ -725,8 +706,7 @@ const std::map<std::string, Case>& cases() {
         {"C-158",
          [] {
              const Mechanism m = design();
-             const PositionIKOptions o = with(PositionIKOptions(), &PositionIKOptions::on_unreachable, Unreachable::nearest);
-             const IKSolution s = position_ik(m, Eigen::Vector3d(1e300, 0.0, 0.0), o);
+             const IKSolution s = position_ik(m, Eigen::Vector3d(1e300, 0.0, 0.0), nearest_position);
              CHECK_FALSE(s.reachable);
              CHECK(m.within_limits(s.joints));
          }},
@@ -734,26 +714,15 @@ const std::map<std::string, Case>& cases() {
          [] {
              position_ik(design(), Eigen::Vector3d(1.0, 0.0, 0.0), with(PositionIKOptions(), &PositionIKOptions::tolerance, -1.0));
          }},
-        {"C-160", to_string_of_cast},
-        {"C-161", to_string_of_cast},
-        {"C-162", each_paper_function_non_finite},
-        {"C-163", each_paper_function_non_finite},
-        {"C-164", each_paper_function_non_finite},
         {"C-165", each_paper_function([](Parts& p) { p.steer.ab = 0.0; }, 0.0)},
         {"C-166", each_paper_function([](Parts& p) { p.rear.cd = nan; }, 0.0)},
         {"C-167", each_paper_function([](Parts& p) { p.front.ab = -0.052; }, 0.0)},
-        {"C-168", to_string_of_cast},
         {"C-169", [] { with_pin_dimensions(design(), pins_with(PinDimension::steer_ab, 0.0)); }},
         {"C-170", [] { with_pin_dimensions(design(), pins_with(PinDimension::rear_pitch_af, nan)); }},
         {"C-171", [] { range_sensitivity(design())(3, 0, PinDimension::steer_ab); }},
         {"C-172", [] { range_sensitivity(design())(0, 2, PinDimension::steer_ab); }},
         {"C-173", cast<PinDimension>([](PinDimension d) { range_sensitivity(design())(0, 0, d); })},
-        {"C-174", to_string_of_cast},
-        {"C-175", to_string_of_cast},
-        {"C-176",
-         cast<Distribution>([](Distribution d) {
-             DimensionTolerance{0.001, d}.standard_deviation();
-         })},
+        {"C-176", cast<Distribution>([](Distribution d) { DimensionTolerance{0.001, d}.standard_deviation(); })},
         {"C-177", on(with(DimensionTolerance(), &DimensionTolerance::tolerance, nan), &DimensionTolerance::standard_deviation)},
         {"C-178", [] { perturbed_pin_dimensions(pin_dimensions(design()), tolerance_of(PinDimension::steer_ab, -0.001), 1, 0); }},
         {"C-179", [] { perturbed_pin_dimensions(pin_dimensions(design()), tolerance_of(PinDimension::front_pitch_bc, 0.031), 1, 0); }},
@@ -772,7 +741,6 @@ const std::map<std::string, Case>& cases() {
         {"C-184", [] { monte_carlo_ranges(design(), PinTolerances{}, 10000001, 1); }},
         {"C-185", [] { monte_carlo_ranges(design(), PinTolerances{}, 10, 1, 1025); }},
         {"C-186", [] { monte_carlo_ranges(design(), tolerance_of(PinDimension::rear_pitch_de, inf), 10, 1); }},
-        {"C-187", to_string_of_cast},
         {"C-188", cast<Cylinder>([](Cylinder c) { joint_of(c); })},
         {"C-189", cast<Joint>([](Joint j) { cylinders_of(j); })},
         {"C-190", cast<Cylinder>([](Cylinder c) { cylinder_count(c); })},
@@ -859,26 +827,13 @@ const std::map<std::string, Case>& cases() {
          }},
         {"C-249", [] { check_workspace_memory(std::size_t{1000000000} * 1000000000); }},
         {"C-250", [] { workspace(design(), grid(3, 3, 3), nullptr, nullptr, nullptr); }},
-        {"C-251",
-         [] {
-             std::vector<double> p(std::size_t{27} * 3);
-             workspace(design(), grid(3, 3, 3), p.data(), nullptr, nullptr, 2000);
-         }},
-        {"C-252",
-         [] {
-             std::vector<double> p(std::size_t{27} * 3);
-             workspace(design(), grid(3, 3, 3, 0), p.data(), nullptr, nullptr);
-         }},
-        {"C-253",
-         [] {
-             std::vector<double> p(std::size_t{27} * 3);
-             workspace(design(), grid(3, 3, 3), p.data(), nullptr, nullptr, 1, [](double) { return false; });
-         }},
+        {"C-251", [] { workspace_3x3x3(grid(3, 3, 3), 2000); }},
+        {"C-252", [] { workspace_3x3x3(grid(3, 3, 3, 0)); }},
+        {"C-253", [] { workspace_3x3x3(grid(3, 3, 3), 1, [](double) { return false; }); }},
         {"C-254",
          [] {
-             std::vector<double> p(std::size_t{27} * 3);
-             workspace(design(), grid(3, 3, 3), p.data(), nullptr, nullptr, 1,
-                       [](double) -> bool { throw std::runtime_error("from the callback"); });
+             const Progress throws = [](double) -> bool { throw std::runtime_error("from the callback"); };
+             workspace_3x3x3(grid(3, 3, 3), 1, throws);
          }},
         {"C-255", [] { workspace_bounds(design(), grid(16777216, 16777216, 16777216)); }},
         {"C-256", [] { workspace_bounds(design(), grid(3, 3, 3), 1025); }},
@@ -907,8 +862,7 @@ const std::map<std::string, Case>& cases() {
         {"C-269", [] { position_ik(design(), Eigen::Vector3d(0.0, 0.0, 1e301)); }},
         {"C-270",
          [] {
-             const PositionIKOptions o = with(PositionIKOptions(), &PositionIKOptions::on_unreachable, Unreachable::nearest);
-             const IKSolution s = position_ik(design(), Eigen::Vector3d(1e200, 0.0, 0.0), o);
+             const IKSolution s = position_ik(design(), Eigen::Vector3d(1e200, 0.0, 0.0), nearest_position);
              // Along +x the neutral O5 = (l1 + l2 + l3 + l4, 0, 0) is the nearest point.
              CHECK(std::abs(s.joints.theta_r) <= 1e-6);
              CHECK(std::abs(s.joints.phi) <= 1e-6);
@@ -951,6 +905,25 @@ const std::map<std::string, Case>& cases() {
         {"C-280", [] { angle_symbol(static_cast<Joint>(4)); }},
     };
     return registry;
+}
+
+// The families whose case reads all it needs from the row, so that their rows need no case of their own:
+// to_string of an enum value, and the paper's functions on a non-finite argument.
+const std::vector<std::pair<std::function<bool(const Row&)>, Case>> families = {
+    {[](const Row& row) { return row.entry == "`to_string`"; }, to_string_of_cast},
+    {[](const Row& row) {
+         return row.entry.rfind("`paper::", 0) == 0 && asmkin_test::contains(row.input, "NaN or ±inf");
+     },
+     each_paper_function_non_finite},
+};
+
+// The cases that take the row: its own, by id, and the families'. Exactly one must.
+std::vector<const Case*> cases_of(const Row& row) {
+    std::vector<const Case*> out;
+    if (const auto it = cases().find(row.id); it != cases().end()) out.push_back(&it->second);
+    for (const auto& [takes, family] : families)
+        if (takes(row)) out.push_back(&family);
+    return out;
 }
 
 // The names an outcome column may give, by the exception's dynamic type.
@@ -1071,12 +1044,10 @@ std::set<std::string> public_entry_points() {
 
 // The entry points named in the rows' entry-point column: every `name` or `Class::name(...)` in backticks.
 std::set<std::string> covered_entry_points() {
-    static const std::regex quoted("`([^`]+)`");
     static const std::regex name(R"(^((?:\w+::)*(?:operator\(\)|~?\w+)))");
     std::set<std::string> out;
     for (const Row& row : rows()) {
-        for (std::sregex_iterator it(row.entry.begin(), row.entry.end(), quoted), end; it != end; ++it) {
-            const std::string text = (*it)[1];
+        for (const std::string& text : row_entry_points(row)) {
             std::smatch m;
             if (std::regex_search(text, m, name)) out.insert(m[1]);
         }
@@ -1086,54 +1057,37 @@ std::set<std::string> covered_entry_points() {
 
 // Public names that take no input that could be bad: accessors of validated objects, the constructors of
 // the exception types (built by the library), and calls on a Mechanism alone (valid by construction).
-const std::set<std::string> no_input = {
-    "CylinderLinkage::k0",
-    "CylinderLinkage::kc",
-    "CylinderLinkage::ks",
-    "CylinderLinkage::branch",
-    "CylinderLinkage::max_length_angle",
-    "CylinderLinkage::min_length_angle",
-    "CylinderLinkage::min_length",
-    "CylinderLinkage::max_length",
-    "CylinderLinkage::neutral_length",
-    "CylinderLinkage::direction",
-    "CylinderSpec::paper",
-    "CylinderSpec::min_length",
-    "CylinderSpec::max_length",
-    "CylinderSpec::has_areas",
-    "Mechanism::reference",
-    "Mechanism::chain",
-    "Mechanism::steer",
-    "Mechanism::rear_pitch",
-    "Mechanism::front_pitch",
-    "Mechanism::cylinder",
-    "Mechanism::roll_limits",
-    "Mechanism::joint_ranges",
-    "ModeError::ModeError",
-    "ModeError::mode",
-    "ModeError::joint",
-    "Articulation::mechanism",
-    "Articulation::mode",
-    "Articulation::joints",
-    "Articulation::cylinder_lengths",
-    "UnreachableError::UnreachableError",
-    "UnreachableError::nearest",
-    "OilVolume::net",
-    "OilVolumes::rear_pitch_total",
-    "OilVolumes::total",
-    "RangeSamples::valid_count",
-    "WorkspaceBounds::extent",
-    "WorkspaceVoxels::occupied_count",
-    "WorkspaceVoxels::occupied_volume",
-    "pin_dimensions",      // any Mechanism's pins
-    "min_turning_radius",  // at the ends of a Mechanism's steer range
-    // A stroke limit exactly at a dead centre is its only error (std::domain_error, tested in
-    // test_tolerance.cpp); no bad argument can be passed.
-    "range_sensitivity",
-    // No argument; its one error, a malformed ASMKIN_NUM_THREADS, is read once a process: tested in
-    // test_parallel.cpp in processes of its own (ctest threads_env_bad).
-    "num_threads",
-};
+const std::set<std::string> no_input = [] {
+    const std::map<std::string, std::vector<std::string>> by_scope = {
+        {"CylinderLinkage",
+         {"k0", "kc", "ks", "branch", "max_length_angle", "min_length_angle", "min_length", "max_length",
+          "neutral_length", "direction"}},
+        {"CylinderSpec", {"paper", "min_length", "max_length", "has_areas"}},
+        {"Mechanism",
+         {"reference", "chain", "steer", "rear_pitch", "front_pitch", "cylinder", "roll_limits", "joint_ranges"}},
+        {"ModeError", {"ModeError", "mode", "joint"}},
+        {"Articulation", {"mechanism", "mode", "joints", "cylinder_lengths"}},
+        {"UnreachableError", {"UnreachableError", "nearest"}},
+        {"OilVolume", {"net"}},
+        {"OilVolumes", {"rear_pitch_total", "total"}},
+        {"RangeSamples", {"valid_count"}},
+        {"WorkspaceBounds", {"extent"}},
+        {"WorkspaceVoxels", {"occupied_count", "occupied_volume"}},
+    };
+    std::set<std::string> names = {
+        "pin_dimensions",      // any Mechanism's pins
+        "min_turning_radius",  // at the ends of a Mechanism's steer range
+        // A stroke limit exactly at a dead centre is its only error (std::domain_error, tested in
+        // test_tolerance.cpp); no bad argument can be passed.
+        "range_sensitivity",
+        // No argument; its one error, a malformed ASMKIN_NUM_THREADS, is read once a process: tested in
+        // test_parallel.cpp in processes of its own (ctest threads_env_bad).
+        "num_threads",
+    };
+    for (const auto& [scope, members] : by_scope)
+        for (const std::string& m : members) names.insert(std::string(scope).append("::").append(m));
+    return names;
+}();
 
 }  // namespace
 
@@ -1142,9 +1096,9 @@ TEST_CASE("errors.md: every C++ row gets its outcome", "[errors]") {
     for (const Row& row : rows()) {
         DYNAMIC_SECTION(row.id << ": " << row.entry << ", " << row.input) {
             INFO("outcome column: " << row.outcome);
-            const auto it = cases().find(row.id);
-            if (it == cases().end()) FAIL("no case registered for " << row.id);
-            check_row(row, it->second);
+            const std::vector<const Case*> c = cases_of(row);
+            if (c.size() != 1) FAIL(c.size() << " cases take " << row.id << " (its own, by id, and the families')");
+            check_row(row, *c.front());
         }
     }
 }
@@ -1159,6 +1113,8 @@ TEST_CASE("errors.md: every case has a row, and the ids are unique", "[errors]")
         INFO("case " << id << " has no row in docs/errors.md");
         CHECK(ids.count(id) == 1);
     }
+    for (const auto& [takes, family] : families)
+        CHECK(std::any_of(rows().begin(), rows().end(), takes));  // a family of no row
     std::cout << "docs/errors.md: " << rows().size() << " C++ rows run, " << cases().size() << " cases\n";
 }
 
