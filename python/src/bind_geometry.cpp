@@ -156,14 +156,28 @@ void bind_length_init(py::class_<T>& cls, const Field<T> (&fields)[N], std::inde
             py::arg(fields[I].name)...);
 }
 
-// A struct of positive lengths, bound with its docstring, its constructor taking the fields in order and
-// a checked property for each field.
+// A struct of positive lengths, bound with its docstring, its constructor taking the fields in order, a
+// checked property for each field and its value_methods.
 template <class T, std::size_t N>
 py::class_<T> bind_lengths(py::module_& m, const char* class_name, const char* summary, const Field<T> (&fields)[N]) {
     py::class_<T> cls(m, class_name, lengths_doc(summary, fields).c_str());
     bind_length_init(cls, fields, std::make_index_sequence<N>{});
     for (const Field<T>& f : fields) positive_field(cls, class_name, f.name, f.member, f.doc);
+    value_methods(cls, class_name, fields);
     return cls;
+}
+
+// The docstring of a geometry's method that returns the CylinderLinkage of one of its cylinders.
+std::string linkage_doc(const char* summary, const char* length) {
+    return std::string("\n") + summary + "\n\nReturns\n-------\nCylinderLinkage\n    " + length + ".\n";
+}
+
+// A CylinderLinkage method of θ, elementwise; its docstring is `summary`, theta_doc, then what it gives.
+void theta_method(py::class_<CylinderLinkage>& cls, const char* name, double (CylinderLinkage::*f)(double) const,
+                  const char* summary, const char* result) {
+    cls.def(
+        name, [f](const CylinderLinkage& L, const py::object& theta) { return elementwise(L, theta, "theta", f); },
+        py::arg("theta"), (std::string("\n") + summary + "\n\n" + theta_doc + "    " + result + "\n").c_str());
 }
 
 }  // namespace
@@ -293,11 +307,10 @@ ValueError
         {"l3", &ChainLengths::l3, "Steer axis to front pitch axis [m]."},
         {"l4", &ChainLengths::l4, "Front pitch axis to O5; 2·l4 is the front unit's length [m]."},
     };
-    py::class_<ChainLengths> chain = bind_lengths(m, "ChainLengths", R"pbdoc(
+    bind_lengths(m, "ChainLengths", R"pbdoc(
 Link lengths l1 … l4 of the chain (section 3, eqs. (2)–(5)).
 )pbdoc",
-                                                  chain_fields);
-    value_methods(chain, "ChainLengths", chain_fields);
+                 chain_fields);
 
     py::class_<JointAngles> joints(m, "JointAngles", R"pbdoc(
 The four joint angles (theta_r, phi, psi, theta_f) of the chain (section 3).
@@ -602,46 +615,13 @@ CylinderLinkage
 )pbdoc")
         .def_property_readonly("k0", &CylinderLinkage::k0, "Constant term [m²].")
         .def_property_readonly("kc", &CylinderLinkage::kc, "cos θ coefficient [m²].")
-        .def_property_readonly("ks", &CylinderLinkage::ks, "sin θ coefficient [m²].")
-        .def(
-            "length",
-            [](const CylinderLinkage& L, const py::object& theta) {
-                return elementwise(L, theta, "theta", &CylinderLinkage::length);
-            },
-            py::arg("theta"),
-            (std::string(R"pbdoc(
-Pin-to-pin length l(θ), elementwise.
-
-)pbdoc") + theta_doc +
-             R"pbdoc(    l(θ) [m].
-)pbdoc")
-                .c_str())
-        .def(
-            "length_squared",
-            [](const CylinderLinkage& L, const py::object& theta) {
-                return elementwise(L, theta, "theta", &CylinderLinkage::length_squared);
-            },
-            py::arg("theta"),
-            (std::string(R"pbdoc(
-Squared length l(θ)² = k0 + kc cos θ + ks sin θ, elementwise.
-
-)pbdoc") + theta_doc +
-             R"pbdoc(    l(θ)² [m²].
-)pbdoc")
-                .c_str())
-        .def(
-            "moment_arm",
-            [](const CylinderLinkage& L, const py::object& theta) {
-                return elementwise(L, theta, "theta", &CylinderLinkage::moment_arm);
-            },
-            py::arg("theta"),
-            (std::string(R"pbdoc(
-Moment arm dl/dθ = (ks cos θ − kc sin θ) / (2 l), elementwise.
-
-)pbdoc") + theta_doc +
-             R"pbdoc(    dl/dθ [m/rad].
-)pbdoc")
-                .c_str())
+        .def_property_readonly("ks", &CylinderLinkage::ks, "sin θ coefficient [m²].");
+    theta_method(linkage, "length", &CylinderLinkage::length, "Pin-to-pin length l(θ), elementwise.", "l(θ) [m].");
+    theta_method(linkage, "length_squared", &CylinderLinkage::length_squared,
+                 "Squared length l(θ)² = k0 + kc cos θ + ks sin θ, elementwise.", "l(θ)² [m²].");
+    theta_method(linkage, "moment_arm", &CylinderLinkage::moment_arm,
+                 "Moment arm dl/dθ = (ks cos θ − kc sin θ) / (2 l), elementwise.", "dl/dθ [m/rad].");
+    linkage
         .def(
             "angle",
             [](const CylinderLinkage& L, const py::object& length) {
@@ -746,31 +726,19 @@ int
         {"ge", &SteerGeometry::ge, "l_GE, steer axis G to the line CD [m]."},
         {"gf", &SteerGeometry::gf, "l_GF, steer axis G to the line AB [m]."},
     };
-    py::class_<SteerGeometry> steer = bind_lengths(m, "SteerGeometry", R"pbdoc(
+    bind_lengths(m, "SteerGeometry", R"pbdoc(
 Steer trapezoid of Fig. 4(b), eqs. (7)–(13).
 
 The pins A, B are on one body, C, D on the other, which turns by φ about the steer axis G. Cylinder BC is
 the right one (y < 0), AD the left one (y > 0).
 )pbdoc",
-                                                   steer_fields);
-    steer
-        .def("right_linkage", &SteerGeometry::right_linkage, R"pbdoc(
-The linkage of cylinder BC (right, y < 0), eq. (11).
-
-Returns
--------
-CylinderLinkage
-    l_BC'(φ).
-)pbdoc")
-        .def("left_linkage", &SteerGeometry::left_linkage, R"pbdoc(
-The linkage of cylinder AD (left, y > 0), eq. (12) corrected (docs/errata.md, E1).
-
-Returns
--------
-CylinderLinkage
-    l_AD'(φ).
-)pbdoc");
-    value_methods(steer, "SteerGeometry", steer_fields);
+                 steer_fields)
+        .def("right_linkage", &SteerGeometry::right_linkage,
+             linkage_doc("The linkage of cylinder BC (right, y < 0), eq. (11).", "l_BC'(φ)").c_str())
+        .def("left_linkage", &SteerGeometry::left_linkage,
+             linkage_doc("The linkage of cylinder AD (left, y > 0), eq. (12) corrected (docs/errata.md, E1).",
+                         "l_AD'(φ)")
+                 .c_str());
 
     const Field<RearPitchGeometry> rear_fields[] = {
         {"ab", &RearPitchGeometry::ab, "l_AB, A to the pitch axis B along AC [m]."},
@@ -779,38 +747,24 @@ CylinderLinkage
         {"cd", &RearPitchGeometry::cd, "l_CD, line AC to D [m]."},
         {"de", &RearPitchGeometry::de, "l_DE, D to the fixed pin E [m]."},
     };
-    py::class_<RearPitchGeometry> rear = bind_lengths(m, "RearPitchGeometry", R"pbdoc(
+    bind_lengths(m, "RearPitchGeometry", R"pbdoc(
 Rear pitch mechanism of Fig. 6, eqs. (18)–(22): pitch axis at B, moving pin F, fixed pin E.
 )pbdoc",
-                                                      rear_fields);
-    rear.def("linkage", &RearPitchGeometry::linkage, R"pbdoc(
-The linkage of the rear pitch cylinder EF, eq. (22).
-
-Returns
--------
-CylinderLinkage
-    l_EF'(θr).
-)pbdoc");
-    value_methods(rear, "RearPitchGeometry", rear_fields);
+                 rear_fields)
+        .def("linkage", &RearPitchGeometry::linkage,
+             linkage_doc("The linkage of the rear pitch cylinder EF, eq. (22).", "l_EF'(θr)").c_str());
 
     const Field<FrontPitchGeometry> front_fields[] = {
         {"ab", &FrontPitchGeometry::ab, "l_AB, pitch axis A to B [m]."},
         {"bc", &FrontPitchGeometry::bc, "l_BC, B to the fixed pin C [m]."},
         {"ad", &FrontPitchGeometry::ad, "l_AD, pitch axis A to the moving pin D [m]."},
     };
-    py::class_<FrontPitchGeometry> front = bind_lengths(m, "FrontPitchGeometry", R"pbdoc(
+    bind_lengths(m, "FrontPitchGeometry", R"pbdoc(
 Front pitch mechanism of Fig. 7, eqs. (25)–(26): pitch axis at A, moving pin D, fixed pin C.
 )pbdoc",
-                                                        front_fields);
-    front.def("linkage", &FrontPitchGeometry::linkage, R"pbdoc(
-The linkage of the front pitch cylinder CD, eq. (25).
-
-Returns
--------
-CylinderLinkage
-    l_C'D(θf).
-)pbdoc");
-    value_methods(front, "FrontPitchGeometry", front_fields);
+                 front_fields)
+        .def("linkage", &FrontPitchGeometry::linkage,
+             linkage_doc("The linkage of the front pitch cylinder CD, eq. (25).", "l_C'D(θf)").c_str());
 }
 
 }  // namespace asmkin::python
