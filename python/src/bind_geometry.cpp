@@ -118,16 +118,14 @@ template <class T, std::size_t N>
 void value_methods(py::class_<T>& cls, const char* class_name, const Field<T> (&list)[N]) {
     Fields<T, N> fields;
     std::copy(std::begin(list), std::end(list), fields.begin());
-    cls.def(self_eq)
-        .def(self_ne)
-        .def("__repr__",
-             [class_name, fields](const T& v) {
-                 std::string out = std::string(class_name) + "(";
-                 for (std::size_t i = 0; i < N; ++i) {
-                     out += (i == 0 ? "" : ", ") + std::string(fields[i].name) + "=" + fmt(v.*fields[i].member);
-                 }
-                 return out + ")";
-             })
+    eq_repr(cls,
+            [class_name, fields](const T& v) {
+                std::string out = std::string(class_name) + "(";
+                for (std::size_t i = 0; i < N; ++i) {
+                    out += (i == 0 ? "" : ", ") + std::string(fields[i].name) + "=" + fmt(v.*fields[i].member);
+                }
+                return out + ")";
+            })
         .def(py::pickle([fields](const T& v) { return field_tuple(v, fields, std::make_index_sequence<N>{}); },
                         [fields](const py::tuple& state) {
                             T v{};
@@ -264,14 +262,12 @@ ValueError
     finite_field(pose, "RearPose", "theta1", &RearPose::theta1, "Pitch θ1 about y [rad].");
     finite_field(pose, "RearPose", "phi1", &RearPose::phi1, "Yaw φ1 about z [rad].");
     pose.def("__iter__",
-             [](const RearPose& p) { return py::iter(py::make_tuple(p.x1, p.y1, p.z1, p.psi1, p.theta1, p.phi1)); })
-        .def(self_eq)
-        .def(self_ne)
-        .def("__repr__",
-             [](const RearPose& p) {
-                 return "RearPose(x1=" + fmt(p.x1) + ", y1=" + fmt(p.y1) + ", z1=" + fmt(p.z1) +
-                        ", psi1=" + fmt(p.psi1) + ", theta1=" + fmt(p.theta1) + ", phi1=" + fmt(p.phi1) + ")";
-             })
+             [](const RearPose& p) { return py::iter(py::make_tuple(p.x1, p.y1, p.z1, p.psi1, p.theta1, p.phi1)); });
+    eq_repr(pose,
+            [](const RearPose& p) {
+                return "RearPose(x1=" + fmt(p.x1) + ", y1=" + fmt(p.y1) + ", z1=" + fmt(p.z1) +
+                       ", psi1=" + fmt(p.psi1) + ", theta1=" + fmt(p.theta1) + ", phi1=" + fmt(p.phi1) + ")";
+            })
         .def(py::pickle([](const RearPose& p) { return py::make_tuple(p.x1, p.y1, p.z1, p.psi1, p.theta1, p.phi1); },
                         [](const py::tuple& t) {
                             const RearPose p = to_pose(t);
@@ -548,18 +544,16 @@ Returns
 -------
 CylinderSpec
     0.150 m retracted, 0.053 m stroke, no diameters.
-)pbdoc")
-        .def(self_eq)
-        .def(self_ne)
-        .def("__repr__",
-             [](const CylinderSpec& s) {
-                 std::string text =
-                     "CylinderSpec(retracted_length=" + fmt(s.retracted_length) + ", stroke=" + fmt(s.stroke);
-                 if (s.has_areas()) {  // valid specs have both diameters or neither
-                     text += ", bore_diameter=" + fmt(*s.bore_diameter) + ", rod_diameter=" + fmt(*s.rod_diameter);
-                 }
-                 return text + ")";
-             })
+)pbdoc");
+    eq_repr(spec,
+            [](const CylinderSpec& s) {
+                std::string text =
+                    "CylinderSpec(retracted_length=" + fmt(s.retracted_length) + ", stroke=" + fmt(s.stroke);
+                if (s.has_areas()) {  // valid specs have both diameters or neither
+                    text += ", bore_diameter=" + fmt(*s.bore_diameter) + ", rod_diameter=" + fmt(*s.rod_diameter);
+                }
+                return text + ")";
+            })
         .def(py::pickle(
             [](const CylinderSpec& s) {
                 return py::make_tuple(s.retracted_length, s.stroke, s.bore_diameter, s.rod_diameter);
@@ -707,13 +701,11 @@ Returns
 -------
 int
     +1 if l grows with θ through 0, else −1.
-)pbdoc")
-        .def(self_eq)
-        .def(self_ne)
-        .def("__repr__",
-             [](const CylinderLinkage& L) {
-                 return "CylinderLinkage(k0=" + fmt(L.k0()) + ", kc=" + fmt(L.kc()) + ", ks=" + fmt(L.ks()) + ")";
-             })
+)pbdoc");
+    eq_repr(linkage,
+            [](const CylinderLinkage& L) {
+                return "CylinderLinkage(k0=" + fmt(L.k0()) + ", kc=" + fmt(L.kc()) + ", ks=" + fmt(L.ks()) + ")";
+            })
         .def(py::pickle([](const CylinderLinkage& L) { return py::make_tuple(L.k0(), L.kc(), L.ks()); },
                         [](const py::tuple& t) {
                             return CylinderLinkage(t[0].cast<double>(), t[1].cast<double>(), t[2].cast<double>());

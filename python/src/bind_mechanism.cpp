@@ -68,6 +68,21 @@ Mechanism rebuild(const Mechanism& m, const py::dict& changes) {
                      get("front_pitch", m.front_pitch()), get("cylinder", m.cylinder()), roll);
 }
 
+// __len__, __getitem__ and __iter__ of a struct that reads as the pair (lo, hi), and its eq_repr.
+template <class T, class Repr>
+py::class_<T>& lo_hi_pair(py::class_<T>& cls, const char* class_name, Repr&& repr) {
+    cls.def("__len__", [](const T&) { return 2; })
+        .def("__getitem__",
+             [class_name](const T& r, py::ssize_t i) {
+                 if (i == 0 || i == -2) return r.lo;
+                 if (i == 1 || i == -1) return r.hi;
+                 throw py::index_error(std::string(class_name) + " index " + std::to_string(i) +
+                                       " out of range: use 0 (lo) or 1 (hi)");
+             })
+        .def("__iter__", [](const T& r) { return py::iter(py::make_tuple(r.lo, r.hi)); });
+    return eq_repr(cls, std::forward<Repr>(repr));
+}
+
 std::string shape_text(const std::vector<py::ssize_t>& shape) {
     return py::str(py::tuple(py::cast(shape))).cast<std::string>();
 }
@@ -240,7 +255,7 @@ str
         .value("max_length", LimitKind::max_length, "The cylinder is fully extended.")
         .value("dead_centre", LimitKind::dead_centre, "dl/dθ = 0: the cylinder cannot drive the joint further.");
 
-    py::class_<RangeLimit>(m, "RangeLimit", R"pbdoc(
+    py::class_<RangeLimit> limit(m, "RangeLimit", R"pbdoc(
 The cylinder and the kind of limit that end a joint range (section 5).
 
 Parameters
@@ -254,7 +269,8 @@ Raises
 ------
 ValueError
     If `cylinder` or `kind` is an integer outside the enumerators.
-)pbdoc")
+)pbdoc");
+    limit
         .def(py::init([](Cylinder cylinder, LimitKind kind) {
                  // pybind11 enums take any int: a value outside the enumerators would print and compare as garbage.
                  detail::require_enum(cylinder, Cylinder::steer_right, Cylinder::front_pitch, "cylinder",
@@ -265,18 +281,16 @@ ValueError
              }),
              py::arg("cylinder"), py::arg("kind"))
         .def_readonly("cylinder", &RangeLimit::cylinder, "The Cylinder that ends the range.")
-        .def_readonly("kind", &RangeLimit::kind, "The LimitKind: a stroke end or a dead centre.")
-        .def(self_eq)
-        .def(self_ne)
-        .def("__repr__", [](const RangeLimit& l) { return repr(l); });
+        .def_readonly("kind", &RangeLimit::kind, "The LimitKind: a stroke end or a dead centre.");
+    eq_repr(limit, [](const RangeLimit& l) { return repr(l); });
 
-    py::class_<JointRange>(m, "JointRange",
-                           R"pbdoc(
+    py::class_<JointRange> range(m, "JointRange",
+                                 R"pbdoc(
 A joint range [lo, hi] ∋ 0 [rad] and what limits each end (section 5).
 
 Indexable and iterable as (lo, hi). Mechanism.joint_ranges() makes them.
-)pbdoc")
-        .def_readonly("lo", &JointRange::lo, "Lower end [rad].")
+)pbdoc");
+    range.def_readonly("lo", &JointRange::lo, "Lower end [rad].")
         .def_readonly("hi", &JointRange::hi, "Upper end [rad].")
         .def_readonly("lo_limit", &JointRange::lo_limit, "What stops the joint at lo.")
         .def_readonly("hi_limit", &JointRange::hi_limit, "What stops the joint at hi.")
@@ -292,18 +306,8 @@ Returns
 -------
 bool
     True if lo ≤ angle ≤ hi.
-)pbdoc")
-        .def("__len__", [](const JointRange&) { return 2; })
-        .def("__getitem__",
-             [](const JointRange& r, py::ssize_t i) {
-                 if (i == 0 || i == -2) return r.lo;
-                 if (i == 1 || i == -1) return r.hi;
-                 throw py::index_error("JointRange index " + std::to_string(i) + " out of range: use 0 (lo) or 1 (hi)");
-             })
-        .def("__iter__", [](const JointRange& r) { return py::iter(py::make_tuple(r.lo, r.hi)); })
-        .def(self_eq)
-        .def(self_ne)
-        .def("__repr__", [](const JointRange& r) { return repr(r); });
+)pbdoc");
+    lo_hi_pair(range, "JointRange", [](const JointRange& r) { return repr(r); });
 
     py::class_<JointRanges>(m, "JointRanges", R"pbdoc(
 Ranges of the steer φ, rear pitch θr and front pitch θf (section 5).
@@ -318,7 +322,7 @@ Mechanism.joint_ranges() makes them; the roll ψ has RollLimits instead.
                    ", front_pitch=" + repr(r.front_pitch) + ")";
         });
 
-    py::class_<RollLimits>(m, "RollLimits", R"pbdoc(
+    py::class_<RollLimits> roll(m, "RollLimits", R"pbdoc(
 Stops of the passive roll ψ, lo ≤ 0 ≤ hi; indexable and iterable as (lo, hi).
 
 Parameters
@@ -332,26 +336,17 @@ Raises
 ------
 ValueError
     If a stop is not finite, lo > 0 or hi < 0.
-)pbdoc")
-        .def(py::init([](double lo, double hi) {
+)pbdoc");
+    roll.def(py::init([](double lo, double hi) {
                  RollLimits r{lo, hi};
                  r.validate();
                  return r;
              }),
              py::arg("lo"), py::arg("hi"))
         .def_readonly("lo", &RollLimits::lo, "Lower roll stop [rad], ≤ 0.")
-        .def_readonly("hi", &RollLimits::hi, "Upper roll stop [rad], ≥ 0.")
-        .def("__len__", [](const RollLimits&) { return 2; })
-        .def("__getitem__",
-             [](const RollLimits& r, py::ssize_t i) {
-                 if (i == 0 || i == -2) return r.lo;
-                 if (i == 1 || i == -1) return r.hi;
-                 throw py::index_error("RollLimits index " + std::to_string(i) + " out of range: use 0 (lo) or 1 (hi)");
-             })
-        .def("__iter__", [](const RollLimits& r) { return py::iter(py::make_tuple(r.lo, r.hi)); })
-        .def(self_eq)
-        .def(self_ne)
-        .def("__repr__", [](const RollLimits& r) { return "RollLimits(lo=" + fmt(r.lo) + ", hi=" + fmt(r.hi) + ")"; })
+        .def_readonly("hi", &RollLimits::hi, "Upper roll stop [rad], ≥ 0.");
+    lo_hi_pair(roll, "RollLimits",
+               [](const RollLimits& r) { return "RollLimits(lo=" + fmt(r.lo) + ", hi=" + fmt(r.hi) + ")"; })
         .def(py::pickle([](const RollLimits& r) { return py::make_tuple(r.lo, r.hi); },
                         [](const py::tuple& t) { return to_roll_limits(t); }));
 
@@ -694,18 +689,16 @@ Raises
 ValueError
     With out_of_stroke='raise', for a length outside the stroke or one that maps outside the joint range;
     for steer lengths that describe two φ; for `out_of_stroke` not 'raise' or 'nan'.
-)pbdoc")
-        .def(self_eq)
-        .def(self_ne)
-        .def("__repr__",
-             [](const Mechanism& self) {
-                 auto r = [](const py::object& o) { return py::repr(o).cast<std::string>(); };
-                 return "Mechanism(chain=" + r(py::cast(self.chain())) + ", steer=" + r(py::cast(self.steer())) +
-                        ", rear_pitch=" + r(py::cast(self.rear_pitch())) +
-                        ", front_pitch=" + r(py::cast(self.front_pitch())) +
-                        ", cylinder=" + r(py::cast(self.cylinder())) +
-                        ", roll_limits=" + r(py::cast(self.roll_limits())) + ")";
-             })
+)pbdoc");
+    eq_repr(mech,
+            [](const Mechanism& self) {
+                auto r = [](const py::object& o) { return py::repr(o).cast<std::string>(); };
+                return "Mechanism(chain=" + r(py::cast(self.chain())) + ", steer=" + r(py::cast(self.steer())) +
+                       ", rear_pitch=" + r(py::cast(self.rear_pitch())) +
+                       ", front_pitch=" + r(py::cast(self.front_pitch())) +
+                       ", cylinder=" + r(py::cast(self.cylinder())) +
+                       ", roll_limits=" + r(py::cast(self.roll_limits())) + ")";
+            })
         .def(py::pickle(
             [](const Mechanism& self) {
                 return py::make_tuple(self.chain(), self.steer(), self.rear_pitch(), self.front_pitch(),

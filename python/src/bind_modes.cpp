@@ -217,21 +217,19 @@ joint : Joint
         }
     });
 
-    py::class_<JointStop>(m, "JointStop",
-                          R"pbdoc(
+    py::class_<JointStop> stop(m, "JointStop",
+                               R"pbdoc(
 A joint an imposed motion drove past an end of its interval, and where it stopped.
 
 joint (Joint), end (RangeEnd), requested and reached angles [rad], and limit, the RangeLimit (cylinder and
 stroke end or dead centre) of that end, None for the roll stop. MotionResult.stops holds them.
-)pbdoc")
-        .def_readonly("joint", &JointStop::joint, "The Joint that was stopped.")
+)pbdoc");
+    stop.def_readonly("joint", &JointStop::joint, "The Joint that was stopped.")
         .def_readonly("end", &JointStop::end, "The RangeEnd (lo or hi) where it stopped.")
         .def_readonly("requested", &JointStop::requested, "The angle imposed [rad].")
         .def_readonly("reached", &JointStop::reached, "The end where the joint stopped [rad].")
-        .def_readonly("limit", &JointStop::limit, "RangeLimit of that end, or None for the roll stop.")
-        .def(self_eq)
-        .def(self_ne)
-        .def("__repr__", [](const JointStop& s) { return repr(s); });
+        .def_readonly("limit", &JointStop::limit, "RangeLimit of that end, or None for the roll stop.");
+    eq_repr(stop, [](const JointStop& s) { return repr(s); });
 
     py::class_<MotionResult>(m, "MotionResult",
                              R"pbdoc(

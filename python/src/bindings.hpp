@@ -2,6 +2,7 @@
 // The binding topics, each in its own file, registered by module.cpp.
 
 #include <string>
+#include <utility>
 
 #include <pybind11/operators.h>
 #include <pybind11/pybind11.h>
@@ -26,6 +27,12 @@ void bind_threads(py::module_& m);     // set_num_threads, get_num_threads (bind
 // clang-tidy's misc-redundant-expression reads the idiom as an expression compared with itself.
 inline const auto self_eq = py::self == py::self;  // NOLINT(misc-redundant-expression)
 inline const auto self_ne = py::self != py::self;  // NOLINT(misc-redundant-expression)
+
+// == and != (from operator==) and __repr__ (`repr`), the comparison and text of a value type.
+template <class T, class Repr>
+py::class_<T>& eq_repr(py::class_<T>& cls, Repr&& repr) {
+    return cls.def(self_eq).def(self_ne).def("__repr__", std::forward<Repr>(repr));
+}
 
 // The `check_limits=` keyword of the kinematic calls.
 inline LimitCheck to_check(bool check_limits) { return check_limits ? LimitCheck::enforce : LimitCheck::ignore; }
