@@ -65,6 +65,25 @@ std::string as_phi(const std::string& message) {
     return message.rfind("angle", 0) == 0 ? "phi" + message.substr(5) : message;
 }
 
+// f(mechanism, cylinder, angle, x) of one cylinder as `name`(mechanism, cylinder, angle, `x_name`,
+// check_limits=True), elementwise over the broadcast angle and x.
+void def_cylinder_call(py::module_& m, const char* name,
+                       double (*f)(const Mechanism&, Cylinder, double, double, LimitCheck), const char* x_name,
+                       const std::string& doc) {
+    m.def(
+        name,
+        [f, x_name](const Mechanism& mech, Cylinder c, const py::object& angle, const py::object& x,
+                    bool check_limits) {
+            const LimitCheck check = to_check(check_limits);
+            return elementwise({{"angle", angle}, {x_name, x}},
+                               [&](const std::vector<const double*>& v, std::size_t i) {
+                                   return f(mech, c, v[0][i], v[1][i], check);
+                               });
+        },
+        py::arg("mechanism"), py::arg("cylinder"), py::arg("angle"), py::arg(x_name),
+        py::arg("check_limits").noconvert() = true, doc.c_str());
+}
+
 int to_direction(double d) {
     if (d == 1.0) return 1;
     if (d == -1.0) return -1;
@@ -88,10 +107,16 @@ constexpr const char* check_limits_doc = R"pbdoc(check_limits : bool, default Tr
     If True, an angle outside the joint range raises ValueError.
 )pbdoc";
 
-constexpr const char* result_doc = R"pbdoc(numpy.ndarray of float64, broadcast shape, or numpy.float64 for scalars
+constexpr const char* result_doc = R"pbdoc(
+Returns
+-------
+numpy.ndarray of float64, broadcast shape, or numpy.float64 for scalars
 )pbdoc";
 
-constexpr const char* raises_doc = R"pbdoc(ValueError
+constexpr const char* raises_doc = R"pbdoc(
+Raises
+------
+ValueError
     With check_limits, for an angle outside the joint range; for a non-finite value or shapes that do not
     broadcast. An error names the element (angle[3]).
 )pbdoc";
@@ -410,70 +435,30 @@ ValueError
 )pbdoc");
 
     // ---- velocity --------------------------------------------------------------------------------------
-    m.def(
-        "cylinder_speed",
-        [](const Mechanism& mech, Cylinder c, const py::object& angle, const py::object& rate, bool check_limits) {
-            const LimitCheck check = to_check(check_limits);
-            return elementwise({{"angle", angle}, {"joint_rate", rate}},
-                               [&](const std::vector<const double*>& x, std::size_t i) {
-                                   return cylinder_speed(mech, c, x[0][i], x[1][i], check);
-                               });
-        },
-        py::arg("mechanism"), py::arg("cylinder"), py::arg("angle"), py::arg("joint_rate"),
-        py::arg("check_limits").noconvert() = true,
-        (std::string(R"pbdoc(
+    def_cylinder_call(m, "cylinder_speed", &cylinder_speed, "joint_rate", std::string(R"pbdoc(
 The speed of a cylinder when its joint turns: dl/dt = (dl/dθ)·dθ/dt, dl/dθ the CylinderLinkage moment arm.
-)pbdoc") +
-         arrays_doc + R"pbdoc(cylinder : Cylinder
+)pbdoc") + arrays_doc + R"pbdoc(cylinder : Cylinder
     The cylinder.
 angle : array_like of float
     Its joint's angle θ [rad].
 joint_rate : array_like of float
     The joint rate dθ/dt [rad/s].
-)pbdoc" + check_limits_doc +
-         R"pbdoc(
-Returns
--------
-)pbdoc" + result_doc +
-         R"pbdoc(    The cylinder speed dl/dt [m/s], > 0 extending.
-
-Raises
-------
-)pbdoc" + raises_doc)
-            .c_str());
-    m.def(
-        "joint_rate",
-        [](const Mechanism& mech, Cylinder c, const py::object& angle, const py::object& speed, bool check_limits) {
-            const LimitCheck check = to_check(check_limits);
-            return elementwise({{"angle", angle}, {"cylinder_speed", speed}},
-                               [&](const std::vector<const double*>& x, std::size_t i) {
-                                   return joint_rate(mech, c, x[0][i], x[1][i], check);
-                               });
-        },
-        py::arg("mechanism"), py::arg("cylinder"), py::arg("angle"), py::arg("cylinder_speed"),
-        py::arg("check_limits").noconvert() = true,
-        (std::string(R"pbdoc(
+)pbdoc" + check_limits_doc + result_doc + R"pbdoc(    The cylinder speed dl/dt [m/s], > 0 extending.
+)pbdoc" + raises_doc);
+    def_cylinder_call(m, "joint_rate", &joint_rate, "cylinder_speed",
+                      std::string(R"pbdoc(
 The joint rate that a cylinder speed gives: dθ/dt = (dl/dt)/(dl/dθ).
-)pbdoc") +
-         arrays_doc + R"pbdoc(cylinder : Cylinder
+)pbdoc") + arrays_doc + R"pbdoc(cylinder : Cylinder
     The cylinder.
 angle : array_like of float
     Its joint's angle θ [rad].
 cylinder_speed : array_like of float
     The cylinder speed dl/dt [m/s], > 0 extending.
 )pbdoc" + check_limits_doc +
-         R"pbdoc(
-Returns
--------
-)pbdoc" + result_doc +
-         R"pbdoc(    The joint rate dθ/dt [rad/s].
-
-Raises
-------
+                          result_doc + R"pbdoc(    The joint rate dθ/dt [rad/s].
 )pbdoc" + raises_doc +
-         R"pbdoc(    Also at a dead centre (abs(dl/dθ) ≤ 1e-12 m/rad).
-)pbdoc")
-            .c_str());
+                          R"pbdoc(    Also at a dead centre (abs(dl/dθ) ≤ 1e-12 m/rad).
+)pbdoc");
 
     // ---- force -----------------------------------------------------------------------------------------
     m.def(
@@ -508,39 +493,18 @@ Raises
 ValueError
     If `spec` has no diameters, or for a non-finite value or shapes that do not broadcast.
 )pbdoc");
-    m.def(
-        "joint_torque",
-        [](const Mechanism& mech, Cylinder c, const py::object& angle, const py::object& force, bool check_limits) {
-            const LimitCheck check = to_check(check_limits);
-            return elementwise({{"angle", angle}, {"force", force}},
-                               [&](const std::vector<const double*>& x, std::size_t i) {
-                                   return joint_torque(mech, c, x[0][i], x[1][i], check);
-                               });
-        },
-        py::arg("mechanism"), py::arg("cylinder"), py::arg("angle"), py::arg("force"),
-        py::arg("check_limits").noconvert() = true,
-        (std::string(R"pbdoc(
+    def_cylinder_call(m, "joint_torque", &joint_torque, "force", std::string(R"pbdoc(
 The torque about the joint when each cylinder of a kind pushes with a force, by virtual work: τ = n·F·dl/dθ.
 
 n = cylinder_count(cylinder) (2 for the rear pitch pair).
-)pbdoc") +
-         arrays_doc + R"pbdoc(cylinder : Cylinder
+)pbdoc") + arrays_doc + R"pbdoc(cylinder : Cylinder
     The cylinder kind.
 angle : array_like of float
     Its joint's angle θ [rad].
 force : array_like of float
     The force F of each cylinder [N], > 0 pushing, < 0 pulling.
-)pbdoc" + check_limits_doc +
-         R"pbdoc(
-Returns
--------
-)pbdoc" + result_doc +
-         R"pbdoc(    The torque τ [N·m], > 0 towards +θ.
-
-Raises
-------
-)pbdoc" + raises_doc)
-            .c_str());
+)pbdoc" + check_limits_doc + result_doc + R"pbdoc(    The torque τ [N·m], > 0 towards +θ.
+)pbdoc" + raises_doc);
     m.def(
         "steer_torque",
         [](const Mechanism& mech, const py::object& phi, const py::object& force_right, const py::object& force_left,
@@ -569,14 +533,7 @@ BC lengthens as AD shortens, so a left turn (> 0) has the right cylinder pushing
 force_right, force_left : array_like of float
     The forces of the cylinders BC and AD [N], > 0 pushing.
 )pbdoc" + check_limits_doc +
-         R"pbdoc(
-Returns
--------
-)pbdoc" + result_doc +
-         R"pbdoc(    The steer torque [N·m], > 0 towards +φ.
-
-Raises
-------
+         result_doc + R"pbdoc(    The steer torque [N·m], > 0 towards +φ.
 )pbdoc" + raises_doc)
             .c_str());
     m.def(
@@ -609,14 +566,7 @@ pressure : array_like of float
 direction : array_like of float, default 1
     +1 to drive towards +θ, −1 towards −θ.
 )pbdoc" + check_limits_doc +
-         R"pbdoc(
-Returns
--------
-)pbdoc" + result_doc +
-         R"pbdoc(    The torque τ [N·m].
-
-Raises
-------
+         result_doc + R"pbdoc(    The torque τ [N·m].
 )pbdoc" + raises_doc +
          R"pbdoc(    Also for psi, a cylinder type without diameters, a negative pressure or a direction other than ±1.
 )pbdoc")
