@@ -21,9 +21,6 @@ namespace {
 using RowMajor3dMap = Eigen::Map<Eigen::Matrix<double, 3, 3, Eigen::RowMajor>>;
 using ConstRowMajor3dMap = Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>>;
 
-// The UnreachableError type, set by bind_kinematics (the translator is a plain function and cannot capture it).
-py::handle unreachable_error;
-
 py::object lengths_object(const py::object& a, const py::object& b, const py::object& c, const py::object& d) {
     return make_result("CylinderLengths", a, b, c, d);
 }
@@ -170,11 +167,7 @@ docs/inverse-kinematics.md.
         .value("equal_split", PitchPolicy::equal_split, "theta_r as close to theta_f as the ranges allow.")
         .value("fixed_rear", PitchPolicy::fixed_rear, "theta_r given by the caller (theta_r=...).");
 
-    {
-        py::exception<UnreachableError> type(m, "UnreachableError", PyExc_ValueError);
-        unreachable_error = type.inc_ref();  // kept for the translator below: the type lives as long as the process
-        type.attr("__doc__") =
-            R"pbdoc(
+    bind_exception<UnreachableError>(m, "UnreachableError", PyExc_ValueError, R"pbdoc(
 An IK target outside the reach of the mechanism within its joint ranges (docs/inverse-kinematics.md).
 
 A ValueError; the message names the argument (and element), the distance to the nearest reachable target and
@@ -184,18 +177,10 @@ Attributes
 ----------
 nearest : IKSolution
     The nearest reachable solution, an IKSolution of scalars, reachable False.
-)pbdoc";
-    }
-    // By value: pybind11's translator type is void (*)(std::exception_ptr).
-    py::register_exception_translator([](std::exception_ptr p) {  // NOLINT(performance-unnecessary-value-param)
-        try {
-            if (p) std::rethrow_exception(p);
-        } catch (const UnreachableError& e) {
-            py::object error = unreachable_error(e.what());
-            error.attr("nearest") = solutions_object({e.nearest()}, {});
-            PyErr_SetObject(unreachable_error.ptr(), error.ptr());
-        }
-    });
+)pbdoc",
+                                     [](const UnreachableError& e, py::object& error) {
+                                         error.attr("nearest") = solutions_object({e.nearest()}, {});
+                                     });
 
     py::class_<PlanarPose>(m, "PlanarPose",
                            R"pbdoc(

@@ -31,9 +31,6 @@ py::object to_python(const OilVolumes& o) {
                        to_python(o.rear_pitch_total()), to_python(o.front_pitch), to_python(o.total()));
 }
 
-// The ModeError type, set by bind_modes (the translator is a plain function and cannot capture it).
-py::handle mode_error;
-
 std::string repr_of(const py::object& o) { return py::repr(o).cast<std::string>(); }
 
 std::string repr(const JointStop& s) {
@@ -212,11 +209,7 @@ active (the valves drive the cylinders). The roll is passive in all three.
 
     // ModeError, a RuntimeError: the call is wrong for the mode, not for its values. Its `mode` (Mode) and
     // `joint` (Joint) attributes say which.
-    {
-        py::exception<ModeError> type(m, "ModeError", PyExc_RuntimeError);
-        mode_error = type.inc_ref();  // kept for the translator below: the type lives as long as the process
-        type.attr("__doc__") =
-            R"pbdoc(
+    bind_exception<ModeError>(m, "ModeError", PyExc_RuntimeError, R"pbdoc(
 An action the current operating mode forbids (section 2, docs/modes.md).
 
 command() outside active, or a motion imposed on a hydraulic joint (theta_r, phi, theta_f) outside float.
@@ -228,19 +221,11 @@ mode : Mode
     The operating mode that forbids the action.
 joint : Joint
     The joint concerned.
-)pbdoc";
-    }
-    // By value: pybind11's translator type is void (*)(std::exception_ptr).
-    py::register_exception_translator([](std::exception_ptr p) {  // NOLINT(performance-unnecessary-value-param)
-        try {
-            if (p) std::rethrow_exception(p);
-        } catch (const ModeError& e) {
-            py::object error = mode_error(e.what());
-            error.attr("mode") = py::cast(e.mode());
-            error.attr("joint") = py::cast(e.joint());
-            PyErr_SetObject(mode_error.ptr(), error.ptr());
-        }
-    });
+)pbdoc",
+                              [](const ModeError& e, py::object& error) {
+                                  error.attr("mode") = py::cast(e.mode());
+                                  error.attr("joint") = py::cast(e.joint());
+                              });
 
     py::class_<JointStop> stop(m, "JointStop",
                                R"pbdoc(

@@ -1,6 +1,7 @@
 #pragma once
 // The binding topics, each in its own file, registered by module.cpp.
 
+#include <exception>
 #include <string>
 #include <utility>
 
@@ -32,6 +33,30 @@ inline const auto self_ne = py::self != py::self;  // NOLINT(misc-redundant-expr
 template <class T, class Repr>
 py::class_<T>& eq_repr(py::class_<T>& cls, Repr&& repr) {
     return cls.def(self_eq).def(self_ne).def("__repr__", std::forward<Repr>(repr));
+}
+
+// Registers the exception `name` (a subclass of `base`, docstring `doc`) that E raises in Python, with the
+// attributes `attributes(e, error)` sets on it. The type lives as long as the process, held in a static:
+// pybind11's translator is a plain function and cannot capture it.
+template <class E>
+void bind_exception(py::module_& m, const char* name, PyObject* base, const char* doc,
+                    void (*attributes)(const E&, py::object&)) {
+    static py::handle type;
+    static void (*set_attributes)(const E&, py::object&) = nullptr;
+    py::exception<E> registered(m, name, base);
+    registered.attr("__doc__") = doc;
+    type = registered.inc_ref();
+    set_attributes = attributes;
+    // By value: pybind11's translator type is void (*)(std::exception_ptr).
+    py::register_exception_translator([](std::exception_ptr p) {  // NOLINT(performance-unnecessary-value-param)
+        try {
+            if (p) std::rethrow_exception(p);
+        } catch (const E& e) {
+            py::object error = type(e.what());
+            set_attributes(e, error);
+            PyErr_SetObject(type.ptr(), error.ptr());
+        }
+    });
 }
 
 // The `check_limits=` keyword of the kinematic calls.
