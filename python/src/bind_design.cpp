@@ -263,6 +263,15 @@ py::array_t<double> linkage_map(const py::object& k, const py::object& x, const 
     return out;
 }
 
+// linkage_map of a CylinderLinkage method of θ: one value for each linkage and angle.
+template <double (CylinderLinkage::*F)(double) const>
+py::array_t<double> theta_map(const py::object& k, const py::object& theta) {
+    return linkage_map(k, theta, "theta", 1, [](const CylinderLinkage& L, double t, double* o) {
+        *o = (L.*F)(t);
+        return true;
+    });
+}
+
 }  // namespace
 
 void bind_design(py::module_& m) {
@@ -467,27 +476,11 @@ ValueError
     m.def("_linkage_coefficients", &linkage_coefficients, py::arg("cylinder"), py::arg("dims"),
           "Private: (..., 3) coefficients (k0, kc, ks) [m^2] of `cylinder` of the geometries `dims` (..., fields) [m] "
           "(eqs. (11), (12) corrected, (22), (25)); NaN rows where a geometry has no linkage.");
-    m.def(
-        "_linkage_lengths",
-        [](const py::object& k, const py::object& theta) {
-            return linkage_map(k, theta, "theta", 1, [](const CylinderLinkage& L, double t, double* o) {
-                *o = L.length(t);
-                return true;
-            });
-        },
-        py::arg("k"), py::arg("theta"),
-        "Private: l(theta) [m] of the linkages k (..., 3) broadcast against theta (...) [rad]; NaN where refused.");
-    m.def(
-        "_linkage_moment_arms",
-        [](const py::object& k, const py::object& theta) {
-            return linkage_map(k, theta, "theta", 1, [](const CylinderLinkage& L, double t, double* o) {
-                *o = L.moment_arm(t);
-                return true;
-            });
-        },
-        py::arg("k"), py::arg("theta"),
-        "Private: dl/dtheta [m/rad] of the linkages k (..., 3) broadcast against theta (...) [rad]; NaN where "
-        "refused.");
+    m.def("_linkage_lengths", &theta_map<&CylinderLinkage::length>, py::arg("k"), py::arg("theta"),
+          "Private: l(theta) [m] of the linkages k (..., 3) broadcast against theta (...) [rad]; NaN where refused.");
+    m.def("_linkage_moment_arms", &theta_map<&CylinderLinkage::moment_arm>, py::arg("k"), py::arg("theta"),
+          "Private: dl/dtheta [m/rad] of the linkages k (..., 3) broadcast against theta (...) [rad]; NaN where "
+          "refused.");
     m.def(
         "_linkage_angles",
         [](const py::object& k, const py::object& length) {
