@@ -226,6 +226,14 @@ ValueError
     shapes that do not broadcast. A batch names the element (phi[17]). For `threads` outside 1 … 1024.
 )pbdoc";
 
+// The docstring of a batch method with out= and threads=, from its check_limits parameter on: it returns an
+// array of `shape`, `what` for each configuration.
+std::string out_tail_doc(const char* shape, const char* what) {
+    return std::string(check_limits_doc) + out_doc + "\nReturns\n-------\nnumpy.ndarray of float64, shape " + shape +
+           "\n    " + what + " for each configuration (... is the broadcast shape); `out` if given.\n" + out_value_doc +
+           out_raises_doc;
+}
+
 }  // namespace
 
 void bind_mechanism(py::module_& m) {
@@ -476,13 +484,7 @@ JointRanges
 Parameters
 ----------
 )pbdoc") + joints_doc +
-             rear_pose_doc + check_limits_doc + out_doc + R"pbdoc(
-Returns
--------
-numpy.ndarray of float64, shape (..., 4, 4)
-    ⁰T₅ for each configuration (... is the broadcast shape); `out` if given.
-)pbdoc" + out_value_doc +
-             out_raises_doc)
+             rear_pose_doc + out_tail_doc("(..., 4, 4)", "⁰T₅"))
                 .c_str())
         .def(
             "frames",
@@ -521,13 +523,7 @@ O5, the front unit's centre, in the rear frame 1 (eqs. (2)–(5)).
 Parameters
 ----------
 )pbdoc") + joints_doc +
-             check_limits_doc + out_doc + R"pbdoc(
-Returns
--------
-numpy.ndarray of float64, shape (..., 3)
-    O5 [m] for each configuration (... is the broadcast shape); `out` if given.
-)pbdoc" + out_value_doc +
-             out_raises_doc)
+             out_tail_doc("(..., 3)", "O5 [m]"))
                 .c_str())
         .def(
             "point_in_rear",
@@ -547,13 +543,7 @@ Parameters
 point : array_like of float, shape (..., 3)
     The point p in frame 5 [m], broadcast with the angles.
 )pbdoc") + joints_doc +
-             check_limits_doc + out_doc + R"pbdoc(
-Returns
--------
-numpy.ndarray of float64, shape (..., 3)
-    ¹T₅ p [m] for each configuration (... is the broadcast shape); `out` if given.
-)pbdoc" + out_value_doc +
-             out_raises_doc)
+             out_tail_doc("(..., 3)", "¹T₅ p [m]"))
                 .c_str())
         .def(
             "point_in_world",
@@ -576,13 +566,7 @@ Parameters
 point : array_like of float, shape (..., 3)
     The point p in frame 5 [m], broadcast with the angles.
 )pbdoc") + joints_doc +
-             rear_pose_doc + check_limits_doc + out_doc + R"pbdoc(
-Returns
--------
-numpy.ndarray of float64, shape (..., 3)
-    ⁰T₅ p [m] for each configuration (... is the broadcast shape); `out` if given.
-)pbdoc" + out_value_doc +
-             out_raises_doc)
+             rear_pose_doc + out_tail_doc("(..., 3)", "⁰T₅ p [m]"))
                 .c_str())
         .def(
             "cylinder_lengths",
