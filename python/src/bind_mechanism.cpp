@@ -201,36 +201,26 @@ threads : int, optional
     from 1 to 1024; the result is the same bit for bit whatever the count (docs/threads.md).
 )pbdoc";
 
+// The Raises section of the batch methods up to the end of the ValueError sentence; each completes it.
 constexpr const char* raises_doc = R"pbdoc(
 Raises
 ------
 ValueError
     With check_limits, for an angle outside its joint range or the roll limits; for a non-finite value or
-    shapes that do not broadcast. A batch names the element (phi[17]).
-TypeError
-    For an input of bool, complex, object or string dtype.
-)pbdoc";
+    shapes that do not broadcast. A batch names the element (phi[17]).)pbdoc";
 
-constexpr const char* out_raises_doc =
-    R"pbdoc(    Also for `out` of the wrong shape or layout (not C-contiguous, read-only, not aligned).
+constexpr const char* out_raises_doc = R"pbdoc( For `threads` outside 1 … 1024.
+    Also for `out` of the wrong shape or layout (not C-contiguous, read-only, not aligned).
 TypeError
     For an input of bool, complex, object or string dtype; for `out` not an ndarray or not float64; for
     `threads` not None or an integer.
-)pbdoc";
-
-constexpr const char* out_value_doc = R"pbdoc(
-Raises
-------
-ValueError
-    With check_limits, for an angle outside its joint range or the roll limits; for a non-finite value or
-    shapes that do not broadcast. A batch names the element (phi[17]). For `threads` outside 1 … 1024.
 )pbdoc";
 
 // The docstring of a batch method with out= and threads=, from its check_limits parameter on: it returns an
 // array of `shape`, `what` for each configuration.
 std::string out_tail_doc(const char* shape, const char* what) {
     return std::string(check_limits_doc) + out_doc + "\nReturns\n-------\nnumpy.ndarray of float64, shape " + shape +
-           "\n    " + what + " for each configuration (... is the broadcast shape); `out` if given.\n" + out_value_doc +
+           "\n    " + what + " for each configuration (... is the broadcast shape); `out` if given.\n" + raises_doc +
            out_raises_doc;
 }
 
@@ -505,7 +495,11 @@ Returns
 -------
 numpy.ndarray of float64, shape (..., 5, 4, 4)
     ⁰T₁, ⁰T₂, ⁰T₃, ⁰T₄, ⁰T₅ for each configuration (... is the broadcast shape).
-)pbdoc" + raises_doc)
+)pbdoc" + raises_doc +
+             R"pbdoc(
+TypeError
+    For an input of bool, complex, object or string dtype.
+)pbdoc")
                 .c_str())
         .def(
             "front_center",
