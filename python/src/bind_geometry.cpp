@@ -83,8 +83,11 @@ Returns
 numpy.ndarray of float64, shape of `theta`, or numpy.float64 for a scalar
 )pbdoc";
 
-// The numpydoc entries of the parameters the chain functions share.
-constexpr const char* chain_doc = R"pbdoc(chain : ChainLengths
+// The numpydoc entries of the parameters the chain functions share; each one's Parameters start with chain_doc.
+constexpr const char* chain_doc = R"pbdoc(
+Parameters
+----------
+chain : ChainLengths
     The link lengths l1 … l4.
 joints : JointAngles
     The joint angles θr, φ, ψ, θf.
@@ -378,9 +381,6 @@ ValueError
 ⁰T₁ … ⁰T₅ of one configuration, eq. (6).
 
 No joint limits apply: use Mechanism.frames for broadcasting and range checks.
-
-Parameters
-----------
 )pbdoc") +
          chain_doc + rear_pose_doc + R"pbdoc(
 Returns
@@ -399,9 +399,6 @@ numpy.ndarray of float64, shape (5, 4, 4)
 ⁰T₅ of one configuration, eq. (6): the front unit in the world.
 
 No joint limits apply: use Mechanism.forward for broadcasting and range checks.
-
-Parameters
-----------
 )pbdoc") +
          chain_doc + rear_pose_doc + R"pbdoc(
 Returns
@@ -413,9 +410,6 @@ numpy.ndarray of float64, shape (4, 4)
     m.def("point_in_rear", &point_in_rear, py::arg("chain"), py::arg("joints"), py::arg("point"),
           (std::string(R"pbdoc(
 A point of the front unit given in frame 5, in the rear frame 1: ¹T₅ p (eqs. (2)–(6)).
-
-Parameters
-----------
 )pbdoc") + chain_doc +
            point_doc + R"pbdoc(
 Returns
@@ -432,9 +426,6 @@ numpy.ndarray of float64, shape (3,)
         py::arg("chain"), py::arg("joints"), py::arg("point"), py::arg("rear_pose") = py::none(),
         (std::string(R"pbdoc(
 A point of the front unit given in frame 5, in the world frame 0: ⁰T₅ p (eq. (6)).
-
-Parameters
-----------
 )pbdoc") +
          chain_doc + point_doc + rear_pose_doc + R"pbdoc(
 Returns
@@ -446,9 +437,6 @@ numpy.ndarray of float64, shape (3,)
     m.def("front_center", &front_center, py::arg("chain"), py::arg("joints"),
           (std::string(R"pbdoc(
 O5, the centre of the front unit, in the rear frame 1 (eqs. (2)–(5)).
-
-Parameters
-----------
 )pbdoc") + chain_doc +
            R"pbdoc(
 Returns
