@@ -68,6 +68,21 @@ Mechanism rebuild(const Mechanism& m, const py::dict& changes) {
                      get("front_pitch", m.front_pitch()), get("cylinder", m.cylinder()), roll);
 }
 
+// __len__, __getitem__ and __iter__ of a struct that reads as the pair (lo, hi), and its eq_repr.
+template <class T, class Repr>
+py::class_<T>& lo_hi_pair(py::class_<T>& cls, const char* class_name, Repr&& repr) {
+    cls.def("__len__", [](const T&) { return 2; })
+        .def("__getitem__",
+             [class_name](const T& r, py::ssize_t i) {
+                 if (i == 0 || i == -2) return r.lo;
+                 if (i == 1 || i == -1) return r.hi;
+                 throw py::index_error(std::string(class_name) + " index " + std::to_string(i) +
+                                       " out of range: use 0 (lo) or 1 (hi)");
+             })
+        .def("__iter__", [](const T& r) { return py::iter(py::make_tuple(r.lo, r.hi)); });
+    return eq_repr(cls, std::forward<Repr>(repr));
+}
+
 std::string shape_text(const std::vector<py::ssize_t>& shape) {
     return py::str(py::tuple(py::cast(shape))).cast<std::string>();
 }
@@ -186,30 +201,28 @@ threads : int, optional
     from 1 to 1024; the result is the same bit for bit whatever the count (docs/threads.md).
 )pbdoc";
 
+// The Raises section of the batch methods up to the end of the ValueError sentence; each completes it.
 constexpr const char* raises_doc = R"pbdoc(
 Raises
 ------
 ValueError
     With check_limits, for an angle outside its joint range or the roll limits; for a non-finite value or
-    shapes that do not broadcast. A batch names the element (phi[17]).
-TypeError
-    For an input of bool, complex, object or string dtype.
-)pbdoc";
+    shapes that do not broadcast. A batch names the element (phi[17]).)pbdoc";
 
-constexpr const char* out_raises_doc =
-    R"pbdoc(    Also for `out` of the wrong shape or layout (not C-contiguous, read-only, not aligned).
+constexpr const char* out_raises_doc = R"pbdoc( For `threads` outside 1 … 1024.
+    Also for `out` of the wrong shape or layout (not C-contiguous, read-only, not aligned).
 TypeError
     For an input of bool, complex, object or string dtype; for `out` not an ndarray or not float64; for
     `threads` not None or an integer.
 )pbdoc";
 
-constexpr const char* out_value_doc = R"pbdoc(
-Raises
-------
-ValueError
-    With check_limits, for an angle outside its joint range or the roll limits; for a non-finite value or
-    shapes that do not broadcast. A batch names the element (phi[17]). For `threads` outside 1 … 1024.
-)pbdoc";
+// The docstring of a batch method with out= and threads=, from its check_limits parameter on: it returns an
+// array of `shape`, `what` for each configuration.
+std::string out_tail_doc(const char* shape, const char* what) {
+    return std::string(check_limits_doc) + out_doc + "\nReturns\n-------\nnumpy.ndarray of float64, shape " + shape +
+           "\n    " + what + " for each configuration (... is the broadcast shape); `out` if given.\n" + raises_doc +
+           out_raises_doc;
+}
 
 }  // namespace
 
@@ -240,7 +253,7 @@ str
         .value("max_length", LimitKind::max_length, "The cylinder is fully extended.")
         .value("dead_centre", LimitKind::dead_centre, "dl/dθ = 0: the cylinder cannot drive the joint further.");
 
-    py::class_<RangeLimit>(m, "RangeLimit", R"pbdoc(
+    py::class_<RangeLimit> limit(m, "RangeLimit", R"pbdoc(
 The cylinder and the kind of limit that end a joint range (section 5).
 
 Parameters
@@ -254,7 +267,8 @@ Raises
 ------
 ValueError
     If `cylinder` or `kind` is an integer outside the enumerators.
-)pbdoc")
+)pbdoc");
+    limit
         .def(py::init([](Cylinder cylinder, LimitKind kind) {
                  // pybind11 enums take any int: a value outside the enumerators would print and compare as garbage.
                  detail::require_enum(cylinder, Cylinder::steer_right, Cylinder::front_pitch, "cylinder",
@@ -265,18 +279,16 @@ ValueError
              }),
              py::arg("cylinder"), py::arg("kind"))
         .def_readonly("cylinder", &RangeLimit::cylinder, "The Cylinder that ends the range.")
-        .def_readonly("kind", &RangeLimit::kind, "The LimitKind: a stroke end or a dead centre.")
-        .def(self_eq)
-        .def(self_ne)
-        .def("__repr__", [](const RangeLimit& l) { return repr(l); });
+        .def_readonly("kind", &RangeLimit::kind, "The LimitKind: a stroke end or a dead centre.");
+    eq_repr(limit, [](const RangeLimit& l) { return repr(l); });
 
-    py::class_<JointRange>(m, "JointRange",
-                           R"pbdoc(
+    py::class_<JointRange> range(m, "JointRange",
+                                 R"pbdoc(
 A joint range [lo, hi] ∋ 0 [rad] and what limits each end (section 5).
 
 Indexable and iterable as (lo, hi). Mechanism.joint_ranges() makes them.
-)pbdoc")
-        .def_readonly("lo", &JointRange::lo, "Lower end [rad].")
+)pbdoc");
+    range.def_readonly("lo", &JointRange::lo, "Lower end [rad].")
         .def_readonly("hi", &JointRange::hi, "Upper end [rad].")
         .def_readonly("lo_limit", &JointRange::lo_limit, "What stops the joint at lo.")
         .def_readonly("hi_limit", &JointRange::hi_limit, "What stops the joint at hi.")
@@ -292,18 +304,8 @@ Returns
 -------
 bool
     True if lo ≤ angle ≤ hi.
-)pbdoc")
-        .def("__len__", [](const JointRange&) { return 2; })
-        .def("__getitem__",
-             [](const JointRange& r, py::ssize_t i) {
-                 if (i == 0 || i == -2) return r.lo;
-                 if (i == 1 || i == -1) return r.hi;
-                 throw py::index_error("JointRange index " + std::to_string(i) + " out of range: use 0 (lo) or 1 (hi)");
-             })
-        .def("__iter__", [](const JointRange& r) { return py::iter(py::make_tuple(r.lo, r.hi)); })
-        .def(self_eq)
-        .def(self_ne)
-        .def("__repr__", [](const JointRange& r) { return repr(r); });
+)pbdoc");
+    lo_hi_pair(range, "JointRange", [](const JointRange& r) { return repr(r); });
 
     py::class_<JointRanges>(m, "JointRanges", R"pbdoc(
 Ranges of the steer φ, rear pitch θr and front pitch θf (section 5).
@@ -318,7 +320,7 @@ Mechanism.joint_ranges() makes them; the roll ψ has RollLimits instead.
                    ", front_pitch=" + repr(r.front_pitch) + ")";
         });
 
-    py::class_<RollLimits>(m, "RollLimits", R"pbdoc(
+    py::class_<RollLimits> roll(m, "RollLimits", R"pbdoc(
 Stops of the passive roll ψ, lo ≤ 0 ≤ hi; indexable and iterable as (lo, hi).
 
 Parameters
@@ -332,26 +334,17 @@ Raises
 ------
 ValueError
     If a stop is not finite, lo > 0 or hi < 0.
-)pbdoc")
-        .def(py::init([](double lo, double hi) {
+)pbdoc");
+    roll.def(py::init([](double lo, double hi) {
                  RollLimits r{lo, hi};
                  r.validate();
                  return r;
              }),
              py::arg("lo"), py::arg("hi"))
         .def_readonly("lo", &RollLimits::lo, "Lower roll stop [rad], ≤ 0.")
-        .def_readonly("hi", &RollLimits::hi, "Upper roll stop [rad], ≥ 0.")
-        .def("__len__", [](const RollLimits&) { return 2; })
-        .def("__getitem__",
-             [](const RollLimits& r, py::ssize_t i) {
-                 if (i == 0 || i == -2) return r.lo;
-                 if (i == 1 || i == -1) return r.hi;
-                 throw py::index_error("RollLimits index " + std::to_string(i) + " out of range: use 0 (lo) or 1 (hi)");
-             })
-        .def("__iter__", [](const RollLimits& r) { return py::iter(py::make_tuple(r.lo, r.hi)); })
-        .def(self_eq)
-        .def(self_ne)
-        .def("__repr__", [](const RollLimits& r) { return "RollLimits(lo=" + fmt(r.lo) + ", hi=" + fmt(r.hi) + ")"; })
+        .def_readonly("hi", &RollLimits::hi, "Upper roll stop [rad], ≥ 0.");
+    lo_hi_pair(roll, "RollLimits",
+               [](const RollLimits& r) { return "RollLimits(lo=" + fmt(r.lo) + ", hi=" + fmt(r.hi) + ")"; })
         .def(py::pickle([](const RollLimits& r) { return py::make_tuple(r.lo, r.hi); },
                         [](const py::tuple& t) { return to_roll_limits(t); }));
 
@@ -481,13 +474,7 @@ JointRanges
 Parameters
 ----------
 )pbdoc") + joints_doc +
-             rear_pose_doc + check_limits_doc + out_doc + R"pbdoc(
-Returns
--------
-numpy.ndarray of float64, shape (..., 4, 4)
-    ⁰T₅ for each configuration (... is the broadcast shape); `out` if given.
-)pbdoc" + out_value_doc +
-             out_raises_doc)
+             rear_pose_doc + out_tail_doc("(..., 4, 4)", "⁰T₅"))
                 .c_str())
         .def(
             "frames",
@@ -508,7 +495,11 @@ Returns
 -------
 numpy.ndarray of float64, shape (..., 5, 4, 4)
     ⁰T₁, ⁰T₂, ⁰T₃, ⁰T₄, ⁰T₅ for each configuration (... is the broadcast shape).
-)pbdoc" + raises_doc)
+)pbdoc" + raises_doc +
+             R"pbdoc(
+TypeError
+    For an input of bool, complex, object or string dtype.
+)pbdoc")
                 .c_str())
         .def(
             "front_center",
@@ -526,13 +517,7 @@ O5, the front unit's centre, in the rear frame 1 (eqs. (2)–(5)).
 Parameters
 ----------
 )pbdoc") + joints_doc +
-             check_limits_doc + out_doc + R"pbdoc(
-Returns
--------
-numpy.ndarray of float64, shape (..., 3)
-    O5 [m] for each configuration (... is the broadcast shape); `out` if given.
-)pbdoc" + out_value_doc +
-             out_raises_doc)
+             out_tail_doc("(..., 3)", "O5 [m]"))
                 .c_str())
         .def(
             "point_in_rear",
@@ -552,13 +537,7 @@ Parameters
 point : array_like of float, shape (..., 3)
     The point p in frame 5 [m], broadcast with the angles.
 )pbdoc") + joints_doc +
-             check_limits_doc + out_doc + R"pbdoc(
-Returns
--------
-numpy.ndarray of float64, shape (..., 3)
-    ¹T₅ p [m] for each configuration (... is the broadcast shape); `out` if given.
-)pbdoc" + out_value_doc +
-             out_raises_doc)
+             out_tail_doc("(..., 3)", "¹T₅ p [m]"))
                 .c_str())
         .def(
             "point_in_world",
@@ -581,13 +560,7 @@ Parameters
 point : array_like of float, shape (..., 3)
     The point p in frame 5 [m], broadcast with the angles.
 )pbdoc") + joints_doc +
-             rear_pose_doc + check_limits_doc + out_doc + R"pbdoc(
-Returns
--------
-numpy.ndarray of float64, shape (..., 3)
-    ⁰T₅ p [m] for each configuration (... is the broadcast shape); `out` if given.
-)pbdoc" + out_value_doc +
-             out_raises_doc)
+             rear_pose_doc + out_tail_doc("(..., 3)", "⁰T₅ p [m]"))
                 .c_str())
         .def(
             "cylinder_lengths",
@@ -694,18 +667,16 @@ Raises
 ValueError
     With out_of_stroke='raise', for a length outside the stroke or one that maps outside the joint range;
     for steer lengths that describe two φ; for `out_of_stroke` not 'raise' or 'nan'.
-)pbdoc")
-        .def(self_eq)
-        .def(self_ne)
-        .def("__repr__",
-             [](const Mechanism& self) {
-                 auto r = [](const py::object& o) { return py::repr(o).cast<std::string>(); };
-                 return "Mechanism(chain=" + r(py::cast(self.chain())) + ", steer=" + r(py::cast(self.steer())) +
-                        ", rear_pitch=" + r(py::cast(self.rear_pitch())) +
-                        ", front_pitch=" + r(py::cast(self.front_pitch())) +
-                        ", cylinder=" + r(py::cast(self.cylinder())) +
-                        ", roll_limits=" + r(py::cast(self.roll_limits())) + ")";
-             })
+)pbdoc");
+    eq_repr(mech,
+            [](const Mechanism& self) {
+                auto r = [](const py::object& o) { return py::repr(o).cast<std::string>(); };
+                return "Mechanism(chain=" + r(py::cast(self.chain())) + ", steer=" + r(py::cast(self.steer())) +
+                       ", rear_pitch=" + r(py::cast(self.rear_pitch())) +
+                       ", front_pitch=" + r(py::cast(self.front_pitch())) +
+                       ", cylinder=" + r(py::cast(self.cylinder())) +
+                       ", roll_limits=" + r(py::cast(self.roll_limits())) + ")";
+            })
         .def(py::pickle(
             [](const Mechanism& self) {
                 return py::make_tuple(self.chain(), self.steer(), self.rear_pitch(), self.front_pitch(),
