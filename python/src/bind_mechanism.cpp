@@ -136,13 +136,14 @@ py::object forward_call(const Mechanism& self, const py::object& theta_r, const 
     return std::move(result);
 }
 
-// front_center(), point_in_rear(), point_in_world(): (..., 3). `point` and `rear_pose` may be None.
-py::object points_call(const Mechanism& self, const py::object& point, const py::object& theta_r, const py::object& phi,
+// front_center() (point nullptr: O5), point_in_rear(), point_in_world(): (..., 3). `rear_pose` may be None; a
+// given point may not (None is refused by its conversion, as for every other array argument).
+py::object points_call(const Mechanism& self, const py::object* point, const py::object& theta_r, const py::object& phi,
                        const py::object& psi, const py::object& theta_f, const py::object& rear_pose, bool check_limits,
                        const py::object& out, const py::object& threads) {
     const unsigned t = to_thread_count(threads);
     std::vector<ArrayArg> args;  // in the order of the signature, which error messages follow
-    if (!point.is_none()) args.push_back({"point", point, 1, 3});
+    if (point != nullptr) args.push_back({"point", *point, 1, 3});
     const std::size_t j = args.size();  // index of theta_r
     args.insert(args.end(), {{"theta_r", theta_r}, {"phi", phi}, {"psi", psi}, {"theta_f", theta_f}});
     if (!rear_pose.is_none()) args.push_back({"rear_pose", pose_values(rear_pose), 1, 6});
@@ -150,7 +151,7 @@ py::object points_call(const Mechanism& self, const py::object& point, const py:
     py::array_t<double> result = result_array(out, b.shape, {3}, b);
     double* o = result.mutable_data();
     const JointArrays q{b.data(j), b.data(j + 1), b.data(j + 2), b.data(j + 3)};
-    const double* p = point.is_none() ? nullptr : b.data(0);
+    const double* p = point == nullptr ? nullptr : b.data(0);
     const double* pose = rear_pose.is_none() ? nullptr : b.data(j + 4);
     {
         py::gil_scoped_release release;
@@ -505,7 +506,7 @@ TypeError
             "front_center",
             [](const Mechanism& self, const py::object& theta_r, const py::object& phi, const py::object& psi,
                const py::object& theta_f, bool check_limits, const py::object& out, const py::object& threads) {
-                return points_call(self, py::none(), theta_r, phi, psi, theta_f, py::none(), check_limits, out,
+                return points_call(self, nullptr, theta_r, phi, psi, theta_f, py::none(), check_limits, out,
                                    threads);
             },
             py::arg("theta_r"), py::arg("phi"), py::arg("psi"), py::arg("theta_f"),
@@ -524,7 +525,7 @@ Parameters
             [](const Mechanism& self, const py::object& point, const py::object& theta_r, const py::object& phi,
                const py::object& psi, const py::object& theta_f, bool check_limits, const py::object& out,
                const py::object& threads) {
-                return points_call(self, point, theta_r, phi, psi, theta_f, py::none(), check_limits, out, threads);
+                return points_call(self, &point, theta_r, phi, psi, theta_f, py::none(), check_limits, out, threads);
             },
             py::arg("point"), py::arg("theta_r"), py::arg("phi"), py::arg("psi"), py::arg("theta_f"),
             py::arg("check_limits").noconvert() = true, py::kw_only(), py::arg("out") = py::none(),
@@ -545,7 +546,7 @@ point : array_like of float, shape (..., 3)
                const py::object& psi, const py::object& theta_f, const py::object& rear_pose, bool check_limits,
                const py::object& out, const py::object& threads) {
                 // With no pose, the world is the rear frame.
-                return points_call(self, point, theta_r, phi, psi, theta_f, rear_pose, check_limits, out, threads);
+                return points_call(self, &point, theta_r, phi, psi, theta_f, rear_pose, check_limits, out, threads);
             },
             py::arg("point"), py::arg("theta_r"), py::arg("phi"), py::arg("psi"), py::arg("theta_f"),
             py::arg("rear_pose") = py::none(), py::arg("check_limits").noconvert() = true, py::kw_only(),

@@ -786,7 +786,7 @@ register(
             named(r"^theta_r = -2:", M.cylinder_lengths, -2.0, Z, Z),
         ],
         "P-41": lambda: [
-            *not_real("P-41", NOT_REAL, ANGLES),
+            *not_real("P-41", NOT_REAL, ("point", *ANGLES)),
             named(r"^point:", M.point_in_rear, np.zeros(3, complex), Z, Z, Z, Z),
             named(r"^theta_f:", M.cylinder_lengths, Z, Z, 1j),
             named(r"^rear_pose:", M.forward, Z, Z, Z, Z, rear_pose=np.zeros(6, bool)),
