@@ -44,27 +44,29 @@ constexpr double fast_limit = 1e5;
 // |x| below this: sin x = x, correctly rounded, and the sign of -0 kept.
 constexpr double tiny = 0x1p-27;
 
-// The same operations in the same order for 4 lanes (AVX2 + FMA) and 8 lanes (AVX-512F), so that the two
-// backends give the same bits.
+// The polynomials above for 4 lanes (AVX2 + FMA) and 8 lanes (AVX-512F), written once: the same operations in
+// the same order, so that the two backends give the same bits. P is the intrinsics' prefix, _mm256 or _mm512.
+#define ASMKIN_POLY(NAME, TARGET, V, P)                                                \
+    __attribute__((target(TARGET), always_inline)) inline void NAME(V r, V& s, V& c) { \
+        const V z = P##_mul_pd(r, r), w = P##_mul_pd(z, z);                            \
+        V a = P##_fmadd_pd(z, P##_set1_pd(S4), P##_set1_pd(S3));                       \
+        a = P##_fmadd_pd(z, a, P##_set1_pd(S2));                                       \
+        const V b = P##_fmadd_pd(z, P##_set1_pd(S6), P##_set1_pd(S5));                 \
+        a = P##_fmadd_pd(P##_mul_pd(z, w), b, a);                                      \
+        a = P##_fmadd_pd(z, a, P##_set1_pd(S1));                                       \
+        s = P##_fmadd_pd(P##_mul_pd(z, r), a, r);                                      \
+        V p = P##_fmadd_pd(z, P##_set1_pd(C3), P##_set1_pd(C2));                       \
+        p = P##_fmadd_pd(z, p, P##_set1_pd(C1));                                       \
+        V q = P##_fmadd_pd(z, P##_set1_pd(C6), P##_set1_pd(C5));                       \
+        q = P##_fmadd_pd(z, q, P##_set1_pd(C4));                                       \
+        const V cr = P##_fmadd_pd(P##_mul_pd(w, w), q, P##_mul_pd(z, p));              \
+        const V one = P##_set1_pd(1.0);                                                \
+        const V hz = P##_mul_pd(P##_set1_pd(0.5), z);                                  \
+        const V ww = P##_sub_pd(one, hz);                                              \
+        c = P##_add_pd(ww, P##_fmadd_pd(z, cr, P##_sub_pd(P##_sub_pd(one, ww), hz)));  \
+    }
 
-__attribute__((target("avx2,fma"), always_inline)) inline void poly4(__m256d r, __m256d& s, __m256d& c) {
-    const __m256d z = _mm256_mul_pd(r, r), w = _mm256_mul_pd(z, z);
-    __m256d a = _mm256_fmadd_pd(z, _mm256_set1_pd(S4), _mm256_set1_pd(S3));
-    a = _mm256_fmadd_pd(z, a, _mm256_set1_pd(S2));
-    const __m256d b = _mm256_fmadd_pd(z, _mm256_set1_pd(S6), _mm256_set1_pd(S5));
-    a = _mm256_fmadd_pd(_mm256_mul_pd(z, w), b, a);
-    a = _mm256_fmadd_pd(z, a, _mm256_set1_pd(S1));
-    s = _mm256_fmadd_pd(_mm256_mul_pd(z, r), a, r);
-    __m256d p = _mm256_fmadd_pd(z, _mm256_set1_pd(C3), _mm256_set1_pd(C2));
-    p = _mm256_fmadd_pd(z, p, _mm256_set1_pd(C1));
-    __m256d q = _mm256_fmadd_pd(z, _mm256_set1_pd(C6), _mm256_set1_pd(C5));
-    q = _mm256_fmadd_pd(z, q, _mm256_set1_pd(C4));
-    const __m256d cr = _mm256_fmadd_pd(_mm256_mul_pd(w, w), q, _mm256_mul_pd(z, p));
-    const __m256d one = _mm256_set1_pd(1.0);
-    const __m256d hz = _mm256_mul_pd(_mm256_set1_pd(0.5), z);
-    const __m256d ww = _mm256_sub_pd(one, hz);
-    c = _mm256_add_pd(ww, _mm256_fmadd_pd(z, cr, _mm256_sub_pd(_mm256_sub_pd(one, ww), hz)));
-}
+ASMKIN_POLY(poly4, "avx2,fma", __m256d, _mm256)
 
 // Four values at xi into si, ci.
 __attribute__((target("avx2,fma"), always_inline)) inline void vector4(const double* xi, double* si, double* ci) {
@@ -102,17 +104,21 @@ __attribute__((target("avx2,fma"), always_inline)) inline void vector4(const dou
     }
 }
 
-__attribute__((target("avx2,fma"))) void sincos_avx2(const double* x, std::size_t n, double* s, double* c) {
-    std::size_t i = 0;
-    for (; i + 4 <= n; i += 4) vector4(x + i, s + i, c + i);
-    if (i < n) {  // the tail through the same code, padded with zeros
-        alignas(32) double in[4] = {0.0, 0.0, 0.0, 0.0}, so[4], co[4];
-        std::memcpy(in, x + i, (n - i) * sizeof(double));
-        vector4(in, so, co);
-        std::memcpy(s + i, so, (n - i) * sizeof(double));
-        std::memcpy(c + i, co, (n - i) * sizeof(double));
+// All of x through KERNEL, W values at a time; the tail through the same code, padded with zeros.
+#define ASMKIN_SINCOS(NAME, TARGET, W, KERNEL)                                                        \
+    __attribute__((target(TARGET))) void NAME(const double* x, std::size_t n, double* s, double* c) { \
+        std::size_t i = 0;                                                                            \
+        for (; i + (W) <= n; i += (W)) KERNEL(x + i, s + i, c + i);                                   \
+        if (i < n) {                                                                                  \
+            alignas(8 * (W)) double in[W] = {}, so[W], co[W];                                         \
+            std::memcpy(in, x + i, (n - i) * sizeof(double));                                         \
+            KERNEL(in, so, co);                                                                       \
+            std::memcpy(s + i, so, (n - i) * sizeof(double));                                         \
+            std::memcpy(c + i, co, (n - i) * sizeof(double));                                         \
+        }                                                                                             \
     }
-}
+
+ASMKIN_SINCOS(sincos_avx2, "avx2,fma", 4, vector4)
 
 // GCC 12's AVX-512 headers trip -Wmaybe-uninitialized on _mm512_undefined_* (GCC bug 105593).
 #if defined(__GNUC__) && !defined(__clang__)
@@ -120,24 +126,8 @@ __attribute__((target("avx2,fma"))) void sincos_avx2(const double* x, std::size_
 #pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
 #endif
 
-__attribute__((target("avx512f"), always_inline)) inline void poly8(__m512d r, __m512d& s, __m512d& c) {
-    const __m512d z = _mm512_mul_pd(r, r), w = _mm512_mul_pd(z, z);
-    __m512d a = _mm512_fmadd_pd(z, _mm512_set1_pd(S4), _mm512_set1_pd(S3));
-    a = _mm512_fmadd_pd(z, a, _mm512_set1_pd(S2));
-    const __m512d b = _mm512_fmadd_pd(z, _mm512_set1_pd(S6), _mm512_set1_pd(S5));
-    a = _mm512_fmadd_pd(_mm512_mul_pd(z, w), b, a);
-    a = _mm512_fmadd_pd(z, a, _mm512_set1_pd(S1));
-    s = _mm512_fmadd_pd(_mm512_mul_pd(z, r), a, r);
-    __m512d p = _mm512_fmadd_pd(z, _mm512_set1_pd(C3), _mm512_set1_pd(C2));
-    p = _mm512_fmadd_pd(z, p, _mm512_set1_pd(C1));
-    __m512d q = _mm512_fmadd_pd(z, _mm512_set1_pd(C6), _mm512_set1_pd(C5));
-    q = _mm512_fmadd_pd(z, q, _mm512_set1_pd(C4));
-    const __m512d cr = _mm512_fmadd_pd(_mm512_mul_pd(w, w), q, _mm512_mul_pd(z, p));
-    const __m512d one = _mm512_set1_pd(1.0);
-    const __m512d hz = _mm512_mul_pd(_mm512_set1_pd(0.5), z);
-    const __m512d ww = _mm512_sub_pd(one, hz);
-    c = _mm512_add_pd(ww, _mm512_fmadd_pd(z, cr, _mm512_sub_pd(_mm512_sub_pd(one, ww), hz)));
-}
+ASMKIN_POLY(poly8, "avx512f", __m512d, _mm512)
+#undef ASMKIN_POLY
 
 // Eight values at xi into si, ci.
 __attribute__((target("avx512f"), always_inline)) inline void vector8(const double* xi, double* si, double* ci) {
@@ -172,17 +162,8 @@ __attribute__((target("avx512f"), always_inline)) inline void vector8(const doub
     }
 }
 
-__attribute__((target("avx512f"))) void sincos_avx512(const double* x, std::size_t n, double* s, double* c) {
-    std::size_t i = 0;
-    for (; i + 8 <= n; i += 8) vector8(x + i, s + i, c + i);
-    if (i < n) {
-        alignas(64) double in[8] = {0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0}, so[8], co[8];
-        std::memcpy(in, x + i, (n - i) * sizeof(double));
-        vector8(in, so, co);
-        std::memcpy(s + i, so, (n - i) * sizeof(double));
-        std::memcpy(c + i, co, (n - i) * sizeof(double));
-    }
-}
+ASMKIN_SINCOS(sincos_avx512, "avx512f", 8, vector8)
+#undef ASMKIN_SINCOS
 
 #if defined(__GNUC__) && !defined(__clang__)
 #pragma GCC diagnostic pop
