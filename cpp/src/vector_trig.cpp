@@ -46,6 +46,7 @@ constexpr double tiny = 0x1p-27;
 
 // The polynomials above for 4 lanes (AVX2 + FMA) and 8 lanes (AVX-512F), written once: the same operations in
 // the same order, so that the two backends give the same bits. P is the intrinsics' prefix, _mm256 or _mm512.
+// NOLINTBEGIN(bugprone-macro-parentheses): V is a type, as in `V& s`
 #define ASMKIN_POLY(NAME, TARGET, V, P)                                                \
     __attribute__((target(TARGET), always_inline)) inline void NAME(V r, V& s, V& c) { \
         const V z = P##_mul_pd(r, r), w = P##_mul_pd(z, z);                            \
@@ -65,6 +66,7 @@ constexpr double tiny = 0x1p-27;
         const V ww = P##_sub_pd(one, hz);                                              \
         c = P##_add_pd(ww, P##_fmadd_pd(z, cr, P##_sub_pd(P##_sub_pd(one, ww), hz)));  \
     }
+// NOLINTEND(bugprone-macro-parentheses)
 
 ASMKIN_POLY(poly4, "avx2,fma", __m256d, _mm256)
 
