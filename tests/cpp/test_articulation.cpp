@@ -4,7 +4,6 @@
 
 #include <cmath>
 #include <functional>
-#include <limits>
 #include <optional>
 #include <stdexcept>
 #include <string>
@@ -18,8 +17,6 @@ using namespace asmkin;
 using namespace asmkin_test;
 
 namespace {
-
-constexpr double nan_ = std::numeric_limits<double>::quiet_NaN();
 
 constexpr double bore = 0.040;
 constexpr double rod = 0.022;

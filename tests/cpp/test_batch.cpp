@@ -17,7 +17,6 @@ using namespace asmkin_test;
 
 namespace {
 
-constexpr double nan_ = std::numeric_limits<double>::quiet_NaN();
 constexpr double sentinel = -12345.0;
 
 struct Samples {

@@ -17,8 +17,6 @@ using namespace asmkin_test;
 
 namespace {
 
-constexpr double nan_ = std::numeric_limits<double>::quiet_NaN();
-
 // ⁰T₁ … ⁰T₅ composed from Eigen's geometry module.
 std::vector<Eigen::Matrix4d> frames_by_eigen(const ChainLengths& L, const JointAngles& q, const RearPose& p) {
     using Eigen::AngleAxisd;
@@ -203,32 +201,32 @@ TEST_CASE("chain: hand checks of O5", "[chain]") {
 
 TEST_CASE("chain: validation errors", "[chain][errors]") {
     const JointAngles q{};
-    const char* length_names[4] = {"ChainLengths.l1", "ChainLengths.l2", "ChainLengths.l3", "ChainLengths.l4"};
-    for (int k = 0; k < 4; ++k) {
-        for (double bad : {0.0, -0.1, nan_, std::numeric_limits<double>::infinity()}) {
-            CAPTURE(k, bad);
-            ChainLengths L = demo;
-            double* f[4] = {&L.l1, &L.l2, &L.l3, &L.l4};
-            *f[k] = bad;
-            ASMKIN_CHECK_THROWS_CONTAINING(L.validate(), std::invalid_argument, length_names[k]);
-            CHECK_THROWS_AS(frames(L, q), std::invalid_argument);
-            CHECK_THROWS_AS(forward(L, q), std::invalid_argument);
-            CHECK_THROWS_AS(point_in_rear(L, q, Eigen::Vector3d::Zero()), std::invalid_argument);
-            CHECK_THROWS_AS(front_center(L, q), std::invalid_argument);
-            CHECK_THROWS_AS(point_in_world(L, q, Eigen::Vector3d::Zero()), std::invalid_argument);
-        }
-    }
-    const char* angle_names[4] = {"theta_r", "phi", "psi", "theta_f"};
-    for (int k = 0; k < 4; ++k) {
-        CAPTURE(k);
-        JointAngles bad;
-        double* f[4] = {&bad.theta_r, &bad.phi, &bad.psi, &bad.theta_f};
-        *f[k] = nan_;
-        ASMKIN_CHECK_THROWS_CONTAINING(bad.validate(), std::invalid_argument, angle_names[k]);
+    const auto bad_lengths = [&q](const ChainLengths& L, const std::string& name) {
+        ASMKIN_CHECK_THROWS_CONTAINING(L.validate(), std::invalid_argument, name);
+        CHECK_THROWS_AS(frames(L, q), std::invalid_argument);
+        CHECK_THROWS_AS(forward(L, q), std::invalid_argument);
+        CHECK_THROWS_AS(point_in_rear(L, q, Eigen::Vector3d::Zero()), std::invalid_argument);
+        CHECK_THROWS_AS(front_center(L, q), std::invalid_argument);
+        CHECK_THROWS_AS(point_in_world(L, q, Eigen::Vector3d::Zero()), std::invalid_argument);
+    };
+    for_each_bad_field(demo,
+                       {{"ChainLengths.l1", &ChainLengths::l1},
+                        {"ChainLengths.l2", &ChainLengths::l2},
+                        {"ChainLengths.l3", &ChainLengths::l3},
+                        {"ChainLengths.l4", &ChainLengths::l4}},
+                       bad_lengths);
+    const auto bad_angles = [](const JointAngles& bad, const std::string& name) {
+        ASMKIN_CHECK_THROWS_CONTAINING(bad.validate(), std::invalid_argument, name);
         CHECK_THROWS_AS(frames(demo, bad), std::invalid_argument);
         CHECK_THROWS_AS(front_center(demo, bad), std::invalid_argument);
         CHECK_THROWS_AS(point_in_rear(demo, bad, Eigen::Vector3d::Zero()), std::invalid_argument);
-    }
+    };
+    for_each_bad_field(q,
+                       {{"theta_r", &JointAngles::theta_r},
+                        {"phi", &JointAngles::phi},
+                        {"psi", &JointAngles::psi},
+                        {"theta_f", &JointAngles::theta_f}},
+                       bad_angles, {nan_});
     CHECK_THROWS_AS(point_in_rear(demo, q, Eigen::Vector3d(0, nan_, 0)), std::invalid_argument);
     CHECK_THROWS_AS(point_in_world(demo, q, Eigen::Vector3d(0, 0, 0), RearPose{nan_, 0, 0, 0, 0, 0}),
                     std::invalid_argument);

@@ -3,7 +3,6 @@
 // differences and from hand calculation.
 
 #include <cmath>
-#include <limits>
 #include <stdexcept>
 #include <vector>
 
@@ -14,9 +13,6 @@ using namespace asmkin;
 using namespace asmkin_test;
 
 namespace {
-
-constexpr double nan_ = std::numeric_limits<double>::quiet_NaN();
-constexpr double inf_ = std::numeric_limits<double>::infinity();
 
 struct Pins {
     Eigen::Vector2d fixed;

@@ -12,8 +12,6 @@ using namespace asmkin_test;
 
 namespace {
 
-constexpr double nan_ = std::numeric_limits<double>::quiet_NaN();
-
 // Eq. (25), first line: l_C'D² = (l_AB − l_AD sin θf)² + (l_BC − l_AD cos θf)².
 double eq25_first_line(const FrontPitchGeometry& g, double t) {
     const double x = g.ab - g.ad * std::sin(t), y = g.bc - g.ad * std::cos(t);
@@ -58,17 +56,15 @@ TEST_CASE("FrontPitchGeometry: hand example", "[front_pitch]") {
 TEST_CASE("FrontPitchGeometry: validation names the field", "[front_pitch][errors]") {
     const FrontPitchGeometry good{0.15, 0.12, 0.08};
     CHECK_NOTHROW(good.validate());
-    const char* names[3] = {"FrontPitchGeometry.ab", "FrontPitchGeometry.bc", "FrontPitchGeometry.ad"};
-    for (int k = 0; k < 3; ++k) {
-        for (double bad : {0.0, -0.05, nan_, std::numeric_limits<double>::infinity()}) {
-            CAPTURE(k, bad);
-            FrontPitchGeometry g = good;
-            double* f[3] = {&g.ab, &g.bc, &g.ad};
-            *f[k] = bad;
-            ASMKIN_CHECK_THROWS_CONTAINING(g.validate(), std::invalid_argument, names[k]);
-            ASMKIN_CHECK_THROWS_CONTAINING(g.linkage(), std::invalid_argument, names[k]);
-        }
-    }
+    const auto check = [](const FrontPitchGeometry& g, const std::string& name) {
+        ASMKIN_CHECK_THROWS_CONTAINING(g.validate(), std::invalid_argument, name);
+        ASMKIN_CHECK_THROWS_CONTAINING(g.linkage(), std::invalid_argument, name);
+    };
+    for_each_bad_field(good,
+                       {{"FrontPitchGeometry.ab", &FrontPitchGeometry::ab},
+                        {"FrontPitchGeometry.bc", &FrontPitchGeometry::bc},
+                        {"FrontPitchGeometry.ad", &FrontPitchGeometry::ad}},
+                       check);
 }
 
 TEST_CASE("FrontPitchGeometry: equality", "[front_pitch]") {

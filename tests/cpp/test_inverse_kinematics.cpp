@@ -5,7 +5,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <limits>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -17,8 +16,6 @@ using namespace asmkin;
 using namespace asmkin_test;
 
 namespace {
-
-constexpr double nan_ = std::numeric_limits<double>::quiet_NaN();
 
 // ¹T₅ by the printed matrices of eqs. (2)–(5).
 Eigen::Matrix4d paper_T15(const ChainLengths& L, const JointAngles& q) {

@@ -17,8 +17,6 @@ using namespace asmkin_test;
 
 namespace {
 
-constexpr double nan_ = std::numeric_limits<double>::quiet_NaN();
-
 struct Pins {
     Eigen::Vector2d fixed;
     Eigen::Vector2d moving;

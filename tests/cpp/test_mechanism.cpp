@@ -6,7 +6,6 @@
 #include <algorithm>
 #include <cmath>
 #include <functional>
-#include <limits>
 #include <optional>
 #include <stdexcept>
 #include <string>
@@ -19,9 +18,6 @@ using namespace asmkin;
 using namespace asmkin_test;
 
 namespace {
-
-constexpr double nan_ = std::numeric_limits<double>::quiet_NaN();
-constexpr double inf_ = std::numeric_limits<double>::infinity();
 
 const JointRange& range_of(const Mechanism& m, Cylinder c) {
     switch (c) {

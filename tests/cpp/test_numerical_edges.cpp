@@ -27,7 +27,6 @@ using namespace asmkin_test;
 namespace {
 
 constexpr double eps = std::numeric_limits<double>::epsilon();  // 2^-52
-constexpr double inf_ = std::numeric_limits<double>::infinity();
 // fl(π), and π − fl(π): sin(fl(π)) = sin(π − d) = d − d³/6 = d to 1e-48.
 constexpr double pi_d = 3.141592653589793;
 constexpr double pi_gap = 1.2246467991473532e-16;

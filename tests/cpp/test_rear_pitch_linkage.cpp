@@ -12,8 +12,6 @@ using namespace asmkin_test;
 
 namespace {
 
-constexpr double nan_ = std::numeric_limits<double>::quiet_NaN();
-
 // l_BF and l_AC, which the paper uses without defining: √(ab² + af²) and ab + bc.
 double l_BF(const RearPitchGeometry& g) { return std::sqrt(g.ab * g.ab + g.af * g.af); }
 double l_AC(const RearPitchGeometry& g) { return g.ab + g.bc; }
@@ -73,18 +71,17 @@ TEST_CASE("RearPitchGeometry: hand example", "[rear_pitch]") {
 TEST_CASE("RearPitchGeometry: validation names the field", "[rear_pitch][errors]") {
     const RearPitchGeometry good{0.08, 0.06, 0.15, 0.04, 0.02};
     CHECK_NOTHROW(good.validate());
-    const char* names[5] = {"RearPitchGeometry.ab", "RearPitchGeometry.af", "RearPitchGeometry.bc",
-                            "RearPitchGeometry.cd", "RearPitchGeometry.de"};
-    for (int k = 0; k < 5; ++k) {
-        for (double bad : {0.0, -0.05, nan_, -std::numeric_limits<double>::infinity()}) {
-            CAPTURE(k, bad);
-            RearPitchGeometry g = good;
-            double* f[5] = {&g.ab, &g.af, &g.bc, &g.cd, &g.de};
-            *f[k] = bad;
-            ASMKIN_CHECK_THROWS_CONTAINING(g.validate(), std::invalid_argument, names[k]);
-            ASMKIN_CHECK_THROWS_CONTAINING(g.linkage(), std::invalid_argument, names[k]);
-        }
-    }
+    const auto check = [](const RearPitchGeometry& g, const std::string& name) {
+        ASMKIN_CHECK_THROWS_CONTAINING(g.validate(), std::invalid_argument, name);
+        ASMKIN_CHECK_THROWS_CONTAINING(g.linkage(), std::invalid_argument, name);
+    };
+    for_each_bad_field(good,
+                       {{"RearPitchGeometry.ab", &RearPitchGeometry::ab},
+                        {"RearPitchGeometry.af", &RearPitchGeometry::af},
+                        {"RearPitchGeometry.bc", &RearPitchGeometry::bc},
+                        {"RearPitchGeometry.cd", &RearPitchGeometry::cd},
+                        {"RearPitchGeometry.de", &RearPitchGeometry::de}},
+                       check);
 }
 
 TEST_CASE("RearPitchGeometry: equality", "[rear_pitch]") {

@@ -27,8 +27,6 @@ double eq10_AJ(const SteerGeometry& g, double phi) {
     return 0.5 * g.ab - (0.5 * g.cd + g.ge * std::tan(phi)) * std::cos(phi);
 }
 
-constexpr double nan_ = std::numeric_limits<double>::quiet_NaN();
-
 }  // namespace
 
 // Each cylinder of the trapezoid and the two legs of its right triangle, eqs. (7)-(8) for BC and (9)-(10)
@@ -87,18 +85,17 @@ TEST_CASE("SteerGeometry: the two cylinders mirror each other and move oppositel
 TEST_CASE("SteerGeometry: validation names the field", "[steer][errors]") {
     const SteerGeometry good{0.1, 0.06, 0.08, 0.09};
     CHECK_NOTHROW(good.validate());
-    const char* names[4] = {"SteerGeometry.ab", "SteerGeometry.cd", "SteerGeometry.ge", "SteerGeometry.gf"};
-    for (int k = 0; k < 4; ++k) {
-        for (double bad : {0.0, -0.05, nan_, std::numeric_limits<double>::infinity()}) {
-            CAPTURE(k, bad);
-            SteerGeometry g = good;
-            double* f[4] = {&g.ab, &g.cd, &g.ge, &g.gf};
-            *f[k] = bad;
-            ASMKIN_CHECK_THROWS_CONTAINING(g.validate(), std::invalid_argument, names[k]);
-            ASMKIN_CHECK_THROWS_CONTAINING(g.right_linkage(), std::invalid_argument, names[k]);
-            ASMKIN_CHECK_THROWS_CONTAINING(g.left_linkage(), std::invalid_argument, names[k]);
-        }
-    }
+    const auto check = [](const SteerGeometry& g, const std::string& name) {
+        ASMKIN_CHECK_THROWS_CONTAINING(g.validate(), std::invalid_argument, name);
+        ASMKIN_CHECK_THROWS_CONTAINING(g.right_linkage(), std::invalid_argument, name);
+        ASMKIN_CHECK_THROWS_CONTAINING(g.left_linkage(), std::invalid_argument, name);
+    };
+    for_each_bad_field(good,
+                       {{"SteerGeometry.ab", &SteerGeometry::ab},
+                        {"SteerGeometry.cd", &SteerGeometry::cd},
+                        {"SteerGeometry.ge", &SteerGeometry::ge},
+                        {"SteerGeometry.gf", &SteerGeometry::gf}},
+                       check);
 }
 
 TEST_CASE("SteerGeometry: equality", "[steer]") {

@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cmath>
 #include <functional>
+#include <initializer_list>
 #include <limits>
 #include <random>
 #include <stdexcept>
@@ -36,6 +37,8 @@ using Approx = Catch::Detail::Approx;
 #endif
 
 constexpr double pi = 3.14159265358979323846;
+constexpr double nan_ = std::numeric_limits<double>::quiet_NaN();
+constexpr double inf_ = std::numeric_limits<double>::infinity();
 
 // ---------------------------------------------------------------------------------------------
 // Comparisons
@@ -77,6 +80,21 @@ std::string what_of(const std::function<void()>& f) {
 }
 
 inline bool contains(const std::string& text, const std::string& part) { return text.find(part) != std::string::npos; }
+
+// Each field of `good` in turn set to each of `bad`: check(copy, name), with `name` what messages call the
+// field. The default `bad` are the values no length takes: zero, negative, NaN and ±inf.
+template <class T, class Check>
+void for_each_bad_field(const T& good, std::initializer_list<std::pair<const char*, double T::*>> fields,
+                        const Check& check, std::initializer_list<double> bad = {0.0, -0.05, nan_, inf_, -inf_}) {
+    for (const auto& field : fields) {
+        for (const double value : bad) {
+            CAPTURE(field.first, value);
+            T copy = good;
+            copy.*field.second = value;
+            check(copy, std::string(field.first));
+        }
+    }
+}
 
 }  // namespace asmkin_test
 

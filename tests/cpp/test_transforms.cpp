@@ -1,7 +1,6 @@
 // Elementary transforms and eq. (1), and eqs. (2)–(5), against the paper's printed matrices.
 
 #include <cmath>
-#include <limits>
 #include <stdexcept>
 #include <vector>
 
@@ -17,8 +16,6 @@ using namespace asmkin_test;
 namespace {
 
 const std::vector<double> sample_angles = {0.0, 0.3, -0.7, 1.2, -2.5, pi / 2, pi, 3.0};
-constexpr double nan_ = std::numeric_limits<double>::quiet_NaN();
-constexpr double inf_ = std::numeric_limits<double>::infinity();
 
 Eigen::Vector4d point(double x, double y, double z) { return {x, y, z, 1.0}; }
 Eigen::Vector4d direction(double x, double y, double z) { return {x, y, z, 0.0}; }

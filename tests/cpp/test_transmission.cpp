@@ -19,9 +19,6 @@ using namespace asmkin_test;
 
 namespace {
 
-constexpr double nan_ = std::numeric_limits<double>::quiet_NaN();
-constexpr double inf_ = std::numeric_limits<double>::infinity();
-
 // A 40 mm bore, 22 mm rod: piston area π/4·0.04² = 1.2566e-3 m², annulus π/4·(0.04² − 0.022²) = 8.765e-4 m².
 constexpr double bore = 0.040;
 constexpr double rod = 0.022;

@@ -20,9 +20,6 @@ using namespace asmkin_test;
 
 namespace {
 
-constexpr double nan_ = std::numeric_limits<double>::quiet_NaN();
-constexpr double inf_ = std::numeric_limits<double>::infinity();
-
 // The instantaneous centre in the rear frame: the line x = 0 (O1's lateral line) meets the front unit's
 // lateral line through O5 = (a + b cos φ, b sin φ) along (−sin φ, cos φ).
 Eigen::Vector2d centre_of_rotation(double a, double b, double phi) {

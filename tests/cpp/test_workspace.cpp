@@ -22,9 +22,6 @@ using namespace asmkin_test;
 
 namespace {
 
-constexpr double nan_ = std::numeric_limits<double>::quiet_NaN();
-constexpr double inf_ = std::numeric_limits<double>::infinity();
-
 WorkspaceGrid make_grid(std::size_t ns, std::size_t nr, std::size_t nf, std::size_t np = 1,
                         Sampling by = Sampling::cylinder) {
     WorkspaceGrid g;
