@@ -3,8 +3,6 @@
 // the range ends and the roll stops, and the oil volumes of a motion against π/4·D²·Δl.
 
 #include <cmath>
-#include <functional>
-#include <optional>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -58,17 +56,6 @@ ImposedMotion imposed(const std::string& name, double value) {
     if (name == "psi") i.psi = value;
     if (name == "theta_f") i.theta_f = value;
     return i;
-}
-
-// The ModeError thrown by f, or nullopt.
-std::optional<ModeError> mode_error_of(const std::function<void()>& f) {
-    try {
-        f();
-    } catch (const ModeError& e) {
-        return e;
-    } catch (...) {
-    }
-    return std::nullopt;
 }
 
 }  // namespace
@@ -218,7 +205,7 @@ TEST_CASE("Articulation: every forbidden action raises ModeError naming mode and
     for (Mode mode : {Mode::lock, Mode::float_}) {
         for (const Target& t : commands) {
             Articulation a(m, mode);
-            const auto e = mode_error_of([&] { a.command(with(t.arg, t.value)); });
+            const auto e = exception_of<ModeError>([&] { a.command(with(t.arg, t.value)); });
             INFO(to_string(mode) << " command " << t.arg);
             REQUIRE(e.has_value());
             CHECK(e->mode() == mode);
@@ -233,7 +220,7 @@ TEST_CASE("Articulation: every forbidden action raises ModeError naming mode and
     for (Mode mode : {Mode::lock, Mode::active}) {
         for (const char* arg : {"theta_r", "phi", "theta_f"}) {
             Articulation a(m, mode);
-            const auto e = mode_error_of([&] { a.impose(imposed(arg, 0.05)); });
+            const auto e = exception_of<ModeError>([&] { a.impose(imposed(arg, 0.05)); });
             INFO(to_string(mode) << " impose " << arg);
             REQUIRE(e.has_value());
             CHECK(e->mode() == mode);

@@ -202,19 +202,16 @@ TEST_CASE("orientation_ik: an unreachable target raises with the nearest solutio
     CHECK(std::abs(s.joints.phi) <= 1e-9);
     CHECK(std::abs(s.joints.psi) <= 1e-9);
     CHECK(close_abs(s.residual, rotation_distance(paper_R15(m.chain(), s.joints), R), 1e-7));
-    try {
-        orientation_ik(m, R);
-        FAIL("no UnreachableError");
-    } catch (const UnreachableError& e) {
-        const std::string what = e.what();
-        CAPTURE(what);
-        CHECK(contains(what, "R ("));
-        CHECK(contains(what, "unreachable"));
-        CHECK(contains(what, "0.2 rad away"));
-        CHECK(contains(what, "policy max_margin"));
-        CHECK(e.nearest().joints == s.joints);
-        CHECK_FALSE(e.nearest().reachable);
-    }
+    const auto e = exception_of<UnreachableError>([&] { orientation_ik(m, R); });
+    REQUIRE(e.has_value());
+    const std::string what = e->what();
+    CAPTURE(what);
+    CHECK(contains(what, "R ("));
+    CHECK(contains(what, "unreachable"));
+    CHECK(contains(what, "0.2 rad away"));
+    CHECK(contains(what, "policy max_margin"));
+    CHECK(e->nearest().joints == s.joints);
+    CHECK_FALSE(e->nearest().reachable);
     // UnreachableError is a std::domain_error.
     CHECK_THROWS_AS(orientation_ik(m, R), std::domain_error);
     // front_only keeps θr = 0 in the nearest solution too: θf at its upper end.
@@ -367,16 +364,13 @@ TEST_CASE("position_ik: an unreachable target gives the least-squares point of t
         p.theta_f = std::clamp(p.theta_f + rng.uniform(-1e-3, 1e-3), r.front_pitch.lo, r.front_pitch.hi);
         CHECK((paper_O5(L, p) - target).norm() >= d - 1e-12);
     }
-    try {
-        position_ik(m, target);
-        FAIL("no UnreachableError");
-    } catch (const UnreachableError& e) {
-        const std::string what = e.what();
-        CAPTURE(what);
-        CHECK(contains(what, "target = ("));
-        CHECK(contains(what, "m away"));
-        CHECK(e.nearest().joints == s.joints);
-    }
+    const auto e = exception_of<UnreachableError>([&] { position_ik(m, target); });
+    REQUIRE(e.has_value());
+    const std::string what = e->what();
+    CAPTURE(what);
+    CHECK(contains(what, "target = ("));
+    CHECK(contains(what, "m away"));
+    CHECK(e->nearest().joints == s.joints);
 }
 
 TEST_CASE("position_ik: input validation names the argument", "[ik][position][errors]") {
@@ -420,12 +414,10 @@ TEST_CASE("position_ik: a target far beyond the reach gets the nearest point for
         CHECK(close_rel(s.residual, d, 1e-9));
     }
     // Raised, the nearest solution is as finite.
-    try {
-        position_ik(m, Eigen::Vector3d(-4.1614952638158346e+160, 2.3e-306, 0.0));
-        FAIL("no UnreachableError");
-    } catch (const UnreachableError& e) {
-        CHECK(std::isfinite(e.nearest().residual));
-    }
+    const auto e = exception_of<UnreachableError>(
+        [&] { position_ik(m, Eigen::Vector3d(-4.1614952638158346e+160, 2.3e-306, 0.0)); });
+    REQUIRE(e.has_value());
+    CHECK(std::isfinite(e->nearest().residual));
     // Beyond ±1e300 m a coordinate is refused, as everywhere in the chain.
     ASMKIN_CHECK_THROWS_CONTAINING(position_ik(m, Eigen::Vector3d(0, 0, -1e301)), std::invalid_argument,
                                    "target[2] = -1e+301: must lie within +-1e300 m");

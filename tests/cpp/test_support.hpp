@@ -8,6 +8,7 @@
 #include <functional>
 #include <initializer_list>
 #include <limits>
+#include <optional>
 #include <random>
 #include <stdexcept>
 #include <string>
@@ -77,6 +78,18 @@ std::string what_of(const std::function<void()>& f) {
         return "<other exception>";
     }
     return "<no exception>";
+}
+
+// The exception of type Ex thrown by f, to check its fields; nullopt if none, or one of another type.
+template <class Ex>
+std::optional<Ex> exception_of(const std::function<void()>& f) {
+    try {
+        f();
+    } catch (const Ex& e) {
+        return e;
+    } catch (...) {
+    }
+    return std::nullopt;
 }
 
 inline bool contains(const std::string& text, const std::string& part) { return text.find(part) != std::string::npos; }
