@@ -306,9 +306,13 @@ def main(argv=None):
         print(line)
         return best
 
-    def batch_rows(name, method, out, reference, target):
-        """The floors for a result of out's shape, then asmkin's method into a new array and into out at
-        each thread count; returns the best time at the default thread count."""
+    def batch_rows(name, method, out, baseline, target, extra, unit):
+        """The NumPy baseline (label, function of (chain, *q), repeats), the floors for a result of out's
+        shape, asmkin's method into a new array and into out at each thread count, one more asmkin row
+        (label, function of out), and asmkin's largest difference from NumPy in `unit`; returns the best
+        time at the default thread count."""
+        baseline_label, numpy_method, baseline_repeat = baseline
+        reference = show(baseline_label, best_and_median(lambda: numpy_method(chain, *q), baseline_repeat))
         shape = "(n, " + ", ".join(str(k) for k in out.shape[1:]) + ")"
         show(
             f"NumPy np.empty({shape}) + fill (allocate-and-fill floor)",
@@ -332,40 +336,36 @@ def main(argv=None):
                 reference,
                 target,
             )
+        extra_label, extra_method = extra
+        show(extra_label, best_and_median(lambda: extra_method(out), repeat), reference)
+        diff = np.abs(method(*q) - numpy_method(chain, *q)).max()
+        print(f"  max |asmkin - NumPy| = {diff:.1e}{unit}")
         return default
 
     # front_center -------------------------------------------------------------------------------------
     print(f"\n## front_center: O5 of {n:.0e} random configurations, (n, 3) float64")
-    np_fc = show(
-        "NumPy closed form (vectorised, chain.cpp's expressions)",
-        best_and_median(lambda: numpy_front_center(chain, *q), repeat),
+    fc_default = batch_rows(
+        "front_center",
+        m.front_center,
+        np.empty((n, 3)),
+        ("NumPy closed form (vectorised, chain.cpp's expressions)", numpy_front_center, repeat),
+        TARGET_FRONT_CENTER,
+        ("asmkin front_center, out=, check_limits=False", lambda out: m.front_center(*q, check_limits=False, out=out)),
+        " m",
     )
-    out3 = np.empty((n, 3))
-    fc_default = batch_rows("front_center", m.front_center, out3, np_fc, TARGET_FRONT_CENTER)
-    show(
-        "asmkin front_center, out=, check_limits=False",
-        best_and_median(lambda: m.front_center(*q, check_limits=False, out=out3), repeat),
-        np_fc,
-    )
-    diff = np.abs(m.front_center(*q) - numpy_front_center(chain, *q)).max()
-    print(f"  max |asmkin - NumPy| = {diff:.1e} m")
 
     # forward ------------------------------------------------------------------------------------------
     print(f"\n## forward: ⁰T₅ of {n:.0e} random configurations, (n, 4, 4) float64")
-    np_fwd = show(
-        "NumPy 4x4 chain (Rot/Trans stacks, np.matmul)",
-        best_and_median(lambda: numpy_forward(chain, *q), max(2, repeat // 3)),
-    )
-    out44 = np.empty((n, 4, 4))
-    fwd_default = batch_rows("forward", m.forward, out44, np_fwd, TARGET_FORWARD)
     pose = np.random.default_rng(7).uniform(-1.0, 1.0, (n, 6))
-    show(
-        "asmkin forward with rear_pose (n, 6), out=",
-        best_and_median(lambda: m.forward(*q, rear_pose=pose, out=out44), repeat),
-        np_fwd,
+    fwd_default = batch_rows(
+        "forward",
+        m.forward,
+        np.empty((n, 4, 4)),
+        ("NumPy 4x4 chain (Rot/Trans stacks, np.matmul)", numpy_forward, max(2, repeat // 3)),
+        TARGET_FORWARD,
+        ("asmkin forward with rear_pose (n, 6), out=", lambda out: m.forward(*q, rear_pose=pose, out=out)),
+        "",
     )
-    diff = np.abs(m.forward(*q) - numpy_forward(chain, *q)).max()
-    print(f"  max |asmkin - NumPy| = {diff:.1e}")
 
     # first touch ---------------------------------------------------------------------------------------
     print("\n## First call in a fresh process (pages mapped for the first time)")
