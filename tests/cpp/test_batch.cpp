@@ -63,9 +63,8 @@ bool untouched(const std::vector<double>& v) {
 }  // namespace
 
 TEST_CASE("forward_batch and frames_batch against the scalar calls", "[batch]") {
-    for (const auto& entry : test_mechanisms()) {
-        const Mechanism& m = entry.second;
-        CAPTURE(entry.first);
+    for (const auto& [label, m] : test_mechanisms()) {
+        CAPTURE(label);
         const Samples s = inside(m, 25, 71);
         const std::size_t n = s.n();
         std::vector<double> T(16 * n, sentinel), F(80 * n, sentinel), T0(16 * n, sentinel);
@@ -89,9 +88,8 @@ TEST_CASE("forward_batch and frames_batch against the scalar calls", "[batch]") 
 }
 
 TEST_CASE("points_batch: frame 1 or world, O5 or given points", "[batch]") {
-    for (const auto& entry : test_mechanisms()) {
-        const Mechanism& m = entry.second;
-        CAPTURE(entry.first);
+    for (const auto& [label, m] : test_mechanisms()) {
+        CAPTURE(label);
         const Samples s = inside(m, 25, 72);
         const std::size_t n = s.n();
         std::vector<double> rear_o5(3 * n), rear_p(3 * n), world_o5(3 * n), world_p(3 * n);
@@ -117,9 +115,8 @@ TEST_CASE("points_batch: frame 1 or world, O5 or given points", "[batch]") {
 }
 
 TEST_CASE("cylinder_lengths_batch, joint_angle_batch, steer_angle_batch against the scalar calls", "[batch]") {
-    for (const auto& entry : test_mechanisms()) {
-        const Mechanism& m = entry.second;
-        CAPTURE(entry.first);
+    for (const auto& [label, m] : test_mechanisms()) {
+        CAPTURE(label);
         const Samples s = inside(m, 40, 73);
         const std::size_t n = s.n();
         std::vector<double> sr(n), sl(n), rp(n), fp(n);
