@@ -40,6 +40,17 @@ void check_corrected_sides(double lhs, double rhs, double truth, double scale) {
     CHECK(close_rel(lhs, rhs, agree, scale));
 }
 
+// The elongation Δ = l(t) − l(0) of the cylinder whose squared length at t is sq(t), and l(t)² − l(0)², the truth
+// both sides of its corrected equation equal; a shortening and its truth are their negatives.
+struct Elongation {
+    double delta;
+    double truth;
+};
+Elongation elongation(const std::function<double(double)>& sq, double t) {
+    const double l0_sq = sq(0.0), l_sq = sq(t);
+    return {std::sqrt(l_sq) - std::sqrt(l0_sq), l_sq - l0_sq};
+}
+
 }  // namespace
 
 TEST_CASE("paper: steer lengths, eqs. (11)-(13)", "[paper][steer]") {
@@ -73,14 +84,11 @@ TEST_CASE("paper: steer elongation, eq. (14)", "[paper][steer]") {
     for (int i = 0; i < geometries; ++i) {
         const SteerGeometry g = rng.steer();
         const double scale = steer_scale(g);
-        const double l0 = std::sqrt(steer_right_sq(g, 0.0));
         CAPTURE(g.ab, g.cd, g.ge, g.gf);
         for (int k = 0; k < angles_per_geometry; ++k) {
             const double phi = rng.angle_off_zero();
             CAPTURE(phi);
-            const double l = std::sqrt(steer_right_sq(g, phi));
-            const double delta = l - l0;                            // elongation of BC
-            const double truth = steer_right_sq(g, phi) - l0 * l0;  // l_BC'² − l_BC²
+            const auto [delta, truth] = elongation([&g](double t) { return steer_right_sq(g, t); }, phi);  // of BC
             // As printed, Δ(Δ + l_BC) ≠ the right side (E2).
             check_printed_sides_disagree(printed::eq14_lhs(g, delta), printed::eq14_rhs(g, phi), truth);
             // The printed right side itself is l_BC'² − l_BC².
@@ -117,14 +125,12 @@ TEST_CASE("paper: steer shortening, eq. (16) with eq. (17)", "[paper][steer]") {
     for (int i = 0; i < geometries; ++i) {
         const SteerGeometry g = rng.steer();
         const double scale = steer_scale(g);
-        const double l0 = std::sqrt(steer_left_sq(g, 0.0));
         CAPTURE(g.ab, g.cd, g.ge, g.gf);
         for (int k = 0; k < angles_per_geometry; ++k) {
             const double phi = rng.angle_off_zero();
             CAPTURE(phi);
-            const double l = std::sqrt(steer_left_sq(g, phi));
-            const double delta = l0 - l;                           // shortening of AD
-            const double truth = l0 * l0 - steer_left_sq(g, phi);  // l_AD² − l_AD'²
+            const Elongation e = elongation([&g](double t) { return steer_left_sq(g, t); }, phi);
+            const double delta = -e.delta, truth = -e.truth;  // the shortening of AD, and l_AD² − l_AD'²
             // As printed (with the printed β2 of eq. (17)), the two sides disagree, and neither is the truth.
             check_printed_sides_disagree(printed::eq16_lhs(g, delta), printed::eq16_rhs(g, phi), truth);
             CHECK(rel_residual(printed::eq16_rhs(g, phi), truth) > disagree);
@@ -139,8 +145,6 @@ TEST_CASE("paper: rear pitch, eqs. (23) and (24)", "[paper][rear_pitch]") {
     for (int i = 0; i < geometries; ++i) {
         const RearPitchGeometry g = rng.rear_pitch();
         const double scale = rear_scale(g);
-        const double l0_sq = rear_sq(g, 0.0);
-        const double l0 = std::sqrt(l0_sq);
         CAPTURE(g.ab, g.af, g.bc, g.cd, g.de);
         // Eq. (24): l_EF'² as a function of u = θr + atan(l_AF/l_AB) is k + a cos u + b sin u
         // = k − 2 l_BF √(l_CD² + (l_BC − l_DE)²) sin(u + α1), so α1 = atan2(−a, −b).
@@ -154,9 +158,7 @@ TEST_CASE("paper: rear pitch, eqs. (23) and (24)", "[paper][rear_pitch]") {
         for (int k = 0; k < angles_per_geometry; ++k) {
             const double t = rng.angle_off_zero();
             CAPTURE(t);
-            const double l_sq = rear_sq(g, t);
-            const double delta = std::sqrt(l_sq) - l0;  // elongation of EF
-            const double truth = l_sq - l0_sq;          // l_EF'² − l_EF²
+            const auto [delta, truth] = elongation([&g](double u) { return rear_sq(g, u); }, t);  // of EF
             // As printed (E5): the two sides disagree.
             check_printed_sides_disagree(printed::eq23_lhs(g, delta), printed::eq23_rhs(g, t), truth);
             // The printed right side is l_EF² − l_EF'² less 2 l_BC l_DE.
@@ -173,7 +175,6 @@ TEST_CASE("paper: front pitch, eq. (27)", "[paper][front_pitch]") {
         const FrontPitchGeometry g = rng.front_pitch();
         const double scale = front_scale(g);
         const double l0_sq = front_sq(g, 0.0);
-        const double l0 = std::sqrt(l0_sq);
         CAPTURE(g.ab, g.bc, g.ad);
         // Eq. (26) agrees with the pins.
         CHECK(close_rel(g.ab * g.ab + (g.bc - g.ad) * (g.bc - g.ad), l0_sq, agree, scale));
@@ -183,9 +184,7 @@ TEST_CASE("paper: front pitch, eq. (27)", "[paper][front_pitch]") {
         for (int k = 0; k < angles_per_geometry; ++k) {
             const double t = rng.angle_off_zero();
             CAPTURE(t);
-            const double l_sq = front_sq(g, t);
-            const double delta = std::sqrt(l_sq) - l0;  // elongation of CD
-            const double truth = l_sq - l0_sq;          // l_C'D² − l_CD²
+            const auto [delta, truth] = elongation([&g](double u) { return front_sq(g, u); }, t);  // of CD
             // As printed: the left side is right, the right side has the wrong sign (E6).
             CHECK(close_rel(printed::eq27_lhs(g, delta), truth, agree, scale));
             CHECK(rel_residual(printed::eq27_lhs(g, delta), printed::eq27_rhs(g, t)) > disagree);
