@@ -100,8 +100,9 @@ TEST_CASE("Mechanism: the paper's targets are attainable (the paper-like test de
 }
 
 TEST_CASE("Mechanism: linkages match the pins, ranges straddle 0", "[mechanism]") {
-    for (const auto& [label, m] : test_mechanisms()) {
-        CAPTURE(label);
+    for (const auto& entry : test_mechanisms()) {
+        const Mechanism& m = entry.second;
+        CAPTURE(entry.first);
         for (Cylinder c : all_cylinders) {
             CAPTURE(to_string(c));
             CHECK(close_rel(m.linkage(c).neutral_length(), pin_length(m, c, 0.0), 1e-13));
@@ -121,8 +122,9 @@ TEST_CASE("Mechanism: linkages match the pins, ranges straddle 0", "[mechanism]"
 }
 
 TEST_CASE("Mechanism: within_limits and check_limits", "[mechanism][limits]") {
-    for (const auto& [label, m] : test_mechanisms()) {
-        CAPTURE(label);
+    for (const auto& entry : test_mechanisms()) {
+        const Mechanism& m = entry.second;
+        CAPTURE(entry.first);
         const JointRanges& r = m.joint_ranges();
         const RollLimits& roll = m.roll_limits();
 
@@ -169,8 +171,9 @@ TEST_CASE("Mechanism: within_limits and check_limits", "[mechanism][limits]") {
 }
 
 TEST_CASE("Mechanism: kinematic calls, LimitCheck::enforce and ignore", "[mechanism][limits]") {
-    for (const auto& [label, m] : test_mechanisms()) {
-        CAPTURE(label);
+    for (const auto& entry : test_mechanisms()) {
+        const Mechanism& m = entry.second;
+        CAPTURE(entry.first);
         const JointRanges& r = m.joint_ranges();
         const JointAngles inside{0.5 * r.rear_pitch.hi, 0.5 * r.steer.lo, 0.1, 0.5 * r.front_pitch.hi};
         const JointAngles outside{r.rear_pitch.hi + 0.05, 0.0, 0.0, 0.0};
@@ -213,8 +216,9 @@ TEST_CASE("Mechanism: kinematic calls, LimitCheck::enforce and ignore", "[mechan
 }
 
 TEST_CASE("Mechanism: cylinder_lengths against the pin geometry", "[mechanism]") {
-    for (const auto& [label, m] : test_mechanisms()) {
-        CAPTURE(label);
+    for (const auto& entry : test_mechanisms()) {
+        const Mechanism& m = entry.second;
+        CAPTURE(entry.first);
         const JointRanges& r = m.joint_ranges();
         Random rng(61);
         for (int i = 0; i < 200; ++i) {
@@ -243,8 +247,9 @@ TEST_CASE("Mechanism: cylinder_lengths against the pin geometry", "[mechanism]")
 }
 
 TEST_CASE("Mechanism: joint_angle inverts cylinder_lengths", "[mechanism]") {
-    for (const auto& [label, m] : test_mechanisms()) {
-        CAPTURE(label);
+    for (const auto& entry : test_mechanisms()) {
+        const Mechanism& m = entry.second;
+        CAPTURE(entry.first);
         const JointRanges& r = m.joint_ranges();
         for (double f : grid(0.98 * r.steer.lo, 0.98 * r.steer.hi, 60)) {
             for (double tr : {0.98 * r.rear_pitch.lo, 0.0, 0.5 * r.rear_pitch.hi, 0.98 * r.rear_pitch.hi}) {
@@ -270,8 +275,9 @@ TEST_CASE("Mechanism: joint_angle inverts cylinder_lengths", "[mechanism]") {
 }
 
 TEST_CASE("Mechanism: joint_angle outside the stroke or the range", "[mechanism][limits]") {
-    for (const auto& [label, m] : test_mechanisms()) {
-        CAPTURE(label);
+    for (const auto& entry : test_mechanisms()) {
+        const Mechanism& m = entry.second;
+        CAPTURE(entry.first);
         const CylinderSpec& s = m.cylinder();
 
         {  // outside the stroke: std::domain_error, or NaN
@@ -400,8 +406,9 @@ TEST_CASE("Mechanism: bad RollLimits throw std::invalid_argument", "[mechanism][
 }
 
 TEST_CASE("Mechanism: rebuilt from its own parts it is equal", "[mechanism]") {
-    for (const auto& [label, m] : test_mechanisms()) {
-        CAPTURE(label);
+    for (const auto& entry : test_mechanisms()) {
+        CAPTURE(entry.first);
+        const Mechanism& m = entry.second;
         const Mechanism copy = Parts::of(m).make();
         CHECK(copy == m);
         CHECK(copy.joint_ranges().steer == m.joint_ranges().steer);
