@@ -201,32 +201,26 @@ TEST_CASE("chain: hand checks of O5", "[chain]") {
 
 TEST_CASE("chain: validation errors", "[chain][errors]") {
     const JointAngles q{};
-    const auto bad_lengths = [&q](const ChainLengths& L, const std::string& name) {
-        ASMKIN_CHECK_THROWS_CONTAINING(L.validate(), std::invalid_argument, name);
-        CHECK_THROWS_AS(frames(L, q), std::invalid_argument);
-        CHECK_THROWS_AS(forward(L, q), std::invalid_argument);
-        CHECK_THROWS_AS(point_in_rear(L, q, Eigen::Vector3d::Zero()), std::invalid_argument);
-        CHECK_THROWS_AS(front_center(L, q), std::invalid_argument);
-        CHECK_THROWS_AS(point_in_world(L, q, Eigen::Vector3d::Zero()), std::invalid_argument);
-    };
-    for_each_bad_field(demo,
-                       {{"ChainLengths.l1", &ChainLengths::l1},
-                        {"ChainLengths.l2", &ChainLengths::l2},
-                        {"ChainLengths.l3", &ChainLengths::l3},
-                        {"ChainLengths.l4", &ChainLengths::l4}},
-                       bad_lengths);
-    const auto bad_angles = [](const JointAngles& bad, const std::string& name) {
-        ASMKIN_CHECK_THROWS_CONTAINING(bad.validate(), std::invalid_argument, name);
-        CHECK_THROWS_AS(frames(demo, bad), std::invalid_argument);
-        CHECK_THROWS_AS(front_center(demo, bad), std::invalid_argument);
-        CHECK_THROWS_AS(point_in_rear(demo, bad, Eigen::Vector3d::Zero()), std::invalid_argument);
-    };
-    for_each_bad_field(q,
-                       {{"theta_r", &JointAngles::theta_r},
-                        {"phi", &JointAngles::phi},
-                        {"psi", &JointAngles::psi},
-                        {"theta_f", &JointAngles::theta_f}},
-                       bad_angles, {nan_});
+    const Eigen::Vector3d origin = Eigen::Vector3d::Zero();
+    check_bad_fields(
+        demo,
+        {{"ChainLengths.l1", &ChainLengths::l1},
+         {"ChainLengths.l2", &ChainLengths::l2},
+         {"ChainLengths.l3", &ChainLengths::l3},
+         {"ChainLengths.l4", &ChainLengths::l4}},
+        non_lengths, &ChainLengths::validate, [&](const ChainLengths& L) { return frames(L, q); },
+        [&](const ChainLengths& L) { return forward(L, q); }, [&](const ChainLengths& L) { return front_center(L, q); },
+        [&](const ChainLengths& L) { return point_in_rear(L, q, origin); },
+        [&](const ChainLengths& L) { return point_in_world(L, q, origin); });
+    check_bad_fields(
+        q,
+        {{"theta_r", &JointAngles::theta_r},
+         {"phi", &JointAngles::phi},
+         {"psi", &JointAngles::psi},
+         {"theta_f", &JointAngles::theta_f}},
+        {nan_}, &JointAngles::validate, [](const JointAngles& bad) { return frames(demo, bad); },
+        [](const JointAngles& bad) { return front_center(demo, bad); },
+        [&](const JointAngles& bad) { return point_in_rear(demo, bad, origin); });
     CHECK_THROWS_AS(point_in_rear(demo, q, Eigen::Vector3d(0, nan_, 0)), std::invalid_argument);
     CHECK_THROWS_AS(point_in_world(demo, q, Eigen::Vector3d(0, 0, 0), RearPose{nan_, 0, 0, 0, 0, 0}),
                     std::invalid_argument);

@@ -14,11 +14,6 @@ using namespace asmkin_test;
 
 namespace {
 
-struct Pins {
-    Eigen::Vector2d fixed;
-    Eigen::Vector2d moving;
-};
-
 double cross(const Eigen::Vector2d& a, const Eigen::Vector2d& b) { return a.x() * b.y() - a.y() * b.x(); }
 
 // Pin pairs in ±0.3 m, away from the degenerate cases (collinear with the axis, equal radii).

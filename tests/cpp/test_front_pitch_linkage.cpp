@@ -56,15 +56,11 @@ TEST_CASE("FrontPitchGeometry: hand example", "[front_pitch]") {
 TEST_CASE("FrontPitchGeometry: validation names the field", "[front_pitch][errors]") {
     const FrontPitchGeometry good{0.15, 0.12, 0.08};
     CHECK_NOTHROW(good.validate());
-    const auto check = [](const FrontPitchGeometry& g, const std::string& name) {
-        ASMKIN_CHECK_THROWS_CONTAINING(g.validate(), std::invalid_argument, name);
-        ASMKIN_CHECK_THROWS_CONTAINING(g.linkage(), std::invalid_argument, name);
-    };
-    for_each_bad_field(good,
-                       {{"FrontPitchGeometry.ab", &FrontPitchGeometry::ab},
-                        {"FrontPitchGeometry.bc", &FrontPitchGeometry::bc},
-                        {"FrontPitchGeometry.ad", &FrontPitchGeometry::ad}},
-                       check);
+    check_bad_fields(good,
+                     {{"FrontPitchGeometry.ab", &FrontPitchGeometry::ab},
+                      {"FrontPitchGeometry.bc", &FrontPitchGeometry::bc},
+                      {"FrontPitchGeometry.ad", &FrontPitchGeometry::ad}},
+                     non_lengths, &FrontPitchGeometry::validate, &FrontPitchGeometry::linkage);
 }
 
 TEST_CASE("FrontPitchGeometry: equality", "[front_pitch]") {

@@ -17,11 +17,6 @@ using namespace asmkin_test;
 
 namespace {
 
-struct Pins {
-    Eigen::Vector2d fixed;
-    Eigen::Vector2d moving;
-};
-
 double pin_length(const Pins& p, double t) { return (p.fixed - rotate2(t, p.moving)).norm(); }
 // d(l²)/dθ from the pins: −2 (a − R b)·(R b)' with (R b)' = R(θ)(−b_y, b_x).
 double pin_dlsq(const Pins& p, double t) {

@@ -71,17 +71,13 @@ TEST_CASE("RearPitchGeometry: hand example", "[rear_pitch]") {
 TEST_CASE("RearPitchGeometry: validation names the field", "[rear_pitch][errors]") {
     const RearPitchGeometry good{0.08, 0.06, 0.15, 0.04, 0.02};
     CHECK_NOTHROW(good.validate());
-    const auto check = [](const RearPitchGeometry& g, const std::string& name) {
-        ASMKIN_CHECK_THROWS_CONTAINING(g.validate(), std::invalid_argument, name);
-        ASMKIN_CHECK_THROWS_CONTAINING(g.linkage(), std::invalid_argument, name);
-    };
-    for_each_bad_field(good,
-                       {{"RearPitchGeometry.ab", &RearPitchGeometry::ab},
-                        {"RearPitchGeometry.af", &RearPitchGeometry::af},
-                        {"RearPitchGeometry.bc", &RearPitchGeometry::bc},
-                        {"RearPitchGeometry.cd", &RearPitchGeometry::cd},
-                        {"RearPitchGeometry.de", &RearPitchGeometry::de}},
-                       check);
+    check_bad_fields(good,
+                     {{"RearPitchGeometry.ab", &RearPitchGeometry::ab},
+                      {"RearPitchGeometry.af", &RearPitchGeometry::af},
+                      {"RearPitchGeometry.bc", &RearPitchGeometry::bc},
+                      {"RearPitchGeometry.cd", &RearPitchGeometry::cd},
+                      {"RearPitchGeometry.de", &RearPitchGeometry::de}},
+                     non_lengths, &RearPitchGeometry::validate, &RearPitchGeometry::linkage);
 }
 
 TEST_CASE("RearPitchGeometry: equality", "[rear_pitch]") {

@@ -85,17 +85,13 @@ TEST_CASE("SteerGeometry: the two cylinders mirror each other and move oppositel
 TEST_CASE("SteerGeometry: validation names the field", "[steer][errors]") {
     const SteerGeometry good{0.1, 0.06, 0.08, 0.09};
     CHECK_NOTHROW(good.validate());
-    const auto check = [](const SteerGeometry& g, const std::string& name) {
-        ASMKIN_CHECK_THROWS_CONTAINING(g.validate(), std::invalid_argument, name);
-        ASMKIN_CHECK_THROWS_CONTAINING(g.right_linkage(), std::invalid_argument, name);
-        ASMKIN_CHECK_THROWS_CONTAINING(g.left_linkage(), std::invalid_argument, name);
-    };
-    for_each_bad_field(good,
-                       {{"SteerGeometry.ab", &SteerGeometry::ab},
-                        {"SteerGeometry.cd", &SteerGeometry::cd},
-                        {"SteerGeometry.ge", &SteerGeometry::ge},
-                        {"SteerGeometry.gf", &SteerGeometry::gf}},
-                       check);
+    check_bad_fields(good,
+                     {{"SteerGeometry.ab", &SteerGeometry::ab},
+                      {"SteerGeometry.cd", &SteerGeometry::cd},
+                      {"SteerGeometry.ge", &SteerGeometry::ge},
+                      {"SteerGeometry.gf", &SteerGeometry::gf}},
+                     non_lengths, &SteerGeometry::validate, &SteerGeometry::right_linkage,
+                     &SteerGeometry::left_linkage);
 }
 
 TEST_CASE("SteerGeometry: equality", "[steer]") {

@@ -94,21 +94,6 @@ std::optional<Ex> exception_of(const std::function<void()>& f) {
 
 inline bool contains(const std::string& text, const std::string& part) { return text.find(part) != std::string::npos; }
 
-// Each field of `good` in turn set to each of `bad`: check(copy, name), with `name` what messages call the
-// field. The default `bad` are the values no length takes: zero, negative, NaN and ±inf.
-template <class T, class Check>
-void for_each_bad_field(const T& good, std::initializer_list<std::pair<const char*, double T::*>> fields,
-                        const Check& check, std::initializer_list<double> bad = {0.0, -0.05, nan_, inf_, -inf_}) {
-    for (const auto& field : fields) {
-        for (const double value : bad) {
-            CAPTURE(field.first, value);
-            T copy = good;
-            copy.*field.second = value;
-            check(copy, std::string(field.first));
-        }
-    }
-}
-
 }  // namespace asmkin_test
 
 // CHECK that `expr` throws Ex whose what() contains `text`.
@@ -122,6 +107,27 @@ void for_each_bad_field(const T& good, std::initializer_list<std::pair<const cha
     } while (false)
 
 namespace asmkin_test {
+
+// Values no length takes: zero, negative, NaN and ±inf.
+inline const std::vector<double> non_lengths{0.0, -0.05, nan_, inf_, -inf_};
+
+// Each field of `good` in turn set to each of `bad`: every call(copy) throws std::invalid_argument naming the
+// field (its first, as messages call it).
+template <class T, class... Calls>
+void check_bad_fields(const T& good, std::initializer_list<std::pair<const char*, double T::*>> fields,
+                      const std::vector<double>& bad, const Calls&... calls) {
+    for (const auto& field : fields) {
+        for (const double value : bad) {
+            CAPTURE(field.first, value);
+            T copy = good;
+            copy.*field.second = value;
+            const auto check = [&](const auto& call) {
+                ASMKIN_CHECK_THROWS_CONTAINING(std::invoke(call, copy), std::invalid_argument, field.first);
+            };
+            (check(calls), ...);
+        }
+    }
+}
 
 // ---------------------------------------------------------------------------------------------
 // The matrices of eqs. (1)–(5) exactly as printed in the paper, element by element.
@@ -212,6 +218,13 @@ inline Eigen::Vector2d rotate2(double angle, const Eigen::Vector2d& v) {
     const double c = std::cos(angle), s = std::sin(angle);
     return {c * v.x() - s * v.y(), s * v.x() + c * v.y()};
 }
+
+// A cylinder's two pins in the plane of its linkage: `fixed`, and `moving`, which turns with the joint about
+// the origin (the model of CylinderLinkage).
+struct Pins {
+    Eigen::Vector2d fixed;
+    Eigen::Vector2d moving;
+};
 
 // Steer, Fig. 4(b): B = (−gf, −ab/2), A = (−gf, ab/2); C' = R(φ)(ge, −cd/2), D' = R(φ)(ge, cd/2).
 inline double steer_right_sq(const asmkin::SteerGeometry& g, double phi) {
