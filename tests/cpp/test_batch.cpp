@@ -60,6 +60,22 @@ bool untouched(const std::vector<double>& v) {
     return std::all_of(v.begin(), v.end(), [](double x) { return x == sentinel; });
 }
 
+// forward_batch (with the rear poses), frames_batch, points_batch and cylinder_lengths_batch on s throw Ex
+// naming `name`, and write nothing.
+template <class Ex>
+void check_refused(const Mechanism& m, const Samples& s, const std::string& name) {
+    const std::size_t n = s.n();
+    std::vector<double> T(16 * n, sentinel), F(80 * n, sentinel), P(3 * n, sentinel);
+    std::vector<double> a(n, sentinel), b(n, sentinel), c(n, sentinel), d(n, sentinel);
+    ASMKIN_CHECK_THROWS_CONTAINING(forward_batch(m, s.arrays(), s.pose.data(), n, T.data()), Ex, name);
+    ASMKIN_CHECK_THROWS_CONTAINING(frames_batch(m, s.arrays(), nullptr, n, F.data()), Ex, name);
+    ASMKIN_CHECK_THROWS_CONTAINING(points_batch(m, s.arrays(), nullptr, nullptr, n, P.data()), Ex, name);
+    ASMKIN_CHECK_THROWS_CONTAINING(cylinder_lengths_batch(m, s.theta_r.data(), s.phi.data(), s.theta_f.data(), n,
+                                                          a.data(), b.data(), c.data(), d.data()),
+                                   Ex, name);
+    for (const std::vector<double>* out : {&T, &F, &P, &a, &b, &c, &d}) CHECK(untouched(*out));
+}
+
 }  // namespace
 
 TEST_CASE("forward_batch and frames_batch against the scalar calls", "[batch]") {
@@ -163,41 +179,16 @@ TEST_CASE("batch: errors name the element and leave no partial output", "[batch]
 
     SECTION("a non-finite angle: std::invalid_argument naming theta_r[1]") {
         s.theta_r[1] = nan_;
+        check_refused<std::invalid_argument>(m, s, "theta_r[1]");
         std::vector<double> T(16 * n, sentinel);
-        ASMKIN_CHECK_THROWS_CONTAINING(forward_batch(m, s.arrays(), nullptr, n, T.data()), std::invalid_argument,
-                                       "theta_r[1]");
         ASMKIN_CHECK_THROWS_CONTAINING(forward_batch(m, s.arrays(), nullptr, n, T.data(), LimitCheck::ignore),
                                        std::invalid_argument, "theta_r[1]");
         CHECK(untouched(T));
-        std::vector<double> F(80 * n, sentinel);
-        ASMKIN_CHECK_THROWS_CONTAINING(frames_batch(m, s.arrays(), nullptr, n, F.data()), std::invalid_argument,
-                                       "theta_r[1]");
-        CHECK(untouched(F));
-        std::vector<double> P(3 * n, sentinel);
-        ASMKIN_CHECK_THROWS_CONTAINING(points_batch(m, s.arrays(), nullptr, nullptr, n, P.data()),
-                                       std::invalid_argument, "theta_r[1]");
-        CHECK(untouched(P));
-        std::vector<double> a(n, sentinel), b(n, sentinel), c(n, sentinel), d(n, sentinel);
-        ASMKIN_CHECK_THROWS_CONTAINING(cylinder_lengths_batch(m, s.theta_r.data(), s.phi.data(), s.theta_f.data(), n,
-                                                              a.data(), b.data(), c.data(), d.data()),
-                                       std::invalid_argument, "theta_r[1]");
-        CHECK(untouched(a));
-        CHECK(untouched(d));
     }
     SECTION("an angle outside its range, last element: std::domain_error naming it, nothing written") {
         s.phi[3] = r.steer.hi + 0.1;
-        std::vector<double> T(16 * n, sentinel);
-        ASMKIN_CHECK_THROWS_CONTAINING(forward_batch(m, s.arrays(), s.pose.data(), n, T.data()), std::domain_error,
-                                       "phi[3]");
-        CHECK(untouched(T));
-        std::vector<double> F(80 * n, sentinel);
-        ASMKIN_CHECK_THROWS_CONTAINING(frames_batch(m, s.arrays(), nullptr, n, F.data()), std::domain_error, "phi[3]");
-        CHECK(untouched(F));
-        std::vector<double> a(n, sentinel), b(n, sentinel), c(n, sentinel), d(n, sentinel);
-        ASMKIN_CHECK_THROWS_CONTAINING(cylinder_lengths_batch(m, s.theta_r.data(), s.phi.data(), s.theta_f.data(), n,
-                                                              a.data(), b.data(), c.data(), d.data()),
-                                       std::domain_error, "phi[3]");
-        CHECK(untouched(b));
+        check_refused<std::domain_error>(m, s, "phi[3]");
+        std::vector<double> T(16 * n), a(n), b(n), c(n), d(n);
         // LimitCheck::ignore evaluates it, as the scalar call does.
         CHECK_NOTHROW(forward_batch(m, s.arrays(), nullptr, n, T.data(), LimitCheck::ignore));
         CHECK(max_abs_diff(load(&T[48]), m.forward(s.at(3), {}, LimitCheck::ignore)) < 1e-14);
