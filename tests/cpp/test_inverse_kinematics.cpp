@@ -7,6 +7,7 @@
 #include <cmath>
 #include <stdexcept>
 #include <string>
+#include <tuple>
 #include <vector>
 
 #include "asmkin/inverse_kinematics.hpp"
@@ -106,20 +107,16 @@ TEST_CASE("orientation_ik: rear_only, front_only and fixed_rear hold their joint
         for (int i = 0; i < 100; ++i) {
             JointAngles q = random_joints(m, rng);
             CAPTURE(i, q.theta_r, q.phi, q.psi, q.theta_f);
-            {
+            // rear_only keeps θf = 0 and front_only θr = 0; each recovers the other pitch.
+            for (const auto& [policy, recovered, zero] :
+                 {std::tuple{PitchPolicy::rear_only, &JointAngles::theta_r, &JointAngles::theta_f},
+                  std::tuple{PitchPolicy::front_only, &JointAngles::theta_f, &JointAngles::theta_r}}) {
+                CAPTURE(to_string(policy));
                 JointAngles q0 = q;
-                q0.theta_f = 0.0;
-                const IKSolution s = orientation_ik(m, paper_R15(m.chain(), q0), with_policy(PitchPolicy::rear_only));
-                CHECK(s.joints.theta_f == 0.0);
-                CHECK(close_abs(s.joints.theta_r, q0.theta_r, 1e-10));
-                CHECK(max_abs_diff(paper_R15(m.chain(), s.joints), paper_R15(m.chain(), q0)) <= 1e-10);
-            }
-            {
-                JointAngles q0 = q;
-                q0.theta_r = 0.0;
-                const IKSolution s = orientation_ik(m, paper_R15(m.chain(), q0), with_policy(PitchPolicy::front_only));
-                CHECK(s.joints.theta_r == 0.0);
-                CHECK(close_abs(s.joints.theta_f, q0.theta_f, 1e-10));
+                q0.*zero = 0.0;
+                const IKSolution s = orientation_ik(m, paper_R15(m.chain(), q0), with_policy(policy));
+                CHECK(s.joints.*zero == 0.0);
+                CHECK(close_abs(s.joints.*recovered, q0.*recovered, 1e-10));
                 CHECK(max_abs_diff(paper_R15(m.chain(), s.joints), paper_R15(m.chain(), q0)) <= 1e-10);
             }
             {
