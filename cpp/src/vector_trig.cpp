@@ -45,30 +45,40 @@ constexpr double fast_limit = 1e5;
 constexpr double tiny = 0x1p-27;
 
 // The polynomials above for 4 lanes (AVX2 + FMA) and 8 lanes (AVX-512F), written once: the same operations in
-// the same order, so that the two backends give the same bits. P is the intrinsics' prefix, _mm256 or _mm512.
+// the same order, so that the two backends give the same bits. P is the intrinsics' prefix, _mm256 or _mm512,
+// and ROUND its round-to-integer. NAME(r, s, c) evaluates them at r; NAME##_reduced(v, s, c) at the r of
+// v = k pi/2 + r, and returns k.
 // NOLINTBEGIN(bugprone-macro-parentheses): V is a type, as in `V& s`
-#define ASMKIN_POLY(NAME, TARGET, V, P)                                                \
-    __attribute__((target(TARGET), always_inline)) inline void NAME(V r, V& s, V& c) { \
-        const V z = P##_mul_pd(r, r), w = P##_mul_pd(z, z);                            \
-        V a = P##_fmadd_pd(z, P##_set1_pd(S4), P##_set1_pd(S3));                       \
-        a = P##_fmadd_pd(z, a, P##_set1_pd(S2));                                       \
-        const V b = P##_fmadd_pd(z, P##_set1_pd(S6), P##_set1_pd(S5));                 \
-        a = P##_fmadd_pd(P##_mul_pd(z, w), b, a);                                      \
-        a = P##_fmadd_pd(z, a, P##_set1_pd(S1));                                       \
-        s = P##_fmadd_pd(P##_mul_pd(z, r), a, r);                                      \
-        V p = P##_fmadd_pd(z, P##_set1_pd(C3), P##_set1_pd(C2));                       \
-        p = P##_fmadd_pd(z, p, P##_set1_pd(C1));                                       \
-        V q = P##_fmadd_pd(z, P##_set1_pd(C6), P##_set1_pd(C5));                       \
-        q = P##_fmadd_pd(z, q, P##_set1_pd(C4));                                       \
-        const V cr = P##_fmadd_pd(P##_mul_pd(w, w), q, P##_mul_pd(z, p));              \
-        const V one = P##_set1_pd(1.0);                                                \
-        const V hz = P##_mul_pd(P##_set1_pd(0.5), z);                                  \
-        const V ww = P##_sub_pd(one, hz);                                              \
-        c = P##_add_pd(ww, P##_fmadd_pd(z, cr, P##_sub_pd(P##_sub_pd(one, ww), hz)));  \
+#define ASMKIN_POLY(NAME, TARGET, V, P, ROUND)                                                                     \
+    __attribute__((target(TARGET), always_inline)) inline void NAME(V r, V& s, V& c) {                             \
+        const V z = P##_mul_pd(r, r), w = P##_mul_pd(z, z);                                                        \
+        V a = P##_fmadd_pd(z, P##_set1_pd(S4), P##_set1_pd(S3));                                                   \
+        a = P##_fmadd_pd(z, a, P##_set1_pd(S2));                                                                   \
+        const V b = P##_fmadd_pd(z, P##_set1_pd(S6), P##_set1_pd(S5));                                             \
+        a = P##_fmadd_pd(P##_mul_pd(z, w), b, a);                                                                  \
+        a = P##_fmadd_pd(z, a, P##_set1_pd(S1));                                                                   \
+        s = P##_fmadd_pd(P##_mul_pd(z, r), a, r);                                                                  \
+        V p = P##_fmadd_pd(z, P##_set1_pd(C3), P##_set1_pd(C2));                                                   \
+        p = P##_fmadd_pd(z, p, P##_set1_pd(C1));                                                                   \
+        V q = P##_fmadd_pd(z, P##_set1_pd(C6), P##_set1_pd(C5));                                                   \
+        q = P##_fmadd_pd(z, q, P##_set1_pd(C4));                                                                   \
+        const V cr = P##_fmadd_pd(P##_mul_pd(w, w), q, P##_mul_pd(z, p));                                          \
+        const V one = P##_set1_pd(1.0);                                                                            \
+        const V hz = P##_mul_pd(P##_set1_pd(0.5), z);                                                              \
+        const V ww = P##_sub_pd(one, hz);                                                                          \
+        c = P##_add_pd(ww, P##_fmadd_pd(z, cr, P##_sub_pd(P##_sub_pd(one, ww), hz)));                              \
+    }                                                                                                              \
+    __attribute__((target(TARGET), always_inline)) inline V NAME##_reduced(V v, V& s, V& c) {                      \
+        const V k = ROUND(P##_mul_pd(v, P##_set1_pd(two_over_pi)), _MM_FROUND_TO_NEAREST_INT | _MM_FROUND_NO_EXC); \
+        V r = P##_fnmadd_pd(k, P##_set1_pd(P1), v);                                                                \
+        r = P##_fnmadd_pd(k, P##_set1_pd(P2), r);                                                                  \
+        r = P##_fnmadd_pd(k, P##_set1_pd(P3), r);                                                                  \
+        NAME(r, s, c);                                                                                             \
+        return k;                                                                                                  \
     }
 // NOLINTEND(bugprone-macro-parentheses)
 
-ASMKIN_POLY(poly4, "avx2,fma", __m256d, _mm256)
+ASMKIN_POLY(poly4, "avx2,fma", __m256d, _mm256, _mm256_round_pd)
 
 // Four values at xi into si, ci.
 __attribute__((target("avx2,fma"), always_inline)) inline void vector4(const double* xi, double* si, double* ci) {
@@ -79,13 +89,8 @@ __attribute__((target("avx2,fma"), always_inline)) inline void vector4(const dou
     if (_mm256_movemask_pd(_mm256_cmp_pd(av, _mm256_set1_pd(no_reduction), _CMP_LE_OQ)) == 0xf) {
         poly4(v, so, co);
     } else {
-        const __m256d k = _mm256_round_pd(_mm256_mul_pd(v, _mm256_set1_pd(two_over_pi)),
-                                          _MM_FROUND_TO_NEAREST_INT | _MM_FROUND_NO_EXC);
-        __m256d r = _mm256_fnmadd_pd(k, _mm256_set1_pd(P1), v);
-        r = _mm256_fnmadd_pd(k, _mm256_set1_pd(P2), r);
-        r = _mm256_fnmadd_pd(k, _mm256_set1_pd(P3), r);
         __m256d ps, pc;
-        poly4(r, ps, pc);
+        const __m256d k = poly4_reduced(v, ps, pc);
         // Quadrant q = k mod 4: (sin, cos) = (s, c), (c, -s), (-s, -c), (-c, s).
         const __m256i q = _mm256_cvtepi32_epi64(_mm256_cvtpd_epi32(k));
         const __m256d odd =
@@ -128,7 +133,7 @@ ASMKIN_SINCOS(sincos_avx2, "avx2,fma", 4, vector4)
 #pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
 #endif
 
-ASMKIN_POLY(poly8, "avx512f", __m512d, _mm512)
+ASMKIN_POLY(poly8, "avx512f", __m512d, _mm512, _mm512_roundscale_pd)
 #undef ASMKIN_POLY
 
 // Eight values at xi into si, ci.
@@ -139,13 +144,8 @@ __attribute__((target("avx512f"), always_inline)) inline void vector8(const doub
     if (_mm512_cmp_pd_mask(av, _mm512_set1_pd(no_reduction), _CMP_LE_OQ) == 0xff) {
         poly8(v, so, co);
     } else {
-        const __m512d k = _mm512_roundscale_pd(_mm512_mul_pd(v, _mm512_set1_pd(two_over_pi)),
-                                               _MM_FROUND_TO_NEAREST_INT | _MM_FROUND_NO_EXC);
-        __m512d r = _mm512_fnmadd_pd(k, _mm512_set1_pd(P1), v);
-        r = _mm512_fnmadd_pd(k, _mm512_set1_pd(P2), r);
-        r = _mm512_fnmadd_pd(k, _mm512_set1_pd(P3), r);
         __m512d ps, pc;
-        poly8(r, ps, pc);
+        const __m512d k = poly8_reduced(v, ps, pc);
         const __m512i q = _mm512_cvtepi32_epi64(_mm512_cvtpd_epi32(k));
         const __mmask8 odd = _mm512_test_epi64_mask(q, _mm512_set1_epi64(1));
         const __m512i two = _mm512_set1_epi64(2);
