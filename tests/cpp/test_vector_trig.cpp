@@ -254,8 +254,9 @@ TEST_CASE("batch kernels: large outputs (non-temporal stores) give the bits of s
 
 TEST_CASE("batch kernels: closed forms against the scalar chain; errors name the first bad element",
           "[vector_trig][batch]") {
-    for (const auto& [label, m] : test_mechanisms()) {
-        CAPTURE(label);
+    for (const auto& entry : test_mechanisms()) {
+        const Mechanism& m = entry.second;
+        CAPTURE(entry.first);
         const JointRanges& r = m.joint_ranges();
         const std::size_t n = 2 * detail::batch_min_per_thread + 5;
         const std::vector<double> tr = uniform(n, r.rear_pitch.lo, r.rear_pitch.hi, 21);
