@@ -5,9 +5,9 @@
 
 #include <algorithm>
 #include <cmath>
-#include <limits>
 #include <stdexcept>
 #include <string>
+#include <tuple>
 #include <vector>
 
 #include "asmkin/inverse_kinematics.hpp"
@@ -17,8 +17,6 @@ using namespace asmkin;
 using namespace asmkin_test;
 
 namespace {
-
-constexpr double nan_ = std::numeric_limits<double>::quiet_NaN();
 
 // ¹T₅ by the printed matrices of eqs. (2)–(5).
 Eigen::Matrix4d paper_T15(const ChainLengths& L, const JointAngles& q) {
@@ -109,20 +107,16 @@ TEST_CASE("orientation_ik: rear_only, front_only and fixed_rear hold their joint
         for (int i = 0; i < 100; ++i) {
             JointAngles q = random_joints(m, rng);
             CAPTURE(i, q.theta_r, q.phi, q.psi, q.theta_f);
-            {
+            // rear_only keeps θf = 0 and front_only θr = 0; each recovers the other pitch.
+            for (const auto& [policy, recovered, zero] :
+                 {std::tuple{PitchPolicy::rear_only, &JointAngles::theta_r, &JointAngles::theta_f},
+                  std::tuple{PitchPolicy::front_only, &JointAngles::theta_f, &JointAngles::theta_r}}) {
+                CAPTURE(to_string(policy));
                 JointAngles q0 = q;
-                q0.theta_f = 0.0;
-                const IKSolution s = orientation_ik(m, paper_R15(m.chain(), q0), with_policy(PitchPolicy::rear_only));
-                CHECK(s.joints.theta_f == 0.0);
-                CHECK(close_abs(s.joints.theta_r, q0.theta_r, 1e-10));
-                CHECK(max_abs_diff(paper_R15(m.chain(), s.joints), paper_R15(m.chain(), q0)) <= 1e-10);
-            }
-            {
-                JointAngles q0 = q;
-                q0.theta_r = 0.0;
-                const IKSolution s = orientation_ik(m, paper_R15(m.chain(), q0), with_policy(PitchPolicy::front_only));
-                CHECK(s.joints.theta_r == 0.0);
-                CHECK(close_abs(s.joints.theta_f, q0.theta_f, 1e-10));
+                q0.*zero = 0.0;
+                const IKSolution s = orientation_ik(m, paper_R15(m.chain(), q0), with_policy(policy));
+                CHECK(s.joints.*zero == 0.0);
+                CHECK(close_abs(s.joints.*recovered, q0.*recovered, 1e-10));
                 CHECK(max_abs_diff(paper_R15(m.chain(), s.joints), paper_R15(m.chain(), q0)) <= 1e-10);
             }
             {
@@ -205,19 +199,16 @@ TEST_CASE("orientation_ik: an unreachable target raises with the nearest solutio
     CHECK(std::abs(s.joints.phi) <= 1e-9);
     CHECK(std::abs(s.joints.psi) <= 1e-9);
     CHECK(close_abs(s.residual, rotation_distance(paper_R15(m.chain(), s.joints), R), 1e-7));
-    try {
-        orientation_ik(m, R);
-        FAIL("no UnreachableError");
-    } catch (const UnreachableError& e) {
-        const std::string what = e.what();
-        CAPTURE(what);
-        CHECK(contains(what, "R ("));
-        CHECK(contains(what, "unreachable"));
-        CHECK(contains(what, "0.2 rad away"));
-        CHECK(contains(what, "policy max_margin"));
-        CHECK(e.nearest().joints == s.joints);
-        CHECK_FALSE(e.nearest().reachable);
-    }
+    const auto e = exception_of<UnreachableError>([&] { orientation_ik(m, R); });
+    REQUIRE(e.has_value());
+    const std::string what = e->what();
+    CAPTURE(what);
+    CHECK(contains(what, "R ("));
+    CHECK(contains(what, "unreachable"));
+    CHECK(contains(what, "0.2 rad away"));
+    CHECK(contains(what, "policy max_margin"));
+    CHECK(e->nearest().joints == s.joints);
+    CHECK_FALSE(e->nearest().reachable);
     // UnreachableError is a std::domain_error.
     CHECK_THROWS_AS(orientation_ik(m, R), std::domain_error);
     // front_only keeps θr = 0 in the nearest solution too: θf at its upper end.
@@ -370,16 +361,13 @@ TEST_CASE("position_ik: an unreachable target gives the least-squares point of t
         p.theta_f = std::clamp(p.theta_f + rng.uniform(-1e-3, 1e-3), r.front_pitch.lo, r.front_pitch.hi);
         CHECK((paper_O5(L, p) - target).norm() >= d - 1e-12);
     }
-    try {
-        position_ik(m, target);
-        FAIL("no UnreachableError");
-    } catch (const UnreachableError& e) {
-        const std::string what = e.what();
-        CAPTURE(what);
-        CHECK(contains(what, "target = ("));
-        CHECK(contains(what, "m away"));
-        CHECK(e.nearest().joints == s.joints);
-    }
+    const auto e = exception_of<UnreachableError>([&] { position_ik(m, target); });
+    REQUIRE(e.has_value());
+    const std::string what = e->what();
+    CAPTURE(what);
+    CHECK(contains(what, "target = ("));
+    CHECK(contains(what, "m away"));
+    CHECK(e->nearest().joints == s.joints);
 }
 
 TEST_CASE("position_ik: input validation names the argument", "[ik][position][errors]") {
@@ -423,12 +411,10 @@ TEST_CASE("position_ik: a target far beyond the reach gets the nearest point for
         CHECK(close_rel(s.residual, d, 1e-9));
     }
     // Raised, the nearest solution is as finite.
-    try {
-        position_ik(m, Eigen::Vector3d(-4.1614952638158346e+160, 2.3e-306, 0.0));
-        FAIL("no UnreachableError");
-    } catch (const UnreachableError& e) {
-        CHECK(std::isfinite(e.nearest().residual));
-    }
+    const auto e = exception_of<UnreachableError>(
+        [&] { position_ik(m, Eigen::Vector3d(-4.1614952638158346e+160, 2.3e-306, 0.0)); });
+    REQUIRE(e.has_value());
+    CHECK(std::isfinite(e->nearest().residual));
     // Beyond ±1e300 m a coordinate is refused, as everywhere in the chain.
     ASMKIN_CHECK_THROWS_CONTAINING(position_ik(m, Eigen::Vector3d(0, 0, -1e301)), std::invalid_argument,
                                    "target[2] = -1e+301: must lie within +-1e300 m");

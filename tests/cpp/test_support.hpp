@@ -6,7 +6,9 @@
 #include <algorithm>
 #include <cmath>
 #include <functional>
+#include <initializer_list>
 #include <limits>
+#include <optional>
 #include <random>
 #include <stdexcept>
 #include <string>
@@ -36,6 +38,8 @@ using Approx = Catch::Detail::Approx;
 #endif
 
 constexpr double pi = 3.14159265358979323846;
+constexpr double nan_ = std::numeric_limits<double>::quiet_NaN();
+constexpr double inf_ = std::numeric_limits<double>::infinity();
 
 // ---------------------------------------------------------------------------------------------
 // Comparisons
@@ -76,6 +80,18 @@ std::string what_of(const std::function<void()>& f) {
     return "<no exception>";
 }
 
+// The exception of type Ex thrown by f, to check its fields; nullopt if none, or one of another type.
+template <class Ex>
+std::optional<Ex> exception_of(const std::function<void()>& f) {
+    try {
+        f();
+    } catch (const Ex& e) {
+        return e;
+    } catch (...) {
+    }
+    return std::nullopt;
+}
+
 inline bool contains(const std::string& text, const std::string& part) { return text.find(part) != std::string::npos; }
 
 }  // namespace asmkin_test
@@ -91,6 +107,27 @@ inline bool contains(const std::string& text, const std::string& part) { return 
     } while (false)
 
 namespace asmkin_test {
+
+// Values no length takes: zero, negative, NaN and ±inf.
+inline const std::vector<double> non_lengths{0.0, -0.05, nan_, inf_, -inf_};
+
+// Each field of `good` in turn set to each of `bad`: every call(copy) throws std::invalid_argument naming the
+// field (its first, as messages call it).
+template <class T, class... Calls>
+void check_bad_fields(const T& good, std::initializer_list<std::pair<const char*, double T::*>> fields,
+                      const std::vector<double>& bad, const Calls&... calls) {
+    for (const auto& field : fields) {
+        for (const double value : bad) {
+            CAPTURE(field.first, value);
+            T copy = good;
+            copy.*field.second = value;
+            const auto check = [&](const auto& call) {
+                ASMKIN_CHECK_THROWS_CONTAINING(std::invoke(call, copy), std::invalid_argument, field.first);
+            };
+            (check(calls), ...);
+        }
+    }
+}
 
 // ---------------------------------------------------------------------------------------------
 // The matrices of eqs. (1)–(5) exactly as printed in the paper, element by element.
@@ -181,6 +218,13 @@ inline Eigen::Vector2d rotate2(double angle, const Eigen::Vector2d& v) {
     const double c = std::cos(angle), s = std::sin(angle);
     return {c * v.x() - s * v.y(), s * v.x() + c * v.y()};
 }
+
+// A cylinder's two pins in the plane of its linkage: `fixed`, and `moving`, which turns with the joint about
+// the origin (the model of CylinderLinkage).
+struct Pins {
+    Eigen::Vector2d fixed;
+    Eigen::Vector2d moving;
+};
 
 // Steer, Fig. 4(b): B = (−gf, −ab/2), A = (−gf, ab/2); C' = R(φ)(ge, −cd/2), D' = R(φ)(ge, cd/2).
 inline double steer_right_sq(const asmkin::SteerGeometry& g, double phi) {
