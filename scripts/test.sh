@@ -1,14 +1,8 @@
 #!/usr/bin/env bash
-# The test command (README). Installs what a fresh Debian machine lacks for the steps it runs, then:
-#   scripts/test.sh          quick, the everyday loop: builds the library, the Catch2 suite and the Python
-#                            module once, in one CMake build dir; runs ctest, a C++ program built against
-#                            the installed CMake package (examples/cpp), pytest with hypothesis's "quick"
-#                            profile, and the notebooks executed.
-#   scripts/test.sh --full   CI (.ci/run): lint (clang-format, ruff, mypy) first, the same steps on a
-#                            --coverage build with hypothesis's "ci" profile (at least 10^4 examples) under
-#                            coverage.py, the line coverage of cpp/src and python/asmkin held at its floor
-#                            (scripts/coverage.sh), the Catch2 suite under ASan + UBSan, the libFuzzer
-#                            targets for 60 s, clang-tidy, and the docs site with its browser check.
+# The test command (README). Installs what a fresh Debian machine lacks for the steps it runs, then runs them:
+#   scripts/test.sh          quick, the everyday loop
+#   scripts/test.sh --full   CI (.ci/run)
+# docs/reliability.md tables the steps of each.
 # Prints the wall time of each step at the end. Environment: ASMKIN_VENV (default .venv), ASMKIN_BUILD
 # (default build/test; --full builds into build/coverage, build/sanitize, build/fuzz and build/tidy beside it).
 set -euo pipefail
