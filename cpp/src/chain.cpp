@@ -7,10 +7,7 @@
 namespace asmkin {
 
 void ChainLengths::validate() const {
-    detail::require_length(l1, "ChainLengths.l1");
-    detail::require_length(l2, "ChainLengths.l2");
-    detail::require_length(l3, "ChainLengths.l3");
-    detail::require_length(l4, "ChainLengths.l4");
+    detail::require_fields(detail::require_length, "ChainLengths", {{"l1", l1}, {"l2", l2}, {"l3", l3}, {"l4", l4}});
 }
 
 bool ChainLengths::operator==(const ChainLengths& o) const {
@@ -18,10 +15,8 @@ bool ChainLengths::operator==(const ChainLengths& o) const {
 }
 
 void JointAngles::validate() const {
-    detail::require_finite(theta_r, "theta_r");
-    detail::require_finite(phi, "phi");
-    detail::require_finite(psi, "psi");
-    detail::require_finite(theta_f, "theta_f");
+    detail::require_fields(detail::require_finite, "",
+                           {{"theta_r", theta_r}, {"phi", phi}, {"psi", psi}, {"theta_f", theta_f}});
 }
 
 bool JointAngles::operator==(const JointAngles& o) const {

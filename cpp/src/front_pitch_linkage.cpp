@@ -5,9 +5,7 @@
 namespace asmkin {
 
 void FrontPitchGeometry::validate() const {
-    detail::require_positive(ab, "FrontPitchGeometry.ab");
-    detail::require_positive(bc, "FrontPitchGeometry.bc");
-    detail::require_positive(ad, "FrontPitchGeometry.ad");
+    detail::require_fields(detail::require_positive, "FrontPitchGeometry", {{"ab", ab}, {"bc", bc}, {"ad", ad}});
 }
 
 CylinderLinkage FrontPitchGeometry::linkage() const {

@@ -5,11 +5,8 @@
 namespace asmkin {
 
 void RearPitchGeometry::validate() const {
-    detail::require_positive(ab, "RearPitchGeometry.ab");
-    detail::require_positive(af, "RearPitchGeometry.af");
-    detail::require_positive(bc, "RearPitchGeometry.bc");
-    detail::require_positive(cd, "RearPitchGeometry.cd");
-    detail::require_positive(de, "RearPitchGeometry.de");
+    detail::require_fields(detail::require_positive, "RearPitchGeometry",
+                           {{"ab", ab}, {"af", af}, {"bc", bc}, {"cd", cd}, {"de", de}});
 }
 
 CylinderLinkage RearPitchGeometry::linkage() const {

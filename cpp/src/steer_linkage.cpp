@@ -5,10 +5,7 @@
 namespace asmkin {
 
 void SteerGeometry::validate() const {
-    detail::require_positive(ab, "SteerGeometry.ab");
-    detail::require_positive(cd, "SteerGeometry.cd");
-    detail::require_positive(ge, "SteerGeometry.ge");
-    detail::require_positive(gf, "SteerGeometry.gf");
+    detail::require_fields(detail::require_positive, "SteerGeometry", {{"ab", ab}, {"cd", cd}, {"ge", ge}, {"gf", gf}});
 }
 
 CylinderLinkage SteerGeometry::right_linkage() const {

@@ -6,8 +6,11 @@
 #include <charconv>
 #include <cmath>
 #include <cstddef>
+#include <initializer_list>
 #include <stdexcept>
 #include <string>
+#include <string_view>
+#include <utility>
 
 namespace asmkin::detail {
 
@@ -69,6 +72,15 @@ inline void require_length(double value, const std::string& name) {
     require_positive(value, name);
     if (!(value <= max_coordinate)) {
         throw std::invalid_argument(name + " = " + format(value) + ": must be at most 1e300 m");
+    }
+}
+
+// The fields {name, value} of one value type, each checked by `check` (require_finite, require_length ...)
+// and named "Type.field" in its message, or "field" where `type` is empty: one list per type's validate().
+template <class Check>
+void require_fields(Check check, std::string_view type, std::initializer_list<std::pair<const char*, double>> fields) {
+    for (const auto& [field, value] : fields) {
+        check(value, type.empty() ? std::string(field) : std::string(type) + "." + field);
     }
 }
 
