@@ -506,8 +506,7 @@ TypeError
             "front_center",
             [](const Mechanism& self, const py::object& theta_r, const py::object& phi, const py::object& psi,
                const py::object& theta_f, bool check_limits, const py::object& out, const py::object& threads) {
-                return points_call(self, nullptr, theta_r, phi, psi, theta_f, py::none(), check_limits, out,
-                                   threads);
+                return points_call(self, nullptr, theta_r, phi, psi, theta_f, py::none(), check_limits, out, threads);
             },
             py::arg("theta_r"), py::arg("phi"), py::arg("psi"), py::arg("theta_f"),
             py::arg("check_limits").noconvert() = true, py::kw_only(), py::arg("out") = py::none(),
