@@ -19,6 +19,10 @@ import numpy as np
 L_MIN = 0.150
 L_MAX = 0.150 + 0.053
 
+# The pitch ranges of the abstract and section 5 [rad]: "the range of the rear pitch angle is (-0.22,0.27) rad,
+# and the range of the front pitch angle is (-0.45,0.5) rad".
+PAPER_PITCH = {"rear_pitch": (-0.22, 0.27), "front_pitch": (-0.45, 0.50)}
+
 # --------------------------------------------------------------------------------------------------
 # A locally built, valid mechanism (neutral lengths inside the stroke; computed by hand below).
 #

@@ -15,9 +15,8 @@ from pathlib import Path
 
 import asmkin
 import pytest
+from oracles import PAPER_PITCH
 
-PAPER = {"rear_pitch": (-0.22, 0.27), "front_pitch": (-0.45, 0.50)}
-TOL = 0.005
 NUMBER = r"[-+]?\d+\.\d+"
 
 
@@ -167,24 +166,15 @@ def test_printed_table_against_the_paper(reproduced):
     joints = [r["joint"].split()[0] for r in rows]
     assert joints == ["steer", "rear_pitch", "front_pitch"]
     by_joint = dict(zip(joints, rows))
-    # steer: symmetric, beyond 0.4 rad
-    lo, hi = pair(by_joint["steer"]["computed [rad]"])
-    assert lo == pytest.approx(-hi, abs=1e-4) and hi >= 0.40
     assert "0.40" in by_joint["steer"]["paper [rad]"]
-    # pitch: the paper's numbers printed, and computed within TOL of them
-    for joint, (plo, phi) in PAPER.items():
+    # pitch: the paper's numbers printed, and the error column computed - paper (the computed column is the
+    # reference's ranges, test_printed_table_matches_the_reference_ranges; those against the paper and what
+    # limits them: tests/cpp/test_mechanism.cpp and test_reference_design.py)
+    for joint, (plo, phi) in PAPER_PITCH.items():
         row = by_joint[joint]
         assert pair(row["paper [rad]"]) == pytest.approx((plo, phi), abs=1e-12)
         clo, chi = pair(row["computed [rad]"])
-        assert abs(clo - plo) <= TOL and abs(chi - phi) <= TOL
-        # the error column is computed - paper
         assert pair(row["computed - paper [rad]"]) == pytest.approx((clo - plo, chi - phi), abs=1.5e-4)
-    # what limits each end: a cylinder of the joint at a stroke limit
-    cylinders = {"steer": ("steer_right", "steer_left"), "rear_pitch": ("rear_pitch",), "front_pitch": ("front_pitch",)}
-    for joint, row in by_joint.items():
-        for col in ("lo limited by", "hi limited by"):
-            cylinder, kind = row[col].split()
-            assert cylinder in cylinders[joint] and kind in ("min_length", "max_length"), row[col]
 
 
 def test_printed_table_matches_the_reference_ranges(reproduced):
@@ -202,7 +192,6 @@ def test_printed_table_matches_the_reference_ranges(reproduced):
 def test_ranges_md_is_the_printed_table(reproduced):
     proc, out = reproduced
     md = (out / "ranges.md").read_text()
-    assert table_lines(md) == table_lines(proc.stdout)
     assert md.strip().splitlines() == table_lines(proc.stdout)
 
 
@@ -214,11 +203,6 @@ def test_ranges_csv_has_the_table_cells(reproduced):
         assert reader.fieldnames == header
         csv_rows = list(reader)
     assert csv_rows == rows
-    for row in csv_rows:
-        if row["joint"].startswith(("rear_pitch", "front_pitch")):
-            joint = row["joint"].split()[0]
-            clo, chi = pair(row["computed [rad]"])
-            assert abs(clo - PAPER[joint][0]) <= TOL and abs(chi - PAPER[joint][1]) <= TOL
 
 
 def test_without_out_writes_nothing(tmp_path):

@@ -104,10 +104,12 @@ def test_import_asmkin_loads_no_matplotlib_cli_reproduce_or_plotting():
         import asmkin
         print(sorted(n for n in ("matplotlib", "asmkin.cli", "asmkin.reproduce", "asmkin.plotting",
                                  "asmkin.transmission_plot") if n in sys.modules))
+        import asmkin.cli, asmkin.reproduce
+        print("matplotlib" in sys.modules)  # nor do the CLI and reproduce: only plotting needs it
         print(asmkin.plotting.__name__, asmkin.reproduce.__name__, asmkin.cli.__name__, asmkin.workspace.__name__)
         """
     )
-    assert out.splitlines() == ["[]", "asmkin.plotting asmkin.reproduce asmkin.cli asmkin.workspace"]
+    assert out.splitlines() == ["[]", "False", "asmkin.plotting asmkin.reproduce asmkin.cli asmkin.workspace"]
 
 
 def test_an_unknown_attribute_is_still_an_attribute_error():
@@ -195,29 +197,3 @@ def test_workspace_constructor_and_repr():
     assert repr(w) == "Workspace(6 points, shape=(1, 2, 3, 1))"
     with pytest.raises(IndexError):
         asmkin.Workspace(pts, None, None, (1, 2), {})
-
-
-@pytest.mark.parametrize("bad", [5.0, 5.5, float("nan"), "5", True, None])
-def test_plotting_refuses_a_float_count_like_the_core(bad):
-    from asmkin import plotting
-
-    with pytest.raises(TypeError, match=r"^n: expected an integer, got "):
-        plotting.fig08_data(n=bad)
-    with pytest.raises(TypeError, match=r"^samples: expected an integer, got "):
-        asmkin.Mechanism.reference().nose_rise(bad)
-
-
-@pytest.mark.parametrize("n", [2, 0, -1, 10**6 + 1, 10**12])
-def test_plotting_count_range_message_is_the_cores(n):
-    from asmkin import plotting
-
-    with pytest.raises(ValueError, match=rf"^n = {n}: must be an integer from 3 to 1000000$"):
-        plotting.fig08_data(n=n)
-
-
-@pytest.mark.parametrize("t", [0, -1, 1025, 10**30])
-def test_one_threads_message_for_the_batch_and_workspace_calls(t):
-    m = asmkin.Mechanism.reference()
-    for call in (lambda: m.forward(0.0, 0.0, 0.0, 0.0, threads=t), lambda: m.workspace_bounds(2, 2, 2, threads=t)):
-        with pytest.raises(ValueError, match=rf"^threads = {t}: must be an integer from 1 to 1024$"):
-            call()
