@@ -220,10 +220,7 @@ def test_lists_and_tuples_are_arrays():
 
 
 def test_shapes_that_do_not_broadcast_name_the_arguments():
-    # The batch methods' messages are matched in test_errors_table.py (P-38).
-    with pytest.raises(ValueError) as info:
-        M.cylinder_lengths(0.0, np.zeros((2, 3)), np.zeros(2))
-    assert "phi" in str(info.value) and "theta_f" in str(info.value)
+    # The messages of the batch methods and cylinder_lengths are matched in test_errors_table.py (P-38).
     with pytest.raises(ValueError) as info:
         M.joint_angles(steer_right=np.full(3, 0.17), steer_left=np.full(2, 0.17))
     assert "steer_right" in str(info.value) and "steer_left" in str(info.value)

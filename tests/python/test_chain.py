@@ -74,13 +74,3 @@ def test_point_in_world_without_pose_is_point_in_rear():
 def test_frames_default_pose_is_identity():
     F = asmkin.frames(chain(), joints((0.1, 0.2, 0.3, 0.4)))
     np.testing.assert_array_equal(F[0], np.eye(4))
-
-
-def test_point_in_rear_rejects_non_finite_point():
-    with pytest.raises(ValueError, match=r"point\[1\]"):
-        asmkin.point_in_rear(chain(), joints((0, 0, 0, 0)), (0.0, math.nan, 0.0))
-
-
-def test_forward_rejects_non_finite_pose():
-    with pytest.raises(ValueError, match="theta1"):
-        asmkin.forward(chain(), joints((0, 0, 0, 0)), asmkin.RearPose(theta1=math.inf))

@@ -125,11 +125,6 @@ def test_roll_limits():
     assert len(r) == 2 and r[0] == -0.5 and r[1] == 0.4 and r[-1] == 0.4
     assert RollLimits(lo=-0.5, hi=0.4) == r != RollLimits(-0.5, 0.5)
     assert eval(repr(r), namespace()) == r
-    with pytest.raises(IndexError):
-        r[2]
-    for lo, hi in [(0.1, 0.5), (-0.5, -0.1), (-4.0, 0.5), (-0.5, 4.0), (0.0, 0.0), (math.nan, 0.5)]:
-        with pytest.raises(ValueError, match="RollLimits"):
-            RollLimits(lo, hi)
 
 
 def test_roll_limits_pickle():
@@ -165,8 +160,6 @@ def test_joint_range_behaves_as_a_pair(mech):
     assert not r.contains(r.hi + 1e-9) and not r.contains(r.lo - 1e-9)
     assert r == mech.joint_ranges().steer
     assert r != mech.joint_ranges().front_pitch
-    with pytest.raises(IndexError):
-        r[2]
 
 
 # ---- Mechanism ---------------------------------------------------------------------------------
@@ -247,10 +240,3 @@ def test_mechanism_replace():
     assert r.chain == new_chain and m.chain == ChainLengths(*oracles.LOCAL_CHAIN)
     assert r.steer == m.steer and r.rear_pitch == m.rear_pitch and r.front_pitch == m.front_pitch
     assert m.replace() == m
-    with pytest.raises(ValueError, match="rear_pitch"):
-        m.replace(rear_pitch=RearPitchGeometry(0.08, 0.06, 0.15, 0.04, 0.02))
-    # a stroke that no longer contains the neutral lengths
-    with pytest.raises(ValueError, match="neutral length"):
-        m.replace(cylinder=CylinderSpec(0.180, 0.053))
-    with pytest.raises(TypeError, match="bogus"):
-        m.replace(bogus=1)

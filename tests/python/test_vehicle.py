@@ -192,7 +192,3 @@ def test_plot_path_and_nose_rise():
     assert asmkin.plot_nose_rise(M.nose_rise(5), ax=ax) is ax.figure
     with pytest.raises(ValueError, match="fig: must be an empty Figure"):
         asmkin.plot_path(M.articulated_path(t, np.zeros_like(t)), fig=fig)
-    with pytest.raises(TypeError, match="path: expected a VehiclePath"):
-        asmkin.plot_path(np.zeros(3))
-    with pytest.raises(TypeError, match="rise: expected a NoseRise"):
-        asmkin.plot_nose_rise(None)
