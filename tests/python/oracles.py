@@ -231,6 +231,7 @@ JOINT_CYLINDERS = {
     "rear_pitch": ("rear_pitch",),
     "front_pitch": ("front_pitch",),
 }
+JOINT_OF = {name: joint for joint, names in JOINT_CYLINDERS.items() for name in names}  # cylinder -> joint
 
 
 def _bisect(f, a, b, iters=200):

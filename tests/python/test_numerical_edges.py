@@ -14,6 +14,7 @@ import asmkin
 import numpy as np
 import oracles
 import pytest
+from oracles import JOINT_OF
 
 EPS = np.finfo(float).eps  # 2^-52
 PI_D = math.pi  # fl(pi)
@@ -22,7 +23,6 @@ ROOT = pathlib.Path(__file__).resolve().parents[2]
 
 M = oracles.local_mechanism()  # its rear pitch range ends, at lo, at the max-length dead centre
 DESIGNS = {"local": M, "reference": asmkin.Mechanism.reference()}
-JOINT_OF = {"steer_right": "steer", "steer_left": "steer", "rear_pitch": "rear_pitch", "front_pitch": "front_pitch"}
 FIELD_OF = {"steer": "phi", "rear_pitch": "theta_r", "front_pitch": "theta_f"}
 
 

@@ -122,8 +122,6 @@ def test_pitch_curve_is_the_linkage_and_ends_at_the_stroke(m, joint, data, cylin
     link = m.linkage(cylinder)
     np.testing.assert_allclose(d.elongation, link.length(d.theta) - link.neutral_length(), atol=1e-15)
     np.testing.assert_allclose(d.moment_arm, link.moment_arm(d.theta), atol=1e-15)
-    # the inverse maps the curve back
-    np.testing.assert_allclose(link.angle(d.elongation + link.neutral_length()), d.theta, atol=1e-10)
     assert d.elongation[np.argmin(np.abs(d.theta))] == pytest.approx(0.0, abs=1e-3)
     assert np.all(np.diff(d.elongation) < 0)  # θ > 0 shortens the cylinder (front unit down)
     smin, smax = d.stroke

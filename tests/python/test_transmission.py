@@ -37,14 +37,7 @@ COUNT = {Cylinder.steer_right: 1, Cylinder.steer_left: 1, Cylinder.rear_pitch: 2
 
 
 def pin_length(cylinder, t):
-    steer, rear, front = GEOM
-    if cylinder == Cylinder.steer_right:
-        return oracles.steer_lengths(steer, t)[0]
-    if cylinder == Cylinder.steer_left:
-        return oracles.steer_lengths(steer, t)[1]
-    if cylinder == Cylinder.rear_pitch:
-        return oracles.rear_length(rear, t)
-    return oracles.front_length(front, t)
+    return oracles.lengths_of(GEOM, oracles.JOINT_OF[cylinder.name], t)[cylinder.name]
 
 
 def fd_arm(cylinder, t):
