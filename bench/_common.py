@@ -5,9 +5,12 @@ Not a test and not part of the test command; see bench/bench_batch.py and bench/
 
 from __future__ import annotations
 
+import argparse
+import json
 import os
 import platform
 import statistics
+import subprocess
 import time
 
 import numpy as np
@@ -109,3 +112,44 @@ def numpy_front_center(chain, theta_r, phi, psi, theta_f):
 
 def ns(seconds, count):
     return seconds / count * 1e9
+
+
+def parser(doc, repeat, repeat_help="timed runs per measurement; the best is reported"):
+    """The command line of a bench: the first paragraph of its docstring `doc` as the description (line
+    breaks kept), and --repeat (default `repeat`)."""
+    ap = argparse.ArgumentParser(description=doc.split("\n\n")[0], formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap.add_argument("--repeat", type=int, default=repeat, help=repeat_help)
+    return ap
+
+
+def print_header(title):
+    """The title line of a bench's report, then the machine it runs on (machine_lines)."""
+    print(f"# {title}")
+    for line in machine_lines():
+        print(line)
+
+
+def timing_row(label, t, base=None, target=None, *, count, unit, width=58, ms=False):
+    """Prints one timing row and returns the best time: t = (best, median) [s] of a call over `count` items
+    as ns per `unit` (the median in brackets), the best in ms if `ms`, and, given the baseline's best time
+    `base`, the ratio base / best (> 1: faster than the baseline), against `target` if one is given."""
+    best, med = t
+    line = f"  {label:{width}s} {ns(best, count):9.2f} ns/{unit}  [{ns(med, count):8.2f}]"
+    if ms:
+        line += f"  {best * 1e3:9.1f} ms"
+    if base is not None:
+        ratio = base / best
+        line += f"   {ratio:7.1f}x"
+        if target is not None:
+            line += f"  (target >= {target:.0f}x: {'met' if ratio >= target else 'MISSED'})"
+    print(line)
+    return best
+
+
+def run_json(command, stdin=None):
+    """Runs `command` (a Python in a subprocess, fresh memory and imports) and returns the JSON it prints;
+    RuntimeError with the last line of its stderr if it fails."""
+    out = subprocess.run(command, input=stdin, capture_output=True, text=True)
+    if out.returncode != 0:
+        raise RuntimeError(out.stderr.strip().splitlines()[-1] if out.stderr.strip() else "failed")
+    return json.loads(out.stdout)

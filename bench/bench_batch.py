@@ -26,10 +26,9 @@ by the test command.
 
 from __future__ import annotations
 
-import argparse
+import functools
 import json
 import os
-import subprocess
 import sys
 
 import numpy as np
@@ -40,10 +39,13 @@ import asmkin
 from _common import (
     best_and_median,
     load_average,
-    machine_lines,
     ns,
     numpy_front_center,
+    parser,
+    print_header,
     random_configurations,
+    run_json,
+    timing_row,
 )
 
 TARGET_FRONT_CENTER = 20.0  # × the NumPy closed form (the issue's requirement)
@@ -109,13 +111,6 @@ r["fill44_fresh"] = once(lambda: np.full((n, 4, 4), 1.0))
 r["forward_fresh"] = once(lambda: m.forward(*q))
 print(json.dumps(r))
 """
-
-
-def fresh_process(n):
-    out = subprocess.run([sys.executable, "-c", FRESH, str(n)], capture_output=True, text=True)
-    if out.returncode != 0:
-        return None, out.stderr.strip().splitlines()[-1:]
-    return json.loads(out.stdout), None
 
 
 # ---- peers --------------------------------------------------------------------------------------------
@@ -222,10 +217,7 @@ def peer_pykdl(chain, Q, repeat):
     if not os.path.exists(python):
         raise RuntimeError("no /usr/bin/python3 (PyKDL comes from Debian's python3-pykdl)")
     args = json.dumps([chain.l1, chain.l2, chain.l3, chain.l4, repeat])
-    out = subprocess.run([python, "-c", PYKDL, args], input=json.dumps(Q.tolist()), capture_output=True, text=True)
-    if out.returncode != 0:
-        raise RuntimeError(out.stderr.strip().splitlines()[-1] if out.stderr.strip() else "failed")
-    return json.loads(out.stdout)
+    return run_json([python, "-c", PYKDL, args], stdin=json.dumps(Q.tolist()))
 
 
 def run_peers(m, n, repeat, asmkin_fc_ns, asmkin_fwd_ns):
@@ -242,52 +234,45 @@ def run_peers(m, n, repeat, asmkin_fc_ns, asmkin_fwd_ns):
     print(
         f"{'peer':52s} {'front_center ns':>16s} {'x asmkin':>9s} {'forward ns':>11s} {'x asmkin':>9s}  max |diff| vs asmkin"
     )
-    rows = []
-    for label, make in (("Pinocchio", peer_pinocchio), ("Robotics Toolbox", peer_rtb)):
+
+    def in_process(make):  # (name, front_center time, forward time, their results)
+        name, fc, fwd = make(chain, Q)
+        return name, best_and_median(fc, repeat)[0], best_and_median(fwd, repeat)[0], fc(), fwd()
+
+    def pykdl():  # the same, from the subprocess: its results for the first configurations only
+        r = peer_pykdl(chain, Q, repeat)
+        name = "PyKDL (Debian python3-pykdl, /usr/bin/python3)"
+        return name, r["front_center"], r["forward"], r["front_center_first"], r["forward_first"]
+
+    peers = (
+        ("Pinocchio", lambda: in_process(peer_pinocchio)),
+        ("Robotics Toolbox", lambda: in_process(peer_rtb)),
+        ("PyKDL", pykdl),
+    )
+    for label, measure in peers:
         try:
-            name, fc, fwd = make(chain, Q)
-            t_fc, _ = best_and_median(fc, repeat)
-            t_fwd, _ = best_and_median(fwd, repeat)
-            diff = max(np.abs(fc() - ref_fc).max(), np.abs(fwd() - ref_T).max())
+            name, t_fc, t_fwd, fc, fwd = measure()
+            k = len(fc)
+            diff = max(np.abs(np.asarray(fc) - ref_fc[:k]).max(), np.abs(np.asarray(fwd) - ref_T[:k]).max())
             a, b = ns(t_fc, n), ns(t_fwd, n)
             print(f"{name:52s} {a:16.1f} {a / asmkin_fc_ns:9.0f} {b:11.1f} {b / asmkin_fwd_ns:9.0f}  {diff:.1e}")
-            rows.append((name, a, b))
         except Exception as e:  # report, never hide, a peer that does not install or import
             print(f"{label:52s} not available: {type(e).__name__}: {e}")
-    try:
-        r = peer_pykdl(chain, Q, repeat)
-        a, b = ns(r["front_center"], n), ns(r["forward"], n)
-        k = len(r["front_center_first"])
-        diff = max(
-            np.abs(np.array(r["front_center_first"]) - ref_fc[:k]).max(),
-            np.abs(np.array(r["forward_first"]) - ref_T[:k]).max(),
-        )
-        name = "PyKDL (Debian python3-pykdl, /usr/bin/python3)"
-        print(f"{name:52s} {a:16.1f} {a / asmkin_fc_ns:9.0f} {b:11.1f} {b / asmkin_fwd_ns:9.0f}  {diff:.1e}")
-        rows.append((name, a, b))
-    except Exception as e:
-        print(f"{'PyKDL':52s} not available: {type(e).__name__}: {e}")
-    return rows
 
 
 # ---- main ---------------------------------------------------------------------------------------------
 
 
 def main(argv=None):
-    ap = argparse.ArgumentParser(
-        description=__doc__.split("\n\n")[0], formatter_class=argparse.RawDescriptionHelpFormatter
-    )
+    ap = parser(__doc__, 7)
     ap.add_argument("--n", type=int, default=10**6, help="configurations per batch (default 10^6)")
-    ap.add_argument("--repeat", type=int, default=7, help="timed runs per measurement; the best is reported")
     ap.add_argument("--peer-n", type=int, default=20000, help="configurations per peer measurement")
     ap.add_argument("--no-peers", action="store_true", help="skip the peer libraries")
     args = ap.parse_args(argv)
 
     n, repeat = args.n, args.repeat
     m = asmkin.Mechanism.reference()
-    print("# asmkin batch benchmark")
-    for line in machine_lines():
-        print(line)
+    print_header("asmkin batch benchmark")
     print(f"n = {n} random configurations inside the joint ranges; best of {repeat} (median in brackets)")
 
     q = random_configurations(m, n)
@@ -295,16 +280,7 @@ def main(argv=None):
     threads_avail = os.cpu_count() or 1
     thread_counts = [1] + ([2] if threads_avail >= 2 else [])
 
-    def show(label, t, base=None, target=None):
-        best, med = t
-        line = f"  {label:58s} {ns(best, n):9.2f} ns/config  [{ns(med, n):8.2f}]"
-        if base is not None:
-            ratio = base / best
-            line += f"   {ratio:7.1f}x"
-            if target is not None:
-                line += f"  (target >= {target:.0f}x: {'met' if ratio >= target else 'MISSED'})"
-        print(line)
-        return best
+    show = functools.partial(timing_row, count=n, unit="config")
 
     def batch_rows(name, method, out, baseline, target, extra, unit):
         """The NumPy baseline (label, function of (chain, *q), repeats), the floors for a result of out's
@@ -369,9 +345,10 @@ def main(argv=None):
 
     # first touch ---------------------------------------------------------------------------------------
     print("\n## First call in a fresh process (pages mapped for the first time)")
-    r, err = fresh_process(n)
-    if r is None:
-        print(f"  failed: {err}")
+    try:
+        r = run_json([sys.executable, "-c", FRESH, str(n)])
+    except RuntimeError as e:
+        print(f"  failed: {e}")
     else:
         print(f"  np.full((n, 3)) fresh             {ns(r['fill_fresh'], n):8.2f} ns/config")
         print(f"  asmkin front_center, first call   {ns(r['asmkin_fresh'], n):8.2f} ns/config")

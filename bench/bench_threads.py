@@ -20,7 +20,6 @@ test command.
 
 from __future__ import annotations
 
-import argparse
 import hashlib
 import os
 import statistics
@@ -34,7 +33,7 @@ sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 
 import asmkin
 import asmkin.design
-from _common import best_and_median, load_average, machine_lines, random_configurations
+from _common import best_and_median, load_average, parser, print_header, random_configurations
 
 TARGET = 2.0  # two threads on two cores
 
@@ -132,18 +131,13 @@ def entry_points(m, scale):
 
 
 def main(argv=None):
-    ap = argparse.ArgumentParser(
-        description=__doc__.split("\n\n")[0], formatter_class=argparse.RawDescriptionHelpFormatter
-    )
+    ap = parser(__doc__, 5)
     ap.add_argument("--scale", type=float, default=1.0, help="size of each call relative to the default (default 1)")
     ap.add_argument("--calls", type=int, default=4, help="calls per thread in the parallel run (default 4)")
-    ap.add_argument("--repeat", type=int, default=5, help="timed runs per measurement; the best is reported")
     args = ap.parse_args(argv)
 
     m = asmkin.Mechanism.reference()
-    print("# asmkin GIL benchmark: one Python thread vs two")
-    for line in machine_lines():
-        print(line)
+    print_header("asmkin GIL benchmark: one Python thread vs two")
     print(
         f"{args.calls} calls per thread in parallel, {2 * args.calls} on one thread serially; threads=1 inside "
         f"each call; best of {args.repeat} (median in brackets)\n"

@@ -20,10 +20,9 @@ nothing here is run by the test command.
 
 from __future__ import annotations
 
-import argparse
+import functools
 import json
 import os
-import subprocess
 import sys
 
 import numpy as np
@@ -31,7 +30,7 @@ import numpy as np
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 
 import asmkin
-from _common import best_and_median, load_average, machine_lines, ns, numpy_front_center
+from _common import best_and_median, load_average, ns, numpy_front_center, parser, print_header, run_json, timing_row
 
 
 def numpy_grid(chain, axes):
@@ -69,17 +68,11 @@ print(json.dumps(r))
 
 
 def voxels_subprocess(resolution, n, threads):
-    arg = json.dumps([resolution, *n, threads])
-    out = subprocess.run([sys.executable, "-c", VOXELS, arg], capture_output=True, text=True)
-    if out.returncode != 0:
-        raise RuntimeError(out.stderr.strip().splitlines()[-1] if out.stderr.strip() else "failed")
-    return json.loads(out.stdout)
+    return run_json([sys.executable, "-c", VOXELS, json.dumps([resolution, *n, threads])])
 
 
 def main(argv=None):
-    ap = argparse.ArgumentParser(
-        description=__doc__.split("\n\n")[0], formatter_class=argparse.RawDescriptionHelpFormatter
-    )
+    ap = parser(__doc__, 5, "timed runs per grid measurement; the best is reported")
     ap.add_argument(
         "--grid",
         type=int,
@@ -97,7 +90,6 @@ def main(argv=None):
         help="voxel samples (default 178^4 = 1.0e9)",
     )
     ap.add_argument("--resolution", type=float, default=0.01, help="voxel edge [m] (default 0.01)")
-    ap.add_argument("--repeat", type=int, default=5, help="timed runs per grid measurement; the best is reported")
     ap.add_argument("--no-voxels", action="store_true", help="skip the voxel streaming part")
     args = ap.parse_args(argv)
 
@@ -108,17 +100,8 @@ def main(argv=None):
     n_steer, n_rear, n_front = args.grid
     N = n_steer * n_rear * n_front
     repeat = args.repeat
-    print("# asmkin workspace benchmark")
-    for line in machine_lines():
-        print(line)
-
-    def show(label, t, base=None, count=N):
-        best, med = t
-        line = f"  {label:60s} {ns(best, count):8.2f} ns/point  [{ns(med, count):8.2f}]  {best * 1e3:9.1f} ms"
-        if base is not None:
-            line += f"   {base / best:6.1f}x"
-        print(line)
-        return best
+    print_header("asmkin workspace benchmark")
+    show = functools.partial(timing_row, count=N, unit="point", width=60, ms=True)
 
     print(
         f"\n## Grid: n_steer={n_steer}, n_rear={n_rear}, n_front={n_front}, n_roll=1, by='angle': N = {N:.3g} points,"
