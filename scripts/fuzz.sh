@@ -7,10 +7,8 @@
 # Environment: ASMKIN_FUZZ_BUILD (default build/fuzz), CXX (default clang++-14).
 set -euo pipefail
 cd "$(dirname "$0")/.."
-root=$PWD
 total=${1:-60}
-build=${ASMKIN_FUZZ_BUILD:-build/fuzz}
-case $build in /*) ;; *) build=$root/$build ;; esac
+build=$(realpath -m "${ASMKIN_FUZZ_BUILD:-build/fuzz}")
 
 cmake -S . -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_COMPILER="${CXX:-clang++-14}" \
   -DASMKIN_BUILD_FUZZERS=ON

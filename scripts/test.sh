@@ -63,11 +63,12 @@ step "apt packages" apt_install "${debs[@]}"
 # Python: a virtual environment with the build requirements of pyproject.toml and CMake and Ninja, so that
 # pip builds in our build dir (--no-build-isolation) instead of a throwaway one; the stub group for
 # test_stubs.py, --full the dev group (lint, coverage; pip >= 25.1 reads dependency groups) and the docs extra.
+pip=(python -m pip install -q --disable-pip-version-check)
 python_env() {
   python3 -m venv "$venv"
   # shellcheck disable=SC1091
   . "$venv/bin/activate"
-  local pip=(python -m pip install -q --disable-pip-version-check) reqs
+  local reqs
   mapfile -t reqs < <(python -c 'import tomllib; print("\n".join(tomllib.load(open("pyproject.toml", "rb"))["build-system"]["requires"]))')
   local group=stub
   [ $full = 0 ] || group=dev
@@ -97,8 +98,7 @@ if [ $full = 1 ]; then
   # Counts from an earlier run would add to this one's.
   [ ! -d "$build" ] || find "$build" -name '*.gcda' -delete
 fi
-step "build" python -m pip install -q --disable-pip-version-check --no-build-isolation -Cbuild-dir="$build" \
-  "${skbuild[@]}" ".[$extras]"
+step "build" "${pip[@]}" --no-build-isolation -Cbuild-dir="$build" "${skbuild[@]}" ".[$extras]"
 step "ctest" ctest --test-dir "$build" --output-on-failure --parallel 2 --no-tests=error
 
 # The C++ package as a consumer gets it. scikit-build-core's configure leaves out the package's install
