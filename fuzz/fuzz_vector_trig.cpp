@@ -38,15 +38,16 @@ std::uint64_t ulp_distance(double a, double b) {
                    : static_cast<std::uint64_t>(kb) - static_cast<std::uint64_t>(ka);
 }
 
-bool same_bits(double a, double b) { return std::memcmp(&a, &b, sizeof(a)) == 0; }
+// The same result: the same bits (equal, and zeros of the same sign), or NaN both (the sign and payload of a
+// NaN are not compared).
+bool same_value(double a, double b) {
+    return (std::isnan(a) && std::isnan(b)) || (a == b && std::signbit(a) == std::signbit(b));
+}
 
+// A NaN on either side takes the bit-for-bit branch, which passes only NaN against NaN.
 void compare(const char* backend, const char* what, double x, double got, double want) {
-    if (std::isnan(want) || std::isnan(got)) {
-        if (!(std::isnan(want) && std::isnan(got))) fail(backend, what, x, got, want);
-        return;
-    }
-    const bool vector_path = std::isfinite(x) && std::abs(x) <= 1e5;
-    if (vector_path ? ulp_distance(got, want) > 1 : !same_bits(got, want)) fail(backend, what, x, got, want);
+    const bool vector_path = std::isfinite(x) && std::abs(x) <= 1e5 && !std::isnan(got) && !std::isnan(want);
+    if (vector_path ? ulp_distance(got, want) > 1 : !same_value(got, want)) fail(backend, what, x, got, want);
 }
 
 }  // namespace
@@ -65,18 +66,16 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
             compare(name, "cos", x[i], c[i], std::cos(x[i]));
             double s1, c1;
             asmkin::detail::sincos(b, &x[i], 1, &s1, &c1);
-            if (!same_bits(s1, s[i]) && !(std::isnan(s1) && std::isnan(s[i]))) fail(name, "sin alone", x[i], s1, s[i]);
-            if (!same_bits(c1, c[i]) && !(std::isnan(c1) && std::isnan(c[i]))) fail(name, "cos alone", x[i], c1, c[i]);
+            if (!same_value(s1, s[i])) fail(name, "sin alone", x[i], s1, s[i]);
+            if (!same_value(c1, c[i])) fail(name, "cos alone", x[i], c1, c[i]);
         }
         if (b == SimdBackend::avx2) {
             s_avx2 = s;
             c_avx2 = c;
         } else if (b == SimdBackend::avx512 && !s_avx2.empty()) {
             for (std::size_t i = 0; i < n; ++i) {
-                if (!same_bits(s[i], s_avx2[i]) && !(std::isnan(s[i]) && std::isnan(s_avx2[i])))
-                    fail(name, "sin vs avx2", x[i], s[i], s_avx2[i]);
-                if (!same_bits(c[i], c_avx2[i]) && !(std::isnan(c[i]) && std::isnan(c_avx2[i])))
-                    fail(name, "cos vs avx2", x[i], c[i], c_avx2[i]);
+                if (!same_value(s[i], s_avx2[i])) fail(name, "sin vs avx2", x[i], s[i], s_avx2[i]);
+                if (!same_value(c[i], c_avx2[i])) fail(name, "cos vs avx2", x[i], c[i], c_avx2[i]);
             }
         }
     }
