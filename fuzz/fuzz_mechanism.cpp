@@ -89,6 +89,28 @@ private:
     std::size_t pos_ = 0;
 };
 
+// Runs f: true if it returns, false if it throws one of the documented types (which ends one operation, or
+// one motion; the next runs on); anything else traps.
+template <class F>
+bool completes(F f) {
+    try {
+        f();
+        return true;
+    } catch (const std::invalid_argument&) {
+    } catch (const std::domain_error&) {
+    } catch (const std::overflow_error&) {
+    } catch (const WorkspaceTooLarge&) {
+    } catch (const ModeError&) {
+    } catch (const std::exception& e) {
+        std::fprintf(stderr, "fuzz_mechanism: undocumented exception: %s\n", e.what());
+        __builtin_trap();
+    } catch (...) {
+        std::fprintf(stderr, "fuzz_mechanism: an exception not derived from std::exception\n");
+        __builtin_trap();
+    }
+    return false;
+}
+
 bool finite(double x) { return std::isfinite(x); }
 template <class Derived>
 bool finite(const Eigen::DenseBase<Derived>& m) {
@@ -211,7 +233,7 @@ void op_batch(const Mechanism& m, Input& in, LimitCheck check) {
     const JointAngles q0 = angles(in);
     const JointAngles dq = angles(in);
     for (std::size_t i = 0; i < n; ++i) {
-        const double k = static_cast<double>(i % 5);
+        const auto k = static_cast<double>(i % 5);
         tr[i] = q0.theta_r + k * dq.theta_r;
         ph[i] = q0.phi + k * dq.phi;
         ps[i] = q0.psi + k * dq.psi;
@@ -222,7 +244,7 @@ void op_batch(const Mechanism& m, Input& in, LimitCheck check) {
         for (std::size_t i = 0; i < n; ++i) rp.insert(rp.end(), {p.x1, p.y1, p.z1, p.psi1, p.theta1, p.phi1});
     }
     const Eigen::Vector3d point(in.real(), in.real(), in.real());
-    for (std::size_t i = 0; i < n; ++i) std::copy(point.data(), point.data() + 3, p5.begin() + 3 * i);
+    for (std::size_t i = 0; i < n; ++i) std::copy(point.data(), point.data() + 3, p5.data() + 3 * i);
     const JointArrays q{tr.data(), ph.data(), ps.data(), tf.data()};
     const double* pose_ptr = with_pose ? rp.data() : nullptr;
 
@@ -298,7 +320,7 @@ void op_articulation(const Mechanism& m, Input& in) {
     for (int k = 0; k < steps; ++k) {
         const std::uint8_t what = in.byte();
         a.set_mode(static_cast<Mode>(what % 3));
-        try {
+        completes([&] {
             MotionResult r;
             if (what & 4) {
                 Command c;
@@ -321,10 +343,7 @@ void op_articulation(const Mechanism& m, Input& in) {
             REQUIRE(finite(r.joints) && finite(r.cylinder_lengths));
             REQUIRE(m.within_limits(r.joints));
             if (r.oil_volumes) REQUIRE(finite(r.oil_volumes->total().net()));
-        } catch (const std::invalid_argument&) {
-        } catch (const std::domain_error&) {
-        } catch (const ModeError&) {
-        }
+        });
         // A refused motion leaves the state as it was, inside the limits.
         REQUIRE(m.within_limits(a.joints()));
     }
@@ -493,29 +512,26 @@ void op_paper(const Mechanism& m, Input& in) {
     }
     const double x = in.real();
     double v = 0.0;
+// One equation, printed (flag bit 7) or corrected, each name written once.
+#define PAPER_EQ(name, ...) v = flags & 0x80 ? paper::printed::name(__VA_ARGS__) : paper::corrected::name(__VA_ARGS__)
     switch ((flags >> 1) % 15) {
-        case 0:
-            v = (flags & 0x80) ? paper::printed::eq11_bc_squared(s, x) : paper::corrected::eq11_bc_squared(s, x);
-            break;
-        case 1:
-            v = (flags & 0x80) ? paper::printed::eq12_ad_squared(s, x) : paper::corrected::eq12_ad_squared(s, x);
-            break;
-        case 2:
-            v = (flags & 0x80) ? paper::printed::eq13_neutral_squared(s) : paper::corrected::eq13_neutral_squared(s);
-            break;
-        case 3: v = (flags & 0x80) ? paper::printed::eq14_lhs(s, x) : paper::corrected::eq14_lhs(s, x); break;
-        case 4: v = (flags & 0x80) ? paper::printed::eq14_rhs(s, x) : paper::corrected::eq14_rhs(s, x); break;
-        case 5: v = (flags & 0x80) ? paper::printed::eq15_beta1(s) : paper::corrected::eq15_beta1(s); break;
-        case 6: v = (flags & 0x80) ? paper::printed::eq16_lhs(s, x) : paper::corrected::eq16_lhs(s, x); break;
-        case 7: v = (flags & 0x80) ? paper::printed::eq16_rhs(s, x) : paper::corrected::eq16_rhs(s, x); break;
-        case 8: v = (flags & 0x80) ? paper::printed::eq17_beta2(s) : paper::corrected::eq17_beta2(s); break;
-        case 9: v = (flags & 0x80) ? paper::printed::eq23_lhs(r, x) : paper::corrected::eq23_lhs(r, x); break;
-        case 10: v = (flags & 0x80) ? paper::printed::eq23_rhs(r, x) : paper::corrected::eq23_rhs(r, x); break;
-        case 11: v = (flags & 0x80) ? paper::printed::eq24_alpha1(r) : paper::corrected::eq24_alpha1(r); break;
-        case 12: v = (flags & 0x80) ? paper::printed::eq27_lhs(f, x) : paper::corrected::eq27_lhs(f, x); break;
-        case 13: v = (flags & 0x80) ? paper::printed::eq27_rhs(f, x) : paper::corrected::eq27_rhs(f, x); break;
+        case 0: PAPER_EQ(eq11_bc_squared, s, x); break;
+        case 1: PAPER_EQ(eq12_ad_squared, s, x); break;
+        case 2: PAPER_EQ(eq13_neutral_squared, s); break;
+        case 3: PAPER_EQ(eq14_lhs, s, x); break;
+        case 4: PAPER_EQ(eq14_rhs, s, x); break;
+        case 5: PAPER_EQ(eq15_beta1, s); break;
+        case 6: PAPER_EQ(eq16_lhs, s, x); break;
+        case 7: PAPER_EQ(eq16_rhs, s, x); break;
+        case 8: PAPER_EQ(eq17_beta2, s); break;
+        case 9: PAPER_EQ(eq23_lhs, r, x); break;
+        case 10: PAPER_EQ(eq23_rhs, r, x); break;
+        case 11: PAPER_EQ(eq24_alpha1, r); break;
+        case 12: PAPER_EQ(eq27_lhs, f, x); break;
+        case 13: PAPER_EQ(eq27_rhs, f, x); break;
         default: v = paper::corrected::eq27_alpha2(f); break;
     }
+#undef PAPER_EQ
     REQUIRE(finite(v));
 }
 
@@ -611,37 +627,9 @@ void op(const Mechanism& m, Input& in) {
         case 14: return op_oil_limits(m, in);
         default: {
             const JointAngles q = angles(in);
-            REQUIRE(m.within_limits(q) == [&] {
-                try {
-                    m.check_limits(q);
-                    return true;
-                } catch (const std::domain_error&) {
-                    return false;
-                } catch (const std::invalid_argument&) {
-                    return false;
-                }
-            }());
+            REQUIRE(m.within_limits(q) == completes([&] { m.check_limits(q); }));
             return;
         }
-    }
-}
-
-// One documented exception ends one operation; the next operation runs on.
-template <class F>
-void guarded(F f) {
-    try {
-        f();
-    } catch (const std::invalid_argument&) {
-    } catch (const std::domain_error&) {
-    } catch (const std::overflow_error&) {
-    } catch (const WorkspaceTooLarge&) {
-    } catch (const ModeError&) {
-    } catch (const std::exception& e) {
-        std::fprintf(stderr, "fuzz_mechanism: undocumented exception: %s\n", e.what());
-        __builtin_trap();
-    } catch (...) {
-        std::fprintf(stderr, "fuzz_mechanism: an exception not derived from std::exception\n");
-        __builtin_trap();
     }
 }
 
@@ -666,10 +654,9 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
             spec.rod_diameter = rod;
         }
         const RollLimits roll{in.real(), in.real()};
-        guarded([&] { m.emplace(chain, steer, rear, front, spec, roll); });
-        if (!m) return 0;
+        if (!completes([&] { m.emplace(chain, steer, rear, front, spec, roll); })) return 0;
     }
     check_ranges(*m);
-    for (int k = 0; k < 16 && !in.empty(); ++k) guarded([&] { op(*m, in); });
+    for (int k = 0; k < 16 && !in.empty(); ++k) completes([&] { op(*m, in); });
     return 0;
 }
