@@ -177,7 +177,7 @@ def main():
     if args.check:
         if result.mechanism != asmkin.Mechanism.reference():
             problems.append("the synthesised design is not Mechanism.reference()")
-            print("CHECK FAILED: the synthesised design is not Mechanism.reference()")
+            print(f"CHECK FAILED: {problems[-1]}")
         else:
             print("The synthesised design is Mechanism.reference().")
     if problems:
