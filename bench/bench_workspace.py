@@ -141,28 +141,28 @@ def main(argv=None):
             base,
         )
 
-    if args.no_voxels:
-        print(f"\nload average at end: {load_average()}")
-        return
-    nv = args.voxel_n
-    total = int(np.prod(nv))
-    print(
-        f"\n## Voxels: resolution {args.resolution} m over n_steer, n_rear, n_front, n_roll = {tuple(nv)}: "
-        f"{total:.3g} samples, streamed; each run in a fresh process"
-    )
-    idle = voxels_subprocess(0, nv, 1)
-    print(f"  {'import asmkin + numpy only':40s} peak RSS {idle['maxrss_kib'] / 1024:8.1f} MiB ({idle['rss_source']})")
-    for t in (1, 2):
-        try:
-            r = voxels_subprocess(args.resolution, nv, t)
-        except RuntimeError as e:
-            print(f"  threads={t}: failed: {e}")
-            continue
+    if not args.no_voxels:
+        nv = args.voxel_n
+        total = int(np.prod(nv))
         print(
-            f"  {f'workspace_voxels, threads={t}':40s} peak RSS {r['maxrss_kib'] / 1024:8.1f} MiB   wall "
-            f"{r['seconds']:7.2f} s   {ns(r['seconds'], r['samples']):6.2f} ns/sample   voxels {r['shape']}, "
-            f"{r['occupied']} occupied, {r['volume']:.4f} m^3"
+            f"\n## Voxels: resolution {args.resolution} m over n_steer, n_rear, n_front, n_roll = {tuple(nv)}: "
+            f"{total:.3g} samples, streamed; each run in a fresh process"
         )
+        idle = voxels_subprocess(0, nv, 1)
+        print(
+            f"  {'import asmkin + numpy only':40s} peak RSS {idle['maxrss_kib'] / 1024:8.1f} MiB ({idle['rss_source']})"
+        )
+        for t in (1, 2):
+            try:
+                r = voxels_subprocess(args.resolution, nv, t)
+            except RuntimeError as e:
+                print(f"  threads={t}: failed: {e}")
+                continue
+            print(
+                f"  {f'workspace_voxels, threads={t}':40s} peak RSS {r['maxrss_kib'] / 1024:8.1f} MiB   wall "
+                f"{r['seconds']:7.2f} s   {ns(r['seconds'], r['samples']):6.2f} ns/sample   voxels {r['shape']}, "
+                f"{r['occupied']} occupied, {r['volume']:.4f} m^3"
+            )
     print(f"\nload average at end: {load_average()}")
 
 
