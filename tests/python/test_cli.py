@@ -9,7 +9,6 @@ import shutil
 import struct
 import subprocess
 import sys
-import time
 import xml.etree.ElementTree as ET
 from pathlib import Path
 
@@ -26,9 +25,6 @@ FIGURES = [
     for stem in ("fig08_steer", "fig09_rear_pitch", "fig10_front_pitch", "fig11_workspace")
     for ext in ("png", "svg")
 ]
-#: `reproduce` should take under ~20 s on 2 cores; this bound only catches a gross regression on a busy
-#: machine.
-MAX_SECONDS = 60
 ENV = {**os.environ, "PYTHONDONTWRITEBYTECODE": "1", "MPLBACKEND": "Agg"}
 #: Runs the CLI with matplotlib made unimportable, as on an install without the [plot] extra.
 WITHOUT_MATPLOTLIB = (
@@ -42,7 +38,7 @@ def run(*args, cwd):
         cwd=cwd,
         capture_output=True,
         text=True,
-        timeout=120,
+        timeout=600,  # a hang guard, not a speed target (speed lives in bench/)
         env=ENV,
     )
 
@@ -51,10 +47,7 @@ def run(*args, cwd):
 def reproduced(tmp_path_factory):
     cwd = tmp_path_factory.mktemp("cwd")
     out = cwd / "nested" / "out"  # does not exist yet
-    start = time.perf_counter()
-    proc = run("reproduce", "--out", str(out), cwd=cwd)
-    proc.seconds = time.perf_counter() - start
-    return proc, out
+    return run("reproduce", "--out", str(out), cwd=cwd), out
 
 
 def wrote(stdout):
@@ -87,7 +80,6 @@ def test_exit_status_and_output(reproduced):
     for p in paths:
         assert p.resolve().parent == out.resolve() and p.is_file()
     assert sorted(p.name for p in out.iterdir()) == sorted(TABLES + FIGURES)
-    assert proc.seconds < MAX_SECONDS
 
 
 def png_size(data):
@@ -137,7 +129,7 @@ def test_without_matplotlib_writes_the_table_and_says_how(tmp_path):
         cwd=tmp_path,
         capture_output=True,
         text=True,
-        timeout=120,
+        timeout=600,  # a hang guard, not a speed target (speed lives in bench/)
         env=ENV,
     )
     assert proc.returncode == 0, proc.stderr
