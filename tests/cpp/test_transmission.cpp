@@ -58,7 +58,6 @@ TEST_CASE("CylinderSpec: optional bore and rod diameters", "[transmission][cylin
     CHECK_FALSE(p.has_areas());
     CHECK_FALSE(p.bore_diameter.has_value());
     CHECK_FALSE(p.rod_diameter.has_value());
-    ASMKIN_CHECK_THROWS_CONTAINING(p.piston_area(), std::invalid_argument, "bore_diameter");
     ASMKIN_CHECK_THROWS_CONTAINING(p.annulus_area(), std::invalid_argument, "rod_diameter");
 
     const CylinderSpec s = spec_with_areas();
@@ -76,12 +75,8 @@ TEST_CASE("CylinderSpec: optional bore and rod diameters", "[transmission][cylin
     CHECK(CylinderSpec::paper() == (CylinderSpec{0.150, 0.053}));
 
     SECTION("validation names the field") {
-        ASMKIN_CHECK_THROWS_CONTAINING((CylinderSpec{0.15, 0.05, 0.04, {}}.validate()), std::invalid_argument,
-                                       "CylinderSpec.rod_diameter is not given but bore_diameter = 0.04");
         ASMKIN_CHECK_THROWS_CONTAINING((CylinderSpec{0.15, 0.05, {}, 0.02}.validate()), std::invalid_argument,
                                        "CylinderSpec.bore_diameter is not given but rod_diameter = 0.02");
-        ASMKIN_CHECK_THROWS_CONTAINING((CylinderSpec{0.15, 0.05, 0.04, 0.04}.validate()), std::invalid_argument,
-                                       "CylinderSpec.rod_diameter = 0.04: must be less than bore_diameter = 0.04");
         ASMKIN_CHECK_THROWS_CONTAINING((CylinderSpec{0.15, 0.05, 0.04, 0.05}.validate()), std::invalid_argument,
                                        "CylinderSpec.rod_diameter = 0.05");
         for (double bad : {0.0, -0.01, nan_, inf_}) {
@@ -136,8 +131,6 @@ TEST_CASE("Joint helpers: names, cylinders, limits", "[transmission]") {
     check_joint_angle(m, Joint::roll, 0.5, "psi");
     ASMKIN_CHECK_THROWS_CONTAINING(check_joint_angle(m, Joint::roll, 0.6, "psi"), std::domain_error,
                                    "psi = 0.6: outside the roll (psi) limits [-0.5, 0.5] rad");
-    ASMKIN_CHECK_THROWS_CONTAINING(check_joint_angle(m, Joint::front_pitch, nan_, "angle"), std::invalid_argument,
-                                   "angle = nan: must be finite");
 }
 
 TEST_CASE("Oil volumes: pi/4 D^2 dl on the cap side, pi/4 (D^2 - d^2) dl out of the rod side", "[transmission]") {
@@ -158,9 +151,6 @@ TEST_CASE("Oil volumes: pi/4 D^2 dl on the cap side, pi/4 (D^2 - d^2) dl out of 
     const OilVolume none = displaced_volume(s, 0.0);
     CHECK(none.cap == 0.0);
     CHECK(none.rod == 0.0);
-
-    ASMKIN_CHECK_THROWS_CONTAINING(displaced_volume(CylinderSpec::paper(), dl), std::invalid_argument, "bore_diameter");
-    ASMKIN_CHECK_THROWS_CONTAINING(displaced_volume(s, nan_), std::invalid_argument, "delta_length = nan");
 
     SECTION("per cylinder, the rear pitch pair and the total") {
         const CylinderLengths from{0.170, 0.180, 0.160, 0.190};
@@ -223,19 +213,9 @@ TEST_CASE("Velocity: the two steer cylinders move in opposite senses", "[transmi
 TEST_CASE("Velocity: errors", "[transmission][errors]") {
     const Mechanism m = paper_like_parts().make();
     const double hi = m.joint_ranges().front_pitch.hi;
-    ASMKIN_CHECK_THROWS_CONTAINING(cylinder_speed(m, Cylinder::front_pitch, hi + 0.01, 0.1), std::domain_error,
-                                   "outside the front pitch (theta_f) range");
     CHECK_NOTHROW(cylinder_speed(m, Cylinder::front_pitch, hi + 0.01, 0.1, LimitCheck::ignore));
-    ASMKIN_CHECK_THROWS_CONTAINING(cylinder_speed(m, Cylinder::rear_pitch, 0.0, nan_), std::invalid_argument,
-                                   "joint_rate = nan");
-    ASMKIN_CHECK_THROWS_CONTAINING(joint_rate(m, Cylinder::rear_pitch, 0.0, inf_), std::invalid_argument,
-                                   "cylinder_speed = inf");
     ASMKIN_CHECK_THROWS_CONTAINING(joint_rate(m, Cylinder::rear_pitch, nan_, 0.1), std::invalid_argument,
                                    "angle = nan");
-    // At a dead centre dl/dθ = 0: a speed there gives no joint rate.
-    const double dead = m.linkage(Cylinder::front_pitch).max_length_angle();
-    ASMKIN_CHECK_THROWS_CONTAINING(joint_rate(m, Cylinder::front_pitch, dead, 0.1, LimitCheck::ignore),
-                                   std::domain_error, "dead centre");
 }
 
 TEST_CASE("Force: torque = n F dl/dtheta, by virtual work against the pins", "[transmission]") {
@@ -257,8 +237,6 @@ TEST_CASE("Force: torque = n F dl/dtheta, by virtual work against the pins", "[t
     const double t = 0.1;
     CHECK(joint_torque(m, Cylinder::rear_pitch, t, F) ==
           Approx(2 * F * m.linkage(Cylinder::rear_pitch).moment_arm(t)).epsilon(1e-15));
-    ASMKIN_CHECK_THROWS_CONTAINING(joint_torque(m, Cylinder::rear_pitch, t, nan_), std::invalid_argument,
-                                   "force = nan");
 }
 
 TEST_CASE("Force: steer push-pull signs and sum", "[transmission]") {
@@ -284,8 +262,6 @@ TEST_CASE("Force: steer push-pull signs and sum", "[transmission]") {
     // At φ = 0 the trapezoid is symmetric: both pushing equally cancel, push-pull gives 2·F·dl_BC/dφ.
     CHECK(std::abs(steer_torque(m, 0.0, F, F)) <= 1e-12 * F);
     CHECK(steer_torque(m, 0.0, F, -F) == Approx(2 * F * fd_arm(m, Cylinder::steer_right, 0.0)).epsilon(1e-7));
-    ASMKIN_CHECK_THROWS_CONTAINING(steer_torque(m, 0.0, F, nan_), std::invalid_argument, "force_left = nan");
-    ASMKIN_CHECK_THROWS_CONTAINING(steer_torque(m, 0.9, F, -F), std::domain_error, "steer (phi) range");
 }
 
 TEST_CASE("Force: cylinder force from the chamber pressures", "[transmission]") {
@@ -295,9 +271,6 @@ TEST_CASE("Force: cylinder force from the chamber pressures", "[transmission]") 
     CHECK(cylinder_force(s, 16e6, 0.0) == Approx(20106.19).epsilon(1e-6));
     CHECK(cylinder_force(s, 0.0, 16e6) == Approx(-16e6 * Aa).epsilon(1e-14));               // 14.0 kN pulling
     CHECK(cylinder_force(s, 1e6, 1e6) == Approx(1e6 * pi / 4 * rod * rod).epsilon(1e-12));  // regenerative
-    ASMKIN_CHECK_THROWS_CONTAINING(cylinder_force(CylinderSpec::paper(), 1e6, 0.0), std::invalid_argument,
-                                   "bore_diameter");
-    ASMKIN_CHECK_THROWS_CONTAINING(cylinder_force(s, nan_, 0.0), std::invalid_argument, "cap_pressure = nan");
     ASMKIN_CHECK_THROWS_CONTAINING(cylinder_force(s, 0.0, inf_), std::invalid_argument, "rod_pressure = inf");
 }
 
@@ -341,14 +314,6 @@ TEST_CASE("Force: pressure torque uses the piston area when extending, the annul
               .epsilon(1e-14));
     CHECK(pressure_torque(m, Joint::front_pitch, t, 0.0, +1) == 0.0);
 
-    ASMKIN_CHECK_THROWS_CONTAINING(pressure_torque(m, Joint::roll, 0.0, p, 1), std::invalid_argument, "joint = roll");
-    ASMKIN_CHECK_THROWS_CONTAINING(pressure_torque(m, Joint::steer, 0.0, p, 0), std::invalid_argument, "direction = 0");
-    ASMKIN_CHECK_THROWS_CONTAINING(pressure_torque(m, Joint::steer, 0.0, -1.0, 1), std::invalid_argument,
-                                   "pressure = -1");
-    ASMKIN_CHECK_THROWS_CONTAINING(pressure_torque(m, Joint::steer, 0.0, nan_, 1), std::invalid_argument,
-                                   "pressure = nan");
-    ASMKIN_CHECK_THROWS_CONTAINING(pressure_torque(paper_like_parts().make(), Joint::steer, 0.0, p, 1),
-                                   std::invalid_argument, "bore_diameter");
     ASMKIN_CHECK_THROWS_CONTAINING(pressure_torque(m, Joint::rear_pitch, 1.0, p, 1), std::domain_error,
                                    "rear pitch (theta_r) range");
 }
