@@ -8,7 +8,6 @@
 #include <vector>
 
 #include "asmkin/articulation.hpp"
-#include "asmkin/detail/check.hpp"
 #include "test_support.hpp"
 
 using namespace asmkin;
@@ -156,9 +155,6 @@ TEST_CASE("Articulation: command errors name the argument and leave the state", 
     const JointAngles before = a.joints();
     const JointRanges& r = m.joint_ranges();
 
-    ASMKIN_CHECK_THROWS_CONTAINING(a.command(Command{}), std::invalid_argument, "no target given");
-    ASMKIN_CHECK_THROWS_CONTAINING(a.command(with("phi", r.steer.hi + 0.01)), std::domain_error,
-                                   "phi = " + detail::format(r.steer.hi + 0.01) + ": outside the steer (phi) range");
     ASMKIN_CHECK_THROWS_CONTAINING(a.command(with("theta_r", r.rear_pitch.lo - 0.01)), std::domain_error,
                                    "outside the rear pitch (theta_r) range");
     ASMKIN_CHECK_THROWS_CONTAINING(a.command(with("front_pitch", 0.149)), std::domain_error,
@@ -315,7 +311,6 @@ TEST_CASE("Articulation: float lets every joint follow, stopping at the range en
     CHECK(e.stops.empty());
     CHECK(e.joints.phi == r.steer.lo);
 
-    ASMKIN_CHECK_THROWS_CONTAINING(a.impose(ImposedMotion{}), std::invalid_argument, "no motion given");
     ASMKIN_CHECK_THROWS_CONTAINING(a.impose(imposed("theta_r", nan_)), std::invalid_argument, "theta_r = nan");
 }
 

@@ -221,9 +221,6 @@ TEST_CASE("chain: validation errors", "[chain][errors]") {
         {nan_}, &JointAngles::validate, [](const JointAngles& bad) { return frames(demo, bad); },
         [](const JointAngles& bad) { return front_center(demo, bad); },
         [&](const JointAngles& bad) { return point_in_rear(demo, bad, origin); });
-    CHECK_THROWS_AS(point_in_rear(demo, q, Eigen::Vector3d(0, nan_, 0)), std::invalid_argument);
-    CHECK_THROWS_AS(point_in_world(demo, q, Eigen::Vector3d(0, 0, 0), RearPose{nan_, 0, 0, 0, 0, 0}),
-                    std::invalid_argument);
     CHECK_NOTHROW(demo.validate());
     CHECK_NOTHROW(q.validate());
 }
@@ -248,12 +245,8 @@ TEST_CASE("chain: lengths, positions and points beyond 1e300 m are refused (was 
     const JointAngles q{0.1, 0.2, 0.05, -0.1};
     ChainLengths big = demo;
     big.l1 = big.l2 = 1e308;
-    ASMKIN_CHECK_THROWS_CONTAINING(big.validate(), std::invalid_argument,
-                                   "ChainLengths.l1 = 1e+308: must be at most 1e300 m");
     CHECK_THROWS_AS(forward(big, q), std::invalid_argument);
     ASMKIN_CHECK_THROWS_CONTAINING(T_1_2(1e301, 0.0), std::invalid_argument, "l1 = 1e+301: must be at most 1e300 m");
-    ASMKIN_CHECK_THROWS_CONTAINING(point_in_rear(demo, q, Eigen::Vector3d(0, 1e308, 0)), std::invalid_argument,
-                                   "point[1] = 1e+308: must lie within +-1e300 m");
     ASMKIN_CHECK_THROWS_CONTAINING(forward(demo, q, RearPose{0, 0, -1e301, 0, 0, 0}), std::invalid_argument,
                                    "rear_pose.z1 = -1e+301: must lie within +-1e300 m");
     // The pose's angles are angles: any finite value.

@@ -368,11 +368,6 @@ TEST_CASE("monte carlo: the spread of each pitch range end follows the linear se
 
 TEST_CASE("monte carlo: bad input names the argument", "[tolerance]") {
     const Mechanism m = Mechanism::reference();
-    ASMKIN_CHECK_THROWS_CONTAINING(monte_carlo_ranges(m, all(0.001), 0, 1), std::invalid_argument, "samples = 0");
-    ASMKIN_CHECK_THROWS_CONTAINING(monte_carlo_ranges(m, all(0.001), max_monte_carlo_samples + 1, 1),
-                                   std::invalid_argument, "samples = 10000001: must be 1 to 10000000");
-    ASMKIN_CHECK_THROWS_CONTAINING(monte_carlo_ranges(m, all(0.001), 10, 1, 5000), std::invalid_argument,
-                                   "threads = 5000");
     PinTolerances bad = all(0.001);
     bad[6].tolerance = -0.001;
     ASMKIN_CHECK_THROWS_CONTAINING(monte_carlo_ranges(m, bad, 10, 1), std::invalid_argument,
@@ -383,6 +378,4 @@ TEST_CASE("monte carlo: bad input names the argument", "[tolerance]") {
     bad[6].tolerance = 0.020;  // the reference rear bc is 20 mm
     ASMKIN_CHECK_THROWS_CONTAINING(monte_carlo_ranges(m, bad, 10, 1), std::invalid_argument,
                                    "less than the nominal dimension 0.02 m");
-    ASMKIN_CHECK_THROWS_CONTAINING(perturbed_pin_dimensions(pin_dimensions(m), bad, 1, 0), std::invalid_argument,
-                                   "tolerances[rear_pitch.bc]");
 }

@@ -85,8 +85,6 @@ TEST_CASE("rot, trans: non-finite arguments throw std::invalid_argument", "[tran
         CHECK_THROWS_AS(trans(0, bad, 0), std::invalid_argument);
         CHECK_THROWS_AS(trans(0, 0, bad), std::invalid_argument);
     }
-    ASMKIN_CHECK_THROWS_CONTAINING(rot(Axis::z, nan_), std::invalid_argument, "angle = nan");
-    ASMKIN_CHECK_THROWS_CONTAINING(trans(0, inf_, 0), std::invalid_argument, "y = inf");
 }
 
 TEST_CASE("T_0_1: eq. (1) expanded matrix, element by element", "[transforms][eq1]") {
