@@ -4,7 +4,6 @@
 #include <cmath>
 #include <functional>
 #include <limits>
-#include <optional>
 #include <stdexcept>
 #include <vector>
 
@@ -213,8 +212,7 @@ TEST_CASE("joint_range: against scan and bisection for random pins", "[joint_ran
 
 TEST_CASE("joint_range: errors", "[joint_range][errors]") {
     SECTION("a neutral length outside the stroke throws std::invalid_argument naming the cylinder") {
-        const Pins too_long{{-0.3, 0.0}, {0.0, 0.05}};   // l(0) ≈ 0.304
-        const Pins too_short{{-0.1, 0.0}, {0.0, 0.05}};  // l(0) ≈ 0.112
+        const Pins too_long{{-0.3, 0.0}, {0.0, 0.05}};  // l(0) ≈ 0.304
         ASMKIN_CHECK_THROWS_CONTAINING(joint_range({{Cylinder::rear_pitch, linkage_of(too_long)}}, spec),
                                        std::invalid_argument, "rear_pitch");
         // One bad cylinder among good ones.
@@ -272,9 +270,8 @@ void check_range_ends(const Mechanism& m) {
 
 TEST_CASE("joint_range: reference mechanism, each range end's limiting cylinder is at its limit",
           "[joint_range][reference]") {
-    std::optional<Mechanism> m;
-    REQUIRE_NOTHROW(m.emplace(Mechanism::reference()));
-    check_range_ends(*m);
+    // That reference() constructs is asserted in test_mechanism.cpp; a throw here fails the case anyway.
+    check_range_ends(Mechanism::reference());
 }
 
 TEST_CASE("joint_range: paper-like test design, each range end's limiting cylinder is at its limit", "[joint_range]") {
