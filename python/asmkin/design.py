@@ -28,7 +28,7 @@ import math
 import numbers
 from collections.abc import Mapping, Sequence
 from dataclasses import dataclass, field
-from typing import TYPE_CHECKING, Any, Callable, NamedTuple, TypeVar
+from typing import TYPE_CHECKING, Any, Callable, NamedTuple
 
 import numpy as np
 
@@ -62,6 +62,7 @@ from ._core import (
     pin_dimensions,
     with_pin_dimensions,
 )
+from ._doc import _F, with_pieces
 from .paper import PAPER_MIN_STEER, PAPER_RANGES
 
 if TYPE_CHECKING:  # matplotlib is optional: imported only to draw
@@ -956,8 +957,6 @@ def _run(link: _Linkage) -> LinkageDesign:
     )
 
 
-_F = TypeVar("_F", bound=Callable[..., Any])
-
 # The docstring pieces the three synthesis functions share, written once: _synthesis_doc fills a docstring's
 # {target} (the pitch functions') and {tail}, which ends at the name of DesignInfeasibleError.
 _TARGET_DOC = """target : (float, float), default the paper's {default}
@@ -976,13 +975,10 @@ _TAIL_DOC = """settings : SynthesisSettings, default SynthesisSettings()
 
 
 def _synthesis_doc(link: type[_Linkage]) -> Callable[[_F], _F]:
-    def fill(function: _F) -> _F:
-        target = _TARGET_DOC.format(default=_PAPER_PITCH.get(link.joint))
-        tail = _TAIL_DOC.format(geometry=link.geometry.__name__)
-        function.__doc__ = (function.__doc__ or "").format(target=target, tail=tail)
-        return function
-
-    return fill
+    return with_pieces(
+        target=_TARGET_DOC.format(default=_PAPER_PITCH.get(link.joint)),
+        tail=_TAIL_DOC.format(geometry=link.geometry.__name__),
+    )
 
 
 @_synthesis_doc(_Steer)
