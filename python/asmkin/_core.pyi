@@ -1905,8 +1905,9 @@ class Mechanism:
         poses : bool, default False
             Whether to return ¹T₅ of each point.
         progress : bool or callable, optional
-            None (a bar for large grids on a terminal), True, False, or a callable taking the fraction done (returning
-            False cancels). Ctrl-C cancels too.
+            None: a ``tqdm.auto`` bar (a widget in Jupyter, text on standard error elsewhere) for grids of at least
+            5·10⁷ samples when standard error is a terminal or a Jupyter kernel runs the code; True: that bar always;
+            False: none; or a callable taking the fraction done (returning False cancels). Ctrl-C cancels too.
 
         Returns
         -------
@@ -1960,8 +1961,9 @@ class Mechanism:
             None for the default thread count (docs/threads.md), or a count from 1 to 1024; results are identical bit for bit whatever
             the count (docs/threads.md).
         progress : bool or callable, optional
-            None (a bar for large grids on a terminal), True, False, or a callable taking the fraction done (returning
-            False cancels). Ctrl-C cancels too.
+            None: a ``tqdm.auto`` bar (a widget in Jupyter, text on standard error elsewhere) for grids of at least
+            5·10⁷ samples when standard error is a terminal or a Jupyter kernel runs the code; True: that bar always;
+            False: none; or a callable taking the fraction done (returning False cancels). Ctrl-C cancels too.
 
         Returns
         -------
@@ -2013,8 +2015,9 @@ class Mechanism:
             None for the default thread count (docs/threads.md), or a count from 1 to 1024; results are identical bit for bit whatever
             the count (docs/threads.md).
         progress : bool or callable, optional
-            None (a bar for large grids on a terminal), True, False, or a callable taking the fraction done (returning
-            False cancels). Ctrl-C cancels too.
+            None: a ``tqdm.auto`` bar (a widget in Jupyter, text on standard error elsewhere) for grids of at least
+            5·10⁷ samples when standard error is a terminal or a Jupyter kernel runs the code; True: that bar always;
+            False: none; or a callable taking the fraction done (returning False cancels). Ctrl-C cancels too.
 
         Returns
         -------

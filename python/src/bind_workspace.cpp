@@ -47,11 +47,11 @@ WorkspaceGrid to_grid(const py::object& n_steer, const py::object& n_rear, const
 }
 
 // Runs `call(progress)` without the GIL. The progress callback takes the GIL, turns Ctrl-C into a
-// cancellation and drives `progress`: None shows a bar for large grids on a terminal, True always,
-// False never; a callable gets the fraction done (returning False cancels).
+// cancellation and drives `progress` (ProgressReporter: None a tqdm bar for large grids on a terminal or in
+// Jupyter, True always, False never; a callable gets the fraction done, returning False cancels).
 template <class Call>
 auto run(const py::object& progress, double total, const char* label, Call call) {
-    py::object bar = progress_callback(progress, total, label);
+    ProgressReporter reporter(progress, total, label);
     bool interrupted = false;
     const Progress report = [&](double fraction) {
         py::gil_scoped_acquire acquire;
@@ -59,9 +59,7 @@ auto run(const py::object& progress, double total, const char* label, Call call)
             interrupted = true;
             return false;
         }
-        if (bar.is_none()) return true;
-        py::object answer = bar(fraction);
-        return !(py::isinstance<py::bool_>(answer) && !answer.cast<bool>());
+        return reporter(fraction);
     };
     try {
         py::gil_scoped_release release;
@@ -196,8 +194,9 @@ threads : int, optional
 )pbdoc";
 
 constexpr const char* progress_doc = R"pbdoc(progress : bool or callable, optional
-    None (a bar for large grids on a terminal), True, False, or a callable taking the fraction done (returning
-    False cancels). Ctrl-C cancels too.
+    None: a ``tqdm.auto`` bar (a widget in Jupyter, text on standard error elsewhere) for grids of at least
+    5·10⁷ samples when standard error is a terminal or a Jupyter kernel runs the code; True: that bar always;
+    False: none; or a callable taking the fraction done (returning False cancels). Ctrl-C cancels too.
 )pbdoc";
 
 constexpr const char* grid_raises_doc = R"pbdoc(TypeError

@@ -2,49 +2,66 @@
 
 #include "arrays.hpp"
 
-#include <chrono>
 #include <cmath>
-#include <cstdio>
 #include <string>
 
 namespace asmkin::python {
 
 namespace {
 
-// Draws "label  42% [########          ] 4.2e+08/1e+09 samples  3.1 s" on one line of sys.stderr; a new
-// line once the fraction reaches 1.
-py::object bar(double samples, const std::string& label) {
-    const auto start = std::chrono::steady_clock::now();
-    py::object stream = py::module_::import("sys").attr("stderr");
-    return py::cpp_function([samples, label, start, stream](double fraction) {
-        constexpr int width = 30;
-        const int filled = static_cast<int>(std::nearbyint(width * fraction));  // half to even, as Python's round
-        const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-        char percent[32], counts[64], elapsed[32];
-        std::snprintf(percent, sizeof percent, "%3.0f", 100 * fraction);
-        std::snprintf(counts, sizeof counts, "%.2g/%.2g", fraction * samples, samples);
-        std::snprintf(elapsed, sizeof elapsed, "%5.1f", seconds);
-        std::string line = "\r" + label + " " + percent + "% [" + std::string(filled, '#') +
-                           std::string(width - filled, ' ') + "] " + counts + " samples " + elapsed + " s";
-        if (fraction >= 1.0) line += "\n";
-        stream.attr("write")(line);
-        stream.attr("flush")();
-    });
+// True in a Jupyter kernel: ipykernel's shell is the running IPython and has a kernel. Looked up in
+// sys.modules, so that nothing is imported outside Jupyter.
+bool in_jupyter_kernel() {
+    py::dict modules = py::module_::import("sys").attr("modules");
+    if (!modules.contains("ipykernel") || !modules.contains("IPython")) return false;
+    py::object shell = modules["IPython"].attr("get_ipython")();
+    return !shell.is_none() && py::hasattr(shell, "kernel");
 }
 
 }  // namespace
 
-py::object progress_callback(const py::object& progress, double samples, const char* label) {
+ProgressReporter::ProgressReporter(const py::object& progress, double samples, const char* label) : samples_(samples) {
     const bool flag = py::isinstance<py::bool_>(progress);
-    if (!flag && PyCallable_Check(progress.ptr())) return progress;
+    if (!flag && PyCallable_Check(progress.ptr())) {
+        callback_ = progress;
+        return;
+    }
     if (!flag && !progress.is_none()) {
         throw py::type_error("progress: expected None, True, False or a callable taking the fraction done, got " +
                              type_name(progress));
     }
-    const bool show = progress.is_none() ? samples >= auto_progress_samples &&
-                                               py::module_::import("sys").attr("stderr").attr("isatty")().cast<bool>()
-                                         : progress.cast<bool>();
-    return show ? bar(samples, label) : py::none();
+    const bool show =
+        progress.is_none()
+            ? samples >= auto_progress_samples &&
+                  (py::module_::import("sys").attr("stderr").attr("isatty")().cast<bool>() || in_jupyter_kernel())
+            : progress.cast<bool>();
+    if (!show) return;
+    // tqdm.auto: the notebook widget in Jupyter, the text bar on sys.stderr elsewhere.
+    bar_ = py::module_::import("tqdm.auto")
+               .attr("tqdm")(py::arg("total") = static_cast<long long>(samples), py::arg("desc") = label,
+                             py::arg("unit") = " samples", py::arg("unit_scale") = true);
+}
+
+ProgressReporter::~ProgressReporter() {
+    if (!bar_) return;
+    try {
+        bar_.attr("close")();
+    } catch (py::error_already_set& e) {
+        e.discard_as_unraisable("closing the workspace progress bar");
+    }
+}
+
+bool ProgressReporter::operator()(double fraction) {
+    if (callback_) {
+        py::object answer = callback_(fraction);
+        return !(py::isinstance<py::bool_>(answer) && !answer.cast<bool>());
+    }
+    if (bar_) {
+        // tqdm counts increments: the samples done since the last report.
+        const auto done = static_cast<long long>(std::nearbyint(fraction * samples_));
+        bar_.attr("update")(done - bar_.attr("n").cast<long long>());
+    }
+    return true;
 }
 
 }  // namespace asmkin::python

@@ -3,7 +3,6 @@ neither matplotlib nor the CLI, ``reproduce`` or ``plotting``, and the result ty
 real named tuples defined in ``_core`` (docs/architecture.md)."""
 
 import pickle
-import re
 import subprocess
 import sys
 import textwrap
@@ -102,7 +101,7 @@ def test_import_asmkin_loads_no_matplotlib_cli_reproduce_or_plotting():
         """
         import sys
         import asmkin
-        print(sorted(n for n in ("matplotlib", "asmkin.cli", "asmkin.reproduce", "asmkin.plotting",
+        print(sorted(n for n in ("matplotlib", "tqdm", "asmkin.cli", "asmkin.reproduce", "asmkin.plotting",
                                  "asmkin.transmission_plot") if n in sys.modules))
         import asmkin.cli, asmkin.reproduce
         print("matplotlib" in sys.modules)  # nor do the CLI and reproduce: only plotting needs it
@@ -181,13 +180,6 @@ def test_oil_volume_net_is_cap_plus_rod():
     v = asmkin.OilVolume(np.float64(2.5e-4), np.float64(-1.5e-4))
     assert v.net == pytest.approx(1.0e-4, rel=1e-15)
     assert "cap + rod" in type(v).net.__doc__
-
-
-def test_progress_bar_line(capsys):
-    asmkin.Mechanism.reference().workspace_bounds(8, 8, 8, n_roll=2, progress=True)
-    err = capsys.readouterr().err
-    # The last report: 8·8·8·2 = 1024 samples, "%.2g" of which is 1e+03; 30 marks at 100 %.
-    assert re.search(r"\rworkspace_bounds 100% \[#{30}\] 1e\+03/1e\+03 samples +\d+\.\d s\n$", err), err
 
 
 def test_workspace_constructor_and_repr():

@@ -310,12 +310,44 @@ def test_progress_false_prints_nothing(call, capsys):
 
 
 @pytest.mark.parametrize("call", CALLS)
-def test_progress_true_draws_a_bar_on_stderr(call, capsys):
+def test_progress_true_draws_a_tqdm_bar_on_stderr(call, capsys):
     CALLS[call](M, **grid_kw(8, 8, 8, 2), progress=True)
     captured = capsys.readouterr()
     assert captured.out == ""
-    assert call in captured.err and "100%" in captured.err and "#" in captured.err
-    assert captured.err.endswith("\n")
+    # tqdm's text bar (tqdm.auto outside Jupyter): the label, and 8·8·8·2 = 1024 samples of 1024 done.
+    assert f"{call}: 100%" in captured.err and "1.02k/1.02k [" in captured.err
+    assert captured.err.endswith("\n")  # closed
+
+
+# In a subprocess, standard error a pipe (not a terminal): progress=None draws a bar above 5·10⁷ samples only
+# when a Jupyter kernel runs the code, here ipykernel's modules faked as the check sees them; tqdm is imported
+# only for a bar.
+KERNEL = """
+import sys, types
+import oracles
+m = oracles.local_mechanism()
+if {fake}:
+    sys.modules["ipykernel"] = types.ModuleType("ipykernel")
+    ipython = types.ModuleType("IPython")
+    ipython.get_ipython = lambda: types.SimpleNamespace(kernel=object())
+    sys.modules["IPython"] = ipython
+m.workspace_bounds(n_steer=500, n_rear=500, n_front={n_front}, n_roll=1)
+print("tqdm" in sys.modules)
+"""
+
+
+@pytest.mark.parametrize(
+    ("fake", "n_front", "bar"),
+    [(True, 200, True), (True, 199, False), (False, 200, False)],  # 500·500·200 = 5·10⁷ samples, the threshold
+)
+def test_progress_none_draws_a_bar_for_a_large_grid_in_jupyter(fake, n_front, bar):
+    code = f"import sys; sys.path.insert(0, {str(Path(__file__).resolve().parent)!r})" + KERNEL.format(
+        fake=fake, n_front=n_front
+    )
+    proc = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, timeout=120)
+    assert proc.returncode == 0, proc.stderr[-2000:]
+    assert proc.stdout.strip() == str(bar)
+    assert ("workspace_bounds: 100%" in proc.stderr) is bar, proc.stderr[-2000:]
 
 
 # --------------------------------------------------------------------------------------------------
