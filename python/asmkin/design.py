@@ -1555,12 +1555,12 @@ class ToleranceResult:
             matplotlib is not installed.
         """
         try:
-            from matplotlib.figure import Figure
+            from ._figure import new_figure
         except ImportError as exc:  # pragma: no cover - depends on the environment
             raise ImportError('ToleranceResult.plot needs matplotlib: pip install "asmkin[plot]"') from exc
         if isinstance(bins, bool) or not isinstance(bins, numbers.Integral) or not 1 <= bins <= 10_000:
             raise ValueError(f"bins = {bins!r}: must be an integer in [1, 10000]")
-        fig = Figure(figsize=(10, 9), layout="constrained") if fig is None else fig
+        fig = new_figure(10, 9) if fig is None else fig
         axes = fig.subplots(len(JOINTS), len(ENDS), squeeze=False)
         nominal = self.mechanism.joint_ranges()
         symbols = {"steer": "φ", "rear_pitch": "θr", "front_pitch": "θf"}

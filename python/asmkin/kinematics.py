@@ -64,10 +64,10 @@ __all__ = [
 
 def _new_figure(width: float) -> "Figure":
     try:
-        from matplotlib.figure import Figure
+        from ._figure import new_figure
     except ImportError as exc:  # pragma: no cover - exercised only without matplotlib
         raise ImportError('asmkin.kinematics plotting needs matplotlib: pip install "asmkin[plot]"') from exc
-    return Figure(figsize=(width, 4.2), layout="constrained")
+    return new_figure(width, 4.2)
 
 
 @with_pieces()

@@ -37,6 +37,8 @@ try:
     import matplotlib.ticker
     from matplotlib.axes import Axes
     from matplotlib.figure import Figure
+
+    from ._figure import new_figure
 except ImportError as exc:  # pragma: no cover - exercised by the CLI test without matplotlib
     raise ImportError('asmkin.plotting needs matplotlib: pip install "asmkin[plot]"') from exc
 
@@ -260,7 +262,7 @@ def _finish_axes(
 def _curve_axes(ax: Optional[Axes], x: np.ndarray, y: np.ndarray, gid: str, label: str) -> tuple[Any, Axes]:
     """The figure and axes of Figs. 8-10 (`ax`, or new ones), with their main curve: y against x [m] in mm."""
     if ax is None:
-        fig = Figure(figsize=(6.4, 4.8), layout="constrained")
+        fig = new_figure(6.4, 4.8)
         ax = fig.add_subplot()
     ax.plot(x * MM, y, **_CURVE, gid=gid, label=label)
     return ax.figure, ax
@@ -735,7 +737,7 @@ def fig11_workspace(m: Optional[Mechanism] = None, *, fig: Optional[Figure] = No
     """
     d = fig11_data(m, **grid)
     if fig is None:
-        fig = Figure(figsize=(11.0, 9.0), layout="constrained")
+        fig = new_figure(11.0, 9.0)
         # room for the 3-D axes' labels, which the layout does not see
         new: Any = fig  # the branches are for different matplotlib versions: typed for neither
         if hasattr(new, "get_layout_engine"):

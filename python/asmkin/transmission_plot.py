@@ -155,11 +155,11 @@ def plot_transmission(
     """
     data = transmission_data(mechanism, pressure=pressure, force=force, samples=samples)
     try:
-        from matplotlib.figure import Figure
+        from ._figure import new_figure
     except ImportError as exc:  # pragma: no cover - depends on the environment
         raise ImportError('asmkin.transmission_plot needs matplotlib: pip install "asmkin[plot]"') from exc
     if fig is None:
-        fig = Figure(figsize=(12, 6), layout="constrained")
+        fig = new_figure(12, 6)
     axes = fig.subplots(2, 3, sharex="col", squeeze=False)
     drive = f"p = {data.pressure / 1e5:g} bar" if data.pressure is not None else f"F = {data.force:g} N"
     for column, (name, _) in enumerate(_JOINTS):

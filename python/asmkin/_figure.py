@@ -1,0 +1,30 @@
+"""The one figure type that asmkin returns: a matplotlib ``Figure`` that shows itself as a PNG in IPython.
+
+asmkin draws on bare ``Figure`` objects (no pyplot, so no global state and no backend of the user's is
+touched). A bare Figure has no image form of its own: IPython shows one as an image only while the inline
+backend's formatter is registered for ``Figure`` (``%matplotlib inline``); under any other backend, or none,
+it prints ``<Figure size ... with N Axes>``. :class:`ShownFigure` adds ``_repr_png_``, which IPython's PNG
+formatter calls when no printer is registered for the type. When the inline backend is active its printer
+is registered for ``Figure`` and wins for the subclass too (IPython looks printers up along the MRO before
+it tries ``_repr_png_``), so the cell shows one image either way. Loaded on first use: it imports matplotlib.
+"""
+
+import io
+
+from matplotlib.figure import Figure
+
+
+class ShownFigure(Figure):
+    """A matplotlib ``Figure`` that IPython displays as a PNG whatever backend is active."""
+
+    def _repr_png_(self) -> bytes:
+        # savefig renders through the Agg canvas for "png" whatever canvas the figure has; "tight" as
+        # the inline backend crops.
+        buffer = io.BytesIO()
+        self.savefig(buffer, format="png", bbox_inches="tight")
+        return buffer.getvalue()
+
+
+def new_figure(width: float, height: float) -> ShownFigure:
+    """A new constrained-layout :class:`ShownFigure` of `width` × `height` inches."""
+    return ShownFigure(figsize=(width, height), layout="constrained")
