@@ -16,7 +16,7 @@ use, so that ``import asmkin`` stays fast and never imports matplotlib.
 import importlib
 from types import ModuleType
 
-from . import design, kinematics, modes, paper
+from . import design, kinematics, modes, paper, pins
 from ._core import (
     T_0_1,
     T_1_2,
@@ -59,6 +59,7 @@ from ._core import (
 )
 from .kinematics import *  # noqa: F403  (inverse kinematics, vehicle level; listed in kinematics.__all__)
 from .modes import *  # noqa: F403  (operating modes, transmission; listed in modes.__all__)
+from .pins import *  # noqa: F403  (the pins of the linkages, for drawings; listed in pins.__all__)
 
 __all__ = [
     "T_0_1",
@@ -103,6 +104,7 @@ __all__ += ["design"]
 __all__ += ["get_num_threads", "set_num_threads"]  # the thread count of threads=None (docs/threads.md)
 __all__ += kinematics.__all__
 __all__ += modes.__all__
+__all__ += pins.__all__
 
 # Submodules loaded on first attribute access (``asmkin.plotting``), not by ``import asmkin``.
 _LAZY = ("cli", "plotting", "reproduce", "transmission_plot", "workspace")

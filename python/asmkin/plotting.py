@@ -33,6 +33,7 @@ import numpy as np
 
 try:
     import matplotlib
+    import matplotlib.cm
     import matplotlib.colors
     import matplotlib.ticker
     from matplotlib.axes import Axes
@@ -43,15 +44,22 @@ except ImportError as exc:  # pragma: no cover - exercised by the CLI test witho
 from ._core import Cylinder, JointRange, Mechanism, _integer
 from ._doc import PIECES, with_pieces
 from .paper import PAPER_MIN_STEER, PAPER_RANGES
+from .pins import _JOINT, _check_cylinder, _check_mechanism, linkage_pins, mechanism_pins, stroke_margins
 
 __all__ = [
     "FIG11_SAMPLES",
     "FIGURES",
+    "MARGIN_CMAP",
+    "UNIT_HEIGHT",
+    "UNIT_WIDTH",
     "Fig08Data",
     "Fig11Data",
     "PitchCurve",
     "angles_below_horizontal",
+    "animate_mechanism",
     "chord_deviation",
+    "draw_linkage",
+    "draw_mechanism",
     "fig08_data",
     "fig08_steer",
     "fig09_data",
@@ -853,3 +861,606 @@ def save_figures(
                 fig.savefig(path, dpi=dpi, metadata={"Date": None} if fmt == "svg" else None)
             paths.append(path)
     return paths
+
+
+# --------------------------------------------------------------------- drawings of the mechanism (issue 10)
+
+#: The colormap of the stroke margins: red at a stroke end, green at mid-stroke.
+MARGIN_CMAP = "RdYlGn"
+#: The cylinders of :func:`asmkin.mechanism_pins`: its field, the pins' letters, the field of
+#: ``CylinderLengths`` (and of ``stroke_margins``) that gives the length.
+_CYLINDERS = (
+    ("steer_right", "BC", "steer_right"),
+    ("steer_left", "AD", "steer_left"),
+    ("rear_pitch_right", "EF", "rear_pitch"),
+    ("rear_pitch_left", "EF", "rear_pitch"),
+    ("front_pitch", "CD", "front_pitch"),
+)
+#: The units' width and height as fractions of their half length l (l1, l4). The paper draws cuboids of
+#: length 2·l1 and 2·l4 (section 3) and gives no width or height; these make the reference units
+#: 1.5 m × 0.5 m × 0.375 m, with every pin of the articulation within their height.
+UNIT_WIDTH, UNIT_HEIGHT = 2.0 / 3.0, 0.5
+_SIGNS = np.array([[sx, sy, sz] for sx in (-1, 1) for sy in (-1, 1) for sz in (-1, 1)], dtype=float)
+_BOX_EDGES = [(i, j) for i in range(8) for j in range(i + 1, 8) if bin(i ^ j).count("1") == 1]
+
+
+def _margin_norm(m: Mechanism) -> Any:
+    """Margins [mm] from 0 (a stroke end, red) to half the stroke (mid-stroke, green)."""
+    return matplotlib.colors.Normalize(0.0, m.cylinder.stroke / 2 * MM)
+
+
+def _unit_corners(m: Mechanism, T: np.ndarray) -> list[np.ndarray]:
+    """The 8 corners (8, 3) of the rear unit (about O1, along frame 1) and the front unit (O5, frame 5)."""
+    out = []
+    for frame, l in ((0, m.chain.l1), (4, m.chain.l4)):
+        half = np.array([l, UNIT_WIDTH * l / 2, UNIT_HEIGHT * l / 2])
+        out.append(T[frame, :3, 3] + (_SIGNS * half) @ T[frame, :3, :3].T)
+    return out
+
+
+def _set_equal_limits(ax: Any, points: np.ndarray) -> None:
+    """Limits about `points` (k, 3), unioned with those of earlier drawings in `ax`; equal scales."""
+    lo, hi = points.min(axis=0), points.max(axis=0)
+    before = getattr(ax, "_asmkin_extent", None)
+    if before is not None:
+        lo, hi = np.minimum(lo, before[0]), np.maximum(hi, before[1])
+    ax._asmkin_extent = (lo, hi)
+    pad = 0.03 * float(np.max(hi - lo))
+    ax.set(xlim=(lo[0] - pad, hi[0] + pad), ylim=(lo[1] - pad, hi[1] + pad), zlim=(lo[2] - pad, hi[2] + pad))
+    ax.set_box_aspect(tuple(hi - lo + 2 * pad))
+
+
+def _configurations(m: Mechanism, theta_r: Any, phi: Any, psi: Any, theta_f: Any, q: Any) -> np.ndarray:
+    """The configurations to draw, (k, 4): the scalar angles, or q of shape (4,) or (k, 4)."""
+    if q is None:
+        for name, v in zip(("theta_r", "phi", "psi", "theta_f"), (theta_r, phi, psi, theta_f)):
+            if np.ndim(v) != 0:
+                raise ValueError(
+                    f"{name}: expected a scalar (several configurations are q, (k, 4)), got shape {np.shape(v)}"
+                )
+        q = [0.0 if v is None else v for v in (theta_r, phi, psi, theta_f)]
+        m.frames(*q)  # the Mechanism checks and names each angle (dtype, finite, range)
+    elif any(v is not None for v in (theta_r, phi, psi, theta_f)):
+        mechanism_pins(m, theta_r, phi, psi, theta_f, q=q)  # raises the TypeError naming both
+    ok = lambda s: s == (4,) or (len(s) == 2 and s[0] >= 1 and s[1] == 4)  # noqa: E731
+    return _real_array("q", q, "(4,) or (k, 4) of (theta_r, phi, psi, theta_f), k >= 1", ok).reshape(-1, 4)
+
+
+def _axes3d(ax: Optional[Axes]) -> Any:
+    if ax is None:
+        # The axes overfill the figure but a strip for the colorbar: a 3-D box leaves wide margins of its
+        # own, and zooming it instead (set_box_aspect's zoom) clips artists near its edges.
+        fig = Figure(figsize=(11, 5.2))
+        ax = fig.add_axes((-0.08, -0.22, 1.0, 1.4), projection="3d", gid="asmkin:own_figure")
+        ax.view_init(elev=24, azim=-62)
+        fig.add_axes((0.9, 0.18, 0.015, 0.64), gid="colorbar_slot")
+    elif getattr(ax, "name", "") != "3d":
+        raise ValueError(f"ax: expected 3-D axes (projection='3d'), got {getattr(ax, 'name', type(ax).__name__)!r}")
+    return ax
+
+
+def _polyline(ax: Any, segments: list[np.ndarray], **style: Any) -> None:
+    """Segments (2, 3) as one 3-D line, broken by NaN rows: one artist whose get_data_3d gives them all."""
+    gap = np.full((1, 3), np.nan)
+    ax.plot(*np.concatenate([part for seg in segments for part in (seg, gap)]).T, **style)
+
+
+def _margin_colorbar(m: Mechanism, ax: Any) -> None:
+    """One colorbar of the stroke margins per figure, however many drawings it overlays."""
+    fig = ax.get_figure()
+    if any(a.get_gid() == "colorbar:stroke_margin" for a in fig.axes):
+        return
+    sm = matplotlib.cm.ScalarMappable(norm=_margin_norm(m), cmap=MARGIN_CMAP)
+    slot = [a for a in fig.axes if a.get_gid() == "colorbar_slot"]
+    where = {"cax": slot[0]} if slot else {"ax": ax, "shrink": 0.55, "pad": 0.02}
+    cb = fig.colorbar(sm, **where, label="stroke margin min(l − l_min, l_max − l) [mm]")
+    cb.ax.set_gid("colorbar:stroke_margin")
+
+
+@_shared_doc
+def draw_mechanism(
+    m: Mechanism,
+    theta_r: Any = None,
+    phi: Any = None,
+    psi: Any = None,
+    theta_f: Any = None,
+    *,
+    q: Any = None,
+    ax: Optional[Axes] = None,
+    labels: bool = True,
+    alpha: float = 1.0,
+) -> Axes:
+    """A 3-D drawing of the mechanism at one or several configurations, in frame 1 (the rear unit) [m].
+
+    It shows the rear and front units (cuboids of length 2·l1 about O1 and 2·l4 about O5, section 3; their
+    width and height, which the paper does not give, are ``UNIT_WIDTH`` and ``UNIT_HEIGHT`` times l1 or
+    l4), the blocks between them (O2-O3 and O3-O4), the four joint axes (labelled θr, φ, ψ, θf), the frames
+    O1 … O5 (x, y, z triads in red, green, blue), and every cylinder pin to pin (:func:`asmkin.mechanism_pins`)
+    with the links that carry its pins, coloured by its stroke margin (:func:`asmkin.stroke_margins`,
+    colormap ``MARGIN_CMAP``: red at a stroke end) and labelled with its length in mm. Every artist has a
+    gid: ``unit:rear``, ``unit:front``, ``block:O2-O3``, ``block:O3-O4``, ``axis:rear_pitch``,
+    ``axis:steer``, ``axis:roll``, ``axis:front_pitch``, ``frame:O1`` … ``frame:O5``, ``cylinder:<name>``,
+    ``length:<name>`` (its label), ``link:<name>``; with several configurations each gid ends in ``@i``,
+    the row of `q`. Calling again with the same `ax` overlays another drawing.
+
+    Parameters
+    ----------
+    m : Mechanism
+        The mechanism.
+    theta_r, phi, psi, theta_f : float or None, default None
+        Joint angles θr, φ, ψ, θf [rad]; None for 0 (neutral).
+    q : array_like of float, shape (4,) or (k, 4), optional
+        Instead of the angles: k configurations (θr, φ, ψ, θf) [rad], overlaid with an opacity growing
+        from alpha/4 (row 0) to `alpha` (the last row), which alone is labelled.
+    {ax} Or 3-D axes to draw into, which may hold earlier drawings.
+    labels : bool, default True
+        Whether to write the lengths, the joint symbols and the frame names.
+    alpha : float, default 1.0
+        The opacity of the drawing (of its last configuration), from 0 to 1.
+
+    Returns
+    -------
+    matplotlib.axes.Axes
+        The 3-D axes drawn into, with equal scales on x, y and z.
+
+    Raises
+    ------
+    TypeError
+        `m` not a Mechanism; both `q` and an angle given; an angle or `q` of a dtype other than integer
+        or float.
+    ValueError
+        `q` not of shape (4,) or (k, 4), an angle not a scalar; a value not finite, outside its joint range
+        or the roll limits; `alpha` not within 0 … 1; `ax` not 3-D.
+    """
+    from mpl_toolkits.mplot3d.art3d import Poly3DCollection
+
+    m = _check_mechanism(m)
+    if not isinstance(alpha, (int, float)) or not 0.0 <= alpha <= 1.0:
+        raise ValueError(f"alpha = {alpha!r}: must be a number from 0 to 1")
+    rows = _configurations(m, theta_r, phi, psi, theta_f, q)
+    pins = mechanism_pins(m, q=rows)
+    T = m.frames(rows[:, 0], rows[:, 1], rows[:, 2], rows[:, 3])
+    margins = stroke_margins(m, rows[:, 0], rows[:, 1], rows[:, 3])
+    lengths = m.cylinder_lengths(rows[:, 0], rows[:, 1], rows[:, 3])
+    ax = _axes3d(ax)
+    cmap, norm = matplotlib.colormaps[MARGIN_CMAP], _margin_norm(m)
+    k = len(rows)
+    extent = []
+    for i in range(k):
+        a = alpha * (0.25 + 0.75 * (i + 1) / k) if k > 1 else alpha
+        tag = f"@{i}" if k > 1 else ""
+        last = i == k - 1
+        Ti = T[i]
+        for name, corners in zip(("rear", "front"), _unit_corners(m, Ti)):
+            extent.append(corners)
+            _polyline(
+                ax, [corners[[p, r]] for p, r in _BOX_EDGES], color="0.3", lw=0.8, alpha=a, gid=f"unit:{name}{tag}"
+            )
+            faces = [
+                corners[[0, 1, 3, 2]],
+                corners[[4, 5, 7, 6]],
+                corners[[0, 1, 5, 4]],
+                corners[[2, 3, 7, 6]],
+                corners[[0, 2, 6, 4]],
+                corners[[1, 3, 7, 5]],
+            ]
+            ax.add_collection3d(
+                Poly3DCollection(faces, facecolors="0.75", alpha=0.06 * a, gid=f"unit_faces:{name}{tag}")
+            )
+        O = Ti[:, :3, 3]
+        for gid, (p, r) in (("block:O2-O3", (1, 2)), ("block:O3-O4", (2, 3))):
+            ax.plot(*O[[p, r]].T, color="0.25", lw=6, alpha=a, solid_capstyle="butt", gid=gid + tag)
+        # The joint axes: rear pitch y of frame 2 at O2, steer z of frame 3 at O3, roll x and front pitch y of
+        # frame 4 at O4 (eqs. (2)-(5)).
+        half = 0.18 * m.chain.l1
+        for joint, symbol, frame, column in (
+            ("rear_pitch", r"$\theta_r$", 1, 1),
+            ("steer", r"$\varphi$", 2, 2),
+            ("roll", r"$\psi$", 3, 0),
+            ("front_pitch", r"$\theta_f$", 3, 1),
+        ):
+            u = Ti[frame, :3, column]
+            ends = np.array([O[frame] - half * u, O[frame] + half * u])
+            ax.plot(*ends.T, color="k", lw=1.2, ls="-.", alpha=a, gid=f"axis:{joint}{tag}")
+            if labels and last:
+                ax.text(*(ends[1] + 0.02 * u), symbol, fontsize=11, alpha=a, gid=f"axis_label:{joint}")
+        triad = 0.12 * m.chain.l1
+        for j in range(5):
+            for c, (direction, colour) in enumerate(zip("xyz", ("C3", "C2", "C0"))):
+                ends = np.array([O[j], O[j] + triad * Ti[j, :3, c]])
+                ax.plot(*ends.T, color=colour, lw=1.5, alpha=a, gid=f"frame:O{j + 1}:{direction}{tag}")
+            if labels and last:
+                offset = np.array([0.0, 0.0, -0.06]) if j in (1, 3) else np.array([0.0, 0.0, 0.03])
+                ax.text(*(O[j] + offset), f"O$_{j + 1}$", fontsize=9, alpha=a, gid=f"frame_label:O{j + 1}")
+        # The links that carry the pins: the steer's AB (body 2) and CD (body 3), the rear brackets (E on the
+        # rear unit, F on its arm from O2), the front C on its bracket from O4, D on its arm from O4.
+        p = {name: getattr(pins, name)[i] for name, _, _ in _CYLINDERS}
+        links = [
+            np.array([p["steer_right"][0], p["steer_left"][0]]),
+            np.array([p["steer_right"][1], p["steer_left"][1]]),
+            np.array([O[2], (p["steer_right"][1] + p["steer_left"][1]) / 2]),
+        ]
+        for side in ("rear_pitch_right", "rear_pitch_left"):
+            e, f = p[side]
+            links += [np.array([e, [e[0], e[1], 0.0]]), np.array([f, [O[1][0], f[1], O[1][2]]])]
+        links += [np.array([p["front_pitch"][0], O[3]]), np.array([p["front_pitch"][1], O[3]])]
+        _polyline(ax, links, color="0.45", lw=1.3, alpha=a, gid=f"links{tag}")
+        for name, letters, field in _CYLINDERS:
+            ends = p[name]
+            extent.append(ends)
+            margin = float(getattr(margins, field)[i]) * MM
+            length = float(getattr(lengths, field)[i]) * MM
+            ax.plot(
+                *ends.T, color=cmap(norm(margin)), lw=4.5, alpha=a, solid_capstyle="round", gid=f"cylinder:{name}{tag}"
+            )
+            ax.scatter(*ends.T, color="k", s=10, alpha=a, depthshade=False, gid=f"pins:{name}{tag}")
+            if labels and last and name != "rear_pitch_left":  # the pair: one tag
+                ax.text(*_tag_position(name, ends, m), letters, fontsize=8, ha="center", gid=f"tag:{name}")
+    if labels:
+        # The lengths as a table in a corner, one row a cylinder in its margin's colour: at the scale of
+        # the units, labels beside the cylinders would overlap.
+        for j, (field, letters) in enumerate(
+            (("steer_right", "BC"), ("steer_left", "AD"), ("rear_pitch", "EF ×2"), ("front_pitch", "CD"))
+        ):
+            margin = float(getattr(margins, field)[-1]) * MM
+            length = float(getattr(lengths, field)[-1]) * MM
+            ax.text2D(
+                0.02,
+                0.95 - 0.06 * j,
+                f"{letters}  {field}: {length:.1f} mm  (margin {margin:.1f} mm)",
+                transform=ax.get_figure().transFigure if ax.get_gid() == "asmkin:own_figure" else ax.transAxes,
+                fontsize=8.5,
+                va="top",
+                family="monospace",
+                bbox={"boxstyle": "round,pad=0.25", "fc": cmap(norm(margin)), "ec": "0.4", "alpha": alpha},
+                gid=f"length:{field}",
+            )
+    _set_equal_limits(ax, np.concatenate(extent))
+    ax.set(xlabel="x [m]", ylabel="y [m]", zlabel="z [m]")
+    ax.xaxis.labelpad = 16
+    for axis in (ax.yaxis, ax.zaxis):
+        axis.set_major_locator(matplotlib.ticker.MaxNLocator(3))
+    ax.tick_params(labelsize=8)
+    title = "The mechanism in frame 1 (the rear unit); cylinders coloured by their stroke margin"
+    if ax.get_gid() == "asmkin:own_figure":
+        ax.get_figure().suptitle(title, fontsize=10, x=0.6, y=0.97)
+    elif ax.get_title() == "":
+        ax.set_title(title, fontsize=10)
+    _margin_colorbar(m, ax)
+    return ax
+
+
+def _tag_position(name: str, ends: np.ndarray, m: Mechanism) -> np.ndarray:
+    """Where a cylinder's letters go: beside its midpoint, the steer's out to their side, the pitches' above."""
+    d = 0.12 * m.chain.l1
+    offset = {
+        "steer_right": (0.0, -d, 0.0),
+        "steer_left": (0.0, d, 0.0),
+        "rear_pitch_right": (-0.5 * d, -d, 0.5 * d),
+        "front_pitch": (0.6 * d, 0.0, 0.9 * d),
+    }
+    return ends.mean(axis=0) + np.array(offset[name])
+
+
+#: What :func:`draw_linkage` draws of each linkage: the figure, the joint's angle symbol, the dimensions
+#: (field, from-letter, to-letter, the offset of the arrow from the pins [mm], drawn at neutral), the pin
+#: whose turn the angle's arc shows, the fixed and the moving body's outlines by letters.
+_LINKAGES: dict[str, dict[str, Any]] = {
+    "steer": {
+        "figure": "Fig. 4(b) steer",
+        "symbol": r"\varphi",
+        "plane": ("x", "y"),
+        "dimensions": (
+            ("ab", "a", "b", (-30, 0)),
+            ("cd", "c", "d", (30, 0)),
+            ("ge", "g", "e", (0, -20)),
+            ("gf", "g", "f", (0, 12)),
+        ),
+        "angle_pin": "e",
+        "label_dirs": {"g": (0.6, -0.8)},
+        "fixed": "abf",
+        "moving": "cde",
+        "outline": ("ab", "gf", "cd", "ge"),
+    },
+    "rear_pitch": {
+        "figure": "Fig. 6 rear pitch",
+        "symbol": r"\theta_r",
+        "plane": ("x", "z"),
+        "dimensions": (
+            ("ab", "a", "b", (0, -15)),
+            ("af", "a", "f", (-20, 0)),
+            ("bc", "b", "c", (0, -32)),
+            ("cd", "c", "d", (20, 0)),
+            ("de", "d", "e", (0, 28)),
+        ),
+        "angle_pin": "f",
+        "label_dirs": {},
+        "fixed": "abcde",
+        "moving": "f",
+        "outline": ("ac", "cd", "de", "bf"),
+    },
+    "front_pitch": {
+        "figure": "Fig. 7 front pitch",
+        "symbol": r"\theta_f",
+        "plane": ("x", "z"),
+        "dimensions": (("ab", "a", "b", (0, -15)), ("bc", "b", "c", (15, 0)), ("ad", "a", "d", (-15, 0))),
+        "angle_pin": "d",
+        "label_dirs": {"c": (-1.0, 0.3)},
+        "fixed": "abc",
+        "moving": "d",
+        "outline": ("ab", "bc", "ad"),
+    },
+}
+
+
+#: The pins each cylinder joins (Cylinder name → fixed letter, moving letter).
+_ENDS = {"steer_right": "bc", "steer_left": "ad", "rear_pitch": "ef", "front_pitch": "cd"}
+
+
+def _dimension(ax: Axes, p: np.ndarray, r: np.ndarray, offset: tuple[float, float], text: str, gid: str) -> None:
+    """A dimension arrow from p to r [mm], moved by `offset` [mm] with extension lines, labelled `text`
+    beyond it on the same side."""
+    off = np.asarray(offset, dtype=float)
+    ax.annotate(
+        "",
+        xy=r + off,
+        xytext=p + off,
+        arrowprops={"arrowstyle": "<|-|>", "color": "C4", "lw": 0.9, "shrinkA": 0, "shrinkB": 0},
+        gid=gid,
+    )
+    for q in (p, r):
+        ax.plot(*np.array([q, q + off * 1.15]).T, color="C4", lw=0.5, gid=gid + ":extension")
+    horizontal = abs(off[0]) > abs(off[1])
+    ha = ("right" if off[0] < 0 else "left") if horizontal else "center"
+    va = "center" if horizontal else ("top" if off[1] < 0 else "bottom")
+    ax.annotate(
+        text,
+        (p + r) / 2 + off,
+        xytext=tuple(3 * np.sign(off)),
+        textcoords="offset points",
+        color="C4",
+        fontsize=8.5,
+        ha=ha,
+        va=va,
+        bbox={"boxstyle": "round,pad=0.15", "fc": "white", "ec": "none", "alpha": 0.85},
+        gid=gid + ":label",
+    )
+
+
+@_shared_doc
+def draw_linkage(m: Mechanism, cylinder: Cylinder, angle: float = 0.0, ax: Optional[Axes] = None) -> Axes:
+    """The schematic of one cylinder's linkage, as in Figs. 4(b), 6 and 7, in the plane of its figure [mm].
+
+    The pins at `angle` (:func:`asmkin.linkage_pins`) with the paper's letters; the dimensions of the
+    geometry as arrows labelled by their field names and values (``ab = 127.0 mm``), drawn on the neutral
+    position; the cylinder, coloured by its stroke margin and labelled with its length; the neutral
+    position of the moving pins ghosted; the joint's angle as an arc about the pivot; the path of the
+    moving pin over the joint range (solid) and beyond (dotted); and the two dead centres
+    (``CylinderLinkage.min_length_angle`` and ``max_length_angle``), where the cylinder is shortest and
+    longest and its moment arm vanishes. Gids: ``pin:a`` …, ``dimension:ab`` … (the label
+    ``dimension:ab:label``), ``cylinder:<cylinder>``, ``length:<cylinder>``, ``neutral``, ``angle``,
+    ``dead_centre:min``, ``dead_centre:max``, ``path``.
+
+    Parameters
+    ----------
+    m : Mechanism
+        The mechanism.
+    cylinder : Cylinder
+        The cylinder: ``steer_right`` (BC) or ``steer_left`` (AD) in Fig. 4(b), ``rear_pitch`` (EF, Fig. 6)
+        or ``front_pitch`` (CD, Fig. 7).
+    angle : float, default 0.0
+        The angle of its joint [rad] (φ, θr or θf), within the joint range.
+    {ax}
+
+    Returns
+    -------
+    matplotlib.axes.Axes
+        The axes drawn into, equal scales, in mm.
+
+    Raises
+    ------
+    TypeError
+        `m` not a Mechanism, `cylinder` not a Cylinder, `angle` of a dtype other than integer or float.
+    ValueError
+        `angle` not a scalar, not finite or outside its joint range.
+    """
+    m, cylinder = _check_mechanism(m), _check_cylinder(cylinder)
+    if np.ndim(angle) != 0:
+        raise ValueError(f"angle: expected a scalar, got shape {np.shape(angle)}")
+    pins = linkage_pins(m, cylinder, angle)
+    t = float(angle)
+    neutral = linkage_pins(m, cylinder, 0.0)
+    name = cylinder.name
+    kind = "steer" if name.startswith("steer") else name
+    spec = _LINKAGES[kind]
+    geometry = getattr(m, kind)
+    linkage = m.linkage(cylinder)
+    joint = _JOINT[cylinder]
+    if ax is None:
+        ax = Figure(figsize=(8, 6.5), layout="constrained").add_subplot()
+    letters = [f for f in pins._fields if len(f) == 1]
+    P = {k: getattr(pins, k) * MM for k in letters}
+    N = {k: getattr(neutral, k) * MM for k in letters}
+    centre = np.mean([N[k] for k in letters], axis=0)
+
+    # The bodies: fixed in dark grey, moving in blue, the neutral moving body ghosted.
+    for seg in spec["outline"]:
+        moving = any(c in spec["moving"] for c in seg)
+        ax.plot(
+            *np.array([P[seg[0]], P[seg[1]]]).T,
+            color="C0" if moving else "0.3",
+            lw=2.2 if moving else 1.6,
+            gid=f"body:{seg}",
+        )
+        if moving and t != 0.0:
+            ax.plot(
+                *np.array([N[seg[0]], N[seg[1]]]).T,
+                color="C0",
+                lw=1.5,
+                alpha=0.25,
+                ls="--",
+                gid=f"neutral:{seg}",
+            )
+    # The path of the moving end over the joint range and the whole turn; the dead centres on it.
+    r = m.joint_ranges()
+    rng = {"phi": r.steer, "theta_r": r.rear_pitch, "theta_f": r.front_pitch}[joint]
+    moving_letter = _ENDS[name][1]
+
+    def at(angles: np.ndarray) -> np.ndarray:
+        return getattr(linkage_pins(m, cylinder, angles, check_limits=False), moving_letter) * MM
+
+    ax.plot(*at(np.linspace(-np.pi, np.pi, 361)).T, color="0.6", lw=0.7, ls=":", gid="path:circle")
+    ax.plot(*at(np.linspace(rng.lo, rng.hi, 101)).T, color="0.4", lw=1.2, gid="path")
+    for which, a in (("min", linkage.min_length_angle()), ("max", linkage.max_length_angle())):
+        xy = at(np.array(a))
+        ax.plot(*xy, "X", color="C1", ms=9, gid=f"dead_centre:{which}")
+        ax.annotate(
+            f"dead centre ({which}. length)\n${spec['symbol']}$ = {a:+.3f} rad",
+            xy,
+            xytext=(8, -4),
+            textcoords="offset points",
+            fontsize=7.5,
+            color="C1",
+            gid=f"dead_centre:{which}:label",
+        )
+    # The cylinder, coloured by its margin and labelled with its length.
+    margins = stroke_margins(m, **{"theta_r": 0.0, "phi": 0.0, "theta_f": 0.0, joint: t})
+    lengths = m.cylinder_lengths(**{"theta_r": 0.0, "phi": 0.0, "theta_f": 0.0, joint: t})
+    margin, length = float(getattr(margins, name)) * MM, float(getattr(lengths, name)) * MM
+    e0, e1 = pins.ends[0] * MM, pins.ends[1] * MM
+    colour = matplotlib.colormaps[MARGIN_CMAP](_margin_norm(m)(margin))
+    ax.plot(*np.array([e0, e1]).T, color=colour, lw=6, solid_capstyle="round", gid=f"cylinder:{name}", zorder=3)
+    ax.plot(*np.array([e0, e1]).T, color="k", lw=0.6, zorder=3.1, gid=f"cylinder_axis:{name}")
+    cyl_letters = _ENDS[name].upper()
+    mid = (e0 + e1) / 2
+    ax.annotate(
+        f"$l_{{{cyl_letters}}}$ = {length:.1f} mm\n(margin {margin:.1f} mm)",
+        mid,
+        xytext=(0, 0),
+        textcoords="offset points",
+        fontsize=9,
+        ha="center",
+        va="center",
+        bbox={"boxstyle": "round,pad=0.2", "fc": colour, "ec": "0.3", "alpha": 0.9},
+        gid=f"length:{name}",
+        zorder=5,
+    )
+    # The angle: an arc about the pivot from the neutral direction of the moving pin to its direction now.
+    pivot = pins.pivot * MM
+    u0, u1 = N[spec["angle_pin"]] - pivot, P[spec["angle_pin"]] - pivot
+    a0, a1 = np.arctan2(u0[1], u0[0]), np.arctan2(u1[1], u1[0])
+    radius = 0.35 * float(np.hypot(*u0))
+    arc = np.linspace(a0, a0 + np.angle(np.exp(1j * (a1 - a0))), 50)
+    ax.plot(pivot[0] + radius * np.cos(arc), pivot[1] + radius * np.sin(arc), color="C3", lw=1.2, gid="angle")
+    ax.annotate(
+        f"${spec['symbol']}$ = {t:+.3f} rad",
+        pivot + radius * np.array([np.cos(arc[-1]), np.sin(arc[-1])]),
+        xytext=(6, 8),
+        textcoords="offset points",
+        color="C3",
+        fontsize=9,
+        gid="angle:label",
+    )
+    ax.plot(*pivot, "o", ms=9, mfc="white", mec="k", mew=1.5, gid="pivot", zorder=4)
+    # The dimensions, on the neutral position.
+    for field_name, p, q, offset in spec["dimensions"]:
+        value = getattr(geometry, field_name)
+        _dimension(ax, N[p], N[q], offset, f"{field_name} = {value * MM:.1f} mm", f"dimension:{field_name}")
+    # The pins and their letters.
+    for k in letters:
+        on_cylinder = k in _ENDS[name]
+        ax.plot(*P[k], "o", ms=6 if on_cylinder else 4, color="k", gid=f"pin:{k}", zorder=6)
+        away = np.asarray(spec["label_dirs"].get(k, P[k] - centre), dtype=float)
+        away = away / max(float(np.hypot(*away)), 1e-9)
+        ax.annotate(
+            k.upper(),
+            P[k],
+            xytext=tuple(12 * away),
+            textcoords="offset points",
+            fontsize=11,
+            fontweight="bold",
+            ha="center",
+            va="center",
+            gid=f"pin_label:{k}",
+            zorder=6,
+        )
+    u, v = spec["plane"]
+    ax.set(xlabel=f"{u} [mm]", ylabel=f"{v} [mm]")
+    ax.set_aspect("equal", adjustable="datalim")
+    ax.grid(True, lw=0.3, alpha=0.5)
+    ax.margins(0.12)
+    ax.set_title(
+        f"{spec['figure']} linkage: cylinder {cyl_letters} ({name}) at ${spec['symbol']}$ = {t:+.3f} rad", fontsize=10
+    )
+    return ax
+
+
+def animate_mechanism(
+    m: Mechanism,
+    q_path: Any,
+    *,
+    interval: int = 50,
+    ax: Optional[Axes] = None,
+    labels: bool = True,
+) -> Any:
+    """An animation of :func:`draw_mechanism` over the rows of `q_path`, one frame a row.
+
+    The axes keep one extent (that of the whole path) and their view, so that only the mechanism moves.
+    Save it with ``anim.save("sweep.gif", writer="pillow")`` (Pillow, in the ``plot`` extra); a standard
+    path is :func:`asmkin.sweep_path`.
+
+    Parameters
+    ----------
+    m : Mechanism
+        The mechanism.
+    q_path : array_like of float, shape (N, 4)
+        The configurations (θr, φ, ψ, θf) [rad], N >= 1, each within the joint ranges and roll limits.
+    interval : int, default 50
+        The delay between frames [ms]: an integer from 1 to 60000.
+    ax : matplotlib.axes.Axes or None, default None
+        3-D axes to draw into (cleared at each frame); None for a new bare ``Figure``.
+    labels : bool, default True
+        As for :func:`draw_mechanism`.
+
+    Returns
+    -------
+    matplotlib.animation.FuncAnimation
+        N frames; frame i is ``draw_mechanism(m, q=q_path[i])``.
+
+    Raises
+    ------
+    TypeError
+        `m` not a Mechanism; `q_path` of a dtype other than integer or float; `interval` not an integer.
+    ValueError
+        `q_path` not of shape (N, 4); a value not finite, outside its joint range or the roll limits;
+        `interval` out of range.
+    """
+    from matplotlib.animation import FuncAnimation
+
+    m = _check_mechanism(m)
+    path = _real_array(
+        "q_path",
+        q_path,
+        "(N, 4) of (theta_r, phi, psi, theta_f), N >= 1",
+        lambda s: len(s) == 2 and s[0] >= 1 and s[1] == 4,
+    )
+    interval = _integer(interval, "interval", 1, 60_000)
+    pins = mechanism_pins(m, q=path)  # checks every row before any drawing
+    T = m.frames(path[:, 0], path[:, 1], path[:, 2], path[:, 3])
+    extent = np.concatenate(
+        [c for i in range(len(path)) for c in _unit_corners(m, T[i])]
+        + [getattr(pins, n).reshape(-1, 3) for n, _, _ in _CYLINDERS]
+    )
+    ax = _axes3d(ax)
+    view = (ax.elev, ax.azim)
+
+    def frame(i: int) -> list[Any]:
+        ax.cla()
+        ax._asmkin_extent = None
+        ax.view_init(*view)
+        draw_mechanism(m, q=path[i], ax=ax, labels=labels)
+        _set_equal_limits(ax, extent)
+        return list(ax.get_children())
+
+    frame(0)
+    return FuncAnimation(ax.get_figure(), frame, frames=len(path), interval=interval, blit=False)
