@@ -29,6 +29,7 @@ PYTHON_MODULES = (
     "asmkin.kinematics",
     "asmkin.modes",
     "asmkin.paper",
+    "asmkin.pins",
     "asmkin.plotting",
     "asmkin.reproduce",
     "asmkin.transmission_plot",

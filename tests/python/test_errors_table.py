@@ -1501,6 +1501,106 @@ register(
 )
 
 
+# ---- pins and the drawings of the mechanism -------------------------------------------------------
+
+PINS_CALLS = {  # each entry point with valid arguments, its angle given as `angle` (the steer's φ)
+    "linkage_pins": lambda angle=0.1, m=M: asmkin.linkage_pins(m, Cylinder.steer_right, angle),
+    "mechanism_pins": lambda angle=0.1, m=M: asmkin.mechanism_pins(m, phi=angle),
+    "stroke_margins": lambda angle=0.1, m=M: asmkin.stroke_margins(m, 0.0, angle, 0.0),
+    "plotting.draw_mechanism": lambda angle=0.1, m=M: plotting.draw_mechanism(m, phi=angle),
+    "plotting.draw_linkage": lambda angle=0.1, m=M: plotting.draw_linkage(m, Cylinder.steer_right, angle),
+    "plotting.animate_mechanism": lambda angle=0.1, m=M: plotting.animate_mechanism(m, [[0.0, angle, 0.0, 0.0]]),
+}
+
+
+def pins_calls(row_id, *args, **kwargs):
+    """The row's entry points that PINS_CALLS holds, called with `args`."""
+    names = re.findall(r"`([^`]+)`", ROWS[row_id][0])
+    return [named("", PINS_CALLS[name], *args, **kwargs) for name in names if name in PINS_CALLS]
+
+
+@case("P-207")
+def _():
+    m = M
+    hi = m.joint_ranges().steer.hi + 0.05
+    pins = asmkin.linkage_pins(m, Cylinder.steer_right, hi, check_limits=False)
+    length = m.cylinder_lengths(0.0, hi, 0.0, check_limits=False).steer_right
+    assert np.linalg.norm(pins.ends[1] - pins.ends[0]) == pytest.approx(length, rel=1e-12)
+    p = asmkin.mechanism_pins(m, phi=hi, check_limits=False)
+    assert np.linalg.norm(p.steer_right[1] - p.steer_right[0]) == pytest.approx(length, rel=1e-12)
+    margins = asmkin.stroke_margins(m, 0.0, hi, 0.0, check_limits=False)
+    assert min(margins.steer_right, margins.steer_left) < 0
+
+
+register(
+    {
+        "P-200": lambda: (
+            [
+                *pins_calls("P-200", m="m"),
+                named(r"^m: expected an asmkin\.Mechanism, got NoneType", asmkin.sweep_path, None),
+                named(r"^m: expected an asmkin\.Mechanism, got str", asmkin.sweep_path, "m"),
+            ]
+        ),
+        "P-201": lambda: (
+            [
+                named(r"^cylinder: expected an asmkin\.Cylinder, got str", f, M, "steer_right")
+                for f in (asmkin.linkage_pins, plotting.draw_linkage)
+            ]
+            + [named(r"got int", asmkin.linkage_pins, M, 0)]
+        ),
+        "P-202": lambda: [
+            named(r"got q and phi$", asmkin.mechanism_pins, M, phi=0.0, q=[0, 0, 0, 0]),
+            named(r"got q and theta_r, theta_f$", plotting.draw_mechanism, M, 0.1, theta_f=0.0, q=[0, 0, 0, 0]),
+        ],
+        "P-203": lambda: [
+            named(r"^q: expected shape \(\.\.\., 4\)", asmkin.mechanism_pins, M, q=np.zeros((2, 3))),
+            named(r"^q: expected shape", asmkin.mechanism_pins, M, q=0.0),
+            named(r"^q: expected shape \(4,\) or \(k, 4\)", plotting.draw_mechanism, M, q=np.zeros((2, 2, 4))),
+            named(r"^q: expected shape", plotting.draw_mechanism, M, q=np.zeros((0, 4))),
+            named(r"^q_path: expected shape \(N, 4\)", plotting.animate_mechanism, M, np.zeros(4)),
+            named(r"^q_path: expected shape", plotting.animate_mechanism, M, np.zeros((0, 4))),
+        ],
+        "P-204": lambda: [
+            named(r"^q: expected real numbers", asmkin.mechanism_pins, M, q=np.zeros(4, complex)),
+            named(r"^q: expected real numbers", asmkin.mechanism_pins, M, q=np.zeros(4, bool)),
+            named(r"^q: expected real numbers", plotting.draw_mechanism, M, q=["a", "b", "c", "d"]),
+            named(r"^q_path: expected real numbers", plotting.animate_mechanism, M, np.zeros((1, 4), complex)),
+        ],
+        "P-205": lambda: (
+            [named(rf"^(phi = {v}|q_path = .*{v}.*): must be finite", f, v) for v in NON_FINITE for f in PINS_CALLS.values()]
+            + [named(r"^theta_f = nan: must be finite", asmkin.mechanism_pins, M, q=[0.0, 0.0, 0.0, math.nan])]
+        ),
+        "P-206": lambda: (
+            [named(r"^phi = 0\.6.*outside", f, 0.6) for f in PINS_CALLS.values()]
+            + [
+                named(r"^psi = .*outside", asmkin.mechanism_pins, M, psi=1.5),
+                named(r"^theta_r\[1\] = 0\.5: outside", plotting.draw_mechanism, M, q=[[0.0] * 4, [0.5, 0.0, 0.0, 0.0]]),
+            ]
+        ),
+        "P-208": lambda: [
+            named(r"^phi: expected a scalar", plotting.draw_mechanism, M, phi=[0.1, 0.2]),
+            named(r"^angle: expected a scalar", plotting.draw_linkage, M, Cylinder.rear_pitch, [0.1]),
+        ],
+        "P-209": lambda: [named(r"^alpha = ", plotting.draw_mechanism, M, alpha=v) for v in (-0.1, 1.5, "1")],
+        "P-210": lambda: [
+            named(r"^ax: expected 3-D axes", f, M, *args, ax=plotting.Figure().add_subplot())
+            for f, args in ((plotting.draw_mechanism, ()), (plotting.animate_mechanism, (np.zeros((1, 4)),)))
+        ],
+        "P-211": lambda: (
+            [named(rf"^n = {v}: must be an integer from 5 to 100000", asmkin.sweep_path, M, v) for v in (4, 0, 100_001)]
+            + [
+                named(rf"^interval = {v}: ", plotting.animate_mechanism, M, np.zeros((1, 4)), interval=v)
+                for v in (0, 60_001)
+            ]
+        ),
+        "P-212": lambda: (
+            [named(r"^n: expected an integer", asmkin.sweep_path, M, v) for v in (5.0, True, "5")]
+            + [named(r"^interval: expected an integer", plotting.animate_mechanism, M, np.zeros((1, 4)), interval=2.5)]
+        ),
+    }
+)
+
+
 # ---- the tests -------------------------------------------------------------------------------------
 
 
@@ -1611,6 +1711,10 @@ RESULTS = {
     "plotting.Fig08Data",
     "plotting.Fig11Data",
     "plotting.PitchCurve",
+    "SteerPins",
+    "RearPitchPins",
+    "FrontPitchPins",
+    "MechanismPins",
     "reproduce.PaperRange",
     "transmission_plot.TransmissionCurve",
     "transmission_plot.TransmissionData",
@@ -1662,6 +1766,9 @@ def public_api():
         "angles_below_horizontal",
         "chord_deviation",
         "save_figures",
+        "draw_mechanism",
+        "draw_linkage",
+        "animate_mechanism",
         "Fig08Data",
         "Fig11Data",
         "PitchCurve",
