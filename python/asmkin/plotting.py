@@ -926,7 +926,9 @@ def _configurations(m: Mechanism, theta_r: Any, phi: Any, psi: Any, theta_f: Any
     return _real_array("q", q, "(4,) or (k, 4) of (theta_r, phi, psi, theta_f), k >= 1", ok).reshape(-1, 4)
 
 
-def _axes3d(ax: Optional[Axes]) -> Any:
+def _axes3d(given: Optional[Axes]) -> Any:
+    """`given` if it is 3-D (ValueError otherwise), or new 3-D axes in a new bare Figure."""
+    ax: Any = given
     if ax is None:
         # The axes overfill the figure but a strip for the colorbar: a 3-D box leaves wide margins of its
         # own, and zooming it instead (set_box_aspect's zoom) clips artists near its edges.
@@ -1012,7 +1014,7 @@ def draw_mechanism(
         `q` not of shape (4,) or (k, 4), an angle not a scalar; a value not finite, outside its joint range
         or the roll limits; `alpha` not within 0 … 1; `ax` not 3-D.
     """
-    from mpl_toolkits.mplot3d.art3d import Poly3DCollection
+    from mpl_toolkits.mplot3d.art3d import Poly3DCollection  # type: ignore[import-untyped]
 
     m = _check_mechanism(m)
     if not isinstance(alpha, (int, float)) or not 0.0 <= alpha <= 1.0:
@@ -1022,7 +1024,7 @@ def draw_mechanism(
     T = m.frames(rows[:, 0], rows[:, 1], rows[:, 2], rows[:, 3])
     margins = stroke_margins(m, rows[:, 0], rows[:, 1], rows[:, 3])
     lengths = m.cylinder_lengths(rows[:, 0], rows[:, 1], rows[:, 3])
-    ax = _axes3d(ax)
+    ax3 = _axes3d(ax)
     cmap, norm = matplotlib.colormaps[MARGIN_CMAP], _margin_norm(m)
     k = len(rows)
     extent = []
@@ -1034,7 +1036,7 @@ def draw_mechanism(
         for name, corners in zip(("rear", "front"), _unit_corners(m, Ti)):
             extent.append(corners)
             _polyline(
-                ax, [corners[[p, r]] for p, r in _BOX_EDGES], color="0.3", lw=0.8, alpha=a, gid=f"unit:{name}{tag}"
+                ax3, [corners[[p, r]] for p, r in _BOX_EDGES], color="0.3", lw=0.8, alpha=a, gid=f"unit:{name}{tag}"
             )
             faces = [
                 corners[[0, 1, 3, 2]],
@@ -1044,12 +1046,12 @@ def draw_mechanism(
                 corners[[0, 2, 6, 4]],
                 corners[[1, 3, 7, 5]],
             ]
-            ax.add_collection3d(
+            ax3.add_collection3d(
                 Poly3DCollection(faces, facecolors="0.75", alpha=0.06 * a, gid=f"unit_faces:{name}{tag}")
             )
         O = Ti[:, :3, 3]
         for gid, (p, r) in (("block:O2-O3", (1, 2)), ("block:O3-O4", (2, 3))):
-            ax.plot(*O[[p, r]].T, color="0.25", lw=6, alpha=a, solid_capstyle="butt", gid=gid + tag)
+            ax3.plot(*O[[p, r]].T, color="0.25", lw=6, alpha=a, solid_capstyle="butt", gid=gid + tag)
         # The joint axes: rear pitch y of frame 2 at O2, steer z of frame 3 at O3, roll x and front pitch y of
         # frame 4 at O4 (eqs. (2)-(5)).
         half = 0.18 * m.chain.l1
@@ -1061,41 +1063,41 @@ def draw_mechanism(
         ):
             u = Ti[frame, :3, column]
             ends = np.array([O[frame] - half * u, O[frame] + half * u])
-            ax.plot(*ends.T, color="k", lw=1.2, ls="-.", alpha=a, gid=f"axis:{joint}{tag}")
+            ax3.plot(*ends.T, color="k", lw=1.2, ls="-.", alpha=a, gid=f"axis:{joint}{tag}")
             if labels and last:
-                ax.text(*(ends[1] + 0.02 * u), symbol, fontsize=11, alpha=a, gid=f"axis_label:{joint}")
+                ax3.text(*(ends[1] + 0.02 * u), symbol, fontsize=11, alpha=a, gid=f"axis_label:{joint}")
         triad = 0.12 * m.chain.l1
         for j in range(5):
             for c, (direction, colour) in enumerate(zip("xyz", ("C3", "C2", "C0"))):
                 ends = np.array([O[j], O[j] + triad * Ti[j, :3, c]])
-                ax.plot(*ends.T, color=colour, lw=1.5, alpha=a, gid=f"frame:O{j + 1}:{direction}{tag}")
+                ax3.plot(*ends.T, color=colour, lw=1.5, alpha=a, gid=f"frame:O{j + 1}:{direction}{tag}")
             if labels and last:
                 offset = np.array([0.0, 0.0, -0.06]) if j in (1, 3) else np.array([0.0, 0.0, 0.03])
-                ax.text(*(O[j] + offset), f"O$_{j + 1}$", fontsize=9, alpha=a, gid=f"frame_label:O{j + 1}")
+                ax3.text(*(O[j] + offset), f"O$_{j + 1}$", fontsize=9, alpha=a, gid=f"frame_label:O{j + 1}")
         # The links that carry the pins: the steer's AB (body 2) and CD (body 3), the rear brackets (E on the
         # rear unit, F on its arm from O2), the front C on its bracket from O4, D on its arm from O4.
-        p = {name: getattr(pins, name)[i] for name, _, _ in _CYLINDERS}
+        pin = {name: getattr(pins, name)[i] for name, _, _ in _CYLINDERS}
         links = [
-            np.array([p["steer_right"][0], p["steer_left"][0]]),
-            np.array([p["steer_right"][1], p["steer_left"][1]]),
-            np.array([O[2], (p["steer_right"][1] + p["steer_left"][1]) / 2]),
+            np.array([pin["steer_right"][0], pin["steer_left"][0]]),
+            np.array([pin["steer_right"][1], pin["steer_left"][1]]),
+            np.array([O[2], (pin["steer_right"][1] + pin["steer_left"][1]) / 2]),
         ]
         for side in ("rear_pitch_right", "rear_pitch_left"):
-            e, f = p[side]
+            e, f = pin[side]
             links += [np.array([e, [e[0], e[1], 0.0]]), np.array([f, [O[1][0], f[1], O[1][2]]])]
-        links += [np.array([p["front_pitch"][0], O[3]]), np.array([p["front_pitch"][1], O[3]])]
-        _polyline(ax, links, color="0.45", lw=1.3, alpha=a, gid=f"links{tag}")
+        links += [np.array([pin["front_pitch"][0], O[3]]), np.array([pin["front_pitch"][1], O[3]])]
+        _polyline(ax3, links, color="0.45", lw=1.3, alpha=a, gid=f"links{tag}")
         for name, letters, field in _CYLINDERS:
-            ends = p[name]
+            ends = pin[name]
             extent.append(ends)
             margin = float(getattr(margins, field)[i]) * MM
             length = float(getattr(lengths, field)[i]) * MM
-            ax.plot(
+            ax3.plot(
                 *ends.T, color=cmap(norm(margin)), lw=4.5, alpha=a, solid_capstyle="round", gid=f"cylinder:{name}{tag}"
             )
-            ax.scatter(*ends.T, color="k", s=10, alpha=a, depthshade=False, gid=f"pins:{name}{tag}")
+            ax3.scatter(*ends.T, color="k", s=10, alpha=a, depthshade=False, gid=f"pins:{name}{tag}")
             if labels and last and name != "rear_pitch_left":  # the pair: one tag
-                ax.text(*_tag_position(name, ends, m), letters, fontsize=8, ha="center", gid=f"tag:{name}")
+                ax3.text(*_tag_position(name, ends, m), letters, fontsize=8, ha="center", gid=f"tag:{name}")
     if labels:
         # The lengths as a table in a corner, one row a cylinder in its margin's colour: at the scale of
         # the units, labels beside the cylinders would overlap.
@@ -1104,30 +1106,30 @@ def draw_mechanism(
         ):
             margin = float(getattr(margins, field)[-1]) * MM
             length = float(getattr(lengths, field)[-1]) * MM
-            ax.text2D(
+            ax3.text2D(
                 0.02,
                 0.95 - 0.06 * j,
                 f"{letters}  {field}: {length:.1f} mm  (margin {margin:.1f} mm)",
-                transform=ax.get_figure().transFigure if ax.get_gid() == "asmkin:own_figure" else ax.transAxes,
+                transform=ax3.get_figure().transFigure if ax3.get_gid() == "asmkin:own_figure" else ax3.transAxes,
                 fontsize=8.5,
                 va="top",
                 family="monospace",
                 bbox={"boxstyle": "round,pad=0.25", "fc": cmap(norm(margin)), "ec": "0.4", "alpha": alpha},
                 gid=f"length:{field}",
             )
-    _set_equal_limits(ax, np.concatenate(extent))
-    ax.set(xlabel="x [m]", ylabel="y [m]", zlabel="z [m]")
-    ax.xaxis.labelpad = 16
-    for axis in (ax.yaxis, ax.zaxis):
+    _set_equal_limits(ax3, np.concatenate(extent))
+    ax3.set(xlabel="x [m]", ylabel="y [m]", zlabel="z [m]")
+    ax3.xaxis.labelpad = 16
+    for axis in (ax3.yaxis, ax3.zaxis):
         axis.set_major_locator(matplotlib.ticker.MaxNLocator(3))
-    ax.tick_params(labelsize=8)
+    ax3.tick_params(labelsize=8)
     title = "The mechanism in frame 1 (the rear unit); cylinders coloured by their stroke margin"
-    if ax.get_gid() == "asmkin:own_figure":
-        ax.get_figure().suptitle(title, fontsize=10, x=0.6, y=0.97)
-    elif ax.get_title() == "":
-        ax.set_title(title, fontsize=10)
-    _margin_colorbar(m, ax)
-    return ax
+    if ax3.get_gid() == "asmkin:own_figure":
+        ax3.get_figure().suptitle(title, fontsize=10, x=0.6, y=0.97)
+    elif ax3.get_title() == "":
+        ax3.set_title(title, fontsize=10)
+    _margin_colorbar(m, ax3)
+    return ax3
 
 
 def _tag_position(name: str, ends: np.ndarray, m: Mechanism) -> np.ndarray:
@@ -1144,7 +1146,7 @@ def _tag_position(name: str, ends: np.ndarray, m: Mechanism) -> np.ndarray:
 
 #: What :func:`draw_linkage` draws of each linkage: the figure, the joint's angle symbol, the dimensions
 #: (field, from-letter, to-letter, the offset of the arrow from the pins [mm], drawn at neutral), the pin
-#: whose turn the angle's arc shows, the fixed and the moving body's outlines by letters.
+#: whose turn the angle's arc shows, the pins that move, the bodies' outlines by letters, label directions.
 _LINKAGES: dict[str, dict[str, Any]] = {
     "steer": {
         "figure": "Fig. 4(b) steer",
@@ -1158,7 +1160,6 @@ _LINKAGES: dict[str, dict[str, Any]] = {
         ),
         "angle_pin": "e",
         "label_dirs": {"g": (0.6, -0.8)},
-        "fixed": "abf",
         "moving": "cde",
         "outline": ("ab", "gf", "cd", "ge"),
     },
@@ -1175,7 +1176,6 @@ _LINKAGES: dict[str, dict[str, Any]] = {
         ),
         "angle_pin": "f",
         "label_dirs": {},
-        "fixed": "abcde",
         "moving": "f",
         "outline": ("ac", "cd", "de", "bf"),
     },
@@ -1186,7 +1186,6 @@ _LINKAGES: dict[str, dict[str, Any]] = {
         "dimensions": (("ab", "a", "b", (0, -15)), ("bc", "b", "c", (15, 0)), ("ad", "a", "d", (-15, 0))),
         "angle_pin": "d",
         "label_dirs": {"c": (-1.0, 0.3)},
-        "fixed": "abc",
         "moving": "d",
         "outline": ("ab", "bc", "ad"),
     },
@@ -1312,7 +1311,7 @@ def draw_linkage(m: Mechanism, cylinder: Cylinder, angle: float = 0.0, ax: Optio
     ax.plot(*at(np.linspace(-np.pi, np.pi, 361)).T, color="0.6", lw=0.7, ls=":", gid="path:circle")
     ax.plot(*at(np.linspace(rng.lo, rng.hi, 101)).T, color="0.4", lw=1.2, gid="path")
     for which, a in (("min", linkage.min_length_angle()), ("max", linkage.max_length_angle())):
-        xy = at(np.array(a))
+        xy = tuple(at(np.array(a)))
         ax.plot(*xy, "X", color="C1", ms=9, gid=f"dead_centre:{which}")
         ax.annotate(
             f"dead centre ({which}. length)\n${spec['symbol']}$ = {a:+.3f} rad",
@@ -1324,8 +1323,8 @@ def draw_linkage(m: Mechanism, cylinder: Cylinder, angle: float = 0.0, ax: Optio
             gid=f"dead_centre:{which}:label",
         )
     # The cylinder, coloured by its margin and labelled with its length.
-    margins = stroke_margins(m, **{"theta_r": 0.0, "phi": 0.0, "theta_f": 0.0, joint: t})
-    lengths = m.cylinder_lengths(**{"theta_r": 0.0, "phi": 0.0, "theta_f": 0.0, joint: t})
+    angles: dict[str, Any] = {"theta_r": 0.0, "phi": 0.0, "theta_f": 0.0, joint: t}
+    margins, lengths = stroke_margins(m, **angles), m.cylinder_lengths(**angles)
     margin, length = float(getattr(margins, name)) * MM, float(getattr(lengths, name)) * MM
     e0, e1 = pins.ends[0] * MM, pins.ends[1] * MM
     colour = matplotlib.colormaps[MARGIN_CMAP](_margin_norm(m)(margin))
@@ -1451,16 +1450,16 @@ def animate_mechanism(
         [c for i in range(len(path)) for c in _unit_corners(m, T[i])]
         + [getattr(pins, n).reshape(-1, 3) for n, _, _ in _CYLINDERS]
     )
-    ax = _axes3d(ax)
-    view = (ax.elev, ax.azim)
+    ax3 = _axes3d(ax)
+    view = (ax3.elev, ax3.azim)
 
     def frame(i: int) -> list[Any]:
-        ax.cla()
-        ax._asmkin_extent = None
-        ax.view_init(*view)
-        draw_mechanism(m, q=path[i], ax=ax, labels=labels)
-        _set_equal_limits(ax, extent)
-        return list(ax.get_children())
+        ax3.cla()
+        ax3._asmkin_extent = None
+        ax3.view_init(*view)
+        draw_mechanism(m, q=path[i], ax=ax3, labels=labels)
+        _set_equal_limits(ax3, extent)
+        return list(ax3.get_children())
 
     frame(0)
-    return FuncAnimation(ax.get_figure(), frame, frames=len(path), interval=interval, blit=False)
+    return FuncAnimation(ax3.get_figure(), frame, frames=len(path), interval=interval, blit=False)

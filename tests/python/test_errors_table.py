@@ -1567,14 +1567,20 @@ register(
             named(r"^q_path: expected real numbers", plotting.animate_mechanism, M, np.zeros((1, 4), complex)),
         ],
         "P-205": lambda: (
-            [named(rf"^(phi = {v}|q_path = .*{v}.*): must be finite", f, v) for v in NON_FINITE for f in PINS_CALLS.values()]
+            [
+                named(rf"^(phi = {v}|q_path = .*{v}.*): must be finite", f, v)
+                for v in NON_FINITE
+                for f in PINS_CALLS.values()
+            ]
             + [named(r"^theta_f = nan: must be finite", asmkin.mechanism_pins, M, q=[0.0, 0.0, 0.0, math.nan])]
         ),
         "P-206": lambda: (
             [named(r"^phi = 0\.6.*outside", f, 0.6) for f in PINS_CALLS.values()]
             + [
                 named(r"^psi = .*outside", asmkin.mechanism_pins, M, psi=1.5),
-                named(r"^theta_r\[1\] = 0\.5: outside", plotting.draw_mechanism, M, q=[[0.0] * 4, [0.5, 0.0, 0.0, 0.0]]),
+                named(
+                    r"^theta_r\[1\] = 0\.5: outside", plotting.draw_mechanism, M, q=[[0.0] * 4, [0.5, 0.0, 0.0, 0.0]]
+                ),
             ]
         ),
         "P-208": lambda: [
