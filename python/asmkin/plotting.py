@@ -933,7 +933,7 @@ def _axes3d(given: Optional[Axes]) -> Any:
         # The axes overfill the figure but a strip for the colorbar: a 3-D box leaves wide margins of its
         # own, and zooming it instead (set_box_aspect's zoom) clips artists near its edges.
         fig = Figure(figsize=(11, 5.2))
-        ax = fig.add_axes((-0.08, -0.22, 1.0, 1.4), projection="3d", gid="asmkin:own_figure")
+        ax = fig.add_axes((-0.05, -0.12, 0.97, 1.22), projection="3d", gid="asmkin:own_figure")
         ax.view_init(elev=24, azim=-62)
         fig.add_axes((0.9, 0.18, 0.015, 0.64), gid="colorbar_slot")
     elif getattr(ax, "name", "") != "3d":
