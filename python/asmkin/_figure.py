@@ -10,6 +10,7 @@ it tries ``_repr_png_``), so the cell shows one image either way. Loaded on firs
 """
 
 import io
+from typing import Literal, Optional
 
 from matplotlib.figure import Figure
 
@@ -25,6 +26,8 @@ class ShownFigure(Figure):
         return buffer.getvalue()
 
 
-def new_figure(width: float, height: float) -> ShownFigure:
-    """A new constrained-layout :class:`ShownFigure` of `width` × `height` inches."""
-    return ShownFigure(figsize=(width, height), layout="constrained")
+def new_figure(
+    width: float, height: float, layout: Optional[Literal["constrained", "tight"]] = "constrained"
+) -> ShownFigure:
+    """A new :class:`ShownFigure` of `width` × `height` inches, with matplotlib's `layout` engine (None: none)."""
+    return ShownFigure(figsize=(width, height), layout=layout)

@@ -29,9 +29,11 @@ PYTHON_MODULES = (
     "asmkin.kinematics",
     "asmkin.modes",
     "asmkin.paper",
+    "asmkin.pins",
     "asmkin.plotting",
     "asmkin.reproduce",
     "asmkin.transmission_plot",
+    "asmkin.widgets",
     "asmkin.workspace",
     "asmkin.cli",
 )
