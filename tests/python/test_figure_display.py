@@ -28,6 +28,8 @@ FIGURES = {
     "plot_transmission": lambda: transmission_plot.plot_transmission(M, force=1e4, samples=11),
     "plot_path": lambda: asmkin.plot_path(M.articulated_path(T, 0.3 * np.sin(0.5 * T))),
     "plot_nose_rise": lambda: asmkin.plot_nose_rise(M.nose_rise(11)),
+    "draw_mechanism": lambda: plotting.draw_mechanism(M, phi=0.2).figure,
+    "draw_linkage": lambda: plotting.draw_linkage(M, asmkin.Cylinder.front_pitch, 0.2).figure,
     "ToleranceResult.plot": lambda: design.monte_carlo_ranges(M, 1e-4, samples=200, seed=1).plot(bins=10),
 }
 

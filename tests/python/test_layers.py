@@ -101,8 +101,8 @@ def test_import_asmkin_loads_no_matplotlib_cli_reproduce_or_plotting():
         """
         import sys
         import asmkin
-        print(sorted(n for n in ("matplotlib", "tqdm", "asmkin.cli", "asmkin.reproduce", "asmkin.plotting",
-                                 "asmkin.transmission_plot") if n in sys.modules))
+        print(sorted(n for n in ("matplotlib", "tqdm", "ipywidgets", "asmkin.cli", "asmkin.reproduce", "asmkin.plotting",
+                                 "asmkin.transmission_plot", "asmkin.widgets") if n in sys.modules))
         import asmkin.cli, asmkin.reproduce
         print("matplotlib" in sys.modules)  # nor do the CLI and reproduce: only plotting needs it
         print(asmkin.plotting.__name__, asmkin.reproduce.__name__, asmkin.cli.__name__, asmkin.workspace.__name__)
