@@ -18,6 +18,10 @@ The data functions quote what the paper says of each figure (section 5). Every f
 library's public API (``linkage``, ``joint_ranges``, ``cylinder``, ``workspace``).
 :func:`save_figures` writes all four as PNG and SVG; ``asmkin reproduce --out DIR`` calls it.
 
+The mechanism itself is drawn by :func:`draw_mechanism` (3-D, at one or several configurations),
+:func:`draw_linkage` (the schematics of Figs. 4(b), 6 and 7 with their dimensions) and
+:func:`animate_mechanism`, from the pins of :mod:`asmkin.pins` (``docs/drawing.md``).
+
 >>> from asmkin import plotting
 >>> d = plotting.fig09_data(n=101)
 >>> bool(abs(d.theta[0] + 0.22) < 0.005 and abs(d.theta[-1] - 0.27) < 0.005)
@@ -1025,6 +1029,8 @@ def draw_mechanism(
     margins = stroke_margins(m, rows[:, 0], rows[:, 1], rows[:, 3])
     lengths = m.cylinder_lengths(rows[:, 0], rows[:, 1], rows[:, 3])
     ax3 = _axes3d(ax)
+    if not any(str(line.get_gid()).startswith("unit:") for line in ax3.lines):
+        ax3._asmkin_extent = None  # new or cleared axes: the extent of this drawing alone
     cmap, norm = matplotlib.colormaps[MARGIN_CMAP], _margin_norm(m)
     k = len(rows)
     extent = []
@@ -1455,7 +1461,6 @@ def animate_mechanism(
 
     def frame(i: int) -> list[Any]:
         ax3.cla()
-        ax3._asmkin_extent = None
         ax3.view_init(*view)
         draw_mechanism(m, q=path[i], ax=ax3, labels=labels)
         _set_equal_limits(ax3, extent)

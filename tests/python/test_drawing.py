@@ -120,6 +120,16 @@ def test_overlays_of_q_and_of_repeated_calls():
     assert ax.get_xlim()[0] <= xlim[0] and ax.get_xlim()[1] >= xlim[1]
 
 
+def test_cleared_axes_start_a_new_extent():
+    # A widget redraws into the same axes after ax.cla(): the extent is then that of the new drawing alone.
+    r = M.joint_ranges()
+    ax = plotting.draw_mechanism(M, theta_r=r.rear_pitch.hi, theta_f=r.front_pitch.hi)
+    ax.cla()
+    plotting.draw_mechanism(M, ax=ax)
+    fresh = plotting.draw_mechanism(M)
+    assert (ax.get_xlim(), ax.get_ylim(), ax.get_zlim()) == (fresh.get_xlim(), fresh.get_ylim(), fresh.get_zlim())
+
+
 def test_labels_can_be_left_out():
     ax = plotting.draw_mechanism(M, labels=False)
     assert not [
