@@ -15,7 +15,7 @@ def _reproduce(args: argparse.Namespace) -> int:
     print("Joint ranges of the reference design, paper against computed:\n")
     print(format_markdown(rows))
     if args.out is None:
-        print("Pass --out DIR to write the table (Markdown, CSV) and Figs. 8-11 (PNG, SVG).")
+        print("Pass --out DIR to write the table (Markdown, CSV), Figs. 8-11 and the drawings (PNG, SVG, GIF).")
         return 0
     if not args.out:
         print("asmkin reproduce: --out '': give a directory", file=sys.stderr)
@@ -28,7 +28,7 @@ def _reproduce(args: argparse.Namespace) -> int:
             return 0
         if not figures_available():
             print(
-                f"Figs. 8-11 not written: they need matplotlib, which is not installed. To get them: "
+                f"Figs. 8-11 and the drawings not written: they need matplotlib, which is not installed. To get them: "
                 f"{PLOT_INSTALL_HINT}"
             )
             return 0
@@ -61,12 +61,13 @@ def main(argv: Optional[list[str]] = None) -> int:
     parser = argparse.ArgumentParser(prog="asmkin", description="Kinematics of a 4-DOF articulated steering mechanism.")
     commands = parser.add_subparsers(dest="command", required=True)
     reproduce = commands.add_parser(
-        "reproduce", help="print the paper's range table, computed; write it and Figs. 8-11 with --out"
+        "reproduce", help="print the paper's range table, computed; write it, Figs. 8-11 and the drawings with --out"
     )
     reproduce.add_argument(
         "--out",
         metavar="DIR",
-        help="directory for ranges.md, ranges.csv and the figures fig08_steer ... fig11_workspace (.png, .svg)",
+        help="directory for ranges.md, ranges.csv, the figures fig08_steer ... fig11_workspace and the drawings "
+        "mechanism_* and linkage_* (.png, .svg), and sweep.gif",
     )
     reproduce.add_argument("--no-figures", action="store_true", help="with --out, write the table only")
     reproduce.set_defaults(run=_reproduce)

@@ -48,7 +48,7 @@ except ImportError as exc:  # pragma: no cover - exercised by the CLI test witho
 from ._core import Cylinder, JointRange, Mechanism, _integer
 from ._doc import PIECES, with_pieces
 from .paper import PAPER_MIN_STEER, PAPER_RANGES
-from .pins import _JOINT, _check_cylinder, _check_mechanism, linkage_pins, mechanism_pins, stroke_margins
+from .pins import _JOINT, _check_cylinder, _check_mechanism, linkage_pins, mechanism_pins, stroke_margins, sweep_path
 
 __all__ = [
     "FIG11_SAMPLES",
@@ -72,7 +72,10 @@ __all__ = [
     "fig10_front_pitch",
     "fig11_data",
     "fig11_workspace",
+    "SWEEP_GIF",
+    "SWEEP_ROWS",
     "save_figures",
+    "save_sweep",
 ]
 
 MM = 1e3  #: metres to millimetres, for the axes
@@ -805,68 +808,6 @@ def fig11_workspace(m: Optional[Mechanism] = None, *, fig: Optional[Figure] = No
     return fig
 
 
-#: The figures :func:`save_figures` writes: file stem (figure number first) and drawing function.
-FIGURES: tuple[tuple[str, Callable[..., Figure]], ...] = (
-    ("fig08_steer", fig08_steer),
-    ("fig09_rear_pitch", fig09_rear_pitch),
-    ("fig10_front_pitch", fig10_front_pitch),
-    ("fig11_workspace", fig11_workspace),
-)
-
-
-@_shared_doc
-def save_figures(
-    out: Union[str, Path],
-    m: Optional[Mechanism] = None,
-    formats: Sequence[str] = ("png", "svg"),
-    dpi: int = 200,
-    stems: Optional[Sequence[str]] = None,
-) -> list[Path]:
-    """Draw Figs. 8-11 and write each as ``out/<stem>.<format>`` (e.g. ``fig08_steer.png``).
-
-    The SVGs carry no date and fixed element ids, so reruns write identical files.
-
-    Parameters
-    ----------
-    {out}
-    {m}
-    {formats}
-    dpi : int, default 200
-        The resolution of raster formats [dots per inch].
-    stems : sequence of str or None, default None
-        The figures to draw, by their stems in :data:`FIGURES`; None for all four.
-
-    Returns
-    -------
-    list of pathlib.Path
-        The paths written, in order.
-
-    Raises
-    ------
-    ValueError
-        A stem not in :data:`FIGURES`.
-    OSError
-        `out` cannot be created or written.
-    """
-    known = [stem for stem, _ in FIGURES]
-    if stems is not None and not set(stems) <= set(known):
-        raise ValueError(f"unknown figure(s) {sorted(set(stems) - set(known))}; known: {known}")
-    out = Path(out)
-    out.mkdir(parents=True, exist_ok=True)
-    m = _reference(m)
-    paths = []
-    for stem, draw in FIGURES:
-        if stems is not None and stem not in stems:
-            continue
-        fig = draw(m)
-        for fmt in formats:
-            path = out / f"{stem}.{fmt}"
-            with matplotlib.rc_context({"svg.hashsalt": "asmkin"}):
-                fig.savefig(path, dpi=dpi, metadata={"Date": None} if fmt == "svg" else None)
-            paths.append(path)
-    return paths
-
-
 # --------------------------------------------------------------------- drawings of the mechanism (issue 10)
 
 #: The colormap of the stroke margins: red at a stroke end, green at mid-stroke.
@@ -1468,3 +1409,141 @@ def animate_mechanism(
 
     frame(0)
     return FuncAnimation(ax3.get_figure(), frame, frames=len(path), interval=interval, blit=False)
+
+
+# ------------------------------------------------------------------------------------------------ saving
+
+def _range_ends(joint: str, column: int, symbol: str) -> Callable[[Mechanism], Figure]:
+    """The drawing of :data:`FIGURES` that overlays one joint's range ends on the neutral position."""
+
+    def draw(m: Mechanism) -> Figure:
+        r = getattr(m.joint_ranges(), joint)
+        q = np.zeros((3, 4))
+        q[1, column], q[2, column] = r.lo, r.hi  # drawn neutral, lo, hi: the table gives the hi end
+        ax = draw_mechanism(m, q=q)
+        ax.set_title(f"{joint.replace('_', ' ')} range ends {symbol} = {r.lo:+.3f} and {r.hi:+.3f} rad over neutral")
+        return ax.get_figure()
+
+    return draw
+
+
+def _linkage_at(cylinder: Cylinder) -> Callable[[Mechanism], Figure]:
+    """The drawing of :data:`FIGURES` of one linkage's schematic at half its joint's upper range end."""
+    joint = "steer" if cylinder in (Cylinder.steer_right, Cylinder.steer_left) else cylinder.name
+
+    def draw(m: Mechanism) -> Figure:
+        return draw_linkage(m, cylinder, 0.5 * getattr(m.joint_ranges(), joint).hi).get_figure()
+
+    return draw
+
+
+#: The figures :func:`save_figures` writes, by file stem: the paper's Figs. 8-11 (figure number first),
+#: then the drawings of the reference design: the mechanism at neutral, each actuated joint's range ends
+#: over neutral (:func:`draw_mechanism`), and the schematic of each linkage (:func:`draw_linkage`).
+FIGURES: tuple[tuple[str, Callable[..., Figure]], ...] = (
+    ("fig08_steer", fig08_steer),
+    ("fig09_rear_pitch", fig09_rear_pitch),
+    ("fig10_front_pitch", fig10_front_pitch),
+    ("fig11_workspace", fig11_workspace),
+    ("mechanism_neutral", lambda m: draw_mechanism(m).get_figure()),
+    ("mechanism_steer_ends", _range_ends("steer", 1, "φ")),
+    ("mechanism_rear_pitch_ends", _range_ends("rear_pitch", 0, "θr")),
+    ("mechanism_front_pitch_ends", _range_ends("front_pitch", 3, "θf")),
+    *((f"linkage_{c.name}", _linkage_at(c)) for c in Cylinder.__members__.values()),
+)
+#: The file :func:`save_sweep` writes.
+SWEEP_GIF = "sweep.gif"
+#: The rows per joint of :func:`save_sweep`'s path (:func:`asmkin.sweep_path`): 3 · 17 - 2 = 49 frames, the
+#: range ends among them (17 - 1 is a multiple of 4), in about 4 s at 80 ms a frame.
+SWEEP_ROWS = 17
+
+
+@_shared_doc
+def save_figures(
+    out: Union[str, Path],
+    m: Optional[Mechanism] = None,
+    formats: Sequence[str] = ("png", "svg"),
+    dpi: int = 200,
+    stems: Optional[Sequence[str]] = None,
+) -> list[Path]:
+    """Draw Figs. 8-11 and the drawings of :data:`FIGURES`, each as ``out/<stem>.<format>`` (``fig08_steer.png``).
+
+    The SVGs carry no date and fixed element ids, so reruns write identical files.
+
+    Parameters
+    ----------
+    {out}
+    {m}
+    {formats}
+    dpi : int, default 200
+        The resolution of raster formats [dots per inch].
+    stems : sequence of str or None, default None
+        The figures to draw, by their stems in :data:`FIGURES`; None for all.
+
+    Returns
+    -------
+    list of pathlib.Path
+        The paths written, in order.
+
+    Raises
+    ------
+    ValueError
+        A stem not in :data:`FIGURES`.
+    OSError
+        `out` cannot be created or written.
+    """
+    known = [stem for stem, _ in FIGURES]
+    if stems is not None and not set(stems) <= set(known):
+        raise ValueError(f"unknown figure(s) {sorted(set(stems) - set(known))}; known: {known}")
+    out = Path(out)
+    out.mkdir(parents=True, exist_ok=True)
+    m = _reference(m)
+    paths = []
+    for stem, draw in FIGURES:
+        if stems is not None and stem not in stems:
+            continue
+        fig = draw(m)
+        for fmt in formats:
+            path = out / f"{stem}.{fmt}"
+            with matplotlib.rc_context({"svg.hashsalt": "asmkin"}):
+                fig.savefig(path, dpi=dpi, metadata={"Date": None} if fmt == "svg" else None)
+            paths.append(path)
+    return paths
+
+
+@_shared_doc
+def save_sweep(out: Union[str, Path], m: Optional[Mechanism] = None, n: int = SWEEP_ROWS, dpi: int = 80) -> Path:
+    """Write ``out/sweep.gif``: :func:`animate_mechanism` over :func:`asmkin.sweep_path` (steer, then the pitches).
+
+    Parameters
+    ----------
+    {out}
+    {m}
+    n : int, default SWEEP_ROWS = 17
+        Rows per joint of the path, as :func:`asmkin.sweep_path` takes them (3n - 2 frames).
+    dpi : int, default 80
+        The resolution of the frames [dots per inch]: an integer from 10 to 1000.
+
+    Returns
+    -------
+    pathlib.Path
+        The GIF written (Pillow's writer, 80 ms a frame, looping).
+
+    Raises
+    ------
+    TypeError
+        `m` not a Mechanism or None; `n` or `dpi` not an integer.
+    ValueError
+        `n` or `dpi` out of range.
+    OSError
+        `out` cannot be created or written.
+    """
+    m = _reference(m)
+    path_q = sweep_path(m, n)
+    dpi = _integer(dpi, "dpi", 10, 1000)
+    out = Path(out)
+    out.mkdir(parents=True, exist_ok=True)
+    path = out / SWEEP_GIF
+    anim = animate_mechanism(m, path_q, interval=80)
+    anim.save(path, writer="pillow", dpi=dpi)
+    return path

@@ -1,4 +1,5 @@
-"""Reproduce the paper's results: the joint-range table of section 5 and the abstract, and Figs. 8-11.
+"""Reproduce the paper's results: the joint-range table of section 5 and the abstract, Figs. 8-11, and
+drawings of the mechanism and its linkages.
 
 The paper reports: "the maximum steer angle is beyond 0.4 rad, the range of the rear pitch angle is
 (-0.22, 0.27) rad, and the range of the front pitch angle is (-0.45, 0.5) rad". The figures are drawn by
@@ -145,7 +146,12 @@ def figures_available() -> bool:
 
 @with_pieces()
 def write_figures(mechanism: Mechanism, out: Path, formats: Sequence[str] = ("png", "svg")) -> list[Path]:
-    """Write Figs. 8-11 of the paper into `out` with :func:`asmkin.plotting.save_figures`.
+    """Write Figs. 8-11 of the paper and the drawings of the mechanism into `out`.
+
+    The pictures are those of :data:`asmkin.plotting.FIGURES` (:func:`asmkin.plotting.save_figures`): the
+    paper's figures, the mechanism at neutral and at each actuated joint's range ends, and the schematics of
+    the four linkages; then ``sweep.gif``, which sweeps the steer, then the pitches
+    (:func:`asmkin.plotting.save_sweep`).
 
     Parameters
     ----------
@@ -157,7 +163,7 @@ def write_figures(mechanism: Mechanism, out: Path, formats: Sequence[str] = ("pn
     Returns
     -------
     list of pathlib.Path
-        The files written, ``fig08_steer.png`` ... ``fig11_workspace.svg``.
+        The files written, ``fig08_steer.png`` ... ``linkage_front_pitch.svg``, then ``sweep.gif``.
 
     Raises
     ------
@@ -166,6 +172,6 @@ def write_figures(mechanism: Mechanism, out: Path, formats: Sequence[str] = ("pn
     TypeError, ValueError, OSError
         As :func:`asmkin.plotting.save_figures`.
     """
-    from .plotting import save_figures  # matplotlib is imported only here
+    from .plotting import save_figures, save_sweep  # matplotlib is imported only here
 
-    return save_figures(out, mechanism, formats=formats)
+    return [*save_figures(out, mechanism, formats=formats), save_sweep(out, mechanism)]

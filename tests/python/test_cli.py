@@ -1,6 +1,7 @@
 """`python -m asmkin reproduce --out DIR`: the printed table, ranges.md and ranges.csv, checked against
-the paper's numbers (section 5) and against the reference design's computed ranges; Figs. 8-11 written
-as valid PNG and SVG; without matplotlib, the table alone and how to get the figures."""
+the paper's numbers (section 5) and against the reference design's computed ranges; Figs. 8-11 and the
+drawings of the mechanism and its linkages written as valid PNG and SVG, the sweep as a GIF; without
+matplotlib, the table alone and how to get the figures."""
 
 import csv
 import os
@@ -20,11 +21,22 @@ NUMBER = r"[-+]?\d+\.\d+"
 
 
 TABLES = ["ranges.csv", "ranges.md"]
-FIGURES = [
-    f"{stem}.{ext}"
-    for stem in ("fig08_steer", "fig09_rear_pitch", "fig10_front_pitch", "fig11_workspace")
-    for ext in ("png", "svg")
-]
+STEMS = (
+    "fig08_steer",
+    "fig09_rear_pitch",
+    "fig10_front_pitch",
+    "fig11_workspace",
+    "mechanism_neutral",
+    "mechanism_steer_ends",
+    "mechanism_rear_pitch_ends",
+    "mechanism_front_pitch_ends",
+    "linkage_steer_right",
+    "linkage_steer_left",
+    "linkage_rear_pitch",
+    "linkage_front_pitch",
+)
+FIGURES = [f"{stem}.{ext}" for stem in STEMS for ext in ("png", "svg")]
+SWEEP = "sweep.gif"
 ENV = {**os.environ, "PYTHONDONTWRITEBYTECODE": "1", "MPLBACKEND": "Agg"}
 #: Runs the CLI with matplotlib made unimportable, as on an install without the [plot] extra.
 WITHOUT_MATPLOTLIB = (
@@ -76,10 +88,10 @@ def test_exit_status_and_output(reproduced):
     assert proc.returncode == 0, proc.stderr
     assert "Joint ranges" in proc.stdout
     paths = wrote(proc.stdout)
-    assert [p.name for p in paths] == ["ranges.md", "ranges.csv", *FIGURES]
+    assert [p.name for p in paths] == ["ranges.md", "ranges.csv", *FIGURES, SWEEP]
     for p in paths:
         assert p.resolve().parent == out.resolve() and p.is_file()
-    assert sorted(p.name for p in out.iterdir()) == sorted(TABLES + FIGURES)
+    assert sorted(p.name for p in out.iterdir()) == sorted([*TABLES, *FIGURES, SWEEP])
 
 
 def png_size(data):
@@ -113,13 +125,17 @@ def test_figures_are_valid_svg(reproduced, name):
         assert len(list(root.iter("{http://www.w3.org/2000/svg}image"))) >= 4
 
 
-def test_svg_is_the_same_from_run_to_run(reproduced, tmp_path):
+def test_sweep_gif_is_a_looping_animation_of_the_sweep_path(reproduced):
+    """3·17 - 2 = 49 frames (sweep_path, n = 17), looping; the frames differ (the mechanism moves)."""
+    from PIL import Image, ImageChops
+
     _, out = reproduced
-    proc = run("reproduce", "--out", str(tmp_path), cwd=tmp_path)
-    assert proc.returncode == 0, proc.stderr
-    for name in FIGURES:
-        if name.endswith(".svg"):
-            assert (tmp_path / name).read_bytes() == (out / name).read_bytes(), name
+    with Image.open(out / SWEEP) as gif:
+        assert gif.format == "GIF" and gif.n_frames == 49 and gif.info.get("loop") == 0
+        gif.seek(0)
+        first = gif.convert("RGB")
+        gif.seek(12)  # the steer at its lower range end (row 12 of its 17: s = 3π/2)
+        assert ImageChops.difference(first, gif.convert("RGB")).getbbox() is not None
 
 
 def test_without_matplotlib_writes_the_table_and_says_how(tmp_path):

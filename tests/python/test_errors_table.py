@@ -1473,6 +1473,7 @@ register(
         ],
         "P-147": lambda: [
             call(plotting.save_figures, A_FILE, stems=["fig08_steer"]),
+            call(plotting.save_sweep, A_FILE, n=5, dpi=10),
             call(reproduce.write_tables, reproduce.range_table(M), Path(A_FILE)),
         ],
         "P-167": lambda: not_integers("P-167", "n", bad=(*NOT_INTEGER, 5.5, math.nan, math.inf, None)),
@@ -1481,6 +1482,7 @@ register(
         "P-142": lambda: (
             [named(r"^m: expected an asmkin\.Mechanism or None, got str", f, "m") for f in entry_points("P-142")[:4]]
             + [named(r"^m: expected", plotting.save_figures, tempfile.mkdtemp(), "m", stems=["fig08_steer"])]
+            + [named(r"^m: expected an asmkin\.Mechanism or None, got str", plotting.save_sweep, tempfile.mkdtemp(), "m")]
         ),
         "P-162": lambda: [
             call(plotting.chord_deviation, np.zeros(3), np.arange(3.0)),
@@ -1598,10 +1600,13 @@ register(
                 named(rf"^interval = {v}: ", plotting.animate_mechanism, M, np.zeros((1, 4)), interval=v)
                 for v in (0, 60_001)
             ]
+            + [named(rf"^n = {v}: ", plotting.save_sweep, tempfile.mkdtemp(), M, n=v) for v in (4, 100_001)]
+            + [named(rf"^dpi = {v}: must be an integer from 10 to 1000", plotting.save_sweep, tempfile.mkdtemp(), M, dpi=v) for v in (9, 1001)]
         ),
         "P-212": lambda: (
             [named(r"^n: expected an integer", asmkin.sweep_path, M, v) for v in (5.0, True, "5")]
             + [named(r"^interval: expected an integer", plotting.animate_mechanism, M, np.zeros((1, 4)), interval=2.5)]
+            + [named(rf"^{k}: expected an integer", plotting.save_sweep, tempfile.mkdtemp(), M, **{k: 8.0}) for k in ("n", "dpi")]
         ),
     }
 )
@@ -1772,6 +1777,7 @@ def public_api():
         "angles_below_horizontal",
         "chord_deviation",
         "save_figures",
+        "save_sweep",
         "draw_mechanism",
         "draw_linkage",
         "animate_mechanism",

@@ -364,20 +364,42 @@ def test_fig11_draws_into_the_given_figure():
 
 
 def test_save_figures(tmp_path, m):
-    paths = plotting.save_figures(tmp_path / "new", m, formats=("png", "svg"), dpi=50)
-    stems = ["fig08_steer", "fig09_rear_pitch", "fig10_front_pitch", "fig11_workspace"]
+    stems = ["fig08_steer", "mechanism_neutral", "linkage_rear_pitch"]
+    paths = plotting.save_figures(tmp_path / "new", m, formats=("png", "svg"), dpi=50, stems=stems)
     assert [p.name for p in paths] == [f"{s}.{e}" for s in stems for e in ("png", "svg")]
-    assert [s for s, _ in plotting.FIGURES] == stems
     for p in paths:
         data = p.read_bytes()
         if p.suffix == ".png":
             assert data.startswith(b"\x89PNG\r\n\x1a\n")
         else:
             assert b"<svg" in data[:2000]
-    # the SVGs carry no date and fixed ids, so a second run writes the same file
-    again = plotting.save_figures(tmp_path / "again", m, formats=("png", "svg"), dpi=50, stems=["fig08_steer"])
-    assert [p.name for p in again] == ["fig08_steer.png", "fig08_steer.svg"]
-    assert again[1].read_bytes() == (tmp_path / "new" / again[1].name).read_bytes()
+    # the SVGs carry no date and fixed ids, so a second run writes the same file, 2-D and 3-D alike
+    again = plotting.save_figures(tmp_path / "again", m, formats=("png", "svg"), dpi=50, stems=stems[:2])
+    assert [p.name for p in again] == [f"{s}.{e}" for s in stems[:2] for e in ("png", "svg")]
+    for p in again[1::2]:
+        assert p.read_bytes() == (tmp_path / "new" / p.name).read_bytes()
+
+
+def test_figures_are_the_paper_figures_then_the_drawings(m):
+    """FIGURES: Figs. 8-11, then the mechanism at neutral and at each joint's range ends over neutral (the
+    configurations drawn are read back from the cylinder table, whose last row is the hi end), then the four
+    linkage schematics at half their joint's upper range end (read back from the schematic's title)."""
+    draw = dict(plotting.FIGURES)
+    assert list(draw)[:4] == ["fig08_steer", "fig09_rear_pitch", "fig10_front_pitch", "fig11_workspace"]
+    r = m.joint_ranges()
+    for joint, column in (("steer", 1), ("rear_pitch", 0), ("front_pitch", 3)):
+        fig = draw[f"mechanism_{joint}_ends"](m)
+        hi = getattr(r, joint).hi
+        lengths = m.cylinder_lengths(
+            *(hi if column == i else 0.0 for i in (0, 1, 3))  # theta_r, phi, theta_f
+        )
+        table = " ".join(t.get_text() for ax in fig.axes for t in ax.texts)
+        for value in lengths:
+            assert f"{value * 1e3:.1f} mm" in table
+    for cylinder in asmkin.Cylinder.__members__.values():
+        joint = "steer" if cylinder.name.startswith("steer") else cylinder.name
+        ax = draw[f"linkage_{cylinder.name}"](m).axes[0]
+        assert f"{0.5 * getattr(r, joint).hi:+.3f} rad" in ax.get_title()
 
 
 def test_no_pyplot_figures_left_open():
