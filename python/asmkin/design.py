@@ -1308,6 +1308,80 @@ class RangeSensitivity:
             rows.append("")
         return "\n".join(rows).rstrip()
 
+    def plot(self, fig: Figure | None = None) -> Figure:
+        """A tornado chart of the sensitivities: per range end, one bar per pin dimension of its own linkage.
+
+        Rows steer, rear pitch, front pitch; columns lo, hi. A bar's length is ∂(range end)/∂(dimension)
+        [mrad/mm, the same number as rad/m]: how far the end moves, and which way, for a dimension 1 mm
+        longer; green where that widens the range (lo down, hi up), red where it narrows it. Both ends of a
+        joint share one scale. The largest bar is on top; each is labelled with its value and, on the axis, with its
+        dimension's field name (``ab`` of the steer row is ``m.steer.ab``). The other linkages' dimensions (exactly 0) are not drawn.
+        Needs matplotlib (``asmkin[plot]``).
+
+        Parameters
+        ----------
+        fig : matplotlib.figure.Figure or None, default None
+            An empty figure to draw into; None for a new bare ``Figure`` (not registered with pyplot).
+
+        Returns
+        -------
+        matplotlib.figure.Figure
+            The figure drawn into.
+
+        Raises
+        ------
+        ValueError
+            `fig` not empty.
+        ImportError
+            matplotlib is not installed.
+        """
+        try:
+            from matplotlib.figure import Figure
+            from matplotlib.patches import Patch
+        except ImportError as exc:  # pragma: no cover - depends on the environment
+            raise ImportError('RangeSensitivity.plot needs matplotlib: pip install "asmkin[plot]"') from exc
+        if fig is None:
+            fig = Figure(figsize=(10, 7.5), layout="constrained")
+        elif fig.axes:
+            raise ValueError("fig: must be an empty Figure")
+        axes = fig.subplots(len(JOINTS), len(ENDS), squeeze=False)
+        symbols = {"steer": "φ", "rear_pitch": "θr", "front_pitch": "θf"}
+        colours = {True: "C2", False: "C3"}  # widens, narrows the range
+        for j, joint in enumerate(JOINTS):
+            own = _own(joint)
+            reach = 1.35 * np.abs(self.values[j][:, own]).max()  # one scale for both ends of a joint
+            for e, end in enumerate(ENDS):
+                ax = axes[j][e]
+                order = sorted(own, key=lambda k: abs(self.values[j, e, k]))  # barh draws bottom-up
+                values = self.values[j, e, order]
+                widens = [(v > 0) == (end == "hi") for v in values]  # lo moving down, hi up
+                ax.barh(range(len(order)), values, color=[colours[w] for w in widens], height=0.6)
+                ax.set_yticks(range(len(order)), [PIN_DIMENSION_NAMES[k].split(".")[1] for k in order])
+                ax.set_ylabel(f"m.{joint}")
+                ax.axvline(0.0, color="k", lw=0.8)
+                for y, v in enumerate(values):
+                    ax.annotate(
+                        f"{v:+.2f}",
+                        (v, y),
+                        xytext=(3 if v >= 0 else -3, 0),
+                        textcoords="offset points",
+                        ha="left" if v >= 0 else "right",
+                        va="center",
+                        fontsize="small",
+                    )
+                ax.set_xlim(-reach, reach)
+                end_value = getattr(self.ranges, joint)[e]
+                ax.set_title(f"{joint} {end}: {symbols[joint]} = {end_value:+.3f} rad")
+                ax.set_xlabel(f"∂{symbols[joint]}_{end}/∂dimension [mrad/mm]")
+                ax.grid(True, axis="x", alpha=0.3)
+        legend = [
+            Patch(color=colours[w], label=f"1 mm longer {what} the range")
+            for w, what in [(True, "widens"), (False, "narrows")]
+        ]
+        fig.legend(handles=legend, loc="outside lower center", ncols=2)
+        fig.suptitle("Sensitivity of the range ends to the pin dimensions (1 mm longer moves the end by the bar)")
+        return fig
+
     def __repr__(self) -> str:
         return f"RangeSensitivity(values=<(3, 2, 12) rad/m>, largest |value| = {np.abs(self.values).max():.4g} rad/m)"
 

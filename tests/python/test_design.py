@@ -416,6 +416,43 @@ def test_sensitivity_api():
     assert "| rear_pitch end | ab | af | bc | cd | de |" in table
 
 
+def test_sensitivity_plot_draws_each_ends_bars_from_central_differences():
+    """The tornado: per range end, one bar per dimension of its own linkage, the largest on top, of length
+    ∂(end)/∂(dimension) [mrad/mm] as central differences of joint_ranges() give it, named by the field,
+    green where a longer dimension widens the range."""
+    from matplotlib.colors import to_rgba
+
+    m = Mechanism.reference()
+    fig = design.range_sensitivity(m).plot()
+    axes = fig.get_axes()
+    assert len(axes) == 6
+    d0, h = design.pin_dimensions(m), 1e-7
+    for j, joint in enumerate(design.JOINTS):
+        fields = [n.split(".")[1] for n in design.PIN_DIMENSION_NAMES if n.startswith(joint + ".")]
+        for e, end in enumerate(design.ENDS):
+            ax = axes[2 * j + e]
+            labels = [t.get_text() for t in ax.get_yticklabels()]
+            assert sorted(labels) == sorted(fields), (joint, end, labels)
+            assert ax.get_title().startswith(f"{joint} {end}: ")
+            assert ax.get_xlabel().endswith("[mrad/mm]") and ax.get_ylabel() == f"m.{joint}"
+            bars = sorted(ax.patches, key=lambda b: b.get_y())  # bottom to top, as the tick labels
+            assert len(bars) == len(fields)
+            widths = []
+            for bar, field in zip(bars, labels):
+                k = design.PIN_DIMENSION_NAMES.index(f"{joint}.{field}")
+                up, down = d0.copy(), d0.copy()
+                up[k] += h
+                down[k] -= h
+                r_up, r_down = (getattr(design.with_pin_dimensions(m, x).joint_ranges(), joint)[e] for x in (up, down))
+                fd = (r_up - r_down) / (2 * h)
+                # rad/m and mrad/mm are the same number
+                assert bar.get_width() == pytest.approx(fd, rel=1e-5, abs=1e-5), (joint, end, field)
+                widens = fd < 0 if end == "lo" else fd > 0
+                assert bar.get_facecolor() == to_rgba("C2" if widens else "C3"), (joint, end, field)
+                widths.append(abs(bar.get_width()))
+            assert widths == sorted(widths)  # the largest on top (a non-empty fig: errors table, P-171)
+
+
 # --------------------------------------------------------------------------------------------------
 # Monte Carlo
 

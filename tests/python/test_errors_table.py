@@ -1329,6 +1329,7 @@ register(
         "P-137": lambda: [
             named(rf"^bins = {b!r}: must be an integer in \[1, 10000\]", MC.plot, bins=b) for b in (0, 10**5, 2.5, True)
         ],
+        "P-171": lambda: [named(r"^fig: must be an empty Figure$", RS.plot, fig=RS.plot())],
         "P-127": lambda: integers(
             "P-127",
             ranges=[("seed", 0, 2**64 - 1), ("sample", 0, 2**64 - 1), ("samples", 1, 10**7), ("threads", 1, 1024)],
