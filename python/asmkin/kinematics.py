@@ -17,6 +17,8 @@ call                                  returns
 ``orientation_from_ypr(y, p, r)``     Rz(yaw) Ry(pitch) Rx(roll), (..., 3, 3)
 ====================================  ============================================================
 
+The drawings: :func:`plot_path`, :func:`plot_nose_rise`, :func:`plot_turning_radius`.
+
 >>> import asmkin
 >>> m = asmkin.Mechanism.reference()
 >>> sol = m.orientation_ik(pitch=0.3)                     # nose 0.3 rad down relative to the rear
@@ -31,6 +33,7 @@ import numpy as np
 from ._core import (
     IKJoints,
     IKSolution,
+    Mechanism,
     MinTurningRadius,
     NoseRise,
     PitchPolicy,
@@ -38,6 +41,7 @@ from ._core import (
     TurningRadius,
     UnreachableError,
     VehiclePath,
+    _integer,
     orientation_from_ypr,
 )
 from ._doc import with_pieces
@@ -59,6 +63,7 @@ __all__ = [
     "orientation_from_ypr",
     "plot_nose_rise",
     "plot_path",
+    "plot_turning_radius",
 ]
 
 
@@ -154,4 +159,70 @@ def plot_nose_rise(rise: NoseRise, ax: Optional["Axes"] = None) -> Any:
     ax.set_ylabel("nose height in the rear frame [mm]")
     ax.set_title("front unit nose vs front pitch cylinder")
     ax.grid(True, alpha=0.3)
+    return fig
+
+
+@with_pieces()
+def plot_turning_radius(mechanism: Mechanism, samples: int = 200, fig: Optional["Figure"] = None) -> "Figure":
+    """Draw ``mechanism.turning_radius`` over the left half of the steer range: both radii, and their difference.
+
+    Left: the radii of O1 and O5 [m] against φ from 0.05 rad (where they are about 40 m for the reference
+    design) to the steer range end, where the tightest turn (``min_turning_radius``) is marked. Right: R_rear
+    − R_front [mm], the steady offtracking (b − a) tan(φ/2) with a = l1 + l2 and b = l3 + l4 (``docs/vehicle.md``). A right
+    turn mirrors a left one. Not in the paper.
+
+    Parameters
+    ----------
+    mechanism : Mechanism
+        The mechanism.
+    samples : int, default 200
+        Steer angles drawn, 2 to 100000.
+    {fig}
+
+    {figure}
+
+    Raises
+    ------
+    TypeError
+        `mechanism` not a Mechanism; `samples` not an integer.
+    ValueError
+        `samples` out of range; `fig` not empty.
+    ImportError
+        matplotlib is not installed (``asmkin[plot]``).
+    """
+    if not isinstance(mechanism, Mechanism):
+        raise TypeError(f"mechanism: expected an asmkin.Mechanism, got {type(mechanism).__name__}")
+    samples = _integer(samples, "samples", 2, 100_000)
+    if fig is None:
+        fig = _new_figure(11.0)
+    elif fig.axes:
+        raise ValueError("fig: must be an empty Figure")
+    tight = mechanism.min_turning_radius()
+    phi = np.linspace(min(0.05, tight.phi_left / 2), tight.phi_left, samples)
+    radii = mechanism.turning_radius(phi)
+    ax, gap = fig.add_subplot(1, 2, 1), fig.add_subplot(1, 2, 2)
+    ax.plot(phi, radii.rear, label="rear centre O1")
+    ax.plot(phi, radii.front, "--", label="front centre O5")
+    ax.plot(tight.phi_left, tight.left.rear, "ko")
+    ax.annotate(
+        f"steer range end, φ = {tight.phi_left:.3f} rad:\nO1 {tight.left.rear:.3f} m, O5 {tight.left.front:.3f} m",
+        (tight.phi_left, tight.left.rear),
+        xytext=(-10, 40),
+        textcoords="offset points",
+        ha="right",
+        arrowprops={"arrowstyle": "->", "color": "grey"},
+    )
+    ax.set_ylim(0, None)
+    ax.set_xlabel("steer angle φ [rad]")
+    ax.set_ylabel("turning radius [m]")
+    ax.set_title("steady turning radius (left turn)")
+    ax.legend(loc="upper right")
+    gap.plot(phi, 1e3 * (radii.rear - radii.front), color="C2")
+    gap.set_ylim(0, None)
+    gap.set_xlabel("steer angle φ [rad]")
+    gap.set_ylabel("R_rear − R_front [mm]")
+    gap.set_title("steady offtracking: O1's circle is the larger")
+    for axis in (ax, gap):
+        axis.axvline(tight.phi_left, color="grey", ls=":", lw=1)
+        axis.grid(True, alpha=0.3)
     return fig

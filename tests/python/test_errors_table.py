@@ -1329,7 +1329,17 @@ register(
         "P-137": lambda: [
             named(rf"^bins = {b!r}: must be an integer in \[1, 10000\]", MC.plot, bins=b) for b in (0, 10**5, 2.5, True)
         ],
-        "P-171": lambda: [named(r"^fig: must be an empty Figure$", RS.plot, fig=RS.plot())],
+        "P-171": lambda: [
+            named(r"^fig: must be an empty Figure$", f, *args, fig=f(*args))
+            for f, args in [(RS.plot, ()), (asmkin.plot_turning_radius, (M,)), (asmkin.plot_mode_stops, (M,))]
+        ],
+        "P-172": lambda: [
+            named(r"^mechanism: expected an asmkin.Mechanism, got " + type(bad).__name__, f, bad)
+            for f in entry_points("P-172")
+            for bad in (None, "m")
+        ],
+        "P-173": lambda: integers("P-173", "samples"),
+        "P-174": lambda: not_integers("P-174", "samples"),
         "P-127": lambda: integers(
             "P-127",
             ranges=[("seed", 0, 2**64 - 1), ("sample", 0, 2**64 - 1), ("samples", 1, 10**7), ("threads", 1, 1024)],

@@ -394,3 +394,26 @@ def test_motion_result_fields():
     text = repr(r)
     assert text.startswith("MotionResult(joints=JointAngles(") and "stops=[JointStop(" in text
     assert pickle.loads(pickle.dumps(r.joints)) == r.joints
+
+
+def test_plot_mode_stops_draws_each_joint_clipped_at_its_range_ends_and_names_the_limit():
+    """Float follows the imposed angle up to the joint range (section 5) or the roll stops, and stops there."""
+    pytest.importorskip("matplotlib")
+    m = asmkin.Mechanism.reference()
+    fig = asmkin.modes.plot_mode_stops(m, samples=41)
+    ranges = m.joint_ranges()
+    ends = [ranges.rear_pitch, ranges.steer, tuple(m.roll_limits), ranges.front_pitch]
+    for ax, (lo, hi), joint in zip(fig.axes, ends, ["rear_pitch", "steer", "roll", "front_pitch"]):
+        imposed, reached = ax.lines[1].get_xdata(), ax.lines[1].get_ydata()
+        assert len(imposed) == 41 and imposed[0] == pytest.approx(lo - 0.3) and imposed[-1] == pytest.approx(hi + 0.3)
+        np.testing.assert_allclose(reached, np.clip(imposed, lo, hi), atol=1e-12)
+        stops = sorted(line.get_ydata()[0] for line in ax.lines[2:])
+        np.testing.assert_allclose(stops, [lo, hi], atol=1e-12)
+        texts = " ".join(t.get_text() for t in ax.texts)
+        if joint == "roll":
+            assert texts.count("roll stop") == 2
+        else:
+            r = getattr(ranges, joint)
+            for limit in (r.lo_limit, r.hi_limit):
+                name = f"{limit.cylinder.name} cylinder\nat {limit.kind.name}".replace("_", " ")
+                assert name in texts, (joint, name, texts)

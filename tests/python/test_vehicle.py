@@ -192,3 +192,21 @@ def test_plot_path_and_nose_rise():
     assert asmkin.plot_nose_rise(M.nose_rise(5), ax=ax) is ax.figure
     with pytest.raises(ValueError, match="fig: must be an empty Figure"):
         asmkin.plot_path(M.articulated_path(t, np.zeros_like(t)), fig=fig)
+
+
+def test_plot_turning_radius_draws_both_radii_and_their_difference():
+    """The curves against R_rear = (a cos φ + b)/sin φ, R_front = (a + b cos φ)/sin φ from the chain by hand."""
+    pytest.importorskip("matplotlib")
+    fig = asmkin.plot_turning_radius(M, samples=50)
+    radii, gap = fig.axes
+    a, b = M.chain.l1 + M.chain.l2, M.chain.l3 + M.chain.l4
+    rear, front = radii.lines[0], radii.lines[1]
+    phi = rear.get_xdata()
+    assert len(phi) == 50 and phi[-1] == M.joint_ranges().steer.hi
+    np.testing.assert_allclose(rear.get_ydata(), (a * np.cos(phi) + b) / np.sin(phi), rtol=1e-12)
+    np.testing.assert_allclose(front.get_ydata(), (a + b * np.cos(phi)) / np.sin(phi), rtol=1e-12)
+    np.testing.assert_allclose(gap.lines[0].get_ydata(), 1e3 * (b - a) * np.tan(phi / 2), rtol=1e-9)
+    end = M.joint_ranges().steer.hi
+    assert radii.lines[2].get_xdata()[0] == end
+    assert radii.lines[2].get_ydata()[0] == pytest.approx((a * math.cos(end) + b) / math.sin(end), rel=1e-12)
+    assert radii.get_ylabel() == "turning radius [m]" and gap.get_ylabel() == "R_rear − R_front [mm]"
