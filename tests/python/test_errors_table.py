@@ -1330,6 +1330,17 @@ register(
         "P-137": lambda: [
             named(rf"^bins = {b!r}: must be an integer in \[1, 10000\]", MC.plot, bins=b) for b in (0, 10**5, 2.5, True)
         ],
+        "P-171": lambda: [
+            named(r"^fig: must be an empty Figure$", f, *args, fig=f(*args))
+            for f, args in [(RS.plot, ()), (asmkin.plot_turning_radius, (M,)), (asmkin.plot_mode_stops, (M,))]
+        ],
+        "P-172": lambda: [
+            named(r"^mechanism: expected an asmkin.Mechanism, got " + type(bad).__name__, f, bad)
+            for f in entry_points("P-172")
+            for bad in (None, "m")
+        ],
+        "P-173": lambda: integers("P-173", "samples"),
+        "P-174": lambda: not_integers("P-174", "samples"),
         "P-127": lambda: integers(
             "P-127",
             ranges=[("seed", 0, 2**64 - 1), ("sample", 0, 2**64 - 1), ("samples", 1, 10**7), ("threads", 1, 1024)],
@@ -1474,6 +1485,7 @@ register(
         ],
         "P-147": lambda: [
             call(plotting.save_figures, A_FILE, stems=["fig08_steer"]),
+            call(plotting.save_sweep, A_FILE, n=5, dpi=10),
             call(reproduce.write_tables, reproduce.range_table(M), Path(A_FILE)),
         ],
         "P-167": lambda: not_integers("P-167", "n", bad=(*NOT_INTEGER, 5.5, math.nan, math.inf, None)),
@@ -1482,6 +1494,7 @@ register(
         "P-142": lambda: (
             [named(r"^m: expected an asmkin\.Mechanism or None, got str", f, "m") for f in entry_points("P-142")[:4]]
             + [named(r"^m: expected", plotting.save_figures, tempfile.mkdtemp(), "m", stems=["fig08_steer"])]
+            + [named(r"^m: expected an asmkin\.Mechanism or None, got str", plotting.save_sweep, tempfile.mkdtemp(), "m")]
         ),
         "P-162": lambda: [
             call(plotting.chord_deviation, np.zeros(3), np.arange(3.0)),
@@ -1599,10 +1612,13 @@ register(
                 named(rf"^interval = {v}: ", plotting.animate_mechanism, M, np.zeros((1, 4)), interval=v)
                 for v in (0, 60_001)
             ]
+            + [named(rf"^n = {v}: ", plotting.save_sweep, tempfile.mkdtemp(), M, n=v) for v in (4, 100_001)]
+            + [named(rf"^dpi = {v}: must be an integer from 10 to 1000", plotting.save_sweep, tempfile.mkdtemp(), M, dpi=v) for v in (9, 1001)]
         ),
         "P-212": lambda: (
             [named(r"^n: expected an integer", asmkin.sweep_path, M, v) for v in (5.0, True, "5")]
             + [named(r"^interval: expected an integer", plotting.animate_mechanism, M, np.zeros((1, 4)), interval=2.5)]
+            + [named(rf"^{k}: expected an integer", plotting.save_sweep, tempfile.mkdtemp(), M, **{k: 8.0}) for k in ("n", "dpi")]
         ),
     }
 )
@@ -1798,6 +1814,7 @@ def public_api():
         "angles_below_horizontal",
         "chord_deviation",
         "save_figures",
+        "save_sweep",
         "draw_mechanism",
         "draw_linkage",
         "animate_mechanism",

@@ -30,6 +30,9 @@ FIGURES = {
     "plot_nose_rise": lambda: asmkin.plot_nose_rise(M.nose_rise(11)),
     "draw_mechanism": lambda: plotting.draw_mechanism(M, phi=0.2).figure,
     "draw_linkage": lambda: plotting.draw_linkage(M, asmkin.Cylinder.front_pitch, 0.2).figure,
+    "plot_turning_radius": lambda: asmkin.plot_turning_radius(M, samples=11),
+    "plot_mode_stops": lambda: asmkin.modes.plot_mode_stops(M, samples=11),
+    "RangeSensitivity.plot": lambda: design.range_sensitivity(M).plot(),
     "ToleranceResult.plot": lambda: design.monte_carlo_ranges(M, 1e-4, samples=200, seed=1).plot(bins=10),
 }
 
