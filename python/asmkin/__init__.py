@@ -107,7 +107,7 @@ __all__ += modes.__all__
 __all__ += pins.__all__
 
 # Submodules loaded on first attribute access (``asmkin.plotting``), not by ``import asmkin``.
-_LAZY = ("cli", "plotting", "reproduce", "transmission_plot", "workspace")
+_LAZY = ("cli", "plotting", "reproduce", "transmission_plot", "widgets", "workspace")
 
 
 def __getattr__(name: str) -> ModuleType:

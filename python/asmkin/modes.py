@@ -130,10 +130,10 @@ def plot_mode_stops(mechanism: Mechanism, samples: int = 121, fig: Optional["Fig
     samples = _integer(samples, "samples", 2, 100_000)
     if fig is None:
         try:
-            from matplotlib.figure import Figure
+            from ._figure import new_figure
         except ImportError as exc:  # pragma: no cover - exercised only without matplotlib
             raise ImportError('asmkin.modes.plot_mode_stops needs matplotlib: pip install "asmkin[plot]"') from exc
-        fig = Figure(figsize=(14, 3.8), layout="constrained")
+        fig = new_figure(14, 3.8)
     elif fig.axes:
         raise ValueError("fig: must be an empty Figure")
     axes = fig.subplots(1, len(_JOINTS))

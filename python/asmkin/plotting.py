@@ -42,6 +42,8 @@ try:
     import matplotlib.ticker
     from matplotlib.axes import Axes
     from matplotlib.figure import Figure
+
+    from ._figure import new_figure
 except ImportError as exc:  # pragma: no cover - exercised by the CLI test without matplotlib
     raise ImportError('asmkin.plotting needs matplotlib: pip install "asmkin[plot]"') from exc
 
@@ -54,6 +56,8 @@ __all__ = [
     "FIG11_SAMPLES",
     "FIGURES",
     "MARGIN_CMAP",
+    "SWEEP_GIF",
+    "SWEEP_ROWS",
     "UNIT_HEIGHT",
     "UNIT_WIDTH",
     "Fig08Data",
@@ -72,8 +76,6 @@ __all__ = [
     "fig10_front_pitch",
     "fig11_data",
     "fig11_workspace",
-    "SWEEP_GIF",
-    "SWEEP_ROWS",
     "save_figures",
     "save_sweep",
 ]
@@ -275,7 +277,7 @@ def _finish_axes(
 def _curve_axes(ax: Optional[Axes], x: np.ndarray, y: np.ndarray, gid: str, label: str) -> tuple[Any, Axes]:
     """The figure and axes of Figs. 8-10 (`ax`, or new ones), with their main curve: y against x [m] in mm."""
     if ax is None:
-        fig = Figure(figsize=(6.4, 4.8), layout="constrained")
+        fig = new_figure(6.4, 4.8)
         ax = fig.add_subplot()
     ax.plot(x * MM, y, **_CURVE, gid=gid, label=label)
     return ax.figure, ax
@@ -750,7 +752,7 @@ def fig11_workspace(m: Optional[Mechanism] = None, *, fig: Optional[Figure] = No
     """
     d = fig11_data(m, **grid)
     if fig is None:
-        fig = Figure(figsize=(11.0, 9.0), layout="constrained")
+        fig = new_figure(11.0, 9.0)
         # room for the 3-D axes' labels, which the layout does not see
         new: Any = fig  # the branches are for different matplotlib versions: typed for neither
         if hasattr(new, "get_layout_engine"):
@@ -877,7 +879,7 @@ def _axes3d(given: Optional[Axes]) -> Any:
     if ax is None:
         # The axes overfill the figure but a strip for the colorbar: a 3-D box leaves wide margins of its
         # own, and zooming it instead (set_box_aspect's zoom) clips artists near its edges.
-        fig = Figure(figsize=(11, 5.2))
+        fig = new_figure(11, 5.2, layout=None)
         ax = fig.add_axes((-0.05, -0.12, 0.97, 1.22), projection="3d", gid="asmkin:own_figure")
         ax.view_init(elev=24, azim=-62)
         fig.add_axes((0.9, 0.18, 0.015, 0.64), gid="colorbar_slot")
@@ -1223,7 +1225,7 @@ def draw_linkage(m: Mechanism, cylinder: Cylinder, angle: float = 0.0, ax: Optio
     linkage = m.linkage(cylinder)
     joint = _JOINT[cylinder]
     if ax is None:
-        ax = Figure(figsize=(8, 6.5), layout="constrained").add_subplot()
+        ax = new_figure(8, 6.5).add_subplot()
     letters = [f for f in pins._fields if len(f) == 1]
     P = {k: getattr(pins, k) * MM for k in letters}
     N = {k: getattr(neutral, k) * MM for k in letters}

@@ -33,6 +33,7 @@ PYTHON_MODULES = (
     "asmkin.plotting",
     "asmkin.reproduce",
     "asmkin.transmission_plot",
+    "asmkin.widgets",
     "asmkin.workspace",
     "asmkin.cli",
 )

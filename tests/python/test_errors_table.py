@@ -61,6 +61,7 @@ from asmkin import (
     plotting,
     reproduce,
     transmission_plot,
+    widgets,
 )
 
 TABLE = Path(__file__).resolve().parents[2] / "docs" / "errors.md"
@@ -1623,6 +1624,29 @@ register(
 )
 
 
+# ---- the Jupyter explorer ----------------------------------------------------------------------------
+
+
+@case("P-223")
+def _():
+    ex = widgets.explore(M)
+    ex.set(phi=5.0, theta_f=-5.0)
+    hi, lo = M.joint_ranges().steer.hi, M.joint_ranges().front_pitch.lo
+    assert ex.q == (0.0, hi, 0.0, lo)
+    assert f"<td>{M.cylinder_lengths(0.0, hi, lo).steer_right * 1e3:.1f}</td>" in ex.table.value
+
+
+register(
+    {
+        "P-220": lambda: [named(r"^m: expected an asmkin\.Mechanism, got str", widgets.explore, "reference")],
+        "P-221": lambda: [
+            named(rf"^mode = {v!r}: ", widgets.explore, M, mode=v) for v in ("float", Mode.lock, Mode.float)
+        ],
+        # str() of a KeyError is the repr of its message
+        "P-222": lambda: [named(r"""^"'steer_right': """, widgets.explore(M).set, steer_right=0.18)],
+    }
+)
+
 # ---- the tests -------------------------------------------------------------------------------------
 
 
@@ -1696,6 +1720,7 @@ NO_INPUT = {
     "plotting.PitchCurve.slope_variation",
     "plotting.PitchCurve.nonlinearity",
     "reproduce.figures_available",
+    "widgets.Explorer.update",
     # No argument; its one error, a malformed ASMKIN_NUM_THREADS, is read once a process: test_num_threads.py.
     "get_num_threads",
 }
@@ -1740,6 +1765,7 @@ RESULTS = {
     "reproduce.PaperRange",
     "transmission_plot.TransmissionCurve",
     "transmission_plot.TransmissionData",
+    "widgets.Explorer",  # made by widgets.explore
 }
 
 
@@ -1798,6 +1824,7 @@ def public_api():
     )
     api |= _api(plotting, "plotting.", data)
     api |= _api(transmission_plot, "transmission_plot.", transmission_plot.__all__)
+    api |= _api(widgets, "widgets.", widgets.__all__)
     api |= _api(reproduce, "reproduce.", ["range_table", "format_markdown", "write_tables", "figures_available"])
     for ns in ("printed", "corrected"):
         api |= {f"paper.{ns}.{n}" for n in dir(getattr(paper, ns)) if n.startswith("eq")}
