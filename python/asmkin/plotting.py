@@ -31,7 +31,7 @@ True
 
 from collections.abc import Sequence
 from pathlib import Path
-from typing import Any, Callable, Literal, NamedTuple, Optional, Union
+from typing import Any, Callable, Literal, NamedTuple, Optional, Union, cast
 
 import numpy as np
 
@@ -1415,6 +1415,12 @@ def animate_mechanism(
 
 # ------------------------------------------------------------------------------------------------ saving
 
+
+def _figure(ax: Axes) -> Figure:
+    """The figure of axes the drawings made themselves (a whole Figure, never a SubFigure)."""
+    return cast(Figure, ax.get_figure())
+
+
 def _range_ends(joint: str, column: int, symbol: str) -> Callable[[Mechanism], Figure]:
     """The drawing of :data:`FIGURES` that overlays one joint's range ends on the neutral position."""
 
@@ -1424,7 +1430,7 @@ def _range_ends(joint: str, column: int, symbol: str) -> Callable[[Mechanism], F
         q[1, column], q[2, column] = r.lo, r.hi  # drawn neutral, lo, hi: the table gives the hi end
         ax = draw_mechanism(m, q=q)
         ax.set_title(f"{joint.replace('_', ' ')} range ends {symbol} = {r.lo:+.3f} and {r.hi:+.3f} rad over neutral")
-        return ax.get_figure()
+        return _figure(ax)
 
     return draw
 
@@ -1434,7 +1440,7 @@ def _linkage_at(cylinder: Cylinder) -> Callable[[Mechanism], Figure]:
     joint = "steer" if cylinder in (Cylinder.steer_right, Cylinder.steer_left) else cylinder.name
 
     def draw(m: Mechanism) -> Figure:
-        return draw_linkage(m, cylinder, 0.5 * getattr(m.joint_ranges(), joint).hi).get_figure()
+        return _figure(draw_linkage(m, cylinder, 0.5 * getattr(m.joint_ranges(), joint).hi))
 
     return draw
 
@@ -1447,7 +1453,7 @@ FIGURES: tuple[tuple[str, Callable[..., Figure]], ...] = (
     ("fig09_rear_pitch", fig09_rear_pitch),
     ("fig10_front_pitch", fig10_front_pitch),
     ("fig11_workspace", fig11_workspace),
-    ("mechanism_neutral", lambda m: draw_mechanism(m).get_figure()),
+    ("mechanism_neutral", lambda m: _figure(draw_mechanism(m))),
     ("mechanism_steer_ends", _range_ends("steer", 1, "φ")),
     ("mechanism_rear_pitch_ends", _range_ends("rear_pitch", 0, "θr")),
     ("mechanism_front_pitch_ends", _range_ends("front_pitch", 3, "θf")),

@@ -1494,7 +1494,11 @@ register(
         "P-142": lambda: (
             [named(r"^m: expected an asmkin\.Mechanism or None, got str", f, "m") for f in entry_points("P-142")[:4]]
             + [named(r"^m: expected", plotting.save_figures, tempfile.mkdtemp(), "m", stems=["fig08_steer"])]
-            + [named(r"^m: expected an asmkin\.Mechanism or None, got str", plotting.save_sweep, tempfile.mkdtemp(), "m")]
+            + [
+                named(
+                    r"^m: expected an asmkin\.Mechanism or None, got str", plotting.save_sweep, tempfile.mkdtemp(), "m"
+                )
+            ]
         ),
         "P-162": lambda: [
             call(plotting.chord_deviation, np.zeros(3), np.arange(3.0)),
@@ -1613,12 +1617,24 @@ register(
                 for v in (0, 60_001)
             ]
             + [named(rf"^n = {v}: ", plotting.save_sweep, tempfile.mkdtemp(), M, n=v) for v in (4, 100_001)]
-            + [named(rf"^dpi = {v}: must be an integer from 10 to 1000", plotting.save_sweep, tempfile.mkdtemp(), M, dpi=v) for v in (9, 1001)]
+            + [
+                named(
+                    rf"^dpi = {v}: must be an integer from 10 to 1000",
+                    plotting.save_sweep,
+                    tempfile.mkdtemp(),
+                    M,
+                    dpi=v,
+                )
+                for v in (9, 1001)
+            ]
         ),
         "P-212": lambda: (
             [named(r"^n: expected an integer", asmkin.sweep_path, M, v) for v in (5.0, True, "5")]
             + [named(r"^interval: expected an integer", plotting.animate_mechanism, M, np.zeros((1, 4)), interval=2.5)]
-            + [named(rf"^{k}: expected an integer", plotting.save_sweep, tempfile.mkdtemp(), M, **{k: 8.0}) for k in ("n", "dpi")]
+            + [
+                named(rf"^{k}: expected an integer", plotting.save_sweep, tempfile.mkdtemp(), M, **{k: 8.0})
+                for k in ("n", "dpi")
+            ]
         ),
     }
 )
