@@ -836,23 +836,44 @@ def _margin_norm(m: Mechanism) -> Any:
     return matplotlib.colors.Normalize(0.0, m.cylinder.stroke / 2 * MM)
 
 
-def _unit_corners(m: Mechanism, T: np.ndarray) -> list[np.ndarray]:
-    """The 8 corners (8, 3) of the rear unit (about O1, along frame 1) and the front unit (O5, frame 5)."""
+def _unit_corners(m: Mechanism, T: np.ndarray, stub: Optional[tuple[float, float]] = None) -> list[np.ndarray]:
+    """The 8 corners (8, 3) of the rear unit (about O1, along frame 1) and the front unit (O5, frame 5); with
+    `stub` (rear, front) [m], only the near end of each: its face at the articulation (at O2 and O4) and a
+    box that long behind it. Corners 0-3 are the rear ends (-x), 4-7 the front ends (+x) of each box."""
     out = []
-    for frame, l in ((0, m.chain.l1), (4, m.chain.l4)):
-        half = np.array([l, UNIT_WIDTH * l / 2, UNIT_HEIGHT * l / 2])
-        out.append(T[frame, :3, 3] + (_SIGNS * half) @ T[frame, :3, :3].T)
+    for frame, l, near, depth in (
+        (0, m.chain.l1, 1.0, None if stub is None else stub[0]),
+        (4, m.chain.l4, -1.0, None if stub is None else stub[1]),
+    ):
+        length = l if depth is None else depth / 2
+        centre = T[frame, :3, 3] + (near * (l - length)) * T[frame, :3, 0]
+        half = np.array([length, UNIT_WIDTH * l / 2, UNIT_HEIGHT * l / 2])
+        out.append(centre + (_SIGNS * half) @ T[frame, :3, :3].T)
     return out
 
 
-def _set_equal_limits(ax: Any, points: np.ndarray) -> None:
-    """Limits about `points` (k, 3), unioned with those of earlier drawings in `ax`; equal scales."""
+def _stub_depths(m: Mechanism, T: np.ndarray, pins: Any) -> tuple[float, float]:
+    """How much of each unit the articulation view draws behind its near face [m]: deep enough to hold every
+    pin inside the unit (the rear pitch's E and F, the front pitch's C), and at least a fifth of its half
+    length; a margin of a twentieth beyond the deepest pin."""
+    points = np.concatenate([getattr(pins, n).reshape(len(T), -1, 3) for n, _, _ in _CYLINDERS], axis=1)
+    depths = []
+    for frame, l, near in ((0, m.chain.l1, 1.0), (4, m.chain.l4, -1.0)):
+        face = T[:, frame, :3, 3] + near * l * T[:, frame, :3, 0]
+        inward = -near * np.einsum("kpj,kj->kp", points - face[:, None, :], T[:, frame, :3, 0])
+        depths.append(max(0.2 * l, float(inward.max()) + 0.05 * l))
+    return depths[0], depths[1]
+
+
+def _set_equal_limits(ax: Any, points: np.ndarray, pad: float = 0.03) -> None:
+    """Limits about `points` (k, 3), unioned with those of earlier drawings in `ax`, widened by `pad` times
+    the largest extent on every side; equal scales."""
     lo, hi = points.min(axis=0), points.max(axis=0)
     before = getattr(ax, "_asmkin_extent", None)
     if before is not None:
         lo, hi = np.minimum(lo, before[0]), np.maximum(hi, before[1])
     ax._asmkin_extent = (lo, hi)
-    pad = 0.03 * float(np.max(hi - lo))
+    pad *= float(np.max(hi - lo))
     ax.set(xlim=(lo[0] - pad, hi[0] + pad), ylim=(lo[1] - pad, hi[1] + pad), zlim=(lo[2] - pad, hi[2] + pad))
     ax.set_box_aspect(tuple(hi - lo + 2 * pad))
 
@@ -918,6 +939,7 @@ def draw_mechanism(
     ax: Optional[Axes] = None,
     labels: bool = True,
     alpha: float = 1.0,
+    view: str = "vehicle",
 ) -> Axes:
     """A 3-D drawing of the mechanism at one or several configurations, in frame 1 (the rear unit) [m].
 
@@ -931,6 +953,11 @@ def draw_mechanism(
     ``axis:steer``, ``axis:roll``, ``axis:front_pitch``, ``frame:O1`` … ``frame:O5``, ``cylinder:<name>``,
     ``length:<name>`` (its label), ``link:<name>``; with several configurations each gid ends in ``@i``,
     the row of `q`. Calling again with the same `ax` overlays another drawing.
+
+    The view ``"vehicle"`` frames both units whole; ``"articulation"`` frames the pins and the frames
+    O2 … O4 (the 0.45 m between the units of the reference design), draws only the near end of each unit
+    (its face at O2 or O4 and a stub deep enough to hold the pins inside it), leaves out the frames O1
+    and O5, and letters every pin.
 
     Parameters
     ----------
@@ -946,6 +973,8 @@ def draw_mechanism(
         Whether to write the lengths, the joint symbols and the frame names.
     alpha : float, default 1.0
         The opacity of the drawing (of its last configuration), from 0 to 1.
+    view : {{"vehicle", "articulation"}}, default "vehicle"
+        What the axes frame: the whole vehicle, or the articulation between the units' near ends.
 
     Returns
     -------
@@ -959,34 +988,64 @@ def draw_mechanism(
         or float.
     ValueError
         `q` not of shape (4,) or (k, 4), an angle not a scalar; a value not finite, outside its joint range
-        or the roll limits; `alpha` not within 0 … 1; `ax` not 3-D.
+        or the roll limits; `alpha` not within 0 … 1; `view` not one of the two; `ax` not 3-D.
     """
-    from mpl_toolkits.mplot3d.art3d import Poly3DCollection  # type: ignore[import-untyped]
-
     m = _check_mechanism(m)
     if not isinstance(alpha, (int, float)) or not 0.0 <= alpha <= 1.0:
         raise ValueError(f"alpha = {alpha!r}: must be a number from 0 to 1")
+    view = _check_view(view)
     rows = _configurations(m, theta_r, phi, psi, theta_f, q)
+    ax3 = _axes3d(ax)
+    if not any(str(line.get_gid()).startswith("unit:") for line in ax3.lines):
+        ax3._asmkin_extent = None  # new or cleared axes: the extent of this drawing alone
+    extent = _draw(m, rows, ax3, labels, alpha, view, None)
+    _set_equal_limits(ax3, extent, _PADS[view])
+    _fit_into_figure(ax3)
+    return ax3
+
+
+#: The views of :func:`draw_mechanism` and the margin about what each frames (a fraction of the largest
+#: extent): the articulation's labels reach further out of its smaller box.
+_PADS = {"vehicle": 0.03, "articulation": 0.06}
+
+
+def _check_view(view: Any) -> str:
+    if not isinstance(view, str) or view not in _PADS:
+        raise ValueError(f"view = {view!r}: must be one of {', '.join(map(repr, _PADS))}")
+    return view
+
+
+def _draw(
+    m: Mechanism,
+    rows: np.ndarray,
+    ax3: Any,
+    labels: bool,
+    alpha: float,
+    view: str,
+    stub: Optional[tuple[float, float]],
+) -> np.ndarray:
+    """Draw the configurations `rows` (k, 4) into `ax3`; return the points (n, 3) [m] the limits must hold.
+    In the articulation view the units are stubs `stub` deep (None: deep enough for these rows)."""
+    from mpl_toolkits.mplot3d.art3d import Poly3DCollection  # type: ignore[import-untyped]
+
     pins = mechanism_pins(m, q=rows)
     T = m.frames(rows[:, 0], rows[:, 1], rows[:, 2], rows[:, 3])
     margins = stroke_margins(m, rows[:, 0], rows[:, 1], rows[:, 3])
     lengths = m.cylinder_lengths(rows[:, 0], rows[:, 1], rows[:, 3])
-    ax3 = _axes3d(ax)
-    if not any(str(line.get_gid()).startswith("unit:") for line in ax3.lines):
-        ax3._asmkin_extent = None  # new or cleared axes: the extent of this drawing alone
+    whole = view == "vehicle"
+    if not whole and stub is None:
+        stub = _stub_depths(m, T, pins)
     cmap, norm = matplotlib.colormaps[MARGIN_CMAP], _margin_norm(m)
     k = len(rows)
-    extent = []
     for i in range(k):
         a = alpha * (0.25 + 0.75 * (i + 1) / k) if k > 1 else alpha
         tag = f"@{i}" if k > 1 else ""
         last = i == k - 1
         Ti = T[i]
-        for name, corners in zip(("rear", "front"), _unit_corners(m, Ti)):
-            extent.append(corners)
-            _polyline(
-                ax3, [corners[[p, r]] for p, r in _BOX_EDGES], color="0.3", lw=0.8, alpha=a, gid=f"unit:{name}{tag}"
-            )
+        for name, corners, far in zip(("rear", "front"), _unit_corners(m, Ti, None if whole else stub), (0, 4)):
+            # A stub is open at its far end: the unit goes on beyond the axes.
+            edges = [(p, r) for p, r in _BOX_EDGES if whole or not (far <= p < far + 4 and far <= r < far + 4)]
+            _polyline(ax3, [corners[[p, r]] for p, r in edges], color="0.3", lw=0.8, alpha=a, gid=f"unit:{name}{tag}")
             faces = [
                 corners[[0, 1, 3, 2]],
                 corners[[4, 5, 7, 6]],
@@ -995,8 +1054,12 @@ def draw_mechanism(
                 corners[[0, 2, 6, 4]],
                 corners[[1, 3, 7, 5]],
             ]
+            if not whole:
+                faces = [faces[1 - far // 4]]  # the near face alone
             ax3.add_collection3d(
-                Poly3DCollection(faces, facecolors="0.75", alpha=0.06 * a, gid=f"unit_faces:{name}{tag}")
+                Poly3DCollection(
+                    faces, facecolors="0.75", alpha=(0.06 if whole else 0.12) * a, gid=f"unit_faces:{name}{tag}"
+                )
             )
         O = Ti[:, :3, 3]
         for gid, (p, r) in (("block:O2-O3", (1, 2)), ("block:O3-O4", (2, 3))):
@@ -1016,12 +1079,18 @@ def draw_mechanism(
             if labels and last:
                 ax3.text(*(ends[1] + 0.02 * u), symbol, fontsize=11, alpha=a, gid=f"axis_label:{joint}")
         triad = 0.12 * m.chain.l1
-        for j in range(5):
+        for j in range(5) if whole else range(1, 4):  # O1 and O5, at the units' centres, are out of the view
             for c, (direction, colour) in enumerate(zip("xyz", ("C3", "C2", "C0"))):
                 ends = np.array([O[j], O[j] + triad * Ti[j, :3, c]])
                 ax3.plot(*ends.T, color=colour, lw=1.5, alpha=a, gid=f"frame:O{j + 1}:{direction}{tag}")
             if labels and last:
-                offset = np.array([0.0, 0.0, -0.06]) if j in (1, 3) else np.array([0.0, 0.0, 0.03])
+                # Below the origin in the vehicle view; in the articulation view, where pins crowd the
+                # origins, below and behind them, clear of the block O2-O4, of the pins ahead and of the tags beside.
+                offset = np.array([0.0, 0.0, 0.03 if j in (0, 2, 4) else -0.06])
+                if not whole:
+                    # O3: behind the lower end of the steer axis, left of the right steer cylinder's tag.
+                    offset = Ti[j, :3, :3] @ np.array([-0.12, 0.0, -0.2] if j == 2 else [-0.04, 0.0, -0.09])
+                    offset *= m.chain.l1
                 ax3.text(*(O[j] + offset), f"O$_{j + 1}$", fontsize=9, alpha=a, gid=f"frame_label:O{j + 1}")
         # The links that carry the pins: the steer's AB (body 2) and CD (body 3), the rear brackets (E on the
         # rear unit, F on its arm from O2), the front C on its bracket from O4, D on its arm from O4.
@@ -1038,27 +1107,37 @@ def draw_mechanism(
         _polyline(ax3, links, color="0.45", lw=1.3, alpha=a, gid=f"links{tag}")
         for name, letters, field in _CYLINDERS:
             ends = pin[name]
-            extent.append(ends)
             margin = float(getattr(margins, field)[i]) * MM
-            length = float(getattr(lengths, field)[i]) * MM
             ax3.plot(
                 *ends.T, color=cmap(norm(margin)), lw=4.5, alpha=a, solid_capstyle="round", gid=f"cylinder:{name}{tag}"
             )
             ax3.scatter(*ends.T, color="k", s=10, alpha=a, depthshade=False, gid=f"pins:{name}{tag}")
             if labels and last and name != "rear_pitch_left":  # the pair: one tag
-                ax3.text(*_tag_position(name, ends, m), letters, fontsize=8, ha="center", gid=f"tag:{name}")
+                ax3.text(*_tag_position(name, ends, m, whole, Ti), letters, fontsize=8, ha="center", gid=f"tag:{name}")
+            if labels and last and not whole:
+                for where, letter in zip(_pin_label_positions(ends, m), letters):
+                    ax3.text(
+                        *where,
+                        letter,
+                        fontsize=8,
+                        fontweight="bold",
+                        ha="center",
+                        va="center",
+                        gid=f"pin_label:{name}:{letter}",
+                    )
     if labels:
-        # The lengths as a table in a corner, one row a cylinder in its margin's colour: at the scale of
-        # the units, labels beside the cylinders would overlap.
+        # The lengths as a table of two rows under the title, one cell a cylinder in its margin's colour:
+        # at the scale of the units, labels beside the cylinders would overlap, and in a column at the
+        # side the table would hide the rear pitch cylinders of the articulation view.
         for j, (field, letters) in enumerate(
             (("steer_right", "BC"), ("steer_left", "AD"), ("rear_pitch", "EF ×2"), ("front_pitch", "CD"))
         ):
             margin = float(getattr(margins, field)[-1]) * MM
             length = float(getattr(lengths, field)[-1]) * MM
             ax3.text2D(
-                0.02,
-                0.95 - 0.06 * j,
-                f"{letters}  {field}: {length:.1f} mm  (margin {margin:.1f} mm)",
+                0.02 + 0.36 * (j % 2),
+                0.935 - 0.06 * (j // 2),
+                f"{letters}  {field}: {length:.1f} mm  (margin {_fixed(margin)} mm)",
                 transform=ax3.get_figure().transFigure if ax3.get_gid() == "asmkin:own_figure" else ax3.transAxes,
                 fontsize=8.5,
                 va="top",
@@ -1066,31 +1145,124 @@ def draw_mechanism(
                 bbox={"boxstyle": "round,pad=0.25", "fc": cmap(norm(margin)), "ec": "0.4", "alpha": alpha},
                 gid=f"length:{field}",
             )
-    _set_equal_limits(ax3, np.concatenate(extent))
     ax3.set(xlabel="x [m]", ylabel="y [m]", zlabel="z [m]")
     ax3.xaxis.labelpad = 16
     for axis in (ax3.yaxis, ax3.zaxis):
         axis.set_major_locator(matplotlib.ticker.MaxNLocator(3))
     ax3.tick_params(labelsize=8)
     title = "The mechanism in frame 1 (the rear unit); cylinders coloured by their stroke margin"
+    if not whole:
+        title = "The articulation in frame 1 (the rear unit); cylinders coloured by their stroke margin"
     if ax3.get_gid() == "asmkin:own_figure":
         ax3.get_figure().suptitle(title, fontsize=10, x=0.6, y=0.97)
     elif ax3.get_title() == "":
         ax3.set_title(title, fontsize=10)
     _margin_colorbar(m, ax3)
-    return ax3
+    return _extent(m, T, pins, stub)
 
 
-def _tag_position(name: str, ends: np.ndarray, m: Mechanism) -> np.ndarray:
-    """Where a cylinder's letters go: beside its midpoint, the steer's out to their side, the pitches' above."""
+def _extent(m: Mechanism, T: np.ndarray, pins: Any, stub: Optional[tuple[float, float]]) -> np.ndarray:
+    """The points (n, 3) [m] that the limits must hold for the frames `T` (k, 5, 4, 4) and `pins` of k rows:
+    the units' corners (their stubs' with `stub`) and the pins; in the articulation view (`stub` given)
+    also the joint axes and the triads of O2 … O4, which reach out of the stubs."""
+    points = [c for Ti in T for c in _unit_corners(m, Ti, stub)]
+    points += [getattr(pins, n).reshape(-1, 3) for n, _, _ in _CYLINDERS]
+    if stub is not None:
+        half, triad = 0.18 * m.chain.l1, 0.12 * m.chain.l1  # as _draw draws them
+        O = T[:, 1:4, None, :3, 3]
+        directions = T[:, 1:4, :3, :3].swapaxes(-1, -2)  # row c: the frame's axis c
+        points += [(O + s * half * directions).reshape(-1, 3) for s in (-1.0, 1.0)]
+        points.append((O + triad * directions).reshape(-1, 3))
+    return np.concatenate(points)
+
+
+def _fixed(value: float, digits: int = 1) -> str:
+    """`value` to `digits` decimals, a value that rounds to zero as 0.0, never -0.0 (a margin at a range
+    end comes out a rounding error below zero); a real negative value keeps its sign."""
+    return f"{round(value, digits) + 0.0:.{digits}f}"
+
+
+def _fit_into_figure(ax3: Any) -> None:
+    """Move and scale axes in a figure of their own until the 3-D box, its tick and axis labels and the
+    labels in it fill the figure below the title and the length table and left of the colorbar: the axes' own rectangle is far
+    larger than the box it shows, so that ``constrained`` layout would leave wide margins, and a fixed
+    rectangle cuts off the labels of some extents (of an overlay of the range ends)."""
+    from matplotlib.transforms import Bbox
+    from mpl_toolkits.mplot3d.art3d import Text3D
+
+    if ax3.get_gid() != "asmkin:own_figure":
+        return
+    fig = ax3.get_figure()
+    target = fig.transFigure.transform(np.array([[0.01, 0.02], [0.87, 0.81]]))  # under the table
+    for _ in range(4):  # the box scales with the axes, the text does not: a few steps converge
+        renderer = _drawn(fig)  # 3-D text knows where it is once drawn
+        boxes = [axis.get_tightbbox(renderer) for axis in (ax3.xaxis, ax3.yaxis, ax3.zaxis)]
+        boxes += [_text3d_extent(t, renderer) for t in ax3.texts if isinstance(t, Text3D) and t.get_visible()]
+        content = Bbox.union([b for b in boxes if b is not None])
+        (x0, y0), (x1, y1) = target
+        scale = min((x1 - x0) / content.width, (y1 - y0) / content.height)
+        if abs(scale - 1.0) < 0.02 and content.x0 >= x0 - 2 and content.y0 >= y0 - 2:
+            break
+        pos = ax3.get_position().transformed(fig.transFigure)
+        centre = np.array([(pos.x0 + pos.x1) / 2, (pos.y0 + pos.y1) / 2])
+        # The content scales about the axes' centre with them: put its centre at the target's.
+        new_centre = np.array([(x0 + x1) / 2, (y0 + y1) / 2]) - scale * (
+            np.array([(content.x0 + content.x1) / 2, (content.y0 + content.y1) / 2]) - centre
+        )
+        w, h = scale * pos.width, scale * pos.height
+        box = Bbox.from_bounds(new_centre[0] - w / 2, new_centre[1] - h / 2, w, h)
+        ax3.set_position(box.transformed(fig.transFigure.inverted()))
+
+
+def _text3d_extent(t: Any, renderer: Any) -> Any:
+    """The window extent [px] of 3-D text as drawn. Its own get_window_extent places it at its x and y as
+    2-D data (it projects its position only while it draws): that gives the box about the anchor, moved
+    here to the anchor's projection."""
+    from mpl_toolkits.mplot3d import proj3d  # type: ignore[import-untyped]
+
+    ax = t.axes
+    box = t.get_window_extent(renderer)
+    x, y = t.get_position()
+    z = t.get_position_3d()[2] if hasattr(t, "get_position_3d") else t._z  # get_position_3d: matplotlib >= 3.7
+    px, py, _ = proj3d.proj_transform(x, y, z, ax.M)
+    shift = ax.transData.transform((float(px), float(py))) - ax.transData.transform((x, y))
+    return box.translated(*shift)
+
+
+def _drawn(fig: Figure) -> Any:
+    """Draw `fig` (on an Agg canvas if it has none that renders) and return the renderer, to measure with."""
+    canvas: Any = fig.canvas
+    if not hasattr(canvas, "get_renderer"):
+        from matplotlib.backends.backend_agg import FigureCanvasAgg
+
+        canvas = FigureCanvasAgg(fig)
+    canvas.draw()
+    return canvas.get_renderer()
+
+
+def _tag_position(name: str, ends: np.ndarray, m: Mechanism, whole: bool, T: np.ndarray) -> np.ndarray:
+    """Where a cylinder's letters go: beside its midpoint, the steer's out to their side, the pitches' above
+    (in the articulation view, where the pins are lettered, the steer's further out and the front pitch's
+    ahead). The offsets turn with the frame of the joint (frames `T` (5, 4, 4)): 3 for the steer, 2 for the
+    rear pitch, 4 for the front pitch."""
     d = 0.12 * m.chain.l1
     offset = {
-        "steer_right": (0.0, -d, 0.0),
-        "steer_left": (0.0, d, 0.0),
+        "steer_right": (0.0, -d if whole else -1.4 * d, 0.0),
+        "steer_left": (0.0, d if whole else 1.4 * d, 0.0),
         "rear_pitch_right": (-0.5 * d, -d, 0.5 * d),
-        "front_pitch": (0.6 * d, 0.0, 0.9 * d),
+        "front_pitch": (0.6 * d, 0.0, 0.9 * d) if whole else (0.8 * d, 0.0, 0.3 * d),
     }
-    return ends.mean(axis=0) + np.array(offset[name])
+    frame = {"steer_right": 2, "steer_left": 2, "rear_pitch_right": 1, "front_pitch": 3}[name]
+    return ends.mean(axis=0) + T[frame, :3, :3] @ np.array(offset[name])
+
+
+def _pin_label_positions(ends: np.ndarray, m: Mechanism) -> np.ndarray:
+    """Where the letters of a cylinder's two pins `ends` (2, 3) go: beyond each end along the cylinder,
+    and out to its side of the mechanism (y), clear of the cylinder's tag at its midpoint."""
+    along = ends - ends.mean(axis=0)
+    along /= np.linalg.norm(along, axis=1, keepdims=True)
+    side = np.array([0.0, np.sign(ends[:, 1].mean()), 0.0])
+    return ends + 0.05 * m.chain.l1 * (along + side)
 
 
 #: What :func:`draw_linkage` draws of each linkage: the figure, the joint's angle symbol, the dimensions
@@ -1282,7 +1454,7 @@ def draw_linkage(m: Mechanism, cylinder: Cylinder, angle: float = 0.0, ax: Optio
     cyl_letters = _ENDS[name].upper()
     mid = (e0 + e1) / 2
     ax.annotate(
-        f"$l_{{{cyl_letters}}}$ = {length:.1f} mm\n(margin {margin:.1f} mm)",
+        f"$l_{{{cyl_letters}}}$ = {length:.1f} mm\n(margin {_fixed(margin)} mm)",
         mid,
         xytext=(0, 0),
         textcoords="offset points",
@@ -1350,6 +1522,7 @@ def animate_mechanism(
     interval: int = 50,
     ax: Optional[Axes] = None,
     labels: bool = True,
+    view: str = "vehicle",
 ) -> Any:
     """An animation of :func:`draw_mechanism` over the rows of `q_path`, one frame a row.
 
@@ -1369,6 +1542,9 @@ def animate_mechanism(
         3-D axes to draw into (cleared at each frame); None for a new bare ``Figure``.
     labels : bool, default True
         As for :func:`draw_mechanism`.
+    view : {"vehicle", "articulation"}, default "vehicle"
+        As for :func:`draw_mechanism`; the units' stubs of the articulation view are as deep at every frame
+        (deep enough for the whole path).
 
     Returns
     -------
@@ -1381,7 +1557,7 @@ def animate_mechanism(
         `m` not a Mechanism; `q_path` of a dtype other than integer or float; `interval` not an integer.
     ValueError
         `q_path` not of shape (N, 4); a value not finite, outside its joint range or the roll limits;
-        `interval` out of range.
+        `interval` out of range; `view` not one of the two.
     """
     from matplotlib.animation import FuncAnimation
 
@@ -1393,23 +1569,24 @@ def animate_mechanism(
         lambda s: len(s) == 2 and s[0] >= 1 and s[1] == 4,
     )
     interval = _integer(interval, "interval", 1, 60_000)
+    view = _check_view(view)
     pins = mechanism_pins(m, q=path)  # checks every row before any drawing
     T = m.frames(path[:, 0], path[:, 1], path[:, 2], path[:, 3])
-    extent = np.concatenate(
-        [c for i in range(len(path)) for c in _unit_corners(m, T[i])]
-        + [getattr(pins, n).reshape(-1, 3) for n, _, _ in _CYLINDERS]
-    )
+    stub = None if view == "vehicle" else _stub_depths(m, T, pins)
+    extent = _extent(m, T, pins, stub)
     ax3 = _axes3d(ax)
-    view = (ax3.elev, ax3.azim)
+    angles = (ax3.elev, ax3.azim)
 
     def frame(i: int) -> list[Any]:
         ax3.cla()
-        ax3.view_init(*view)
-        draw_mechanism(m, q=path[i], ax=ax3, labels=labels)
-        _set_equal_limits(ax3, extent)
+        ax3.view_init(*angles)
+        _draw(m, path[i : i + 1], ax3, labels, 1.0, view, stub)
+        ax3._asmkin_extent = None
+        _set_equal_limits(ax3, extent, _PADS[view])
         return list(ax3.get_children())
 
     frame(0)
+    _fit_into_figure(ax3)  # once: the extent, and so the layout, is that of every frame
     return FuncAnimation(ax3.get_figure(), frame, frames=len(path), interval=interval, blit=False)
 
 

@@ -13,6 +13,7 @@ import matplotlib
 import numpy as np
 import pytest
 from asmkin import Cylinder, plotting
+from matplotlib.backends.backend_agg import FigureCanvasAgg
 from PIL import Image
 
 M = asmkin.Mechanism.reference()
@@ -196,6 +197,161 @@ def test_animation_frames_and_gif(tmp_path):
         assert gif.n_frames == len(path)
 
 
+R = M.joint_ranges()
+#: The range ends the lead looked at: neutral, the steer at each end, both pitches at their upper and at their
+#: lower ends.
+RANGE_ENDS = np.array(
+    [
+        [0.0, 0.0, 0.0, 0.0],
+        [0.0, R.steer.hi, 0.0, 0.0],
+        [0.0, R.steer.lo, 0.0, 0.0],
+        [R.rear_pitch.hi, 0.0, 0.0, R.front_pitch.hi],
+        [R.rear_pitch.lo, 0.0, 0.0, R.front_pitch.lo],
+    ]
+)
+
+
+def limits(ax):
+    return np.array([ax.get_xlim(), ax.get_ylim(), ax.get_zlim()])
+
+
+def drawn_points(ax):
+    """Every point a line or a text of the 3-D axes is drawn at [m]."""
+    points = [line3d(line) for line in ax.lines]
+    for t in ax.texts:
+        if hasattr(t, "get_position_3d"):
+            points.append(np.array([t.get_position_3d()]))
+    points = np.concatenate(points)
+    return points[~np.isnan(points).any(axis=1)]
+
+
+def rendered(ax):
+    """The figure of `ax`, drawn on an Agg canvas, and the renderer to measure it with."""
+    fig = ax.get_figure()
+    canvas = FigureCanvasAgg(fig)
+    canvas.draw()
+    return fig, canvas.get_renderer()
+
+
+@pytest.mark.parametrize("q", [RANGE_ENDS[0], RANGE_ENDS])
+def test_articulation_view_frames_the_pins_and_draws_nothing_outside(q):
+    ax = plotting.draw_mechanism(M, q=q, view="articulation")
+    rows = np.reshape(q, (-1, 4))
+    T = M.frames(rows[:, 0], rows[:, 1], rows[:, 2], rows[:, 3])
+    pins = asmkin.mechanism_pins(M, q=rows)
+    lim = limits(ax)
+    # It holds every pin and O2 ... O4, with a margin, and nothing drawn lies outside its limits (3-D axes do
+    # not clip to their box).
+    held = np.concatenate([getattr(pins, n).reshape(-1, 3) for n in CYLINDERS] + [T[:, 1:4, :3, 3].reshape(-1, 3)])
+    margin = 0.02 * (lim[:, 1] - lim[:, 0])
+    assert np.all(held.min(axis=0) >= lim[:, 0] + margin) and np.all(held.max(axis=0) <= lim[:, 1] - margin)
+    points = drawn_points(ax)
+    assert np.all(points >= lim[:, 0] - 1e-12) and np.all(points <= lim[:, 1] + 1e-12)
+    # Far smaller than the whole vehicle: the units are their near ends.
+    whole = limits(plotting.draw_mechanism(M, q=q))
+    assert np.ptp(lim[0]) < 0.5 * np.ptp(whole[0])
+    # The rear unit's front face at O2 (x = l1, width and height UNIT_WIDTH, UNIT_HEIGHT times l1), and a
+    # stub behind it that holds the rear pitch pins E and F, the rear unit's.
+    l1 = M.chain.l1
+    rear = line3d(by_gid(ax, "unit:rear" + ("@0" if rows.shape[0] > 1 else ""))[0])
+    rear = rear[~np.isnan(rear[:, 0])]
+    face = [
+        [l1, sy * plotting.UNIT_WIDTH * l1 / 2, sz * plotting.UNIT_HEIGHT * l1 / 2] for sy in (-1, 1) for sz in (-1, 1)
+    ]
+    for corner in face:
+        assert np.min(np.linalg.norm(rear - corner, axis=1)) < 1e-12
+    assert rear[:, 0].max() == pytest.approx(l1, abs=1e-12)
+    assert rear[:, 0].min() < min(pins.rear_pitch_right[..., 1, 0].min(), pins.rear_pitch_right[..., 0, 0].min())
+    # Only the frames in view: O2 ... O4.
+    gids = {str(a.get_gid()) for a in ax.findobj()}
+    assert {f"frame:O{j}:x" for j in (2, 3, 4)} <= {g.split("@")[0] for g in gids}
+    assert not any(g.startswith(("frame:O1", "frame:O5", "frame_label:O1", "frame_label:O5")) for g in gids)
+    # Equal scales.
+    aspect = np.array(ax.get_box_aspect())
+    np.testing.assert_allclose(aspect / aspect[0], np.ptp(lim, axis=1) / np.ptp(lim[0]), rtol=1e-9)
+
+
+@pytest.mark.parametrize("row", range(len(RANGE_ENDS)))
+def test_articulation_labels_are_lettered_and_do_not_overlap(row):
+    q = RANGE_ENDS[row]
+    ax = plotting.draw_mechanism(M, *q, view="articulation")
+    pins = asmkin.mechanism_pins(M, *q)
+    for name, (letters, _) in CYLINDERS.items():  # every pin lettered, next to it
+        for end, letter in zip(getattr(pins, name), letters):
+            label = one(ax, f"pin_label:{name}:{letter}")
+            assert label.get_text() == letter
+            assert np.linalg.norm(np.array(label.get_position_3d()) - end) < 0.1 * M.chain.l1
+    fig, renderer = rendered(ax)
+    kinds = ("tag:", "pin_label:", "axis_label:", "frame_label:")
+    boxes = {t.get_gid(): plotting._text3d_extent(t, renderer) for t in ax.texts if str(t.get_gid()).startswith(kinds)}
+    assert len(boxes) == 4 + 10 + 4 + 3
+    names = sorted(boxes)
+    touching = [(a, b) for i, a in enumerate(names) for b in names[i + 1 :] if boxes[a].overlaps(boxes[b])]
+    assert touching == []
+    for gid, box in boxes.items():
+        assert fig.bbox.x0 <= box.x0 and box.x1 <= fig.bbox.x1 and fig.bbox.y0 <= box.y0 and box.y1 <= fig.bbox.y1, gid
+
+
+@pytest.mark.parametrize("view", ["vehicle", "articulation"])
+@pytest.mark.parametrize("q", [RANGE_ENDS[0], RANGE_ENDS], ids=["neutral", "range_ends"])
+def test_axis_labels_and_title_stay_inside_the_figure(view, q):
+    ax = plotting.draw_mechanism(M, q=q, view=view)
+    fig, renderer = rendered(ax)
+    # Each axis with its drawn ticks, tick labels and label; the title; the lengths.
+    boxes = {f"{axis.label.get_text()}": axis.get_tightbbox(renderer) for axis in (ax.xaxis, ax.yaxis, ax.zaxis)}
+    assert set(boxes) == {"x [m]", "y [m]", "z [m]"}
+    for t in [fig._suptitle] + [t for t in ax.texts if str(t.get_gid()).startswith("length:")]:
+        boxes[t.get_text()] = t.get_window_extent(renderer)
+    for text, box in boxes.items():
+        assert fig.bbox.x0 <= box.x0 and box.x1 <= fig.bbox.x1, text
+        assert fig.bbox.y0 <= box.y0 and box.y1 <= fig.bbox.y1, text
+    # The 3-D box and its labels are clear of the length table above and the colorbar to the right.
+    top = min(t.get_window_extent(renderer).y0 for t in ax.texts if str(t.get_gid()).startswith("length:"))
+    bar = next(a for a in fig.axes if a.get_gid() == "colorbar:stroke_margin").get_window_extent(renderer)
+    for axis in (ax.xaxis, ax.yaxis, ax.zaxis):
+        box = axis.get_tightbbox(renderer)
+        assert box.y1 <= top and box.x1 <= bar.x0
+
+
+def test_a_margin_at_a_range_end_prints_as_zero():
+    # At the bottom of the rear pitch range the rear pitch cylinders are at a stroke end: their margin is a
+    # rounding error below zero (stroke_margins, from m.cylinder_lengths), printed 0.0, not -0.0.
+    theta_r = R.rear_pitch.lo
+    margin = float(asmkin.stroke_margins(M, theta_r, 0.0, 0.0).rear_pitch)
+    assert -1e-12 < margin < 0.0
+    for view in ("vehicle", "articulation"):
+        text = one(plotting.draw_mechanism(M, theta_r=theta_r, view=view), "length:rear_pitch").get_text()
+        assert "(margin 0.0 mm)" in text
+    ax = plotting.draw_linkage(M, Cylinder.rear_pitch, theta_r)
+    assert "(margin 0.0 mm)" in one(ax, "length:rear_pitch").get_text()
+    # The sign goes only where the printed value is zero: a margin of -0.06 mm (beyond an end, as
+    # check_limits=False can give) still prints negative.
+    assert [plotting._fixed(v) for v in (-1e-13, -0.04, -0.06, 0.04, -2.25)] == ["0.0", "0.0", "-0.1", "0.0", "-2.2"]
+
+
+def test_animation_in_the_articulation_view(tmp_path):
+    path = asmkin.sweep_path(M, n=5)
+    anim = plotting.animate_mechanism(M, path, view="articulation", interval=40)
+    ax = anim._fig.axes[0]
+    pins = asmkin.mechanism_pins(M, q=path)
+    held = np.concatenate([getattr(pins, n).reshape(-1, 3) for n in CYLINDERS])
+    for i in (0, 7, len(path) - 1):
+        anim._func(i)
+        lim = limits(ax)
+        if i == 0:
+            first = lim
+        np.testing.assert_array_equal(lim, first)  # one extent, that of the whole path
+        assert np.all(held.min(axis=0) >= lim[:, 0]) and np.all(held.max(axis=0) <= lim[:, 1])
+        points = drawn_points(ax)
+        assert np.all(points >= lim[:, 0] - 1e-12) and np.all(points <= lim[:, 1] + 1e-12)
+        np.testing.assert_allclose(line3d(one(ax, "cylinder:front_pitch")), pins.front_pitch[i], atol=1e-15)
+        assert not [a for a in ax.findobj() if str(a.get_gid()).startswith("frame:O1")]
+    out = tmp_path / "articulation.gif"
+    anim.save(out, writer="pillow", dpi=20)  # (an animation never drawn warns when deleted)
+    with Image.open(out) as gif:
+        assert gif.n_frames == len(path)
+
+
 @pytest.mark.parametrize(
     ("call", "error", "message"),
     [
@@ -213,6 +369,16 @@ def test_animation_frames_and_gif(tmp_path):
         (lambda: plotting.draw_mechanism(M, phi=0.6), ValueError, r"^phi = 0\.6.*outside"),
         (lambda: plotting.draw_mechanism(M, phi=[0.1, 0.2]), ValueError, r"^phi: expected a scalar"),
         (lambda: plotting.draw_mechanism(M, alpha=2), ValueError, r"^alpha = 2: must be a number from 0 to 1"),
+        (
+            lambda: plotting.draw_mechanism(M, view="front"),
+            ValueError,
+            r"^view = 'front': must be one of 'vehicle', 'articulation'",
+        ),
+        (
+            lambda: plotting.animate_mechanism(M, np.zeros((1, 4)), view=None),
+            ValueError,
+            r"^view = None: must be one of",
+        ),
         (lambda: plotting.draw_mechanism("m"), TypeError, r"^m: expected an asmkin.Mechanism"),
         (lambda: plotting.draw_mechanism(M, ax=plotting.Figure().add_subplot()), ValueError, r"^ax: expected 3-D axes"),
         (lambda: plotting.animate_mechanism(M, np.zeros(4)), ValueError, r"^q_path: expected shape \(N, 4\)"),

@@ -1636,6 +1636,11 @@ register(
                 for k in ("n", "dpi")
             ]
         ),
+        "P-213": lambda: [
+            named(rf"^view = {v!r}: ", f, M, *args, view=v)
+            for f, args in ((plotting.draw_mechanism, ()), (plotting.animate_mechanism, (np.zeros((1, 4)),)))
+            for v in ("Vehicle", None, 1)
+        ],
     }
 )
 
