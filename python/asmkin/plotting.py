@@ -940,6 +940,7 @@ def draw_mechanism(
     labels: bool = True,
     alpha: float = 1.0,
     view: str = "vehicle",
+    title: Optional[str] = None,
 ) -> Axes:
     """A 3-D drawing of the mechanism at one or several configurations, in frame 1 (the rear unit) [m].
 
@@ -975,6 +976,9 @@ def draw_mechanism(
         The opacity of the drawing (of its last configuration), from 0 to 1.
     view : {{"vehicle", "articulation"}}, default "vehicle"
         What the axes frame: the whole vehicle, or the articulation between the units' near ends.
+    title : str or None, default None
+        The title (of the figure, when the function makes it; else of `ax`, if it has none yet); None for
+        one that names the view and the colouring.
 
     Returns
     -------
@@ -991,6 +995,8 @@ def draw_mechanism(
         or the roll limits; `alpha` not within 0 … 1; `view` not one of the two; `ax` not 3-D.
     """
     m = _check_mechanism(m)
+    if title is not None and not isinstance(title, str):
+        raise TypeError(f"title: expected a str or None, got {type(title).__name__}")
     if not isinstance(alpha, (int, float)) or not 0.0 <= alpha <= 1.0:
         raise ValueError(f"alpha = {alpha!r}: must be a number from 0 to 1")
     view = _check_view(view)
@@ -998,7 +1004,7 @@ def draw_mechanism(
     ax3 = _axes3d(ax)
     if not any(str(line.get_gid()).startswith("unit:") for line in ax3.lines):
         ax3._asmkin_extent = None  # new or cleared axes: the extent of this drawing alone
-    extent = _draw(m, rows, ax3, labels, alpha, view, None)
+    extent = _draw(m, rows, ax3, labels, alpha, view, None, title)
     _set_equal_limits(ax3, extent, _PADS[view])
     _fit_into_figure(ax3)
     return ax3
@@ -1023,9 +1029,11 @@ def _draw(
     alpha: float,
     view: str,
     stub: Optional[tuple[float, float]],
+    title: Optional[str],
 ) -> np.ndarray:
     """Draw the configurations `rows` (k, 4) into `ax3`; return the points (n, 3) [m] the limits must hold.
-    In the articulation view the units are stubs `stub` deep (None: deep enough for these rows)."""
+    In the articulation view the units are stubs `stub` deep (None: deep enough for these rows); `title`
+    None for the default."""
     from mpl_toolkits.mplot3d.art3d import Poly3DCollection  # type: ignore[import-untyped]
 
     pins = mechanism_pins(m, q=rows)
@@ -1150,9 +1158,9 @@ def _draw(
     for axis in (ax3.yaxis, ax3.zaxis):
         axis.set_major_locator(matplotlib.ticker.MaxNLocator(3))
     ax3.tick_params(labelsize=8)
-    title = "The mechanism in frame 1 (the rear unit); cylinders coloured by their stroke margin"
-    if not whole:
-        title = "The articulation in frame 1 (the rear unit); cylinders coloured by their stroke margin"
+    if title is None:
+        shown = "mechanism" if whole else "articulation"
+        title = f"The {shown} in frame 1 (the rear unit); cylinders coloured by their stroke margin"
     if ax3.get_gid() == "asmkin:own_figure":
         ax3.get_figure().suptitle(title, fontsize=10, x=0.6, y=0.97)
     elif ax3.get_title() == "":
@@ -1580,7 +1588,7 @@ def animate_mechanism(
     def frame(i: int) -> list[Any]:
         ax3.cla()
         ax3.view_init(*angles)
-        _draw(m, path[i : i + 1], ax3, labels, 1.0, view, stub)
+        _draw(m, path[i : i + 1], ax3, labels, 1.0, view, stub, None)
         ax3._asmkin_extent = None
         _set_equal_limits(ax3, extent, _PADS[view])
         return list(ax3.get_children())
@@ -1605,9 +1613,11 @@ def _range_ends(joint: str, column: int, symbol: str) -> Callable[[Mechanism], F
         r = getattr(m.joint_ranges(), joint)
         q = np.zeros((3, 4))
         q[1, column], q[2, column] = r.lo, r.hi  # drawn neutral, lo, hi: the table gives the hi end
-        ax = draw_mechanism(m, q=q)
-        ax.set_title(f"{joint.replace('_', ' ')} range ends {symbol} = {r.lo:+.3f} and {r.hi:+.3f} rad over neutral")
-        return _figure(ax)
+        name = joint.replace("_", " ")
+        title = (
+            f"The {name} range ends, {symbol} = {r.lo:+.3f} and {r.hi:+.3f} rad: neutral faintest, the upper end solid"
+        )
+        return _figure(draw_mechanism(m, q=q, title=title))
 
     return draw
 
@@ -1623,14 +1633,16 @@ def _linkage_at(cylinder: Cylinder) -> Callable[[Mechanism], Figure]:
 
 
 #: The figures :func:`save_figures` writes, by file stem: the paper's Figs. 8-11 (figure number first),
-#: then the drawings of the reference design: the mechanism at neutral, each actuated joint's range ends
-#: over neutral (:func:`draw_mechanism`), and the schematic of each linkage (:func:`draw_linkage`).
+#: then the drawings of the reference design (:func:`draw_mechanism`): the articulation at neutral, the
+#: whole vehicle at neutral and over it each actuated joint's range ends; and the schematic of each linkage
+#: (:func:`draw_linkage`).
 FIGURES: tuple[tuple[str, Callable[..., Figure]], ...] = (
     ("fig08_steer", fig08_steer),
     ("fig09_rear_pitch", fig09_rear_pitch),
     ("fig10_front_pitch", fig10_front_pitch),
     ("fig11_workspace", fig11_workspace),
-    ("mechanism_neutral", lambda m: _figure(draw_mechanism(m))),
+    ("mechanism_neutral", lambda m: _figure(draw_mechanism(m, view="articulation"))),
+    ("mechanism_vehicle", lambda m: _figure(draw_mechanism(m))),
     ("mechanism_steer_ends", _range_ends("steer", 1, "φ")),
     ("mechanism_rear_pitch_ends", _range_ends("rear_pitch", 0, "θr")),
     ("mechanism_front_pitch_ends", _range_ends("front_pitch", 3, "θf")),

@@ -398,3 +398,11 @@ def test_animation_in_the_articulation_view(tmp_path):
 def test_errors(call, error, message):
     with pytest.raises(error, match=message):
         call()
+
+
+def test_title_is_the_figure_title_of_an_own_figure_and_the_axes_title_of_given_axes():
+    ax = plotting.draw_mechanism(M, title="steer ends")
+    assert ax.get_figure().get_suptitle() == "steer ends"
+    assert "The mechanism in frame 1" in plotting.draw_mechanism(M).get_figure().get_suptitle()
+    given = plotting.Figure().add_subplot(projection="3d")
+    assert plotting.draw_mechanism(M, ax=given, title="mine").get_title() == "mine"

@@ -1636,6 +1636,10 @@ register(
                 for k in ("n", "dpi")
             ]
         ),
+        "P-214": lambda: [
+            named(r"^title: expected a str or None, got (int|bytes)$", plotting.draw_mechanism, M, title=t)
+            for t in (1, b"x")
+        ],
         "P-213": lambda: [
             named(rf"^view = {v!r}: ", f, M, *args, view=v)
             for f, args in ((plotting.draw_mechanism, ()), (plotting.animate_mechanism, (np.zeros((1, 4)),)))

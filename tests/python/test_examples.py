@@ -22,3 +22,28 @@ def test_example_runs(script, tmp_path):
         f"{script.name} exited {proc.returncode}\n--- stdout\n{proc.stdout}\n--- stderr\n{proc.stderr}"
     )
     assert "Traceback" not in proc.stderr
+
+
+ROOT = EXAMPLES_DIR.parents[1]
+
+
+def test_readme_shows_the_pictures_that_scripts_readme_images_writes():
+    """The README's images are the committed files under docs/images/, and those are what the script writes:
+    its stems of plotting.FIGURES as PNG, and the sweep GIF."""
+    import importlib.util
+    import re
+
+    from asmkin import plotting
+    from PIL import Image
+
+    spec = importlib.util.spec_from_file_location("readme_images", ROOT / "scripts" / "readme_images.py")
+    script = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(script)
+    assert set(script.STEMS) <= {stem for stem, _ in plotting.FIGURES}
+    written = sorted([f"{stem}.png" for stem in script.STEMS] + [plotting.SWEEP_GIF])
+    shown = re.findall(r"!\[[^\]]+\]\(docs/images/([^)]+)\)", (ROOT / "README.md").read_text())
+    assert sorted(shown) == written
+    assert sorted(p.name for p in (ROOT / "docs" / "images").iterdir()) == written
+    for name in written:
+        with Image.open(ROOT / "docs" / "images" / name) as image:
+            assert image.format == ("GIF" if name.endswith(".gif") else "PNG") and min(image.size) >= 300
