@@ -3,9 +3,10 @@
 #
 # sphinx-build -W (docs/conf.py runs Doxygen first, docs/Doxyfile; both fail on any warning, an
 # undocumented public C++ declaration among them) executes the notebooks and writes the HTML; then headless
-# Chromium opens the index, the Python API, the C++ API and a notebook page, screenshots each into
-# <outdir>/screenshots/, and fails unless each page has its title, every <img> of it loaded (the notebook
-# page at least one, its figure) and its screenshot is not blank.
+# Chromium opens the index, the Python API, the C++ API, two notebook pages and the drawing chapter,
+# screenshots each into <outdir>/screenshots/, and fails unless each page has its title, every <img> of it
+# loaded (the index at least the README's five pictures, the drawing chapter three, each notebook page one,
+# its figure) and its screenshot is not blank.
 # Needs `pip install ".[docs]"` in the active Python, and Debian's doxygen and chromium.
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -14,7 +15,7 @@ out=$(realpath -m "${1:-build/docs}")
 python -m sphinx -W --keep-going -j 2 -q docs "$out" 2>&1 | { grep -v "Kernel is running over TCP" || true; }
 
 # page:the number of images it must show at least
-pages=(index:0 api/python:0 api/cpp:0 notebooks/08_steer:1)
+pages=(index:5 api/python:0 api/cpp:0 notebooks/08_steer:1 notebooks/00_explore:1 drawing:3)
 chromium=(chromium --headless --no-sandbox --disable-gpu --allow-file-access-from-files
     --run-all-compositor-stages-before-draw --virtual-time-budget=20000)
 # Reads the checking page's report (the DOM on stdin) and the screenshot; prints the verdict.

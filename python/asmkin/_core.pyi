@@ -199,7 +199,7 @@ class NoseRise(typing.NamedTuple):
     nose: numpy.ndarray
     """(n, 3) the nose point in the rear frame [m]; nose[:, 2] is its height"""
     dz_dl: numpy.ndarray
-    """(n,) d(height)/d(length) [m/m]; > 0: extending raises the nose"""
+    """(n,) nose height slope over the length [m/m]; > 0: extending raises the nose"""
 
 class OilVolume(typing.NamedTuple):
     """
@@ -1611,7 +1611,7 @@ class Mechanism:
         NoseRise
             (front_pitch, theta_f, nose, dz_dl): front_pitch (samples,) cylinder lengths [m] increasing across the
             range of theta_f, theta_f (samples,) [rad] (inverse of eq. (25)), nose (samples, 3) the point in the rear
-            frame [m] (nose[:, 2] its height), dz_dl (samples,) d(height)/d(length) [m/m].
+            frame [m] (nose[:, 2] its height), dz_dl (samples,) slope of the height over the length [m/m].
 
         Raises
         ------

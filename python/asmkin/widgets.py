@@ -19,7 +19,7 @@ except ImportError as exc:  # pragma: no cover - depends on the environment
 
 from ._core import CylinderLengths, Mechanism, Mode
 from .pins import _check_mechanism, stroke_margins
-from .plotting import draw_mechanism
+from .plotting import _check_view, draw_mechanism
 
 __all__ = ["NEAR_END", "Explorer", "explore"]
 
@@ -45,6 +45,8 @@ class Explorer:
         The mechanism explored.
     mode : {'joints', 'active'}
         What the sliders set: the four joint angles [rad], or the three cylinder lengths [mm] and ψ [rad].
+    view : {'articulation', 'vehicle'}
+        What the drawing frames (as :func:`asmkin.plotting.draw_mechanism` takes it).
     sliders : dict of str to ipywidgets.FloatSlider
         By name: ``theta_r``, ``phi``, ``psi``, ``theta_f``; in ACTIVE mode ``steer_right``, ``rear_pitch``,
         ``front_pitch`` [mm] and ``psi``.
@@ -59,9 +61,10 @@ class Explorer:
         The sliders, the drawing and the table, as Jupyter shows them.
     """
 
-    def __init__(self, m: Mechanism, mode: str) -> None:
+    def __init__(self, m: Mechanism, mode: str, view: str) -> None:
         self.mechanism = m
         self.mode = mode
+        self.view = view
         ranges = m.joint_ranges()
         slide = {"continuous_update": False, "readout_format": ".3f", "layout": {"width": "32em"}}
         self.sliders: dict[str, Any] = {}
@@ -136,7 +139,7 @@ class Explorer:
         lengths = m.cylinder_lengths(theta_r, phi, theta_f)
         margins = stroke_margins(m, theta_r, phi, theta_f)
         self.table.value = _table(lengths, margins, m.cylinder.stroke)
-        self.figure = draw_mechanism(m, q=(theta_r, phi, psi, theta_f)).figure
+        self.figure = draw_mechanism(m, q=(theta_r, phi, psi, theta_f), view=self.view).figure
         self.image.value = self.figure._repr_png_()
 
     def _ipython_display_(self) -> None:
@@ -164,7 +167,7 @@ def _table(lengths: CylinderLengths, margins: CylinderLengths, stroke: float) ->
     return f"<table>{head}{''.join(rows)}</table>"
 
 
-def explore(m: Optional[Mechanism] = None, *, mode: Any = "joints") -> Explorer:
+def explore(m: Optional[Mechanism] = None, *, mode: Any = "joints", view: str = "articulation") -> Explorer:
     """Sliders for the mechanism's configuration, a live drawing of it and a table of its cylinders.
 
     The drawing is :func:`asmkin.plotting.draw_mechanism` at the sliders' configuration; the table gives each
@@ -181,6 +184,9 @@ def explore(m: Optional[Mechanism] = None, *, mode: Any = "joints") -> Explorer:
         'active' (or ``Mode.active``, the cylinders driving their joints, section 2): sliders for the
         lengths of the steer cylinder BC, the rear pitch cylinders EF and the front pitch cylinder CD [mm],
         each over the lengths of its joint's range, mapped to the angles by ``m.joint_angles``; and ψ.
+    view : {'articulation', 'vehicle'}, default 'articulation'
+        What the drawing frames: the cylinders and pins between the units' near ends, or the whole vehicle
+        (:func:`asmkin.plotting.draw_mechanism`).
 
     Returns
     -------
@@ -193,11 +199,11 @@ def explore(m: Optional[Mechanism] = None, *, mode: Any = "joints") -> Explorer:
     TypeError
         `m` not a Mechanism (or None).
     ValueError
-        `mode` not 'joints', 'active' or ``Mode.active``.
+        `mode` not 'joints', 'active' or ``Mode.active``; `view` not 'articulation' or 'vehicle'.
     """
     m = Mechanism.reference() if m is None else _check_mechanism(m)
     if mode is Mode.active:
         mode = "active"
     if mode not in ("joints", "active"):
         raise ValueError(f"mode = {mode!r}: must be 'joints', 'active' or Mode.active")
-    return Explorer(m, mode)
+    return Explorer(m, mode, _check_view(view))

@@ -585,7 +585,7 @@ Returns
 NoseRise
     (front_pitch, theta_f, nose, dz_dl): front_pitch (samples,) cylinder lengths [m] increasing across the
     range of theta_f, theta_f (samples,) [rad] (inverse of eq. (25)), nose (samples, 3) the point in the rear
-    frame [m] (nose[:, 2] its height), dz_dl (samples,) d(height)/d(length) [m/m].
+    frame [m] (nose[:, 2] its height), dz_dl (samples,) slope of the height over the length [m/m].
 
 Raises
 ------

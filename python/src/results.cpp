@@ -99,7 +99,7 @@ void bind_results(py::module_& m) {
                {{"front_pitch", array, "(n,) cylinder lengths [m], increasing"},
                 {"theta_f", array, "(n,) front pitch at those lengths [rad]"},
                 {"nose", array, "(n, 3) the nose point in the rear frame [m]; nose[:, 2] is its height"},
-                {"dz_dl", array, "(n,) d(height)/d(length) [m/m]; > 0: extending raises the nose"}});
+                {"dz_dl", array, "(n,) nose height slope over the length [m/m]; > 0: extending raises the nose"}});
 
     // ---- the transmission (bind_modes.cpp) -------------------------------------------------------------
     py::object oil = def_result(

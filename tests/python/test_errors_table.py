@@ -1642,7 +1642,11 @@ register(
         ],
         "P-213": lambda: [
             named(rf"^view = {v!r}: ", f, M, *args, view=v)
-            for f, args in ((plotting.draw_mechanism, ()), (plotting.animate_mechanism, (np.zeros((1, 4)),)))
+            for f, args in (
+                (plotting.draw_mechanism, ()),
+                (plotting.animate_mechanism, (np.zeros((1, 4)),)),
+                (widgets.explore, ()),
+            )
             for v in ("Vehicle", None, 1)
         ],
     }

@@ -125,3 +125,9 @@ def test_the_explorer_displays_its_widget(monkeypatch):
     assert DisplayFormatter().format(ex) == ({}, {})
     assert shown == [ex.widget]
     assert [*ex.widget.children] == [*ex.sliders.values(), ex.table, ex.image]
+
+
+def test_the_drawing_frames_the_articulation_unless_asked_for_the_vehicle():
+    m = asmkin.Mechanism.reference()
+    assert "The articulation in frame 1" in widgets.explore(m).figure.get_suptitle()
+    assert "The mechanism in frame 1" in widgets.explore(m, view="vehicle").figure.get_suptitle()
