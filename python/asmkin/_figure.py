@@ -18,6 +18,17 @@ from matplotlib.figure import Figure
 class ShownFigure(Figure):
     """A matplotlib ``Figure`` that IPython displays as a PNG whatever backend is active."""
 
+    #: True for a figure whose layout is its picture: :func:`asmkin.plotting.draw_mechanism` fits its 3-D
+    #: axes, whose rectangle overfills the figure, so that the drawing and its labels fill the figure.
+    #: A tight crop (``savefig(bbox_inches="tight")``, the inline backend, ``_repr_png_``) would take in
+    #: that rectangle and add wide blank margins; it keeps the whole figure instead.
+    framed = False
+
+    def get_tightbbox(self, renderer=None, bbox_extra_artists=None):  # type: ignore[no-untyped-def]
+        if self.framed:
+            return self.bbox_inches
+        return super().get_tightbbox(renderer, bbox_extra_artists=bbox_extra_artists)
+
     def _repr_png_(self) -> bytes:
         # savefig renders through the Agg canvas for "png" whatever canvas the figure has; "tight" as
         # the inline backend crops.

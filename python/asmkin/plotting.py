@@ -1220,6 +1220,8 @@ def _fit_into_figure(ax3: Any) -> None:
         w, h = scale * pos.width, scale * pos.height
         box = Bbox.from_bounds(new_centre[0] - w / 2, new_centre[1] - h / 2, w, h)
         ax3.set_position(box.transformed(fig.transFigure.inverted()))
+    # The axes' rectangle overfills the figure on purpose: a tight crop must keep the figure as it is.
+    fig.framed = True
 
 
 def _text3d_extent(t: Any, renderer: Any) -> Any:

@@ -27,6 +27,7 @@ STEMS = (
     "fig10_front_pitch",
     "fig11_workspace",
     "mechanism_neutral",
+    "mechanism_vehicle",
     "mechanism_steer_ends",
     "mechanism_rear_pitch_ends",
     "mechanism_front_pitch_ends",
