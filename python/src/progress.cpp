@@ -45,9 +45,12 @@ ProgressReporter::ProgressReporter(const py::object& progress, double samples, c
 ProgressReporter::~ProgressReporter() {
     if (!bar_) return;
     try {
-        bar_.attr("close")();
-    } catch (py::error_already_set& e) {
-        e.discard_as_unraisable("closing the workspace progress bar");
+        try {
+            bar_.attr("close")();
+        } catch (py::error_already_set& e) {
+            e.discard_as_unraisable("closing the workspace progress bar");
+        }
+    } catch (...) {  // a destructor must not throw (it may run while an exception unwinds): the bar stays open
     }
 }
 
