@@ -1246,8 +1246,11 @@ def _drawn(fig: Figure) -> Any:
         from matplotlib.backends.backend_agg import FigureCanvasAgg
 
         canvas = FigureCanvasAgg(fig)
-    canvas.draw()
-    return canvas.get_renderer()
+    renderer = canvas.get_renderer()
+    # Laid out but not rasterized, as Figure.draw_without_rendering does: the fit only measures.
+    with renderer._draw_disabled():
+        fig.draw(renderer)
+    return renderer
 
 
 def _tag_position(name: str, ends: np.ndarray, m: Mechanism, whole: bool, T: np.ndarray) -> np.ndarray:
@@ -1571,6 +1574,16 @@ def animate_mechanism(
     """
     from matplotlib.animation import FuncAnimation
 
+    fig, frame, n = _animation(m, q_path, ax, labels, view)
+    interval = _integer(interval, "interval", 1, 60_000)
+    return FuncAnimation(fig, frame, frames=n, interval=interval, blit=False)
+
+
+def _animation(
+    m: Any, q_path: Any, ax: Optional[Axes], labels: bool, view: Any
+) -> tuple[Figure, Callable[[int], list[Any]], int]:
+    """The figure of :func:`animate_mechanism`, its frame function (drawn and fitted at frame 0) and the
+    number of frames."""
     m = _check_mechanism(m)
     path = _real_array(
         "q_path",
@@ -1578,7 +1591,6 @@ def animate_mechanism(
         "(N, 4) of (theta_r, phi, psi, theta_f), N >= 1",
         lambda s: len(s) == 2 and s[0] >= 1 and s[1] == 4,
     )
-    interval = _integer(interval, "interval", 1, 60_000)
     view = _check_view(view)
     pins = mechanism_pins(m, q=path)  # checks every row before any drawing
     T = m.frames(path[:, 0], path[:, 1], path[:, 2], path[:, 3])
@@ -1597,7 +1609,7 @@ def animate_mechanism(
 
     frame(0)
     _fit_into_figure(ax3)  # once: the extent, and so the layout, is that of every frame
-    return FuncAnimation(ax3.get_figure(), frame, frames=len(path), interval=interval, blit=False)
+    return ax3.get_figure(), frame, len(path)
 
 
 # ------------------------------------------------------------------------------------------------ saving
@@ -1743,6 +1755,15 @@ def save_sweep(out: Union[str, Path], m: Optional[Mechanism] = None, n: int = SW
     out = Path(out)
     out.mkdir(parents=True, exist_ok=True)
     path = out / SWEEP_GIF
-    anim = animate_mechanism(m, path_q, interval=80)
-    anim.save(path, writer="pillow", dpi=dpi)
+    from matplotlib.animation import PillowWriter
+
+    # Frame by frame rather than FuncAnimation.save, which draws every frame twice (once for the canvas
+    # it flushes, once for the writer).
+    fig, frame, n_frames = _animation(m, path_q, None, True, "vehicle")
+    # 80 ms a frame; Animation.save too passes fps = 1000 / interval, a float the stubs call int.
+    writer = PillowWriter(fps=1000 / 80)  # type: ignore[arg-type]
+    with writer.saving(fig, path, dpi):
+        for i in range(n_frames):
+            frame(i)
+            writer.grab_frame()
     return path

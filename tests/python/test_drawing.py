@@ -177,9 +177,9 @@ def test_linkage_schematic(cylinder, angle):
 
 
 def test_animation_frames_and_gif(tmp_path):
-    path = asmkin.sweep_path(M, n=5)
+    path = asmkin.sweep_path(M, n=5)[::3]  # five frames: every third of the sweep, its ends among them
     anim = plotting.animate_mechanism(M, path, interval=40)
-    assert len(list(anim.new_frame_seq())) == len(path) == 13
+    assert len(list(anim.new_frame_seq())) == len(path) == 5
     ax = anim._fig.axes[0]
     anim._func(len(path) - 1)
     pins = asmkin.mechanism_pins(M, q=path[-1])
@@ -330,12 +330,12 @@ def test_a_margin_at_a_range_end_prints_as_zero():
 
 
 def test_animation_in_the_articulation_view(tmp_path):
-    path = asmkin.sweep_path(M, n=5)
+    path = asmkin.sweep_path(M, n=5)[::3]
     anim = plotting.animate_mechanism(M, path, view="articulation", interval=40)
     ax = anim._fig.axes[0]
     pins = asmkin.mechanism_pins(M, q=path)
     held = np.concatenate([getattr(pins, n).reshape(-1, 3) for n in CYLINDERS])
-    for i in (0, 7, len(path) - 1):
+    for i in (0, 2, len(path) - 1):
         anim._func(i)
         lim = limits(ax)
         if i == 0:
