@@ -326,7 +326,7 @@ def main(argv=None):
         np.empty((n, 3)),
         ("NumPy closed form (vectorised, chain.cpp's expressions)", numpy_front_center, repeat),
         TARGET_FRONT_CENTER,
-        ("asmkin front_center, out=, check_limits=False", lambda out: m.front_center(*q, check_limits=False, out=out)),
+        ("asmkin front_center, out=, limits='ignore'", lambda out: m.front_center(*q, limits="ignore", out=out)),
         " m",
     )
 

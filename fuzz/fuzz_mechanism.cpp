@@ -4,7 +4,7 @@
 // Input: one flag byte, then the geometry, then operations until the input runs out. Flag bit 0 set: the
 // reference design; clear: 23 doubles of geometry (chain 4, steer 4, rear pitch 5, front pitch 3,
 // cylinder 2 + 2 diameters used if flag bit 1 is set, roll limits 2). Each operation is one byte (bits
-// 0–6: its index modulo 16, see op(); bit 7: LimitCheck::ignore) followed by the doubles it reads; a read
+// 0–6: its index modulo 16, see op(); bit 7: Limits::ignore) followed by the doubles it reads; a read
 // past the end gives 0. At most 16 operations run per input.
 //
 // Passes when every call either returns finite results (NaN and inf only where the header documents
@@ -157,7 +157,7 @@ const JointRange& range_of(const Mechanism& m, Cylinder c) {
     }
 }
 
-void op_chain(const Mechanism& m, Input& in, LimitCheck check) {
+void op_chain(const Mechanism& m, Input& in, Limits check) {
     const JointAngles q = angles(in);
     const RearPose p = pose(in);
     const Eigen::Vector3d p5(in.real(), in.real(), in.real());
@@ -181,12 +181,12 @@ void op_chain(const Mechanism& m, Input& in, LimitCheck check) {
     REQUIRE((w - w2).cwiseAbs().maxCoeff() <= 1e-9 * (scale + std::abs(p.x1) + std::abs(p.y1) + std::abs(p.z1)));
 }
 
-void op_lengths(const Mechanism& m, Input& in, LimitCheck check) {
+void op_lengths(const Mechanism& m, Input& in, Limits check) {
     const double theta_r = in.real(), phi = in.real(), theta_f = in.real();
     const CylinderLengths l = m.cylinder_lengths(theta_r, phi, theta_f, check);
     REQUIRE(finite(l));
     // Inside the ranges every length lies within the stroke, and the inverse returns to the angle's length.
-    if (check == LimitCheck::enforce) {
+    if (check == Limits::raise) {
         const CylinderSpec& s = m.cylinder();
         const double tol = 1e-9 * s.max_length();
         for (double v : {l.steer_right, l.steer_left, l.rear_pitch, l.front_pitch}) {
@@ -200,9 +200,9 @@ void op_lengths(const Mechanism& m, Input& in, LimitCheck check) {
 void op_joint_angle(const Mechanism& m, Input& in) {
     const Cylinder c = cylinder(in);
     const double length = in.real();
-    const OutOfRange policy = in.byte() & 1 ? OutOfRange::return_nan : OutOfRange::raise;
+    const Limits policy = in.byte() & 1 ? Limits::nan : Limits::raise;
     const double angle = m.joint_angle(c, length, policy);
-    if (policy == OutOfRange::return_nan && std::isnan(angle)) return;  // documented: NaN out of range
+    if (policy == Limits::nan && std::isnan(angle)) return;  // documented: NaN out of range
     REQUIRE(finite(angle));
     const JointRange& r = range_of(m, c);
     REQUIRE(angle >= r.lo && angle <= r.hi);
@@ -224,7 +224,7 @@ void op_linkage(const Mechanism& m, Input& in) {
 }
 
 // The batch kernels against the scalar calls they batch, for n up to 70 (two blocks of 64).
-void op_batch(const Mechanism& m, Input& in, LimitCheck check) {
+void op_batch(const Mechanism& m, Input& in, Limits check) {
     const std::size_t n = 1 + in.byte() % 70;
     const unsigned threads = 1 + in.byte() % 2;
     const bool with_pose = in.byte() & 1;
@@ -273,12 +273,12 @@ void op_batch(const Mechanism& m, Input& in, LimitCheck check) {
     }
 
     // Lengths back to angles, one policy for the batch.
-    const OutOfRange policy = in.byte() & 1 ? OutOfRange::return_nan : OutOfRange::raise;
+    const Limits policy = in.byte() & 1 ? Limits::nan : Limits::raise;
     std::vector<double> phi(n), back(n);
     joint_angle_batch(m, Cylinder::front_pitch, fp.data(), n, back.data(), policy, "front_pitch");
     steer_angle_batch(m, sr.data(), sl.data(), n, phi.data(), policy);
     for (std::size_t i = 0; i < n; ++i) {
-        if (policy == OutOfRange::return_nan && (std::isnan(back[i]) || std::isnan(phi[i]))) continue;
+        if (policy == Limits::nan && (std::isnan(back[i]) || std::isnan(phi[i]))) continue;
         REQUIRE(finite(back[i]) && finite(phi[i]));
     }
 }
@@ -349,7 +349,7 @@ void op_articulation(const Mechanism& m, Input& in) {
     }
 }
 
-void op_transmission(const Mechanism& m, Input& in, LimitCheck check) {
+void op_transmission(const Mechanism& m, Input& in, Limits check) {
     const Cylinder c = cylinder(in);
     const double angle = in.real(), x = in.real(), y = in.real();
     switch (in.byte() % 7) {
@@ -398,7 +398,7 @@ void op_ik(const Mechanism& m, Input& in) {
     REQUIRE(s.residual >= 0.0);
 }
 
-void op_vehicle(const Mechanism& m, Input& in, LimitCheck check) {
+void op_vehicle(const Mechanism& m, Input& in, Limits check) {
     switch (in.byte() % 4) {
         case 0: {
             const double phi = in.real();
@@ -607,7 +607,7 @@ void op_oil_limits(const Mechanism& m, Input& in) {
 
 void op(const Mechanism& m, Input& in) {
     const std::uint8_t code = in.byte();
-    const LimitCheck check = code & 0x80 ? LimitCheck::ignore : LimitCheck::enforce;
+    const Limits check = code & 0x80 ? Limits::ignore : Limits::raise;
     if (trace) std::fprintf(stderr, "op %d%s\n", (code & 0x7f) % 16, code & 0x80 ? " (ignore)" : "");
     switch ((code & 0x7f) % 16) {
         case 0: return op_chain(m, in, check);
@@ -627,7 +627,7 @@ void op(const Mechanism& m, Input& in) {
         case 14: return op_oil_limits(m, in);
         default: {
             const JointAngles q = angles(in);
-            REQUIRE(m.within_limits(q) == completes([&] { m.check_limits(q); }));
+            REQUIRE(m.within_limits(q) == completes([&] { m.require_within_limits(q); }));
             return;
         }
     }

@@ -62,7 +62,7 @@ double resolve(const Mechanism& m, const JointTargets& t, double current) {
     for (const auto& [cylinder, arg] : t.lengths) {
         if (!arg.value) continue;
         // Within the stroke, and mapping into the joint range (std::domain_error otherwise).
-        const double angle = m.joint_angle(cylinder, *arg.value, OutOfRange::raise, arg.name);
+        const double angle = m.joint_angle(cylinder, *arg.value, Limits::raise, arg.name);
         if (!target) {
             target = angle;
             target_arg = &arg;

@@ -26,6 +26,10 @@ namespace asmkin {
 
 namespace {
 
+void require_limits(Limits limits) {
+    detail::require_enum(limits, Limits::raise, Limits::ignore, "limits", "raise (0), nan (1) or ignore (2)");
+}
+
 std::string suffix(std::size_t i, std::size_t n) { return n > 1 ? "[" + std::to_string(i) + "]" : ""; }
 
 JointAngles joints_at(const JointArrays& q, std::size_t i) {
@@ -40,12 +44,12 @@ RearPose pose_at(const double* rear_pose, std::size_t i) {
 
 // Checks element i of n; throws, naming it, for the first value that fails.
 void validate_element(const Mechanism& m, const JointArrays& q, const double* rear_pose, const double* points,
-                      std::size_t i, std::size_t n, LimitCheck check) {
+                      std::size_t i, std::size_t n, Limits limits) {
     static const char* const pose_names[6] = {"x1", "y1", "z1", "psi1", "theta1", "phi1"};
     const JointAngles qi = joints_at(q, i);
     const bool finite =
         std::isfinite(qi.theta_r) && std::isfinite(qi.phi) && std::isfinite(qi.psi) && std::isfinite(qi.theta_f);
-    if (!finite || (check == LimitCheck::enforce && !m.within_limits(qi))) m.check_limits(qi, suffix(i, n));
+    if (!finite || (limits == Limits::raise && !m.within_limits(qi))) m.require_within_limits(qi, suffix(i, n));
     for (int k = 0; rear_pose && k < 6; ++k) {
         // x1, y1, z1 are positions (bounded, as T_0_1 asks); psi1, theta1, phi1 angles.
         const std::string name = std::string("rear_pose") + suffix(i, n) + "." + pose_names[k];
@@ -64,8 +68,8 @@ void validate_element(const Mechanism& m, const JointArrays& q, const double* re
 // dereferenced, and an enum value cast from an int outside the enum would be taken for one of its values.
 // `theta_r`, `phi` and `theta_f` are required; psi, rear_pose and points may be null (ψ = 0, the zero
 // pose, O5).
-void check_call(const JointArrays& q, std::size_t n, const void* out, const char* out_name, LimitCheck check) {
-    detail::require_enum(check, LimitCheck::enforce, LimitCheck::ignore, "check", "enforce (0) or ignore (1)");
+void check_call(const JointArrays& q, std::size_t n, const void* out, const char* out_name, Limits limits) {
+    require_limits(limits);
     detail::require_array(q.theta_r, n, "theta_r");
     detail::require_array(q.phi, n, "phi");
     detail::require_array(q.theta_f, n, "theta_f");
@@ -74,8 +78,8 @@ void check_call(const JointArrays& q, std::size_t n, const void* out, const char
 
 // Checks every element before any output is written, so a failure leaves no partial result.
 void validate(const Mechanism& m, const JointArrays& q, const double* rear_pose, const double* points, std::size_t n,
-              LimitCheck check) {
-    for (std::size_t i = 0; i < n; ++i) validate_element(m, q, rear_pose, points, i, n, check);
+              Limits limits) {
+    for (std::size_t i = 0; i < n; ++i) validate_element(m, q, rear_pose, points, i, n, limits);
 }
 
 using RowMajor4d = Eigen::Matrix<double, 4, 4, Eigen::RowMajor>;
@@ -96,15 +100,16 @@ void store(const Eigen::Matrix4d& T, double* out) { RowMajor4d::Map(out) = T; }
 
 constexpr std::size_t block = detail::batch_block;
 
-// Joint bounds in effect: the ranges with LimitCheck::enforce, ±DBL_MAX (finite) with ignore.
+// Joint bounds in effect: the ranges with Limits::raise, ±DBL_MAX (finite) with ignore (run_masked serves
+// Limits::nan).
 struct Bounds {
     double lo[4];
     double hi[4];
 };
 
-Bounds bounds_of(const Mechanism& m, LimitCheck check) {
+Bounds bounds_of(const Mechanism& m, Limits limits) {
     constexpr double big = std::numeric_limits<double>::max();
-    if (check == LimitCheck::ignore) return {{-big, -big, -big, -big}, {big, big, big, big}};
+    if (limits != Limits::raise) return {{-big, -big, -big, -big}, {big, big, big, big}};
     const JointRanges& r = m.joint_ranges();
     return {{r.rear_pitch.lo, r.steer.lo, m.roll_limits().lo, r.front_pitch.lo},
             {r.rear_pitch.hi, r.steer.hi, m.roll_limits().hi, r.front_pitch.hi}};
@@ -466,7 +471,7 @@ std::size_t run(const Job& job, std::size_t i0, std::size_t i1) { return run_bas
 // Runs the kernel on the threads and throws for the first bad element. The check is fused into the
 // kernel (each block is checked just before it is computed, so the inputs are read from memory once):
 // on an error the blocks before the bad element may have been written.
-void execute(const Mechanism& m, Job job, std::size_t n, LimitCheck check, unsigned threads) {
+void execute(const Mechanism& m, Job job, std::size_t n, Limits limits, unsigned threads) {
     if (n == 0) return;
     const std::size_t bytes = n * job.stride * sizeof(double);
     job.stream =
@@ -483,8 +488,30 @@ void execute(const Mechanism& m, Job job, std::size_t n, LimitCheck check, unsig
         }
     });
     if (const std::size_t first = bad.load(); first < n) {
-        validate_element(m, job.q, job.pose, job.points, first, n, check);  // throws, naming element `first`
+        validate_element(m, job.q, job.pose, job.points, first, n, limits);  // throws, naming element `first`
         throw std::logic_error("batch: element " + std::to_string(first) + " failed a check but passes validate()");
+    }
+}
+
+// Limits::nan for a batch of n configurations, `stride` doubles of output each: `run` gets the joints with
+// every configuration outside the limits (a non-finite angle is outside) put at neutral 0 and runs with
+// Limits::ignore (so the rear poses and points are still checked); those configurations' outputs become NaN.
+// The others keep their own inputs, so their bits are those of Limits::raise (a result depends on its own
+// inputs only). Costs a copy of the joints.
+template <class Run>
+void run_masked(const Mechanism& m, const JointArrays& q, std::size_t n, double* out, std::size_t stride, Run run) {
+    std::vector<double> joints(4 * n);
+    std::vector<unsigned char> outside(n);
+    double *tr = joints.data(), *ph = tr + n, *ps = ph + n, *tf = ps + n;
+    for (std::size_t i = 0; i < n; ++i) {
+        const JointAngles qi = joints_at(q, i);
+        outside[i] = m.within_limits(qi) ? 0 : 1;
+        const JointAngles use = outside[i] ? JointAngles{} : qi;
+        tr[i] = use.theta_r, ph[i] = use.phi, ps[i] = use.psi, tf[i] = use.theta_f;
+    }
+    run(JointArrays{tr, ph, q.psi ? ps : nullptr, tf});
+    for (std::size_t i = 0; i < n; ++i) {
+        if (outside[i]) std::fill(out + stride * i, out + stride * (i + 1), std::numeric_limits<double>::quiet_NaN());
     }
 }
 
@@ -499,85 +526,117 @@ unsigned batch_threads(std::size_t n, unsigned requested) {
 }
 
 void forward_batch(const Mechanism& m, const JointArrays& q, const double* rear_pose, std::size_t n, double* T_0_5,
-                   LimitCheck check, unsigned threads) {
-    check_call(q, n, T_0_5, "T_0_5", check);
-    execute(m, Job{Kind::forward, q, rear_pose, nullptr, T_0_5, 16, m.chain(), bounds_of(m, check)}, n, check, threads);
+                   Limits limits, unsigned threads) {
+    check_call(q, n, T_0_5, "T_0_5", limits);
+    if (limits == Limits::nan) {
+        return run_masked(m, q, n, T_0_5, 16, [&](const JointArrays& inside) {
+            forward_batch(m, inside, rear_pose, n, T_0_5, Limits::ignore, threads);
+        });
+    }
+    execute(m, Job{Kind::forward, q, rear_pose, nullptr, T_0_5, 16, m.chain(), bounds_of(m, limits)}, n, limits,
+            threads);
 }
 
 void points_batch(const Mechanism& m, const JointArrays& q, const double* points_5, const double* rear_pose,
-                  std::size_t n, double* out, LimitCheck check, unsigned threads) {
-    check_call(q, n, out, "out", check);
+                  std::size_t n, double* out, Limits limits, unsigned threads) {
+    check_call(q, n, out, "out", limits);
+    if (limits == Limits::nan) {
+        return run_masked(m, q, n, out, 3, [&](const JointArrays& inside) {
+            points_batch(m, inside, points_5, rear_pose, n, out, Limits::ignore, threads);
+        });
+    }
     const Kind kind = rear_pose ? Kind::world : Kind::rear;
-    execute(m, Job{kind, q, rear_pose, points_5, out, 3, m.chain(), bounds_of(m, check)}, n, check, threads);
+    execute(m, Job{kind, q, rear_pose, points_5, out, 3, m.chain(), bounds_of(m, limits)}, n, limits, threads);
 }
 
 }  // namespace detail
 
 void forward_batch(const Mechanism& m, const JointArrays& q, const double* rear_pose, std::size_t n, double* T_0_5,
-                   LimitCheck check) {
-    detail::forward_batch(m, q, rear_pose, n, T_0_5, check, 0);
+                   Limits limits) {
+    detail::forward_batch(m, q, rear_pose, n, T_0_5, limits, 0);
 }
 
 void points_batch(const Mechanism& m, const JointArrays& q, const double* points_5, const double* rear_pose,
-                  std::size_t n, double* out, LimitCheck check) {
-    detail::points_batch(m, q, points_5, rear_pose, n, out, check, 0);
+                  std::size_t n, double* out, Limits limits) {
+    detail::points_batch(m, q, points_5, rear_pose, n, out, limits, 0);
 }
 
 void frames_batch(const Mechanism& m, const JointArrays& q, const double* rear_pose, std::size_t n, double* frames,
-                  LimitCheck check) {
-    check_call(q, n, frames, "frames", check);
-    validate(m, q, rear_pose, nullptr, n, check);
+                  Limits limits) {
+    check_call(q, n, frames, "frames", limits);
+    if (limits == Limits::nan) {
+        return run_masked(m, q, n, frames, 80, [&](const JointArrays& inside) {
+            frames_batch(m, inside, rear_pose, n, frames, Limits::ignore);
+        });
+    }
+    validate(m, q, rear_pose, nullptr, n, limits);
     for (std::size_t i = 0; i < n; ++i) {
         const auto T = asmkin::frames(m.chain(), joints_at(q, i), pose_at(rear_pose, i));
         for (std::size_t k = 0; k + 1 < T.size(); ++k) store(T[k], frames + 16 * (5 * i + k));
     }
     // ⁰T₅ from the kernel of forward_batch, so that frames(...)[..., 4] is forward(...) bit for bit.
-    execute(m, Job{Kind::forward, q, rear_pose, nullptr, frames + 64, 80, m.chain(), bounds_of(m, check)}, n, check, 0);
+    execute(m, Job{Kind::forward, q, rear_pose, nullptr, frames + 64, 80, m.chain(), bounds_of(m, limits)}, n, limits,
+            0);
 }
 
 void cylinder_lengths_batch(const Mechanism& m, const double* theta_r, const double* phi, const double* theta_f,
                             std::size_t n, double* steer_right, double* steer_left, double* rear_pitch,
-                            double* front_pitch, LimitCheck check) {
+                            double* front_pitch, Limits limits) {
     const JointArrays q{theta_r, phi, nullptr, theta_f};
-    check_call(q, n, steer_right, "steer_right", check);
+    check_call(q, n, steer_right, "steer_right", limits);
     detail::require_array(steer_left, n, "steer_left");
     detail::require_array(rear_pitch, n, "rear_pitch");
     detail::require_array(front_pitch, n, "front_pitch");
-    validate(m, q, nullptr, nullptr, n, check);
+    if (limits != Limits::nan) validate(m, q, nullptr, nullptr, n, limits);
     const CylinderLinkage& right = m.linkage(Cylinder::steer_right);
     const CylinderLinkage& left = m.linkage(Cylinder::steer_left);
     const CylinderLinkage& rear = m.linkage(Cylinder::rear_pitch);
     const CylinderLinkage& front = m.linkage(Cylinder::front_pitch);
+    const JointRanges& r = m.joint_ranges();
+    const bool mask = limits == Limits::nan;
+    constexpr double nan = std::numeric_limits<double>::quiet_NaN();
     for (std::size_t i = 0; i < n; ++i) {
-        steer_right[i] = right.length(phi[i]);
-        steer_left[i] = left.length(phi[i]);
-        rear_pitch[i] = rear.length(theta_r[i]);
-        front_pitch[i] = front.length(theta_f[i]);
+        // Limits::nan: each length is masked by its own joint only (docs/errors.md).
+        const bool steer_in = !mask || r.steer.contains(phi[i]);
+        steer_right[i] = steer_in ? right.length(phi[i]) : nan;
+        steer_left[i] = steer_in ? left.length(phi[i]) : nan;
+        rear_pitch[i] = !mask || r.rear_pitch.contains(theta_r[i]) ? rear.length(theta_r[i]) : nan;
+        front_pitch[i] = !mask || r.front_pitch.contains(theta_f[i]) ? front.length(theta_f[i]) : nan;
     }
 }
 
 void joint_angle_batch(const Mechanism& m, Cylinder cylinder, const double* lengths, std::size_t n, double* out,
-                       OutOfRange policy, const char* name) {
+                       Limits limits, const char* name) {
     detail::require_enum(cylinder, Cylinder::steer_right, Cylinder::front_pitch, "cylinder",
                          "steer_right (0), steer_left (1), rear_pitch (2) or front_pitch (3)");
-    detail::require_enum(policy, OutOfRange::raise, OutOfRange::return_nan, "policy", "raise (0) or return_nan (1)");
+    require_limits(limits);
     if (name == nullptr) throw std::invalid_argument("name: null pointer; pass the argument name for messages");
     detail::require_array(lengths, n, name);
     detail::require_array(out, n, "out");
     for (std::size_t i = 0; i < n; ++i) {
-        out[i] = m.joint_angle(cylinder, lengths[i], OutOfRange::return_nan);
         // Only a failure pays for the message, under the caller's argument name and element index.
-        if (std::isnan(out[i]) && policy == OutOfRange::raise)
-            m.joint_angle(cylinder, lengths[i], policy, name + suffix(i, n));
+        if (limits == Limits::ignore) {
+            try {
+                out[i] = m.joint_angle(cylinder, lengths[i], Limits::ignore);
+            } catch (const std::exception&) {
+                m.joint_angle(cylinder, lengths[i], Limits::ignore, name + suffix(i, n));
+                throw;
+            }
+            continue;
+        }
+        out[i] = m.joint_angle(cylinder, lengths[i], Limits::nan);
+        if (std::isnan(out[i]) && limits == Limits::raise) {
+            m.joint_angle(cylinder, lengths[i], Limits::raise, name + suffix(i, n));
+        }
     }
 }
 
 void steer_angle_batch(const Mechanism& m, const double* steer_right, const double* steer_left, std::size_t n,
-                       double* phi, OutOfRange policy) {
+                       double* phi, Limits limits) {
     detail::require_array(phi, n, "phi");
-    joint_angle_batch(m, Cylinder::steer_right, steer_right, n, phi, policy, "steer_right");
+    joint_angle_batch(m, Cylinder::steer_right, steer_right, n, phi, limits, "steer_right");
     std::vector<double> phi_left(n);
-    joint_angle_batch(m, Cylinder::steer_left, steer_left, n, phi_left.data(), policy, "steer_left");
+    joint_angle_batch(m, Cylinder::steer_left, steer_left, n, phi_left.data(), limits, "steer_left");
     const CylinderLinkage& left = m.linkage(Cylinder::steer_left);
     for (std::size_t i = 0; i < n; ++i) {
         if (std::isnan(phi[i]) || std::isnan(phi_left[i])) {

@@ -450,7 +450,7 @@ Eigen::Matrix3d skew(const Eigen::Vector3d& v) {
 IKSolution make_solution(const Mechanism& m, const JointAngles& q, double residual, bool reachable) {
     IKSolution s;
     s.joints = q;
-    s.lengths = m.cylinder_lengths(q.theta_r, q.phi, q.theta_f, LimitCheck::ignore);
+    s.lengths = m.cylinder_lengths(q.theta_r, q.phi, q.theta_f, Limits::ignore);
     const double lo = m.cylinder().min_length(), hi = m.cylinder().max_length();
     auto margin = [&](double l) { return std::max(0.0, std::min(l - lo, hi - l)); };
     s.stroke_margin = {margin(s.lengths.steer_right), margin(s.lengths.steer_left), margin(s.lengths.rear_pitch),

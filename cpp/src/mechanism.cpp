@@ -32,8 +32,23 @@ CylinderLinkage make_linkage(const char* field, Make make) {
     }
 }
 
-void require_check(LimitCheck check) {
-    detail::require_enum(check, LimitCheck::enforce, LimitCheck::ignore, "check", "enforce (0) or ignore (1)");
+void require_limits(Limits limits) {
+    detail::require_enum(limits, Limits::raise, Limits::ignore, "limits", "raise (0), nan (1) or ignore (2)");
+}
+
+constexpr double nan = std::numeric_limits<double>::quiet_NaN();
+
+// The point check of chain.cpp's point_in_rear, for a masked configuration that does not reach it.
+void require_point(const Eigen::Vector3d& p) {
+    for (int i = 0; i < 3; ++i) detail::require_coordinate(p[i], "point[" + std::to_string(i) + "]");
+}
+
+// Whether a call evaluates the geometry at q: raise checks (and throws), ignore only needs finite angles
+// (the chain's own check), nan masks a configuration outside the limits (a NaN angle is outside).
+bool evaluate(const Mechanism& m, const JointAngles& q, Limits limits) {
+    require_limits(limits);
+    if (limits == Limits::raise) m.require_within_limits(q);
+    return limits != Limits::nan || m.within_limits(q);
 }
 
 }  // namespace
@@ -95,71 +110,91 @@ bool Mechanism::within_limits(const JointAngles& q) const {
            q.psi <= roll_limits_.hi && ranges_.front_pitch.contains(q.theta_f);
 }
 
-void Mechanism::check_limits(const JointAngles& q, const std::string& suffix) const {
+void Mechanism::require_within_limits(const JointAngles& q, const std::string& suffix) const {
     require_in(q.theta_r, ranges_.rear_pitch.lo, ranges_.rear_pitch.hi, "theta_r" + suffix, "rear pitch range");
     require_in(q.phi, ranges_.steer.lo, ranges_.steer.hi, "phi" + suffix, "steer range");
     require_in(q.psi, roll_limits_.lo, roll_limits_.hi, "psi" + suffix, "roll limits");
     require_in(q.theta_f, ranges_.front_pitch.lo, ranges_.front_pitch.hi, "theta_f" + suffix, "front pitch range");
 }
 
-std::array<Eigen::Matrix4d, 5> Mechanism::frames(const JointAngles& q, const RearPose& pose, LimitCheck check) const {
-    require_check(check);
-    if (check == LimitCheck::enforce) check_limits(q);
-    return asmkin::frames(chain_, q, pose);
+std::array<Eigen::Matrix4d, 5> Mechanism::frames(const JointAngles& q, const RearPose& pose, Limits limits) const {
+    if (evaluate(*this, q, limits)) return asmkin::frames(chain_, q, pose);
+    (void)T_0_1(pose);  // a bad pose is an error whatever the joints, as in the batch calls
+    std::array<Eigen::Matrix4d, 5> T;
+    T.fill(Eigen::Matrix4d::Constant(nan));
+    return T;
 }
 
-Eigen::Matrix4d Mechanism::forward(const JointAngles& q, const RearPose& pose, LimitCheck check) const {
-    return frames(q, pose, check)[4];
+Eigen::Matrix4d Mechanism::forward(const JointAngles& q, const RearPose& pose, Limits limits) const {
+    return frames(q, pose, limits)[4];
 }
 
-Eigen::Vector3d Mechanism::front_center(const JointAngles& q, LimitCheck check) const {
-    require_check(check);
-    if (check == LimitCheck::enforce) check_limits(q);
-    return asmkin::front_center(chain_, q);
+Eigen::Vector3d Mechanism::front_center(const JointAngles& q, Limits limits) const {
+    if (evaluate(*this, q, limits)) return asmkin::front_center(chain_, q);
+    return Eigen::Vector3d::Constant(nan);
 }
 
-Eigen::Vector3d Mechanism::point_in_rear(const JointAngles& q, const Eigen::Vector3d& p_5, LimitCheck check) const {
-    require_check(check);
-    if (check == LimitCheck::enforce) check_limits(q);
-    return asmkin::point_in_rear(chain_, q, p_5);
+Eigen::Vector3d Mechanism::point_in_rear(const JointAngles& q, const Eigen::Vector3d& p_5, Limits limits) const {
+    if (evaluate(*this, q, limits)) return asmkin::point_in_rear(chain_, q, p_5);
+    require_point(p_5);
+    return Eigen::Vector3d::Constant(nan);
 }
 
 Eigen::Vector3d Mechanism::point_in_world(const JointAngles& q, const Eigen::Vector3d& p_5, const RearPose& pose,
-                                          LimitCheck check) const {
-    require_check(check);
-    if (check == LimitCheck::enforce) check_limits(q);
-    return asmkin::point_in_world(chain_, q, p_5, pose);
+                                          Limits limits) const {
+    if (evaluate(*this, q, limits)) return asmkin::point_in_world(chain_, q, p_5, pose);
+    require_point(p_5);
+    (void)T_0_1(pose);
+    return Eigen::Vector3d::Constant(nan);
 }
 
-CylinderLengths Mechanism::cylinder_lengths(double theta_r, double phi, double theta_f, LimitCheck check) const {
+CylinderLengths Mechanism::cylinder_lengths(double theta_r, double phi, double theta_f, Limits limits) const {
+    require_limits(limits);
+    if (limits == Limits::nan) {
+        // Each length is masked by its own joint only: the lengths of one configuration are independent.
+        auto length = [](const CylinderLinkage& L, const JointRange& r, double angle) {
+            return r.contains(angle) ? L.length(angle) : nan;
+        };
+        const double right = length(linkage(Cylinder::steer_right), ranges_.steer, phi);
+        const double left = length(linkage(Cylinder::steer_left), ranges_.steer, phi);
+        return {right, left, length(linkage(Cylinder::rear_pitch), ranges_.rear_pitch, theta_r),
+                length(linkage(Cylinder::front_pitch), ranges_.front_pitch, theta_f)};
+    }
     const JointAngles q{theta_r, phi, 0.0, theta_f};  // ψ = 0 always lies within the roll limits
     q.validate();
-    require_check(check);
-    if (check == LimitCheck::enforce) check_limits(q);
+    if (limits == Limits::raise) require_within_limits(q);
     return {linkage(Cylinder::steer_right).length(phi), linkage(Cylinder::steer_left).length(phi),
             linkage(Cylinder::rear_pitch).length(theta_r), linkage(Cylinder::front_pitch).length(theta_f)};
 }
 
-double Mechanism::joint_angle(Cylinder cylinder, double length, OutOfRange policy, const std::string& name) const {
+double Mechanism::joint_angle(Cylinder cylinder, double length, Limits limits, const std::string& name) const {
     detail::require_enum(cylinder, Cylinder::steer_right, Cylinder::front_pitch, "cylinder",
                          "steer_right (0), steer_left (1), rear_pitch (2) or front_pitch (3)");
-    detail::require_enum(policy, OutOfRange::raise, OutOfRange::return_nan, "policy", "raise (0) or return_nan (1)");
+    require_limits(limits);
     const std::string label = name.empty() ? to_string(cylinder) : name;
-    const bool raise = policy == OutOfRange::raise;
-    constexpr double nan = std::numeric_limits<double>::quiet_NaN();
+    const bool raise = limits != Limits::nan;
     if (raise) detail::require_finite(length, label);
+    const CylinderLinkage& L = linkage(cylinder);
     // The forward model rounds: at a range end it can give a length an ulp past the stroke end, and
     // the inverse of an in-range length can land an ulp past the range. Within these tolerances a
     // value counts as at the limit, so inverse∘forward is the identity up to the range ends.
     constexpr double length_tolerance = 1e-12;  // [m]
     constexpr double angle_tolerance = 1e-12;   // [rad]
+    if (limits == Limits::ignore) {
+        // No stroke, no joint range: the neutral branch of the linkage alone, between its dead centres.
+        if (!(length >= L.min_length() - length_tolerance && length <= L.max_length() + length_tolerance)) {
+            throw std::domain_error(label + " = " + detail::format(length) + ": the linkage cannot reach it; its " +
+                                    "lengths between its dead centres are " +
+                                    detail::interval(L.min_length(), L.max_length()) + " m");
+        }
+        return L.angle(std::clamp(length, L.min_length(), L.max_length()));
+    }
     const double lmin = cylinder_.min_length(), lmax = cylinder_.max_length();
     if (!(length >= lmin - length_tolerance && length <= lmax + length_tolerance)) {
         if (!raise) return nan;
         throw std::domain_error(label + " = " + detail::format(length) + ": outside the stroke " +
                                 detail::interval(lmin, lmax) + " m");
     }
-    const CylinderLinkage& L = linkage(cylinder);
     const JointRange& range = cylinder == Cylinder::rear_pitch    ? ranges_.rear_pitch
                               : cylinder == Cylinder::front_pitch ? ranges_.front_pitch
                                                                   : ranges_.steer;

@@ -2,6 +2,7 @@
 
 #include <array>
 #include <cmath>
+#include <limits>
 #include <stdexcept>
 #include <string>
 #include <utility>
@@ -21,11 +22,19 @@ std::string joint_interval(Joint joint) {
     return joint_label(joint) + " (" + angle_symbol(joint) + ") " + (joint == Joint::roll ? "limits" : "range");
 }
 
+constexpr double nan = std::numeric_limits<double>::quiet_NaN();
+
+// Limits::nan: whether `angle` of `joint` is outside its limits (or not finite), so the result is NaN.
+bool masked(const Mechanism& m, Joint joint, double angle, Limits limits) {
+    detail::require_enum(limits, Limits::raise, Limits::ignore, "limits", "raise (0), nan (1) or ignore (2)");
+    const AngleInterval r = joint_limits(m, joint);
+    return limits == Limits::nan && !(angle >= r.lo && angle <= r.hi);
+}
+
 // `name`: the caller's argument, "angle" or "phi".
-double checked_arm(const Mechanism& m, Cylinder c, double angle, LimitCheck check, const char* name = "angle") {
+double checked_arm(const Mechanism& m, Cylinder c, double angle, Limits limits, const char* name = "angle") {
     const Joint j = joint_of(c);
-    detail::require_enum(check, LimitCheck::enforce, LimitCheck::ignore, "check", "enforce (0) or ignore (1)");
-    if (check == LimitCheck::enforce) {
+    if (limits == Limits::raise) {
         check_joint_angle(m, j, angle, name);
     } else {
         detail::require_finite(angle, name);
@@ -129,15 +138,17 @@ OilVolumes displaced_volumes(const CylinderSpec& spec, const CylinderLengths& fr
 
 // ---- velocity -------------------------------------------------------------------------------------------
 
-double cylinder_speed(const Mechanism& m, Cylinder cylinder, double angle, double joint_rate, LimitCheck check) {
+double cylinder_speed(const Mechanism& m, Cylinder cylinder, double angle, double joint_rate, Limits limits) {
     detail::require_finite(joint_rate, "joint_rate");
-    return finite_result(checked_arm(m, cylinder, angle, check) * joint_rate, "cylinder_speed",
+    if (masked(m, joint_of(cylinder), angle, limits)) return nan;
+    return finite_result(checked_arm(m, cylinder, angle, limits) * joint_rate, "cylinder_speed",
                          "joint_rate = " + detail::format(joint_rate) + " rad/s");
 }
 
-double joint_rate(const Mechanism& m, Cylinder cylinder, double angle, double cylinder_speed, LimitCheck check) {
+double joint_rate(const Mechanism& m, Cylinder cylinder, double angle, double cylinder_speed, Limits limits) {
     detail::require_finite(cylinder_speed, "cylinder_speed");
-    const double arm = checked_arm(m, cylinder, angle, check);
+    if (masked(m, joint_of(cylinder), angle, limits)) return nan;
+    const double arm = checked_arm(m, cylinder, angle, limits);
     if (!(std::abs(arm) > dead_centre_arm)) {
         throw std::domain_error("angle = " + detail::format(angle) + ": " + to_string(cylinder) +
                                 " is at a dead centre there (dl/dtheta = " + detail::format(arm) +
@@ -158,26 +169,27 @@ double cylinder_force(const CylinderSpec& spec, double cap_pressure, double rod_
                              " Pa, rod_pressure = " + detail::format(rod_pressure) + " Pa");
 }
 
-double joint_torque(const Mechanism& m, Cylinder cylinder, double angle, double force, LimitCheck check) {
+double joint_torque(const Mechanism& m, Cylinder cylinder, double angle, double force, Limits limits) {
     detail::require_finite(force, "force");
+    if (masked(m, joint_of(cylinder), angle, limits)) return nan;
     // Virtual work: τ·δθ = n·F·δl, so τ = n·F·dl/dθ (docs/modes.md); F·dl/dθ first, which is finite
     // whenever τ is.
-    return finite_result(force * checked_arm(m, cylinder, angle, check) * cylinder_count(cylinder), "torque",
+    return finite_result(force * checked_arm(m, cylinder, angle, limits) * cylinder_count(cylinder), "torque",
                          "force = " + detail::format(force) + " N");
 }
 
-double steer_torque(const Mechanism& m, double phi, double force_right, double force_left, LimitCheck check) {
+double steer_torque(const Mechanism& m, double phi, double force_right, double force_left, Limits limits) {
     detail::require_finite(force_right, "force_right");
     detail::require_finite(force_left, "force_left");
+    if (masked(m, Joint::steer, phi, limits)) return nan;
     return finite_result(
-        force_right * checked_arm(m, Cylinder::steer_right, phi, check, "phi") +
-            force_left * checked_arm(m, Cylinder::steer_left, phi, check, "phi"),
+        force_right * checked_arm(m, Cylinder::steer_right, phi, limits, "phi") +
+            force_left * checked_arm(m, Cylinder::steer_left, phi, limits, "phi"),
         "torque",
         "force_right = " + detail::format(force_right) + " N, force_left = " + detail::format(force_left) + " N");
 }
 
-double pressure_torque(const Mechanism& m, Joint joint, double angle, double pressure, int direction,
-                       LimitCheck check) {
+double pressure_torque(const Mechanism& m, Joint joint, double angle, double pressure, int direction, Limits limits) {
     if (joint == Joint::roll) {
         throw std::invalid_argument("joint = roll: the roll is passive, no cylinder drives it");
     }
@@ -190,6 +202,7 @@ double pressure_torque(const Mechanism& m, Joint joint, double angle, double pre
         throw std::invalid_argument("pressure = " + detail::format(pressure) +
                                     ": must be >= 0 (gauge); the direction gives the sense");
     }
+    if (masked(m, joint, angle, limits)) return nan;
     const CylinderSpec& spec = m.cylinder();
     const double piston = spec.piston_area(), annulus = spec.annulus_area();
     double torque = 0.0;
@@ -197,7 +210,7 @@ double pressure_torque(const Mechanism& m, Joint joint, double angle, double pre
         // On the neutral branch l is monotone, so the sign of dl/dθ is direction() over the whole range.
         const bool extends = direction * m.linkage(c).direction() > 0;
         const double force = extends ? pressure * piston : -pressure * annulus;
-        torque += force * checked_arm(m, c, angle, check) * cylinder_count(c);
+        torque += force * checked_arm(m, c, angle, limits) * cylinder_count(c);
     }
     return finite_result(torque, "torque", "pressure = " + detail::format(pressure) + " Pa");
 }

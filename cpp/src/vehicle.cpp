@@ -29,10 +29,10 @@ struct Planar {
 
 Planar planar(const Mechanism& m) { return {m.chain().l1 + m.chain().l2, m.chain().l3 + m.chain().l4}; }
 
-void check_steer(const Mechanism& m, double phi, const std::string& name, LimitCheck check) {
-    detail::require_enum(check, LimitCheck::enforce, LimitCheck::ignore, "check", "enforce (0) or ignore (1)");
+void check_steer(const Mechanism& m, double phi, const std::string& name, Limits limits) {
+    detail::require_enum(limits, Limits::raise, Limits::ignore, "limits", "raise (0), nan (1) or ignore (2)");
     detail::require_finite(phi, name);
-    if (check == LimitCheck::enforce) {
+    if (limits == Limits::raise) {
         const JointRange& r = m.joint_ranges().steer;
         if (!r.contains(phi)) {
             throw std::domain_error(name + " = " + detail::format(phi) + ": outside the steer range " +
@@ -117,8 +117,9 @@ double foot_parameter(const HermiteSegment& s, const Eigen::Vector2d& p) {
 
 }  // namespace
 
-TurningRadius turning_radius(const Mechanism& m, double phi, LimitCheck check) {
-    check_steer(m, phi, "phi", check);
+TurningRadius turning_radius(const Mechanism& m, double phi, Limits limits) {
+    if (limits == Limits::nan && !m.joint_ranges().steer.contains(phi)) return {nan, nan};
+    check_steer(m, phi, "phi", limits);
     if (phi == 0.0) return {inf, inf};
     const Planar g = planar(m);
     // The instantaneous centre lies on both units' lateral lines through their centres (docs/vehicle.md).
@@ -132,7 +133,12 @@ MinTurningRadius min_turning_radius(const Mechanism& m) {
 }
 
 VehiclePath articulated_path(const Mechanism& m, const Eigen::VectorXd& t, const Eigen::VectorXd& phi,
-                             const Eigen::VectorXd& speed, const PlanarPose& start, int substeps, LimitCheck check) {
+                             const Eigen::VectorXd& speed, const PlanarPose& start, int substeps, Limits limits) {
+    if (limits == Limits::nan) {
+        throw std::invalid_argument(
+            "limits = nan: a path integrates its samples, so one masked steer angle would "
+            "turn the rest of the path into NaN; use raise or ignore");
+    }
     const Eigen::Index n = t.size();
     if (n < 2) throw std::invalid_argument("t: " + std::to_string(n) + " samples given, need at least 2");
     for (Eigen::Index k = 0; k < n; ++k) {
@@ -148,7 +154,7 @@ VehiclePath articulated_path(const Mechanism& m, const Eigen::VectorXd& t, const
         throw std::invalid_argument("phi: " + std::to_string(phi.size()) + " samples, need one per time (" +
                                     std::to_string(n) + ")");
     }
-    for (Eigen::Index k = 0; k < n; ++k) check_steer(m, phi[k], "phi[" + std::to_string(k) + "]", check);
+    for (Eigen::Index k = 0; k < n; ++k) check_steer(m, phi[k], "phi[" + std::to_string(k) + "]", limits);
     if (speed.size() != 1 && speed.size() != n) {
         throw std::invalid_argument("speed: " + std::to_string(speed.size()) + " values, need 1 or one per time (" +
                                     std::to_string(n) + ")");
@@ -253,7 +259,7 @@ NoseRise nose_rise(const Mechanism& m, int samples, const Eigen::Vector3d& nose,
         throw std::invalid_argument("samples = " + std::to_string(samples) + ": must lie in [2, 1000000]");
     }
     for (int i = 0; i < 3; ++i) detail::require_finite(nose[i], "nose[" + std::to_string(i) + "]");
-    m.check_limits({theta_r, phi, psi, 0.0});
+    m.require_within_limits({theta_r, phi, psi, 0.0});
     const JointRange& range = m.joint_ranges().front_pitch;
     const CylinderLinkage& L = m.linkage(Cylinder::front_pitch);
     const double l_lo = std::min(L.length(range.lo), L.length(range.hi));
@@ -265,7 +271,7 @@ NoseRise nose_rise(const Mechanism& m, int samples, const Eigen::Vector3d& nose,
     out.dz_dl.resize(samples);
     for (int k = 0; k < samples; ++k) {
         const double l = k == samples - 1 ? l_hi : l_lo + (l_hi - l_lo) * k / (samples - 1);
-        const double theta_f = m.joint_angle(Cylinder::front_pitch, l, OutOfRange::raise, "front_pitch");
+        const double theta_f = m.joint_angle(Cylinder::front_pitch, l, Limits::raise, "front_pitch");
         const JointAngles q{theta_r, phi, psi, theta_f};
         const Eigen::Vector3d p = m.point_in_rear(q, nose);
         // dp/dθf = y₅ × (p − O4) (eq. (5): θf turns frame 5 about its y axis through O4), and

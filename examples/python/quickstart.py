@@ -1,4 +1,4 @@
-"""The README's Python example: ranges, forward kinematics, cylinder lengths and their inverse."""
+"""The README's Python example: ranges, forward kinematics, cylinder lengths and their inverse, joint vectors."""
 
 import asmkin
 import numpy as np
@@ -11,3 +11,6 @@ lengths = m.cylinder_lengths(theta_r=0.1, phi=phi, theta_f=-0.2)  # pin-to-pin l
 back = m.joint_angles(steer_right=lengths.steer_right)  # closed-form inverse
 assert back.phi is not None and np.allclose(back.phi, phi)  # None only for a length not given
 print(np.round(o5, 3))
+q = np.array([[0.1, 0.2, 0.0, -0.2], [0.1, 0.9, 0.0, -0.2]])  # joint vectors (theta_r, phi, psi, theta_f)
+T = m.forward(q=q, limits="nan")  # (2, 4, 4); phi = 0.9 is outside the steer range: all NaN
+assert np.isnan(T[1]).all() and np.array_equal(T[0], m.forward(*q[0]))

@@ -1316,7 +1316,7 @@ class Mechanism:
         *,
         start: typing.Any = ...,
         substeps: typing.Any = 10,
-        check_limits: bool = True,
+        limits: typing.Any = "raise",
     ) -> typing.Any:
         """
         Paths of both units for a steering profile (planar kinematic model, no track slip).
@@ -1337,8 +1337,10 @@ class Mechanism:
             (x, y, heading) of O1 at t[0] [m, m, rad].
         substeps : int, default 10
             RK4 steps per interval, 1 … 10000.
-        check_limits : bool, default True
-            If True, phi outside the steer range raises ValueError.
+        limits : {'raise', 'ignore'}, default 'raise'
+            A steer angle outside the steer range: 'raise', a ValueError naming the sample; 'ignore', integrated
+            anyway (abs(phi) < π/2 still). 'nan' raises ValueError: the integration would carry one masked sample's
+            NaN into every later pose.
 
         Returns
         -------
@@ -1350,13 +1352,19 @@ class Mechanism:
         Raises
         ------
         ValueError
-            With check_limits, for phi outside the steer range; for arrays of the wrong shape, times not strictly
-            increasing, non-finite values, or substeps outside 1 … 10000.
+            With limits='raise', for phi outside the steer range; for arrays of the wrong shape, times not strictly
+            increasing, non-finite values, substeps outside 1 … 10000, or `limits` not 'raise' or 'ignore'.
         TypeError
-            For substeps not an integer.
+            For substeps not an integer; for `limits` not a str.
         """
     def cylinder_lengths(
-        self, theta_r: typing.Any, phi: typing.Any, theta_f: typing.Any, check_limits: bool = True
+        self,
+        theta_r: typing.Any = None,
+        phi: typing.Any = None,
+        theta_f: typing.Any = None,
+        *,
+        q: typing.Any = None,
+        limits: typing.Any = "raise",
     ) -> typing.Any:
         """
         Pin-to-pin cylinder lengths at (θr, φ, θf).
@@ -1365,9 +1373,16 @@ class Mechanism:
         ----------
         theta_r, phi, theta_f : array_like of float, broadcast together
             Rear pitch θr, steer φ and front pitch θf [rad], scalars or arrays that broadcast together (integer and
-            float dtypes are promoted to float64).
-        check_limits : bool, default True
-            As for forward(): if True, an angle outside its joint range raises ValueError.
+            float dtypes are promoted to float64). Give all three, or `q`.
+        q : array_like of float, shape (..., 4), optional, keyword-only
+            The joints (theta_r, phi, psi, theta_f) [rad] as one array, instead of the separate angles; the same
+            bits as passing its columns.
+            The roll ψ has no cylinder: q[..., 2] is ignored (not even checked).
+        limits : {'raise', 'nan', 'ignore'}, default 'raise'
+            What an angle outside its joint range (ψ: the roll limits) gets: 'raise', a ValueError naming it, its
+            value and the range; 'nan', NaN in every result that depends on it, as for a NaN or infinite angle (for
+            sampling grids); 'ignore', the geometry evaluated at any finite angle.
+            With 'nan', each length is NaN where its own joint (φ for the steer, θr, θf) is outside.
 
         Returns
         -------
@@ -1379,18 +1394,23 @@ class Mechanism:
         Raises
         ------
         ValueError
-            With check_limits, for an angle outside its joint range; for a non-finite value or shapes that do not
-            broadcast. A batch names the element (phi[17]).
+            With limits='raise', for an angle outside its joint range, or not finite (with 'ignore': not finite);
+            for shapes that do not broadcast, `q` not of shape (..., 4), or `limits` not 'raise', 'nan' or 'ignore'.
+            A batch names the element (phi[17]).
+        TypeError
+            For an input of bool, complex, object or string dtype; for both `q` and an angle, or neither; for
+            `limits` not a str.
         """
     def forward(
         self,
-        theta_r: typing.Any,
-        phi: typing.Any,
-        psi: typing.Any,
-        theta_f: typing.Any,
+        theta_r: typing.Any = None,
+        phi: typing.Any = None,
+        psi: typing.Any = None,
+        theta_f: typing.Any = None,
         rear_pose: typing.Any = None,
-        check_limits: bool = True,
         *,
+        q: typing.Any = None,
+        limits: typing.Any = "raise",
         out: typing.Any = None,
         threads: typing.Any = None,
     ) -> typing.Any:
@@ -1401,13 +1421,17 @@ class Mechanism:
         ----------
         theta_r, phi, psi, theta_f : array_like of float, broadcast together
             Joint angles θr, φ, ψ, θf [rad]: scalars or arrays that broadcast together by NumPy's rules (integer and
-            float dtypes are promoted to float64).
+            float dtypes are promoted to float64). Give all four, or `q`.
         rear_pose : array_like of float, shape (..., 6), or RearPose, optional
             The rear unit's pose (x1, y1, z1, psi1, theta1, phi1) [m, m, m, rad, rad, rad] of eq. (1), broadcast with
             the angles; zeros if None.
-        check_limits : bool, default True
-            If True, an angle outside its joint range or the roll limits raises ValueError; if False, the chain is
-            evaluated at any finite angle.
+        q : array_like of float, shape (..., 4), optional, keyword-only
+            The joints (theta_r, phi, psi, theta_f) [rad] as one array, instead of the separate angles; the same
+            bits as passing its columns.
+        limits : {'raise', 'nan', 'ignore'}, default 'raise'
+            What an angle outside its joint range (ψ: the roll limits) gets: 'raise', a ValueError naming it, its
+            value and the range; 'nan', NaN in every result that depends on it, as for a NaN or infinite angle (for
+            sampling grids); 'ignore', the geometry evaluated at any finite angle.
         out : numpy.ndarray of float64, optional
             None (a new array), or an existing C-contiguous, writeable float64 numpy.ndarray of exactly the result
             shape, which is filled and returned (it may be one of the inputs).
@@ -1418,26 +1442,30 @@ class Mechanism:
         Returns
         -------
         numpy.ndarray of float64, shape (..., 4, 4)
-            ⁰T₅ for each configuration (... is the broadcast shape); `out` if given.
+            ⁰T₅ (all NaN where limits='nan' masks) for each configuration (... is the broadcast shape); `out` if given.
 
         Raises
         ------
         ValueError
-            With check_limits, for an angle outside its joint range or the roll limits; for a non-finite value or
-            shapes that do not broadcast. A batch names the element (phi[17]). For `threads` outside 1 … 1024.
+            With limits='raise', for an angle outside its joint range or the roll limits, or not finite (with
+            'ignore': not finite); for a non-finite rear pose or point (whatever `limits`), shapes that do not
+            broadcast, `q` not of shape (..., 4), or `limits` not 'raise', 'nan' or 'ignore'. A batch names the
+            element (phi[17]). For `threads` outside 1 … 1024.
             Also for `out` of the wrong shape or layout (not C-contiguous, read-only, not aligned).
         TypeError
             For an input of bool, complex, object or string dtype; for `out` not an ndarray or not float64; for
-            `threads` not None or an integer.
+            `threads` not None or an integer; for both `q` and an angle, or neither; for `limits` not a str.
         """
     def frames(
         self,
-        theta_r: typing.Any,
-        phi: typing.Any,
-        psi: typing.Any,
-        theta_f: typing.Any,
+        theta_r: typing.Any = None,
+        phi: typing.Any = None,
+        psi: typing.Any = None,
+        theta_f: typing.Any = None,
         rear_pose: typing.Any = None,
-        check_limits: bool = True,
+        *,
+        q: typing.Any = None,
+        limits: typing.Any = "raise",
     ) -> numpy.typing.NDArray[numpy.float64]:
         """
         ⁰T₁ … ⁰T₅, eq. (6): every frame of the chain, for every broadcast configuration.
@@ -1446,35 +1474,44 @@ class Mechanism:
         ----------
         theta_r, phi, psi, theta_f : array_like of float, broadcast together
             Joint angles θr, φ, ψ, θf [rad]: scalars or arrays that broadcast together by NumPy's rules (integer and
-            float dtypes are promoted to float64).
+            float dtypes are promoted to float64). Give all four, or `q`.
         rear_pose : array_like of float, shape (..., 6), or RearPose, optional
             The rear unit's pose (x1, y1, z1, psi1, theta1, phi1) [m, m, m, rad, rad, rad] of eq. (1), broadcast with
             the angles; zeros if None.
-        check_limits : bool, default True
-            If True, an angle outside its joint range or the roll limits raises ValueError; if False, the chain is
-            evaluated at any finite angle.
+        q : array_like of float, shape (..., 4), optional, keyword-only
+            The joints (theta_r, phi, psi, theta_f) [rad] as one array, instead of the separate angles; the same
+            bits as passing its columns.
+        limits : {'raise', 'nan', 'ignore'}, default 'raise'
+            What an angle outside its joint range (ψ: the roll limits) gets: 'raise', a ValueError naming it, its
+            value and the range; 'nan', NaN in every result that depends on it, as for a NaN or infinite angle (for
+            sampling grids); 'ignore', the geometry evaluated at any finite angle.
 
         Returns
         -------
         numpy.ndarray of float64, shape (..., 5, 4, 4)
-            ⁰T₁, ⁰T₂, ⁰T₃, ⁰T₄, ⁰T₅ for each configuration (... is the broadcast shape).
+            ⁰T₁, ⁰T₂, ⁰T₃, ⁰T₄, ⁰T₅ for each configuration (... is the broadcast shape); all five NaN where
+            limits='nan' masks.
 
         Raises
         ------
         ValueError
-            With check_limits, for an angle outside its joint range or the roll limits; for a non-finite value or
-            shapes that do not broadcast. A batch names the element (phi[17]).
+            With limits='raise', for an angle outside its joint range or the roll limits, or not finite (with
+            'ignore': not finite); for a non-finite rear pose or point (whatever `limits`), shapes that do not
+            broadcast, `q` not of shape (..., 4), or `limits` not 'raise', 'nan' or 'ignore'. A batch names the
+            element (phi[17]).
         TypeError
-            For an input of bool, complex, object or string dtype.
+            For an input of bool, complex, object or string dtype; for both `q` and an angle, or neither; for
+            `limits` not a str.
         """
     def front_center(
         self,
-        theta_r: typing.Any,
-        phi: typing.Any,
-        psi: typing.Any,
-        theta_f: typing.Any,
-        check_limits: bool = True,
+        theta_r: typing.Any = None,
+        phi: typing.Any = None,
+        psi: typing.Any = None,
+        theta_f: typing.Any = None,
         *,
+        q: typing.Any = None,
+        limits: typing.Any = "raise",
         out: typing.Any = None,
         threads: typing.Any = None,
     ) -> typing.Any:
@@ -1485,10 +1522,14 @@ class Mechanism:
         ----------
         theta_r, phi, psi, theta_f : array_like of float, broadcast together
             Joint angles θr, φ, ψ, θf [rad]: scalars or arrays that broadcast together by NumPy's rules (integer and
-            float dtypes are promoted to float64).
-        check_limits : bool, default True
-            If True, an angle outside its joint range or the roll limits raises ValueError; if False, the chain is
-            evaluated at any finite angle.
+            float dtypes are promoted to float64). Give all four, or `q`.
+        q : array_like of float, shape (..., 4), optional, keyword-only
+            The joints (theta_r, phi, psi, theta_f) [rad] as one array, instead of the separate angles; the same
+            bits as passing its columns.
+        limits : {'raise', 'nan', 'ignore'}, default 'raise'
+            What an angle outside its joint range (ψ: the roll limits) gets: 'raise', a ValueError naming it, its
+            value and the range; 'nan', NaN in every result that depends on it, as for a NaN or infinite angle (for
+            sampling grids); 'ignore', the geometry evaluated at any finite angle.
         out : numpy.ndarray of float64, optional
             None (a new array), or an existing C-contiguous, writeable float64 numpy.ndarray of exactly the result
             shape, which is filled and returned (it may be one of the inputs).
@@ -1499,17 +1540,19 @@ class Mechanism:
         Returns
         -------
         numpy.ndarray of float64, shape (..., 3)
-            O5 [m] for each configuration (... is the broadcast shape); `out` if given.
+            O5 [m] (NaN where limits='nan' masks) for each configuration (... is the broadcast shape); `out` if given.
 
         Raises
         ------
         ValueError
-            With check_limits, for an angle outside its joint range or the roll limits; for a non-finite value or
-            shapes that do not broadcast. A batch names the element (phi[17]). For `threads` outside 1 … 1024.
+            With limits='raise', for an angle outside its joint range or the roll limits, or not finite (with
+            'ignore': not finite); for a non-finite rear pose or point (whatever `limits`), shapes that do not
+            broadcast, `q` not of shape (..., 4), or `limits` not 'raise', 'nan' or 'ignore'. A batch names the
+            element (phi[17]). For `threads` outside 1 … 1024.
             Also for `out` of the wrong shape or layout (not C-contiguous, read-only, not aligned).
         TypeError
             For an input of bool, complex, object or string dtype; for `out` not an ndarray or not float64; for
-            `threads` not None or an integer.
+            `threads` not None or an integer; for both `q` and an angle, or neither; for `limits` not a str.
         """
     def joint_angles(
         self,
@@ -1517,7 +1560,8 @@ class Mechanism:
         steer_left: typing.Any = None,
         rear_pitch: typing.Any = None,
         front_pitch: typing.Any = None,
-        out_of_stroke: str = "raise",
+        *,
+        limits: typing.Any = "raise",
     ) -> typing.Any:
         """
         Joint angles from pin-to-pin cylinder lengths: the closed-form inverse on the neutral branch.
@@ -1532,8 +1576,11 @@ class Mechanism:
             Length of the rear pitch cylinders EF [m], any shape.
         front_pitch : array_like of float, optional
             Length of the front pitch cylinder CD [m], any shape.
-        out_of_stroke : {'raise', 'nan'}, default 'raise'
-            What a length outside the stroke, or one that maps outside the joint range, gets: ValueError, or NaN.
+        limits : {'raise', 'nan', 'ignore'}, default 'raise'
+            What a length outside the stroke, or one that maps outside the joint range, gets: 'raise', a ValueError
+            naming it, its value and the stroke or range; 'nan', NaN (as a NaN length does); 'ignore', the angle on
+            the linkage's neutral branch wherever the linkage reaches the length (between its lengths at its two
+            dead centres), whatever the stroke and the joint range, and ValueError for a length it cannot reach.
 
         Returns
         -------
@@ -1544,8 +1591,11 @@ class Mechanism:
         Raises
         ------
         ValueError
-            With out_of_stroke='raise', for a length outside the stroke or one that maps outside the joint range;
-            for steer lengths that describe two φ; for `out_of_stroke` not 'raise' or 'nan'.
+            With limits='raise', for a length outside the stroke or one that maps outside the joint range, or not
+            finite; with 'ignore', for a length the linkage cannot reach, or not finite; for steer lengths that
+            describe two φ; for `limits` not 'raise', 'nan' or 'ignore'.
+        TypeError
+            For `limits` not a str.
         """
     def joint_ranges(self) -> JointRanges:
         """
@@ -1678,12 +1728,13 @@ class Mechanism:
     def point_in_rear(
         self,
         point: typing.Any,
-        theta_r: typing.Any,
-        phi: typing.Any,
-        psi: typing.Any,
-        theta_f: typing.Any,
-        check_limits: bool = True,
+        theta_r: typing.Any = None,
+        phi: typing.Any = None,
+        psi: typing.Any = None,
+        theta_f: typing.Any = None,
         *,
+        q: typing.Any = None,
+        limits: typing.Any = "raise",
         out: typing.Any = None,
         threads: typing.Any = None,
     ) -> typing.Any:
@@ -1696,10 +1747,14 @@ class Mechanism:
             The point p in frame 5 [m], broadcast with the angles.
         theta_r, phi, psi, theta_f : array_like of float, broadcast together
             Joint angles θr, φ, ψ, θf [rad]: scalars or arrays that broadcast together by NumPy's rules (integer and
-            float dtypes are promoted to float64).
-        check_limits : bool, default True
-            If True, an angle outside its joint range or the roll limits raises ValueError; if False, the chain is
-            evaluated at any finite angle.
+            float dtypes are promoted to float64). Give all four, or `q`.
+        q : array_like of float, shape (..., 4), optional, keyword-only
+            The joints (theta_r, phi, psi, theta_f) [rad] as one array, instead of the separate angles; the same
+            bits as passing its columns.
+        limits : {'raise', 'nan', 'ignore'}, default 'raise'
+            What an angle outside its joint range (ψ: the roll limits) gets: 'raise', a ValueError naming it, its
+            value and the range; 'nan', NaN in every result that depends on it, as for a NaN or infinite angle (for
+            sampling grids); 'ignore', the geometry evaluated at any finite angle.
         out : numpy.ndarray of float64, optional
             None (a new array), or an existing C-contiguous, writeable float64 numpy.ndarray of exactly the result
             shape, which is filled and returned (it may be one of the inputs).
@@ -1710,28 +1765,31 @@ class Mechanism:
         Returns
         -------
         numpy.ndarray of float64, shape (..., 3)
-            ¹T₅ p [m] for each configuration (... is the broadcast shape); `out` if given.
+            ¹T₅ p [m] (NaN where limits='nan' masks) for each configuration (... is the broadcast shape); `out` if given.
 
         Raises
         ------
         ValueError
-            With check_limits, for an angle outside its joint range or the roll limits; for a non-finite value or
-            shapes that do not broadcast. A batch names the element (phi[17]). For `threads` outside 1 … 1024.
+            With limits='raise', for an angle outside its joint range or the roll limits, or not finite (with
+            'ignore': not finite); for a non-finite rear pose or point (whatever `limits`), shapes that do not
+            broadcast, `q` not of shape (..., 4), or `limits` not 'raise', 'nan' or 'ignore'. A batch names the
+            element (phi[17]). For `threads` outside 1 … 1024.
             Also for `out` of the wrong shape or layout (not C-contiguous, read-only, not aligned).
         TypeError
             For an input of bool, complex, object or string dtype; for `out` not an ndarray or not float64; for
-            `threads` not None or an integer.
+            `threads` not None or an integer; for both `q` and an angle, or neither; for `limits` not a str.
         """
     def point_in_world(
         self,
         point: typing.Any,
-        theta_r: typing.Any,
-        phi: typing.Any,
-        psi: typing.Any,
-        theta_f: typing.Any,
+        theta_r: typing.Any = None,
+        phi: typing.Any = None,
+        psi: typing.Any = None,
+        theta_f: typing.Any = None,
         rear_pose: typing.Any = None,
-        check_limits: bool = True,
         *,
+        q: typing.Any = None,
+        limits: typing.Any = "raise",
         out: typing.Any = None,
         threads: typing.Any = None,
     ) -> typing.Any:
@@ -1746,13 +1804,17 @@ class Mechanism:
             The point p in frame 5 [m], broadcast with the angles.
         theta_r, phi, psi, theta_f : array_like of float, broadcast together
             Joint angles θr, φ, ψ, θf [rad]: scalars or arrays that broadcast together by NumPy's rules (integer and
-            float dtypes are promoted to float64).
+            float dtypes are promoted to float64). Give all four, or `q`.
         rear_pose : array_like of float, shape (..., 6), or RearPose, optional
             The rear unit's pose (x1, y1, z1, psi1, theta1, phi1) [m, m, m, rad, rad, rad] of eq. (1), broadcast with
             the angles; zeros if None.
-        check_limits : bool, default True
-            If True, an angle outside its joint range or the roll limits raises ValueError; if False, the chain is
-            evaluated at any finite angle.
+        q : array_like of float, shape (..., 4), optional, keyword-only
+            The joints (theta_r, phi, psi, theta_f) [rad] as one array, instead of the separate angles; the same
+            bits as passing its columns.
+        limits : {'raise', 'nan', 'ignore'}, default 'raise'
+            What an angle outside its joint range (ψ: the roll limits) gets: 'raise', a ValueError naming it, its
+            value and the range; 'nan', NaN in every result that depends on it, as for a NaN or infinite angle (for
+            sampling grids); 'ignore', the geometry evaluated at any finite angle.
         out : numpy.ndarray of float64, optional
             None (a new array), or an existing C-contiguous, writeable float64 numpy.ndarray of exactly the result
             shape, which is filled and returned (it may be one of the inputs).
@@ -1763,17 +1825,19 @@ class Mechanism:
         Returns
         -------
         numpy.ndarray of float64, shape (..., 3)
-            ⁰T₅ p [m] for each configuration (... is the broadcast shape); `out` if given.
+            ⁰T₅ p [m] (NaN where limits='nan' masks) for each configuration (... is the broadcast shape); `out` if given.
 
         Raises
         ------
         ValueError
-            With check_limits, for an angle outside its joint range or the roll limits; for a non-finite value or
-            shapes that do not broadcast. A batch names the element (phi[17]). For `threads` outside 1 … 1024.
+            With limits='raise', for an angle outside its joint range or the roll limits, or not finite (with
+            'ignore': not finite); for a non-finite rear pose or point (whatever `limits`), shapes that do not
+            broadcast, `q` not of shape (..., 4), or `limits` not 'raise', 'nan' or 'ignore'. A batch names the
+            element (phi[17]). For `threads` outside 1 … 1024.
             Also for `out` of the wrong shape or layout (not C-contiguous, read-only, not aligned).
         TypeError
             For an input of bool, complex, object or string dtype; for `out` not an ndarray or not float64; for
-            `threads` not None or an integer.
+            `threads` not None or an integer; for both `q` and an angle, or neither; for `limits` not a str.
         """
     def position_ik(
         self,
@@ -1838,7 +1902,7 @@ class Mechanism:
         ValueError
             If the new design is invalid, as for Mechanism().
         """
-    def turning_radius(self, phi: typing.Any, check_limits: bool = True) -> typing.Any:
+    def turning_radius(self, phi: typing.Any, *, limits: typing.Any = "raise") -> typing.Any:
         """
         Steady turning radii at a steer angle: R_rear = (a cos φ + b) / sin φ, R_front = (a + b cos φ) / sin φ.
 
@@ -1849,20 +1913,59 @@ class Mechanism:
         ----------
         phi : array_like of float, any shape
             The steer angle φ [rad].
-        check_limits : bool, default True
-            If True, phi outside the steer range raises ValueError.
+        limits : {'raise', 'nan', 'ignore'}, default 'raise'
+            What an angle outside its joint range (ψ: the roll limits) gets: 'raise', a ValueError naming it, its
+            value and the range; 'nan', NaN in every result that depends on it, as for a NaN or infinite angle (for
+            sampling grids); 'ignore', the geometry evaluated at any finite angle.
 
         Returns
         -------
         TurningRadius
             (rear, front) [m], each float64 of the shape of `phi` (NumPy scalars for a scalar): positive for a left
-            turn (phi > 0), negative for a right turn, inf for phi = 0.
+            turn (phi > 0), negative for a right turn, inf for phi = 0; both NaN where limits='nan' masks.
 
         Raises
         ------
         ValueError
-            With check_limits, for phi outside the steer range; always for abs(phi) ≥ π/2. A batch names the
-            element (phi[3]).
+            With limits='raise', for phi outside the steer range or not finite; with 'ignore', for abs(phi) ≥ π/2
+            or phi not finite; for `limits` not 'raise', 'nan' or 'ignore'. A batch names the element (phi[3]).
+        TypeError
+            For `limits` not a str.
+        """
+    def within_limits(
+        self,
+        theta_r: typing.Any = None,
+        phi: typing.Any = None,
+        psi: typing.Any = None,
+        theta_f: typing.Any = None,
+        *,
+        q: typing.Any = None,
+    ) -> typing.Any:
+        """
+        Whether each configuration lies within the joint ranges and the roll limits (section 5).
+
+        The mask that limits='nan' applies: False where an angle is outside its range or not finite.
+
+        Parameters
+        ----------
+        theta_r, phi, psi, theta_f : array_like of float, broadcast together
+            Joint angles θr, φ, ψ, θf [rad]: scalars or arrays that broadcast together by NumPy's rules (integer and
+            float dtypes are promoted to float64). Give all four, or `q`.
+        q : array_like of float, shape (..., 4), optional, keyword-only
+            The joints (theta_r, phi, psi, theta_f) [rad] as one array, instead of the separate angles; the same
+            bits as passing its columns.
+
+        Returns
+        -------
+        numpy.ndarray of bool, broadcast shape, or ``numpy.bool_`` for scalar angles
+            True where lo ≤ angle ≤ hi for every joint (ψ: the roll limits).
+
+        Raises
+        ------
+        ValueError
+            For shapes that do not broadcast, or `q` not of shape (..., 4).
+        TypeError
+            For an input of bool, complex, object or string dtype; for both `q` and an angle, or neither.
         """
     def workspace(
         self,
@@ -2937,6 +3040,43 @@ def _integer(value: typing.Any, name: str, lo: int, hi: int) -> int:
     value (an int or NumPy integer; not bool, not float) as an int in [lo, hi]; TypeError or ValueError naming `name` otherwise.
     """
 
+def _joint_angles(
+    theta_r: typing.Any = None,
+    phi: typing.Any = None,
+    psi: typing.Any = None,
+    theta_f: typing.Any = None,
+    *,
+    q: typing.Any = None,
+    neutral: bool = False,
+) -> tuple[typing.Any, typing.Any, typing.Any, typing.Any]:
+    """
+    The joint angles (theta_r, phi, psi, theta_f) of a call from its separate angles or from q (..., 4).
+
+    The one splitter of the bindings (joint_arguments in python/src/arrays.cpp), for the Python layers that
+    take the joints (pins.mechanism_pins).
+
+    Parameters
+    ----------
+    theta_r, phi, psi, theta_f : array_like of float or None
+        The separate angles [rad].
+    q : array_like of float, shape (..., 4), optional
+        The four angles as one array, instead.
+    neutral : bool, default False
+        If True, a missing angle is 0; if False, it is an error.
+
+    Returns
+    -------
+    tuple of 4 array_like
+        The angles; q's columns (views) when q is given.
+
+    Raises
+    ------
+    TypeError
+        For both `q` and an angle, a missing angle (not `neutral`), `q` of a non-real dtype.
+    ValueError
+        For `q` not of shape (..., 4).
+    """
+
 def _linkage_angles(k: typing.Any, length: typing.Any) -> numpy.typing.NDArray[numpy.float64]:
     """
     Private: the angle [rad] on the neutral branch at which each linkage k (..., 3) has `length` (...) [m]; NaN where it does not reach it.
@@ -3041,7 +3181,7 @@ def cylinder_force(spec: CylinderSpec, cap_pressure: typing.Any, rod_pressure: t
     """
 
 def cylinder_speed(
-    mechanism: Mechanism, cylinder: Cylinder, angle: typing.Any, joint_rate: typing.Any, check_limits: bool = True
+    mechanism: Mechanism, cylinder: Cylinder, angle: typing.Any, joint_rate: typing.Any, *, limits: typing.Any = "raise"
 ) -> typing.Any:
     """
     The speed of a cylinder when its joint turns: dl/dt = (dl/dθ)·dθ/dt, dl/dθ the CylinderLinkage moment arm.
@@ -3060,8 +3200,10 @@ def cylinder_speed(
         Its joint's angle θ [rad].
     joint_rate : array_like of float
         The joint rate dθ/dt [rad/s].
-    check_limits : bool, default True
-        If True, an angle outside the joint range raises ValueError.
+    limits : {'raise', 'nan', 'ignore'}, default 'raise'
+        What an angle outside its joint range (ψ: the roll limits) gets: 'raise', a ValueError naming it, its
+        value and the range; 'nan', NaN in every result that depends on it, as for a NaN or infinite angle (for
+        sampling grids); 'ignore', the geometry evaluated at any finite angle.
 
     Returns
     -------
@@ -3071,8 +3213,9 @@ def cylinder_speed(
     Raises
     ------
     ValueError
-        With check_limits, for an angle outside the joint range; for a non-finite value or shapes that do not
-        broadcast. An error names the element (angle[3]).
+        With limits='raise', for an angle outside the joint range or not finite (with 'ignore': not finite);
+        for another non-finite value, shapes that do not broadcast, or `limits` not 'raise', 'nan' or
+        'ignore'. An error names the element (angle[3]). With 'nan' a masked result is NaN.
     """
 
 def cylinders_of(joint: Joint) -> list[Cylinder]:
@@ -3255,7 +3398,12 @@ def joint_range(cylinders: typing.Any, spec: CylinderSpec) -> JointRange:
     """
 
 def joint_rate(
-    mechanism: Mechanism, cylinder: Cylinder, angle: typing.Any, cylinder_speed: typing.Any, check_limits: bool = True
+    mechanism: Mechanism,
+    cylinder: Cylinder,
+    angle: typing.Any,
+    cylinder_speed: typing.Any,
+    *,
+    limits: typing.Any = "raise",
 ) -> typing.Any:
     """
     The joint rate that a cylinder speed gives: dθ/dt = (dl/dt)/(dl/dθ).
@@ -3274,8 +3422,10 @@ def joint_rate(
         Its joint's angle θ [rad].
     cylinder_speed : array_like of float
         The cylinder speed dl/dt [m/s], > 0 extending.
-    check_limits : bool, default True
-        If True, an angle outside the joint range raises ValueError.
+    limits : {'raise', 'nan', 'ignore'}, default 'raise'
+        What an angle outside its joint range (ψ: the roll limits) gets: 'raise', a ValueError naming it, its
+        value and the range; 'nan', NaN in every result that depends on it, as for a NaN or infinite angle (for
+        sampling grids); 'ignore', the geometry evaluated at any finite angle.
 
     Returns
     -------
@@ -3285,13 +3435,14 @@ def joint_rate(
     Raises
     ------
     ValueError
-        With check_limits, for an angle outside the joint range; for a non-finite value or shapes that do not
-        broadcast. An error names the element (angle[3]).
+        With limits='raise', for an angle outside the joint range or not finite (with 'ignore': not finite);
+        for another non-finite value, shapes that do not broadcast, or `limits` not 'raise', 'nan' or
+        'ignore'. An error names the element (angle[3]). With 'nan' a masked result is NaN.
         Also at a dead centre (abs(dl/dθ) ≤ 1e-12 m/rad).
     """
 
 def joint_torque(
-    mechanism: Mechanism, cylinder: Cylinder, angle: typing.Any, force: typing.Any, check_limits: bool = True
+    mechanism: Mechanism, cylinder: Cylinder, angle: typing.Any, force: typing.Any, *, limits: typing.Any = "raise"
 ) -> typing.Any:
     """
     The torque about the joint when each cylinder of a kind pushes with a force, by virtual work: τ = n·F·dl/dθ.
@@ -3312,8 +3463,10 @@ def joint_torque(
         Its joint's angle θ [rad].
     force : array_like of float
         The force F of each cylinder [N], > 0 pushing, < 0 pulling.
-    check_limits : bool, default True
-        If True, an angle outside the joint range raises ValueError.
+    limits : {'raise', 'nan', 'ignore'}, default 'raise'
+        What an angle outside its joint range (ψ: the roll limits) gets: 'raise', a ValueError naming it, its
+        value and the range; 'nan', NaN in every result that depends on it, as for a NaN or infinite angle (for
+        sampling grids); 'ignore', the geometry evaluated at any finite angle.
 
     Returns
     -------
@@ -3323,8 +3476,9 @@ def joint_torque(
     Raises
     ------
     ValueError
-        With check_limits, for an angle outside the joint range; for a non-finite value or shapes that do not
-        broadcast. An error names the element (angle[3]).
+        With limits='raise', for an angle outside the joint range or not finite (with 'ignore': not finite);
+        for another non-finite value, shapes that do not broadcast, or `limits` not 'raise', 'nan' or
+        'ignore'. An error names the element (angle[3]). With 'nan' a masked result is NaN.
     """
 
 def orientation_from_ypr(yaw: typing.Any, pitch: typing.Any, roll: typing.Any) -> numpy.typing.NDArray[numpy.float64]:
@@ -3467,7 +3621,8 @@ def pressure_torque(
     angle: typing.Any,
     pressure: typing.Any,
     direction: typing.Any = 1,
-    check_limits: bool = True,
+    *,
+    limits: typing.Any = "raise",
 ) -> typing.Any:
     """
     The torque when the valves drive a joint with a supply pressure, the return at 0: τ = Σ n·F·dl/dθ.
@@ -3492,8 +3647,10 @@ def pressure_torque(
         The gauge supply pressure p ≥ 0 [Pa].
     direction : array_like of float, default 1
         +1 to drive towards +θ, −1 towards −θ.
-    check_limits : bool, default True
-        If True, an angle outside the joint range raises ValueError.
+    limits : {'raise', 'nan', 'ignore'}, default 'raise'
+        What an angle outside its joint range (ψ: the roll limits) gets: 'raise', a ValueError naming it, its
+        value and the range; 'nan', NaN in every result that depends on it, as for a NaN or infinite angle (for
+        sampling grids); 'ignore', the geometry evaluated at any finite angle.
 
     Returns
     -------
@@ -3503,8 +3660,9 @@ def pressure_torque(
     Raises
     ------
     ValueError
-        With check_limits, for an angle outside the joint range; for a non-finite value or shapes that do not
-        broadcast. An error names the element (angle[3]).
+        With limits='raise', for an angle outside the joint range or not finite (with 'ignore': not finite);
+        for another non-finite value, shapes that do not broadcast, or `limits` not 'raise', 'nan' or
+        'ignore'. An error names the element (angle[3]). With 'nan' a masked result is NaN.
         Also for psi, a cylinder type without diameters, a negative pressure or a direction other than ±1.
     """
 
@@ -3552,7 +3710,12 @@ def set_num_threads(n: typing.Any) -> None:
     """
 
 def steer_torque(
-    mechanism: Mechanism, phi: typing.Any, force_right: typing.Any, force_left: typing.Any, check_limits: bool = True
+    mechanism: Mechanism,
+    phi: typing.Any,
+    force_right: typing.Any,
+    force_left: typing.Any,
+    *,
+    limits: typing.Any = "raise",
 ) -> typing.Any:
     """
     The steer torque of both steer cylinders: F_right·dl_BC/dφ + F_left·dl_AD/dφ.
@@ -3571,8 +3734,10 @@ def steer_torque(
         The steer angle φ [rad].
     force_right, force_left : array_like of float
         The forces of the cylinders BC and AD [N], > 0 pushing.
-    check_limits : bool, default True
-        If True, an angle outside the joint range raises ValueError.
+    limits : {'raise', 'nan', 'ignore'}, default 'raise'
+        What an angle outside its joint range (ψ: the roll limits) gets: 'raise', a ValueError naming it, its
+        value and the range; 'nan', NaN in every result that depends on it, as for a NaN or infinite angle (for
+        sampling grids); 'ignore', the geometry evaluated at any finite angle.
 
     Returns
     -------
@@ -3582,8 +3747,9 @@ def steer_torque(
     Raises
     ------
     ValueError
-        With check_limits, for an angle outside the joint range; for a non-finite value or shapes that do not
-        broadcast. An error names the element (angle[3]).
+        With limits='raise', for an angle outside the joint range or not finite (with 'ignore': not finite);
+        for another non-finite value, shapes that do not broadcast, or `limits` not 'raise', 'nan' or
+        'ignore'. An error names the element (angle[3]). With 'nan' a masked result is NaN.
     """
 
 def trans(
@@ -3645,6 +3811,10 @@ PIN_DIMENSION_NAMES: tuple = (
     "front_pitch.ad",
 )
 __version__: str = "0.1.0"
+_docs: dict = {
+    "limits": "limits : {'raise', 'nan', 'ignore'}, default 'raise'\n    What an angle outside its joint range (ψ: the roll limits) gets: 'raise', a ValueError naming it, its\n    value and the range; 'nan', NaN in every result that depends on it, as for a NaN or infinite angle (for\n    sampling grids); 'ignore', the geometry evaluated at any finite angle.\n",
+    "q": "q : array_like of float, shape (..., 4), optional, keyword-only\n    The joints (theta_r, phi, psi, theta_f) [rad] as one array, instead of the separate angles; the same\n    bits as passing its columns.\n",
+}
 
 class paper:
     """

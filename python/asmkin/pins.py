@@ -20,7 +20,8 @@ from typing import Any, NamedTuple
 
 import numpy as np
 
-from ._core import Cylinder, CylinderLengths, Mechanism, _integer
+from ._core import Cylinder, CylinderLengths, Mechanism, _docs, _integer, _joint_angles
+from ._doc import with_pieces
 
 __all__ = [
     "FrontPitchPins",
@@ -134,7 +135,10 @@ _JOINT = {
     Cylinder.rear_pitch: "theta_r",
     Cylinder.front_pitch: "theta_f",
 }
-_ANGLES = ("theta_r", "phi", "psi", "theta_f")
+#: The letters of each cylinder's two pins in its linkage's figure, as ``ends`` gives them.
+_ENDS = {"steer_right": "bc", "steer_left": "ad", "rear_pitch": "ef", "front_pitch": "cd"}
+# The binding's numpydoc of limits= and q= (python/src/bindings.hpp), indented for a function's docstring.
+_PIECES = {name: text.rstrip().replace("\n", "\n    ") for name, text in _docs.items()}
 
 
 def _check_mechanism(m: Any) -> Mechanism:
@@ -161,7 +165,8 @@ def _fixed(shape: tuple[int, ...], u: float, v: float) -> np.ndarray:
     return np.broadcast_to(np.array([u, v]), (*shape, 2)).copy()
 
 
-def linkage_pins(m: Mechanism, cylinder: Cylinder, angle: Any = 0.0, *, check_limits: bool = True) -> Any:
+@with_pieces(**_PIECES)
+def linkage_pins(m: Mechanism, cylinder: Cylinder, angle: Any = 0.0, *, limits: str = "raise") -> Any:
     """The pins of one cylinder's linkage in the plane of its figure, by the paper's letters.
 
     The coordinates are those of the header comments of the C++ geometries, which reproduce eqs. (11),
@@ -177,8 +182,8 @@ def linkage_pins(m: Mechanism, cylinder: Cylinder, angle: Any = 0.0, *, check_li
         The cylinder; its joint's angle is `angle`.
     angle : array_like of float, default 0.0
         The angle of the cylinder's joint [rad]: φ for the steer, θr or θf for a pitch.
-    check_limits : bool, default True
-        If True, an angle outside its joint range raises ValueError.
+    {limits}
+        With 'nan', every pin of a masked angle is NaN.
 
     Returns
     -------
@@ -189,15 +194,28 @@ def linkage_pins(m: Mechanism, cylinder: Cylinder, angle: Any = 0.0, *, check_li
     Raises
     ------
     TypeError
-        `m` not a Mechanism, `cylinder` not a Cylinder, `angle` of a dtype other than integer or float.
+        `m` not a Mechanism, `cylinder` not a Cylinder, `angle` of a dtype other than integer or float,
+        `limits` not a str.
     ValueError
-        `angle` not finite, or outside its joint range with `check_limits`.
+        `angle` not finite, or outside its joint range with limits='raise'; `limits` not 'raise', 'nan' or
+        'ignore'.
     """
     m, cylinder = _check_mechanism(m), _check_cylinder(cylinder)
     joint = _JOINT[cylinder]
-    # The Mechanism checks the angle (dtype, finite, its range) and names it as its own calls do.
-    m.cylinder_lengths(**{"theta_r": 0.0, "phi": 0.0, "theta_f": 0.0, joint: angle}, check_limits=check_limits)
-    t = np.asarray(angle, dtype=np.float64)
+    # The Mechanism checks the angle (dtype, finite, its range) and names it as its own calls do; with
+    # limits='nan' its length of this cylinder is NaN exactly where the pins are masked.
+    lengths = m.cylinder_lengths(**{"theta_r": 0.0, "phi": 0.0, "theta_f": 0.0, joint: angle}, limits=limits)
+    outside = np.isnan(getattr(lengths, cylinder.name))
+    # A masked angle may be infinite: the pins are drawn at 0 (cos(inf) would warn), then masked.
+    pins = _linkage_pins(m, cylinder, joint, np.where(outside, 0.0, np.asarray(angle, dtype=np.float64)))
+    if not outside.any():
+        return pins
+    fields = {k: np.where(outside[..., None], np.nan, v) for k, v in pins._asdict().items() if k != "ends"}
+    return type(pins)(**fields, ends=tuple(fields[letter] for letter in _ENDS[cylinder.name]))
+
+
+def _linkage_pins(m: Mechanism, cylinder: Cylinder, joint: str, t: np.ndarray) -> Any:
+    """The pins of `linkage_pins` at the angles `t`, unchecked."""
     shape = t.shape
     if joint == "phi":
         g = m.steer
@@ -220,26 +238,12 @@ def linkage_pins(m: Mechanism, cylinder: Cylinder, angle: Any = 0.0, *, check_li
     return FrontPitchPins(origin, _fixed(shape, p.ab, 0.0), c, d, origin, (c, d))
 
 
-def _angles(theta_r: Any, phi: Any, psi: Any, theta_f: Any, q: Any) -> tuple[Any, Any, Any, Any]:
-    """The four joint angles from the separate arguments (None: 0) or from `q` (..., 4), not both."""
-    given = [n for n, v in zip(_ANGLES, (theta_r, phi, psi, theta_f)) if v is not None]
-    if q is None:
-        return tuple(0.0 if v is None else v for v in (theta_r, phi, psi, theta_f))  # type: ignore[return-value]
-    if given:
-        raise TypeError(f"give either q or the angles, not both: got q and {', '.join(given)}")
-    a = np.asarray(q)
-    if a.dtype.kind not in "iuf":
-        raise TypeError(f"q: expected real numbers, got dtype {a.dtype}")
-    if a.ndim < 1 or a.shape[-1] != 4:
-        raise ValueError(f"q: expected shape (..., 4) of (theta_r, phi, psi, theta_f), got {a.shape}")
-    return a[..., 0], a[..., 1], a[..., 2], a[..., 3]
-
-
 def _in_frame(T: np.ndarray, p: tuple[float, float, float]) -> np.ndarray:
     """The point p of a frame, (3,), in frame 1 through that frame's ¹T_i, (..., 4, 4)."""
     return T[..., :3, :3] @ np.asarray(p) + T[..., :3, 3]
 
 
+@with_pieces(**_PIECES)
 def mechanism_pins(
     m: Mechanism,
     theta_r: Any = None,
@@ -248,7 +252,7 @@ def mechanism_pins(
     theta_f: Any = None,
     *,
     q: Any = None,
-    check_limits: bool = True,
+    limits: str = "raise",
 ) -> MechanismPins:
     """The two pins of every cylinder and the frame origins O1 … O5, in frame 1 (the rear unit).
 
@@ -266,10 +270,9 @@ def mechanism_pins(
         The mechanism.
     theta_r, phi, psi, theta_f : array_like of float or None, broadcast together
         Joint angles θr, φ, ψ, θf [rad]; None for 0 (neutral).
-    q : array_like of float, shape (..., 4), optional
-        The four angles (θr, φ, ψ, θf) [rad] as one array, instead of the separate arguments.
-    check_limits : bool, default True
-        If True, an angle outside its joint range or the roll limits raises ValueError.
+    {q}
+    {limits}
+        With 'nan', every pin and origin of a masked configuration is NaN.
 
     Returns
     -------
@@ -281,14 +284,14 @@ def mechanism_pins(
     ------
     TypeError
         `m` not a Mechanism; both `q` and an angle given; an angle or `q` of a dtype other than integer or
-        float.
+        float; `limits` not a str.
     ValueError
         `q` not of shape (..., 4); an angle not finite, outside its joint range or the roll limits (with
-        `check_limits`), or shapes that do not broadcast.
+        limits='raise'), or shapes that do not broadcast; `limits` not 'raise', 'nan' or 'ignore'.
     """
     m = _check_mechanism(m)
-    angles = _angles(theta_r, phi, psi, theta_f, q)
-    T = m.frames(*angles, check_limits=check_limits)  # ⁰T_i with the rear unit at the origin: ¹T_i
+    angles = _joint_angles(theta_r, phi, psi, theta_f, q=q, neutral=True)
+    T = m.frames(*angles, limits=limits)  # ⁰T_i with the rear unit at the origin: ¹T_i
     L, s, r, f = m.chain, m.steer, m.rear_pitch, m.front_pitch
     w = s.ab / 2
 
@@ -305,21 +308,26 @@ def mechanism_pins(
     )
 
 
-def stroke_margins(m: Mechanism, theta_r: Any, phi: Any, theta_f: Any, *, check_limits: bool = True) -> CylinderLengths:
+@with_pieces(**_PIECES)
+def stroke_margins(
+    m: Mechanism, theta_r: Any = None, phi: Any = None, theta_f: Any = None, *, q: Any = None, limits: str = "raise"
+) -> CylinderLengths:
     """How far each cylinder is from the nearer end of its stroke: min(l − l_min, l_max − l).
 
     The same margin as ``IKSolution.stroke_margin`` (C++ ``make_solution``), from
     ``m.cylinder_lengths`` (eqs. (11), (12), (22), (25)) and the cylinder type's stroke; here not clipped
-    at 0, so that with ``check_limits=False`` a cylinder beyond an end has a negative margin.
+    at 0, so that with ``limits="ignore"`` a cylinder beyond an end has a negative margin.
 
     Parameters
     ----------
     m : Mechanism
         The mechanism.
     theta_r, phi, theta_f : array_like of float, broadcast together
-        Rear pitch θr, steer φ and front pitch θf [rad].
-    check_limits : bool, default True
-        If True, an angle outside its joint range raises ValueError.
+        Rear pitch θr, steer φ and front pitch θf [rad]; all three, or `q`.
+    {q}
+        As for ``m.cylinder_lengths``: q[..., 2] (ψ, which has no cylinder) is ignored.
+    {limits}
+        With 'nan', a margin is NaN where its cylinder's joint is masked.
 
     Returns
     -------
@@ -329,12 +337,14 @@ def stroke_margins(m: Mechanism, theta_r: Any, phi: Any, theta_f: Any, *, check_
     Raises
     ------
     TypeError
-        `m` not a Mechanism; an angle of a dtype other than integer or float.
+        `m` not a Mechanism; an angle or `q` of a dtype other than integer or float; both `q` and an angle,
+        or neither; `limits` not a str.
     ValueError
-        An angle not finite, outside its joint range (with `check_limits`), or shapes that do not broadcast.
+        An angle not finite, outside its joint range (with limits='raise'), or shapes that do not broadcast;
+        `q` not of shape (..., 4); `limits` not 'raise', 'nan' or 'ignore'.
     """
     m = _check_mechanism(m)
-    lengths = m.cylinder_lengths(theta_r, phi, theta_f, check_limits=check_limits)
+    lengths = m.cylinder_lengths(theta_r, phi, theta_f, q=q, limits=limits)
     lo, hi = m.cylinder.min_length, m.cylinder.max_length
     return CylinderLengths(*(np.minimum(np.subtract(l, lo), np.subtract(hi, l)) for l in lengths))
 

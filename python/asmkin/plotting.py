@@ -50,7 +50,16 @@ except ImportError as exc:  # pragma: no cover - exercised by the CLI test witho
 from ._core import Cylinder, JointRange, Mechanism, _integer
 from ._doc import PIECES, with_pieces
 from .paper import PAPER_MIN_STEER, PAPER_RANGES
-from .pins import _JOINT, _check_cylinder, _check_mechanism, linkage_pins, mechanism_pins, stroke_margins, sweep_path
+from .pins import (
+    _ENDS,
+    _JOINT,
+    _check_cylinder,
+    _check_mechanism,
+    linkage_pins,
+    mechanism_pins,
+    stroke_margins,
+    sweep_path,
+)
 
 __all__ = [
     "FIG11_SAMPLES",
@@ -1037,9 +1046,9 @@ def _draw(
     from mpl_toolkits.mplot3d.art3d import Poly3DCollection  # type: ignore[import-untyped]
 
     pins = mechanism_pins(m, q=rows)
-    T = m.frames(rows[:, 0], rows[:, 1], rows[:, 2], rows[:, 3])
-    margins = stroke_margins(m, rows[:, 0], rows[:, 1], rows[:, 3])
-    lengths = m.cylinder_lengths(rows[:, 0], rows[:, 1], rows[:, 3])
+    T = m.frames(q=rows)
+    margins = stroke_margins(m, q=rows)
+    lengths = m.cylinder_lengths(q=rows)
     whole = view == "vehicle"
     if not whole and stub is None:
         stub = _stub_depths(m, T, pins)
@@ -1323,10 +1332,6 @@ _LINKAGES: dict[str, dict[str, Any]] = {
 }
 
 
-#: The pins each cylinder joins (Cylinder name → fixed letter, moving letter).
-_ENDS = {"steer_right": "bc", "steer_left": "ad", "rear_pitch": "ef", "front_pitch": "cd"}
-
-
 def _dimension(ax: Axes, p: np.ndarray, r: np.ndarray, offset: tuple[float, float], text: str, gid: str) -> None:
     """A dimension arrow from p to r [mm], moved by `offset` [mm] with extension lines, labelled `text`
     beyond it on the same side."""
@@ -1437,7 +1442,7 @@ def draw_linkage(m: Mechanism, cylinder: Cylinder, angle: float = 0.0, ax: Optio
     moving_letter = _ENDS[name][1]
 
     def at(angles: np.ndarray) -> np.ndarray:
-        return getattr(linkage_pins(m, cylinder, angles, check_limits=False), moving_letter) * MM
+        return getattr(linkage_pins(m, cylinder, angles, limits="ignore"), moving_letter) * MM
 
     ax.plot(*at(np.linspace(-np.pi, np.pi, 361)).T, color="0.6", lw=0.7, ls=":", gid="path:circle")
     ax.plot(*at(np.linspace(rng.lo, rng.hi, 101)).T, color="0.4", lw=1.2, gid="path")
@@ -1581,7 +1586,7 @@ def animate_mechanism(
     interval = _integer(interval, "interval", 1, 60_000)
     view = _check_view(view)
     pins = mechanism_pins(m, q=path)  # checks every row before any drawing
-    T = m.frames(path[:, 0], path[:, 1], path[:, 2], path[:, 3])
+    T = m.frames(q=path)
     stub = None if view == "vehicle" else _stub_depths(m, T, pins)
     extent = _extent(m, T, pins, stub)
     ax3 = _axes3d(ax)

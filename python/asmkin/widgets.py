@@ -134,12 +134,11 @@ class Explorer:
 
     def update(self) -> None:
         """Redraw the drawing and the table at the sliders' configuration (the sliders call it)."""
-        theta_r, phi, psi, theta_f = self.q
-        m = self.mechanism
-        lengths = m.cylinder_lengths(theta_r, phi, theta_f)
-        margins = stroke_margins(m, theta_r, phi, theta_f)
+        q, m = self.q, self.mechanism
+        lengths = m.cylinder_lengths(q=q)
+        margins = stroke_margins(m, q=q)
         self.table.value = _table(lengths, margins, m.cylinder.stroke)
-        self.figure = draw_mechanism(m, q=(theta_r, phi, psi, theta_f), view=self.view).figure
+        self.figure = draw_mechanism(m, q=q, view=self.view).figure
         self.image.value = self.figure._repr_png_()
 
     def _ipython_display_(self) -> None:

@@ -98,6 +98,49 @@ unsigned to_thread_count(const py::object& threads) {
     return to_integer<unsigned>(threads, "threads", 1, 1024);
 }
 
+Limits to_limits(const py::object& limits) {
+    if (!py::isinstance<py::str>(limits)) {
+        throw py::type_error("limits: expected a str, 'raise', 'nan' or 'ignore', got " + type_name(limits));
+    }
+    const auto text = limits.cast<std::string>();
+    if (text == "raise") return Limits::raise;
+    if (text == "nan") return Limits::nan;
+    if (text == "ignore") return Limits::ignore;
+    throw py::value_error("limits = " + py::repr(limits).cast<std::string>() + ": must be 'raise', 'nan' or 'ignore'");
+}
+
+std::array<py::object, 4> joint_arguments(const py::object& theta_r, const py::object& phi, const py::object& psi,
+                                          const py::object& theta_f, const py::object& q, bool neutral, bool with_psi) {
+    static const char* const names[4] = {"theta_r", "phi", "psi", "theta_f"};
+    std::array<py::object, 4> angles{theta_r, phi, psi, theta_f};
+    std::string given, missing;
+    for (int k = 0; k < 4; ++k) {
+        if (k == 2 && !with_psi) continue;
+        std::string& list = angles[k].is_none() ? missing : given;
+        list += (list.empty() ? "" : ", ") + std::string(names[k]);
+    }
+    if (q.is_none()) {
+        if (!missing.empty() && !neutral) {
+            throw py::type_error("missing joint angles " + missing + ": give " +
+                                 (with_psi ? "theta_r, phi, psi, theta_f" : "theta_r, phi, theta_f") +
+                                 ", or q of shape (..., 4)");
+        }
+        for (py::object& a : angles) {
+            if (a.is_none()) a = py::float_(0.0);
+        }
+        return angles;
+    }
+    if (!given.empty()) throw py::type_error("give either q or the angles, not both: got q and " + given);
+    py::array_t<double> a = as_real_array(q, "q");
+    if (a.ndim() < 1 || a.shape(a.ndim() - 1) != 4) {
+        throw py::value_error("q: expected shape (..., 4) of (theta_r, phi, psi, theta_f), got " +
+                              py::str(py::tuple(py::cast(std::vector<py::ssize_t>(a.shape(), a.shape() + a.ndim()))))
+                                  .cast<std::string>());
+    }
+    for (int k = 0; k < 4; ++k) angles[k] = a[py::make_tuple(py::ellipsis(), k)];
+    return angles;
+}
+
 std::string indexed(const std::string& message, std::size_t i, std::size_t n) {
     if (n <= 1) return message;
     std::size_t k = 0;

@@ -1,6 +1,7 @@
 #pragma once
 // NumPy argument handling shared by the bindings: dtype rules, broadcasting and output allocation.
 
+#include <array>
 #include <cstddef>
 #include <stdexcept>
 #include <string>
@@ -8,6 +9,8 @@
 
 #include <pybind11/numpy.h>
 #include <pybind11/pybind11.h>
+
+#include "asmkin/mechanism.hpp"
 
 namespace asmkin::python {
 
@@ -59,6 +62,19 @@ T to_integer(const py::object& value, const char* name, T lo, T hi) {
 
 // threads=: None (0, the core's default count) or an integer from 1 to 1024.
 unsigned to_thread_count(const py::object& threads);
+
+// limits=: 'raise', 'nan' or 'ignore' (Limits); TypeError for a non-str, ValueError for another string.
+Limits to_limits(const py::object& limits);
+
+// The four joint angles of a call that takes theta_r, phi, psi, theta_f, or q (..., 4) in that order
+// instead: q's columns q[..., k] (views, so that the bits are those of the separate arguments), or the
+// separate arguments. TypeError if q and an angle are both given, or an angle is missing (with
+// `neutral`, a missing angle is 0 instead, as pins.mechanism_pins has it); TypeError for q of a non-real
+// dtype, ValueError naming q and its shape when its last axis is not 4. Without `with_psi` the call
+// takes (theta_r, phi, theta_f) only: psi is not asked for, and q's column ψ is ignored.
+std::array<py::object, 4> joint_arguments(const py::object& theta_r, const py::object& phi, const py::object& psi,
+                                          const py::object& theta_f, const py::object& q, bool neutral = false,
+                                          bool with_psi = true);
 
 // "angle = 0.9: …" of element i of n becomes "angle[i] = 0.9: …" (detail::element_name), as the batch calls
 // name elements; a message that does not start with "<name> = " is left as it is.

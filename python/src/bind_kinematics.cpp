@@ -411,7 +411,8 @@ ValueError
 
     method(
         cls, "turning_radius",
-        [](const Mechanism& self, const py::object& phi, bool check_limits) {
+        [](const Mechanism& self, const py::object& phi, const py::object& limits) {
+            const Limits policy = to_limits(limits);
             Broadcast b = broadcast({{"phi", phi}});
             py::array_t<double> rear = new_array(b.shape, {}), front = new_array(b.shape, {});
             double *r = rear.mutable_data(), *f = front.mutable_data();
@@ -420,16 +421,16 @@ ValueError
                 // Without the GIL: py::value_error is a C++ exception, translated once the GIL is back.
                 py::gil_scoped_release release;
                 for (std::size_t i = 0; i < b.count; ++i) {
-                    const TurningRadius t = naming_element(
-                        i, b.count, [&] { return turning_radius(self, phis[i], to_check(check_limits)); });
+                    const TurningRadius t =
+                        naming_element(i, b.count, [&] { return turning_radius(self, phis[i], policy); });
                     r[i] = t.rear;
                     f[i] = t.front;
                 }
             }
             return make_result("TurningRadius", squeeze_scalar(rear), squeeze_scalar(front));
         },
-        py::arg("phi"), py::arg("check_limits").noconvert() = true,
-        R"pbdoc(
+        py::arg("phi"), py::kw_only(), py::arg("limits") = "raise",
+        (std::string(R"pbdoc(
 Steady turning radii at a steer angle: R_rear = (a cos φ + b) / sin φ, R_front = (a + b cos φ) / sin φ.
 
 The signed radii of the paths of O1 and O5, with a = l1 + l2 and b = l3 + l4 (planar model, no track slip;
@@ -439,21 +440,23 @@ Parameters
 ----------
 phi : array_like of float, any shape
     The steer angle φ [rad].
-check_limits : bool, default True
-    If True, phi outside the steer range raises ValueError.
-
+)pbdoc") +
+         limits_doc + R"pbdoc(
 Returns
 -------
 TurningRadius
     (rear, front) [m], each float64 of the shape of `phi` (NumPy scalars for a scalar): positive for a left
-    turn (phi > 0), negative for a right turn, inf for phi = 0.
+    turn (phi > 0), negative for a right turn, inf for phi = 0; both NaN where limits='nan' masks.
 
 Raises
 ------
 ValueError
-    With check_limits, for phi outside the steer range; always for abs(phi) ≥ π/2. A batch names the
-    element (phi[3]).
-)pbdoc");
+    With limits='raise', for phi outside the steer range or not finite; with 'ignore', for abs(phi) ≥ π/2
+    or phi not finite; for `limits` not 'raise', 'nan' or 'ignore'. A batch names the element (phi[3]).
+TypeError
+    For `limits` not a str.
+)pbdoc")
+            .c_str());
 
     method(
         cls, "min_turning_radius",
@@ -475,7 +478,8 @@ MinTurningRadius
     method(
         cls, "articulated_path",
         [](const Mechanism& self, const py::object& t, const py::object& phi, const py::object& speed,
-           const py::object& start, const py::object& substeps_arg, bool check_limits) {
+           const py::object& start, const py::object& substeps_arg, const py::object& limits) {
+            const Limits policy = to_limits(limits);
             const int substeps = to_integer(substeps_arg, "substeps", 1, 10000);
             const Eigen::VectorXd times = vector_arg(t, "t");
             py::object phi_values = phi;
@@ -498,13 +502,13 @@ MinTurningRadius
             VehiclePath path;
             {
                 py::gil_scoped_release release;
-                path = articulated_path(self, times, angles, speeds, pose, substeps, to_check(check_limits));
+                path = articulated_path(self, times, angles, speeds, pose, substeps, policy);
             }
             return make_result("VehiclePath", vector_array(path.t), vector_array(path.phi), matrix_array(path.rear),
                                matrix_array(path.front), vector_array(path.offtracking));
         },
         py::arg("t"), py::arg("phi"), py::arg("speed") = 1.0, py::kw_only(), py::arg("start") = PlanarPose{},
-        py::arg("substeps") = 10, py::arg("check_limits").noconvert() = true,
+        py::arg("substeps") = 10, py::arg("limits") = "raise",
         R"pbdoc(
 Paths of both units for a steering profile (planar kinematic model, no track slip).
 
@@ -524,8 +528,10 @@ start : PlanarPose or sequence of 3 float, default PlanarPose()
     (x, y, heading) of O1 at t[0] [m, m, rad].
 substeps : int, default 10
     RK4 steps per interval, 1 … 10000.
-check_limits : bool, default True
-    If True, phi outside the steer range raises ValueError.
+limits : {'raise', 'ignore'}, default 'raise'
+    A steer angle outside the steer range: 'raise', a ValueError naming the sample; 'ignore', integrated
+    anyway (abs(phi) < π/2 still). 'nan' raises ValueError: the integration would carry one masked sample's
+    NaN into every later pose.
 
 Returns
 -------
@@ -537,10 +543,10 @@ VehiclePath
 Raises
 ------
 ValueError
-    With check_limits, for phi outside the steer range; for arrays of the wrong shape, times not strictly
-    increasing, non-finite values, or substeps outside 1 … 10000.
+    With limits='raise', for phi outside the steer range; for arrays of the wrong shape, times not strictly
+    increasing, non-finite values, substeps outside 1 … 10000, or `limits` not 'raise' or 'ignore'.
 TypeError
-    For substeps not an integer.
+    For substeps not an integer; for `limits` not a str.
 )pbdoc");
 
     method(

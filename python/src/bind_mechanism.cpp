@@ -39,12 +39,6 @@ py::object pose_values(const py::object& rear_pose) {
     return py::isinstance<RearPose>(rear_pose) ? py::tuple(rear_pose) : rear_pose;
 }
 
-OutOfRange to_policy(const std::string& out_of_stroke) {
-    if (out_of_stroke == "raise") return OutOfRange::raise;
-    if (out_of_stroke == "nan") return OutOfRange::return_nan;
-    throw py::value_error("out_of_stroke = '" + out_of_stroke + "': must be 'raise' or 'nan'");
-}
-
 Mechanism rebuild(const Mechanism& m, const py::dict& changes) {
     auto get = [&](const char* key, auto current) {
         using T = decltype(current);
@@ -118,11 +112,10 @@ py::array_t<double> result_array(const py::object& out, const std::vector<py::ss
 }
 
 // forward(): broadcast the joints (and pose), run the kernel without the GIL into (..., 4, 4).
-py::object forward_call(const Mechanism& self, const py::object& theta_r, const py::object& phi, const py::object& psi,
-                        const py::object& theta_f, const py::object& rear_pose, bool check_limits,
-                        const py::object& out, const py::object& threads) {
+py::object forward_call(const Mechanism& self, const std::array<py::object, 4>& joints, const py::object& rear_pose,
+                        Limits limits, const py::object& out, const py::object& threads) {
     const unsigned t = to_thread_count(threads);
-    std::vector<ArrayArg> args{{"theta_r", theta_r}, {"phi", phi}, {"psi", psi}, {"theta_f", theta_f}};
+    std::vector<ArrayArg> args{{"theta_r", joints[0]}, {"phi", joints[1]}, {"psi", joints[2]}, {"theta_f", joints[3]}};
     if (!rear_pose.is_none()) args.push_back({"rear_pose", pose_values(rear_pose), 1, 6});
     Broadcast b = broadcast(args);
     py::array_t<double> result = result_array(out, b.shape, {4, 4}, b);
@@ -131,21 +124,20 @@ py::object forward_call(const Mechanism& self, const py::object& theta_r, const 
     const double* pose = rear_pose.is_none() ? nullptr : b.data(4);
     {
         py::gil_scoped_release release;
-        detail::forward_batch(self, q, pose, b.count, o, to_check(check_limits), t);
+        detail::forward_batch(self, q, pose, b.count, o, limits, t);
     }
     return std::move(result);
 }
 
 // front_center() (point nullptr: O5), point_in_rear(), point_in_world(): (..., 3). `rear_pose` may be None; a
 // given point may not (None is refused by its conversion, as for every other array argument).
-py::object points_call(const Mechanism& self, const py::object* point, const py::object& theta_r, const py::object& phi,
-                       const py::object& psi, const py::object& theta_f, const py::object& rear_pose, bool check_limits,
-                       const py::object& out, const py::object& threads) {
+py::object points_call(const Mechanism& self, const py::object* point, const std::array<py::object, 4>& joints,
+                       const py::object& rear_pose, Limits limits, const py::object& out, const py::object& threads) {
     const unsigned t = to_thread_count(threads);
     std::vector<ArrayArg> args;  // in the order of the signature, which error messages follow
     if (point != nullptr) args.push_back({"point", *point, 1, 3});
     const std::size_t j = args.size();  // index of theta_r
-    args.insert(args.end(), {{"theta_r", theta_r}, {"phi", phi}, {"psi", psi}, {"theta_f", theta_f}});
+    args.insert(args.end(), {{"theta_r", joints[0]}, {"phi", joints[1]}, {"psi", joints[2]}, {"theta_f", joints[3]}});
     if (!rear_pose.is_none()) args.push_back({"rear_pose", pose_values(rear_pose), 1, 6});
     Broadcast b = broadcast(args);
     py::array_t<double> result = result_array(out, b.shape, {3}, b);
@@ -155,18 +147,18 @@ py::object points_call(const Mechanism& self, const py::object* point, const py:
     const double* pose = rear_pose.is_none() ? nullptr : b.data(j + 4);
     {
         py::gil_scoped_release release;
-        detail::points_batch(self, q, p, pose, b.count, o, to_check(check_limits), t);
+        detail::points_batch(self, q, p, pose, b.count, o, limits, t);
     }
     return std::move(result);
 }
 
-using TransformBatch = void (*)(const Mechanism&, const JointArrays&, const double*, std::size_t, double*, LimitCheck);
+using TransformBatch = void (*)(const Mechanism&, const JointArrays&, const double*, std::size_t, double*, Limits);
 
 // frames(): broadcast the joints (and pose), run `batch` without the GIL into (..., core).
-py::array_t<double> transforms(const Mechanism& self, const py::object& theta_r, const py::object& phi,
-                               const py::object& psi, const py::object& theta_f, const py::object& rear_pose,
-                               bool check_limits, std::vector<py::ssize_t> core, TransformBatch batch) {
-    std::vector<ArrayArg> args{{"theta_r", theta_r}, {"phi", phi}, {"psi", psi}, {"theta_f", theta_f}};
+py::array_t<double> transforms(const Mechanism& self, const std::array<py::object, 4>& joints,
+                               const py::object& rear_pose, Limits limits, std::vector<py::ssize_t> core,
+                               TransformBatch batch) {
+    std::vector<ArrayArg> args{{"theta_r", joints[0]}, {"phi", joints[1]}, {"psi", joints[2]}, {"theta_f", joints[3]}};
     if (!rear_pose.is_none()) args.push_back({"rear_pose", pose_values(rear_pose), 1, 6});
     Broadcast b = broadcast(args);
     py::array_t<double> out = new_array(b.shape, std::move(core));
@@ -174,24 +166,19 @@ py::array_t<double> transforms(const Mechanism& self, const py::object& theta_r,
     const JointArrays q{b.data(0), b.data(1), b.data(2), b.data(3)};
     const double* pose = rear_pose.is_none() ? nullptr : b.data(4);
     py::gil_scoped_release release;
-    batch(self, q, pose, b.count, o, to_check(check_limits));
+    batch(self, q, pose, b.count, o, limits);
     return out;
 }
 
 // The numpydoc pieces the batch methods share, in the order of their signatures.
 constexpr const char* joints_doc = R"pbdoc(theta_r, phi, psi, theta_f : array_like of float, broadcast together
     Joint angles θr, φ, ψ, θf [rad]: scalars or arrays that broadcast together by NumPy's rules (integer and
-    float dtypes are promoted to float64).
+    float dtypes are promoted to float64). Give all four, or `q`.
 )pbdoc";
 
 constexpr const char* rear_pose_doc = R"pbdoc(rear_pose : array_like of float, shape (..., 6), or RearPose, optional
     The rear unit's pose (x1, y1, z1, psi1, theta1, phi1) [m, m, m, rad, rad, rad] of eq. (1), broadcast with
     the angles; zeros if None.
-)pbdoc";
-
-constexpr const char* check_limits_doc = R"pbdoc(check_limits : bool, default True
-    If True, an angle outside its joint range or the roll limits raises ValueError; if False, the chain is
-    evaluated at any finite angle.
 )pbdoc";
 
 constexpr const char* out_doc = R"pbdoc(out : numpy.ndarray of float64, optional
@@ -207,20 +194,22 @@ constexpr const char* raises_doc = R"pbdoc(
 Raises
 ------
 ValueError
-    With check_limits, for an angle outside its joint range or the roll limits; for a non-finite value or
-    shapes that do not broadcast. A batch names the element (phi[17]).)pbdoc";
+    With limits='raise', for an angle outside its joint range or the roll limits, or not finite (with
+    'ignore': not finite); for a non-finite rear pose or point (whatever `limits`), shapes that do not
+    broadcast, `q` not of shape (..., 4), or `limits` not 'raise', 'nan' or 'ignore'. A batch names the
+    element (phi[17]).)pbdoc";
 
 constexpr const char* out_raises_doc = R"pbdoc( For `threads` outside 1 … 1024.
     Also for `out` of the wrong shape or layout (not C-contiguous, read-only, not aligned).
 TypeError
     For an input of bool, complex, object or string dtype; for `out` not an ndarray or not float64; for
-    `threads` not None or an integer.
+    `threads` not None or an integer; for both `q` and an angle, or neither; for `limits` not a str.
 )pbdoc";
 
-// The docstring of a batch method with out= and threads=, from its check_limits parameter on: it returns an
-// array of `shape`, `what` for each configuration.
+// The docstring of a batch method with out= and threads=, from its q parameter on: it returns an array of
+// `shape`, `what` for each configuration.
 std::string out_tail_doc(const char* shape, const char* what) {
-    return std::string(check_limits_doc) + out_doc + "\nReturns\n-------\nnumpy.ndarray of float64, shape " + shape +
+    return std::string(q_doc) + limits_doc + out_doc + "\nReturns\n-------\nnumpy.ndarray of float64, shape " + shape +
            "\n    " + what + " for each configuration (... is the broadcast shape); `out` if given.\n" + raises_doc +
            out_raises_doc;
 }
@@ -228,6 +217,43 @@ std::string out_tail_doc(const char* shape, const char* what) {
 }  // namespace
 
 void bind_mechanism(py::module_& m) {
+    m.def(
+        "_joint_angles",
+        [](const py::object& theta_r, const py::object& phi, const py::object& psi, const py::object& theta_f,
+           const py::object& q, bool neutral) {
+            const std::array<py::object, 4> a = joint_arguments(theta_r, phi, psi, theta_f, q, neutral);
+            return py::make_tuple(a[0], a[1], a[2], a[3]);
+        },
+        py::arg("theta_r") = py::none(), py::arg("phi") = py::none(), py::arg("psi") = py::none(),
+        py::arg("theta_f") = py::none(), py::kw_only(), py::arg("q") = py::none(), py::arg("neutral") = false,
+        R"pbdoc(
+The joint angles (theta_r, phi, psi, theta_f) of a call from its separate angles or from q (..., 4).
+
+The one splitter of the bindings (joint_arguments in python/src/arrays.cpp), for the Python layers that
+take the joints (pins.mechanism_pins).
+
+Parameters
+----------
+theta_r, phi, psi, theta_f : array_like of float or None
+    The separate angles [rad].
+q : array_like of float, shape (..., 4), optional
+    The four angles as one array, instead.
+neutral : bool, default False
+    If True, a missing angle is 0; if False, it is an error.
+
+Returns
+-------
+tuple of 4 array_like
+    The angles; q's columns (views) when q is given.
+
+Raises
+------
+TypeError
+    For both `q` and an angle, a missing angle (not `neutral`), `q` of a non-real dtype.
+ValueError
+    For `q` not of shape (..., 4).
+)pbdoc");
+    m.attr("_docs") = py::dict(py::arg("limits") = limits_doc, py::arg("q") = q_doc);
     m.def(
         "_simd_backend", [] { return std::string(detail::to_string(detail::simd_backend())); },
         R"pbdoc(
@@ -462,12 +488,14 @@ JointRanges
         .def(
             "forward",
             [](const Mechanism& self, const py::object& theta_r, const py::object& phi, const py::object& psi,
-               const py::object& theta_f, const py::object& rear_pose, bool check_limits, const py::object& out,
-               const py::object& threads) {
-                return forward_call(self, theta_r, phi, psi, theta_f, rear_pose, check_limits, out, threads);
+               const py::object& theta_f, const py::object& rear_pose, const py::object& q, const py::object& limits,
+               const py::object& out, const py::object& threads) {
+                return forward_call(self, joint_arguments(theta_r, phi, psi, theta_f, q), rear_pose, to_limits(limits),
+                                    out, threads);
             },
-            py::arg("theta_r"), py::arg("phi"), py::arg("psi"), py::arg("theta_f"), py::arg("rear_pose") = py::none(),
-            py::arg("check_limits").noconvert() = true, py::kw_only(), py::arg("out") = py::none(),
+            py::arg("theta_r") = py::none(), py::arg("phi") = py::none(), py::arg("psi") = py::none(),
+            py::arg("theta_f") = py::none(), py::arg("rear_pose") = py::none(), py::kw_only(),
+            py::arg("q") = py::none(), py::arg("limits") = "raise", py::arg("out") = py::none(),
             py::arg("threads") = py::none(),
             (std::string(R"pbdoc(
 ⁰T₅, eq. (6): the front unit in the world, for every broadcast configuration.
@@ -475,60 +503,67 @@ JointRanges
 Parameters
 ----------
 )pbdoc") + joints_doc +
-             rear_pose_doc + out_tail_doc("(..., 4, 4)", "⁰T₅"))
+             rear_pose_doc + out_tail_doc("(..., 4, 4)", "⁰T₅ (all NaN where limits='nan' masks)"))
                 .c_str())
         .def(
             "frames",
             [](const Mechanism& self, const py::object& theta_r, const py::object& phi, const py::object& psi,
-               const py::object& theta_f, const py::object& rear_pose, bool check_limits) {
-                return transforms(self, theta_r, phi, psi, theta_f, rear_pose, check_limits, {5, 4, 4}, frames_batch);
+               const py::object& theta_f, const py::object& rear_pose, const py::object& q, const py::object& limits) {
+                return transforms(self, joint_arguments(theta_r, phi, psi, theta_f, q), rear_pose, to_limits(limits),
+                                  {5, 4, 4}, frames_batch);
             },
-            py::arg("theta_r"), py::arg("phi"), py::arg("psi"), py::arg("theta_f"), py::arg("rear_pose") = py::none(),
-            py::arg("check_limits").noconvert() = true,
+            py::arg("theta_r") = py::none(), py::arg("phi") = py::none(), py::arg("psi") = py::none(),
+            py::arg("theta_f") = py::none(), py::arg("rear_pose") = py::none(), py::kw_only(),
+            py::arg("q") = py::none(), py::arg("limits") = "raise",
             (std::string(R"pbdoc(
 ⁰T₁ … ⁰T₅, eq. (6): every frame of the chain, for every broadcast configuration.
 
 Parameters
 ----------
 )pbdoc") + joints_doc +
-             rear_pose_doc + check_limits_doc + R"pbdoc(
+             rear_pose_doc + q_doc + limits_doc + R"pbdoc(
 Returns
 -------
 numpy.ndarray of float64, shape (..., 5, 4, 4)
-    ⁰T₁, ⁰T₂, ⁰T₃, ⁰T₄, ⁰T₅ for each configuration (... is the broadcast shape).
+    ⁰T₁, ⁰T₂, ⁰T₃, ⁰T₄, ⁰T₅ for each configuration (... is the broadcast shape); all five NaN where
+    limits='nan' masks.
 )pbdoc" + raises_doc +
              R"pbdoc(
 TypeError
-    For an input of bool, complex, object or string dtype.
+    For an input of bool, complex, object or string dtype; for both `q` and an angle, or neither; for
+    `limits` not a str.
 )pbdoc")
                 .c_str())
         .def(
             "front_center",
             [](const Mechanism& self, const py::object& theta_r, const py::object& phi, const py::object& psi,
-               const py::object& theta_f, bool check_limits, const py::object& out, const py::object& threads) {
-                return points_call(self, nullptr, theta_r, phi, psi, theta_f, py::none(), check_limits, out, threads);
+               const py::object& theta_f, const py::object& q, const py::object& limits, const py::object& out,
+               const py::object& threads) {
+                return points_call(self, nullptr, joint_arguments(theta_r, phi, psi, theta_f, q), py::none(),
+                                   to_limits(limits), out, threads);
             },
-            py::arg("theta_r"), py::arg("phi"), py::arg("psi"), py::arg("theta_f"),
-            py::arg("check_limits").noconvert() = true, py::kw_only(), py::arg("out") = py::none(),
-            py::arg("threads") = py::none(),
+            py::arg("theta_r") = py::none(), py::arg("phi") = py::none(), py::arg("psi") = py::none(),
+            py::arg("theta_f") = py::none(), py::kw_only(), py::arg("q") = py::none(), py::arg("limits") = "raise",
+            py::arg("out") = py::none(), py::arg("threads") = py::none(),
             (std::string(R"pbdoc(
 O5, the front unit's centre, in the rear frame 1 (eqs. (2)–(5)).
 
 Parameters
 ----------
 )pbdoc") + joints_doc +
-             out_tail_doc("(..., 3)", "O5 [m]"))
+             out_tail_doc("(..., 3)", "O5 [m] (NaN where limits='nan' masks)"))
                 .c_str())
         .def(
             "point_in_rear",
             [](const Mechanism& self, const py::object& point, const py::object& theta_r, const py::object& phi,
-               const py::object& psi, const py::object& theta_f, bool check_limits, const py::object& out,
-               const py::object& threads) {
-                return points_call(self, &point, theta_r, phi, psi, theta_f, py::none(), check_limits, out, threads);
+               const py::object& psi, const py::object& theta_f, const py::object& q, const py::object& limits,
+               const py::object& out, const py::object& threads) {
+                return points_call(self, &point, joint_arguments(theta_r, phi, psi, theta_f, q), py::none(),
+                                   to_limits(limits), out, threads);
             },
-            py::arg("point"), py::arg("theta_r"), py::arg("phi"), py::arg("psi"), py::arg("theta_f"),
-            py::arg("check_limits").noconvert() = true, py::kw_only(), py::arg("out") = py::none(),
-            py::arg("threads") = py::none(),
+            py::arg("point"), py::arg("theta_r") = py::none(), py::arg("phi") = py::none(), py::arg("psi") = py::none(),
+            py::arg("theta_f") = py::none(), py::kw_only(), py::arg("q") = py::none(), py::arg("limits") = "raise",
+            py::arg("out") = py::none(), py::arg("threads") = py::none(),
             (std::string(R"pbdoc(
 A point of the front unit given in frame 5 (e.g. its nose), in the rear frame 1: ¹T₅ p (eqs. (2)–(5)).
 
@@ -537,19 +572,21 @@ Parameters
 point : array_like of float, shape (..., 3)
     The point p in frame 5 [m], broadcast with the angles.
 )pbdoc") + joints_doc +
-             out_tail_doc("(..., 3)", "¹T₅ p [m]"))
+             out_tail_doc("(..., 3)", "¹T₅ p [m] (NaN where limits='nan' masks)"))
                 .c_str())
         .def(
             "point_in_world",
             [](const Mechanism& self, const py::object& point, const py::object& theta_r, const py::object& phi,
-               const py::object& psi, const py::object& theta_f, const py::object& rear_pose, bool check_limits,
-               const py::object& out, const py::object& threads) {
+               const py::object& psi, const py::object& theta_f, const py::object& rear_pose, const py::object& q,
+               const py::object& limits, const py::object& out, const py::object& threads) {
                 // With no pose, the world is the rear frame.
-                return points_call(self, &point, theta_r, phi, psi, theta_f, rear_pose, check_limits, out, threads);
+                return points_call(self, &point, joint_arguments(theta_r, phi, psi, theta_f, q), rear_pose,
+                                   to_limits(limits), out, threads);
             },
-            py::arg("point"), py::arg("theta_r"), py::arg("phi"), py::arg("psi"), py::arg("theta_f"),
-            py::arg("rear_pose") = py::none(), py::arg("check_limits").noconvert() = true, py::kw_only(),
-            py::arg("out") = py::none(), py::arg("threads") = py::none(),
+            py::arg("point"), py::arg("theta_r") = py::none(), py::arg("phi") = py::none(), py::arg("psi") = py::none(),
+            py::arg("theta_f") = py::none(), py::arg("rear_pose") = py::none(), py::kw_only(),
+            py::arg("q") = py::none(), py::arg("limits") = "raise", py::arg("out") = py::none(),
+            py::arg("threads") = py::none(),
             (std::string(R"pbdoc(
 A point of the front unit given in frame 5, in the world frame 0: ⁰T₅ p (eq. (6)).
 
@@ -560,36 +597,83 @@ Parameters
 point : array_like of float, shape (..., 3)
     The point p in frame 5 [m], broadcast with the angles.
 )pbdoc") + joints_doc +
-             rear_pose_doc + out_tail_doc("(..., 3)", "⁰T₅ p [m]"))
+             rear_pose_doc + out_tail_doc("(..., 3)", "⁰T₅ p [m] (NaN where limits='nan' masks)"))
+                .c_str())
+        .def(
+            "within_limits",
+            [](const Mechanism& self, const py::object& theta_r, const py::object& phi, const py::object& psi,
+               const py::object& theta_f, const py::object& q) {
+                const std::array<py::object, 4> joints = joint_arguments(theta_r, phi, psi, theta_f, q);
+                Broadcast b =
+                    broadcast({{"theta_r", joints[0]}, {"phi", joints[1]}, {"psi", joints[2]}, {"theta_f", joints[3]}});
+                py::array_t<bool> inside(b.shape);
+                bool* o = inside.mutable_data();
+                {
+                    py::gil_scoped_release release;
+                    for (std::size_t i = 0; i < b.count; ++i) {
+                        o[i] = self.within_limits({b.data(0)[i], b.data(1)[i], b.data(2)[i], b.data(3)[i]});
+                    }
+                }
+                if (inside.ndim() == 0) return py::object(inside[py::tuple()]);
+                return py::object(std::move(inside));
+            },
+            py::arg("theta_r") = py::none(), py::arg("phi") = py::none(), py::arg("psi") = py::none(),
+            py::arg("theta_f") = py::none(), py::kw_only(), py::arg("q") = py::none(),
+            (std::string(R"pbdoc(
+Whether each configuration lies within the joint ranges and the roll limits (section 5).
+
+The mask that limits='nan' applies: False where an angle is outside its range or not finite.
+
+Parameters
+----------
+)pbdoc") + joints_doc +
+             q_doc + R"pbdoc(
+Returns
+-------
+numpy.ndarray of bool, broadcast shape, or ``numpy.bool_`` for scalar angles
+    True where lo ≤ angle ≤ hi for every joint (ψ: the roll limits).
+
+Raises
+------
+ValueError
+    For shapes that do not broadcast, or `q` not of shape (..., 4).
+TypeError
+    For an input of bool, complex, object or string dtype; for both `q` and an angle, or neither.
+)pbdoc")
                 .c_str())
         .def(
             "cylinder_lengths",
             [](const Mechanism& self, const py::object& theta_r, const py::object& phi, const py::object& theta_f,
-               bool check_limits) {
-                Broadcast b = broadcast({{"theta_r", theta_r}, {"phi", phi}, {"theta_f", theta_f}});
+               const py::object& q, const py::object& limits) {
+                const std::array<py::object, 4> joints =
+                    joint_arguments(theta_r, phi, py::none(), theta_f, q, false, false);
+                const Limits policy = to_limits(limits);
+                Broadcast b = broadcast({{"theta_r", joints[0]}, {"phi", joints[1]}, {"theta_f", joints[3]}});
                 py::array_t<double> right = new_array(b.shape, {}), left = new_array(b.shape, {}),
                                     rear = new_array(b.shape, {}), front = new_array(b.shape, {});
                 {
                     double *r = right.mutable_data(), *l = left.mutable_data(), *re = rear.mutable_data(),
                            *f = front.mutable_data();
                     py::gil_scoped_release release;
-                    cylinder_lengths_batch(self, b.data(0), b.data(1), b.data(2), b.count, r, l, re, f,
-                                           to_check(check_limits));
+                    cylinder_lengths_batch(self, b.data(0), b.data(1), b.data(2), b.count, r, l, re, f, policy);
                 }
                 return make_result("CylinderLengths", squeeze_scalar(right), squeeze_scalar(left), squeeze_scalar(rear),
                                    squeeze_scalar(front));
             },
-            py::arg("theta_r"), py::arg("phi"), py::arg("theta_f"), py::arg("check_limits").noconvert() = true,
-            R"pbdoc(
+            py::arg("theta_r") = py::none(), py::arg("phi") = py::none(), py::arg("theta_f") = py::none(),
+            py::kw_only(), py::arg("q") = py::none(), py::arg("limits") = "raise",
+            (std::string(R"pbdoc(
 Pin-to-pin cylinder lengths at (θr, φ, θf).
 
 Parameters
 ----------
 theta_r, phi, theta_f : array_like of float, broadcast together
     Rear pitch θr, steer φ and front pitch θf [rad], scalars or arrays that broadcast together (integer and
-    float dtypes are promoted to float64).
-check_limits : bool, default True
-    As for forward(): if True, an angle outside its joint range raises ValueError.
+    float dtypes are promoted to float64). Give all three, or `q`.
+)pbdoc") + q_doc +
+             R"pbdoc(    The roll ψ has no cylinder: q[..., 2] is ignored (not even checked).
+)pbdoc" + limits_doc +
+             R"pbdoc(    With 'nan', each length is NaN where its own joint (φ for the steer, θr, θf) is outside.
 
 Returns
 -------
@@ -601,14 +685,19 @@ CylinderLengths
 Raises
 ------
 ValueError
-    With check_limits, for an angle outside its joint range; for a non-finite value or shapes that do not
-    broadcast. A batch names the element (phi[17]).
+    With limits='raise', for an angle outside its joint range, or not finite (with 'ignore': not finite);
+    for shapes that do not broadcast, `q` not of shape (..., 4), or `limits` not 'raise', 'nan' or 'ignore'.
+    A batch names the element (phi[17]).
+TypeError
+    For an input of bool, complex, object or string dtype; for both `q` and an angle, or neither; for
+    `limits` not a str.
 )pbdoc")
+                .c_str())
         .def(
             "joint_angles",
             [](const Mechanism& self, const py::object& steer_right, const py::object& steer_left,
-               const py::object& rear_pitch, const py::object& front_pitch, const std::string& out_of_stroke) {
-                const OutOfRange policy = to_policy(out_of_stroke);
+               const py::object& rear_pitch, const py::object& front_pitch, const py::object& limits) {
+                const Limits policy = to_limits(limits);
                 auto solve = [&](Cylinder c, const char* name, const py::object& lengths) -> py::object {
                     if (lengths.is_none()) return py::none();
                     Broadcast b = broadcast({{name, lengths}});
@@ -639,7 +728,7 @@ ValueError
                                    solve(Cylinder::front_pitch, "front_pitch", front_pitch));
             },
             py::arg("steer_right") = py::none(), py::arg("steer_left") = py::none(), py::arg("rear_pitch") = py::none(),
-            py::arg("front_pitch") = py::none(), py::arg("out_of_stroke") = "raise",
+            py::arg("front_pitch") = py::none(), py::kw_only(), py::arg("limits") = "raise",
             R"pbdoc(
 Joint angles from pin-to-pin cylinder lengths: the closed-form inverse on the neutral branch.
 
@@ -653,8 +742,11 @@ rear_pitch : array_like of float, optional
     Length of the rear pitch cylinders EF [m], any shape.
 front_pitch : array_like of float, optional
     Length of the front pitch cylinder CD [m], any shape.
-out_of_stroke : {'raise', 'nan'}, default 'raise'
-    What a length outside the stroke, or one that maps outside the joint range, gets: ValueError, or NaN.
+limits : {'raise', 'nan', 'ignore'}, default 'raise'
+    What a length outside the stroke, or one that maps outside the joint range, gets: 'raise', a ValueError
+    naming it, its value and the stroke or range; 'nan', NaN (as a NaN length does); 'ignore', the angle on
+    the linkage's neutral branch wherever the linkage reaches the length (between its lengths at its two
+    dead centres), whatever the stroke and the joint range, and ValueError for a length it cannot reach.
 
 Returns
 -------
@@ -665,8 +757,11 @@ ActuatedAngles
 Raises
 ------
 ValueError
-    With out_of_stroke='raise', for a length outside the stroke or one that maps outside the joint range;
-    for steer lengths that describe two φ; for `out_of_stroke` not 'raise' or 'nan'.
+    With limits='raise', for a length outside the stroke or one that maps outside the joint range, or not
+    finite; with 'ignore', for a length the linkage cannot reach, or not finite; for steer lengths that
+    describe two φ; for `limits` not 'raise', 'nan' or 'ignore'.
+TypeError
+    For `limits` not a str.
 )pbdoc");
     eq_repr(mech,
             [](const Mechanism& self) {

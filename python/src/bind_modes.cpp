@@ -63,22 +63,22 @@ std::string as_phi(const std::string& message) {
 }
 
 // f(mechanism, cylinder, angle, x) of one cylinder as `name`(mechanism, cylinder, angle, `x_name`,
-// check_limits=True), elementwise over the broadcast angle and x.
+// *, limits='raise'), elementwise over the broadcast angle and x.
 void def_cylinder_call(py::module_& m, const char* name,
-                       double (*f)(const Mechanism&, Cylinder, double, double, LimitCheck), const char* x_name,
+                       double (*f)(const Mechanism&, Cylinder, double, double, Limits), const char* x_name,
                        const std::string& doc) {
     m.def(
         name,
         [f, x_name](const Mechanism& mech, Cylinder c, const py::object& angle, const py::object& x,
-                    bool check_limits) {
-            const LimitCheck check = to_check(check_limits);
+                    const py::object& limits) {
+            const Limits check = to_limits(limits);
             return elementwise({{"angle", angle}, {x_name, x}},
                                [&](const std::vector<const double*>& v, std::size_t i) {
                                    return f(mech, c, v[0][i], v[1][i], check);
                                });
         },
-        py::arg("mechanism"), py::arg("cylinder"), py::arg("angle"), py::arg(x_name),
-        py::arg("check_limits").noconvert() = true, doc.c_str());
+        py::arg("mechanism"), py::arg("cylinder"), py::arg("angle"), py::arg(x_name), py::kw_only(),
+        py::arg("limits") = "raise", doc.c_str());
 }
 
 int to_direction(double d) {
@@ -100,10 +100,6 @@ mechanism : Mechanism
     The mechanism.
 )pbdoc";
 
-constexpr const char* check_limits_doc = R"pbdoc(check_limits : bool, default True
-    If True, an angle outside the joint range raises ValueError.
-)pbdoc";
-
 constexpr const char* result_doc = R"pbdoc(
 Returns
 -------
@@ -114,8 +110,9 @@ constexpr const char* raises_doc = R"pbdoc(
 Raises
 ------
 ValueError
-    With check_limits, for an angle outside the joint range; for a non-finite value or shapes that do not
-    broadcast. An error names the element (angle[3]).
+    With limits='raise', for an angle outside the joint range or not finite (with 'ignore': not finite);
+    for another non-finite value, shapes that do not broadcast, or `limits` not 'raise', 'nan' or
+    'ignore'. An error names the element (angle[3]). With 'nan' a masked result is NaN.
 )pbdoc";
 
 }  // namespace
@@ -428,7 +425,7 @@ angle : array_like of float
     Its joint's angle θ [rad].
 joint_rate : array_like of float
     The joint rate dθ/dt [rad/s].
-)pbdoc" + check_limits_doc + result_doc + R"pbdoc(    The cylinder speed dl/dt [m/s], > 0 extending.
+)pbdoc" + limits_doc + result_doc + R"pbdoc(    The cylinder speed dl/dt [m/s], > 0 extending.
 )pbdoc" + raises_doc);
     def_cylinder_call(m, "joint_rate", &joint_rate, "cylinder_speed",
                       std::string(R"pbdoc(
@@ -439,8 +436,8 @@ angle : array_like of float
     Its joint's angle θ [rad].
 cylinder_speed : array_like of float
     The cylinder speed dl/dt [m/s], > 0 extending.
-)pbdoc" + check_limits_doc +
-                          result_doc + R"pbdoc(    The joint rate dθ/dt [rad/s].
+)pbdoc" + limits_doc + result_doc +
+                          R"pbdoc(    The joint rate dθ/dt [rad/s].
 )pbdoc" + raises_doc +
                           R"pbdoc(    Also at a dead centre (abs(dl/dθ) ≤ 1e-12 m/rad).
 )pbdoc");
@@ -488,13 +485,13 @@ angle : array_like of float
     Its joint's angle θ [rad].
 force : array_like of float
     The force F of each cylinder [N], > 0 pushing, < 0 pulling.
-)pbdoc" + check_limits_doc + result_doc + R"pbdoc(    The torque τ [N·m], > 0 towards +θ.
+)pbdoc" + limits_doc + result_doc + R"pbdoc(    The torque τ [N·m], > 0 towards +θ.
 )pbdoc" + raises_doc);
     m.def(
         "steer_torque",
         [](const Mechanism& mech, const py::object& phi, const py::object& force_right, const py::object& force_left,
-           bool check_limits) {
-            const LimitCheck check = to_check(check_limits);
+           const py::object& limits) {
+            const Limits check = to_limits(limits);
             return elementwise({{"phi", phi}, {"force_right", force_right}, {"force_left", force_left}},
                                [&](const std::vector<const double*>& x, std::size_t i) {
                                    try {
@@ -506,8 +503,8 @@ force : array_like of float
                                    }
                                });
         },
-        py::arg("mechanism"), py::arg("phi"), py::arg("force_right"), py::arg("force_left"),
-        py::arg("check_limits").noconvert() = true,
+        py::arg("mechanism"), py::arg("phi"), py::arg("force_right"), py::arg("force_left"), py::kw_only(),
+        py::arg("limits") = "raise",
         (std::string(R"pbdoc(
 The steer torque of both steer cylinders: F_right·dl_BC/dφ + F_left·dl_AD/dφ.
 
@@ -517,24 +514,24 @@ BC lengthens as AD shortens, so a left turn (> 0) has the right cylinder pushing
     The steer angle φ [rad].
 force_right, force_left : array_like of float
     The forces of the cylinders BC and AD [N], > 0 pushing.
-)pbdoc" + check_limits_doc +
+)pbdoc" + limits_doc +
          result_doc + R"pbdoc(    The steer torque [N·m], > 0 towards +φ.
 )pbdoc" + raises_doc)
             .c_str());
     m.def(
         "pressure_torque",
         [](const Mechanism& mech, Joint joint, const py::object& angle, const py::object& pressure,
-           const py::object& direction, bool check_limits) {
+           const py::object& direction, const py::object& limits) {
             if (joint == Joint::roll) throw py::value_error("joint = roll: the roll is passive, no cylinder drives it");
             mech.cylinder().piston_area();  // ValueError now if the type has no diameters
-            const LimitCheck check = to_check(check_limits);
+            const Limits check = to_limits(limits);
             return elementwise({{"angle", angle}, {"pressure", pressure}, {"direction", direction}},
                                [&](const std::vector<const double*>& x, std::size_t i) {
                                    return pressure_torque(mech, joint, x[0][i], x[1][i], to_direction(x[2][i]), check);
                                });
         },
         py::arg("mechanism"), py::arg("joint"), py::arg("angle"), py::arg("pressure"), py::arg("direction") = 1,
-        py::arg("check_limits").noconvert() = true,
+        py::kw_only(), py::arg("limits") = "raise",
         (std::string(R"pbdoc(
 The torque when the valves drive a joint with a supply pressure, the return at 0: τ = Σ n·F·dl/dθ.
 
@@ -550,7 +547,7 @@ pressure : array_like of float
     The gauge supply pressure p ≥ 0 [Pa].
 direction : array_like of float, default 1
     +1 to drive towards +θ, −1 towards −θ.
-)pbdoc" + check_limits_doc +
+)pbdoc" + limits_doc +
          result_doc + R"pbdoc(    The torque τ [N·m].
 )pbdoc" + raises_doc +
          R"pbdoc(    Also for psi, a cylinder type without diameters, a negative pressure or a direction other than ±1.

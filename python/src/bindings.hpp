@@ -59,8 +59,17 @@ void bind_exception(py::module_& m, const char* name, PyObject* base, const char
     });
 }
 
-// The `check_limits=` keyword of the kinematic calls.
-inline LimitCheck to_check(bool check_limits) { return check_limits ? LimitCheck::enforce : LimitCheck::ignore; }
+// The numpydoc of limits= and q=, written once for every binding (and, through _core._docs, pins.py).
+inline constexpr const char* limits_doc = R"pbdoc(limits : {'raise', 'nan', 'ignore'}, default 'raise'
+    What an angle outside its joint range (ψ: the roll limits) gets: 'raise', a ValueError naming it, its
+    value and the range; 'nan', NaN in every result that depends on it, as for a NaN or infinite angle (for
+    sampling grids); 'ignore', the geometry evaluated at any finite angle.
+)pbdoc";
+
+inline constexpr const char* q_doc = R"pbdoc(q : array_like of float, shape (..., 4), optional, keyword-only
+    The joints (theta_r, phi, psi, theta_f) [rad] as one array, instead of the separate angles; the same
+    bits as passing its columns.
+)pbdoc";
 
 // Shortest round-trip text of a double, for __repr__.
 inline std::string fmt(double value) { return detail::format(value); }

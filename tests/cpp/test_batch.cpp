@@ -181,7 +181,7 @@ TEST_CASE("batch: errors name the element and leave no partial output", "[batch]
         s.theta_r[1] = nan_;
         check_refused<std::invalid_argument>(m, s, "theta_r[1]");
         std::vector<double> T(16 * n, sentinel);
-        ASMKIN_CHECK_THROWS_CONTAINING(forward_batch(m, s.arrays(), nullptr, n, T.data(), LimitCheck::ignore),
+        ASMKIN_CHECK_THROWS_CONTAINING(forward_batch(m, s.arrays(), nullptr, n, T.data(), Limits::ignore),
                                        std::invalid_argument, "theta_r[1]");
         CHECK(untouched(T));
     }
@@ -189,12 +189,12 @@ TEST_CASE("batch: errors name the element and leave no partial output", "[batch]
         s.phi[3] = r.steer.hi + 0.1;
         check_refused<std::domain_error>(m, s, "phi[3]");
         std::vector<double> T(16 * n), a(n), b(n), c(n), d(n);
-        // LimitCheck::ignore evaluates it, as the scalar call does.
-        CHECK_NOTHROW(forward_batch(m, s.arrays(), nullptr, n, T.data(), LimitCheck::ignore));
-        CHECK(max_abs_diff(load(&T[48]), m.forward(s.at(3), {}, LimitCheck::ignore)) < 1e-14);
+        // Limits::ignore evaluates it, as the scalar call does.
+        CHECK_NOTHROW(forward_batch(m, s.arrays(), nullptr, n, T.data(), Limits::ignore));
+        CHECK(max_abs_diff(load(&T[48]), m.forward(s.at(3), {}, Limits::ignore)) < 1e-14);
         CHECK_NOTHROW(cylinder_lengths_batch(m, s.theta_r.data(), s.phi.data(), s.theta_f.data(), n, a.data(), b.data(),
-                                             c.data(), d.data(), LimitCheck::ignore));
-        CHECK(b[3] == m.cylinder_lengths(s.theta_r[3], s.phi[3], s.theta_f[3], LimitCheck::ignore).steer_left);
+                                             c.data(), d.data(), Limits::ignore));
+        CHECK(b[3] == m.cylinder_lengths(s.theta_r[3], s.phi[3], s.theta_f[3], Limits::ignore).steer_left);
     }
     SECTION("roll outside its limits: psi[2]") {
         s.psi[2] = m.roll_limits().lo - 0.1;
@@ -223,20 +223,20 @@ TEST_CASE("batch: errors name the element and leave no partial output", "[batch]
         s.pose[0] = nan_;
         CHECK_NOTHROW(points_batch(m, s.arrays(), s.points.data(), nullptr, n, P.data()));
     }
-    SECTION("joint_angle_batch: raise names the element, return_nan masks") {
+    SECTION("joint_angle_batch: raise names the element, Limits::nan masks") {
         std::vector<double> lengths = {0.16, 0.17, 0.10, 0.18};
         std::vector<double> out(4, sentinel);
         ASMKIN_CHECK_THROWS_CONTAINING(
-            joint_angle_batch(m, Cylinder::front_pitch, lengths.data(), 4, out.data(), OutOfRange::raise, "l_cd"),
+            joint_angle_batch(m, Cylinder::front_pitch, lengths.data(), 4, out.data(), Limits::raise, "l_cd"),
             std::domain_error, "l_cd[2]");
-        joint_angle_batch(m, Cylinder::front_pitch, lengths.data(), 4, out.data(), OutOfRange::return_nan);
+        joint_angle_batch(m, Cylinder::front_pitch, lengths.data(), 4, out.data(), Limits::nan);
         for (std::size_t i : {0u, 1u, 3u}) {
-            const double expected = m.joint_angle(Cylinder::front_pitch, lengths[i], OutOfRange::return_nan);
+            const double expected = m.joint_angle(Cylinder::front_pitch, lengths[i], Limits::nan);
             CHECK(out[i] == expected);
         }
         CHECK(std::isnan(out[2]));
         lengths[1] = nan_;
-        joint_angle_batch(m, Cylinder::front_pitch, lengths.data(), 4, out.data(), OutOfRange::return_nan);
+        joint_angle_batch(m, Cylinder::front_pitch, lengths.data(), 4, out.data(), Limits::nan);
         CHECK(std::isnan(out[1]));
         ASMKIN_CHECK_THROWS_CONTAINING(joint_angle_batch(m, Cylinder::front_pitch, lengths.data(), 4, out.data()),
                                        std::invalid_argument, "length[1]");
@@ -260,7 +260,7 @@ TEST_CASE("batch: errors name the element and leave no partial output", "[batch]
         CHECK(close_abs(phi[0], f, 1e-10));
         CHECK(close_abs(phi[1], f, 1e-10));
         const std::vector<double> off = {a.steer_left, a.steer_left * (1 + 1e-6)};
-        // Out of stroke: raise names the argument, return_nan masks.
+        // Out of stroke: raise names the argument, Limits::nan masks.
         const std::vector<double> bad_right = {a.steer_right, 0.1};
         ASMKIN_CHECK_THROWS_CONTAINING(steer_angle_batch(m, bad_right.data(), left.data(), 2, phi.data()),
                                        std::domain_error, "steer_right[1]");
@@ -268,7 +268,7 @@ TEST_CASE("batch: errors name the element and leave no partial output", "[batch]
         ASMKIN_CHECK_THROWS_CONTAINING(steer_angle_batch(m, right.data(), bad_left.data(), 2, phi.data()),
                                        std::domain_error, "steer_left[0]");
         steer_angle_batch(m, bad_right.data(), std::vector<double>{a.steer_left, a.steer_left}.data(), 2, phi.data(),
-                          OutOfRange::return_nan);
+                          Limits::nan);
         CHECK(close_abs(phi[0], f, 1e-10));
         CHECK(std::isnan(phi[1]));
     }

@@ -151,10 +151,10 @@ std::pair<const std::type_index, EnumInfo> enum_info(const char* name) {
 }
 #define ASMKIN_ENUM(E) enum_info<E>(#E)
 const std::map<std::type_index, EnumInfo> enums = {
-    ASMKIN_ENUM(Axis),        ASMKIN_ENUM(Cylinder),     ASMKIN_ENUM(LimitKind),    ASMKIN_ENUM(LimitCheck),
-    ASMKIN_ENUM(OutOfRange),  ASMKIN_ENUM(Mode),         ASMKIN_ENUM(RangeEnd),     ASMKIN_ENUM(PitchPolicy),
-    ASMKIN_ENUM(Unreachable), ASMKIN_ENUM(PinDimension), ASMKIN_ENUM(Distribution), ASMKIN_ENUM(SampleStatus),
-    ASMKIN_ENUM(Joint),       ASMKIN_ENUM(Sampling)};
+    ASMKIN_ENUM(Axis),         ASMKIN_ENUM(Cylinder),     ASMKIN_ENUM(LimitKind),    ASMKIN_ENUM(Limits),
+    ASMKIN_ENUM(Mode),         ASMKIN_ENUM(RangeEnd),     ASMKIN_ENUM(PitchPolicy),  ASMKIN_ENUM(Unreachable),
+    ASMKIN_ENUM(PinDimension), ASMKIN_ENUM(Distribution), ASMKIN_ENUM(SampleStatus), ASMKIN_ENUM(Joint),
+    ASMKIN_ENUM(Sampling)};
 #undef ASMKIN_ENUM
 
 // The (enum name, value) of a row's bad input `static_cast<Name>(n)`.
@@ -346,13 +346,13 @@ WorkspaceGrid rolled(double lo, double hi) {
 // articulated_path of the test design with these time, steer and speed samples.
 std::function<void()> path(const std::vector<double>& t, const std::vector<double>& phi,
                            const std::vector<double>& speed, PlanarPose start = {}, int substeps = 10,
-                           LimitCheck check = LimitCheck::enforce) {
+                           Limits check = Limits::raise) {
     return [=] { articulated_path(design(), vec(t), vec(phi), vec(speed), start, substeps, check); };
 }
 
 // joint_angle_batch of the test design on these lengths.
-std::function<void()> angles(Cylinder cylinder, const std::vector<double>& lengths,
-                             OutOfRange policy = OutOfRange::raise, const char* name = "length") {
+std::function<void()> angles(Cylinder cylinder, const std::vector<double>& lengths, Limits policy = Limits::raise,
+                             const char* name = "length") {
     return [=] {
         std::vector<double> out(lengths.size());
         joint_angle_batch(design(), cylinder, lengths.data(), lengths.size(), out.data(), policy, name);
@@ -409,7 +409,7 @@ struct BatchArgs {
     const double* points = nullptr;
     double* output = out.data();
     std::array<double*, 4> length_out{lengths[0].data(), lengths[1].data(), lengths[2].data(), lengths[3].data()};
-    LimitCheck check = LimitCheck::enforce;
+    Limits check = Limits::raise;
 };
 
 void forward_of(const BatchArgs& a) { forward_batch(design(), a.q, a.rear_pose, a.n, a.output, a.check); }
@@ -530,41 +530,142 @@ const std::map<std::string, Case>& cases() {
         {"C-70", build([](Parts& p) { p.roll = {-0.5, -0.1}; })},
         {"C-71", cast<Cylinder>([](Cylinder c) { design().linkage(c); })},
         {"C-72", [] { CHECK_FALSE(design().within_limits(q(nan, 0.0, 0.0, 0.0))); }},
-        {"C-73", [] { design().check_limits(q(0.0, 0.9, 0.0, 0.0)); }},
-        {"C-74", [] { design().check_limits(q(0.0, 0.0, nan, 0.0)); }},
-        {"C-75", [] { design().check_limits(q(0.0, 0.0, 0.0, 1.0), "[17]"); }},
+        {"C-73", [] { design().require_within_limits(q(0.0, 0.9, 0.0, 0.0)); }},
+        {"C-74", [] { design().require_within_limits(q(0.0, 0.0, nan, 0.0)); }},
+        {"C-75", [] { design().require_within_limits(q(0.0, 0.0, 0.0, 1.0), "[17]"); }},
         {"C-76", [] { design().frames(q(1.0, 0.0, 0.0, 0.0)); }},
-        {"C-77", cast<LimitCheck>([](LimitCheck c) { design().frames(q(1.0, 0.0, 0.0, 0.0), RearPose(), c); })},
-        {"C-78", [] { design().forward(q(0.0, inf, 0.0, 0.0), RearPose(), LimitCheck::ignore); }},
+        {"C-77", cast<Limits>([](Limits c) { design().frames(q(1.0, 0.0, 0.0, 0.0), RearPose(), c); })},
+        {"C-78", [] { design().forward(q(0.0, inf, 0.0, 0.0), RearPose(), Limits::ignore); }},
         {"C-79",
          [] {
              const Mechanism m = design();
-             check_o5_at_phi_3(m.forward(q(0.0, 3.0, 0.0, 0.0), RearPose(), LimitCheck::ignore), m.chain());
+             check_o5_at_phi_3(m.forward(q(0.0, 3.0, 0.0, 0.0), RearPose(), Limits::ignore), m.chain());
          }},
-        {"C-80", cast<LimitCheck>([](LimitCheck c) { design().forward(JointAngles(), RearPose(), c); })},
-        {"C-81", cast<LimitCheck>([](LimitCheck c) { design().front_center(JointAngles(), c); })},
+        {"C-80", cast<Limits>([](Limits c) { design().forward(JointAngles(), RearPose(), c); })},
+        {"C-81", cast<Limits>([](Limits c) { design().front_center(JointAngles(), c); })},
         {"C-82", [] { design().front_center(q(0.0, 0.0, 0.7, 0.0)); }},
         {"C-83", [] { design().point_in_rear(JointAngles(), Eigen::Vector3d(nan, 0.0, 0.0)); }},
-        {"C-84", cast<LimitCheck>([](LimitCheck c) { design().point_in_rear(JointAngles(), Eigen::Vector3d::Zero(), c); })},
+        {"C-84", cast<Limits>([](Limits c) { design().point_in_rear(JointAngles(), Eigen::Vector3d::Zero(), c); })},
         {"C-85",
          [] { design().point_in_world(JointAngles(), Eigen::Vector3d::Zero(), with(RearPose(), &RearPose::psi1, nan)); }},
         {"C-86",
-         cast<LimitCheck>([](LimitCheck c) { design().point_in_world(JointAngles(), Eigen::Vector3d::Zero(), RearPose(), c); })},
+         cast<Limits>([](Limits c) { design().point_in_world(JointAngles(), Eigen::Vector3d::Zero(), RearPose(), c); })},
         {"C-87", [] { design().cylinder_lengths(0.0, 0.0, -1.0); }},
-        {"C-88", [] { design().cylinder_lengths(0.0, nan, 0.0, LimitCheck::ignore); }},
-        {"C-89", cast<LimitCheck>([](LimitCheck c) { design().cylinder_lengths(0.0, 0.0, 0.0, c); })},
+        {"C-88", [] { design().cylinder_lengths(0.0, nan, 0.0, Limits::ignore); }},
+        {"C-89", cast<Limits>([](Limits c) { design().cylinder_lengths(0.0, 0.0, 0.0, c); })},
         {"C-90", [] { design().joint_angle(Cylinder::front_pitch, nan); }},
-        {"C-91", [] { CHECK(std::isnan(design().joint_angle(Cylinder::front_pitch, nan, OutOfRange::return_nan))); }},
+        {"C-91", [] { CHECK(std::isnan(design().joint_angle(Cylinder::front_pitch, nan, Limits::nan))); }},
         {"C-92", [] { design().joint_angle(Cylinder::rear_pitch, 0.1); }},
-        {"C-93", [] { design().joint_angle(Cylinder::rear_pitch, -inf, OutOfRange::raise, "lengths[3]"); }},
+        {"C-93", [] { design().joint_angle(Cylinder::rear_pitch, -inf, Limits::raise, "lengths[3]"); }},
         {"C-94",
          [] {
              // The steer range ends where the other steer cylinder is fully retracted (test_support.hpp), before BC
              // reaches full extension.
              design().joint_angle(Cylinder::steer_right, 0.203);
          }},
-        {"C-95", cast<OutOfRange>([](OutOfRange p) { design().joint_angle(Cylinder::rear_pitch, 0.5, p); })},
-        {"C-96", cast<Cylinder>([](Cylinder c) { design().joint_angle(c, 0.5, OutOfRange::return_nan, "length"); })},
+        {"C-95", cast<Limits>([](Limits p) { design().joint_angle(Cylinder::rear_pitch, 0.5, p); })},
+        {"C-96", cast<Cylinder>([](Cylinder c) { design().joint_angle(c, 0.5, Limits::nan, "length"); })},
+        {"C-300",
+         [] {
+             const Mechanism m = design();
+             for (const double phi : {3.0, nan}) {
+                 const JointAngles out = q(0.0, phi, 0.0, 0.0);
+                 const Eigen::Vector3d p(0.1, 0.0, 0.0);
+                 CHECK(m.forward(out, RearPose(), Limits::nan).array().isNaN().all());
+                 for (const Eigen::Matrix4d& T : m.frames(out, RearPose(), Limits::nan)) CHECK(T.array().isNaN().all());
+                 CHECK(m.front_center(out, Limits::nan).array().isNaN().all());
+                 CHECK(m.point_in_rear(out, p, Limits::nan).array().isNaN().all());
+                 CHECK(m.point_in_world(out, p, RearPose(), Limits::nan).array().isNaN().all());
+             }
+             const JointAngles in = q(0.01, 0.02, 0.03, 0.04);
+             CHECK(m.forward(in, RearPose(), Limits::nan) == m.forward(in));
+             CHECK(m.point_in_rear(in, Eigen::Vector3d(0.1, 0.0, 0.0), Limits::nan) ==
+                   m.point_in_rear(in, Eigen::Vector3d(0.1, 0.0, 0.0)));
+         }},
+        {"C-301",
+         [] {
+             const Mechanism m = design();
+             const CylinderLengths l = m.cylinder_lengths(0.01, 3.0, 0.02, Limits::nan);
+             const CylinderLengths ref = m.cylinder_lengths(0.01, 0.0, 0.02);
+             CHECK(std::isnan(l.steer_right));
+             CHECK(std::isnan(l.steer_left));
+             CHECK(l.rear_pitch == ref.rear_pitch);
+             CHECK(l.front_pitch == ref.front_pitch);
+         }},
+        {"C-302",
+         [] {
+             // A cylinder whose linkage reaches past the stroke: a length between the two, outside the stroke.
+             const Mechanism m = design();
+             bool found = false;
+             for (const Cylinder c : {Cylinder::steer_right, Cylinder::steer_left, Cylinder::rear_pitch,
+                                      Cylinder::front_pitch}) {
+                 const CylinderLinkage& L = m.linkage(c);
+                 if (!(L.max_length() > m.cylinder().max_length())) continue;
+                 found = true;
+                 const double l = 0.5 * (L.max_length() + m.cylinder().max_length());
+                 CHECK(std::isnan(m.joint_angle(c, l, Limits::nan)));
+                 CHECK(std::abs(L.length(m.joint_angle(c, l, Limits::ignore)) - l) < 1e-12);
+             }
+             CHECK(found);
+         }},
+        {"C-303",
+         [] {
+             const Mechanism m = design();
+             m.joint_angle(Cylinder::front_pitch, m.linkage(Cylinder::front_pitch).max_length() + 0.5, Limits::ignore);
+         }},
+        {"C-304",
+         [] {
+             design().point_in_world(q(0.0, 3.0, 0.0, 0.0), Eigen::Vector3d(nan, 0.0, 0.0), RearPose(), Limits::nan);
+         }},
+        {"C-305",
+         [] {
+             const Mechanism m = design();
+             const std::size_t n = 130;  // three blocks of the kernels
+             std::vector<double> tr(n), ph(n), ps(n), tf(n);
+             for (std::size_t i = 0; i < n; ++i) {
+                 tr[i] = 0.001 * static_cast<double>(i % 7), ph[i] = -0.002 * static_cast<double>(i % 5);
+                 ps[i] = 0.003 * static_cast<double>(i % 3), tf[i] = 0.001 * static_cast<double>(i % 11);
+             }
+             std::vector<double> ref_T(16 * n), ref_F(80 * n), ref_P(3 * n);
+             const JointArrays jq{tr.data(), ph.data(), ps.data(), tf.data()};
+             forward_batch(m, jq, nullptr, n, ref_T.data());
+             frames_batch(m, jq, nullptr, n, ref_F.data());
+             points_batch(m, jq, nullptr, nullptr, n, ref_P.data());
+             const std::vector<std::size_t> bad = {3, 64, 129};
+             ph[3] = 3.0, tr[64] = nan, tf[129] = -inf;
+             std::vector<double> T(16 * n), F(80 * n), P(3 * n);
+             forward_batch(m, jq, nullptr, n, T.data(), Limits::nan);
+             frames_batch(m, jq, nullptr, n, F.data(), Limits::nan);
+             points_batch(m, jq, nullptr, nullptr, n, P.data(), Limits::nan);
+             for (std::size_t i = 0; i < n; ++i) {
+                 const bool masked = std::find(bad.begin(), bad.end(), i) != bad.end();
+                 for (std::size_t k = 0; k < 16; ++k) {
+                     CHECK((masked ? std::isnan(T[16 * i + k]) : T[16 * i + k] == ref_T[16 * i + k]));
+                 }
+                 for (std::size_t k = 0; k < 80; ++k) {
+                     CHECK((masked ? std::isnan(F[80 * i + k]) : F[80 * i + k] == ref_F[80 * i + k]));
+                 }
+                 for (std::size_t k = 0; k < 3; ++k) {
+                     CHECK((masked ? std::isnan(P[3 * i + k]) : P[3 * i + k] == ref_P[3 * i + k]));
+                 }
+             }
+         }},
+        {"C-306", batch(points_of, 2, [](BatchArgs& a) {
+             a.phi[1] = 3.0;
+             a.points = a.point_with(3, nan);
+             a.check = Limits::nan;
+         })},
+        {"C-307",
+         [] {
+             BatchArgs a(2);
+             a.theta_f[1] = -2.0;
+             a.check = Limits::nan;
+             lengths_of(a);
+             CHECK(std::isnan(a.lengths[3][1]));
+             CHECK(!std::isnan(a.lengths[3][0]));
+             for (std::size_t k = 0; k < 3; ++k) CHECK(!std::isnan(a.lengths[k][1]));
+         }},
+        {"C-308", angles(Cylinder::rear_pitch, {0.17, 1.0}, Limits::ignore)},
         {"C-97", batch(forward_of, 3, [](BatchArgs& a) { a.theta_r[1] = nan; })},
         {"C-98", batch(forward_of, 1, [](BatchArgs& a) { a.phi[0] = 0.9; })},
         {"C-99", batch(forward_of, 200, [](BatchArgs& a) { a.theta_f[150] = nan; })},
@@ -582,17 +683,17 @@ const std::map<std::string, Case>& cases() {
              forward_of(zero_psi);
              CHECK(null_psi.out == zero_psi.out);
          }},
-        {"C-105", cast<LimitCheck>([](LimitCheck c) { batch(forward_of, 1, [c](BatchArgs& a) { a.check = c; })(); })},
+        {"C-105", cast<Limits>([](Limits c) { batch(forward_of, 1, [c](BatchArgs& a) { a.check = c; })(); })},
         {"C-106", batch(frames_of, 2, [](BatchArgs& a) { a.psi[1] = 0.7; })},
         {"C-107", batch(frames_of, 2, [](BatchArgs& a) { a.output = nullptr; })},
-        {"C-108", cast<LimitCheck>([](LimitCheck c) { batch(frames_of, 1, [c](BatchArgs& a) { a.check = c; })(); })},
+        {"C-108", cast<Limits>([](Limits c) { batch(frames_of, 1, [c](BatchArgs& a) { a.check = c; })(); })},
         {"C-109", batch(points_of, 2, [](BatchArgs& a) { a.points = a.point_with(5, nan); })},
         {"C-110", batch(points_of, 2, [](BatchArgs& a) { a.output = nullptr; })},
         {"C-111", batch(points_of, 2, [](BatchArgs& a) { a.q.phi = nullptr; })},
         {"C-112", batch(lengths_of, 3, [](BatchArgs& a) { a.phi[2] = -0.9; })},
         {"C-113", batch(lengths_of, 3, [](BatchArgs& a) { a.q.theta_f = nullptr; })},
         {"C-114", batch(lengths_of, 3, [](BatchArgs& a) { a.length_out[3] = nullptr; })},
-        {"C-115", cast<LimitCheck>([](LimitCheck c) { batch(lengths_of, 1, [c](BatchArgs& a) { a.check = c; })(); })},
+        {"C-115", cast<Limits>([](Limits c) { batch(lengths_of, 1, [c](BatchArgs& a) { a.check = c; })(); })},
         {"C-116", angles(Cylinder::rear_pitch, {0.17, 0.3})},
         {"C-117",
          [] {
@@ -600,19 +701,19 @@ const std::map<std::string, Case>& cases() {
              const double l0 = m.linkage(Cylinder::rear_pitch).neutral_length();
              const std::vector<double> l = {nan, 0.3, l0};
              std::vector<double> out(3);
-             joint_angle_batch(m, Cylinder::rear_pitch, l.data(), 3, out.data(), OutOfRange::return_nan);
+             joint_angle_batch(m, Cylinder::rear_pitch, l.data(), 3, out.data(), Limits::nan);
              CHECK(std::isnan(out[0]));
              CHECK(std::isnan(out[1]));
              CHECK(std::abs(out[2]) < 1e-12);  // the neutral length is at θr = 0
          }},
-        {"C-118", cast<OutOfRange>([](OutOfRange p) { angles(Cylinder::rear_pitch, {0.3}, p)(); })},
+        {"C-118", cast<Limits>([](Limits p) { angles(Cylinder::rear_pitch, {0.3}, p)(); })},
         {"C-119", cast<Cylinder>([](Cylinder c) { angles(c, {0.17})(); })},
         {"C-120",
          [] {
              std::vector<double> out(1);
              joint_angle_batch(design(), Cylinder::rear_pitch, nullptr, 1, out.data());
          }},
-        {"C-121", angles(Cylinder::rear_pitch, {0.3}, OutOfRange::raise, nullptr)},
+        {"C-121", angles(Cylinder::rear_pitch, {0.3}, Limits::raise, nullptr)},
         {"C-122", [] { steer_angle(design().linkage(Cylinder::steer_left).length(0.1))(); }},
         {"C-123", steer_angle(nan)},
         {"C-124",
@@ -757,19 +858,33 @@ const std::map<std::string, Case>& cases() {
          }},
         {"C-198", [] { cylinder_speed(design(), Cylinder::rear_pitch, 1.0, 0.1); }},
         {"C-199", [] { cylinder_speed(design(), Cylinder::rear_pitch, 0.0, nan); }},
-        {"C-200", cast<LimitCheck>([](LimitCheck c) { cylinder_speed(design(), Cylinder::rear_pitch, 1.0, 0.1, c); })},
+        {"C-200", cast<Limits>([](Limits c) { cylinder_speed(design(), Cylinder::rear_pitch, 1.0, 0.1, c); })},
+        {"C-309",
+         [] {
+             const Mechanism m = design();
+             for (const double a : {3.0, nan}) {
+                 CHECK(std::isnan(cylinder_speed(m, Cylinder::rear_pitch, a, 0.1, Limits::nan)));
+                 CHECK(std::isnan(joint_rate(m, Cylinder::front_pitch, a, 0.1, Limits::nan)));
+                 CHECK(std::isnan(joint_torque(m, Cylinder::steer_left, a, 10.0, Limits::nan)));
+                 CHECK(std::isnan(steer_torque(m, a, 10.0, -10.0, Limits::nan)));
+                 CHECK(std::isnan(pressure_torque(m, Joint::rear_pitch, a, 1e5, 1, Limits::nan)));
+             }
+             CHECK(cylinder_speed(m, Cylinder::rear_pitch, 0.01, 0.1, Limits::nan) ==
+                   cylinder_speed(m, Cylinder::rear_pitch, 0.01, 0.1));
+         }},
+        {"C-310", [] { cylinder_speed(design(), Cylinder::rear_pitch, 3.0, nan, Limits::nan); }},
         {"C-201", cast<Cylinder>([](Cylinder c) { cylinder_speed(design(), c, 0.0, 0.1); })},
         {"C-202",
          [] {
              const Mechanism m = design();
              joint_rate(m, Cylinder::front_pitch, m.linkage(Cylinder::front_pitch).max_length_angle(), 0.01,
-                        LimitCheck::ignore);
+                        Limits::ignore);
          }},
         {"C-203", [] { joint_rate(design(), Cylinder::front_pitch, 0.0, inf); }},
         {"C-204", [] { cylinder_force(spec_d, nan, 0.0); }},
         {"C-205", [] { cylinder_force(CylinderSpec::paper(), 1e6, 0.0); }},
         {"C-206", [] { joint_torque(design(), Cylinder::rear_pitch, 0.0, -inf); }},
-        {"C-207", [] { joint_torque(design(), Cylinder::rear_pitch, nan, 1000.0, LimitCheck::ignore); }},
+        {"C-207", [] { joint_torque(design(), Cylinder::rear_pitch, nan, 1000.0, Limits::ignore); }},
         {"C-208", [] { steer_torque(design(), 0.0, 1000.0, nan); }},
         {"C-209", [] { steer_torque(design(), 0.9, 1000.0, 1000.0); }},
         {"C-210", [] { pressure_torque(with_diameters(), Joint::roll, 0.0, 1e6, 1); }},
@@ -780,8 +895,8 @@ const std::map<std::string, Case>& cases() {
         {"C-215", [] { pressure_torque(design(), Joint::front_pitch, 0.0, 1e6, -1); }},
         {"C-216", [] { turning_radius(design(), nan); }},
         {"C-217", [] { turning_radius(design(), 1.0); }},
-        {"C-218", [] { turning_radius(design(), 2.0, LimitCheck::ignore); }},
-        {"C-219", cast<LimitCheck>([](LimitCheck c) { turning_radius(design(), 1.0, c); })},
+        {"C-218", [] { turning_radius(design(), 2.0, Limits::ignore); }},
+        {"C-219", cast<Limits>([](Limits c) { turning_radius(design(), 1.0, c); })},
         {"C-220",
          [] {
              const TurningRadius r = turning_radius(design(), 0.0);
@@ -806,7 +921,16 @@ const std::map<std::string, Case>& cases() {
          }},
         {"C-233", path({0.0, 10.0}, {0.0, 0.0}, {1e308})},
         {"C-234",
-         cast<LimitCheck>([](LimitCheck c) { path({0.0, 1.0}, {0.0, 0.0}, {1.0}, PlanarPose(), 10, c)(); })},
+         cast<Limits>([](Limits c) { path({0.0, 1.0}, {0.0, 0.0}, {1.0}, PlanarPose(), 10, c)(); })},
+        {"C-311",
+         [] {
+             for (const double phi : {1.0, nan}) {
+                 const TurningRadius r = turning_radius(design(), phi, Limits::nan);
+                 CHECK(std::isnan(r.rear));
+                 CHECK(std::isnan(r.front));
+             }
+         }},
+        {"C-312", [] { path({0.0, 1.0}, {0.0, 0.0}, {1.0}, PlanarPose(), 10, Limits::nan)(); }},
         {"C-235", [] { nose_rise(design(), 1); }},
         {"C-236", [] { nose_rise(design(), -5); }},
         {"C-237", [] { nose_rise(design(), 2000000); }},

@@ -118,7 +118,7 @@ TEST_CASE("Mechanism: linkages match the pins, ranges straddle 0", "[mechanism]"
     }
 }
 
-TEST_CASE("Mechanism: within_limits and check_limits", "[mechanism][limits]") {
+TEST_CASE("Mechanism: within_limits and require_within_limits", "[mechanism][limits]") {
     for (const auto& entry : test_mechanisms()) {
         const Mechanism& m = entry.second;
         CAPTURE(entry.first);
@@ -126,14 +126,14 @@ TEST_CASE("Mechanism: within_limits and check_limits", "[mechanism][limits]") {
         const RollLimits& roll = m.roll_limits();
 
         CHECK(m.within_limits({}));
-        CHECK_NOTHROW(m.check_limits({}));
+        CHECK_NOTHROW(m.require_within_limits({}));
         // The range ends are inside (closed intervals).
         const JointAngles lo{r.rear_pitch.lo, r.steer.lo, roll.lo, r.front_pitch.lo};
         const JointAngles hi{r.rear_pitch.hi, r.steer.hi, roll.hi, r.front_pitch.hi};
         CHECK(m.within_limits(lo));
         CHECK(m.within_limits(hi));
-        CHECK_NOTHROW(m.check_limits(lo));
-        CHECK_NOTHROW(m.check_limits(hi));
+        CHECK_NOTHROW(m.require_within_limits(lo));
+        CHECK_NOTHROW(m.require_within_limits(hi));
 
         struct Joint {
             const char* name;
@@ -151,21 +151,22 @@ TEST_CASE("Mechanism: within_limits and check_limits", "[mechanism][limits]") {
                 JointAngles q;
                 q.*j.field = bad;
                 CHECK_FALSE(m.within_limits(q));
-                ASMKIN_CHECK_THROWS_CONTAINING(m.check_limits(q), std::domain_error, std::string(j.name) + " = ");
-                ASMKIN_CHECK_THROWS_CONTAINING(m.check_limits(q, "[17]"), std::domain_error,
+                ASMKIN_CHECK_THROWS_CONTAINING(m.require_within_limits(q), std::domain_error,
+                                               std::string(j.name) + " = ");
+                ASMKIN_CHECK_THROWS_CONTAINING(m.require_within_limits(q, "[17]"), std::domain_error,
                                                std::string(j.name) + "[17] = ");
             }
             JointAngles q;
             q.*j.field = nan_;
             CHECK_FALSE(m.within_limits(q));
-            ASMKIN_CHECK_THROWS_CONTAINING(m.check_limits(q), std::invalid_argument, j.name);
+            ASMKIN_CHECK_THROWS_CONTAINING(m.require_within_limits(q), std::invalid_argument, j.name);
             q.*j.field = 0.5 * (j.lo + j.hi);
             CHECK(m.within_limits(q));
         }
     }
 }
 
-TEST_CASE("Mechanism: kinematic calls, LimitCheck::enforce and ignore", "[mechanism][limits]") {
+TEST_CASE("Mechanism: kinematic calls, Limits::raise and ignore", "[mechanism][limits]") {
     for (const auto& entry : test_mechanisms()) {
         const Mechanism& m = entry.second;
         CAPTURE(entry.first);
@@ -189,22 +190,22 @@ TEST_CASE("Mechanism: kinematic calls, LimitCheck::enforce and ignore", "[mechan
 
         // Outside: enforce throws std::domain_error, ignore evaluates the geometry.
         CHECK_THROWS_AS(m.forward(outside), std::domain_error);
-        CHECK_THROWS_AS(m.forward(outside, pose, LimitCheck::enforce), std::domain_error);
+        CHECK_THROWS_AS(m.forward(outside, pose, Limits::raise), std::domain_error);
         CHECK_THROWS_AS(m.front_center(outside), std::domain_error);
         CHECK_THROWS_AS(m.point_in_rear(outside, p5), std::domain_error);
         CHECK_THROWS_AS(m.point_in_world(outside, p5, pose), std::domain_error);
         ASMKIN_CHECK_THROWS_CONTAINING(m.forward(outside), std::domain_error, "theta_r");
-        CHECK_NOTHROW(m.forward(outside, pose, LimitCheck::ignore));
-        CHECK(max_abs_diff(m.forward(outside, pose, LimitCheck::ignore), forward(m.chain(), outside, pose)) == 0.0);
-        CHECK(max_abs_diff(m.front_center(outside, LimitCheck::ignore), front_center(m.chain(), outside)) == 0.0);
-        CHECK_NOTHROW(m.frames(outside, pose, LimitCheck::ignore));
-        CHECK_NOTHROW(m.point_in_rear(outside, p5, LimitCheck::ignore));
-        CHECK_NOTHROW(m.point_in_world(outside, p5, pose, LimitCheck::ignore));
+        CHECK_NOTHROW(m.forward(outside, pose, Limits::ignore));
+        CHECK(max_abs_diff(m.forward(outside, pose, Limits::ignore), forward(m.chain(), outside, pose)) == 0.0);
+        CHECK(max_abs_diff(m.front_center(outside, Limits::ignore), front_center(m.chain(), outside)) == 0.0);
+        CHECK_NOTHROW(m.frames(outside, pose, Limits::ignore));
+        CHECK_NOTHROW(m.point_in_rear(outside, p5, Limits::ignore));
+        CHECK_NOTHROW(m.point_in_world(outside, p5, pose, Limits::ignore));
         // Outside the roll limits.
         CHECK_THROWS_AS(m.forward({0, 0, m.roll_limits().hi + 0.1, 0}), std::domain_error);
         // Non-finite angles throw std::invalid_argument even when limits are ignored.
         CHECK_THROWS_AS(m.forward({nan_, 0, 0, 0}), std::invalid_argument);
-        CHECK_THROWS_AS(m.front_center({0, 0, 0, inf_}, LimitCheck::ignore), std::invalid_argument);
+        CHECK_THROWS_AS(m.front_center({0, 0, 0, inf_}, Limits::ignore), std::invalid_argument);
     }
 }
 
@@ -228,9 +229,9 @@ TEST_CASE("Mechanism: cylinder_lengths against the pin geometry", "[mechanism]")
                 CHECK(m.cylinder().contains(v));
             }
         }
-        // Outside a range LimitCheck::ignore evaluates the geometry.
+        // Outside a range Limits::ignore evaluates the geometry.
         const double far = r.front_pitch.hi + 0.1;
-        const CylinderLengths l = m.cylinder_lengths(0, 0, far, LimitCheck::ignore);
+        const CylinderLengths l = m.cylinder_lengths(0, 0, far, Limits::ignore);
         CHECK(close_rel(l.front_pitch, pin_length(m, Cylinder::front_pitch, far), 1e-12));
         CHECK_THROWS_AS(m.cylinder_lengths(nan_, 0, 0), std::invalid_argument);
     }
@@ -250,7 +251,7 @@ TEST_CASE("Mechanism: joint_angle inverts cylinder_lengths", "[mechanism]") {
                 CHECK(close_abs(m.joint_angle(Cylinder::steer_left, l.steer_left), f, 1e-10));
                 CHECK(close_abs(m.joint_angle(Cylinder::rear_pitch, l.rear_pitch), tr, 1e-10));
                 CHECK(close_abs(m.joint_angle(Cylinder::front_pitch, l.front_pitch), tf, 1e-10));
-                CHECK(close_abs(m.joint_angle(Cylinder::steer_right, l.steer_right, OutOfRange::return_nan), f, 1e-10));
+                CHECK(close_abs(m.joint_angle(Cylinder::steer_right, l.steer_right, Limits::nan), f, 1e-10));
             }
         }
         // From pin lengths computed in the test.
@@ -276,16 +277,16 @@ TEST_CASE("Mechanism: joint_angle outside the stroke or the range", "[mechanism]
                 for (double l : {s.min_length() - 1e-6, s.max_length() + 1e-6, 0.0, -0.1, 1.0}) {
                     CAPTURE(l);
                     CHECK_THROWS_AS(m.joint_angle(c, l), std::domain_error);
-                    CHECK(std::isnan(m.joint_angle(c, l, OutOfRange::return_nan)));
+                    CHECK(std::isnan(m.joint_angle(c, l, Limits::nan)));
                 }
                 ASMKIN_CHECK_THROWS_CONTAINING(m.joint_angle(c, 0.1), std::domain_error, to_string(c) + " = 0.1");
-                ASMKIN_CHECK_THROWS_CONTAINING(m.joint_angle(c, 0.1, OutOfRange::raise, "my_length"), std::domain_error,
+                ASMKIN_CHECK_THROWS_CONTAINING(m.joint_angle(c, 0.1, Limits::raise, "my_length"), std::domain_error,
                                                "my_length = 0.1");
                 ASMKIN_CHECK_THROWS_CONTAINING(m.joint_angle(c, 0.1), std::domain_error, "stroke");
                 // Non-finite: invalid_argument when raising, NaN when masking.
                 CHECK_THROWS_AS(m.joint_angle(c, nan_), std::invalid_argument);
                 CHECK_THROWS_AS(m.joint_angle(c, inf_), std::invalid_argument);
-                CHECK(std::isnan(m.joint_angle(c, nan_, OutOfRange::return_nan)));
+                CHECK(std::isnan(m.joint_angle(c, nan_, Limits::nan)));
             }
         }
         {  // steer: a length within the stroke that maps outside the steer range
@@ -305,7 +306,7 @@ TEST_CASE("Mechanism: joint_angle outside the stroke or the range", "[mechanism]
                     ++cases;
                     CHECK_THROWS_AS(m.joint_angle(c, limit), std::domain_error);
                     ASMKIN_CHECK_THROWS_CONTAINING(m.joint_angle(c, limit), std::domain_error, "joint range");
-                    CHECK(std::isnan(m.joint_angle(c, limit, OutOfRange::return_nan)));
+                    CHECK(std::isnan(m.joint_angle(c, limit, Limits::nan)));
                     // Just inside the range end it works.
                     const double inside = 0.999 * end;
                     CHECK(close_abs(m.joint_angle(c, pin_length(m, c, inside)), inside, 1e-10));

@@ -104,14 +104,14 @@ TEST_CASE("Numerical edges: a length exactly at a stroke end gives the range end
                 if (!sets_lo && !sets_hi) {
                     ASMKIN_CHECK_THROWS_CONTAINING(m.joint_angle(c, stroke_end), std::domain_error,
                                                    "maps outside the joint range");
-                    CHECK(std::isnan(m.joint_angle(c, stroke_end, OutOfRange::return_nan)));
+                    CHECK(std::isnan(m.joint_angle(c, stroke_end, Limits::nan)));
                     continue;
                 }
                 ++stroke_ends;
                 const double end = sets_hi ? r.hi : r.lo;
                 // Exactly at the stroke end: the range end, bit for bit.
                 CHECK(m.joint_angle(c, stroke_end) == end);
-                CHECK(m.joint_angle(c, stroke_end, OutOfRange::return_nan) == end);
+                CHECK(m.joint_angle(c, stroke_end, Limits::nan) == end);
                 // It is the stroke end by the pin geometry: |Δl| ≤ |dl/dθ|·Δθ + rounding ≤ 0.2·5e-15 m.
                 CHECK(close_abs(pin_length(m, c, end), stroke_end, 1e-15));
                 // One ulp, and the documented 1e-12 m (mechanism.hpp), past the stroke end: at the end.
@@ -125,7 +125,7 @@ TEST_CASE("Numerical edges: a length exactly at a stroke end gives the range end
                 const double beyond = stroke_end + outward * 2e-12;
                 ASMKIN_CHECK_THROWS_CONTAINING(m.joint_angle(c, beyond), std::domain_error, to_string(c) + " = ");
                 ASMKIN_CHECK_THROWS_CONTAINING(m.joint_angle(c, beyond), std::domain_error, "outside the stroke");
-                CHECK(std::isnan(m.joint_angle(c, beyond, OutOfRange::return_nan)));
+                CHECK(std::isnan(m.joint_angle(c, beyond, Limits::nan)));
                 // The forward length at the range end (cylinder_lengths) inverts to the range end: it is
                 // within ~1e-17 m of the stroke end, so within both tolerances.
                 const CylinderLengths at =
@@ -282,7 +282,7 @@ TEST_CASE("Numerical edges: rot and T_0_1 and the chain at angles of exactly +-p
             CHECK(orthonormality_error(T.block<3, 3>(0, 0)) <= 8 * eps);
             CHECK(T(0, 3) == pose.x1);
         }
-        // Eq. (6) with every joint at the edge (no joint range has such angles: LimitCheck::ignore).
+        // Eq. (6) with every joint at the edge (no joint range has such angles: Limits::ignore).
         // Ry(π) Rz(π) Rx(π) Ry(π) = diag(−1, 1, −1), and O5 = (l1 − l2 + l3 − l4, 0, 0) up to terms s·l;
         // to ~ε against the product of the hand factors with eq. (2)–(5)'s translations.
         const Mechanism m = paper_like_parts().make();
@@ -293,7 +293,7 @@ TEST_CASE("Numerical edges: rot and T_0_1 and the chain at angles of exactly +-p
         const Eigen::Vector3d o5 =
             L.l1 * ex + ry(-1, s) * (L.l2 * ex + rz(-1, s) * (L.l3 * ex + rx(-1, s) * (ry(-1, s) * (L.l4 * ex))));
         const double scale = L.l1 + L.l2 + L.l3 + L.l4;
-        for (const Eigen::Matrix4d& T : {m.forward(q, {}, LimitCheck::ignore), forward(L, q)}) {
+        for (const Eigen::Matrix4d& T : {m.forward(q, {}, Limits::ignore), forward(L, q)}) {
             CHECK(T.allFinite());
             CHECK(max_abs_diff(T.block<3, 3>(0, 0), Rh) <= 4 * eps);
             CHECK(orthonormality_error(T.block<3, 3>(0, 0)) <= 16 * eps);
@@ -302,7 +302,7 @@ TEST_CASE("Numerical edges: rot and T_0_1 and the chain at angles of exactly +-p
                   4 * std::abs(s) + 4 * eps);
             CHECK(close_abs(T(0, 3), L.l1 - L.l2 + L.l3 - L.l4, 4 * (std::abs(s) + eps) * scale));
         }
-        CHECK(max_abs_diff(m.front_center(q, LimitCheck::ignore), o5) <= 8 * eps * scale);
+        CHECK(max_abs_diff(m.front_center(q, Limits::ignore), o5) <= 8 * eps * scale);
         // CylinderLinkage::length (eqs. (11)–(27)): |R(a) b − a_pin| with R(a) = [[−1, −s], [s, −1]].
         const Eigen::Vector2d fixed(-0.15, 0.02), moving(0.03, 0.05);
         const CylinderLinkage C = CylinderLinkage::from_pins(fixed, moving);

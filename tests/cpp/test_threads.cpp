@@ -55,8 +55,8 @@ Bits kernels(const Mechanism& m, unsigned seed) {
         back(n), steer(n);
     forward_batch(m, q, pose.data(), n, T.data());
     frames_batch(m, q, pose.data(), 256, F.data());
-    detail::points_batch(m, q, pts.data(), pose.data(), n, W.data(), LimitCheck::enforce, 1 + seed % 3);
-    detail::points_batch(m, q, nullptr, nullptr, n, O.data(), LimitCheck::enforce, 1 + seed % 2);
+    detail::points_batch(m, q, pts.data(), pose.data(), n, W.data(), Limits::raise, 1 + seed % 3);
+    detail::points_batch(m, q, nullptr, nullptr, n, O.data(), Limits::raise, 1 + seed % 2);
     cylinder_lengths_batch(m, tr.data(), phi.data(), tf.data(), n, right.data(), left.data(), rear.data(),
                            front.data());
     joint_angle_batch(m, Cylinder::front_pitch, front.data(), n, back.data());

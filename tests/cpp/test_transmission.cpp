@@ -213,7 +213,7 @@ TEST_CASE("Velocity: the two steer cylinders move in opposite senses", "[transmi
 TEST_CASE("Velocity: errors", "[transmission][errors]") {
     const Mechanism m = paper_like_parts().make();
     const double hi = m.joint_ranges().front_pitch.hi;
-    CHECK_NOTHROW(cylinder_speed(m, Cylinder::front_pitch, hi + 0.01, 0.1, LimitCheck::ignore));
+    CHECK_NOTHROW(cylinder_speed(m, Cylinder::front_pitch, hi + 0.01, 0.1, Limits::ignore));
     ASMKIN_CHECK_THROWS_CONTAINING(joint_rate(m, Cylinder::rear_pitch, nan_, 0.1), std::invalid_argument,
                                    "angle = nan");
 }

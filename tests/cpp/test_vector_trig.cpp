@@ -192,15 +192,15 @@ TEST_CASE("batch kernels: the same bits for any thread count and any split of th
     const JointArrays q{tr.data(), ph.data(), ps.data(), tf.data()};
 
     std::vector<double> T1(16 * n), W1(3 * n), P1(3 * n);
-    detail::forward_batch(m, q, pose.data(), n, T1.data(), LimitCheck::enforce, 1);
-    detail::points_batch(m, q, pts.data(), pose.data(), n, W1.data(), LimitCheck::enforce, 1);
-    detail::points_batch(m, q, nullptr, nullptr, n, P1.data(), LimitCheck::enforce, 1);
+    detail::forward_batch(m, q, pose.data(), n, T1.data(), Limits::raise, 1);
+    detail::points_batch(m, q, pts.data(), pose.data(), n, W1.data(), Limits::raise, 1);
+    detail::points_batch(m, q, nullptr, nullptr, n, P1.data(), Limits::raise, 1);
     for (unsigned threads : {2u, 3u, 0u}) {
         CAPTURE(threads);
         std::vector<double> T(16 * n), W(3 * n), P(3 * n);
-        detail::forward_batch(m, q, pose.data(), n, T.data(), LimitCheck::enforce, threads);
-        detail::points_batch(m, q, pts.data(), pose.data(), n, W.data(), LimitCheck::enforce, threads);
-        detail::points_batch(m, q, nullptr, nullptr, n, P.data(), LimitCheck::enforce, threads);
+        detail::forward_batch(m, q, pose.data(), n, T.data(), Limits::raise, threads);
+        detail::points_batch(m, q, pts.data(), pose.data(), n, W.data(), Limits::raise, threads);
+        detail::points_batch(m, q, nullptr, nullptr, n, P.data(), Limits::raise, threads);
         CHECK(same_bits(T, T1));
         CHECK(same_bits(W, W1));
         CHECK(same_bits(P, P1));
@@ -267,8 +267,8 @@ TEST_CASE("batch kernels: closed forms against the scalar chain; errors name the
         const std::vector<double> pts = uniform(3 * n, -1.0, 1.0, 26);
         const JointArrays q{tr.data(), ph.data(), ps.data(), tf.data()};
         std::vector<double> T(16 * n), W(3 * n);
-        detail::forward_batch(m, q, pose.data(), n, T.data(), LimitCheck::enforce, 2);
-        detail::points_batch(m, q, pts.data(), pose.data(), n, W.data(), LimitCheck::enforce, 2);
+        detail::forward_batch(m, q, pose.data(), n, T.data(), Limits::raise, 2);
+        detail::points_batch(m, q, pts.data(), pose.data(), n, W.data(), Limits::raise, 2);
         double worst_T = 0.0, worst_W = 0.0;
         for (std::size_t i = 0; i < n; i += 97) {
             const JointAngles qi{tr[i], ph[i], ps[i], tf[i]};
@@ -291,20 +291,19 @@ TEST_CASE("batch kernels: closed forms against the scalar chain; errors name the
             // the bad element itself never is.
             std::vector<double> out(3 * n, -1.0);
             ASMKIN_CHECK_THROWS_CONTAINING(
-                detail::points_batch(m, q, nullptr, nullptr, n, out.data(), LimitCheck::enforce, threads),
-                std::domain_error, "phi[" + std::to_string(n - 10) + "]");
+                detail::points_batch(m, q, nullptr, nullptr, n, out.data(), Limits::raise, threads), std::domain_error,
+                "phi[" + std::to_string(n - 10) + "]");
             for (int k = 0; k < 3; ++k) CHECK(out[3 * (n - 10) + k] == -1.0);
             ASMKIN_CHECK_THROWS_CONTAINING(
-                detail::points_batch(m, q, nullptr, nullptr, n, out.data(), LimitCheck::ignore, threads),
+                detail::points_batch(m, q, nullptr, nullptr, n, out.data(), Limits::ignore, threads),
                 std::invalid_argument, "phi[" + std::to_string(n - 3) + "]");
             for (int k = 0; k < 3; ++k) CHECK(out[3 * (n - 3) + k] == -1.0);
             // A batch that fits in one block is checked whole before anything is written.
             const std::size_t b = detail::batch_block;
             std::vector<double> few(3 * b, -1.0);
             const JointArrays tail{tr.data() + n - b, ph.data() + n - b, ps.data() + n - b, tf.data() + n - b};
-            CHECK_THROWS_AS(
-                detail::points_batch(m, tail, nullptr, nullptr, b, few.data(), LimitCheck::enforce, threads),
-                std::domain_error);
+            CHECK_THROWS_AS(detail::points_batch(m, tail, nullptr, nullptr, b, few.data(), Limits::raise, threads),
+                            std::domain_error);
             for (double v : few) CHECK(v == -1.0);
         }
         ph[n - 10] = ph[n - 3] = 0.0;

@@ -69,10 +69,10 @@ TEST_CASE("turning_radius: the distances of O1 and O5 from the instantaneous cen
     CHECK(turning_radius(sym, 0.3).front == Approx(0.7 / std::tan(0.15)).epsilon(1e-14));
 }
 
-TEST_CASE("turning_radius: LimitCheck::ignore evaluates outside the steer range", "[vehicle][turning]") {
+TEST_CASE("turning_radius: Limits::ignore evaluates outside the steer range", "[vehicle][turning]") {
     const Mechanism m = paper_like_parts().make();
     const JointRange& r = m.joint_ranges().steer;
-    CHECK(std::isfinite(turning_radius(m, r.hi + 0.01, LimitCheck::ignore).rear));
+    CHECK(std::isfinite(turning_radius(m, r.hi + 0.01, Limits::ignore).rear));
 }
 
 TEST_CASE("min_turning_radius: the radii at the ends of the steer range, the smallest in it", "[vehicle][turning]") {

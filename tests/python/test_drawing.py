@@ -167,7 +167,7 @@ def test_linkage_schematic(cylinder, angle):
         ("min", linkage.min_length_angle(), linkage.min_length()),
         ("max", linkage.max_length_angle(), linkage.max_length()),
     ):
-        at = asmkin.linkage_pins(M, cylinder, a, check_limits=False)
+        at = asmkin.linkage_pins(M, cylinder, a, limits="ignore")
         np.testing.assert_allclose(one(ax, f"dead_centre:{which}").get_xydata()[0], at.ends[1] * 1e3, atol=1e-9)
         assert np.linalg.norm(at.ends[1] - at.ends[0]) == pytest.approx(l, rel=1e-12)
     assert f"{angle:+.3f} rad" in one(ax, "angle:label").get_text()
@@ -325,7 +325,7 @@ def test_a_margin_at_a_range_end_prints_as_zero():
     ax = plotting.draw_linkage(M, Cylinder.rear_pitch, theta_r)
     assert "(margin 0.0 mm)" in one(ax, "length:rear_pitch").get_text()
     # The sign goes only where the printed value is zero: a margin of -0.06 mm (beyond an end, as
-    # check_limits=False can give) still prints negative.
+    # limits="ignore" can give) still prints negative.
     assert [plotting._fixed(v) for v in (-1e-13, -0.04, -0.06, 0.04, -2.25)] == ["0.0", "0.0", "-0.1", "0.0", "-2.2"]
 
 

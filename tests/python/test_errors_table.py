@@ -290,10 +290,17 @@ def typed_value(declared):
     return INSTANCES.get(getattr(asmkin, declared.removeprefix("asmkin._core."), None), Z)
 
 
+def required(f):
+    """{parameter: declared type} of the parameters a call of `f` needs: those without a default, and the joint
+    angles of a call that takes them or q= (each None by default, one of the two forms being required)."""
+    sig = signature(f)
+    return {p: t for p, (t, default) in sig.items() if not default or ("q" in sig and p in ANGLES)}
+
+
 def good(f):
     """Valid keyword arguments for the required parameters of `f`: a constructor's from its class's INSTANCES,
     else by function and name, by name or by declared type (GOOD, then `typed_value`)."""
-    declared = {p: t for p, (t, default) in signature(f).items() if not default}
+    declared = required(f)
     if f in INSTANCES:
         return {p: getattr(INSTANCES[f], p) for p in declared}
     name = getattr(f, "__name__", "")
@@ -302,7 +309,7 @@ def good(f):
 
 def array_arguments(f):
     """The required parameters of `f` not of an asmkin type: its numbers and arrays."""
-    return [p for p, (declared, default) in signature(f).items() if not default and not declared.startswith("asmkin")]
+    return [p for p, declared in required(f).items() if not declared.startswith("asmkin")]
 
 
 def each_entry_point(row_id, keys, bad, message, instance=None, **fixed):
@@ -622,12 +629,12 @@ BAD_CYLINDERS = (CylinderSpec(1.0, 0.01), CylinderSpec(1e300, 1e300), CylinderSp
 
 @case("P-37")
 def _():
-    # check_limits=False: any finite angle, evaluated as the chain of eqs. (2)-(6) evaluates it.
+    # limits="ignore": any finite angle, evaluated as the chain of eqs. (2)-(6) evaluates it.
     q = (1e300, -3.5, 7.0, 1e10)
-    T = M.forward(*q, check_limits=False)
+    T = M.forward(*q, limits="ignore")
     np.testing.assert_allclose(T, oracles.paper_frames(oracles.LOCAL_CHAIN, q)[-1], atol=1e-12)
-    np.testing.assert_allclose(M.front_center(*q, check_limits=False), T[:3, 3], atol=1e-12)
-    L = M.cylinder_lengths(3.0, 1.0, -2.0, check_limits=False)
+    np.testing.assert_allclose(M.front_center(*q, limits="ignore"), T[:3, 3], atol=1e-12)
+    L = M.cylinder_lengths(3.0, 1.0, -2.0, limits="ignore")
     np.testing.assert_allclose(L.front_pitch, oracles.front_length(oracles.LOCAL_FRONT, -2.0), rtol=1e-12)
 
 
@@ -684,13 +691,13 @@ def _():
         as64 = raw.astype(np.float64)
         for f in entry_points("P-40"):
             last = array_arguments(f)[-1]  # the last joint angle, or the linkage's angle
-            unchecked = {"check_limits": False} if "check_limits" in signature(f) else {}
+            unchecked = {"limits": "ignore"} if "limits" in signature(f) else {}
             np.testing.assert_array_equal(
                 f(**{**good(f), last: raw}, **unchecked), f(**{**good(f), last: as64}, **unchecked)
             )
     big = np.array([2**64 - 1], dtype=np.uint64)  # the nearest double, 2^64
     np.testing.assert_array_equal(
-        M.forward(big, Z, Z, Z, check_limits=False), M.forward(np.array([2.0**64]), Z, Z, Z, check_limits=False)
+        M.forward(big, Z, Z, Z, limits="ignore"), M.forward(np.array([2.0**64]), Z, Z, Z, limits="ignore")
     )
     np.testing.assert_array_equal(M.forward(np.float32(0.1), Z, Z, Z), M.forward(float(np.float32(0.1)), Z, Z, Z))
 
@@ -727,20 +734,177 @@ def _():
 
 @case("P-55")
 def _():
-    # numpy.bool_ is a bool: check_limits=np.False_ is check_limits=False.
+    # numpy.str_ is a str: limits=np.str_("ignore") is limits="ignore".
     np.testing.assert_array_equal(
-        M.forward(3.0, Z, Z, Z, check_limits=np.False_), M.forward(3.0, Z, Z, Z, check_limits=False)
+        M.forward(3.0, Z, Z, Z, limits=np.str_("ignore")), M.forward(3.0, Z, Z, Z, limits="ignore")
     )
 
 
 @case("P-57")
 def _():
-    # out_of_stroke='nan': NaN exactly where the length is outside the stroke, the inverse elsewhere.
+    # limits='nan': NaN exactly where the length is outside the stroke, the inverse elsewhere.
     s = M.cylinder
     lengths = np.array([s.min_length - 1e-6, 0.17, s.max_length + 1.0, math.inf])
-    r = M.joint_angles(rear_pitch=lengths, out_of_stroke="nan").theta_r
+    r = M.joint_angles(rear_pitch=lengths, limits="nan").theta_r
     assert np.isnan(r[[0, 2, 3]]).all()
     assert r[1] == M.linkage(Cylinder.rear_pitch).angle(0.17)
+
+
+def q_args(f, **kwargs):
+    """Valid keyword arguments of a call of the joints or q (`good`, and the Mechanism of a pins function), then
+    `kwargs`."""
+    return {**good(f), **({"m": M} if "m" in signature(f) else {}), **kwargs}
+
+
+def without_angles(f, *keep, **kwargs):
+    """`q_args` of `f` without the joint angles but `keep`."""
+    return {k: v for k, v in q_args(f, **kwargs).items() if k not in ANGLES or k in keep}
+
+
+@case("P-304")
+def _():
+    # q (N, 4) and (2, 3, 4) give the bits of its columns, with each policy; ψ of the 3-joint calls ignored.
+    rng = np.random.default_rng(3)
+    lo = [RANGES.rear_pitch.lo, RANGES.steer.lo, M.roll_limits.lo, RANGES.front_pitch.lo]
+    hi = [RANGES.rear_pitch.hi, RANGES.steer.hi, M.roll_limits.hi, RANGES.front_pitch.hi]
+    inside = rng.uniform(lo, hi, (60, 4))
+    outside = inside * np.where(rng.random((60, 4)) < 0.2, 3.0, 1.0)
+    for f in [*entry_points("P-304")]:
+        takes_psi = "psi" in signature(f)
+        for limits, q in (("raise", inside), ("nan", outside), ("ignore", outside)):
+            for given in (q, q[:6].reshape(2, 3, 4)):
+                shaped = given.copy()
+                if not takes_psi:
+                    shaped[..., 2] = math.nan
+                cols = {n: shaped[..., k] for k, n in enumerate(ANGLES) if n in signature(f)}
+                policy = {"limits": limits} if "limits" in signature(f) else {}
+                a = leaves(f(**without_angles(f, q=shaped, **policy)))
+                b = leaves(f(**without_angles(f, *cols, **cols, **policy)))
+                assert len(a) == len(b) > 0, f
+                for x, y in zip(a, b):
+                    assert np.shape(x) == np.shape(y) and np.array_equal(x, y, equal_nan=True), (f, limits)
+
+
+@case("P-306")
+def _():
+    q = np.array(
+        [
+            [0.0, 0.01, 0.0, 0.02],
+            [0.0, 5.0, 0.0, 0.0],
+            [math.nan, 0, 0, 0],
+            [0, 0, math.inf, 0],
+            [0, 0, 0.9, 0],
+            [0.01, 0.0, 0.02, -0.01],
+        ]
+    )
+    outside = np.array([False, True, True, True, True, False])
+    assert np.array_equal(M.within_limits(q=q), ~outside)
+    for f in [*BATCH, asmkin.mechanism_pins]:
+        masked = leaves(f(**without_angles(f, q=q, limits="nan")))
+        inside = leaves(f(**without_angles(f, q=q[~outside])))
+        for x, y in zip(masked, inside):
+            assert np.isnan(np.asarray(x)[outside]).all(), f
+            assert np.array_equal(np.asarray(x)[~outside], y), f
+
+
+@case("P-307")
+def _():
+    tf = np.array([0.0, 2.0, math.nan, math.inf])
+    L = M.cylinder_lengths(0.01, 0.02, tf, limits="nan")
+    assert np.array_equal(np.isnan(L.front_pitch), [False, True, True, True])
+    assert not np.isnan([L.steer_right, L.steer_left, L.rear_pitch]).any()
+    margins = asmkin.stroke_margins(M, 0.01, 0.02, tf, limits="nan")
+    assert np.array_equal(np.isnan(margins.front_pitch), [False, True, True, True])
+    assert not np.isnan(margins.rear_pitch).any()
+    pins = asmkin.linkage_pins(M, Cylinder.front_pitch, tf, limits="nan")
+    assert np.array_equal(np.isnan(pins.a).all(axis=-1), [False, True, True, True])
+
+
+@case("P-308")
+def _():
+    phi = np.array([0.1, 5.0, math.nan])
+    expect = [False, True, True]
+    assert np.array_equal(np.isnan(M.turning_radius(phi, limits="nan").rear), expect)
+    for f, args in (
+        (asmkin.cylinder_speed, (MD, Cylinder.steer_right, phi, 0.1)),
+        (asmkin.joint_rate, (MD, Cylinder.steer_right, phi, 0.1)),
+        (asmkin.joint_torque, (MD, Cylinder.steer_right, phi, 10.0)),
+        (asmkin.steer_torque, (MD, phi, 10.0, -10.0)),
+        (asmkin.pressure_torque, (MD, Joint.steer, phi, 1e5, 1)),
+    ):
+        out = f(*args, limits="nan")
+        assert np.array_equal(np.isnan(out), expect), f
+        assert out[0] == f(*(a[0] if a is phi else a for a in args)), f
+
+
+@case("P-310")
+def _():
+    L, spec = M.linkage(Cylinder.front_pitch), M.cylinder
+    length = 0.5 * (spec.max_length + L.max_length())
+    assert spec.max_length < length < L.max_length()
+    theta = M.joint_angles(front_pitch=length, limits="ignore").theta_f
+    assert L.length(theta) == pytest.approx(length, abs=1e-12)
+
+
+register(
+    {
+        "P-300": lambda: [
+            named(r"^give either q or the angles, not both: got q and ", f, **q_args(f, q=np.zeros(4)))
+            for f in entry_points("P-300")
+        ],
+        "P-301": lambda: [
+            c
+            for f in entry_points("P-301")
+            for c in (
+                named(r"^missing joint angles ", f, **without_angles(f)),
+                named(r"^missing joint angles (psi, )?theta_f: ", f, **without_angles(f, "theta_r", "phi")),
+            )
+        ],
+        "P-302": lambda: [
+            named(
+                r"^q: expected shape \(\.\.\., 4\) of \(theta_r, phi, psi, theta_f\), got \(" + g,
+                f,
+                **without_angles(f, q=q),
+            )
+            for f in entry_points("P-302")
+            for q, g in ((np.zeros(3), r"3,\)"), (np.zeros((2, 5)), r"2, 5\)"), (0.0, r"\)"))
+        ],
+        "P-303": lambda: [
+            named(r"^q: expected real numbers", f, **without_angles(f, q=np.zeros(4, dtype=d)))
+            for f in entry_points("P-303")
+            for d in (bool, complex, "U1")
+        ],
+        "P-305": lambda: [
+            named(r"^limits: expected a str, 'raise', 'nan' or 'ignore', got " + type(v).__name__, f, **kw, limits=v)
+            for f, kw in LIMITS_CALLS()
+            for v in (None, True, 0, 1.0)
+        ],
+        "P-309": lambda: [call(M.articulated_path, T5, PHI5, limits="nan")],
+        "P-311": lambda: [
+            call(M.joint_angles, front_pitch=M.linkage(Cylinder.front_pitch).max_length() + 0.1, limits="ignore"),
+            named(r"^rear_pitch\[1\] = ", M.joint_angles, rear_pitch=[0.17, 5.0], limits="ignore"),
+        ],
+        "P-312": lambda: [
+            named(r"^point\[0\] = nan", M.point_in_rear, (math.nan, 0.0, 0.0), q=[0, 5.0, 0, 0], limits="nan"),
+            named(
+                r"^rear_pose\.x1 = inf", M.forward, q=[0, 5.0, 0, 0], rear_pose=[math.inf, 0, 0, 0, 0, 0], limits="nan"
+            ),
+        ],
+    }
+)
+
+
+def LIMITS_CALLS():
+    """Each entry point of P-58 with valid arguments (a length for joint_angles)."""
+    out = []
+    for f in entry_points("P-58"):
+        kw = q_args(f)
+        if getattr(f, "__name__", "") == "joint_angles":
+            kw = {"rear_pitch": 0.17}
+        if f is asmkin.linkage_pins:
+            kw = {"m": M, "cylinder": Cylinder.front_pitch}
+        out.append((f, kw))
+    return out
 
 
 register(
@@ -765,7 +929,7 @@ register(
         ],
         # Each joint angle of each method (those its signature names), as a scalar and as element [1].
         "P-35": lambda: [
-            c for check in (True, False) for c in non_finite("P-35", ANGLES, True, 0.0, check_limits=check)
+            c for limits in ("raise", "ignore") for c in non_finite("P-35", ANGLES, True, 0.0, limits=limits)
         ],
         # Each joint angle just or far outside its range, on each method that takes it.
         "P-36": lambda: [
@@ -787,7 +951,9 @@ register(
             named(r"^theta_r = -2:", M.cylinder_lengths, -2.0, Z, Z),
         ],
         "P-41": lambda: [
-            *not_real("P-41", NOT_REAL, ("point", *ANGLES)),
+            *not_real("P-41", NOT_REAL, ("point",)),
+            # None for a joint angle means "not given" (P-301).
+            *not_real("P-41", [v for v in NOT_REAL if v is not None], ANGLES),
             named(r"^point:", M.point_in_rear, np.zeros(3, complex), Z, Z, Z, Z),
             named(r"^theta_f:", M.cylinder_lengths, Z, Z, 1j),
             named(r"^rear_pose:", M.forward, Z, Z, Z, Z, rear_pose=np.zeros(6, bool)),
@@ -829,7 +995,7 @@ register(
             ),
         ],
         "P-49": lambda: [call(f, **good(f), out=readonly(core)) for f, core in OUT_BATCH],
-        "P-54": lambda: each_entry_point("P-54", ("check_limits", "joints", "poses"), NOT_BOOL, ""),
+        "P-54": lambda: each_entry_point("P-54", ("joints", "poses"), NOT_BOOL, ""),
         "P-56": lambda: [
             *(
                 named(rf"^{n} = 1: outside the stroke \[0\.15, 0\.203\] m", M.joint_angles, **{n: 1.0})
@@ -876,9 +1042,11 @@ register(
         ],
         "P-51": lambda: integers("P-51", "threads"),
         "P-52": lambda: not_integers("P-52", "threads"),
-        "P-58": lambda: each_entry_point(
-            "P-58", ["out_of_stroke"], ("clip", "NaN", ""), "^{name} = '{value}'", rear_pitch=0.17
-        ),
+        "P-58": lambda: [
+            named(rf"^limits = '{v}': must be 'raise', 'nan' or 'ignore'$", f, **kw, limits=v)
+            for f, kw in LIMITS_CALLS()
+            for v in ("clip", "NaN", "", "Raise")
+        ],
         "P-59": lambda: [
             *non_finite("P-59", ("steer_right", "steer_left", "rear_pitch", "front_pitch"), elements=True, fill=0.17),
             named(
@@ -960,16 +1128,16 @@ register(
         ],
         "P-75": lambda: [
             *non_finite("P-75", elements=True),
-            named(r"^phi = inf", M.turning_radius, math.inf, check_limits=False),
+            named(r"^phi = inf", M.turning_radius, math.inf, limits="ignore"),
         ],
         "P-76": lambda: [
             named(r"^phi = 1: outside the steer range", M.turning_radius, 1.0),
             named(r"^phi\[1\] = 1:", M.turning_radius, np.array([0.1, 1.0])),
         ],
         "P-77": lambda: [
-            named(r"^phi = 2:", M.turning_radius, 2.0, check_limits=False),
-            named(r"^phi\[1\] = -1\.6", M.turning_radius, np.array([0.1, -1.6]), check_limits=False),
-            named(r"^phi\[0\] = 1\.6", M.articulated_path, np.linspace(0, 1, 5), np.full(5, 1.6), check_limits=False),
+            named(r"^phi = 2:", M.turning_radius, 2.0, limits="ignore"),
+            named(r"^phi\[1\] = -1\.6", M.turning_radius, np.array([0.1, -1.6]), limits="ignore"),
+            named(r"^phi\[0\] = 1\.6", M.articulated_path, np.linspace(0, 1, 5), np.full(5, 1.6), limits="ignore"),
         ],
         "P-78": lambda: [
             named(r"^t\[2\] = 1: must be greater than t\[1\] = 2", M.articulated_path, [0.0, 2.0, 1.0], PHI5[:3]),
@@ -1144,7 +1312,7 @@ register(
                 Cylinder.steer_right,
                 STEER_RIGHT.max_length_angle(),
                 1.0,
-                check_limits=False,
+                limits="ignore",
             )
         ],
         "P-117": lambda: [
@@ -1541,12 +1709,12 @@ def pins_calls(row_id, *args, **kwargs):
 def _():
     m = M
     hi = m.joint_ranges().steer.hi + 0.05
-    pins = asmkin.linkage_pins(m, Cylinder.steer_right, hi, check_limits=False)
-    length = m.cylinder_lengths(0.0, hi, 0.0, check_limits=False).steer_right
+    pins = asmkin.linkage_pins(m, Cylinder.steer_right, hi, limits="ignore")
+    length = m.cylinder_lengths(0.0, hi, 0.0, limits="ignore").steer_right
     assert np.linalg.norm(pins.ends[1] - pins.ends[0]) == pytest.approx(length, rel=1e-12)
-    p = asmkin.mechanism_pins(m, phi=hi, check_limits=False)
+    p = asmkin.mechanism_pins(m, phi=hi, limits="ignore")
     assert np.linalg.norm(p.steer_right[1] - p.steer_right[0]) == pytest.approx(length, rel=1e-12)
-    margins = asmkin.stroke_margins(m, 0.0, hi, 0.0, check_limits=False)
+    margins = asmkin.stroke_margins(m, 0.0, hi, 0.0, limits="ignore")
     assert min(margins.steer_right, margins.steer_left) < 0
 
 

@@ -181,7 +181,7 @@ OUTSIDE = [
 @pytest.mark.parametrize("name, i, r", OUTSIDE, ids=[o[0] for o in OUTSIDE])
 @pytest.mark.parametrize("side", [-1, 1])
 @pytest.mark.parametrize("call", ["forward", "frames", "front_center", "point_in_rear", "point_in_world"])
-def test_check_limits_raises_outside_the_range(name, i, r, side, call):
+def test_limits_raise_outside_the_range(name, i, r, side, call):
     q = [0.0, 0.0, 0.0, 0.0]
     q[i] = (r.hi if side > 0 else r.lo) + side * 0.01
     args = ([0.1, 0.0, 0.0],) if call.startswith("point") else ()
@@ -190,8 +190,8 @@ def test_check_limits_raises_outside_the_range(name, i, r, side, call):
     message = str(info.value)
     assert re.match(rf"^{name}\b", message), message
     assert interval_in(message) == pytest.approx((r[0], r[1]), rel=1e-10)  # quoted to 12 digits
-    # check_limits=False evaluates the chain there
-    out = getattr(M, call)(*args, *q, check_limits=False)
+    # limits="ignore" evaluates the chain there
+    out = getattr(M, call)(*args, *q, limits="ignore")
     T = paper_frames(CHAIN, q)[4]
     if call == "forward":
         np.testing.assert_allclose(out, T, atol=1e-12)
@@ -204,13 +204,13 @@ def test_check_limits_raises_outside_the_range(name, i, r, side, call):
 
 
 @pytest.mark.parametrize("name, i, r", [o for o in OUTSIDE if o[0] != "psi"], ids=["theta_r", "phi", "theta_f"])
-def test_cylinder_lengths_check_limits(name, i, r):
+def test_cylinder_lengths_limits(name, i, r):
     q = [0.0, 0.0, 0.0, 0.0]
     q[i] = r.hi + 0.05
     tr, phi, _, tf = q
     with pytest.raises(ValueError, match=rf"^{name}\b"):
         M.cylinder_lengths(tr, phi, tf)
-    out = M.cylinder_lengths(tr, phi, tf, check_limits=False)
+    out = M.cylinder_lengths(tr, phi, tf, limits="ignore")
     assert isinstance(out, asmkin.CylinderLengths)
     assert out.steer_right == pytest.approx(steer_lengths(oracles.LOCAL_STEER, phi)[0], abs=1e-12)
     assert out.rear_pitch == pytest.approx(rear_length(oracles.LOCAL_REAR, tr), abs=1e-12)
@@ -292,17 +292,17 @@ def test_joint_angles_inconsistent_steer_lengths_raise():
         M.joint_angles(steer_right=bcs, steer_left=ads)
 
 
-def test_joint_angles_out_of_stroke_raise_and_nan():
+def test_joint_angles_limits_raise_and_nan():
     theta = 0.1
     good = rear_length(oracles.LOCAL_REAR, theta)
     with pytest.raises(ValueError, match=r"rear_pitch = 0\.149"):
         M.joint_angles(rear_pitch=0.149)
     with pytest.raises(ValueError, match=r"rear_pitch\[2\]"):
         M.joint_angles(rear_pitch=np.array([good, good, 0.204]))
-    out = M.joint_angles(rear_pitch=np.array([0.149, good, 0.204]), out_of_stroke="nan").theta_r
+    out = M.joint_angles(rear_pitch=np.array([0.149, good, 0.204]), limits="nan").theta_r
     assert np.isnan(out[0]) and np.isnan(out[2])
     assert out[1] == pytest.approx(theta, abs=1e-10)
-    assert np.isnan(M.joint_angles(front_pitch=0.21, out_of_stroke="nan").theta_f)
+    assert np.isnan(M.joint_angles(front_pitch=0.21, limits="nan").theta_f)
 
 
 def test_joint_angles_length_in_stroke_but_outside_range():
@@ -313,8 +313,8 @@ def test_joint_angles_length_in_stroke_but_outside_range():
     for length in (unreachable, between):
         with pytest.raises(ValueError, match="steer_right"):
             M.joint_angles(steer_right=length)
-        assert np.isnan(M.joint_angles(steer_right=length, out_of_stroke="nan").phi)
+        assert np.isnan(M.joint_angles(steer_right=length, limits="nan").phi)
     # both steer lengths, one out of stroke: NaN with 'nan'
     bc, ad = steer_lengths(oracles.LOCAL_STEER, 0.1)
-    phi = M.joint_angles(steer_right=np.array([bc, 0.14]), steer_left=np.array([ad, ad]), out_of_stroke="nan").phi
+    phi = M.joint_angles(steer_right=np.array([bc, 0.14]), steer_left=np.array([ad, ad]), limits="nan").phi
     assert phi[0] == pytest.approx(0.1, abs=1e-10) and np.isnan(phi[1])

@@ -32,7 +32,7 @@ def pin_length(m, name, angle):
 
 
 def inverse(m, name, length, policy="raise"):
-    return float(getattr(m.joint_angles(**{name: length}, out_of_stroke=policy), FIELD_OF[JOINT_OF[name]]))
+    return float(getattr(m.joint_angles(**{name: length}, limits=policy), FIELD_OF[JOINT_OF[name]]))
 
 
 # ---- the inverse at a stroke end ------------------------------------------------------------------
@@ -86,7 +86,7 @@ def test_stroke_ends_as_an_array():
     r = M.joint_ranges().front_pitch
     lo_len, hi_len = M.cylinder.min_length, M.cylinder.max_length
     lengths = np.array([lo_len, np.nextafter(lo_len, 0), hi_len, np.nextafter(hi_len, 1), hi_len + 2e-12])
-    out = M.joint_angles(front_pitch=lengths, out_of_stroke="nan").theta_f
+    out = M.joint_angles(front_pitch=lengths, limits="nan").theta_f
     assert {r.lo_limit.kind.name, r.hi_limit.kind.name} == {"min_length", "max_length"}
     by_kind = {r.lo_limit.kind.name: r.lo, r.hi_limit.kind.name: r.hi}
     assert out[0] == out[1] == by_kind["min_length"]
@@ -215,30 +215,30 @@ def test_rotations_and_the_chain_at_plus_minus_pi(a):
     T = asmkin.T_0_1(asmkin.RearPose(1.0, 2.0, 3.0, a, a, a))
     expected = rz(-1, s) @ ry(-1, s) @ rx(-1, s)
     assert np.abs(T[:3, :3] - expected).max() <= 4 * EPS and orthonormality_error(T[:3, :3]) <= 8 * EPS
-    # eq. (6) with every joint at the edge (outside every joint range: check_limits=False). Ry Rz Rx Ry at
+    # eq. (6) with every joint at the edge (outside every joint range: limits="ignore"). Ry Rz Rx Ry at
     # pi is diag(-1, 1, -1) and O5 = (l1 - l2 + l3 - l4, 0, 0) up to terms s*l.
     l1, l2, l3, l4 = oracles.LOCAL_CHAIN
     e = np.array([1.0, 0, 0])
     R_hand = ry(-1, s) @ rz(-1, s) @ rx(-1, s) @ ry(-1, s)
     o5 = l1 * e + ry(-1, s) @ (l2 * e + rz(-1, s) @ (l3 * e + rx(-1, s) @ (ry(-1, s) @ (l4 * e))))
     scale = l1 + l2 + l3 + l4
-    batch = M.forward(a, a, a, a, check_limits=False)  # the batch kernels (vectorised sin/cos)
+    batch = M.forward(a, a, a, a, limits="ignore")  # the batch kernels (vectorised sin/cos)
     single = asmkin.forward(M.chain, asmkin.JointAngles(a, a, a, a))
-    many = M.forward(np.full(5, a), a, a, a, check_limits=False)
+    many = M.forward(np.full(5, a), a, a, a, limits="ignore")
     for T in (batch, single, *many):
         assert np.isfinite(T).all()
         assert np.abs(T[:3, :3] - R_hand).max() <= 4 * EPS
         assert orthonormality_error(T[:3, :3]) <= 16 * EPS
         assert np.abs(T[:3, 3] - o5).max() <= 8 * EPS * scale
         assert abs(T[0, 3] - (l1 - l2 + l3 - l4)) <= 4 * (abs(s) + EPS) * scale
-    assert np.abs(M.front_center(a, a, a, a, check_limits=False) - o5).max() <= 8 * EPS * scale
+    assert np.abs(M.front_center(a, a, a, a, limits="ignore") - o5).max() <= 8 * EPS * scale
     # CylinderLinkage.length (eqs. (11)-(27)): |R(a) b - fixed| with R(a) = [[-1, -s], [s, -1]]
     fixed, moving = np.array([-0.15, 0.02]), np.array([0.03, 0.05])
     C = asmkin.CylinderLinkage.from_pins(fixed, moving)
     turned = np.array([-moving[0] - s * moving[1], s * moving[0] - moving[1]])
     assert float(C.length(a)) == pytest.approx(np.linalg.norm(turned - fixed), rel=4 * EPS)
     assert np.isfinite(C.moment_arm(a))
-    lengths = M.cylinder_lengths(a, a, a, check_limits=False)
+    lengths = M.cylinder_lengths(a, a, a, limits="ignore")
     assert all(np.isfinite(v) for v in lengths)
 
 

@@ -53,7 +53,7 @@ def test_out_is_filled_and_returned(name):
     assert got is out
     np.testing.assert_array_equal(out, expected)
     # Reusing the same array again, and with limits off.
-    assert call(q, n, out=out, check_limits=False) is out
+    assert call(q, n, out=out, limits="ignore") is out
     np.testing.assert_array_equal(out, expected)
 
 
@@ -122,7 +122,7 @@ def test_errors_still_name_the_element_with_out():
     q[2][80] = M.roll_limits.hi + 0.1
     with pytest.raises(ValueError, match=r"psi\[80\] = .*roll limits"):
         M.forward(*q, out=np.empty((100, 4, 4)))
-    M.forward(*q, out=np.empty((100, 4, 4)), check_limits=False)
+    M.forward(*q, out=np.empty((100, 4, 4)), limits="ignore")
     pose = poses(100)
     pose[3, 5] = np.inf
     q[2][80] = 0.0
@@ -139,7 +139,7 @@ def test_large_batch_error_names_the_first_bad_element_whatever_the_threads():
         with pytest.raises(ValueError, match=r"theta_r\[150001\]"):
             M.front_center(*q, threads=threads)
         with pytest.raises(ValueError, match=r"theta_f\[199999\] = nan"):
-            M.front_center(*q, check_limits=False, threads=threads)
+            M.front_center(*q, limits="ignore", threads=threads)
 
 
 @pytest.mark.parametrize("name", ["front_center", "forward"])

@@ -154,19 +154,19 @@ def test_the_moving_pins_turn_as_the_chain_turns_them(m):
     # chain seen from the pivot: F in frame 1 minus B, (x, z); the steer's C minus G, (x, y).
     t = 0.2
     r = m.rear_pitch
-    rp = asmkin.linkage_pins(m, Cylinder.rear_pitch, t, check_limits=False)
-    p = asmkin.mechanism_pins(m, theta_r=t, check_limits=False)
+    rp = asmkin.linkage_pins(m, Cylinder.rear_pitch, t, limits="ignore")
+    p = asmkin.mechanism_pins(m, theta_r=t, limits="ignore")
     F = p.rear_pitch_right[1] - p.origins[1]
     np.testing.assert_allclose(rp.f, F[[0, 2]], atol=1e-15)
     np.testing.assert_allclose(
         rp.f, [-r.ab * np.cos(t) + r.af * np.sin(t), r.ab * np.sin(t) + r.af * np.cos(t)], atol=1e-15
     )
-    fp = asmkin.linkage_pins(m, Cylinder.front_pitch, t, check_limits=False)
-    p = asmkin.mechanism_pins(m, theta_f=t, check_limits=False)
+    fp = asmkin.linkage_pins(m, Cylinder.front_pitch, t, limits="ignore")
+    p = asmkin.mechanism_pins(m, theta_f=t, limits="ignore")
     np.testing.assert_allclose(fp.d, (p.front_pitch[1] - p.origins[3])[[0, 2]], atol=1e-15)
     np.testing.assert_allclose(fp.c, (p.front_pitch[0] - p.origins[3])[[0, 2]], atol=1e-15)
-    st = asmkin.linkage_pins(m, Cylinder.steer_right, t, check_limits=False)
-    p = asmkin.mechanism_pins(m, phi=t, check_limits=False)
+    st = asmkin.linkage_pins(m, Cylinder.steer_right, t, limits="ignore")
+    p = asmkin.mechanism_pins(m, phi=t, limits="ignore")
     np.testing.assert_allclose(st.c, (p.steer_right[1] - p.origins[2])[:2], atol=1e-15)
     np.testing.assert_allclose(p.steer_right[:, 2], 0.0, atol=0)
 
@@ -207,7 +207,7 @@ def test_stroke_margins_are_those_of_the_ik():
     # At the steer range's top the limiting cylinder is at a stroke end: margin 0 (docs/reference-design.md).
     top = asmkin.stroke_margins(m, 0.0, m.joint_ranges().steer.hi, 0.0)
     assert min(top.steer_right, top.steer_left) == pytest.approx(0.0, abs=1e-12)
-    beyond = asmkin.stroke_margins(m, 0.0, 0.6, 0.0, check_limits=False)
+    beyond = asmkin.stroke_margins(m, 0.0, 0.6, 0.0, limits="ignore")
     assert min(beyond.steer_right, beyond.steer_left) < 0
 
 

@@ -1,5 +1,5 @@
 """Mechanism.reference() through Python: its joint ranges and what limits them against walking the pins
-(oracles.py), and its range ends as check_limits takes them. The paper's targets (section 5 and the
+(oracles.py), and its range ends as limits="raise" takes them. The paper's targets (section 5 and the
 abstract: the ranges, no dead centre, the strokes, the moment arms of at least 30 mm) are asserted in
 tests/cpp/test_mechanism.cpp and tests/cpp/test_joint_range.cpp, the properties of Fig. 8 of the reference
 design in test_plotting.py (fig08_data)."""

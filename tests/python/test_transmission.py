@@ -165,7 +165,7 @@ def test_velocity_broadcasts_and_names_elements():
     assert np.ndim(asmkin.joint_rate(M, Cylinder.front_pitch, 0.1, 0.01)) == 0
     with pytest.raises(ValueError, match=r"^angle\[2\] = 5: outside the front pitch \(theta_f\) range"):
         asmkin.cylinder_speed(M, Cylinder.front_pitch, [0.0, 0.1, 5.0], 1.0)
-    assert np.isfinite(asmkin.cylinder_speed(M, Cylinder.front_pitch, [0.0, 0.1, 5.0], 1.0, check_limits=False)).all()
+    assert np.isfinite(asmkin.cylinder_speed(M, Cylinder.front_pitch, [0.0, 0.1, 5.0], 1.0, limits="ignore")).all()
     with pytest.raises(ValueError, match=r"^cylinder_speed = inf"):
         asmkin.joint_rate(M, Cylinder.front_pitch, 0.0, math.inf)
     with pytest.raises(ValueError, match="do not broadcast"):
@@ -240,7 +240,7 @@ def test_pressure_torque_broadcasts_direction_and_checks_its_arguments():
 def test_torque_errors_name_the_element():
     with pytest.raises(ValueError, match=r"^phi\[0\] = -3: outside the steer \(phi\) range"):
         asmkin.steer_torque(M, [-3.0, 0.0], 1.0, -1.0)
-    assert np.isfinite(asmkin.steer_torque(M, [-0.6, 0.0], 1.0, -1.0, check_limits=False)).all()
+    assert np.isfinite(asmkin.steer_torque(M, [-0.6, 0.0], 1.0, -1.0, limits="ignore")).all()
 
 
 # ---- the plotting helper (data, not pixels) ----------------------------------------------------------------

@@ -45,7 +45,7 @@ def expected_points(m, w):
     """O5 at every grid node from the scalar closed form (broadcast over the axes, ij order)."""
     ax = w.axes
     TR, PH, PS, TF = np.meshgrid(ax["theta_r"], ax["phi"], ax["psi"], ax["theta_f"], indexing="ij")
-    return m.front_center(TR, PH, PS, TF)  # check_limits=True: every sample lies in the ranges
+    return m.front_center(TR, PH, PS, TF)  # limits="raise": every sample lies in the ranges
 
 
 def voxel_indices(points, origin, resolution, shape):

@@ -44,16 +44,14 @@ struct JointRanges {
     JointRange front_pitch;  // θf
 };
 
-// What joint_angle() does with a length outside the stroke, or one that maps outside the joint range.
-enum class OutOfRange {
-    raise,       // throw std::domain_error naming the argument, its value and the allowed interval
-    return_nan,  // return NaN, for masked work on large arrays (a NaN length gives NaN too)
-};
-
-// Whether kinematic calls check the joint ranges.
-enum class LimitCheck {
-    enforce,  // throw std::domain_error for a joint outside its range (roll: outside the roll limits)
-    ignore,   // evaluate the geometry anywhere (angles must still be finite)
+// What a call does with an input outside its limits: a joint angle outside its range (ψ: outside the roll
+// limits), or a cylinder length outside the stroke. The one policy of every Mechanism, batch, vehicle and
+// transmission call (Python: limits="raise" | "nan" | "ignore").
+enum class Limits {
+    raise,   // throw std::domain_error naming the argument (element), its value and the allowed interval
+    nan,     // mask: every output that depends on an input outside its limits, or on a NaN or infinite
+             // joint angle or length, is NaN (a whole 4×4 transform, a point, a length, an angle)
+    ignore,  // evaluate the geometry anywhere (inputs must still be finite); joint_angle: see there
 };
 
 // The articulated steering mechanism: the chain (section 3), the three cylinder linkages (section 4), one
@@ -91,32 +89,38 @@ public:
     // Throws std::domain_error naming the first joint outside its range or roll limits, and
     // std::invalid_argument for a non-finite angle. `suffix` follows each name in the message, as
     // batch calls give the element: "phi[17] = 0.9: outside the steer range [-0.42, 0.42] rad".
-    void check_limits(const JointAngles& q, const std::string& suffix = {}) const;
+    void require_within_limits(const JointAngles& q, const std::string& suffix = {}) const;
 
-    // Eq. (6): ⁰T₁ … ⁰T₅ and ⁰T₅. See LimitCheck.
+    // Eq. (6): ⁰T₁ … ⁰T₅ and ⁰T₅. See Limits: with Limits::nan, every matrix is NaN for a configuration
+    // outside the limits or with a non-finite angle.
     std::array<Eigen::Matrix4d, 5> frames(const JointAngles& q, const RearPose& pose = {},
-                                          LimitCheck check = LimitCheck::enforce) const;
-    Eigen::Matrix4d forward(const JointAngles& q, const RearPose& pose = {},
-                            LimitCheck check = LimitCheck::enforce) const;
+                                          Limits limits = Limits::raise) const;
+    Eigen::Matrix4d forward(const JointAngles& q, const RearPose& pose = {}, Limits limits = Limits::raise) const;
 
-    // O5 and any point of the front unit (given in frame 5) in the rear frame 1 or the world [m].
-    Eigen::Vector3d front_center(const JointAngles& q, LimitCheck check = LimitCheck::enforce) const;
+    // O5 and any point of the front unit (given in frame 5) in the rear frame 1 or the world [m]; with
+    // Limits::nan, NaN for a configuration outside the limits or with a non-finite angle.
+    Eigen::Vector3d front_center(const JointAngles& q, Limits limits = Limits::raise) const;
     Eigen::Vector3d point_in_rear(const JointAngles& q, const Eigen::Vector3d& p_5,
-                                  LimitCheck check = LimitCheck::enforce) const;
+                                  Limits limits = Limits::raise) const;
     Eigen::Vector3d point_in_world(const JointAngles& q, const Eigen::Vector3d& p_5, const RearPose& pose = {},
-                                   LimitCheck check = LimitCheck::enforce) const;
+                                   Limits limits = Limits::raise) const;
 
     // Pin-to-pin lengths at (θr, φ, θf) [m], eqs. (11), (12), (22), (25). The roll has no cylinder.
-    CylinderLengths cylinder_lengths(double theta_r, double phi, double theta_f,
-                                     LimitCheck check = LimitCheck::enforce) const;
+    // With Limits::nan each length is NaN whose own joint (φ for the steer, θr, θf) is outside its range
+    // or not finite; the other lengths are computed.
+    CylinderLengths cylinder_lengths(double theta_r, double phi, double theta_f, Limits limits = Limits::raise) const;
 
     // The joint angle at which `cylinder` has pin-to-pin length `length` [rad]: φ for the steer
     // cylinders, θr and θf for the pitch cylinders (the closed-form inverse of CylinderLinkage).
-    // The length must lie within the stroke and map into the joint range; see OutOfRange. Lengths within
+    // Limits::raise: the length must lie within the stroke and map into the joint range (std::domain_error
+    // otherwise); Limits::nan: NaN for such a length and for a non-finite one; Limits::ignore: the stroke
+    // and the joint range are not checked, and any length the linkage reaches on its neutral branch (between
+    // the lengths at its two dead centres, CylinderLinkage::min_length()/max_length()) is inverted there;
+    // a length the linkage cannot reach at all still throws std::domain_error. Lengths within
     // 1e-12 m of a stroke end, and angles within 1e-12 rad of a range end, count as at that end, so the
     // inverse of cylinder_lengths() at a range end is the range end exactly. `name` is the
     // argument named in error messages (default: the cylinder's name, "steer_right", ...).
-    double joint_angle(Cylinder cylinder, double length, OutOfRange policy = OutOfRange::raise,
+    double joint_angle(Cylinder cylinder, double length, Limits limits = Limits::raise,
                        const std::string& name = {}) const;
 
     bool operator==(const Mechanism& other) const;

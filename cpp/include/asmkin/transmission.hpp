@@ -8,6 +8,8 @@
 //
 // Every volume, speed, rate, force and torque below throws std::domain_error, naming the arguments, where
 // finite arguments give a value past the largest double (1e307 m/s over a moment arm of 1 cm, say).
+// `limits` (mechanism.hpp): with Limits::nan, a speed, rate or torque at an angle outside its joint range
+// (or a non-finite angle) is NaN; its other arguments are checked as with Limits::raise.
 
 #include <string>
 #include <vector>
@@ -75,15 +77,15 @@ OilVolumes displaced_volumes(const CylinderSpec& spec, const CylinderLengths& fr
 // ---- velocity (not in the paper) ------------------------------------------------------------------------
 
 // The speed of `cylinder` [m/s] (> 0 extending) when its joint, at `angle` [rad], turns at `joint_rate`
-// [rad/s]: dl/dt = (dl/dθ)·dθ/dt. With LimitCheck::enforce the angle must lie within the joint range.
+// [rad/s]: dl/dt = (dl/dθ)·dθ/dt. With Limits::raise the angle must lie within the joint range.
 double cylinder_speed(const Mechanism& mechanism, Cylinder cylinder, double angle, double joint_rate,
-                      LimitCheck check = LimitCheck::enforce);
+                      Limits limits = Limits::raise);
 
 // The joint rate [rad/s] that a speed `cylinder_speed` [m/s] of `cylinder` gives at `angle`:
 // dθ/dt = (dl/dt) / (dl/dθ). Throws std::domain_error where |dl/dθ| ≤ 1e-12 m/rad (a dead centre, where
 // the cylinder cannot move the joint).
 double joint_rate(const Mechanism& mechanism, Cylinder cylinder, double angle, double cylinder_speed,
-                  LimitCheck check = LimitCheck::enforce);
+                  Limits limits = Limits::raise);
 
 // ---- force and torque (not in the paper) ----------------------------------------------------------------
 
@@ -96,13 +98,13 @@ double cylinder_force(const CylinderSpec& spec, double cap_pressure, double rod_
 // pushes with `force` [N] (< 0 pulls): by virtual work, τ = n·F·dl/dθ, n = cylinder_count(cylinder)
 // (the rear pitch pair gives twice the torque of one cylinder).
 double joint_torque(const Mechanism& mechanism, Cylinder cylinder, double angle, double force,
-                    LimitCheck check = LimitCheck::enforce);
+                    Limits limits = Limits::raise);
 
 // The steer torque [N·m] of both steer cylinders at φ: τ = F_right·dl_BC/dφ + F_left·dl_AD/dφ. One
 // lengthens as the other shortens, so a left turn (τ > 0) needs the right one pushing and the left one
 // pulling.
 double steer_torque(const Mechanism& mechanism, double phi, double force_right, double force_left,
-                    LimitCheck check = LimitCheck::enforce);
+                    Limits limits = Limits::raise);
 
 // The torque [N·m] when the valves drive `joint` towards +θ (direction = +1) or −θ (−1) with gauge supply
 // pressure `pressure` ≥ 0 [Pa] and the return line at 0: each cylinder that lengthens in that direction
@@ -111,6 +113,6 @@ double steer_torque(const Mechanism& mechanism, double phi, double force_right, 
 // Throws std::invalid_argument for the roll (no cylinder), a direction other than ±1, a negative or
 // non-finite pressure, or a cylinder type without diameters.
 double pressure_torque(const Mechanism& mechanism, Joint joint, double angle, double pressure, int direction,
-                       LimitCheck check = LimitCheck::enforce);
+                       Limits limits = Limits::raise);
 
 }  // namespace asmkin

@@ -24,10 +24,11 @@ struct TurningRadius {
     double front;  // R_front = (a + b cos φ) / sin φ
 };
 
-// The radii at steer angle φ [rad]. Throws std::invalid_argument for a non-finite φ and, with
-// LimitCheck::enforce, std::domain_error for φ outside the steer range; with LimitCheck::ignore, for
-// |φ| ≥ π/2 (outside the model: the units would fold back past a right angle).
-TurningRadius turning_radius(const Mechanism& m, double phi, LimitCheck check = LimitCheck::enforce);
+// The radii at steer angle φ [rad]. With Limits::raise, throws std::invalid_argument for a non-finite φ
+// and std::domain_error for φ outside the steer range; with Limits::nan, both radii are NaN for such a φ;
+// with Limits::ignore, std::invalid_argument for a non-finite φ and std::domain_error for |φ| ≥ π/2
+// (outside the model: the units would fold back past a right angle).
+TurningRadius turning_radius(const Mechanism& m, double phi, Limits limits = Limits::raise);
 
 // The tightest turns: at the ends of the steer range, φ = hi (left) and φ = lo (right).
 struct MinTurningRadius {
@@ -65,12 +66,14 @@ struct VehiclePath {
 // with O5 = O1 + a e(χ) + b e(χ + φ). φ and v are linear between samples (φ' constant on each interval);
 // each interval is integrated by `substeps` classical fixed-step RK4 steps.
 // `t`: n ≥ 2 strictly increasing finite times [s]; `phi`: n steer angles [rad] (within the steer range
-// unless check is LimitCheck::ignore, and |φ| < π/2 always); `speed`: 1 value (constant) or n values
+// unless limits is Limits::ignore, and |φ| < π/2 always); `speed`: 1 value (constant) or n values
 // [m/s], finite; `substeps` in [1, 10000], with substeps·(n − 1) ≤ 10⁸. Throws std::invalid_argument
 // naming the offending argument (and element) otherwise, std::domain_error for φ outside the range.
+// Limits::nan throws std::invalid_argument: the integration would carry one masked sample's NaN into
+// every later pose.
 VehiclePath articulated_path(const Mechanism& m, const Eigen::VectorXd& t, const Eigen::VectorXd& phi,
                              const Eigen::VectorXd& speed, const PlanarPose& start = {}, int substeps = 10,
-                             LimitCheck check = LimitCheck::enforce);
+                             Limits limits = Limits::raise);
 
 // The front unit's nose as the front pitch cylinder strokes (active control mode, section 2), the other
 // joints held.

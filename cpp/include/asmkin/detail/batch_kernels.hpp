@@ -28,8 +28,8 @@ unsigned batch_threads(std::size_t n, unsigned requested);
 // which halve the memory traffic; into pages not yet touched (a new array's, fresh from mmap) ordinary
 // stores are faster, since the kernel has just zeroed those pages into the cache.
 void forward_batch(const Mechanism& m, const JointArrays& q, const double* rear_pose, std::size_t n, double* T_0_5,
-                   LimitCheck check, unsigned threads);
+                   Limits limits, unsigned threads);
 void points_batch(const Mechanism& m, const JointArrays& q, const double* points_5, const double* rear_pose,
-                  std::size_t n, double* out, LimitCheck check, unsigned threads);
+                  std::size_t n, double* out, Limits limits, unsigned threads);
 
 }  // namespace asmkin::detail
