@@ -73,7 +73,9 @@ add_library(asmkin
   cpp/src/vehicle.cpp
   cpp/src/tolerance.cpp
   cpp/src/parallel.cpp
-  cpp/src/vocabulary.cpp)
+  cpp/src/vocabulary.cpp
+  cpp/src/pins.cpp
+  cpp/src/robot_description.cpp)
 add_library(asmkin::asmkin ALIAS asmkin)
 target_include_directories(asmkin PUBLIC
   "$<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/cpp/include>"

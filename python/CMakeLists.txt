@@ -11,6 +11,7 @@ pybind11_add_module(_core MODULE
   src/bind_kinematics.cpp
   src/bind_design.cpp
   src/bind_threads.cpp
+  src/bind_description.cpp
   src/arrays.cpp
   src/progress.cpp
   src/results.cpp)

@@ -5,7 +5,9 @@ the header comments of ``steer_linkage.hpp``, ``rear_pitch_linkage.hpp`` and ``f
 state the pin coordinates that reproduce the length equations (11), (12), (22) and (25) term by term.
 :func:`linkage_pins` gives those coordinates; :func:`mechanism_pins` places them on the chain of eqs.
 (2)-(5), in frame 1 (the rear unit). The paper gives no out-of-plane offsets; the ones chosen here
-(``docs/drawing.md``) change no length. The pin-to-pin distances equal ``Mechanism.cylinder_lengths``,
+(``docs/drawing.md``) change no length; where each pin sits on its body is stated once, in C++
+(``pins.hpp``, ``Mechanism.pin_layout``, whose ``PinLayout`` and ``CylinderPins`` this module re-exports).
+The pin-to-pin distances equal ``Mechanism.cylinder_lengths``,
 which comes from the C++ linkage coefficients (``tests/python/test_pins.py``).
 
 >>> import asmkin
@@ -20,11 +22,13 @@ from typing import Any, NamedTuple
 
 import numpy as np
 
-from ._core import Cylinder, CylinderLengths, Mechanism, _integer
+from ._core import Cylinder, CylinderLengths, CylinderPins, Mechanism, PinLayout, _integer
 
 __all__ = [
+    "CylinderPins",
     "FrontPitchPins",
     "MechanismPins",
+    "PinLayout",
     "RearPitchPins",
     "SteerPins",
     "linkage_pins",
@@ -235,7 +239,7 @@ def _angles(theta_r: Any, phi: Any, psi: Any, theta_f: Any, q: Any) -> tuple[Any
     return a[..., 0], a[..., 1], a[..., 2], a[..., 3]
 
 
-def _in_frame(T: np.ndarray, p: tuple[float, float, float]) -> np.ndarray:
+def _in_frame(T: np.ndarray, p: np.ndarray) -> np.ndarray:
     """The point p of a frame, (3,), in frame 1 through that frame's ¹T_i, (..., 4, 4)."""
     return T[..., :3, :3] @ np.asarray(p) + T[..., :3, 3]
 
@@ -252,8 +256,8 @@ def mechanism_pins(
 ) -> MechanismPins:
     """The two pins of every cylinder and the frame origins O1 … O5, in frame 1 (the rear unit).
 
-    Each linkage's pins (:func:`linkage_pins`) are placed on the bodies of the chain, eqs. (2)-(5):
-    the steer pins A, B in frame 2 at G − (gf, ∓ab/2, 0) with G = (l2, 0, 0), C, D in frame 3 at
+    Each linkage's pins (:func:`linkage_pins`) are placed on the bodies of the chain, eqs. (2)-(5), where
+    ``m.pin_layout()`` (C++ ``pins.hpp``, the one statement of the layout) fixes them: the steer pins A, B in frame 2 at G − (gf, ∓ab/2, 0) with G = (l2, 0, 0), C, D in frame 3 at
     (ge, ∓cd/2, 0); the rear pitch pins E = (l1 + bc − de, ±w, cd) in frame 1 and F = (−ab, ±w, af) in
     frame 2; the front pitch pins C = (ab, 0, bc) in frame 4 and D = (−l4, 0, ad) in frame 5. The paper
     gives no offsets out of the figures' planes; the steer pins lie at z = 0, the front pitch cylinder at
@@ -289,20 +293,15 @@ def mechanism_pins(
     m = _check_mechanism(m)
     angles = _angles(theta_r, phi, psi, theta_f, q)
     T = m.frames(*angles, check_limits=check_limits)  # ⁰T_i with the rear unit at the origin: ¹T_i
-    L, s, r, f = m.chain, m.steer, m.rear_pitch, m.front_pitch
-    w = s.ab / 2
+    layout = m.pin_layout()  # the C++ statement of where each pin sits (pins.hpp)
 
-    def pair(i: int, p: tuple[float, float, float], j: int, p2: tuple[float, float, float]) -> np.ndarray:
-        return np.stack([_in_frame(T[..., i, :, :], p), _in_frame(T[..., j, :, :], p2)], axis=-2)
+    def pair(p: Any) -> np.ndarray:
+        return np.stack(
+            [_in_frame(T[..., p.fixed_frame - 1, :, :], p.fixed_pin), _in_frame(T[..., p.moving_frame - 1, :, :], p.moving_pin)],
+            axis=-2,
+        )
 
-    return MechanismPins(
-        steer_right=pair(1, (L.l2 - s.gf, -s.ab / 2, 0.0), 2, (s.ge, -s.cd / 2, 0.0)),
-        steer_left=pair(1, (L.l2 - s.gf, s.ab / 2, 0.0), 2, (s.ge, s.cd / 2, 0.0)),
-        rear_pitch_right=pair(0, (L.l1 + r.bc - r.de, -w, r.cd), 1, (-r.ab, -w, r.af)),
-        rear_pitch_left=pair(0, (L.l1 + r.bc - r.de, w, r.cd), 1, (-r.ab, w, r.af)),
-        front_pitch=pair(3, (f.ab, 0.0, f.bc), 4, (-L.l4, 0.0, f.ad)),
-        origins=np.ascontiguousarray(T[..., :, :3, 3]),
-    )
+    return MechanismPins(*(pair(p) for p in layout), origins=np.ascontiguousarray(T[..., :, :3, 3]))
 
 
 def stroke_margins(m: Mechanism, theta_r: Any, phi: Any, theta_f: Any, *, check_limits: bool = True) -> CylinderLengths:

@@ -132,13 +132,6 @@ std::string repr(const PlanarPose& p) {
     return "PlanarPose(x=" + fmt(p.x) + ", y=" + fmt(p.y) + ", heading=" + fmt(p.heading) + ")";
 }
 
-// Adds `f` to the class `cls` as the method `name`.
-template <class F, class... Extra>
-void method(py::object& cls, const char* name, F&& f, const Extra&... extra) {
-    cls.attr(name) = py::cpp_function(std::forward<F>(f), py::name(name), py::is_method(cls),
-                                      py::sibling(py::getattr(cls, name, py::none())), extra...);
-}
-
 // The Returns section of both IK calls; each appends what its residual measures.
 constexpr const char* solution_doc = R"pbdoc(
 Returns

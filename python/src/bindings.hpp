@@ -23,6 +23,8 @@ void bind_modes(py::module_& m);       // operating modes, Articulation, transmi
 void bind_kinematics(py::module_& m);  // inverse kinematics, vehicle level (bind_kinematics.cpp)
 void bind_design(py::module_& m);      // tolerance analysis, sensitivity (bind_design.cpp)
 void bind_threads(py::module_& m);     // set_num_threads, get_num_threads (bind_threads.cpp)
+// pin layout, URDF and MJCF (bind_description.cpp)
+void bind_description(py::module_& m);
 
 // pybind11's `py::self == py::self` (__eq__ from operator==) and `py::self != py::self`, spelled once:
 // clang-tidy's misc-redundant-expression reads the idiom as an expression compared with itself.
@@ -33,6 +35,13 @@ inline const auto self_ne = py::self != py::self;  // NOLINT(misc-redundant-expr
 template <class T, class Repr>
 py::class_<T>& eq_repr(py::class_<T>& cls, Repr&& repr) {
     return cls.def(self_eq).def(self_ne).def("__repr__", std::forward<Repr>(repr));
+}
+
+// Adds `f` to the class `cls` (bound in another topic file) as the method `name`.
+template <class F, class... Extra>
+void method(py::object& cls, const char* name, F&& f, const Extra&... extra) {
+    cls.attr(name) = py::cpp_function(std::forward<F>(f), py::name(name), py::is_method(cls),
+                                      py::sibling(py::getattr(cls, name, py::none())), extra...);
 }
 
 // Registers the exception `name` (a subclass of `base`, docstring `doc`) that E raises in Python, with the

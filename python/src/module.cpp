@@ -24,6 +24,7 @@ Import it as `asmkin`, which re-exports it; docs/architecture.md shows the layer
     asmkin::python::bind_kinematics(m);
     asmkin::python::bind_design(m);
     asmkin::python::bind_threads(m);
+    asmkin::python::bind_description(m);
     // The bindings' integer parser, for the Python layers above (plotting, transmission_plot): one parser,
     // one message for both.
     m.def(

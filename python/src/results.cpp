@@ -121,6 +121,25 @@ void bind_results(py::module_& m) {
                 {"rear_pitch_total", "OilVolume", "both rear pitch cylinders"},
                 {"front_pitch", "OilVolume", "CD"},
                 {"total", "OilVolume", "all five cylinders"}});
+
+    // ---- the pin layout (bind_description.cpp) ---------------------------------------------------------
+    def_result(
+        m, "CylinderPins",
+        "One cylinder's two pins (C++ ``CylinderPins``), each fixed in a frame of the chain (1 ... 5, section 3) "
+        "at a point of that frame [m].",
+        {{"fixed_letter", "str", "the paper's letter of the pin on the body before the joint"},
+         {"fixed_frame", "int", "the frame that pin is fixed in, 1 ... 5"},
+         {"fixed_pin", array, "(3,) float64, its point in that frame [m]"},
+         {"moving_letter", "str", "the paper's letter of the pin on the body the joint turns"},
+         {"moving_frame", "int", "the frame that pin is fixed in, 1 ... 5"},
+         {"moving_pin", array, "(3,) float64, its point in that frame [m]"}});
+    def_result(m, "PinLayout",
+               "The pins of the five cylinders on the bodies of the chain (C++ ``PinLayout``, ``pins.hpp``).",
+               {{"steer_right", "CylinderPins", "BC, eq. (11): B in frame 2, C in frame 3"},
+                {"steer_left", "CylinderPins", "AD, eq. (12) corrected: A in frame 2, D in frame 3"},
+                {"rear_pitch_right", "CylinderPins", "EF at y = -w, eq. (22): E in frame 1, F in frame 2"},
+                {"rear_pitch_left", "CylinderPins", "EF at y = +w, eq. (22)"},
+                {"front_pitch", "CylinderPins", "CD, eq. (25): C in frame 4, D in frame 5"}});
 }
 
 }  // namespace asmkin::python

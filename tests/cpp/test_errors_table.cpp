@@ -1075,7 +1075,10 @@ const std::set<std::string> no_input = [] {
         {"WorkspaceVoxels", {"occupied_count", "occupied_volume"}},
     };
     std::set<std::string> names = {
-        "pin_dimensions",      // any Mechanism's pins
+        "pin_dimensions",  // any Mechanism's pins
+        "pin_layout",      // any Mechanism's pins, placed on the chain (pins.hpp)
+        "to_urdf",         // any Mechanism's description; `free` is a bool
+        "to_mjcf",
         "min_turning_radius",  // at the ends of a Mechanism's steer range
         // A stroke limit exactly at a dead centre is its only error (std::domain_error, tested in
         // test_tolerance.cpp); no bad argument can be passed.

@@ -316,3 +316,17 @@ def perturbed_dimension(nominal, tolerance, distribution, seed, sample, j):
         return d
     u1 = splitmix_unit(key, position + 1)
     return nominal + tolerance / 3.0 * math.sqrt(-2.0 * math.log(1.0 - u0)) * math.cos(2.0 * math.pi * u1)
+
+
+def random_q(m, k=200, seed=5):
+    """k configurations (k, 4) drawn uniformly within the joint ranges and roll limits."""
+    rng = np.random.default_rng(seed)
+    r = m.joint_ranges()
+    roll = m.roll_limits
+    bounds = [
+        (r.rear_pitch.lo, r.rear_pitch.hi),
+        (r.steer.lo, r.steer.hi),
+        (roll.lo, roll.hi),
+        (r.front_pitch.lo, r.front_pitch.hi),
+    ]
+    return np.column_stack([rng.uniform(lo, hi, k) for lo, hi in bounds])

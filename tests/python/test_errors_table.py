@@ -1051,6 +1051,9 @@ register(
             "P-103", None, [Path(tempfile.gettempdir()) / "asmkin-no-such-dir" / "w"], ""
         ),
         "P-104": lambda: each_entry_point("P-104", None, (5, None, 1.5), ""),
+        "P-240": lambda: each_entry_point("P-240", ["path"], (5, b"m.urdf", 1.5), ""),
+        "P-241": lambda: each_entry_point("P-241", ["path"], [Path(tempfile.gettempdir()) / "asmkin-no-such-dir" / "m"], ""),
+        "P-242": lambda: each_entry_point("P-242", ["path"], [Path(tempfile.gettempdir())], ""),
         "P-88": lambda: [
             *not_integers("P-88", "n_steer", "n_rear", "n_front", "n_roll", bad=(*NOT_INTEGER, None)),
             *not_integers("P-88", "threads"),
@@ -1722,6 +1725,7 @@ def test_row(row_id):
 # factories and queries, the read-only fields of results, operators and representations.
 NO_INPUT = {
     "Mechanism.reference",
+    "Mechanism.pin_layout",
     "Mechanism.joint_ranges",
     "Mechanism.min_turning_radius",
     "CylinderSpec.paper",
@@ -1759,6 +1763,8 @@ RAISING_PROPERTIES = {"CylinderSpec.piston_area", "CylinderSpec.annulus_area"}
 # exceptions); their constructors are not entry points for user input.
 RESULTS = {
     "ActuatedAngles",
+    "CylinderPins",
+    "PinLayout",
     "CylinderLengths",
     "IKJoints",
     "IKSolution",

@@ -23,27 +23,13 @@ def dist(p, q):
     return np.linalg.norm(np.asarray(p) - np.asarray(q), axis=-1)
 
 
-def random_q(m, k=200, seed=5):
-    """k configurations (k, 4) drawn uniformly within the joint ranges and roll limits."""
-    rng = np.random.default_rng(seed)
-    r = m.joint_ranges()
-    roll = m.roll_limits
-    bounds = [
-        (r.rear_pitch.lo, r.rear_pitch.hi),
-        (r.steer.lo, r.steer.hi),
-        (roll.lo, roll.hi),
-        (r.front_pitch.lo, r.front_pitch.hi),
-    ]
-    return np.column_stack([rng.uniform(lo, hi, k) for lo, hi in bounds])
-
-
 @pytest.fixture(params=sorted(MECHANISMS))
 def m(request):
     return MECHANISMS[request.param]
 
 
 def test_pin_distances_are_the_cylinder_lengths(m):
-    q = random_q(m)
+    q = oracles.random_q(m)
     p = asmkin.mechanism_pins(m, q=q)
     lengths = m.cylinder_lengths(q[:, 0], q[:, 1], q[:, 3])
     np.testing.assert_allclose(dist(*np.moveaxis(p.steer_right, -2, 0)), lengths.steer_right, rtol=0, atol=1e-12)
@@ -54,7 +40,7 @@ def test_pin_distances_are_the_cylinder_lengths(m):
 
 
 def test_linkage_ends_are_the_cylinder_lengths(m):
-    q = random_q(m)
+    q = oracles.random_q(m)
     lengths = m.cylinder_lengths(q[:, 0], q[:, 1], q[:, 3])
     angle = {"steer": q[:, 1], "rear_pitch": q[:, 0], "front_pitch": q[:, 3]}
     for cylinder, (field, joint) in CYLINDERS.items():
@@ -75,7 +61,7 @@ def test_the_pins_match_the_oracle_of_the_steer_trapezoid(m):
 
 
 def test_pivots_lie_on_the_joint_axes_of_the_chain(m):
-    q = random_q(m, 50)
+    q = oracles.random_q(m, 50)
     p = asmkin.mechanism_pins(m, q=q)
     T = m.frames(q[:, 0], q[:, 1], q[:, 2], q[:, 3])
     np.testing.assert_allclose(p.origins, T[:, :, :3, 3], rtol=0, atol=0)
@@ -102,7 +88,7 @@ def test_pivots_lie_on_the_joint_axes_of_the_chain(m):
 
 
 def test_pins_on_one_body_keep_their_distances(m):
-    q = random_q(m, 100)
+    q = oracles.random_q(m, 100)
     p = asmkin.mechanism_pins(m, q=q)
     # Rear unit: both E and O1; body 2: B, A of the steer, both F, O2; body 3: C, D, O3; frame 4: the front C, O4;
     # the front unit: D, O5.
@@ -196,7 +182,7 @@ def test_broadcasting_and_q():
 
 def test_stroke_margins_are_those_of_the_ik():
     m = MECHANISMS["reference"]
-    q = random_q(m, 20)
+    q = oracles.random_q(m, 20)
     got = asmkin.stroke_margins(m, q[:, 0], q[:, 1], q[:, 3])
     # IK at the orientation those joints give: its stroke_margin is computed in C++ (make_solution).
     lengths = m.cylinder_lengths(q[:, 0], q[:, 1], q[:, 3])
