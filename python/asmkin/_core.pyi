@@ -26,6 +26,7 @@ __all__: list[str] = [
     "Cylinder",
     "CylinderLengths",
     "CylinderLinkage",
+    "CylinderPins",
     "CylinderSpec",
     "Distribution",
     "FrontPitchGeometry",
@@ -46,6 +47,7 @@ __all__: list[str] = [
     "OilVolume",
     "OilVolumes",
     "PinDimension",
+    "PinLayout",
     "PitchPolicy",
     "PlanarPose",
     "RangeEnd",
@@ -236,6 +238,40 @@ class OilVolumes(typing.NamedTuple):
     """CD"""
     total: OilVolume
     """all five cylinders"""
+
+class CylinderPins(typing.NamedTuple):
+    """
+    One cylinder's two pins (C++ ``CylinderPins``), each fixed in a frame of the chain (1 ... 5, section 3) at a point of that frame [m].
+    """
+
+    fixed_letter: str
+    """the paper's letter of the pin on the body before the joint"""
+    fixed_frame: int
+    """the frame that pin is fixed in, 1 ... 5"""
+    fixed_pin: numpy.ndarray
+    """(3,) float64, its point in that frame [m]"""
+    moving_letter: str
+    """the paper's letter of the pin on the body the joint turns"""
+    moving_frame: int
+    """the frame that pin is fixed in, 1 ... 5"""
+    moving_pin: numpy.ndarray
+    """(3,) float64, its point in that frame [m]"""
+
+class PinLayout(typing.NamedTuple):
+    """
+    The pins of the five cylinders on the bodies of the chain (C++ ``PinLayout``, ``pins.hpp``).
+    """
+
+    steer_right: CylinderPins
+    """BC, eq. (11): B in frame 2, C in frame 3"""
+    steer_left: CylinderPins
+    """AD, eq. (12) corrected: A in frame 2, D in frame 3"""
+    rear_pitch_right: CylinderPins
+    """EF at y = -w, eq. (22): E in frame 1, F in frame 2"""
+    rear_pitch_left: CylinderPins
+    """EF at y = +w, eq. (22)"""
+    front_pitch: CylinderPins
+    """CD, eq. (25): C in frame 4, D in frame 5"""
 
 class Axis:
     """
@@ -1675,6 +1711,24 @@ class Mechanism:
         TypeError
             For neither R nor yaw/pitch/roll given, or a policy that is neither a PitchPolicy nor a str.
         """
+    def pin_layout(self) -> typing.Any:
+        """
+        Where the cylinder pins sit on the bodies of the chain (C++ ``pin_layout``, ``pins.hpp``).
+
+        Each pin is fixed in one frame of the chain (1 the rear unit, 2 the yaw and pitch block, 3 the rear roll
+        block, 4 the front roll block, 5 the front unit; section 3) at a point of that frame: the pins of Figs.
+        4(b), 6 and 7 (eqs. (11), (12), (22), (25)) placed on the chain of eqs. (2)-(5). The paper gives no
+        offsets out of the figures' planes; chosen (``docs/drawing.md``): the steer pins at z = 0, the front pitch
+        cylinder at y = 0, the rear pitch pair at y = ±ab/2 of the steer. ``asmkin.mechanism_pins`` and the URDF
+        and MJCF place these points.
+
+        Returns
+        -------
+        PinLayout
+            (steer_right, steer_left, rear_pitch_right, rear_pitch_left, front_pitch), each a CylinderPins
+            (fixed_letter, fixed_frame, fixed_pin, moving_letter, moving_frame, moving_pin): the frame numbers
+            (int) and the points, float64 of shape (3,) [m].
+        """
     def point_in_rear(
         self,
         point: typing.Any,
@@ -1837,6 +1891,69 @@ class Mechanism:
             For another keyword, or a value of the wrong type.
         ValueError
             If the new design is invalid, as for Mechanism().
+        """
+    def to_mjcf(self, path: typing.Any = None, *, free: bool = False) -> str:
+        """
+        The mechanism as MJCF (MuJoCo): the chain of ``to_urdf``, with the five cylinders as tendons.
+
+        The hinge joints ``theta_r``, ``phi``, ``psi``, ``theta_f`` have the ranges of ``to_urdf``; by default the
+        rear unit is fixed and ``qpos`` is (θr, φ, ψ, θf). Sites: every pin (named as in ``to_urdf``) and
+        ``O1`` ... ``O5``. Each cylinder is a spatial tendon from pin to pin, ``steer_right``, ``steer_left``,
+        ``rear_pitch_right``, ``rear_pitch_left``, ``front_pitch``, whose length is ``cylinder_lengths`` (eqs.
+        (11), (12), (22), (25)), limited to the stroke, with a position actuator of the same name (ctrlrange the
+        stroke: a control is a cylinder length, the ACTIVE mode). Chosen, as the paper gives none
+        (``docs/formats.md``): kp = 1e7 N/m and kv = 1e6 N·s/m, the geoms' mass at 1000 kg/m³, no contacts.
+
+        Parameters
+        ----------
+        path : str, os.PathLike or None, default None
+            If given, the file to write the text to (UTF-8, replaced if it exists).
+        free : bool, default False
+            If True, the rear unit gets a free joint ``rear_unit_free`` (``qpos`` 7 + 4: position, quaternion,
+            then the four joints), for simulation.
+
+        Returns
+        -------
+        str
+            The MJCF text.
+
+        Raises
+        ------
+        TypeError
+            `path` not a str, os.PathLike or None.
+        OSError
+            The file cannot be written (FileNotFoundError, PermissionError, ...); the message names `path`.
+        """
+    def to_urdf(self, path: typing.Any = None) -> str:
+        """
+        The mechanism as URDF (ROS, RViz, Pinocchio): the open chain of eqs. (2)-(5) and the pins as frames.
+
+        The root link ``rear_unit`` is frame 1 at O1; the revolute joints ``theta_r``, ``phi``, ``psi``,
+        ``theta_f`` have the axes and offsets of eqs. (2)-(5), so that each link's frame is that of
+        ``frames``; eq. (5) translates after it rotates, so the ``theta_f`` joint turns the link
+        ``front_unit_pitch`` and a fixed joint gives the last link, ``front_unit``, frame 5 at O5. Limits:
+        ``joint_ranges()`` and ``roll_limits``; ``effort`` and ``velocity``, which URDF requires and the paper does
+        not give, are 0 (not given). Each cylinder pin of ``pin_layout()`` is a fixed link named after the
+        cylinder and its letter (``steer_right_B`` ...). URDF holds no closed loops: the cylinders are not in it.
+        Box, cylinder and sphere visuals, no inertias (``docs/formats.md``). Numbers print so that they read back
+        as the same doubles.
+
+        Parameters
+        ----------
+        path : str, os.PathLike or None, default None
+            If given, the file to write the text to (UTF-8, replaced if it exists).
+
+        Returns
+        -------
+        str
+            The URDF text.
+
+        Raises
+        ------
+        TypeError
+            `path` not a str, os.PathLike or None.
+        OSError
+            The file cannot be written (FileNotFoundError, PermissionError, ...); the message names `path`.
         """
     def turning_radius(self, phi: typing.Any, check_limits: bool = True) -> typing.Any:
         """
