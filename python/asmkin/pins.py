@@ -295,13 +295,23 @@ def mechanism_pins(
     T = m.frames(*angles, check_limits=check_limits)  # ⁰T_i with the rear unit at the origin: ¹T_i
     layout = m.pin_layout()  # the C++ statement of where each pin sits (pins.hpp)
 
-    def pair(p: Any) -> np.ndarray:
+    def pair(p: CylinderPins) -> np.ndarray:
         return np.stack(
-            [_in_frame(T[..., p.fixed_frame - 1, :, :], p.fixed_pin), _in_frame(T[..., p.moving_frame - 1, :, :], p.moving_pin)],
+            [
+                _in_frame(T[..., p.fixed_frame - 1, :, :], p.fixed_pin),
+                _in_frame(T[..., p.moving_frame - 1, :, :], p.moving_pin),
+            ],
             axis=-2,
         )
 
-    return MechanismPins(*(pair(p) for p in layout), origins=np.ascontiguousarray(T[..., :, :3, 3]))
+    return MechanismPins(
+        steer_right=pair(layout.steer_right),
+        steer_left=pair(layout.steer_left),
+        rear_pitch_right=pair(layout.rear_pitch_right),
+        rear_pitch_left=pair(layout.rear_pitch_left),
+        front_pitch=pair(layout.front_pitch),
+        origins=np.ascontiguousarray(T[..., :, :3, 3]),
+    )
 
 
 def stroke_margins(m: Mechanism, theta_r: Any, phi: Any, theta_f: Any, *, check_limits: bool = True) -> CylinderLengths:

@@ -1052,7 +1052,9 @@ register(
         ),
         "P-104": lambda: each_entry_point("P-104", None, (5, None, 1.5), ""),
         "P-240": lambda: each_entry_point("P-240", ["path"], (5, b"m.urdf", 1.5), ""),
-        "P-241": lambda: each_entry_point("P-241", ["path"], [Path(tempfile.gettempdir()) / "asmkin-no-such-dir" / "m"], ""),
+        "P-241": lambda: each_entry_point(
+            "P-241", ["path"], [Path(tempfile.gettempdir()) / "asmkin-no-such-dir" / "m"], ""
+        ),
         "P-242": lambda: each_entry_point("P-242", ["path"], [Path(tempfile.gettempdir())], ""),
         "P-88": lambda: [
             *not_integers("P-88", "n_steer", "n_rear", "n_front", "n_roll", bad=(*NOT_INTEGER, None)),

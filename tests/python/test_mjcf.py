@@ -60,8 +60,10 @@ def test_tendon_lengths_and_o5_at_random_configurations(m, free):
     length_error = max(np.abs(lengths[:, j] - getattr(expected, f)).max() for j, f in enumerate(TENDONS.values()))
     centre_error = np.abs(centre - m.front_center(*q.T)).max()
     rotation_error = np.abs(rotation - m.forward(*q.T)[:, :3, :3]).max()  # the site O5 is frame 5, eq. (6)
-    print(f"MuJoCo (free={free}): max |error| over {N} configurations: tendon length {length_error:.1e} m, "
-          f"O5 position {centre_error:.1e} m, rotation {rotation_error:.1e}")
+    print(
+        f"MuJoCo (free={free}): max |error| over {N} configurations: tendon length {length_error:.1e} m, "
+        f"O5 position {centre_error:.1e} m, rotation {rotation_error:.1e}"
+    )
     assert length_error < 1e-12
     assert centre_error < 1e-12
     assert rotation_error < 1e-12

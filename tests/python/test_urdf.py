@@ -32,7 +32,10 @@ def expected_pins(m, T):
     """{pin link: its position in frame 1 (N, 3)} from the C++ layout and the chain's frames ¹T_i."""
     out = {}
     for name, c in zip(CYLINDERS, m.pin_layout()):
-        for letter, frame, p in ((c.fixed_letter, c.fixed_frame, c.fixed_pin), (c.moving_letter, c.moving_frame, c.moving_pin)):
+        for letter, frame, p in (
+            (c.fixed_letter, c.fixed_frame, c.fixed_pin),
+            (c.moving_letter, c.moving_frame, c.moving_pin),
+        ):
             Ti = T[:, frame - 1]
             out[f"{name}_{letter}"] = Ti[:, :3, :3] @ p + Ti[:, :3, 3]
     return out
@@ -58,8 +61,10 @@ def check_kinematics(m, q, placements):
 
 
 def report(peer, q, errors):
-    print(f"{peer}: max |error| over {len(q)} configurations: position {errors[0]:.1e} m, rotation "
-          f"{errors[1]:.1e}, cylinder length {errors[2]:.1e} m")
+    print(
+        f"{peer}: max |error| over {len(q)} configurations: position {errors[0]:.1e} m, rotation "
+        f"{errors[1]:.1e}, cylinder length {errors[2]:.1e} m"
+    )
 
 
 def test_pinocchio_forward_kinematics_and_limits(case):
@@ -116,7 +121,9 @@ def test_writes_the_file(tmp_path):
     text = m.to_urdf()
     assert m.to_urdf(tmp_path / "a.urdf") == text  # os.PathLike
     assert m.to_urdf(str(tmp_path / "b.urdf")) == text  # str
-    assert (tmp_path / "a.urdf").read_text(encoding="utf-8") == text == (tmp_path / "b.urdf").read_text(encoding="utf-8")
+    assert (
+        (tmp_path / "a.urdf").read_text(encoding="utf-8") == text == (tmp_path / "b.urdf").read_text(encoding="utf-8")
+    )
 
 
 def test_the_paper_gives_no_effort_or_velocity():
