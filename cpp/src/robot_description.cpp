@@ -182,34 +182,55 @@ void urdf_fixed(std::ostringstream& out, const std::string& name, const std::str
 
 // ---- MJCF --------------------------------------------------------------------------------------------
 
-void mjcf_body(std::ostringstream& out, const Description& d, int index, bool free, int depth) {
-    const Body& b = d.bodies[static_cast<std::size_t>(index)];
-    const std::string in(static_cast<std::size_t>(2 * depth), ' ');
-    out << in << "<body name=\"" << b.name << "\" pos=\"" << vec(b.pos) << "\">\n";
+// The opening of body `b` in MJCF, with its joints, geoms and sites; its children follow, then `</body>`.
+void mjcf_open(std::ostringstream& out, const Description& d, const Body& b, bool free, const std::string& in) {
+    out << in << R"(<body name=")" << b.name << R"(" pos=")" << vec(b.pos) << "\">\n";
     if (b.parent < 0 && free) out << in << "  <freejoint name=\"rear_unit_free\"/>\n";
     if (b.hinge)
-        out << in << "  <joint name=\"" << b.hinge->name << "\" type=\"hinge\" axis=\"" << unit_axis(b.hinge->axis)
-            << "\" limited=\"true\" range=\"" << num(b.hinge->lo) << " " << num(b.hinge->hi) << "\"/>\n";
+        out << in << R"(  <joint name=")" << b.hinge->name << R"(" type="hinge" axis=")" << unit_axis(b.hinge->axis)
+            << R"(" limited="true" range=")" << num(b.hinge->lo) << " " << num(b.hinge->hi) << "\"/>\n";
     for (const Geom& g : b.geoms) {
-        out << in << "  <geom name=\"" << b.name << "\" pos=\"" << vec(g.pos) << "\" material=\"" << g.material
+        out << in << R"(  <geom name=")" << b.name << R"(" pos=")" << vec(g.pos) << R"(" material=")" << g.material
             << "\" ";
         if (g.shape == Shape::box)
-            out << "type=\"box\" size=\"" << num(g.size[0]) << " " << num(g.size[1]) << " " << num(g.size[2]) << "\"";
+            out << R"(type="box" size=")" << num(g.size[0]) << " " << num(g.size[1]) << " " << num(g.size[2]) << "\"";
         else if (g.shape == Shape::cylinder)
-            out << "type=\"cylinder\" size=\"" << num(g.size[0]) << " " << num(g.size[1]) << "\" zaxis=\""
+            out << R"(type="cylinder" size=")" << num(g.size[0]) << " " << num(g.size[1]) << R"(" zaxis=")"
                 << unit_axis(g.axis) << "\"";
         else
-            out << "type=\"sphere\" size=\"" << num(g.size[0]) << "\"";
+            out << R"(type="sphere" size=")" << num(g.size[0]) << "\"";
         out << "/>\n";
     }
     if (b.frame > 0)
-        out << in << "  <site name=\"O" << b.frame << "\" pos=\"0 0 0\" size=\"" << num(d.pin_radius) << "\"/>\n";
+        out << in << R"(  <site name="O)" << b.frame << R"(" pos="0 0 0" size=")" << num(d.pin_radius) << "\"/>\n";
     for (const Site& s : b.pins)
-        out << in << "  <site name=\"" << s.name << "\" pos=\"" << vec(s.pos) << "\" size=\"" << num(d.pin_radius)
+        out << in << R"(  <site name=")" << s.name << R"(" pos=")" << vec(s.pos) << R"(" size=")" << num(d.pin_radius)
             << "\" material=\"pin\"/>\n";
-    for (std::size_t i = 0; i < d.bodies.size(); ++i)
-        if (d.bodies[i].parent == index) mjcf_body(out, d, static_cast<int>(i), free, depth + 1);
-    out << in << "</body>\n";
+}
+
+// The bodies nested as in the tree, from `depth` (in two-space indents) on. describe() lists every body after
+// its parent and each subtree together (depth first), so a body's parent is the innermost body still open
+// once the bodies that are not its ancestors are closed.
+void mjcf_bodies(std::ostringstream& out, const Description& d, bool free, int depth) {
+    std::vector<int> open;  // the bodies whose </body> is still to come, the innermost last
+    const auto indent = [depth, &open] {
+        return std::string(2 * (static_cast<std::size_t>(depth) + open.size()), ' ');
+    };
+    for (std::size_t i = 0; i < d.bodies.size(); ++i) {
+        const Body& b = d.bodies[i];
+        while (!open.empty() && open.back() != b.parent) {
+            open.pop_back();
+            out << indent() << "</body>\n";
+        }
+        if (open.empty() != (b.parent < 0))
+            throw std::logic_error("robot_description: " + b.name + " before its parent");
+        mjcf_open(out, d, b, free, indent());
+        open.push_back(static_cast<int>(i));
+    }
+    while (!open.empty()) {
+        open.pop_back();
+        out << indent() << "</body>\n";
+    }
 }
 
 }  // namespace
@@ -259,17 +280,17 @@ std::string to_mjcf(const Mechanism& mechanism, bool free) {
     for (const auto& [name, rgba] : materials)
         out << "    <material name=\"" << name << "\" rgba=\"" << rgba << "\"/>\n";
     out << "  </asset>\n  <worldbody>\n";
-    mjcf_body(out, d, 0, free, 2);
+    mjcf_bodies(out, d, free, 2);
     out << "  </worldbody>\n  <tendon>\n";
     const std::string stroke = num(d.min_length) + " " + num(d.max_length);
     for (const Tendon& t : d.tendons)
-        out << "    <spatial name=\"" << t.name << "\" limited=\"true\" range=\"" << stroke
+        out << R"(    <spatial name=")" << t.name << R"(" limited="true" range=")" << stroke
             << "\">\n      <site site=\"" << t.from << "\"/>\n      <site site=\"" << t.to << "\"/>\n    </spatial>\n";
     out << "  </tendon>\n  <!-- A control is a commanded cylinder length [m]. kp and kv are chosen, not the "
            "paper's. -->\n  <actuator>\n";
     for (const Tendon& t : d.tendons)
-        out << "    <position name=\"" << t.name << "\" tendon=\"" << t.name << "\" kp=\"1e7\" kv=\"1e6\" "
-            << "ctrllimited=\"true\" ctrlrange=\"" << stroke << "\"/>\n";
+        out << R"(    <position name=")" << t.name << R"(" tendon=")" << t.name << R"(" kp="1e7" kv="1e6" )"
+            << R"(ctrllimited="true" ctrlrange=")" << stroke << "\"/>\n";
     out << "  </actuator>\n</mujoco>\n";
     return out.str();
 }
