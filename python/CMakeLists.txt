@@ -13,7 +13,8 @@ pybind11_add_module(_core MODULE
   src/bind_threads.cpp
   src/arrays.cpp
   src/progress.cpp
-  src/results.cpp)
+  src/results.cpp
+  src/values.cpp)
 target_link_libraries(_core PRIVATE asmkin::asmkin)
 target_compile_definitions(_core PRIVATE ASMKIN_VERSION_INFO="${PROJECT_VERSION}")
 install(TARGETS _core LIBRARY DESTINATION asmkin)

@@ -197,6 +197,34 @@ void resize(RangeSamples& r, std::size_t n) {
     r.status.assign(n, SampleStatus::valid);
 }
 
+// The three joints' ranges of n designs, design i's pins dimensions_of(i), into `joints` (steer, rear
+// pitch, front pitch): the one evaluation of monte_carlo_ranges and batch_ranges. Each design writes only
+// its own slots and dimensions_of(i) depends on i alone, so the split into blocks cannot change a result.
+template <class DimensionsOf>
+void evaluate_designs(std::size_t n, unsigned wanted, const CylinderSpec& spec,
+                      const std::array<RangeSamples*, range_joint_count>& joints, DimensionsOf dimensions_of) {
+    for (RangeSamples* r : joints) resize(*r, n);
+    auto work = [&](std::size_t begin, std::size_t end) {
+        for (std::size_t i = begin; i < end; ++i) {
+            const PinDimensions d = dimensions_of(i);
+            for (std::size_t joint = 0; joint < range_joint_count; ++joint) {
+                const Evaluated e = evaluate_joint(joint, d, spec);
+                RangeSamples& r = *joints[joint];
+                r.status[i] = e.status;
+                if (e.status != SampleStatus::valid) continue;
+                r.lo[i] = e.range.lo;
+                r.hi[i] = e.range.hi;
+                r.lo_limit[i] = e.range.lo_limit;
+                r.hi_limit[i] = e.range.hi_limit;
+            }
+        }
+    };
+    // Below ~1000 designs a thread costs more than it saves.
+    const std::size_t count = std::clamp<std::size_t>(wanted, 1, std::max<std::size_t>(1, n / 1000));
+    detail::parallel_for(n, count, (n + count - 1) / count,
+                         [&](std::size_t, std::size_t begin, std::size_t end) { work(begin, end); });
+}
+
 }  // namespace
 
 // ---- public ------------------------------------------------------------------------------------------
@@ -310,32 +338,60 @@ MonteCarloRanges monte_carlo_ranges(const Mechanism& m, const PinTolerances& tol
     MonteCarloRanges out;
     out.samples = samples;
     out.dimensions.resize(samples * pin_dimension_count);
-    RangeSamples* joints[range_joint_count] = {&out.steer, &out.rear_pitch, &out.front_pitch};
-    for (RangeSamples* r : joints) resize(*r, samples);
+    double* dims = out.dimensions.data();
+    evaluate_designs(samples, wanted, spec, {&out.steer, &out.rear_pitch, &out.front_pitch}, [&](std::size_t i) {
+        const PinDimensions d = draw(nominal, tolerances, key, i);
+        std::copy(d.begin(), d.end(), dims + i * pin_dimension_count);
+        return d;
+    });
+    return out;
+}
 
-    // Each sample writes only its own slots, and its numbers depend on (seed, sample) alone, so the split
-    // into blocks cannot change a result.
-    auto work = [&](std::size_t begin, std::size_t end) {
-        for (std::size_t i = begin; i < end; ++i) {
-            const PinDimensions d = draw(nominal, tolerances, key, i);
-            std::copy(d.begin(), d.end(),
-                      out.dimensions.begin() + static_cast<std::ptrdiff_t>(i * pin_dimension_count));
-            for (std::size_t joint = 0; joint < range_joint_count; ++joint) {
-                const Evaluated e = evaluate_joint(joint, d, spec);
-                RangeSamples& r = *joints[joint];
-                r.status[i] = e.status;
-                if (e.status != SampleStatus::valid) continue;
-                r.lo[i] = e.range.lo;
-                r.hi[i] = e.range.hi;
-                r.lo_limit[i] = e.range.lo_limit;
-                r.hi_limit[i] = e.range.hi_limit;
-            }
+bool DesignRanges::valid(std::size_t i) const {
+    if (i >= steer.status.size()) {
+        throw std::out_of_range("design = " + std::to_string(i) + ": must be below designs = " +
+                                std::to_string(steer.status.size()));
+    }
+    return steer.status.at(i) == SampleStatus::valid && rear_pitch.status.at(i) == SampleStatus::valid &&
+           front_pitch.status.at(i) == SampleStatus::valid;
+}
+
+DesignRanges batch_ranges(const Mechanism& base, const double* dimensions, std::size_t designs,
+                          InvalidDesign invalid, unsigned threads) {
+    if (designs == 0 || designs > max_batch_designs) {
+        throw std::invalid_argument("designs = " + std::to_string(designs) + ": must be 1 to " +
+                                    std::to_string(max_batch_designs));
+    }
+    const unsigned wanted = detail::resolve_threads(threads);
+    detail::require_enum(invalid, InvalidDesign::raise, InvalidDesign::return_nan, "invalid",
+                         "raise (0) or return_nan (1)");
+    for (std::size_t k = 0; k < designs * pin_dimension_count; ++k) {
+        if (!std::isfinite(dimensions[k])) {
+            detail::require_finite(dimensions[k], "dimensions[" + std::to_string(k / pin_dimension_count) + ", " +
+                                                      std::to_string(k % pin_dimension_count) + "]");
         }
+    }
+    auto row = [dimensions](std::size_t i) {
+        PinDimensions d;
+        std::copy(dimensions + i * pin_dimension_count, dimensions + (i + 1) * pin_dimension_count, d.begin());
+        return d;
     };
-    // Below ~1000 samples a thread costs more than it saves.
-    const std::size_t count = std::clamp<std::size_t>(wanted, 1, std::max<std::size_t>(1, samples / 1000));
-    detail::parallel_for(samples, count, (samples + count - 1) / count,
-                         [&](std::size_t, std::size_t begin, std::size_t end) { work(begin, end); });
+    DesignRanges out;
+    out.designs = designs;
+    evaluate_designs(designs, wanted, base.cylinder(), {&out.steer, &out.rear_pitch, &out.front_pitch}, row);
+    if (invalid == InvalidDesign::raise) {
+        for (std::size_t i = 0; i < designs; ++i) {
+            if (out.valid(i)) continue;
+            // The Mechanism's own message says what is wrong with the design.
+            const std::string name = "dimensions[" + std::to_string(i) + "]: ";
+            try {
+                with_pin_dimensions(base, row(i));
+            } catch (const std::invalid_argument& e) {
+                throw std::invalid_argument(name + e.what());
+            }
+            throw std::invalid_argument(name + "the design has no joint range around the neutral position");
+        }
+    }
     return out;
 }
 

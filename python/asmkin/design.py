@@ -49,6 +49,7 @@ from ._core import (
     RearPitchGeometry,
     SampleStatus,
     SteerGeometry,
+    _batch_ranges,
     _linkage_angles,
     _linkage_branches,
     _linkage_coefficients,
@@ -85,6 +86,7 @@ __all__ = [
     "REAR_MAX_SLOPE",
     "STEER_TARGET",
     "TOLERANCE",
+    "BatchRanges",
     "DesignInfeasibleError",
     "Distribution",
     "LinkageDesign",
@@ -95,6 +97,7 @@ __all__ = [
     "Synthesis",
     "SynthesisSettings",
     "ToleranceResult",
+    "batch_ranges",
     "joint_range",
     "monte_carlo_ranges",
     "perturbed_pin_dimensions",
@@ -1497,6 +1500,21 @@ class RangeSamples(NamedTuple):
         values, counts = np.unique(self.status, return_counts=True)
         return {SampleStatus(int(v)): int(n) for v, n in zip(values, counts)}
 
+    def __eq__(self, other: object) -> bool:
+        """Equal if every field is, element by element (NaN ends equal NaN) and of the same dtype."""
+        return isinstance(other, RangeSamples) and all(_same_array(a, b) for a, b in zip(self, other))
+
+    def __ne__(self, other: object) -> bool:
+        return not self == other
+
+    __hash__ = None  # type: ignore[assignment]  # holds arrays
+
+
+def _same_array(a: Any, b: Any) -> bool:
+    """Whether two arrays have the same dtype, shape and elements, NaN equal to NaN."""
+    a, b = np.asarray(a), np.asarray(b)
+    return a.dtype == b.dtype and np.array_equal(a, b, equal_nan=a.dtype.kind == "f")
+
 
 class ToleranceResult:
     """The joint ranges of Monte Carlo samples of a design with perturbed pins (from :func:`monte_carlo_ranges`).
@@ -1662,6 +1680,204 @@ class ToleranceResult:
     def __repr__(self) -> str:
         invalid = {n: int(np.count_nonzero(~self.joint(n).valid)) for n in JOINTS}
         return f"ToleranceResult(samples={self.samples}, seed={self.seed}, invalid={invalid})"
+
+    def __eq__(self, other: object) -> bool:
+        """Equal if every attribute is (arrays element by element, NaN equal to NaN)."""
+        if not isinstance(other, ToleranceResult):
+            return NotImplemented
+        return all(
+            _same_array(a, b) if isinstance(a, np.ndarray) else a == b
+            for a, b in ((getattr(self, n), getattr(other, n)) for n in self.__slots__)
+        )
+
+    __hash__ = None  # type: ignore[assignment]  # holds arrays
+
+
+class BatchRanges:
+    """The joint ranges of N given designs and what limits each end (from :func:`batch_ranges`).
+
+    Row i is design i, the pins of ``dimensions[i]`` on the chain, cylinder type and roll limits of `base`.
+    The (N, 3) arrays hold the joints in the order of :data:`JOINTS` (steer φ, rear pitch θr, front pitch
+    θf). A design without a range for a joint (only with ``invalid="nan"``) has NaN ends, limit code -1 and
+    its :class:`SampleStatus` there. Pickles, compares equal by value, and :meth:`concatenate` joins the
+    results of chunks (a Dask sweep, docs/design.md).
+
+    Attributes
+    ----------
+    base : Mechanism
+        The design whose chain, cylinder type and roll limits every row keeps.
+    dimensions : numpy.ndarray
+        (N, 12) float64 pin dimensions [m], in the order of ``PIN_DIMENSION_NAMES``.
+    steer, rear_pitch, front_pitch : RangeSamples
+        Each joint's (N,) arrays.
+    """
+
+    __slots__ = ("base", "dimensions", "front_pitch", "rear_pitch", "steer")
+
+    def __init__(
+        self,
+        base: Mechanism,
+        dimensions: np.ndarray,
+        steer: RangeSamples,
+        rear_pitch: RangeSamples,
+        front_pitch: RangeSamples,
+    ):
+        self.base, self.dimensions = base, dimensions
+        self.steer, self.rear_pitch, self.front_pitch = steer, rear_pitch, front_pitch
+
+    def __len__(self) -> int:
+        """N, the number of designs."""
+        return len(self.dimensions)
+
+    def _stack(self, field: str) -> np.ndarray:
+        return np.stack([getattr(getattr(self, n), field) for n in JOINTS], axis=-1)
+
+    @property
+    def lo(self) -> np.ndarray:
+        """(N, 3) float64 lower ends [rad] of φ, θr, θf; NaN where a design has no range."""
+        return self._stack("lo")
+
+    @property
+    def hi(self) -> np.ndarray:
+        """(N, 3) float64 upper ends [rad] of φ, θr, θf; NaN where a design has no range."""
+        return self._stack("hi")
+
+    @property
+    def lo_limit(self) -> np.ndarray:
+        """(N, 3) int8 code of the RangeLimit ending each lo (:data:`LIMIT_CODES`: 3·cylinder + kind), -1 if none."""
+        return self._stack("lo_limit")
+
+    @property
+    def hi_limit(self) -> np.ndarray:
+        """(N, 3) int8 code of the RangeLimit ending each hi (:data:`LIMIT_CODES`), -1 if none."""
+        return self._stack("hi_limit")
+
+    @property
+    def status(self) -> np.ndarray:
+        """(N, 3) uint8 :class:`SampleStatus` of each joint of each design."""
+        return self._stack("status")
+
+    @property
+    def valid(self) -> np.ndarray:
+        """(N,) bool: the designs with all three ranges, those ``Mechanism(...)`` accepts."""
+        return np.all(self.status == int(SampleStatus.valid), axis=-1)
+
+    def joint(self, name: str) -> RangeSamples:
+        """The RangeSamples of one joint.
+
+        Parameters
+        ----------
+        name : {"steer", "rear_pitch", "front_pitch"}
+
+        Returns
+        -------
+        RangeSamples
+
+        Raises
+        ------
+        KeyError
+            An unknown joint.
+        """
+        return getattr(self, JOINTS[_index(JOINTS, name, "joint")])
+
+    @classmethod
+    def concatenate(cls, parts: Sequence[BatchRanges]) -> BatchRanges:
+        """The results of consecutive chunks of designs as one, in their order.
+
+        Parameters
+        ----------
+        parts : sequence of BatchRanges
+            At least one, all of one base.
+
+        Returns
+        -------
+        BatchRanges
+            The rows of `parts`, one after the other.
+
+        Raises
+        ------
+        ValueError
+            `parts` empty, or of different bases.
+        """
+        parts = list(parts)
+        if not parts:
+            raise ValueError("parts: expected at least one BatchRanges, got none")
+        if any(p.base != parts[0].base for p in parts):
+            raise ValueError("parts: the chunks have different bases")
+
+        def joined(name: str) -> RangeSamples:
+            return RangeSamples(*(np.concatenate(f) for f in zip(*(getattr(p, name) for p in parts))))
+
+        return cls(
+            parts[0].base,
+            np.concatenate([p.dimensions for p in parts]),
+            *(joined(n) for n in JOINTS),
+        )
+
+    def __eq__(self, other: object) -> bool:
+        """Equal if the base and every array are (NaN ends equal NaN)."""
+        if not isinstance(other, BatchRanges):
+            return NotImplemented
+        return (
+            self.base == other.base
+            and _same_array(self.dimensions, other.dimensions)
+            and all(getattr(self, n) == getattr(other, n) for n in JOINTS)
+        )
+
+    __hash__ = None  # type: ignore[assignment]  # holds arrays
+
+    def __repr__(self) -> str:
+        return f"BatchRanges(designs={len(self)}, invalid={int(np.count_nonzero(~self.valid))})"
+
+
+def batch_ranges(
+    dimensions: Any, base: Mechanism, *, invalid: str = "raise", threads: int | None = None
+) -> BatchRanges:
+    """The joint ranges of N designs at once, and what limits each end (section 5): a design sweep.
+
+    Design i is `base` with its twelve pin dimensions replaced by ``dimensions[i]`` (chain, cylinder type and
+    roll limits kept), as :func:`with_pin_dimensions` builds it; its ranges are those of
+    ``with_pin_dimensions(base, dimensions[i]).joint_ranges()``, bit for bit. The loop runs in C++ on the
+    threads of the one pool, with the GIL released, on the evaluation :func:`monte_carlo_ranges` uses; the
+    result is the same whatever `threads`. Beyond one machine, split the rows into chunks for Dask
+    (docs/design.md).
+
+    Parameters
+    ----------
+    dimensions : array_like of float, shape (N, 12)
+        The pin dimensions [m] of each design, in the order of ``PIN_DIMENSION_NAMES`` (the Monte Carlo
+        dimensions: steer ab, cd, ge, gf; rear pitch ab, af, bc, cd, de; front pitch ab, bc, ad).
+    base : Mechanism
+        The design whose chain, cylinder type and roll limits every design keeps.
+    invalid : {"raise", "nan"}, default "raise"
+        What a design that ``Mechanism(...)`` refuses (a dimension ≤ 0, a neutral length outside a stroke, a
+        neutral dead centre) gets: ValueError naming its row (``dimensions[17]: ...``, then the Mechanism's
+        message), or NaN ends, limit code -1 and its SampleStatus for the joints without a range (the
+        others keep theirs).
+    threads : int or None, default None
+        1 to 1024 worker threads; None for the default count (docs/threads.md).
+
+    Returns
+    -------
+    BatchRanges
+        The (N, 3) ``lo``, ``hi``, ``lo_limit``, ``hi_limit`` and ``status`` arrays, per joint as
+        :class:`RangeSamples` of (N,) arrays.
+
+    Raises
+    ------
+    TypeError
+        `base` not a Mechanism; `dimensions` not real numbers; `invalid` not a str; `threads` not an integer.
+    ValueError
+        `dimensions` not of shape (N, 12) with N ≥ 1 (at most 10**7), or an element not finite
+        (``dimensions[17, 3] = inf``); with ``invalid="raise"``, a design Mechanism refuses; `invalid` not
+        "raise" or "nan"; `threads` out of range.
+    """
+    if not isinstance(base, Mechanism):
+        raise TypeError(f"base: expected a Mechanism, got {type(base).__name__}")
+    if not isinstance(invalid, str):
+        raise TypeError(f"invalid: expected 'raise' or 'nan', got {type(invalid).__name__}")
+    joints = _batch_ranges(base, dimensions, invalid, threads)  # checks `dimensions` and `threads`
+    return BatchRanges(base, np.array(dimensions, dtype=np.float64), *(RangeSamples(*j) for j in joints))
 
 
 def monte_carlo_ranges(

@@ -472,6 +472,33 @@ ValueError
         "(12,), seed, dimensions (N, 12), then (lo, hi, lo_limit, hi_limit, status) of steer, rear_pitch and "
         "front_pitch).");
 
+    m.def(
+        "_batch_ranges",
+        [](const Mechanism& base, const py::object& dimensions, const std::string& invalid,
+           const py::object& threads) {
+            const unsigned th = to_thread_count(threads);
+            if (invalid != "raise" && invalid != "nan") {
+                throw py::value_error("invalid = '" + invalid + "': must be 'raise' or 'nan'");
+            }
+            // C-contiguous: the core reads the rows in place.
+            const py::array_t<double, py::array::c_style | py::array::forcecast> d =
+                as_real_array(dimensions, "dimensions");
+            if (d.ndim() != 2 || d.shape(1) != static_cast<py::ssize_t>(pin_dimension_count) || d.shape(0) == 0) {
+                throw py::value_error("dimensions: expected shape (N, 12), N ≥ 1, the pin dimensions [m] in the order " +
+                                      names_list() + "; got shape " + py::str(d.attr("shape")).cast<std::string>());
+            }
+            DesignRanges r;
+            {
+                py::gil_scoped_release release;
+                r = batch_ranges(base, d.data(), static_cast<std::size_t>(d.shape(0)),
+                                 invalid == "raise" ? InvalidDesign::raise : InvalidDesign::return_nan, th);
+            }
+            return py::make_tuple(range_samples(r.steer), range_samples(r.rear_pitch), range_samples(r.front_pitch));
+        },
+        py::arg("base"), py::arg("dimensions"), py::arg("invalid"), py::arg("threads"),
+        "Private kernel of asmkin.design.batch_ranges: (lo, hi, lo_limit, hi_limit, status) of steer, rear_pitch "
+        "and front_pitch for the designs `dimensions` (N, 12) [m].");
+
     // The synthesis's linkage kernels: N candidate designs at once, the loop in C++ without the GIL.
     m.def("_linkage_coefficients", &linkage_coefficients, py::arg("cylinder"), py::arg("dims"),
           "Private: (..., 3) coefficients (k0, kc, ks) [m^2] of `cylinder` of the geometries `dims` (..., fields) [m] "

@@ -20,6 +20,7 @@
 #include "asmkin/steer_linkage.hpp"
 #include "asmkin/transforms.hpp"
 #include "bindings.hpp"
+#include "values.hpp"
 
 namespace asmkin::python {
 
@@ -157,13 +158,27 @@ void bind_length_init(py::class_<T>& cls, const Field<T> (&fields)[N], std::inde
             py::arg(fields[I].name)...);
 }
 
-// A struct of positive lengths, bound with its docstring, its constructor taking the fields in order, a
-// checked property for each field and its value_methods.
+// Read-only properties of the fields, and the class an immutable value (values.hpp) whose messages write
+// `var` and, for a Mechanism field, `mechanism_field`.
 template <class T, std::size_t N>
-py::class_<T> bind_lengths(py::module_& m, const char* class_name, const char* summary, const Field<T> (&fields)[N]) {
+void readonly_fields(py::class_<T>& cls, const char* class_name, const Field<T> (&fields)[N], const char* var,
+                     const char* mechanism_field) {
+    ValueInfo info{class_name, var, mechanism_field, {}};
+    for (const Field<T>& f : fields) {
+        cls.def_readonly(f.name, f.member, f.doc);
+        info.fields.emplace_back(f.name);
+    }
+    immutable_value(cls, std::move(info));
+}
+
+// A struct of positive lengths, bound with its docstring, its constructor taking the fields in order, a
+// read-only property for each field, replace() and its value_methods.
+template <class T, std::size_t N>
+py::class_<T> bind_lengths(py::module_& m, const char* class_name, const char* summary, const Field<T> (&fields)[N],
+                           const char* var, const char* mechanism_field) {
     py::class_<T> cls(m, class_name, lengths_doc(summary, fields).c_str());
     bind_length_init(cls, fields, std::make_index_sequence<N>{});
-    for (const Field<T>& f : fields) positive_field(cls, class_name, f.name, f.member, f.doc);
+    readonly_fields(cls, class_name, fields, var, mechanism_field);
     value_methods(cls, class_name, fields);
     return cls;
 }
@@ -258,12 +273,12 @@ ValueError
              }),
              py::arg("x1") = 0.0, py::arg("y1") = 0.0, py::arg("z1") = 0.0, py::arg("psi1") = 0.0,
              py::arg("theta1") = 0.0, py::arg("phi1") = 0.0);
-    finite_field(pose, "RearPose", "x1", &RearPose::x1, "Position of O1 along x0 [m].");
-    finite_field(pose, "RearPose", "y1", &RearPose::y1, "Position of O1 along y0 [m].");
-    finite_field(pose, "RearPose", "z1", &RearPose::z1, "Position of O1 along z0 [m].");
-    finite_field(pose, "RearPose", "psi1", &RearPose::psi1, "Roll ψ1 about x [rad].");
-    finite_field(pose, "RearPose", "theta1", &RearPose::theta1, "Pitch θ1 about y [rad].");
-    finite_field(pose, "RearPose", "phi1", &RearPose::phi1, "Yaw φ1 about z [rad].");
+    const Field<RearPose> pose_fields[] = {
+        {"x1", &RearPose::x1, "Position of O1 along x0 [m]."},   {"y1", &RearPose::y1, "Position of O1 along y0 [m]."},
+        {"z1", &RearPose::z1, "Position of O1 along z0 [m]."},   {"psi1", &RearPose::psi1, "Roll ψ1 about x [rad]."},
+        {"theta1", &RearPose::theta1, "Pitch θ1 about y [rad]."}, {"phi1", &RearPose::phi1, "Yaw φ1 about z [rad]."},
+    };
+    readonly_fields(pose, "RearPose", pose_fields, "p", nullptr);
     pose.def("__iter__",
              [](const RearPose& p) { return py::iter(py::make_tuple(p.x1, p.y1, p.z1, p.psi1, p.theta1, p.phi1)); });
     eq_repr(pose,
@@ -309,7 +324,7 @@ ValueError
     bind_lengths(m, "ChainLengths", R"pbdoc(
 Link lengths l1 … l4 of the chain (section 3, eqs. (2)–(5)).
 )pbdoc",
-                 chain_fields);
+                 chain_fields, "c", "chain");
 
     py::class_<JointAngles> joints(m, "JointAngles", R"pbdoc(
 The four joint angles (theta_r, phi, psi, theta_f) of the chain (section 3).
@@ -344,7 +359,7 @@ ValueError
         {"psi", &JointAngles::psi, "ψ, passive roll about x [rad]."},
         {"theta_f", &JointAngles::theta_f, "θf, front pitch about y [rad]."},
     };
-    for (const Field<JointAngles>& f : joint_fields) finite_field(joints, "JointAngles", f.name, f.member, f.doc);
+    readonly_fields(joints, "JointAngles", joint_fields, "q", nullptr);
     value_methods(joints, "JointAngles", joint_fields);
 
     // The four joint transforms, eqs. (2)-(5): one binding and one docstring shape for each.
@@ -479,25 +494,14 @@ ValueError
              }),
              py::arg("retracted_length"), py::arg("stroke"), py::arg("bore_diameter") = py::none(),
              py::arg("rod_diameter") = py::none());
-    positive_field(spec, "CylinderSpec", "retracted_length", &CylinderSpec::retracted_length,
-                   "Pin-to-pin length fully retracted, the mounting distance [m].");
-    positive_field(spec, "CylinderSpec", "stroke", &CylinderSpec::stroke, "Extension from retracted to extended [m].");
-    // A diameter write is checked with the other diameter (both or neither, rod < bore); a failed write
-    // leaves the spec unchanged.
-    auto diameter = [&spec](const char* name, std::optional<double> CylinderSpec::*member, const char* doc) {
-        spec.def_property(
-            name, [member](const CylinderSpec& s) { return s.*member; },
-            [member](CylinderSpec& s, std::optional<double> value) {
-                CylinderSpec changed = s;
-                changed.*member = value;
-                changed.validate();
-                s = changed;
-            },
-            doc);
-    };
-    diameter("bore_diameter", &CylinderSpec::bore_diameter,
-             "Piston (bore) diameter D [m], or None; not in the paper. Set it with rod_diameter, or build a new spec.");
-    diameter("rod_diameter", &CylinderSpec::rod_diameter, "Piston rod diameter d < D [m], or None; not in the paper.");
+    spec.def_readonly("retracted_length", &CylinderSpec::retracted_length,
+                      "Pin-to-pin length fully retracted, the mounting distance [m].")
+        .def_readonly("stroke", &CylinderSpec::stroke, "Extension from retracted to extended [m].")
+        .def_readonly("bore_diameter", &CylinderSpec::bore_diameter,
+                      "Piston (bore) diameter D [m], or None; not in the paper.")
+        .def_readonly("rod_diameter", &CylinderSpec::rod_diameter,
+                      "Piston rod diameter d < D [m], or None; not in the paper.");
+    immutable_value(spec, {"CylinderSpec", "s", "cylinder", {"retracted_length", "stroke", "bore_diameter", "rod_diameter"}});
     spec.def_property_readonly("min_length", &CylinderSpec::min_length, "retracted_length [m].")
         .def_property_readonly("max_length", &CylinderSpec::max_length, "retracted_length + stroke [m].")
         .def("contains", &CylinderSpec::contains, py::arg("length"), R"pbdoc(
@@ -598,6 +602,7 @@ CylinderLinkage
         .def_property_readonly("k0", &CylinderLinkage::k0, "Constant term [m²].")
         .def_property_readonly("kc", &CylinderLinkage::kc, "cos θ coefficient [m²].")
         .def_property_readonly("ks", &CylinderLinkage::ks, "sin θ coefficient [m²].");
+    immutable_value(linkage, {"CylinderLinkage", "L", nullptr, {"k0", "kc", "ks"}});
     theta_method(linkage, "length", &CylinderLinkage::length, "Pin-to-pin length l(θ), elementwise.", "l(θ) [m].");
     theta_method(linkage, "length_squared", &CylinderLinkage::length_squared,
                  "Squared length l(θ)² = k0 + kc cos θ + ks sin θ, elementwise.", "l(θ)² [m²].");
@@ -712,7 +717,7 @@ Steer trapezoid of Fig. 4(b), eqs. (7)–(13).
 The pins A, B are on one body, C, D on the other, which turns by φ about the steer axis G. Cylinder BC is
 the right one (y < 0), AD the left one (y > 0).
 )pbdoc",
-                 steer_fields)
+                 steer_fields, "g", "steer")
         .def("right_linkage", &SteerGeometry::right_linkage,
              linkage_doc("The linkage of cylinder BC (right, y < 0), eq. (11).", "l_BC'(φ)").c_str())
         .def("left_linkage", &SteerGeometry::left_linkage,
@@ -730,7 +735,7 @@ the right one (y < 0), AD the left one (y > 0).
     bind_lengths(m, "RearPitchGeometry", R"pbdoc(
 Rear pitch mechanism of Fig. 6, eqs. (18)–(22): pitch axis at B, moving pin F, fixed pin E.
 )pbdoc",
-                 rear_fields)
+                 rear_fields, "g", "rear_pitch")
         .def("linkage", &RearPitchGeometry::linkage,
              linkage_doc("The linkage of the rear pitch cylinder EF, eq. (22).", "l_EF'(θr)").c_str());
 
@@ -742,7 +747,7 @@ Rear pitch mechanism of Fig. 6, eqs. (18)–(22): pitch axis at B, moving pin F,
     bind_lengths(m, "FrontPitchGeometry", R"pbdoc(
 Front pitch mechanism of Fig. 7, eqs. (25)–(26): pitch axis at A, moving pin D, fixed pin C.
 )pbdoc",
-                 front_fields)
+                 front_fields, "g", "front_pitch")
         .def("linkage", &FrontPitchGeometry::linkage,
              linkage_doc("The linkage of the front pitch cylinder CD, eq. (25).", "l_C'D(θf)").c_str());
 }

@@ -11,6 +11,7 @@
 #include "asmkin/inverse_kinematics.hpp"
 #include "asmkin/vehicle.hpp"
 #include "bindings.hpp"
+#include "values.hpp"
 #include "results.hpp"
 
 namespace asmkin::python {
@@ -182,7 +183,7 @@ nearest : IKSolution
                                          error.attr("nearest") = solutions_object({e.nearest()}, {});
                                      });
 
-    py::class_<PlanarPose>(m, "PlanarPose",
+    py::class_<PlanarPose> planar(m, "PlanarPose",
                            R"pbdoc(
 The rear unit's pose in the ground plane (docs/vehicle.md).
 
@@ -197,8 +198,8 @@ Raises
 ------
 ValueError
     If a component is not finite.
-)pbdoc")
-        .def(py::init(&make_pose), py::arg("x") = 0.0, py::arg("y") = 0.0, py::arg("heading") = 0.0)
+)pbdoc");
+    planar.def(py::init(&make_pose), py::arg("x") = 0.0, py::arg("y") = 0.0, py::arg("heading") = 0.0)
         .def_readonly("x", &PlanarPose::x, "O1 along x [m].")
         .def_readonly("y", &PlanarPose::y, "O1 along y [m].")
         .def_readonly("heading", &PlanarPose::heading, "The rear unit's heading from the x axis [rad].")
@@ -211,6 +212,7 @@ ValueError
                         [](const py::tuple& t) {
                             return make_pose(t[0].cast<double>(), t[1].cast<double>(), t[2].cast<double>());
                         }));
+    immutable_value(planar, {"PlanarPose", "p", nullptr, {"x", "y", "heading"}});
 
     m.def(
         "orientation_from_ypr",

@@ -11,6 +11,7 @@
 #include "asmkin/mechanism.hpp"
 #include "bindings.hpp"
 #include "results.hpp"
+#include "values.hpp"
 
 namespace asmkin::python {
 
@@ -24,6 +25,31 @@ std::string repr(const JointRange& r) {
     return "JointRange(lo=" + fmt(r.lo) + ", hi=" + fmt(r.hi) + ", lo_limit=" + repr(r.lo_limit) +
            ", hi_limit=" + repr(r.hi_limit) + ")";
 }
+
+// pybind11 enums take any int: a value outside the enumerators would print and compare as garbage.
+RangeLimit checked_limit(Cylinder cylinder, LimitKind kind) {
+    detail::require_enum(cylinder, Cylinder::steer_right, Cylinder::front_pitch, "cylinder",
+                         "steer_right (0), steer_left (1), rear_pitch (2) or front_pitch (3)");
+    detail::require_enum(kind, LimitKind::min_length, LimitKind::dead_centre, "kind",
+                         "min_length (0), max_length (1) or dead_centre (2)");
+    return RangeLimit{cylinder, kind};
+}
+
+RangeLimit to_range_limit(const py::handle& cylinder, const py::handle& kind) {
+    return checked_limit(cylinder.cast<Cylinder>(), kind.cast<LimitKind>());
+}
+
+// An unpickled JointRange: (lo, hi, lo_limit, hi_limit), checked as joint_range() makes them.
+JointRange to_joint_range(const py::tuple& t) {
+    JointRange r{t[0].cast<double>(), t[1].cast<double>(), t[2].cast<RangeLimit>(), t[3].cast<RangeLimit>()};
+    if (!(std::isfinite(r.lo) && std::isfinite(r.hi) && r.lo < 0.0 && 0.0 < r.hi)) {
+        throw py::value_error("JointRange pickle: expected lo < 0 < hi, finite; got (" + fmt(r.lo) + ", " + fmt(r.hi) +
+                              ")");
+    }
+    return r;
+}
+
+py::tuple joint_range_state(const JointRange& r) { return py::make_tuple(r.lo, r.hi, r.lo_limit, r.hi_limit); }
 
 RollLimits to_roll_limits(const py::object& value) {
     if (py::isinstance<RollLimits>(value)) return value.cast<RollLimits>();
@@ -45,6 +71,61 @@ OutOfRange to_policy(const std::string& out_of_stroke) {
     throw py::value_error("out_of_stroke = '" + out_of_stroke + "': must be 'raise' or 'nan'");
 }
 
+// The default roll limits: no stops, the full turn the geometry allows (the paper gives none; docs/workspace.md).
+constexpr double pi = 3.14159265358979323846;
+const RollLimits no_roll_stops{-pi, pi};
+
+// The constructor's arguments, in order, and the type each takes.
+struct Argument {
+    const char* name;
+    const char* type;
+};
+constexpr Argument arguments[] = {{"chain", "ChainLengths"},        {"steer", "SteerGeometry"},
+                                  {"rear_pitch", "RearPitchGeometry"}, {"front_pitch", "FrontPitchGeometry"},
+                                  {"cylinder", "CylinderSpec"},      {"roll_limits", "RollLimits"}};
+constexpr std::size_t argument_count = std::size(arguments);
+
+std::vector<std::string> argument_names() {
+    std::vector<std::string> out;
+    for (const Argument& a : arguments) out.emplace_back(a.name);
+    return out;
+}
+
+// Why Mechanism(*args, **kwargs) does not match its signature: too many arguments, an unknown or repeated
+// one, a missing one, or one of the wrong type (roll_limits: a RollLimits or (lo, hi)).
+std::string constructor_error(const py::args& args, const py::kwargs& kwargs) {
+    if (args.size() > argument_count) {
+        return "Mechanism: takes at most 6 arguments (chain, steer, rear_pitch, front_pitch, cylinder, "
+               "roll_limits), got " +
+               std::to_string(args.size());
+    }
+    std::array<py::object, argument_count> given;
+    for (std::size_t k = 0; k < args.size(); ++k) given[k] = args[k];
+    for (auto item : kwargs) {
+        const std::string key = py::str(item.first);
+        std::size_t k = 0;
+        while (k < argument_count && key != arguments[k].name) ++k;
+        if (k == argument_count) {
+            return "Mechanism: unexpected argument '" + key +
+                   "'; the arguments are chain, steer, rear_pitch, front_pitch, cylinder, roll_limits";
+        }
+        if (given[k]) return "Mechanism: argument '" + key + "' given twice (by position and by name)";
+        given[k] = py::reinterpret_borrow<py::object>(item.second);
+    }
+    py::module_ core = py::module_::import("asmkin._core");
+    for (std::size_t k = 0; k < argument_count; ++k) {
+        const Argument& a = arguments[k];
+        if (!given[k]) {
+            if (k + 1 == argument_count) continue;  // roll_limits has a default
+            return std::string("Mechanism: missing argument '") + a.name + "' (a " + a.type + ")";
+        }
+        if (k + 1 < argument_count && !py::isinstance(given[k], core.attr(a.type))) {
+            return std::string(a.name) + ": expected a " + a.type + ", got " + type_name(given[k]);
+        }
+    }
+    return "Mechanism: incompatible arguments";  // unreachable: the typed overload takes what passes above
+}
+
 Mechanism rebuild(const Mechanism& m, const py::dict& changes) {
     auto get = [&](const char* key, auto current) {
         using T = decltype(current);
@@ -61,7 +142,8 @@ Mechanism rebuild(const Mechanism& m, const py::dict& changes) {
         const std::string key = py::str(item.first);
         if (key != "chain" && key != "steer" && key != "rear_pitch" && key != "front_pitch" && key != "cylinder" &&
             key != "roll_limits") {
-            throw py::type_error("replace() got an unexpected keyword argument '" + key + "'");
+            throw py::type_error("replace() got an unexpected keyword argument '" + key +
+                                 "'; the fields are chain, steer, rear_pitch, front_pitch, cylinder, roll_limits");
         }
     }
     return Mechanism(get("chain", m.chain()), get("steer", m.steer()), get("rear_pitch", m.rear_pitch()),
@@ -270,18 +352,14 @@ ValueError
     If `cylinder` or `kind` is an integer outside the enumerators.
 )pbdoc");
     limit
-        .def(py::init([](Cylinder cylinder, LimitKind kind) {
-                 // pybind11 enums take any int: a value outside the enumerators would print and compare as garbage.
-                 detail::require_enum(cylinder, Cylinder::steer_right, Cylinder::front_pitch, "cylinder",
-                                      "steer_right (0), steer_left (1), rear_pitch (2) or front_pitch (3)");
-                 detail::require_enum(kind, LimitKind::min_length, LimitKind::dead_centre, "kind",
-                                      "min_length (0), max_length (1) or dead_centre (2)");
-                 return RangeLimit{cylinder, kind};
-             }),
+        .def(py::init([](Cylinder cylinder, LimitKind kind) { return checked_limit(cylinder, kind); }),
              py::arg("cylinder"), py::arg("kind"))
         .def_readonly("cylinder", &RangeLimit::cylinder, "The Cylinder that ends the range.")
         .def_readonly("kind", &RangeLimit::kind, "The LimitKind: a stroke end or a dead centre.");
-    eq_repr(limit, [](const RangeLimit& l) { return repr(l); });
+    eq_repr(limit, [](const RangeLimit& l) { return repr(l); })
+        .def(py::pickle([](const RangeLimit& l) { return py::make_tuple(l.cylinder, l.kind); },
+                        [](const py::tuple& t) { return to_range_limit(t[0], t[1]); }));
+    immutable_value(limit, {"RangeLimit", "l", nullptr, {"cylinder", "kind"}});
 
     py::class_<JointRange> range(m, "JointRange",
                                  R"pbdoc(
@@ -306,20 +384,31 @@ Returns
 bool
     True if lo ≤ angle ≤ hi.
 )pbdoc");
-    lo_hi_pair(range, "JointRange", [](const JointRange& r) { return repr(r); });
+    lo_hi_pair(range, "JointRange", [](const JointRange& r) { return repr(r); })
+        .def(py::pickle(&joint_range_state, &to_joint_range));
+    immutable_value(range, {"JointRange", "r", nullptr, {"lo", "hi", "lo_limit", "hi_limit"}, false});
 
-    py::class_<JointRanges>(m, "JointRanges", R"pbdoc(
+    py::class_<JointRanges> ranges(m, "JointRanges", R"pbdoc(
 Ranges of the steer φ, rear pitch θr and front pitch θf (section 5).
 
 Mechanism.joint_ranges() makes them; the roll ψ has RollLimits instead.
-)pbdoc")
-        .def_readonly("steer", &JointRanges::steer, "Range of φ [rad].")
+)pbdoc");
+    ranges.def_readonly("steer", &JointRanges::steer, "Range of φ [rad].")
         .def_readonly("rear_pitch", &JointRanges::rear_pitch, "Range of θr [rad].")
         .def_readonly("front_pitch", &JointRanges::front_pitch, "Range of θf [rad].")
-        .def("__repr__", [](const JointRanges& r) {
-            return "JointRanges(steer=" + repr(r.steer) + ", rear_pitch=" + repr(r.rear_pitch) +
-                   ", front_pitch=" + repr(r.front_pitch) + ")";
-        });
+        .def(py::pickle(
+            [](const JointRanges& r) {
+                return py::make_tuple(joint_range_state(r.steer), joint_range_state(r.rear_pitch),
+                                      joint_range_state(r.front_pitch));
+            },
+            [](const py::tuple& t) {
+                return JointRanges{to_joint_range(t[0]), to_joint_range(t[1]), to_joint_range(t[2])};
+            }));
+    eq_repr(ranges, [](const JointRanges& r) {
+        return "JointRanges(steer=" + repr(r.steer) + ", rear_pitch=" + repr(r.rear_pitch) +
+               ", front_pitch=" + repr(r.front_pitch) + ")";
+    });
+    immutable_value(ranges, {"JointRanges", "r", nullptr, {"steer", "rear_pitch", "front_pitch"}, false});
 
     py::class_<RollLimits> roll(m, "RollLimits", R"pbdoc(
 Stops of the passive roll ψ, lo ≤ 0 ≤ hi; indexable and iterable as (lo, hi).
@@ -348,19 +437,21 @@ ValueError
                [](const RollLimits& r) { return "RollLimits(lo=" + fmt(r.lo) + ", hi=" + fmt(r.hi) + ")"; })
         .def(py::pickle([](const RollLimits& r) { return py::make_tuple(r.lo, r.hi); },
                         [](const py::tuple& t) { return to_roll_limits(t); }));
+    immutable_value(roll, {"RollLimits", "r", "roll_limits", {"lo", "hi"}});
 
     py::class_<Mechanism> mech(m, "Mechanism",
                                R"pbdoc(
 The articulated steering mechanism: chain, cylinder linkages, cylinder type and roll stops.
 
 The chain is that of section 3, the steer and pitch cylinder linkages those of section 4; one cylinder type
-serves all five cylinders. The neutral position must lie inside every stroke. Fields return copies; assign a
-whole new value (m.steer = SteerGeometry(...)) or use replace() to change one. Mechanism.reference() is the
-reference design (docs/reference-design.md).
+serves all five cylinders. The neutral position must lie inside every stroke. A Mechanism and its fields are
+immutable values (hashable, picklable): assigning a field raises AttributeError; write
+m = m.replace(steer=m.steer.replace(ab=0.2)) instead. Mechanism.reference() is the reference design
+(docs/reference-design.md).
 
 Threads: one Mechanism may serve calls from any number of threads at once (the batch calls release the GIL;
-results are those of serial calls, bit for bit), but do not assign a field while another thread is calling
-it: share a replace()d copy instead (docs/threads.md).
+results are those of serial calls, bit for bit); being immutable, it never changes under them
+(docs/threads.md).
 
 Parameters
 ----------
@@ -374,11 +465,16 @@ front_pitch : FrontPitchGeometry
     The front pitch mechanism (Fig. 7).
 cylinder : CylinderSpec
     The cylinder type of all five cylinders.
-roll_limits : RollLimits or sequence of 2 float
-    The roll stops (lo, hi) [rad].
+roll_limits : RollLimits or sequence of 2 float, default RollLimits(-π, π)
+    The roll stops (lo, hi) [rad]. The paper gives none, so the default is no stops: the full turn the
+    geometry allows, over which the workspace then samples ψ (docs/workspace.md). Give the real stops of a
+    built machine.
 
 Raises
 ------
+TypeError
+    If an argument is missing, unknown or given twice, or is not of its type; the message names it
+    ("Mechanism: missing argument 'steer' (a SteerGeometry)", "steer: expected a SteerGeometry, got dict").
 ValueError
     If the neutral position lies outside a stroke, or `roll_limits` is not (lo, hi) with lo ≤ 0 ≤ hi.
 )pbdoc");
@@ -387,7 +483,12 @@ ValueError
                  return Mechanism(chain, steer, rear_pitch, front_pitch, cylinder, to_roll_limits(roll));
              }),
              py::arg("chain"), py::arg("steer"), py::arg("rear_pitch"), py::arg("front_pitch"), py::arg("cylinder"),
-             py::arg("roll_limits"))
+             py::arg("roll_limits") = no_roll_stops)
+        // Tried second, for the arguments the typed overload refuses: a TypeError that names the argument, in
+        // place of pybind11's list of overloads.
+        .def(py::init([](const py::args& args, const py::kwargs& kwargs) -> Mechanism {
+            throw py::type_error(constructor_error(args, kwargs));
+        }))
         .def_static("reference", &Mechanism::reference,
                     R"pbdoc(
 The reference design (docs/reference-design.md), which reproduces the paper's ranges (section 5).
@@ -422,17 +523,15 @@ ValueError
 )pbdoc");
 
     auto field = [&mech](const char* name, const char* doc, auto getter) {
-        mech.def_property(
-            name, [getter](const Mechanism& self) { return (self.*getter)(); },
-            [name](Mechanism& self, const py::object& value) { self = rebuild(self, py::dict(py::arg(name) = value)); },
-            doc);
+        mech.def_property_readonly(name, [getter](const Mechanism& self) { return (self.*getter)(); }, doc);
     };
-    field("chain", "ChainLengths (copy).", &Mechanism::chain);
-    field("steer", "SteerGeometry (copy).", &Mechanism::steer);
-    field("rear_pitch", "RearPitchGeometry (copy).", &Mechanism::rear_pitch);
-    field("front_pitch", "FrontPitchGeometry (copy).", &Mechanism::front_pitch);
-    field("cylinder", "CylinderSpec shared by all five cylinders (copy).", &Mechanism::cylinder);
-    field("roll_limits", "RollLimits (lo, hi) of the passive roll [rad] (copy).", &Mechanism::roll_limits);
+    field("chain", "ChainLengths (immutable).", &Mechanism::chain);
+    field("steer", "SteerGeometry (immutable).", &Mechanism::steer);
+    field("rear_pitch", "RearPitchGeometry (immutable).", &Mechanism::rear_pitch);
+    field("front_pitch", "FrontPitchGeometry (immutable).", &Mechanism::front_pitch);
+    field("cylinder", "CylinderSpec shared by all five cylinders (immutable).", &Mechanism::cylinder);
+    field("roll_limits", "RollLimits (lo, hi) of the passive roll [rad] (immutable).", &Mechanism::roll_limits);
+    seal(mech, std::make_shared<const ValueInfo>(ValueInfo{"Mechanism", "m", nullptr, argument_names()}));
 
     mech.def("linkage", &Mechanism::linkage, py::arg("cylinder"), R"pbdoc(
 The CylinderLinkage of one cylinder (eqs. (11), (12), (22), (25)).

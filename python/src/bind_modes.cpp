@@ -14,6 +14,7 @@
 #include "asmkin/articulation.hpp"
 #include "asmkin/transmission.hpp"
 #include "bindings.hpp"
+#include "values.hpp"
 #include "results.hpp"
 
 namespace asmkin::python {
@@ -239,16 +240,23 @@ stroke end or dead centre) of that end, None for the roll stop. MotionResult.sto
         .def_readonly("requested", &JointStop::requested, "The angle imposed [rad].")
         .def_readonly("reached", &JointStop::reached, "The end where the joint stopped [rad].")
         .def_readonly("limit", &JointStop::limit, "RangeLimit of that end, or None for the roll stop.");
-    eq_repr(stop, [](const JointStop& s) { return repr(s); });
+    eq_repr(stop, [](const JointStop& s) { return repr(s); })
+        .def(py::pickle(
+            [](const JointStop& s) { return py::make_tuple(s.joint, s.end, s.requested, s.reached, s.limit); },
+            [](const py::tuple& t) {
+                return JointStop{t[0].cast<Joint>(), t[1].cast<RangeEnd>(), t[2].cast<double>(), t[3].cast<double>(),
+                                 t[4].cast<std::optional<RangeLimit>>()};
+            }));
+    immutable_value(stop, {"JointStop", "s", nullptr, {"joint", "end", "requested", "reached", "limit"}, false});
 
-    py::class_<MotionResult>(m, "MotionResult",
+    py::class_<MotionResult> motion(m, "MotionResult",
                              R"pbdoc(
 The outcome of Articulation.command() or impose().
 
 joints (JointAngles) and cylinder_lengths (CylinderLengths [m]) after the motion, stops (list of JointStop)
 and oil_volumes (OilVolumes [m³] of the motion, None unless the cylinder type has bore and rod diameters).
-)pbdoc")
-        .def_property_readonly(
+)pbdoc");
+    motion.def_property_readonly(
             "joints", [](const MotionResult& r) { return r.joints; }, "JointAngles after the motion (copy).")
         .def_property_readonly(
             "cylinder_lengths", [](const MotionResult& r) { return to_python(r.cylinder_lengths); },
@@ -268,7 +276,45 @@ and oil_volumes (OilVolumes [m³] of the motion, None unless the cylinder type h
             return "MotionResult(joints=" + repr_of(py::cast(r.joints)) +
                    ", cylinder_lengths=" + repr_of(to_python(r.cylinder_lengths)) + ", stops=" + stops +
                    ", oil_volumes=" + (r.oil_volumes ? repr_of(to_python(*r.oil_volumes)) : std::string("None")) + ")";
-        });
+        })
+        .def(
+            "__eq__",
+            [](const MotionResult& a, const MotionResult& b) {
+                const CylinderLengths &x = a.cylinder_lengths, &y = b.cylinder_lengths;
+                auto volumes = [](const std::optional<OilVolumes>& u, const std::optional<OilVolumes>& v) {
+                    if (!u || !v) return !u && !v;
+                    return u->steer_right == v->steer_right && u->steer_left == v->steer_left &&
+                           u->rear_pitch == v->rear_pitch && u->front_pitch == v->front_pitch;
+                };
+                return a.joints == b.joints && x.steer_right == y.steer_right && x.steer_left == y.steer_left &&
+                       x.rear_pitch == y.rear_pitch && x.front_pitch == y.front_pitch && a.stops == b.stops &&
+                       volumes(a.oil_volumes, b.oil_volumes);
+            },
+            py::is_operator())
+        .def(py::pickle(
+            [](const MotionResult& r) {
+                const CylinderLengths& l = r.cylinder_lengths;
+                py::object oil = py::none();
+                if (r.oil_volumes) {
+                    const OilVolumes& o = *r.oil_volumes;
+                    oil = py::make_tuple(o.steer_right.cap, o.steer_right.rod, o.steer_left.cap, o.steer_left.rod,
+                                         o.rear_pitch.cap, o.rear_pitch.rod, o.front_pitch.cap, o.front_pitch.rod);
+                }
+                return py::make_tuple(r.joints, py::make_tuple(l.steer_right, l.steer_left, l.rear_pitch, l.front_pitch),
+                                      r.stops, oil);
+            },
+            [](const py::tuple& t) {
+                const auto l = t[1].cast<std::array<double, 4>>();
+                MotionResult r{t[0].cast<JointAngles>(), {l[0], l[1], l[2], l[3]}, t[2].cast<std::vector<JointStop>>(),
+                               std::nullopt};
+                if (!t[3].is_none()) {
+                    const auto o = t[3].cast<std::array<double, 8>>();
+                    r.oil_volumes = OilVolumes{{o[0], o[1]}, {o[2], o[3]}, {o[4], o[5]}, {o[6], o[7]}};
+                }
+                return r;
+            }));
+    immutable_value(motion, {"MotionResult", "r", nullptr, {"joints", "cylinder_lengths", "stops", "oil_volumes"},
+                             false, false});
 
     py::class_<Articulation>(m, "Articulation",
                              R"pbdoc(

@@ -7,11 +7,28 @@
 #include "arrays.hpp"
 #include "asmkin/workspace.hpp"
 #include "bindings.hpp"
+#include "values.hpp"
 #include "progress.hpp"
 
 namespace asmkin::python {
 
 namespace {
+
+bool same_bounds(const WorkspaceBounds& a, const WorkspaceBounds& b) {
+    return a.min == b.min && a.max == b.max && a.count == b.count;
+}
+
+// The pickled state of WorkspaceBounds: (min, max, count).
+py::tuple bounds_state(const WorkspaceBounds& b) {
+    return py::make_tuple(std::array<double, 3>{b.min.x(), b.min.y(), b.min.z()},
+                          std::array<double, 3>{b.max.x(), b.max.y(), b.max.z()}, b.count);
+}
+
+WorkspaceBounds to_bounds(const py::handle& state) {
+    const auto t = state.cast<py::tuple>();
+    const auto lo = t[0].cast<std::array<double, 3>>(), hi = t[1].cast<std::array<double, 3>>();
+    return {Eigen::Vector3d(lo[0], lo[1], lo[2]), Eigen::Vector3d(hi[0], hi[1], hi[2]), t[2].cast<std::size_t>()};
+}
 
 // A sample count of one joint: an integer from 1 to max_axis_samples.
 std::size_t to_count(const py::object& value, const char* name) {
@@ -289,12 +306,12 @@ everywhere; it rounds positions to about 0.1 µm at these sizes.
 )pbdoc") + export_doc)
                  .c_str());
 
-    py::class_<WorkspaceBounds>(m, "WorkspaceBounds", R"pbdoc(
+    py::class_<WorkspaceBounds> bounds(m, "WorkspaceBounds", R"pbdoc(
 Axis-aligned bounds of a streamed workspace [m] (section 5, Fig. 11).
 
 Mechanism.workspace_bounds() makes them; docs/workspace.md.
-)pbdoc")
-        .def_readonly("min", &WorkspaceBounds::min, "Smallest x, y, z of O5 (3,) [m].")
+)pbdoc");
+    bounds.def_readonly("min", &WorkspaceBounds::min, "Smallest x, y, z of O5 (3,) [m].")
         .def_readonly("max", &WorkspaceBounds::max, "Largest x, y, z of O5 (3,) [m].")
         .def_property_readonly("extent", &WorkspaceBounds::extent, "max − min (3,) [m].")
         .def_readonly("count", &WorkspaceBounds::count, "Samples visited.")
@@ -302,16 +319,19 @@ Mechanism.workspace_bounds() makes them; docs/workspace.md.
             return "WorkspaceBounds(min=[" + fmt(b.min.x()) + ", " + fmt(b.min.y()) + ", " + fmt(b.min.z()) +
                    "], max=[" + fmt(b.max.x()) + ", " + fmt(b.max.y()) + ", " + fmt(b.max.z()) +
                    "], count=" + std::to_string(b.count) + ")";
-        });
+        })
+        .def("__eq__", &same_bounds, py::is_operator())
+        .def(py::pickle(&bounds_state, &to_bounds));
+    immutable_value(bounds, {"WorkspaceBounds", "b", nullptr, {"min", "max", "count"}, false, false});
 
-    py::class_<WorkspaceVoxels>(m, "WorkspaceVoxels",
+    py::class_<WorkspaceVoxels> voxels(m, "WorkspaceVoxels",
                                 R"pbdoc(
 A voxel occupancy grid of a streamed workspace (section 5, Fig. 11).
 
 Voxel (i, j, k) covers origin + resolution·[i, i+1) × [j, j+1) × [k, k+1) [m]. Mechanism.workspace_voxels()
 makes them; docs/workspace.md.
-)pbdoc")
-        .def_readonly("resolution", &WorkspaceVoxels::resolution, "Voxel edge [m].")
+)pbdoc");
+    voxels.def_readonly("resolution", &WorkspaceVoxels::resolution, "Voxel edge [m].")
         .def_readonly("origin", &WorkspaceVoxels::origin, "Corner of voxel (0, 0, 0) (3,) [m].")
         .def_readonly("shape", &WorkspaceVoxels::shape, "Voxels along x, y, z.")
         .def_readonly("bounds", &WorkspaceVoxels::bounds, "Bounds of the samples.")
@@ -366,7 +386,30 @@ numpy.ndarray of float64, shape (occupied_count, 3)
                    std::to_string(v.shape[1]) + ", " + std::to_string(v.shape[2]) +
                    "), occupied_count=" + std::to_string(v.occupied_count()) +
                    ", occupied_volume=" + fmt(v.occupied_volume()) + ")";
-        });
+        })
+        .def(
+            "__eq__",
+            [](const WorkspaceVoxels& a, const WorkspaceVoxels& b) {
+                return a.resolution == b.resolution && a.origin == b.origin && a.shape == b.shape && a.bits == b.bits &&
+                       same_bounds(a.bounds, b.bounds);
+            },
+            py::is_operator())
+        .def(py::pickle(
+            [](const WorkspaceVoxels& v) {
+                return py::make_tuple(v.resolution, std::array<double, 3>{v.origin.x(), v.origin.y(), v.origin.z()},
+                                      v.shape, v.bits, bounds_state(v.bounds));
+            },
+            [](const py::tuple& t) {
+                const auto o = t[1].cast<std::array<double, 3>>();
+                WorkspaceVoxels v{t[0].cast<double>(), Eigen::Vector3d(o[0], o[1], o[2]),
+                                  t[2].cast<std::array<std::size_t, 3>>(), t[3].cast<std::vector<std::uint64_t>>(),
+                                  to_bounds(t[4])};
+                if (v.bits.size() != (v.shape[0] * v.shape[1] * v.shape[2] + 63) / 64) {
+                    throw py::value_error("WorkspaceVoxels pickle: the bits do not match the shape");
+                }
+                return v;
+            }));
+    immutable_value(voxels, {"WorkspaceVoxels", "v", nullptr, {"resolution", "origin", "shape", "bounds"}, false, false});
 
     auto mech = py::reinterpret_borrow<py::class_<Mechanism>>(m.attr("Mechanism"));
     mech.def(

@@ -65,28 +65,4 @@ inline LimitCheck to_check(bool check_limits) { return check_limits ? LimitCheck
 // Shortest round-trip text of a double, for __repr__.
 inline std::string fmt(double value) { return detail::format(value); }
 
-// A read/write float field whose setter checks the value with `check` (detail::require_positive or
-// detail::require_finite), naming "Class.field" in the error.
-template <class T>
-void checked_field(py::class_<T>& cls, const char* class_name, const char* name, double T::*member,
-                   void (*check)(double, const std::string&), const char* doc) {
-    cls.def_property(
-        name, [member](const T& self) { return self.*member; },
-        [member, class_name, name, check](T& self, double value) {
-            check(value, std::string(class_name) + "." + name);
-            self.*member = value;
-        },
-        doc);
-}
-
-template <class T>
-void positive_field(py::class_<T>& cls, const char* class_name, const char* name, double T::*member, const char* doc) {
-    checked_field(cls, class_name, name, member, &detail::require_positive, doc);
-}
-
-template <class T>
-void finite_field(py::class_<T>& cls, const char* class_name, const char* name, double T::*member, const char* doc) {
-    checked_field(cls, class_name, name, member, &detail::require_finite, doc);
-}
-
 }  // namespace asmkin::python

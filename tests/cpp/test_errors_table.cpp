@@ -376,6 +376,14 @@ PinDimensions pins_with(PinDimension dimension, double value) {
     return d;
 }
 
+// Two designs for batch_ranges: the test design's pins, then the same with one dimension set.
+std::vector<double> two_designs(PinDimension dimension, double value) {
+    const PinDimensions a = pin_dimensions(design()), b = pins_with(dimension, value);
+    std::vector<double> out(a.begin(), a.end());
+    out.insert(out.end(), b.begin(), b.end());
+    return out;
+}
+
 // No tolerances, but this one on `dimension`.
 PinTolerances tolerance_of(PinDimension dimension, double tolerance,
                            Distribution distribution = Distribution::uniform) {
@@ -903,6 +911,41 @@ const std::map<std::string, Case>& cases() {
         {"C-278", [] { set_num_threads(1025); }},
         {"C-279", [] { joint_label(static_cast<Joint>(4)); }},
         {"C-280", [] { angle_symbol(static_cast<Joint>(4)); }},
+        {"C-290", [] { batch_ranges(design(), pin_dimensions(design()).data(), 0); }},
+        {"C-291",
+         [] {
+             const std::vector<double> d = two_designs(PinDimension::steer_gf, inf);
+             batch_ranges(design(), d.data(), 2, InvalidDesign::return_nan);
+         }},
+        {"C-292",
+         [] {
+             const std::vector<double> d = two_designs(PinDimension::rear_pitch_ab, -0.01);
+             batch_ranges(design(), d.data(), 2);
+         }},
+        {"C-293",
+         [] {
+             const std::vector<double> d = two_designs(PinDimension::rear_pitch_ab, -0.01);
+             const DesignRanges r = batch_ranges(design(), d.data(), 2, InvalidDesign::return_nan);
+             const JointRanges nominal = design().joint_ranges();
+             CHECK(r.valid(0));
+             CHECK_FALSE(r.valid(1));
+             CHECK(r.rear_pitch.status[1] == SampleStatus::nonpositive_dimension);
+             CHECK(std::isnan(r.rear_pitch.lo[1]));
+             CHECK(std::isnan(r.rear_pitch.hi[1]));
+             CHECK_FALSE(r.rear_pitch.lo_limit[1].has_value());
+             CHECK(r.rear_pitch.lo[0] == nominal.rear_pitch.lo);
+             CHECK(r.steer.hi[1] == nominal.steer.hi);
+             CHECK(r.front_pitch.lo[1] == nominal.front_pitch.lo);
+             CHECK(r.front_pitch.hi_limit[1] == nominal.front_pitch.hi_limit);
+         }},
+        {"C-294", [] { batch_ranges(design(), pin_dimensions(design()).data(), 1, InvalidDesign::raise, 1025); }},
+        {"C-295",
+         [] { batch_ranges(design(), pin_dimensions(design()).data(), 1, static_cast<InvalidDesign>(2)); }},
+        {"C-296",
+         [] {
+             const std::vector<double> d = two_designs(PinDimension::steer_ab, 0.1);
+             batch_ranges(design(), d.data(), 2).valid(2);
+         }},
     };
     return registry;
 }

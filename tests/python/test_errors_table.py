@@ -164,26 +164,19 @@ def each(f, good, bad, names, message=r"^{name} = ", **kwargs):
     return out
 
 
-def assigned(make, fields, bad):
-    """Each field of the value `make()` gives, assigned each bad value: refused, naming Class.field."""
-    cls = type(make()).__name__
-    return [named(rf"^{cls}\.{f} = ", setattr, make(), f, v) for f in fields for v in bad]
-
-
-def value_types(row_id, bad, prefixed=True):
-    """For each class the row names, its fields the row names (`Class.field`) set to each bad value, at
-    construction (the other arguments `good`) and by assignment. Assignment names Class.field; construction
-    too, or (prefixed False) the field after a prefix of its own.
+def value_types(row_id, bad, prefixed=True, fields=None):
+    """For each class the row names (`Class`, `Class.replace`), its fields (`fields`, else every float the
+    constructor takes) set to each bad value, at construction (the other arguments `good`) and by replace().
+    The message names Class.field, or (prefixed False) the field after a prefix of its own.
     """
-    fields = {}
-    for name in re.findall(r"`([^`]+)`", ROWS[row_id][0]):
-        cls, _, field = name.partition(".")
-        fields.setdefault(getattr(asmkin, cls), []).extend([field] if field else [])
+    classes = {getattr(asmkin, name.partition(".")[0]) for name in re.findall(r"`([^`]+)`", ROWS[row_id][0])}
     out = []
-    for cls, names in fields.items():
+    for cls in sorted(classes, key=lambda c: c.__name__):
+        names = fields or [p for p, (t, _) in signature(cls).items() if t.startswith("typing.SupportsFloat")]
+        assert names, cls
         prefix = f"{cls.__name__}." if prefixed else ""
         out += each(cls, (), bad, {f: prefix + f for f in names}, "{name} = ", **good(cls))
-        out += assigned(lambda cls=cls: cls(**good(cls)), names, bad)
+        out += each(INSTANCES[cls].replace, (), bad, {f: prefix + f for f in names}, "{name} = ")
     return out
 
 
@@ -426,6 +419,8 @@ def _():
         f = resolve(name)
         if type(getattr(f, "__func__", f)).__name__ not in ("builtin_function_or_method", "pybind11_type"):
             continue  # a property (P-9 to P-33) or a Python function, which checks its own arguments
+        if f is Mechanism:
+            continue  # its own messages name the argument (P-275 to P-277)
         args = list(good(f).values())
         for k, (p, (declared, default)) in enumerate(signature(f).items()):
             if DECLARED.fullmatch(declared):
@@ -503,7 +498,7 @@ register(
         "P-16": lambda: [
             call(CylinderSpec, 0.15, 0.05, 0.02, 0.03),
             call(CylinderSpec, 0.15, 0.05, 0.02, 0.02),
-            call(setattr, CylinderSpec(0.15, 0.05, 0.04, 0.02), "bore_diameter", 0.01),
+            call(CylinderSpec(0.15, 0.05, 0.04, 0.02).replace, bore_diameter=0.01),
         ],
         "P-20": lambda: [
             named(r"^k0 = -1: must be at least sqrt\(kc\^2 \+ ks\^2\) = 1", CylinderLinkage, -1.0, 0.0, 1.0),
@@ -515,14 +510,14 @@ register(
             call(CylinderLinkage.from_pins, (0.1, 0.0), (0.2, 0.0)),
         ],
         "P-14": lambda: (
-            value_types("P-14", POSITIVE_BAD)
+            value_types("P-14", POSITIVE_BAD, fields=["retracted_length", "stroke"])
             + [named(r"CylinderSpec\.bore_diameter = ", CylinderSpec, 0.15, 0.05, v, 0.01) for v in POSITIVE_BAD]
         ),
         "P-15": lambda: [
             call(CylinderSpec, 0.15, 0.05, 0.04),
             call(CylinderSpec, 0.15, 0.05, None, 0.02),
-            call(setattr, CylinderSpec(0.15, 0.05, 0.04, 0.02), "rod_diameter", None),
-            call(setattr, CylinderSpec(0.15, 0.05), "bore_diameter", 0.04),
+            call(CylinderSpec(0.15, 0.05, 0.04, 0.02).replace, rod_diameter=None),
+            call(CylinderSpec(0.15, 0.05).replace, bore_diameter=0.04),
         ],
         "P-17": lambda: [
             call(getattr, CylinderSpec(0.15, 0.05), "piston_area"),
@@ -600,15 +595,11 @@ def readonly(shape):
 
 
 def mechanism_field(field, bad, pattern=""):
-    """The Mechanism field `field` set to each bad value: at construction, by replace and by assignment."""
+    """The Mechanism field `field` set to each bad value: at construction and by replace."""
     return [
         c
         for v in bad
-        for c in (
-            named(pattern, Mechanism, **parts(**{field: v})),
-            named(pattern, M.replace, **{field: v}),
-            named(pattern, setattr, Mechanism(**parts()), field, v),
-        )
+        for c in (named(pattern, Mechanism, **parts(**{field: v})), named(pattern, M.replace, **{field: v}))
     ]
 
 
@@ -758,10 +749,7 @@ register(
         "P-33": lambda: [
             named(r"^chain: expected ChainLengths, got int", M.replace, chain=1),
             named(r"^steer: expected SteerGeometry, got RearPitchGeometry", M.replace, steer=M.rear_pitch),
-            *(
-                call(setattr, Mechanism(**parts()), k, v)
-                for k, v in (("chain", "x"), ("cylinder", 0.15), ("rear_pitch", None))
-            ),
+            *(call(M.replace, **{k: v}) for k, v in (("chain", "x"), ("cylinder", 0.15), ("rear_pitch", None))),
         ],
         # Each joint angle of each method (those its signature names), as a scalar and as element [1].
         "P-35": lambda: [
@@ -1676,6 +1664,138 @@ register(
     }
 )
 
+# ---- immutable values, Mechanism(...), design sweeps -----------------------------------------------
+
+MOTION = Articulation(MD, Mode.float).impose(theta_r=3.0, phi=0.1)  # driven past its range: one JointStop
+# A value of each result class the library makes, and the fields it reads back.
+RESULT_FIELDS = {
+    M.joint_ranges().steer: ("lo", "hi", "lo_limit", "hi_limit"),
+    M.joint_ranges(): ("steer", "rear_pitch", "front_pitch"),
+    MOTION.stops[0]: ("joint", "end", "requested", "reached", "limit"),
+    MOTION: ("joints", "cylinder_lengths", "stops", "oil_volumes"),
+    M.workspace_bounds(2, 2, 2): ("min", "max", "count"),
+    M.workspace_voxels(0.05, 2, 2, 2): ("resolution", "origin", "shape", "bounds"),
+}
+SWEEP = np.stack([NOMINAL] * 2)
+
+
+def owner(method):
+    """The class of a bound method and the constructor's arguments, which are its fields."""
+    cls = type(method.__self__)
+    return cls, params(cls)
+
+
+@case("P-278")
+def _():
+    # The paper gives no roll stops: omitted, they are the full turn RollLimits allows, and nothing else changes.
+    p = parts()
+    del p["roll_limits"]
+    m = Mechanism(**p)
+    assert m.roll_limits == RollLimits(-math.pi, math.pi)
+    assert m == Mechanism(**parts(roll_limits=(-math.pi, math.pi))) and m.joint_ranges() == M.joint_ranges()
+
+
+@case("P-282")
+def _():
+    # Row 1's rear pitch pin ab negative: the rear pitch has no range there; the other joints and row 0 are
+    # those of one Mechanism each (the rear pitch pins of row 1 made nominal again give its other joints).
+    dims = SWEEP.copy()
+    dims[1, 4] = -0.01
+    r = design.batch_ranges(dims, M, invalid="nan")
+    assert r.valid.tolist() == [True, False]
+    assert r.status[1].tolist() == [0, int(design.SampleStatus.nonpositive_dimension), 0]
+    assert math.isnan(r.lo[1, 1]) and math.isnan(r.hi[1, 1]) and r.lo_limit[1, 1] == r.hi_limit[1, 1] == -1
+    ranges = M.joint_ranges()
+    assert (r.lo[0, 1], r.hi[1, 0], r.lo[1, 2]) == (ranges.rear_pitch.lo, ranges.steer.hi, ranges.front_pitch.lo)
+
+
+register(
+    {
+        "P-270": lambda: [
+            *(
+                named(rf"^{cls.__name__} is immutable: use \w+ = \w+\.replace\({f}=", setattr, INSTANCES[cls], f, v)
+                for cls in (getattr(asmkin, n) for n in re.findall(r"`(\w+)`", ROWS["P-270"][0]))
+                for f in params(cls)
+                for v in (getattr(INSTANCES[cls], f),)
+            ),
+            named(r"m = m\.replace\(steer=m\.steer\.replace\(ab=0\.2\)\)$", setattr, M.steer, "ab", 0.2),
+        ],
+        "P-271": lambda: [
+            named(rf"^Mechanism is immutable: use m = m\.replace\({f}=", setattr, M, f, getattr(M, f))
+            for f in params(Mechanism)
+        ],
+        "P-272": lambda: [
+            named(rf"^{type(x).__name__} is immutable", setattr, x, f, getattr(x, f))
+            for x, fields in RESULT_FIELDS.items()
+            for f in fields
+        ],
+        "P-273": lambda: [
+            named(rf"^{owner(f)[0].__name__}\.replace\(\) got .*the fields are {', '.join(owner(f)[1])}$", f, nope=1)
+            for f in entry_points("P-273")
+        ],
+        "P-274": lambda: [
+            named(rf"^{owner(f)[0].__name__}\.replace: {p}: expected .*, got str$", f, **{p: "x"})
+            for f in entry_points("P-274")
+            for p in owner(f)[1]
+        ],
+        "P-275": lambda: [
+            named(rf"^Mechanism: missing argument '{k}' \(a ", Mechanism, **{n: v for n, v in parts().items() if n != k})
+            for k in params(Mechanism)[:5]
+        ],
+        "P-276": lambda: [
+            *(named(rf"^{k}: expected a \w+, got {type(v).__name__}$", Mechanism, **parts(**{k: v}))
+              for k in params(Mechanism)[:5] for v in ({"ab": 0.1}, 0.15, None)),
+            named(r"^steer: expected a SteerGeometry, got float$", Mechanism, *parts(steer=0.1).values()),
+        ],
+        "P-277": lambda: [
+            named(r"^Mechanism: unexpected argument 'roll'; the arguments are chain, ", Mechanism, **parts(), roll=1),
+            named(r"^Mechanism: argument 'chain' given twice", Mechanism, M.chain, **parts()),
+            named(r"^Mechanism: takes at most 6 arguments", Mechanism, *parts().values(), None),
+        ],
+        "P-279": lambda: [
+            named(r"^dimensions: expected shape \(N, 12\).*; got shape \(", design.batch_ranges, d, M)
+            for d in (SWEEP[:, :11], np.zeros((0, 12)), NOMINAL)
+        ],
+        "P-280": lambda: [
+            named(rf"^dimensions\[1, 3\] = {v}: must be finite$", design.batch_ranges, d, M, invalid=invalid)
+            for v in NON_FINITE
+            for d in (np.where(np.arange(24).reshape(2, 12) == 15, v, SWEEP),)
+            for invalid in ("raise", "nan")
+        ],
+        "P-281": lambda: [
+            named(r"^dimensions\[1\]: .*RearPitchGeometry\.ab = -0\.01: must be positive", design.batch_ranges,
+                  np.where(np.arange(24).reshape(2, 12) == 16, -0.01, SWEEP), M),
+            # the front pitch pin ad 5 cm longer: its neutral length leaves the stroke
+            named(r"^dimensions\[1\]: .*stroke", design.batch_ranges,
+                  np.where(np.arange(24).reshape(2, 12) == 23, NOMINAL[11] + 0.05, SWEEP), M),
+        ],
+        "P-283": lambda: [
+            named(rf"^invalid = '{v}': must be 'raise' or 'nan'$", design.batch_ranges, SWEEP, M, invalid=v)
+            for v in ("skip", "NaN")
+        ],
+        "P-284": lambda: [
+            *(named(r"^invalid: expected 'raise' or 'nan', got ", design.batch_ranges, SWEEP, M, invalid=v)
+              for v in (None, 1)),
+            *(named(rf"^base: expected a Mechanism, got {type(b).__name__}$", design.batch_ranges, SWEEP, b)
+              for b in ("m", M.steer)),
+            *(named(r"^threads: expected an integer", design.batch_ranges, SWEEP, M, threads=t) for t in NOT_INTEGER),
+        ],
+        "P-285": lambda: [
+            named(rf"^threads = {t}: must be an integer from 1 to 1024$", design.batch_ranges, SWEEP, M, threads=t)
+            for t in integer_range(1, 1024)
+        ],
+        "P-286": lambda: [
+            named(r"^parts: expected at least one BatchRanges, got none$", design.BatchRanges.concatenate, []),
+            named(
+                r"^parts: the chunks have different bases$",
+                design.BatchRanges.concatenate,
+                [design.batch_ranges(SWEEP, M), design.batch_ranges(SWEEP, M.replace(roll_limits=(-0.1, 0.1)))],
+            ),
+        ],
+        "P-287": lambda: [named(r"joint 'roll': must be one of steer", design.batch_ranges(SWEEP, M).joint, "roll")],
+    }
+)
+
 # ---- the tests -------------------------------------------------------------------------------------
 
 
@@ -1783,6 +1903,7 @@ RESULTS = {
     "design.Synthesis",
     "design.RangeSamples",
     "design.ToleranceResult",
+    "design.BatchRanges",
     "design.DesignInfeasibleError",
     "plotting.Fig08Data",
     "plotting.Fig11Data",

@@ -1,5 +1,6 @@
-"""The value types: construction (keyword and positional, in the documented order), fields,
-validation of field writes, __repr__ round trips, equality and pickling; Mechanism fields and replace()."""
+"""The value types: construction (keyword and positional, in the documented order), fields, replace()
+(validated as the constructor), immutability, __repr__ round trips, equality, hashing and pickling;
+Mechanism fields and replace(). tests/python/test_values.py checks every field of every public class."""
 
 import math
 import pickle
@@ -54,14 +55,32 @@ def test_positional_and_keyword_construction(cls, fields, values):
 
 
 @pytest.mark.parametrize("cls, fields, values", TYPES, ids=IDS)
-def test_fields_are_writable_and_equality_follows(cls, fields, values):
+def test_replace_changes_one_field_and_equality_and_hash_follow(cls, fields, values):
     a, b = cls(*values), cls(*values)
+    assert hash(a) == hash(b) and len({a, b}) == 1
     for f, v in zip(fields, values):
-        setattr(a, f, v * 1.5)
-        assert getattr(a, f) == v * 1.5
-        assert a != b and a != b
-        setattr(a, f, v)
-        assert a == b
+        c = a.replace(**{f: v * 1.5})
+        assert getattr(c, f) == v * 1.5 and all(getattr(c, g) == getattr(a, g) for g in fields if g != f)
+        assert c != a and a == b  # a is unchanged
+        assert c.replace(**{f: v}) == a and hash(c.replace(**{f: v})) == hash(a)
+    assert a.replace() == a
+
+
+@pytest.mark.parametrize("cls, fields, values", TYPES, ids=IDS)
+def test_assignment_raises_and_shows_the_replace_spelling(cls, fields, values):
+    a = cls(*values)
+    for f in fields:
+        with pytest.raises(AttributeError, match=rf"^{cls.__name__} is immutable: use \w+ = \w+\.replace\({f}=0\.2\)"):
+            setattr(a, f, 0.2)
+    assert a == cls(*values)
+
+
+@pytest.mark.parametrize("cls, fields, values", TYPES, ids=IDS)
+def test_replace_refuses_an_unknown_field_and_lists_the_fields(cls, fields, values):
+    with pytest.raises(TypeError, match=rf"unexpected keyword argument 'nope'; the fields are {', '.join(fields)}"):
+        cls(*values).replace(nope=1.0)
+    with pytest.raises(TypeError, match=rf"^{cls.__name__}\.replace: {fields[0]}: expected float, got str"):
+        cls(*values).replace(**{fields[0]: "x"})
 
 
 @pytest.mark.parametrize("cls, fields, values", TYPES, ids=IDS)
@@ -86,23 +105,20 @@ def test_pickle_round_trips(cls, fields, values):
 @pytest.mark.parametrize(
     "cls, field, values", POSITIVE_FIELDS, ids=[f"{c.__name__}.{f}" for c, f, _ in POSITIVE_FIELDS]
 )
-def test_positive_field_write_is_validated(cls, field, values, bad):
-    # The refusals at construction and assignment are rows P-10, P-14 and P-26 of the errors table (P-9 and
-    # P-11 those of RearPose and JointAngles); here a refused write also keeps the old value.
+def test_positive_field_replace_is_validated(cls, field, values, bad):
+    # The refusals at construction and in replace() are rows P-10, P-14 and P-26 of the errors table (P-9 and
+    # P-11 those of RearPose and JointAngles); here a refused replace also leaves the value as it was.
     a = cls(*values)
-    before = getattr(a, field)
     with pytest.raises(ValueError, match=rf"{cls.__name__}\.{field}\b"):
-        setattr(a, field, bad)
-    assert getattr(a, field) == before
+        a.replace(**{field: bad})
+    assert a == cls(*values)
 
 
 @pytest.mark.parametrize("field", ["theta_r", "phi", "psi", "theta_f"])
 def test_joint_angles_zero_and_negative_are_valid(field):
-    q = JointAngles()
-    setattr(q, field, -0.3)
+    q = JointAngles().replace(**{field: -0.3})
     assert getattr(q, field) == -0.3
-    setattr(q, field, 0.0)
-    assert q == JointAngles()
+    assert q.replace(**{field: 0.0}) == JointAngles()
 
 
 def test_defaults():
@@ -195,42 +211,49 @@ def test_mechanism_pickle():
     assert a != a.replace(chain=ChainLengths(0.5, 0.11, 0.17, 0.62))
 
 
-def test_mechanism_fields_are_copies():
+def test_mechanism_fields_are_immutable():
+    # m.steer.ab = 0.2 validated and then changed only a copy (issue 11): now it raises, spelling the fix.
     m = Mechanism(**parts())
-    s = m.steer
-    s.ab = 0.2
-    assert m.steer.ab == oracles.LOCAL_STEER[0]
-    m.chain.l1 = 9.0
-    assert m.chain.l1 == oracles.LOCAL_CHAIN[0]
-    m.cylinder.stroke = 1.0
-    assert m.cylinder == CylinderSpec(0.150, 0.053)
+    with pytest.raises(AttributeError, match=r"m = m\.replace\(steer=m\.steer\.replace\(ab=0\.2\)\)"):
+        m.steer.ab = 0.2
+    with pytest.raises(AttributeError, match=r"m = m\.replace\(chain=m\.chain\.replace\(l1=9\.0\)\)"):
+        m.chain.l1 = 9.0
+    with pytest.raises(AttributeError, match=r"^Mechanism is immutable: use m = m\.replace\(front_pitch="):
+        m.front_pitch = FrontPitchGeometry(0.16, 0.13, 0.07)
+    with pytest.raises(AttributeError, match=r"^Mechanism is immutable: use m = m\.replace\(roll_limits=\(-0\.2, 0\.3\)\)"):
+        m.roll_limits = (-0.2, 0.3)
+    assert m == Mechanism(**parts())
+    r = m.replace(steer=m.steer.replace(ab=0.13))
+    assert r.steer.ab == 0.13 and m.steer.ab == oracles.LOCAL_STEER[0]
 
 
-def test_mechanism_field_assignment_revalidates():
+def test_mechanism_replace_revalidates():
     m = Mechanism(**parts())
     before = m.joint_ranges().front_pitch
     new_front = FrontPitchGeometry(0.16, 0.13, 0.07)  # |CD(0)|^2 = 0.16^2 + 0.06^2: still inside the stroke
-    m.front_pitch = new_front
-    assert m.front_pitch == new_front
-    assert m.joint_ranges().front_pitch != before  # ranges recomputed
+    r = m.replace(front_pitch=new_front)
+    assert r.front_pitch == new_front
+    assert r.joint_ranges().front_pitch != before  # ranges recomputed
     # |CD(0)|^2 = 0.22^2 + (0.1 - 0.1)^2: neutral length 0.22 m, outside the stroke
     with pytest.raises(ValueError, match="front_pitch"):
-        m.front_pitch = FrontPitchGeometry(0.22, 0.1, 0.1)
-    assert m.front_pitch == new_front  # unchanged by the failed assignment
+        m.replace(front_pitch=FrontPitchGeometry(0.22, 0.1, 0.1))
     with pytest.raises(ValueError, match="rear_pitch"):
-        m.rear_pitch = RearPitchGeometry(0.08, 0.06, 0.15, 0.04, 0.02)  # |EF(0)| = 0.2110 > 0.203
-    assert m.rear_pitch == RearPitchGeometry(*oracles.LOCAL_REAR)
-    m.roll_limits = (-0.2, 0.3)
-    assert m.roll_limits == RollLimits(-0.2, 0.3)
+        m.replace(rear_pitch=RearPitchGeometry(0.08, 0.06, 0.15, 0.04, 0.02))  # |EF(0)| = 0.2110 > 0.203
+    assert m.replace(roll_limits=(-0.2, 0.3)).roll_limits == RollLimits(-0.2, 0.3)
 
 
-def test_mechanism_field_assignment_of_the_wrong_type():
+def test_mechanism_replace_of_the_wrong_type():
     m = Mechanism(**parts())
-    with pytest.raises(TypeError):
-        m.steer = ChainLengths(0.1, 0.1, 0.1, 0.1)
+    with pytest.raises(TypeError, match="^steer: expected SteerGeometry, got ChainLengths"):
+        m.replace(steer=ChainLengths(0.1, 0.1, 0.1, 0.1))
     with pytest.raises(TypeError):
         m.replace(chain=SteerGeometry(*oracles.LOCAL_STEER))
     assert m == Mechanism(**parts())
+
+
+def test_mechanism_hash_follows_equality():
+    a, b = Mechanism(**parts()), Mechanism(**parts())
+    assert hash(a) == hash(b) and len({a, b, a.replace(roll_limits=(-0.1, 0.1))}) == 2
 
 
 def test_mechanism_replace():

@@ -102,8 +102,8 @@ def test_mode_changes_keep_the_state():
 
 def test_joints_and_lengths_are_copies():
     a = Articulation(M, Mode.active)
-    q = a.joints
-    q.phi = 0.3
+    with pytest.raises(AttributeError, match=r"JointAngles is immutable: use q = q\.replace\(phi=0\.3\)"):
+        a.joints.phi = 0.3
     assert a.joints.phi == 0.0
 
 

@@ -91,21 +91,23 @@ def test_cylinder_spec_unpickles_the_old_two_field_state():
         CylinderSpec.__new__(CylinderSpec).__setstate__((0.15, 0.053, 0.04))
 
 
-def test_cylinder_spec_diameter_writes_are_validated_and_keep_the_old_value():
+def test_cylinder_spec_diameter_replace_is_validated():
     s = CylinderSpec(0.15, 0.053, 0.04, 0.022)
-    s.rod_diameter = 0.03
-    assert s.rod_diameter == 0.03 and s != SPEC
-    s.bore_diameter = 0.05
-    assert s == CylinderSpec(0.15, 0.053, 0.05, 0.03)
+    t = s.replace(rod_diameter=0.03)
+    assert t.rod_diameter == 0.03 and t != SPEC
+    assert t.replace(bore_diameter=0.05) == CylinderSpec(0.15, 0.053, 0.05, 0.03)
     with pytest.raises(ValueError, match=r"rod_diameter = 0\.06: must be less than bore_diameter = 0\.05"):
-        s.rod_diameter = 0.06
+        CylinderSpec(0.15, 0.053, 0.05, 0.03).replace(rod_diameter=0.06)
     with pytest.raises(ValueError, match=r"rod_diameter = 0\.03: must be less than bore_diameter = 0\.02"):
-        s.bore_diameter = 0.02  # not above the rod
+        t.replace(bore_diameter=0.02)  # not above the rod
     with pytest.raises(ValueError, match=r"bore_diameter is not given"):
-        s.bore_diameter = None
-    assert s == CylinderSpec(0.15, 0.053, 0.05, 0.03)
-    with pytest.raises(TypeError):
-        s.bore_diameter = "wide"
+        t.replace(bore_diameter=None)
+    assert t.replace(bore_diameter=None, rod_diameter=None) == CylinderSpec(0.15, 0.053)
+    with pytest.raises(TypeError, match=r"^CylinderSpec\.replace: bore_diameter: expected float, got str"):
+        t.replace(bore_diameter="wide")
+    with pytest.raises(AttributeError, match=r"s = s\.replace\(bore_diameter=0\.05\), or on a Mechanism m = m\.replace"):
+        t.bore_diameter = 0.05
+    assert s == CylinderSpec(0.15, 0.053, 0.04, 0.022)
 
 
 def test_a_mechanism_carries_the_diameters_and_keeps_its_kinematics():

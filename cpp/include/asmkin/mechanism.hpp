@@ -42,6 +42,11 @@ struct JointRanges {
     JointRange steer;        // φ
     JointRange rear_pitch;   // θr
     JointRange front_pitch;  // θf
+
+    bool operator==(const JointRanges& other) const {
+        return steer == other.steer && rear_pitch == other.rear_pitch && front_pitch == other.front_pitch;
+    }
+    bool operator!=(const JointRanges& other) const { return !(*this == other); }
 };
 
 // What joint_angle() does with a length outside the stroke, or one that maps outside the joint range.

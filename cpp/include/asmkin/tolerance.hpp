@@ -7,7 +7,9 @@
 //     the limiting cylinder's l(θ_end; d)² = L² (docs/design.md derives it);
 //   * monte_carlo_ranges: the ranges of N randomly perturbed designs in one call, threaded, the same bit
 //     for bit for a given seed whatever the thread count (a counter-based generator: every random number
-//     is a function of the seed, the sample and the dimension alone).
+//     is a function of the seed, the sample and the dimension alone);
+//   * batch_ranges: the ranges of N given designs (a design sweep), on the same evaluation as the Monte
+//     Carlo samples.
 
 #include <array>
 #include <cstddef>
@@ -158,5 +160,39 @@ PinDimensions perturbed_pin_dimensions(const PinDimensions& nominal, const PinTo
 // than its nominal dimension ("tolerances[steer.ab] = -0.001: ...").
 MonteCarloRanges monte_carlo_ranges(const Mechanism& mechanism, const PinTolerances& tolerances, std::size_t samples,
                                     std::uint64_t seed, unsigned threads = 0);
+
+// ---- design sweeps -----------------------------------------------------------------------------------
+
+// The ranges of a batch of given designs (batch_ranges), one RangeSamples per joint, as monte_carlo_ranges
+// gives its samples'.
+struct DesignRanges {
+    std::size_t designs = 0;  // the number of designs
+    RangeSamples steer;       // φ
+    RangeSamples rear_pitch;  // θr
+    RangeSamples front_pitch; // θf
+
+    // Whether design i has all three ranges, i.e. Mechanism accepts its pins (with the chain, cylinder and
+    // roll limits of the base). Throws std::out_of_range for i ≥ designs.
+    bool valid(std::size_t i) const;
+};
+
+// What batch_ranges does with a design that has no range for a joint.
+enum class InvalidDesign {
+    raise,       // throw std::invalid_argument for the first such design, naming its row
+    return_nan,  // keep it: NaN ends, empty limits and its SampleStatus
+};
+
+// The most designs one batch_ranges call takes, as for monte_carlo_ranges.
+inline constexpr std::size_t max_batch_designs = max_monte_carlo_samples;
+
+// The joint ranges of `designs` designs whose pins are the rows of `dimensions` (designs × 12, row-major, in
+// the order of PinDimension [m]); the chain, cylinder type and roll limits are those of `base`. Design i's
+// ranges are those of with_pin_dimensions(base, row i).joint_ranges(), bit for bit, whatever `threads` (0:
+// num_threads()). With InvalidDesign::raise, a design Mechanism refuses throws std::invalid_argument
+// "dimensions[17]: " followed by the Mechanism's message. Throws std::invalid_argument naming the argument
+// for designs outside [1, max_batch_designs], threads above max_threads, or a dimension that is not finite
+// ("dimensions[17, 3] = inf: must be finite").
+DesignRanges batch_ranges(const Mechanism& base, const double* dimensions, std::size_t designs,
+                          InvalidDesign invalid = InvalidDesign::raise, unsigned threads = 0);
 
 }  // namespace asmkin
