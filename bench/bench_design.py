@@ -6,9 +6,9 @@ Usage:
     python bench/bench_design.py --designs 20000 --repeat 5
 
 The designs are the reference design's twelve pin dimensions perturbed by up to ±1 mm (the rows of a
-design sweep, every one valid). The loop builds each design with with_pin_dimensions, as a user without
-the batch call would, and reads its joint_ranges(); batch_ranges runs the same evaluation in C++ on one
-thread and on two. The results are checked equal bit for bit before anything is
+design sweep, every one valid). The loop builds each design with Mechanism(...), as a user without the batch
+call would, and reads its joint_ranges(); batch_ranges runs the same evaluation in C++ on one thread and on
+two. The results are checked equal bit for bit before anything is
 timed. This script is not a test: nothing here is run by the test command.
 """
 
@@ -33,10 +33,11 @@ def sweep(m, n, seed=0):
 
 
 def loop(m, dims):
-    """The joint ranges of each row, one Mechanism at a time, as (n, 3) lo and hi."""
+    """The joint ranges of each row, one Mechanism(...) at a time, as (n, 2, 3) lo and hi."""
     out = np.empty((len(dims), 2, 3))
     for i, row in enumerate(dims):
-        r = design.with_pin_dimensions(m, row).joint_ranges()
+        steer, rear, front = asmkin.SteerGeometry(*row[:4]), asmkin.RearPitchGeometry(*row[4:9]), asmkin.FrontPitchGeometry(*row[9:])
+        r = asmkin.Mechanism(m.chain, steer, rear, front, m.cylinder, m.roll_limits).joint_ranges()
         out[i] = [[r.steer.lo, r.rear_pitch.lo, r.front_pitch.lo], [r.steer.hi, r.rear_pitch.hi, r.front_pitch.hi]]
     return out
 
@@ -54,7 +55,7 @@ def main():
     got = design.batch_ranges(few, m)
     assert np.array_equal(ref[:, 0], got.lo) and np.array_equal(ref[:, 1], got.hi), "not bit for bit"
     print(f"designs: {args.designs} (loop: {len(few)}); threads by default: {asmkin.get_num_threads()}")
-    base = timing_row("Python loop of with_pin_dimensions(...).joint_ranges()", best_and_median(
+    base = timing_row("Python loop of Mechanism(...).joint_ranges()", best_and_median(
         lambda: loop(m, few), args.repeat), count=len(few), unit="design")
     for threads in (1, 2):
         label = f"batch_ranges, threads={threads}"

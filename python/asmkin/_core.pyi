@@ -298,10 +298,10 @@ class RearPose:
     ValueError
         If a component is not finite.
     """
-
-    __hash__: typing.ClassVar[None] = None
+    def __delattr__(self, name: str) -> None: ...
     def __eq__(self, arg0: RearPose) -> bool: ...
     def __getstate__(self) -> tuple[float, float, float, float, float, float]: ...
+    def __hash__(self) -> int: ...
     def __init__(
         self,
         x1: typing.SupportsFloat | typing.SupportsIndex = 0.0,
@@ -314,49 +314,61 @@ class RearPose:
     def __iter__(self) -> collections.abc.Iterator: ...
     def __ne__(self, arg0: RearPose) -> bool: ...
     def __repr__(self) -> str: ...
+    def __setattr__(self, name: str, value: typing.Any) -> None: ...
     def __setstate__(self, arg0: tuple) -> None: ...
+    def replace(self, **kwargs) -> RearPose:
+        """
+        A copy with the given fields replaced, validated like a new RearPose.
+
+        RearPose is immutable: assigning a field raises AttributeError; write p = p.replace(...) instead.
+
+        Parameters
+        ----------
+        \\*\\*changes
+            The fields to replace, by name: x1=, y1=, z1=, psi1=, theta1=, phi1= each as the constructor takes it.
+
+        Returns
+        -------
+        RearPose
+            The new value; this one is unchanged.
+
+        Raises
+        ------
+        TypeError
+            For a name that is not a field (the message lists them), or a value of the wrong type (the message names the field).
+        ValueError
+            For a value the constructor refuses, as RearPose() does.
+        """
     @property
     def phi1(self) -> float:
         """
         Yaw φ1 about z [rad].
         """
-    @phi1.setter
-    def phi1(self, arg1: typing.SupportsFloat | typing.SupportsIndex) -> None: ...
     @property
     def psi1(self) -> float:
         """
         Roll ψ1 about x [rad].
         """
-    @psi1.setter
-    def psi1(self, arg1: typing.SupportsFloat | typing.SupportsIndex) -> None: ...
     @property
     def theta1(self) -> float:
         """
         Pitch θ1 about y [rad].
         """
-    @theta1.setter
-    def theta1(self, arg1: typing.SupportsFloat | typing.SupportsIndex) -> None: ...
     @property
     def x1(self) -> float:
         """
         Position of O1 along x0 [m].
         """
-    @x1.setter
-    def x1(self, arg1: typing.SupportsFloat | typing.SupportsIndex) -> None: ...
     @property
     def y1(self) -> float:
         """
         Position of O1 along y0 [m].
         """
-    @y1.setter
-    def y1(self, arg1: typing.SupportsFloat | typing.SupportsIndex) -> None: ...
     @property
     def z1(self) -> float:
         """
         Position of O1 along z0 [m].
         """
-    @z1.setter
-    def z1(self, arg1: typing.SupportsFloat | typing.SupportsIndex) -> None: ...
 
 class ChainLengths:
     """
@@ -378,10 +390,10 @@ class ChainLengths:
     ValueError
         If a length is not finite and positive.
     """
-
-    __hash__: typing.ClassVar[None] = None
+    def __delattr__(self, name: str) -> None: ...
     def __eq__(self, arg0: ChainLengths) -> bool: ...
     def __getstate__(self) -> tuple[float, float, float, float]: ...
+    def __hash__(self) -> int: ...
     def __init__(
         self,
         l1: typing.SupportsFloat | typing.SupportsIndex,
@@ -391,35 +403,51 @@ class ChainLengths:
     ) -> None: ...
     def __ne__(self, arg0: ChainLengths) -> bool: ...
     def __repr__(self) -> str: ...
+    def __setattr__(self, name: str, value: typing.Any) -> None: ...
     def __setstate__(self, arg0: tuple) -> None: ...
+    def replace(self, **kwargs) -> ChainLengths:
+        """
+        A copy with the given fields replaced, validated like a new ChainLengths.
+
+        ChainLengths is immutable: assigning a field raises AttributeError; write c = c.replace(...) instead.
+
+        Parameters
+        ----------
+        \\*\\*changes
+            The fields to replace, by name: l1=, l2=, l3=, l4= each as the constructor takes it.
+
+        Returns
+        -------
+        ChainLengths
+            The new value; this one is unchanged.
+
+        Raises
+        ------
+        TypeError
+            For a name that is not a field (the message lists them), or a value of the wrong type (the message names the field).
+        ValueError
+            For a value the constructor refuses, as ChainLengths() does.
+        """
     @property
     def l1(self) -> float:
         """
         O1 to the rear pitch axis; 2·l1 is the rear unit's length [m].
         """
-    @l1.setter
-    def l1(self, arg1: typing.SupportsFloat | typing.SupportsIndex) -> None: ...
     @property
     def l2(self) -> float:
         """
         Rear pitch axis to steer axis [m].
         """
-    @l2.setter
-    def l2(self, arg1: typing.SupportsFloat | typing.SupportsIndex) -> None: ...
     @property
     def l3(self) -> float:
         """
         Steer axis to front pitch axis [m].
         """
-    @l3.setter
-    def l3(self, arg1: typing.SupportsFloat | typing.SupportsIndex) -> None: ...
     @property
     def l4(self) -> float:
         """
         Front pitch axis to O5; 2·l4 is the front unit's length [m].
         """
-    @l4.setter
-    def l4(self, arg1: typing.SupportsFloat | typing.SupportsIndex) -> None: ...
 
 class JointAngles:
     """
@@ -443,10 +471,10 @@ class JointAngles:
     ValueError
         If an angle is not finite.
     """
-
-    __hash__: typing.ClassVar[None] = None
+    def __delattr__(self, name: str) -> None: ...
     def __eq__(self, arg0: JointAngles) -> bool: ...
     def __getstate__(self) -> tuple[float, float, float, float]: ...
+    def __hash__(self) -> int: ...
     def __init__(
         self,
         theta_r: typing.SupportsFloat | typing.SupportsIndex = 0.0,
@@ -456,35 +484,51 @@ class JointAngles:
     ) -> None: ...
     def __ne__(self, arg0: JointAngles) -> bool: ...
     def __repr__(self) -> str: ...
+    def __setattr__(self, name: str, value: typing.Any) -> None: ...
     def __setstate__(self, arg0: tuple) -> None: ...
+    def replace(self, **kwargs) -> JointAngles:
+        """
+        A copy with the given fields replaced, validated like a new JointAngles.
+
+        JointAngles is immutable: assigning a field raises AttributeError; write q = q.replace(...) instead.
+
+        Parameters
+        ----------
+        \\*\\*changes
+            The fields to replace, by name: theta_r=, phi=, psi=, theta_f= each as the constructor takes it.
+
+        Returns
+        -------
+        JointAngles
+            The new value; this one is unchanged.
+
+        Raises
+        ------
+        TypeError
+            For a name that is not a field (the message lists them), or a value of the wrong type (the message names the field).
+        ValueError
+            For a value the constructor refuses, as JointAngles() does.
+        """
     @property
     def phi(self) -> float:
         """
         φ, steer about z [rad]; > 0 turns the front unit left.
         """
-    @phi.setter
-    def phi(self, arg1: typing.SupportsFloat | typing.SupportsIndex) -> None: ...
     @property
     def psi(self) -> float:
         """
         ψ, passive roll about x [rad].
         """
-    @psi.setter
-    def psi(self, arg1: typing.SupportsFloat | typing.SupportsIndex) -> None: ...
     @property
     def theta_f(self) -> float:
         """
         θf, front pitch about y [rad].
         """
-    @theta_f.setter
-    def theta_f(self, arg1: typing.SupportsFloat | typing.SupportsIndex) -> None: ...
     @property
     def theta_r(self) -> float:
         """
         θr, rear pitch about y [rad]; > 0 turns the front down.
         """
-    @theta_r.setter
-    def theta_r(self, arg1: typing.SupportsFloat | typing.SupportsIndex) -> None: ...
 
 class CylinderSpec:
     """
@@ -510,8 +554,6 @@ class CylinderSpec:
     ValueError
         If a length or diameter is not finite and positive, only one diameter is given, or rod ≥ bore.
     """
-
-    __hash__: typing.ClassVar[None] = None
     @staticmethod
     def paper() -> CylinderSpec:
         """
@@ -522,8 +564,10 @@ class CylinderSpec:
         CylinderSpec
             0.150 m retracted, 0.053 m stroke, no diameters.
         """
+    def __delattr__(self, name: str) -> None: ...
     def __eq__(self, arg0: CylinderSpec) -> bool: ...
     def __getstate__(self) -> tuple[float, float, float | None, float | None]: ...
+    def __hash__(self) -> int: ...
     def __init__(
         self,
         retracted_length: typing.SupportsFloat | typing.SupportsIndex,
@@ -533,6 +577,7 @@ class CylinderSpec:
     ) -> None: ...
     def __ne__(self, arg0: CylinderSpec) -> bool: ...
     def __repr__(self) -> str: ...
+    def __setattr__(self, name: str, value: typing.Any) -> None: ...
     def __setstate__(self, arg0: tuple) -> None: ...
     def contains(self, length: typing.SupportsFloat | typing.SupportsIndex) -> bool:
         """
@@ -557,6 +602,29 @@ class CylinderSpec:
         bool
             True if bore_diameter and rod_diameter are given.
         """
+    def replace(self, **kwargs) -> CylinderSpec:
+        """
+        A copy with the given fields replaced, validated like a new CylinderSpec.
+
+        CylinderSpec is immutable: assigning a field raises AttributeError; write s = s.replace(...) instead.
+
+        Parameters
+        ----------
+        \\*\\*changes
+            The fields to replace, by name: retracted_length=, stroke=, bore_diameter=, rod_diameter= each as the constructor takes it.
+
+        Returns
+        -------
+        CylinderSpec
+            The new value; this one is unchanged.
+
+        Raises
+        ------
+        TypeError
+            For a name that is not a field (the message lists them), or a value of the wrong type (the message names the field).
+        ValueError
+            For a value the constructor refuses, as CylinderSpec() does.
+        """
     @property
     def annulus_area(self) -> float:
         """
@@ -565,10 +633,8 @@ class CylinderSpec:
     @property
     def bore_diameter(self) -> float | None:
         """
-        Piston (bore) diameter D [m], or None; not in the paper. Set it with rod_diameter, or build a new spec.
+        Piston (bore) diameter D [m], or None; not in the paper.
         """
-    @bore_diameter.setter
-    def bore_diameter(self, arg1: typing.SupportsFloat | typing.SupportsIndex | None) -> None: ...
     @property
     def max_length(self) -> float:
         """
@@ -589,22 +655,16 @@ class CylinderSpec:
         """
         Pin-to-pin length fully retracted, the mounting distance [m].
         """
-    @retracted_length.setter
-    def retracted_length(self, arg1: typing.SupportsFloat | typing.SupportsIndex) -> None: ...
     @property
     def rod_diameter(self) -> float | None:
         """
         Piston rod diameter d < D [m], or None; not in the paper.
         """
-    @rod_diameter.setter
-    def rod_diameter(self, arg1: typing.SupportsFloat | typing.SupportsIndex | None) -> None: ...
     @property
     def stroke(self) -> float:
         """
         Extension from retracted to extended [m].
         """
-    @stroke.setter
-    def stroke(self, arg1: typing.SupportsFloat | typing.SupportsIndex) -> None: ...
 
 class CylinderLinkage:
     """
@@ -622,8 +682,6 @@ class CylinderLinkage:
     ks : float
         sin θ coefficient [m²].
     """
-
-    __hash__: typing.ClassVar[None] = None
     @staticmethod
     def from_pins(
         fixed_pin: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"],
@@ -644,8 +702,10 @@ class CylinderLinkage:
         CylinderLinkage
             The linkage with l(θ) the distance between the pins.
         """
+    def __delattr__(self, name: str) -> None: ...
     def __eq__(self, arg0: CylinderLinkage) -> bool: ...
     def __getstate__(self) -> tuple[float, float, float]: ...
+    def __hash__(self) -> int: ...
     def __init__(
         self,
         k0: typing.SupportsFloat | typing.SupportsIndex,
@@ -654,6 +714,7 @@ class CylinderLinkage:
     ) -> None: ...
     def __ne__(self, arg0: CylinderLinkage) -> bool: ...
     def __repr__(self) -> str: ...
+    def __setattr__(self, name: str, value: typing.Any) -> None: ...
     def __setstate__(self, arg0: tuple) -> None: ...
     def angle(self, length: typing.Any) -> typing.Any:
         """
@@ -779,6 +840,29 @@ class CylinderLinkage:
         float
             l(0) [m].
         """
+    def replace(self, **kwargs) -> CylinderLinkage:
+        """
+        A copy with the given fields replaced, validated like a new CylinderLinkage.
+
+        CylinderLinkage is immutable: assigning a field raises AttributeError; write L = L.replace(...) instead.
+
+        Parameters
+        ----------
+        \\*\\*changes
+            The fields to replace, by name: k0=, kc=, ks= each as the constructor takes it.
+
+        Returns
+        -------
+        CylinderLinkage
+            The new value; this one is unchanged.
+
+        Raises
+        ------
+        TypeError
+            For a name that is not a field (the message lists them), or a value of the wrong type (the message names the field).
+        ValueError
+            For a value the constructor refuses, as CylinderLinkage() does.
+        """
     @property
     def k0(self) -> float:
         """
@@ -818,10 +902,10 @@ class SteerGeometry:
     ValueError
         If a length is not finite and positive.
     """
-
-    __hash__: typing.ClassVar[None] = None
+    def __delattr__(self, name: str) -> None: ...
     def __eq__(self, arg0: SteerGeometry) -> bool: ...
     def __getstate__(self) -> tuple[float, float, float, float]: ...
+    def __hash__(self) -> int: ...
     def __init__(
         self,
         ab: typing.SupportsFloat | typing.SupportsIndex,
@@ -831,6 +915,7 @@ class SteerGeometry:
     ) -> None: ...
     def __ne__(self, arg0: SteerGeometry) -> bool: ...
     def __repr__(self) -> str: ...
+    def __setattr__(self, name: str, value: typing.Any) -> None: ...
     def __setstate__(self, arg0: tuple) -> None: ...
     def left_linkage(self) -> CylinderLinkage:
         """
@@ -840,6 +925,29 @@ class SteerGeometry:
         -------
         CylinderLinkage
             l_AD'(φ).
+        """
+    def replace(self, **kwargs) -> SteerGeometry:
+        """
+        A copy with the given fields replaced, validated like a new SteerGeometry.
+
+        SteerGeometry is immutable: assigning a field raises AttributeError; write g = g.replace(...) instead.
+
+        Parameters
+        ----------
+        \\*\\*changes
+            The fields to replace, by name: ab=, cd=, ge=, gf= each as the constructor takes it.
+
+        Returns
+        -------
+        SteerGeometry
+            The new value; this one is unchanged.
+
+        Raises
+        ------
+        TypeError
+            For a name that is not a field (the message lists them), or a value of the wrong type (the message names the field).
+        ValueError
+            For a value the constructor refuses, as SteerGeometry() does.
         """
     def right_linkage(self) -> CylinderLinkage:
         """
@@ -855,29 +963,21 @@ class SteerGeometry:
         """
         l_AB, between the pins A and B [m].
         """
-    @ab.setter
-    def ab(self, arg1: typing.SupportsFloat | typing.SupportsIndex) -> None: ...
     @property
     def cd(self) -> float:
         """
         l_CD, between the pins C and D [m].
         """
-    @cd.setter
-    def cd(self, arg1: typing.SupportsFloat | typing.SupportsIndex) -> None: ...
     @property
     def ge(self) -> float:
         """
         l_GE, steer axis G to the line CD [m].
         """
-    @ge.setter
-    def ge(self, arg1: typing.SupportsFloat | typing.SupportsIndex) -> None: ...
     @property
     def gf(self) -> float:
         """
         l_GF, steer axis G to the line AB [m].
         """
-    @gf.setter
-    def gf(self, arg1: typing.SupportsFloat | typing.SupportsIndex) -> None: ...
 
 class RearPitchGeometry:
     """
@@ -901,10 +1001,10 @@ class RearPitchGeometry:
     ValueError
         If a length is not finite and positive.
     """
-
-    __hash__: typing.ClassVar[None] = None
+    def __delattr__(self, name: str) -> None: ...
     def __eq__(self, arg0: RearPitchGeometry) -> bool: ...
     def __getstate__(self) -> tuple[float, float, float, float, float]: ...
+    def __hash__(self) -> int: ...
     def __init__(
         self,
         ab: typing.SupportsFloat | typing.SupportsIndex,
@@ -915,6 +1015,7 @@ class RearPitchGeometry:
     ) -> None: ...
     def __ne__(self, arg0: RearPitchGeometry) -> bool: ...
     def __repr__(self) -> str: ...
+    def __setattr__(self, name: str, value: typing.Any) -> None: ...
     def __setstate__(self, arg0: tuple) -> None: ...
     def linkage(self) -> CylinderLinkage:
         """
@@ -925,41 +1026,54 @@ class RearPitchGeometry:
         CylinderLinkage
             l_EF'(θr).
         """
+    def replace(self, **kwargs) -> RearPitchGeometry:
+        """
+        A copy with the given fields replaced, validated like a new RearPitchGeometry.
+
+        RearPitchGeometry is immutable: assigning a field raises AttributeError; write g = g.replace(...) instead.
+
+        Parameters
+        ----------
+        \\*\\*changes
+            The fields to replace, by name: ab=, af=, bc=, cd=, de= each as the constructor takes it.
+
+        Returns
+        -------
+        RearPitchGeometry
+            The new value; this one is unchanged.
+
+        Raises
+        ------
+        TypeError
+            For a name that is not a field (the message lists them), or a value of the wrong type (the message names the field).
+        ValueError
+            For a value the constructor refuses, as RearPitchGeometry() does.
+        """
     @property
     def ab(self) -> float:
         """
         l_AB, A to the pitch axis B along AC [m].
         """
-    @ab.setter
-    def ab(self, arg1: typing.SupportsFloat | typing.SupportsIndex) -> None: ...
     @property
     def af(self) -> float:
         """
         l_AF, line AC to the moving pin F [m].
         """
-    @af.setter
-    def af(self, arg1: typing.SupportsFloat | typing.SupportsIndex) -> None: ...
     @property
     def bc(self) -> float:
         """
         l_BC, B to C along AC [m].
         """
-    @bc.setter
-    def bc(self, arg1: typing.SupportsFloat | typing.SupportsIndex) -> None: ...
     @property
     def cd(self) -> float:
         """
         l_CD, line AC to D [m].
         """
-    @cd.setter
-    def cd(self, arg1: typing.SupportsFloat | typing.SupportsIndex) -> None: ...
     @property
     def de(self) -> float:
         """
         l_DE, D to the fixed pin E [m].
         """
-    @de.setter
-    def de(self, arg1: typing.SupportsFloat | typing.SupportsIndex) -> None: ...
 
 class FrontPitchGeometry:
     """
@@ -979,10 +1093,10 @@ class FrontPitchGeometry:
     ValueError
         If a length is not finite and positive.
     """
-
-    __hash__: typing.ClassVar[None] = None
+    def __delattr__(self, name: str) -> None: ...
     def __eq__(self, arg0: FrontPitchGeometry) -> bool: ...
     def __getstate__(self) -> tuple[float, float, float]: ...
+    def __hash__(self) -> int: ...
     def __init__(
         self,
         ab: typing.SupportsFloat | typing.SupportsIndex,
@@ -991,6 +1105,7 @@ class FrontPitchGeometry:
     ) -> None: ...
     def __ne__(self, arg0: FrontPitchGeometry) -> bool: ...
     def __repr__(self) -> str: ...
+    def __setattr__(self, name: str, value: typing.Any) -> None: ...
     def __setstate__(self, arg0: tuple) -> None: ...
     def linkage(self) -> CylinderLinkage:
         """
@@ -1001,27 +1116,44 @@ class FrontPitchGeometry:
         CylinderLinkage
             l_C'D(θf).
         """
+    def replace(self, **kwargs) -> FrontPitchGeometry:
+        """
+        A copy with the given fields replaced, validated like a new FrontPitchGeometry.
+
+        FrontPitchGeometry is immutable: assigning a field raises AttributeError; write g = g.replace(...) instead.
+
+        Parameters
+        ----------
+        \\*\\*changes
+            The fields to replace, by name: ab=, bc=, ad= each as the constructor takes it.
+
+        Returns
+        -------
+        FrontPitchGeometry
+            The new value; this one is unchanged.
+
+        Raises
+        ------
+        TypeError
+            For a name that is not a field (the message lists them), or a value of the wrong type (the message names the field).
+        ValueError
+            For a value the constructor refuses, as FrontPitchGeometry() does.
+        """
     @property
     def ab(self) -> float:
         """
         l_AB, pitch axis A to B [m].
         """
-    @ab.setter
-    def ab(self, arg1: typing.SupportsFloat | typing.SupportsIndex) -> None: ...
     @property
     def ad(self) -> float:
         """
         l_AD, pitch axis A to the moving pin D [m].
         """
-    @ad.setter
-    def ad(self, arg1: typing.SupportsFloat | typing.SupportsIndex) -> None: ...
     @property
     def bc(self) -> float:
         """
         l_BC, B to the fixed pin C [m].
         """
-    @bc.setter
-    def bc(self, arg1: typing.SupportsFloat | typing.SupportsIndex) -> None: ...
 
 class Cylinder:
     """
@@ -1118,12 +1250,38 @@ class RangeLimit:
     ValueError
         If `cylinder` or `kind` is an integer outside the enumerators.
     """
-
-    __hash__: typing.ClassVar[None] = None
+    def __delattr__(self, name: str) -> None: ...
     def __eq__(self, arg0: RangeLimit) -> bool: ...
+    def __getstate__(self) -> tuple[Cylinder, LimitKind]: ...
+    def __hash__(self) -> int: ...
     def __init__(self, cylinder: Cylinder, kind: LimitKind) -> None: ...
     def __ne__(self, arg0: RangeLimit) -> bool: ...
     def __repr__(self) -> str: ...
+    def __setattr__(self, name: str, value: typing.Any) -> None: ...
+    def __setstate__(self, arg0: tuple) -> None: ...
+    def replace(self, **kwargs) -> RangeLimit:
+        """
+        A copy with the given fields replaced, validated like a new RangeLimit.
+
+        RangeLimit is immutable: assigning a field raises AttributeError; write l = l.replace(...) instead.
+
+        Parameters
+        ----------
+        \\*\\*changes
+            The fields to replace, by name: cylinder=, kind= each as the constructor takes it.
+
+        Returns
+        -------
+        RangeLimit
+            The new value; this one is unchanged.
+
+        Raises
+        ------
+        TypeError
+            For a name that is not a field (the message lists them), or a value of the wrong type (the message names the field).
+        ValueError
+            For a value the constructor refuses, as RangeLimit() does.
+        """
     @property
     def cylinder(self) -> Cylinder:
         """
@@ -1141,14 +1299,17 @@ class JointRange:
 
     Indexable and iterable as (lo, hi). Mechanism.joint_ranges() makes them.
     """
-
-    __hash__: typing.ClassVar[None] = None
+    def __delattr__(self, name: str) -> None: ...
     def __eq__(self, arg0: JointRange) -> bool: ...
     def __getitem__(self, arg0: typing.SupportsInt | typing.SupportsIndex) -> float: ...
+    def __getstate__(self) -> tuple: ...
+    def __hash__(self) -> int: ...
     def __iter__(self) -> collections.abc.Iterator: ...
     def __len__(self) -> int: ...
     def __ne__(self, arg0: JointRange) -> bool: ...
     def __repr__(self) -> str: ...
+    def __setattr__(self, name: str, value: typing.Any) -> None: ...
+    def __setstate__(self, arg0: tuple) -> None: ...
     def contains(self, angle: typing.SupportsFloat | typing.SupportsIndex) -> bool:
         """
         Whether an angle lies in the range.
@@ -1190,7 +1351,14 @@ class JointRanges:
 
     Mechanism.joint_ranges() makes them; the roll ψ has RollLimits instead.
     """
+    def __delattr__(self, name: str) -> None: ...
+    def __eq__(self, arg0: JointRanges) -> bool: ...
+    def __getstate__(self) -> tuple[tuple, tuple, tuple]: ...
+    def __hash__(self) -> int: ...
+    def __ne__(self, arg0: JointRanges) -> bool: ...
     def __repr__(self) -> str: ...
+    def __setattr__(self, name: str, value: typing.Any) -> None: ...
+    def __setstate__(self, arg0: tuple) -> None: ...
     @property
     def front_pitch(self) -> JointRange:
         """
@@ -1223,11 +1391,11 @@ class RollLimits:
     ValueError
         If a stop is not finite, lo > 0 or hi < 0.
     """
-
-    __hash__: typing.ClassVar[None] = None
+    def __delattr__(self, name: str) -> None: ...
     def __eq__(self, arg0: RollLimits) -> bool: ...
     def __getitem__(self, arg0: typing.SupportsInt | typing.SupportsIndex) -> float: ...
     def __getstate__(self) -> tuple[float, float]: ...
+    def __hash__(self) -> int: ...
     def __init__(
         self, lo: typing.SupportsFloat | typing.SupportsIndex, hi: typing.SupportsFloat | typing.SupportsIndex
     ) -> None: ...
@@ -1235,7 +1403,31 @@ class RollLimits:
     def __len__(self) -> int: ...
     def __ne__(self, arg0: RollLimits) -> bool: ...
     def __repr__(self) -> str: ...
+    def __setattr__(self, name: str, value: typing.Any) -> None: ...
     def __setstate__(self, arg0: tuple) -> None: ...
+    def replace(self, **kwargs) -> RollLimits:
+        """
+        A copy with the given fields replaced, validated like a new RollLimits.
+
+        RollLimits is immutable: assigning a field raises AttributeError; write r = r.replace(...) instead.
+
+        Parameters
+        ----------
+        \\*\\*changes
+            The fields to replace, by name: lo=, hi= each as the constructor takes it.
+
+        Returns
+        -------
+        RollLimits
+            The new value; this one is unchanged.
+
+        Raises
+        ------
+        TypeError
+            For a name that is not a field (the message lists them), or a value of the wrong type (the message names the field).
+        ValueError
+            For a value the constructor refuses, as RollLimits() does.
+        """
     @property
     def hi(self) -> float:
         """
@@ -1252,13 +1444,14 @@ class Mechanism:
     The articulated steering mechanism: chain, cylinder linkages, cylinder type and roll stops.
 
     The chain is that of section 3, the steer and pitch cylinder linkages those of section 4; one cylinder type
-    serves all five cylinders. The neutral position must lie inside every stroke. Fields return copies; assign a
-    whole new value (m.steer = SteerGeometry(...)) or use replace() to change one. Mechanism.reference() is the
-    reference design (docs/reference-design.md).
+    serves all five cylinders. The neutral position must lie inside every stroke. A Mechanism and its fields are
+    immutable values (hashable, picklable): assigning a field raises AttributeError; write
+    m = m.replace(steer=m.steer.replace(ab=0.2)) instead. Mechanism.reference() is the reference design
+    (docs/reference-design.md).
 
     Threads: one Mechanism may serve calls from any number of threads at once (the batch calls release the GIL;
-    results are those of serial calls, bit for bit), but do not assign a field while another thread is calling
-    it: share a replace()d copy instead (docs/threads.md).
+    results are those of serial calls, bit for bit); being immutable, it never changes under them
+    (docs/threads.md).
 
     Parameters
     ----------
@@ -1272,16 +1465,19 @@ class Mechanism:
         The front pitch mechanism (Fig. 7).
     cylinder : CylinderSpec
         The cylinder type of all five cylinders.
-    roll_limits : RollLimits or sequence of 2 float
-        The roll stops (lo, hi) [rad].
+    roll_limits : RollLimits or sequence of 2 float, default RollLimits(-π, π)
+        The roll stops (lo, hi) [rad]. The paper gives none, so the default is no stops: the full turn the
+        geometry allows, over which the workspace then samples ψ (docs/workspace.md). Give the real stops of a
+        built machine.
 
     Raises
     ------
+    TypeError
+        If an argument is missing, unknown or given twice, or is not of its type; the message names it
+        ("Mechanism: missing argument 'steer' (a SteerGeometry)", "steer: expected a SteerGeometry, got dict").
     ValueError
         If the neutral position lies outside a stroke, or `roll_limits` is not (lo, hi) with lo ≤ 0 ≤ hi.
     """
-
-    __hash__: typing.ClassVar[None] = None
     @staticmethod
     def reference() -> Mechanism:
         """
@@ -1292,10 +1488,13 @@ class Mechanism:
         Mechanism
             A new Mechanism of the reference design.
         """
+    def __delattr__(self, name: str) -> None: ...
     def __eq__(self, arg0: Mechanism) -> bool: ...
     def __getstate__(
         self,
     ) -> tuple[ChainLengths, SteerGeometry, RearPitchGeometry, FrontPitchGeometry, CylinderSpec, RollLimits]: ...
+    def __hash__(self) -> int: ...
+    @typing.overload
     def __init__(
         self,
         chain: ChainLengths,
@@ -1303,10 +1502,13 @@ class Mechanism:
         rear_pitch: RearPitchGeometry,
         front_pitch: FrontPitchGeometry,
         cylinder: CylinderSpec,
-        roll_limits: typing.Any,
+        roll_limits: typing.Any = ...,
     ) -> None: ...
+    @typing.overload
+    def __init__(self, *args, **kwargs) -> None: ...
     def __ne__(self, arg0: Mechanism) -> bool: ...
     def __repr__(self) -> str: ...
+    def __setattr__(self, name: str, value: typing.Any) -> None: ...
     def __setstate__(self, arg0: tuple) -> None: ...
     def articulated_path(
         self,
@@ -2039,45 +2241,33 @@ class Mechanism:
     @property
     def chain(self) -> ChainLengths:
         """
-        ChainLengths (copy).
+        ChainLengths (immutable).
         """
-    @chain.setter
-    def chain(self, arg1: typing.Any) -> None: ...
     @property
     def cylinder(self) -> CylinderSpec:
         """
-        CylinderSpec shared by all five cylinders (copy).
+        CylinderSpec shared by all five cylinders (immutable).
         """
-    @cylinder.setter
-    def cylinder(self, arg1: typing.Any) -> None: ...
     @property
     def front_pitch(self) -> FrontPitchGeometry:
         """
-        FrontPitchGeometry (copy).
+        FrontPitchGeometry (immutable).
         """
-    @front_pitch.setter
-    def front_pitch(self, arg1: typing.Any) -> None: ...
     @property
     def rear_pitch(self) -> RearPitchGeometry:
         """
-        RearPitchGeometry (copy).
+        RearPitchGeometry (immutable).
         """
-    @rear_pitch.setter
-    def rear_pitch(self, arg1: typing.Any) -> None: ...
     @property
     def roll_limits(self) -> RollLimits:
         """
-        RollLimits (lo, hi) of the passive roll [rad] (copy).
+        RollLimits (lo, hi) of the passive roll [rad] (immutable).
         """
-    @roll_limits.setter
-    def roll_limits(self, arg1: typing.Any) -> None: ...
     @property
     def steer(self) -> SteerGeometry:
         """
-        SteerGeometry (copy).
+        SteerGeometry (immutable).
         """
-    @steer.setter
-    def steer(self, arg1: typing.Any) -> None: ...
 
 class WorkspaceTooLargeError(MemoryError):
     """
@@ -2111,11 +2301,18 @@ class Workspace:
     axes : dict
         The sample values of each joint [rad], keys theta_r, phi, psi, theta_f.
     """
+
+    __hash__: typing.ClassVar[None] = None
+    def __delattr__(self, name: str) -> None: ...
+    def __eq__(self, arg0: Workspace) -> bool: ...
+    def __getstate__(self) -> tuple[typing.Any, typing.Any, typing.Any, typing.Any, typing.Any]: ...
     def __init__(
         self, points: typing.Any, joints: typing.Any, poses: typing.Any, shape: typing.Any, axes: typing.Any
     ) -> None: ...
     def __len__(self) -> int: ...
     def __repr__(self) -> str: ...
+    def __setattr__(self, name: str, value: typing.Any) -> None: ...
+    def __setstate__(self, arg0: tuple) -> None: ...
     def to_csv(self, path: typing.Any) -> typing.Any:
         """
         Write the points as CSV.
@@ -2197,7 +2394,14 @@ class WorkspaceBounds:
 
     Mechanism.workspace_bounds() makes them; docs/workspace.md.
     """
+
+    __hash__: typing.ClassVar[None] = None
+    def __delattr__(self, name: str) -> None: ...
+    def __eq__(self, arg0: WorkspaceBounds) -> bool: ...
+    def __getstate__(self) -> tuple: ...
     def __repr__(self) -> str: ...
+    def __setattr__(self, name: str, value: typing.Any) -> None: ...
+    def __setstate__(self, arg0: typing.Any) -> None: ...
     @property
     def count(self) -> int:
         """
@@ -2226,7 +2430,22 @@ class WorkspaceVoxels:
     Voxel (i, j, k) covers origin + resolution·[i, i+1) × [j, j+1) × [k, k+1) [m]. Mechanism.workspace_voxels()
     makes them; docs/workspace.md.
     """
+
+    __hash__: typing.ClassVar[None] = None
+    def __delattr__(self, name: str) -> None: ...
+    def __eq__(self, arg0: WorkspaceVoxels) -> bool: ...
+    def __getstate__(
+        self,
+    ) -> tuple[
+        float,
+        typing.Annotated[list[float], "FixedSize(3)"],
+        typing.Annotated[list[int], "FixedSize(3)"],
+        list[int],
+        tuple,
+    ]: ...
     def __repr__(self) -> str: ...
+    def __setattr__(self, name: str, value: typing.Any) -> None: ...
+    def __setstate__(self, arg0: tuple) -> None: ...
     def centers(self) -> numpy.typing.NDArray[numpy.float64]:
         """
         Centres of the occupied voxels.
@@ -2416,11 +2635,14 @@ class JointStop:
     joint (Joint), end (RangeEnd), requested and reached angles [rad], and limit, the RangeLimit (cylinder and
     stroke end or dead centre) of that end, None for the roll stop. MotionResult.stops holds them.
     """
-
-    __hash__: typing.ClassVar[None] = None
+    def __delattr__(self, name: str) -> None: ...
     def __eq__(self, arg0: JointStop) -> bool: ...
+    def __getstate__(self) -> tuple[Joint, RangeEnd, float, float, RangeLimit | None]: ...
+    def __hash__(self) -> int: ...
     def __ne__(self, arg0: JointStop) -> bool: ...
     def __repr__(self) -> str: ...
+    def __setattr__(self, name: str, value: typing.Any) -> None: ...
+    def __setstate__(self, arg0: tuple) -> None: ...
     @property
     def end(self) -> RangeEnd:
         """
@@ -2454,7 +2676,14 @@ class MotionResult:
     joints (JointAngles) and cylinder_lengths (CylinderLengths [m]) after the motion, stops (list of JointStop)
     and oil_volumes (OilVolumes [m³] of the motion, None unless the cylinder type has bore and rod diameters).
     """
+
+    __hash__: typing.ClassVar[None] = None
+    def __delattr__(self, name: str) -> None: ...
+    def __eq__(self, arg0: MotionResult) -> bool: ...
+    def __getstate__(self) -> tuple[JointAngles, tuple[float, float, float, float], list[JointStop], typing.Any]: ...
     def __repr__(self) -> str: ...
+    def __setattr__(self, name: str, value: typing.Any) -> None: ...
+    def __setstate__(self, arg0: tuple) -> None: ...
     @property
     def cylinder_lengths(self) -> typing.Any:
         """
@@ -2667,10 +2896,10 @@ class PlanarPose:
     ValueError
         If a component is not finite.
     """
-
-    __hash__: typing.ClassVar[None] = None
+    def __delattr__(self, name: str) -> None: ...
     def __eq__(self, arg0: PlanarPose) -> bool: ...
     def __getstate__(self) -> tuple[float, float, float]: ...
+    def __hash__(self) -> int: ...
     def __init__(
         self,
         x: typing.SupportsFloat | typing.SupportsIndex = 0.0,
@@ -2678,7 +2907,31 @@ class PlanarPose:
         heading: typing.SupportsFloat | typing.SupportsIndex = 0.0,
     ) -> None: ...
     def __repr__(self) -> str: ...
+    def __setattr__(self, name: str, value: typing.Any) -> None: ...
     def __setstate__(self, arg0: tuple) -> None: ...
+    def replace(self, **kwargs) -> PlanarPose:
+        """
+        A copy with the given fields replaced, validated like a new PlanarPose.
+
+        PlanarPose is immutable: assigning a field raises AttributeError; write p = p.replace(...) instead.
+
+        Parameters
+        ----------
+        \\*\\*changes
+            The fields to replace, by name: x=, y=, heading= each as the constructor takes it.
+
+        Returns
+        -------
+        PlanarPose
+            The new value; this one is unchanged.
+
+        Raises
+        ------
+        TypeError
+            For a name that is not a field (the message lists them), or a value of the wrong type (the message names the field).
+        ValueError
+            For a value the constructor refuses, as PlanarPose() does.
+        """
     @property
     def heading(self) -> float:
         """
@@ -2930,6 +3183,13 @@ def T_4_5(
     -------
     numpy.ndarray of float64, shape (4, 4)
         The homogeneous transform ⁴T₅.
+    """
+
+def _batch_ranges(
+    base: Mechanism, dimensions: typing.Any, invalid: str, threads: typing.Any
+) -> tuple[tuple, tuple, tuple]:
+    """
+    Private kernel of asmkin.design.batch_ranges: (lo, hi, lo_limit, hi_limit, status) of steer, rear_pitch and front_pitch for the designs `dimensions` (N, 12) [m].
     """
 
 def _integer(value: typing.Any, name: str, lo: int, hi: int) -> int:

@@ -176,6 +176,10 @@ class DesignInfeasibleError(ValueError):
         super().__init__(message)
         self.joint, self.constraint, self.best = joint, constraint, best
 
+    def __reduce__(self) -> tuple[Any, ...]:
+        # BaseException pickles its args alone; the constructor also needs the attributes.
+        return type(self), (str(self), self.joint, self.constraint, self.best)
+
 
 # ------------------------------------------------------------------------------------------------------
 # Argument checks: each names the argument, its value and what is allowed.
@@ -1222,7 +1226,29 @@ def synthesize(
 # Sensitivity
 
 
-class RangeSensitivity:
+class _Frozen:
+    """A result class whose attributes are set once, in __init__ (through _set): assigning or deleting one
+    raises AttributeError, so that nothing changes a result that other code holds (issue 11). Pickles
+    through the constructor, with the attributes of __slots__ in order as its arguments."""
+
+    __slots__ = ()
+    _arguments: tuple[str, ...] = ()  # the constructor's arguments, which are attributes
+
+    def _set(self, **attributes: Any) -> None:
+        for name, value in attributes.items():
+            object.__setattr__(self, name, value)
+
+    def __setattr__(self, name: str, value: Any) -> None:
+        raise AttributeError(f"{type(self).__name__} is immutable: a result of the library, it cannot be changed")
+
+    def __delattr__(self, name: str) -> None:
+        raise AttributeError(f"{type(self).__name__} is immutable: cannot delete {name!r}")
+
+    def __reduce__(self) -> tuple[Any, ...]:
+        return type(self), tuple(getattr(self, n) for n in self._arguments)
+
+
+class RangeSensitivity(_Frozen):
     """∂(range end)/∂(pin dimension) [rad/m] of a Mechanism (from :func:`range_sensitivity`).
 
     ``s["front_pitch", "hi", "front_pitch.ad"]`` is one value; ``s["steer", "lo"]`` the (12,) row.
@@ -1249,13 +1275,22 @@ class RangeSensitivity:
     """
 
     __slots__ = ("ranges", "values")
+    _arguments = ("values", "ranges")
 
     def __init__(self, values: np.ndarray, ranges: JointRanges):
         values = np.array(values, dtype=np.float64)
         if values.shape != (len(JOINTS), len(ENDS), len(PIN_DIMENSION_NAMES)):
             raise ValueError(f"values: expected shape (3, 2, 12), got {values.shape}")
         values.setflags(write=False)
-        self.values, self.ranges = values, ranges
+        self._set(values=values, ranges=ranges)
+
+    def __eq__(self, other: object) -> bool:
+        """Equal if the values (element by element) and the ranges are."""
+        if not isinstance(other, RangeSensitivity):
+            return NotImplemented
+        return _same_array(self.values, other.values) and self.ranges == other.ranges
+
+    __hash__ = None  # type: ignore[assignment]  # holds an array
 
     def __getitem__(self, key: Any) -> Any:
         if not isinstance(key, tuple) or len(key) not in (2, 3):
@@ -1516,7 +1551,7 @@ def _same_array(a: Any, b: Any) -> bool:
     return a.dtype == b.dtype and np.array_equal(a, b, equal_nan=a.dtype.kind == "f")
 
 
-class ToleranceResult:
+class ToleranceResult(_Frozen):
     """The joint ranges of Monte Carlo samples of a design with perturbed pins (from :func:`monte_carlo_ranges`).
 
     Attributes
@@ -1548,6 +1583,9 @@ class ToleranceResult:
         "steer",
         "tolerances",
     )
+    _arguments = (
+        "mechanism", "tolerances", "distribution", "sigma", "seed", "dimensions", "steer", "rear_pitch", "front_pitch"
+    )
 
     def __init__(
         self,
@@ -1561,14 +1599,17 @@ class ToleranceResult:
         rear_pitch: RangeSamples,
         front_pitch: RangeSamples,
     ):
-        self.mechanism, self.tolerances, self.distribution, self.sigma = (
-            mechanism,
-            tolerances,
-            tuple(distribution),
-            sigma,
+        self._set(
+            mechanism=mechanism,
+            tolerances=tolerances,
+            distribution=tuple(distribution),
+            sigma=sigma,
+            seed=int(seed),
+            dimensions=dimensions,
+            steer=steer,
+            rear_pitch=rear_pitch,
+            front_pitch=front_pitch,
         )
-        self.seed, self.dimensions = int(seed), dimensions
-        self.steer, self.rear_pitch, self.front_pitch = steer, rear_pitch, front_pitch
 
     @property
     def samples(self) -> int:
@@ -1693,7 +1734,7 @@ class ToleranceResult:
     __hash__ = None  # type: ignore[assignment]  # holds arrays
 
 
-class BatchRanges:
+class BatchRanges(_Frozen):
     """The joint ranges of N given designs and what limits each end (from :func:`batch_ranges`).
 
     Row i is design i, the pins of ``dimensions[i]`` on the chain, cylinder type and roll limits of `base`.
@@ -1713,6 +1754,7 @@ class BatchRanges:
     """
 
     __slots__ = ("base", "dimensions", "front_pitch", "rear_pitch", "steer")
+    _arguments = ("base", "dimensions", "steer", "rear_pitch", "front_pitch")
 
     def __init__(
         self,
@@ -1722,8 +1764,7 @@ class BatchRanges:
         rear_pitch: RangeSamples,
         front_pitch: RangeSamples,
     ):
-        self.base, self.dimensions = base, dimensions
-        self.steer, self.rear_pitch, self.front_pitch = steer, rear_pitch, front_pitch
+        self._set(base=base, dimensions=dimensions, steer=steer, rear_pitch=rear_pitch, front_pitch=front_pitch)
 
     def __len__(self) -> int:
         """N, the number of designs."""

@@ -123,6 +123,25 @@ struct Workspace {
     py::ssize_t size() const { return static_cast<py::ssize_t>(py::len(points)); }
 };
 
+// Whether two workspaces hold the same arrays (numpy.array_equal, None equal to None), shape and axes.
+bool same_workspace(const Workspace& a, const Workspace& b) {
+    const py::object equal = py::module_::import("numpy").attr("array_equal");
+    auto same = [&equal](const py::object& x, const py::object& y) {
+        if (x.is_none() || y.is_none()) return x.is_none() && y.is_none();
+        return equal(x, y).cast<bool>();
+    };
+    if (!same(a.points, b.points) || !same(a.joints, b.joints) || !same(a.poses, b.poses) ||
+        !a.shape.equal(b.shape) || py::len(a.axes) != py::len(b.axes)) {
+        return false;
+    }
+    for (auto item : py::reinterpret_borrow<py::dict>(a.axes)) {
+        if (!b.axes.contains(item.first) || !same(py::reinterpret_borrow<py::object>(item.second), b.axes[item.first])) {
+            return false;
+        }
+    }
+    return true;
+}
+
 // The names of the joint columns, in order.
 constexpr const char* joint_names[] = {"theta_r", "phi", "psi", "theta_f"};
 
@@ -242,7 +261,7 @@ A workspace call cancelled by its `progress` callable returning False (docs/work
 A RuntimeError. Ctrl-C raises KeyboardInterrupt instead.
 )pbdoc";
 
-    py::class_<Workspace>(m, "Workspace", R"pbdoc(
+    py::class_<Workspace> cloud(m, "Workspace", R"pbdoc(
 Front-unit centres O5 in the rear frame over a joint grid (section 5, Fig. 11), from ``Mechanism.workspace``.
 
 Parameters
@@ -257,7 +276,8 @@ shape : sequence of 4 int
     (n_rear, n_steer, n_roll, n_front): ``points.reshape(*shape, 3)`` is the grid.
 axes : dict
     The sample values of each joint [rad], keys theta_r, phi, psi, theta_f.
-)pbdoc")
+)pbdoc");
+    cloud
         .def(py::init(
                  [](py::object points, py::object joints, py::object poses, const py::object& shape, py::object axes) {
                      return Workspace{
@@ -280,6 +300,10 @@ axes : dict
                  return "Workspace(" + std::to_string(w.size()) +
                         " points, shape=" + py::repr(w.shape).cast<std::string>() + ")";
              })
+        .def("__eq__", &same_workspace, py::is_operator())
+        .def(py::pickle(
+            [](const Workspace& w) { return py::make_tuple(w.points, w.joints, w.poses, w.shape, w.axes); },
+            [](const py::tuple& t) { return Workspace{t[0], t[1], t[2], t[3], t[4]}; }))
         .def("to_csv", &to_csv, py::arg("path"),
              (std::string(R"pbdoc(
 Write the points as CSV.
@@ -305,6 +329,8 @@ everywhere; it rounds positions to about 0.1 µm at these sizes.
 
 )pbdoc") + export_doc)
                  .c_str());
+
+    immutable_value(cloud, {"Workspace", "w", nullptr, {"points", "joints", "poses", "shape", "axes"}, false, false});
 
     py::class_<WorkspaceBounds> bounds(m, "WorkspaceBounds", R"pbdoc(
 Axis-aligned bounds of a streamed workspace [m] (section 5, Fig. 11).

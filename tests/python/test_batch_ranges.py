@@ -8,7 +8,7 @@ import pickle
 import numpy as np
 import oracles
 import pytest
-from asmkin import Mechanism, design
+from asmkin import FrontPitchGeometry, Mechanism, RearPitchGeometry, SteerGeometry, design
 from asmkin.design import SampleStatus
 
 M = oracles.local_mechanism()
@@ -21,13 +21,19 @@ def sweep(n, seed=0, spread=2e-3):
     return design.pin_dimensions(M) + rng.uniform(-spread, spread, (n, 12))
 
 
+def built(m, row):
+    """Mechanism(...) of the pins `row`, in the order of PIN_DIMENSION_NAMES, on the rest of `m`."""
+    steer, rear, front = SteerGeometry(*row[:4]), RearPitchGeometry(*row[4:9]), FrontPitchGeometry(*row[9:])
+    return Mechanism(m.chain, steer, rear, front, m.cylinder, m.roll_limits)
+
+
 def separately(dims):
     """lo, hi (n, 3) and the limit codes (n, 3) from one Mechanism per row; NaN / -1 where it refuses."""
     lo, hi = np.full((len(dims), 3), np.nan), np.full((len(dims), 3), np.nan)
     lo_c, hi_c = np.full((len(dims), 3), -1, np.int8), np.full((len(dims), 3), -1, np.int8)
     for i, row in enumerate(dims):
         try:
-            r = design.with_pin_dimensions(M, row).joint_ranges()
+            r = built(M, row).joint_ranges()
         except ValueError:
             continue
         for j, name in enumerate(JOINTS):
@@ -39,7 +45,7 @@ def separately(dims):
 
 
 def test_bit_for_bit_the_ranges_of_separate_mechanisms_whatever_the_threads():
-    dims = sweep(3000)  # ±2 mm: some designs leave a stroke (checked below that both kinds occur)
+    dims = sweep(3000, spread=2e-2)  # ±20 mm: a third leave a stroke (checked below that both kinds occur)
     lo, hi, lo_c, hi_c = separately(dims)
     one = design.batch_ranges(dims, M, invalid="nan", threads=1)
     valid = ~np.isnan(lo).any(axis=1)
@@ -62,7 +68,7 @@ def test_bit_for_bit_the_ranges_of_separate_mechanisms_whatever_the_threads():
 def test_a_refused_design_raises_naming_its_row_and_the_reason():
     dims = sweep(20, spread=1e-4)
     dims[17, 4] = -0.01
-    with pytest.raises(ValueError, match=r"^dimensions\[17\]: RearPitchGeometry\.ab = -0\.01: must be positive"):
+    with pytest.raises(ValueError, match=r"^dimensions\[17\]: rear_pitch: RearPitchGeometry\.ab = -0\.01: must be positive"):
         design.batch_ranges(dims, M)
     masked = design.batch_ranges(dims, M, invalid="nan")
     assert list(np.flatnonzero(~masked.valid)) == [17]
@@ -71,7 +77,7 @@ def test_a_refused_design_raises_naming_its_row_and_the_reason():
     # The other joints keep their ranges: those of the design with the rear pitch pins made nominal again.
     fixed = dims[17].copy()
     fixed[4:9] = design.pin_dimensions(M)[4:9]
-    ranges = design.with_pin_dimensions(M, fixed).joint_ranges()
+    ranges = built(M, fixed).joint_ranges()
     assert (masked.lo[17, 0], masked.hi[17, 2]) == (ranges.steer.lo, ranges.front_pitch.hi)
 
 

@@ -186,7 +186,9 @@ def signature(f):
     f = f.__init__ if isinstance(f, type) else f
     with contextlib.suppress(ValueError, TypeError):
         return {n: (str(p.annotation), p.default is not p.empty) for n, p in inspect.signature(f).parameters.items()}
-    line = f.__doc__.splitlines()[0]
+    lines = f.__doc__.splitlines()
+    # Overloaded (Mechanism: the typed constructor, then the catch-all that names a bad argument): the first.
+    line = next(ln[3:] for ln in lines if ln.startswith("1. ")) if "Overloaded function." in lines[:2] else lines[0]
     out = {}
     # A parameter starts with `name: ` (annotations and defaults hold commas too).
     for part in re.split(r",(?: \*,)? (?=\w+: )", line[line.index("(") + 1 : line.rindex(") ->")]):
@@ -1668,14 +1670,18 @@ register(
 
 MOTION = Articulation(MD, Mode.float).impose(theta_r=3.0, phi=0.1)  # driven past its range: one JointStop
 # A value of each result class the library makes, and the fields it reads back.
-RESULT_FIELDS = {
-    M.joint_ranges().steer: ("lo", "hi", "lo_limit", "hi_limit"),
-    M.joint_ranges(): ("steer", "rear_pitch", "front_pitch"),
-    MOTION.stops[0]: ("joint", "end", "requested", "reached", "limit"),
-    MOTION: ("joints", "cylinder_lengths", "stops", "oil_volumes"),
-    M.workspace_bounds(2, 2, 2): ("min", "max", "count"),
-    M.workspace_voxels(0.05, 2, 2, 2): ("resolution", "origin", "shape", "bounds"),
-}
+RESULT_FIELDS = [  # (value, fields): a list, as the results holding arrays are not hashable
+    (M.joint_ranges().steer, ("lo", "hi", "lo_limit", "hi_limit")),
+    (M.joint_ranges(), ("steer", "rear_pitch", "front_pitch")),
+    (MOTION.stops[0], ("joint", "end", "requested", "reached", "limit")),
+    (MOTION, ("joints", "cylinder_lengths", "stops", "oil_volumes")),
+    (M.workspace_bounds(2, 2, 2), ("min", "max", "count")),
+    (M.workspace_voxels(0.05, 2, 2, 2), ("resolution", "origin", "shape", "bounds")),
+    (M.workspace(2, 2, 2), ("points", "joints", "poses", "shape", "axes")),
+    (design.range_sensitivity(M), ("values", "ranges")),
+    (design.monte_carlo_ranges(M, 1e-4, samples=4, seed=1), ("mechanism", "seed", "dimensions", "steer")),
+    (design.batch_ranges(design.pin_dimensions(M)[None], M), ("base", "dimensions", "steer", "front_pitch")),
+]
 SWEEP = np.stack([NOMINAL] * 2)
 
 
@@ -1726,7 +1732,7 @@ register(
         ],
         "P-272": lambda: [
             named(rf"^{type(x).__name__} is immutable", setattr, x, f, getattr(x, f))
-            for x, fields in RESULT_FIELDS.items()
+            for x, fields in RESULT_FIELDS
             for f in fields
         ],
         "P-273": lambda: [
@@ -1765,9 +1771,9 @@ register(
         "P-281": lambda: [
             named(r"^dimensions\[1\]: .*RearPitchGeometry\.ab = -0\.01: must be positive", design.batch_ranges,
                   np.where(np.arange(24).reshape(2, 12) == 16, -0.01, SWEEP), M),
-            # the front pitch pin ad 5 cm longer: its neutral length leaves the stroke
+            # the front pitch pin ab 5 cm longer: |CD(0)| = hypot(0.21, 0.12 - 0.06) = 0.218 m > 0.203 m, extended
             named(r"^dimensions\[1\]: .*stroke", design.batch_ranges,
-                  np.where(np.arange(24).reshape(2, 12) == 23, NOMINAL[11] + 0.05, SWEEP), M),
+                  np.where(np.arange(24).reshape(2, 12) == 21, NOMINAL[9] + 0.05, SWEEP), M),
         ],
         "P-283": lambda: [
             named(rf"^invalid = '{v}': must be 'raise' or 'nan'$", design.batch_ranges, SWEEP, M, invalid=v)
@@ -1988,5 +1994,6 @@ def test_every_public_entry_point_has_a_row():
         covered |= set(re.findall(r"`([^`]+)`", entry))
     missing = sorted(public_api() - covered)
     assert missing == [], f"public entry points without a row in docs/errors.md: {missing}"
-    unknown = sorted(covered - public_api() - NO_INPUT - RAISING_PROPERTIES)
+    # The results appear where assigning their fields is refused (P-272).
+    unknown = sorted(covered - public_api() - NO_INPUT - RAISING_PROPERTIES - RESULTS)
     assert unknown == [], f"entry points in docs/errors.md that are not public API names: {unknown}"

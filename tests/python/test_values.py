@@ -8,6 +8,7 @@ import importlib
 import inspect
 import math
 import pickle
+import types
 
 import asmkin
 import numpy as np
@@ -95,7 +96,7 @@ def _instances():
         "WorkspaceVoxels": M.workspace_voxels(0.05, 3, 3, 3, n_roll=2),
         "WorkspaceCancelled": asmkin.WorkspaceCancelled("cancelled"),
         "WorkspaceTooLargeError": asmkin.WorkspaceTooLargeError("too large"),
-        "IKJoints": M.orientation_ik(pitch=0.1),
+        "IKJoints": M.orientation_ik(pitch=0.1).joints,
         "IKSolution": M.position_ik(tuple(M.front_center(0.1, 0.1, 0.1, 0.1))),
         "MinTurningRadius": M.min_turning_radius(),
         "NoseRise": M.nose_rise(5),
@@ -153,12 +154,26 @@ def test_pickles_and_round_trips_equal(name, instances):
             assert y.args == x.args and str(y) == str(x)
             assert all(_equal(getattr(y, a), getattr(x, a)) for a in vars(x))  # the attributes set on it
         else:
-            assert y == x and not (y != x)
+            assert _equal(y, x)
+            if not isinstance(x, tuple):  # named tuples holding arrays have tuple equality, which NumPy's == breaks
+                assert y == x and not (y != x)
 
 
 def _equal(a, b):
+    """Equal in type and value, arrays (of one dtype) and the fields of named tuples and dataclasses element by
+    element, NaN equal to NaN."""
+    if type(a) is not type(b):
+        return False
     if isinstance(a, np.ndarray):
-        return np.array_equal(a, b)
+        return a.dtype == b.dtype and np.array_equal(a, b, equal_nan=a.dtype.kind in "fc")
+    if isinstance(a, (tuple, list)):
+        return len(a) == len(b) and all(_equal(u, v) for u, v in zip(a, b))
+    if isinstance(a, dict):
+        return a.keys() == b.keys() and all(_equal(a[k], b[k]) for k in a)
+    if dataclasses.is_dataclass(a):
+        return all(_equal(getattr(a, f.name), getattr(b, f.name)) for f in dataclasses.fields(a) if f.compare)
+    if isinstance(a, float) and math.isnan(a):
+        return math.isnan(b)
     return a == b
 
 
@@ -173,7 +188,9 @@ def _fields(x):
         return list(x._fields)
     if isinstance(x, BaseException):
         return []
-    return [n for n, v in inspect.getmembers(type(x)) if isinstance(v, property) and not n.startswith("_")]
+    # Properties, and the public slots of the Python result classes.
+    kinds = (property, types.MemberDescriptorType)
+    return [n for n, v in inspect.getmembers(type(x)) if isinstance(v, kinds) and not n.startswith("_")]
 
 
 @pytest.mark.parametrize("name", sorted(n for n, c in public_classes().items() if not hasattr(c, "__members__")))
@@ -189,7 +206,7 @@ def test_no_field_assignment_silently_changes_a_copy(name, instances):
         if hasattr(type(x), "replace") and callable(type(x).replace) and not dataclasses.is_dataclass(x):
             if f"{name}.{field} is computed from the fields" not in str(raised.value):  # min_length, say
                 assert ".replace(" in str(raised.value), (name, field, str(raised.value))
-    assert x == before if not isinstance(x, BaseException) else True
+    assert isinstance(x, BaseException) or _equal(x, before)
 
 
 VALUE_TYPES = ["ChainLengths", "CylinderSpec", "SteerGeometry", "RearPitchGeometry", "FrontPitchGeometry",
@@ -202,8 +219,8 @@ def test_value_types_are_hashable_consistently_with_equality(name, instances):
     y = pickle.loads(pickle.dumps(x))
     assert hash(x) == hash(y) and {x: 1}[y] == 1
     if hasattr(x, "replace") and name not in ("RangeLimit", "Mechanism"):
-        field = _fields(x)[0]
-        other = x.replace(**{field: getattr(x, field) * 0.5 if getattr(x, field) else -0.1})
+        field = _fields_in_order(x)[0]
+        other = x.replace(**{field: getattr(x, field) * 1.5 if getattr(x, field) else -0.1})  # a valid value
         assert other != x and len({x, y, other}) == 2
 
 
@@ -217,7 +234,8 @@ def test_replace_names_an_unknown_field_and_lists_the_fields(name, instances):
 def _fields_in_order(x):
     """The constructor's arguments, in order (the signature pybind11 writes into the docstring)."""
     line = type(x).__init__.__doc__.splitlines()[0]
-    return [p.split(":")[0].strip() for p in line[line.index("self") + 4 : line.rindex(")")].split(",") if ":" in p]
+    params = line[line.index("(") + 1 : line.rindex(")")].split(",")[1:]  # after self
+    return [p.split(":")[0].strip() for p in params]
 
 
 def test_geometry_assignment_shows_the_mechanism_spelling():
