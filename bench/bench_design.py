@@ -36,7 +36,11 @@ def loop(m, dims):
     """The joint ranges of each row, one Mechanism(...) at a time, as (n, 2, 3) lo and hi."""
     out = np.empty((len(dims), 2, 3))
     for i, row in enumerate(dims):
-        steer, rear, front = asmkin.SteerGeometry(*row[:4]), asmkin.RearPitchGeometry(*row[4:9]), asmkin.FrontPitchGeometry(*row[9:])
+        steer, rear, front = (
+            asmkin.SteerGeometry(*row[:4]),
+            asmkin.RearPitchGeometry(*row[4:9]),
+            asmkin.FrontPitchGeometry(*row[9:]),
+        )
         r = asmkin.Mechanism(m.chain, steer, rear, front, m.cylinder, m.roll_limits).joint_ranges()
         out[i] = [[r.steer.lo, r.rear_pitch.lo, r.front_pitch.lo], [r.steer.hi, r.rear_pitch.hi, r.front_pitch.hi]]
     return out
@@ -55,8 +59,12 @@ def main():
     got = design.batch_ranges(few, m)
     assert np.array_equal(ref[:, 0], got.lo) and np.array_equal(ref[:, 1], got.hi), "not bit for bit"
     print(f"designs: {args.designs} (loop: {len(few)}); threads by default: {asmkin.get_num_threads()}")
-    base = timing_row("Python loop of Mechanism(...).joint_ranges()", best_and_median(
-        lambda: loop(m, few), args.repeat), count=len(few), unit="design")
+    base = timing_row(
+        "Python loop of Mechanism(...).joint_ranges()",
+        best_and_median(lambda: loop(m, few), args.repeat),
+        count=len(few),
+        unit="design",
+    )
     for threads in (1, 2):
         label = f"batch_ranges, threads={threads}"
         t = best_and_median(lambda threads=threads: design.batch_ranges(dims, m, threads=threads), args.repeat)

@@ -349,15 +349,15 @@ MonteCarloRanges monte_carlo_ranges(const Mechanism& m, const PinTolerances& tol
 
 bool DesignRanges::valid(std::size_t i) const {
     if (i >= steer.status.size()) {
-        throw std::out_of_range("design = " + std::to_string(i) + ": must be below designs = " +
-                                std::to_string(steer.status.size()));
+        throw std::out_of_range("design = " + std::to_string(i) +
+                                ": must be below designs = " + std::to_string(steer.status.size()));
     }
     return steer.status.at(i) == SampleStatus::valid && rear_pitch.status.at(i) == SampleStatus::valid &&
            front_pitch.status.at(i) == SampleStatus::valid;
 }
 
-DesignRanges batch_ranges(const Mechanism& base, const double* dimensions, std::size_t designs,
-                          InvalidDesign invalid, unsigned threads) {
+DesignRanges batch_ranges(const Mechanism& base, const double* dimensions, std::size_t designs, InvalidDesign invalid,
+                          unsigned threads) {
     if (designs == 0 || designs > max_batch_designs) {
         throw std::invalid_argument("designs = " + std::to_string(designs) + ": must be 1 to " +
                                     std::to_string(max_batch_designs));

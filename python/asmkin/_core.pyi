@@ -324,7 +324,7 @@ class RearPose:
 
         Parameters
         ----------
-        \\*\\*changes
+        \\*\\*kwargs
             The fields to replace, by name: x1=, y1=, z1=, psi1=, theta1=, phi1= each as the constructor takes it.
 
         Returns
@@ -413,7 +413,7 @@ class ChainLengths:
 
         Parameters
         ----------
-        \\*\\*changes
+        \\*\\*kwargs
             The fields to replace, by name: l1=, l2=, l3=, l4= each as the constructor takes it.
 
         Returns
@@ -494,7 +494,7 @@ class JointAngles:
 
         Parameters
         ----------
-        \\*\\*changes
+        \\*\\*kwargs
             The fields to replace, by name: theta_r=, phi=, psi=, theta_f= each as the constructor takes it.
 
         Returns
@@ -610,7 +610,7 @@ class CylinderSpec:
 
         Parameters
         ----------
-        \\*\\*changes
+        \\*\\*kwargs
             The fields to replace, by name: retracted_length=, stroke=, bore_diameter=, rod_diameter= each as the constructor takes it.
 
         Returns
@@ -848,7 +848,7 @@ class CylinderLinkage:
 
         Parameters
         ----------
-        \\*\\*changes
+        \\*\\*kwargs
             The fields to replace, by name: k0=, kc=, ks= each as the constructor takes it.
 
         Returns
@@ -934,7 +934,7 @@ class SteerGeometry:
 
         Parameters
         ----------
-        \\*\\*changes
+        \\*\\*kwargs
             The fields to replace, by name: ab=, cd=, ge=, gf= each as the constructor takes it.
 
         Returns
@@ -1034,7 +1034,7 @@ class RearPitchGeometry:
 
         Parameters
         ----------
-        \\*\\*changes
+        \\*\\*kwargs
             The fields to replace, by name: ab=, af=, bc=, cd=, de= each as the constructor takes it.
 
         Returns
@@ -1124,7 +1124,7 @@ class FrontPitchGeometry:
 
         Parameters
         ----------
-        \\*\\*changes
+        \\*\\*kwargs
             The fields to replace, by name: ab=, bc=, ad= each as the constructor takes it.
 
         Returns
@@ -1267,7 +1267,7 @@ class RangeLimit:
 
         Parameters
         ----------
-        \\*\\*changes
+        \\*\\*kwargs
             The fields to replace, by name: cylinder=, kind= each as the constructor takes it.
 
         Returns
@@ -1413,7 +1413,7 @@ class RollLimits:
 
         Parameters
         ----------
-        \\*\\*changes
+        \\*\\*kwargs
             The fields to replace, by name: lo=, hi= each as the constructor takes it.
 
         Returns
@@ -2917,7 +2917,7 @@ class PlanarPose:
 
         Parameters
         ----------
-        \\*\\*changes
+        \\*\\*kwargs
             The fields to replace, by name: x=, y=, heading= each as the constructor takes it.
 
         Returns

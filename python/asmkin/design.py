@@ -1584,7 +1584,15 @@ class ToleranceResult(_Frozen):
         "tolerances",
     )
     _arguments = (
-        "mechanism", "tolerances", "distribution", "sigma", "seed", "dimensions", "steer", "rear_pitch", "front_pitch"
+        "mechanism",
+        "tolerances",
+        "distribution",
+        "sigma",
+        "seed",
+        "dimensions",
+        "steer",
+        "rear_pitch",
+        "front_pitch",
     )
 
     def __init__(
@@ -1741,7 +1749,7 @@ class BatchRanges(_Frozen):
     The (N, 3) arrays hold the joints in the order of :data:`JOINTS` (steer φ, rear pitch θr, front pitch
     θf). A design without a range for a joint (only with ``invalid="nan"``) has NaN ends, limit code -1 and
     its :class:`SampleStatus` there. Pickles, compares equal by value, and :meth:`concatenate` joins the
-    results of chunks (a Dask sweep, docs/design.md).
+    results of chunks (a Dask sweep, docs/sweeps.md).
 
     Attributes
     ----------
@@ -1881,7 +1889,7 @@ def batch_ranges(
     ``with_pin_dimensions(base, dimensions[i]).joint_ranges()``, bit for bit. The loop runs in C++ on the
     threads of the one pool, with the GIL released, on the evaluation :func:`monte_carlo_ranges` uses; the
     result is the same whatever `threads`. Beyond one machine, split the rows into chunks for Dask
-    (docs/design.md).
+    (docs/sweeps.md).
 
     Parameters
     ----------

@@ -474,8 +474,7 @@ ValueError
 
     m.def(
         "_batch_ranges",
-        [](const Mechanism& base, const py::object& dimensions, const std::string& invalid,
-           const py::object& threads) {
+        [](const Mechanism& base, const py::object& dimensions, const std::string& invalid, const py::object& threads) {
             const unsigned th = to_thread_count(threads);
             if (invalid != "raise" && invalid != "nan") {
                 throw py::value_error("invalid = '" + invalid + "': must be 'raise' or 'nan'");
@@ -484,8 +483,9 @@ ValueError
             const py::array_t<double, py::array::c_style | py::array::forcecast> d =
                 as_real_array(dimensions, "dimensions");
             if (d.ndim() != 2 || d.shape(1) != static_cast<py::ssize_t>(pin_dimension_count) || d.shape(0) == 0) {
-                throw py::value_error("dimensions: expected shape (N, 12), N ≥ 1, the pin dimensions [m] in the order " +
-                                      names_list() + "; got shape " + py::str(d.attr("shape")).cast<std::string>());
+                throw py::value_error(
+                    "dimensions: expected shape (N, 12), N ≥ 1, the pin dimensions [m] in the order " + names_list() +
+                    "; got shape " + py::str(d.attr("shape")).cast<std::string>());
             }
             DesignRanges r;
             {

@@ -274,8 +274,8 @@ ValueError
              py::arg("x1") = 0.0, py::arg("y1") = 0.0, py::arg("z1") = 0.0, py::arg("psi1") = 0.0,
              py::arg("theta1") = 0.0, py::arg("phi1") = 0.0);
     const Field<RearPose> pose_fields[] = {
-        {"x1", &RearPose::x1, "Position of O1 along x0 [m]."},   {"y1", &RearPose::y1, "Position of O1 along y0 [m]."},
-        {"z1", &RearPose::z1, "Position of O1 along z0 [m]."},   {"psi1", &RearPose::psi1, "Roll ψ1 about x [rad]."},
+        {"x1", &RearPose::x1, "Position of O1 along x0 [m]."},    {"y1", &RearPose::y1, "Position of O1 along y0 [m]."},
+        {"z1", &RearPose::z1, "Position of O1 along z0 [m]."},    {"psi1", &RearPose::psi1, "Roll ψ1 about x [rad]."},
         {"theta1", &RearPose::theta1, "Pitch θ1 about y [rad]."}, {"phi1", &RearPose::phi1, "Yaw φ1 about z [rad]."},
     };
     readonly_fields(pose, "RearPose", pose_fields, "p", nullptr);
@@ -501,7 +501,8 @@ ValueError
                       "Piston (bore) diameter D [m], or None; not in the paper.")
         .def_readonly("rod_diameter", &CylinderSpec::rod_diameter,
                       "Piston rod diameter d < D [m], or None; not in the paper.");
-    immutable_value(spec, {"CylinderSpec", "s", "cylinder", {"retracted_length", "stroke", "bore_diameter", "rod_diameter"}});
+    immutable_value(spec,
+                    {"CylinderSpec", "s", "cylinder", {"retracted_length", "stroke", "bore_diameter", "rod_diameter"}});
     spec.def_property_readonly("min_length", &CylinderSpec::min_length, "retracted_length [m].")
         .def_property_readonly("max_length", &CylinderSpec::max_length, "retracted_length + stroke [m].")
         .def("contains", &CylinderSpec::contains, py::arg("length"), R"pbdoc(

@@ -11,8 +11,8 @@
 #include "asmkin/inverse_kinematics.hpp"
 #include "asmkin/vehicle.hpp"
 #include "bindings.hpp"
-#include "values.hpp"
 #include "results.hpp"
+#include "values.hpp"
 
 namespace asmkin::python {
 
@@ -184,7 +184,7 @@ nearest : IKSolution
                                      });
 
     py::class_<PlanarPose> planar(m, "PlanarPose",
-                           R"pbdoc(
+                                  R"pbdoc(
 The rear unit's pose in the ground plane (docs/vehicle.md).
 
 Parameters

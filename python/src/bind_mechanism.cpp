@@ -80,9 +80,9 @@ struct Argument {
     const char* name;
     const char* type;
 };
-constexpr Argument arguments[] = {{"chain", "ChainLengths"},        {"steer", "SteerGeometry"},
+constexpr Argument arguments[] = {{"chain", "ChainLengths"},           {"steer", "SteerGeometry"},
                                   {"rear_pitch", "RearPitchGeometry"}, {"front_pitch", "FrontPitchGeometry"},
-                                  {"cylinder", "CylinderSpec"},      {"roll_limits", "RollLimits"}};
+                                  {"cylinder", "CylinderSpec"},        {"roll_limits", "RollLimits"}};
 constexpr std::size_t argument_count = std::size(arguments);
 
 std::vector<std::string> argument_names() {
@@ -384,8 +384,9 @@ Returns
 bool
     True if lo ≤ angle ≤ hi.
 )pbdoc");
-    lo_hi_pair(range, "JointRange", [](const JointRange& r) { return repr(r); })
-        .def(py::pickle(&joint_range_state, &to_joint_range));
+    lo_hi_pair(range, "JointRange", [](const JointRange& r) {
+        return repr(r);
+    }).def(py::pickle(&joint_range_state, &to_joint_range));
     immutable_value(range, {"JointRange", "r", nullptr, {"lo", "hi", "lo_limit", "hi_limit"}, false});
 
     py::class_<JointRanges> ranges(m, "JointRanges", R"pbdoc(
@@ -523,7 +524,8 @@ ValueError
 )pbdoc");
 
     auto field = [&mech](const char* name, const char* doc, auto getter) {
-        mech.def_property_readonly(name, [getter](const Mechanism& self) { return (self.*getter)(); }, doc);
+        mech.def_property_readonly(
+            name, [getter](const Mechanism& self) { return (self.*getter)(); }, doc);
     };
     field("chain", "ChainLengths (immutable).", &Mechanism::chain);
     field("steer", "SteerGeometry (immutable).", &Mechanism::steer);

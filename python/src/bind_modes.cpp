@@ -14,8 +14,8 @@
 #include "asmkin/articulation.hpp"
 #include "asmkin/transmission.hpp"
 #include "bindings.hpp"
-#include "values.hpp"
 #include "results.hpp"
+#include "values.hpp"
 
 namespace asmkin::python {
 
@@ -250,13 +250,14 @@ stroke end or dead centre) of that end, None for the roll stop. MotionResult.sto
     immutable_value(stop, {"JointStop", "s", nullptr, {"joint", "end", "requested", "reached", "limit"}, false});
 
     py::class_<MotionResult> motion(m, "MotionResult",
-                             R"pbdoc(
+                                    R"pbdoc(
 The outcome of Articulation.command() or impose().
 
 joints (JointAngles) and cylinder_lengths (CylinderLengths [m]) after the motion, stops (list of JointStop)
 and oil_volumes (OilVolumes [m³] of the motion, None unless the cylinder type has bore and rod diameters).
 )pbdoc");
-    motion.def_property_readonly(
+    motion
+        .def_property_readonly(
             "joints", [](const MotionResult& r) { return r.joints; }, "JointAngles after the motion (copy).")
         .def_property_readonly(
             "cylinder_lengths", [](const MotionResult& r) { return to_python(r.cylinder_lengths); },
@@ -269,14 +270,16 @@ and oil_volumes (OilVolumes [m³] of the motion, None unless the cylinder type h
                 return to_python(*r.oil_volumes);
             },
             "OilVolumes [m³] displaced by the motion; None unless the cylinder type has bore and rod diameters.")
-        .def("__repr__", [](const MotionResult& r) {
-            std::string stops = "[";
-            for (std::size_t i = 0; i < r.stops.size(); ++i) stops += (i ? ", " : "") + repr(r.stops[i]);
-            stops += "]";
-            return "MotionResult(joints=" + repr_of(py::cast(r.joints)) +
-                   ", cylinder_lengths=" + repr_of(to_python(r.cylinder_lengths)) + ", stops=" + stops +
-                   ", oil_volumes=" + (r.oil_volumes ? repr_of(to_python(*r.oil_volumes)) : std::string("None")) + ")";
-        })
+        .def("__repr__",
+             [](const MotionResult& r) {
+                 std::string stops = "[";
+                 for (std::size_t i = 0; i < r.stops.size(); ++i) stops += (i ? ", " : "") + repr(r.stops[i]);
+                 stops += "]";
+                 return "MotionResult(joints=" + repr_of(py::cast(r.joints)) +
+                        ", cylinder_lengths=" + repr_of(to_python(r.cylinder_lengths)) + ", stops=" + stops +
+                        ", oil_volumes=" + (r.oil_volumes ? repr_of(to_python(*r.oil_volumes)) : std::string("None")) +
+                        ")";
+             })
         .def(
             "__eq__",
             [](const MotionResult& a, const MotionResult& b) {
@@ -300,12 +303,14 @@ and oil_volumes (OilVolumes [m³] of the motion, None unless the cylinder type h
                     oil = py::make_tuple(o.steer_right.cap, o.steer_right.rod, o.steer_left.cap, o.steer_left.rod,
                                          o.rear_pitch.cap, o.rear_pitch.rod, o.front_pitch.cap, o.front_pitch.rod);
                 }
-                return py::make_tuple(r.joints, py::make_tuple(l.steer_right, l.steer_left, l.rear_pitch, l.front_pitch),
-                                      r.stops, oil);
+                return py::make_tuple(
+                    r.joints, py::make_tuple(l.steer_right, l.steer_left, l.rear_pitch, l.front_pitch), r.stops, oil);
             },
             [](const py::tuple& t) {
                 const auto l = t[1].cast<std::array<double, 4>>();
-                MotionResult r{t[0].cast<JointAngles>(), {l[0], l[1], l[2], l[3]}, t[2].cast<std::vector<JointStop>>(),
+                MotionResult r{t[0].cast<JointAngles>(),
+                               {l[0], l[1], l[2], l[3]},
+                               t[2].cast<std::vector<JointStop>>(),
                                std::nullopt};
                 if (!t[3].is_none()) {
                     const auto o = t[3].cast<std::array<double, 8>>();
@@ -313,8 +318,8 @@ and oil_volumes (OilVolumes [m³] of the motion, None unless the cylinder type h
                 }
                 return r;
             }));
-    immutable_value(motion, {"MotionResult", "r", nullptr, {"joints", "cylinder_lengths", "stops", "oil_volumes"},
-                             false, false});
+    immutable_value(
+        motion, {"MotionResult", "r", nullptr, {"joints", "cylinder_lengths", "stops", "oil_volumes"}, false, false});
 
     py::class_<Articulation>(m, "Articulation",
                              R"pbdoc(

@@ -7,8 +7,8 @@
 #include "arrays.hpp"
 #include "asmkin/workspace.hpp"
 #include "bindings.hpp"
-#include "values.hpp"
 #include "progress.hpp"
+#include "values.hpp"
 
 namespace asmkin::python {
 
@@ -130,12 +130,13 @@ bool same_workspace(const Workspace& a, const Workspace& b) {
         if (x.is_none() || y.is_none()) return x.is_none() && y.is_none();
         return equal(x, y).cast<bool>();
     };
-    if (!same(a.points, b.points) || !same(a.joints, b.joints) || !same(a.poses, b.poses) ||
-        !a.shape.equal(b.shape) || py::len(a.axes) != py::len(b.axes)) {
+    if (!same(a.points, b.points) || !same(a.joints, b.joints) || !same(a.poses, b.poses) || !a.shape.equal(b.shape) ||
+        py::len(a.axes) != py::len(b.axes)) {
         return false;
     }
     for (auto item : py::reinterpret_borrow<py::dict>(a.axes)) {
-        if (!b.axes.contains(item.first) || !same(py::reinterpret_borrow<py::object>(item.second), b.axes[item.first])) {
+        if (!b.axes.contains(item.first) ||
+            !same(py::reinterpret_borrow<py::object>(item.second), b.axes[item.first])) {
             return false;
         }
     }
@@ -301,9 +302,10 @@ axes : dict
                         " points, shape=" + py::repr(w.shape).cast<std::string>() + ")";
              })
         .def("__eq__", &same_workspace, py::is_operator())
-        .def(py::pickle(
-            [](const Workspace& w) { return py::make_tuple(w.points, w.joints, w.poses, w.shape, w.axes); },
-            [](const py::tuple& t) { return Workspace{t[0], t[1], t[2], t[3], t[4]}; }))
+        .def(py::pickle([](const Workspace& w) { return py::make_tuple(w.points, w.joints, w.poses, w.shape, w.axes); },
+                        [](const py::tuple& t) {
+                            return Workspace{t[0], t[1], t[2], t[3], t[4]};
+                        }))
         .def("to_csv", &to_csv, py::arg("path"),
              (std::string(R"pbdoc(
 Write the points as CSV.
@@ -341,17 +343,18 @@ Mechanism.workspace_bounds() makes them; docs/workspace.md.
         .def_readonly("max", &WorkspaceBounds::max, "Largest x, y, z of O5 (3,) [m].")
         .def_property_readonly("extent", &WorkspaceBounds::extent, "max − min (3,) [m].")
         .def_readonly("count", &WorkspaceBounds::count, "Samples visited.")
-        .def("__repr__", [](const WorkspaceBounds& b) {
-            return "WorkspaceBounds(min=[" + fmt(b.min.x()) + ", " + fmt(b.min.y()) + ", " + fmt(b.min.z()) +
-                   "], max=[" + fmt(b.max.x()) + ", " + fmt(b.max.y()) + ", " + fmt(b.max.z()) +
-                   "], count=" + std::to_string(b.count) + ")";
-        })
+        .def("__repr__",
+             [](const WorkspaceBounds& b) {
+                 return "WorkspaceBounds(min=[" + fmt(b.min.x()) + ", " + fmt(b.min.y()) + ", " + fmt(b.min.z()) +
+                        "], max=[" + fmt(b.max.x()) + ", " + fmt(b.max.y()) + ", " + fmt(b.max.z()) +
+                        "], count=" + std::to_string(b.count) + ")";
+             })
         .def("__eq__", &same_bounds, py::is_operator())
         .def(py::pickle(&bounds_state, &to_bounds));
     immutable_value(bounds, {"WorkspaceBounds", "b", nullptr, {"min", "max", "count"}, false, false});
 
     py::class_<WorkspaceVoxels> voxels(m, "WorkspaceVoxels",
-                                R"pbdoc(
+                                       R"pbdoc(
 A voxel occupancy grid of a streamed workspace (section 5, Fig. 11).
 
 Voxel (i, j, k) covers origin + resolution·[i, i+1) × [j, j+1) × [k, k+1) [m]. Mechanism.workspace_voxels()
@@ -407,12 +410,13 @@ Returns
 numpy.ndarray of float64, shape (occupied_count, 3)
     The centre of each occupied voxel [m], in C order of (i, j, k).
 )pbdoc")
-        .def("__repr__", [](const WorkspaceVoxels& v) {
-            return "WorkspaceVoxels(resolution=" + fmt(v.resolution) + ", shape=(" + std::to_string(v.shape[0]) + ", " +
-                   std::to_string(v.shape[1]) + ", " + std::to_string(v.shape[2]) +
-                   "), occupied_count=" + std::to_string(v.occupied_count()) +
-                   ", occupied_volume=" + fmt(v.occupied_volume()) + ")";
-        })
+        .def("__repr__",
+             [](const WorkspaceVoxels& v) {
+                 return "WorkspaceVoxels(resolution=" + fmt(v.resolution) + ", shape=(" + std::to_string(v.shape[0]) +
+                        ", " + std::to_string(v.shape[1]) + ", " + std::to_string(v.shape[2]) +
+                        "), occupied_count=" + std::to_string(v.occupied_count()) +
+                        ", occupied_volume=" + fmt(v.occupied_volume()) + ")";
+             })
         .def(
             "__eq__",
             [](const WorkspaceVoxels& a, const WorkspaceVoxels& b) {
@@ -435,7 +439,8 @@ numpy.ndarray of float64, shape (occupied_count, 3)
                 }
                 return v;
             }));
-    immutable_value(voxels, {"WorkspaceVoxels", "v", nullptr, {"resolution", "origin", "shape", "bounds"}, false, false});
+    immutable_value(voxels,
+                    {"WorkspaceVoxels", "v", nullptr, {"resolution", "origin", "shape", "bounds"}, false, false});
 
     auto mech = py::reinterpret_borrow<py::class_<Mechanism>>(m.attr("Mechanism"));
     mech.def(

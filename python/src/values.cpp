@@ -73,39 +73,40 @@ void seal(py::handle cls, const std::shared_ptr<const ValueInfo>& shared) {
 }
 
 py::object replaced(const py::object& self, const ValueInfo& i, const py::kwargs& changes) {
-            py::dict args;
-            for (const std::string& f : i.fields) args[f.c_str()] = self.attr(f.c_str());
-            for (auto item : changes) {
-                const std::string key = py::str(item.first);
-                if (!has_field(i, key)) {
-                    throw py::type_error(std::string(i.class_name) + ".replace() got an unexpected keyword argument '" +
-                                         key + "'; the fields are " + join(i.fields));
-                }
-                args[item.first] = item.second;
-            }
-            py::object type = py::type::of(self);
+    py::dict args;
+    for (const std::string& f : i.fields) args[f.c_str()] = self.attr(f.c_str());
+    for (auto item : changes) {
+        const std::string key = py::str(item.first);
+        if (!has_field(i, key)) {
+            throw py::type_error(std::string(i.class_name) + ".replace() got an unexpected keyword argument '" + key +
+                                 "'; the fields are " + join(i.fields));
+        }
+        args[item.first] = item.second;
+    }
+    py::object type = py::type::of(self);
+    try {
+        return type(**args);
+    } catch (py::error_already_set& e) {
+        if (!e.matches(PyExc_TypeError)) throw;
+        // The constructor's overload error names no argument: find the change it refuses alone.
+        for (auto item : changes) {
+            py::dict one;
+            for (const std::string& f : i.fields) one[f.c_str()] = self.attr(f.c_str());
+            one[item.first] = item.second;
             try {
-                return type(**args);
-            } catch (py::error_already_set& e) {
-                if (!e.matches(PyExc_TypeError)) throw;
-                // The constructor's overload error names no argument: find the change it refuses alone.
-                for (auto item : changes) {
-                    py::dict one;
-                    for (const std::string& f : i.fields) one[f.c_str()] = self.attr(f.c_str());
-                    one[item.first] = item.second;
-                    try {
-                        type(**one);
-                    } catch (py::error_already_set& alone) {
-                        if (!alone.matches(PyExc_TypeError)) continue;
-                        const py::object current = self.attr(item.first);
-                        throw py::type_error(std::string(i.class_name) + ".replace: " + py::str(item.first).cast<std::string>() +
-                                             ": expected " + (current.is_none() ? std::string("float or None") : type_name(current)) +
-                                             ", got " + type_name(item.second));
-                    }
-                }
-                throw;
+                type(**one);
+            } catch (py::error_already_set& alone) {
+                if (!alone.matches(PyExc_TypeError)) continue;
+                const py::object current = self.attr(item.first);
+                throw py::type_error(std::string(i.class_name) +
+                                     ".replace: " + py::str(item.first).cast<std::string>() + ": expected " +
+                                     (current.is_none() ? std::string("float or None") : type_name(current)) +
+                                     ", got " + type_name(item.second));
             }
         }
+        throw;
+    }
+}
 
 std::string replace_doc(const ValueInfo& info) {
     std::string fields;
@@ -113,10 +114,13 @@ std::string replace_doc(const ValueInfo& info) {
     const std::string c = info.class_name;
     return "\nA copy with the given fields replaced, validated like a new " + c + ".\n\n" + c +
            " is immutable: assigning a field raises AttributeError; write " + info.var + " = " + info.var +
-           ".replace(...) instead.\n\nParameters\n----------\n\\*\\*changes\n    The fields to replace, by name: " +
-           fields + " each as the constructor takes it.\n\nReturns\n-------\n" + c + "\n    The new value; this one is " +
-           "unchanged.\n\nRaises\n------\nTypeError\n    For a name that is not a field (the message lists them), or a " +
-           "value of the wrong type (the message names the field).\nValueError\n    For a value the constructor refuses, " +
+           ".replace(...) instead.\n\nParameters\n----------\n\\*\\*kwargs\n    The fields to replace, by name: " +
+           fields + " each as the constructor takes it.\n\nReturns\n-------\n" + c +
+           "\n    The new value; this one is " +
+           "unchanged.\n\nRaises\n------\nTypeError\n    For a name that is not a field (the message lists them), or "
+           "a " +
+           "value of the wrong type (the message names the field).\nValueError\n    For a value the constructor "
+           "refuses, " +
            "as " + c + "() does.\n";
 }
 

@@ -15,9 +15,9 @@ namespace py = pybind11;
 
 // How the messages of one value type spell it.
 struct ValueInfo {
-    const char* class_name;       // "SteerGeometry"
-    const char* var;              // the variable of the replace spelling: "g" in g = g.replace(ab=0.2)
-    const char* mechanism_field;  // the Mechanism field of this type ("steer"), or nullptr
+    const char* class_name;           // "SteerGeometry"
+    const char* var;                  // the variable of the replace spelling: "g" in g = g.replace(ab=0.2)
+    const char* mechanism_field;      // the Mechanism field of this type ("steer"), or nullptr
     std::vector<std::string> fields;  // the constructor's arguments, which are the readable fields, in order
     bool replaceable = true;          // false for the library's results, which have no constructor
     bool hashable = true;             // false for results holding arrays

@@ -10,6 +10,7 @@
 #include <limits>
 #include <stdexcept>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "asmkin/tolerance.hpp"
@@ -336,6 +337,58 @@ TEST_CASE("monte carlo: designs whose neutral leaves the stroke are reported, no
     }
     CHECK(outside > 100);
     CHECK(mc.rear_pitch.valid_count() == mc.samples - outside);
+}
+
+TEST_CASE("batch ranges: each design is its own Mechanism's joint_ranges(), whatever the threads", "[tolerance]") {
+    // The designs: the reference's pins spread by ±20 mm (uniform), so that some leave a stroke; each row
+    // against the Mechanism constructor itself (it throws for the designs it refuses), and the Monte
+    // Carlo samples of the same designs.
+    const Mechanism m = Mechanism::reference();
+    const MonteCarloRanges mc = monte_carlo_ranges(m, all(0.020), 3000, 9, 1);
+    const DesignRanges one = batch_ranges(m, mc.dimensions.data(), mc.samples, InvalidDesign::return_nan, 1);
+    REQUIRE(one.designs == mc.samples);
+    std::size_t refused = 0;
+    for (std::size_t i = 0; i < one.designs; ++i) {
+        const double* d = &mc.dimensions[i * pin_dimension_count];
+        bool built = true;
+        JointRanges r{};
+        try {
+            r = Mechanism(m.chain(), SteerGeometry{d[0], d[1], d[2], d[3]},
+                          RearPitchGeometry{d[4], d[5], d[6], d[7], d[8]}, FrontPitchGeometry{d[9], d[10], d[11]},
+                          m.cylinder(), m.roll_limits())
+                    .joint_ranges();
+        } catch (const std::invalid_argument&) {
+            built = false;
+        }
+        refused += built ? 0 : 1;
+        CHECK(one.valid(i) == built);
+        for (std::size_t j = 0; j < range_joint_count; ++j) {
+            const RangeSamples& s = j == 0 ? one.steer : j == 1 ? one.rear_pitch : one.front_pitch;
+            CHECK(s.status[i] == samples_of(mc, j).status[i]);
+            if (!built) continue;
+            if (s.lo[i] != joint_of(r, j).lo || s.hi[i] != joint_of(r, j).hi ||
+                s.lo_limit[i] != joint_of(r, j).lo_limit || s.hi_limit[i] != joint_of(r, j).hi_limit) {
+                FAIL("design " << i << ", joint " << j << ": not the Mechanism's range");
+            }
+        }
+    }
+    CHECK(refused > 100);
+    CHECK(refused < one.designs / 2);
+    for (unsigned threads : {2u, 3u, 0u}) {
+        INFO("threads " << threads);
+        const DesignRanges other =
+            batch_ranges(m, mc.dimensions.data(), mc.samples, InvalidDesign::return_nan, threads);
+        for (const auto& [a, b] : {std::pair{&one.steer, &other.steer}, std::pair{&one.rear_pitch, &other.rear_pitch},
+                                   std::pair{&one.front_pitch, &other.front_pitch}}) {
+            CHECK(a->status == b->status);
+            CHECK(a->lo_limit == b->lo_limit);
+            CHECK(a->hi_limit == b->hi_limit);
+            for (std::size_t i = 0; i < one.designs; ++i) {
+                if (!(a->lo[i] == b->lo[i] || (std::isnan(a->lo[i]) && std::isnan(b->lo[i])))) FAIL("lo of " << i);
+                if (!(a->hi[i] == b->hi[i] || (std::isnan(a->hi[i]) && std::isnan(b->hi[i])))) FAIL("hi of " << i);
+            }
+        }
+    }
 }
 
 TEST_CASE("monte carlo: the spread of each pitch range end follows the linear sensitivity", "[tolerance]") {

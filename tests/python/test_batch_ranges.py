@@ -68,7 +68,9 @@ def test_bit_for_bit_the_ranges_of_separate_mechanisms_whatever_the_threads():
 def test_a_refused_design_raises_naming_its_row_and_the_reason():
     dims = sweep(20, spread=1e-4)
     dims[17, 4] = -0.01
-    with pytest.raises(ValueError, match=r"^dimensions\[17\]: rear_pitch: RearPitchGeometry\.ab = -0\.01: must be positive"):
+    with pytest.raises(
+        ValueError, match=r"^dimensions\[17\]: rear_pitch: RearPitchGeometry\.ab = -0\.01: must be positive"
+    ):
         design.batch_ranges(dims, M)
     masked = design.batch_ranges(dims, M, invalid="nan")
     assert list(np.flatnonzero(~masked.valid)) == [17]

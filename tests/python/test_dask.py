@@ -1,4 +1,4 @@
-"""A design sweep on dask.distributed (docs/design.md): a LocalCluster of two worker processes, started once
+"""A design sweep on dask.distributed (docs/sweeps.md): a LocalCluster of two worker processes, started once
 for the module (it takes seconds), the designs split into chunks, each chunk's batch_ranges run on a worker
 and gathered. The result must be identical to the single-process call; a Mechanism and the result types
 must survive the trip to another process and back."""
@@ -17,22 +17,26 @@ M = oracles.local_mechanism()
 
 @pytest.fixture(scope="module")
 def client():
-    with distributed.LocalCluster(
-        n_workers=2, processes=True, threads_per_worker=1, dashboard_address=None
-    ) as cluster, distributed.Client(cluster) as c:
+    with (
+        distributed.LocalCluster(n_workers=2, processes=True, threads_per_worker=1, dashboard_address=None) as cluster,
+        distributed.Client(cluster) as c,
+    ):
         yield c
 
 
 def test_a_sweep_on_two_worker_processes_is_identical_to_one_process(client):
     rng = np.random.default_rng(7)
-    dims = design.pin_dimensions(M) + rng.uniform(-2e-3, 2e-3, (20_000, 12))
+    dims = design.pin_dimensions(M) + rng.uniform(-2e-2, 2e-2, (20_000, 12))  # a third invalid: NaN rows travel too
     t0 = time.perf_counter()
     one = design.batch_ranges(dims, M, invalid="nan", threads=1)
     t1 = time.perf_counter()
-    # The docs' code: scatter the base once, map the chunks, gather, join.
-    base = client.scatter(M, broadcast=True)
-    futures = client.map(lambda d, b: design.batch_ranges(d, b, invalid="nan", threads=1),
-                         np.array_split(dims, 8), base=base)
+    # The docs' code (docs/sweeps.md): scatter the base once, map the chunks, gather, join. A local function
+    # travels to the workers by value (cloudpickle), as a function of a script's __main__ does.
+
+    def sweep(chunk, base):
+        return design.batch_ranges(chunk, base, invalid="nan", threads=1)
+
+    futures = client.map(sweep, np.array_split(dims, 8), base=client.scatter(M, broadcast=True))
     parts = client.gather(futures)
     t2 = time.perf_counter()
     swept = design.BatchRanges.concatenate(parts)

@@ -1745,12 +1745,17 @@ register(
             for p in owner(f)[1]
         ],
         "P-275": lambda: [
-            named(rf"^Mechanism: missing argument '{k}' \(a ", Mechanism, **{n: v for n, v in parts().items() if n != k})
+            named(
+                rf"^Mechanism: missing argument '{k}' \(a ", Mechanism, **{n: v for n, v in parts().items() if n != k}
+            )
             for k in params(Mechanism)[:5]
         ],
         "P-276": lambda: [
-            *(named(rf"^{k}: expected a \w+, got {type(v).__name__}$", Mechanism, **parts(**{k: v}))
-              for k in params(Mechanism)[:5] for v in ({"ab": 0.1}, 0.15, None)),
+            *(
+                named(rf"^{k}: expected a \w+, got {type(v).__name__}$", Mechanism, **parts(**{k: v}))
+                for k in params(Mechanism)[:5]
+                for v in ({"ab": 0.1}, 0.15, None)
+            ),
             named(r"^steer: expected a SteerGeometry, got float$", Mechanism, *parts(steer=0.1).values()),
         ],
         "P-277": lambda: [
@@ -1769,21 +1774,33 @@ register(
             for invalid in ("raise", "nan")
         ],
         "P-281": lambda: [
-            named(r"^dimensions\[1\]: .*RearPitchGeometry\.ab = -0\.01: must be positive", design.batch_ranges,
-                  np.where(np.arange(24).reshape(2, 12) == 16, -0.01, SWEEP), M),
+            named(
+                r"^dimensions\[1\]: .*RearPitchGeometry\.ab = -0\.01: must be positive",
+                design.batch_ranges,
+                np.where(np.arange(24).reshape(2, 12) == 16, -0.01, SWEEP),
+                M,
+            ),
             # the front pitch pin ab 5 cm longer: |CD(0)| = hypot(0.21, 0.12 - 0.06) = 0.218 m > 0.203 m, extended
-            named(r"^dimensions\[1\]: .*stroke", design.batch_ranges,
-                  np.where(np.arange(24).reshape(2, 12) == 21, NOMINAL[9] + 0.05, SWEEP), M),
+            named(
+                r"^dimensions\[1\]: .*stroke",
+                design.batch_ranges,
+                np.where(np.arange(24).reshape(2, 12) == 21, NOMINAL[9] + 0.05, SWEEP),
+                M,
+            ),
         ],
         "P-283": lambda: [
             named(rf"^invalid = '{v}': must be 'raise' or 'nan'$", design.batch_ranges, SWEEP, M, invalid=v)
             for v in ("skip", "NaN")
         ],
         "P-284": lambda: [
-            *(named(r"^invalid: expected 'raise' or 'nan', got ", design.batch_ranges, SWEEP, M, invalid=v)
-              for v in (None, 1)),
-            *(named(rf"^base: expected a Mechanism, got {type(b).__name__}$", design.batch_ranges, SWEEP, b)
-              for b in ("m", M.steer)),
+            *(
+                named(r"^invalid: expected 'raise' or 'nan', got ", design.batch_ranges, SWEEP, M, invalid=v)
+                for v in (None, 1)
+            ),
+            *(
+                named(rf"^base: expected a Mechanism, got {type(b).__name__}$", design.batch_ranges, SWEEP, b)
+                for b in ("m", M.steer)
+            ),
             *(named(r"^threads: expected an integer", design.batch_ranges, SWEEP, M, threads=t) for t in NOT_INTEGER),
         ],
         "P-285": lambda: [

@@ -220,7 +220,9 @@ def test_mechanism_fields_are_immutable():
         m.chain.l1 = 9.0
     with pytest.raises(AttributeError, match=r"^Mechanism is immutable: use m = m\.replace\(front_pitch="):
         m.front_pitch = FrontPitchGeometry(0.16, 0.13, 0.07)
-    with pytest.raises(AttributeError, match=r"^Mechanism is immutable: use m = m\.replace\(roll_limits=\(-0\.2, 0\.3\)\)"):
+    with pytest.raises(
+        AttributeError, match=r"^Mechanism is immutable: use m = m\.replace\(roll_limits=\(-0\.2, 0\.3\)\)"
+    ):
         m.roll_limits = (-0.2, 0.3)
     assert m == Mechanism(**parts())
     r = m.replace(steer=m.steer.replace(ab=0.13))
@@ -244,7 +246,7 @@ def test_mechanism_replace_revalidates():
 
 def test_mechanism_replace_of_the_wrong_type():
     m = Mechanism(**parts())
-    with pytest.raises(TypeError, match="^steer: expected SteerGeometry, got ChainLengths"):
+    with pytest.raises(TypeError, match=r"^steer: expected SteerGeometry, got ChainLengths"):
         m.replace(steer=ChainLengths(0.1, 0.1, 0.1, 0.1))
     with pytest.raises(TypeError):
         m.replace(chain=SteerGeometry(*oracles.LOCAL_STEER))

@@ -105,7 +105,9 @@ def test_cylinder_spec_diameter_replace_is_validated():
     assert t.replace(bore_diameter=None, rod_diameter=None) == CylinderSpec(0.15, 0.053)
     with pytest.raises(TypeError, match=r"^CylinderSpec\.replace: bore_diameter: expected float, got str"):
         t.replace(bore_diameter="wide")
-    with pytest.raises(AttributeError, match=r"s = s\.replace\(bore_diameter=0\.05\), or on a Mechanism m = m\.replace"):
+    with pytest.raises(
+        AttributeError, match=r"s = s\.replace\(bore_diameter=0\.05\), or on a Mechanism m = m\.replace"
+    ):
         t.bore_diameter = 0.05
     assert s == CylinderSpec(0.15, 0.053, 0.04, 0.022)
 

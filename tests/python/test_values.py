@@ -156,7 +156,8 @@ def test_pickles_and_round_trips_equal(name, instances):
         else:
             assert _equal(y, x)
             if not isinstance(x, tuple):  # named tuples holding arrays have tuple equality, which NumPy's == breaks
-                assert y == x and not (y != x)
+                assert y == x
+                assert (y != x) is False  # __ne__ agrees
 
 
 def _equal(a, b):
@@ -203,14 +204,27 @@ def test_no_field_assignment_silently_changes_a_copy(name, instances):
     for field in _fields(x):
         with pytest.raises((AttributeError, dataclasses.FrozenInstanceError)) as raised:
             setattr(x, field, getattr(x, field))
-        if hasattr(type(x), "replace") and callable(type(x).replace) and not dataclasses.is_dataclass(x):
-            if f"{name}.{field} is computed from the fields" not in str(raised.value):  # min_length, say
-                assert ".replace(" in str(raised.value), (name, field, str(raised.value))
+        replaceable = hasattr(type(x), "replace") and callable(type(x).replace) and not dataclasses.is_dataclass(x)
+        computed = f"{name}.{field} is computed from the fields" in str(raised.value)  # min_length, say
+        if replaceable and not computed:
+            assert ".replace(" in str(raised.value), (name, field, str(raised.value))
     assert isinstance(x, BaseException) or _equal(x, before)
 
 
-VALUE_TYPES = ["ChainLengths", "CylinderSpec", "SteerGeometry", "RearPitchGeometry", "FrontPitchGeometry",
-               "RollLimits", "RearPose", "PlanarPose", "JointAngles", "RangeLimit", "CylinderLinkage", "Mechanism"]
+VALUE_TYPES = [
+    "ChainLengths",
+    "CylinderSpec",
+    "SteerGeometry",
+    "RearPitchGeometry",
+    "FrontPitchGeometry",
+    "RollLimits",
+    "RearPose",
+    "PlanarPose",
+    "JointAngles",
+    "RangeLimit",
+    "CylinderLinkage",
+    "Mechanism",
+]
 
 
 @pytest.mark.parametrize("name", VALUE_TYPES)
@@ -227,7 +241,9 @@ def test_value_types_are_hashable_consistently_with_equality(name, instances):
 @pytest.mark.parametrize("name", [n for n in VALUE_TYPES if n != "Mechanism"])
 def test_replace_names_an_unknown_field_and_lists_the_fields(name, instances):
     x = instances[name]
-    with pytest.raises(TypeError, match=r"unexpected keyword argument 'nope'; the fields are " + ", ".join(_fields_in_order(x))):
+    with pytest.raises(
+        TypeError, match=r"unexpected keyword argument 'nope'; the fields are " + ", ".join(_fields_in_order(x))
+    ):
         x.replace(nope=1)
 
 
@@ -239,16 +255,25 @@ def _fields_in_order(x):
 
 
 def test_geometry_assignment_shows_the_mechanism_spelling():
-    with pytest.raises(AttributeError, match=r"^SteerGeometry is immutable: use g = g\.replace\(ab=0\.2\), or on a "
-                       r"Mechanism m = m\.replace\(steer=m\.steer\.replace\(ab=0\.2\)\)$"):
+    with pytest.raises(
+        AttributeError,
+        match=r"^SteerGeometry is immutable: use g = g\.replace\(ab=0\.2\), or on a "
+        r"Mechanism m = m\.replace\(steer=m\.steer\.replace\(ab=0\.2\)\)$",
+    ):
         M.steer.ab = 0.2
-    with pytest.raises(AttributeError, match=r"^RollLimits is immutable: use r = r\.replace\(lo=-0\.1\), or on a "
-                       r"Mechanism m = m\.replace\(roll_limits=m\.roll_limits\.replace\(lo=-0\.1\)\)$"):
+    with pytest.raises(
+        AttributeError,
+        match=r"^RollLimits is immutable: use r = r\.replace\(lo=-0\.1\), or on a "
+        r"Mechanism m = m\.replace\(roll_limits=m\.roll_limits\.replace\(lo=-0\.1\)\)$",
+    ):
         M.roll_limits.lo = -0.1
     with pytest.raises(AttributeError, match=r"^SteerGeometry has no field 'xy'; its fields are ab, cd, ge, gf"):
         M.steer.xy = 1.0
-    with pytest.raises(AttributeError, match=r"^CylinderSpec\.max_length is computed from the fields, which are "
-                       r"retracted_length, stroke, bore_diameter, rod_diameter, and CylinderSpec is immutable$"):
+    with pytest.raises(
+        AttributeError,
+        match=r"^CylinderSpec\.max_length is computed from the fields, which are "
+        r"retracted_length, stroke, bore_diameter, rod_diameter, and CylinderSpec is immutable$",
+    ):
         M.cylinder.max_length = 0.3
     with pytest.raises(AttributeError, match=r"^JointRange is immutable: a result of the library"):
         M.joint_ranges().steer.lo = 0.0
@@ -259,9 +284,16 @@ def test_geometry_assignment_shows_the_mechanism_spelling():
 parts = oracles.local_parts
 
 
-@pytest.mark.parametrize("missing, kind", [("chain", "ChainLengths"), ("steer", "SteerGeometry"),
-                                           ("rear_pitch", "RearPitchGeometry"), ("front_pitch", "FrontPitchGeometry"),
-                                           ("cylinder", "CylinderSpec")])
+@pytest.mark.parametrize(
+    "missing, kind",
+    [
+        ("chain", "ChainLengths"),
+        ("steer", "SteerGeometry"),
+        ("rear_pitch", "RearPitchGeometry"),
+        ("front_pitch", "FrontPitchGeometry"),
+        ("cylinder", "CylinderSpec"),
+    ],
+)
 def test_mechanism_names_a_missing_argument(missing, kind):
     p = parts()
     del p[missing]

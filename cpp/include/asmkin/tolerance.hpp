@@ -166,10 +166,10 @@ MonteCarloRanges monte_carlo_ranges(const Mechanism& mechanism, const PinToleran
 // The ranges of a batch of given designs (batch_ranges), one RangeSamples per joint, as monte_carlo_ranges
 // gives its samples'.
 struct DesignRanges {
-    std::size_t designs = 0;  // the number of designs
-    RangeSamples steer;       // φ
-    RangeSamples rear_pitch;  // θr
-    RangeSamples front_pitch; // θf
+    std::size_t designs = 0;   // the number of designs
+    RangeSamples steer;        // φ
+    RangeSamples rear_pitch;   // θr
+    RangeSamples front_pitch;  // θf
 
     // Whether design i has all three ranges, i.e. Mechanism accepts its pins (with the chain, cylinder and
     // roll limits of the base). Throws std::out_of_range for i ≥ designs.
