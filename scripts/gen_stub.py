@@ -116,12 +116,11 @@ def _without_catch_all(text: str) -> str:
     TypeError naming the bad argument (bind_mechanism.cpp), so for a type checker it is no signature; the
     typed overload stays, as the one signature."""
     lines = text.splitlines()
-    for j in range(1, len(lines)):
-        if lines[j].strip() == "def __init__(self, *args, **kwargs) -> None: ..." and lines[j - 1].strip() == (
-            "@typing.overload"
-        ):
+    for j in range(1, len(lines) - 1):
+        catch_all = lines[j].strip() == "def __init__(self, *args, **kwargs) -> None:" and lines[j + 1].strip() == "..."
+        if catch_all and lines[j - 1].strip() == "@typing.overload":
             first = max(k for k in range(j - 1) if lines[k].strip() == "@typing.overload")
-            lines = lines[:first] + lines[first + 1 : j - 1] + lines[j + 1 :]
+            lines = lines[:first] + lines[first + 1 : j - 1] + lines[j + 2 :]
             break
     return "\n".join(lines) + "\n"
 

@@ -1276,6 +1276,8 @@ class RangeSensitivity(_Frozen):
 
     __slots__ = ("ranges", "values")
     _arguments = ("values", "ranges")
+    values: np.ndarray
+    ranges: JointRanges
 
     def __init__(self, values: np.ndarray, ranges: JointRanges):
         values = np.array(values, dtype=np.float64)
@@ -1542,7 +1544,7 @@ class RangeSamples(NamedTuple):
     def __ne__(self, other: object) -> bool:
         return not self == other
 
-    __hash__ = None  # type: ignore[assignment]  # holds arrays
+    __hash__ = None  # type: ignore[misc]  # holds arrays
 
 
 def _same_array(a: Any, b: Any) -> bool:
@@ -1594,6 +1596,15 @@ class ToleranceResult(_Frozen):
         "rear_pitch",
         "front_pitch",
     )
+    mechanism: Mechanism
+    tolerances: np.ndarray
+    distribution: tuple[str, ...]
+    sigma: np.ndarray
+    seed: int
+    dimensions: np.ndarray
+    steer: RangeSamples
+    rear_pitch: RangeSamples
+    front_pitch: RangeSamples
 
     def __init__(
         self,
@@ -1763,6 +1774,11 @@ class BatchRanges(_Frozen):
 
     __slots__ = ("base", "dimensions", "front_pitch", "rear_pitch", "steer")
     _arguments = ("base", "dimensions", "steer", "rear_pitch", "front_pitch")
+    base: Mechanism
+    dimensions: np.ndarray
+    steer: RangeSamples
+    rear_pitch: RangeSamples
+    front_pitch: RangeSamples
 
     def __init__(
         self,
