@@ -111,20 +111,6 @@ def _named_tuples(text: str, core: Any) -> str:
     return "\n".join(out) + "\n"
 
 
-def _without_catch_all(text: str) -> str:
-    """Mechanism's constructor without its second overload, `(*args, **kwargs)`: that one only raises the
-    TypeError naming the bad argument (bind_mechanism.cpp), so for a type checker it is no signature; the
-    typed overload stays, as the one signature."""
-    lines = text.splitlines()
-    for j in range(1, len(lines) - 1):
-        catch_all = lines[j].strip() == "def __init__(self, *args, **kwargs) -> None:" and lines[j + 1].strip() == "..."
-        if catch_all and lines[j - 1].strip() == "@typing.overload":
-            first = max(k for k in range(j - 1) if lines[k].strip() == "@typing.overload")
-            lines = lines[:first] + lines[first + 1 : j - 1] + lines[j + 2 :]
-            break
-    return "\n".join(lines) + "\n"
-
-
 def _as_class(name: str, package: Path, depth: int) -> tuple[list[str], list[str]]:
     """The stub of submodule `name` (package/name.pyi or package/name/__init__.pyi) as a class body of
     static functions, indented `depth` levels; and the imports it needs."""
@@ -180,7 +166,7 @@ def generate(out_dir: Path) -> Path:
     extra = [line for line in dict.fromkeys(imports) if line not in main and not line.startswith("__all__")]
     text = "\n".join(main[: first_import + 1] + extra + main[first_import + 1 :] + nested)
     stub = out_dir / "_core.pyi"
-    stub.write_text(_named_tuples(_typed_parameters(_without_catch_all(text), classes), core), encoding="utf-8")
+    stub.write_text(_named_tuples(_typed_parameters(text, classes), core), encoding="utf-8")
     for ruff in (["check", "--fix-only", "--select", "I,F401,RUF022", "--quiet"], ["format", "--quiet"]):
         subprocess.run([sys.executable, "-m", "ruff", *ruff, str(stub)], check=True, cwd=ROOT)
     return stub

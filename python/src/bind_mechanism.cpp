@@ -484,13 +484,32 @@ ValueError
                  return Mechanism(chain, steer, rear_pitch, front_pitch, cylinder, to_roll_limits(roll));
              }),
              py::arg("chain"), py::arg("steer"), py::arg("rear_pitch"), py::arg("front_pitch"), py::arg("cylinder"),
-             py::arg("roll_limits") = no_roll_stops)
-        // Tried second, for the arguments the typed overload refuses: a TypeError that names the argument, in
-        // place of pybind11's list of overloads.
-        .def(py::init([](const py::args& args, const py::kwargs& kwargs) -> Mechanism {
-            throw py::type_error(constructor_error(args, kwargs));
-        }))
-        .def_static("reference", &Mechanism::reference,
+             py::arg("roll_limits") = no_roll_stops);
+    {
+        // The typed constructor, wrapped: arguments it refuses get a TypeError that names the argument in place
+        // of pybind11's "incompatible constructor arguments". The wrapper keeps the typed constructor's
+        // docstring, signature line included (so the stub and the docs show the typed signature), and passes
+        // on the TypeErrors raised inside it (roll_limits: expected real numbers).
+        const py::object typed = mech.attr("__init__");
+        static const std::string doc = typed.attr("__doc__").cast<std::string>();
+        py::options options;
+        options.disable_function_signatures();
+        mech.attr("__init__") = py::cpp_function(
+            [typed](const py::object& self, const py::args& args, const py::kwargs& kwargs) {
+                try {
+                    typed(self, *args, **kwargs);
+                } catch (py::error_already_set& e) {
+                    const std::string what = e.what();
+                    if (!e.matches(PyExc_TypeError) ||
+                        what.find("incompatible constructor arguments") == std::string::npos) {
+                        throw;
+                    }
+                    throw py::type_error(constructor_error(args, kwargs));
+                }
+            },
+            py::name("__init__"), py::is_method(mech), py::doc(doc.c_str()));
+    }
+    mech.def_static("reference", &Mechanism::reference,
                     R"pbdoc(
 The reference design (docs/reference-design.md), which reproduces the paper's ranges (section 5).
 

@@ -340,11 +340,14 @@ TEST_CASE("monte carlo: designs whose neutral leaves the stroke are reported, no
 }
 
 TEST_CASE("batch ranges: each design is its own Mechanism's joint_ranges(), whatever the threads", "[tolerance]") {
-    // The designs: the reference's pins spread by ±20 mm (uniform), so that some leave a stroke; each row
-    // against the Mechanism constructor itself (it throws for the designs it refuses), and the Monte
-    // Carlo samples of the same designs.
+    // The designs: the reference's pins spread by ±1 mm and the rear pitch ab by ±30 mm (uniform), which
+    // carries its neutral length out of the stroke in some (as in the test above); each row against the
+    // Mechanism constructor itself (it throws for the designs it refuses), and the Monte Carlo samples of
+    // the same designs.
     const Mechanism m = Mechanism::reference();
-    const MonteCarloRanges mc = monte_carlo_ranges(m, all(0.020), 3000, 9, 1);
+    PinTolerances tol = all(0.001);
+    tol[4] = {0.030, Distribution::uniform};
+    const MonteCarloRanges mc = monte_carlo_ranges(m, tol, 3000, 9, 1);
     const DesignRanges one = batch_ranges(m, mc.dimensions.data(), mc.samples, InvalidDesign::return_nan, 1);
     REQUIRE(one.designs == mc.samples);
     std::size_t refused = 0;
