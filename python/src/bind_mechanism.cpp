@@ -112,14 +112,17 @@ std::string constructor_error(const py::args& args, const py::kwargs& kwargs) {
         if (given[k]) return "Mechanism: argument '" + key + "' given twice (by position and by name)";
         given[k] = py::reinterpret_borrow<py::object>(item.second);
     }
-    py::module_ core = py::module_::import("asmkin._core");
+    // The bound classes of the typed arguments, in order (roll_limits takes any (lo, hi)).
+    const py::type types[] = {py::type::of<ChainLengths>(), py::type::of<SteerGeometry>(),
+                              py::type::of<RearPitchGeometry>(), py::type::of<FrontPitchGeometry>(),
+                              py::type::of<CylinderSpec>()};
     for (std::size_t k = 0; k < argument_count; ++k) {
         const Argument& a = arguments[k];
         if (!given[k]) {
             if (k + 1 == argument_count) continue;  // roll_limits has a default
             return std::string("Mechanism: missing argument '") + a.name + "' (a " + a.type + ")";
         }
-        if (k + 1 < argument_count && !py::isinstance(given[k], core.attr(a.type))) {
+        if (k + 1 < argument_count && !py::isinstance(given[k], types[k])) {
             return std::string(a.name) + ": expected a " + a.type + ", got " + type_name(given[k]);
         }
     }
