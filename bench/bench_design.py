@@ -4,6 +4,7 @@
 Usage:
     python bench/bench_design.py                  # 10^5 designs (10^3 for the loop), best of 3
     python bench/bench_design.py --designs 20000 --repeat 5
+    python bench/bench_design.py --dask 1000000   # and 10^6 designs on a local Dask cluster (docs/sweeps.md)
 
 The designs are the reference design's twelve pin dimensions perturbed by up to ±1 mm (the rows of a
 design sweep, every one valid). The loop builds each design with Mechanism(...), as a user without the batch
@@ -16,6 +17,7 @@ from __future__ import annotations
 
 import os
 import sys
+import time
 
 import numpy as np
 
@@ -46,10 +48,40 @@ def loop(m, dims):
     return out
 
 
+def chunk_ranges(chunk, base):
+    """One Dask task: the ranges of a chunk of designs, on one thread (the worker process is the unit)."""
+    return design.batch_ranges(chunk, base, invalid="nan", threads=1)
+
+
+def dask_sweep(m, dims, chunks):
+    """Wall time [s] of the docs/sweeps.md sweep on a LocalCluster of two worker processes (the designs sent
+    from here in `chunks` chunks, the results gathered and joined), after checking it equals one process."""
+    from dask.distributed import Client, LocalCluster
+
+    with (
+        LocalCluster(n_workers=2, processes=True, threads_per_worker=1, dashboard_address=None) as cluster,
+        Client(cluster) as client,
+    ):
+        t0 = time.perf_counter()
+        base = client.scatter(m, broadcast=True)
+        futures = client.map(chunk_ranges, np.array_split(dims, chunks), base=base)
+        swept = design.BatchRanges.concatenate(client.gather(futures))
+        elapsed = time.perf_counter() - t0
+    assert swept == design.batch_ranges(dims, m, invalid="nan"), "the Dask sweep differs from one process"
+    return elapsed
+
+
 def main():
     ap = parser(__doc__, 3)
     ap.add_argument("--designs", type=int, default=100_000, help="designs per batch_ranges call")
     ap.add_argument("--loop-designs", type=int, default=1000, help="designs of the Python loop")
+    ap.add_argument(
+        "--dask",
+        type=int,
+        default=0,
+        metavar="N",
+        help="also sweep N designs on a local Dask cluster of two worker processes, in 40 chunks",
+    )
     args = ap.parse_args()
     print_header("asmkin.design.batch_ranges: designs per second")
     m = asmkin.Mechanism.reference()
@@ -71,6 +103,13 @@ def main():
         # The loop's time scaled to as many designs, so that the ratio compares designs per second.
         timing_row(label, t, base * args.designs / len(few), count=args.designs, unit="design")
         print(f"  {'':58s} {args.designs / t[0]:12.0f} designs/s (loop: {len(few) / base:.0f} designs/s)")
+    if args.dask:
+        big = sweep(m, args.dask, seed=1)
+        for threads in (1, 2):
+            t0 = time.perf_counter()
+            design.batch_ranges(big, m, invalid="nan", threads=threads)
+            print(f"  {args.dask} designs, one process, threads={threads}: {time.perf_counter() - t0:.3f} s")
+        print(f"  {args.dask} designs, Dask, two worker processes, 40 chunks: {dask_sweep(m, big, 40):.3f} s")
 
 
 if __name__ == "__main__":
