@@ -12,6 +12,7 @@
 #include "asmkin/vehicle.hpp"
 #include "bindings.hpp"
 #include "results.hpp"
+#include "values.hpp"
 
 namespace asmkin::python {
 
@@ -175,8 +176,8 @@ nearest : IKSolution
                                          error.attr("nearest") = solutions_object({e.nearest()}, {});
                                      });
 
-    py::class_<PlanarPose>(m, "PlanarPose",
-                           R"pbdoc(
+    py::class_<PlanarPose> planar(m, "PlanarPose",
+                                  R"pbdoc(
 The rear unit's pose in the ground plane (docs/vehicle.md).
 
 Parameters
@@ -190,8 +191,8 @@ Raises
 ------
 ValueError
     If a component is not finite.
-)pbdoc")
-        .def(py::init(&make_pose), py::arg("x") = 0.0, py::arg("y") = 0.0, py::arg("heading") = 0.0)
+)pbdoc");
+    planar.def(py::init(&make_pose), py::arg("x") = 0.0, py::arg("y") = 0.0, py::arg("heading") = 0.0)
         .def_readonly("x", &PlanarPose::x, "O1 along x [m].")
         .def_readonly("y", &PlanarPose::y, "O1 along y [m].")
         .def_readonly("heading", &PlanarPose::heading, "The rear unit's heading from the x axis [rad].")
@@ -204,6 +205,7 @@ ValueError
                         [](const py::tuple& t) {
                             return make_pose(t[0].cast<double>(), t[1].cast<double>(), t[2].cast<double>());
                         }));
+    immutable_value(planar, {"PlanarPose", "p", nullptr, {"x", "y", "heading"}});
 
     m.def(
         "orientation_from_ypr",

@@ -8,10 +8,27 @@
 #include "asmkin/workspace.hpp"
 #include "bindings.hpp"
 #include "progress.hpp"
+#include "values.hpp"
 
 namespace asmkin::python {
 
 namespace {
+
+bool same_bounds(const WorkspaceBounds& a, const WorkspaceBounds& b) {
+    return a.min == b.min && a.max == b.max && a.count == b.count;
+}
+
+// The pickled state of WorkspaceBounds: (min, max, count).
+py::tuple bounds_state(const WorkspaceBounds& b) {
+    return py::make_tuple(std::array<double, 3>{b.min.x(), b.min.y(), b.min.z()},
+                          std::array<double, 3>{b.max.x(), b.max.y(), b.max.z()}, b.count);
+}
+
+WorkspaceBounds to_bounds(const py::handle& state) {
+    const auto t = state.cast<py::tuple>();
+    const auto lo = t[0].cast<std::array<double, 3>>(), hi = t[1].cast<std::array<double, 3>>();
+    return {Eigen::Vector3d(lo[0], lo[1], lo[2]), Eigen::Vector3d(hi[0], hi[1], hi[2]), t[2].cast<std::size_t>()};
+}
 
 // A sample count of one joint: an integer from 1 to max_axis_samples.
 std::size_t to_count(const py::object& value, const char* name) {
@@ -105,6 +122,26 @@ struct Workspace {
 
     py::ssize_t size() const { return static_cast<py::ssize_t>(py::len(points)); }
 };
+
+// Whether two workspaces hold the same arrays (numpy.array_equal, None equal to None), shape and axes.
+bool same_workspace(const Workspace& a, const Workspace& b) {
+    const py::object equal = py::module_::import("numpy").attr("array_equal");
+    auto same = [&equal](const py::object& x, const py::object& y) {
+        if (x.is_none() || y.is_none()) return x.is_none() && y.is_none();
+        return equal(x, y).cast<bool>();
+    };
+    if (!same(a.points, b.points) || !same(a.joints, b.joints) || !same(a.poses, b.poses) || !a.shape.equal(b.shape) ||
+        py::len(a.axes) != py::len(b.axes)) {
+        return false;
+    }
+    for (auto item : py::reinterpret_borrow<py::dict>(a.axes)) {
+        if (!b.axes.contains(item.first) ||
+            !same(py::reinterpret_borrow<py::object>(item.second), b.axes[item.first])) {
+            return false;
+        }
+    }
+    return true;
+}
 
 // The names of the joint columns, in order.
 constexpr const char* joint_names[] = {"theta_r", "phi", "psi", "theta_f"};
@@ -225,7 +262,7 @@ A workspace call cancelled by its `progress` callable returning False (docs/work
 A RuntimeError. Ctrl-C raises KeyboardInterrupt instead.
 )pbdoc";
 
-    py::class_<Workspace>(m, "Workspace", R"pbdoc(
+    py::class_<Workspace> cloud(m, "Workspace", R"pbdoc(
 Front-unit centres O5 in the rear frame over a joint grid (section 5, Fig. 11), from ``Mechanism.workspace``.
 
 Parameters
@@ -240,7 +277,8 @@ shape : sequence of 4 int
     (n_rear, n_steer, n_roll, n_front): ``points.reshape(*shape, 3)`` is the grid.
 axes : dict
     The sample values of each joint [rad], keys theta_r, phi, psi, theta_f.
-)pbdoc")
+)pbdoc");
+    cloud
         .def(py::init(
                  [](py::object points, py::object joints, py::object poses, const py::object& shape, py::object axes) {
                      return Workspace{
@@ -263,6 +301,11 @@ axes : dict
                  return "Workspace(" + std::to_string(w.size()) +
                         " points, shape=" + py::repr(w.shape).cast<std::string>() + ")";
              })
+        .def("__eq__", &same_workspace, py::is_operator())
+        .def(py::pickle([](const Workspace& w) { return py::make_tuple(w.points, w.joints, w.poses, w.shape, w.axes); },
+                        [](const py::tuple& t) {
+                            return Workspace{t[0], t[1], t[2], t[3], t[4]};
+                        }))
         .def("to_csv", &to_csv, py::arg("path"),
              (std::string(R"pbdoc(
 Write the points as CSV.
@@ -289,29 +332,35 @@ everywhere; it rounds positions to about 0.1 µm at these sizes.
 )pbdoc") + export_doc)
                  .c_str());
 
-    py::class_<WorkspaceBounds>(m, "WorkspaceBounds", R"pbdoc(
+    immutable_value(cloud, {"Workspace", "w", nullptr, {"points", "joints", "poses", "shape", "axes"}, false, false});
+
+    py::class_<WorkspaceBounds> bounds(m, "WorkspaceBounds", R"pbdoc(
 Axis-aligned bounds of a streamed workspace [m] (section 5, Fig. 11).
 
 Mechanism.workspace_bounds() makes them; docs/workspace.md.
-)pbdoc")
-        .def_readonly("min", &WorkspaceBounds::min, "Smallest x, y, z of O5 (3,) [m].")
+)pbdoc");
+    bounds.def_readonly("min", &WorkspaceBounds::min, "Smallest x, y, z of O5 (3,) [m].")
         .def_readonly("max", &WorkspaceBounds::max, "Largest x, y, z of O5 (3,) [m].")
         .def_property_readonly("extent", &WorkspaceBounds::extent, "max − min (3,) [m].")
         .def_readonly("count", &WorkspaceBounds::count, "Samples visited.")
-        .def("__repr__", [](const WorkspaceBounds& b) {
-            return "WorkspaceBounds(min=[" + fmt(b.min.x()) + ", " + fmt(b.min.y()) + ", " + fmt(b.min.z()) +
-                   "], max=[" + fmt(b.max.x()) + ", " + fmt(b.max.y()) + ", " + fmt(b.max.z()) +
-                   "], count=" + std::to_string(b.count) + ")";
-        });
+        .def("__repr__",
+             [](const WorkspaceBounds& b) {
+                 return "WorkspaceBounds(min=[" + fmt(b.min.x()) + ", " + fmt(b.min.y()) + ", " + fmt(b.min.z()) +
+                        "], max=[" + fmt(b.max.x()) + ", " + fmt(b.max.y()) + ", " + fmt(b.max.z()) +
+                        "], count=" + std::to_string(b.count) + ")";
+             })
+        .def("__eq__", &same_bounds, py::is_operator())
+        .def(py::pickle(&bounds_state, &to_bounds));
+    immutable_value(bounds, {"WorkspaceBounds", "b", nullptr, {"min", "max", "count"}, false, false});
 
-    py::class_<WorkspaceVoxels>(m, "WorkspaceVoxels",
-                                R"pbdoc(
+    py::class_<WorkspaceVoxels> voxels(m, "WorkspaceVoxels",
+                                       R"pbdoc(
 A voxel occupancy grid of a streamed workspace (section 5, Fig. 11).
 
 Voxel (i, j, k) covers origin + resolution·[i, i+1) × [j, j+1) × [k, k+1) [m]. Mechanism.workspace_voxels()
 makes them; docs/workspace.md.
-)pbdoc")
-        .def_readonly("resolution", &WorkspaceVoxels::resolution, "Voxel edge [m].")
+)pbdoc");
+    voxels.def_readonly("resolution", &WorkspaceVoxels::resolution, "Voxel edge [m].")
         .def_readonly("origin", &WorkspaceVoxels::origin, "Corner of voxel (0, 0, 0) (3,) [m].")
         .def_readonly("shape", &WorkspaceVoxels::shape, "Voxels along x, y, z.")
         .def_readonly("bounds", &WorkspaceVoxels::bounds, "Bounds of the samples.")
@@ -361,12 +410,37 @@ Returns
 numpy.ndarray of float64, shape (occupied_count, 3)
     The centre of each occupied voxel [m], in C order of (i, j, k).
 )pbdoc")
-        .def("__repr__", [](const WorkspaceVoxels& v) {
-            return "WorkspaceVoxels(resolution=" + fmt(v.resolution) + ", shape=(" + std::to_string(v.shape[0]) + ", " +
-                   std::to_string(v.shape[1]) + ", " + std::to_string(v.shape[2]) +
-                   "), occupied_count=" + std::to_string(v.occupied_count()) +
-                   ", occupied_volume=" + fmt(v.occupied_volume()) + ")";
-        });
+        .def("__repr__",
+             [](const WorkspaceVoxels& v) {
+                 return "WorkspaceVoxels(resolution=" + fmt(v.resolution) + ", shape=(" + std::to_string(v.shape[0]) +
+                        ", " + std::to_string(v.shape[1]) + ", " + std::to_string(v.shape[2]) +
+                        "), occupied_count=" + std::to_string(v.occupied_count()) +
+                        ", occupied_volume=" + fmt(v.occupied_volume()) + ")";
+             })
+        .def(
+            "__eq__",
+            [](const WorkspaceVoxels& a, const WorkspaceVoxels& b) {
+                return a.resolution == b.resolution && a.origin == b.origin && a.shape == b.shape && a.bits == b.bits &&
+                       same_bounds(a.bounds, b.bounds);
+            },
+            py::is_operator())
+        .def(py::pickle(
+            [](const WorkspaceVoxels& v) {
+                return py::make_tuple(v.resolution, std::array<double, 3>{v.origin.x(), v.origin.y(), v.origin.z()},
+                                      v.shape, v.bits, bounds_state(v.bounds));
+            },
+            [](const py::tuple& t) {
+                const auto o = t[1].cast<std::array<double, 3>>();
+                WorkspaceVoxels v{t[0].cast<double>(), Eigen::Vector3d(o[0], o[1], o[2]),
+                                  t[2].cast<std::array<std::size_t, 3>>(), t[3].cast<std::vector<std::uint64_t>>(),
+                                  to_bounds(t[4])};
+                if (v.bits.size() != (v.shape[0] * v.shape[1] * v.shape[2] + 63) / 64) {
+                    throw py::value_error("WorkspaceVoxels pickle: the bits do not match the shape");
+                }
+                return v;
+            }));
+    immutable_value(voxels,
+                    {"WorkspaceVoxels", "v", nullptr, {"resolution", "origin", "shape", "bounds"}, false, false});
 
     auto mech = py::reinterpret_borrow<py::class_<Mechanism>>(m.attr("Mechanism"));
     mech.def(

@@ -42,6 +42,11 @@ struct JointRanges {
     JointRange steer;        // φ
     JointRange rear_pitch;   // θr
     JointRange front_pitch;  // θf
+
+    bool operator==(const JointRanges& other) const {
+        return steer == other.steer && rear_pitch == other.rear_pitch && front_pitch == other.front_pitch;
+    }
+    bool operator!=(const JointRanges& other) const { return !(*this == other); }
 };
 
 // What a call does with an input outside its limits: a joint angle outside its range (ψ: outside the roll
