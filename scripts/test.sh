@@ -108,7 +108,8 @@ example() {
 step "examples/cpp" example
 
 if [ $full = 0 ]; then
-  step "pytest (quick profile)" env ASMKIN_HYPOTHESIS_PROFILE=quick python -m pytest tests/python -q
+  # One pytest-xdist worker per core: the suite is single-threaded Python, and halves on 2 cores.
+  step "pytest (quick profile)" env ASMKIN_HYPOTHESIS_PROFILE=quick python -m pytest tests/python -q -n auto
 else
   # coverage.py's data beside the build; its settings (subprocesses measured too) are in pyproject.toml.
   export COVERAGE_FILE=$root/$build/.coverage
@@ -116,7 +117,7 @@ else
   step "pytest (ci profile, coverage)" env ASMKIN_HYPOTHESIS_PROFILE=ci ASMKIN_HYPOTHESIS_MIN_EXAMPLES=10000 \
     python -m coverage run -m pytest tests/python -q
 fi
-step "notebooks" python -m pytest --nbmake notebooks -q
+step "notebooks" python -m pytest --nbmake notebooks -q -n auto
 [ $full = 1 ] || exit 0
 
 step "coverage" scripts/coverage.sh "$build"

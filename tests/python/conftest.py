@@ -70,11 +70,20 @@ def pytest_terminal_summary(terminalreporter):
 
 
 def pytest_sessionfinish(session):
+    workeroutput = getattr(session.config, "workeroutput", None)
+    if workeroutput is not None:  # a pytest-xdist worker: its counts go to the controller (below)
+        workeroutput["asmkin_examples"] = dict(_examples)
+        return
     minimum = int(os.environ.get("ASMKIN_HYPOTHESIS_MIN_EXAMPLES", "0"))
     total = sum(_examples.values())
     if total < minimum and session.exitstatus == 0:
         session.exitstatus = pytest.ExitCode.TESTS_FAILED
         print(f"\nhypothesis: {total} examples in total, fewer than ASMKIN_HYPOTHESIS_MIN_EXAMPLES = {minimum}")
+
+
+def pytest_testnodedown(node, error):
+    """pytest-xdist's controller: the examples of each worker, added up for the summary and the minimum."""
+    _examples.update(getattr(node, "workeroutput", {}).get("asmkin_examples", {}))
 
 
 @pytest.fixture(scope="session")
