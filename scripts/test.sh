@@ -108,14 +108,15 @@ example() {
 step "examples/cpp" example
 
 if [ $full = 0 ]; then
-  # One pytest-xdist worker per core: the suite is single-threaded Python, and halves on 2 cores.
+  # One pytest-xdist worker per core (both profiles): the suite is single-threaded Python, and halves on 2
+  # cores; coverage.py measures the workers as the subprocesses they are.
   step "pytest (quick profile)" env ASMKIN_HYPOTHESIS_PROFILE=quick python -m pytest tests/python -q -n auto
 else
   # coverage.py's data beside the build; its settings (subprocesses measured too) are in pyproject.toml.
   export COVERAGE_FILE=$root/$build/.coverage
   rm -f "$COVERAGE_FILE"*
   step "pytest (ci profile, coverage)" env ASMKIN_HYPOTHESIS_PROFILE=ci ASMKIN_HYPOTHESIS_MIN_EXAMPLES=10000 \
-    python -m coverage run -m pytest tests/python -q
+    python -m coverage run -m pytest tests/python -q -n auto
 fi
 step "notebooks" python -m pytest --nbmake notebooks -q -n auto
 [ $full = 1 ] || exit 0

@@ -81,6 +81,7 @@ def pytest_sessionfinish(session):
         print(f"\nhypothesis: {total} examples in total, fewer than ASMKIN_HYPOTHESIS_MIN_EXAMPLES = {minimum}")
 
 
+@pytest.hookimpl(optionalhook=True)  # a hook of pytest-xdist: unknown when it is not loaded
 def pytest_testnodedown(node, error):
     """pytest-xdist's controller: the examples of each worker, added up for the summary and the minimum."""
     _examples.update(getattr(node, "workeroutput", {}).get("asmkin_examples", {}))
