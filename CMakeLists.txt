@@ -64,6 +64,7 @@ add_library(asmkin
   cpp/src/joint_range.cpp
   cpp/src/mechanism.cpp
   cpp/src/batch.cpp
+  cpp/src/jacobian.cpp
   cpp/src/vector_trig.cpp
   cpp/src/paper.cpp
   cpp/src/workspace.cpp
@@ -89,7 +90,7 @@ target_link_libraries(asmkin PRIVATE ${CMAKE_THREAD_LIBS_INIT})
 # The batch kernels are compiled for several instruction sets in one file; without contraction into FMA
 # every build evaluates the same expressions, so results do not depend on the block or the CPU path.
 if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
-  set_source_files_properties(cpp/src/batch.cpp PROPERTIES COMPILE_OPTIONS "-ffp-contract=off")
+  set_source_files_properties(cpp/src/batch.cpp cpp/src/jacobian.cpp PROPERTIES COMPILE_OPTIONS "-ffp-contract=off")
 endif()
 target_compile_features(asmkin PUBLIC cxx_std_17)
 set_target_properties(asmkin PROPERTIES POSITION_INDEPENDENT_CODE ON CXX_EXTENSIONS OFF)

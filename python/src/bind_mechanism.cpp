@@ -8,6 +8,7 @@
 #include "asmkin/batch.hpp"
 #include "asmkin/detail/batch_kernels.hpp"
 #include "asmkin/detail/vector_trig.hpp"
+#include "asmkin/jacobian.hpp"
 #include "asmkin/mechanism.hpp"
 #include "bindings.hpp"
 #include "results.hpp"
@@ -210,6 +211,33 @@ py::object forward_call(const Mechanism& self, const std::array<py::object, 4>& 
     {
         py::gil_scoped_release release;
         detail::forward_batch(self, q, pose, b.count, o, limits, t);
+    }
+    return std::move(result);
+}
+
+// wrt=: 'angles' or 'lengths' (JacobianWrt); TypeError for a non-str, ValueError for another string.
+JacobianWrt to_wrt(const py::object& wrt) {
+    if (!py::isinstance<py::str>(wrt)) {
+        throw py::type_error("wrt: expected a str, 'angles' or 'lengths', got " + type_name(wrt));
+    }
+    const auto text = wrt.cast<std::string>();
+    if (text == "angles") return JacobianWrt::angles;
+    if (text == "lengths") return JacobianWrt::lengths;
+    throw py::value_error("wrt = " + py::repr(wrt).cast<std::string>() + ": must be 'angles' or 'lengths'");
+}
+
+// jacobian(): broadcast the joints, run the kernel without the GIL into (..., 6, 4).
+py::object jacobian_call(const Mechanism& self, const std::array<py::object, 4>& joints, JacobianWrt wrt,
+                         Limits limits, const py::object& out, const py::object& threads) {
+    const unsigned t = to_thread_count(threads);
+    std::vector<ArrayArg> args{{"theta_r", joints[0]}, {"phi", joints[1]}, {"psi", joints[2]}, {"theta_f", joints[3]}};
+    Broadcast b = broadcast(args);
+    py::array_t<double> result = result_array(out, b.shape, {6, 4}, b);
+    double* o = result.mutable_data();
+    const JointArrays q{b.data(0), b.data(1), b.data(2), b.data(3)};
+    {
+        py::gil_scoped_release release;
+        detail::jacobian_batch(self, q, b.count, o, wrt, limits, t);
     }
     return std::move(result);
 }
@@ -675,6 +703,45 @@ Parameters
 ----------
 )pbdoc") + joints_doc +
              out_tail_doc("(..., 3)", "O5 [m] (NaN where limits='nan' masks)"))
+                .c_str())
+        .def(
+            "jacobian",
+            [](const Mechanism& self, const py::object& theta_r, const py::object& phi, const py::object& psi,
+               const py::object& theta_f, const py::object& q, const py::object& wrt, const py::object& limits,
+               const py::object& out, const py::object& threads) {
+                return jacobian_call(self, joint_arguments(theta_r, phi, psi, theta_f, q), to_wrt(wrt),
+                                     to_limits(limits), out, threads);
+            },
+            py::arg("theta_r") = py::none(), py::arg("phi") = py::none(), py::arg("psi") = py::none(),
+            py::arg("theta_f") = py::none(), py::kw_only(), py::arg("q") = py::none(), py::arg("wrt") = "angles",
+            py::arg("limits") = "raise", py::arg("out") = py::none(), py::arg("threads") = py::none(),
+            (std::string(R"pbdoc(
+The geometric Jacobian of the front unit in the rear frame 1, analytic from eqs. (2)–(6) (docs/jacobian.md).
+
+Rows: the velocity (vx, vy, vz) of O5 and the angular velocity (ωx, ωy, ωz) of frame 5, both in frame 1
+(the frame of `front_center`, and of `forward` with the zero rear pose). Columns, in joint order: θr, φ,
+ψ, θf. Column i is [z_i × (O5 − o_i); z_i], with z_i the joint's axis and o_i a point on it, from the frames
+of eq. (6). With wrt='lengths' the actuated columns are divided by the moment arm dl/dθ of their linkage
+(`CylinderLinkage.moment_arm`): θr per metre of the rear pitch cylinder EF (eq. (22)), φ per metre of the
+steer cylinder BC (eq. (11); AD moves with it, push-pull), θf per metre of the front pitch cylinder CD
+(eq. (25)); ψ, passive, stays per radian.
+
+Parameters
+----------
+)pbdoc") + joints_doc + q_doc + R"pbdoc(wrt : {'angles', 'lengths'}, default 'angles'
+    The columns' variables: the joint angles [rad], or the cylinder lengths EF, BC, CD [m] and ψ [rad].
+)pbdoc" + limits_doc + out_doc + R"pbdoc(
+Returns
+-------
+numpy.ndarray of float64, shape (..., 6, 4)
+    The Jacobian for each configuration (... is the broadcast shape); `out` if given. Units: rows 0–2 in m
+    and rows 3–5 in rad per radian (wrt='angles') or per metre (wrt='lengths', ψ's column per radian). All
+    NaN where limits='nan' masks.
+)pbdoc" + raises_doc +
+             R"pbdoc( With wrt='lengths', for a configuration at a dead centre of a linkage
+    (|dl/dθ| ≤ 1e-12 m/rad; only reachable with limits='ignore'). For `wrt` not 'angles' or 'lengths'.)pbdoc" +
+             out_raises_doc + R"pbdoc(    Also for `wrt` not a str.
+)pbdoc")
                 .c_str())
         .def(
             "point_in_rear",

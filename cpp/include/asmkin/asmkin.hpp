@@ -8,6 +8,7 @@
 #include "asmkin/cylinder_spec.hpp"
 #include "asmkin/front_pitch_linkage.hpp"
 #include "asmkin/inverse_kinematics.hpp"
+#include "asmkin/jacobian.hpp"
 #include "asmkin/joint_range.hpp"
 #include "asmkin/mechanism.hpp"
 #include "asmkin/paper.hpp"

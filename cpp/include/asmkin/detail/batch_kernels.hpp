@@ -1,11 +1,12 @@
 #pragma once
 // The kinematic batch kernels of batch.hpp with an explicit thread count, for the Python bindings
 // (threads=) and the benchmarks. Not part of the public API; batch.hpp's forward_batch and
-// points_batch call these with threads = 0.
+// points_batch, and jacobian.hpp's jacobian_batch, call these with threads = 0.
 
 #include <cstddef>
 
 #include "asmkin/batch.hpp"
+#include "asmkin/jacobian.hpp"
 
 namespace asmkin::detail {
 
@@ -31,5 +32,8 @@ void forward_batch(const Mechanism& m, const JointArrays& q, const double* rear_
                    Limits limits, unsigned threads);
 void points_batch(const Mechanism& m, const JointArrays& q, const double* points_5, const double* rear_pose,
                   std::size_t n, double* out, Limits limits, unsigned threads);
+// As jacobian_batch (jacobian.hpp), on batch_threads(n, threads) threads; the same bits whatever the count.
+void jacobian_batch(const Mechanism& m, const JointArrays& q, std::size_t n, double* J, JacobianWrt wrt,
+                    Limits limits, unsigned threads);
 
 }  // namespace asmkin::detail

@@ -1,0 +1,215 @@
+#include "asmkin/jacobian.hpp"
+
+#include <algorithm>
+#include <atomic>
+#include <cmath>
+#include <limits>
+#include <stdexcept>
+#include <string>
+
+#include "asmkin/detail/batch_kernels.hpp"
+#include "asmkin/detail/check.hpp"
+#include "asmkin/detail/parallel.hpp"
+#include "asmkin/detail/vector_trig.hpp"
+
+namespace asmkin {
+
+namespace {
+
+constexpr std::size_t block = detail::batch_block;
+constexpr double nan = std::numeric_limits<double>::quiet_NaN();
+// Below this moment arm [m/rad] a cylinder cannot move its joint (transmission.hpp, joint_rate).
+constexpr double dead_centre_arm = 1e-12;
+
+std::string suffix(std::size_t i, std::size_t n) { return n > 1 ? "[" + std::to_string(i) + "]" : ""; }
+
+JointAngles joints_at(const JointArrays& q, std::size_t i) {
+    return {q.theta_r[i], q.phi[i], q.psi ? q.psi[i] : 0.0, q.theta_f[i]};
+}
+
+bool finite(const JointAngles& q) {
+    return std::isfinite(q.theta_r) && std::isfinite(q.phi) && std::isfinite(q.psi) && std::isfinite(q.theta_f);
+}
+
+// The linkages whose moment arms dl/dθ turn the columns θr, φ, θf into per-metre columns.
+struct Arms {
+    const CylinderLinkage* rear;   // EF, eq. (22)
+    const CylinderLinkage* steer;  // BC, eq. (11)
+    const CylinderLinkage* front;  // CD, eq. (25)
+};
+
+struct Job {
+    const Mechanism* m;
+    JointArrays q;
+    double* out;
+    JacobianWrt wrt;
+    Limits limits;
+    Arms arms;
+};
+
+// Element i passes (raise: inside the limits; ignore: finite; nan: always, it is masked) and, with
+// JacobianWrt::lengths, is off every dead centre; `mask` is set for a configuration Limits::nan masks.
+bool element_ok(const Job& job, const JointAngles& qi, bool& mask) {
+    mask = false;
+    if (job.limits == Limits::nan) {
+        mask = !job.m->within_limits(qi);
+        if (mask) return true;
+    } else if (job.limits == Limits::raise ? !job.m->within_limits(qi) : !finite(qi)) {
+        return false;
+    }
+    if (job.wrt == JacobianWrt::angles) return true;
+    return std::abs(job.arms.rear->moment_arm(qi.theta_r)) > dead_centre_arm &&
+           std::abs(job.arms.steer->moment_arm(qi.phi)) > dead_centre_arm &&
+           std::abs(job.arms.front->moment_arm(qi.theta_f)) > dead_centre_arm;
+}
+
+// Throws for element i of n, which failed element_ok, naming it.
+[[noreturn]] void throw_for(const Job& job, std::size_t i, std::size_t n) {
+    const JointAngles qi = joints_at(job.q, i);
+    if (!finite(qi) || job.limits == Limits::raise) job.m->require_within_limits(qi, suffix(i, n));
+    const struct {
+        const char* name;
+        double angle;
+        const CylinderLinkage* linkage;
+        const char* cylinder;
+    } joints[3] = {{"theta_r", qi.theta_r, job.arms.rear, "rear_pitch"},
+                   {"phi", qi.phi, job.arms.steer, "steer_right"},
+                   {"theta_f", qi.theta_f, job.arms.front, "front_pitch"}};
+    for (const auto& j : joints) {
+        const double arm = j.linkage->moment_arm(j.angle);
+        if (!(std::abs(arm) > dead_centre_arm)) {
+            throw std::domain_error(std::string(j.name) + suffix(i, n) + " = " + detail::format(j.angle) +
+                                    ": a dead centre of " + j.cylinder + " (dl/dtheta = " + detail::format(arm) +
+                                    " m/rad); wrt='lengths' needs |dl/dtheta| > 1e-12 m/rad");
+        }
+    }
+    throw std::logic_error("jacobian: element " + std::to_string(i) + " failed a check but passes them one by one");
+}
+
+// The Jacobians of [i0, i1), block by block: check, sines and cosines (detail::sincos), the closed form
+// over the block into per-entry arrays, then the row-major n×6×4 output. Returns the first bad element
+// (the blocks before its block written) or i1. Every element's result depends on its own inputs only.
+std::size_t run(const Job& job, std::size_t i0, std::size_t i1) {
+    const ChainLengths L = job.m->chain();
+    const double l1 = L.l1, l2 = L.l2, l3 = L.l3, l4 = L.l4;
+    alignas(64) double a[4][block], s[4][block], c[4][block], k[3][block];
+    alignas(64) double o[24][block];
+    bool masked[block];
+    for (std::size_t b0 = i0; b0 < i1; b0 += block) {
+        const std::size_t nb = std::min(block, i1 - b0);
+        for (std::size_t j = 0; j < nb; ++j) {
+            const JointAngles qi = joints_at(job.q, b0 + j);
+            if (!element_ok(job, qi, masked[j])) return b0 + j;
+            // A masked configuration is computed at neutral 0 and overwritten with NaN below.
+            const JointAngles use = masked[j] ? JointAngles{} : qi;
+            a[0][j] = use.theta_r, a[1][j] = use.phi, a[2][j] = use.psi, a[3][j] = use.theta_f;
+        }
+        for (int v = 0; v < 4; ++v) detail::sincos(a[v], nb, s[v], c[v]);
+        for (std::size_t j = 0; j < nb; ++j) {
+            const double sr = s[0][j], cr = c[0][j], sf = s[1][j], cf = c[1][j];
+            const double sp = s[2][j], cp = c[2][j], st = s[3][j], ct = c[3][j];
+            // O5 in frame 1, ¹T₅ (0, 0, 0, 1): eqs. (5), (4), (3), (2) applied from the right (chain.cpp).
+            const double x4 = ct * l4, z4 = -st * l4;
+            const double x3 = l3 + x4, y3 = -(sp * z4), z3 = cp * z4;
+            const double x2 = l2 + cf * x3 - sf * y3, y2 = sf * x3 + cf * y3, z2 = z3;
+            const double px = l1 + cr * x2 + sr * z2, py = y2, pz = -sr * x2 + cr * z2;
+            // Joint axes in frame 1 and a point on each (the frame origins of eq. (6)):
+            // θr: y of Rot(y, θr), eq. (2), through O2 = (l1, 0, 0).
+            // φ: z of Rot(z, φ), eq. (3), ¹R₂ ẑ = (sin θr, 0, cos θr), through O3 = O2 + ¹R₂ (l2, 0, 0).
+            // ψ: x of Rot(x, ψ), eq. (4), ¹R₃ x̂, through O3 as well (the x axis of frame 3 carries O3 and O4).
+            // θf: y of Rot(y, θf), eq. (5), ¹R₄ ŷ, through O4 (the rotation precedes Trans(l4, 0, 0)).
+            const double z2x = sr, z2z = cr;
+            const double z3x = cr * cf, z3y = sf, z3z = -sr * cf;
+            const double z4x = -(cr * (sf * cp)) + sr * sp, z4y = cf * cp, z4z = sr * (sf * cp) + cr * sp;
+            const double o3x = l1 + cr * l2, o3z = -sr * l2;
+            const double o4x = o3x + l3 * z3x, o4y = l3 * z3y, o4z = o3z + l3 * z3z;
+            // Column i: [z_i × (O5 − o_i); z_i] (revolute joints, the frames of eq. (6)).
+            const double rx = px - l1, rz = pz;                   // O5 − O2 (y: py)
+            const double ux = px - o3x, uy = py, uz = pz - o3z;   // O5 − O3
+            const double wx = px - o4x, wy = py - o4y, wz = pz - o4z;  // O5 − O4
+            // Row-major entry (row r, column k) at index 4 r + k.
+            o[0][j] = rz, o[4][j] = 0.0, o[8][j] = -rx;  // ŷ × (O5 − O2)
+            o[12][j] = 0.0, o[16][j] = 1.0, o[20][j] = 0.0;
+            o[1][j] = -(z2z * uy), o[5][j] = z2z * ux - z2x * uz, o[9][j] = z2x * uy;
+            o[13][j] = z2x, o[17][j] = 0.0, o[21][j] = z2z;
+            o[2][j] = z3y * uz - z3z * uy, o[6][j] = z3z * ux - z3x * uz, o[10][j] = z3x * uy - z3y * ux;
+            o[14][j] = z3x, o[18][j] = z3y, o[22][j] = z3z;
+            o[3][j] = z4y * wz - z4z * wy, o[7][j] = z4z * wx - z4x * wz, o[11][j] = z4x * wy - z4y * wx;
+            o[15][j] = z4x, o[19][j] = z4y, o[23][j] = z4z;
+        }
+        if (job.wrt == JacobianWrt::lengths) {
+            // dθ/dl = 1 / (dl/dθ) of each linkage (docs/jacobian.md); ψ keeps its column.
+            for (std::size_t j = 0; j < nb; ++j) {
+                k[0][j] = 1.0 / job.arms.rear->moment_arm(a[0][j]);
+                k[1][j] = 1.0 / job.arms.steer->moment_arm(a[1][j]);
+                k[2][j] = 1.0 / job.arms.front->moment_arm(a[3][j]);
+            }
+            for (int r = 0; r < 6; ++r) {
+                for (std::size_t j = 0; j < nb; ++j) {
+                    o[4 * r][j] *= k[0][j];
+                    o[4 * r + 1][j] *= k[1][j];
+                    o[4 * r + 3][j] *= k[2][j];
+                }
+            }
+        }
+        double* out = job.out + 24 * b0;
+        for (std::size_t j = 0; j < nb; ++j) {
+            double* J = out + 24 * j;
+            if (masked[j]) {
+                std::fill(J, J + 24, nan);
+                continue;
+            }
+            for (int e = 0; e < 24; ++e) J[e] = o[e][j];
+        }
+    }
+    return i1;
+}
+
+}  // namespace
+
+namespace detail {
+
+void jacobian_batch(const Mechanism& m, const JointArrays& q, std::size_t n, double* J, JacobianWrt wrt,
+                    Limits limits, unsigned threads) {
+    require_enum(limits, Limits::raise, Limits::ignore, "limits", "raise (0), nan (1) or ignore (2)");
+    require_enum(wrt, JacobianWrt::angles, JacobianWrt::lengths, "wrt", "angles (0) or lengths (1)");
+    require_array(q.theta_r, n, "theta_r");
+    require_array(q.phi, n, "phi");
+    require_array(q.theta_f, n, "theta_f");
+    require_array(J, n, "J");
+    if (n == 0) return;
+    const Job job{&m,
+                  q,
+                  J,
+                  wrt,
+                  limits,
+                  {&m.linkage(Cylinder::rear_pitch), &m.linkage(Cylinder::steer_right), &m.linkage(Cylinder::front_pitch)}};
+    // Contiguous chunks of whole blocks, as the kernels of batch.cpp: each reports its first bad element,
+    // and a chunk past a bad element already found is skipped.
+    const unsigned count = batch_threads(n, threads);
+    const std::size_t per = count <= 1 ? n : ((n + count - 1) / count + block - 1) / block * block;
+    std::atomic<std::size_t> bad{n};
+    parallel_for(n, count, per, [&](std::size_t, std::size_t i0, std::size_t i1) {
+        if (i0 > bad.load()) return;
+        const std::size_t r = run(job, i0, i1);
+        for (std::size_t b = bad.load(); r < i1 && r < b && !bad.compare_exchange_weak(b, r);) {
+        }
+    });
+    if (const std::size_t first = bad.load(); first < n) throw_for(job, first, n);
+}
+
+}  // namespace detail
+
+void jacobian_batch(const Mechanism& m, const JointArrays& q, std::size_t n, double* J, JacobianWrt wrt,
+                    Limits limits) {
+    detail::jacobian_batch(m, q, n, J, wrt, limits, 0);
+}
+
+Jacobian jacobian(const Mechanism& m, const JointAngles& q, JacobianWrt wrt, Limits limits) {
+    Eigen::Matrix<double, 6, 4, Eigen::RowMajor> J;
+    const JointArrays a{&q.theta_r, &q.phi, &q.psi, &q.theta_f};
+    jacobian_batch(m, a, 1, J.data(), wrt, limits);
+    return J;
+}
+
+}  // namespace asmkin
