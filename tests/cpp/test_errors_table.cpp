@@ -154,7 +154,7 @@ const std::map<std::type_index, EnumInfo> enums = {
     ASMKIN_ENUM(Axis),         ASMKIN_ENUM(Cylinder),     ASMKIN_ENUM(LimitKind),    ASMKIN_ENUM(Limits),
     ASMKIN_ENUM(Mode),         ASMKIN_ENUM(RangeEnd),     ASMKIN_ENUM(PitchPolicy),  ASMKIN_ENUM(Unreachable),
     ASMKIN_ENUM(PinDimension), ASMKIN_ENUM(Distribution), ASMKIN_ENUM(SampleStatus), ASMKIN_ENUM(Joint),
-    ASMKIN_ENUM(Sampling)};
+    ASMKIN_ENUM(Sampling),     ASMKIN_ENUM(JacobianWrt)};
 #undef ASMKIN_ENUM
 
 // The (enum name, value) of a row's bad input `static_cast<Name>(n)`.
@@ -421,6 +421,7 @@ struct BatchArgs {
 };
 
 void forward_of(const BatchArgs& a) { forward_batch(design(), a.q, a.rear_pose, a.n, a.output, a.check); }
+void jacobian_of(const BatchArgs& a) { jacobian_batch(design(), a.q, a.n, a.output, JacobianWrt::angles, a.check); }
 void frames_of(const BatchArgs& a) { frames_batch(design(), a.q, a.rear_pose, a.n, a.output, a.check); }
 void points_of(const BatchArgs& a) { points_batch(design(), a.q, a.points, a.rear_pose, a.n, a.output, a.check); }
 void lengths_of(const BatchArgs& a) {
@@ -674,6 +675,33 @@ const std::map<std::string, Case>& cases() {
              for (std::size_t k = 0; k < 3; ++k) CHECK(!std::isnan(a.lengths[k][1]));
          }},
         {"C-308", angles(Cylinder::rear_pitch, {0.17, 1.0}, Limits::ignore)},
+        {"C-313", batch(jacobian_of, 3, [](BatchArgs& a) { a.theta_r[1] = nan; })},
+        {"C-314", batch(jacobian_of, 1, [](BatchArgs& a) { a.phi[0] = 0.9; })},
+        {"C-315", batch(jacobian_of, 2, [](BatchArgs& a) { a.output = nullptr; })},
+        {"C-316", cast<JacobianWrt>([](JacobianWrt w) {
+             const BatchArgs a(1);
+             jacobian_batch(design(), a.q, a.n, a.output, w);
+         })},
+        {"C-317", cast<Limits>([](Limits c) { batch(jacobian_of, 1, [c](BatchArgs& a) { a.check = c; })(); })},
+        {"C-318",
+         [] {
+             const double dead = design().linkage(Cylinder::steer_right).branch().hi;
+             jacobian(design(), JointAngles{0.0, dead, 0.0, 0.0}, JacobianWrt::lengths, Limits::ignore);
+         }},
+        {"C-319",
+         [] {
+             BatchArgs a(3);
+             a.phi[0] = 0.1, a.phi[1] = 0.9, a.theta_f[2] = nan;
+             a.check = Limits::nan;
+             jacobian_of(a);
+             for (std::size_t e = 24; e < 72; ++e) CHECK(std::isnan(a.out[e]));
+             const Jacobian J = jacobian(design(), JointAngles{0.0, 0.1, 0.0, 0.0});
+             for (int r = 0; r < 6; ++r) {
+                 for (int c = 0; c < 4; ++c) CHECK(a.out[4 * r + c] == J(r, c));
+             }
+             CHECK(std::isnan(jacobian(design(), JointAngles{0.0, 0.9, 0.0, 0.0}, JacobianWrt::angles,
+                                       Limits::nan)(5, 3)));
+         }},
         {"C-97", batch(forward_of, 3, [](BatchArgs& a) { a.theta_r[1] = nan; })},
         {"C-98", batch(forward_of, 1, [](BatchArgs& a) { a.phi[0] = 0.9; })},
         {"C-99", batch(forward_of, 200, [](BatchArgs& a) { a.theta_f[150] = nan; })},
