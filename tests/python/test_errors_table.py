@@ -390,7 +390,7 @@ def not_integers(row_id, *keys, bad=NOT_INTEGER, **fixed):
 
 
 # The batch methods of Mechanism that take the four joint angles, and those of them with out= and threads=.
-BATCH = entry_points("P-35")[:5]
+BATCH = entry_points("P-35")[:6]
 OUT_BATCH = [(f, f(**good(f)).shape) for f in entry_points("P-46")]
 
 
@@ -882,6 +882,17 @@ register(
             named(
                 r"^rear_pose\.x1 = inf", M.forward, q=[0, 5.0, 0, 0], rear_pose=[math.inf, 0, 0, 0, 0, 0], limits="nan"
             ),
+        ],
+        "P-313": lambda: [call(M.jacobian, q=[0, 0, 0, 0], wrt=w) for w in ("length", "Angles", "")],
+        "P-314": lambda: [call(M.jacobian, q=[0, 0, 0, 0], wrt=w) for w in (None, 1)],
+        "P-315": lambda: [
+            named(
+                r"^phi = ",
+                M.jacobian,
+                q=[0, M.linkage(Cylinder.steer_right).branch()[1], 0, 0],
+                wrt="lengths",
+                limits="ignore",
+            )
         ],
     }
 )

@@ -144,6 +144,7 @@ Q_CALLS = {
     "Mechanism.front_center": (M.front_center, {}, True),
     "Mechanism.point_in_rear": (M.point_in_rear, {"point": POINT}, True),
     "Mechanism.point_in_world": (M.point_in_world, {"point": POINT, "rear_pose": np.ones(6) * 0.1}, True),
+    "Mechanism.jacobian": (M.jacobian, {}, True),
     "Mechanism.within_limits": (M.within_limits, {}, True),
     "Mechanism.cylinder_lengths": (M.cylinder_lengths, {}, False),
     "stroke_margins": (lambda **k: asmkin.stroke_margins(M, **k), {}, False),
@@ -212,6 +213,7 @@ def test_every_limits_keyword_is_in_the_errors_table():
         "Mechanism.front_center",
         "Mechanism.point_in_rear",
         "Mechanism.point_in_world",
+        "Mechanism.jacobian",
     }  # "the batch methods" of the row
     assert "the batch methods" in row
     missing = have - documented - batch
