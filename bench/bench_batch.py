@@ -1,4 +1,4 @@
-"""Benchmark of asmkin's batch kernels (Mechanism.front_center, Mechanism.forward) against NumPy baselines
+"""Benchmark of asmkin's batch kernels (Mechanism.front_center, Mechanism.forward, Mechanism.jacobian) against NumPy baselines
 measured in the same run, and against peer libraries where they install.
 
 Usage:
@@ -10,6 +10,8 @@ Prints ns per configuration and ratios (baseline time / asmkin time, so > 1 mean
   * NumPy closed form of front_center (the same expressions as chain.cpp in vectorised NumPy) against
     asmkin's front_center into a new array and into out=, on 1 and 2 threads;
   * a NumPy 4x4 chain (Rot/Trans stacks of eqs. (2)-(5) and np.matmul) against asmkin's forward;
+  * asmkin's jacobian (wrt='angles' and 'lengths') against asmkin's forward in the same run (issue 12:
+    at most 3x forward);
   * NumPy allocate-and-fill (np.empty + fill of the result's size), the floor for any call that returns a
     new array: what memory costs here, not arithmetic;
   * the first call in a fresh process (first touch of freshly mapped pages);
@@ -50,6 +52,7 @@ from _common import (
 
 TARGET_FRONT_CENTER = 20.0  # × the NumPy closed form (the issue's requirement)
 TARGET_FORWARD = 30.0  # × the NumPy 4×4 chain
+TARGET_JACOBIAN = 3.0  # jacobian at most 3× forward, measured in the same run (issue 12)
 
 
 # ---- the NumPy 4x4 chain ------------------------------------------------------------------------------
@@ -342,6 +345,21 @@ def main(argv=None):
         ("asmkin forward with rear_pose (n, 6), out=", lambda out: m.forward(*q, rear_pose=pose, out=out)),
         "",
     )
+
+    # jacobian -----------------------------------------------------------------------------------------
+    print(f"\n## jacobian: the 6x4 Jacobian of {n:.0e} random configurations, (n, 6, 4) float64, against forward")
+    jac_out, fwd_out = np.empty((n, 6, 4)), np.empty((n, 4, 4))
+    for t in (1, None):
+        label = f"threads={t}" if t else "threads=None (default)"
+        fwd = best_and_median(lambda: m.forward(*q, out=fwd_out, threads=t), repeat)
+        for wrt in ("angles", "lengths"):
+            jac = best_and_median(lambda: m.jacobian(*q, wrt=wrt, out=jac_out, threads=t), repeat)
+            ratio = jac[0] / fwd[0]
+            verdict = "meets" if ratio <= TARGET_JACOBIAN else "MISSES"
+            print(
+                f"  asmkin jacobian wrt={wrt!r}, out=, {label}: {ns(jac[0], n):8.2f} ns/config, forward "
+                f"{ns(fwd[0], n):8.2f} ns/config: {ratio:.2f}x forward ({verdict} the <= {TARGET_JACOBIAN:.0f}x target)"
+            )
 
     # first touch ---------------------------------------------------------------------------------------
     print("\n## First call in a fresh process (pages mapped for the first time)")

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <atomic>
 #include <cmath>
+#include <cstdint>
 #include <limits>
 #include <stdexcept>
 #include <string>
@@ -86,23 +87,70 @@ bool element_ok(const Job& job, const JointAngles& qi, bool& mask) {
     throw std::logic_error("jacobian: element " + std::to_string(i) + " failed a check but passes them one by one");
 }
 
-// The Jacobians of [i0, i1), block by block: check, sines and cosines (detail::sincos), the closed form
-// over the block into per-entry arrays, then the row-major n×6×4 output. Returns the first bad element
-// (the blocks before its block written) or i1. Every element's result depends on its own inputs only.
-std::size_t run(const Job& job, std::size_t i0, std::size_t i1) {
+// Joint bounds of the block check: the ranges and roll limits (raise, nan), ±DBL_MAX (ignore: finite).
+struct Bounds {
+    double lo[4];
+    double hi[4];
+};
+
+Bounds bounds_of(const Mechanism& m, Limits limits) {
+    constexpr double big = std::numeric_limits<double>::max();
+    if (limits == Limits::ignore) return {{-big, -big, -big, -big}, {big, big, big, big}};
+    const JointRanges& r = m.joint_ranges();
+    return {{r.rear_pitch.lo, r.steer.lo, m.roll_limits().lo, r.front_pitch.lo},
+            {r.rear_pitch.hi, r.steer.hi, m.roll_limits().hi, r.front_pitch.hi}};
+}
+
+// dθ/dl = 1 / (dl/dθ) of a linkage from the block's sine and cosine of θ: CylinderLinkage::moment_arm,
+// dl/dθ = (ks cos θ − kc sin θ) / (2 l) with l² = k0 + kc cos θ + ks sin θ (section 4), in a form that
+// vectorises. `ok` is cleared at a dead centre (|dl/dθ| ≤ 1e-12 m/rad, or l = 0).
+__attribute__((always_inline)) inline double per_metre(const CylinderLinkage& L, double s, double c,
+                                                       std::uint64_t& ok) {
+    const double l = std::sqrt(std::max(0.0, L.k0() + L.kc() * c + L.ks() * s));
+    const double arm = (L.ks() * c - L.kc() * s) / (2.0 * l);
+    ok &= std::uint64_t{std::abs(arm) > dead_centre_arm};
+    return 1.0 / arm;
+}
+
+// The Jacobians of [i0, i1), block by block: a branch-free check, the sines and cosines (detail::sincos),
+// the closed form over the block into per-entry arrays, then the row-major n×6×4 output. Returns the first
+// bad element (the blocks before its block written) or i1. Every element's result depends on its own
+// inputs only, so the bits do not depend on the block or thread partition.
+template <bool lengths>
+__attribute__((always_inline)) inline std::size_t run_blocks(const Job& job, std::size_t i0, std::size_t i1) {
     const ChainLengths L = job.m->chain();
     const double l1 = L.l1, l2 = L.l2, l3 = L.l3, l4 = L.l4;
+    const Bounds bd = bounds_of(*job.m, job.limits);
+    const bool mask = job.limits == Limits::nan;
     alignas(64) double a[4][block], s[4][block], c[4][block], k[3][block];
     alignas(64) double o[24][block];
-    bool masked[block];
+    alignas(64) std::uint64_t inside[block];
     for (std::size_t b0 = i0; b0 < i1; b0 += block) {
         const std::size_t nb = std::min(block, i1 - b0);
-        for (std::size_t j = 0; j < nb; ++j) {
-            const JointAngles qi = joints_at(job.q, b0 + j);
-            if (!element_ok(job, qi, masked[j])) return b0 + j;
-            // A masked configuration is computed at neutral 0 and overwritten with NaN below.
-            const JointAngles use = masked[j] ? JointAngles{} : qi;
-            a[0][j] = use.theta_r, a[1][j] = use.phi, a[2][j] = use.psi, a[3][j] = use.theta_f;
+        const double* in[4] = {job.q.theta_r + b0, job.q.phi + b0, job.q.psi ? job.q.psi + b0 : nullptr,
+                               job.q.theta_f + b0};
+        std::uint64_t all = 1;
+        for (std::size_t j = 0; j < nb; ++j) inside[j] = 1;
+        for (int v = 0; v < 4; ++v) {
+            if (in[v] == nullptr) {
+                std::fill(a[v], a[v] + nb, 0.0);  // ψ = 0, within the roll limits
+                continue;
+            }
+            for (std::size_t j = 0; j < nb; ++j) {
+                const double x = in[v][j];
+                inside[j] &= std::uint64_t{x >= bd.lo[v]} & std::uint64_t{x <= bd.hi[v]};
+            }
+        }
+        for (std::size_t j = 0; j < nb; ++j) all &= inside[j];
+        if (!all && !mask) {
+            for (std::size_t j = 0; j < nb; ++j) {
+                if (!inside[j]) return b0 + j;
+            }
+        }
+        // A configuration Limits::nan masks is computed at neutral 0 and overwritten with NaN below.
+        for (int v = 0; v < 4; ++v) {
+            if (in[v] == nullptr) continue;
+            for (std::size_t j = 0; j < nb; ++j) a[v][j] = inside[j] ? in[v][j] : 0.0;
         }
         for (int v = 0; v < 4; ++v) detail::sincos(a[v], nb, s[v], c[v]);
         for (std::size_t j = 0; j < nb; ++j) {
@@ -124,8 +172,8 @@ std::size_t run(const Job& job, std::size_t i0, std::size_t i1) {
             const double o3x = l1 + cr * l2, o3z = -sr * l2;
             const double o4x = o3x + l3 * z3x, o4y = l3 * z3y, o4z = o3z + l3 * z3z;
             // Column i: [z_i × (O5 − o_i); z_i] (revolute joints, the frames of eq. (6)).
-            const double rx = px - l1, rz = pz;                   // O5 − O2 (y: py)
-            const double ux = px - o3x, uy = py, uz = pz - o3z;   // O5 − O3
+            const double rx = px - l1, rz = pz;                        // O5 − O2 (y: py)
+            const double ux = px - o3x, uy = py, uz = pz - o3z;        // O5 − O3
             const double wx = px - o4x, wy = py - o4y, wz = pz - o4z;  // O5 − O4
             // Row-major entry (row r, column k) at index 4 r + k.
             o[0][j] = rz, o[4][j] = 0.0, o[8][j] = -rx;  // ŷ × (O5 − O2)
@@ -137,12 +185,19 @@ std::size_t run(const Job& job, std::size_t i0, std::size_t i1) {
             o[3][j] = z4y * wz - z4z * wy, o[7][j] = z4z * wx - z4x * wz, o[11][j] = z4x * wy - z4y * wx;
             o[15][j] = z4x, o[19][j] = z4y, o[23][j] = z4z;
         }
-        if (job.wrt == JacobianWrt::lengths) {
-            // dθ/dl = 1 / (dl/dθ) of each linkage (docs/jacobian.md); ψ keeps its column.
+        if constexpr (lengths) {
+            // Per metre of cylinder: the angle column times dθ/dl (docs/jacobian.md); ψ keeps its column.
+            std::uint64_t off_dead = 1;
             for (std::size_t j = 0; j < nb; ++j) {
-                k[0][j] = 1.0 / job.arms.rear->moment_arm(a[0][j]);
-                k[1][j] = 1.0 / job.arms.steer->moment_arm(a[1][j]);
-                k[2][j] = 1.0 / job.arms.front->moment_arm(a[3][j]);
+                k[0][j] = per_metre(*job.arms.rear, s[0][j], c[0][j], off_dead);
+                k[1][j] = per_metre(*job.arms.steer, s[1][j], c[1][j], off_dead);
+                k[2][j] = per_metre(*job.arms.front, s[3][j], c[3][j], off_dead);
+            }
+            if (!off_dead) {
+                for (std::size_t j = 0; j < nb; ++j) {
+                    bool masked = false;
+                    if (!element_ok(job, joints_at(job.q, b0 + j), masked)) return b0 + j;
+                }
             }
             for (int r = 0; r < 6; ++r) {
                 for (std::size_t j = 0; j < nb; ++j) {
@@ -155,15 +210,48 @@ std::size_t run(const Job& job, std::size_t i0, std::size_t i1) {
         double* out = job.out + 24 * b0;
         for (std::size_t j = 0; j < nb; ++j) {
             double* J = out + 24 * j;
-            if (masked[j]) {
-                std::fill(J, J + 24, nan);
-                continue;
-            }
             for (int e = 0; e < 24; ++e) J[e] = o[e][j];
+        }
+        if (!all) {
+            for (std::size_t j = 0; j < nb; ++j) {
+                if (!inside[j]) std::fill(out + 24 * j, out + 24 * (j + 1), nan);
+            }
         }
     }
     return i1;
 }
+
+__attribute__((always_inline)) inline std::size_t run_any(const Job& job, std::size_t i0, std::size_t i1) {
+    return job.wrt == JacobianWrt::lengths ? run_blocks<true>(job, i0, i1) : run_blocks<false>(job, i0, i1);
+}
+
+std::size_t run_baseline(const Job& job, std::size_t i0, std::size_t i1) { return run_any(job, i0, i1); }
+
+#if defined(__x86_64__) && (defined(__GNUC__) || defined(__clang__))
+// The same loops for AVX2 and AVX-512, chosen once per process as in batch.cpp (without FMA contraction,
+// -ffp-contract=off, every path gives the same bits).
+__attribute__((target("avx2"))) std::size_t run_avx2(const Job& job, std::size_t i0, std::size_t i1) {
+    return run_any(job, i0, i1);
+}
+#if defined(__clang__)
+__attribute__((target("avx512f,avx512dq")))
+#else
+__attribute__((target("avx512f,avx512dq,prefer-vector-width=512")))
+#endif
+std::size_t run_avx512(const Job& job, std::size_t i0, std::size_t i1) {
+    return run_any(job, i0, i1);
+}
+
+std::size_t run(const Job& job, std::size_t i0, std::size_t i1) {
+    static const int level = detail::simd_backend() == detail::SimdBackend::avx512 && __builtin_cpu_supports("avx512dq")
+                                 ? 2
+                             : __builtin_cpu_supports("avx2") ? 1
+                                                              : 0;
+    return level == 2 ? run_avx512(job, i0, i1) : level == 1 ? run_avx2(job, i0, i1) : run_baseline(job, i0, i1);
+}
+#else
+std::size_t run(const Job& job, std::size_t i0, std::size_t i1) { return run_baseline(job, i0, i1); }
+#endif
 
 }  // namespace
 
