@@ -101,15 +101,25 @@ Bounds bounds_of(const Mechanism& m, Limits limits) {
             {r.rear_pitch.hi, r.steer.hi, m.roll_limits().hi, r.front_pitch.hi}};
 }
 
-// dθ/dl = 1 / (dl/dθ) of a linkage from the block's sine and cosine of θ: CylinderLinkage::moment_arm,
-// dl/dθ = (ks cos θ − kc sin θ) / (2 l) with l² = k0 + kc cos θ + ks sin θ (section 4), in a form that
-// vectorises. `ok` is cleared at a dead centre (|dl/dθ| ≤ 1e-12 m/rad, or l = 0).
-__attribute__((always_inline)) inline double per_metre(const CylinderLinkage& L, double s, double c,
-                                                       std::uint64_t& ok) {
-    const double l = std::sqrt(std::max(0.0, L.k0() + L.kc() * c + L.ks() * s));
-    const double arm = (L.ks() * c - L.kc() * s) / (2.0 * l);
-    ok &= std::uint64_t{std::abs(arm) > dead_centre_arm};
-    return 1.0 / arm;
+// The coefficients of a linkage's l² = k0 + kc cos θ + ks sin θ (section 4), copied out of the Mechanism so
+// that the loops over a block keep them in registers.
+struct Coefficients {
+    double k0, kc, ks;
+};
+
+// dθ/dl = 1 / (dl/dθ) of a linkage from the block's sines and cosines of θ into `k`: CylinderLinkage::
+// moment_arm, dl/dθ = (ks cos θ − kc sin θ) / (2 l), in a form that vectorises. Returns false at a dead
+// centre (|dl/dθ| ≤ 1e-12 m/rad, or l = 0) in the block; one division a linkage, 2 l / (d(l²)/dθ).
+__attribute__((always_inline)) inline bool per_metre(Coefficients L, const double* s, const double* c,
+                                                     std::size_t nb, double* k) {
+    std::uint64_t ok = 1;
+    for (std::size_t j = 0; j < nb; ++j) {
+        const double two_l = 2.0 * std::sqrt(std::max(0.0, L.k0 + L.kc * c[j] + L.ks * s[j]));
+        const double d_l2 = L.ks * c[j] - L.kc * s[j];  // d(l²)/dθ = 2 l dl/dθ
+        ok &= std::uint64_t{std::abs(d_l2) > dead_centre_arm * two_l};
+        k[j] = two_l / d_l2;
+    }
+    return ok != 0;
 }
 
 // The Jacobians of [i0, i1), block by block: a branch-free check, the sines and cosines (detail::sincos),
@@ -122,6 +132,9 @@ __attribute__((always_inline)) inline std::size_t run_blocks(const Job& job, std
     const double l1 = L.l1, l2 = L.l2, l3 = L.l3, l4 = L.l4;
     const Bounds bd = bounds_of(*job.m, job.limits);
     const bool mask = job.limits == Limits::nan;
+    auto coefficients = [](const CylinderLinkage* L) { return Coefficients{L->k0(), L->kc(), L->ks()}; };
+    const Coefficients rear = coefficients(job.arms.rear), steer = coefficients(job.arms.steer),
+                       front = coefficients(job.arms.front);
     alignas(64) double a[4][block], s[4][block], c[4][block], k[3][block];
     alignas(64) double o[24][block];
     alignas(64) std::uint64_t inside[block];
@@ -187,12 +200,8 @@ __attribute__((always_inline)) inline std::size_t run_blocks(const Job& job, std
         }
         if constexpr (lengths) {
             // Per metre of cylinder: the angle column times dθ/dl (docs/jacobian.md); ψ keeps its column.
-            std::uint64_t off_dead = 1;
-            for (std::size_t j = 0; j < nb; ++j) {
-                k[0][j] = per_metre(*job.arms.rear, s[0][j], c[0][j], off_dead);
-                k[1][j] = per_metre(*job.arms.steer, s[1][j], c[1][j], off_dead);
-                k[2][j] = per_metre(*job.arms.front, s[3][j], c[3][j], off_dead);
-            }
+            const bool off_dead = per_metre(rear, s[0], c[0], nb, k[0]) & per_metre(steer, s[1], c[1], nb, k[1]) &
+                                  per_metre(front, s[3], c[3], nb, k[2]);
             if (!off_dead) {
                 for (std::size_t j = 0; j < nb; ++j) {
                     bool masked = false;
