@@ -1789,6 +1789,72 @@ class Mechanism:
             For an input of bool, complex, object or string dtype; for `out` not an ndarray or not float64; for
             `threads` not None or an integer; for both `q` and an angle, or neither; for `limits` not a str.
         """
+    def jacobian(
+        self,
+        theta_r: typing.Any = None,
+        phi: typing.Any = None,
+        psi: typing.Any = None,
+        theta_f: typing.Any = None,
+        *,
+        q: typing.Any = None,
+        wrt: typing.Any = "angles",
+        limits: typing.Any = "raise",
+        out: typing.Any = None,
+        threads: typing.Any = None,
+    ) -> typing.Any:
+        """
+        The geometric Jacobian of the front unit in the rear frame 1, analytic from eqs. (2)–(6) (docs/jacobian.md).
+
+        Rows: the velocity (vx, vy, vz) of O5 and the angular velocity (ωx, ωy, ωz) of frame 5, both in frame 1
+        (the frame of `front_center`, and of `forward` with the zero rear pose). Columns, in joint order: θr, φ,
+        ψ, θf. Column i is [z_i × (O5 − o_i); z_i], with z_i the joint's axis and o_i a point on it, from the frames
+        of eq. (6). With wrt='lengths' the actuated columns are divided by the moment arm dl/dθ of their linkage
+        (`CylinderLinkage.moment_arm`): θr per metre of the rear pitch cylinder EF (eq. (22)), φ per metre of the
+        steer cylinder BC (eq. (11); AD moves with it, push-pull), θf per metre of the front pitch cylinder CD
+        (eq. (25)); ψ, passive, stays per radian.
+
+        Parameters
+        ----------
+        theta_r, phi, psi, theta_f : array_like of float, broadcast together
+            Joint angles θr, φ, ψ, θf [rad]: scalars or arrays that broadcast together by NumPy's rules (integer and
+            float dtypes are promoted to float64). Give all four, or `q`.
+        q : array_like of float, shape (..., 4), optional, keyword-only
+            The joints (theta_r, phi, psi, theta_f) [rad] as one array, instead of the separate angles; the same
+            bits as passing its columns.
+        wrt : {'angles', 'lengths'}, default 'angles'
+            The columns' variables: the joint angles [rad], or the cylinder lengths EF, BC, CD [m] and ψ [rad].
+        limits : {'raise', 'nan', 'ignore'}, default 'raise'
+            What an angle outside its joint range (ψ: the roll limits) gets: 'raise', a ValueError naming it, its
+            value and the range; 'nan', NaN in every result that depends on it, as for a NaN or infinite angle (for
+            sampling grids); 'ignore', the geometry evaluated at any finite angle.
+        out : numpy.ndarray of float64, optional
+            None (a new array), or an existing C-contiguous, writeable float64 numpy.ndarray of exactly the result
+            shape, which is filled and returned (it may be one of the inputs).
+        threads : int, optional
+            None (the default thread count for batches of 32768 configurations or more, one below) or a count
+            from 1 to 1024; the result is the same bit for bit whatever the count (docs/threads.md).
+
+        Returns
+        -------
+        numpy.ndarray of float64, shape (..., 6, 4)
+            The Jacobian for each configuration (... is the broadcast shape); `out` if given. Units: rows 0–2 in m
+            and rows 3–5 in rad per radian (wrt='angles') or per metre (wrt='lengths', ψ's column per radian). All
+            NaN where limits='nan' masks.
+
+        Raises
+        ------
+        ValueError
+            With limits='raise', for an angle outside its joint range or the roll limits, or not finite (with
+            'ignore': not finite); for a non-finite rear pose or point (whatever `limits`), shapes that do not
+            broadcast, `q` not of shape (..., 4), or `limits` not 'raise', 'nan' or 'ignore'. A batch names the
+            element (phi[17]). With wrt='lengths', for a configuration at a dead centre of a linkage
+            (|dl/dθ| ≤ 1e-12 m/rad; only reachable with limits='ignore'). For `wrt` not 'angles' or 'lengths'. For `threads` outside 1 … 1024.
+            Also for `out` of the wrong shape or layout (not C-contiguous, read-only, not aligned).
+        TypeError
+            For an input of bool, complex, object or string dtype; for `out` not an ndarray or not float64; for
+            `threads` not None or an integer; for both `q` and an angle, or neither; for `limits` not a str.
+            Also for `wrt` not a str.
+        """
     def joint_angles(
         self,
         steer_right: typing.Any = None,
