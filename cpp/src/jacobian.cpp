@@ -110,8 +110,8 @@ struct Coefficients {
 // dθ/dl = 1 / (dl/dθ) of a linkage from the block's sines and cosines of θ into `k`: CylinderLinkage::
 // moment_arm, dl/dθ = (ks cos θ − kc sin θ) / (2 l), in a form that vectorises. Returns false at a dead
 // centre (|dl/dθ| ≤ 1e-12 m/rad, or l = 0) in the block; one division a linkage, 2 l / (d(l²)/dθ).
-__attribute__((always_inline)) inline bool per_metre(Coefficients L, const double* s, const double* c,
-                                                     std::size_t nb, double* k) {
+__attribute__((always_inline)) inline bool per_metre(Coefficients L, const double* s, const double* c, std::size_t nb,
+                                                     double* k) {
     std::uint64_t ok = 1;
     for (std::size_t j = 0; j < nb; ++j) {
         const double two_l = 2.0 * std::sqrt(std::max(0.0, L.k0 + L.kc * c[j] + L.ks * s[j]));
@@ -247,7 +247,8 @@ __attribute__((target("avx512f,avx512dq")))
 #else
 __attribute__((target("avx512f,avx512dq,prefer-vector-width=512")))
 #endif
-std::size_t run_avx512(const Job& job, std::size_t i0, std::size_t i1) {
+std::size_t
+run_avx512(const Job& job, std::size_t i0, std::size_t i1) {
     return run_any(job, i0, i1);
 }
 
@@ -266,8 +267,8 @@ std::size_t run(const Job& job, std::size_t i0, std::size_t i1) { return run_bas
 
 namespace detail {
 
-void jacobian_batch(const Mechanism& m, const JointArrays& q, std::size_t n, double* J, JacobianWrt wrt,
-                    Limits limits, unsigned threads) {
+void jacobian_batch(const Mechanism& m, const JointArrays& q, std::size_t n, double* J, JacobianWrt wrt, Limits limits,
+                    unsigned threads) {
     require_enum(limits, Limits::raise, Limits::ignore, "limits", "raise (0), nan (1) or ignore (2)");
     require_enum(wrt, JacobianWrt::angles, JacobianWrt::lengths, "wrt", "angles (0) or lengths (1)");
     require_array(q.theta_r, n, "theta_r");
@@ -275,12 +276,13 @@ void jacobian_batch(const Mechanism& m, const JointArrays& q, std::size_t n, dou
     require_array(q.theta_f, n, "theta_f");
     require_array(J, n, "J");
     if (n == 0) return;
-    const Job job{&m,
-                  q,
-                  J,
-                  wrt,
-                  limits,
-                  {&m.linkage(Cylinder::rear_pitch), &m.linkage(Cylinder::steer_right), &m.linkage(Cylinder::front_pitch)}};
+    const Job job{
+        &m,
+        q,
+        J,
+        wrt,
+        limits,
+        {&m.linkage(Cylinder::rear_pitch), &m.linkage(Cylinder::steer_right), &m.linkage(Cylinder::front_pitch)}};
     // Contiguous chunks of whole blocks, as the kernels of batch.cpp: each reports its first bad element,
     // and a chunk past a bad element already found is skipped.
     const unsigned count = batch_threads(n, threads);

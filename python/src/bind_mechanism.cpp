@@ -227,8 +227,8 @@ JacobianWrt to_wrt(const py::object& wrt) {
 }
 
 // jacobian(): broadcast the joints, run the kernel without the GIL into (..., 6, 4).
-py::object jacobian_call(const Mechanism& self, const std::array<py::object, 4>& joints, JacobianWrt wrt,
-                         Limits limits, const py::object& out, const py::object& threads) {
+py::object jacobian_call(const Mechanism& self, const std::array<py::object, 4>& joints, JacobianWrt wrt, Limits limits,
+                         const py::object& out, const py::object& threads) {
     const unsigned t = to_thread_count(threads);
     std::vector<ArrayArg> args{{"theta_r", joints[0]}, {"phi", joints[1]}, {"psi", joints[2]}, {"theta_f", joints[3]}};
     Broadcast b = broadcast(args);
@@ -728,9 +728,11 @@ steer cylinder BC (eq. (11); AD moves with it, push-pull), θf per metre of the 
 
 Parameters
 ----------
-)pbdoc") + joints_doc + q_doc + R"pbdoc(wrt : {'angles', 'lengths'}, default 'angles'
+)pbdoc") + joints_doc +
+             q_doc + R"pbdoc(wrt : {'angles', 'lengths'}, default 'angles'
     The columns' variables: the joint angles [rad], or the cylinder lengths EF, BC, CD [m] and ψ [rad].
-)pbdoc" + limits_doc + out_doc + R"pbdoc(
+)pbdoc" + limits_doc +
+             out_doc + R"pbdoc(
 Returns
 -------
 numpy.ndarray of float64, shape (..., 6, 4)

@@ -40,10 +40,10 @@ std::vector<JointAngles> samples(const Mechanism& m, std::size_t n) {
 double& angle(JointAngles& q, int k) { return k == 0 ? q.theta_r : k == 1 ? q.phi : k == 2 ? q.psi : q.theta_f; }
 
 // [dp; ω] from two poses a step 2h apart: dp/dq and the axial vector of (dR/dq) Rᵀ.
-Eigen::Matrix<double, 6, 1> twist(const Eigen::Matrix4d& plus, const Eigen::Matrix4d& minus,
-                                  const Eigen::Matrix4d& at, double h) {
-    const Eigen::Matrix3d W = (plus.block<3, 3>(0, 0) - minus.block<3, 3>(0, 0)) / (2 * h) *
-                              at.block<3, 3>(0, 0).transpose();
+Eigen::Matrix<double, 6, 1> twist(const Eigen::Matrix4d& plus, const Eigen::Matrix4d& minus, const Eigen::Matrix4d& at,
+                                  double h) {
+    const Eigen::Matrix3d W =
+        (plus.block<3, 3>(0, 0) - minus.block<3, 3>(0, 0)) / (2 * h) * at.block<3, 3>(0, 0).transpose();
     Eigen::Matrix<double, 6, 1> t;
     t.head<3>() = (plus.block<3, 1>(0, 3) - minus.block<3, 1>(0, 3)) / (2 * h);
     t.tail<3>() << (W(2, 1) - W(1, 2)) / 2, (W(0, 2) - W(2, 0)) / 2, (W(1, 0) - W(0, 1)) / 2;
@@ -144,10 +144,14 @@ TEST_CASE("jacobian: limits and errors name the element", "[jacobian]") {
     CHECK(std::isfinite(J[24]));
     CHECK_THROWS_AS(jacobian(m, JointAngles{nan_, 0, 0, 0}, JacobianWrt::angles, Limits::ignore),
                     std::invalid_argument);
-    CHECK(contains(what_of<std::invalid_argument>([&] { jacobian(m, JointAngles{}, static_cast<JacobianWrt>(7)); }), "wrt"));
-    CHECK(contains(what_of<std::invalid_argument>([&] { jacobian(m, JointAngles{}, JacobianWrt::angles, static_cast<Limits>(7)); }),
+    CHECK(contains(what_of<std::invalid_argument>([&] { jacobian(m, JointAngles{}, static_cast<JacobianWrt>(7)); }),
+                   "wrt"));
+    CHECK(contains(what_of<std::invalid_argument>(
+                       [&] { jacobian(m, JointAngles{}, JacobianWrt::angles, static_cast<Limits>(7)); }),
                    "limits"));
-    CHECK(contains(what_of<std::invalid_argument>([&] { jacobian_batch(m, JointArrays{nullptr, ph.data(), nullptr, tf.data()}, 3, J.data()); }),
+    CHECK(contains(what_of<std::invalid_argument>([&] {
+                       jacobian_batch(m, JointArrays{nullptr, ph.data(), nullptr, tf.data()}, 3, J.data());
+                   }),
                    "theta_r: null pointer"));
     // A dead centre of the steer linkage, reachable with Limits::ignore only.
     const CylinderLinkage& bc = m.linkage(Cylinder::steer_right);

@@ -33,7 +33,7 @@ void forward_batch(const Mechanism& m, const JointArrays& q, const double* rear_
 void points_batch(const Mechanism& m, const JointArrays& q, const double* points_5, const double* rear_pose,
                   std::size_t n, double* out, Limits limits, unsigned threads);
 // As jacobian_batch (jacobian.hpp), on batch_threads(n, threads) threads; the same bits whatever the count.
-void jacobian_batch(const Mechanism& m, const JointArrays& q, std::size_t n, double* J, JacobianWrt wrt,
-                    Limits limits, unsigned threads);
+void jacobian_batch(const Mechanism& m, const JointArrays& q, std::size_t n, double* J, JacobianWrt wrt, Limits limits,
+                    unsigned threads);
 
 }  // namespace asmkin::detail
