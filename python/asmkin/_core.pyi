@@ -1848,7 +1848,7 @@ class Mechanism:
             'ignore': not finite); for a non-finite rear pose or point (whatever `limits`), shapes that do not
             broadcast, `q` not of shape (..., 4), or `limits` not 'raise', 'nan' or 'ignore'. A batch names the
             element (phi[17]). With wrt='lengths', for a configuration at a dead centre of a linkage
-            (|dl/dθ| ≤ 1e-12 m/rad; only reachable with limits='ignore'). For `wrt` not 'angles' or 'lengths'. For `threads` outside 1 … 1024.
+            (dl/dθ within 1e-12 m/rad of 0; only reachable with limits='ignore'). For `wrt` not 'angles' or 'lengths'. For `threads` outside 1 … 1024.
             Also for `out` of the wrong shape or layout (not C-contiguous, read-only, not aligned).
         TypeError
             For an input of bool, complex, object or string dtype; for `out` not an ndarray or not float64; for

@@ -741,7 +741,7 @@ numpy.ndarray of float64, shape (..., 6, 4)
     NaN where limits='nan' masks.
 )pbdoc" + raises_doc +
              R"pbdoc( With wrt='lengths', for a configuration at a dead centre of a linkage
-    (|dl/dθ| ≤ 1e-12 m/rad; only reachable with limits='ignore'). For `wrt` not 'angles' or 'lengths'.)pbdoc" +
+    (dl/dθ within 1e-12 m/rad of 0; only reachable with limits='ignore'). For `wrt` not 'angles' or 'lengths'.)pbdoc" +
              out_raises_doc + R"pbdoc(    Also for `wrt` not a str.
 )pbdoc")
                 .c_str())
