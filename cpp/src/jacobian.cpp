@@ -166,6 +166,18 @@ __attribute__((always_inline)) inline std::size_t run_blocks(const Job& job, std
             for (std::size_t j = 0; j < nb; ++j) a[v][j] = inside[j] ? in[v][j] : 0.0;
         }
         for (int v = 0; v < 4; ++v) detail::sincos(a[v], nb, s[v], c[v]);
+        if constexpr (lengths) {
+            // Per metre of cylinder: the angle columns times dθ/dl (docs/jacobian.md), applied in the closed
+            // form below; ψ keeps its column.
+            const bool off_dead = per_metre(rear, s[0], c[0], nb, k[0]) & per_metre(steer, s[1], c[1], nb, k[1]) &
+                                  per_metre(front, s[3], c[3], nb, k[2]);
+            if (!off_dead) {
+                for (std::size_t j = 0; j < nb; ++j) {
+                    bool masked = false;
+                    if (!element_ok(job, joints_at(job.q, b0 + j), masked)) return b0 + j;
+                }
+            }
+        }
         for (std::size_t j = 0; j < nb; ++j) {
             const double sr = s[0][j], cr = c[0][j], sf = s[1][j], cf = c[1][j];
             const double sp = s[2][j], cp = c[2][j], st = s[3][j], ct = c[3][j];
@@ -197,19 +209,8 @@ __attribute__((always_inline)) inline std::size_t run_blocks(const Job& job, std
             o[14][j] = z3x, o[18][j] = z3y, o[22][j] = z3z;
             o[3][j] = z4y * wz - z4z * wy, o[7][j] = z4z * wx - z4x * wz, o[11][j] = z4x * wy - z4y * wx;
             o[15][j] = z4x, o[19][j] = z4y, o[23][j] = z4z;
-        }
-        if constexpr (lengths) {
-            // Per metre of cylinder: the angle column times dθ/dl (docs/jacobian.md); ψ keeps its column.
-            const bool off_dead = per_metre(rear, s[0], c[0], nb, k[0]) & per_metre(steer, s[1], c[1], nb, k[1]) &
-                                  per_metre(front, s[3], c[3], nb, k[2]);
-            if (!off_dead) {
-                for (std::size_t j = 0; j < nb; ++j) {
-                    bool masked = false;
-                    if (!element_ok(job, joints_at(job.q, b0 + j), masked)) return b0 + j;
-                }
-            }
-            for (int r = 0; r < 6; ++r) {
-                for (std::size_t j = 0; j < nb; ++j) {
+            if constexpr (lengths) {
+                for (int r = 0; r < 6; ++r) {
                     o[4 * r][j] *= k[0][j];
                     o[4 * r + 1][j] *= k[1][j];
                     o[4 * r + 3][j] *= k[2][j];
