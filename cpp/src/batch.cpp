@@ -133,35 +133,6 @@ struct Job {
     bool stream = false;  // non-temporal stores (AVX2 path): set by execute() for large outputs
 };
 
-// Outputs from this size on are written with non-temporal stores if their pages are mapped already:
-// they would not stay in cache anyway, and these stores skip reading every line before it is written
-// (half the memory traffic). Into pages not touched yet (fresh from mmap, as a large new array's) they
-// are slower than ordinary stores, since the kernel has just zeroed those pages into the cache.
-constexpr std::size_t stream_bytes = std::size_t{8} << 20;
-
-// Whether the pages of [p, p + bytes) are mapped already, judged from the first, middle and last page.
-bool resident(void* p, std::size_t bytes) {
-#if defined(__linux__) || defined(__APPLE__)
-    static const auto page = static_cast<std::size_t>(sysconf(_SC_PAGESIZE));
-    // Page starts by pointer arithmetic from p, not from an integer (which would lose p's provenance).
-    auto* const base = static_cast<char*>(p);
-    for (const std::size_t offset : {std::size_t{0}, bytes / 2, bytes - 1}) {
-        char* const at = base + offset;
-#if defined(__APPLE__)
-        char in_core = 0;
-#else
-        unsigned char in_core = 0;
-#endif
-        char* const start = at - reinterpret_cast<std::uintptr_t>(at) % page;
-        if (mincore(start, page, &in_core) != 0 || !(in_core & 1)) return false;
-    }
-    return true;
-#else
-    (void)p, (void)bytes;
-    return true;
-#endif
-}
-
 #if defined(__x86_64__) && (defined(__GNUC__) || defined(__clang__))
 #define ASMKIN_X86 1
 bool use_avx2() {
@@ -474,8 +445,8 @@ std::size_t run(const Job& job, std::size_t i0, std::size_t i1) { return run_bas
 void execute(const Mechanism& m, Job job, std::size_t n, Limits limits, unsigned threads) {
     if (n == 0) return;
     const std::size_t bytes = n * job.stride * sizeof(double);
-    job.stream =
-        bytes >= stream_bytes && reinterpret_cast<std::uintptr_t>(job.out) % 16 == 0 && resident(job.out, bytes);
+    job.stream = bytes >= detail::stream_bytes && reinterpret_cast<std::uintptr_t>(job.out) % 16 == 0 &&
+                 detail::resident(job.out, bytes);
     // `threads` contiguous chunks of whole blocks; each reports the first bad element of its chunk, and a
     // chunk past a bad element already found is skipped.
     const unsigned count = detail::batch_threads(n, threads);
@@ -518,6 +489,28 @@ void run_masked(const Mechanism& m, const JointArrays& q, std::size_t n, double*
 }  // namespace
 
 namespace detail {
+
+bool resident(void* p, std::size_t bytes) {
+#if defined(__linux__) || defined(__APPLE__)
+    static const auto page = static_cast<std::size_t>(sysconf(_SC_PAGESIZE));
+    // Page starts by pointer arithmetic from p, not from an integer (which would lose p's provenance).
+    auto* const base = static_cast<char*>(p);
+    for (const std::size_t offset : {std::size_t{0}, bytes / 2, bytes - 1}) {
+        char* const at = base + offset;
+#if defined(__APPLE__)
+        char in_core = 0;
+#else
+        unsigned char in_core = 0;
+#endif
+        char* const start = at - reinterpret_cast<std::uintptr_t>(at) % page;
+        if (mincore(start, page, &in_core) != 0 || !(in_core & 1)) return false;
+    }
+    return true;
+#else
+    (void)p, (void)bytes;
+    return true;
+#endif
+}
 
 unsigned batch_threads(std::size_t n, unsigned requested) {
     const unsigned t = resolve_threads(requested);

@@ -13,6 +13,13 @@
 #include "asmkin/detail/parallel.hpp"
 #include "asmkin/detail/vector_trig.hpp"
 
+#if defined(__x86_64__) && (defined(__GNUC__) || defined(__clang__))
+#define ASMKIN_X86 1
+#include <immintrin.h>
+#else
+#define ASMKIN_X86 0
+#endif
+
 namespace asmkin {
 
 namespace {
@@ -46,6 +53,7 @@ struct Job {
     JacobianWrt wrt;
     Limits limits;
     Arms arms;
+    bool stream = false;  // non-temporal stores: large outputs in mapped pages (detail::resident)
 };
 
 // Element i passes (raise: inside the limits; ignore: finite; nan: always, it is masked) and, with
@@ -218,9 +226,21 @@ __attribute__((always_inline)) inline std::size_t run_blocks(const Job& job, std
             }
         }
         double* out = job.out + 24 * b0;
-        for (std::size_t j = 0; j < nb; ++j) {
-            double* J = out + 24 * j;
-            for (int e = 0; e < 24; ++e) J[e] = o[e][j];
+#if ASMKIN_X86
+        if (job.stream) {
+            // Two entries a 16-byte non-temporal store (the output is 16-byte aligned, 192 bytes a matrix);
+            // values are only moved, so the bits are those of the ordinary stores.
+            for (std::size_t j = 0; j < nb; ++j) {
+                double* J = out + 24 * j;
+                for (int e = 0; e < 24; e += 2) _mm_stream_pd(J + e, _mm_set_pd(o[e + 1][j], o[e][j]));
+            }
+        } else
+#endif
+        {
+            for (std::size_t j = 0; j < nb; ++j) {
+                double* J = out + 24 * j;
+                for (int e = 0; e < 24; ++e) J[e] = o[e][j];
+            }
         }
         if (!all) {
             for (std::size_t j = 0; j < nb; ++j) {
@@ -237,7 +257,7 @@ __attribute__((always_inline)) inline std::size_t run_any(const Job& job, std::s
 
 std::size_t run_baseline(const Job& job, std::size_t i0, std::size_t i1) { return run_any(job, i0, i1); }
 
-#if defined(__x86_64__) && (defined(__GNUC__) || defined(__clang__))
+#if ASMKIN_X86
 // The same loops for AVX2 and AVX-512, chosen once per process as in batch.cpp (without FMA contraction,
 // -ffp-contract=off, every path gives the same bits).
 __attribute__((target("avx2"))) std::size_t run_avx2(const Job& job, std::size_t i0, std::size_t i1) {
@@ -254,6 +274,12 @@ run_avx512(const Job& job, std::size_t i0, std::size_t i1) {
 }
 
 std::size_t run(const Job& job, std::size_t i0, std::size_t i1) {
+    struct Fence {  // the non-temporal stores are visible before the thread reports
+        bool stream;
+        ~Fence() {
+            if (stream) _mm_sfence();
+        }
+    } fence{job.stream};
     static const int level = detail::simd_backend() == detail::SimdBackend::avx512 && __builtin_cpu_supports("avx512dq")
                                  ? 2
                              : __builtin_cpu_supports("avx2") ? 1
@@ -277,13 +303,15 @@ void jacobian_batch(const Mechanism& m, const JointArrays& q, std::size_t n, dou
     require_array(q.theta_f, n, "theta_f");
     require_array(J, n, "J");
     if (n == 0) return;
-    const Job job{
-        &m,
-        q,
-        J,
-        wrt,
-        limits,
-        {&m.linkage(Cylinder::rear_pitch), &m.linkage(Cylinder::steer_right), &m.linkage(Cylinder::front_pitch)}};
+    Job job{&m,
+            q,
+            J,
+            wrt,
+            limits,
+            {&m.linkage(Cylinder::rear_pitch), &m.linkage(Cylinder::steer_right), &m.linkage(Cylinder::front_pitch)}};
+    const std::size_t bytes = n * 24 * sizeof(double);
+    job.stream =
+        ASMKIN_X86 && bytes >= stream_bytes && reinterpret_cast<std::uintptr_t>(J) % 16 == 0 && resident(J, bytes);
     // Contiguous chunks of whole blocks, as the kernels of batch.cpp: each reports its first bad element,
     // and a chunk past a bad element already found is skipped.
     const unsigned count = batch_threads(n, threads);

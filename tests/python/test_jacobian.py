@@ -104,8 +104,9 @@ def test_same_bits_for_any_thread_count_and_the_scalar_call(wrt):
         assert np.array_equal(M.jacobian(q=q, wrt=wrt, threads=t), one)
     for i in (0, 63, 64, 69999):
         assert np.array_equal(M.jacobian(*q[i], wrt=wrt), one[i])
-    out = np.empty_like(one)
-    assert M.jacobian(q=q, wrt=wrt, out=out) is out and np.array_equal(out, one)
+    out = np.zeros_like(one)  # 13 MB in mapped pages: the non-temporal stores (docs/performance.md)
+    for t in (1, 2):
+        assert M.jacobian(q=q, wrt=wrt, out=out, threads=t) is out and np.array_equal(out, one)
 
 
 def test_broadcasting_and_scalar_shape():

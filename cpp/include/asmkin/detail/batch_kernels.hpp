@@ -16,6 +16,15 @@ inline constexpr std::size_t batch_block = 64;
 // Configurations per thread below which a batch is not split (spawning a thread costs ~20–50 µs).
 inline constexpr std::size_t batch_min_per_thread = std::size_t{1} << 15;
 
+// Outputs from this size on are written with non-temporal stores if their pages are mapped already:
+// they would not stay in cache anyway, and these stores skip reading every line before it is written
+// (half the memory traffic). Into pages not touched yet (fresh from mmap, as a large new array's) they
+// are slower than ordinary stores, since the kernel has just zeroed those pages into the cache.
+inline constexpr std::size_t stream_bytes = std::size_t{8} << 20;
+
+// Whether the pages of [p, p + bytes) are mapped already, judged from the first, middle and last page.
+bool resident(void* p, std::size_t bytes);
+
 // The threads a batch of n configurations runs on: resolve_threads(requested) (parallel.hpp);
 // never more than one per batch_min_per_thread configurations, never fewer than one.
 unsigned batch_threads(std::size_t n, unsigned requested);
