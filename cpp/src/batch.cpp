@@ -521,25 +521,29 @@ unsigned batch_threads(std::size_t n, unsigned requested) {
 void forward_batch(const Mechanism& m, const JointArrays& q, const double* rear_pose, std::size_t n, double* T_0_5,
                    Limits limits, unsigned threads) {
     check_call(q, n, T_0_5, "T_0_5", limits);
+    // The kernel with a policy other than nan, which run_masked maps onto ignore (a lambda, not a second
+    // call of forward_batch: clang-tidy's misc-no-recursion).
+    const auto run = [&](const JointArrays& joints, Limits policy) {
+        execute(m, Job{Kind::forward, joints, rear_pose, nullptr, T_0_5, 16, m.chain(), bounds_of(m, policy)}, n,
+                policy, threads);
+    };
     if (limits == Limits::nan) {
-        return run_masked(m, q, n, T_0_5, 16, [&](const JointArrays& inside) {
-            forward_batch(m, inside, rear_pose, n, T_0_5, Limits::ignore, threads);
-        });
+        return run_masked(m, q, n, T_0_5, 16, [&](const JointArrays& inside) { run(inside, Limits::ignore); });
     }
-    execute(m, Job{Kind::forward, q, rear_pose, nullptr, T_0_5, 16, m.chain(), bounds_of(m, limits)}, n, limits,
-            threads);
+    run(q, limits);
 }
 
 void points_batch(const Mechanism& m, const JointArrays& q, const double* points_5, const double* rear_pose,
                   std::size_t n, double* out, Limits limits, unsigned threads) {
     check_call(q, n, out, "out", limits);
-    if (limits == Limits::nan) {
-        return run_masked(m, q, n, out, 3, [&](const JointArrays& inside) {
-            points_batch(m, inside, points_5, rear_pose, n, out, Limits::ignore, threads);
-        });
-    }
     const Kind kind = rear_pose ? Kind::world : Kind::rear;
-    execute(m, Job{kind, q, rear_pose, points_5, out, 3, m.chain(), bounds_of(m, limits)}, n, limits, threads);
+    const auto run = [&](const JointArrays& joints, Limits policy) {  // as in forward_batch
+        execute(m, Job{kind, joints, rear_pose, points_5, out, 3, m.chain(), bounds_of(m, policy)}, n, policy, threads);
+    };
+    if (limits == Limits::nan) {
+        return run_masked(m, q, n, out, 3, [&](const JointArrays& inside) { run(inside, Limits::ignore); });
+    }
+    run(q, limits);
 }
 
 }  // namespace detail
@@ -557,19 +561,20 @@ void points_batch(const Mechanism& m, const JointArrays& q, const double* points
 void frames_batch(const Mechanism& m, const JointArrays& q, const double* rear_pose, std::size_t n, double* frames,
                   Limits limits) {
     check_call(q, n, frames, "frames", limits);
+    const auto run = [&](const JointArrays& joints, Limits policy) {  // as in forward_batch
+        validate(m, joints, rear_pose, nullptr, n, policy);
+        for (std::size_t i = 0; i < n; ++i) {
+            const auto T = asmkin::frames(m.chain(), joints_at(joints, i), pose_at(rear_pose, i));
+            for (std::size_t k = 0; k + 1 < T.size(); ++k) store(T[k], frames + 16 * (5 * i + k));
+        }
+        // ⁰T₅ from the kernel of forward_batch, so that frames(...)[..., 4] is forward(...) bit for bit.
+        execute(m, Job{Kind::forward, joints, rear_pose, nullptr, frames + 64, 80, m.chain(), bounds_of(m, policy)}, n,
+                policy, 0);
+    };
     if (limits == Limits::nan) {
-        return run_masked(m, q, n, frames, 80, [&](const JointArrays& inside) {
-            frames_batch(m, inside, rear_pose, n, frames, Limits::ignore);
-        });
+        return run_masked(m, q, n, frames, 80, [&](const JointArrays& inside) { run(inside, Limits::ignore); });
     }
-    validate(m, q, rear_pose, nullptr, n, limits);
-    for (std::size_t i = 0; i < n; ++i) {
-        const auto T = asmkin::frames(m.chain(), joints_at(q, i), pose_at(rear_pose, i));
-        for (std::size_t k = 0; k + 1 < T.size(); ++k) store(T[k], frames + 16 * (5 * i + k));
-    }
-    // ⁰T₅ from the kernel of forward_batch, so that frames(...)[..., 4] is forward(...) bit for bit.
-    execute(m, Job{Kind::forward, q, rear_pose, nullptr, frames + 64, 80, m.chain(), bounds_of(m, limits)}, n, limits,
-            0);
+    run(q, limits);
 }
 
 void cylinder_lengths_batch(const Mechanism& m, const double* theta_r, const double* phi, const double* theta_f,

@@ -218,7 +218,7 @@ __attribute__((always_inline)) inline std::size_t run_blocks(const Job& job, std
             o[3][j] = z4y * wz - z4z * wy, o[7][j] = z4z * wx - z4x * wz, o[11][j] = z4x * wy - z4y * wx;
             o[15][j] = z4x, o[19][j] = z4y, o[23][j] = z4z;
             if constexpr (lengths) {
-                for (int r = 0; r < 6; ++r) {
+                for (std::size_t r = 0; r < 6; ++r) {
                     o[4 * r][j] *= k[0][j];
                     o[4 * r + 1][j] *= k[1][j];
                     o[4 * r + 3][j] *= k[2][j];

@@ -548,7 +548,7 @@ ValueError
         // docstring, signature line included (so the stub and the docs show the typed signature), and passes
         // on the TypeErrors raised inside it (roll_limits: expected real numbers).
         const py::object typed = mech.attr("__init__");
-        static const std::string doc = typed.attr("__doc__").cast<std::string>();
+        static const auto doc = typed.attr("__doc__").cast<std::string>();
         py::options options;
         options.disable_function_signatures();
         mech.attr("__init__") = py::cpp_function(

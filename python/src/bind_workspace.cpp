@@ -1,6 +1,8 @@
 // The workspace of section 5 (Fig. 11): materialised grids, streamed bounds and voxels. The GIL is
 // released while the core runs; progress and Ctrl-C are handled from the calling thread.
 
+#include <algorithm>
+
 #include <pybind11/eigen.h>
 #include <pybind11/stl.h>
 
@@ -134,13 +136,10 @@ bool same_workspace(const Workspace& a, const Workspace& b) {
         py::len(a.axes) != py::len(b.axes)) {
         return false;
     }
-    for (auto item : py::reinterpret_borrow<py::dict>(a.axes)) {
-        if (!b.axes.contains(item.first) ||
-            !same(py::reinterpret_borrow<py::object>(item.second), b.axes[item.first])) {
-            return false;
-        }
-    }
-    return true;
+    const auto axes = py::reinterpret_borrow<py::dict>(a.axes);
+    return std::all_of(axes.begin(), axes.end(), [&](const auto& item) {
+        return b.axes.contains(item.first) && same(py::reinterpret_borrow<py::object>(item.second), b.axes[item.first]);
+    });
 }
 
 // The names of the joint columns, in order.

@@ -1,5 +1,6 @@
 #include "values.hpp"
 
+#include <algorithm>
 #include <memory>
 
 #include "arrays.hpp"
@@ -15,9 +16,7 @@ std::string join(const std::vector<std::string>& names) {
 }
 
 bool has_field(const ValueInfo& info, const std::string& name) {
-    for (const std::string& f : info.fields)
-        if (f == name) return true;
-    return false;
+    return std::find(info.fields.begin(), info.fields.end(), name) != info.fields.end();
 }
 
 }  // namespace
@@ -34,7 +33,7 @@ std::string replace_spelling(const ValueInfo& info, const std::string& field, co
 }
 
 void seal(py::handle cls, const std::shared_ptr<const ValueInfo>& shared) {
-    py::object type = py::reinterpret_borrow<py::object>(cls);
+    auto type = py::reinterpret_borrow<py::object>(cls);
     type.attr("__setattr__") = py::cpp_function(
         [shared](const py::object& self, const std::string& name, const py::object& value) {
             const ValueInfo& i = *shared;

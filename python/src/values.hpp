@@ -29,7 +29,7 @@ struct ValueInfo {
 // validated as a new value (an unknown field is a TypeError listing the fields; a wrongly typed one a
 // TypeError naming it).
 // (The type-independent part; immutable_value below is the entry point.)
-void seal(py::handle cls, const std::shared_ptr<const ValueInfo>& info);
+void seal(py::handle cls, const std::shared_ptr<const ValueInfo>& shared);
 
 // replace(): `self`'s fields with `changes`, through the constructor of its type.
 py::object replaced(const py::object& self, const ValueInfo& info, const py::kwargs& changes);

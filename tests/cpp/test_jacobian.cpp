@@ -120,7 +120,7 @@ TEST_CASE("jacobian_batch: the same bits as one call, for any thread count", "[j
         for (const std::size_t i : {std::size_t{0}, std::size_t{63}, std::size_t{64}, n - 1}) {
             const Jacobian J = jacobian(m, q[i], wrt);
             for (int r = 0; r < 6; ++r) {
-                for (int c = 0; c < 4; ++c) CHECK(one[24 * i + 4 * r + c] == J(r, c));
+                for (int c = 0; c < 4; ++c) CHECK(one[24 * i + static_cast<std::size_t>(4 * r + c)] == J(r, c));
             }
         }
     }
