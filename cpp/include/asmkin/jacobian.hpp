@@ -25,6 +25,7 @@ enum class JacobianWrt {
     lengths,  // the cylinder lengths EF, BC, CD [m], and ψ [rad]
 };
 
+// The 6×4 Jacobian: rows (vx, vy, vz, ωx, ωy, ωz) in frame 1, columns θr, φ, ψ, θf (header comment).
 using Jacobian = Eigen::Matrix<double, 6, 4>;
 
 // The Jacobian at one configuration; the same bits as jacobian_batch with n = 1. `limits` as for forward
