@@ -1,5 +1,6 @@
 #include "arrays.hpp"
 
+#include <algorithm>
 #include <cctype>
 #include <numeric>
 
@@ -98,15 +99,27 @@ unsigned to_thread_count(const py::object& threads) {
     return to_integer<unsigned>(threads, "threads", 1, 1024);
 }
 
-Limits to_limits(const py::object& limits) {
-    if (!py::isinstance<py::str>(limits)) {
-        throw py::type_error("limits: expected a str, 'raise', 'nan' or 'ignore', got " + type_name(limits));
+std::size_t to_choice(const py::object& value, const char* name, std::initializer_list<const char*> choices) {
+    std::string listed;  // 'raise', 'nan' or 'ignore'
+    std::size_t k = 0;
+    for (const char* c : choices) {
+        listed += std::string(k == 0 ? "" : k + 1 == choices.size() ? " or " : ", ") + "'" + c + "'";
+        ++k;
     }
-    const auto text = limits.cast<std::string>();
-    if (text == "raise") return Limits::raise;
-    if (text == "nan") return Limits::nan;
-    if (text == "ignore") return Limits::ignore;
-    throw py::value_error("limits = " + py::repr(limits).cast<std::string>() + ": must be 'raise', 'nan' or 'ignore'");
+    if (!py::isinstance<py::str>(value)) {
+        throw py::type_error(std::string(name) + ": expected a str, " + listed + ", got " + type_name(value));
+    }
+    const auto text = value.cast<std::string>();
+    const auto* const found = std::find(choices.begin(), choices.end(), text);
+    if (found == choices.end()) {
+        throw py::value_error(std::string(name) + " = " + py::repr(value).cast<std::string>() + ": must be " + listed);
+    }
+    return static_cast<std::size_t>(found - choices.begin());
+}
+
+Limits to_limits(const py::object& limits) {
+    constexpr Limits policies[] = {Limits::raise, Limits::nan, Limits::ignore};
+    return policies[to_choice(limits, "limits", {"raise", "nan", "ignore"})];
 }
 
 std::array<py::object, 4> joint_arguments(const py::object& theta_r, const py::object& phi, const py::object& psi,

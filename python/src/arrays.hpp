@@ -3,6 +3,7 @@
 
 #include <array>
 #include <cstddef>
+#include <initializer_list>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -62,6 +63,10 @@ T to_integer(const py::object& value, const char* name, T lo, T hi) {
 
 // threads=: None (0, the core's default count) or an integer from 1 to 1024.
 unsigned to_thread_count(const py::object& threads);
+
+// A keyword taking one of a few strings (limits=, wrt=): the index of `value` among `choices`; TypeError
+// for a non-str, ValueError for another string, each naming `name` and listing the choices.
+std::size_t to_choice(const py::object& value, const char* name, std::initializer_list<const char*> choices);
 
 // limits=: 'raise', 'nan' or 'ignore' (Limits); TypeError for a non-str, ValueError for another string.
 Limits to_limits(const py::object& limits);

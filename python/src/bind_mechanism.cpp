@@ -217,13 +217,7 @@ py::object forward_call(const Mechanism& self, const std::array<py::object, 4>& 
 
 // wrt=: 'angles' or 'lengths' (JacobianWrt); TypeError for a non-str, ValueError for another string.
 JacobianWrt to_wrt(const py::object& wrt) {
-    if (!py::isinstance<py::str>(wrt)) {
-        throw py::type_error("wrt: expected a str, 'angles' or 'lengths', got " + type_name(wrt));
-    }
-    const auto text = wrt.cast<std::string>();
-    if (text == "angles") return JacobianWrt::angles;
-    if (text == "lengths") return JacobianWrt::lengths;
-    throw py::value_error("wrt = " + py::repr(wrt).cast<std::string>() + ": must be 'angles' or 'lengths'");
+    return to_choice(wrt, "wrt", {"angles", "lengths"}) == 0 ? JacobianWrt::angles : JacobianWrt::lengths;
 }
 
 // jacobian(): broadcast the joints, run the kernel without the GIL into (..., 6, 4).
