@@ -17,8 +17,8 @@ import numpy as np
 
 sys.path.insert(0, os.path.join(os.path.dirname(__file__), "..", "tests", "python"))
 
-import asmkin  # noqa: E402
-import oracles  # noqa: E402
+import asmkin
+import oracles
 
 COUNT = 300  # targets per design and problem
 
