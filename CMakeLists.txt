@@ -71,6 +71,7 @@ add_library(asmkin
   cpp/src/articulation.cpp
   cpp/src/transmission.cpp
   cpp/src/inverse_kinematics.cpp
+  cpp/src/orientation_family.cpp
   cpp/src/vehicle.cpp
   cpp/src/tolerance.cpp
   cpp/src/parallel.cpp

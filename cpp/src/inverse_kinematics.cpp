@@ -11,6 +11,7 @@
 #include <Eigen/Dense>
 
 #include "asmkin/detail/check.hpp"
+#include "asmkin/detail/orientation_family.hpp"
 #include "asmkin/transforms.hpp"  // Axis, rot
 
 namespace asmkin {
@@ -64,10 +65,17 @@ double box_excess(const JointAngles& q, const Box& b) {
 
 Vec4 clamped(const Vec4& v, const Box& b) { return v.cwiseMax(b.lo).cwiseMin(b.hi); }
 
-// ¹R₅ = Ry(θr) Rz(φ) Rx(ψ) Ry(θf), the rotation part of eqs. (2)–(6).
+// ¹R₅ = Ry(θr) Rz(φ) Rx(ψ) Ry(θf), the rotation part of eqs. (2)–(6), as products of the 3×3 blocks of
+// Rot(y, ·), Rot(z, ·), Rot(x, ·) (transforms.hpp): the residual of every solution, so no 4×4 frames.
 Eigen::Matrix3d relative_rotation(const JointAngles& q) {
-    return rot(Axis::y, q.theta_r).topLeftCorner<3, 3>() * rot(Axis::z, q.phi).topLeftCorner<3, 3>() *
-           rot(Axis::x, q.psi).topLeftCorner<3, 3>() * rot(Axis::y, q.theta_f).topLeftCorner<3, 3>();
+    const auto Ry = [](double a) {
+        const double c = std::cos(a), s = std::sin(a);
+        return (Eigen::Matrix3d() << c, 0.0, s, 0.0, 1.0, 0.0, -s, 0.0, c).finished();
+    };
+    const double cz = std::cos(q.phi), sz = std::sin(q.phi), cx = std::cos(q.psi), sx = std::sin(q.psi);
+    const Eigen::Matrix3d Rz = (Eigen::Matrix3d() << cz, -sz, 0.0, sz, cz, 0.0, 0.0, 0.0, 1.0).finished();
+    const Eigen::Matrix3d Rx = (Eigen::Matrix3d() << 1.0, 0.0, 0.0, 0.0, cx, -sx, 0.0, sx, cx).finished();
+    return Ry(q.theta_r) * Rz * Rx * Ry(q.theta_f);
 }
 
 // The angle of the rotation AᵀB [rad], from atan2(2 sin θ, 2 cos θ): accurate near 0 and π alike.
@@ -92,7 +100,7 @@ std::string ranges_text(const Box& b) {
 
 // R checked (finite, orthonormal to 1e-6, det > 0) and projected onto SO(3) (the polar factor U Vᵀ).
 Eigen::Matrix3d checked_rotation(const Eigen::Matrix3d& R, const std::string& name) {
-    for (int i = 0; i < 3; ++i) {
+    for (int i = 0; i < 3 && !R.allFinite(); ++i) {
         for (int j = 0; j < 3; ++j) {
             detail::require_finite(R(i, j), name + "[" + std::to_string(i) + ", " + std::to_string(j) + "]");
         }
@@ -107,8 +115,15 @@ Eigen::Matrix3d checked_rotation(const Eigen::Matrix3d& R, const std::string& na
     if (!(det > 0.0)) {
         throw std::invalid_argument(name + ": det = " + text(det) + ": a reflection, not a rotation (need det = +1)");
     }
-    const Eigen::JacobiSVD<Eigen::Matrix3d> svd(R, Eigen::ComputeFullU | Eigen::ComputeFullV);
-    return svd.matrixU() * svd.matrixV().transpose();
+    // The polar factor by Newton–Schulz, X ← X (3I − XᵀX) / 2 = X − X E / 2 with E = XᵀX − I: it converges
+    // to U Vᵀ of the SVD for |E| < 1, quadratically (1e-6, 1e-12, 1e-24), at a tenth of the SVD's cost.
+    Eigen::Matrix3d X = R;
+    for (int iteration = 0; iteration < 8; ++iteration) {
+        const Eigen::Matrix3d E = X.transpose() * X - Eigen::Matrix3d::Identity();
+        if (E.cwiseAbs().maxCoeff() <= 4 * std::numeric_limits<double>::epsilon()) break;
+        X -= 0.5 * X * E;
+    }
+    return X;
 }
 
 // Yaw, pitch and roll of R in the convention of orientation_from_ypr (for messages).
@@ -522,17 +537,32 @@ Eigen::Matrix3d orientation_from_ypr(double yaw, double pitch, double roll) {
            rot(Axis::x, roll).topLeftCorner<3, 3>();
 }
 
-IKSolution orientation_ik(const Mechanism& m, const Eigen::Matrix3d& R_given, const OrientationIKOptions& o,
-                          const std::string& name) {
+namespace {
+
+// orientation_ik with the family's constants given (a batch builds them once).
+IKSolution solve_orientation(const Mechanism& m, const detail::OrientationFamily& family, const Eigen::Matrix3d& R_given,
+                             const OrientationIKOptions& o, const std::string& name) {
     o.validate();
     const Eigen::Matrix3d R = checked_rotation(R_given, name);
+    auto residual_of = [&](const JointAngles& q) { return rotation_angle(relative_rotation(q), R); };
+    const bool searched = o.policy == PitchPolicy::max_margin || o.policy == PitchPolicy::equal_split;
+    // The searched policies: the closed-form search of the family (orientation_family.hpp). The grid search
+    // below only where a gimbal lock can lie in the range, the least squares where nothing is valid.
+    detail::FamilyResult found;
+    if (searched) {
+        found = family.search(R, o.policy == PitchPolicy::equal_split ? detail::FamilyObjective::equal_split
+                                                                      : detail::FamilyObjective::pitch_margin);
+        if (found.status == detail::FamilyResult::Status::found) {
+            const double residual = residual_of(found.q);
+            if (residual <= o.tolerance) return make_solution(m, found.q, residual, true);
+        }
+    }
     const Box box = joint_box(m);
     const ChainLengths& chain = m.chain();
     if (o.policy == PitchPolicy::fixed_rear && !(o.theta_r >= box.lo(0) && o.theta_r <= box.hi(0))) {
         throw std::domain_error("theta_r = " + detail::format(o.theta_r) + ": outside the rear pitch range " +
                                 detail::interval(box.lo(0), box.hi(0)) + " rad");
     }
-    auto residual_of = [&](const JointAngles& q) { return rotation_angle(relative_rotation(q), R); };
 
     const Candidate candidate = [&](double theta_r, int branch, JointAngles& q) {
         if (!decompose_orientation(R, theta_r, branch, box, q)) return inf;
@@ -555,7 +585,6 @@ IKSolution orientation_ik(const Mechanism& m, const Eigen::Matrix3d& R_given, co
         return std::min({lr - l_min, l_max - lr, lf - l_min, l_max - lf});
     };
     const Objective equal = [](const JointAngles& q) { return -std::abs(q.theta_r - q.theta_f); };
-    const bool searched = o.policy == PitchPolicy::max_margin || o.policy == PitchPolicy::equal_split;
     const Objective& objective = o.policy == PitchPolicy::equal_split ? equal : pitch_margin;
 
     // The θr values a fixed policy allows; rear_only solves (Ry(−θr) R)_{2,0} = 0 for θf = 0, i.e.
@@ -598,7 +627,9 @@ IKSolution orientation_ik(const Mechanism& m, const Eigen::Matrix3d& R_given, co
 
     Best best;
     if (searched) {
-        best = search(candidate, 2, objective, box.lo(0), box.hi(0), grid_intervals);
+        if (found.status == detail::FamilyResult::Status::degenerate) {
+            best = search(candidate, 2, objective, box.lo(0), box.hi(0), grid_intervals);
+        }
     } else {
         for (double t : fixed_theta_r) {
             for (int branch = 0; branch < 2; ++branch) {
@@ -641,10 +672,20 @@ IKSolution orientation_ik(const Mechanism& m, const Eigen::Matrix3d& R_given, co
                            nearest);
 }
 
+}  // namespace
+
+IKSolution orientation_ik(const Mechanism& m, const Eigen::Matrix3d& R, const OrientationIKOptions& options,
+                          const std::string& name) {
+    return solve_orientation(m, detail::OrientationFamily(m), R, options, name);
+}
+
 IKSolution position_ik(const Mechanism& m, const Eigen::Vector3d& target, const PositionIKOptions& o,
                        const std::string& name) {
     o.validate();
-    for (int i = 0; i < 3; ++i) detail::require_coordinate(target[i], name + "[" + std::to_string(i) + "]");
+    // The names are built only for a bad coordinate.
+    for (int i = 0; i < 3 && !(target.cwiseAbs().maxCoeff() <= detail::max_coordinate); ++i) {
+        detail::require_coordinate(target[i], name + "[" + std::to_string(i) + "]");
+    }
     const Box box = joint_box(m);
     const ChainLengths& chain = m.chain();
     // A target far beyond the reach ρ = l1 + l2 + l3 + l4 of O5 (|O5| ≤ ρ) is searched for at 1e6 ρ along

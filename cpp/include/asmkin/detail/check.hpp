@@ -43,15 +43,17 @@ Value enum_lookup(const std::array<Value, N>& table, Enum value, const char* arg
     return table[static_cast<std::size_t>(index)];
 }
 
-inline void require_finite(double value, const std::string& name) {
+// The checks take the name as a view: a literal costs nothing on the way through (the scalar calls run them
+// on every argument), and the text is built only for the message.
+inline void require_finite(double value, std::string_view name) {
     if (!std::isfinite(value)) {
-        throw std::invalid_argument(name + " = " + format(value) + ": must be finite");
+        throw std::invalid_argument(std::string(name) + " = " + format(value) + ": must be finite");
     }
 }
 
-inline void require_positive(double value, const std::string& name) {
+inline void require_positive(double value, std::string_view name) {
     if (!(std::isfinite(value) && value > 0.0)) {
-        throw std::invalid_argument(name + " = " + format(value) + ": must be positive and finite");
+        throw std::invalid_argument(std::string(name) + " = " + format(value) + ": must be positive and finite");
     }
 }
 
@@ -60,18 +62,18 @@ inline void require_positive(double value, const std::string& name) {
 inline constexpr double max_coordinate = 1e300;
 
 // A finite position coordinate [m] within ±max_coordinate.
-inline void require_coordinate(double value, const std::string& name) {
+inline void require_coordinate(double value, std::string_view name) {
     require_finite(value, name);
     if (!(std::abs(value) <= max_coordinate)) {
-        throw std::invalid_argument(name + " = " + format(value) + ": must lie within +-1e300 m");
+        throw std::invalid_argument(std::string(name) + " = " + format(value) + ": must lie within +-1e300 m");
     }
 }
 
 // A positive, finite length [m] of at most max_coordinate.
-inline void require_length(double value, const std::string& name) {
+inline void require_length(double value, std::string_view name) {
     require_positive(value, name);
     if (!(value <= max_coordinate)) {
-        throw std::invalid_argument(name + " = " + format(value) + ": must be at most 1e300 m");
+        throw std::invalid_argument(std::string(name) + " = " + format(value) + ": must be at most 1e300 m");
     }
 }
 
