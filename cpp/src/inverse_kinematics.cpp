@@ -540,8 +540,8 @@ Eigen::Matrix3d orientation_from_ypr(double yaw, double pitch, double roll) {
 namespace {
 
 // orientation_ik with the family's constants given (a batch builds them once).
-IKSolution solve_orientation(const Mechanism& m, const detail::OrientationFamily& family, const Eigen::Matrix3d& R_given,
-                             const OrientationIKOptions& o, const std::string& name) {
+IKSolution solve_orientation(const Mechanism& m, const detail::OrientationFamily& family,
+                             const Eigen::Matrix3d& R_given, const OrientationIKOptions& o, const std::string& name) {
     o.validate();
     const Eigen::Matrix3d R = checked_rotation(R_given, name);
     auto residual_of = [&](const JointAngles& q) { return rotation_angle(relative_rotation(q), R); };

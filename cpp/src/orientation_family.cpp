@@ -83,7 +83,8 @@ struct Family {
             const auto inside = [&](double x, std::size_t i) {
                 return x >= k.lo[i] - range_tolerance && x <= k.hi[i] + range_tolerance;
             };
-            p.valid = inside(std::atan2(-sigma * m20, sigma * m22), 3) && inside(std::atan2(-sigma * m01, sigma * R(1, 1)), 1) &&
+            p.valid = inside(std::atan2(-sigma * m20, sigma * m22), 3) &&
+                      inside(std::atan2(-sigma * m01, sigma * R(1, 1)), 1) &&
                       inside(std::atan2(m21, sigma * std::sqrt(m20 * m20 + m22 * m22)), 2);
         }
         if (p.valid) parts(s, c, m20, m22, std::sqrt(m20 * m20 + m22 * m22), p);
@@ -171,7 +172,8 @@ OrientationFamily::OrientationFamily(const Mechanism& m) {
     // the front cylinder's mid-stroke angle; the rear one's likewise for θr.
     const double l_mid = 0.5 * (k_.l_min + k_.l_max);
     const auto mid = [&](const CylinderLinkage& l) {
-        return l_mid >= l.min_length() && l_mid <= l.max_length() ? std::optional<double>(l.angle(l_mid)) : std::nullopt;
+        return l_mid >= l.min_length() && l_mid <= l.max_length() ? std::optional<double>(l.angle(l_mid))
+                                                                  : std::nullopt;
     };
     const std::optional<double> front_mid = mid(front);
     const std::array<double, 4> theta_f{k_.lo[3], k_.hi[3], pi, front_mid.value_or(pi)};

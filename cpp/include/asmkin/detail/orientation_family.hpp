@@ -43,16 +43,16 @@ public:
 
     // The mechanism's numbers the search uses.
     struct Constants {
-        std::array<double, 4> lo{}, hi{};           // the joint box (θr, φ, ψ, θf) [rad]
-        double s_lo = 0, c_lo = 0, s_hi = 0, c_hi = 0;  // sin, cos of the rear pitch range ends
-        std::array<double, 3> rear{}, front{};     // (k0, kc, ks) of the pitch linkages, eqs. (22), (25)
-        double l_min = 0, l_max = 0;               // the stroke ends [m]
+        std::array<double, 4> lo{}, hi{};                      // the joint box (θr, φ, ψ, θf) [rad]
+        double s_lo = 0, c_lo = 0, s_hi = 0, c_hi = 0;         // sin, cos of the rear pitch range ends
+        std::array<double, 3> rear{}, front{};                 // (k0, kc, ks) of the pitch linkages, eqs. (22), (25)
+        double l_min = 0, l_max = 0;                           // the stroke ends [m]
         std::array<std::pair<double, double>, 2> steer_end{};  // (cos, sin) of the steer range ends
         std::array<std::pair<bool, double>, 2> roll_end{};     // (limit below π in size, sin) of the roll limits
         std::array<std::pair<double, double>, 4> theta_f{};    // (cos, sin) of θf breakpoints: range ends, π, mid
-        bool has_front_mid = false;                // theta_f[3] is the front mid-stroke angle
-        double rear_mid = 0;                       // θr at rear mid-stroke inside the range, else π
-        bool tangent_checks = false;               // steer and front pitch ranges within ±1.5 rad
+        bool has_front_mid = false;                            // theta_f[3] is the front mid-stroke angle
+        double rear_mid = 0;                                   // θr at rear mid-stroke inside the range, else π
+        bool tangent_checks = false;                           // steer and front pitch ranges within ±1.5 rad
         std::array<double, 2> tan_steer{}, tan_front{}, sin_roll{};  // their ends' tangents, the roll's sines
     };
 
