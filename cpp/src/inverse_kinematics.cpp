@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <array>
+#include <atomic>
 #include <cmath>
 #include <functional>
 #include <limits>
@@ -12,6 +13,7 @@
 
 #include "asmkin/detail/check.hpp"
 #include "asmkin/detail/orientation_family.hpp"
+#include "asmkin/detail/parallel.hpp"
 #include "asmkin/transforms.hpp"  // Axis, rot
 
 namespace asmkin {
@@ -752,6 +754,51 @@ IKSolution position_ik(const Mechanism& m, const Eigen::Vector3d& target, const 
                                text(nearest.residual) + " m away, at (" + text(o5.x()) + ", " + text(o5.y()) + ", " +
                                text(o5.z()) + ") m with " + joints_text(q_near) + "; " + ranges_text(box),
                            nearest);
+}
+
+namespace {
+
+// solve(i, name) for i < n on the workers; each chunk stops at its first failing element, and the failure
+// of lowest index is then solved again on this thread with its element name, to throw its own error.
+template <class Solve>
+void solve_batch(std::size_t n, unsigned threads, const std::string& name, const Solve& solve) {
+    constexpr std::size_t min_per_worker = 64;  // a solve costs about a microsecond: more threads pay
+    const std::size_t workers = std::min<std::size_t>(detail::resolve_threads(threads),
+                                                      std::max<std::size_t>(1, n / min_per_worker));
+    std::atomic<std::size_t> bad{n};
+    detail::parallel_for(n, workers, (n + workers - 1) / workers, [&](std::size_t, std::size_t i0, std::size_t i1) {
+        for (std::size_t i = i0; i < i1 && i < bad.load(); ++i) {
+            try {
+                solve(i, name);
+            } catch (...) {
+                for (std::size_t b = bad.load(); i < b && !bad.compare_exchange_weak(b, i);) {
+                }
+                return;
+            }
+        }
+    });
+    if (const std::size_t first = bad.load(); first < n) solve(first, detail::element_name(name.c_str(), first, n));
+}
+
+}  // namespace
+
+void orientation_ik_batch(const Mechanism& m, const double* R, std::size_t n, const OrientationIKOptions& options,
+                          IKSolution* out, const double* theta_r, unsigned threads, const std::string& name) {
+    options.validate();
+    const detail::OrientationFamily family(m);
+    solve_batch(n, threads, name, [&](std::size_t i, const std::string& element) {
+        OrientationIKOptions o = options;
+        if (theta_r != nullptr) o.theta_r = theta_r[i];
+        out[i] = solve_orientation(m, family, Eigen::Matrix<double, 3, 3, Eigen::RowMajor>::Map(R + 9 * i), o, element);
+    });
+}
+
+void position_ik_batch(const Mechanism& m, const double* targets, std::size_t n, const PositionIKOptions& options,
+                       IKSolution* out, unsigned threads, const std::string& name) {
+    options.validate();
+    solve_batch(n, threads, name, [&](std::size_t i, const std::string& element) {
+        out[i] = position_ik(m, Eigen::Vector3d::Map(targets + 3 * i), options, element);
+    });
 }
 
 }  // namespace asmkin

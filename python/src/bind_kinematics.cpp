@@ -253,7 +253,7 @@ ValueError
         cls, "orientation_ik",
         [](const Mechanism& self, const py::object& R, const py::object& yaw, const py::object& pitch,
            const py::object& roll, const py::object& policy, const py::object& theta_r, const std::string& unreachable,
-           double tolerance) {
+           double tolerance, const py::object& threads) {
             const bool ypr = !yaw.is_none() || !pitch.is_none() || !roll.is_none();
             if (ypr && !R.is_none()) throw py::value_error("orientation_ik(): give R or yaw/pitch/roll, not both");
             if (!ypr && R.is_none()) throw py::type_error("orientation_ik(): give R (..., 3, 3) or yaw, pitch, roll");
@@ -290,35 +290,35 @@ ValueError
             }
             if (!theta_r.is_none()) args.push_back({"theta_r", theta_r});
             Broadcast b = broadcast(args);
-            const bool fixed_given = !theta_r.is_none();
+            const double* theta_rs = theta_r.is_none() ? nullptr : b.data(args.size() - 1);
+            const unsigned t = to_thread_count(threads);
             std::vector<IKSolution> solutions(b.count);
             {
                 py::gil_scoped_release release;
-                for (std::size_t i = 0; i < b.count; ++i) {
-                    Eigen::Matrix3d target;
-                    if (ypr) {
+                // The rotations, row-major: R's own data, or the yaw/pitch/roll made into matrices (eq. (1)).
+                std::vector<double> rotations;
+                if (ypr) {
+                    rotations.resize(9 * b.count);
+                    for (std::size_t i = 0; i < b.count; ++i) {
                         const auto name = [&](const char* n) { return detail::element_name(n, i, b.count); };
                         detail::require_finite(b.data(0)[i], name("yaw"));
                         detail::require_finite(b.data(1)[i], name("pitch"));
                         detail::require_finite(b.data(2)[i], name("roll"));
-                        target = orientation_from_ypr(b.data(0)[i], b.data(1)[i], b.data(2)[i]);
-                    } else {
-                        target = ConstRowMajor3dMap(b.data(0) + 9 * i);
+                        Eigen::Map<Eigen::Matrix<double, 3, 3, Eigen::RowMajor>>(rotations.data() + 9 * i) =
+                            orientation_from_ypr(b.data(0)[i], b.data(1)[i], b.data(2)[i]);
                     }
-                    OrientationIKOptions o = options;
-                    if (fixed_given) {
-                        o.theta_r = b.data(args.size() - 1)[i];
-                        detail::require_finite(o.theta_r, detail::element_name("theta_r", i, b.count));
-                    }
-                    solutions[i] =
-                        orientation_ik(self, target, o, detail::element_name(ypr ? "yaw/pitch/roll" : "R", i, b.count));
                 }
+                for (std::size_t i = 0; theta_rs != nullptr && i < b.count; ++i) {
+                    detail::require_finite(theta_rs[i], detail::element_name("theta_r", i, b.count));
+                }
+                orientation_ik_batch(self, ypr ? rotations.data() : b.data(0), b.count, options, solutions.data(),
+                                     theta_rs, t, ypr ? "yaw/pitch/roll" : "R");
             }
             return solutions_object(solutions, b.shape);
         },
         py::arg("R") = py::none(), py::kw_only(), py::arg("yaw") = py::none(), py::arg("pitch") = py::none(),
         py::arg("roll") = py::none(), py::arg("policy") = py::none(), py::arg("theta_r") = py::none(),
-        py::arg("unreachable") = "raise", py::arg("tolerance") = 1e-9,
+        py::arg("unreachable") = "raise", py::arg("tolerance") = 1e-9, py::arg("threads") = py::none(),
         (std::string(R"pbdoc(
 Orientation IK: joints with ¹R₅ = Ry(theta_r) Rz(phi) Rx(psi) Ry(theta_f) equal to the target.
 
@@ -340,6 +340,10 @@ unreachable : {'raise', 'nearest'}, default 'raise'
     reachable False).
 tolerance : float, default 1e-9
     The largest residual [rad] that counts as reached.
+threads : int, optional
+    None (the default thread count, at most one per 64 targets) or a count from 1 to 1024; the targets are
+    solved in parallel with the GIL released, and the result is the same bit for bit whatever the count
+    (docs/threads.md).
 )pbdoc") +
          solution_doc + R"pbdoc(    Here residual is the rotation angle between ¹R₅(joints) and the target [rad].
 
@@ -358,24 +362,23 @@ TypeError
 
     method(
         cls, "position_ik",
-        [](const Mechanism& self, const py::object& target, const std::string& unreachable, double tolerance) {
+        [](const Mechanism& self, const py::object& target, const std::string& unreachable, double tolerance,
+           const py::object& threads) {
             PositionIKOptions options;
             options.on_unreachable = to_unreachable(unreachable);
             options.tolerance = tolerance;
             options.validate();
             Broadcast b = broadcast({{"target", target, 1, 3}});
+            const unsigned t = to_thread_count(threads);
             std::vector<IKSolution> solutions(b.count);
             {
                 py::gil_scoped_release release;
-                for (std::size_t i = 0; i < b.count; ++i) {
-                    const double* p = b.data(0) + 3 * i;
-                    solutions[i] = position_ik(self, Eigen::Vector3d(p[0], p[1], p[2]), options,
-                                               detail::element_name("target", i, b.count));
-                }
+                position_ik_batch(self, b.data(0), b.count, options, solutions.data(), t, "target");
             }
             return solutions_object(solutions, b.shape);
         },
         py::arg("target"), py::kw_only(), py::arg("unreachable") = "raise", py::arg("tolerance") = 1e-9,
+        py::arg("threads") = py::none(),
         (std::string(R"pbdoc(
 Position IK: joints that put O5 (front_center) at a target in the rear frame, within the joint ranges.
 
@@ -391,6 +394,10 @@ unreachable : {'raise', 'nearest'}, default 'raise'
     False).
 tolerance : float, default 1e-9
     The largest residual [m] that counts as reached.
+threads : int, optional
+    None (the default thread count, at most one per 64 targets) or a count from 1 to 1024; the targets are
+    solved in parallel with the GIL released, and the result is the same bit for bit whatever the count
+    (docs/threads.md).
 )pbdoc") +
          solution_doc + R"pbdoc(    Here residual is the distance between O5(joints) and the target [m].
 

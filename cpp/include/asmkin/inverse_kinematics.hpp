@@ -11,6 +11,7 @@
 // documented objective. A target that no θr in range reaches is unreachable: the nearest reachable
 // solution is found by bounded least squares (projected Levenberg–Marquardt from fixed start points).
 
+#include <cstddef>
 #include <stdexcept>
 #include <string>
 
@@ -105,6 +106,19 @@ IKSolution orientation_ik(const Mechanism& m, const Eigen::Matrix3d& R, const Or
 // to the target itself.
 IKSolution position_ik(const Mechanism& m, const Eigen::Vector3d& target, const PositionIKOptions& options = {},
                        const std::string& name = "target");
+
+// Batches: out[i] = orientation_ik(m, Rᵢ, options) for the n rotations in R (row-major, 9 doubles each),
+// with options.theta_r replaced by theta_r[i] where theta_r is not null (for PitchPolicy::fixed_rear). They
+// run on `threads` workers (0: num_threads(), threads.hpp; at most one per 64 targets) and give the same bits
+// for any count. The element of lowest index that fails throws what the scalar call throws for it, named
+// "name[i]" (for n > 1); elements before it may have been written. out holds n solutions.
+void orientation_ik_batch(const Mechanism& m, const double* R, std::size_t n, const OrientationIKOptions& options,
+                          IKSolution* out, const double* theta_r = nullptr, unsigned threads = 0,
+                          const std::string& name = "R");
+
+// out[i] = position_ik(m, targetᵢ, options) for the n targets (3 doubles each) [m], as orientation_ik_batch.
+void position_ik_batch(const Mechanism& m, const double* targets, std::size_t n, const PositionIKOptions& options,
+                       IKSolution* out, unsigned threads = 0, const std::string& name = "target");
 
 // "max_margin", "rear_only", "front_only", "equal_split", "fixed_rear"; "raise", "nearest".
 std::string to_string(PitchPolicy policy);
