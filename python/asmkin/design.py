@@ -63,8 +63,9 @@ from ._core import (
     pin_dimensions,
     with_pin_dimensions,
 )
-from ._doc import _F, with_pieces
-from .paper import PAPER_MIN_STEER, PAPER_RANGES
+from ._doc import _F, with_method_pieces, with_pieces
+from ._names import did_you_mean
+from .paper import PAPER_MIN_STEER, PAPER_RANGES, _shown
 
 if TYPE_CHECKING:  # matplotlib is optional: imported only to draw
     from matplotlib.figure import Figure
@@ -1137,6 +1138,31 @@ class Synthesis:
         return "\n".join(rows)
 
 
+def _targets(value: Any) -> dict[str, tuple[float, float]]:
+    """`targets=` of the drawings (``PIECES["targets"]`` of asmkin._doc) as a mapping from joint to (lo, hi)
+    [rad], checked."""
+    if value is None:
+        return {}
+    if isinstance(value, Synthesis):
+        return {d.joint: d.target for d in value.joints}
+    if not isinstance(value, Mapping):
+        raise TypeError(
+            f"targets: expected a Synthesis, a mapping from joint to (lo, hi) [rad] or None, got {type(value).__name__}"
+        )
+    out = {}
+    for joint, target in value.items():
+        if joint not in JOINTS:
+            raise ValueError(
+                f"targets: unknown joint {joint!r}{did_you_mean(joint, JOINTS)}; the joints are {', '.join(JOINTS)}"
+            )
+        if joint == "steer" and isinstance(target, numbers.Real) and not isinstance(target, bool):
+            phi_max = _in("targets['steer']", target, 0.0, math.pi / 2, lo_open=True, hi_open=True, unit="rad")
+            out[joint] = (-phi_max, phi_max)
+        else:
+            out[joint] = _target(f"targets[{joint!r}]", target)
+    return out
+
+
 def _joint_kwargs(name: str, value: Any, positional: str, settings: SynthesisSettings) -> dict[str, Any]:
     kwargs: dict[str, Any] = {"settings": settings}
     if value is None:
@@ -1683,11 +1709,16 @@ class ToleranceResult(_Frozen):
                 rows.append(f"| {name} | {end} | {getattr(nominal, name)[e]:+.5f} | {stats} | {invalid} |")
         return "\n".join(rows)
 
-    def plot(self, fig: Figure | None = None, bins: int = 60) -> Figure:
-        """Histograms of the six range ends with the nominal end and the paper's value.
+    @with_method_pieces()
+    def plot(
+        self, fig: Figure | None = None, bins: int = 60, *, targets: Any = None, paper: bool | None = None
+    ) -> Figure:
+        """Histograms of the six range ends with the nominal end, and the targets and the paper's values if
+        drawn.
 
-        Rows steer, rear pitch, front pitch; columns lo, hi. The paper's values are those of section 5 (the
-        steer's "more than 0.4 rad" as ±0.40). Needs matplotlib (``asmkin[plot]``).
+        Rows steer, rear pitch, front pitch; columns lo, hi. The nominal end is a solid black line
+        (``gid="nominal"``), a target dashed (``gid="target"``), the paper's value of section 5 dash-dotted
+        (``gid="paper"``; the steer's "more than 0.4 rad" as ±0.40). Needs matplotlib (``asmkin[plot]``).
 
         Parameters
         ----------
@@ -1695,6 +1726,8 @@ class ToleranceResult(_Frozen):
             The figure to draw in; None for a new bare Figure.
         bins : int, default 60
             Histogram bins, 1 to 10000.
+        {targets}
+        {paper}
 
         Returns
         -------
@@ -1703,7 +1736,10 @@ class ToleranceResult(_Frozen):
         Raises
         ------
         ValueError
-            `bins` not an integer in [1, 10000].
+            `bins` not an integer in [1, 10000]; a target not lo < 0 < hi, or of an unknown joint (the
+            message suggests the nearest).
+        TypeError
+            `targets` or `paper` of another type.
         ImportError
             matplotlib is not installed.
         """
@@ -1713,22 +1749,27 @@ class ToleranceResult(_Frozen):
             raise ImportError('ToleranceResult.plot needs matplotlib: pip install "asmkin[plot]"') from exc
         if isinstance(bins, bool) or not isinstance(bins, numbers.Integral) or not 1 <= bins <= 10_000:
             raise ValueError(f"bins = {bins!r}: must be an integer in [1, 10000]")
+        goals = _targets(targets)
+        show_paper = _shown(self.mechanism, paper)
         fig = new_figure(10, 9) if fig is None else fig
         axes = fig.subplots(len(JOINTS), len(ENDS), squeeze=False)
         nominal = self.mechanism.joint_ranges()
         symbols = {"steer": "φ", "rear_pitch": "θr", "front_pitch": "θf"}
         for j, name in enumerate(JOINTS):
             r = self.joint(name)
-            paper = _PAPER[name]
+            p = _PAPER[name]
             for e, end in enumerate(ENDS):
                 ax = axes[j][e]
                 x = r.end(end)[r.valid]
                 if len(x):
                     ax.hist(x, bins=bins, color="C0", alpha=0.8)
-                ax.axvline(getattr(nominal, name)[e], color="k", lw=1.2, label="nominal")
-                value = (paper.lo, paper.hi)[e] if paper.lo is not None else (-PAPER_MIN_STEER, PAPER_MIN_STEER)[e]
-                label = "paper" if paper.lo is not None else "paper: |φ| > 0.40"
-                ax.axvline(value, color="C2", ls="-.", lw=1.2, label=label)
+                ax.axvline(getattr(nominal, name)[e], color="k", lw=1.2, label="nominal", gid="nominal")
+                if name in goals:
+                    ax.axvline(goals[name][e], color="C4", ls="--", lw=1.2, label="target", gid="target")
+                if show_paper:
+                    value = (p.lo, p.hi)[e] if p.lo is not None else (-PAPER_MIN_STEER, PAPER_MIN_STEER)[e]
+                    label = "paper" if p.lo is not None else "paper: |φ| > 0.40"
+                    ax.axvline(value, color="C2", ls="-.", lw=1.2, label=label, gid="paper")
                 invalid = int(np.count_nonzero(~r.valid))
                 ax.set_title(f"{symbols[name]} {end}" + (f" ({invalid} invalid of {self.samples})" if invalid else ""))
                 ax.set_xlabel(f"{symbols[name]} [rad]")

@@ -7,11 +7,13 @@ from the geometry (``asmkin.CylinderLinkage``). Each function returns one side o
 (``*_lhs``/``*_rhs``) or an auxiliary angle, elementwise over a scalar or array argument.
 
 ``PAPER_RANGES`` and ``PAPER_MIN_STEER`` are the joint ranges the paper states (section 5 and the abstract),
-which ``asmkin.reproduce`` and ``asmkin.plotting`` compare the computed ranges with.
+which ``asmkin.reproduce`` and ``asmkin.plotting`` compare the computed ranges with. The drawings show them
+for the reference design only, unless asked (``paper=True``): for another design they are noise.
 """
 
-from typing import NamedTuple, Optional
+from typing import Any, NamedTuple, Optional
 
+from ._core import Mechanism
 from ._core import paper as _paper
 
 printed = _paper.printed
@@ -37,5 +39,17 @@ PAPER_RANGES = (
 
 #: The paper's bound on the maximum steer angle [rad].
 PAPER_MIN_STEER = 0.40
+
+
+def _shown(mechanism: Mechanism, paper: Any) -> bool:
+    """Whether a drawing of `mechanism` shows the paper's values: `paper` if True or False; if None, whether
+    `mechanism` is the reference design (``Mechanism.reference()``, compared by value), whose ranges are the
+    paper's. TypeError for another `paper`."""
+    if paper is None:
+        return bool(mechanism == Mechanism.reference())
+    if not isinstance(paper, bool):
+        raise TypeError(f"paper: expected True, False or None (the reference design only), got {type(paper).__name__}")
+    return paper
+
 
 __all__ = ["PAPER_MIN_STEER", "PAPER_RANGES", "PaperRange", "corrected", "printed"]

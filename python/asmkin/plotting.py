@@ -15,7 +15,9 @@ Fig. 11   :func:`fig11_data`          :func:`fig11_workspace`
 ========  ==========================  ============================
 
 The data functions quote what the paper says of each figure (section 5). Every figure uses only the
-library's public API (``linkage``, ``joint_ranges``, ``cylinder``, ``workspace``).
+library's public API (``linkage``, ``joint_ranges``, ``cylinder``, ``workspace``). Figs. 8-10 draw the
+user's target ranges (``targets=``, a ``design.Synthesis`` or a range per joint), and the paper's values for
+the reference design only, unless ``paper=True``.
 :func:`save_figures` writes all four as PNG and SVG; ``asmkin reproduce --out DIR`` calls it.
 
 The mechanism itself is drawn by :func:`draw_mechanism` (3-D, at one or several configurations),
@@ -49,7 +51,8 @@ except ImportError as exc:  # pragma: no cover - exercised by the CLI test witho
 
 from ._core import Cylinder, JointRange, Mechanism, _integer
 from ._doc import PIECES, with_pieces
-from .paper import PAPER_MIN_STEER, PAPER_RANGES
+from .design import _targets
+from .paper import PAPER_MIN_STEER, PAPER_RANGES, _shown
 from .pins import (
     _ENDS,
     _JOINT,
@@ -104,6 +107,7 @@ _CURVE2: dict[str, Any] = {"color": "C3", "lw": 2.0, "ls": (0, (6, 2))}
 _STROKE: dict[str, Any] = {"color": "0.35", "ls": "--", "lw": 1.0}
 _END: dict[str, Any] = {"color": "0.35", "ls": ":", "lw": 1.0}
 _PAPER_LINE: dict[str, Any] = {"color": "C2", "ls": "-.", "lw": 1.0}
+_TARGET_LINE: dict[str, Any] = {"color": "C4", "ls": "--", "lw": 1.2}
 
 
 def _reference(m: Optional[Mechanism]) -> Mechanism:
@@ -146,10 +150,18 @@ _DOC["curve"] = """Parameters
         Samples across the joint range, ends included: an integer from 3 to MAX_CURVE_SAMPLES.""".format(**_DOC)
 _DOC["drawing"] = """{curve}
     {ax}
+    {targets}
+    {paper}
 
     {figure}
 
-    {n_raises}""".format(**PIECES, **_DOC)
+    Raises
+    ------
+    TypeError
+        `m` not a Mechanism or None; `n` not an integer; `targets` or `paper` of another type.
+    ValueError
+        `n` out of range; a target not lo < 0 < hi, or of an unknown joint (the message suggests the
+        nearest).""".format(**PIECES, **_DOC)
 _DOC["pitch_data"] = """{curve}
 
     Returns
@@ -309,7 +321,7 @@ def _mark_strokes(ax: Axes, xs: Sequence[float], label: str = "stroke limits") -
 
 #: The paper's names of the cylinders (Figs. 4(b), 6, 7).
 _PIN_NAMES = {"steer_right": "BC", "steer_left": "AD", "rear_pitch": "EF", "front_pitch": "CD"}
-_KIND_NAMES = {"min_length": "fully retracted", "max_length": "fully extended"}
+_KIND_NAMES = {"min_length": "fully retracted", "max_length": "fully extended", "dead_centre": "at a dead centre"}
 
 
 def _mark_range_ends(
@@ -339,6 +351,15 @@ def _mark_range_ends(
         )
 
 
+def _mark_target(ax: Axes, target: Optional[tuple[float, float]], symbol: str) -> None:
+    """Dashed lines at the target range ends (lo, hi) [rad], if any, in the legend as one entry."""
+    if target is None:
+        return
+    label = _minus(f"target {symbol} = ({target[0]:+.3f}, {target[1]:+.3f}) rad")
+    for i, value in enumerate(target):
+        ax.axhline(value, **_TARGET_LINE, gid="target", label=label if i == 0 else "_nolegend_")
+
+
 def _inset(
     ax: Axes,
     bounds: tuple[float, float, float, float],
@@ -361,20 +382,30 @@ def _inset(
 
 
 @_shared_doc
-def fig08_steer(m: Optional[Mechanism] = None, *, n: int = 201, ax: Optional[Axes] = None) -> Figure:
+def fig08_steer(
+    m: Optional[Mechanism] = None,
+    *,
+    n: int = 201,
+    ax: Optional[Axes] = None,
+    targets: Any = None,
+    paper: Optional[bool] = None,
+) -> Figure:
     """Fig. 8 of the paper, "Relationship between Steer Angle and Length Variation of Steer Cylinder".
 
     The steer angle φ [rad] against the elongation Δl_BC = l_BC − l_BC(0) of the right cylinder BC and
     the shortening Δl_AD = l_AD(0) − l_AD of the left cylinder AD [mm], over the computed steer range
     (data: :func:`fig08_data`). Dashed: the stroke limits (both cylinders are at mid-stroke at φ = 0, so
     BC's and AD's limits coincide); dotted: the range ends, each reached with a cylinder fully retracted;
-    dash-dotted: the paper's "more than 0.4 rad". The inset shows Δl_BC − Δl_AD [µm], the paper's
+    dashed purple: the target (``gid="target"``); dash-dotted: the paper's "more than 0.4 rad"
+    (``gid="paper"``, by default for the reference design only). The inset shows Δl_BC − Δl_AD [µm], the paper's
     point (5): the two differ, by a few tens of micrometres in this design, and agree to first order
     for small φ (point (1)).
 
     {drawing}
     """
     d = fig08_data(m, n)
+    target = _targets(targets).get("steer")
+    show_paper = _shown(_reference(m), paper)
     fig, ax = _curve_axes(
         ax, d.elongation, d.phi, "elongation", r"elongation $\Delta l_{BC} = l_{BC} - l_{BC}(0)$ (BC, right)"
     )
@@ -387,16 +418,19 @@ def fig08_steer(m: Optional[Mechanism] = None, *, n: int = 201, ax: Optional[Axe
     )
     _mark_strokes(ax, d.elongation_stroke + d.shortening_stroke)
     _mark_range_ends(ax, d.steer_range, r"$\varphi$", (None, None), ("right", "left"))
-    paper = rf"paper: $|\varphi|_{{\mathrm{{max}}}} > {PAPER_MIN_STEER:.1f}$ rad"
-    for i, s in enumerate((-1, 1)):
-        ax.axhline(s * PAPER_MIN_STEER, **_PAPER_LINE, gid="paper", label=paper if i == 0 else "_nolegend_")
+    _mark_target(ax, target, r"$\varphi$")
+    if show_paper:
+        text = rf"paper: $|\varphi|_{{\mathrm{{max}}}} > {PAPER_MIN_STEER:.1f}$ rad"
+        for i, s in enumerate((-1, 1)):
+            ax.axhline(s * PAPER_MIN_STEER, **_PAPER_LINE, gid="paper", label=text if i == 0 else "_nolegend_")
     ax.plot([0], [0], "k+", ms=8, label="_nolegend_", gid="origin")
     half = max(abs(x) for x in d.elongation_stroke + d.shortening_stroke) * MM
+    top = 1.25 * max(d.steer_range.hi, -d.steer_range.lo, *(abs(t) for t in target or ()))
     _finish_axes(
         ax,
         ("length change of the steer cylinders [mm]", r"steer angle $\varphi$"),
         "Fig. 8  Steer angle against length change of the steer cylinders",
-        ((-1.12 * half, 1.12 * half), (-1.25 * d.steer_range.hi, 1.25 * d.steer_range.hi)),
+        ((-1.12 * half, 1.12 * half), (-top, top)),
         ("lower right", (0.985, 0.17)),
         (
             (0.19, 0.56, 0.27, 0.22),
@@ -480,7 +514,18 @@ def fig10_data(m: Optional[Mechanism] = None, n: int = 201) -> PitchCurve:
     return _pitch_data(m, "front_pitch", Cylinder.front_pitch, n)
 
 
-def _pitch_figure(d: PitchCurve, ax: Optional[Axes], symbol: str, cylinder: str, title: str) -> Figure:
+def _pitch_figure(
+    m: Optional[Mechanism],
+    d: PitchCurve,
+    ax: Optional[Axes],
+    symbol: str,
+    cylinder: str,
+    title: str,
+    targets: Any,
+    paper: Optional[bool],
+) -> Figure:
+    target = _targets(targets).get(d.joint)
+    show_paper = _shown(_reference(m), paper)
     fig, ax = _curve_axes(
         ax,
         d.elongation,
@@ -502,7 +547,8 @@ def _pitch_figure(d: PitchCurve, ax: Optional[Axes], symbol: str, cylinder: str,
         d.elongation[[0, -1]] * MM, d.theta[[0, -1]], "o", color="C0", ms=5, gid="range_end_points", label="_nolegend_"
     )
     _mark_strokes(ax, d.stroke)
-    _mark_range_ends(ax, d.pitch_range, f"${symbol}$", d.paper_range, ("left", "right"))
+    _mark_range_ends(ax, d.pitch_range, f"${symbol}$", d.paper_range if show_paper else (None, None), ("left", "right"))
+    _mark_target(ax, target, f"${symbol}$")
     xs = np.array(d.stroke) * MM
     # each stroke limit labelled on its outer side, in the margin left by the x limits
     for x, text, ha, dx in zip(
@@ -521,7 +567,8 @@ def _pitch_figure(d: PitchCurve, ax: Optional[Axes], symbol: str, cylinder: str,
             textcoords="offset points",
             gid="stroke_label",
         )
-    lo, hi = d.pitch_range
+    ends = (*d.pitch_range, *(target or ()))  # the y limits hold the range and the target
+    lo, hi = min(ends), max(ends)
     span = hi - lo
     pad = 0.08 * (xs[1] - xs[0])
     _finish_axes(
@@ -544,40 +591,61 @@ def _pitch_figure(d: PitchCurve, ax: Optional[Axes], symbol: str, cylinder: str,
 
 
 @_shared_doc
-def fig09_rear_pitch(m: Optional[Mechanism] = None, *, n: int = 201, ax: Optional[Axes] = None) -> Figure:
+def fig09_rear_pitch(
+    m: Optional[Mechanism] = None,
+    *,
+    n: int = 201,
+    ax: Optional[Axes] = None,
+    targets: Any = None,
+    paper: Optional[bool] = None,
+) -> Figure:
     """Fig. 9 of the paper, "Relationship between Rear Pitch Angle and Length Variation of Rear Pitch Cylinder".
 
     θr [rad] against Δl_EF [mm] (data: :func:`fig09_data`). Dashed: the stroke limits; dotted: the range
-    ends, annotated with the computed value, the paper's (−0.22, 0.27) rad and the stroke limit that sets
-    each; thin dashed: the straight line through the range ends. The inset shows θr minus that line
+    ends, annotated with the computed value, the paper's (−0.22, 0.27) rad (by default for the reference
+    design only) and the stroke limit that sets each; dashed purple: the target (``gid="target"``); thin
+    dashed: the straight line through the range ends. The inset shows θr minus that line
     [mrad], the curvature the paper calls nonlinear.
 
     {drawing}
     """
     return _pitch_figure(
+        m,
         fig09_data(m, n),
         ax,
         r"\theta_r",
         "EF",
         "Fig. 9  Rear pitch angle against length change of the rear pitch cylinder",
+        targets,
+        paper,
     )
 
 
 @_shared_doc
-def fig10_front_pitch(m: Optional[Mechanism] = None, *, n: int = 201, ax: Optional[Axes] = None) -> Figure:
+def fig10_front_pitch(
+    m: Optional[Mechanism] = None,
+    *,
+    n: int = 201,
+    ax: Optional[Axes] = None,
+    targets: Any = None,
+    paper: Optional[bool] = None,
+) -> Figure:
     """Fig. 10 of the paper, "Relationship between Front Pitch Angle and Length Variation of Front Pitch Cylinder".
 
     θf [rad] against Δl_CD [mm] (data: :func:`fig10_data`), marked as in :func:`fig09_rear_pitch`, with the
-    paper's range (−0.45, 0.5) rad.
+    paper's range (−0.45, 0.5) rad (by default for the reference design only).
 
     {drawing}
     """
     return _pitch_figure(
+        m,
         fig10_data(m, n),
         ax,
         r"\theta_f",
         "CD",
         "Fig. 10  Front pitch angle against length change of the front pitch cylinder",
+        targets,
+        paper,
     )
 
 
@@ -1667,6 +1735,7 @@ FIGURES: tuple[tuple[str, Callable[..., Figure]], ...] = (
     ("mechanism_front_pitch_ends", _range_ends("front_pitch", 3, "θf")),
     *((f"linkage_{c.name}", _linkage_at(c)) for c in Cylinder.__members__.values()),
 )
+_CURVES = (fig08_steer, fig09_rear_pitch, fig10_front_pitch)  # the FIGURES that take targets= and paper=
 #: The file :func:`save_sweep` writes.
 SWEEP_GIF = "sweep.gif"
 #: The rows per joint of :func:`save_sweep`'s path (:func:`asmkin.sweep_path`): 3 · 17 - 2 = 49 frames, the
@@ -1681,10 +1750,14 @@ def save_figures(
     formats: Sequence[str] = ("png", "svg"),
     dpi: int = 200,
     stems: Optional[Sequence[str]] = None,
+    *,
+    targets: Any = None,
+    paper: Optional[bool] = None,
 ) -> list[Path]:
     """Draw Figs. 8-11 and the drawings of :data:`FIGURES`, each as ``out/<stem>.<format>`` (``fig08_steer.png``).
 
-    The SVGs carry no date and fixed element ids, so reruns write identical files.
+    The SVGs carry no date and fixed element ids, so reruns write identical files. `targets` and `paper` go
+    to Figs. 8-10 (:func:`fig08_steer`, :func:`fig09_rear_pitch`, :func:`fig10_front_pitch`).
 
     Parameters
     ----------
@@ -1695,6 +1768,8 @@ def save_figures(
         The resolution of raster formats [dots per inch].
     stems : sequence of str or None, default None
         The figures to draw, by their stems in :data:`FIGURES`; None for all.
+    {targets}
+    {paper}
 
     Returns
     -------
@@ -1704,21 +1779,24 @@ def save_figures(
     Raises
     ------
     ValueError
-        A stem not in :data:`FIGURES`.
+        A stem not in :data:`FIGURES`; as :func:`fig08_steer` for `targets`.
+    TypeError
+        As :func:`fig08_steer` for `targets` and `paper`.
     OSError
         `out` cannot be created or written.
     """
     known = [stem for stem, _ in FIGURES]
     if stems is not None and not set(stems) <= set(known):
         raise ValueError(f"unknown figure(s) {sorted(set(stems) - set(known))}; known: {known}")
+    m = _reference(m)
+    curves = {"targets": _targets(targets), "paper": _shown(m, paper)}  # checked before anything is written
     out = Path(out)
     out.mkdir(parents=True, exist_ok=True)
-    m = _reference(m)
     paths = []
     for stem, draw in FIGURES:
         if stems is not None and stem not in stems:
             continue
-        fig = draw(m)
+        fig = draw(m, **curves) if draw in _CURVES else draw(m)
         for fmt in formats:
             path = out / f"{stem}.{fmt}"
             with matplotlib.rc_context({"svg.hashsalt": "asmkin"}):

@@ -64,6 +64,27 @@ def local_mechanism():
 
 
 # --------------------------------------------------------------------------------------------------
+# The designer's task of issue 13: a cylinder of 0.20 m retracted with a 0.08 m stroke, and the target
+# ranges [rad] of each actuated joint (the steer as +/-0.45).
+
+TASK_CYLINDER = (0.20, 0.08)
+TASK_TARGETS = {"steer": (-0.45, 0.45), "rear_pitch": (-0.25, 0.30), "front_pitch": (-0.50, 0.55)}
+
+
+def task_synthesis():
+    """design.synthesize for the task (about 3 s)."""
+    import asmkin
+
+    t = TASK_TARGETS
+    return asmkin.design.synthesize(
+        asmkin.CylinderSpec(*TASK_CYLINDER),
+        steer=t["steer"][1],
+        rear_pitch=t["rear_pitch"],
+        front_pitch=t["front_pitch"],
+    )
+
+
+# --------------------------------------------------------------------------------------------------
 # Section 3: the printed matrices, element by element.
 
 

@@ -638,6 +638,27 @@ def test_plot_draws_six_histograms_and_matplotlib_is_imported_lazily():
     assert sum(len(ax.patches) for ax in axes) == 6 * 30
 
 
+def gid_lines(ax, gid):
+    return [line.get_xdata()[0] for line in ax.get_lines() if line.get_gid() == gid]
+
+
+def test_the_histograms_of_a_custom_design_show_its_targets_not_the_paper():
+    m = oracles.local_mechanism()
+    mc = design.monte_carlo_ranges(m, 1e-4, samples=200, seed=1)
+    targets = {"steer": 0.45, "front_pitch": (-0.5, 0.55)}
+    axes = mc.plot(bins=10, targets=targets).get_axes()
+    assert all(gid_lines(ax, "paper") == [] for ax in axes)
+    assert not any("paper" in t.get_text() for ax in axes for t in ax.get_legend().get_texts())
+    assert [gid_lines(ax, "target") for ax in axes] == [[-0.45], [0.45], [], [], [-0.5], [0.55]]
+    nominal = m.joint_ranges()
+    assert [gid_lines(ax, "nominal") for ax in axes] == [[x] for j in design.JOINTS for x in getattr(nominal, j)]
+    # on request the paper's values come back: ±0.40 for the steer, (-0.22, 0.27), (-0.45, 0.5)
+    axes = mc.plot(bins=10, paper=True).get_axes()
+    assert [gid_lines(ax, "paper") for ax in axes] == [[-0.4], [0.4], [-0.22], [0.27], [-0.45], [0.5]]
+    with pytest.raises(ValueError, match=r"unknown joint 'rear_pich' \(did you mean 'rear_pitch'\?\)"):
+        mc.plot(targets={"rear_pich": (-0.2, 0.2)})
+
+
 def test_a_bool_tolerance_is_refused():
     # the other bad arguments of monte_carlo_ranges: the errors table, P-123 to P-128
     with pytest.raises(TypeError, match="tolerances"):

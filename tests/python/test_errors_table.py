@@ -1693,6 +1693,75 @@ register(
 )
 
 
+def drawn(row_id, pattern="", **bad):
+    """A call of each entry point of the row (the drawings of the targets) with the keyword arguments `bad`,
+    whose message must match `pattern`."""
+    out = []
+    for f in entry_points(row_id):
+        if f is plotting.save_figures:
+            out.append(named(pattern, f, tempfile.mkdtemp(), M, stems=["fig08_steer"], **bad))
+        elif f.__qualname__ == "ToleranceResult.plot":
+            out.append(named(pattern, MC.plot, bins=2, **bad))
+        else:
+            out.append(named(pattern, f, M, n=5, **bad))
+    return out
+
+
+register(
+    {
+        "P-330": lambda: [
+            *drawn(
+                "P-330",
+                r"^targets: unknown joint 'front_pich' \(did you mean 'front_pitch'\?\); the joints are steer, rear_pitch, front_pitch$",
+                targets={"front_pich": (-0.5, 0.5)},
+            ),
+            *drawn("P-330", r"\(did you mean 'steer'\?\)", targets={"stear": 0.4}),
+        ],
+        "P-331": lambda: [
+            c
+            for bad in (
+                {"rear_pitch": (0.1, 0.3)},
+                {"front_pitch": (-0.3, -0.1)},
+                {"front_pitch": (-2.0, 1.5)},
+                {"rear_pitch": (math.nan, 0.3)},
+                {"steer": 0.0},
+                {"steer": 1.6},
+            )
+            for c in drawn("P-331", targets=bad)
+        ],
+        "P-332": lambda: [
+            c
+            for bad in ([(-0.4, 0.4)], "steer", 0.4, {"rear_pitch": 0.3}, {"front_pitch": (-0.4, 0.0, 0.4)})
+            for c in drawn("P-332", targets=bad)
+        ],
+        "P-333": lambda: [c for bad in ("yes", 1, 0.0) for c in drawn("P-333", paper=bad)],
+    }
+)
+
+
+@case("P-334")
+def _():
+    reference = Mechanism.reference()
+    anew = Mechanism(*(getattr(reference, f) for f in ("chain", "steer", "rear_pitch", "front_pitch", "cylinder")))
+    anew = anew.replace(roll_limits=reference.roll_limits)
+    other = reference.replace(chain=reference.chain.replace(l4=0.8))
+    assert anew is not reference and other.joint_ranges() == reference.joint_ranges()
+    for f in entry_points("P-334"):
+        if f is plotting.save_figures:
+            continue  # its SVGs: test_plotting.test_save_figures_passes_targets_and_the_paper_choice
+        for m, shown in ((anew, True), (other, False)):
+            if f.__qualname__ != "ToleranceResult.plot":
+                fig = f(m, n=5)
+                texts = [t.get_text() for t in fig.axes[0].texts] + [
+                    t.get_text() for t in fig.axes[0].get_legend().get_texts()
+                ]
+            else:
+                fig = design.monte_carlo_ranges(m, 1e-4, samples=4, seed=1).plot(bins=2)
+                texts = [t.get_text() for ax in fig.axes for t in ax.get_legend().get_texts()]
+            assert any("paper" in t for t in texts) is shown, (f, m, texts)
+
+
+# ---- pins and the drawings of the mechanism -------------------------------------------------------
 # ---- pins and the drawings of the mechanism -------------------------------------------------------
 
 PINS_CALLS = {  # each entry point with valid arguments, its angle given as `angle` (the steer's φ)
@@ -2175,6 +2244,9 @@ def public_api():
         "chord_deviation",
         "save_figures",
         "save_sweep",
+        "fig08_steer",
+        "fig09_rear_pitch",
+        "fig10_front_pitch",
         "draw_mechanism",
         "draw_linkage",
         "animate_mechanism",

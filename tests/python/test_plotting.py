@@ -10,6 +10,7 @@ os.environ.setdefault("MPLBACKEND", "Agg")
 
 import asmkin
 import numpy as np
+import oracles
 import pytest
 from asmkin import plotting
 from matplotlib.figure import Figure
@@ -423,3 +424,134 @@ def test_figure_notebooks_are_stored_without_outputs(name):
     source = "".join("".join(c["source"]) for c in nb["cells"])
     assert "assert" in source and "from asmkin import plotting" in source
     assert any(c["cell_type"] == "markdown" for c in nb["cells"])
+
+
+# ------------------------------------------------------------------ the user's own design and targets (issue 13)
+
+CURVE_FIGURES = [plotting.fig08_steer, plotting.fig09_rear_pitch, plotting.fig10_front_pitch]
+CURVE_JOINTS = {
+    plotting.fig08_steer: "steer",
+    plotting.fig09_rear_pitch: "rear_pitch",
+    plotting.fig10_front_pitch: "front_pitch",
+}
+
+
+def paper_marks(fig):
+    """The artists with gid "paper" and every text (annotations, legends) that names the paper."""
+    ax = fig.axes[0]
+    texts = all_texts(ax) + legend_texts(ax)
+    return [a for a in ax.lines if a.get_gid() == "paper"], [t for t in texts if "paper" in t]
+
+
+def target_values(ax):
+    return sorted(line.get_ydata()[0] for line in ax.lines if line.get_gid() == "target")
+
+
+@pytest.fixture(scope="module")
+def own():
+    return oracles.local_mechanism()
+
+
+@pytest.mark.parametrize("draw", CURVE_FIGURES)
+def test_a_custom_design_is_drawn_without_the_paper(draw, own, m):
+    lines, texts = paper_marks(draw(own, n=21))
+    assert lines == [] and texts == []
+    # the reference design keeps them (Fig. 8: the ±0.4 lines; Figs. 9-10: "(paper ...)" on the range ends)
+    lines, texts = paper_marks(draw(m, n=21))
+    assert texts and (draw is not plotting.fig08_steer or len(lines) == 2)
+    # and either on request
+    assert paper_marks(draw(own, n=21, paper=True))[1]
+    assert paper_marks(draw(Mechanism_copy(m), n=21, paper=False)) == ([], [])
+
+
+def Mechanism_copy(m):
+    """An equal Mechanism built anew: the reference is recognised by value, not identity."""
+    return asmkin.Mechanism(m.chain, m.steer, m.rear_pitch, m.front_pitch, m.cylinder, m.roll_limits)
+
+
+def test_the_reference_is_recognised_by_value(m):
+    assert paper_marks(plotting.fig09_rear_pitch(Mechanism_copy(m), n=21))[1]
+    shifted = m.replace(chain=m.chain.replace(l4=0.8))  # the same ranges, another design
+    assert paper_marks(plotting.fig09_rear_pitch(shifted, n=21))[1] == []
+
+
+@pytest.mark.parametrize("draw", CURVE_FIGURES)
+def test_targets_are_drawn_at_their_values(draw, own):
+    targets = {"steer": (-0.31, 0.33), "rear_pitch": (-0.2, 0.25), "front_pitch": (-0.35, 0.4)}
+    ax = draw(own, n=21, targets=targets).axes[0]
+    assert target_values(ax) == pytest.approx(sorted(targets[CURVE_JOINTS[draw]]), abs=0)
+    (label,) = [t for t in legend_texts(ax) if t.startswith("target")]
+    lo, hi = targets[CURVE_JOINTS[draw]]
+    assert f"{hi:+.3f}" in label and f"{-lo:.3f}" in label
+    lo_y, hi_y = ax.get_ylim()
+    assert lo_y < lo and hi < hi_y
+    # a partial mapping draws only its joints; no targets, no lines
+    other = {k: v for k, v in targets.items() if k != CURVE_JOINTS[draw]}
+    assert target_values(draw(own, n=21, targets=other).axes[0]) == []
+    assert target_values(draw(own, n=21).axes[0]) == []
+
+
+def test_a_steer_target_may_be_phi_max():
+    ax = plotting.fig08_steer(n=21, targets={"steer": 0.45}).axes[0]
+    assert target_values(ax) == [-0.45, 0.45]
+
+
+@pytest.fixture(scope="module")
+def task():
+    return oracles.task_synthesis()
+
+
+def test_a_synthesis_gives_its_targets(task):
+    for draw in CURVE_FIGURES:
+        ax = draw(task.mechanism, n=21, targets=task).axes[0]
+        assert target_values(ax) == list(oracles.TASK_TARGETS[CURVE_JOINTS[draw]])
+        assert paper_marks(ax.figure) == ([], [])
+
+
+@pytest.mark.parametrize(
+    "targets, error, match",
+    [
+        ({"front_pich": (-0.5, 0.5)}, ValueError, r"unknown joint 'front_pich' \(did you mean 'front_pitch'\?\)"),
+        ({"rear_pitch": (0.1, 0.3)}, ValueError, r"targets\['rear_pitch'\] = \(0.1, 0.3\): need lo < 0 < hi"),
+        ({"rear_pitch": 0.3}, TypeError, r"targets\['rear_pitch'\]: expected a pair \(lo, hi\)"),
+        ({"steer": -0.4}, ValueError, r"targets\['steer'\] = -0.4: must lie in \(0, 1.5707963\d*\) rad"),
+        ([(-0.4, 0.4)], TypeError, "targets: expected a Synthesis, a mapping"),
+    ],
+)
+def test_bad_targets_are_named(targets, error, match):
+    with pytest.raises(error, match=match):
+        plotting.fig09_rear_pitch(n=11, targets=targets)
+
+
+def test_paper_must_be_a_bool_or_none():
+    with pytest.raises(TypeError, match="paper: expected True, False or None"):
+        plotting.fig08_steer(n=11, paper="yes")
+
+
+def test_save_figures_passes_targets_and_the_paper_choice(tmp_path, own, m):
+    """The SVGs keep the artists' gids as element ids, and each text as a comment: the target lines are in
+    Figs. 8-10, the paper's values (Fig. 8's lines, the range-end labels of Figs. 9-10) only for the reference
+    design."""
+    stems = ["fig08_steer", "fig09_rear_pitch", "fig10_front_pitch"]
+    targets = {"steer": 0.3, "rear_pitch": (-0.2, 0.25), "front_pitch": (-0.35, 0.4)}
+    for design, paper in ((own, False), (m, True)):
+        paths = plotting.save_figures(
+            tmp_path / str(paper), design, formats=("svg",), dpi=50, stems=stems, targets=targets
+        )
+        for p in paths:
+            svg = p.read_text()
+            assert 'id="target' in svg
+            assert ("paper" in svg) is paper
+            assert ('id="paper' in svg) is (paper and p.stem == "fig08_steer")
+    with pytest.raises(ValueError, match="unknown joint"):
+        plotting.save_figures(tmp_path / "bad", own, stems=stems, targets={"stear": 0.3})
+    assert not (tmp_path / "bad").exists()  # checked before anything is written
+
+
+def test_a_range_end_at_a_dead_centre_is_labelled(own):
+    """The local design's rear pitch range ends low at a dead centre of EF (dl/dθr = 0 before the stroke
+    end): the label says so (it raised KeyError before issue 13)."""
+    r = own.joint_ranges().rear_pitch
+    assert r.lo_limit.kind == asmkin.LimitKind.dead_centre
+    labels = all_texts(plotting.fig09_rear_pitch(own, n=21).axes[0])
+    assert any(f"{r.lo:+.4f} rad, EF at a dead centre".replace("-", "\u2212") in t for t in labels), labels
