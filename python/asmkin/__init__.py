@@ -16,7 +16,7 @@ use, so that ``import asmkin`` stays fast and never imports matplotlib.
 import importlib
 from types import ModuleType
 
-from . import design, kinematics, modes, paper, pins
+from . import design, design_file, kinematics, modes, paper, pins
 from ._core import (
     T_0_1,
     T_1_2,
@@ -100,7 +100,7 @@ __all__ = [
     "rot",
     "trans",
 ]
-__all__ += ["design"]
+__all__ += ["design", "design_file"]
 __all__ += ["get_num_threads", "set_num_threads"]  # the thread count of threads=None (docs/threads.md)
 __all__ += kinematics.__all__
 __all__ += modes.__all__

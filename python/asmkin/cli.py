@@ -5,14 +5,23 @@ import sys
 from pathlib import Path
 from typing import Optional
 
+from . import design_file
 from ._core import Mechanism
 from .reproduce import PLOT_INSTALL_HINT, figures_available, format_markdown, range_table, write_figures, write_tables
 
 
 def _reproduce(args: argparse.Namespace) -> int:
-    m = Mechanism.reference()
+    if args.design is None:
+        m, what = Mechanism.reference(), "the reference design, paper against computed"
+    else:
+        try:
+            m, what = design_file.load(args.design), f"the design in {args.design}"
+        except (OSError, TypeError, ValueError) as exc:  # unreadable, not a design: one line, no traceback
+            reason = exc.strerror if isinstance(exc, OSError) and exc.strerror else exc
+            print(f"asmkin reproduce: --design {args.design}: {reason}", file=sys.stderr)
+            return 2
     rows = range_table(m)
-    print("Joint ranges of the reference design, paper against computed:\n")
+    print(f"Joint ranges of {what}:\n")
     print(format_markdown(rows))
     if args.out is None:
         print("Pass --out DIR to write the table (Markdown, CSV), Figs. 8-11 and the drawings (PNG, SVG, GIF).")
@@ -41,7 +50,7 @@ def _reproduce(args: argparse.Namespace) -> int:
 
 
 def main(argv: Optional[list[str]] = None) -> int:
-    """The ``asmkin`` command: ``asmkin reproduce [--out DIR] [--no-figures]``.
+    """The ``asmkin`` command: ``asmkin reproduce [--design FILE] [--out DIR] [--no-figures]``.
 
     Parameters
     ----------
@@ -51,7 +60,8 @@ def main(argv: Optional[list[str]] = None) -> int:
     Returns
     -------
     int
-        The exit status: 0, 1 if a file cannot be written, 2 for ``--out ''``.
+        The exit status: 0, 1 if a file cannot be written, 2 for ``--out ''`` or a ``--design`` file that
+        cannot be read or holds no valid design.
 
     Raises
     ------
@@ -61,13 +71,21 @@ def main(argv: Optional[list[str]] = None) -> int:
     parser = argparse.ArgumentParser(prog="asmkin", description="Kinematics of a 4-DOF articulated steering mechanism.")
     commands = parser.add_subparsers(dest="command", required=True)
     reproduce = commands.add_parser(
-        "reproduce", help="print the paper's range table, computed; write it, Figs. 8-11 and the drawings with --out"
+        "reproduce",
+        help="print the paper's range table, computed (or that of --design FILE); write it, Figs. 8-11 and the "
+        "drawings with --out",
     )
     reproduce.add_argument(
         "--out",
         metavar="DIR",
         help="directory for ranges.md, ranges.csv, the figures fig08_steer ... fig11_workspace and the drawings "
         "mechanism_* and linkage_* (.png, .svg), and sweep.gif",
+    )
+    reproduce.add_argument(
+        "--design",
+        metavar="FILE",
+        help="the design to tabulate and draw instead of the reference design: a .json (asmkin.design_file.to_json) "
+        "or .toml file of the Mechanism's dimensions [m, rad]; the paper's values are then left out",
     )
     reproduce.add_argument("--no-figures", action="store_true", help="with --out, write the table only")
     reproduce.set_defaults(run=_reproduce)

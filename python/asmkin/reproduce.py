@@ -10,11 +10,11 @@ import csv
 import importlib
 from collections.abc import Sequence
 from pathlib import Path
-from typing import Union
+from typing import Optional, Union
 
 from ._core import JointRange, Mechanism
 from ._doc import with_pieces
-from .paper import PAPER_MIN_STEER, PAPER_RANGES
+from .paper import PAPER_MIN_STEER, PAPER_RANGES, _shown
 
 
 def _limit(r: JointRange, end: str) -> str:
@@ -22,47 +22,48 @@ def _limit(r: JointRange, end: str) -> str:
     return f"{limit.cylinder.name} {limit.kind.name}"
 
 
-def range_table(mechanism: Mechanism) -> list[dict[str, str]]:
-    """One row per actuated joint: the paper's range, the computed one, and what limits each end.
+@with_pieces()
+def range_table(mechanism: Mechanism, paper: Optional[bool] = None) -> list[dict[str, str]]:
+    """One row per actuated joint: the computed range and what limits each end, and the paper's range.
 
     Parameters
     ----------
     mechanism : Mechanism
-        The design whose ``joint_ranges()`` are compared with the paper's (:data:`asmkin.paper.PAPER_RANGES`).
+        The design whose ``joint_ranges()`` are tabled, and compared with the paper's
+        (:data:`asmkin.paper.PAPER_RANGES`) where `paper` says.
+    {paper}
 
     Returns
     -------
     list of dict of str to str
         Steer, rear pitch, front pitch: each a mapping from column heading (the unit in it, [rad]) to the
-        formatted cell.
+        formatted cell: joint, paper, computed, computed − paper, lo and hi limited by; without the paper,
+        joint, computed and the limits.
 
     Raises
     ------
     TypeError
-        `mechanism` not a Mechanism.
+        `mechanism` not a Mechanism; `paper` not a bool or None.
     """
     if not isinstance(mechanism, Mechanism):
         raise TypeError(f"mechanism: expected an asmkin.Mechanism, got {type(mechanism).__name__}")
     ranges = mechanism.joint_ranges()
+    compare = _shown(mechanism, paper)
     rows = []
     for p in PAPER_RANGES:
         r = getattr(ranges, p.joint)
-        if p.lo is None:
-            paper = f"+/-(> {PAPER_MIN_STEER:.2f})"
+        row = {"joint": f"{p.joint} ({p.symbol})"}
+        if compare and p.lo is None:
+            row["paper [rad]"] = f"+/-(> {PAPER_MIN_STEER:.2f})"
             error = f"phi_max - {PAPER_MIN_STEER:.2f} = {r.hi - PAPER_MIN_STEER:+.4f}"
-        else:
-            paper = f"({p.lo:+.2f}, {p.hi:+.2f})"
+        elif compare:
+            row["paper [rad]"] = f"({p.lo:+.2f}, {p.hi:+.2f})"
             error = f"{r.lo - p.lo:+.4f}, {r.hi - p.hi:+.4f}"
-        rows.append(
-            {
-                "joint": f"{p.joint} ({p.symbol})",
-                "paper [rad]": paper,
-                "computed [rad]": f"({r.lo:+.4f}, {r.hi:+.4f})",
-                "computed - paper [rad]": error,
-                "lo limited by": _limit(r, "lo"),
-                "hi limited by": _limit(r, "hi"),
-            }
-        )
+        row["computed [rad]"] = f"({r.lo:+.4f}, {r.hi:+.4f})"
+        if compare:
+            row["computed - paper [rad]"] = error
+        row["lo limited by"], row["hi limited by"] = _limit(r, "lo"), _limit(r, "hi")
+        rows.append(row)
     return rows
 
 

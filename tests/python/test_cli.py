@@ -4,6 +4,7 @@ drawings of the mechanism and its linkages written as valid PNG and SVG, the swe
 matplotlib, the table alone and how to get the figures."""
 
 import csv
+import json
 import os
 import re
 import shutil
@@ -14,6 +15,7 @@ import xml.etree.ElementTree as ET
 from pathlib import Path
 
 import asmkin
+import oracles
 import pytest
 from oracles import PAPER_PITCH
 
@@ -236,3 +238,107 @@ def test_console_script(tmp_path):
     proc = subprocess.run([exe, "reproduce"], cwd=tmp_path, capture_output=True, text=True, timeout=120)
     assert proc.returncode == 0, proc.stderr
     assert table_lines(proc.stdout) == table_lines(run("reproduce", cwd=tmp_path).stdout)
+
+
+# ------------------------------------------------------------------- --design FILE: the user's own design
+
+#: The issue-13 task's design as synthesise() chose it (tests/python/oracles.task_synthesis), written out:
+#: the file a user gets from asmkin.design_file.to_json(syn.mechanism).
+TASK_DESIGN = {
+    "chain": {"l1": 0.75, "l2": 0.2, "l3": 0.25, "l4": 0.75},
+    "steer": {"ab": 0.177, "cd": 0.293, "ge": 0.208, "gf": 0.025},
+    "rear_pitch": {"ab": 0.073, "af": 0.128, "bc": 0.164, "cd": 0.239, "de": 0.02},
+    "front_pitch": {"ab": 0.237, "bc": 0.023, "ad": 0.081},
+    "cylinder": {"retracted_length": 0.2, "stroke": 0.08},
+    "roll_limits": {"lo": -0.5, "hi": 0.5},
+}
+
+
+def task_mechanism():
+    d = TASK_DESIGN
+    return asmkin.Mechanism(
+        asmkin.ChainLengths(**d["chain"]),
+        asmkin.SteerGeometry(**d["steer"]),
+        asmkin.RearPitchGeometry(**d["rear_pitch"]),
+        asmkin.FrontPitchGeometry(**d["front_pitch"]),
+        asmkin.CylinderSpec(**d["cylinder"]),
+        asmkin.RollLimits(**d["roll_limits"]),
+    )
+
+
+@pytest.fixture(scope="module")
+def own_design(tmp_path_factory):
+    cwd = tmp_path_factory.mktemp("own")
+    (cwd / "mine.json").write_text(json.dumps(TASK_DESIGN))
+    return run("reproduce", "--design", "mine.json", "--out", "out", cwd=cwd), cwd / "out"
+
+
+def test_design_file_writes_its_table_and_figures(own_design):
+    proc, out = own_design
+    assert proc.returncode == 0, proc.stderr
+    assert proc.stdout.startswith("Joint ranges of the design in mine.json:\n")
+    assert [p.name for p in wrote(proc.stdout)] == ["ranges.md", "ranges.csv", *FIGURES, SWEEP]
+    assert sorted(p.name for p in out.iterdir()) == sorted([*TABLES, *FIGURES, SWEEP])
+    # the table of that design, without the paper's columns
+    header, rows = parse_table(table_lines(proc.stdout))
+    assert header == ["joint", "computed [rad]", "lo limited by", "hi limited by"]
+    ranges = task_mechanism().joint_ranges()
+    assert task_mechanism() == oracles.task_synthesis().mechanism
+    for row in rows:
+        r = getattr(ranges, row["joint"].split()[0])
+        assert pair(row["computed [rad]"]) == pytest.approx((r.lo, r.hi), abs=5.1e-5)
+        assert row["lo limited by"] == f"{r.lo_limit.cylinder.name} {r.lo_limit.kind.name}"
+    assert (out / "ranges.md").read_text().strip().splitlines() == table_lines(proc.stdout)
+
+
+def test_design_file_figures_are_of_that_design(own_design):
+    """Fig. 8 of the design shows its own range ends (the SVG keeps each text as a comment) and none of the
+    paper's values, which the reference design's figures show."""
+    _, out = own_design
+    r = task_mechanism().joint_ranges()
+    for stem, joint in (
+        ("fig08_steer", "steer"),
+        ("fig09_rear_pitch", "rear_pitch"),
+        ("fig10_front_pitch", "front_pitch"),
+    ):
+        svg = (out / f"{stem}.svg").read_text()
+        assert "paper" not in svg
+        end = getattr(r, joint).hi
+        assert f"{end:+.4f} rad" in svg
+
+
+@pytest.mark.skipif(sys.version_info < (3, 11), reason="tomllib is Python 3.11+")
+def test_design_file_in_toml(tmp_path):
+    lines = []
+    for name, table in TASK_DESIGN.items():
+        lines += [f"[{name}]", *(f"{k} = {v!r}" for k, v in table.items()), ""]
+    (tmp_path / "mine.toml").write_text("\n".join(lines))
+    proc = run("reproduce", "--design", "mine.toml", cwd=tmp_path)
+    assert proc.returncode == 0, proc.stderr
+    assert table_lines(proc.stdout)[0] == "| joint | computed [rad] | lo limited by | hi limited by |"
+    (tmp_path / "ref.json").write_text(asmkin.design_file.to_json(asmkin.Mechanism.reference()))
+    ref = run("reproduce", "--design", "ref.json", cwd=tmp_path)  # the reference by value: the paper's table
+    assert table_lines(ref.stdout) == table_lines(run("reproduce", cwd=tmp_path).stdout)
+
+
+@pytest.mark.parametrize(
+    "content, name, reason",
+    [
+        (None, "none.json", "No such file or directory"),
+        (
+            {**TASK_DESIGN, "steer": {**TASK_DESIGN["steer"], "abb": 0.1}},
+            "bad.json",
+            r"steer\.abb: unknown key \(did you mean 'ab'\?\)",
+        ),
+        ("{", "broken.json", "Expecting property name"),
+        ({}, "mine.yaml", r"expected a \.json or \.toml file"),
+    ],
+)
+def test_a_bad_design_file_exits_2_with_one_line(tmp_path, content, name, reason):
+    if content is not None:
+        (tmp_path / name).write_text(content if isinstance(content, str) else json.dumps(content))
+    proc = run("reproduce", "--design", name, "--out", "out", cwd=tmp_path)
+    assert proc.returncode == 2
+    assert re.fullmatch(rf"asmkin reproduce: --design {re.escape(name)}: .*{reason}.*\n", proc.stderr), proc.stderr
+    assert "Traceback" not in proc.stderr and proc.stdout == ""
+    assert not (tmp_path / "out").exists()

@@ -26,6 +26,7 @@ from numpydoc.docscrape import NumpyDocString
 # The package's Python modules, other than the compiled one.
 PYTHON_MODULES = (
     "asmkin.design",
+    "asmkin.design_file",
     "asmkin.kinematics",
     "asmkin.modes",
     "asmkin.paper",

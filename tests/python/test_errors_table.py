@@ -27,6 +27,7 @@ import builtins
 import contextlib
 import inspect
 import io
+import json
 import math
 import re
 import tempfile
@@ -57,6 +58,7 @@ from asmkin import (
     SteerGeometry,
     cli,
     design,
+    design_file,
     paper,
     plotting,
     reproduce,
@@ -1693,6 +1695,9 @@ register(
 )
 
 
+# ---- the user's own design: targets and the paper's values in the drawings, the design file ---------
+
+
 def drawn(row_id, pattern="", **bad):
     """A call of each entry point of the row (the drawings of the targets) with the keyword arguments `bad`,
     whose message must match `pattern`."""
@@ -1761,7 +1766,98 @@ def _():
             assert any("paper" in t for t in texts) is shown, (f, m, texts)
 
 
-# ---- pins and the drawings of the mechanism -------------------------------------------------------
+REF_DESIGN = design_file.to_dict(Mechanism.reference())
+
+
+def designs(row_id, pattern, change):
+    """A call of each reading entry point of the row with the reference design's file changed by `change` (a
+    function of the dict): from_dict and from_json of it, and load of it written as .json."""
+    d = {k: dict(v) if isinstance(v, dict) else v for k, v in REF_DESIGN.items()}
+    change(d)
+    text = json.dumps(d)
+    path = Path(tempfile.mkdtemp()) / "design.json"
+    path.write_text(text)
+    calls = {
+        "from_dict": lambda: named(pattern, design_file.from_dict, json.loads(text)),
+        "from_json": lambda: named(pattern, design_file.from_json, text),
+        "load": lambda: named(pattern, design_file.load, path),
+    }
+    return [calls[f.__name__]() for f in entry_points(row_id)]
+
+
+register(
+    {
+        "P-335": lambda: [
+            *designs("P-335", r"steeer: unknown key \(did you mean 'steer'\?\)", lambda d: d.update(steeer={})),
+            *designs("P-335", r"steer\.abb: unknown key \(did you mean 'ab'\?\)", lambda d: d["steer"].update(abb=0.1)),
+            *designs(
+                "P-335",
+                r"cylinder\.bore: unknown key \(did you mean 'bore_diameter'\?\)",
+                lambda d: d["cylinder"].update(bore=0.04),
+            ),
+        ],
+        "P-336": lambda: [
+            *designs("P-336", r"cylinder: missing", lambda d: d.pop("cylinder")),
+            *designs(
+                "P-336", r"steer\.gf: missing; SteerGeometry needs ab, cd, ge, gf", lambda d: d["steer"].pop("gf")
+            ),
+        ],
+        "P-337": lambda: [
+            *designs("P-337", r"chain: expected a table", lambda d: d.update(chain=[0.75, 0.2, 0.25, 0.75])),
+            *(
+                c
+                for bad in ("0.127", True, None)
+                for c in designs("P-337", r"steer\.ab: expected a number", lambda d, b=bad: d["steer"].update(ab=b))
+            ),
+            named(r"^design: expected a table", design_file.from_dict, [1]),
+            named(r"^design: expected a table", design_file.from_json, "[1]"),
+        ],
+        "P-338": lambda: [
+            *designs("P-338", r"steer: SteerGeometry\.ab = -0\.1", lambda d: d["steer"].update(ab=-0.1)),
+            *designs(
+                "P-338",
+                r"cylinder: CylinderSpec\.rod_diameter = 0\.05",
+                lambda d: d["cylinder"].update(bore_diameter=0.04, rod_diameter=0.05),
+            ),
+            *designs("P-338", r"strictly inside the stroke", lambda d: d["cylinder"].update(retracted_length=0.3)),
+        ],
+        "P-339": lambda: designs("P-339", r"'asmkin\.Mechanism/2'", lambda d: d.update(format="asmkin.Mechanism/2")),
+        "P-340": lambda: [
+            named(r"Expecting value: line 1 column 11", design_file.from_json, '{"chain": '),
+            named(r"d\.json: Expecting", design_file.load, written("d.json", '{"chain": ')),
+            named(r"d\.toml: Invalid value \(at line 2", design_file.load, written("d.toml", "[chain]\nl1 = \n")),
+        ],
+        "P-341": lambda: [named(r"got suffix '\.yaml'$", design_file.load, written("d.yaml", "{}"))],
+        "P-342": lambda: [call(design_file.load, Path(tempfile.mkdtemp()) / "none.json")],
+        "P-343": lambda: [call(f, bad) for f in entry_points("P-343") for bad in ({}, None)],
+        "P-344": lambda: [call(design_file.from_json, bad) for bad in ({}, Path("d.json"))],
+        "P-346": lambda: [call(reproduce.range_table, M, paper=bad) for bad in ("yes", 1)],
+    }
+)
+
+
+def written(name, text):
+    """A new file `name` holding `text`, in a directory of its own."""
+    path = Path(tempfile.mkdtemp()) / name
+    path.write_text(text)
+    return path
+
+
+@case("P-345")
+def _():
+    d = Path(tempfile.mkdtemp())
+    (d / "bad.json").write_text(json.dumps({**REF_DESIGN, "steer": {**REF_DESIGN["steer"], "abb": 0.1}}))
+    for name, reason in (
+        ("none.json", "No such file or directory"),
+        ("bad.json", "steer.abb: unknown key (did you mean 'ab'?)"),
+        ("bad.yaml", "expected a .json or .toml file"),
+    ):
+        status, out, err = run_cli("reproduce", "--design", str(d / name), "--out", str(d / "out"))
+        assert status == 2 and out == "" and err.count("\n") == 1, (status, out, err)
+        assert err.startswith(f"asmkin reproduce: --design {d / name}: ") and reason in err, err
+        assert not (d / "out").exists()
+
+
 # ---- pins and the drawings of the mechanism -------------------------------------------------------
 
 PINS_CALLS = {  # each entry point with valid arguments, its angle given as `angle` (the steer's φ)
@@ -2234,6 +2330,7 @@ def _api(module, prefix, names):
 def public_api():
     api = _api(asmkin, "", [n for n in asmkin.__all__ if n not in ("design", "paper", "__version__")])
     api |= _api(design, "design.", [n for n in design.__all__ if callable(getattr(design, n))])
+    api |= _api(design_file, "design_file.", design_file.__all__)
     api |= _api(asmkin.workspace, "", ["Workspace"])
     data = (
         "fig08_data",
