@@ -15,7 +15,9 @@ Sensitivity (C++ kernel):
 
 Tolerance analysis (C++ kernel, threaded, reproducible from a seed):
     :func:`monte_carlo_ranges` evaluates the joint ranges of N designs with randomly perturbed pins and
-    returns a :class:`ToleranceResult` (per-joint arrays, summary, linear prediction, histograms).
+    returns a :class:`ToleranceResult` (per-joint arrays, summary, linear prediction, histograms), whose
+    :meth:`~ToleranceResult.contributions` rank the dimensions by their share of the variance of each range
+    end and width (:class:`Contributions`, a table and a tornado chart).
 
 Pin dimensions are named as the Mechanism's fields: ``"steer.ab"`` is ``m.steer.ab``
 (:data:`PIN_DIMENSION_NAMES`). SI units: metres and radians.
@@ -84,10 +86,13 @@ __all__ = [
     "MIN_ARM",
     "NEUTRAL_MARGIN",
     "PIN_DIMENSION_NAMES",
+    "QUANTITIES",
     "REAR_MAX_SLOPE",
     "STEER_TARGET",
     "TOLERANCE",
     "BatchRanges",
+    "Contribution",
+    "Contributions",
     "DesignInfeasibleError",
     "Distribution",
     "LinkageDesign",
@@ -1274,6 +1279,61 @@ class _Frozen:
         return type(self), tuple(getattr(self, n) for n in self._arguments)
 
 
+_SYMBOLS = {"steer": "φ", "rear_pitch": "θr", "front_pitch": "θf"}
+_WIDENS = {True: "C2", False: "C3"}  # the colours of the tornado charts' bars that widen, narrow the range
+
+
+def _tornado_figure(fig: Figure | None, columns: int, size: tuple[float, float], what: str) -> Figure:
+    """The figure of a tornado chart (`fig`, which must be empty, or a new one of `size` inches) with its
+    axes: a row per joint, `columns` columns."""
+    try:
+        from ._figure import new_figure
+    except ImportError as exc:  # pragma: no cover - depends on the environment
+        raise ImportError(f'{what} needs matplotlib: pip install "asmkin[plot]"') from exc
+    if fig is None:
+        fig = new_figure(*size)
+    elif fig.axes:
+        raise ValueError("fig: must be an empty Figure")
+    fig.subplots(len(JOINTS), columns, squeeze=False)
+    return fig
+
+
+def _tornado(
+    ax: Any, joint: str, dims: Sequence[int], values: np.ndarray, texts: Sequence[str], quantity: str, reach: float
+) -> None:
+    """One panel of a tornado chart: a bar per pin dimension (indices `dims` into PIN_DIMENSION_NAMES, of
+    `joint`'s linkage, bottom up) of length `values` [mrad], labelled `texts`, green where it widens the range
+    (for the lo end, a negative value: the end moving down), red where it narrows it; x from -reach to reach."""
+    widens = [(v > 0) == (quantity != "lo") for v in values]
+    ax.barh(range(len(dims)), values, color=[_WIDENS[w] for w in widens], height=0.6)
+    ax.set_yticks(range(len(dims)), [PIN_DIMENSION_NAMES[k].split(".")[1] for k in dims])
+    ax.set_ylabel(f"m.{joint}")
+    ax.axvline(0.0, color="k", lw=0.8)
+    for y, (v, text) in enumerate(zip(values, texts)):
+        ax.annotate(
+            text,
+            (v, y),
+            xytext=(3 if v >= 0 else -3, 0),
+            textcoords="offset points",
+            ha="left" if v >= 0 else "right",
+            va="center",
+            fontsize="small",
+        )
+    ax.set_xlim(-reach, reach)
+    ax.grid(True, axis="x", alpha=0.3)
+
+
+def _tornado_legend(fig: Figure, change: str) -> None:
+    """The legend of the bar colours of a tornado chart: `change` ("1 mm longer") widens, narrows the range."""
+    from matplotlib.patches import Patch
+
+    legend = [
+        Patch(color=_WIDENS[w], label=f"{change} {what} the range")
+        for w, what in [(True, "widens"), (False, "narrows")]
+    ]
+    fig.legend(handles=legend, loc="outside lower center", ncols=2)
+
+
 class RangeSensitivity(_Frozen):
     """∂(range end)/∂(pin dimension) [rad/m] of a Mechanism (from :func:`range_sensitivity`).
 
@@ -1401,51 +1461,20 @@ class RangeSensitivity(_Frozen):
         ImportError
             matplotlib is not installed.
         """
-        try:
-            from matplotlib.patches import Patch
-
-            from ._figure import new_figure
-        except ImportError as exc:  # pragma: no cover - depends on the environment
-            raise ImportError('RangeSensitivity.plot needs matplotlib: pip install "asmkin[plot]"') from exc
-        if fig is None:
-            fig = new_figure(10, 7.5)
-        elif fig.axes:
-            raise ValueError("fig: must be an empty Figure")
-        axes = fig.subplots(len(JOINTS), len(ENDS), squeeze=False)
-        symbols = {"steer": "φ", "rear_pitch": "θr", "front_pitch": "θf"}
-        colours = {True: "C2", False: "C3"}  # widens, narrows the range
+        fig = _tornado_figure(fig, len(ENDS), (10, 7.5), "RangeSensitivity.plot")
+        axes = fig.axes
         for j, joint in enumerate(JOINTS):
             own = _own(joint)
             reach = 1.35 * np.abs(self.values[j][:, own]).max()  # one scale for both ends of a joint
             for e, end in enumerate(ENDS):
-                ax = axes[j][e]
+                ax = axes[len(ENDS) * j + e]
                 order = sorted(own, key=lambda k: abs(self.values[j, e, k]))  # barh draws bottom-up
                 values = self.values[j, e, order]
-                widens = [(v > 0) == (end == "hi") for v in values]  # lo moving down, hi up
-                ax.barh(range(len(order)), values, color=[colours[w] for w in widens], height=0.6)
-                ax.set_yticks(range(len(order)), [PIN_DIMENSION_NAMES[k].split(".")[1] for k in order])
-                ax.set_ylabel(f"m.{joint}")
-                ax.axvline(0.0, color="k", lw=0.8)
-                for y, v in enumerate(values):
-                    ax.annotate(
-                        f"{v:+.2f}",
-                        (v, y),
-                        xytext=(3 if v >= 0 else -3, 0),
-                        textcoords="offset points",
-                        ha="left" if v >= 0 else "right",
-                        va="center",
-                        fontsize="small",
-                    )
-                ax.set_xlim(-reach, reach)
+                _tornado(ax, joint, order, values, [f"{v:+.2f}" for v in values], end, reach)
                 end_value = getattr(self.ranges, joint)[e]
-                ax.set_title(f"{joint} {end}: {symbols[joint]} = {end_value:+.3f} rad")
-                ax.set_xlabel(f"∂{symbols[joint]}_{end}/∂dimension [mrad/mm]")
-                ax.grid(True, axis="x", alpha=0.3)
-        legend = [
-            Patch(color=colours[w], label=f"1 mm longer {what} the range")
-            for w, what in [(True, "widens"), (False, "narrows")]
-        ]
-        fig.legend(handles=legend, loc="outside lower center", ncols=2)
+                ax.set_title(f"{joint} {end}: {_SYMBOLS[joint]} = {end_value:+.3f} rad")
+                ax.set_xlabel(f"∂{_SYMBOLS[joint]}_{end}/∂dimension [mrad/mm]")
+        _tornado_legend(fig, "1 mm longer")
         fig.suptitle("Sensitivity of the range ends to the pin dimensions (1 mm longer moves the end by the bar)")
         return fig
 
@@ -1683,6 +1712,33 @@ class ToleranceResult(_Frozen):
         """(3, 2) first-order standard deviation of each range end [rad] from range_sensitivity()."""
         return range_sensitivity(self.mechanism).linear_std(self.sigma)
 
+    def contributions(self) -> Contributions:
+        """Which dimension matters: each pin dimension's share of the variance of each range end and width.
+
+        Linearised about the nominal design (``docs/design.md``): the rate of a range end is its
+        :func:`range_sensitivity` ∂θ/∂d, that of the width hi − lo the difference of the two ends' rates, and
+        a dimension's variance contribution is (rate · σ_d)², σ_d its standard deviation (:attr:`sigma`:
+        t/√3 uniform, t/3 normal); its share is that over the sum, whose square root is the linear standard
+        deviation. The ranking of the ends and of the width can differ: a dimension that moves both ends one
+        way moves the range, not its width. The Monte Carlo standard deviation of the samples is kept beside
+        it, to show where the linearisation holds.
+
+        Returns
+        -------
+        Contributions
+            Rates, variances and shares (3, 3, 12), per joint × (lo, hi, width) × dimension; ``table()``,
+            ``ranking(joint, quantity)`` and ``plot()`` (a tornado chart).
+        """
+        s = range_sensitivity(self.mechanism).values
+        rate = np.concatenate([s, s[:, 1:] - s[:, :1]], axis=1)  # lo, hi, width = hi - lo
+        sampled = np.full((len(JOINTS), len(QUANTITIES)), np.nan)
+        for j, name in enumerate(JOINTS):
+            r = self.joint(name)
+            lo, hi = r.lo[r.valid], r.hi[r.valid]
+            if len(lo) > 1:
+                sampled[j] = [lo.std(ddof=1), hi.std(ddof=1), (hi - lo).std(ddof=1)]
+        return Contributions(rate, self.sigma, sampled)
+
     def summary(self) -> str:
         """A Markdown table per range end: nominal, mean, standard deviation (and its linear prediction),
         the 0.135 % and 99.865 % quantiles (±3σ for a normal distribution), and the invalid samples."""
@@ -1754,7 +1810,7 @@ class ToleranceResult(_Frozen):
         fig = new_figure(10, 9) if fig is None else fig
         axes = fig.subplots(len(JOINTS), len(ENDS), squeeze=False)
         nominal = self.mechanism.joint_ranges()
-        symbols = {"steer": "φ", "rear_pitch": "θr", "front_pitch": "θf"}
+        symbols = _SYMBOLS
         for j, name in enumerate(JOINTS):
             r = self.joint(name)
             p = _PAPER[name]
@@ -1792,6 +1848,189 @@ class ToleranceResult(_Frozen):
         )
 
     __hash__ = None  # type: ignore[assignment]  # holds arrays
+
+
+#: The quantities of :class:`Contributions` per joint: the two range ends and the width hi − lo.
+QUANTITIES = ("lo", "hi", "width")
+
+
+class Contribution(NamedTuple):
+    """One pin dimension's part in the spread of one range end or width (a row of
+    :meth:`Contributions.ranking`)."""
+
+    dimension: str  #: its name in PIN_DIMENSION_NAMES ("front_pitch.ad")
+    share: float  #: its share of the linear variance, 0 to 1
+    rate: float  #: ∂(end or width)/∂(dimension) [mrad/mm, the same number as rad/m]
+    std: float  #: |rate| · σ, the standard deviation it alone gives [rad]
+
+
+class Contributions(_Frozen):
+    """Each pin dimension's share of the variance of each range end and width (from
+    :meth:`ToleranceResult.contributions`), linearised.
+
+    Parameters
+    ----------
+    rate : array_like
+        (3, 3, 12) [rad/m]: ∂q/∂d per joint (JOINTS) × quantity (QUANTITIES: lo, hi, width) × dimension
+        (PIN_DIMENSION_NAMES).
+    sigma : array_like
+        (12,) standard deviation of each dimension [m].
+    sampled_std : array_like
+        (3, 3) the Monte Carlo standard deviation of each quantity [rad], NaN where fewer than 2 samples are
+        valid.
+
+    Attributes
+    ----------
+    rate : numpy.ndarray
+        (3, 3, 12) float64 [rad/m = mrad/mm], read-only; exactly 0 for another linkage's dimensions.
+    sigma : numpy.ndarray
+        (12,) float64 [m], read-only.
+    sampled_std : numpy.ndarray
+        (3, 3) float64 [rad], read-only.
+
+    Raises
+    ------
+    ValueError
+        An array of another shape.
+    """
+
+    __slots__ = ("rate", "sampled_std", "sigma")
+    _arguments = ("rate", "sigma", "sampled_std")
+    rate: np.ndarray
+    sigma: np.ndarray
+    sampled_std: np.ndarray
+
+    def __init__(self, rate: Any, sigma: Any, sampled_std: Any):
+        shapes = {"rate": (3, 3, 12), "sigma": (12,), "sampled_std": (3, 3)}
+        arrays = {}
+        for name, value in (("rate", rate), ("sigma", sigma), ("sampled_std", sampled_std)):
+            a = np.array(value, dtype=np.float64)
+            if a.shape != shapes[name]:
+                raise ValueError(f"{name}: expected shape {shapes[name]}, got {a.shape}")
+            a.setflags(write=False)
+            arrays[name] = a
+        self._set(**arrays)
+
+    @property
+    def variance(self) -> np.ndarray:
+        """(3, 3, 12) float64 [rad²]: (rate · σ)², each dimension's linear variance contribution."""
+        return (self.rate * self.sigma) ** 2
+
+    @property
+    def linear_std(self) -> np.ndarray:
+        """(3, 3) float64 [rad]: the linear standard deviation of each quantity, √Σ_d (rate · σ_d)²."""
+        return np.sqrt(self.variance.sum(axis=-1))
+
+    @property
+    def share(self) -> np.ndarray:
+        """(3, 3, 12) float64: each dimension's share of its quantity's linear variance (0 where that is 0)."""
+        total = self.variance.sum(axis=-1, keepdims=True)
+        return np.divide(self.variance, total, out=np.zeros_like(self.variance), where=total > 0)
+
+    def ranking(self, joint: str, quantity: str) -> list[Contribution]:
+        """The dimensions of `joint`'s linkage by their share of one quantity's variance, largest first.
+
+        Parameters
+        ----------
+        joint : {"steer", "rear_pitch", "front_pitch"}
+        quantity : {"lo", "hi", "width"}
+
+        Returns
+        -------
+        list of Contribution
+            One per dimension of the linkage (4 steer, 5 rear pitch, 3 front pitch); equal shares in the order
+            of PIN_DIMENSION_NAMES.
+
+        Raises
+        ------
+        KeyError
+            An unknown joint or quantity.
+        """
+        j, q = _index(JOINTS, joint, "joint"), _index(QUANTITIES, quantity, "quantity")
+        share, rate = self.share[j, q], self.rate[j, q]
+        own = sorted(_own(joint), key=lambda k: -share[k])  # sorted is stable: ties keep the names' order
+        return [
+            Contribution(PIN_DIMENSION_NAMES[k], float(share[k]), float(rate[k]), float(abs(rate[k]) * self.sigma[k]))
+            for k in own
+        ]
+
+    def table(self) -> str:
+        """A Markdown table: per joint and quantity, the linear and the Monte Carlo standard deviation
+        [mrad], then the dimensions by share of the variance [%], with their rates [mrad/mm] and σ [mm]."""
+        rows = [
+            "| joint | quantity | std linear, Monte Carlo [mrad] | dimension | share [%] | rate [mrad/mm] | σ [mm] |",
+            "|---|---|---|---|---|---|---|",
+        ]
+        for j, joint in enumerate(JOINTS):
+            for q, quantity in enumerate(QUANTITIES):
+                for i, c in enumerate(self.ranking(joint, quantity)):
+                    std = f"{self.linear_std[j, q] * 1e3:.4g}, {self.sampled_std[j, q] * 1e3:.4g}" if i == 0 else ""
+                    sigma = self.sigma[PIN_DIMENSION_NAMES.index(c.dimension)] * 1e3
+                    rows.append(
+                        f"| {joint if i == 0 else ''} | {quantity if i == 0 else ''} | {std} | {c.dimension} | "
+                        f"{100 * c.share:.1f} | {c.rate:+.3f} | {sigma:.4g} |"
+                    )
+        return "\n".join(rows)
+
+    def plot(self, fig: Figure | None = None) -> Figure:
+        """A tornado chart of the contributions: per joint and quantity (lo, hi, width), a bar per dimension.
+
+        Rows steer, rear pitch, front pitch; columns lo, hi, width. A bar's length is rate · σ [mrad], the
+        standard deviation the dimension alone gives and its sign, the largest share on top, labelled with
+        its share of the variance [%]; green where a dimension larger by σ widens the range, red where it
+        narrows it. The panels of a joint share one scale; each title gives the linear and the Monte Carlo
+        standard deviation. Needs matplotlib (``asmkin[plot]``).
+
+        Parameters
+        ----------
+        fig : matplotlib.figure.Figure or None, default None
+            An empty figure to draw into; None for a new bare ``Figure`` (not registered with pyplot).
+
+        Returns
+        -------
+        matplotlib.figure.Figure
+            The figure drawn into.
+
+        Raises
+        ------
+        ValueError
+            `fig` not empty.
+        ImportError
+            matplotlib is not installed.
+        """
+        fig = _tornado_figure(fig, len(QUANTITIES), (13, 7.5), "Contributions.plot")
+        swing = self.rate * self.sigma * 1e3  # [mrad]
+        for j, joint in enumerate(JOINTS):
+            own = _own(joint)
+            reach = 1.45 * max(float(np.abs(swing[j][:, own]).max()), 1e-12)
+            for q, quantity in enumerate(QUANTITIES):
+                ax = fig.axes[len(QUANTITIES) * j + q]
+                ranked = self.ranking(joint, quantity)[::-1]  # barh draws bottom-up
+                order = [PIN_DIMENSION_NAMES.index(c.dimension) for c in ranked]
+                _tornado(
+                    ax, joint, order, swing[j, q, order], [f"{100 * c.share:.0f} %" for c in ranked], quantity, reach
+                )
+                name = f"{_SYMBOLS[joint]} {quantity}" if quantity != "width" else f"{_SYMBOLS[joint]} hi − lo"
+                ax.set_title(
+                    f"{name}: std {self.linear_std[j, q] * 1e3:.3g} mrad (Monte Carlo {self.sampled_std[j, q] * 1e3:.3g})",
+                    fontsize="medium",
+                )
+                ax.set_xlabel("rate × σ [mrad]")
+        _tornado_legend(fig, "a dimension larger by σ")
+        fig.suptitle("Which dimension matters: each pin's share of the variance of the range ends and widths")
+        return fig
+
+    def __eq__(self, other: object) -> bool:
+        """Equal if every array is, element by element (NaN equal to NaN)."""
+        if not isinstance(other, Contributions):
+            return NotImplemented
+        return all(_same_array(getattr(self, n), getattr(other, n)) for n in self._arguments)
+
+    __hash__ = None  # type: ignore[assignment]  # holds arrays
+
+    def __repr__(self) -> str:
+        top = {j: self.ranking(j, q)[0].dimension for j in JOINTS for q in ("width",)}
+        return f"Contributions(largest share of each width: {top})"
 
 
 class BatchRanges(_Frozen):

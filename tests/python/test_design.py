@@ -732,3 +732,119 @@ def test_the_script_is_a_wrapper_that_reproduces_the_reference():
     assert "Front pitch, Fig. 7: 334 candidates, 2 feasible" in run.stdout
     assert run.stdout.count("check passed on 2001 angles") == 3
     assert run.stdout.rstrip().endswith("The synthesised design is Mechanism.reference().")
+
+
+# --------------------------------------------------------------------------------------------------
+# Which dimension matters: contributions (issue 13)
+
+#: Small enough that every sample keeps the nominal limiting cylinders (the reference steer's two
+#: stroke-limit angles lie 8e-5 rad apart: test_spread_follows_the_linear_sensitivity), so that the ends are
+#: smooth functions of the pins and the linearisation holds: 1 µm on the steer pins, 0.1 mm on the others.
+SMALL = {n: (1e-6 if n.startswith("steer.") else 1e-4) for n in design.PIN_DIMENSION_NAMES}
+
+
+def central_rate(m, joint, quantity, k, h=1e-7):
+    """∂(lo, hi or hi - lo)/∂(dimension k) [rad/m] by central differences of joint_ranges()."""
+    d0 = design.pin_dimensions(m)
+
+    def q(d):
+        r = getattr(design.with_pin_dimensions(m, d).joint_ranges(), joint)
+        return {"lo": r.lo, "hi": r.hi, "width": r.hi - r.lo}[quantity]
+
+    up, down = d0.copy(), d0.copy()
+    up[k] += h
+    down[k] -= h
+    return (q(up) - q(down)) / (2 * h)
+
+
+@pytest.mark.parametrize("distribution", ["uniform", "normal"])
+def test_contributions_sum_to_the_monte_carlo_variance(distribution):
+    """Σ_d (rate_d σ_d)², the linear variance, against the sample variance of each end and width of 40 000
+    Monte Carlo designs: within 5 standard errors of a sample variance (from the sample's fourth moment),
+    plus 1 % for the nonlinearity."""
+    m, n = Mechanism.reference(), 40000
+    mc = design.monte_carlo_ranges(m, SMALL, distribution, samples=n, seed=7)
+    c = mc.contributions()
+    linear_var = c.variance.sum(axis=-1)
+    np.testing.assert_allclose(c.linear_std**2, linear_var, rtol=1e-15)
+    for j, joint in enumerate(design.JOINTS):
+        r = mc.joint(joint)
+        assert r.valid.all()
+        for q, x in enumerate((r.lo, r.hi, r.hi - r.lo)):
+            var = x.var(ddof=1)
+            se = math.sqrt((np.mean((x - x.mean()) ** 4) - var**2) / n)
+            assert abs(var - linear_var[j, q]) < 5 * se + 0.01 * linear_var[j, q], (joint, q, var, linear_var[j, q])
+            assert c.sampled_std[j, q] == pytest.approx(math.sqrt(var), rel=1e-12)
+            np.testing.assert_allclose(c.share[j, q].sum(), 1.0, rtol=1e-12)
+
+
+def test_contribution_rates_and_sigmas_by_hand():
+    """Rates from central differences of joint_ranges() (the width's too), σ = t/√3 uniform and t/3 normal,
+    share = (rate σ)² / Σ (rate σ)², the other linkages' dimensions exactly 0."""
+    m = Mechanism.reference()
+    tol = np.linspace(1e-4, 2e-4, 12)
+    dist = ["uniform", "normal"] * 6
+    c = design.monte_carlo_ranges(m, tol, dist, samples=10, seed=1).contributions()
+    sigma = np.where(np.array(dist) == "uniform", tol / math.sqrt(3), tol / 3)
+    np.testing.assert_allclose(c.sigma, sigma, rtol=1e-15)
+    for j, joint in enumerate(design.JOINTS):
+        own = [k for k, n in enumerate(design.PIN_DIMENSION_NAMES) if n.startswith(joint + ".")]
+        for q, quantity in enumerate(design.QUANTITIES):
+            for k in range(12):
+                if k not in own:
+                    assert c.rate[j, q, k] == 0.0 and c.share[j, q, k] == 0.0
+                    continue
+                assert c.rate[j, q, k] == pytest.approx(central_rate(m, joint, quantity, k), rel=1e-5, abs=1e-5)
+            v = (c.rate[j, q] * sigma) ** 2
+            np.testing.assert_allclose(c.share[j, q], v / v.sum(), rtol=1e-12)
+            ranked = c.ranking(joint, quantity)
+            assert [x.dimension for x in ranked] == [
+                design.PIN_DIMENSION_NAMES[k] for k in sorted(own, key=lambda k: -v[k])
+            ]
+            assert all(
+                x.std == pytest.approx(abs(x.rate) * sigma[design.PIN_DIMENSION_NAMES.index(x.dimension)])
+                for x in ranked
+            )
+
+
+def test_the_width_ranks_the_dimensions_otherwise_than_the_ends():
+    """The reference front pitch: l_AD moves both ends by about +18.6 mrad/mm (docs/design.md), so it leads
+    the variance of each end but hardly changes the width, which l_AB leads; the rear pitch width is led by
+    l_CD, fourth and last for its ends."""
+    c = design.monte_carlo_ranges(Mechanism.reference(), 1e-4, samples=10, seed=1).contributions()
+    first = {q: [x.dimension for x in c.ranking("front_pitch", q)] for q in design.QUANTITIES}
+    assert first["lo"][0] == "front_pitch.ad" and first["hi"][:2] == ["front_pitch.bc", "front_pitch.ad"]
+    assert first["width"] == ["front_pitch.ab", "front_pitch.bc", "front_pitch.ad"]
+    (ad,) = [x for x in c.ranking("front_pitch", "width") if x.dimension == "front_pitch.ad"]
+    assert ad.share < 1e-3 and abs(ad.rate) < 0.1
+    rear = {q: [x.dimension for x in c.ranking("rear_pitch", q)] for q in design.QUANTITIES}
+    assert rear["width"][0] == "rear_pitch.cd" and rear["lo"].index("rear_pitch.cd") == 3
+    assert rear["hi"].index("rear_pitch.cd") == 4
+    table = c.table()
+    assert table.splitlines()[0].startswith(
+        "| joint | quantity | std linear, Monte Carlo [mrad] | dimension | share [%]"
+    )
+    assert "| front_pitch | width |" in table and "| front_pitch.ab | 93.3 | -17.142 | 0.05774 |" in table
+
+
+def test_contributions_plot_is_a_tornado_of_rate_times_sigma():
+    from matplotlib.colors import to_rgba
+
+    c = design.monte_carlo_ranges(Mechanism.reference(), SMALL, samples=200, seed=1).contributions()
+    axes = c.plot().get_axes()
+    assert len(axes) == 9
+    for j, joint in enumerate(design.JOINTS):
+        for q, quantity in enumerate(design.QUANTITIES):
+            ax = axes[3 * j + q]
+            ranked = c.ranking(joint, quantity)
+            bars = sorted(ax.patches, key=lambda b: b.get_y())  # bottom to top
+            labels = [t.get_text() for t in ax.get_yticklabels()]
+            assert labels == [x.dimension.split(".")[1] for x in ranked[::-1]]  # the largest share on top
+            for bar, x in zip(bars, ranked[::-1]):
+                k = design.PIN_DIMENSION_NAMES.index(x.dimension)
+                assert bar.get_width() == pytest.approx(x.rate * c.sigma[k] * 1e3, rel=1e-12)
+                widens = bar.get_width() < 0 if quantity == "lo" else bar.get_width() > 0
+                if bar.get_width() != 0:
+                    assert bar.get_facecolor() == to_rgba("C2" if widens else "C3")
+            assert [t.get_text() for t in ax.texts] == [f"{100 * x.share:.0f} %" for x in ranked[::-1]]
+            assert f"std {c.linear_std[j, q] * 1e3:.3g} mrad" in ax.get_title()

@@ -1508,7 +1508,12 @@ register(
         ],
         "P-171": lambda: [
             named(r"^fig: must be an empty Figure$", f, *args, fig=f(*args))
-            for f, args in [(RS.plot, ()), (asmkin.plot_turning_radius, (M,)), (asmkin.plot_mode_stops, (M,))]
+            for f, args in [
+                (RS.plot, ()),
+                (MC.contributions().plot, ()),
+                (asmkin.plot_turning_radius, (M,)),
+                (asmkin.plot_mode_stops, (M,)),
+            ]
         ],
         "P-172": lambda: [
             named(r"^mechanism: expected an asmkin.Mechanism, got " + type(bad).__name__, f, bad)
@@ -1832,6 +1837,33 @@ register(
         "P-343": lambda: [call(f, bad) for f in entry_points("P-343") for bad in ({}, None)],
         "P-344": lambda: [call(design_file.from_json, bad) for bad in ({}, Path("d.json"))],
         "P-346": lambda: [call(reproduce.range_table, M, paper=bad) for bad in ("yes", 1)],
+        "P-347": lambda: [
+            named(
+                r"^rate: expected shape \(3, 3, 12\), got \(3, 2, 12\)$",
+                design.Contributions,
+                np.zeros((3, 2, 12)),
+                np.zeros(12),
+                np.zeros((3, 3)),
+            ),
+            named(
+                r"^sigma: expected shape \(12,\), got \(\)$",
+                design.Contributions,
+                np.zeros((3, 3, 12)),
+                0.1,
+                np.zeros((3, 3)),
+            ),
+            named(
+                r"^sampled_std: expected shape \(3, 3\)",
+                design.Contributions,
+                np.zeros((3, 3, 12)),
+                np.zeros(12),
+                np.zeros(3),
+            ),
+        ],
+        "P-348": lambda: [
+            named(r"joint 'roll': must be one of steer", MC.contributions().ranking, "roll", "lo"),
+            named(r"quantity 'mid': must be one of lo, hi, width", MC.contributions().ranking, "steer", "mid"),
+        ],
     }
 )
 
@@ -2238,6 +2270,8 @@ NO_INPUT = {
     "design.RangeSamples.status_counts",
     "design.ToleranceResult.linear_std",
     "design.ToleranceResult.summary",
+    "design.ToleranceResult.contributions",
+    "design.Contributions.table",
     "plotting.Fig08Data.difference",
     "plotting.PitchCurve.slope_variation",
     "plotting.PitchCurve.nonlinearity",
@@ -2277,6 +2311,7 @@ RESULTS = {
     "design.LinkageDesign",
     "design.Synthesis",
     "design.RangeSamples",
+    "design.Contribution",
     "design.ToleranceResult",
     "design.BatchRanges",
     "design.DesignInfeasibleError",
