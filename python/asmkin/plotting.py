@@ -107,7 +107,7 @@ _CURVE2: dict[str, Any] = {"color": "C3", "lw": 2.0, "ls": (0, (6, 2))}
 _STROKE: dict[str, Any] = {"color": "0.35", "ls": "--", "lw": 1.0}
 _END: dict[str, Any] = {"color": "0.35", "ls": ":", "lw": 1.0}
 _PAPER_LINE: dict[str, Any] = {"color": "C2", "ls": "-.", "lw": 1.0}
-_TARGET_LINE: dict[str, Any] = {"color": "C4", "ls": "--", "lw": 1.2}
+_TARGET_LINE: dict[str, Any] = {"color": "C4", "lw": 4.0, "alpha": 0.4, "zorder": 1}  # a band behind the range end
 
 
 def _reference(m: Optional[Mechanism]) -> Mechanism:
@@ -396,7 +396,7 @@ def fig08_steer(
     the shortening Δl_AD = l_AD(0) − l_AD of the left cylinder AD [mm], over the computed steer range
     (data: :func:`fig08_data`). Dashed: the stroke limits (both cylinders are at mid-stroke at φ = 0, so
     BC's and AD's limits coincide); dotted: the range ends, each reached with a cylinder fully retracted;
-    dashed purple: the target (``gid="target"``); dash-dotted: the paper's "more than 0.4 rad"
+    a wide purple band behind: the target (``gid="target"``); dash-dotted: the paper's "more than 0.4 rad"
     (``gid="paper"``, by default for the reference design only). The inset shows Δl_BC − Δl_AD [µm], the paper's
     point (5): the two differ, by a few tens of micrometres in this design, and agree to first order
     for small φ (point (1)).
@@ -603,7 +603,7 @@ def fig09_rear_pitch(
 
     θr [rad] against Δl_EF [mm] (data: :func:`fig09_data`). Dashed: the stroke limits; dotted: the range
     ends, annotated with the computed value, the paper's (−0.22, 0.27) rad (by default for the reference
-    design only) and the stroke limit that sets each; dashed purple: the target (``gid="target"``); thin
+    design only) and the stroke limit that sets each; a wide purple band: the target (``gid="target"``); thin
     dashed: the straight line through the range ends. The inset shows θr minus that line
     [mrad], the curvature the paper calls nonlinear.
 

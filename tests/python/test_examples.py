@@ -47,3 +47,14 @@ def test_readme_shows_the_pictures_that_scripts_readme_images_writes():
     for name in written:
         with Image.open(ROOT / "docs" / "images" / name) as image:
             assert image.format == ("GIF" if name.endswith(".gif") else "PNG") and min(image.size) >= 300
+
+
+def test_readme_design_your_own_is_the_example_script():
+    """The README's "Design your own" block is examples/python/design_your_own.py after its docstring, line for
+    line, so that what the README shows is what test_example_runs runs."""
+    import re
+
+    section = (ROOT / "README.md").read_text().split("## Design your own\n", 1)[1].split("\n## ", 1)[0]
+    (block,) = re.findall(r"```python\n(.*?)```", section, re.S)
+    script = (EXAMPLES_DIR / "design_your_own.py").read_text()
+    assert block == script.split('"""', 2)[2].lstrip("\n")
