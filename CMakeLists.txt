@@ -72,6 +72,7 @@ add_library(asmkin
   cpp/src/transmission.cpp
   cpp/src/inverse_kinematics.cpp
   cpp/src/orientation_family.cpp
+  cpp/src/position_family.cpp
   cpp/src/vehicle.cpp
   cpp/src/tolerance.cpp
   cpp/src/parallel.cpp

@@ -14,6 +14,7 @@
 #include "asmkin/detail/check.hpp"
 #include "asmkin/detail/orientation_family.hpp"
 #include "asmkin/detail/parallel.hpp"
+#include "asmkin/detail/position_family.hpp"
 #include "asmkin/transforms.hpp"  // Axis, rot
 
 namespace asmkin {
@@ -681,8 +682,11 @@ IKSolution orientation_ik(const Mechanism& m, const Eigen::Matrix3d& R, const Or
     return solve_orientation(m, detail::OrientationFamily(m), R, options, name);
 }
 
-IKSolution position_ik(const Mechanism& m, const Eigen::Vector3d& target, const PositionIKOptions& o,
-                       const std::string& name) {
+namespace {
+
+// position_ik with the family's constants given (a batch builds them once).
+IKSolution solve_position(const Mechanism& m, const detail::PositionFamily& family, const Eigen::Vector3d& target,
+                          const PositionIKOptions& o, const std::string& name) {
     o.validate();
     // The names are built only for a bad coordinate.
     for (int i = 0; i < 3 && !(target.cwiseAbs().maxCoeff() <= detail::max_coordinate); ++i) {
@@ -698,6 +702,13 @@ IKSolution position_ik(const Mechanism& m, const Eigen::Vector3d& target, const 
     const double distance = target.stableNorm();
     const Eigen::Vector3d aim = distance > far ? Eigen::Vector3d(target * (far / distance)) : target;
     auto residual_of = [&](const JointAngles& q) { return (front_center(chain, q) - aim).norm(); };
+    // The closed-form search of the family (position_family.hpp); the grid search below only if it finds
+    // nothing within the tolerance, the least squares where nothing is valid.
+    if (const detail::FamilyResult found = family.search(aim, o.tolerance);
+        found.status == detail::FamilyResult::Status::found) {
+        const double residual = residual_of(found.q);
+        if (residual <= o.tolerance) return make_solution(m, found.q, residual, true);
+    }
     auto reported = [&](const JointAngles& q) { return (front_center(chain, q) - target).stableNorm(); };
     const Candidate candidate = [&](double theta_r, int branch, JointAngles& q) {
         const double violation = std::max(decompose_position(chain, aim, theta_r, branch, q), box_excess(q, box));
@@ -756,6 +767,13 @@ IKSolution position_ik(const Mechanism& m, const Eigen::Vector3d& target, const 
                            nearest);
 }
 
+}  // namespace
+
+IKSolution position_ik(const Mechanism& m, const Eigen::Vector3d& target, const PositionIKOptions& options,
+                       const std::string& name) {
+    return solve_position(m, detail::PositionFamily(m), target, options, name);
+}
+
 namespace {
 
 // solve(i, name) for i < n on the workers; each chunk stops at its first failing element, and the failure
@@ -763,8 +781,8 @@ namespace {
 template <class Solve>
 void solve_batch(std::size_t n, unsigned threads, const std::string& name, const Solve& solve) {
     constexpr std::size_t min_per_worker = 64;  // a solve costs about a microsecond: more threads pay
-    const std::size_t workers = std::min<std::size_t>(detail::resolve_threads(threads),
-                                                      std::max<std::size_t>(1, n / min_per_worker));
+    const std::size_t workers =
+        std::min<std::size_t>(detail::resolve_threads(threads), std::max<std::size_t>(1, n / min_per_worker));
     std::atomic<std::size_t> bad{n};
     detail::parallel_for(n, workers, (n + workers - 1) / workers, [&](std::size_t, std::size_t i0, std::size_t i1) {
         for (std::size_t i = i0; i < i1 && i < bad.load(); ++i) {
@@ -785,6 +803,8 @@ void solve_batch(std::size_t n, unsigned threads, const std::string& name, const
 void orientation_ik_batch(const Mechanism& m, const double* R, std::size_t n, const OrientationIKOptions& options,
                           IKSolution* out, const double* theta_r, unsigned threads, const std::string& name) {
     options.validate();
+    detail::require_array(R, n, "R");
+    detail::require_array(out, n, "out");
     const detail::OrientationFamily family(m);
     solve_batch(n, threads, name, [&](std::size_t i, const std::string& element) {
         OrientationIKOptions o = options;
@@ -796,8 +816,11 @@ void orientation_ik_batch(const Mechanism& m, const double* R, std::size_t n, co
 void position_ik_batch(const Mechanism& m, const double* targets, std::size_t n, const PositionIKOptions& options,
                        IKSolution* out, unsigned threads, const std::string& name) {
     options.validate();
+    detail::require_array(targets, n, "targets");
+    detail::require_array(out, n, "out");
+    const detail::PositionFamily family(m);
     solve_batch(n, threads, name, [&](std::size_t i, const std::string& element) {
-        out[i] = position_ik(m, Eigen::Vector3d::Map(targets + 3 * i), options, element);
+        out[i] = solve_position(m, family, Eigen::Vector3d::Map(targets + 3 * i), options, element);
     });
 }
 

@@ -809,6 +809,56 @@ const std::map<std::string, Case>& cases() {
          cast<Unreachable>(
              [](Unreachable u) { with(PositionIKOptions(), &PositionIKOptions::on_unreachable, u).validate(); })},
         {"C-148", [] { orientation_from_ypr(0.0, nan, 0.0); }},
+        {"C-320",
+         [] {
+             std::vector<double> R(27, 0.0);
+             for (int i = 0; i < 3; ++i) R[9 * i] = R[9 * i + 4] = R[9 * i + 8] = 1.0;
+             R[9 + 8] = -1.0;  // diag(1, 1, -1)
+             std::vector<IKSolution> out(3);
+             orientation_ik_batch(design(), R.data(), 3, {}, out.data());
+         }},
+        {"C-321",
+         [] {
+             // Row-major rotations: the identity, then twice a yaw of π/2 (past the steer range).
+             const std::vector<double> R{1, 0, 0, 0, 1, 0, 0, 0, 1, 0, -1, 0, 1, 0, 0, 0, 0, 1, 0, -1, 0, 1, 0, 0, 0, 0, 1};
+             std::vector<IKSolution> out(3);
+             orientation_ik_batch(design(), R.data(), 3, {}, out.data(), nullptr, 2);
+         }},
+        {"C-322",
+         [] {
+             const double x = front_center(design().chain(), JointAngles{}).x();  // O5 at neutral: reached
+             const std::vector<double> p{x, 0.0, 0.0, nan, 0.0, 0.0};
+             std::vector<IKSolution> out(2);
+             position_ik_batch(design(), p.data(), 2, {}, out.data());
+         }},
+        {"C-323",
+         each({[] {
+                   std::vector<IKSolution> out(2);
+                   orientation_ik_batch(design(), nullptr, 2, {}, out.data());
+               },
+               [] {
+                   const std::vector<double> R(18, 0.0);
+                   orientation_ik_batch(design(), R.data(), 2, {}, nullptr);
+               },
+               [] {
+                   std::vector<IKSolution> out(2);
+                   position_ik_batch(design(), nullptr, 2, {}, out.data());
+               },
+               [] {
+                   const std::vector<double> p(6, 0.0);
+                   position_ik_batch(design(), p.data(), 2, {}, nullptr);
+               }})},
+        {"C-324",
+         each({[] {
+                   const std::vector<double> R{1, 0, 0, 0, 1, 0, 0, 0, 1};
+                   std::vector<IKSolution> out(1);
+                   orientation_ik_batch(design(), R.data(), 1, {}, out.data(), nullptr, 1025);
+               },
+               [] {
+                   const std::vector<double> p{1.45, 0.0, 0.0};
+                   std::vector<IKSolution> out(1);
+                   position_ik_batch(design(), p.data(), 1, {}, out.data(), 1025);
+               }})},
         {"C-149",
          [] {
              Eigen::Matrix3d R = Eigen::Matrix3d::Identity();

@@ -383,3 +383,34 @@ TEST_CASE("position_ik: a target far beyond the reach gets the nearest point for
     REQUIRE(e.has_value());
     CHECK(std::isfinite(e->nearest().residual));
 }
+
+TEST_CASE("orientation_ik_batch and position_ik_batch: the scalar call's bits, whatever the thread count",
+          "[ik][batch][threads]") {
+    for (const auto& [label, m] : test_mechanisms()) {
+        INFO(label);
+        Random rng(23);
+        constexpr std::size_t n = 300;
+        std::vector<double> R(9 * n), p(3 * n);
+        for (std::size_t i = 0; i < n; ++i) {
+            const JointAngles q = random_joints(m, rng);
+            Eigen::Map<Eigen::Matrix<double, 3, 3, Eigen::RowMajor>>(R.data() + 9 * i) = paper_R15(m.chain(), q);
+            Eigen::Vector3d::Map(p.data() + 3 * i) = paper_O5(m.chain(), q);
+        }
+        const auto same = [](const IKSolution& a, const IKSolution& b) {
+            return a.joints.theta_r == b.joints.theta_r && a.joints.phi == b.joints.phi &&
+                   a.joints.psi == b.joints.psi && a.joints.theta_f == b.joints.theta_f && a.residual == b.residual &&
+                   a.reachable == b.reachable && a.stroke_margin.rear_pitch == b.stroke_margin.rear_pitch;
+        };
+        for (const unsigned threads : {1u, 2u, 3u, 0u}) {
+            std::vector<IKSolution> o(n), q(n);
+            orientation_ik_batch(m, R.data(), n, {}, o.data(), nullptr, threads);
+            position_ik_batch(m, p.data(), n, {}, q.data(), threads);
+            for (std::size_t i = 0; i < n; ++i) {
+                const Eigen::Matrix3d Ri =
+                    Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>>(R.data() + 9 * i);
+                CHECK(same(o[i], orientation_ik(m, Ri)));
+                CHECK(same(q[i], position_ik(m, Eigen::Vector3d::Map(p.data() + 3 * i))));
+            }
+        }
+    }
+}
