@@ -141,33 +141,56 @@ double norm2(const JointAngles& q) {
 }
 
 // The minimum of |q|² on a valid piece (a, b) of `branch`, where the slope goes from negative at a to positive
-// at b: the root of the slope, by regula falsi with the Illinois modification. Returns the joints of the
+// at b: the root of the slope by Brent's method (inverse quadratic interpolation, secant and bisection; the
+// slope grows like 1/√ near a fold, where regula falsi crawls), to the last bits of θr: near θf = 0 the roll
+// turns by 1e5 rad per rad of θr, so a looser bracket would leave ψ visibly off. Returns the joints of the
 // smallest |q|² it evaluated.
-JointAngles minimum(const Target& f, int branch, double a, double ga, double b, double gb) {
-    int kept = 0;
+JointAngles minimum(const Target& f, int branch, double a, double fa, double b, double fb) {
     JointAngles q{}, best{};
     double best_norm = std::numeric_limits<double>::infinity();
-    for (int iteration = 0; iteration < 100; ++iteration) {
-        double t = (a * gb - b * ga) / (gb - ga);
-        if (!(t > a && t < b)) t = 0.5 * (a + b);
-        if (!f.joints(t, branch, q)) break;
+    const auto slope_at = [&](double t, bool& ok) {
+        ok = f.joints(t, branch, q);
+        if (!ok) return 0.0;
         if (norm2(q) < best_norm) best = q, best_norm = norm2(q);
         bool fold = false;
         const double g = f.slope(q, q, fold);
-        if (fold || g == 0.0 || b - a <= 4.0 * std::numeric_limits<double>::epsilon() * std::max(1.0, std::abs(t))) {
-            break;
-        }
-        if (g < 0.0) {
-            a = t;
-            ga = g;
-            if (kept == -1) gb *= 0.5;
-            kept = -1;
+        ok = !fold;
+        return g;
+    };
+    double c = a, fc = fa, d = b - a, e = d;
+    for (int iteration = 0; iteration < 60; ++iteration) {
+        if ((fb > 0.0) == (fc > 0.0)) c = a, fc = fa, d = e = b - a;
+        if (std::abs(fc) < std::abs(fb)) a = b, b = c, c = a, fa = fb, fb = fc, fc = fa;
+        const double tol = 2.0 * std::numeric_limits<double>::epsilon() * std::abs(b) + 1e-16, m = 0.5 * (c - b);
+        if (std::abs(m) <= tol || fb == 0.0) break;
+        if (std::abs(e) >= tol && std::abs(fa) > std::abs(fb)) {
+            double p, r;
+            const double s = fb / fa;
+            if (a == c) {
+                p = 2.0 * m * s;
+                r = 1.0 - s;
+            } else {
+                const double u = fa / fc, w = fb / fc;
+                p = s * (2.0 * m * u * (u - w) - (b - a) * (w - 1.0));
+                r = (u - 1.0) * (w - 1.0) * (s - 1.0);
+            }
+            if (p > 0.0) r = -r;
+            else p = -p;
+            if (2.0 * p < std::min(3.0 * m * r - std::abs(tol * r), std::abs(e * r))) {
+                e = d;
+                d = p / r;
+            } else {
+                d = e = m;
+            }
         } else {
-            b = t;
-            gb = g;
-            if (kept == +1) ga *= 0.5;
-            kept = +1;
+            d = e = m;
         }
+        a = b;
+        fa = fb;
+        b += std::abs(d) > tol ? d : (m > 0.0 ? tol : -tol);
+        bool ok = false;
+        fb = slope_at(b, ok);
+        if (!ok) break;
     }
     return best;
 }
