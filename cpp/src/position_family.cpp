@@ -15,6 +15,10 @@ namespace {
 constexpr double pi = 3.14159265358979323846;
 // An angle or cosine this close past its range counts as at the end, as in inverse_kinematics.cpp.
 constexpr double range_tolerance = 1e-12;
+// At a breakpoint, where a joint is meant to sit on its range end, the decomposition can put it further past
+// (ψ from acos near θf = 0): a looser check there, then the candidate is clamped into the box and kept only
+// if it still reaches the target (offer in search).
+constexpr double breakpoint_tolerance = 1e-9;
 
 // The angle in (−π, π].
 double wrap(double a) {
@@ -75,8 +79,8 @@ struct Target {
     }
 
     // The joints at θr on branch 0–3 (bit 0 the sign of θf, bit 1 that of ψ) or 4 (ψ = 0), and whether they
-    // are valid: cosines within ±1 and joints within the box, to range_tolerance.
-    bool joints(double t, int branch, JointAngles& q) const {
+    // are valid: cosines within ±1 and joints within the box, to `slack`.
+    bool joints(double t, int branch, JointAngles& q, double slack = range_tolerance) const {
         const double s = std::sin(t), c = std::cos(t);
         const double px = c * v.x() - s * v.z() - k.l2, py = v.y(), pz = s * v.x() + c * v.z();
         if (branch == 4) {
@@ -102,17 +106,14 @@ struct Target {
         }
         const double x[4] = {q.theta_r, q.phi, q.psi, q.theta_f};
         for (std::size_t i = 1; i < 4; ++i) {
-            if (!(x[i] >= k.lo[i] - range_tolerance && x[i] <= k.hi[i] + range_tolerance)) return false;
+            if (!(x[i] >= k.lo[i] - slack && x[i] <= k.hi[i] + slack)) return false;
         }
         return true;
     }
 
-    // d(|q|²)/dθr / 2 = q · dq/dθr along the family at q (O5 = p): dq/dθr = n / n₀ with n the null vector
-    // of the position Jacobian [zᵢ × (O5 − oᵢ)] (the axes of eqs. (2)–(5)), nᵢ = (−1)ⁱ det(Jacobian
-    // without column i). Where the family folds back in θr (cos ψ = ±1, the edge between ψ's two branches)
-    // n₀ = 0 and the slope is infinite: then `towards` (a point of the piece) orients n, and the slope's
-    // sign is returned as ±1 with fold = true.
-    double slope(const JointAngles& q, const JointAngles& towards, bool& fold) const {
+    // The null vector n of the position Jacobian [zᵢ × (O5 − oᵢ)] at q (O5 = p; the axes of eqs. (2)–(5)),
+    // nᵢ = (−1)ⁱ det(Jacobian without column i): the family's tangent, dq/dθr = n / n₀ where n₀ ≠ 0.
+    Eigen::Vector4d tangent(const JointAngles& q) const {
         const double s = std::sin(q.theta_r), c = std::cos(q.theta_r);
         const double sp = std::sin(q.phi), cp = std::cos(q.phi), ss = std::sin(q.psi), cs = std::cos(q.psi);
         const Eigen::Vector3d o5 = v + Eigen::Vector3d(k.l1, 0.0, 0.0);
@@ -125,7 +126,14 @@ struct Target {
         const auto det = [](const Eigen::Vector3d& x, const Eigen::Vector3d& y, const Eigen::Vector3d& z) {
             return x.dot(y.cross(z));
         };
-        const Eigen::Vector4d n(det(a1, a2, a3), -det(a0, a2, a3), det(a0, a1, a3), -det(a0, a1, a2));
+        return {det(a1, a2, a3), -det(a0, a2, a3), det(a0, a1, a3), -det(a0, a1, a2)};
+    }
+
+    // d(|q|²)/dθr / 2 = q · n / n₀ along the family at q. Where the family folds back in θr (cos ψ = ±1,
+    // the edge between ψ's two branches) n₀ = 0 and the slope is infinite: then `towards` (a point of the
+    // piece) orients n, and the slope's sign is returned as ±1 with fold = true.
+    double slope(const JointAngles& q, const JointAngles& towards, bool& fold) const {
+        const Eigen::Vector4d n = tangent(q);
         const Eigen::Vector4d x(q.theta_r, q.phi, q.psi, q.theta_f);
         fold = !(std::abs(n(0)) > 1e-9 * n.norm());
         if (!fold) return x.dot(n) / n(0);
@@ -133,6 +141,29 @@ struct Target {
                                 towards.theta_f - q.theta_f);
         // d/dθr has the sign of the step into the piece, d.x, times that of |q|² along n turned towards it.
         return (x.dot(n) * n.dot(d) >= 0.0 ? 1.0 : -1.0) * (d(0) >= 0.0 ? 1.0 : -1.0);
+    }
+
+    // A breakpoint meant to put a joint on its range end can miss it by far more than its own rounding where
+    // the family turns fast (ψ near θf = 0 turns by 1e5 rad per rad of θr): Newton steps of θr along the
+    // family, dθr = −(excess of the worst joint) / (its dq/dθr), onto the end. True with q valid.
+    bool onto_range_end(double t, int branch, JointAngles& q) const {
+        constexpr double near = 1e-4;  // [rad] how far past an end a breakpoint's joint is taken for a miss
+        if (!joints(t, branch, q, near)) return false;
+        for (int iteration = 0; iteration < 4; ++iteration) {
+            const double x[4] = {q.theta_r, q.phi, q.psi, q.theta_f};
+            std::size_t worst = 0;
+            double excess = 0.0;
+            for (std::size_t i = 1; i < 4; ++i) {
+                const double e = x[i] > k.hi[i] ? x[i] - k.hi[i] : x[i] < k.lo[i] ? x[i] - k.lo[i] : 0.0;
+                if (std::abs(e) > std::abs(excess)) worst = i, excess = e;
+            }
+            if (std::abs(excess) <= breakpoint_tolerance) return true;
+            const Eigen::Vector4d n = tangent(q);
+            if (!(std::abs(n(0)) > 1e-9 * n.norm()) || n(static_cast<Eigen::Index>(worst)) == 0.0) return false;
+            t -= excess * n(0) / n(static_cast<Eigen::Index>(worst));
+            if (!(t >= k.lo[0] && t <= k.hi[0]) || !joints(t, branch, q, near)) return false;
+        }
+        return joints(t, branch, q, breakpoint_tolerance);
     }
 };
 
@@ -174,8 +205,10 @@ JointAngles minimum(const Target& f, int branch, double a, double fa, double b, 
                 p = s * (2.0 * m * u * (u - w) - (b - a) * (w - 1.0));
                 r = (u - 1.0) * (w - 1.0) * (s - 1.0);
             }
-            if (p > 0.0) r = -r;
-            else p = -p;
+            if (p > 0.0)
+                r = -r;
+            else
+                p = -p;
             if (2.0 * p < std::min(3.0 * m * r - std::abs(tol * r), std::abs(e * r))) {
                 e = d;
                 d = p / r;
@@ -257,7 +290,7 @@ FamilyResult PositionFamily::search(const Eigen::Vector3d& p, double tolerance) 
         // Branch 4 (ψ = 0 exactly) only at the breakpoints: elsewhere it is valid only where ψ = 0 is one of
         // branches 0–3 anyway, and there it resolves θf near 0, where they cannot.
         for (int i = 0; i < n; ++i) {
-            if (f.joints(b.t[static_cast<std::size_t>(i)], branch, q)) offer(q);
+            if (f.onto_range_end(b.t[static_cast<std::size_t>(i)], branch, q)) offer(q);
         }
         if (branch == 4) break;
         for (int i = 0; i + 1 < n; ++i) {

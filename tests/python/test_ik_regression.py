@@ -135,3 +135,22 @@ def test_no_worse_than_a_dense_scan(design):
     for i in range(len(q)):
         assert margin[i] >= scan_orientation(m, R[i]) - 1e-12, i
         assert norm[i] <= scan_position(m, p[i]) + 1e-12, i
+
+
+@pytest.mark.parametrize("design", DESIGNS)
+def test_position_two_joints_at_range_ends(design):
+    # A target made with two joints at range ends can be reachable only there, at isolated points of the
+    # family; the grid search could miss the one nearest neutral (issue 12). The generating configuration is
+    # one solution, so the one returned is at most as far from neutral.
+    m = DESIGNS[design]
+    box = box_of(m)
+    rng = np.random.default_rng(11)
+    q = box[:, 0] + rng.random((2000, 4)) * (box[:, 1] - box[:, 0])
+    for row in q:
+        for j in rng.choice(4, size=2, replace=False):
+            row[j] = box[j, rng.integers(2)]
+    s = m.position_ik(m.front_center(q=q))
+    assert np.all(s.reachable)
+    norm = np.sum(np.stack(s.joints, axis=-1) ** 2, axis=-1)
+    worse = norm > np.sum(q**2, axis=-1) + SLACK
+    assert not worse.any(), np.flatnonzero(worse)
