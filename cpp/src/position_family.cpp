@@ -26,7 +26,7 @@ double wrap(double a) {
     return a <= -pi ? a + 2.0 * pi : a;
 }
 
-// The breakpoints: at most 2 values of θr for each of the 11 values of x below, plus the range ends.
+// The breakpoints: at most 2 values of θr for each of the 13 values of x below, plus the range ends.
 struct Breakpoints {
     std::array<double, 32> t{};
     int n = 0;
@@ -76,6 +76,14 @@ struct Target {
             at_x(q / A, b), at_x(C / q, b);
         else
             at_x(0.0, b);
+    }
+
+    // |θf| = acos C at θr, every branch's (C clamped to ±1).
+    double theta_f_size(double t) const {
+        const double s = std::sin(t), c = std::cos(t);
+        const double px = c * v.x() - s * v.z() - k.l2, py = v.y(), pz = s * v.x() + c * v.z();
+        const double C = (px * px + py * py + pz * pz - k.l3 * k.l3 - k.l4 * k.l4) / (2.0 * k.l3 * k.l4);
+        return std::acos(std::clamp(C, -1.0, 1.0));
     }
 
     // The joints at θr on branch 0–3 (bit 0 the sign of θf, bit 1 that of ψ) or 4 (ψ = 0), and whether they
@@ -262,6 +270,8 @@ FamilyResult PositionFamily::search(const Eigen::Vector3d& p, double tolerance) 
     for (const double cf : k_.front_cos) f.at_x((f.a0 - cf) / f.a1, b);
     f.at_roll_cosine(1.0, b);
     for (const double cr : k_.roll_cos) f.at_roll_cosine(cr, b);
+    f.at_x(f.rho, b);  // where x turns: C and |θf| are monotone between breakpoints
+    f.at_x(-f.rho, b);
     for (std::size_t i = 0; i < 3; ++i) {
         const double cphi = k_.steer_cos[i], sphi = k_.steer_sin[i];
         const double d = cphi + k_.l4 * f.a1;
@@ -285,18 +295,45 @@ FamilyResult PositionFamily::search(const Eigen::Vector3d& p, double tolerance) 
             result.status = FamilyResult::Status::found;
         }
     };
-    JointAngles q;
-    for (int branch = 0; branch < 5; ++branch) {
-        // Branch 4 (ψ = 0 exactly) only at the breakpoints: elsewhere it is valid only where ψ = 0 is one of
-        // branches 0–3 anyway, and there it resolves θf near 0, where they cannot.
-        for (int i = 0; i < n; ++i) {
-            if (f.onto_range_end(b.t[static_cast<std::size_t>(i)], branch, q)) offer(q);
+    // Lower bounds of |q|² (θr² + θf², with |θf| = acos C the same on every branch): for a breakpoint, and for
+    // a piece, where θr and C are monotone (x turns only at x = ±ρ, breakpoints too). Items are visited in
+    // the order of their bounds, and the search stops at the first bound no better than the best found.
+    std::array<double, 32> theta_f{};
+    for (int i = 0; i < n; ++i) theta_f[static_cast<std::size_t>(i)] = f.theta_f_size(b.t[static_cast<std::size_t>(i)]);
+    struct Item {
+        double bound;
+        int index;  // a breakpoint i ≥ 0, or the piece between breakpoints −i − 1 and −i
+    };
+    std::array<Item, 64> items{};
+    int count = 0;
+    for (int i = 0; i < n; ++i) {
+        const auto u = static_cast<std::size_t>(i);
+        items[static_cast<std::size_t>(count++)] = {b.t[u] * b.t[u] + theta_f[u] * theta_f[u], i};
+        if (i + 1 < n) {
+            const double ta = b.t[u], tb = b.t[u + 1], f_min = std::min(theta_f[u], theta_f[u + 1]);
+            const double t_min = ta <= 0.0 && tb >= 0.0 ? 0.0 : std::min(ta * ta, tb * tb);
+            items[static_cast<std::size_t>(count++)] = {t_min + f_min * f_min, -i - 1};
         }
-        if (branch == 4) break;
-        for (int i = 0; i + 1 < n; ++i) {
+    }
+    std::sort(items.begin(), items.begin() + count, [](const Item& x, const Item& y) {
+        return x.bound < y.bound || (x.bound == y.bound && x.index < y.index);
+    });
+    JointAngles q;
+    for (int item = 0; item < count && items[static_cast<std::size_t>(item)].bound < best; ++item) {
+        const int index = items[static_cast<std::size_t>(item)].index;
+        if (index >= 0) {
+            // Branch 4 (ψ = 0 exactly) only at the breakpoints: elsewhere it is valid only where ψ = 0 is one
+            // of branches 0–3 anyway, and there it resolves θf near 0, where they cannot.
+            for (int branch = 0; branch < 5; ++branch) {
+                if (f.onto_range_end(b.t[static_cast<std::size_t>(index)], branch, q)) offer(q);
+            }
+            continue;
+        }
+        const auto i = static_cast<std::size_t>(-index - 1);
+        const double ta = b.t[i], tb = b.t[i + 1];
+        for (int branch = 0; branch < 4; ++branch) {
             // Between breakpoints no cosine reaches ±1 and no joint a range end: the piece is valid
             // throughout or nowhere, as its midpoint.
-            const double ta = b.t[static_cast<std::size_t>(i)], tb = b.t[static_cast<std::size_t>(i + 1)];
             JointAngles qa, qm, qb;
             if (!f.joints(0.5 * (ta + tb), branch, qm)) continue;
             // The piece's ends are limits of valid points, valid themselves unless a root rounded past the
@@ -313,7 +350,7 @@ FamilyResult PositionFamily::search(const Eigen::Vector3d& p, double tolerance) 
             bool fold_a = false, fold_m = false, fold_b = false;
             const double gm = f.slope(qm, qm, fold_m);
             double ga = f.slope(qa, qm, fold_a), gb = f.slope(qb, qm, fold_b);
-            // At a fold only the sign is known: a magnitude like the midpoint's, for regula falsi.
+            // At a fold only the sign is known: a magnitude like the midpoint's, for the root finder.
             if (fold_a) ga *= std::abs(gm);
             if (fold_b) gb *= std::abs(gm);
             if (ga < 0.0 && gm > 0.0) offer(minimum(f, branch, qa.theta_r, ga, qm.theta_r, gm));
