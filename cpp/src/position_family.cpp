@@ -20,12 +20,6 @@ constexpr double range_tolerance = 1e-12;
 // if it still reaches the target (offer in search).
 constexpr double breakpoint_tolerance = 1e-9;
 
-// The angle in (−π, π].
-double wrap(double a) {
-    a = std::remainder(a, 2.0 * pi);
-    return a <= -pi ? a + 2.0 * pi : a;
-}
-
 // The breakpoints: at most 2 values of θr for each of the 13 values of x below, plus the range ends.
 struct Breakpoints {
     std::array<double, 32> t{};
@@ -99,18 +93,26 @@ struct Target {
         } else {
             const double C = (px * px + py * py + pz * pz - k.l3 * k.l3 - k.l4 * k.l4) / (2.0 * k.l3 * k.l4);
             if (std::abs(C) > 1.0 + range_tolerance) return false;
-            const double theta_f = ((branch & 1) ? -1.0 : 1.0) * std::acos(std::clamp(C, -1.0, 1.0));
-            const double sf = std::sin(theta_f);
-            double psi = 0.0;
+            // sin and cos of θf and ψ from their cosines (no sin, cos of the angles), each joint checked as
+            // soon as it is known.
+            const double Cc = std::clamp(C, -1.0, 1.0), f_sign = (branch & 1) ? -1.0 : 1.0;
+            const double theta_f = f_sign * std::acos(Cc), sf = f_sign * std::sqrt(1.0 - Cc * Cc);
+            if (!(theta_f >= k.lo[3] - slack && theta_f <= k.hi[3] + slack)) return false;
+            double psi = 0.0, sp = 0.0;
             if (std::abs(k.l4 * sf) > 1e-12) {
                 const double cp = -pz / (k.l4 * sf);
                 if (std::abs(cp) > 1.0 + range_tolerance) return false;
-                psi = ((branch & 2) ? -1.0 : 1.0) * std::acos(std::clamp(cp, -1.0, 1.0));
+                const double cpc = std::clamp(cp, -1.0, 1.0), p_sign = (branch & 2) ? -1.0 : 1.0;
+                psi = p_sign * std::acos(cpc);
+                sp = p_sign * std::sqrt(1.0 - cpc * cpc);
+                if (!(psi >= k.lo[2] - slack && psi <= k.hi[2] + slack)) return false;
             } else if ((branch & 2) || std::abs(pz) > range_tolerance * k.l4) {
                 return false;  // θf = 0 or π: O5 on the x axis of Rz(φ), so p′_z must be 0 (ψ is then free: 0)
             }
-            const double a = k.l3 + k.l4 * std::cos(theta_f), bb = k.l4 * std::sin(psi) * sf;
-            q = {t, wrap(std::atan2(py, px) - std::atan2(bb, a)), psi, theta_f};
+            const double a = k.l3 + k.l4 * Cc, bb = k.l4 * sp * sf;
+            double phi = std::atan2(py, px) - std::atan2(bb, a);  // in (−2π, 2π): into (−π, π]
+            phi = phi > pi ? phi - 2.0 * pi : phi <= -pi ? phi + 2.0 * pi : phi;
+            q = {t, phi, psi, theta_f};
         }
         const double x[4] = {q.theta_r, q.phi, q.psi, q.theta_f};
         for (std::size_t i = 1; i < 4; ++i) {
@@ -179,38 +181,51 @@ double norm2(const JointAngles& q) {
     return q.theta_r * q.theta_r + q.phi * q.phi + q.psi * q.psi + q.theta_f * q.theta_f;
 }
 
-// The minimum of |q|² on a valid piece (a, b) of `branch`, where the slope goes from negative at a to positive
-// at b: the root of the slope by Brent's method (inverse quadratic interpolation, secant and bisection; the
-// slope grows like 1/√ near a fold, where regula falsi crawls), to the last bits of θr: near θf = 0 the roll
-// turns by 1e5 rad per rad of θr, so a looser bracket would leave ψ visibly off. Returns the joints of the
-// smallest |q|² it evaluated.
-JointAngles minimum(const Target& f, int branch, double a, double fa, double b, double fb) {
+// Which end of a bracket of the slope is a fold of the family (cos ψ = ±1, where θr turns back).
+enum class Fold { none, at_a, at_b };
+
+// The minimum of |q|² on a valid piece (a, b) of `branch`, where the slope g goes from negative at a to
+// positive at b: the root of g by Brent's method (inverse quadratic interpolation, secant and bisection),
+// to 1e-14 rad. Near a fold θr − θr,fold grows like the square of the arc length, and g like its inverse
+// square root: there the root is sought in u ∈ [0, 1] with θr = a + (b − a) u² (fold at a) or
+// b − (b − a)(1 − u)² (at b), of g·dθr/du, which is smooth; elsewhere θr = a + (b − a) u. Returns the
+// joints of the smallest |q|² it evaluated.
+JointAngles minimum(const Target& f, int branch, double a, double ga, double b, double gb, Fold fold) {
     JointAngles q{}, best{};
     double best_norm = std::numeric_limits<double>::infinity();
-    const auto slope_at = [&](double t, bool& ok) {
-        ok = f.joints(t, branch, q);
-        if (!ok) return 0.0;
-        if (norm2(q) < best_norm) best = q, best_norm = norm2(q);
-        bool fold = false;
-        const double g = f.slope(q, q, fold);
-        ok = !fold;
-        return g;
+    const auto theta_r = [&](double u) {
+        return fold == Fold::at_a   ? a + (b - a) * u * u
+               : fold == Fold::at_b ? b - (b - a) * (1.0 - u) * (1.0 - u)
+                                    : a + (b - a) * u;
     };
-    double c = a, fc = fa, d = b - a, e = d;
+    // g·dθr/du up to a positive factor; false where the joints are not valid (by rounding at a piece end).
+    const auto slope_at = [&](double u, double& value) {
+        if (!f.joints(theta_r(u), branch, q)) return false;
+        if (norm2(q) < best_norm) best = q, best_norm = norm2(q);
+        bool at_fold = false;
+        value = f.slope(q, q, at_fold) * (fold == Fold::at_a ? u : fold == Fold::at_b ? 1.0 - u : 1.0);
+        return !at_fold;
+    };
+    double x0 = 0.0, f0 = fold == Fold::at_a ? ga * std::abs(gb) : ga;
+    double x1 = 1.0, f1 = fold == Fold::at_b ? gb * std::abs(ga) : gb;
+    double x2 = x0, f2 = f0, d = x1 - x0, e = d;
+    // θr to 1e-14 rad, in u: |q|² is flat at its minimum, and even where ψ turns by 1e6 rad per rad of θr
+    // (θf near 0) that leaves it within 1e-16 of the least.
+    const double tol = 1e-14 / (b - a);
     for (int iteration = 0; iteration < 60; ++iteration) {
-        if ((fb > 0.0) == (fc > 0.0)) c = a, fc = fa, d = e = b - a;
-        if (std::abs(fc) < std::abs(fb)) a = b, b = c, c = a, fa = fb, fb = fc, fc = fa;
-        const double tol = 2.0 * std::numeric_limits<double>::epsilon() * std::abs(b) + 1e-16, m = 0.5 * (c - b);
-        if (std::abs(m) <= tol || fb == 0.0) break;
-        if (std::abs(e) >= tol && std::abs(fa) > std::abs(fb)) {
+        if ((f1 > 0.0) == (f2 > 0.0)) x2 = x0, f2 = f0, d = e = x1 - x0;
+        if (std::abs(f2) < std::abs(f1)) x0 = x1, x1 = x2, x2 = x0, f0 = f1, f1 = f2, f2 = f0;
+        const double m = 0.5 * (x2 - x1);
+        if (std::abs(m) <= tol || f1 == 0.0) break;
+        if (std::abs(e) >= tol && std::abs(f0) > std::abs(f1)) {
             double p, r;
-            const double s = fb / fa;
-            if (a == c) {
+            const double s = f1 / f0;
+            if (x0 == x2) {
                 p = 2.0 * m * s;
                 r = 1.0 - s;
             } else {
-                const double u = fa / fc, w = fb / fc;
-                p = s * (2.0 * m * u * (u - w) - (b - a) * (w - 1.0));
+                const double u = f0 / f2, w = f1 / f2;
+                p = s * (2.0 * m * u * (u - w) - (x1 - x0) * (w - 1.0));
                 r = (u - 1.0) * (w - 1.0) * (s - 1.0);
             }
             if (p > 0.0)
@@ -226,12 +241,10 @@ JointAngles minimum(const Target& f, int branch, double a, double fa, double b, 
         } else {
             d = e = m;
         }
-        a = b;
-        fa = fb;
-        b += std::abs(d) > tol ? d : (m > 0.0 ? tol : -tol);
-        bool ok = false;
-        fb = slope_at(b, ok);
-        if (!ok) break;
+        x0 = x1;
+        f0 = f1;
+        x1 += std::abs(d) > tol ? d : (m > 0.0 ? tol : -tol);
+        if (!slope_at(x1, f1)) break;
     }
     return best;
 }
@@ -349,12 +362,13 @@ FamilyResult PositionFamily::search(const Eigen::Vector3d& p, double tolerance) 
             // ends and the midpoint).
             bool fold_a = false, fold_m = false, fold_b = false;
             const double gm = f.slope(qm, qm, fold_m);
-            double ga = f.slope(qa, qm, fold_a), gb = f.slope(qb, qm, fold_b);
-            // At a fold only the sign is known: a magnitude like the midpoint's, for the root finder.
-            if (fold_a) ga *= std::abs(gm);
-            if (fold_b) gb *= std::abs(gm);
-            if (ga < 0.0 && gm > 0.0) offer(minimum(f, branch, qa.theta_r, ga, qm.theta_r, gm));
-            if (gm < 0.0 && gb > 0.0) offer(minimum(f, branch, qm.theta_r, gm, qb.theta_r, gb));
+            const double ga = f.slope(qa, qm, fold_a), gb = f.slope(qb, qm, fold_b);
+            if (ga < 0.0 && gm > 0.0) {
+                offer(minimum(f, branch, qa.theta_r, ga, qm.theta_r, gm, fold_a ? Fold::at_a : Fold::none));
+            }
+            if (gm < 0.0 && gb > 0.0) {
+                offer(minimum(f, branch, qm.theta_r, gm, qb.theta_r, gb, fold_b ? Fold::at_b : Fold::none));
+            }
             offer(qa);
             offer(qm);
             offer(qb);

@@ -1982,6 +1982,7 @@ class Mechanism:
         theta_r: typing.Any = None,
         unreachable: str = "raise",
         tolerance: typing.SupportsFloat | typing.SupportsIndex = 1e-09,
+        threads: typing.Any = None,
     ) -> typing.Any:
         """
         Orientation IK: joints with ¹R₅ = Ry(theta_r) Rz(phi) Rx(psi) Ry(theta_f) equal to the target.
@@ -2004,6 +2005,10 @@ class Mechanism:
             reachable False).
         tolerance : float, default 1e-9
             The largest residual [rad] that counts as reached.
+        threads : int, optional
+            None (the default thread count, at most one per 64 targets) or a count from 1 to 1024; the targets are
+            solved in parallel with the GIL released, and the result is the same bit for bit whatever the count
+            (docs/threads.md).
 
         Returns
         -------
@@ -2164,6 +2169,7 @@ class Mechanism:
         *,
         unreachable: str = "raise",
         tolerance: typing.SupportsFloat | typing.SupportsIndex = 1e-09,
+        threads: typing.Any = None,
     ) -> typing.Any:
         """
         Position IK: joints that put O5 (front_center) at a target in the rear frame, within the joint ranges.
@@ -2180,6 +2186,10 @@ class Mechanism:
             False).
         tolerance : float, default 1e-9
             The largest residual [m] that counts as reached.
+        threads : int, optional
+            None (the default thread count, at most one per 64 targets) or a count from 1 to 1024; the targets are
+            solved in parallel with the GIL released, and the result is the same bit for bit whatever the count
+            (docs/threads.md).
 
         Returns
         -------
