@@ -244,7 +244,7 @@ FamilyResult OrientationFamily::search(const Eigen::Matrix3d& R, FamilyObjective
             if (i + 1 >= n) continue;
             // Between two valid breakpoints every sample is valid; min(f1, f2) of two monotone functions
             // exceeds its end values only at their crossing.
-            const Sample& r = samples[static_cast<std::size_t>(i + 1)];
+            const Sample& r = samples[static_cast<std::size_t>(i) + 1];
             if (!r.valid || !((p.f1 - p.f2 > 0.0) != (r.f1 - r.f2 > 0.0))) continue;
             if (std::min(std::max(p.f1, r.f1), std::max(p.f2, r.f2)) <= value_of(best)) continue;
             const Sample c = crossing(f, p, r);

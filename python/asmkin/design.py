@@ -1861,7 +1861,7 @@ class Contribution(NamedTuple):
     dimension: str  #: its name in PIN_DIMENSION_NAMES ("front_pitch.ad")
     share: float  #: its share of the linear variance, 0 to 1
     rate: float  #: ∂(end or width)/∂(dimension) [mrad/mm, the same number as rad/m]
-    std: float  #: |rate| · σ, the standard deviation it alone gives [rad]
+    std: float  #: abs(rate) · σ, the standard deviation it alone gives [rad]
 
 
 class Contributions(_Frozen):
