@@ -812,7 +812,7 @@ const std::map<std::string, Case>& cases() {
         {"C-320",
          [] {
              std::vector<double> R(27, 0.0);
-             for (int i = 0; i < 3; ++i) R[9 * i] = R[9 * i + 4] = R[9 * i + 8] = 1.0;
+             for (std::size_t i = 0; i < 3; ++i) R[9 * i] = R[9 * i + 4] = R[9 * i + 8] = 1.0;
              R[9 + 8] = -1.0;  // diag(1, 1, -1)
              std::vector<IKSolution> out(3);
              orientation_ik_batch(design(), R.data(), 3, {}, out.data());
