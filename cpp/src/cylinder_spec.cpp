@@ -2,6 +2,7 @@
 
 #include <stdexcept>
 #include <string>
+#include <utility>
 
 #include "asmkin/detail/check.hpp"
 
@@ -45,6 +46,15 @@ void CylinderSpec::validate() const {
     if (rod_diameter && !bore_diameter) {
         throw std::invalid_argument("CylinderSpec.bore_diameter is not given but rod_diameter = " +
                                     detail::format(*rod_diameter) + ": give both diameters or neither");
+    }
+    // A bore (or rod) as wide as the whole retracted cylinder is a value in mm among values in m (issue 13).
+    for (const auto& [field, value] :
+         {std::pair{"bore_diameter", bore_diameter}, std::pair{"rod_diameter", rod_diameter}}) {
+        if (value && !(*value < retracted_length)) {
+            throw std::invalid_argument(std::string("CylinderSpec.") + field + " = " + detail::format(*value) +
+                                        ": must be less than retracted_length = " + detail::format(retracted_length) +
+                                        "; " + detail::metres_advice);
+        }
     }
     if (bore_diameter && !(*rod_diameter < *bore_diameter)) {
         throw std::invalid_argument("CylinderSpec.rod_diameter = " + detail::format(*rod_diameter) +

@@ -14,14 +14,6 @@ namespace {
 
 constexpr double pi = 3.14159265358979323846;
 
-void require_in(double value, double lo, double hi, const std::string& name, const char* what) {
-    detail::require_finite(value, name);
-    if (!(value >= lo && value <= hi)) {
-        throw std::domain_error(name + " = " + detail::format(value) + ": outside the " + what + " " +
-                                detail::interval(lo, hi) + " rad");
-    }
-}
-
 // Builds a linkage, prefixing any geometry error with the Mechanism field it comes from.
 template <class Make>
 CylinderLinkage make_linkage(const char* field, Make make) {
@@ -111,10 +103,12 @@ bool Mechanism::within_limits(const JointAngles& q) const {
 }
 
 void Mechanism::require_within_limits(const JointAngles& q, const std::string& suffix) const {
-    require_in(q.theta_r, ranges_.rear_pitch.lo, ranges_.rear_pitch.hi, "theta_r" + suffix, "rear pitch range");
-    require_in(q.phi, ranges_.steer.lo, ranges_.steer.hi, "phi" + suffix, "steer range");
-    require_in(q.psi, roll_limits_.lo, roll_limits_.hi, "psi" + suffix, "roll limits");
-    require_in(q.theta_f, ranges_.front_pitch.lo, ranges_.front_pitch.hi, "theta_f" + suffix, "front pitch range");
+    detail::require_angle_in(q.theta_r, ranges_.rear_pitch.lo, ranges_.rear_pitch.hi, "theta_r" + suffix,
+                             "rear pitch range");
+    detail::require_angle_in(q.phi, ranges_.steer.lo, ranges_.steer.hi, "phi" + suffix, "steer range");
+    detail::require_angle_in(q.psi, roll_limits_.lo, roll_limits_.hi, "psi" + suffix, "roll limits");
+    detail::require_angle_in(q.theta_f, ranges_.front_pitch.lo, ranges_.front_pitch.hi, "theta_f" + suffix,
+                             "front pitch range");
 }
 
 std::array<Eigen::Matrix4d, 5> Mechanism::frames(const JointAngles& q, const RearPose& pose, Limits limits) const {

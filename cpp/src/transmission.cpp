@@ -86,12 +86,8 @@ AngleInterval joint_limits(const Mechanism& m, Joint joint) {
 }
 
 void check_joint_angle(const Mechanism& m, Joint joint, double angle, const std::string& name) {
-    detail::require_finite(angle, name);
     const AngleInterval lim = joint_limits(m, joint);
-    if (!(angle >= lim.lo && angle <= lim.hi)) {
-        throw std::domain_error(name + " = " + detail::format(angle) + ": outside the " + joint_interval(joint) + " " +
-                                detail::interval(lim.lo, lim.hi) + " rad");
-    }
+    detail::require_angle_in(angle, lim.lo, lim.hi, name, joint_interval(joint));
 }
 
 // ---- oil volumes ----------------------------------------------------------------------------------------

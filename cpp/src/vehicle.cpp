@@ -34,10 +34,7 @@ void check_steer(const Mechanism& m, double phi, const std::string& name, Limits
     detail::require_finite(phi, name);
     if (limits == Limits::raise) {
         const JointRange& r = m.joint_ranges().steer;
-        if (!r.contains(phi)) {
-            throw std::domain_error(name + " = " + detail::format(phi) + ": outside the steer range " +
-                                    detail::interval(r.lo, r.hi) + " rad");
-        }
+        detail::require_angle_in(phi, r.lo, r.hi, name, "steer range");
     }
     if (!(std::abs(phi) < pi / 2)) {
         throw std::domain_error(name + " = " + detail::format(phi) +

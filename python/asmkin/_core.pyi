@@ -21,6 +21,7 @@ __all__: list[str] = [
     "T_4_5",
     "ActuatedAngles",
     "Articulation",
+    "AsmkinUnitWarning",
     "Axis",
     "ChainLengths",
     "Cylinder",
@@ -92,6 +93,11 @@ __all__: list[str] = [
     "trans",
     "with_pin_dimensions",
 ]
+
+class AsmkinUnitWarning(UserWarning):
+    """
+    A value that looks like millimetres where asmkin takes metres (a dimension above 10 m); a UserWarning, so warnings.filterwarnings can silence it or make it an error.
+    """
 
 class CylinderLengths(typing.NamedTuple):
     """
@@ -425,6 +431,11 @@ class ChainLengths:
     ------
     ValueError
         If a length is not finite and positive.
+
+    Warns
+    -----
+    AsmkinUnitWarning
+        If a length is above 10 m: millimetres passed for metres?
     """
     def __delattr__(self, name: str) -> None: ...
     def __eq__(self, arg0: ChainLengths) -> bool: ...
@@ -588,7 +599,13 @@ class CylinderSpec:
     Raises
     ------
     ValueError
-        If a length or diameter is not finite and positive, only one diameter is given, or rod ≥ bore.
+        If a length or diameter is not finite and positive, only one diameter is given, a diameter is not less
+        than retracted_length (a value in mm?), or rod ≥ bore.
+
+    Warns
+    -----
+    AsmkinUnitWarning
+        If retracted_length or stroke is above 10 m: millimetres passed for metres?
     """
     @staticmethod
     def paper() -> CylinderSpec:
@@ -937,6 +954,11 @@ class SteerGeometry:
     ------
     ValueError
         If a length is not finite and positive.
+
+    Warns
+    -----
+    AsmkinUnitWarning
+        If a length is above 10 m: millimetres passed for metres?
     """
     def __delattr__(self, name: str) -> None: ...
     def __eq__(self, arg0: SteerGeometry) -> bool: ...
@@ -1036,6 +1058,11 @@ class RearPitchGeometry:
     ------
     ValueError
         If a length is not finite and positive.
+
+    Warns
+    -----
+    AsmkinUnitWarning
+        If a length is above 10 m: millimetres passed for metres?
     """
     def __delattr__(self, name: str) -> None: ...
     def __eq__(self, arg0: RearPitchGeometry) -> bool: ...
@@ -1128,6 +1155,11 @@ class FrontPitchGeometry:
     ------
     ValueError
         If a length is not finite and positive.
+
+    Warns
+    -----
+    AsmkinUnitWarning
+        If a length is above 10 m: millimetres passed for metres?
     """
     def __delattr__(self, name: str) -> None: ...
     def __eq__(self, arg0: FrontPitchGeometry) -> bool: ...
@@ -1982,6 +2014,7 @@ class Mechanism:
         theta_r: typing.Any = None,
         unreachable: str = "raise",
         tolerance: typing.SupportsFloat | typing.SupportsIndex = 1e-09,
+        threads: typing.Any = None,
     ) -> typing.Any:
         """
         Orientation IK: joints with ¹R₅ = Ry(theta_r) Rz(phi) Rx(psi) Ry(theta_f) equal to the target.
@@ -2004,6 +2037,10 @@ class Mechanism:
             reachable False).
         tolerance : float, default 1e-9
             The largest residual [rad] that counts as reached.
+        threads : int, optional
+            None (the default thread count, at most one per 64 targets) or a count from 1 to 1024; the targets are
+            solved in parallel with the GIL released, and the result is the same bit for bit whatever the count
+            (docs/threads.md).
 
         Returns
         -------
@@ -2164,6 +2201,7 @@ class Mechanism:
         *,
         unreachable: str = "raise",
         tolerance: typing.SupportsFloat | typing.SupportsIndex = 1e-09,
+        threads: typing.Any = None,
     ) -> typing.Any:
         """
         Position IK: joints that put O5 (front_center) at a target in the rear frame, within the joint ranges.
@@ -2180,6 +2218,10 @@ class Mechanism:
             False).
         tolerance : float, default 1e-9
             The largest residual [m] that counts as reached.
+        threads : int, optional
+            None (the default thread count, at most one per 64 targets) or a count from 1 to 1024; the targets are
+            solved in parallel with the GIL released, and the result is the same bit for bit whatever the count
+            (docs/threads.md).
 
         Returns
         -------

@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <array>
 #include <cstddef>
+#include <initializer_list>
 #include <iterator>
 #include <string>
 #include <utility>
@@ -145,14 +146,30 @@ template <class T, std::size_t N>
 std::string lengths_doc(const char* summary, const Field<T> (&fields)[N]) {
     std::string doc = std::string(summary) + "\nParameters\n----------\n";
     for (const Field<T>& f : fields) doc += std::string(f.name) + " : float\n    " + f.doc + "\n";
-    return doc + "\nRaises\n------\nValueError\n    If a length is not finite and positive.\n";
+    return doc + "\nRaises\n------\nValueError\n    If a length is not finite and positive.\n" +
+           "\nWarns\n-----\nAsmkinUnitWarning\n    If a length is above 10 m: millimetres passed for metres?\n";
+}
+
+// Warns (AsmkinUnitWarning) for the first of the {name, value} above detail::plausible_length: "SteerGeometry.ab
+// = 177 m is more than 10 m; asmkin uses metres: did you pass mm?". A warning, not an error: a large vehicle
+// is a valid geometry, and the core computes it.
+void warn_if_millimetres(const char* class_name, std::initializer_list<std::pair<const char*, double>> values) {
+    for (const auto& [name, value] : values) {
+        if (value > detail::plausible_length) {
+            warn_units(std::string(class_name) + "." + name + " = " + fmt(value) + " m is more than " +
+                       fmt(detail::plausible_length) + " m; " + detail::metres_advice);
+            return;
+        }
+    }
 }
 
 template <class T, std::size_t N, std::size_t... I>
-void bind_length_init(py::class_<T>& cls, const Field<T> (&fields)[N], std::index_sequence<I...> /*unused*/) {
-    cls.def(py::init([](decltype(I, 0.0)... lengths) {
+void bind_length_init(py::class_<T>& cls, const char* class_name, const Field<T> (&fields)[N],
+                      std::index_sequence<I...> /*unused*/) {
+    cls.def(py::init([class_name, names = std::array<const char*, N>{fields[I].name...}](decltype(I, 0.0)... lengths) {
                 T v{lengths...};
                 v.validate();
+                warn_if_millimetres(class_name, {{names[I], lengths}...});
                 return v;
             }),
             py::arg(fields[I].name)...);
@@ -177,7 +194,7 @@ template <class T, std::size_t N>
 py::class_<T> bind_lengths(py::module_& m, const char* class_name, const char* summary, const Field<T> (&fields)[N],
                            const char* var, const char* mechanism_field) {
     py::class_<T> cls(m, class_name, lengths_doc(summary, fields).c_str());
-    bind_length_init(cls, fields, std::make_index_sequence<N>{});
+    bind_length_init(cls, class_name, fields, std::make_index_sequence<N>{});
     readonly_fields(cls, class_name, fields, var, mechanism_field);
     value_methods(cls, class_name, fields);
     return cls;
@@ -484,12 +501,19 @@ rod_diameter : float or None, optional
 Raises
 ------
 ValueError
-    If a length or diameter is not finite and positive, only one diameter is given, or rod ≥ bore.
+    If a length or diameter is not finite and positive, only one diameter is given, a diameter is not less
+    than retracted_length (a value in mm?), or rod ≥ bore.
+
+Warns
+-----
+AsmkinUnitWarning
+    If retracted_length or stroke is above 10 m: millimetres passed for metres?
 )pbdoc");
     spec.def(py::init([](double retracted_length, double stroke, std::optional<double> bore_diameter,
                          std::optional<double> rod_diameter) {
                  CylinderSpec s{retracted_length, stroke, bore_diameter, rod_diameter};
                  s.validate();
+                 warn_if_millimetres("CylinderSpec", {{"retracted_length", retracted_length}, {"stroke", stroke}});
                  return s;
              }),
              py::arg("retracted_length"), py::arg("stroke"), py::arg("bore_diameter") = py::none(),

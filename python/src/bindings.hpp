@@ -26,6 +26,11 @@ void bind_threads(py::module_& m);     // set_num_threads, get_num_threads (bind
 // pin layout, URDF and MJCF (bind_description.cpp)
 void bind_description(py::module_& m);
 
+// asmkin._core.AsmkinUnitWarning, the UserWarning of a value that looks like millimetres (issue 13): made
+// once by module.cpp, before the topics; warn_units issues it with `message`, pointing at the caller's line.
+void bind_unit_warning(py::module_& m);
+void warn_units(const std::string& message);
+
 // pybind11's `py::self == py::self` (__eq__ from operator==) and `py::self != py::self`, spelled once:
 // clang-tidy's misc-redundant-expression reads the idiom as an expression compared with itself.
 inline const auto self_eq = py::self == py::self;  // NOLINT(misc-redundant-expression)

@@ -1059,7 +1059,7 @@ const std::map<std::string, Case>& cases() {
              displaced_volumes(with_diameters().cylinder(), CylinderLengths{0.16, 0.16, 0.16, -1e308},
                                CylinderLengths{0.16, 0.16, 0.16, 1e308});
          }},
-        {"C-277", [] { displaced_volume(CylinderSpec{0.150, 0.053, 2.0, 1.0}, 1e308); }},
+        {"C-277", [] { displaced_volume(CylinderSpec{2.5, 0.053, 2.0, 1.0}, 1e308); }},
         {"C-278", [] { set_num_threads(1025); }},
         {"C-279", [] { joint_label(static_cast<Joint>(4)); }},
         {"C-280", [] { angle_symbol(static_cast<Joint>(4)); }},
@@ -1093,6 +1093,11 @@ const std::map<std::string, Case>& cases() {
         {"C-294", [] { batch_ranges(design(), pin_dimensions(design()).data(), 1, InvalidDesign::raise, 1025); }},
         {"C-295",
          [] { batch_ranges(design(), pin_dimensions(design()).data(), 1, static_cast<InvalidDesign>(2)); }},
+        {"C-297", on(CylinderSpec{0.2, 0.08, 40.0, 20.0}, &CylinderSpec::validate)},
+        {"C-298", each({[] { design().require_within_limits(q(0.0, 30.0, 0.0, 0.0)); },
+                        [] { design().frames(q(0.0, 30.0, 0.0, 0.0)); },
+                        [] { check_joint_angle(design(), Joint::steer, 30.0, "phi"); },
+                        [] { turning_radius(design(), 30.0); }})},
         {"C-296",
          [] {
              const std::vector<double> d = two_designs(PinDimension::steer_ab, 0.1);

@@ -343,8 +343,8 @@ TEST_CASE("Transmission: values past the largest double are reported, not return
     ASMKIN_CHECK_THROWS_CONTAINING(
         displaced_volumes(spec, CylinderLengths{0.16, 0.16, 0.16, -1e308}, CylinderLengths{0.17, 0.17, 0.17, 1e308}),
         std::invalid_argument, "to.front_pitch - from.front_pitch = inf: must be finite");
-    // A 2 m bore: π m² of piston, so 1e308 m of stroke is π·1e308 m³.
-    const CylinderSpec huge{0.150, 0.053, 2.0, 1.0};
+    // A 2 m bore (of a 2.5 m cylinder): π m² of piston, so 1e308 m of stroke is π·1e308 m³.
+    const CylinderSpec huge{2.5, 0.053, 2.0, 1.0};
     ASMKIN_CHECK_THROWS_CONTAINING(displaced_volume(huge, 1e308), std::domain_error,
                                    "cap volume = inf: overflows for delta_length = 1e+308 m");
 }

@@ -31,6 +31,7 @@ import json
 import math
 import re
 import tempfile
+import warnings
 from pathlib import Path
 
 import asmkin
@@ -619,7 +620,9 @@ BAD_REAR = RearPitchGeometry(0.08, 0.06, 0.15, 0.04, 0.02)
 # front: |CD(0)| = sqrt(0.1^2 + 0.05^2) = 0.1118 < 0.150; steer: |BC(0)| = sqrt(0.12^2 + 0.02^2) < 0.150
 BAD_FRONT, BAD_STEER = FrontPitchGeometry(0.1, 0.1, 0.05), SteerGeometry(0.1, 0.06, 0.06, 0.06)
 # Cylinders whose neutral steer lengths lie outside their strokes.
-BAD_CYLINDERS = (CylinderSpec(1.0, 0.01), CylinderSpec(1e300, 1e300), CylinderSpec(0.01, 0.01))
+with warnings.catch_warnings():  # 1e300 m is no millimetre mistake here (P-349)
+    warnings.simplefilter("ignore", asmkin.AsmkinUnitWarning)
+    BAD_CYLINDERS = (CylinderSpec(1.0, 0.01), CylinderSpec(1e300, 1e300), CylinderSpec(0.01, 0.01))
 
 
 @case("P-37")
@@ -2308,6 +2311,7 @@ RESULTS = {
     "ModeError",
     "WorkspaceTooLargeError",
     "WorkspaceCancelled",
+    "AsmkinUnitWarning",
     "design.LinkageDesign",
     "design.Synthesis",
     "design.RangeSamples",
@@ -2405,3 +2409,62 @@ def test_every_public_entry_point_has_a_row():
     # The results appear where assigning their fields is refused (P-272).
     unknown = sorted(covered - public_api() - NO_INPUT - RAISING_PROPERTIES - RESULTS)
     assert unknown == [], f"entry points in docs/errors.md that are not public API names: {unknown}"
+
+
+@case("P-349")
+def _():
+    # Each field above 10 m, at construction and through replace: accepted as given, one warning naming it.
+    mm = {
+        ChainLengths: ("l3", M.chain),
+        SteerGeometry: ("ab", M.steer),
+        RearPitchGeometry: ("de", M.rear_pitch),
+        FrontPitchGeometry: ("bc", M.front_pitch),
+        CylinderSpec: ("retracted_length", CylinderSpec(0.2, 0.08)),
+    }
+    for cls, (field, value) in mm.items():
+        fields = {n: getattr(value, n) for n in params(cls)}
+        big = 1000 * fields[field]
+        for make in (lambda: cls(**{**fields, field: big}), lambda: value.replace(**{field: big})):
+            with pytest.warns(asmkin.AsmkinUnitWarning) as record:
+                made = make()
+            assert getattr(made, field) == big
+            (w,) = record
+            assert str(w.message) == (
+                f"{cls.__name__}.{field} = {repr(big).removesuffix('.0')} m is more than 10 m; asmkin uses metres: did you pass mm?"
+            )
+            assert w.filename == __file__  # the caller's line
+    assert issubclass(asmkin.AsmkinUnitWarning, UserWarning)
+    with warnings.catch_warnings():
+        warnings.simplefilter("error")
+        assert CylinderSpec(10.0, 10.0).retracted_length == 10.0  # 10 m itself is not suspect
+    with warnings.catch_warnings():
+        warnings.filterwarnings("ignore", category=asmkin.AsmkinUnitWarning)
+        assert CylinderSpec(200, 80).stroke == 80
+
+
+register(
+    {
+        "P-350": lambda: [
+            call(CylinderSpec, 0.2, 0.08, 40, 20),
+            call(CylinderSpec, 0.2, 0.08, 0.2, 0.02),
+            call(CylinderSpec, 0.2, 0.08, 0.04, 20),
+            call(CylinderSpec(0.2, 0.08, 0.04, 0.02).replace, bore_diameter=40, rod_diameter=20),
+        ],
+        "P-351": lambda: [
+            named(r"^phi = 30: outside the steer range \[", M.forward, 0.0, 30.0, 0.0, 0.0),
+            named(r"^theta_f = -30: outside the front pitch range", M.cylinder_lengths, 0.0, 0.0, -30.0),
+            named(r"^phi = 25: outside the steer range", M.turning_radius, 25.0),
+            call(asmkin.cylinder_speed, M, Cylinder.rear_pitch, 20.0, 0.1),
+            call(Articulation(M, Mode.active).command, theta_r=20.0),
+        ],
+    }
+)
+
+
+def test_an_angle_less_than_pi_outside_its_range_has_no_degrees_hint():
+    # The hint only past π beyond the range: no radian value near a joint lies there.
+    hi = M.joint_ranges().steer.hi
+    for phi, hint in ((0.9, False), (hi + math.pi * 0.999, False), (hi + math.pi * 1.001, True), (-30.0, True)):
+        with pytest.raises(ValueError) as info:
+            M.forward(0.0, phi, 0.0, 0.0)
+        assert ("(degrees? use numpy.radians)" in str(info.value)) is hint, str(info.value)

@@ -96,6 +96,7 @@ def _instances():
         "WorkspaceBounds": M.workspace_bounds(3, 3, 3, n_roll=2),
         "WorkspaceVoxels": M.workspace_voxels(0.05, 3, 3, 3, n_roll=2),
         "WorkspaceCancelled": asmkin.WorkspaceCancelled("cancelled"),
+        "AsmkinUnitWarning": asmkin.AsmkinUnitWarning("did you pass mm?"),
         "WorkspaceTooLargeError": asmkin.WorkspaceTooLargeError("too large"),
         "IKJoints": M.orientation_ik(pitch=0.1).joints,
         "IKSolution": M.position_ik(tuple(M.front_center(0.1, 0.1, 0.1, 0.1))),

@@ -39,7 +39,8 @@ struct CylinderSpec {
     double annulus_area() const;
 
     // Throws std::invalid_argument naming the first field that is not positive and finite, a diameter
-    // given without the other, or a rod diameter not less than the bore diameter.
+    // given without the other, a diameter not less than retracted_length (with detail::metres_advice: a
+    // value in mm), or a rod diameter not less than the bore diameter.
     void validate() const;
     bool operator==(const CylinderSpec& other) const;
     bool operator!=(const CylinderSpec& other) const { return !(*this == other); }

@@ -106,8 +106,28 @@ inline void require_array(const void* pointer, std::size_t n, const char* name) 
     }
 }
 
+// A length [m] above which a dimension is likelier millimetres than a vehicle's metres (issue 13): the Python
+// bindings warn (asmkin.AsmkinUnitWarning) when a geometry value enters with one; the C++ types accept it.
+inline constexpr double plausible_length = 10.0;
+
+// The advice every message on a likely unit mistake ends with.
+inline constexpr const char* metres_advice = "asmkin uses metres: did you pass mm?";
+
 // An allowed interval, to 12 significant digits: the bounds are derived (0.150 + 0.053 is
 // 0.20299999999999999 in binary), and the reader wants "0.203".
 inline std::string interval(double lo, double hi) { return "[" + format(lo, 12) + ", " + format(hi, 12) + "]"; }
+
+// A finite angle [rad] within [lo, hi], the joint range or roll limits `what` ("steer range"): otherwise
+// std::domain_error "phi = 0.9: outside the steer range [-0.42, 0.42] rad", with " (degrees? use
+// numpy.radians)" appended when the angle lies more than π outside, which no radian value near a joint does.
+inline void require_angle_in(double value, double lo, double hi, std::string_view name, std::string_view what) {
+    require_finite(value, name);
+    if (!(value >= lo && value <= hi)) {
+        constexpr double pi = 3.14159265358979323846;
+        const bool degrees = value < lo - pi || value > hi + pi;
+        throw std::domain_error(std::string(name) + " = " + format(value) + ": outside the " + std::string(what) + " " +
+                                interval(lo, hi) + " rad" + (degrees ? " (degrees? use numpy.radians)" : ""));
+    }
+}
 
 }  // namespace asmkin::detail
