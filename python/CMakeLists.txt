@@ -13,6 +13,7 @@ pybind11_add_module(_core MODULE
   src/bind_threads.cpp
   src/bind_description.cpp
   src/arrays.cpp
+  src/keywords.cpp
   src/progress.cpp
   src/results.cpp
   src/values.cpp)

@@ -1225,7 +1225,7 @@ class FrontPitchGeometry:
 
 class Cylinder:
     """
-    The cylinders: two steer (BC right, AD left), rear pitch (a pair), front pitch.
+    The cylinders: two steer (BC right, AD left), rear pitch (a pair), front pitch; taken by name too ("rear_pitch").
 
     Members:
 
@@ -1250,7 +1250,10 @@ class Cylinder:
     def __getstate__(self) -> int: ...
     def __hash__(self) -> int: ...
     def __index__(self) -> int: ...
+    @typing.overload
     def __init__(self, value: typing.SupportsInt | typing.SupportsIndex) -> None: ...
+    @typing.overload
+    def __init__(self, name: str) -> None: ...
     def __int__(self) -> int: ...
     @typing.overload
     def __ne__(self, other: Cylinder) -> bool: ...
@@ -2822,7 +2825,7 @@ class WorkspaceVoxels:
 
 class Joint:
     """
-    The four joints of the chain (section 3), named as JointRanges and Cylinder name them.
+    The four joints of the chain (section 3), named as JointRanges and Cylinder name them; taken by name too ("steer").
 
     Members:
 
@@ -2847,7 +2850,10 @@ class Joint:
     def __getstate__(self) -> int: ...
     def __hash__(self) -> int: ...
     def __index__(self) -> int: ...
+    @typing.overload
     def __init__(self, value: typing.SupportsInt | typing.SupportsIndex) -> None: ...
+    @typing.overload
+    def __init__(self, name: str) -> None: ...
     def __int__(self) -> int: ...
     @typing.overload
     def __ne__(self, other: Joint) -> bool: ...
@@ -2863,7 +2869,7 @@ class Joint:
 
 class Mode:
     """
-    The operating modes of section 2 (docs/modes.md).
+    The operating modes of section 2 (docs/modes.md); taken by name too ("active").
 
     float (oil flows freely, every joint follows an imposed motion), lock (oil stopped: steer and pitches held),
     active (the valves drive the cylinders). The roll is passive in all three.
@@ -2889,7 +2895,10 @@ class Mode:
     def __getstate__(self) -> int: ...
     def __hash__(self) -> int: ...
     def __index__(self) -> int: ...
+    @typing.overload
     def __init__(self, value: typing.SupportsInt | typing.SupportsIndex) -> None: ...
+    @typing.overload
+    def __init__(self, name: str) -> None: ...
     def __int__(self) -> int: ...
     @typing.overload
     def __ne__(self, other: Mode) -> bool: ...
@@ -3515,6 +3524,11 @@ def _batch_ranges(
 ) -> tuple[tuple, tuple, tuple]:
     """
     Private kernel of asmkin.design.batch_ranges: (lo, hi, lo_limit, hi_limit, status) of steer, rear_pitch and front_pitch for the designs `dimensions` (N, 12) [m].
+    """
+
+def _did_you_mean(name: typing.Any, options: collections.abc.Sequence[str]) -> str:
+    """
+    " (did you mean 'front_pitch'?)" for the option nearest `name`: one equal but for case, else the closest by difflib's ratio (at least 0.6), else the one option that `name` begins (bore for bore_diameter); "" when none is near or `name` is not a str. The one suggestion of every message on a mistyped keyword, key or name.
     """
 
 def _integer(value: typing.Any, name: str, lo: int, hi: int) -> int:

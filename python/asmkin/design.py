@@ -66,7 +66,7 @@ from ._core import (
     with_pin_dimensions,
 )
 from ._doc import _F, with_method_pieces, with_pieces
-from ._names import did_you_mean
+from ._core import _did_you_mean as did_you_mean
 from .paper import PAPER_MIN_STEER, PAPER_RANGES, _shown
 
 if TYPE_CHECKING:  # matplotlib is optional: imported only to draw

@@ -42,7 +42,7 @@ from ._core import (
     RollLimits,
     SteerGeometry,
 )
-from ._names import did_you_mean
+from ._core import _did_you_mean as did_you_mean
 
 __all__ = ["FORMAT", "from_dict", "from_json", "load", "to_dict", "to_json"]
 

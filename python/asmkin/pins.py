@@ -152,8 +152,11 @@ def _check_mechanism(m: Any) -> Mechanism:
 
 
 def _check_cylinder(cylinder: Any) -> Cylinder:
+    """A Cylinder, or its name as a str (ValueError from ``Cylinder(name)`` for another str)."""
+    if isinstance(cylinder, str):
+        return Cylinder(cylinder)
     if not isinstance(cylinder, Cylinder):
-        raise TypeError(f"cylinder: expected an asmkin.Cylinder, got {type(cylinder).__name__}")
+        raise TypeError(f"cylinder: expected an asmkin.Cylinder or its name, got {type(cylinder).__name__}")
     return cylinder
 
 
@@ -182,8 +185,8 @@ def linkage_pins(m: Mechanism, cylinder: Cylinder, angle: Any = 0.0, *, limits: 
     ----------
     m : Mechanism
         The mechanism.
-    cylinder : Cylinder
-        The cylinder; its joint's angle is `angle`.
+    cylinder : Cylinder or str
+        The cylinder, or its name ("rear_pitch"); its joint's angle is `angle`.
     angle : array_like of float, default 0.0
         The angle of the cylinder's joint [rad]: φ for the steer, θr or θf for a pitch.
     {limits}

@@ -68,6 +68,36 @@ unsigned to_thread_count(const py::object& threads);
 // for a non-str, ValueError for another string, each naming `name` and listing the choices.
 std::size_t to_choice(const py::object& value, const char* name, std::initializer_list<const char*> choices);
 
+// " (did you mean 'theta_f'?)" for the option nearest `name` (keywords.cpp; _core._did_you_mean for the
+// Python layers): one equal but for case, else difflib's closest (ratio ≥ 0.6), else the one option `name`
+// begins; "" if none.
+std::string did_you_mean(const std::string& name, const std::vector<std::string>& options);
+
+// Throws ValueError `message` from an enum's name constructor, and keeps it for the call being dispatched:
+// when a str passed for the enum then matches no overload, that call raises it (keywords.cpp).
+[[noreturn]] void refuse_name(const std::string& message);
+
+// The enum E takes its names as str wherever it is taken: E("rear_pitch"), and any argument declared E
+// (pybind11's implicit conversion through that constructor). A name that is none of E's raises ValueError
+// "Cylinder 'rear_pich': not a Cylinder; the names are ... (did you mean 'rear_pitch'?)".
+template <class E>
+void accept_names(py::enum_<E>& e) {
+    const py::handle cls = e;  // the enum's class, which the module holds
+    e.def(py::init([cls](const std::string& name) {
+              const py::dict members = cls.attr("__members__");
+              if (members.contains(name)) return members[py::str(name)].template cast<E>();
+              std::vector<std::string> names;
+              for (const auto item : members) names.push_back(py::str(item.first));
+              std::string listed;
+              for (const std::string& n : names) listed += (listed.empty() ? "" : ", ") + n;
+              const std::string type = py::str(cls.attr("__name__"));
+              refuse_name(type + " '" + name + "': not a " + type + "; the names are " + listed +
+                          did_you_mean(name, names));
+          }),
+          py::arg("name"));
+    py::implicitly_convertible<py::str, E>();
+}
+
 // limits=: 'raise', 'nan' or 'ignore' (Limits); TypeError for a non-str, ValueError for another string.
 Limits to_limits(const py::object& limits);
 

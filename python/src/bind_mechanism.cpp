@@ -101,8 +101,8 @@ std::string constructor_error(const py::args& args, const py::kwargs& kwargs) {
         std::size_t k = 0;
         while (k < argument_count && key != arguments[k].name) ++k;
         if (k == argument_count) {
-            return "Mechanism: unexpected argument '" + key +
-                   "'; the arguments are chain, steer, rear_pitch, front_pitch, cylinder, roll_limits";
+            return "Mechanism: unexpected argument '" + key + "'" + did_you_mean(key, argument_names()) +
+                   "; the arguments are chain, steer, rear_pitch, front_pitch, cylinder, roll_limits";
         }
         if (given[k]) return "Mechanism: argument '" + key + "' given twice (by position and by name)";
         given[k] = py::reinterpret_borrow<py::object>(item.second);
@@ -375,12 +375,14 @@ str
     'avx512' or 'avx2' (vectorised FDLIBM kernels, chosen at run time from the CPU) or 'scalar' (libm).
 )pbdoc");
 
-    py::enum_<Cylinder>(m, "Cylinder",
-                        "The cylinders: two steer (BC right, AD left), rear pitch (a pair), front pitch.")
-        .value("steer_right", Cylinder::steer_right, "Steer cylinder BC, right side (y < 0), Fig. 4(b).")
+    py::enum_<Cylinder> cylinder_enum(m, "Cylinder",
+                                      "The cylinders: two steer (BC right, AD left), rear pitch (a pair), front pitch; "
+                                      "taken by name too (\"rear_pitch\").");
+    cylinder_enum.value("steer_right", Cylinder::steer_right, "Steer cylinder BC, right side (y < 0), Fig. 4(b).")
         .value("steer_left", Cylinder::steer_left, "Steer cylinder AD, left side (y > 0), Fig. 4(b).")
         .value("rear_pitch", Cylinder::rear_pitch, "The two rear pitch cylinders EF, Fig. 6.")
         .value("front_pitch", Cylinder::front_pitch, "The front pitch cylinder CD, Fig. 7.");
+    accept_names(cylinder_enum);
 
     py::enum_<LimitKind>(m, "LimitKind", "What stops a joint at one end of its range.")
         .value("min_length", LimitKind::min_length, "The cylinder is fully retracted.")

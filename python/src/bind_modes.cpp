@@ -120,12 +120,15 @@ ValueError
 
 void bind_modes(py::module_& m) {
     // ---- joints ----------------------------------------------------------------------------------------
-    py::enum_<Joint>(m, "Joint",
-                     "The four joints of the chain (section 3), named as JointRanges and Cylinder name them.")
-        .value("rear_pitch", Joint::rear_pitch, "Rear pitch θr, driven by the two rear pitch cylinders.")
+    py::enum_<Joint> joint_enum(
+        m, "Joint",
+        "The four joints of the chain (section 3), named as JointRanges and Cylinder name them; "
+        "taken by name too (\"steer\").");
+    joint_enum.value("rear_pitch", Joint::rear_pitch, "Rear pitch θr, driven by the two rear pitch cylinders.")
         .value("steer", Joint::steer, "Steer φ, driven by the two steer cylinders.")
         .value("roll", Joint::roll, "Roll ψ, passive: no cylinder.")
         .value("front_pitch", Joint::front_pitch, "Front pitch θf, driven by the front pitch cylinder.");
+    accept_names(joint_enum);
 
     m.def("joint_of", &joint_of, py::arg("cylinder"), R"pbdoc(
 The Joint a Cylinder drives.
@@ -190,16 +193,17 @@ tuple of (float, float)
 )pbdoc");
 
     // ---- operating modes -------------------------------------------------------------------------------
-    py::enum_<Mode>(m, "Mode",
-                    R"pbdoc(
-The operating modes of section 2 (docs/modes.md).
+    py::enum_<Mode> mode_enum(m, "Mode",
+                              R"pbdoc(
+The operating modes of section 2 (docs/modes.md); taken by name too ("active").
 
 float (oil flows freely, every joint follows an imposed motion), lock (oil stopped: steer and pitches held),
 active (the valves drive the cylinders). The roll is passive in all three.
-)pbdoc")
-        .value("float", Mode::float_, "\"Float\": the oil flows into and out of the cylinders freely.")
+)pbdoc");
+    mode_enum.value("float", Mode::float_, "\"Float\": the oil flows into and out of the cylinders freely.")
         .value("lock", Mode::lock, "\"Lock\": the oil movement is completely stopped.")
         .value("active", Mode::active, "\"Active control\": the valves extend and retract the cylinders.");
+    accept_names(mode_enum);
 
     py::enum_<RangeEnd>(m, "RangeEnd", "Which end of a joint's interval.")
         .value("lo", RangeEnd::lo)

@@ -31,6 +31,11 @@ void bind_description(py::module_& m);
 void bind_unit_warning(py::module_& m);
 void warn_units(const std::string& message);
 
+// Every function and method of the module (and its submodules) names an unknown keyword, with the nearest
+// valid one, instead of pybind11's "incompatible function arguments" (keywords.cpp); also defines
+// _core._did_you_mean. module.cpp calls it last.
+void name_bad_keywords(py::module_& m);
+
 // pybind11's `py::self == py::self` (__eq__ from operator==) and `py::self != py::self`, spelled once:
 // clang-tidy's misc-redundant-expression reads the idiom as an expression compared with itself.
 inline const auto self_eq = py::self == py::self;  // NOLINT(misc-redundant-expression)

@@ -58,4 +58,5 @@ Import it as `asmkin`, which re-exports it; docs/architecture.md shows the layer
         py::arg("value"), py::arg("name"), py::arg("lo"), py::arg("hi"),
         "value (an int or NumPy integer; not bool, not float) as an int in [lo, hi]; TypeError or ValueError "
         "naming `name` otherwise.");
+    asmkin::python::name_bad_keywords(m);  // last: every function of the module
 }

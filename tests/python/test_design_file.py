@@ -198,13 +198,13 @@ def test_other_bad_documents(tmp_path):
         design_file.load(tmp_path / "none.json")
 
 
-def test_the_module_imports_only_core_and_the_names_helper():
-    """_core imports nothing above it; design_file sits on _core alone (and the private suggestion helper)."""
+def test_the_module_imports_only_core():
+    """_core imports nothing above it; design_file sits on _core alone (its suggestion helper included)."""
     import ast
 
     tree = ast.parse(Path(design_file.__file__).read_text())
     relative = {n.module for n in ast.walk(tree) if isinstance(n, ast.ImportFrom) and n.level == 1}
-    assert relative == {"_core", "_names"}
+    assert relative == {"_core"}
 
 
 def test_a_mechanism_still_pickles_as_before():

@@ -407,6 +407,8 @@ def with_angles(f, *q):
 
 # Where a float, int, bool, enum or asmkin class is declared: a str, None, a list, an array, an object of another
 # class (and an int where an enum or class is declared).
+# The enums that take their names as str (P-352), by declared type.
+NAMED_ENUMS = {f"asmkin._core.{e.__name__}": e for e in (Cylinder, Joint, Mode)}
 DECLARED = re.compile(r"typing\.Supports(Float|Int) \| typing\.SupportsIndex|bool|asmkin\._core\.\w+")
 NOT_DECLARED = ("x", None, [0.1], np.zeros(2), object())
 
@@ -438,6 +440,8 @@ def _():
             if DECLARED.fullmatch(declared):
                 assert accepts(f, *args), f"{name}: the valid arguments {args} do not convert"
                 bad = NOT_DECLARED + (1,) * declared.startswith("asmkin")
+                if NAMED_ENUMS.get(declared):
+                    bad = tuple(b for b in bad if not isinstance(b, str))  # a name (P-353)
                 out += each(f, args, bad, {p if default else k: p}, "")
     return [
         *out,
@@ -1935,7 +1939,7 @@ register(
         ),
         "P-201": lambda: (
             [
-                named(r"^cylinder: expected an asmkin\.Cylinder, got str", f, M, "steer_right")
+                named(r"^cylinder: expected an asmkin\.Cylinder or its name, got NoneType", f, M, None)
                 for f in (asmkin.linkage_pins, plotting.draw_linkage)
             ]
             + [named(r"got int", asmkin.linkage_pins, M, 0)]
@@ -2143,7 +2147,15 @@ register(
             named(r"^steer: expected a SteerGeometry, got float$", Mechanism, *parts(steer=0.1).values()),
         ],
         "P-277": lambda: [
-            named(r"^Mechanism: unexpected argument 'roll'; the arguments are chain, ", Mechanism, **parts(), roll=1),
+            named(
+                r"^Mechanism: unexpected argument 'stear' \(did you mean 'steer'\?\); the arguments", Mechanism, stear=1
+            ),
+            named(
+                r"^Mechanism: unexpected argument 'roll' \(did you mean 'roll_limits'\?\); the arguments are chain, ",
+                Mechanism,
+                **parts(),
+                roll=1,
+            ),
             named(r"^Mechanism: argument 'chain' given twice", Mechanism, M.chain, **parts()),
             named(r"^Mechanism: takes at most 6 arguments", Mechanism, *parts().values(), None),
         ],
@@ -2468,3 +2480,109 @@ def test_an_angle_less_than_pi_outside_its_range_has_no_degrees_hint():
         with pytest.raises(ValueError) as info:
             M.forward(0.0, phi, 0.0, 0.0)
         assert ("(degrees? use numpy.radians)" in str(info.value)) is hint, str(info.value)
+
+
+@case("P-352")
+def _():
+    # Every parameter declared Cylinder, Joint or Mode, of every entry point bound from C++, given an enum name:
+    # the same result as the enum value. And the enums' own constructor.
+    checked = 0
+    for name in sorted(public_api() - {"asmkin reproduce"}):
+        f = resolve(name)
+        if type(getattr(f, "__func__", f)).__name__ not in ("builtin_function_or_method", "pybind11_type"):
+            continue
+        args = good(f)
+        for p, (declared, _) in signature(f).items():
+            if declared in NAMED_ENUMS and isinstance(args.get(p), NAMED_ENUMS[declared]):
+                by_name = {**args, p: args[p].name}
+                result, expected = f(**by_name), f(**args)
+                assert type(result) is type(expected), name
+                if isinstance(expected, (float, np.ndarray, tuple)):
+                    np.testing.assert_equal(result, expected)
+                checked += 1
+    assert checked >= 8, checked
+    pins = asmkin.linkage_pins(M, "front_pitch", 0.1)
+    np.testing.assert_equal(pins, asmkin.linkage_pins(M, Cylinder.front_pitch, 0.1))
+    assert Cylinder("rear_pitch") == Cylinder.rear_pitch and Mode("active") == Mode.active  # not singletons
+    assert Joint("steer") == Joint.steer and Cylinder(2) == Cylinder.rear_pitch
+    a = Articulation(M, "float")
+    a.mode = "active"
+    assert a.mode == Mode.active
+
+
+register(
+    {
+        "P-353": lambda: [
+            named(
+                r"^Cylinder 'rear_pich': not a Cylinder; the names are steer_right, steer_left, rear_pitch, "
+                r"front_pitch \(did you mean 'rear_pitch'\?\)$",
+                M.linkage,
+                "rear_pich",
+            ),
+            named(r"^Mode 'activ': .* \(did you mean 'active'\?\)$", Articulation, M, "activ"),
+            named(r"^Mode 'Float': .*\(did you mean 'float'\?\)$", setattr, Articulation(M), "mode", "Float"),
+            named(r"^Joint 'yaw': not a Joint; the names are rear_pitch, steer, roll, front_pitch$", Joint, "yaw"),
+            named(r"\(did you mean 'steer_left'", asmkin.cylinder_speed, M, "steer_lft", 0.0, 0.1),
+            call(asmkin.pressure_torque, MD, "rear_pich", 0.0, 1e5),
+            named(r"^Cylinder 'BC': .*$", asmkin.linkage_pins, M, "BC"),
+        ],
+    }
+)
+
+
+def _keyword_entry_points():
+    """(name, function, its keywords) of every public entry point bound from C++ that takes no **kwargs."""
+    out = []
+    for name in sorted(public_api() - {"asmkin reproduce"}):
+        f = resolve(name)
+        if isinstance(f, property):
+            continue  # set by assignment, which passes no keyword
+        if type(getattr(f, "__func__", f)).__name__ not in ("builtin_function_or_method", "pybind11_type"):
+            continue
+        if f is Mechanism:
+            continue  # its own message names the argument and the nearest one (P-277)
+        doc = (f.__init__ if isinstance(f, type) else f).__doc__ or ""
+        if "**kwargs" in doc.split("\n\n", 1)[0]:
+            continue  # names a bad keyword itself (Mechanism, replace: P-34, P-273, P-277)
+        # arg0, arg1: pybind11's names of unnamed (positional) parameters, which take no keyword
+        out.append((name, f, [p for p in signature(f) if p.isidentifier() and not re.fullmatch(r"arg\d+", p)]))
+    return out
+
+
+@case("P-354")
+def _():
+    # Every entry point bound from C++, by introspection (a new one without the check fails here): a keyword no
+    # overload takes is named, with its call; a near miss of each keyword gets that keyword suggested.
+    out = []
+    entry_points_ = _keyword_entry_points()
+    assert len(entry_points_) > 100, len(entry_points_)
+    for name, f, keywords in entry_points_:
+        call_name = name.rpartition(".")[2] if not isinstance(f, type) else f.__name__
+        out.append(named(rf"{re.escape(call_name)}\(\) got an unexpected keyword argument 'zz_nope'$", f, zz_nope=1))
+        for k in keywords:
+            typo = k[:-1] + k[-1].upper() if k[-1].islower() else k + "x"
+            out.append(named(rf"got an unexpected keyword argument '{typo}' \(did you mean '{k}'\?\)$", f, **{typo: 0}))
+    return [
+        *out,
+        named(
+            r"^Mechanism\.cylinder_lengths\(\) got an unexpected keyword argument 'theta_F' \(did you mean 'theta_f'\?\)$",
+            M.cylinder_lengths,
+            theta_F=0.1,
+        ),
+        named(r"'check_limits' \(did you mean 'limits'\?\)$", M.forward, 0.0, 0.0, 0.0, 0.0, check_limits="nan"),
+        named(r"^CylinderSpec\(\) got an unexpected keyword argument 'bore'", CylinderSpec, 0.15, 0.05, bore=0.04),
+    ]
+
+
+def test_the_suggestion_helper():
+    # One helper for keywords, keys and names: equal but for case, else difflib's closest, else a unique prefix.
+    f = asmkin._core._did_you_mean
+    assert f("theta_F", ["theta_r", "phi", "theta_f"]) == " (did you mean 'theta_f'?)"
+    assert f("front_pich", ["steer", "rear_pitch", "front_pitch"]) == " (did you mean 'front_pitch'?)"
+    assert (
+        f("bore", ["retracted_length", "stroke", "bore_diameter", "rod_diameter"]) == " (did you mean 'bore_diameter'?)"
+    )
+    assert f("xyz", ["theta_r", "phi"]) == "" and f(3, ["a"]) == "" and f("", ["a"]) == ""
+    # A TypeError raised inside a call (not by pybind11's matching) is left as it is.
+    with pytest.raises(TypeError, match=r"^limits: expected a str"):
+        M.forward(0.0, 0.0, 0.0, 0.0, limits=1)

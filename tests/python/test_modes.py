@@ -79,13 +79,17 @@ def test_modes_and_the_default():
     assert "Mode.lock" in repr(a)
 
 
-def test_mode_must_be_a_mode():
+def test_mode_must_be_a_mode_or_its_name():
     a = Articulation(M)
-    with pytest.raises(TypeError):
-        a.mode = "lock"
+    a.mode = "active"  # a name is taken (docs/errors.md P-352)
+    assert a.mode == Mode.active
+    with pytest.raises(
+        ValueError, match=r"^Mode 'lok': not a Mode; the names are float, lock, active \(did you mean 'lock'\?\)$"
+    ):
+        a.mode = "lok"
     with pytest.raises(TypeError):
         Articulation(M, 2)
-    assert a.mode == Mode.lock
+    assert a.mode == Mode.active
 
 
 def test_mode_changes_keep_the_state():

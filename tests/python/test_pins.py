@@ -215,8 +215,10 @@ def test_sweep_path():
 
 def test_errors():
     m = MECHANISMS["reference"]
-    with pytest.raises(TypeError, match=r"^cylinder: expected an asmkin.Cylinder, got str"):
-        asmkin.linkage_pins(m, "steer_right")
+    with pytest.raises(TypeError, match=r"^cylinder: expected an asmkin.Cylinder or its name, got int"):
+        asmkin.linkage_pins(m, 0)
+    with pytest.raises(ValueError, match=r"\(did you mean 'steer_right'\?\)$"):
+        asmkin.linkage_pins(m, "steer_rigt")
     with pytest.raises(TypeError, match=r"^m: expected an asmkin.Mechanism, got NoneType"):
         asmkin.mechanism_pins(None)
     with pytest.raises(TypeError, match=r"give either q or the angles, not both: got q and phi, theta_f"):
