@@ -1,4 +1,5 @@
-"""Torque and moment arm against the joint angle over each joint range (not in the paper).
+"""Torque and moment arm against the joint angle over each joint range (not in the paper), and the
+cylinders along a motion over time (:func:`plot_cylinder_motion`).
 
 :func:`transmission_data` returns the curves as NumPy arrays in SI units, on which statements can be
 checked without an image; :func:`plot_transmission` draws them (moment arm in mm/rad, torque in N·m) and
@@ -18,11 +19,12 @@ import numpy as np
 
 from ._core import Cylinder, Joint, Mechanism, _integer, cylinders_of, joint_limits, joint_torque, pressure_torque
 from ._doc import with_pieces
+from .modes import CylinderFlows, CylinderMotion
 
 if TYPE_CHECKING:  # matplotlib is optional: imported only to draw
     from matplotlib.figure import Figure
 
-__all__ = ["TransmissionCurve", "TransmissionData", "plot_transmission", "transmission_data"]
+__all__ = ["TransmissionCurve", "TransmissionData", "plot_cylinder_motion", "plot_transmission", "transmission_data"]
 
 
 class TransmissionCurve(NamedTuple):
@@ -177,4 +179,65 @@ def plot_transmission(
         bottom.set_xlabel("joint angle [rad]")
         bottom.set_ylabel(f"torque [N·m], {drive}")
         bottom.legend(fontsize="small")
+    return fig
+
+
+@with_pieces()
+def plot_cylinder_motion(
+    motion: CylinderMotion, flows: Optional[CylinderFlows] = None, fig: Optional["Figure"] = None
+) -> "Figure":
+    """Draw a :func:`asmkin.cylinder_motion` against time, and its flows.
+
+    Lengths [mm], speeds [mm/s] and accelerations [mm/s²] of the four cylinders, one panel each; with
+    `flows` (:func:`asmkin.cylinder_flows`) a fourth panel: the pump supply and the tank return [L/min], and
+    each cylinder's cap-side flow (dashed).
+
+    Parameters
+    ----------
+    motion : CylinderMotion
+        The motion.
+    flows : CylinderFlows or None, default None
+        Its flows, or None for no flow panel.
+    {fig}
+
+    {figure}
+
+    Raises
+    ------
+    TypeError
+        `motion` not a CylinderMotion, `flows` not a CylinderFlows or None.
+    ImportError
+        matplotlib is not installed (``asmkin[plot]``).
+    """
+    if not isinstance(motion, CylinderMotion):
+        raise TypeError(f"motion: expected an asmkin.CylinderMotion, got {type(motion).__name__}")
+    if flows is not None and not isinstance(flows, CylinderFlows):
+        raise TypeError(f"flows: expected an asmkin.CylinderFlows or None, got {type(flows).__name__}")
+    try:
+        from ._figure import new_figure
+    except ImportError as exc:  # pragma: no cover - depends on the environment
+        raise ImportError('asmkin.transmission_plot needs matplotlib: pip install "asmkin[plot]"') from exc
+    if fig is None:
+        fig = new_figure(8, 9 if flows is not None else 7)
+    panels = 3 + (flows is not None)
+    axes = fig.subplots(panels, 1, sharex=True, squeeze=False)[:, 0]
+    for ax, values, label in zip(
+        axes,
+        (motion.lengths, motion.speeds, motion.accelerations),
+        ("length [mm]", "speed dl/dt [mm/s]", "acceleration [mm/s²]"),
+    ):
+        for name, value in zip(values._fields, values):
+            ax.plot(motion.t, 1e3 * value, label=name)
+        ax.set_ylabel(label)
+    axes[0].legend(fontsize="small")
+    if flows is not None:
+        ax = axes[3]
+        ax.plot(motion.t, 6e4 * flows.pump_supply, label="pump supply", color="k")
+        ax.plot(motion.t, 6e4 * flows.tank_return, label="tank return", color="0.5")
+        for name, value in zip(flows.cap._fields, flows.cap):
+            ax.plot(motion.t, 6e4 * value, linestyle="--", linewidth=0.8, label=f"{name} cap")
+        ax.axhline(0.0, color="0.6", linewidth=0.8)
+        ax.set_ylabel("flow [L/min], > 0 into a chamber")
+        ax.legend(fontsize="small", ncol=2)
+    axes[-1].set_xlabel("t [s]")
     return fig

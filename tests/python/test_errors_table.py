@@ -2324,6 +2324,9 @@ RESULTS = {
     "WorkspaceTooLargeError",
     "WorkspaceCancelled",
     "AsmkinUnitWarning",
+    "CylinderValues",
+    "CylinderMotion",
+    "CylinderFlows",
     "design.LinkageDesign",
     "design.Synthesis",
     "design.RangeSamples",
@@ -2586,3 +2589,39 @@ def test_the_suggestion_helper():
     # A TypeError raised inside a call (not by pybind11's matching) is left as it is.
     with pytest.raises(TypeError, match=r"^limits: expected a str"):
         M.forward(0.0, 0.0, 0.0, 0.0, limits=1)
+
+
+def _motion(m=M, n=4):
+    return asmkin.cylinder_motion(m, np.linspace(0.0, 1.0, n), phi=lambda t: 0.1 * t)
+
+
+register(
+    {
+        "P-355": lambda: [
+            named(r"^t: expected shape \(n,\) with n >= 3", asmkin.cylinder_motion, M, 1.0),
+            named(r"^t: expected shape", asmkin.cylinder_motion, M, [0.0, 1.0]),
+            named(r"^t: expected shape", asmkin.cylinder_motion, M, np.zeros((3, 2))),
+            named(r"^t: the times must be finite and strictly increasing", asmkin.cylinder_motion, M, [0.0, 2.0, 1.0]),
+            named(r"^t: the times", asmkin.cylinder_motion, M, [0.0, math.nan, 1.0]),
+        ],
+        "P-356": lambda: [
+            named(
+                r"^phi: expected shape \(3,\) of t, got \(4,\)", asmkin.cylinder_motion, M, [0, 1, 2], phi=np.zeros(4)
+            ),
+            call(asmkin.cylinder_motion, M, [0, 1, 2], theta_f=lambda t: np.zeros(5)),
+        ],
+        "P-357": lambda: [
+            named(r"^mechanism: expected an asmkin\.Mechanism", asmkin.cylinder_motion, "m", [0, 1, 2]),
+            named(r"^t: expected real numbers", asmkin.cylinder_motion, M, np.zeros(3, complex)),
+            named(r"^theta_r: expected real numbers", asmkin.cylinder_motion, M, [0, 1, 2], theta_r=["a", "b", "c"]),
+            named(r"^mechanism: expected", asmkin.cylinder_flows, None, _motion()),
+            named(r"^motion: expected an asmkin\.CylinderMotion", asmkin.cylinder_flows, MD, (1, 2)),
+            named(r"^motion: expected", transmission_plot.plot_cylinder_motion, None),
+            named(r"^flows: expected", transmission_plot.plot_cylinder_motion, _motion(), 1.0),
+        ],
+        "P-358": lambda: [call(asmkin.cylinder_flows, M, _motion())],
+        "P-359": lambda: [
+            named(r"^phi\[2\] = 3: outside the steer range", asmkin.cylinder_motion, M, [0, 1, 2, 3], phi=[0, 0, 3, 0])
+        ],
+    }
+)

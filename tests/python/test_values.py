@@ -35,6 +35,7 @@ NOT_VALUES = {"Explorer", "Articulation"}
 
 M = oracles.local_mechanism()
 MD = M.replace(cylinder=CylinderSpec(0.150, 0.053, 0.040, 0.020))
+MOTION = asmkin.cylinder_motion(MD, np.linspace(0.0, 1.0, 4), phi=lambda t: 0.1 * t)
 
 
 def public_classes():
@@ -97,6 +98,9 @@ def _instances():
         "WorkspaceVoxels": M.workspace_voxels(0.05, 3, 3, 3, n_roll=2),
         "WorkspaceCancelled": asmkin.WorkspaceCancelled("cancelled"),
         "AsmkinUnitWarning": asmkin.AsmkinUnitWarning("did you pass mm?"),
+        "CylinderMotion": MOTION,
+        "CylinderValues": MOTION.speeds,
+        "CylinderFlows": asmkin.cylinder_flows(MD, MOTION),
         "WorkspaceTooLargeError": asmkin.WorkspaceTooLargeError("too large"),
         "IKJoints": M.orientation_ik(pitch=0.1).joints,
         "IKSolution": M.position_ik(tuple(M.front_center(0.1, 0.1, 0.1, 0.1))),
