@@ -65,8 +65,8 @@ from ._core import (
     pin_dimensions,
     with_pin_dimensions,
 )
-from ._doc import _F, with_method_pieces, with_pieces
 from ._core import _did_you_mean as did_you_mean
+from ._doc import _F, with_method_pieces, with_pieces
 from .paper import PAPER_MIN_STEER, PAPER_RANGES, _shown
 
 if TYPE_CHECKING:  # matplotlib is optional: imported only to draw
@@ -1127,18 +1127,20 @@ class Synthesis:
 
     def table(self) -> str:
         """A Markdown table: achieved range, error per end, limiting cylinder per end, smallest moment arm,
-        feasible designs."""
+        feasible designs, the tolerance met [rad] and whether it is the one asked for (``within_tolerance``:
+        False for a best-effort design, whose tolerance is the widened one)."""
         rows = [
             "| joint | target [rad] | achieved [rad] | error lo, hi [rad] | lower end | upper end | "
-            "min dl/dθ [mm] | feasible |",
-            "|---|---|---|---|---|---|---|---|",
+            "min dl/dθ [mm] | feasible | tolerance [rad] | within_tolerance |",
+            "|---|---|---|---|---|---|---|---|---|---|",
         ]
         for d in self.joints:
             r = d.range
             rows.append(
                 f"| {d.joint} | ({d.target[0]:+.4f}, {d.target[1]:+.4f}) | ({r.lo:+.4f}, {r.hi:+.4f}) | "
                 f"{d.error[0]:+.5f}, {d.error[1]:+.5f} | {r.lo_limit.cylinder.name} {r.lo_limit.kind.name} | "
-                f"{r.hi_limit.cylinder.name} {r.hi_limit.kind.name} | {d.min_moment_arm * 1e3:.1f} | {d.feasible} |"
+                f"{r.hi_limit.cylinder.name} {r.hi_limit.kind.name} | {d.min_moment_arm * 1e3:.1f} | {d.feasible} | "
+                f"{d.tolerance:.4g} | {d.within_tolerance} |"
             )
         return "\n".join(rows)
 

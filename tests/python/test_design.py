@@ -275,6 +275,18 @@ def test_best_effort_returns_the_closest_feasible_design_of_the_grid():
     assert d.max_error == pytest.approx(err[best], abs=1e-9)
     assert d.min_moment_arm >= design.MIN_ARM
     assert d.error == pytest.approx((d.range.lo + 0.75, d.range.hi - 0.75), abs=1e-15)
+    # Synthesis.table() says so: within_tolerance False and the widened tolerance, the others as asked.
+    syn = design.synthesize(
+        SPEC, front_pitch={"target": target, "settings": design.SynthesisSettings(grid=grid, best_effort=True)}
+    )
+    assert syn.front_pitch == d
+    rows = {line.split(" | ")[0].lstrip("| "): line.strip("| ").split(" | ") for line in syn.table().splitlines()[2:]}
+    header = [c.strip() for c in syn.table().splitlines()[0].strip("| ").split(" | ")]
+    assert header[-2:] == ["tolerance [rad]", "within_tolerance"]
+    assert rows["front_pitch"][-1] == "False" and float(rows["front_pitch"][-2]) == pytest.approx(d.tolerance, rel=1e-3)
+    assert float(rows["front_pitch"][-2]) > design.TOLERANCE
+    for joint in ("steer", "rear_pitch"):
+        assert rows[joint][-2:] == [f"{design.TOLERANCE:.4g}", "True"]
     # a feasible target: best_effort changes nothing
     best_effort = design.SynthesisSettings(best_effort=True)
     assert design.synthesize_front_pitch(SPEC, settings=best_effort) == design.synthesize_front_pitch(SPEC)
