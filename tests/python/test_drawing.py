@@ -356,9 +356,9 @@ def test_animation_in_the_articulation_view(tmp_path):
     ("call", "error", "message"),
     [
         (
-            lambda: plotting.draw_linkage(M, "steer_right"),
-            TypeError,
-            r"^cylinder: expected an asmkin.Cylinder, got str",
+            lambda: plotting.draw_linkage(M, "steer_rite"),  # a name is taken: this one is mistyped
+            ValueError,
+            r"^Cylinder 'steer_rite': not a Cylinder; .*\(did you mean 'steer_right'\?\)$",
         ),
         (lambda: plotting.draw_linkage(M, Cylinder.front_pitch, [0.1, 0.2]), ValueError, r"^angle: expected a scalar"),
         (lambda: plotting.draw_linkage(M, Cylinder.front_pitch, 0.9), ValueError, r"^theta_f = 0\.9.*outside"),
