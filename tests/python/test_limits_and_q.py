@@ -134,6 +134,8 @@ NOT_JOINT_CALLS = {
     # Scalar targets of any subset of the joints ("joints not named keep their angle").
     "Articulation.impose": "targets, any subset",
     "Articulation.command": "targets, any subset",
+    # Motions over time (samples or callables of t), any subset: not a configuration q.
+    "cylinder_motion": "motions over time, any subset",
 }
 # The four-joint calls and how the tests call them: keyword arguments besides the joints, and whether ψ is
 # one of them.
