@@ -916,6 +916,8 @@ def LIMITS_CALLS():
             kw = {"rear_pitch": 0.17}
         if f is asmkin.linkage_pins:
             kw = {"m": M, "cylinder": Cylinder.front_pitch}
+        if f is asmkin.cylinder_motion:
+            kw = {"mechanism": M, "t": [0.0, 1.0, 2.0]}
         out.append((f, kw))
     return out
 
