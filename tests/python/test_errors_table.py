@@ -31,6 +31,7 @@ import json
 import math
 import re
 import tempfile
+import warnings
 from pathlib import Path
 
 import asmkin
@@ -406,6 +407,8 @@ def with_angles(f, *q):
 
 # Where a float, int, bool, enum or asmkin class is declared: a str, None, a list, an array, an object of another
 # class (and an int where an enum or class is declared).
+# The enums that take their names as str (P-352), by declared type.
+NAMED_ENUMS = {f"asmkin._core.{e.__name__}": e for e in (Cylinder, Joint, Mode)}
 DECLARED = re.compile(r"typing\.Supports(Float|Int) \| typing\.SupportsIndex|bool|asmkin\._core\.\w+")
 NOT_DECLARED = ("x", None, [0.1], np.zeros(2), object())
 
@@ -437,6 +440,8 @@ def _():
             if DECLARED.fullmatch(declared):
                 assert accepts(f, *args), f"{name}: the valid arguments {args} do not convert"
                 bad = NOT_DECLARED + (1,) * declared.startswith("asmkin")
+                if NAMED_ENUMS.get(declared):
+                    bad = tuple(b for b in bad if not isinstance(b, str))  # a name (P-353)
                 out += each(f, args, bad, {p if default else k: p}, "")
     return [
         *out,
@@ -619,7 +624,9 @@ BAD_REAR = RearPitchGeometry(0.08, 0.06, 0.15, 0.04, 0.02)
 # front: |CD(0)| = sqrt(0.1^2 + 0.05^2) = 0.1118 < 0.150; steer: |BC(0)| = sqrt(0.12^2 + 0.02^2) < 0.150
 BAD_FRONT, BAD_STEER = FrontPitchGeometry(0.1, 0.1, 0.05), SteerGeometry(0.1, 0.06, 0.06, 0.06)
 # Cylinders whose neutral steer lengths lie outside their strokes.
-BAD_CYLINDERS = (CylinderSpec(1.0, 0.01), CylinderSpec(1e300, 1e300), CylinderSpec(0.01, 0.01))
+with warnings.catch_warnings():  # 1e300 m is no millimetre mistake here (P-349)
+    warnings.simplefilter("ignore", asmkin.AsmkinUnitWarning)
+    BAD_CYLINDERS = (CylinderSpec(1.0, 0.01), CylinderSpec(1e300, 1e300), CylinderSpec(0.01, 0.01))
 
 
 @case("P-37")
@@ -909,6 +916,8 @@ def LIMITS_CALLS():
             kw = {"rear_pitch": 0.17}
         if f is asmkin.linkage_pins:
             kw = {"m": M, "cylinder": Cylinder.front_pitch}
+        if f is asmkin.cylinder_motion:
+            kw = {"mechanism": M, "t": [0.0, 1.0, 2.0]}
         out.append((f, kw))
     return out
 
@@ -1932,7 +1941,7 @@ register(
         ),
         "P-201": lambda: (
             [
-                named(r"^cylinder: expected an asmkin\.Cylinder, got str", f, M, "steer_right")
+                named(r"^cylinder: expected an asmkin\.Cylinder or its name, got NoneType", f, M, None)
                 for f in (asmkin.linkage_pins, plotting.draw_linkage)
             ]
             + [named(r"got int", asmkin.linkage_pins, M, 0)]
@@ -2140,7 +2149,15 @@ register(
             named(r"^steer: expected a SteerGeometry, got float$", Mechanism, *parts(steer=0.1).values()),
         ],
         "P-277": lambda: [
-            named(r"^Mechanism: unexpected argument 'roll'; the arguments are chain, ", Mechanism, **parts(), roll=1),
+            named(
+                r"^Mechanism: unexpected argument 'stear' \(did you mean 'steer'\?\); the arguments", Mechanism, stear=1
+            ),
+            named(
+                r"^Mechanism: unexpected argument 'roll' \(did you mean 'roll_limits'\?\); the arguments are chain, ",
+                Mechanism,
+                **parts(),
+                roll=1,
+            ),
             named(r"^Mechanism: argument 'chain' given twice", Mechanism, M.chain, **parts()),
             named(r"^Mechanism: takes at most 6 arguments", Mechanism, *parts().values(), None),
         ],
@@ -2308,6 +2325,10 @@ RESULTS = {
     "ModeError",
     "WorkspaceTooLargeError",
     "WorkspaceCancelled",
+    "AsmkinUnitWarning",
+    "CylinderValues",
+    "CylinderMotion",
+    "CylinderFlows",
     "design.LinkageDesign",
     "design.Synthesis",
     "design.RangeSamples",
@@ -2405,3 +2426,204 @@ def test_every_public_entry_point_has_a_row():
     # The results appear where assigning their fields is refused (P-272).
     unknown = sorted(covered - public_api() - NO_INPUT - RAISING_PROPERTIES - RESULTS)
     assert unknown == [], f"entry points in docs/errors.md that are not public API names: {unknown}"
+
+
+@case("P-349")
+def _():
+    # Each field above 10 m, at construction and through replace: accepted as given, one warning naming it.
+    mm = {
+        ChainLengths: ("l3", M.chain),
+        SteerGeometry: ("ab", M.steer),
+        RearPitchGeometry: ("de", M.rear_pitch),
+        FrontPitchGeometry: ("bc", M.front_pitch),
+        CylinderSpec: ("retracted_length", CylinderSpec(0.2, 0.08)),
+    }
+    for cls, (field, value) in mm.items():
+        fields = {n: getattr(value, n) for n in params(cls)}
+        big = 1000 * fields[field]
+        for make in (lambda: cls(**{**fields, field: big}), lambda: value.replace(**{field: big})):
+            with pytest.warns(asmkin.AsmkinUnitWarning) as record:
+                made = make()
+            assert getattr(made, field) == big
+            (w,) = record
+            assert str(w.message) == (
+                f"{cls.__name__}.{field} = {repr(big).removesuffix('.0')} m is more than 10 m; asmkin uses metres: did you pass mm?"
+            )
+            assert w.filename == __file__  # the caller's line
+    assert issubclass(asmkin.AsmkinUnitWarning, UserWarning)
+    with warnings.catch_warnings():
+        warnings.simplefilter("error")
+        assert CylinderSpec(10.0, 10.0).retracted_length == 10.0  # 10 m itself is not suspect
+    with warnings.catch_warnings():
+        warnings.filterwarnings("ignore", category=asmkin.AsmkinUnitWarning)
+        assert CylinderSpec(200, 80).stroke == 80
+
+
+register(
+    {
+        "P-350": lambda: [
+            call(CylinderSpec, 0.2, 0.08, 40, 20),
+            call(CylinderSpec, 0.2, 0.08, 0.2, 0.02),
+            call(CylinderSpec, 0.2, 0.08, 0.04, 20),
+            call(CylinderSpec(0.2, 0.08, 0.04, 0.02).replace, bore_diameter=40, rod_diameter=20),
+        ],
+        "P-351": lambda: [
+            named(r"^phi = 30: outside the steer range \[", M.forward, 0.0, 30.0, 0.0, 0.0),
+            named(r"^theta_f = -30: outside the front pitch range", M.cylinder_lengths, 0.0, 0.0, -30.0),
+            named(r"^phi = 25: outside the steer range", M.turning_radius, 25.0),
+            call(asmkin.cylinder_speed, M, Cylinder.rear_pitch, 20.0, 0.1),
+            call(Articulation(M, Mode.active).command, theta_r=20.0),
+        ],
+    }
+)
+
+
+def test_an_angle_less_than_pi_outside_its_range_has_no_degrees_hint():
+    # The hint only past π beyond the range: no radian value near a joint lies there.
+    hi = M.joint_ranges().steer.hi
+    for phi, hint in ((0.9, False), (hi + math.pi * 0.999, False), (hi + math.pi * 1.001, True), (-30.0, True)):
+        with pytest.raises(ValueError) as info:
+            M.forward(0.0, phi, 0.0, 0.0)
+        assert ("(degrees? use numpy.radians)" in str(info.value)) is hint, str(info.value)
+
+
+@case("P-352")
+def _():
+    # Every parameter declared Cylinder, Joint or Mode, of every entry point bound from C++, given an enum name:
+    # the same result as the enum value. And the enums' own constructor.
+    checked = 0
+    for name in sorted(public_api() - {"asmkin reproduce"}):
+        f = resolve(name)
+        if type(getattr(f, "__func__", f)).__name__ not in ("builtin_function_or_method", "pybind11_type"):
+            continue
+        args = good(f)
+        for p, (declared, _) in signature(f).items():
+            if declared in NAMED_ENUMS and isinstance(args.get(p), NAMED_ENUMS[declared]):
+                by_name = {**args, p: args[p].name}
+                result, expected = f(**by_name), f(**args)
+                assert type(result) is type(expected), name
+                if isinstance(expected, (float, np.ndarray, tuple)):
+                    np.testing.assert_equal(result, expected)
+                checked += 1
+    assert checked >= 8, checked
+    pins = asmkin.linkage_pins(M, "front_pitch", 0.1)
+    np.testing.assert_equal(pins, asmkin.linkage_pins(M, Cylinder.front_pitch, 0.1))
+    assert Cylinder("rear_pitch") == Cylinder.rear_pitch and Mode("active") == Mode.active  # not singletons
+    assert Joint("steer") == Joint.steer and Cylinder(2) == Cylinder.rear_pitch
+    a = Articulation(M, "float")
+    a.mode = "active"
+    assert a.mode == Mode.active
+
+
+register(
+    {
+        "P-353": lambda: [
+            named(
+                r"^Cylinder 'rear_pich': not a Cylinder; the names are steer_right, steer_left, rear_pitch, "
+                r"front_pitch \(did you mean 'rear_pitch'\?\)$",
+                M.linkage,
+                "rear_pich",
+            ),
+            named(r"^Mode 'activ': .* \(did you mean 'active'\?\)$", Articulation, M, "activ"),
+            named(r"^Mode 'Float': .*\(did you mean 'float'\?\)$", setattr, Articulation(M), "mode", "Float"),
+            named(r"^Joint 'yaw': not a Joint; the names are rear_pitch, steer, roll, front_pitch$", Joint, "yaw"),
+            named(r"\(did you mean 'steer_left'", asmkin.cylinder_speed, M, "steer_lft", 0.0, 0.1),
+            call(asmkin.pressure_torque, MD, "rear_pich", 0.0, 1e5),
+            named(r"^Cylinder 'BC': .*$", asmkin.linkage_pins, M, "BC"),
+        ],
+    }
+)
+
+
+def _keyword_entry_points():
+    """(name, function, its keywords) of every public entry point bound from C++ that takes no **kwargs."""
+    out = []
+    for name in sorted(public_api() - {"asmkin reproduce"}):
+        f = resolve(name)
+        if isinstance(f, property):
+            continue  # set by assignment, which passes no keyword
+        if type(getattr(f, "__func__", f)).__name__ not in ("builtin_function_or_method", "pybind11_type"):
+            continue
+        if f is Mechanism:
+            continue  # its own message names the argument and the nearest one (P-277)
+        doc = (f.__init__ if isinstance(f, type) else f).__doc__ or ""
+        if "**kwargs" in doc.split("\n\n", 1)[0]:
+            continue  # names a bad keyword itself (Mechanism, replace: P-34, P-273, P-277)
+        # arg0, arg1: pybind11's names of unnamed (positional) parameters, which take no keyword
+        out.append((name, f, [p for p in signature(f) if p.isidentifier() and not re.fullmatch(r"arg\d+", p)]))
+    return out
+
+
+@case("P-354")
+def _():
+    # Every entry point bound from C++, by introspection (a new one without the check fails here): a keyword no
+    # overload takes is named, with its call; a near miss of each keyword gets that keyword suggested.
+    out = []
+    entry_points_ = _keyword_entry_points()
+    assert len(entry_points_) > 100, len(entry_points_)
+    for name, f, keywords in entry_points_:
+        call_name = name.rpartition(".")[2] if not isinstance(f, type) else f.__name__
+        out.append(named(rf"{re.escape(call_name)}\(\) got an unexpected keyword argument 'zz_nope'$", f, zz_nope=1))
+        for k in keywords:
+            typo = k[:-1] + k[-1].upper() if k[-1].islower() else k + "x"
+            out.append(named(rf"got an unexpected keyword argument '{typo}' \(did you mean '{k}'\?\)$", f, **{typo: 0}))
+    return [
+        *out,
+        named(
+            r"^Mechanism\.cylinder_lengths\(\) got an unexpected keyword argument 'theta_F' \(did you mean 'theta_f'\?\)$",
+            M.cylinder_lengths,
+            theta_F=0.1,
+        ),
+        named(r"'check_limits' \(did you mean 'limits'\?\)$", M.forward, 0.0, 0.0, 0.0, 0.0, check_limits="nan"),
+        named(r"^CylinderSpec\(\) got an unexpected keyword argument 'bore'", CylinderSpec, 0.15, 0.05, bore=0.04),
+    ]
+
+
+def test_the_suggestion_helper():
+    # One helper for keywords, keys and names: equal but for case, else difflib's closest, else a unique prefix.
+    f = asmkin._core._did_you_mean
+    assert f("theta_F", ["theta_r", "phi", "theta_f"]) == " (did you mean 'theta_f'?)"
+    assert f("front_pich", ["steer", "rear_pitch", "front_pitch"]) == " (did you mean 'front_pitch'?)"
+    assert (
+        f("bore", ["retracted_length", "stroke", "bore_diameter", "rod_diameter"]) == " (did you mean 'bore_diameter'?)"
+    )
+    assert f("xyz", ["theta_r", "phi"]) == "" and f(3, ["a"]) == "" and f("", ["a"]) == ""
+    # A TypeError raised inside a call (not by pybind11's matching) is left as it is.
+    with pytest.raises(TypeError, match=r"^limits: expected a str"):
+        M.forward(0.0, 0.0, 0.0, 0.0, limits=1)
+
+
+def _motion(m=M, n=4):
+    return asmkin.cylinder_motion(m, np.linspace(0.0, 1.0, n), phi=lambda t: 0.1 * t)
+
+
+register(
+    {
+        "P-355": lambda: [
+            named(r"^t: expected shape \(n,\) with n >= 3", asmkin.cylinder_motion, M, 1.0),
+            named(r"^t: expected shape", asmkin.cylinder_motion, M, [0.0, 1.0]),
+            named(r"^t: expected shape", asmkin.cylinder_motion, M, np.zeros((3, 2))),
+            named(r"^t: the times must be finite and strictly increasing", asmkin.cylinder_motion, M, [0.0, 2.0, 1.0]),
+            named(r"^t: the times", asmkin.cylinder_motion, M, [0.0, math.nan, 1.0]),
+        ],
+        "P-356": lambda: [
+            named(
+                r"^phi: expected shape \(3,\) of t, got \(4,\)", asmkin.cylinder_motion, M, [0, 1, 2], phi=np.zeros(4)
+            ),
+            call(asmkin.cylinder_motion, M, [0, 1, 2], theta_f=lambda t: np.zeros(5)),
+        ],
+        "P-357": lambda: [
+            named(r"^mechanism: expected an asmkin\.Mechanism", asmkin.cylinder_motion, "m", [0, 1, 2]),
+            named(r"^t: expected real numbers", asmkin.cylinder_motion, M, np.zeros(3, complex)),
+            named(r"^theta_r: expected real numbers", asmkin.cylinder_motion, M, [0, 1, 2], theta_r=["a", "b", "c"]),
+            named(r"^mechanism: expected", asmkin.cylinder_flows, None, _motion()),
+            named(r"^motion: expected an asmkin\.CylinderMotion", asmkin.cylinder_flows, MD, (1, 2)),
+            named(r"^motion: expected", transmission_plot.plot_cylinder_motion, None),
+            named(r"^flows: expected", transmission_plot.plot_cylinder_motion, _motion(), 1.0),
+        ],
+        "P-358": lambda: [call(asmkin.cylinder_flows, M, _motion())],
+        "P-359": lambda: [
+            named(r"^phi\[2\] = 3: outside the steer range", asmkin.cylinder_motion, M, [0, 1, 2, 3], phi=[0, 0, 3, 0])
+        ],
+    }
+)
