@@ -13,6 +13,8 @@ pybind11-stubgen writes the stub; this script only post-processes it, so that no
 * the result named tuples (``collections.namedtuple`` types defined in C++, python/src/results.cpp), which
   stubgen writes as plain ``tuple`` subclasses, become ``typing.NamedTuple`` classes with their fields typed
   from the ``__annotations__`` the binding gives them, and keep their docstring and properties;
+* a parameter of an enum that also takes its members' names (``Cylinder``, ``Joint``, ``Mode``: pybind11's
+  implicit conversion from str, which stubgen cannot see) is typed ``Enum | str``;
 * ruff formats it and sorts its imports, as ``scripts/lint.sh`` wants every Python file.
 """
 
@@ -76,6 +78,29 @@ def _typed_parameters(text: str, classes: set) -> str:
                 line = re.sub(rf"\b{name}: typing\.Any = None", f"{name}: {annotation}{none} = None", line)
                 line = re.sub(rf"\b{name}: typing\.Any\b", f"{name}: {annotation}", line)
         lines[i] = line
+    return "\n".join(lines) + "\n"
+
+
+def _enum_names(text: str, core: Any) -> str:
+    """Each parameter typed as an enum of `core` that converts from its members' names typed `Enum | str`."""
+    named = []
+    for name, value in vars(core).items():
+        members = getattr(value, "__members__", None)
+        if isinstance(value, type) and members:
+            try:
+                value(next(iter(members)))
+            except (TypeError, ValueError):
+                continue
+            named.append(name)
+    if not named:
+        return text
+    enum = re.compile(rf"(\w+: )({'|'.join(named)})\b(?!\.| \|)")
+    lines = text.splitlines()
+    for i, line in enumerate(lines):
+        m = _DEF.match(line)
+        if m and m["name"] not in ("__eq__", "__ne__"):  # == compares with members only: "steer" != Joint.steer
+            start, end = m.span("params")
+            lines[i] = line[:start] + enum.sub(r"\1\2 | str", m["params"]) + line[end:]
     return "\n".join(lines) + "\n"
 
 
@@ -166,7 +191,7 @@ def generate(out_dir: Path) -> Path:
     extra = [line for line in dict.fromkeys(imports) if line not in main and not line.startswith("__all__")]
     text = "\n".join(main[: first_import + 1] + extra + main[first_import + 1 :] + nested)
     stub = out_dir / "_core.pyi"
-    stub.write_text(_named_tuples(_typed_parameters(text, classes), core), encoding="utf-8")
+    stub.write_text(_named_tuples(_enum_names(_typed_parameters(text, classes), core), core), encoding="utf-8")
     for ruff in (["check", "--fix-only", "--select", "I,F401,RUF022", "--quiet"], ["format", "--quiet"]):
         subprocess.run([sys.executable, "-m", "ruff", *ruff, str(stub)], check=True, cwd=ROOT)
     return stub

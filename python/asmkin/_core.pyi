@@ -1325,7 +1325,7 @@ class RangeLimit:
     def __eq__(self, arg0: RangeLimit) -> bool: ...
     def __getstate__(self) -> tuple[Cylinder, LimitKind]: ...
     def __hash__(self) -> int: ...
-    def __init__(self, cylinder: Cylinder, kind: LimitKind) -> None: ...
+    def __init__(self, cylinder: Cylinder | str, kind: LimitKind) -> None: ...
     def __ne__(self, arg0: RangeLimit) -> bool: ...
     def __repr__(self) -> str: ...
     def __setattr__(self, name: str, value: typing.Any) -> None: ...
@@ -1945,7 +1945,7 @@ class Mechanism:
         JointRanges
             The steer, rear_pitch and front_pitch JointRange.
         """
-    def linkage(self, cylinder: Cylinder) -> CylinderLinkage:
+    def linkage(self, cylinder: Cylinder | str) -> CylinderLinkage:
         """
         The CylinderLinkage of one cylinder (eqs. (11), (12), (22), (25)).
 
@@ -3056,7 +3056,7 @@ class Articulation:
     mode : Mode, default Mode.lock
         The operating mode; lock is the safe one (oil stopped).
     """
-    def __init__(self, mechanism: Mechanism, mode: Mode = Mode.lock) -> None: ...
+    def __init__(self, mechanism: Mechanism, mode: Mode | str = Mode.lock) -> None: ...
     def __repr__(self) -> str: ...
     def command(
         self,
@@ -3152,7 +3152,7 @@ class Articulation:
         The operating Mode; setting it keeps the state.
         """
     @mode.setter
-    def mode(self, arg1: Mode) -> None: ...
+    def mode(self, arg1: Mode | str) -> None: ...
 
 class PitchPolicy:
     """
@@ -3583,7 +3583,7 @@ def _linkage_branches(k: typing.Any) -> numpy.typing.NDArray[numpy.float64]:
     Private: (..., 2) neutral branch (lo, hi) [rad] between the dead centres of each linkage k (..., 3); NaN where k is not a linkage.
     """
 
-def _linkage_coefficients(cylinder: Cylinder, dims: typing.Any) -> numpy.typing.NDArray[numpy.float64]:
+def _linkage_coefficients(cylinder: Cylinder | str, dims: typing.Any) -> numpy.typing.NDArray[numpy.float64]:
     """
     Private: (..., 3) coefficients (k0, kc, ks) [m^2] of `cylinder` of the geometries `dims` (..., fields) [m] (eqs. (11), (12) corrected, (22), (25)); NaN rows where a geometry has no linkage.
     """
@@ -3637,7 +3637,7 @@ def _simd_backend() -> str:
         'avx512' or 'avx2' (vectorised FDLIBM kernels, chosen at run time from the CPU) or 'scalar' (libm).
     """
 
-def cylinder_count(cylinder: Cylinder) -> int:
+def cylinder_count(cylinder: Cylinder | str) -> int:
     """
     How many identical cylinders of this kind act side by side (section 2).
 
@@ -3677,7 +3677,12 @@ def cylinder_force(spec: CylinderSpec, cap_pressure: typing.Any, rod_pressure: t
     """
 
 def cylinder_speed(
-    mechanism: Mechanism, cylinder: Cylinder, angle: typing.Any, joint_rate: typing.Any, *, limits: typing.Any = "raise"
+    mechanism: Mechanism,
+    cylinder: Cylinder | str,
+    angle: typing.Any,
+    joint_rate: typing.Any,
+    *,
+    limits: typing.Any = "raise",
 ) -> typing.Any:
     """
     The speed of a cylinder when its joint turns: dl/dt = (dl/dθ)·dθ/dt, dl/dθ the CylinderLinkage moment arm.
@@ -3714,7 +3719,7 @@ def cylinder_speed(
         'ignore'. An error names the element (angle[3]). With 'nan' a masked result is NaN.
     """
 
-def cylinders_of(joint: Joint) -> list[Cylinder]:
+def cylinders_of(joint: Joint | str) -> list[Cylinder]:
     """
     The Cylinders that drive a Joint.
 
@@ -3834,7 +3839,7 @@ def get_num_threads() -> int:
         ASMKIN_NUM_THREADS is not an integer 0 to 1024 (and set_num_threads is not set).
     """
 
-def joint_limits(mechanism: Mechanism, joint: Joint) -> tuple[float, float]:
+def joint_limits(mechanism: Mechanism, joint: Joint | str) -> tuple[float, float]:
     """
     The interval of a joint: its joint range (theta_r, phi, theta_f) or the roll limits (psi).
 
@@ -3851,7 +3856,7 @@ def joint_limits(mechanism: Mechanism, joint: Joint) -> tuple[float, float]:
         (lo, hi) [rad].
     """
 
-def joint_of(cylinder: Cylinder) -> Joint:
+def joint_of(cylinder: Cylinder | str) -> Joint:
     """
     The Joint a Cylinder drives.
 
@@ -3895,7 +3900,7 @@ def joint_range(cylinders: typing.Any, spec: CylinderSpec) -> JointRange:
 
 def joint_rate(
     mechanism: Mechanism,
-    cylinder: Cylinder,
+    cylinder: Cylinder | str,
     angle: typing.Any,
     cylinder_speed: typing.Any,
     *,
@@ -3938,7 +3943,12 @@ def joint_rate(
     """
 
 def joint_torque(
-    mechanism: Mechanism, cylinder: Cylinder, angle: typing.Any, force: typing.Any, *, limits: typing.Any = "raise"
+    mechanism: Mechanism,
+    cylinder: Cylinder | str,
+    angle: typing.Any,
+    force: typing.Any,
+    *,
+    limits: typing.Any = "raise",
 ) -> typing.Any:
     """
     The torque about the joint when each cylinder of a kind pushes with a force, by virtual work: τ = n·F·dl/dθ.
@@ -4113,7 +4123,7 @@ def point_in_world(
 
 def pressure_torque(
     mechanism: Mechanism,
-    joint: Joint,
+    joint: Joint | str,
     angle: typing.Any,
     pressure: typing.Any,
     direction: typing.Any = 1,
