@@ -562,9 +562,8 @@ IKSolution solve_orientation(const Mechanism& m, const detail::OrientationFamily
     }
     const Box box = joint_box(m);
     const ChainLengths& chain = m.chain();
-    if (o.policy == PitchPolicy::fixed_rear && !(o.theta_r >= box.lo(0) && o.theta_r <= box.hi(0))) {
-        throw std::domain_error("theta_r = " + detail::format(o.theta_r) + ": outside the rear pitch range " +
-                                detail::interval(box.lo(0), box.hi(0)) + " rad");
+    if (o.policy == PitchPolicy::fixed_rear) {
+        detail::require_angle_in(o.theta_r, box.lo(0), box.hi(0), "theta_r", "rear pitch range");
     }
 
     const Candidate candidate = [&](double theta_r, int branch, JointAngles& q) {

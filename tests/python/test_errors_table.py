@@ -2473,6 +2473,7 @@ register(
             named(r"^phi = 25: outside the steer range", M.turning_radius, 25.0),
             call(asmkin.cylinder_speed, M, Cylinder.rear_pitch, 20.0, 0.1),
             call(Articulation(M, Mode.active).command, theta_r=20.0),
+            named(r"^theta_r = 15: outside the rear pitch range", M.orientation_ik, yaw=0.1, theta_r=15.0),
         ],
     }
 )
