@@ -129,6 +129,13 @@ def print_header(title):
         print(line)
 
 
+def target_text(ratio, target, *, at_most=False, what=""):
+    """'  (target >= 30x: met)' for a ratio against a target it must reach (or, with at_most, stay under);
+    `what` names the ratio ("asmkin ", "... faster")."""
+    met = ratio <= target if at_most else ratio >= target
+    return f"  (target {what}{'<=' if at_most else '>='} {target:.0f}x: {'met' if met else 'MISSED'})"
+
+
 def timing_row(label, t, base=None, target=None, *, count, unit, width=58, ms=False):
     """Prints one timing row and returns the best time: t = (best, median) [s] of a call over `count` items
     as ns per `unit` (the median in brackets), the best in ms if `ms`, and, given the baseline's best time
@@ -141,7 +148,7 @@ def timing_row(label, t, base=None, target=None, *, count, unit, width=58, ms=Fa
         ratio = base / best
         line += f"   {ratio:7.1f}x"
         if target is not None:
-            line += f"  (target >= {target:.0f}x: {'met' if ratio >= target else 'MISSED'})"
+            line += target_text(ratio, target)
     print(line)
     return best
 

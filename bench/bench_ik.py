@@ -40,7 +40,15 @@ import numpy as np
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 
 import asmkin
-from _common import best_and_median, load_average, machine_lines, parser, print_header, random_configurations
+from _common import (
+    best_and_median,
+    load_average,
+    machine_lines,
+    parser,
+    print_header,
+    random_configurations,
+    target_text,
+)
 
 TOLERANCE = 1e-9  # rad (orientation), m (position): asmkin's default, and what each solution must reach
 TARGET_ORIENTATION_FORWARD = 30.0  # orientation_ik at most 30x forward per target (issue 12)
@@ -116,7 +124,7 @@ def us_row(label, t, count, base=None, target=None, width=52):
         ratio = best / base
         line += f"  {ratio:9.0f}x forward"
         if target is not None:
-            line += f"  (target <= {target:.0f}x: {'met' if ratio <= target else 'MISSED'})"
+            line += target_text(ratio, target, at_most=True)
     print(line)
     return best
 
@@ -241,7 +249,7 @@ def run_peers(m, targets, repeat, asmkin_s, results):
                 f"{verified.mean():6.1%} (own flag {flag.mean():6.1%})  {ratio:9.2f}x asmkin's time"
             )
             if label == "Robotics Toolbox":
-                line += f"  (target asmkin >= {targets_rtb[kind]:.0f}x faster: {'met' if ratio >= targets_rtb[kind] else 'MISSED'})"
+                line += target_text(ratio, targets_rtb[kind], what="asmkin faster ")
             print(line)
             results["peers"].setdefault(label, {"name": name})[kind] = {
                 "us_per_target": per * 1e6,

@@ -779,7 +779,9 @@ namespace {
 // of lowest index is then solved again on this thread with its element name, to throw its own error.
 template <class Solve>
 void solve_batch(std::size_t n, unsigned threads, const std::string& name, const Solve& solve) {
-    constexpr std::size_t min_per_worker = 64;  // a solve costs about a microsecond: more threads pay
+    // A solve costs 1 to 10 µs: a thread pays for its start (about 0.1 ms, more on a loaded machine) from a
+    // few hundred targets on.
+    constexpr std::size_t min_per_worker = 512;
     const std::size_t workers =
         std::min<std::size_t>(detail::resolve_threads(threads), std::max<std::size_t>(1, n / min_per_worker));
     std::atomic<std::size_t> bad{n};

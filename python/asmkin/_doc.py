@@ -15,6 +15,12 @@ PIECES = {
     -------
     matplotlib.figure.Figure
         The figure drawn into.""",
+    "fig_raises": """Raises
+    ------
+    ValueError
+        `fig` not empty.
+    ImportError
+        matplotlib is not installed.""",
     "out": """out : str or pathlib.Path
         The directory, created if needed.""",
     "formats": """formats : sequence of str, default ('png', 'svg')

@@ -1436,6 +1436,7 @@ class RangeSensitivity(_Frozen):
             rows.append("")
         return "\n".join(rows).rstrip()
 
+    @with_method_pieces()
     def plot(self, fig: Figure | None = None) -> Figure:
         """A tornado chart of the sensitivities: per range end, one bar per pin dimension of its own linkage.
 
@@ -1448,20 +1449,11 @@ class RangeSensitivity(_Frozen):
 
         Parameters
         ----------
-        fig : matplotlib.figure.Figure or None, default None
-            An empty figure to draw into; None for a new bare ``Figure`` (not registered with pyplot).
+        {fig}
 
-        Returns
-        -------
-        matplotlib.figure.Figure
-            The figure drawn into.
+        {figure}
 
-        Raises
-        ------
-        ValueError
-            `fig` not empty.
-        ImportError
-            matplotlib is not installed.
+        {fig_raises}
         """
         fig = _tornado_figure(fig, len(ENDS), (10, 7.5), "RangeSensitivity.plot")
         axes = fig.axes
@@ -1974,6 +1966,7 @@ class Contributions(_Frozen):
                     )
         return "\n".join(rows)
 
+    @with_method_pieces()
     def plot(self, fig: Figure | None = None) -> Figure:
         """A tornado chart of the contributions: per joint and quantity (lo, hi, width), a bar per dimension.
 
@@ -1985,20 +1978,11 @@ class Contributions(_Frozen):
 
         Parameters
         ----------
-        fig : matplotlib.figure.Figure or None, default None
-            An empty figure to draw into; None for a new bare ``Figure`` (not registered with pyplot).
+        {fig}
 
-        Returns
-        -------
-        matplotlib.figure.Figure
-            The figure drawn into.
+        {figure}
 
-        Raises
-        ------
-        ValueError
-            `fig` not empty.
-        ImportError
-            matplotlib is not installed.
+        {fig_raises}
         """
         fig = _tornado_figure(fig, len(QUANTITIES), (13, 7.5), "Contributions.plot")
         swing = self.rate * self.sigma * 1e3  # [mrad]

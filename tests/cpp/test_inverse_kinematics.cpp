@@ -389,7 +389,7 @@ TEST_CASE("orientation_ik_batch and position_ik_batch: the scalar call's bits, w
     for (const auto& [label, m] : test_mechanisms()) {
         INFO(label);
         Random rng(23);
-        constexpr std::size_t n = 300;
+        constexpr std::size_t n = 1600;  // 3 workers of 512 targets at most: threads = 3 splits it
         std::vector<double> R(9 * n), p(3 * n);
         for (std::size_t i = 0; i < n; ++i) {
             const JointAngles q = random_joints(m, rng);
@@ -401,16 +401,19 @@ TEST_CASE("orientation_ik_batch and position_ik_batch: the scalar call's bits, w
                    a.joints.psi == b.joints.psi && a.joints.theta_f == b.joints.theta_f && a.residual == b.residual &&
                    a.reachable == b.reachable && a.stroke_margin.rear_pitch == b.stroke_margin.rear_pitch;
         };
+        std::vector<IKSolution> o1(n), q1(n);  // the scalar calls
+        for (std::size_t i = 0; i < n; ++i) {
+            o1[i] = orientation_ik(m, Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>>(R.data() + 9 * i));
+            q1[i] = position_ik(m, Eigen::Vector3d::Map(p.data() + 3 * i));
+        }
         for (const unsigned threads : {1u, 2u, 3u, 0u}) {
+            INFO("threads = " << threads);
             std::vector<IKSolution> o(n), q(n);
             orientation_ik_batch(m, R.data(), n, {}, o.data(), nullptr, threads);
             position_ik_batch(m, p.data(), n, {}, q.data(), threads);
-            for (std::size_t i = 0; i < n; ++i) {
-                const Eigen::Matrix3d Ri =
-                    Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>>(R.data() + 9 * i);
-                CHECK(same(o[i], orientation_ik(m, Ri)));
-                CHECK(same(q[i], position_ik(m, Eigen::Vector3d::Map(p.data() + 3 * i))));
-            }
+            std::size_t differ = 0;
+            for (std::size_t i = 0; i < n; ++i) differ += (same(o[i], o1[i]) ? 0u : 1u) + (same(q[i], q1[i]) ? 0u : 1u);
+            CHECK(differ == 0);
         }
     }
 }

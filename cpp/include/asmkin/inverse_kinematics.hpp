@@ -109,7 +109,7 @@ IKSolution position_ik(const Mechanism& m, const Eigen::Vector3d& target, const 
 
 // Batches: out[i] = orientation_ik(m, Rᵢ, options) for the n rotations in R (row-major, 9 doubles each),
 // with options.theta_r replaced by theta_r[i] where theta_r is not null (for PitchPolicy::fixed_rear). They
-// run on `threads` workers (0: num_threads(), threads.hpp; at most one per 64 targets) and give the same bits
+// run on `threads` workers (0: num_threads(), threads.hpp; at most one per 512 targets) and give the same bits
 // for any count. The element of lowest index that fails throws what the scalar call throws for it, named
 // "name[i]" (for n > 1); elements before it may have been written. out holds n solutions.
 void orientation_ik_batch(const Mechanism& m, const double* R, std::size_t n, const OrientationIKOptions& options,
