@@ -2041,7 +2041,7 @@ class Mechanism:
         tolerance : float, default 1e-9
             The largest residual [rad] that counts as reached.
         threads : int, optional
-            None (the default thread count, at most one per 64 targets) or a count from 1 to 1024; the targets are
+            None (the default thread count, at most one per 512 targets) or a count from 1 to 1024; the targets are
             solved in parallel with the GIL released, and the result is the same bit for bit whatever the count
             (docs/threads.md).
 
@@ -2222,7 +2222,7 @@ class Mechanism:
         tolerance : float, default 1e-9
             The largest residual [m] that counts as reached.
         threads : int, optional
-            None (the default thread count, at most one per 64 targets) or a count from 1 to 1024; the targets are
+            None (the default thread count, at most one per 512 targets) or a count from 1 to 1024; the targets are
             solved in parallel with the GIL released, and the result is the same bit for bit whatever the count
             (docs/threads.md).
 
