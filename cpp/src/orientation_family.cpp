@@ -257,7 +257,6 @@ FamilyResult OrientationFamily::search(const Eigen::Matrix3d& R, FamilyObjective
     const JointAngles q = best_family.joints(best.t);
     const auto clamped = [&](double x, std::size_t i) { return std::clamp(x, k_.lo[i], k_.hi[i]); };
     result.q = {clamped(q.theta_r, 0), clamped(q.phi, 1), clamped(q.psi, 2), clamped(q.theta_f, 3)};
-    result.value = value_of(best);
     return result;
 }
 

@@ -374,7 +374,6 @@ FamilyResult PositionFamily::search(const Eigen::Vector3d& p, double tolerance) 
             offer(qb);
         }
     }
-    result.value = -best;
     return result;
 }
 

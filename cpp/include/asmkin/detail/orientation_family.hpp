@@ -30,7 +30,6 @@ struct FamilyResult {
     };
     Status status = Status::none;
     JointAngles q{};
-    double value = 0.0;  // min(f1, f2) at q
 };
 
 // The search over one mechanism's family, with the constants it needs computed once (a batch shares one).
